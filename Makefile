@@ -1,0 +1,32 @@
+# Two commands on a fresh machine (see README):
+#   make run   - install everything into .venv and run the main job
+#   make test  - install everything into .venv and run the test suite (what CI runs)
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+PLUGINS := plugins/relations/setitup-relations plugins/task_families/setitup-families \
+           plugins/llm_providers/setitup-providers
+STAMP := $(VENV)/.setitup-installed
+
+.PHONY: install run test lint clean
+
+$(STAMP): pyproject.toml constraints.txt $(addsuffix /pyproject.toml,$(PLUGINS))
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,test]' \
+		$(addprefix -e ,$(PLUGINS))
+	touch $(STAMP)
+
+install: $(STAMP)
+
+run: install
+	$(BIN)/setitup plugins
+	$(BIN)/setitup relations list
+	$(BIN)/setitup relations check examples/dining_for_two.json
+
+test: install
+	$(BIN)/ruff check .
+	$(BIN)/python -m pytest
+
+clean:
+	rm -rf $(VENV)

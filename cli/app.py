@@ -1,0 +1,44 @@
+"""The ``setitup`` console script."""
+
+from __future__ import annotations
+
+import typer
+
+from cli import families, providers, relations
+from cli.common import DEBUG
+from cli.plugins import plugins
+
+app = typer.Typer(
+    name="setitup",
+    help="Arrange objects on a table from an under-specified request (SetItUp).",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        from setitup import __version__
+
+        typer.echo(f"setitup {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def root(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                 help="Print the version and exit."),
+    debug: bool = typer.Option(False, "--debug", help="Show tracebacks for errors."),
+) -> None:
+    DEBUG["on"] = debug
+
+
+app.command("plugins")(plugins)
+app.add_typer(relations.app, name="relations")
+app.add_typer(families.app, name="families")
+app.add_typer(providers.app, name="providers")
+
+
+def main() -> None:
+    app()

@@ -1,0 +1,62 @@
+"""What every command shares: stderr console, JSON output, and one-line errors."""
+
+from __future__ import annotations
+
+import functools
+import json
+import sys
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+import typer
+from rich.console import Console
+
+from setitup.errors import SetItUpError
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+console = Console(stderr=True)
+DEBUG = {"on": False}
+
+JSON_OPTION = typer.Option(False, "--json", help="Print one JSON document to stdout.")
+
+
+def emit_json(data: Any) -> None:
+    typer.echo(json.dumps(data, indent=2, default=str))
+
+
+def fail(message: str, code: int = 2) -> None:
+    console.print(f"[bold red]error:[/] {message}", highlight=False, markup=True, soft_wrap=True)
+    raise typer.Exit(code)
+
+
+def errors_as_messages(func: F) -> F:
+    """Turn setitup's own errors into a one-line message and exit code 2 (``--debug``: raise)."""
+
+    @functools.wraps(func)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return func(*args, **kwargs)
+        except SetItUpError as exc:
+            if DEBUG["on"]:
+                raise
+            fail(str(exc).replace("[", r"\["))
+        return None
+
+    return wrapper  # type: ignore[return-value]
+
+
+def warn_plugin_errors() -> None:
+    """Tell the user, on stderr, about plugins that failed to load (commands still run)."""
+    from setitup.registry import get_registry
+
+    for record in get_registry().errors:
+        console.print(
+            f"[yellow]warning:[/] plugin {record.distribution} ({record.entry_point}) not "
+            f"loaded: {record.error}".replace("[", r"\[").replace(r"\[yellow]", "[yellow]"),
+            highlight=False,
+        )
+
+
+def stdout_is_terminal() -> bool:
+    return sys.stdout.isatty()

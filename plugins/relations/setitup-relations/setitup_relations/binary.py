@@ -1,0 +1,279 @@
+"""Binary relations between two objects A (first argument) and B (second)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from setitup import geometry
+from setitup.models import Arity, Table
+
+from .base import (
+    ALIGN_TOL,
+    ANGLE_TOL,
+    CENTER_TOL,
+    CLOSE_GAP,
+    SYMMETRY_TOL,
+    Y_OVERLAP,
+    Frame,
+    LibraryRelation,
+    angle_gap,
+    as_batch,
+    boxes,
+    info,
+    relu,
+    sample_thetas,
+    scaled_distance,
+    uniform_between,
+)
+
+BINARY = Arity.fixed(2)
+AB = ["obj_a", "obj_b"]
+
+
+def _anywhere(rng, sizes, frame, theta=None):
+    """Poses for ``(m, 2)`` sizes of a single object anywhere on the table."""
+    m = len(sizes)
+    theta = sample_thetas(rng, (m,)) if theta is None else theta
+    half = geometry.half_extents(sizes, theta)
+    x = uniform_between(rng, half[:, 0], frame.length - half[:, 0])
+    y = uniform_between(rng, half[:, 1], frame.depth - half[:, 1])
+    return np.stack([x, y, theta], -1)
+
+
+def _jitter(rng, shape, bound):
+    return rng.uniform(-0.9, 0.9, size=shape) * bound
+
+
+class Aligned(LibraryRelation):
+    """horizontally_aligned (bottoms) / vertically_aligned (centroid x)."""
+
+    def __init__(self, direction: str, description: str):
+        self.direction = direction
+        if direction == "horizontal":
+            name, what = "horizontally_aligned", "bottoms (smallest y of the bounding boxes)"
+        else:
+            name, what = "vertically_aligned", "centroid x coordinates"
+        self.info = info(
+            name,
+            BINARY,
+            description,
+            f"The objects' {what} differ by at most ALIGN_TOL = {ALIGN_TOL} and their "
+            f"orientations by at most ANGLE_TOL = {ANGLE_TOL} rad. (The paper's table says "
+            "'centroid y' for vertically_aligned; vertical alignment means equal x.)",
+            {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL},
+            symmetric=True,
+            argument_names=AB,
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        f = Frame.of(table)
+        b = boxes(sizes, poses)
+        if self.direction == "horizontal":
+            off = relu(np.abs(b["ymin"][:, 0] - b["ymin"][:, 1]) - ALIGN_TOL * f.sy)
+        else:
+            off = relu(np.abs(b["cx"][:, 0] - b["cx"][:, 1]) - ALIGN_TOL * f.sx)
+        return off + relu(angle_gap(b["theta"][:, 0], b["theta"][:, 1]) - ANGLE_TOL)
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        pa = _anywhere(rng, sizes[:, 0], frame)
+        theta_b = pa[:, 2] + _jitter(rng, m, ANGLE_TOL)
+        half_a = geometry.half_extents(sizes[:, 0], pa[:, 2])
+        half_b = geometry.half_extents(sizes[:, 1], theta_b)
+        if self.direction == "horizontal":
+            bottom = pa[:, 1] - half_a[:, 1] + _jitter(rng, m, ALIGN_TOL * frame.sy)
+            y = bottom + half_b[:, 1]
+            x = uniform_between(rng, half_b[:, 0], frame.length - half_b[:, 0])
+        else:
+            x = pa[:, 0] + _jitter(rng, m, ALIGN_TOL * frame.sx)
+            y = uniform_between(rng, half_b[:, 1], frame.depth - half_b[:, 1])
+        pb = np.stack([x, y, theta_b], -1)
+        return sizes, np.stack([pa, pb], 1)
+
+
+class Beside(LibraryRelation):
+    """left_of(A, B): A immediately left of B; right_of(A, B): A immediately right of B."""
+
+    def __init__(self, side: str, description: str):
+        self.side = side
+        facing = ("A's right side and B's left side" if side == "left"
+                  else "A's left side and B's right side")
+        self.info = info(
+            f"{side}_of",
+            BINARY,
+            description,
+            f"In the canonical camera frame (viewer at the front edge): the gap between {facing} "
+            f"(bounding boxes) is between 0 and CLOSE_GAP = {CLOSE_GAP} (x length/3), and their "
+            f"y extents overlap by at least Y_OVERLAP = {Y_OVERLAP} of the smaller y extent. "
+            f"{side}_of(A, B) holds exactly when {'right' if side == 'left' else 'left'}_of(B, A) "
+            "does; mirroring for a diner at the back is the planner's job.",
+            {"CLOSE_GAP": CLOSE_GAP, "Y_OVERLAP": Y_OVERLAP},
+            argument_names=AB,
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        f = Frame.of(table)
+        b = boxes(sizes, poses)
+        left, right = (0, 1) if self.side == "left" else (1, 0)
+        gap = b["xmin"][:, right] - b["xmax"][:, left]
+        overlap = np.minimum(b["ymax"][:, 0], b["ymax"][:, 1]) - np.maximum(
+            b["ymin"][:, 0], b["ymin"][:, 1]
+        )
+        smaller = np.minimum(b["ymax"][:, 0] - b["ymin"][:, 0], b["ymax"][:, 1] - b["ymin"][:, 1])
+        return relu(-gap) + relu(gap - CLOSE_GAP * f.sx) + relu(Y_OVERLAP * smaller - overlap)
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        pb = _anywhere(rng, sizes[:, 1], frame)
+        theta_a = sample_thetas(rng, (m,))
+        half_a = geometry.half_extents(sizes[:, 0], theta_a)
+        half_b = geometry.half_extents(sizes[:, 1], pb[:, 2])
+        # Tidy layouts favour small gaps: draw the gap's share of CLOSE_GAP from a Beta(1, 2).
+        gap = (0.005 + 0.94 * rng.beta(1.0, 2.0, size=m)) * CLOSE_GAP * frame.sx
+        sign = -1.0 if self.side == "left" else 1.0
+        x = pb[:, 0] + sign * (half_b[:, 0] + gap + half_a[:, 0])
+        small = np.minimum(half_a[:, 1], half_b[:, 1])
+        # Centre offset that keeps the y-overlap >= Y_OVERLAP of the smaller extent.
+        reach = np.maximum(half_a[:, 1] + half_b[:, 1] - 2 * Y_OVERLAP * small, 0.0)
+        y = pb[:, 1] + rng.uniform(-0.95, 0.95, size=m) * reach
+        pa = np.stack([x, y, theta_a], -1)
+        return sizes, np.stack([pa, pb], 1)
+
+
+class OnTopOf(LibraryRelation):
+    stacked = ((0, 1),)
+
+    def __init__(self, description: str):
+        self.info = info(
+            "on_top_of",
+            BINARY,
+            description,
+            "A's rotated box lies wholly inside B's rotated box (every corner of A inside B) "
+            "and B's area is at least A's.",
+            argument_names=AB,
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        pts = geometry.corners(sizes[:, 0], poses[:, 0])  # (B, 4, 2)
+        rel = pts - poses[:, 1, None, :2]
+        c, s = np.cos(poses[:, 1, 2]), np.sin(poses[:, 1, 2])
+        local_x = np.abs(rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None])
+        local_y = np.abs(-rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None])
+        half = 0.5 * sizes[:, 1]
+        outside = np.maximum(relu(local_x - half[:, None, 0]), relu(local_y - half[:, None, 1]))
+        area = sizes[..., 0] * sizes[..., 1]
+        return outside.max(1) + relu(area[:, 0] - area[:, 1])
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        sizes = sizes.copy()
+        # The top object must fit inside the bottom one: shrink it where it does not.
+        fit = np.minimum(1.0, np.min(0.92 * sizes[:, 1] / sizes[:, 0], axis=1))
+        sizes[:, 0] *= fit[:, None]
+        pb = _anywhere(rng, sizes[:, 1], frame)
+        room = 0.5 * (sizes[:, 1] - sizes[:, 0])
+        local = rng.uniform(-0.95, 0.95, size=(m, 2)) * room
+        c, s = np.cos(pb[:, 2]), np.sin(pb[:, 2])
+        x = pb[:, 0] + c * local[:, 0] - s * local[:, 1]
+        y = pb[:, 1] + s * local[:, 0] + c * local[:, 1]
+        pa = np.stack([x, y, pb[:, 2]], -1)
+        return sizes, np.stack([pa, pb], 1)
+
+
+class Centered(LibraryRelation):
+    stacked = ((0, 1),)
+
+    def __init__(self, description: str):
+        self.info = info(
+            "centered",
+            BINARY,
+            description,
+            f"The centroids of A and B are at most CENTER_TOL = {CENTER_TOL} apart (x scaled by "
+            "length/3, y by depth/2). (The paper's table says only 'centroid y'; centred means "
+            "both coordinates.) Centred objects overlap, so one usually sits on the other.",
+            {"CENTER_TOL": CENTER_TOL},
+            symmetric=True,
+            argument_names=AB,
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        f = Frame.of(table)
+        d = scaled_distance(poses[:, 0, 0] - poses[:, 1, 0], poses[:, 0, 1] - poses[:, 1, 1], f)
+        return relu(d - CENTER_TOL)
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        pb = _anywhere(rng, sizes[:, 1], frame)
+        r = 0.95 * CENTER_TOL * np.sqrt(rng.uniform(size=m))
+        phi = rng.uniform(0, 2 * np.pi, size=m)
+        x = pb[:, 0] + r * np.cos(phi) * frame.sx
+        y = pb[:, 1] + r * np.sin(phi) * frame.sy
+        theta = np.where(rng.uniform(size=m) < 0.7, pb[:, 2], sample_thetas(rng, (m,)))
+        pa = np.stack([x, y, theta], -1)
+        return sizes, np.stack([pa, pb], 1)
+
+
+class TableSymmetry(LibraryRelation):
+    """vertical_symmetry_on_table (mirror in x = length/2) / horizontal_ (in y = depth/2)."""
+
+    def __init__(self, axis: str, description: str):
+        self.axis = axis
+        name = f"{axis}_symmetry_on_table"
+        line = "vertical centreline x = length/2" if axis == "vertical" else (
+            "horizontal centreline y = depth/2")
+        self.info = info(
+            name,
+            BINARY,
+            description,
+            f"A's centroid mirrored in the table's {line} lands within SYMMETRY_TOL = "
+            f"{SYMMETRY_TOL} of B's centroid along each axis (x scaled by length/3, y by "
+            "depth/2).",
+            {"SYMMETRY_TOL": SYMMETRY_TOL},
+            symmetric=True,
+            argument_names=AB,
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        f = Frame.of(table)
+        xa, ya, xb, yb = poses[:, 0, 0], poses[:, 0, 1], poses[:, 1, 0], poses[:, 1, 1]
+        if self.axis == "vertical":
+            dx, dy = f.length - xa - xb, ya - yb
+        else:
+            dx, dy = xa - xb, f.depth - ya - yb
+        return relu(np.abs(dx) - SYMMETRY_TOL * f.sx) + relu(np.abs(dy) - SYMMETRY_TOL * f.sy)
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        sizes = sizes.copy()
+        same = rng.uniform(size=m) < 0.7  # mirrored pairs are usually two of the same thing
+        sizes[same, 1] = sizes[same, 0]
+        pa = _anywhere(rng, sizes[:, 0], frame)
+        jx = _jitter(rng, m, SYMMETRY_TOL * frame.sx)
+        jy = _jitter(rng, m, SYMMETRY_TOL * frame.sy)
+        if self.axis == "vertical":
+            pb = np.stack([frame.length - pa[:, 0] + jx, pa[:, 1] + jy, -pa[:, 2]], -1)
+        else:
+            pb = np.stack([pa[:, 0] + jx, frame.depth - pa[:, 1] + jy, -pa[:, 2]], -1)
+        return sizes, np.stack([pa, pb], 1)
+
+
+def relations() -> list[LibraryRelation]:
+    return [
+        Aligned("horizontal", "Obj_A and Obj_B are aligned horizontally at their bases."),
+        Aligned("vertical", "Obj_A and Obj_B are aligned vertically at their centroids."),
+        Beside("left", "Obj_A is immediately to the left side of Obj_B viewed from the "
+               "canonical camera frame."),
+        Beside("right", "Obj_A is immediately to the right side of Obj_B viewed from the "
+               "canonical camera frame."),
+        OnTopOf("Obj_A is placed on top of Obj_B."),
+        Centered("Center of Obj_A coincides with center of Obj_B."),
+        TableSymmetry("vertical", "Obj_A and Obj_B are placed on a table mirroring each other "
+                      "across the vertical axis."),
+        TableSymmetry("horizontal", "Obj_A and Obj_B are placed on a table mirroring each other "
+                      "across the horizontal axis."),
+    ]

@@ -1,0 +1,91 @@
+"""Ternary relations: two objects mirrored about a line through an axis object."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from setitup import geometry
+from setitup.models import Arity, Table
+
+from .base import (
+    SYMMETRY_TOL,
+    Frame,
+    LibraryRelation,
+    as_batch,
+    info,
+    relu,
+    sample_thetas,
+    uniform_between,
+)
+
+
+class LineSymmetry(LibraryRelation):
+    """vertical_line_symmetry(axis, A, B): A and B mirrored in the vertical line x = axis.x;
+    horizontal_line_symmetry(axis, A, B): mirrored in the horizontal line y = axis.y."""
+
+    def __init__(self, axis: str, description: str):
+        self.axis = axis
+        coord = "x = axis.x" if axis == "vertical" else "y = axis.y"
+        line = f"{axis} line through the axis object's centroid ({coord})"
+        self.info = info(
+            f"{axis}_line_symmetry",
+            Arity.fixed(3),
+            description,
+            f"A's centroid mirrored in the {line} lands within SYMMETRY_TOL = {SYMMETRY_TOL} of "
+            "B's centroid along each axis (x scaled by length/3, y by depth/2).",
+            {"SYMMETRY_TOL": SYMMETRY_TOL},
+            symmetric=True,
+            argument_names=["axis_obj", "obj_a", "obj_b"],
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        f = Frame.of(table)
+        ax, ay = poses[:, 0, 0], poses[:, 0, 1]
+        xa, ya, xb, yb = poses[:, 1, 0], poses[:, 1, 1], poses[:, 2, 0], poses[:, 2, 1]
+        if self.axis == "vertical":
+            dx, dy = 2 * ax - xa - xb, ya - yb
+        else:
+            dx, dy = xa - xb, 2 * ay - ya - yb
+        return relu(np.abs(dx) - SYMMETRY_TOL * f.sx) + relu(np.abs(dy) - SYMMETRY_TOL * f.sy)
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        sizes = sizes.copy()
+        same = rng.uniform(size=m) < 0.7
+        sizes[same, 2] = sizes[same, 1]
+        theta = sample_thetas(rng, (m, 3))
+        theta[:, 2] = -theta[:, 1]
+        half = geometry.half_extents(sizes, theta)  # (m, 3, 2)
+        ax = uniform_between(rng, half[:, 0, 0], frame.length - half[:, 0, 0])
+        ay = uniform_between(rng, half[:, 0, 1], frame.depth - half[:, 0, 1])
+        # The pair usually flanks the axis object (fork and knife about a plate): keep A's
+        # other coordinate near the axis object's half the time.
+        near = rng.uniform(size=m) < 0.5
+        jx = rng.uniform(-0.9, 0.9, size=m) * SYMMETRY_TOL * frame.sx
+        jy = rng.uniform(-0.9, 0.9, size=m) * SYMMETRY_TOL * frame.sy
+        if self.axis == "vertical":
+            xa = uniform_between(rng, half[:, 1, 0], frame.length - half[:, 1, 0])
+            ya_free = uniform_between(rng, half[:, 1, 1], frame.depth - half[:, 1, 1])
+            ya = np.where(near, ay + rng.uniform(-0.3, 0.3, size=m) * frame.sy, ya_free)
+            xb, yb = 2 * ax - xa + jx, ya + jy
+        else:
+            ya = uniform_between(rng, half[:, 1, 1], frame.depth - half[:, 1, 1])
+            xa_free = uniform_between(rng, half[:, 1, 0], frame.length - half[:, 1, 0])
+            xa = np.where(near, ax + rng.uniform(-0.3, 0.3, size=m) * frame.sx, xa_free)
+            xb, yb = xa + jx, 2 * ay - ya + jy
+        poses = np.stack(
+            [np.stack([ax, ay], -1), np.stack([xa, ya], -1), np.stack([xb, yb], -1)], 1
+        )
+        return sizes, np.concatenate([poses, theta[..., None]], -1)
+
+
+def relations() -> list[LibraryRelation]:
+    return [
+        LineSymmetry("vertical", "Obj_A and Obj_B are symmetrical to each other with respect to "
+                     "a vertical axis of the Axis_obj, meaning they are mirror images along that "
+                     "axis."),
+        LineSymmetry("horizontal", "Obj_A and Obj_B are symmetrical to each other with respect "
+                     "to the horizontal axis of the Axis_obj, meaning they are mirror images "
+                     "along that axis."),
+    ]

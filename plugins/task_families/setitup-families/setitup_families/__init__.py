@@ -1,0 +1,1 @@
+"""The SetItUp paper's task families, one module (and entry point) per family."""

@@ -1,0 +1,78 @@
+"""Reading user files: JSON layout documents validated into models, with errors that name the
+bad part (file, field path, value) instead of a traceback."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, TypeVar
+
+from pydantic import BaseModel, ValidationError
+
+from setitup.errors import InvalidInputError
+from setitup.models import Scene
+
+M = TypeVar("M", bound=BaseModel)
+
+
+def describe_validation_error(error: ValidationError, source: str = "input") -> str:
+    """One readable line per problem: ``source: objects[2].size[0]: ... (got -1)``."""
+    lines = []
+    for item in error.errors():
+        path = ""
+        for part in item["loc"]:
+            path += f"[{part}]" if isinstance(part, int) else (f".{part}" if path else str(part))
+        value = item.get("input")
+        shown = json.dumps(value, default=str) if not isinstance(value, dict) else "{...}"
+        if len(shown) > 60:
+            shown = shown[:57] + "..."
+        where = f"{path}: " if path else ""
+        lines.append(f"{source}: {where}{item['msg']} (got {shown})")
+    return "\n".join(lines)
+
+
+def validate(model: type[M], data: Any, source: str = "input") -> M:
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise InvalidInputError(describe_validation_error(exc, source)) from None
+
+
+def read_json(path: str | Path) -> Any:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InvalidInputError(f"cannot read {path}: {exc.strerror or exc}") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InvalidInputError(
+            f"{path}: not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
+        ) from None
+
+
+def load_scene(path: str | Path) -> Scene:
+    """A layout document (``{"table": ..., "objects": [...]}``) from a JSON file."""
+    data = read_json(path)
+    if not isinstance(data, dict):
+        raise InvalidInputError(f"{path}: a scene is a JSON object with 'objects', got "
+                                f"{type(data).__name__}")
+    return validate(Scene, data, str(path))
+
+
+def write_text_atomic(path: str | Path, text: str) -> None:
+    """Write via a temporary file and rename, so an error never leaves a half-written file."""
+    import os
+    import tempfile
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

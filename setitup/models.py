@@ -1,0 +1,271 @@
+"""The data model every stage shares: objects, poses, tables, scenes, relations and examples.
+
+Frame (the paper's): origin at the table's front-left corner, x to the right along the length,
+y away from the viewer along the depth, theta counter-clockwise in radians. An object's ``size``
+is its extent along x and along y at theta = 0; its pose is the pose of its centroid.
+
+These models sit at the boundaries (user files, LLM answers, CLI JSON), so validation errors name
+the bad field and value. Numerical work happens on numpy arrays taken from them (``Scene.arrays``).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from typing import Annotated, Any
+
+import numpy as np
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    field_validator,
+    model_serializer,
+    model_validator,
+)
+
+NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_\-]*$"
+_TRAILING_INDEX = re.compile(r"_\d+$")
+
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+
+
+def category_of(name: str) -> str:
+    """``fork_2`` -> ``fork``: numbered names resolve to their category."""
+    return _TRAILING_INDEX.sub("", name)
+
+
+class _Model(BaseModel):
+    # User files may carry extra keys (e.g. ``source_name`` in the reference data): ignored.
+    model_config = ConfigDict(extra="ignore", frozen=False)
+
+
+class Table(_Model):
+    """A rectangular table top, ``length`` along x and ``depth`` along y (table units)."""
+
+    length: PositiveFloat = 3.0
+    depth: PositiveFloat = 2.0
+
+    @property
+    def center(self) -> tuple[float, float]:
+        return (self.length / 2.0, self.depth / 2.0)
+
+
+class Pose(_Model):
+    """A planar pose; written as ``[x, y, theta]`` in layout documents."""
+
+    x: FiniteFloat
+    y: FiniteFloat
+    theta: FiniteFloat = 0.0
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_sequence(cls, value: Any) -> Any:
+        if isinstance(value, Sequence) and not isinstance(value, str | bytes):
+            if len(value) not in (2, 3):
+                raise ValueError(f"a pose is [x, y] or [x, y, theta], got {list(value)!r}")
+            keys = ("x", "y", "theta")
+            return dict(zip(keys, value, strict=False))
+        return value
+
+    @model_serializer
+    def _as_list(self) -> list[float]:
+        return [self.x, self.y, self.theta]
+
+    def as_tuple(self) -> tuple[float, float, float]:
+        return (self.x, self.y, self.theta)
+
+
+class SceneObject(_Model):
+    """One object: a unique ``name`` (``fork_1``), its ``category`` (``fork``) and its box size."""
+
+    name: str = Field(pattern=NAME_PATTERN, max_length=64)
+    category: str = Field(default="", pattern=r"^$|" + NAME_PATTERN, max_length=64)
+    size: tuple[PositiveFloat, PositiveFloat]
+    height: PositiveFloat | None = None
+    render: str | None = Field(default=None, description="render primitive hint, e.g. 'plate'")
+    pose: Pose | None = None
+
+    @model_validator(mode="after")
+    def _default_category(self) -> SceneObject:
+        if not self.category:
+            self.category = category_of(self.name)
+        return self
+
+
+class Scene(_Model):
+    """A table and the objects on it, optionally with their poses (a layout)."""
+
+    table: Table = Field(default_factory=Table)
+    objects: list[SceneObject]
+
+    @field_validator("objects")
+    @classmethod
+    def _unique_names(cls, objects: list[SceneObject]) -> list[SceneObject]:
+        seen: set[str] = set()
+        for obj in objects:
+            if obj.name in seen:
+                raise ValueError(f"duplicate object name {obj.name!r}")
+            seen.add(obj.name)
+        return objects
+
+    @model_validator(mode="after")
+    def _fits_table(self) -> Scene:
+        length, depth = self.table.length, self.table.depth
+        for obj in self.objects:
+            w, h = obj.size
+            if not ((w <= length and h <= depth) or (h <= length and w <= depth)):
+                raise ValueError(
+                    f"object {obj.name!r} of size {w}x{h} is larger than the "
+                    f"{length}x{depth} table"
+                )
+        return self
+
+    @property
+    def names(self) -> list[str]:
+        return [o.name for o in self.objects]
+
+    @property
+    def is_posed(self) -> bool:
+        return all(o.pose is not None for o in self.objects)
+
+    def index(self) -> dict[str, int]:
+        return {o.name: i for i, o in enumerate(self.objects)}
+
+    def sizes(self) -> np.ndarray:
+        """``(N, 2)`` array of sizes."""
+        return np.array([o.size for o in self.objects], dtype=float).reshape(-1, 2)
+
+    def poses(self) -> np.ndarray:
+        """``(N, 3)`` array of poses; raises if any object is unposed."""
+        missing = [o.name for o in self.objects if o.pose is None]
+        if missing:
+            raise ValueError(f"objects without a pose: {', '.join(missing)}")
+        return np.array([o.pose.as_tuple() for o in self.objects], dtype=float).reshape(-1, 3)
+
+    def with_poses(self, poses: np.ndarray) -> Scene:
+        """A copy of the scene with the given ``(N, 3)`` poses."""
+        poses = np.asarray(poses, dtype=float)
+        objects = [
+            o.model_copy(update={"pose": Pose(x=p[0], y=p[1], theta=p[2])})
+            for o, p in zip(self.objects, poses, strict=True)
+        ]
+        return self.model_copy(update={"objects": objects})
+
+
+class Arity(_Model):
+    """How many objects a relation takes: fixed (``min == max``) or variable within bounds."""
+
+    min: int = Field(ge=1)
+    max: int | None = Field(default=None, ge=1, description="None: no upper bound")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Arity:
+        if self.max is not None and self.max < self.min:
+            raise ValueError(f"arity max {self.max} is below min {self.min}")
+        return self
+
+    @classmethod
+    def fixed(cls, k: int) -> Arity:
+        return cls(min=k, max=k)
+
+    @classmethod
+    def variable(cls, low: int, high: int | None = None) -> Arity:
+        return cls(min=low, max=high)
+
+    @property
+    def is_fixed(self) -> bool:
+        return self.max == self.min
+
+    def accepts(self, k: int) -> bool:
+        return k >= self.min and (self.max is None or k <= self.max)
+
+    def __str__(self) -> str:
+        if self.is_fixed:
+            return {1: "unary", 2: "binary", 3: "ternary"}.get(self.min, f"{self.min}-ary")
+        high = "∞" if self.max is None else str(self.max)
+        return f"variable ({self.min}..{high})"
+
+
+class RelationInfo(_Model):
+    """A relation type's metadata: what the registry lists and the LLM prompt shows."""
+
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
+    arity: Arity
+    description: str = Field(min_length=1, description="the text used in LLM prompts")
+    rule: str = Field(default="", description="the exact geometric rule the classifier checks")
+    thresholds: dict[str, float] = Field(
+        default_factory=dict, description="named thresholds, in units of the paper's 3x2 table"
+    )
+    symmetric: bool = Field(
+        default=False,
+        description="truth does not depend on the order of the arguments (for ternary "
+        "relations: of the two mirrored arguments after the axis object)",
+    )
+    argument_names: list[str] = Field(default_factory=list)
+
+
+class GroundRelation(_Model):
+    """A relation applied to concrete objects: ``left_of(fork_1, plate_1)``.
+
+    Written as ``["left_of", "fork_1", "plate_1"]`` in layout documents and LLM answers.
+    """
+
+    relation: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
+    objects: list[str] = Field(min_length=1)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_list(cls, value: Any) -> Any:
+        if isinstance(value, Sequence) and not isinstance(value, str | bytes):
+            if len(value) < 2 or not all(isinstance(v, str) for v in value):
+                raise ValueError(
+                    f"a ground relation is [relation, object, ...] of strings, got {value!r}"
+                )
+            return {"relation": value[0], "objects": list(value[1:])}
+        return value
+
+    @model_serializer
+    def _as_list(self) -> list[str]:
+        return [self.relation, *self.objects]
+
+    def __str__(self) -> str:
+        return f"{self.relation}({', '.join(self.objects)})"
+
+    def key(self) -> tuple[str, tuple[str, ...]]:
+        return (self.relation, tuple(self.objects))
+
+
+class GroundingGraph(_Model):
+    """A scene plus the ground relations it must satisfy (the planner's output)."""
+
+    scene: Scene
+    relations: list[GroundRelation] = Field(default_factory=list)
+
+    @model_validator(mode="after")
+    def _known_objects(self) -> GroundingGraph:
+        names = set(self.scene.names)
+        for i, rel in enumerate(self.relations):
+            for obj in rel.objects:
+                if obj not in names:
+                    raise ValueError(
+                        f"relations[{i}] {rel}: unknown object {obj!r} "
+                        f"(scene objects: {', '.join(sorted(names))})"
+                    )
+        return self
+
+
+class Example(_Model):
+    """A training example: an instruction and the hand-placed scene that fulfils it."""
+
+    instruction: str = Field(min_length=1)
+    scene: Scene
+    index: int | None = None
+    source: str | None = None
+
+    @model_validator(mode="after")
+    def _posed(self) -> Example:
+        if not self.scene.is_posed:
+            raise ValueError("a training example's objects must all have poses")
+        return self

@@ -1,0 +1,291 @@
+"""Plugin discovery and the registry of relations, task families and LLM providers.
+
+Plugins are found through one entry-point group per extension point; the built-in plugins under
+``plugins/`` are separate distributions found the same way, so the core never imports them. Each
+plugin is loaded in isolation: one that fails to import, targets another plugin API, implements
+an unknown hook or raises while registering is recorded with its distribution and error, and
+everything else still loads. ``SETITUP_STRICT_PLUGINS=1`` turns such failures into errors (for
+plugin authors); ``SETITUP_LOAD_PLUGINS=a,b`` limits third-party plugins to those distributions
+(empty: built-ins only).
+"""
+
+from __future__ import annotations
+
+import os
+import traceback
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from importlib import metadata
+from typing import Any
+
+import pluggy
+
+from setitup import hookspecs
+from setitup.errors import DuplicateNameError, PluginError, UnknownNameError
+
+#: Distributions that ship with setitup; they always load and load first, so a third-party
+#: plugin cannot silently replace a built-in name.
+BUILTIN_DISTRIBUTIONS = frozenset({"setitup-relations", "setitup-families", "setitup-providers"})
+
+
+@dataclass(frozen=True)
+class ExtensionPoint:
+    kind: str  # singular noun used in messages: "relation"
+    group: str  # entry-point group
+    hook: str  # hook name in hookspecs
+
+    def base_class(self) -> type:
+        if self.kind == "relation":
+            from setitup.relation import Relation
+
+            return Relation
+        if self.kind == "task family":
+            from setitup.family import TaskFamily
+
+            return TaskFamily
+        from setitup.providers import LLMProvider
+
+        return LLMProvider
+
+
+RELATIONS = ExtensionPoint("relation", "setitup.relations", "register_relations")
+TASK_FAMILIES = ExtensionPoint("task family", "setitup.task_families", "register_task_families")
+LLM_PROVIDERS = ExtensionPoint("LLM provider", "setitup.llm_providers", "register_llm_providers")
+EXTENSION_POINTS = (RELATIONS, TASK_FAMILIES, LLM_PROVIDERS)
+
+
+@dataclass
+class PluginRecord:
+    """One entry point as loaded: who it is, what it registered, and how it failed, if it did."""
+
+    distribution: str
+    version: str
+    entry_point: str
+    group: str
+    value: str
+    registered: list[str] = field(default_factory=list)
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "distribution": self.distribution,
+            "version": self.version,
+            "entry_point": self.entry_point,
+            "group": self.group,
+            "value": self.value,
+            "builtin": self.distribution in BUILTIN_DISTRIBUTIONS,
+            "registered": list(self.registered),
+            "error": self.error,
+        }
+
+
+class Registry:
+    """What the loaded plugins registered, by name, and the record of every plugin."""
+
+    def __init__(self) -> None:
+        self.relations: dict[str, Any] = {}
+        self.families: dict[str, Any] = {}
+        self.providers: dict[str, Any] = {}
+        self.plugins: list[PluginRecord] = []
+        self._owners: dict[tuple[str, str], PluginRecord] = {}
+        self._aliases: dict[str, str] = {}
+
+    # -- lookup ---------------------------------------------------------------------------
+    def relation(self, name: str) -> Any:
+        try:
+            return self.relations[name]
+        except KeyError:
+            raise UnknownNameError("relation", name, sorted(self.relations)) from None
+
+    def family(self, name: str) -> Any:
+        key = self._aliases.get(name, name)
+        try:
+            return self.families[key]
+        except KeyError:
+            raise UnknownNameError("task family", name, sorted(self.families)) from None
+
+    def provider(self, name: str) -> Any:
+        try:
+            return self.providers[name]
+        except KeyError:
+            raise UnknownNameError("LLM provider", name, sorted(self.providers)) from None
+
+    def owner(self, kind: str, name: str) -> PluginRecord | None:
+        return self._owners.get((kind, name))
+
+    @property
+    def errors(self) -> list[PluginRecord]:
+        return [p for p in self.plugins if not p.ok]
+
+    # -- registration -----------------------------------------------------------------------
+    def _table(self, point: ExtensionPoint) -> dict[str, Any]:
+        return {
+            RELATIONS.kind: self.relations,
+            TASK_FAMILIES.kind: self.families,
+            LLM_PROVIDERS.kind: self.providers,
+        }[point.kind]
+
+    def _add(self, point: ExtensionPoint, obj: Any, record: PluginRecord) -> None:
+        base = point.base_class()
+        if not isinstance(obj, base):
+            raise PluginError(
+                f"register() got {obj!r}, not a {base.__module__}.{base.__name__} instance"
+            )
+        name = obj.name
+        table = self._table(point)
+        names = [name, *getattr(obj, "aliases", ())] if point is TASK_FAMILIES else [name]
+        for key in names:
+            clash = self._owners.get((point.kind, key))
+            if key in table or key in self._aliases or clash is not None:
+                other = clash.distribution if clash else "another plugin"
+                raise DuplicateNameError(
+                    f"{point.kind} name {key!r} is registered by both {other!r} and "
+                    f"{record.distribution!r} (entry point {record.entry_point!r})"
+                )
+        table[name] = obj
+        self._owners[(point.kind, name)] = record
+        for alias in names[1:]:
+            self._aliases[alias] = name
+            self._owners[(point.kind, alias)] = record
+        record.registered.append(name)
+
+    def _rollback(self, point: ExtensionPoint, record: PluginRecord) -> None:
+        table = self._table(point)
+        for key, owner in list(self._owners.items()):
+            if owner is record and key[0] == point.kind:
+                del self._owners[key]
+                table.pop(key[1], None)
+                self._aliases.pop(key[1], None)
+        record.registered.clear()
+
+
+def _env_flag(name: str) -> bool:
+    return os.environ.get(name, "").strip().lower() in {"1", "true", "yes", "on"}
+
+
+def _allowed_distributions() -> set[str] | None:
+    raw = os.environ.get("SETITUP_LOAD_PLUGINS")
+    if raw is None:
+        return None
+    return {part.strip() for part in raw.split(",") if part.strip()}
+
+
+def _short_error(exc: BaseException) -> str:
+    frames = traceback.extract_tb(exc.__traceback__)
+    where = f" ({frames[-1].filename}:{frames[-1].lineno})" if frames else ""
+    return f"{type(exc).__name__}: {exc}{where}"
+
+
+def _entry_points(point: ExtensionPoint) -> list[metadata.EntryPoint]:
+    eps = list(metadata.entry_points(group=point.group))
+
+    def order(ep: metadata.EntryPoint) -> tuple[int, str, str]:
+        dist = ep.dist.name if ep.dist else ""
+        return (0 if dist in BUILTIN_DISTRIBUTIONS else 1, dist, ep.name)
+
+    # The same distribution can be visible twice (e.g. an editable install plus a copy on
+    # sys.path); keep the first of each (distribution, entry point) pair.
+    seen: set[tuple[str, str]] = set()
+    unique = []
+    for ep in sorted(eps, key=order):
+        key = (ep.dist.name if ep.dist else "", ep.name)
+        if key not in seen:
+            seen.add(key)
+            unique.append(ep)
+    return unique
+
+
+def load_registry(
+    strict: bool | None = None,
+    only: Iterable[str] | None = None,
+    extension_points: Iterable[ExtensionPoint] = EXTENSION_POINTS,
+) -> Registry:
+    """Discover and load every plugin; never raises for a broken plugin unless ``strict``.
+
+    ``only`` (default: ``$SETITUP_LOAD_PLUGINS``) names the third-party distributions to load;
+    built-ins always load.
+    """
+    strict = _env_flag("SETITUP_STRICT_PLUGINS") if strict is None else strict
+    allowed = set(only) if only is not None else _allowed_distributions()
+    registry = Registry()
+    manager = pluggy.PluginManager(hookspecs.PROJECT)
+    manager.add_hookspecs(hookspecs)
+
+    for point in extension_points:
+        for ep in _entry_points(point):
+            dist = ep.dist.name if ep.dist else "<unknown>"
+            version = ep.dist.version if ep.dist else "?"
+            if allowed is not None and dist not in BUILTIN_DISTRIBUTIONS and dist not in allowed:
+                continue
+            record = PluginRecord(dist, version, ep.name, point.group, ep.value)
+            registry.plugins.append(record)
+            try:
+                _load_one(manager, registry, point, ep, record)
+            except Exception as exc:  # isolation: a broken plugin is reported, not fatal
+                registry._rollback(point, record)
+                record.error = _short_error(exc)
+                if strict:
+                    raise PluginError(
+                        f"plugin {dist!r} (entry point {ep.name!r} in {point.group}) failed: "
+                        f"{record.error}"
+                    ) from exc
+    return registry
+
+
+def _load_one(
+    manager: pluggy.PluginManager,
+    registry: Registry,
+    point: ExtensionPoint,
+    ep: metadata.EntryPoint,
+    record: PluginRecord,
+) -> None:
+    plugin = ep.load()
+    api = getattr(plugin, "SETITUP_PLUGIN_API", None)
+    if api != hookspecs.PLUGIN_API:
+        raise PluginError(
+            f"targets setitup plugin API {api!r}, this setitup implements API "
+            f"{hookspecs.PLUGIN_API} (declare SETITUP_PLUGIN_API = {hookspecs.PLUGIN_API})"
+        )
+    plugin_name = f"{record.distribution}:{ep.name}"
+    if manager.get_plugin(plugin_name) is None:
+        manager.register(plugin, name=plugin_name)
+        try:
+            manager.check_pending()  # rejects hook implementations with unknown names
+        except pluggy.PluginValidationError:
+            manager.unregister(name=plugin_name)
+            raise
+    impls = [
+        impl
+        for impl in getattr(manager.hook, point.hook).get_hookimpls()
+        if impl.plugin_name == plugin_name
+    ]
+    if not impls:
+        raise PluginError(f"is in group {point.group} but implements no {point.hook} hook")
+
+    def register(obj: Any) -> None:
+        registry._add(point, obj, record)
+
+    for impl in impls:
+        impl.function(register=register)
+
+
+_default: Registry | None = None
+
+
+def get_registry() -> Registry:
+    """The process-wide registry, loaded on first use."""
+    global _default
+    if _default is None:
+        _default = load_registry()
+    return _default
+
+
+def reset_registry() -> None:
+    """Forget the cached registry (tests; after installing a plugin in-process)."""
+    global _default
+    _default = None
+

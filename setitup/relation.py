@@ -1,0 +1,120 @@
+"""The Relation interface: what a relation plugin implements.
+
+A relation *type* (``left_of``) is a ``Relation`` instance registered by a plugin; a *ground
+relation* (``left_of(fork_1, plate_1)``) is a ``models.GroundRelation``. Each type provides
+metadata, a batched geometric ``violation`` (>= 0, exactly 0 where the relation holds) from which
+the classifier follows, and a synthetic ``generate``-or of positive examples that the diffusion
+denoisers are trained on. Registration must stay cheap: heavy modules load on first use.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+import numpy as np
+
+from setitup.models import RelationInfo, Table
+
+#: A violation at or below this counts as satisfied: it absorbs floating-point noise only.
+SATISFIED_EPS = 1e-9
+
+
+@dataclass
+class RelationBatch:
+    """A batch of scenes for one relation: ``sizes (B, K, 2)``, ``poses (B, K, 3)``.
+
+    ``mask (B, K)`` marks the real objects of variable-arity examples (padding is False); fixed
+    arity batches have an all-True mask. The table is shared by the batch.
+    """
+
+    sizes: np.ndarray
+    poses: np.ndarray
+    mask: np.ndarray
+    table: Table
+
+    def __len__(self) -> int:
+        return len(self.sizes)
+
+    @property
+    def counts(self) -> np.ndarray:
+        return self.mask.sum(1)
+
+
+class Relation(ABC):
+    """A relation type. Subclasses set ``info`` and implement ``violation`` and ``generate``."""
+
+    info: RelationInfo
+
+    @property
+    def name(self) -> str:
+        return self.info.name
+
+    @abstractmethod
+    def violation(
+        self,
+        sizes: np.ndarray,
+        poses: np.ndarray,
+        table: Table,
+        mask: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """``(B,)`` how far each scene is from satisfying the relation, in table units.
+
+        ``sizes (B, K, 2)`` and ``poses (B, K, 3)`` hold the relation's arguments in order;
+        ``mask (B, K)`` marks real objects for variable arity (None: all real).
+        """
+
+    def classify(
+        self,
+        sizes: np.ndarray,
+        poses: np.ndarray,
+        table: Table,
+        mask: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """``(B,)`` booleans: does the relation hold? Defined by ``violation`` so the two agree."""
+        return self.violation(sizes, poses, table, mask) <= SATISFIED_EPS
+
+    @abstractmethod
+    def generate(
+        self,
+        n: int,
+        seed: int | np.random.Generator = 0,
+        table: Table | None = None,
+        num_objects: int | None = None,
+    ) -> RelationBatch:
+        """Draw ``n`` positive examples: realistic object shapes with poses that satisfy the
+        relation, lie on the table and do not collide (except where the relation stacks them).
+
+        Deterministic for an integer seed. For variable arity, object counts vary between
+        ``arity.min`` and ``max_generated_objects`` unless ``num_objects`` fixes them.
+        """
+
+    def candidate_sets(
+        self, sizes: np.ndarray, poses: np.ndarray, table: Table
+    ) -> list[tuple[int, ...]]:
+        """Index sets of one scene (``sizes (N, 2)``, ``poses (N, 3)``) that may satisfy this
+        variable-arity relation; relation extraction checks each and keeps the maximal ones.
+
+        The default tries every subset, so scenes above ``EXHAUSTIVE_LIMIT`` objects get none:
+        relations override this with a search that follows their geometry.
+        """
+        n = len(sizes)
+        if n > EXHAUSTIVE_LIMIT:
+            return []
+        return list(_all_subsets(n, self.info.arity.min, self.info.arity.max))
+
+    def __repr__(self) -> str:
+        return f"<Relation {self.name} ({self.info.arity})>"
+
+
+def _all_subsets(n: int, low: int, high: int | None):
+    from itertools import combinations
+
+    top = n if high is None else min(n, high)
+    for k in range(top, low - 1, -1):
+        yield from combinations(range(n), k)
+
+
+#: Scenes larger than this get no exhaustive subset search for variable-arity relations that do
+#: not provide their own ``candidate_sets``.
+EXHAUSTIVE_LIMIT = 12

@@ -1,0 +1,71 @@
+from __future__ import annotations
+
+import importlib
+import json
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from setitup.registry import load_registry, reset_registry
+
+SHARED_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+
+
+@pytest.fixture(scope="session")
+def registry():
+    """The registry of the installed plugins, loaded strictly: a broken built-in fails tests."""
+    return load_registry(strict=True)
+
+
+@pytest.fixture(scope="session")
+def relations(registry):
+    return registry.relations
+
+
+@pytest.fixture(scope="session")
+def train_layouts():
+    path = SHARED_DATA / "paper_layouts_train.json"
+    if not path.exists():
+        pytest.skip(f"reference data not found at {path}")
+    return json.loads(path.read_text())
+
+
+@pytest.fixture(autouse=True)
+def _fresh_default_registry(monkeypatch):
+    monkeypatch.delenv("SETITUP_LOAD_PLUGINS", raising=False)
+    monkeypatch.delenv("SETITUP_STRICT_PLUGINS", raising=False)
+    reset_registry()
+    yield
+    reset_registry()
+
+
+@pytest.fixture
+def make_plugin(tmp_path, monkeypatch):
+    """Install a throwaway plugin distribution: a module plus a real ``.dist-info`` with entry
+    points, on ``sys.path``, found by ``importlib.metadata`` like any installed package."""
+    created: list[str] = []
+
+    def make(dist: str, source: str, entry_points: dict[str, dict[str, str]],
+             module: str | None = None) -> str:
+        module = module or dist.replace("-", "_")
+        root = tmp_path / dist
+        root.mkdir()
+        (root / f"{module}.py").write_text(textwrap.dedent(source))
+        info = root / f"{module}-1.0.dist-info"
+        info.mkdir()
+        (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {dist}\nVersion: 1.0\n")
+        lines = []
+        for group, eps in entry_points.items():
+            lines.append(f"[{group}]")
+            lines.extend(f"{name} = {value}" for name, value in eps.items())
+        (info / "entry_points.txt").write_text("\n".join(lines) + "\n")
+        monkeypatch.syspath_prepend(str(root))
+        importlib.invalidate_caches()
+        created.append(module)
+        return module
+
+    yield make
+    for module in created:
+        sys.modules.pop(module, None)

@@ -1,0 +1,186 @@
+"""The built-in relation library (plugins/relations/setitup-relations)."""
+
+import numpy as np
+import pytest
+
+from setitup import geometry
+from setitup.models import Table
+
+PAPER_NAMES = {
+    "near_front_edge", "near_back_edge", "near_left_edge", "near_right_edge",
+    "front_half", "back_half", "left_half", "right_half", "central_column", "central_row",
+    "centered_table", "horizontally_aligned", "vertically_aligned", "left_of", "right_of",
+    "on_top_of", "centered", "vertical_symmetry_on_table", "horizontal_symmetry_on_table",
+    "vertical_line_symmetry", "horizontal_line_symmetry", "aligned_in_horizontal_line",
+    "aligned_in_vertical_line", "regular_grid",
+}
+
+
+def shift(index, dx=0.0, dy=0.0):
+    def apply(sizes, poses):
+        poses = poses.copy()
+        poses[:, index, 0] += dx
+        poses[:, index, 1] += dy
+        return poses
+    return apply
+
+
+def set_coord(index, axis, value):
+    def apply(sizes, poses):
+        poses = poses.copy()
+        poses[:, index, axis] = value
+        return poses
+    return apply
+
+
+def off_the_bottom(sizes, poses):
+    poses = poses.copy()
+    poses[:, 0, 0] += sizes[:, 1].max(1) + sizes[:, 0].max(1)
+    return poses
+
+
+# A perturbation per relation that must break it (the relation is sharp there).
+BREAKERS = {
+    "near_front_edge": shift(0, dy=1.0), "near_back_edge": shift(0, dy=-1.0),
+    "near_left_edge": shift(0, dx=1.5), "near_right_edge": shift(0, dx=-1.5),
+    "front_half": shift(0, dy=1.0), "back_half": shift(0, dy=-1.0),
+    "left_half": shift(0, dx=1.5), "right_half": shift(0, dx=-1.5),
+    "central_column": set_coord(0, 0, 0.1), "central_row": set_coord(0, 1, 0.1),
+    "centered_table": shift(0, dx=0.5),
+    "horizontally_aligned": shift(1, dy=0.5), "vertically_aligned": shift(1, dx=0.5),
+    "left_of": shift(0, dx=-1.0), "right_of": shift(0, dx=1.0),
+    "on_top_of": off_the_bottom, "centered": shift(0, dx=0.5),
+    "vertical_symmetry_on_table": shift(1, dy=0.5),
+    "horizontal_symmetry_on_table": shift(1, dx=0.5),
+    "vertical_line_symmetry": shift(2, dy=0.5), "horizontal_line_symmetry": shift(2, dx=0.5),
+    "aligned_in_horizontal_line": shift(0, dy=0.5), "aligned_in_vertical_line": shift(0, dx=0.5),
+    "regular_grid": shift(0, dx=0.5, dy=0.5),
+}
+
+
+def test_all_24_paper_relations_are_registered(relations):
+    assert set(relations) == PAPER_NAMES
+    for rel in relations.values():
+        assert rel.info.description and rel.info.rule
+
+
+@pytest.fixture(scope="module")
+def samples(relations):
+    return {name: rel.generate(2000, seed=7) for name, rel in relations.items()}
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_NAMES))
+def test_generated_examples_pass_their_own_classifier(relations, samples, name):
+    batch = samples[name]
+    violation = relations[name].violation(batch.sizes, batch.poses, batch.table, batch.mask)
+    assert (violation <= 1e-9).mean() >= 0.999
+    holds = relations[name].classify(batch.sizes, batch.poses, batch.table, batch.mask)
+    assert holds.mean() >= 0.999
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_NAMES))
+def test_generated_examples_are_on_the_table_and_collision_free(relations, samples, name):
+    batch, rel = samples[name], relations[name]
+    for k in np.unique(batch.counts):
+        rows = batch.counts == k
+        s, p = batch.sizes[rows, :k], batch.poses[rows, :k]
+        assert geometry.inside_table(s, p, 3.0, 2.0).all()
+        hits = geometry.pairwise_overlaps(s, p)
+        for a, b in getattr(rel, "stacked", ()):
+            hits[:, a, b] = hits[:, b, a] = False
+        assert not hits.any()
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_NAMES))
+def test_perturbed_examples_violate_the_relation(relations, samples, name):
+    batch = samples[name]
+    broken = BREAKERS[name](batch.sizes, batch.poses)
+    violation = relations[name].violation(batch.sizes, broken, batch.table, batch.mask)
+    assert (violation > 0).mean() >= 0.99
+
+
+def test_generation_is_deterministic_for_a_seed(relations):
+    for rel in relations.values():
+        a, b = rel.generate(20, seed=3), rel.generate(20, seed=3)
+        assert np.array_equal(a.poses, b.poses) and np.array_equal(a.sizes, b.sizes)
+        assert not np.array_equal(a.poses, rel.generate(20, seed=4).poses)
+
+
+def test_variable_arity_generators_vary_object_counts(relations):
+    for name in ("aligned_in_horizontal_line", "aligned_in_vertical_line", "regular_grid"):
+        counts = relations[name].generate(300, seed=1).counts
+        assert counts.min() <= 4 and counts.max() >= 15
+    line = relations["aligned_in_horizontal_line"].generate(20, seed=2, num_objects=32)
+    assert relations["aligned_in_horizontal_line"].classify(
+        line.sizes, line.poses, line.table, line.mask).mean() >= 0.95
+
+
+def test_left_of_iff_right_of_reversed(relations):
+    rng = np.random.default_rng(0)
+    sizes = rng.uniform(0.05, 0.6, (5000, 2, 2))
+    poses = np.concatenate([rng.uniform(0, 2, (5000, 2, 2)), np.zeros((5000, 2, 1))], -1)
+    table = Table()
+    left = relations["left_of"].classify(sizes, poses, table)
+    right_rev = relations["right_of"].classify(sizes[:, ::-1], poses[:, ::-1], table)
+    assert left.any() and np.array_equal(left, right_rev)
+
+
+@pytest.mark.parametrize("name", ["horizontally_aligned", "vertically_aligned", "centered",
+                                  "vertical_symmetry_on_table", "horizontal_symmetry_on_table"])
+def test_symmetric_binary_relations_ignore_argument_order(relations, samples, name):
+    rel, batch = relations[name], samples[name]
+    rng = np.random.default_rng(1)
+    poses = batch.poses + rng.normal(0, 0.08, batch.poses.shape)
+    forward = rel.violation(batch.sizes, poses, batch.table)
+    backward = rel.violation(batch.sizes[:, ::-1], poses[:, ::-1], batch.table)
+    assert np.allclose(forward, backward)
+
+
+@pytest.mark.parametrize("name", ["vertical_line_symmetry", "horizontal_line_symmetry"])
+def test_line_symmetry_ignores_the_order_of_the_mirrored_pair(relations, samples, name):
+    rel, batch = relations[name], samples[name]
+    swapped = [0, 2, 1]
+    assert np.allclose(rel.violation(batch.sizes, batch.poses, batch.table),
+                       rel.violation(batch.sizes[:, swapped], batch.poses[:, swapped],
+                                     batch.table))
+
+
+def test_halves_are_mutually_exclusive(relations):
+    rng = np.random.default_rng(2)
+    sizes = rng.uniform(0.02, 1.0, (20000, 1, 2))
+    poses = np.concatenate([rng.uniform(0, 3, (20000, 1, 1)), rng.uniform(0, 2, (20000, 1, 1)),
+                            rng.uniform(-3, 3, (20000, 1, 1))], -1)
+    table = Table()
+    front, back = (relations[n].classify(sizes, poses, table) for n in ("front_half",
+                                                                         "back_half"))
+    left, right = (relations[n].classify(sizes, poses, table) for n in ("left_half",
+                                                                         "right_half"))
+    assert front.any() and back.any() and left.any() and right.any()
+    assert not (front & back).any() and not (left & right).any()
+
+
+def test_on_top_of_implies_containment(relations, samples):
+    batch = samples["on_top_of"]
+    assert geometry.contains(batch.sizes[:, 1], batch.poses[:, 1], batch.sizes[:, 0],
+                             batch.poses[:, 0], tol=1e-7).all()
+    area = batch.sizes[..., 0] * batch.sizes[..., 1]
+    assert (area[:, 1] >= area[:, 0]).all()
+
+
+def test_thresholds_scale_with_the_table(relations):
+    rel = relations["near_front_edge"]
+    sizes, poses = np.array([[[0.2, 0.2]]]), np.array([[[1.0, 0.35, 0.0]]])  # 0.25 from the edge
+    assert not rel.classify(sizes, poses, Table(length=3.0, depth=2.0))[0]
+    assert rel.classify(sizes, poses, Table(length=6.0, depth=4.0))[0]  # threshold 0.4 there
+
+
+def test_regular_grid_needs_a_full_grid(relations):
+    rel = relations["regular_grid"]
+    sizes = np.full((1, 4, 2), 0.2)
+    grid = np.array([[[0.5, 0.5, 0], [1.0, 0.5, 0], [0.5, 1.0, 0], [1.0, 1.0, 0]]])
+    assert rel.classify(sizes, grid, Table())[0]
+    uneven = grid.copy()
+    uneven[0, 3, :2] = [1.6, 1.0]
+    assert not rel.classify(sizes, uneven, Table())[0]
+    line = np.array([[[0.5, 0.5, 0], [1.0, 0.5, 0], [1.5, 0.5, 0], [2.0, 0.5, 0]]])
+    assert not rel.classify(sizes, line, Table())[0]

@@ -1,0 +1,108 @@
+import json
+
+from typer.testing import CliRunner
+
+from cli.app import app
+
+runner = CliRunner()
+
+
+def test_version():
+    result = runner.invoke(app, ["--version"])
+    assert result.exit_code == 0 and result.stdout.startswith("setitup ")
+
+
+def test_plugins_json_lists_the_builtin_distributions():
+    result = runner.invoke(app, ["plugins", "--json"])
+    assert result.exit_code == 0
+    records = json.loads(result.stdout)
+    dists = {r["distribution"] for r in records}
+    assert {"setitup-relations", "setitup-families", "setitup-providers"} <= dists
+    assert all(r["error"] is None for r in records)
+
+
+def test_bad_command_exits_non_zero():
+    assert runner.invoke(app, ["no-such-command"]).exit_code != 0
+    assert runner.invoke(app, ["relations", "show", "no_such_relation"]).exit_code == 2
+
+
+def test_unknown_relation_is_a_one_line_error():
+    result = runner.invoke(app, ["relations", "show", "leftof"])
+    assert result.exit_code == 2
+    assert "unknown relation 'leftof'" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_relations_list_json_has_all_24_with_arity_and_description():
+    result = runner.invoke(app, ["relations", "list", "--json"])
+    rows = json.loads(result.stdout)
+    assert len(rows) == 24
+    assert all(r["description"] and r["arity"]["min"] >= 1 for r in rows)
+
+
+def test_relations_show_prints_rule_and_thresholds():
+    result = runner.invoke(app, ["relations", "show", "left_of"])
+    assert result.exit_code == 0
+    assert "CLOSE_GAP = 0.3" in result.stderr and "Y_OVERLAP" in result.stderr
+
+
+def test_relations_check_on_a_scene_file(tmp_path):
+    scene = {"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": "fork_1", "category": "fork", "size": [0.09, 0.44], "pose": [1.185, 0.32, 0.0],
+         "extra": "ignored"},
+        {"name": "plate_1", "size": [0.36, 0.36], "pose": [1.5, 0.32, 0.0]}]}
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(scene))
+    result = runner.invoke(app, ["relations", "check", str(path), "--json"])
+    assert result.exit_code == 0, result.stderr
+    active = json.loads(result.stdout)
+    assert ["left_of", "fork_1", "plate_1"] in active
+    assert ["right_of", "plate_1", "fork_1"] in active
+
+
+def test_relations_check_names_the_bad_part_of_a_file(tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps({"objects": [{"name": "a", "size": [0.1, -1], "pose": [1, 1]}]}))
+    result = runner.invoke(app, ["relations", "check", str(path)])
+    assert result.exit_code == 2
+    assert "objects[0].size[1]" in result.stderr
+    path.write_text("{not json")
+    result = runner.invoke(app, ["relations", "check", str(path)])
+    assert result.exit_code == 2 and "not valid JSON" in result.stderr
+
+
+def test_relation_from_a_test_plugin_is_listed_next_to_the_builtins(make_plugin):
+    from tests.test_registry import relation_plugin
+
+    make_plugin("setitup-far", relation_plugin(), {"setitup.relations": {"far": "setitup_far"}})
+    result = runner.invoke(app, ["relations", "list", "--json"])
+    rows = {r["name"]: r for r in json.loads(result.stdout)}
+    assert rows["far_apart"]["distribution"] == "setitup-far"
+    assert "left_of" in rows
+
+
+def test_broken_plugin_does_not_break_the_tool(make_plugin):
+    make_plugin("setitup-broken", "raise RuntimeError('boom')\n",
+                {"setitup.relations": {"broken": "setitup_broken"}})
+    result = runner.invoke(app, ["relations", "list", "--json"])
+    assert result.exit_code == 0 and len(json.loads(result.stdout)) == 24
+    assert "setitup-broken" in result.stderr
+
+
+def test_families_and_providers_lists():
+    fams = json.loads(runner.invoke(app, ["families", "list", "--json"]).stdout)
+    assert {f["name"] for f in fams} == {"study_desk", "coffee_table", "dining_table"}
+    shown = runner.invoke(app, ["families", "show", "dining", "--json"])
+    assert json.loads(shown.stdout)["name"] == "dining_table"
+    result = runner.invoke(app, ["providers", "list", "--json"])
+    assert result.exit_code == 0 and isinstance(json.loads(result.stdout), list)
+
+
+def test_committed_relation_docs_match_the_registry():
+    from pathlib import Path
+
+    from setitup import api
+
+    committed = Path(__file__).resolve().parents[1] / "docs" / "relations.md"
+    assert committed.read_text() == api.relation_docs(), (
+        "docs/relations.md is stale: run `setitup relations docs --out docs/relations.md`")

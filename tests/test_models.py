@@ -1,0 +1,106 @@
+import math
+
+import pytest
+from pydantic import ValidationError
+
+from setitup.errors import InvalidInputError
+from setitup.io import validate
+from setitup.models import Arity, Example, GroundingGraph, GroundRelation, Pose, Scene
+
+
+def scene(**over):
+    data = {"table": {"length": 3.0, "depth": 2.0},
+            "objects": [{"name": "fork_1", "size": [0.09, 0.44], "pose": [1.0, 0.3, 0.0]},
+                        {"name": "plate_1", "size": [0.36, 0.36], "pose": [1.3, 0.3, 0.0]}]}
+    data.update(over)
+    return data
+
+
+def test_scene_round_trips_through_json():
+    s = Scene.model_validate(scene())
+    again = Scene.model_validate_json(s.model_dump_json())
+    assert again == s
+    assert s.model_dump()["objects"][0]["pose"] == [1.0, 0.3, 0.0]
+    assert s.objects[0].category == "fork"
+
+
+def test_json_schema_is_exported():
+    schema = Scene.model_json_schema()
+    assert "objects" in schema["properties"]
+    assert GroundRelation.model_json_schema()
+
+
+def test_extra_keys_are_ignored():
+    data = scene()
+    data["objects"][0]["source_name"] = "fork"
+    assert Scene.model_validate(data).objects[0].name == "fork_1"
+
+
+def test_duplicate_names_are_rejected_with_the_name():
+    data = scene()
+    data["objects"][1]["name"] = "fork_1"
+    with pytest.raises(ValidationError, match="duplicate object name 'fork_1'"):
+        Scene.model_validate(data)
+
+
+@pytest.mark.parametrize("size", [[0.0, 0.4], [-0.1, 0.4]])
+def test_non_positive_sizes_name_the_field(size):
+    data = scene()
+    data["objects"][0]["size"] = size
+    with pytest.raises(InvalidInputError, match=r"objects\[0\]\.size\[0\].*greater than 0"):
+        validate(Scene, data, "scene.json")
+
+
+def test_object_larger_than_table_is_rejected():
+    data = scene()
+    data["objects"][0]["size"] = [3.5, 0.4]
+    with pytest.raises(ValidationError, match=r"'fork_1' of size 3.5x0.4 is larger than"):
+        Scene.model_validate(data)
+
+
+def test_rotated_fit_is_accepted():
+    data = scene()
+    data["objects"][0]["size"] = [0.4, 2.5]  # fits once turned a quarter
+    Scene.model_validate(data)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf])
+def test_nan_or_infinite_poses_are_rejected(bad):
+    data = scene()
+    data["objects"][0]["pose"] = [bad, 0.3, 0.0]
+    with pytest.raises(InvalidInputError, match=r"objects\[0\]\.pose\.x.*finite"):
+        validate(Scene, data, "scene.json")
+
+
+def test_unknown_object_in_ground_relation_is_named():
+    s = Scene.model_validate(scene())
+    with pytest.raises(ValidationError, match="unknown object 'knife_1'"):
+        GroundingGraph(scene=s, relations=[["left_of", "fork_1", "knife_1"]])
+
+
+def test_ground_relation_reads_and_writes_lists():
+    g = GroundRelation.model_validate(["left_of", "fork_1", "plate_1"])
+    assert g.relation == "left_of" and g.objects == ["fork_1", "plate_1"]
+    assert g.model_dump() == ["left_of", "fork_1", "plate_1"]
+    with pytest.raises(ValidationError):
+        GroundRelation.model_validate(["left_of"])
+
+
+def test_pose_accepts_two_or_three_numbers():
+    assert Pose.model_validate([1, 2]).theta == 0.0
+    with pytest.raises(ValidationError):
+        Pose.model_validate([1, 2, 3, 4])
+
+
+def test_arity_bounds():
+    assert Arity.fixed(2).accepts(2) and not Arity.fixed(2).accepts(3)
+    assert Arity.variable(3).accepts(100)
+    with pytest.raises(ValidationError):
+        Arity(min=4, max=3)
+
+
+def test_example_needs_poses():
+    data = scene()
+    del data["objects"][0]["pose"]
+    with pytest.raises(ValidationError, match="must all have poses"):
+        Example(instruction="set the table", scene=data)
