@@ -1,0 +1,1 @@
+"""Benchmark commands: they print their figures; tests never time anything."""
