@@ -7,6 +7,7 @@ import typer
 from cli import families, providers, relations
 from cli.common import DEBUG
 from cli.plugins import plugins
+from cli.train import train
 
 app = typer.Typer(
     name="setitup",
@@ -35,6 +36,7 @@ def root(
 
 
 app.command("plugins")(plugins)
+app.command("train")(train)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
@@ -102,6 +104,25 @@ class Relation(ABC):
         if n > EXHAUSTIVE_LIMIT:
             return []
         return list(_all_subsets(n, self.info.arity.min, self.info.arity.max))
+
+    def weights_dir(self) -> Path | None:
+        """Where the owning plugin ships trained weights: ``weights/`` in its top package."""
+        package = type(self).__module__.split(".")[0]
+        try:
+            return Path(str(resources.files(package))) / "weights"
+        except (ModuleNotFoundError, TypeError):
+            return None
+
+    def denoiser(self):
+        """The trained denoiser (torch), loaded and verified on first use."""
+        cached = getattr(self, "_denoiser", None)
+        if cached is None:
+            from setitup.diffusion import weights
+
+            arity = {"min": self.info.arity.min, "max": self.info.arity.max}
+            cached = weights.load(self.name, arity, self.weights_dir())
+            self._denoiser = cached
+        return cached
 
     def __repr__(self) -> str:
         return f"<Relation {self.name} ({self.info.arity})>"

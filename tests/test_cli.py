@@ -106,3 +106,16 @@ def test_committed_relation_docs_match_the_registry():
     committed = Path(__file__).resolve().parents[1] / "docs" / "relations.md"
     assert committed.read_text() == api.relation_docs(), (
         "docs/relations.md is stale: run `setitup relations docs --out docs/relations.md`")
+
+
+def test_train_writes_weights_that_load(tmp_path, monkeypatch):
+    from setitup.diffusion import weights
+
+    monkeypatch.setenv("SETITUP_WEIGHTS_DIR", str(tmp_path))
+    result = runner.invoke(app, ["train", "--relation", "front_half", "--samples", "300",
+                                 "--steps", "20", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.stderr
+    assert (tmp_path / "front_half.safetensors").exists()
+    _, meta = weights.load("front_half", {"min": 1, "max": 1}, None)
+    assert meta.training["steps"] == 20 and meta.training["seed"] == 0
+    assert runner.invoke(app, ["train"]).exit_code == 2

@@ -1,0 +1,22 @@
+"""The single-relation reverse process (the paper's eq. 1): used to measure a trained denoiser
+on its own relation. The composed sampler builds on the same schedule constants."""
+
+from __future__ import annotations
+
+import torch
+
+from setitup.diffusion.networks import Denoiser
+from setitup.diffusion.schedule import Schedule
+
+
+@torch.no_grad()
+def reverse_sample(model: Denoiser, schedule: Schedule, shapes: torch.Tensor,
+                   mask: torch.Tensor | None, generator: torch.Generator) -> torch.Tensor:
+    """Draw poses ``(B, K, 4)`` for ``shapes (B, K, 2)`` from noise, level by level."""
+    b, k = shapes.shape[:2]
+    x = torch.randn(b, k, 4, generator=generator)
+    for i in reversed(range(len(schedule))):
+        big_b, c, d = schedule.reverse_constants(i)
+        eps = model(x, shapes, schedule.time_input(i, b), mask)
+        x = big_b * (x - c * eps + d * torch.randn(x.shape, generator=generator))
+    return x

@@ -1,0 +1,109 @@
+"""Training a relation's denoiser on its synthetic generator's examples, on the CPU.
+
+Reproducible from a seed: the data (the relation's generator), the initialisation and the batch
+order all derive from it.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import torch
+
+from setitup.diffusion.encoding import decode_poses, encode_poses, encode_sizes
+from setitup.diffusion.networks import Denoiser, config_for
+from setitup.diffusion.sampling import reverse_sample
+from setitup.diffusion.schedule import Schedule
+from setitup.diffusion.weights import WeightsMetadata
+from setitup.models import Table
+from setitup.relation import Relation
+
+
+@dataclass
+class TrainSettings:
+    samples: int = 20000
+    steps: int = 3000
+    batch: int = 256
+    lr: float = 1e-3
+    seed: int = 0
+    schedule_steps: int = 1500
+    eval_samples: int = 256
+    eval_levels: int = 100
+
+
+Progress = Callable[[int, int, float], None]  # (step, total, loss)
+
+
+def arity_dict(relation: Relation) -> dict[str, int | None]:
+    return {"min": relation.info.arity.min, "max": relation.info.arity.max}
+
+
+def _encoded(relation: Relation, n: int, seed: int, table: Table):
+    batch = relation.generate(n, seed=seed, table=table)
+    return (encode_poses(batch.poses, table.length, table.depth),
+            encode_sizes(batch.sizes, table.length, table.depth),
+            torch.as_tensor(batch.mask))
+
+
+def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int, levels: int,
+                 seed: int, table: Table | None = None) -> float:
+    """Share of ``n`` single-relation samples (shapes from the generator) the classifier accepts."""
+    table = table or Table()
+    batch = relation.generate(n, seed=seed + 10_000, table=table)
+    shapes = encode_sizes(batch.sizes, table.length, table.depth)
+    mask = None if relation.info.arity.is_fixed else torch.as_tensor(batch.mask)
+    gen = torch.Generator().manual_seed(seed)
+    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen)
+    poses = decode_poses(feats, table.length, table.depth)
+    return float(relation.classify(batch.sizes, poses, table, batch.mask).mean())
+
+
+def train(relation: Relation, settings: TrainSettings, progress: Progress | None = None,
+          table: Table | None = None) -> tuple[Denoiser, WeightsMetadata]:
+    table = table or Table()
+    torch.manual_seed(settings.seed)
+    gen = torch.Generator().manual_seed(settings.seed)
+    poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table)
+    arity = relation.info.arity
+    config = config_for(arity.min, arity.max, arity.is_fixed)
+    model = Denoiser(config)
+    schedule = Schedule.cosine(settings.schedule_steps)
+    opt = torch.optim.AdamW(model.parameters(), lr=settings.lr)
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, settings.steps)
+    losses: list[float] = []
+    start = time.perf_counter()
+    model.train()
+    for step in range(1, settings.steps + 1):
+        idx = torch.randint(0, len(poses), (settings.batch,), generator=gen)
+        x0, g, m = poses[idx], shapes[idx], mask[idx]
+        level = torch.randint(0, settings.schedule_steps, (settings.batch,), generator=gen)
+        noise = torch.randn(x0.shape, generator=gen) * m[..., None]
+        xt = schedule.add_noise(x0, level, noise)
+        pred = model(xt, g, level.float() / settings.schedule_steps,
+                     None if arity.is_fixed else m)
+        loss = ((pred - noise) ** 2 * m[..., None]).sum() / (m.sum() * 4)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        sched.step()
+        losses.append(float(loss.detach()))
+        if progress is not None:
+            progress(step, settings.steps, losses[-1])
+    wall = time.perf_counter() - start
+    model.eval()
+    rate = success_rate(relation, model, schedule, settings.eval_samples, settings.eval_levels,
+                        settings.seed)
+    metadata = WeightsMetadata(
+        relation=relation.name,
+        arity=arity_dict(relation),
+        architecture=config,
+        schedule={"kind": "cosine", "steps": settings.schedule_steps},
+        training={**asdict(settings), "data": f"{relation.name}.generate(samples, seed)",
+                  "wall_seconds": round(wall, 1)},
+        metrics={"final_loss": float(np.mean(losses[-100:])), "first_loss": losses[0],
+                 "success_rate": rate},
+    )
+    return model, metadata
