@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import functools
 import json
-import sys
 from collections.abc import Callable
 from typing import Any, TypeVar
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 from setitup.errors import SetItUpError
 
@@ -26,7 +26,7 @@ def emit_json(data: Any) -> None:
 
 
 def fail(message: str, code: int = 2) -> None:
-    console.print(f"[bold red]error:[/] {message}", highlight=False, markup=True, soft_wrap=True)
+    console.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(code)
 
 
@@ -40,7 +40,7 @@ def errors_as_messages(func: F) -> F:
         except SetItUpError as exc:
             if DEBUG["on"]:
                 raise
-            fail(str(exc).replace("[", r"\["))
+            fail(str(exc))
         return None
 
     return wrapper  # type: ignore[return-value]
@@ -51,12 +51,5 @@ def warn_plugin_errors() -> None:
     from setitup.registry import get_registry
 
     for record in get_registry().errors:
-        console.print(
-            f"[yellow]warning:[/] plugin {record.distribution} ({record.entry_point}) not "
-            f"loaded: {record.error}".replace("[", r"\[").replace(r"\[yellow]", "[yellow]"),
-            highlight=False,
-        )
-
-
-def stdout_is_terminal() -> bool:
-    return sys.stdout.isatty()
+        text = f"plugin {record.distribution} ({record.entry_point}) not loaded: {record.error}"
+        console.print(f"[yellow]warning:[/] {escape(text)}", highlight=False)

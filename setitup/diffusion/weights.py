@@ -12,7 +12,6 @@ architecture) and the file's SHA-256, and rebuilds the network strictly from the
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 from pathlib import Path
 from typing import Any
@@ -134,7 +133,3 @@ def load(relation: str, arity: dict[str, int | None], package_dir: Path | None,
                            f"{hint}") from None
     model.eval()
     return model, metadata
-
-
-def describe(metadata: WeightsMetadata) -> str:
-    return json.dumps(metadata.model_dump(), indent=2)
