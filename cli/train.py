@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 
 import typer
@@ -56,8 +57,6 @@ def train(
             state = {"t0": None}
 
             def report(step, total, loss, task=task, state=state):
-                import time
-
                 state["t0"] = state["t0"] or time.perf_counter()
                 elapsed = max(time.perf_counter() - state["t0"], 1e-6)
                 bar.update(task, completed=step, loss=f"{loss:.4f}",

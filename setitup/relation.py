@@ -119,8 +119,7 @@ class Relation(ABC):
         if cached is None:
             from setitup.diffusion import weights
 
-            arity = {"min": self.info.arity.min, "max": self.info.arity.max}
-            cached = weights.load(self.name, arity, self.weights_dir())
+            cached = weights.load(self.name, self.info.arity.model_dump(), self.weights_dir())
             self._denoiser = cached
         return cached
 

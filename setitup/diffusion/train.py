@@ -38,7 +38,8 @@ Progress = Callable[[int, int, float], None]  # (step, total, loss)
 
 
 def arity_dict(relation: Relation) -> dict[str, int | None]:
-    return {"min": relation.info.arity.min, "max": relation.info.arity.max}
+    """The arity as weights metadata records it (``{"min": k, "max": k or None}``)."""
+    return relation.info.arity.model_dump()
 
 
 def _encoded(relation: Relation, n: int, seed: int, table: Table):
