@@ -30,7 +30,8 @@ def train(
                                                                      "(repeatable)"),
     all_relations: bool = typer.Option(False, "--all", help="train every registered relation"),
     samples: int = typer.Option(20000, help="synthetic examples drawn from the generator"),
-    steps: int = typer.Option(3000, help="optimiser steps"),
+    steps: int | None = typer.Option(None, help="optimiser steps (default: 3500 for MLP "
+                                                "denoisers, 1500 for transformers)"),
     seed: int = typer.Option(0, help="seed for data, initialisation and batches"),
     out: Path | None = typer.Option(None, help="weights folder (default: the owning plugin's "
                                                "weights/, else the user data dir)"),
@@ -51,15 +52,16 @@ def train(
     settings = TrainSettings(samples=samples, steps=steps, seed=seed)
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[rate]}"),
                TextColumn("loss {task.fields[loss]}"), TimeRemainingColumn())
+    started = time.perf_counter()
     with Progress(*columns, console=console) as bar:
         for rel in chosen:
-            task = bar.add_task(rel.name, total=steps, loss="-", rate="")
+            task = bar.add_task(rel.name, total=steps or 1, loss="-", rate="")
             state = {"t0": None}
 
             def report(step, total, loss, task=task, state=state):
                 state["t0"] = state["t0"] or time.perf_counter()
                 elapsed = max(time.perf_counter() - state["t0"], 1e-6)
-                bar.update(task, completed=step, loss=f"{loss:.4f}",
+                bar.update(task, completed=step, total=total, loss=f"{loss:.4f}",
                            rate=f"{step / elapsed:.0f} steps/s")
 
             model, meta = run(rel, settings, report)
@@ -68,3 +70,4 @@ def train(
             console.print(f"{rel.name}: loss {meta.metrics['final_loss']:.4f}, single-relation "
                           f"success {meta.metrics['success_rate']:.1%}, "
                           f"{meta.training['wall_seconds']} s -> {target}")
+    console.print(f"trained {len(chosen)} relation(s) in {time.perf_counter() - started:.0f} s")

@@ -269,3 +269,55 @@ class Example(_Model):
         if not self.scene.is_posed:
             raise ValueError("a training example's objects must all have poses")
         return self
+
+
+class RelationCheck(_Model):
+    """One ground relation measured on a layout."""
+
+    relation: GroundRelation
+    holds: bool
+    violation: float = Field(ge=0)
+
+
+class Collision(_Model):
+    """Two objects whose footprints overlap (penetration ``depth`` in metres)."""
+
+    objects: tuple[str, str]
+    depth: float
+
+
+class LayoutReport(_Model):
+    """What a layout satisfies: every ground relation, every colliding pair, off-table objects.
+
+    Collisions exclude the pairs a ground relation lets overlap (``on_top_of``, ``centered``).
+    """
+
+    relations: list[RelationCheck] = Field(default_factory=list)
+    collisions: list[Collision] = Field(default_factory=list)
+    off_table: list[str] = Field(default_factory=list)
+
+    @property
+    def satisfied(self) -> int:
+        return sum(c.holds for c in self.relations)
+
+    @property
+    def feasible(self) -> bool:
+        return not self.collisions and not self.off_table
+
+    @property
+    def ok(self) -> bool:
+        """All relations hold and the layout is physically feasible."""
+        return self.feasible and self.satisfied == len(self.relations)
+
+    def summary(self) -> str:
+        return (f"{self.satisfied}/{len(self.relations)} relations hold, "
+                f"{len(self.collisions)} colliding pairs, {len(self.off_table)} off the table")
+
+
+class Layout(_Model):
+    """A posed scene with the graph it was grounded from and how well it satisfies it."""
+
+    scene: Scene
+    relations: list[GroundRelation] = Field(default_factory=list)
+    report: LayoutReport
+    fixed: list[str] = Field(default_factory=list, description="objects whose poses were given")

@@ -48,6 +48,10 @@ class Relation(ABC):
 
     info: RelationInfo
 
+    #: Argument index pairs this relation lets overlap (one stacked on or centred over the
+    #: other). The sampler's collision factor exempts exactly these pairs of a ground relation.
+    overlapping: tuple[tuple[int, int], ...] = ()
+
     @property
     def name(self) -> str:
         return self.info.name
@@ -115,6 +119,13 @@ class Relation(ABC):
 
     def denoiser(self):
         """The trained denoiser (torch), loaded and verified on first use."""
+        return self._load_denoiser()[0]
+
+    def denoiser_metadata(self):
+        """The ``WeightsMetadata`` of the trained denoiser (architecture, schedule, metrics)."""
+        return self._load_denoiser()[1]
+
+    def _load_denoiser(self):
         cached = getattr(self, "_denoiser", None)
         if cached is None:
             from setitup.diffusion import weights

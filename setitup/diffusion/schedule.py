@@ -13,6 +13,9 @@ from dataclasses import dataclass
 
 import torch
 
+#: Denoised pose features live in [-1, 1] (table-normalised x, y; cos and sin).
+CLIP = 1.0
+
 
 def cosine_alphas_cumprod(steps: int, s: float = 0.008) -> torch.Tensor:
     t = torch.arange(steps + 1, dtype=torch.float64) / steps
@@ -67,6 +70,33 @@ class Schedule:
         alpha = 1 - beta
         var = beta * (1 - prev) / (1 - alpha_bar) if i > 0 else 0.0
         return 1 / math.sqrt(alpha), beta / math.sqrt(1 - alpha_bar), math.sqrt(alpha * var)
+
+    def predict_x0(self, x: torch.Tensor, eps: torch.Tensor, i: int,
+                   clip: float | None = CLIP) -> torch.Tensor:
+        """The denoised estimate at level index ``i``, clipped to the feature range."""
+        a = float(self.alphas_cumprod[i])
+        x0 = (x - math.sqrt(1 - a) * eps) / math.sqrt(a)
+        return x0 if clip is None else x0.clamp(-clip, clip)
+
+    def reverse_step(self, x: torch.Tensor, eps: torch.Tensor, i: int, noise: torch.Tensor,
+                     temperature: float = 1.0, clip: float | None = CLIP) -> torch.Tensor:
+        """One reverse step from level index ``i`` to ``i - 1``.
+
+        Unclipped this is the paper's ``B (x - C eps + D xi)``; with ``clip`` the posterior mean
+        is formed from the clipped denoised estimate (as diffusers' DDPM scheduler does). The
+        top levels of the cosine schedule have ``B`` near 30, so without the clip a small error
+        of a denoiser there is amplified and a sample can run off to thousands.
+        """
+        big_b, c, d = self.reverse_constants(i)
+        if clip is None:
+            return big_b * (x - c * eps + temperature * d * noise)
+        beta = float(self.betas[i])
+        a = float(self.alphas_cumprod[i])
+        prev = float(self.alphas_cumprod[i - 1]) if i > 0 else 1.0
+        x0 = self.predict_x0(x, eps, i, clip)
+        mean = (math.sqrt(prev) * beta / (1 - a)) * x0 + (
+            math.sqrt(1 - beta) * (1 - prev) / (1 - a)) * x
+        return mean + temperature * big_b * d * noise
 
     def time_input(self, i: int, batch: int) -> torch.Tensor:
         """What the network sees as ``t``: the training level, scaled to [0, 1)."""

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import torch
@@ -22,16 +22,24 @@ from setitup.models import Table
 from setitup.relation import Relation
 
 
+#: Default optimiser steps and batch per architecture, sized so the 24 built-in relations train
+#: in about 20 minutes on 2 CPU cores (the MLP runs ~85 steps/s at batch 256, the transformer
+#: ~15 steps/s at batch 128).
+DEFAULT_STEPS = {"mlp": 3500, "transformer": 1500}
+DEFAULT_BATCH = {"mlp": 256, "transformer": 128}
+
+
 @dataclass
 class TrainSettings:
     samples: int = 20000
-    steps: int = 3000
-    batch: int = 256
+    steps: int | None = None  # None: DEFAULT_STEPS of the relation's architecture
+    batch: int | None = None  # None: DEFAULT_BATCH
     lr: float = 1e-3
     seed: int = 0
     schedule_steps: int = 1500
     eval_samples: int = 256
-    eval_levels: int = 100
+    eval_levels: int = 50
+    eval_temperature: float = 0.5
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
@@ -50,14 +58,14 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table):
 
 
 def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int, levels: int,
-                 seed: int, table: Table | None = None) -> float:
+                 seed: int, table: Table | None = None, temperature: float = 0.5) -> float:
     """Share of ``n`` single-relation samples (shapes from the generator) the classifier accepts."""
     table = table or Table()
     batch = relation.generate(n, seed=seed + 10_000, table=table)
     shapes = encode_sizes(batch.sizes, table.length, table.depth)
     mask = None if relation.info.arity.is_fixed else torch.as_tensor(batch.mask)
     gen = torch.Generator().manual_seed(seed)
-    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen)
+    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen, temperature)
     poses = decode_poses(feats, table.length, table.depth)
     return float(relation.classify(batch.sizes, poses, table, batch.mask).mean())
 
@@ -70,6 +78,8 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
     poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table)
     arity = relation.info.arity
     config = config_for(arity.min, arity.max, arity.is_fixed)
+    settings = replace(settings, steps=settings.steps or DEFAULT_STEPS[config.kind],
+                       batch=settings.batch or DEFAULT_BATCH[config.kind])
     model = Denoiser(config)
     schedule = Schedule.cosine(settings.schedule_steps)
     opt = torch.optim.AdamW(model.parameters(), lr=settings.lr)
@@ -96,7 +106,7 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
     wall = time.perf_counter() - start
     model.eval()
     rate = success_rate(relation, model, schedule, settings.eval_samples, settings.eval_levels,
-                        settings.seed)
+                        settings.seed, table, settings.eval_temperature)
     metadata = WeightsMetadata(
         relation=relation.name,
         arity=arity_dict(relation),

@@ -86,7 +86,7 @@ def test_generated_examples_are_on_the_table_and_collision_free(relations, sampl
         s, p = batch.sizes[rows, :k], batch.poses[rows, :k]
         assert geometry.inside_table(s, p, 3.0, 2.0).all()
         hits = geometry.pairwise_overlaps(s, p)
-        for a, b in getattr(rel, "stacked", ()):
+        for a, b in rel.overlapping:
             hits[:, a, b] = hits[:, b, a] = False
         assert not hits.any()
 

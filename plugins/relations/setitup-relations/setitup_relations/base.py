@@ -113,12 +113,10 @@ class LibraryRelation(Relation):
     """A built-in relation: subclasses give ``info``, ``violation`` and ``propose``.
 
     ``propose`` builds poses that satisfy the relation by construction; ``generate`` keeps the
-    proposals that lie on the table and collide with nothing (``stacked`` pairs excepted). It
+    proposals that lie on the table and collide with nothing (``overlapping`` pairs excepted). It
     never consults the classifier, so the classifier tests check the two against each other.
     """
 
-    #: Argument index pairs allowed to overlap (one stacked on or centred over the other).
-    stacked: tuple[tuple[int, int], ...] = ()
     max_generated_objects: int = MAX_GENERATED_OBJECTS
 
     def propose(
@@ -167,7 +165,7 @@ class LibraryRelation(Relation):
     ) -> tuple[np.ndarray, np.ndarray]:
         got_s, got_p, have = [], [], 0
         allowed = np.zeros((k, k), dtype=bool)
-        for a, b in self.stacked:
+        for a, b in self.overlapping:
             allowed[a, b] = allowed[b, a] = True
         for _ in range(500):
             batch = max(64, 2 * (m - have))

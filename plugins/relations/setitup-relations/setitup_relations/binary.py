@@ -143,7 +143,7 @@ class Beside(LibraryRelation):
 
 
 class OnTopOf(LibraryRelation):
-    stacked = ((0, 1),)
+    overlapping = ((0, 1),)
 
     def __init__(self, description: str):
         self.info = info(
@@ -184,7 +184,7 @@ class OnTopOf(LibraryRelation):
 
 
 class Centered(LibraryRelation):
-    stacked = ((0, 1),)
+    overlapping = ((0, 1),)
 
     def __init__(self, description: str):
         self.info = info(

@@ -1,0 +1,95 @@
+"""A grounding graph compiled into batched factors: one index table per relation type.
+
+Every stage after planning works on these arrays, so a relation type costs one batched call
+(one denoiser forward, one violation evaluation) however many ground relations use it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from setitup.errors import InvalidInputError
+from setitup.models import GroundRelation, Scene
+from setitup.relation import Relation
+
+
+@dataclass
+class Factor:
+    """All ground relations of one relation type: ``index (n, k)`` object indices per instance,
+    ``mask (n, k)`` real arguments (variable arity pads with index 0), ``rows`` their positions in
+    the graph's relation list."""
+
+    relation: Relation
+    index: np.ndarray
+    mask: np.ndarray
+    rows: list[int]
+
+    @property
+    def name(self) -> str:
+        return self.relation.name
+
+
+@dataclass
+class CompiledGraph:
+    scene: Scene
+    relations: list[GroundRelation]
+    factors: list[Factor]
+    pairs: np.ndarray  # (P, 2) object pairs that must not overlap
+    sizes: np.ndarray  # (N, 2)
+
+    @property
+    def num_objects(self) -> int:
+        return len(self.sizes)
+
+    def touched(self) -> np.ndarray:
+        """``(N,)`` how many factor instances name each object."""
+        counts = np.zeros(self.num_objects, dtype=int)
+        for f in self.factors:
+            np.add.at(counts, f.index[f.mask], 1)
+        return counts
+
+
+def compile_graph(scene: Scene, relations: list[GroundRelation],
+                  catalog: dict[str, Relation]) -> CompiledGraph:
+    """Group ``relations`` by type; a relation the catalog lacks, a wrong number of objects or
+    an unknown object raises ``InvalidInputError`` naming the ground relation."""
+    index = scene.index()
+    grouped: dict[str, list[int]] = {}
+    for row, g in enumerate(relations):
+        where = f"relations[{row}] {g}"
+        if g.relation not in catalog:
+            raise InvalidInputError(f"{where}: unknown relation {g.relation!r}; known "
+                                    f"relations: {', '.join(catalog)}")
+        arity = catalog[g.relation].info.arity
+        if not arity.accepts(len(g.objects)):
+            count = (str(arity.min) if arity.is_fixed else
+                     f"{arity.min} to {arity.max}" if arity.max else f"at least {arity.min}")
+            raise InvalidInputError(f"{where}: {g.relation} takes {count} objects, "
+                                    f"got {len(g.objects)}")
+        if len(set(g.objects)) != len(g.objects):
+            raise InvalidInputError(f"{where}: an object appears twice")
+        missing = [o for o in g.objects if o not in index]
+        if missing:
+            raise InvalidInputError(f"{where}: unknown object {missing[0]!r}; scene objects: "
+                                    f"{', '.join(scene.names)}")
+        grouped.setdefault(g.relation, []).append(row)
+    n = len(scene.objects)
+    allowed = np.eye(n, dtype=bool)
+    factors = []
+    for name, rows in grouped.items():
+        rel = catalog[name]
+        width = max(len(relations[r].objects) for r in rows)
+        idx = np.zeros((len(rows), width), dtype=int)
+        mask = np.zeros((len(rows), width), dtype=bool)
+        for i, r in enumerate(rows):
+            objs = [index[o] for o in relations[r].objects]
+            idx[i, :len(objs)], mask[i, :len(objs)] = objs, True
+            for a, b in rel.overlapping:
+                allowed[objs[a], objs[b]] = allowed[objs[b], objs[a]] = True
+        factors.append(Factor(rel, idx, mask, rows))
+    ii, jj = np.triu_indices(n, 1)
+    keep = ~allowed[ii, jj]
+    pairs = np.stack([ii[keep], jj[keep]], -1)
+    return CompiledGraph(scene, list(relations), factors, pairs, scene.sizes())

@@ -1,0 +1,99 @@
+"""``ground``: a scene and its ground relations in, the best of K sampled layouts out."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from setitup.diffusion.schedule import Schedule
+from setitup.errors import InvalidInputError
+from setitup.grounding import report as reports
+from setitup.grounding.graph import CompiledGraph, compile_graph
+from setitup.grounding.refine import RefineSettings, refine
+from setitup.grounding.sampler import ComposedSampler, SampleStats, SamplerSettings
+from setitup.models import GroundRelation, Layout, Scene
+from setitup.relation import Relation
+
+
+@dataclass
+class GroundingSettings:
+    sampler: SamplerSettings = field(default_factory=SamplerSettings)
+    refine: RefineSettings = field(default_factory=RefineSettings)  # iterations=0: off
+
+    @classmethod
+    def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None
+               ) -> GroundingSettings:
+        s = cls(SamplerSettings(seed=seed, candidates=candidates))
+        if refine_iterations is not None:
+            s.refine.iterations = refine_iterations
+        return s
+
+
+@dataclass
+class GroundingResult:
+    layout: Layout
+    candidates: np.ndarray  # (K, N, 3) every candidate after refinement, best first
+    stats: SampleStats
+    seconds: dict[str, float]
+
+
+def _fixed_poses(scene: Scene, fixed: Iterable[str]) -> dict[int, np.ndarray]:
+    index = scene.index()
+    out = {}
+    for name in fixed:
+        if name not in index:
+            raise InvalidInputError(f"fixed object {name!r} is not in the scene")
+        obj = scene.objects[index[name]]
+        if obj.pose is None:
+            raise InvalidInputError(f"fixed object {name!r} has no pose to keep")
+        out[index[name]] = np.array(obj.pose.as_tuple())
+    return out
+
+
+def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Relation],
+           fixed: Iterable[str] = (), settings: GroundingSettings | None = None
+           ) -> GroundingResult:
+    """Sample poses for every object of ``scene`` that satisfy ``relations`` and physics.
+
+    ``catalog`` maps relation names to relation types (the registry's ``relations``);
+    ``fixed`` names objects whose given poses are kept exactly.
+    """
+    settings = settings or GroundingSettings()
+    fixed = list(dict.fromkeys(fixed))
+    graph = compile_graph(scene, relations, catalog)
+    pinned = _fixed_poses(scene, fixed)
+    t0 = time.perf_counter()
+    sampler = ComposedSampler(graph, _schedule(graph), settings.sampler, pinned)
+    poses = sampler.sample()
+    t1 = time.perf_counter()
+    poses = _pin(poses, pinned)
+    if settings.refine.iterations > 0:
+        mask = np.zeros(graph.num_objects, bool)
+        mask[list(pinned)] = True
+        poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights)
+        poses = _pin(poses, pinned)
+    t2 = time.perf_counter()
+    order = reports.score(graph, poses).order()
+    poses = poses[order]
+    best = poses[0]
+    layout = Layout(scene=scene.with_poses(best), relations=list(relations),
+                    report=reports.report(graph, best), fixed=fixed)
+    seconds = {"sample": t1 - t0, "refine": t2 - t1, "total": time.perf_counter() - t0}
+    return GroundingResult(layout, poses, sampler.stats, seconds)
+
+
+def _pin(poses: np.ndarray, pinned: dict[int, np.ndarray]) -> np.ndarray:
+    for i, p in pinned.items():
+        poses[:, i] = p
+    return poses
+
+
+def _schedule(graph: CompiledGraph) -> Schedule:
+    """The training schedule shared by the graph's denoisers (their metadata must agree)."""
+    steps = {int(f.relation.denoiser_metadata().schedule['steps']) for f in graph.factors}
+    if len(steps) > 1:
+        raise ValueError(f"the graph's denoisers were trained on different schedules: {steps}")
+    return Schedule.cosine(steps.pop() if steps else 1500)

@@ -1,0 +1,112 @@
+import numpy as np
+import pytest
+import torch
+
+from setitup import geometry
+from setitup.errors import InvalidInputError
+from setitup.grounding import physics
+from setitup.grounding import report as reports
+from setitup.grounding.graph import compile_graph
+from setitup.grounding.refine import RefineSettings, refine
+from setitup.models import GroundRelation, Scene, Table
+
+
+def scene(*objects):
+    return Scene.model_validate({"objects": [{"name": n, "size": s, "pose": p}
+                                             for n, s, p in objects]})
+
+
+def test_penetration_matches_the_geometry_core():
+    rng = np.random.default_rng(0)
+    sa, sb = rng.uniform(0.1, 0.5, (200, 2)), rng.uniform(0.1, 0.5, (200, 2))
+    pa = np.concatenate([rng.uniform(0, 1, (200, 2)), rng.uniform(-3, 3, (200, 1))], 1)
+    pb = np.concatenate([rng.uniform(0, 1, (200, 2)), rng.uniform(-3, 3, (200, 1))], 1)
+    expected, _ = geometry.separation(sa, pa, sb, pb)
+    got = physics.penetration(*(torch.as_tensor(a) for a in (sa, pa, sb, pb)))
+    assert np.allclose(got.numpy(), expected, atol=1e-9)
+
+
+def test_collision_gradient_pushes_overlapping_boxes_apart():
+    sizes = torch.tensor([[0.4, 0.4], [0.4, 0.4]], dtype=torch.float64)
+    poses = torch.tensor([[[1.0, 1.0, 0.0], [1.1, 1.0, 0.0]]], dtype=torch.float64,
+                         requires_grad=True)
+    e = physics.energy(sizes, poses, torch.tensor([[0, 1]]), Table())
+    (grad,) = torch.autograd.grad(e.sum(), poses)
+    assert grad[0, 0, 0] > 0 and grad[0, 1, 0] < 0  # descent moves A left and B right
+
+
+def test_refinement_separates_two_overlapping_boxes_and_keeps_them_on_the_table(relations):
+    s = scene(("a", [0.4, 0.3], [0.15, 1.0, 0.0]), ("b", [0.3, 0.3], [0.3, 1.05, 0.3]))
+    graph = compile_graph(s, [], relations)
+    before = reports.score(graph, s.poses()[None])
+    assert before.collisions[0] == 1 and before.off_table[0] == 1
+    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=60))
+    scores = reports.score(graph, after)
+    assert scores.collisions[0] == 0 and scores.off_table[0] == 0
+
+
+def test_refinement_moves_objects_to_satisfy_a_relation(relations):
+    s = scene(("fork", [0.05, 0.2], [0.5, 0.5, 0.0]), ("plate", [0.3, 0.3], [1.5, 0.5, 0.0]))
+    rel = [GroundRelation.model_validate(["left_of", "fork", "plate"])]
+    graph = compile_graph(s, rel, relations)
+    assert reports.score(graph, s.poses()[None]).failed[0] == 1
+    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=80, step=0.05))
+    assert reports.score(graph, after).failed[0] == 0
+
+
+def test_refinement_never_moves_fixed_objects(relations):
+    s = scene(("fork", [0.05, 0.2], [0.5, 0.5, 0.0]), ("plate", [0.3, 0.3], [1.5, 0.5, 0.0]))
+    graph = compile_graph(s, [GroundRelation.model_validate(["left_of", "fork", "plate"])],
+                          relations)
+    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=20),
+                      fixed=np.array([False, True]))
+    assert np.array_equal(after[0, 1], s.poses()[1])
+
+
+def test_on_top_of_pairs_are_exempt_from_the_collision_factor(relations):
+    s = scene(("napkin", [0.1, 0.2], [1.0, 1.0, 0.0]), ("plate", [0.3, 0.3], [1.0, 1.0, 0.0]),
+              ("cup", [0.1, 0.1], [2.0, 1.0, 0.0]))
+    graph = compile_graph(s, [GroundRelation.model_validate(["on_top_of", "napkin", "plate"])],
+                          relations)
+    assert sorted(map(tuple, graph.pairs.tolist())) == [(0, 2), (1, 2)]
+    report = reports.report(graph, s.poses())
+    assert report.ok and not report.collisions
+
+
+def test_report_lists_collisions_and_off_table_objects(relations):
+    s = scene(("a", [0.4, 0.4], [1.0, 1.0, 0.0]), ("b", [0.4, 0.4], [1.2, 1.0, 0.0]),
+              ("c", [0.4, 0.4], [2.9, 1.0, 0.0]))
+    graph = compile_graph(s, [GroundRelation.model_validate(["near_front_edge", "a"])],
+                          relations)
+    rep = reports.report(graph, s.poses())
+    assert [c.objects for c in rep.collisions] == [("a", "b")]
+    assert rep.collisions[0].depth == pytest.approx(0.2)
+    assert rep.off_table == ["c"]
+    assert rep.relations[0].holds is False and rep.relations[0].violation > 0
+    assert not rep.ok
+
+
+@pytest.mark.parametrize("bad, message", [
+    (["no_such_relation", "a"], "unknown relation"),
+    (["left_of", "a"], "takes 2 objects"),
+    (["left_of", "a", "a"], "appears twice"),
+    (["left_of", "a", "zz"], "unknown object"),
+])
+def test_compiling_a_bad_graph_names_the_bad_relation(relations, bad, message):
+    s = scene(("a", [0.1, 0.1], [1.0, 1.0, 0.0]), ("b", [0.1, 0.1], [2.0, 1.0, 0.0]))
+    with pytest.raises(InvalidInputError, match=message) as info:
+        compile_graph(s, [GroundRelation.model_validate(bad)], relations)
+    assert "relations[0]" in str(info.value)
+
+
+def test_candidates_rank_satisfied_and_feasible_first(relations):
+    s = scene(("fork", [0.05, 0.2], [0.5, 0.5, 0.0]), ("plate", [0.3, 0.3], [1.5, 0.5, 0.0]))
+    graph = compile_graph(s, [GroundRelation.model_validate(["left_of", "fork", "plate"])],
+                          relations)
+    far = s.poses()
+    good = far.copy()
+    good[0, 0] = 1.5 - 0.15 - 0.025 - 0.05
+    colliding = far.copy()
+    colliding[0, 0] = 1.5
+    order = reports.score(graph, np.stack([far, colliding, good])).order()
+    assert order[0] == 2

@@ -1,0 +1,75 @@
+"""The composed sampler on the shipped denoisers (small graphs, few candidates: fast)."""
+
+import numpy as np
+import pytest
+
+from setitup.errors import InvalidInputError
+from setitup.grounding import GroundingSettings, ground
+from setitup.models import GroundRelation, Scene
+
+OBJECTS = [("plate", [0.3, 0.3]), ("fork", [0.05, 0.2]), ("knife", [0.05, 0.22]),
+           ("cup", [0.1, 0.1]), ("napkin", [0.12, 0.2])]
+RELATIONS = [["near_front_edge", "plate"], ["left_of", "fork", "plate"],
+             ["right_of", "knife", "plate"]]
+
+
+def make_scene(poses=None):
+    return Scene.model_validate({"objects": [
+        {"name": n, "size": s, **({"pose": poses[n]} if poses and n in poses else {})}
+        for n, s in OBJECTS]})
+
+
+def settings(seed=0, **kw):
+    s = GroundingSettings.create(seed=seed, candidates=4)
+    s.sampler.levels = 20
+    for k, v in kw.items():
+        setattr(s.sampler, k, v)
+    return s
+
+
+@pytest.fixture(scope="module")
+def graph_relations():
+    return [GroundRelation.model_validate(r) for r in RELATIONS]
+
+
+def test_sampler_satisfies_a_small_dining_graph(relations, graph_relations):
+    result = ground(make_scene(), graph_relations, relations, settings=settings())
+    assert result.layout.report.ok, result.layout.report.summary()
+    assert result.layout.scene.is_posed and len(result.candidates) == 4
+
+
+def test_sampler_honours_fixed_objects_exactly(relations, graph_relations):
+    pinned = {"plate": [2.2, 0.3, 0.0], "cup": [0.4, 1.7, 0.5]}
+    result = ground(make_scene(pinned), graph_relations, relations, fixed=["plate", "cup"],
+                    settings=settings())
+    poses = {o.name: list(o.pose.as_tuple()) for o in result.layout.scene.objects}
+    assert poses["plate"] == pinned["plate"] and poses["cup"] == pinned["cup"]
+    assert np.all(result.candidates[:, 0] == np.array(pinned["plate"]))
+    assert result.layout.fixed == ["plate", "cup"]
+
+
+def test_sampling_is_reproducible_for_a_seed(relations, graph_relations):
+    a = ground(make_scene(), graph_relations, relations, settings=settings(seed=3))
+    b = ground(make_scene(), graph_relations, relations, settings=settings(seed=3))
+    assert np.array_equal(a.candidates, b.candidates)
+
+
+def test_objects_in_no_relation_are_placed_without_collisions(relations):
+    result = ground(make_scene(), [], relations, settings=settings())
+    rep = result.layout.report
+    assert rep.feasible, rep.summary()
+
+
+def test_a_fixed_object_without_a_pose_is_an_error(relations, graph_relations):
+    with pytest.raises(InvalidInputError, match="'plate' has no pose"):
+        ground(make_scene(), graph_relations, relations, fixed=["plate"], settings=settings())
+
+
+def test_sampler_counts_one_forward_pass_per_relation_type_and_step(relations):
+    rels = [GroundRelation.model_validate(r) for r in
+            [["left_of", "fork", "plate"], ["left_of", "napkin", "fork"],
+             ["near_front_edge", "plate"]]]
+    result = ground(make_scene(), rels, relations, settings=settings())
+    stats = result.stats
+    assert stats.forward_passes == 2 * stats.steps
+    assert stats.factor_evaluations == 3 * stats.steps
