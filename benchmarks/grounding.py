@@ -33,8 +33,8 @@ from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.train import success_rate
 from setitup.extract import active_relations
 from setitup.grounding import report as reports
-from setitup.grounding.ground import GroundingSettings, _schedule
 from setitup.grounding.graph import compile_graph
+from setitup.grounding.ground import GroundingSettings, _schedule
 from setitup.grounding.refine import refine
 from setitup.grounding.sampler import ComposedSampler
 from setitup.models import Scene, Table

@@ -6,6 +6,7 @@ import typer
 
 from cli import families, providers, relations
 from cli.common import DEBUG
+from cli.plan import plan
 from cli.plugins import plugins
 from cli.train import train
 
@@ -37,6 +38,7 @@ def root(
 
 app.command("plugins")(plugins)
 app.command("train")(train)
+app.command("plan")(plan)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

@@ -69,3 +69,52 @@ def relation_docs(reg: Registry | None = None) -> str:
             lines.append(f"- thresholds: {shown}")
         lines.append("")
     return "\n".join(lines)
+
+
+def family_objects(family: str, objects: list[str], reg: Registry | None = None) -> Scene:
+    """A scene of a family's catalog objects from names (``fork_1``) or ``name:LxD`` specs;
+    ``objects`` items may also be comma-separated lists."""
+    from setitup.errors import InvalidInputError
+
+    reg = reg or get_registry()
+    fam = reg.family(family)
+    names = [n.strip() for item in objects for n in item.split(",") if n.strip()]
+    if not names:
+        raise InvalidInputError("no objects given (e.g. --objects plate_1,fork_1,knife_1)")
+    return fam.objects(names)
+
+
+def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "rules",
+         reg: Registry | None = None):
+    """The ground relations ``planner`` proposes for ``scene`` (or a list of object specs)."""
+    from setitup.planning import plan as run_plan
+
+    reg = reg or get_registry()
+    fam = reg.family(family)
+    if not isinstance(scene, Scene):
+        scene = family_objects(family, scene, reg)
+    return run_plan(fam, instruction, scene, planner, reg.relations)
+
+
+def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:
+    """Everything ``families show`` prints: sketch, table, catalog, training examples with
+    their extracted relations, and the dev cases."""
+    reg = reg or get_registry()
+    fam = reg.family(family)
+    owner = reg.owner("task family", fam.name)
+    examples = []
+    for ex in fam.examples():
+        rels = active_relations(ex.scene, reg.relations.values())
+        examples.append({"index": ex.index, "instruction": ex.instruction,
+                         "objects": ex.scene.names, "relations": [list(g.model_dump())
+                                                                  for g in rels]})
+    return {
+        "name": fam.name, "aliases": list(fam.aliases), "description": fam.description,
+        "distribution": owner.distribution if owner else None,
+        "table": fam.table.model_dump(), "sketch": fam.sketch(),
+        "catalog": [e.model_dump() for e in fam.catalog().entries],
+        "examples": examples,
+        "dev_cases": [{"index": c.index, "instruction": c.instruction,
+                       "objects": c.scene.names, "parameters": c.parameters}
+                      for c in fam.dev_cases()],
+    }

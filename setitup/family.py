@@ -1,25 +1,221 @@
 """The TaskFamily interface: what a task-family plugin ships to teach setitup a kind of scene.
 
 A family holds the program sketch the LLM prompt embeds, the table, an object catalog, the
-few-shot training examples, a dev test set with functionality rules, and an offline rule planner.
-This base class carries what every family must declare; the task-families issue fills in the
-rest of the interface.
+few-shot training examples (whose active relations the extractor computes), a dev test set with
+functionality rules, and an offline rule planner. ``PackagedFamily`` reads the data files from
+the plugin's own package, so a third-party family is a folder of JSON and text plus two
+functions: its rules and its planner.
 """
 
 from __future__ import annotations
 
-from abc import ABC
+import json
+import re
+from abc import ABC, abstractmethod
+from functools import cached_property
+from importlib import resources
+from typing import Any, Literal
 
-from setitup.models import Table
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
+
+from setitup.errors import InvalidInputError
+from setitup.io import validate
+from setitup.models import NAME_PATTERN, Example, GroundRelation, Scene, SceneObject, Table
+
+Render = Literal["box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant"]
+
+
+class CatalogEntry(BaseModel):
+    """One object category a family knows: its footprint, height, render primitive, role."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    category: str = Field(pattern=NAME_PATTERN)
+    size: tuple[PositiveFloat, PositiveFloat]
+    height: PositiveFloat
+    render: Render = "box"
+    role: str = Field(description="the family's functional group, e.g. 'input_device'")
+    aliases: list[str] = Field(default_factory=list)
+    description: str = ""
+
+
+class Catalog(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    entries: list[CatalogEntry]
+
+    @cached_property
+    def _by_name(self) -> dict[str, CatalogEntry]:
+        out = {}
+        for e in self.entries:
+            out[e.category] = e
+            for a in e.aliases:
+                out.setdefault(a, e)
+        return out
+
+    @property
+    def categories(self) -> list[str]:
+        return [e.category for e in self.entries]
+
+    def find(self, name: str) -> CatalogEntry | None:
+        """The entry for an object name (``fork_2`` -> ``fork``) or a category alias."""
+        if name in self._by_name:
+            return self._by_name[name]
+        base = re.sub(r"_\d+$", "", name)
+        return self._by_name.get(base)
+
+    def entry(self, name: str) -> CatalogEntry:
+        found = self.find(name)
+        if found is None:
+            raise InvalidInputError(
+                f"unknown object {name!r}: not in this family's catalog "
+                f"({', '.join(self.categories)}); give its size as {name}:LENGTHxDEPTH, "
+                f"e.g. --objects \"{name}:0.3x0.3\"")
+        return found
+
+    def role_of(self, obj: SceneObject) -> str:
+        found = self.find(obj.name) or self.find(obj.category)
+        return found.role if found else "other"
+
+
+class DevCase(BaseModel):
+    """A dev test case: the instruction, the reference layout and the case's parameters
+    (diners, handedness, activity, ...), which the family's functionality rules read."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    index: int
+    instruction: str
+    scene: Scene
+    parameters: dict[str, Any] = Field(default_factory=dict)
+    source: str | None = None
+
+
+class RuleCheck(BaseModel):
+    """One functionality check on a layout (the paper's 'basic functionality')."""
+
+    rule: str
+    objects: list[str] = Field(default_factory=list)
+    passed: bool
+    detail: str = ""
+
+
+class Plan(BaseModel):
+    """A planner's proposal: the ground relations a scene should satisfy, and why."""
+
+    family: str
+    planner: str
+    instruction: str
+    relations: list[GroundRelation]
+    fallback: list[str] = Field(default_factory=list,
+                                description="objects placed by commonsense fallback rules")
+    notes: list[str] = Field(default_factory=list, description="what the planner inferred")
 
 
 class TaskFamily(ABC):
-    """A kind of scene (``dining_table``): set ``name``, ``aliases``, ``description``, ``table``."""
+    """A kind of scene (``dining_table``): set ``name``, ``aliases``, ``description``, ``table``
+    and implement the data accessors, ``functionality`` and ``rule_plan``."""
 
     name: str
     aliases: tuple[str, ...] = ()
     description: str = ""
     table: Table = Table()
 
+    @abstractmethod
+    def sketch(self) -> str:
+        """The program sketch (Python-like text) the LLM prompt embeds."""
+
+    @abstractmethod
+    def catalog(self) -> Catalog: ...
+
+    @abstractmethod
+    def examples(self) -> list[Example]:
+        """The few-shot training examples with their hand-placed layouts."""
+
+    @abstractmethod
+    def dev_cases(self) -> list[DevCase]: ...
+
+    @abstractmethod
+    def parameters(self, instruction: str, scene: Scene) -> dict[str, Any]:
+        """The case parameters (diners, handedness, activity...) an instruction implies."""
+
+    @abstractmethod
+    def functionality(self, scene: Scene, parameters: dict[str, Any]) -> list[RuleCheck]:
+        """Basic-functionality checks of a posed scene for a case's parameters."""
+
+    @abstractmethod
+    def rule_plan(self, instruction: str, scene: Scene) -> Plan:
+        """The offline rule planner: the sketch instantiated in plain Python, no LLM."""
+
+    def objects(self, names: list[str]) -> Scene:
+        """A scene of catalog objects from names (``fork_1``) or ``name:LxD`` specs."""
+        return Scene(table=self.table, objects=[self.scene_object(n) for n in names])
+
+    def scene_object(self, spec: str) -> SceneObject:
+        spec = spec.strip()
+        name, _, size = spec.partition(":")
+        if size:
+            m = re.fullmatch(r"\s*([0-9.]+)\s*[xX*]\s*([0-9.]+)\s*(?:[xX*]\s*([0-9.]+))?\s*", size)
+            if not m:
+                raise InvalidInputError(f"object {spec!r}: a size is LENGTHxDEPTH[xHEIGHT], "
+                                        f"e.g. {name}:0.3x0.3")
+            found = self.catalog().find(name)
+            height = float(m.group(3)) if m.group(3) else (found.height if found else 0.1)
+            data = {"name": name, "size": (float(m.group(1)), float(m.group(2))),
+                    "height": height}
+            if found:
+                data |= {"category": found.category, "render": found.render}
+            return validate(SceneObject, data, f"object {spec!r}")
+        entry = self.catalog().entry(name)
+        return validate(SceneObject, {"name": name, "category": entry.category,
+                                      "size": entry.size, "height": entry.height,
+                                      "render": entry.render}, f"object {spec!r}")
+
+    def score(self, scene: Scene, parameters: dict[str, Any]) -> float:
+        checks = self.functionality(scene, parameters)
+        return sum(c.passed for c in checks) / len(checks) if checks else 1.0
+
     def __repr__(self) -> str:
         return f"<TaskFamily {self.name}>"
+
+
+class PackagedFamily(TaskFamily):
+    """A family whose data live as files in its plugin package (``data_package``):
+    ``sketch.txt``, ``catalog.json``, ``examples.json`` and ``dev.json``."""
+
+    data_package: str
+
+    def _read(self, name: str) -> str:
+        return resources.files(self.data_package).joinpath(name).read_text(encoding="utf-8")
+
+    def _json(self, name: str) -> Any:
+        try:
+            return json.loads(self._read(name))
+        except json.JSONDecodeError as exc:
+            raise InvalidInputError(f"{self.data_package}/{name}: not JSON ({exc})") from None
+
+    def sketch(self) -> str:
+        return self._read("sketch.txt")
+
+    def catalog(self) -> Catalog:
+        cached = self.__dict__.get("_catalog")
+        if cached is None:
+            cached = validate(Catalog, self._json("catalog.json"),
+                              f"{self.data_package}/catalog.json")
+            self.__dict__["_catalog"] = cached
+        return cached
+
+    def examples(self) -> list[Example]:
+        data = self._json("examples.json")
+        return [validate(Example, {**ex, "scene": {"table": self.table.model_dump(),
+                                                   "objects": ex["objects"]}},
+                         f"{self.data_package}/examples.json[{i}]")
+                for i, ex in enumerate(data["examples"])]
+
+    def dev_cases(self) -> list[DevCase]:
+        data = self._json("dev.json")
+        return [validate(DevCase, {**{k: v for k, v in case.items() if k != "objects"},
+                                   "scene": {"table": self.table.model_dump(),
+                                             "objects": case["objects"]}},
+                         f"{self.data_package}/dev.json[{i}]")
+                for i, case in enumerate(data["cases"])]

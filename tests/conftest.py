@@ -25,6 +25,13 @@ def relations(registry):
 
 
 @pytest.fixture(scope="session")
+def shared_data():
+    if not SHARED_DATA.exists():
+        pytest.skip(f"reference data not found at {SHARED_DATA}")
+    return SHARED_DATA
+
+
+@pytest.fixture(scope="session")
 def train_layouts():
     path = SHARED_DATA / "paper_layouts_train.json"
     if not path.exists():

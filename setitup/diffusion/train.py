@@ -21,7 +21,6 @@ from setitup.diffusion.weights import WeightsMetadata
 from setitup.models import Table
 from setitup.relation import Relation
 
-
 #: Default optimiser steps and batch per architecture, sized so the 24 built-in relations train
 #: in about 20 minutes on 2 CPU cores (the MLP runs ~85 steps/s at batch 256, the transformer
 #: ~15 steps/s at batch 128).

@@ -13,7 +13,7 @@ from setitup.errors import InvalidInputError
 from setitup.grounding import report as reports
 from setitup.grounding.graph import CompiledGraph, compile_graph
 from setitup.grounding.refine import RefineSettings, refine
-from setitup.grounding.sampler import ComposedSampler, SampleStats, SamplerSettings
+from setitup.grounding.sampler import ComposedSampler, SamplerSettings, SampleStats
 from setitup.models import GroundRelation, Layout, Scene
 from setitup.relation import Relation
 

@@ -35,7 +35,7 @@ class RefineSettings:
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float]
                      ) -> tuple[np.ndarray, np.ndarray]:
     """Total weighted violation ``(C,)`` and its central-difference gradient ``(C, N, 3)``."""
-    c, n = poses.shape[:2]
+    c, _n = poses.shape[:2]
     total = np.zeros(c)
     grad = np.zeros_like(poses)
     table = graph.scene.table

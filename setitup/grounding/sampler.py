@@ -83,7 +83,7 @@ class ComposedSampler:
         self.stats = SampleStats()
 
     def _eps(self, x: torch.Tensor, i: int) -> torch.Tensor:
-        c, n = x.shape[:2]
+        c, _n = x.shape[:2]
         eps = torch.zeros_like(x)
         t = self.schedule.time_input(i, 1)
         for f, w, model, idx, mask in self.factors:

@@ -1,0 +1,308 @@
+"""The coffee-table rule planner: the paper's sketch instantiated by hand, in plain Python.
+
+This is a hand-written rule program, not an LLM. With no activity asked for, the table is tidied
+for storage and decoration: the tray at the front in the middle with keys, remote and glasses
+on it, decorations in a row in the centre, magazines in one stack at the back. For an activity
+(party, tea or coffee for N, a board game, work on a laptop or tablet, reading) the activity's
+objects take the middle or the front, each participant's cup and plate sit in front of them
+(participants sit side by side on the sofa side, the front edge), storage goes to the back right
+and decorations to the back in the middle, as the training examples do.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from typing import Literal
+
+from pydantic import BaseModel, Field
+
+from setitup.family import Catalog, Plan
+from setitup.functionality import Seat
+from setitup.models import Scene, Table
+from setitup.planning.builder import PlanBuilder, natural_key
+from setitup.planning.instruction import count_people, left_handed_count, mentions
+
+Activity = Literal["tidy", "party", "drinks", "game", "work", "read"]
+
+
+class SeatSpec(BaseModel):
+    edge: Literal["front", "back", "left", "right"]
+    offset: float
+
+
+class CoffeeParameters(BaseModel):
+    activity: Activity = "tidy"
+    participants: int = Field(default=1, ge=1, le=8)
+    seats: list[SeatSpec] = Field(min_length=1)
+    handedness: Literal["right", "left"] = "right"
+
+
+def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:
+    return sorted((o.name for o in scene.objects if catalog.role_of(o) in roles),
+                  key=natural_key)
+
+
+def _without_table_name(instruction: str) -> str:
+    """'coffee table' names the furniture, not a drink."""
+    return re.sub(r"coffee[\s_-]*tables?", "table", instruction, flags=re.IGNORECASE)
+
+
+def infer_main_activities(instruction: str, scene: Scene, catalog: Catalog) -> Activity:
+    """'tidy' (the sketch's storage&decoration) unless an activity is asked for."""
+    instruction = _without_table_name(instruction)
+    if mentions(instruction, "party", "gathering", "guests over", "friends over", "snacks",
+                "movie night", "celebration"):
+        return "party"
+    if mentions(instruction, "chess", "game", "board game", "cards", "play", "puzzle"):
+        return "game"
+    if mentions(instruction, "work", "working", "laptop", "ipad", "tablet", "notenotepad",
+                "email", "emails", "type"):
+        return "work"
+    if mentions(instruction, "tea", "coffee", "cake", "drinks", "drink", "romantic", "date",
+                "romance", "dessert"):
+        return "drinks"
+    if mentions(instruction, "read", "reading", "magazine", "book"):
+        return "read"
+    return "tidy"
+
+
+def infer_the_number_of_participants(instruction: str, activity: Activity, scene: Scene,
+                                     catalog: Catalog) -> int:
+    said = count_people(instruction)
+    if mentions(instruction, "romantic", "date", "romance"):
+        said = said or 2
+    if said:
+        return max(1, min(8, said))
+    if activity == "party":
+        return 4
+    cups = len(_names(scene, catalog, "cup"))
+    if activity == "game":
+        return max(2, cups)
+    return max(1, cups) if activity == "drinks" else 1
+
+
+def infer_participants_locations(activity: Activity, n: int, table: Table) -> list[Seat]:
+    """A party gathers round the table; otherwise participants sit side by side on the sofa
+    side (the front edge), evenly spaced."""
+    if activity == "party":
+        around = [Seat("front", table.length / 2, table), Seat("back", table.length / 2, table),
+                  Seat("left", table.depth / 2, table), Seat("right", table.depth / 2, table)]
+        return around[:max(n, 1)] if n <= 4 else around
+    return [Seat("front", table.length * (i + 0.5) / n, table) for i in range(n)]
+
+
+def extract_storage_and_decoration_objects(scene: Scene, catalog: Catalog
+                                           ) -> tuple[list[str], list[str]]:
+    return (_names(scene, catalog, "storage", "small_item", "magazine"),
+            _names(scene, catalog, "decoration"))
+
+
+def categorize_objects_by_usage(scene: Scene, catalog: Catalog
+                                ) -> tuple[list[str], list[str], list[str]]:
+    return (_names(scene, catalog, "shared", "game"), _names(scene, catalog, "cup", "plate",
+                                                             "device"),
+            _names(scene, catalog, "other"))
+
+
+def _storage_parts(storage: list[str], scene: Scene, catalog: Catalog):
+    objects = {o.name: o for o in scene.objects}
+    trays = [s for s in storage if catalog.role_of(objects[s]) == "storage"]
+    small = [s for s in storage if catalog.role_of(objects[s]) == "small_item"]
+    mags = [s for s in storage if catalog.role_of(objects[s]) == "magazine"]
+    return trays, small, mags
+
+
+def _stack(mags: list[str], plan: PlanBuilder) -> None:
+    for upper, lower in zip(mags[1:], mags, strict=False):
+        plan.add("on_top_of", upper, lower)
+
+
+def _tray_and_items(trays, small, plan: PlanBuilder) -> None:
+    if trays:
+        for item in small:
+            plan.add("on_top_of", item, trays[0])
+
+
+def locate_storage_objects_as_main_activities(storage, scene, catalog, plan) -> None:
+    """Tray at the front in the middle with the small things on it; magazines stacked at the
+    back left."""
+    trays, small, mags = _storage_parts(storage, scene, catalog)
+    for t in trays[:1]:
+        plan.add("near_front_edge", t)
+        plan.add("central_column", t)
+    _tray_and_items(trays, small, plan)
+    if not trays:
+        for s in small:
+            plan.add("near_front_edge", s)
+    for m in mags:
+        plan.add("near_back_edge", m)
+        plan.add("left_half", m)
+    _stack(mags, plan)
+
+
+def _decoration_order(decorations: list[str]) -> list[str]:
+    """A row, left to right: one vase or plant flanked by the others (candles), else the
+    decorations in name order."""
+    order = sorted(decorations, key=natural_key)
+    pieces = [d for d in order if d.startswith(("vase", "plant"))]
+    if len(pieces) != 1:
+        return order
+    rest = [d for d in order if d != pieces[0]]
+    left, right = rest[0::2], rest[1::2]
+    return list(reversed(left)) + pieces + right
+
+
+def _centrepiece(decorations: list[str]) -> str:
+    row = _decoration_order(decorations)
+    return row[(len(row) - 1) // 2]
+
+
+def _decoration_row(decorations: list[str], plan: PlanBuilder, region: str) -> None:
+    if not decorations:
+        return
+    row = _decoration_order(decorations)
+    for d in row:
+        plan.add(region, d)
+    plan.add("central_column", _centrepiece(decorations))
+    if len(row) >= 3:
+        plan.add("aligned_in_horizontal_line", *row)
+    for a, b in itertools.pairwise(row):
+        plan.add("left_of", a, b)
+        plan.add("horizontally_aligned", a, b)
+
+
+def locate_decoration_objects_as_main_activities(decorations, plan) -> None:
+    """In a row across the middle of the table, the centrepiece at the centre."""
+    _decoration_row(decorations, plan, "central_row")
+    if decorations:
+        plan.add("centered_table", _centrepiece(decorations))
+
+
+def locate_shared_objects(shared, scene, catalog, plan) -> None:
+    """The shared things in the middle: one centred; several spaced evenly (a grid for four or
+    more of one kind, a row otherwise), mirrored about the middle."""
+    objects = {o.name: o for o in scene.objects}
+    groups: dict[str, list[str]] = {}
+    for s in shared:
+        entry = catalog.find(s)
+        groups.setdefault(entry.category if entry else s, []).append(s)
+    for _kind, items in groups.items():
+        for it in items:
+            plan.add("central_row", it)
+        if len(items) == 1:
+            if len(groups) == 1 or catalog.role_of(objects[items[0]]) == "game":
+                plan.add("centered_table", items[0])
+            else:
+                plan.add("central_column", items[0])
+        elif len(items) >= 4 and any(len(items) % r == 0 and len(items) // r >= 2
+                                     for r in range(2, len(items) // 2 + 1)):
+            plan.add("regular_grid", *items)
+        elif len(items) >= 3:
+            plan.add("aligned_in_horizontal_line", *items)
+        else:
+            a, b = items
+            plan.add("horizontally_aligned", a, b)
+            plan.add("vertical_symmetry_on_table", a, b)
+
+
+def locate_individual_objects(individual, seats, scene, catalog, plan) -> None:
+    """Each participant's plate and cup near the front edge in front of them (cup on the
+    dominant side of the plate); a work device at the front in the middle, its cup beside."""
+    objects = {o.name: o for o in scene.objects}
+    devices = [i for i in individual if catalog.role_of(objects[i]) == "device"]
+    cups = [i for i in individual if catalog.role_of(objects[i]) == "cup"]
+    plates = [i for i in individual if catalog.role_of(objects[i]) == "plate"]
+    for d in devices[:1]:
+        plan.add("near_front_edge", d)
+        plan.add("central_column", d)
+    dominant = "right" if seats[0].handedness == "right" else "left"
+    if devices and len(seats) == 1:
+        for c in cups:
+            plan.beside(c, devices[0], dominant, seats[0])
+        for p in plates:
+            plan.beside(p, devices[0], "left" if dominant == "right" else "right", seats[0])
+        return
+    alone = len(seats) == 1
+    for i, seat in enumerate(seats):
+        mine_cups, mine_plates = cups[i::len(seats)], plates[i::len(seats)]
+        for o in mine_cups + mine_plates:
+            plan.near_own_edge(o, seat)
+            plan.column(o, seat, alone)
+        for p, c in zip(mine_plates, mine_cups, strict=False):
+            plan.beside(c, p, dominant, seat)
+            plan.add("horizontally_aligned", p, c)
+
+
+def locate_storage_objects(storage, scene, catalog, plan) -> None:
+    """Out of the activity's way: the tray (things on it) at the back right, magazines stacked
+    at the back left."""
+    trays, small, mags = _storage_parts(storage, scene, catalog)
+    for t in trays[:1]:
+        plan.add("near_back_edge", t)
+        plan.add("right_half", t)
+    _tray_and_items(trays, small, plan)
+    if not trays:
+        for s in small:
+            plan.add("back_half", s)
+    for m in mags:
+        plan.add("near_back_edge", m)
+        plan.add("near_left_edge", m)
+    _stack(mags, plan)
+
+
+def locate_decoration_objects(decorations, plan, activity: Activity) -> None:
+    """In a row in the central column: in the back half when the activity needs the middle
+    (party, drinks, games); across the middle when it happens at the front (work, reading)."""
+    middle_free = activity in ("work", "read")
+    _decoration_row(decorations, plan, "central_row" if middle_free else "back_half")
+
+
+def locate_remaining_objects(remaining, scene, catalog, plan) -> None:
+    """Anything else near the front edge in the middle, out of the shared area (the party
+    example's ashtray); objects the catalog does not know are listed as fallbacks."""
+    for r in remaining:
+        plan.add("near_front_edge", r)
+        plan.add("central_column", r)
+        if catalog.find(r) is None:
+            plan.fallback.append(r)
+
+
+def coffee_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
+    plan = PlanBuilder("coffee_table", instruction)
+    params = parameters(instruction, scene, catalog)
+    seats = [Seat(s.edge, s.offset, scene.table, params.handedness) for s in params.seats]
+    plan.note(f"activity {params.activity}, {params.participants} participant(s)")
+    storage, decorations = extract_storage_and_decoration_objects(scene, catalog)
+    if params.activity == "tidy":
+        locate_storage_objects_as_main_activities(storage, scene, catalog, plan)
+        locate_decoration_objects_as_main_activities(decorations, plan)
+        # Food, drink and devices are not the point of a tidy table: they go either side of
+        # the centrepiece, level with it, leaving the centre to the decorations.
+        shared, individual, remaining = categorize_objects_by_usage(scene, catalog)
+        for i, o in enumerate(shared + individual):
+            plan.add("central_row", o)
+            plan.add("left_half" if i % 2 == 0 else "right_half", o)
+        locate_remaining_objects(remaining, scene, catalog, plan)
+        return plan.build()
+    shared, individual, remaining = categorize_objects_by_usage(scene, catalog)
+    mags = _storage_parts(storage, scene, catalog)[2]
+    if params.activity == "read" and mags:
+        plan.add("near_front_edge", mags[0])
+        plan.add("central_column", mags[0])
+        storage = [s for s in storage if s != mags[0]]
+    locate_shared_objects(shared, scene, catalog, plan)
+    locate_individual_objects(individual, seats, scene, catalog, plan)
+    locate_storage_objects(storage, scene, catalog, plan)
+    locate_decoration_objects(decorations, plan, params.activity)
+    locate_remaining_objects(remaining, scene, catalog, plan)
+    return plan.build()
+
+
+def parameters(instruction: str, scene: Scene, catalog: Catalog) -> CoffeeParameters:
+    activity = infer_main_activities(instruction, scene, catalog)
+    n = infer_the_number_of_participants(instruction, activity, scene, catalog)
+    seats = infer_participants_locations(activity, n, scene.table)
+    return CoffeeParameters(activity=activity, participants=n,
+                            seats=[SeatSpec(edge=s.edge, offset=s.offset) for s in seats],
+                            handedness="left" if left_handed_count(instruction) else "right")

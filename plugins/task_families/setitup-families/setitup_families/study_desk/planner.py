@@ -1,0 +1,199 @@
+"""The study-desk rule planner: the paper's sketch instantiated by hand, in plain Python.
+
+This is a hand-written rule program, not an LLM. Following the training examples: input devices
+(keyboard) at the front in the middle with the mouse on the dominant-hand side, output devices
+(monitor) at the back, IO devices (laptop, notepad) in the middle within reach (behind the
+keyboard and in front of the monitor when those are there), books in a neat row at the back on
+the non-dominant side, lamp and drink at the back on the dominant side.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Literal
+
+from pydantic import BaseModel
+
+from setitup.family import Catalog, Plan
+from setitup.functionality import Seat
+from setitup.models import Scene
+from setitup.planning.builder import PlanBuilder, natural_key
+from setitup.planning.instruction import left_handed_count, mentions
+
+
+class SeatSpec(BaseModel):
+    edge: Literal["front", "back", "left", "right"] = "front"
+    offset: float = 1.5
+
+
+class StudyParameters(BaseModel):
+    handedness: Literal["right", "left"] = "right"
+    seat: SeatSpec = SeatSpec()
+    activity: str = "laptop"
+
+
+def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:
+    return sorted((o.name for o in scene.objects if catalog.role_of(o) in roles),
+                  key=natural_key)
+
+
+def infer_the_handedness(instruction: str) -> Literal["right", "left"]:
+    return "left" if left_handed_count(instruction) else "right"
+
+
+def infer_the_activity(instruction: str, scene: Scene, catalog: Catalog) -> str:
+    if mentions(instruction, "notepad", "notepads", "notebook", "paper", "write", "writing",
+                "homework"):
+        return "notepad"
+    if mentions(instruction, "laptop", "laptops"):
+        return "laptop"
+    if mentions(instruction, "computer", "pc", "desktop", "monitor"):
+        return "computer"
+    if mentions(instruction, "read", "reading", "study", "studying"):
+        return "reading"
+    devices = _names(scene, catalog, "io_device", "input_device", "output_device")
+    return "laptop" if devices else "reading"
+
+
+def extract_main_devices(scene: Scene, catalog: Catalog) -> list[str]:
+    return _names(scene, catalog, "io_device", "input_device", "output_device")
+
+
+def categorize_main_devices_based_on_functions(devices: list[str], scene: Scene,
+                                               catalog: Catalog
+                                               ) -> tuple[list[str], list[str], list[str]]:
+    objects = {o.name: o for o in scene.objects}
+    role = {n: catalog.role_of(objects[n]) for n in devices}
+    return ([n for n in devices if role[n] == "input_device"],
+            [n for n in devices if role[n] == "output_device"],
+            [n for n in devices if role[n] == "io_device"])
+
+
+def associating_objects(devices: list[str], scene: Scene, catalog: Catalog) -> dict[str, list]:
+    """Mice go with the keyboard (else the first laptop), pens with the notepads."""
+    out: dict[str, list[str]] = {d: [] for d in devices}
+    if not devices:
+        return out
+    pointers, pens = _names(scene, catalog, "pointer"), _names(scene, catalog, "pen")
+    cats = {d: (catalog.find(d).category if catalog.find(d) else d) for d in devices}
+    for p in pointers:
+        host = next((d for d in devices if cats[d] == "keyboard"),
+                    next((d for d in devices if cats[d] == "laptop"), None))
+        if host:
+            out[host].append(p)
+    for p in pens:
+        host = next((d for d in reversed(devices) if cats[d] == "paper"), None)
+        if host:
+            out[host].append(p)
+    return out
+
+
+def _dominant(seat: Seat) -> str:
+    return "right" if seat.handedness == "right" else "left"
+
+
+def _weak(seat: Seat) -> str:
+    return "left" if seat.handedness == "right" else "right"
+
+
+def locate_input_devices_and_their_associates(inputs, associated, seat, plan) -> None:
+    """Keyboard at the front, in the middle; its mouse beside it on the dominant side."""
+    for kb in inputs:
+        plan.add("front_half", kb)
+        plan.add("central_column", kb)
+        for p in associated.get(kb, []):
+            plan.beside(p, kb, _dominant(seat), seat)
+            plan.add("horizontally_aligned", p, kb)
+
+
+def locate_output_devices_and_their_associates(outputs, associated, seat, plan) -> None:
+    """Monitors at the back edge in the middle, side by side when there are several."""
+    for m in outputs:
+        plan.add("near_back_edge", m)
+        if len(outputs) == 1:
+            plan.add("central_column", m)
+    for a, b in itertools.pairwise(outputs):
+        plan.add("left_of", a, b)
+        plan.add("horizontally_aligned", a, b)
+
+
+def locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, seat, plan,
+                                           pens: set[str]) -> None:
+    """One IO device: in the middle (in front of the user when nothing else is, between the
+    keyboard and the monitor otherwise). Two: side by side, mirrored about the middle."""
+    for io in ios:
+        if outputs or inputs:
+            plan.add("central_row", io)
+            for m in outputs:
+                plan.add("vertically_aligned", m, io)
+            for kb in inputs:
+                plan.add("vertically_aligned", kb, io)
+        else:
+            plan.add("near_front_edge", io)
+        if len(ios) == 1:
+            plan.add("central_column", io)
+    if len(ios) == 2:
+        a, b = ios
+        plan.add("left_half", a)
+        plan.add("right_half", b)
+        plan.add("horizontally_aligned", a, b)
+        plan.add("vertical_symmetry_on_table", a, b)
+    elif len(ios) >= 3:
+        plan.add("aligned_in_horizontal_line", *ios)
+    for io in ios:
+        for p in associated.get(io, []):
+            if p in pens:
+                plan.beside(p, io, _dominant(seat), seat)
+            else:
+                plan.add(f"{_dominant(seat)}_half", p)
+                plan.add("central_row", p)
+
+
+def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan) -> None:
+    """Books in a row at the back on the non-dominant side; lamp and drink at the back on the
+    dominant side; anything else at the back on the non-dominant side (listed as fallback)."""
+    books = _names(scene, catalog, "reference")
+    weak, strong = _weak(seat), _dominant(seat)
+    for b in books:
+        plan.add("back_half", b)
+        plan.add(f"{weak}_half", b)
+    if books:
+        plan.add(f"near_{weak}_edge", books[0] if weak == "left" else books[-1])
+    if len(books) >= 3:
+        plan.add("aligned_in_horizontal_line", *books)
+    for a, b in itertools.pairwise(books):
+        plan.add("left_of", a, b)
+    for lamp in _names(scene, catalog, "light"):
+        plan.add("back_half", lamp)
+        plan.add(f"{strong}_half", lamp)
+    for mug in _names(scene, catalog, "drink"):
+        plan.add(f"{strong}_half", mug)
+    placed = plan.placed()
+    for o in scene.objects:
+        if o.name not in placed:
+            plan.add("back_half", o.name)
+            plan.add(f"{weak}_half", o.name)
+            unknown = catalog.role_of(o) == "other" and catalog.find(o.name) is None
+            if unknown or catalog.role_of(o) in ("pointer", "pen"):
+                plan.fallback.append(o.name)
+
+
+def study_desk_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
+    plan = PlanBuilder("study_desk", instruction)
+    params = parameters(instruction, scene, catalog)
+    seat = Seat(params.seat.edge, params.seat.offset, scene.table, params.handedness)
+    plan.note(f"{params.activity}; {params.handedness}-handed user at the front edge")
+    devices = extract_main_devices(scene, catalog)
+    inputs, outputs, ios = categorize_main_devices_based_on_functions(devices, scene, catalog)
+    associated = associating_objects(devices, scene, catalog)
+    locate_input_devices_and_their_associates(inputs, associated, seat, plan)
+    locate_output_devices_and_their_associates(outputs, associated, seat, plan)
+    locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, seat, plan,
+                                           set(_names(scene, catalog, "pen")))
+    locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan)
+    return plan.build()
+
+
+def parameters(instruction: str, scene: Scene, catalog: Catalog) -> StudyParameters:
+    return StudyParameters(handedness=infer_the_handedness(instruction),
+                           activity=infer_the_activity(instruction, scene, catalog))

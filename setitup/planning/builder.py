@@ -1,0 +1,69 @@
+"""``PlanBuilder``: what rule planners use to collect relations in a person's frame of view.
+
+``left_of``/``right_of`` are defined in the camera frame (viewer at the front edge); a person at
+the back edge sees the table mirrored, so ``beside`` translates "on the diner's left" into the
+camera-frame relation for their seat.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Literal
+
+from setitup.family import Plan
+from setitup.functionality import Seat
+from setitup.models import GroundRelation
+
+
+def natural_key(name: str) -> tuple:
+    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
+
+
+class PlanBuilder:
+    def __init__(self, family: str, instruction: str):
+        self.family, self.instruction = family, instruction
+        self.relations: list[GroundRelation] = []
+        self._seen: set[tuple[str, tuple[str, ...]]] = set()
+        self.notes: list[str] = []
+        self.fallback: list[str] = []
+
+    def add(self, relation: str, *objects: str) -> None:
+        if len(set(objects)) != len(objects):
+            return
+        g = GroundRelation(relation=relation, objects=list(objects))
+        if g.key() not in self._seen:
+            self._seen.add(g.key())
+            self.relations.append(g)
+
+    def beside(self, a: str, b: str, side: Literal["left", "right"], seat: Seat) -> None:
+        """``a`` immediately on ``side`` of ``b`` as seen by the person at ``seat``."""
+        mirrored = seat.edge == "back"
+        camera = side if not mirrored else ("right" if side == "left" else "left")
+        self.add(f"{camera}_of", a, b)
+
+    def near_own_edge(self, obj: str, seat: Seat) -> None:
+        self.add(f"near_{seat.edge}_edge", obj)
+
+    def column(self, obj: str, seat: Seat, alone_on_side: bool) -> None:
+        """The table region in front of a person: the centre column when they sit alone on
+        their side, else the half of the table their seat is on."""
+        if seat.edge not in ("front", "back"):
+            self.add("central_row", obj)
+            return
+        mid = seat.table.length / 2
+        if alone_on_side and abs(seat.offset - mid) < seat.table.length / 4:
+            self.add("central_column", obj)
+        elif seat.offset < mid:
+            self.add("left_half", obj)
+        else:
+            self.add("right_half", obj)
+
+    def note(self, text: str) -> None:
+        self.notes.append(text)
+
+    def placed(self) -> set[str]:
+        return {o for g in self.relations for o in g.objects}
+
+    def build(self, planner: str = "rules") -> Plan:
+        return Plan(family=self.family, planner=planner, instruction=self.instruction,
+                    relations=self.relations, fallback=self.fallback, notes=self.notes)

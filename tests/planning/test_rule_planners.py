@@ -1,0 +1,145 @@
+"""The offline rule planners generalise beyond the dev instructions."""
+
+from collections import Counter
+
+import pytest
+
+from setitup import api
+from setitup.extract import check_relations
+from setitup.planning import plan
+
+CONTRADICTIONS = [("front_half", "back_half"), ("left_half", "right_half"),
+                  ("near_front_edge", "near_back_edge"), ("near_left_edge", "near_right_edge"),
+                  ("near_front_edge", "back_half"), ("near_back_edge", "front_half"),
+                  ("centered_table", "left_half"), ("centered_table", "right_half")]
+
+
+def unary(result):
+    per = {}
+    for g in result.relations:
+        if len(g.objects) == 1:
+            per.setdefault(g.objects[0], set()).add(g.relation)
+    return per
+
+
+def assert_consistent(result):
+    for obj, rels in unary(result).items():
+        for a, b in CONTRADICTIONS:
+            assert not {a, b} <= rels, (obj, rels)
+    pairs = Counter((g.relation, tuple(g.objects)) for g in result.relations)
+    assert max(pairs.values()) == 1
+    for g in result.relations:
+        if g.relation in ("left_of", "right_of"):
+            other = "right_of" if g.relation == "left_of" else "left_of"
+            assert (other, tuple(g.objects)) not in pairs
+
+
+def western(n):
+    return [f"{c}_{i}" for i in range(1, n + 1)
+            for c in ("serving_plate", "napkin", "fork", "knife", "spoon", "glass")]
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 6])
+def test_dining_planner_sets_a_place_for_every_diner(registry, n):
+    words = {1: "one", 2: "two", 3: "three", 4: "four", 5: "5", 6: "six"}
+    result = api.plan("dining", f"Dinner for {words[n]} please", western(n))
+    unaries = unary(result)
+    edges = [next(r for r in unaries[f"serving_plate_{i}"] if r.startswith("near_"))
+             for i in range(1, n + 1)]
+    assert sorted(Counter(edges).values()) == sorted(Counter(
+        ["near_front_edge"] * ((n + 1) // 2) + ["near_back_edge"] * (n // 2)).values())
+    for i in range(1, n + 1):
+        assert ["on_top_of", f"fork_{i}", f"napkin_{i}"] in [g.model_dump()
+                                                            for g in result.relations]
+    assert_consistent(result)
+
+
+def test_front_and_back_diners_get_mirrored_cutlery(registry):
+    result = {str(g) for g in api.plan("dining", "dinner for two", western(2)).relations}
+    assert "left_of(napkin_1, serving_plate_1)" in result
+    assert "right_of(knife_1, serving_plate_1)" in result
+    assert "right_of(napkin_2, serving_plate_2)" in result  # the back diner's left
+    assert "left_of(knife_2, serving_plate_2)" in result
+
+
+def test_a_left_handed_diner_gets_the_setting_swapped(registry):
+    result = {str(g) for g in api.plan("dining", "Just me tonight, and I am left-handed",
+                                       western(1)).relations}
+    assert "right_of(napkin_1, serving_plate_1)" in result
+    assert "left_of(knife_1, serving_plate_1)" in result
+
+
+def test_mixed_handedness_among_four_diners(registry):
+    result = api.plan("dining", "table for four; two of us are left-handed", western(4))
+    notes = result.notes[0]
+    assert notes.count("left-handed") == 2 and notes.count("right-handed") == 2
+
+
+def test_parent_and_child_sit_together_with_the_baby_items(registry):
+    objects = ["serving_plate", "fork", "knife", "baby_plate", "baby_bowl", "baby_spoon"]
+    result = {str(g) for g in api.plan(
+        "dining", "dinner for me and my little daughter", objects).relations}
+    assert "on_top_of(baby_bowl, baby_plate)" in result
+    assert "near_front_edge(baby_plate)" in result and "near_front_edge(serving_plate)" in result
+
+
+def test_chinese_style_puts_the_rice_bowl_on_the_small_plate(registry):
+    objects = ["small_plate_1", "rice_bowl_1", "chopsticks_1", "small_plate_2", "rice_bowl_2",
+               "chopsticks_2", "medium_plate_1", "medium_plate_2", "medium_plate_3",
+               "medium_plate_4"]
+    result = {str(g) for g in api.plan("dining", "Chinese dinner for two", objects).relations}
+    assert "on_top_of(rice_bowl_1, small_plate_1)" in result
+    assert "right_of(chopsticks_1, small_plate_1)" in result
+    assert any(r.startswith("regular_grid(medium_plate_1") for r in result)
+
+
+def test_unknown_objects_get_fallback_relations_and_are_listed(registry):
+    result = api.plan("dining", "dinner for two", [*western(2), "candelabra:0.2x0.2"])
+    assert result.fallback == ["candelabra"]
+    assert unary(result)["candelabra"]
+
+
+@pytest.mark.parametrize("instruction, expected", [
+    ("Tidy up the coffee table", "tidy"),
+    ("We're having friends over for a movie night", "party"),
+    ("Coffee for three, please", "drinks"),
+    ("Set up a game of chess", "game"),
+    ("I want to answer emails on my laptop", "work"),
+    ("Make space so I can read", "read"),
+])
+def test_coffee_table_activities(registry, instruction, expected):
+    fam = registry.family("coffee")
+    scene = fam.objects(["tray", "keys", "vase", "coffee_cup_1", "coffee_cup_2"])
+    assert fam.parameters(instruction, scene)["activity"] == expected
+
+
+def test_coffee_for_three_gives_each_participant_their_cup(registry):
+    result = api.plan("coffee", "coffee for three", ["coffee_pot", "coffee_cup_1",
+                                                     "coffee_cup_2", "coffee_cup_3", "vase"])
+    per = unary(result)
+    assert "centered_table" in per["coffee_pot"]
+    assert all("near_front_edge" in per[f"coffee_cup_{i}"] for i in (1, 2, 3))
+    assert "back_half" in per["vase"]
+    assert_consistent(result)
+
+
+def test_left_handed_study_desk_mirrors_the_mouse(registry):
+    right = {str(g) for g in api.plan("study", "work on my computer",
+                                      ["keyboard", "monitor", "mouse"]).relations}
+    left = {str(g) for g in api.plan("study", "work on my computer, I'm left-handed",
+                                     ["keyboard", "monitor", "mouse"]).relations}
+    assert "right_of(mouse, keyboard)" in right and "left_of(mouse, keyboard)" in left
+    assert "near_back_edge(monitor)" in right
+
+
+def test_planner_relations_of_the_dev_instructions_hold_on_the_reference_layouts(registry):
+    """Not a target the planner was tuned on (it is tuned on training examples); reported."""
+    held = total = 0
+    for name in ("study", "coffee", "dining"):
+        fam = registry.family(name)
+        for case in fam.dev_cases():
+            result = plan(fam, case.instruction, case.scene)
+            res = check_relations(case.scene, result.relations, registry.relations)
+            held += sum(h for _, h, _ in res)
+            total += len(res)
+    assert held / total >= 0.8
