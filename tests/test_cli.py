@@ -119,3 +119,38 @@ def test_train_writes_weights_that_load(tmp_path, monkeypatch):
     _, meta = weights.load("front_half", {"min": 1, "max": 1}, None)
     assert meta.training["steps"] == 20 and meta.training["seed"] == 0
     assert runner.invoke(app, ["train"]).exit_code == 2
+
+
+def test_plan_prints_ground_relations_as_json():
+    result = runner.invoke(app, ["plan", "--family", "dining", "--instruction",
+                                 "dinner for two, side by side", "--objects",
+                                 "serving_plate_1,fork_1,serving_plate_2,fork_2", "--json"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["planner"] == "rules" and data["family"] == "dining_table"
+    assert ["left_of", "fork_1", "serving_plate_1"] in data["relations"]
+    assert ["left_half", "serving_plate_1"] in data["relations"]
+
+
+def test_plan_with_an_unknown_object_says_how_to_give_its_size():
+    result = runner.invoke(app, ["plan", "-f", "coffee", "-i", "tidy up", "-o", "samovar"])
+    assert result.exit_code == 2
+    assert "samovar:LENGTHxDEPTH" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_families_show_json_has_sketch_catalog_and_example_relations():
+    result = runner.invoke(app, ["families", "show", "study", "--json"])
+    assert result.exit_code == 0
+    data = json.loads(result.stdout)
+    assert data["sketch"].startswith("def study_desk_layout")
+    assert any(e["category"] == "monitor" and e["role"] == "output_device"
+               for e in data["catalog"])
+    assert len(data["examples"]) == 5 and len(data["dev_cases"]) == 5
+    assert ["near_back_edge", "monitor"] in data["examples"][1]["relations"]
+
+
+def test_families_show_prints_the_sketch_for_humans():
+    result = runner.invoke(app, ["families", "show", "dining"])
+    assert result.exit_code == 0
+    assert "infer_the_number_of_diners" in result.stdout
+    assert "example 4" in result.stdout
