@@ -20,9 +20,7 @@ $(STAMP): pyproject.toml constraints.txt $(addsuffix /pyproject.toml,$(PLUGINS))
 install: $(STAMP)
 
 run: install
-	$(BIN)/setitup plugins
-	$(BIN)/setitup relations list
-	$(BIN)/setitup relations check examples/dining_for_two.json
+	$(BIN)/setitup arrange --family dining --out setitup-out/dining
 
 test: install
 	$(BIN)/ruff check .

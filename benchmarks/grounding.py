@@ -147,7 +147,7 @@ def run_graph(scene: Scene, catalog, settings: GroundingSettings, seed: int):
     pool = []
     while time.perf_counter() - t4 < budget or not pool:
         start = uniform_layouts(graph, settings.sampler.candidates, rng)
-        polished, _ = refine(graph, start, settings.refine.__class__(iterations=100))
+        polished, _ = refine(graph, start, settings.refine)
         pool.append(polished)
     pool = np.concatenate(pool)
     best = pool[reports.score(graph, pool).order()[0]]

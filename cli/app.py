@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from cli import families, providers, relations
+from cli.arrange import arrange
 from cli.common import DEBUG
 from cli.plan import plan
 from cli.plugins import plugins
@@ -39,6 +40,7 @@ def root(
 app.command("plugins")(plugins)
 app.command("train")(train)
 app.command("plan")(plan)
+app.command("arrange")(arrange)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

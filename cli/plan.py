@@ -17,7 +17,8 @@ def plan(
     objects: list[str] = typer.Option(..., "--objects", "-o", help="object names from the "
                                       "family catalog (fork_1, plate_2) or name:LxD for others; "
                                       "comma-separated or repeated"),
-    planner: str = typer.Option("rules", help="planner: 'rules' (offline, hand-written)"),
+    planner: str = typer.Option("offline", help="planner: 'offline' (the family's hand-written "
+                                                "rule program, no LLM)"),
     json_out: bool = JSON_OPTION,
 ) -> None:
     """Propose the relations a layout must satisfy (no poses yet)."""

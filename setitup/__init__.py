@@ -14,4 +14,14 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
-__all__ = ["PLUGIN_API", "__version__", "hookimpl"]
+
+
+def arrange(*args, **kwargs):
+    """``setitup.arrange(family=..., instruction=..., objects=[...])``: see
+    ``setitup.arrangement.arrange``. Imported on first call to keep ``import setitup`` light."""
+    from setitup.arrangement import arrange as run
+
+    return run(*args, **kwargs)
+
+
+__all__ = ["PLUGIN_API", "__version__", "arrange", "hookimpl"]

@@ -84,7 +84,7 @@ def family_objects(family: str, objects: list[str], reg: Registry | None = None)
     return fam.objects(names)
 
 
-def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "rules",
+def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "offline",
          reg: Registry | None = None):
     """The ground relations ``planner`` proposes for ``scene`` (or a list of object specs)."""
     from setitup.planning import plan as run_plan
@@ -118,3 +118,17 @@ def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:
                        "objects": c.scene.names, "parameters": c.parameters}
                       for c in fam.dev_cases()],
     }
+
+
+def ground(scene: Scene, relations: list[GroundRelation], fixed: list[str] | None = None,
+           seed: int = 0, candidates: int = 16, refine: bool = True,
+           reg: Registry | None = None):
+    """Poses for every object of ``scene`` satisfying ``relations`` and physics (the composed
+    diffusion sampler); objects named in ``fixed`` keep their given poses."""
+    from setitup.grounding import GroundingSettings
+    from setitup.grounding import ground as run
+
+    reg = reg or get_registry()
+    settings = GroundingSettings.create(seed=seed, candidates=candidates,
+                                        refine_iterations=None if refine else 0)
+    return run(scene, relations, reg.relations, fixed or [], settings)

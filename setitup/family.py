@@ -22,7 +22,8 @@ from setitup.errors import InvalidInputError
 from setitup.io import validate
 from setitup.models import NAME_PATTERN, Example, GroundRelation, Scene, SceneObject, Table
 
-Render = Literal["box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant"]
+Render = Literal["box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant", "laptop",
+                 "screen"]
 
 
 class CatalogEntry(BaseModel):
@@ -147,6 +148,10 @@ class TaskFamily(ABC):
     def rule_plan(self, instruction: str, scene: Scene) -> Plan:
         """The offline rule planner: the sketch instantiated in plain Python, no LLM."""
 
+    def default_request(self) -> tuple[str, list[str]]:
+        """The instruction and object names ``setitup arrange`` uses when given none."""
+        raise NotImplementedError(f"family {self.name} ships no default request")
+
     def objects(self, names: list[str]) -> Scene:
         """A scene of catalog objects from names (``fork_1``) or ``name:LxD`` specs."""
         return Scene(table=self.table, objects=[self.scene_object(n) for n in names])
@@ -181,7 +186,7 @@ class TaskFamily(ABC):
 
 class PackagedFamily(TaskFamily):
     """A family whose data live as files in its plugin package (``data_package``):
-    ``sketch.txt``, ``catalog.json``, ``examples.json`` and ``dev.json``."""
+    ``sketch.txt``, ``catalog.json``, ``examples.json``, ``dev.json`` and ``default.json``."""
 
     data_package: str
 
@@ -196,6 +201,10 @@ class PackagedFamily(TaskFamily):
 
     def sketch(self) -> str:
         return self._read("sketch.txt")
+
+    def default_request(self) -> tuple[str, list[str]]:
+        data = self._json("default.json")
+        return str(data["instruction"]), [str(n) for n in data["objects"]]
 
     def catalog(self) -> Catalog:
         cached = self.__dict__.get("_catalog")

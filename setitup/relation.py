@@ -52,6 +52,10 @@ class Relation(ABC):
     #: other). The sampler's collision factor exempts exactly these pairs of a ground relation.
     overlapping: tuple[tuple[int, int], ...] = ()
 
+    #: ``(upper, lower)`` argument indices when the relation puts one object on another. Stacks
+    #: chain: an object may overlap everything below it (a magazine on a magazine on a magazine).
+    stacks: tuple[int, int] | None = None
+
     @property
     def name(self) -> str:
         return self.info.name

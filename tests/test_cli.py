@@ -127,7 +127,7 @@ def test_plan_prints_ground_relations_as_json():
                                  "serving_plate_1,fork_1,serving_plate_2,fork_2", "--json"])
     assert result.exit_code == 0, result.stderr
     data = json.loads(result.stdout)
-    assert data["planner"] == "rules" and data["family"] == "dining_table"
+    assert data["planner"] == "offline" and data["family"] == "dining_table"
     assert ["left_of", "fork_1", "serving_plate_1"] in data["relations"]
     assert ["left_half", "serving_plate_1"] in data["relations"]
 

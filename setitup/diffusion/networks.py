@@ -81,9 +81,16 @@ class Denoiser(nn.Module):
 
     def forward(self, poses: torch.Tensor, shapes: torch.Tensor, t: torch.Tensor,
                 mask: torch.Tensor | None = None) -> torch.Tensor:
+        return self.denoise(poses, self.shape_encoder(shapes), self.time_embedding(t), mask)
+
+    def denoise(self, poses: torch.Tensor, shape_features: torch.Tensor,
+                time_features: torch.Tensor, mask: torch.Tensor | None = None) -> torch.Tensor:
+        """``forward`` on precomputed shape features ``(B, K, h)`` and time features ``(B, h)``
+        (or ``(1, h)``, broadcast): the composed sampler encodes the constant shapes once and
+        the shared noise level once per step instead of once per row."""
         b, k = poses.shape[:2]
-        g, p = self.shape_encoder(shapes), self.pose_encoder(poses)
-        time = self.time_embedding(t)
+        g, p = shape_features, self.pose_encoder(poses)
+        time = time_features.expand(b, -1)
         if self.config.kind == "mlp":
             feats = torch.cat([g.reshape(b, -1), p.reshape(b, -1), time], -1)
             hidden = self.backbone(feats).reshape(b, k, -1)
@@ -97,6 +104,34 @@ class Denoiser(nn.Module):
             hidden = self.norm(self.backbone(tokens, src_key_padding_mask=pad))
         out = self.pose_decoder(hidden)
         return out if mask is None else out * mask[..., None]
+
+
+    # The MLP's first layer is linear in the concatenation [shapes, poses, time], so it splits
+    # into three terms; the sampler computes the shape term once and the time term once per
+    # step, leaving only the pose term per row (about a quarter of the MLP's work).
+
+    def _first_layer(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        h, k = self.config.hidden, self.config.objects
+        first = self.backbone[0]
+        w = first.weight
+        return w[:, :k * h], w[:, k * h:2 * k * h], w[:, 2 * k * h:], first.bias
+
+    def shape_term(self, shape_features: torch.Tensor) -> torch.Tensor:
+        """``(B, h)`` the shapes' share (with the bias) of the MLP's first layer."""
+        wg, _, _, bias = self._first_layer()
+        return shape_features.reshape(len(shape_features), -1) @ wg.T + bias
+
+    def time_term(self, time_features: torch.Tensor) -> torch.Tensor:
+        return time_features @ self._first_layer()[2].T
+
+    def denoise_split(self, poses: torch.Tensor, shape_term: torch.Tensor,
+                      time_term: torch.Tensor) -> torch.Tensor:
+        """The MLP denoiser from precomputed shape and time terms (equal to ``forward``)."""
+        b, k = poses.shape[:2]
+        p = self.pose_encoder(poses).reshape(b, -1)
+        first = p @ self._first_layer()[1].T + shape_term + time_term
+        hidden = self.backbone[1:](first).reshape(b, k, -1)
+        return self.pose_decoder(hidden)
 
 
 def config_for(arity_min: int, arity_max: int | None, fixed: bool) -> DenoiserConfig:

@@ -98,6 +98,10 @@ class Schedule:
             math.sqrt(1 - beta) * (1 - prev) / (1 - a)) * x
         return mean + temperature * big_b * d * noise
 
+    def noisy(self, i: int, quiet: float) -> float:
+        """1 where level index ``i`` injects noise, 0 in the last ``quiet`` share of levels."""
+        return 0.0 if i < quiet * len(self) else 1.0
+
     def time_input(self, i: int, batch: int) -> torch.Tensor:
         """What the network sees as ``t``: the training level, scaled to [0, 1)."""
         return torch.full((batch,), float(self.timesteps[i]) / self.train_steps)

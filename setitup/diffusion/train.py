@@ -39,6 +39,7 @@ class TrainSettings:
     eval_samples: int = 256
     eval_levels: int = 50
     eval_temperature: float = 0.5
+    eval_quiet: float = 0.2  # the last 20% of levels inject no noise
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
@@ -57,14 +58,16 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table):
 
 
 def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int, levels: int,
-                 seed: int, table: Table | None = None, temperature: float = 0.5) -> float:
+                 seed: int, table: Table | None = None, temperature: float = 0.5,
+                 quiet: float = 0.2) -> float:
     """Share of ``n`` single-relation samples (shapes from the generator) the classifier accepts."""
     table = table or Table()
     batch = relation.generate(n, seed=seed + 10_000, table=table)
     shapes = encode_sizes(batch.sizes, table.length, table.depth)
     mask = None if relation.info.arity.is_fixed else torch.as_tensor(batch.mask)
     gen = torch.Generator().manual_seed(seed)
-    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen, temperature)
+    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen, temperature,
+                           quiet)
     poses = decode_poses(feats, table.length, table.depth)
     return float(relation.classify(batch.sizes, poses, table, batch.mask).mean())
 
@@ -105,7 +108,7 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
     wall = time.perf_counter() - start
     model.eval()
     rate = success_rate(relation, model, schedule, settings.eval_samples, settings.eval_levels,
-                        settings.seed, table, settings.eval_temperature)
+                        settings.seed, table, settings.eval_temperature, settings.eval_quiet)
     metadata = WeightsMetadata(
         relation=relation.name,
         arity=arity_dict(relation),

@@ -77,6 +77,7 @@ def compile_graph(scene: Scene, relations: list[GroundRelation],
         grouped.setdefault(g.relation, []).append(row)
     n = len(scene.objects)
     allowed = np.eye(n, dtype=bool)
+    below = np.zeros((n, n), dtype=bool)  # below[a, b]: a rests on b
     factors = []
     for name, rows in grouped.items():
         rel = catalog[name]
@@ -88,7 +89,13 @@ def compile_graph(scene: Scene, relations: list[GroundRelation],
             idx[i, :len(objs)], mask[i, :len(objs)] = objs, True
             for a, b in rel.overlapping:
                 allowed[objs[a], objs[b]] = allowed[objs[b], objs[a]] = True
+            if rel.stacks is not None:
+                below[objs[rel.stacks[0]], objs[rel.stacks[1]]] = True
         factors.append(Factor(rel, idx, mask, rows))
+    # An object may overlap everything under it in its stack (transitive closure).
+    for k in range(n):
+        below |= below[:, [k]] & below[[k], :]
+    allowed |= below | below.T
     ii, jj = np.triu_indices(n, 1)
     keep = ~allowed[ii, jj]
     pairs = np.stack([ii[keep], jj[keep]], -1)

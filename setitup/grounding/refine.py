@@ -25,8 +25,8 @@ FD_STEP = 1e-4
 
 @dataclass
 class RefineSettings:
-    iterations: int = 40
-    step: float = 0.02  # metres (radians for theta) at the first iteration, decaying linearly
+    iterations: int = 100
+    step: float = 0.04  # metres (radians for theta) at the first iteration, decaying linearly
     final_step: float = 0.002
     physics_weight: float = 1.0
     physics_margin: float = 0.003

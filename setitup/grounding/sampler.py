@@ -24,7 +24,7 @@ from setitup.grounding.graph import CompiledGraph
 
 #: Prior of an object no relation constrains: mean and spread of its features (x, y, cos, sin).
 FREE_MEAN = (0.0, 0.0, 1.0, 0.0)
-FREE_STD = (0.55, 0.55, 0.2, 0.2)
+FREE_STD = (0.58, 0.58, 0.4, 0.4)  # x, y ~ uniform over the table; theta mostly 0
 
 
 @dataclass
@@ -34,10 +34,18 @@ class SamplerSettings:
     ula_steps: int = 2  # sampler steps per level: one reverse step plus ula_steps - 1 ULA steps
     ula_step_scale: float = 1.0
     temperature: float = 0.5  # scale of the injected noise (1: the paper's small variance)
-    normalise: bool = True  # divide each object's summed noise by sqrt(its factor weight)
+    quiet: float = 0.2  # the last share of levels injects no noise (their steps only sharpen)
+    # Composition variants, cycled over the candidates (ranking keeps the best): (power, prior
+    # correction). Each object's summed noise is divided by (its factor weight)^power: 0 is the
+    # plain product of experts, 0.5 the authors' square-root normalisation. Prior correction
+    # composes over one shared pose prior (see ``_eps``): it is what sparse planner graphs need,
+    # while densely constrained graphs do a little better without it.
+    variants: tuple[tuple[float, bool], ...] = ((0.0, True), (0.5, True), (0.0, False),
+                                                (0.5, False))
     weights: dict[str, float] = field(default_factory=dict)  # per relation type, default 1
     physics_weight: float = 30.0
     physics_margin: float = 0.005  # metres of clearance the collision factor asks for
+    physics_from: float = 1e-3  # act only once alpha_bar exceeds this
     seed: int = 0
 
     @property
@@ -50,6 +58,19 @@ class SampleStats:
     steps: int = 0
     forward_passes: int = 0
     factor_evaluations: int = 0  # ground-relation denoiser evaluations, per candidate
+
+
+@dataclass
+class _Factor:
+    """One relation type's batched instances, with what sampling reuses at every step."""
+
+    factor: object
+    weight: float
+    model: torch.nn.Module
+    index: torch.Tensor  # (n, k)
+    mask: torch.Tensor  # (n, k)
+    shapes: torch.Tensor  # (C * n, k, h) encoded shapes, or the MLP's shape term (C * n, h)
+    rows_mask: torch.Tensor | None  # (C * n, k) for variable arity
 
 
 class ComposedSampler:
@@ -72,45 +93,68 @@ class ComposedSampler:
                          if self.fixed else torch.zeros(0, POSE_DIM))
         weight = np.zeros(n)
         self.factors = []
+        c = settings.candidates
         for f in graph.factors:
             w = float(settings.weights.get(f.name, 1.0))
             np.add.at(weight, f.index[f.mask], w)
-            self.factors.append((f, w, f.relation.denoiser(), torch.as_tensor(f.index),
-                                 torch.as_tensor(f.mask)))
+            model = f.relation.denoiser()
+            idx, mask = torch.as_tensor(f.index), torch.as_tensor(f.mask)
+            k = idx.shape[1]
+            with torch.no_grad():  # shapes never change while sampling: encode them once
+                shapes = model.shape_encoder(self.shapes[idx])
+                if f.relation.info.arity.is_fixed:
+                    shapes = model.shape_term(shapes)  # (n, h)
+            shapes = shapes[None].expand(c, *shapes.shape).reshape(-1, *shapes.shape[1:])
+            m = None if f.relation.info.arity.is_fixed else (
+                mask[None].expand(c, -1, -1).reshape(-1, k))
+            self.factors.append(_Factor(f, w, model, idx, mask, shapes, m))
         self.free = torch.as_tensor(weight == 0)
-        self.norm = torch.as_tensor(np.sqrt(np.maximum(weight, 1.0)) if settings.normalise
-                                    else np.ones(n), dtype=torch.float32)[None, :, None]
+        self.weight = torch.as_tensor(weight, dtype=torch.float32)[None, :, None]
+        cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]
+        powers = np.array([p for p, _ in cycle], float)
+        self.norm = torch.as_tensor(np.maximum(weight, 1.0)[None, :] ** powers[:, None],
+                                    dtype=torch.float32)[:, :, None]
+        self.corrected = torch.as_tensor([corr for _, corr in cycle])[:, None, None]
         self.stats = SampleStats()
 
     def _eps(self, x: torch.Tensor, i: int) -> torch.Tensor:
         c, _n = x.shape[:2]
         eps = torch.zeros_like(x)
         t = self.schedule.time_input(i, 1)
-        for f, w, model, idx, mask in self.factors:
-            k = idx.shape[1]
-            xs = x[:, idx].reshape(-1, k, POSE_DIM)
-            shapes = self.shapes[idx][None].expand(c, -1, -1, -1).reshape(-1, k, 2)
-            m = None if f.relation.info.arity.is_fixed else mask[None].expand(c, -1, -1
-                                                                             ).reshape(-1, k)
-            out = model(xs, shapes, t.expand(len(xs)), m).reshape(c, -1, k, POSE_DIM)
-            out = out * mask[None, :, :, None]
-            eps.index_add_(1, idx.reshape(-1), (w * out).reshape(c, -1, POSE_DIM))
+        for fac in self.factors:
+            k = fac.index.shape[1]
+            xs = x[:, fac.index].reshape(-1, k, POSE_DIM)
+            time = fac.model.time_embedding(t)
+            if fac.rows_mask is None:
+                out = fac.model.denoise_split(xs, fac.shapes, fac.model.time_term(time))
+            else:
+                out = fac.model.denoise(xs, fac.shapes, time, fac.rows_mask)
+            out = out.reshape(c, -1, k, POSE_DIM) * fac.mask[None, :, :, None]
+            eps.index_add_(1, fac.index.reshape(-1), (fac.weight * out).reshape(c, -1, POSE_DIM))
             self.stats.forward_passes += 1
-            self.stats.factor_evaluations += len(idx)
+            self.stats.factor_evaluations += len(fac.index)
+        # Every factor's denoiser has learned its objects' marginal (a broad spread over the
+        # table) along with the relation; a product of W factors counts that marginal W times and
+        # squeezes well-connected objects to the middle. Subtracting it W - 1 times composes the
+        # relations over one shared prior (an unconstrained object, W = 0, gets the prior alone).
+        prior = self._prior(x, i)
+        eps = torch.where(self.corrected, eps - (self.weight - 1.0) * prior,
+                          torch.where(self.free[None, :, None], prior, eps))
         eps = eps / self.norm
-        if bool(self.free.any()):
-            a = float(self.schedule.alphas_cumprod[i])
-            mean = torch.tensor(FREE_MEAN) * math.sqrt(a)
-            var = torch.tensor(FREE_STD) ** 2 * a + (1 - a)
-            prior = math.sqrt(1 - a) * (x - mean) / var
-            eps = torch.where(self.free[None, :, None], prior, eps)
         return eps + self._physics(x, eps, i)
+
+    def _prior(self, x: torch.Tensor, i: int) -> torch.Tensor:
+        """Noise prediction of the Gaussian that approximates an object's pose marginal."""
+        a = float(self.schedule.alphas_cumprod[i])
+        mean = torch.tensor(FREE_MEAN) * math.sqrt(a)
+        var = torch.tensor(FREE_STD) ** 2 * a + (1 - a)
+        return math.sqrt(1 - a) * (x - mean) / var
 
     def _physics(self, x: torch.Tensor, eps: torch.Tensor, i: int) -> torch.Tensor:
         if self.settings.physics_weight <= 0:
             return torch.zeros_like(x)
         a = float(self.schedule.alphas_cumprod[i])
-        if a < 1e-3:  # the denoised estimate means nothing yet
+        if a < self.settings.physics_from:  # the denoised estimate is too blurred to push
             return torch.zeros_like(x)
         x0 = self.schedule.predict_x0(x, eps, i).detach().requires_grad_(True)
         with torch.enable_grad():
@@ -148,17 +192,19 @@ class ComposedSampler:
         x = self._inpaint(x, top, gen)
         for i in reversed(range(len(sch))):
             eps = self._eps(x, i)
-            x = sch.reverse_step(x, eps, i, torch.randn(x.shape, generator=gen), s.temperature)
+            temp = s.temperature * sch.noisy(i, s.quiet)
+            x = sch.reverse_step(x, eps, i, torch.randn(x.shape, generator=gen), temp)
             self.stats.steps += 1
             if i == 0:
                 break
             x = self._inpaint(x, i - 1, gen)
             a = float(sch.alphas_cumprod[i - 1])
             eta = min(s.ula_step_scale * float(sch.betas[i - 1]), 0.5 * (1 - a))
+            temp = s.temperature * sch.noisy(i - 1, s.quiet)
             for _ in range(s.ula_steps - 1):
                 eps = self._eps(x, i - 1)
                 noise = torch.randn(x.shape, generator=gen)
-                x = x - eta * eps / math.sqrt(1 - a) + s.temperature * math.sqrt(2 * eta) * noise
+                x = x - eta * eps / math.sqrt(1 - a) + temp * math.sqrt(2 * eta) * noise
                 x = self._inpaint(x, i - 1, gen)
                 self.stats.steps += 1
         x = self._inpaint(x, None, gen)

@@ -64,6 +64,6 @@ class PlanBuilder:
     def placed(self) -> set[str]:
         return {o for g in self.relations for o in g.objects}
 
-    def build(self, planner: str = "rules") -> Plan:
+    def build(self, planner: str = "offline") -> Plan:
         return Plan(family=self.family, planner=planner, instruction=self.instruction,
                     relations=self.relations, fallback=self.fallback, notes=self.notes)

@@ -7,14 +7,17 @@ from setitup.family import Plan, TaskFamily
 from setitup.grounding.graph import compile_graph
 from setitup.models import Scene
 
-#: Planner names ``plan`` accepts. ``rules`` is the family's hand-written rule program.
-PLANNERS = ("rules",)
+#: Planner names ``plan`` accepts. ``offline`` is the family's hand-written rule program (no
+#: LLM); the LLM planners register further names here when they land.
+PLANNERS = ("offline",)
+ALIASES = {"rules": "offline"}
 
 
-def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "rules",
+def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "offline",
          catalog: dict | None = None) -> Plan:
     """Propose ground relations for ``scene``; every relation is checked against the loaded
     relation types (name, arity, objects) so a bad plan fails here, not in the sampler."""
+    planner = ALIASES.get(planner, planner)
     if planner not in PLANNERS:
         raise UnknownNameError("planner", planner, list(PLANNERS))
     if not instruction.strip():

@@ -110,3 +110,17 @@ def test_candidates_rank_satisfied_and_feasible_first(relations):
     colliding[0, 0] = 1.5
     order = reports.score(graph, np.stack([far, colliding, good])).order()
     assert order[0] == 2
+
+
+def test_a_stack_may_overlap_all_the_way_down_but_siblings_may_not(relations):
+    s = scene(*[(f"m{i}", [0.5, 0.7], [1.0, 1.0, 0.0]) for i in range(1, 4)],
+              ("tray", [0.9, 0.6], [2.0, 0.5, 0.0]), ("keys", [0.2, 0.1], [2.0, 0.5, 0.0]),
+              ("remote", [0.1, 0.2], [2.0, 0.5, 0.0]))
+    rels = [GroundRelation.model_validate(r) for r in
+            [["on_top_of", "m2", "m1"], ["on_top_of", "m3", "m2"],
+             ["on_top_of", "keys", "tray"], ["on_top_of", "remote", "tray"]]]
+    graph = compile_graph(s, rels, relations)
+    names = s.names
+    pairs = {frozenset((names[a], names[b])) for a, b in graph.pairs}
+    assert frozenset(("m1", "m3")) not in pairs  # m3 rests on m1 through m2
+    assert frozenset(("keys", "remote")) in pairs  # both on the tray, not on each other

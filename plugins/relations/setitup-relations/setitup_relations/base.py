@@ -28,6 +28,8 @@ CENTER_TOL = 0.15  # centered / centered_table: largest centroid distance
 NEAR_EDGE = 0.2  # near_*_edge: largest distance from the bounding box to the edge
 SYMMETRY_TOL = 0.1  # symmetry relations: largest mismatch of a mirrored centroid, per axis
 SPACING_TOL = 0.1  # lines and grids: largest spread of the centroid pitches
+STACK_TOL = 0.02  # on_top_of: how far the upper box may overhang the lower one (a stack of
+#                   equal magazines is never exactly aligned)
 
 #: Largest number of objects a variable-arity generator draws by default (the paper's cap).
 MAX_GENERATED_OBJECTS = 16

@@ -12,6 +12,7 @@ from .base import (
     ANGLE_TOL,
     CENTER_TOL,
     CLOSE_GAP,
+    STACK_TOL,
     SYMMETRY_TOL,
     Y_OVERLAP,
     Frame,
@@ -144,14 +145,16 @@ class Beside(LibraryRelation):
 
 class OnTopOf(LibraryRelation):
     overlapping = ((0, 1),)
+    stacks = (0, 1)
 
     def __init__(self, description: str):
         self.info = info(
             "on_top_of",
             BINARY,
             description,
-            "A's rotated box lies wholly inside B's rotated box (every corner of A inside B) "
-            "and B's area is at least A's.",
+            "A's rotated box lies inside B's rotated box (every corner of A inside B, up to an "
+            f"overhang of STACK_TOL = {STACK_TOL}) and B's area is at least A's.",
+            {"STACK_TOL": STACK_TOL},
             argument_names=AB,
         )
 
@@ -163,7 +166,8 @@ class OnTopOf(LibraryRelation):
         local_x = np.abs(rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None])
         local_y = np.abs(-rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None])
         half = 0.5 * sizes[:, 1]
-        outside = np.maximum(relu(local_x - half[:, None, 0]), relu(local_y - half[:, None, 1]))
+        outside = np.maximum(relu(local_x - half[:, None, 0] - STACK_TOL),
+                             relu(local_y - half[:, None, 1] - STACK_TOL))
         area = sizes[..., 0] * sizes[..., 1]
         return outside.max(1) + relu(area[:, 0] - area[:, 1])
 
@@ -175,7 +179,9 @@ class OnTopOf(LibraryRelation):
         sizes[:, 0] *= fit[:, None]
         pb = _anywhere(rng, sizes[:, 1], frame)
         room = 0.5 * (sizes[:, 1] - sizes[:, 0])
-        local = rng.uniform(-0.95, 0.95, size=(m, 2)) * room
+        # Stacked things sit mostly centred (a bowl on a plate, keys on a tray); keeping the
+        # examples off the rim also keeps the learned density inside the containment test.
+        local = rng.uniform(-0.6, 0.6, size=(m, 2)) * room
         c, s = np.cos(pb[:, 2]), np.sin(pb[:, 2])
         x = pb[:, 0] + c * local[:, 0] - s * local[:, 1]
         y = pb[:, 1] + s * local[:, 0] + c * local[:, 1]

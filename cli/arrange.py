@@ -1,0 +1,116 @@
+"""``setitup arrange``: the main job, from an instruction and objects to a layout and renders."""
+
+from __future__ import annotations
+
+import time
+from datetime import datetime
+from pathlib import Path
+
+import typer
+from rich.console import Console
+from rich.markup import escape
+
+from cli.common import JSON_OPTION, console, emit_json, errors_as_messages, fail
+from setitup.errors import InvalidInputError
+
+
+def _fixed(values: list[str]) -> dict[str, list[float] | None]:
+    out: dict[str, list[float] | None] = {}
+    for v in values:
+        name, sep, pose = v.partition("=")
+        name = name.strip()
+        if not sep:
+            out[name] = None  # keep the pose the scene file gives
+            continue
+        try:
+            nums = [float(p) for p in pose.split(",")]
+        except ValueError:
+            nums = []
+        if len(nums) not in (2, 3):
+            raise InvalidInputError(f"--fixed {v!r}: write NAME=x,y[,theta] (table frame)")
+        out[name] = nums if len(nums) == 3 else [*nums, 0.0]
+    return out
+
+
+@errors_as_messages
+def arrange(
+    family: str = typer.Option(..., "--family", "-f", help="task family or alias, e.g. dining"),
+    instruction: str | None = typer.Option(None, "--instruction", "-i",
+                                           help="what the user asked (default: the family's "
+                                                "shipped example request)"),
+    objects: list[str] = typer.Option([], "--objects", "-o",
+                                      help="catalog names (fork_1) or name:LxD, comma-separated "
+                                           "or repeated"),
+    scene_file: Path | None = typer.Option(None, "--scene", help="scene JSON (table, objects "
+                                           "with sizes, optional current poses)"),
+    fixed: list[str] = typer.Option([], "--fixed", help="NAME=x,y,theta: keep this object "
+                                    "exactly here (repeatable); NAME alone keeps its --scene pose"),
+    planner: str = typer.Option("offline", help="planner: 'offline' (the family's rule program, "
+                                                "no LLM)"),
+    seed: int = typer.Option(0, help="seed of the sampler"),
+    candidates: int = typer.Option(16, min=1, max=256, help="layouts sampled, best kept"),
+    out: Path | None = typer.Option(None, "--out", help="output folder (default "
+                                    "./setitup-out/<timestamp>)"),
+    no_render: bool = typer.Option(False, "--no-render", help="write layout.json only"),
+    json_out: bool = JSON_OPTION,
+) -> None:
+    """Arrange the objects for the instruction; write layout.json, topdown.png and render.png."""
+    t_start = time.perf_counter()
+    from setitup.arrangement import arrange as run
+    from setitup.io import load_scene
+    from setitup.registry import get_registry
+
+    t_import = time.perf_counter()
+    reg = get_registry()
+    t_plugins = time.perf_counter()
+    for record in reg.errors:
+        console.print(f"[yellow]warning:[/] plugin {escape(record.distribution)} not loaded: "
+                      f"{escape(str(record.error))}", highlight=False)
+    scene = load_scene(scene_file) if scene_file else None
+    if scene is not None and objects:
+        fail("give either --objects or --scene, not both")
+    if instruction is None and (objects or scene is not None):
+        fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two')")
+    with console.status("arranging", spinner="dots") as status:
+        result = run(family, instruction, objects or None, scene, _fixed(fixed) or None,
+                     planner, seed, candidates, reg, progress=lambda m: status.update(m))
+        result.timings["import"] = t_import - t_start
+        result.timings["plugins"] = t_plugins - t_import
+        folder = out or Path("setitup-out") / datetime.now().strftime("%Y%m%d-%H%M%S")
+        written = result.save(folder, renders=not no_render,
+                              progress=lambda m: status.update(m), started=t_start)
+    doc = result.document()
+    if json_out:
+        emit_json(doc)
+    else:
+        _summary(doc, written)
+    if not result.ok:
+        failed = "; ".join(f"{r[0]}({', '.join(r[1:])})" for r in doc["report"]["failed"])
+        coll = "; ".join(" & ".join(c["objects"]) for c in doc["report"]["collisions"])
+        console.print(f"[bold yellow]best effort:[/] not every relation could be met "
+                      f"(failed: {escape(failed) or '-'}; collisions: {escape(coll) or '-'}); "
+                      f"the best layout found was written to {folder}", highlight=False)
+        raise typer.Exit(1)
+
+
+def _summary(doc: dict, written: dict) -> None:
+    out = Console(highlight=False)
+    rep = doc["report"]
+    out.print(f"[bold]{doc['family']}[/]: {escape(doc['instruction'])}")
+    for note in rep["planner_notes"]:
+        out.print(f"  [dim]{escape(note)}[/]")
+    out.print(f"{len(doc['objects'])} objects, {rep['total']} relations from the "
+              f"{rep['planner']} planner: {rep['satisfied']}/{rep['total']} hold, "
+              f"{len(rep['collisions'])} collisions, {len(rep['off_table'])} off the table")
+    for r in rep["relations"]:
+        mark = "[green]ok[/]" if r["holds"] else f"[red]fails ({r['violation']:.3f})[/]"
+        rel = r["relation"]
+        out.print(f"  {mark} {rel[0]}({', '.join(rel[1:])})")
+    for o in doc["objects"]:
+        x, y, t = o["pose"]
+        out.print(f"  {o['name']:<20} x={x:6.3f} y={y:6.3f} theta={t:6.3f}"
+                  + ("  (fixed)" if o["fixed"] else ""))
+    t = rep["timings"]
+    parts = ", ".join(f"{k} {v:.2f}s" for k, v in t.items())
+    out.print(f"time: {parts}")
+    out.print("wrote " + ", ".join(str(p) for p in written.values()))

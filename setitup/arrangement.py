@@ -1,0 +1,221 @@
+"""``arrange``: instruction and objects in, a layout a person can look at and a robot can use.
+
+planner (family rule program, later LLMs) -> ground relations -> composed sampler -> layout,
+with its report, a JSON document of a stable schema (``LAYOUT_FORMAT``) and two renders.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from setitup.errors import InvalidInputError
+from setitup.family import Plan, TaskFamily
+from setitup.models import GroundRelation, Layout, LayoutReport, Pose, Scene, SceneObject
+
+LAYOUT_FORMAT = "setitup-layout/1"
+
+Progress = Callable[[str], None]
+PoseLike = Pose | tuple[float, float, float] | list[float]
+
+
+@dataclass
+class Arrangement:
+    """The result of ``arrange``: the layout, the plan that produced it, and how long it took."""
+
+    family: str
+    instruction: str
+    layout: Layout
+    plan: Plan
+    seed: int
+    candidates: int
+    timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def scene(self) -> Scene:
+        return self.layout.scene
+
+    @property
+    def poses(self) -> dict[str, tuple[float, float, float]]:
+        return {o.name: o.pose.as_tuple() for o in self.scene.objects if o.pose is not None}
+
+    @property
+    def relations(self) -> list[GroundRelation]:
+        return self.layout.relations
+
+    @property
+    def report(self) -> LayoutReport:
+        return self.layout.report
+
+    @property
+    def ok(self) -> bool:
+        """Every relation holds, nothing collides, everything is on the table."""
+        return self.report.ok
+
+    def document(self) -> dict[str, Any]:
+        """The layout document (``layout.json``, ``--json``); see docs/layout-format.md."""
+        rep = self.report
+        fixed = set(self.layout.fixed)
+        return {
+            "format": LAYOUT_FORMAT,
+            "family": self.family,
+            "instruction": self.instruction,
+            "table": self.scene.table.model_dump(),
+            "objects": [{"name": o.name, "category": o.category, "size": list(o.size),
+                         "height": o.height, "pose": list(o.pose.as_tuple()),
+                         "fixed": o.name in fixed} for o in self.scene.objects],
+            "relations": [g.model_dump() for g in self.relations],
+            "report": {
+                "status": "ok" if rep.ok else "best-effort",
+                "relations": [{"relation": c.relation.model_dump(), "holds": c.holds,
+                               "violation": c.violation} for c in rep.relations],
+                "satisfied": rep.satisfied,
+                "total": len(rep.relations),
+                "failed": [c.relation.model_dump() for c in rep.relations if not c.holds],
+                "collisions": [{"objects": list(c.objects), "depth": c.depth}
+                               for c in rep.collisions],
+                "off_table": rep.off_table,
+                "planner": self.plan.planner,
+                "planner_notes": self.plan.notes,
+                "fallback": self.plan.fallback,
+                "seed": self.seed,
+                "candidates": self.candidates,
+                "timings": {k: round(v, 4) for k, v in self.timings.items()},
+            },
+        }
+
+    def render_topdown(self, draw_relations: bool = False) -> bytes:
+        from setitup.render.topdown import render_topdown
+
+        return render_topdown(self.scene, self.report, draw_relations)
+
+    def render_3d(self) -> bytes:
+        from setitup.render.scene3d import render_3d
+
+        return render_3d(self.scene)
+
+    def save(self, directory: str | Path, renders: bool = True,
+             progress: Progress | None = None, started: float | None = None
+             ) -> dict[str, Path]:
+        """Write ``layout.json`` (and ``topdown.png``, ``render.png``) into ``directory``.
+
+        Everything is produced in memory first and each file is written to a temporary name
+        and renamed, so an error leaves no half-written file behind. ``started`` (a
+        ``time.perf_counter()`` value) records the ``total`` time up to the document.
+        """
+        import json
+
+        say = progress or (lambda _msg: None)
+        files: dict[str, bytes] = {}
+        if renders:
+            t0 = time.perf_counter()
+            say("rendering the top-down view")
+            files["topdown.png"] = self.render_topdown()
+            t1 = time.perf_counter()
+            say("rendering the 3D view (PyBullet TinyRenderer)")
+            files["render.png"] = self.render_3d()
+            self.timings["render_topdown"] = t1 - t0
+            self.timings["render_3d"] = time.perf_counter() - t1
+        if started is not None:
+            self.timings["total"] = time.perf_counter() - started
+        files["layout.json"] = (json.dumps(self.document(), indent=2) + "\n").encode()
+        directory = Path(directory)
+        directory.mkdir(parents=True, exist_ok=True)
+        written = {}
+        for name, data in files.items():
+            target = directory / name
+            tmp = directory / f".{name}.tmp"
+            try:
+                tmp.write_bytes(data)
+                os.replace(tmp, target)
+            finally:
+                tmp.unlink(missing_ok=True)
+            written[name] = target
+        return written
+
+
+def _resolve_scene(family: TaskFamily, objects: Iterable[str] | None, scene: Scene | None
+                   ) -> Scene:
+    if scene is not None:
+        cat = family.catalog()
+        filled = []
+        for o in scene.objects:
+            entry = cat.find(o.name) or cat.find(o.category)
+            update: dict[str, Any] = {}
+            if entry is not None and o.render is None:
+                update["render"] = entry.render
+            if entry is not None and o.height is None:
+                update["height"] = entry.height
+            filled.append(o.model_copy(update=update) if update else o)
+        return scene.model_copy(update={"objects": filled})
+    names = [n.strip() for item in objects or [] for n in item.split(",") if n.strip()]
+    if not names:
+        raise InvalidInputError("no objects given (e.g. --objects serving_plate_1,fork_1)")
+    return family.objects(names)
+
+
+def _pin(scene: Scene, fixed: Mapping[str, PoseLike] | Iterable[str] | None
+         ) -> tuple[Scene, list[str]]:
+    if not fixed:
+        return scene, []
+    index = scene.index()
+    objects: list[SceneObject] = list(scene.objects)
+    pinned = fixed.items() if isinstance(fixed, Mapping) else ((n, None) for n in fixed)
+    names = []
+    for name, pose in pinned:
+        if name not in index:
+            raise InvalidInputError(f"fixed object {name!r} is not among the objects "
+                                    f"({', '.join(scene.names)})")
+        if pose is not None:
+            pose = pose if isinstance(pose, Pose) else Pose.model_validate(list(pose))
+            objects[index[name]] = objects[index[name]].model_copy(update={"pose": pose})
+        elif objects[index[name]].pose is None:
+            raise InvalidInputError(f"fixed object {name!r} has no pose: give NAME=x,y,theta")
+        names.append(name)
+    return Scene.model_validate({"table": scene.table.model_dump(),
+                                 "objects": [o.model_dump() for o in objects]}), names
+
+
+def arrange(family: str, instruction: str | None = None, objects: Iterable[str] | None = None,
+            scene: Scene | None = None, fixed: Mapping[str, PoseLike] | Iterable[str] | None = None,
+            planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
+            progress: Progress | None = None) -> Arrangement:
+    """Arrange ``objects`` (catalog names or ``name:LxD``) or ``scene`` for ``instruction``.
+
+    With neither instruction nor objects the family's shipped default request is arranged.
+    ``fixed`` maps object names to poses to keep (or names objects of ``scene`` that keep their
+    current pose). Raises ``InvalidInputError`` for bad input; an unsatisfiable request still
+    returns the best layout found, with ``ok`` False and the failures in its report.
+    """
+    from setitup.grounding import GroundingSettings
+    from setitup.grounding import ground as run_ground
+    from setitup.planning import plan as run_plan
+    from setitup.registry import get_registry
+
+    say = progress or (lambda _msg: None)
+    reg = registry or get_registry()
+    fam = reg.family(family)
+    if instruction is None and objects is None and scene is None:
+        instruction, objects = fam.default_request()
+    if not instruction or not instruction.strip():
+        raise InvalidInputError("an instruction is needed when objects are given "
+                                "(e.g. --instruction 'dinner for two')")
+    timings: dict[str, float] = {}
+    base = _resolve_scene(fam, objects, scene)
+    base, pinned = _pin(base, fixed)
+    t0 = time.perf_counter()
+    say(f"planning with the {planner} planner")
+    result = run_plan(fam, instruction, base, planner, reg.relations)
+    timings["plan"] = time.perf_counter() - t0
+    say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
+        f"({candidates} candidates)")
+    settings = GroundingSettings.create(seed=seed, candidates=candidates)
+    grounded = run_ground(base, result.relations, reg.relations, pinned, settings)
+    timings["ground"] = grounded.seconds["total"]
+    timings["ground_sample"] = grounded.seconds["sample"]
+    timings["ground_refine"] = grounded.seconds["refine"]
+    return Arrangement(fam.name, instruction, grounded.layout, result, seed, candidates, timings)

@@ -1,0 +1,83 @@
+"""`setitup arrange` and `setitup.arrange`: documents, renders, fixed objects, errors."""
+
+import io
+import json
+
+import numpy as np
+import pytest
+from PIL import Image
+from typer.testing import CliRunner
+
+import setitup
+from cli.app import app
+
+runner = CliRunner()
+
+
+def run(args):
+    return runner.invoke(app, ["arrange", *args])
+
+
+def assert_picture(path, size):
+    img = Image.open(io.BytesIO(path.read_bytes()))
+    assert img.size == size
+    pixels = np.asarray(img.convert("RGB"), dtype=float)
+    assert pixels.std() > 10  # not a blank image
+
+
+@pytest.mark.parametrize("family", ["study", "coffee", "dining"])
+def test_default_scene_gives_a_layout_document_and_two_pictures(tmp_path, family):
+    result = run(["--family", family, "--candidates", "4", "--out", str(tmp_path), "--json"])
+    assert result.exit_code in (0, 1), result.stderr
+    doc = json.loads(result.stdout)
+    assert doc["format"] == "setitup-layout/1" and doc["table"] == {"length": 3.0, "depth": 2.0}
+    for obj in doc["objects"]:
+        assert {"name", "category", "size", "pose"} <= set(obj) and len(obj["pose"]) == 3
+    assert doc["relations"] and all(isinstance(r, list) for r in doc["relations"])
+    assert {"relations", "collisions", "timings", "planner", "seed"} <= set(doc["report"])
+    assert json.loads((tmp_path / "layout.json").read_text()) == doc
+    assert_picture(tmp_path / "topdown.png", (900, 620))
+    assert_picture(tmp_path / "render.png", (800, 600))
+
+
+def test_fixed_objects_keep_their_pose_exactly(tmp_path):
+    result = run(["-f", "dining", "-i", "dinner for one", "-o",
+                  "serving_plate_1,fork_1,knife_1,glass_1", "--fixed", "glass_1=2.5,1.5,0.3",
+                  "--candidates", "4", "--no-render", "--out", str(tmp_path), "--json"])
+    doc = json.loads(result.stdout)
+    glass = next(o for o in doc["objects"] if o["name"] == "glass_1")
+    assert glass["pose"] == [2.5, 1.5, 0.3] and glass["fixed"] is True
+
+
+def test_bad_object_list_exits_non_zero_and_writes_nothing(tmp_path):
+    out = tmp_path / "out"
+    result = run(["-f", "dining", "-i", "dinner for two", "-o", "fork_1,samovar",
+                  "--out", str(out)])
+    assert result.exit_code == 2
+    assert "samovar:LENGTHxDEPTH" in result.stderr
+    assert not out.exists()
+
+
+def test_unknown_family_lists_the_known_ones():
+    result = run(["-f", "kitchen", "-i", "x", "-o", "fork_1"])
+    assert result.exit_code == 2 and "dining_table" in result.stderr
+
+
+def test_api_and_cli_give_the_same_layout_for_a_seed(tmp_path):
+    args = ["-f", "coffee", "-i", "coffee for two", "-o", "coffee_pot,coffee_cup_1,coffee_cup_2",
+            "--seed", "3", "--candidates", "4", "--no-render", "--out", str(tmp_path), "--json"]
+    doc = json.loads(run(args).stdout)
+    api = setitup.arrange("coffee", "coffee for two",
+                          ["coffee_pot", "coffee_cup_1", "coffee_cup_2"], seed=3, candidates=4)
+    assert [o["pose"] for o in doc["objects"]] == [list(api.poses[o["name"]])
+                                                   for o in doc["objects"]]
+
+
+def test_arrangement_api_saves_and_renders(tmp_path):
+    a = setitup.arrange("study", "work on my computer", ["keyboard", "monitor", "mouse"],
+                        candidates=4)
+    assert set(a.poses) == {"keyboard", "monitor", "mouse"}
+    assert a.relations and a.report.relations
+    written = a.save(tmp_path / "x", renders=False)
+    assert sorted(p.name for p in written.values()) == ["layout.json"]
+    assert a.render_topdown()[:8] == b"\x89PNG\r\n\x1a\n"
