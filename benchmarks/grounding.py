@@ -34,7 +34,7 @@ from setitup.diffusion.train import success_rate
 from setitup.extract import active_relations
 from setitup.grounding import report as reports
 from setitup.grounding.graph import compile_graph
-from setitup.grounding.ground import GroundingSettings, _schedule
+from setitup.grounding.pipeline import GroundingSettings, _schedule
 from setitup.grounding.refine import refine
 from setitup.grounding.sampler import ComposedSampler
 from setitup.models import Scene, Table

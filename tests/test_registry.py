@@ -128,3 +128,13 @@ def test_builtin_plugins_are_registered_through_entry_points(registry):
     dists = {p.distribution for p in registry.plugins}
     assert {"setitup-relations", "setitup-families", "setitup-providers"} <= dists
     assert all(p.ok for p in registry.plugins if p.distribution.startswith("setitup-"))
+
+
+def test_plugin_discovery_does_not_import_torch_or_pybullet():
+    import subprocess
+    import sys
+
+    code = ("import sys; from setitup.registry import get_registry; get_registry(); "
+            "print('torch' in sys.modules, 'pybullet' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]

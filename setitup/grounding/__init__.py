@@ -6,6 +6,16 @@ collision and on-table penalties, ``sampler`` runs the composed annealed-ULA dif
 ``ground`` ties them together.
 """
 
-from setitup.grounding.ground import GroundingSettings, ground
+from typing import Any
 
 __all__ = ["GroundingSettings", "ground"]
+
+
+def __getattr__(name: str) -> Any:
+    # ``graph`` and ``report`` are numpy only; ``ground`` pulls in torch, so it loads on first
+    # use (plugin discovery imports the planners, which compile graphs, not the sampler).
+    if name in __all__:
+        from setitup.grounding import pipeline
+
+        return getattr(pipeline, name)
+    raise AttributeError(name)

@@ -30,6 +30,9 @@ class RefineSettings:
     final_step: float = 0.002
     physics_weight: float = 1.0
     physics_margin: float = 0.003
+    # Tidiness: objects within ``square_within`` rad of a quarter turn are pulled onto it.
+    square_weight: float = 0.1
+    square_within: float = 0.3
 
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float]
@@ -97,7 +100,10 @@ def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | N
     for it in range(settings.iterations + 1):
         v, gv = _violation_terms(graph, x, weights)
         e, ge = _physics_terms(graph, x, settings)
-        obj = v + e
+        off = x[..., 2] - np.round(x[..., 2] / (np.pi / 2)) * (np.pi / 2)
+        near = np.abs(off) < settings.square_within
+        obj = v + e + settings.square_weight * (np.abs(off) * near).sum(1)
+        ge[..., 2] += settings.square_weight * np.sign(off) * near
         better = obj < best_obj
         best[better], best_obj[better] = x[better], obj[better]
         if it == settings.iterations:

@@ -75,6 +75,7 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
         mask[list(pinned)] = True
         poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights)
         poses = _pin(poses, pinned)
+    poses = tidy_angles(graph, poses, list(pinned))
     t2 = time.perf_counter()
     order = reports.score(graph, poses).order()
     poses = poses[order]
@@ -83,6 +84,31 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
                     report=reports.report(graph, best), fixed=fixed)
     seconds = {"sample": t1 - t0, "refine": t2 - t1, "total": time.perf_counter() - t0}
     return GroundingResult(layout, poses, sampler.stats, seconds)
+
+
+#: Orientations this close to a quarter turn are snapped to it (tidy layouts are square).
+SNAP_ANGLE = 0.2
+
+
+def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:
+    """Square up near-axis-aligned objects one at a time, per candidate, keeping each snap only
+    where it adds no failed relation, collision or overhang."""
+    quarter = np.pi / 2
+    poses = poses.copy()
+    target = np.round(poses[..., 2] / quarter) * quarter
+    near = (np.abs(poses[..., 2] - target) < SNAP_ANGLE) & (poses[..., 2] != target)
+    near[:, fixed] = False
+    current = reports.score(graph, poses)
+    bad = current.failed + current.collisions + current.off_table
+    for i in np.flatnonzero(near.any(0)):
+        trial = poses.copy()
+        trial[near[:, i], i, 2] = target[near[:, i], i]
+        s = reports.score(graph, trial)
+        bad_trial = s.failed + s.collisions + s.off_table
+        keep = bad_trial <= bad
+        poses[keep] = trial[keep]
+        bad = np.where(keep, bad_trial, bad)
+    return poses
 
 
 def _pin(poses: np.ndarray, pinned: dict[int, np.ndarray]) -> np.ndarray:
