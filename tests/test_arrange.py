@@ -81,3 +81,15 @@ def test_arrangement_api_saves_and_renders(tmp_path):
     written = a.save(tmp_path / "x", renders=False)
     assert sorted(p.name for p in written.values()) == ["layout.json"]
     assert a.render_topdown()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_unsatisfiable_request_writes_the_best_layout_marked_best_effort(tmp_path):
+    # The plate is pinned at the back edge, but the planner wants it near the front edge.
+    result = run(["-f", "dining", "-i", "dinner for one", "-o", "serving_plate_1,fork_1",
+                  "--fixed", "serving_plate_1=1.5,1.7,0", "--candidates", "4", "--no-render",
+                  "--out", str(tmp_path)])
+    assert result.exit_code == 1
+    assert "best effort" in result.stderr and "near_front_edge(serving_plate_1)" in result.stderr
+    doc = json.loads((tmp_path / "layout.json").read_text())
+    assert doc["report"]["status"] == "best-effort"
+    assert ["near_front_edge", "serving_plate_1"] in doc["report"]["failed"]
