@@ -74,7 +74,9 @@ def save(directory: Path, model: Denoiser, metadata: WeightsMetadata) -> Path:
     tmp_weights = directory / f".{name}.safetensors.tmp"
     tmp_meta = directory / f".{name}.json.tmp"
     try:
-        save_file(tensors, str(tmp_weights), metadata={"format": FORMAT, "relation": name})
+        # One header key: safetensors stores header metadata in a hash map, so with several keys
+        # their order (and the file's SHA-256) would change from run to run.
+        save_file(tensors, str(tmp_weights), metadata={"setitup": f"{FORMAT} {name}"})
         metadata = metadata.model_copy(update={"sha256": _digest(tmp_weights)})
         tmp_meta.write_text(metadata.model_dump_json(indent=2))
         os.replace(tmp_weights, directory / f"{name}.safetensors")

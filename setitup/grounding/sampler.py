@@ -2,7 +2,8 @@
 
 At each noise level every relation type runs its denoiser once, batched over all of its ground
 relations and all candidates; the predicted noises are summed per object (optionally weighted per
-relation type and normalised by the square root of each object's factor weight), the physical
+relation type, corrected for the pose prior every factor repeats, and normalised by a power of
+the object's factor weight, as set by the candidate's composition variant), the physical
 penalties add their gradient, and the state takes one reverse step to the next level and then
 ``ula_steps - 1`` unadjusted-Langevin steps there (step size ``beta``, the paper's appendix).
 Objects no relation names follow a broad Gaussian prior over the table; fixed objects are

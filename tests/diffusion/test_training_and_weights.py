@@ -110,3 +110,11 @@ def test_split_mlp_equals_the_plain_forward():
     time_term = model.time_term(model.time_embedding(t[:1]))
     assert torch.allclose(model.denoise_split(poses, shape_term, time_term),
                           model(poses, shapes, t), atol=1e-5)
+
+
+def test_saving_the_same_weights_twice_gives_the_same_file(tmp_path, trained):
+    model, meta = trained
+    weights.save(tmp_path / "a", model, meta)
+    weights.save(tmp_path / "b", model, meta)
+    name = f"{meta.relation}.safetensors"
+    assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
