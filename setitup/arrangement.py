@@ -191,11 +191,14 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     current pose). Raises ``InvalidInputError`` for bad input; an unsatisfiable request still
     returns the best layout found, with ``ok`` False and the failures in its report.
     """
-    from setitup.grounding import GroundingSettings
-    from setitup.grounding import ground as run_ground
     from setitup.planning import plan as run_plan
     from setitup.registry import get_registry
 
+    t_load = time.perf_counter()
+    from setitup.grounding import GroundingSettings  # torch and the sampler load here
+    from setitup.grounding import ground as run_ground
+
+    load_seconds = time.perf_counter() - t_load
     say = progress or (lambda _msg: None)
     reg = registry or get_registry()
     fam = reg.family(family)
@@ -204,7 +207,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     if not instruction or not instruction.strip():
         raise InvalidInputError("an instruction is needed when objects are given "
                                 "(e.g. --instruction 'dinner for two')")
-    timings: dict[str, float] = {}
+    timings: dict[str, float] = {"load_sampler": load_seconds}
     base = _resolve_scene(fam, objects, scene)
     base, pinned = _pin(base, fixed)
     t0 = time.perf_counter()
