@@ -186,9 +186,29 @@ class TaskFamily(ABC):
 
 class PackagedFamily(TaskFamily):
     """A family whose data live as files in its plugin package (``data_package``):
-    ``sketch.txt``, ``catalog.json``, ``examples.json``, ``dev.json`` and ``default.json``."""
+    ``sketch.txt``, ``catalog.json``, ``examples.json``, ``dev.json`` and ``default.json``.
+
+    Its Python is three functions, each taking the family's catalog last:
+    ``infer_parameters(instruction, scene, catalog) -> parameters_model``,
+    ``check_rules(scene, parameters, catalog) -> list[RuleCheck]`` and
+    ``rule_program(instruction, scene, catalog) -> Plan`` (set them with ``staticmethod``).
+    """
 
     data_package: str
+    parameters_model: type[BaseModel]
+    infer_parameters: Any
+    check_rules: Any
+    rule_program: Any
+
+    def parameters(self, instruction: str, scene: Scene) -> dict[str, Any]:
+        return self.infer_parameters(instruction, scene, self.catalog()).model_dump()
+
+    def functionality(self, scene: Scene, parameters: dict[str, Any]) -> list[RuleCheck]:
+        params = validate(self.parameters_model, parameters, f"{self.name} case parameters")
+        return self.check_rules(scene, params, self.catalog())
+
+    def rule_plan(self, instruction: str, scene: Scene) -> Plan:
+        return self.rule_program(instruction, scene, self.catalog())
 
     def _read(self, name: str) -> str:
         return resources.files(self.data_package).joinpath(name).read_text(encoding="utf-8")

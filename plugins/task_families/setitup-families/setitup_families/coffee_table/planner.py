@@ -124,21 +124,29 @@ def _tray_and_items(trays, small, plan: PlanBuilder) -> None:
             plan.add("on_top_of", item, trays[0])
 
 
-def locate_storage_objects_as_main_activities(storage, scene, catalog, plan) -> None:
-    """Tray at the front in the middle with the small things on it; magazines stacked at the
-    back left."""
+def _place_storage(storage, scene, catalog, plan, tray_at: tuple[str, str], loose: str,
+                   magazines_at: tuple[str, str]) -> None:
+    """The first tray where ``tray_at`` says, with the small things on it (or at ``loose``
+    without a tray); the magazines stacked where ``magazines_at`` says."""
     trays, small, mags = _storage_parts(storage, scene, catalog)
     for t in trays[:1]:
-        plan.add("near_front_edge", t)
-        plan.add("central_column", t)
+        for region in tray_at:
+            plan.add(region, t)
     _tray_and_items(trays, small, plan)
     if not trays:
         for s in small:
-            plan.add("near_front_edge", s)
+            plan.add(loose, s)
     for m in mags:
-        plan.add("near_back_edge", m)
-        plan.add("left_half", m)
+        for region in magazines_at:
+            plan.add(region, m)
     _stack(mags, plan)
+
+
+def locate_storage_objects_as_main_activities(storage, scene, catalog, plan) -> None:
+    """Tray at the front in the middle with the small things on it; magazines stacked at the
+    back left."""
+    _place_storage(storage, scene, catalog, plan, ("near_front_edge", "central_column"),
+                   "near_front_edge", ("near_back_edge", "left_half"))
 
 
 def _decoration_order(decorations: list[str]) -> list[str]:
@@ -237,18 +245,8 @@ def locate_individual_objects(individual, seats, scene, catalog, plan) -> None:
 def locate_storage_objects(storage, scene, catalog, plan) -> None:
     """Out of the activity's way: the tray (things on it) at the back right, magazines stacked
     at the back left."""
-    trays, small, mags = _storage_parts(storage, scene, catalog)
-    for t in trays[:1]:
-        plan.add("near_back_edge", t)
-        plan.add("right_half", t)
-    _tray_and_items(trays, small, plan)
-    if not trays:
-        for s in small:
-            plan.add("back_half", s)
-    for m in mags:
-        plan.add("near_back_edge", m)
-        plan.add("near_left_edge", m)
-    _stack(mags, plan)
+    _place_storage(storage, scene, catalog, plan, ("near_back_edge", "right_half"),
+                   "back_half", ("near_back_edge", "near_left_edge"))
 
 
 def locate_decoration_objects(decorations, plan, activity: Activity) -> None:

@@ -2,12 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from setitup import hookimpl
-from setitup.family import PackagedFamily, Plan, RuleCheck
-from setitup.io import validate
-from setitup.models import Scene, Table
+from setitup.family import PackagedFamily
+from setitup.models import Table
 
 from . import planner, rules
 
@@ -24,15 +21,10 @@ class StudyDesk(PackagedFamily):
     table = Table(length=3.0, depth=2.0)
     data_package = __name__
 
-    def parameters(self, instruction: str, scene: Scene) -> dict[str, Any]:
-        return planner.parameters(instruction, scene, self.catalog()).model_dump()
-
-    def functionality(self, scene: Scene, parameters: dict[str, Any]) -> list[RuleCheck]:
-        params = validate(planner.StudyParameters, parameters, "study-desk case parameters")
-        return rules.functionality(scene, params, self.catalog())
-
-    def rule_plan(self, instruction: str, scene: Scene) -> Plan:
-        return planner.study_desk_layout(instruction, scene, self.catalog())
+    parameters_model = planner.StudyParameters
+    infer_parameters = staticmethod(planner.parameters)
+    check_rules = staticmethod(rules.functionality)
+    rule_program = staticmethod(planner.study_desk_layout)
 
 
 @hookimpl
