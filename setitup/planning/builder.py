@@ -46,12 +46,13 @@ class PlanBuilder:
 
     def column(self, obj: str, seat: Seat, alone_on_side: bool) -> None:
         """The table region in front of a person: the centre column when they sit alone on
-        their side, else the half of the table their seat is on."""
+        their side or in its middle, else the half of the table their seat is on."""
         if seat.edge not in ("front", "back"):
             self.add("central_row", obj)
             return
         mid = seat.table.length / 2
-        if alone_on_side and abs(seat.offset - mid) < seat.table.length / 4:
+        off = abs(seat.offset - mid)
+        if (alone_on_side and off < seat.table.length / 4) or off < seat.table.length / 12:
             self.add("central_column", obj)
         elif seat.offset < mid:
             self.add("left_half", obj)
