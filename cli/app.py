@@ -7,6 +7,7 @@ import typer
 from cli import families, providers, relations
 from cli.arrange import arrange
 from cli.common import DEBUG
+from cli.evaluate import evaluate
 from cli.plan import plan
 from cli.plugins import plugins
 from cli.train import train
@@ -41,6 +42,7 @@ app.command("plugins")(plugins)
 app.command("train")(train)
 app.command("plan")(plan)
 app.command("arrange")(arrange)
+app.command("eval")(evaluate)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

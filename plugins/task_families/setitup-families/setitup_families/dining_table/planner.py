@@ -218,6 +218,8 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
             prev = dish
             for item in chain:
                 plan.beside(item, prev, side, seat)
+                # The whole setting stays in the diner's part of the table (within reach).
+                plan.column(item, seat, per_side[seat.edge] == 1)
                 # Bottoms level with the dish: the diner's near edge for a front seat (a back
                 # seat's near edge is the tops, which no relation names).
                 if seat.edge == "front" and catalog_role(s, item) not in ("glass", "child_cup"):

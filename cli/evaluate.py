@@ -1,0 +1,39 @@
+"""``setitup eval``: the dev sets, the paper's metrics, a table beside the paper's numbers."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from pathlib import Path
+
+import typer
+from rich.console import Console
+
+from cli.common import console, errors_as_messages
+from setitup import api
+
+
+@errors_as_messages
+def evaluate(
+    family: str = typer.Option("all", "--family", "-f", help="all, or a family / alias"),
+    planner: list[str] = typer.Option(["offline"], "--planner", help="planner(s) to evaluate"),
+    seeds: int = typer.Option(5, min=1, help="seeds per case"),
+    case: list[int] = typer.Option([], "--case", help="only these dev case numbers"),
+    candidates: int = typer.Option(16, min=1, help="layouts sampled per scene"),
+    out: Path | None = typer.Option(None, "--out", help="report folder (default "
+                                    "./setitup-eval/<timestamp>)"),
+) -> None:
+    """Arrange every dev case; write results.md, runs.csv and a gallery per family."""
+    from setitup.evaluation.runner import evaluate as run
+    from setitup.evaluation.runner import table, write_reports
+
+    reg = api.registry()
+    fams = list(reg.families.values()) if family == "all" else [reg.family(family)]
+    kept: dict = {}
+    with console.status("evaluating") as status:
+        runs = run(fams, planner, seeds, case or None, candidates, reg,
+                   progress=lambda m: status.update(m), keep=kept)
+        folder = out or Path("setitup-eval") / datetime.now().strftime("%Y%m%d-%H%M%S")
+        status.update("writing the report and galleries")
+        written = write_reports(runs, kept, folder)
+    Console(highlight=False).print(table(runs))
+    console.print("wrote " + ", ".join(str(p) for p in written.values()))

@@ -1,0 +1,167 @@
+"""``evaluate``: every dev case of each family, for each planner and seed, and its reports
+(a Markdown table laid out like the paper's, a CSV of every run, a gallery per family)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import statistics
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from setitup.evaluation import metrics
+
+#: The paper's published numbers (Table "Holistic evaluation of different methods across task
+#: families"): mean and std of physical feasibility and functionality, in %.
+PAPER = {
+    "End-to-End Diffusion Model": {"feasibility": [(37.7, 32.1), (39.6, 17.3), (7.03, 9.59)],
+                                   "functionality": [(49.8, 21.5), (53.5, 13.1), (37.5, 11.1)]},
+    "Direct LLM": {"feasibility": [(63.1, 27.3), (58.6, 22.5), (63.6, 20.1)],
+                   "functionality": [(59.7, 11.7), (53.7, 22.3), (56.4, 15.3)]},
+    "LLM-Diffusion (ablation)": {"feasibility": [(69.4, 19.2), (41.0, 20.1), (26.7, 13.8)],
+                                 "functionality": [(69.8, 11.6), (44.3, 10.4), (46.5, 17.8)]},
+    "SetItUp": {"feasibility": [(95.0, 10.0), (98.1, 3.83), (95.8, 6.72)],
+                        "functionality": [(94.1, 6.04), (84.4, 13.5), (91.5, 13.8)]},
+}
+FAMILY_ORDER = ("study_desk", "coffee_table", "dining_table")
+
+
+@dataclass
+class Run:
+    planner: str
+    family: str
+    case: int
+    seed: int
+    objects: int
+    relations: int
+    feasibility: float
+    functionality: float
+    relation_satisfaction: float
+    seconds: float
+
+
+def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: int = 5,
+             cases: Iterable[int] | None = None, candidates: int = 16, registry=None,
+             progress: Callable[[str], None] | None = None, keep: dict | None = None
+             ) -> list[Run]:
+    """Arrange every dev case; ``keep`` (if given) collects the seed-0 layouts for galleries."""
+    from setitup.arrangement import arrange
+
+    wanted = set(cases) if cases is not None else None
+    runs = []
+    for planner in planners:
+        for fam in families:
+            for case in fam.dev_cases():
+                if wanted is not None and case.index not in wanted:
+                    continue
+                objects = case.scene.model_copy(update={"objects": [
+                    o.model_copy(update={"pose": None}) for o in case.scene.objects]})
+                for seed in range(seeds):
+                    if progress:
+                        progress(f"{planner} {fam.name} case {case.index} seed {seed}")
+                    t0 = time.perf_counter()
+                    a = arrange(fam.name, case.instruction, scene=objects, planner=planner,
+                                seed=seed, candidates=candidates, registry=registry)
+                    seconds = time.perf_counter() - t0
+                    scene, rels = a.scene, a.relations
+                    runs.append(Run(planner, fam.name, case.index, seed, len(scene.objects),
+                                    len(rels), metrics.feasibility(scene, rels, _catalog(registry)),
+                                    metrics.functionality(fam, scene, case.parameters),
+                                    metrics.relation_satisfaction(scene, rels,
+                                                                  _catalog(registry)),
+                                    seconds))
+                    if keep is not None and seed == 0:
+                        keep[(planner, fam.name, case.index)] = (a, case)
+    return runs
+
+
+def _catalog(registry):
+    from setitup.registry import get_registry
+
+    return (registry or get_registry()).relations
+
+
+def _cell(values: list[float]) -> str:
+    if not values:
+        return "-"
+    mean = 100 * statistics.fmean(values)
+    std = 100 * statistics.pstdev(values) if len(values) > 1 else 0.0
+    return f"{mean:.1f} ± {std:.1f}"
+
+
+def table(runs: list[Run]) -> str:
+    """Markdown: our planners' rows (mean ± std over cases and seeds) beside the paper's."""
+    fams = [f for f in FAMILY_ORDER if any(r.family == f for r in runs)] or sorted(
+        {r.family for r in runs})
+    short = {"study_desk": "Study", "coffee_table": "Coffee", "dining_table": "Dining"}
+    head = ["Model"] + [f"Feasibility {short.get(f, f)}" for f in fams] + [
+        f"Functionality {short.get(f, f)}" for f in fams] + [
+        f"Relations {short.get(f, f)}" for f in fams] + ["s/scene"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for planner in dict.fromkeys(r.planner for r in runs):
+        mine = [r for r in runs if r.planner == planner]
+        cells = [f"setitup, {planner} planner (measured)"]
+        for metric in ("feasibility", "functionality", "relation_satisfaction"):
+            cells += [_cell([getattr(r, metric) for r in mine if r.family == f]) for f in fams]
+        cells.append(f"{statistics.fmean(r.seconds for r in mine):.2f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    for name, row in PAPER.items():
+        idx = [FAMILY_ORDER.index(f) for f in fams if f in FAMILY_ORDER]
+        cells = [f"{name} (published)"]
+        for metric in ("feasibility", "functionality"):
+            cells += [f"{row[metric][i][0]} ± {row[metric][i][1]}" for i in idx]
+        cells += ["-"] * len(fams) + ["-"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
+    """``results.md``, ``runs.csv`` and ``gallery_<family>.png`` (ours beside the authors')."""
+    out.mkdir(parents=True, exist_ok=True)
+    files: dict[str, bytes] = {"results.md": (
+        "# setitup evaluation on the dev sets (paper test cases 1-5)\n\n" + table(runs)).encode()}
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(asdict(runs[0]).keys()) if runs else ["planner"])
+    writer.writeheader()
+    for r in runs:
+        writer.writerow(asdict(r))
+    files["runs.csv"] = buf.getvalue().encode()
+    for fam in dict.fromkeys(k[1] for k in kept):
+        files[f"gallery_{fam}.png"] = _gallery([v for k, v in kept.items() if k[1] == fam])
+    written = {}
+    for name, data in files.items():
+        tmp = out / f".{name}.tmp"
+        tmp.write_bytes(data)
+        os.replace(tmp, out / name)
+        written[name] = out / name
+    return written
+
+
+def _gallery(items) -> bytes:
+    from PIL import Image, ImageDraw
+
+    from setitup.render.topdown import render_topdown
+
+    rows = []
+    for a, case in items:
+        ours = Image.open(io.BytesIO(a.render_topdown()))
+        ref = Image.open(io.BytesIO(render_topdown(case.scene)))
+        row = Image.new("RGB", (ours.width + ref.width, ours.height + 24), "white")
+        row.paste(ours, (0, 24))
+        row.paste(ref, (ours.width, 24))
+        draw = ImageDraw.Draw(row)
+        draw.text((10, 6), f"case {case.index}: setitup ({a.plan.planner})", fill="black")
+        draw.text((ours.width + 10, 6), f"case {case.index}: the authors' layout", fill="black")
+        rows.append(row)
+    width = max(r.width for r in rows)
+    grid = Image.new("RGB", (width, sum(r.height for r in rows)), "white")
+    y = 0
+    for r in rows:
+        grid.paste(r, (0, y))
+        y += r.height
+    buf = io.BytesIO()
+    grid.save(buf, format="PNG")
+    return buf.getvalue()

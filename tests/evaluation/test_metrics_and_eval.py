@@ -1,0 +1,52 @@
+import csv
+
+from typer.testing import CliRunner
+
+from cli.app import app
+from setitup.evaluation import metrics
+from setitup.models import GroundRelation, Scene
+
+
+def scene(*objects):
+    return Scene.model_validate({"objects": [{"name": n, "size": s, "pose": p}
+                                             for n, s, p in objects]})
+
+
+def rel(*args):
+    return GroundRelation.model_validate(list(args))
+
+
+def test_feasibility_counts_colliding_and_off_table_objects(relations):
+    s = scene(("a", [0.4, 0.4], [1.0, 1.0, 0.0]), ("b", [0.4, 0.4], [1.2, 1.0, 0.0]),
+              ("c", [0.4, 0.4], [2.95, 1.0, 0.0]), ("d", [0.2, 0.2], [0.5, 0.5, 0.0]))
+    assert metrics.feasibility(s, [], relations) == 0.25  # a, b collide; c overhangs
+
+
+def test_intended_stacks_are_not_collisions(relations):
+    s = scene(("napkin", [0.15, 0.48], [1.0, 0.4, 0.0]), ("fork", [0.09, 0.44], [1.0, 0.4, 0.0]))
+    assert metrics.feasibility(s, [], relations) == 0.0
+    assert metrics.feasibility(s, [rel("on_top_of", "fork", "napkin")], relations) == 1.0
+
+
+def test_relation_satisfaction_is_the_share_that_holds(relations):
+    s = scene(("plate", [0.3, 0.3], [1.5, 0.2, 0.0]), ("fork", [0.09, 0.44], [2.5, 1.5, 0.0]))
+    rels = [rel("near_front_edge", "plate"), rel("left_of", "fork", "plate")]
+    assert metrics.relation_satisfaction(s, rels, relations) == 0.5
+
+
+def test_functionality_is_the_familys_rule_score(registry):
+    fam = registry.family("dining")
+    case = fam.dev_cases()[0]
+    assert metrics.functionality(fam, case.scene, case.parameters) == 1.0
+
+
+def test_eval_on_one_case_writes_table_csv_and_gallery(tmp_path):
+    result = CliRunner().invoke(app, ["eval", "--family", "coffee", "--case", "1", "--seeds",
+                                      "1", "--candidates", "4", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.stderr
+    text = (tmp_path / "results.md").read_text()
+    assert "setitup, offline planner (measured)" in text and "SetItUp (published)" in text
+    rows = list(csv.DictReader((tmp_path / "runs.csv").open()))
+    assert len(rows) == 1 and rows[0]["family"] == "coffee_table" and rows[0]["case"] == "1"
+    assert 0.0 <= float(rows[0]["feasibility"]) <= 1.0
+    assert (tmp_path / "gallery_coffee_table.png").read_bytes()[:4] == b"\x89PNG"
