@@ -119,7 +119,8 @@ def table(runs: list[Run]) -> str:
 
 
 def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
-    """``results.md``, ``runs.csv`` and ``gallery_<family>.png`` (ours beside the authors')."""
+    """``results.md``, ``runs.csv``, ``gallery_<family>.png`` (ours beside the authors') and
+    ``scalability.png``."""
     out.mkdir(parents=True, exist_ok=True)
     files: dict[str, bytes] = {"results.md": (
         "# setitup evaluation on the dev sets (paper test cases 1-5)\n\n" + table(runs)).encode()}
@@ -131,6 +132,8 @@ def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
     files["runs.csv"] = buf.getvalue().encode()
     for fam in dict.fromkeys(k[1] for k in kept):
         files[f"gallery_{fam}.png"] = _gallery([v for k, v in kept.items() if k[1] == fam])
+    if runs:
+        files["scalability.png"] = scalability_plot(runs)
     written = {}
     for name, data in files.items():
         tmp = out / f".{name}.tmp"
@@ -138,6 +141,44 @@ def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
         os.replace(tmp, out / name)
         written[name] = out / name
     return written
+
+
+def scalability_plot(runs: list[Run]) -> bytes:
+    """Functionality and feasibility of every run against its numbers of objects and of
+    relations (the paper's scalability figure): two scatter panels, one colour per family."""
+    from PIL import Image, ImageDraw
+
+    colours = {"study_desk": (200, 60, 60), "coffee_table": (60, 120, 200),
+               "dining_table": (60, 160, 80)}
+    w, h, pad = 460, 320, 48
+    img = Image.new("RGB", (2 * w, h), "white")
+    draw = ImageDraw.Draw(img)
+    for panel, (attr, label) in enumerate((("objects", "objects"),
+                                           ("relations", "planner relations"))):
+        x0 = panel * w
+        xmax = max(getattr(r, attr) for r in runs) * 1.1 or 1
+        left, right, top, bottom = x0 + pad, x0 + w - 16, 24, h - pad
+        draw.rectangle([left, top, right, bottom], outline=(80, 80, 80))
+        draw.text((left, bottom + 22), f"number of {label} (0 - {xmax:.0f})", fill="black")
+        draw.text((left, 6), "score: o functionality  + feasibility (0-100%)", fill="black")
+        for frac in (0.0, 0.5, 1.0):
+            y = bottom - frac * (bottom - top)
+            draw.line([left - 4, y, left, y], fill="black")
+            draw.text((x0 + 8, y - 6), f"{frac:.0%}", fill="black")
+        for r in runs:
+            x = left + getattr(r, attr) / xmax * (right - left)
+            c = colours.get(r.family, (0, 0, 0))
+            yf = bottom - r.functionality * (bottom - top)
+            yp = bottom - r.feasibility * (bottom - top)
+            draw.ellipse([x - 3, yf - 3, x + 3, yf + 3], outline=c)
+            draw.line([x - 3, yp, x + 3, yp], fill=c)
+            draw.line([x, yp - 3, x, yp + 3], fill=c)
+    y = h - 14
+    for i, (fam, c) in enumerate(colours.items()):
+        draw.text((pad + 150 * i, y), fam, fill=c)
+    buf = io.BytesIO()
+    img.save(buf, format="PNG")
+    return buf.getvalue()
 
 
 def _gallery(items) -> bytes:

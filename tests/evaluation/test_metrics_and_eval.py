@@ -50,3 +50,4 @@ def test_eval_on_one_case_writes_table_csv_and_gallery(tmp_path):
     assert len(rows) == 1 and rows[0]["family"] == "coffee_table" and rows[0]["case"] == "1"
     assert 0.0 <= float(rows[0]["feasibility"]) <= 1.0
     assert (tmp_path / "gallery_coffee_table.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "scalability.png").read_bytes()[:4] == b"\x89PNG"
