@@ -34,7 +34,7 @@ from setitup.diffusion.train import success_rate
 from setitup.extract import active_relations
 from setitup.grounding import report as reports
 from setitup.grounding.graph import compile_graph
-from setitup.grounding.pipeline import GroundingSettings, _schedule
+from setitup.grounding.pipeline import GroundingSettings, graph_schedule
 from setitup.grounding.refine import refine
 from setitup.grounding.sampler import ComposedSampler
 from setitup.models import Scene, Table
@@ -123,7 +123,7 @@ def run_graph(scene: Scene, catalog, settings: GroundingSettings, seed: int):
     settings.sampler.seed = seed
     out = {}
     t0 = time.perf_counter()
-    sampler = ComposedSampler(graph, _schedule(graph), settings.sampler)
+    sampler = ComposedSampler(graph, graph_schedule(graph), settings.sampler)
     raw = sampler.sample()
     t1 = time.perf_counter()
     best = raw[reports.score(graph, raw).order()[0]]

@@ -66,7 +66,7 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     graph = compile_graph(scene, relations, catalog)
     pinned = _fixed_poses(scene, fixed)
     t0 = time.perf_counter()
-    sampler = ComposedSampler(graph, _schedule(graph), settings.sampler, pinned)
+    sampler = ComposedSampler(graph, graph_schedule(graph), settings.sampler, pinned)
     poses = sampler.sample()
     t1 = time.perf_counter()
     poses = _pin(poses, pinned)
@@ -117,7 +117,7 @@ def _pin(poses: np.ndarray, pinned: dict[int, np.ndarray]) -> np.ndarray:
     return poses
 
 
-def _schedule(graph: CompiledGraph) -> Schedule:
+def graph_schedule(graph: CompiledGraph) -> Schedule:
     """The training schedule shared by the graph's denoisers (their metadata must agree)."""
     steps = {int(f.relation.denoiser_metadata().schedule['steps']) for f in graph.factors}
     if len(steps) > 1:
