@@ -46,7 +46,8 @@ def arrange(
     fixed: list[str] = typer.Option([], "--fixed", help="NAME=x,y,theta: keep this object "
                                     "exactly here (repeatable); NAME alone keeps its --scene pose"),
     planner: str = typer.Option("offline", help="planner: 'offline' (the family's rule program, "
-                                                "no LLM)"),
+                                                "no LLM), or 'e2e-diffusion' (the paper's "
+                                                "end-to-end baseline; needs the e2e extra)"),
     seed: int = typer.Option(0, help="seed of the sampler"),
     candidates: int = typer.Option(16, min=1, max=256, help="layouts sampled, best kept"),
     out: Path | None = typer.Option(None, "--out", help="output folder (default "

@@ -29,6 +29,8 @@ def train(
     relation: list[str] = typer.Option([], "--relation", "-r", help="relation to train "
                                                                      "(repeatable)"),
     all_relations: bool = typer.Option(False, "--all", help="train every registered relation"),
+    e2e: bool = typer.Option(False, "--e2e", help="train the end-to-end diffusion baseline "
+                                                  "(needs the e2e extra)"),
     samples: int = typer.Option(20000, help="synthetic examples drawn from the generator"),
     steps: int | None = typer.Option(None, help="optimiser steps (default: 3500 for MLP "
                                                 "denoisers, 1500 for transformers)"),
@@ -46,8 +48,8 @@ def train(
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     reg = api.registry()
     names = list(reg.relations) if all_relations else relation
-    if not names:
-        fail("name relations with --relation NAME or use --all")
+    if not names and not e2e:
+        fail("name relations with --relation NAME, or use --all or --e2e")
     chosen = [reg.relation(n) for n in names]
     settings = TrainSettings(samples=samples, steps=steps, seed=seed)
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[rate]}"),
@@ -70,4 +72,54 @@ def train(
             console.print(f"{rel.name}: loss {meta.metrics['final_loss']:.4f}, single-relation "
                           f"success {meta.metrics['success_rate']:.1%}, "
                           f"{meta.training['wall_seconds']} s -> {target}")
-    console.print(f"trained {len(chosen)} relation(s) in {time.perf_counter() - started:.0f} s")
+    if chosen:
+        console.print(f"trained {len(chosen)} relation(s) in "
+                      f"{time.perf_counter() - started:.0f} s")
+    if e2e:
+        _train_e2e(reg, steps, seed, out, columns)
+
+
+def _train_e2e(reg, steps: int | None, seed: int, out: Path | None, columns) -> None:
+    from setitup.baselines.e2e import model as e2e_model
+    from setitup.baselines.e2e.train import E2ETrainSettings, relation_success
+    from setitup.baselines.e2e.train import train as run
+    from setitup.baselines.text import default_encoder
+
+    encoder = default_encoder()
+    encoder.encode(["load the encoder before the clock starts"])
+    settings = E2ETrainSettings(seed=seed, **({"steps": steps} if steps else {}))
+    examples = [(e.instruction, e.scene) for fam in reg.families.values()
+                for e in fam.examples()]
+    with Progress(*columns, console=console) as bar:
+        task = bar.add_task("e2e-diffusion", total=settings.steps, loss="-", rate="")
+        t0 = time.perf_counter()
+
+        def report(step, total, loss):
+            bar.update(task, completed=step, loss=f"{loss:.4f}",
+                       rate=f"{step / max(time.perf_counter() - t0, 1e-6):.0f} steps/s")
+
+        model, record, _, _ = run(reg.relations.values(), examples, encoder, settings, report)
+    console.print("measuring single-relation success of the baseline")
+    success = relation_success(model, reg.relations.values(), encoder, seed=seed,
+                               schedule_steps=settings.schedule_steps)
+    meta = e2e_model.E2EMetadata(
+        architecture=model.config, encoder=encoder.name,
+        schedule={"kind": "cosine", "steps": settings.schedule_steps},
+        sampling=e2e_model.SAMPLING, training=record,
+        metrics={"final_loss": record["final_loss"],
+                 "mean_relation_success": sum(success.values()) / len(success),
+                 "relation_success": success})
+    shipped = e2e_model.SHIPPED
+    target = out or (shipped if os.access(shipped.parent, os.W_OK) else
+                     _user_dir())
+    e2e_model.save(target, model, meta)
+    console.print(f"e2e-diffusion: loss {record['final_loss']:.4f}, mean single-relation "
+                  f"success {meta.metrics['mean_relation_success']:.1%}, "
+                  f"{record['wall_seconds']} s -> {target}")
+
+
+def _user_dir() -> Path:
+    from setitup.diffusion.weights import user_weights_dir
+
+    return user_weights_dir()
+

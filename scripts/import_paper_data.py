@@ -4,8 +4,12 @@
 
 The layouts are the SetItUp authors' own (see ``../shared/data/README.md``). The dev cases'
 ``parameters`` (seats, handedness, activity) are annotations of the paper's instructions,
-written here by hand; the functionality rules read them. Objects the paper's object list omits
-(``extra_objects_in_code``) are left out, as the paper's lists define the tasks.
+written here by hand; the functionality rules read them. Each case's ``split`` labels its
+instruction "seen" (it asks for the same arrangement as a training instruction, possibly reworded)
+or "novel" (a new activity, new people or roles, or a combination no single example shows), as
+the paper's generalisation study does; the paper's own labels are in an appendix this copy
+lacks. Objects the paper's object list omits (``extra_objects_in_code``) are left out, as the
+paper's lists define the tasks.
 """
 
 from __future__ import annotations
@@ -62,6 +66,39 @@ DEV_PARAMETERS = {
 }
 
 
+def split(label: str, similar_to: int | None, why: str) -> dict:
+    return {"label": label, "similar_to": similar_to, "why": why}
+
+
+SPLITS = {
+    "study_desk": {
+        1: split("seen", 1, "the same instruction as training example 1"),
+        2: split("novel", None, "a desktop computer; no example mentions one"),
+        3: split("seen", 2, "example 2's laptop with an external monitor, plus example 3's "
+                            "external keyboard"),
+        4: split("seen", 5, "example 5 (work on my notepad), reworded"),
+        5: split("novel", 4, "two notepads at once with books: example 4's 'two at the same "
+                             "time' for another device, with example 1's books"),
+    },
+    "coffee_table": {
+        1: split("seen", 1, "the same instruction as training example 1"),
+        2: split("seen", 5, "the same instruction as training example 5"),
+        3: split("seen", 2, "example 2's party with snacks to share, adding drinks"),
+        4: split("novel", 3, "a game of Chinese chess; example 3 is tea and cake for two"),
+        5: split("novel", 4, "working on a notepad; example 4 makes space to read a magazine"),
+    },
+    "dining_table": {
+        1: split("seen", 1, "the same instruction as training example 1"),
+        2: split("seen", 2, "the same instruction as training example 2"),
+        3: split("seen", 3, "the same instruction as training example 3"),
+        4: split("novel", 4, "ramen for one diner; example 4 is ramen for two with a "
+                             "left-handed diner"),
+        5: split("novel", 3, "a parent and a child on one side; example 3 has two adults "
+                             "side by side"),
+    },
+}
+
+
 def objects(example: dict) -> list[dict]:
     return [{"name": o["name"], "size": o["size"], "pose": o["pose"]} for o in example["objects"]]
 
@@ -76,7 +113,7 @@ def main() -> None:
                     for ex in train["families"][family]["examples"]]
         cases = [{"index": ex["index"], "instruction": ex["instruction"],
                   "source": ex.get("source"), "parameters": params[ex["index"]],
-                  "objects": objects(ex)}
+                  "split": SPLITS[family][ex["index"]], "objects": objects(ex)}
                  for ex in dev["families"][family]["examples"]]
         note = "The SetItUp authors' hand-placed layouts; regenerate with " \
                "scripts/import_paper_data.py."

@@ -18,6 +18,9 @@ from setitup.family import Plan, TaskFamily
 from setitup.models import GroundRelation, Layout, LayoutReport, Pose, Scene, SceneObject
 
 LAYOUT_FORMAT = "setitup-layout/1"
+#: Methods ``arrange`` runs besides the planners: models that map an instruction straight to
+#: poses, with no relations (``--planner e2e-diffusion``, the paper's end-to-end baseline).
+BASELINES = ("e2e-diffusion",)
 
 Progress = Callable[[str], None]
 PoseLike = Pose | tuple[float, float, float] | list[float]
@@ -210,6 +213,13 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     timings: dict[str, float] = {"load_sampler": load_seconds}
     base = _resolve_scene(fam, objects, scene)
     base, pinned = _pin(base, fixed)
+    if planner in BASELINES:
+        if pinned:
+            raise InvalidInputError(f"the {planner} baseline cannot keep objects fixed")
+        from setitup.baselines.e2e.model import arrange as baseline
+
+        say(f"sampling poses with the {planner} baseline")
+        return baseline(fam, instruction, base, reg.relations, seed)
     t0 = time.perf_counter()
     say(f"planning with the {planner} planner")
     result = run_plan(fam, instruction, base, planner, reg.relations)

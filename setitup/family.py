@@ -79,6 +79,17 @@ class Catalog(BaseModel):
         return found.role if found else "other"
 
 
+class InstructionSplit(BaseModel):
+    """Whether a dev case's instruction resembles a training instruction (the paper's
+    seen / novel split for its generalisation study), and which one."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    label: Literal["seen", "novel"]
+    similar_to: int | None = Field(default=None, description="nearest training example")
+    why: str = ""
+
+
 class DevCase(BaseModel):
     """A dev test case: the instruction, the reference layout and the case's parameters
     (diners, handedness, activity, ...), which the family's functionality rules read."""
@@ -90,6 +101,7 @@ class DevCase(BaseModel):
     scene: Scene
     parameters: dict[str, Any] = Field(default_factory=dict)
     source: str | None = None
+    split: InstructionSplit | None = None
 
 
 class RuleCheck(BaseModel):

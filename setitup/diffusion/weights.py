@@ -60,24 +60,25 @@ def search_path(package_dir: Path | None) -> list[Path]:
     return dirs
 
 
-def _digest(path: Path) -> str:
+def digest(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def save(directory: Path, model: Denoiser, metadata: WeightsMetadata) -> Path:
-    """Write ``<relation>.safetensors`` and ``<relation>.json`` atomically (temp + rename)."""
+def write(directory: Path, name: str, module, metadata: BaseModel, tag: str) -> Path:
+    """Write ``<name>.safetensors`` and ``<name>.json`` atomically (temp + rename), the
+    metadata with the weights file's SHA-256 filled in. ``tag`` goes in the safetensors header.
+    """
     from safetensors.torch import save_file
 
     directory.mkdir(parents=True, exist_ok=True)
-    name = metadata.relation
-    tensors = {k: v.detach().contiguous() for k, v in model.state_dict().items()}
+    tensors = {k: v.detach().contiguous() for k, v in module.state_dict().items()}
     tmp_weights = directory / f".{name}.safetensors.tmp"
     tmp_meta = directory / f".{name}.json.tmp"
     try:
         # One header key: safetensors stores header metadata in a hash map, so with several keys
         # their order (and the file's SHA-256) would change from run to run.
-        save_file(tensors, str(tmp_weights), metadata={"setitup": f"{FORMAT} {name}"})
-        metadata = metadata.model_copy(update={"sha256": _digest(tmp_weights)})
+        save_file(tensors, str(tmp_weights), metadata={"setitup": tag})
+        metadata = metadata.model_copy(update={"sha256": digest(tmp_weights)})
         tmp_meta.write_text(metadata.model_dump_json(indent=2))
         os.replace(tmp_weights, directory / f"{name}.safetensors")
         os.replace(tmp_meta, directory / f"{name}.json")
@@ -85,6 +86,12 @@ def save(directory: Path, model: Denoiser, metadata: WeightsMetadata) -> Path:
         tmp_weights.unlink(missing_ok=True)
         tmp_meta.unlink(missing_ok=True)
     return directory / f"{name}.safetensors"
+
+
+def save(directory: Path, model: Denoiser, metadata: WeightsMetadata) -> Path:
+    """Write a relation's ``<relation>.safetensors`` and ``<relation>.json``."""
+    return write(directory, metadata.relation, model, metadata,
+                 f"{FORMAT} {metadata.relation}")
 
 
 def find(relation: str, package_dir: Path | None) -> Path | None:
@@ -121,7 +128,7 @@ def load(relation: str, arity: dict[str, int | None], package_dir: Path | None,
         problems.append(f"arity {metadata.arity} does not match the relation's {arity}")
     if schedule_steps is not None and metadata.schedule.get("steps") != schedule_steps:
         problems.append(f"schedule steps {metadata.schedule.get('steps')} != {schedule_steps}")
-    if metadata.sha256 and _digest(weights) != metadata.sha256:
+    if metadata.sha256 and digest(weights) != metadata.sha256:
         problems.append("the weights file does not match its recorded SHA-256 (corrupted?)")
     if problems:
         raise WeightsError(f"weights {weights} rejected: {'; '.join(problems)}; {hint}")

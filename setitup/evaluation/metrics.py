@@ -41,3 +41,12 @@ def relation_satisfaction(scene: Scene, relations: list[GroundRelation],
 
 def functionality(family: TaskFamily, scene: Scene, parameters: dict[str, Any]) -> float:
     return family.score(scene, parameters)
+
+
+def intended_overlaps(reference: Scene, catalog: dict[str, Relation]) -> list[GroundRelation]:
+    """The overlapping relations (``on_top_of``, ``centered``, ...) that hold in a reference
+    layout: the stacks a method without relations is still allowed."""
+    from setitup.extract import active_relations
+
+    kinds = [r for r in catalog.values() if r.overlapping or r.stacks is not None]
+    return active_relations(reference, kinds)

@@ -39,8 +39,9 @@ class Run:
     relations: int
     feasibility: float
     functionality: float
-    relation_satisfaction: float
+    relation_satisfaction: float | None  # None: the method proposes no relations
     seconds: float
+    split: str = ""  # the case's instruction: "seen" or "novel"
 
 
 def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: int = 5,
@@ -66,13 +67,16 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
                     a = arrange(fam.name, case.instruction, scene=objects, planner=planner,
                                 seed=seed, candidates=candidates, registry=registry)
                     seconds = time.perf_counter() - t0
-                    scene, rels = a.scene, a.relations
+                    scene, rels, catalog = a.scene, a.relations, _catalog(registry)
+                    # A method without relations (the end-to-end baseline) gets the overlaps
+                    # the authors' layout intends (plates on chargers) excepted instead.
+                    exempt = rels or metrics.intended_overlaps(case.scene, catalog)
                     runs.append(Run(planner, fam.name, case.index, seed, len(scene.objects),
-                                    len(rels), metrics.feasibility(scene, rels, _catalog(registry)),
+                                    len(rels), metrics.feasibility(scene, exempt, catalog),
                                     metrics.functionality(fam, scene, case.parameters),
-                                    metrics.relation_satisfaction(scene, rels,
-                                                                  _catalog(registry)),
-                                    seconds))
+                                    metrics.relation_satisfaction(scene, rels, catalog)
+                                    if rels else None,
+                                    seconds, case.split.label if case.split else ""))
                     if keep is not None and seed == 0:
                         keep[(planner, fam.name, case.index)] = (a, case)
     return runs
@@ -84,7 +88,8 @@ def _catalog(registry):
     return (registry or get_registry()).relations
 
 
-def _cell(values: list[float]) -> str:
+def _cell(values: list[float | None]) -> str:
+    values = [v for v in values if v is not None]
     if not values:
         return "-"
     mean = 100 * statistics.fmean(values)
@@ -103,7 +108,7 @@ def table(runs: list[Run]) -> str:
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for planner in dict.fromkeys(r.planner for r in runs):
         mine = [r for r in runs if r.planner == planner]
-        cells = [f"setitup, {planner} planner (measured)"]
+        cells = [_label(planner)]
         for metric in ("feasibility", "functionality", "relation_satisfaction"):
             cells += [_cell([getattr(r, metric) for r in mine if r.family == f]) for f in fams]
         cells.append(f"{statistics.fmean(r.seconds for r in mine):.2f}")
@@ -118,12 +123,43 @@ def table(runs: list[Run]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _label(planner: str) -> str:
+    from setitup.arrangement import BASELINES
+
+    if planner in BASELINES:
+        return f"{planner} baseline (measured)"
+    return f"setitup, {planner} planner (measured)"
+
+
+def generalisation_table(runs: list[Run]) -> str:
+    """Markdown: functionality and feasibility on seen vs novel instructions, per family."""
+    fams = [f for f in FAMILY_ORDER if any(r.family == f for r in runs)] or sorted(
+        {r.family for r in runs})
+    head = ["Model", "Family", "Functionality seen", "Functionality novel", "Feasibility seen",
+            "Feasibility novel", "Cases seen / novel"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for planner in dict.fromkeys(r.planner for r in runs):
+        for fam in fams:
+            mine = [r for r in runs if r.planner == planner and r.family == fam]
+            by = {lab: [r for r in mine if r.split == lab] for lab in ("seen", "novel")}
+            cells = [_label(planner), fam]
+            for metric in ("functionality", "feasibility"):
+                cells += [_cell([getattr(r, metric) for r in by[lab]])
+                          for lab in ("seen", "novel")]
+            cells.append(" / ".join(str(len({r.case for r in by[lab]}))
+                                    for lab in ("seen", "novel")))
+            lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
     """``results.md``, ``runs.csv``, ``gallery_<family>.png`` (ours beside the authors') and
     ``scalability.png``."""
     out.mkdir(parents=True, exist_ok=True)
     files: dict[str, bytes] = {"results.md": (
-        "# setitup evaluation on the dev sets (paper test cases 1-5)\n\n" + table(runs)).encode()}
+        "# setitup evaluation on the dev sets (paper test cases 1-5)\n\n" + table(runs)
+        + "\n## Generalisation: seen vs novel instructions\n\n" + generalisation_table(runs)
+        ).encode()}
     buf = io.StringIO()
     writer = csv.DictWriter(buf, fieldnames=list(asdict(runs[0]).keys()) if runs else ["planner"])
     writer.writeheader()
