@@ -43,7 +43,7 @@ def test_relations_list_json_has_all_24_with_arity_and_description():
 def test_relations_show_prints_rule_and_thresholds():
     result = runner.invoke(app, ["relations", "show", "left_of"])
     assert result.exit_code == 0
-    assert "CLOSE_GAP = 0.3" in result.stderr and "Y_OVERLAP" in result.stderr
+    assert "CLOSE_GAP = 0.2" in result.stderr and "Y_OVERLAP" in result.stderr
 
 
 def test_relations_check_on_a_scene_file(tmp_path):

@@ -22,7 +22,8 @@ REFERENCE_LENGTH, REFERENCE_DEPTH = 3.0, 2.0
 
 ALIGN_TOL = 0.1  # bottoms / centroids count as aligned within this distance
 ANGLE_TOL = 0.1  # radians: aligned objects share their orientation within this
-CLOSE_GAP = 0.3  # left_of / right_of: largest gap between the facing sides
+CLOSE_GAP = 0.2  # left_of / right_of: largest gap between the facing sides; the authors'
+# layouts' widest is 0.18 (95% of their neighbours are within 0.15), so "immediately" means 0.2
 Y_OVERLAP = 0.6  # left_of / right_of: least y-overlap, as a share of the smaller y extent
 CENTER_TOL = 0.15  # centered / centered_table: largest centroid distance
 NEAR_EDGE = 0.2  # near_*_edge: largest distance from the bounding box to the edge

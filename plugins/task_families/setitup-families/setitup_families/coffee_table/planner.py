@@ -198,6 +198,8 @@ def locate_shared_objects(shared, scene, catalog, plan) -> None:
     for _kind, items in groups.items():
         for it in items:
             plan.add("central_row", it)
+            if len(items) > 1:  # a group stays clear of the side edges too
+                plan.add("central_column", it)
         if len(items) == 1:
             if len(groups) == 1 or catalog.role_of(objects[items[0]]) == "game":
                 plan.add("centered_table", items[0])
@@ -214,7 +216,8 @@ def locate_shared_objects(shared, scene, catalog, plan) -> None:
             plan.add("vertical_symmetry_on_table", a, b)
 
 
-def locate_individual_objects(individual, seats, scene, catalog, plan) -> None:
+def locate_individual_objects(individual, seats, scene, catalog, plan,
+                              centrepiece: str | None = None) -> None:
     """Each participant's plate and cup near the front edge in front of them (cup on the
     dominant side of the plate); a work device at the front in the middle, its cup beside."""
     objects = {o.name: o for o in scene.objects}
@@ -224,10 +227,13 @@ def locate_individual_objects(individual, seats, scene, catalog, plan) -> None:
     for d in devices[:1]:
         plan.add("near_front_edge", d)
         plan.add("central_column", d)
+        if centrepiece is not None:  # straight in front of the user: under the centrepiece
+            plan.add("vertically_aligned", d, centrepiece)
     dominant = "right" if seats[0].handedness == "right" else "left"
     if devices and len(seats) == 1:
         for c in cups:
             plan.beside(c, devices[0], dominant, seats[0])
+            plan.add("horizontally_aligned", c, devices[0])
         for p in plates:
             plan.beside(p, devices[0], "left" if dominant == "right" else "right", seats[0])
         return
@@ -249,11 +255,16 @@ def locate_storage_objects(storage, scene, catalog, plan) -> None:
                    "back_half", ("near_back_edge", "near_left_edge"))
 
 
-def locate_decoration_objects(decorations, plan, activity: Activity) -> None:
+def locate_decoration_objects(decorations, plan, activity: Activity) -> str | None:
     """In a row in the central column: in the back half when the activity needs the middle
-    (party, drinks, games); across the middle when it happens at the front (work, reading)."""
+    (party, drinks, games); across the middle when it happens at the front (work, reading),
+    the centrepiece then at the centre of the table, returned as the work item's anchor."""
     middle_free = activity in ("work", "read")
     _decoration_row(decorations, plan, "central_row" if middle_free else "back_half")
+    if middle_free and decorations:
+        plan.add("centered_table", _centrepiece(decorations))
+        return _centrepiece(decorations)
+    return None
 
 
 def locate_remaining_objects(remaining, scene, catalog, plan) -> None:
@@ -290,9 +301,9 @@ def coffee_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
         plan.add("central_column", mags[0])
         storage = [s for s in storage if s != mags[0]]
     locate_shared_objects(shared, scene, catalog, plan)
-    locate_individual_objects(individual, seats, scene, catalog, plan)
+    centrepiece = locate_decoration_objects(decorations, plan, params.activity)
+    locate_individual_objects(individual, seats, scene, catalog, plan, centrepiece)
     locate_storage_objects(storage, scene, catalog, plan)
-    locate_decoration_objects(decorations, plan, params.activity)
     locate_remaining_objects(remaining, scene, catalog, plan)
     return plan.build()
 

@@ -25,6 +25,7 @@ REACH_SHARED = 1.2  # a shared game or pot, from every seated participant
 EDGE_CLEARANCE = 0.3  # party food keeps this far from every edge
 REACH_WORK = 0.5
 WORK_LATERAL = 0.5
+ON_TRAY_TOL = 0.02  # an overhang this small still counts as on the tray (on_top_of's STACK_TOL)
 
 
 def _ext(o: SceneObject) -> np.ndarray:
@@ -46,7 +47,8 @@ def functionality(scene: Scene, params: CoffeeParameters, catalog: Catalog
                                 [t.name], f"{reach(user, t):.2f}"))
         for s in small:
             on_tray = any(geometry.contains(np.array(t.size), np.array(t.pose.as_tuple()),
-                                            np.array(s.size), np.array(s.pose.as_tuple()))
+                                            np.array(s.size), np.array(s.pose.as_tuple()),
+                                            ON_TRAY_TOL)
                           for t in trays)
             checks.append(check("small item on the tray" if trays else "small item in reach",
                                 on_tray if trays else reach(user, s) <= REACH_TRAY, [s.name]))

@@ -164,15 +164,28 @@ def locate_shared_dishes(shared: list[str], plan: PlanBuilder, one_diner: bool) 
         plan.add("central_row", dish)
         plan.add("central_column", dish)
     if len(shared) >= 4 and _full_grid(len(shared)):
-        plan.add("regular_grid", *shared)
+        plan.add("regular_grid", *shared)  # listed row by row from the front left
+        if len(shared) % 2 == 0 and len(shared) <= 6:
+            # Two rows: neighbours in a row close together, the rows mirrored about the
+            # middle of the table, so every diner reaches every dish.
+            cols = len(shared) // 2
+            for a, b in itertools.pairwise(shared[:cols]):
+                plan.add("left_of", a, b)
+            for a, b in itertools.pairwise(shared[cols:]):
+                plan.add("left_of", a, b)
+            for a, b in zip(shared[:cols], shared[cols:], strict=True):
+                plan.add("horizontal_symmetry_on_table", a, b)
     elif len(shared) >= 3:
         plan.add("aligned_in_horizontal_line", *shared)
     for a, b in itertools.pairwise(shared):
         if len(shared) < 4:
             plan.add("left_of", a, b)
             plan.add("horizontally_aligned", a, b)
-    if len(shared) == 2:
-        plan.add("vertical_symmetry_on_table", shared[0], shared[1])
+    # Mirrored pairs about the table's centreline keep the shared dishes in the middle, where
+    # every diner reaches them (a grid alone may slide within the central column).
+    if len(shared) == 2 or (len(shared) >= 4 and len(shared) % 2 == 0):
+        for a, b in zip(shared[::2], shared[1::2], strict=False):
+            plan.add("vertical_symmetry_on_table", a, b)
 
 
 def _full_grid(n: int) -> bool:
@@ -206,6 +219,7 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                     plan.add("on_top_of", extra, dish)
         weak = "left" if seat.handedness == "right" else "right"
         strong = "right" if weak == "left" else "left"
+        first: list[str] = []
         for side, roles in ((weak, NON_DOMINANT), (strong, DOMINANT)):
             chain = [o for r in roles for o in s.items.get(r, [])]
             napkin, fork = _first(s.items, "napkin"), _first(s.items, "fork", "child_fork")
@@ -216,15 +230,23 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                     plan.add("horizontally_aligned", fork, dish)
                 chain.remove(fork)
             prev = dish
+            first += chain[:1]
             for item in chain:
                 plan.beside(item, prev, side, seat)
                 # The whole setting stays in the diner's part of the table (within reach).
                 plan.column(item, seat, per_side[seat.edge] == 1)
                 # Bottoms level with the dish: the diner's near edge for a front seat (a back
                 # seat's near edge is the tops, which no relation names).
-                if seat.edge == "front" and catalog_role(s, item) not in ("glass", "child_cup"):
-                    plan.add("horizontally_aligned", item, dish)
+                if catalog_role(s, item) not in ("glass", "child_cup"):
+                    if seat.edge == "front":
+                        plan.add("horizontally_aligned", item, dish)
+                    else:  # tops are not nameable; the near edge keeps them within reach
+                        plan.near_own_edge(item, seat)
                 prev = item
+        if len(first) == 2 and abs(seat.offset - seat.table.length / 2) < 1e-6:
+            # The dish between two items mirrored about the table's centreline sits on it.
+            plan.add("vertical_symmetry_on_table", *first)
+            plan.add("vertical_line_symmetry", dish, *first)
         placed = plan.placed()
         for names in s.items.values():
             for o in names:
@@ -269,10 +291,21 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) ->
         dishes.append((s, dish))
     front = [(s, d) for s, d in dishes if s.seat.edge == "front" and d]
     back = [(s, d) for s, d in dishes if s.seat.edge == "back" and d]
+    centre = [(s, d) for s, d in dishes if d and s.seat.edge in ("front", "back")
+              and abs(s.seat.offset - s.seat.table.length / 2) < 1e-6]
     for (sf, df), (sb, db) in zip(front, back, strict=False):
         if abs(sf.seat.offset - sb.seat.offset) < 1e-6:
             plan.add("horizontal_symmetry_on_table", df, db)
             plan.add("vertically_aligned", df, db)
+    # A diner in the middle of an edge: their dish on the axis of a pair mirrored about the
+    # table's centreline, so on the centreline itself. Their own first items either side
+    # when they have both, else a mirrored pair of shared dishes.
+    pinned = {g.objects[0] for g in plan.relations if g.relation == "vertical_line_symmetry"}
+    pairs = [g.objects for g in plan.relations if g.relation == "vertical_symmetry_on_table"
+             and not set(g.objects) & {d for _, d in dishes}]
+    for _, dish in centre:
+        if dish not in pinned and pairs:
+            plan.add("vertical_line_symmetry", dish, *pairs[0])
     for row in (front, back):
         names = [d for _, d in row]
         for a, b in itertools.pairwise(names):
