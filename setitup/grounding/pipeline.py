@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -22,13 +22,24 @@ from setitup.relation import Relation
 class GroundingSettings:
     sampler: SamplerSettings = field(default_factory=SamplerSettings)
     refine: RefineSettings = field(default_factory=RefineSettings)  # iterations=0: off
+    #: Further batches of candidates (new seeds) drawn only while no candidate satisfies every
+    #: relation with nothing colliding: a hard graph costs more time, an easy one none.
+    retries: int = 1
+    #: When no candidate of a batch is clean, its best ``polish_candidates`` are refined again
+    #: with ``polish`` (finer steps, stronger physics, no squareness pull): near-misses of a few
+    #: millimetres are common on crowded tables, and this is cheaper than another batch.
+    polish_candidates: int = 8
+    polish: RefineSettings = field(default_factory=lambda: RefineSettings(
+        iterations=150, step=0.02, final_step=0.0005, physics_weight=3.0, square_weight=0.0))
 
     @classmethod
-    def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None
-               ) -> GroundingSettings:
+    def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None,
+               retries: int | None = None) -> GroundingSettings:
         s = cls(SamplerSettings(seed=seed, candidates=candidates))
         if refine_iterations is not None:
             s.refine.iterations = refine_iterations
+        if retries is not None:
+            s.retries = retries
         return s
 
 
@@ -66,24 +77,46 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     graph = compile_graph(scene, relations, catalog)
     pinned = _fixed_poses(scene, fixed)
     t0 = time.perf_counter()
-    sampler = ComposedSampler(graph, graph_schedule(graph), settings.sampler, pinned)
-    poses = sampler.sample()
-    t1 = time.perf_counter()
-    poses = _pin(poses, pinned)
-    if settings.refine.iterations > 0:
-        mask = np.zeros(graph.num_objects, bool)
-        mask[list(pinned)] = True
-        poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights)
-        poses = _pin(poses, pinned)
-    poses = tidy_angles(graph, poses, list(pinned))
-    t2 = time.perf_counter()
-    order = reports.score(graph, poses).order()
-    poses = poses[order]
+    batches, sample_s, refine_s = [], 0.0, 0.0
+    for attempt in range(1 + max(0, settings.retries)):
+        sampler_settings = replace(settings.sampler,
+                                   seed=settings.sampler.seed + 7919 * attempt)
+        t1 = time.perf_counter()
+        sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned)
+        poses = _pin(sampler.sample(), pinned)
+        t2 = time.perf_counter()
+        if settings.refine.iterations > 0:
+            mask = np.zeros(graph.num_objects, bool)
+            mask[list(pinned)] = True
+            poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights)
+            poses = _pin(poses, pinned)
+        poses = tidy_angles(graph, poses, list(pinned))
+        if not _any_clean(graph, poses) and settings.polish_candidates > 0:
+            top = poses[reports.score(graph, poses).order()[:settings.polish_candidates]]
+            mask = np.zeros(graph.num_objects, bool)
+            mask[list(pinned)] = True
+            polished, _ = refine(graph, top, settings.polish, mask, settings.sampler.weights)
+            poses = np.concatenate([poses, tidy_angles(graph, _pin(polished, pinned),
+                                                       list(pinned))])
+        batches.append(poses)
+        sample_s += t2 - t1
+        refine_s += time.perf_counter() - t2
+        if _any_clean(graph, poses):
+            break
+    poses = np.concatenate(batches)
+    poses = poses[reports.score(graph, poses).order()]
     best = poses[0]
     layout = Layout(scene=scene.with_poses(best), relations=list(relations),
                     report=reports.report(graph, best), fixed=fixed)
-    seconds = {"sample": t1 - t0, "refine": t2 - t1, "total": time.perf_counter() - t0}
+    seconds = {"sample": sample_s, "refine": refine_s, "total": time.perf_counter() - t0,
+               "batches": float(len(batches))}
     return GroundingResult(layout, poses, sampler.stats, seconds)
+
+
+def _any_clean(graph: CompiledGraph, poses: np.ndarray) -> bool:
+    """Does some candidate satisfy every relation with no collision and nothing off the table?"""
+    s = reports.score(graph, poses)
+    return bool(((s.failed + s.collisions + s.off_table) == 0).any())
 
 
 #: Orientations this close to a quarter turn are snapped to it (tidy layouts are square).
