@@ -166,3 +166,34 @@ def test_instruction_parser_recovers_each_dev_cases_parameters(family):
     for case in family.dev_cases():
         derived = family.parameters(case.instruction, case.scene)
         assert _canonical(derived) == _canonical(case.parameters), case.index
+
+
+def test_an_item_overhanging_the_tray_by_a_centimetre_is_still_on_it(registry):
+    """The rule uses on_top_of's own tolerance, so the planner's relation and the metric agree."""
+    fam = registry.family("coffee")
+    case = next(c for c in fam.dev_cases() if c.index == 1)
+
+    def on_tray(x):
+        checks = fam.functionality(_moved(case.scene, {"glasses": [x, 0.47, 0.0]}),
+                                   case.parameters)
+        return next(c.passed for c in checks
+                    if c.rule == "small item on the tray" and c.objects == ["glasses"])
+
+    assert on_tray(1.22)  # left edge 0.01 past the tray's (tray spans x 1.05-1.95)
+    assert not on_tray(1.17)  # 0.06 past it
+
+
+def test_every_dev_case_is_labelled_seen_or_novel(family):
+    examples = {e.index: e.instruction for e in family.examples()}
+    labels = []
+    for case in family.dev_cases():
+        assert case.split is not None and case.split.why
+        labels.append(case.split.label)
+        if case.split.similar_to is not None:
+            assert case.split.similar_to in examples
+        # an instruction a training example repeats word for word is seen
+        same = [i for i, text in examples.items()
+                if text.rstrip(".?").lower() == case.instruction.rstrip(".?").lower()]
+        if same:
+            assert case.split.label == "seen" and case.split.similar_to in same
+    assert {"seen", "novel"} <= set(labels)

@@ -73,3 +73,22 @@ def test_sampler_counts_one_forward_pass_per_relation_type_and_step(relations):
     stats = result.stats
     assert stats.forward_passes == 2 * stats.steps
     assert stats.factor_evaluations == 3 * stats.steps
+
+
+def test_an_easy_graph_takes_one_batch(relations, graph_relations):
+    result = ground(make_scene(), graph_relations, relations, settings=settings())
+    assert result.seconds["batches"] == 1.0 and len(result.candidates) == 4
+
+
+def test_an_impossible_graph_is_polished_then_retried_and_reported(relations):
+    contradictory = [GroundRelation.model_validate(r) for r in
+                     (["left_of", "fork", "plate"], ["left_of", "plate", "fork"])]
+    s = settings()
+    s.retries, s.polish_candidates = 1, 2
+    s.polish.iterations = 5
+    result = ground(make_scene(), contradictory, relations, settings=s)
+    # two batches of 4, each with its 2 best polished again
+    assert result.seconds["batches"] == 2.0 and len(result.candidates) == 2 * (4 + 2)
+    assert not result.layout.report.ok
+    s.retries, s.polish_candidates = 0, 0
+    assert len(ground(make_scene(), contradictory, relations, settings=s).candidates) == 4

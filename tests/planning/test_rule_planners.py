@@ -143,3 +143,49 @@ def test_planner_relations_of_the_dev_instructions_hold_on_the_reference_layouts
             held += sum(h for _, h, _ in res)
             total += len(res)
     assert held / total >= 0.8
+
+
+def test_a_diner_in_the_middle_of_an_edge_has_the_dish_on_the_centreline(registry):
+    """The central column alone lets a setting slide a quarter of the table sideways; a pair
+    mirrored about the centreline with the dish on its axis pins the dish to the middle."""
+    two = {str(g) for g in api.plan("dining", "dinner for two", western(2)).relations}
+    assert "vertical_symmetry_on_table(napkin_1, knife_1)" in two
+    assert "vertical_line_symmetry(serving_plate_1, napkin_1, knife_1)" in two
+    ramen = {str(g) for g in api.plan(
+        "dining", "Please prepare a table for one, set up for dining on ramen.",
+        ["ramen_bowl", "chopsticks", "spoon", "medium_plate_1", "medium_plate_2"]).relations}
+    # chopsticks and spoon are both on one side: the shared plates give the axis instead
+    assert "vertical_symmetry_on_table(medium_plate_1, medium_plate_2)" in ramen
+    assert "vertical_line_symmetry(ramen_bowl, medium_plate_1, medium_plate_2)" in ramen
+    side = {str(g) for g in api.plan("dining", "dinner for two, side by side",
+                                     western(2)).relations}
+    assert not any(r.startswith("vertical_line_symmetry") for r in side)
+
+
+def test_a_shared_grid_of_four_stays_compact_and_centred(registry):
+    result = {str(g) for g in api.plan(
+        "dining", "Please prepare a Chinese-style dining table for two guests.",
+        [f"medium_plate_{i}" for i in range(1, 5)] + [
+            f"{c}_{i}" for i in (1, 2) for c in ("small_plate", "rice_bowl", "chopsticks",
+                                                 "spoon")]).relations}
+    assert "regular_grid(medium_plate_1, medium_plate_2, medium_plate_3, medium_plate_4)" in result
+    assert {"left_of(medium_plate_1, medium_plate_2)", "left_of(medium_plate_3, medium_plate_4)",
+            "horizontal_symmetry_on_table(medium_plate_1, medium_plate_3)",
+            "vertical_symmetry_on_table(medium_plate_1, medium_plate_2)"} <= result
+
+
+def test_a_back_diners_items_and_every_glass_stay_near_their_edge(registry):
+    result = {str(g) for g in api.plan("dining", "dinner for two", western(2)).relations}
+    assert {"near_back_edge(knife_2)", "near_back_edge(napkin_2)",
+            "near_back_edge(spoon_2)"} <= result
+    # a glass stands a little behind the row: near the edge, not level with the dish
+    assert "near_back_edge(glass_2)" in result and "near_front_edge(glass_1)" in result
+    assert "horizontally_aligned(glass_1, serving_plate_1)" not in result
+
+
+def test_coffee_work_item_sits_under_the_centrepiece(registry):
+    result = {str(g) for g in api.plan(
+        "coffee", "Could you please clear the coffee table for me? I need to work on my laptop.",
+        ["laptop", "coffee_cup", "vase", "magazine_1"]).relations}
+    assert {"centered_table(vase)", "vertically_aligned(laptop, vase)",
+            "horizontally_aligned(coffee_cup, laptop)"} <= result

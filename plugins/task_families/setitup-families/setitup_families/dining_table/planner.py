@@ -159,10 +159,13 @@ def categorize_objects_based_on_ownership(scene: Scene, catalog: Catalog, settin
 
 def locate_shared_dishes(shared: list[str], plan: PlanBuilder, one_diner: bool) -> None:
     """In the middle of the table: a row of two or three, a grid of four or more (the
-    training examples put two shared plates side by side in the central row)."""
+    training examples put two shared plates side by side in the central row); in the front
+    half of the middle for a diner eating alone."""
     for dish in shared:
         plan.add("central_row", dish)
         plan.add("central_column", dish)
+        if one_diner:  # nobody across the table: the dishes come forward, within reach
+            plan.add("front_half", dish)
     if len(shared) >= 4 and _full_grid(len(shared)):
         plan.add("regular_grid", *shared)  # listed row by row from the front left
         if len(shared) % 2 == 0 and len(shared) <= 6:
@@ -242,6 +245,8 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                         plan.add("horizontally_aligned", item, dish)
                     else:  # tops are not nameable; the near edge keeps them within reach
                         plan.near_own_edge(item, seat)
+                else:  # a glass stands a little behind the row, still near the edge
+                    plan.near_own_edge(item, seat)
                 prev = item
         if len(first) == 2 and abs(seat.offset - seat.table.length / 2) < 1e-6:
             # The dish between two items mirrored about the table's centreline sits on it.
