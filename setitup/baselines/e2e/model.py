@@ -133,6 +133,7 @@ def arrange(family, instruction: str, scene: Scene, catalog: dict, seed: int = 0
     if encoder.name not in _loaded:
         _loaded[encoder.name] = load(encoder)
     model, meta = _loaded[encoder.name]
+    encoder.encode([instruction])  # loads the encoder on first use; counted as loading
     load_seconds = time.perf_counter() - t0
     t1 = time.perf_counter()
     sampling = {**SAMPLING, **meta.sampling}
