@@ -76,6 +76,8 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     fixed = list(dict.fromkeys(fixed))
     graph = compile_graph(scene, relations, catalog)
     pinned = _fixed_poses(scene, fixed)
+    mask = np.zeros(graph.num_objects, bool)  # objects refinement must not move
+    mask[list(pinned)] = True
     t0 = time.perf_counter()
     batches, sample_s, refine_s = [], 0.0, 0.0
     for attempt in range(1 + max(0, settings.retries)):
@@ -86,15 +88,11 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
         poses = _pin(sampler.sample(), pinned)
         t2 = time.perf_counter()
         if settings.refine.iterations > 0:
-            mask = np.zeros(graph.num_objects, bool)
-            mask[list(pinned)] = True
             poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights)
             poses = _pin(poses, pinned)
         poses = tidy_angles(graph, poses, list(pinned))
         if not _any_clean(graph, poses) and settings.polish_candidates > 0:
             top = poses[reports.score(graph, poses).order()[:settings.polish_candidates]]
-            mask = np.zeros(graph.num_objects, bool)
-            mask[list(pinned)] = True
             polished, _ = refine(graph, top, settings.polish, mask, settings.sampler.weights)
             poses = np.concatenate([poses, tidy_angles(graph, _pin(polished, pinned),
                                                        list(pinned))])
