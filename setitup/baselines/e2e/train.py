@@ -48,10 +48,8 @@ def embed(data: E2EData, encoder: SentenceEncoder) -> Embeddings:
                       torch.as_tensor(encoder.encode(data.text_vocab)))
 
 
-def _batch_rows(data: E2EData, settings: E2ETrainSettings, gen: torch.Generator
-                ) -> torch.Tensor:
-    scene_rows = torch.nonzero(data.scene_level).flatten()
-    synthetic_rows = torch.nonzero(~data.scene_level).flatten()
+def _batch_rows(scene_rows: torch.Tensor, synthetic_rows: torch.Tensor,
+                settings: E2ETrainSettings, gen: torch.Generator) -> torch.Tensor:
     n_scene = round(settings.batch * settings.example_share) if len(scene_rows) else 0
     pick = [synthetic_rows[torch.randint(0, len(synthetic_rows), (settings.batch - n_scene,),
                                          generator=gen)]]
@@ -80,9 +78,11 @@ def train(relations: Iterable[Relation], examples: Iterable[tuple[str, Scene]],
     lr_schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, s.steps)
     losses: list[float] = []
     start = time.perf_counter()
+    scene_rows = torch.nonzero(data.scene_level).flatten()
+    synthetic_rows = torch.nonzero(~data.scene_level).flatten()
     model.train()
     for step in range(1, s.steps + 1):
-        rows = _batch_rows(data, s, gen)
+        rows = _batch_rows(scene_rows, synthetic_rows, s, gen)
         x0, g, m = data.poses[rows], data.shapes[rows], data.mask[rows]
         level = torch.randint(0, s.schedule_steps, (len(rows),), generator=gen)
         noise = torch.randn(x0.shape, generator=gen) * m[..., None]
