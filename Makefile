@@ -5,7 +5,7 @@ PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 PLUGINS := plugins/relations/setitup-relations plugins/task_families/setitup-families \
-           plugins/llm_providers/setitup-providers
+           plugins/llm_providers/setitup-providers plugins/planners/setitup-planners
 STAMP := $(VENV)/.setitup-installed
 
 .PHONY: install run test lint clean
@@ -13,7 +13,7 @@ STAMP := $(VENV)/.setitup-installed
 $(STAMP): pyproject.toml constraints.txt $(addsuffix /pyproject.toml,$(PLUGINS))
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,e2e,test]' \
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,e2e,llm,test]' \
 		$(addprefix -e ,$(PLUGINS))
 	touch $(STAMP)
 

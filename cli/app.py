@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import typer
 
-from cli import families, providers, relations
+from cli import families, logs, planners, providers, relations
 from cli.arrange import arrange
 from cli.common import DEBUG
 from cli.evaluate import evaluate
+from cli.induce import induce
 from cli.plan import plan
 from cli.plugins import plugins
 from cli.train import train
@@ -43,9 +44,12 @@ app.command("train")(train)
 app.command("plan")(plan)
 app.command("arrange")(arrange)
 app.command("eval")(evaluate)
+app.command("induce")(induce)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")
+app.add_typer(planners.app, name="planners")
+app.add_typer(logs.app, name="logs")
 
 
 def main() -> None:

@@ -10,7 +10,16 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from cli.common import JSON_OPTION, console, emit_json, errors_as_messages, fail
+from cli.common import (
+    JSON_OPTION,
+    MODEL_OPTION,
+    NO_CACHE_OPTION,
+    PLANNER_HELP,
+    console,
+    emit_json,
+    errors_as_messages,
+    fail,
+)
 from setitup.errors import InvalidInputError
 
 
@@ -45,9 +54,9 @@ def arrange(
                                            "with sizes, optional current poses)"),
     fixed: list[str] = typer.Option([], "--fixed", help="NAME=x,y,theta: keep this object "
                                     "exactly here (repeatable); NAME alone keeps its --scene pose"),
-    planner: str = typer.Option("offline", help="planner: 'offline' (the family's rule program, "
-                                                "no LLM), or 'e2e-diffusion' (the paper's "
-                                                "end-to-end baseline; needs the e2e extra)"),
+    planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),
+    model: str | None = MODEL_OPTION,
+    no_cache: bool = NO_CACHE_OPTION,
     seed: int = typer.Option(0, help="seed of the sampler"),
     candidates: int = typer.Option(16, min=1, max=256, help="layouts sampled, best kept"),
     out: Path | None = typer.Option(None, "--out", help="output folder (default "
@@ -74,7 +83,8 @@ def arrange(
         fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two')")
     with console.status("arranging", spinner="dots") as status:
         result = run(family, instruction, objects or None, scene, _fixed(fixed) or None,
-                     planner, seed, candidates, reg, progress=lambda m: status.update(m))
+                     planner, seed, candidates, reg, progress=lambda m: status.update(m),
+                     model=model, cache=not no_cache)
         result.timings["import"] = t_import - t_start
         result.timings["plugins"] = t_plugins - t_import
         folder = out or Path("setitup-out") / datetime.now().strftime("%Y%m%d-%H%M%S")
@@ -85,6 +95,10 @@ def arrange(
         emit_json(doc)
     else:
         _summary(doc, written)
+    if doc["report"]["unresolved"]:
+        console.print("[bold yellow]warning:[/] the planner left "
+                      + escape("; ".join(p["message"] for p in doc["report"]["unresolved"])),
+                      highlight=False)
     if not result.ok:
         failed = "; ".join(f"{r[0]}({', '.join(r[1:])})" for r in doc["report"]["failed"])
         coll = "; ".join(" & ".join(c["objects"]) for c in doc["report"]["collisions"])
@@ -100,6 +114,11 @@ def _summary(doc: dict, written: dict) -> None:
     out.print(f"[bold]{doc['family']}[/]: {escape(doc['instruction'])}")
     for note in rep["planner_notes"]:
         out.print(f"  [dim]{escape(note)}[/]")
+    if rep["usage"]:
+        u = rep["usage"]
+        out.print(f"LLM {escape(str(u['model']))}: {u['calls']} calls ({u['cached_calls']} "
+                  f"cached), {u['input_tokens']} + {u['output_tokens']} tokens, "
+                  f"${u['cost_usd']:.4f}; {rep['reflection_rounds']} self-reflection rounds")
     out.print(f"{len(doc['objects'])} objects, {rep['total']} relations from the "
               f"{rep['planner']} planner: {rep['satisfied']}/{rep['total']} hold, "
               f"{len(rep['collisions'])} collisions, {len(rep['off_table'])} off the table")

@@ -19,6 +19,14 @@ console = Console(stderr=True)
 DEBUG = {"on": False}
 
 JSON_OPTION = typer.Option(False, "--json", help="Print one JSON document to stdout.")
+PLANNER_HELP = ("planner (`setitup planners list`): offline (the family's rule program, no LLM; "
+                "default), setitup (the paper's LLM pipeline), llm-diffusion, direct-llm, "
+                "e2e-diffusion")
+MODEL_OPTION = typer.Option(None, "--model", "-m", help="language model for LLM planners: a "
+                            "litellm model (gpt-4o-mini, ollama_chat/llama3.1, "
+                            "openai/NAME@http://host:port/v1) or script:ANSWERS.json")
+NO_CACHE_OPTION = typer.Option(False, "--no-cache", help="ask the model again instead of "
+                               "answering repeated prompts from the response cache")
 
 
 def emit_json(data: Any) -> None:

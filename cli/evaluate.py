@@ -8,14 +8,17 @@ from pathlib import Path
 import typer
 from rich.console import Console
 
-from cli.common import console, errors_as_messages
+from cli.common import MODEL_OPTION, NO_CACHE_OPTION, console, errors_as_messages
 from setitup import api
 
 
 @errors_as_messages
 def evaluate(
     family: str = typer.Option("all", "--family", "-f", help="all, or a family / alias"),
-    planner: list[str] = typer.Option(["offline"], "--planner", help="planner(s) to evaluate"),
+    planner: list[str] = typer.Option(["offline"], "--planner", "-p",
+                                      help="planner(s) to evaluate (repeatable)"),
+    model: str | None = MODEL_OPTION,
+    no_cache: bool = NO_CACHE_OPTION,
     seeds: int = typer.Option(5, min=1, help="seeds per case"),
     case: list[int] = typer.Option([], "--case", help="only these dev case numbers"),
     candidates: int = typer.Option(16, min=1, help="layouts sampled per scene"),
@@ -24,16 +27,20 @@ def evaluate(
 ) -> None:
     """Arrange every dev case; write results.md, runs.csv and a gallery per family."""
     from setitup.evaluation.runner import evaluate as run
-    from setitup.evaluation.runner import table, write_reports
+    from setitup.evaluation.runner import table, usage_table, write_reports
 
     reg = api.registry()
     fams = list(reg.families.values()) if family == "all" else [reg.family(family)]
     kept: dict = {}
     with console.status("evaluating") as status:
         runs = run(fams, planner, seeds, case or None, candidates, reg,
-                   progress=lambda m: status.update(m), keep=kept)
+                   progress=lambda m: status.update(m), keep=kept, model=model,
+                   cache=not no_cache)
         folder = out or Path("setitup-eval") / datetime.now().strftime("%Y%m%d-%H%M%S")
         status.update("writing the report and galleries")
         written = write_reports(runs, kept, folder)
     Console(highlight=False).print(table(runs))
+    usage = usage_table(runs)
+    if usage:
+        Console(highlight=False).print(usage)
     console.print("wrote " + ", ".join(str(p) for p in written.values()))

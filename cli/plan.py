@@ -6,7 +6,16 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from cli.common import JSON_OPTION, emit_json, errors_as_messages, warn_plugin_errors
+from cli.common import (
+    JSON_OPTION,
+    MODEL_OPTION,
+    NO_CACHE_OPTION,
+    PLANNER_HELP,
+    console,
+    emit_json,
+    errors_as_messages,
+    warn_plugin_errors,
+)
 from setitup import api
 
 
@@ -17,15 +26,19 @@ def plan(
     objects: list[str] = typer.Option(..., "--objects", "-o", help="object names from the "
                                       "family catalog (fork_1, plate_2) or name:LxD for others; "
                                       "comma-separated or repeated"),
-    planner: str = typer.Option("offline", help="planner: 'offline' (the family's hand-written "
-                                                "rule program, no LLM)"),
+    planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),
+    model: str | None = MODEL_OPTION,
+    no_cache: bool = NO_CACHE_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
-    """Propose the relations a layout must satisfy (no poses yet)."""
+    """Propose the relations a layout must satisfy (no poses yet); --json also shows an LLM
+    planner's rule template, each round's problems and what stayed unresolved."""
     warn_plugin_errors()
-    result = api.plan(family, instruction, objects, planner)
+    with console.status("planning", spinner="dots") as status:
+        result = api.plan(family, instruction, objects, planner, model=model,
+                          cache=not no_cache, progress=lambda m: status.update(m))
     if json_out:
-        emit_json(result.model_dump())
+        emit_json(result.model_dump(exclude={"scene"}))
         return
     out = Console(highlight=False)
     out.print(f"[bold]{result.family}[/] planner '{result.planner}': "
@@ -34,5 +47,23 @@ def plan(
         out.print(f"  [dim]{escape(note)}[/]")
     for g in result.relations:
         out.print(f"  {escape(str(g))}")
+    if result.poses is not None:
+        for name, pose in result.poses.items():
+            out.print(f"  {name:<20} x={pose.x:6.3f} y={pose.y:6.3f} theta={pose.theta:6.3f}")
     if result.fallback:
         out.print(f"placed by commonsense fallback: {', '.join(result.fallback)}")
+    for r in result.rounds:
+        label = "proposal" if r.index == 0 else f"reflection {r.index}"
+        out.print(f"{label}: {len(r.relations)} relations, {len(r.problems)} problems")
+        for p in r.problems:
+            out.print(f"  [yellow]{p.kind}[/]: {escape(p.message)}")
+    if result.usage is not None:
+        u = result.usage
+        out.print(f"LLM {escape(u.model or '?')}: {u.calls} calls ({u.cached_calls} cached), "
+                  f"{u.input_tokens} input + {u.output_tokens} output tokens, "
+                  f"${u.cost_usd:.4f}")
+    if result.unresolved:
+        console.print(f"[bold yellow]unresolved:[/] {len(result.unresolved)} problem(s) left "
+                      "after self-reflection: " + escape("; ".join(
+                          p.message for p in result.unresolved)), highlight=False)
+        raise typer.Exit(1)

@@ -85,15 +85,40 @@ def family_objects(family: str, objects: list[str], reg: Registry | None = None)
 
 
 def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "offline",
-         reg: Registry | None = None):
-    """The ground relations ``planner`` proposes for ``scene`` (or a list of object specs)."""
+         reg: Registry | None = None, model: str | None = None, cache: bool = True,
+         seed: int = 0, progress=None, options: dict | None = None):
+    """The ``Plan`` ``planner`` makes for ``scene`` (or a list of object specs): its ground
+    relations (or poses), notes, and for LLM planners the template, rounds and usage."""
     from setitup.planning import plan as run_plan
 
     reg = reg or get_registry()
     fam = reg.family(family)
     if not isinstance(scene, Scene):
         scene = family_objects(family, scene, reg)
-    return run_plan(fam, instruction, scene, planner, reg.relations)
+    return run_plan(fam, instruction, scene, planner, reg, model=model, cache=cache,
+                    seed=seed, progress=progress, options=options)
+
+
+def planner_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
+    """Every registered planner and the distribution that provides it."""
+    reg = reg or get_registry()
+    out = []
+    for name, p in reg.planners.items():
+        owner = reg.owner("planner", name)
+        out.append({"name": name, "description": p.description, "needs_model": p.needs_model,
+                    "places_objects": p.places_objects,
+                    "distribution": owner.distribution if owner else None})
+    return out
+
+
+def induce(family: str, model: str, force: bool = False, cache: bool = True,
+           reg: Registry | None = None):
+    """Induce (or load the stored) rule template of ``family`` for ``model``."""
+    from setitup.llm import connect
+    from setitup.planning.induction import induce as run
+
+    reg = reg or get_registry()
+    return run(reg.family(family), reg.relations, connect(model, reg, cache=cache), force)
 
 
 def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:

@@ -1,7 +1,9 @@
 """``arrange``: instruction and objects in, a layout a person can look at and a robot can use.
 
-planner (family rule program, later LLMs) -> ground relations -> composed sampler -> layout,
-with its report, a JSON document of a stable schema (``LAYOUT_FORMAT``) and two renders.
+planner (a plugin: the family's rule program, an LLM pipeline, a baseline) -> plan (ground
+relations, or poses) -> composed sampler (skipped for planners that place objects themselves)
+-> layout, with its report, a JSON document of a stable schema (``LAYOUT_FORMAT``) and two
+renders.
 """
 
 from __future__ import annotations
@@ -14,13 +16,10 @@ from pathlib import Path
 from typing import Any
 
 from setitup.errors import InvalidInputError
-from setitup.family import Plan, TaskFamily
-from setitup.models import GroundRelation, Layout, LayoutReport, Pose, Scene, SceneObject
+from setitup.family import TaskFamily
+from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Scene, SceneObject
 
 LAYOUT_FORMAT = "setitup-layout/1"
-#: Methods ``arrange`` runs besides the planners: models that map an instruction straight to
-#: poses, with no relations (``--planner e2e-diffusion``, the paper's end-to-end baseline).
-BASELINES = ("e2e-diffusion",)
 
 Progress = Callable[[str], None]
 PoseLike = Pose | tuple[float, float, float] | list[float]
@@ -83,8 +82,12 @@ class Arrangement:
                                for c in rep.collisions],
                 "off_table": rep.off_table,
                 "planner": self.plan.planner,
+                "model": self.plan.model,
                 "planner_notes": self.plan.notes,
                 "fallback": self.plan.fallback,
+                "unresolved": [p.model_dump() for p in self.plan.unresolved],
+                "reflection_rounds": max(0, len(self.plan.rounds) - 1),
+                "usage": self.plan.usage.model_dump() if self.plan.usage else None,
                 "seed": self.seed,
                 "candidates": self.candidates,
                 "timings": {k: round(v, 4) for k, v in self.timings.items()},
@@ -186,13 +189,16 @@ def _pin(scene: Scene, fixed: Mapping[str, PoseLike] | Iterable[str] | None
 def arrange(family: str, instruction: str | None = None, objects: Iterable[str] | None = None,
             scene: Scene | None = None, fixed: Mapping[str, PoseLike] | Iterable[str] | None = None,
             planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
-            progress: Progress | None = None) -> Arrangement:
+            progress: Progress | None = None, model: str | None = None,
+            cache: bool = True) -> Arrangement:
     """Arrange ``objects`` (catalog names or ``name:LxD``) or ``scene`` for ``instruction``.
 
     With neither instruction nor objects the family's shipped default request is arranged.
     ``fixed`` maps object names to poses to keep (or names objects of ``scene`` that keep their
-    current pose). Raises ``InvalidInputError`` for bad input; an unsatisfiable request still
-    returns the best layout found, with ``ok`` False and the failures in its report.
+    current pose). ``planner`` is a registered planner (``setitup planners list``); LLM planners
+    need ``model``. Raises ``SetItUpError`` subclasses for bad input or an unusable model; an
+    unsatisfiable request still returns the best layout found, with ``ok`` False and the
+    failures in its report.
     """
     from setitup.planning import plan as run_plan
     from setitup.registry import get_registry
@@ -200,6 +206,8 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     t_load = time.perf_counter()
     from setitup.grounding import GroundingSettings  # torch and the sampler load here
     from setitup.grounding import ground as run_ground
+    from setitup.grounding import report as reports
+    from setitup.grounding.graph import compile_graph
 
     load_seconds = time.perf_counter() - t_load
     say = progress or (lambda _msg: None)
@@ -213,21 +221,22 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     timings: dict[str, float] = {"load_sampler": load_seconds}
     base = _resolve_scene(fam, objects, scene)
     base, pinned = _pin(base, fixed)
-    if planner in BASELINES:
-        if pinned:
-            raise InvalidInputError(f"the {planner} baseline cannot keep objects fixed")
-        from setitup.baselines.e2e.model import arrange as baseline
-
-        say(f"sampling poses with the {planner} baseline")
-        return baseline(fam, instruction, base, reg.relations, seed)
     t0 = time.perf_counter()
     say(f"planning with the {planner} planner")
-    result = run_plan(fam, instruction, base, planner, reg.relations)
+    result = run_plan(fam, instruction, base, planner, reg, model=model, cache=cache,
+                      seed=seed, fixed=pinned, progress=say)
     timings["plan"] = time.perf_counter() - t0
+    if result.places_directly:
+        posed = result.posed_scene()
+        graph = compile_graph(posed, [], reg.relations)
+        layout = Layout(scene=posed, relations=[], report=reports.report(graph, posed.poses()),
+                        fixed=pinned)
+        return Arrangement(fam.name, instruction, layout, result, seed, 1, timings)
     say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
         f"({candidates} candidates)")
     settings = GroundingSettings.create(seed=seed, candidates=candidates)
-    grounded = run_ground(base, result.relations, reg.relations, pinned, settings)
+    grounded = run_ground(base, result.relations, reg.relations, pinned, settings,
+                          graph=result.compiled)
     timings["ground"] = grounded.seconds["total"]
     timings["ground_sample"] = grounded.seconds["sample"]
     timings["ground_refine"] = grounded.seconds["refine"]

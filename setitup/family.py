@@ -20,7 +20,7 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 
 from setitup.errors import InvalidInputError
 from setitup.io import validate
-from setitup.models import NAME_PATTERN, Example, GroundRelation, Scene, SceneObject, Table
+from setitup.models import NAME_PATTERN, Example, Plan, Scene, SceneObject, Table
 
 Render = Literal["box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant", "laptop",
                  "screen"]
@@ -113,18 +113,6 @@ class RuleCheck(BaseModel):
     detail: str = ""
 
 
-class Plan(BaseModel):
-    """A planner's proposal: the ground relations a scene should satisfy, and why."""
-
-    family: str
-    planner: str
-    instruction: str
-    relations: list[GroundRelation]
-    fallback: list[str] = Field(default_factory=list,
-                                description="objects placed by commonsense fallback rules")
-    notes: list[str] = Field(default_factory=list, description="what the planner inferred")
-
-
 class TaskFamily(ABC):
     """A kind of scene (``dining_table``): set ``name``, ``aliases``, ``description``, ``table``
     and implement the data accessors, ``functionality`` and ``rule_plan``."""
@@ -158,7 +146,8 @@ class TaskFamily(ABC):
 
     @abstractmethod
     def rule_plan(self, instruction: str, scene: Scene) -> Plan:
-        """The offline rule planner: the sketch instantiated in plain Python, no LLM."""
+        """The offline rule planner: the sketch instantiated in plain Python, no LLM (the
+        ``offline`` planner calls it)."""
 
     def default_request(self) -> tuple[str, list[str]]:
         """The instruction and object names ``setitup arrange`` uses when given none."""

@@ -2,9 +2,9 @@
 
 A plugin module implements any of these with ``@setitup.hookimpl`` and is found through the
 entry-point group of its kind (``setitup.relations``, ``setitup.task_families``,
-``setitup.llm_providers``). Each hook receives a ``register`` callback instead of returning
-values, as in Simon Willison's ``llm``: a plugin can register several things, and the registry
-knows which plugin registered what.
+``setitup.llm_providers``, ``setitup.planners``). Each hook receives a ``register`` callback
+instead of returning values, as in Simon Willison's ``llm``: a plugin can register several
+things, and the registry knows which plugin registered what.
 """
 
 from __future__ import annotations
@@ -41,3 +41,9 @@ def register_task_families(register: Callable[[Any], None]) -> None:
 def register_llm_providers(register: Callable[[Any], None]) -> None:
     """Register LLM providers: call ``register(provider)`` with ``setitup.providers.LLMProvider``
     instances."""
+
+
+@hookspec
+def register_planners(register: Callable[[Any], None]) -> None:
+    """Register planners: call ``register(planner)`` with ``setitup.planner.Planner``
+    instances (from a request to relations to ground, or straight to poses)."""

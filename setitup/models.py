@@ -19,6 +19,7 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    PrivateAttr,
     field_validator,
     model_serializer,
     model_validator,
@@ -237,14 +238,69 @@ class GroundRelation(_Model):
         return (self.relation, tuple(self.objects))
 
 
-class GroundingGraph(_Model):
-    """A scene plus the ground relations it must satisfy (the planner's output)."""
+class PlanProblem(_Model):
+    """One thing a plan checker found wrong with a proposed relation list."""
 
-    scene: Scene
+    kind: str = Field(description="unknown_relation, wrong_arity, unknown_object, "
+                      "duplicate_object, duplicate_relation, unplaced_object, contradiction, "
+                      "unmet, malformed, ...")
+    message: str
+    relations: list[str] = Field(default_factory=list, description="the relations concerned")
+
+
+class PlanRound(_Model):
+    """One round of an LLM planner: what the model proposed and what the checker found."""
+
+    index: int
     relations: list[GroundRelation] = Field(default_factory=list)
+    problems: list[PlanProblem] = Field(default_factory=list)
+
+
+class LLMUsage(_Model):
+    """What the language-model calls of a plan cost."""
+
+    model: str | None = None
+    calls: int = 0
+    cached_calls: int = 0
+    input_tokens: int = 0
+    output_tokens: int = 0
+    cost_usd: float = 0.0
+
+
+class Plan(_Model):
+    """The one contract between planning and grounding: the scene, the ground relations it
+    must satisfy and, for methods that place objects themselves, their poses.
+
+    Planners that propose relations (``offline``, ``setitup``, ``llm-diffusion``) leave
+    ``poses`` empty and the composed sampler grounds ``relations``; planners that write poses
+    directly (``direct-llm``, ``e2e-diffusion``) set ``poses`` for every object and grounding is
+    skipped. ``planning.plan`` validates the relations against the relation registry and keeps
+    the compiled factor graph (``compiled``) so grounding does not compile it again.
+    """
+
+    family: str
+    planner: str
+    instruction: str
+    scene: Scene | None = None
+    relations: list[GroundRelation] = Field(default_factory=list)
+    poses: dict[str, Pose] | None = Field(default=None, description="direct placements")
+    fallback: list[str] = Field(default_factory=list,
+                                description="objects placed by commonsense fallback rules")
+    notes: list[str] = Field(default_factory=list, description="what the planner inferred")
+    model: str | None = Field(default=None, description="the language model, for LLM planners")
+    template: str | None = Field(default=None, description="the induced rule template used")
+    rounds: list[PlanRound] = Field(default_factory=list,
+                                    description="each proposal round and its problems")
+    unresolved: list[PlanProblem] = Field(default_factory=list,
+                                          description="problems left after the last round")
+    usage: LLMUsage | None = None
+    #: The factor graph ``planning.plan`` compiled while validating (grounding reuses it).
+    _compiled: Any = PrivateAttr(default=None)
 
     @model_validator(mode="after")
-    def _known_objects(self) -> GroundingGraph:
+    def _known_objects(self) -> Plan:
+        if self.scene is None:
+            return self
         names = set(self.scene.names)
         for i, rel in enumerate(self.relations):
             for obj in rel.objects:
@@ -253,7 +309,32 @@ class GroundingGraph(_Model):
                         f"relations[{i}] {rel}: unknown object {obj!r} "
                         f"(scene objects: {', '.join(sorted(names))})"
                     )
+        if self.poses is not None:
+            unknown = sorted(set(self.poses) - names)
+            missing = sorted(names - set(self.poses))
+            if unknown or missing:
+                raise ValueError(f"poses: unknown objects {unknown}, missing {missing}")
         return self
+
+    @property
+    def places_directly(self) -> bool:
+        return self.poses is not None
+
+    @property
+    def compiled(self) -> Any:
+        """The compiled factor graph (``grounding.graph.CompiledGraph``), once validated."""
+        return self._compiled
+
+    def attach(self, compiled: Any) -> Plan:
+        self._compiled = compiled
+        return self
+
+    def posed_scene(self) -> Scene:
+        """The scene with the planner's own poses (direct planners only)."""
+        if self.scene is None or self.poses is None:
+            raise ValueError("this plan carries no poses")
+        return self.scene.model_copy(update={"objects": [
+            o.model_copy(update={"pose": self.poses[o.name]}) for o in self.scene.objects]})
 
 
 class Example(_Model):

@@ -1,4 +1,4 @@
-"""Plugin discovery and the registry of relations, task families and LLM providers.
+"""Plugin discovery and the registry of relations, task families, LLM providers and planners.
 
 Plugins are found through one entry-point group per extension point; the built-in plugins under
 ``plugins/`` are separate distributions found the same way, so the core never imports them. Each
@@ -25,7 +25,8 @@ from setitup.errors import DuplicateNameError, PluginError, UnknownNameError
 
 #: Distributions that ship with setitup; they always load and load first, so a third-party
 #: plugin cannot silently replace a built-in name.
-BUILTIN_DISTRIBUTIONS = frozenset({"setitup-relations", "setitup-families", "setitup-providers"})
+BUILTIN_DISTRIBUTIONS = frozenset({"setitup-relations", "setitup-families", "setitup-providers",
+                                   "setitup-planners"})
 
 
 @dataclass(frozen=True)
@@ -43,6 +44,10 @@ class ExtensionPoint:
             from setitup.family import TaskFamily
 
             return TaskFamily
+        if self.kind == "planner":
+            from setitup.planner import Planner
+
+            return Planner
         from setitup.providers import LLMProvider
 
         return LLMProvider
@@ -51,7 +56,8 @@ class ExtensionPoint:
 RELATIONS = ExtensionPoint("relation", "setitup.relations", "register_relations")
 TASK_FAMILIES = ExtensionPoint("task family", "setitup.task_families", "register_task_families")
 LLM_PROVIDERS = ExtensionPoint("LLM provider", "setitup.llm_providers", "register_llm_providers")
-EXTENSION_POINTS = (RELATIONS, TASK_FAMILIES, LLM_PROVIDERS)
+PLANNERS = ExtensionPoint("planner", "setitup.planners", "register_planners")
+EXTENSION_POINTS = (RELATIONS, TASK_FAMILIES, LLM_PROVIDERS, PLANNERS)
 
 
 @dataclass
@@ -90,6 +96,7 @@ class Registry:
         self.relations: dict[str, Any] = {}
         self.families: dict[str, Any] = {}
         self.providers: dict[str, Any] = {}
+        self.planners: dict[str, Any] = {}
         self.plugins: list[PluginRecord] = []
         self._owners: dict[tuple[str, str], PluginRecord] = {}
         self._aliases: dict[str, str] = {}
@@ -114,6 +121,12 @@ class Registry:
         except KeyError:
             raise UnknownNameError("LLM provider", name, sorted(self.providers)) from None
 
+    def planner(self, name: str) -> Any:
+        try:
+            return self.planners[name]
+        except KeyError:
+            raise UnknownNameError("planner", name, sorted(self.planners)) from None
+
     def owner(self, kind: str, name: str) -> PluginRecord | None:
         return self._owners.get((kind, name))
 
@@ -127,6 +140,7 @@ class Registry:
             RELATIONS.kind: self.relations,
             TASK_FAMILIES.kind: self.families,
             LLM_PROVIDERS.kind: self.providers,
+            PLANNERS.kind: self.planners,
         }[point.kind]
 
     def _add(self, point: ExtensionPoint, obj: Any, record: PluginRecord) -> None:

@@ -5,7 +5,7 @@ from pydantic import ValidationError
 
 from setitup.errors import InvalidInputError
 from setitup.io import validate
-from setitup.models import Arity, Example, GroundingGraph, GroundRelation, Pose, Scene
+from setitup.models import Arity, Example, GroundRelation, Plan, Pose, Scene
 
 
 def scene(**over):
@@ -72,10 +72,23 @@ def test_nan_or_infinite_poses_are_rejected(bad):
         validate(Scene, data, "scene.json")
 
 
-def test_unknown_object_in_ground_relation_is_named():
+def test_plan_names_an_unknown_object_in_a_ground_relation():
     s = Scene.model_validate(scene())
     with pytest.raises(ValidationError, match="unknown object 'knife_1'"):
-        GroundingGraph(scene=s, relations=[["left_of", "fork_1", "knife_1"]])
+        Plan(family="f", planner="p", instruction="i", scene=s,
+             relations=[["left_of", "fork_1", "knife_1"]])
+
+
+def test_plan_with_poses_needs_every_object_and_no_other():
+    s = Scene.model_validate(scene())
+    names = s.names
+    full = {n: [1.0, 1.0, 0.0] for n in names}
+    plan = Plan(family="f", planner="p", instruction="i", scene=s, poses=full)
+    assert plan.places_directly and plan.posed_scene().is_posed
+    with pytest.raises(ValidationError, match="missing"):
+        Plan(family="f", planner="p", instruction="i", scene=s, poses={names[0]: [1, 1, 0]})
+    with pytest.raises(ValidationError, match="unknown objects"):
+        Plan(family="f", planner="p", instruction="i", scene=s, poses={**full, "ghost": [1, 1]})
 
 
 def test_ground_relation_reads_and_writes_lists():

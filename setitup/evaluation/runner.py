@@ -42,14 +42,31 @@ class Run:
     relation_satisfaction: float | None  # None: the method proposes no relations
     seconds: float
     split: str = ""  # the case's instruction: "seen" or "novel"
+    model: str = ""  # the language model of an LLM planner
+    llm_calls: int = 0
+    llm_cached_calls: int = 0
+    input_tokens: int = 0
+    output_tokens: int = 0
+    cost_usd: float = 0.0
+    error: str = ""  # the planner failed (an unusable answer): the run scores 0
 
 
 def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: int = 5,
              cases: Iterable[int] | None = None, candidates: int = 16, registry=None,
-             progress: Callable[[str], None] | None = None, keep: dict | None = None
-             ) -> list[Run]:
-    """Arrange every dev case; ``keep`` (if given) collects the seed-0 layouts for galleries."""
+             progress: Callable[[str], None] | None = None, keep: dict | None = None,
+             model: str | None = None, cache: bool = True) -> list[Run]:
+    """Arrange every dev case; ``keep`` (if given) collects the seed-0 layouts for galleries.
+
+    ``model`` is used by the planners that need a language model; with the cache on, a rerun
+    asks the model nothing and reproduces the same plans. A planner error that is the model's
+    fault (an answer with no usable plan) is recorded as a run scoring 0, not raised; an
+    unusable model (no key, unreachable) stops the evaluation.
+    """
     from setitup.arrangement import arrange
+    from setitup.errors import InvalidInputError
+    from setitup.registry import get_registry
+
+    reg = registry or get_registry()
 
     wanted = set(cases) if cases is not None else None
     runs = []
@@ -64,10 +81,22 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
                     if progress:
                         progress(f"{planner} {fam.name} case {case.index} seed {seed}")
                     t0 = time.perf_counter()
-                    a = arrange(fam.name, case.instruction, scene=objects, planner=planner,
-                                seed=seed, candidates=candidates, registry=registry)
+                    uses_model = reg.planner(planner).needs_model
+                    try:
+                        a = arrange(fam.name, case.instruction, scene=objects, planner=planner,
+                                    seed=seed, candidates=candidates, registry=reg,
+                                    model=model if uses_model else None, cache=cache)
+                    except InvalidInputError as exc:
+                        if not uses_model:
+                            raise
+                        runs.append(Run(planner, fam.name, case.index, seed, len(objects.objects),
+                                        0, 0.0, 0.0, None, time.perf_counter() - t0,
+                                        case.split.label if case.split else "",
+                                        model or "", error=str(exc)))
+                        continue
                     seconds = time.perf_counter() - t0
-                    scene, rels, catalog = a.scene, a.relations, _catalog(registry)
+                    usage = a.plan.usage
+                    scene, rels, catalog = a.scene, a.relations, reg.relations
                     # A method without relations (the end-to-end baseline) gets the overlaps
                     # the authors' layout intends (plates on chargers) excepted instead.
                     exempt = rels or metrics.intended_overlaps(case.scene, catalog)
@@ -76,16 +105,16 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
                                     metrics.functionality(fam, scene, case.parameters),
                                     metrics.relation_satisfaction(scene, rels, catalog)
                                     if rels else None,
-                                    seconds, case.split.label if case.split else ""))
+                                    seconds, case.split.label if case.split else "",
+                                    a.plan.model or "",
+                                    usage.calls if usage else 0,
+                                    usage.cached_calls if usage else 0,
+                                    usage.input_tokens if usage else 0,
+                                    usage.output_tokens if usage else 0,
+                                    usage.cost_usd if usage else 0.0))
                     if keep is not None and seed == 0:
                         keep[(planner, fam.name, case.index)] = (a, case)
     return runs
-
-
-def _catalog(registry):
-    from setitup.registry import get_registry
-
-    return (registry or get_registry()).relations
 
 
 def _cell(values: list[float | None]) -> str:
@@ -124,11 +153,28 @@ def table(runs: list[Run]) -> str:
 
 
 def _label(planner: str) -> str:
-    from setitup.arrangement import BASELINES
+    from setitup.registry import get_registry
 
-    if planner in BASELINES:
-        return f"{planner} baseline (measured)"
-    return f"setitup, {planner} planner (measured)"
+    method = get_registry().planners.get(planner)
+    if method is None or method.label is None:
+        return f"setitup, {planner} planner (measured)"
+    return method.label
+
+
+def usage_table(runs: list[Run]) -> str:
+    """Markdown: what each LLM planner's runs cost (calls, cache hits, tokens, dollars)."""
+    head = ["Model", "LLM", "runs", "failed runs", "calls", "cached calls", "input tokens",
+            "output tokens", "cost (USD)"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for planner in dict.fromkeys(r.planner for r in runs if r.llm_calls or r.error):
+        mine = [r for r in runs if r.planner == planner]
+        lines.append("| " + " | ".join([
+            _label(planner), ", ".join(sorted({r.model for r in mine if r.model})) or "-",
+            str(len(mine)), str(sum(bool(r.error) for r in mine)),
+            str(sum(r.llm_calls for r in mine)), str(sum(r.llm_cached_calls for r in mine)),
+            str(sum(r.input_tokens for r in mine)), str(sum(r.output_tokens for r in mine)),
+            f"{sum(r.cost_usd for r in mine):.4f}"]) + " |")
+    return "\n".join(lines) + "\n" if len(lines) > 2 else ""
 
 
 def generalisation_table(runs: list[Run]) -> str:
@@ -159,6 +205,7 @@ def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
     files: dict[str, bytes] = {"results.md": (
         "# setitup evaluation on the dev sets (paper test cases 1-5)\n\n" + table(runs)
         + "\n## Generalisation: seen vs novel instructions\n\n" + generalisation_table(runs)
+        + (f"\n## Language-model usage\n\n{usage}" if (usage := usage_table(runs)) else "")
         ).encode()}
     buf = io.StringIO()
     writer = csv.DictWriter(buf, fieldnames=list(asdict(runs[0]).keys()) if runs else ["planner"])

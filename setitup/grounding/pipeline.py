@@ -65,16 +65,18 @@ def _fixed_poses(scene: Scene, fixed: Iterable[str]) -> dict[int, np.ndarray]:
 
 
 def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Relation],
-           fixed: Iterable[str] = (), settings: GroundingSettings | None = None
-           ) -> GroundingResult:
+           fixed: Iterable[str] = (), settings: GroundingSettings | None = None,
+           graph: CompiledGraph | None = None) -> GroundingResult:
     """Sample poses for every object of ``scene`` that satisfy ``relations`` and physics.
 
     ``catalog`` maps relation names to relation types (the registry's ``relations``);
-    ``fixed`` names objects whose given poses are kept exactly.
+    ``fixed`` names objects whose given poses are kept exactly; ``graph`` is the plan's
+    already compiled factor graph of ``scene`` and ``relations`` (compiled here if absent).
     """
     settings = settings or GroundingSettings()
     fixed = list(dict.fromkeys(fixed))
-    graph = compile_graph(scene, relations, catalog)
+    if graph is None or graph.scene is not scene:
+        graph = compile_graph(scene, relations, catalog)
     pinned = _fixed_poses(scene, fixed)
     mask = np.zeros(graph.num_objects, bool)  # objects refinement must not move
     mask[list(pinned)] = True

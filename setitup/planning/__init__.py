@@ -1,7 +1,9 @@
-"""Planners: from an instruction and an object list to the ground relations a layout must
-satisfy. The offline rule planners live with their families (``TaskFamily.rule_plan``); the LLM
-pipeline (program induction, binding, self-reflection) will slot in beside them here."""
+"""Planning: from an instruction and an object list to a ``Plan`` (ground relations to
+satisfy, or poses). Planners are plugins (``setitup.planners``); this package holds what they
+share: ``plan()`` (run and validate one), the plan checker (``checks``), the paper's prompts
+(``prompts``), program induction (``induction``), the LLM pipelines (``llm``), and the rule
+planners' helpers (``builder``, ``instruction``)."""
 
-from setitup.planning.plan import PLANNERS, plan
+from setitup.planning.plan import ALIASES, plan
 
-__all__ = ["PLANNERS", "plan"]
+__all__ = ["ALIASES", "plan"]

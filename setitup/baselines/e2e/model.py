@@ -118,15 +118,11 @@ def sample_poses(model, sizes: np.ndarray, names: list[str], text: str,
 _loaded: dict[str, Any] = {}
 
 
-def arrange(family, instruction: str, scene: Scene, catalog: dict, seed: int = 0,
-            encoder: SentenceEncoder | None = None):
-    """Arrange ``scene`` for ``instruction`` with the baseline: an ``Arrangement`` with no
-    relations (the model proposes none), reporting collisions and off-table objects."""
-    from setitup.arrangement import Arrangement
-    from setitup.family import Plan
-    from setitup.grounding import report as reports
-    from setitup.grounding.graph import compile_graph
-    from setitup.models import Layout, Pose
+def plan(family, instruction: str, scene: Scene, seed: int = 0,
+         encoder: SentenceEncoder | None = None):
+    """The baseline as a planner: a ``Plan`` whose poses come straight from the network (it
+    proposes no relations, so grounding is skipped)."""
+    from setitup.models import Plan, Pose
 
     encoder = encoder or default_encoder()
     t0 = time.perf_counter()
@@ -142,14 +138,11 @@ def arrange(family, instruction: str, scene: Scene, catalog: dict, seed: int = 0
                          encoder, scene.table, seed, 1, int(sampling["levels"]),
                          sampling["temperature"], sampling["quiet"],
                          int(meta.schedule.get("steps", 1500)))[0]
-    posed = scene.model_copy(update={"objects": [
-        o.model_copy(update={"pose": Pose(x=float(p[0]), y=float(p[1]), theta=float(p[2]))})
-        for o, p in zip(scene.objects, poses, strict=True)]})
-    graph = compile_graph(posed, [], catalog)
-    layout = Layout(scene=posed, relations=[], report=reports.report(graph, poses))
-    plan = Plan(family=family.name, planner=PLANNER, instruction=instruction, relations=[],
+    return Plan(family=family.name, planner=PLANNER, instruction=instruction, scene=scene,
+                relations=[],
+                poses={o.name: Pose(x=float(p[0]), y=float(p[1]), theta=float(p[2]))
+                       for o, p in zip(scene.objects, poses, strict=True)},
                 notes=["end-to-end diffusion baseline: poses straight from the instruction "
-                       "and object shapes, no relations"])
-    timings = {"load_sampler": load_seconds, "plan": 0.0,
-               "ground": time.perf_counter() - t1}
-    return Arrangement(family.name, instruction, layout, plan, seed, 1, timings)
+                       "and object shapes, no relations",
+                       f"loading {load_seconds:.2f}s, sampling "
+                       f"{time.perf_counter() - t1:.2f}s"])

@@ -1,18 +1,23 @@
-"""Built-in LLM providers.
+"""Built-in LLM providers, registered through ``setitup.llm_providers`` like any third party's.
 
-The LLM planner (program induction, binding, self-reflection) and its providers — litellm for
-hosted APIs and local servers, a replay provider for recorded answers, and an offline one — come
-with the LLM-planner issue. Until then this distribution registers no provider; it exists so the
-entry point, the listing and the tests are in place.
+- ``litellm``: any litellm model string: hosted APIs (keys from the environment), local servers
+  (``ollama_chat/...``, vLLM, any OpenAI-compatible base URL). The default provider: a model
+  spec without a ``provider:`` prefix goes here. litellm is imported only when it is used.
+- ``script``: answers from a JSON file (a list of strings), in order; for tests, demos and bug
+  reports that drive the whole pipeline without a network (``script:answers.json``).
 """
 
 from __future__ import annotations
 
 from setitup import hookimpl
 
+from .litellm_provider import LiteLLMProvider
+from .script import ScriptProvider
+
 SETITUP_PLUGIN_API = 1
 
 
 @hookimpl
 def register_llm_providers(register) -> None:
-    """No built-in provider yet (see the module docstring)."""
+    register(LiteLLMProvider())
+    register(ScriptProvider())
