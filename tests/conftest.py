@@ -40,6 +40,15 @@ def train_layouts():
 
 
 @pytest.fixture(autouse=True)
+def _private_user_dirs(tmp_path_factory, monkeypatch):
+    """Every test gets its own LLM cache, exchange log and template store: nothing a test
+    writes reaches the user's folders, and no test sees another's cached answers."""
+    root = tmp_path_factory.mktemp("user")
+    monkeypatch.setenv("SETITUP_CACHE_DIR", str(root / "cache"))
+    monkeypatch.setenv("SETITUP_DATA_DIR", str(root / "data"))
+
+
+@pytest.fixture(autouse=True)
 def _fresh_default_registry(monkeypatch):
     monkeypatch.delenv("SETITUP_LOAD_PLUGINS", raising=False)
     monkeypatch.delenv("SETITUP_STRICT_PLUGINS", raising=False)

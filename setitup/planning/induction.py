@@ -5,7 +5,8 @@ The file lives in ``<data dir>/templates/<family>/<key>.txt`` with a ``<key>.jso
 (family, model, when, the inputs' hash). ``key`` hashes the induction prompt (relation library,
 sketch and examples) and the model id, so a new relation plugin or a different model induces a
 new template, while a person's edits to the text file are used as they are until they delete
-it or run ``setitup induce --force``.
+it or run ``setitup induce --force``. Models whose answers are not cacheable (the ``script``
+provider replays its answers in order) induce a new template on every run.
 """
 
 from __future__ import annotations
@@ -58,7 +59,9 @@ def induce(family, catalog, client: LLMClient, force: bool = False) -> Template:
     key = template_key(family, catalog, client.model.id)
     folder = templates_dir() / family.name
     text_path, meta_path = folder / f"{key}.txt", folder / f"{key}.json"
-    if text_path.exists() and meta_path.exists() and not force:
+    # A script replays every answer in order, the template first, so it always induces anew.
+    reuse = not force and client.model.cacheable
+    if reuse and text_path.exists() and meta_path.exists():
         meta = json.loads(meta_path.read_text(encoding="utf-8"))
         return Template(**{**meta, "path": str(text_path),
                            "text": text_path.read_text(encoding="utf-8")})

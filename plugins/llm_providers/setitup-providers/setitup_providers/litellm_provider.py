@@ -40,7 +40,7 @@ def _litellm():
 
 def _first_line(exc: BaseException) -> str:
     text = str(getattr(exc, "message", None) or exc).strip()
-    text = re.sub(r"^litellm\.\w+:\s*", "", text)
+    text = re.sub(r"^(?:litellm\.\w+:\s*)+", "", text)
     return (text.splitlines() or [type(exc).__name__])[0][:240]
 
 
@@ -113,7 +113,7 @@ class LiteLLMModel(ChatModel):
         if isinstance(exc, litellm.NotFoundError):
             return f"unknown model {m!r}: the provider does not serve it ({why})"
         if isinstance(exc, litellm.ContextWindowExceededError):
-            return f"the prompt is longer than {m!r}'s context window ({why})"
+            return f"the prompt is longer than the context window of {m!r} ({why})"
         if isinstance(exc, litellm.APIConnectionError):
             where = self.api_base or "the provider's server"
             return f"cannot reach {where} for {m!r} after {tries} tries ({why})"
