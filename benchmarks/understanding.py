@@ -1,0 +1,84 @@
+"""How well the offline planner understands requests: ``python -m benchmarks.understanding``.
+
+Runs the request suite of ``tests/planning/request_suite.py`` (requests phrased as people type
+them, written before the parser was changed) and prints the share of expected parameters the
+planner gets right, per family and per class, the misses, and with ``--geometry`` the
+geometric checks on arranged layouts and the arrange wall times.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from collections import defaultdict
+
+from setitup import api
+from setitup.arrangement import arrange
+from tests.planning.request_suite import SUITE, geometric, observed, resolve, score
+
+
+def run(geometry: bool, candidates: int, verbose: bool) -> int:
+    reg = api.registry()
+    right = total = 0
+    per: dict[str, list[int]] = defaultdict(lambda: [0, 0])
+    misses = []
+    for req in SUITE:
+        fam = reg.family(req.family)
+        scene = api.family_objects(req.family, req.objects)
+        plan = api.plan(req.family, req.instruction, scene)
+        got = observed(fam, plan, fam.parameters(req.instruction, scene))
+        cls = req.id.rsplit("-", 1)[0]
+        for name, ok, detail in score(req, got):
+            right += ok
+            total += 1
+            per[cls][0] += ok
+            per[cls][1] += 1
+            if not ok:
+                misses.append(f"{req.id}: {name} ({detail}) -- {req.instruction}")
+    print(f"parameters right: {right}/{total} = {100 * right / total:.1f}% "
+          f"over {len(SUITE)} requests")
+    for cls, (r, t) in sorted(per.items()):
+        print(f"  {cls:<10} {r:>3}/{t:<3} {100 * r / t:5.1f}%")
+    if verbose:
+        for m in misses:
+            print("  miss", m)
+    failed_checks = 0
+    if geometry:
+        checks = passed = 0
+        seconds, best_effort = [], []
+        for req in SUITE:
+            if not req.geometry:
+                continue
+            t0 = time.perf_counter()
+            a = arrange(req.family, req.instruction, req.objects, seed=0,
+                        candidates=candidates, registry=reg)
+            seconds.append(time.perf_counter() - t0)
+            if not a.ok:
+                best_effort.append(req.id)
+            for check in resolve(req, a.scene):
+                ok, detail = geometric(check, a.scene)
+                checks += 1
+                passed += ok
+                if not ok:
+                    failed_checks += 1
+                    print(f"  geometry miss {req.id}: {check} ({detail}) -- {req.instruction}")
+        print(f"geometric checks passed: {passed}/{checks} on "
+              f"{sum(bool(r.geometry) for r in SUITE)} arranged requests; best-effort "
+              f"layouts: {len(best_effort)} {best_effort}")
+        print(f"arrange wall time (in-process, K={candidates}): median "
+              f"{statistics.median(seconds):.2f}s, max {max(seconds):.2f}s")
+    return failed_checks
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--geometry", action="store_true", help="also arrange and check layouts")
+    p.add_argument("--candidates", type=int, default=16)
+    p.add_argument("-v", "--verbose", action="store_true", help="list every miss")
+    args = p.parse_args()
+    run(args.geometry, args.candidates, args.verbose)
+
+
+if __name__ == "__main__":
+    main()
