@@ -294,6 +294,15 @@ class Plan(_Model):
     unresolved: list[PlanProblem] = Field(default_factory=list,
                                           description="problems left after the last round")
     usage: LLMUsage | None = None
+    understanding: dict[str, Any] | None = Field(
+        default=None, description="what a rule planner took from the request "
+        "(planning.understanding.Understanding)")
+    warnings: list[str] = Field(default_factory=list,
+                                description="what the planner saw but did not use")
+    explicit: list[GroundRelation] = Field(default_factory=list,
+                                           description="relations the user asked for")
+    relaxed: list[dict[str, Any]] = Field(default_factory=list,
+                                          description="relations dropped, and why")
     #: The factor graph ``planning.plan`` compiled while validating (grounding reuses it).
     _compiled: Any = PrivateAttr(default=None)
 

@@ -21,7 +21,9 @@ from setitup.family import Catalog, Plan
 from setitup.functionality import Seat
 from setitup.models import Scene, Table
 from setitup.planning.builder import PlanBuilder, natural_key
-from setitup.planning.instruction import count_people, left_handed_count, mentions
+from setitup.planning.context import RuleContext, finish, read_request
+from setitup.planning.instruction import mentions
+from setitup.planning.understanding import dominant_left
 
 Activity = Literal["tidy", "party", "drinks", "game", "work", "read"]
 
@@ -49,7 +51,8 @@ def _without_table_name(instruction: str) -> str:
 
 
 def infer_main_activities(instruction: str, scene: Scene, catalog: Catalog) -> Activity:
-    """'tidy' (the sketch's storage&decoration) unless an activity is asked for."""
+    """'tidy' (the sketch's storage&decoration) unless an activity is asked for; give it the
+    request's positive words (``RuleContext.text``) so a negated 'no party' triggers nothing."""
     instruction = _without_table_name(instruction)
     if mentions(instruction, "party", "gathering", "guests over", "friends over", "snacks",
                 "movie night", "celebration"):
@@ -67,9 +70,10 @@ def infer_main_activities(instruction: str, scene: Scene, catalog: Catalog) -> A
     return "tidy"
 
 
-def infer_the_number_of_participants(instruction: str, activity: Activity, scene: Scene,
+def infer_the_number_of_participants(ctx: RuleContext, activity: Activity, scene: Scene,
                                      catalog: Catalog) -> int:
-    said = count_people(instruction)
+    said = ctx.understanding.people_said
+    instruction = ctx.text
     if mentions(instruction, "romantic", "date", "romance"):
         said = said or 2
     if said:
@@ -278,10 +282,19 @@ def locate_remaining_objects(remaining, scene, catalog, plan) -> None:
 
 
 def coffee_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
+    ctx = read_request(instruction, scene, catalog, max_people=8)
+    scene, catalog = ctx.scene, ctx.catalog
     plan = PlanBuilder("coffee_table", instruction)
-    params = parameters(instruction, scene, catalog)
+    params = _parameters(ctx, scene, catalog)
     seats = [Seat(s.edge, s.offset, scene.table, params.handedness) for s in params.seats]
+    ctx.understanding.topics = [params.activity]
     plan.note(f"activity {params.activity}, {params.participants} participant(s)")
+    built = _coffee_relations(plan, params, seats, scene, catalog)
+    return finish(built, ctx, seats[0], seats, params.handedness)
+
+
+def _coffee_relations(plan: PlanBuilder, params: CoffeeParameters, seats: list[Seat],
+                      scene: Scene, catalog: Catalog) -> PlanBuilder:
     storage, decorations = extract_storage_and_decoration_objects(scene, catalog)
     if params.activity == "tidy":
         locate_storage_objects_as_main_activities(storage, scene, catalog, plan)
@@ -293,7 +306,7 @@ def coffee_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
             plan.add("central_row", o)
             plan.add("left_half" if i % 2 == 0 else "right_half", o)
         locate_remaining_objects(remaining, scene, catalog, plan)
-        return plan.build()
+        return plan
     shared, individual, remaining = categorize_objects_by_usage(scene, catalog)
     mags = _storage_parts(storage, scene, catalog)[2]
     if params.activity == "read" and mags:
@@ -305,13 +318,18 @@ def coffee_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
     locate_individual_objects(individual, seats, scene, catalog, plan, centrepiece)
     locate_storage_objects(storage, scene, catalog, plan)
     locate_remaining_objects(remaining, scene, catalog, plan)
-    return plan.build()
+    return plan
 
 
-def parameters(instruction: str, scene: Scene, catalog: Catalog) -> CoffeeParameters:
-    activity = infer_main_activities(instruction, scene, catalog)
-    n = infer_the_number_of_participants(instruction, activity, scene, catalog)
+def _parameters(ctx: RuleContext, scene: Scene, catalog: Catalog) -> CoffeeParameters:
+    activity = infer_main_activities(ctx.text, scene, catalog)
+    n = infer_the_number_of_participants(ctx, activity, scene, catalog)
     seats = infer_participants_locations(activity, n, scene.table)
     return CoffeeParameters(activity=activity, participants=n,
                             seats=[SeatSpec(edge=s.edge, offset=s.offset) for s in seats],
-                            handedness="left" if left_handed_count(instruction) else "right")
+                            handedness="left" if dominant_left(ctx.understanding) else "right")
+
+
+def parameters(instruction: str, scene: Scene, catalog: Catalog) -> CoffeeParameters:
+    ctx = read_request(instruction, scene, catalog, max_people=8)
+    return _parameters(ctx, ctx.scene, ctx.catalog)

@@ -21,15 +21,13 @@ from setitup.family import Catalog, Plan
 from setitup.functionality import Seat
 from setitup.models import Scene, SceneObject, Table
 from setitup.planning.builder import PlanBuilder, natural_key
-from setitup.planning.instruction import (
-    count_people,
-    left_handed_count,
-    mentions,
-    normalise,
-    side_by_side,
-)
+from setitup.planning.context import RuleContext, finish, read_request
+from setitup.planning.instruction import mentions
+from setitup.planning.understanding import Person, make_persons
 
-MAX_DINERS = 6
+#: Up to three diners a long side while eight or fewer come (the short ends take the seventh
+#: and eighth); more crowd the long sides (ten: four a side and one at each end).
+MAX_DINERS = 12
 #: Main dish of a setting, by preference.
 MAIN_ROLES = ("main_dish", "side_plate", "bowl")
 CHILD_MAIN = ("child_dish", "child_bowl")
@@ -68,10 +66,10 @@ class Setting:
 
 # --- sketch functions -------------------------------------------------------------------------
 
-def infer_the_number_of_diners(instruction: str, scene: Scene, catalog: Catalog) -> int:
-    """Digits or number words ('for two', '3 guests'), 'a parent and a child'; otherwise the
-    number of place settings the object list can make."""
-    said = count_people(instruction)
+def infer_the_number_of_diners(ctx: RuleContext, scene: Scene, catalog: Catalog) -> int:
+    """The count the request gives (compound counts, kin words, 'a family of five'); otherwise
+    the number of place settings the object list can make."""
+    said = ctx.understanding.people_said
     if said:
         return max(1, min(MAX_DINERS, said))
     roles = [catalog.role_of(o) for o in scene.objects]
@@ -81,14 +79,17 @@ def infer_the_number_of_diners(instruction: str, scene: Scene, catalog: Catalog)
     return max(1, min(MAX_DINERS, adults + children))
 
 
-def infer_the_number_of_children(instruction: str, scene: Scene, catalog: Catalog,
+def infer_the_number_of_children(ctx: RuleContext, scene: Scene, catalog: Catalog,
                                  diners: int) -> int:
+    """The children the request counts ('3 adults and 2 kids', 'a couple with their baby'),
+    else as many as the object list has child settings for."""
     roles = [catalog.role_of(o) for o in scene.objects]
     child_items = max(roles.count("child_dish"), roles.count("child_bowl"),
                       roles.count("child_cup"), roles.count("child_spoon"))
-    said = 1 if mentions(instruction, "child", "kid", "baby", "toddler", "son", "daughter",
-                         "little one") else 0
-    return min(max(child_items, said), max(diners - 1, 0) if diners > 1 else diners)
+    count = ctx.understanding._count
+    said = count.children if count is not None else None
+    n = said if said is not None else child_items
+    return min(max(n, 0), max(diners - 1, 0) if diners > 1 else 0)
 
 
 def infer_the_dining_style(instruction: str, scene: Scene, catalog: Catalog) -> str:
@@ -103,41 +104,54 @@ def infer_the_dining_style(instruction: str, scene: Scene, catalog: Catalog) -> 
     return "western"
 
 
-def infer_the_diners_seating_positions(instruction: str, number_of_diners: int,
-                                       table: Table, children: int = 0) -> list[Seat]:
-    """One diner: the front edge, centred. Several: facing each other across the table (front
-    then back), evenly spaced along each edge; 'side by side' (and a parent with a child) puts
-    up to three on the front edge before using the back."""
-    together = side_by_side(instruction) or children > 0
-    n = number_of_diners
-    front = min(n, 3) if together else math.ceil(n / 2)
-    back = n - front
-    seats = []
-    for edge, k in (("front", front), ("back", back)):
-        for i in range(k):
-            offset = table.length * (i + 0.5) / k
-            seats.append(Seat(edge, offset, table, label=f"diner_{len(seats) + 1}"))
-    return seats
+def _long_side_capacity(n: int) -> int:
+    return 3 if n <= 8 else math.ceil((n - 2) / 2)
 
 
-def assign_handedness(instruction: str, seats: list[Seat]) -> list[Seat]:
-    """'I am left-handed' makes the first diner left-handed; 'one of us is left-handed' the
-    last one; 'both'/'all' everyone."""
-    k = min(left_handed_count(instruction), len(seats))
-    if not k:
-        return seats
-    text = normalise(instruction)
-    me = any(p in text for p in (" i am left-handed", " i'm left-handed", " im left-handed",
-                                 " i am left handed", " i'm left handed", " my left hand"))
-    chosen = list(range(k)) if me else list(range(len(seats) - k, len(seats)))
-    return [Seat(s.edge, s.offset, s.table, "left" if i in chosen else "right", s.label)
-            for i, s in enumerate(seats)]
+def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], table: Table
+                                       ) -> list[Seat]:
+    """A seat for each person, in the persons' order (the speaker first). Facing each other
+    across the table by default (front, then back, evenly spaced; the short ends once the long
+    sides are full); side by side on the front edge when asked ('side by side', 'to my right',
+    a parent tending a child); the short ends for 'one at each end' and for the head of the
+    table; 'right next to me' puts the speaker and the next person close together."""
+    u = ctx.understanding
+    n = len(persons)
+    cap = _long_side_capacity(n)
+    children = sum(p.kind == "child" for p in persons)
+    together = u.seating == "side_by_side" or u.neighbour_side is not None or (
+        children > 0 and u.seating != "across")
+    places: list[tuple[str, float]] = []
+    if u.seating == "ends":
+        places = [("left", table.depth / 2), ("right", table.depth / 2)][:n]
+    elif u.seating == "head":
+        places = [("left", table.depth / 2)]
+    rest = n - len(places)
+    front = min(rest, cap) if together else min(math.ceil(rest / 2), cap)
+    back = min(rest - front, cap)
+    seats = [Seat(edge, offset, table) for edge, offset in places]
+    seats += [Seat("front", table.length * (i + 0.5) / front, table) for i in range(front)]
+    seats += [Seat("back", table.length * (i + 0.5) / back, table) for i in range(back)]
+    seats += [Seat(("right", "left")[i % 2], table.depth / 2, table)
+              for i in range(rest - front - back)]
+    if front >= 2 and not places:
+        if u.neighbour_side == "left":  # the other person sits at the speaker's left
+            seats[0], seats[1] = seats[1], seats[0]
+        elif u.adjacent and u.neighbour_side is None:
+            mid, gap = table.length / 2, 0.9
+            seats[0] = Seat("front", mid - gap / 2, table)
+            seats[1] = Seat("front", mid + gap / 2, table)
+    return [Seat(seat.edge, seat.offset, table, person.handedness,
+                 "you" if person.speaker else f"diner_{i + 1}")
+            for i, (seat, person) in enumerate(zip(seats, persons, strict=True))]
 
 
 def categorize_objects_based_on_ownership(scene: Scene, catalog: Catalog, settings: list[Setting]
                                           ) -> tuple[list[str], list[str]]:
     """Shared dishes for the table, individual items dealt to the diners in name order (baby
-    items to the child), everything else 'others'. Returns (shared dishes, others)."""
+    items to the child), everything else 'others'. A diner gets at most one dish of each kind:
+    a surplus plate or bowl joins the shared dishes rather than being stacked on somebody's
+    own. Returns (shared dishes, others)."""
     shared, others = [], []
     by_role: dict[str, list[SceneObject]] = {}
     for obj in sorted(scene.objects, key=lambda o: natural_key(o.name)):
@@ -153,6 +167,9 @@ def categorize_objects_based_on_ownership(scene: Scene, catalog: Catalog, settin
     for role, objs in by_role.items():
         owners = kids if role.startswith("child_") else adults
         for i, obj in enumerate(objs):
+            if role in MAIN_ROLES + CHILD_MAIN and i >= len(owners):
+                shared.append(obj.name)
+                continue
             owners[i % len(owners)].items.setdefault(role, []).append(obj.name)
     return shared, others
 
@@ -321,36 +338,46 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) ->
             plan.add("aligned_in_horizontal_line", *names)
 
 
+def _people(ctx: RuleContext, scene: Scene, catalog: Catalog) -> list[Seat]:
+    n = infer_the_number_of_diners(ctx, scene, catalog)
+    children = infer_the_number_of_children(ctx, scene, catalog, n)
+    persons = make_persons(ctx.understanding, n, children)
+    return infer_the_diners_seating_positions(ctx, persons, scene.table)
+
+
 def dining_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
     """The sketch's top-level function."""
+    ctx = read_request(instruction, scene, catalog, MAX_DINERS)
+    scene, catalog = ctx.scene, ctx.catalog
     plan = PlanBuilder("dining_table", instruction)
-    n = infer_the_number_of_diners(instruction, scene, catalog)
-    children = infer_the_number_of_children(instruction, scene, catalog, n)
-    seats = infer_the_diners_seating_positions(instruction, n, scene.table, children)
-    seats = assign_handedness(instruction, seats)
-    # The child sits at the first seat (front left), next to the adult who tends to them.
-    settings = [Setting(seat, child=i < children) for i, seat in enumerate(seats)]
-    style = infer_the_dining_style(instruction, scene, catalog)
-    plan.note(f"{n} diner(s), {children} child(ren), {style} style; seats: " + ", ".join(
-        f"{s.label} at the {s.edge} edge x={s.offset:.2f} ({s.handedness}-handed"
-        f"{', child' if st.child else ''})" for s, st in zip(seats, settings, strict=True)))
+    seats = _people(ctx, scene, catalog)
+    persons = ctx.understanding.persons
+    settings = [Setting(seat, child=p.kind == "child") for seat, p in zip(seats, persons,
+                                                                           strict=True)]
+    children = sum(s.child for s in settings)
+    style = infer_the_dining_style(ctx.text, scene, catalog)
+    ctx.understanding.topics = [style]
+    plan.note(f"{len(seats)} diner(s), {children} child(ren), {style} style; seats: "
+              + ", ".join(f"{s.label} at the {s.edge} edge x={s.offset:.2f} ({s.handedness}-"
+                          f"handed{', child' if st.child else ''})"
+                          for s, st in zip(seats, settings, strict=True)))
     shared, others = categorize_objects_based_on_ownership(scene, catalog, settings)
     unknown = {o.name for o in scene.objects if catalog.find(o.name) is None}
-    locate_shared_dishes(shared, plan, n == 1)
+    locate_shared_dishes(shared, plan, len(seats) == 1)
     locate_individual_cutleries(settings, plan)
     locate_the_remaining_objects(others, plan, unknown)
     add_inter_group_relationships(settings, plan)
-    return plan.build()
+    me = seats[ctx.understanding.speaker_index or 0]
+    return finish(plan, ctx, me, seats, "left" if me.handedness == "left" else "right")
 
 
 def parameters(instruction: str, scene: Scene, catalog: Catalog) -> DiningParameters:
     """The case parameters the planner reads off an instruction (used to score any request)."""
-    n = infer_the_number_of_diners(instruction, scene, catalog)
-    children = infer_the_number_of_children(instruction, scene, catalog, n)
-    seats = assign_handedness(instruction, infer_the_diners_seating_positions(
-        instruction, n, scene.table, children))
+    ctx = read_request(instruction, scene, catalog, MAX_DINERS)
+    seats = _people(ctx, ctx.scene, ctx.catalog)
+    persons = ctx.understanding.persons
     return DiningParameters(
-        style=infer_the_dining_style(instruction, scene, catalog),
+        style=infer_the_dining_style(ctx.text, ctx.scene, ctx.catalog),
         seats=[SeatSpec(edge=s.edge, offset=s.offset) for s in seats],
-        diners=[DinerSpec(handedness=s.handedness, role="child" if i < children else "adult")
-                for i, s in enumerate(seats)])
+        diners=[DinerSpec(handedness=s.handedness, role=p.kind)
+                for s, p in zip(seats, persons, strict=True)])

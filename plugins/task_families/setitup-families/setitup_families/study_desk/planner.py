@@ -18,7 +18,9 @@ from setitup.family import Catalog, Plan
 from setitup.functionality import Seat
 from setitup.models import Scene
 from setitup.planning.builder import PlanBuilder, natural_key
-from setitup.planning.instruction import left_handed_count, mentions
+from setitup.planning.context import RuleContext, finish, read_request
+from setitup.planning.instruction import mentions
+from setitup.planning.understanding import dominant_left
 
 
 class SeatSpec(BaseModel):
@@ -37,19 +39,34 @@ def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:
                   key=natural_key)
 
 
-def infer_the_handedness(instruction: str) -> Literal["right", "left"]:
-    return "left" if left_handed_count(instruction) else "right"
+def infer_the_handedness(ctx: RuleContext) -> Literal["right", "left"]:
+    """The user's dominant hand: left when they say so of themselves ('I'm a lefty', 'I write
+    with my left hand'), not for a denial ('I'm not left-handed', 'nobody here is')."""
+    return "left" if dominant_left(ctx.understanding) else "right"
 
 
-def infer_the_activity(instruction: str, scene: Scene, catalog: Catalog) -> str:
-    if mentions(instruction, "notepad", "notepads", "notebook", "paper", "write", "writing",
-                "homework"):
-        return "notepad"
-    if mentions(instruction, "laptop", "laptops"):
+def infer_the_activity(ctx: RuleContext, scene: Scene, catalog: Catalog) -> str:
+    """What the user works on, from the request's positive words (a negated 'no laptop', or
+    an object named only to be placed, triggers nothing)."""
+    text = ctx.text
+    has_paper = bool(_names(scene, catalog, "io_device") and any(
+        (catalog.find(n).category if catalog.find(n) else "") == "paper"
+        for n in _names(scene, catalog, "io_device")))
+    if mentions(text, "laptop", "laptops") and mentions(text, "work", "working", "use",
+                                                        "using", "on my laptop"):
         return "laptop"
-    if mentions(instruction, "computer", "pc", "desktop", "monitor"):
+    if mentions(text, "notepad", "notepads", "notebook", "paper", "write", "writing",
+                "homework", "notes"):
+        return "notepad"
+    if mentions(text, "laptop", "laptops"):
+        return "laptop"
+    if mentions(text, "computer", "pc", "desktop", "monitor"):
         return "computer"
-    if mentions(instruction, "read", "reading", "study", "studying"):
+    if mentions(text, "read", "reading"):
+        return "reading"
+    if mentions(text, "study", "studying") and has_paper:
+        return "notepad"
+    if mentions(text, "study", "studying"):
         return "reading"
     devices = _names(scene, catalog, "io_device", "input_device", "output_device")
     return "laptop" if devices else "reading"
@@ -179,9 +196,12 @@ def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan
 
 
 def study_desk_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
+    ctx = read_request(instruction, scene, catalog, max_people=1)
+    scene, catalog = ctx.scene, ctx.catalog
     plan = PlanBuilder("study_desk", instruction)
-    params = parameters(instruction, scene, catalog)
+    params = _parameters(ctx, scene, catalog)
     seat = Seat(params.seat.edge, params.seat.offset, scene.table, params.handedness)
+    ctx.understanding.topics = [params.activity]
     plan.note(f"{params.activity}; {params.handedness}-handed user at the front edge")
     devices = extract_main_devices(scene, catalog)
     inputs, outputs, ios = categorize_main_devices_based_on_functions(devices, scene, catalog)
@@ -191,9 +211,14 @@ def study_desk_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
     locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, seat, plan,
                                            set(_names(scene, catalog, "pen")))
     locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan)
-    return plan.build()
+    return finish(plan, ctx, seat, [seat], _dominant(seat))
+
+
+def _parameters(ctx: RuleContext, scene: Scene, catalog: Catalog) -> StudyParameters:
+    return StudyParameters(handedness=infer_the_handedness(ctx),
+                           activity=infer_the_activity(ctx, scene, catalog))
 
 
 def parameters(instruction: str, scene: Scene, catalog: Catalog) -> StudyParameters:
-    return StudyParameters(handedness=infer_the_handedness(instruction),
-                           activity=infer_the_activity(instruction, scene, catalog))
+    ctx = read_request(instruction, scene, catalog, max_people=1)
+    return _parameters(ctx, ctx.scene, ctx.catalog)

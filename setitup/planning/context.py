@@ -1,0 +1,93 @@
+"""The frame every offline rule program shares: read the request, give unknown objects a
+role, take unwanted objects out, and at the end lay the user's wishes over the family's
+defaults and clear the contradictions (the rule planner's self-check).
+
+A family's rule program calls ``read_request`` first, runs its sketch functions on
+``context.scene`` (the objects the user wants) with ``context.catalog`` (extended with the
+unknown objects), and hands its ``PlanBuilder`` to ``finish`` with the user's seat.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from setitup.family import Catalog
+from setitup.functionality import Seat
+from setitup.models import Plan, Scene
+from setitup.planning.builder import PlanBuilder
+from setitup.planning.objects import resolve_unknown
+from setitup.planning.placements import override, placed_objects, relations_for, without
+from setitup.planning.relax import resolve_contradictions
+from setitup.planning.understanding import Understanding, understand
+
+
+@dataclass
+class RuleContext:
+    understanding: Understanding
+    catalog: Catalog
+    scene: Scene  # the objects wanted
+    full_scene: Scene  # every object, unwanted ones included
+
+    @property
+    def text(self) -> str:
+        """The request with negated phrases and placement clauses blanked (for keywords)."""
+        return self.understanding.positive
+
+
+def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: int = 12
+                 ) -> RuleContext:
+    u = understand(instruction, scene, catalog, max_people)
+    extended, roles, said = resolve_unknown(scene, catalog, instruction)
+    u.roles = roles
+    for line in said:
+        (u.notes if line.split(":")[0] in roles or " is not in " in line
+         else u.warnings).append(line)
+    wanted = [o for o in scene.objects if o.name not in set(u.unwanted)]
+    if len(wanted) == len(scene.objects) or not wanted:
+        kept = scene
+    else:
+        kept = scene.model_copy(update={"objects": wanted})
+    return RuleContext(u, extended, kept, scene)
+
+
+def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat],
+           dominant: str, planner: str = "offline") -> Plan:
+    """The family's relations with the user's placements laid over them, unwanted objects
+    out of the way, contradictions resolved (lowest priority first); the plan records the
+    understanding, the warnings and what was dropped."""
+    from setitup.registry import get_registry
+
+    u = ctx.understanding
+    explicit, moved = [], set()
+    raw = u._raw_placements
+    for item, placement in zip(raw, u.placements, strict=True):
+        rels = relations_for(item, seat, seats, dominant)
+        placement.relations = rels
+        explicit += rels
+        moved |= set(placed_objects(item))
+        if not rels:
+            u.warnings.append(f"did not turn {placement.text!r} into relations")
+    relations = override(without(builder.relations, set(u.unwanted)), moved)
+    for name in u.unwanted:
+        relations += relations_for({"kind": "away", "a": [name], "b": []}, seat, seats,
+                                   dominant)
+    if u.unwanted:
+        u.notes.append(f"not wanted, moved out of the way: {', '.join(u.unwanted)}")
+    seen, merged = set(), []
+    for g in relations + explicit:
+        if g.key() not in seen:
+            seen.add(g.key())
+            merged.append(g)
+    catalog = get_registry().relations
+    merged = [g for g in merged if g.relation in catalog]
+    kept, dropped = resolve_contradictions(merged, ctx.full_scene, catalog, explicit)
+    for d in dropped:
+        u.notes.append(f"dropped {d['relation'][0]}({', '.join(d['relation'][1:])}) "
+                       f"({d['level']}): {d['why']}")
+    warnings = list(u.warnings) + [f"{o}: placed by the family's fallback rule (no rule "
+                                   "knows it)" for o in builder.fallback]
+    plan = builder.build(planner)
+    return plan.model_copy(update={"relations": kept, "explicit": explicit,
+                                   "relaxed": dropped, "warnings": warnings,
+                                   "understanding": u.model_dump(),
+                                   "notes": [*plan.notes, *u.notes]})

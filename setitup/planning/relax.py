@@ -1,0 +1,79 @@
+"""Which relations give way first when a plan cannot be met, and the plan's self-check.
+
+Priorities follow what a person notices: an alignment or a symmetry missed makes a table less
+tidy; a region missed puts a thing in an odd place; a functional relation missed (a fork on the
+wrong side, a cup off its tray, a plate away from its diner's edge) makes it wrong. Relations the
+user asked for explicitly give way last of all. Relation types this table does not know (a
+plugin's) count as regions.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from setitup.models import GroundRelation, Scene
+
+AESTHETIC = frozenset({
+    "horizontally_aligned", "vertically_aligned", "aligned_in_horizontal_line",
+    "aligned_in_vertical_line", "regular_grid", "vertical_symmetry_on_table",
+    "horizontal_symmetry_on_table", "vertical_line_symmetry", "horizontal_line_symmetry"})
+FUNCTIONAL = frozenset({"left_of", "right_of", "on_top_of", "near_front_edge",
+                        "near_back_edge", "near_left_edge", "near_right_edge"})
+LEVELS = ("aesthetic", "region", "functional", "explicit")
+
+
+def level(g: GroundRelation, explicit: set[str] = frozenset()) -> int:
+    """0 aesthetic, 1 region, 2 functional, 3 asked for by the user."""
+    if str(g) in explicit:
+        return 3
+    if g.relation in AESTHETIC:
+        return 0
+    if g.relation in FUNCTIONAL:
+        return 2
+    return 1
+
+
+def resolve_contradictions(relations: list[GroundRelation], scene: Scene, catalog,
+                           explicit: Iterable[GroundRelation] = (), max_rounds: int = 20
+                           ) -> tuple[list[GroundRelation], list[dict]]:
+    """Drop the lowest-priority relation of each contradiction the static checker finds,
+    until none is left. Returns the kept relations and what was dropped, and why."""
+    from setitup.planning.checks import contradictions
+
+    keep = list(relations)
+    asked = {str(g) for g in explicit}
+    dropped: list[dict] = []
+    for _ in range(max_rounds):
+        problems = contradictions(keep, scene, catalog)
+        if not problems:
+            break
+        problem = problems[0]
+        involved = [g for g in keep if str(g) in set(problem.relations)]
+        if not involved:
+            break
+        victim = min(involved, key=lambda g: (level(g, asked), -involved.index(g)))
+        keep.remove(victim)
+        dropped.append({"relation": victim.model_dump(), "level": LEVELS[level(victim, asked)],
+                        "why": problem.message})
+    return keep, dropped
+
+
+def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
+                 colliding: set[str], explicit: Iterable[GroundRelation] = ()
+                 ) -> tuple[list[GroundRelation], list[dict]]:
+    """After a grounding that left ``failed`` relations unmet (or objects colliding): drop the
+    failed relations of the lowest priority level present (the aesthetic relations of colliding
+    objects when nothing failed). Nothing is dropped when only what the user asked for failed."""
+    asked = {str(g) for g in explicit}
+    pool = [g for g in failed if level(g, asked) < 3]
+    why = "unmet after grounding"
+    if not pool and colliding:
+        pool = [g for g in relations if level(g, asked) == 0 and set(g.objects) & colliding]
+        why = f"its objects collided after grounding ({', '.join(sorted(colliding))})"
+    if not pool:
+        return relations, []
+    lowest = min(level(g, asked) for g in pool)
+    victims = {str(g) for g in pool if level(g, asked) == lowest}
+    kept = [g for g in relations if str(g) not in victims]
+    return kept, [{"relation": g.model_dump(), "level": LEVELS[lowest], "why": why}
+                  for g in relations if str(g) in victims]
