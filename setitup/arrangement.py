@@ -20,6 +20,9 @@ from setitup.family import TaskFamily
 from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Scene, SceneObject
 
 LAYOUT_FORMAT = "setitup-layout/1"
+#: Groundings after the first for a planner that relaxes (``Planner.relaxes``) when relations
+#: stay unmet: each drops the failed relations of the lowest priority level present.
+MAX_RELAX_ROUNDS = 2
 
 Progress = Callable[[str], None]
 PoseLike = Pose | tuple[float, float, float] | list[float]
@@ -86,6 +89,10 @@ class Arrangement:
                 "planner_notes": self.plan.notes,
                 "fallback": self.plan.fallback,
                 "unresolved": [p.model_dump() for p in self.plan.unresolved],
+                "understanding": self.plan.understanding,
+                "warnings": list(self.plan.warnings),
+                "explicit": [g.model_dump() for g in self.plan.explicit],
+                "relaxed": list(self.plan.relaxed),
                 "reflection_rounds": max(0, len(self.plan.rounds) - 1),
                 "usage": self.plan.usage.model_dump() if self.plan.usage else None,
                 "seed": self.seed,
@@ -200,7 +207,9 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     unsatisfiable request still returns the best layout found, with ``ok`` False and the
     failures in its report.
     """
+    from setitup.planning import ALIASES
     from setitup.planning import plan as run_plan
+    from setitup.planning.relax import relax_failed
     from setitup.registry import get_registry
 
     t_load = time.perf_counter()
@@ -234,10 +243,31 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
         return Arrangement(fam.name, instruction, layout, result, seed, 1, timings)
     say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
         f"({candidates} candidates)")
-    settings = GroundingSettings.create(seed=seed, candidates=candidates)
+    relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
+    # A planner that relaxes draws one batch per attempt (the retry is the relaxed plan).
+    settings = GroundingSettings.create(seed=seed, candidates=candidates,
+                                        retries=0 if relaxes else None)
     grounded = run_ground(base, result.relations, reg.relations, pinned, settings,
                           graph=result.compiled)
-    timings["ground"] = grounded.seconds["total"]
-    timings["ground_sample"] = grounded.seconds["sample"]
-    timings["ground_refine"] = grounded.seconds["refine"]
+    seconds = dict(grounded.seconds)
+    for attempt in range(1, MAX_RELAX_ROUNDS + 1 if relaxes else 1):
+        report = grounded.layout.report
+        if report.ok:
+            break
+        failed = [c.relation for c in report.relations if not c.holds]
+        colliding = {o for c in report.collisions for o in c.objects}
+        kept, dropped = relax_failed(result.relations, failed, colliding, result.explicit)
+        if not dropped:
+            break
+        say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding again")
+        result = result.model_copy(update={"relations": kept,
+                                           "relaxed": [*result.relaxed, *dropped]})
+        settings = GroundingSettings.create(seed=seed + 1009 * attempt, candidates=candidates,
+                                            retries=0)
+        grounded = run_ground(base, kept, reg.relations, pinned, settings)
+        for key, value in grounded.seconds.items():
+            seconds[key] = seconds.get(key, 0.0) + value
+    timings["ground"] = seconds["total"]
+    timings["ground_sample"] = seconds["sample"]
+    timings["ground_refine"] = seconds["refine"]
     return Arrangement(fam.name, instruction, grounded.layout, result, seed, candidates, timings)

@@ -50,6 +50,9 @@ class Planner(ABC):
     ``needs_model``: the planner calls a language model and needs ``--model``.
     ``places_objects``: its plans carry poses (``Plan.poses``) instead of relations to ground.
     ``label``: how reports name it (default ``setitup, <name> planner``).
+    ``relaxes``: when grounding leaves relations unmet, ``arrange`` drops the failed ones of
+    the lowest priority (``planning.relax``) and grounds again (the rule planner's
+    self-reflection; LLM planners reflect with the model instead).
     """
 
     name: str
@@ -57,6 +60,7 @@ class Planner(ABC):
     needs_model: bool = False
     places_objects: bool = False
     label: str | None = None
+    relaxes: bool = False
 
     @abstractmethod
     def plan(self, request: PlanRequest) -> Plan:

@@ -36,7 +36,16 @@ class PlanBuilder:
             self.relations.append(g)
 
     def beside(self, a: str, b: str, side: Literal["left", "right"], seat: Seat) -> None:
-        """``a`` immediately on ``side`` of ``b`` as seen by the person at ``seat``."""
+        """``a`` immediately on ``side`` of ``b`` as seen by the person at ``seat``.
+
+        At a short end the person's left and right run along the table's depth, which no
+        relation orders: ``a`` goes to the half of the table on that side, in the central row
+        (within reach)."""
+        if seat.edge in ("left", "right"):
+            towards_back = (side == "left") == (seat.edge == "left")
+            self.add("back_half" if towards_back else "front_half", a)
+            self.add("central_row", a)
+            return
         mirrored = seat.edge == "back"
         camera = side if not mirrored else ("right" if side == "left" else "left")
         self.add(f"{camera}_of", a, b)

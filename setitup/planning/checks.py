@@ -12,9 +12,10 @@ validated ground relations plus a list of ``PlanProblem``s that a person or a mo
   plugin relation is checked like a built-in one. Each object's unary relations must hold
   together at some on-table pose (a coarse grid of positions and the two square
   orientations); each pair of objects with fixed-arity relations between them must have some
-  pair of such poses satisfying all of them (``left_of(A, B)`` with ``left_of(B, A)``, an
-  object near two opposite edges, ``on_top_of`` onto something smaller); ``left_of``/
-  ``right_of`` and ``on_top_of`` chains must not form a cycle.
+  pair of such poses satisfying all of them without overlapping, unless a relation stacks
+  them (``left_of(A, B)`` with ``left_of(B, A)``, an object near two opposite edges,
+  ``on_top_of`` onto something smaller, two deep objects aligned at the same edge);
+  ``left_of``/``right_of`` and ``on_top_of`` chains must not form a cycle.
 
 The search is sampled, so it can miss a contradiction among three or more objects; the
 grounding report catches the rest (the LLM planner sends its unmet relations back).
@@ -223,6 +224,8 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
         for g in rels:
             order = [pos[o] for o in g.objects]
             ok &= _holds(catalog[g.relation], sizes[:, order], poses[:, order], scene)
+        if not any(catalog[g.relation].overlapping for g in rels):
+            ok &= _apart(sizes, poses)  # two objects no relation stacks cannot overlap
         if not ok.any():
             shown = [str(g) for g in rels] + [str(g) for o in (a, b) for g in unary.get(o, [])]
             if any(set(p.relations) <= set(shown) for p in problems):
@@ -232,6 +235,14 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
                 message=f"{', '.join(shown)} cannot hold together: no placement of {a} and "
                         f"{b} on the table satisfies all of them"))
     return problems
+
+
+def _apart(sizes: np.ndarray, poses: np.ndarray) -> np.ndarray:
+    """``(B,)`` do the two square-turned boxes of each pair not overlap?"""
+    turned = np.abs(np.sin(poses[..., 2])) > 0.5
+    ext = np.where(turned[..., None], sizes[..., ::-1], sizes) / 2
+    gap = np.abs(poses[:, 0, :2] - poses[:, 1, :2]) - ext[:, 0] - ext[:, 1]
+    return (gap > -1e-9).any(-1)
 
 
 def _minimal_unary(rels, sizes, poses, scene, catalog) -> list[GroundRelation]:

@@ -13,12 +13,35 @@ from dataclasses import dataclass
 
 from setitup.family import Catalog
 from setitup.functionality import Seat
-from setitup.models import Plan, Scene
+from setitup.models import GroundRelation, Plan, Scene
 from setitup.planning.builder import PlanBuilder
 from setitup.planning.objects import resolve_unknown
 from setitup.planning.placements import override, placed_objects, relations_for, without
 from setitup.planning.relax import resolve_contradictions
 from setitup.planning.understanding import Understanding, understand
+
+
+def _make_room(relations: list[GroundRelation], explicit: list[GroundRelation], scene: Scene,
+               u: Understanding) -> list[GroundRelation]:
+    """An object the user puts on B takes B's place for what the family had put there when
+    both do not fit (the spoon on the napkin moves the fork off it, beside the napkin on the
+    side the napkin lies)."""
+    sizes = {o.name: o.size[0] * o.size[1] for o in scene.objects}
+    out = list(relations)
+    for wish in explicit:
+        if wish.relation != "on_top_of":
+            continue
+        a, b = wish.objects
+        for g in [g for g in out if g.relation == "on_top_of" and g.objects[1] == b
+                  and g.objects[0] != a]:
+            x = g.objects[0]
+            if sizes.get(a, 0) + sizes.get(x, 0) <= sizes.get(b, 0):
+                continue
+            side = next((r.relation for r in out if r.relation in ("left_of", "right_of")
+                         and r.objects[0] == b), "left_of")
+            out[out.index(g)] = GroundRelation(relation=side, objects=[x, b])
+            u.notes.append(f"{x} moved off {b} to make room for {a}")
+    return out
 
 
 @dataclass
@@ -37,11 +60,10 @@ class RuleContext:
 def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: int = 12
                  ) -> RuleContext:
     u = understand(instruction, scene, catalog, max_people)
-    extended, roles, said = resolve_unknown(scene, catalog, instruction)
+    extended, roles, said, unsure = resolve_unknown(scene, catalog, instruction)
     u.roles = roles
-    for line in said:
-        (u.notes if line.split(":")[0] in roles or " is not in " in line
-         else u.warnings).append(line)
+    u.notes += said
+    u.warnings += unsure
     wanted = [o for o in scene.objects if o.name not in set(u.unwanted)]
     if len(wanted) == len(scene.objects) or not wanted:
         kept = scene
@@ -68,6 +90,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         if not rels:
             u.warnings.append(f"did not turn {placement.text!r} into relations")
     relations = override(without(builder.relations, set(u.unwanted)), moved)
+    relations = _make_room(relations, explicit, ctx.full_scene, u)
     for name in u.unwanted:
         relations += relations_for({"kind": "away", "a": [name], "b": []}, seat, seats,
                                    dominant)

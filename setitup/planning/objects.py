@@ -1,9 +1,10 @@
 """Objects a family's catalog lacks (a butter dish, a water jug, a pencil case): the nearest
 catalog entry gives them a role, so the rule program places them like their kind.
 
-By name first: a word of the object's name that is a category or an alias (``pencil_case`` ->
-``pen`` through the alias ``pencil``; the last word, the head noun, counts most). Where no word
-matches, by sentence-embedding similarity with the packaged MiniLM encoder when the ``e2e``
+By name first: the name as a category or alias, or as a phrase of an entry's description,
+then its head noun the same ways (``water_jug`` -> the shared dish, whose description lists
+jugs; ``pencil_case`` -> ``pen``); the catalogs' descriptions say what else each entry
+covers. Where no word matches, by sentence-embedding similarity with the packaged MiniLM encoder when the ``e2e``
 extra is installed (the name against each entry's category, aliases and description); without
 it, the object keeps the role ``other`` and the family's fallback rule places it (reported).
 "Shared"/"to share" next to an object's name in the request makes it shared where the family
@@ -18,7 +19,7 @@ from setitup.family import Catalog, CatalogEntry
 from setitup.models import Scene
 
 #: Cosine similarity below which the encoder's nearest entry is not trusted.
-MIN_SIMILARITY = 0.35
+MIN_SIMILARITY = 0.45
 
 
 def _words(name: str) -> list[str]:
@@ -29,18 +30,35 @@ def _words(name: str) -> list[str]:
 
 
 def _by_name(name: str, catalog: Catalog) -> CatalogEntry | None:
+    """The entry a name names: the whole name as a category or alias, then as a phrase of an
+    entry's description ('salad bowl' in the shared dish's 'salad bowls'), then its head noun
+    the same two ways (a category's or alias's last word, then a description's words)."""
+    from setitup.planning.understanding import _singular
+
     words = _words(name)
     if not words:
         return None
-    vocab: dict[str, CatalogEntry] = {}
+    phrase = " ".join(words)
+    terms: dict[str, CatalogEntry] = {}
+    heads: dict[str, CatalogEntry] = {}
+    described: dict[str, CatalogEntry] = {}
     for e in catalog.entries:
         for term in (e.category, *e.aliases):
-            parts = term.split("_")
-            vocab.setdefault(term.replace("_", " "), e)
-            vocab.setdefault(parts[-1], e)
+            terms.setdefault(term.replace("_", " "), e)
+            heads.setdefault(term.split("_")[-1], e)
+    for e in catalog.entries:
+        text = " ".join(_singular(w) for w in re.findall(r"[a-z]+", e.description.lower()))
+        if re.search(r"\b" + re.escape(phrase) + r"\b", text):
+            described.setdefault(phrase, e)
+        for w in set(text.split()):
+            described.setdefault(w, e)
+    for table, key in ((terms, phrase), (described, phrase)):
+        if key in table:
+            return table[key]
     for w in reversed(words):  # the head noun first
-        if w in vocab:
-            return vocab[w]
+        for table in (terms, heads, described):
+            if w in table and len(w) > 2:
+                return table[w]
     return None
 
 
@@ -63,19 +81,20 @@ def _by_embedding(name: str, catalog: Catalog) -> tuple[CatalogEntry | None, flo
 
 
 def resolve_unknown(scene: Scene, catalog: Catalog, instruction: str = ""
-                    ) -> tuple[Catalog, dict[str, str], list[str]]:
+                    ) -> tuple[Catalog, dict[str, str], list[str], list[str]]:
     """A catalog extended with an entry for each scene object it lacks, the role given to
-    each, and what was done (for the plan's warnings)."""
-    extra, roles, said = [], {}, []
+    each, what was done by name (notes) and what was guessed or left to the fallback
+    (warnings)."""
+    extra, roles, said, unsure = [], {}, [], []
     text = instruction.lower()
     shared_role = next((e.role for e in catalog.entries if e.role.startswith("shared")), None)
     for obj in scene.objects:
         if catalog.find(obj.name) is not None or catalog.find(obj.category) is not None:
             continue
-        entry, how = _by_name(obj.name, catalog), "its name"
+        entry, how, guessed = _by_name(obj.name, catalog), "its name", False
         if entry is None:
             entry, sim = _by_embedding(obj.name, catalog)
-            how = f"name similarity {sim:.2f} (MiniLM)"
+            how, guessed = f"name similarity {sim:.2f} (MiniLM)", True
             if entry is not None and sim < MIN_SIMILARITY:
                 entry = None
         spoken = " ".join(_words(obj.name))
@@ -84,16 +103,17 @@ def resolve_unknown(scene: Scene, catalog: Catalog, instruction: str = ""
             r"the table))|\bshared\s+" + re.escape(spoken), text)
         if to_share:
             base = next(e for e in catalog.entries if e.role == shared_role)
-            entry, how = base, "'to share' in the request"
+            entry, how, guessed = base, "'to share' in the request", False
         if entry is None:
-            said.append(f"{obj.name}: no catalog entry resembles it; placed by the family's "
-                        "fallback rule")
+            unsure.append(f"{obj.name}: no catalog entry resembles it; placed by the family's "
+                          "fallback rule")
             continue
         roles[obj.name] = entry.role
-        said.append(f"{obj.name} is not in the catalog: placed as {entry.role} like "
-                    f"{entry.category} (by {how})")
+        (unsure if guessed else said).append(
+            f"{obj.name} is not in the catalog: placed as {entry.role} like {entry.category} "
+            f"(by {how})")
         extra.append(entry.model_copy(update={"category": obj.category, "aliases": [],
                                               "size": obj.size}))
     if not extra:
-        return catalog, roles, said
-    return Catalog(entries=[*catalog.entries, *extra]), roles, said
+        return catalog, roles, said, unsure
+    return Catalog(entries=[*catalog.entries, *extra]), roles, said, unsure

@@ -59,16 +59,18 @@ def resolve_contradictions(relations: list[GroundRelation], scene: Scene, catalo
 
 
 def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
-                 colliding: set[str], explicit: Iterable[GroundRelation] = ()
-                 ) -> tuple[list[GroundRelation], list[dict]]:
+                 colliding: set[str], explicit: Iterable[GroundRelation] = (),
+                 max_level: int = 1) -> tuple[list[GroundRelation], list[dict]]:
     """After a grounding that left ``failed`` relations unmet (or objects colliding): drop the
-    failed relations of the lowest priority level present (the aesthetic relations of colliding
-    objects when nothing failed). Nothing is dropped when only what the user asked for failed."""
+    failed relations of the lowest priority level present, up to ``max_level`` (by default
+    aesthetic and region relations only: a fork is never moved off its side to make a layout
+    pass), or the aesthetic relations of colliding objects when nothing droppable failed."""
     asked = {str(g) for g in explicit}
-    pool = [g for g in failed if level(g, asked) < 3]
+    pool = [g for g in failed if level(g, asked) <= max_level]
     why = "unmet after grounding"
     if not pool and colliding:
         pool = [g for g in relations if level(g, asked) == 0 and set(g.objects) & colliding]
+        pool = [g for g in pool if str(g) not in {str(f) for f in failed}] or pool
         why = f"its objects collided after grounding ({', '.join(sorted(colliding))})"
     if not pool:
         return relations, []

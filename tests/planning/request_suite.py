@@ -50,7 +50,8 @@ SUITE: list[Request] = [
     # -- dining: who is left-handed ------------------------------------------------------------
     R("d-hand-1", "dining", "Dinner for two, I eat with my left hand.", western(2),
       {"people": 2, "left": 1, "left_who": "speaker"},
-      [("x_less", "fork_1", "serving_plate_1", False)]),
+      # corrected after the first run: a left-handed diner's fork is on the right of the plate
+      [("x_less", "serving_plate_1", "fork_1", True)]),
     R("d-hand-2", "dining", "Southpaw here - set dinner for me and my wife.", western(2),
       {"people": 2, "left": 1, "left_who": "speaker"}),
     R("d-hand-3", "dining", "Being left-handed, I'd like a proper dinner setting. Table for two.",

@@ -21,6 +21,7 @@ SETITUP_PLUGIN_API = 1
 class OfflinePlanner(Planner):
     name = "offline"
     description = "the family's hand-written rule program (no LLM, no network)"
+    relaxes = True
 
     def plan(self, request: PlanRequest) -> Plan:
         result = request.family.rule_plan(request.instruction, request.scene)

@@ -249,12 +249,24 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                 if seat.edge == "front":
                     plan.add("horizontally_aligned", fork, dish)
                 chain.remove(fork)
+            crowded = per_side[seat.edge] >= 4 and seat.edge in ("front", "back")
+            glasses = [o for o in chain if catalog_role(s, o) in ("glass", "child_cup")]
+            if crowded and len(chain) > len(glasses):
+                # Four or more to a side: the glass stands behind the outermost item of the
+                # row instead of extending it, so neighbouring settings fit.
+                chain = [o for o in chain if o not in glasses]
+                far_half = "front_half" if seat.edge == "front" else "back_half"
+                for g in glasses:
+                    plan.add("vertically_aligned", g, chain[-1])
+                    plan.add(far_half, g)
             prev = dish
             first += chain[:1]
             for item in chain:
                 plan.beside(item, prev, side, seat)
-                # The whole setting stays in the diner's part of the table (within reach).
-                plan.column(item, seat, per_side[seat.edge] == 1)
+                # The whole setting stays in the diner's part of the table (within reach);
+                # on a crowded side (four or more) the neighbours' settings do that.
+                if per_side[seat.edge] < 4:
+                    plan.column(item, seat, per_side[seat.edge] == 1)
                 # Bottoms level with the dish: the diner's near edge for a front seat (a back
                 # seat's near edge is the tops, which no relation names).
                 if catalog_role(s, item) not in ("glass", "child_cup"):
@@ -338,6 +350,34 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) ->
             plan.add("aligned_in_horizontal_line", *names)
 
 
+def _outermost(plan: PlanBuilder, start: str, relation: str) -> str:
+    """Follow ``relation`` chains (``right_of(x, start)``, ``right_of(y, x)``...) outwards."""
+    current, seen = start, {start}
+    while True:
+        nxt = next((g.objects[0] for g in plan.relations if g.relation == relation
+                    and g.objects[1] == current and g.objects[0] not in seen), None)
+        if nxt is None:
+            return current
+        seen.add(nxt)
+        current = nxt
+
+
+def seat_next_to_each_other(settings: list[Setting], plan: PlanBuilder) -> None:
+    """'Right next to me': the first two diners on the front edge sit with their settings
+    touching (the one's outermost item immediately beside the other's)."""
+    pair = [s for s in settings[:2] if s.seat.edge == "front"]
+    if len(pair) != 2:
+        return
+    left, right = sorted(pair, key=lambda s: s.seat.offset)
+    dish = [next((s.items[r][0] for r in MAIN_ROLES + CHILD_MAIN if s.items.get(r)), None)
+            for s in (left, right)]
+    if None in dish:
+        return
+    a = _outermost(plan, dish[0], "right_of")
+    b = _outermost(plan, dish[1], "left_of")
+    plan.add("left_of", a, b)
+
+
 def _people(ctx: RuleContext, scene: Scene, catalog: Catalog) -> list[Seat]:
     n = infer_the_number_of_diners(ctx, scene, catalog)
     children = infer_the_number_of_children(ctx, scene, catalog, n)
@@ -367,6 +407,8 @@ def dining_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
     locate_individual_cutleries(settings, plan)
     locate_the_remaining_objects(others, plan, unknown)
     add_inter_group_relationships(settings, plan)
+    if ctx.understanding.adjacent:
+        seat_next_to_each_other(settings, plan)
     me = seats[ctx.understanding.speaker_index or 0]
     return finish(plan, ctx, me, seats, "left" if me.handedness == "left" else "right")
 
