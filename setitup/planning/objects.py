@@ -5,8 +5,8 @@ By name first: the name as a category or alias, or as a phrase of an entry's des
 then its head noun the same ways (``water_jug`` -> the shared dish, whose description lists
 jugs; ``pencil_case`` -> ``pen``); the catalogs' descriptions say what else each entry
 covers. Where no word matches, by sentence-embedding similarity with the packaged MiniLM
-encoder when the ``e2e`` extra is installed (the name against each entry's category, aliases and description); without
-it, the object keeps the role ``other`` and the family's fallback rule places it (reported).
+encoder when the ``e2e`` extra is installed (the name against each entry's category, aliases
+and description); without it, the object keeps the role ``other`` and the family's fallback rule places it (reported).
 "Shared"/"to share" next to an object's name in the request makes it shared where the family
 has a shared role.
 """
