@@ -6,9 +6,9 @@ then its head noun the same ways (``water_jug`` -> the shared dish, whose descri
 jugs; ``pencil_case`` -> ``pen``); the catalogs' descriptions say what else each entry
 covers. Where no word matches, by sentence-embedding similarity with the packaged MiniLM
 encoder when the ``e2e`` extra is installed (the name against each entry's category, aliases
-and description); without it, the object keeps the role ``other`` and the family's fallback rule places it (reported).
-"Shared"/"to share" next to an object's name in the request makes it shared where the family
-has a shared role.
+and description); without it, the object keeps the role ``other`` and the family's fallback
+rule places it (reported). "Shared"/"to share" next to an object's name in the request makes
+it shared where the family has a shared role.
 """
 
 from __future__ import annotations
