@@ -15,10 +15,13 @@ from cli.common import (
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
+    STRICT_OPTION,
     console,
     emit_json,
     errors_as_messages,
     fail,
+    print_warnings,
+    understood,
 )
 from setitup.errors import InvalidInputError
 
@@ -62,9 +65,15 @@ def arrange(
     out: Path | None = typer.Option(None, "--out", help="output folder (default "
                                     "./setitup-out/<timestamp>)"),
     no_render: bool = typer.Option(False, "--no-render", help="write layout.json only"),
+    strict: bool = STRICT_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
-    """Arrange the objects for the instruction; write layout.json, topdown.png and render.png."""
+    """Arrange the objects for the instruction; write layout.json, topdown.png and render.png.
+
+    Exit codes: 0 the request was met; 1 best effort (some relations unmet or objects
+    colliding, the best layout was written); 2 bad input or an unusable model; 3 with
+    --strict, the planner warned about something it did not use.
+    """
     t_start = time.perf_counter()
     from setitup.arrangement import arrange as run
     from setitup.io import load_scene
@@ -95,6 +104,11 @@ def arrange(
         emit_json(doc)
     else:
         _summary(doc, written)
+    print_warnings(doc["report"]["warnings"])
+    for d in doc["report"]["relaxed"]:
+        rel = d["relation"]
+        console.print(f"[yellow]relaxed:[/] {escape(rel[0])}({escape(', '.join(rel[1:]))}) "
+                      f"({d['level']}): {escape(d['why'])}", highlight=False)
     if doc["report"]["unresolved"]:
         console.print("[bold yellow]warning:[/] the planner left "
                       + escape("; ".join(p["message"] for p in doc["report"]["unresolved"])),
@@ -106,12 +120,17 @@ def arrange(
                       f"(failed: {escape(failed) or '-'}; collisions: {escape(coll) or '-'}); "
                       f"the best layout found was written to {folder}", highlight=False)
         raise typer.Exit(1)
+    if strict and doc["report"]["warnings"]:
+        raise typer.Exit(3)
 
 
 def _summary(doc: dict, written: dict) -> None:
     out = Console(highlight=False)
     rep = doc["report"]
     out.print(f"[bold]{doc['family']}[/]: {escape(doc['instruction'])}")
+    line = understood(rep["understanding"])
+    if line:
+        out.print(f"  {escape(line)}")
     for note in rep["planner_notes"]:
         out.print(f"  [dim]{escape(note)}[/]")
     if rep["usage"]:

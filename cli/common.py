@@ -61,3 +61,37 @@ def warn_plugin_errors() -> None:
     for record in get_registry().errors:
         text = f"plugin {record.distribution} ({record.entry_point}) not loaded: {record.error}"
         console.print(f"[yellow]warning:[/] {escape(text)}", highlight=False)
+
+
+STRICT_OPTION = typer.Option(False, "--strict", help="exit 3 when the planner warns (words it "
+                             "did not use, objects placed by fallback, counts capped)")
+
+
+def understood(u: dict | None) -> str:
+    """One line of what a rule planner took from the request."""
+    if not u:
+        return ""
+    parts = []
+    persons = u.get("persons") or []
+    if persons:
+        who = [f"{p['label']}{' (child)' if p['kind'] == 'child' else ''}"
+               f"{' left-handed' if p['handedness'] == 'left' else ''}" for p in persons]
+        parts.append(f"{len(persons)} {'person' if len(persons) == 1 else 'people'}: "
+                     + ", ".join(who))
+    if u.get("seating"):
+        parts.append(f"seating {u['seating']}")
+    if u.get("topics"):
+        parts.append("; ".join(u["topics"]))
+    if u.get("unwanted"):
+        parts.append("not wanted: " + ", ".join(u["unwanted"]))
+    for p in u.get("placements") or []:
+        rels = ", ".join(f"{r[0]}({', '.join(r[1:])})" for r in p["relations"])
+        parts.append(f"'{p['text']}' -> {rels or 'nothing'}")
+    for name, role in (u.get("roles") or {}).items():
+        parts.append(f"{name} as {role}")
+    return "understood: " + "; ".join(parts) if parts else ""
+
+
+def print_warnings(warnings: list[str]) -> None:
+    for w in warnings:
+        console.print(f"[yellow]warning:[/] {escape(w)}", highlight=False)

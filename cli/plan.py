@@ -11,9 +11,12 @@ from cli.common import (
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
+    STRICT_OPTION,
     console,
     emit_json,
     errors_as_messages,
+    print_warnings,
+    understood,
     warn_plugin_errors,
 )
 from setitup import api
@@ -29,20 +32,30 @@ def plan(
     planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),
     model: str | None = MODEL_OPTION,
     no_cache: bool = NO_CACHE_OPTION,
+    strict: bool = STRICT_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
-    """Propose the relations a layout must satisfy (no poses yet); --json also shows an LLM
-    planner's rule template, each round's problems and what stayed unresolved."""
+    """Propose the relations a layout must satisfy (no poses yet); --json also shows what a
+    rule planner understood, and an LLM planner's template, rounds and unresolved problems.
+
+    Exit codes: 0 a plan; 1 an LLM planner left problems unresolved; 2 bad input or an
+    unusable model; 3 with --strict, the planner warned about something it did not use.
+    """
     warn_plugin_errors()
     with console.status("planning", spinner="dots") as status:
         result = api.plan(family, instruction, objects, planner, model=model,
                           cache=not no_cache, progress=lambda m: status.update(m))
     if json_out:
         emit_json(result.model_dump(exclude={"scene"}))
+        if strict and result.warnings:
+            raise typer.Exit(3)
         return
     out = Console(highlight=False)
     out.print(f"[bold]{result.family}[/] planner '{result.planner}': "
               f"{len(result.relations)} relations")
+    line = understood(result.understanding)
+    if line:
+        out.print(f"  {escape(line)}")
     for note in result.notes:
         out.print(f"  [dim]{escape(note)}[/]")
     for g in result.relations:
@@ -62,8 +75,11 @@ def plan(
         out.print(f"LLM {escape(u.model or '?')}: {u.calls} calls ({u.cached_calls} cached), "
                   f"{u.input_tokens} input + {u.output_tokens} output tokens, "
                   f"${u.cost_usd:.4f}")
+    print_warnings(result.warnings)
     if result.unresolved:
         console.print(f"[bold yellow]unresolved:[/] {len(result.unresolved)} problem(s) left "
                       "after self-reflection: " + escape("; ".join(
                           p.message for p in result.unresolved)), highlight=False)
         raise typer.Exit(1)
+    if strict and result.warnings:
+        raise typer.Exit(3)

@@ -108,7 +108,8 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         u.notes.append(f"dropped {d['relation'][0]}({', '.join(d['relation'][1:])}) "
                        f"({d['level']}): {d['why']}")
     warnings = list(u.warnings) + [f"{o}: placed by the family's fallback rule (no rule "
-                                   "knows it)" for o in builder.fallback]
+                                   "knows it)" for o in builder.fallback
+                                   if not any(w.startswith(f"{o}:") for w in u.warnings)]
     plan = builder.build(planner)
     return plan.model_copy(update={"relations": kept, "explicit": explicit,
                                    "relaxed": dropped, "warnings": warnings,

@@ -32,7 +32,7 @@ ADULT_WORDS = r"(?:adults?|people|persons?|guests?|diners?|friends?|colleagues?|
 CHILD_WORDS = r"(?:kids?|children|child|babies|baby|toddlers?|infants?|little ones?|sons?|" \
               r"daughters?|boys?|girls?)"
 #: Kin and company words, singular: each names one person beside the speaker.
-ONE_PERSON = {"partner", "wife", "husband", "girlfriend", "boyfriend", "friend", "mother",
+ONE_PERSON = {"parent", "partner", "wife", "husband", "girlfriend", "boyfriend", "friend", "mother",
               "father", "mom", "mum", "dad", "sister", "brother", "colleague", "boss", "guest",
               "fiance", "fiancee", "spouse", "roommate", "flatmate", "neighbour", "neighbor",
               "cousin", "aunt", "uncle", "grandma", "grandpa", "grandmother", "grandfather"}
@@ -461,7 +461,10 @@ UNARY = [
     (r"out of the way|aside|to one side|away|out of sight", "away"),
     (r"stacked|in a stack|in a pile|piled", "stack"),
 ]
-_VERBS = r"\b(?:put|place|set|keep|leave|have|move|lay|stand|stack|pile|position|arrange)\b"
+_VERBS = r"\b(?:put|place|set|keep|leave|have|move|lay|stand|stack|pile|position|arrange|" \
+         r"hang|mount|store|hide|push|pull|turn|rotate|want|need|like)\b"
+_WHERE = r"\b(?:on|onto|next to|beside|left|right|front|behind|middle|centre|center|corner|" \
+         r"reach|way|stack|over|under|above|below|between|around|near|away|facing|edge|side)\b"
 
 
 def read_placements(t: str, spans, index: ObjectIndex) -> tuple[list[dict], list[str],
@@ -479,9 +482,7 @@ def read_placements(t: str, spans, index: ObjectIndex) -> tuple[list[dict], list
             if got:
                 found += got
                 used += [(base + g["span"][0], base + g["span"][1]) for g in got]
-            elif re.search(_VERBS, part) and re.search(r"\b(?:on|next to|beside|left|right|"
-                                                       r"front|behind|middle|centre|center|"
-                                                       r"corner|reach|way|stack)\b", part):
+            elif re.search(_VERBS, part) and re.search(_WHERE, part):
                 unread.append(part.strip())
     return found, unread, used
 
@@ -595,7 +596,7 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
         kind = "child" if i >= total - children else "adult"
         persons.append(Person(label="you" if (i == 0 and speaker) else
                               (f"child {i - (total - children) + 1}" if kind == "child"
-                               else f"guest {i + (0 if speaker else 1)}"),
+                               else f"guest {i + 1}"),
                               kind=kind, speaker=i == 0 and speaker))
     u.speaker_index = 0 if speaker else None
     if hand.all:

@@ -6,7 +6,7 @@ from setitup import hookimpl
 from setitup.family import PackagedFamily
 from setitup.models import Table
 
-from . import planner, rules
+from . import params, planner, rules
 
 SETITUP_PLUGIN_API = 1
 
@@ -21,7 +21,7 @@ class CoffeeTable(PackagedFamily):
     table = Table(length=3.0, depth=2.0)
     data_package = __name__
 
-    parameters_model = planner.CoffeeParameters
+    parameters_model = params.CoffeeParameters
     infer_parameters = staticmethod(planner.parameters)
     check_rules = staticmethod(rules.functionality)
     rule_program = staticmethod(planner.coffee_table_layout)

@@ -13,9 +13,6 @@ from __future__ import annotations
 
 import itertools
 import re
-from typing import Literal
-
-from pydantic import BaseModel, Field
 
 from setitup.family import Catalog, Plan
 from setitup.functionality import Seat
@@ -25,19 +22,7 @@ from setitup.planning.context import RuleContext, finish, read_request
 from setitup.planning.instruction import mentions
 from setitup.planning.understanding import dominant_left
 
-Activity = Literal["tidy", "party", "drinks", "game", "work", "read"]
-
-
-class SeatSpec(BaseModel):
-    edge: Literal["front", "back", "left", "right"]
-    offset: float
-
-
-class CoffeeParameters(BaseModel):
-    activity: Activity = "tidy"
-    participants: int = Field(default=1, ge=1, le=8)
-    seats: list[SeatSpec] = Field(min_length=1)
-    handedness: Literal["right", "left"] = "right"
+from .params import Activity, CoffeeParameters, SeatSpec
 
 
 def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:

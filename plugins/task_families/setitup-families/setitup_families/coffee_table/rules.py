@@ -17,7 +17,7 @@ from setitup.family import Catalog, RuleCheck
 from setitup.functionality import Seat, assign, blockers, check, overlapping, reach
 from setitup.models import Scene, SceneObject
 
-from .planner import CoffeeParameters
+from .params import CoffeeParameters
 
 REACH_TRAY = 0.5
 REACH_PERSONAL = 0.6

@@ -6,7 +6,7 @@ from setitup import hookimpl
 from setitup.family import PackagedFamily
 from setitup.models import Table
 
-from . import planner, rules
+from . import params, planner, rules
 
 SETITUP_PLUGIN_API = 1
 
@@ -21,7 +21,7 @@ class DiningTable(PackagedFamily):
     table = Table(length=3.0, depth=2.0)
     data_package = __name__
 
-    parameters_model = planner.DiningParameters
+    parameters_model = params.DiningParameters
     infer_parameters = staticmethod(planner.parameters)
     check_rules = staticmethod(rules.functionality)
     rule_program = staticmethod(planner.dining_table_layout)

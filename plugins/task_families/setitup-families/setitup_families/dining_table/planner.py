@@ -13,9 +13,6 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
-from typing import Literal
-
-from pydantic import BaseModel, Field
 
 from setitup.family import Catalog, Plan
 from setitup.functionality import Seat
@@ -25,34 +22,19 @@ from setitup.planning.context import RuleContext, finish, read_request
 from setitup.planning.instruction import mentions
 from setitup.planning.understanding import Person, make_persons
 
-#: Up to three diners a long side while eight or fewer come (the short ends take the seventh
-#: and eighth); more crowd the long sides (ten: four a side and one at each end).
-MAX_DINERS = 12
-#: Main dish of a setting, by preference.
-MAIN_ROLES = ("main_dish", "side_plate", "bowl")
-CHILD_MAIN = ("child_dish", "child_bowl")
-#: Which hand's side each individual item goes on, from the dish outward.
-NON_DOMINANT = ("napkin", "fork", "child_fork")
-DOMINANT = ("knife", "chopsticks", "spoon", "child_spoon", "glass", "child_cup")
+from .params import (
+    CHILD_MAIN,
+    DOMINANT,
+    MAIN_ROLES,
+    MAX_DINERS,
+    NON_DOMINANT,
+    DinerSpec,
+    DiningParameters,
+    SeatSpec,
+)
 
-
-class SeatSpec(BaseModel):
-    edge: Literal["front", "back", "left", "right"]
-    offset: float
-
-
-class DinerSpec(BaseModel):
-    handedness: Literal["right", "left"] = "right"
-    role: Literal["adult", "child"] = "adult"
-
-
-class DiningParameters(BaseModel):
-    """What a dining case is about: seat positions, the diners and the dining style. Rules
-    try every way of putting the diners on the seats."""
-
-    style: Literal["western", "chinese", "ramen"] = "western"
-    seats: list[SeatSpec] = Field(min_length=1, max_length=MAX_DINERS)
-    diners: list[DinerSpec] = Field(min_length=1, max_length=MAX_DINERS)
+# Seating: up to three diners a long side while eight or fewer come (the short ends take the
+# seventh and eighth); more crowd the long sides (ten: four a side and one at each end).
 
 
 @dataclass

@@ -26,7 +26,7 @@ from setitup.functionality import (
 )
 from setitup.models import Scene
 
-from .planner import CHILD_MAIN, DOMINANT, MAIN_ROLES, NON_DOMINANT, DiningParameters
+from .params import CHILD_MAIN, DOMINANT, MAIN_ROLES, NON_DOMINANT, DiningParameters
 
 REACH_DISH = 0.35  # the main dish's nearest point from the diner's seat
 DISH_LATERAL = 0.45  # how far the main dish may sit to the side of the diner

@@ -12,8 +12,6 @@ from __future__ import annotations
 import itertools
 from typing import Literal
 
-from pydantic import BaseModel
-
 from setitup.family import Catalog, Plan
 from setitup.functionality import Seat
 from setitup.models import Scene
@@ -22,16 +20,7 @@ from setitup.planning.context import RuleContext, finish, read_request
 from setitup.planning.instruction import mentions
 from setitup.planning.understanding import dominant_left
 
-
-class SeatSpec(BaseModel):
-    edge: Literal["front", "back", "left", "right"] = "front"
-    offset: float = 1.5
-
-
-class StudyParameters(BaseModel):
-    handedness: Literal["right", "left"] = "right"
-    seat: SeatSpec = SeatSpec()
-    activity: str = "laptop"
+from .params import StudyParameters
 
 
 def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:

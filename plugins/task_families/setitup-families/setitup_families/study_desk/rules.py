@@ -16,7 +16,7 @@ from setitup.family import Catalog, RuleCheck
 from setitup.functionality import Seat, blockers, check, lateral_gap, reach
 from setitup.models import Scene, SceneObject
 
-from .planner import StudyParameters
+from .params import StudyParameters
 
 REACH_WORK = 0.65
 WORK_LATERAL = 0.75
