@@ -15,15 +15,15 @@ from collections import defaultdict
 
 from setitup import api
 from setitup.arrangement import arrange
-from tests.planning.request_suite import SUITE, geometric, observed, resolve, score
+from tests.planning.request_suite import HELD_OUT, SUITE, geometric, observed, resolve, score
 
 
-def run(geometry: bool, candidates: int, verbose: bool) -> int:
+def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
     reg = api.registry()
     right = total = 0
     per: dict[str, list[int]] = defaultdict(lambda: [0, 0])
     misses = []
-    for req in SUITE:
+    for req in suite:
         fam = reg.family(req.family)
         scene = api.family_objects(req.family, req.objects)
         plan = api.plan(req.family, req.instruction, scene)
@@ -37,7 +37,7 @@ def run(geometry: bool, candidates: int, verbose: bool) -> int:
             if not ok:
                 misses.append(f"{req.id}: {name} ({detail}) -- {req.instruction}")
     print(f"parameters right: {right}/{total} = {100 * right / total:.1f}% "
-          f"over {len(SUITE)} requests")
+          f"over {len(suite)} requests")
     for cls, (r, t) in sorted(per.items()):
         print(f"  {cls:<10} {r:>3}/{t:<3} {100 * r / t:5.1f}%")
     if verbose:
@@ -47,7 +47,7 @@ def run(geometry: bool, candidates: int, verbose: bool) -> int:
     if geometry:
         checks = passed = 0
         seconds, best_effort = [], []
-        for req in SUITE:
+        for req in suite:
             if not req.geometry:
                 continue
             t0 = time.perf_counter()
@@ -64,7 +64,7 @@ def run(geometry: bool, candidates: int, verbose: bool) -> int:
                     failed_checks += 1
                     print(f"  geometry miss {req.id}: {check} ({detail}) -- {req.instruction}")
         print(f"geometric checks passed: {passed}/{checks} on "
-              f"{sum(bool(r.geometry) for r in SUITE)} arranged requests; best-effort "
+              f"{sum(bool(r.geometry) for r in suite)} arranged requests; best-effort "
               f"layouts: {len(best_effort)} {best_effort}")
         print(f"arrange wall time (in-process, K={candidates}): median "
               f"{statistics.median(seconds):.2f}s, max {max(seconds):.2f}s")
@@ -76,8 +76,10 @@ def main() -> None:
     p.add_argument("--geometry", action="store_true", help="also arrange and check layouts")
     p.add_argument("--candidates", type=int, default=16)
     p.add_argument("-v", "--verbose", action="store_true", help="list every miss")
+    p.add_argument("--held-out", action="store_true",
+                   help="the requests written after the parser changes (not tuned to)")
     args = p.parse_args()
-    run(args.geometry, args.candidates, args.verbose)
+    run(args.geometry, args.candidates, args.verbose, HELD_OUT if args.held_out else SUITE)
 
 
 if __name__ == "__main__":

@@ -244,9 +244,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
         f"({candidates} candidates)")
     relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
-    # A planner that relaxes draws one batch per attempt (the retry is the relaxed plan).
-    settings = GroundingSettings.create(seed=seed, candidates=candidates,
-                                        retries=0 if relaxes else None)
+    settings = GroundingSettings.create(seed=seed, candidates=candidates)
     grounded = run_ground(base, result.relations, reg.relations, pinned, settings,
                           graph=result.compiled)
     seconds = dict(grounded.seconds)

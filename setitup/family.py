@@ -155,7 +155,16 @@ class TaskFamily(ABC):
 
     def objects(self, names: list[str]) -> Scene:
         """A scene of catalog objects from names (``fork_1``) or ``name:LxD`` specs."""
-        return Scene(table=self.table, objects=[self.scene_object(n) for n in names])
+        objects = [self.scene_object(n) for n in names]
+        seen: set[str] = set()
+        for obj in objects:
+            if obj.name in seen:
+                raise InvalidInputError(
+                    f"object {obj.name!r} is listed twice: give each object its own name "
+                    f"(e.g. {obj.category}_1, {obj.category}_2)")
+            seen.add(obj.name)
+        return validate(Scene, {"table": self.table.model_dump(),
+                                "objects": [o.model_dump() for o in objects]}, "objects")
 
     def scene_object(self, spec: str) -> SceneObject:
         spec = spec.strip()

@@ -50,6 +50,8 @@ def read_json(path: str | Path) -> Any:
         raise InvalidInputError(
             f"{path}: not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
         ) from None
+    except RecursionError:
+        raise InvalidInputError(f"{path}: JSON nested too deeply to be a scene") from None
 
 
 def load_scene(path: str | Path) -> Scene:

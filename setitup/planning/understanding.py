@@ -208,8 +208,12 @@ def count_people(t: str) -> Count:
                 c.children = max(c.children or 0, n)
             c.total = max(c.total or 0, n + 1 + (c.adults or 0 if is_kid else 0))
             c.speaker_included = True
-    if c.total is None and c.adults is not None:
-        c.total = c.adults + (c.children or 0)
+    m = re.search(r"\bwith (?:my|our) " + _NUM + r"\s+(?:\w+ )?" + ADULT_WORDS + r"\b", t)
+    if m and number(m.group(1)) and c.total in (None, number(m.group(1))):
+        c.total = number(m.group(1)) + 1  # "with my three friends": them and the speaker
+        c.speaker_included = True
+    if c.total is None and (c.adults is not None or c.children):
+        c.total = (c.adults or 0) + (c.children or 0)
     if c.total is None:
         c.total = _enumerated(t)
     if c.total is None and re.search(r"\b(?:a couple|the two of us|the pair of us)\b", t):
@@ -458,7 +462,7 @@ UNARY = [
      r"centred|centered", "centre"),
     (r"in (?:the|a) (?:(?P<fb>back|front|far|near)[ -]?)?(?P<lr>left|right)? ?corner", "corner"),
     (r"within (?:easy |arm's |my )?reach|close to me|handy|near me|at hand", "reach"),
-    (r"out of the way|aside|to one side|away|out of sight", "away"),
+    (r"out of (?:the|my|our|your) way|aside|to one side|away|out of sight", "away"),
     (r"stacked|in a stack|in a pile|piled", "stack"),
 ]
 _VERBS = r"\b(?:put|place|set|keep|leave|have|move|lay|stand|stack|pile|position|arrange|" \
@@ -590,7 +594,7 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
     hand: Handedness = u._hand or Handedness()
     speaker = u._speaker
     total = max(1, total)
-    children = max(0, min(children, total - 1 if total > 1 else 0))
+    children = max(0, min(children, total))
     persons = []
     for i in range(total):
         kind = "child" if i >= total - children else "adult"

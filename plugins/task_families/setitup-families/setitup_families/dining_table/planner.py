@@ -71,6 +71,8 @@ def infer_the_number_of_children(ctx: RuleContext, scene: Scene, catalog: Catalo
     count = ctx.understanding._count
     said = count.children if count is not None else None
     n = said if said is not None else child_items
+    if said is not None and said >= diners and not count.adults and not ctx.understanding._speaker:
+        return diners  # "lunch for five kids": children only
     return min(max(n, 0), max(diners - 1, 0) if diners > 1 else 0)
 
 

@@ -1,0 +1,65 @@
+"""The offline planner on requests as people type them (``request_suite.py``): the share of
+parameters it gets right, and geometric checks on the layouts it arranges."""
+
+from __future__ import annotations
+
+import pytest
+
+import setitup
+from setitup import api
+from tests.planning.request_suite import HELD_OUT, SUITE, geometric, observed, resolve, score
+
+#: Geometric checks the planner is known to miss, with the measured reason (see the README).
+KNOWN_MISSES = {
+    "d-count-6": "ten diners: four settings a side leave the sampler too little room",
+    "d-count-11": "nine diners: four settings a side leave the sampler too little room",
+    "d-seat-9": "'right next to me' links the two settings, but the gaps the left_of relation "
+                "allows (up to 0.2 each) keep the plates 1.1-1.3 apart, not within 1.0",
+}
+
+
+def share(suite) -> tuple[float, list[str]]:
+    reg = api.registry()
+    right = total = 0
+    misses = []
+    for req in suite:
+        fam = reg.family(req.family)
+        scene = api.family_objects(req.family, req.objects)
+        plan = api.plan(req.family, req.instruction, scene)
+        got = observed(fam, plan, fam.parameters(req.instruction, scene))
+        for name, ok, detail in score(req, got):
+            right, total = right + ok, total + 1
+            if not ok:
+                misses.append(f"{req.id}: {name} ({detail})")
+    return right / total, misses
+
+
+def test_the_suite_covers_the_classes_with_enough_requests_and_geometry():
+    assert len(SUITE) >= 80
+    assert sum(bool(r.geometry) for r in SUITE) >= 20
+    assert {r.family for r in SUITE} == {"dining", "study", "coffee"}
+    assert len({r.id for r in SUITE + HELD_OUT}) == len(SUITE) + len(HELD_OUT)
+
+
+def test_at_least_95_percent_of_the_suites_parameters_are_right():
+    value, misses = share(SUITE)
+    assert value >= 0.95, misses
+
+
+def test_at_least_95_percent_of_the_held_out_requests_parameters_are_right():
+    value, misses = share(HELD_OUT)
+    assert value >= 0.95, misses
+
+
+@pytest.mark.parametrize("req", [
+    pytest.param(r, id=r.id, marks=[pytest.mark.xfail(reason=KNOWN_MISSES[r.id], strict=False)]
+                 if r.id in KNOWN_MISSES else [])
+    for r in SUITE if r.geometry])
+def test_the_arranged_layout_passes_the_requests_geometric_checks(req):
+    a = setitup.arrange(req.family, req.instruction, req.objects, seed=0)
+    failed = []
+    for check in resolve(req, a.scene):
+        ok, detail = geometric(check, a.scene)
+        if not ok:
+            failed.append(f"{check}: {detail}")
+    assert not failed, failed
