@@ -46,7 +46,7 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
     failed_checks = 0
     if geometry:
         checks = passed = 0
-        seconds, best_effort = [], []
+        seconds, best_effort, slow = [], [], []
         for req in suite:
             if not req.geometry:
                 continue
@@ -54,6 +54,7 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
             a = arrange(req.family, req.instruction, req.objects, seed=0,
                         candidates=candidates, registry=reg)
             seconds.append(time.perf_counter() - t0)
+            slow.append((seconds[-1], req.id, len(a.scene.objects)))
             if not a.ok:
                 best_effort.append(req.id)
             for check in resolve(req, a.scene):
@@ -67,7 +68,9 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
               f"{sum(bool(r.geometry) for r in suite)} arranged requests; best-effort "
               f"layouts: {len(best_effort)} {best_effort}")
         print(f"arrange wall time (in-process, K={candidates}): median "
-              f"{statistics.median(seconds):.2f}s, max {max(seconds):.2f}s")
+              f"{statistics.median(seconds):.2f}s, max {max(seconds):.2f}s; over 3.5s: "
+              + (", ".join(f"{i} ({n} objects) {t:.1f}s" for t, i, n in sorted(slow)[::-1]
+                           if t > 3.5) or "none"))
     return failed_checks
 
 

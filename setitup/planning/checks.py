@@ -33,6 +33,7 @@ import numpy as np
 from setitup.models import GroundRelation, PlanProblem, Scene
 from setitup.relation import SATISFIED_EPS, Relation
 
+_SELECTIVE = frozenset({"left_of", "right_of", "on_top_of", "centered"})
 #: Candidate poses per object tried by the joint search (random subset of the grid).
 PAIR_SAMPLES = 200
 
@@ -220,12 +221,17 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
         pos = {a: 0, b: 1}
         sizes = np.stack([sa[ia], sb[ib]], 1)
         poses = np.stack([pa[ia], pb[ib]], 1)
-        ok = np.ones(len(ia), bool)
-        for g in rels:
-            order = [pos[o] for o in g.objects]
-            ok &= _holds(catalog[g.relation], sizes[:, order], poses[:, order], scene)
         if not any(catalog[g.relation].overlapping for g in rels):
-            ok &= _apart(sizes, poses)  # two objects no relation stacks cannot overlap
+            keep = _apart(sizes, poses)  # two objects no relation stacks cannot overlap
+            sizes, poses = sizes[keep], poses[keep]
+        # each relation filters the placements still possible, the most selective first
+        for g in sorted(rels, key=lambda g: g.relation not in _SELECTIVE):
+            order = [pos[o] for o in g.objects]
+            keep = _holds(catalog[g.relation], sizes[:, order], poses[:, order], scene)
+            sizes, poses = sizes[keep], poses[keep]
+            if not len(poses):
+                break
+        ok = np.ones(len(poses), bool)
         if not ok.any():
             shown = [str(g) for g in rels] + [str(g) for o in (a, b) for g in unary.get(o, [])]
             if any(set(p.relations) <= set(shown) for p in problems):
