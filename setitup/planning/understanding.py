@@ -616,7 +616,9 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
         if hand.child and kids:
             kids[0].handedness = "left"
             k -= 1
-        for p in (grown + kids):
+        # Someone other than the speaker, not named: the last seat, as the authors' own
+        # example does ("one left-handed diner" sits across from the first).
+        for p in reversed(grown + kids):
             if k <= 0:
                 break
             if p.handedness != "left":
@@ -624,7 +626,8 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
                 k -= 1
         if hand.count:
             have = sum(p.handedness == "left" for p in persons)
-            order = [p for p in persons if not p.speaker] + [p for p in persons if p.speaker]
+            order = [p for p in reversed(persons) if not p.speaker] + [
+                p for p in persons if p.speaker]
             for p in order:
                 if have >= hand.count:
                     break

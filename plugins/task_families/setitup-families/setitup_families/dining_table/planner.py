@@ -125,9 +125,13 @@ def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], 
             mid, gap = table.length / 2, 0.9
             seats[0] = Seat("front", mid - gap / 2, table)
             seats[1] = Seat("front", mid + gap / 2, table)
-    return [Seat(seat.edge, seat.offset, table, person.handedness,
+    # A child sits at the first seat (front left), next to the adult who tends to them, as the
+    # authors' own parent-and-child layout has it.
+    fill = sorted(range(n), key=lambda i: persons[i].kind != "child") if together else range(n)
+    given = dict(zip(fill, seats, strict=True))
+    return [Seat(given[i].edge, given[i].offset, table, person.handedness,
                  "you" if person.speaker else f"diner_{i + 1}")
-            for i, (seat, person) in enumerate(zip(seats, persons, strict=True))]
+            for i, person in enumerate(persons)]
 
 
 def categorize_objects_based_on_ownership(scene: Scene, catalog: Catalog, settings: list[Setting]
