@@ -406,8 +406,10 @@ def parameters(instruction: str, scene: Scene, catalog: Catalog) -> DiningParame
     ctx = read_request(instruction, scene, catalog, MAX_DINERS)
     seats = _people(ctx, ctx.scene, ctx.catalog)
     persons = ctx.understanding.persons
-    return DiningParameters(
+    rank = {"front": 0, "back": 1, "left": 2, "right": 3}
+    return DiningParameters(  # the rules try every diner on every seat: seats in table order
         style=infer_the_dining_style(ctx.text, ctx.scene, ctx.catalog),
-        seats=[SeatSpec(edge=s.edge, offset=s.offset) for s in seats],
+        seats=[SeatSpec(edge=s.edge, offset=s.offset)
+               for s in sorted(seats, key=lambda s: (rank[s.edge], s.offset))],
         diners=[DinerSpec(handedness=s.handedness, role=p.kind)
                 for s, p in zip(seats, persons, strict=True)])
