@@ -21,8 +21,9 @@ from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Sce
 
 LAYOUT_FORMAT = "setitup-layout/1"
 #: Groundings after the first for a planner that relaxes (``Planner.relaxes``) when relations
-#: stay unmet: each drops the failed relations of the lowest priority level present.
-MAX_RELAX_ROUNDS = 2
+#: stay unmet: each drops the failed relations of the lowest priority level present (or, with
+#: nothing to drop, tries the same plan with a new seed, like ``ground``'s own retry).
+MAX_RELAX_ROUNDS = 1
 
 Progress = Callable[[str], None]
 PoseLike = Pose | tuple[float, float, float] | list[float]
@@ -151,6 +152,14 @@ class Arrangement:
         return written
 
 
+def _better(a: LayoutReport, b: LayoutReport) -> bool:
+    """Is report ``a`` better than ``b``: fewer failed relations, collisions and overhangs?"""
+    def bad(r: LayoutReport) -> int:
+        return len(r.relations) - r.satisfied + len(r.collisions) + len(r.off_table)
+
+    return bad(a) < bad(b)
+
+
 def _resolve_scene(family: TaskFamily, objects: Iterable[str] | None, scene: Scene | None
                    ) -> Scene:
     if scene is not None:
@@ -244,7 +253,10 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
         f"({candidates} candidates)")
     relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
-    settings = GroundingSettings.create(seed=seed, candidates=candidates)
+    # A planner that relaxes spends the second batch on the relaxed plan (or, when nothing may
+    # be relaxed, on the same plan with a new seed): no more batches than without relaxing.
+    settings = GroundingSettings.create(seed=seed, candidates=candidates,
+                                        retries=0 if relaxes else None)
     grounded = run_ground(base, result.relations, reg.relations, pinned, settings,
                           graph=result.compiled)
     seconds = dict(grounded.seconds)
@@ -255,16 +267,18 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
         failed = [c.relation for c in report.relations if not c.holds]
         colliding = {o for c in report.collisions for o in c.objects}
         kept, dropped = relax_failed(result.relations, failed, colliding, result.explicit)
-        if not dropped:
-            break
-        say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding again")
-        result = result.model_copy(update={"relations": kept,
-                                           "relaxed": [*result.relaxed, *dropped]})
-        settings = GroundingSettings.create(seed=seed + 1009 * attempt, candidates=candidates,
+        if dropped:
+            say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
+                "again")
+            result = result.model_copy(update={"relations": kept,
+                                               "relaxed": [*result.relaxed, *dropped]})
+        settings = GroundingSettings.create(seed=seed + 7919 * attempt, candidates=candidates,
                                             retries=0)
-        grounded = run_ground(base, kept, reg.relations, pinned, settings)
-        for key, value in grounded.seconds.items():
+        again = run_ground(base, result.relations, reg.relations, pinned, settings)
+        for key, value in again.seconds.items():
             seconds[key] = seconds.get(key, 0.0) + value
+        if dropped or _better(again.layout.report, grounded.layout.report):
+            grounded = again
     timings["ground"] = seconds["total"]
     timings["ground_sample"] = seconds["sample"]
     timings["ground_refine"] = seconds["refine"]
