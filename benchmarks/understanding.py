@@ -15,7 +15,7 @@ from collections import defaultdict
 
 from setitup import api
 from setitup.arrangement import arrange
-from tests.planning.request_suite import HELD_OUT, SUITE, geometric, observed, resolve, score
+from tests.planning.request_suite import HELD_OUT, SUITE, geometric, parameter_results, resolve
 
 
 def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
@@ -23,19 +23,13 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
     right = total = 0
     per: dict[str, list[int]] = defaultdict(lambda: [0, 0])
     misses = []
-    for req in suite:
-        fam = reg.family(req.family)
-        scene = api.family_objects(req.family, req.objects)
-        plan = api.plan(req.family, req.instruction, scene)
-        got = observed(fam, plan, fam.parameters(req.instruction, scene))
+    for req, name, ok, detail in parameter_results(suite):
         cls = req.id.rsplit("-", 1)[0]
-        for name, ok, detail in score(req, got):
-            right += ok
-            total += 1
-            per[cls][0] += ok
-            per[cls][1] += 1
-            if not ok:
-                misses.append(f"{req.id}: {name} ({detail}) -- {req.instruction}")
+        right, total = right + ok, total + 1
+        per[cls][0] += ok
+        per[cls][1] += 1
+        if not ok:
+            misses.append(f"{req.id}: {name} ({detail}) -- {req.instruction}")
     print(f"parameters right: {right}/{total} = {100 * right / total:.1f}% "
           f"over {len(suite)} requests")
     for cls, (r, t) in sorted(per.items()):

@@ -356,6 +356,21 @@ def score(req: Request, got: dict[str, Any]) -> list[tuple[str, bool, str]]:
     return out
 
 
+def parameter_results(suite: list[Request]) -> list[tuple[Request, str, bool, str]]:
+    """``(request, parameter, right, detail)`` for every expected parameter of ``suite``."""
+    from setitup import api
+
+    reg = api.registry()
+    out = []
+    for req in suite:
+        fam = reg.family(req.family)
+        scene = api.family_objects(req.family, req.objects)
+        plan = api.plan(req.family, req.instruction, scene)
+        got = observed(fam, plan, fam.parameters(req.instruction, scene))
+        out += [(req, name, ok, detail) for name, ok, detail in score(req, got)]
+    return out
+
+
 # -- geometry -----------------------------------------------------------------------------------
 
 def _box(scene, name):

@@ -6,8 +6,7 @@ from __future__ import annotations
 import pytest
 
 import setitup
-from setitup import api
-from tests.planning.request_suite import HELD_OUT, SUITE, geometric, observed, resolve, score
+from tests.planning.request_suite import HELD_OUT, SUITE, geometric, parameter_results, resolve
 
 #: Geometric checks the planner is known to miss, with the measured reason (see the README).
 KNOWN_MISSES = {
@@ -19,19 +18,9 @@ KNOWN_MISSES = {
 
 
 def share(suite) -> tuple[float, list[str]]:
-    reg = api.registry()
-    right = total = 0
-    misses = []
-    for req in suite:
-        fam = reg.family(req.family)
-        scene = api.family_objects(req.family, req.objects)
-        plan = api.plan(req.family, req.instruction, scene)
-        got = observed(fam, plan, fam.parameters(req.instruction, scene))
-        for name, ok, detail in score(req, got):
-            right, total = right + ok, total + 1
-            if not ok:
-                misses.append(f"{req.id}: {name} ({detail})")
-    return right / total, misses
+    results = parameter_results(suite)
+    misses = [f"{req.id}: {name} ({detail})" for req, name, ok, detail in results if not ok]
+    return sum(ok for _, _, ok, _ in results) / len(results), misses
 
 
 def test_the_suite_covers_the_classes_with_enough_requests_and_geometry():
