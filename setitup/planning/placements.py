@@ -2,7 +2,7 @@
 overrides the family's defaults.
 
 "put A on/next to/left of/right of/in front of/behind B", "A in the middle", "in the corner",
-"within reach", "out of the way", "stack the As" become the library's relations on the objects
+"within reach", "out of the way", "on the left", "stack the As" become the library's relations on the objects
 named, in the speaker's frame of view. The library has no "in front of" relation: it is A
 vertically aligned with B and near the speaker's edge (B's own place at that edge gives way);
 "behind" is the mirror image where nobody sits across the table, else only the alignment.
@@ -94,6 +94,11 @@ def relations_for(item: dict, seat: Seat, seats: list[Seat], dominant: str
         edge = away_edge(seats)
         side = "right_half" if edge in ("back", "front") else "central_row"
         out += [r for x in a for r in (_rel(f"near_{edge}_edge", x), _rel(side, x))]
+    elif kind == "half":  # "on the left", "at the back": the speaker's side of the table
+        side = item.get("half") or "left"
+        if seat.edge == "back":
+            side = _OPPOSITE[side]
+        out += [_rel(f"{side}_half", x) for x in a]
     elif kind == "stack":
         out += [_rel("on_top_of", upper, lower) for lower, upper in pairwise(a)]
     return out

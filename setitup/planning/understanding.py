@@ -464,11 +464,13 @@ UNARY = [
     (r"within (?:easy |arm's |my )?reach|close to me|handy|near me|at hand", "reach"),
     (r"out of (?:the|my|our|your) way|aside|to one side|away|out of sight", "away"),
     (r"stacked|in a stack|in a pile|piled", "stack"),
+    (r"(?:on|to|at) the (?P<half>left|right|back|front)(?: side| half| end| edge)?"
+     r"(?: of the (?:table|desk))?(?!\s+of\b)", "half"),
 ]
-_VERBS = r"\b(?:put|place|set|keep|leave|have|move|lay|stand|stack|pile|position|arrange|" \
-         r"hang|mount|store|hide|push|pull|turn|rotate|want|need|like)\b"
-_WHERE = r"\b(?:on|onto|next to|beside|left|right|front|behind|middle|centre|center|corner|" \
-         r"reach|way|stack|over|under|above|below|between|around|near|away|facing|edge|side)\b"
+#: A placement verb with an object after it: a request to put something somewhere.
+_ASKED = r"\b(?:put|place|keep|leave|move|lay|stand|stack|pile|position|hang|mount|store|" \
+         r"hide|push|turn|rotate)\s+(?:the|my|a|an|all|some|our|your|his|her|these|" \
+         r"those|that|this|them|it)\b"
 
 
 def read_placements(t: str, spans, index: ObjectIndex) -> tuple[list[dict], list[str],
@@ -486,7 +488,7 @@ def read_placements(t: str, spans, index: ObjectIndex) -> tuple[list[dict], list
             if got:
                 found += got
                 used += [(base + g["span"][0], base + g["span"][1]) for g in got]
-            elif re.search(_VERBS, part) and re.search(_WHERE, part):
+            elif re.search(_ASKED, part):
                 unread.append(part.strip())
     return found, unread, used
 
@@ -531,6 +533,8 @@ def _placements_in(part: str, mentions) -> list[dict]:
                         "span": (s, e + m.end())}
                 if kind == "corner":
                     item["corner"] = (m.groupdict().get("fb"), m.groupdict().get("lr"))
+                if kind == "half":
+                    item["half"] = m.groupdict().get("half")
                 out.append(item)
                 break
         else:

@@ -150,3 +150,22 @@ def test_understand_reads_mixed_counts():
     scene = api.family_objects("dining", basic(5))
     u = understand("Dinner for 3 adults and 2 kids", scene)
     assert u.people_said == 5 and u._count.children == 2
+
+
+def test_the_families_own_requests_raise_no_warnings(registry):
+    """A warning says the planner did not use something; the paper's own requests it reads
+    in full, so none may warn (a false warning would fail --strict)."""
+    noisy = []
+    for name in ("study", "coffee", "dining"):
+        fam = registry.family(name)
+        items = [(e.instruction, e.scene) for e in fam.examples()]
+        items += [(c.instruction, c.scene) for c in fam.dev_cases()]
+        for instruction, scene in items:
+            plan = api.plan(name, instruction, scene)
+            noisy += [f"{instruction}: {w}" for w in plan.warnings]
+    assert not noisy
+
+
+def test_a_side_of_the_table_is_a_placement():
+    plan = api.plan("study", "Desk for reading, put the lamp on the left.", ["book_1", "lamp"])
+    assert [str(g) for g in plan.explicit] == ["left_half(lamp)"]
