@@ -3,9 +3,10 @@ overrides the family's defaults.
 
 "put A on/next to/left of/right of/in front of/behind B", "A in the middle", "in the corner",
 "within reach", "out of the way", "on the left", "stack the As" become the library's relations
-on the objects named, in the speaker's frame of view. The library has no "in front of" relation: it is A
-vertically aligned with B and near the speaker's edge (B's own place at that edge gives way);
-"behind" is the mirror image where nobody sits across the table, else only the alignment.
+on the objects named, in the speaker's frame of view. The library has no "in front of"
+relation: it is A vertically aligned with B and near the speaker's edge (B's own place at that
+edge gives way); "behind" is the mirror image where nobody sits across the table, else only the
+alignment.
 An object placed explicitly loses the family's default relations that place it (those where it
 is the placed argument, and alignments and symmetries it is part of), keeps those where others
 are placed relative to it, and contradictions left between defaults and wishes are resolved in
