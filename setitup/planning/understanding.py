@@ -241,21 +241,26 @@ _ITEM = r"(?:me|myself|us|(?:my|our|the|a|an|his|her|their)\s+(?:(?!and\b)\w+\s+
 def _enumerated(t: str) -> int | None:
     """'my parents, my sister and me', 'me and my wife': a list of people named by kin words
     (at least two items, at least two people)."""
-    m = re.search(r"\b(?:for|with)\s+(" + _ITEM + r"(?:(?:,\s*|,?\s+and\s+)" + _ITEM + r")+)",
-                  t)
+    m = re.search(r"(?:\b(?:for|with)\s+|^\s*)(" + _ITEM + r"(?:(?:,\s*|,?\s+and\s+)" + _ITEM
+                  + r")+)", t)
     if not m:
         return None
     n = 0
     for item in re.split(r",\s*|,?\s+and\s+", m.group(1)):
         words = item.split()
         k = next((number(w) for w in words if number(w)), None)
-        head = _singular(words[-1]) if words else ""
-        if words and words[-1] in ("me", "myself"):
+        if words and words[0] in ("me", "myself"):
             n += 1
-        elif words and words[-1] in TWO_PEOPLE:
-            n += 2 * (k or 1)
-        elif head in ONE_PERSON or head in CHILD_ONE:
-            n += k or (2 if words[-1] != head else 1)
+            continue
+        for w in words:
+            head = _singular(w)
+            if w in TWO_PEOPLE:
+                n += 2 * (k or 1)
+            elif head in ONE_PERSON or head in CHILD_ONE:
+                n += k or (2 if w != head else 1)
+            else:
+                continue
+            break
     return n if n >= 2 else None
 
 

@@ -1,6 +1,15 @@
+"""The request reader's pieces on the phrases the first rule planners were written for (the
+request suite in ``request_suite.py`` covers the rest)."""
+
 import pytest
 
-from setitup.planning.instruction import count_people, left_handed_count, side_by_side
+from setitup.planning.understanding import (
+    count_people,
+    negated_spans,
+    normalise,
+    read_handedness,
+    read_seating,
+)
 
 
 @pytest.mark.parametrize("text, n", [
@@ -12,30 +21,32 @@ from setitup.planning.instruction import count_people, left_handed_count, side_b
     ("Me and my partner are having dinner", 2),
     ("Please prepare a table for one, set up for dining on ramen.", 1),
     ("a romantic dinner for a couple", 2),
-    ("a parent and a child", 2),
+    ("a table for a parent and a child", 2),
     ("Lay the table", None),
 ])
 def test_count_people_reads_digits_and_number_words(text, n):
-    assert count_people(text) == n
+    assert count_people(normalise(text)).total == n
 
 
-@pytest.mark.parametrize("text, n", [
-    ("Dinner for two, one of us is left-handed", 1),
-    ("I'm left handed", 1),
-    ("my friend is a lefty", 1),
-    ("both of us are left-handed", 99),
-    ("two of us are left-handed", 2),
-    ("dinner for two", 0),
+@pytest.mark.parametrize("text, speaker, others, count, everyone", [
+    ("Dinner for two, one of us is left-handed", None, 0, 1, False),
+    ("I'm left handed", True, 0, None, False),
+    ("my friend is a lefty", None, 1, None, False),
+    ("both of us are left-handed", None, 0, None, True),
+    ("two of us are left-handed", None, 0, 2, False),
+    ("dinner for two", None, 0, None, False),
 ])
-def test_left_handed_count(text, n):
-    assert left_handed_count(text) == n
+def test_who_is_left_handed(text, speaker, others, count, everyone):
+    t = normalise(text)
+    h = read_handedness(t, negated_spans(t))
+    assert (h.speaker, h.others, h.count, h.all) == (speaker, others, count, everyone)
 
 
 @pytest.mark.parametrize("text, expected", [
-    ("We would like to sit side by side", True),
-    ("we'll sit next to each other", True),
-    ("seat us on the same side", True),
-    ("dinner for two facing each other", False),
+    ("We would like to sit side by side", "side_by_side"),
+    ("we'll sit next to each other", "side_by_side"),
+    ("seat us on the same side", "side_by_side"),
+    ("dinner for two facing each other", "across"),
 ])
-def test_side_by_side(text, expected):
-    assert side_by_side(text) is expected
+def test_seating(text, expected):
+    assert read_seating(normalise(text))[0] == expected
