@@ -12,8 +12,9 @@ from tests.planning.request_suite import HELD_OUT, SUITE, geometric, parameter_r
 KNOWN_MISSES = {
     "d-count-6": "ten diners: four settings a side leave the sampler too little room",
     "d-count-11": "nine diners: four settings a side leave the sampler too little room",
-    "d-seat-9": "'right next to me' links the two settings, but the gaps the left_of relation "
-                "allows (up to 0.2 each) keep the plates 1.1-1.3 apart, not within 1.0",
+    "d-seat-9": "'right next to me' links the two settings (glasses behind the row), but the "
+                "gaps left_of allows (up to 0.2 each) keep the plates 0.97-1.10 apart over "
+                "seeds 0-2, not always within 1.0",
 }
 
 

@@ -44,6 +44,9 @@ class Setting:
     seat: Seat
     child: bool = False
     items: dict[str, list[str]] = field(default_factory=dict)  # role -> object names
+    #: The glass stands behind the row instead of extending it (crowded sides, diners right
+    #: next to each other).
+    compact: bool = False
 
 
 # --- sketch functions -------------------------------------------------------------------------
@@ -237,7 +240,7 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                 if seat.edge == "front":
                     plan.add("horizontally_aligned", fork, dish)
                 chain.remove(fork)
-            crowded = per_side[seat.edge] >= 4 and seat.edge in ("front", "back")
+            crowded = (per_side[seat.edge] >= 4 or s.compact) and seat.edge in ("front", "back")
             glasses = [o for o in chain if catalog_role(s, o) in ("glass", "child_cup")]
             if crowded and len(chain) > len(glasses):
                 # Four or more to a side: the glass stands behind the outermost item of the
@@ -382,6 +385,9 @@ def dining_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
     persons = ctx.understanding.persons
     settings = [Setting(seat, child=p.kind == "child") for seat, p in zip(seats, persons,
                                                                            strict=True)]
+    if ctx.understanding.adjacent:
+        for s in settings[:2]:
+            s.compact = True
     children = sum(s.child for s in settings)
     style = infer_the_dining_style(ctx.text, scene, catalog)
     ctx.understanding.topics = [style]
