@@ -526,8 +526,6 @@ def _placements_in(part: str, mentions) -> list[dict]:
                     out.append({"kind": kind, "a": names, "b": bnames,
                                 "text": part[s:ne].strip(), "span": (s, ne)})
                     break
-            else:
-                pass
             if out and out[-1]["a"] == names:
                 continue
         for pattern, kind in UNARY:
