@@ -62,7 +62,7 @@ def reference_scenes() -> list[tuple[str, Scene]]:
 
 def random_scene(n: int, seed: int) -> Scene:
     """``n`` household-sized boxes dropped uniformly on a 3 x 2 table without collisions."""
-    from setitup_relations.base import sample_sizes, sample_thetas
+    from setitup.plugin import sample_sizes, sample_thetas
 
     rng = np.random.default_rng(seed)
     table = Table()

@@ -11,6 +11,7 @@ from cli.evaluate import evaluate
 from cli.induce import induce
 from cli.plan import plan
 from cli.plugins import plugins
+from cli.scaffold import add_family, add_relation
 from cli.train import train
 
 app = typer.Typer(
@@ -45,6 +46,8 @@ app.command("plan")(plan)
 app.command("arrange")(arrange)
 app.command("eval")(evaluate)
 app.command("induce")(induce)
+app.command("add-relation")(add_relation)
+app.command("add-family")(add_family)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

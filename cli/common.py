@@ -58,8 +58,12 @@ def warn_plugin_errors() -> None:
     """Tell the user, on stderr, about plugins that failed to load (commands still run)."""
     from setitup.registry import get_registry
 
-    for record in get_registry().errors:
-        text = f"plugin {record.distribution} ({record.entry_point}) not loaded: {record.error}"
+    registry = get_registry()
+    texts = [f"plugin {r.distribution} ({r.entry_point}) not loaded: {r.error}"
+             for r in registry.errors]
+    texts += [w for r in registry.plugins if r.ok for w in r.warnings if "is not used" in w]
+    texts += registry.warnings
+    for text in texts:
         console.print(f"[yellow]warning:[/] {escape(text)}", highlight=False)
 
 

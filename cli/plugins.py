@@ -1,7 +1,14 @@
-"""``setitup plugins``: every plugin distribution, what it registers, and load errors."""
+"""``setitup plugins``: every plugin distribution, what it registers, and load errors.
+
+The table goes to stdout (it is the command's output); the exit status is 1 when a plugin
+failed to load, so a plugin author's CI can run ``setitup plugins`` as a check.
+"""
 
 from __future__ import annotations
 
+import typer
+from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from cli.common import JSON_OPTION, console, emit_json, errors_as_messages
@@ -10,19 +17,32 @@ from setitup import api
 
 @errors_as_messages
 def plugins(json_out: bool = JSON_OPTION) -> None:
-    """List installed plugins: distribution, version, entry point, registrations, errors."""
-    records = [p.as_dict() for p in api.registry().plugins]
+    """List installed plugins: distribution, version, entry point, registrations, errors.
+    Exits 1 when a plugin failed to load."""
+    registry = api.registry()
+    records = [p.as_dict() for p in registry.plugins]
     if json_out:
-        emit_json(records)
-        return
-    table = Table(title="setitup plugins")
-    for col in ("distribution", "version", "group", "entry point", "registers", "status"):
-        table.add_column(col)
-    for r in records:
-        status = "[green]ok[/]" if r["error"] is None else f"[red]{r['error']}[/]"
-        shown = r["registered"][:3]
-        more = len(r["registered"]) - len(shown)
-        names = ", ".join(shown) + (f" (+{more} more)" if more else "") if shown else "-"
-        table.add_row(r["distribution"], r["version"], r["group"], r["entry_point"],
-                      names, status)
-    console.print(table)
+        emit_json({"plugins": records, "warnings": list(registry.warnings)})
+    else:
+        table = Table(title="setitup plugins")
+        for col in ("distribution", "version", "group", "entry point", "registers", "status"):
+            table.add_column(col)
+        for r in records:
+            if r["error"] is not None:
+                status = f"[red]failed: {escape(r['error'])}[/]"
+            elif r["warnings"]:
+                status = "[yellow]" + escape("; ".join(r["warnings"])) + "[/]"
+            else:
+                status = "[green]ok[/]"
+            shown = r["registered"][:3]
+            more = len(r["registered"]) - len(shown)
+            names = ", ".join(shown) + (f" (+{more} more)" if more else "") if shown else "-"
+            table.add_row(r["distribution"], r["version"], r["group"], r["entry_point"],
+                          names, status)
+        Console(soft_wrap=False).print(table)
+        for warning in registry.warnings:
+            console.print(f"[yellow]warning:[/] {escape(warning)}", highlight=False)
+    failed = [r for r in records if r["error"] is not None]
+    if failed:
+        console.print(f"[red]{len(failed)} plugin(s) failed to load[/]")
+        raise typer.Exit(1)

@@ -41,9 +41,11 @@ def show(name: str = typer.Argument(..., help="relation name, e.g. left_of"),
     relation = api.registry().relation(name)
     info = relation.info
     owner = api.registry().owner("relation", name)
+    status = relation.weights_status()
     if json_out:
         data = info.model_dump()
         data["distribution"] = owner.distribution if owner else None
+        data["weights"] = status
         emit_json(data)
         return
     args = ", ".join(info.argument_names) or "..."
@@ -57,6 +59,22 @@ def show(name: str = typer.Argument(..., help="relation name, e.g. left_of"),
                       "y by depth/2):")
         for key, value in info.thresholds.items():
             console.print(f"  {key} = {value}")
+    console.print(f"\n[bold]weights[/]: {_weights_line(relation.name, status)}")
+
+
+def _weights_line(name: str, status: dict) -> str:
+    if not status["trained"]:
+        return (f"not trained (searched {', '.join(status['searched'])}); train with "
+                f"`setitup train --relation {name}`")
+    if status.get("problem"):
+        return f"{status['directory']}: {status['problem']}"
+    when = status.get("trained_at") or "date not recorded"
+    rate = status.get("success_rate")
+    success = f"{rate:.1%}" if isinstance(rate, int | float) else "not measured"
+    counts = f", object counts {status['object_counts']}" if status.get("object_counts") else ""
+    return (f"{status.get('architecture')} denoiser from {status['directory']}; trained {when} "
+            f"on {status.get('samples')} samples{counts}, {status.get('steps')} steps, seed "
+            f"{status.get('seed')}; single-relation success {success}")
 
 
 @app.command("check")

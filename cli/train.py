@@ -21,7 +21,7 @@ def _target_dir(relation, out: Path | None) -> Path:
         return shipped
     from setitup.diffusion.weights import user_weights_dir
 
-    return user_weights_dir()
+    return user_weights_dir(relation.distribution)
 
 
 @errors_as_messages
@@ -35,6 +35,9 @@ def train(
     steps: int | None = typer.Option(None, help="optimiser steps (default: 3500 for MLP "
                                                 "denoisers, 1500 for transformers)"),
     seed: int = typer.Option(0, help="seed for data, initialisation and batches"),
+    object_counts: str | None = typer.Option(None, "--object-counts", help="variable-arity "
+                                             "relations: train on exactly these object "
+                                             "counts, e.g. 3,4,5"),
     out: Path | None = typer.Option(None, help="weights folder (default: the owning plugin's "
                                                "weights/, else the user data dir)"),
 ) -> None:
@@ -51,7 +54,8 @@ def train(
     if not names and not e2e:
         fail("name relations with --relation NAME, or use --all or --e2e")
     chosen = [reg.relation(n) for n in names]
-    settings = TrainSettings(samples=samples, steps=steps, seed=seed)
+    counts = _counts(object_counts)
+    settings = TrainSettings(samples=samples, steps=steps, seed=seed, object_counts=counts)
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[rate]}"),
                TextColumn("loss {task.fields[loss]}"), TimeRemainingColumn())
     started = time.perf_counter()
@@ -77,6 +81,18 @@ def train(
                       f"{time.perf_counter() - started:.0f} s")
     if e2e:
         _train_e2e(reg, steps, seed, out, columns)
+
+
+def _counts(raw: str | None) -> tuple[int, ...] | None:
+    if not raw:
+        return None
+    try:
+        counts = tuple(int(part) for part in raw.split(",") if part.strip())
+    except ValueError:
+        fail(f"--object-counts {raw!r}: give whole numbers separated by commas, e.g. 3,4,5")
+    if not counts or min(counts) < 1:
+        fail(f"--object-counts {raw!r}: give positive whole numbers, e.g. 3,4,5")
+    return counts
 
 
 def _train_e2e(reg, steps: int | None, seed: int, out: Path | None, columns) -> None:
@@ -121,5 +137,5 @@ def _train_e2e(reg, steps: int | None, seed: int, out: Path | None, columns) -> 
 def _user_dir() -> Path:
     from setitup.diffusion.weights import user_weights_dir
 
-    return user_weights_dir()
+    return user_weights_dir("setitup")
 

@@ -16,10 +16,28 @@ import pluggy
 
 PROJECT = "setitup"
 
-#: The plugin API this version of setitup implements. A plugin module declares the API it targets
-#: with a module attribute ``SETITUP_PLUGIN_API = 1``; a plugin for another major API is reported
-#: and not loaded.
+#: The plugin API this version of setitup implements (the compatibility policy is in
+#: docs/plugins.md). API 1 is: these four hooks and their ``register`` callback, the names
+#: exported by ``setitup.plugin`` with their documented signatures, the contract checks in
+#: ``setitup.testing``, the data files of ``PackagedFamily`` and the weights format
+#: ``setitup-denoiser/1``. Adding a hook, an optional method or a helper keeps the number;
+#: removing or changing any of those makes it 2.
 PLUGIN_API = 1
+
+
+def supported_apis(declared: object) -> range | None:
+    """The APIs a plugin module's ``SETITUP_PLUGIN_API`` declares: an int (exactly that API)
+    or an inclusive ``(lowest, highest)`` pair; None when it is neither."""
+    if isinstance(declared, bool):
+        return None
+    if isinstance(declared, int):
+        return range(declared, declared + 1)
+    if (isinstance(declared, tuple | list) and len(declared) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in declared)
+            and declared[0] <= declared[1]):
+        return range(declared[0], declared[1] + 1)
+    return None
+
 
 hookspec = pluggy.HookspecMarker(PROJECT)
 hookimpl = pluggy.HookimplMarker(PROJECT)

@@ -11,6 +11,7 @@ plugin authors); ``SETITUP_LOAD_PLUGINS=a,b`` limits third-party plugins to thos
 
 from __future__ import annotations
 
+import difflib
 import os
 import traceback
 from collections.abc import Iterable
@@ -58,6 +59,7 @@ TASK_FAMILIES = ExtensionPoint("task family", "setitup.task_families", "register
 LLM_PROVIDERS = ExtensionPoint("LLM provider", "setitup.llm_providers", "register_llm_providers")
 PLANNERS = ExtensionPoint("planner", "setitup.planners", "register_planners")
 EXTENSION_POINTS = (RELATIONS, TASK_FAMILIES, LLM_PROVIDERS, PLANNERS)
+_BY_HOOK = {point.hook: point for point in EXTENSION_POINTS}
 
 
 @dataclass
@@ -71,6 +73,7 @@ class PluginRecord:
     value: str
     registered: list[str] = field(default_factory=list)
     error: str | None = None
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -86,18 +89,22 @@ class PluginRecord:
             "builtin": self.distribution in BUILTIN_DISTRIBUTIONS,
             "registered": list(self.registered),
             "error": self.error,
+            "warnings": list(self.warnings),
         }
 
 
 class Registry:
     """What the loaded plugins registered, by name, and the record of every plugin."""
 
-    def __init__(self) -> None:
+    def __init__(self, strict: bool = False) -> None:
+        self.strict = strict
         self.relations: dict[str, Any] = {}
         self.families: dict[str, Any] = {}
         self.providers: dict[str, Any] = {}
         self.planners: dict[str, Any] = {}
         self.plugins: list[PluginRecord] = []
+        #: Problems of the whole load, not of one plugin (a misspelt SETITUP_LOAD_PLUGINS name).
+        self.warnings: list[str] = []
         self._owners: dict[tuple[str, str], PluginRecord] = {}
         self._aliases: dict[str, str] = {}
 
@@ -154,12 +161,25 @@ class Registry:
         names = [name, *getattr(obj, "aliases", ())] if point is TASK_FAMILIES else [name]
         for key in names:
             clash = self._owners.get((point.kind, key))
-            if key in table or key in self._aliases or clash is not None:
-                other = clash.distribution if clash else "another plugin"
-                raise DuplicateNameError(
-                    f"{point.kind} name {key!r} is registered by both {other!r} and "
-                    f"{record.distribution!r} (entry point {record.entry_point!r})"
-                )
+            if clash is None and (key in table or key in self._aliases):
+                raise DuplicateNameError(f"{point.kind} name {key!r} is registered twice by "
+                                         f"{record.distribution!r}")
+            if clash is not None:
+                if clash is record:
+                    raise DuplicateNameError(f"{point.kind} name {key!r} is registered twice "
+                                             f"by {record.distribution!r}")
+                message = (f"{point.kind} name {key!r} is registered by both "
+                           f"{clash.distribution!r} and {record.distribution!r} (entry point "
+                           f"{record.entry_point!r}); {clash.distribution!r} keeps it (it loads "
+                           "first)")
+                if self.strict:
+                    raise DuplicateNameError(message)
+                clash.warnings.append(message)
+                record.warnings.append(message + f"; this {point.kind} of "
+                                       f"{record.distribution!r} is not used")
+                return
+        if point is RELATIONS:
+            obj.distribution = record.distribution
         table[name] = obj
         self._owners[(point.kind, name)] = record
         for alias in names[1:]:
@@ -221,16 +241,26 @@ def load_registry(
     """Discover and load every plugin; never raises for a broken plugin unless ``strict``.
 
     ``only`` (default: ``$SETITUP_LOAD_PLUGINS``) names the third-party distributions to load;
-    built-ins always load.
+    built-ins always load. Relations load before families, so a family's
+    ``requires_relations`` can be checked against what is there.
     """
     strict = _env_flag("SETITUP_STRICT_PLUGINS") if strict is None else strict
     allowed = set(only) if only is not None else _allowed_distributions()
-    registry = Registry()
+    points = list(extension_points)
+    registry = Registry(strict=strict)
     manager = pluggy.PluginManager(hookspecs.PROJECT)
     manager.add_hookspecs(hookspecs)
+    listed = {point.group: _entry_points(point) for point in EXTENSION_POINTS}
+    if allowed is not None:
+        installed = {ep.dist.name for eps in listed.values() for ep in eps if ep.dist}
+        for name in sorted(allowed - installed - BUILTIN_DISTRIBUTIONS):
+            near = difflib.get_close_matches(name, sorted(installed), n=1)
+            registry.warnings.append(
+                f"SETITUP_LOAD_PLUGINS names {name!r}, which no installed setitup plugin "
+                "distribution is called" + (f" (did you mean {near[0]!r}?)" if near else ""))
 
-    for point in extension_points:
-        for ep in _entry_points(point):
+    for point in points:
+        for ep in listed[point.group]:
             dist = ep.dist.name if ep.dist else "<unknown>"
             version = ep.dist.version if ep.dist else "?"
             if allowed is not None and dist not in BUILTIN_DISTRIBUTIONS and dist not in allowed:
@@ -238,7 +268,7 @@ def load_registry(
             record = PluginRecord(dist, version, ep.name, point.group, ep.value)
             registry.plugins.append(record)
             try:
-                _load_one(manager, registry, point, ep, record)
+                _load_one(manager, registry, point, ep, record, listed)
             except Exception as exc:  # isolation: a broken plugin is reported, not fatal
                 registry._rollback(point, record)
                 record.error = _short_error(exc)
@@ -247,7 +277,27 @@ def load_registry(
                         f"plugin {dist!r} (entry point {ep.name!r} in {point.group}) failed: "
                         f"{record.error}"
                     ) from exc
+    if TASK_FAMILIES in points:
+        _check_required_relations(registry, strict)
     return registry
+
+
+def _check_required_relations(registry: Registry, strict: bool) -> None:
+    """A family that needs another plugin's relation fails at load, saying which relation and
+    which distribution provides it, instead of at planning time with 'unknown relation'."""
+    for name, family in list(registry.families.items()):
+        required = dict(getattr(family, "requires_relations", {}) or {})
+        missing = {rel: dist for rel, dist in required.items() if rel not in registry.relations}
+        if not missing:
+            continue
+        record = registry.owner(TASK_FAMILIES.kind, name)
+        needs = "; ".join(f"relation {rel!r} from distribution {dist!r} (pip install {dist})"
+                          for rel, dist in sorted(missing.items()))
+        message = f"PluginError: task family {name!r} requires {needs}, which is not loaded"
+        registry._rollback(TASK_FAMILIES, record)
+        record.error = message
+        if strict:
+            raise PluginError(f"plugin {record.distribution!r}: {message}")
 
 
 def _load_one(
@@ -256,15 +306,21 @@ def _load_one(
     point: ExtensionPoint,
     ep: metadata.EntryPoint,
     record: PluginRecord,
+    listed: dict[str, list[metadata.EntryPoint]],
 ) -> None:
     plugin = ep.load()
-    api = getattr(plugin, "SETITUP_PLUGIN_API", None)
-    if api != hookspecs.PLUGIN_API:
+    declared = getattr(plugin, "SETITUP_PLUGIN_API", None)
+    supported = hookspecs.supported_apis(declared)
+    if supported is None or hookspecs.PLUGIN_API not in supported:
+        wanted = ("no SETITUP_PLUGIN_API" if declared is None else
+                  f"setitup plugin API {declared!r}")
         raise PluginError(
-            f"targets setitup plugin API {api!r}, this setitup implements API "
-            f"{hookspecs.PLUGIN_API} (declare SETITUP_PLUGIN_API = {hookspecs.PLUGIN_API})"
+            f"targets {wanted}, this setitup implements API {hookspecs.PLUGIN_API} (declare "
+            f"SETITUP_PLUGIN_API = {hookspecs.PLUGIN_API}, or a range such as (1, 2); see "
+            "docs/plugins.md)"
         )
-    plugin_name = f"{record.distribution}:{ep.name}"
+    # One pluggy registration per module, even when it is listed in several groups.
+    plugin_name = f"{record.distribution}:{ep.value}"
     if manager.get_plugin(plugin_name) is None:
         manager.register(plugin, name=plugin_name)
         try:
@@ -272,19 +328,29 @@ def _load_one(
         except pluggy.PluginValidationError:
             manager.unregister(name=plugin_name)
             raise
-    impls = [
-        impl
-        for impl in getattr(manager.hook, point.hook).get_hookimpls()
-        if impl.plugin_name == plugin_name
-    ]
-    if not impls:
+    hooks = {impl_hook for impl_hook, impls in _hooks_of(manager, plugin_name).items() if impls}
+    for other in sorted(hooks - {point.hook}):
+        group = _BY_HOOK[other].group
+        if not any(e.value == ep.value and e.dist and e.dist.name == record.distribution
+                   for e in listed.get(group, [])):
+            raise PluginError(
+                f"implements {other} but is listed only in {point.group}, so that hook would "
+                f"never run; add an entry point for {ep.value!r} in the {group!r} group")
+    if point.hook not in hooks:
         raise PluginError(f"is in group {point.group} but implements no {point.hook} hook")
 
     def register(obj: Any) -> None:
         registry._add(point, obj, record)
 
-    for impl in impls:
-        impl.function(register=register)
+    others = [p for name, p in manager.list_name_plugin() if name != plugin_name]
+    caller = manager.subset_hook_caller(point.hook, remove_plugins=others)
+    caller(register=register)
+
+
+def _hooks_of(manager: pluggy.PluginManager, plugin_name: str) -> dict[str, list]:
+    return {point.hook: [impl for impl in getattr(manager.hook, point.hook).get_hookimpls()
+                         if impl.plugin_name == plugin_name]
+            for point in EXTENSION_POINTS}
 
 
 _default: Registry | None = None

@@ -56,6 +56,10 @@ class Relation(ABC):
     #: chain: an object may overlap everything below it (a magazine on a magazine on a magazine).
     stacks: tuple[int, int] | None = None
 
+    #: The distribution that registered this relation (set by the registry): its weights are
+    #: looked up under that name only, so no plugin loads another's.
+    distribution: str | None = None
+
     @property
     def name(self) -> str:
         return self.info.name
@@ -121,6 +125,19 @@ class Relation(ABC):
         except (ModuleNotFoundError, TypeError):
             return None
 
+    def weights_location(self) -> Path | None:
+        """The folder the denoiser's weights would load from now (None: not trained)."""
+        from setitup.diffusion.locations import find
+
+        return find(self.name, self.weights_dir(), self.distribution)
+
+    def weights_status(self) -> dict:
+        """Whether the relation is trained, where its weights are, when and how well trained
+        (reads the metadata file only; no torch)."""
+        from setitup.diffusion.locations import describe
+
+        return describe(self.name, self.weights_dir(), self.distribution)
+
     def denoiser(self):
         """The trained denoiser (torch), loaded and verified on first use."""
         return self._load_denoiser()[0]
@@ -134,7 +151,8 @@ class Relation(ABC):
         if cached is None:
             from setitup.diffusion import weights
 
-            cached = weights.load(self.name, self.info.arity.model_dump(), self.weights_dir())
+            cached = weights.load(self.name, self.info.arity.model_dump(), self.weights_dir(),
+                                  distribution=self.distribution)
             self._denoiser = cached
         return cached
 

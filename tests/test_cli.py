@@ -15,7 +15,7 @@ def test_version():
 def test_plugins_json_lists_the_builtin_distributions():
     result = runner.invoke(app, ["plugins", "--json"])
     assert result.exit_code == 0
-    records = json.loads(result.stdout)
+    records = json.loads(result.stdout)["plugins"]
     dists = {r["distribution"] for r in records}
     assert {"setitup-relations", "setitup-families", "setitup-providers"} <= dists
     assert all(r["error"] is None for r in records)

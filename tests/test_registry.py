@@ -68,17 +68,120 @@ def test_plugin_that_raises_while_registering_leaves_nothing_behind(make_plugin)
     assert "far_apart" not in reg.relations and record.registered == []
 
 
-def test_duplicate_relation_names_name_both_packages(make_plugin, monkeypatch):
+def test_a_clash_with_a_builtin_name_is_reported_on_both_and_the_builtin_keeps_it(
+        make_plugin, monkeypatch):
     make_plugin("setitup-clash", relation_plugin("left_of"),
                 {"setitup.relations": {"clash": "setitup_clash"}})
     reg = load_registry()
     record = next(p for p in reg.plugins if p.distribution == "setitup-clash")
-    assert "'setitup-relations'" in record.error and "'setitup-clash'" in record.error
-    assert reg.owner("relation", "left_of").distribution == "setitup-relations"
+    builtin = reg.owner("relation", "left_of")
+    assert builtin.distribution == "setitup-relations"
+    assert record.ok and record.registered == []
+    assert any("'setitup-relations'" in w and "'setitup-clash'" in w for w in record.warnings)
+    assert any("'setitup-clash'" in w for w in builtin.warnings)
     monkeypatch.setenv("SETITUP_STRICT_PLUGINS", "1")
     with pytest.raises(PluginError, match="DuplicateNameError"):
         load_registry()
     assert issubclass(DuplicateNameError, PluginError)
+
+
+def test_between_third_parties_the_first_distribution_alphabetically_keeps_a_name(make_plugin):
+    two = relation_plugin().replace("register(Far())", "register(Far())\n    register(Other())")
+    two = two.replace("@hookimpl", "class Other(Far):\n    info = RelationInfo(name='other_far', "
+                      "arity=Arity.fixed(2), description='x')\n\n@hookimpl")
+    make_plugin("setitup-zed", two, {"setitup.relations": {"zed": "setitup_zed"}})
+    make_plugin("setitup-abc", relation_plugin(), {"setitup.relations": {"abc": "setitup_abc"}})
+    reg = load_registry()
+    abc = next(p for p in reg.plugins if p.distribution == "setitup-abc")
+    zed = next(p for p in reg.plugins if p.distribution == "setitup-zed")
+    assert reg.owner("relation", "far_apart") is abc
+    assert zed.registered == ["other_far"]  # the rest of the later plugin still loads
+    assert abc.warnings and zed.warnings and "'setitup-abc' keeps it" in zed.warnings[0]
+
+
+def test_a_hook_for_a_group_the_module_is_not_listed_in_is_an_error(make_plugin):
+    source = relation_plugin() + ("\n@hookimpl\ndef register_task_families(register):\n"
+                                  "    pass\n")
+    make_plugin("setitup-mixed", source, {"setitup.relations": {"mixed": "setitup_mixed"}})
+    record = next(p for p in load_registry().plugins if p.distribution == "setitup-mixed")
+    assert "register_task_families" in record.error and "setitup.task_families" in record.error
+
+
+def test_a_module_listed_in_two_groups_runs_both_hooks(make_plugin):
+    source = relation_plugin() + """
+from setitup_families.coffee_table import CoffeeTable
+
+class Picnic(CoffeeTable):
+    name = "picnic_table"
+    aliases = ()
+
+@hookimpl
+def register_task_families(register):
+    register(Picnic())
+"""
+    make_plugin("setitup-both", source, {"setitup.relations": {"both": "setitup_both"},
+                                         "setitup.task_families": {"both": "setitup_both"}})
+    reg = load_registry(strict=True)
+    assert "far_apart" in reg.relations and "picnic_table" in reg.families
+
+
+def test_hooks_are_called_through_pluggy_so_wrappers_run(make_plugin):
+    source = relation_plugin() + """
+import pluggy
+
+CALLS = []
+
+@hookimpl(wrapper=True)
+def register_relations(register):
+    CALLS.append("before")
+    result = yield
+    CALLS.append("after")
+    return result
+"""
+    # Two implementations of one hook in one module: pluggy needs them under distinct names.
+    source = source.replace("@hookimpl\ndef register_relations(register):\n    register(Far())",
+                            "@hookimpl(specname='register_relations')\n"
+                            "def plain(register):\n    register(Far())")
+    make_plugin("setitup-wrap", source, {"setitup.relations": {"wrap": "setitup_wrap"}})
+    reg = load_registry(strict=True)
+    import setitup_wrap
+
+    assert "far_apart" in reg.relations and setitup_wrap.CALLS == ["before", "after"]
+
+
+def test_a_family_missing_a_required_relation_fails_at_load_naming_the_provider(make_plugin):
+    source = """
+from setitup.plugin import hookimpl
+from setitup_families.coffee_table import CoffeeTable
+
+SETITUP_PLUGIN_API = 1
+
+class Vanity(CoffeeTable):
+    name = "vanity_table"
+    aliases = ()
+    requires_relations = {"sorted_by_hue": "setitup-hues", "left_of": "setitup-relations"}
+
+@hookimpl
+def register_task_families(register):
+    register(Vanity())
+"""
+    make_plugin("setitup-vanity", source, {"setitup.task_families": {"v": "setitup_vanity"}})
+    reg = load_registry()
+    record = next(p for p in reg.plugins if p.distribution == "setitup-vanity")
+    assert "vanity_table" not in reg.families
+    assert "'sorted_by_hue'" in record.error and "setitup-hues" in record.error
+    assert "left_of" not in record.error
+
+
+def test_plugin_api_ranges_are_accepted_and_a_missing_declaration_is_reported(make_plugin):
+    ranged = relation_plugin().replace("SETITUP_PLUGIN_API = 1", "SETITUP_PLUGIN_API = (1, 3)")
+    make_plugin("setitup-ranged", ranged, {"setitup.relations": {"r": "setitup_ranged"}})
+    bare = relation_plugin("far_b").replace("SETITUP_PLUGIN_API = 1", "")
+    make_plugin("setitup-bare", bare, {"setitup.relations": {"b": "setitup_bare"}})
+    reg = load_registry()
+    assert "far_apart" in reg.relations
+    record = next(p for p in reg.plugins if p.distribution == "setitup-bare")
+    assert "no SETITUP_PLUGIN_API" in record.error and "far_b" not in reg.relations
 
 
 def test_unknown_hook_names_are_rejected(make_plugin):
@@ -114,6 +217,14 @@ def test_load_plugins_variable_limits_third_party_distributions(make_plugin, mon
     assert "far_apart" not in reg.relations and "left_of" in reg.relations
     monkeypatch.setenv("SETITUP_LOAD_PLUGINS", "setitup-far, other")
     assert "far_apart" in load_registry().relations
+
+
+def test_load_plugins_warns_about_names_no_distribution_has(make_plugin, monkeypatch):
+    make_plugin("setitup-far", relation_plugin(), {"setitup.relations": {"far": "setitup_far"}})
+    monkeypatch.setenv("SETITUP_LOAD_PLUGINS", "setitup-fra")
+    reg = load_registry()
+    assert "far_apart" not in reg.relations
+    assert any("'setitup-fra'" in w and "'setitup-far'" in w for w in reg.warnings)
 
 
 def test_families_resolve_aliases_and_unknown_names_list_the_known(registry):

@@ -9,6 +9,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
+from datetime import UTC, datetime
 
 import numpy as np
 import torch
@@ -40,6 +41,9 @@ class TrainSettings:
     eval_levels: int = 50
     eval_temperature: float = 0.5
     eval_quiet: float = 0.2  # the last 20% of levels inject no noise
+    #: Variable arity: draw training examples with exactly these object counts, in equal
+    #: shares (None: the generator's own spread of counts).
+    object_counts: tuple[int, ...] | None = None
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
@@ -50,11 +54,33 @@ def arity_dict(relation: Relation) -> dict[str, int | None]:
     return relation.info.arity.model_dump()
 
 
-def _encoded(relation: Relation, n: int, seed: int, table: Table):
-    batch = relation.generate(n, seed=seed, table=table)
-    return (encode_poses(batch.poses, table.length, table.depth),
-            encode_sizes(batch.sizes, table.length, table.depth),
-            torch.as_tensor(batch.mask))
+def _encoded(relation: Relation, n: int, seed: int, table: Table,
+             counts: tuple[int, ...] | None = None):
+    if not counts:
+        batches = [relation.generate(n, seed=seed, table=table)]
+    else:
+        shares = [n // len(counts) + (i < n % len(counts)) for i in range(len(counts))]
+        batches = [relation.generate(m, seed=seed + i, table=table, num_objects=k)
+                   for i, (k, m) in enumerate(zip(counts, shares, strict=True)) if m]
+    width = max(b.poses.shape[1] for b in batches)
+
+    def pad(a: np.ndarray, value: float = 0.0) -> np.ndarray:
+        extra = [(0, 0), (0, width - a.shape[1])] + [(0, 0)] * (a.ndim - 2)
+        return np.pad(a, extra, constant_values=value)
+
+    poses = np.concatenate([pad(b.poses) for b in batches])
+    sizes = np.concatenate([pad(b.sizes, 1.0) for b in batches])
+    mask = np.concatenate([pad(b.mask, False) for b in batches])
+    return (encode_poses(poses, table.length, table.depth),
+            encode_sizes(sizes, table.length, table.depth),
+            torch.as_tensor(mask))
+
+
+def _data_spec(relation: Relation, settings: TrainSettings) -> str:
+    if settings.object_counts:
+        return (f"{relation.name}.generate(samples / {len(settings.object_counts)}, seed + i, "
+                f"num_objects=k) for i, k in enumerate({list(settings.object_counts)})")
+    return f"{relation.name}.generate(samples, seed)"
 
 
 def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int, levels: int,
@@ -77,7 +103,8 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
     table = table or Table()
     torch.manual_seed(settings.seed)
     gen = torch.Generator().manual_seed(settings.seed)
-    poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table)
+    poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table,
+                                   settings.object_counts)
     arity = relation.info.arity
     config = config_for(arity.min, arity.max, arity.is_fixed)
     settings = replace(settings, steps=settings.steps or DEFAULT_STEPS[config.kind],
@@ -114,8 +141,10 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
         arity=arity_dict(relation),
         architecture=config,
         schedule={"kind": "cosine", "steps": settings.schedule_steps},
-        training={**asdict(settings), "data": f"{relation.name}.generate(samples, seed)",
-                  "wall_seconds": round(wall, 1)},
+        training={**asdict(settings), "data": _data_spec(relation, settings),
+                  "wall_seconds": round(wall, 1),
+                  "trained_at": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")},
+        distribution=relation.distribution or "",
         metrics={"final_loss": float(np.mean(losses[-100:])), "first_loss": losses[0],
                  "success_rate": rate},
     )

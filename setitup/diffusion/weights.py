@@ -1,12 +1,15 @@
 """Trained denoiser weights: safetensors plus a JSON metadata file, never pickle.
 
-Search order for ``<relation>.safetensors`` / ``<relation>.json``:
-1. ``$SETITUP_WEIGHTS_DIR`` (if set),
-2. the user data directory (``platformdirs.user_data_dir("setitup")/weights``), where
+Weights belong to the distribution that registers the relation. Search order for
+``<relation>.safetensors`` / ``<relation>.json`` of a relation from distribution ``D``:
+1. ``$SETITUP_WEIGHTS_DIR/D/`` (if the variable is set),
+2. the user data directory's ``weights/D/`` (``$SETITUP_DATA_DIR`` or platformdirs), where
    ``setitup train`` writes when the owning package is not writable,
 3. the ``weights/`` folder inside the package of the plugin that owns the relation.
-Loading checks the metadata against the relation and the code (format, relation name, arity,
-architecture) and the file's SHA-256, and rebuilds the network strictly from the metadata.
+The override folders are per distribution, so a plugin never loads another's weights for a
+relation of the same name. Loading checks the metadata against the relation and the code (format,
+relation name, arity, architecture, distribution when recorded) and the file's SHA-256, and
+rebuilds the network strictly from the metadata.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from typing import Any
 
 from pydantic import BaseModel, Field, ValidationError
 
+from setitup.diffusion.locations import find, search_path
 from setitup.diffusion.networks import Denoiser, DenoiserConfig
 from setitup.errors import SetItUpError
 
@@ -38,26 +42,12 @@ class WeightsMetadata(BaseModel):
     metrics: dict[str, float] = Field(default_factory=dict)
     sha256: str = ""
     setitup_version: str = ""
+    #: The distribution whose relation these weights are for ("" in files written before 0.2).
+    distribution: str = ""
 
 
 def train_command(relation: str) -> str:
     return f"setitup train --relation {relation}"
-
-
-def user_weights_dir() -> Path:
-    import platformdirs
-
-    return Path(platformdirs.user_data_dir("setitup")) / "weights"
-
-
-def search_path(package_dir: Path | None) -> list[Path]:
-    dirs = []
-    if os.environ.get("SETITUP_WEIGHTS_DIR"):
-        dirs.append(Path(os.environ["SETITUP_WEIGHTS_DIR"]))
-    dirs.append(user_weights_dir())
-    if package_dir is not None:
-        dirs.append(package_dir)
-    return dirs
 
 
 def digest(path: Path) -> str:
@@ -94,23 +84,17 @@ def save(directory: Path, model: Denoiser, metadata: WeightsMetadata) -> Path:
                  f"{FORMAT} {metadata.relation}")
 
 
-def find(relation: str, package_dir: Path | None) -> Path | None:
-    for directory in search_path(package_dir):
-        if (directory / f"{relation}.safetensors").exists():
-            return directory
-    return None
-
-
 def load(relation: str, arity: dict[str, int | None], package_dir: Path | None,
-         schedule_steps: int | None = None) -> tuple[Denoiser, WeightsMetadata]:
+         schedule_steps: int | None = None, distribution: str | None = None
+         ) -> tuple[Denoiser, WeightsMetadata]:
     """Load and verify a relation's denoiser; raise ``WeightsError`` saying what to run."""
     from safetensors import SafetensorError
     from safetensors.torch import load_file
 
-    directory = find(relation, package_dir)
+    directory = find(relation, package_dir, distribution)
     hint = f"train it with `{train_command(relation)}`"
     if directory is None:
-        searched = ", ".join(str(d) for d in search_path(package_dir))
+        searched = ", ".join(str(d) for d in search_path(package_dir, distribution))
         raise WeightsError(f"no trained denoiser for relation {relation!r} (searched {searched});"
                            f" {hint}")
     weights, meta_path = directory / f"{relation}.safetensors", directory / f"{relation}.json"
@@ -124,6 +108,9 @@ def load(relation: str, arity: dict[str, int | None], package_dir: Path | None,
         problems.append(f"format {metadata.format!r} is not {FORMAT!r}")
     if metadata.relation != relation:
         problems.append(f"it is for relation {metadata.relation!r}")
+    if distribution and metadata.distribution and metadata.distribution != distribution:
+        problems.append(f"they were trained for distribution {metadata.distribution!r}, the "
+                        f"relation comes from {distribution!r}")
     if metadata.arity != arity:
         problems.append(f"arity {metadata.arity} does not match the relation's {arity}")
     if schedule_steps is not None and metadata.schedule.get("steps") != schedule_steps:

@@ -26,7 +26,14 @@ PAPER = {
     "SetItUp": {"feasibility": [(95.0, 10.0), (98.1, 3.83), (95.8, 6.72)],
                         "functionality": [(94.1, 6.04), (84.4, 13.5), (91.5, 13.8)]},
 }
-FAMILY_ORDER = ("study_desk", "coffee_table", "dining_table")
+#: The paper's families in its tables' order; PAPER's columns follow it. Other families (a
+#: plugin's) come after them, alphabetically, with no published numbers.
+PAPER_FAMILIES = ("study_desk", "coffee_table", "dining_table")
+
+
+def family_order(runs: Iterable[Run]) -> list[str]:
+    present = {r.family for r in runs}
+    return [f for f in PAPER_FAMILIES if f in present] + sorted(present - set(PAPER_FAMILIES))
 
 
 @dataclass
@@ -128,8 +135,7 @@ def _cell(values: list[float | None]) -> str:
 
 def table(runs: list[Run]) -> str:
     """Markdown: our planners' rows (mean ± std over cases and seeds) beside the paper's."""
-    fams = [f for f in FAMILY_ORDER if any(r.family == f for r in runs)] or sorted(
-        {r.family for r in runs})
+    fams = family_order(runs)
     short = {"study_desk": "Study", "coffee_table": "Coffee", "dining_table": "Dining"}
     head = ["Model"] + [f"Feasibility {short.get(f, f)}" for f in fams] + [
         f"Functionality {short.get(f, f)}" for f in fams] + [
@@ -142,14 +148,21 @@ def table(runs: list[Run]) -> str:
             cells += [_cell([getattr(r, metric) for r in mine if r.family == f]) for f in fams]
         cells.append(f"{statistics.fmean(r.seconds for r in mine):.2f}")
         lines.append("| " + " | ".join(cells) + " |")
-    for name, row in PAPER.items():
-        idx = [FAMILY_ORDER.index(f) for f in fams if f in FAMILY_ORDER]
-        cells = [f"{name} (published)"]
-        for metric in ("feasibility", "functionality"):
-            cells += [f"{row[metric][i][0]} ± {row[metric][i][1]}" for i in idx]
-        cells += ["-"] * len(fams) + ["-"]
-        lines.append("| " + " | ".join(cells) + " |")
+    if any(f in PAPER_FAMILIES for f in fams):
+        for name, row in PAPER.items():
+            cells = [f"{name} (published)"]
+            for metric in ("feasibility", "functionality"):
+                cells += [_published(row[metric], f) for f in fams]
+            cells += ["-"] * len(fams) + ["-"]
+            lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _published(values: list[tuple[float, float]], family: str) -> str:
+    if family not in PAPER_FAMILIES:
+        return "-"
+    mean, std = values[PAPER_FAMILIES.index(family)]
+    return f"{mean} ± {std}"
 
 
 def _label(planner: str) -> str:
@@ -179,8 +192,7 @@ def usage_table(runs: list[Run]) -> str:
 
 def generalisation_table(runs: list[Run]) -> str:
     """Markdown: functionality and feasibility on seen vs novel instructions, per family."""
-    fams = [f for f in FAMILY_ORDER if any(r.family == f for r in runs)] or sorted(
-        {r.family for r in runs})
+    fams = family_order(runs)
     head = ["Model", "Family", "Functionality seen", "Functionality novel", "Feasibility seen",
             "Feasibility novel", "Cases seen / novel"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]

@@ -57,7 +57,7 @@ def load(encoder: SentenceEncoder, directory: Path | None = None):
 
     from setitup.baselines.e2e.network import LanguageConditionedDenoiser
 
-    dirs = [directory] if directory else weight_files.search_path(SHIPPED)
+    dirs = [directory] if directory else weight_files.search_path(SHIPPED, "setitup")
     found = next((d for d in dirs if (d / f"{NAME}.safetensors").exists()), None)
     hint = f"train it with `{TRAIN_COMMAND}`"
     if found is None:

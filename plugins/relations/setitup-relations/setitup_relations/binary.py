@@ -6,6 +6,18 @@ import numpy as np
 
 from setitup import geometry
 from setitup.models import Arity, Table
+from setitup.plugin import (
+    Frame,
+    GeneratedRelation,
+    angle_gap,
+    as_batch,
+    boxes,
+    info,
+    relu,
+    sample_thetas,
+    scaled_distance,
+    uniform_between,
+)
 
 from .base import (
     ALIGN_TOL,
@@ -15,16 +27,6 @@ from .base import (
     STACK_TOL,
     SYMMETRY_TOL,
     Y_OVERLAP,
-    Frame,
-    LibraryRelation,
-    angle_gap,
-    as_batch,
-    boxes,
-    info,
-    relu,
-    sample_thetas,
-    scaled_distance,
-    uniform_between,
 )
 
 BINARY = Arity.fixed(2)
@@ -45,7 +47,7 @@ def _jitter(rng, shape, bound):
     return rng.uniform(-0.9, 0.9, size=shape) * bound
 
 
-class Aligned(LibraryRelation):
+class Aligned(GeneratedRelation):
     """horizontally_aligned (bottoms) / vertically_aligned (centroid x)."""
 
     def __init__(self, direction: str, description: str):
@@ -93,7 +95,7 @@ class Aligned(LibraryRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
-class Beside(LibraryRelation):
+class Beside(GeneratedRelation):
     """left_of(A, B): A immediately left of B; right_of(A, B): A immediately right of B."""
 
     def __init__(self, side: str, description: str):
@@ -143,7 +145,7 @@ class Beside(LibraryRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
-class OnTopOf(LibraryRelation):
+class OnTopOf(GeneratedRelation):
     overlapping = ((0, 1),)
     stacks = (0, 1)
 
@@ -189,7 +191,7 @@ class OnTopOf(LibraryRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
-class Centered(LibraryRelation):
+class Centered(GeneratedRelation):
     overlapping = ((0, 1),)
 
     def __init__(self, description: str):
@@ -223,7 +225,7 @@ class Centered(LibraryRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
-class TableSymmetry(LibraryRelation):
+class TableSymmetry(GeneratedRelation):
     """vertical_symmetry_on_table (mirror in x = length/2) / horizontal_ (in y = depth/2)."""
 
     def __init__(self, axis: str, description: str):
@@ -268,7 +270,7 @@ class TableSymmetry(LibraryRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
-def relations() -> list[LibraryRelation]:
+def relations() -> list[GeneratedRelation]:
     return [
         Aligned("horizontal", "Obj_A and Obj_B are aligned horizontally at their bases."),
         Aligned("vertical", "Obj_A and Obj_B are aligned vertically at their centroids."),

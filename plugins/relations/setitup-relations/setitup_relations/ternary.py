@@ -6,11 +6,9 @@ import numpy as np
 
 from setitup import geometry
 from setitup.models import Arity, Table
-
-from .base import (
-    SYMMETRY_TOL,
+from setitup.plugin import (
     Frame,
-    LibraryRelation,
+    GeneratedRelation,
     as_batch,
     info,
     relu,
@@ -18,8 +16,12 @@ from .base import (
     uniform_between,
 )
 
+from .base import (
+    SYMMETRY_TOL,
+)
 
-class LineSymmetry(LibraryRelation):
+
+class LineSymmetry(GeneratedRelation):
     """vertical_line_symmetry(axis, A, B): A and B mirrored in the vertical line x = axis.x;
     horizontal_line_symmetry(axis, A, B): mirrored in the horizontal line y = axis.y."""
 
@@ -80,7 +82,7 @@ class LineSymmetry(LibraryRelation):
         return sizes, np.concatenate([poses, theta[..., None]], -1)
 
 
-def relations() -> list[LibraryRelation]:
+def relations() -> list[GeneratedRelation]:
     return [
         LineSymmetry("vertical", "Obj_A and Obj_B are symmetrical to each other with respect to "
                      "a vertical axis of the Axis_obj, meaning they are mirror images along that "

@@ -6,12 +6,9 @@ import numpy as np
 
 from setitup import geometry
 from setitup.models import Arity, Table
-
-from .base import (
-    CENTER_TOL,
-    NEAR_EDGE,
+from setitup.plugin import (
     Frame,
-    LibraryRelation,
+    GeneratedRelation,
     as_batch,
     boxes,
     info,
@@ -19,6 +16,11 @@ from .base import (
     sample_thetas,
     scaled_distance,
     uniform_between,
+)
+
+from .base import (
+    CENTER_TOL,
+    NEAR_EDGE,
 )
 
 UNARY = Arity.fixed(1)
@@ -42,7 +44,7 @@ def _place(rng: np.random.Generator, sizes: np.ndarray, frame: Frame,
     return sizes, np.stack([x, y, theta], -1)
 
 
-class NearEdge(LibraryRelation):
+class NearEdge(GeneratedRelation):
     """near_front_edge / near_back_edge / near_left_edge / near_right_edge."""
 
     def __init__(self, edge: str, description: str):
@@ -86,7 +88,7 @@ class NearEdge(LibraryRelation):
                       x_range=lambda hx: (frame.length - hx - t_x, frame.length - hx))
 
 
-class Half(LibraryRelation):
+class Half(GeneratedRelation):
     """front_half / back_half / left_half / right_half: the whole box in that half."""
 
     def __init__(self, half: str, description: str):
@@ -129,7 +131,7 @@ class Half(LibraryRelation):
         return _place(rng, sizes, frame, **ranges)
 
 
-class CentralBand(LibraryRelation):
+class CentralBand(GeneratedRelation):
     """central_column / central_row: the centroid in the middle half of the length / depth."""
 
     def __init__(self, axis: str, description: str):
@@ -161,7 +163,7 @@ class CentralBand(LibraryRelation):
         return _place(rng, sizes, frame, y_range=band)
 
 
-class CenteredTable(LibraryRelation):
+class CenteredTable(GeneratedRelation):
     def __init__(self, description: str):
         self.info = info(
             "centered_table",
@@ -188,7 +190,7 @@ class CenteredTable(LibraryRelation):
         return sizes, np.stack([x, y, sample_thetas(rng, (m, 1))], -1)
 
 
-def relations() -> list[LibraryRelation]:
+def relations() -> list[GeneratedRelation]:
     return [
         NearEdge("front", "Obj_A is positioned near the table's front edge, which appears at the "
                  "bottom in the top-down camera view and closest to the camera in the front view."),

@@ -12,19 +12,21 @@ import numpy as np
 
 from setitup import geometry
 from setitup.models import Arity, Table
-
-from .base import (
-    ALIGN_TOL,
-    ANGLE_TOL,
-    SPACING_TOL,
+from setitup.plugin import (
     Frame,
-    LibraryRelation,
+    GeneratedRelation,
     as_batch,
     boxes,
     info,
     relu,
     sample_thetas,
     uniform_between,
+)
+
+from .base import (
+    ALIGN_TOL,
+    ANGLE_TOL,
+    SPACING_TOL,
 )
 
 MAX_OBJECTS = 32
@@ -51,7 +53,7 @@ def _shrink_to_fit(sizes: np.ndarray, span: np.ndarray, room: float) -> np.ndarr
     return sizes * factor[:, None, None]
 
 
-class Line(LibraryRelation):
+class Line(GeneratedRelation):
     """aligned_in_horizontal_line (bottoms aligned, equal x pitch) / aligned_in_vertical_line
     (centroid x aligned, equal y pitch)."""
 
@@ -160,7 +162,7 @@ class Line(LibraryRelation):
         return found
 
 
-class RegularGrid(LibraryRelation):
+class RegularGrid(GeneratedRelation):
     def __init__(self, description: str):
         self.info = info(
             "regular_grid",
@@ -304,7 +306,7 @@ class RegularGrid(LibraryRelation):
         return sorted(found)
 
 
-def relations() -> list[LibraryRelation]:
+def relations() -> list[GeneratedRelation]:
     return [
         Line("horizontal", "Objects aligned horizontally with equal spacing."),
         Line("vertical", "Objects aligned vertically with equal spacing."),

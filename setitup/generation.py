@@ -1,0 +1,207 @@
+"""Generator helpers every relation plugin needs: table frames, named box quantities, realistic
+object sizes, and the propose-and-reject loop behind ``Relation.generate``.
+
+Public through ``setitup.plugin``. Thresholds are a plugin's own business, but the built-in
+relations state theirs for the SetItUp authors' 3 x 2 table; ``Frame`` gives the scale factors
+that carry a threshold to another table (x with ``length / 3``, y with ``depth / 2``).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+
+import numpy as np
+
+from setitup import geometry
+from setitup.models import Arity, RelationInfo, Table
+from setitup.relation import Relation, RelationBatch
+
+#: The table the SetItUp authors' thresholds are stated for.
+REFERENCE_LENGTH, REFERENCE_DEPTH = 3.0, 2.0
+
+#: Largest number of objects a variable-arity generator draws by default (the paper's cap).
+MAX_GENERATED_OBJECTS = 16
+
+
+def relu(x: np.ndarray) -> np.ndarray:
+    return np.maximum(x, 0.0)
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Table size and threshold scales for one batch."""
+
+    length: float
+    depth: float
+
+    @classmethod
+    def of(cls, table: Table) -> Frame:
+        return cls(table.length, table.depth)
+
+    @property
+    def sx(self) -> float:
+        return self.length / REFERENCE_LENGTH
+
+    @property
+    def sy(self) -> float:
+        return self.depth / REFERENCE_DEPTH
+
+
+def boxes(sizes: np.ndarray, poses: np.ndarray) -> dict[str, np.ndarray]:
+    """Named per-object quantities of a ``(B, K, ...)`` batch: extents, centroids, angle."""
+    ext = geometry.extents(sizes, poses)
+    return {
+        "xmin": ext[..., 0],
+        "ymin": ext[..., 1],
+        "xmax": ext[..., 2],
+        "ymax": ext[..., 3],
+        "cx": poses[..., 0],
+        "cy": poses[..., 1],
+        "theta": poses[..., 2],
+    }
+
+
+def scaled_distance(dx: np.ndarray, dy: np.ndarray, frame: Frame) -> np.ndarray:
+    """Centroid distance in reference-table units (x and y scaled separately)."""
+    return np.hypot(dx / frame.sx, dy / frame.sy)
+
+
+def angle_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.abs(geometry.wrap_angle(a - b))
+
+
+@cache
+def size_catalog() -> dict[str, list[list[float]]]:
+    text = resources.files("setitup").joinpath("data/object_sizes.json").read_text()
+    return json.loads(text)["sizes"]
+
+
+def sample_sizes(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
+    """Realistic household-object sizes, jittered by up to 20% along each side."""
+    variants = [tuple(v) for vs in size_catalog().values() for v in vs]
+    table = np.array(variants)
+    picks = table[rng.integers(0, len(table), size=shape)]
+    return picks * rng.uniform(0.8, 1.2, size=(*shape, 2))
+
+
+def sample_thetas(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
+    """Mostly axis-aligned (as tidy layouts are), some quarter turns, some arbitrary."""
+    u = rng.uniform(size=shape)
+    quarter = rng.choice([-np.pi / 2, np.pi / 2], size=shape)
+    free = rng.uniform(-np.pi, np.pi, size=shape)
+    return np.where(u < 0.8, 0.0, np.where(u < 0.9, quarter, free))
+
+
+def uniform_between(rng: np.random.Generator, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """Uniform draws in ``[low, high]``; NaN where the interval is empty (rejected later)."""
+    low, high = np.broadcast_arrays(np.asarray(low, float), np.asarray(high, float))
+    out = low + rng.uniform(size=low.shape) * (high - low)
+    return np.where(high >= low, out, np.nan)
+
+
+class GeneratedRelation(Relation):
+    """A relation whose examples come from a proposal rule: subclasses give ``info``,
+    ``violation`` and ``propose``.
+
+    ``propose`` builds poses that satisfy the relation by construction; ``generate`` keeps the
+    proposals that lie on the table and collide with nothing (``overlapping`` pairs excepted). It
+    never consults the classifier, so the classifier tests check the two against each other.
+    """
+
+    max_generated_objects: int = MAX_GENERATED_OBJECTS
+
+    def propose(
+        self, rng: np.random.Generator, sizes: np.ndarray, frame: Frame
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Return ``(sizes, poses)`` for ``(m, K, 2)`` drawn sizes; sizes may be adjusted."""
+        raise NotImplementedError
+
+    def _counts(self, rng: np.random.Generator, n: int, num_objects: int | None) -> np.ndarray:
+        arity: Arity = self.info.arity
+        if num_objects is not None:
+            if not arity.accepts(num_objects):
+                raise ValueError(f"{self.name} takes {arity} objects, not {num_objects}")
+            return np.full(n, num_objects)
+        if arity.is_fixed:
+            return np.full(n, arity.min)
+        high = min(self.max_generated_objects, arity.max or self.max_generated_objects)
+        return self._draw_counts(rng, n, arity.min, high)
+
+    def _draw_counts(self, rng: np.random.Generator, n: int, low: int, high: int) -> np.ndarray:
+        return rng.integers(low, high + 1, size=n)
+
+    def generate(
+        self,
+        n: int,
+        seed: int | np.random.Generator = 0,
+        table: Table | None = None,
+        num_objects: int | None = None,
+    ) -> RelationBatch:
+        rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+        table = table or Table()
+        frame = Frame.of(table)
+        counts = self._counts(rng, n, num_objects)
+        width = int(counts.max()) if n else self.info.arity.min
+        sizes = np.ones((n, width, 2))
+        poses = np.zeros((n, width, 3))
+        mask = np.zeros((n, width), dtype=bool)
+        for k in np.unique(counts):
+            rows = np.flatnonzero(counts == k)
+            s, p = self._accepted(rng, len(rows), int(k), frame)
+            sizes[rows, :k], poses[rows, :k], mask[rows, :k] = s, p, True
+        return RelationBatch(sizes, poses, mask, table)
+
+    def _accepted(
+        self, rng: np.random.Generator, m: int, k: int, frame: Frame
+    ) -> tuple[np.ndarray, np.ndarray]:
+        got_s, got_p, have = [], [], 0
+        allowed = np.zeros((k, k), dtype=bool)
+        for a, b in self.overlapping:
+            allowed[a, b] = allowed[b, a] = True
+        for _ in range(500):
+            batch = max(64, 2 * (m - have))
+            s, p = self.propose(rng, sample_sizes(rng, (batch, k)), frame)
+            ok = np.all(np.isfinite(p), axis=(1, 2)) & np.all(np.isfinite(s), axis=(1, 2))
+            p = np.where(np.isfinite(p), p, 0.0)
+            ok &= geometry.inside_table(s, p, frame.length, frame.depth).all(1)
+            if k > 1:
+                hits = geometry.pairwise_overlaps(s, p) & ~allowed
+                ok &= ~hits.any(axis=(1, 2))
+            got_s.append(s[ok])
+            got_p.append(p[ok])
+            have += int(ok.sum())
+            if have >= m:
+                return np.concatenate(got_s)[:m], np.concatenate(got_p)[:m]
+        raise RuntimeError(
+            f"{self.name}: the generator accepted only {have} of {m} examples with {k} objects"
+        )
+
+
+def info(
+    name: str,
+    arity: Arity,
+    description: str,
+    rule: str,
+    thresholds: dict[str, float] | None = None,
+    symmetric: bool = False,
+    argument_names: list[str] | None = None,
+) -> RelationInfo:
+    return RelationInfo(
+        name=name,
+        arity=arity,
+        description=description,
+        rule=rule,
+        thresholds=thresholds or {},
+        symmetric=symmetric,
+        argument_names=argument_names or [],
+    )
+
+
+def as_batch(sizes: np.ndarray, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    sizes, poses = np.asarray(sizes, float), np.asarray(poses, float)
+    if sizes.ndim == 2:
+        sizes, poses = sizes[None], poses[None]
+    return sizes, poses

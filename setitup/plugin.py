@@ -1,0 +1,115 @@
+"""The public plugin API: everything a relation, task-family, planner or LLM-provider plugin
+imports comes from here (plugin API ``PLUGIN_API``; the policy is in docs/plugins.md).
+
+    from setitup.plugin import GeneratedRelation, hookimpl, info, Arity
+
+Importing it is cheap (numpy and pydantic; no torch, no PyBullet), so a plugin module can import
+it at registration time. ``setitup.testing`` holds the contract checks a plugin's tests run.
+"""
+
+from __future__ import annotations
+
+from setitup.family import (
+    Catalog,
+    CatalogEntry,
+    DevCase,
+    InstructionSplit,
+    PackagedFamily,
+    RuleCheck,
+    TaskFamily,
+)
+from setitup.functionality import Seat, box_distance, centre, check, overlapping, reach
+from setitup.generation import (
+    MAX_GENERATED_OBJECTS,
+    REFERENCE_DEPTH,
+    REFERENCE_LENGTH,
+    Frame,
+    GeneratedRelation,
+    angle_gap,
+    as_batch,
+    boxes,
+    info,
+    relu,
+    sample_sizes,
+    sample_thetas,
+    scaled_distance,
+    size_catalog,
+    uniform_between,
+)
+from setitup.hookspecs import PLUGIN_API, hookimpl
+from setitup.models import (
+    Arity,
+    Example,
+    GroundRelation,
+    Plan,
+    Pose,
+    RelationInfo,
+    Scene,
+    SceneObject,
+    Table,
+)
+from setitup.planner import Planner, PlanRequest
+from setitup.planning.builder import PlanBuilder, natural_key
+from setitup.planning.context import RuleContext, finish, read_request
+from setitup.planning.instruction import mentions
+from setitup.planning.understanding import dominant_left
+from setitup.providers import ChatModel, Completion, LLMError, LLMProvider
+from setitup.relation import SATISFIED_EPS, Relation, RelationBatch
+
+__all__ = [
+    "MAX_GENERATED_OBJECTS",
+    "PLUGIN_API",
+    "REFERENCE_DEPTH",
+    "REFERENCE_LENGTH",
+    "SATISFIED_EPS",
+    "Arity",
+    "Catalog",
+    "CatalogEntry",
+    "ChatModel",
+    "Completion",
+    "DevCase",
+    "Example",
+    "Frame",
+    "GeneratedRelation",
+    "GroundRelation",
+    "InstructionSplit",
+    "LLMError",
+    "LLMProvider",
+    "PackagedFamily",
+    "Plan",
+    "PlanBuilder",
+    "PlanRequest",
+    "Planner",
+    "Pose",
+    "Relation",
+    "RelationBatch",
+    "RelationInfo",
+    "RuleCheck",
+    "RuleContext",
+    "Scene",
+    "SceneObject",
+    "Seat",
+    "Table",
+    "TaskFamily",
+    "angle_gap",
+    "as_batch",
+    "box_distance",
+    "boxes",
+    "centre",
+    "check",
+    "dominant_left",
+    "finish",
+    "hookimpl",
+    "info",
+    "mentions",
+    "natural_key",
+    "overlapping",
+    "reach",
+    "read_request",
+    "relu",
+    "sample_sizes",
+    "sample_thetas",
+    "scaled_distance",
+    "size_catalog",
+    "uniform_between",
+]

@@ -1,0 +1,176 @@
+"""``setitup add-relation`` / ``add-family``: what they write works as a third party's plugin.
+
+The end-to-end test runs the whole author's flow in a fresh virtual environment (one that sees
+this environment's packages, so nothing is downloaded): scaffold, install, strict plugin
+check, train briefly, ground a graph that uses the new relation, build the wheel and find the
+weights inside it.
+"""
+
+from __future__ import annotations
+
+import json
+import site
+import subprocess
+import sys
+import venv
+import zipfile
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from cli.app import app
+from setitup import scaffold
+from setitup.errors import InvalidInputError
+
+runner = CliRunner()
+
+
+@pytest.fixture
+def fresh_env(tmp_path):
+    """A new venv whose interpreter also sees this environment's site-packages."""
+    root = tmp_path / "env"
+    venv.EnvBuilder(with_pip=False).create(root)
+    python = root / "bin" / "python"
+    own_site = subprocess.run([str(python), "-c", "import site; print(site.getsitepackages()[0])"],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    parent = site.getsitepackages()[0]
+    Path(own_site, "_setitup_parent.pth").write_text(f"import site; site.addsitedir({parent!r})\n")
+    return python
+
+
+def _run(python: Path, *args: str, cwd: Path, env_extra: dict | None = None, timeout=300):
+    import os
+
+    env = {**os.environ, **(env_extra or {})}
+    env.pop("SETITUP_LOAD_PLUGINS", None)
+    result = subprocess.run([str(python), *args], cwd=cwd, capture_output=True, text=True,
+                            timeout=timeout, env=env)
+    tail = f"{result.stdout[-2000:]}\n{result.stderr[-3000:]}"
+    assert result.returncode == 0, f"{args} failed:\n{tail}"
+    return result
+
+
+SETITUP = ["-c", "from cli.app import main; main()"]
+
+GROUND = """
+import json
+from setitup.registry import load_registry
+from setitup import api
+from setitup.models import GroundRelation, Scene
+
+reg = load_registry(strict=True)
+scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+    {"name": "a", "size": [0.3, 0.3]}, {"name": "b", "size": [0.2, 0.4]},
+    {"name": "c", "size": [0.25, 0.25]}]})
+rels = [GroundRelation(relation="row_of_three", objects=["a", "b", "c"])]
+arr = api.ground(scene, rels, seed=0, candidates=4, reg=reg)
+print(json.dumps({"satisfied": [r.holds for r in arr.layout.report.relations],
+                  "used": reg.relation("row_of_three").weights_status()["directory"]}))
+"""
+
+
+def test_the_whole_relation_authoring_flow_in_a_fresh_environment(tmp_path, fresh_env):
+    made = scaffold.add_relation("row_of_three", "variable", tmp_path / "setitup-row")
+    src = made.directory
+    assert (src / "setitup_row_of_three" / "weights").is_dir()
+    _run(fresh_env, "-m", "pip", "install", "-q", "--no-deps", "--no-build-isolation", "-e",
+         str(src), cwd=tmp_path)
+    listed = _run(fresh_env, *SETITUP, "plugins", "--json", cwd=tmp_path,
+                  env_extra={"SETITUP_STRICT_PLUGINS": "1"})
+    records = json.loads(listed.stdout)["plugins"]
+    mine = [r for r in records if r["distribution"] == "setitup-row-of-three"]
+    assert mine and mine[0]["registered"] == ["row_of_three"] and mine[0]["error"] is None
+    _run(fresh_env, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests", cwd=src)
+    _run(fresh_env, *SETITUP, "train", "--relation", "row_of_three", "--samples", "1500",
+         "--steps", "150", cwd=tmp_path)
+    weights = src / "setitup_row_of_three" / "weights"
+    assert (weights / "row_of_three.safetensors").exists()
+    meta = json.loads((weights / "row_of_three.json").read_text())
+    assert meta["distribution"] == "setitup-row-of-three" and meta["training"]["trained_at"]
+    shown = _run(fresh_env, *SETITUP, "relations", "show", "row_of_three", "--json",
+                 cwd=tmp_path)
+    assert json.loads(shown.stdout)["weights"]["trained"] is True
+    grounded = json.loads(_run(fresh_env, "-c", GROUND, cwd=tmp_path).stdout)
+    assert grounded["satisfied"] == [True] and Path(grounded["used"]) == weights
+    _run(fresh_env, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w",
+         str(tmp_path / "dist"), str(src), cwd=tmp_path)
+    wheel = next((tmp_path / "dist").glob("setitup_row_of_three-*.whl"))
+    names = zipfile.ZipFile(wheel).namelist()
+    assert "setitup_row_of_three/weights/row_of_three.safetensors" in names
+    assert "setitup_row_of_three/weights/row_of_three.json" in names
+
+
+@pytest.mark.parametrize("arity", ["1", "2", "3", "variable"])
+def test_each_arity_scaffold_keeps_the_relation_contract(tmp_path, arity):
+    """The example rule and generator of every arity pass setitup.testing as written."""
+    import importlib.util
+
+    from setitup.testing import (
+        check_generator_is_deterministic,
+        check_generator_satisfies_classifier,
+        check_objects_on_table,
+        check_scales_with_table,
+    )
+
+    made = scaffold.add_relation("probe", arity, tmp_path / "p")
+    module_path = made.directory / made.package / "relation.py"
+    spec = importlib.util.spec_from_file_location(f"probe_{arity}", module_path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    relation = module.Probe()
+    expected = {"1": 1, "2": 2, "3": 3}.get(arity)
+    assert relation.info.arity.is_fixed == (expected is not None)
+    check_generator_satisfies_classifier(relation)
+    check_generator_is_deterministic(relation)
+    check_objects_on_table(relation)
+    check_scales_with_table(relation)
+
+
+def test_the_scaffold_declares_weights_as_package_data_and_the_entry_point(tmp_path):
+    made = scaffold.add_relation("in_front_of", "2", tmp_path / "x")
+    text = (made.directory / "pyproject.toml").read_text()
+    assert '[project.entry-points."setitup.relations"]' in text
+    assert 'in_front_of = "setitup_in_front_of"' in text
+    assert 'setitup_in_front_of = ["weights/*"]' in text
+    assert "setitup train --relation in_front_of" in (made.directory / "README.md").read_text()
+
+
+def test_scaffolding_refuses_a_non_empty_folder_and_bad_names(tmp_path):
+    target = tmp_path / "taken"
+    target.mkdir()
+    (target / "keep.txt").write_text("mine")
+    with pytest.raises(InvalidInputError, match="not empty"):
+        scaffold.add_relation("fine_name", "2", target)
+    assert (target / "keep.txt").read_text() == "mine"
+    with pytest.raises(InvalidInputError, match="lower-case"):
+        scaffold.add_relation("Bad-Name", "2", tmp_path / "y")
+    result = runner.invoke(app, ["add-relation", "ok_name", "--arity", "7", "--dir",
+                                 str(tmp_path / "z")])
+    assert result.exit_code == 2 and "choose one of 1, 2, 3, variable" in result.stderr
+    assert not (tmp_path / "z").exists()  # nothing half-written
+
+
+def test_the_family_scaffold_loads_plans_and_passes_its_contract(tmp_path, make_plugin):
+    """The scaffolded family, imported as an installed plugin, keeps the family contract."""
+    from setitup.registry import load_registry
+    from setitup.testing import check_family
+
+    made = scaffold.add_family("vanity_table", tmp_path / "fam")
+    pkg = made.directory / made.package
+    assert (pkg / "sketch.txt").read_text().startswith("def vanity_table_layout(")
+    sys.path.insert(0, str(made.directory))
+    try:
+        make_plugin("setitup-vanity", "from setitup_vanity import *\n"
+                    "from setitup_vanity import register_task_families, SETITUP_PLUGIN_API\n",
+                    {"setitup.task_families": {"vanity_table": "setitup_vanity_shim"}},
+                    module="setitup_vanity_shim")
+        reg = load_registry(strict=True)
+        family = reg.family("vanity")
+        check_family(family, reg)
+        plan = family.rule_plan("I'm left-handed.", family.objects(["brush", "tray"]))
+        assert any(g.relation == "left_half" and g.objects == ["brush"] for g in plan.relations)
+    finally:
+        sys.path.remove(str(made.directory))
+        for name in [m for m in sys.modules if m.startswith("setitup_vanity")]:
+            del sys.modules[name]
