@@ -5,7 +5,8 @@ PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 PLUGINS := plugins/relations/setitup-relations plugins/task_families/setitup-families \
-           plugins/llm_providers/setitup-providers plugins/planners/setitup-planners
+           plugins/llm_providers/setitup-providers plugins/planners/setitup-planners \
+           plugins/relations/setitup-sorted plugins/task_families/setitup-dressing
 STAMP := $(VENV)/.setitup-installed
 
 .PHONY: install run test lint clean

@@ -6,6 +6,7 @@ import typer
 
 from cli import families, logs, planners, providers, relations
 from cli.arrange import arrange
+from cli.batch import batch
 from cli.common import DEBUG
 from cli.evaluate import evaluate
 from cli.induce import induce
@@ -44,6 +45,7 @@ app.command("plugins")(plugins)
 app.command("train")(train)
 app.command("plan")(plan)
 app.command("arrange")(arrange)
+app.command("batch")(batch)
 app.command("eval")(evaluate)
 app.command("induce")(induce)
 app.command("add-relation")(add_relation)

@@ -8,6 +8,7 @@ from pathlib import Path
 import typer
 from rich.console import Console
 
+from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
 from cli.common import MODEL_OPTION, NO_CACHE_OPTION, console, errors_as_messages
 from setitup import api
 
@@ -24,6 +25,8 @@ def evaluate(
     candidates: int = typer.Option(16, min=1, help="layouts sampled per scene"),
     out: Path | None = typer.Option(None, "--out", help="report folder (default "
                                     "./setitup-eval/<timestamp>)"),
+    workers: int = WORKERS_OPTION,
+    ray: str | None = RAY_OPTION,
 ) -> None:
     """Arrange every dev case; write results.md, runs.csv and a gallery per family."""
     from setitup.evaluation.runner import evaluate as run
@@ -33,9 +36,10 @@ def evaluate(
     fams = list(reg.families.values()) if family == "all" else [reg.family(family)]
     kept: dict = {}
     with console.status("evaluating") as status:
+        use_ray, address = ray_address(ray)
         runs = run(fams, planner, seeds, case or None, candidates, reg,
                    progress=lambda m: status.update(m), keep=kept, model=model,
-                   cache=not no_cache)
+                   cache=not no_cache, workers=workers, ray=use_ray, address=address)
         folder = out or Path("setitup-eval") / datetime.now().strftime("%Y%m%d-%H%M%S")
         status.update("writing the report and galleries")
         written = write_reports(runs, kept, folder)

@@ -9,19 +9,9 @@ from pathlib import Path
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
+from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
 from cli.common import console, errors_as_messages, fail
 from setitup import api
-
-
-def _target_dir(relation, out: Path | None) -> Path:
-    if out is not None:
-        return out
-    shipped = relation.weights_dir()
-    if shipped is not None and os.access(shipped.parent, os.W_OK):
-        return shipped
-    from setitup.diffusion.weights import user_weights_dir
-
-    return user_weights_dir(relation.distribution)
 
 
 @errors_as_messages
@@ -40,6 +30,8 @@ def train(
                                              "counts, e.g. 3,4,5"),
     out: Path | None = typer.Option(None, help="weights folder (default: the owning plugin's "
                                                "weights/, else the user data dir)"),
+    workers: int = WORKERS_OPTION,
+    ray: str | None = RAY_OPTION,
 ) -> None:
     """Train denoisers and write safetensors + metadata where loading finds them."""
     import torch
@@ -55,6 +47,11 @@ def train(
         fail("name relations with --relation NAME, or use --all or --e2e")
     chosen = [reg.relation(n) for n in names]
     counts = _counts(object_counts)
+    use_ray, address = ray_address(ray)
+    if chosen and (workers > 1 or use_ray):
+        _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_ray,
+                           address)
+        chosen = []
     settings = TrainSettings(samples=samples, steps=steps, seed=seed, object_counts=counts)
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[rate]}"),
                TextColumn("loss {task.fields[loss]}"), TimeRemainingColumn())
@@ -71,7 +68,7 @@ def train(
                            rate=f"{step / elapsed:.0f} steps/s")
 
             model, meta = run(rel, settings, report)
-            target = _target_dir(rel, out)
+            target = api.weights_target(rel, out)
             weights.save(target, model, meta)
             console.print(f"{rel.name}: loss {meta.metrics['final_loss']:.4f}, single-relation "
                           f"success {meta.metrics['success_rate']:.1%}, "
@@ -81,6 +78,26 @@ def train(
                       f"{time.perf_counter() - started:.0f} s")
     if e2e:
         _train_e2e(reg, steps, seed, out, columns)
+
+
+def _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_ray,
+                       address) -> None:
+    from setitup.executors import executor
+
+    runner = executor(workers, use_ray, address)
+    started = time.perf_counter()
+    tasks = [(rel.name, samples, steps, seed, counts, str(out) if out else None)
+             for rel in chosen]
+    console.print(f"training {len(tasks)} relation(s) on {runner.workers} {runner.name} "
+                  "worker(s)")
+    try:
+        for done in runner.map(api.train_relation, tasks):
+            console.print(f"{done['relation']}: loss {done['final_loss']:.4f}, single-relation "
+                          f"success {done['success_rate']:.1%}, {done['wall_seconds']} s -> "
+                          f"{done['directory']}")
+    finally:
+        runner.close()
+    console.print(f"trained {len(tasks)} relation(s) in {time.perf_counter() - started:.0f} s")
 
 
 def _counts(raw: str | None) -> tuple[int, ...] | None:

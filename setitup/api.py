@@ -157,3 +157,37 @@ def ground(scene: Scene, relations: list[GroundRelation], fixed: list[str] | Non
     settings = GroundingSettings.create(seed=seed, candidates=candidates,
                                         refine_iterations=None if refine else 0)
     return run(scene, relations, reg.relations, fixed or [], settings)
+
+
+def weights_target(relation, out: Path | None = None) -> Path:
+    """Where ``setitup train`` writes a relation's weights: ``out``, else the owning package's
+    ``weights/`` when writable, else the user data dir's ``weights/<distribution>/``."""
+    import os
+
+    from setitup.diffusion.locations import user_weights_dir
+
+    if out is not None:
+        return Path(out)
+    shipped = relation.weights_dir()
+    if shipped is not None and os.access(shipped.parent, os.W_OK):
+        return shipped
+    return user_weights_dir(relation.distribution)
+
+
+def train_relation(name: str, samples: int = 20000, steps: int | None = None, seed: int = 0,
+                   object_counts: tuple[int, ...] | None = None,
+                   out: str | None = None) -> dict[str, Any]:
+    """Train one relation's denoiser and save it (module level: worker processes run it for
+    ``setitup train --all --workers N``). Returns what was measured and where it went."""
+    from setitup.diffusion import weights
+    from setitup.diffusion.train import TrainSettings, train
+
+    relation = get_registry().relation(name)
+    settings = TrainSettings(samples=samples, steps=steps, seed=seed,
+                             object_counts=object_counts)
+    model, meta = train(relation, settings)
+    target = weights_target(relation, Path(out) if out else None)
+    weights.save(target, model, meta)
+    return {"relation": name, "final_loss": meta.metrics["final_loss"],
+            "success_rate": meta.metrics["success_rate"],
+            "wall_seconds": meta.training["wall_seconds"], "directory": str(target)}

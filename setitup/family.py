@@ -14,7 +14,7 @@ import re
 from abc import ABC, abstractmethod
 from functools import cached_property
 from importlib import resources
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 
@@ -121,6 +121,9 @@ class TaskFamily(ABC):
     aliases: tuple[str, ...] = ()
     description: str = ""
     table: Table = Table()
+    #: Relations from other plugins this family's planner uses, ``{relation: distribution}``:
+    #: checked when the family loads, so a missing one is reported with what to install.
+    requires_relations: ClassVar[dict[str, str]] = {}
 
     @abstractmethod
     def sketch(self) -> str:

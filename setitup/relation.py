@@ -56,6 +56,14 @@ class Relation(ABC):
     #: chain: an object may overlap everything below it (a magazine on a magazine on a magazine).
     stacks: tuple[int, int] | None = None
 
+    #: Overrides of the default denoiser architecture for training (``DenoiserConfig`` fields,
+    #: e.g. ``{"positional": False}`` for a set-like variable-arity relation).
+    architecture: dict | None = None
+
+    #: The relation's training recipe: ``TrainSettings`` fields used where the caller leaves
+    #: them unset (None), e.g. ``{"steps": 6000, "scatter_slots": 16}``.
+    training: dict | None = None
+
     #: The distribution that registered this relation (set by the registry): its weights are
     #: looked up under that name only, so no plugin loads another's.
     distribution: str | None = None

@@ -33,10 +33,10 @@ def test_unknown_relation_is_a_one_line_error():
     assert "Traceback" not in result.stderr
 
 
-def test_relations_list_json_has_all_24_with_arity_and_description():
+def test_relations_list_json_has_the_24_builtins_and_sorted_with_arity_and_description():
     result = runner.invoke(app, ["relations", "list", "--json"])
     rows = json.loads(result.stdout)
-    assert len(rows) == 24
+    assert len(rows) == 25 and "sorted" in {r["name"] for r in rows}
     assert all(r["description"] and r["arity"]["min"] >= 1 for r in rows)
 
 
@@ -85,8 +85,37 @@ def test_broken_plugin_does_not_break_the_tool(make_plugin):
     make_plugin("setitup-broken", "raise RuntimeError('boom')\n",
                 {"setitup.relations": {"broken": "setitup_broken"}})
     result = runner.invoke(app, ["relations", "list", "--json"])
-    assert result.exit_code == 0 and len(json.loads(result.stdout)) == 24
+    assert result.exit_code == 0 and len(json.loads(result.stdout)) == 25  # 24 + sorted
     assert "setitup-broken" in result.stderr
+
+
+def test_plugins_prints_its_table_on_stdout_and_exits_1_when_a_plugin_failed(make_plugin):
+    ok = runner.invoke(app, ["plugins"])
+    assert ok.exit_code == 0 and "setitup-relations" in ok.stdout
+    make_plugin("setitup-broken", "raise RuntimeError('boom')\n",
+                {"setitup.relations": {"broken": "setitup_broken"}})
+    result = runner.invoke(app, ["plugins"])
+    assert result.exit_code == 1
+    assert "setitup-broken" in result.stdout and "boom" in result.stdout
+    assert "1 plugin(s) failed" in result.stderr
+
+
+def test_relations_show_reports_where_the_weights_are_and_how_well_they_trained():
+    result = runner.invoke(app, ["relations", "show", "sorted", "--json"])
+    weights = json.loads(result.stdout)["weights"]
+    assert weights["trained"] and weights["directory"].endswith("setitup_sorted/weights")
+    assert 0 <= weights["success_rate"] <= 1 and weights["trained_at"]
+    assert json.loads(result.stdout)["distribution"] == "setitup-sorted"
+
+
+def test_relations_show_says_how_to_train_an_untrained_relation(make_plugin):
+    from tests.test_registry import relation_plugin
+
+    make_plugin("setitup-far", relation_plugin(), {"setitup.relations": {"far": "setitup_far"}})
+    result = runner.invoke(app, ["relations", "show", "far_apart"])
+    assert result.exit_code == 0
+    text = " ".join(result.stderr.split())
+    assert "not trained" in text and "setitup train --relation far_apart" in text
 
 
 def test_families_and_providers_lists():
@@ -112,11 +141,14 @@ def test_train_writes_weights_that_load(tmp_path, monkeypatch):
     from setitup.diffusion import weights
 
     monkeypatch.setenv("SETITUP_WEIGHTS_DIR", str(tmp_path))
+    out = tmp_path / "setitup-relations"
     result = runner.invoke(app, ["train", "--relation", "front_half", "--samples", "300",
-                                 "--steps", "20", "--out", str(tmp_path)])
+                                 "--steps", "20", "--out", str(out)])
     assert result.exit_code == 0, result.stderr
-    assert (tmp_path / "front_half.safetensors").exists()
-    _, meta = weights.load("front_half", {"min": 1, "max": 1}, None)
+    assert (out / "front_half.safetensors").exists()
+    _, meta = weights.load("front_half", {"min": 1, "max": 1}, None,
+                           distribution="setitup-relations")
+    assert meta.distribution == "setitup-relations" and meta.training["trained_at"]
     assert meta.training["steps"] == 20 and meta.training["seed"] == 0
     assert runner.invoke(app, ["train"]).exit_code == 2
 

@@ -47,7 +47,7 @@ def test_plugin_that_raises_on_import_is_reported_and_skipped(make_plugin):
     reg = load_registry()
     bad = [p for p in reg.plugins if p.distribution == "setitup-broken"]
     assert len(bad) == 1 and "boom at import" in bad[0].error
-    assert len(reg.relations) == 24
+    assert len(reg.relations) == 25  # the 24 built-ins and setitup-sorted's
 
 
 def test_strict_mode_turns_a_broken_plugin_into_an_error(make_plugin, monkeypatch):

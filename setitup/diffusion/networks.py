@@ -27,6 +27,9 @@ class DenoiserConfig(BaseModel):
     layers: int = Field(default=4, ge=1)
     heads: int = Field(default=4, ge=1)
     time_width: int = Field(default=4, ge=1, description="time MLP width, x hidden")
+    positional: bool = Field(default=True, description="transformer: learned slot embeddings "
+                             "(argument order matters); False treats the objects as a set, "
+                             "which carries to object counts never seen in training")
 
 
 class TimeEmbedding(nn.Module):
@@ -72,7 +75,7 @@ class Denoiser(nn.Module):
             self.backbone = nn.Sequential(*layers)
         else:
             self.token = nn.Linear(2 * h, h)
-            self.position = nn.Embedding(config.objects, h)
+            self.position = nn.Embedding(config.objects, h) if config.positional else None
             layer = nn.TransformerEncoderLayer(h, config.heads, 2 * h, dropout=0.0,
                                                batch_first=True, norm_first=True)
             self.backbone = nn.TransformerEncoder(layer, config.layers,
@@ -99,7 +102,8 @@ class Denoiser(nn.Module):
                 raise ValueError(f"this denoiser takes at most {self.config.objects} objects, "
                                  f"got {k}")
             tokens = self.token(torch.cat([g, p], -1)) + time[:, None, :]
-            tokens = tokens + self.position(torch.arange(k))[None]
+            if self.position is not None:
+                tokens = tokens + self.position(torch.arange(k))[None]
             pad = None if mask is None else ~mask
             hidden = self.norm(self.backbone(tokens, src_key_padding_mask=pad))
         out = self.pose_decoder(hidden)

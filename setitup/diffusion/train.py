@@ -44,6 +44,11 @@ class TrainSettings:
     #: Variable arity: draw training examples with exactly these object counts, in equal
     #: shares (None: the generator's own spread of counts).
     object_counts: tuple[int, ...] | None = None
+    #: Variable arity with slot embeddings: spread each example's objects over this many slots,
+    #: in order but with random empty (masked) slots between them, so every slot embedding is
+    #: trained and the network learns "the next object" rather than "slot 3". This is what lets
+    #: a relation trained on 3-5 objects handle 12. None: objects fill the first slots.
+    scatter_slots: int | None = None
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
@@ -54,8 +59,26 @@ def arity_dict(relation: Relation) -> dict[str, int | None]:
     return relation.info.arity.model_dump()
 
 
+def _scatter(poses: np.ndarray, sizes: np.ndarray, mask: np.ndarray, slots: int, seed: int):
+    """Move half the rows' objects to random increasing slots out of ``slots`` (order kept);
+    the other half keep the first slots, the layout the sampler uses."""
+    rng = np.random.default_rng(seed + 77_000)
+    n, width = mask.shape
+    slots = max(slots, width)
+    out_p, out_s = np.zeros((n, slots, 3)), np.ones((n, slots, 2))
+    out_m = np.zeros((n, slots), dtype=bool)
+    for i in range(n):
+        real = np.flatnonzero(mask[i])
+        if rng.uniform() < 0.5:
+            where = np.arange(len(real))
+        else:
+            where = np.sort(rng.choice(slots, size=len(real), replace=False))
+        out_p[i, where], out_s[i, where], out_m[i, where] = poses[i, real], sizes[i, real], True
+    return out_p, out_s, out_m
+
+
 def _encoded(relation: Relation, n: int, seed: int, table: Table,
-             counts: tuple[int, ...] | None = None):
+             counts: tuple[int, ...] | None = None, scatter_slots: int | None = None):
     if not counts:
         batches = [relation.generate(n, seed=seed, table=table)]
     else:
@@ -71,6 +94,8 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table,
     poses = np.concatenate([pad(b.poses) for b in batches])
     sizes = np.concatenate([pad(b.sizes, 1.0) for b in batches])
     mask = np.concatenate([pad(b.mask, False) for b in batches])
+    if scatter_slots:
+        poses, sizes, mask = _scatter(poses, sizes, mask, scatter_slots, seed)
     return (encode_poses(poses, table.length, table.depth),
             encode_sizes(sizes, table.length, table.depth),
             torch.as_tensor(mask))
@@ -85,10 +110,11 @@ def _data_spec(relation: Relation, settings: TrainSettings) -> str:
 
 def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int, levels: int,
                  seed: int, table: Table | None = None, temperature: float = 0.5,
-                 quiet: float = 0.2) -> float:
-    """Share of ``n`` single-relation samples (shapes from the generator) the classifier accepts."""
+                 quiet: float = 0.2, num_objects: int | None = None) -> float:
+    """Share of ``n`` single-relation samples (shapes from the generator) the classifier accepts;
+    ``num_objects`` fixes the object count of a variable-arity relation's samples."""
     table = table or Table()
-    batch = relation.generate(n, seed=seed + 10_000, table=table)
+    batch = relation.generate(n, seed=seed + 10_000, table=table, num_objects=num_objects)
     shapes = encode_sizes(batch.sizes, table.length, table.depth)
     mask = None if relation.info.arity.is_fixed else torch.as_tensor(batch.mask)
     gen = torch.Generator().manual_seed(seed)
@@ -101,12 +127,17 @@ def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int
 def train(relation: Relation, settings: TrainSettings, progress: Progress | None = None,
           table: Table | None = None) -> tuple[Denoiser, WeightsMetadata]:
     table = table or Table()
+    recipe = relation.training or {}  # the relation's own defaults, where the caller set none
+    settings = replace(settings, **{k: v for k, v in recipe.items()
+                                    if getattr(settings, k) is None})
     torch.manual_seed(settings.seed)
     gen = torch.Generator().manual_seed(settings.seed)
     poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table,
-                                   settings.object_counts)
+                                   settings.object_counts, settings.scatter_slots)
     arity = relation.info.arity
     config = config_for(arity.min, arity.max, arity.is_fixed)
+    if relation.architecture:
+        config = config.model_validate({**config.model_dump(), **relation.architecture})
     settings = replace(settings, steps=settings.steps or DEFAULT_STEPS[config.kind],
                        batch=settings.batch or DEFAULT_BATCH[config.kind])
     model = Denoiser(config)

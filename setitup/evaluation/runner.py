@@ -61,67 +61,92 @@ class Run:
 def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: int = 5,
              cases: Iterable[int] | None = None, candidates: int = 16, registry=None,
              progress: Callable[[str], None] | None = None, keep: dict | None = None,
-             model: str | None = None, cache: bool = True) -> list[Run]:
+             model: str | None = None, cache: bool = True, workers: int = 1,
+             ray: bool = False, address: str | None = None) -> list[Run]:
     """Arrange every dev case; ``keep`` (if given) collects the seed-0 layouts for galleries.
 
     ``model`` is used by the planners that need a language model; with the cache on, a rerun
     asks the model nothing and reproduces the same plans. A planner error that is the model's
     fault (an answer with no usable plan) is recorded as a run scoring 0, not raised; an
-    unusable model (no key, unreachable) stops the evaluation.
+    unusable model (no key, unreachable) stops the evaluation. ``workers`` > 1 or ``ray`` runs
+    the (planner, family, case, seed) runs on ``setitup.executors``; the runs come back in the
+    same order either way.
     """
+    from setitup.registry import get_registry
+
+    reg = registry or get_registry()
+    wanted = set(cases) if cases is not None else None
+    tasks = [(planner, fam.name, case.index, seed, candidates, model, cache,
+              keep is not None and seed == 0)
+             for planner in planners for fam in families for case in fam.dev_cases()
+             if wanted is None or case.index in wanted for seed in range(seeds)]
+    if workers == 1 and not ray:
+        results = []
+        for task in tasks:
+            if progress:
+                progress(f"{task[0]} {task[1]} case {task[2]} seed {task[3]}")
+            results.append(evaluate_run(*task, registry=reg))
+    else:
+        from setitup.executors import executor
+
+        runner = executor(workers, ray, address)
+        order = {task[:4]: i for i, task in enumerate(tasks)}
+        try:
+            results = [None] * len(tasks)
+            for done, result in enumerate(runner.map(evaluate_run, tasks), 1):
+                run = result[0]
+                results[order[(run.planner, run.family, run.case, run.seed)]] = result
+                if progress:
+                    progress(f"{done}/{len(tasks)} runs ({runner.name}, {runner.workers} "
+                             "workers)")
+        finally:
+            runner.close()
+    for task, (_, kept) in zip(tasks, results, strict=True):
+        if keep is not None and kept is not None:
+            keep[(task[0], task[1], task[2])] = kept
+    return [run for run, _ in results]
+
+
+def evaluate_run(planner: str, family: str, case_index: int, seed: int, candidates: int,
+                 model: str | None, cache: bool, keep: bool, registry=None):
+    """One evaluation run: ``(Run, (arrangement, case) or None)``. Module level, so worker
+    processes can run it."""
     from setitup.arrangement import arrange
     from setitup.errors import InvalidInputError
     from setitup.registry import get_registry
 
     reg = registry or get_registry()
-
-    wanted = set(cases) if cases is not None else None
-    runs = []
-    for planner in planners:
-        for fam in families:
-            for case in fam.dev_cases():
-                if wanted is not None and case.index not in wanted:
-                    continue
-                objects = case.scene.model_copy(update={"objects": [
-                    o.model_copy(update={"pose": None}) for o in case.scene.objects]})
-                for seed in range(seeds):
-                    if progress:
-                        progress(f"{planner} {fam.name} case {case.index} seed {seed}")
-                    t0 = time.perf_counter()
-                    uses_model = reg.planner(planner).needs_model
-                    try:
-                        a = arrange(fam.name, case.instruction, scene=objects, planner=planner,
-                                    seed=seed, candidates=candidates, registry=reg,
-                                    model=model if uses_model else None, cache=cache)
-                    except InvalidInputError as exc:
-                        if not uses_model:
-                            raise
-                        runs.append(Run(planner, fam.name, case.index, seed, len(objects.objects),
-                                        0, 0.0, 0.0, None, time.perf_counter() - t0,
-                                        case.split.label if case.split else "",
-                                        model or "", error=str(exc)))
-                        continue
-                    seconds = time.perf_counter() - t0
-                    usage = a.plan.usage
-                    scene, rels, catalog = a.scene, a.relations, reg.relations
-                    # A method without relations (the end-to-end baseline) gets the overlaps
-                    # the authors' layout intends (plates on chargers) excepted instead.
-                    exempt = rels or metrics.intended_overlaps(case.scene, catalog)
-                    runs.append(Run(planner, fam.name, case.index, seed, len(scene.objects),
-                                    len(rels), metrics.feasibility(scene, exempt, catalog),
-                                    metrics.functionality(fam, scene, case.parameters),
-                                    metrics.relation_satisfaction(scene, rels, catalog)
-                                    if rels else None,
-                                    seconds, case.split.label if case.split else "",
-                                    a.plan.model or "",
-                                    usage.calls if usage else 0,
-                                    usage.cached_calls if usage else 0,
-                                    usage.input_tokens if usage else 0,
-                                    usage.output_tokens if usage else 0,
-                                    usage.cost_usd if usage else 0.0))
-                    if keep is not None and seed == 0:
-                        keep[(planner, fam.name, case.index)] = (a, case)
-    return runs
+    fam = reg.family(family)
+    case = next(c for c in fam.dev_cases() if c.index == case_index)
+    objects = case.scene.model_copy(update={"objects": [
+        o.model_copy(update={"pose": None}) for o in case.scene.objects]})
+    split = case.split.label if case.split else ""
+    t0 = time.perf_counter()
+    uses_model = reg.planner(planner).needs_model
+    try:
+        a = arrange(fam.name, case.instruction, scene=objects, planner=planner, seed=seed,
+                    candidates=candidates, registry=reg, model=model if uses_model else None,
+                    cache=cache)
+    except InvalidInputError as exc:
+        if not uses_model:
+            raise
+        return Run(planner, fam.name, case.index, seed, len(objects.objects), 0, 0.0, 0.0, None,
+                   time.perf_counter() - t0, split, model or "", error=str(exc)), None
+    seconds = time.perf_counter() - t0
+    usage = a.plan.usage
+    scene, rels, catalog = a.scene, a.relations, reg.relations
+    # A method without relations (the end-to-end baseline) gets the overlaps the authors'
+    # layout intends (plates on chargers) excepted instead.
+    exempt = rels or metrics.intended_overlaps(case.scene, catalog)
+    run = Run(planner, fam.name, case.index, seed, len(scene.objects), len(rels),
+              metrics.feasibility(scene, exempt, catalog),
+              metrics.functionality(fam, scene, case.parameters),
+              metrics.relation_satisfaction(scene, rels, catalog) if rels else None,
+              seconds, split, a.plan.model or "",
+              usage.calls if usage else 0, usage.cached_calls if usage else 0,
+              usage.input_tokens if usage else 0, usage.output_tokens if usage else 0,
+              usage.cost_usd if usage else 0.0)
+    return run, ((a, case) if keep else None)
 
 
 def _cell(values: list[float | None]) -> str:

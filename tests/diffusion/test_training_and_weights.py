@@ -45,40 +45,59 @@ def test_transformer_handles_padding():
                           model(poses, shapes, torch.zeros(3) + 0.5, mask)[1, :3], atol=1e-5)
 
 
+DIST = "setitup-relations"
+
+
 def test_weights_round_trip_with_metadata_checks(tmp_path, relations, trained, monkeypatch):
     model, meta = trained
     monkeypatch.setenv("SETITUP_WEIGHTS_DIR", str(tmp_path))
-    weights.save(tmp_path, model, meta)
+    weights.save(tmp_path / DIST, model, meta)
     loaded, meta2 = weights.load("near_front_edge", arity_dict(relations["near_front_edge"]),
-                                 None)
+                                 None, distribution=DIST)
     assert meta2.metrics == meta.metrics and meta2.sha256
     x, g, t = torch.randn(2, 1, 4), torch.rand(2, 1, 2), torch.rand(2)
     assert torch.allclose(loaded(x, g, t), model(x, g, t))
-    assert json.loads((tmp_path / "near_front_edge.json").read_text())["relation"] == (
+    assert json.loads((tmp_path / DIST / "near_front_edge.json").read_text())["relation"] == (
         "near_front_edge")
 
 
 def test_corrupted_or_mismatched_weights_are_rejected(tmp_path, trained, monkeypatch):
     model, meta = trained
     monkeypatch.setenv("SETITUP_WEIGHTS_DIR", str(tmp_path))
-    weights.save(tmp_path, model, meta)
+    weights.save(tmp_path / DIST, model, meta)
     arity = {"min": 1, "max": 1}
     with pytest.raises(weights.WeightsError, match=r"arity .* does not match"):
-        weights.load("near_front_edge", {"min": 2, "max": 2}, None)
-    path = tmp_path / "near_front_edge.safetensors"
+        weights.load("near_front_edge", {"min": 2, "max": 2}, None, distribution=DIST)
+    path = tmp_path / DIST / "near_front_edge.safetensors"
     data = bytearray(path.read_bytes())
     data[-10] ^= 0xFF
     path.write_bytes(bytes(data))
     with pytest.raises(weights.WeightsError,
                        match=r"SHA-256.*setitup train --relation near_front_edge"):
-        weights.load("near_front_edge", arity, None)
+        weights.load("near_front_edge", arity, None, distribution=DIST)
     path.write_bytes(b"not a safetensors file")
-    meta_path = tmp_path / "near_front_edge.json"
+    meta_path = tmp_path / DIST / "near_front_edge.json"
     doc = json.loads(meta_path.read_text())
     doc["sha256"] = ""
     meta_path.write_text(json.dumps(doc))
     with pytest.raises(weights.WeightsError, match="do not load"):
-        weights.load("near_front_edge", arity, None)
+        weights.load("near_front_edge", arity, None, distribution=DIST)
+
+
+def test_weights_are_found_per_owning_distribution_only(tmp_path, trained, monkeypatch):
+    """An override folder serves the distribution it is named after, and weights trained for
+    another distribution's relation of the same name are refused."""
+    from setitup.diffusion.locations import find
+
+    model, meta = trained
+    monkeypatch.setenv("SETITUP_WEIGHTS_DIR", str(tmp_path))
+    weights.save(tmp_path / DIST, model, meta.model_copy(update={"distribution": DIST}))
+    assert find("near_front_edge", None, DIST) == tmp_path / DIST
+    assert find("near_front_edge", None, "setitup-other") is None
+    weights.save(tmp_path / "setitup-other", model,
+                 meta.model_copy(update={"distribution": DIST}))
+    with pytest.raises(weights.WeightsError, match="trained for distribution 'setitup-relations'"):
+        weights.load("near_front_edge", {"min": 1, "max": 1}, None, distribution="setitup-other")
 
 
 def test_missing_weights_name_the_relation_and_the_command(tmp_path, monkeypatch):

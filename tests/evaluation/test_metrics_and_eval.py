@@ -77,3 +77,20 @@ def test_eval_reports_the_baseline_and_the_seen_novel_split(tmp_path):
         ("offline", "1", "seen"), ("offline", "4", "novel"),
         ("e2e-diffusion", "1", "seen"), ("e2e-diffusion", "4", "novel")}
     assert all(r["relation_satisfaction"] == "" for r in rows if r["planner"] != "offline")
+
+
+def test_the_results_table_keeps_a_plugin_family_and_publishes_only_the_papers_numbers():
+    from setitup.evaluation.runner import Run, table
+
+    def run(family):
+        return Run(planner="offline", family=family, case=1, seed=0, objects=3, relations=2,
+                   feasibility=1.0, functionality=0.5, relation_satisfaction=1.0, seconds=1.0)
+
+    text = table([run("dining_table"), run("dressing_table")])
+    head = text.splitlines()[0]
+    assert head.index("Feasibility Dining") < head.index("Feasibility dressing_table")
+    published = next(line for line in text.splitlines() if line.startswith("| SetItUp (pub"))
+    cells = [c.strip() for c in published.strip("|").split("|")]
+    assert cells[1] == "95.8 ± 6.72" and cells[2] == "-"  # dining has numbers, dressing none
+    alone = table([run("dressing_table")])
+    assert "(published)" not in alone and "dressing_table" in alone

@@ -1,0 +1,176 @@
+"""The dressing-table rule planner: the paper's user-written sketch (appendix, "How Can New
+Users Generate the Sketch?") instantiated in plain Python, no LLM.
+
+Following the five examples: the mirror at the back in the middle; makeup in front of it within
+reach, the main piece (a palette) centred and the small items beside it on the dominant side;
+skincare in a cluster at the back on the non-dominant side (on a tray when there is one);
+perfumes at the back on the dominant side, ``sorted`` by width; hair tools at the front on the
+dominant side; jewellery at the front on the non-dominant side with the accessories beside it.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Literal
+
+from setitup.plugin import (
+    Catalog,
+    Plan,
+    PlanBuilder,
+    RuleContext,
+    Scene,
+    Seat,
+    dominant_left,
+    finish,
+    natural_key,
+    read_request,
+)
+
+from .params import DressingParameters
+
+CLUSTERS = ("skincare", "makeup", "jewellery", "accessory", "hair", "fragrance")
+
+
+def _names(scene: Scene, catalog: Catalog, role: str) -> list[str]:
+    return sorted((o.name for o in scene.objects if catalog.role_of(o) == role),
+                  key=natural_key)
+
+
+def infer_containers_count(scene: Scene, catalog: Catalog) -> list[str]:
+    """The trays: each one can hold one cluster of small items."""
+    return _names(scene, catalog, "container")
+
+
+def infer_the_handedness(ctx: RuleContext) -> Literal["right", "left"]:
+    return "left" if dominant_left(ctx.understanding) else "right"
+
+
+def classify_into_clusters(scene: Scene, catalog: Catalog) -> dict[str, list[str]]:
+    return {role: _names(scene, catalog, role) for role in CLUSTERS}
+
+
+def arrange_the_mirror(mirrors: list[str], plan: PlanBuilder) -> None:
+    for m in mirrors:
+        plan.add("near_back_edge", m)
+        plan.add("central_column", m)
+
+
+def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak: str,
+                           plan: PlanBuilder) -> None:
+    """At the back on the non-dominant side; on the first tray while they fit on it."""
+    tray = trays[0] if trays else None
+    if tray:
+        plan.add("back_half", tray)
+        plan.add(f"{weak}_half", tray)
+    room = 0.7 * sizes[tray][0] * sizes[tray][1] if tray else 0.0
+    loose = []
+    for item in items:
+        area = sizes[item][0] * sizes[item][1]
+        if tray and area <= room:
+            plan.add("on_top_of", item, tray)
+            room -= area
+        else:
+            loose.append(item)
+    for item in loose:
+        plan.add("back_half", item)
+        plan.add(f"{weak}_half", item)
+    for a, b in itertools.pairwise(loose):
+        plan.add("left_of", a, b)
+        plan.add("horizontally_aligned", a, b)
+
+
+def arrange_makeup_items(items: list[str], mirrors: list[str], sizes: dict, strong: str,
+                         seat: Seat, plan: PlanBuilder) -> None:
+    """The largest piece in front of the mirror; the rest beside it, on the dominant side."""
+    if not items:
+        return
+    main = max(items, key=lambda n: sizes[n][0] * sizes[n][1])
+    plan.add("front_half", main)
+    plan.add("central_column", main)
+    for m in mirrors[:1]:
+        plan.add("vertically_aligned", m, main)
+    previous = main
+    for item in [i for i in items if i != main]:
+        plan.add("front_half", item)
+        plan.beside(item, previous, strong, seat)
+        previous = item
+
+
+def arrange_fragrance_items(items: list[str], sizes: dict, strong: str,
+                            plan: PlanBuilder) -> None:
+    """At the back on the dominant side, sorted by width (narrowest on the left)."""
+    ordered = sorted(items, key=lambda n: (sizes[n][0], natural_key(n)))
+    for item in ordered:
+        plan.add("near_back_edge", item)
+        plan.add(f"{strong}_half", item)
+    if len(ordered) >= 3:
+        plan.add("sorted", *ordered)
+    elif len(ordered) == 2:
+        plan.add("left_of", *ordered)
+        plan.add("horizontally_aligned", *ordered)
+
+
+def arrange_hair_items(items: list[str], strong: str, plan: PlanBuilder) -> None:
+    for item in items:
+        plan.add("front_half", item)
+        plan.add(f"{strong}_half", item)
+
+
+def arrange_jewelry_items(items: list[str], weak: str, plan: PlanBuilder) -> None:
+    for item in items:
+        plan.add("front_half", item)
+        plan.add(f"{weak}_half", item)
+    if items:
+        plan.add(f"near_{weak}_edge", items[0])
+
+
+def arrange_accessory_items(items: list[str], jewels: list[str], strong: str, weak: str,
+                            seat: Seat, plan: PlanBuilder) -> None:
+    """Beside the jewellery, towards the middle (the paper's example of a between-cluster
+    rule: jewellery and accessories are placed adjacent to each other)."""
+    previous = jewels[-1] if jewels else None
+    for item in items:
+        plan.add("front_half", item)
+        if previous:
+            plan.beside(item, previous, strong, seat)
+        else:
+            plan.add(f"{weak}_half", item)
+        previous = item
+
+
+def dressing_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
+    ctx = read_request(instruction, scene, catalog, max_people=1)
+    scene, catalog = ctx.scene, ctx.catalog
+    params = _parameters(ctx)
+    seat = Seat("front", scene.table.length / 2, scene.table, params.handedness)
+    strong = params.handedness
+    weak = "left" if strong == "right" else "right"
+    sizes = {o.name: o.size for o in scene.objects}
+    plan = PlanBuilder("dressing_table", instruction)
+    plan.note(f"{params.handedness}-handed user at the front edge, facing the mirror")
+    trays = infer_containers_count(scene, catalog)
+    clusters = classify_into_clusters(scene, catalog)
+    mirrors = _names(scene, catalog, "mirror")
+    arrange_the_mirror(mirrors, plan)
+    arrange_skincare_items(clusters["skincare"], trays, sizes, weak, plan)
+    arrange_makeup_items(clusters["makeup"], mirrors, sizes, strong, seat, plan)
+    arrange_fragrance_items(clusters["fragrance"], sizes, strong, plan)
+    arrange_hair_items(clusters["hair"], strong, plan)
+    arrange_jewelry_items(clusters["jewellery"], weak, plan)
+    arrange_accessory_items(clusters["accessory"], clusters["jewellery"], strong, weak, seat,
+                            plan)
+    for o in scene.objects:  # what no rule places: at the back, out of the way
+        if o.name not in plan.placed():
+            plan.add("back_half", o.name)
+            plan.add(f"{weak}_half", o.name)
+            if catalog.role_of(o) == "other" and catalog.find(o.name) is None:
+                plan.fallback.append(o.name)
+    return finish(plan, ctx, seat, [seat], strong)
+
+
+def _parameters(ctx: RuleContext) -> DressingParameters:
+    return DressingParameters(handedness=infer_the_handedness(ctx))
+
+
+def parameters(instruction: str, scene: Scene, catalog: Catalog) -> DressingParameters:
+    return _parameters(read_request(instruction, scene, catalog, max_people=1))

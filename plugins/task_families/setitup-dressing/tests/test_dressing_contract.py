@@ -1,0 +1,73 @@
+"""The dressing-table family keeps the family contract, and its planner does what its
+examples show."""
+
+import pytest
+
+from setitup.registry import load_registry
+from setitup.testing import check_family
+
+
+@pytest.fixture(scope="module")
+def registry():
+    return load_registry(strict=True)
+
+
+def test_the_family_keeps_the_contract(registry):
+    check_family(registry.family("dressing"), registry)
+
+
+def test_perfumes_are_sorted_by_width_whatever_order_they_are_listed_in(registry):
+    family = registry.family("dressing")
+    scene = family.objects(["perfume_large", "mirror", "perfume_mini", "perfume_medium"])
+    plan = family.rule_plan("Set up my dressing table.", scene)
+    sorted_rel = [g for g in plan.relations if g.relation == "sorted"]
+    assert [g.objects for g in sorted_rel] == [["perfume_mini", "perfume_medium",
+                                                "perfume_large"]]
+
+
+def test_a_left_handed_user_gets_hair_tools_on_the_left(registry):
+    family = registry.family("dressing")
+    scene = family.objects(["hairbrush", "mirror", "palette"])
+    right = family.rule_plan("Set up my dressing table.", scene)
+    left = family.rule_plan("I'm left-handed, set up my dressing table.", scene)
+    assert any(g.relation == "right_half" and g.objects == ["hairbrush"] for g in right.relations)
+    assert any(g.relation == "left_half" and g.objects == ["hairbrush"] for g in left.relations)
+
+
+def test_the_reference_layouts_fail_the_rules_when_perfumes_are_unsorted(registry):
+    family = registry.family("dressing")
+    case = family.dev_cases()[0]
+    objects = [o.model_copy() for o in case.scene.objects]
+    small = next(o for o in objects if o.name == "perfume_small")
+    large = next(o for o in objects if o.name == "perfume_large")
+    small.pose, large.pose = large.pose, small.pose
+    swapped = case.scene.model_copy(update={"objects": objects})
+    failed = [c.rule for c in family.functionality(swapped, case.parameters) if not c.passed]
+    assert failed == ["perfumes in a line sorted by width"]
+
+
+def test_the_hand_made_layouts_are_feasible_and_their_perfumes_sorted(registry):
+    """The five examples and the dev references: on the table, no collisions (but with the
+    tray things stand on), and wherever
+    three or more perfumes stand, the ``sorted`` classifier accepts them."""
+    import numpy as np
+
+    from setitup import geometry
+
+    family = registry.family("dressing")
+    sorted_rel = registry.relation("sorted")
+    scenes = [e.scene for e in family.examples()] + [c.scene for c in family.dev_cases()]
+    assert len(family.examples()) == 5
+    for scene in scenes:
+        sizes = np.array([o.size for o in scene.objects])
+        poses = np.array([o.pose.as_tuple() for o in scene.objects])
+        t = scene.table
+        assert geometry.inside_table(sizes, poses, t.length, t.depth).all()
+        hits = geometry.pairwise_overlaps(sizes, poses)
+        trays = [i for i, o in enumerate(scene.objects) if o.name.startswith("tray")]
+        hits[trays, :] = hits[:, trays] = False  # what stands on a tray overlaps it
+        assert not hits.any()
+        perfumes = [i for i, o in enumerate(scene.objects) if o.name.startswith("perfume")]
+        if len(perfumes) >= 3:
+            order = sorted(perfumes, key=lambda i: poses[i, 0])
+            assert sorted_rel.classify(sizes[order], poses[order], t)[0]

@@ -1,0 +1,105 @@
+"""``setitup batch``: executors agree, a stopped batch resumes, bad lines do not stop it."""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+
+import pytest
+from typer.testing import CliRunner
+
+from cli.app import app
+from setitup import batch as batches
+
+runner = CliRunner()
+
+REQUESTS = [
+    {"id": "dinner", "family": "dining", "objects": ["serving_plate_1", "fork_1", "knife_1"],
+     "instruction": "dinner for one", "seed": 0, "candidates": 4},
+    {"id": "desk", "family": "study", "objects": ["laptop", "mouse", "mug"],
+     "instruction": "I am left-handed", "seed": 1, "candidates": 4},
+    {"id": "tea", "family": "coffee", "objects": ["tea_pot", "tea_cup_1", "tea_cup_2"],
+     "instruction": "tea for two", "seed": 2, "candidates": 4},
+]
+
+
+def write(path, lines):
+    path.write_text("".join((line if isinstance(line, str) else json.dumps(line)) + "\n"
+                            for line in lines))
+    return path
+
+
+def poses(out):
+    return {rid: json.loads((out / rid / "layout.json").read_text())["objects"]
+            for rid in ("dinner", "desk", "tea")}
+
+
+def records(out):
+    return [json.loads(line) for line in (out / batches.RESULTS).read_text().splitlines()]
+
+
+def test_in_process_and_process_pool_give_identical_layouts(tmp_path):
+    path = write(tmp_path / "b.jsonl", REQUESTS)
+    one = batches.run_batch(path, tmp_path / "one", workers=1, render=False)
+    two = batches.run_batch(path, tmp_path / "two", workers=2, render=False)
+    assert one.counts == two.counts == {"ok": 3}
+    assert two.executor == "process-pool" and one.executor == "in-process"
+    assert poses(tmp_path / "one") == poses(tmp_path / "two")
+    assert multiprocessing.active_children() == []  # no worker left behind
+    workers = {r["worker"] for r in records(tmp_path / "two")}
+    assert all(r["max_rss_mb"] > 0 for r in records(tmp_path / "two")) and workers
+
+
+def test_ray_on_a_local_cluster_gives_the_same_layouts(tmp_path):
+    pytest.importorskip("ray", reason="the [ray] extra is not installed")
+    path = write(tmp_path / "b.jsonl", REQUESTS[:2])
+    local = batches.run_batch(path, tmp_path / "local", workers=1, render=False)
+    on_ray = batches.run_batch(path, tmp_path / "ray", workers=2, ray=True, render=False)
+    assert on_ray.executor == "ray" and on_ray.counts == local.counts == {"ok": 2}
+    for rid in ("dinner", "desk"):
+        assert (json.loads((tmp_path / "ray" / rid / "layout.json").read_text())["objects"]
+                == json.loads((tmp_path / "local" / rid / "layout.json").read_text())["objects"])
+
+
+def test_a_stopped_batch_resumes_without_redoing_finished_requests(tmp_path):
+    path = write(tmp_path / "b.jsonl", REQUESTS)
+    out = tmp_path / "out"
+
+    def stop_after_first(record, count, total):
+        raise KeyboardInterrupt  # Ctrl-C after the first result arrived
+
+    with pytest.raises(KeyboardInterrupt):
+        batches.run_batch(path, out, render=False, progress=stop_after_first)
+    assert [r["id"] for r in records(out)] == ["dinner"]
+    assert (out / "summary.csv").read_text().count("\n") == 2  # header + the finished one
+    (out / ".desk.999.partial").mkdir()  # what a killed worker leaves half-written
+    again = batches.run_batch(path, out, render=False)
+    assert (again.ran, again.skipped) == (2, 1)
+    assert [r["id"] for r in records(out)] == ["dinner", "desk", "tea"]  # dinner ran once
+    assert (out / "desk" / "layout.json").exists()
+    assert batches.run_batch(path, out, render=False).ran == 0
+
+
+def test_bad_lines_and_failing_requests_are_recorded_and_the_rest_runs(tmp_path):
+    path = write(tmp_path / "b.jsonl", [
+        REQUESTS[0], "{not json", {"family": "dining", "colour": "red"},
+        {"family": "picnic", "objects": ["basket"]}, {"id": "dinner", "family": "dining"},
+        "# a comment", "", REQUESTS[2]])
+    result = runner.invoke(app, ["batch", str(path), "--out", str(tmp_path / "o"),
+                                 "--no-render", "--json"])
+    assert result.exit_code == 1  # something failed
+    by_id = {r["id"]: r for r in records(tmp_path / "o")}
+    assert by_id["dinner"]["status"] == by_id["tea"]["status"] == "ok"
+    assert "line 2" in by_id["line-2"]["error"]
+    assert "colour" in by_id["line-3"]["error"]
+    assert "unknown task family 'picnic'" in by_id["line-4"]["error"]
+    assert "used by an earlier line" in by_id["line-5"]["error"]
+    assert set(by_id) == {"dinner", "line-2", "line-3", "line-4", "line-5", "tea"}
+    summary = (tmp_path / "o" / "summary.csv").read_text().splitlines()
+    assert summary[0].startswith("id,line,status") and len(summary) == 7
+
+
+def test_a_missing_batch_file_is_a_one_line_error(tmp_path):
+    result = runner.invoke(app, ["batch", str(tmp_path / "none.jsonl"), "--out",
+                                 str(tmp_path / "o")])
+    assert result.exit_code == 2 and "cannot read batch file" in result.stderr
