@@ -39,7 +39,10 @@ def plugins(json_out: bool = JSON_OPTION) -> None:
             names = ", ".join(shown) + (f" (+{more} more)" if more else "") if shown else "-"
             table.add_row(r["distribution"], r["version"], r["group"], r["entry_point"],
                           names, status)
-        Console(soft_wrap=False).print(table)
+        out = Console(soft_wrap=False)
+        if not out.is_terminal:  # piped: wide enough that names are not cut
+            out = Console(soft_wrap=False, width=200)
+        out.print(table)
         for warning in registry.warnings:
             console.print(f"[yellow]warning:[/] {escape(warning)}", highlight=False)
     failed = [r for r in records if r["error"] is not None]

@@ -329,6 +329,10 @@ def _load_one(
             manager.unregister(name=plugin_name)
             raise
     hooks = {impl_hook for impl_hook, impls in _hooks_of(manager, plugin_name).items() if impls}
+    if point.hook not in hooks:
+        instead = ", ".join(f"{h} (group {_BY_HOOK[h].group})" for h in sorted(hooks))
+        raise PluginError(f"is in group {point.group} but implements no {point.hook} hook"
+                          + (f"; it implements {instead}" if instead else ""))
     for other in sorted(hooks - {point.hook}):
         group = _BY_HOOK[other].group
         if not any(e.value == ep.value and e.dist and e.dist.name == record.distribution
@@ -336,8 +340,6 @@ def _load_one(
             raise PluginError(
                 f"implements {other} but is listed only in {point.group}, so that hook would "
                 f"never run; add an entry point for {ep.value!r} in the {group!r} group")
-    if point.hook not in hooks:
-        raise PluginError(f"is in group {point.group} but implements no {point.hook} hook")
 
     def register(obj: Any) -> None:
         registry._add(point, obj, record)

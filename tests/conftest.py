@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import importlib
 import json
+import os
 import sys
 import textwrap
 from pathlib import Path
@@ -9,6 +10,10 @@ from pathlib import Path
 import pytest
 
 from setitup.registry import load_registry, reset_registry
+
+# litellm fetches its model cost map over the network when imported without this; the
+# provider sets it before its own import, but ``importorskip("litellm")`` imports it first.
+os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 
 SHARED_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 

@@ -103,3 +103,26 @@ def test_a_missing_batch_file_is_a_one_line_error(tmp_path):
     result = runner.invoke(app, ["batch", str(tmp_path / "none.jsonl"), "--out",
                                  str(tmp_path / "o")])
     assert result.exit_code == 2 and "cannot read batch file" in result.stderr
+
+
+def test_eval_on_workers_returns_the_same_runs_in_the_same_order(registry):
+    from setitup.evaluation.runner import evaluate
+
+    family = [registry.family("dressing")]
+    here = evaluate(family, seeds=2, cases=[1], candidates=4, registry=registry)
+    pooled = evaluate(family, seeds=2, cases=[1], candidates=4, registry=registry, workers=2)
+    assert [(r.family, r.case, r.seed) for r in pooled] == [(r.family, r.case, r.seed)
+                                                            for r in here]
+    assert [r.relations for r in pooled] == [r.relations for r in here]
+    assert multiprocessing.active_children() == []
+
+
+def test_train_on_workers_writes_every_relations_weights(tmp_path):
+    out = tmp_path / "w"
+    result = runner.invoke(app, ["train", "--relation", "front_half", "--relation", "back_half",
+                                 "--samples", "300", "--steps", "10", "--out", str(out),
+                                 "--workers", "2"])
+    assert result.exit_code == 0, result.stderr
+    assert {p.name for p in out.glob("*.safetensors")} == {"front_half.safetensors",
+                                                           "back_half.safetensors"}
+    assert "process-pool" in result.stderr

@@ -94,6 +94,9 @@ def test_plugins_prints_its_table_on_stdout_and_exits_1_when_a_plugin_failed(mak
     assert ok.exit_code == 0 and "setitup-relations" in ok.stdout
     make_plugin("setitup-broken", "raise RuntimeError('boom')\n",
                 {"setitup.relations": {"broken": "setitup_broken"}})
+    from setitup.registry import reset_registry
+
+    reset_registry()  # the first command loaded (and cached) the plugins without it
     result = runner.invoke(app, ["plugins"])
     assert result.exit_code == 1
     assert "setitup-broken" in result.stdout and "boom" in result.stdout
@@ -120,7 +123,8 @@ def test_relations_show_says_how_to_train_an_untrained_relation(make_plugin):
 
 def test_families_and_providers_lists():
     fams = json.loads(runner.invoke(app, ["families", "list", "--json"]).stdout)
-    assert {f["name"] for f in fams} == {"study_desk", "coffee_table", "dining_table"}
+    assert {f["name"] for f in fams} == {"study_desk", "coffee_table", "dining_table",
+                                         "dressing_table"}
     shown = runner.invoke(app, ["families", "show", "dining", "--json"])
     assert json.loads(shown.stdout)["name"] == "dining_table"
     result = runner.invoke(app, ["providers", "list", "--json"])

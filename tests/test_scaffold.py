@@ -156,21 +156,21 @@ def test_the_family_scaffold_loads_plans_and_passes_its_contract(tmp_path, make_
     from setitup.registry import load_registry
     from setitup.testing import check_family
 
-    made = scaffold.add_family("vanity_table", tmp_path / "fam")
+    made = scaffold.add_family("bedside_table", tmp_path / "fam")
     pkg = made.directory / made.package
-    assert (pkg / "sketch.txt").read_text().startswith("def vanity_table_layout(")
+    assert (pkg / "sketch.txt").read_text().startswith("def bedside_table_layout(")
     sys.path.insert(0, str(made.directory))
     try:
-        make_plugin("setitup-vanity", "from setitup_vanity import *\n"
-                    "from setitup_vanity import register_task_families, SETITUP_PLUGIN_API\n",
-                    {"setitup.task_families": {"vanity_table": "setitup_vanity_shim"}},
-                    module="setitup_vanity_shim")
+        make_plugin("setitup-bedside", "from setitup_bedside import *\n"
+                    "from setitup_bedside import register_task_families, SETITUP_PLUGIN_API\n",
+                    {"setitup.task_families": {"bedside_table": "setitup_bedside_shim"}},
+                    module="setitup_bedside_shim")
         reg = load_registry(strict=True)
-        family = reg.family("vanity")
+        family = reg.family("bedside")
         check_family(family, reg)
         plan = family.rule_plan("I'm left-handed.", family.objects(["brush", "tray"]))
         assert any(g.relation == "left_half" and g.objects == ["brush"] for g in plan.relations)
     finally:
         sys.path.remove(str(made.directory))
-        for name in [m for m in sys.modules if m.startswith("setitup_vanity")]:
+        for name in [m for m in sys.modules if m.startswith("setitup_bedside")]:
             del sys.modules[name]

@@ -81,9 +81,18 @@ def test_a_generator_that_ignores_the_table_size_is_caught():
         check_scales_with_table(FixedTable())
 
 
-def test_objects_off_a_smaller_table_are_caught():
+class OffTable(LeftThird):
+    """Skips the propose-and-reject loop and hands out poses past the right edge."""
+
+    def generate(self, n, seed=0, table=None, num_objects=None):
+        batch = super().generate(n, seed=seed, table=table)
+        batch.poses[:, 0, 0] += batch.table.length
+        return batch
+
+
+def test_objects_off_the_table_are_caught():
     with pytest.raises(AssertionError, match=r"off the 2\.0 x 1\.2 table"):
-        check_objects_on_table(FixedTable(), table=Table(length=2.0, depth=1.2))
+        check_objects_on_table(OffTable(), table=Table(length=2.0, depth=1.2))
 
 
 def test_missing_weights_name_the_training_command():

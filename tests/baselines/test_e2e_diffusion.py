@@ -28,8 +28,14 @@ class HashEncoder:
         return np.array(out, dtype=np.float32).reshape(-1, self.dim)
 
 
+PAPER_FAMILIES = ("study_desk", "coffee_table", "dining_table")
+
+
 def examples(registry):
-    return [(e.instruction, e.scene) for f in registry.families.values() for e in f.examples()]
+    """The paper's 15 training examples (the baseline is trained on them, not on a plugin
+    family's)."""
+    return [(e.instruction, e.scene) for name in PAPER_FAMILIES
+            for e in registry.family(name).examples()]
 
 
 def test_synthetic_language_names_the_relations_arguments(relations):

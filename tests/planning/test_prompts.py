@@ -27,7 +27,8 @@ def test_a_plugin_relation_appears_in_the_prompt(make_plugin):
     reg = load_registry()
     text = prompts.task_prompt(reg.family("dining"), reg.relations)
     assert "- far_apart(Obj_A, Obj_B): Binary. far apart" in text
-    assert listed(text)[-1] == "far_apart"
+    names = listed(text)
+    assert "far_apart" in names and names.index("far_apart") >= 24  # after the built-ins
 
 
 def test_examples_carry_their_active_relations_filtered_and_the_sketch(registry):

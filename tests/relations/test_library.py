@@ -58,8 +58,10 @@ BREAKERS = {
 }
 
 
-def test_all_24_paper_relations_are_registered(relations):
-    assert set(relations) == PAPER_NAMES
+def test_all_24_paper_relations_are_registered(registry, relations):
+    builtin = {n for n in relations
+               if registry.owner("relation", n).distribution == "setitup-relations"}
+    assert builtin == PAPER_NAMES
     for rel in relations.values():
         assert rel.info.description and rel.info.rule
 
