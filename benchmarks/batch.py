@@ -41,12 +41,15 @@ def _poses(out: Path) -> dict[str, dict]:
 
 
 def _children() -> list[str]:
-    """Processes still alive below this one (a leaked worker shows here)."""
+    """Processes still alive below this one (a leaked worker shows here). multiprocessing's
+    resource tracker is not a worker: one per parent, started with the first pool, it exits
+    with the parent."""
     import os
 
-    out = subprocess.run(["ps", "--ppid", str(os.getpid()), "-o", "pid=,comm="],
-                         capture_output=True, text=True).stdout.split("\n")
-    return [line.strip() for line in out if line.strip() and "ps" not in line.split()[-1:]]
+    out = subprocess.run(["ps", "--ppid", str(os.getpid()), "-o", "pid=,args="],
+                         capture_output=True, text=True).stdout.splitlines()
+    return [line.strip() for line in out if line.strip() and "resource_tracker" not in line
+            and line.split()[1:2] != ["ps"]]
 
 
 def main() -> None:

@@ -61,7 +61,7 @@ class Relation(ABC):
     architecture: dict | None = None
 
     #: The relation's training recipe: ``TrainSettings`` fields used where the caller leaves
-    #: them unset (None), e.g. ``{"steps": 6000, "scatter_slots": 16}``.
+    #: them unset (None), e.g. ``{"steps": 6000}``.
     training: dict | None = None
 
     #: The distribution that registered this relation (set by the registry): its weights are

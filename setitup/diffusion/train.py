@@ -44,11 +44,6 @@ class TrainSettings:
     #: Variable arity: draw training examples with exactly these object counts, in equal
     #: shares (None: the generator's own spread of counts).
     object_counts: tuple[int, ...] | None = None
-    #: Variable arity with slot embeddings: spread each example's objects over this many slots,
-    #: in order but with random empty (masked) slots between them, so every slot embedding is
-    #: trained and the network learns "the next object" rather than "slot 3". This is what lets
-    #: a relation trained on 3-5 objects handle 12. None: objects fill the first slots.
-    scatter_slots: int | None = None
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
@@ -59,26 +54,8 @@ def arity_dict(relation: Relation) -> dict[str, int | None]:
     return relation.info.arity.model_dump()
 
 
-def _scatter(poses: np.ndarray, sizes: np.ndarray, mask: np.ndarray, slots: int, seed: int):
-    """Move half the rows' objects to random increasing slots out of ``slots`` (order kept);
-    the other half keep the first slots, the layout the sampler uses."""
-    rng = np.random.default_rng(seed + 77_000)
-    n, width = mask.shape
-    slots = max(slots, width)
-    out_p, out_s = np.zeros((n, slots, 3)), np.ones((n, slots, 2))
-    out_m = np.zeros((n, slots), dtype=bool)
-    for i in range(n):
-        real = np.flatnonzero(mask[i])
-        if rng.uniform() < 0.5:
-            where = np.arange(len(real))
-        else:
-            where = np.sort(rng.choice(slots, size=len(real), replace=False))
-        out_p[i, where], out_s[i, where], out_m[i, where] = poses[i, real], sizes[i, real], True
-    return out_p, out_s, out_m
-
-
 def _encoded(relation: Relation, n: int, seed: int, table: Table,
-             counts: tuple[int, ...] | None = None, scatter_slots: int | None = None):
+             counts: tuple[int, ...] | None = None):
     if not counts:
         batches = [relation.generate(n, seed=seed, table=table)]
     else:
@@ -94,8 +71,6 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table,
     poses = np.concatenate([pad(b.poses) for b in batches])
     sizes = np.concatenate([pad(b.sizes, 1.0) for b in batches])
     mask = np.concatenate([pad(b.mask, False) for b in batches])
-    if scatter_slots:
-        poses, sizes, mask = _scatter(poses, sizes, mask, scatter_slots, seed)
     return (encode_poses(poses, table.length, table.depth),
             encode_sizes(sizes, table.length, table.depth),
             torch.as_tensor(mask))
@@ -133,7 +108,7 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
     torch.manual_seed(settings.seed)
     gen = torch.Generator().manual_seed(settings.seed)
     poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table,
-                                   settings.object_counts, settings.scatter_slots)
+                                   settings.object_counts)
     arity = relation.info.arity
     config = config_for(arity.min, arity.max, arity.is_fixed)
     if relation.architecture:

@@ -12,8 +12,10 @@ y thresholds with depth / 2), for objects ordered by centroid x:
 
 The denoiser is the library's default variable-arity transformer (arguments listed narrowest
 first, so slot i is the i-th from the left), trained for 6000 steps rather than the default
-1500: the gaps need the precision (`training` below). What it learns and how far it carries to
-object counts it was not trained on is measured by `python -m benchmarks.sorting`
+1500: the gaps need the precision (``training`` below). The shipped weights are trained on the
+generator's own spread of 3 to 16 objects. A model trained on 3-5 objects only does not carry to
+6 or more (its slot embeddings past 5 are untrained), and a set model without slot embeddings
+learned the order but not the gaps; ``python -m benchmarks.sorting`` measures all of it
 (docs/results/sorting.txt).
 """
 
