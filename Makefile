@@ -14,7 +14,7 @@ STAMP := $(VENV)/.setitup-installed
 $(STAMP): pyproject.toml constraints.txt $(addsuffix /pyproject.toml,$(PLUGINS))
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,e2e,llm,test]' \
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,e2e,llm,test,ray]' \
 		$(addprefix -e ,$(PLUGINS))
 	touch $(STAMP)
 
