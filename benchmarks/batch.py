@@ -18,16 +18,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks import commit
 from setitup import batch as batches
 from setitup.registry import get_registry
-
-
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def requests(n: int) -> list[dict]:
@@ -83,7 +76,7 @@ def main() -> None:
     base = rows[0][1]
     pool = rows[1][1] if len(rows) > 1 else None
     print(f"# Batch of {args.requests} default-family requests (renders "
-          f"{'on' if args.render else 'off'}); commit {_commit()}")
+          f"{'on' if args.render else 'off'}); commit {commit()}")
     print("| executor | wall s | requests/s | speed-up vs 1 worker | vs process pool | "
           "statuses | peak RSS per worker (MB) | worker processes | left running after |")
     print("|---|---|---|---|---|---|---|---|---|")

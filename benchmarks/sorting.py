@@ -24,12 +24,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import time
 from pathlib import Path
 
 import torch
 
+from benchmarks import commit
 from setitup.diffusion.networks import Denoiser
 from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.train import TrainSettings, success_rate, train
@@ -72,14 +72,6 @@ CASES = {
         + [(r, [f"spoon_{i}"]) for i in range(1, 5) for r in ("near_front_edge",
                                                               "right_half")]),
 }
-
-
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def _row(relation, model, trials: int) -> list[int]:
@@ -178,7 +170,7 @@ def main() -> None:
         rows.append((name, _pipeline_row(registry, relation, model, meta, args.trials), 0))
 
     print(f"# Success rate for sorting N objects (out of {args.trials} trials); commit "
-          f"{_commit()}")
+          f"{commit()}")
     print("| Training data | " + " | ".join(f"N = {n}" for n in COUNTS) + " |")
     print("|---|" + "---|" * len(COUNTS))
     for label, values, _secs in rows:
