@@ -9,11 +9,15 @@
    - ``diffusion+refine``: the same samples after the short violation refinement (the default);
    - ``rejection``: uniform random layouts, as many as the sampler evaluates denoisers
      (candidates x sampler steps), best kept;
-   - ``optimiser``: the refinement's gradient descent on violations plus physical penalties from
-     random restarts, given the same wall time as ``diffusion+refine``.
+   - ``optimiser``: the refinement's gradient descent on violations plus physical penalties
+     from K random starts (one pass: a fixed amount of work, the time unit below);
+   - ``optimiser same time``: random restarts of it until the wall time of
+     ``diffusion+refine`` is spent.
    Per object count: share of ground relations satisfied, share of graphs fully satisfied (all
    relations and collision-free and on the table), share of objects collision-free, denoiser
-   evaluations and wall seconds per layout.
+   evaluations, wall seconds per layout, and those seconds as a multiple of the one-pass
+   optimiser's on the same graphs in the same run (``x opt``): a figure that carries from one
+   machine, or one moment of a shared machine, to another.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from benchmarks import commit
 from setitup import geometry
 from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.train import success_rate
@@ -144,14 +149,18 @@ def run_graph(scene: Scene, catalog, settings: GroundingSettings, seed: int):
     out["rejection"] = {**measure(graph, best), "seconds": time.perf_counter() - t3,
                         "evals": 0}
     t4 = time.perf_counter()
-    pool = []
-    while time.perf_counter() - t4 < budget or not pool:
+    pool = [refine(graph, uniform_layouts(graph, settings.sampler.candidates, rng),
+                   settings.refine)[0]]
+    one = time.perf_counter() - t4
+    best = pool[0][reports.score(graph, pool[0]).order()[0]]
+    out["optimiser"] = {**measure(graph, best), "seconds": one, "evals": 0}
+    while time.perf_counter() - t4 < budget:
         start = uniform_layouts(graph, settings.sampler.candidates, rng)
-        polished, _ = refine(graph, start, settings.refine)
-        pool.append(polished)
+        pool.append(refine(graph, start, settings.refine)[0])
     pool = np.concatenate(pool)
     best = pool[reports.score(graph, pool).order()[0]]
-    out["optimiser"] = {**measure(graph, best), "seconds": time.perf_counter() - t4, "evals": 0}
+    out["optimiser same time"] = {**measure(graph, best), "seconds": time.perf_counter() - t4,
+                                  "evals": 0}
     return len(relations), out
 
 
@@ -188,19 +197,21 @@ def main() -> None:
     print(f"\nComposed grounding (K={settings.sampler.candidates}, "
           f"{settings.sampler.levels} levels x {settings.sampler.ula_steps} steps = "
           f"{settings.sampler.steps} sampler steps, refine {settings.refine.iterations} iters)")
-    head = (f"{'graphs':<12}{'n':>3}{'rels':>6} {'method':<18}{'rel sat':>8}{'graph ok':>9}"
-            f"{'coll-free':>10}{'evals':>8}{'s/layout':>9}")
+    head = (f"{'graphs':<12}{'n':>3}{'rels':>6} {'method':<21}{'rel sat':>8}{'graph ok':>9}"
+            f"{'coll-free':>10}{'evals':>8}{'s/layout':>9}{'x opt':>7}")
     print(head)
     for group, methods in rows.items():
         n = len(methods["_relations"])
         mean_rel = np.mean([r["n"] for r in methods["_relations"]])
+        unit = float(np.mean([m["seconds"] for m in methods["optimiser"]]))
         for method, ms in methods.items():
             if method == "_relations":
                 continue
             avg = {k: float(np.mean([m[k] for m in ms])) for k in ms[0]}
-            print(f"{group:<12}{n:>3}{mean_rel:>6.0f} {method:<18}{avg['relations']:>8.1%}"
+            print(f"{group:<12}{n:>3}{mean_rel:>6.0f} {method:<21}{avg['relations']:>8.1%}"
                   f"{avg['graph']:>9.0%}{avg['collision_free']:>10.1%}{avg['evals']:>8.0f}"
-                  f"{avg['seconds']:>9.2f}")
+                  f"{avg['seconds']:>9.2f}{avg['seconds'] / unit:>7.2f}")
+    print(f"\ncommit {commit()}")
 
 
 if __name__ == "__main__":

@@ -11,11 +11,13 @@ from rich.console import Console
 from rich.markup import escape
 
 from cli.common import (
+    DEVICE_OPTION,
     JSON_OPTION,
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
     STRICT_OPTION,
+    TIME_BUDGET_OPTION,
     console,
     emit_json,
     errors_as_messages,
@@ -62,6 +64,8 @@ def arrange(
     no_cache: bool = NO_CACHE_OPTION,
     seed: int = typer.Option(0, help="seed of the sampler"),
     candidates: int = typer.Option(16, min=1, max=256, help="layouts sampled, best kept"),
+    time_budget: float | None = TIME_BUDGET_OPTION,
+    device: str = DEVICE_OPTION,
     out: Path | None = typer.Option(None, "--out", help="output folder (default "
                                     "./setitup-out/<timestamp>)"),
     no_render: bool = typer.Option(False, "--no-render", help="write layout.json only"),
@@ -93,7 +97,8 @@ def arrange(
     with console.status("arranging", spinner="dots") as status:
         result = run(family, instruction, objects or None, scene, _fixed(fixed) or None,
                      planner, seed, candidates, reg, progress=lambda m: status.update(m),
-                     model=model, cache=not no_cache)
+                     model=model, cache=not no_cache, time_budget=time_budget,
+                     device=device)
         result.timings["import"] = t_import - t_start
         result.timings["plugins"] = t_plugins - t_import
         folder = out or Path("setitup-out") / datetime.now().strftime("%Y%m%d-%H%M%S")
@@ -109,6 +114,9 @@ def arrange(
         rel = d["relation"]
         console.print(f"[yellow]relaxed:[/] {escape(rel[0])}({escape(', '.join(rel[1:]))}) "
                       f"({d['level']}): {escape(d['why'])}", highlight=False)
+    for note in doc["report"]["stopped_early"]:
+        console.print(f"[yellow]time budget:[/] {escape(note)}; the best layout so far was kept",
+                      highlight=False)
     if doc["report"]["unresolved"]:
         console.print("[bold yellow]warning:[/] the planner left "
                       + escape("; ".join(p["message"] for p in doc["report"]["unresolved"])),

@@ -9,7 +9,14 @@ import typer
 from rich.console import Console
 
 from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
-from cli.common import MODEL_OPTION, NO_CACHE_OPTION, console, errors_as_messages
+from cli.common import (
+    DEVICE_OPTION,
+    MODEL_OPTION,
+    NO_CACHE_OPTION,
+    TIME_BUDGET_OPTION,
+    console,
+    errors_as_messages,
+)
 from setitup import api
 
 
@@ -27,8 +34,13 @@ def evaluate(
                                     "./setitup-eval/<timestamp>)"),
     workers: int = WORKERS_OPTION,
     ray: str | None = RAY_OPTION,
+    time_budget: float | None = TIME_BUDGET_OPTION,
+    device: str = DEVICE_OPTION,
 ) -> None:
     """Arrange every dev case; write results.md, runs.csv and a gallery per family."""
+    from setitup.diffusion.devices import resolve
+
+    resolve(device)  # a device this machine lacks fails here, before any run
     from setitup.evaluation.runner import evaluate as run
     from setitup.evaluation.runner import table, usage_table, write_reports
 
@@ -39,7 +51,8 @@ def evaluate(
         use_ray, address = ray_address(ray)
         runs = run(fams, planner, seeds, case or None, candidates, reg,
                    progress=lambda m: status.update(m), keep=kept, model=model,
-                   cache=not no_cache, workers=workers, ray=use_ray, address=address)
+                   cache=not no_cache, workers=workers, ray=use_ray, address=address,
+                   time_budget=time_budget, device=device)
         folder = out or Path("setitup-eval") / datetime.now().strftime("%Y%m%d-%H%M%S")
         status.update("writing the report and galleries")
         written = write_reports(runs, kept, folder)

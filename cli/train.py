@@ -10,7 +10,7 @@ import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
 from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
-from cli.common import console, errors_as_messages, fail
+from cli.common import DEVICE_OPTION, console, errors_as_messages, fail
 from setitup import api
 
 
@@ -32,15 +32,20 @@ def train(
                                                "weights/, else the user data dir)"),
     workers: int = WORKERS_OPTION,
     ray: str | None = RAY_OPTION,
+    device: str = DEVICE_OPTION,
 ) -> None:
     """Train denoisers and write safetensors + metadata where loading finds them."""
     import torch
 
     from setitup.diffusion import weights
+    from setitup.diffusion.devices import resolve
     from setitup.diffusion.train import TrainSettings
     from setitup.diffusion.train import train as run
 
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
+    resolve(device)  # a device this machine lacks fails here, before any work
+    if e2e and device != "cpu":
+        fail("the end-to-end baseline trains on the CPU only; leave out --device")
     reg = api.registry()
     names = list(reg.relations) if all_relations else relation
     if not names and not e2e:
@@ -50,9 +55,10 @@ def train(
     use_ray, address = ray_address(ray)
     if chosen and (workers > 1 or use_ray):
         _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_ray,
-                           address)
+                           address, device)
         chosen = []
-    settings = TrainSettings(samples=samples, steps=steps, seed=seed, object_counts=counts)
+    settings = TrainSettings(samples=samples, steps=steps, seed=seed, object_counts=counts,
+                             device=device)
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[rate]}"),
                TextColumn("loss {task.fields[loss]}"), TimeRemainingColumn())
     started = time.perf_counter()
@@ -81,12 +87,12 @@ def train(
 
 
 def _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_ray,
-                       address) -> None:
+                       address, device="cpu") -> None:
     from setitup.executors import executor
 
     runner = executor(workers, use_ray, address)
     started = time.perf_counter()
-    tasks = [(rel.name, samples, steps, seed, counts, str(out) if out else None)
+    tasks = [(rel.name, samples, steps, seed, counts, str(out) if out else None, device)
              for rel in chosen]
     console.print(f"training {len(tasks)} relation(s) on {runner.workers} {runner.name} "
                   "worker(s)")

@@ -147,15 +147,18 @@ def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:
 
 def ground(scene: Scene, relations: list[GroundRelation], fixed: list[str] | None = None,
            seed: int = 0, candidates: int = 16, refine: bool = True,
-           reg: Registry | None = None):
+           reg: Registry | None = None, time_budget: float | None = None,
+           device: str = "cpu"):
     """Poses for every object of ``scene`` satisfying ``relations`` and physics (the composed
-    diffusion sampler); objects named in ``fixed`` keep their given poses."""
+    diffusion sampler); objects named in ``fixed`` keep their given poses. ``time_budget``
+    (seconds) makes it anytime; ``device`` is ``cpu``, ``cuda`` or ``mps``."""
     from setitup.grounding import GroundingSettings
     from setitup.grounding import ground as run
 
     reg = reg or get_registry()
     settings = GroundingSettings.create(seed=seed, candidates=candidates,
-                                        refine_iterations=None if refine else 0)
+                                        refine_iterations=None if refine else 0,
+                                        time_budget=time_budget, device=device)
     return run(scene, relations, reg.relations, fixed or [], settings)
 
 
@@ -176,7 +179,7 @@ def weights_target(relation, out: Path | None = None) -> Path:
 
 def train_relation(name: str, samples: int = 20000, steps: int | None = None, seed: int = 0,
                    object_counts: tuple[int, ...] | None = None,
-                   out: str | None = None) -> dict[str, Any]:
+                   out: str | None = None, device: str = "cpu") -> dict[str, Any]:
     """Train one relation's denoiser and save it (module level: worker processes run it for
     ``setitup train --all --workers N``). Returns what was measured and where it went."""
     from setitup.diffusion import weights
@@ -184,7 +187,7 @@ def train_relation(name: str, samples: int = 20000, steps: int | None = None, se
 
     relation = get_registry().relation(name)
     settings = TrainSettings(samples=samples, steps=steps, seed=seed,
-                             object_counts=object_counts)
+                             object_counts=object_counts, device=device)
     model, meta = train(relation, settings)
     target = weights_target(relation, Path(out) if out else None)
     weights.save(target, model, meta)

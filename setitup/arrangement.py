@@ -85,6 +85,7 @@ class Arrangement:
                 "collisions": [{"objects": list(c.objects), "depth": c.depth}
                                for c in rep.collisions],
                 "off_table": rep.off_table,
+                "stopped_early": list(rep.stopped_early),
                 "planner": self.plan.planner,
                 "model": self.plan.model,
                 "planner_notes": self.plan.notes,
@@ -206,7 +207,8 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
             scene: Scene | None = None, fixed: Mapping[str, PoseLike] | Iterable[str] | None = None,
             planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
             progress: Progress | None = None, model: str | None = None,
-            cache: bool = True) -> Arrangement:
+            cache: bool = True, time_budget: float | None = None,
+            device: str = "cpu") -> Arrangement:
     """Arrange ``objects`` (catalog names or ``name:LxD``) or ``scene`` for ``instruction``.
 
     With neither instruction nor objects the family's shipped default request is arranged.
@@ -214,7 +216,10 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     current pose). ``planner`` is a registered planner (``setitup planners list``); LLM planners
     need ``model``. Raises ``SetItUpError`` subclasses for bad input or an unusable model; an
     unsatisfiable request still returns the best layout found, with ``ok`` False and the
-    failures in its report.
+    failures in its report. ``time_budget`` caps the grounding's seconds (anytime: the best
+    layout so far, with ``report.stopped_early`` saying what was cut); without it a plan that
+    cannot be met costs at most 1.5 times one that can (``GroundingSettings.extra_share``).
+    ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``).
     """
     from setitup.planning import ALIASES
     from setitup.planning import plan as run_plan
@@ -226,6 +231,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     from setitup.grounding import ground as run_ground
     from setitup.grounding import report as reports
     from setitup.grounding.graph import compile_graph
+    from setitup.grounding.pipeline import MIN_CANDIDATES, affordable_candidates
 
     load_seconds = time.perf_counter() - t_load
     say = progress or (lambda _msg: None)
@@ -256,13 +262,27 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     # A planner that relaxes spends the second batch on the relaxed plan (or, when nothing may
     # be relaxed, on the same plan with a new seed): no more batches than without relaxing.
     settings = GroundingSettings.create(seed=seed, candidates=candidates,
-                                        retries=0 if relaxes else None)
+                                        retries=0 if relaxes else None,
+                                        time_budget=time_budget, device=device)
+    started = time.perf_counter()
     grounded = run_ground(base, result.relations, reg.relations, pinned, settings,
                           graph=result.compiled)
     seconds = dict(grounded.seconds)
+    # Relaxed rounds share the first call's anytime limit: the hard budget, and the extra
+    # share of one batch's time (a best-effort answer costs at most 1 + share of a clean one).
+    batch = grounded.seconds["batch"]
+    limits = [started + time_budget] if time_budget else []
+    if settings.extra_share is not None:
+        limits.append(started + batch + settings.extra_share * batch)
+    deadline = min(limits) if limits else None
+    notes = list(grounded.layout.report.stopped_early)
     for attempt in range(1, MAX_RELAX_ROUNDS + 1 if relaxes else 1):
         report = grounded.layout.report
         if report.ok:
+            break
+        if deadline is not None and affordable_candidates(
+                candidates, deadline - time.perf_counter(), batch) < MIN_CANDIDATES:
+            notes.append("relaxed re-grounding not started (time budget)")
             break
         failed = [c.relation for c in report.relations if not c.holds]
         colliding = {o for c in report.collisions for o in c.objects}
@@ -273,12 +293,17 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
             result = result.model_copy(update={"relations": kept,
                                                "relaxed": [*result.relaxed, *dropped]})
         settings = GroundingSettings.create(seed=seed + 7919 * attempt, candidates=candidates,
-                                            retries=0)
-        again = run_ground(base, result.relations, reg.relations, pinned, settings)
+                                            retries=0, device=device)
+        again = run_ground(base, result.relations, reg.relations, pinned, settings,
+                           deadline=deadline, batch_seconds=batch)
         for key, value in again.seconds.items():
             seconds[key] = seconds.get(key, 0.0) + value
+        notes += again.layout.report.stopped_early
         if dropped or _better(again.layout.report, grounded.layout.report):
             grounded = again
+    if notes != grounded.layout.report.stopped_early:
+        report = grounded.layout.report.model_copy(update={"stopped_early": notes})
+        grounded.layout = grounded.layout.model_copy(update={"report": report})
     timings["ground"] = seconds["total"]
     timings["ground_sample"] = seconds["sample"]
     timings["ground_refine"] = seconds["refine"]

@@ -385,6 +385,9 @@ class LayoutReport(_Model):
     relations: list[RelationCheck] = Field(default_factory=list)
     collisions: list[Collision] = Field(default_factory=list)
     off_table: list[str] = Field(default_factory=list)
+    stopped_early: list[str] = Field(
+        default_factory=list, description="work the time budget cut short or left out (empty: "
+        "the search ran as configured); the layout is then the best found in the time")
 
     @property
     def satisfied(self) -> int:

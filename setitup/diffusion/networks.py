@@ -41,7 +41,8 @@ class TimeEmbedding(nn.Module):
 
     def forward(self, t: torch.Tensor) -> torch.Tensor:
         half = self.hidden // 2
-        freqs = torch.exp(-math.log(10000.0) * torch.arange(half, dtype=torch.float32) / half)
+        freqs = torch.exp(-math.log(10000.0) * torch.arange(half, dtype=torch.float32,
+                                                            device=t.device) / half)
         args = (t.float() * 1000.0)[:, None] * freqs[None, :]
         emb = torch.cat([args.sin(), args.cos()], -1)
         if emb.shape[-1] < self.hidden:
@@ -103,39 +104,11 @@ class Denoiser(nn.Module):
                                  f"got {k}")
             tokens = self.token(torch.cat([g, p], -1)) + time[:, None, :]
             if self.position is not None:
-                tokens = tokens + self.position(torch.arange(k))[None]
+                tokens = tokens + self.position(torch.arange(k, device=tokens.device))[None]
             pad = None if mask is None else ~mask
             hidden = self.norm(self.backbone(tokens, src_key_padding_mask=pad))
         out = self.pose_decoder(hidden)
         return out if mask is None else out * mask[..., None]
-
-
-    # The MLP's first layer is linear in the concatenation [shapes, poses, time], so it splits
-    # into three terms; the sampler computes the shape term once and the time term once per
-    # step, leaving only the pose term per row (about a quarter of the MLP's work).
-
-    def _first_layer(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
-        h, k = self.config.hidden, self.config.objects
-        first = self.backbone[0]
-        w = first.weight
-        return w[:, :k * h], w[:, k * h:2 * k * h], w[:, 2 * k * h:], first.bias
-
-    def shape_term(self, shape_features: torch.Tensor) -> torch.Tensor:
-        """``(B, h)`` the shapes' share (with the bias) of the MLP's first layer."""
-        wg, _, _, bias = self._first_layer()
-        return shape_features.reshape(len(shape_features), -1) @ wg.T + bias
-
-    def time_term(self, time_features: torch.Tensor) -> torch.Tensor:
-        return time_features @ self._first_layer()[2].T
-
-    def denoise_split(self, poses: torch.Tensor, shape_term: torch.Tensor,
-                      time_term: torch.Tensor) -> torch.Tensor:
-        """The MLP denoiser from precomputed shape and time terms (equal to ``forward``)."""
-        b, k = poses.shape[:2]
-        p = self.pose_encoder(poses).reshape(b, -1)
-        first = p @ self._first_layer()[1].T + shape_term + time_term
-        hidden = self.backbone[1:](first).reshape(b, k, -1)
-        return self.pose_decoder(hidden)
 
 
 def config_for(arity_min: int, arity_max: int | None, fixed: bool) -> DenoiserConfig:

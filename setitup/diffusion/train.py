@@ -14,6 +14,7 @@ from datetime import UTC, datetime
 import numpy as np
 import torch
 
+from setitup.diffusion import devices
 from setitup.diffusion.encoding import decode_poses, encode_poses, encode_sizes
 from setitup.diffusion.networks import Denoiser, config_for
 from setitup.diffusion.sampling import reverse_sample
@@ -44,6 +45,9 @@ class TrainSettings:
     #: Variable arity: draw training examples with exactly these object counts, in equal
     #: shares (None: the generator's own spread of counts).
     object_counts: tuple[int, ...] | None = None
+    #: Where the network trains (``cpu``, ``cuda``, ``mps``). Batches and noise are drawn on
+    #: the CPU generator and moved, so a seed gives the same data on every device.
+    device: str = "cpu"
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
@@ -115,7 +119,8 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
         config = config.model_validate({**config.model_dump(), **relation.architecture})
     settings = replace(settings, steps=settings.steps or DEFAULT_STEPS[config.kind],
                        batch=settings.batch or DEFAULT_BATCH[config.kind])
-    model = Denoiser(config)
+    device = devices.resolve(settings.device)
+    model = Denoiser(config).to(device)
     schedule = Schedule.cosine(settings.schedule_steps)
     opt = torch.optim.AdamW(model.parameters(), lr=settings.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, settings.steps)
@@ -128,7 +133,8 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
         level = torch.randint(0, settings.schedule_steps, (settings.batch,), generator=gen)
         noise = torch.randn(x0.shape, generator=gen) * m[..., None]
         xt = schedule.add_noise(x0, level, noise)
-        pred = model(xt, g, level.float() / settings.schedule_steps,
+        xt, g, m, noise = (v.to(device) for v in (xt, g, m, noise))
+        pred = model(xt, g, (level.float() / settings.schedule_steps).to(device),
                      None if arity.is_fixed else m)
         loss = ((pred - noise) ** 2 * m[..., None]).sum() / (m.sum() * 4)
         opt.zero_grad()
@@ -139,7 +145,7 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
         if progress is not None:
             progress(step, settings.steps, losses[-1])
     wall = time.perf_counter() - start
-    model.eval()
+    model = model.cpu().eval()  # measured and saved on the CPU, where the weights are used
     rate = success_rate(relation, model, schedule, settings.eval_samples, settings.eval_levels,
                         settings.seed, table, settings.eval_temperature, settings.eval_quiet)
     metadata = WeightsMetadata(

@@ -88,6 +88,7 @@ def load(relation: str, arity: dict[str, int | None], package_dir: Path | None,
          schedule_steps: int | None = None, distribution: str | None = None
          ) -> tuple[Denoiser, WeightsMetadata]:
     """Load and verify a relation's denoiser; raise ``WeightsError`` saying what to run."""
+    import torch
     from safetensors import SafetensorError
     from safetensors.torch import load_file
 
@@ -120,9 +121,13 @@ def load(relation: str, arity: dict[str, int | None], package_dir: Path | None,
     if problems:
         raise WeightsError(f"weights {weights} rejected: {'; '.join(problems)}; {hint}")
     try:
+        # The file is memory-mapped and its tensors become the parameters as they are
+        # (``assign``); the network is built on the meta device, so no random initialisation
+        # is computed only to be overwritten.
         tensors = load_file(str(weights))
-        model = Denoiser(metadata.architecture)
-        model.load_state_dict(tensors, strict=True)
+        with torch.device("meta"):
+            model = Denoiser(metadata.architecture)
+        model.load_state_dict(tensors, strict=True, assign=True)
     except (SafetensorError, RuntimeError, OSError) as exc:
         first = str(exc).splitlines()[0][:200]
         raise WeightsError(f"weights {weights} for relation {relation!r} do not load: {first}; "

@@ -62,7 +62,8 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
              cases: Iterable[int] | None = None, candidates: int = 16, registry=None,
              progress: Callable[[str], None] | None = None, keep: dict | None = None,
              model: str | None = None, cache: bool = True, workers: int = 1,
-             ray: bool = False, address: str | None = None) -> list[Run]:
+             ray: bool = False, address: str | None = None, time_budget: float | None = None,
+             device: str = "cpu") -> list[Run]:
     """Arrange every dev case; ``keep`` (if given) collects the seed-0 layouts for galleries.
 
     ``model`` is used by the planners that need a language model; with the cache on, a rerun
@@ -77,7 +78,7 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
     reg = registry or get_registry()
     wanted = set(cases) if cases is not None else None
     tasks = [(planner, fam.name, case.index, seed, candidates, model, cache,
-              keep is not None and seed == 0)
+              keep is not None and seed == 0, time_budget, device)
              for planner in planners for fam in families for case in fam.dev_cases()
              if wanted is None or case.index in wanted for seed in range(seeds)]
     if workers == 1 and not ray:
@@ -108,7 +109,8 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
 
 
 def evaluate_run(planner: str, family: str, case_index: int, seed: int, candidates: int,
-                 model: str | None, cache: bool, keep: bool, registry=None):
+                 model: str | None, cache: bool, keep: bool, time_budget: float | None = None,
+                 device: str = "cpu", registry=None):
     """One evaluation run: ``(Run, (arrangement, case) or None)``. Module level, so worker
     processes can run it."""
     from setitup.arrangement import arrange
@@ -126,7 +128,7 @@ def evaluate_run(planner: str, family: str, case_index: int, seed: int, candidat
     try:
         a = arrange(fam.name, case.instruction, scene=objects, planner=planner, seed=seed,
                     candidates=candidates, registry=reg, model=model if uses_model else None,
-                    cache=cache)
+                    cache=cache, time_budget=time_budget, device=device)
     except InvalidInputError as exc:
         if not uses_model:
             raise

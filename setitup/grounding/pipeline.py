@@ -31,15 +31,30 @@ class GroundingSettings:
     polish_candidates: int = 8
     polish: RefineSettings = field(default_factory=lambda: RefineSettings(
         iterations=150, step=0.02, final_step=0.0005, physics_weight=3.0, square_weight=0.0))
+    #: Seconds the whole search may take (``None``: no hard limit). Past it no new work starts
+    #: (sampling stops at its level with the denoised estimate, refinement at its iteration)
+    #: and the best candidate so far is returned, its report's ``stopped_early`` saying what
+    #: was cut.
+    time_budget: float | None = None
+    #: The anytime rule for plans that cannot be fully met: the work after the first batch
+    #: (polish, retry batches, relaxed plans) gets at most this share of the first batch's
+    #: time, so a best-effort answer costs at most ``1 + extra_share`` times a satisfiable one.
+    #: ``None``: no such limit.
+    extra_share: float | None = 0.5
 
     @classmethod
     def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None,
-               retries: int | None = None) -> GroundingSettings:
-        s = cls(SamplerSettings(seed=seed, candidates=candidates))
+               retries: int | None = None, time_budget: float | None = None,
+               device: str = "cpu") -> GroundingSettings:
+        s = cls(SamplerSettings(seed=seed, candidates=candidates, device=device))
         if refine_iterations is not None:
             s.refine.iterations = refine_iterations
         if retries is not None:
             s.retries = retries
+        if time_budget is not None:
+            if time_budget <= 0:
+                raise InvalidInputError(f"time budget must be positive, got {time_budget}")
+            s.time_budget = time_budget
         return s
 
 
@@ -49,6 +64,14 @@ class GroundingResult:
     candidates: np.ndarray  # (K, N, 3) every candidate after refinement, best first
     stats: SampleStats
     seconds: dict[str, float]
+
+
+def affordable_candidates(candidates: int, remaining: float, batch_seconds: float) -> int:
+    """How many candidates a new batch can afford in ``remaining`` seconds, when a batch of
+    ``candidates`` took ``batch_seconds`` (sampling cost grows about linearly with K)."""
+    if batch_seconds <= 0:
+        return candidates
+    return max(0, min(candidates, int(0.9 * candidates * remaining / batch_seconds)))
 
 
 def _fixed_poses(scene: Scene, fixed: Iterable[str]) -> dict[int, np.ndarray]:
@@ -64,14 +87,22 @@ def _fixed_poses(scene: Scene, fixed: Iterable[str]) -> dict[int, np.ndarray]:
     return out
 
 
+#: A batch smaller than this is not worth starting on the remaining time.
+MIN_CANDIDATES = 2
+
+
 def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Relation],
            fixed: Iterable[str] = (), settings: GroundingSettings | None = None,
-           graph: CompiledGraph | None = None) -> GroundingResult:
+           graph: CompiledGraph | None = None, deadline: float | None = None,
+           batch_seconds: float | None = None) -> GroundingResult:
     """Sample poses for every object of ``scene`` that satisfy ``relations`` and physics.
 
     ``catalog`` maps relation names to relation types (the registry's ``relations``);
     ``fixed`` names objects whose given poses are kept exactly; ``graph`` is the plan's
     already compiled factor graph of ``scene`` and ``relations`` (compiled here if absent).
+    ``deadline`` (a ``time.perf_counter()`` value) is a caller's hard stop, on top of
+    ``settings.time_budget``; ``batch_seconds`` is what a full batch took before (a caller's
+    earlier round), so that a batch started near the deadline is drawn smaller instead of cut.
     """
     settings = settings or GroundingSettings()
     fixed = list(dict.fromkeys(fixed))
@@ -81,35 +112,64 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     mask = np.zeros(graph.num_objects, bool)  # objects refinement must not move
     mask[list(pinned)] = True
     t0 = time.perf_counter()
+    hard = [d for d in (deadline, t0 + settings.time_budget if settings.time_budget else None)
+            if d is not None]
+    stop = min(hard) if hard else None
+    notes: list[str] = []
     batches, sample_s, refine_s = [], 0.0, 0.0
+    k = settings.sampler.candidates
     for attempt in range(1 + max(0, settings.retries)):
-        sampler_settings = replace(settings.sampler,
-                                   seed=settings.sampler.seed + 7919 * attempt)
         t1 = time.perf_counter()
+        if batch_seconds is not None and stop is not None:
+            k = affordable_candidates(settings.sampler.candidates, stop - t1, batch_seconds)
+            if k < MIN_CANDIDATES and (attempt > 0 or batches):
+                notes.append(f"retry batch {attempt} not started (time budget)")
+                break
+            k = max(k, MIN_CANDIDATES)  # the first batch always runs, however small
+        sampler_settings = replace(settings.sampler, candidates=k,
+                                   seed=settings.sampler.seed + 7919 * attempt)
         sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned)
-        poses = _pin(sampler.sample(), pinned)
+        poses = _pin(sampler.sample(stop), pinned)
+        if sampler.stats.levels_skipped:
+            notes.append(f"batch {attempt}: sampling stopped {sampler.stats.levels_skipped} "
+                         f"levels early (time budget)")
         t2 = time.perf_counter()
         if settings.refine.iterations > 0:
-            poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights)
+            poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights,
+                              stop)
             poses = _pin(poses, pinned)
         poses = tidy_angles(graph, poses, list(pinned))
-        if not _any_clean(graph, poses) and settings.polish_candidates > 0:
-            top = poses[reports.score(graph, poses).order()[:settings.polish_candidates]]
-            polished, _ = refine(graph, top, settings.polish, mask, settings.sampler.weights)
-            poses = np.concatenate([poses, tidy_angles(graph, _pin(polished, pinned),
-                                                       list(pinned))])
-        batches.append(poses)
         sample_s += t2 - t1
+        if batch_seconds is None:
+            # The first batch sets the pace: everything after it shares ``extra_share`` of it.
+            batch_seconds = (time.perf_counter() - t1) * settings.sampler.candidates / k
+            if settings.extra_share is not None:
+                extra = time.perf_counter() + settings.extra_share * batch_seconds
+                stop = extra if stop is None else min(stop, extra)
+        if not _any_clean(graph, poses) and settings.polish_candidates > 0:
+            if stop is not None and time.perf_counter() > stop:
+                notes.append(f"batch {attempt}: polish not started (time budget)")
+            else:
+                top = poses[reports.score(graph, poses).order()[:settings.polish_candidates]]
+                polished, _ = refine(graph, top, settings.polish, mask,
+                                     settings.sampler.weights, stop)
+                poses = np.concatenate([poses, tidy_angles(graph, _pin(polished, pinned),
+                                                           list(pinned))])
+        batches.append(poses)
         refine_s += time.perf_counter() - t2
         if _any_clean(graph, poses):
+            break
+        if stop is not None and time.perf_counter() > stop and attempt < settings.retries:
+            notes.append(f"retry batch {attempt + 1} not started (time budget)")
             break
     poses = np.concatenate(batches)
     poses = poses[reports.score(graph, poses).order()]
     best = poses[0]
-    layout = Layout(scene=scene.with_poses(best), relations=list(relations),
-                    report=reports.report(graph, best), fixed=fixed)
+    report = reports.report(graph, best).model_copy(update={"stopped_early": notes})
+    layout = Layout(scene=scene.with_poses(best), relations=list(relations), report=report,
+                    fixed=fixed)
     seconds = {"sample": sample_s, "refine": refine_s, "total": time.perf_counter() - t0,
-               "batches": float(len(batches))}
+               "batches": float(len(batches)), "batch": float(batch_seconds or 0.0)}
     return GroundingResult(layout, poses, sampler.stats, seconds)
 
 

@@ -12,6 +12,7 @@ the benchmark.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,7 +38,15 @@ class RefineSettings:
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float]
                      ) -> tuple[np.ndarray, np.ndarray]:
-    """Total weighted violation ``(C,)`` and its central-difference gradient ``(C, N, 3)``."""
+    """Total weighted violation ``(C,)`` and its central-difference gradient ``(C, N, 3)``.
+
+    The violations are evaluated once at the poses; only the ground relations that are
+    violated there are perturbed for their gradient. A satisfied relation has zero violation
+    in a neighbourhood (hinges), so it adds no gradient, and most relations of a nearly solved
+    layout are satisfied: this skips most of the work. (One at the exact edge of its
+    threshold, satisfied at the poses but not a finite-difference step away, is skipped too:
+    it is satisfied, and pushing it back inside is what margins are for.)
+    """
     c, _n = poses.shape[:2]
     total = np.zeros(c)
     grad = np.zeros_like(poses)
@@ -47,24 +56,30 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         m, k = f.index.shape
         variable = not f.relation.info.arity.is_fixed
         base = poses[:, f.index]  # (C, m, k, 3)
-        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies plus the unperturbed one.
-        delta = np.zeros((2 * k * 3 + 1, k, 3))
-        j = 0
-        for a in range(k):
-            for d in range(3):
-                delta[j, a, d], delta[j + 1, a, d] = FD_STEP, -FD_STEP
-                j += 2
-        batch = base[:, :, None] + delta[None, None]  # (C, m, P, k, 3)
+        sizes = np.broadcast_to(graph.sizes[f.index][None], (c, m, k, 2))
+        mask = np.broadcast_to(f.mask[None], (c, m, k))
+        v0 = f.relation.violation(sizes.reshape(-1, k, 2), base.reshape(-1, k, 3), table,
+                                  mask.reshape(-1, k) if variable else None)
+        v0 = np.asarray(v0, float).reshape(c, m)
+        total += w * v0.sum(1)
+        rows = np.flatnonzero(v0 > 0)  # (candidate, instance) pairs, flattened
+        if not len(rows):
+            continue
+        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies per violated row.
+        delta = np.zeros((2 * k * 3, k, 3))
+        for j in range(k * 3):
+            delta[2 * j, j // 3, j % 3], delta[2 * j + 1, j // 3, j % 3] = FD_STEP, -FD_STEP
         p = len(delta)
-        sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (c, m, p, k, 2))
-        mask = np.broadcast_to(f.mask[None, :, None], (c, m, p, k))
-        v = f.relation.violation(sizes.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
-                                 mask.reshape(-1, k) if variable else None)
-        v = np.asarray(v, float).reshape(c, m, p)
-        total += w * v[..., -1].sum(1)
-        g = (v[..., 0:-1:2] - v[..., 1:-1:2]) / (2 * FD_STEP)  # (C, m, k*3)
-        g = (w * g).reshape(c, m, k, 3) * f.mask[None, :, :, None]
-        np.add.at(grad, (slice(None), f.index), g)
+        batch = base.reshape(-1, k, 3)[rows][:, None] + delta[None]  # (R, P, k, 3)
+        sz = np.broadcast_to(sizes.reshape(-1, k, 2)[rows][:, None], (len(rows), p, k, 2))
+        mk = np.broadcast_to(mask.reshape(-1, k)[rows][:, None], (len(rows), p, k))
+        v = f.relation.violation(sz.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
+                                 mk.reshape(-1, k) if variable else None)
+        v = np.asarray(v, float).reshape(len(rows), p)
+        g = (v[:, 0::2] - v[:, 1::2]) / (2 * FD_STEP)  # (R, k*3)
+        g = (w * g).reshape(-1, k, 3) * mask.reshape(-1, k)[rows][..., None]
+        cand, inst = np.divmod(rows, m)
+        np.add.at(grad, (cand[:, None], f.index[inst]), g)
     return total, grad
 
 
@@ -72,24 +87,18 @@ def _physics_terms(graph: CompiledGraph, poses: np.ndarray, settings: RefineSett
                    ) -> tuple[np.ndarray, np.ndarray]:
     sizes = torch.as_tensor(graph.sizes)
     pairs = torch.as_tensor(graph.pairs, dtype=torch.long).reshape(-1, 2)
-    p = torch.as_tensor(poses).requires_grad_(True)
-    table = graph.scene.table
-    depth = torch.zeros(len(poses), dtype=p.dtype)
-    if len(pairs):
-        a, b = pairs[:, 0], pairs[:, 1]
-        pen = physics.penetration(sizes[a], p[:, a], sizes[b], p[:, b])
-        depth = (pen + settings.physics_margin).clamp(min=0).sum(-1)
-    e = settings.physics_weight * (depth + physics.overhang(sizes, p, table).sum((-1, -2)))
-    (grad,) = torch.autograd.grad(e.sum(), p)
-    return e.detach().numpy(), grad.numpy()
+    e, g = physics.energy_grad(sizes, torch.as_tensor(poses), pairs, graph.scene.table,
+                               settings.physics_margin, power=1)
+    return settings.physics_weight * e.numpy(), settings.physics_weight * g.numpy()
 
 
 def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | None = None,
-           fixed: np.ndarray | None = None, weights: dict[str, float] | None = None
-           ) -> tuple[np.ndarray, np.ndarray]:
+           fixed: np.ndarray | None = None, weights: dict[str, float] | None = None,
+           deadline: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Polish ``poses (C, N, 3)``; returns the best iterate per candidate and its objective.
 
-    ``fixed (N,)`` marks objects that must not move.
+    ``fixed (N,)`` marks objects that must not move. Past ``deadline`` (a
+    ``time.perf_counter()`` value) no further iteration starts.
     """
     settings = settings or RefineSettings()
     weights = weights or {}
@@ -106,7 +115,8 @@ def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | N
         ge[..., 2] += settings.square_weight * np.sign(off) * near
         better = obj < best_obj
         best[better], best_obj[better] = x[better], obj[better]
-        if it == settings.iterations:
+        if it == settings.iterations or (deadline is not None
+                                         and time.perf_counter() > deadline):
             break
         g = (gv + ge) * movable[None, :, None]
         # Normalised per object: hinge violations have piecewise-constant gradients, so a

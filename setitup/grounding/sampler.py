@@ -13,13 +13,16 @@ inpainted: at every level they are reset to their true pose noised to that level
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
 import torch
 
+from setitup.diffusion import devices
 from setitup.diffusion.encoding import POSE_DIM, decode_poses, encode_poses, encode_sizes
 from setitup.diffusion.schedule import Schedule
+from setitup.diffusion.stacked import Member, StackedDenoisers
 from setitup.grounding import physics
 from setitup.grounding.graph import CompiledGraph
 
@@ -48,6 +51,7 @@ class SamplerSettings:
     physics_margin: float = 0.005  # metres of clearance the collision factor asks for
     physics_from: float = 1e-3  # act only once alpha_bar exceeds this
     seed: int = 0
+    device: str = "cpu"  # where the stacked denoisers and the state live (see ``devices``)
 
     @property
     def steps(self) -> int:
@@ -59,19 +63,8 @@ class SampleStats:
     steps: int = 0
     forward_passes: int = 0
     factor_evaluations: int = 0  # ground-relation denoiser evaluations, per candidate
-
-
-@dataclass
-class _Factor:
-    """One relation type's batched instances, with what sampling reuses at every step."""
-
-    factor: object
-    weight: float
-    model: torch.nn.Module
-    index: torch.Tensor  # (n, k)
-    mask: torch.Tensor  # (n, k)
-    shapes: torch.Tensor  # (C * n, k, h) encoded shapes, or the MLP's shape term (C * n, h)
-    rows_mask: torch.Tensor | None  # (C * n, k) for variable arity
+    #: Levels left undone because the time budget ran out (0: the chain ran to the end).
+    levels_skipped: int = 0
 
 
 class ComposedSampler:
@@ -80,60 +73,45 @@ class ComposedSampler:
     def __init__(self, graph: CompiledGraph, schedule: Schedule, settings: SamplerSettings,
                  fixed: dict[int, np.ndarray] | None = None):
         self.graph, self.settings = graph, settings
+        self.device = dev = devices.resolve(settings.device)
         self.schedule = schedule.respaced(settings.levels)
         table = graph.scene.table
         self.table = table
-        self.sizes = torch.as_tensor(graph.sizes, dtype=torch.float32)
+        self.sizes = torch.as_tensor(graph.sizes, dtype=torch.float32, device=dev)
         self.shapes = encode_sizes(graph.sizes, table.length, table.depth)
-        self.pairs = torch.as_tensor(graph.pairs, dtype=torch.long).reshape(-1, 2)
+        self.pairs = torch.as_tensor(graph.pairs, dtype=torch.long, device=dev).reshape(-1, 2)
         self.fixed = fixed or {}
-        n = graph.num_objects
-        self.fixed_idx = torch.as_tensor(sorted(self.fixed), dtype=torch.long)
+        n, c = graph.num_objects, settings.candidates
+        self.fixed_idx = torch.as_tensor(sorted(self.fixed), dtype=torch.long, device=dev)
         self.fixed_x0 = (encode_poses(np.stack([self.fixed[i] for i in sorted(self.fixed)]),
                                       table.length, table.depth)
-                         if self.fixed else torch.zeros(0, POSE_DIM))
+                         if self.fixed else torch.zeros(0, POSE_DIM)).to(dev)
+        self.free_mean = torch.tensor(FREE_MEAN, device=dev)
+        self.free_var = torch.tensor(FREE_STD, device=dev) ** 2
         weight = np.zeros(n)
-        self.factors = []
-        c = settings.candidates
+        members = []
         for f in graph.factors:
             w = float(settings.weights.get(f.name, 1.0))
             np.add.at(weight, f.index[f.mask], w)
-            model = f.relation.denoiser()
-            idx, mask = torch.as_tensor(f.index), torch.as_tensor(f.mask)
-            k = idx.shape[1]
-            with torch.no_grad():  # shapes never change while sampling: encode them once
-                shapes = model.shape_encoder(self.shapes[idx])
-                if f.relation.info.arity.is_fixed:
-                    shapes = model.shape_term(shapes)  # (n, h)
-            shapes = shapes[None].expand(c, *shapes.shape).reshape(-1, *shapes.shape[1:])
-            m = None if f.relation.info.arity.is_fixed else (
-                mask[None].expand(c, -1, -1).reshape(-1, k))
-            self.factors.append(_Factor(f, w, model, idx, mask, shapes, m))
-        self.free = torch.as_tensor(weight == 0)
-        self.weight = torch.as_tensor(weight, dtype=torch.float32)[None, :, None]
+            members.append(Member(f.relation.denoiser(), torch.as_tensor(f.index),
+                                  torch.as_tensor(f.mask), w))
+        times = torch.cat([self.schedule.time_input(i, 1) for i in range(len(self.schedule))])
+        self.denoisers = StackedDenoisers(members, self.shapes, settings.candidates, times,
+                                          self.device)
+        self.instances = sum(len(f.index) for f in graph.factors)
+        self.free = torch.as_tensor(weight == 0, device=dev)
+        self.weight = torch.as_tensor(weight, dtype=torch.float32, device=dev)[None, :, None]
         cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]
         powers = np.array([p for p, _ in cycle], float)
         self.norm = torch.as_tensor(np.maximum(weight, 1.0)[None, :] ** powers[:, None],
-                                    dtype=torch.float32)[:, :, None]
-        self.corrected = torch.as_tensor([corr for _, corr in cycle])[:, None, None]
+                                    dtype=torch.float32, device=dev)[:, :, None]
+        self.corrected = torch.as_tensor([corr for _, corr in cycle], device=dev)[:, None, None]
         self.stats = SampleStats()
 
     def _eps(self, x: torch.Tensor, i: int) -> torch.Tensor:
-        c, _n = x.shape[:2]
-        eps = torch.zeros_like(x)
-        t = self.schedule.time_input(i, 1)
-        for fac in self.factors:
-            k = fac.index.shape[1]
-            xs = x[:, fac.index].reshape(-1, k, POSE_DIM)
-            time = fac.model.time_embedding(t)
-            if fac.rows_mask is None:
-                out = fac.model.denoise_split(xs, fac.shapes, fac.model.time_term(time))
-            else:
-                out = fac.model.denoise(xs, fac.shapes, time, fac.rows_mask)
-            out = out.reshape(c, -1, k, POSE_DIM) * fac.mask[None, :, :, None]
-            eps.index_add_(1, fac.index.reshape(-1), (fac.weight * out).reshape(c, -1, POSE_DIM))
-            self.stats.forward_passes += 1
-            self.stats.factor_evaluations += len(fac.index)
+        eps = self.denoisers(x, i)
+        self.stats.forward_passes += self.denoisers.forward_passes
+        self.stats.factor_evaluations += self.instances
         # Every factor's denoiser has learned its objects' marginal (a broad spread over the
         # table) along with the relation; a product of W factors counts that marginal W times and
         # squeezes well-connected objects to the middle. Subtracting it W - 1 times composes the
@@ -147,8 +125,8 @@ class ComposedSampler:
     def _prior(self, x: torch.Tensor, i: int) -> torch.Tensor:
         """Noise prediction of the Gaussian that approximates an object's pose marginal."""
         a = float(self.schedule.alphas_cumprod[i])
-        mean = torch.tensor(FREE_MEAN) * math.sqrt(a)
-        var = torch.tensor(FREE_STD) ** 2 * a + (1 - a)
+        mean = self.free_mean * math.sqrt(a)
+        var = self.free_var * a + (1 - a)
         return math.sqrt(1 - a) * (x - mean) / var
 
     def _physics(self, x: torch.Tensor, eps: torch.Tensor, i: int) -> torch.Tensor:
@@ -157,12 +135,13 @@ class ComposedSampler:
         a = float(self.schedule.alphas_cumprod[i])
         if a < self.settings.physics_from:  # the denoised estimate is too blurred to push
             return torch.zeros_like(x)
-        x0 = self.schedule.predict_x0(x, eps, i).detach().requires_grad_(True)
-        with torch.enable_grad():
-            poses = self._decode(x0)
-            e = physics.energy(self.sizes, poses, self.pairs, self.table,
-                               self.settings.physics_margin).sum()
-            (grad,) = torch.autograd.grad(e, x0)
+        f = self.schedule.predict_x0(x, eps, i)
+        _, g = physics.energy_grad(self.sizes, self._decode(f), self.pairs, self.table,
+                                   self.settings.physics_margin)
+        # Chain rule through the decoding: x, y scale; theta = atan2(sin, cos).
+        r2 = (f[..., 2] ** 2 + f[..., 3] ** 2).clamp(min=1e-12)
+        grad = torch.stack([g[..., 0] * self.table.length / 2, g[..., 1] * self.table.depth / 2,
+                            -g[..., 2] * f[..., 3] / r2, g[..., 2] * f[..., 2] / r2], -1)
         return self.settings.physics_weight * math.sqrt(1 - a) * grad
 
     def _decode(self, f: torch.Tensor) -> torch.Tensor:
@@ -178,23 +157,37 @@ class ComposedSampler:
             x[:, self.fixed_idx] = self.fixed_x0
             return x
         a = float(self.schedule.alphas_cumprod[i])
-        noise = torch.randn((x.shape[0], *self.fixed_x0.shape), generator=gen)
+        noise = self._noise((x.shape[0], *self.fixed_x0.shape), gen)
         x[:, self.fixed_idx] = math.sqrt(a) * self.fixed_x0 + math.sqrt(1 - a) * noise
         return x
 
+    def _noise(self, shape: tuple[int, ...], gen: torch.Generator) -> torch.Tensor:
+        # Drawn on the CPU generator whatever the device, so a seed gives the same noise
+        # (and, up to float rounding, the same layouts) on every device.
+        return torch.randn(shape, generator=gen).to(self.device)
+
     @torch.no_grad()
-    def sample(self) -> np.ndarray:
-        """``(candidates, N, 3)`` poses."""
+    def sample(self, deadline: float | None = None) -> np.ndarray:
+        """``(candidates, N, 3)`` poses.
+
+        ``deadline`` (a ``time.perf_counter()`` value): when it passes, the chain stops at the
+        level it reached and returns its denoised estimate there (``stats.levels_skipped``
+        says how many levels were left), instead of running to the end.
+        """
         s = self.settings
         gen = torch.Generator().manual_seed(s.seed)
         sch = self.schedule
-        x = torch.randn(s.candidates, self.graph.num_objects, POSE_DIM, generator=gen)
+        x = self._noise((s.candidates, self.graph.num_objects, POSE_DIM), gen)
         top = len(sch) - 1
         x = self._inpaint(x, top, gen)
         for i in reversed(range(len(sch))):
             eps = self._eps(x, i)
+            if deadline is not None and i > 0 and time.perf_counter() > deadline:
+                x = sch.predict_x0(x, eps, i)
+                self.stats.levels_skipped = i
+                break
             temp = s.temperature * sch.noisy(i, s.quiet)
-            x = sch.reverse_step(x, eps, i, torch.randn(x.shape, generator=gen), temp)
+            x = sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp)
             self.stats.steps += 1
             if i == 0:
                 break
@@ -204,7 +197,7 @@ class ComposedSampler:
             temp = s.temperature * sch.noisy(i - 1, s.quiet)
             for _ in range(s.ula_steps - 1):
                 eps = self._eps(x, i - 1)
-                noise = torch.randn(x.shape, generator=gen)
+                noise = self._noise(x.shape, gen)
                 x = x - eta * eps / math.sqrt(1 - a) + temp * math.sqrt(2 * eta) * noise
                 x = self._inpaint(x, i - 1, gen)
                 self.stats.steps += 1

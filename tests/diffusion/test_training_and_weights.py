@@ -121,16 +121,6 @@ def test_schedule_constants_match_ddpm():
     assert torch.allclose(short.alphas_cumprod, s.alphas_cumprod[short.timesteps])
 
 
-def test_split_mlp_equals_the_plain_forward():
-    torch.manual_seed(0)
-    model = Denoiser(DenoiserConfig(kind="mlp", objects=3, hidden=32, layers=3, time_width=1))
-    poses, shapes, t = torch.randn(5, 3, 4), torch.rand(5, 3, 2), torch.full((5,), 0.3)
-    shape_term = model.shape_term(model.shape_encoder(shapes))
-    time_term = model.time_term(model.time_embedding(t[:1]))
-    assert torch.allclose(model.denoise_split(poses, shape_term, time_term),
-                          model(poses, shapes, t), atol=1e-5)
-
-
 def test_saving_the_same_weights_twice_gives_the_same_file(tmp_path, trained):
     model, meta = trained
     weights.save(tmp_path / "a", model, meta)

@@ -35,6 +35,27 @@ def test_collision_gradient_pushes_overlapping_boxes_apart():
     assert grad[0, 0, 0] > 0 and grad[0, 1, 0] < 0  # descent moves A left and B right
 
 
+def test_the_broad_phase_drops_only_pairs_that_add_nothing():
+    """Every pair within the margin of touching is kept: the energy and its gradient equal the
+    all-pairs sum (crowded random boxes, most of them near one another)."""
+    rng = np.random.default_rng(3)
+    n, c, margin = 30, 6, 0.02
+    sizes = torch.as_tensor(rng.uniform(0.05, 0.6, (n, 2)))
+    poses = torch.as_tensor(np.concatenate([rng.uniform(0, 3, (c, n, 1)),
+                                            rng.uniform(0, 2, (c, n, 1)),
+                                            rng.uniform(-3, 3, (c, n, 1))], -1))
+    ii, jj = np.triu_indices(n, 1)
+    pairs = torch.as_tensor(np.stack([ii, jj], -1))
+    a, b = pairs[:, 0], pairs[:, 1]
+    everything = (physics.penetration(sizes[a], poses[:, a], sizes[b], poses[:, b])
+                  + margin).clamp(min=0)
+    kept, cand = physics.pair_penetration(sizes, poses, pairs, margin)
+    totals = torch.zeros(c, dtype=kept.dtype).index_add(0, cand, kept)
+    assert torch.allclose(totals, everything.sum(-1))
+    assert 0 < len(kept) < everything.numel() / 2  # and it does drop the far pairs
+    assert (everything > 0).sum() == (kept > 0).sum()
+
+
 def test_refinement_separates_two_overlapping_boxes_and_keeps_them_on_the_table(relations):
     s = scene(("a", [0.4, 0.3], [0.15, 1.0, 0.0]), ("b", [0.3, 0.3], [0.3, 1.05, 0.3]))
     graph = compile_graph(s, [], relations)

@@ -86,9 +86,51 @@ def test_an_impossible_graph_is_polished_then_retried_and_reported(relations):
     s = settings()
     s.retries, s.polish_candidates = 1, 2
     s.polish.iterations = 5
+    s.extra_share = None  # no anytime limit: the whole search runs
     result = ground(make_scene(), contradictory, relations, settings=s)
     # two batches of 4, each with its 2 best polished again
     assert result.seconds["batches"] == 2.0 and len(result.candidates) == 2 * (4 + 2)
     assert not result.layout.report.ok
     s.retries, s.polish_candidates = 0, 0
     assert len(ground(make_scene(), contradictory, relations, settings=s).candidates) == 4
+
+
+def test_an_impossible_graph_gets_no_more_than_its_extra_share(relations):
+    contradictory = [GroundRelation.model_validate(r) for r in
+                     (["left_of", "fork", "plate"], ["left_of", "plate", "fork"])]
+    s = settings()
+    s.retries, s.polish_candidates = 1, 2
+    s.extra_share = 0.0  # nothing may follow the first batch
+    result = ground(make_scene(), contradictory, relations, settings=s)
+    assert result.seconds["batches"] == 1.0 and len(result.candidates) == 4
+    notes = result.layout.report.stopped_early
+    assert any("polish not started" in n for n in notes), notes
+    assert any("retry batch 1 not started" in n for n in notes), notes
+    assert not result.layout.report.ok
+
+
+def test_a_spent_time_budget_returns_the_denoised_estimate_marked_as_such(relations,
+                                                                         graph_relations):
+    s = settings()
+    s.time_budget = 1e-4  # spent after the first level
+    result = ground(make_scene(), graph_relations, relations, settings=s)
+    assert result.stats.levels_skipped > 0
+    assert result.layout.scene.is_posed and np.isfinite(result.candidates).all()
+    assert any("sampling stopped" in n for n in result.layout.report.stopped_early)
+    # with time to spare nothing is cut
+    full = ground(make_scene(), graph_relations, relations, settings=settings())
+    assert full.stats.levels_skipped == 0 and full.layout.report.stopped_early == []
+
+
+def test_a_device_this_machine_lacks_is_a_clear_error(relations, graph_relations):
+    import torch
+
+    from setitup.diffusion.devices import DeviceError, resolve
+
+    with pytest.raises(DeviceError, match="choose one of cpu, cuda, mps"):
+        resolve("tpu")
+    if not torch.cuda.is_available():
+        s = GroundingSettings.create(candidates=4, device="cuda")
+        with pytest.raises(DeviceError, match="no CUDA GPU"):
+            ground(make_scene(), graph_relations, relations, settings=s)
+    assert resolve("cpu") == torch.device("cpu")

@@ -1,0 +1,145 @@
+"""Speed side by side with another checkout: ``python -m benchmarks.speed --baseline DIR``.
+
+``DIR`` is a checkout of the code to compare with (e.g. ``git worktree add /tmp/base <rev>``);
+it runs with this environment's packages and plugins, its own ``setitup`` and ``cli`` first
+on ``PYTHONPATH``. Both trees run on the same machine in the same run, interleaved, so the
+ratios hold even when the machine's speed drifts:
+
+1. ``setitup arrange --family dining`` wall time (median of ``--runs``), the README's main
+   command, with ``--no-render`` and with the renders;
+2. grounding (``setitup.grounding.ground``, K = 16, the defaults) of random collision-free
+   scenes of 4-32 objects reduced to their active relations (the grounding benchmark's
+   scenes): seconds per layout, relations satisfied, graphs fully satisfied;
+3. best effort: the same graphs plus a contradiction (``left_of(a, b)`` and ``left_of(b, a)``),
+   which no layout meets; its seconds against the satisfiable graph's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from benchmarks import commit
+
+ROOT = Path(__file__).resolve().parents[1]
+
+CHILD = r"""
+import json, sys, time
+import numpy as np, torch
+torch.set_num_threads(2)
+from benchmarks.grounding import random_scene
+from setitup.extract import active_relations
+from setitup.grounding import GroundingSettings, ground
+from setitup.grounding import report as reports
+from setitup.grounding.graph import compile_graph
+from setitup.models import GroundRelation
+from setitup.registry import get_registry
+
+n, seed, contradict = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "1"
+catalog = dict(get_registry().relations)
+posed = random_scene(n, seed=1000 * n + seed)
+relations = active_relations(posed, catalog.values())
+if contradict:
+    a, b = posed.names[0], posed.names[1]
+    relations = relations + [GroundRelation.model_validate(["left_of", a, b]),
+                             GroundRelation.model_validate(["left_of", b, a])]
+scene = posed  # its poses are not used: nothing is fixed, every object is placed anew
+graph = compile_graph(scene, relations, catalog)
+for f in graph.factors:
+    f.relation.denoiser()  # weights load outside the timed part
+t0 = time.perf_counter()
+result = ground(scene, relations, catalog, settings=GroundingSettings())
+seconds = time.perf_counter() - t0
+best = result.layout.scene.poses()[None]
+s = reports.score(graph, best)
+ok = float(s.failed[0] == 0 and s.collisions[0] == 0 and s.off_table[0] == 0)
+print(json.dumps({"seconds": seconds, "relations": 1 - int(s.failed[0]) / max(len(relations), 1),
+                  "graph": ok, "n_relations": len(relations)}))
+"""
+
+
+def _env(tree: Path) -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(tree), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    return env
+
+
+def _child(tree: Path, n: int, seed: int, contradict: bool) -> dict:
+    out = subprocess.run([sys.executable, "-c", CHILD, str(n), str(seed), str(int(contradict))],
+                         cwd=tree, env=_env(tree), capture_output=True, text=True, check=False)
+    if out.returncode != 0:
+        raise RuntimeError(f"{tree}: grounding child failed:\n{out.stderr[-2000:]}")
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _arrange(tree: Path, render: bool) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [sys.executable, "-c", "from cli.app import main; main()", "arrange", "--family",
+               "dining", "--out", tmp] + ([] if render else ["--no-render"])
+        t0 = time.perf_counter()
+        subprocess.run(cmd, cwd=tree, env=_env(tree), capture_output=True, check=True)
+        return time.perf_counter() - t0
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", type=Path, required=True, help="checkout to compare with")
+    parser.add_argument("--runs", type=int, default=5, help="arrange runs per tree")
+    parser.add_argument("--graphs", type=int, default=3, help="random graphs per size")
+    parser.add_argument("--sizes", default="4,8,16,24,32")
+    args = parser.parse_args()
+    trees = {"baseline": args.baseline.resolve(), "this": ROOT}
+    base_rev = subprocess.run(["git", "-C", str(trees["baseline"]), "rev-parse", "--short",
+                               "HEAD"], capture_output=True, text=True).stdout.strip()
+    print(f"this tree: commit {commit()} (+ working-tree changes if any); baseline "
+          f"{trees['baseline']} at {base_rev or '?'}; {os.cpu_count()} CPUs")
+
+    print(f"\n1. `setitup arrange --family dining`: median wall seconds of {args.runs} runs")
+    for render in (False, True):
+        times: dict[str, list[float]] = {k: [] for k in trees}
+        for _ in range(args.runs):
+            for name, tree in trees.items():
+                times[name].append(_arrange(tree, render))
+        med = {k: statistics.median(v) for k, v in times.items()}
+        label = "with renders" if render else "--no-render"
+        print(f"  {label:<14} baseline {med['baseline']:.2f} s   this {med['this']:.2f} s   "
+              f"ratio {med['this'] / med['baseline']:.2f}x", flush=True)
+
+    sizes = [int(s) for s in args.sizes.split(",")]
+    print(f"\n2./3. grounding (ground(), K = 16, defaults), {args.graphs} random graphs per "
+          "size; best effort = the same graph plus a contradiction")
+    print(f"  {'objects':>7} {'rels':>5} | {'base s':>7} {'this s':>7} {'ratio':>6} | "
+          f"{'base rel/ok':>11} {'this rel/ok':>11} | {'best-effort s (base, this)':>27} "
+          f"{'this BE / sat':>13}")
+    for n in sizes:
+        rows: dict[tuple[str, bool], list[dict]] = {}
+        for g in range(args.graphs):
+            for contradict in (False, True):
+                for name, tree in trees.items():
+                    rows.setdefault((name, contradict), []).append(
+                        _child(tree, n, g, contradict))
+
+        def mean(name, contradict, key, rows=rows):
+            return statistics.fmean(r[key] for r in rows[(name, contradict)])
+
+        sat = {k: mean(k, False, "seconds") for k in trees}
+        be = {k: mean(k, True, "seconds") for k in trees}
+        worst = max(b["seconds"] / s["seconds"] for b, s in
+                    zip(rows[("this", True)], rows[("this", False)], strict=True))
+        print(f"  {n:>7} {mean('this', False, 'n_relations'):>5.0f} | {sat['baseline']:>7.2f} "
+              f"{sat['this']:>7.2f} {sat['this'] / sat['baseline']:>5.2f}x | "
+              f"{mean('baseline', False, 'relations'):>6.1%}/{mean('baseline', False, 'graph'):.0%}"
+              f" {mean('this', False, 'relations'):>6.1%}/{mean('this', False, 'graph'):.0%} | "
+              f"{be['baseline']:>13.2f} {be['this']:>13.2f} "
+              f"{be['this'] / sat['this']:>6.2f}x (max {worst:.2f}x)", flush=True)
+
+
+if __name__ == "__main__":
+    main()
