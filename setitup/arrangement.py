@@ -218,7 +218,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     unsatisfiable request still returns the best layout found, with ``ok`` False and the
     failures in its report. ``time_budget`` caps the grounding's seconds (anytime: the best
     layout so far, with ``report.stopped_early`` saying what was cut); without it a plan that
-    cannot be met costs at most 1.5 times one that can (``GroundingSettings.extra_share``).
+    cannot be met costs at most twice one that can (``GroundingSettings.extra_share``).
     ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``).
     """
     from setitup.planning import ALIASES

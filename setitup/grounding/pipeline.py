@@ -39,8 +39,10 @@ class GroundingSettings:
     #: The anytime rule for plans that cannot be fully met: the work after the first batch
     #: (polish, retry batches, relaxed plans) gets at most this share of the first batch's
     #: time, so a best-effort answer costs at most ``1 + extra_share`` times a satisfiable one.
-    #: ``None``: no such limit.
-    extra_share: float | None = 0.5
+    #: ``None``: no such limit. Why 1 and not less: on the dev cases (3 families x 5 cases x
+    #: 2 seeds) 0.5 and 0.75 lost 2 of 30 layouts that a second batch still finds; 1.0 lost
+    #: none (``docs/results/speed.txt`` has the figures).
+    extra_share: float | None = 1.0
 
     @classmethod
     def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None,
