@@ -11,7 +11,10 @@ ratios hold even when the machine's speed drifts:
    scenes of 4-32 objects reduced to their active relations (the grounding benchmark's
    scenes): seconds per layout, relations satisfied, graphs fully satisfied;
 3. best effort: the same graphs plus a contradiction (``left_of(a, b)`` and ``left_of(b, a)``),
-   which no layout meets; its seconds against the satisfiable graph's.
+   which no layout meets; its seconds against the satisfiable graph's;
+4. with ``--shares 0.5,1,none``: this tree's dev-case success (dining, coffee, study desk;
+   ``--seeds`` seeds) under each anytime share (``GroundingSettings.extra_share``), the
+   figures behind its default.
 """
 
 from __future__ import annotations
@@ -74,8 +77,12 @@ def _env(tree: Path) -> dict[str, str]:
 def _child(tree: Path, n: int, seed: int, contradict: bool) -> dict:
     out = subprocess.run([sys.executable, "-c", CHILD, str(n), str(seed), str(int(contradict))],
                          cwd=tree, env=_env(tree), capture_output=True, text=True, check=False)
-    if out.returncode != 0:
-        raise RuntimeError(f"{tree}: grounding child failed:\n{out.stderr[-2000:]}")
+    if out.returncode != 0:  # a crash is a result too (the baseline can return NaN poses)
+        last = (out.stderr.strip().splitlines() or ["?"])[-1]
+        print(f"    {tree.name}: {n} objects, graph {seed}, contradiction {contradict}: "
+              f"crashed ({last[:120]})", flush=True)
+        return {"seconds": float("nan"), "relations": float("nan"), "graph": float("nan"),
+                "n_relations": float("nan"), "crashed": True}
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -94,6 +101,9 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5, help="arrange runs per tree")
     parser.add_argument("--graphs", type=int, default=3, help="random graphs per size")
     parser.add_argument("--sizes", default="4,8,16,24,32")
+    parser.add_argument("--shares", default="", help="e.g. 0.5,1,none (section 4)")
+    parser.add_argument("--seeds", type=int, default=2, help="seeds per dev case (section 4)")
+    parser.add_argument("--skip", default="", help="sections to leave out, e.g. 1,2")
     args = parser.parse_args()
     trees = {"baseline": args.baseline.resolve(), "this": ROOT}
     base_rev = subprocess.run(["git", "-C", str(trees["baseline"]), "rev-parse", "--short",
@@ -101,8 +111,9 @@ def main() -> None:
     print(f"this tree: commit {commit()} (+ working-tree changes if any); baseline "
           f"{trees['baseline']} at {base_rev or '?'}; {os.cpu_count()} CPUs")
 
+    skip = {int(x) for x in args.skip.split(",") if x}
     print(f"\n1. `setitup arrange --family dining`: median wall seconds of {args.runs} runs")
-    for render in (False, True):
+    for render in (() if 1 in skip else (False, True)):
         times: dict[str, list[float]] = {k: [] for k in trees}
         for _ in range(args.runs):
             for name, tree in trees.items():
@@ -112,7 +123,7 @@ def main() -> None:
         print(f"  {label:<14} baseline {med['baseline']:.2f} s   this {med['this']:.2f} s   "
               f"ratio {med['this'] / med['baseline']:.2f}x", flush=True)
 
-    sizes = [int(s) for s in args.sizes.split(",")]
+    sizes = [] if 2 in skip else [int(s) for s in args.sizes.split(",")]
     print(f"\n2./3. grounding (ground(), K = 16, defaults), {args.graphs} random graphs per "
           "size; best effort = the same graph plus a contradiction")
     print(f"  {'objects':>7} {'rels':>5} | {'base s':>7} {'this s':>7} {'ratio':>6} | "
@@ -127,18 +138,56 @@ def main() -> None:
                         _child(tree, n, g, contradict))
 
         def mean(name, contradict, key, rows=rows):
-            return statistics.fmean(r[key] for r in rows[(name, contradict)])
+            values = [r[key] for r in rows[(name, contradict)] if not r.get("crashed")]
+            return statistics.fmean(values) if values else float("nan")
 
         sat = {k: mean(k, False, "seconds") for k in trees}
         be = {k: mean(k, True, "seconds") for k in trees}
         worst = max(b["seconds"] / s["seconds"] for b, s in
                     zip(rows[("this", True)], rows[("this", False)], strict=True))
+        crashes = {k: sum(r.get("crashed", False) for c in (False, True) for r in rows[(k, c)])
+                   for k in trees}
         print(f"  {n:>7} {mean('this', False, 'n_relations'):>5.0f} | {sat['baseline']:>7.2f} "
               f"{sat['this']:>7.2f} {sat['this'] / sat['baseline']:>5.2f}x | "
               f"{mean('baseline', False, 'relations'):>6.1%}/{mean('baseline', False, 'graph'):.0%}"
               f" {mean('this', False, 'relations'):>6.1%}/{mean('this', False, 'graph'):.0%} | "
               f"{be['baseline']:>13.2f} {be['this']:>13.2f} "
-              f"{be['this'] / sat['this']:>6.2f}x (max {worst:.2f}x)", flush=True)
+              f"{be['this'] / sat['this']:>6.2f}x (max {worst:.2f}x)"
+              + "".join(f"  {k} crashed {v}x" for k, v in crashes.items() if v), flush=True)
+    if args.shares:
+        print(f"\n4. dev cases (3 paper families x 5 cases x {args.seeds} seeds) by anytime share")
+        for share in args.shares.split(","):
+            print("  " + shares(None if share == "none" else float(share), args.seeds),
+                  flush=True)
+
+
+def shares(share: float | None, seeds: int) -> str:
+    from setitup.arrangement import arrange
+    from setitup.grounding import pipeline
+    from setitup.registry import get_registry
+
+    create = pipeline.GroundingSettings.create.__func__
+
+    def patched(cls, *a, **k):
+        s = create(cls, *a, **k)
+        s.extra_share = share
+        return s
+
+    pipeline.GroundingSettings.create = classmethod(patched)
+    try:
+        reg = get_registry()
+        ok = n = sat = total = 0
+        t0 = time.perf_counter()
+        for name in ("dining_table", "coffee_table", "study_desk"):
+            for case in reg.family(name).dev_cases():
+                for seed in range(seeds):
+                    a = arrange(name, case.instruction, scene=case.scene, seed=seed)
+                    ok, n = ok + a.ok, n + 1
+                    sat, total = sat + a.report.satisfied, total + len(a.report.relations)
+        return (f"extra_share {share}: {ok}/{n} layouts ok, {sat}/{total} relations, "
+                f"{time.perf_counter() - t0:.0f} s")
+    finally:
+        pipeline.GroundingSettings.create = classmethod(create)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ from cli.arrange import arrange
 from cli.batch import batch
 from cli.common import DEBUG
 from cli.evaluate import evaluate
+from cli.execute import execute, scramble
 from cli.induce import induce
 from cli.plan import plan
 from cli.plugins import plugins
@@ -46,6 +47,8 @@ app.command("train")(train)
 app.command("plan")(plan)
 app.command("arrange")(arrange)
 app.command("batch")(batch)
+app.command("execute")(execute)
+app.command("scramble")(scramble)
 app.command("eval")(evaluate)
 app.command("induce")(induce)
 app.command("add-relation")(add_relation)

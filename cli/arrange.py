@@ -25,6 +25,7 @@ from cli.common import (
     print_warnings,
     understood,
 )
+from cli.execute import show
 from setitup.errors import InvalidInputError
 
 
@@ -69,6 +70,13 @@ def arrange(
     out: Path | None = typer.Option(None, "--out", help="output folder (default "
                                     "./setitup-out/<timestamp>)"),
     no_render: bool = typer.Option(False, "--no-render", help="write layout.json only"),
+    current_file: Path | None = typer.Option(None, "--from", help="scene JSON with the objects' "
+                                             "present poses: the objects to arrange (unless "
+                                             "--objects or --scene) and, with --execute, where "
+                                             "the robot finds them"),
+    execute: bool = typer.Option(False, "--execute", help="then carry the layout out with the "
+                                 "simulated Panda (from --from, else from a scramble of the "
+                                 "layout with --seed); writes execution.json and frames"),
     strict: bool = STRICT_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
@@ -90,8 +98,14 @@ def arrange(
         console.print(f"[yellow]warning:[/] plugin {escape(record.distribution)} not loaded: "
                       f"{escape(str(record.error))}", highlight=False)
     scene = load_scene(scene_file) if scene_file else None
+    present = load_scene(current_file) if current_file else None
     if scene is not None and objects:
         fail("give either --objects or --scene, not both")
+    if present is not None and scene is None and not objects:
+        if instruction is None:
+            fail("an instruction is needed with --from (e.g. -i 'dinner for two')")
+        objs = [o.model_copy(update={"pose": None}) for o in present.objects]
+        scene = present.model_copy(update={"objects": objs})
     if instruction is None and (objects or scene is not None):
         fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two')")
     with console.status("arranging", spinner="dots") as status:
@@ -105,10 +119,15 @@ def arrange(
         written = result.save(folder, renders=not no_render,
                               progress=lambda m: status.update(m), started=t_start)
     doc = result.document()
+    executed = _execute(result, present, folder, seed) if execute else None
     if json_out:
+        if executed is not None:
+            doc["execution"] = executed.model_dump(mode="json")
         emit_json(doc)
     else:
         _summary(doc, written)
+        if executed is not None:
+            show(executed, folder, json_out=False)
     print_warnings(doc["report"]["warnings"])
     for d in doc["report"]["relaxed"]:
         rel = d["relation"]
@@ -130,6 +149,24 @@ def arrange(
         raise typer.Exit(1)
     if strict and doc["report"]["warnings"]:
         raise typer.Exit(3)
+    if executed is not None and not executed.success:
+        console.print("[bold yellow]execution:[/] " + escape(executed.summary()), highlight=False)
+        raise typer.Exit(1)
+
+
+def _execute(result, present, folder: Path, seed: int):
+    """Carry the arrangement out with the simulated robot (its ``ExecutionReport``)."""
+    from setitup.robot.execute import execute as run
+    from setitup.robot.scramble import scramble
+    from setitup.robot.sim import reach_of
+
+    layout = result.scene
+    if present is None:
+        present = scramble(layout, seed, reachable=reach_of(layout.table, 0.32))
+        console.print(f"executing from a scramble of the layout (seed {seed}); give --from for "
+                      "the real present poses", highlight=False)
+    with console.status("planning the moves and simulating the robot"):
+        return run(layout, present, result.relations, out=folder, seed=seed)
 
 
 def _summary(doc: dict, written: dict) -> None:

@@ -72,7 +72,8 @@ class Arrangement:
             "instruction": self.instruction,
             "table": self.scene.table.model_dump(),
             "objects": [{"name": o.name, "category": o.category, "size": list(o.size),
-                         "height": o.height, "pose": list(o.pose.as_tuple()),
+                         "height": o.height, "render": o.render,
+                         "pose": list(o.pose.as_tuple()),
                          "fixed": o.name in fixed} for o in self.scene.objects],
             "relations": [g.model_dump() for g in self.relations],
             "report": {

@@ -63,6 +63,25 @@ def load_scene(path: str | Path) -> Scene:
     return validate(Scene, data, str(path))
 
 
+def load_layout(path: str | Path):
+    """A layout document's posed scene and its ground relations (``relations``, may be
+    absent): what ``setitup arrange`` writes as ``layout.json``."""
+    from setitup.models import GroundRelation
+
+    scene = load_scene(path)
+    if not scene.is_posed:
+        missing = [o.name for o in scene.objects if o.pose is None]
+        raise InvalidInputError(f"{path}: a layout needs a pose for every object; missing: "
+                                f"{', '.join(missing)}")
+    raw = read_json(path).get("relations") or []
+    if not isinstance(raw, list):
+        raise InvalidInputError(f"{path}: relations: a list of ground relations, got "
+                                f"{type(raw).__name__}")
+    relations = [validate(GroundRelation, r, f"{path}: relations[{i}]")
+                 for i, r in enumerate(raw)]
+    return scene, relations
+
+
 def write_text_atomic(path: str | Path, text: str) -> None:
     """Write via a temporary file and rename, so an error never leaves a half-written file."""
     import os

@@ -19,6 +19,7 @@ The result equals the sum of each denoiser's own ``forward`` up to float roundin
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import torch
@@ -100,64 +101,47 @@ class _Bucket:
         self.slots = slots.to(device)
         models = [m.model for m in members]
         with torch.no_grad():
-            # Shape features per padded row: (G, R, k, h), constant while sampling.
-            feats = torch.zeros(g, r, k, config.hidden)
-            for gi, m in enumerate(members):
-                n, km = m.index.shape
-                f = m.model.shape_encoder(shapes[m.index])  # (n, km, h)
-                feats[gi, :candidates * n, :km] = f.repeat(candidates, 1, 1)
+            # Shape features per ground relation (n, k, h): the same for every candidate.
+            self.feats = [m.model.shape_encoder(shapes[m.index]) for m in members]
             time_feats = torch.stack([mo.time_embedding(times) for mo in models], 1)  # (L,G,h)
+        self.candidates = candidates
         if self.kind == "mlp":
-            self._init_mlp(models, feats, time_feats, device)
+            self._init_mlp(models, time_feats, device)
         else:
-            self._init_transformer(models, feats, time_feats, device)
+            self._init_transformer(models, time_feats, device)
 
-    # -- MLP ---------------------------------------------------------------------------------
-    # Two pairs of linear maps meet with no nonlinearity between them, so each pair is folded
-    # into one matrix (in float64, then float32): the pose encoder's second layer with the
-    # pose share of the backbone's first layer, and the backbone's last layer with the pose
-    # decoder's first. That cuts the arithmetic per row by about 40%; the first layer's shape
-    # and time shares are constant per row and per level and are computed here once.
+    def _per_row(self, per_instance: list[torch.Tensor]) -> torch.Tensor:
+        """Pad per-member ``(n, ...)`` tensors, repeated for every candidate, to ``(G, R, ...)``."""
+        tail = per_instance[0].shape[1:]
+        out = torch.zeros(len(per_instance), self.rows, *tail, dtype=per_instance[0].dtype)
+        for gi, t in enumerate(per_instance):
+            out[gi, :self.candidates * len(t)] = t.repeat(self.candidates, *([1] * len(tail)))
+        return out
 
-    def _init_mlp(self, models, feats, time_feats, device) -> None:
-        h, k = models[0].config.hidden, self.k
-        g, r = feats.shape[:2]
-        d = torch.float64
-        firsts = [mo.backbone[0] for mo in models]
-        linears = [[la for la in mo.backbone if isinstance(la, torch.nn.Linear)]
-                   for mo in models]
+    # -- MLP: weights folded once per model (``_folded_mlp``); the first layer's shape share
+    # is constant per ground relation and its time share per level, so both are computed here.
+
+    def _init_mlp(self, models, time_feats, device) -> None:
+        folded = [_folded_mlp(mo) for mo in models]
+        g = len(models)
         with torch.no_grad():
-            w_first = torch.stack([f.weight.T for f in firsts]).to(d)  # (G, (2k+1) h, h)
-            w_shape, w_pose = w_first[:, :k * h], w_first[:, k * h:2 * k * h]
-            w_time = w_first[:, 2 * k * h:]
-            bias = torch.stack([f.bias for f in firsts]).to(d)[:, None]  # (G, 1, h)
-            enc_w = torch.stack([mo.pose_encoder[2].weight.T for mo in models]).to(d)
-            enc_b = torch.stack([mo.pose_encoder[2].bias for mo in models]).to(d)
-            # Slot a's encoded pose p_a = e_a W_enc + b_enc enters the first layer as
-            # p_a W_pose[a]: folded, e_a (W_enc W_pose[a]) + b_enc W_pose[a].
-            w_pose = w_pose.reshape(g, k, h, h)
-            self.w_in = torch.einsum("gih,gkho->gkio", enc_w, w_pose).reshape(g, -1, h)
-            enc_bias = torch.einsum("gh,gkho->go", enc_b, w_pose)[:, None]
-            const = torch.bmm(feats.reshape(g, r, k * h).to(d), w_shape) + bias + enc_bias
-            self.const = const.float().to(device)  # (G, R, h)
-            self.w_in = self.w_in.float().to(device)  # (G, k h/2, h)
+            const = [f.reshape(len(f), -1).double() @ fo["w_shape"] + fo["bias"]
+                     for f, fo in zip(self.feats, folded, strict=True)]
+            self.const = self._per_row(const).float().to(device)  # (G, R, h)
             # (L, G, 1, h): every level's time share of the first layer.
-            self.time_term = torch.einsum("lgh,gho->lgo", time_feats.to(d), w_time)[:, :, None]
-            self.time_term = self.time_term.float().to(device)
-            # Slot a's hidden state x W_last[a] + b_last[a] enters the decoder's first layer:
-            # folded, x (W_last[a] W_dec) + (b_last[a] W_dec + b_dec).
-            w_last = torch.stack([ls[-1].weight.T for ls in linears]).to(d).reshape(g, h, k, h)
-            b_last = torch.stack([ls[-1].bias for ls in linears]).to(d).reshape(g, k, h)
-            dec_w = torch.stack([mo.pose_decoder[0].weight.T for mo in models]).to(d)
-            dec_b = torch.stack([mo.pose_decoder[0].bias for mo in models]).to(d)
-            self.w_out = torch.einsum("gika,gao->giko", w_last, dec_w).reshape(g, h, -1)
-            self.b_out = (torch.einsum("gka,gao->gko", b_last, dec_w) + dec_b[:, None])
-            self.w_out = self.w_out.float().to(device)  # (G, h, k h/2)
-            self.b_out = self.b_out.reshape(g, 1, -1).float().to(device)
-        self.enc1 = _linear([mo.pose_encoder[0] for mo in models], device)
-        self.dec2 = _linear([mo.pose_decoder[2] for mo in models], device)
-        self.hidden = [_linear([ls[i] for ls in linears], device)
-                       for i in range(1, len(linears[0]) - 1)]
+            w_time = torch.stack([fo["w_time"] for fo in folded])
+            self.time_term = torch.einsum("lgh,gho->lgo", time_feats.double(), w_time)
+            self.time_term = self.time_term[:, :, None].float().to(device)
+        self.w_in = _stack([fo["w_in"] for fo in folded], device)  # (G, k h/2, h)
+        self.w_out = _stack([fo["w_out"] for fo in folded], device)  # (G, h, k h/2)
+        self.b_out = _stack([fo["b_out"] for fo in folded], device).reshape(g, 1, -1)
+        self.enc1 = (_stack([fo["enc1"][0] for fo in folded], device),
+                     _stack([fo["enc1"][1] for fo in folded], device))
+        self.dec2 = (_stack([fo["dec2"][0] for fo in folded], device),
+                     _stack([fo["dec2"][1] for fo in folded], device))
+        self.hidden = [(_stack([fo["hidden"][i][0] for fo in folded], device),
+                        _stack([fo["hidden"][i][1] for fo in folded], device))
+                       for i in range(len(folded[0]["hidden"]))]
 
     def _mlp(self, poses: torch.Tensor, level: int) -> torch.Tensor:
         g, r, k = self.coef.shape[:3]
@@ -173,14 +157,15 @@ class _Bucket:
 
     # -- transformer (pre-norm encoder layers, ReLU feed-forward, final LayerNorm) ----------
 
-    def _init_transformer(self, models, feats, time_feats, device) -> None:
+    def _init_transformer(self, models, time_feats, device) -> None:
         h, k = models[0].config.hidden, self.k
-        g, r = feats.shape[:2]
+        g, r = len(models), self.rows
         self.heads = models[0].config.heads
         with torch.no_grad():
-            w_shape = torch.stack([mo.token.weight[:, :h].T for mo in models])  # (G, h, h)
-            bias = torch.stack([mo.token.bias for mo in models])[:, None, None]
-            const = torch.einsum("grkh,gho->grko", feats, w_shape) + bias
+            padded = [torch.nn.functional.pad(f, (0, 0, 0, k - f.shape[1])) for f in self.feats]
+            const = [f @ mo.token.weight[:, :h].T + mo.token.bias
+                     for f, mo in zip(padded, models, strict=True)]
+            const = self._per_row(const)  # (G, R, k, h)
             pos = torch.zeros(g, 1, k, h)
             for gi, mo in enumerate(models):
                 if mo.position is not None:
@@ -247,6 +232,46 @@ class _Bucket:
         out = self._mlp(poses, level) if self.kind == "mlp" else self._transformer(poses, level)
         out = out.reshape(*self.coef.shape[:3], POSE_DIM) * self.coef
         eps.index_add_(0, self.gather, out.reshape(-1, POSE_DIM))
+
+
+_FOLDED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+@torch.no_grad()
+def _folded_mlp(model: Denoiser) -> dict:
+    """An MLP denoiser's weights as the stacked forward uses them, computed once per model.
+
+    Two pairs of linear maps meet with no nonlinearity between them and are folded (in
+    float64): slot a's encoded pose ``p_a = e_a W_enc + b_enc`` enters the first layer as
+    ``p_a W_pose[a]``, i.e. ``e_a (W_enc W_pose[a]) + b_enc W_pose[a]``; slot a's share of the
+    last layer ``x W_last[a] + b_last[a]`` enters the decoder's first layer, i.e.
+    ``x (W_last[a] W_dec) + (b_last[a] W_dec + b_dec)``.
+    """
+    if model in _FOLDED:
+        return _FOLDED[model]
+    d = torch.float64
+    h, k = model.config.hidden, model.config.objects
+    linears = [la for la in model.backbone if isinstance(la, torch.nn.Linear)]
+    first, last = linears[0], linears[-1]
+    w_first = first.weight.T.to(d)  # ((2k+1) h, h)
+    w_pose = w_first[k * h:2 * k * h].reshape(k, h, h)
+    enc_w, enc_b = model.pose_encoder[2].weight.T.to(d), model.pose_encoder[2].bias.to(d)
+    dec_w, dec_b = model.pose_decoder[0].weight.T.to(d), model.pose_decoder[0].bias.to(d)
+    w_last = last.weight.T.to(d).reshape(h, k, h)
+    b_last = last.bias.to(d).reshape(k, h)
+    out = {
+        "w_shape": w_first[:k * h],
+        "w_time": w_first[2 * k * h:],
+        "bias": first.bias.to(d) + torch.einsum("h,kho->o", enc_b, w_pose),
+        "w_in": torch.einsum("ih,kho->kio", enc_w, w_pose).reshape(-1, h).float(),
+        "w_out": torch.einsum("ika,ao->iko", w_last, dec_w).reshape(h, -1).float(),
+        "b_out": (b_last @ dec_w + dec_b).reshape(1, -1).float(),
+        "enc1": (model.pose_encoder[0].weight.T.detach(), model.pose_encoder[0].bias[None]),
+        "dec2": (model.pose_decoder[2].weight.T.detach(), model.pose_decoder[2].bias[None]),
+        "hidden": [(la.weight.T.detach(), la.bias[None].detach()) for la in linears[1:-1]],
+    }
+    _FOLDED[model] = out
+    return out
 
 
 def _linear_norm(norms, device) -> tuple[torch.Tensor, torch.Tensor, float]:

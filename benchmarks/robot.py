@@ -1,0 +1,73 @@
+"""Robot execution: ``python -m benchmarks.robot [--seeds 5] [--out DIR]``.
+
+Each registered family's default layout (``setitup arrange --family F``, seed 0) is scrambled
+with seeds 0..N-1 (``setitup scramble``) and carried out by the simulated Panda, headless. Per
+episode: moves, buffer moves against the dependency graph's cycles and the fewest buffer moves
+any order needs, moves that succeeded, the worst final position and angle error over all
+objects, objects tipped, objects disturbed by another's move, and wall seconds. The goal
+(issue 16): every object within 2 cm and 10 degrees, nothing knocked over, no more buffer moves
+than the cycles need, under 60 s wall per episode.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+from pathlib import Path
+
+from benchmarks import commit
+
+
+def main() -> None:
+    import torch
+
+    from setitup.arrangement import arrange
+    from setitup.registry import get_registry
+    from setitup.robot.execute import execute
+    from setitup.robot.scramble import scramble
+    from setitup.robot.sim import reach_of
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--families", default="", help="comma-separated (default: all)")
+    parser.add_argument("--out", type=Path, default=None, help="keep each episode's frames")
+    args = parser.parse_args()
+    torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
+    reg = get_registry()
+    names = [f for f in args.families.split(",") if f] or sorted(reg.families)
+    print(f"commit {commit()}; scale 0.32 m per table unit; tolerance 2 cm, 10 deg")
+    print(f"{'family':<16}{'seed':>5}{'moves':>6}{'buf':>5}{'cyc':>5}{'min':>5}{'ok':>7}"
+          f"{'max cm':>8}{'max deg':>8}{'tipped':>7}{'disturb':>8}{'wall s':>8}  result")
+    totals = {"episodes": 0, "success": 0, "over_buffers": 0, "slow": 0}
+    for name in names:
+        layout = arrange(name, seed=0)
+        for seed in range(args.seeds):
+            present = scramble(layout.scene, seed, reachable=reach_of(layout.scene.table, 0.32))
+            out = args.out / f"{name}-{seed}" if args.out else None
+            t0 = time.perf_counter()
+            rep = execute(layout.scene, present, layout.relations, out=out, seed=seed,
+                          frames=out is not None, registry=reg)
+            wall = time.perf_counter() - t0
+            ok = sum(m.success for m in rep.moves)
+            worst = max(f.position_error_m for f in rep.final) * 100
+            worst_a = max(f.angle_error_deg for f in rep.final)
+            tipped = sum(f.tipped for f in rep.final)
+            disturbed = sum(len(m.disturbed) for m in rep.moves)
+            minimum = rep.plan.min_buffer_moves
+            totals["episodes"] += 1
+            totals["success"] += rep.success
+            totals["over_buffers"] += minimum is not None and rep.plan.buffer_moves > minimum
+            totals["slow"] += wall > 60
+            print(f"{name:<16}{seed:>5}{len(rep.moves):>6}{rep.plan.buffer_moves:>5}"
+                  f"{rep.plan.cycles:>5}{minimum if minimum is not None else '?':>5}"
+                  f"{ok:>4}/{len(rep.moves):<2}{worst:>8.2f}{worst_a:>8.1f}{tipped:>7}"
+                  f"{disturbed:>8}{wall:>8.1f}  {'success' if rep.success else 'FAILED'}",
+                  flush=True)
+    print(f"\n{totals['success']}/{totals['episodes']} episodes succeeded; "
+          f"{totals['over_buffers']} used more buffer moves than needed; "
+          f"{totals['slow']} took over 60 s")
+
+
+if __name__ == "__main__":
+    main()

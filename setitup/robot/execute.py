@@ -1,0 +1,258 @@
+"""``execute``: order the moves from the current poses to a layout and carry them out with the
+simulated Panda; a report per move and frames a person can watch."""
+
+from __future__ import annotations
+
+import io
+import math
+import time
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, Field
+
+from setitup.models import GroundRelation, Scene
+from setitup.robot.ordering import MovePlan, plan_moves
+
+FORMAT = "setitup-execution/1"
+#: A placed object counts as at its goal within these (the issue's goal: 2 cm, 10 degrees).
+POSITION_TOL_M = 0.02
+ANGLE_TOL_DEG = 10.0
+#: Another object moved more than this, or tipped more than this, was disturbed.
+DISTURB_M = 0.01
+TIPPED_DEG = 20.0
+
+
+class MoveResult(BaseModel):
+    index: int
+    object: str
+    kind: Literal["direct", "buffer"]
+    grasp: Literal["fingers", "assisted"]
+    success: bool
+    position_error_m: float = Field(description="placed centre to the move's goal")
+    angle_error_deg: float = Field(description="modulo the footprint's symmetry")
+    disturbed: list[str] = Field(default_factory=list,
+                                 description="other objects moved > 1 cm or tipped")
+    note: str = ""
+
+
+class FinalPose(BaseModel):
+    object: str
+    position_error_m: float
+    angle_error_deg: float
+    tipped: bool
+
+
+class ExecutionReport(BaseModel):
+    format: str = FORMAT
+    success: bool = Field(description="every object within tolerance of its target, nothing "
+                                      "tipped, every move succeeded")
+    scale_m_per_unit: float
+    robot_base_m: tuple[float, float]
+    tolerance: dict[str, float]
+    plan: MovePlan
+    moves: list[MoveResult]
+    final: list[FinalPose]
+    simulated_seconds: float
+    wall_seconds: float
+    frames: list[str] = Field(default_factory=list)
+    animation: str | None = None
+
+    def summary(self) -> str:
+        ok = sum(m.success for m in self.moves)
+        worst = max((f.position_error_m for f in self.final), default=0.0)
+        worst_a = max((f.angle_error_deg for f in self.final), default=0.0)
+        return (f"{'success' if self.success else 'FAILED'}: {ok}/{len(self.moves)} moves ok "
+                f"({self.plan.buffer_moves} buffer, dependency-graph cycles "
+                f"{self.plan.cycles}); worst final error {100 * worst:.1f} cm, {worst_a:.1f} deg;"
+                f" {self.simulated_seconds:.0f} s simulated in {self.wall_seconds:.1f} s")
+
+
+def supports_from_relations(relations: list[GroundRelation], catalog) -> dict[str, str]:
+    """What rests on what in a layout: every ground relation whose type stacks its arguments
+    (``on_top_of(a, b)``: a rests on b)."""
+    out = {}
+    for g in relations:
+        rel = catalog.get(g.relation)
+        if rel is not None and rel.stacks is not None:
+            upper, lower = rel.stacks
+            out[g.objects[upper]] = g.objects[lower]
+    return out
+
+
+def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | None = None,
+            out: str | Path | None = None, seed: int = 0, scale: float = 0.32,
+            gui: bool = False, frames: bool = True, registry=None) -> ExecutionReport:
+    """Move the objects from ``current`` to ``layout`` with the simulated Panda.
+
+    ``relations`` are the layout's ground relations (stacks come from them; without them
+    overlapping footprints say what rests on what). ``out`` gets ``execution.json``, the frames
+    (``frames/000.png`` ...) and ``episode.gif``. Raises ``OrderingError`` when no order exists.
+    """
+    from setitup.registry import get_registry
+    from setitup.robot.sim import SimSettings, Simulation, angle_error, grasp_yaw
+
+    t0 = time.perf_counter()
+    reg = registry or get_registry()
+    supports = supports_from_relations(relations, reg.relations) if relations else None
+    current = _aligned(layout, current)
+    sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames))
+    try:
+        plan = plan_moves(current, layout, supports, seed=seed, reachable=sim.reachable)
+        sim.frame()
+        objects = {o.name: o for o in layout.objects}
+        results = []
+        for i, move in enumerate(plan.moves, 1):
+            results.append(_carry(sim, move, objects[move.object], i, grasp_yaw, angle_error))
+            sim.frame()
+        final = []
+        for o in layout.objects:
+            pose, _, tilt = sim.pose(o.name)
+            target = np.array(o.pose.as_tuple())
+            final.append(FinalPose(
+                object=o.name,
+                position_error_m=float(np.linalg.norm(pose[:2] - target[:2]) * scale),
+                angle_error_deg=angle_error(o, pose[2], target[2]), tipped=tilt > TIPPED_DEG))
+        simulated = sim.steps * sim.s.time_step
+        pictures = list(sim.frames)
+        base = sim.base
+    finally:
+        sim.close()
+    success = all(m.success for m in results) and all(
+        f.position_error_m <= POSITION_TOL_M and f.angle_error_deg <= ANGLE_TOL_DEG
+        and not f.tipped for f in final)
+    report = ExecutionReport(
+        success=success, scale_m_per_unit=scale, robot_base_m=base,
+        tolerance={"position_m": POSITION_TOL_M, "angle_deg": ANGLE_TOL_DEG,
+                   "disturbed_m": DISTURB_M, "tipped_deg": TIPPED_DEG},
+        plan=plan, moves=results, final=final, simulated_seconds=simulated,
+        wall_seconds=time.perf_counter() - t0)
+    if out is not None:
+        report = _write(Path(out), report, pictures)
+    return report
+
+
+def _aligned(layout: Scene, current: Scene) -> Scene:
+    """``current`` in the layout's object order, with the layout's object details (size,
+    render kind, height), so both describe the same bodies."""
+    from setitup.errors import InvalidInputError
+
+    cur = {o.name: o for o in current.objects}
+    missing = [o.name for o in layout.objects if o.name not in cur]
+    if missing:
+        raise InvalidInputError(f"the current scene lacks {', '.join(missing)}")
+    unposed = [o.name for o in layout.objects if cur[o.name].pose is None]
+    if unposed:
+        raise InvalidInputError(f"the current scene has no pose for {', '.join(unposed)}")
+    extra = [n for n in cur if n not in {o.name for o in layout.objects}]
+    if extra:
+        raise InvalidInputError(f"the current scene has objects the layout lacks: "
+                                f"{', '.join(extra)}")
+    objects = [o.model_copy(update={"pose": cur[o.name].pose}) for o in layout.objects]
+    return layout.model_copy(update={"objects": objects})
+
+
+def _carry(sim, move, obj, index: int, grasp_yaw, angle_error) -> MoveResult:
+    """One top-down pick-and-place, measured."""
+    k = sim.s.scale
+    others = {n: sim.pose(n) for n in sim.bodies if n != move.object}
+    pose, z0, _ = sim.pose(move.object)
+    h = sim.heights[move.object]
+    size = (obj.size[0] * k, obj.size[1] * k)
+    yaw, _, grasp = grasp_yaw(pose[2], size)
+    carry_z = max(sim.heights.values()) * 2 + sim.s.carry_clearance
+    xy = pose[:2] * k
+    note = []
+    # Pick: above, open, down, close, hold, up.
+    sim.move_to([*xy, carry_z], yaw, 150)
+    sim.grip(FINGER_OPEN)
+    grip_z = z0 + (max(0.5 * h, h - 0.03) if grasp == "fingers" else h + 0.004)
+    err = sim.move_to([*xy, grip_z], yaw, 120)
+    if err > 0.01:
+        note.append(f"pick out of reach by {100 * err:.1f} cm")
+    sim.grip(0.0 if grasp == "fingers" else FINGER_OPEN, 60)
+    sim.attach(move.object)
+    sim.move_to([*xy, carry_z], yaw, 120)
+    # Place: carry over the goal turning by the change of angle, down, release, up.
+    goal = np.array(move.goal)
+    turn = math.remainder(goal[2] - pose[2], 2 * math.pi)
+    place_yaw = yaw + turn
+    base_z = _support_top(sim, move.onto)
+    gxy = goal[:2] * k
+    sim.move_to([*gxy, carry_z], place_yaw, 200)
+    err = sim.move_to([*gxy, base_z + (grip_z - z0) + 0.003], place_yaw, 150)
+    if err > 0.01:
+        note.append(f"place out of reach by {100 * err:.1f} cm")
+    sim.release()
+    sim.grip(FINGER_OPEN, 40)
+    sim.move_to([*gxy, carry_z], place_yaw, 100)
+    sim.settle(60)
+    placed, _, tilt = sim.pose(move.object)
+    pos_err = float(np.linalg.norm(placed[:2] - goal[:2]) * k)
+    ang_err = angle_error(obj, placed[2], goal[2])
+    disturbed = []
+    for n, (before, _, tilt_before) in others.items():
+        after, _, tilt_after = sim.pose(n)
+        if (np.linalg.norm(after[:2] - before[:2]) * k > DISTURB_M
+                or tilt_after - tilt_before > TIPPED_DEG):
+            disturbed.append(n)
+    if tilt > TIPPED_DEG:
+        note.append(f"tipped over ({tilt:.0f} deg)")
+    ok = (pos_err <= POSITION_TOL_M and ang_err <= ANGLE_TOL_DEG and tilt <= TIPPED_DEG
+          and not disturbed)
+    return MoveResult(index=index, object=move.object, kind=move.kind, grasp=grasp, success=ok,
+                      position_error_m=pos_err, angle_error_deg=ang_err, disturbed=disturbed,
+                      note="; ".join(note))
+
+
+FINGER_OPEN = 0.08
+
+
+def _support_top(sim, onto: str | None) -> float:
+    if onto is None:
+        return 0.0
+    _, z, _ = sim.pose(onto)
+    return z + sim.heights[onto]
+
+
+def _write(folder: Path, report: ExecutionReport, pictures: list[np.ndarray]) -> ExecutionReport:
+    """Frames, the animation and ``execution.json``, each written to a temporary name and
+    renamed (nothing half-written is left behind)."""
+    from PIL import Image
+
+    from setitup.io import write_text_atomic
+
+    folder.mkdir(parents=True, exist_ok=True)
+    names = []
+    if pictures:
+        (folder / "frames").mkdir(exist_ok=True)
+        for i, img in enumerate(pictures):
+            name = f"frames/{i:03d}.png"
+            buf = io.BytesIO()
+            Image.fromarray(img).save(buf, format="PNG")
+            _write_bytes(folder / name, buf.getvalue())
+            names.append(name)
+        buf = io.BytesIO()
+        images = [Image.fromarray(img) for img in pictures]
+        images[0].save(buf, format="GIF", save_all=True, append_images=images[1:],
+                       duration=700, loop=0)
+        _write_bytes(folder / "episode.gif", buf.getvalue())
+    report = report.model_copy(update={"frames": names,
+                                       "animation": "episode.gif" if pictures else None})
+    write_text_atomic(folder / "execution.json", report.model_dump_json(indent=2) + "\n")
+    return report
+
+
+def _write_bytes(path: Path, data: bytes) -> None:
+    import os
+    import tempfile
+
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,364 @@
+"""The order of pick-and-place moves that takes a table from its current poses to a layout.
+
+No simulator here: footprints only. Object B *blocks* object A when B's current footprint
+overlaps A's target footprint (A cannot be put down there while B stands there); a support is
+placed before what rests on it (``on_top_of``); what rests on an object is lifted off before
+that object moves. These are the edges of the dependency graph. Where the graph has a cycle
+(two objects swapping places, a stack to be rebuilt elsewhere) some object has to go to a
+*buffer* first: a free spot away from every current and target footprint.
+
+In the spirit of TRLB (Gao, Feng and Yu, "Fast High-Quality Tabletop Rearrangement in Bounded
+Workspace", ICRA 2022): moves are taken greedily while some object can go straight to its
+target; when none can, the object that blocks the most others goes to a buffer, sampled lazily
+(only when needed) near its current spot. Then the fewest buffer moves any order needs is
+searched exactly over the objects on cycles (small cycles are the rule on a table), and the plan
+with the fewest is returned, so ``buffer_moves`` never exceeds what the cycles need.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from itertools import combinations
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, Field
+
+from setitup import geometry
+from setitup.errors import SetItUpError
+from setitup.models import Scene, Table
+
+#: Poses closer than this to their target need no move (table units, radians).
+AT_TARGET = (1e-3, 1e-2)
+#: Clearance kept around a buffer spot (table units; about 1 cm at 0.32 m per unit).
+BUFFER_CLEARANCE = 0.03
+#: Random spots tried per buffer move.
+BUFFER_TRIES = 2000
+#: Objects on cycles beyond which the exact minimum is not searched (the greedy plan stands).
+EXACT_LIMIT = 12
+
+
+class OrderingError(SetItUpError):
+    """No order exists: e.g. no free spot on the table for a buffer move."""
+
+
+class Move(BaseModel):
+    """One pick-and-place: ``object`` from ``start`` to ``goal`` (x, y, theta, table units)."""
+
+    object: str
+    kind: Literal["direct", "buffer"] = Field(
+        description="direct: to its target; buffer: to a free spot, to clear the way")
+    start: tuple[float, float, float]
+    goal: tuple[float, float, float]
+    onto: str | None = Field(default=None, description="the object it is put on (None: table)")
+    support_before: str | None = Field(default=None, description="what it stood on before")
+
+
+class MovePlan(BaseModel):
+    moves: list[Move]
+    buffer_moves: int
+    cycles: int = Field(description="cycles of the dependency graph (strongly connected groups "
+                                    "of two or more objects); each needs a buffer move")
+    min_buffer_moves: int | None = Field(
+        description="fewest buffer moves any order needs (exact search over the objects on "
+                    "cycles); None where there were too many to search")
+    edges: list[tuple[str, str, str]] = Field(
+        default_factory=list, description="dependency graph: (before, after, why)")
+    in_place: list[str] = Field(default_factory=list, description="already at their targets")
+
+    def lines(self) -> list[str]:
+        out = []
+        for i, m in enumerate(self.moves, 1):
+            onto = f" onto {m.onto}" if m.onto else ""
+            out.append(f"{i:>3}. {m.kind:<6} {m.object:<20} ({m.start[0]:.3f}, {m.start[1]:.3f},"
+                       f" {m.start[2]:+.2f}) -> ({m.goal[0]:.3f}, {m.goal[1]:.3f}, "
+                       f"{m.goal[2]:+.2f}){onto}")
+        return out
+
+
+def supports_of(scene: Scene) -> dict[str, str]:
+    """What rests on what in a posed scene: an object whose footprint overlaps a larger one's
+    rests on the smallest such larger object (the renderer's rule for stacks)."""
+    posed = [o for o in scene.objects if o.pose is not None]
+    sizes = np.array([o.size for o in posed], float).reshape(-1, 2)
+    poses = np.array([o.pose.as_tuple() for o in posed], float).reshape(-1, 3)
+    area = sizes.prod(-1)
+    out = {}
+    for i, o in enumerate(posed):
+        depth, _ = geometry.separation(sizes[i][None], poses[i][None], sizes, poses)
+        below = [j for j in range(len(posed)) if j != i and depth[j] > 1e-6 and area[j] > area[i]]
+        if below:
+            out[o.name] = posed[min(below, key=lambda j: area[j])].name
+    return out
+
+
+@dataclass
+class _State:
+    names: list[str]
+    sizes: np.ndarray
+    pose: np.ndarray  # (N, 3) current
+    target: np.ndarray  # (N, 3)
+    support_now: dict[int, int]
+    support_goal: dict[int, int]
+    todo: set[int]
+    buffered: set[int] = field(default_factory=set)
+    moves: list[Move] = field(default_factory=list)
+
+
+class _Planner:
+    def __init__(self, current: Scene, target: Scene, supports: dict[str, str] | None,
+                 seed: int, reachable: Callable[[np.ndarray], np.ndarray] | None):
+        self.table: Table = target.table
+        names = target.names
+        missing = [n for n in names if n not in current.index()]
+        if missing:
+            raise OrderingError(f"the current scene lacks {', '.join(missing)}")
+        cur = {o.name: o for o in current.objects}
+        unposed = [n for n in names if cur[n].pose is None]
+        if unposed:
+            raise OrderingError(f"no current pose for {', '.join(unposed)}")
+        self.names = names
+        self.index = {n: i for i, n in enumerate(names)}
+        self.sizes = np.array([o.size for o in target.objects], float)
+        self.start = np.array([cur[n].pose.as_tuple() for n in names], float)
+        self.target = np.array([o.pose.as_tuple() for o in target.objects], float)
+        goal = supports_of(target) if supports is None else supports
+        self.support_goal = {self.index[a]: self.index[b] for a, b in goal.items()
+                             if a in self.index and b in self.index}
+        self.support_now = {self.index[a]: self.index[b]
+                            for a, b in supports_of(current).items()
+                            if a in self.index and b in self.index}
+        self.seed = seed
+        self.reachable = reachable
+        self.needs = self._needs_move()
+
+    def _needs_move(self) -> set[int]:
+        d = np.abs(self.start - self.target)
+        turn = np.abs(geometry.wrap_angle(d[:, 2]))
+        needs = {i for i in range(len(self.names))
+                 if d[i, 0] > AT_TARGET[0] or d[i, 1] > AT_TARGET[0] or turn[i] > AT_TARGET[1]
+                 or self.support_now.get(i) != self.support_goal.get(i)}
+        # Whatever stands on a moving object moves too (it is lifted off first).
+        grew = True
+        while grew:
+            grew = False
+            for a, b in self.support_now.items():
+                if b in needs and a not in needs:
+                    needs.add(a)
+                    grew = True
+        return needs
+
+    # -- footprints -------------------------------------------------------------------------
+
+    def _hits(self, size: np.ndarray, pose: np.ndarray, sizes: np.ndarray, poses: np.ndarray,
+              clearance: float = 0.0) -> np.ndarray:
+        if not len(poses):
+            return np.zeros(0, bool)
+        depth, _ = geometry.separation(np.broadcast_to(size, sizes.shape),
+                                       np.broadcast_to(pose, poses.shape), sizes, poses)
+        return depth > 1e-6 - clearance
+
+    def _blockers(self, s: _State, i: int) -> list[int]:
+        """Objects whose current footprint is in the way of ``i``'s target."""
+        others = [j for j in range(len(self.names)) if j != i and j != s.support_goal.get(i)]
+        # A target support's own load at its target is fine; what else stands there is not.
+        hit = self._hits(self.sizes[i], s.target[i], self.sizes[others], s.pose[others])
+        return [j for j, h in zip(others, hit, strict=True) if h]
+
+    def _free(self, s: _State, i: int) -> bool:
+        if any(b == i and a in s.todo for a, b in s.support_now.items()):
+            return False  # something still rests on it
+        sup = s.support_goal.get(i)
+        if sup is not None and sup in s.todo:
+            return False  # its support is not in place yet
+        return not self._blockers(s, i)
+
+    # -- the dependency graph ---------------------------------------------------------------
+
+    def edges(self) -> list[tuple[int, int, str]]:
+        s = self._state()
+        out = []
+        for i in sorted(self.needs):
+            for j in self._blockers(s, i):
+                if j in self.needs:
+                    out.append((j, i, "blocks its target"))
+            sup = self.support_goal.get(i)
+            if sup is not None and sup in self.needs:
+                out.append((sup, i, "is its support"))
+        for a, b in self.support_now.items():
+            if a in self.needs and b in self.needs:
+                out.append((a, b, "rests on it"))
+        return out
+
+    def _state(self) -> _State:
+        return _State(self.names, self.sizes, self.start.copy(), self.target,
+                      dict(self.support_now), self.support_goal, set(self.needs))
+
+    # -- planning -----------------------------------------------------------------------------
+
+    def run(self, allowed: set[int] | None) -> tuple[_State, bool]:
+        """Greedy plan; buffer moves only for objects in ``allowed`` (None: any). Returns the
+        state and whether it finished."""
+        s = self._state()
+        rng = np.random.default_rng(self.seed)
+        while s.todo:
+            ready = [i for i in sorted(s.todo) if self._free(s, i)]
+            if ready:
+                # Supports first: among the free moves, prefer what others will rest on.
+                i = min(ready, key=lambda k: (-sum(v == k for v in s.support_goal.values()), k))
+                self._move(s, i, s.target[i], "direct")
+                s.todo.discard(i)
+                continue
+            pick = self._buffer_choice(s, allowed)
+            if pick is None:
+                return s, False
+            spot = self._buffer_spot(s, pick, rng)
+            self._move(s, pick, spot, "buffer")
+            s.buffered.add(pick)
+        return s, True
+
+    def _buffer_choice(self, s: _State, allowed: set[int] | None) -> int | None:
+        liftable = [i for i in sorted(s.todo) if i not in s.buffered
+                    and not any(b == i and a in s.todo for a, b in s.support_now.items())
+                    and (allowed is None or i in allowed)]
+        if not liftable:
+            return None
+        blocking = {i: 0 for i in liftable}
+        for k in s.todo:
+            for j in self._blockers(s, k):
+                if j in blocking:
+                    blocking[j] += 1
+        for a, b in s.support_now.items():  # lifting an object off a support frees the support
+            if a in blocking and b in s.todo:
+                blocking[a] += 1
+        best = max(liftable, key=lambda i: (blocking[i], -i))
+        return best if blocking[best] > 0 else None
+
+    def _buffer_spot(self, s: _State, i: int, rng: np.random.Generator) -> np.ndarray:
+        t = self.table
+        theta = s.pose[i, 2]
+        half = geometry.half_extents(self.sizes[i], np.array(theta))
+        lo = half + BUFFER_CLEARANCE
+        hi = np.array([t.length, t.depth]) - half - BUFFER_CLEARANCE
+        if np.any(hi < lo):
+            raise OrderingError(f"{self.names[i]} is too large for any buffer spot on a "
+                                f"{t.length} x {t.depth} table")
+        xy = lo + rng.uniform(size=(BUFFER_TRIES, 2)) * (hi - lo)
+        poses = np.concatenate([xy, np.full((BUFFER_TRIES, 1), theta)], -1)
+        ok = np.ones(BUFFER_TRIES, bool)
+        if self.reachable is not None:
+            ok &= self.reachable(poses[:, :2])
+        others = [j for j in range(len(self.names)) if j != i]
+        unfinished = [j for j in sorted(s.todo) if j != i]
+        for group, pose_of in ((others, s.pose), (unfinished, s.target), ([i], s.target)):
+            for j in group:
+                depth, _ = geometry.separation(
+                    np.broadcast_to(self.sizes[i], (BUFFER_TRIES, 2)), poses,
+                    np.broadcast_to(self.sizes[j], (BUFFER_TRIES, 2)),
+                    np.broadcast_to(pose_of[j], (BUFFER_TRIES, 3)))
+                ok &= depth <= -BUFFER_CLEARANCE
+        if not ok.any():
+            size = " x ".join(f"{v:.2f}" for v in self.sizes[i])
+            raise OrderingError(
+                f"no free spot on the table for a buffer move of {self.names[i]} ({size}): "
+                f"{BUFFER_TRIES} random spots all touch an object or a target footprint "
+                f"(clearance {BUFFER_CLEARANCE}); clear some space or move objects off the table")
+        near = np.linalg.norm(xy - s.pose[i, :2], axis=-1)
+        near[~ok] = np.inf
+        return poses[int(near.argmin())]
+
+    def _move(self, s: _State, i: int, goal: np.ndarray, kind: str) -> None:
+        onto = s.support_goal.get(i) if kind == "direct" else None
+        before = s.support_now.get(i)
+        s.moves.append(Move(object=self.names[i], kind=kind,  # type: ignore[arg-type]
+                            start=tuple(float(v) for v in s.pose[i]),
+                            goal=tuple(float(v) for v in goal),
+                            onto=self.names[onto] if onto is not None else None,
+                            support_before=self.names[before] if before is not None else None))
+        s.pose[i] = goal
+        s.support_now.pop(i, None)
+        if onto is not None:
+            s.support_now[i] = onto
+
+
+def strongly_connected(nodes: list[int], edges: list[tuple[int, int]]) -> list[list[int]]:
+    """Tarjan's strongly connected components."""
+    succ: dict[int, list[int]] = {n: [] for n in nodes}
+    for a, b in edges:
+        succ[a].append(b)
+    index: dict[int, int] = {}
+    low: dict[int, int] = {}
+    stack: list[int] = []
+    on: set[int] = set()
+    out: list[list[int]] = []
+
+    def visit(v: int) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in succ[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            out.append(comp)
+
+    for n in nodes:
+        if n not in index:
+            visit(n)
+    return out
+
+
+def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = None,
+               seed: int = 0, reachable: Callable[[np.ndarray], np.ndarray] | None = None
+               ) -> MovePlan:
+    """Moves that take ``current`` (present poses) to ``target`` (the layout).
+
+    ``supports`` maps an object to what it must rest on in the target (from the layout's
+    ``on_top_of`` relations; None: inferred from overlapping footprints); ``reachable`` limits
+    buffer spots (``(M, 2)`` xy in table units -> ``(M,)`` bool), e.g. to a robot's reach.
+    Raises ``OrderingError`` when no order exists (no free buffer spot).
+    """
+    planner = _Planner(current, target, supports, seed, reachable)
+    edges = planner.edges()
+    comps = [c for c in strongly_connected(sorted(planner.needs), [(a, b) for a, b, _ in edges])
+             if len(c) > 1]
+    state, done = planner.run(None)
+    if not done:
+        raise OrderingError("no order found: every remaining object is blocked and none can "
+                            "be lifted to a buffer")
+    best = state
+    on_cycles = sorted(i for c in comps for i in c)
+    minimum: int | None = len(state.buffered)
+    if len(on_cycles) <= EXACT_LIMIT:
+        # The fewest buffer moves: try every smaller set of objects allowed to use a buffer.
+        for k in range(len(comps), len(state.buffered)):
+            found = None
+            for subset in combinations(on_cycles, k):
+                try:
+                    trial, ok = planner.run(set(subset))
+                except OrderingError:
+                    continue
+                if ok and len(trial.buffered) <= k:
+                    found = trial
+                    break
+            if found is not None:
+                best, minimum = found, len(found.buffered)
+                break
+    else:
+        minimum = None
+    names = planner.names
+    return MovePlan(moves=best.moves, buffer_moves=len(best.buffered), cycles=len(comps),
+                    min_buffer_moves=minimum,
+                    edges=[(names[a], names[b], why) for a, b, why in edges],
+                    in_place=[n for i, n in enumerate(names) if i not in planner.needs])
