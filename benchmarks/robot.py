@@ -25,6 +25,7 @@ def main() -> None:
     from setitup.arrangement import arrange
     from setitup.registry import get_registry
     from setitup.robot.execute import execute
+    from setitup.robot.ordering import OrderingError
     from setitup.robot.scramble import scramble
     from setitup.robot.sim import reach_of
 
@@ -46,8 +47,13 @@ def main() -> None:
             present = scramble(layout.scene, seed, reachable=reach_of(layout.scene.table, 0.32))
             out = args.out / f"{name}-{seed}" if args.out else None
             t0 = time.perf_counter()
-            rep = execute(layout.scene, present, layout.relations, out=out, seed=seed,
-                          frames=out is not None, registry=reg)
+            try:
+                rep = execute(layout.scene, present, layout.relations, out=out, seed=seed,
+                              frames=out is not None, registry=reg)
+            except OrderingError as exc:
+                totals["episodes"] += 1
+                print(f"{name:<16}{seed:>5}  no order: {exc}", flush=True)
+                continue
             wall = time.perf_counter() - t0
             ok = sum(m.success for m in rep.moves)
             worst = max(f.position_error_m for f in rep.final) * 100

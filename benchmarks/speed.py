@@ -12,9 +12,10 @@ ratios hold even when the machine's speed drifts:
    scenes): seconds per layout, relations satisfied, graphs fully satisfied;
 3. best effort: the same graphs plus a contradiction (``left_of(a, b)`` and ``left_of(b, a)``),
    which no layout meets; its seconds against the satisfiable graph's;
-4. with ``--shares 0.5,1,none``: this tree's dev-case success (dining, coffee, study desk;
-   ``--seeds`` seeds) under each anytime share (``GroundingSettings.extra_share``), the
-   figures behind its default.
+4. with ``--shares 0.5,1``: this tree's dev-case success (dining, coffee, study desk;
+   ``--seeds`` seeds) with retry batches of that share of the candidates
+   (``GroundingSettings.retry_share``; 1 is the old full-size retry), the figures behind its
+   default.
 """
 
 from __future__ import annotations
@@ -101,7 +102,7 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5, help="arrange runs per tree")
     parser.add_argument("--graphs", type=int, default=3, help="random graphs per size")
     parser.add_argument("--sizes", default="4,8,16,24,32")
-    parser.add_argument("--shares", default="", help="e.g. 0.5,1,none (section 4)")
+    parser.add_argument("--shares", default="", help="e.g. 0.5,1 (section 4)")
     parser.add_argument("--seeds", type=int, default=2, help="seeds per dev case (section 4)")
     parser.add_argument("--skip", default="", help="sections to leave out, e.g. 1,2")
     args = parser.parse_args()
@@ -155,13 +156,12 @@ def main() -> None:
               f"{be['this'] / sat['this']:>6.2f}x (max {worst:.2f}x)"
               + "".join(f"  {k} crashed {v}x" for k, v in crashes.items() if v), flush=True)
     if args.shares:
-        print(f"\n4. dev cases (3 paper families x 5 cases x {args.seeds} seeds) by anytime share")
+        print(f"\n4. dev cases (3 paper families x 5 cases x {args.seeds} seeds) by retry share")
         for share in args.shares.split(","):
-            print("  " + shares(None if share == "none" else float(share), args.seeds),
-                  flush=True)
+            print("  " + shares(float(share), args.seeds), flush=True)
 
 
-def shares(share: float | None, seeds: int) -> str:
+def shares(share: float, seeds: int) -> str:
     from setitup.arrangement import arrange
     from setitup.grounding import pipeline
     from setitup.registry import get_registry
@@ -170,7 +170,7 @@ def shares(share: float | None, seeds: int) -> str:
 
     def patched(cls, *a, **k):
         s = create(cls, *a, **k)
-        s.extra_share = share
+        s.retry_share = share
         return s
 
     pipeline.GroundingSettings.create = classmethod(patched)
@@ -184,7 +184,7 @@ def shares(share: float | None, seeds: int) -> str:
                     a = arrange(name, case.instruction, scene=case.scene, seed=seed)
                     ok, n = ok + a.ok, n + 1
                     sat, total = sat + a.report.satisfied, total + len(a.report.relations)
-        return (f"extra_share {share}: {ok}/{n} layouts ok, {sat}/{total} relations, "
+        return (f"retry_share {share}: {ok}/{n} layouts ok, {sat}/{total} relations, "
                 f"{time.perf_counter() - t0:.0f} s")
     finally:
         pipeline.GroundingSettings.create = classmethod(create)

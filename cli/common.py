@@ -23,8 +23,8 @@ DEVICE_OPTION = typer.Option("cpu", "--device", help="where the networks run: cp
                              "(cuda:N) or mps; cpu is the default and always works")
 TIME_BUDGET_OPTION = typer.Option(
     None, "--time-budget", min=0.01, help="seconds the grounding may take; when they are spent "
-    "the best layout so far is returned and the report says what was cut (default: no hard "
-    "limit, and a request that cannot be fully met gets at most twice the time of one that can)")
+    "the best layout so far is returned and the report says what was cut (default: no limit by "
+    "the clock; a request that cannot be fully met gets a bounded amount of extra work)")
 PLANNER_HELP = ("planner (`setitup planners list`): offline (the family's rule program, no LLM; "
                 "default), setitup (the paper's LLM pipeline), llm-diffusion, direct-llm, "
                 "e2e-diffusion")

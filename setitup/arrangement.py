@@ -218,8 +218,9 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     need ``model``. Raises ``SetItUpError`` subclasses for bad input or an unusable model; an
     unsatisfiable request still returns the best layout found, with ``ok`` False and the
     failures in its report. ``time_budget`` caps the grounding's seconds (anytime: the best
-    layout so far, with ``report.stopped_early`` saying what was cut); without it a plan that
-    cannot be met costs at most twice one that can (``GroundingSettings.extra_share``).
+    layout so far, with ``report.stopped_early`` saying what was cut); without it the extra
+    work for a plan that cannot be met is bounded by its amount (``retry_share``), not by the
+    clock, so the seed alone decides the layout.
     ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``).
     """
     from setitup.planning import ALIASES
@@ -296,7 +297,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
         settings = GroundingSettings.create(seed=seed + 7919 * attempt, candidates=candidates,
                                             retries=0, device=device)
         again = run_ground(base, result.relations, reg.relations, pinned, settings,
-                           deadline=deadline, batch_seconds=batch)
+                           deadline=deadline, batch_seconds=batch, first_round=False)
         for key, value in again.seconds.items():
             seconds[key] = seconds.get(key, 0.0) + value
         notes += again.layout.report.stopped_early

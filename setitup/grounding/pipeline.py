@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
@@ -36,13 +37,16 @@ class GroundingSettings:
     #: and the best candidate so far is returned, its report's ``stopped_early`` saying what
     #: was cut.
     time_budget: float | None = None
-    #: The anytime rule for plans that cannot be fully met: the work after the first batch
-    #: (polish, retry batches, relaxed plans) gets at most this share of the first batch's
-    #: time, so a best-effort answer costs at most ``1 + extra_share`` times a satisfiable one.
-    #: ``None``: no such limit. Why 1 and not less: on the dev cases (3 families x 5 cases x
-    #: 2 seeds) 0.5 and 0.75 lost 2 of 30 layouts that a second batch still finds; 1.0 lost
-    #: none (``docs/results/speed.txt`` has the figures).
-    extra_share: float | None = 1.0
+    #: Candidates of a retry batch (and of a caller's later round, e.g. a relaxed plan), as
+    #: a share of ``sampler.candidates``: what bounds the cost of a plan that cannot be met,
+    #: by work rather than by the clock, so a seed still gives the same layout on any machine.
+    retry_share: float = 0.5
+    #: An optional anytime rule by the clock: the work after the first batch (polish, retry
+    #: batches, relaxed plans) gets at most this share of the first batch's time, cut where it
+    #: runs over (results then depend on the machine's speed). ``None``: off. On the dev cases
+    #: (3 families x 5 cases x 2 seeds) 0.5 and 0.75 lost 2 of 30 layouts that a second batch
+    #: still finds (``docs/results/speed.txt``).
+    extra_share: float | None = None
 
     @classmethod
     def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None,
@@ -96,7 +100,7 @@ MIN_CANDIDATES = 2
 def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Relation],
            fixed: Iterable[str] = (), settings: GroundingSettings | None = None,
            graph: CompiledGraph | None = None, deadline: float | None = None,
-           batch_seconds: float | None = None) -> GroundingResult:
+           batch_seconds: float | None = None, first_round: bool = True) -> GroundingResult:
     """Sample poses for every object of ``scene`` that satisfy ``relations`` and physics.
 
     ``catalog`` maps relation names to relation types (the registry's ``relations``);
@@ -104,7 +108,8 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     already compiled factor graph of ``scene`` and ``relations`` (compiled here if absent).
     ``deadline`` (a ``time.perf_counter()`` value) is a caller's hard stop, on top of
     ``settings.time_budget``; ``batch_seconds`` is what a full batch took before (a caller's
-    earlier round), so that a batch started near the deadline is drawn smaller instead of cut.
+    earlier round), so that a batch started near the deadline is drawn smaller instead of cut;
+    ``first_round`` False (a caller's later round) draws every batch at the retry size.
     """
     settings = settings or GroundingSettings()
     fixed = list(dict.fromkeys(fixed))
@@ -119,15 +124,17 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     stop = min(hard) if hard else None
     notes: list[str] = []
     batches, sample_s, refine_s = [], 0.0, 0.0
-    k = settings.sampler.candidates
+    full = settings.sampler.candidates
+    retry_k = max(MIN_CANDIDATES, min(full, math.ceil(full * settings.retry_share)))
     for attempt in range(1 + max(0, settings.retries)):
         t1 = time.perf_counter()
+        k = full if attempt == 0 and first_round else retry_k
         if batch_seconds is not None and stop is not None:
-            k = affordable_candidates(settings.sampler.candidates, stop - t1, batch_seconds)
-            if k < MIN_CANDIDATES and (attempt > 0 or batches):
+            fits = affordable_candidates(full, stop - t1, batch_seconds)
+            if fits < MIN_CANDIDATES and (attempt > 0 or batches):
                 notes.append(f"retry batch {attempt} not started (time budget)")
                 break
-            k = max(k, MIN_CANDIDATES)  # the first batch always runs, however small
+            k = max(min(k, fits), MIN_CANDIDATES)  # the first batch always runs
         sampler_settings = replace(settings.sampler, candidates=k,
                                    seed=settings.sampler.seed + 7919 * attempt)
         sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned)

@@ -40,12 +40,11 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
                      ) -> tuple[np.ndarray, np.ndarray]:
     """Total weighted violation ``(C,)`` and its central-difference gradient ``(C, N, 3)``.
 
-    The violations are evaluated once at the poses; only the ground relations that are
-    violated there are perturbed for their gradient. A satisfied relation has zero violation
-    in a neighbourhood (hinges), so it adds no gradient, and most relations of a nearly solved
-    layout are satisfied: this skips most of the work. (One at the exact edge of its
-    threshold, satisfied at the poses but not a finite-difference step away, is skipped too:
-    it is satisfied, and pushing it back inside is what margins are for.)
+    Every ground relation is perturbed, satisfied or not: one at the edge of its threshold is
+    satisfied at the poses but not a step away, and its (small) gradient is what keeps it
+    inside. Perturbing only the violated ones was tried: about 10% faster refinement, but that
+    benchmark run fully satisfied fewer graphs (83% of the reference layouts against 93%), so
+    the exact version stays.
     """
     c, _n = poses.shape[:2]
     total = np.zeros(c)
@@ -56,30 +55,21 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         m, k = f.index.shape
         variable = not f.relation.info.arity.is_fixed
         base = poses[:, f.index]  # (C, m, k, 3)
-        sizes = np.broadcast_to(graph.sizes[f.index][None], (c, m, k, 2))
-        mask = np.broadcast_to(f.mask[None], (c, m, k))
-        v0 = f.relation.violation(sizes.reshape(-1, k, 2), base.reshape(-1, k, 3), table,
-                                  mask.reshape(-1, k) if variable else None)
-        v0 = np.asarray(v0, float).reshape(c, m)
-        total += w * v0.sum(1)
-        rows = np.flatnonzero(v0 > 0)  # (candidate, instance) pairs, flattened
-        if not len(rows):
-            continue
-        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies per violated row.
-        delta = np.zeros((2 * k * 3, k, 3))
+        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies plus the unperturbed one.
+        delta = np.zeros((2 * k * 3 + 1, k, 3))
         for j in range(k * 3):
             delta[2 * j, j // 3, j % 3], delta[2 * j + 1, j // 3, j % 3] = FD_STEP, -FD_STEP
+        batch = base[:, :, None] + delta[None, None]  # (C, m, P, k, 3)
         p = len(delta)
-        batch = base.reshape(-1, k, 3)[rows][:, None] + delta[None]  # (R, P, k, 3)
-        sz = np.broadcast_to(sizes.reshape(-1, k, 2)[rows][:, None], (len(rows), p, k, 2))
-        mk = np.broadcast_to(mask.reshape(-1, k)[rows][:, None], (len(rows), p, k))
-        v = f.relation.violation(sz.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
-                                 mk.reshape(-1, k) if variable else None)
-        v = np.asarray(v, float).reshape(len(rows), p)
-        g = (v[:, 0::2] - v[:, 1::2]) / (2 * FD_STEP)  # (R, k*3)
-        g = (w * g).reshape(-1, k, 3) * mask.reshape(-1, k)[rows][..., None]
-        cand, inst = np.divmod(rows, m)
-        np.add.at(grad, (cand[:, None], f.index[inst]), g)
+        sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (c, m, p, k, 2))
+        mask = np.broadcast_to(f.mask[None, :, None], (c, m, p, k))
+        v = f.relation.violation(sizes.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
+                                 mask.reshape(-1, k) if variable else None)
+        v = np.asarray(v, float).reshape(c, m, p)
+        total += w * v[..., -1].sum(1)
+        g = (v[..., 0:-1:2] - v[..., 1:-1:2]) / (2 * FD_STEP)  # (C, m, k*3)
+        g = (w * g).reshape(c, m, k, 3) * f.mask[None, :, :, None]
+        np.add.at(grad, (slice(None), f.index), g)
     return total, grad
 
 

@@ -22,6 +22,8 @@ ANGLE_TOL_DEG = 10.0
 #: Another object moved more than this, or tipped more than this, was disturbed.
 DISTURB_M = 0.01
 TIPPED_DEG = 20.0
+#: Re-orderings allowed per episode after pushes.
+MAX_REPLANS = 5
 
 
 class MoveResult(BaseModel):
@@ -49,10 +51,14 @@ class ExecutionReport(BaseModel):
     success: bool = Field(description="every object within tolerance of its target, nothing "
                                       "tipped, every move succeeded")
     scale_m_per_unit: float
-    robot_base_m: tuple[float, float]
+    robot_rail_m: tuple[tuple[float, float], float] = Field(
+        description="the rail the robot's base slides on behind the table: x range, y")
+    rail_moves: int = Field(description="times the robot slid along its rail between moves")
     tolerance: dict[str, float]
     plan: MovePlan
     moves: list[MoveResult]
+    replans: int = Field(default=0, description="times the remaining moves were ordered again "
+                                                "because a move pushed an object still to move")
     final: list[FinalPose]
     simulated_seconds: float
     wall_seconds: float
@@ -99,13 +105,30 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     current = _aligned(layout, current)
     sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames))
     try:
-        plan = plan_moves(current, layout, supports, seed=seed, reachable=sim.reachable)
+        plan = plan_moves(current, layout, supports, seed=seed, reachable=sim.reachable,
+                          clearance=HAND_CLEARANCE / scale)
         sim.frame()
         objects = {o.name: o for o in layout.objects}
-        results = []
-        for i, move in enumerate(plan.moves, 1):
-            results.append(_carry(sim, move, objects[move.object], i, grasp_yaw, angle_error))
+        results: list[MoveResult] = []
+        queue = list(plan.moves)
+        placed: set[str] = set()  # at their targets: a push on them is a failure
+        replans = 0
+        while queue:
+            move = queue.pop(0)
+            result = _carry(sim, move, objects[move.object], len(results) + 1, grasp_yaw,
+                            angle_error, placed)
+            results.append(result)
             sim.frame()
+            if move.kind == "direct":
+                placed.add(move.object)
+            pushed = [n for n in result.disturbed if n not in placed]
+            if pushed and queue and replans < MAX_REPLANS:
+                # Something still to be moved was pushed: order the rest again from where
+                # everything stands now (the old plan's footprints are out of date).
+                replans += 1
+                queue = plan_moves(_actual(sim, current), layout, supports, seed=seed + replans,
+                                   reachable=sim.reachable, clearance=HAND_CLEARANCE / scale,
+                                   in_place=placed).moves
         final = []
         for o in layout.objects:
             pose, _, tilt = sim.pose(o.name)
@@ -116,17 +139,17 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
                 angle_error_deg=angle_error(o, pose[2], target[2]), tipped=tilt > TIPPED_DEG))
         simulated = sim.steps * sim.s.time_step
         pictures = list(sim.frames)
-        base = sim.base
+        rail, rail_moves = sim.rail, sim.base_moves
     finally:
         sim.close()
     success = all(m.success for m in results) and all(
         f.position_error_m <= POSITION_TOL_M and f.angle_error_deg <= ANGLE_TOL_DEG
         and not f.tipped for f in final)
     report = ExecutionReport(
-        success=success, scale_m_per_unit=scale, robot_base_m=base,
+        success=success, scale_m_per_unit=scale, robot_rail_m=rail, rail_moves=rail_moves,
         tolerance={"position_m": POSITION_TOL_M, "angle_deg": ANGLE_TOL_DEG,
                    "disturbed_m": DISTURB_M, "tipped_deg": TIPPED_DEG},
-        plan=plan, moves=results, final=final, simulated_seconds=simulated,
+        plan=plan, moves=results, replans=replans, final=final, simulated_seconds=simulated,
         wall_seconds=time.perf_counter() - t0)
     if out is not None:
         report = _write(Path(out), report, pictures)
@@ -153,39 +176,67 @@ def _aligned(layout: Scene, current: Scene) -> Scene:
     return layout.model_copy(update={"objects": objects})
 
 
-def _carry(sim, move, obj, index: int, grasp_yaw, angle_error) -> MoveResult:
+def _actual(sim, scene: Scene) -> Scene:
+    """``scene`` with the simulated objects' present poses."""
+    return scene.with_poses(np.stack([sim.pose(o.name)[0] for o in scene.objects]))
+
+
+def _carry(sim, move, obj, index: int, grasp_yaw, angle_error,
+           placed: set[str] = frozenset()) -> MoveResult:
     """One top-down pick-and-place, measured."""
     k = sim.s.scale
     others = {n: sim.pose(n) for n in sim.bodies if n != move.object}
     pose, z0, _ = sim.pose(move.object)
     h = sim.heights[move.object]
     size = (obj.size[0] * k, obj.size[1] * k)
-    yaw, _, grasp = grasp_yaw(pose[2], size)
-    carry_z = max(sim.heights.values()) * 2 + sim.s.carry_clearance
+    yaw, width, grasp = grasp_yaw(pose[2], size, h)
+    goal = np.array(move.goal)
+    turn = math.remainder(goal[2] - pose[2], 2 * math.pi)
+    # The fingers open only a little wider than the object: fully open they sweep 2 cm
+    # beyond it on either side and push its neighbours. An assisted hold touches the top
+    # with the fingers closed.
+    opening = min(0.08, width + FINGER_SLACK) if grasp == "fingers" else 0.0
     xy = pose[:2] * k
     note = []
+    gxy = goal[:2] * k
+    if not sim.go_to_reach([xy, gxy]):
+        note.append("pick and place are not both within reach from one place on the rail")
+    # The hand is the same turned by half a turn, the object is not, and it may turn either
+    # way round: take the grasp and the way that keep the wrist (joint 7) nearest the middle of
+    # its range at both ends.
+    n_pick, n_place = sim.neutral(xy), sim.neutral(gxy)
+    yaw, turn = min(((yaw + j * math.pi, turn + w * 2 * math.pi)
+                     for j in range(-3, 4) for w in (-1, 0, 1)),
+                    key=lambda c: max(abs(c[0] - n_pick), abs(c[0] + c[1] - n_place)))
+    if max(abs(yaw - n_pick), abs(yaw + turn - n_place)) > WRIST_RANGE:
+        note.append("the wrist cannot turn the object all the way")
+    # The fingertips reach FINGERTIP below the grasp point: pinch at mid-height (no lower than
+    # the tips clear the table), or rest the closed tips on top of the object.
+    grip_z = z0 + (max(0.5 * h, h - 0.03, FINGERTIP + 0.002) if grasp == "fingers"
+                   else h + FINGERTIP - 0.001)
+    # Carried high enough that the object's bottom clears everything else standing.
+    tallest = max([sim.pose(n)[1] + sim.heights[n] for n in sim.bodies if n != move.object]
+                  + [0.0])
+    carry_z = tallest + (grip_z - z0) + sim.s.carry_clearance
     # Pick: above, open, down, close, hold, up.
     sim.move_to([*xy, carry_z], yaw, 150)
-    sim.grip(FINGER_OPEN)
-    grip_z = z0 + (max(0.5 * h, h - 0.03) if grasp == "fingers" else h + 0.004)
+    sim.grip(opening)
     err = sim.move_to([*xy, grip_z], yaw, 120)
     if err > 0.01:
         note.append(f"pick out of reach by {100 * err:.1f} cm")
-    sim.grip(0.0 if grasp == "fingers" else FINGER_OPEN, 60)
-    sim.attach(move.object)
+    frame = sim.grasp_frame(move.object)
+    sim.grip(0.0, 60)
+    sim.attach(move.object, frame)
     sim.move_to([*xy, carry_z], yaw, 120)
     # Place: carry over the goal turning by the change of angle, down, release, up.
-    goal = np.array(move.goal)
-    turn = math.remainder(goal[2] - pose[2], 2 * math.pi)
     place_yaw = yaw + turn
     base_z = _support_top(sim, move.onto)
-    gxy = goal[:2] * k
     sim.move_to([*gxy, carry_z], place_yaw, 200)
     err = sim.move_to([*gxy, base_z + (grip_z - z0) + 0.003], place_yaw, 150)
     if err > 0.01:
         note.append(f"place out of reach by {100 * err:.1f} cm")
     sim.release()
-    sim.grip(FINGER_OPEN, 40)
+    sim.grip(opening, 40)
     sim.move_to([*gxy, carry_z], place_yaw, 100)
     sim.settle(60)
     placed, _, tilt = sim.pose(move.object)
@@ -199,14 +250,24 @@ def _carry(sim, move, obj, index: int, grasp_yaw, angle_error) -> MoveResult:
             disturbed.append(n)
     if tilt > TIPPED_DEG:
         note.append(f"tipped over ({tilt:.0f} deg)")
+    # A push on something still to be moved is reported (and the rest is ordered again); a push
+    # on something already placed undoes work, so the move failed.
     ok = (pos_err <= POSITION_TOL_M and ang_err <= ANGLE_TOL_DEG and tilt <= TIPPED_DEG
-          and not disturbed)
+          and not [n for n in disturbed if n in placed])
     return MoveResult(index=index, object=move.object, kind=move.kind, grasp=grasp, success=ok,
                       position_error_m=pos_err, angle_error_deg=ang_err, disturbed=disturbed,
                       note="; ".join(note))
 
 
-FINGER_OPEN = 0.08
+#: How far the Panda's fingertips reach below its grasp point (panda_grasptarget), metres.
+FINGERTIP = 0.011
+#: How far the wrist (joint 7, limits +-2.97 rad) is asked to turn from its middle.
+WRIST_RANGE = 2.9
+#: How much wider than the object the fingers open (metres, both sides together).
+FINGER_SLACK = 0.012
+#: Room the hand needs around a target beyond its footprint (metres): what stands closer is
+#: moved first (the ordering's clearance).
+HAND_CLEARANCE = 0.012
 
 
 def _support_top(sim, onto: str | None) -> float:

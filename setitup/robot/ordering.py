@@ -108,7 +108,10 @@ class _State:
 
 class _Planner:
     def __init__(self, current: Scene, target: Scene, supports: dict[str, str] | None,
-                 seed: int, reachable: Callable[[np.ndarray], np.ndarray] | None):
+                 seed: int, reachable: Callable[[np.ndarray], np.ndarray] | None,
+                 clearance: float = 0.0, in_place: set[str] | frozenset = frozenset()):
+        self.clearance = clearance
+        self.in_place = set(in_place)
         self.table: Table = target.table
         names = target.names
         missing = [n for n in names if n not in current.index()]
@@ -136,9 +139,9 @@ class _Planner:
     def _needs_move(self) -> set[int]:
         d = np.abs(self.start - self.target)
         turn = np.abs(geometry.wrap_angle(d[:, 2]))
-        needs = {i for i in range(len(self.names))
-                 if d[i, 0] > AT_TARGET[0] or d[i, 1] > AT_TARGET[0] or turn[i] > AT_TARGET[1]
-                 or self.support_now.get(i) != self.support_goal.get(i)}
+        needs = {i for i in range(len(self.names)) if self.names[i] not in self.in_place and (
+            d[i, 0] > AT_TARGET[0] or d[i, 1] > AT_TARGET[0] or turn[i] > AT_TARGET[1]
+            or self.support_now.get(i) != self.support_goal.get(i))}
         # Whatever stands on a moving object moves too (it is lifted off first).
         grew = True
         while grew:
@@ -163,8 +166,13 @@ class _Planner:
         """Objects whose current footprint is in the way of ``i``'s target."""
         others = [j for j in range(len(self.names)) if j != i and j != s.support_goal.get(i)]
         # A target support's own load at its target is fine; what else stands there is not.
-        hit = self._hits(self.sizes[i], s.target[i], self.sizes[others], s.pose[others])
-        return [j for j, h in zip(others, hit, strict=True) if h]
+        hit = self._hits(self.sizes[i], s.target[i], self.sizes[others], s.pose[others],
+                         self.clearance)
+        # What already stands at its own target next to this one is not in the way: the
+        # layout keeps them apart by design, and moving it would undo it.
+        return [j for j, h in zip(others, hit, strict=True)
+                if h and (j in s.todo or self._hits(self.sizes[i], s.target[i],
+                                                    self.sizes[[j]], s.pose[[j]])[0])]
 
     def _free(self, s: _State, i: int) -> bool:
         if any(b == i and a in s.todo for a, b in s.support_now.items()):
@@ -210,20 +218,30 @@ class _Planner:
                 self._move(s, i, s.target[i], "direct")
                 s.todo.discard(i)
                 continue
-            pick = self._buffer_choice(s, allowed)
-            if pick is None:
+            choices = self._buffer_choices(s, allowed)
+            if not choices or len(s.moves) > 3 * len(self.names):
                 return s, False
-            spot = self._buffer_spot(s, pick, rng)
+            # The most blocking object first; if no spot fits it, the next one.
+            for n, pick in enumerate(choices):
+                try:
+                    spot = self._buffer_spot(s, pick, rng)
+                    break
+                except OrderingError:
+                    if n == len(choices) - 1:
+                        raise
             self._move(s, pick, spot, "buffer")
             s.buffered.add(pick)
         return s, True
 
-    def _buffer_choice(self, s: _State, allowed: set[int] | None) -> int | None:
-        liftable = [i for i in sorted(s.todo) if i not in s.buffered
-                    and not any(b == i and a in s.todo for a, b in s.support_now.items())
-                    and (allowed is None or i in allowed)]
+    def _buffer_choices(self, s: _State, allowed: set[int] | None) -> list[int]:
+        free = [i for i in sorted(s.todo)
+                if not any(b == i and a in s.todo for a, b in s.support_now.items())
+                and (allowed is None or i in allowed)]
+        liftable = [i for i in free if i not in s.buffered]
+        if allowed is None and not liftable:
+            liftable = free  # a second buffer move for one object, rather than no order
         if not liftable:
-            return None
+            return []
         blocking = {i: 0 for i in liftable}
         for k in s.todo:
             for j in self._blockers(s, k):
@@ -232,38 +250,57 @@ class _Planner:
         for a, b in s.support_now.items():  # lifting an object off a support frees the support
             if a in blocking and b in s.todo:
                 blocking[a] += 1
-        best = max(liftable, key=lambda i: (blocking[i], -i))
-        return best if blocking[best] > 0 else None
+        return sorted((i for i in liftable if blocking[i] > 0), key=lambda i: (-blocking[i], i))
 
     def _buffer_spot(self, s: _State, i: int, rng: np.random.Generator) -> np.ndarray:
         t = self.table
-        theta = s.pose[i, 2]
-        half = geometry.half_extents(self.sizes[i], np.array(theta))
+        # Its own angle, or square to the table either way round (a crowded table often has
+        # room for a long object one way only).
+        thetas = np.array([s.pose[i, 2], 0.0, np.pi / 2])[rng.integers(0, 3, BUFFER_TRIES)]
+        thetas[: BUFFER_TRIES // 3] = s.pose[i, 2]
+        half = geometry.half_extents(np.broadcast_to(self.sizes[i], (BUFFER_TRIES, 2)), thetas)
         lo = half + BUFFER_CLEARANCE
         hi = np.array([t.length, t.depth]) - half - BUFFER_CLEARANCE
-        if np.any(hi < lo):
+        fits = np.all(hi >= lo, -1)
+        if not fits.any():
             raise OrderingError(f"{self.names[i]} is too large for any buffer spot on a "
                                 f"{t.length} x {t.depth} table")
-        xy = lo + rng.uniform(size=(BUFFER_TRIES, 2)) * (hi - lo)
-        poses = np.concatenate([xy, np.full((BUFFER_TRIES, 1), theta)], -1)
-        ok = np.ones(BUFFER_TRIES, bool)
+        xy = lo + rng.uniform(size=(BUFFER_TRIES, 2)) * np.maximum(hi - lo, 0)
+        poses = np.concatenate([xy, thetas[:, None]], -1)
+        ok = fits.copy()
+        # Clear of the hand's room too, or the buffered object would block a target itself.
+        gap = max(BUFFER_CLEARANCE, self.clearance + 0.01)
         if self.reachable is not None:
             ok &= self.reachable(poses[:, :2])
         others = [j for j in range(len(self.names)) if j != i]
         unfinished = [j for j in sorted(s.todo) if j != i]
-        for group, pose_of in ((others, s.pose), (unfinished, s.target), ([i], s.target)):
-            for j in group:
+
+        def clear(group: list[int], pose_of: np.ndarray) -> np.ndarray:
+            """``(tries, len(group))``: the spot keeps ``gap`` from each footprint."""
+            out = np.ones((BUFFER_TRIES, len(group)), bool)
+            for n, j in enumerate(group):
                 depth, _ = geometry.separation(
                     np.broadcast_to(self.sizes[i], (BUFFER_TRIES, 2)), poses,
                     np.broadcast_to(self.sizes[j], (BUFFER_TRIES, 2)),
                     np.broadcast_to(pose_of[j], (BUFFER_TRIES, 3)))
-                ok &= depth <= -BUFFER_CLEARANCE
+                out[:, n] = depth <= -gap
+            return out
+
+        # Off every object (itself included: staying put frees nothing) and its own target.
+        ok &= clear([*others, i], s.pose).all(1) & clear([i], s.target).all(1)
+        on_targets = (~clear(unfinished, s.target)).sum(1)
+        if ok.any() and not (on_targets[ok] == 0).any():
+            # A crowded table may have no spot off every target: lazily (as TRLB does), use
+            # the one on the fewest; what waits there is moved on before that target is used.
+            ok &= on_targets == on_targets[ok].min()
+        else:
+            ok &= on_targets == 0
         if not ok.any():
             size = " x ".join(f"{v:.2f}" for v in self.sizes[i])
             raise OrderingError(
                 f"no free spot on the table for a buffer move of {self.names[i]} ({size}): "
                 f"{BUFFER_TRIES} random spots all touch an object or a target footprint "
-                f"(clearance {BUFFER_CLEARANCE}); clear some space or move objects off the table")
+                f"(clearance {gap:.3f}); clear some space or move objects off the table")
         near = np.linalg.norm(xy - s.pose[i, :2], axis=-1)
         near[~ok] = np.inf
         return poses[int(near.argmin())]
@@ -320,16 +357,20 @@ def strongly_connected(nodes: list[int], edges: list[tuple[int, int]]) -> list[l
 
 
 def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = None,
-               seed: int = 0, reachable: Callable[[np.ndarray], np.ndarray] | None = None
+               seed: int = 0, reachable: Callable[[np.ndarray], np.ndarray] | None = None,
+               clearance: float = 0.0, in_place: set[str] | frozenset = frozenset()
                ) -> MovePlan:
     """Moves that take ``current`` (present poses) to ``target`` (the layout).
 
     ``supports`` maps an object to what it must rest on in the target (from the layout's
     ``on_top_of`` relations; None: inferred from overlapping footprints); ``reachable`` limits
-    buffer spots (``(M, 2)`` xy in table units -> ``(M,)`` bool), e.g. to a robot's reach.
+    buffer spots (``(M, 2)`` xy in table units -> ``(M,)`` bool), e.g. to a robot's reach;
+    ``clearance`` (table units) is the room a hand needs around a target: an object closer
+    than that to it blocks it; ``in_place`` names objects to leave where they are (already
+    placed by an earlier plan, within the executor's tolerance).
     Raises ``OrderingError`` when no order exists (no free buffer spot).
     """
-    planner = _Planner(current, target, supports, seed, reachable)
+    planner = _Planner(current, target, supports, seed, reachable, clearance, in_place)
     edges = planner.edges()
     comps = [c for c in strongly_connected(sorted(planner.needs), [(a, b) for a, b, _ in edges])
              if len(c) > 1]

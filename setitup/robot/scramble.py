@@ -10,8 +10,9 @@ from setitup import geometry
 from setitup.errors import SetItUpError
 from setitup.models import Scene
 
-#: Gap kept between scrambled objects and to the table's edges (table units).
-CLEARANCE = 0.04
+#: Gap kept between scrambled objects and to the table's edges (table units; 2.6 cm at
+#: 0.32 m per unit: room for the robot's fingers).
+CLEARANCE = 0.08
 
 
 def scramble(layout: Scene, seed: int = 0,

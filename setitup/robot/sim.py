@@ -2,22 +2,26 @@
 
 The world: z up, metres; the table frame's origin (front-left corner) at the world origin, its
 top at z = 0, 1 table unit = ``scale`` metres (0.32 unless the family says otherwise: the
-paper's 33 cm laptop is then about 1 unit wide). The objects are the renderer's meshes
-(``setitup.render.meshes``) as convex collision bodies with mass (density x volume, inertia from
-trimesh) and friction. The Panda (``pybullet_data``'s ``franka_panda/panda.urdf``, the URDF the
-PyBullet Panda demo uses; that demo turns its world Y up, here Z is up) stands behind the
-table's back edge, facing the front. Its fingers are geared together (a gear constraint between
-the two finger joints, as in the demo) and every motion is inverse kinematics within the joint
-limits followed by position control of the joints, stepped in simulation.
+paper's 33 cm laptop is then about 1 unit wide). Objects look like the renderer's meshes
+(``setitup.render.meshes``) and collide as their footprints extruded to their heights (a
+cylinder for round things), with mass (density x volume, inertia from trimesh) and friction.
+The Panda (``pybullet_data``'s ``franka_panda/panda.urdf``, the URDF of the PyBullet Panda
+demo, which turns its world Y up; here Z is up) stands on a rail behind the table's back edge,
+facing the front, and slides along it between moves (``rail_of``). Its fingers are geared
+together (a gear constraint between the two finger joints, as in the demo) and every motion is
+inverse kinematics within the joint limits, along a straight line, followed by position
+control of the joints, stepped in simulation. There is no collision-aware motion planning:
+the arm can sweep through tall objects standing near the rail.
 
-A top-down pick-and-place: approach above the object, open, descend, close, lift, carry at a
-safe height (turning the hand by the object's change of angle), descend, release, retreat.
-While carried the object is also held by a fixed constraint to the hand: friction grasps in
-PyBullet slip at this time step, and the point here is the order and the placing, not grasp
-physics. Objects narrower than the fingers' 8 cm opening are closed on by the fingers
-(``grasp: fingers``); wider ones (plates, trays, laptops) cannot be enclosed by a Panda hand and
-are held from above once the fingertips touch them (``grasp: assisted``, as a suction cup
-would); the report says which.
+A top-down pick-and-place: approach above the object, open, descend, close, lift, carry high
+enough to clear everything standing (turning the hand by the object's change of angle, the
+way round that keeps the wrist in range), descend, release, retreat. While carried the object
+is also held by a fixed constraint to the hand: friction grasps in PyBullet slip at this time
+step, and the point here is the order and the placing, not grasp physics. Objects narrower than
+the fingers' 8 cm opening and at least 1 cm tall are closed on by the fingers
+(``grasp: fingers``); wider or flatter ones (plates, trays, laptops, napkins, cutlery lying
+flat) cannot be pinched by a Panda hand from above and are held once the closed fingertips
+touch them (``grasp: assisted``, as a suction cup would); the report says which.
 """
 
 from __future__ import annotations
@@ -41,17 +45,19 @@ LOWER = [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671]
 UPPER = [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671]
 READY = [0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785]
 ROUND = ("plate", "cylinder", "bowl")
+#: How far behind the table's back edge the robot's rail runs (metres).
+RAIL_OFFSET = 0.15
 
 
 @dataclass
 class SimSettings:
     scale: float = 0.32  # metres per table unit
-    #: Robot base (x, y) in metres; None: 0.12 m behind the middle of the table's back edge.
-    base: tuple[float, float] | None = None
+    #: The robot's rail runs this far behind the table's back edge (metres).
+    rail_offset: float = RAIL_OFFSET
     time_step: float = 1 / 240
     density: float = 400.0  # kg / m^3, light household objects
     friction: float = 0.9
-    carry_clearance: float = 0.12  # metres above the tallest object while carrying
+    carry_clearance: float = 0.06  # metres between a carried object and the tallest other
     frames: bool = True
     frame_size: tuple[int, int] = (480, 360)
     gui: bool = False
@@ -88,11 +94,14 @@ class Simulation:
         self.table = table
         self.bodies: dict[str, int] = {}
         self.heights: dict[str, float] = {}
+        self.com: dict[str, np.ndarray] = {}
         self.objects = {o.name: o for o in scene.objects}
         for obj, base in stacked(scene):
             self.bodies[obj.name] = self._body(obj, base * k)
-        bx, by = self.s.base or default_base(t, k)
+        self.rail = rail_of(t, k, self.s.rail_offset)
+        bx, by = float(np.mean(self.rail[0])), self.rail[1]
         self.base = (bx, by)
+        self.base_moves = 0
         self.robot = p.loadURDF("franka_panda/panda.urdf", [bx, by, 0.0],
                                 p.getQuaternionFromEuler([0, 0, -math.pi / 2]),
                                 useFixedBase=True, physicsClientId=c)
@@ -107,10 +116,20 @@ class Simulation:
             p.resetJointState(self.robot, j, 0.04, physicsClientId=c)
             p.changeDynamics(self.robot, j, lateralFriction=1.5, physicsClientId=c)
         self.q = list(READY)
+        self.yaw = 0.0
         self.finger = 0.04
         self.hold: int | None = None
         self.frames: list[np.ndarray] = []
         self.steps = 0
+        p.resetJointState(self.robot, ARM_JOINTS[-1], 0.0, physicsClientId=c)
+        orn = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                             physicsClientId=c)[5]
+        #: The hand's yaw with the wrist (joint 7) in the middle of its range, facing the table.
+        self.neutral_yaw = p.getEulerFromQuaternion(orn)[2]
+        p.resetJointState(self.robot, ARM_JOINTS[-1], READY[-1], physicsClientId=c)
+        orn = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                             physicsClientId=c)[5]
+        self.yaw = p.getEulerFromQuaternion(orn)[2]
         self.settle(120)
 
     def close(self) -> None:
@@ -129,8 +148,18 @@ class Simulation:
         visual = p.createVisualShape(p.GEOM_MESH, vertices=vv.tolist(), indices=idx.tolist(),
                                      normals=normals.tolist(), rgbaColor=[*rgb, 1],
                                      physicsClientId=c)
-        collision = p.createCollisionShape(p.GEOM_MESH, vertices=v.tolist(), physicsClientId=c)
-        mass, com, inertia = _mass_properties(v, f, self.s.density)
+        # The body collides as its footprint extruded to its height (a cylinder for round
+        # things): the render shapes' hulls (a mirror's panel over a narrow stand, a lamp's
+        # shade) make top-heavy bodies that fall over before anyone touches them.
+        sx, sy = obj.size[0] * k, obj.size[1] * k
+        if _render_kind(obj) in ROUND:
+            solid = meshes.frustum(0.5, 0.5, h)
+            solid = (solid[0] * [sx, sy, 1.0], solid[1])
+        else:
+            solid = meshes.box(sx, sy, h)
+        collision = p.createCollisionShape(p.GEOM_MESH, vertices=solid[0].tolist(),
+                                           physicsClientId=c)
+        mass, com, inertia = _mass_properties(*solid, self.s.density)
         x, y, theta = obj.pose.as_tuple()
         body = p.createMultiBody(baseMass=mass, baseCollisionShapeIndex=collision,
                                  baseVisualShapeIndex=visual,
@@ -141,13 +170,17 @@ class Simulation:
                          rollingFriction=0.0005, localInertiaDiagonal=list(inertia),
                          physicsClientId=c)
         self.heights[obj.name] = h
+        self.com[obj.name] = np.asarray(com, float)
         return body
 
     def pose(self, name: str) -> tuple[np.ndarray, float, float]:
         """``(x, y, theta)`` in table units, the height of its base (m) and its tilt (deg)."""
         p, k = self.p, self.s.scale
-        pos, orn = p.getBasePositionAndOrientation(self.bodies[name], physicsClientId=self.client)
+        com, orn = p.getBasePositionAndOrientation(self.bodies[name], physicsClientId=self.client)
         rot = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        # PyBullet reports the centre of mass; the body's own frame is the footprint's centre
+        # at its base.
+        pos = np.asarray(com) - rot @ self.com[name]
         tilt = math.degrees(math.acos(max(-1.0, min(1.0, rot[2, 2]))))
         theta = math.atan2(rot[1, 0], rot[0, 0])
         return np.array([pos[0] / k, pos[1] / k, theta]), pos[2], tilt
@@ -155,8 +188,32 @@ class Simulation:
     # -- the arm ------------------------------------------------------------------------------
 
     def reachable(self, xy: np.ndarray) -> np.ndarray:
-        """Table-unit points the hand can reach top-down."""
-        return reach_of(self.scene.table, self.s.scale, self.base)(xy)
+        """Table-unit points the hand can reach top-down from some place on the rail."""
+        return reach_of(self.scene.table, self.s.scale, self.s.rail_offset)(xy)
+
+    def go_to_reach(self, points: list[np.ndarray]) -> bool:
+        """Slide the (empty-handed) robot along its rail to where it reaches all ``points``
+        (metres) best; False when no place on the rail reaches them all."""
+        xs = np.linspace(*self.rail[0], 81)
+        d = np.linalg.norm(np.array(points)[None, :, :2]
+                           - np.stack([xs, np.full_like(xs, self.rail[1])], -1)[:, None], axis=-1)
+        margin = np.minimum(d - REACH[0], REACH[1] - d).min(1)
+        best = float(xs[int(margin.argmax())])
+        if abs(best - self.base[0]) > 0.005:
+            p, c = self.p, self.client
+            self.base = (best, self.rail[1])
+            p.resetBasePositionAndOrientation(self.robot, [best, self.rail[1], 0.0],
+                                              p.getQuaternionFromEuler([0, 0, -math.pi / 2]),
+                                              physicsClientId=c)
+            for j, q in zip(ARM_JOINTS, READY, strict=True):
+                p.resetJointState(self.robot, j, q, physicsClientId=c)
+            self.q = list(READY)
+            orn = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                                 physicsClientId=c)[5]
+            self.yaw = p.getEulerFromQuaternion(orn)[2]
+            self.base_moves += 1
+            self.settle(30)
+        return bool(margin.max() >= 0)
 
     def _ik(self, pos, yaw: float) -> list[float]:
         p = self.p
@@ -172,26 +229,41 @@ class Simulation:
         return np.array(state[4])
 
     def move_to(self, pos, yaw: float, steps: int = 120) -> float:
-        """Drive the hand to ``pos`` (m) pointing down, turned by ``yaw``; returns the
-        remaining position error in metres."""
-        start = np.array(self.q)
-        goal = np.array(self._ik(pos, yaw))
-        for i in range(1, steps + 1):
-            a = 0.5 - 0.5 * math.cos(math.pi * i / steps)  # smooth start and stop
-            self._command(list(start + a * (goal - start)))
-            self._step()
-        self.q = list(goal)
-        for _ in range(3):  # IK is iterative: correct what is left from the reached pose
-            err = np.asarray(pos) - self.hand_position()
+        """Drive the hand to ``pos`` (m) pointing down, turned by ``yaw``, along a straight
+        line (inverse kinematics at every waypoint: interpolating joint angles instead swings
+        the hand through what stands below it); returns the remaining error in metres."""
+        start = self.hand_position()
+        start_yaw = self.wrist_yaw()
+        goal = np.asarray(pos, float)
+        turn = yaw - start_yaw  # unwrapped: the caller chose a yaw the wrist can turn to
+        waypoints = max(4, steps // 8)
+        for i in range(1, waypoints + 1):
+            a = 0.5 - 0.5 * math.cos(math.pi * i / waypoints)  # smooth start and stop
+            self.q = self._ik(start + a * (goal - start), start_yaw + a * turn)
+            self._command(self.q)
+            for _ in range(max(1, steps // waypoints)):
+                self._step()
+        self.yaw = start_yaw + turn
+        for _ in range(4):  # let the joints catch up, correcting IK's residual on the way
+            err = goal - self.hand_position()
             if np.linalg.norm(err) < 0.002:
                 break
-            self.q = [s for s, _ in zip(self._joint_positions(), range(7), strict=False)]
-            goal = np.array(self._ik(np.asarray(pos) + err, yaw))
-            self._command(list(goal))
-            for _ in range(30):
+            self.q = self._ik(goal + 0.5 * err, self.yaw)
+            self._command(self.q)
+            for _ in range(20):
                 self._step()
-            self.q = list(goal)
-        return float(np.linalg.norm(np.asarray(pos) - self.hand_position()))
+        return float(np.linalg.norm(goal - self.hand_position()))
+
+    def neutral(self, xy) -> float:
+        """The hand's yaw over ``xy`` (metres) with the wrist (joint 7) in the middle of its
+        range: the arm turns (joint 1) to face the point, and the hand turns with it."""
+        facing = math.atan2(xy[1] - self.base[1], xy[0] - self.base[0]) + math.pi / 2
+        return self.neutral_yaw + facing
+
+    def wrist_yaw(self) -> float:
+        """The hand's present yaw, unwrapped so that its distance from ``neutral`` is what the
+        wrist has turned (hand yaw grows as joint 7 decreases)."""
+        return self.neutral(self.hand_position()[:2]) - self._joint_positions()[6]
 
     def _joint_positions(self) -> list[float]:
         return [s[0] for s in self.p.getJointStates(self.robot, ARM_JOINTS,
@@ -221,13 +293,20 @@ class Simulation:
         for _ in range(steps):
             self._step()
 
-    def attach(self, name: str) -> None:
+    def grasp_frame(self, name: str) -> tuple:
+        """The object's pose relative to the hand, now (taken before the fingers close)."""
+        p, c = self.p, self.client
+        hand = p.getLinkState(self.robot, HAND_LINK, physicsClientId=c)
+        obj_pos, obj_orn = p.getBasePositionAndOrientation(self.bodies[name], physicsClientId=c)
+        inv_pos, inv_orn = p.invertTransform(hand[4], hand[5])
+        return p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+
+    def attach(self, name: str, frame: tuple | None = None) -> None:
+        """Hold ``name`` in the hand at ``frame`` (its pose relative to the hand when the grasp
+        was aimed; a nudge while the fingers closed is undone) or where it is now."""
         p, c = self.p, self.client
         body = self.bodies[name]
-        hand = p.getLinkState(self.robot, HAND_LINK, physicsClientId=c)
-        obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
-        inv_pos, inv_orn = p.invertTransform(hand[4], hand[5])
-        rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        rel_pos, rel_orn = frame or self.grasp_frame(name)
         self.hold = p.createConstraint(self.robot, HAND_LINK, body, -1, p.JOINT_FIXED,
                                        [0, 0, 0], rel_pos, [0, 0, 0], rel_orn,
                                        physicsClientId=c)
@@ -256,22 +335,29 @@ class Simulation:
         self.frames.append(np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[..., :3])
 
 
-#: The hand reaches top-down between these horizontal distances from the base (metres).
-REACH = (0.25, 0.80)
+#: The hand reaches top-down between these horizontal distances from the base (metres): nearer
+#: the arm folds into itself, farther it cannot point down.
+REACH = (0.30, 0.78)
+def rail_of(table, scale: float, offset: float = RAIL_OFFSET
+            ) -> tuple[tuple[float, float], float]:
+    """The rail the Panda's base slides on: its x range and its y (metres), behind the
+    table's back edge. One fixed Panda does not reach a whole table (a 0.96 m x 0.64 m dining
+    table has place settings both right in front of its base and 0.8 m away); like real
+    tabletop setups on a linear axis, it moves between picks, never while holding."""
+    length = table.length * scale
+    return (-0.1, length + 0.1), table.depth * scale + offset
 
 
-def default_base(table, scale: float) -> tuple[float, float]:
-    """0.12 m behind the middle of the table's back edge."""
-    return (table.length * scale / 2, table.depth * scale + 0.12)
-
-
-def reach_of(table, scale: float, base: tuple[float, float] | None = None):
-    """``(M, 2)`` table-unit points -> ``(M,)`` whether the Panda reaches them top-down."""
-    bx, by = base or default_base(table, scale)
+def reach_of(table, scale: float, offset: float = RAIL_OFFSET):
+    """``(M, 2)`` table-unit points -> ``(M,)`` whether the Panda reaches them top-down from
+    some place on its rail."""
+    (x0, x1), y = rail_of(table, scale, offset)
+    xs = np.linspace(x0, x1, 81)
 
     def reachable(xy: np.ndarray) -> np.ndarray:
-        d = np.linalg.norm(np.asarray(xy) * scale - np.array([bx, by]), axis=-1)
-        return (d > REACH[0]) & (d < REACH[1])
+        pts = np.asarray(xy, float).reshape(-1, 2) * scale
+        d = np.hypot(pts[:, None, 0] - xs[None], pts[:, None, 1] - y)
+        return ((d > REACH[0]) & (d < REACH[1])).any(1)
 
     return reachable
 
@@ -288,17 +374,23 @@ def _mass_properties(v: np.ndarray, f: np.ndarray, density: float):
     return mass, hull.center_mass, inertia
 
 
-def grasp_yaw(theta: float, size: tuple[float, float]) -> tuple[float, float, str]:
+#: Thinner than this (metres) an object lying flat cannot be pinched from above.
+MIN_PINCH_HEIGHT = 0.01
+
+
+def grasp_yaw(theta: float, size: tuple[float, float], height: float = 1.0
+              ) -> tuple[float, float, str]:
     """Hand yaw, finger closing width (m) and grasp kind for an object at ``theta`` whose
-    footprint is ``size`` (m). The fingers close along the hand's y axis, which points along
-    the object's local y axis when the hand's yaw equals the object's theta."""
+    footprint is ``size`` and height ``height`` (m). The fingers close along the hand's y axis,
+    which points along the object's local y axis when the hand's yaw equals the object's
+    theta. Objects wider than the opening or too flat to pinch are held from above."""
     lx, ly = size
     if ly <= lx:
         yaw, width = theta, ly
     else:
         yaw, width = theta + math.pi / 2, lx
-    kind_of = "fingers" if width < FINGER_OPENING - 0.004 else "assisted"
-    return _wrap_half(yaw), width, kind_of
+    pinch = width < FINGER_OPENING - 0.004 and height >= MIN_PINCH_HEIGHT
+    return _wrap_half(yaw), width, "fingers" if pinch else "assisted"
 
 
 def _wrap_half(a: float) -> float:

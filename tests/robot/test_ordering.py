@@ -107,9 +107,13 @@ def test_objects_already_in_place_are_left_alone():
 
 
 def test_a_full_table_with_no_buffer_spot_is_a_clear_error_not_a_hang():
-    half = [0.5, 1.0]
-    target = scene([("a", half, [0.25, 0.5, 0]), ("b", half, [0.75, 0.5, 0])], table=(1.0, 1.0))
-    current = scene([("a", half, [0.75, 0.5, 0]), ("b", half, [0.25, 0.5, 0])], table=(1.0, 1.0))
+    # three tall boxes side by side fill the table; a and b swap, c stays
+    sz = [0.45, 0.9]
+    spot = {"l": [0.25, 0.5, 0], "m": [0.75, 0.5, 0], "r": [1.25, 0.5, 0]}
+    target = scene([("a", sz, spot["l"]), ("b", sz, spot["m"]), ("c", sz, spot["r"])],
+                   table=(1.5, 1.0))
+    current = scene([("a", sz, spot["m"]), ("b", sz, spot["l"]), ("c", sz, spot["r"])],
+                    table=(1.5, 1.0))
     with pytest.raises(OrderingError, match="no free spot on the table for a buffer move"):
         plan_moves(current, target)
 

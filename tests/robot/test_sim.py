@@ -36,6 +36,7 @@ def test_the_fingers_close_across_the_narrow_side():
     yaw, width, kind = grasp_yaw(0.0, (0.03, 0.06))
     assert math.isclose(abs(yaw), math.pi / 2) and width == 0.03
     assert grasp_yaw(0.0, (0.12, 0.10))[2] == "assisted"  # wider than the 8 cm opening
+    assert grasp_yaw(0.0, (0.03, 0.15), height=0.005)[2] == "assisted"  # too flat to pinch
 
 
 def test_angle_errors_respect_the_footprints_symmetry():
