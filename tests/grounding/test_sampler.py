@@ -86,10 +86,12 @@ def test_an_impossible_graph_is_polished_then_retried_and_reported(relations):
     s = settings()
     s.retries, s.polish_candidates = 1, 2
     s.polish.iterations = 5
-    s.extra_share = None  # no anytime limit: the whole search runs
     result = ground(make_scene(), contradictory, relations, settings=s)
-    # two batches of 4, each with its 2 best polished again
-    assert result.seconds["batches"] == 2.0 and len(result.candidates) == 2 * (4 + 2)
+    # a batch of 4 and a retry of half as many (retry_share 0.5), each with its best 2 polished
+    assert result.seconds["batches"] == 2.0 and len(result.candidates) == (4 + 2) + (2 + 2)
+    s.retry_share = 1.0
+    full = ground(make_scene(), contradictory, relations, settings=s)
+    assert len(full.candidates) == 2 * (4 + 2)
     assert not result.layout.report.ok
     s.retries, s.polish_candidates = 0, 0
     assert len(ground(make_scene(), contradictory, relations, settings=s).candidates) == 4
