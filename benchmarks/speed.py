@@ -5,8 +5,9 @@ it runs with this environment's packages and plugins, its own ``setitup`` and ``
 on ``PYTHONPATH``. Both trees run on the same machine in the same run, interleaved, so the
 ratios hold even when the machine's speed drifts:
 
-1. ``setitup arrange --family dining`` wall time (median of ``--runs``), the README's main
-   command, with ``--no-render`` and with the renders;
+1. ``setitup arrange --family dining`` (the README's main command) with seeds 0..``--runs``-1,
+   with the renders and with ``--no-render``: wall and grounding seconds (one seed's first
+   batch may fail in one tree and not the other, so a single seed says little);
 2. grounding (``setitup.grounding.ground``, K = 16, the defaults) of random collision-free
    scenes of 4-32 objects reduced to their active relations (the grounding benchmark's
    scenes): seconds per layout, relations satisfied, graphs fully satisfied;
@@ -87,19 +88,24 @@ def _child(tree: Path, n: int, seed: int, contradict: bool) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def _arrange(tree: Path, render: bool) -> float:
+def _arrange(tree: Path, render: bool, seed: int) -> tuple[float, float, int]:
+    """Wall seconds, grounding seconds (``report.timings``) and exit code of one run."""
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [sys.executable, "-c", "from cli.app import main; main()", "arrange", "--family",
-               "dining", "--out", tmp] + ([] if render else ["--no-render"])
+               "dining", "--seed", str(seed), "--out", tmp] + ([] if render else ["--no-render"])
         t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=tree, env=_env(tree), capture_output=True, check=True)
-        return time.perf_counter() - t0
+        out = subprocess.run(cmd, cwd=tree, env=_env(tree), capture_output=True, check=False)
+        wall = time.perf_counter() - t0
+        if out.returncode not in (0, 1):
+            raise RuntimeError(f"{tree}: arrange failed:\n{out.stderr.decode()[-2000:]}")
+        doc = json.loads((Path(tmp) / "layout.json").read_text())
+        return wall, doc["report"]["timings"]["ground"], out.returncode
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--baseline", type=Path, required=True, help="checkout to compare with")
-    parser.add_argument("--runs", type=int, default=5, help="arrange runs per tree")
+    parser.add_argument("--runs", type=int, default=6, help="arrange seeds per tree")
     parser.add_argument("--graphs", type=int, default=3, help="random graphs per size")
     parser.add_argument("--sizes", default="4,8,16,24,32")
     parser.add_argument("--shares", default="", help="e.g. 0.5,1 (section 4)")
@@ -113,16 +119,23 @@ def main() -> None:
           f"{trees['baseline']} at {base_rev or '?'}; {os.cpu_count()} CPUs")
 
     skip = {int(x) for x in args.skip.split(",") if x}
-    print(f"\n1. `setitup arrange --family dining`: median wall seconds of {args.runs} runs")
-    for render in (() if 1 in skip else (False, True)):
-        times: dict[str, list[float]] = {k: [] for k in trees}
-        for _ in range(args.runs):
+    print(f"\n1. `setitup arrange --family dining --seed S`, S = 0..{args.runs - 1} (one run "
+          "each, the trees alternating): mean and median wall seconds, mean grounding seconds "
+          "(report.timings), runs that ended best-effort (exit 1)")
+    for render in (() if 1 in skip else (True, False)):
+        runs: dict[str, list[tuple[float, float, int]]] = {k: [] for k in trees}
+        for seed in range(args.runs):
             for name, tree in trees.items():
-                times[name].append(_arrange(tree, render))
-        med = {k: statistics.median(v) for k, v in times.items()}
+                runs[name].append(_arrange(tree, render, seed))
         label = "with renders" if render else "--no-render"
-        print(f"  {label:<14} baseline {med['baseline']:.2f} s   this {med['this']:.2f} s   "
-              f"ratio {med['this'] / med['baseline']:.2f}x", flush=True)
+        stat = {k: (statistics.fmean(r[0] for r in v), statistics.median(r[0] for r in v),
+                    statistics.fmean(r[1] for r in v), sum(r[2] == 1 for r in v))
+                for k, v in runs.items()}
+        b, t = stat["baseline"], stat["this"]
+        print(f"  {label:<13} baseline mean {b[0]:.2f} s (median {b[1]:.2f}), ground {b[2]:.2f} s,"
+              f" {b[3]} best-effort | this mean {t[0]:.2f} s (median {t[1]:.2f}), ground "
+              f"{t[2]:.2f} s, {t[3]} best-effort | wall ratio {t[0] / b[0]:.2f}x (median "
+              f"{t[1] / b[1]:.2f}x), grounding ratio {t[2] / b[2]:.2f}x", flush=True)
 
     sizes = [] if 2 in skip else [int(s) for s in args.sizes.split(",")]
     print(f"\n2./3. grounding (ground(), K = 16, defaults), {args.graphs} random graphs per "
