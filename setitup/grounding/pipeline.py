@@ -172,6 +172,8 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
             notes.append(f"retry batch {attempt + 1} not started (time budget)")
             break
     poses = np.concatenate(batches)
+    # A diverged candidate (non-finite numbers) ranks last instead of breaking the report.
+    poses = np.where(np.isfinite(poses), poses, 0.0)
     poses = poses[reports.score(graph, poses).order()]
     best = poses[0]
     report = reports.report(graph, best).model_copy(update={"stopped_early": notes})

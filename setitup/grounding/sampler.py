@@ -67,6 +67,17 @@ class SampleStats:
     levels_skipped: int = 0
 
 
+#: Below this length of (cos, sin) an object's angle gets no physics gradient beyond the cap.
+MIN_ANGLE_NORM = 0.2
+#: Features stay within this (a diffusion state is about unit scale; only a diverging chain
+#: gets near it, and there a bound keeps the candidate a number instead of NaN).
+STATE_BOUND = 20.0
+
+
+def _bounded(x: torch.Tensor) -> torch.Tensor:
+    return torch.nan_to_num(x, nan=0.0).clamp_(-STATE_BOUND, STATE_BOUND)
+
+
 class ComposedSampler:
     """Draws ``candidates`` layouts for one compiled graph."""
 
@@ -138,8 +149,10 @@ class ComposedSampler:
         f = self.schedule.predict_x0(x, eps, i)
         _, g = physics.energy_grad(self.sizes, self._decode(f), self.pairs, self.table,
                                    self.settings.physics_margin)
-        # Chain rule through the decoding: x, y scale; theta = atan2(sin, cos).
-        r2 = (f[..., 2] ** 2 + f[..., 3] ** 2).clamp(min=1e-12)
+        # Chain rule through the decoding: x, y scale; theta = atan2(sin, cos). Where (cos, sin)
+        # is near zero the angle is undefined and its gradient unbounded: it is capped there
+        # (an exact 1/r^2 made crowded best-effort graphs diverge to NaN poses).
+        r2 = (f[..., 2] ** 2 + f[..., 3] ** 2).clamp(min=MIN_ANGLE_NORM ** 2)
         grad = torch.stack([g[..., 0] * self.table.length / 2, g[..., 1] * self.table.depth / 2,
                             -g[..., 2] * f[..., 3] / r2, g[..., 2] * f[..., 2] / r2], -1)
         return self.settings.physics_weight * math.sqrt(1 - a) * grad
@@ -187,7 +200,7 @@ class ComposedSampler:
                 self.stats.levels_skipped = i
                 break
             temp = s.temperature * sch.noisy(i, s.quiet)
-            x = sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp)
+            x = _bounded(sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp))
             self.stats.steps += 1
             if i == 0:
                 break
@@ -198,7 +211,8 @@ class ComposedSampler:
             for _ in range(s.ula_steps - 1):
                 eps = self._eps(x, i - 1)
                 noise = self._noise(x.shape, gen)
-                x = x - eta * eps / math.sqrt(1 - a) + temp * math.sqrt(2 * eta) * noise
+                x = _bounded(x - eta * eps / math.sqrt(1 - a)
+                             + temp * math.sqrt(2 * eta) * noise)
                 x = self._inpaint(x, i - 1, gen)
                 self.stats.steps += 1
         x = self._inpaint(x, None, gen)
