@@ -69,13 +69,7 @@ class SampleStats:
 
 #: Below this length of (cos, sin) an object's angle gets no physics gradient beyond the cap.
 MIN_ANGLE_NORM = 0.2
-#: Features stay within this (a diffusion state is about unit scale; only a diverging chain
-#: gets near it, and there a bound keeps the candidate a number instead of NaN).
-STATE_BOUND = 20.0
 
-
-def _bounded(x: torch.Tensor) -> torch.Tensor:
-    return torch.nan_to_num(x, nan=0.0).clamp_(-STATE_BOUND, STATE_BOUND)
 
 
 class ComposedSampler:
@@ -200,7 +194,7 @@ class ComposedSampler:
                 self.stats.levels_skipped = i
                 break
             temp = s.temperature * sch.noisy(i, s.quiet)
-            x = _bounded(sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp))
+            x = sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp)
             self.stats.steps += 1
             if i == 0:
                 break
@@ -211,8 +205,7 @@ class ComposedSampler:
             for _ in range(s.ula_steps - 1):
                 eps = self._eps(x, i - 1)
                 noise = self._noise(x.shape, gen)
-                x = _bounded(x - eta * eps / math.sqrt(1 - a)
-                             + temp * math.sqrt(2 * eta) * noise)
+                x = x - eta * eps / math.sqrt(1 - a) + temp * math.sqrt(2 * eta) * noise
                 x = self._inpaint(x, i - 1, gen)
                 self.stats.steps += 1
         x = self._inpaint(x, None, gen)

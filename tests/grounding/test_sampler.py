@@ -136,3 +136,25 @@ def test_a_device_this_machine_lacks_is_a_clear_error(relations, graph_relations
         with pytest.raises(DeviceError, match="no CUDA GPU"):
             ground(make_scene(), graph_relations, relations, settings=s)
     assert resolve("cpu") == torch.device("cpu")
+
+
+def test_a_diverged_candidate_ranks_last_instead_of_breaking_the_report(relations,
+                                                                      graph_relations,
+                                                                      monkeypatch):
+    """Crowded best-effort graphs can drive one candidate's chain to NaN; the others must
+    still be answered (the baseline raised on the NaN pose instead)."""
+    from setitup.grounding import sampler
+
+    real = sampler.ComposedSampler.sample
+
+    def diverging(self, deadline=None):
+        poses = real(self, deadline)
+        poses[0] = np.nan
+        return poses
+
+    monkeypatch.setattr(sampler.ComposedSampler, "sample", diverging)
+    s = settings()
+    s.refine.iterations = 0
+    result = ground(make_scene(), graph_relations, relations, settings=s)
+    assert np.isfinite(result.candidates).all()
+    assert result.layout.report.ok, result.layout.report.summary()
