@@ -138,7 +138,8 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
         sampler_settings = replace(settings.sampler, candidates=k,
                                    seed=settings.sampler.seed + 7919 * attempt)
         sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned)
-        poses = _pin(sampler.sample(stop), pinned)
+        poses = _pin(_restart_diverged(graph, sampler.sample(stop), sampler_settings.seed),
+                     pinned)
         if sampler.stats.levels_skipped:
             notes.append(f"batch {attempt}: sampling stopped {sampler.stats.levels_skipped} "
                          f"levels early (time budget)")
@@ -182,6 +183,22 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     seconds = {"sample": sample_s, "refine": refine_s, "total": time.perf_counter() - t0,
                "batches": float(len(batches)), "batch": float(batch_seconds or 0.0)}
     return GroundingResult(layout, poses, sampler.stats, seconds)
+
+
+def _restart_diverged(graph: CompiledGraph, poses: np.ndarray, seed: int) -> np.ndarray:
+    """Candidates whose chain diverged (non-finite poses: crowded graphs' plain-sum variants
+    do) restart from a uniform random layout, so refinement still makes something of them."""
+    bad = ~np.isfinite(poses).all((-1, -2))
+    if bad.any():
+        t = graph.scene.table
+        rng = np.random.default_rng(seed)
+        n = graph.num_objects
+        fresh = np.stack([rng.uniform(0, t.length, (bad.sum(), n)),
+                          rng.uniform(0, t.depth, (bad.sum(), n)),
+                          np.zeros((bad.sum(), n))], -1)
+        poses = poses.copy()
+        poses[bad] = fresh
+    return poses
 
 
 def _any_clean(graph: CompiledGraph, poses: np.ndarray) -> bool:
