@@ -79,7 +79,8 @@ class Arrangement:
             "report": {
                 "status": "ok" if rep.ok else "best-effort",
                 "relations": [{"relation": c.relation.model_dump(), "holds": c.holds,
-                               "violation": c.violation} for c in rep.relations],
+                               "violation": c.violation, "margin": c.margin}
+                              for c in rep.relations],
                 "satisfied": rep.satisfied,
                 "total": len(rep.relations),
                 "failed": [c.relation.model_dump() for c in rep.relations if not c.holds],

@@ -9,6 +9,9 @@ that carry a threshold to another table (x with ``length / 3``, y with ``depth /
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
@@ -26,8 +29,32 @@ REFERENCE_LENGTH, REFERENCE_DEPTH = 3.0, 2.0
 MAX_GENERATED_OBJECTS = 16
 
 
+_SLACK: ContextVar[float | np.ndarray] = ContextVar("setitup_slack", default=0.0)
+
+
 def relu(x: np.ndarray) -> np.ndarray:
-    return np.maximum(x, 0.0)
+    """A hinge: how far ``x`` (a quantity that must be <= 0) is past its threshold.
+
+    Inside ``tightened(s)`` every hinge counts from ``-s`` instead of 0, i.e. each threshold
+    built with it is tightened by ``s``: that is how grounding aims a layout *inside* its
+    relations and how ``Relation.margin`` measures how far inside it is. A violation written
+    as a sum of these hinges gets both for free (``Relation.margins``).
+    """
+    slack = _SLACK.get()
+    if np.ndim(slack):  # one slack per batch row
+        slack = np.reshape(slack, (-1,) + (1,) * (np.ndim(x) - 1))
+    return np.maximum(x + slack, 0.0)
+
+
+@contextmanager
+def tightened(slack: float | np.ndarray) -> Iterator[None]:
+    """Evaluate violations with every ``relu`` threshold tightened by ``slack`` (table units;
+    radians for angles), a scalar or one value per batch row."""
+    token = _SLACK.set(slack)
+    try:
+        yield
+    finally:
+        _SLACK.reset(token)
 
 
 @dataclass(frozen=True)

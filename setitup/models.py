@@ -367,6 +367,10 @@ class RelationCheck(_Model):
     relation: GroundRelation
     holds: bool
     violation: float = Field(ge=0)
+    margin: float | None = Field(
+        default=None, description="how far inside the relation the layout is: the largest "
+        "tightening of its thresholds it still meets (table units, capped at 0.2), negative "
+        "(minus the violation) where it fails; None where the relation cannot say")
 
 
 class Collision(_Model):

@@ -21,6 +21,10 @@ from setitup.models import RelationInfo, Table
 #: A violation at or below this counts as satisfied: it absorbs floating-point noise only.
 SATISFIED_EPS = 1e-9
 
+#: Margins are measured up to this (table units) and to about cap / 2**MARGIN_BISECTIONS.
+MARGIN_CAP = 0.2
+MARGIN_BISECTIONS = 12
+
 
 @dataclass
 class RelationBatch:
@@ -63,6 +67,20 @@ class Relation(ABC):
     #: The relation's training recipe: ``TrainSettings`` fields used where the caller leaves
     #: them unset (None), e.g. ``{"steps": 6000}``.
     training: dict | None = None
+
+    #: True when ``violation`` is a sum of ``setitup.plugin.relu`` hinges, so thresholds can be
+    #: tightened (``setitup.generation.tightened``): grounding then aims each layout inside the
+    #: relation by ``aim`` and reports its margin. False: judged at its thresholds only.
+    margins: bool = False
+
+    #: How far inside its thresholds grounding aims (table units; None: the grounding
+    #: default, ``RefineSettings.margin``). A layout at the very edge of a tolerance passes
+    #: the check but not a robot's centimetre of error.
+    aim: float | None = None
+
+    #: True when the relation sets its objects' orientations itself (a fan, a diagonal):
+    #: grounding then leaves them unsquared. Tidy layouts are square otherwise.
+    orients: bool = False
 
     #: The distribution that registered this relation (set by the registry): its weights are
     #: looked up under that name only, so no plugin loads another's.
@@ -110,6 +128,26 @@ class Relation(ABC):
         Deterministic for an integer seed. For variable arity, object counts vary between
         ``arity.min`` and ``max_generated_objects`` unless ``num_objects`` fixes them.
         """
+
+    def margin(self, sizes: np.ndarray, poses: np.ndarray, table: Table,
+               mask: np.ndarray | None = None, cap: float = MARGIN_CAP) -> np.ndarray | None:
+        """``(B,)`` how far each scene is inside the relation: the largest tightening of every
+        threshold it still satisfies (up to ``cap``), or minus its violation where it fails.
+        None where the relation cannot be tightened (``margins`` False)."""
+        if not self.margins:
+            return None
+        from setitup.generation import tightened
+
+        v = np.asarray(self.violation(sizes, poses, table, mask), float)
+        lo, hi = np.zeros(len(v)), np.full(len(v), cap)
+        with tightened(hi):
+            roomy = np.asarray(self.violation(sizes, poses, table, mask)) <= SATISFIED_EPS
+        for _ in range(MARGIN_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            with tightened(mid):
+                ok = np.asarray(self.violation(sizes, poses, table, mask)) <= SATISFIED_EPS
+            lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+        return np.where(v > SATISFIED_EPS, -v, np.where(roomy, cap, lo))
 
     def candidate_sets(
         self, sizes: np.ndarray, poses: np.ndarray, table: Table

@@ -43,6 +43,24 @@ class CompiledGraph:
     def num_objects(self) -> int:
         return len(self.sizes)
 
+    def squarable(self, fixed: list[int] | np.ndarray = ()) -> np.ndarray:
+        """``(N,)`` objects grounding squares up: all but the fixed ones and those a relation
+        that sets orientations itself (``Relation.orients``) names."""
+        out = np.ones(self.num_objects, bool)
+        out[list(fixed)] = False
+        for f in self.factors:
+            if f.relation.orients:
+                out[f.index[f.mask]] = False
+        return out
+
+    def square_angles(self, theta: np.ndarray) -> np.ndarray:
+        """The right angle nearest each of ``theta (..., N)``; 0 for round or square
+        footprints (sides within 2%), whose quarter turns all look alike."""
+        quarter = np.pi / 2
+        w, h = self.sizes[:, 0], self.sizes[:, 1]
+        round_ = np.abs(w - h) <= 0.02 * np.maximum(w, h)
+        return np.where(round_, 0.0, np.round(theta / quarter) * quarter)
+
     def touched(self) -> np.ndarray:
         """``(N,)`` how many factor instances name each object."""
         counts = np.zeros(self.num_objects, dtype=int)

@@ -31,7 +31,8 @@ class GroundingSettings:
     #: millimetres are common on crowded tables, and this is cheaper than another batch.
     polish_candidates: int = 8
     polish: RefineSettings = field(default_factory=lambda: RefineSettings(
-        iterations=150, step=0.02, final_step=0.0005, physics_weight=3.0, square_weight=0.0))
+        iterations=150, step=0.02, final_step=0.0005, physics_weight=3.0, square_weight=0.0,
+        square_iterations=30, square_step=0.005))
     #: Seconds the whole search may take (``None``: no hard limit). Past it no new work starts
     #: (sampling stops at its level with the denoised estimate, refinement at its iteration)
     #: and the best candidate so far is returned, its report's ``stopped_early`` saying what
@@ -160,7 +161,8 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
             if stop is not None and time.perf_counter() > stop:
                 notes.append(f"batch {attempt}: polish not started (time budget)")
             else:
-                top = poses[reports.score(graph, poses).order()[:settings.polish_candidates]]
+                top = poses[reports.score(graph, poses, aimed=True).order()
+                             [:settings.polish_candidates]]
                 polished, _ = refine(graph, top, settings.polish, mask,
                                      settings.sampler.weights, stop)
                 poses = np.concatenate([poses, tidy_angles(graph, _pin(polished, pinned),
@@ -175,7 +177,7 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     poses = np.concatenate(batches)
     # A diverged candidate (non-finite numbers) ranks last instead of breaking the report.
     poses = np.where(np.isfinite(poses), poses, 0.0)
-    poses = poses[reports.score(graph, poses).order()]
+    poses = poses[reports.score(graph, poses, aimed=True).order()]
     best = poses[0]
     report = reports.report(graph, best).model_copy(update={"stopped_early": notes})
     layout = Layout(scene=scene.with_poses(best), relations=list(relations), report=report,
@@ -207,18 +209,13 @@ def _any_clean(graph: CompiledGraph, poses: np.ndarray) -> bool:
     return bool(((s.failed + s.collisions + s.off_table) == 0).any())
 
 
-#: Orientations this close to a quarter turn are snapped to it (tidy layouts are square).
-SNAP_ANGLE = 0.2
-
-
 def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:
-    """Square up near-axis-aligned objects one at a time, per candidate, keeping each snap only
+    """Square up what refinement left unsquared (refinement off, or cut by the time budget
+    before its squaring step) one object at a time, per candidate, keeping each snap only
     where it adds no failed relation, collision or overhang."""
-    quarter = np.pi / 2
     poses = poses.copy()
-    target = np.round(poses[..., 2] / quarter) * quarter
-    near = (np.abs(poses[..., 2] - target) < SNAP_ANGLE) & (poses[..., 2] != target)
-    near[:, fixed] = False
+    target = graph.square_angles(poses[..., 2])
+    near = (poses[..., 2] != target) & graph.squarable(fixed)[None]
     current = reports.score(graph, poses)
     bad = current.failed + current.collisions + current.off_table
     for i in np.flatnonzero(near.any(0)):

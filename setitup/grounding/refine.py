@@ -18,7 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from setitup.generation import tightened
 from setitup.grounding import physics
+from setitup.grounding import report as reports
 from setitup.grounding.graph import CompiledGraph
 
 FD_STEP = 1e-4
@@ -34,11 +36,26 @@ class RefineSettings:
     # Tidiness: objects within ``square_within`` rad of a quarter turn are pulled onto it.
     square_weight: float = 0.1
     square_within: float = 0.3
+    #: After the descent, every squarable object (``CompiledGraph.squarable``) is set to a
+    #: right angle (the nearest, or the other neighbour where that scores better) and this
+    #: many more iterations, from ``square_step`` down, fit the positions to the frozen
+    #: angles. 0: no squaring here. (Squaring midway and freezing the angles for the rest was
+    #: tried first: it lost 5 of 95 layouts of the tidy benchmark, candidates that turn an
+    #: object to slide it past another.)
+    square_iterations: int = 30
+    square_step: float = 0.01
+    #: Aim inside each relation by its ``aim`` (thresholds tightened), not at its edge; the
+    #: returned iterate is still chosen by the untightened objective first.
+    aim: bool = True
+    #: Weight of the aimed shortfall in choosing the best iterate (below real violations).
+    aim_weight: float = 0.1
 
 
-def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float]
-                     ) -> tuple[np.ndarray, np.ndarray]:
-    """Total weighted violation ``(C,)`` and its central-difference gradient ``(C, N, 3)``.
+def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
+                     aim: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Total weighted violation ``(C,)``, the same with thresholds tightened by each
+    relation's aim (``aim``; else equal), and the latter's central-difference gradient
+    ``(C, N, 3)``.
 
     Every ground relation is perturbed, satisfied or not: one at the edge of its threshold is
     satisfied at the poses but not a step away, and its (small) gradient is what keeps it
@@ -47,7 +64,7 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
     the exact version stays.
     """
     c, _n = poses.shape[:2]
-    total = np.zeros(c)
+    total, aimed = np.zeros(c), np.zeros(c)
     grad = np.zeros_like(poses)
     table = graph.scene.table
     for f in graph.factors:
@@ -63,14 +80,23 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         p = len(delta)
         sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (c, m, p, k, 2))
         mask = np.broadcast_to(f.mask[None, :, None], (c, m, p, k))
-        v = f.relation.violation(sizes.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
-                                 mask.reshape(-1, k) if variable else None)
+        slack = reports.aim_of(f.relation) if aim and f.relation.margins else 0.0
+        with tightened(slack):
+            v = f.relation.violation(sizes.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
+                                     mask.reshape(-1, k) if variable else None)
         v = np.asarray(v, float).reshape(c, m, p)
-        total += w * v[..., -1].sum(1)
+        aimed += w * v[..., -1].sum(1)
+        if slack:
+            plain = f.relation.violation(sizes[:, :, -1].reshape(-1, k, 2),
+                                         base.reshape(-1, k, 3), table,
+                                         mask[:, :, -1].reshape(-1, k) if variable else None)
+            total += w * np.asarray(plain, float).reshape(c, m).sum(1)
+        else:
+            total += w * v[..., -1].sum(1)
         g = (v[..., 0:-1:2] - v[..., 1:-1:2]) / (2 * FD_STEP)  # (C, m, k*3)
         g = (w * g).reshape(c, m, k, 3) * f.mask[None, :, :, None]
         np.add.at(grad, (slice(None), f.index), g)
-    return total, grad
+    return total, aimed, grad
 
 
 def _physics_terms(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings
@@ -82,33 +108,86 @@ def _physics_terms(graph: CompiledGraph, poses: np.ndarray, settings: RefineSett
     return settings.physics_weight * e.numpy(), settings.physics_weight * g.numpy()
 
 
+def square_up(graph: CompiledGraph, poses: np.ndarray, square: np.ndarray) -> np.ndarray:
+    """Set every ``square (N,)`` object to a right angle: the nearest (0 for round or square
+    footprints), or, where an object is turned more than a sixteenth of a turn off it, whichever
+    of its two neighbouring right angles scores better (failures, then total violation)."""
+    x = poses.copy()
+    target = graph.square_angles(x[..., 2])
+    off = x[..., 2] - target
+    x[..., square, 2] = target[..., square]
+    quarter = np.pi / 2
+    w, h = graph.sizes[:, 0], graph.sizes[:, 1]
+    oblong = np.abs(w - h) > 0.02 * np.maximum(w, h)
+    torn = (np.abs(off) > quarter / 4) & (square & oblong)[None]
+    if torn.any():
+        s = reports.score(graph, x)
+        bad, total = s.failed + s.collisions + s.off_table, s.violation.sum(1)
+        for i in np.flatnonzero(torn.any(0)):
+            trial = x.copy()
+            rows = torn[:, i]
+            trial[rows, i, 2] += np.sign(off[rows, i]) * quarter
+            t = reports.score(graph, trial)
+            bad_t, total_t = t.failed + t.collisions + t.off_table, t.violation.sum(1)
+            keep = rows & ((bad_t < bad) | ((bad_t == bad) & (total_t < total)))
+            x[keep] = trial[keep]
+            bad, total = np.where(keep, bad_t, bad), np.where(keep, total_t, total)
+    return x
+
+
 def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | None = None,
            fixed: np.ndarray | None = None, weights: dict[str, float] | None = None,
            deadline: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Polish ``poses (C, N, 3)``; returns the best iterate per candidate and its objective.
 
     ``fixed (N,)`` marks objects that must not move. Past ``deadline`` (a
-    ``time.perf_counter()`` value) no further iteration starts.
+    ``time.perf_counter()`` value) no further iteration starts. With ``square_iterations``,
+    the best iterate is then squared (``square_up``) and its positions fitted to the squared
+    angles; a candidate keeps the squared result unless squaring cost it a relation, a
+    collision or an overhang (``tidy_angles`` then tries its objects one at a time).
     """
     settings = settings or RefineSettings()
     weights = weights or {}
     x = np.array(poses, dtype=float)
     movable = np.ones(x.shape[1], bool) if fixed is None else ~np.asarray(fixed, bool)
-    best, best_obj = x.copy(), np.full(len(x), np.inf)
+    square = graph.squarable(np.flatnonzero(~movable))
     steps = np.linspace(settings.step, settings.final_step, max(settings.iterations, 1))
-    for it in range(settings.iterations + 1):
-        v, gv = _violation_terms(graph, x, weights)
+    best, best_obj = _descend(graph, x, steps, settings, movable, np.zeros_like(square),
+                              weights, deadline)
+    if not settings.square_iterations or not square.any() or (
+            deadline is not None and time.perf_counter() > deadline):
+        return best, best_obj
+    squared = square_up(graph, best, square)
+    fine = np.linspace(settings.square_step, settings.final_step, settings.square_iterations)
+    squared, squared_obj = _descend(graph, squared, fine, settings, movable, square, weights,
+                                    deadline)
+    before, after = reports.score(graph, best), reports.score(graph, squared)
+    keep = (after.failed + after.collisions + after.off_table
+            <= before.failed + before.collisions + before.off_table)
+    return (np.where(keep[:, None, None], squared, best),
+            np.where(keep, squared_obj, best_obj))
+
+
+def _descend(graph: CompiledGraph, x: np.ndarray, steps: np.ndarray, settings: RefineSettings,
+             movable: np.ndarray, frozen: np.ndarray, weights: dict[str, float],
+             deadline: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """Per-object normalised descent over ``steps``; ``frozen (N,)`` objects keep their angle.
+    Returns each candidate's best iterate and its objective."""
+    best, best_obj = x.copy(), np.full(len(x), np.inf)
+    for it in range(len(steps) + 1):
+        v, va, gv = _violation_terms(graph, x, weights, settings.aim)
         e, ge = _physics_terms(graph, x, settings)
         off = x[..., 2] - np.round(x[..., 2] / (np.pi / 2)) * (np.pi / 2)
-        near = np.abs(off) < settings.square_within
-        obj = v + e + settings.square_weight * (np.abs(off) * near).sum(1)
+        near = (np.abs(off) < settings.square_within) & ~frozen
+        obj = (v + e + settings.aim_weight * (va - v)
+               + settings.square_weight * (np.abs(off) * near).sum(1))
         ge[..., 2] += settings.square_weight * np.sign(off) * near
         better = obj < best_obj
         best[better], best_obj[better] = x[better], obj[better]
-        if it == settings.iterations or (deadline is not None
-                                         and time.perf_counter() > deadline):
+        if it == len(steps) or (deadline is not None and time.perf_counter() > deadline):
             break
         g = (gv + ge) * movable[None, :, None]
+        g[..., frozen, 2] = 0.0
         # Normalised per object: hinge violations have piecewise-constant gradients, so a
         # fixed-length step per object converges where a raw gradient step would oscillate.
         norm = np.linalg.norm(g, axis=-1, keepdims=True)

@@ -11,27 +11,60 @@ from dataclasses import dataclass
 import numpy as np
 
 from setitup import geometry
+from setitup.generation import tightened
 from setitup.grounding.graph import CompiledGraph
 from setitup.models import Collision, LayoutReport, RelationCheck
 from setitup.relation import SATISFIED_EPS
+
+#: How far inside its thresholds a relation is aimed when the relation does not say
+#: (``Relation.aim``): table units, about 3 mm on the paper's table at 0.32 m per unit.
+DEFAULT_AIM = 0.01
+
+
+#: An object within this of its right angle (radians) counts as square.
+SQUARE_TOL = 0.01
+
+
+def aim_of(relation) -> float:
+    return DEFAULT_AIM if relation.aim is None else float(relation.aim)
 
 #: Penetration below this (metres) is touching, not colliding.
 COLLISION_TOL = 1e-6
 OFF_TABLE_TOL = 1e-6
 
 
-def violations(graph: CompiledGraph, poses: np.ndarray) -> np.ndarray:
-    """``(C, R)`` the violation of every ground relation in each of ``C`` candidate layouts."""
+def _factor_rows(graph: CompiledGraph, f, poses: np.ndarray):
+    c = len(poses)
+    n, k = f.index.shape
+    sizes = np.broadcast_to(graph.sizes[f.index], (c, n, k, 2)).reshape(c * n, k, 2)
+    p = poses[:, f.index].reshape(c * n, k, 3)
+    mask = np.broadcast_to(f.mask, (c, n, k)).reshape(c * n, k)
+    return sizes, p, None if f.relation.info.arity.is_fixed else mask
+
+
+def violations(graph: CompiledGraph, poses: np.ndarray, aimed: bool = False) -> np.ndarray:
+    """``(C, R)`` the violation of every ground relation in each of ``C`` candidate layouts;
+    ``aimed``: with each relation's thresholds tightened by its aim (``aim_of``), so a zero
+    means satisfied with that margin to spare (relations without margins: as judged)."""
     c = len(poses)
     out = np.zeros((c, len(graph.relations)))
     for f in graph.factors:
-        n, k = f.index.shape
-        sizes = np.broadcast_to(graph.sizes[f.index], (c, n, k, 2)).reshape(c * n, k, 2)
-        p = poses[:, f.index].reshape(c * n, k, 3)
-        mask = np.broadcast_to(f.mask, (c, n, k)).reshape(c * n, k)
-        v = f.relation.violation(sizes, p, graph.scene.table,
-                                 None if f.relation.info.arity.is_fixed else mask)
-        out[:, f.rows] = np.asarray(v, float).reshape(c, n)
+        sizes, p, mask = _factor_rows(graph, f, poses)
+        with tightened(aim_of(f.relation) if aimed and f.relation.margins else 0.0):
+            v = f.relation.violation(sizes, p, graph.scene.table, mask)
+        out[:, f.rows] = np.asarray(v, float).reshape(c, -1)
+    return out
+
+
+def margins(graph: CompiledGraph, poses: np.ndarray) -> list[float | None]:
+    """The margin (``Relation.margin``) of every ground relation in one layout ``(N, 3)``."""
+    out: list[float | None] = [None] * len(graph.relations)
+    for f in graph.factors:
+        sizes, p, mask = _factor_rows(graph, f, poses[None])
+        m = f.relation.margin(sizes, p, graph.scene.table, mask)
+        if m is not None:
+            for row, value in zip(f.rows, np.asarray(m, float), strict=True):
+                out[row] = float(value)
     return out
 
 
@@ -56,6 +89,15 @@ class Scores:
     violation: np.ndarray  # (C, R)
     penetration: np.ndarray  # (C, P)
     overhang: np.ndarray  # (C, N)
+    aimed: np.ndarray | None = None  # (C, R) violations with thresholds tightened by the aim
+    unsquare: np.ndarray | None = None  # (C,) squarable objects off their right angle
+
+    @property
+    def thin(self) -> np.ndarray:
+        """``(C,)`` relations met with less than their aimed margin (0 if not measured)."""
+        if self.aimed is None:
+            return np.zeros(len(self.violation), int)
+        return (self.aimed > SATISFIED_EPS).sum(1)
 
     @property
     def failed(self) -> np.ndarray:
@@ -71,23 +113,36 @@ class Scores:
 
     def order(self) -> np.ndarray:
         """Candidates best first: fully satisfied and feasible, then fewest failures, then the
-        smallest total violation, penetration and overhang."""
+        fewest objects left unsquared, then the fewest relations met with less than their
+        aimed margin, then the smallest total
+        violation, penetration and overhang (then the smallest shortfall of the margins)."""
         failures = self.failed + self.collisions + self.off_table
         total = (self.violation.sum(1) + np.maximum(self.penetration, 0).sum(1)
                  + self.overhang.sum(1))
-        return np.lexsort((total, failures, failures > 0))
+        short = np.zeros(len(total)) if self.aimed is None else self.aimed.sum(1)
+        unsquare = np.zeros(len(total)) if self.unsquare is None else self.unsquare
+        return np.lexsort((short, total, self.thin, unsquare, failures, failures > 0))
 
 
-def score(graph: CompiledGraph, poses: np.ndarray) -> Scores:
-    return Scores(violations(graph, poses), penetrations(graph, poses), overhangs(graph, poses))
+def score(graph: CompiledGraph, poses: np.ndarray, aimed: bool = False) -> Scores:
+    """The candidates' scores; ``aimed`` also measures the aimed margins (ranking uses them,
+    and squareness; quick checks of feasibility do not need them)."""
+    if not aimed:
+        return Scores(violations(graph, poses), penetrations(graph, poses),
+                      overhangs(graph, poses))
+    off = np.abs(poses[..., 2] - graph.square_angles(poses[..., 2])) > SQUARE_TOL
+    return Scores(violations(graph, poses), penetrations(graph, poses), overhangs(graph, poses),
+                  violations(graph, poses, aimed=True), (off & graph.squarable()).sum(1))
 
 
 def report(graph: CompiledGraph, poses: np.ndarray) -> LayoutReport:
     """The report of one layout ``poses (N, 3)``."""
     s = score(graph, poses[None])
     names = graph.scene.names
-    checks = [RelationCheck(relation=g, holds=bool(v <= SATISFIED_EPS), violation=float(v))
-              for g, v in zip(graph.relations, s.violation[0], strict=True)]
+    checks = [RelationCheck(relation=g, holds=bool(v <= SATISFIED_EPS), violation=float(v),
+                            margin=m)
+              for g, v, m in zip(graph.relations, s.violation[0], margins(graph, poses),
+                                 strict=True)]
     collisions = [Collision(objects=(names[a], names[b]), depth=float(d))
                   for (a, b), d in zip(graph.pairs, s.penetration[0], strict=True)
                   if d > COLLISION_TOL]

@@ -15,7 +15,14 @@ SETITUP_PLUGIN_API = 1
 
 def library() -> list:
     """The 24 relations, in the paper's order: unary, binary, ternary, variable arity."""
-    return [*unary.relations(), *binary.relations(), *ternary.relations(), *variable.relations()]
+    relations = [*unary.relations(), *binary.relations(), *ternary.relations(),
+                 *variable.relations()]
+    for relation in relations:
+        # These violations are sums of ``relu`` hinges over pose quantities, so each can be
+        # tightened: grounding aims inside it and reports its margin. The grid's is not (it
+        # clusters rows and columns per scene), so it is judged at its thresholds only.
+        relation.margins = relation.name != "regular_grid"
+    return relations
 
 
 @hookimpl

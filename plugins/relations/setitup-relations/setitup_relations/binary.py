@@ -61,7 +61,8 @@ class Aligned(GeneratedRelation):
             BINARY,
             description,
             f"The objects' {what} differ by at most ALIGN_TOL = {ALIGN_TOL} and their "
-            f"orientations by at most ANGLE_TOL = {ANGLE_TOL} rad. (The paper's table says "
+            f"orientations, up to a half turn, by at most ANGLE_TOL = {ANGLE_TOL} rad. (The "
+            "paper's table says "
             "'centroid y' for vertically_aligned; vertical alignment means equal x.)",
             {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL},
             symmetric=True,
@@ -76,7 +77,10 @@ class Aligned(GeneratedRelation):
             off = relu(np.abs(b["ymin"][:, 0] - b["ymin"][:, 1]) - ALIGN_TOL * f.sy)
         else:
             off = relu(np.abs(b["cx"][:, 0] - b["cx"][:, 1]) - ALIGN_TOL * f.sx)
-        return off + relu(angle_gap(b["theta"][:, 0], b["theta"][:, 1]) - ANGLE_TOL)
+        # Up to a half turn: a box turned by pi has the same footprint (a plate at pi and its
+        # fork at 0 are aligned; squaring may set the round plate to 0).
+        gap = 0.5 * angle_gap(2 * b["theta"][:, 0], 2 * b["theta"][:, 1])
+        return off + relu(gap - ANGLE_TOL)
 
     def propose(self, rng, sizes, frame):
         m = len(sizes)
@@ -148,6 +152,9 @@ class Beside(GeneratedRelation):
 class OnTopOf(GeneratedRelation):
     overlapping = ((0, 1),)
     stacks = (0, 1)
+    # Judged with an overhang tolerance (people's stacks are not exact), aimed at full
+    # containment with a small inset: the paper's rule, and what survives a robot's error.
+    aim = STACK_TOL + 0.01
 
     def __init__(self, description: str):
         self.info = info(
@@ -171,7 +178,8 @@ class OnTopOf(GeneratedRelation):
         outside = np.maximum(relu(local_x - half[:, None, 0] - STACK_TOL),
                              relu(local_y - half[:, None, 1] - STACK_TOL))
         area = sizes[..., 0] * sizes[..., 1]
-        return outside.max(1) + relu(area[:, 0] - area[:, 1])
+        # The area test is about sizes, not poses: no threshold to tighten.
+        return outside.max(1) + np.maximum(area[:, 0] - area[:, 1], 0.0)
 
     def propose(self, rng, sizes, frame):
         m = len(sizes)

@@ -328,9 +328,11 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) ->
     pinned = {g.objects[0] for g in plan.relations if g.relation == "vertical_line_symmetry"}
     pairs = [g.objects for g in plan.relations if g.relation == "vertical_symmetry_on_table"
              and not set(g.objects) & {d for _, d in dishes}]
+    # (Not a line symmetry: that puts the axis object in the pair's row, and a shared pair
+    # stands elsewhere; the centre column keeps the dish mid-table.)
     for _, dish in centre:
         if dish not in pinned and pairs:
-            plan.add("vertical_line_symmetry", dish, *pairs[0])
+            plan.add("central_column", dish)
     for row in (front, back):
         names = [d for _, d in row]
         for a, b in itertools.pairwise(names):
