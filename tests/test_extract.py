@@ -38,13 +38,18 @@ def test_grid_is_found_in_reading_order(relations):
 
 def test_extraction_is_deterministic_and_sorted_by_relation_order(relations):
     scene = make([("a", [0.2, 0.2], [0.2, 0.2, 0.0]), ("b", [0.2, 0.2], [2.8, 0.2, 0.0]),
-                  ("c", [0.2, 0.2], [1.5, 1.0, 0.0])])
+                  ("c", [0.2, 0.2], [1.5, 0.25, 0.0])])
     first = active_relations(scene, relations.values())
     assert first == active_relations(scene, relations.values())
     order = list(relations)
     ranks = [order.index(g.relation) for g in first]
     assert ranks == sorted(ranks)
     assert "vertical_line_symmetry(c, a, b)" in {str(g) for g in first}
+    # the axis object out of the pair's row: mirrored, but not a line symmetry (the authors')
+    off = make([("a", [0.2, 0.2], [0.2, 0.2, 0.0]), ("b", [0.2, 0.2], [2.8, 0.2, 0.0]),
+                ("c", [0.2, 0.2], [1.5, 1.0, 0.0])])
+    assert not any(g.relation == "vertical_line_symmetry"
+                   for g in active_relations(off, relations.values()))
 
 
 def test_training_layouts_translate_without_unintended_collisions(relations, train_layouts):

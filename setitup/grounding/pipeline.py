@@ -149,7 +149,7 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
             poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights,
                               stop)
             poses = _pin(poses, pinned)
-        poses = tidy_angles(graph, poses, list(pinned))
+        poses = contain_stacks(graph, tidy_angles(graph, poses, list(pinned)), list(pinned))
         sample_s += t2 - t1
         if batch_seconds is None:
             # The first batch sets the pace: everything after it shares ``extra_share`` of it.
@@ -165,8 +165,8 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
                              [:settings.polish_candidates]]
                 polished, _ = refine(graph, top, settings.polish, mask,
                                      settings.sampler.weights, stop)
-                poses = np.concatenate([poses, tidy_angles(graph, _pin(polished, pinned),
-                                                           list(pinned))])
+                polished = tidy_angles(graph, _pin(polished, pinned), list(pinned))
+                poses = np.concatenate([poses, contain_stacks(graph, polished, list(pinned))])
         batches.append(poses)
         refine_s += time.perf_counter() - t2
         if _any_clean(graph, poses):
@@ -224,6 +224,58 @@ def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np
         s = reports.score(graph, trial)
         bad_trial = s.failed + s.collisions + s.off_table
         keep = bad_trial <= bad
+        poses[keep] = trial[keep]
+        bad = np.where(keep, bad_trial, bad)
+    return poses
+
+
+def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:
+    """Move each stacked object (``Relation.stacks``) the least that puts its box wholly inside
+    the one it rests on, where it fits and the two are square to each other: the paper's rule
+    is complete containment, and a stack of two equal magazines is contained only when exactly
+    aligned, which descent on a tolerance never reaches. Lower objects go first (so a chain
+    of stacks settles), and a candidate keeps the move only where it adds no failed relation,
+    collision or overhang."""
+    stacks = [(int(row[f.relation.stacks[0]]), int(row[f.relation.stacks[1]]))
+              for f in graph.factors if f.relation.stacks is not None for row in f.index]
+    if not stacks:
+        return poses
+    below = {u: lo for u, lo in stacks}
+
+    def depth(i: int) -> int:
+        d = 0
+        while i in below and d < len(stacks):
+            i, d = below[i], d + 1
+        return d
+
+    poses = poses.copy()
+    current = reports.score(graph, poses)
+    bad = current.failed + current.collisions + current.off_table
+    quarter = np.pi / 2
+    for upper, lower in sorted(stacks, key=lambda s: depth(s[1])):
+        if upper in fixed:
+            continue
+        rel_angle = poses[:, upper, 2] - poses[:, lower, 2]
+        turns = np.round(rel_angle / quarter)
+        square = np.abs(rel_angle - turns * quarter) < 1e-6
+        swap = (turns.astype(int) % 2) == 1
+        hu = 0.5 * np.where(swap[:, None], graph.sizes[upper, ::-1], graph.sizes[upper])
+        hl = 0.5 * graph.sizes[lower]
+        room = hl[None] - hu
+        c, s = np.cos(poses[:, lower, 2]), np.sin(poses[:, lower, 2])
+        d = poses[:, upper, :2] - poses[:, lower, :2]
+        local = np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], -1)
+        inside = np.clip(local, -np.maximum(room, 0), np.maximum(room, 0))
+        movable = square & (room >= 0).all(1) & (np.abs(inside - local) > 0).any(1)
+        if not movable.any():
+            continue
+        trial = poses.copy()
+        gx = poses[:, lower, 0] + c * inside[:, 0] - s * inside[:, 1]
+        gy = poses[:, lower, 1] + s * inside[:, 0] + c * inside[:, 1]
+        trial[movable, upper, 0], trial[movable, upper, 1] = gx[movable], gy[movable]
+        t = reports.score(graph, trial)
+        bad_trial = t.failed + t.collisions + t.off_table
+        keep = movable & (bad_trial <= bad)
         poses[keep] = trial[keep]
         bad = np.where(keep, bad_trial, bad)
     return poses

@@ -107,3 +107,23 @@ def test_a_diagonal_object_takes_the_right_angle_that_fits(relations):
     out = square_up(graph, s.poses()[None], graph.squarable())
     assert out[0, 0, 2] == 0.0
     assert reports.score(graph, out).collisions[0] == 0
+
+
+def test_a_stack_of_equal_magazines_ends_exactly_aligned(relations):
+    """Within on_top_of's 0.02 tolerance but not contained; the paper's rule is complete
+    containment, which equal boxes meet only exactly aligned, chain and all."""
+    from setitup.evaluation import authors
+    from setitup.grounding.pipeline import contain_stacks
+
+    s = scene(("m1", [0.3, 0.4], [1.0, 1.0, 0.0]), ("m2", [0.3, 0.4], [1.012, 0.995, 0.0]),
+              ("m3", [0.3, 0.4], [1.02, 1.01, 0.0]), ("keys", [0.1, 0.05], [2.0, 1.0, 0.0]))
+    rels = [g("on_top_of", "m2", "m1"), g("on_top_of", "m3", "m2")]
+    graph = compile_graph(s, rels, relations)
+    start = s.poses()[None]
+    assert reports.score(graph, start).failed[0] == 0
+    assert authors.judge(s, rels) == [False, False]
+    out = contain_stacks(graph, start, [])
+    assert np.array_equal(out[0, 1, :2], out[0, 0, :2])
+    assert np.array_equal(out[0, 2, :2], out[0, 0, :2])
+    assert authors.judge(s.with_poses(out[0]), rels) == [True, True]
+    assert np.array_equal(contain_stacks(graph, start, [1])[0, 1], start[0, 1])  # fixed m2 stays

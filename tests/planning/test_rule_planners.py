@@ -146,17 +146,19 @@ def test_planner_relations_of_the_dev_instructions_hold_on_the_reference_layouts
 
 
 def test_a_diner_in_the_middle_of_an_edge_has_the_dish_on_the_centreline(registry):
-    """The central column alone lets a setting slide a quarter of the table sideways; a pair
-    mirrored about the centreline with the dish on its axis pins the dish to the middle."""
+    """The central column alone lets a setting slide a quarter of the table sideways; the
+    diner's own pair mirrored about the centreline, in line with the dish, pins it there."""
     two = {str(g) for g in api.plan("dining", "dinner for two", western(2)).relations}
     assert "vertical_symmetry_on_table(napkin_1, knife_1)" in two
     assert "vertical_line_symmetry(serving_plate_1, napkin_1, knife_1)" in two
     ramen = {str(g) for g in api.plan(
         "dining", "Please prepare a table for one, set up for dining on ramen.",
         ["ramen_bowl", "chopsticks", "spoon", "medium_plate_1", "medium_plate_2"]).relations}
-    # chopsticks and spoon are both on one side: the shared plates give the axis instead
+    # chopsticks and spoon are both on one side, and the shared plates stand in another row
+    # (a line symmetry puts its axis object in the pair's row): the centre column it is
     assert "vertical_symmetry_on_table(medium_plate_1, medium_plate_2)" in ramen
-    assert "vertical_line_symmetry(ramen_bowl, medium_plate_1, medium_plate_2)" in ramen
+    assert "central_column(ramen_bowl)" in ramen
+    assert not any(r.startswith("vertical_line_symmetry(ramen_bowl") for r in ramen)
     side = {str(g) for g in api.plan("dining", "dinner for two, side by side",
                                      western(2)).relations}
     assert not any(r.startswith("vertical_line_symmetry") for r in side)
