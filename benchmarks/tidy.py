@@ -87,7 +87,8 @@ def judge(folder: Path) -> tuple[dict, list[str]]:
             c["judged"] += 1
             c["accepted"] += bool(v)
             if not v:
-                rejected[g.relation] += 1
+                why = authors.explain(scene, g.relation, tuple(g.objects))
+                rejected[g.relation, why or "UNEXPLAINED"] += 1
             if g.relation == "on_top_of":
                 c["on_top_of"] += 1
                 c["on_top_of_contained"] += bool(v)
@@ -98,6 +99,7 @@ def judge(folder: Path) -> tuple[dict, list[str]]:
     c["margins"] = len(margins)
     c["margin_nonpositive"] = sum(m <= 0 for m in margins)
     c["margin_min"] = min(margins) if margins else float("nan")
+    c["margin_below_001"] = sum(m < 0.01 for m in margins)
     return {"counts": c, "rejected": rejected}, notes
 
 
@@ -125,10 +127,11 @@ def main(argv: list[str] | None = None) -> int:
             f"planned on_top_of wholly contained: {c['on_top_of_contained']}/{c['on_top_of']}",
             f"planned relations the authors' rules accept: {c['accepted']}/{c['judged']} "
             f"({100 * c['accepted'] / max(c['judged'], 1):.1f}%)",
-            "rejected by type: " + (", ".join(f"{k} {v}" for k, v in rej.most_common())
-                                    or "none"),
+            "rejected, by type and the rule difference that explains it:",
+            *[f"  {k[0]} {v}: {k[1]}" for k, v in rej.most_common()],
             (f"relation margins reported: {c['margins']}, not positive: "
-             f"{c['margin_nonpositive']}, smallest {c['margin_min']:.4f}")
+             f"{c['margin_nonpositive']}, below 0.01: {c['margin_below_001']}, smallest "
+             f"{c['margin_min']:.4f}")
             if c["margins"] else "relation margins: not in the reports",
         ]
         lines += [f"  {n}" for n in notes[:30]]

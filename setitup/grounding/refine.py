@@ -72,28 +72,27 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         m, k = f.index.shape
         variable = not f.relation.info.arity.is_fixed
         base = poses[:, f.index]  # (C, m, k, 3)
-        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies plus the unperturbed one.
-        delta = np.zeros((2 * k * 3 + 1, k, 3))
+        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies plus the unperturbed
+        # one, then the unperturbed one again, judged untightened (one call does both).
+        delta = np.zeros((2 * k * 3 + 2, k, 3))
         for j in range(k * 3):
             delta[2 * j, j // 3, j % 3], delta[2 * j + 1, j // 3, j % 3] = FD_STEP, -FD_STEP
         batch = base[:, :, None] + delta[None, None]  # (C, m, P, k, 3)
         p = len(delta)
         sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (c, m, p, k, 2))
         mask = np.broadcast_to(f.mask[None, :, None], (c, m, p, k))
-        slack = reports.aim_of(f.relation) if aim and f.relation.margins else 0.0
+        slack: float | np.ndarray = 0.0  # relations without margins never see an array
+        if aim and f.relation.margins:
+            slack = np.full(p, reports.aim_of(f.relation))
+            slack[-1] = 0.0
+            slack = np.broadcast_to(slack, (c, m, p)).reshape(-1)
         with tightened(slack):
             v = f.relation.violation(sizes.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
                                      mask.reshape(-1, k) if variable else None)
         v = np.asarray(v, float).reshape(c, m, p)
-        aimed += w * v[..., -1].sum(1)
-        if slack:
-            plain = f.relation.violation(sizes[:, :, -1].reshape(-1, k, 2),
-                                         base.reshape(-1, k, 3), table,
-                                         mask[:, :, -1].reshape(-1, k) if variable else None)
-            total += w * np.asarray(plain, float).reshape(c, m).sum(1)
-        else:
-            total += w * v[..., -1].sum(1)
-        g = (v[..., 0:-1:2] - v[..., 1:-1:2]) / (2 * FD_STEP)  # (C, m, k*3)
+        aimed += w * v[..., -2].sum(1)
+        total += w * v[..., -1].sum(1)
+        g = (v[..., 0:-2:2] - v[..., 1:-2:2]) / (2 * FD_STEP)  # (C, m, k*3)
         g = (w * g).reshape(c, m, k, 3) * f.mask[None, :, :, None]
         np.add.at(grad, (slice(None), f.index), g)
     return total, aimed, grad
