@@ -25,6 +25,10 @@ from setitup.grounding.graph import CompiledGraph
 
 FD_STEP = 1e-4
 
+#: Squaring that turns some object of a candidate by more than this (radians) refits its
+#: positions; smaller turns are kept as they are when they cost nothing.
+SQUARE_REFIT = 0.05
+
 
 @dataclass
 class RefineSettings:
@@ -157,12 +161,20 @@ def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | N
             deadline is not None and time.perf_counter() > deadline):
         return best, best_obj
     squared = square_up(graph, best, square)
-    fine = np.linspace(settings.square_step, settings.final_step, settings.square_iterations)
-    squared, squared_obj = _descend(graph, squared, fine, settings, movable, square, weights,
-                                    deadline)
     before, after = reports.score(graph, best), reports.score(graph, squared)
-    keep = (after.failed + after.collisions + after.off_table
-            <= before.failed + before.collisions + before.off_table)
+    bad_before = before.failed + before.collisions + before.off_table
+    # Only candidates that squaring turned visibly, or that it cost something, are fitted
+    # again: most are within hundredths of a radian of square after the descent's pull.
+    turned = np.abs(squared[..., 2] - best[..., 2]).max(1) > SQUARE_REFIT
+    redo = turned | (after.failed + after.collisions + after.off_table > bad_before)
+    squared_obj = best_obj.copy()
+    if redo.any():
+        fine = np.linspace(settings.square_step, settings.final_step,
+                           settings.square_iterations)
+        squared[redo], squared_obj[redo] = _descend(graph, squared[redo], fine, settings,
+                                                    movable, square, weights, deadline)
+        after = reports.score(graph, squared)
+    keep = after.failed + after.collisions + after.off_table <= bad_before
     return (np.where(keep[:, None, None], squared, best),
             np.where(keep, squared_obj, best_obj))
 
