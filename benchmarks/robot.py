@@ -27,7 +27,7 @@ def main() -> None:
     from setitup.robot.execute import execute
     from setitup.robot.ordering import OrderingError
     from setitup.robot.scramble import scramble
-    from setitup.robot.sim import reach_of
+    from setitup.robot.sim import reach_for
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=5)
@@ -44,7 +44,7 @@ def main() -> None:
     for name in names:
         layout = arrange(name, seed=0)
         for seed in range(args.seeds):
-            present = scramble(layout.scene, seed, reachable=reach_of(layout.scene.table, 0.32))
+            present = scramble(layout.scene, seed, reachable=reach_for(layout.scene, 0.32))
             out = args.out / f"{name}-{seed}" if args.out else None
             t0 = time.perf_counter()
             try:

@@ -158,11 +158,11 @@ def _execute(result, present, folder: Path, seed: int):
     """Carry the arrangement out with the simulated robot (its ``ExecutionReport``)."""
     from setitup.robot.execute import execute as run
     from setitup.robot.scramble import scramble
-    from setitup.robot.sim import reach_of
+    from setitup.robot.sim import reach_for
 
     layout = result.scene
     if present is None:
-        present = scramble(layout, seed, reachable=reach_of(layout.table, 0.32))
+        present = scramble(layout, seed, reachable=reach_for(layout, 0.32))
         console.print(f"executing from a scramble of the layout (seed {seed}); give --from for "
                       "the real present poses", highlight=False)
     with console.status("planning the moves and simulating the robot"):

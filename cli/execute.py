@@ -27,10 +27,10 @@ def scramble(
 
     from setitup.io import load_layout, write_text_atomic
     from setitup.robot.scramble import scramble as run
-    from setitup.robot.sim import reach_of
+    from setitup.robot.sim import reach_for
 
     scene, _ = load_layout(layout)
-    current = run(scene, seed, reachable=reach_of(scene.table, scale))
+    current = run(scene, seed, reachable=reach_for(scene, scale))
     doc = {"table": current.table.model_dump(),
            "objects": [o.model_dump(exclude_none=True) for o in current.objects]}
     write_text_atomic(out, json.dumps(doc, indent=2) + "\n")

@@ -52,7 +52,12 @@ class ExecutionReport(BaseModel):
                                       "tipped, every move succeeded")
     scale_m_per_unit: float
     robot_rail_m: tuple[tuple[float, float], float] = Field(
-        description="the rail the robot's base slides on behind the table: x range, y")
+        description="the rail the robot's base slides on beside the table: x range, y")
+    rail_side: str = Field(default="back", description="the long edge the rail runs along "
+                           "(back, or front where tall things stand at the back)")
+    staging_area: list[tuple[float, float, float, float]] = Field(
+        default_factory=list, description="the side table buffer moves may use, "
+        "(x0, y0, x1, y1) in table units")
     rail_moves: int = Field(description="times the robot slid along its rail between moves")
     tolerance: dict[str, float]
     plan: MovePlan
@@ -97,16 +102,23 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     (``frames/000.png`` ...) and ``episode.gif``. Raises ``OrderingError`` when no order exists.
     """
     from setitup.registry import get_registry
-    from setitup.robot.sim import SimSettings, Simulation, angle_error, grasp_yaw
+    from setitup.robot.sim import (
+        SimSettings,
+        Simulation,
+        angle_error,
+        grasp_yaw,
+        rail_side_for,
+    )
 
     t0 = time.perf_counter()
     reg = registry or get_registry()
     supports = supports_from_relations(relations, reg.relations) if relations else None
     current = _aligned(layout, current)
-    sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames))
+    side = rail_side_for([layout, current], scale)
+    sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames, rail_side=side))
     try:
         plan = plan_moves(current, layout, supports, seed=seed, reachable=sim.reachable,
-                          clearance=HAND_CLEARANCE / scale)
+                          clearance=HAND_CLEARANCE / scale, staging=sim.staging)
         sim.frame()
         objects = {o.name: o for o in layout.objects}
         results: list[MoveResult] = []
@@ -128,7 +140,7 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
                 replans += 1
                 queue = plan_moves(_actual(sim, current), layout, supports, seed=seed + replans,
                                    reachable=sim.reachable, clearance=HAND_CLEARANCE / scale,
-                                   in_place=placed).moves
+                                   in_place=placed, staging=sim.staging).moves
         final = []
         for o in layout.objects:
             pose, _, tilt = sim.pose(o.name)
@@ -147,6 +159,7 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         and not f.tipped for f in final)
     report = ExecutionReport(
         success=success, scale_m_per_unit=scale, robot_rail_m=rail, rail_moves=rail_moves,
+        rail_side=side, staging_area=list(sim.staging),
         tolerance={"position_m": POSITION_TOL_M, "angle_deg": ANGLE_TOL_DEG,
                    "disturbed_m": DISTURB_M, "tipped_deg": TIPPED_DEG},
         plan=plan, moves=results, replans=replans, final=final, simulated_seconds=simulated,

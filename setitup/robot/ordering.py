@@ -5,7 +5,8 @@ overlaps A's target footprint (A cannot be put down there while B stands there);
 placed before what rests on it (``on_top_of``); what rests on an object is lifted off before
 that object moves. These are the edges of the dependency graph. Where the graph has a cycle
 (two objects swapping places, a stack to be rebuilt elsewhere) some object has to go to a
-*buffer* first: a free spot away from every current and target footprint.
+*buffer* first: a free spot away from every current and target footprint, on the table or,
+where it has none, in a staging area beside it (a side table) when the caller has one.
 
 In the spirit of TRLB (Gao, Feng and Yu, "Fast High-Quality Tabletop Rearrangement in Bounded
 Workspace", ICRA 2022): moves are taken greedily while some object can go straight to its
@@ -109,8 +110,10 @@ class _State:
 class _Planner:
     def __init__(self, current: Scene, target: Scene, supports: dict[str, str] | None,
                  seed: int, reachable: Callable[[np.ndarray], np.ndarray] | None,
-                 clearance: float = 0.0, in_place: set[str] | frozenset = frozenset()):
+                 clearance: float = 0.0, in_place: set[str] | frozenset = frozenset(),
+                 staging: tuple[tuple[float, float, float, float], ...] = ()):
         self.clearance = clearance
+        self.staging = tuple(tuple(float(v) for v in r) for r in staging)
         self.in_place = set(in_place)
         self.table: Table = target.table
         names = target.names
@@ -254,18 +257,24 @@ class _Planner:
 
     def _buffer_spot(self, s: _State, i: int, rng: np.random.Generator) -> np.ndarray:
         t = self.table
+        # Regions: the table, then each staging area (off the table, e.g. a side table).
+        regions = [(0.0, 0.0, t.length, t.depth), *self.staging]
+        tries = BUFFER_TRIES * len(regions)
         # Its own angle, or square to the table either way round (a crowded table often has
         # room for a long object one way only).
-        thetas = np.array([s.pose[i, 2], 0.0, np.pi / 2])[rng.integers(0, 3, BUFFER_TRIES)]
-        thetas[: BUFFER_TRIES // 3] = s.pose[i, 2]
-        half = geometry.half_extents(np.broadcast_to(self.sizes[i], (BUFFER_TRIES, 2)), thetas)
-        lo = half + BUFFER_CLEARANCE
-        hi = np.array([t.length, t.depth]) - half - BUFFER_CLEARANCE
+        thetas = np.array([s.pose[i, 2], 0.0, np.pi / 2])[rng.integers(0, 3, tries)]
+        thetas[: tries // 3] = s.pose[i, 2]
+        half = geometry.half_extents(np.broadcast_to(self.sizes[i], (tries, 2)), thetas)
+        region = np.repeat(np.arange(len(regions)), BUFFER_TRIES)
+        box = np.array(regions, float)[region]
+        lo = box[:, :2] + half + BUFFER_CLEARANCE
+        hi = box[:, 2:] - half - BUFFER_CLEARANCE
         fits = np.all(hi >= lo, -1)
         if not fits.any():
             raise OrderingError(f"{self.names[i]} is too large for any buffer spot on a "
-                                f"{t.length} x {t.depth} table")
-        xy = lo + rng.uniform(size=(BUFFER_TRIES, 2)) * np.maximum(hi - lo, 0)
+                                f"{t.length} x {t.depth} table"
+                                + (" or its staging area" if self.staging else ""))
+        xy = lo + rng.uniform(size=(tries, 2)) * np.maximum(hi - lo, 0)
         poses = np.concatenate([xy, thetas[:, None]], -1)
         ok = fits.copy()
         # Clear of the hand's room too, or the buffered object would block a target itself.
@@ -277,29 +286,34 @@ class _Planner:
 
         def clear(group: list[int], pose_of: np.ndarray) -> np.ndarray:
             """``(tries, len(group))``: the spot keeps ``gap`` from each footprint."""
-            out = np.ones((BUFFER_TRIES, len(group)), bool)
+            out = np.ones((tries, len(group)), bool)
             for n, j in enumerate(group):
                 depth, _ = geometry.separation(
-                    np.broadcast_to(self.sizes[i], (BUFFER_TRIES, 2)), poses,
-                    np.broadcast_to(self.sizes[j], (BUFFER_TRIES, 2)),
-                    np.broadcast_to(pose_of[j], (BUFFER_TRIES, 3)))
+                    np.broadcast_to(self.sizes[i], (tries, 2)), poses,
+                    np.broadcast_to(self.sizes[j], (tries, 2)),
+                    np.broadcast_to(pose_of[j], (tries, 3)))
                 out[:, n] = depth <= -gap
             return out
 
         # Off every object (itself included: staying put frees nothing) and its own target.
         ok &= clear([*others, i], s.pose).all(1) & clear([i], s.target).all(1)
         on_targets = (~clear(unfinished, s.target)).sum(1)
-        if ok.any() and not (on_targets[ok] == 0).any():
-            # A crowded table may have no spot off every target: lazily (as TRLB does), use
-            # the one on the fewest; what waits there is moved on before that target is used.
+        on_table = region == 0
+        if (ok & (on_targets == 0)).any():
+            ok &= on_targets == 0  # a spot in nobody's way, the table's first
+            if (ok & on_table).any():
+                ok &= on_table
+        elif ok.any():
+            # A crowded table with no staging room may have no spot off every target: lazily
+            # (as TRLB does), use the one on the fewest; what waits there is moved on before
+            # that target is used.
             ok &= on_targets == on_targets[ok].min()
-        else:
-            ok &= on_targets == 0
         if not ok.any():
             size = " x ".join(f"{v:.2f}" for v in self.sizes[i])
+            where = "on the table or its staging area" if self.staging else "on the table"
             raise OrderingError(
-                f"no free spot on the table for a buffer move of {self.names[i]} ({size}): "
-                f"{BUFFER_TRIES} random spots all touch an object or a target footprint "
+                f"no free spot {where} for a buffer move of {self.names[i]} ({size}): "
+                f"{tries} random spots all touch an object or a target footprint "
                 f"(clearance {gap:.3f}); clear some space or move objects off the table")
         near = np.linalg.norm(xy - s.pose[i, :2], axis=-1)
         near[~ok] = np.inf
@@ -358,8 +372,8 @@ def strongly_connected(nodes: list[int], edges: list[tuple[int, int]]) -> list[l
 
 def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = None,
                seed: int = 0, reachable: Callable[[np.ndarray], np.ndarray] | None = None,
-               clearance: float = 0.0, in_place: set[str] | frozenset = frozenset()
-               ) -> MovePlan:
+               clearance: float = 0.0, in_place: set[str] | frozenset = frozenset(),
+               staging: tuple[tuple[float, float, float, float], ...] = ()) -> MovePlan:
     """Moves that take ``current`` (present poses) to ``target`` (the layout).
 
     ``supports`` maps an object to what it must rest on in the target (from the layout's
@@ -367,10 +381,13 @@ def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = 
     buffer spots (``(M, 2)`` xy in table units -> ``(M,)`` bool), e.g. to a robot's reach;
     ``clearance`` (table units) is the room a hand needs around a target: an object closer
     than that to it blocks it; ``in_place`` names objects to leave where they are (already
-    placed by an earlier plan, within the executor's tolerance).
+    placed by an earlier plan, within the executor's tolerance); ``staging`` lists areas off
+    the table, ``(x0, y0, x1, y1)`` in table units (a side table), where a buffer move may go
+    when the table has no spot in nobody's way.
     Raises ``OrderingError`` when no order exists (no free buffer spot).
     """
-    planner = _Planner(current, target, supports, seed, reachable, clearance, in_place)
+    planner = _Planner(current, target, supports, seed, reachable, clearance, in_place,
+                       staging)
     edges = planner.edges()
     comps = [c for c in strongly_connected(sorted(planner.needs), [(a, b) for a, b, _ in edges])
              if len(c) > 1]

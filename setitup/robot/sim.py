@@ -7,7 +7,9 @@ paper's 33 cm laptop is then about 1 unit wide). Objects look like the renderer'
 cylinder for round things), with mass (density x volume, inertia from trimesh) and friction.
 The Panda (``pybullet_data``'s ``franka_panda/panda.urdf``, the URDF of the PyBullet Panda
 demo, which turns its world Y up; here Z is up) stands on a rail behind the table's back edge,
-facing the front, and slides along it between moves (``rail_of``). Its fingers are geared
+facing the front, and slides along it between moves (``rail_of``). A small side table past the
+table's right end (``SimSettings.staging``, 40 x 45 cm) takes buffer moves a crowded table has
+no room for. Its fingers are geared
 together (a gear constraint between the two finger joints, as in the demo) and every motion is
 inverse kinematics within the joint limits, along a straight line, followed by position
 control of the joints, stepped in simulation. There is no collision-aware motion planning:
@@ -47,6 +49,9 @@ READY = [0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785]
 ROUND = ("plate", "cylinder", "bowl")
 #: How far behind the table's back edge the robot's rail runs (metres).
 RAIL_OFFSET = 0.15
+#: The staging side table (metres) and its gap to the table's right end.
+STAGING_SIZE = (0.4, 0.45)
+STAGING_GAP = 0.04
 
 
 @dataclass
@@ -54,10 +59,17 @@ class SimSettings:
     scale: float = 0.32  # metres per table unit
     #: The robot's rail runs this far behind the table's back edge (metres).
     rail_offset: float = RAIL_OFFSET
+    #: Which long edge the rail runs along: "back" (facing the front) or "front" (facing the
+    #: back; a dressing table's mirror stands at the back, and an arm reaching over it from
+    #: behind sweeps through it). ``rail_side_for`` picks one for a layout.
+    rail_side: str = "back"
     time_step: float = 1 / 240
     density: float = 400.0  # kg / m^3, light household objects
     friction: float = 0.9
     carry_clearance: float = 0.06  # metres between a carried object and the tallest other
+    #: A side table for buffer moves, ``(width, depth)`` in metres, level with the table, past
+    #: its right end at the back (the rail runs on past it); None: buffers on the table only.
+    staging: tuple[float, float] | None = STAGING_SIZE
     frames: bool = True
     frame_size: tuple[int, int] = (480, 360)
     gui: bool = False
@@ -92,18 +104,32 @@ class Simulation:
             basePosition=[half[0], half[1], -half[2]], physicsClientId=c)
         p.changeDynamics(table, -1, lateralFriction=self.s.friction, physicsClientId=c)
         self.table = table
+        self.staging = staging_of(t, k, self.s.staging, self.s.rail_side)
+        for x0, y0, x1, y1 in self.staging:  # table units -> a box level with the table
+            sh = [(x1 - x0) * k / 2, (y1 - y0) * k / 2, TABLE_THICKNESS / 2]
+            side = p.createMultiBody(
+                baseMass=0,
+                baseCollisionShapeIndex=p.createCollisionShape(p.GEOM_BOX, halfExtents=sh,
+                                                               physicsClientId=c),
+                baseVisualShapeIndex=p.createVisualShape(p.GEOM_BOX, halfExtents=sh,
+                                                         rgbaColor=[0.62, 0.55, 0.48, 1],
+                                                         physicsClientId=c),
+                basePosition=[(x0 + x1) * k / 2, (y0 + y1) * k / 2, -sh[2]],
+                physicsClientId=c)
+            p.changeDynamics(side, -1, lateralFriction=self.s.friction, physicsClientId=c)
         self.bodies: dict[str, int] = {}
         self.heights: dict[str, float] = {}
         self.com: dict[str, np.ndarray] = {}
         self.objects = {o.name: o for o in scene.objects}
         for obj, base in stacked(scene):
             self.bodies[obj.name] = self._body(obj, base * k)
-        self.rail = rail_of(t, k, self.s.rail_offset)
+        self.rail = rail_of(t, k, self.s.rail_offset, self.s.staging, self.s.rail_side)
+        self.facing = -math.pi / 2 if self.s.rail_side == "back" else math.pi / 2
         bx, by = float(np.mean(self.rail[0])), self.rail[1]
         self.base = (bx, by)
         self.base_moves = 0
         self.robot = p.loadURDF("franka_panda/panda.urdf", [bx, by, 0.0],
-                                p.getQuaternionFromEuler([0, 0, -math.pi / 2]),
+                                p.getQuaternionFromEuler([0, 0, self.facing]),
                                 useFixedBase=True, physicsClientId=c)
         gear = p.createConstraint(self.robot, FINGERS[0], self.robot, FINGERS[1],
                                   jointType=p.JOINT_GEAR, jointAxis=[1, 0, 0],
@@ -189,7 +215,8 @@ class Simulation:
 
     def reachable(self, xy: np.ndarray) -> np.ndarray:
         """Table-unit points the hand can reach top-down from some place on the rail."""
-        return reach_of(self.scene.table, self.s.scale, self.s.rail_offset)(xy)
+        return reach_of(self.scene.table, self.s.scale, self.s.rail_offset,
+                        self.s.staging, self.s.rail_side)(xy)
 
     def go_to_reach(self, points: list[np.ndarray]) -> bool:
         """Slide the (empty-handed) robot along its rail to where it reaches all ``points``
@@ -203,7 +230,7 @@ class Simulation:
             p, c = self.p, self.client
             self.base = (best, self.rail[1])
             p.resetBasePositionAndOrientation(self.robot, [best, self.rail[1], 0.0],
-                                              p.getQuaternionFromEuler([0, 0, -math.pi / 2]),
+                                              p.getQuaternionFromEuler([0, 0, self.facing]),
                                               physicsClientId=c)
             for j, q in zip(ARM_JOINTS, READY, strict=True):
                 p.resetJointState(self.robot, j, q, physicsClientId=c)
@@ -257,7 +284,8 @@ class Simulation:
     def neutral(self, xy) -> float:
         """The hand's yaw over ``xy`` (metres) with the wrist (joint 7) in the middle of its
         range: the arm turns (joint 1) to face the point, and the hand turns with it."""
-        facing = math.atan2(xy[1] - self.base[1], xy[0] - self.base[0]) + math.pi / 2
+        facing = math.atan2(xy[1] - self.base[1], xy[0] - self.base[0]) - self.facing
+        facing = math.atan2(math.sin(facing), math.cos(facing))
         return self.neutral_yaw + facing
 
     def wrist_yaw(self) -> float:
@@ -325,6 +353,8 @@ class Simulation:
         p = self.p
         w, h = self.s.frame_size
         lx, ly = self.table_size
+        if self.staging:  # the side table in the picture too
+            lx = max(lx, max(r[2] for r in self.staging) * self.s.scale)
         target = [lx / 2, ly / 2, 0.0]
         view = p.computeViewMatrix([lx / 2, -0.75 * max(lx, ly), 0.9 * max(lx, ly)], target,
                                    [0, 0, 1], physicsClientId=self.client)
@@ -338,20 +368,71 @@ class Simulation:
 #: The hand reaches top-down between these horizontal distances from the base (metres): nearer
 #: the arm folds into itself, farther it cannot point down.
 REACH = (0.30, 0.78)
-def rail_of(table, scale: float, offset: float = RAIL_OFFSET
+
+
+def staging_of(table, scale: float, size: tuple[float, float] | None = STAGING_SIZE,
+               side: str = "back") -> tuple[tuple[float, float, float, float], ...]:
+    """The staging side table as ``(x0, y0, x1, y1)`` in table units (none for ``size``
+    None): past the table's right end, flush with the rail's edge, where the rail runs on."""
+    if size is None:
+        return ()
+    x0 = table.length + STAGING_GAP / scale
+    y0 = table.depth - size[1] / scale if side == "back" else 0.0
+    return ((x0, y0, x0 + size[0] / scale, y0 + size[1] / scale),)
+
+
+#: Objects this tall (metres) near an edge keep the rail off that edge (``rail_side_for``).
+TALL = 0.15
+
+
+def rail_side_for(layouts: list[Scene], scale: float = 0.32, band: float = 0.4) -> str:
+    """The long edge for the rail: the back, unless tall things (a mirror, a lamp) stand
+    within ``band`` table units of it in any of ``layouts`` and fewer do at the front. A
+    top-down arm reaching over a tall object from behind sweeps through it; there is no
+    collision-aware motion planning here to go round it."""
+    def tall_near(side: str) -> float:
+        total = 0.0
+        for scene in layouts:
+            d = scene.table.depth
+            for o in scene.objects:
+                if o.pose is None or (o.height or 0.1) * scale < TALL:
+                    continue
+                y = o.pose.y
+                near = (d - y) < band + o.size[1] / 2 if side == "back" else (
+                    y < band + o.size[1] / 2)
+                total += (o.height or 0.1) * scale if near else 0.0
+        return total
+
+    back, front = tall_near("back"), tall_near("front")
+    return "front" if front < back else "back"
+
+
+def reach_for(layout: Scene, scale: float = 0.32):
+    """``reach_of`` for the rail the simulation would use for ``layout`` (its side chosen by
+    ``rail_side_for``, the default staging area): where a scramble may put its objects."""
+    return reach_of(layout.table, scale, RAIL_OFFSET, STAGING_SIZE,
+                    rail_side_for([layout], scale))
+
+
+def rail_of(table, scale: float, offset: float = RAIL_OFFSET,
+            staging: tuple[float, float] | None = None, side: str = "back"
             ) -> tuple[tuple[float, float], float]:
     """The rail the Panda's base slides on: its x range and its y (metres), behind the
-    table's back edge. One fixed Panda does not reach a whole table (a 0.96 m x 0.64 m dining
-    table has place settings both right in front of its base and 0.8 m away); like real
-    tabletop setups on a linear axis, it moves between picks, never while holding."""
+    table's back edge (and on behind the staging side table). One fixed Panda does not reach
+    a whole table (a 0.96 m x 0.64 m dining table has place settings both right in front of
+    its base and 0.8 m away); like real tabletop setups on a linear axis, it moves between
+    picks, never while holding."""
     length = table.length * scale
-    return (-0.1, length + 0.1), table.depth * scale + offset
+    end = length + 0.1 if staging is None else length + STAGING_GAP + staging[0] / 2
+    y = table.depth * scale + offset if side == "back" else -offset
+    return (-0.1, end), y
 
 
-def reach_of(table, scale: float, offset: float = RAIL_OFFSET):
+def reach_of(table, scale: float, offset: float = RAIL_OFFSET,
+             staging: tuple[float, float] | None = None, side: str = "back"):
     """``(M, 2)`` table-unit points -> ``(M,)`` whether the Panda reaches them top-down from
     some place on its rail."""
-    (x0, x1), y = rail_of(table, scale, offset)
+    (x0, x1), y = rail_of(table, scale, offset, staging, side)
     xs = np.linspace(x0, x1, 81)
 
     def reachable(xy: np.ndarray) -> np.ndarray:

@@ -118,6 +118,31 @@ def test_a_full_table_with_no_buffer_spot_is_a_clear_error_not_a_hang():
         plan_moves(current, target)
 
 
+def test_a_full_table_uses_the_staging_area_for_its_buffer_move():
+    sz = [0.45, 0.9]
+    spot = {"l": [0.25, 0.5, 0], "m": [0.75, 0.5, 0], "r": [1.25, 0.5, 0]}
+    target = scene([("a", sz, spot["l"]), ("b", sz, spot["m"]), ("c", sz, spot["r"])],
+                   table=(1.5, 1.0))
+    current = scene([("a", sz, spot["m"]), ("b", sz, spot["l"]), ("c", sz, spot["r"])],
+                    table=(1.5, 1.0))
+    side = (1.6, 0.0, 2.4, 1.0)  # a side table past the right end
+    plan = plan_moves(current, target, staging=(side,))
+    assert plan.buffer_moves == 1 == plan.cycles
+    (buf,) = [m for m in plan.moves if m.kind == "buffer"]
+    assert side[0] < buf.goal[0] < side[2] and side[1] < buf.goal[1] < side[3]
+    replay(current, target, plan)
+
+
+def test_the_table_is_preferred_to_the_staging_area_where_it_has_room():
+    sz = [0.4, 0.4]
+    target = scene([("a", sz, [1.0, 1.0, 0]), ("b", sz, [2.0, 1.0, 0])])
+    current = scene([("a", sz, [2.0, 1.0, 0]), ("b", sz, [1.0, 1.0, 0])])
+    plan = plan_moves(current, target, staging=((3.2, 0.0, 4.0, 2.0),))
+    (buf,) = [m for m in plan.moves if m.kind == "buffer"]
+    assert buf.goal[0] < 3.0
+    replay(current, target, plan)
+
+
 def test_buffer_spots_keep_clear_of_every_current_and_target_footprint():
     sz = [0.4, 0.4]
     target = scene([("a", sz, [1.0, 1.0, 0]), ("b", sz, [2.0, 1.0, 0]), ("c", sz, [1.5, 0.4, 0])])

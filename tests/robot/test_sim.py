@@ -59,3 +59,31 @@ def test_scrambles_are_collision_free_reachable_and_seeded():
     assert not np.array_equal(a.poses(), scramble(layout, 4, reach).poses())
     assert not geometry.pairwise_overlaps(a.sizes(), a.poses()).any()
     assert reach(a.poses()[:, :2]).all()
+
+
+def test_the_rail_runs_along_the_front_where_tall_things_stand_at_the_back():
+    from setitup.robot.sim import rail_side_for
+
+    def layout(y):
+        return Scene.model_validate({"objects": [
+            {"name": "mirror", "size": [0.6, 0.1], "height": 1.5, "pose": [1.5, y, 0]},
+            {"name": "comb", "size": [0.2, 0.05], "height": 0.05, "pose": [1.0, 0.3, 0]}]})
+
+    assert rail_side_for([layout(1.9)]) == "front"
+    assert rail_side_for([layout(0.1)]) == "back"
+    assert rail_side_for([layout(1.0)]) == "back"  # tall, but near neither edge
+
+
+def test_from_the_front_rail_one_box_is_picked_and_placed_within_tolerance():
+    from setitup.robot.execute import execute
+
+    tall = {"name": "mirror", "size": [0.6, 0.1], "height": 1.5, "pose": [0.5, 1.9, 0.0]}
+    current = Scene.model_validate({"objects": [
+        {"name": "box", "size": [0.2, 0.12], "height": 0.1, "pose": [1.2, 1.1, 0.4]}, tall]})
+    target = Scene.model_validate({"objects": [
+        {"name": "box", "size": [0.2, 0.12], "height": 0.1, "pose": [1.8, 1.4, 0.0]}, tall]})
+    report = execute(target, current, frames=False)
+    assert report.rail_side == "front" and report.robot_rail_m[1] < 0
+    (move,) = report.moves
+    assert move.position_error_m < 0.02 and move.angle_error_deg < 10, move
+    assert report.success, report.summary()
