@@ -231,6 +231,11 @@ def _carry(sim, move, obj, index: int, grasp_yaw, angle_error,
     tallest = max([sim.pose(n)[1] + sim.heights[n] for n in sim.bodies if n != move.object]
                   + [0.0])
     carry_z = tallest + (grip_z - z0) + sim.s.carry_clearance
+    # Up first, where the hand is: from the folded start or the last place, a straight line
+    # to above the pick can pass through something tall standing in between (a mirror).
+    here = sim.hand_position()
+    if here[2] < carry_z - 0.005:
+        sim.move_to([here[0], here[1], carry_z], sim.wrist_yaw(), 60)
     # Pick: above, open, down, close, hold, up.
     sim.move_to([*xy, carry_z], yaw, 150)
     sim.grip(opening)
