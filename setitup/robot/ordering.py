@@ -167,7 +167,13 @@ class _Planner:
 
     def _blockers(self, s: _State, i: int) -> list[int]:
         """Objects whose current footprint is in the way of ``i``'s target."""
-        others = [j for j in range(len(self.names)) if j != i and j != s.support_goal.get(i)]
+        # Everything ``i`` will rest on, all the way down (a magazine on a magazine on a
+        # magazine overlaps both below it), is where it belongs, not in the way.
+        below, j = set(), s.support_goal.get(i)
+        while j is not None and j not in below and j != i:
+            below.add(j)
+            j = s.support_goal.get(j)
+        others = [j for j in range(len(self.names)) if j != i and j not in below]
         # A target support's own load at its target is fine; what else stands there is not.
         hit = self._hits(self.sizes[i], s.target[i], self.sizes[others], s.pose[others],
                          self.clearance)

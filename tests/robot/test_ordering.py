@@ -157,3 +157,15 @@ def test_buffer_spots_keep_clear_of_every_current_and_target_footprint():
                                        np.array(o.pose.as_tuple())[None])
         assert depth[0] < 0, (o.name, buf.goal)
     replay(current, target, plan)
+
+
+def test_a_stack_of_three_is_built_bottom_up_without_buffers():
+    """The top magazine's target overlaps both below it: neither is in its way."""
+    sz = [0.5, 0.7]
+    spot = [1.0, 1.0, 0.0]
+    target = scene([("m1", sz, spot), ("m2", sz, spot), ("m3", sz, spot)])
+    current = scene([("m1", sz, [0.4, 0.5, 0]), ("m2", sz, [1.5, 0.5, 0]),
+                     ("m3", sz, [2.4, 1.2, 0])])
+    plan = plan_moves(current, target, supports={"m2": "m1", "m3": "m2"})
+    assert [m.object for m in plan.moves] == ["m1", "m2", "m3"]
+    assert plan.buffer_moves == 0 and [m.onto for m in plan.moves] == [None, "m1", "m2"]
