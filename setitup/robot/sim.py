@@ -93,30 +93,10 @@ class Simulation:
         k = self.s.scale
         t = scene.table
         self.table_size = (t.length * k, t.depth * k)
-        half = [t.length * k / 2, t.depth * k / 2, TABLE_THICKNESS / 2]
-        table = p.createMultiBody(
-            baseMass=0,
-            baseCollisionShapeIndex=p.createCollisionShape(p.GEOM_BOX, halfExtents=half,
-                                                           physicsClientId=c),
-            baseVisualShapeIndex=p.createVisualShape(p.GEOM_BOX, halfExtents=half,
-                                                     rgbaColor=[0.78, 0.64, 0.45, 1],
-                                                     physicsClientId=c),
-            basePosition=[half[0], half[1], -half[2]], physicsClientId=c)
-        p.changeDynamics(table, -1, lateralFriction=self.s.friction, physicsClientId=c)
-        self.table = table
+        self.table = self._surface((0.0, 0.0, t.length, t.depth), [0.78, 0.64, 0.45, 1])
         self.staging = staging_of(t, k, self.s.staging, self.s.rail_side)
-        for x0, y0, x1, y1 in self.staging:  # table units -> a box level with the table
-            sh = [(x1 - x0) * k / 2, (y1 - y0) * k / 2, TABLE_THICKNESS / 2]
-            side = p.createMultiBody(
-                baseMass=0,
-                baseCollisionShapeIndex=p.createCollisionShape(p.GEOM_BOX, halfExtents=sh,
-                                                               physicsClientId=c),
-                baseVisualShapeIndex=p.createVisualShape(p.GEOM_BOX, halfExtents=sh,
-                                                         rgbaColor=[0.62, 0.55, 0.48, 1],
-                                                         physicsClientId=c),
-                basePosition=[(x0 + x1) * k / 2, (y0 + y1) * k / 2, -sh[2]],
-                physicsClientId=c)
-            p.changeDynamics(side, -1, lateralFriction=self.s.friction, physicsClientId=c)
+        for rect in self.staging:
+            self._surface(rect, [0.62, 0.55, 0.48, 1])
         self.bodies: dict[str, int] = {}
         self.heights: dict[str, float] = {}
         self.com: dict[str, np.ndarray] = {}
@@ -157,6 +137,22 @@ class Simulation:
                              physicsClientId=c)[5]
         self.yaw = p.getEulerFromQuaternion(orn)[2]
         self.settle(120)
+
+    def _surface(self, rect: tuple[float, float, float, float], rgba: list[float]) -> int:
+        """A static slab with its top at z = 0 over ``rect`` (table units): the table, or the
+        staging side table beside it."""
+        p, c, k = self.p, self.client, self.s.scale
+        x0, y0, x1, y1 = rect
+        half = [(x1 - x0) * k / 2, (y1 - y0) * k / 2, TABLE_THICKNESS / 2]
+        body = p.createMultiBody(
+            baseMass=0,
+            baseCollisionShapeIndex=p.createCollisionShape(p.GEOM_BOX, halfExtents=half,
+                                                           physicsClientId=c),
+            baseVisualShapeIndex=p.createVisualShape(p.GEOM_BOX, halfExtents=half,
+                                                     rgbaColor=rgba, physicsClientId=c),
+            basePosition=[(x0 + x1) * k / 2, (y0 + y1) * k / 2, -half[2]], physicsClientId=c)
+        p.changeDynamics(body, -1, lateralFriction=self.s.friction, physicsClientId=c)
+        return body
 
     def close(self) -> None:
         if self.client is not None:
