@@ -57,9 +57,12 @@ class CompiledGraph:
         """The right angle nearest each of ``theta (..., N)``; 0 for round or square
         footprints (sides within 2%), whose quarter turns all look alike."""
         quarter = np.pi / 2
+        return np.where(self.round_footprints(), 0.0, np.round(theta / quarter) * quarter)
+
+    def round_footprints(self) -> np.ndarray:
+        """``(N,)`` footprints round or square (sides within 2%): every quarter turn alike."""
         w, h = self.sizes[:, 0], self.sizes[:, 1]
-        round_ = np.abs(w - h) <= 0.02 * np.maximum(w, h)
-        return np.where(round_, 0.0, np.round(theta / quarter) * quarter)
+        return np.abs(w - h) <= 0.02 * np.maximum(w, h)
 
     def touched(self) -> np.ndarray:
         """``(N,)`` how many factor instances name each object."""

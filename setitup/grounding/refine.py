@@ -120,8 +120,7 @@ def square_up(graph: CompiledGraph, poses: np.ndarray, square: np.ndarray) -> np
     off = x[..., 2] - target
     x[..., square, 2] = target[..., square]
     quarter = np.pi / 2
-    w, h = graph.sizes[:, 0], graph.sizes[:, 1]
-    oblong = np.abs(w - h) > 0.02 * np.maximum(w, h)
+    oblong = ~graph.round_footprints()
     torn = (np.abs(off) > quarter / 4) & (square & oblong)[None]
     if torn.any():
         s = reports.score(graph, x)

@@ -106,25 +106,25 @@ def test_objects_already_in_place_are_left_alone():
     assert [m.object for m in plan.moves] == ["b"] and plan.in_place == ["a"]
 
 
-def test_a_full_table_with_no_buffer_spot_is_a_clear_error_not_a_hang():
-    # three tall boxes side by side fill the table; a and b swap, c stays
+def full_table_swap():
+    """Three tall boxes side by side fill a 1.5 x 1 table; a and b swap, c stays."""
     sz = [0.45, 0.9]
     spot = {"l": [0.25, 0.5, 0], "m": [0.75, 0.5, 0], "r": [1.25, 0.5, 0]}
     target = scene([("a", sz, spot["l"]), ("b", sz, spot["m"]), ("c", sz, spot["r"])],
                    table=(1.5, 1.0))
     current = scene([("a", sz, spot["m"]), ("b", sz, spot["l"]), ("c", sz, spot["r"])],
                     table=(1.5, 1.0))
+    return current, target
+
+
+def test_a_full_table_with_no_buffer_spot_is_a_clear_error_not_a_hang():
+    current, target = full_table_swap()
     with pytest.raises(OrderingError, match="no free spot on the table for a buffer move"):
         plan_moves(current, target)
 
 
 def test_a_full_table_uses_the_staging_area_for_its_buffer_move():
-    sz = [0.45, 0.9]
-    spot = {"l": [0.25, 0.5, 0], "m": [0.75, 0.5, 0], "r": [1.25, 0.5, 0]}
-    target = scene([("a", sz, spot["l"]), ("b", sz, spot["m"]), ("c", sz, spot["r"])],
-                   table=(1.5, 1.0))
-    current = scene([("a", sz, spot["m"]), ("b", sz, spot["l"]), ("c", sz, spot["r"])],
-                    table=(1.5, 1.0))
+    current, target = full_table_swap()
     side = (1.6, 0.0, 2.4, 1.0)  # a side table past the right end
     plan = plan_moves(current, target, staging=(side,))
     assert plan.buffer_moves == 1 == plan.cycles
