@@ -6,14 +6,18 @@ from __future__ import annotations
 import io
 import math
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
 import numpy as np
 from pydantic import BaseModel, Field
 
+from setitup import geometry
 from setitup.models import GroundRelation, Scene
-from setitup.robot.ordering import MovePlan, plan_moves
+from setitup.robot import grasps
+from setitup.robot.ordering import MovePlan, OrderingError, plan_moves
+from setitup.robot.sim import LINK_MARGIN
 
 FORMAT = "setitup-execution/1"
 #: A placed object counts as at its goal within these (the issue's goal: 2 cm, 10 degrees).
@@ -64,7 +68,11 @@ class ExecutionReport(BaseModel):
     moves: list[MoveResult]
     replans: int = Field(default=0, description="times the remaining moves were ordered again "
                                                 "because a move pushed an object still to move")
+    reorders: int = Field(default=0, description="times a later move was made first because "
+                          "the arm could not reach the next one cleanly")
     final: list[FinalPose]
+    notes: list[str] = Field(default_factory=list, description="what went wrong in the "
+                             "episode beyond single moves")
     simulated_seconds: float
     wall_seconds: float
     frames: list[str] = Field(default_factory=list)
@@ -106,7 +114,6 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         SimSettings,
         Simulation,
         angle_error,
-        grasp_yaw,
         rail_side_for,
     )
 
@@ -124,11 +131,22 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         results: list[MoveResult] = []
         queue = list(plan.moves)
         placed: set[str] = set()  # at their targets: a push on them is a failure
-        replans = 0
+        replans = reorders = 0
+        notes: list[str] = []
         while queue:
+            ap = _approach(sim, queue[0], objects[queue[0].object])
+            if ap.blocked and len(queue) > 1:
+                # The arm cannot reach this one without brushing something (a mirror still
+                # at its scrambled spot): make a later move first where the order allows.
+                ahead = _bring_forward(sim, queue, ap, objects, current, layout, supports,
+                                       placed, scale)
+                if ahead is not None:
+                    j, ap = ahead
+                    queue.insert(0, queue.pop(j))
+                    reorders += 1
             move = queue.pop(0)
-            result = _carry(sim, move, objects[move.object], len(results) + 1, grasp_yaw,
-                            angle_error, placed)
+            result = _carry(sim, move, objects[move.object], len(results) + 1,
+                            angle_error, placed, ap)
             results.append(result)
             sim.frame()
             if move.kind == "direct":
@@ -138,9 +156,14 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
                 # Something still to be moved was pushed: order the rest again from where
                 # everything stands now (the old plan's footprints are out of date).
                 replans += 1
-                queue = plan_moves(_actual(sim, current), layout, supports, seed=seed + replans,
-                                   reachable=sim.reachable, clearance=HAND_CLEARANCE / scale,
-                                   in_place=placed, staging=sim.staging).moves
+                try:
+                    queue = plan_moves(_actual(sim, current), layout, supports,
+                                       seed=seed + replans, reachable=sim.reachable,
+                                       clearance=HAND_CLEARANCE / scale, in_place=placed,
+                                       staging=sim.staging).moves
+                except OrderingError as exc:  # carry on with the old order, and say so
+                    notes.append(f"after move {len(results)}: no new order ({exc}); the old "
+                                 f"one went on")
         final = []
         for o in layout.objects:
             pose, _, tilt = sim.pose(o.name)
@@ -162,7 +185,9 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         rail_side=side, staging_area=list(sim.staging),
         tolerance={"position_m": POSITION_TOL_M, "angle_deg": ANGLE_TOL_DEG,
                    "disturbed_m": DISTURB_M, "tipped_deg": TIPPED_DEG},
-        plan=plan, moves=results, replans=replans, final=final, simulated_seconds=simulated,
+        plan=plan, moves=results, replans=replans, reorders=reorders, final=final,
+        notes=notes,
+        simulated_seconds=simulated,
         wall_seconds=time.perf_counter() - t0)
     if out is not None:
         report = _write(Path(out), report, pictures)
@@ -194,68 +219,188 @@ def _actual(sim, scene: Scene) -> Scene:
     return scene.with_poses(np.stack([sim.pose(o.name)[0] for o in scene.objects]))
 
 
-def _carry(sim, move, obj, index: int, grasp_yaw, angle_error,
-           placed: set[str] = frozenset()) -> MoveResult:
-    """One top-down pick-and-place, measured."""
+@dataclass
+class _Approach:
+    """How a move will be made: the rail stop, the grasp, and what the rehearsal found."""
+
+    base_x: float
+    grasp: grasps.Grasp
+    miss: float
+    cut: float
+    hit: set[str]
+    z0: float  # the object's base now (m)
+    base_z: float  # what it will stand on (m)
+    tallest: float  # the highest top along the carry (m)
+    reach: bool  # pick and place within reach from one rail stop
+    #: Where the base slides to, holding the object, before the place (None: it stays).
+    place_x: float | None = None
+
+    @property
+    def clean(self) -> bool:
+        return self.cut == 0 and self.miss <= 0.005
+
+    @property
+    def blocked(self) -> bool:
+        return self.cut > BLOCKED_CUT or self.miss > BLOCKED_MISS
+
+
+def _approach(sim, move, obj) -> _Approach:
+    """Where on the rail to stand, which way round and where along the object to hold it.
+
+    The hand is far larger than a perfume bottle, and lowered with its long side towards a
+    mirror it knocks the mirror over; an elbow reaching past a monitor can too. The hand is
+    the same turned by half a turn, the object is not, and it may turn either way round. The
+    grasps that keep the hand's footprint clear come first (``grasps.ranked``); the best few
+    at each of a few rail stops are then rehearsed on the arm itself (``arm_check``)."""
     k = sim.s.scale
-    others = {n: sim.pose(n) for n in sim.bodies if n != move.object}
     pose, z0, _ = sim.pose(move.object)
     h = sim.heights[move.object]
     size = (obj.size[0] * k, obj.size[1] * k)
-    yaw, width, grasp = grasp_yaw(pose[2], size, h)
     goal = np.array(move.goal)
-    turn = math.remainder(goal[2] - pose[2], 2 * math.pi)
-    # The fingers open only a little wider than the object: fully open they sweep 2 cm
-    # beyond it on either side and push its neighbours. An assisted hold touches the top
-    # with the fingers closed.
-    opening = min(0.08, width + FINGER_SLACK) if grasp == "fingers" else 0.0
-    xy = pose[:2] * k
+    xy, gxy = pose[:2] * k, goal[:2] * k
+    base_z = _support_top(sim, move.onto)
+    standing = []
+    for n in sim.bodies:
+        if n != move.object:
+            q, z, _ = sim.pose(n)
+            standing.append(grasps.Obstacle(
+                size=(sim.objects[n].size[0] * k, sim.objects[n].size[1] * k),
+                pose=(float(q[0] * k), float(q[1] * k), float(q[2])), top=z + sim.heights[n]))
+    # Carried high enough that the object's bottom clears whatever stands along the way.
+    tallest = _tallest_between(standing, xy, gxy, float(np.hypot(*size)))
+    stops = sim.rail_stops([xy, gxy], RAIL_STOPS)
+    reach = stops[0][1] >= 0
+
+    def rehearse(pick_x: float, place_x: float, g: grasps.Grasp):
+        o = np.asarray(g.offset)
+        at_pick = xy + _rotation(pose[2]) @ o
+        at_place = gxy + _rotation(goal[2]) @ o
+        carry = tallest + g.grip + sim.s.carry_clearance
+        place_yaw = g.yaw + g.turn
+        pick = [([*at_pick, carry], g.yaw, None), ([*at_pick, z0 + g.grip], g.yaw, {move.object}),
+                ([*at_pick, carry], g.yaw, None)]
+        place = [([*at_place, carry], place_yaw, None),
+                 ([*at_place, base_z + g.grip + 0.003], place_yaw, {move.object, move.onto})]
+        if place_x == pick_x:
+            miss, cut, hit, _ = sim.arm_check(pick_x, pick + place, g.opening)
+        else:  # lift, slide along the rail holding it, place
+            miss, cut, hit, q = sim.arm_check(pick_x, pick, g.opening)
+            m2, c2, h2, _ = sim.arm_check(place_x, place, g.opening, start=q)
+            miss, cut, hit = max(miss, m2), cut + c2, hit | h2
+        key = 1e3 * max(0.0, miss - 0.005) + 100 * cut + g.key
+        return key, _Approach(pick_x, g, miss, cut, hit, z0, base_z, tallest, reach,
+                              None if place_x == pick_x else place_x)
+
+    best = None
+    holds = grasps.holds(size, h, pose[2], goal[2], xy, gxy, z0, base_z, standing, standing)
+    for base_x, _ in stops:
+        options = grasps.ranked(holds, sim.neutral(xy, base_x), sim.neutral(gxy, base_x))
+        for g in _diverse(options, GRASPS_TRIED):
+            trial = rehearse(base_x, base_x, g)
+            if best is None or trial[0] < best[0]:
+                best = trial
+            if trial[1].clean:
+                break  # the rest at this stop rank lower and fare no better
+        if best[1].clean:
+            break  # stops come best reach first; a clean rehearsal there will do
+    if best[1].miss > BLOCKED_MISS:
+        # No one place on the rail reaches both well (a mirror carried from the side table to
+        # the far edge, up at carry height): pick from one, slide holding it, place from
+        # another.
+        for pick_x, _ in sim.rail_stops([xy], SPLIT_STOPS):
+            for place_x, _ in sim.rail_stops([gxy], SPLIT_STOPS):
+                if abs(place_x - pick_x) < 0.01:
+                    continue
+                options = grasps.ranked(holds, sim.neutral(xy, pick_x),
+                                        sim.neutral(gxy, place_x))
+                for g in _diverse(options, SPLIT_GRASPS):
+                    trial = rehearse(pick_x, place_x, g)
+                    if trial[0] + SLIDE_PENALTY < best[0]:
+                        best = trial
+    return best[1]
+
+
+def _bring_forward(sim, queue: list, first: _Approach, objects, current: Scene,
+                   layout: Scene, supports, placed: set[str], scale: float):
+    """A later move to make before ``queue[0]``, whose arm path is blocked (``first``): one
+    of what blocks it if that can move now, else the next clear one, as long as the order
+    stays feasible (``ordering.feasible``); ``(index, approach)`` or None."""
+    from setitup.robot.ordering import feasible
+
+    here = _actual(sim, current)
+    later = list(range(1, len(queue)))
+    later.sort(key=lambda j: (queue[j].object not in first.hit, j))
+    tried = 0
+    for j in later:
+        if tried == LOOKAHEAD:
+            break
+        order = [queue[j], *queue[:j], *queue[j + 1:]]
+        if not feasible(order, here, layout, supports, HAND_CLEARANCE / scale, placed):
+            continue
+        tried += 1
+        ap = _approach(sim, queue[j], objects[queue[j].object])
+        if not ap.blocked:
+            return j, ap
+    return None
+
+
+def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset(),
+           ap: _Approach | None = None) -> MoveResult:
+    """One top-down pick-and-place, measured."""
+    k = sim.s.scale
+    others = {n: sim.pose(n) for n in sim.bodies if n != move.object}
+    ap = ap or _approach(sim, move, obj)
+    pose, z0, _ = sim.pose(move.object)
+    goal = np.array(move.goal)
+    xy, gxy = pose[:2] * k, goal[:2] * k
     note = []
-    gxy = goal[:2] * k
-    if not sim.go_to_reach([xy, gxy]):
+    if not ap.reach:
         note.append("pick and place are not both within reach from one place on the rail")
-    # The hand is the same turned by half a turn, the object is not, and it may turn either
-    # way round: take the grasp and the way that keep the wrist (joint 7) nearest the middle of
-    # its range at both ends.
-    n_pick, n_place = sim.neutral(xy), sim.neutral(gxy)
-    yaw, turn = min(((yaw + j * math.pi, turn + w * 2 * math.pi)
-                     for j in range(-3, 4) for w in (-1, 0, 1)),
-                    key=lambda c: max(abs(c[0] - n_pick), abs(c[0] + c[1] - n_place)))
-    if max(abs(yaw - n_pick), abs(yaw + turn - n_place)) > WRIST_RANGE:
+    if ap.place_x is not None:
+        note.append(f"carried along the rail from {ap.base_x:.2f} m to {ap.place_x:.2f} m")
+    g, base_x, base_z, cut = ap.grasp, ap.base_x, ap.base_z, ap.cut
+    yaw, turn, opening, grasp = g.yaw, g.turn, g.opening, g.kind
+    grip_z, place_z = z0 + g.grip, base_z + g.grip + 0.003
+    carry_z = ap.tallest + g.grip + sim.s.carry_clearance
+    if g.wrist > grasps.WRIST_RANGE:
         note.append("the wrist cannot turn the object all the way")
-    # The fingertips reach FINGERTIP below the grasp point: pinch at mid-height (no lower than
-    # the tips clear the table), or rest the closed tips on top of the object.
-    grip_z = z0 + (max(0.5 * h, h - 0.03, FINGERTIP + 0.002) if grasp == "fingers"
-                   else h + FINGERTIP - 0.001)
-    # Carried high enough that the object's bottom clears everything else standing.
-    tallest = max([sim.pose(n)[1] + sim.heights[n] for n in sim.bodies if n != move.object]
-                  + [0.0])
-    carry_z = tallest + (grip_z - z0) + sim.s.carry_clearance
+    if cut > 0:
+        note.append(f"no grasp keeps the arm {100 * LINK_MARGIN:.1f} cm clear of "
+                    f"{', '.join(sorted(ap.hit))} (it comes {100 * cut:.1f} cm nearer, summed)")
+    hand_xy = xy + _rotation(pose[2]) @ np.asarray(g.offset)
     # Up first, where the hand is: from the folded start or the last place, a straight line
     # to above the pick can pass through something tall standing in between (a mirror).
     here = sim.hand_position()
     if here[2] < carry_z - 0.005:
         sim.move_to([here[0], here[1], carry_z], sim.wrist_yaw(), 60)
+    # Then folded, the posture the grasp was rehearsed from, and along the rail.
+    sim.fold()
+    sim.slide_to(base_x)
     # Pick: above, open, down, close, hold, up.
-    sim.move_to([*xy, carry_z], yaw, 150)
+    sim.move_to([*hand_xy, carry_z], yaw, 150)
     sim.grip(opening)
-    err = sim.move_to([*xy, grip_z], yaw, 120)
+    err = sim.move_to([*hand_xy, grip_z], yaw, 120)
     if err > 0.01:
         note.append(f"pick out of reach by {100 * err:.1f} cm")
     frame = sim.grasp_frame(move.object)
+    # Where the hand must be for the object to land on its goal: the object keeps its place
+    # relative to the hand (as it was when the grasp was aimed) and turns with it.
+    held = pose[:2] * k - sim.hand_position()[:2]
+    place_xy = gxy - _rotation(turn) @ held
     sim.grip(0.0, 60)
     sim.attach(move.object, frame)
-    sim.move_to([*xy, carry_z], yaw, 120)
+    sim.move_to([*hand_xy, carry_z], yaw, 120)
+    if ap.place_x is not None:
+        sim.slide_to(ap.place_x, holding=True)
     # Place: carry over the goal turning by the change of angle, down, release, up.
     place_yaw = yaw + turn
-    base_z = _support_top(sim, move.onto)
-    sim.move_to([*gxy, carry_z], place_yaw, 200)
-    err = sim.move_to([*gxy, base_z + (grip_z - z0) + 0.003], place_yaw, 150)
+    sim.move_to([*place_xy, carry_z], place_yaw, 200)
+    err = sim.move_to([*place_xy, place_z], place_yaw, 150)
     if err > 0.01:
         note.append(f"place out of reach by {100 * err:.1f} cm")
     sim.release()
     sim.grip(opening, 40)
-    sim.move_to([*gxy, carry_z], place_yaw, 100)
+    sim.move_to([*place_xy, carry_z], place_yaw, 100)
     sim.settle(60)
     placed, _, tilt = sim.pose(move.object)
     pos_err = float(np.linalg.norm(placed[:2] - goal[:2]) * k)
@@ -277,15 +422,62 @@ def _carry(sim, move, obj, index: int, grasp_yaw, angle_error,
                       note="; ".join(note))
 
 
-#: How far the Panda's fingertips reach below its grasp point (panda_grasptarget), metres.
-FINGERTIP = 0.011
-#: How far the wrist (joint 7, limits +-2.97 rad) is asked to turn from its middle.
-WRIST_RANGE = 2.9
-#: How much wider than the object the fingers open (metres, both sides together).
-FINGER_SLACK = 0.012
+#: Rail stops, and grasps at each, tried on the arm before a move (``Simulation.arm_check``).
+RAIL_STOPS = 5
+#: Where no stop reaches both: stops tried for the pick and for the place, grasps for each
+#: pair, and what a slide holding the object costs in the ranking (0.5 cm of cut).
+SPLIT_STOPS = 3
+SPLIT_GRASPS = 3
+SLIDE_PENALTY = 0.5
+#: A move whose best rehearsal comes this much nearer than LINK_MARGIN to something (summed),
+#: or misses by this much, waits for a later one where the order allows (up to LOOKAHEAD
+#: later moves rehearsed).
+BLOCKED_CUT = 0.01
+BLOCKED_MISS = 0.015
+LOOKAHEAD = 4
+#: Room (m) kept on each side of a carry's corridor (``_tallest_between``).
+CARRY_SIDE = 0.03
+GRASPS_TRIED = 6
 #: Room the hand needs around a target beyond its footprint (metres): what stands closer is
 #: moved first (the ordering's clearance).
 HAND_CLEARANCE = 0.012
+
+
+def _tallest_between(standing: list, a: np.ndarray, b: np.ndarray, width: float) -> float:
+    """The highest top (m) among ``standing`` obstacles in the corridor a carry from ``a`` to
+    ``b`` (m) sweeps: as wide as the object's diagonal ``width`` or the hand, whichever is
+    wider, and ``CARRY_SIDE`` more on each side. Only those count: clearing the tallest
+    thing anywhere on the table (a mirror) lifts everything else out of the arm's reach."""
+    if not standing:
+        return 0.0
+    width = max(width, float(np.hypot(*grasps.PALM))) + 2 * CARRY_SIDE
+    d = np.asarray(b, float) - np.asarray(a, float)
+    corridor = np.array([float(np.hypot(*d)) + width, width])
+    centre = [*(0.5 * (np.asarray(a) + np.asarray(b))), math.atan2(d[1], d[0])]
+    sizes = np.array([o.size for o in standing], float)
+    poses = np.array([o.pose for o in standing], float)
+    depth, _ = geometry.separation(corridor, np.array(centre), sizes, poses)
+    tops = [o.top for o, hit in zip(standing, depth > 0, strict=True) if hit]
+    return max(tops, default=0.0)
+
+
+def _diverse(options: list, count: int) -> list:
+    """The best ``count`` grasps, no more than two of one kind turned one way: the seven
+    offsets along one side of an object are all blocked, or all clear, together."""
+    out, seen = [], {}
+    for g in options:
+        way = (g.kind, round(math.remainder(g.yaw, math.pi), 2))
+        if seen.get(way, 0) < 2:
+            seen[way] = seen.get(way, 0) + 1
+            out.append(g)
+            if len(out) == count:
+                break
+    return out
+
+
+def _rotation(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s], [s, c]])
 
 
 def _support_top(sim, onto: str | None) -> float:

@@ -376,6 +376,35 @@ def strongly_connected(nodes: list[int], edges: list[tuple[int, int]]) -> list[l
     return out
 
 
+def feasible(moves: list[Move], current: Scene, target: Scene,
+             supports: dict[str, str] | None = None, clearance: float = 0.0,
+             in_place: set[str] | frozenset = frozenset()) -> bool:
+    """Whether ``moves``, in this order, can be made from ``current``: each object put
+    straight to its target only where nothing stands there any more, on a support already in
+    place, with nothing left resting on it; each buffer spot off every other footprint. The
+    executor asks before it brings a later move forward (one whose arm path is clear)."""
+    planner = _Planner(current, target, supports, 0, None, clearance, in_place)
+    s = planner._state()
+    for m in moves:
+        i = planner.index.get(m.object)
+        if i is None:
+            return False
+        goal = np.array(m.goal, float)
+        if m.kind == "direct":
+            if not planner._free(s, i):
+                return False
+            planner._move(s, i, goal, "direct")
+            s.todo.discard(i)
+            continue
+        if any(b == i and a in s.todo for a, b in s.support_now.items()):
+            return False
+        others = [j for j in range(len(planner.names)) if j != i]
+        if planner._hits(planner.sizes[i], goal, planner.sizes[others], s.pose[others]).any():
+            return False
+        planner._move(s, i, goal, "buffer")
+    return True
+
+
 def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = None,
                seed: int = 0, reachable: Callable[[np.ndarray], np.ndarray] | None = None,
                clearance: float = 0.0, in_place: set[str] | frozenset = frozenset(),

@@ -29,6 +29,7 @@ touch them (``grasp: assisted``, as a suction cup would); the report says which.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,17 +39,18 @@ from setitup.render import meshes
 from setitup.render.scene3d import TABLE_THICKNESS, _render_kind, stacked
 from setitup.render.topdown import colour
 
-#: The Panda's fingers open to 2 x 4 cm.
-FINGER_OPENING = 0.08
 ARM_JOINTS = list(range(7))
 FINGERS = (9, 10)
 HAND_LINK = 11  # panda_grasptarget: between the fingertips
 LOWER = [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671]
 UPPER = [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671]
-READY = [0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785]
+#: The folded posture every move starts from: the hand 10 cm in front of the base and 70 cm
+#: up, pointing down, the whole arm behind the table edge (a posture reaching over the table
+#: stands in whatever tall thing is scrambled near the rail).
+READY = [0.0, -0.941, 0.0, -1.743, 0.0, 0.802, 0.785]
 ROUND = ("plate", "cylinder", "bowl")
 #: How far behind the table's back edge the robot's rail runs (metres).
-RAIL_OFFSET = 0.15
+RAIL_OFFSET = 0.10
 #: The staging side table (metres) and its gap to the table's right end.
 STAGING_SIZE = (0.4, 0.45)
 STAGING_GAP = 0.04
@@ -66,7 +68,7 @@ class SimSettings:
     time_step: float = 1 / 240
     density: float = 400.0  # kg / m^3, light household objects
     friction: float = 0.9
-    carry_clearance: float = 0.06  # metres between a carried object and the tallest other
+    carry_clearance: float = 0.04  # metres between a carried object and the tallest other
     #: A side table for buffer moves, ``(width, depth)`` in metres, level with the table, past
     #: its right end at the back (the rail runs on past it); None: buffers on the table only.
     staging: tuple[float, float] | None = STAGING_SIZE
@@ -217,77 +219,235 @@ class Simulation:
     def go_to_reach(self, points: list[np.ndarray]) -> bool:
         """Slide the (empty-handed) robot along its rail to where it reaches all ``points``
         (metres) best; False when no place on the rail reaches them all."""
+        stops = self.rail_stops(points, 1)
+        self.slide_to(stops[0][0])
+        return stops[0][1] >= 0
+
+    def rail_stops(self, points: list[np.ndarray], count: int = 5) -> list[tuple[float, float]]:
+        """Up to ``count`` places on the rail, ``(x, reach margin)`` best first, spread over
+        those from which the hand reaches all ``points`` (metres) top-down (margin >= 0: how far
+        inside the reach annulus the worst point lies); just the best one where none does."""
         xs = np.linspace(*self.rail[0], 81)
         d = np.linalg.norm(np.array(points)[None, :, :2]
                            - np.stack([xs, np.full_like(xs, self.rail[1])], -1)[:, None], axis=-1)
         margin = np.minimum(d - REACH[0], REACH[1] - d).min(1)
-        best = float(xs[int(margin.argmax())])
-        if abs(best - self.base[0]) > 0.005:
-            p, c = self.p, self.client
-            self.base = (best, self.rail[1])
-            p.resetBasePositionAndOrientation(self.robot, [best, self.rail[1], 0.0],
-                                              p.getQuaternionFromEuler([0, 0, self.facing]),
-                                              physicsClientId=c)
-            for j, q in zip(ARM_JOINTS, READY, strict=True):
-                p.resetJointState(self.robot, j, q, physicsClientId=c)
-            self.q = list(READY)
-            orn = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
-                                 physicsClientId=c)[5]
-            self.yaw = p.getEulerFromQuaternion(orn)[2]
+        best = int(margin.argmax())
+        inside = np.flatnonzero(margin >= 0)
+        if count <= 1 or len(inside) < 2:
+            return [(float(xs[best]), float(margin[best]))]
+        picks = {best, *inside[np.linspace(0, len(inside) - 1, count - 1).round().astype(int)]}
+        return sorted(((float(xs[i]), float(margin[i])) for i in picks), key=lambda t: -t[1])
+
+    def slide_to(self, x: float, holding: bool = False) -> None:
+        """Move the base along the rail to ``x`` (metres): with the arm folded between moves
+        (``fold`` first), or ``holding`` an object up at carry height, gliding there at
+        0.5 m/s with the arm's posture kept, the object following in the hand (where no
+        place on the rail reaches both the pick and the place)."""
+        if abs(x - self.base[0]) <= 0.005:
+            return
+        p, c = self.p, self.client
+        if holding:
+            start = self.base[0]
+            n = max(1, int(abs(x - start) / SLIDE_STEP))
+            orn = p.getQuaternionFromEuler([0, 0, self.facing])
+            for i in range(1, n + 1):
+                bx = start + (x - start) * i / n
+                p.resetBasePositionAndOrientation(self.robot, [bx, self.rail[1], 0.0], orn,
+                                                  physicsClientId=c)
+                self.base = (bx, self.rail[1])
+                self._command(self.q)
+                self._step()
             self.base_moves += 1
             self.settle(30)
-        return bool(margin.max() >= 0)
+            return
+        self.base = (x, self.rail[1])
+        p.resetBasePositionAndOrientation(self.robot, [x, self.rail[1], 0.0],
+                                          p.getQuaternionFromEuler([0, 0, self.facing]),
+                                          physicsClientId=c)
+        for j, q in zip(ARM_JOINTS, READY, strict=True):
+            p.resetJointState(self.robot, j, q, physicsClientId=c)
+        self.q = list(READY)
+        orn = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                             physicsClientId=c)[5]
+        self.yaw = p.getEulerFromQuaternion(orn)[2]
+        self.base_moves += 1
+        self.settle(30)
 
-    def _ik(self, pos, yaw: float) -> list[float]:
+    def arm_check(self, base_x: float, path: list[tuple], opening: float,
+                  start: list[float] | None = None
+                  ) -> tuple[float, float, set[str], list[float]]:
+        """Rehearse a motion kinematically: with the base at ``base_x``, the arm folded
+        (``READY``, or at the joint positions ``start``: a carry along the rail goes on from
+        where the pick ended) and the fingers open to ``opening``, the hand follows straight lines
+        through ``path``'s ``(xyz, yaw, ignore)`` keyframes (metres, radians; ``ignore`` the
+        names not to count there, None: nothing counted), solved as ``move_to`` solves them.
+        Returns ``(worst miss, summed cut, what was cut, the joints at the end)``, the
+        first two in metres: the miss is the
+        position error at a keyframe plus 5 cm per radian of yaw not reached (the arm pinned
+        at a joint limit), the cut how far inside ``LINK_MARGIN`` of an object any link of the
+        arm or hand comes at a counted keyframe.
+
+        Nothing is driven or stepped, and the robot is put back as it was. A keyframe at the
+        bottom of a descent stands for the descent: what the hand hits on the way down it
+        still touches at the bottom."""
+        p, c = self.p, self.client
+        miss = cut = 0.0
+        hit: set[str] = set()
+        with self._kinematic():
+            p.resetBasePositionAndOrientation(self.robot, [base_x, self.rail[1], 0.0],
+                                              p.getQuaternionFromEuler([0, 0, self.facing]),
+                                              physicsClientId=c)
+            q = list(start or READY)
+            self._set_arm(q)
+            for j in FINGERS:
+                p.resetJointState(self.robot, j, opening / 2, physicsClientId=c)
+            here = self.hand_position()
+            here_yaw = self.wrist_yaw(base_x)
+            for pos, yaw, ignore in path:
+                goal = np.asarray(pos, float)
+                q = self._track(q, here, here_yaw, goal, yaw, CHECK_WAYPOINTS)[-1]
+                state = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                                       physicsClientId=c)
+                rot = np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
+                at_yaw = math.atan2(rot[1, 0], rot[0, 0])
+                miss = max(miss, float(np.linalg.norm(goal - state[4]))
+                           + 0.05 * abs(math.remainder(at_yaw - yaw, 2 * math.pi)))
+                here, here_yaw = goal, yaw
+                if ignore is None:
+                    continue
+                for name, body in self.bodies.items():
+                    if name in ignore:
+                        continue
+                    for pt in p.getClosestPoints(self.robot, body, LINK_MARGIN,
+                                                 physicsClientId=c):
+                        cut += LINK_MARGIN - pt[8]
+                        hit.add(name)
+        return miss, cut, hit, q
+
+    def fold(self, steps: int = 120) -> None:
+        """Drive the arm back to ``READY`` in joint space (from up high, where the hand has
+        risen to carry height): every move starts from the same posture, the one
+        ``arm_check`` rehearses from, instead of from wherever the last one ended."""
+        start = self._joint_positions()
+        if max(abs(a - b) for a, b in zip(start, READY, strict=True)) < 0.02:
+            return
+        waypoints = max(4, steps // 8)
+        for i in range(1, waypoints + 1):
+            a = 0.5 - 0.5 * math.cos(math.pi * i / waypoints)
+            self.q = [s0 + a * (r - s0) for s0, r in zip(start, READY, strict=True)]
+            self._command(self.q)
+            for _ in range(max(1, steps // waypoints)):
+                self._step()
+        self.q = list(READY)
+
+    def _ik(self, pos, yaw: float, seed: list[float] | None = None) -> list[float]:
         p = self.p
         orn = p.getQuaternionFromEuler([math.pi, 0, yaw])
         ranges = [u - lo for lo, u in zip(LOWER, UPPER, strict=True)]
         q = p.calculateInverseKinematics(self.robot, HAND_LINK, list(pos), orn, LOWER, UPPER,
-                                         ranges, self.q, maxNumIterations=60,
+                                         ranges, seed or self.q, maxNumIterations=60,
                                          residualThreshold=1e-4, physicsClientId=self.client)
         return [min(max(v, lo), u) for v, lo, u in zip(q[:7], LOWER, UPPER, strict=True)]
 
     def hand_position(self) -> np.ndarray:
-        state = self.p.getLinkState(self.robot, HAND_LINK, physicsClientId=self.client)
+        state = self.p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                                    physicsClientId=self.client)
         return np.array(state[4])
 
     def move_to(self, pos, yaw: float, steps: int = 120) -> float:
         """Drive the hand to ``pos`` (m) pointing down, turned by ``yaw``, along a straight
-        line (inverse kinematics at every waypoint: interpolating joint angles instead swings
-        the hand through what stands below it); returns the remaining error in metres."""
+        line; returns the remaining error in metres.
+
+        The joint path is worked out first, kinematically (``_track``: inverse kinematics
+        from waypoint to waypoint, each from the last one's solution), then driven with
+        position control. Solving inverse kinematics from where the lagging joints happen to
+        be instead lets the hand sag 25 cm off the line on a long reach, into a mirror; and
+        interpolating joint angles swings the hand through what stands below it."""
         start = self.hand_position()
         start_yaw = self.wrist_yaw()
         goal = np.asarray(pos, float)
-        turn = yaw - start_yaw  # unwrapped: the caller chose a yaw the wrist can turn to
+        # No faster than HAND_SPEED, or the lagging joints cut the corner 10 cm below the
+        # line on a long reach (through a glass on the table).
+        steps = max(steps, int(np.linalg.norm(goal - start) / HAND_SPEED / self.s.time_step))
         waypoints = max(4, steps // 8)
-        for i in range(1, waypoints + 1):
-            a = 0.5 - 0.5 * math.cos(math.pi * i / waypoints)  # smooth start and stop
-            self.q = self._ik(start + a * (goal - start), start_yaw + a * turn)
-            self._command(self.q)
+        with self._kinematic():
+            path = self._track(self._joint_positions(), start, start_yaw, goal, yaw, waypoints)
+        for q in path:
+            self.q = q
+            self._command(q)
             for _ in range(max(1, steps // waypoints)):
                 self._step()
-        self.yaw = start_yaw + turn
-        for _ in range(4):  # let the joints catch up, correcting IK's residual on the way
-            err = goal - self.hand_position()
-            if np.linalg.norm(err) < 0.002:
+        self.yaw = yaw  # unwrapped: the caller chose a yaw the wrist can turn to
+        for _ in range(8):  # let the joints catch up
+            if max(abs(a - b) for a, b in zip(self._joint_positions(), self.q,
+                                              strict=True)) < 0.002:
                 break
-            self.q = self._ik(goal + 0.5 * err, self.yaw)
-            self._command(self.q)
-            for _ in range(20):
+            for _ in range(15):
                 self._step()
         return float(np.linalg.norm(goal - self.hand_position()))
 
-    def neutral(self, xy) -> float:
+    def _track(self, q: list[float], start: np.ndarray, start_yaw: float, goal: np.ndarray,
+               yaw: float, waypoints: int) -> list[float]:
+        """Joint positions along the straight line from ``start`` to ``goal`` (the yaw turning
+        evenly, starting and stopping smoothly), each waypoint solved from the last one's
+        solution. Sets the arm's joints as it goes: call it inside ``_kinematic``."""
+        path = []
+        for i in range(1, waypoints + 1):
+            a = 0.5 - 0.5 * math.cos(math.pi * i / waypoints)
+            for _ in range(2):
+                q = self._ik(start + a * (goal - start), start_yaw + a * (yaw - start_yaw), q)
+                self._set_arm(q)
+            path.append(q)
+        for _ in range(2):  # IK's residual at the goal
+            q = self._ik(goal, yaw, q)
+            self._set_arm(q)
+        path.append(q)
+        return path
+
+    def _set_arm(self, q: list[float]) -> None:
+        for j, v in zip(ARM_JOINTS, q, strict=True):
+            self.p.resetJointState(self.robot, j, v, physicsClientId=self.client)
+
+    @contextmanager
+    def _kinematic(self):
+        """Set the robot's joints and base freely inside, for planning; it is put back as it
+        was (positions and velocities) on the way out. Nothing may be stepped inside."""
+        p, c = self.p, self.client
+        saved_base = p.getBasePositionAndOrientation(self.robot, physicsClientId=c)
+        joints = ARM_JOINTS + list(FINGERS)
+        saved = [s[:2] for s in p.getJointStates(self.robot, joints, physicsClientId=c)]
+        try:
+            yield
+        finally:
+            p.resetBasePositionAndOrientation(self.robot, *saved_base, physicsClientId=c)
+            for j, (v, w) in zip(joints, saved, strict=True):
+                p.resetJointState(self.robot, j, v, w, physicsClientId=c)
+
+    def neutral(self, xy, base_x: float | None = None) -> float:
         """The hand's yaw over ``xy`` (metres) with the wrist (joint 7) in the middle of its
-        range: the arm turns (joint 1) to face the point, and the hand turns with it."""
-        facing = math.atan2(xy[1] - self.base[1], xy[0] - self.base[0]) - self.facing
+        range, the base at ``base_x`` (where it is): the arm turns (joint 1) to face the
+        point, and the hand turns with it."""
+        bx = self.base[0] if base_x is None else base_x
+        facing = math.atan2(xy[1] - self.base[1], xy[0] - bx) - self.facing
         facing = math.atan2(math.sin(facing), math.cos(facing))
         return self.neutral_yaw + facing
 
-    def wrist_yaw(self) -> float:
-        """The hand's present yaw, unwrapped so that its distance from ``neutral`` is what the
-        wrist has turned (hand yaw grows as joint 7 decreases)."""
-        return self.neutral(self.hand_position()[:2]) - self._joint_positions()[6]
+    def wrist_yaw(self, base_x: float | None = None) -> float:
+        """The hand's present yaw, unwrapped so that its distance from ``neutral`` is about
+        what the wrist has turned (hand yaw grows as joint 7 decreases).
+
+        The yaw itself is the hand's measured one: the estimate from joint 7 alone is off by up
+        to half a radian low over the table, where the other joints share the turn, and a
+        motion that started from the estimate would twist the hand while its fingers are still
+        round the object just released. The estimate only says which turn the yaw is on."""
+        estimate = (self.neutral(self.hand_position()[:2], base_x)
+                    - self._joint_positions()[6])
+        orn = self.p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
+                                  physicsClientId=self.client)[5]
+        # The hand points down (roll pi): its yaw is the heading of its x axis.
+        rot = np.array(self.p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        measured = math.atan2(rot[1, 0], rot[0, 0])
+        return estimate + math.remainder(measured - estimate, 2 * math.pi)
 
     def _joint_positions(self) -> list[float]:
         return [s[0] for s in self.p.getJointStates(self.robot, ARM_JOINTS,
@@ -361,6 +521,14 @@ class Simulation:
         self.frames.append(np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[..., :3])
 
 
+#: The hand's top speed along a straight line (m/s).
+HAND_SPEED = 0.4
+#: How far the base glides per simulation step when it slides holding something (metres).
+SLIDE_STEP = 0.002
+#: How near (metres) the arm may come to an object it is not handling (``arm_check``), and
+#: the waypoints it rehearses a straight line with.
+LINK_MARGIN = 0.004
+CHECK_WAYPOINTS = 6
 #: The hand reaches top-down between these horizontal distances from the base (metres): nearer
 #: the arm folds into itself, farther it cannot point down.
 REACH = (0.30, 0.78)
@@ -449,31 +617,6 @@ def _mass_properties(v: np.ndarray, f: np.ndarray, density: float):
     hull.density = mass / volume
     inertia = np.maximum(np.diag(hull.moment_inertia), 1e-7)
     return mass, hull.center_mass, inertia
-
-
-#: Thinner than this (metres) an object lying flat cannot be pinched from above.
-MIN_PINCH_HEIGHT = 0.01
-
-
-def grasp_yaw(theta: float, size: tuple[float, float], height: float = 1.0
-              ) -> tuple[float, float, str]:
-    """Hand yaw, finger closing width (m) and grasp kind for an object at ``theta`` whose
-    footprint is ``size`` and height ``height`` (m). The fingers close along the hand's y axis,
-    which points along the object's local y axis when the hand's yaw equals the object's
-    theta. Objects wider than the opening or too flat to pinch are held from above."""
-    lx, ly = size
-    if ly <= lx:
-        yaw, width = theta, ly
-    else:
-        yaw, width = theta + math.pi / 2, lx
-    pinch = width < FINGER_OPENING - 0.004 and height >= MIN_PINCH_HEIGHT
-    return _wrap_half(yaw), width, "fingers" if pinch else "assisted"
-
-
-def _wrap_half(a: float) -> float:
-    """An angle modulo pi in (-pi/2, pi/2]: a parallel gripper is the same turned by pi."""
-    a = math.remainder(a, math.pi)
-    return a if a > -math.pi / 2 else a + math.pi
 
 
 def angle_error(obj: SceneObject, a: float, b: float) -> float:

@@ -169,3 +169,22 @@ def test_a_stack_of_three_is_built_bottom_up_without_buffers():
     plan = plan_moves(current, target, supports={"m2": "m1", "m3": "m2"})
     assert [m.object for m in plan.moves] == ["m1", "m2", "m3"]
     assert plan.buffer_moves == 0 and [m.onto for m in plan.moves] == [None, "m1", "m2"]
+
+
+def test_an_order_is_feasible_only_where_each_move_is_free_when_made():
+    from setitup.robot.ordering import feasible
+
+    sz = [0.4, 0.4]
+    target = scene([("a", sz, [0.5, 1.0, 0]), ("b", sz, [1.0, 1.0, 0]), ("c", sz, [1.5, 1.0, 0])])
+    current = scene([("a", sz, [0.3, 0.3, 0]), ("b", sz, [0.5, 1.0, 0]), ("c", sz, [1.0, 1.0, 0])])
+    moves = plan_moves(current, target).moves  # c, b, a
+    assert feasible(moves, current, target)
+    # a first would put it where b still stands; b before c where c stands.
+    assert not feasible([moves[2], moves[0], moves[1]], current, target)
+    assert not feasible([moves[1], moves[0], moves[2]], current, target)
+    # A later move that is free already may come first.
+    free = scene([("a", sz, [0.5, 1.0, 0]), ("b", sz, [1.0, 1.0, 0]), ("c", sz, [2.5, 1.0, 0])])
+    start = scene([("a", sz, [0.3, 0.3, 0]), ("b", sz, [0.5, 1.0, 0]), ("c", sz, [2.5, 0.3, 0])])
+    moves = plan_moves(start, free).moves
+    c = next(m for m in moves if m.object == "c")
+    assert feasible([c, *[m for m in moves if m is not c]], start, free)

@@ -7,7 +7,7 @@ import pytest
 
 from setitup.models import Scene
 from setitup.robot.scramble import scramble
-from setitup.robot.sim import angle_error, grasp_yaw, reach_of
+from setitup.robot.sim import angle_error, reach_of
 
 pytest.importorskip("pybullet")
 
@@ -28,15 +28,6 @@ def test_one_box_is_picked_and_placed_within_tolerance(tmp_path):
     assert report.success, report.summary()
     assert (tmp_path / "execution.json").exists() and (tmp_path / "episode.gif").exists()
     assert len(report.frames) == 2  # before and after the move
-
-
-def test_the_fingers_close_across_the_narrow_side():
-    yaw, width, kind = grasp_yaw(0.3, (0.06, 0.03))
-    assert math.isclose(yaw, 0.3) and width == 0.03 and kind == "fingers"
-    yaw, width, kind = grasp_yaw(0.0, (0.03, 0.06))
-    assert math.isclose(abs(yaw), math.pi / 2) and width == 0.03
-    assert grasp_yaw(0.0, (0.12, 0.10))[2] == "assisted"  # wider than the 8 cm opening
-    assert grasp_yaw(0.0, (0.03, 0.15), height=0.005)[2] == "assisted"  # too flat to pinch
 
 
 def test_angle_errors_respect_the_footprints_symmetry():
@@ -86,4 +77,84 @@ def test_from_the_front_rail_one_box_is_picked_and_placed_within_tolerance():
     assert report.rail_side == "front" and report.robot_rail_m[1] < 0
     (move,) = report.moves
     assert move.position_error_m < 0.02 and move.angle_error_deg < 10, move
+    assert report.success, report.summary()
+
+
+def test_a_long_reach_keeps_the_hand_on_its_straight_line():
+    from setitup.robot.sim import SimSettings, Simulation
+
+    sim = Simulation(box_scene([2.6, 1.6, 0.0]), SimSettings(frames=False))
+    try:
+        start, goal = sim.hand_position(), np.array([0.75, 0.2, 0.08])
+        worst = []
+        step = sim._step
+
+        def watched():
+            step()
+            h = sim.hand_position()
+            t = np.clip(np.dot(h - start, goal - start) / np.dot(goal - start, goal - start),
+                        0, 1)
+            worst.append(float(np.linalg.norm(h - (start + t * (goal - start)))))
+
+        sim._step = watched
+        err = sim.move_to(goal, sim.neutral(goal[:2]), 150)
+    finally:
+        sim.close()
+    assert np.linalg.norm(goal - start) > 0.6
+    assert err < 0.005 and max(worst) < 0.02, (err, max(worst))
+
+
+def test_the_arm_check_names_what_the_hand_would_touch_and_a_turn_avoids_it():
+    from setitup.robot.sim import SimSettings, Simulation
+
+    scene = Scene.model_validate({"objects": [
+        {"name": "bottle", "size": [0.12, 0.12], "height": 0.3, "pose": [1.5, 1.0, 0.0]},
+        {"name": "mirror", "size": [1.0, 0.06], "height": 1.5, "pose": [1.5, 0.8, 0.0]}]})
+    sim = Simulation(scene, SimSettings(frames=False))  # the rail at the back: beyond the bottle
+    try:
+        x, y = 1.5 * 0.32, 1.0 * 0.32
+        grip = 0.3 * 0.32 - 0.02
+
+        def check(yaw):
+            return sim.arm_check(sim.base[0], [([x, y, 0.6], yaw, None),
+                                               ([x, y, grip], yaw, {"bottle"})], 0.05)
+
+        across = 0.0  # the hand's long side (its y axis) towards the mirror
+        miss, cut, hit, _ = check(across)
+        assert miss < 0.005 and cut > 0.005 and hit == {"mirror"}
+        miss, cut, hit, _ = check(across - math.pi / 2)  # along it
+        assert miss < 0.005 and cut == 0 and not hit
+        before = sim.hand_position()
+    finally:
+        sim.close()
+    assert before[2] > 0.6  # the rehearsal put the arm back where it was
+
+
+def test_the_hand_lets_go_of_a_flat_object_without_twisting_it():
+    from setitup.robot.execute import execute
+
+    # A mouse turned by 0.58 rad back square: on the way up from the release the hand must
+    # not turn while its fingers are still round it.
+    current = box_scene([2.115, 0.299, 0.576], size=(0.15, 0.2), height=0.04)
+    target = box_scene([2.158, 0.237, 0.0], size=(0.15, 0.2), height=0.04)
+    report = execute(target, current, frames=False)
+    (move,) = report.moves
+    assert move.angle_error_deg < 5 and move.position_error_m < 0.01, move
+
+
+def test_what_one_rail_stop_cannot_reach_is_carried_along_the_rail():
+    from setitup.robot.execute import execute
+
+    def mirror(pose):
+        return Scene.model_validate({"table": {"length": 3.0, "depth": 1.5}, "objects": [
+            {"name": "mirror", "size": [1.0, 0.25], "height": 1.5, "pose": pose},
+            {"name": "bottle", "size": [0.15, 0.15], "height": 0.3, "pose": [1.7, 0.9, 0.0]}]})
+
+    # Carried over a tall bottle, the mirror rides too high to be put down at the far edge
+    # from where it can be picked up at the other end.
+    report = execute(mirror([0.5, 1.35, 0.0]), mirror([2.8, 0.75, math.pi / 2]), frames=False)
+    (move,) = report.moves
+    assert report.rail_side == "front"
+    assert "carried along the rail" in move.note, move
+    assert move.position_error_m < 0.02 and not move.disturbed, move
     assert report.success, report.summary()
