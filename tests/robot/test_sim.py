@@ -130,16 +130,24 @@ def test_the_arm_check_names_what_the_hand_would_touch_and_a_turn_avoids_it():
     assert before[2] > 0.6  # the rehearsal put the arm back where it was
 
 
-def test_the_hand_lets_go_of_a_flat_object_without_twisting_it():
-    from setitup.robot.execute import execute
+def test_the_hands_yaw_is_measured_not_guessed_from_the_wrist():
+    from setitup.robot.sim import HAND_LINK, SimSettings, Simulation
 
-    # A mouse turned by 0.58 rad back square: on the way up from the release the hand must
-    # not turn while its fingers are still round it.
-    current = box_scene([2.115, 0.299, 0.576], size=(0.15, 0.2), height=0.04)
-    target = box_scene([2.158, 0.237, 0.0], size=(0.15, 0.2), height=0.04)
-    report = execute(target, current, frames=False)
-    (move,) = report.moves
-    assert move.angle_error_deg < 5 and move.position_error_m < 0.01, move
+    # Low over the table the other joints share a turn with the wrist: a yaw read off joint 7
+    # alone is half a radian out there, and the next move, starting from it, twists the hand
+    # while its fingers are still round what it just let go of.
+    sim = Simulation(box_scene([2.6, 1.6, 0.0]), SimSettings(frames=False))
+    try:
+        for xy, yaw in (((0.68, 0.1), 1.57), ((0.68, 0.1), 2.4), ((0.3, 0.25), -0.6)):
+            sim.move_to([*xy, 0.02], yaw, 120)
+            orn = sim.p.getLinkState(sim.robot, HAND_LINK, computeForwardKinematics=True,
+                                     physicsClientId=sim.client)[5]
+            rot = np.array(sim.p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+            measured = math.atan2(rot[1, 0], rot[0, 0])
+            assert abs(math.remainder(sim.wrist_yaw() - measured, 2 * math.pi)) < 1e-6
+            assert abs(math.remainder(measured - yaw, 2 * math.pi)) < 0.1  # and reached
+    finally:
+        sim.close()
 
 
 def test_what_one_rail_stop_cannot_reach_is_carried_along_the_rail():
