@@ -323,7 +323,38 @@ class _Planner:
                 f"(clearance {gap:.3f}); clear some space or move objects off the table")
         near = np.linalg.norm(xy - s.pose[i, :2], axis=-1)
         near[~ok] = np.inf
+        if not (ok & on_table).any():
+            # Off the table, on a side table that may have to take more: the spot that
+            # leaves the widest free strip there, not the nearest (a tray put down in the
+            # middle of it leaves room for no magazine).
+            room = self._room_left(poses, half, box, region, s, i)
+            room[~ok] = -np.inf
+            near[room < room.max() - 1e-9] = np.inf
         return poses[int(near.argmin())]
+
+    def _room_left(self, poses: np.ndarray, half: np.ndarray, box: np.ndarray,
+                   region: np.ndarray, s: _State, i: int) -> np.ndarray:
+        """``(tries,)``: for each spot off the table, the area of the largest strip between
+        the spot and its region's edge, the region's full width or depth, that nothing else
+        stands in (0 for spots on the table)."""
+        lo, hi = poses[:, :2] - half, poses[:, :2] + half
+        others = [j for j in range(len(self.names)) if j != i]
+        o_half = geometry.half_extents(self.sizes[others], s.pose[others, 2])
+        o_lo, o_hi = s.pose[others, :2] - o_half, s.pose[others, :2] + o_half
+        strips = np.stack([  # (tries, 4 sides, [x0, y0, x1, y1])
+            np.stack([box[:, 0], box[:, 1], lo[:, 0], box[:, 3]], -1),
+            np.stack([hi[:, 0], box[:, 1], box[:, 2], box[:, 3]], -1),
+            np.stack([box[:, 0], box[:, 1], box[:, 2], lo[:, 1]], -1),
+            np.stack([box[:, 0], hi[:, 1], box[:, 2], box[:, 3]], -1)], 1)
+        area = (np.maximum(strips[..., 2] - strips[..., 0], 0)
+                * np.maximum(strips[..., 3] - strips[..., 1], 0))
+        if len(others):
+            blocked = ((o_lo[None, None, :, 0] < strips[..., 2, None])
+                       & (o_hi[None, None, :, 0] > strips[..., 0, None])
+                       & (o_lo[None, None, :, 1] < strips[..., 3, None])
+                       & (o_hi[None, None, :, 1] > strips[..., 1, None])).any(-1)
+            area = np.where(blocked, 0.0, area)
+        return np.where(region > 0, area.max(1), 0.0)
 
     def _move(self, s: _State, i: int, goal: np.ndarray, kind: str) -> None:
         onto = s.support_goal.get(i) if kind == "direct" else None

@@ -188,3 +188,16 @@ def test_an_order_is_feasible_only_where_each_move_is_free_when_made():
     moves = plan_moves(start, free).moves
     c = next(m for m in moves if m.object == "c")
     assert feasible([c, *[m for m in moves if m is not c]], start, free)
+
+
+def test_a_buffer_on_the_staging_area_leaves_room_for_the_next_one():
+    # A side table two boxes long: the first buffer goes to one end of it, not to the spot
+    # nearest where it came from (the middle), which would leave room for nothing more.
+    current, target = full_table_swap()
+    side = (1.6, -0.5, 2.3, 1.5)
+    plan = plan_moves(current, target, staging=(side,))
+    (buf,) = [m for m in plan.moves if m.kind == "buffer"]
+    assert side[0] < buf.goal[0] < side[2]
+    low, high = buf.goal[1] - 0.45, buf.goal[1] + 0.45  # upright: 0.45 x 0.9 fits no other way
+    assert low - side[1] < 0.1 or side[3] - high < 0.1, buf.goal
+    replay(current, target, plan)
