@@ -4,7 +4,9 @@ Each registered family's default layout (``setitup arrange --family F``, seed 0)
 with seeds 0..N-1 (``setitup scramble``) and carried out by the simulated Panda, headless. Per
 episode: moves, buffer moves against the dependency graph's cycles and the fewest buffer moves
 any order needs, moves that succeeded, the worst final position and angle error over all
-objects, objects tipped, objects disturbed by another's move, and wall seconds. The goal
+objects, objects tipped, objects disturbed by another's move, later moves made first because
+the next one's arm path was blocked (``reord``), moves carried along the rail (``slide``), and
+wall seconds. The goal
 (issue 16): every object within 2 cm and 10 degrees, nothing knocked over, no more buffer moves
 than the cycles need, under 60 s wall per episode.
 """
@@ -39,7 +41,8 @@ def main() -> None:
     names = [f for f in args.families.split(",") if f] or sorted(reg.families)
     print(f"commit {commit()}; scale 0.32 m per table unit; tolerance 2 cm, 10 deg")
     print(f"{'family':<16}{'seed':>5}{'moves':>6}{'buf':>5}{'cyc':>5}{'min':>5}{'ok':>7}"
-          f"{'max cm':>8}{'max deg':>8}{'tipped':>7}{'disturb':>8}{'wall s':>8}  result")
+          f"{'max cm':>8}{'max deg':>8}{'tipped':>7}{'disturb':>8}{'reord':>6}{'slide':>6}"
+          f"{'wall s':>8}  result")
     totals = {"episodes": 0, "success": 0, "over_buffers": 0, "slow": 0}
     for name in names:
         layout = arrange(name, seed=0)
@@ -61,6 +64,7 @@ def main() -> None:
             tipped = sum(f.tipped for f in rep.final)
             disturbed = sum(len(m.disturbed) for m in rep.moves)
             minimum = rep.plan.min_buffer_moves
+            slides = sum("carried along the rail" in m.note for m in rep.moves)
             totals["episodes"] += 1
             totals["success"] += rep.success
             totals["over_buffers"] += minimum is not None and rep.plan.buffer_moves > minimum
@@ -68,7 +72,8 @@ def main() -> None:
             print(f"{name:<16}{seed:>5}{len(rep.moves):>6}{rep.plan.buffer_moves:>5}"
                   f"{rep.plan.cycles:>5}{minimum if minimum is not None else '?':>5}"
                   f"{ok:>4}/{len(rep.moves):<2}{worst:>8.2f}{worst_a:>8.1f}{tipped:>7}"
-                  f"{disturbed:>8}{wall:>8.1f}  {'success' if rep.success else 'FAILED'}",
+                  f"{disturbed:>8}{rep.reorders:>6}{slides:>6}{wall:>8.1f}  "
+                  f"{'success' if rep.success else 'FAILED'}",
                   flush=True)
     print(f"\n{totals['success']}/{totals['episodes']} episodes succeeded; "
           f"{totals['over_buffers']} used more buffer moves than needed; "

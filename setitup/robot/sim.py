@@ -6,24 +6,35 @@ paper's 33 cm laptop is then about 1 unit wide). Objects look like the renderer'
 (``setitup.render.meshes``) and collide as their footprints extruded to their heights (a
 cylinder for round things), with mass (density x volume, inertia from trimesh) and friction.
 The Panda (``pybullet_data``'s ``franka_panda/panda.urdf``, the URDF of the PyBullet Panda
-demo, which turns its world Y up; here Z is up) stands on a rail behind the table's back edge,
-facing the front, and slides along it between moves (``rail_of``). A small side table past the
-table's right end (``SimSettings.staging``, 40 x 45 cm) takes buffer moves a crowded table has
-no room for. Its fingers are geared
-together (a gear constraint between the two finger joints, as in the demo) and every motion is
-inverse kinematics within the joint limits, along a straight line, followed by position
-control of the joints, stepped in simulation. There is no collision-aware motion planning:
-the arm can sweep through tall objects standing near the rail.
+demo, which turns its world Y up; here Z is up) stands on a rail 10 cm off one long edge of
+the table (the back, or the front where tall things stand at the back: ``rail_side_for``),
+and slides along it (``rail_of``): folded between moves, or holding an object up at carry
+height where no one place on the rail reaches both its pick and its place. A small side table
+past the table's right end (``SimSettings.staging``, 40 x 45 cm) takes buffer moves a crowded
+table has no room for. Its fingers are geared together (a gear constraint between the two
+finger joints, as in the demo). Every motion is a straight line of the hand whose joint path
+is first solved kinematically, inverse kinematics from waypoint to waypoint within the joint
+limits (``_track``), then driven by position control, stepped in simulation, no faster than
+``HAND_SPEED``.
 
-A top-down pick-and-place: approach above the object, open, descend, close, lift, carry high
-enough to clear everything standing (turning the hand by the object's change of angle, the
-way round that keeps the wrist in range), descend, release, retreat. While carried the object
-is also held by a fixed constraint to the hand: friction grasps in PyBullet slip at this time
-step, and the point here is the order and the placing, not grasp physics. Objects narrower than
-the fingers' 8 cm opening and at least 1 cm tall are closed on by the fingers
-(``grasp: fingers``); wider or flatter ones (plates, trays, laptops, napkins, cutlery lying
-flat) cannot be pinched by a Panda hand from above and are held once the closed fingertips
-touch them (``grasp: assisted``, as a suction cup would); the report says which.
+There is no general motion planner. What stands in for one: before each move a few rail
+stops and grasps are rehearsed kinematically on the arm itself (``arm_check``: every link
+against every other object, at the bottom of each descent), and the clearest is taken; every
+move starts from the same folded posture (``READY``, the whole arm behind the table edge);
+the hand rises where it is before it crosses the table; a carry clears whatever stands along
+its corridor. The grasps themselves (``setitup.robot.grasps``) keep the hand's footprint off
+tall neighbours.
+
+A top-down pick-and-place: approach above the object, open, descend, close, lift, carry
+(turning the hand by the object's change of angle, the way round that keeps the wrist in
+range), descend, release, retreat. While carried the object is also held by a fixed
+constraint to the hand: friction grasps in PyBullet slip at this time step, and the point
+here is the order and the placing, not grasp physics. Objects the fingers can close on with
+room to let go (a side under 6.8 cm, at least 1 cm tall) are pinched (``grasp: fingers``);
+wider or flatter ones (plates, trays, laptops, napkins, cutlery lying flat), and a pinchable
+one wedged where the hand only fits turned along its neighbours, are held once the closed
+fingertips touch their top (``grasp: assisted``, as a suction cup would); the report says
+which.
 """
 
 from __future__ import annotations
@@ -49,7 +60,8 @@ UPPER = [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671]
 #: stands in whatever tall thing is scrambled near the rail).
 READY = [0.0, -0.941, 0.0, -1.743, 0.0, 0.802, 0.785]
 ROUND = ("plate", "cylinder", "bowl")
-#: How far behind the table's back edge the robot's rail runs (metres).
+#: How far off the table's edge the robot's rail runs (metres): near enough that the Panda
+#: puts a 48 cm mirror down at the far edge from above.
 RAIL_OFFSET = 0.10
 #: The staging side table (metres) and its gap to the table's right end.
 STAGING_SIZE = (0.4, 0.45)
@@ -59,7 +71,7 @@ STAGING_GAP = 0.04
 @dataclass
 class SimSettings:
     scale: float = 0.32  # metres per table unit
-    #: The robot's rail runs this far behind the table's back edge (metres).
+    #: The robot's rail runs this far off the table's edge (metres).
     rail_offset: float = RAIL_OFFSET
     #: Which long edge the rail runs along: "back" (facing the front) or "front" (facing the
     #: back; a dressing table's mirror stands at the back, and an arm reaching over it from
@@ -215,13 +227,6 @@ class Simulation:
         """Table-unit points the hand can reach top-down from some place on the rail."""
         return reach_of(self.scene.table, self.s.scale, self.s.rail_offset,
                         self.s.staging, self.s.rail_side)(xy)
-
-    def go_to_reach(self, points: list[np.ndarray]) -> bool:
-        """Slide the (empty-handed) robot along its rail to where it reaches all ``points``
-        (metres) best; False when no place on the rail reaches them all."""
-        stops = self.rail_stops(points, 1)
-        self.slide_to(stops[0][0])
-        return stops[0][1] >= 0
 
     def rail_stops(self, points: list[np.ndarray], count: int = 5) -> list[tuple[float, float]]:
         """Up to ``count`` places on the rail, ``(x, reach margin)`` best first, spread over
