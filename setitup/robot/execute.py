@@ -387,7 +387,10 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     # relative to the hand (as it was when the grasp was aimed) and turns with it.
     held = pose[:2] * k - sim.hand_position()[:2]
     place_xy = gxy - _rotation(turn) @ held
-    sim.grip(0.0, 60)
+    # Closed to just inside the object's width, not to nothing: the hold is the constraint
+    # below, and fingers that squeeze with all their force sink into a lipstick and do not
+    # let go of it.
+    sim.grip(max(0.0, opening - grasps.FINGER_SLACK - SQUEEZE), 60)
     sim.attach(move.object, frame)
     sim.move_to([*hand_xy, carry_z], yaw, 120)
     if ap.place_x is not None:
@@ -400,11 +403,20 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
         note.append(f"place out of reach by {100 * err:.1f} cm")
     sim.release()
     sim.grip(opening, 40)
+    # Up a little, and look: fingers that still press on the object lift it off its place.
+    sim.move_to([*place_xy, place_z + LET_GO_CHECK], place_yaw, 40)
+    if sim.pose(move.object)[1] > base_z + 0.005:
+        sim.move_to([*place_xy, place_z], place_yaw, 40)
+        sim.grip(grasps.FINGER_OPENING, 60)
+        note.append("it rose with the fingers; let go again with them wide open")
     sim.move_to([*place_xy, carry_z], place_yaw, 100)
     sim.settle(60)
-    placed, _, tilt = sim.pose(move.object)
-    pos_err = float(np.linalg.norm(placed[:2] - goal[:2]) * k)
-    ang_err = angle_error(obj, placed[2], goal[2])
+    at, z_at, tilt = sim.pose(move.object)
+    pos_err = float(np.linalg.norm(at[:2] - goal[:2]) * k)
+    ang_err = angle_error(obj, at[2], goal[2])
+    resting = abs(z_at - base_z) < 0.01
+    if not resting:
+        note.append(f"not resting where it was put ({100 * (z_at - base_z):+.1f} cm)")
     disturbed = []
     for n, (before, _, tilt_before) in others.items():
         after, _, tilt_after = sim.pose(n)
@@ -416,7 +428,7 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     # A push on something still to be moved is reported (and the rest is ordered again); a push
     # on something already placed undoes work, so the move failed.
     ok = (pos_err <= POSITION_TOL_M and ang_err <= ANGLE_TOL_DEG and tilt <= TIPPED_DEG
-          and not [n for n in disturbed if n in placed])
+          and resting and not [n for n in disturbed if n in placed])
     return MoveResult(index=index, object=move.object, kind=move.kind, grasp=grasp, success=ok,
                       position_error_m=pos_err, angle_error_deg=ang_err, disturbed=disturbed,
                       note="; ".join(note))
@@ -435,6 +447,10 @@ SLIDE_PENALTY = 0.5
 BLOCKED_CUT = 0.01
 BLOCKED_MISS = 0.015
 LOOKAHEAD = 4
+#: How far inside the object's width the fingers close (m, both together).
+SQUEEZE = 0.004
+#: How far the hand rises after letting go before it checks the object stayed down (m).
+LET_GO_CHECK = 0.015
 #: Room (m) kept on each side of a carry's corridor (``_tallest_between``).
 CARRY_SIDE = 0.03
 GRASPS_TRIED = 6

@@ -464,14 +464,24 @@ class Simulation:
                                     targetPositions=q, forces=[87] * 4 + [12] * 3,
                                     positionGains=[0.3] * 7, physicsClientId=self.client)
         p.setJointMotorControlArray(self.robot, list(FINGERS), p.POSITION_CONTROL,
-                                    targetPositions=[self.finger] * 2, forces=[20, 20],
+                                    targetPositions=[self.finger] * 2,
+                                    forces=[FINGER_FORCE, FINGER_FORCE],
                                     physicsClientId=self.client)
 
     def grip(self, width: float, steps: int = 60) -> None:
+        """Open or close the fingers to ``width`` (m) in ``steps``; an opening goes on until
+        the fingers are there (up to four times as long): half open, they still press on what
+        was just let go of, and the retreat lifts it off its place."""
+        opening = width / 2 > self.finger
         self.finger = max(0.0, min(0.04, width / 2))
         self._command(self.q)
-        for _ in range(steps):
+        for i in range(4 * steps if opening else steps):
             self._step()
+            if opening and i >= steps - 1 and all(
+                    abs(s[0] - self.finger) < 5e-4
+                    for s in self.p.getJointStates(self.robot, list(FINGERS),
+                                                   physicsClientId=self.client)):
+                break
 
     def _step(self) -> None:
         self.p.stepSimulation(physicsClientId=self.client)
@@ -528,6 +538,9 @@ class Simulation:
 
 #: The hand's top speed along a straight line (m/s).
 HAND_SPEED = 0.4
+#: The finger motors (N): the real hand's continuous grasp force. Weaker than the gear
+#: constraint between them (50 N), they stay clamped on what they squeezed when told to open.
+FINGER_FORCE = 70
 #: How far the base glides per simulation step when it slides holding something (metres).
 SLIDE_STEP = 0.002
 #: How near (metres) the arm may come to an object it is not handling (``arm_check``), and
