@@ -387,9 +387,9 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     # relative to the hand (as it was when the grasp was aimed) and turns with it.
     held = pose[:2] * k - sim.hand_position()[:2]
     place_xy = gxy - _rotation(turn) @ held
-    # Closed to just inside the object's width, not to nothing: the hold is the constraint
-    # below, and fingers that squeeze with all their force sink into a lipstick and do not
-    # let go of it.
+    # Closed onto the object's sides, not to nothing: the hold is the constraint below, and
+    # fingers squeezing with all their force sink into a 6 g lipstick, tip it over in the
+    # hand and do not let go of it.
     sim.grip(max(0.0, opening - grasps.FINGER_SLACK - SQUEEZE), 60)
     sim.attach(move.object, frame)
     sim.move_to([*hand_xy, carry_z], yaw, 120)
@@ -447,8 +447,8 @@ SLIDE_PENALTY = 0.5
 BLOCKED_CUT = 0.01
 BLOCKED_MISS = 0.015
 LOOKAHEAD = 4
-#: How far inside the object's width the fingers close (m, both together).
-SQUEEZE = 0.004
+#: How far inside the object's width the fingers close (m, both together; see ``_carry``).
+SQUEEZE = 0.0
 #: How far the hand rises after letting go before it checks the object stayed down (m).
 LET_GO_CHECK = 0.015
 #: Room (m) kept on each side of a carry's corridor (``_tallest_between``).
