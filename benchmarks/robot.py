@@ -1,7 +1,7 @@
-"""Robot execution: ``python -m benchmarks.robot [--seeds 5] [--out DIR]``.
+"""Robot execution: ``python -m benchmarks.robot [--seeds 5] [--first-seed 0] [--out DIR]``.
 
 Each registered family's default layout (``setitup arrange --family F``, seed 0) is scrambled
-with seeds 0..N-1 (``setitup scramble``) and carried out by the simulated Panda, headless. Per
+with seeds FIRST..FIRST+N-1 (``setitup scramble``) and carried out by the simulated Panda, headless. Per
 episode: moves, buffer moves against the dependency graph's cycles and the fewest buffer moves
 any order needs, moves that succeeded, the worst final position and angle error over all
 objects, objects tipped, objects disturbed by another's move, later moves made first because
@@ -33,6 +33,8 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--first-seed", type=int, default=0,
+                        help="scramble seeds FIRST..FIRST+SEEDS-1 (5: the ones not debugged on)")
     parser.add_argument("--families", default="", help="comma-separated (default: all)")
     parser.add_argument("--out", type=Path, default=None, help="keep each episode's frames")
     args = parser.parse_args()
@@ -46,7 +48,7 @@ def main() -> None:
     totals = {"episodes": 0, "success": 0, "over_buffers": 0, "slow": 0}
     for name in names:
         layout = arrange(name, seed=0)
-        for seed in range(args.seeds):
+        for seed in range(args.first_seed, args.first_seed + args.seeds):
             present = scramble(layout.scene, seed, reachable=reach_for(layout.scene, 0.32))
             out = args.out / f"{name}-{seed}" if args.out else None
             t0 = time.perf_counter()
