@@ -1,14 +1,14 @@
 """Robot execution: ``python -m benchmarks.robot [--seeds 5] [--first-seed 0] [--out DIR]``.
 
 Each registered family's default layout (``setitup arrange --family F``, seed 0) is scrambled
-with seeds FIRST..FIRST+N-1 (``setitup scramble``) and carried out by the simulated Panda, headless. Per
-episode: moves, buffer moves against the dependency graph's cycles and the fewest buffer moves
-any order needs, moves that succeeded, the worst final position and angle error over all
-objects, objects tipped, objects disturbed by another's move, later moves made first because
-the next one's arm path was blocked (``reord``), moves carried along the rail (``slide``), and
-wall seconds. The goal
-(issue 16): every object within 2 cm and 10 degrees, nothing knocked over, no more buffer moves
-than the cycles need, under 60 s wall per episode.
+with seeds FIRST..FIRST+N-1 (``setitup scramble``) and carried out by the simulated Panda,
+headless. Per episode: moves, buffer moves (``buf``: the plan's and any made to clear the
+arm's way) against the dependency graph's cycles and the fewest buffer moves any order needs,
+moves that succeeded, the worst final position and angle error over all objects, objects
+tipped, objects disturbed by another's move, later moves made first because the next one's arm
+path was blocked (``reord``), moves carried along the rail (``slide``), and wall seconds. The
+goal (issue 16): every object within 2 cm and 10 degrees, nothing knocked over, no more buffer
+moves than the cycles need, under 60 s wall per episode.
 """
 
 from __future__ import annotations
@@ -69,9 +69,10 @@ def main() -> None:
             slides = sum("carried along the rail" in m.note for m in rep.moves)
             totals["episodes"] += 1
             totals["success"] += rep.success
-            totals["over_buffers"] += minimum is not None and rep.plan.buffer_moves > minimum
+            buffers = rep.plan.buffer_moves + rep.extra_buffer_moves
+            totals["over_buffers"] += minimum is not None and buffers > minimum
             totals["slow"] += wall > 60
-            print(f"{name:<16}{seed:>5}{len(rep.moves):>6}{rep.plan.buffer_moves:>5}"
+            print(f"{name:<16}{seed:>5}{len(rep.moves):>6}{buffers:>5}"
                   f"{rep.plan.cycles:>5}{minimum if minimum is not None else '?':>5}"
                   f"{ok:>4}/{len(rep.moves):<2}{worst:>8.2f}{worst_a:>8.1f}{tipped:>7}"
                   f"{disturbed:>8}{rep.reorders:>6}{slides:>6}{wall:>8.1f}  "

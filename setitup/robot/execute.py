@@ -70,6 +70,9 @@ class ExecutionReport(BaseModel):
                                                 "because a move pushed an object still to move")
     reorders: int = Field(default=0, description="times a later move was made first because "
                           "the arm could not reach the next one cleanly")
+    extra_buffer_moves: int = Field(default=0, description="buffer moves beyond the plan's: "
+                                    "an object moved to the side table out of the arm's way "
+                                    "where nothing else could go first")
     final: list[FinalPose]
     notes: list[str] = Field(default_factory=list, description="what went wrong in the "
                              "episode beyond single moves")
@@ -111,6 +114,7 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     """
     from setitup.registry import get_registry
     from setitup.robot.sim import (
+        TALL,
         SimSettings,
         Simulation,
         angle_error,
@@ -124,16 +128,24 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     side = rail_side_for([layout, current], scale)
     sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames, rail_side=side))
     try:
+        # Tall things last where the order allows: once a mirror stands at its place, the arm
+        # has to work round it.
+        late = {o.name for o in layout.objects if (o.height or 0.1) * scale >= TALL}
         plan = plan_moves(current, layout, supports, seed=seed, reachable=sim.reachable,
-                          clearance=HAND_CLEARANCE / scale, staging=sim.staging)
+                          clearance=HAND_CLEARANCE / scale, staging=sim.staging, late=late)
         sim.frame()
         objects = {o.name: o for o in layout.objects}
         results: list[MoveResult] = []
         queue = list(plan.moves)
         placed: set[str] = set()  # at their targets: a push on them is a failure
-        replans = reorders = 0
+        replans = reorders = cleared = 0
         notes: list[str] = []
         while queue:
+            if not sim.on_a_surface(queue[0].object):
+                move = queue.pop(0)  # knocked off the table: out of the arm's reach
+                results.append(_fallen(sim, move, objects[move.object], len(results) + 1,
+                                       angle_error))
+                continue
             ap = _approach(sim, queue[0], objects[queue[0].object])
             if ap.blocked and len(queue) > 1:
                 # The arm cannot reach this one without brushing something (a mirror still
@@ -144,6 +156,18 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
                     j, ap = ahead
                     queue.insert(0, queue.pop(j))
                     reorders += 1
+                else:
+                    # Nothing else can go first: move what stands in the way (still to be
+                    # moved itself) to the side table, one buffer move more than the plan.
+                    clear = _clear_the_way(sim, queue, ap, current, layout, supports, placed,
+                                           scale, seed)
+                    if clear is not None:
+                        notes.append(f"before move {len(results) + 1}: {clear.object} to "
+                                     f"the side table, out of the arm's way to "
+                                     f"{queue[0].object}")
+                        queue.insert(0, clear)
+                        cleared += 1
+                        ap = _approach(sim, clear, objects[clear.object])
             move = queue.pop(0)
             result = _carry(sim, move, objects[move.object], len(results) + 1,
                             angle_error, placed, ap)
@@ -160,7 +184,7 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
                     queue = plan_moves(_actual(sim, current), layout, supports,
                                        seed=seed + replans, reachable=sim.reachable,
                                        clearance=HAND_CLEARANCE / scale, in_place=placed,
-                                       staging=sim.staging).moves
+                                       staging=sim.staging, late=late).moves
                 except OrderingError as exc:  # carry on with the old order, and say so
                     notes.append(f"after move {len(results)}: no new order ({exc}); the old "
                                  f"one went on")
@@ -185,7 +209,8 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         rail_side=side, staging_area=list(sim.staging),
         tolerance={"position_m": POSITION_TOL_M, "angle_deg": ANGLE_TOL_DEG,
                    "disturbed_m": DISTURB_M, "tipped_deg": TIPPED_DEG},
-        plan=plan, moves=results, replans=replans, reorders=reorders, final=final,
+        plan=plan, moves=results, replans=replans, reorders=reorders,
+        extra_buffer_moves=cleared, final=final,
         notes=notes,
         simulated_seconds=simulated,
         wall_seconds=time.perf_counter() - t0)
@@ -342,6 +367,41 @@ def _bring_forward(sim, queue: list, first: _Approach, objects, current: Scene,
         if not ap.blocked:
             return j, ap
     return None
+
+
+def _clear_the_way(sim, queue: list, first: _Approach, current: Scene, layout: Scene,
+                   supports, placed: set[str], scale: float, seed: int):
+    """A buffer move to the side table for the first object in ``first``'s way that is still
+    to be moved, or None (nothing such, or no room)."""
+    from setitup.robot.ordering import Move, buffer_spot
+
+    pending = {m.object for m in queue[1:]}
+    for name in sorted(first.hit):
+        if name not in pending or name in placed or name == queue[0].object:
+            continue
+        here = _actual(sim, current)
+        try:
+            spot = buffer_spot(here, layout, name, supports, seed, sim.reachable,
+                               HAND_CLEARANCE / scale, placed, sim.staging)
+        except OrderingError:
+            continue
+        now = sim.pose(name)[0]
+        return Move(object=name, kind="buffer", start=tuple(float(v) for v in now), goal=spot)
+    return None
+
+
+def _fallen(sim, move, obj, index: int, angle_error) -> MoveResult:
+    """The move of an object that is no longer on the table, not made."""
+    k = sim.s.scale
+    at, _, _ = sim.pose(move.object)
+    goal = np.array(move.goal)
+    return MoveResult(index=index, object=move.object, kind=move.kind,
+                      grasp=grasps.kind_of((obj.size[0] * k, obj.size[1] * k),
+                                           sim.heights[move.object]),
+                      success=False,
+                      position_error_m=float(np.linalg.norm(at[:2] - goal[:2]) * k),
+                      angle_error_deg=angle_error(obj, at[2], goal[2]),
+                      note="knocked off the table earlier: not picked up")
 
 
 def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset(),

@@ -111,9 +111,11 @@ class _Planner:
     def __init__(self, current: Scene, target: Scene, supports: dict[str, str] | None,
                  seed: int, reachable: Callable[[np.ndarray], np.ndarray] | None,
                  clearance: float = 0.0, in_place: set[str] | frozenset = frozenset(),
-                 staging: tuple[tuple[float, float, float, float], ...] = ()):
+                 staging: tuple[tuple[float, float, float, float], ...] = (),
+                 late: set[str] | frozenset = frozenset()):
         self.clearance = clearance
         self.staging = tuple(tuple(float(v) for v in r) for r in staging)
+        self.off_table = False  # buffer spots on the staging areas only (``buffer_spot``)
         self.in_place = set(in_place)
         self.table: Table = target.table
         names = target.names
@@ -126,6 +128,7 @@ class _Planner:
             raise OrderingError(f"no current pose for {', '.join(unposed)}")
         self.names = names
         self.index = {n: i for i, n in enumerate(names)}
+        self.late = {self.index[n] for n in late if n in self.index}
         self.sizes = np.array([o.size for o in target.objects], float)
         self.start = np.array([cur[n].pose.as_tuple() for n in names], float)
         self.target = np.array([o.pose.as_tuple() for o in target.objects], float)
@@ -222,8 +225,10 @@ class _Planner:
         while s.todo:
             ready = [i for i in sorted(s.todo) if self._free(s, i)]
             if ready:
-                # Supports first: among the free moves, prefer what others will rest on.
-                i = min(ready, key=lambda k: (-sum(v == k for v in s.support_goal.values()), k))
+                # Among the free moves: the late ones last, then supports first (what others
+                # will rest on).
+                i = min(ready, key=lambda k: (k in self.late,
+                                              -sum(v == k for v in s.support_goal.values()), k))
                 self._move(s, i, s.target[i], "direct")
                 s.todo.discard(i)
                 continue
@@ -276,6 +281,8 @@ class _Planner:
         lo = box[:, :2] + half + BUFFER_CLEARANCE
         hi = box[:, 2:] - half - BUFFER_CLEARANCE
         fits = np.all(hi >= lo, -1)
+        if self.off_table:
+            fits &= region > 0
         if not fits.any():
             raise OrderingError(f"{self.names[i]} is too large for any buffer spot on a "
                                 f"{t.length} x {t.depth} table"
@@ -323,7 +330,7 @@ class _Planner:
                 f"(clearance {gap:.3f}); clear some space or move objects off the table")
         near = np.linalg.norm(xy - s.pose[i, :2], axis=-1)
         near[~ok] = np.inf
-        if not (ok & on_table).any():
+        if self.off_table or not (ok & on_table).any():
             # Off the table, on a side table that may have to take more: the spot that
             # leaves the widest free strip there, not the nearest (a tray put down in the
             # middle of it leaves room for no magazine).
@@ -356,6 +363,7 @@ class _Planner:
             area = np.where(blocked, 0.0, area)
         return np.where(region > 0, area.max(1), 0.0)
 
+
     def _move(self, s: _State, i: int, goal: np.ndarray, kind: str) -> None:
         onto = s.support_goal.get(i) if kind == "direct" else None
         before = s.support_now.get(i)
@@ -369,6 +377,25 @@ class _Planner:
         if onto is not None:
             s.support_now[i] = onto
 
+
+def buffer_spot(current: Scene, target: Scene, name: str,
+                supports: dict[str, str] | None = None, seed: int = 0,
+                reachable: Callable[[np.ndarray], np.ndarray] | None = None,
+                clearance: float = 0.0, in_place: set[str] | frozenset = frozenset(),
+                staging: tuple[tuple[float, float, float, float], ...] = ()
+                ) -> tuple[float, float, float]:
+    """A spot on a staging area for ``name``, chosen as ``plan_moves`` chooses buffer spots
+    (off every footprint, leaving the most room): for an executor that must clear the arm's
+    way on the table (a mirror still at its scrambled spot, beside the next target), beyond
+    what the footprints alone require. Raises ``OrderingError`` where there is none."""
+    if not staging:
+        raise OrderingError("no staging area to clear the way to")
+    planner = _Planner(current, target, supports, seed, reachable, clearance, in_place,
+                       staging)
+    planner.off_table = True
+    state = planner._state()
+    spot = planner._buffer_spot(state, planner.index[name], np.random.default_rng(seed))
+    return tuple(float(v) for v in spot)
 
 def strongly_connected(nodes: list[int], edges: list[tuple[int, int]]) -> list[list[int]]:
     """Tarjan's strongly connected components."""
@@ -439,7 +466,8 @@ def feasible(moves: list[Move], current: Scene, target: Scene,
 def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = None,
                seed: int = 0, reachable: Callable[[np.ndarray], np.ndarray] | None = None,
                clearance: float = 0.0, in_place: set[str] | frozenset = frozenset(),
-               staging: tuple[tuple[float, float, float, float], ...] = ()) -> MovePlan:
+               staging: tuple[tuple[float, float, float, float], ...] = (),
+               late: set[str] | frozenset = frozenset()) -> MovePlan:
     """Moves that take ``current`` (present poses) to ``target`` (the layout).
 
     ``supports`` maps an object to what it must rest on in the target (from the layout's
@@ -449,11 +477,13 @@ def plan_moves(current: Scene, target: Scene, supports: dict[str, str] | None = 
     than that to it blocks it; ``in_place`` names objects to leave where they are (already
     placed by an earlier plan, within the executor's tolerance); ``staging`` lists areas off
     the table, ``(x0, y0, x1, y1)`` in table units (a side table), where a buffer move may go
-    when the table has no spot in nobody's way.
+    when the table has no spot in nobody's way; ``late`` names objects put off while any
+    other can go straight to its target (tall ones: once placed, the arm has to work round
+    them).
     Raises ``OrderingError`` when no order exists (no free buffer spot).
     """
     planner = _Planner(current, target, supports, seed, reachable, clearance, in_place,
-                       staging)
+                       staging, late)
     edges = planner.edges()
     comps = [c for c in strongly_connected(sorted(planner.needs), [(a, b) for a, b, _ in edges])
              if len(c) > 1]

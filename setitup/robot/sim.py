@@ -63,6 +63,8 @@ ROUND = ("plate", "cylinder", "bowl")
 #: How far off the table's edge the robot's rail runs (metres): near enough that the Panda
 #: puts a 48 cm mirror down at the far edge from above.
 RAIL_OFFSET = 0.10
+#: How far below the table top the floor is (metres).
+FLOOR_DEPTH = 0.75
 #: The staging side table (metres) and its gap to the table's right end.
 STAGING_SIZE = (0.4, 0.45)
 STAGING_GAP = 0.04
@@ -108,6 +110,12 @@ class Simulation:
         t = scene.table
         self.table_size = (t.length * k, t.depth * k)
         self.table = self._surface((0.0, 0.0, t.length, t.depth), [0.78, 0.64, 0.45, 1])
+        # A floor a table's height down: what falls off lies there instead of falling on
+        # for ever (and the arm is not sent a kilometre down after it).
+        floor = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=p.createCollisionShape(
+            p.GEOM_PLANE, physicsClientId=c), basePosition=[0, 0, -FLOOR_DEPTH],
+            physicsClientId=c)
+        p.changeDynamics(floor, -1, lateralFriction=self.s.friction, physicsClientId=c)
         self.staging = staging_of(t, k, self.s.staging, self.s.rail_side)
         for rect in self.staging:
             self._surface(rect, [0.62, 0.55, 0.48, 1])
@@ -208,6 +216,11 @@ class Simulation:
         self.heights[obj.name] = h
         self.com[obj.name] = np.asarray(com, float)
         return body
+
+    def on_a_surface(self, name: str) -> bool:
+        """Whether ``name`` is still on the table or the staging table (not on the floor)."""
+        _, z, _ = self.pose(name)
+        return z > -0.05
 
     def pose(self, name: str) -> tuple[np.ndarray, float, float]:
         """``(x, y, theta)`` in table units, the height of its base (m) and its tilt (deg)."""

@@ -201,3 +201,25 @@ def test_a_buffer_on_the_staging_area_leaves_room_for_the_next_one():
     low, high = buf.goal[1] - 0.45, buf.goal[1] + 0.45  # upright: 0.45 x 0.9 fits no other way
     assert low - side[1] < 0.1 or side[3] - high < 0.1, buf.goal
     replay(current, target, plan)
+
+
+def test_a_spot_to_clear_the_way_is_off_the_table_even_where_it_has_room():
+    from setitup.robot.ordering import buffer_spot
+
+    sz = [0.4, 0.4]
+    target = scene([("a", sz, [1.0, 1.0, 0]), ("b", sz, [2.0, 1.0, 0])])
+    current = scene([("a", sz, [0.5, 0.5, 0]), ("b", sz, [2.5, 1.5, 0])])
+    side = (3.2, 0.0, 4.0, 2.0)
+    x, y, _ = buffer_spot(current, target, "b", staging=(side,))
+    assert side[0] < x < side[2] and side[1] < y < side[3]
+    with pytest.raises(OrderingError):
+        buffer_spot(current, target, "b")  # no staging area: nowhere to clear it to
+
+
+def test_tall_objects_go_last_where_the_order_allows():
+    sz = [0.4, 0.4]
+    target = scene([("mirror", sz, [1.0, 1.0, 0]), ("b", sz, [2.0, 1.0, 0])])
+    current = scene([("mirror", sz, [0.5, 0.5, 0]), ("b", sz, [2.5, 1.5, 0])])
+    assert [m.object for m in plan_moves(current, target).moves] == ["mirror", "b"]
+    plan = plan_moves(current, target, late={"mirror"})
+    assert [m.object for m in plan.moves] == ["b", "mirror"]
