@@ -119,6 +119,7 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         Simulation,
         angle_error,
         rail_side_for,
+        staging_for,
     )
 
     t0 = time.perf_counter()
@@ -126,7 +127,8 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     supports = supports_from_relations(relations, reg.relations) if relations else None
     current = _aligned(layout, current)
     side = rail_side_for([layout, current], scale)
-    sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames, rail_side=side))
+    sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames, rail_side=side,
+                                          staging=staging_for(layout, scale)))
     try:
         # Tall things last where the order allows: once a mirror stands at its place, the arm
         # has to work round it.

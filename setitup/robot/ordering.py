@@ -334,16 +334,19 @@ class _Planner:
             # Off the table, on a side table that may have to take more: the spot that
             # leaves the widest free strip there, not the nearest (a tray put down in the
             # middle of it leaves room for no magazine).
-            room = self._room_left(poses, half, box, region, s, i)
+            room = self._room_left(poses, half, box, region, s, i, gap)
             room[~ok] = -np.inf
             near[room < room.max() - 1e-9] = np.inf
         return poses[int(near.argmin())]
 
     def _room_left(self, poses: np.ndarray, half: np.ndarray, box: np.ndarray,
-                   region: np.ndarray, s: _State, i: int) -> np.ndarray:
-        """``(tries,)``: for each spot off the table, the area of the largest strip between
-        the spot and its region's edge, the region's full width or depth, that nothing else
-        stands in (0 for spots on the table)."""
+                   region: np.ndarray, s: _State, i: int, gap: float) -> np.ndarray:
+        """``(tries,)``: for each spot off the table, how much room it leaves in its region:
+        of the strips between the spot and the region's edges (each the region's full width
+        or depth, with nothing else standing in it), the best by how many of the objects
+        still to move would fit in it (with ``gap`` around), then by its area. 0 for spots
+        on the table. A laptop laid across a side table leaves no strip a keyboard fits in;
+        laid along its far edge, it does."""
         lo, hi = poses[:, :2] - half, poses[:, :2] + half
         others = [j for j in range(len(self.names)) if j != i]
         o_half = geometry.half_extents(self.sizes[others], s.pose[others, 2])
@@ -353,16 +356,23 @@ class _Planner:
             np.stack([hi[:, 0], box[:, 1], box[:, 2], box[:, 3]], -1),
             np.stack([box[:, 0], box[:, 1], box[:, 2], lo[:, 1]], -1),
             np.stack([box[:, 0], hi[:, 1], box[:, 2], box[:, 3]], -1)], 1)
-        area = (np.maximum(strips[..., 2] - strips[..., 0], 0)
-                * np.maximum(strips[..., 3] - strips[..., 1], 0))
+        w = np.maximum(strips[..., 2] - strips[..., 0], 0)
+        h = np.maximum(strips[..., 3] - strips[..., 1], 0)
+        area = w * h
         if len(others):
             blocked = ((o_lo[None, None, :, 0] < strips[..., 2, None])
                        & (o_hi[None, None, :, 0] > strips[..., 0, None])
                        & (o_lo[None, None, :, 1] < strips[..., 3, None])
                        & (o_hi[None, None, :, 1] > strips[..., 1, None])).any(-1)
             area = np.where(blocked, 0.0, area)
+            w, h = np.where(blocked, 0.0, w), np.where(blocked, 0.0, h)
+        waiting = [j for j in sorted(s.todo) if j != i]
+        if waiting:
+            need = self.sizes[waiting] + 2 * gap  # (M, 2)
+            fit = (((need[:, 0] <= w[..., None]) & (need[:, 1] <= h[..., None]))
+                   | ((need[:, 1] <= w[..., None]) & (need[:, 0] <= h[..., None])))
+            area = area + 1e3 * fit.sum(-1)
         return np.where(region > 0, area.max(1), 0.0)
-
 
     def _move(self, s: _State, i: int, goal: np.ndarray, kind: str) -> None:
         onto = s.support_goal.get(i) if kind == "direct" else None

@@ -602,6 +602,13 @@ def rail_side_for(layouts: list[Scene], scale: float = 0.32, band: float = 0.4) 
     return "front" if front < back else "back"
 
 
+def staging_for(layout: Scene, scale: float = 0.32) -> tuple[float, float]:
+    """The side table for ``layout``: ``STAGING_SIZE``, made longer where the layout's longest
+    object (a 48 cm keyboard) would not fit on it with room for the hand."""
+    longest = max((max(o.size) * scale for o in layout.objects), default=0.0)
+    return max(STAGING_SIZE[0], longest + 0.06), STAGING_SIZE[1]
+
+
 def reach_for(layout: Scene, scale: float = 0.32):
     """``reach_of`` for the rail the simulation would use for ``layout`` (its side chosen by
     ``rail_side_for``, the default staging area): where a scramble may put its objects."""
