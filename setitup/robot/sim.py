@@ -10,9 +10,10 @@ demo, which turns its world Y up; here Z is up) stands on a rail 10 cm off one l
 the table (the back, or the front where tall things stand at the back: ``rail_side_for``),
 and slides along it (``rail_of``): folded between moves, or holding an object up at carry
 height where no one place on the rail reaches both its pick and its place. A small side table
-past the table's right end (``SimSettings.staging``, 40 x 45 cm) takes buffer moves a crowded
-table has no room for. Its fingers are geared together (a gear constraint between the two
-finger joints, as in the demo). Every motion is a straight line of the hand whose joint path
+past the table's right end (``SimSettings.staging``: 40 x 45 cm, or as long as the longest
+object needs, ``staging_for``) takes buffer moves a crowded table has no room for. Its
+fingers are geared together (a gear constraint between the two finger joints, as in the
+demo). Every motion is a straight line of the hand whose joint path
 is first solved kinematically, inverse kinematics from waypoint to waypoint within the joint
 limits (``_track``), then driven by position control, stepped in simulation, no faster than
 ``HAND_SPEED``.
