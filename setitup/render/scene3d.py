@@ -14,7 +14,6 @@ import math
 
 import numpy as np
 
-from setitup import geometry
 from setitup.models import Scene, SceneObject
 from setitup.render import meshes
 from setitup.render.topdown import colour
@@ -104,17 +103,25 @@ class Renderer:
 
 def stacked(scene: Scene) -> list[tuple[SceneObject, float]]:
     """Posed objects, largest first, each with the height it stands at: something whose centre
-    lies on a larger object sits on that object's top."""
+    lies on a larger object's footprint sits on that object's top. The footprint itself, turned
+    as it is, not its bounding box: a mirror standing at 45 degrees has a bounding box half the
+    table wide, and a bottle beside it would be put on top of it, 48 cm up."""
     out: list[tuple[SceneObject, float]] = []
-    tops: list[tuple[np.ndarray, float]] = []
+    tops: list[tuple[SceneObject, float]] = []
     for obj in sorted((o for o in scene.objects if o.pose is not None),
                       key=lambda o: -o.size[0] * o.size[1]):
         x, y, _ = obj.pose.as_tuple()
-        base = max([top for e, top in tops if e[0] <= x <= e[2] and e[1] <= y <= e[3]] + [0.0])
-        tops.append((geometry.extents(np.array(obj.size), np.array(obj.pose.as_tuple())),
-                     base + float(obj.height or 0.1)))
+        base = max([top for other, top in tops if _on_footprint(other, x, y)] + [0.0])
+        tops.append((obj, base + float(obj.height or 0.1)))
         out.append((obj, base))
     return out
+
+
+def _on_footprint(obj: SceneObject, x: float, y: float) -> bool:
+    ox, oy, theta = obj.pose.as_tuple()
+    c, s = np.cos(theta), np.sin(theta)
+    u, v = c * (x - ox) + s * (y - oy), -s * (x - ox) + c * (y - oy)
+    return abs(u) <= obj.size[0] / 2 and abs(v) <= obj.size[1] / 2
 
 
 _shared: Renderer | None = None

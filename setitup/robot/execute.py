@@ -466,8 +466,9 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     sim.release()
     sim.grip(opening, 40)
     # Up a little, and look: fingers that still press on the object lift it off its place.
+    let_go_z = sim.pose(move.object)[1]
     sim.move_to([*place_xy, place_z + LET_GO_CHECK], place_yaw, 40)
-    if sim.pose(move.object)[1] > base_z + 0.005:
+    if sim.pose(move.object)[1] > let_go_z + 0.005:
         sim.move_to([*place_xy, place_z], place_yaw, 40)
         sim.grip(grasps.FINGER_OPENING, 60)
         note.append("it rose with the fingers; let go again with them wide open")
