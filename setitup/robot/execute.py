@@ -300,8 +300,8 @@ def _approach(sim, move, obj) -> _Approach:
 
     def rehearse(pick_x: float, place_x: float, g: grasps.Grasp):
         o = np.asarray(g.offset)
-        at_pick = xy + _rotation(pose[2]) @ o
-        at_place = gxy + _rotation(goal[2]) @ o
+        at_pick = xy + grasps.rotation(pose[2]) @ o
+        at_place = gxy + grasps.rotation(goal[2]) @ o
         carry = tallest + g.grip + sim.s.carry_clearance
         place_yaw = g.yaw + g.turn
         pick = [([*at_pick, carry], g.yaw, None), ([*at_pick, z0 + g.grip], g.yaw, {move.object}),
@@ -429,7 +429,7 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     if cut > 0:
         note.append(f"no grasp keeps the arm {100 * LINK_MARGIN:.1f} cm clear of "
                     f"{', '.join(sorted(ap.hit))} (it comes {100 * cut:.1f} cm nearer, summed)")
-    hand_xy = xy + _rotation(pose[2]) @ np.asarray(g.offset)
+    hand_xy = xy + grasps.rotation(pose[2]) @ np.asarray(g.offset)
     # Up first, where the hand is: from the folded start or the last place, a straight line
     # to above the pick can pass through something tall standing in between (a mirror).
     here = sim.hand_position()
@@ -448,7 +448,7 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     # Where the hand must be for the object to land on its goal: the object keeps its place
     # relative to the hand (as it was when the grasp was aimed) and turns with it.
     held = pose[:2] * k - sim.hand_position()[:2]
-    place_xy = gxy - _rotation(turn) @ held
+    place_xy = gxy - grasps.rotation(turn) @ held
     # Closed onto the object's sides, not to nothing: the hold is the constraint below, and
     # fingers squeezing with all their force sink into a 6 g lipstick, tip it over in the
     # hand and do not let go of it.
@@ -552,11 +552,6 @@ def _diverse(options: list, count: int) -> list:
             if len(out) == count:
                 break
     return out
-
-
-def _rotation(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s], [s, c]])
 
 
 def _support_top(sim, onto: str | None) -> float:

@@ -325,12 +325,8 @@ class Simulation:
             for pos, yaw, ignore in path:
                 goal = np.asarray(pos, float)
                 q = self._track(q, here, here_yaw, goal, yaw, CHECK_WAYPOINTS)[-1]
-                state = p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
-                                       physicsClientId=c)
-                rot = np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
-                at_yaw = math.atan2(rot[1, 0], rot[0, 0])
-                miss = max(miss, float(np.linalg.norm(goal - state[4]))
-                           + 0.05 * abs(math.remainder(at_yaw - yaw, 2 * math.pi)))
+                miss = max(miss, float(np.linalg.norm(goal - self.hand_position()))
+                           + 0.05 * abs(math.remainder(self._hand_yaw() - yaw, 2 * math.pi)))
                 here, here_yaw = goal, yaw
                 if ignore is None:
                     continue
@@ -461,12 +457,15 @@ class Simulation:
         round the object just released. The estimate only says which turn the yaw is on."""
         estimate = (self.neutral(self.hand_position()[:2], base_x)
                     - self._joint_positions()[6])
+        return estimate + math.remainder(self._hand_yaw() - estimate, 2 * math.pi)
+
+    def _hand_yaw(self) -> float:
+        """The hand's measured yaw in (-pi, pi]: pointing down (roll pi), the heading of its x
+        axis."""
         orn = self.p.getLinkState(self.robot, HAND_LINK, computeForwardKinematics=True,
                                   physicsClientId=self.client)[5]
-        # The hand points down (roll pi): its yaw is the heading of its x axis.
         rot = np.array(self.p.getMatrixFromQuaternion(orn)).reshape(3, 3)
-        measured = math.atan2(rot[1, 0], rot[0, 0])
-        return estimate + math.remainder(measured - estimate, 2 * math.pi)
+        return math.atan2(rot[1, 0], rot[0, 0])
 
     def _joint_positions(self) -> list[float]:
         return [s[0] for s in self.p.getJointStates(self.robot, ARM_JOINTS,
