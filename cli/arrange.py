@@ -8,20 +8,24 @@ from pathlib import Path
 
 import typer
 from rich.console import Console
-from rich.markup import escape
 
 from cli.common import (
+    API_BASE_OPTION,
     DEVICE_OPTION,
     JSON_OPTION,
+    LLM_OPTION,
+    MAX_COST_OPTION,
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
     STRICT_OPTION,
     TIME_BUDGET_OPTION,
+    clean,
     console,
     emit_json,
     errors_as_messages,
     fail,
+    llm_settings,
     print_warnings,
     understood,
 )
@@ -63,6 +67,9 @@ def arrange(
     planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),
     model: str | None = MODEL_OPTION,
     no_cache: bool = NO_CACHE_OPTION,
+    api_base: str | None = API_BASE_OPTION,
+    llm_option: list[str] = LLM_OPTION,
+    max_cost: float | None = MAX_COST_OPTION,
     seed: int = typer.Option(0, help="seed of the sampler"),
     candidates: int = typer.Option(16, min=1, max=256, help="layouts sampled, best kept"),
     time_budget: float | None = TIME_BUDGET_OPTION,
@@ -95,8 +102,9 @@ def arrange(
     reg = get_registry()
     t_plugins = time.perf_counter()
     for record in reg.errors:
-        console.print(f"[yellow]warning:[/] plugin {escape(record.distribution)} not loaded: "
-                      f"{escape(str(record.error))}", highlight=False)
+        console.print(f"[yellow]warning:[/] plugin {clean(record.distribution)} not loaded: "
+                      f"{clean(str(record.error))}", highlight=False)
+    settings = llm_settings(api_base, llm_option, max_cost)
     scene = load_scene(scene_file) if scene_file else None
     present = load_scene(current_file) if current_file else None
     if scene is not None and objects:
@@ -112,7 +120,7 @@ def arrange(
         result = run(family, instruction, objects or None, scene, _fixed(fixed) or None,
                      planner, seed, candidates, reg, progress=lambda m: status.update(m),
                      model=model, cache=not no_cache, time_budget=time_budget,
-                     device=device)
+                     device=device, llm=settings)
         result.timings["import"] = t_import - t_start
         result.timings["plugins"] = t_plugins - t_import
         folder = out or Path("setitup-out") / datetime.now().strftime("%Y%m%d-%H%M%S")
@@ -131,26 +139,26 @@ def arrange(
     print_warnings(doc["report"]["warnings"])
     for d in doc["report"]["relaxed"]:
         rel = d["relation"]
-        console.print(f"[yellow]relaxed:[/] {escape(rel[0])}({escape(', '.join(rel[1:]))}) "
-                      f"({d['level']}): {escape(d['why'])}", highlight=False)
+        console.print(f"[yellow]relaxed:[/] {clean(rel[0])}({clean(', '.join(rel[1:]))}) "
+                      f"({d['level']}): {clean(d['why'])}", highlight=False)
     for note in doc["report"]["stopped_early"]:
-        console.print(f"[yellow]time budget:[/] {escape(note)}; the best layout so far was kept",
+        console.print(f"[yellow]time budget:[/] {clean(note)}; the best layout so far was kept",
                       highlight=False)
     if doc["report"]["unresolved"]:
         console.print("[bold yellow]warning:[/] the planner left "
-                      + escape("; ".join(p["message"] for p in doc["report"]["unresolved"])),
+                      + clean("; ".join(p["message"] for p in doc["report"]["unresolved"])),
                       highlight=False)
     if not result.ok:
         failed = "; ".join(f"{r[0]}({', '.join(r[1:])})" for r in doc["report"]["failed"])
         coll = "; ".join(" & ".join(c["objects"]) for c in doc["report"]["collisions"])
         console.print(f"[bold yellow]best effort:[/] not every relation could be met "
-                      f"(failed: {escape(failed) or '-'}; collisions: {escape(coll) or '-'}); "
+                      f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'}); "
                       f"the best layout found was written to {folder}", highlight=False)
         raise typer.Exit(1)
     if strict and doc["report"]["warnings"]:
         raise typer.Exit(3)
     if executed is not None and not executed.success:
-        console.print("[bold yellow]execution:[/] " + escape(executed.summary()), highlight=False)
+        console.print("[bold yellow]execution:[/] " + clean(executed.summary()), highlight=False)
         raise typer.Exit(1)
 
 
@@ -172,16 +180,17 @@ def _execute(result, present, folder: Path, seed: int):
 def _summary(doc: dict, written: dict) -> None:
     out = Console(highlight=False)
     rep = doc["report"]
-    out.print(f"[bold]{doc['family']}[/]: {escape(doc['instruction'])}")
+    out.print(f"[bold]{doc['family']}[/]: {clean(doc['instruction'])}")
     line = understood(rep["understanding"])
     if line:
-        out.print(f"  {escape(line)}")
+        out.print(f"  {clean(line)}")
     for note in rep["planner_notes"]:
-        out.print(f"  [dim]{escape(note)}[/]")
+        out.print(f"  [dim]{clean(note)}[/]")
     if rep["usage"]:
         u = rep["usage"]
-        out.print(f"LLM {escape(str(u['model']))}: {u['calls']} calls ({u['cached_calls']} "
-                  f"cached), {u['input_tokens']} + {u['output_tokens']} tokens, "
+        out.print(f"LLM {clean(str(u['model']))}: {u['calls']} calls ({u['cached_calls']} "
+                  f"cached, ${u.get('cached_cost_usd', 0):.4f} when made), "
+                  f"{u['input_tokens']} + {u['output_tokens']} tokens, "
                   f"${u['cost_usd']:.4f}; {rep['reflection_rounds']} self-reflection rounds")
     out.print(f"{len(doc['objects'])} objects, {rep['total']} relations from the "
               f"{rep['planner']} planner: {rep['satisfied']}/{rep['total']} hold, "

@@ -7,7 +7,18 @@ from pathlib import Path
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from cli.common import JSON_OPTION, console, emit_json, errors_as_messages, warn_plugin_errors
+from cli.common import (
+    API_BASE_OPTION,
+    JSON_OPTION,
+    LLM_OPTION,
+    MAX_COST_OPTION,
+    clean,
+    console,
+    emit_json,
+    errors_as_messages,
+    llm_settings,
+    warn_plugin_errors,
+)
 from setitup import batch as batches
 
 WORKERS_OPTION = typer.Option(1, "--workers", "-w", help="local worker processes (1: run "
@@ -27,16 +38,20 @@ def ray_address(value: str | None) -> tuple[bool, str | None]:
 def batch(
     requests: Path = typer.Argument(..., help="JSON lines: one arrange request per line "
                                     "(id, family, instruction, objects or scene, fixed, planner, "
-                                    "model, seed, candidates)"),
+                                    "model, api_base, seed, candidates)"),
     out: Path = typer.Option(..., "--out", "-o", help="results folder (rerun to resume)"),
     workers: int = WORKERS_OPTION,
     ray: str | None = RAY_OPTION,
     no_render: bool = typer.Option(False, "--no-render", help="write layout.json only"),
+    api_base: str | None = API_BASE_OPTION,
+    llm_option: list[str] = LLM_OPTION,
+    max_cost: float | None = MAX_COST_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
     """Arrange every request of a batch file into OUT/<id>/, collecting OUT/results.jsonl and
     OUT/summary.csv; finished requests are skipped on a rerun. Exits 1 when a request failed."""
     warn_plugin_errors()
+    settings = llm_settings(api_base, llm_option, max_cost)
     use_ray, address = ray_address(ray)
     columns = (TextColumn("batch"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                TextColumn("{task.fields[last]}"))
@@ -48,7 +63,8 @@ def batch(
                        last=f"{record['id']}: {record['status']}")
 
         result = batches.run_batch(requests, out, workers=workers, ray=use_ray,
-                                   address=address, render=not no_render, progress=report)
+                                   address=address, render=not no_render, progress=report,
+                                   llm=settings)
     counts = result.counts
     if json_out:
         emit_json({"out": str(out), "ran": result.ran, "skipped": result.skipped,
@@ -61,6 +77,7 @@ def batch(
         typer.echo(f"results: {out / batches.RESULTS}, {out / batches.SUMMARY}")
     failed = [r for r in result.records.values() if r["status"] == "failed"]
     for record in failed[:5]:
-        console.print(f"[red]failed[/] {record['id']}: {record.get('error')}", highlight=False)
+        console.print(f"[red]failed[/] {clean(record['id'])}: {clean(record.get('error'))}",
+                      highlight=False)
     if failed:
         raise typer.Exit(1)

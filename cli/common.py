@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.markup import escape
 
 from setitup.errors import SetItUpError
+from setitup.llm.redact import printable, redact, redact_data
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -32,15 +33,39 @@ MODEL_OPTION = typer.Option(None, "--model", "-m", help="language model for LLM 
                             "litellm model (gpt-4o-mini, ollama_chat/llama3.1, "
                             "openai/NAME@http://host:port/v1) or script:ANSWERS.json")
 NO_CACHE_OPTION = typer.Option(False, "--no-cache", help="ask the model again instead of "
-                               "answering repeated prompts from the response cache")
+                               "answering repeated prompts from the response cache (the rule "
+                               "template too)")
+API_BASE_OPTION = typer.Option(None, "--api-base", help="the model's server: an "
+                               "OpenAI-compatible URL (vLLM, llama.cpp, LM Studio, a proxy)")
+LLM_OPTION = typer.Option([], "--llm-option", help="KEY=VALUE sent with every model call, the "
+                          "value read as JSON where it parses: temperature=0, max_tokens=2048, "
+                          "api_key=..., extra_headers='{\"X-Org\": \"a\"}' (repeatable; "
+                          "credentials are never logged or printed)")
+MAX_COST_OPTION = typer.Option(None, "--max-cost", min=0.0, help="USD: stop with a clear "
+                               "message before a model call that could take this command's "
+                               "spending past it (all its workers together)")
+
+
+def llm_settings(api_base: str | None, options: list[str], max_cost: float | None):
+    """The ``LLMSettings`` of ``--api-base``, ``--llm-option`` and ``--max-cost``."""
+    from setitup.llm.settings import settings_from_cli
+
+    return settings_from_cli(api_base, options, max_cost)
+
+
+def clean(text: str) -> str:
+    """Text for the terminal: credentials redacted, escapes a model may have written removed,
+    rich markup escaped."""
+    return escape(printable(redact(str(text))))
 
 
 def emit_json(data: Any) -> None:
-    typer.echo(json.dumps(data, indent=2, default=str))
+    """One JSON document on stdout, every string in it redacted (JSON escapes the rest)."""
+    typer.echo(json.dumps(redact_data(json.loads(json.dumps(data, default=str))), indent=2))
 
 
 def fail(message: str, code: int = 2) -> None:
-    console.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
+    console.print(f"[bold red]error:[/] {clean(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(code)
 
 
@@ -70,7 +95,7 @@ def warn_plugin_errors() -> None:
     texts += [w for r in registry.plugins if r.ok for w in r.warnings if "is not used" in w]
     texts += registry.warnings
     for text in texts:
-        console.print(f"[yellow]warning:[/] {escape(text)}", highlight=False)
+        console.print(f"[yellow]warning:[/] {clean(text)}", highlight=False)
 
 
 STRICT_OPTION = typer.Option(False, "--strict", help="exit 3 when the planner warns (words it "
@@ -104,4 +129,4 @@ def understood(u: dict | None) -> str:
 
 def print_warnings(warnings: list[str]) -> None:
     for w in warnings:
-        console.print(f"[yellow]warning:[/] {escape(w)}", highlight=False)
+        console.print(f"[yellow]warning:[/] {clean(w)}", highlight=False)

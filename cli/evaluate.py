@@ -10,12 +10,17 @@ from rich.console import Console
 
 from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
 from cli.common import (
+    API_BASE_OPTION,
     DEVICE_OPTION,
+    LLM_OPTION,
+    MAX_COST_OPTION,
     MODEL_OPTION,
     NO_CACHE_OPTION,
     TIME_BUDGET_OPTION,
+    clean,
     console,
     errors_as_messages,
+    llm_settings,
 )
 from setitup import api
 
@@ -27,6 +32,9 @@ def evaluate(
                                       help="planner(s) to evaluate (repeatable)"),
     model: str | None = MODEL_OPTION,
     no_cache: bool = NO_CACHE_OPTION,
+    api_base: str | None = API_BASE_OPTION,
+    llm_option: list[str] = LLM_OPTION,
+    max_cost: float | None = MAX_COST_OPTION,
     seeds: int = typer.Option(5, min=1, help="seeds per case"),
     case: list[int] = typer.Option([], "--case", help="only these dev case numbers"),
     candidates: int = typer.Option(16, min=1, help="layouts sampled per scene"),
@@ -44,6 +52,7 @@ def evaluate(
     from setitup.evaluation.runner import evaluate as run
     from setitup.evaluation.runner import table, usage_table, write_reports
 
+    settings = llm_settings(api_base, llm_option, max_cost)
     reg = api.registry()
     fams = list(reg.families.values()) if family == "all" else [reg.family(family)]
     kept: dict = {}
@@ -52,12 +61,12 @@ def evaluate(
         runs = run(fams, planner, seeds, case or None, candidates, reg,
                    progress=lambda m: status.update(m), keep=kept, model=model,
                    cache=not no_cache, workers=workers, ray=use_ray, address=address,
-                   time_budget=time_budget, device=device)
+                   time_budget=time_budget, device=device, llm=settings)
         folder = out or Path("setitup-eval") / datetime.now().strftime("%Y%m%d-%H%M%S")
         status.update("writing the report and galleries")
         written = write_reports(runs, kept, folder)
-    Console(highlight=False).print(table(runs))
+    Console(highlight=False).print(clean(table(runs)))
     usage = usage_table(runs)
     if usage:
-        Console(highlight=False).print(usage)
-    console.print("wrote " + ", ".join(str(p) for p in written.values()))
+        Console(highlight=False).print(clean(usage))
+    console.print("wrote " + clean(", ".join(str(p) for p in written.values())))

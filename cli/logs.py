@@ -8,9 +8,8 @@ from datetime import datetime
 
 import typer
 from rich.console import Console
-from rich.markup import escape
 
-from cli.common import JSON_OPTION, emit_json, errors_as_messages, fail
+from cli.common import JSON_OPTION, clean, emit_json, errors_as_messages, fail
 
 app = typer.Typer(help="Logged language-model exchanges.", no_args_is_help=True)
 
@@ -33,7 +32,7 @@ def list_logs(
     for r in rows:
         when = datetime.fromtimestamp(r["created"]).strftime("%Y-%m-%d %H:%M:%S")
         status = "error" if r["error"] else ("cached" if r["cached"] else "asked")
-        out.print(f"{r['id']:>5} {when} {escape(r['model']):<36} {escape(r['purpose'] or ''):<14}"
+        out.print(f"{r['id']:>5} {when} {clean(r['model']):<36} {clean(r['purpose'] or ''):<14}"
                   f" {status:<6} {r['input_tokens']}+{r['output_tokens']} tok "
                   f"${r['cost_usd'] or 0:.4f}")
     if not rows:
@@ -54,11 +53,11 @@ def show_log(entry: int = typer.Argument(..., help="exchange id from `setitup lo
         emit_json(row)
         return
     out = Console(highlight=False)
-    out.print(f"[bold]#{row['id']}[/] {escape(row['model'])} ({escape(row['purpose'] or '')}), "
+    out.print(f"[bold]#{row['id']}[/] {clean(row['model'])} ({clean(row['purpose'] or '')}), "
               f"{'cached' if row['cached'] else 'asked'}, {row['seconds']:.2f}s")
     for m in json.loads(row["messages"]):
-        out.print(f"\n[bold]{m['role']}:[/]\n{escape(m['content'])}")
+        out.print(f"\n[bold]{m['role']}:[/]\n{clean(m['content'])}")
     if row["error"]:
-        out.print(f"\n[bold red]error:[/] {escape(row['error'])}")
+        out.print(f"\n[bold red]error:[/] {clean(row['error'])}")
     else:
-        out.print(f"\n[bold]answer:[/]\n{escape(row['response'] or '')}")
+        out.print(f"\n[bold]answer:[/]\n{clean(row['response'] or '')}")

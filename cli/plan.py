@@ -4,17 +4,21 @@ from __future__ import annotations
 
 import typer
 from rich.console import Console
-from rich.markup import escape
 
 from cli.common import (
+    API_BASE_OPTION,
     JSON_OPTION,
+    LLM_OPTION,
+    MAX_COST_OPTION,
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
     STRICT_OPTION,
+    clean,
     console,
     emit_json,
     errors_as_messages,
+    llm_settings,
     print_warnings,
     understood,
     warn_plugin_errors,
@@ -32,6 +36,9 @@ def plan(
     planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),
     model: str | None = MODEL_OPTION,
     no_cache: bool = NO_CACHE_OPTION,
+    api_base: str | None = API_BASE_OPTION,
+    llm_option: list[str] = LLM_OPTION,
+    max_cost: float | None = MAX_COST_OPTION,
     strict: bool = STRICT_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
@@ -42,9 +49,11 @@ def plan(
     unusable model; 3 with --strict, the planner warned about something it did not use.
     """
     warn_plugin_errors()
+    settings = llm_settings(api_base, llm_option, max_cost)
     with console.status("planning", spinner="dots") as status:
         result = api.plan(family, instruction, objects, planner, model=model,
-                          cache=not no_cache, progress=lambda m: status.update(m))
+                          cache=not no_cache, progress=lambda m: status.update(m),
+                          llm=settings)
     if json_out:
         emit_json(result.model_dump(exclude={"scene"}))
         if strict and result.warnings:
@@ -55,11 +64,11 @@ def plan(
               f"{len(result.relations)} relations")
     line = understood(result.understanding)
     if line:
-        out.print(f"  {escape(line)}")
+        out.print(f"  {clean(line)}")
     for note in result.notes:
-        out.print(f"  [dim]{escape(note)}[/]")
+        out.print(f"  [dim]{clean(note)}[/]")
     for g in result.relations:
-        out.print(f"  {escape(str(g))}")
+        out.print(f"  {clean(str(g))}")
     if result.poses is not None:
         for name, pose in result.poses.items():
             out.print(f"  {name:<20} x={pose.x:6.3f} y={pose.y:6.3f} theta={pose.theta:6.3f}")
@@ -69,16 +78,16 @@ def plan(
         label = "proposal" if r.index == 0 else f"reflection {r.index}"
         out.print(f"{label}: {len(r.relations)} relations, {len(r.problems)} problems")
         for p in r.problems:
-            out.print(f"  [yellow]{p.kind}[/]: {escape(p.message)}")
+            out.print(f"  [yellow]{p.kind}[/]: {clean(p.message)}")
     if result.usage is not None:
         u = result.usage
-        out.print(f"LLM {escape(u.model or '?')}: {u.calls} calls ({u.cached_calls} cached), "
-                  f"{u.input_tokens} input + {u.output_tokens} output tokens, "
-                  f"${u.cost_usd:.4f}")
+        out.print(f"LLM {clean(u.model or '?')}: {u.calls} calls ({u.cached_calls} cached, "
+                  f"${u.cached_cost_usd:.4f} when made), {u.input_tokens} input + "
+                  f"{u.output_tokens} output tokens, ${u.cost_usd:.4f}")
     print_warnings(result.warnings)
     if result.unresolved:
         console.print(f"[bold yellow]unresolved:[/] {len(result.unresolved)} problem(s) left "
-                      "after self-reflection: " + escape("; ".join(
+                      "after self-reflection: " + clean("; ".join(
                           p.message for p in result.unresolved)), highlight=False)
         raise typer.Exit(1)
     if strict and result.warnings:

@@ -86,9 +86,10 @@ def family_objects(family: str, objects: list[str], reg: Registry | None = None)
 
 def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "offline",
          reg: Registry | None = None, model: str | None = None, cache: bool = True,
-         seed: int = 0, progress=None, options: dict | None = None):
+         seed: int = 0, progress=None, options: dict | None = None, llm=None):
     """The ``Plan`` ``planner`` makes for ``scene`` (or a list of object specs): its ground
-    relations (or poses), notes, and for LLM planners the template, rounds and usage."""
+    relations (or poses), notes, and for LLM planners the template, rounds and usage.
+    ``llm`` (``setitup.llm.settings.LLMSettings``): base URL, call options and ceilings."""
     from setitup.planning import plan as run_plan
 
     reg = reg or get_registry()
@@ -96,7 +97,7 @@ def plan(family: str, instruction: str, scene: Scene | list[str], planner: str =
     if not isinstance(scene, Scene):
         scene = family_objects(family, scene, reg)
     return run_plan(fam, instruction, scene, planner, reg, model=model, cache=cache,
-                    seed=seed, progress=progress, options=options)
+                    seed=seed, progress=progress, options=options, llm=llm)
 
 
 def planner_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
@@ -112,13 +113,14 @@ def planner_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
 
 
 def induce(family: str, model: str, force: bool = False, cache: bool = True,
-           reg: Registry | None = None):
+           reg: Registry | None = None, llm=None):
     """Induce (or load the stored) rule template of ``family`` for ``model``."""
     from setitup.llm import connect
     from setitup.planning.induction import induce as run
 
     reg = reg or get_registry()
-    return run(reg.family(family), reg.relations, connect(model, reg, cache=cache), force)
+    client = connect(model, reg, cache=cache, settings=llm)
+    return run(reg.family(family), reg.relations, client, force)
 
 
 def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:

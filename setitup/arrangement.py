@@ -63,7 +63,14 @@ class Arrangement:
         return self.report.ok
 
     def document(self) -> dict[str, Any]:
-        """The layout document (``layout.json``, ``--json``); see docs/layout-format.md."""
+        """The layout document (``layout.json``, ``--json``); see docs/layout-format.md.
+        Every text in it is redacted (``setitup.llm.redact``): a model's spec or a model's
+        answer quoted in a problem never carries a credential into the file."""
+        from setitup.llm.redact import redact_data
+
+        return redact_data(self._document())
+
+    def _document(self) -> dict[str, Any]:
         rep = self.report
         fixed = set(self.layout.fixed)
         return {
@@ -210,7 +217,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
             planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
             progress: Progress | None = None, model: str | None = None,
             cache: bool = True, time_budget: float | None = None,
-            device: str = "cpu") -> Arrangement:
+            device: str = "cpu", llm=None) -> Arrangement:
     """Arrange ``objects`` (catalog names or ``name:LxD``) or ``scene`` for ``instruction``.
 
     With neither instruction nor objects the family's shipped default request is arranged.
@@ -222,7 +229,8 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     layout so far, with ``report.stopped_early`` saying what was cut); without it the extra
     work for a plan that cannot be met is bounded by its amount (``retry_share``), not by the
     clock, so the seed alone decides the layout.
-    ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``).
+    ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``). ``llm``
+    (``setitup.llm.settings.LLMSettings``): an LLM planner's base URL, options and ceilings.
     """
     from setitup.planning import ALIASES
     from setitup.planning import plan as run_plan
@@ -251,7 +259,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     t0 = time.perf_counter()
     say(f"planning with the {planner} planner")
     result = run_plan(fam, instruction, base, planner, reg, model=model, cache=cache,
-                      seed=seed, fixed=pinned, progress=say)
+                      seed=seed, fixed=pinned, progress=say, llm=llm)
     timings["plan"] = time.perf_counter() - t0
     if result.places_directly:
         posed = result.posed_scene()

@@ -33,6 +33,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import executor
+from setitup.llm.redact import redact
+from setitup.llm.settings import LLMSettings
 from setitup.models import Pose, Scene
 
 ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,99}$"
@@ -57,6 +59,8 @@ class BatchRequest(BaseModel):
     fixed: dict[str, Pose] | list[str] | None = None
     planner: str = "offline"
     model: str | None = None
+    api_base: str | None = Field(default=None, description="the model's server (overrides "
+                                 "the batch's --api-base)")
     seed: int = 0
     candidates: int = Field(default=16, ge=1, le=256)
 
@@ -90,7 +94,8 @@ def read_requests(path: Path) -> list[Line]:
         except (ValueError, ValidationError) as exc:
             first = str(exc).splitlines()
             why = "; ".join(first[:3]) if isinstance(exc, ValidationError) else str(exc)
-            lines.append(Line(number, f"line-{number}", None, f"line {number}: {why}"))
+            lines.append(Line(number, f"line-{number}", None,
+                              redact(f"line {number}: {why}")))
             continue
         rid = request.id or f"line-{number}"
         if rid in seen:
@@ -105,9 +110,9 @@ def read_requests(path: Path) -> list[Line]:
 # -- running one request (in whichever process) ---------------------------------------------
 
 def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
-                render: bool) -> dict[str, Any]:
+                render: bool, llm: LLMSettings | None = None) -> dict[str, Any]:
     """Arrange one request and write ``out/<rid>/``; never raises for the request's own
-    errors (they become a ``failed`` record)."""
+    errors (they become a ``failed`` record, its error redacted)."""
     from setitup.arrangement import arrange
 
     started = time.perf_counter()
@@ -118,10 +123,13 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
     staging = Path(out) / f".{rid}.{os.getpid()}.partial"
     try:
         request = BatchRequest.model_validate(data)
+        settings = llm or LLMSettings()
+        if request.api_base:
+            settings = settings.model_copy(update={"api_base": request.api_base})
         result = arrange(family=request.family, instruction=request.instruction,
                          objects=request.objects, scene=request.scene,
                          fixed=request.fixed, planner=request.planner, seed=request.seed,
-                         candidates=request.candidates, model=request.model)
+                         candidates=request.candidates, model=request.model, llm=settings)
         shutil.rmtree(staging, ignore_errors=True)
         result.save(staging, renders=render, started=started)
         if target.exists():
@@ -139,9 +147,9 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
                    "poses": {n: [round(v, 6) for v in p] for n, p in result.poses.items()},
                    "error": ""}
     except (SetItUpError, ValidationError) as exc:
-        record |= {"status": "failed", "error": str(exc).splitlines()[0][:500]}
+        record |= {"status": "failed", "error": redact(str(exc).splitlines()[0])[:500]}
     except Exception as exc:  # a plugin's bug: recorded, the batch goes on
-        record |= {"status": "failed", "error": f"{type(exc).__name__}: {exc}"[:500]}
+        record |= {"status": "failed", "error": redact(f"{type(exc).__name__}: {exc}")[:500]}
     finally:
         shutil.rmtree(staging, ignore_errors=True)
     record["seconds"] = round(time.perf_counter() - started, 3)
@@ -206,9 +214,10 @@ class BatchResult:
 
 def run_batch(path: Path, out: Path, workers: int = 1, ray: bool = False,
               address: str | None = None, render: bool = True,
-              progress: Callable[[dict[str, Any], int, int], None] | None = None
-              ) -> BatchResult:
-    """Run every request of ``path`` not already finished in ``out``; see the module doc."""
+              progress: Callable[[dict[str, Any], int, int], None] | None = None,
+              llm: LLMSettings | None = None) -> BatchResult:
+    """Run every request of ``path`` not already finished in ``out``; see the module doc.
+    ``llm`` goes to every request: one ``--max-cost`` ledger entry for the whole batch."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     lines = read_requests(path)
@@ -223,7 +232,7 @@ def run_batch(path: Path, out: Path, workers: int = 1, ray: bool = False,
         if progress:
             progress(record, count, total)
     tasks = [(ln.number, ln.id, ln.request.model_dump(mode="json", exclude_none=True),
-              str(out), render) for ln in todo if ln.request is not None]
+              str(out), render, llm) for ln in todo if ln.request is not None]
     runner = None
     try:
         if tasks:

@@ -246,6 +246,8 @@ class PlanProblem(_Model):
                       "unmet, malformed, ...")
     message: str
     relations: list[str] = Field(default_factory=list, description="the relations concerned")
+    objects: list[str] = Field(default_factory=list, description="the objects concerned "
+                               "(those left unplaced, or colliding)")
 
 
 class PlanRound(_Model):
@@ -265,6 +267,8 @@ class LLMUsage(_Model):
     input_tokens: int = 0
     output_tokens: int = 0
     cost_usd: float = 0.0
+    cached_cost_usd: float = Field(default=0.0, description="what the answers that came from "
+                                   "the cache cost when they were made (not spent again)")
 
 
 class Plan(_Model):

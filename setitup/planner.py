@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from setitup.llm.settings import LLMSettings
 from setitup.models import Plan, Scene
 
 if TYPE_CHECKING:
@@ -26,7 +27,8 @@ class PlanRequest:
     """Everything a planner may read. ``model`` is a model spec for LLM planners
     (``gpt-4o-mini``, ``ollama_chat/llama3``, ``script:answers.json``); ``cache`` lets the LLM
     client answer repeated prompts from its cache; ``seed`` is the grounding seed (planners
-    that ground a candidate plan while reflecting, or that sample poses, use it)."""
+    that ground a candidate plan while reflecting, or that sample poses, use it). ``llm``:
+    how the model is reached and what its calls may spend (``setitup.llm.settings``)."""
 
     family: TaskFamily
     instruction: str
@@ -38,6 +40,7 @@ class PlanRequest:
     fixed: list[str] = field(default_factory=list)
     progress: Callable[[str], None] = field(default=lambda _msg: None)
     options: dict[str, Any] = field(default_factory=dict)
+    llm: LLMSettings | None = None
 
     @property
     def relations(self) -> dict[str, Any]:

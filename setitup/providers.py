@@ -25,7 +25,13 @@ DEFAULT_PROVIDER = "litellm"
 
 class LLMError(SetItUpError):
     """A language model could not answer: no key, unknown model, unreachable server, context
-    too long, or the provider gave up after its retries. The message is one line."""
+    too long, or the provider gave up after its retries. The message is one line, with every
+    credential redacted (``setitup.llm.redact``): it reaches stderr, logs and batch records."""
+
+    def __init__(self, message: str):
+        from setitup.llm.redact import printable, redact
+
+        super().__init__(printable(redact(" ".join(str(message).split()))))
 
 
 class Completion(BaseModel):
@@ -37,6 +43,12 @@ class Completion(BaseModel):
     output_tokens: int = 0
     cost_usd: float = 0.0
     cached: bool = False
+    finish_reason: str | None = Field(default=None, description="why the model stopped: stop, "
+                                      "length (cut off at max_tokens), ...")
+
+    @property
+    def truncated(self) -> bool:
+        return self.finish_reason == "length"
 
 
 class ChatModel(ABC):
@@ -50,7 +62,18 @@ class ChatModel(ABC):
     def complete(self, messages: list[dict[str, str]], schema: dict[str, Any] | None = None,
                  **params: Any) -> Completion:
         """The reply to a chat ``messages`` list (``role``/``content`` dicts). ``schema`` is a
-        JSON schema the answer should follow, where the model supports structured output."""
+        JSON schema the answer should follow, where the model supports structured output.
+        ``params`` always holds ``max_tokens``; set ``Completion.finish_reason``."""
+
+    def cache_identity(self) -> dict[str, Any]:
+        """What besides ``id`` decides the answers (a server's URL from the environment,
+        say); part of the cache key. Never a credential."""
+        return {}
+
+    def estimate_cost(self, messages: list[dict[str, str]], max_tokens: int) -> float:
+        """The most a call could cost in dollars (0 where the price is unknown: a local
+        server); ``--max-cost`` reserves it before the call."""
+        return 0.0
 
 
 class LLMProvider(ABC):
@@ -62,9 +85,10 @@ class LLMProvider(ABC):
     offline: bool = False
 
     @abstractmethod
-    def model(self, spec: str) -> ChatModel:
-        """Connect to model ``spec`` (the part of the model spec after ``name:``); raise
-        ``LLMError`` with a one-line reason when it cannot be used (a missing key, say)."""
+    def model(self, spec: str, api_base: str | None = None) -> ChatModel:
+        """Connect to model ``spec`` (the part of the model spec after ``name:``), at server
+        ``api_base`` when given (``--api-base``; passed only when set); raise ``LLMError``
+        with a one-line reason when it cannot be used (a missing key, say)."""
 
     def __repr__(self) -> str:
         return f"<LLMProvider {self.name}>"

@@ -113,3 +113,103 @@ def test_eval_with_an_llm_planner_reports_its_usage(tmp_path):
     assert "## Language-model usage" in report
     rows = (tmp_path / "runs.csv").read_text().splitlines()
     assert len(rows) == 3 and "script:study_case2.json" in rows[2]
+
+
+MOCK = json.dumps([["near_front_edge", "serving_plate_1"], ["left_of", "fork_1", "serving_plate_1"],
+                   ["right_of", "knife_1", "serving_plate_1"], ["right_of", "glass_1", "knife_1"]])
+MOCKED = ["-m", "gpt-4o-mini", "--llm-option", "mock_response=" + json.dumps(MOCK)]
+
+
+@pytest.fixture
+def fake_key(monkeypatch):
+    pytest.importorskip("litellm")
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-fake-for-tests-000000")
+
+
+def _one_line_error(result, code: int = 2) -> str:
+    assert result.exit_code == code, (result.exit_code, result.stderr)
+    assert "Traceback" not in result.stdout + result.stderr
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error:"), result.stderr
+    return lines[0]
+
+
+def test_max_cost_stops_before_a_call_that_could_pass_it(fake_key):
+    result = runner.invoke(app, ["plan", "-f", "dining", "-i", "table for one", "-o", OBJ,
+                                 "-p", "setitup", *MOCKED, "--max-cost", "0.000001"])
+    line = _one_line_error(result)
+    assert "--max-cost $1e-06 would be passed by the next call" in line
+    assert json.loads(runner.invoke(app, ["logs", "list", "--json"]).stdout) == []
+
+
+def test_an_unusable_cache_location_is_exit_2_with_one_line(fake_key, tmp_path, monkeypatch):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    monkeypatch.setenv("SETITUP_CACHE_DIR", str(blocker / "cache"))
+    result = runner.invoke(app, ["plan", "-f", "dining", "-i", "table for one", "-o", OBJ,
+                                 "-p", "setitup", *MOCKED])
+    assert "cannot be used" in _one_line_error(result)
+
+
+def test_a_locked_log_is_exit_2_with_one_line(fake_key, monkeypatch):
+    import sqlite3
+
+    from setitup.llm import store as stores
+
+    runner.invoke(app, ["plan", "-f", "dining", "-i", "table for one", "-o", OBJ,
+                        "-p", "setitup", *MOCKED])
+    monkeypatch.setattr(stores, "BUSY_TIMEOUT", 0.05)
+    holder = sqlite3.connect(stores.Store().log_path, isolation_level=None)
+    holder.execute("BEGIN EXCLUSIVE")
+    try:
+        result = runner.invoke(app, ["plan", "-f", "dining", "-i", "table for two", "-o", OBJ,
+                                     "-p", "setitup", *MOCKED])
+    finally:
+        holder.execute("ROLLBACK")
+        holder.close()
+    assert "database is locked" in _one_line_error(result)
+
+
+def test_a_corrupt_template_metadata_file_is_exit_2_with_one_line(fake_key):
+    from setitup.planning.induction import templates_dir
+
+    args = ["plan", "-f", "dining", "-i", "table for one", "-o", OBJ, "-p", "setitup", *MOCKED]
+    assert runner.invoke(app, args).exit_code == 0
+    (meta,) = templates_dir().glob("*/*.json")
+    meta.write_text("{\"family\": ")
+    assert "metadata cannot be read" in _one_line_error(runner.invoke(app, args))
+
+
+def test_a_non_finite_pose_is_exit_2_with_one_line(tmp_path):
+    poses = ('{"serving_plate_1": [1e999, 0.35, 0], "fork_1": [1.1, 0.3, 0], '
+             '"knife_1": [1.9, 0.3, 0], "glass_1": [2.2, 0.4, 0]}')
+    answers = tmp_path / "answers.json"
+    answers.write_text(json.dumps(["summary", poses, poses]))
+    result = runner.invoke(app, ["plan", "-f", "dining", "-i", "table for one", "-o", OBJ,
+                                 "-p", "direct-llm", "-m", f"script:{answers}"])
+    assert "no pose for serving_plate_1" in _one_line_error(result)
+
+
+def test_terminal_escapes_in_a_models_answer_never_reach_the_terminal(tmp_path):
+    answers = tmp_path / "answers.json"
+    answers.write_text(json.dumps(["# template \x1b[2J", "\x1b[2J\x1b]0;owned\x07 no list"] * 3))
+    result = runner.invoke(app, ["plan", "-f", "dining", "-i", "table for one", "-o", OBJ,
+                                 "-p", "setitup", "-m", f"script:{answers}"])
+    assert result.exit_code == 1 and "holds no relation list" in result.stdout
+    rows = json.loads(runner.invoke(app, ["logs", "list", "--json"]).stdout)
+    shown = runner.invoke(app, ["logs", "show", str(rows[0]["id"])])
+    for text in (result.stdout, result.stderr, shown.stdout):
+        assert "\x1b" not in text and "\x07" not in text
+
+
+def test_eval_with_two_workers_induces_each_template_once(fake_key, tmp_path):
+    result = runner.invoke(app, ["eval", "-f", "study", "--case", "1", "--case", "2",
+                                 "--case", "3", "--seeds", "1", "-p", "setitup", *MOCKED,
+                                 "--candidates", "2", "--workers", "2",
+                                 "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.stderr
+    from setitup.llm.store import Store
+
+    inductions = Store().logs(100, purpose="induction")
+    assert len(inductions) == 1 and inductions[0]["cached"] == 0
+    assert len((tmp_path / "runs.csv").read_text().splitlines()) == 4

@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from setitup.evaluation import metrics
+from setitup.llm.redact import redact
 
 #: The paper's published numbers (Table "Holistic evaluation of different methods across task
 #: families"): mean and std of physical feasibility and functionality, in %.
@@ -63,7 +64,7 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
              progress: Callable[[str], None] | None = None, keep: dict | None = None,
              model: str | None = None, cache: bool = True, workers: int = 1,
              ray: bool = False, address: str | None = None, time_budget: float | None = None,
-             device: str = "cpu") -> list[Run]:
+             device: str = "cpu", llm=None) -> list[Run]:
     """Arrange every dev case; ``keep`` (if given) collects the seed-0 layouts for galleries.
 
     ``model`` is used by the planners that need a language model; with the cache on, a rerun
@@ -71,14 +72,15 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
     fault (an answer with no usable plan) is recorded as a run scoring 0, not raised; an
     unusable model (no key, unreachable) stops the evaluation. ``workers`` > 1 or ``ray`` runs
     the (planner, family, case, seed) runs on ``setitup.executors``; the runs come back in the
-    same order either way.
+    same order either way. ``llm`` (``LLMSettings``) goes to every run; its ``run`` names
+    the one ledger entry every worker's calls count against, so ``--max-cost`` is shared.
     """
     from setitup.registry import get_registry
 
     reg = registry or get_registry()
     wanted = set(cases) if cases is not None else None
     tasks = [(planner, fam.name, case.index, seed, candidates, model, cache,
-              keep is not None and seed == 0, time_budget, device)
+              keep is not None and seed == 0, time_budget, device, llm)
              for planner in planners for fam in families for case in fam.dev_cases()
              if wanted is None or case.index in wanted for seed in range(seeds)]
     if workers == 1 and not ray:
@@ -110,7 +112,7 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
 
 def evaluate_run(planner: str, family: str, case_index: int, seed: int, candidates: int,
                  model: str | None, cache: bool, keep: bool, time_budget: float | None = None,
-                 device: str = "cpu", registry=None):
+                 device: str = "cpu", llm=None, registry=None):
     """One evaluation run: ``(Run, (arrangement, case) or None)``. Module level, so worker
     processes can run it."""
     from setitup.arrangement import arrange
@@ -128,12 +130,13 @@ def evaluate_run(planner: str, family: str, case_index: int, seed: int, candidat
     try:
         a = arrange(fam.name, case.instruction, scene=objects, planner=planner, seed=seed,
                     candidates=candidates, registry=reg, model=model if uses_model else None,
-                    cache=cache, time_budget=time_budget, device=device)
+                    cache=cache, time_budget=time_budget, device=device, llm=llm)
     except InvalidInputError as exc:
         if not uses_model:
             raise
         return Run(planner, fam.name, case.index, seed, len(objects.objects), 0, 0.0, 0.0, None,
-                   time.perf_counter() - t0, split, model or "", error=str(exc)), None
+                   time.perf_counter() - t0, split, redact(model or ""),
+                   error=redact(str(exc))), None
     seconds = time.perf_counter() - t0
     usage = a.plan.usage
     scene, rels, catalog = a.scene, a.relations, reg.relations

@@ -145,7 +145,7 @@ def check_plan(items: Iterable[Sequence[str]], scene: Scene, catalog: dict[str, 
     missing = [n for n in scene.names if n not in placed]
     if require_complete and missing:
         result.problems.append(PlanProblem(
-            kind="unplaced_object", relations=[],
+            kind="unplaced_object", relations=[], objects=missing,
             message=f"no relation places {', '.join(missing)}: say where "
                     f"{'it goes' if len(missing) == 1 else 'each goes'} (incomplete plan)"))
     result.problems += contradictions(result.relations, scene, catalog)

@@ -6,19 +6,29 @@ The file lives in ``<data dir>/templates/<family>/<key>.txt`` with a ``<key>.jso
 sketch and examples) and the model id, so a new relation plugin or a different model induces a
 new template, while a person's edits to the text file are used as they are until they delete
 it or run ``setitup induce --force``. Models whose answers are not cacheable (the ``script``
-provider replays its answers in order) induce a new template on every run.
+provider replays its answers in order) induce a new template on every run, and so does
+``--no-cache``.
+
+Several workers (``eval --workers N``) that need the same template induce it once: the first
+takes a lock on the key, the others wait for it and read what it wrote. Both files are written
+atomically under unique temporary names, the template first, so a crash leaves no metadata
+pointing at nothing. A template whose answer was cut off at its token cap is used for the
+plan at hand and not stored.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import os
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
-from pydantic import BaseModel
+from pydantic import BaseModel, ValidationError
 
+from setitup.errors import InvalidInputError
+from setitup.io import write_text_atomic
 from setitup.llm.client import LLMClient
 from setitup.llm.store import canonical
 from setitup.paths import data_dir
@@ -44,14 +54,34 @@ def template_key(family, catalog, model_id: str) -> str:
     return hashlib.sha256(canonical(payload).encode()).hexdigest()[:16]
 
 
-def _write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
+@contextmanager
+def _locked(path: Path) -> Iterator[None]:
+    """An exclusive lock on ``path`` between processes (none where ``fcntl`` is missing)."""
     try:
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+        import fcntl
+    except ImportError:  # Windows: concurrent workers may induce twice, harmlessly
+        yield
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "a+b") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def _stored(text_path: Path, meta_path: Path) -> Template | None:
+    if not (text_path.exists() and meta_path.exists()):
+        return None
+    try:
+        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+        return Template(**{**meta, "path": str(text_path),
+                           "text": text_path.read_text(encoding="utf-8")})
+    except (OSError, ValueError, TypeError, ValidationError):
+        raise InvalidInputError(
+            f"{meta_path}: the rule template's metadata cannot be read; delete it (the "
+            f"template {text_path.name} is kept) or run `setitup induce --force`") from None
 
 
 def induce(family, catalog, client: LLMClient, force: bool = False) -> Template:
@@ -59,17 +89,22 @@ def induce(family, catalog, client: LLMClient, force: bool = False) -> Template:
     key = template_key(family, catalog, client.model.id)
     folder = templates_dir() / family.name
     text_path, meta_path = folder / f"{key}.txt", folder / f"{key}.json"
-    # A script replays every answer in order, the template first, so it always induces anew.
-    reuse = not force and client.model.cacheable
-    if reuse and text_path.exists() and meta_path.exists():
-        meta = json.loads(meta_path.read_text(encoding="utf-8"))
-        return Template(**{**meta, "path": str(text_path),
-                           "text": text_path.read_text(encoding="utf-8")})
-    answer = client.chat(prompts.induction_messages(family, catalog), purpose="induction")
-    meta = {"family": family.name, "model": client.model.id, "key": key,
-            "created": time.time()}
-    _write(text_path, answer.text)  # the template first: a crash leaves no metadata
-    _write(meta_path, json.dumps(meta, indent=2) + "\n")
+    # A script replays every answer in order, the template first, so it always induces anew;
+    # --no-cache asks the model again.
+    reuse = not force and client.cache
+    if reuse and (stored := _stored(text_path, meta_path)) is not None:
+        return stored
+    with _locked(folder / f".{key}.lock"):
+        if reuse and (stored := _stored(text_path, meta_path)) is not None:
+            return stored  # another worker induced it while this one waited
+        answer = client.chat(prompts.induction_messages(family, catalog), purpose="induction")
+        meta = {"family": family.name, "model": client.model.id, "key": key,
+                "created": time.time()}
+        if answer.truncated:
+            return Template(**meta, path="(not stored: the answer was cut off at its token "
+                            "cap)", text=answer.text)
+        write_text_atomic(text_path, answer.text)  # the template first: no stray metadata
+        write_text_atomic(meta_path, json.dumps(meta, indent=2) + "\n")
     return Template(**meta, path=str(text_path), text=answer.text)
 
 

@@ -4,8 +4,9 @@ LLM-Diffusion ablation and the Direct-LLM baseline.
 Every answer is parsed as data (``llm.parse``) and validated by the shared plan checker
 (``planning.checks``); nothing a model writes is executed. Self-reflection sends the checker's
 findings back, and, once a proposal passes the static checks, the relations a quick grounding
-of it leaves unmet. After the last round the best proposal (fewest problems) goes on and the
-plan's ``unresolved`` lists what was left.
+of it leaves unmet. After the last round the best proposal goes on, chosen by the weight of
+its problems (``severity``), not their number, and the plan's ``unresolved`` lists what was
+left.
 """
 
 from __future__ import annotations
@@ -15,11 +16,13 @@ from dataclasses import dataclass, field
 from setitup.errors import InvalidInputError
 from setitup.llm.client import LLMClient, connect
 from setitup.llm.parse import parse_poses, parse_relations
+from setitup.llm.settings import LLMSettings
 from setitup.models import GroundRelation, Plan, PlanProblem, PlanRound, Pose
 from setitup.planner import PlanRequest
 from setitup.planning import prompts
 from setitup.planning.checks import CheckResult, check_plan, validate_relations
 from setitup.planning.induction import induce
+from setitup.providers import Completion
 
 #: Self-reflection rounds after the first proposal (the paper resolved every case within 3).
 MAX_REFLECTIONS = 3
@@ -32,7 +35,25 @@ def client_for(request: PlanRequest) -> LLMClient:
         raise InvalidInputError("this planner calls a language model: give --model, e.g. "
                                 "--model gpt-4o-mini, --model ollama_chat/llama3.1 or "
                                 "--model script:answers.json")
-    return connect(request.model, request.registry, cache=request.cache)
+    settings = request.llm if request.llm is not None else LLMSettings()
+    return connect(request.model, request.registry, cache=request.cache, settings=settings)
+
+
+def severity(problem: PlanProblem, objects: int) -> int:
+    """How bad one problem is, in units of one relation the checker dropped: an answer that
+    places nothing (unreadable or cut off) is worse than any that places something; each
+    object left unplaced, each relation grounding left unmet, each contradiction counts."""
+    if problem.kind in ("malformed", "truncated"):
+        return 3 * objects + 10
+    if problem.kind == "unplaced_object":
+        return 3 * max(1, len(problem.objects))
+    if problem.kind == "contradiction":
+        return 4
+    if problem.kind == "unmet":
+        return 2 * max(1, len(problem.relations))
+    if problem.kind == "collision":
+        return max(1, len(problem.objects) // 2)
+    return 1  # one relation dropped: unknown name, wrong arity, unknown object
 
 
 @dataclass
@@ -41,10 +62,12 @@ class Proposal:
 
     result: CheckResult
     text: str
+    objects: int
 
     @property
-    def score(self) -> tuple[int, int]:
-        return (len(self.result.problems), -len(self.result.relations))
+    def score(self) -> tuple[int, int, int]:
+        weight = sum(severity(p, self.objects) for p in self.result.problems)
+        return (weight, len(self.result.problems), -len(self.result.relations))
 
 
 @dataclass
@@ -75,6 +98,7 @@ def unmet_relations(request: PlanRequest, relations: list[GroundRelation]
         pairs = [" & ".join(c.objects) for c in layout.report.collisions]
         problems.append(PlanProblem(
             kind="collision", relations=[],
+            objects=[o for c in layout.report.collisions for o in c.objects],
             message=f"grounding the relations left colliding objects ({'; '.join(pairs)}): "
                     "the relations may pack them onto the same spot"))
     return problems
@@ -84,22 +108,16 @@ def propose(request: PlanRequest, client: LLMClient, messages: list[dict[str, st
             purpose: str, reflections: int = MAX_REFLECTIONS, ground_check: bool = True
             ) -> Reflection:
     """Ask for a relation list, check it, and reflect up to ``reflections`` times."""
-    names = list(request.relations)
     state = Reflection()
     messages = list(messages)
     for index in range(reflections + 1):
         label = purpose if index == 0 else f"reflection {index}"
-        request.progress(f"{request.model}: {label}")
+        request.progress(f"{client.model.id}: {label}")
         answer = client.chat(messages, schema=prompts.RELATIONS_SCHEMA, purpose=label)
-        try:
-            items = parse_relations(answer.text, names)
-        except InvalidInputError as exc:
-            result = CheckResult(problems=[PlanProblem(kind="malformed", message=str(exc))])
-        else:
-            result = check_plan(items, request.scene, request.relations, fixed=request.fixed)
-            if result.ok and ground_check:
-                result.problems += unmet_relations(request, result.relations)
-        proposal = Proposal(result, answer.text)
+        result = read_answer(answer, request)
+        if result.ok and ground_check:
+            result.problems += unmet_relations(request, result.relations)
+        proposal = Proposal(result, answer.text, len(request.scene.objects))
         state.rounds.append(PlanRound(index=index, relations=result.relations,
                                       problems=result.problems))
         if state.best is None or proposal.score < state.best.score:
@@ -110,6 +128,21 @@ def propose(request: PlanRequest, client: LLMClient, messages: list[dict[str, st
                      {"role": "user", "content": prompts.reflection_prompt(
                          result.problems, index + 1, reflections)}]
     return state
+
+
+def read_answer(answer: Completion, request: PlanRequest) -> CheckResult:
+    """An answer's relation list, checked; an answer cut off at its token cap, or one that
+    holds no list, is one problem and no relations."""
+    if answer.truncated:
+        return CheckResult(problems=[PlanProblem(
+            kind="truncated", message="the answer was cut off at its token cap "
+            f"({answer.output_tokens} tokens) even after asking again with a higher cap: "
+            "give the relation list first and keep the reasoning short")])
+    try:
+        items = parse_relations(answer.text, list(request.relations))
+    except InvalidInputError as exc:
+        return CheckResult(problems=[PlanProblem(kind="malformed", message=str(exc))])
+    return check_plan(items, request.scene, request.relations, fixed=request.fixed)
 
 
 def _notes(state: Reflection, reflections: int) -> list[str]:
@@ -129,8 +162,8 @@ def setitup_plan(request: PlanRequest, planner: str = "setitup",
                  reflections: int = MAX_REFLECTIONS) -> Plan:
     """The paper's pipeline."""
     client = client_for(request)
-    request.progress(f"{request.model}: program induction for {request.family.name}")
-    template = induce(request.family, request.relations, client)
+    request.progress(f"{client.model.id}: program induction for {request.family.name}")
+    template = induce(request.family, request.relations, client, force=not request.cache)
     messages = [*prompts.induction_messages(request.family, request.relations),
                 {"role": "assistant", "content": template.text},
                 {"role": "user", "content": prompts.binding_prompt(
@@ -159,12 +192,7 @@ def llm_diffusion_plan(request: PlanRequest, planner: str = "llm-diffusion") -> 
                     request.family, request.relations, request.instruction, request.scene,
                     request.fixed)}]
     answer = client.chat(messages, schema=prompts.RELATIONS_SCHEMA, purpose="relations")
-    try:
-        items = parse_relations(answer.text, list(request.relations))
-    except InvalidInputError as exc:
-        result = CheckResult(problems=[PlanProblem(kind="malformed", message=str(exc))])
-    else:
-        result = check_plan(items, request.scene, request.relations, fixed=request.fixed)
+    result = read_answer(answer, request)
     rounds = [PlanRound(index=0, relations=result.relations, problems=result.problems)]
     notes = [f"{len(result.relations)} relations, no self-reflection"]
     if result.problems:

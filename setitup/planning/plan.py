@@ -22,7 +22,7 @@ ALIASES = {"rules": "offline", "rule": "offline"}
 def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "offline",
          registry=None, model: str | None = None, cache: bool = True, seed: int = 0,
          fixed: Iterable[str] = (), progress: Callable[[str], None] | None = None,
-         options: dict | None = None) -> Plan:
+         options: dict | None = None, llm=None) -> Plan:
     """The ``planner``'s plan for ``scene``; raises ``SetItUpError`` for what a user can fix."""
     from setitup.grounding.graph import compile_graph
     from setitup.registry import get_registry
@@ -37,7 +37,8 @@ def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "off
                                 "(e.g. gpt-4o-mini, ollama_chat/llama3.1, script:FILE)")
     request = PlanRequest(family=family, instruction=instruction, scene=scene, registry=reg,
                           model=model, cache=cache, seed=seed, fixed=list(fixed),
-                          progress=progress or (lambda _msg: None), options=options or {})
+                          progress=progress or (lambda _msg: None), options=options or {},
+                          llm=llm)
     result = method.plan(request)
     if result.scene is None:
         result = result.model_copy(update={"scene": scene})

@@ -2,10 +2,20 @@
 
 from __future__ import annotations
 
+import random
+import time
+
 import pytest
 
 from setitup.errors import InvalidInputError
-from setitup.llm.parse import MAX_DEPTH, parse_poses, parse_relations, relation_lists
+from setitup.llm import parse
+from setitup.llm.parse import (
+    MAX_DEPTH,
+    parse_poses,
+    parse_relations,
+    relation_calls,
+    relation_lists,
+)
 
 
 def test_the_last_list_in_prose_and_code_fences_is_the_answer():
@@ -53,3 +63,72 @@ def test_poses_from_a_python_dict_json_and_lines():
     assert poses["plate_1"] == (1.4, 0.3, 0.0)
     assert poses["fork_1"] == (1.1, 0.3, 0.0)
     assert poses["knife_1"] == pytest.approx((1.9, 0.3, 1.57))
+
+
+def test_non_finite_pose_numbers_are_skipped():
+    poses = parse_poses('{"plate_1": [1e999, 0.3, 0], "fork_1": [1.0, -1e999], '
+                        '"knife_1": [1.9, 0.3, 0.0]}')
+    assert list(poses) == ["knife_1"]
+
+
+def test_relation_calls_and_poses_read_names_with_hyphens_and_quotes():
+    assert relation_calls("left_of('cup-1', \"plate_1\")", ["left_of"]) == [
+        ["left_of", "cup-1", "plate_1"]]
+    assert parse_poses("'cup-1' = (0.5, 0.5)") == {"cup-1": (0.5, 0.5, 0.0)}
+
+
+def test_a_list_broken_by_a_stray_token_is_skipped_and_a_later_one_found():
+    text = '[["left_of", "a", "b"] oops ["x"]] then [["right_of", "a", "b"]]'
+    assert relation_lists(text) == [[["right_of", "a", "b"]]]
+    assert relation_lists('[["left_of", "a" "b"]]') == []  # a missing comma
+
+
+def _adversarial(size: int) -> dict[str, str]:
+    """Inputs that made the old backtracking readers slow, and others of the same family."""
+    rng = random.Random(0)
+    return {
+        "spaces after a call": "left_of(" + " " * size,
+        "a long identifier": "a" * size,
+        "an identifier then a colon": "x" * size + ":",
+        "open brackets": "[" * size,
+        "nested pairs": "[[" * (size // 2),
+        "unbalanced": "[(" * (size // 2),
+        "an unclosed flat list": "[" + "a," * (size // 2),
+        "an unclosed string": "['" + "a" * size,
+        "alternating quotes": "'\"" * (size // 2),
+        "terminal escapes": "\x1b[2J[" * (size // 5),
+        "repeated open calls": "left_of(a, " * (size // 11),
+        "repeated pose heads": "a: [1e999, " * (size // 11),
+        "repeated relation items": '[["left_of", "a", "b"], ' * (size // 24),
+        "long quoted pose names": ('"' + "n" * 5000 + '": [1, ') * (size // 5008),
+        "random punctuation": "".join(rng.choice("[](),:='\"ab1 .e-\n\x1b") for _ in range(size)),
+    }
+
+
+@pytest.mark.parametrize("name", list(_adversarial(10)))
+def test_a_megabyte_of_adversarial_text_parses_in_a_fifth_of_a_second(name):
+    text = _adversarial(1_000_000)[name]
+    for reader in (relation_lists, lambda t: relation_calls(t, ["left_of"]), parse_poses):
+        started = time.perf_counter()
+        reader(text)
+        assert time.perf_counter() - started < 0.2, f"{name}: {reader}"
+
+
+def test_reading_time_grows_linearly_not_quadratically(monkeypatch):
+    """Without the answer cap, four times the text takes about four times as long (the old
+    readers took sixteen times as long and more)."""
+    monkeypatch.setattr(parse, "MAX_ANSWER_CHARS", 10**8)
+
+    def seconds(text: str) -> float:
+        best = float("inf")
+        for _ in range(3):
+            started = time.perf_counter()
+            relation_lists(text)
+            relation_calls(text, ["left_of"])
+            parse_poses(text)
+            best = min(best, time.perf_counter() - started)
+        return best
+
+    for pattern in ("left_of(" + " " * 50_000, "x" * 50_000 + ":", "[(" * 25_000):
+        small, large = seconds(pattern), seconds(pattern * 4)
+        assert large < 10 * max(small, 1e-3), pattern[:10]

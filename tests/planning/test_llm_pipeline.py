@@ -187,3 +187,123 @@ def test_relations_a_quick_grounding_leaves_unmet_are_sent_back():
 def test_without_the_grounding_check_the_same_answer_is_accepted():
     plan = run("unmet.json", options={"ground_check": False})
     assert len(plan.rounds) == 1 and plan.rounds[0].problems == []
+
+
+def _script(tmp_path, answers: list[str]) -> str:
+    path = tmp_path / "answers.json"
+    path.write_text(json.dumps(answers))
+    return f"script:{path}"
+
+
+GOOD_LIST = json.dumps([g.replace("(", ",").replace(")", "").replace(" ", "").split(",")
+                        for g in sorted(GOOD)])
+
+
+def test_the_best_proposal_is_chosen_by_the_weight_of_its_problems_not_their_number(tmp_path):
+    """A complete list with two small problems beats a later unreadable round (one problem,
+    no relations): the old count-based choice kept the unreadable one."""
+    complete = GOOD_LIST[:-1] + ', ["hovering", "fork_1"], ["floating", "knife_1"]]'
+    model = _script(tmp_path, ["# template", complete, "I cannot help.", "Still no.", "No."])
+    plan = api.plan("dining", INSTRUCTION, OBJECTS, "setitup", model=model)
+    assert [len(r.problems) for r in plan.rounds] == [2, 1, 1, 1]
+    assert {str(g) for g in plan.relations} == GOOD
+    assert [p.kind for p in plan.unresolved] == ["unknown_relation", "unknown_relation"]
+
+
+def test_one_unplaced_problem_weighs_as_many_objects_as_it_leaves_out():
+    from setitup.models import PlanProblem
+    from setitup.planning.llm import severity
+
+    one = PlanProblem(kind="unplaced_object", message="", objects=["a"])
+    many = PlanProblem(kind="unplaced_object", message="", objects=["a", "b", "c", "d"])
+    malformed = PlanProblem(kind="malformed", message="")
+    small = PlanProblem(kind="unknown_relation", message="")
+    assert severity(many, 4) == 4 * severity(one, 4)
+    assert severity(malformed, 4) > severity(many, 4) > 2 * severity(small, 4)
+
+
+def test_a_non_finite_pose_from_the_model_is_a_one_line_error_not_a_traceback(tmp_path):
+    from setitup.errors import InvalidInputError
+
+    poses = ('{"serving_plate_1": [1e999, 0.35, 0], "fork_1": [1.1, 0.3, 0], '
+             '"knife_1": [1.9, 0.3, 0], "glass_1": [2.2, 0.4, 0]}')
+    model = _script(tmp_path, ["summary", poses, poses])
+    with pytest.raises(InvalidInputError, match="no pose for serving_plate_1"):
+        api.plan("dining", INSTRUCTION, OBJECTS, "direct-llm", model=model)
+
+
+class _SlowTemplate:
+    """A cacheable model that takes a while to write its template."""
+
+    id, cacheable = "test:slow", True
+
+    def __init__(self):
+        self.calls = 0
+
+    def complete(self, messages, schema=None, **params):
+        import time
+
+        from setitup.providers import Completion
+
+        self.calls += 1
+        time.sleep(0.3)
+        return Completion(text="# template", model=self.id)
+
+
+def test_workers_that_need_the_same_template_induce_it_once():
+    import threading
+
+    from setitup.llm.client import LLMClient
+    from setitup.planning import induction
+
+    fam, catalog = api.registry().family("dining"), api.registry().relations
+    model = _SlowTemplate()
+    got = []
+    threads = [threading.Thread(target=lambda: got.append(
+        induction.induce(fam, catalog, LLMClient(model)).text)) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert model.calls == 1 and got == ["# template"] * 3
+    assert not list(induction.templates_dir().glob("*/.*.tmp"))
+
+
+def test_no_cache_induces_the_template_again():
+    from setitup.llm.client import LLMClient
+    from setitup.planning import induction
+
+    fam, catalog = api.registry().family("dining"), api.registry().relations
+    model = _SlowTemplate()
+    induction.induce(fam, catalog, LLMClient(model))
+    induction.induce(fam, catalog, LLMClient(model))
+    assert model.calls == 1
+    induction.induce(fam, catalog, LLMClient(model, cache=False))
+    assert model.calls == 2
+
+
+def test_a_corrupt_template_metadata_file_is_a_one_line_error():
+    from setitup.errors import InvalidInputError
+    from setitup.llm.client import LLMClient
+    from setitup.planning import induction
+
+    fam, catalog = api.registry().family("dining"), api.registry().relations
+    made = induction.induce(fam, catalog, LLMClient(_SlowTemplate()))
+    Path(made.path).with_suffix(".json").write_text("{not json")
+    with pytest.raises(InvalidInputError, match=r"metadata cannot be read.*induce --force"):
+        induction.induce(fam, catalog, LLMClient(_SlowTemplate()))
+
+
+def test_an_answer_still_cut_off_after_the_retry_is_a_problem_of_its_own():
+    from setitup.planner import PlanRequest
+    from setitup.planning.llm import read_answer
+    from setitup.providers import Completion
+
+    reg = api.registry()
+    request = PlanRequest(family=reg.family("dining"), instruction=INSTRUCTION,
+                          scene=api.family_objects("dining", OBJECTS), registry=reg)
+    cut = Completion(text='[["left_of", "fork_1"', model="m", output_tokens=16384,
+                     finish_reason="length")
+    result = read_answer(cut, request)
+    assert [p.kind for p in result.problems] == ["truncated"]
+    assert "cut off at its token cap (16384 tokens)" in result.problems[0].message

@@ -122,3 +122,86 @@ def test_loading_the_plugins_does_not_import_litellm():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_litellms_own_retries_are_off_and_max_tokens_is_sent(key, calls):
+    seen, _ = calls
+    lp.LiteLLMModel("gpt-4o-mini").complete(MESSAGES, max_tokens=77, mock_response="ok")
+    assert seen[0]["num_retries"] == 0 and seen[0]["max_retries"] == 0
+    assert seen[0]["max_tokens"] == 77
+
+
+def test_a_servers_retry_after_is_honoured(key, sleeps, monkeypatch):
+    litellm = lp._litellm()
+    import httpx
+
+    response = httpx.Response(429, headers={"retry-after": "7"},
+                              request=httpx.Request("POST", "http://127.0.0.1:9"))
+    exc = litellm.RateLimitError(message="slow down", llm_provider="openai",
+                                 model="gpt-4o-mini", response=response)
+    state = {"n": 0}
+    real = litellm.completion
+
+    def once(**kwargs):
+        state["n"] += 1
+        if state["n"] == 1:
+            raise exc
+        return real(**kwargs)
+
+    monkeypatch.setattr(litellm, "completion", once)
+    lp.LiteLLMModel("gpt-4o-mini").complete(MESSAGES, mock_response="fine")
+    assert sleeps == [7.0]
+    assert lp.retry_after(exc) == 7.0
+
+
+def test_an_empty_choices_list_is_a_one_line_error(key, monkeypatch):
+    litellm = lp._litellm()
+
+    class Empty:
+        choices = ()
+
+    monkeypatch.setattr(litellm, "completion", lambda **kw: Empty())
+    with pytest.raises(LLMError, match="answered with no choices"):
+        lp.LiteLLMModel("gpt-4o-mini").complete(MESSAGES)
+
+
+def test_the_finish_reason_comes_back(key):
+    answer = lp.LiteLLMModel("gpt-4o-mini").complete(MESSAGES, mock_response="ok")
+    assert answer.finish_reason == "stop" and not answer.truncated
+
+
+def test_only_an_at_followed_by_a_url_starts_a_base_url():
+    assert lp.split_api_base("vertex_ai/claude-3-5-sonnet@20240620") == (
+        "vertex_ai/claude-3-5-sonnet@20240620", None)
+    assert lp.split_api_base("vertex_ai/claude@20240620@https://u:p@h/v1") == (
+        "vertex_ai/claude@20240620", "https://u:p@h/v1")
+    assert lp.split_api_base("openai/q@http://127.0.0.1:8000/v1") == (
+        "openai/q", "http://127.0.0.1:8000/v1")
+
+
+def test_a_model_name_with_an_at_stays_whole_and_still_has_its_key_checked(monkeypatch):
+    m = lp.LiteLLMModel("vertex_ai/claude-3-5-sonnet@20240620")
+    assert m.model == "vertex_ai/claude-3-5-sonnet@20240620" and m.api_base is None
+    monkeypatch.delenv("ANTHROPIC_API_KEY", raising=False)
+    with pytest.raises(LLMError, match="needs the environment variable ANTHROPIC_API_KEY"):
+        lp.LiteLLMModel("anthropic/claude-3-5-sonnet@20240620")
+
+
+def test_the_model_id_never_holds_the_base_urls_credentials():
+    m = lp.LiteLLMModel("openai/q", api_base="https://me:pw-777@127.0.0.1:9/v1?token=t-9")
+    assert "pw-777" not in m.id and "t-9" not in m.id and m.api_base.startswith("https://me")
+
+
+def test_base_urls_from_the_environment_are_part_of_the_cache_identity(key, monkeypatch):
+    monkeypatch.setenv("OPENAI_API_BASE", "http://127.0.0.1:1/v1")
+    one = lp.LiteLLMModel("gpt-4o-mini").cache_identity()
+    monkeypatch.setenv("OPENAI_API_BASE", "http://127.0.0.1:2/v1")
+    assert lp.LiteLLMModel("gpt-4o-mini").cache_identity() != one
+    monkeypatch.setenv("OPENAI_API_BASE", "http://u:secret-pw-5@127.0.0.1:2/v1")
+    assert "secret-pw-5" not in repr(lp.LiteLLMModel("gpt-4o-mini").cache_identity())
+
+
+def test_a_priced_model_estimates_the_most_a_call_can_cost(key):
+    m = lp.LiteLLMModel("gpt-4o-mini")
+    assert m.estimate_cost(MESSAGES, 1000) > m.estimate_cost(MESSAGES, 10) > 0
+    assert lp.LiteLLMModel("ollama_chat/llama3.1").estimate_cost(MESSAGES, 1000) >= 0

@@ -48,7 +48,7 @@ class ScriptModel(ChatModel):
                            f"answer {self.position + 1}, the file has {len(self.answers)}")
         text = self.answers[self.position]
         self.position += 1
-        return Completion(text=text, model=self.id)
+        return Completion(text=text, model=self.id, finish_reason="stop")
 
 
 class ScriptProvider(LLMProvider):
@@ -56,5 +56,8 @@ class ScriptProvider(LLMProvider):
     description = "answers from a JSON file (a list of strings), in order: tests and demos"
     offline = True
 
-    def model(self, spec: str) -> ChatModel:
+    def model(self, spec: str, api_base: str | None = None) -> ChatModel:
+        if api_base:
+            raise LLMError("the script provider reads answers from a file; it takes no "
+                           "--api-base")
         return ScriptModel(Path(spec).expanduser())
