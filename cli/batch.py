@@ -16,6 +16,7 @@ from cli.common import (
     console,
     emit_json,
     errors_as_messages,
+    fail,
     llm_settings,
     warn_plugin_errors,
 )
@@ -49,7 +50,8 @@ def batch(
     json_out: bool = JSON_OPTION,
 ) -> None:
     """Arrange every request of a batch file into OUT/<id>/, collecting OUT/results.jsonl and
-    OUT/summary.csv; finished requests are skipped on a rerun. Exits 1 when a request failed."""
+    OUT/summary.csv; finished requests are skipped on a rerun. Exits 1 when a request failed,
+    2 when --max-cost stopped the batch (a rerun goes on from there)."""
     warn_plugin_errors()
     settings = llm_settings(api_base, llm_option, max_cost)
     use_ray, address = ray_address(ray)
@@ -69,7 +71,7 @@ def batch(
     if json_out:
         emit_json({"out": str(out), "ran": result.ran, "skipped": result.skipped,
                    "seconds": round(result.seconds, 2), "executor": result.executor,
-                   "workers": result.workers, "counts": counts})
+                   "workers": result.workers, "counts": counts, "stopped": result.stopped})
     else:
         typer.echo(f"{result.ran} run, {result.skipped} already done, in "
                    f"{result.seconds:.1f} s ({result.executor}, {result.workers} worker(s)): "
@@ -79,5 +81,7 @@ def batch(
     for record in failed[:5]:
         console.print(f"[red]failed[/] {clean(record['id'])}: {clean(record.get('error'))}",
                       highlight=False)
+    if result.stopped:
+        fail(f"the batch stopped: {result.stopped}")
     if failed:
         raise typer.Exit(1)

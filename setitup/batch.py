@@ -33,6 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import executor
+from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
 from setitup.models import Pose, Scene
@@ -148,6 +149,8 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
                    "error": ""}
     except (SetItUpError, ValidationError) as exc:
         record |= {"status": "failed", "error": redact(str(exc).splitlines()[0])[:500]}
+        if isinstance(exc, LLMBudgetError):
+            record["stopped"] = "max-cost"  # the batch stops: every later call would too
     except Exception as exc:  # a plugin's bug: recorded, the batch goes on
         record |= {"status": "failed", "error": redact(f"{type(exc).__name__}: {exc}")[:500]}
     finally:
@@ -203,6 +206,7 @@ class BatchResult:
     seconds: float
     executor: str
     workers: int
+    stopped: str | None = None  # why the batch stopped before its end (--max-cost)
 
     @property
     def counts(self) -> dict[str, int]:
@@ -233,7 +237,7 @@ def run_batch(path: Path, out: Path, workers: int = 1, ray: bool = False,
             progress(record, count, total)
     tasks = [(ln.number, ln.id, ln.request.model_dump(mode="json", exclude_none=True),
               str(out), render, llm) for ln in todo if ln.request is not None]
-    runner = None
+    runner, stopped = None, None
     try:
         if tasks:
             runner = executor(workers, ray, address)
@@ -242,10 +246,14 @@ def run_batch(path: Path, out: Path, workers: int = 1, ray: bool = False,
                 count += 1
                 if progress:
                     progress(record, count, total)
+                if record.get("stopped"):
+                    stopped = record["error"]  # the rest is cancelled; a rerun resumes it
+                    break
     finally:
         if runner is not None:
             runner.close()
         records = finished_records(out)
         write_summary(out, records.values())
     return BatchResult(records, count, len(lines) - len(todo), time.perf_counter() - started,
-                       runner.name if runner else "none", runner.workers if runner else 0)
+                       runner.name if runner else "none", runner.workers if runner else 0,
+                       stopped)

@@ -213,3 +213,22 @@ def test_eval_with_two_workers_induces_each_template_once(fake_key, tmp_path):
     inductions = Store().logs(100, purpose="induction")
     assert len(inductions) == 1 and inductions[0]["cached"] == 0
     assert len((tmp_path / "runs.csv").read_text().splitlines()) == 4
+
+
+def test_max_cost_stops_a_batch_and_a_rerun_goes_on(fake_key, tmp_path):
+    lines = [{"id": f"r{i}", "family": "dining", "instruction": "table for one",
+              "objects": OBJ.split(","), "planner": "setitup", "model": "gpt-4o-mini"}
+             for i in range(3)]
+    requests = tmp_path / "requests.jsonl"
+    requests.write_text("\n".join(json.dumps(line) for line in lines) + "\n")
+    args = ["batch", str(requests), "--out", str(tmp_path / "out"), "--no-render",
+            "--llm-option", "mock_response=" + json.dumps(MOCK)]
+    result = runner.invoke(app, [*args, "--max-cost", "0.000001"])
+    assert result.exit_code == 2 and "Traceback" not in result.stderr
+    assert result.stderr.strip().splitlines()[-1].startswith("error: the batch stopped: "
+                                                             "--max-cost $1e-06 would be")
+    records = (tmp_path / "out" / "results.jsonl").read_text().splitlines()
+    assert len(records) == 1 and json.loads(records[0])["stopped"] == "max-cost"
+    again = runner.invoke(app, [*args, "--json"])
+    assert again.exit_code == 0, again.stderr
+    assert json.loads(again.stdout)["counts"] == {"ok": 3}
