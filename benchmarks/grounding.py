@@ -122,9 +122,9 @@ def measure(graph, poses: np.ndarray) -> dict[str, float]:
             "collision_free": 1 - hit.mean()}
 
 
-def run_graph(scene: Scene, catalog, settings: GroundingSettings, seed: int):
-    relations = active_relations(scene, catalog.values())
-    graph = compile_graph(scene, relations, catalog)
+def run_graph(scene: Scene, library, settings: GroundingSettings, seed: int):
+    relations = active_relations(scene, library.values())
+    graph = compile_graph(scene, relations, library)
     settings.sampler.seed = seed
     out = {}
     t0 = time.perf_counter()
@@ -172,9 +172,9 @@ def main() -> None:
     args = parser.parse_args()
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     reg = get_registry()
-    catalog = dict(reg.relations)
+    library = dict(reg.relations)
     if not args.skip_single:
-        rates = single_relation(catalog.values())
+        rates = single_relation(library.values())
         print("Single-relation success (256 samples, 50 levels, temperature 0.5)")
         for name, r in rates.items():
             print(f"  {name:<30}{r:>8.1%}")
@@ -187,7 +187,7 @@ def main() -> None:
     settings = GroundingSettings()
     rows = defaultdict(lambda: defaultdict(list))
     for i, (label, scene) in enumerate(suites):
-        n_rel, result = run_graph(scene, catalog, settings, seed=i)
+        n_rel, result = run_graph(scene, library, settings, seed=i)
         group = "reference" if not label.startswith("random") else f"{len(scene.objects)} objects"
         for method, m in result.items():
             rows[group][method].append(m)

@@ -26,6 +26,7 @@ def main() -> None:
 
     from setitup.arrangement import arrange
     from setitup.registry import get_registry
+    from setitup.robot import SCALE
     from setitup.robot.execute import execute
     from setitup.robot.ordering import OrderingError
     from setitup.robot.scramble import scramble
@@ -41,7 +42,7 @@ def main() -> None:
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     reg = get_registry()
     names = [f for f in args.families.split(",") if f] or sorted(reg.families)
-    print(f"commit {commit()}; scale 0.32 m per table unit; tolerance 2 cm, 10 deg")
+    print(f"commit {commit()}; scale {SCALE} m per table unit; tolerance 2 cm, 10 deg")
     print(f"{'family':<16}{'seed':>5}{'moves':>6}{'buf':>5}{'cyc':>5}{'min':>5}{'ok':>7}"
           f"{'max cm':>8}{'max deg':>8}{'tipped':>7}{'disturb':>8}{'reord':>6}{'slide':>6}"
           f"{'wall s':>8}  result")
@@ -49,7 +50,7 @@ def main() -> None:
     for name in names:
         layout = arrange(name, seed=0)
         for seed in range(args.first_seed, args.first_seed + args.seeds):
-            present = scramble(layout.scene, seed, reachable=reach_for(layout.scene, 0.32))
+            present = scramble(layout.scene, seed, reachable=reach_for(layout.scene, SCALE))
             out = args.out / f"{name}-{seed}" if args.out else None
             t0 = time.perf_counter()
             try:

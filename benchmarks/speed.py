@@ -48,19 +48,19 @@ from setitup.models import GroundRelation
 from setitup.registry import get_registry
 
 n, seed, contradict = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "1"
-catalog = dict(get_registry().relations)
+library = dict(get_registry().relations)
 posed = random_scene(n, seed=1000 * n + seed)
-relations = active_relations(posed, catalog.values())
+relations = active_relations(posed, library.values())
 if contradict:
     a, b = posed.names[0], posed.names[1]
     relations = relations + [GroundRelation.model_validate(["left_of", a, b]),
                              GroundRelation.model_validate(["left_of", b, a])]
 scene = posed  # its poses are not used: nothing is fixed, every object is placed anew
-graph = compile_graph(scene, relations, catalog)
+graph = compile_graph(scene, relations, library)
 for f in graph.factors:
     f.relation.denoiser()  # weights load outside the timed part
 t0 = time.perf_counter()
-result = ground(scene, relations, catalog, settings=GroundingSettings())
+result = ground(scene, relations, library, settings=GroundingSettings())
 seconds = time.perf_counter() - t0
 best = result.layout.scene.poses()[None]
 s = reports.score(graph, best)

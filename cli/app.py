@@ -4,17 +4,17 @@ from __future__ import annotations
 
 import typer
 
-from cli import families, logs, planners, providers, relations
-from cli.arrange import arrange
-from cli.batch import batch
-from cli.common import DEBUG
-from cli.evaluate import evaluate
-from cli.execute import execute, scramble
-from cli.induce import induce
-from cli.plan import plan
-from cli.plugins import plugins
-from cli.scaffold import add_family, add_relation
-from cli.train import train
+from . import families, logs, planners, providers, relations
+from .arrange import arrange
+from .batch import batch
+from .common import DEBUG
+from .evaluate import evaluate
+from .execute import execute, scramble
+from .induce import induce
+from .plan import plan
+from .plugins import plugins
+from .scaffold import add_family, add_relation
+from .train import train
 
 app = typer.Typer(
     name="setitup",

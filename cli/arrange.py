@@ -9,7 +9,9 @@ from pathlib import Path
 import typer
 from rich.console import Console
 
-from cli.common import (
+from setitup.errors import InvalidInputError
+
+from .common import (
     API_BASE_OPTION,
     DEVICE_OPTION,
     JSON_OPTION,
@@ -29,8 +31,7 @@ from cli.common import (
     print_warnings,
     understood,
 )
-from cli.execute import show
-from setitup.errors import InvalidInputError
+from .execute import show
 
 
 def _fixed(values: list[str]) -> dict[str, list[float] | None]:
@@ -164,13 +165,14 @@ def arrange(
 
 def _execute(result, present, folder: Path, seed: int):
     """Carry the arrangement out with the simulated robot (its ``ExecutionReport``)."""
+    from setitup.robot import SCALE
     from setitup.robot.execute import execute as run
     from setitup.robot.scramble import scramble
     from setitup.robot.sim import reach_for
 
     layout = result.scene
     if present is None:
-        present = scramble(layout, seed, reachable=reach_for(layout, 0.32))
+        present = scramble(layout, seed, reachable=reach_for(layout, SCALE))
         console.print(f"executing from a scramble of the layout (seed {seed}); give --from for "
                       "the real present poses", highlight=False)
     with console.status("planning the moves and simulating the robot"):

@@ -7,7 +7,9 @@ from pathlib import Path
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from cli.common import (
+from setitup import batch as batches
+
+from .common import (
     API_BASE_OPTION,
     JSON_OPTION,
     LLM_OPTION,
@@ -20,7 +22,6 @@ from cli.common import (
     llm_settings,
     warn_plugin_errors,
 )
-from setitup import batch as batches
 
 WORKERS_OPTION = typer.Option(1, "--workers", "-w", help="local worker processes (1: run "
                               "in this process)")

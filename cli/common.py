@@ -59,6 +59,29 @@ def clean(text: str) -> str:
     return escape(printable(redact(str(text))))
 
 
+def print_list(title: str, columns: list[str], rows: list[list[str]]) -> None:
+    """A listing on stdout (data, so ``| grep`` finds it): a header, then one line per row in
+    aligned columns, whole, but for a ``description`` column, which goes last and is cut to
+    the terminal's width with an ellipsis (``show`` prints it whole)."""
+    import shutil
+
+    order = [c for c in columns if c != "description"] + [c for c in columns
+                                                          if c == "description"]
+    cells = [[str(row[columns.index(c)]) for c in order] for row in rows]
+    widths = [max([len(c)] + [len(r[i]) for r in cells]) for i, c in enumerate(order)]
+    room = shutil.get_terminal_size((100, 24)).columns
+    if order[-1] == "description":
+        fixed = sum(widths[:-1]) + 2 * (len(order) - 1)
+        widths[-1] = max(12, min(widths[-1], room - fixed))
+    typer.echo(f"{title}:")
+    for line in [order, *cells]:
+        parts = []
+        for text, width in zip(line, widths, strict=True):
+            text = printable(text)
+            parts.append(text if len(text) <= width else text[:width - 1] + "…")
+        typer.echo("  ".join(p.ljust(w) for p, w in zip(parts, widths, strict=True)).rstrip())
+
+
 def emit_json(data: Any) -> None:
     """One JSON document on stdout, every string in it redacted (JSON escapes the rest)."""
     typer.echo(json.dumps(redact_data(json.loads(json.dumps(data, default=str))), indent=2))

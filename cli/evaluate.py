@@ -8,8 +8,10 @@ from pathlib import Path
 import typer
 from rich.console import Console
 
-from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
-from cli.common import (
+from setitup import api
+
+from .batch import RAY_OPTION, WORKERS_OPTION, ray_address
+from .common import (
     API_BASE_OPTION,
     DEVICE_OPTION,
     LLM_OPTION,
@@ -22,7 +24,6 @@ from cli.common import (
     errors_as_messages,
     llm_settings,
 )
-from setitup import api
 
 
 @errors_as_messages

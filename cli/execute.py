@@ -8,9 +8,11 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from cli.common import JSON_OPTION, console, emit_json, errors_as_messages
+from setitup.robot import SCALE
 
-SCALE_OPTION = typer.Option(0.32, "--scale", min=0.01, help="metres per table unit (0.32: "
+from .common import JSON_OPTION, console, emit_json, errors_as_messages
+
+SCALE_OPTION = typer.Option(SCALE, "--scale", min=0.01, help=f"metres per table unit ({SCALE}: "
                             "the paper's laptop is 33 cm wide)")
 
 

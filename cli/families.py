@@ -7,8 +7,9 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from cli.common import JSON_OPTION, console, emit_json, errors_as_messages, warn_plugin_errors
 from setitup import api
+
+from .common import JSON_OPTION, emit_json, errors_as_messages, print_list, warn_plugin_errors
 
 app = typer.Typer(help="Task families: the kinds of scene setitup knows how to arrange.",
                   no_args_is_help=True)
@@ -34,14 +35,11 @@ def list_families(json_out: bool = JSON_OPTION) -> None:
     if json_out:
         emit_json(rows)
         return
-    table = Table(title=f"{len(rows)} task families")
-    for col in ("name", "aliases", "table", "description", "plugin"):
-        table.add_column(col)
-    for r in rows:
-        table.add_row(r["name"], ", ".join(r["aliases"]),
-                      f"{r['table']['length']} x {r['table']['depth']}", r["description"],
-                      r["distribution"] or "?")
-    console.print(table)
+    print_list(f"{len(rows)} task families",
+               ["name", "aliases", "table", "description", "plugin"],
+               [[r["name"], ", ".join(r["aliases"]),
+                 f"{r['table']['length']} x {r['table']['depth']}", r["description"],
+                 r["distribution"] or "?"] for r in rows])
 
 
 @app.command("show")

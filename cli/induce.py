@@ -8,7 +8,9 @@ from datetime import datetime
 import typer
 from rich.console import Console
 
-from cli.common import (
+from setitup import api
+
+from .common import (
     API_BASE_OPTION,
     JSON_OPTION,
     LLM_OPTION,
@@ -20,7 +22,6 @@ from cli.common import (
     fail,
     llm_settings,
 )
-from setitup import api
 
 
 @errors_as_messages

@@ -9,7 +9,7 @@ from datetime import datetime
 import typer
 from rich.console import Console
 
-from cli.common import JSON_OPTION, clean, emit_json, errors_as_messages, fail
+from .common import JSON_OPTION, clean, emit_json, errors_as_messages, fail
 
 app = typer.Typer(help="Logged language-model exchanges.", no_args_is_help=True)
 

@@ -5,7 +5,9 @@ from __future__ import annotations
 import typer
 from rich.console import Console
 
-from cli.common import (
+from setitup import api
+
+from .common import (
     API_BASE_OPTION,
     JSON_OPTION,
     LLM_OPTION,
@@ -23,7 +25,6 @@ from cli.common import (
     understood,
     warn_plugin_errors,
 )
-from setitup import api
 
 
 @errors_as_messages

@@ -11,8 +11,9 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from cli.common import JSON_OPTION, console, emit_json, errors_as_messages
 from setitup import api
+
+from .common import JSON_OPTION, console, emit_json, errors_as_messages
 
 
 @errors_as_messages

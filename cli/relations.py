@@ -5,10 +5,19 @@ from __future__ import annotations
 from pathlib import Path
 
 import typer
-from rich.table import Table
+from rich.console import Console
 
-from cli.common import JSON_OPTION, console, emit_json, errors_as_messages, warn_plugin_errors
 from setitup import api
+
+from .common import (
+    JSON_OPTION,
+    clean,
+    console,
+    emit_json,
+    errors_as_messages,
+    print_list,
+    warn_plugin_errors,
+)
 
 app = typer.Typer(help="The relation library: list, explain, and check relations in a layout.",
                   no_args_is_help=True)
@@ -23,14 +32,9 @@ def list_relations(json_out: bool = JSON_OPTION) -> None:
     if json_out:
         emit_json(catalog)
         return
-    table = Table(title=f"{len(catalog)} relations")
-    table.add_column("name", style="bold")
-    table.add_column("arity")
-    table.add_column("description")
-    table.add_column("plugin")
-    for r in catalog:
-        table.add_row(r["name"], r["arity_text"], r["description"], r["distribution"] or "?")
-    console.print(table)
+    print_list(f"{len(catalog)} relations", ["name", "arity", "description", "plugin"],
+               [[r["name"], r["arity_text"], r["description"], r["distribution"] or "?"]
+                for r in catalog])
 
 
 @app.command("show")
@@ -49,17 +53,18 @@ def show(name: str = typer.Argument(..., help="relation name, e.g. left_of"),
         emit_json(data)
         return
     args = ", ".join(info.argument_names) or "..."
-    console.print(f"[bold]{info.name}[/]({args})  — {info.arity}"
-                  + (", symmetric" if info.symmetric else ""))
-    console.print(f"[dim]from {owner.distribution if owner else '?'}[/]")
-    console.print(f"\n[bold]description[/] (LLM prompt): {info.description}")
-    console.print(f"\n[bold]rule[/]: {info.rule}")
+    out = Console(highlight=False)
+    out.print(f"[bold]{clean(info.name)}[/]({clean(args)})  — {clean(str(info.arity))}"
+              + (", symmetric" if info.symmetric else ""))
+    out.print(f"[dim]from {clean(owner.distribution if owner else '?')}[/]")
+    out.print(f"\n[bold]description[/] (LLM prompt): {clean(info.description)}")
+    out.print(f"\n[bold]rule[/]: {clean(info.rule)}")
     if info.thresholds:
-        console.print("\n[bold]thresholds[/] (paper's 3x2 table units; x scaled by length/3, "
-                      "y by depth/2):")
+        out.print("\n[bold]thresholds[/] (paper's 3x2 table units; x scaled by length/3, "
+                  "y by depth/2):")
         for key, value in info.thresholds.items():
-            console.print(f"  {key} = {value}")
-    console.print(f"\n[bold]weights[/]: {_weights_line(relation.name, status)}")
+            out.print(f"  {clean(key)} = {value}")
+    out.print(f"\n[bold]weights[/]: {clean(_weights_line(relation.name, status))}")
 
 
 def _weights_line(name: str, status: dict) -> str:

@@ -6,8 +6,9 @@ from pathlib import Path
 
 import typer
 
-from cli.common import console, errors_as_messages
 from setitup import scaffold
+
+from .common import console, errors_as_messages
 
 
 def _report(made: scaffold.Scaffold, train_hint: str) -> None:

@@ -9,9 +9,10 @@ from pathlib import Path
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
-from cli.batch import RAY_OPTION, WORKERS_OPTION, ray_address
-from cli.common import DEVICE_OPTION, console, errors_as_messages, fail
 from setitup import api
+
+from .batch import RAY_OPTION, WORKERS_OPTION, ray_address
+from .common import DEVICE_OPTION, console, errors_as_messages, fail
 
 
 @errors_as_messages
@@ -76,9 +77,9 @@ def train(
             model, meta = run(rel, settings, report)
             target = api.weights_target(rel, out)
             weights.save(target, model, meta)
-            console.print(f"{rel.name}: loss {meta.metrics['final_loss']:.4f}, single-relation "
-                          f"success {meta.metrics['success_rate']:.1%}, "
-                          f"{meta.training['wall_seconds']} s -> {target}")
+            typer.echo(f"{rel.name}: loss {meta.metrics['final_loss']:.4f}, single-relation "
+                       f"success {meta.metrics['success_rate']:.1%}, "
+                       f"{meta.training['wall_seconds']} s -> {target}")
     if chosen:
         console.print(f"trained {len(chosen)} relation(s) in "
                       f"{time.perf_counter() - started:.0f} s")
@@ -98,9 +99,9 @@ def _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_r
                   "worker(s)")
     try:
         for done in runner.map(api.train_relation, tasks):
-            console.print(f"{done['relation']}: loss {done['final_loss']:.4f}, single-relation "
-                          f"success {done['success_rate']:.1%}, {done['wall_seconds']} s -> "
-                          f"{done['directory']}")
+            typer.echo(f"{done['relation']}: loss {done['final_loss']:.4f}, single-relation "
+                       f"success {done['success_rate']:.1%}, {done['wall_seconds']} s -> "
+                       f"{done['directory']}")
     finally:
         runner.close()
     console.print(f"trained {len(tasks)} relation(s) in {time.perf_counter() - started:.0f} s")
@@ -155,9 +156,9 @@ def _train_e2e(reg, steps: int | None, seed: int, out: Path | None, columns) -> 
     target = out or (shipped if os.access(shipped.parent, os.W_OK) else
                      _user_dir())
     e2e_model.save(target, model, meta)
-    console.print(f"e2e-diffusion: loss {record['final_loss']:.4f}, mean single-relation "
-                  f"success {meta.metrics['mean_relation_success']:.1%}, "
-                  f"{record['wall_seconds']} s -> {target}")
+    typer.echo(f"e2e-diffusion: loss {record['final_loss']:.4f}, mean single-relation "
+               f"success {meta.metrics['mean_relation_success']:.1%}, "
+               f"{record['wall_seconds']} s -> {target}")
 
 
 def _user_dir() -> Path:

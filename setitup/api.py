@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from setitup.errors import InvalidInputError
 from setitup.extract import active_relations
 from setitup.io import load_scene
 from setitup.models import GroundRelation, Scene
@@ -34,8 +35,6 @@ def check_scene(scene: Scene | str | Path, reg: Registry | None = None) -> list[
     if not isinstance(scene, Scene):
         scene = load_scene(scene)
     if not scene.is_posed:
-        from setitup.errors import InvalidInputError
-
         missing = [o.name for o in scene.objects if o.pose is None]
         raise InvalidInputError(f"every object needs a pose to check relations; missing: "
                                 f"{', '.join(missing)}")
@@ -74,8 +73,6 @@ def relation_docs(reg: Registry | None = None) -> str:
 def family_objects(family: str, objects: list[str], reg: Registry | None = None) -> Scene:
     """A scene of a family's catalog objects from names (``fork_1``) or ``name:LxD`` specs;
     ``objects`` items may also be comma-separated lists."""
-    from setitup.errors import InvalidInputError
-
     reg = reg or get_registry()
     fam = reg.family(family)
     names = [n.strip() for item in objects for n in item.split(",") if n.strip()]
@@ -147,17 +144,34 @@ def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:
     }
 
 
-def ground(scene: Scene, relations: list[GroundRelation], fixed: list[str] | None = None,
+def ground_relations(relations: Any) -> list[GroundRelation]:
+    """``relations`` as ground relations: ``GroundRelation`` objects or the list form of
+    layout documents and plans (``["left_of", "fork_1", "plate_1"]``), validated; a bad item
+    is a one-line error naming it."""
+    from setitup.io import validate
+
+    if isinstance(relations, GroundRelation | str) or not isinstance(relations, list | tuple):
+        raise InvalidInputError(f"relations: a list of ground relations such as "
+                                f"[['left_of', 'fork_1', 'plate_1']], got "
+                                f"{type(relations).__name__}")
+    return [r if isinstance(r, GroundRelation)
+            else validate(GroundRelation, r, f"relations[{i}]") for i, r in enumerate(relations)]
+
+
+def ground(scene: Scene, relations: list[GroundRelation] | list[list[str]],
+           fixed: list[str] | None = None,
            seed: int = 0, candidates: int = 16, refine: bool = True,
            reg: Registry | None = None, time_budget: float | None = None,
            device: str = "cpu"):
     """Poses for every object of ``scene`` satisfying ``relations`` and physics (the composed
     diffusion sampler); objects named in ``fixed`` keep their given poses. ``time_budget``
-    (seconds) makes it anytime; ``device`` is ``cpu``, ``cuda`` or ``mps``."""
+    (seconds) makes it anytime; ``device`` is ``cpu``, ``cuda`` or ``mps``. ``relations`` may
+    be written as lists (``[["left_of", "fork_1", "plate_1"], ...]``), as plans write them."""
     from setitup.grounding import GroundingSettings
     from setitup.grounding import ground as run
 
     reg = reg or get_registry()
+    relations = ground_relations(relations)
     settings = GroundingSettings.create(seed=seed, candidates=candidates,
                                         refine_iterations=None if refine else 0,
                                         time_budget=time_budget, device=device)

@@ -8,7 +8,6 @@ renders.
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
@@ -17,6 +16,7 @@ from typing import Any
 
 from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
+from setitup.io import write_bytes_atomic
 from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Scene, SceneObject
 
 LAYOUT_FORMAT = "setitup-layout/1"
@@ -147,18 +147,10 @@ class Arrangement:
         if started is not None:
             self.timings["total"] = time.perf_counter() - started
         files["layout.json"] = (json.dumps(self.document(), indent=2) + "\n").encode()
-        directory = Path(directory)
-        directory.mkdir(parents=True, exist_ok=True)
         written = {}
         for name, data in files.items():
-            target = directory / name
-            tmp = directory / f".{name}.tmp"
-            try:
-                tmp.write_bytes(data)
-                os.replace(tmp, target)
-            finally:
-                tmp.unlink(missing_ok=True)
-            written[name] = target
+            write_bytes_atomic(Path(directory) / name, data)
+            written[name] = Path(directory) / name
         return written
 
 

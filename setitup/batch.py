@@ -33,6 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import executor
+from setitup.io import write_text_atomic
 from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
@@ -192,10 +193,8 @@ def write_summary(out: Path, records: Iterable[dict[str, Any]]) -> Path:
     writer.writeheader()
     for record in sorted(records, key=lambda r: (r.get("line", 0), r["id"])):
         writer.writerow({k: record.get(k, "") for k in SUMMARY_FIELDS})
-    target, tmp = out / SUMMARY, out / f".{SUMMARY}.tmp"
-    tmp.write_text(buffer.getvalue(), encoding="utf-8")
-    os.replace(tmp, target)
-    return target
+    write_text_atomic(out / SUMMARY, buffer.getvalue())
+    return out / SUMMARY
 
 
 @dataclass

@@ -13,7 +13,10 @@ import numpy as np
 _UNIT_CORNERS = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])  # CCW
 
 
-def _rotation(theta: np.ndarray) -> np.ndarray:
+def rotation(theta) -> np.ndarray:
+    """The ``(..., 2, 2)`` matrices turning counter-clockwise by ``theta`` (a number or an
+    array): the one rotation every module uses."""
+    theta = np.asarray(theta, float)
     c, s = np.cos(theta), np.sin(theta)
     return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)  # (..., 2, 2)
 
@@ -22,7 +25,7 @@ def corners(size: np.ndarray, pose: np.ndarray) -> np.ndarray:
     """``(..., 4, 2)`` corners, counter-clockwise, starting at the box's own back-left."""
     size, pose = np.asarray(size, float), np.asarray(pose, float)
     local = _UNIT_CORNERS * size[..., None, :]  # (..., 4, 2)
-    rot = _rotation(pose[..., 2])
+    rot = rotation(pose[..., 2])
     return np.einsum("...ij,...kj->...ki", rot, local) + pose[..., None, :2]
 
 

@@ -82,8 +82,9 @@ def load_layout(path: str | Path):
     return scene, relations
 
 
-def write_text_atomic(path: str | Path, text: str) -> None:
-    """Write via a temporary file and rename, so an error never leaves a half-written file."""
+def write_bytes_atomic(path: str | Path, data: bytes) -> None:
+    """The one atomic writer: a temporary file of a unique name beside ``path``, then a rename,
+    so an error never leaves a half-written file and two writers never share a temporary."""
     import os
     import tempfile
 
@@ -91,9 +92,14 @@ def write_text_atomic(path: str | Path, text: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def write_text_atomic(path: str | Path, text: str) -> None:
+    """``write_bytes_atomic`` for UTF-8 text."""
+    write_bytes_atomic(path, text.encode("utf-8"))

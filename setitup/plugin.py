@@ -9,6 +9,7 @@ it at registration time. ``setitup.testing`` holds the contract checks a plugin'
 
 from __future__ import annotations
 
+from setitup import geometry
 from setitup.family import (
     Catalog,
     CatalogEntry,
@@ -18,7 +19,18 @@ from setitup.family import (
     RuleCheck,
     TaskFamily,
 )
-from setitup.functionality import Seat, box_distance, centre, check, overlapping, reach
+from setitup.functionality import (
+    Seat,
+    assign,
+    best_seating,
+    blockers,
+    box_distance,
+    centre,
+    check,
+    lateral_gap,
+    overlapping,
+    reach,
+)
 from setitup.generation import (
     MAX_GENERATED_OBJECTS,
     REFERENCE_DEPTH,
@@ -37,6 +49,7 @@ from setitup.generation import (
     uniform_between,
 )
 from setitup.hookspecs import PLUGIN_API, hookimpl
+from setitup.llm.redact import redact
 from setitup.models import (
     Arity,
     Example,
@@ -49,10 +62,10 @@ from setitup.models import (
     Table,
 )
 from setitup.planner import Planner, PlanRequest
-from setitup.planning.builder import PlanBuilder, natural_key
+from setitup.planning.builder import PlanBuilder
 from setitup.planning.context import RuleContext, finish, read_request
-from setitup.planning.instruction import mentions
-from setitup.planning.understanding import dominant_left
+from setitup.planning.instruction import mentions, natural_key
+from setitup.planning.understanding import Person, dominant_left, make_persons
 from setitup.providers import ChatModel, Completion, LLMError, LLMProvider
 from setitup.relation import SATISFIED_EPS, Relation, RelationBatch
 
@@ -76,6 +89,7 @@ __all__ = [
     "LLMError",
     "LLMProvider",
     "PackagedFamily",
+    "Person",
     "Plan",
     "PlanBuilder",
     "PlanRequest",
@@ -93,19 +107,26 @@ __all__ = [
     "TaskFamily",
     "angle_gap",
     "as_batch",
+    "assign",
+    "best_seating",
+    "blockers",
     "box_distance",
     "boxes",
     "centre",
     "check",
     "dominant_left",
     "finish",
+    "geometry",
     "hookimpl",
     "info",
+    "lateral_gap",
+    "make_persons",
     "mentions",
     "natural_key",
     "overlapping",
     "reach",
     "read_request",
+    "redact",
     "relu",
     "sample_sizes",
     "sample_thetas",

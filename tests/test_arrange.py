@@ -6,10 +6,10 @@ import json
 import numpy as np
 import pytest
 from PIL import Image
+from setitup_cli.app import app
 from typer.testing import CliRunner
 
 import setitup
-from cli.app import app
 
 runner = CliRunner()
 

@@ -6,9 +6,9 @@ import json
 import multiprocessing
 
 import pytest
+from setitup_cli.app import app
 from typer.testing import CliRunner
 
-from cli.app import app
 from setitup import batch as batches
 
 runner = CliRunner()

@@ -1,8 +1,8 @@
 import json
 
+import pytest
+from setitup_cli.app import app
 from typer.testing import CliRunner
-
-from cli.app import app
 
 runner = CliRunner()
 
@@ -33,17 +33,32 @@ def test_unknown_relation_is_a_one_line_error():
     assert "Traceback" not in result.stderr
 
 
-def test_relations_list_json_has_the_24_builtins_and_sorted_with_arity_and_description():
+def test_relations_list_json_has_every_registered_relation_with_arity_and_description(
+        registry):
     result = runner.invoke(app, ["relations", "list", "--json"])
     rows = json.loads(result.stdout)
-    assert len(rows) == 25 and "sorted" in {r["name"] for r in rows}
+    assert [r["name"] for r in rows] == list(registry.relations)
     assert all(r["description"] and r["arity"]["min"] >= 1 for r in rows)
+
+
+@pytest.mark.parametrize(("command", "name"), [
+    (["relations", "list"], "sorted"), (["families", "list"], "dining_table"),
+    (["planners", "list"], "direct-llm"), (["providers", "list"], "litellm")])
+def test_listings_are_data_on_stdout_one_line_per_row(command, name, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "80")
+    result = runner.invoke(app, command)
+    assert result.exit_code == 0
+    lines = [line for line in result.stdout.splitlines() if line.split()[:1] == [name]]
+    assert len(lines) == 1 and len(lines[0]) <= 80
+    assert name not in result.stderr
+    as_json = json.loads(runner.invoke(app, [*command, "--json"]).stdout)
+    assert name in {r["name"] for r in as_json}
 
 
 def test_relations_show_prints_rule_and_thresholds():
     result = runner.invoke(app, ["relations", "show", "left_of"])
     assert result.exit_code == 0
-    assert "CLOSE_GAP = 0.2" in result.stderr and "Y_OVERLAP" in result.stderr
+    assert "CLOSE_GAP = 0.2" in result.stdout and "Y_OVERLAP" in result.stdout
 
 
 def test_relations_check_on_a_scene_file(tmp_path):
@@ -117,7 +132,7 @@ def test_relations_show_says_how_to_train_an_untrained_relation(make_plugin):
     make_plugin("setitup-far", relation_plugin(), {"setitup.relations": {"far": "setitup_far"}})
     result = runner.invoke(app, ["relations", "show", "far_apart"])
     assert result.exit_code == 0
-    text = " ".join(result.stderr.split())
+    text = " ".join(result.stdout.split())
     assert "not trained" in text and "setitup train --relation far_apart" in text
 
 

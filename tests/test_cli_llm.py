@@ -7,9 +7,8 @@ import json
 from pathlib import Path
 
 import pytest
+from setitup_cli.app import app
 from typer.testing import CliRunner
-
-from cli.app import app
 
 runner = CliRunner()
 SCRIPTS = Path(__file__).parent / "planning" / "scripts"

@@ -15,8 +15,7 @@ from typer.testing import CliRunner
 pytest.importorskip("litellm", reason="the llm extra (litellm) is not installed")
 
 import setitup_providers.litellm_provider as lp
-
-from cli.app import app
+from setitup_cli.app import app
 
 runner = CliRunner()
 OBJ = "serving_plate_1,fork_1,knife_1,glass_1"

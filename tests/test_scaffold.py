@@ -17,9 +17,9 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from setitup_cli.app import app
 from typer.testing import CliRunner
 
-from cli.app import app
 from setitup import scaffold
 from setitup.errors import InvalidInputError
 
@@ -51,7 +51,7 @@ def _run(python: Path, *args: str, cwd: Path, env_extra: dict | None = None, tim
     return result
 
 
-SETITUP = ["-c", "from cli.app import main; main()"]
+SETITUP = ["-c", "from setitup_cli.app import main; main()"]
 
 GROUND = """
 import json
@@ -149,6 +149,32 @@ def test_scaffolding_refuses_a_non_empty_folder_and_bad_names(tmp_path):
                                  str(tmp_path / "z")])
     assert result.exit_code == 2 and "choose one of 1, 2, 3, variable" in result.stderr
     assert not (tmp_path / "z").exists()  # nothing half-written
+
+
+def test_dir_dot_in_an_empty_folder_fills_it_in_place(tmp_path, monkeypatch):
+    here = tmp_path / "new-plugin"
+    here.mkdir()
+    monkeypatch.chdir(here)
+    result = runner.invoke(app, ["add-relation", "far_apart", "--arity", "2", "--dir", "."])
+    assert result.exit_code == 0, result.stderr
+    assert (here / "pyproject.toml").exists() and here.is_dir()
+    assert [p.name for p in tmp_path.iterdir()] == ["new-plugin"]  # no staging left behind
+
+
+def test_force_never_replaces_the_folder_the_user_is_in(tmp_path, monkeypatch):
+    here = tmp_path / "work"
+    here.mkdir()
+    (here / "mine.txt").write_text("keep")
+    monkeypatch.chdir(here)
+    result = runner.invoke(app, ["add-relation", "far_apart", "--arity", "2", "--dir", ".",
+                                 "--force"])
+    assert result.exit_code == 2 and "the folder you are in" in result.stderr
+    assert (here / "mine.txt").read_text() == "keep"
+    elsewhere = tmp_path / "old"
+    elsewhere.mkdir()
+    (elsewhere / "stale.txt").write_text("x")
+    made = scaffold.add_relation("far_apart", "2", elsewhere, force=True)
+    assert not (elsewhere / "stale.txt").exists() and (made.directory / "README.md").exists()
 
 
 def test_the_family_scaffold_loads_plans_and_passes_its_contract(tmp_path, make_plugin):

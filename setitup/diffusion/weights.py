@@ -15,7 +15,6 @@ rebuilds the network strictly from the metadata.
 from __future__ import annotations
 
 import hashlib
-import os
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +23,7 @@ from pydantic import BaseModel, Field, ValidationError
 from setitup.diffusion.locations import find, search_path
 from setitup.diffusion.networks import Denoiser, DenoiserConfig
 from setitup.errors import SetItUpError
+from setitup.io import write_bytes_atomic, write_text_atomic
 
 FORMAT = "setitup-denoiser/1"
 
@@ -58,23 +58,16 @@ def write(directory: Path, name: str, module, metadata: BaseModel, tag: str) -> 
     """Write ``<name>.safetensors`` and ``<name>.json`` atomically (temp + rename), the
     metadata with the weights file's SHA-256 filled in. ``tag`` goes in the safetensors header.
     """
-    from safetensors.torch import save_file
+    from safetensors.torch import save
 
-    directory.mkdir(parents=True, exist_ok=True)
     tensors = {k: v.detach().contiguous() for k, v in module.state_dict().items()}
-    tmp_weights = directory / f".{name}.safetensors.tmp"
-    tmp_meta = directory / f".{name}.json.tmp"
-    try:
-        # One header key: safetensors stores header metadata in a hash map, so with several keys
-        # their order (and the file's SHA-256) would change from run to run.
-        save_file(tensors, str(tmp_weights), metadata={"setitup": tag})
-        metadata = metadata.model_copy(update={"sha256": digest(tmp_weights)})
-        tmp_meta.write_text(metadata.model_dump_json(indent=2))
-        os.replace(tmp_weights, directory / f"{name}.safetensors")
-        os.replace(tmp_meta, directory / f"{name}.json")
-    finally:
-        tmp_weights.unlink(missing_ok=True)
-        tmp_meta.unlink(missing_ok=True)
+    # One header key: safetensors stores header metadata in a hash map, so with several keys
+    # their order (and the file's SHA-256) would change from run to run.
+    data = save(tensors, metadata={"setitup": tag})
+    metadata = metadata.model_copy(update={"sha256": hashlib.sha256(data).hexdigest()})
+    # the weights first, so a crash leaves no metadata describing weights that are not there
+    write_bytes_atomic(directory / f"{name}.safetensors", data)
+    write_text_atomic(directory / f"{name}.json", metadata.model_dump_json(indent=2))
     return directory / f"{name}.safetensors"
 
 

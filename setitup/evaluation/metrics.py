@@ -21,8 +21,8 @@ from setitup.relation import Relation
 
 
 def feasibility(scene: Scene, relations: list[GroundRelation],
-                catalog: dict[str, Relation]) -> float:
-    graph = compile_graph(scene, relations, catalog)
+                library: dict[str, Relation]) -> float:
+    graph = compile_graph(scene, relations, library)
     s = reports.score(graph, scene.poses()[None])
     bad = s.overhang[0] > reports.OFF_TABLE_TOL
     hits = graph.pairs[s.penetration[0] > reports.COLLISION_TOL]
@@ -31,10 +31,10 @@ def feasibility(scene: Scene, relations: list[GroundRelation],
 
 
 def relation_satisfaction(scene: Scene, relations: list[GroundRelation],
-                          catalog: dict[str, Relation]) -> float:
+                          library: dict[str, Relation]) -> float:
     if not relations:
         return 1.0
-    graph = compile_graph(scene, relations, catalog)
+    graph = compile_graph(scene, relations, library)
     v = reports.violations(graph, scene.poses()[None])[0]
     return float(np.mean(v <= 1e-9))
 
@@ -43,10 +43,10 @@ def functionality(family: TaskFamily, scene: Scene, parameters: dict[str, Any]) 
     return family.score(scene, parameters)
 
 
-def intended_overlaps(reference: Scene, catalog: dict[str, Relation]) -> list[GroundRelation]:
+def intended_overlaps(reference: Scene, library: dict[str, Relation]) -> list[GroundRelation]:
     """The overlapping relations (``on_top_of``, ``centered``, ...) that hold in a reference
     layout: the stacks a method without relations is still allowed."""
     from setitup.extract import active_relations
 
-    kinds = [r for r in catalog.values() if r.overlapping or r.stacks is not None]
+    kinds = [r for r in library.values() if r.overlapping or r.stacks is not None]
     return active_relations(reference, kinds)

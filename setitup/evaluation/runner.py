@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 import statistics
 import time
 from collections.abc import Callable, Iterable
@@ -13,6 +12,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from setitup.evaluation import metrics
+from setitup.io import write_bytes_atomic
 from setitup.llm.redact import redact
 
 #: The paper's published numbers (Table "Holistic evaluation of different methods across task
@@ -139,14 +139,14 @@ def evaluate_run(planner: str, family: str, case_index: int, seed: int, candidat
                    error=redact(str(exc))), None
     seconds = time.perf_counter() - t0
     usage = a.plan.usage
-    scene, rels, catalog = a.scene, a.relations, reg.relations
+    scene, rels, library = a.scene, a.relations, reg.relations
     # A method without relations (the end-to-end baseline) gets the overlaps the authors'
     # layout intends (plates on chargers) excepted instead.
-    exempt = rels or metrics.intended_overlaps(case.scene, catalog)
+    exempt = rels or metrics.intended_overlaps(case.scene, library)
     run = Run(planner, fam.name, case.index, seed, len(scene.objects), len(rels),
-              metrics.feasibility(scene, exempt, catalog),
+              metrics.feasibility(scene, exempt, library),
               metrics.functionality(fam, scene, case.parameters),
-              metrics.relation_satisfaction(scene, rels, catalog) if rels else None,
+              metrics.relation_satisfaction(scene, rels, library) if rels else None,
               seconds, split, a.plan.model or "",
               usage.calls if usage else 0, usage.cached_calls if usage else 0,
               usage.input_tokens if usage else 0, usage.output_tokens if usage else 0,
@@ -261,9 +261,7 @@ def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
         files["scalability.png"] = scalability_plot(runs)
     written = {}
     for name, data in files.items():
-        tmp = out / f".{name}.tmp"
-        tmp.write_bytes(data)
-        os.replace(tmp, out / name)
+        write_bytes_atomic(out / name, data)
         written[name] = out / name
     return written
 

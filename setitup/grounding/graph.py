@@ -64,26 +64,19 @@ class CompiledGraph:
         w, h = self.sizes[:, 0], self.sizes[:, 1]
         return np.abs(w - h) <= 0.02 * np.maximum(w, h)
 
-    def touched(self) -> np.ndarray:
-        """``(N,)`` how many factor instances name each object."""
-        counts = np.zeros(self.num_objects, dtype=int)
-        for f in self.factors:
-            np.add.at(counts, f.index[f.mask], 1)
-        return counts
-
 
 def compile_graph(scene: Scene, relations: list[GroundRelation],
-                  catalog: dict[str, Relation]) -> CompiledGraph:
-    """Group ``relations`` by type; a relation the catalog lacks, a wrong number of objects or
+                  library: dict[str, Relation]) -> CompiledGraph:
+    """Group ``relations`` by type; a relation the library lacks, a wrong number of objects or
     an unknown object raises ``InvalidInputError`` naming the ground relation."""
     index = scene.index()
     grouped: dict[str, list[int]] = {}
     for row, g in enumerate(relations):
         where = f"relations[{row}] {g}"
-        if g.relation not in catalog:
+        if g.relation not in library:
             raise InvalidInputError(f"{where}: unknown relation {g.relation!r}; known "
-                                    f"relations: {', '.join(catalog)}")
-        arity = catalog[g.relation].info.arity
+                                    f"relations: {', '.join(library)}")
+        arity = library[g.relation].info.arity
         if not arity.accepts(len(g.objects)):
             count = (str(arity.min) if arity.is_fixed else
                      f"{arity.min} to {arity.max}" if arity.max else f"at least {arity.min}")
@@ -101,7 +94,7 @@ def compile_graph(scene: Scene, relations: list[GroundRelation],
     below = np.zeros((n, n), dtype=bool)  # below[a, b]: a rests on b
     factors = []
     for name, rows in grouped.items():
-        rel = catalog[name]
+        rel = library[name]
         width = max(len(relations[r].objects) for r in rows)
         idx = np.zeros((len(rows), width), dtype=int)
         mask = np.zeros((len(rows), width), dtype=bool)

@@ -98,13 +98,13 @@ def _fixed_poses(scene: Scene, fixed: Iterable[str]) -> dict[int, np.ndarray]:
 MIN_CANDIDATES = 2
 
 
-def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Relation],
+def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Relation],
            fixed: Iterable[str] = (), settings: GroundingSettings | None = None,
            graph: CompiledGraph | None = None, deadline: float | None = None,
            batch_seconds: float | None = None, first_round: bool = True) -> GroundingResult:
     """Sample poses for every object of ``scene`` that satisfy ``relations`` and physics.
 
-    ``catalog`` maps relation names to relation types (the registry's ``relations``);
+    ``library`` maps relation names to relation types (the registry's ``relations``);
     ``fixed`` names objects whose given poses are kept exactly; ``graph`` is the plan's
     already compiled factor graph of ``scene`` and ``relations`` (compiled here if absent).
     ``deadline`` (a ``time.perf_counter()`` value) is a caller's hard stop, on top of
@@ -115,7 +115,7 @@ def ground(scene: Scene, relations: list[GroundRelation], catalog: dict[str, Rel
     settings = settings or GroundingSettings()
     fixed = list(dict.fromkeys(fixed))
     if graph is None or graph.scene is not scene:
-        graph = compile_graph(scene, relations, catalog)
+        graph = compile_graph(scene, relations, library)
     pinned = _fixed_poses(scene, fixed)
     mask = np.zeros(graph.num_objects, bool)  # objects refinement must not move
     mask[list(pinned)] = True

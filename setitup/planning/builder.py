@@ -7,16 +7,11 @@ camera-frame relation for their seat.
 
 from __future__ import annotations
 
-import re
 from typing import Literal
 
 from setitup.family import Plan
 from setitup.functionality import Seat
 from setitup.models import GroundRelation
-
-
-def natural_key(name: str) -> tuple:
-    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
 
 
 class PlanBuilder:

@@ -47,9 +47,6 @@ class CheckResult:
     def ok(self) -> bool:
         return not self.problems
 
-    def of_kind(self, *kinds: str) -> list[PlanProblem]:
-        return [p for p in self.problems if p.kind in kinds]
-
 
 def _text(items: Sequence[str]) -> str:
     return f"{items[0]}({', '.join(items[1:])})"
@@ -81,7 +78,7 @@ def _resolver(scene: Scene):
 
 
 def validate_relations(items: Iterable[Sequence[str]], scene: Scene,
-                       catalog: dict[str, Relation]) -> CheckResult:
+                       library: dict[str, Relation]) -> CheckResult:
     """Well-formedness: keep what can be grounded, report the rest."""
     result = CheckResult()
     resolve = _resolver(scene)
@@ -94,14 +91,14 @@ def validate_relations(items: Iterable[Sequence[str]], scene: Scene,
             continue
         name, objects = items_[0], items_[1:]
         text = _text(items_)
-        if name not in catalog:
-            near = difflib.get_close_matches(name, list(catalog), n=3, cutoff=0.6)
+        if name not in library:
+            near = difflib.get_close_matches(name, list(library), n=3, cutoff=0.6)
             hint = f"; did you mean {', '.join(near)}?" if near else ""
             result.problems.append(PlanProblem(
                 kind="unknown_relation", relations=[text],
                 message=f"{text}: there is no relation {name!r} in the library{hint}"))
             continue
-        rel = catalog[name]
+        rel = library[name]
         if not rel.info.arity.accepts(len(objects)):
             result.problems.append(PlanProblem(
                 kind="wrong_arity", relations=[text],
@@ -137,10 +134,10 @@ def _key(g: GroundRelation, rel: Relation) -> tuple:
     return (g.relation, tuple(objs))
 
 
-def check_plan(items: Iterable[Sequence[str]], scene: Scene, catalog: dict[str, Relation],
+def check_plan(items: Iterable[Sequence[str]], scene: Scene, library: dict[str, Relation],
                require_complete: bool = True, fixed: Iterable[str] = ()) -> CheckResult:
     """Validation, completeness and the static consistency search."""
-    result = validate_relations(items, scene, catalog)
+    result = validate_relations(items, scene, library)
     placed = {o for g in result.relations for o in g.objects} | set(fixed)
     missing = [n for n in scene.names if n not in placed]
     if require_complete and missing:
@@ -148,7 +145,7 @@ def check_plan(items: Iterable[Sequence[str]], scene: Scene, catalog: dict[str, 
             kind="unplaced_object", relations=[], objects=missing,
             message=f"no relation places {', '.join(missing)}: say where "
                     f"{'it goes' if len(missing) == 1 else 'each goes'} (incomplete plan)"))
-    result.problems += contradictions(result.relations, scene, catalog)
+    result.problems += contradictions(result.relations, scene, library)
     return result
 
 
@@ -176,7 +173,7 @@ def _holds(rel: Relation, sizes: np.ndarray, poses: np.ndarray, scene: Scene) ->
 
 
 def contradictions(relations: list[GroundRelation], scene: Scene,
-                   catalog: dict[str, Relation]) -> list[PlanProblem]:
+                   library: dict[str, Relation]) -> list[PlanProblem]:
     rng = np.random.default_rng(0)
     problems: list[PlanProblem] = []
     problems += _cycles(relations, {"left_of": (0, 1), "right_of": (1, 0)}, "left of")
@@ -184,7 +181,7 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
     unary: dict[str, list[GroundRelation]] = {}
     pairs: dict[frozenset, list[GroundRelation]] = {}
     for g in relations:
-        arity = catalog[g.relation].info.arity
+        arity = library[g.relation].info.arity
         if not arity.is_fixed:
             continue
         if arity.min == 1:
@@ -198,10 +195,10 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
         rels = unary.get(name, [])
         ok = np.ones(len(poses), bool)
         for g in rels:
-            ok &= _holds(catalog[g.relation], sizes[:, None], poses[:, None], scene)
+            ok &= _holds(library[g.relation], sizes[:, None], poses[:, None], scene)
         if rels and not ok.any():
             bad_objects.add(name)
-            culprit = _minimal_unary(rels, sizes, poses, scene, catalog)
+            culprit = _minimal_unary(rels, sizes, poses, scene, library)
             problems.append(PlanProblem(
                 kind="contradiction", relations=[str(g) for g in culprit],
                 message=f"{' and '.join(str(g) for g in culprit)} cannot hold together: no "
@@ -221,13 +218,13 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
         pos = {a: 0, b: 1}
         sizes = np.stack([sa[ia], sb[ib]], 1)
         poses = np.stack([pa[ia], pb[ib]], 1)
-        if not any(catalog[g.relation].overlapping for g in rels):
+        if not any(library[g.relation].overlapping for g in rels):
             keep = _apart(sizes, poses)  # two objects no relation stacks cannot overlap
             sizes, poses = sizes[keep], poses[keep]
         # each relation filters the placements still possible, the most selective first
         for g in sorted(rels, key=lambda g: g.relation not in _SELECTIVE):
             order = [pos[o] for o in g.objects]
-            keep = _holds(catalog[g.relation], sizes[:, order], poses[:, order], scene)
+            keep = _holds(library[g.relation], sizes[:, order], poses[:, order], scene)
             sizes, poses = sizes[keep], poses[keep]
             if not len(poses):
                 break
@@ -251,8 +248,8 @@ def _apart(sizes: np.ndarray, poses: np.ndarray) -> np.ndarray:
     return (gap > -1e-9).any(-1)
 
 
-def _minimal_unary(rels, sizes, poses, scene, catalog) -> list[GroundRelation]:
-    holds = [_holds(catalog[g.relation], sizes[:, None], poses[:, None], scene) for g in rels]
+def _minimal_unary(rels, sizes, poses, scene, library) -> list[GroundRelation]:
+    holds = [_holds(library[g.relation], sizes[:, None], poses[:, None], scene) for g in rels]
     for i, h in enumerate(holds):
         if not h.any():
             return [rels[i]]

@@ -101,9 +101,9 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         if g.key() not in seen:
             seen.add(g.key())
             merged.append(g)
-    catalog = get_registry().relations
-    merged = [g for g in merged if g.relation in catalog]
-    kept, dropped = resolve_contradictions(merged, ctx.full_scene, catalog, explicit)
+    library = get_registry().relations
+    merged = [g for g in merged if g.relation in library]
+    kept, dropped = resolve_contradictions(merged, ctx.full_scene, library, explicit)
     for d in dropped:
         u.notes.append(f"dropped {d['relation'][0]}({', '.join(d['relation'][1:])}) "
                        f"({d['level']}): {d['why']}")

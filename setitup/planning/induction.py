@@ -48,9 +48,9 @@ def templates_dir() -> Path:
     return data_dir() / "templates"
 
 
-def template_key(family, catalog, model_id: str) -> str:
+def template_key(family, library, model_id: str) -> str:
     payload = {"family": family.name, "model": model_id,
-               "messages": prompts.induction_messages(family, catalog)}
+               "messages": prompts.induction_messages(family, library)}
     return hashlib.sha256(canonical(payload).encode()).hexdigest()[:16]
 
 
@@ -84,9 +84,9 @@ def _stored(text_path: Path, meta_path: Path) -> Template | None:
             f"template {text_path.name} is kept) or run `setitup induce --force`") from None
 
 
-def induce(family, catalog, client: LLMClient, force: bool = False) -> Template:
+def induce(family, library, client: LLMClient, force: bool = False) -> Template:
     """The stored template for these inputs, or a new one from the model."""
-    key = template_key(family, catalog, client.model.id)
+    key = template_key(family, library, client.model.id)
     folder = templates_dir() / family.name
     text_path, meta_path = folder / f"{key}.txt", folder / f"{key}.json"
     # A script replays every answer in order, the template first, so it always induces anew;
@@ -97,7 +97,7 @@ def induce(family, catalog, client: LLMClient, force: bool = False) -> Template:
     with _locked(folder / f".{key}.lock"):
         if reuse and (stored := _stored(text_path, meta_path)) is not None:
             return stored  # another worker induced it while this one waited
-        answer = client.chat(prompts.induction_messages(family, catalog), purpose="induction")
+        answer = client.chat(prompts.induction_messages(family, library), purpose="induction")
         meta = {"family": family.name, "model": client.model.id, "key": key,
                 "created": time.time()}
         if answer.truncated:

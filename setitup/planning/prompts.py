@@ -37,11 +37,11 @@ def relation_line(rel: Relation) -> str:
     return f"- {info.name}({', '.join(args)}): {kind}. {info.description}"
 
 
-def relation_library(catalog: dict[str, Relation]) -> str:
-    return "\n\n".join(relation_line(r) for r in catalog.values())
+def relation_library(library: dict[str, Relation]) -> str:
+    return "\n\n".join(relation_line(r) for r in library.values())
 
 
-def task_prompt(family, catalog: dict[str, Relation]) -> str:
+def task_prompt(family, library: dict[str, Relation]) -> str:
     label = family_label(family)
     return (
         "I would like to create an arrangement of objects that is both orderly (physically "
@@ -51,7 +51,7 @@ def task_prompt(family, catalog: dict[str, Relation]) -> str:
         f"functional object arrangements for {label} using only the abstract object "
         "relationships.\n\n"
         "We provide the following library of abstract relationships:\n\n"
-        f"{relation_library(catalog)}\n\n"
+        f"{relation_library(library)}\n\n"
         f"The functional object arrangement for a {label} should be grounded strictly using "
         "these abstract object relationships.\n\n"
         f"Your task is to create a rule template for FORM (Functional Object Arrangement) "
@@ -106,15 +106,15 @@ def prompt_relations(scene: Scene, relations: list[GroundRelation]) -> list[Grou
     return out
 
 
-def example_relations(example: Example, catalog: dict[str, Relation]) -> list[GroundRelation]:
-    return prompt_relations(example.scene, active_relations(example.scene, catalog.values()))
+def example_relations(example: Example, library: dict[str, Relation]) -> list[GroundRelation]:
+    return prompt_relations(example.scene, active_relations(example.scene, library.values()))
 
 
 def _relations_json(relations: Iterable[GroundRelation]) -> str:
     return "[" + ",\n ".join(json.dumps(g.model_dump()) for g in relations) + "]"
 
 
-def examples_prompt(family, catalog: dict[str, Relation], with_shapes: bool = False) -> str:
+def examples_prompt(family, library: dict[str, Relation], with_shapes: bool = False) -> str:
     label = family_label(family)
     examples = family.examples()
     parts = [f"I will provide {len(examples)} examples of an organized {label} sequentially. "
@@ -130,7 +130,7 @@ def examples_prompt(family, catalog: dict[str, Relation], with_shapes: bool = Fa
                       for o in ex.scene.objects if o.pose]
             block.append("")
         block += ["- Active Relationships: (Identified using abstract rule classifiers)",
-                  _relations_json(example_relations(ex, catalog)), "", "----"]
+                  _relations_json(example_relations(ex, library)), "", "----"]
         parts.append("\n".join(block))
     parts.append("Ensure you have all examples and the program sketch before beginning the "
                  "template creation.")
@@ -147,9 +147,9 @@ def sketch_prompt(family) -> str:
             "common arrangement patterns from the provided examples.")
 
 
-def induction_messages(family, catalog: dict[str, Relation]) -> list[dict[str, str]]:
+def induction_messages(family, library: dict[str, Relation]) -> list[dict[str, str]]:
     """Program induction: task prompt, examples, sketch -> the family's rule template."""
-    content = "\n\n".join([task_prompt(family, catalog), examples_prompt(family, catalog),
+    content = "\n\n".join([task_prompt(family, library), examples_prompt(family, library),
                            sketch_prompt(family)])
     return [{"role": "user", "content": content}]
 
@@ -180,10 +180,10 @@ def objects_text(scene: Scene, fixed: Iterable[str] = ()) -> str:
     return text
 
 
-def binding_prompt(family, catalog: dict[str, Relation], instruction: str, scene: Scene,
+def binding_prompt(family, library: dict[str, Relation], instruction: str, scene: Scene,
                    fixed: Iterable[str] = ()) -> str:
     label = family_label(family)
-    n = len(catalog)
+    n = len(library)
     return (
         "Great work! For the next step, utilize the rule template to produce a "
         f"{label} setup with a given group of objects. Follow these steps for your output:\n\n"
@@ -239,22 +239,22 @@ RELATIONS_SCHEMA = {
 
 # -- the LLM-Diffusion ablation ----------------------------------------------------------------
 
-def summary_messages(family, catalog: dict[str, Relation], with_shapes: bool = False
+def summary_messages(family, library: dict[str, Relation], with_shapes: bool = False
                      ) -> list[dict[str, str]]:
     """Task prompt and examples, no sketch: summarise the common patterns in words (the
     ablation's and the Direct-LLM baseline's few-shot step)."""
     label = family_label(family)
     content = "\n\n".join([
-        task_prompt(family, catalog).split("\n\nYour task is to create a rule template")[0],
-        examples_prompt(family, catalog, with_shapes=with_shapes),
+        task_prompt(family, library).split("\n\nYour task is to create a rule template")[0],
+        examples_prompt(family, library, with_shapes=with_shapes),
         f"Summarize the common arrangement rules and patterns of these {label} examples in a "
         "natural language summary."])
     return [{"role": "user", "content": content}]
 
 
-def llm_diffusion_prompt(family, catalog: dict[str, Relation], instruction: str, scene: Scene,
+def llm_diffusion_prompt(family, library: dict[str, Relation], instruction: str, scene: Scene,
                          fixed: Iterable[str] = ()) -> str:
-    n = len(catalog)
+    n = len(library)
     return (
         f"Next, we use the common patterns summarized for {family_label(family)} to propose the "
         "active object relationships for a new user instruction and object list.\n\n"

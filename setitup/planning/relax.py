@@ -33,7 +33,7 @@ def level(g: GroundRelation, explicit: set[str] = frozenset()) -> int:
     return 1
 
 
-def resolve_contradictions(relations: list[GroundRelation], scene: Scene, catalog,
+def resolve_contradictions(relations: list[GroundRelation], scene: Scene, library,
                            explicit: Iterable[GroundRelation] = (), max_rounds: int = 20
                            ) -> tuple[list[GroundRelation], list[dict]]:
     """Drop the lowest-priority relation of each contradiction the static checker finds,
@@ -44,7 +44,7 @@ def resolve_contradictions(relations: list[GroundRelation], scene: Scene, catalo
     asked = {str(g) for g in explicit}
     dropped: list[dict] = []
     for _ in range(max_rounds):
-        problems = contradictions(keep, scene, catalog)
+        problems = contradictions(keep, scene, library)
         if not problems:
             break
         problem = problems[0]

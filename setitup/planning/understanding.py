@@ -19,6 +19,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, Field, PrivateAttr
 
 from setitup.models import GroundRelation, Scene
+from setitup.planning.instruction import natural_key, normalise
 
 NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
@@ -92,24 +93,11 @@ class Understanding(BaseModel):
     _raw_placements: list = PrivateAttr(default_factory=list)
 
     @property
-    def left_handed(self) -> list[int]:
-        return [i for i, p in enumerate(self.persons) if p.handedness == "left"]
-
-    @property
     def children(self) -> int:
         return sum(p.kind == "child" for p in self.persons)
 
 
 # -- text ---------------------------------------------------------------------------------------
-
-def normalise(text: str) -> str:
-    t = text.lower().replace("\u2019", "'").replace("\u2018", "'")
-    t = re.sub(r"left[\s-]+handed", "left-handed", t)
-    t = re.sub(r"right[\s-]+handed", "right-handed", t)
-    t = re.sub(r"\bi am\b", "i'm", t)
-    t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
-    return " " + re.sub(r"\s+", " ", t).strip() + " "
-
 
 def number(token: str) -> int | None:
     token = token.strip()
@@ -443,12 +431,8 @@ class ObjectIndex:
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
                      or self.terms.get(phrase[:-2]))
             if names:
-                out.append((m.start(), m.end(), sorted(names, key=_natural)))
+                out.append((m.start(), m.end(), sorted(names, key=natural_key)))
         return out
-
-
-def _natural(name: str) -> tuple:
-    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
 
 
 # -- explicit placements -------------------------------------------------------------------------
@@ -571,7 +555,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             continue
         for _s, _e, names in loose.find(segment):
             unwanted += [n for n in names if n not in unwanted]
-    u.unwanted = sorted(unwanted, key=_natural)
+    u.unwanted = sorted(unwanted, key=natural_key)
     # explicit placements
     placements, unread, used = read_placements(t, spans, index)
     u.warnings += [f"did not understand {c!r} (no placement rule matched it)" for c in unread]
@@ -658,8 +642,3 @@ def dominant_left(u: Understanding) -> bool:
     if hand.speaker is False:
         return False
     return bool(hand.speaker or hand.all or hand.others or hand.count)
-
-
-def mentions(text: str, *words: str) -> bool:
-    """Whole-word match in an already normalised (or positive) text."""
-    return any(re.search(r"\b" + re.escape(w) + r"\b", text) for w in words)

@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from setitup import geometry
 from setitup.models import Scene, SceneObject
 from setitup.render import meshes
 from setitup.render.topdown import colour
@@ -119,8 +120,7 @@ def stacked(scene: Scene) -> list[tuple[SceneObject, float]]:
 
 def _on_footprint(obj: SceneObject, x: float, y: float) -> bool:
     ox, oy, theta = obj.pose.as_tuple()
-    c, s = np.cos(theta), np.sin(theta)
-    u, v = c * (x - ox) + s * (y - oy), -s * (x - ox) + c * (y - oy)
+    u, v = geometry.rotation(theta).T @ np.array([x - ox, y - oy])  # into the box's frame
     return abs(u) <= obj.size[0] / 2 and abs(v) <= obj.size[1] / 2
 
 

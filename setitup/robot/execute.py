@@ -14,8 +14,9 @@ import numpy as np
 from pydantic import BaseModel, Field
 
 from setitup import geometry
+from setitup.io import write_bytes_atomic
 from setitup.models import GroundRelation, Scene
-from setitup.robot import grasps
+from setitup.robot import SCALE, grasps
 from setitup.robot.ordering import MovePlan, OrderingError, plan_moves
 from setitup.robot.sim import LINK_MARGIN
 
@@ -91,12 +92,12 @@ class ExecutionReport(BaseModel):
                 f" {self.simulated_seconds:.0f} s simulated in {self.wall_seconds:.1f} s")
 
 
-def supports_from_relations(relations: list[GroundRelation], catalog) -> dict[str, str]:
+def supports_from_relations(relations: list[GroundRelation], library) -> dict[str, str]:
     """What rests on what in a layout: every ground relation whose type stacks its arguments
     (``on_top_of(a, b)``: a rests on b)."""
     out = {}
     for g in relations:
-        rel = catalog.get(g.relation)
+        rel = library.get(g.relation)
         if rel is not None and rel.stacks is not None:
             upper, lower = rel.stacks
             out[g.objects[upper]] = g.objects[lower]
@@ -104,7 +105,7 @@ def supports_from_relations(relations: list[GroundRelation], catalog) -> dict[st
 
 
 def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | None = None,
-            out: str | Path | None = None, seed: int = 0, scale: float = 0.32,
+            out: str | Path | None = None, seed: int = 0, scale: float = SCALE,
             gui: bool = False, frames: bool = True, registry=None) -> ExecutionReport:
     """Move the objects from ``current`` to ``layout`` with the simulated Panda.
 
@@ -300,8 +301,8 @@ def _approach(sim, move, obj) -> _Approach:
 
     def rehearse(pick_x: float, place_x: float, g: grasps.Grasp):
         o = np.asarray(g.offset)
-        at_pick = xy + grasps.rotation(pose[2]) @ o
-        at_place = gxy + grasps.rotation(goal[2]) @ o
+        at_pick = xy + geometry.rotation(pose[2]) @ o
+        at_place = gxy + geometry.rotation(goal[2]) @ o
         carry = tallest + g.grip + sim.s.carry_clearance
         place_yaw = g.yaw + g.turn
         pick = [([*at_pick, carry], g.yaw, None), ([*at_pick, z0 + g.grip], g.yaw, {move.object}),
@@ -429,7 +430,7 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     if cut > 0:
         note.append(f"no grasp keeps the arm {100 * LINK_MARGIN:.1f} cm clear of "
                     f"{', '.join(sorted(ap.hit))} (it comes {100 * cut:.1f} cm nearer, summed)")
-    hand_xy = xy + grasps.rotation(pose[2]) @ np.asarray(g.offset)
+    hand_xy = xy + geometry.rotation(pose[2]) @ np.asarray(g.offset)
     # Up first, where the hand is: from the folded start or the last place, a straight line
     # to above the pick can pass through something tall standing in between (a mirror).
     here = sim.hand_position()
@@ -448,7 +449,7 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     # Where the hand must be for the object to land on its goal: the object keeps its place
     # relative to the hand (as it was when the grasp was aimed) and turns with it.
     held = pose[:2] * k - sim.hand_position()[:2]
-    place_xy = gxy - grasps.rotation(turn) @ held
+    place_xy = gxy - geometry.rotation(turn) @ held
     # Closed onto the object's sides, not to nothing: the hold is the constraint below, and
     # fingers squeezing with all their force sink into a 6 g lipstick, tip it over in the
     # hand and do not let go of it.
@@ -576,28 +577,14 @@ def _write(folder: Path, report: ExecutionReport, pictures: list[np.ndarray]) ->
             name = f"frames/{i:03d}.png"
             buf = io.BytesIO()
             Image.fromarray(img).save(buf, format="PNG")
-            _write_bytes(folder / name, buf.getvalue())
+            write_bytes_atomic(folder / name, buf.getvalue())
             names.append(name)
         buf = io.BytesIO()
         images = [Image.fromarray(img) for img in pictures]
         images[0].save(buf, format="GIF", save_all=True, append_images=images[1:],
                        duration=700, loop=0)
-        _write_bytes(folder / "episode.gif", buf.getvalue())
+        write_bytes_atomic(folder / "episode.gif", buf.getvalue())
     report = report.model_copy(update={"frames": names,
                                        "animation": "episode.gif" if pictures else None})
     write_text_atomic(folder / "execution.json", report.model_dump_json(indent=2) + "\n")
     return report
-
-
-def _write_bytes(path: Path, data: bytes) -> None:
-    import os
-    import tempfile
-
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

@@ -119,8 +119,8 @@ def holds(size: tuple[float, float], height: float, theta: float, goal_theta: fl
     yaws = np.array([c[1] for c in cands], float)
     openings = np.array([c[3] for c in cands], float)
     grips = np.array([grip_height(c[0], height) for c in cands], float)
-    pick = np.asarray(pick_xy, float) + offsets @ rotation(theta).T
-    place = np.asarray(place_xy, float) + offsets @ rotation(goal_theta).T
+    pick = np.asarray(pick_xy, float) + offsets @ geometry.rotation(theta).T
+    place = np.asarray(place_xy, float) + offsets @ geometry.rotation(goal_theta).T
     hit = (_cuts(pick, yaws, pick_base + grips, openings, at_pick)
            + _cuts(place, yaws + turn0, place_base + grips, openings, at_place))
     out = []
@@ -191,9 +191,3 @@ def _cuts(xy: np.ndarray, yaw: np.ndarray, z: np.ndarray, opening: np.ndarray,
         cut = np.maximum(depth + HAND_MARGIN, 0.0) * (tops > bottom[:, None])
         total += cut.sum(1)
     return total
-
-
-def rotation(a: float) -> np.ndarray:
-    """The 2 x 2 matrix turning by ``a``."""
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s], [s, c]])

@@ -50,6 +50,7 @@ from setitup.models import Scene, SceneObject
 from setitup.render import meshes
 from setitup.render.scene3d import TABLE_THICKNESS, _render_kind, stacked
 from setitup.render.topdown import colour
+from setitup.robot import SCALE
 
 ARM_JOINTS = list(range(7))
 FINGERS = (9, 10)
@@ -73,7 +74,7 @@ STAGING_GAP = 0.04
 
 @dataclass
 class SimSettings:
-    scale: float = 0.32  # metres per table unit
+    scale: float = SCALE  # metres per table unit
     #: The robot's rail runs this far off the table's edge (metres).
     rail_offset: float = RAIL_OFFSET
     #: Which long edge the rail runs along: "back" (facing the front) or "front" (facing the
@@ -580,7 +581,7 @@ def staging_of(table, scale: float, size: tuple[float, float] | None = STAGING_S
 TALL = 0.15
 
 
-def rail_side_for(layouts: list[Scene], scale: float = 0.32, band: float = 0.4) -> str:
+def rail_side_for(layouts: list[Scene], scale: float = SCALE, band: float = 0.4) -> str:
     """The long edge for the rail: the back, unless tall things (a mirror, a lamp) stand
     within ``band`` table units of it in any of ``layouts`` and fewer do at the front. A
     top-down arm reaching over a tall object from behind sweeps through it; there is no
@@ -602,14 +603,14 @@ def rail_side_for(layouts: list[Scene], scale: float = 0.32, band: float = 0.4) 
     return "front" if front < back else "back"
 
 
-def staging_for(layout: Scene, scale: float = 0.32) -> tuple[float, float]:
+def staging_for(layout: Scene, scale: float = SCALE) -> tuple[float, float]:
     """The side table for ``layout``: ``STAGING_SIZE``, made longer where the layout's longest
     object (a 48 cm keyboard) would not fit on it with room for the hand."""
     longest = max((max(o.size) * scale for o in layout.objects), default=0.0)
     return max(STAGING_SIZE[0], longest + 0.06), STAGING_SIZE[1]
 
 
-def reach_for(layout: Scene, scale: float = 0.32):
+def reach_for(layout: Scene, scale: float = SCALE):
     """``reach_of`` for the rail the simulation would use for ``layout`` (its side chosen by
     ``rail_side_for``, the default staging area): where a scramble may put its objects."""
     return reach_of(layout.table, scale, RAIL_OFFSET, STAGING_SIZE,

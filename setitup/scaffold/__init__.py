@@ -52,9 +52,20 @@ def _check_name(name: str, what: str) -> None:
 
 
 def _write_all(target: Path, files: dict[str, str], force: bool) -> list[str]:
-    if target.exists() and any(target.iterdir()) and not force:
+    """Write ``files`` into ``target`` all at once: staged in a sibling folder, then moved in,
+    so a failure leaves nothing half-written. An existing empty ``target`` (``--dir .`` in a
+    new folder) is filled in place; ``force`` replaces a non-empty one's contents, but never
+    the folder the user is in or one above it."""
+    target = target.expanduser().resolve()
+    if target.exists() and not target.is_dir():
+        raise InvalidInputError(f"{target} is a file: choose a folder for --dir")
+    filled = target.exists() and any(target.iterdir())
+    if filled and not force:
         raise InvalidInputError(f"{target} exists and is not empty: choose another --dir, or "
                                 "remove it first")
+    if filled and Path.cwd().resolve().is_relative_to(target):
+        raise InvalidInputError(f"{target} is the folder you are in (or holds it): --force "
+                                "will not replace it; choose another --dir")
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
     try:
@@ -62,12 +73,18 @@ def _write_all(target: Path, files: dict[str, str], force: bool) -> list[str]:
             path = staging / rel
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text, encoding="utf-8")
-        if target.exists():
-            shutil.rmtree(target)
-        os.replace(staging, target)
-    except BaseException:
+        if not target.exists():
+            os.replace(staging, target)
+            return sorted(files)
+        for old in list(target.iterdir()):  # only with force: the check above
+            if old.is_dir() and not old.is_symlink():
+                shutil.rmtree(old)
+            else:
+                old.unlink()
+        for entry in staging.iterdir():
+            os.replace(entry, target / entry.name)
+    finally:
         shutil.rmtree(staging, ignore_errors=True)
-        raise
     return sorted(files)
 
 

@@ -1,8 +1,8 @@
 import csv
 
+from setitup_cli.app import app
 from typer.testing import CliRunner
 
-from cli.app import app
 from setitup.evaluation import metrics
 from setitup.models import GroundRelation, Scene
 

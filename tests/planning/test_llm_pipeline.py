@@ -256,11 +256,11 @@ def test_workers_that_need_the_same_template_induce_it_once():
     from setitup.llm.client import LLMClient
     from setitup.planning import induction
 
-    fam, catalog = api.registry().family("dining"), api.registry().relations
+    fam, library = api.registry().family("dining"), api.registry().relations
     model = _SlowTemplate()
     got = []
     threads = [threading.Thread(target=lambda: got.append(
-        induction.induce(fam, catalog, LLMClient(model)).text)) for _ in range(3)]
+        induction.induce(fam, library, LLMClient(model)).text)) for _ in range(3)]
     for t in threads:
         t.start()
     for t in threads:
@@ -273,12 +273,12 @@ def test_no_cache_induces_the_template_again():
     from setitup.llm.client import LLMClient
     from setitup.planning import induction
 
-    fam, catalog = api.registry().family("dining"), api.registry().relations
+    fam, library = api.registry().family("dining"), api.registry().relations
     model = _SlowTemplate()
-    induction.induce(fam, catalog, LLMClient(model))
-    induction.induce(fam, catalog, LLMClient(model))
+    induction.induce(fam, library, LLMClient(model))
+    induction.induce(fam, library, LLMClient(model))
     assert model.calls == 1
-    induction.induce(fam, catalog, LLMClient(model, cache=False))
+    induction.induce(fam, library, LLMClient(model, cache=False))
     assert model.calls == 2
 
 
@@ -287,11 +287,11 @@ def test_a_corrupt_template_metadata_file_is_a_one_line_error():
     from setitup.llm.client import LLMClient
     from setitup.planning import induction
 
-    fam, catalog = api.registry().family("dining"), api.registry().relations
-    made = induction.induce(fam, catalog, LLMClient(_SlowTemplate()))
+    fam, library = api.registry().family("dining"), api.registry().relations
+    made = induction.induce(fam, library, LLMClient(_SlowTemplate()))
     Path(made.path).with_suffix(".json").write_text("{not json")
     with pytest.raises(InvalidInputError, match=r"metadata cannot be read.*induce --force"):
-        induction.induce(fam, catalog, LLMClient(_SlowTemplate()))
+        induction.induce(fam, library, LLMClient(_SlowTemplate()))
 
 
 def test_an_answer_still_cut_off_after_the_retry_is_a_problem_of_its_own():

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import json
 
+from setitup_cli.app import app
 from typer.testing import CliRunner
 
 import setitup
-from cli.app import app
 from setitup import api
+from setitup.planning.instruction import normalise
 from setitup.planning.relax import relax_failed, resolve_contradictions
-from setitup.planning.understanding import negated_spans, normalise, understand
+from setitup.planning.understanding import negated_spans, understand
 from tests.planning.request_suite import basic, western
 
 runner = CliRunner()

@@ -3,9 +3,8 @@
 import json
 
 import pytest
+from setitup_cli.app import app
 from typer.testing import CliRunner
-
-from cli.app import app
 
 pytest.importorskip("pybullet")
 runner = CliRunner()

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from setitup.models import Scene
+from setitup.robot import SCALE
 from setitup.robot.scramble import scramble
 from setitup.robot.sim import angle_error, reach_of
 
@@ -44,7 +45,7 @@ def test_scrambles_are_collision_free_reachable_and_seeded():
     layout = Scene.model_validate({"objects": [
         {"name": f"o{i}", "size": [0.2 + 0.05 * (i % 3), 0.15], "pose": [0.5 + 0.3 * i, 1, 0]}
         for i in range(6)]})
-    reach = reach_of(layout.table, 0.32)
+    reach = reach_of(layout.table, SCALE)
     a, b = scramble(layout, 3, reach), scramble(layout, 3, reach)
     assert np.array_equal(a.poses(), b.poses())
     assert not np.array_equal(a.poses(), scramble(layout, 4, reach).poses())
@@ -112,8 +113,8 @@ def test_the_arm_check_names_what_the_hand_would_touch_and_a_turn_avoids_it():
         {"name": "mirror", "size": [1.0, 0.06], "height": 1.5, "pose": [1.5, 0.8, 0.0]}]})
     sim = Simulation(scene, SimSettings(frames=False))  # the rail at the back: beyond the bottle
     try:
-        x, y = 1.5 * 0.32, 1.0 * 0.32
-        grip = 0.3 * 0.32 - 0.02
+        x, y = 1.5 * SCALE, 1.0 * SCALE
+        grip = 0.3 * SCALE - 0.02
 
         def check(yaw):
             return sim.arm_check(sim.base[0], [([x, y, 0.6], yaw, None),

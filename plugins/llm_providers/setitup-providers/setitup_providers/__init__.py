@@ -9,7 +9,7 @@
 
 from __future__ import annotations
 
-from setitup import hookimpl
+from setitup.plugin import hookimpl
 
 from .litellm_provider import LiteLLMProvider
 from .script import ScriptProvider

@@ -23,8 +23,7 @@ import re
 import time
 from typing import Any
 
-from setitup.llm.redact import redact
-from setitup.providers import ChatModel, Completion, LLMError, LLMProvider
+from setitup.plugin import ChatModel, Completion, LLMError, LLMProvider, redact
 
 #: Seconds one request may take, and transient-error retries after the first try.
 TIMEOUT = 120.0

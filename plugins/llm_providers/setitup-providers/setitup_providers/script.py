@@ -16,7 +16,7 @@ from typing import Any
 
 from pydantic import TypeAdapter, ValidationError
 
-from setitup.providers import ChatModel, Completion, LLMError, LLMProvider
+from setitup.plugin import ChatModel, Completion, LLMError, LLMProvider
 
 _ANSWERS = TypeAdapter(list[str])
 

@@ -6,7 +6,7 @@ be. Importing this module is cheap (numpy only); trained denoisers load on first
 
 from __future__ import annotations
 
-from setitup import hookimpl
+from setitup.plugin import hookimpl
 
 from . import binary, ternary, unary, variable
 

@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from setitup import geometry
-from setitup.models import Arity, Table
 from setitup.plugin import (
+    Arity,
     Frame,
     GeneratedRelation,
+    Table,
     angle_gap,
     as_batch,
     boxes,
+    geometry,
     info,
     relu,
     sample_thetas,

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from setitup import geometry
-from setitup.models import Arity, Table
 from setitup.plugin import (
+    Arity,
     Frame,
     GeneratedRelation,
+    Table,
     as_batch,
     boxes,
+    geometry,
     info,
     relu,
     sample_thetas,

@@ -14,13 +14,20 @@ from __future__ import annotations
 import itertools
 import re
 
-from setitup.family import Catalog, Plan
-from setitup.functionality import Seat
-from setitup.models import Scene, Table
-from setitup.planning.builder import PlanBuilder, natural_key
-from setitup.planning.context import RuleContext, finish, read_request
-from setitup.planning.instruction import mentions
-from setitup.planning.understanding import dominant_left
+from setitup.plugin import (
+    Catalog,
+    Plan,
+    PlanBuilder,
+    RuleContext,
+    Scene,
+    Seat,
+    Table,
+    dominant_left,
+    finish,
+    mentions,
+    natural_key,
+    read_request,
+)
 
 from .params import Activity, CoffeeParameters, SeatSpec
 

@@ -12,10 +12,19 @@ import itertools
 
 import numpy as np
 
-from setitup import geometry
-from setitup.family import Catalog, RuleCheck
-from setitup.functionality import Seat, assign, blockers, check, overlapping, reach
-from setitup.models import Scene, SceneObject
+from setitup.plugin import (
+    Catalog,
+    RuleCheck,
+    Scene,
+    SceneObject,
+    Seat,
+    assign,
+    blockers,
+    check,
+    geometry,
+    overlapping,
+    reach,
+)
 
 from .params import CoffeeParameters
 

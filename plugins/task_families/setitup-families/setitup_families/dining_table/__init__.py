@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-from setitup import hookimpl
-from setitup.family import PackagedFamily
-from setitup.models import Table
+from setitup.plugin import PackagedFamily, Table, hookimpl
 
 from . import params, planner, rules
 

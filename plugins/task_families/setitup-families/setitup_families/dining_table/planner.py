@@ -14,13 +14,22 @@ import itertools
 import math
 from dataclasses import dataclass, field
 
-from setitup.family import Catalog, Plan
-from setitup.functionality import Seat
-from setitup.models import Scene, SceneObject, Table
-from setitup.planning.builder import PlanBuilder, natural_key
-from setitup.planning.context import RuleContext, finish, read_request
-from setitup.planning.instruction import mentions
-from setitup.planning.understanding import Person, make_persons
+from setitup.plugin import (
+    Catalog,
+    Person,
+    Plan,
+    PlanBuilder,
+    RuleContext,
+    Scene,
+    SceneObject,
+    Seat,
+    Table,
+    finish,
+    make_persons,
+    mentions,
+    natural_key,
+    read_request,
+)
 
 from .params import (
     CHILD_MAIN,

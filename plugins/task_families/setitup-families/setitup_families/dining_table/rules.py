@@ -13,8 +13,10 @@ from __future__ import annotations
 
 from itertools import permutations
 
-from setitup.family import Catalog, RuleCheck
-from setitup.functionality import (
+from setitup.plugin import (
+    Catalog,
+    RuleCheck,
+    Scene,
     Seat,
     assign,
     best_seating,
@@ -24,7 +26,6 @@ from setitup.functionality import (
     overlapping,
     reach,
 )
-from setitup.models import Scene
 
 from .params import CHILD_MAIN, DOMINANT, MAIN_ROLES, NON_DOMINANT, DiningParameters
 

@@ -12,13 +12,19 @@ from __future__ import annotations
 import itertools
 from typing import Literal
 
-from setitup.family import Catalog, Plan
-from setitup.functionality import Seat
-from setitup.models import Scene
-from setitup.planning.builder import PlanBuilder, natural_key
-from setitup.planning.context import RuleContext, finish, read_request
-from setitup.planning.instruction import mentions
-from setitup.planning.understanding import dominant_left
+from setitup.plugin import (
+    Catalog,
+    Plan,
+    PlanBuilder,
+    RuleContext,
+    Scene,
+    Seat,
+    dominant_left,
+    finish,
+    mentions,
+    natural_key,
+    read_request,
+)
 
 from .params import StudyParameters
 

@@ -11,10 +11,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from setitup import geometry
-from setitup.family import Catalog, RuleCheck
-from setitup.functionality import Seat, blockers, check, lateral_gap, reach
-from setitup.models import Scene, SceneObject
+from setitup.plugin import (
+    Catalog,
+    RuleCheck,
+    Scene,
+    SceneObject,
+    Seat,
+    blockers,
+    check,
+    geometry,
+    lateral_gap,
+    reach,
+)
 
 from .params import StudyParameters
 
