@@ -128,10 +128,8 @@ def _train_e2e(reg, steps: int | None, seed: int, out: Path | None, columns) -> 
     encoder = default_encoder()
     encoder.encode(["load the encoder before the clock starts"])
     settings = E2ETrainSettings(seed=seed, **({"steps": steps} if steps else {}))
-    from setitup.evaluation.runner import PAPER_FAMILIES
-
     # The paper's baseline is trained on its 15 examples, not on a plugin family's.
-    examples = [(e.instruction, e.scene) for name in PAPER_FAMILIES
+    examples = [(e.instruction, e.scene) for name in e2e_model.TRAINING_FAMILIES
                 for e in reg.family(name).examples()]
     with Progress(*columns, console=console) as bar:
         task = bar.add_task("e2e-diffusion", total=settings.steps, loss="-", rate="")

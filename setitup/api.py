@@ -59,6 +59,7 @@ def relation_docs(reg: Registry | None = None) -> str:
             f"## `{row['name']}({args})`",
             "",
             f"- arity: {row['arity_text']}" + (", symmetric" if row["symmetric"] else ""),
+            f"- kind: {row['kind']}" + (", selective" if row["selective"] else ""),
             f"- plugin: `{row['distribution']}`",
             f"- description (LLM prompt): {row['description']}",
             f"- rule: {row['rule']}",

@@ -289,7 +289,8 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
             break
         failed = [c.relation for c in report.relations if not c.holds]
         colliding = {o for c in report.collisions for o in c.objects}
-        kept, dropped = relax_failed(result.relations, failed, colliding, result.explicit)
+        kept, dropped = relax_failed(result.relations, failed, colliding, reg.relations,
+                                     result.explicit)
         if dropped:
             say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
                 "again")

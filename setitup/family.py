@@ -124,6 +124,14 @@ class TaskFamily(ABC):
     #: Relations from other plugins this family's planner uses, ``{relation: distribution}``:
     #: checked when the family loads, so a missing one is reported with what to install.
     requires_relations: ClassVar[dict[str, str]] = {}
+    #: How reports show the family: its place among the families (then by name), its column
+    #: heading and its colour in plots.
+    display_order: int = 100
+    short_name: str = ""
+    colour: str = "#444444"
+    #: Numbers a publication reports for this family, to print beside ours:
+    #: ``{method: {"feasibility": (mean, std), "functionality": (mean, std)}}`` in percent.
+    published: ClassVar[dict[str, dict[str, tuple[float, float]]]] = {}
 
     @abstractmethod
     def sketch(self) -> str:

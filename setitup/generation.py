@@ -9,9 +9,6 @@ that carry a threshold to another table (x with ``length / 3``, y with ``depth /
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
-from contextlib import contextmanager
-from contextvars import ContextVar
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
@@ -27,34 +24,6 @@ REFERENCE_LENGTH, REFERENCE_DEPTH = 3.0, 2.0
 
 #: Largest number of objects a variable-arity generator draws by default (the paper's cap).
 MAX_GENERATED_OBJECTS = 16
-
-
-_SLACK: ContextVar[float | np.ndarray] = ContextVar("setitup_slack", default=0.0)
-
-
-def relu(x: np.ndarray) -> np.ndarray:
-    """A hinge: how far ``x`` (a quantity that must be <= 0) is past its threshold.
-
-    Inside ``tightened(s)`` every hinge counts from ``-s`` instead of 0, i.e. each threshold
-    built with it is tightened by ``s``: that is how grounding aims a layout *inside* its
-    relations and how ``Relation.margin`` measures how far inside it is. A violation written
-    as a sum of these hinges gets both for free (``Relation.margins``).
-    """
-    slack = _SLACK.get()
-    if np.ndim(slack):  # one slack per batch row
-        slack = np.reshape(slack, (-1,) + (1,) * (np.ndim(x) - 1))
-    return np.maximum(x + slack, 0.0)
-
-
-@contextmanager
-def tightened(slack: float | np.ndarray) -> Iterator[None]:
-    """Evaluate violations with every ``relu`` threshold tightened by ``slack`` (table units;
-    radians for angles), a scalar or one value per batch row."""
-    token = _SLACK.set(slack)
-    try:
-        yield
-    finally:
-        _SLACK.reset(token)
 
 
 @dataclass(frozen=True)
@@ -215,7 +184,11 @@ def info(
     thresholds: dict[str, float] | None = None,
     symmetric: bool = False,
     argument_names: list[str] | None = None,
+    kind: str = "region",
+    selective: bool = False,
 ) -> RelationInfo:
+    """A relation type's metadata; ``kind`` (aesthetic, region, functional) and ``selective``
+    tell the planners how it gives way and how the plan checker orders its search."""
     return RelationInfo(
         name=name,
         arity=arity,
@@ -224,6 +197,8 @@ def info(
         thresholds=thresholds or {},
         symmetric=symmetric,
         argument_names=argument_names or [],
+        kind=kind,
+        selective=selective,
     )
 
 

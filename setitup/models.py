@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import (
@@ -205,6 +205,15 @@ class RelationInfo(_Model):
         "relations: of the two mirrored arguments after the axis object)",
     )
     argument_names: list[str] = Field(default_factory=list)
+    kind: Literal["aesthetic", "region", "functional"] = Field(
+        default="region",
+        description="what a person notices when it is missed: a table less tidy (aesthetic: "
+        "alignments, symmetries, lines), a thing in an odd place (region), or a wrong layout "
+        "(functional: a fork on the wrong side, a plate off its diner's edge). When a plan "
+        "cannot be met, aesthetic relations give way first and functional ones last")
+    selective: bool = Field(
+        default=False, description="it rules out most placements of its objects (left_of, "
+        "on_top_of): the plan checker's search applies it first")
 
 
 class GroundRelation(_Model):

@@ -41,13 +41,13 @@ from setitup.generation import (
     as_batch,
     boxes,
     info,
-    relu,
     sample_sizes,
     sample_thetas,
     scaled_distance,
     size_catalog,
     uniform_between,
 )
+from setitup.hinges import relu
 from setitup.hookspecs import PLUGIN_API, hookimpl
 from setitup.llm.redact import redact
 from setitup.models import (

@@ -23,6 +23,10 @@ import pluggy
 
 from setitup import hookspecs
 from setitup.errors import DuplicateNameError, PluginError, UnknownNameError
+from setitup.family import TaskFamily
+from setitup.planner import Planner
+from setitup.providers import LLMProvider
+from setitup.relation import Relation
 
 #: Distributions that ship with setitup; they always load and load first, so a third-party
 #: plugin cannot silently replace a built-in name.
@@ -37,21 +41,8 @@ class ExtensionPoint:
     hook: str  # hook name in hookspecs
 
     def base_class(self) -> type:
-        if self.kind == "relation":
-            from setitup.relation import Relation
-
-            return Relation
-        if self.kind == "task family":
-            from setitup.family import TaskFamily
-
-            return TaskFamily
-        if self.kind == "planner":
-            from setitup.planner import Planner
-
-            return Planner
-        from setitup.providers import LLMProvider
-
-        return LLMProvider
+        return {"relation": Relation, "task family": TaskFamily, "planner": Planner,
+                "LLM provider": LLMProvider}[self.kind]
 
 
 RELATIONS = ExtensionPoint("relation", "setitup.relations", "register_relations")

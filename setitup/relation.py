@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from setitup.hinges import tightened
 from setitup.models import RelationInfo, Table
 
 #: A violation at or below this counts as satisfied: it absorbs floating-point noise only.
@@ -136,8 +137,6 @@ class Relation(ABC):
         None where the relation cannot be tightened (``margins`` False)."""
         if not self.margins:
             return None
-        from setitup.generation import tightened
-
         v = np.asarray(self.violation(sizes, poses, table, mask), float)
         lo, hi = np.zeros(len(v)), np.full(len(v), cap)
         with tightened(hi):

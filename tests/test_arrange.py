@@ -6,10 +6,12 @@ import json
 import numpy as np
 import pytest
 from PIL import Image
-from setitup_cli.app import app
 from typer.testing import CliRunner
 
 import setitup
+from setitup_cli.app import app
+
+pytestmark = pytest.mark.integration
 
 runner = CliRunner()
 

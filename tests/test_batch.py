@@ -6,10 +6,12 @@ import json
 import multiprocessing
 
 import pytest
-from setitup_cli.app import app
 from typer.testing import CliRunner
 
 from setitup import batch as batches
+from setitup_cli.app import app
+
+pytestmark = pytest.mark.integration
 
 runner = CliRunner()
 

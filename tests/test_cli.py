@@ -1,8 +1,9 @@
 import json
 
 import pytest
-from setitup_cli.app import app
 from typer.testing import CliRunner
+
+from setitup_cli.app import app
 
 runner = CliRunner()
 
@@ -156,6 +157,7 @@ def test_committed_relation_docs_match_the_registry():
         "docs/relations.md is stale: run `setitup relations docs --out docs/relations.md`")
 
 
+@pytest.mark.slow
 def test_train_writes_weights_that_load(tmp_path, monkeypatch):
     from setitup.diffusion import weights
 

@@ -7,8 +7,11 @@ import json
 from pathlib import Path
 
 import pytest
-from setitup_cli.app import app
 from typer.testing import CliRunner
+
+from setitup_cli.app import app
+
+pytestmark = pytest.mark.integration
 
 runner = CliRunner()
 SCRIPTS = Path(__file__).parent / "planning" / "scripts"

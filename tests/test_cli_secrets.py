@@ -6,16 +6,21 @@ its own ``mock_response`` (no network). Every byte printed and every file writte
 
 from __future__ import annotations
 
+import importlib.util
 import json
 from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
 
-pytest.importorskip("litellm", reason="the llm extra (litellm) is not installed")
+if importlib.util.find_spec("litellm") is None:  # not imported here: collection stays fast
+    pytest.skip("the llm extra (litellm) is not installed", allow_module_level=True)
 
 import setitup_providers.litellm_provider as lp
+
 from setitup_cli.app import app
+
+pytestmark = pytest.mark.integration
 
 runner = CliRunner()
 OBJ = "serving_plate_1,fork_1,knife_1,glass_1"

@@ -60,8 +60,12 @@ def test_object_larger_than_table_is_rejected():
 
 def test_rotated_fit_is_accepted():
     data = scene()
-    data["objects"][0]["size"] = [0.4, 2.5]  # fits once turned a quarter
-    Scene.model_validate(data)
+    data["objects"][0]["size"] = [0.4, 2.5]  # deeper than the 2.0 table: fits turned a quarter
+    accepted = Scene.model_validate(data)
+    assert list(accepted.objects[0].size) == [0.4, 2.5]
+    data["objects"][0]["size"] = [3.2, 2.5]  # fits neither way
+    with pytest.raises(ValidationError, match="larger than"):
+        Scene.model_validate(data)
 
 
 @pytest.mark.parametrize("bad", [math.nan, math.inf])

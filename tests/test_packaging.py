@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -23,7 +25,6 @@ def wheel(tmp_path_factory) -> zipfile.ZipFile:
     return zipfile.ZipFile(path)
 
 
-@pytest.mark.slow
 def test_the_wheel_has_no_top_level_cli_package(wheel):
     tops = {name.split("/")[0] for name in wheel.namelist()}
     assert "cli" not in tops
@@ -32,7 +33,6 @@ def test_the_wheel_has_no_top_level_cli_package(wheel):
     assert "setitup = setitup_cli.app:main" in wheel.read(entry).decode()
 
 
-@pytest.mark.slow
 def test_every_package_of_setitup_is_in_the_wheel(wheel):
     names = set(wheel.namelist())
     for init in (ROOT / "setitup").rglob("__init__.py"):

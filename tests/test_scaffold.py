@@ -17,11 +17,11 @@ import zipfile
 from pathlib import Path
 
 import pytest
-from setitup_cli.app import app
 from typer.testing import CliRunner
 
 from setitup import scaffold
 from setitup.errors import InvalidInputError
+from setitup_cli.app import app
 
 runner = CliRunner()
 
@@ -70,6 +70,7 @@ print(json.dumps({"satisfied": [r.holds for r in arr.layout.report.relations],
 """
 
 
+@pytest.mark.slow
 def test_the_whole_relation_authoring_flow_in_a_fresh_environment(tmp_path, fresh_env):
     made = scaffold.add_relation("row_of_three", "variable", tmp_path / "setitup-row")
     src = made.directory
@@ -101,6 +102,7 @@ def test_the_whole_relation_authoring_flow_in_a_fresh_environment(tmp_path, fres
     assert "setitup_row_of_three/weights/row_of_three.json" in names
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("arity", ["1", "2", "3", "variable"])
 def test_each_arity_scaffold_keeps_the_relation_contract(tmp_path, arity):
     """The example rule and generator of every arity pass setitup.testing as written."""

@@ -54,6 +54,7 @@ class FixedTable(LeftThird):
         return super().propose(rng, sizes, Frame(3.0, 2.0))
 
 
+@pytest.mark.slow
 def test_the_shipped_relations_and_families_keep_the_contract(registry):
     for relation in registry.relations.values():
         check_relation(relation)

@@ -11,30 +11,27 @@ from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from setitup.evaluation import metrics
+from setitup.evaluation import metrics, plots
 from setitup.io import write_bytes_atomic
 from setitup.llm.redact import redact
 
-#: The paper's published numbers (Table "Holistic evaluation of different methods across task
-#: families"): mean and std of physical feasibility and functionality, in %.
-PAPER = {
-    "End-to-End Diffusion Model": {"feasibility": [(37.7, 32.1), (39.6, 17.3), (7.03, 9.59)],
-                                   "functionality": [(49.8, 21.5), (53.5, 13.1), (37.5, 11.1)]},
-    "Direct LLM": {"feasibility": [(63.1, 27.3), (58.6, 22.5), (63.6, 20.1)],
-                   "functionality": [(59.7, 11.7), (53.7, 22.3), (56.4, 15.3)]},
-    "LLM-Diffusion (ablation)": {"feasibility": [(69.4, 19.2), (41.0, 20.1), (26.7, 13.8)],
-                                 "functionality": [(69.8, 11.6), (44.3, 10.4), (46.5, 17.8)]},
-    "SetItUp": {"feasibility": [(95.0, 10.0), (98.1, 3.83), (95.8, 6.72)],
-                        "functionality": [(94.1, 6.04), (84.4, 13.5), (91.5, 13.8)]},
-}
-#: The paper's families in its tables' order; PAPER's columns follow it. Other families (a
-#: plugin's) come after them, alphabetically, with no published numbers.
-PAPER_FAMILIES = ("study_desk", "coffee_table", "dining_table")
+
+def _families() -> dict:
+    from setitup.registry import get_registry
+
+    return get_registry().families
 
 
 def family_order(runs: Iterable[Run]) -> list[str]:
-    present = {r.family for r in runs}
-    return [f for f in PAPER_FAMILIES if f in present] + sorted(present - set(PAPER_FAMILIES))
+    """The runs' families as the families ask to be shown (``display_order``, then name)."""
+    known = _families()
+    return sorted({r.family for r in runs},
+                  key=lambda f: (getattr(known.get(f), "display_order", 1000), f))
+
+
+def _short(family: str) -> str:
+    fam = _families().get(family)
+    return (fam.short_name if fam is not None else "") or family
 
 
 @dataclass
@@ -164,12 +161,12 @@ def _cell(values: list[float | None]) -> str:
 
 
 def table(runs: list[Run]) -> str:
-    """Markdown: our planners' rows (mean ± std over cases and seeds) beside the paper's."""
+    """Markdown: our planners' rows (mean ± std over cases and seeds) beside the numbers the
+    families say were published for them (``TaskFamily.published``)."""
     fams = family_order(runs)
-    short = {"study_desk": "Study", "coffee_table": "Coffee", "dining_table": "Dining"}
-    head = ["Model"] + [f"Feasibility {short.get(f, f)}" for f in fams] + [
-        f"Functionality {short.get(f, f)}" for f in fams] + [
-        f"Relations {short.get(f, f)}" for f in fams] + ["s/scene"]
+    head = ["Model"] + [f"Feasibility {_short(f)}" for f in fams] + [
+        f"Functionality {_short(f)}" for f in fams] + [
+        f"Relations {_short(f)}" for f in fams] + ["s/scene"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for planner in dict.fromkeys(r.planner for r in runs):
         mine = [r for r in runs if r.planner == planner]
@@ -178,20 +175,20 @@ def table(runs: list[Run]) -> str:
             cells += [_cell([getattr(r, metric) for r in mine if r.family == f]) for f in fams]
         cells.append(f"{statistics.fmean(r.seconds for r in mine):.2f}")
         lines.append("| " + " | ".join(cells) + " |")
-    if any(f in PAPER_FAMILIES for f in fams):
-        for name, row in PAPER.items():
-            cells = [f"{name} (published)"]
-            for metric in ("feasibility", "functionality"):
-                cells += [_published(row[metric], f) for f in fams]
-            cells += ["-"] * len(fams) + ["-"]
-            lines.append("| " + " | ".join(cells) + " |")
+    published = {f: getattr(_families().get(f), "published", {}) for f in fams}
+    for method in dict.fromkeys(m for f in fams for m in published[f]):
+        cells = [f"{method} (published)"]
+        for metric in ("feasibility", "functionality"):
+            cells += [_published(published[f].get(method), metric) for f in fams]
+        cells += ["-"] * len(fams) + ["-"]
+        lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
-def _published(values: list[tuple[float, float]], family: str) -> str:
-    if family not in PAPER_FAMILIES:
+def _published(numbers: dict | None, metric: str) -> str:
+    if not numbers or metric not in numbers:
         return "-"
-    mean, std = values[PAPER_FAMILIES.index(family)]
+    mean, std = numbers[metric]
     return f"{mean} ± {std}"
 
 
@@ -241,8 +238,8 @@ def generalisation_table(runs: list[Run]) -> str:
 
 
 def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
-    """``results.md``, ``runs.csv``, ``gallery_<family>.png`` (ours beside the authors') and
-    ``scalability.png``."""
+    """``results.md``, ``runs.csv``, ``gallery_<family>.png`` (ours beside the authors') and,
+    where matplotlib is installed (the ``plot`` extra), ``scalability.png``."""
     out.mkdir(parents=True, exist_ok=True)
     files: dict[str, bytes] = {"results.md": (
         "# setitup evaluation on the dev sets (paper test cases 1-5)\n\n" + table(runs)
@@ -256,76 +253,14 @@ def write_reports(runs: list[Run], kept: dict, out: Path) -> dict[str, Path]:
         writer.writerow(asdict(r))
     files["runs.csv"] = buf.getvalue().encode()
     for fam in dict.fromkeys(k[1] for k in kept):
-        files[f"gallery_{fam}.png"] = _gallery([v for k, v in kept.items() if k[1] == fam])
-    if runs:
-        files["scalability.png"] = scalability_plot(runs)
+        files[f"gallery_{fam}.png"] = plots.gallery([v for k, v in kept.items() if k[1] == fam])
+    if runs and plots.matplotlib_available():
+        known = _families()
+        shown = {f: (_short(f), getattr(known.get(f), "colour", "#444444"))
+                 for f in family_order(runs)}
+        files["scalability.png"] = plots.scalability_plot(runs, shown)
     written = {}
     for name, data in files.items():
         write_bytes_atomic(out / name, data)
         written[name] = out / name
     return written
-
-
-def scalability_plot(runs: list[Run]) -> bytes:
-    """Functionality and feasibility of every run against its numbers of objects and of
-    relations (the paper's scalability figure): two scatter panels, one colour per family."""
-    from PIL import Image, ImageDraw
-
-    colours = {"study_desk": (200, 60, 60), "coffee_table": (60, 120, 200),
-               "dining_table": (60, 160, 80)}
-    w, h, pad = 460, 320, 48
-    img = Image.new("RGB", (2 * w, h), "white")
-    draw = ImageDraw.Draw(img)
-    for panel, (attr, label) in enumerate((("objects", "objects"),
-                                           ("relations", "planner relations"))):
-        x0 = panel * w
-        xmax = max(getattr(r, attr) for r in runs) * 1.1 or 1
-        left, right, top, bottom = x0 + pad, x0 + w - 16, 24, h - pad
-        draw.rectangle([left, top, right, bottom], outline=(80, 80, 80))
-        draw.text((left, bottom + 22), f"number of {label} (0 - {xmax:.0f})", fill="black")
-        draw.text((left, 6), "score: o functionality  + feasibility (0-100%)", fill="black")
-        for frac in (0.0, 0.5, 1.0):
-            y = bottom - frac * (bottom - top)
-            draw.line([left - 4, y, left, y], fill="black")
-            draw.text((x0 + 8, y - 6), f"{frac:.0%}", fill="black")
-        for r in runs:
-            x = left + getattr(r, attr) / xmax * (right - left)
-            c = colours.get(r.family, (0, 0, 0))
-            yf = bottom - r.functionality * (bottom - top)
-            yp = bottom - r.feasibility * (bottom - top)
-            draw.ellipse([x - 3, yf - 3, x + 3, yf + 3], outline=c)
-            draw.line([x - 3, yp, x + 3, yp], fill=c)
-            draw.line([x, yp - 3, x, yp + 3], fill=c)
-    y = h - 14
-    for i, (fam, c) in enumerate(colours.items()):
-        draw.text((pad + 150 * i, y), fam, fill=c)
-    buf = io.BytesIO()
-    img.save(buf, format="PNG")
-    return buf.getvalue()
-
-
-def _gallery(items) -> bytes:
-    from PIL import Image, ImageDraw
-
-    from setitup.render.topdown import render_topdown
-
-    rows = []
-    for a, case in items:
-        ours = Image.open(io.BytesIO(a.render_topdown()))
-        ref = Image.open(io.BytesIO(render_topdown(case.scene)))
-        row = Image.new("RGB", (ours.width + ref.width, ours.height + 24), "white")
-        row.paste(ours, (0, 24))
-        row.paste(ref, (ours.width, 24))
-        draw = ImageDraw.Draw(row)
-        draw.text((10, 6), f"case {case.index}: setitup ({a.plan.planner})", fill="black")
-        draw.text((ours.width + 10, 6), f"case {case.index}: the authors' layout", fill="black")
-        rows.append(row)
-    width = max(r.width for r in rows)
-    grid = Image.new("RGB", (width, sum(r.height for r in rows)), "white")
-    y = 0
-    for r in rows:
-        grid.paste(r, (0, y))
-        y += r.height
-    buf = io.BytesIO()
-    grid.save(buf, format="PNG")
-    return buf.getvalue()

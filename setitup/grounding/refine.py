@@ -18,10 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from setitup.generation import tightened
 from setitup.grounding import physics
 from setitup.grounding import report as reports
 from setitup.grounding.graph import CompiledGraph
+from setitup.hinges import tightened
 
 FD_STEP = 1e-4
 

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from setitup import geometry
-from setitup.generation import tightened
 from setitup.grounding.graph import CompiledGraph
+from setitup.hinges import tightened
 from setitup.models import Collision, LayoutReport, RelationCheck
 from setitup.relation import SATISFIED_EPS
 

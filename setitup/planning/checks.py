@@ -33,7 +33,6 @@ import numpy as np
 from setitup.models import GroundRelation, PlanProblem, Scene
 from setitup.relation import SATISFIED_EPS, Relation
 
-_SELECTIVE = frozenset({"left_of", "right_of", "on_top_of", "centered"})
 #: Candidate poses per object tried by the joint search (random subset of the grid).
 PAIR_SAMPLES = 200
 
@@ -222,7 +221,7 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
             keep = _apart(sizes, poses)  # two objects no relation stacks cannot overlap
             sizes, poses = sizes[keep], poses[keep]
         # each relation filters the placements still possible, the most selective first
-        for g in sorted(rels, key=lambda g: g.relation not in _SELECTIVE):
+        for g in sorted(rels, key=lambda g: not library[g.relation].info.selective):
             order = [pos[o] for o in g.objects]
             keep = _holds(library[g.relation], sizes[:, order], poses[:, order], scene)
             sizes, poses = sizes[keep], poses[keep]

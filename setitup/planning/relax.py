@@ -2,9 +2,9 @@
 
 Priorities follow what a person notices: an alignment or a symmetry missed makes a table less
 tidy; a region missed puts a thing in an odd place; a functional relation missed (a fork on the
-wrong side, a cup off its tray, a plate away from its diner's edge) makes it wrong. Relations the
-user asked for explicitly give way last of all. Relation types this table does not know (a
-plugin's) count as regions.
+wrong side, a cup off its tray, a plate away from its diner's edge) makes it wrong. Each
+relation type says which it is (``RelationInfo.kind``), so a plugin's relation gives way like a
+built-in one. Relations the user asked for explicitly give way last of all.
 """
 
 from __future__ import annotations
@@ -13,24 +13,16 @@ from collections.abc import Iterable
 
 from setitup.models import GroundRelation, Scene
 
-AESTHETIC = frozenset({
-    "horizontally_aligned", "vertically_aligned", "aligned_in_horizontal_line",
-    "aligned_in_vertical_line", "regular_grid", "vertical_symmetry_on_table",
-    "horizontal_symmetry_on_table", "vertical_line_symmetry", "horizontal_line_symmetry"})
-FUNCTIONAL = frozenset({"left_of", "right_of", "on_top_of", "near_front_edge",
-                        "near_back_edge", "near_left_edge", "near_right_edge"})
 LEVELS = ("aesthetic", "region", "functional", "explicit")
 
 
-def level(g: GroundRelation, explicit: set[str] = frozenset()) -> int:
-    """0 aesthetic, 1 region, 2 functional, 3 asked for by the user."""
+def level(g: GroundRelation, library, explicit: set[str] = frozenset()) -> int:
+    """0 aesthetic, 1 region, 2 functional (the relation type's ``kind``; a name the library
+    lacks counts as a region), 3 asked for by the user."""
     if str(g) in explicit:
         return 3
-    if g.relation in AESTHETIC:
-        return 0
-    if g.relation in FUNCTIONAL:
-        return 2
-    return 1
+    relation = library.get(g.relation)
+    return LEVELS.index(relation.info.kind) if relation is not None else 1
 
 
 def resolve_contradictions(relations: list[GroundRelation], scene: Scene, library,
@@ -51,31 +43,32 @@ def resolve_contradictions(relations: list[GroundRelation], scene: Scene, librar
         involved = [g for g in keep if str(g) in set(problem.relations)]
         if not involved:
             break
-        victim = min(involved, key=lambda g: (level(g, asked), -involved.index(g)))
+        victim = min(involved, key=lambda g: (level(g, library, asked), -involved.index(g)))
         keep.remove(victim)
-        dropped.append({"relation": victim.model_dump(), "level": LEVELS[level(victim, asked)],
-                        "why": problem.message})
+        dropped.append({"relation": victim.model_dump(),
+                        "level": LEVELS[level(victim, library, asked)], "why": problem.message})
     return keep, dropped
 
 
 def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
-                 colliding: set[str], explicit: Iterable[GroundRelation] = (),
+                 colliding: set[str], library, explicit: Iterable[GroundRelation] = (),
                  max_level: int = 1) -> tuple[list[GroundRelation], list[dict]]:
     """After a grounding that left ``failed`` relations unmet (or objects colliding): drop the
     failed relations of the lowest priority level present, up to ``max_level`` (by default
     aesthetic and region relations only: a fork is never moved off its side to make a layout
     pass), or the aesthetic relations of colliding objects when nothing droppable failed."""
     asked = {str(g) for g in explicit}
-    pool = [g for g in failed if level(g, asked) <= max_level]
+    pool = [g for g in failed if level(g, library, asked) <= max_level]
     why = "unmet after grounding"
     if not pool and colliding:
-        pool = [g for g in relations if level(g, asked) == 0 and set(g.objects) & colliding]
+        pool = [g for g in relations
+                if level(g, library, asked) == 0 and set(g.objects) & colliding]
         pool = [g for g in pool if str(g) not in {str(f) for f in failed}] or pool
         why = f"its objects collided after grounding ({', '.join(sorted(colliding))})"
     if not pool:
         return relations, []
-    lowest = min(level(g, asked) for g in pool)
-    victims = {str(g) for g in pool if level(g, asked) == lowest}
+    lowest = min(level(g, library, asked) for g in pool)
+    victims = {str(g) for g in pool if level(g, library, asked) == lowest}
     kept = [g for g in relations if str(g) not in victims]
     return kept, [{"relation": g.model_dump(), "level": LEVELS[lowest], "why": why}
                   for g in relations if str(g) in victims]

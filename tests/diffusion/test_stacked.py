@@ -73,6 +73,7 @@ def test_stacked_forward_equals_each_denoisers_own_forward(level):
     assert stacked.forward_passes < len(ms)
 
 
+@pytest.mark.slow
 def test_stacked_forward_equals_reference_for_shipped_weights():
     from setitup.registry import get_registry
 

@@ -9,6 +9,8 @@ from setitup.diffusion.networks import Denoiser, DenoiserConfig
 from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.train import TrainSettings, arity_dict, success_rate, train
 
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def trained(relations):

@@ -98,6 +98,7 @@ def planner_share(family, relations) -> float:
     return held / total
 
 
+@pytest.mark.slow
 def test_rule_planner_relations_hold_on_the_authors_training_layouts(family, relations):
     assert planner_share(family, relations) >= 0.9
 

@@ -80,6 +80,7 @@ def test_an_easy_graph_takes_one_batch(relations, graph_relations):
     assert result.seconds["batches"] == 1.0 and len(result.candidates) == 4
 
 
+@pytest.mark.slow
 def test_an_impossible_graph_is_polished_then_retried_and_reported(relations):
     contradictory = [GroundRelation.model_validate(r) for r in
                      (["left_of", "fork", "plate"], ["left_of", "plate", "fork"])]

@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from setitup.generation import relu, tightened
 from setitup.grounding import report as reports
 from setitup.grounding.graph import compile_graph
 from setitup.grounding.refine import RefineSettings, refine, square_up
+from setitup.hinges import relu, tightened
 from setitup.models import GroundRelation, Scene
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import random
 import time
 
@@ -83,6 +84,7 @@ def test_a_list_broken_by_a_stray_token_is_skipped_and_a_later_one_found():
     assert relation_lists('[["left_of", "a" "b"]]') == []  # a missing comma
 
 
+@functools.cache
 def _adversarial(size: int) -> dict[str, str]:
     """Inputs that made the old backtracking readers slow, and others of the same family."""
     rng = random.Random(0)
@@ -101,7 +103,7 @@ def _adversarial(size: int) -> dict[str, str]:
         "repeated pose heads": "a: [1e999, " * (size // 11),
         "repeated relation items": '[["left_of", "a", "b"], ' * (size // 24),
         "long quoted pose names": ('"' + "n" * 5000 + '": [1, ') * (size // 5008),
-        "random punctuation": "".join(rng.choice("[](),:='\"ab1 .e-\n\x1b") for _ in range(size)),
+        "random punctuation": "".join(rng.choices("[](),:='\"ab1 .e-\n\x1b", k=size)),
     }
 
 
@@ -114,6 +116,7 @@ def test_a_megabyte_of_adversarial_text_parses_in_a_fifth_of_a_second(name):
         assert time.perf_counter() - started < 0.2, f"{name}: {reader}"
 
 
+@pytest.mark.slow
 def test_reading_time_grows_linearly_not_quadratically(monkeypatch):
     """Without the answer cap, four times the text takes about four times as long (the old
     readers took sixteen times as long and more)."""

@@ -8,10 +8,11 @@ import pytest
 import setitup
 from tests.planning.request_suite import HELD_OUT, SUITE, geometric, parameter_results, resolve
 
+pytestmark = pytest.mark.slow
+
 #: Geometric checks the planner is known to miss, with the measured reason (see the README).
 KNOWN_MISSES = {
     "d-count-6": "ten diners: four settings a side leave the sampler too little room",
-    "d-count-11": "nine diners: four settings a side leave the sampler too little room",
     "d-seat-9": "'right next to me' links the two settings (glasses behind the row), but the "
                 "gaps left_of allows (up to 0.2 each) keep the plates 0.97-1.10 apart over "
                 "seeds 0-2, not always within 1.0",
@@ -42,7 +43,7 @@ def test_at_least_95_percent_of_the_held_out_requests_parameters_are_right():
 
 
 @pytest.mark.parametrize("req", [
-    pytest.param(r, id=r.id, marks=[pytest.mark.xfail(reason=KNOWN_MISSES[r.id], strict=False)]
+    pytest.param(r, id=r.id, marks=[pytest.mark.xfail(reason=KNOWN_MISSES[r.id], strict=True)]
                  if r.id in KNOWN_MISSES else [])
     for r in SUITE if r.geometry])
 def test_the_arranged_layout_passes_the_requests_geometric_checks(req):

@@ -39,6 +39,7 @@ def western(n):
             for c in ("serving_plate", "napkin", "fork", "knife", "spoon", "glass")]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 6])
 def test_dining_planner_sets_a_place_for_every_diner(registry, n):
     words = {1: "one", 2: "two", 3: "three", 4: "four", 5: "5", 6: "six"}
@@ -93,6 +94,7 @@ def test_chinese_style_puts_the_rice_bowl_on_the_small_plate(registry):
     assert any(r.startswith("regular_grid(medium_plate_1") for r in result)
 
 
+@pytest.mark.slow
 def test_unknown_objects_get_fallback_relations_and_are_listed(registry):
     result = api.plan("dining", "dinner for two", [*western(2), "candelabra:0.2x0.2"])
     assert result.fallback == ["candelabra"]
@@ -132,6 +134,7 @@ def test_left_handed_study_desk_mirrors_the_mouse(registry):
     assert "near_back_edge(monitor)" in right
 
 
+@pytest.mark.slow
 def test_planner_relations_of_the_dev_instructions_hold_on_the_reference_layouts(registry):
     """Not a target the planner was tuned on (it is tuned on training examples); reported."""
     held = total = 0

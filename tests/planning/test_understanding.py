@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from setitup_cli.app import app
+import pytest
 from typer.testing import CliRunner
 
 import setitup
@@ -12,6 +12,7 @@ from setitup import api
 from setitup.planning.instruction import normalise
 from setitup.planning.relax import relax_failed, resolve_contradictions
 from setitup.planning.understanding import negated_spans, understand
+from setitup_cli.app import app
 from tests.planning.request_suite import basic, western
 
 runner = CliRunner()
@@ -87,6 +88,7 @@ def test_what_was_not_used_is_a_warning_and_strict_exits_3(tmp_path):
     assert strict.exit_code == 3
 
 
+@pytest.mark.integration
 def test_layout_json_records_the_understanding_and_warnings(tmp_path):
     result = runner.invoke(app, ["arrange", "-f", "dining", "-i",
                                  "Dinner for one, I'm a leftie; put the seasoning in the middle",
@@ -126,18 +128,19 @@ def test_contradictions_drop_the_lower_priority_relation(relations):
                                                         "knife_1")}
 
 
-def test_relaxation_gives_up_alignments_first_and_never_functional_relations():
+def test_relaxation_gives_up_alignments_first_and_never_functional_relations(relations):
     from setitup.models import GroundRelation
 
     g = [GroundRelation.model_validate(r) for r in (
         ["horizontally_aligned", "fork_1", "serving_plate_1"],
         ["left_of", "fork_1", "serving_plate_1"], ["central_column", "fork_1"])]
-    kept, dropped = relax_failed(g, failed=g, colliding=set())
+    kept, dropped = relax_failed(g, failed=g, colliding=set(), library=relations)
     assert [d["relation"][0] for d in dropped] == ["horizontally_aligned"]
-    kept, dropped = relax_failed(g, failed=[g[1]], colliding=set())
+    kept, dropped = relax_failed(g, failed=[g[1]], colliding=set(), library=relations)
     assert dropped == [] and kept == g
 
 
+@pytest.mark.integration
 def test_arrange_relaxes_what_a_fixed_object_makes_impossible_and_reports_it():
     a = setitup.arrange("dining", "Dinner for one", basic(1),
                         fixed={"glass_1": (2.8, 1.8, 0.0)})
@@ -153,6 +156,7 @@ def test_understand_reads_mixed_counts():
     assert u.people_said == 5 and u._count.children == 2
 
 
+@pytest.mark.integration
 def test_the_families_own_requests_raise_no_warnings(registry):
     """A warning says the planner did not use something; the paper's own requests it reads
     in full, so none may warn (a false warning would fail --strict)."""
@@ -170,3 +174,23 @@ def test_the_families_own_requests_raise_no_warnings(registry):
 def test_a_side_of_the_table_is_a_placement():
     plan = api.plan("study", "Desk for reading, put the lamp on the left.", ["book_1", "lamp"])
     assert [str(g) for g in plan.explicit] == ["left_half(lamp)"]
+
+
+def test_a_plugin_relation_gives_way_by_the_kind_it_declares(relations):
+    """The relaxation reads a relation's declared kind, not a list of built-in names: a
+    third party's aesthetic relation gives way before a built-in region relation."""
+    from setitup.models import GroundRelation
+
+    class Tidy:  # a stand-in for a plugin's relation type: only its metadata is read
+        info = relations["horizontally_aligned"].info.model_copy(
+            update={"name": "lined_up_nicely", "kind": "aesthetic"})
+
+    library = {**relations, "lined_up_nicely": Tidy()}
+    g = [GroundRelation.model_validate(r) for r in (
+        ["central_column", "fork_1"], ["lined_up_nicely", "fork_1", "knife_1"])]
+    _, dropped = relax_failed(g, failed=g, colliding=set(), library=library)
+    assert [d["relation"][0] for d in dropped] == ["lined_up_nicely"]
+    region = {**library, "lined_up_nicely": type("R", (), {"info": Tidy.info.model_copy(
+        update={"kind": "functional"})})()}
+    _, dropped = relax_failed(g, failed=g, colliding=set(), library=region)
+    assert [d["relation"][0] for d in dropped] == ["central_column"]

@@ -2,16 +2,20 @@
 
 from __future__ import annotations
 
+import importlib.util
 import subprocess
 import sys
 
 import pytest
 
-pytest.importorskip("litellm", reason="the llm extra (litellm) is not installed")
+#: litellm takes seconds to import: these run in the integration tier, not the edit loop's.
+pytestmark = pytest.mark.integration
+if importlib.util.find_spec("litellm") is None:  # not imported here: collection stays fast
+    pytest.skip("the llm extra (litellm) is not installed", allow_module_level=True)
 
-import setitup_providers.litellm_provider as lp
+import setitup_providers.litellm_provider as lp  # noqa: E402  (only once litellm is there)
 
-from setitup.providers import LLMError
+from setitup.providers import LLMError  # noqa: E402
 
 MESSAGES = [{"role": "user", "content": "propose relations"}]
 

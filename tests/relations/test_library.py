@@ -101,6 +101,7 @@ def test_perturbed_examples_violate_the_relation(relations, samples, name):
     assert (violation > 0).mean() >= 0.99
 
 
+@pytest.mark.slow
 def test_generation_is_deterministic_for_a_seed(relations):
     for rel in relations.values():
         a, b = rel.generate(20, seed=3), rel.generate(20, seed=3)

@@ -3,8 +3,11 @@
 import json
 
 import pytest
-from setitup_cli.app import app
 from typer.testing import CliRunner
+
+from setitup_cli.app import app
+
+pytestmark = pytest.mark.sim
 
 pytest.importorskip("pybullet")
 runner = CliRunner()

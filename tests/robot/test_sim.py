@@ -10,6 +10,8 @@ from setitup.robot import SCALE
 from setitup.robot.scramble import scramble
 from setitup.robot.sim import angle_error, reach_of
 
+pytestmark = pytest.mark.sim
+
 pytest.importorskip("pybullet")
 
 

@@ -27,6 +27,8 @@ FORMAT = "setitup-e2e-diffusion/1"
 PLANNER = "e2e-diffusion"
 SHIPPED = Path(__file__).resolve().parent / "weights"
 TRAIN_COMMAND = "setitup train --e2e"
+#: The families whose 15 training examples the shipped weights learned from (the paper's).
+TRAINING_FAMILIES = ("study_desk", "coffee_table", "dining_table")
 
 
 class E2EMetadata(BaseModel):

@@ -67,6 +67,7 @@ class Aligned(GeneratedRelation):
             "'centroid y' for vertically_aligned; vertical alignment means equal x.)",
             {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL},
             symmetric=True,
+            kind="aesthetic",
             argument_names=AB,
         )
 
@@ -117,6 +118,7 @@ class Beside(GeneratedRelation):
             f"{side}_of(A, B) holds exactly when {'right' if side == 'left' else 'left'}_of(B, A) "
             "does; mirroring for a diner at the back is the planner's job.",
             {"CLOSE_GAP": CLOSE_GAP, "Y_OVERLAP": Y_OVERLAP},
+            kind="functional", selective=True,
             argument_names=AB,
         )
 
@@ -165,6 +167,7 @@ class OnTopOf(GeneratedRelation):
             "A's rotated box lies inside B's rotated box (every corner of A inside B, up to an "
             f"overhang of STACK_TOL = {STACK_TOL}) and B's area is at least A's.",
             {"STACK_TOL": STACK_TOL},
+            kind="functional", selective=True,
             argument_names=AB,
         )
 
@@ -213,6 +216,7 @@ class Centered(GeneratedRelation):
             "both coordinates.) Centred objects overlap, so one usually sits on the other.",
             {"CENTER_TOL": CENTER_TOL},
             symmetric=True,
+            selective=True,
             argument_names=AB,
         )
 
@@ -251,6 +255,7 @@ class TableSymmetry(GeneratedRelation):
             "depth/2).",
             {"SYMMETRY_TOL": SYMMETRY_TOL},
             symmetric=True,
+            kind="aesthetic",
             argument_names=AB,
         )
 

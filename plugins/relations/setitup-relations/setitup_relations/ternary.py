@@ -44,6 +44,7 @@ class LineSymmetry(GeneratedRelation):
             f"of both A's and B's (x scaled by length/3, y by depth/2).",
             {"SYMMETRY_TOL": SYMMETRY_TOL, "ALIGN_TOL": ALIGN_TOL},
             symmetric=True,
+            kind="aesthetic",
             argument_names=["axis_obj", "obj_a", "obj_b"],
         )
 

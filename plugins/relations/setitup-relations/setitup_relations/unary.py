@@ -59,6 +59,7 @@ class NearEdge(GeneratedRelation):
             "for front/back). A box overhanging the edge counts as near it; staying on the table "
             "is the physical factors' job.",
             {"NEAR_EDGE": NEAR_EDGE},
+            kind="functional",
             argument_names=["obj"],
         )
 

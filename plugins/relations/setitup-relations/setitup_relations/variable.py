@@ -76,6 +76,7 @@ class Line(GeneratedRelation):
             "line; a vertical line means equal x.)",
             {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL, "SPACING_TOL": SPACING_TOL},
             symmetric=True,
+            kind="aesthetic",
             argument_names=["obj_1", "...", "obj_n"],
         )
 
@@ -178,6 +179,7 @@ class RegularGrid(GeneratedRelation):
             "Arguments are listed row by row from the front left.",
             {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL, "SPACING_TOL": SPACING_TOL},
             symmetric=True,
+            kind="aesthetic",
             argument_names=["obj_1", "...", "obj_n"],
         )
 

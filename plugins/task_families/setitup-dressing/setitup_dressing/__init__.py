@@ -27,6 +27,9 @@ class DressingTable(PackagedFamily):
                    "cluster, for a right- or left-handed user at the front edge.")
     table = Table(length=3.0, depth=1.5)
     data_package = __name__
+    display_order = 40
+    short_name = "Dressing"
+    colour = "#a050b4"
     #: Relations from other plugins the planner uses: {relation: distribution providing it}.
     requires_relations: ClassVar[dict[str, str]] = {"sorted": "setitup-sorted"}
 

@@ -1,0 +1,38 @@
+"""Hinges: the one way a relation's violation counts how far past a threshold a scene is, and
+the one switch that tightens every threshold at once (``tightened``), which grounding uses to
+aim inside relations and ``Relation.margin`` to measure how far inside a scene is."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
+
+import numpy as np
+
+_SLACK: ContextVar[float | np.ndarray] = ContextVar("setitup_slack", default=0.0)
+
+
+def relu(x: np.ndarray) -> np.ndarray:
+    """A hinge: how far ``x`` (a quantity that must be <= 0) is past its threshold.
+
+    Inside ``tightened(s)`` every hinge counts from ``-s`` instead of 0, i.e. each threshold
+    built with it is tightened by ``s``: that is how grounding aims a layout *inside* its
+    relations and how ``Relation.margin`` measures how far inside it is. A violation written
+    as a sum of these hinges gets both for free (``Relation.margins``).
+    """
+    slack = _SLACK.get()
+    if np.ndim(slack):  # one slack per batch row
+        slack = np.reshape(slack, (-1,) + (1,) * (np.ndim(x) - 1))
+    return np.maximum(x + slack, 0.0)
+
+
+@contextmanager
+def tightened(slack: float | np.ndarray) -> Iterator[None]:
+    """Evaluate violations with every ``relu`` threshold tightened by ``slack`` (table units;
+    radians for angles), a scalar or one value per batch row."""
+    token = _SLACK.set(slack)
+    try:
+        yield
+    finally:
+        _SLACK.reset(token)

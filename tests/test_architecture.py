@@ -1,0 +1,118 @@
+"""The shape of the house: setitup's modules import in one direction (no circle, counting
+imports inside functions too), the core never names a built-in plugin, and the built-in
+plugins use only the public plugin API, as a third party's would."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORE = ROOT / "setitup"
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for path in CORE.rglob("*.py"):
+        parts = path.relative_to(ROOT).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = path
+    return out
+
+
+def _imports(path: Path, name: str, modules: dict[str, Path]) -> set[str]:
+    """The setitup modules ``path`` imports anywhere (functions too), except under
+    ``if TYPE_CHECKING:`` (annotations only, never run). Importing names from a package is an
+    edge to the package, importing a submodule an edge to it; the root package, which every
+    import runs and which imports nothing eagerly but the hooks, is left out."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    typing_only = {id(n) for node in ast.walk(tree)
+                   if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test)
+                   for n in ast.walk(node)}
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        if id(node) in typing_only:
+            continue
+        if isinstance(node, ast.Import):
+            found |= {a.name for a in node.names if a.name in modules}
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                up = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join(up + ([node.module] if node.module else []))
+            subs = {f"{base}.{a.name}" for a in node.names} & set(modules)
+            found |= subs or ({base} & set(modules))
+    return found - {name, "setitup"}
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Strongly connected components of more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    out: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_setitups_modules_import_in_one_direction():
+    modules = _modules()
+    graph = {name: _imports(path, name, modules) for name, path in modules.items()}
+    assert _cycles(graph) == []
+
+
+def test_the_cycle_finder_finds_a_circle_through_a_function_level_import():
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}
+    assert _cycles(graph) == [["a", "b", "c"]]
+
+
+def test_the_core_names_no_built_in_family():
+    families = ["study_desk", "coffee_table", "dining_table", "dressing_table"]
+    allowed = {CORE / "baselines" / "e2e" / "model.py"}  # the shipped weights' training data
+    for path in CORE.rglob("*.py"):
+        if path in allowed:
+            continue
+        code = ast.parse(path.read_text(encoding="utf-8"))
+        strings = {n.value for n in ast.walk(code)
+                   if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+        named = [f for f in families if f in strings]  # a literal, not a word in prose
+        assert not named, f"{path.relative_to(ROOT)} names {named}"
+
+
+def test_built_in_plugins_import_only_the_public_plugin_api():
+    """Their modules (tests and the planners' thin adapters aside) import ``setitup.plugin``
+    and nothing else of setitup's, exactly as a third party's plugin would."""
+    plugins = ROOT / "plugins"
+    offenders = []
+    for path in plugins.rglob("*.py"):
+        if "tests" in path.parts or "setitup_planners" in path.parts:
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module and (
+                    node.module == "setitup" or node.module.startswith("setitup.")):
+                if node.module != "setitup.plugin":
+                    offenders.append(f"{path.relative_to(plugins)}: {node.module}")
+    assert offenders == []
