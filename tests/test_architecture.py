@@ -111,8 +111,8 @@ def test_built_in_plugins_import_only_the_public_plugin_api():
         if "tests" in path.parts or "setitup_planners" in path.parts:
             continue
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module and (
-                    node.module == "setitup" or node.module.startswith("setitup.")):
-                if node.module != "setitup.plugin":
-                    offenders.append(f"{path.relative_to(plugins)}: {node.module}")
+            if (isinstance(node, ast.ImportFrom) and node.level == 0 and node.module
+                    and node.module.split(".")[0] == "setitup"
+                    and node.module != "setitup.plugin"):
+                offenders.append(f"{path.relative_to(plugins)}: {node.module}")
     assert offenders == []
