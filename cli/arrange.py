@@ -96,7 +96,6 @@ def arrange(
     """
     t_start = time.perf_counter()
     from setitup.arrangement import arrange as run
-    from setitup.io import load_scene
     from setitup.registry import get_registry
 
     t_import = time.perf_counter()
@@ -106,17 +105,7 @@ def arrange(
         console.print(f"[yellow]warning:[/] plugin {clean(record.distribution)} not loaded: "
                       f"{clean(str(record.error))}", highlight=False)
     settings = llm_settings(api_base, llm_option, max_cost)
-    scene = load_scene(scene_file) if scene_file else None
-    present = load_scene(current_file) if current_file else None
-    if scene is not None and objects:
-        fail("give either --objects or --scene, not both")
-    if present is not None and scene is None and not objects:
-        if instruction is None:
-            fail("an instruction is needed with --from (e.g. -i 'dinner for two')")
-        objs = [o.model_copy(update={"pose": None}) for o in present.objects]
-        scene = present.model_copy(update={"objects": objs})
-    if instruction is None and (objects or scene is not None):
-        fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two')")
+    scene, present = _scenes(instruction, objects, scene_file, current_file)
     with console.status("arranging", spinner="dots") as status:
         result = run(family, instruction, objects or None, scene, _fixed(fixed) or None,
                      planner, seed, candidates, reg, progress=lambda m: status.update(m),
@@ -137,30 +126,62 @@ def arrange(
         _summary(doc, written)
         if executed is not None:
             show(executed, folder, json_out=False)
-    print_warnings(doc["report"]["warnings"])
-    for d in doc["report"]["relaxed"]:
+    _warn(doc["report"])
+    raise typer.Exit(_exit_code(doc, result.ok, folder, strict, executed))
+
+
+def _scenes(instruction, objects, scene_file: Path | None, current_file: Path | None):
+    """The scene to arrange (``--scene``, or the objects of ``--from`` without their poses)
+    and the present poses (``--from``), checked against the other options."""
+    from setitup.io import load_scene
+
+    scene = load_scene(scene_file) if scene_file else None
+    present = load_scene(current_file) if current_file else None
+    if scene is not None and objects:
+        fail("give either --objects or --scene, not both")
+    if present is not None and scene is None and not objects:
+        if instruction is None:
+            fail("an instruction is needed with --from (e.g. -i 'dinner for two')")
+        objs = [o.model_copy(update={"pose": None}) for o in present.objects]
+        scene = present.model_copy(update={"objects": objs})
+    if instruction is None and (objects or scene is not None):
+        fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two')")
+    return scene, present
+
+
+def _warn(report: dict) -> None:
+    """On stderr: what the planner did not use, what was relaxed or cut, what it left."""
+    print_warnings(report["warnings"])
+    for d in report["relaxed"]:
         rel = d["relation"]
         console.print(f"[yellow]relaxed:[/] {clean(rel[0])}({clean(', '.join(rel[1:]))}) "
                       f"({d['level']}): {clean(d['why'])}", highlight=False)
-    for note in doc["report"]["stopped_early"]:
+    for note in report["stopped_early"]:
         console.print(f"[yellow]time budget:[/] {clean(note)}; the best layout so far was kept",
                       highlight=False)
-    if doc["report"]["unresolved"]:
+    if report["unresolved"]:
         console.print("[bold yellow]warning:[/] the planner left "
-                      + clean("; ".join(p["message"] for p in doc["report"]["unresolved"])),
+                      + clean("; ".join(p["message"] for p in report["unresolved"])),
                       highlight=False)
-    if not result.ok:
-        failed = "; ".join(f"{r[0]}({', '.join(r[1:])})" for r in doc["report"]["failed"])
-        coll = "; ".join(" & ".join(c["objects"]) for c in doc["report"]["collisions"])
+
+
+def _exit_code(doc: dict, ok: bool, folder: Path, strict: bool, executed) -> int:
+    """0 met, 1 best effort (said on stderr) or a failed execution, 3 a warning under
+    ``--strict``."""
+    report = doc["report"]
+    if not ok:
+        failed = "; ".join(f"{r[0]}({', '.join(r[1:])})" for r in report["failed"])
+        coll = "; ".join(" & ".join(c["objects"]) for c in report["collisions"])
         console.print(f"[bold yellow]best effort:[/] not every relation could be met "
                       f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'}); "
                       f"the best layout found was written to {folder}", highlight=False)
-        raise typer.Exit(1)
-    if strict and doc["report"]["warnings"]:
-        raise typer.Exit(3)
+        return 1
+    if strict and report["warnings"]:
+        return 3
     if executed is not None and not executed.success:
         console.print("[bold yellow]execution:[/] " + clean(executed.summary()), highlight=False)
-        raise typer.Exit(1)
+        return 1
+    return 0
 
 
 def _execute(result, present, folder: Path, seed: int):

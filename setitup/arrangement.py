@@ -226,17 +226,13 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     """
     from setitup.planning import ALIASES
     from setitup.planning import plan as run_plan
-    from setitup.planning.relax import relax_failed
     from setitup.registry import get_registry
 
     t_load = time.perf_counter()
-    from setitup.grounding import GroundingSettings  # torch and the sampler load here
-    from setitup.grounding import ground as run_ground
-    from setitup.grounding import report as reports
+    from setitup.grounding import report as reports  # torch and the sampler load here
     from setitup.grounding.graph import compile_graph
-    from setitup.grounding.pipeline import MIN_CANDIDATES, affordable_candidates
 
-    load_seconds = time.perf_counter() - t_load
+    timings: dict[str, float] = {"load_sampler": time.perf_counter() - t_load}
     say = progress or (lambda _msg: None)
     reg = registry or get_registry()
     fam = reg.family(family)
@@ -245,9 +241,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     if not instruction or not instruction.strip():
         raise InvalidInputError("an instruction is needed when objects are given "
                                 "(e.g. --instruction 'dinner for two')")
-    timings: dict[str, float] = {"load_sampler": load_seconds}
-    base = _resolve_scene(fam, objects, scene)
-    base, pinned = _pin(base, fixed)
+    base, pinned = _pin(_resolve_scene(fam, objects, scene), fixed)
     t0 = time.perf_counter()
     say(f"planning with the {planner} planner")
     result = run_plan(fam, instruction, base, planner, reg, model=model, cache=cache,
@@ -262,22 +256,35 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
         f"({candidates} candidates)")
     relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
+    layout, result, seconds = _ground_relaxing(base, result, pinned, reg, relaxes, seed,
+                                               candidates, time_budget, device, say)
+    timings |= {"ground": seconds["total"], "ground_sample": seconds["sample"],
+                "ground_refine": seconds["refine"]}
+    return Arrangement(fam.name, instruction, layout, result, seed, candidates, timings)
+
+
+def _ground_relaxing(base: Scene, plan: Plan, pinned: list[str], reg, relaxes: bool, seed: int,
+                     candidates: int, time_budget: float | None, device: str, say: Progress
+                     ) -> tuple[Layout, Plan, dict[str, float]]:
+    """Ground the plan; while it is not met and the planner relaxes, drop the failed
+    relations of the lowest priority (``planning.relax``) and ground again, within the first
+    call's time limits. The layout, the plan as relaxed, and the seconds spent."""
+    from setitup.grounding import GroundingSettings
+    from setitup.grounding import ground as run_ground
+    from setitup.grounding.pipeline import MIN_CANDIDATES, affordable_candidates
+    from setitup.planning.relax import relax_failed
+
     # A planner that relaxes spends the second batch on the relaxed plan (or, when nothing may
     # be relaxed, on the same plan with a new seed): no more batches than without relaxing.
     settings = GroundingSettings.create(seed=seed, candidates=candidates,
                                         retries=0 if relaxes else None,
                                         time_budget=time_budget, device=device)
     started = time.perf_counter()
-    grounded = run_ground(base, result.relations, reg.relations, pinned, settings,
-                          graph=result.compiled)
+    grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
+                          graph=plan.compiled)
     seconds = dict(grounded.seconds)
-    # Relaxed rounds share the first call's anytime limit: the hard budget, and the extra
-    # share of one batch's time (a best-effort answer costs at most 1 + share of a clean one).
     batch = grounded.seconds["batch"]
-    limits = [started + time_budget] if time_budget else []
-    if settings.extra_share is not None:
-        limits.append(started + batch + settings.extra_share * batch)
-    deadline = min(limits) if limits else None
+    deadline = _relax_deadline(started, batch, time_budget, settings.extra_share)
     notes = list(grounded.layout.report.stopped_early)
     for attempt in range(1, MAX_RELAX_ROUNDS + 1 if relaxes else 1):
         report = grounded.layout.report
@@ -289,26 +296,35 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
             break
         failed = [c.relation for c in report.relations if not c.holds]
         colliding = {o for c in report.collisions for o in c.objects}
-        kept, dropped = relax_failed(result.relations, failed, colliding, reg.relations,
-                                     result.explicit)
+        kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
+                                     plan.explicit)
         if dropped:
             say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
                 "again")
-            result = result.model_copy(update={"relations": kept,
-                                               "relaxed": [*result.relaxed, *dropped]})
+            plan = plan.model_copy(update={"relations": kept,
+                                           "relaxed": [*plan.relaxed, *dropped]})
         settings = GroundingSettings.create(seed=seed + 7919 * attempt, candidates=candidates,
                                             retries=0, device=device)
-        again = run_ground(base, result.relations, reg.relations, pinned, settings,
+        again = run_ground(base, plan.relations, reg.relations, pinned, settings,
                            deadline=deadline, batch_seconds=batch, first_round=False)
         for key, value in again.seconds.items():
             seconds[key] = seconds.get(key, 0.0) + value
         notes += again.layout.report.stopped_early
         if dropped or _better(again.layout.report, grounded.layout.report):
             grounded = again
-    if notes != grounded.layout.report.stopped_early:
-        report = grounded.layout.report.model_copy(update={"stopped_early": notes})
-        grounded.layout = grounded.layout.model_copy(update={"report": report})
-    timings["ground"] = seconds["total"]
-    timings["ground_sample"] = seconds["sample"]
-    timings["ground_refine"] = seconds["refine"]
-    return Arrangement(fam.name, instruction, grounded.layout, result, seed, candidates, timings)
+    layout = grounded.layout
+    if notes != layout.report.stopped_early:
+        layout = layout.model_copy(update={
+            "report": layout.report.model_copy(update={"stopped_early": notes})})
+    return layout, plan, seconds
+
+
+def _relax_deadline(started: float, batch: float, time_budget: float | None,
+                    extra_share: float | None) -> float | None:
+    """When relaxed rounds must stop: they share the first call's anytime limit, the hard
+    budget and the extra share of one batch's time (a best-effort answer costs at most
+    1 + share of a clean one)."""
+    limits = [started + time_budget] if time_budget else []
+    if extra_share is not None:
+        limits.append(started + batch + extra_share * batch)
+    return min(limits) if limits else None

@@ -136,20 +136,7 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
                 notes.append(f"retry batch {attempt} not started (time budget)")
                 break
             k = max(min(k, fits), MIN_CANDIDATES)  # the first batch always runs
-        sampler_settings = replace(settings.sampler, candidates=k,
-                                   seed=settings.sampler.seed + 7919 * attempt)
-        sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned)
-        poses = _pin(_restart_diverged(graph, sampler.sample(stop), sampler_settings.seed),
-                     pinned)
-        if sampler.stats.levels_skipped:
-            notes.append(f"batch {attempt}: sampling stopped {sampler.stats.levels_skipped} "
-                         f"levels early (time budget)")
-        t2 = time.perf_counter()
-        if settings.refine.iterations > 0:
-            poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights,
-                              stop)
-            poses = _pin(poses, pinned)
-        poses = contain_stacks(graph, tidy_angles(graph, poses, list(pinned)), list(pinned))
+        poses, t2, stats = _sample_batch(graph, settings, pinned, mask, k, attempt, stop, notes)
         sample_s += t2 - t1
         if batch_seconds is None:
             # The first batch sets the pace: everything after it shares ``extra_share`` of it.
@@ -157,16 +144,7 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
             if settings.extra_share is not None:
                 extra = time.perf_counter() + settings.extra_share * batch_seconds
                 stop = extra if stop is None else min(stop, extra)
-        if not _any_clean(graph, poses) and settings.polish_candidates > 0:
-            if stop is not None and time.perf_counter() > stop:
-                notes.append(f"batch {attempt}: polish not started (time budget)")
-            else:
-                top = poses[reports.score(graph, poses, aimed=True).order()
-                             [:settings.polish_candidates]]
-                polished, _ = refine(graph, top, settings.polish, mask,
-                                     settings.sampler.weights, stop)
-                polished = tidy_angles(graph, _pin(polished, pinned), list(pinned))
-                poses = np.concatenate([poses, contain_stacks(graph, polished, list(pinned))])
+        poses = _polish_unclean(graph, poses, settings, pinned, mask, stop, notes, attempt)
         batches.append(poses)
         refine_s += time.perf_counter() - t2
         if _any_clean(graph, poses):
@@ -184,7 +162,42 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
                     fixed=fixed)
     seconds = {"sample": sample_s, "refine": refine_s, "total": time.perf_counter() - t0,
                "batches": float(len(batches)), "batch": float(batch_seconds or 0.0)}
-    return GroundingResult(layout, poses, sampler.stats, seconds)
+    return GroundingResult(layout, poses, stats, seconds)
+
+
+def _sample_batch(graph: CompiledGraph, settings: GroundingSettings, pinned, mask: np.ndarray,
+                  k: int, attempt: int, stop: float | None, notes: list[str]):
+    """One batch of ``k`` candidates: composed sampling, then refinement, squaring and
+    stacks contained. The poses, when sampling ended, and the sampler's counts."""
+    sampler_settings = replace(settings.sampler, candidates=k,
+                               seed=settings.sampler.seed + 7919 * attempt)
+    sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned)
+    poses = _pin(_restart_diverged(graph, sampler.sample(stop), sampler_settings.seed), pinned)
+    if sampler.stats.levels_skipped:
+        notes.append(f"batch {attempt}: sampling stopped {sampler.stats.levels_skipped} "
+                     f"levels early (time budget)")
+    sampled = time.perf_counter()
+    if settings.refine.iterations > 0:
+        poses, _ = refine(graph, poses, settings.refine, mask, settings.sampler.weights, stop)
+        poses = _pin(poses, pinned)
+    poses = contain_stacks(graph, tidy_angles(graph, poses, list(pinned)), list(pinned))
+    return poses, sampled, sampler.stats
+
+
+def _polish_unclean(graph: CompiledGraph, poses: np.ndarray, settings: GroundingSettings,
+                    pinned, mask: np.ndarray, stop: float | None, notes: list[str],
+                    attempt: int) -> np.ndarray:
+    """Where no candidate of a batch is clean, the best few are refined again longer and
+    join the batch (near misses become hits more cheaply than a new batch)."""
+    if _any_clean(graph, poses) or settings.polish_candidates <= 0:
+        return poses
+    if stop is not None and time.perf_counter() > stop:
+        notes.append(f"batch {attempt}: polish not started (time budget)")
+        return poses
+    top = poses[reports.score(graph, poses, aimed=True).order()[:settings.polish_candidates]]
+    polished, _ = refine(graph, top, settings.polish, mask, settings.sampler.weights, stop)
+    polished = tidy_angles(graph, _pin(polished, pinned), list(pinned))
+    return np.concatenate([poses, contain_stacks(graph, polished, list(pinned))])
 
 
 def _restart_diverged(graph: CompiledGraph, poses: np.ndarray, seed: int) -> np.ndarray:

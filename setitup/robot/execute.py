@@ -114,14 +114,7 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     (``frames/000.png`` ...) and ``episode.gif``. Raises ``OrderingError`` when no order exists.
     """
     from setitup.registry import get_registry
-    from setitup.robot.sim import (
-        TALL,
-        SimSettings,
-        Simulation,
-        angle_error,
-        rail_side_for,
-        staging_for,
-    )
+    from setitup.robot.sim import SimSettings, Simulation, rail_side_for, staging_for
 
     t0 = time.perf_counter()
     reg = registry or get_registry()
@@ -131,79 +124,15 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
     sim = Simulation(current, SimSettings(scale=scale, gui=gui, frames=frames, rail_side=side,
                                           staging=staging_for(layout, scale)))
     try:
-        # Tall things last where the order allows: once a mirror stands at its place, the arm
-        # has to work round it.
-        late = {o.name for o in layout.objects if (o.height or 0.1) * scale >= TALL}
-        plan = plan_moves(current, layout, supports, seed=seed, reachable=sim.reachable,
-                          clearance=HAND_CLEARANCE / scale, staging=sim.staging, late=late)
-        sim.frame()
-        objects = {o.name: o for o in layout.objects}
-        results: list[MoveResult] = []
-        queue = list(plan.moves)
-        placed: set[str] = set()  # at their targets: a push on them is a failure
-        replans = reorders = cleared = 0
-        notes: list[str] = []
-        while queue:
-            if not sim.on_a_surface(queue[0].object):
-                move = queue.pop(0)  # knocked off the table: out of the arm's reach
-                results.append(_fallen(sim, move, objects[move.object], len(results) + 1,
-                                       angle_error))
-                continue
-            ap = _approach(sim, queue[0], objects[queue[0].object])
-            if ap.blocked and len(queue) > 1:
-                # The arm cannot reach this one without brushing something (a mirror still
-                # at its scrambled spot): make a later move first where the order allows.
-                ahead = _bring_forward(sim, queue, ap, objects, current, layout, supports,
-                                       placed, scale)
-                if ahead is not None:
-                    j, ap = ahead
-                    queue.insert(0, queue.pop(j))
-                    reorders += 1
-                else:
-                    # Nothing else can go first: move what stands in the way (still to be
-                    # moved itself) to the side table, one buffer move more than the plan.
-                    clear = _clear_the_way(sim, queue, ap, current, layout, supports, placed,
-                                           scale, seed)
-                    if clear is not None:
-                        notes.append(f"before move {len(results) + 1}: {clear.object} to "
-                                     f"the side table, out of the arm's way to "
-                                     f"{queue[0].object}")
-                        queue.insert(0, clear)
-                        cleared += 1
-                        ap = _approach(sim, clear, objects[clear.object])
-            move = queue.pop(0)
-            result = _carry(sim, move, objects[move.object], len(results) + 1,
-                            angle_error, placed, ap)
-            results.append(result)
-            sim.frame()
-            if move.kind == "direct":
-                placed.add(move.object)
-            pushed = [n for n in result.disturbed if n not in placed]
-            if pushed and queue and replans < MAX_REPLANS:
-                # Something still to be moved was pushed: order the rest again from where
-                # everything stands now (the old plan's footprints are out of date).
-                replans += 1
-                try:
-                    queue = plan_moves(_actual(sim, current), layout, supports,
-                                       seed=seed + replans, reachable=sim.reachable,
-                                       clearance=HAND_CLEARANCE / scale, in_place=placed,
-                                       staging=sim.staging, late=late).moves
-                except OrderingError as exc:  # carry on with the old order, and say so
-                    notes.append(f"after move {len(results)}: no new order ({exc}); the old "
-                                 f"one went on")
-        final = []
-        for o in layout.objects:
-            pose, _, tilt = sim.pose(o.name)
-            target = np.array(o.pose.as_tuple())
-            final.append(FinalPose(
-                object=o.name,
-                position_error_m=float(np.linalg.norm(pose[:2] - target[:2]) * scale),
-                angle_error_deg=angle_error(o, pose[2], target[2]), tipped=tilt > TIPPED_DEG))
+        episode = _Episode(sim, layout, current, supports, scale, seed)
+        episode.run()
+        final = episode.final_poses()
         simulated = sim.steps * sim.s.time_step
         pictures = list(sim.frames)
         rail, rail_moves = sim.rail, sim.base_moves
     finally:
         sim.close()
+    results = episode.results
     success = all(m.success for m in results) and all(
         f.position_error_m <= POSITION_TOL_M and f.angle_error_deg <= ANGLE_TOL_DEG
         and not f.tipped for f in final)
@@ -212,14 +141,111 @@ def execute(layout: Scene, current: Scene, relations: list[GroundRelation] | Non
         rail_side=side, staging_area=list(sim.staging),
         tolerance={"position_m": POSITION_TOL_M, "angle_deg": ANGLE_TOL_DEG,
                    "disturbed_m": DISTURB_M, "tipped_deg": TIPPED_DEG},
-        plan=plan, moves=results, replans=replans, reorders=reorders,
-        extra_buffer_moves=cleared, final=final,
-        notes=notes,
-        simulated_seconds=simulated,
-        wall_seconds=time.perf_counter() - t0)
+        plan=episode.plan, moves=results, replans=episode.replans, reorders=episode.reorders,
+        extra_buffer_moves=episode.cleared, final=final, notes=episode.notes,
+        simulated_seconds=simulated, wall_seconds=time.perf_counter() - t0)
     if out is not None:
         report = _write(Path(out), report, pictures)
     return report
+
+
+class _Episode:
+    """One run of the moves in the simulation: the plan, then each move in turn, with the
+    three ways the arm's situation changes the plan (a later move made first, something
+    moved out of the way first, the rest ordered again after a push)."""
+
+    def __init__(self, sim, layout: Scene, current: Scene, supports, scale: float, seed: int):
+        from setitup.robot.sim import TALL
+
+        self.sim, self.layout, self.current, self.supports = sim, layout, current, supports
+        self.scale, self.seed = scale, seed
+        # Tall things last where the order allows: once a mirror stands at its place, the arm
+        # has to work round it.
+        self.late = {o.name for o in layout.objects if (o.height or 0.1) * scale >= TALL}
+        self.plan = self._order(current, seed)
+        self.objects = {o.name: o for o in layout.objects}
+        self.queue = list(self.plan.moves)
+        self.placed: set[str] = set()  # at their targets: a push on them is a failure
+        self.results: list[MoveResult] = []
+        self.notes: list[str] = []
+        self.replans = self.reorders = self.cleared = 0
+
+    def _order(self, present: Scene, seed: int, in_place: set[str] = frozenset()) -> MovePlan:
+        return plan_moves(present, self.layout, self.supports, seed=seed,
+                          reachable=self.sim.reachable, clearance=HAND_CLEARANCE / self.scale,
+                          in_place=in_place, staging=self.sim.staging, late=self.late)
+
+    def run(self) -> None:
+        from setitup.robot.sim import angle_error
+
+        self.sim.frame()
+        while self.queue:
+            if not self.sim.on_a_surface(self.queue[0].object):
+                move = self.queue.pop(0)  # knocked off the table: out of the arm's reach
+                self.results.append(_fallen(self.sim, move, self.objects[move.object],
+                                            len(self.results) + 1, angle_error))
+                continue
+            ap = self._approach_next()
+            move = self.queue.pop(0)
+            result = _carry(self.sim, move, self.objects[move.object], len(self.results) + 1,
+                            angle_error, self.placed, ap)
+            self.results.append(result)
+            self.sim.frame()
+            if move.kind == "direct":
+                self.placed.add(move.object)
+            self._replan_after_push(result)
+
+    def _approach_next(self):
+        """The approach to the next move; where the arm is blocked, a later move that can go
+        first is brought forward, else what stands in the way goes to the side table first."""
+        ap = _approach(self.sim, self.queue[0], self.objects[self.queue[0].object])
+        if not ap.blocked or len(self.queue) < 2:
+            return ap
+        ahead = _bring_forward(self.sim, self.queue, ap, self.objects, self.current,
+                               self.layout, self.supports, self.placed, self.scale)
+        if ahead is not None:
+            j, ap = ahead
+            self.queue.insert(0, self.queue.pop(j))
+            self.reorders += 1
+            return ap
+        # Nothing else can go first: move what stands in the way (still to be moved itself)
+        # to the side table, one buffer move more than the plan.
+        clear = _clear_the_way(self.sim, self.queue, ap, self.current, self.layout,
+                               self.supports, self.placed, self.scale, self.seed)
+        if clear is None:
+            return ap
+        self.notes.append(f"before move {len(self.results) + 1}: {clear.object} to the side "
+                          f"table, out of the arm's way to {self.queue[0].object}")
+        self.queue.insert(0, clear)
+        self.cleared += 1
+        return _approach(self.sim, clear, self.objects[clear.object])
+
+    def _replan_after_push(self, result: MoveResult) -> None:
+        """Something still to be moved was pushed: order the rest again from where everything
+        stands now (the old plan's footprints are out of date)."""
+        pushed = [n for n in result.disturbed if n not in self.placed]
+        if not (pushed and self.queue and self.replans < MAX_REPLANS):
+            return
+        self.replans += 1
+        try:
+            self.queue = self._order(_actual(self.sim, self.current), self.seed + self.replans,
+                                     in_place=self.placed).moves
+        except OrderingError as exc:  # carry on with the old order, and say so
+            self.notes.append(f"after move {len(self.results)}: no new order ({exc}); the old "
+                              f"one went on")
+
+    def final_poses(self) -> list[FinalPose]:
+        from setitup.robot.sim import angle_error
+
+        final = []
+        for o in self.layout.objects:
+            pose, _, tilt = self.sim.pose(o.name)
+            target = np.array(o.pose.as_tuple())
+            final.append(FinalPose(
+                object=o.name,
+                position_error_m=float(np.linalg.norm(pose[:2] - target[:2]) * self.scale),
+                angle_error_deg=angle_error(o, pose[2], target[2]), tipped=tilt > TIPPED_DEG))
+        return final
 
 
 def _aligned(layout: Scene, current: Scene) -> Scene:
@@ -409,28 +435,38 @@ def _fallen(sim, move, obj, index: int, angle_error) -> MoveResult:
 
 def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset(),
            ap: _Approach | None = None) -> MoveResult:
-    """One top-down pick-and-place, measured."""
-    k = sim.s.scale
+    """One top-down pick-and-place, measured: what the approach could not avoid, the pick,
+    the carry and place, then where the object and its neighbours ended up."""
     others = {n: sim.pose(n) for n in sim.bodies if n != move.object}
     ap = ap or _approach(sim, move, obj)
-    pose, z0, _ = sim.pose(move.object)
-    goal = np.array(move.goal)
-    xy, gxy = pose[:2] * k, goal[:2] * k
+    note = _approach_notes(ap)
+    held, carry_z = _pick(sim, move, ap, note)
+    _place(sim, move, ap, held, carry_z, note)
+    return _measured(sim, move, obj, index, angle_error, placed, others, ap, note)
+
+
+def _approach_notes(ap: _Approach) -> list[str]:
     note = []
     if not ap.reach:
         note.append("pick and place are not both within reach from one place on the rail")
     if ap.place_x is not None:
         note.append(f"carried along the rail from {ap.base_x:.2f} m to {ap.place_x:.2f} m")
-    g, base_x, base_z, cut = ap.grasp, ap.base_x, ap.base_z, ap.cut
-    yaw, turn, opening, grasp = g.yaw, g.turn, g.opening, g.kind
-    grip_z, place_z = z0 + g.grip, base_z + g.grip + 0.003
-    carry_z = ap.tallest + g.grip + sim.s.carry_clearance
-    if g.wrist > grasps.WRIST_RANGE:
+    if ap.grasp.wrist > grasps.WRIST_RANGE:
         note.append("the wrist cannot turn the object all the way")
-    if cut > 0:
+    if ap.cut > 0:
         note.append(f"no grasp keeps the arm {100 * LINK_MARGIN:.1f} cm clear of "
-                    f"{', '.join(sorted(ap.hit))} (it comes {100 * cut:.1f} cm nearer, summed)")
-    hand_xy = xy + geometry.rotation(pose[2]) @ np.asarray(g.offset)
+                    f"{', '.join(sorted(ap.hit))} (it comes {100 * ap.cut:.1f} cm nearer, "
+                    "summed)")
+    return note
+
+
+def _pick(sim, move, ap: _Approach, note: list[str]) -> tuple[np.ndarray, float]:
+    """Up, folded, along the rail, above the object, open, down, close, hold, up. Returns
+    where the object sits relative to the hand (metres) and the carrying height."""
+    k, g = sim.s.scale, ap.grasp
+    pose, z0, _ = sim.pose(move.object)
+    carry_z = ap.tallest + g.grip + sim.s.carry_clearance
+    hand_xy = pose[:2] * k + geometry.rotation(pose[2]) @ np.asarray(g.offset)
     # Up first, where the hand is: from the folded start or the last place, a straight line
     # to above the pick can pass through something tall standing in between (a mirror).
     here = sim.hand_position()
@@ -438,34 +474,40 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
         sim.move_to([here[0], here[1], carry_z], sim.wrist_yaw(), 60)
     # Then folded, the posture the grasp was rehearsed from, and along the rail.
     sim.fold()
-    sim.slide_to(base_x)
-    # Pick: above, open, down, close, hold, up.
-    sim.move_to([*hand_xy, carry_z], yaw, 150)
-    sim.grip(opening)
-    err = sim.move_to([*hand_xy, grip_z], yaw, 120)
+    sim.slide_to(ap.base_x)
+    sim.move_to([*hand_xy, carry_z], g.yaw, 150)
+    sim.grip(g.opening)
+    err = sim.move_to([*hand_xy, z0 + g.grip], g.yaw, 120)
     if err > 0.01:
         note.append(f"pick out of reach by {100 * err:.1f} cm")
     frame = sim.grasp_frame(move.object)
-    # Where the hand must be for the object to land on its goal: the object keeps its place
-    # relative to the hand (as it was when the grasp was aimed) and turns with it.
+    # The object keeps its place relative to the hand (as it was when the grasp was aimed).
     held = pose[:2] * k - sim.hand_position()[:2]
-    place_xy = gxy - geometry.rotation(turn) @ held
     # Closed onto the object's sides, not to nothing: the hold is the constraint below, and
     # fingers squeezing with all their force sink into a 6 g lipstick, tip it over in the
     # hand and do not let go of it.
-    sim.grip(max(0.0, opening - grasps.FINGER_SLACK - SQUEEZE), 60)
+    sim.grip(max(0.0, g.opening - grasps.FINGER_SLACK - SQUEEZE), 60)
     sim.attach(move.object, frame)
-    sim.move_to([*hand_xy, carry_z], yaw, 120)
+    sim.move_to([*hand_xy, carry_z], g.yaw, 120)
+    return held, carry_z
+
+
+def _place(sim, move, ap: _Approach, held: np.ndarray, carry_z: float,
+           note: list[str]) -> None:
+    """Along the rail if the place needs it, over the goal turning by the change of angle,
+    down, release, a little up to check the fingers let go, up."""
+    g = ap.grasp
     if ap.place_x is not None:
         sim.slide_to(ap.place_x, holding=True)
-    # Place: carry over the goal turning by the change of angle, down, release, up.
-    place_yaw = yaw + turn
+    # Where the hand must be for the object to land on its goal: it turns with the hand.
+    place_xy = np.array(move.goal)[:2] * sim.s.scale - geometry.rotation(g.turn) @ held
+    place_yaw, place_z = g.yaw + g.turn, ap.base_z + g.grip + 0.003
     sim.move_to([*place_xy, carry_z], place_yaw, 200)
     err = sim.move_to([*place_xy, place_z], place_yaw, 150)
     if err > 0.01:
         note.append(f"place out of reach by {100 * err:.1f} cm")
     sim.release()
-    sim.grip(opening, 40)
+    sim.grip(g.opening, 40)
     # Up a little, and look: fingers that still press on the object lift it off its place.
     let_go_z = sim.pose(move.object)[1]
     sim.move_to([*place_xy, place_z + LET_GO_CHECK], place_yaw, 40)
@@ -475,12 +517,18 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
         note.append("it rose with the fingers; let go again with them wide open")
     sim.move_to([*place_xy, carry_z], place_yaw, 100)
     sim.settle(60)
+
+
+def _measured(sim, move, obj, index: int, angle_error, placed: set[str], others: dict,
+              ap: _Approach, note: list[str]) -> MoveResult:
+    """The move's result: the object's errors at rest, and what else it pushed or tipped."""
+    k, goal = sim.s.scale, np.array(move.goal)
     at, z_at, tilt = sim.pose(move.object)
     pos_err = float(np.linalg.norm(at[:2] - goal[:2]) * k)
     ang_err = angle_error(obj, at[2], goal[2])
-    resting = abs(z_at - base_z) < 0.01
+    resting = abs(z_at - ap.base_z) < 0.01
     if not resting:
-        note.append(f"not resting where it was put ({100 * (z_at - base_z):+.1f} cm)")
+        note.append(f"not resting where it was put ({100 * (z_at - ap.base_z):+.1f} cm)")
     disturbed = []
     for n, (before, _, tilt_before) in others.items():
         after, _, tilt_after = sim.pose(n)
@@ -493,9 +541,9 @@ def _carry(sim, move, obj, index: int, angle_error, placed: set[str] = frozenset
     # on something already placed undoes work, so the move failed.
     ok = (pos_err <= POSITION_TOL_M and ang_err <= ANGLE_TOL_DEG and tilt <= TIPPED_DEG
           and resting and not [n for n in disturbed if n in placed])
-    return MoveResult(index=index, object=move.object, kind=move.kind, grasp=grasp, success=ok,
-                      position_error_m=pos_err, angle_error_deg=ang_err, disturbed=disturbed,
-                      note="; ".join(note))
+    return MoveResult(index=index, object=move.object, kind=move.kind, grasp=ap.grasp.kind,
+                      success=ok, position_error_m=pos_err, angle_error_deg=ang_err,
+                      disturbed=disturbed, note="; ".join(note))
 
 
 #: Rail stops, and grasps at each, tried on the arm before a move (``Simulation.arm_check``).
