@@ -7,6 +7,8 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
+from setitup.robot.ordering import strongly_connected
+
 ROOT = Path(__file__).resolve().parents[1]
 CORE = ROOT / "setitup"
 
@@ -47,35 +49,9 @@ def _imports(path: Path, name: str, modules: dict[str, Path]) -> set[str]:
 
 
 def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """Strongly connected components of more than one module (Tarjan)."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    stack: list[str] = []
-    out: list[list[str]] = []
-
-    def visit(v: str) -> None:
-        index[v] = low[v] = len(index)
-        stack.append(v)
-        for w in graph[v]:
-            if w not in index:
-                visit(w)
-                low[v] = min(low[v], low[w])
-            elif w in stack:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            comp = []
-            while True:
-                w = stack.pop()
-                comp.append(w)
-                if w == v:
-                    break
-            if len(comp) > 1:
-                out.append(sorted(comp))
-
-    for v in graph:
-        if v not in index:
-            visit(v)
-    return out
+    """Strongly connected components of more than one module."""
+    edges = [(a, b) for a, targets in graph.items() for b in targets]
+    return [sorted(c) for c in strongly_connected(list(graph), edges) if len(c) > 1]
 
 
 def test_setitups_modules_import_in_one_direction():
