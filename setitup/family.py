@@ -16,7 +16,7 @@ from functools import cached_property
 from importlib import resources
 from typing import Any, ClassVar, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, RootModel
 
 from setitup.errors import InvalidInputError
 from setitup.io import validate
@@ -129,9 +129,6 @@ class TaskFamily(ABC):
     display_order: int = 100
     short_name: str = ""
     colour: str = "#444444"
-    #: Numbers a publication reports for this family, to print beside ours:
-    #: ``{method: {"feasibility": (mean, std), "functionality": (mean, std)}}`` in percent.
-    published: ClassVar[dict[str, dict[str, tuple[float, float]]]] = {}
 
     @abstractmethod
     def sketch(self) -> str:
@@ -163,6 +160,12 @@ class TaskFamily(ABC):
     def default_request(self) -> tuple[str, list[str]]:
         """The instruction and object names ``setitup arrange`` uses when given none."""
         raise NotImplementedError(f"family {self.name} ships no default request")
+
+    def published(self) -> dict[str, dict[str, tuple[float, float]]]:
+        """Numbers a publication reports for this family, printed beside ours by ``setitup
+        eval``: ``{method: {"feasibility": (mean, std), "functionality": (mean, std)}}`` in
+        percent. None by default."""
+        return {}
 
     def objects(self, names: list[str]) -> Scene:
         """A scene of catalog objects from names (``fork_1``) or ``name:LxD`` specs."""
@@ -205,6 +208,11 @@ class TaskFamily(ABC):
         return f"<TaskFamily {self.name}>"
 
 
+class _Published(RootModel[dict[str, dict[Literal["feasibility", "functionality"],
+                                           tuple[float, float]]]]):
+    pass
+
+
 class PackagedFamily(TaskFamily):
     """A family whose data live as files in its plugin package (``data_package``):
     ``sketch.txt``, ``catalog.json``, ``examples.json``, ``dev.json`` and ``default.json``.
@@ -242,6 +250,15 @@ class PackagedFamily(TaskFamily):
 
     def sketch(self) -> str:
         return self._read("sketch.txt")
+
+    def published(self) -> dict[str, dict[str, tuple[float, float]]]:
+        """``published.json`` where the package ships one (``{"source": ..., "methods":
+        {method: {"feasibility": [mean, std], "functionality": [mean, std]}}}``)."""
+        if not resources.files(self.data_package).joinpath("published.json").is_file():
+            return {}
+        data = self._json("published.json")
+        methods = data.get("methods", {}) if isinstance(data, dict) else data
+        return validate(_Published, methods, f"{self.data_package}/published.json").root
 
     def default_request(self) -> tuple[str, list[str]]:
         data = self._json("default.json")

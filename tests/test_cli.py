@@ -97,11 +97,12 @@ def test_relation_from_a_test_plugin_is_listed_next_to_the_builtins(make_plugin)
     assert "left_of" in rows
 
 
-def test_broken_plugin_does_not_break_the_tool(make_plugin):
+def test_broken_plugin_does_not_break_the_tool(make_plugin, registry):
     make_plugin("setitup-broken", "raise RuntimeError('boom')\n",
                 {"setitup.relations": {"broken": "setitup_broken"}})
     result = runner.invoke(app, ["relations", "list", "--json"])
-    assert result.exit_code == 0 and len(json.loads(result.stdout)) == 25  # 24 + sorted
+    names = [r["name"] for r in json.loads(result.stdout)]
+    assert result.exit_code == 0 and names == list(registry.relations)  # every other loads
     assert "setitup-broken" in result.stderr
 
 

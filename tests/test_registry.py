@@ -42,12 +42,13 @@ def test_throwaway_distribution_is_discovered_through_its_entry_point(make_plugi
 
 
 def test_plugin_that_raises_on_import_is_reported_and_skipped(make_plugin):
+    before = set(load_registry().relations)
     make_plugin("setitup-broken", "raise RuntimeError('boom at import')\n",
                 {"setitup.relations": {"broken": "setitup_broken"}})
     reg = load_registry()
     bad = [p for p in reg.plugins if p.distribution == "setitup-broken"]
     assert len(bad) == 1 and "boom at import" in bad[0].error
-    assert len(reg.relations) == 25  # the 24 built-ins and setitup-sorted's
+    assert set(reg.relations) == before and before  # the rest all loaded
 
 
 def test_strict_mode_turns_a_broken_plugin_into_an_error(make_plugin, monkeypatch):

@@ -175,7 +175,8 @@ def table(runs: list[Run]) -> str:
             cells += [_cell([getattr(r, metric) for r in mine if r.family == f]) for f in fams]
         cells.append(f"{statistics.fmean(r.seconds for r in mine):.2f}")
         lines.append("| " + " | ".join(cells) + " |")
-    published = {f: getattr(_families().get(f), "published", {}) for f in fams}
+    known = _families()
+    published = {f: known[f].published() if f in known else {} for f in fams}
     for method in dict.fromkeys(m for f in fams for m in published[f]):
         cells = [f"{method} (published)"]
         for metric in ("feasibility", "functionality"):

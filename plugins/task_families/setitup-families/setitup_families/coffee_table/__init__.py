@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from setitup.plugin import PackagedFamily, Table, hookimpl
 
 from . import params, planner, rules
@@ -23,14 +21,6 @@ class CoffeeTable(PackagedFamily):
     display_order = 20
     short_name = "Coffee"
     colour = "#3c78c8"
-    #: The paper's table "Holistic evaluation of different methods across task families":
-    #: feasibility and functionality, mean and std in percent.
-    published: ClassVar[dict[str, dict[str, tuple[float, float]]]] = {
-        "End-to-End Diffusion Model": {"feasibility": (39.6, 17.3), "functionality": (53.5, 13.1)},
-        "Direct LLM": {"feasibility": (58.6, 22.5), "functionality": (53.7, 22.3)},
-        "LLM-Diffusion (ablation)": {"feasibility": (41.0, 20.1), "functionality": (44.3, 10.4)},
-        "SetItUp": {"feasibility": (98.1, 3.83), "functionality": (84.4, 13.5)},
-    }
 
     parameters_model = params.CoffeeParameters
     infer_parameters = staticmethod(planner.parameters)

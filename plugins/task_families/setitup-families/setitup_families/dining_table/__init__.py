@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from setitup.plugin import PackagedFamily, Table, hookimpl
 
 from . import params, planner, rules
@@ -23,14 +21,6 @@ class DiningTable(PackagedFamily):
     display_order = 30
     short_name = "Dining"
     colour = "#3ca050"
-    #: The paper's table "Holistic evaluation of different methods across task families":
-    #: feasibility and functionality, mean and std in percent.
-    published: ClassVar[dict[str, dict[str, tuple[float, float]]]] = {
-        "End-to-End Diffusion Model": {"feasibility": (7.03, 9.59), "functionality": (37.5, 11.1)},
-        "Direct LLM": {"feasibility": (63.6, 20.1), "functionality": (56.4, 15.3)},
-        "LLM-Diffusion (ablation)": {"feasibility": (26.7, 13.8), "functionality": (46.5, 17.8)},
-        "SetItUp": {"feasibility": (95.8, 6.72), "functionality": (91.5, 13.8)},
-    }
 
     parameters_model = params.DiningParameters
     infer_parameters = staticmethod(planner.parameters)
