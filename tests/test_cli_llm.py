@@ -234,3 +234,10 @@ def test_max_cost_stops_a_batch_and_a_rerun_goes_on(fake_key, tmp_path):
     again = runner.invoke(app, [*args, "--json"])
     assert again.exit_code == 0, again.stderr
     assert json.loads(again.stdout)["counts"] == {"ok": 3}
+
+
+def test_max_cost_stops_an_evaluation_with_one_line(fake_key, tmp_path):
+    result = runner.invoke(app, ["eval", "-f", "study", "--case", "1", "--seeds", "1",
+                                 "-p", "setitup", *MOCKED, "--candidates", "2",
+                                 "--max-cost", "0.000001", "--out", str(tmp_path)])
+    assert "--max-cost $1e-06 would be passed" in _one_line_error(result)

@@ -42,6 +42,9 @@ _ESCAPES = re.compile(r"\x1b\[[0-9;:?<=>!]{0,64}[ -/]{0,8}[@-~]|\x1b\][^\x07\x1b
                       r"(?:\x07|\x1b\\)?|\x1b[@-_]?|[\x00-\x08\x0b-\x1f\x7f-\x9f]")
 
 _remembered: set[str] = set()
+#: Shorter values are not remembered: a placeholder key such as Ollama's ``ollama`` would
+#: otherwise mask every model name that contains it.
+MIN_SECRET_LENGTH = 8
 
 
 def is_credential_name(name: str) -> bool:
@@ -52,7 +55,7 @@ def is_credential_name(name: str) -> bool:
 def remember_secret(value: Any) -> None:
     """Redact ``value`` (and every string inside it) from now on in this process."""
     if isinstance(value, str):
-        if len(value.strip()) >= 4:
+        if len(value.strip()) >= MIN_SECRET_LENGTH:
             _remembered.add(value.strip())
     elif isinstance(value, dict):
         for item in value.values():
@@ -63,11 +66,14 @@ def remember_secret(value: Any) -> None:
 
 
 def remember_credentials(params: dict[str, Any]) -> None:
-    """Remember the credential values among a call's parameters: credential-named ones and
-    every header value (headers carry keys under many names)."""
+    """Remember the credential values among a call's parameters: credential-named ones, the
+    values of credential-named headers (``Authorization``, ``X-Api-Key``), and the secrets of
+    URLs. Other headers (``X-Org``) are shown as they are outside the log."""
     for name, value in params.items():
-        if is_credential_name(name) or name.lower() in ("headers", "extra_headers"):
+        if is_credential_name(name):
             remember_secret(value)
+        elif name.lower() in ("headers", "extra_headers") and isinstance(value, dict):
+            remember_secret([v for h, v in value.items() if is_credential_name(str(h))])
         elif isinstance(value, str):
             remember_secret(url_secrets(value))
 
@@ -118,13 +124,15 @@ def printable(text: str) -> str:
 
 
 def public_params(params: dict[str, Any]) -> dict[str, Any]:
-    """A call's parameters as the log may show them: credentials masked, headers by name."""
+    """A call's parameters as the log may show them: credentials (and credential-named
+    headers) masked, the rest redacted."""
     out: dict[str, Any] = {}
     for name, value in params.items():
         if is_credential_name(name):
             out[name] = MASK
         elif name.lower() in ("headers", "extra_headers") and isinstance(value, dict):
-            out[name] = {h: MASK for h in value}
+            out[name] = {h: MASK if is_credential_name(str(h)) else redact_data(v)
+                         for h, v in value.items()}
         else:
             out[name] = redact_data(value)
     return out

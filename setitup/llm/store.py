@@ -46,13 +46,14 @@ def canonical(data: Any) -> str:
 
 def key_params(params: dict[str, Any]) -> dict[str, Any]:
     """Every parameter, with a credential's value replaced by the fact that one was given;
-    headers keep their names and values that are not credentials."""
+    headers keep their names, and their values where they are not credentials."""
     out: dict[str, Any] = {}
     for name, value in params.items():
         if is_credential_name(name):
             out[name] = "<set>" if value else None
         elif name.lower() in ("headers", "extra_headers") and isinstance(value, dict):
-            out[name] = {h: "<set>" for h in value}
+            out[name] = {h: "<set>" if is_credential_name(str(h)) else redact_data(v)
+                         for h, v in value.items()}
         else:
             out[name] = redact_data(value)
     return out

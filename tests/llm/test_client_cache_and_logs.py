@@ -118,7 +118,8 @@ def test_every_parameter_is_in_the_cache_key_but_no_credential_value():
     with_key = cache_key("m", MESSAGES, {"max_tokens": 5, "api_key": "k-1"}, None)
     assert with_key != base  # that a key is given is part of the request
     assert with_key == cache_key("m", MESSAGES, {"max_tokens": 5, "api_key": "k-2"}, None)
-    assert "k-1" not in canonical(key_params({"api_key": "k-1", "extra_headers": {"A": "k-1"}}))
+    assert "k-1" not in canonical(key_params({"api_key": "k-1",
+                                              "extra_headers": {"Authorization": "k-1"}}))
 
 
 def test_every_call_asks_for_at_most_max_tokens():
@@ -224,3 +225,12 @@ def test_an_unusable_cache_location_is_a_one_line_error(tmp_path):
     store = Store(cache_path=blocker / "cache.sqlite3", log_path=tmp_path / "log.sqlite3")
     with pytest.raises(StoreError, match="cannot be used"):
         LLMClient(Counting(), store=store).chat(MESSAGES)
+
+
+def test_a_plain_header_is_part_of_the_key_and_a_credential_header_is_not():
+    one = cache_key("m", MESSAGES, {"extra_headers": {"X-Org": "a", "Authorization": "k1"}},
+                    None)
+    assert one == cache_key("m", MESSAGES,
+                            {"extra_headers": {"X-Org": "a", "Authorization": "k2"}}, None)
+    assert one != cache_key("m", MESSAGES,
+                            {"extra_headers": {"X-Org": "b", "Authorization": "k1"}}, None)

@@ -22,9 +22,15 @@ def test_url_users_passwords_and_secret_query_values_are_masked():
 
 def test_credentials_passed_to_a_call_are_masked_wherever_they_appear_later():
     remember_credentials({"api_key": "plain-option-key-42", "temperature": 0,
-                          "extra_headers": {"X-Org": "org-header-value-7"}})
-    out = redact("echo plain-option-key-42 and org-header-value-7, temperature 0")
-    assert out == "echo *** and ***, temperature 0"
+                          "extra_headers": {"X-Api-Key": "header-key-value-7",
+                                            "X-Org": "research-team-9"}})
+    out = redact("echo plain-option-key-42 and header-key-value-7 for research-team-9")
+    assert out == "echo *** and *** for research-team-9"  # a plain header is no secret
+
+
+def test_a_short_placeholder_key_does_not_mask_model_names():
+    remember_credentials({"api_key": "ollama"})
+    assert redact("litellm:ollama_chat/llama3.1") == "litellm:ollama_chat/llama3.1"
 
 
 def test_secret_environment_values_bearer_tokens_and_key_shapes_are_masked(monkeypatch):
