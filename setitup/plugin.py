@@ -66,7 +66,7 @@ from setitup.planning.builder import PlanBuilder
 from setitup.planning.context import RuleContext, finish, read_request
 from setitup.planning.instruction import mentions, natural_key
 from setitup.planning.understanding import Person, dominant_left, make_persons
-from setitup.providers import ChatModel, Completion, LLMError, LLMProvider
+from setitup.providers import ChatModel, Completion, LLMError, LLMProvider, estimate_tokens
 from setitup.relation import SATISFIED_EPS, Relation, RelationBatch
 
 __all__ = [
@@ -115,6 +115,7 @@ __all__ = [
     "centre",
     "check",
     "dominant_left",
+    "estimate_tokens",
     "finish",
     "geometry",
     "hookimpl",

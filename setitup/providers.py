@@ -23,6 +23,12 @@ from setitup.errors import SetItUpError
 DEFAULT_PROVIDER = "litellm"
 
 
+def estimate_tokens(messages: list[dict[str, str]]) -> int:
+    """A chat's input tokens, over-estimated (about three characters a token, plus each
+    message's framing): what the ceilings count before a call is made."""
+    return sum(len(m.get("content") or "") for m in messages) // 3 + 8 * len(messages)
+
+
 class LLMError(SetItUpError):
     """A language model could not answer: no key, unknown model, unreachable server, context
     too long, or the provider gave up after its retries. The message is one line, with every

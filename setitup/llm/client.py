@@ -16,16 +16,11 @@ from setitup.llm.redact import remember_credentials, remember_secret, url_secret
 from setitup.llm.settings import MAX_TOKENS_CAP, TRUNCATED_GROWTH, LLMSettings
 from setitup.llm.store import Store, cache_key
 from setitup.models import LLMUsage
-from setitup.providers import ChatModel, Completion, LLMError, split_model_spec
+from setitup.providers import ChatModel, Completion, LLMError, estimate_tokens, split_model_spec
 
 
 class LLMBudgetError(LLMError):
     """The next call could pass the plan's token budget or the run's cost ceiling."""
-
-
-def _estimate_tokens(messages: list[dict[str, str]]) -> int:
-    """Input tokens, over-estimated (about four characters a token, plus framing)."""
-    return sum(len(m.get("content") or "") for m in messages) // 3 + 8 * len(messages)
 
 
 class LLMClient:
@@ -38,7 +33,6 @@ class LLMClient:
         self.cache = cache and model.cacheable
         self.store = store or Store()
         self.settings = settings or LLMSettings()
-        remember_credentials(self.settings.options)
         self.usage = LLMUsage(model=model.id)
 
     def chat(self, messages: list[dict[str, str]], schema: dict[str, Any] | None = None,
@@ -107,7 +101,7 @@ class LLMClient:
     def _check_budgets(self, messages: list[dict[str, str]], max_tokens: int) -> float:
         """Refuse a call that could pass a ceiling; the dollars set aside for it."""
         s, u = self.settings, self.usage
-        worst = _estimate_tokens(messages) + max_tokens
+        worst = estimate_tokens(messages) + max_tokens
         used = u.input_tokens + u.output_tokens
         if used + worst > s.token_budget:
             raise LLMBudgetError(

@@ -23,7 +23,7 @@ import re
 import time
 from typing import Any
 
-from setitup.plugin import ChatModel, Completion, LLMError, LLMProvider, redact
+from setitup.plugin import ChatModel, Completion, LLMError, LLMProvider, estimate_tokens, redact
 
 #: Seconds one request may take, and transient-error retries after the first try.
 TIMEOUT = 120.0
@@ -122,7 +122,7 @@ class LiteLLMModel(ChatModel):
 
     def estimate_cost(self, messages: list[dict[str, str]], max_tokens: int) -> float:
         litellm = _litellm()
-        prompt = sum(len(m.get("content") or "") for m in messages) // 3 + 8 * len(messages)
+        prompt = estimate_tokens(messages)
         try:
             cost_in, cost_out = litellm.cost_per_token(model=self.model, prompt_tokens=prompt,
                                                        completion_tokens=max_tokens)
