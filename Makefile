@@ -10,12 +10,12 @@ PLUGINS := plugins/relations/setitup-relations plugins/task_families/setitup-fam
            plugins/relations/setitup-sorted plugins/task_families/setitup-dressing
 STAMP := $(VENV)/.setitup-installed
 
-.PHONY: install run test test-fast lint clean
+.PHONY: install run test test-fast browser lint clean
 
 $(STAMP): pyproject.toml constraints.txt $(addsuffix /pyproject.toml,$(PLUGINS))
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,plot,e2e,llm,test,ray]' \
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,plot,e2e,llm,serve,test,ray]' \
 		$(addprefix -e ,$(PLUGINS))
 	touch $(STAMP)
 
@@ -24,7 +24,14 @@ install: $(STAMP)
 run: install
 	$(BIN)/setitup arrange --family dining --out setitup-out/dining
 
-test: install
+# The viewer's browser tests drive Debian's Chromium; install it where this machine can (root
+# with apt), else those tests skip and say why.
+browser:
+	@command -v chromium >/dev/null || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null && \
+		(apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium \
+		>/dev/null) || echo "no Chromium: the viewer's browser tests will skip"; }
+
+test: install browser
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
 

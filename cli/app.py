@@ -14,6 +14,7 @@ from .induce import induce
 from .plan import plan
 from .plugins import plugins
 from .scaffold import add_family, add_relation
+from .serve import serve, view
 from .train import train
 
 app = typer.Typer(
@@ -53,6 +54,8 @@ app.command("eval")(evaluate)
 app.command("induce")(induce)
 app.command("add-relation")(add_relation)
 app.command("add-family")(add_family)
+app.command("serve")(serve)
+app.command("view")(view)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

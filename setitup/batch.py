@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import Field, ValidationError
 
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import executor
@@ -37,7 +37,7 @@ from setitup.io import write_text_atomic
 from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
-from setitup.models import Pose, Scene
+from setitup.requests import ArrangeRequest
 
 ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,99}$"
 RESULTS, SUMMARY = "results.jsonl", "summary.csv"
@@ -47,24 +47,11 @@ SUMMARY_FIELDS = ("id", "line", "status", "family", "planner", "seed", "objects"
                   "plan_seconds", "ground_seconds", "worker", "max_rss_mb", "error")
 
 
-class BatchRequest(BaseModel):
-    """One line of a batch file: the arguments of ``setitup.arrange``, validated the same way."""
-
-    model_config = ConfigDict(extra="forbid")
+class BatchRequest(ArrangeRequest):
+    """One line of a batch file: an arrange request and the name of its result folder."""
 
     id: str | None = Field(default=None, pattern=ID_PATTERN,
                            description="folder name of the result (default: the line number)")
-    family: str
-    instruction: str | None = None
-    objects: list[str] | None = None
-    scene: Scene | None = None
-    fixed: dict[str, Pose] | list[str] | None = None
-    planner: str = "offline"
-    model: str | None = None
-    api_base: str | None = Field(default=None, description="the model's server (overrides "
-                                 "the batch's --api-base)")
-    seed: int = 0
-    candidates: int = Field(default=16, ge=1, le=256)
 
 
 @dataclass
@@ -115,8 +102,6 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
                 render: bool, llm: LLMSettings | None = None) -> dict[str, Any]:
     """Arrange one request and write ``out/<rid>/``; never raises for the request's own
     errors (they become a ``failed`` record, its error redacted)."""
-    from setitup.arrangement import arrange
-
     started = time.perf_counter()
     record: dict[str, Any] = {"id": rid, "line": line_number, "family": data.get("family"),
                               "planner": data.get("planner", "offline"),
@@ -124,14 +109,7 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
     target = Path(out) / rid
     staging = Path(out) / f".{rid}.{os.getpid()}.partial"
     try:
-        request = BatchRequest.model_validate(data)
-        settings = llm or LLMSettings()
-        if request.api_base:
-            settings = settings.model_copy(update={"api_base": request.api_base})
-        result = arrange(family=request.family, instruction=request.instruction,
-                         objects=request.objects, scene=request.scene,
-                         fixed=request.fixed, planner=request.planner, seed=request.seed,
-                         candidates=request.candidates, model=request.model, llm=settings)
+        result = BatchRequest.model_validate(data).run(llm)
         shutil.rmtree(staging, ignore_errors=True)
         result.save(staging, renders=render, started=started)
         if target.exists():

@@ -17,14 +17,16 @@ from setitup.errors import InvalidInputError
 _WORKER_READY = {"done": False}
 
 
-def prepare_worker() -> None:
+def prepare_worker(threads: int = 1) -> None:
     """Once per process: one torch thread (N workers must not fight over N cores, and one
-    thread everywhere keeps layouts identical across executors), the plugins loaded."""
+    thread everywhere keeps layouts identical across executors), the plugins loaded.
+    ``threads``: a server's workers may take a share of the cores each instead (latency over
+    executor-independent floats)."""
     if _WORKER_READY["done"]:
         return
     import torch
 
-    torch.set_num_threads(1)
+    torch.set_num_threads(max(1, threads))
     from setitup.registry import get_registry
 
     get_registry()
@@ -60,13 +62,38 @@ class ProcessPool:
 
     name = "process-pool"
 
-    def __init__(self, workers: int) -> None:
+    def __init__(self, workers: int, threads: int = 1) -> None:
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
 
         self.workers = workers
         self._pool = ProcessPoolExecutor(max_workers=workers, initializer=prepare_worker,
+                                         initargs=(threads,),
                                          mp_context=multiprocessing.get_context("spawn"))
+
+    def submit(self, fn: Callable[..., Any], *args: Any):
+        """One task; its ``concurrent.futures.Future`` (``setitup serve`` awaits these)."""
+        return self._pool.submit(fn, *args)
+
+    def processes(self) -> list:
+        """The live worker processes (``multiprocessing.Process``), for a caller that must
+        see them gone. The standard pool keeps them in a private mapping until Python 3.14's
+        ``terminate_workers``; read it here, in one place."""
+        return [p for p in dict(getattr(self._pool, "_processes", None) or {}).values()
+                if p is not None]
+
+    def terminate(self) -> None:
+        """Stop now: queued tasks cancelled, workers still running a task killed."""
+        procs = self.processes()
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
+        for p in procs:
+            p.join(5)
+            if p.is_alive():
+                p.kill()
+                p.join(5)
 
     def map(self, fn: Callable[..., Any], tasks: list[tuple]) -> Iterator[Any]:
         from concurrent.futures import as_completed

@@ -17,8 +17,13 @@ M = TypeVar("M", bound=BaseModel)
 
 def describe_validation_error(error: ValidationError, source: str = "input") -> str:
     """One readable line per problem: ``source: objects[2].size[0]: ... (got -1)``."""
+    return describe_errors(error.errors(), source)
+
+
+def describe_errors(errors: list[dict[str, Any]], source: str = "input") -> str:
+    """``describe_validation_error`` of pydantic's error dicts (a server's request errors)."""
     lines = []
-    for item in error.errors():
+    for item in errors:
         path = ""
         for part in item["loc"]:
             path += f"[{part}]" if isinstance(part, int) else (f".{part}" if path else str(part))

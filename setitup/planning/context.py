@@ -113,5 +113,13 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     plan = builder.build(planner)
     return plan.model_copy(update={"relations": kept, "explicit": explicit,
                                    "relaxed": dropped, "warnings": warnings,
-                                   "understanding": u.model_dump(),
+                                   "understanding": {**u.model_dump(),
+                                                     "seats": [_seat(s) for s in seats]},
                                    "notes": [*plan.notes, *u.notes]})
+
+
+def _seat(seat: Seat) -> dict:
+    """A seat as the understanding shows it (the viewer draws these)."""
+    return {"label": seat.label, "edge": seat.edge, "offset": round(float(seat.offset), 4),
+            "point": [round(float(v), 4) for v in seat.point],
+            "forward": [float(v) for v in seat.forward], "handedness": seat.handedness}

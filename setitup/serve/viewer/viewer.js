@@ -1,0 +1,355 @@
+// The setitup viewer: a layout document (docs/layout-format.md) drawn to scale as SVG, its
+// relations as an overlay, objects that can be dragged and pinned, and arrange again.
+// Plain ES module, no build step; it talks only to the server that serves it.
+
+const SVG = "http://www.w3.org/2000/svg";
+const $ = (id) => document.getElementById(id);
+
+const state = {
+  doc: null,        // the layout document shown
+  id: null,         // its id on the server
+  pinned: new Set(),
+  family: null,
+};
+window.setitup = state;  // for scripts and tests: the document shown, its id, the pins
+
+// -- talking to the server ----------------------------------------------------------------
+
+async function call(path, body) {
+  const headers = { "Content-Type": "application/json" };
+  const token = sessionStorage.getItem("setitup-token");
+  if (token) headers.Authorization = `Bearer ${token}`;
+  const resp = await fetch(path, body === undefined ? { headers }
+    : { method: "POST", headers, body: JSON.stringify(body) });
+  const data = await resp.json().catch(() => ({ error: `HTTP ${resp.status}` }));
+  if (resp.status === 401) $("token-box").hidden = false;
+  if (!resp.ok) throw new Error(data.error || `HTTP ${resp.status}`);
+  return data;
+}
+
+function say(text, kind) {
+  const s = $("status");
+  s.textContent = text;
+  s.className = kind || "";
+}
+
+// -- the request form -----------------------------------------------------------------------
+
+async function loadFamilies() {
+  const families = await call("/families");
+  const select = $("family");
+  select.replaceChildren(...families.map((f) => new Option(f.name, f.name)));
+  const planners = await call("/planners");
+  $("planner").replaceChildren(...planners.map((p) => new Option(
+    p.name + (p.needs_model ? " (needs a model)" : ""), p.name)));
+  $("planner").value = "offline";
+  const wanted = new URLSearchParams(location.search).get("family");
+  if (wanted && families.some((f) => f.name === wanted)) select.value = wanted;
+  await chooseFamily(select.value);
+}
+
+async function chooseFamily(name) {
+  state.family = await call(`/families/${encodeURIComponent(name)}`);
+  const req = state.family.default_request;
+  if (req) {
+    $("instruction").value = req.instruction;
+    $("objects").value = req.objects.join("\n");
+  }
+}
+
+function objectNames() {
+  return $("objects").value.split(/[\n,]/).map((s) => s.trim()).filter(Boolean);
+}
+
+async function arrange() {
+  const body = {
+    family: $("family").value,
+    instruction: $("instruction").value.trim() || null,
+    objects: objectNames(),
+    planner: $("planner").value,
+    seed: Number($("seed").value) || 0,
+  };
+  if (state.doc && state.pinned.size) {
+    body.fixed = {};
+    for (const o of state.doc.objects) if (state.pinned.has(o.name)) body.fixed[o.name] = o.pose;
+  }
+  say("arranging…");
+  $("arrange").disabled = true;
+  try {
+    const doc = await call("/arrange", body);
+    show(doc, doc.id);
+  } catch (err) {
+    say(`error: ${err.message}`, "error");
+  } finally {
+    $("arrange").disabled = false;
+  }
+}
+
+// -- drawing --------------------------------------------------------------------------------
+
+function el(name, attrs = {}, parent = null) {
+  const node = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);
+  if (parent) parent.appendChild(node);
+  return node;
+}
+
+function colour(category) {
+  let h = 0;
+  for (const c of category) h = (h * 31 + c.charCodeAt(0)) % 360;
+  return `hsl(${h}, 55%, 70%)`;
+}
+
+function show(doc, id) {
+  state.doc = doc;
+  state.id = id;
+  state.pinned = new Set(doc.objects.filter((o) => o.fixed).map((o) => o.name));
+  const svg = $("layout");
+  svg.dataset.layoutId = id || "";
+  draw();
+  describe();
+  const blob = new Blob([JSON.stringify(strip(doc), null, 2)], { type: "application/json" });
+  const link = $("download");
+  link.href = URL.createObjectURL(blob);
+  link.hidden = false;
+  const rep = doc.report || {};
+  say(`${rep.status || "?"}: ${rep.satisfied ?? "?"}/${rep.total ?? "?"} relations hold, ` +
+      `${(rep.collisions || []).length} collisions`, rep.status);
+}
+
+function strip(doc) {
+  const { id, links, ...rest } = doc;
+  return rest;
+}
+
+function draw() {
+  const doc = state.doc;
+  const svg = $("layout");
+  const L = doc.table.length, D = doc.table.depth, pad = 0.15;
+  svg.setAttribute("viewBox", `${-pad} ${-pad} ${L + 2 * pad} ${D + 2 * pad}`);
+  svg.replaceChildren();
+  el("rect", { class: "table", x: 0, y: 0, width: L, height: D }, svg);
+  const seats = (doc.report?.understanding?.seats) || [];
+  for (const s of seats) {
+    const g = el("g", { class: "seat" }, svg);
+    const [fx, fy] = s.forward;
+    const cx = s.point[0] - fx * 0.07, cy = D - (s.point[1] - fy * 0.07);
+    el("circle", { cx, cy, r: 0.04 }, g);
+    el("text", { x: cx, y: cy }, g).textContent = s.label;
+  }
+  for (const o of doc.objects) {
+    const [x, y, theta] = o.pose;
+    const g = el("g", {
+      class: "object" + (state.pinned.has(o.name) ? " pinned" : ""),
+      transform: `translate(${x} ${D - y})`,
+    }, svg);
+    g.dataset.name = o.name;
+    const [w, h] = o.size;
+    el("rect", { x: -w / 2, y: -h / 2, width: w, height: h, fill: colour(o.category),
+                 transform: `rotate(${(-theta * 180) / Math.PI})` }, g);
+    el("text", { x: 0, y: 0 }, g).textContent = o.name;
+    g.addEventListener("mouseenter", () => highlightObject(o.name, true));
+    g.addEventListener("mouseleave", () => highlightObject(o.name, false));
+    g.addEventListener("pointerdown", (ev) => startDrag(ev, o, g));
+  }
+  // Relations drawn over the objects but letting the pointer through to them (a relation is
+  // hovered in the list beside the drawing).
+  const overlay = el("g", { id: "overlay" }, svg);
+  const byName = Object.fromEntries(doc.objects.map((o) => [o.name, o]));
+  (doc.report?.relations || []).forEach((r, i) => {
+    const args = r.relation.slice(1).filter((n) => byName[n]);
+    const cls = `rel ${r.holds ? "holds" : "fails"}`;
+    let shape;
+    if (args.length >= 2) {
+      const pts = args.map((n) => `${byName[n].pose[0]},${D - byName[n].pose[1]}`).join(" ");
+      shape = el("polyline", { class: cls, points: pts }, overlay);
+    } else if (args.length === 1) {
+      const [x, y] = byName[args[0]].pose;
+      shape = el("circle", { class: cls, cx: x, cy: D - y, r: 0.03 }, overlay);
+    } else return;
+    shape.dataset.index = i;
+  });
+  listObjects();
+  listRelations();
+}
+
+function relationText(r) {
+  return `${r.relation[0]}(${r.relation.slice(1).join(", ")})`;
+}
+
+function listRelations() {
+  const ul = $("relations");
+  ul.replaceChildren(...(state.doc.report?.relations || []).map((r, i) => {
+    const li = document.createElement("li");
+    li.className = `relation-item ${r.holds ? "holds" : "fails"}`;
+    li.dataset.index = i;
+    li.textContent = relationText(r) + (r.margin == null ? "" : `  margin ${r.margin.toFixed(3)}`);
+    li.addEventListener("mouseenter", () => highlightRelation(i, true));
+    li.addEventListener("mouseleave", () => highlightRelation(i, false));
+    return li;
+  }));
+}
+
+function listObjects() {
+  const ul = $("object-list");
+  ul.replaceChildren(...state.doc.objects.map((o) => {
+    const li = document.createElement("li");
+    li.textContent = o.name;
+    const pin = document.createElement("button");
+    pin.className = "pin";
+    pin.dataset.name = o.name;
+    pin.textContent = state.pinned.has(o.name) ? "unpin" : "pin";
+    pin.addEventListener("click", () => togglePin(o.name));
+    li.appendChild(pin);
+    return li;
+  }));
+}
+
+function togglePin(name) {
+  if (state.pinned.has(name)) state.pinned.delete(name); else state.pinned.add(name);
+  draw();
+}
+
+function highlightObject(name, on) {
+  const rels = (state.doc.report?.relations || []).map((r, i) => [r, i])
+    .filter(([r]) => r.relation.slice(1).includes(name));
+  document.querySelectorAll(".object").forEach((g) =>
+    g.classList.toggle("highlight", on && g.dataset.name === name));
+  for (const [, i] of rels) markRelation(i, on);
+  if (on) {
+    const o = state.doc.objects.find((x) => x.name === name);
+    const lines = rels.map(([r]) => `${r.holds ? "✓" : "✗"} ${relationText(r)}` +
+      (r.margin == null ? "" : ` (margin ${r.margin.toFixed(3)})`));
+    $("info").textContent = `${name}  x=${o.pose[0].toFixed(3)} y=${o.pose[1].toFixed(3)} ` +
+      `θ=${o.pose[2].toFixed(3)}${state.pinned.has(name) ? "  (pinned)" : ""}\n` +
+      (lines.join("\n") || "no relation names it");
+  }
+}
+
+function markRelation(i, on) {
+  document.querySelectorAll(`[data-index="${i}"]`).forEach((n) =>
+    n.classList.toggle("highlight", on));
+}
+
+function highlightRelation(i, on) {
+  const r = state.doc.report.relations[i];
+  markRelation(i, on);
+  const names = r.relation.slice(1);
+  document.querySelectorAll(".object").forEach((g) =>
+    g.classList.toggle("highlight", on && names.includes(g.dataset.name)));
+  if (on) {
+    $("info").textContent = `${relationText(r)}: ${r.holds ? "holds" : "fails"}` +
+      (r.margin == null ? "" : `, margin ${r.margin.toFixed(3)}`) +
+      (r.holds ? "" : `, violation ${r.violation.toFixed(3)}`);
+  }
+}
+
+// -- dragging and pinning -------------------------------------------------------------------
+
+function tablePoint(ev) {
+  const svg = $("layout");
+  const p = svg.createSVGPoint();
+  p.x = ev.clientX;
+  p.y = ev.clientY;
+  const q = p.matrixTransform(svg.getScreenCTM().inverse());
+  return [q.x, state.doc.table.depth - q.y];
+}
+
+function startDrag(ev, obj, g) {
+  ev.preventDefault();
+  const [sx, sy] = tablePoint(ev);
+  const [ox, oy] = obj.pose;
+  g.setPointerCapture(ev.pointerId);
+  let moved = false;
+  const move = (e) => {
+    const [x, y] = tablePoint(e);
+    const L = state.doc.table.length, D = state.doc.table.depth;
+    obj.pose = [Math.min(L, Math.max(0, ox + x - sx)), Math.min(D, Math.max(0, oy + y - sy)),
+                obj.pose[2]];
+    g.setAttribute("transform", `translate(${obj.pose[0]} ${D - obj.pose[1]})`);
+    moved = true;
+  };
+  const up = async () => {
+    g.removeEventListener("pointermove", move);
+    g.removeEventListener("pointerup", up);
+    if (!moved) return;
+    state.pinned.add(obj.name);
+    await recheck();
+  };
+  g.addEventListener("pointermove", move);
+  g.addEventListener("pointerup", up);
+}
+
+async function recheck() {
+  // The relations measured again on the moved layout (the plan stays as it was).
+  const doc = state.doc;
+  try {
+    const got = await call("/check", { table: doc.table, objects: doc.objects,
+                                       relations: doc.relations });
+    doc.report = { ...doc.report, ...got.report };
+    for (const o of doc.objects) o.fixed = state.pinned.has(o.name);
+    show(doc, state.id);
+  } catch (err) {
+    say(`error: ${err.message}`, "error");
+  }
+}
+
+// -- what the planner understood ------------------------------------------------------------
+
+function describe() {
+  const rep = state.doc.report || {};
+  const u = rep.understanding || {};
+  const parts = [];
+  if (u.persons?.length) {
+    parts.push(`${u.persons.length} ${u.persons.length === 1 ? "person" : "people"}: ` +
+      u.persons.map((p) => p.label + (p.kind === "child" ? " (child)" : "") +
+        (p.handedness === "left" ? " left-handed" : "")).join(", "));
+  }
+  if (u.seating) parts.push(`seating ${u.seating}`);
+  if (u.topics?.length) parts.push(u.topics.join("; "));
+  if (u.unwanted?.length) parts.push(`not wanted: ${u.unwanted.join(", ")}`);
+  for (const p of u.placements || []) {
+    parts.push(`“${p.text}” → ${p.relations.map((r) => `${r[0]}(${r.slice(1).join(", ")})`)
+      .join(", ") || "nothing"}`);
+  }
+  for (const n of rep.planner_notes || []) parts.push(n);
+  const box = $("understanding");
+  box.replaceChildren(...parts.map((t) => Object.assign(document.createElement("p"),
+    { textContent: t })));
+  const warnings = [...(rep.warnings || []),
+    ...(rep.relaxed || []).map((d) => `relaxed ${d.relation[0]}(${d.relation.slice(1)
+      .join(", ")}): ${d.why}`)];
+  $("warnings").replaceChildren(...warnings.map((t) => Object.assign(
+    document.createElement("li"), { textContent: t })));
+}
+
+// -- start ----------------------------------------------------------------------------------
+
+async function start() {
+  $("arrange").addEventListener("click", arrange);
+  $("family").addEventListener("change", (e) => chooseFamily(e.target.value));
+  $("token").addEventListener("change", (e) => {
+    sessionStorage.setItem("setitup-token", e.target.value);
+    location.reload();
+  });
+  try {
+    await loadFamilies();
+    const saved = new URLSearchParams(location.search).get("layout");
+    if (saved) {
+      const doc = await call(`/layouts/${encodeURIComponent(saved)}`);
+      $("family").value = doc.family;
+      $("instruction").value = doc.instruction || "";
+      $("objects").value = doc.objects.map((o) => o.name).join("\n");
+      state.doc = doc;
+      state.id = saved;
+      await recheck();
+    } else {
+      say("ready");
+    }
+  } catch (err) {
+    say(`error: ${err.message}`, "error");
+  }
+  document.body.dataset.ready = "1";
+}
+
+start();

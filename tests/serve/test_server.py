@@ -1,0 +1,208 @@
+"""``setitup serve`` over real HTTP: a real uvicorn on a loopback port, real worker processes."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import httpx
+import pytest
+
+from tests.serve.conftest import CLI, alive, running
+
+pytestmark = [pytest.mark.integration, pytest.mark.slow]
+
+DINING = ["serving_plate_1", "fork_1", "knife_1", "glass_1"]
+
+
+def test_health_is_503_until_the_workers_are_warm_then_ready(tmp_path):
+    with running(tmp_path, "--workers", "1", ready=False) as server:
+        seen = server.wait_ready()
+    assert seen[0]["status"] == 503 and seen[0]["ready"] is False
+    assert seen[-1]["status"] == 200 and seen[-1]["ready"] is True
+    assert len(seen[-1]["pids"]) == 1 and seen[-1]["warm"][0]["pid"] == seen[-1]["pids"][0]
+
+
+def test_arrange_returns_the_layout_document_and_keeps_it_for_renders(server):
+    with server.client() as http:
+        resp = http.post("/arrange", json={"family": "dining", "instruction": "dinner for one",
+                                           "objects": DINING, "seed": 3})
+        assert resp.status_code == 200, resp.text
+        doc = resp.json()
+        assert doc["format"] == "setitup-layout/1" and doc["family"] == "dining_table"
+        assert sorted(o["name"] for o in doc["objects"]) == sorted(DINING)
+        assert all(len(o["pose"]) == 3 for o in doc["objects"])
+        assert doc["report"]["status"] in ("ok", "best-effort") and doc["relations"]
+        kept = http.get(doc["links"]["self"]).json()
+        assert kept["objects"] == doc["objects"]
+        png = http.get(doc["links"]["topdown"])
+        assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n"
+        again = http.post("/arrange", json={"family": "dining", "instruction": "dinner for one",
+                                            "objects": DINING, "seed": 3}).json()
+    assert [o["pose"] for o in again["objects"]] == [o["pose"] for o in doc["objects"]]
+
+
+def test_arrange_keeps_a_fixed_object_exactly_and_regrounds_the_rest(server):
+    pose = [1.234567, 0.4321, 0.25]
+    with server.client() as http:
+        doc = http.post("/arrange", json={"family": "dining", "instruction": "dinner for one",
+                                          "objects": DINING,
+                                          "fixed": {"glass_1": pose}}).json()
+    glass = next(o for o in doc["objects"] if o["name"] == "glass_1")
+    assert glass["pose"] == pose and glass["fixed"] is True
+
+
+def test_plan_and_check_answer_like_the_cli(server):
+    with server.client() as http:
+        plan = http.post("/plan", json={"family": "dining", "instruction": "dinner for one",
+                                        "objects": DINING})
+        assert plan.status_code == 200, plan.text
+        relations = plan.json()["relations"]
+        assert ["left_of", "fork_1", "serving_plate_1"] in relations
+        doc = http.post("/arrange", json={"family": "dining", "instruction": "dinner for one",
+                                          "objects": DINING}).json()
+        checked = http.post("/check", json={"table": doc["table"], "objects": doc["objects"],
+                                            "relations": relations})
+        assert checked.status_code == 200, checked.text
+        body = checked.json()
+        assert body["holds"], "a laid-out table has relations that hold"
+        assert body["report"]["total"] == len(relations)
+        # Move the fork to the plate's right: the checker must see left_of fail.
+        objects = [dict(o) for o in doc["objects"]]
+        plate = next(o for o in objects if o["name"] == "serving_plate_1")
+        fork = next(o for o in objects if o["name"] == "fork_1")
+        fork["pose"] = [plate["pose"][0] + 0.4, plate["pose"][1], 0.0]
+        moved = http.post("/check", json={"table": doc["table"], "objects": objects,
+                                          "relations": relations}).json()
+    left = next(r for r in moved["report"]["relations"]
+                if r["relation"] == ["left_of", "fork_1", "serving_plate_1"])
+    assert left["holds"] is False and left["violation"] > 0
+
+
+def test_listings_mirror_the_registry(server, registry):
+    with server.client() as http:
+        families = http.get("/families").json()
+        relations = http.get("/relations").json()
+        planners = http.get("/planners").json()
+        dining = http.get("/families/dining").json()
+        missing = http.get("/families/nope")
+    assert {f["name"] for f in families} == set(registry.families)
+    assert {r["name"] for r in relations} == set(registry.relations)
+    assert {p["name"] for p in planners} == set(registry.planners)
+    assert dining["default_request"]["objects"]
+    assert missing.status_code == 422 and "unknown task family 'nope'" in missing.json()["error"]
+
+
+@pytest.mark.parametrize(("body", "message"), [
+    ({"family": "dining", "candidates": 0}, "request: candidates: Input should be greater"),
+    ({"family": "nope", "instruction": "x", "objects": ["a"]}, "unknown task family 'nope'"),
+    ({"family": "dining", "colour": "red"}, "request: colour: Extra inputs are not permitted"),
+    ({"family": "dining", "instruction": "dinner", "objects": ["fork_1"],
+      "fixed": {"fork_1": [1.0, "x"]}}, "request: fixed"),
+    ({"family": "dining", "instruction": "dinner", "objects": ["fork_1"],
+      "fixed": {"spoon_9": [1.0, 1.0]}}, "fixed object 'spoon_9' is not among the objects"),
+])
+def test_bad_input_is_422_with_the_one_line_message(server, body, message):
+    with server.client() as http:
+        resp = http.post("/arrange", json=body)
+    assert resp.status_code == 422
+    error = resp.json()
+    assert error["status"] == 422 and message in error["error"], error
+    assert "\n" not in error["error"]
+
+
+def test_size_and_count_limits_answer_before_any_work(server):
+    with server.client() as http:
+        big = http.post("/arrange", content=b"{" + b" " * 1_100_000 + b"}",
+                        headers={"Content-Type": "application/json"})
+        many = http.post("/arrange", json={"family": "dining", "instruction": "a party",
+                                           "objects": [f"fork_{i}" for i in range(1, 80)]})
+    assert big.status_code == 413 and "over the limit" in big.json()["error"]
+    assert many.status_code == 422 and "at most 64" in many.json()["error"]
+
+
+def test_a_full_queue_answers_429_with_retry_after(tmp_path):
+    slow = {"family": "dining", "candidates": 64}
+    with running(tmp_path, "--workers", "1", "--queue", "0") as server:
+        def post(_):
+            return httpx.post(server.url + "/arrange", json=slow, timeout=300.0)
+
+        with ThreadPoolExecutor(3) as ex:
+            answers = list(ex.map(post, range(3)))
+    codes = sorted(r.status_code for r in answers)
+    assert codes.count(200) >= 1 and 429 in codes, codes
+    refused = next(r for r in answers if r.status_code == 429)
+    assert int(refused.headers["Retry-After"]) >= 1
+    assert "queue full" in refused.json()["error"]
+
+
+def test_off_loopback_needs_a_token_and_checks_it(tmp_path):
+    refused = subprocess.run([sys.executable, "-c", CLI, "serve", "--host", "0.0.0.0"],
+                             capture_output=True, text=True, timeout=120)
+    assert refused.returncode == 2 and "--token-file" in refused.stderr
+    token = tmp_path / "token"
+    token.write_text("s3cret-token-of-some-length\n")
+    with running(tmp_path, "--host", "0.0.0.0", "--token-file", str(token)) as server:
+        url = server.url
+        anonymous = httpx.get(url + "/families")
+        wrong = httpx.get(url + "/families", headers={"Authorization": "Bearer nope"})
+        right = httpx.get(url + "/families",
+                          headers={"Authorization": "Bearer s3cret-token-of-some-length"})
+        page = httpx.get(url + "/")
+    assert anonymous.status_code == 401 and wrong.status_code == 401
+    assert right.status_code == 200 and page.status_code == 200
+    assert "bearer token" in server.log.read_text()
+
+
+def test_shutdown_with_a_request_in_flight_leaves_no_process(tmp_path):
+    with running(tmp_path, "--workers", "2", "--grace", "2") as server:
+        below = server.descendants()
+        workers = httpx.get(server.url + "/health").json()["pids"]
+        assert set(workers) <= set(below) and len(workers) == 2
+        answer: dict = {}
+
+        def post():
+            try:
+                answer["resp"] = httpx.post(server.url + "/arrange",
+                                            json={"family": "dining", "candidates": 64},
+                                            timeout=120.0)
+            except httpx.TransportError as exc:
+                answer["error"] = exc
+
+        thread = threading.Thread(target=post)
+        thread.start()
+        deadline = time.monotonic() + 30
+        while httpx.get(server.url + "/health").json()["busy"] == 0:
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        started = time.monotonic()
+        code = server.stop()
+        stopped_in = time.monotonic() - started
+        thread.join(60)
+    # uvicorn exits by the signal it caught once it has shut down (so -SIGTERM, or 0).
+    assert code in (0, -signal.SIGTERM), server.log.read_text()
+    assert stopped_in < 30
+    assert alive(below) == [], f"left behind: {alive(below)}"
+
+
+def test_a_bounded_load_loses_nothing_and_every_answer_is_valid(tmp_path):
+    bodies = [{"family": fam, "seed": seed, "candidates": 4}
+              for fam in ("dining", "desk", "coffee") for seed in range(4)]
+    with running(tmp_path, "--workers", "2", "--queue", "16") as server:
+        below = server.descendants()
+        with ThreadPoolExecutor(4) as ex:
+            answers = list(ex.map(lambda b: httpx.post(server.url + "/arrange", json=b,
+                                                       timeout=300.0), bodies))
+        health = httpx.get(server.url + "/health").json()
+    assert [r.status_code for r in answers] == [200] * len(bodies)
+    docs = [r.json() for r in answers]
+    assert len({d["id"] for d in docs}) == len(bodies)
+    for body, doc in zip(bodies, docs, strict=True):
+        assert doc["format"] == "setitup-layout/1" and doc["report"]["seed"] == body["seed"]
+        assert all(len(o["pose"]) == 3 for o in doc["objects"])
+    assert health["busy"] == 0
+    assert alive(below) == []
