@@ -108,12 +108,18 @@ def _adversarial(size: int) -> dict[str, str]:
 
 
 @pytest.mark.parametrize("name", list(_adversarial(10)))
-def test_a_megabyte_of_adversarial_text_parses_in_a_fifth_of_a_second(name):
+def test_a_megabyte_of_adversarial_text_parses_in_well_under_a_second(name):
+    """A backtracking reader takes minutes on these; the linear ones take milliseconds. The
+    best of three runs under half a second holds on a loaded machine (two cores, four busy
+    processes) and still fails any reader that is worse than linear."""
     text = _adversarial(1_000_000)[name]
     for reader in (relation_lists, lambda t: relation_calls(t, ["left_of"]), parse_poses):
-        started = time.perf_counter()
-        reader(text)
-        assert time.perf_counter() - started < 0.2, f"{name}: {reader}"
+        best = float("inf")
+        for _ in range(3):
+            started = time.perf_counter()
+            reader(text)
+            best = min(best, time.perf_counter() - started)
+        assert best < 0.5, f"{name}: {reader}"
 
 
 @pytest.mark.slow

@@ -1,0 +1,123 @@
+"""The warm service against the CLI: ``python -m benchmarks.serve [--requests N] [--out F]``.
+
+A real ``setitup serve`` on a free loopback port is called in a bounded loop with the default
+dining request (``{"family": "dining"}``: plan + ground + the layout document, no render),
+seeds 0..N-1, by 1 and by 4 concurrent clients, with ``--workers 1`` and ``--workers 2``:
+end-to-end latency p50/p95 as the client sees it, and throughput. The same requests then go
+through the CLI (``setitup arrange --family dining --no-render --seed S``), one process each,
+on the same machine in the same run, interleaved with a server's requests so that drift of
+a shared machine falls on both sides alike.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import httpx
+
+from benchmarks import commit
+
+CLI = "from setitup_cli.app import main; main()"
+BODY = {"family": "dining"}
+
+
+def _port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _quantile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
+
+
+class Server:
+    def __init__(self, workers: int, tmp: Path):
+        self.port = _port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        env = dict(os.environ, SETITUP_CACHE_DIR=str(tmp / "cache"))
+        self.proc = subprocess.Popen([sys.executable, "-c", CLI, "serve", "--port",
+                                      str(self.port), "--workers", str(workers), "--queue",
+                                      "64"], env=env, stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.DEVNULL)
+        deadline = time.monotonic() + 180
+        while time.monotonic() < deadline:
+            try:
+                if httpx.get(self.url + "/health", timeout=5).status_code == 200:
+                    return
+            except httpx.TransportError:
+                pass
+            time.sleep(0.2)
+        raise SystemExit("the server did not become ready")
+
+    def arrange(self, seed: int) -> float:
+        started = time.perf_counter()
+        resp = httpx.post(self.url + "/arrange", json=BODY | {"seed": seed}, timeout=300)
+        resp.raise_for_status()
+        return time.perf_counter() - started
+
+    def close(self) -> None:
+        self.proc.send_signal(signal.SIGTERM)
+        self.proc.wait(60)
+
+
+def _cli(seed: int, out: Path) -> float:
+    started = time.perf_counter()
+    subprocess.run([sys.executable, "-c", CLI, "arrange", "--family", "dining", "--no-render",
+                    "--seed", str(seed), "--out", str(out / f"cli-{seed}")], check=False,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - started
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--requests", type=int, default=12, help="requests per round")
+    ap.add_argument("--cli-runs", type=int, default=4)
+    ap.add_argument("--out", type=Path, default=None, help="also write the report here")
+    args = ap.parse_args(argv)
+    lines = [f"# benchmarks.serve at {commit()} ({os.cpu_count()} cores); request "
+             f"{BODY} seeds 0..{args.requests - 1}, end to end over loopback HTTP"]
+    cli_times: list[float] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp_path = Path(tmp)
+        for workers in (1, 2):
+            server = Server(workers, tmp_path)
+            try:
+                server.arrange(10_000)  # one request before timing, as any client's first
+                for clients in (1, 4):
+                    started = time.perf_counter()
+                    with ThreadPoolExecutor(clients) as ex:
+                        times = list(ex.map(server.arrange, range(args.requests)))
+                    wall = time.perf_counter() - started
+                    lines.append(f"serve --workers {workers}, {clients} client(s): p50 "
+                                 f"{statistics.median(times):.2f} s, p95 "
+                                 f"{_quantile(times, 0.95):.2f} s, throughput "
+                                 f"{args.requests / wall:.2f} req/s ({args.requests} requests "
+                                 f"in {wall:.1f} s)")
+                    print(lines[-1], flush=True)
+                    # The CLI interleaved with the server rounds (same machine, same moment).
+                    for _ in range(max(1, args.cli_runs // 4)):
+                        cli_times.append(_cli(len(cli_times), tmp_path))
+            finally:
+                server.close()
+    lines.append(f"CLI setitup arrange --family dining --no-render (a process each): median "
+                 f"{statistics.median(cli_times):.2f} s over {len(cli_times)} runs "
+                 f"(min {min(cli_times):.2f}, max {max(cli_times):.2f})")
+    print(lines[-1])
+    if args.out:
+        args.out.write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
