@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import signal
 import subprocess
 import sys
@@ -12,7 +13,7 @@ from concurrent.futures import ThreadPoolExecutor
 import httpx
 import pytest
 
-from tests.serve.conftest import CLI, alive, running
+from tests.serve.conftest import CLI, alive, free_port, running
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -90,6 +91,9 @@ def test_listings_mirror_the_registry(server, registry):
         planners = http.get("/planners").json()
         dining = http.get("/families/dining").json()
         missing = http.get("/families/nope")
+    with server.client() as http:
+        openapi = http.get("/openapi.json").json()
+    assert {"/arrange", "/plan", "/check", "/health"} <= set(openapi["paths"])
     assert {f["name"] for f in families} == set(registry.families)
     assert {r["name"] for r in relations} == set(registry.relations)
     assert {p["name"] for p in planners} == set(registry.planners)
@@ -206,3 +210,34 @@ def test_a_bounded_load_loses_nothing_and_every_answer_is_valid(tmp_path):
         assert all(len(o["pose"]) == 3 for o in doc["objects"])
     assert health["busy"] == 0
     assert alive(below) == []
+
+
+def test_view_serves_a_saved_layout_and_refuses_a_broken_one(tmp_path, server):
+    with server.client() as http:
+        doc = http.post("/arrange", json={"family": "dining", "instruction": "dinner for one",
+                                          "objects": DINING}).json()
+    saved = tmp_path / "layout.json"
+    saved.write_text(json.dumps({k: v for k, v in doc.items() if k not in ("id", "links")}))
+    port = free_port()
+    proc = subprocess.Popen([sys.executable, "-c", CLI, "view", str(saved), "--no-browser",
+                             "--port", str(port)], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    try:
+        assert proc.stdout.readline().strip() == f"http://127.0.0.1:{port}/?layout=saved"
+        deadline = time.monotonic() + 120
+        while True:
+            try:
+                shown = httpx.get(f"http://127.0.0.1:{port}/layouts/saved")
+                break
+            except httpx.TransportError:
+                assert time.monotonic() < deadline
+                time.sleep(0.2)
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(60)
+    assert shown.json()["objects"] == doc["objects"]
+    broken = tmp_path / "broken.json"
+    broken.write_text(json.dumps({"objects": [{"name": "fork_1", "size": [0.1, 0.1]}]}))
+    refused = subprocess.run([sys.executable, "-c", CLI, "view", str(broken), "--no-browser"],
+                             capture_output=True, text=True, timeout=120)
+    assert refused.returncode == 2 and "needs a pose for every object" in refused.stderr

@@ -19,8 +19,15 @@ async function call(path, body) {
   const headers = { "Content-Type": "application/json" };
   const token = sessionStorage.getItem("setitup-token");
   if (token) headers.Authorization = `Bearer ${token}`;
-  const resp = await fetch(path, body === undefined ? { headers }
-    : { method: "POST", headers, body: JSON.stringify(body) });
+  const init = body === undefined ? { headers }
+    : { method: "POST", headers, body: JSON.stringify(body) };
+  let resp = await fetch(path, init);
+  // 503: the workers are still loading their weights (a server just started); wait.
+  for (let tries = 0; resp.status === 503 && tries < 120; tries++) {
+    say("the server is loading its weights…");
+    await new Promise((done) => setTimeout(done, 1000));
+    resp = await fetch(path, init);
+  }
   const data = await resp.json().catch(() => ({ error: `HTTP ${resp.status}` }));
   if (resp.status === 401) $("token-box").hidden = false;
   if (!resp.ok) throw new Error(data.error || `HTTP ${resp.status}`);
