@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import os
 import signal
-import socket
 import statistics
 import subprocess
 import sys
@@ -26,15 +25,10 @@ from pathlib import Path
 import httpx
 
 from benchmarks import commit
+from setitup.serve import free_port
 
 CLI = "from setitup_cli.app import main; main()"
 BODY = {"family": "dining"}
-
-
-def _port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _quantile(values: list[float], q: float) -> float:
@@ -44,7 +38,7 @@ def _quantile(values: list[float], q: float) -> float:
 
 class Server:
     def __init__(self, workers: int, tmp: Path):
-        self.port = _port()
+        self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         env = dict(os.environ, SETITUP_CACHE_DIR=str(tmp / "cache"))
         self.proc = subprocess.Popen([sys.executable, "-c", CLI, "serve", "--port",

@@ -4,7 +4,6 @@ layout in that viewer)."""
 from __future__ import annotations
 
 import os
-import socket
 from pathlib import Path
 
 import typer
@@ -102,12 +101,6 @@ def serve(
     _run(config)
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @errors_as_messages
 def view(
     layout_file: Path = typer.Argument(..., help="a layout.json that setitup arrange wrote"),
@@ -122,11 +115,12 @@ def view(
     import webbrowser
 
     from setitup.io import load_layout
+    from setitup.serve import free_port
     from setitup.serve.app import ServeConfig
 
     load_layout(layout_file)  # a clear error now, not in the page
     document = json.loads(layout_file.read_text(encoding="utf-8"))
-    port = port or _free_port()
+    port = port or free_port()
     config = ServeConfig(port=port, threads=max(1, os.cpu_count() or 1),
                          preload={"saved": document})
     url = f"http://127.0.0.1:{port}/?layout=saved"

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -18,15 +17,15 @@ from pathlib import Path
 import httpx
 from playwright.sync_api import sync_playwright
 
+from setitup.serve import free_port
+
 OUT = Path(__file__).resolve().parents[1] / "docs" / "images" / "viewer.png"
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
 
 def main() -> None:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+    port = free_port()
     url = f"http://127.0.0.1:{port}"
     server = subprocess.Popen([sys.executable, "-c", "from setitup_cli.app import main; main()",
                                "serve", "--port", str(port)])

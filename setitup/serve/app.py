@@ -31,8 +31,8 @@ from setitup.requests import ArrangeRequest
 from setitup.serve import work
 from setitup.serve.pool import QueueFull, WorkerPool
 
-#: Paths anyone may fetch without the token: the viewer's static files and the health probe.
-PUBLIC = ("/", "/health", "/viewer/")
+#: Paths anyone may fetch without the token: the viewer's page and files, the health probe.
+PUBLIC_PAGE, PUBLIC_PREFIXES = "/", ("/health", "/viewer/")
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
 
 
@@ -111,7 +111,8 @@ class Guard:
         headers = {k.decode("latin-1").lower(): v.decode("latin-1")
                    for k, v in scope.get("headers", [])}
         path = scope.get("path", "")
-        public = path == "/" or path.startswith(PUBLIC[1:]) or scope["method"] == "OPTIONS"
+        public = (path == PUBLIC_PAGE or path.startswith(PUBLIC_PREFIXES)
+                  or scope["method"] == "OPTIONS")
         if self.config.token and not public:
             given = headers.get("authorization", "")
             expected = f"Bearer {self.config.token}"
