@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -14,17 +13,13 @@ from pathlib import Path
 
 import pytest
 
+from setitup.serve import free_port
+
 httpx = pytest.importorskip("httpx")
 pytest.importorskip("fastapi")
 pytest.importorskip("uvicorn")
 
 CLI = "from setitup_cli.app import main; main()"
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class Server:
@@ -94,9 +89,16 @@ def descendants(pid: int) -> list[int]:
     return sorted(found)
 
 
-def alive(pids: list[int]) -> list[int]:
-    live = _parents()
-    return [p for p in pids if p in live]
+def alive(pids: list[int], settle: float = 5.0) -> list[int]:
+    """Those of ``pids`` still running after up to ``settle`` seconds (a helper such as
+    multiprocessing's resource tracker exits a moment after the server it served)."""
+    deadline = time.monotonic() + settle
+    while True:
+        live = _parents()
+        left = [p for p in pids if p in live]
+        if not left or time.monotonic() > deadline:
+            return left
+        time.sleep(0.1)
 
 
 @contextmanager
