@@ -22,6 +22,7 @@ the paper's three graphs, and write a top-down render of each to ``--out``.
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import os
 import time
@@ -41,7 +42,15 @@ REGIMES = [
     ("100 samples, N = 3, synthetic", 100, (3,)),
     ("1000 samples, N = 3, 4, 5, synthetic", 1000, (3, 4, 5)),
 ]
-COUNTS = range(3, 13)
+COUNTS = range(3, 17)
+
+#: Architectures measured side by side on the paper's regime (1000 samples of N = 3, 4, 5):
+#: (label, window, architecture overrides).
+CANDIDATES = [
+    ("transformer, learned slot embeddings", None, {}),
+    ("transformer, no slot embeddings (a set model)", None, {"positional": False}),
+    ("chain of 3-object runs (ternary MLP, composed per run; shipped)", 3, None),
+]
 PAPER = {  # N = 3..8
     "10 samples, N = 3 objects, manual collection": [8, 2, 1, 0, 0, 0],
     "100 samples, N = 3 objects, synthetic data": [10, 9, 3, 2, 0, 0],
@@ -74,11 +83,54 @@ CASES = {
 }
 
 
+def variant(relation, window: int | None, architecture: dict | None):
+    """The relation with another denoiser design (its rule and generator unchanged)."""
+    other = copy.copy(relation)
+    other.window, other.architecture, other._denoiser = window, architecture, None
+    return other
+
+
 def _row(relation, model, trials: int) -> list[int]:
+    """Denoiser only, for rows of N: one sample per trial (the variable-arity models sample
+    the whole row at once; a windowed one composes its runs, see ``_composed_only``)."""
+    if relation.window:
+        return [_composed_only(relation, model, n, trials) for n in COUNTS]
     schedule = Schedule.cosine(1500)
     return [round(trials * success_rate(relation, model, schedule, trials, 50, seed=n,
                                         num_objects=n))
             for n in COUNTS]
+
+
+def _composed_only(relation, model, n: int, trials: int) -> int:
+    """A windowed relation's denoiser alone on rows of ``n``: the composed sampler over the
+    row's runs (one candidate, the plain product of the runs' experts, no physics, no
+    refinement), the same shapes as ``success_rate`` draws (seed 10000 + n), judged by the
+    whole relation's classifier. The plain product is the chain's own composition: with the
+    sampler's shared-prior correction (its other variants) an inner object, in three runs,
+    has the prior taken out twice and the row crowds (at N = 8, 0 of 5 against 5 of 5)."""
+    from setitup.grounding.graph import compile_graph
+    from setitup.grounding.sampler import ComposedSampler, SamplerSettings
+
+    batch = relation.generate(trials, seed=10_000 + n, num_objects=n)
+    saved = getattr(relation, "_denoiser", None)
+    relation._denoiser = (model, None)
+    ok = 0
+    try:
+        for i in range(trials):
+            names = [f"o{j}" for j in range(n)]
+            scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+                {"name": name, "size": [float(v) for v in batch.sizes[i, j]]}
+                for j, name in enumerate(names)]})
+            graph = compile_graph(scene, [GroundRelation(relation=relation.name,
+                                                         objects=names)],
+                                  {relation.name: relation})
+            settings = SamplerSettings(candidates=1, physics_weight=0.0, seed=n,
+                                       variants=((0.0, False),))
+            poses = ComposedSampler(graph, Schedule.cosine(1500), settings).sample()
+            ok += bool(relation.classify(batch.sizes[i:i + 1], poses, batch.table)[0])
+    finally:
+        relation._denoiser = saved
+    return ok
 
 
 def _pipeline_row(registry, relation, model, meta, trials: int) -> list[int]:
@@ -140,13 +192,20 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=None, help="folder for the case renders")
     parser.add_argument("--skip-training", action="store_true",
                         help="evaluate the shipped weights only")
+    parser.add_argument("--no-regimes", action="store_true",
+                        help="skip the data-size regimes (10, 100, 1000 samples)")
+    parser.add_argument("--no-pipeline", action="store_true",
+                        help="skip the full-pipeline rows and the composed cases")
+    parser.add_argument("--candidates", default=",".join(str(i) for i in range(len(CANDIDATES))),
+                        help="which architectures to train and compare (indices into "
+                             "CANDIDATES; '' for none)")
     args = parser.parse_args()
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     registry = load_registry(strict=True)
     relation = registry.relation("sorted")
     rows = []
     trained = []
-    if not args.skip_training:
+    if not args.skip_training and not args.no_regimes:
         for label, samples, counts in REGIMES:
             t0 = time.perf_counter()
             model, meta = train(relation, TrainSettings(samples=samples, seed=0,
@@ -154,6 +213,14 @@ def main() -> None:
             trained.append((label, model, meta))
             rows.append((f"{label}, denoiser only", _row(relation, model, args.trials),
                          round(time.perf_counter() - t0)))
+    chosen = [CANDIDATES[int(i)] for i in args.candidates.split(",") if i.strip()]
+    if not args.skip_training:
+        for label, window, architecture in chosen:
+            other = variant(relation, window, architecture)
+            t0 = time.perf_counter()
+            model, _ = train(other, TrainSettings(samples=1000, seed=0, object_counts=(3, 4, 5)))
+            rows.append((f"1000 samples, N = 3, 4, 5: {label}, denoiser only",
+                         _row(other, model, args.trials), round(time.perf_counter() - t0)))
     shipped = relation.denoiser_metadata()
     label = (f"shipped weights ({shipped.training.get('samples')} samples, N = "
              f"{shipped.training.get('object_counts') or 'generator spread 3-16'}, "
@@ -166,6 +233,8 @@ def main() -> None:
     # it is the refinement's share, not the learned relation's.
     untrained = Denoiser(shipped.architecture).eval()
     pipelines.append(("control: untrained denoiser, full pipeline", untrained, shipped))
+    if args.no_pipeline:
+        pipelines = []
     for name, model, meta in pipelines:
         rows.append((name, _pipeline_row(registry, relation, model, meta, args.trials), 0))
 
@@ -178,6 +247,8 @@ def main() -> None:
     for label, values in PAPER.items():
         cells = [str(v) for v in values] + ["-"] * (len(COUNTS) - len(values))
         print(f"| paper: {label} | " + " | ".join(cells) + " |")
+    if args.no_pipeline:
+        return
     print()
     print("# Composed cases (full pipeline: composed sampler + refinement, seed 0)")
     for row in composed(registry, args.out):

@@ -40,6 +40,7 @@ def train(
 
     from setitup.diffusion import weights
     from setitup.diffusion.devices import resolve
+    from setitup.diffusion.quality import summary
     from setitup.diffusion.train import TrainSettings
     from setitup.diffusion.train import train as run
 
@@ -77,9 +78,10 @@ def train(
             model, meta = run(rel, settings, report)
             target = api.weights_target(rel, out)
             weights.save(target, model, meta)
-            typer.echo(f"{rel.name}: loss {meta.metrics['final_loss']:.4f}, single-relation "
-                       f"success {meta.metrics['success_rate']:.1%}, "
-                       f"{meta.training['wall_seconds']} s -> {target}")
+            typer.echo(f"{summary(rel.name, meta.metrics, meta.training['wall_seconds'])} "
+                       f"-> {target}")
+            for line in meta.warnings:
+                console.print(f"[yellow]warning:[/yellow] {line}", highlight=False)
     if chosen:
         console.print(f"trained {len(chosen)} relation(s) in "
                       f"{time.perf_counter() - started:.0f} s")
@@ -89,6 +91,7 @@ def train(
 
 def _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_ray,
                        address, device="cpu") -> None:
+    from setitup.diffusion.quality import summary
     from setitup.executors import executor
 
     runner = executor(workers, use_ray, address)
@@ -99,9 +102,10 @@ def _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_r
                   "worker(s)")
     try:
         for done in runner.map(api.train_relation, tasks):
-            typer.echo(f"{done['relation']}: loss {done['final_loss']:.4f}, single-relation "
-                       f"success {done['success_rate']:.1%}, {done['wall_seconds']} s -> "
-                       f"{done['directory']}")
+            typer.echo(f"{summary(done['relation'], done['metrics'], done['wall_seconds'])} "
+                       f"-> {done['directory']}")
+            for line in done["warnings"]:
+                console.print(f"[yellow]warning:[/yellow] {line}", highlight=False)
     finally:
         runner.close()
     console.print(f"trained {len(tasks)} relation(s) in {time.perf_counter() - started:.0f} s")

@@ -25,6 +25,8 @@ def relation_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
         info = relation.info.model_dump()
         info["arity_text"] = str(relation.info.arity)
         info["distribution"] = owner.distribution if owner else None
+        info["extracted"] = relation.extracted
+        info["window"] = relation.window
         out.append(info)
     return out
 
@@ -67,6 +69,12 @@ def relation_docs(reg: Registry | None = None) -> str:
         if row["thresholds"]:
             shown = ", ".join(f"`{k} = {v}`" for k, v in row["thresholds"].items())
             lines.append(f"- thresholds: {shown}")
+        if row["window"]:
+            lines.append(f"- denoiser: runs of {row['window']} consecutive arguments, one "
+                         "factor per run (any count)")
+        if not row["extracted"]:
+            lines.append("- extraction: not reported (holds by accident in most layouts); "
+                         "planners ask for it")
         lines.append("")
     return "\n".join(lines)
 
@@ -209,5 +217,6 @@ def train_relation(name: str, samples: int = 20000, steps: int | None = None, se
     target = weights_target(relation, Path(out) if out else None)
     weights.save(target, model, meta)
     return {"relation": name, "final_loss": meta.metrics["final_loss"],
-            "success_rate": meta.metrics["success_rate"],
+            "success_rate": meta.metrics["success_rate"], "metrics": dict(meta.metrics),
+            "warnings": list(meta.warnings),
             "wall_seconds": meta.training["wall_seconds"], "directory": str(target)}

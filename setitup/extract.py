@@ -60,7 +60,8 @@ def active_relations(scene: Scene, relations: Iterable[Relation] | None = None
                      ) -> list[GroundRelation]:
     """Every ground relation that holds in ``scene``, sorted by relation order then objects.
 
-    ``relations`` defaults to every relation the loaded plugins register, in registry order.
+    ``relations`` defaults to every relation the loaded plugins register, in registry order;
+    those that are not ``extracted`` (they hold by accident in most layouts) are skipped.
     """
     if relations is None:
         from setitup.registry import get_registry
@@ -70,6 +71,8 @@ def active_relations(scene: Scene, relations: Iterable[Relation] | None = None
     names = scene.names
     found = []
     for order, relation in enumerate(relations):
+        if not relation.extracted:
+            continue
         for idx in _holding_sets(relation, sizes, poses, scene):
             found.append((order, idx, GroundRelation(relation=relation.name,
                                                      objects=[names[i] for i in idx])))

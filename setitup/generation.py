@@ -17,7 +17,7 @@ import numpy as np
 
 from setitup import geometry
 from setitup.models import Arity, RelationInfo, Table
-from setitup.relation import Relation, RelationBatch
+from setitup.relation import GenerationStats, Relation, RelationBatch
 
 #: The table the SetItUp authors' thresholds are stated for.
 REFERENCE_LENGTH, REFERENCE_DEPTH = 3.0, 2.0
@@ -102,9 +102,13 @@ class GeneratedRelation(Relation):
     """A relation whose examples come from a proposal rule: subclasses give ``info``,
     ``violation`` and ``propose``.
 
-    ``propose`` builds poses that satisfy the relation by construction; ``generate`` keeps the
-    proposals that lie on the table and collide with nothing (``overlapping`` pairs excepted). It
-    never consults the classifier, so the classifier tests check the two against each other.
+    ``propose`` builds poses that should satisfy the relation; ``generate`` keeps the proposals
+    that lie on the table, collide with nothing (``overlapping`` pairs excepted) and satisfy the
+    relation's own rule (``classify``). The last filter is why a broad proposal ("both objects
+    anywhere") with a rule that keeps some of them is a valid generator: without it the
+    denoiser learns the proposal, not the relation (an author's ``far_apart`` drawn uniformly
+    trained to 13 % single-relation success). ``RelationBatch.stats`` counts each filter, and
+    training reports the shares: a proposal the rule mostly rejects is slow and suspect.
     """
 
     max_generated_objects: int = MAX_GENERATED_OBJECTS
@@ -138,22 +142,25 @@ class GeneratedRelation(Relation):
     ) -> RelationBatch:
         rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
         table = table or Table()
-        frame = Frame.of(table)
         counts = self._counts(rng, n, num_objects)
         width = int(counts.max()) if n else self.info.arity.min
         sizes = np.ones((n, width, 2))
         poses = np.zeros((n, width, 3))
         mask = np.zeros((n, width), dtype=bool)
+        stats = GenerationStats()
         for k in np.unique(counts):
             rows = np.flatnonzero(counts == k)
-            s, p = self._accepted(rng, len(rows), int(k), frame)
+            s, p, drawn = self._accepted(rng, len(rows), int(k), table)
             sizes[rows, :k], poses[rows, :k], mask[rows, :k] = s, p, True
-        return RelationBatch(sizes, poses, mask, table)
+            stats = stats.add(drawn)
+        return RelationBatch(sizes, poses, mask, table, stats)
 
     def _accepted(
-        self, rng: np.random.Generator, m: int, k: int, frame: Frame
-    ) -> tuple[np.ndarray, np.ndarray]:
+        self, rng: np.random.Generator, m: int, k: int, table: Table
+    ) -> tuple[np.ndarray, np.ndarray, GenerationStats]:
+        frame = Frame.of(table)
         got_s, got_p, have = [], [], 0
+        proposed = feasible = 0
         allowed = np.zeros((k, k), dtype=bool)
         for a, b in self.overlapping:
             allowed[a, b] = allowed[b, a] = True
@@ -166,13 +173,20 @@ class GeneratedRelation(Relation):
             if k > 1:
                 hits = geometry.pairwise_overlaps(s, p) & ~allowed
                 ok &= ~hits.any(axis=(1, 2))
+            proposed, feasible = proposed + len(ok), feasible + int(ok.sum())
+            if ok.any():
+                rows = np.flatnonzero(ok)
+                ok[rows] = self.classify(s[rows], p[rows], table)
             got_s.append(s[ok])
             got_p.append(p[ok])
             have += int(ok.sum())
             if have >= m:
-                return np.concatenate(got_s)[:m], np.concatenate(got_p)[:m]
+                stats = GenerationStats(proposed, feasible, have)
+                return np.concatenate(got_s)[:m], np.concatenate(got_p)[:m], stats
         raise RuntimeError(
-            f"{self.name}: the generator accepted only {have} of {m} examples with {k} objects"
+            f"{self.name}: the generator accepted only {have} of {m} examples with {k} objects "
+            f"({feasible} of {proposed} proposals were on the table without collisions; the "
+            "rule accepted the rest)"
         )
 
 

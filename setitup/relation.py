@@ -28,6 +28,31 @@ MARGIN_BISECTIONS = 12
 
 
 @dataclass
+class GenerationStats:
+    """What a propose-and-reject generator went through to draw its examples: ``proposed``
+    poses, ``feasible`` ones (on the table, nothing colliding) and ``accepted`` ones (feasible
+    and satisfying the relation's own rule). Training reports the two shares, so an author
+    sees a generator that disagrees with the rule."""
+
+    proposed: int = 0
+    feasible: int = 0
+    accepted: int = 0
+
+    @property
+    def feasible_share(self) -> float:
+        return self.feasible / self.proposed if self.proposed else 0.0
+
+    @property
+    def rule_share(self) -> float:
+        """Of the feasible proposals, the share the classifier accepts."""
+        return self.accepted / self.feasible if self.feasible else 0.0
+
+    def add(self, other: GenerationStats) -> GenerationStats:
+        return GenerationStats(self.proposed + other.proposed, self.feasible + other.feasible,
+                               self.accepted + other.accepted)
+
+
+@dataclass
 class RelationBatch:
     """A batch of scenes for one relation: ``sizes (B, K, 2)``, ``poses (B, K, 3)``.
 
@@ -39,6 +64,8 @@ class RelationBatch:
     poses: np.ndarray
     mask: np.ndarray
     table: Table
+    #: How the examples were drawn (``GeneratedRelation``: proposals, feasible, accepted).
+    stats: GenerationStats | None = None
 
     def __len__(self) -> int:
         return len(self.sizes)
@@ -82,6 +109,18 @@ class Relation(ABC):
     #: True when the relation sets its objects' orientations itself (a fan, a diagonal):
     #: grounding then leaves them unsquared. Tidy layouts are square otherwise.
     orients: bool = False
+
+    #: False for a relation that holds by accident in most layouts (``away_from``,
+    #: ``not_on_top_of``): relation extraction then never reports it, so it does not drown the
+    #: informative relations in the examples the planners read. Planners may still ask for it.
+    extracted: bool = True
+
+    #: A variable-arity relation whose rule is a chain of conditions on neighbouring arguments
+    #: (``sorted``: each next object at least as wide and close) may set ``window = w``: its
+    #: denoiser then learns runs of ``w`` consecutive arguments (training cuts every generated
+    #: example into its runs), and grounding composes one factor per run of a ground relation,
+    #: so one model serves any count. The classifier still judges the whole relation.
+    window: int | None = None
 
     #: The distribution that registered this relation (set by the registry): its weights are
     #: looked up under that name only, so no plugin loads another's.
@@ -183,6 +222,12 @@ class Relation(ABC):
 
         return describe(self.name, self.weights_dir(), self.distribution)
 
+    def denoiser_arity(self):
+        """The arity of the denoiser's arguments: the relation's, or its ``window``'s."""
+        from setitup.models import Arity
+
+        return Arity.fixed(self.window) if self.window else self.info.arity
+
     def denoiser(self):
         """The trained denoiser (torch), loaded and verified on first use."""
         return self._load_denoiser()[0]
@@ -196,13 +241,22 @@ class Relation(ABC):
         if cached is None:
             from setitup.diffusion import weights
 
-            cached = weights.load(self.name, self.info.arity.model_dump(), self.weights_dir(),
+            cached = weights.load(self.name, self.denoiser_arity().model_dump(), self.weights_dir(),
                                   distribution=self.distribution)
             self._denoiser = cached
         return cached
 
     def __repr__(self) -> str:
         return f"<Relation {self.name} ({self.info.arity})>"
+
+
+def runs(index: np.ndarray, mask: np.ndarray, window: int) -> np.ndarray:
+    """``(m, window)`` every run of ``window`` consecutive real arguments of each row of
+    ``index (n, k)`` (``mask`` marks the real ones, which come first): what a windowed
+    relation's denoiser sees of its ground relations."""
+    out = [row[:count][i:i + window] for row, count in zip(index, mask.sum(1), strict=True)
+           for i in range(count - window + 1)]
+    return np.array(out, dtype=index.dtype).reshape(-1, window)
 
 
 def _all_subsets(n: int, low: int, high: int | None):

@@ -14,14 +14,14 @@ from datetime import UTC, datetime
 import numpy as np
 import torch
 
-from setitup.diffusion import devices
+from setitup.diffusion import devices, quality
 from setitup.diffusion.encoding import decode_poses, encode_poses, encode_sizes
 from setitup.diffusion.networks import Denoiser, config_for
 from setitup.diffusion.sampling import reverse_sample
 from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.weights import WeightsMetadata
 from setitup.models import Table
-from setitup.relation import Relation
+from setitup.relation import Relation, RelationBatch, runs
 
 #: Default optimiser steps and batch per architecture, sized so the 24 built-in relations train
 #: in about 20 minutes on 2 CPU cores (the MLP runs ~85 steps/s at batch 256, the transformer
@@ -48,14 +48,29 @@ class TrainSettings:
     #: Where the network trains (``cpu``, ``cuda``, ``mps``). Batches and noise are drawn on
     #: the CPU generator and moved, so a seed gives the same data on every device.
     device: str = "cpu"
+    #: Also measure single-relation success after grounding's refinement (what the warnings
+    #: use to tell a weak prior from a wrong rule; ~1 s).
+    refined_eval: bool = True
 
 
 Progress = Callable[[int, int, float], None]  # (step, total, loss)
 
 
 def arity_dict(relation: Relation) -> dict[str, int | None]:
-    """The arity as weights metadata records it (``{"min": k, "max": k or None}``)."""
-    return relation.info.arity.model_dump()
+    """The denoiser's arity as weights metadata records it (``{"min": k, "max": k or None}``;
+    a windowed relation's is its window's)."""
+    return relation.denoiser_arity().model_dump()
+
+
+def windowed(batch: RelationBatch, window: int) -> RelationBatch:
+    """Every run of ``window`` consecutive objects of every example, as fixed-arity examples
+    (a windowed relation's training data and evaluation shapes)."""
+    index = np.broadcast_to(np.arange(batch.sizes.shape[1]), batch.mask.shape)
+    rows = np.repeat(np.arange(len(batch)), np.maximum(batch.counts - window + 1, 0))
+    cut = runs(index, batch.mask, window)
+    sizes = batch.sizes[rows[:, None], cut]
+    return RelationBatch(sizes, batch.poses[rows[:, None], cut],
+                         np.ones(cut.shape, bool), batch.table, batch.stats)
 
 
 def _encoded(relation: Relation, n: int, seed: int, table: Table,
@@ -66,6 +81,8 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table,
         shares = [n // len(counts) + (i < n % len(counts)) for i in range(len(counts))]
         batches = [relation.generate(m, seed=seed + i, table=table, num_objects=k)
                    for i, (k, m) in enumerate(zip(counts, shares, strict=True)) if m]
+    if relation.window:
+        batches = [windowed(b, relation.window) for b in batches]
     width = max(b.poses.shape[1] for b in batches)
 
     def pad(a: np.ndarray, value: float = 0.0) -> np.ndarray:
@@ -75,9 +92,15 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table,
     poses = np.concatenate([pad(b.poses) for b in batches])
     sizes = np.concatenate([pad(b.sizes, 1.0) for b in batches])
     mask = np.concatenate([pad(b.mask, False) for b in batches])
+    stats = [b.stats for b in batches if b.stats is not None]
+    drawn = None
+    if stats:
+        drawn = stats[0]
+        for more in stats[1:]:
+            drawn = drawn.add(more)
     return (encode_poses(poses, table.length, table.depth),
             encode_sizes(sizes, table.length, table.depth),
-            torch.as_tensor(mask))
+            torch.as_tensor(mask), drawn)
 
 
 def _data_spec(relation: Relation, settings: TrainSettings) -> str:
@@ -87,20 +110,34 @@ def _data_spec(relation: Relation, settings: TrainSettings) -> str:
     return f"{relation.name}.generate(samples, seed)"
 
 
+def single_samples(relation: Relation, model: Denoiser, schedule: Schedule, n: int,
+                   levels: int, seed: int, table: Table | None = None, temperature: float = 0.5,
+                   quiet: float = 0.2, num_objects: int | None = None
+                   ) -> tuple[RelationBatch, np.ndarray]:
+    """``n`` single-relation samples of the denoiser alone, for the shapes of ``n`` fresh
+    generator examples: the batch (its shapes) and the sampled poses ``(n, K, 3)``."""
+    table = table or Table()
+    batch = relation.generate(n, seed=seed + 10_000, table=table, num_objects=num_objects)
+    if relation.window:  # the denoiser alone judged on what it models: runs of its window
+        batch = windowed(batch, relation.window)
+        batch = RelationBatch(batch.sizes[:n], batch.poses[:n], batch.mask[:n], table,
+                              batch.stats)
+    shapes = encode_sizes(batch.sizes, table.length, table.depth)
+    mask = None if relation.denoiser_arity().is_fixed else torch.as_tensor(batch.mask)
+    gen = torch.Generator().manual_seed(seed)
+    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen, temperature,
+                           quiet)
+    return batch, decode_poses(feats, table.length, table.depth)
+
+
 def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int, levels: int,
                  seed: int, table: Table | None = None, temperature: float = 0.5,
                  quiet: float = 0.2, num_objects: int | None = None) -> float:
     """Share of ``n`` single-relation samples (shapes from the generator) the classifier accepts;
     ``num_objects`` fixes the object count of a variable-arity relation's samples."""
-    table = table or Table()
-    batch = relation.generate(n, seed=seed + 10_000, table=table, num_objects=num_objects)
-    shapes = encode_sizes(batch.sizes, table.length, table.depth)
-    mask = None if relation.info.arity.is_fixed else torch.as_tensor(batch.mask)
-    gen = torch.Generator().manual_seed(seed)
-    feats = reverse_sample(model, schedule.respaced(levels), shapes, mask, gen, temperature,
-                           quiet)
-    poses = decode_poses(feats, table.length, table.depth)
-    return float(relation.classify(batch.sizes, poses, table, batch.mask).mean())
+    batch, poses = single_samples(relation, model, schedule, n, levels, seed, table,
+                                  temperature, quiet, num_objects)
+    return float(relation.classify(batch.sizes, poses, batch.table, batch.mask).mean())
 
 
 def train(relation: Relation, settings: TrainSettings, progress: Progress | None = None,
@@ -111,9 +148,9 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
                                     if getattr(settings, k) is None})
     torch.manual_seed(settings.seed)
     gen = torch.Generator().manual_seed(settings.seed)
-    poses, shapes, mask = _encoded(relation, settings.samples, settings.seed, table,
-                                   settings.object_counts)
-    arity = relation.info.arity
+    poses, shapes, mask, drawn = _encoded(relation, settings.samples, settings.seed, table,
+                                          settings.object_counts)
+    arity = relation.denoiser_arity()
     config = config_for(arity.min, arity.max, arity.is_fixed)
     if relation.architecture:
         config = config.model_validate({**config.model_dump(), **relation.architecture})
@@ -146,8 +183,14 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
             progress(step, settings.steps, losses[-1])
     wall = time.perf_counter() - start
     model = model.cpu().eval()  # measured and saved on the CPU, where the weights are used
-    rate = success_rate(relation, model, schedule, settings.eval_samples, settings.eval_levels,
-                        settings.seed, table, settings.eval_temperature, settings.eval_quiet)
+    batch, sampled = single_samples(relation, model, schedule, settings.eval_samples,
+                                    settings.eval_levels, settings.seed, table,
+                                    settings.eval_temperature, settings.eval_quiet)
+    rate = float(relation.classify(batch.sizes, sampled, table, batch.mask).mean())
+    refined = quality.refined_success(relation, batch, sampled) if settings.refined_eval else None
+    measured = quality.Quality(rate, refined, drawn, quality.loss_drop(losses))
+    measured.warnings = quality.warnings(measured, relation.name, settings.steps,
+                                         DEFAULT_STEPS[config.kind])
     metadata = WeightsMetadata(
         relation=relation.name,
         arity=arity_dict(relation),
@@ -158,6 +201,7 @@ def train(relation: Relation, settings: TrainSettings, progress: Progress | None
                   "trained_at": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")},
         distribution=relation.distribution or "",
         metrics={"final_loss": float(np.mean(losses[-100:])), "first_loss": losses[0],
-                 "success_rate": rate},
+                 **measured.metrics()},
+        warnings=measured.warnings,
     )
     return model, metadata

@@ -40,6 +40,9 @@ class WeightsMetadata(BaseModel):
     schedule: dict[str, Any]
     training: dict[str, Any] = Field(default_factory=dict)
     metrics: dict[str, float] = Field(default_factory=dict)
+    #: What training found worth a look (``diffusion.quality.warnings``): weak success and
+    #: its likely cause, a generator that disagrees with the rule.
+    warnings: list[str] = Field(default_factory=list)
     sha256: str = ""
     setitup_version: str = ""
     #: The distribution whose relation these weights are for ("" in files written before 0.2).

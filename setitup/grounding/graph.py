@@ -12,7 +12,7 @@ import numpy as np
 
 from setitup.errors import InvalidInputError
 from setitup.models import GroundRelation, Scene
-from setitup.relation import Relation
+from setitup.relation import Relation, runs
 
 
 @dataclass
@@ -29,6 +29,15 @@ class Factor:
     @property
     def name(self) -> str:
         return self.relation.name
+
+    def denoiser_rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(index, mask)`` of the denoiser's evaluations: the ground relations themselves,
+        or, for a windowed relation (``Relation.window``), every run of its window."""
+        w = self.relation.window
+        if not w:
+            return self.index, self.mask
+        cut = runs(self.index, self.mask, w)
+        return cut, np.ones(cut.shape, bool)
 
 
 @dataclass

@@ -95,15 +95,18 @@ class ComposedSampler:
         self.free_var = torch.tensor(FREE_STD, device=dev) ** 2
         weight = np.zeros(n)
         members = []
+        instances = 0
         for f in graph.factors:
             w = float(settings.weights.get(f.name, 1.0))
-            np.add.at(weight, f.index[f.mask], w)
-            members.append(Member(f.relation.denoiser(), torch.as_tensor(f.index),
-                                  torch.as_tensor(f.mask), w))
+            index, mask = f.denoiser_rows()
+            np.add.at(weight, index[mask], w)
+            members.append(Member(f.relation.denoiser(), torch.as_tensor(index),
+                                  torch.as_tensor(mask), w))
+            instances += len(index)
         times = torch.cat([self.schedule.time_input(i, 1) for i in range(len(self.schedule))])
         self.denoisers = StackedDenoisers(members, self.shapes, settings.candidates, times,
                                           self.device)
-        self.instances = sum(len(f.index) for f in graph.factors)
+        self.instances = instances
         self.free = torch.as_tensor(weight == 0, device=dev)
         self.weight = torch.as_tensor(weight, dtype=torch.float32, device=dev)[None, :, None]
         cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]

@@ -35,6 +35,17 @@ def test_trained_samples_beat_random_poses(relations, trained):
     assert rate > baseline + 0.2, (rate, baseline)
 
 
+def test_training_records_how_good_the_denoiser_is_and_why(trained):
+    _, meta = trained
+    m = meta.metrics
+    assert m["generator_feasible_share"] > 0.5 and m["generator_rule_share"] == 1.0
+    assert 0.0 <= m["success_rate"] <= 1.0 and 0.0 <= m["refined_success_rate"] <= 1.0
+    assert m["refined_success_rate"] >= m["success_rate"] - 0.1
+    # 300 steps is far below the MLP default: a weak result says so
+    if m["success_rate"] < 0.9:
+        assert any("too few steps" in w for w in meta.warnings), meta.warnings
+
+
 def test_transformer_handles_padding():
     model = Denoiser(DenoiserConfig(kind="transformer", objects=32, hidden=32, layers=1))
     poses, shapes = torch.randn(3, 5, 4), torch.rand(3, 5, 2)

@@ -58,10 +58,14 @@ BREAKERS = {
 }
 
 
-def test_all_24_paper_relations_are_registered(registry, relations):
+ASKED_NAMES = {"between", "away_from", "not_on_top_of", "clear_of_edges", "clear_of_centre",
+               "on_vertical_centreline", "on_horizontal_centreline"}
+
+
+def test_the_24_paper_relations_and_the_asked_ones_are_registered(registry, relations):
     builtin = {n for n in relations
                if registry.owner("relation", n).distribution == "setitup-relations"}
-    assert builtin == PAPER_NAMES
+    assert builtin == PAPER_NAMES | ASKED_NAMES
     for rel in relations.values():
         assert rel.info.description and rel.info.rule
 
@@ -78,6 +82,9 @@ def test_generated_examples_pass_their_own_classifier(relations, samples, name):
     assert (violation <= 1e-9).mean() >= 0.999
     holds = relations[name].classify(batch.sizes, batch.poses, batch.table, batch.mask)
     assert holds.mean() >= 0.999
+    # generate filters by the rule, so also check that the proposals themselves meet it: the
+    # built-in generators construct their examples, they do not rely on the filter
+    assert batch.stats is not None and batch.stats.rule_share >= 0.999, batch.stats
 
 
 @pytest.mark.parametrize("name", sorted(PAPER_NAMES))

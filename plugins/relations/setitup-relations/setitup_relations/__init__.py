@@ -1,4 +1,6 @@
-"""The built-in relation library of setitup: the paper's 24 spatial relations.
+"""The built-in relation library of setitup: the paper's 24 spatial relations and 7 for what
+people ask that the paper's cannot say (``asked``: between, away from, not on, areas kept clear,
+the centrelines).
 
 Registered through the ``setitup.relations`` entry point exactly as a third-party plugin would
 be. Importing this module is cheap (numpy only); trained denoisers load on first use.
@@ -8,15 +10,16 @@ from __future__ import annotations
 
 from setitup.plugin import hookimpl
 
-from . import binary, ternary, unary, variable
+from . import asked, binary, ternary, unary, variable
 
 SETITUP_PLUGIN_API = 1
 
 
 def library() -> list:
-    """The 24 relations, in the paper's order: unary, binary, ternary, variable arity."""
+    """The 24 paper relations, in the paper's order (unary, binary, ternary, variable arity),
+    then the 7 asked-for ones."""
     relations = [*unary.relations(), *binary.relations(), *ternary.relations(),
-                 *variable.relations()]
+                 *variable.relations(), *asked.relations()]
     for relation in relations:
         # These violations are sums of ``relu`` hinges over pose quantities, so each can be
         # tightened: grounding aims inside it and reports its margin. The grid's is not (it

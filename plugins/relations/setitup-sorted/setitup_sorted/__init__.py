@@ -1,4 +1,4 @@
-"""The sorted relation: a setitup plugin (made with `setitup add-relation`).
+"""The sorted and sorted_descending relations: a setitup plugin (made with `setitup add-relation`).
 
 Registering must stay cheap: this module imports numpy and ``setitup.plugin`` only; the trained
 denoiser (torch) loads from ``weights/`` the first time the sampler needs it.
@@ -17,3 +17,4 @@ SETITUP_PLUGIN_API = 1
 @hookimpl
 def register_relations(register) -> None:
     register(Sorted())
+    register(Sorted(descending=True))

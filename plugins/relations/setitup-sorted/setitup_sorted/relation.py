@@ -1,22 +1,23 @@
-"""The ``sorted`` relation (the SetItUp paper's example of learning a new relation): objects in
-a horizontal line, sorted by width.
+"""The ``sorted`` and ``sorted_descending`` relations (the SetItUp paper's example of learning a
+new relation): objects in a horizontal line, sorted by width, narrowest or widest first.
 
 Made with ``setitup add-relation sorted --arity variable`` and edited from its example row rule.
 The exact rule, in the SetItUp authors' 3 x 2 table units (x thresholds scale with length / 3,
 y thresholds with depth / 2), for objects ordered by centroid x:
 
-- widths increase with x: each object's x-extent (the width of its bounding box) is at least
-  the previous one's (equal widths tie, so exact duplicates may stand in any order);
+- widths increase with x (``sorted``) or decrease (``sorted_descending``): each object's
+  x-extent (the width of its bounding box) is at least (at most) the previous one's (equal
+  widths tie, so exact duplicates may stand in any order);
 - lined up: the centroids' y span at most ALIGN_TOL = 0.1;
 - close: between neighbours' facing sides the gap is 0 to CLOSE_GAP = 0.2 (no overlap).
 
-The denoiser is the library's default variable-arity transformer (arguments listed narrowest
-first, so slot i is the i-th from the left), trained for 6000 steps rather than the default
-1500: the gaps need the precision (``training`` below). The shipped weights are trained on the
-generator's own spread of 3 to 16 objects. A model trained on 3-5 objects only does not carry to
-6 or more (its slot embeddings past 5 are untrained), and a set model without slot embeddings
-learned the order but not the gaps; ``python -m benchmarks.sorting`` measures all of it
-(docs/results/sorting.txt).
+Every condition but the line's y span is about neighbours, so the denoiser models runs of three
+consecutive objects (``window = 3``: the library's ternary MLP) and grounding composes one
+factor per run: one model serves any count. Trained on the paper's regime (1000 rows of 3-5
+objects) it sorts rows of up to 16; the variable-arity transformer it replaced, with learned
+slot embeddings, stopped at 5, the count it was trained on, and a set transformer without them
+learned the order but not the gaps. ``python -m benchmarks.sorting`` measures the candidates
+side by side (docs/results/sorting.txt).
 """
 
 from __future__ import annotations
@@ -47,23 +48,33 @@ def row_order(b: dict[str, np.ndarray], mask: np.ndarray) -> np.ndarray:
 
 
 class Sorted(GeneratedRelation):
-    info = info(
-        "sorted",
-        Arity.variable(3, MAX_OBJECTS),
-        "Obj_1 ... Obj_n stand side by side in a horizontal line, sorted by width: the "
-        "narrowest on the left, each next one at least as wide, close together.",
-        f"Ordered by centroid x: each object's x-extent (bounding-box width) is at least the "
-        f"previous one's; the centroids' y span at most ALIGN_TOL = {ALIGN_TOL} (y depth/2); "
-        f"neighbours' facing sides are 0 to CLOSE_GAP = {CLOSE_GAP} apart (x length/3), so "
-        "they do not overlap. Arguments are listed left to right (narrowest first).",
-        {"ALIGN_TOL": ALIGN_TOL, "CLOSE_GAP": CLOSE_GAP},
-        argument_names=["obj_1", "...", "obj_n"],
-    )
+    """``sorted`` (narrowest on the left) or, with ``descending``, ``sorted_descending``."""
 
-    #: Training recipe (TrainSettings fields the caller leaves unset). Measured on 1000 samples
-    #: of 3-5 objects: 9, 9 and 4 of 10 denoiser samples held for N = 3, 4, 5 after 1500 steps;
-    #: 10, 10 and 10 after 6000.
+    #: The denoiser learns runs of 3 neighbours (see the module docstring).
+    window = 3
+    #: Training recipe (TrainSettings fields the caller leaves unset): the gaps need more
+    #: steps than the MLP default.
     training: ClassVar[dict] = {"steps": 6000}
+
+    def __init__(self, descending: bool = False):
+        self.descending = descending
+        first, then, name = (("widest", "at most as wide", "sorted_descending") if descending
+                             else ("narrowest", "at least as wide", "sorted"))
+        self.info = info(
+            name,
+            Arity.variable(3, MAX_OBJECTS),
+            f"Obj_1 ... Obj_n stand side by side in a horizontal line, sorted by width: the "
+            f"{first} on the left, each next one {then}, close together"
+            + (" (largest first; `sorted` is the ascending order)." if descending else
+               " (smallest first; `sorted_descending` is the reverse order)."),
+            f"Ordered by centroid x: each object's x-extent (bounding-box width) is "
+            f"{'at most' if descending else 'at least'} the previous one's; the centroids' y "
+            f"span at most ALIGN_TOL = {ALIGN_TOL} (y depth/2); neighbours' facing sides are 0 "
+            f"to CLOSE_GAP = {CLOSE_GAP} apart (x length/3), so they do not overlap. Arguments "
+            f"are listed left to right ({first} first).",
+            {"ALIGN_TOL": ALIGN_TOL, "CLOSE_GAP": CLOSE_GAP},
+            argument_names=["obj_1", "...", "obj_n"],
+        )
 
     def violation(self, sizes, poses, table, mask=None) -> np.ndarray:
         sizes, poses = as_batch(sizes, poses)
@@ -77,7 +88,8 @@ class Sorted(GeneratedRelation):
         pair = np.take_along_axis(mask, order, 1)[:, 1:]  # both neighbours real
         gap = xmin[:, 1:] - xmax[:, :-1]
         spacing = relu(-gap) + relu(gap - CLOSE_GAP * f.sx)
-        ordering = relu(width[:, :-1] - width[:, 1:])
+        step = width[:, 1:] - width[:, :-1]
+        ordering = relu(step if self.descending else -step)
         v = np.where(pair, spacing + ordering, 0.0).sum(1)
         low = np.where(mask, b["cy"], np.inf).min(1)
         high = np.where(mask, b["cy"], -np.inf).max(1)
@@ -94,6 +106,8 @@ class Sorted(GeneratedRelation):
         # Distinct widths: a sorted row of look-alikes teaches the denoiser nothing.
         steps = np.maximum(np.diff(sizes[..., 0], axis=1), MIN_STEP * frame.sx)
         sizes[:, 1:, 0] = sizes[:, :1, 0] + np.cumsum(steps, 1)
+        if self.descending:
+            sizes = sizes[:, ::-1].copy()
         # Gaps well inside [0, CLOSE_GAP]: samples a little off still hold.
         gaps = rng.uniform(0.25, 0.75, (m, k - 1)) * CLOSE_GAP * frame.sx
         width = sizes[..., 0].sum(1) + gaps.sum(1)
