@@ -16,6 +16,7 @@ from importlib import resources
 import numpy as np
 
 from setitup import geometry
+from setitup.hinges import tightened
 from setitup.models import Arity, RelationInfo, Table
 from setitup.relation import GenerationStats, Relation, RelationBatch
 
@@ -113,6 +114,13 @@ class GeneratedRelation(Relation):
 
     max_generated_objects: int = MAX_GENERATED_OBJECTS
 
+    #: Examples are kept only where the rule holds with this much to spare (every ``relu``
+    #: threshold tightened by it; relations with ``margins`` only). For a broad relation whose
+    #: positive set is most of the table ("away from", "not on", "out of the middle") the
+    #: denoiser's density leaks a little way into the excluded region; trained on examples a
+    #: margin inside, the leak lands in the margin, where the rule still holds.
+    generation_margin: float = 0.0
+
     def propose(
         self, rng: np.random.Generator, sizes: np.ndarray, frame: Frame
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -176,7 +184,8 @@ class GeneratedRelation(Relation):
             proposed, feasible = proposed + len(ok), feasible + int(ok.sum())
             if ok.any():
                 rows = np.flatnonzero(ok)
-                ok[rows] = self.classify(s[rows], p[rows], table)
+                with tightened(self.generation_margin if self.margins else 0.0):
+                    ok[rows] = self.classify(s[rows], p[rows], table)
             got_s.append(s[ok])
             got_p.append(p[ok])
             have += int(ok.sum())

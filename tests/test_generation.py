@@ -36,3 +36,14 @@ def test_generation_counts_what_each_filter_kept():
     assert stats.accepted >= 300 and stats.feasible == stats.proposed  # all on the table
     # about a third of a uniform proposal lands in the right third
     assert 0.2 < stats.rule_share < 0.45, stats
+
+
+def test_a_generation_margin_keeps_examples_that_far_inside_the_rule():
+    class Inside(RightThird):
+        margins = True
+        generation_margin = 0.3
+
+    rel = Inside()
+    batch = rel.generate(200, seed=1)
+    assert (batch.poses[:, 0, 0] >= 2.0 + 0.3).all()  # 2/3 of 3 m, plus the margin
+    assert (RightThird().generate(200, seed=1).poses[:, 0, 0] < 2.3).any()

@@ -21,6 +21,14 @@ def test_the_prompts_relation_list_is_the_registrys(registry):
     assert "- left_of(" in text and "Binary." in text
 
 
+def test_the_prompt_offers_the_asked_relations_and_both_sort_orders(registry):
+    text = prompts.task_prompt(registry.family("dining"), registry.relations)
+    for name in ("between", "away_from", "not_on_top_of", "clear_of_edges", "clear_of_centre",
+                 "on_vertical_centreline", "sorted", "sorted_descending"):
+        assert name in listed(text), name
+    assert re.search(r"^- sorted_descending\(.*largest first", text, flags=re.M)
+
+
 def test_a_plugin_relation_appears_in_the_prompt(make_plugin):
     make_plugin("setitup-far", relation_plugin("far_apart"),
                 {"setitup.relations": {"far": "setitup_far"}})

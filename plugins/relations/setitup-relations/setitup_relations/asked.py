@@ -39,6 +39,9 @@ AWAY = 0.6  # away_from: least centroid distance (reference units: x / (length/3
 CLEARANCE = 0.15  # clear_of_edges: least gap between the bounding box and every edge
 MIDDLE = 1 / 3  # clear_of_centre: the middle region is the central third of length and depth
 CENTRELINE_TOL = ALIGN_TOL / 2  # on_*_centreline: largest centroid offset from the axis
+#: Broad relations (most of the table satisfies them) train on examples this far inside their
+#: rule (``GeneratedRelation.generation_margin``): the denoiser's leak lands in the margin.
+BROAD_MARGIN = {"away_from": 0.6, "not_on_top_of": 0.4, "clear_of_centre": 0.15}
 
 
 class Extra(GeneratedRelation):
@@ -111,6 +114,7 @@ class AwayFrom(Extra):
     """away_from(A, B): the two centroids at least AWAY apart."""
 
     margins = True
+    generation_margin = BROAD_MARGIN["away_from"]
     info = info(
         "away_from",
         Arity.fixed(2),
@@ -129,10 +133,10 @@ class AwayFrom(Extra):
         return relu(AWAY - d)
 
     def propose(self, rng, sizes, frame):
-        # Both objects anywhere; the rule keeps the pairs far enough apart (about 85 %). A
-        # proposal built at the threshold (B drawn on a ring just past AWAY around A) trained a
-        # denoiser whose low-temperature samples fell just inside it: 54 % single-relation
-        # success, against this one's.
+        # Both objects anywhere; the rule (with ``generation_margin``) keeps the pairs far
+        # enough apart. A proposal built at the threshold (B on a ring just past AWAY around
+        # A) trained to 54 % single-relation success, anywhere-then-filtered with no margin to
+        # 69 % (72 % at 4x the steps): the learned density leaks into the excluded disc.
         return sizes, np.stack([_anywhere(rng, sizes[:, 0], frame),
                                 _anywhere(rng, sizes[:, 1], frame)], 1)
 
@@ -141,6 +145,7 @@ class NotOnTopOf(Extra):
     """not_on_top_of(A, B): A does not rest on B (their footprints apart)."""
 
     margins = True
+    generation_margin = BROAD_MARGIN["not_on_top_of"]
     info = info(
         "not_on_top_of",
         Arity.fixed(2),
@@ -197,6 +202,7 @@ class ClearOfCentre(Extra):
     """clear_of_centre(A): the box outside the table's middle region."""
 
     margins = True
+    generation_margin = BROAD_MARGIN["clear_of_centre"]
     info = info(
         "clear_of_centre",
         Arity.fixed(1),
