@@ -194,8 +194,8 @@ class GeneratedRelation(Relation):
                 return np.concatenate(got_s)[:m], np.concatenate(got_p)[:m], stats
         raise RuntimeError(
             f"{self.name}: the generator accepted only {have} of {m} examples with {k} objects "
-            f"({feasible} of {proposed} proposals were on the table without collisions; the "
-            "rule accepted the rest)"
+            f"({feasible} of {proposed} proposals were on the table without collisions, and "
+            f"the rule accepted {have} of those)"
         )
 
 

@@ -40,14 +40,20 @@ def check_generator_satisfies_classifier(relation: Relation, n: int = 64, seed: 
                                          object_counts: tuple[int | None, ...] = (None,)
                                          ) -> None:
     """Every generated example satisfies the relation's own classifier (for variable arity,
-    with the generator's own spread of object counts unless ``object_counts`` names some)."""
+    with the generator's own spread of object counts unless ``object_counts`` names some).
+    A ``GeneratedRelation`` keeps only the proposals the rule accepts, so for it this fails when
+    the rule accepts (almost) none of them: ``generate`` then gives up."""
     for k in object_counts:
-        batch = relation.generate(n, seed=seed, table=table, num_objects=k)
+        where = "" if k is None else f" with {k} objects"
+        try:
+            batch = relation.generate(n, seed=seed, table=table, num_objects=k)
+        except RuntimeError as exc:
+            raise AssertionError(f"{relation.name}: the generator's examples{where} fail its "
+                                 f"classifier: {exc}") from None
         ok = relation.classify(batch.sizes, batch.poses, batch.table, batch.mask)
         bad = np.flatnonzero(~ok)
         if len(bad):
             gap = relation.violation(batch.sizes, batch.poses, batch.table, batch.mask)[bad[0]]
-            where = "" if k is None else f" with {k} objects"
             raise AssertionError(f"{relation.name}: {len(bad)} of {n} generated examples{where} "
                                  f"fail its classifier (first: example {bad[0]}, violation "
                                  f"{gap:.4f})")
@@ -92,9 +98,19 @@ def check_scales_with_table(relation: Relation, n: int = 32, seed: int = 2,
                             tables: tuple[Table, ...] = OTHER_TABLES) -> None:
     """On tables other than the authors' 3 x 2, examples still pass the classifier and lie on
     the table, and they spread over that table (not over a 3 x 2 corner of it)."""
+    reference = relation.generate(n, seed=seed).stats
     for table in tables:
         check_generator_satisfies_classifier(relation, n=n, seed=seed, table=table)
         check_objects_on_table(relation, n=n, seed=seed, table=table)
+        stats = relation.generate(n, seed=seed, table=table).stats
+        # The rule filters the proposals, so a generator that ignores the table still yields
+        # valid examples, but the rule accepts far fewer of its proposals there.
+        if reference is not None and stats is not None and reference.rule_share > 0:
+            assert stats.rule_share >= 0.5 * reference.rule_share, (
+                f"{relation.name}: on a {table.length} x {table.depth} table the rule accepts "
+                f"{stats.rule_share:.0%} of the generator's proposals, against "
+                f"{reference.rule_share:.0%} on the 3 x 2: does the generator ignore the "
+                "table size?")
     small, large = tables[0], tables[-1]
     spread = []
     for t in (small, large):

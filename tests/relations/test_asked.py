@@ -10,8 +10,8 @@ ASKED = ["between", "away_from", "not_on_top_of", "clear_of_edges", "clear_of_ce
          "on_vertical_centreline", "on_horizontal_centreline"]
 
 
-#: Relations whose proposal is "anywhere" and whose rule does the keeping (see asked.py).
-FILTERED = {"away_from", "not_on_top_of"}
+#: Relations whose rule (with their generation margin) does part of the keeping (asked.py).
+FILTERED = {"away_from", "not_on_top_of", "clear_of_centre"}
 
 
 def _scene(poses: dict[str, tuple[float, float, float]], size=(0.1, 0.1), table=(3.0, 2.0)):
