@@ -50,9 +50,11 @@ def classify_into_clusters(scene: Scene, catalog: Catalog) -> dict[str, list[str
 
 
 def arrange_the_mirror(mirrors: list[str], plan: PlanBuilder) -> None:
-    for m in mirrors:
+    """At the back, the first on the table's centreline (the middle, not merely the central
+    half: a mirror a third of the way along is not "in the middle")."""
+    for i, m in enumerate(mirrors):
         plan.add("near_back_edge", m)
-        plan.add("central_column", m)
+        plan.add("on_vertical_centreline" if i == 0 else "central_column", m)
 
 
 def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak: str,
