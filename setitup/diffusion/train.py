@@ -10,6 +10,7 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 from datetime import UTC, datetime
+from functools import reduce
 
 import numpy as np
 import torch
@@ -21,7 +22,7 @@ from setitup.diffusion.sampling import reverse_sample
 from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.weights import WeightsMetadata
 from setitup.models import Table
-from setitup.relation import Relation, RelationBatch, runs
+from setitup.relation import GenerationStats, Relation, RelationBatch, runs
 
 #: Default optimiser steps and batch per architecture, sized so the 24 built-in relations train
 #: in about 20 minutes on 2 CPU cores (the MLP runs ~85 steps/s at batch 256, the transformer
@@ -93,11 +94,7 @@ def _encoded(relation: Relation, n: int, seed: int, table: Table,
     sizes = np.concatenate([pad(b.sizes, 1.0) for b in batches])
     mask = np.concatenate([pad(b.mask, False) for b in batches])
     stats = [b.stats for b in batches if b.stats is not None]
-    drawn = None
-    if stats:
-        drawn = stats[0]
-        for more in stats[1:]:
-            drawn = drawn.add(more)
+    drawn = reduce(GenerationStats.add, stats) if stats else None
     return (encode_poses(poses, table.length, table.depth),
             encode_sizes(sizes, table.length, table.depth),
             torch.as_tensor(mask), drawn)

@@ -33,6 +33,8 @@ from setitup.plugin import (
 )
 
 from .base import ALIGN_TOL
+from .binary import _anywhere
+from .unary import _place
 
 BETWEEN_TOL = 0.1  # between: largest distance of A's centroid from the segment B-C, across it
 AWAY = 0.6  # away_from: least centroid distance (reference units: x / (length/3), y / (depth/2))
@@ -48,16 +50,6 @@ class Extra(GeneratedRelation):
     """The relations of this module: never reported by extraction (see the module docstring)."""
 
     extracted = False
-
-
-def _anywhere(rng, sizes, frame):
-    """``sizes (m, 2)`` of one object -> ``(m, 3)`` poses wholly on the table."""
-    m = len(sizes)
-    theta = sample_thetas(rng, (m,))
-    half = geometry.half_extents(sizes, theta)
-    x = uniform_between(rng, half[:, 0], frame.length - half[:, 0])
-    y = uniform_between(rng, half[:, 1], frame.depth - half[:, 1])
-    return np.stack([x, y, theta], -1)
 
 
 def _overlap(b: dict[str, np.ndarray], i: int, xlo, xhi, ylo, yhi) -> np.ndarray:
@@ -189,13 +181,9 @@ class ClearOfEdges(Extra):
                 + relu(cy - b["ymin"][:, 0]) + relu(b["ymax"][:, 0] - (f.depth - cy)))
 
     def propose(self, rng, sizes, frame):
-        m = len(sizes)
-        theta = sample_thetas(rng, (m, 1))
-        half = geometry.half_extents(sizes, theta)
         cx, cy = CLEARANCE * frame.sx, CLEARANCE * frame.sy
-        x = uniform_between(rng, cx + half[..., 0], frame.length - cx - half[..., 0])
-        y = uniform_between(rng, cy + half[..., 1], frame.depth - cy - half[..., 1])
-        return sizes, np.stack([x, y, theta], -1)
+        return _place(rng, sizes, frame, x_range=lambda hx: (cx + hx, frame.length - cx - hx),
+                      y_range=lambda hy: (cy + hy, frame.depth - cy - hy))
 
 
 class ClearOfCentre(Extra):
