@@ -15,7 +15,14 @@ from collections import defaultdict
 
 from setitup import api
 from setitup.arrangement import arrange
-from tests.planning.request_suite import HELD_OUT, SUITE, geometric, parameter_results, resolve
+from tests.planning.request_suite import (
+    HELD_OUT,
+    NEW_STYLES,
+    SUITE,
+    geometric,
+    parameter_results,
+    resolve,
+)
 
 
 def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
@@ -40,7 +47,7 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
     failed_checks = 0
     if geometry:
         checks = passed = 0
-        seconds, best_effort, slow = [], [], []
+        seconds, best_effort, slow, silent = [], [], [], []
         for req in suite:
             if not req.geometry:
                 continue
@@ -51,16 +58,22 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
             slow.append((seconds[-1], req.id, len(a.scene.objects)))
             if not a.ok:
                 best_effort.append(req.id)
+            missed = False
             for check in resolve(req, a.scene):
                 ok, detail = geometric(check, a.scene)
                 checks += 1
                 passed += ok
                 if not ok:
                     failed_checks += 1
+                    missed = True
                     print(f"  geometry miss {req.id}: {check} ({detail}) -- {req.instruction}")
+            if missed and a.ok and not a.plan.warnings:
+                silent.append(req.id)  # ok, no warning, and the wish not done
         print(f"geometric checks passed: {passed}/{checks} on "
               f"{sum(bool(r.geometry) for r in suite)} arranged requests; best-effort "
               f"layouts: {len(best_effort)} {best_effort}")
+        print(f"silent misses (a check failed on an ok layout with no warning): "
+              f"{len(silent)} {silent}")
         print(f"arrange wall time (in-process, K={candidates}): median "
               f"{statistics.median(seconds):.2f}s, max {max(seconds):.2f}s; over 3.5s: "
               + (", ".join(f"{i} ({n} objects) {t:.1f}s" for t, i, n in sorted(slow)[::-1]
@@ -75,8 +88,11 @@ def main() -> None:
     p.add_argument("-v", "--verbose", action="store_true", help="list every miss")
     p.add_argument("--held-out", action="store_true",
                    help="the requests written after the parser changes (not tuned to)")
+    p.add_argument("--new-styles", action="store_true",
+                   help="only the requests written for issue 28 (voice, typos, ...)")
     args = p.parse_args()
-    run(args.geometry, args.candidates, args.verbose, HELD_OUT if args.held_out else SUITE)
+    suite = HELD_OUT if args.held_out else NEW_STYLES if args.new_styles else SUITE
+    run(args.geometry, args.candidates, args.verbose, suite)
 
 
 if __name__ == "__main__":

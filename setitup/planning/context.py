@@ -14,11 +14,21 @@ from dataclasses import dataclass
 from setitup.family import Catalog
 from setitup.functionality import Seat
 from setitup.models import GroundRelation, Plan, Scene
+from setitup.planning.accounting import account
 from setitup.planning.builder import PlanBuilder
+from setitup.planning.grammar import Wish
+from setitup.planning.instruction import KEYWORDS_SEEN
 from setitup.planning.objects import resolve_unknown
-from setitup.planning.placements import override, placed_objects, relations_for, without
+from setitup.planning.placements import (
+    ARRANGES_GROUP,
+    among,
+    override,
+    placed_objects,
+    relations_for,
+    without,
+)
 from setitup.planning.relax import resolve_contradictions
-from setitup.planning.understanding import Understanding, understand
+from setitup.planning.understanding import Understanding, clause_readers, understand
 
 
 def _make_room(relations: list[GroundRelation], explicit: list[GroundRelation], scene: Scene,
@@ -50,6 +60,7 @@ class RuleContext:
     catalog: Catalog
     scene: Scene  # the objects wanted
     full_scene: Scene  # every object, unwanted ones included
+    keywords: list[str]  # what the family's keyword rules matched (``mentions``)
 
     @property
     def text(self) -> str:
@@ -59,6 +70,8 @@ class RuleContext:
 
 def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: int = 12
                  ) -> RuleContext:
+    keywords: list[str] = []
+    KEYWORDS_SEEN.set(keywords)
     u = understand(instruction, scene, catalog, max_people)
     extended, roles, said, unsure = resolve_unknown(scene, catalog, instruction)
     u.roles = roles
@@ -69,31 +82,63 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
         kept = scene
     else:
         kept = scene.model_copy(update={"objects": wanted})
-    return RuleContext(u, extended, kept, scene)
+    return RuleContext(u, extended, kept, scene, keywords)
+
+
+def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | None
+            ) -> dict[str, list[tuple[Seat, str | None]]]:
+    """The seats (and the object at each place) the person words of a wish name."""
+    anchors = list(anchors or [])
+    at = [(s, anchors[i] if i < len(anchors) else None) for i, s in enumerate(seats)]
+    speaker = u.speaker_index or 0
+    kinds = [p.kind for p in u.persons] if len(u.persons) == len(seats) else ["adult"] * len(at)
+    others = [p for i, p in enumerate(at) if i != speaker]
+    return {"speaker": at[speaker:speaker + 1], "all": at,
+            "other": [p for p, k in zip(others, [k for i, k in enumerate(kinds)
+                                                  if i != speaker], strict=True)
+                      if k == "adult"] or others,
+            "child": [p for p, k in zip(at, kinds, strict=True) if k == "child"] or others}
 
 
 def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat],
-           dominant: str, planner: str = "offline") -> Plan:
-    """The family's relations with the user's placements laid over them, unwanted objects
-    out of the way, contradictions resolved (lowest priority first); the plan records the
-    understanding, the warnings and what was dropped."""
+           dominant: str, planner: str = "offline", anchors: list[str | None] | None = None
+           ) -> Plan:
+    """The family's relations with the user's wishes laid over them, unwanted objects out
+    of the way, contradictions resolved (lowest priority first); every clause accounted for
+    (``planning.accounting``); the plan records the understanding, the warnings and what was
+    dropped. ``anchors`` names the object at each seat's place (in the order of ``seats``),
+    so a wish relative to a person ('between us') has something to point at."""
     from setitup.registry import get_registry
 
     u = ctx.understanding
     explicit, moved = [], set()
-    raw = u._raw_placements
-    for item, placement in zip(raw, u.placements, strict=True):
-        rels = relations_for(item, seat, seats, dominant)
+    places = _places(u, seats, anchors)
+    centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
+    for wish, placement in zip(u._wishes, u.placements, strict=True):
+        if wish.kind == "sets":  # the family's own per-person sets stay as it made them
+            wish.detail["untied"] = [st for st in wish.detail["sets"] if not any(
+                len(set(g.objects) & set(st)) >= 2 for g in builder.relations)]
+        if wish.detail.get("whole_table"):  # what a wish puts in the middle stays there
+            wish.objects = [o for o in wish.objects if o not in u.unwanted
+                            and not (wish.kind == "clear_centre" and o in centred)]
+        rels = relations_for(wish, seat, seats, dominant, places)
         placement.relations = rels
         explicit += rels
-        moved |= set(placed_objects(item))
+        moved |= set(placed_objects(wish))
+        if not rels and wish.kind == "sets":
+            continue  # the family already lays out each set
         if not rels:
-            u.warnings.append(f"did not turn {placement.text!r} into relations")
-    relations = override(without(builder.relations, set(u.unwanted)), moved)
+            why = ("the library has no relation for its negation"
+                   if wish.kind == "unsupported_negation" else "no relation expresses it here")
+            u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")
+    tied = [{o for g in p.relations for o in g.objects} for w, p in
+            zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
+    relations = override(without(builder.relations, set(u.unwanted)), moved, tied)
+    relations = among(relations, [set(w.objects) for w in u._wishes
+                                  if w.kind in ARRANGES_GROUP and len(w.objects) > 1])
     relations = _make_room(relations, explicit, ctx.full_scene, u)
     for name in u.unwanted:
-        relations += relations_for({"kind": "away", "a": [name], "b": []}, seat, seats,
-                                   dominant)
+        relations += relations_for(Wish("aside", [name], "", (0, 0)), seat, seats, dominant)
     if u.unwanted:
         u.notes.append(f"not wanted, moved out of the way: {', '.join(u.unwanted)}")
     seen, merged = set(), []
@@ -102,11 +147,19 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             seen.add(g.key())
             merged.append(g)
     library = get_registry().relations
+    missing = sorted({g.relation for g in merged if g.relation not in library})
+    if missing:
+        u.warnings.append("relations asked for but not installed: " + ", ".join(missing))
     merged = [g for g in merged if g.relation in library]
     kept, dropped = resolve_contradictions(merged, ctx.full_scene, library, explicit)
+    asked = {g.key() for g in explicit}
     for d in dropped:
-        u.notes.append(f"dropped {d['relation'][0]}({', '.join(d['relation'][1:])}) "
-                       f"({d['level']}): {d['why']}")
+        text = f"{d['relation'][0]}({', '.join(d['relation'][1:])})"
+        if GroundRelation(relation=d["relation"][0], objects=d["relation"][1:]).key() in asked:
+            u.warnings.append(f"your wish {text} cannot hold with the rest and was dropped: "
+                              f"{d['why']}")
+        u.notes.append(f"dropped {text} ({d['level']}): {d['why']}")
+    _account(u, ctx)
     warnings = list(u.warnings) + [f"{o}: placed by the family's fallback rule (no rule "
                                    "knows it)" for o in builder.fallback
                                    if not any(w.startswith(f"{o}:") for w in u.warnings)]
@@ -116,6 +169,22 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                                    "understanding": {**u.model_dump(),
                                                      "seats": [_seat(s) for s in seats]},
                                    "notes": [*plan.notes, *u.notes]})
+
+
+def _account(u: Understanding, ctx: RuleContext) -> None:
+    """Every clause read by something, or a warning quoting it."""
+    terms: dict[str, str] = {}
+    for e in ctx.catalog.entries:
+        for term in (e.category, *e.aliases):
+            terms.setdefault(term.replace("_", " "), e.category)
+    present = set()
+    for o in ctx.full_scene.objects:
+        entry = ctx.catalog.find(o.name)
+        present |= {o.category, entry.category if entry else o.category}
+    readings, warnings = account(u._text, u._clauses, u._groups, u._wishes, clause_readers(u),
+                                 ctx.keywords, terms, present, set(u.unwanted))
+    u.clauses = readings
+    u.warnings += [w for w in warnings if w not in u.warnings]
 
 
 def _seat(seat: Seat) -> dict:

@@ -9,6 +9,11 @@ keywords with ``mentions`` against the request's positive words (``RuleContext.t
 from __future__ import annotations
 
 import re
+from contextvars import ContextVar
+
+#: The keywords ``mentions`` matched while a request is read (``planning.accounting`` uses
+#: them to tell which clauses a family's style or activity rules read); None: not recording.
+KEYWORDS_SEEN: ContextVar[list[str] | None] = ContextVar("keywords_seen", default=None)
 
 
 def normalise(text: str) -> str:
@@ -16,9 +21,14 @@ def normalise(text: str) -> str:
     punctuation but for ``,.;:!?`` dropped, single spaces, a space at each end (so ``\b``
     needs no special case at the edges)."""
     t = text.lower().replace("\u2019", "'").replace("\u2018", "'")
-    t = re.sub(r"left[\s-]+handed", "left-handed", t)
-    t = re.sub(r"right[\s-]+handed", "right-handed", t)
+    t = re.sub(r"left[\s-]*handed", "left-handed", t)
+    t = re.sub(r"right[\s-]*handed", "right-handed", t)
     t = re.sub(r"\bi am\b", "i'm", t)
+    # contractions typed without their apostrophe ('dont', 'im', 'doesnt')
+    t = re.sub(r"\b(don|doesn|didn|won|can|isn|aren|wasn|shouldn|wouldn|couldn|mustn|"
+               r"haven|hasn)t\b", r"\1't", t)
+    t = re.sub(r"\bim\b", "i'm", t)
+    t = re.sub(r"\bive\b", "i've", t)
     t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
     return " " + re.sub(r"\s+", " ", t).strip() + " "
 
@@ -26,9 +36,29 @@ def normalise(text: str) -> str:
 def mentions(text: str, *words: str) -> bool:
     """Does ``text`` hold any of ``words`` as whole words?"""
     t = normalise(text)
-    return any(re.search(r"\b" + re.escape(w) + r"\b", t) for w in words)
+    found = [w for w in words if re.search(r"\b" + re.escape(w) + r"(?:s|es)?\b", t)]
+    if not found:  # a typo of a long keyword ('writting', 'homwork') still counts
+        typed = set(re.findall(r"[a-z'\-]+", t))
+        found = [x for w in words if len(w) >= 6 and " " not in w
+                 for x in typed if len(x) >= 6 and _one_edit(w, x)][:1]
+    seen = KEYWORDS_SEEN.get()
+    if seen is not None and found:
+        seen += found
+    return bool(found)
 
 
 def natural_key(name: str) -> tuple:
     """Sort key putting ``fork_2`` before ``fork_10``."""
     return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
+
+
+def _one_edit(a: str, b: str) -> bool:
+    """Are ``a`` and ``b`` one insertion, deletion, substitution or swap apart?"""
+    if a == b or abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [i for i in range(len(a)) if a[i] != b[i]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1
+                                  and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    short, long_ = sorted((a, b), key=len)
+    return any(long_[:i] + long_[i + 1:] == short for i in range(len(long_)))

@@ -13,6 +13,7 @@ it shared where the family has a shared role.
 
 from __future__ import annotations
 
+import math
 import re
 
 from setitup.family import Catalog, CatalogEntry
@@ -20,6 +21,13 @@ from setitup.models import Scene
 
 #: Cosine similarity below which the encoder's nearest entry is not trusted.
 MIN_SIMILARITY = 0.45
+#: A guessed entry whose footprint is this many times larger or smaller is not trusted.
+MAX_SIZE_RATIO = 4.0
+
+
+def _size_ratio(entry: CatalogEntry, size) -> float:
+    a, b = entry.size[0] * entry.size[1], size[0] * size[1]
+    return max(a, b) / min(a, b)
 
 
 def _words(name: str) -> list[str]:
@@ -29,7 +37,16 @@ def _words(name: str) -> list[str]:
             if w and not w.isdigit()]
 
 
-def _by_name(name: str, catalog: Catalog) -> CatalogEntry | None:
+def _nearest_size(entries: list[CatalogEntry], size) -> CatalogEntry:
+    """Of entries a head noun names alike ('bread plate': the serving plate, the side plate,
+    the baby plate), the one whose footprint is nearest the object's."""
+    if size is None or len(entries) == 1:
+        return entries[0]
+    area = size[0] * size[1]
+    return min(entries, key=lambda e: abs(math.log(e.size[0] * e.size[1] / area)))
+
+
+def _by_name(name: str, catalog: Catalog, size=None) -> CatalogEntry | None:
     """The entry a name names: the whole name as a category or alias, then as a phrase of an
     entry's description ('salad bowl' in the shared dish's 'salad bowls'), then its head noun
     the same two ways (a category's or alias's last word, then a description's words)."""
@@ -40,12 +57,14 @@ def _by_name(name: str, catalog: Catalog) -> CatalogEntry | None:
         return None
     phrase = " ".join(words)
     terms: dict[str, CatalogEntry] = {}
-    heads: dict[str, CatalogEntry] = {}
+    heads: dict[str, list[CatalogEntry]] = {}
     described: dict[str, CatalogEntry] = {}
     for e in catalog.entries:
         for term in (e.category, *e.aliases):
             terms.setdefault(term.replace("_", " "), e)
-            heads.setdefault(term.split("_")[-1], e)
+            alike = heads.setdefault(term.split("_")[-1], [])
+            if e not in alike:
+                alike.append(e)
     for e in catalog.entries:
         text = " ".join(_singular(w) for w in re.findall(r"[a-z]+", e.description.lower()))
         if re.search(r"\b" + re.escape(phrase) + r"\b", text):
@@ -56,9 +75,15 @@ def _by_name(name: str, catalog: Catalog) -> CatalogEntry | None:
         if key in table:
             return table[key]
     for w in reversed(words):  # the head noun first
-        for table in (terms, heads, described):
-            if w in table and len(w) > 2:
-                return table[w]
+        if len(w) <= 2:
+            continue
+        if w in heads:
+            return _nearest_size(heads[w], size) if size is not None else (
+                terms.get(w) or heads[w][0])
+        if w in terms:
+            return terms[w]
+        if w in described:
+            return described[w]
     return None
 
 
@@ -91,12 +116,13 @@ def resolve_unknown(scene: Scene, catalog: Catalog, instruction: str = ""
     for obj in scene.objects:
         if catalog.find(obj.name) is not None or catalog.find(obj.category) is not None:
             continue
-        entry, how, guessed = _by_name(obj.name, catalog), "its name", False
+        entry, how, guessed = _by_name(obj.name, catalog, obj.size), "its name", False
         if entry is None:
             entry, sim = _by_embedding(obj.name, catalog)
             how, guessed = f"name similarity {sim:.2f} (MiniLM)", True
-            if entry is not None and sim < MIN_SIMILARITY:
-                entry = None
+            if entry is not None and (sim < MIN_SIMILARITY or _size_ratio(entry, obj.size)
+                                      > MAX_SIZE_RATIO):
+                entry = None  # a soup pot is not a spoon, however alike the words
         spoken = " ".join(_words(obj.name))
         to_share = shared_role and re.search(
             re.escape(spoken) + r"s?\b[^.;,]{0,20}\b(?:to share|shared|for (?:everyone|all|"

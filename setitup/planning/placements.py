@@ -15,10 +15,12 @@ favour of the wishes (``relax.resolve_contradictions``).
 
 from __future__ import annotations
 
+import re
 from itertools import pairwise
 
 from setitup.functionality import Seat
 from setitup.models import GroundRelation
+from setitup.planning.grammar import Wish
 
 #: Relations whose first argument is the object they place (the second is the reference).
 _REFERENCED = {"left_of", "right_of", "on_top_of", "centered"}
@@ -60,17 +62,72 @@ def away_edge(seats: list[Seat]) -> str:
         if len(taken) < 4 else "right"
 
 
-def relations_for(item: dict, seat: Seat, seats: list[Seat], dominant: str
+def _midpoint(a: Seat, b: Seat) -> Seat:
+    """A seat halfway between two (the place 'between us' points at)."""
+    if a.edge == b.edge:
+        return Seat(a.edge, (a.offset + b.offset) / 2, a.table, a.handedness, "between")
+    return Seat("front", a.table.length / 2, a.table, a.handedness, "between")
+
+
+def _at_seat(x: str, place: Seat) -> list[GroundRelation]:
+    """In front of a person, within their reach: their edge, their part of the table."""
+    return [_rel(f"near_{place.edge}_edge", x), _column(x, place)]
+
+
+def _sides(lr: str, seat: Seat) -> str:
+    """The table's side a person at ``seat`` calls ``lr`` (camera frame: x to the right)."""
+    return _OPPOSITE[lr] if seat.edge == "back" else lr
+
+
+#: Kinds relative to another object (or a person's place, through the dish there).
+_TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind")
+
+
+def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
+                  places: dict[str, list[tuple[Seat, str | None]]] | None = None
                   ) -> list[GroundRelation]:
-    """The relations one parsed placement becomes (``item`` from ``understanding``)."""
-    kind, a, b = item["kind"], list(item["a"]), list(item["b"])
+    """The relations one wish becomes, in the speaker's frame (``seat``). ``places`` maps
+    the person words of the wish ('speaker', 'other', 'child', 'all') to their seats and the
+    object at each place (their dish), where the family has one."""
+    kind, a, b = wish.kind, list(wish.objects), list(wish.targets)
+    people = [p for who in wish.people for p in (places or {}).get(who, [])]
+    anchors = [obj for _s, obj in people if obj is not None and obj not in a]
+    if kind in _TO_OBJECT:
+        if not b and anchors and kind not in ("next", "front"):
+            b = anchors[:1]
+        if b:
+            return _to_objects(kind, a, b, seat, seats, dominant)
+        if people and kind in ("next", "front"):
+            return [r for x in a for r in _at_seat(x, people[0][0])]
+        if people and kind == "away":
+            return _aside(a, [s for s, _o in people])
+        return []
+    if kind == "between":
+        ends = (b + anchors)[:2]
+        if len(ends) == 2:
+            return [_rel("between", x, *ends) for x in a if x not in ends]
+        if len(people) >= 2:
+            return [r for x in a for r in _at_seat(x, _midpoint(people[0][0], people[1][0]))]
+        return []
+    if kind == "reach":
+        return [r for x in a for r in _at_seat(x, people[0][0] if people else seat)]
+    return _regions(wish, a, seat, seats)
+
+
+def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, seats: list[Seat],
+                dominant: str) -> list[GroundRelation]:
     out: list[GroundRelation] = []
     across = any(s.edge == _OPPOSITE[seat.edge] for s in seats)
-    for x, y in _pairs(a, b) if b else []:
+    pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
+    for x, y in pairs:
         if x == y:
             continue
         if kind == "on":
             out.append(_rel("on_top_of", x, y))
+        elif kind == "not_on":
+            out.append(_rel("not_on_top_of", x, y))
+        elif kind == "away":
+            out.append(_rel("away_from", x, y))
         elif kind in ("left", "right"):
             out.append(_beside(x, y, kind, seat))
         elif kind == "next":
@@ -81,43 +138,142 @@ def relations_for(item: dict, seat: Seat, seats: list[Seat], dominant: str
             out.append(_rel("vertically_aligned", x, y))
             if not across:
                 out.append(_rel(f"near_{_OPPOSITE[seat.edge]}_edge", x))
-    if kind == "centre":
-        out += [_rel("centered_table", x) for x in a]
-    elif kind == "corner":
-        fb, lr = item.get("corner") or (None, None)
-        front_back = {"far": "back", "near": "front"}.get(fb or "", fb) or "back"
-        side = lr or "right"
-        out += [r for x in a for r in (_rel(f"near_{front_back}_edge", x),
-                                       _rel(f"near_{side}_edge", x))]
-    elif kind == "reach":
-        out += [r for x in a for r in (_rel(f"near_{seat.edge}_edge", x), _column(x, seat))]
-    elif kind == "away":
-        edge = away_edge(seats)
-        side = "right_half" if edge in ("back", "front") else "central_row"
-        out += [r for x in a for r in (_rel(f"near_{edge}_edge", x), _rel(side, x))]
-    elif kind == "half":  # "on the left", "at the back": the speaker's side of the table
-        side = item.get("half") or "left"
-        if seat.edge == "back":
-            side = _OPPOSITE[side]
-        out += [_rel(f"{side}_half", x) for x in a]
-    elif kind == "stack":
-        out += [_rel("on_top_of", upper, lower) for lower, upper in pairwise(a)]
     return out
 
 
-def placed_objects(item: dict) -> list[str]:
-    """The objects a placement moves (for a stack, all but the bottom one)."""
-    return list(item["a"][1:]) if item["kind"] == "stack" else list(item["a"])
+def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[GroundRelation]:
+    """Wishes on the objects alone: a region of the table, a row, a stack, clearances."""
+    kind = wish.kind
+    if kind == "centre":  # one object at the centre; a group in the middle region round it
+        return [_rel("centered_table", a[0])] + [r for x in a[1:] for r in (
+            _rel("central_column", x), _rel("central_row", x))] if a else []
+    if kind == "centreline":
+        return [_rel("on_vertical_centreline", x) for x in a]
+    if kind == "corner":
+        fb, lr = wish.detail.get("fb"), wish.detail.get("lr")
+        front_back = {"far": "back", "near": "front", "top": "back",
+                      "bottom": "front"}.get(fb or "", fb) or "back"
+        side = _sides(lr, seat) if lr else "right"
+        return [r for x in a for r in (_rel(f"near_{front_back}_edge", x),
+                                       _rel(f"near_{side}_edge", x))]
+    if kind == "end":
+        ends = _ends(wish, seat, seats, len(a))
+        return [r for i, x in enumerate(a) for r in (_rel(f"near_{ends[i % len(ends)]}_edge", x),
+                                                     _rel("central_row", x))]
+    if kind == "aside":
+        return _aside(a, seats)
+    if kind in ("half", "half_other"):  # "on the left", "at the back": the speaker's side
+        side = {"rear": "back"}.get(wish.detail.get("half") or "left",
+                                    wish.detail.get("half") or "left")
+        if kind == "half_other":
+            side = _OPPOSITE[side]
+        if seat.edge == "back":
+            side = _OPPOSITE[side]
+        return [_rel(f"{side}_half", x) for x in a]
+    if kind == "edge":
+        edge = wish.detail.get("edge")
+        edge = {"near": seat.edge, "far": _OPPOSITE[seat.edge], None: seat.edge}.get(edge, edge)
+        if edge in ("left", "right"):
+            edge = _sides(edge, seat)
+        return [_rel(f"near_{edge}_edge", x) for x in a]
+    if kind == "stack":
+        return [_rel("on_top_of", upper, lower) for lower, upper in pairwise(a)]
+    if kind in ("sorted", "sorted_descending", "row", "together") and len(a) >= 2:
+        return _row(a, kind, seat)
+    if kind == "apart":
+        return [_rel("away_from", x, y) for i, x in enumerate(a) for y in a[i + 1:]]
+    if kind == "clear_centre":
+        return [_rel("clear_of_centre", x) for x in a]
+    if kind == "clear_edges":
+        return [_rel("clear_of_edges", x) for x in a]
+    if kind == "sets":  # each set together, the sets apart (those the family left untied)
+        sets = wish.detail.get("untied", [])
+        out = [r for st in sets for x in st[1:] for r in (
+            _beside(x, st[0], "right" if seat.handedness == "right" else "left", seat),
+            _rel("horizontally_aligned", x, st[0]))]
+        return out + [_rel("away_from", p[0], q[0]) for i, p in enumerate(sets)
+                      for q in sets[i + 1:]]
+    return []
 
 
-def override(defaults: list[GroundRelation], moved: set[str]) -> list[GroundRelation]:
+def _ends(wish: Wish, seat: Seat, seats: list[Seat], n: int) -> list[str]:
+    """The short ends ('left'/'right' edges) 'at one end', 'at the far end', 'at either end'
+    name, in the speaker's frame."""
+    side = wish.detail.get("side")
+    mid = seat.table.length / 2
+    if side in ("left", "right"):
+        return [_sides(side, seat)]
+    if side == "far":
+        return ["right" if seat.offset <= mid else "left"]
+    if side == "near":
+        return ["left" if seat.offset <= mid else "right"]
+    if n > 1 and re.search(r"\b(?:either|each|both|opposite)\b", wish.text):
+        return ["left", "right"]
+    edge = away_edge(seats)
+    return [edge if edge in ("left", "right") else "right"]
+
+
+def _aside(objs: list[str], seats: list[Seat]) -> list[GroundRelation]:
+    edge = away_edge(seats)
+    side = "right_half" if edge in ("back", "front") else "central_row"
+    return [r for x in objs for r in (_rel(f"near_{edge}_edge", x), _rel(side, x))]
+
+
+def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
+    """A row in the speaker's left-to-right order (a sorted one already in size order)."""
+    if kind in ("sorted", "sorted_descending") and len(objs) >= 3:
+        name = kind if seat.edge != "back" else (
+            "sorted_descending" if kind == "sorted" else "sorted")
+        return [_rel(name, *objs)]
+    order = objs if seat.edge != "back" else objs[::-1]
+    if kind == "row" and len(order) >= 3:
+        return [_rel("aligned_in_horizontal_line", *order)]
+    return ([_rel("horizontally_aligned", x, y) for x, y in pairwise(order)]
+            + [_rel("left_of", x, y) for x, y in pairwise(order)])
+
+
+#: Wishes that only rule places out, or order a group among itself: the family's placement
+#: of each object stays (a default they contradict gives way in
+#: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
+#: are replaced, see ``among``).
+_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges"}
+ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together"}
+_KEEPS_DEFAULTS |= ARRANGES_GROUP
+
+
+def among(defaults: list[GroundRelation], groups: list[set[str]]) -> list[GroundRelation]:
+    """The defaults without those relating an object of one ``groups`` entry to other
+    objects (a row the user orders, or keeps together, replaces the family's rows through
+    it); the regions the family gives each object stay."""
+    return [g for g in defaults if len(g.objects) < 2
+            or not any(set(g.objects) & grp for grp in groups)]
+
+
+def placed_objects(wish: Wish) -> list[str]:
+    """The objects a wish moves (for a stack, all but the bottom one; none for a wish on
+    the whole table, which adds to what places them)."""
+    if wish.kind == "stack":
+        return list(wish.objects[1:])
+    if wish.kind == "sets":
+        return [x for st in wish.detail.get("untied", []) for x in st[1:]]
+    if wish.detail.get("whole_table") or wish.kind in _KEEPS_DEFAULTS:
+        return []
+    return list(wish.objects)
+
+
+def override(defaults: list[GroundRelation], moved: set[str],
+             tied: list[set[str]] = ()) -> list[GroundRelation]:
     """The family's relations without those that place a ``moved`` object: every relation
-    naming it, except those where it is only the reference others are placed against."""
+    naming it, except those where it is only the reference others are placed against, and
+    not where the others are what a wish places it by (the cake put between the cups no
+    longer has a cup beside it: ``tied`` are the objects of each wish's relations)."""
     out = []
     for g in defaults:
+        names = set(g.objects)
         reference_only = (g.relation in _REFERENCED and len(g.objects) == 2
-                          and g.objects[0] not in moved)
-        if not set(g.objects) & moved or reference_only:
+                          and g.objects[0] not in moved
+                          and not any(names <= t for t in tied))
+        if not names & moved or reference_only:
             out.append(g)
     return out
 

@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from pydantic import BaseModel, Field, PrivateAttr
 
 from setitup.models import GroundRelation, Scene
+from setitup.planning import grammar
+from setitup.planning.accounting import ClauseReading
 from setitup.planning.instruction import natural_key, normalise
 
 NUMBER_WORDS = {
@@ -27,7 +29,8 @@ NUMBER_WORDS = {
     "both": 2, "single": 1,
 }
 _NUM = r"(\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
-ADULT_WORDS = r"(?:adults?|people|persons?|guests?|diners?|friends?|colleagues?|coworkers?|" \
+ADULT_WORDS = r"(?:adults?|people|ppl|folks|pax|persons?|guests?|diners?|friends?|" \
+              r"colleagues?|coworkers?|" \
               r"co-workers?|players?|participants?|grown-?ups?|men|women|visitors?|sisters?|" \
               r"brothers?|cousins?|neighbou?rs?|relatives?|parents?|grandparents?|of us|of them)"
 CHILD_WORDS = r"(?:kids?|children|child|babies|baby|toddlers?|infants?|little ones?|sons?|" \
@@ -36,7 +39,9 @@ CHILD_WORDS = r"(?:kids?|children|child|babies|baby|toddlers?|infants?|little on
 ONE_PERSON = {"parent", "partner", "wife", "husband", "girlfriend", "boyfriend", "friend", "mother",
               "father", "mom", "mum", "dad", "sister", "brother", "colleague", "boss", "guest",
               "fiance", "fiancee", "spouse", "roommate", "flatmate", "neighbour", "neighbor",
-              "cousin", "aunt", "uncle", "grandma", "grandpa", "grandmother", "grandfather"}
+              "cousin", "aunt", "uncle", "grandma", "grandpa", "grandmother", "grandfather",
+              "buddy", "pal", "mate", "bestie", "bff", "hubby", "wifey", "missus", "housemate",
+              "grandson", "granddaughter", "nephew", "niece"}
 TWO_PEOPLE = {"parents", "grandparents", "couple"}
 CHILD_ONE = {"kid", "child", "baby", "toddler", "infant", "son", "daughter", "boy", "girl"}
 LEFT_WORDS = (r"(?:left-handed|left-hander|lefty|leftie|lefties|southpaws?|"
@@ -80,6 +85,8 @@ class Understanding(BaseModel):
     negated: list[str] = Field(default_factory=list, description="negated phrases")
     unwanted: list[str] = Field(default_factory=list, description="objects not wanted")
     placements: list[Placement] = Field(default_factory=list)
+    clauses: list[ClauseReading] = Field(default_factory=list, description="each clause of "
+                                         "the request and what became of it")
     roles: dict[str, str] = Field(default_factory=dict, description="objects the catalog "
                                   "lacks and the role each was given")
     speaker_index: int | None = None
@@ -90,7 +97,11 @@ class Understanding(BaseModel):
     _count: Any = PrivateAttr(default=None)
     _hand: Any = PrivateAttr(default=None)
     _speaker: bool = PrivateAttr(default=False)
-    _raw_placements: list = PrivateAttr(default_factory=list)
+    _wishes: list = PrivateAttr(default_factory=list)
+    _clauses: list = PrivateAttr(default_factory=list)
+    _groups: list = PrivateAttr(default_factory=list)
+    _text: str = PrivateAttr(default="")
+    _loose: Any = PrivateAttr(default=None)
 
     @property
     def children(self) -> int:
@@ -202,8 +213,9 @@ def count_people(t: str) -> Count:
         c.speaker_included = True
     if c.total is None and (c.adults is not None or c.children):
         c.total = (c.adults or 0) + (c.children or 0)
-    if c.total is None:
-        c.total = _enumerated(t)
+    listed = _enumerated(t)
+    if c.total is None or (listed and c.adults is None and listed > c.total):
+        c.total = listed or c.total  # 'me, my wife and our two kids': the list counts all
     if c.total is None and re.search(r"\b(?:a couple|the two of us|the pair of us)\b", t):
         c.total = 2
     if c.total is None and re.search(r"\b(?:just me|for me|for myself|by myself|alone|solo|"
@@ -229,12 +241,13 @@ _ITEM = r"(?:me|myself|us|(?:my|our|the|a|an|his|her|their)\s+(?:(?!and\b)\w+\s+
 def _enumerated(t: str) -> int | None:
     """'my parents, my sister and me', 'me and my wife': a list of people named by kin words
     (at least two items, at least two people)."""
-    m = re.search(r"(?:\b(?:for|with)\s+|^\s*)(" + _ITEM + r"(?:(?:,\s*|,?\s+and\s+)" + _ITEM
-                  + r")+)", t)
+    sep = r"(?:,\s*|,?\s+and\s+|\s+(?=(?:my|our)\s))"  # 'me my wife and our kids' (spoken)
+    m = re.search(r"(?:\b(?:for|with|its|it's|it is|we are|we're|just)\s+|^\s*)(" + _ITEM
+                  + r"(?:" + sep + _ITEM + r")+)", t)
     if not m:
         return None
     n = 0
-    for item in re.split(r",\s*|,?\s+and\s+", m.group(1)):
+    for item in re.split(sep, m.group(1)):
         words = item.split()
         k = next((number(w) for w in words if number(w)), None)
         if words and words[0] in ("me", "myself"):
@@ -244,8 +257,8 @@ def _enumerated(t: str) -> int | None:
             head = _singular(w)
             if w in TWO_PEOPLE:
                 n += 2 * (k or 1)
-            elif head in ONE_PERSON or head in CHILD_ONE:
-                n += k or (2 if w != head else 1)
+            elif w in ONE_PERSON or head in ONE_PERSON or head in CHILD_ONE:
+                n += k or (2 if w != head and w not in ONE_PERSON else 1)
             else:
                 continue
             break
@@ -266,6 +279,38 @@ class Handedness:
     all: bool = False
     count: int | None = None  # "two of us are left-handed"
     denied: bool = False  # "nobody is left-handed", "everyone is right-handed"
+    #: the speaker's hand for one activity ("I write with my left hand but eat with my
+    #: right"): activity ('eat', 'write', 'mouse', 'groom') -> 'left' / 'right'
+    by_activity: dict = field(default_factory=dict)
+
+
+#: Activity words a handedness phrase may be tied to, by the activity they name.
+HAND_ACTIVITIES = {
+    "eat": r"eat|eats|eating|dinner|lunch|meal|meals|food|cutlery|fork|knife|chopsticks|dine",
+    "write": r"write|writes|writing|draw|drawing|notes|pen|pencil|handwriting|sign",
+    "mouse": r"mouse|computer|type|typing|gaming|game|games|laptop|keyboard|click",
+    "groom": r"makeup|make-up|brush|hair|comb|lipstick|shave|shaving",
+}
+RIGHT_WORDS = (r"(?:right-handed|right-hander|righty|rightie|(?:uses?|eats?|writes?|eating|"
+               r"writing|with|do) (?:with )?(?:my|his|her|their|the) right(?: hand)?|"
+               r"dominant hand is (?:the )?right|right hand)")
+
+
+def _activity_hands(parts: list[tuple[int, str]]) -> dict:
+    """The speaker's hand per activity, where a clause ties the two together."""
+    out: dict = {}
+    for _start, clause in parts:
+        for words, hand in ((LEFT_WORDS, "left"), (RIGHT_WORDS, "right")):
+            for m in re.finditer(words, clause):
+                if re.search(r"\b(?:not|n't|never)\b[^,]*$", clause[:m.start()]):
+                    continue
+                if _subject(clause[:m.start()], clause[m.end():]) not in ("speaker", None):
+                    continue
+                near = clause[max(0, m.start() - 40):m.end() + 40]
+                for activity, pattern in HAND_ACTIVITIES.items():
+                    if re.search(r"\b(?:" + pattern + r")\b", near):
+                        out.setdefault(activity, hand)
+    return out
 
 
 _OTHER = r"\b(?:my|our|the|his|her) (\w+)|\b(he|she|he's|she's|him|her|they|they're)\b"
@@ -273,10 +318,19 @@ _OTHER = r"\b(?:my|our|the|his|her) (\w+)|\b(he|she|he's|she's|him|her|they|they
 
 def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
     h = Handedness()
+    h.by_activity = _activity_hands(clauses(t))
+    if len(set(h.by_activity.values())) < 2:
+        h.by_activity = {}  # one hand for everything: the general reading below holds
     if re.search(r"\b(?:everyone|everybody|all of us|we're all|we are all|both of us are|"
                  r"we're both|we are both) (?:is |are )?right-handed\b", t):
         h.denied = True
     parts = clauses(t)
+    for i, (_start, clause) in enumerate(parts[:-1]):
+        # "I'm right-handed but my partner isn't": the other person is left-handed
+        if re.search(r"\bright-handed\b", clause) and re.match(
+                r"\s*(?:my|our|the|his|her)\s+(?:\w+\s+)?\w+\s+(?:isn't|is not|doesn't|"
+                r"does not|ain't)\b", parts[i + 1][1]):
+            h.others += 1
     for i, (start, clause) in enumerate(parts):
         for m in re.finditer(LEFT_WORDS, clause):
             at = start + m.start()
@@ -305,7 +359,9 @@ def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
                 h.all = True
             elif count and number(count.group(1)):
                 h.count = number(count.group(1))
-            elif who == "speaker":
+            elif who == "speaker" or (who is None and re.fullmatch(
+                    r"\s*(?:i'm |a |an )?(?:" + LEFT_WORDS + r")\s*(?:here|too|btw)?\s*,?\s*",
+                    clause)):  # 'Lefty.' said alone is the speaker's
                 h.speaker = True
             elif who == "child":
                 h.child = True
@@ -358,7 +414,11 @@ def read_seating(t: str) -> tuple[Seating | None, str | None, bool]:
     m = re.search(r"\b(?:to|on|at) my (right|left)\b", t)
     if m:
         side = m.group(1)
-    adjacent = re.search(r"\bright (?:next to|beside)\b|\bnext to me\b|\bbeside me\b", t) \
+    adjacent = re.search(r"\bright (?:next to|beside)\b|\bnext to me\b|\bbeside me\b|"
+                         r"\b(?:help|helping|feed|feeding|tend|tending|look after|looking after|"
+                         r"keep an eye on|assist|assisting)\s+(?:him|her|them|the (?:baby|kid|"
+                         r"child|toddler|little one)|my (?:baby|kid|child|son|daughter|"
+                         r"toddler)|our (?:baby|kid|child|son|daughter|toddler))\b", t) \
         is not None
     if re.search(r"\b(?:at|on) (?:each|either|both|opposite|the two) ends?\b|\bone at each end\b|"
                  r"\bat the ends\b", t):
@@ -389,6 +449,19 @@ def _singular(word: str) -> str:
     return word
 
 
+_VESSELS = {"plate", "bowl", "cup", "pot", "dish", "basket", "box", "jar", "bottle", "mug",
+            "glass", "board", "tin", "pan"}
+_SIZE_WORDS = {"mini", "small", "medium", "large", "big", "jumbo", "little", "tall", "short",
+               "tiny", "huge", "round", "square", "long", "wide", "narrow", "xl", "xs"}
+
+
+def _role_words(role: str) -> list[str]:
+    """A catalog role said as a collective noun ('skincare'; 'shared dish' for shared_dish);
+    roles that name no kind of thing ('other', 'main_dish') say nothing."""
+    phrase = role.replace("_", " ")
+    return [] if role in ("other",) or phrase.startswith(("main", "child")) else [phrase]
+
+
 class ObjectIndex:
     """Finds the scene objects a phrase names: by name, category or a category alias,
     singular or plural ('the plates', 'my glasses', 'the remote'); a multi-word category is
@@ -408,13 +481,23 @@ class ObjectIndex:
             for w in words:
                 phrase = w.replace("_", " ").strip()
                 self.terms.setdefault(phrase, set()).add(o.name)
-                parts = phrase.split()
+                parts = [p for p in phrase.split() if not p.isdigit()]
                 if len(parts) > 1:
-                    for part in (parts if loose else parts[-1:]):
-                        if not part.isdigit():
-                            heads.setdefault(part, set()).add(o.name)
+                    # the head noun: the last word ('tea pot'), or the first where the rest
+                    # are size words ('perfume small')
+                    named = parts if loose else (
+                        parts[:1] if set(parts[1:]) <= _SIZE_WORDS else parts[-1:])
+                    if not loose and parts[-1] in _VESSELS:  # 'the cake': the cake plate
+                        named = [*named, parts[0]]
+                    for part in named:
+                        heads.setdefault(part, set()).add(o.name)
+            if entry is not None and catalog is not None and not loose:
+                # the role as a collective word ('the skincare', 'the makeup')
+                for w in _role_words(entry.role):
+                    heads.setdefault(w, set()).add(o.name)
         for word, names in heads.items():
             self.terms.setdefault(word, names)
+        self.heads = heads
         alternatives = {re.escape(p) for p in self.terms}
         alternatives |= {a + "s" for a in list(alternatives)} | {a + "es" for a in alternatives}
         alternatives |= {re.escape(p[:-1]) + "ies" for p in self.terms if p.endswith("y")}
@@ -428,140 +511,58 @@ class ObjectIndex:
         out = []
         for m in self.pattern.finditer(text):
             phrase = m.group(1)
+            if re.match(r"\s+(?:table|desk)\b", text[m.end():]):
+                continue  # 'the coffee table' is the furniture
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
                      or self.terms.get(phrase[:-2]))
+            one = _singular(phrase) if phrase not in self.terms else phrase
+            if one != phrase and names:  # a plural names every thing of that head noun
+                names = set(names) | self.heads.get(one, set())
             if names:
                 out.append((m.start(), m.end(), sorted(names, key=natural_key)))
         return out
-
-
-# -- explicit placements -------------------------------------------------------------------------
-
-#: Phrases between two objects -> the relations, ``A`` first.
-BINARY = [
-    (r"on top of|onto|on(?! the (?:left|right)| my (?:left|right))|upon", "on"),
-    (r"(?:to the |on the |at the )?left (?:side )?of", "left"),
-    (r"(?:to the |on the |at the )?right (?:side )?of", "right"),
-    (r"next to|beside|by|alongside|near", "next"),
-    (r"in front of", "front"),
-    (r"behind|in back of|at the back of", "behind"),
-]
-UNARY = [
-    (r"in the (?:middle|centre|center)(?: of the table)?|at the (?:centre|center|middle)|"
-     r"centred|centered", "centre"),
-    (r"in (?:the|a) (?:(?P<fb>back|front|far|near)[ -]?)?(?P<lr>left|right)? ?corner", "corner"),
-    (r"within (?:easy |arm's |my )?reach|close to me|handy|near me|at hand", "reach"),
-    (r"out of (?:the|my|our|your) way|aside|to one side|away|out of sight", "away"),
-    (r"stacked|in a stack|in a pile|piled", "stack"),
-    (r"(?:on|to|at) the (?P<half>left|right|back|front)(?: side| half| end| edge)?"
-     r"(?: of the (?:table|desk))?(?!\s+of\b)", "half"),
-]
-#: A placement verb with an object after it: a request to put something somewhere.
-_ASKED = r"\b(?:put|place|keep|leave|move|lay|stand|stack|pile|position|hang|mount|store|" \
-         r"hide|push|turn|rotate)\s+(?:the|my|a|an|all|some|our|your|his|her|these|" \
-         r"those|that|this|them|it)\b"
-
-
-def read_placements(t: str, spans, index: ObjectIndex) -> tuple[list[dict], list[str],
-                                                                 list[tuple[int, int]]]:
-    """Explicit placements as ``{"kind", "a": [...], "b": [...], "text", "corner"}`` dicts,
-    the clauses that asked for something but were not understood, and the clause spans used."""
-    found, unread, used = [], [], []
-    for start, clause in clauses(t):
-        for part_start, part in _parts(clause):
-            base = start + part_start
-            if any(a <= base < b for a, b in spans):
-                continue
-            mentions = index.find(part)
-            got = _placements_in(part, mentions)
-            if got:
-                found += got
-                used += [(base + g["span"][0], base + g["span"][1]) for g in got]
-            elif re.search(_ASKED, part):
-                unread.append(part.strip())
-    return found, unread, used
-
-
-def _parts(clause: str) -> list[tuple[int, str]]:
-    """Split a clause at ', and' / ' and put' so 'tidy up and put the plant in the middle'
-    yields the placement part alone."""
-    out, start = [], 0
-    for m in re.finditer(r",|\band (?=(?:then )?(?:put|place|keep|leave|set|stack|move|have)\b)|"
-                         r"\bthen\b|\bwith\b(?= (?:the|my|a) )", clause):
-        out.append((start, clause[start:m.start()]))
-        start = m.end()
-    out.append((start, clause[start:]))
-    return [(s, p) for s, p in out if p.strip()]
-
-
-def _placements_in(part: str, mentions) -> list[dict]:
-    out = []
-    for i, (s, e, names) in enumerate(mentions):
-        rest = part[e:]
-        # binary: A <phrase> B, where B is the next mention right after the phrase
-        if i + 1 < len(mentions):
-            ns, ne, bnames = mentions[i + 1]
-            between = part[e:ns].strip()
-            between = re.sub(r"\b(?:the|my|a|an|our|your|his|her|their)\s*$", "", between)
-            between = re.sub(r"^(?:is|are|goes|go|sits?|stands?|should be|be|stays?)\s+", "",
-                             between.strip())
-            for pattern, kind in BINARY:
-                if re.fullmatch(r"(?:" + pattern + r")\s*", between.strip() + " "):
-                    out.append({"kind": kind, "a": names, "b": bnames,
-                                "text": part[s:ne].strip(), "span": (s, ne)})
-                    break
-            if out and out[-1]["a"] == names:
-                continue
-        for pattern, kind in UNARY:
-            m = re.match(r"\s*(?:is |are |goes |go |should be |be |stays? |kept |placed |"
-                         r"put |neatly |all )?(?:" + pattern + r")\b", rest)
-            if m:
-                item = {"kind": kind, "a": names, "b": [], "text": part[s:e + m.end()].strip(),
-                        "span": (s, e + m.end())}
-                if kind == "corner":
-                    item["corner"] = (m.groupdict().get("fb"), m.groupdict().get("lr"))
-                if kind == "half":
-                    item["half"] = m.groupdict().get("half")
-                out.append(item)
-                break
-        else:
-            before = part[:s]
-            if re.search(r"\b(?:stack|pile)\s+(?:up\s+)?(?:the|my|all the|all)?\s*$", before):
-                out.append({"kind": "stack", "a": names, "b": [],
-                            "text": part[max(0, s - 12):e].strip(), "span": (max(0, s - 12), e)})
-    return out
 
 
 # -- the whole request ------------------------------------------------------------------------
 
 def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 12
                ) -> Understanding:
-    """Read ``instruction`` about ``scene``; families add their topics, roles and placements'
-    relations (``relations_for``) on top."""
+    """Read ``instruction`` about ``scene``; families add their topics, roles and the
+    wishes' relations (``context.finish``, which also accounts for every clause)."""
     t = normalise(instruction)
     spans = negated_spans(t)
     u = Understanding()
     index = ObjectIndex(scene, catalog)
-    # negation
+    everything = [o.name for o in scene.objects]
+    groups = grammar.object_groups(t, index, everything)
+    parts = grammar.split_clauses(t, groups)
+    sizes = {o.name: float(o.size[0]) for o in scene.objects}
+    wishes = grammar.read_wishes(t, parts, groups, spans, sizes, everything)
     for a, b in spans:
         phrase = t[a:b].strip()
         if phrase and phrase not in u.negated:
             u.negated.append(phrase)
+    # An object under a negator is not wanted, unless the negator is about where it goes
+    # ("not on the tray" places it, "no glasses" takes them away).
+    placed = {n for w in wishes if w.negated or w.kind in ("not_on", "away", "apart")
+              for n in (*w.objects, *w.targets)}
     unwanted: list[str] = []
     loose = ObjectIndex(scene, catalog, loose=True)
     for a, b in spans:
         segment = t[a:b]
         if re.search(LEFT_WORDS + r"|right-handed", segment):
             continue
+        if any(a <= w.span[0] < b or w.span[0] <= a < w.span[1] for w in wishes):
+            continue
         for _s, _e, names in loose.find(segment):
-            unwanted += [n for n in names if n not in unwanted]
+            unwanted += [n for n in names if n not in unwanted and n not in placed]
     u.unwanted = sorted(unwanted, key=natural_key)
-    # explicit placements
-    placements, unread, used = read_placements(t, spans, index)
-    u.warnings += [f"did not understand {c!r} (no placement rule matched it)" for c in unread]
-    u.positive = _blank(t, [*spans, *used])
-    u.placements = [Placement(text=p["text"], objects=list(p["a"])) for p in placements]
-    u._raw_placements = placements
+    wishes = [w for w in wishes if not set(w.objects) <= set(u.unwanted) or w.kind == "aside"]
+    hands = [m.span() for m in re.finditer(LEFT_WORDS + "|" + RIGHT_WORDS, t)]
+    u.positive = _blank(t, [*spans, *(w.span for w in wishes), *hands])
+    u.placements = [Placement(text=w.text, objects=list(w.objects)) for w in wishes]
+    u._wishes, u._clauses, u._groups, u._text = wishes, parts, groups, t
+    u._loose = loose
     # people
     count = count_people(t)
     hand = read_handedness(t, spans)
@@ -579,11 +580,40 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     return u
 
 
+def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
+    """What each rule reader takes from one clause, for the accounting."""
+    def people(c: str) -> str | None:
+        n = count_people(" " + c + " ")
+        if n.total is not None or n.children:
+            return f"{n.total} people" + (f", {n.children} child(ren)" if n.children else "")
+        found = re.search(r"\b(?:" + "|".join(sorted(ONE_PERSON | TWO_PEOPLE | CHILD_ONE))
+                          + r")s?\b|" + CHILD_WORDS + r"|\b" + ADULT_WORDS, c)
+        return f"person {found.group(0)!r}" if found else None
+
+    def handedness(c: str) -> str | None:
+        m = re.search(LEFT_WORDS + r"|right-handed|righty|right hand|handed|lefty|dominant|"
+                      r"ambidextrous|either hand|both hands", c)
+        return m.group(0) if m else None
+
+    def seating(c: str) -> str | None:
+        got = read_seating(" " + c + " ")
+        return ", ".join(str(v) for v in got[:2] if v) or ("adjacent" if got[2] else None)
+
+    def unwanted(c: str) -> str | None:
+        if not re.search(r"\b" + _NEGATORS + r"\b", c):
+            return None
+        names = [n for _s, _e, found in u._loose.find(c) for n in found if n in u.unwanted]
+        return ("not wanted: " + ", ".join(dict.fromkeys(names))) if names else "negated"
+
+    return [("people", people), ("handedness", handedness), ("seating", seating),
+            ("negation", unwanted)]
+
+
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
     """The people of a request: the speaker first (when they speak of themselves), children
     last; left-handedness given to the person it was said of."""
     hand: Handedness = u._hand or Handedness()
-    speaker = u._speaker
+    speaker = u._speaker or total == 1  # a table for one is the asker's
     total = max(1, total)
     children = max(0, min(children, total))
     persons = []
@@ -594,6 +624,8 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
                                else f"guest {i + 1}"),
                               kind=kind, speaker=i == 0 and speaker))
     u.speaker_index = 0 if speaker else None
+    if speaker and "eat" in hand.by_activity:  # the hand the speaker eats with
+        hand = Handedness(**{**hand.__dict__, "speaker": hand.by_activity["eat"] == "left"})
     if hand.all:
         for p in persons:
             p.handedness = "left"
@@ -634,9 +666,12 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
     return persons
 
 
-def dominant_left(u: Understanding) -> bool:
-    """For a one-user family: is the user left-handed?"""
+def dominant_left(u: Understanding, activity: str | None = None) -> bool:
+    """For a one-user family: is the user left-handed (at ``activity``, where the request
+    gives the hand per activity: 'write', 'eat', 'mouse', 'groom')?"""
     hand: Handedness = u._hand or Handedness()
+    if activity in hand.by_activity:
+        return hand.by_activity[activity] == "left"
     if hand.denied and not hand.speaker:
         return False
     if hand.speaker is False:

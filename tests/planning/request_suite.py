@@ -294,6 +294,217 @@ SUITE: list[Request] = [
 ]
 
 
+def seasoned(n: int) -> list[str]:
+    return [*basic(n), "seasoning_1"]
+
+
+#: Written for issue 28, in the styles the first suite lacked: voice transcripts without
+#: punctuation, typos, very short commands, run-on sentences, several wishes in one, regional
+#: words, indirect wishes, handedness by contrast and per activity, wishes relative to
+#: people, lists of objects, rows ordered by size, the whole table. Part of ``SUITE``.
+NEW_STYLES: list[Request] = [
+    # -- voice transcripts, no punctuation -----------------------------------------------------
+    R("n-voice-1", "dining", "uh so its dinner for four tonight and my brother is a lefty",
+      basic(4), {"people": 4, "left": 1, "left_who": "other"}),
+    R("n-voice-2", "dining", "set the table for two people we want to sit next to each other",
+      western(2), {"people": 2, "seating": "side_by_side"}),
+    R("n-voice-3", "dining", "dinner for three no napkins please", western(3),
+      {"people": 3, "unwanted": ["napkin_1", "napkin_2", "napkin_3"]}),
+    R("n-voice-4", "dining", "table for one im left handed", western(1),
+      {"people": 1, "left": 1, "left_who": "speaker"},
+      [("x_less", "serving_plate_1", "fork_1", True)]),
+    R("n-voice-5", "study", "um im left handed and i use the mouse a lot so yeah laptop work",
+      ["laptop", "mouse", "mug"], {"left": 1, "activity": "laptop"},
+      [("x_less", "mouse", "laptop", True)]),
+    R("n-voice-6", "dining", "ok so its me my wife and our two kids tonight",
+      basic(2) + baby(2), {"people": 4, "children": 2}),
+    R("n-voice-7", "coffee", "can you put the remote next to the plant thanks",
+      ["remote_controller", "plant", "vase", "tray"],
+      {"placements": [["horizontally_aligned", "remote_controller", "plant"]]},
+      [("near", "remote_controller", "plant", 0.6)]),
+    R("n-voice-8", "dining", "set the table for 2 put the salt in the middle",
+      seasoned(2), {"people": 2, "placements": [["centered_table", "seasoning_1"]]},
+      [("central", "seasoning_1", 0.3)]),
+    # -- typos -----------------------------------------------------------------------------------
+    R("n-typo-1", "dining", "diner for 2, my wife is lefthanded", western(2),
+      {"people": 2, "left": 1, "left_who": "other"}),
+    R("n-typo-2", "dining", "dinnr for 3 ppl", basic(3), {"people": 3}),
+    R("n-typo-3", "study", "set up my dsk for writting, im a lefty", ["paper", "pen", "mug"],
+      {"left": 1, "activity": "notepad"}),
+    R("n-typo-4", "coffee", "put teh keys on teh tray", ["tray", "keys", "vase"],
+      {"placements": [["on_top_of", "keys", "tray"]]}, [("on", "keys", "tray")]),
+    R("n-typo-5", "study", "homwork desk, no lamp", ["paper", "pen", "lamp", "mug"],
+      {"activity": "notepad", "unwanted": ["lamp"]}),
+    # -- very short commands --------------------------------------------------------------------
+    R("n-short-1", "dining", "Dinner, 6.", basic(6), {"people": 6}),
+    R("n-short-2", "dining", "2 ppl, side by side", western(2),
+      {"people": 2, "seating": "side_by_side"}),
+    R("n-short-3", "dining", "Lefty. Dinner for 1.", western(1),
+      {"people": 1, "left": 1, "left_who": "speaker"}),
+    R("n-short-4", "coffee", "movie night", ["snack_bowl", "beverage_1", "beverage_2", "vase"],
+      {"activity": "party"}),
+    R("n-short-5", "study", "reading. no laptop.", ["book_1", "laptop", "lamp"],
+      {"activity": "reading", "unwanted": ["laptop"]}),
+    R("n-short-6", "dining", "brunch 4 adults 1 baby", basic(4) + baby(1),
+      {"people": 5, "children": 1}),
+    R("n-short-7", "coffee", "keys on tray", ["tray", "keys", "vase"],
+      {"placements": [["on_top_of", "keys", "tray"]]}, [("on", "keys", "tray")]),
+    # -- run-on sentences, several wishes in one ------------------------------------------------
+    R("n-run-1", "dining", "Dinner for four and my husband and I sit on the same side and the "
+      "kids sit across from us and nobody is left handed", basic(2) + baby(2),
+      {"people": 4, "children": 2, "left": 0}),
+    R("n-run-2", "coffee", "so my friends are coming over for a games night and we need the "
+      "board in the middle and the snacks next to it",
+      ["board_game", "snack_bowl", "beverage_1", "candle_1"],
+      {"activity": "game", "placements": [["centered_table", "board_game"]]},
+      [("central", "board_game", 0.3)]),
+    R("n-multi-1", "study", "Laptop in the middle, mouse on the right of it, lamp in the back "
+      "left corner and my mug on the left.", ["laptop", "mouse", "lamp", "mug"],
+      {"placements": [["centered_table", "laptop"], ["right_of", "mouse", "laptop"]]},
+      [("x_less", "laptop", "mouse", True), ("corner", "lamp"), ("x_less", "mug", "laptop",
+                                                                  True)]),
+    R("n-multi-2", "dining", "Dinner for two, put the salt in the middle, and keep the glasses "
+      "on the right.", seasoned(2), {"people": 2,
+                                      "placements": [["centered_table", "seasoning_1"]]},
+      [("central", "seasoning_1", 0.3)]),
+    R("n-multi-3", "coffee", "Tidy up: keys on the tray, plant in the middle, candles on the "
+      "left.", ["tray", "keys", "plant", "candle_1", "candle_2"],
+      {"activity": "tidy", "placements": [["on_top_of", "keys", "tray"],
+                                          ["centered_table", "plant"]]},
+      [("on", "keys", "tray"), ("central", "plant", 0.3)]),
+    # -- regional words ---------------------------------------------------------------------------
+    R("n-region-1", "dining", "Supper for me and my mum, I'm a leftie.", western(2),
+      {"people": 2, "left": 1, "left_who": "speaker"}),
+    R("n-region-2", "dining", "Set the table for tea for the four of us.", basic(4),
+      {"people": 4}),
+    R("n-region-3", "dining", "Set up dinner for me and my buddy, he's a southpaw.",
+      western(2), {"people": 2, "left": 1, "left_who": "other"}),
+    R("n-region-4", "coffee", "Could you pop the telly remote on the tray, cheers.",
+      ["tray", "remote_controller", "vase"],
+      {"placements": [["on_top_of", "remote_controller", "tray"]]},
+      [("on", "remote_controller", "tray")]),
+    R("n-region-5", "dining", "Tea for me and the missus, we sit across from each other.",
+      western(2), {"people": 2, "seating": "across"}),
+    # -- handedness by contrast and per activity -------------------------------------------------
+    R("n-hand-1", "dining", "My husband is left-handed, unlike me.", western(2),
+      {"people": 2, "left": 1, "left_who": "other"}),
+    R("n-hand-2", "dining", "Unlike my wife, I'm left-handed. Dinner for two.", western(2),
+      {"people": 2, "left": 1, "left_who": "speaker"}),
+    R("n-hand-3", "dining", "Dinner for two: I'm right-handed but my partner isn't.",
+      western(2), {"people": 2, "left": 1, "left_who": "other"}),
+    R("n-hand-4", "dining", "I write with my left hand but eat with my right; dinner for one.",
+      western(1), {"people": 1, "left": 0},
+      [("x_less", "fork_1", "serving_plate_1", True)]),
+    R("n-hand-5", "study", "I eat with my right hand but write with my left; desk for writing.",
+      ["paper", "pen", "mug"], {"left": 1, "activity": "notepad"},
+      [("x_less", "pen", "paper", True)]),
+    R("n-hand-6", "study", "I write with my right hand but use the mouse with my left; "
+      "computer work.", ["monitor", "keyboard", "mouse", "mug"],
+      {"left": 1, "activity": "computer"}, [("x_less", "mouse", "keyboard", True)]),
+    R("n-hand-7", "coffee", "Coffee for me, I'm ambidextrous.", ["coffee_cup_1", "vase"],
+      {"left": 0, "people": 1}),
+    # -- placements relative to people --------------------------------------------------------
+    R("n-person-1", "dining", "Dinner for two; the salt goes between our plates.", seasoned(2),
+      {"people": 2, "placements": [["between", "seasoning_1", "serving_plate_1",
+                                    "serving_plate_2"]]}),
+    R("n-person-2", "dining", "Dinner for two facing each other, put the sauce between us.",
+      seasoned(2), {"people": 2, "seating": "across",
+                    "placements": [["between", "seasoning_1", "serving_plate_1",
+                                    "serving_plate_2"]]},
+      [("central_y", "seasoning_1", 0.45)]),
+    R("n-person-3", "dining", "Dinner for three, keep the pepper away from the kid.",
+      basic(2) + baby(1) + ["seasoning_1"],
+      {"people": 3, "children": 1, "placements": [["away_from", "seasoning_1",
+                                                   "baby_plate_1"]]},
+      [("far", "seasoning_1", "baby_plate_1", 0.55)]),
+    R("n-person-4", "coffee", "Put the snacks right in front of me.",
+      ["snack_bowl", "vase", "candle_1"], {}, [("reach", "snack_bowl", 0.5)]),
+    R("n-person-5", "dining", "Dinner for two; my wife sits to my right and the salt goes next "
+      "to her.", seasoned(2), {"people": 2, "seating": "side_by_side"},
+      [("nearer", "seasoning_1", "serving_plate_2", "serving_plate_1")]),
+    R("n-person-6", "coffee", "Coffee for two on the sofa, put the cake between us.",
+      ["coffee_cup_1", "coffee_cup_2", "cake_plate_1"], {"people": 2},
+      [("between_x", "cake_plate_1", "coffee_cup_1", "coffee_cup_2")]),
+    # -- lists of objects --------------------------------------------------------------------------
+    R("n-list-1", "coffee", "Put the keys, the remote and my glasses on the tray.",
+      ["tray", "keys", "remote_controller", "glasses", "vase"],
+      {"placements": [["on_top_of", "keys", "tray"], ["on_top_of", "remote_controller", "tray"],
+                      ["on_top_of", "glasses", "tray"]]},
+      [("on", "keys", "tray"), ("on", "remote_controller", "tray")]),
+    R("n-list-2", "coffee", "Phone and keys go on the tray please.",
+      ["tray", "keys", "phone:0.08x0.16", "vase"],
+      {"placements": [["on_top_of", "keys", "tray"], ["on_top_of", "phone", "tray"]]},
+      [("on", "keys", "tray"), ("on", "phone", "tray")]),
+    # -- rows ordered by size, both directions ---------------------------------------------------
+    R("n-sort-1", "coffee", "Line the candles up from biggest to smallest.",
+      ["candle_1:0.2x0.2", "candle_2:0.12x0.12", "candle_3:0.16x0.16", "vase"],
+      {"placements": [["sorted_descending", "candle_1", "candle_3", "candle_2"]]},
+      [("sorted_x", ["candle_1", "candle_3", "candle_2"])]),
+    R("n-sort-2", "study", "Arrange the books by size, smallest first.",
+      ["book_1:0.12x0.4", "book_2:0.2x0.4", "book_3:0.16x0.4", "lamp"],
+      {"placements": [["sorted", "book_1", "book_3", "book_2"]]},
+      [("sorted_x", ["book_1", "book_3", "book_2"])]),
+    R("n-sort-3", "coffee", "candles in order of size please, largest on the left",
+      ["candle_1:0.12x0.12", "candle_2:0.2x0.2", "candle_3:0.16x0.16", "tray"],
+      {"placements": [["sorted_descending", "candle_2", "candle_3", "candle_1"]]},
+      [("sorted_x", ["candle_2", "candle_3", "candle_1"])]),
+    # -- regions, ends, corners, the centreline -------------------------------------------------
+    R("n-region-6", "coffee", "Put the plant at one end and the vase at the other.",
+      ["plant", "vase", "tray"], {}, [("end", "plant"), ("end", "vase"),
+                                      ("apart_x", "plant", "vase", 1.5)]),
+    R("n-region-7", "study", "Lamp in the back left corner please, laptop work.",
+      ["laptop", "lamp", "mug"], {"activity": "laptop"}, [("corner", "lamp")]),
+    R("n-region-8", "dining", "Dinner for one; keep the glass on the centre line of the table.",
+      basic(1), {"people": 1, "placements": [["on_vertical_centreline", "glass_1"]]},
+      [("centre_x", "glass_1", 0.15)]),
+    # -- the whole table ---------------------------------------------------------------------------
+    R("n-whole-1", "coffee", "Tidy up, but keep the middle of the table clear.",
+      ["tray", "vase", "candle_1", "candle_2"], {"activity": "tidy"},
+      [("clear_centre", ["tray", "vase", "candle_1", "candle_2"])]),
+    R("n-whole-2", "coffee", "Keep everything away from the edges, my toddler grabs things.",
+      ["tray", "vase", "candle_1"], {},
+      [("clear_edges", ["tray", "vase", "candle_1"])]),
+    # -- negated placements: where something does not go --------------------------------------
+    R("n-neg-1", "coffee", "Don't put the remote on the tray.",
+      ["tray", "remote_controller", "keys"],
+      {"unwanted": [], "placements": [["not_on_top_of", "remote_controller", "tray"]]},
+      [("not_on", "remote_controller", "tray")]),
+    R("n-neg-2", "coffee", "Get the keys off the tray.", ["tray", "keys", "vase"],
+      {"unwanted": [], "placements": [["not_on_top_of", "keys", "tray"]]},
+      [("not_on", "keys", "tray")]),
+    R("n-neg-3", "dining", "Dinner for one, but don't put the fork on the napkin.", western(1),
+      {"people": 1, "unwanted": [], "placements": [["not_on_top_of", "fork_1", "napkin_1"]]},
+      [("not_on", "fork_1", "napkin_1")]),
+    R("n-neg-4", "study", "Laptop work; keep the mug away from the laptop, I spill things.",
+      ["laptop", "mouse", "mug"], {"activity": "laptop",
+                                   "placements": [["away_from", "mug", "laptop"]]},
+      [("far", "mug", "laptop", 0.55)]),
+    R("n-neg-5", "dining", "Dinner for two, no spoons but put the glasses on the right.",
+      western(2), {"people": 2, "unwanted": ["spoon_1", "spoon_2"]}),
+    R("n-neg-6", "coffee", "Not the candles, just the vase in the middle.",
+      ["vase", "candle_1", "candle_2", "tray"],
+      {"unwanted": ["candle_1", "candle_2"], "placements": [["centered_table", "vase"]]},
+      [("central", "vase", 0.3)]),
+    # -- together and apart -----------------------------------------------------------------------
+    R("n-group-1", "coffee", "Keep the candles together.", ["candle_1", "candle_2", "vase",
+                                                             "tray"], {},
+      [("near", "candle_1", "candle_2", 0.5)]),
+    R("n-group-2", "coffee", "Spread the candles out.", ["candle_1", "candle_2", "vase"], {},
+      [("far", "candle_1", "candle_2", 0.55)]),
+    # -- indirect wishes -------------------------------------------------------------------------
+    R("n-indirect-1", "dining", "Lunch for me and my son, I need to help him eat.",
+      basic(1) + baby(1), {"people": 2, "children": 1, "seating": "side_by_side"}),
+    R("n-indirect-2", "dining", "My husband will be feeding our baby, dinner for the three of "
+      "us.", basic(2) + baby(1), {"people": 3, "children": 1}),
+    R("n-indirect-3", "study", "Desk for reading and keep my glasses handy.",
+      ["book_1", "glasses", "lamp", "mug"], {"activity": "reading"},
+      [("reach", "glasses", 0.5)]),
+    R("n-indirect-4", "dining", "A romantic dinner for a couple.", western(2), {"people": 2}),
+    R("n-indirect-5", "dining", "Set the table for me and my three little ones.",
+      basic(1) + baby(3), {"people": 4, "children": 3}),
+]
+SUITE += NEW_STYLES
+
 # -- scoring ------------------------------------------------------------------------------------
 
 def observed(family, plan, params: dict) -> dict[str, Any]:
@@ -455,6 +666,38 @@ def geometric(check: tuple, scene) -> tuple[bool, str]:
         worst = min(float(np.linalg.norm(_xy(scene, a) - _xy(scene, b)))
                     for i, a in enumerate(names) for b in names[i + 1:])
         return worst >= limit, f"closest pair {worst:.2f}"
+    if kind == "between_x":  # a's centre between b's and c's along the table
+        a, b, c = (_xy(scene, n)[0] for n in args)
+        return min(b, c) < a < max(b, c), f"x {a:.2f} vs {b:.2f}, {c:.2f}"
+    if kind == "sorted_x":  # left to right in this order
+        (names,) = args
+        xs = [float(_xy(scene, n)[0]) for n in names]
+        return xs == sorted(xs), f"x {np.round(xs, 2)}"
+    if kind == "centre_x":
+        a, tol = args
+        d = abs(_xy(scene, a)[0] - t.length / 2)
+        return d <= tol, f"{d:.2f} off the centreline"
+    if kind in ("clear_centre", "clear_edges"):
+        (names,) = args
+        bad = []
+        for n in names:
+            ext, _ = _box(scene, n)
+            if kind == "clear_centre":
+                inside = (ext[2] > t.length / 3 and ext[0] < 2 * t.length / 3
+                          and ext[3] > t.depth / 3 and ext[1] < 2 * t.depth / 3)
+            else:
+                inside = min(ext[0], ext[1], t.length - ext[2], t.depth - ext[3]) < 0.1
+            if inside:
+                bad.append(n)
+        return not bad, f"in the region: {bad}"
+    if kind == "not_on":
+        ok, detail = geometric(("on", *tuple(args)), scene)
+        return not ok, detail
+    if kind == "end":  # at one of the short ends
+        (a,) = args
+        ext, _ = _box(scene, a)
+        gap = min(ext[0], t.length - ext[2])
+        return gap <= 0.3, f"end gap {gap:.2f}"
     raise ValueError(f"unknown geometric check {kind!r}")
 
 

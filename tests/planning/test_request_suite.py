@@ -12,7 +12,10 @@ pytestmark = pytest.mark.slow
 
 #: Geometric checks the planner is known to miss, with the measured reason (see the README).
 KNOWN_MISSES = {
-    "d-count-6": "ten diners: four settings a side leave the sampler too little room",
+    "d-count-11": "nine diners (four a side and one at an end) come out best-effort at every "
+                  "seed 0-2, before issue 28's changes and after; the plates' spacing of 0.5 "
+                  "is met at 2 of 6 seeds of 9-10 diners before, 3 of 6 after (seed 0 of "
+                  "nine: 0.55 before, 0.46 after)",
     "d-seat-9": "'right next to me' links the two settings (glasses behind the row), but the "
                 "gaps left_of allows (up to 0.2 each) keep the plates 0.97-1.10 apart over "
                 "seeds 0-2, not always within 1.0",

@@ -162,9 +162,12 @@ def test_a_diner_in_the_middle_of_an_edge_has_the_dish_on_the_centreline(registr
     assert "vertical_symmetry_on_table(medium_plate_1, medium_plate_2)" in ramen
     assert "central_column(ramen_bowl)" in ramen
     assert not any(r.startswith("vertical_line_symmetry(ramen_bowl") for r in ramen)
+    # off the centreline a setting is still mirrored about its own dish (as people lay
+    # one), but its pair is not mirrored about the table's centreline
     side = {str(g) for g in api.plan("dining", "dinner for two, side by side",
                                      western(2)).relations}
-    assert not any(r.startswith("vertical_line_symmetry") for r in side)
+    assert "vertical_line_symmetry(serving_plate_1, napkin_1, knife_1)" in side
+    assert "vertical_symmetry_on_table(napkin_1, knife_1)" not in side
 
 
 def test_a_shared_grid_of_four_stays_compact_and_centred(registry):

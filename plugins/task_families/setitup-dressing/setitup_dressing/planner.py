@@ -42,7 +42,7 @@ def infer_containers_count(scene: Scene, catalog: Catalog) -> list[str]:
 
 
 def infer_the_handedness(ctx: RuleContext) -> Literal["right", "left"]:
-    return "left" if dominant_left(ctx.understanding) else "right"
+    return "left" if dominant_left(ctx.understanding, "groom") else "right"
 
 
 def classify_into_clusters(scene: Scene, catalog: Catalog) -> dict[str, list[str]]:

@@ -44,8 +44,19 @@ def _without_table_name(instruction: str) -> str:
 
 def infer_main_activities(instruction: str, scene: Scene, catalog: Catalog) -> Activity:
     """'tidy' (the sketch's storage&decoration) unless an activity is asked for; give it the
-    request's positive words (``RuleContext.text``) so a negated 'no party' triggers nothing."""
+    request's positive words (``RuleContext.text``) so a negated 'no party' triggers nothing.
+    What comes 'with' the activity accompanies it ('read my book with a cup of tea' is
+    reading), so the words outside 'with ...' phrases are read first."""
     instruction = _without_table_name(instruction)
+    main = re.sub(r"\bwith\b[^,.;:!?]*", " ", instruction, flags=re.IGNORECASE)
+    if main.strip() != instruction.strip():
+        found = _activity(main)
+        if found != "tidy":
+            return found
+    return _activity(instruction)
+
+
+def _activity(instruction: str) -> Activity:
     if mentions(instruction, "party", "gathering", "guests over", "friends over", "snacks",
                 "movie night", "celebration"):
         return "party"
@@ -282,7 +293,11 @@ def coffee_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
     ctx.understanding.topics = [params.activity]
     plan.note(f"activity {params.activity}, {params.participants} participant(s)")
     built = _coffee_relations(plan, params, seats, scene, catalog)
-    return finish(built, ctx, seats[0], seats, params.handedness)
+    objects = {o.name: o for o in ctx.scene.objects}
+    cups = [o for o in sorted(objects, key=natural_key)
+            if ctx.catalog.role_of(objects[o]) == "cup"]
+    mine = [cups[i::len(seats)][0] if cups[i::len(seats)] else None for i in range(len(seats))]
+    return finish(built, ctx, seats[0], seats, params.handedness, anchors=mine)
 
 
 def _coffee_relations(plan: PlanBuilder, params: CoffeeParameters, seats: list[Seat],
@@ -308,6 +323,12 @@ def _coffee_relations(plan: PlanBuilder, params: CoffeeParameters, seats: list[S
     locate_shared_objects(shared, scene, catalog, plan)
     centrepiece = locate_decoration_objects(decorations, plan, params.activity)
     locate_individual_objects(individual, seats, scene, catalog, plan, centrepiece)
+    if params.activity == "read" and mags and len(seats) == 1:
+        # the drink to hand beside what is read, on the reader's dominant side
+        objects = {o.name: o for o in scene.objects}
+        for c in [i for i in individual if catalog.role_of(objects[i]) == "cup"][:1]:
+            plan.beside(c, mags[0], seats[0].handedness, seats[0])
+            plan.add("horizontally_aligned", c, mags[0])
     locate_storage_objects(storage, scene, catalog, plan)
     locate_remaining_objects(remaining, scene, catalog, plan)
     return plan

@@ -101,7 +101,9 @@ def infer_the_dining_style(instruction: str, scene: Scene, catalog: Catalog) -> 
 
 
 def _long_side_capacity(n: int) -> int:
-    return 3 if n <= 8 else math.ceil((n - 2) / 2)
+    """Diners a long side seats: three up to six diners, four for seven or eight (a 3 m side
+    seats four; the short ends only once both long sides are full)."""
+    return 3 if n <= 6 else 4 if n <= 8 else math.ceil((n - 2) / 2)
 
 
 def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], table: Table
@@ -212,6 +214,56 @@ def _full_grid(n: int) -> bool:
     return any(n % r == 0 and n // r >= 2 for r in range(2, n // 2 + 1))
 
 
+#: A setting whose row takes more than this share of its diner's part of the edge stands
+#: its glasses behind the row, so that neighbouring settings do not run into each other.
+ROW_SHARE = 0.8
+
+
+def mark_crowded_settings(settings: list[Setting], scene: Scene) -> None:
+    """Settings too wide for their diner's share of the edge become compact (two glasses
+    each at a table for six leave no room between the settings otherwise)."""
+    widths = {o.name: float(o.size[0]) for o in scene.objects}
+    per_side: dict[str, int] = {}
+    for s in settings:
+        per_side[s.seat.edge] = per_side.get(s.seat.edge, 0) + 1
+    for s in settings:
+        if s.seat.edge not in ("front", "back"):
+            continue
+        main_roles = CHILD_MAIN if s.child else MAIN_ROLES
+        dish = next((s.items[r][0] for r in main_roles if s.items.get(r)), None)
+        row = [o for r in NON_DOMINANT + DOMINANT for o in s.items.get(r, [])]
+        if s.items.get("napkin"):  # the fork lies on the napkin
+            row = [o for o in row if o not in s.items.get("fork", [])]
+        width = sum(widths.get(o, 0.0) for o in [dish, *row] if o) + 0.02 * len(row)
+        if width > ROW_SHARE * s.seat.table.length / per_side[s.seat.edge]:
+            s.compact = True
+
+
+def order_the_adjacent_pair(settings: list[Setting], scene: Scene) -> None:
+    """'Right next to me': of the two ways the pair can sit, the one with fewer items
+    between their dishes, so they sit closest (a child with only a spoon on its right sits
+    on the right of an adult whose fork is on the left)."""
+    pair = [s for s in settings[:2] if s.seat.edge == "front"]
+    if len(pair) != 2:
+        return
+    widths = {o.name: float(o.size[0]) for o in scene.objects}
+
+    def facing(s: Setting, side: str) -> float:
+        weak = "left" if s.seat.handedness == "right" else "right"
+        roles = NON_DOMINANT if side == weak else DOMINANT
+        items = [o for r in roles for o in s.items.get(r, [])
+                 if not (s.compact and r in ("glass", "child_cup"))
+                 and not (r == "fork" and s.items.get("napkin"))]
+        return sum(widths.get(o, 0.0) for o in items)
+
+    left, right = sorted(pair, key=lambda s: s.seat.offset)
+    if facing(right, "right") + facing(left, "left") < facing(left, "right") + facing(
+            right, "left"):
+        a, b = left.seat, right.seat
+        left.seat = Seat(a.edge, b.offset, a.table, a.handedness, a.label)
+        right.seat = Seat(b.edge, a.offset, b.table, b.handedness, b.label)
+
+
 def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> None:
     """Per diner: the main dish near their edge, in front of them; the non-dominant side gets
     the napkin with the fork on it, the dominant side knife, chopsticks, spoon, then the glass,
@@ -256,9 +308,15 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                 # row instead of extending it, so neighbouring settings fit.
                 chain = [o for o in chain if o not in glasses]
                 far_half = "front_half" if seat.edge == "front" else "back_half"
-                for g in glasses:
-                    plan.add("vertically_aligned", g, chain[-1])
+                behind = chain[-1]
+                for i, g in enumerate(glasses):  # a second glass beside the first
+                    if i == 0:
+                        plan.add("vertically_aligned", g, behind)
+                    else:
+                        plan.beside(g, behind, side, seat)
+                        plan.add("horizontally_aligned", g, behind)
                     plan.add(far_half, g)
+                    behind = g
             prev = dish
             first += chain[:1]
             for item in chain:
@@ -277,10 +335,13 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                 else:  # a glass stands a little behind the row, still near the edge
                     plan.near_own_edge(item, seat)
                 prev = item
-        if len(first) == 2 and abs(seat.offset - seat.table.length / 2) < 1e-6:
-            # The dish between two items mirrored about the table's centreline sits on it.
-            plan.add("vertical_symmetry_on_table", *first)
+        if len(first) == 2 and seat.edge in ("front", "back") and per_side[seat.edge] < 4:
+            # The setting mirrored about its dish, as people lay one: the first items either
+            # side equally far (so a neighbour's knife never lies nearer than one's own fork).
             plan.add("vertical_line_symmetry", dish, *first)
+            if abs(seat.offset - seat.table.length / 2) < 1e-6:
+                # the dish between two items mirrored about the table's centreline is on it
+                plan.add("vertical_symmetry_on_table", *first)
         placed = plan.placed()
         for names in s.items.values():
             for o in names:
@@ -315,7 +376,8 @@ def locate_the_remaining_objects(others: list[str], plan: PlanBuilder, fallback:
             plan.fallback.append(o)
 
 
-def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) -> None:
+def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder,
+                                  adjacent: bool = False) -> None:
     """Facing diners' dishes mirror each other across the table; diners side by side have
     their dishes level and mirrored about the middle."""
     dishes = []
@@ -343,6 +405,17 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) ->
         if dish not in pinned and pairs:
             plan.add("central_column", dish)
     for row in (front, back):
+        # neighbours' settings never interleave: the outermost item of a setting lies
+        # between its own dish and the next setting's nearest item
+        ordered = sorted(row, key=lambda sd: sd[0].seat.offset)
+        for (sa, da), (sb, db) in itertools.pairwise(ordered):
+            if adjacent and (sa.seat.label, sb.seat.label) == _pair_labels(settings):
+                continue  # 'right next to me': seat_next_to_each_other joins them
+            outer_a, outer_b = _outermost(plan, da, "right_of"), _outermost(plan, db, "left_of")
+            if outer_a != da and outer_b != db:
+                plan.add("between", outer_a, da, outer_b)
+            plan.add("away_from", da, db)  # and their dishes a place apart
+    for row in (front, back):
         names = [d for _, d in row]
         for a, b in itertools.pairwise(names):
             plan.add("horizontally_aligned", a, b)
@@ -350,6 +423,12 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder) ->
             plan.add("vertical_symmetry_on_table", names[0], names[1])
         if len(names) >= 3:
             plan.add("aligned_in_horizontal_line", *names)
+
+
+def _pair_labels(settings: list[Setting]) -> tuple[str, str] | None:
+    pair = sorted((s for s in settings[:2] if s.seat.edge == "front"),
+                  key=lambda s: s.seat.offset)
+    return (pair[0].seat.label, pair[1].seat.label) if len(pair) == 2 else None
 
 
 def _outermost(plan: PlanBuilder, start: str, relation: str) -> str:
@@ -402,20 +481,27 @@ def dining_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
     children = sum(s.child for s in settings)
     style = infer_the_dining_style(ctx.text, scene, catalog)
     ctx.understanding.topics = [style]
+    shared, others = categorize_objects_based_on_ownership(scene, catalog, settings)
+    mark_crowded_settings(settings, scene)
+    if ctx.understanding.adjacent:
+        order_the_adjacent_pair(settings, scene)
+        seats = [s.seat for s in settings]
     plan.note(f"{len(seats)} diner(s), {children} child(ren), {style} style; seats: "
               + ", ".join(f"{s.label} at the {s.edge} edge x={s.offset:.2f} ({s.handedness}-"
                           f"handed{', child' if st.child else ''})"
                           for s, st in zip(seats, settings, strict=True)))
-    shared, others = categorize_objects_based_on_ownership(scene, catalog, settings)
     unknown = {o.name for o in scene.objects if catalog.find(o.name) is None}
     locate_shared_dishes(shared, plan, len(seats) == 1)
     locate_individual_cutleries(settings, plan)
     locate_the_remaining_objects(others, plan, unknown)
-    add_inter_group_relationships(settings, plan)
+    add_inter_group_relationships(settings, plan, ctx.understanding.adjacent)
     if ctx.understanding.adjacent:
         seat_next_to_each_other(settings, plan)
     me = seats[ctx.understanding.speaker_index or 0]
-    return finish(plan, ctx, me, seats, "left" if me.handedness == "left" else "right")
+    dishes = [next((s.items[r][0] for r in MAIN_ROLES + CHILD_MAIN if s.items.get(r)), None)
+              for s in settings]
+    return finish(plan, ctx, me, seats, "left" if me.handedness == "left" else "right",
+                  anchors=dishes)
 
 
 def parameters(instruction: str, scene: Scene, catalog: Catalog) -> DiningParameters:

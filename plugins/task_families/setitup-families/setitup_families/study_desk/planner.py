@@ -34,10 +34,13 @@ def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:
                   key=natural_key)
 
 
-def infer_the_handedness(ctx: RuleContext) -> Literal["right", "left"]:
+def infer_the_handedness(ctx: RuleContext, activity: str | None = None
+                         ) -> Literal["right", "left"]:
     """The user's dominant hand: left when they say so of themselves ('I'm a lefty', 'I write
-    with my left hand'), not for a denial ('I'm not left-handed', 'nobody here is')."""
-    return "left" if dominant_left(ctx.understanding) else "right"
+    with my left hand'), not for a denial ('I'm not left-handed', 'nobody here is'); the
+    hand for writing at a notepad, for the mouse otherwise, where the request says both."""
+    task = None if activity is None else ("write" if activity == "notepad" else "mouse")
+    return "left" if dominant_left(ctx.understanding, task) else "right"
 
 
 def infer_the_activity(ctx: RuleContext, scene: Scene, catalog: Catalog) -> str:
@@ -210,8 +213,8 @@ def study_desk_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
 
 
 def _parameters(ctx: RuleContext, scene: Scene, catalog: Catalog) -> StudyParameters:
-    return StudyParameters(handedness=infer_the_handedness(ctx),
-                           activity=infer_the_activity(ctx, scene, catalog))
+    activity = infer_the_activity(ctx, scene, catalog)
+    return StudyParameters(handedness=infer_the_handedness(ctx, activity), activity=activity)
 
 
 def parameters(instruction: str, scene: Scene, catalog: Catalog) -> StudyParameters:

@@ -1,0 +1,470 @@
+"""Placements read by a grammar: clauses, the mentions in each, and what a spatial word
+between them means.
+
+A request is cut into clauses (sentence ends, dashes, "but", "so", "then", commas and "and"
+where a new clause starts, never inside a list of objects). In each clause the mentions are
+found: groups of objects (a name, a category or alias, a plural, a list "the phone, keys and
+remote", a collective "everything"), people ("me", "us", "my wife", "the kids", "her") and
+spatial words. A group followed by a spatial word compiles to a *wish* on the group: to a
+region of the table ("in the middle", "at one end", "in the corner", "down the centre"), to
+another group ("on", "left of", "next to", "between A and B", "away from", "off"), to a
+person's place ("in front of me", "between us", "next to her"), as a row ("in a row",
+"by size", "largest first"), or the table as a whole ("keep the middle clear"). A negator
+whose scope holds the spatial word turns it into its opposite where the library has one
+("not on the tray" -> ``not_on_top_of``, "not in the middle" -> ``clear_of_centre``).
+
+The grammar only says what was asked; ``planning.placements`` turns each wish into the
+library's relations with the seats, and ``planning.accounting`` checks that every clause was
+read by something.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from itertools import pairwise
+
+#: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
+#: The first that matches wins, so longer phrases come first.
+SPATIAL: list[tuple[str, str, bool]] = [
+    (r"between", "between", True),
+    (r"(?:far |well |further )?away from|far from|apart from|at a distance from|"
+     r"not (?:too )?(?:near|close to|next to)", "away", True),
+    (r"off(?: of)?", "not_on", True),
+    (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
+     r"desk|middle|centre|center|corner|end))|upon|inside|in(?= the (?:tray|bowl|basket|"
+     r"box|dish))", "on", True),
+    (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
+    (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
+    (r"in front of", "front", True),
+    (r"behind|in back of|at the back of|beyond", "behind", True),
+    (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
+     "next", True),
+    (r"(?:in|at|to) the (?:very )?(?:middle|centre|center|heart)(?: of the (?:table|desk))?|"
+     r"(?:in|at) the cent(?:er|re) spot|centred|centered|in the middle", "centre", False),
+    (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
+     r"(?: line)?(?: of the (?:table|desk))?", "centreline", False),
+    (r"in (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?(?P<lr>left|right)?"
+     r" ?corner|cornered", "corner", False),
+    (r"(?:at|on|to) (?:the|one|either|each|both|opposite) (?:(?P<side>left|right|far|near|"
+     r"other|short) )?ends?(?: of the (?:table|desk))?|(?:at|on|to) the (?P<other>other)"
+     r"(?: one| side)?\b", "end", False),
+    (r"within (?:easy |arm's |my |his |her |their |our )?reach|close to (?:me|hand)|handy|"
+     r"near me|at hand|nearby|close by|reachable|in reach", "reach", False),
+    (r"out of (?:the|my|our|your|his|her|their) way|aside|to (?:one|the) side|away|"
+     r"out of sight|out of reach|put away|tucked away", "aside", False),
+    (r"stacked|in a stack|in a pile|piled(?: up)?|on top of each other|on top of one another",
+     "stack", False),
+    (r"(?:in|by|ordered by|sorted by|arranged by|according to|in order of) (?:their )?"
+     r"(?:size|width|height)(?: order)?|from (?:the )?(?:smallest|small|narrowest|tiniest|"
+     r"shortest)(?: one)? to (?:the )?(?:largest|biggest|big|large|widest|tallest)"
+     r"|smallest first|ascending|small to (?:big|large)", "sorted", False),
+    (r"from (?:the )?(?:largest|biggest|big|large|widest|tallest)(?: one)?(?: down)? to "
+     r"(?:the )?(?:smallest|small|narrowest|tiniest|shortest)|(?:largest|biggest|widest|"
+     r"tallest) first|(?:largest|biggest) (?:down|on the left)|descending|big to small|"
+     r"(?:by|in) (?:decreasing|descending) (?:size|width|order)", "sorted_descending", False),
+    (r"in a (?:neat |straight |tidy )?(?:row|line)|lined up|in line|side by side|"
+     r"next to each other|next to one another|beside each other", "row", False),
+    (r"together|grouped|in a group|close together|as a group", "together", False),
+    (r"apart|spread out|separated|separate|not together", "apart", False),
+    (r"(?:on|to|at|in) (?:the|my|your|our) (?:far |near )?(?P<half>left|right|back|front|"
+     r"rear)(?: side| half| edge| part| hand side)?(?: of the (?:table|desk))?(?!\s+of\b)",
+     "half", False),
+    (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right) )"
+     r"?edge", "edge", False),
+]
+#: Verbs whose object is the group they place: "stack the books", "line up the cans".
+VERB_FIRST: list[tuple[str, str]] = [
+    (r"stack(?: up)?|pile(?: up)?", "stack"),
+    (r"line up|put in a row|arrange in a row|set out in a row", "row"),
+    (r"sort|order|arrange|rank|line up", "sorted?"),  # a row by size when a size word follows
+    (r"group|gather|keep together|bunch", "together"),
+    (r"spread(?: out)?|separate|split up", "apart"),
+    (r"hide|clear away|put away|move away|push aside|push away|remove", "aside"),
+]
+#: The opposite a negator makes of a kind (None: the library has no such relation).
+NEGATED: dict[str, str | None] = {
+    "on": "not_on", "next": "away", "reach": "aside", "centre": "clear_centre",
+    "centreline": "clear_centre", "edge": "clear_edges", "together": "apart",
+    "apart": "together", "not_on": "on", "away": "next", "aside": "reach",
+    "front": None, "behind": None, "left": "right", "right": "left", "corner": None,
+    "end": "clear_edges", "stack": None, "row": None, "sorted": None,
+    "sorted_descending": None, "between": None, "half": "half_other",
+}
+_DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|" \
+       r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
+       r"few|couple of|pair of|a couple of|a pair of)"
+_LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
+            r"along with\s+)(?:" + _DET + r"\s+)*$"
+_FILL = r"(?:(?:is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|will|to|be|" \
+        r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
+        r"please|always|just|right(?= next| by| beside| behind| in| on| at)|directly|" \
+        r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
+        r"please)\s+)*"
+#: A new clause after "and" or a comma: a subject or an imperative verb.
+_STARTER = r"(?:i|i'm|i'll|i'd|i've|we|we're|we'd|we'll|you|he|she|they|it|it's|there|" \
+           r"please|put|place|keep|leave|set|make|have|move|give|lay|stack|line|sort|arrange|" \
+           r"hide|push|let|let's|can|could|would|also|then|my|our|his|her|their|the|" \
+           r"everything|nothing|no|don't|do|each|every|everyone|everybody|both|one|" \
+           r"clear|group|spread|order|gather)\b"
+PERSON = (r"\b(?P<p>me|myself|us|ourselves|(?:my|our) (?:place|seat|setting|spot|chair)|"
+          r"the two of us|both of us|each of us|all of us|everyone|everybody|each (?:diner|"
+          r"person|guest)|the (?:diners|guests|people|kids|children|adults)|"
+          r"(?:my|our|the) (?:wife|husband|partner|girlfriend|boyfriend|friend|son|daughter|"
+          r"kid|child|baby|toddler|mum|mom|dad|mother|father|guest|sister|brother)"
+          r"(?:'s (?:place|seat|setting|spot|chair))?|him|her|them)\b")
+
+
+@dataclass
+class Clause:
+    start: int
+    text: str
+
+    @property
+    def end(self) -> int:
+        return self.start + len(self.text)
+
+
+@dataclass
+class Group:
+    """A mention of one or more objects (a list or a plural counts as one group)."""
+
+    start: int
+    end: int
+    objects: list[str]
+    text: str
+
+
+@dataclass
+class Wish:
+    """What one phrase asks for: ``kind`` on ``objects``, relative to ``targets`` (objects)
+    or ``people`` (person words as said: 'speaker', 'other', 'child', 'all')."""
+
+    kind: str
+    objects: list[str]
+    text: str
+    span: tuple[int, int]
+    targets: list[str] = field(default_factory=list)
+    people: list[str] = field(default_factory=list)
+    detail: dict = field(default_factory=dict)
+    negated: bool = False
+
+
+def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
+    """Clauses of ``t``: at . ; ! ? and dashes, at 'but', 'so', 'then', 'because', 'while',
+    and at commas and 'and' unless they separate the items of a list of objects, or a new
+    clause does not start after the 'and'."""
+    cuts: list[tuple[int, int]] = []
+    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|so|then|because|"
+                         r"since|while|although|though|cause|cuz)\b", t):
+        cuts.append((m.start(), m.end()))
+    for m in re.finditer(r",|\band\b|&", t):
+        if _separates_list(t, m, groups):
+            continue
+        if m.group(0) != "," and not re.match(r"\s*" + _STARTER, t[m.end():]):
+            continue
+        cuts.append((m.start(), m.end()))
+    cuts.sort()
+    out, start = [], 0
+    for a, b in cuts:
+        if a >= start:
+            out.append(Clause(start, t[start:a]))
+            start = b
+    out.append(Clause(start, t[start:]))
+    return [c for c in out if c.text.strip(" ,")]
+
+
+def _separates_list(t: str, m: re.Match, groups: list[Group]) -> bool:
+    """Is this comma or 'and' inside a list of objects (one merged group)?"""
+    return any(g.start < m.start() and m.end() <= g.end for g in groups)
+
+
+def object_groups(t: str, index, everything: list[str]) -> list[Group]:
+    """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
+    words ('everything', 'all of it', 'things', 'the rest') as every object."""
+    mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)]
+    for m in re.finditer(r"\b(?:everything(?: else)?|all of it|all the (?:things|stuff|"
+                         r"objects|items)|(?:the )?rest|things|stuff|anything|it all|all of "
+                         r"them)\b", t):
+        if not any(g.start <= m.start() < g.end for g in mentions):
+            mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
+    mentions.sort(key=lambda g: g.start)
+    merged: list[Group] = []
+    for g in mentions:
+        sep = t[merged[-1].end:g.start] if merged else ""
+        own = _spatial_after(t, g.end)
+        if merged and re.fullmatch(_LIST_SEP, sep) and not (
+                own and ("," in sep or _target_of(t, merged[-1].start))):
+            # (not 'keys on the tray, plant in the middle' nor 'the vase on the tray and the
+            # candles in the middle': after a placement's target, a group with a placement
+            # of its own starts a new clause)
+            last = merged[-1]
+            names = last.objects + [n for n in g.objects if n not in last.objects]
+            merged[-1] = Group(last.start, g.end, names, t[last.start:g.end])
+        else:
+            merged.append(g)
+    return merged
+
+
+def _spatial_after(t: str, at: int) -> bool:
+    rest = t[at:]
+    fill = re.match(r"\s*" + _FILL, rest)
+    rest = rest[fill.end():]
+    return any(re.match(r"(?:" + p + r")\b", rest) for p, _k, _b in SPATIAL)
+
+
+def _target_of(t: str, start: int) -> bool:
+    """Does a binary spatial phrase end right before ``start`` (is what starts there the
+    reference of a placement)?"""
+    before = t[:start]
+    return any(re.search(r"(?:" + p + r")\s+(?:" + _DET + r"\s+)*$", before)
+               for p, _k, binary in SPATIAL if binary)
+
+
+def person_at(text: str) -> tuple[str, int] | None:
+    """The person a phrase starting ``text`` refers to (after determiners), and its length."""
+    m = re.match(r"\s*" + PERSON, text)
+    if not m:
+        return None
+    p = m.group("p")
+    if re.search(r"\b(?:kid|kids|child|children|baby|toddler|son|daughter)\b", p):
+        who = "child"
+    elif re.search(r"\b(?:me|myself)\b|^(?:my|our) (?:place|seat|setting|spot|chair)$", p):
+        who = "speaker"
+    elif re.search(r"\b(?:us|ourselves|two of us|both of us|each|all|everyone|everybody|"
+                   r"diners|guests|people|adults|them)\b", p):
+        who = "all"
+    else:
+        who = "other"
+    return who, m.end()
+
+
+def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: list,
+                sizes: dict[str, float], everything: list[str]) -> list[Wish]:
+    """Every wish the clauses hold (see the module's docstring)."""
+    out: list[Wish] = []
+    for clause in clauses:
+        inside = [g for g in groups if clause.start <= g.start < clause.end]
+        out += _whole_table(t, clause, negated, everything)
+        for i, g in enumerate(inside):
+            nxt = inside[i + 1] if i + 1 < len(inside) else None
+            previous = next((h for h in reversed(groups) if h.end <= g.start
+                             and h.objects != everything), None)
+            wish = _after(t, clause, g, nxt, negated, sizes, previous)
+            if wish is None:
+                wish = _verb_first(t, clause, g, negated, sizes)
+            if wish is not None:
+                out.append(wish)
+    out += _each(t, clauses, groups, out)
+    _other_ends(out)
+    return out
+
+
+def _kind_of(name: str) -> str:
+    return re.sub(r"_\d+$", "", name)
+
+
+def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
+          ) -> list[Wish]:
+    """'each with a notebook and a pencil', 'a glass and a plate apiece': the objects of
+    several kinds, n of each, make n sets (the first of each kind together, ...)."""
+    out = []
+    for clause in clauses:
+        text = t[clause.start:clause.end]
+        if not re.search(r"\b(?:each|apiece|every(?:one|body) (?:gets|has)|per person|one "
+                         r"each)\b", text):
+            continue
+        for g in (g for g in groups if clause.start <= g.start < clause.end):
+            if any(set(w.objects) & set(g.objects) for w in wishes):
+                continue
+            kinds: dict[str, list[str]] = {}
+            for n in g.objects:
+                kinds.setdefault(_kind_of(n), []).append(n)
+            counts = {len(v) for v in kinds.values()}
+            if len(kinds) >= 2 and len(counts) == 1 and counts.pop() >= 2:
+                sets = [list(s) for s in zip(*kinds.values(), strict=True)]
+                out.append(Wish("sets", list(g.objects), g.text, (g.start, g.end),
+                                detail={"sets": sets}))
+    return out
+
+
+def _other_ends(wishes: list[Wish]) -> None:
+    """'one at one end and the other at the other end': the two ends, in order."""
+    ends = [w for w in wishes if w.kind == "end"]
+    for first, second in pairwise(ends):
+        if second.detail.get("side") == "other":
+            first.detail.setdefault("side", "left")
+            second.detail["side"] = "right" if first.detail["side"] != "right" else "left"
+
+
+def _sentence(t: str, start: int) -> str:
+    """``t`` from ``start`` to the end of its sentence."""
+    m = re.compile(r"[.;!?]").search(t, start)
+    return t[start:m.start() if m else len(t)]
+
+
+def _is_negated(pos: int, negated: list) -> bool:
+    return any(a <= pos < b for a, b in negated)
+
+
+def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
+           sizes: dict[str, float], previous: Group | None = None) -> Wish | None:
+    """The wish a spatial phrase right after group ``g`` makes."""
+    end = nxt.start if nxt is not None else clause.end
+    rest = t[g.end:clause.end]
+    fill = re.match(r"\s*(?:(?:not|n't|never|don't|do not|shouldn't|should not|mustn't|"
+                    r"isn't|aren't|won't|go|goes)\s+)*" + _FILL, rest)
+    at = g.end + fill.end()
+    there = re.match(r"\s*(?:(?:go|goes|be|stay)\s+)?(?:(?:in|on|over) )?there\b|"
+                     r"\s*(?:on|in|onto|into) (?:it|that|this)\b", t[g.end:clause.end])
+    if there and previous is not None:  # 'so I can put my keys there': the last place named
+        stop = g.end + there.end()
+        wish = Wish("on", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    targets=[n for n in previous.objects if n not in g.objects],
+                    negated=_is_negated(g.start, negated))
+        return _finish(wish, sizes) if wish.targets else None
+    for pattern, kind, binary in SPATIAL:
+        m = re.match(r"(?:" + pattern + r")\b", t[at:clause.end])
+        if not m:
+            continue
+        phrase_end = at + m.end()
+        neg = _is_negated(at, negated) or (_is_negated(g.start, negated) and kind != "away")
+        detail = {k: v for k, v in m.groupdict().items() if v}
+        if detail.pop("other", None):
+            detail["side"] = "other"
+        wish = Wish(kind, list(g.objects), "", (g.start, phrase_end), negated=neg,
+                    detail=detail)
+        if binary and not _target(t, clause, wish, nxt, phrase_end, end, previous):
+            continue
+        wish.text = t[wish.span[0]:wish.span[1]].strip()
+        return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
+    return None
+
+
+def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: int,
+            end: int, previous: Group | None = None) -> bool:
+    """The reference a binary phrase names: the next group, or a person ('me', 'us')."""
+    gap = t[phrase_end:nxt.start] if nxt is not None else None
+    it = re.match(r"\s*(?:it|that|this one|that one)\b", t[phrase_end:clause.end])
+    if it and previous is not None:  # 'the snacks next to it': the last thing named
+        wish.targets = [n for n in previous.objects if n not in wish.objects]
+        wish.span = (wish.span[0], phrase_end + it.end())
+        return bool(wish.targets)
+    # determiners, and at most one short word a typo made of one ('teh', 'da')
+    if nxt is not None and re.fullmatch(r"\s*(?:" + _DET + r"\s+)*(?:[a-z]{1,3}\s+)?"
+                                        r"(?:" + _DET + r"\s+)*", gap):
+        targets = [n for n in nxt.objects if n not in wish.objects]
+        if wish.kind == "between" and len(targets) < 2:
+            m = re.match(r"\s*(?:and|&)\s+", t[nxt.end:clause.end])
+            other = person_at(t[nxt.end + m.end():clause.end]) if m else None
+            if other is None:
+                return False
+            wish.people = [other[0]]
+            wish.span = (wish.span[0], nxt.end + m.end() + other[1])
+        if not targets:
+            return False
+        wish.targets = targets
+        wish.span = (wish.span[0], max(wish.span[1], nxt.end))
+        return True
+    person = person_at(t[phrase_end:clause.end])
+    if person is None:
+        return False
+    who, length = person
+    wish.people = [who]
+    stop = phrase_end + length
+    if wish.kind == "between":
+        m = re.match(r"\s*(?:and|&)\s+", t[stop:clause.end])
+        second = person_at(t[stop + m.end():clause.end]) if m else None
+        if second is not None:
+            wish.people.append(second[0])
+            stop += m.end() + second[1]
+        elif who != "all":
+            return False
+    wish.span = (wish.span[0], stop)
+    return True
+
+
+def _verb_first(t: str, clause: Clause, g: Group, negated: list, sizes: dict[str, float]
+                ) -> Wish | None:
+    """'stack the books', 'line up the cans', 'sort the books from largest to smallest'."""
+    before = t[clause.start:g.start]
+    for pattern, kind in VERB_FIRST:
+        m = re.search(r"\b(?:" + pattern + r")\s+(?:up\s+)?(?:" + _DET + r"\s+)*$", before)
+        if not m:
+            continue
+        start = clause.start + m.start()
+        stop = g.end
+        if kind == "sorted?":
+            tail = t[g.end:clause.end]
+            for pat, k, _b in SPATIAL:
+                if k in ("sorted", "sorted_descending"):
+                    s = re.match(r"\s*(?:" + pat + r")\b", tail)
+                    if s:
+                        kind, stop = k, g.end + s.end()
+                        break
+            else:
+                if pattern.startswith("line"):
+                    kind = "row"
+                else:
+                    continue
+        wish = Wish(kind, list(g.objects), t[start:stop].strip(), (start, stop),
+                    negated=_is_negated(start, negated))
+        return _finish(wish, sizes, _sentence(t, stop), stop)
+    return None
+
+
+def _whole_table(t: str, clause: Clause, negated: list, everything: list[str]) -> list[Wish]:
+    """Wishes about the whole table: 'keep the middle clear', 'nothing near the edges'."""
+    text = t[clause.start:clause.end]
+    out = []
+    area = {"centre": r"(?:middle|centre|center)(?: of the (?:table|desk))?",
+            "edges": r"(?:edges?|sides?|borders?|rim)(?: of the (?:table|desk))?"}
+    for name, region in area.items():
+        kind = "clear_centre" if name == "centre" else "clear_edges"
+        patterns = [
+            r"(?:keep|leave|have|want|need|let)\s+(?:the\s+)?" + region
+            + r"\s+(?:clear|free|empty|open|uncluttered|bare|clean|tidy)",
+            r"(?:the\s+)?" + region + r"\s+(?:should|must|has to|needs to)?\s*(?:be|stay|stays|"
+            r"remain)\s+(?:clear|free|empty|open|uncluttered|bare)",
+            r"(?:clear|free up|empty)\s+(?:the\s+)?" + region,
+            r"(?:nothing|no clutter|no objects?|no things|no stuff|not anything|don't put "
+            r"anything|do not put anything|put nothing)\s+(?:in|at|on|near|by|close to|"
+            r"too close to|along)\s+(?:the\s+)?" + region,
+            r"(?:everything|things|stuff|it all|all of it|objects|items)\s+(?:well\s+)?"
+            r"(?:away from|clear of|off|out of|back from|not (?:too )?(?:near|close to))"
+            r"\s+(?:the\s+)?" + region,
+            r"(?:away from|clear of|back from|not (?:too )?(?:near|close to))\s+(?:the\s+)?"
+            + region,
+        ]
+        for p in patterns:
+            m = re.search(r"\b" + p + r"\b", text)
+            if m:
+                s = clause.start + m.start()
+                out.append(Wish(kind, list(everything), m.group(0).strip(),
+                                (s, clause.start + m.end()), detail={"whole_table": True}))
+                break
+    return out
+
+
+_DESCENDING = (r"\b(?:largest|biggest|widest|tallest|big|large)(?: one)?(?: ones)? (?:first|"
+               r"down|on the left|to the left)|\bdescending|\bdecreasing|\bbig to small|"
+               r"\bfrom (?:the )?(?:largest|biggest|big|large|widest|tallest)")
+
+
+def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int = 0) -> Wish:
+    """Negation applied; a sorted row's objects in the order its relation lists them ('by
+    size, biggest first' is a descending row)."""
+    cue = re.search(_DESCENDING, rest) if wish.kind == "sorted" else None
+    if cue:
+        wish.kind = "sorted_descending"
+        wish.span = (wish.span[0], max(wish.span[1], rest_start + cue.end()))
+    if wish.negated:
+        opposite = NEGATED.get(wish.kind)
+        wish.detail["asked"] = wish.kind
+        wish.kind = opposite if opposite else "unsupported_negation"
+    if wish.kind == "centre":  # the biggest at the centre, the rest around it
+        wish.objects = sorted(wish.objects, key=lambda n: -sizes.get(n, 0.0))
+    if wish.kind in ("sorted", "sorted_descending"):
+        wish.objects = sorted(wish.objects, key=lambda n: sizes.get(n, 0.0),
+                              reverse=wish.kind == "sorted_descending")
+    return wish
