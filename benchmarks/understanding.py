@@ -74,6 +74,8 @@ def run(geometry: bool, candidates: int, verbose: bool, suite=SUITE) -> int:
               f"layouts: {len(best_effort)} {best_effort}")
         print(f"silent misses (a check failed on an ok layout with no warning): "
               f"{len(silent)} {silent}")
+        if not seconds:
+            return failed_checks
         print(f"arrange wall time (in-process, K={candidates}): median "
               f"{statistics.median(seconds):.2f}s, max {max(seconds):.2f}s; over 3.5s: "
               + (", ".join(f"{i} ({n} objects) {t:.1f}s" for t, i, n in sorted(slow)[::-1]

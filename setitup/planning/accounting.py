@@ -37,7 +37,7 @@ again going gonna wanna gotta go there's have has having had one thing things st
 good great fine usual typical standard basic tidy neat
 """
 FILLER = frozenset(_FILLER_WORDS.split())
-_PLACE_WORD = (r"\b(?:put|place|keep|leave|move|lay|stand|stack|pile|position|store|hide|push|"
+_PLACE_WORD = (r"\b(?:put|keep|leave|move|lay|stand|stack|pile|position|store|hide|push|"
                r"line|sort|group|spread|between|beside|next to|near|left of|right of|"
                r"in front of|behind|on top of|middle|centre|center|corner|edge|edges|end|"
                r"away|apart|together|within reach|handy|row|order)\b")

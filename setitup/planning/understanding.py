@@ -216,7 +216,7 @@ def count_people(t: str) -> Count:
     listed = _enumerated(t)
     if c.total is None or (listed and c.adults is None and listed > c.total):
         c.total = listed or c.total  # 'me, my wife and our two kids': the list counts all
-    if c.total is None and re.search(r"\b(?:a couple|the two of us|the pair of us)\b", t):
+    if c.total is None and re.search(r"\b(?:a couple(?! of)|the two of us|the pair of us)\b", t):
         c.total = 2
     if c.total is None and re.search(r"\b(?:just me|for me|for myself|by myself|alone|solo|"
                                      r"for one|just for myself|table for one)\b", t):
@@ -249,6 +249,8 @@ def _enumerated(t: str) -> int | None:
     n = 0
     for item in re.split(sep, m.group(1)):
         words = item.split()
+        if re.search(r"\b(?:couple|pair) of\b", item):
+            continue  # 'a couple of books' is a quantity, not a couple
         k = next((number(w) for w in words if number(w)), None)
         if words and words[0] in ("me", "myself"):
             n += 1

@@ -97,6 +97,8 @@ def infer_the_dining_style(instruction: str, scene: Scene, catalog: Catalog) -> 
     if mentions(instruction, "chinese", "asian", "chopsticks", "rice") or (
             "chopsticks" in roles and "fork" not in roles):
         return "chinese"
+    # Western is the default; naming it is still a reading, so the clause counts as understood.
+    mentions(instruction, "western", "european", "american", "continental")
     return "western"
 
 

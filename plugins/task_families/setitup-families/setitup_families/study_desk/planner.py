@@ -58,7 +58,7 @@ def infer_the_activity(ctx: RuleContext, scene: Scene, catalog: Catalog) -> str:
         return "notepad"
     if mentions(text, "laptop", "laptops"):
         return "laptop"
-    if mentions(text, "computer", "pc", "desktop", "monitor"):
+    if mentions(text, "computer", "pc", "desktop", "monitor", "gaming"):
         return "computer"
     if mentions(text, "read", "reading"):
         return "reading"
