@@ -1,5 +1,6 @@
-"""The asked-for relations (between, away from, not on, clearances, centrelines, descending
-sort) from their shipped weights: ``python -m benchmarks.asked [--seeds 3]``.
+"""The asked-for relations from their shipped weights: ``python -m benchmarks.asked [--seeds 3]``.
+
+Between, away from, not on, in front of, behind, clearances, centrelines, descending sort.
 
 1. Single-relation success of each denoiser alone (256 samples, 50 levels, temperature 0.5, the
    training metric), and for the windowed ``sorted`` relations that of their runs.
@@ -24,7 +25,8 @@ from setitup.diffusion.train import success_rate
 from setitup.models import GroundRelation
 from setitup.registry import load_registry
 
-ASKED = ["between", "away_from", "not_on_top_of", "clear_of_edges", "clear_of_centre",
+ASKED = ["between", "away_from", "not_on_top_of", "in_front_of", "behind", "clear_of_edges",
+         "clear_of_centre",
          "on_vertical_centreline", "on_horizontal_centreline", "sorted", "sorted_descending"]
 
 #: One asked relation added to the dining plan: what a person might say of a setting.
@@ -36,6 +38,8 @@ ADDED = [
     ("glass 1 out of the middle", ["clear_of_centre", "glass_1"]),
     ("the fork not on the napkin (its on_top_of dropped)", ["not_on_top_of", "fork_1",
                                                             "napkin_1"]),
+    ("glass 1 behind its plate (what placed the glass dropped)", ["behind", "glass_1",
+                                                                  "serving_plate_1"]),
 ]
 
 
@@ -64,6 +68,8 @@ def main() -> None:
             if extra[0] == "not_on_top_of":
                 relations = [g for g in relations if not (
                     g.relation == "on_top_of" and g.objects == extra[1:])]
+            if extra[0] == "behind":  # as a wish: the placed object loses what placed it
+                relations = [g for g in relations if g.objects[0] != extra[1]]
             relations.append(added)
         held = clean = 0
         for seed in range(args.seeds):

@@ -4,9 +4,8 @@ overrides the family's defaults.
 "put A on/next to/left of/right of/in front of/behind B", "A in the middle", "in the corner",
 "within reach", "out of the way", "on the left", "stack the As" become the library's relations
 on the objects named, in the speaker's frame of view. The library has no "in front of"
-relation: it is A vertically aligned with B and near the speaker's edge (B's own place at that
-edge gives way); "behind" is the mirror image where nobody sits across the table, else only the
-alignment.
+relation in the speaker's frame: it is the camera-frame ``in_front_of``, ``behind``, ``left_of``
+or ``right_of`` that points at the speaker's edge, and "behind" the one pointing away.
 An object placed explicitly loses the family's default relations that place it (those where it
 is the placed argument, and alignments and symmetries it is part of), keeps those where others
 are placed relative to it, and contradictions left between defaults and wishes are resolved in
@@ -34,6 +33,14 @@ def _rel(name: str, *objs: str) -> GroundRelation:
 def _beside(a: str, b: str, side: str, seat: Seat) -> GroundRelation:
     camera = side if seat.edge != "back" else _OPPOSITE[side]
     return _rel(f"{camera}_of", a, b)
+
+
+def _toward(a: str, b: str, seat: Seat, nearer: bool) -> GroundRelation:
+    """A immediately in front of B (``nearer`` the person at ``seat``) or behind it, as the
+    library's camera-frame relation: the camera sits at the front edge."""
+    toward = {"front": "in_front_of", "back": "behind", "left": "left_of", "right": "right_of"}
+    away = {"front": "behind", "back": "in_front_of", "left": "right_of", "right": "left_of"}
+    return _rel((toward if nearer else away)[seat.edge], a, b)
 
 
 def _column(obj: str, seat: Seat) -> GroundRelation:
@@ -96,7 +103,7 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if not b and anchors and kind not in ("next", "front"):
             b = anchors[:1]
         if b:
-            return _to_objects(kind, a, b, seat, seats, dominant)
+            return _to_objects(kind, a, b, seat, dominant)
         if people and kind in ("next", "front"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":
@@ -114,10 +121,9 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
     return _regions(wish, a, seat, seats)
 
 
-def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, seats: list[Seat],
-                dominant: str) -> list[GroundRelation]:
+def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
+                ) -> list[GroundRelation]:
     out: list[GroundRelation] = []
-    across = any(s.edge == _OPPOSITE[seat.edge] for s in seats)
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
     for x, y in pairs:
         if x == y:
@@ -132,12 +138,10 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, seats: list[S
             out.append(_beside(x, y, kind, seat))
         elif kind == "next":
             out += [_beside(x, y, dominant, seat), _rel("horizontally_aligned", x, y)]
-        elif kind == "front":
-            out += [_rel("vertically_aligned", x, y), _rel(f"near_{seat.edge}_edge", x)]
-        elif kind == "behind":
-            out.append(_rel("vertically_aligned", x, y))
-            if not across:
-                out.append(_rel(f"near_{_OPPOSITE[seat.edge]}_edge", x))
+        elif kind in ("front", "behind"):
+            out.append(_toward(x, y, seat, nearer=kind == "front"))
+            if seat.edge in ("front", "back"):
+                out.append(_rel("vertically_aligned", x, y))
     return out
 
 

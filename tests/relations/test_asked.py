@@ -1,13 +1,14 @@
 """The asked-for relations of the built-in library (``setitup_relations.asked``)."""
 
+import numpy as np
 import pytest
 
 from setitup import geometry
 from setitup.extract import active_relations
-from setitup.models import Scene
+from setitup.models import Scene, Table
 
-ASKED = ["between", "away_from", "not_on_top_of", "clear_of_edges", "clear_of_centre",
-         "on_vertical_centreline", "on_horizontal_centreline"]
+ASKED = ["between", "away_from", "not_on_top_of", "in_front_of", "behind", "clear_of_edges",
+         "clear_of_centre", "on_vertical_centreline", "on_horizontal_centreline"]
 
 
 #: Relations whose rule (with their generation margin) does part of the keeping (asked.py).
@@ -85,3 +86,22 @@ def test_extraction_does_not_report_relations_that_hold_by_accident(relations):
     found = {g.relation for g in active_relations(s, relations.values())}
     assert not found & set(ASKED)
     assert _holds(relations["away_from"], s, ["a", "b"])  # it holds; it is just not reported
+
+
+def test_behind_and_in_front_of_need_a_small_gap_and_an_overlap_across(relations):
+    behind, front = relations["behind"], relations["in_front_of"]
+    s = _scene({"knife": (1.0, 1.0, 0), "glass": (1.0, 1.2, 0), "far": (1.0, 1.6, 0),
+                "aside": (1.3, 1.2, 0)})
+    assert _holds(behind, s, ["glass", "knife"]) and _holds(front, s, ["knife", "glass"])
+    assert not _holds(front, s, ["glass", "knife"])  # the other way round
+    assert not _holds(behind, s, ["far", "knife"])  # behind, but not immediately
+    assert not _holds(behind, s, ["aside", "knife"])  # no overlap across
+
+
+def test_in_front_of_iff_behind_reversed(relations):
+    rng = np.random.default_rng(0)
+    sizes = rng.uniform(0.05, 0.6, (5000, 2, 2))
+    poses = np.concatenate([rng.uniform(0, 2, (5000, 2, 2)), np.zeros((5000, 2, 1))], -1)
+    front = relations["in_front_of"].classify(sizes, poses, Table())
+    behind_rev = relations["behind"].classify(sizes[:, ::-1], poses[:, ::-1], Table())
+    assert front.any() and np.array_equal(front, behind_rev)

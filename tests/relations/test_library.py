@@ -58,7 +58,8 @@ BREAKERS = {
 }
 
 
-ASKED_NAMES = {"between", "away_from", "not_on_top_of", "clear_of_edges", "clear_of_centre",
+ASKED_NAMES = {"between", "away_from", "not_on_top_of", "in_front_of", "behind",
+               "clear_of_edges", "clear_of_centre",
                "on_vertical_centreline", "on_horizontal_centreline"}
 
 

@@ -1,6 +1,6 @@
-"""The built-in relation library of setitup: the paper's 24 spatial relations and 7 for what
-people ask that the paper's cannot say (``asked``: between, away from, not on, areas kept clear,
-the centrelines).
+"""The built-in relation library of setitup: the paper's 24 spatial relations and 9 for what
+people ask that the paper's cannot say (``asked``: between, away from, not on, in front of,
+behind, areas kept clear, the centrelines).
 
 Registered through the ``setitup.relations`` entry point exactly as a third-party plugin would
 be. Importing this module is cheap (numpy only); trained denoisers load on first use.
@@ -17,7 +17,7 @@ SETITUP_PLUGIN_API = 1
 
 def library() -> list:
     """The 24 paper relations, in the paper's order (unary, binary, ternary, variable arity),
-    then the 7 asked-for ones."""
+    then the 9 asked-for ones."""
     relations = [*unary.relations(), *binary.relations(), *ternary.relations(),
                  *variable.relations(), *asked.relations()]
     for relation in relations:

@@ -1,5 +1,6 @@
 """Relations for what people ask that the paper's library cannot say: an object between two
-others, away from one, not on one, areas of the table kept clear, the table's centrelines.
+others, away from one, not on one, in front of or behind one, areas of the table kept clear,
+the table's centrelines.
 
 Relation extraction does not report these (``extracted = False``): in a tidy layout most pairs
 are "away from" each other, most objects "not on" most others and many "between" two, so they
@@ -32,7 +33,7 @@ from setitup.plugin import (
     uniform_between,
 )
 
-from .base import ALIGN_TOL
+from .base import ALIGN_TOL, CLOSE_GAP, Y_OVERLAP
 from .binary import _anywhere
 from .unary import _place
 
@@ -131,6 +132,60 @@ class AwayFrom(Extra):
         # 69 % (72 % at 4x the steps): the learned density leaks into the excluded disc.
         return sizes, np.stack([_anywhere(rng, sizes[:, 0], frame),
                                 _anywhere(rng, sizes[:, 1], frame)], 1)
+
+
+class InFront(Extra):
+    """in_front_of(A, B): A immediately in front of B (nearer the front edge, where the viewer
+    sits); behind(A, B): A immediately behind B. The paper's ``left_of`` turned a quarter: the
+    library could say "beside" but not "a glass behind the knife", so a glass "behind" the row
+    could end up at the table's edge in front of it."""
+
+    margins = True
+
+    def __init__(self, side: str, description: str):
+        self.side = side
+        facing = ("A's back side and B's front side" if side == "front"
+                  else "A's front side and B's back side")
+        self.info = info(
+            "in_front_of" if side == "front" else "behind",
+            Arity.fixed(2),
+            description,
+            f"In the canonical camera frame (viewer at the front edge, y = 0): the gap between "
+            f"{facing} (bounding boxes) is between 0 and CLOSE_GAP = {CLOSE_GAP} (y depth/2), and "
+            f"their x extents overlap by at least X_OVERLAP = {Y_OVERLAP} of the smaller x extent. "
+            f"{'in_front_of' if side == 'front' else 'behind'}(A, B) holds exactly when "
+            f"{'behind' if side == 'front' else 'in_front_of'}(B, A) does; mirroring for a diner "
+            "at the back is the planner's job.",
+            {"CLOSE_GAP": CLOSE_GAP, "X_OVERLAP": Y_OVERLAP},
+            kind="functional", selective=True,
+            argument_names=["obj_a", "obj_b"],
+        )
+
+    def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        sizes, poses = as_batch(sizes, poses)
+        f = Frame.of(table)
+        b = boxes(sizes, poses)
+        near, far = (0, 1) if self.side == "front" else (1, 0)
+        gap = b["ymin"][:, far] - b["ymax"][:, near]
+        overlap = np.minimum(b["xmax"][:, 0], b["xmax"][:, 1]) - np.maximum(
+            b["xmin"][:, 0], b["xmin"][:, 1])
+        smaller = np.minimum(b["xmax"][:, 0] - b["xmin"][:, 0], b["xmax"][:, 1] - b["xmin"][:, 1])
+        return relu(-gap) + relu(gap - CLOSE_GAP * f.sy) + relu(Y_OVERLAP * smaller - overlap)
+
+    def propose(self, rng, sizes, frame):
+        m = len(sizes)
+        pb = _anywhere(rng, sizes[:, 1], frame)
+        theta_a = sample_thetas(rng, (m,))
+        half_a = geometry.half_extents(sizes[:, 0], theta_a)
+        half_b = geometry.half_extents(sizes[:, 1], pb[:, 2])
+        # Small gaps, as for left_of: the gap's share of CLOSE_GAP from a Beta(1, 2).
+        gap = (0.005 + 0.94 * rng.beta(1.0, 2.0, size=m)) * CLOSE_GAP * frame.sy
+        sign = -1.0 if self.side == "front" else 1.0
+        y = pb[:, 1] + sign * (half_b[:, 1] + gap + half_a[:, 1])
+        small = np.minimum(half_a[:, 0], half_b[:, 0])
+        reach = np.maximum(half_a[:, 0] + half_b[:, 0] - 2 * Y_OVERLAP * small, 0.0)
+        x = pb[:, 0] + rng.uniform(-0.95, 0.95, size=m) * reach
+        return sizes, np.stack([np.stack([x, y, theta_a], -1), pb], 1)
 
 
 class NotOnTopOf(Extra):
@@ -268,6 +323,10 @@ def relations() -> list[GeneratedRelation]:
         Between(),
         AwayFrom(),
         NotOnTopOf(),
+        InFront("front", "Obj_A is immediately in front of Obj_B (nearer the front edge) viewed "
+                         "from the canonical camera frame."),
+        InFront("behind", "Obj_A is immediately behind Obj_B (farther from the front edge) "
+                          "viewed from the canonical camera frame."),
         ClearOfEdges(),
         ClearOfCentre(),
         OnCentreline("vertical", "Obj is centred on the table's vertical centreline, midway "

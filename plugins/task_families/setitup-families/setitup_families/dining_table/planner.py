@@ -314,6 +314,9 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                 for i, g in enumerate(glasses):  # a second glass beside the first
                     if i == 0:
                         plan.add("vertically_aligned", g, behind)
+                        # farther from the diner: behind it for a front seat, in the camera's
+                        # frame in front of it for a back seat
+                        plan.add("behind" if seat.edge == "front" else "in_front_of", g, behind)
                     else:
                         plan.beside(g, behind, side, seat)
                         plan.add("horizontally_aligned", g, behind)
