@@ -8,12 +8,17 @@ relations that hold in ours. Printed: the share of the authors' relations ours k
 and per relation type, and the relations ours hold that the authors' layout does not.
 
 No relation is judged incidental here: every relation the reading finds in a reference counts.
+Identical objects are interchangeable, though: the authors' ``beverage_1`` and ours need not be
+the same one of six identical cans, so besides the share by name the share is given with ours
+relabelled within each group of identical objects (same name but for its number, same
+footprint) to keep the most (``best_relabelling``); the per-type table uses the latter.
 """
 
 from __future__ import annotations
 
 import argparse
 import collections
+import itertools
 import sys
 import time
 
@@ -27,6 +32,42 @@ def _cases(reg, families: list[str] | None):
         for case in reg.families[name].dev_cases():
             if case.scene.is_posed:
                 yield name, case
+
+
+def interchangeable(scene) -> list[list[str]]:
+    """Groups of objects a person would not tell apart: the same name but for its number and
+    the same footprint."""
+    groups: dict[tuple, list[str]] = collections.defaultdict(list)
+    for o in scene.objects:
+        stem, _, number = o.name.rpartition("_")
+        if stem and number.isdigit():
+            groups[(stem, round(o.size[0], 3), round(o.size[1], 3))].append(o.name)
+    return [g for g in groups.values() if len(g) > 1]
+
+
+def _relabel(relations: set, mapping: dict[str, str]) -> set:
+    from setitup.evaluation.authors import _key
+
+    return {_key(r, tuple(mapping.get(n, n) for n in objs)) for r, objs in relations}
+
+
+def best_relabelling(reference: set, ours: set, groups: list[list[str]]) -> set:
+    """``ours`` with the names within each group of identical objects permuted to keep the
+    most of ``reference``: every permutation of a group of up to six, else swaps while one
+    gains; group by group, twice over (a group's best order can depend on another's)."""
+    current = ours
+    for _ in range(2):
+        for group in groups:
+            if len(group) <= 6:
+                orders = (dict(zip(group, perm, strict=True))
+                          for perm in itertools.permutations(group))
+            else:
+                orders = ({a: b, b: a} for a, b in itertools.combinations(group, 2))
+            for mapping in orders:
+                relabelled = _relabel(current, mapping)
+                if len(reference & relabelled) > len(reference & current):
+                    current = relabelled
+    return current
 
 
 def measure(seeds: list[int], families: list[str] | None = None) -> dict:
@@ -44,6 +85,8 @@ def measure(seeds: list[int], families: list[str] | None = None) -> dict:
             t0 = time.perf_counter()
             ours = extract(arrange(name, case.instruction, scene=objects, seed=seed,
                                    registry=reg).scene)
+            by_name = len(reference & ours)
+            ours = best_relabelling(reference, ours, interchangeable(case.scene))
             kept = reference & ours
             for relation, _ in reference:
                 by_type[relation][1] += 1
@@ -51,24 +94,27 @@ def measure(seeds: list[int], families: list[str] | None = None) -> dict:
                 by_type[relation][0] += 1
             extra.update(relation for relation, _ in ours - reference)
             rows.append((name, case.index, seed, len(kept), len(reference),
-                         time.perf_counter() - t0))
-            print(f"  {name} case {case.index} seed {seed}: {len(kept)}/{len(reference)}",
-                  file=sys.stderr, flush=True)
+                         time.perf_counter() - t0, by_name))
+            print(f"  {name} case {case.index} seed {seed}: {len(kept)}/{len(reference)} "
+                  f"({by_name} by name)", file=sys.stderr, flush=True)
     return {"rows": rows, "by_type": dict(by_type), "extra": dict(extra)}
 
 
 def report(result: dict, seeds: list[int]) -> str:
     rows = result["rows"]
     kept, total = sum(r[3] for r in rows), sum(r[4] for r in rows)
+    by_name = sum(r[6] for r in rows)
     lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}   "
              f"(commit {commit()})",
-             f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}%",
+             f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}% "
+             f"with identical objects interchangeable; {by_name}/{total} = "
+             f"{100 * by_name / max(total, 1):.1f}% by name",
              "", "per case (kept/authors')", f"{'family':<16}{'case':>5}{'seed':>5}"
-             f"{'kept':>7}{'of':>6}{'share':>8}{'s':>7}"]
-    for name, index, seed, k, n, seconds in rows:
+             f"{'kept':>7}{'of':>6}{'share':>8}{'by name':>9}{'s':>7}"]
+    for name, index, seed, k, n, seconds, k_name in rows:
         lines.append(f"{name:<16}{index:>5}{seed:>5}{k:>7}{n:>6}{100 * k / max(n, 1):>7.1f}%"
-                     f"{seconds:>7.1f}")
-    lines += ["", "per relation type (kept/authors')"]
+                     f"{100 * k_name / max(n, 1):>8.1f}%{seconds:>7.1f}")
+    lines += ["", "per relation type (kept/authors', identical objects interchangeable)"]
     for relation, (k, n) in sorted(result["by_type"].items(), key=lambda kv: kv[1][0] / kv[1][1]):
         lines.append(f"  {relation:<32}{k:>5}/{n:<5}{100 * k / n:>6.1f}%")
     lines += ["", "held in ours, not in the authors' layout"]

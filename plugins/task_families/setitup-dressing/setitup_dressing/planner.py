@@ -57,9 +57,28 @@ def arrange_the_mirror(mirrors: list[str], plan: PlanBuilder) -> None:
         plan.add("on_vertical_centreline" if i == 0 else "central_column", m)
 
 
+def join_the_back_row(mirrors: list[str], row: list[str], side: str, plan: PlanBuilder,
+                      tray: str | None = None) -> None:
+    """The authors' dressing tables (all five examples) have one row along the back: the
+    skincare (or its tray) on one side of the mirror, the fragrances on the other, the bottles'
+    bases level with the mirror's and the nearest of each side (``row`` runs left to right)
+    immediately beside it."""
+    if not mirrors:
+        return
+    mirror = mirrors[0]
+    beside = tray
+    if beside is None and row:
+        beside = row[-1] if side == "left" else row[0]
+    if beside is not None:
+        plan.add(f"{side}_of", beside, mirror)
+    for item in row:
+        plan.add("horizontally_aligned", mirror, item)
+
+
 def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak: str,
-                           plan: PlanBuilder) -> None:
-    """At the back on the non-dominant side; on the first tray while they fit on it."""
+                           plan: PlanBuilder) -> list[str]:
+    """At the back on the non-dominant side; on the first tray while they fit on it.
+    Returns the items standing loose (in the back row), left to right."""
     tray = trays[0] if trays else None
     if tray:
         plan.add("back_half", tray)
@@ -79,6 +98,7 @@ def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak
     for a, b in itertools.pairwise(loose):
         plan.add("left_of", a, b)
         plan.add("horizontally_aligned", a, b)
+    return loose
 
 
 def arrange_makeup_items(items: list[str], mirrors: list[str], sizes: dict, strong: str,
@@ -99,8 +119,9 @@ def arrange_makeup_items(items: list[str], mirrors: list[str], sizes: dict, stro
 
 
 def arrange_fragrance_items(items: list[str], sizes: dict, strong: str,
-                            plan: PlanBuilder) -> None:
-    """At the back on the dominant side, sorted by width (narrowest on the left)."""
+                            plan: PlanBuilder) -> list[str]:
+    """At the back on the dominant side, sorted by width (narrowest on the left). Returns
+    them left to right."""
     ordered = sorted(items, key=lambda n: (sizes[n][0], natural_key(n)))
     for item in ordered:
         plan.add("near_back_edge", item)
@@ -110,6 +131,7 @@ def arrange_fragrance_items(items: list[str], sizes: dict, strong: str,
     elif len(ordered) == 2:
         plan.add("left_of", *ordered)
         plan.add("horizontally_aligned", *ordered)
+    return ordered
 
 
 def arrange_hair_items(items: list[str], strong: str, plan: PlanBuilder) -> None:
@@ -154,9 +176,12 @@ def dressing_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> P
     clusters = classify_into_clusters(scene, catalog)
     mirrors = _names(scene, catalog, "mirror")
     arrange_the_mirror(mirrors, plan)
-    arrange_skincare_items(clusters["skincare"], trays, sizes, weak, plan)
+    loose = arrange_skincare_items(clusters["skincare"], trays, sizes, weak, plan)
     arrange_makeup_items(clusters["makeup"], mirrors, sizes, strong, seat, plan)
-    arrange_fragrance_items(clusters["fragrance"], sizes, strong, plan)
+    fragrances = arrange_fragrance_items(clusters["fragrance"], sizes, strong, plan)
+    join_the_back_row(mirrors, loose, weak, plan,
+                      tray=trays[0] if trays and clusters["skincare"] else None)
+    join_the_back_row(mirrors, fragrances, strong, plan)
     arrange_hair_items(clusters["hair"], strong, plan)
     arrange_jewelry_items(clusters["jewellery"], weak, plan)
     arrange_accessory_items(clusters["accessory"], clusters["jewellery"], strong, weak, seat,

@@ -71,3 +71,40 @@ def test_the_hand_made_layouts_are_feasible_and_their_perfumes_sorted(registry):
         if len(perfumes) >= 3:
             order = sorted(perfumes, key=lambda i: poses[i, 0])
             assert sorted_rel.classify(sizes[order], poses[order], t)[0]
+
+
+def test_the_back_row_joins_the_mirror_on_the_users_sides(registry):
+    """The skincare on the non-dominant side of the mirror, the fragrances on the other, the
+    nearest of each immediately beside it and the bottles' bases level with the mirror's."""
+    family = registry.family("dressing")
+    scene = family.objects(["mirror", "serum", "moisturiser", "perfume_small", "perfume_large"])
+    for instruction, skincare_side, fragrance_side in (
+            ("Set up my dressing table.", "left", "right"),
+            ("I'm left-handed, set up my dressing table.", "right", "left")):
+        plan = family.rule_plan(instruction, scene)
+        row = {(g.relation, *g.objects) for g in plan.relations if "mirror" in g.objects}
+        beside = {(r, a) for r, a, b in (g for g in row if len(g) == 3) if b == "mirror"}
+        assert (f"{skincare_side}_of", "serum") in beside or (
+            f"{skincare_side}_of", "moisturiser") in beside, row
+        nearest = "perfume_small" if fragrance_side == "right" else "perfume_large"
+        assert (f"{fragrance_side}_of", nearest) in beside, row
+        assert {("horizontally_aligned", "mirror", n) for n in
+                ("serum", "moisturiser", "perfume_small", "perfume_large")} <= row
+
+
+def test_the_mirrors_level_bases_hold_in_the_authors_layouts(registry):
+    """Where the planner levels bottles with the mirror (an explicit wish for the perfumes
+    replaces it), the authors' own five layouts have them level: our ``left_of`` is stricter
+    about the gap than the authors' reading, so the beside relations are not checked here."""
+    from setitup.extract import check_relations
+
+    family = registry.family("dressing")
+    aligned = []
+    for example in family.examples():
+        plan = family.rule_plan(example.instruction, example.scene)
+        level = [g for g in plan.relations
+                 if g.relation == "horizontally_aligned" and "mirror" in g.objects]
+        aligned += check_relations(example.scene, level, registry.relations)
+    assert len(aligned) >= 10
+    # measured: 16 of 18 (the two misses: a moisturiser 0.025 off the mirror's base line)
+    assert sum(h for _, h, _ in aligned) >= 0.85 * len(aligned), aligned
