@@ -168,6 +168,14 @@ def _decoration_order(decorations: list[str]) -> list[str]:
     return list(reversed(left)) + pieces + right
 
 
+def _at_the_centre(obj: str, plan: PlanBuilder) -> None:
+    """At the very centre: ``centered_table`` allows 0.15 off it, the authors' layouts put
+    the centrepiece within 0.1, so both centrelines pin it too."""
+    plan.add("centered_table", obj)
+    plan.add("on_vertical_centreline", obj)
+    plan.add("on_horizontal_centreline", obj)
+
+
 def _centrepiece(decorations: list[str]) -> str:
     row = _decoration_order(decorations)
     return row[(len(row) - 1) // 2]
@@ -191,7 +199,7 @@ def locate_decoration_objects_as_main_activities(decorations, plan) -> None:
     """In a row across the middle of the table, the centrepiece at the centre."""
     _decoration_row(decorations, plan, "central_row")
     if decorations:
-        plan.add("centered_table", _centrepiece(decorations))
+        _at_the_centre(_centrepiece(decorations), plan)
 
 
 def locate_shared_objects(shared, scene, catalog, plan) -> None:
@@ -209,7 +217,7 @@ def locate_shared_objects(shared, scene, catalog, plan) -> None:
                 plan.add("central_column", it)
         if len(items) == 1:
             if len(groups) == 1 or catalog.role_of(objects[items[0]]) == "game":
-                plan.add("centered_table", items[0])
+                _at_the_centre(items[0], plan)
             else:
                 plan.add("central_column", items[0])
         elif len(items) >= 4 and any(len(items) % r == 0 and len(items) // r >= 2
@@ -269,7 +277,7 @@ def locate_decoration_objects(decorations, plan, activity: Activity) -> str | No
     middle_free = activity in ("work", "read")
     _decoration_row(decorations, plan, "central_row" if middle_free else "back_half")
     if middle_free and decorations:
-        plan.add("centered_table", _centrepiece(decorations))
+        _at_the_centre(_centrepiece(decorations), plan)
         return _centrepiece(decorations)
     return None
 
@@ -306,6 +314,10 @@ def _coffee_relations(plan: PlanBuilder, params: CoffeeParameters, seats: list[S
     if params.activity == "tidy":
         locate_storage_objects_as_main_activities(storage, scene, catalog, plan)
         locate_decoration_objects_as_main_activities(decorations, plan)
+        trays = _storage_parts(storage, scene, catalog)[0]
+        if trays and decorations:
+            # straight in front of the centrepiece, as both tidy examples have it
+            plan.add("vertically_aligned", trays[0], _centrepiece(decorations))
         # Food, drink and devices are not the point of a tidy table: they go either side of
         # the centrepiece, level with it, leaving the centre to the decorations.
         shared, individual, remaining = categorize_objects_by_usage(scene, catalog)
