@@ -165,8 +165,10 @@ def locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, sea
 
 
 def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan) -> None:
-    """Books in a row at the back on the non-dominant side; lamp and drink at the back on the
-    dominant side; anything else at the back on the non-dominant side (listed as fallback)."""
+    """Books in an evenly spaced row at the back on the non-dominant side (each book midway
+    between its neighbours, as in the three examples with books); the lamp at the back on the
+    dominant side, the drink in the middle row at the dominant edge (both examples with a
+    drink); anything else at the back on the non-dominant side (listed as fallback)."""
     books = _names(scene, catalog, "reference")
     weak, strong = _weak(seat), _dominant(seat)
     for b in books:
@@ -178,11 +180,15 @@ def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan
         plan.add("aligned_in_horizontal_line", *books)
     for a, b in itertools.pairwise(books):
         plan.add("left_of", a, b)
+    for a, middle, b in zip(books, books[1:], books[2:], strict=False):
+        plan.add("vertical_line_symmetry", middle, a, b)
     for lamp in _names(scene, catalog, "light"):
         plan.add("back_half", lamp)
         plan.add(f"{strong}_half", lamp)
     for mug in _names(scene, catalog, "drink"):
         plan.add(f"{strong}_half", mug)
+        plan.add("central_row", mug)
+        plan.add(f"near_{strong}_edge", mug)
     placed = plan.placed()
     for o in scene.objects:
         if o.name not in placed:
