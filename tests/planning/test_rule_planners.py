@@ -1,5 +1,6 @@
 """The offline rule planners generalise beyond the dev instructions."""
 
+import itertools
 from collections import Counter
 
 import pytest
@@ -197,3 +198,36 @@ def test_coffee_work_item_sits_under_the_centrepiece(registry):
         ["laptop", "coffee_cup", "vase", "magazine_1"]).relations}
     assert {"centered_table(vase)", "vertically_aligned(laptop, vase)",
             "horizontally_aligned(coffee_cup, laptop)"} <= result
+
+
+def test_party_drinks_stand_in_two_rows_mirrored_about_both_centrelines(registry):
+    drinks = [f"beverage_{i}" for i in range(1, 7)]
+    result = {str(g) for g in api.plan(
+        "coffee", "Set up the coffee table for the party with snacks and drinks.",
+        [*drinks, "snack_bowl_1", "snack_bowl_2"]).relations}
+    front, back = drinks[:3], drinks[3:]
+    assert {f"left_of({a}, {b})" for row in (front, back)
+            for a, b in itertools.pairwise(row)} <= result
+    assert {f"horizontal_symmetry_on_table({a}, {b})"
+            for a, b in zip(front, back, strict=True)} <= result
+    assert {f"vertical_symmetry_on_table({row[0]}, {row[-1]})" for row in (front, back)} <= result
+
+
+def test_a_tidy_coffee_table_has_its_tray_under_the_centrepiece_at_the_very_centre(registry):
+    result = {str(g) for g in api.plan(
+        "coffee", "Could you please tidy up the coffee table?",
+        ["tray", "keys", "vase", "candle_1", "candle_2"]).relations}
+    assert {"vertically_aligned(tray, vase)", "centered_table(vase)",
+            "on_vertical_centreline(vase)", "on_horizontal_centreline(vase)"} <= result
+
+
+def test_study_books_are_evenly_spaced_and_the_drink_at_the_dominant_edge(registry):
+    books = [f"book_{i}" for i in range(1, 5)]
+    right = {str(g) for g in api.plan(
+        "study", "Set up my desk for working on my laptop.", ["laptop", *books, "mug"]).relations}
+    assert {f"vertical_line_symmetry({m}, {a}, {b})"
+            for a, m, b in zip(books, books[1:], books[2:], strict=False)} <= right
+    assert {"central_row(mug)", "near_right_edge(mug)"} <= right
+    left = {str(g) for g in api.plan(
+        "study", "I'm left-handed; set up my desk for my laptop.", ["laptop", "mug"]).relations}
+    assert "near_left_edge(mug)" in left

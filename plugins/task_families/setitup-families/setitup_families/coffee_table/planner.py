@@ -29,6 +29,7 @@ from setitup.plugin import (
     read_request,
 )
 
+from ..grids import two_rows
 from .params import Activity, CoffeeParameters, SeatSpec
 
 
@@ -223,6 +224,11 @@ def locate_shared_objects(shared, scene, catalog, plan) -> None:
         elif len(items) >= 4 and any(len(items) % r == 0 and len(items) // r >= 2
                                      for r in range(2, len(items) // 2 + 1)):
             plan.add("regular_grid", *items)
+            if len(items) % 2 == 0 and len(items) <= 6:
+                two_rows(items, plan)  # everyone round the table reaches every one
+                cols = len(items) // 2
+                for row in (items[:cols], items[cols:]):
+                    plan.add("vertical_symmetry_on_table", row[0], row[-1])
         elif len(items) >= 3:
             plan.add("aligned_in_horizontal_line", *items)
         else:

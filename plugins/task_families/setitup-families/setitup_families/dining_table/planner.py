@@ -31,6 +31,7 @@ from setitup.plugin import (
     read_request,
 )
 
+from ..grids import two_rows
 from .params import (
     CHILD_MAIN,
     DOMINANT,
@@ -190,15 +191,7 @@ def locate_shared_dishes(shared: list[str], plan: PlanBuilder, one_diner: bool) 
     if len(shared) >= 4 and _full_grid(len(shared)):
         plan.add("regular_grid", *shared)  # listed row by row from the front left
         if len(shared) % 2 == 0 and len(shared) <= 6:
-            # Two rows: neighbours in a row close together, the rows mirrored about the
-            # middle of the table, so every diner reaches every dish.
-            cols = len(shared) // 2
-            for a, b in itertools.pairwise(shared[:cols]):
-                plan.add("left_of", a, b)
-            for a, b in itertools.pairwise(shared[cols:]):
-                plan.add("left_of", a, b)
-            for a, b in zip(shared[:cols], shared[cols:], strict=True):
-                plan.add("horizontal_symmetry_on_table", a, b)
+            two_rows(shared, plan)  # every diner reaches every dish
     elif len(shared) >= 3:
         plan.add("aligned_in_horizontal_line", *shared)
     for a, b in itertools.pairwise(shared):
