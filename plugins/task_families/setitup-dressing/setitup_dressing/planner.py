@@ -103,17 +103,22 @@ def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak
 
 def arrange_makeup_items(items: list[str], mirrors: list[str], sizes: dict, strong: str,
                          seat: Seat, plan: PlanBuilder) -> None:
-    """The largest piece in front of the mirror; the rest beside it, on the dominant side."""
+    """The largest piece in front of the mirror; the rest beside it, on the dominant side;
+    all of it in the middle of the table (central row and column), as every example with
+    makeup has it."""
     if not items:
         return
     main = max(items, key=lambda n: sizes[n][0] * sizes[n][1])
     plan.add("front_half", main)
     plan.add("central_column", main)
+    plan.add("central_row", main)
     for m in mirrors[:1]:
         plan.add("vertically_aligned", m, main)
     previous = main
     for item in [i for i in items if i != main]:
         plan.add("front_half", item)
+        plan.add("central_row", item)
+        plan.add("central_column", item)
         plan.beside(item, previous, strong, seat)
         previous = item
 
@@ -135,9 +140,14 @@ def arrange_fragrance_items(items: list[str], sizes: dict, strong: str,
 
 
 def arrange_hair_items(items: list[str], strong: str, plan: PlanBuilder) -> None:
+    """At the front edge on the dominant side (every example with hair tools), level with
+    each other."""
     for item in items:
         plan.add("front_half", item)
         plan.add(f"{strong}_half", item)
+        plan.add("near_front_edge", item)
+    for a, b in itertools.pairwise(items):
+        plan.add("horizontally_aligned", a, b)
 
 
 def arrange_jewelry_items(items: list[str], weak: str, plan: PlanBuilder) -> None:

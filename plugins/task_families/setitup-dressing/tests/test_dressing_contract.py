@@ -108,3 +108,13 @@ def test_the_mirrors_level_bases_hold_in_the_authors_layouts(registry):
     assert len(aligned) >= 10
     # measured: 16 of 18 (the two misses: a moisturiser 0.025 off the mirror's base line)
     assert sum(h for _, h, _ in aligned) >= 0.85 * len(aligned), aligned
+
+
+def test_makeup_stands_in_the_middle_and_hair_tools_at_the_front_edge(registry):
+    family = registry.family("dressing")
+    scene = family.objects(["mirror", "palette", "lipstick", "hairbrush", "comb"])
+    plan = {(g.relation, *g.objects) for g in family.rule_plan("Set up my dressing table.",
+                                                               scene).relations}
+    assert {("central_row", "palette"), ("central_row", "lipstick"),
+            ("central_column", "lipstick")} <= plan
+    assert {("near_front_edge", "hairbrush"), ("near_front_edge", "comb")} <= plan
