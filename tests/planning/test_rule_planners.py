@@ -221,12 +221,9 @@ def test_a_tidy_coffee_table_has_its_tray_under_the_centrepiece_at_the_very_cent
             "on_vertical_centreline(vase)", "on_horizontal_centreline(vase)"} <= result
 
 
-def test_study_books_are_evenly_spaced_and_the_drink_at_the_dominant_edge(registry):
-    books = [f"book_{i}" for i in range(1, 5)]
+def test_the_study_drink_stands_in_the_middle_row_at_the_dominant_edge(registry):
     right = {str(g) for g in api.plan(
-        "study", "Set up my desk for working on my laptop.", ["laptop", *books, "mug"]).relations}
-    assert {f"vertical_line_symmetry({m}, {a}, {b})"
-            for a, m, b in zip(books, books[1:], books[2:], strict=False)} <= right
+        "study", "Set up my desk for working on my laptop.", ["laptop", "mug"]).relations}
     assert {"central_row(mug)", "near_right_edge(mug)"} <= right
     left = {str(g) for g in api.plan(
         "study", "I'm left-handed; set up my desk for my laptop.", ["laptop", "mug"]).relations}

@@ -165,10 +165,11 @@ def locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, sea
 
 
 def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan) -> None:
-    """Books in an evenly spaced row at the back on the non-dominant side (each book midway
-    between its neighbours, as in the three examples with books); the lamp at the back on the
-    dominant side, the drink in the middle row at the dominant edge (both examples with a
-    drink); anything else at the back on the non-dominant side (listed as fallback)."""
+    """Books in a row at the back on the non-dominant side (evenly spaced, as the examples
+    have them, cost study case 5 a functionality rule at two of five seeds: not asked); the
+    lamp at the back on the dominant side, the drink in the middle row at the dominant edge
+    (both examples with a drink); anything else at the back on the non-dominant side (listed
+    as fallback)."""
     books = _names(scene, catalog, "reference")
     weak, strong = _weak(seat), _dominant(seat)
     for b in books:
@@ -180,8 +181,6 @@ def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan
         plan.add("aligned_in_horizontal_line", *books)
     for a, b in itertools.pairwise(books):
         plan.add("left_of", a, b)
-    for a, middle, b in zip(books, books[1:], books[2:], strict=False):
-        plan.add("vertical_line_symmetry", middle, a, b)
     for lamp in _names(scene, catalog, "light"):
         plan.add("back_half", lamp)
         plan.add(f"{strong}_half", lamp)
