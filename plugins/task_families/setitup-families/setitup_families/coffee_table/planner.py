@@ -2,7 +2,9 @@
 
 This is a hand-written rule program, not an LLM. With no activity asked for, the table is tidied
 for storage and decoration: the tray at the front in the middle with keys, remote and glasses
-on it, decorations in a row in the centre, magazines in one stack at the back. For an activity
+on it, straight in front of the centrepiece, decorations in a row in the centre (the
+centrepiece on both centrelines), magazines in one stack at the back; four or six of one kind
+in two rows mirrored about both centrelines. For an activity
 (party, tea or coffee for N, a board game, work on a laptop or tablet, reading) the activity's
 objects take the middle or the front, each participant's cup and plate sit in front of them
 (participants sit side by side on the sofa side, the front edge), storage goes to the back right

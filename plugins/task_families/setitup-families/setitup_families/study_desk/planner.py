@@ -4,7 +4,8 @@ This is a hand-written rule program, not an LLM. Following the training examples
 (keyboard) at the front in the middle with the mouse on the dominant-hand side, output devices
 (monitor) at the back, IO devices (laptop, notepad) in the middle within reach (behind the
 keyboard and in front of the monitor when those are there), books in a neat row at the back on
-the non-dominant side, lamp and drink at the back on the dominant side.
+the non-dominant side, the lamp at the back and the drink in the middle row at the dominant
+edge.
 """
 
 from __future__ import annotations
