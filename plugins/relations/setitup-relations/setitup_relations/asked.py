@@ -34,7 +34,7 @@ from setitup.plugin import (
 )
 
 from .base import ALIGN_TOL, CLOSE_GAP, Y_OVERLAP
-from .binary import _anywhere
+from .binary import _anywhere, adjacent_proposal, adjacent_violation
 from .unary import _place
 
 BETWEEN_TOL = 0.1  # between: largest distance of A's centroid from the segment B-C, across it
@@ -162,30 +162,12 @@ class InFront(Extra):
         )
 
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
-        sizes, poses = as_batch(sizes, poses)
-        f = Frame.of(table)
-        b = boxes(sizes, poses)
-        near, far = (0, 1) if self.side == "front" else (1, 0)
-        gap = b["ymin"][:, far] - b["ymax"][:, near]
-        overlap = np.minimum(b["xmax"][:, 0], b["xmax"][:, 1]) - np.maximum(
-            b["xmin"][:, 0], b["xmin"][:, 1])
-        smaller = np.minimum(b["xmax"][:, 0] - b["xmin"][:, 0], b["xmax"][:, 1] - b["xmin"][:, 1])
-        return relu(-gap) + relu(gap - CLOSE_GAP * f.sy) + relu(Y_OVERLAP * smaller - overlap)
+        return adjacent_violation(sizes, poses, table, axis=1,
+                                  first=0 if self.side == "front" else 1)
 
     def propose(self, rng, sizes, frame):
-        m = len(sizes)
-        pb = _anywhere(rng, sizes[:, 1], frame)
-        theta_a = sample_thetas(rng, (m,))
-        half_a = geometry.half_extents(sizes[:, 0], theta_a)
-        half_b = geometry.half_extents(sizes[:, 1], pb[:, 2])
-        # Small gaps, as for left_of: the gap's share of CLOSE_GAP from a Beta(1, 2).
-        gap = (0.005 + 0.94 * rng.beta(1.0, 2.0, size=m)) * CLOSE_GAP * frame.sy
-        sign = -1.0 if self.side == "front" else 1.0
-        y = pb[:, 1] + sign * (half_b[:, 1] + gap + half_a[:, 1])
-        small = np.minimum(half_a[:, 0], half_b[:, 0])
-        reach = np.maximum(half_a[:, 0] + half_b[:, 0] - 2 * Y_OVERLAP * small, 0.0)
-        x = pb[:, 0] + rng.uniform(-0.95, 0.95, size=m) * reach
-        return sizes, np.stack([np.stack([x, y, theta_a], -1), pb], 1)
+        return adjacent_proposal(rng, sizes, frame, axis=1,
+                                 sign=-1.0 if self.side == "front" else 1.0)
 
 
 class NotOnTopOf(Extra):

@@ -101,6 +101,46 @@ class Aligned(GeneratedRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
+def adjacent_violation(sizes, poses, table: Table, axis: int, first: int) -> np.ndarray:
+    """Object ``first`` (0 or 1) immediately before the other along ``axis`` (0: x, left to
+    right; 1: y, front to back): the gap between their facing sides in [0, CLOSE_GAP] (scaled
+    along the axis) and their extents across it overlapping by at least Y_OVERLAP of the
+    smaller. ``left_of``/``right_of`` along x, ``in_front_of``/``behind`` along y."""
+    sizes, poses = as_batch(sizes, poses)
+    f = Frame.of(table)
+    b = boxes(sizes, poses)
+    lo, hi, cross_lo, cross_hi = (("xmin", "xmax", "ymin", "ymax") if axis == 0
+                                  else ("ymin", "ymax", "xmin", "xmax"))
+    gap = b[lo][:, 1 - first] - b[hi][:, first]
+    overlap = np.minimum(b[cross_hi][:, 0], b[cross_hi][:, 1]) - np.maximum(
+        b[cross_lo][:, 0], b[cross_lo][:, 1])
+    smaller = np.minimum(b[cross_hi][:, 0] - b[cross_lo][:, 0],
+                         b[cross_hi][:, 1] - b[cross_lo][:, 1])
+    scale = f.sx if axis == 0 else f.sy
+    return relu(-gap) + relu(gap - CLOSE_GAP * scale) + relu(Y_OVERLAP * smaller - overlap)
+
+
+def adjacent_proposal(rng, sizes, frame, axis: int, sign: float):
+    """B anywhere, A immediately beside it along ``axis`` on the ``sign`` side (-1: towards
+    the origin), overlapping it across."""
+    m = len(sizes)
+    pb = _anywhere(rng, sizes[:, 1], frame)
+    theta_a = sample_thetas(rng, (m,))
+    half_a = geometry.half_extents(sizes[:, 0], theta_a)
+    half_b = geometry.half_extents(sizes[:, 1], pb[:, 2])
+    across = 1 - axis
+    # Tidy layouts favour small gaps: draw the gap's share of CLOSE_GAP from a Beta(1, 2).
+    scale = frame.sx if axis == 0 else frame.sy
+    gap = (0.005 + 0.94 * rng.beta(1.0, 2.0, size=m)) * CLOSE_GAP * scale
+    along = pb[:, axis] + sign * (half_b[:, axis] + gap + half_a[:, axis])
+    small = np.minimum(half_a[:, across], half_b[:, across])
+    # Centre offset that keeps the overlap across >= Y_OVERLAP of the smaller extent.
+    reach = np.maximum(half_a[:, across] + half_b[:, across] - 2 * Y_OVERLAP * small, 0.0)
+    side = pb[:, across] + rng.uniform(-0.95, 0.95, size=m) * reach
+    x, y = (along, side) if axis == 0 else (side, along)
+    return sizes, np.stack([np.stack([x, y, theta_a], -1), pb], 1)
+
+
 class Beside(GeneratedRelation):
     """left_of(A, B): A immediately left of B; right_of(A, B): A immediately right of B."""
 
@@ -123,33 +163,12 @@ class Beside(GeneratedRelation):
         )
 
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
-        sizes, poses = as_batch(sizes, poses)
-        f = Frame.of(table)
-        b = boxes(sizes, poses)
-        left, right = (0, 1) if self.side == "left" else (1, 0)
-        gap = b["xmin"][:, right] - b["xmax"][:, left]
-        overlap = np.minimum(b["ymax"][:, 0], b["ymax"][:, 1]) - np.maximum(
-            b["ymin"][:, 0], b["ymin"][:, 1]
-        )
-        smaller = np.minimum(b["ymax"][:, 0] - b["ymin"][:, 0], b["ymax"][:, 1] - b["ymin"][:, 1])
-        return relu(-gap) + relu(gap - CLOSE_GAP * f.sx) + relu(Y_OVERLAP * smaller - overlap)
+        return adjacent_violation(sizes, poses, table, axis=0,
+                                  first=0 if self.side == "left" else 1)
 
     def propose(self, rng, sizes, frame):
-        m = len(sizes)
-        pb = _anywhere(rng, sizes[:, 1], frame)
-        theta_a = sample_thetas(rng, (m,))
-        half_a = geometry.half_extents(sizes[:, 0], theta_a)
-        half_b = geometry.half_extents(sizes[:, 1], pb[:, 2])
-        # Tidy layouts favour small gaps: draw the gap's share of CLOSE_GAP from a Beta(1, 2).
-        gap = (0.005 + 0.94 * rng.beta(1.0, 2.0, size=m)) * CLOSE_GAP * frame.sx
-        sign = -1.0 if self.side == "left" else 1.0
-        x = pb[:, 0] + sign * (half_b[:, 0] + gap + half_a[:, 0])
-        small = np.minimum(half_a[:, 1], half_b[:, 1])
-        # Centre offset that keeps the y-overlap >= Y_OVERLAP of the smaller extent.
-        reach = np.maximum(half_a[:, 1] + half_b[:, 1] - 2 * Y_OVERLAP * small, 0.0)
-        y = pb[:, 1] + rng.uniform(-0.95, 0.95, size=m) * reach
-        pa = np.stack([x, y, theta_a], -1)
-        return sizes, np.stack([pa, pb], 1)
+        return adjacent_proposal(rng, sizes, frame, axis=0,
+                                 sign=-1.0 if self.side == "left" else 1.0)
 
 
 class OnTopOf(GeneratedRelation):
