@@ -228,3 +228,14 @@ def test_the_study_drink_stands_in_the_middle_row_at_the_dominant_edge(registry)
     left = {str(g) for g in api.plan(
         "study", "I'm left-handed; set up my desk for my laptop.", ["laptop", "mug"]).relations}
     assert "near_left_edge(mug)" in left
+
+
+def test_reading_with_a_teapot_leaves_the_centre_to_the_centrepiece(registry):
+    """Both pinned to the table's centre they cannot both hold (the layout came out
+    best-effort): the vase takes it, the pot stands in the middle beside it."""
+    result = {str(g) for g in api.plan(
+        "coffee", "I'm left-handed and want to read my book with a cup of tea.",
+        ["book", "tea_cup", "tea_pot", "vase", "tray", "keys"]).relations}
+    assert {"on_vertical_centreline(vase)", "on_horizontal_centreline(vase)"} <= result
+    assert not {"centered_table(tea_pot)", "on_vertical_centreline(tea_pot)"} & result
+    assert {"central_row(tea_pot)", "central_column(tea_pot)"} <= result

@@ -205,9 +205,10 @@ def locate_decoration_objects_as_main_activities(decorations, plan) -> None:
         _at_the_centre(_centrepiece(decorations), plan)
 
 
-def locate_shared_objects(shared, scene, catalog, plan) -> None:
-    """The shared things in the middle: one centred; several spaced evenly (a grid for four or
-    more of one kind, a row otherwise), mirrored about the middle."""
+def locate_shared_objects(shared, scene, catalog, plan, centre_free: bool = True) -> None:
+    """The shared things in the middle: one centred (unless the centre is taken:
+    ``centre_free``); several spaced evenly (a grid for four or more of one kind, a row
+    otherwise), mirrored about the middle."""
     objects = {o.name: o for o in scene.objects}
     groups: dict[str, list[str]] = {}
     for s in shared:
@@ -219,7 +220,8 @@ def locate_shared_objects(shared, scene, catalog, plan) -> None:
             if len(items) > 1:  # a group stays clear of the side edges too
                 plan.add("central_column", it)
         if len(items) == 1:
-            if len(groups) == 1 or catalog.role_of(objects[items[0]]) == "game":
+            if centre_free and (len(groups) == 1
+                                or catalog.role_of(objects[items[0]]) == "game"):
                 _at_the_centre(items[0], plan)
             else:
                 plan.add("central_column", items[0])
@@ -340,7 +342,10 @@ def _coffee_relations(plan: PlanBuilder, params: CoffeeParameters, seats: list[S
         plan.add("near_front_edge", mags[0])
         plan.add("central_column", mags[0])
         storage = [s for s in storage if s != mags[0]]
-    locate_shared_objects(shared, scene, catalog, plan)
+    # Working or reading, the centrepiece holds the centre (the work item lines up under
+    # it); a lone shared item (a teapot) then stands in the middle beside it, not on it.
+    centre_taken = params.activity in ("work", "read") and bool(decorations)
+    locate_shared_objects(shared, scene, catalog, plan, centre_free=not centre_taken)
     centrepiece = locate_decoration_objects(decorations, plan, params.activity)
     locate_individual_objects(individual, seats, scene, catalog, plan, centrepiece)
     if params.activity == "read" and mags and len(seats) == 1:
