@@ -49,16 +49,10 @@ class Frame:
 
 def boxes(sizes: np.ndarray, poses: np.ndarray) -> dict[str, np.ndarray]:
     """Named per-object quantities of a ``(B, K, ...)`` batch: extents, centroids, angle."""
-    ext = geometry.extents(sizes, poses)
-    return {
-        "xmin": ext[..., 0],
-        "ymin": ext[..., 1],
-        "xmax": ext[..., 2],
-        "ymax": ext[..., 3],
-        "cx": poses[..., 0],
-        "cy": poses[..., 1],
-        "theta": poses[..., 2],
-    }
+    poses = np.asarray(poses, float)
+    xmin, ymin, xmax, ymax = geometry.bounds(sizes, poses)
+    return {"xmin": xmin, "ymin": ymin, "xmax": xmax, "ymax": ymax,
+            "cx": poses[..., 0], "cy": poses[..., 1], "theta": poses[..., 2]}
 
 
 def scaled_distance(dx: np.ndarray, dy: np.ndarray, frame: Frame) -> np.ndarray:

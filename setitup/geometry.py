@@ -25,24 +25,37 @@ def corners(size: np.ndarray, pose: np.ndarray) -> np.ndarray:
     """``(..., 4, 2)`` corners, counter-clockwise, starting at the box's own back-left."""
     size, pose = np.asarray(size, float), np.asarray(pose, float)
     local = _UNIT_CORNERS * size[..., None, :]  # (..., 4, 2)
-    rot = rotation(pose[..., 2])
-    return np.einsum("...ij,...kj->...ki", rot, local) + pose[..., None, :2]
+    # ``rotation(theta) @ local`` written out: classifiers call this on batches of a few
+    # thousand boxes at every refinement step, where einsum's overhead was most of the cost.
+    c, s = np.cos(pose[..., 2])[..., None], np.sin(pose[..., 2])[..., None]
+    x = c * local[..., 0] - s * local[..., 1] + pose[..., None, 0]
+    y = s * local[..., 0] + c * local[..., 1] + pose[..., None, 1]
+    return np.stack([x, y], -1)
+
+
+def _half(size: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    size, theta = np.asarray(size, float), np.asarray(theta, float)
+    c, s = np.abs(np.cos(theta)), np.abs(np.sin(theta))
+    return 0.5 * (c * size[..., 0] + s * size[..., 1]), 0.5 * (s * size[..., 0] + c * size[..., 1])
 
 
 def half_extents(size: np.ndarray, theta: np.ndarray) -> np.ndarray:
     """``(..., 2)`` half extents of the axis-aligned box around a rotated box."""
-    size, theta = np.asarray(size, float), np.asarray(theta, float)
-    c, s = np.abs(np.cos(theta)), np.abs(np.sin(theta))
-    hx = 0.5 * (c * size[..., 0] + s * size[..., 1])
-    hy = 0.5 * (s * size[..., 0] + c * size[..., 1])
-    return np.stack([hx, hy], -1)
+    return np.stack(_half(size, theta), -1)
+
+
+def bounds(size: np.ndarray, pose: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``extents`` as four ``(...)`` arrays ``xmin, ymin, xmax, ymax``: what classifiers read,
+    without the stacking and slicing again (they run at every refinement step)."""
+    pose = np.asarray(pose, float)
+    hx, hy = _half(size, pose[..., 2])
+    return pose[..., 0] - hx, pose[..., 1] - hy, pose[..., 0] + hx, pose[..., 1] + hy
 
 
 def extents(size: np.ndarray, pose: np.ndarray) -> np.ndarray:
     """``(..., 4)`` axis-aligned extents ``[xmin, ymin, xmax, ymax]`` of rotated boxes."""
-    pose = np.asarray(pose, float)
-    half = half_extents(size, pose[..., 2])
-    return np.concatenate([pose[..., :2] - half, pose[..., :2] + half], -1)
+    return np.stack(bounds(size, pose), -1)
 
 
 def _axes(theta: np.ndarray) -> np.ndarray:

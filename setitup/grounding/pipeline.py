@@ -48,6 +48,15 @@ class GroundingSettings:
     #: (3 families x 5 cases x 2 seeds) 0.5 and 0.75 lost 2 of 30 layouts that a second batch
     #: still finds (``docs/results/speed.txt``).
     extra_share: float | None = None
+    #: A first batch of this share of the candidates (at the sampler's full steps), a full
+    #: batch following only where it has no clean candidate: the default dining request in
+    #: about 0.65x the time. Off by default (``None``: the first batch is a full one), because
+    #: the best of fewer candidates is less tidy: on the dev cases the authors' relations kept
+    #: fell from 87.1% to 84.3% and study functionality from 97.6 to 95.5 with 0.5. (Half the
+    #: sampler steps at every candidate was tried too: as fast, but its layouts spread further
+    #: inside the planned regions, and the foreign set's "in the middle" and "each kid's
+    #: pencil by their notebook" held at 3 of 6 seeds against 5 and 6 of 6.)
+    first_share: float | None = None
 
     @classmethod
     def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None,
@@ -127,9 +136,13 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
     batches, sample_s, refine_s = [], 0.0, 0.0
     full = settings.sampler.candidates
     retry_k = max(MIN_CANDIDATES, min(full, math.ceil(full * settings.retry_share)))
-    for attempt in range(1 + max(0, settings.retries)):
+    # The candidates of each batch, drawn while none is clean.
+    draws = [full if first_round else retry_k] + [retry_k] * max(0, settings.retries)
+    if first_round and settings.first_share is not None and settings.first_share < 1:
+        small = max(MIN_CANDIDATES, math.ceil(full * settings.first_share))
+        draws = [small, full, *draws[1:]]
+    for attempt, k in enumerate(draws):
         t1 = time.perf_counter()
-        k = full if attempt == 0 and first_round else retry_k
         if batch_seconds is not None and stop is not None:
             fits = affordable_candidates(full, stop - t1, batch_seconds)
             if fits < MIN_CANDIDATES and (attempt > 0 or batches):
@@ -149,7 +162,7 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
         refine_s += time.perf_counter() - t2
         if _any_clean(graph, poses):
             break
-        if stop is not None and time.perf_counter() > stop and attempt < settings.retries:
+        if stop is not None and time.perf_counter() > stop and attempt + 1 < len(draws):
             notes.append(f"retry batch {attempt + 1} not started (time budget)")
             break
     poses = np.concatenate(batches)

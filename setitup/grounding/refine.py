@@ -3,7 +3,7 @@
 Relations only promise a numpy ``violation``; its gradient is taken here by batched central
 differences over the arguments of each ground relation (one violation call per relation type
 per iteration), so third-party relations get refined without writing any torch. The physical
-penalties contribute exact autograd gradients. Each candidate keeps its best iterate, so
+penalties contribute their closed-form gradients. Each candidate keeps its best iterate, so
 refining never makes a layout worse by its own objective.
 
 The same routine from random starting poses is the "standard non-linear optimisation" peer of
@@ -16,7 +16,6 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import torch
 
 from setitup.grounding import physics
 from setitup.grounding import report as reports
@@ -55,11 +54,53 @@ class RefineSettings:
     aim_weight: float = 0.1
 
 
+def _perturbations(k: int) -> np.ndarray:
+    """``(2 k 3 + 2, k, 3)``: slot a, coordinate d, sign +/- (2 k 3 copies), then the
+    unperturbed poses twice (judged tightened, then untightened: one call does both)."""
+    delta = np.zeros((2 * k * 3 + 2, k, 3))
+    for j in range(k * 3):
+        delta[2 * j, j // 3, j % 3], delta[2 * j + 1, j // 3, j % 3] = FD_STEP, -FD_STEP
+    return delta
+
+
+@dataclass
+class _Differenced:
+    """What one factor's central differences need that does not change while refining
+    ``candidates`` layouts: the perturbations, the sizes and mask of every perturbed row and
+    the slack of each (built once per descent; rebuilding them every iteration was a third
+    of the refinement's time)."""
+
+    delta: np.ndarray  # (P, k, 3)
+    sizes: np.ndarray  # (C m P, k, 2)
+    mask: np.ndarray | None  # (C m P, k), variable-arity relations only
+    slack: float | np.ndarray  # scalar, or (C m P,) with the last perturbation untightened
+    scatter: np.ndarray  # (C m k 3,) where each gradient entry lands in the flat (C N 3)
+
+    @classmethod
+    def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool) -> _Differenced:
+        m, k = f.index.shape
+        delta = _perturbations(k)
+        p = len(delta)
+        sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (candidates, m, p, k, 2))
+        mask = None
+        if not f.relation.info.arity.is_fixed:
+            mask = np.broadcast_to(f.mask[None, :, None], (candidates, m, p, k)).reshape(-1, k)
+        slack: float | np.ndarray = 0.0  # relations without margins never see an array
+        if aim and f.relation.margins:
+            slack = np.full(p, reports.aim_of(f.relation))
+            slack[-1] = 0.0
+            slack = np.broadcast_to(slack, (candidates, m, p)).reshape(-1)
+        rows = (np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]) * 3
+        scatter = (rows[..., None] + np.arange(3)).reshape(-1)
+        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter)
+
+
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
-                     aim: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                     aim: bool = False, prepared: dict | None = None
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Total weighted violation ``(C,)``, the same with thresholds tightened by each
     relation's aim (``aim``; else equal), and the latter's central-difference gradient
-    ``(C, N, 3)``.
+    ``(C, N, 3)``. ``prepared`` keeps each factor's ``_Differenced`` between calls.
 
     Every ground relation is perturbed, satisfied or not: one at the edge of its threshold is
     satisfied at the poses but not a step away, and its (small) gradient is what keeps it
@@ -67,48 +108,37 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
     benchmark run fully satisfied fewer graphs (83% of the reference layouts against 93%), so
     the exact version stays.
     """
-    c, _n = poses.shape[:2]
+    c, n = poses.shape[:2]
     total, aimed = np.zeros(c), np.zeros(c)
-    grad = np.zeros_like(poses)
+    grad = np.zeros(c * n * 3)
     table = graph.scene.table
-    for f in graph.factors:
+    prepared = {} if prepared is None else prepared
+    for fi, f in enumerate(graph.factors):
+        key = (fi, c, aim)
+        if key not in prepared:
+            prepared[key] = _Differenced.of(graph, f, c, aim)
+        d = prepared[key]
         w = float(weights.get(f.name, 1.0))
         m, k = f.index.shape
-        variable = not f.relation.info.arity.is_fixed
-        base = poses[:, f.index]  # (C, m, k, 3)
-        # Perturbations: slot a, coordinate d, sign +/-: (2 k 3) copies plus the unperturbed
-        # one, then the unperturbed one again, judged untightened (one call does both).
-        delta = np.zeros((2 * k * 3 + 2, k, 3))
-        for j in range(k * 3):
-            delta[2 * j, j // 3, j % 3], delta[2 * j + 1, j // 3, j % 3] = FD_STEP, -FD_STEP
-        batch = base[:, :, None] + delta[None, None]  # (C, m, P, k, 3)
-        p = len(delta)
-        sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (c, m, p, k, 2))
-        mask = np.broadcast_to(f.mask[None, :, None], (c, m, p, k))
-        slack: float | np.ndarray = 0.0  # relations without margins never see an array
-        if aim and f.relation.margins:
-            slack = np.full(p, reports.aim_of(f.relation))
-            slack[-1] = 0.0
-            slack = np.broadcast_to(slack, (c, m, p)).reshape(-1)
-        with tightened(slack):
-            v = f.relation.violation(sizes.reshape(-1, k, 2), batch.reshape(-1, k, 3), table,
-                                     mask.reshape(-1, k) if variable else None)
+        p = len(d.delta)
+        batch = poses[:, f.index][:, :, None] + d.delta[None, None]  # (C, m, P, k, 3)
+        with tightened(d.slack):
+            v = f.relation.violation(d.sizes, batch.reshape(-1, k, 3), table, d.mask)
         v = np.asarray(v, float).reshape(c, m, p)
         aimed += w * v[..., -2].sum(1)
         total += w * v[..., -1].sum(1)
-        g = (v[..., 0:-2:2] - v[..., 1:-2:2]) / (2 * FD_STEP)  # (C, m, k*3)
-        g = (w * g).reshape(c, m, k, 3) * f.mask[None, :, :, None]
-        np.add.at(grad, (slice(None), f.index), g)
-    return total, aimed, grad
+        g = (v[..., 0:-2:2] - v[..., 1:-2:2]) * (w / (2 * FD_STEP))  # (C, m, k*3)
+        g = g.reshape(c, m, k, 3) * f.mask[None, :, :, None]
+        # One bincount scatter-adds into (C N 3) (np.add.at is several times slower).
+        grad += np.bincount(d.scatter, g.reshape(-1), minlength=c * n * 3)
+    return total, aimed, grad.reshape(c, n, 3)
 
 
 def _physics_terms(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings
                    ) -> tuple[np.ndarray, np.ndarray]:
-    sizes = torch.as_tensor(graph.sizes)
-    pairs = torch.as_tensor(graph.pairs, dtype=torch.long).reshape(-1, 2)
-    e, g = physics.energy_grad(sizes, torch.as_tensor(poses), pairs, graph.scene.table,
-                               settings.physics_margin, power=1)
-    return settings.physics_weight * e.numpy(), settings.physics_weight * g.numpy()
+    e, g = physics.energy_grad(graph.sizes, poses, graph.pairs.reshape(-1, 2),
+                               graph.scene.table, settings.physics_margin, power=1)
+    return settings.physics_weight * e, settings.physics_weight * g
 
 
 def square_up(graph: CompiledGraph, poses: np.ndarray, square: np.ndarray) -> np.ndarray:
@@ -184,8 +214,9 @@ def _descend(graph: CompiledGraph, x: np.ndarray, steps: np.ndarray, settings: R
     """Per-object normalised descent over ``steps``; ``frozen (N,)`` objects keep their angle.
     Returns each candidate's best iterate and its objective."""
     best, best_obj = x.copy(), np.full(len(x), np.inf)
+    prepared: dict = {}
     for it in range(len(steps) + 1):
-        v, va, gv = _violation_terms(graph, x, weights, settings.aim)
+        v, va, gv = _violation_terms(graph, x, weights, settings.aim, prepared)
         e, ge = _physics_terms(graph, x, settings)
         off = x[..., 2] - np.round(x[..., 2] / (np.pi / 2)) * (np.pi / 2)
         near = (np.abs(off) < settings.square_within) & ~frozen

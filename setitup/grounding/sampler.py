@@ -82,9 +82,9 @@ class ComposedSampler:
         self.schedule = schedule.respaced(settings.levels)
         table = graph.scene.table
         self.table = table
-        self.sizes = torch.as_tensor(graph.sizes, dtype=torch.float32, device=dev)
+        self.sizes = graph.sizes.astype(np.float32)
         self.shapes = encode_sizes(graph.sizes, table.length, table.depth)
-        self.pairs = torch.as_tensor(graph.pairs, dtype=torch.long, device=dev).reshape(-1, 2)
+        self.pairs = graph.pairs.reshape(-1, 2)
         self.fixed = fixed or {}
         n, c = graph.num_objects, settings.candidates
         self.fixed_idx = torch.as_tensor(sorted(self.fixed), dtype=torch.long, device=dev)
@@ -144,8 +144,9 @@ class ComposedSampler:
         if a < self.settings.physics_from:  # the denoised estimate is too blurred to push
             return torch.zeros_like(x)
         f = self.schedule.predict_x0(x, eps, i)
-        _, g = physics.energy_grad(self.sizes, self._decode(f), self.pairs, self.table,
-                                   self.settings.physics_margin)
+        _, g = physics.energy_grad(self.sizes, self._decode(f).cpu().numpy(), self.pairs,
+                                   self.table, self.settings.physics_margin)
+        g = torch.from_numpy(g).to(self.device)
         # Chain rule through the decoding: x, y scale; theta = atan2(sin, cos). Where (cos, sin)
         # is near zero the angle is undefined and its gradient unbounded: it is capped there
         # (an exact 1/r^2 made crowded best-effort graphs diverge to NaN poses).

@@ -211,24 +211,7 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
         a, b = sorted(objs)
         if a in bad_objects or b in bad_objects:
             continue
-        (sa, pa), (sb, pb) = feasible[a], feasible[b]
-        ia, ib = np.meshgrid(np.arange(len(pa)), np.arange(len(pb)), indexing="ij")
-        ia, ib = ia.ravel(), ib.ravel()
-        pos = {a: 0, b: 1}
-        sizes = np.stack([sa[ia], sb[ib]], 1)
-        poses = np.stack([pa[ia], pb[ib]], 1)
-        if not any(library[g.relation].overlapping for g in rels):
-            keep = _apart(sizes, poses)  # two objects no relation stacks cannot overlap
-            sizes, poses = sizes[keep], poses[keep]
-        # each relation filters the placements still possible, the most selective first
-        for g in sorted(rels, key=lambda g: not library[g.relation].info.selective):
-            order = [pos[o] for o in g.objects]
-            keep = _holds(library[g.relation], sizes[:, order], poses[:, order], scene)
-            sizes, poses = sizes[keep], poses[keep]
-            if not len(poses):
-                break
-        ok = np.ones(len(poses), bool)
-        if not ok.any():
+        if not _pair_satisfiable(rels, (a, b), feasible, scene, library):
             shown = [str(g) for g in rels] + [str(g) for o in (a, b) for g in unary.get(o, [])]
             if any(set(p.relations) <= set(shown) for p in problems):
                 continue  # already reported as a cycle
@@ -237,6 +220,42 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
                 message=f"{', '.join(shown)} cannot hold together: no placement of {a} and "
                         f"{b} on the table satisfies all of them"))
     return problems
+
+
+#: Placements of a pair tried before all of them: a consistent pair (nearly every pair of a
+#: plan) is shown consistent by the first few thousand, so the full product is built only
+#: for a pair that may be contradictory. The answer is the same either way.
+FIRST_PLACEMENTS = 2048
+
+
+def _pair_satisfiable(rels: list[GroundRelation], names: tuple[str, str],
+                      feasible: dict[str, tuple[np.ndarray, np.ndarray]], scene: Scene,
+                      library: dict[str, Relation]) -> bool:
+    """Does some placement of the two objects from their feasible poses satisfy all of
+    ``rels`` (without overlapping, unless one of them stacks the pair)?"""
+    a, b = names
+    (sa, pa), (sb, pb) = feasible[a], feasible[b]
+    combos = np.random.default_rng(1).permutation(len(pa) * len(pb))
+    pos = {a: 0, b: 1}
+    ordered = sorted(rels, key=lambda g: not library[g.relation].info.selective)
+    apart = not any(library[g.relation].overlapping for g in rels)
+    for chunk in (combos[:FIRST_PLACEMENTS], combos[FIRST_PLACEMENTS:]):
+        ia, ib = np.divmod(chunk, len(pb))
+        sizes = np.stack([sa[ia], sb[ib]], 1)
+        poses = np.stack([pa[ia], pb[ib]], 1)
+        if apart:
+            keep = _apart(sizes, poses)  # two objects no relation stacks cannot overlap
+            sizes, poses = sizes[keep], poses[keep]
+        # each relation filters the placements still possible, the most selective first
+        for g in ordered:
+            if not len(poses):
+                break
+            order = [pos[o] for o in g.objects]
+            keep = _holds(library[g.relation], sizes[:, order], poses[:, order], scene)
+            sizes, poses = sizes[keep], poses[keep]
+        if len(poses):
+            return True
+    return False
 
 
 def _apart(sizes: np.ndarray, poses: np.ndarray) -> np.ndarray:

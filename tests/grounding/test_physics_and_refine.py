@@ -1,6 +1,5 @@
 import numpy as np
 import pytest
-import torch
 
 from setitup import geometry
 from setitup.errors import InvalidInputError
@@ -22,17 +21,44 @@ def test_penetration_matches_the_geometry_core():
     pa = np.concatenate([rng.uniform(0, 1, (200, 2)), rng.uniform(-3, 3, (200, 1))], 1)
     pb = np.concatenate([rng.uniform(0, 1, (200, 2)), rng.uniform(-3, 3, (200, 1))], 1)
     expected, _ = geometry.separation(sa, pa, sb, pb)
-    got = physics.penetration(*(torch.as_tensor(a) for a in (sa, pa, sb, pb)))
-    assert np.allclose(got.numpy(), expected, atol=1e-9)
+    got, _, _ = physics.penetration_grad(sa, pa, sb, pb)
+    assert np.allclose(got, expected, atol=1e-9)
 
 
 def test_collision_gradient_pushes_overlapping_boxes_apart():
-    sizes = torch.tensor([[0.4, 0.4], [0.4, 0.4]], dtype=torch.float64)
-    poses = torch.tensor([[[1.0, 1.0, 0.0], [1.1, 1.0, 0.0]]], dtype=torch.float64,
-                         requires_grad=True)
-    e = physics.energy(sizes, poses, torch.tensor([[0, 1]]), Table())
-    (grad,) = torch.autograd.grad(e.sum(), poses)
+    sizes = np.array([[0.4, 0.4], [0.4, 0.4]])
+    poses = np.array([[[1.0, 1.0, 0.0], [1.1, 1.0, 0.0]]])
+    _, grad = physics.energy_grad(sizes, poses, np.array([[0, 1]]), Table())
     assert grad[0, 0, 0] > 0 and grad[0, 1, 0] < 0  # descent moves A left and B right
+
+
+@pytest.mark.parametrize("power", [1, 2])
+def test_the_closed_form_gradient_is_the_energys_derivative(power):
+    """Central differences of ``energy`` at crowded, turned, partly overhanging boxes equal
+    ``energy_grad``'s gradient (away from the kinks where the axis of least overlap or a
+    hinge switches, which the random draw avoids with probability one)."""
+    rng = np.random.default_rng(5)
+    n, c, margin = 8, 4, 0.01
+    sizes = rng.uniform(0.1, 0.6, (n, 2))
+    poses = np.concatenate([rng.uniform(-0.1, 1.2, (c, n, 1)), rng.uniform(-0.1, 1.0, (c, n, 1)),
+                            rng.uniform(-3, 3, (c, n, 1))], -1)
+    ii, jj = np.triu_indices(n, 1)
+    pairs = np.stack([ii, jj], -1)
+    table = Table()
+    energy, grad = physics.energy_grad(sizes, poses, pairs, table, margin, power)
+    assert np.allclose(energy, physics.energy(sizes, poses, pairs, table, margin, power))
+    assert (energy > 0).all() and np.abs(grad).max() > 0.1
+    h = 1e-6
+    numeric = np.zeros_like(poses)
+    for i in range(n):
+        for d in range(3):
+            up, down = poses.copy(), poses.copy()
+            up[:, i, d] += h
+            down[:, i, d] -= h
+            rise = (physics.energy(sizes, up, pairs, table, margin, power)
+                    - physics.energy(sizes, down, pairs, table, margin, power))
+            numeric[:, i, d] = rise / (2 * h)
+    assert np.allclose(grad, numeric, atol=1e-5)
 
 
 def test_the_broad_phase_drops_only_pairs_that_add_nothing():
@@ -40,19 +66,18 @@ def test_the_broad_phase_drops_only_pairs_that_add_nothing():
     all-pairs sum (crowded random boxes, most of them near one another)."""
     rng = np.random.default_rng(3)
     n, c, margin = 30, 6, 0.02
-    sizes = torch.as_tensor(rng.uniform(0.05, 0.6, (n, 2)))
-    poses = torch.as_tensor(np.concatenate([rng.uniform(0, 3, (c, n, 1)),
-                                            rng.uniform(0, 2, (c, n, 1)),
-                                            rng.uniform(-3, 3, (c, n, 1))], -1))
+    sizes = rng.uniform(0.05, 0.6, (n, 2))
+    poses = np.concatenate([rng.uniform(0, 3, (c, n, 1)), rng.uniform(0, 2, (c, n, 1)),
+                            rng.uniform(-3, 3, (c, n, 1))], -1)
     ii, jj = np.triu_indices(n, 1)
-    pairs = torch.as_tensor(np.stack([ii, jj], -1))
+    pairs = np.stack([ii, jj], -1)
     a, b = pairs[:, 0], pairs[:, 1]
-    everything = (physics.penetration(sizes[a], poses[:, a], sizes[b], poses[:, b])
-                  + margin).clamp(min=0)
+    depth, _ = geometry.separation(sizes[a], poses[:, a], sizes[b], poses[:, b])
+    everything = np.maximum(depth + margin, 0.0)
     kept, cand = physics.pair_penetration(sizes, poses, pairs, margin)
-    totals = torch.zeros(c, dtype=kept.dtype).index_add(0, cand, kept)
-    assert torch.allclose(totals, everything.sum(-1))
-    assert 0 < len(kept) < everything.numel() / 2  # and it does drop the far pairs
+    totals = np.bincount(cand, kept, minlength=c)
+    assert np.allclose(totals, everything.sum(-1))
+    assert 0 < len(kept) < everything.size / 2  # and it does drop the far pairs
     assert (everything > 0).sum() == (kept > 0).sum()
 
 

@@ -75,9 +75,29 @@ def test_sampler_counts_one_forward_pass_per_relation_type_and_step(relations):
     assert stats.factor_evaluations == 3 * stats.steps
 
 
-def test_an_easy_graph_takes_one_batch(relations, graph_relations):
-    result = ground(make_scene(), graph_relations, relations, settings=settings())
-    assert result.seconds["batches"] == 1.0 and len(result.candidates) == 4
+def test_an_easy_graph_takes_one_small_batch_when_asked(relations, graph_relations):
+    s = settings()
+    assert s.first_share is None  # off by default
+    s.first_share = 0.5
+    result = ground(make_scene(), graph_relations, relations, settings=s)
+    # half the candidates, at the sampler's full steps
+    assert result.seconds["batches"] == 1.0
+    assert len(result.candidates) == 2 and result.layout.report.ok
+    assert result.stats.steps == s.sampler.levels * s.sampler.ula_steps - 1  # none after the last
+    s.first_share = None
+    assert len(ground(make_scene(), graph_relations, relations, settings=s).candidates) == 4
+
+
+@pytest.mark.slow
+def test_a_plan_the_small_batch_misses_gets_a_full_batch_and_the_retries(relations):
+    contradictory = [GroundRelation.model_validate(r) for r in
+                     (["left_of", "fork", "plate"], ["left_of", "plate", "fork"])]
+    s = settings()
+    s.retries, s.polish_candidates, s.first_share = 1, 0, 0.5
+    result = ground(make_scene(), contradictory, relations, settings=s)
+    # the small batch, a full batch, and the retry of half as many
+    assert result.seconds["batches"] == 3.0 and len(result.candidates) == 2 + 4 + 2
+    assert not result.layout.report.ok
 
 
 @pytest.mark.slow

@@ -195,3 +195,63 @@ def test_regular_grid_needs_a_full_grid(relations):
     assert not rel.classify(sizes, uneven, Table())[0]
     line = np.array([[[0.5, 0.5, 0], [1.0, 0.5, 0], [1.5, 0.5, 0], [2.0, 0.5, 0]]])
     assert not rel.classify(sizes, line, Table())[0]
+
+
+def _grid_violation_one_row_at_a_time(centres, theta, table):
+    """The regular_grid rule as first written, one layout at a time: the oracle for the
+    batched classifier refinement calls thousands of times per iteration."""
+    from setitup_relations.base import ALIGN_TOL, ANGLE_TOL, SPACING_TOL
+
+    from setitup.plugin import Frame
+
+    def cluster(values, tol):
+        order = np.argsort(values, kind="stable")
+        labels = np.empty(len(values), dtype=int)
+        labels[order] = np.concatenate([[0], np.cumsum(np.diff(values[order]) > tol)])
+        return labels
+
+    f = Frame.of(table)
+    n = len(centres)
+    rows = cluster(centres[:, 1], ALIGN_TOL * f.sy)
+    cols = cluster(centres[:, 0], ALIGN_TOL * f.sx)
+    n_rows, n_cols = rows.max() + 1, cols.max() + 1
+    v = 0.0
+    cells = len(set(zip(rows, cols, strict=True)))
+    if n_rows < 2 or n_cols < 2 or n_rows * n_cols != n or cells != n:
+        v += 1.0 + abs(n_rows * n_cols - n) / n
+    for labels, coord, tol, pitch_tol in ((rows, centres[:, 1], ALIGN_TOL * f.sy,
+                                           SPACING_TOL * f.sy),
+                                          (cols, centres[:, 0], ALIGN_TOL * f.sx,
+                                           SPACING_TOL * f.sx)):
+        means = []
+        for lab in range(labels.max() + 1):
+            members = coord[labels == lab]
+            v += max(0.0, float(np.ptp(members)) - tol)
+            means.append(float(members.mean()))
+        if len(means) >= 3:
+            v += max(0.0, float(np.ptp(np.diff(means))) - pitch_tol)
+    spread = np.ptp(geometry.wrap_angle(theta - theta[0]))
+    return v + max(0.0, float(spread) - ANGLE_TOL)
+
+
+def test_the_batched_grid_rule_equals_the_rule_one_layout_at_a_time(relations):
+    """Generated grids (held, then jittered by up to twice the tolerances) and uniform
+    layouts, padded to different counts: every violation equals the per-layout rule."""
+    grid = relations["regular_grid"]
+    rng = np.random.default_rng(4)
+    batch = grid.generate(300, seed=3)
+    poses = batch.poses.copy()
+    poses[100:200, :, :2] += rng.normal(0, 0.03, poses[100:200, :, :2].shape)
+    poses[200:, :, :2] = rng.uniform(0, 2, poses[200:, :, :2].shape)
+    poses[150:, :, 2] += rng.normal(0, 0.05, poses[150:, :, 2].shape)
+    got = grid.violation(batch.sizes, poses, batch.table, batch.mask)
+    expected = [_grid_violation_one_row_at_a_time(p[m, :2], p[m, 2], batch.table)
+                for p, m in zip(poses, batch.mask, strict=True)]
+    assert np.allclose(got, expected, atol=1e-12)
+    assert (got[:100] == 0).mean() > 0.95 and (got[200:] > 0).all()  # both kinds are there
+    # two rows and two columns whose four objects fill only three cells: not a full grid
+    doubled = np.array([[[0.5, 0.5, 0], [0.5, 0.5, 0], [1.5, 1.5, 0], [1.5, 0.5, 0]]], float)
+    sizes = np.full((1, 4, 2), 0.1)
+    assert grid.violation(sizes, doubled, batch.table)[0] == pytest.approx(
+        _grid_violation_one_row_at_a_time(doubled[0, :, :2], doubled[0, :, 2], batch.table))
+    assert grid.violation(sizes, doubled, batch.table)[0] >= 1.0

@@ -49,6 +49,49 @@ def _mask(sizes: np.ndarray, mask: np.ndarray | None) -> np.ndarray:
     return np.ones(sizes.shape[:2], dtype=bool) if mask is None else np.asarray(mask, bool)
 
 
+def _clusters(values: np.ndarray, mask: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Each row's real values ``(B, n)`` clustered along the line: sorted, a new cluster where
+    the gap to the previous value exceeds ``tol``. Labels ``(B, n)`` count from the smallest
+    values (0) up (padding gets the last label; it is masked everywhere it is used) and the
+    number of clusters ``(B,)``."""
+    v = np.where(mask, values, np.inf)
+    order = np.argsort(v, axis=1, kind="stable")
+    ordered = np.take_along_axis(v, order, 1)
+    real = np.take_along_axis(mask, order, 1)
+    jumps = (np.diff(ordered, axis=1) > tol) & real[:, 1:]
+    ranks = np.concatenate([np.zeros((len(v), 1), int), np.cumsum(jumps, 1)], 1)
+    labels = np.empty_like(ranks)
+    np.put_along_axis(labels, order, ranks, 1)
+    return labels, np.where(mask.any(1), jumps.sum(1) + 1, 0)
+
+
+def _distinct(keys: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``(B,)`` how many different keys each row's real entries hold."""
+    k = np.sort(np.where(mask, keys, np.iinfo(keys.dtype).max), axis=1)
+    real = np.sort(~mask, axis=1) == 0  # as many leading True as real entries
+    new = np.concatenate([real[:, :1], (np.diff(k, axis=1) != 0) & real[:, 1:]], 1)
+    return new.sum(1)
+
+
+def _cluster_stats(labels: np.ndarray, values: np.ndarray, mask: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Per row and cluster label ``(B, n)``: the spread (max - min) of the cluster's values
+    (0 for no cluster) and their mean (NaN for no cluster)."""
+    b, n = labels.shape
+    flat = (np.arange(b)[:, None] * n + labels)[mask]
+    x = values[mask]
+    high = np.full(b * n, -np.inf)
+    low = np.full(b * n, np.inf)
+    np.maximum.at(high, flat, x)
+    np.minimum.at(low, flat, x)
+    total = np.bincount(flat, x, minlength=b * n)
+    count = np.bincount(flat, minlength=b * n)
+    some = count > 0
+    spread = np.where(some, high - low, 0.0).reshape(b, n)
+    means = np.where(some, total / np.maximum(count, 1), np.nan).reshape(b, n)
+    return spread, means
+
+
 def _shrink_to_fit(sizes: np.ndarray, span: np.ndarray, room: float) -> np.ndarray:
     factor = np.minimum(1.0, 0.97 * room / np.maximum(span, 1e-9))
     return sizes * factor[:, None, None]
@@ -183,43 +226,26 @@ class RegularGrid(GeneratedRelation):
             argument_names=["obj_1", "...", "obj_n"],
         )
 
-    @staticmethod
-    def _cluster(values: np.ndarray, tol: float) -> np.ndarray:
-        order = np.argsort(values, kind="stable")
-        jumps = np.diff(values[order]) > tol
-        labels = np.empty(len(values), dtype=int)
-        labels[order] = np.concatenate([[0], np.cumsum(jumps)])
-        return labels
-
-    def _one(self, centres: np.ndarray, theta: np.ndarray, f: Frame) -> float:
-        n = len(centres)
-        tol_x, tol_y = ALIGN_TOL * f.sx, ALIGN_TOL * f.sy
-        rows = self._cluster(centres[:, 1], tol_y)
-        cols = self._cluster(centres[:, 0], tol_x)
-        n_rows, n_cols = rows.max() + 1, cols.max() + 1
-        v = 0.0
-        cells = len(set(zip(rows.tolist(), cols.tolist(), strict=True)))
-        if n_rows < 2 or n_cols < 2 or n_rows * n_cols != n or cells != n:
-            v += 1.0 + abs(n_rows * n_cols - n) / max(n, 1)
-        for labels, coord, tol, pitch_tol in (
-            (rows, centres[:, 1], tol_y, SPACING_TOL * f.sy),
-            (cols, centres[:, 0], tol_x, SPACING_TOL * f.sx),
-        ):
-            means = []
-            for lab in range(labels.max() + 1):
-                members = coord[labels == lab]
-                v += max(0.0, float(np.ptp(members)) - tol)
-                means.append(float(members.mean()))
-            if len(means) >= 3:
-                v += max(0.0, float(np.ptp(np.diff(means))) - pitch_tol)
-        spread = np.ptp(geometry.wrap_angle(theta - theta[0])) if n else 0.0
-        return v + max(0.0, float(spread) - ANGLE_TOL)
-
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
         sizes, poses = as_batch(sizes, poses)
         mask = _mask(sizes, mask)
         f = Frame.of(table)
-        return np.array([self._one(p[m, :2], p[m, 2], f) for p, m in zip(poses, mask, strict=True)])
+        n = mask.sum(1)
+        rows, n_rows = _clusters(poses[..., 1], mask, ALIGN_TOL * f.sy)
+        cols, n_cols = _clusters(poses[..., 0], mask, ALIGN_TOL * f.sx)
+        width = mask.shape[1]
+        cells = _distinct(rows * width + cols, mask)
+        full = (n_rows >= 2) & (n_cols >= 2) & (n_rows * n_cols == n) & (cells == n)
+        v = np.where(full, 0.0, 1.0 + np.abs(n_rows * n_cols - n) / np.maximum(n, 1))
+        for labels, count, coord, tol, pitch_tol in (
+                (rows, n_rows, poses[..., 1], ALIGN_TOL * f.sy, SPACING_TOL * f.sy),
+                (cols, n_cols, poses[..., 0], ALIGN_TOL * f.sx, SPACING_TOL * f.sx)):
+            spread, means = _cluster_stats(labels, coord, mask)
+            v += np.maximum(spread - tol, 0.0).sum(1)
+            pitch = np.diff(means, axis=1)  # NaN past the last cluster
+            uneven = _masked_range(pitch, np.isfinite(pitch))
+            v += np.where(count >= 3, np.maximum(uneven - pitch_tol, 0.0), 0.0)
+        return v + np.maximum(_angle_spread(poses[..., 2], mask) - ANGLE_TOL, 0.0)
 
     def _draw_counts(self, rng, n, low, high):
         shapes = [(r, c) for r in range(2, high // 2 + 1) for c in range(2, high // 2 + 1)
