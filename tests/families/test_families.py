@@ -198,3 +198,19 @@ def test_every_dev_case_is_labelled_seen_or_novel(family):
         if same:
             assert case.split.label == "seen" and case.split.similar_to in same
     assert {"seen", "novel"} <= set(labels)
+
+
+@pytest.mark.slow
+def test_a_party_pair_of_large_bowls_stands_clear_of_every_edge(registry):
+    """Coffee case 3 (two 0.48 m snack bowls at a party): the central band alone let a bowl
+    stand within 0.3 of the front edge (the family's rule) at seeds 0 and 8; the pair's row
+    now stands on the table's middle line."""
+    from setitup.evaluation.runner import evaluate_run
+
+    fam = registry.family("coffee_table")
+    for seed in (0, 8):
+        _run, (a, case) = evaluate_run("offline", fam.name, 3, seed, 16, None, True, True,
+                                       registry=registry)
+        assert any(r.relation == "on_horizontal_centreline" for r in a.relations)
+        failed = [c for c in fam.functionality(a.scene, case.parameters) if not c.passed]
+        assert not failed, (seed, failed)

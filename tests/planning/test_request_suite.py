@@ -13,8 +13,8 @@ pytestmark = pytest.mark.slow
 #: Geometric checks the planner is known to miss, with the measured reason (see the README).
 KNOWN_MISSES = {
     "d-seat-9": "'right next to me' links the two settings (glasses behind the row), but the "
-                "gaps left_of allows (up to 0.2 each) keep the plates 0.97-1.10 apart over "
-                "seeds 0-2, not always within 1.0",
+                "gaps left_of allows (up to 0.2 each) keep the plates 0.66-1.09 apart over "
+                "seeds 0-5, not always within 1.0",
 }
 #: Nine and ten diners (four a side and the ends) come out best-effort at every seed 0-2; the
 #: plates' spacing of 0.5 is then met at 3 of these 6 seeds before issue 28's changes, after
@@ -51,13 +51,16 @@ def test_at_least_95_percent_of_the_held_out_requests_parameters_are_right():
                  if r.id in KNOWN_MISSES else [])
     for r in SUITE if r.geometry])
 def test_the_arranged_layout_passes_the_requests_geometric_checks(req):
-    a = setitup.arrange(req.family, req.instruction, req.objects, seed=0)
-    failed = []
-    for check in resolve(req, a.scene):
-        ok, detail = geometric(check, a.scene)
-        if not ok:
-            failed.append(f"{check}: {detail}")
-    if req.id in BEST_EFFORT:
-        assert not failed or not a.ok, failed
-        return
-    assert not failed, failed
+    # A known miss is one at some seed: it is judged over seeds 0-2, so that it passes (and
+    # its strict xfail is noticed) only once every one of them does.
+    for seed in (0, 1, 2) if req.id in KNOWN_MISSES else (0,):
+        a = setitup.arrange(req.family, req.instruction, req.objects, seed=seed)
+        failed = []
+        for check in resolve(req, a.scene):
+            ok, detail = geometric(check, a.scene)
+            if not ok:
+                failed.append(f"seed {seed}: {check}: {detail}")
+        if req.id in BEST_EFFORT:
+            assert not failed or not a.ok, failed
+            continue
+        assert not failed, failed

@@ -207,8 +207,8 @@ def locate_decoration_objects_as_main_activities(decorations, plan) -> None:
 
 def locate_shared_objects(shared, scene, catalog, plan, centre_free: bool = True) -> None:
     """The shared things in the middle: one centred (unless the centre is taken:
-    ``centre_free``); several spaced evenly (a grid for four or more of one kind, a row
-    otherwise), mirrored about the middle."""
+    ``centre_free``); several spaced evenly (a grid for four or more of one kind, a row on the
+    table's middle line otherwise), mirrored about the middle."""
     objects = {o.name: o for o in scene.objects}
     groups: dict[str, list[str]] = {}
     for s in shared:
@@ -235,10 +235,14 @@ def locate_shared_objects(shared, scene, catalog, plan, centre_free: bool = True
                     plan.add("vertical_symmetry_on_table", row[0], row[-1])
         elif len(items) >= 3:
             plan.add("aligned_in_horizontal_line", *items)
+            plan.add("on_horizontal_centreline", items[len(items) // 2])
         else:
             a, b = items
             plan.add("horizontally_aligned", a, b)
             plan.add("vertical_symmetry_on_table", a, b)
+            # The row on the table's middle line, as the authors' party tables have it: the
+            # central band alone lets a large bowl stand within a hand of the front edge.
+            plan.add("on_horizontal_centreline", a)
 
 
 def locate_individual_objects(individual, seats, scene, catalog, plan,
