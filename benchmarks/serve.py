@@ -7,6 +7,11 @@ end-to-end latency p50/p95 as the client sees it, and throughput. The same reque
 through the CLI (``setitup arrange --family dining --no-render --seed S``), one process each,
 on the same machine in the same run, interleaved with a server's requests so that drift of
 a shared machine falls on both sides alike.
+
+``--baseline DIR`` (a checkout, e.g. ``git worktree add /tmp/base <rev>``) adds the like-for-
+like figure: a server of that tree and one of this tree (``--workers 1`` each, its own
+``setitup`` first on ``PYTHONPATH``, this environment's packages and plugins) answer the same
+seeds in turn, one request at a time, so the machine's drift falls on both.
 """
 
 from __future__ import annotations
@@ -37,13 +42,15 @@ def _quantile(values: list[float], q: float) -> float:
 
 
 class Server:
-    def __init__(self, workers: int, tmp: Path):
+    def __init__(self, workers: int, tmp: Path, tree: Path | None = None):
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
-        env = dict(os.environ, SETITUP_CACHE_DIR=str(tmp / "cache"))
+        env = dict(os.environ, SETITUP_CACHE_DIR=str(tmp / f"cache-{self.port}"))
+        if tree is not None:
+            env["PYTHONPATH"] = os.pathsep.join([str(tree), env.get("PYTHONPATH", "")])
         self.proc = subprocess.Popen([sys.executable, "-c", CLI, "serve", "--port",
                                       str(self.port), "--workers", str(workers), "--queue",
-                                      "64"], env=env, stdout=subprocess.DEVNULL,
+                                      "64"], env=env, cwd=tree, stdout=subprocess.DEVNULL,
                                      stderr=subprocess.DEVNULL)
         deadline = time.monotonic() + 180
         while time.monotonic() < deadline:
@@ -74,11 +81,34 @@ def _cli(seed: int, out: Path) -> float:
     return time.perf_counter() - started
 
 
+def versus(baseline: Path, requests: int, tmp: Path) -> list[str]:
+    """p50/p95 of a baseline tree's server and this tree's, answering the same seeds in turn."""
+    servers = {"baseline": Server(1, tmp, baseline.resolve()), "this": Server(1, tmp)}
+    times: dict[str, list[float]] = {k: [] for k in servers}
+    try:
+        for server in servers.values():
+            server.arrange(10_000)
+        for seed in range(requests):
+            for name, server in servers.items():
+                times[name].append(server.arrange(seed))
+    finally:
+        for server in servers.values():
+            server.close()
+    rev = subprocess.run(["git", "-C", str(baseline), "rev-parse", "--short", "HEAD"],
+                         capture_output=True, text=True).stdout.strip() or "?"
+    b, t = (statistics.median(times[k]) for k in ("baseline", "this"))
+    return [f"like for like, --workers 1, 1 client, the trees in turn: baseline {baseline} at "
+            f"{rev} p50 {b:.2f} s (p95 {_quantile(times['baseline'], 0.95):.2f} s); this tree "
+            f"p50 {t:.2f} s (p95 {_quantile(times['this'], 0.95):.2f} s); ratio {t / b:.2f}x"]
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--requests", type=int, default=12, help="requests per round")
     ap.add_argument("--cli-runs", type=int, default=4)
     ap.add_argument("--out", type=Path, default=None, help="also write the report here")
+    ap.add_argument("--baseline", type=Path, default=None,
+                    help="a checkout to compare with, like for like (see above)")
     args = ap.parse_args(argv)
     lines = [f"# benchmarks.serve at {commit()} ({os.cpu_count()} cores); request "
              f"{BODY} seeds 0..{args.requests - 1}, end to end over loopback HTTP"]
@@ -109,6 +139,10 @@ def main(argv: list[str] | None = None) -> None:
                  f"{statistics.median(cli_times):.2f} s over {len(cli_times)} runs "
                  f"(min {min(cli_times):.2f}, max {max(cli_times):.2f})")
     print(lines[-1])
+    if args.baseline is not None:
+        with tempfile.TemporaryDirectory() as tmp:
+            lines += versus(args.baseline, args.requests, Path(tmp))
+        print(lines[-1])
     if args.out:
         args.out.write_text("\n".join(lines) + "\n")
 

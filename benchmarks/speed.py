@@ -16,7 +16,11 @@ ratios hold even when the machine's speed drifts:
 4. with ``--shares 0.5,1``: this tree's dev-case success (dining, coffee, study desk;
    ``--seeds`` seeds) with retry batches of that share of the candidates
    (``GroundingSettings.retry_share``; 1 is the old full-size retry), the figures behind its
-   default.
+   default;
+5. the authors' reference layouts (the grounding benchmark's hardest graphs: 10-15 objects,
+   20-180 relations each) reduced to their active relations, through ``ground()`` with the
+   defaults (everything the arrange pipeline does after planning: batches, refinement,
+   polish, retries): graphs fully satisfied, relations, seconds per layout, batches drawn.
 """
 
 from __future__ import annotations
@@ -39,7 +43,7 @@ CHILD = r"""
 import json, sys, time
 import numpy as np, torch
 torch.set_num_threads(2)
-from benchmarks.grounding import random_scene
+from benchmarks.grounding import random_scene, reference_scenes
 from setitup.extract import active_relations
 from setitup.grounding import GroundingSettings, ground
 from setitup.grounding import report as reports
@@ -49,7 +53,8 @@ from setitup.registry import get_registry
 
 n, seed, contradict = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "1"
 library = dict(get_registry().relations)
-posed = random_scene(n, seed=1000 * n + seed)
+# n = 0: the seed-th reference layout (grounded with that seed, as the grounding benchmark does)
+posed = reference_scenes()[seed][1] if n == 0 else random_scene(n, seed=1000 * n + seed)
 relations = active_relations(posed, library.values())
 if contradict:
     a, b = posed.names[0], posed.names[1]
@@ -60,13 +65,15 @@ graph = compile_graph(scene, relations, library)
 for f in graph.factors:
     f.relation.denoiser()  # weights load outside the timed part
 t0 = time.perf_counter()
-result = ground(scene, relations, library, settings=GroundingSettings())
+result = ground(scene, relations, library,
+                settings=GroundingSettings.create(seed=seed if n == 0 else 0))
 seconds = time.perf_counter() - t0
 best = result.layout.scene.poses()[None]
 s = reports.score(graph, best)
 ok = float(s.failed[0] == 0 and s.collisions[0] == 0 and s.off_table[0] == 0)
 print(json.dumps({"seconds": seconds, "relations": 1 - int(s.failed[0]) / max(len(relations), 1),
-                  "graph": ok, "n_relations": len(relations)}))
+                  "graph": ok, "n_relations": len(relations),
+                  "batches": result.seconds["batches"]}))
 """
 
 
@@ -111,6 +118,8 @@ def main() -> None:
     parser.add_argument("--shares", default="", help="e.g. 0.5,1 (section 4)")
     parser.add_argument("--seeds", type=int, default=2, help="seeds per dev case (section 4)")
     parser.add_argument("--skip", default="", help="sections to leave out, e.g. 1,2")
+    parser.add_argument("--references", type=int, default=30,
+                        help="reference layouts in section 5 (the first N)")
     args = parser.parse_args()
     trees = {"baseline": args.baseline.resolve(), "this": ROOT}
     base_rev = subprocess.run(["git", "-C", str(trees["baseline"]), "rev-parse", "--short",
@@ -168,10 +177,33 @@ def main() -> None:
               f"{be['baseline']:>13.2f} {be['this']:>13.2f} "
               f"{be['this'] / sat['this']:>6.2f}x (max {worst:.2f}x)"
               + "".join(f"  {k} crashed {v}x" for k, v in crashes.items() if v), flush=True)
+    if 5 not in skip:
+        references(trees, args.references)
     if args.shares:
         print(f"\n4. dev cases (3 paper families x 5 cases x {args.seeds} seeds) by retry share")
         for share in args.shares.split(","):
             print("  " + shares(float(share), args.seeds), flush=True)
+
+
+def references(trees: dict[str, Path], count: int) -> None:
+    from benchmarks.grounding import reference_scenes
+
+    count = min(count, len(reference_scenes()))
+    print(f"\n5. the authors' reference layouts (first {count}) through ground(), defaults, "
+          "seed = the layout's index, the trees alternating")
+    rows: dict[str, list[dict]] = {k: [] for k in trees}
+    for i in range(count):
+        for name, tree in trees.items():
+            rows[name].append(_child(tree, 0, i, False))
+    for name, got in rows.items():
+        done = [r for r in got if not r.get("crashed")]
+        seconds = [r["seconds"] for r in done]
+        print(f"  {name:<9} graphs ok {statistics.fmean(r['graph'] for r in done):.0%}, "
+              f"relations {statistics.fmean(r['relations'] for r in done):.1%}, s/layout mean "
+              f"{statistics.fmean(seconds):.2f} median {statistics.median(seconds):.2f}, "
+              f"batches {statistics.fmean(r.get('batches', float('nan')) for r in done):.2f}"
+              f"{f', crashed {len(got) - len(done)}x' if len(done) < len(got) else ''}",
+              flush=True)
 
 
 def shares(share: float, seeds: int) -> str:
