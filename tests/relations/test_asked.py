@@ -105,3 +105,14 @@ def test_in_front_of_iff_behind_reversed(relations):
     front = relations["in_front_of"].classify(sizes, poses, Table())
     behind_rev = relations["behind"].classify(sizes[:, ::-1], poses[:, ::-1], Table())
     assert front.any() and np.array_equal(front, behind_rev)
+
+
+def test_the_shipped_not_on_top_of_denoiser_alone_keeps_footprints_apart(relations):
+    """Its examples are kept 0.7 inside the rule (asked.BROAD_MARGIN): trained 0.4 inside,
+    the same network met the rule in 91% of these samples, its leak landing on the other
+    object."""
+    from setitup.diffusion.schedule import Schedule
+    from setitup.diffusion.train import success_rate
+
+    rel = relations["not_on_top_of"]
+    assert success_rate(rel, rel.denoiser(), Schedule.cosine(1500), 256, 50, seed=1) >= 0.97

@@ -44,7 +44,10 @@ MIDDLE = 1 / 3  # clear_of_centre: the middle region is the central third of len
 CENTRELINE_TOL = ALIGN_TOL / 2  # on_*_centreline: largest centroid offset from the axis
 #: Broad relations (most of the table satisfies them) train on examples this far inside their
 #: rule (``GeneratedRelation.generation_margin``): the denoiser's leak lands in the margin.
-BROAD_MARGIN = {"away_from": 0.6, "not_on_top_of": 0.4, "clear_of_centre": 0.15}
+#: ``not_on_top_of`` leaks onto the other object, farthest for big pairs: trained 0.4 inside
+#: its rule it met it in 91.4% of single-relation samples (benchmarks.asked), 0.55 in 96.5%,
+#: 0.7 in 99.6% on the same shapes (99.2% in benchmarks.asked). The rule is unchanged.
+BROAD_MARGIN = {"away_from": 0.6, "not_on_top_of": 0.7, "clear_of_centre": 0.15}
 
 
 class Extra(GeneratedRelation):
