@@ -104,10 +104,11 @@ def _row(relation, model, trials: int) -> list[int]:
 def _composed_only(relation, model, n: int, trials: int) -> int:
     """A windowed relation's denoiser alone on rows of ``n``: the composed sampler over the
     row's runs (one candidate, the plain product of the runs' experts, no physics, no
-    refinement), the same shapes as ``success_rate`` draws (seed 10000 + n), judged by the
-    whole relation's classifier. The plain product is the chain's own composition: with the
-    sampler's shared-prior correction (its other variants) an inner object, in three runs,
-    has the prior taken out twice and the row crowds (at N = 8, 0 of 5 against 5 of 5)."""
+    refinement), the same shapes as ``success_rate`` draws (seed 10000 + n), each trial its own
+    sampler seed, judged by the whole relation's classifier. The plain product is the chain's
+    own composition: with the sampler's shared-prior correction (its other variants) an inner
+    object, in three runs, has the prior taken out twice and the row crowds (at N = 8, 0 of 5
+    against 5 of 5)."""
     from setitup.grounding.graph import compile_graph
     from setitup.grounding.sampler import ComposedSampler, SamplerSettings
 
@@ -124,7 +125,9 @@ def _composed_only(relation, model, n: int, trials: int) -> int:
             graph = compile_graph(scene, [GroundRelation(relation=relation.name,
                                                          objects=names)],
                                   {relation.name: relation})
-            settings = SamplerSettings(candidates=1, physics_weight=0.0, seed=n,
+            # A seed per trial: one seed for the row's trials drew the same initial noise
+            # each time, so its 10 trials were one (all 10 tilted off the line, or none).
+            settings = SamplerSettings(candidates=1, physics_weight=0.0, seed=1000 * n + i,
                                        variants=((0.0, False),))
             poses = ComposedSampler(graph, Schedule.cosine(1500), settings).sample()
             ok += bool(relation.classify(batch.sizes[i:i + 1], poses, batch.table)[0])
