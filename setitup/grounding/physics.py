@@ -36,14 +36,21 @@ def near_pairs(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray, margin: 
     return np.nonzero(near)
 
 
+def _near_penetrations(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray, margin: float):
+    """The pairs the broad phase keeps: their candidate and objects ``(M,)`` each, and
+    ``max(penetration + margin, 0)`` with the penetration's gradients (``penetration_grad``)."""
+    cand, pair = near_pairs(sizes, poses, pairs, margin)
+    a, b = pairs[pair, 0], pairs[pair, 1]
+    pen, ga, gb = penetration_grad(sizes[a], poses[cand, a], sizes[b], poses[cand, b])
+    return cand, a, b, np.maximum(pen + margin, 0.0), ga, gb
+
+
 def pair_penetration(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray,
                      margin: float) -> tuple[np.ndarray, np.ndarray]:
     """``max(penetration + margin, 0)`` of the pairs the broad phase keeps, and the candidate
     each belongs to (for summing per candidate)."""
-    cand, pair = near_pairs(sizes, poses, pairs, margin)
-    a, b = pairs[pair, 0], pairs[pair, 1]
-    depth, _, _ = penetration_grad(sizes[a], poses[cand, a], sizes[b], poses[cand, b])
-    return np.maximum(depth + margin, 0.0), cand
+    cand, _, _, depth, _, _ = _near_penetrations(sizes, poses, pairs, margin)
+    return depth, cand
 
 
 def energy(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray, table: Table,
@@ -120,10 +127,7 @@ def energy_grad(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray, table: 
     """``(C,)`` physical energy (``energy``) and its gradient ``(C, N, 3)``."""
     total, grad = overhang_grad(sizes, poses, table, power)
     if len(pairs):
-        cand, pair = near_pairs(sizes, poses, pairs, margin)
-        a, b = pairs[pair, 0], pairs[pair, 1]
-        pen, ga, gb = penetration_grad(sizes[a], poses[cand, a], sizes[b], poses[cand, b])
-        depth = np.maximum(pen + margin, 0.0)
+        cand, a, b, depth, ga, gb = _near_penetrations(sizes, poses, pairs, margin)
         w = (2 * depth if power == 2 else (depth > 0).astype(depth.dtype))[:, None]
         total = total + np.bincount(cand, depth ** power, minlength=len(total))
         n = poses.shape[1]
