@@ -105,7 +105,9 @@ def _composed_only(relation, model, n: int, trials: int) -> int:
     """A windowed relation's denoiser alone on rows of ``n``: the composed sampler over the
     row's runs (one candidate, the plain product of the runs' experts, no physics, no
     refinement), the same shapes as ``success_rate`` draws (seed 10000 + n), each trial its own
-    sampler seed, judged by the whole relation's classifier. The plain product is the chain's
+    sampler seed, the sampler's settings otherwise (50 levels, temperature 0.5, the chain's
+    objects noiseless from 60% of the levels on: ``SamplerSettings.chain_quiet``), judged by
+    the whole relation's classifier. The plain product is the chain's
     own composition: with the sampler's shared-prior correction (its other variants) an inner
     object, in three runs, has the prior taken out twice and the row crowds (at N = 8, 0 of 5
     against 5 of 5)."""

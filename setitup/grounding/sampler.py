@@ -39,6 +39,14 @@ class SamplerSettings:
     ula_step_scale: float = 1.0
     temperature: float = 0.5  # scale of the injected noise (1: the paper's small variance)
     quiet: float = 0.2  # the last share of levels injects no noise (their steps only sharpen)
+    # The same for the objects of a chained relation's runs (``Relation.window``: ``sorted``).
+    # A chain of local factors has global modes with almost no restoring force (the whole row
+    # tilting or bending: every run stays inside its tolerance while the line's span grows), so
+    # noise injected late is a random walk along them that no later step undoes. Settling those
+    # objects noiselessly over more levels keeps rows straight (rows of 12 sorted objects: 3 of
+    # 10 on one line at 0.2, 10 of 10 at 0.6, ``benchmarks.sorting``); other objects keep
+    # ``quiet``, whose sampling diversity the candidates need.
+    chain_quiet: float = 0.6
     # Composition variants, cycled over the candidates (ranking keeps the best): (power, prior
     # correction). Each object's summed noise is divided by (its factor weight)^power: 0 is the
     # plain product of experts, 0.5 the authors' square-root normalisation. Prior correction
@@ -108,6 +116,11 @@ class ComposedSampler:
                                           self.device)
         self.instances = instances
         self.free = torch.as_tensor(weight == 0, device=dev)
+        chained = np.zeros(n, bool)
+        for f in graph.factors:
+            if f.relation.window:
+                chained[f.index[f.mask]] = True
+        self.chained = torch.as_tensor(chained, device=dev)[None, :, None]
         self.weight = torch.as_tensor(weight, dtype=torch.float32, device=dev)[None, :, None]
         cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]
         powers = np.array([p for p, _ in cycle], float)
@@ -172,6 +185,15 @@ class ComposedSampler:
         x[:, self.fixed_idx] = math.sqrt(a) * self.fixed_x0 + math.sqrt(1 - a) * noise
         return x
 
+    def _temperature(self, i: int) -> float | torch.Tensor:
+        """The scale of the noise injected at level index ``i``: per object ``(1, N, 1)`` where
+        a chained relation's objects are quiet already (``SamplerSettings.chain_quiet``)."""
+        s, sch = self.settings, self.schedule
+        noisy, chain = sch.noisy(i, s.quiet), sch.noisy(i, s.chain_quiet)
+        if noisy == chain or not bool(self.chained.any()):
+            return s.temperature * noisy
+        return s.temperature * torch.where(self.chained, chain, noisy)
+
     def _noise(self, shape: tuple[int, ...], gen: torch.Generator) -> torch.Tensor:
         # Drawn on the CPU generator whatever the device, so a seed gives the same noise
         # (and, up to float rounding, the same layouts) on every device.
@@ -197,7 +219,7 @@ class ComposedSampler:
                 x = sch.predict_x0(x, eps, i)
                 self.stats.levels_skipped = i
                 break
-            temp = s.temperature * sch.noisy(i, s.quiet)
+            temp = self._temperature(i)
             x = sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp)
             self.stats.steps += 1
             if i == 0:
@@ -205,7 +227,7 @@ class ComposedSampler:
             x = self._inpaint(x, i - 1, gen)
             a = float(sch.alphas_cumprod[i - 1])
             eta = min(s.ula_step_scale * float(sch.betas[i - 1]), 0.5 * (1 - a))
-            temp = s.temperature * sch.noisy(i - 1, s.quiet)
+            temp = self._temperature(i - 1)
             for _ in range(s.ula_steps - 1):
                 eps = self._eps(x, i - 1)
                 noise = self._noise(x.shape, gen)
