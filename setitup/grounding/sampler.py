@@ -39,14 +39,17 @@ class SamplerSettings:
     ula_step_scale: float = 1.0
     temperature: float = 0.5  # scale of the injected noise (1: the paper's small variance)
     quiet: float = 0.2  # the last share of levels injects no noise (their steps only sharpen)
-    # The same for the objects of a chained relation's runs (``Relation.window``: ``sorted``).
-    # A chain of local factors has global modes with almost no restoring force (the whole row
-    # tilting or bending: every run stays inside its tolerance while the line's span grows), so
-    # noise injected late is a random walk along them that no later step undoes. Settling those
-    # objects noiselessly over more levels keeps rows straight (rows of 12 sorted objects: 3 of
-    # 10 on one line at 0.2, 10 of 10 at 0.6, ``benchmarks.sorting``); other objects keep
-    # ``quiet``, whose sampling diversity the candidates need.
+    # The same for the objects of a long chained relation (``Relation.window``: ``sorted``, one
+    # factor per run; long: at least ``chain_length`` objects). A chain of local factors has
+    # global modes with almost no restoring force (the whole row tilting: every run stays inside
+    # its tolerance while the line's span grows), so noise injected late is a random walk along
+    # them that no later step undoes. Settling those objects noiselessly over more levels keeps
+    # rows straight (rows of 12 sorted objects: 3 of 10 on one line at 0.2, 10 of 10 at 0.6,
+    # ``benchmarks.sorting``). Short rows held at 0.2 (10 of 10 up to 7 objects), and their
+    # objects in graphs of many relations need the late noise to settle the rest: quieting the
+    # 3-4 books of a study desk too cost the sampler alone 5-13 points of its relations there.
     chain_quiet: float = 0.6
+    chain_length: int = 6
     # Composition variants, cycled over the candidates (ranking keeps the best): (power, prior
     # correction). Each object's summed noise is divided by (its factor weight)^power: 0 is the
     # plain product of experts, 0.5 the authors' square-root normalisation. Prior correction
@@ -119,7 +122,8 @@ class ComposedSampler:
         chained = np.zeros(n, bool)
         for f in graph.factors:
             if f.relation.window:
-                chained[f.index[f.mask]] = True
+                long = f.mask.sum(1) >= settings.chain_length
+                chained[f.index[long][f.mask[long]]] = True
         self.chained = torch.as_tensor(chained, device=dev)[None, :, None]
         self.weight = torch.as_tensor(weight, dtype=torch.float32, device=dev)[None, :, None]
         cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]
@@ -187,7 +191,7 @@ class ComposedSampler:
 
     def _temperature(self, i: int) -> float | torch.Tensor:
         """The scale of the noise injected at level index ``i``: per object ``(1, N, 1)`` where
-        a chained relation's objects are quiet already (``SamplerSettings.chain_quiet``)."""
+        a long chained relation's objects are quiet already (``SamplerSettings.chain_quiet``)."""
         s, sch = self.settings, self.schedule
         noisy, chain = sch.noisy(i, s.quiet), sch.noisy(i, s.chain_quiet)
         if noisy == chain or not bool(self.chained.any()):

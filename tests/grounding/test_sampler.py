@@ -212,19 +212,20 @@ def test_a_long_sorted_row_from_its_chain_alone_stays_on_one_line(relations):
     assert _sorted_row_alone(relations, 12, 6) == 6
 
 
-def test_only_a_chained_relations_objects_settle_early(relations):
+def test_only_a_long_chained_relations_objects_settle_early(relations):
     from setitup.diffusion.schedule import Schedule
     from setitup.grounding.graph import compile_graph
     from setitup.grounding.sampler import ComposedSampler, SamplerSettings
 
-    names = ["a", "b", "c", "d"]
+    names = [f"o{i}" for i in range(10)]
     scene = Scene.model_validate({"objects": [{"name": n, "size": [0.1 + 0.02 * i, 0.1]}
                                               for i, n in enumerate(names)]})
-    graph = compile_graph(scene, [GroundRelation(relation="sorted", objects=names[:3]),
-                                  GroundRelation(relation="near_back_edge", objects=["d"])],
+    graph = compile_graph(scene, [GroundRelation(relation="sorted", objects=names[:6]),
+                                  GroundRelation(relation="sorted", objects=names[6:9]),
+                                  GroundRelation(relation="near_back_edge", objects=["o9"])],
                           relations)
-    sampler = ComposedSampler(graph, Schedule.cosine(1500),
-                              SamplerSettings(levels=50, quiet=0.2, chain_quiet=0.6))
-    middle = sampler._temperature(20)  # a level in neither quiet share's range but chain's
-    assert middle.flatten().tolist() == [0.0, 0.0, 0.0, 0.5]
+    sampler = ComposedSampler(graph, Schedule.cosine(1500), SamplerSettings(
+        levels=50, quiet=0.2, chain_quiet=0.6, chain_length=6))
+    middle = sampler._temperature(20)  # a level inside chain_quiet's share, outside quiet's
+    assert middle.flatten().tolist() == [0.0] * 6 + [0.5] * 4  # the row of 3 keeps its noise
     assert sampler._temperature(40) == 0.5 and sampler._temperature(5) == 0.0
