@@ -92,16 +92,16 @@ def variant(relation, window: int | None, architecture: dict | None):
 
 def _row(relation, model, trials: int) -> list[int]:
     """Denoiser only, for rows of N: one sample per trial (the variable-arity models sample
-    the whole row at once; a windowed one composes its runs, see ``_composed_only``)."""
+    the whole row at once; a windowed one composes its runs, see ``composed_only``)."""
     if relation.window:
-        return [_composed_only(relation, model, n, trials) for n in COUNTS]
+        return [composed_only(relation, model, n, trials) for n in COUNTS]
     schedule = Schedule.cosine(1500)
     return [round(trials * success_rate(relation, model, schedule, trials, 50, seed=n,
                                         num_objects=n))
             for n in COUNTS]
 
 
-def _composed_only(relation, model, n: int, trials: int) -> int:
+def composed_only(relation, model, n: int, trials: int) -> int:
     """A windowed relation's denoiser alone on rows of ``n``: the composed sampler over the
     row's runs (one candidate, the plain product of the runs' experts, no physics, no
     refinement), the same shapes as ``success_rate`` draws (seed 10000 + n), each trial its own

@@ -105,12 +105,16 @@ class ComposedSampler:
         self.free_mean = torch.tensor(FREE_MEAN, device=dev)
         self.free_var = torch.tensor(FREE_STD, device=dev) ** 2
         weight = np.zeros(n)
+        chained = np.zeros(n, bool)
         members = []
         instances = 0
         for f in graph.factors:
             w = float(settings.weights.get(f.name, 1.0))
             index, mask = f.denoiser_rows()
             np.add.at(weight, index[mask], w)
+            if f.relation.window:
+                long = f.mask.sum(1) >= settings.chain_length
+                chained[f.index[long][f.mask[long]]] = True
             members.append(Member(f.relation.denoiser(), torch.as_tensor(index),
                                   torch.as_tensor(mask), w))
             instances += len(index)
@@ -119,12 +123,8 @@ class ComposedSampler:
                                           self.device)
         self.instances = instances
         self.free = torch.as_tensor(weight == 0, device=dev)
-        chained = np.zeros(n, bool)
-        for f in graph.factors:
-            if f.relation.window:
-                long = f.mask.sum(1) >= settings.chain_length
-                chained[f.index[long][f.mask[long]]] = True
         self.chained = torch.as_tensor(chained, device=dev)[None, :, None]
+        self.any_chained = bool(chained.any())
         self.weight = torch.as_tensor(weight, dtype=torch.float32, device=dev)[None, :, None]
         cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]
         powers = np.array([p for p, _ in cycle], float)
@@ -194,7 +194,7 @@ class ComposedSampler:
         a long chained relation's objects are quiet already (``SamplerSettings.chain_quiet``)."""
         s, sch = self.settings, self.schedule
         noisy, chain = sch.noisy(i, s.quiet), sch.noisy(i, s.chain_quiet)
-        if noisy == chain or not bool(self.chained.any()):
+        if noisy == chain or not self.any_chained:
             return s.temperature * noisy
         return s.temperature * torch.where(self.chained, chain, noisy)
 

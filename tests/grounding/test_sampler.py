@@ -181,35 +181,13 @@ def test_a_diverged_candidate_ranks_last_instead_of_breaking_the_report(relation
     assert result.layout.report.ok, result.layout.report.summary()
 
 
-def _sorted_row_alone(relations, count: int, trials: int, **sampler) -> int:
-    """Rows of ``count`` generator shapes sampled by the shipped ``sorted`` chain alone (one
-    candidate, plain product of its runs, no physics, no refinement): how many the whole
-    relation's classifier accepts."""
-    from setitup.diffusion.schedule import Schedule
-    from setitup.grounding.graph import compile_graph
-    from setitup.grounding.sampler import ComposedSampler, SamplerSettings
-
-    rel = relations["sorted"]
-    batch = rel.generate(trials, seed=10_000 + count, num_objects=count)
-    names = [f"o{j}" for j in range(count)]
-    held = 0
-    for i in range(trials):
-        scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
-            {"name": n, "size": [float(v) for v in batch.sizes[i, j]]}
-            for j, n in enumerate(names)]})
-        graph = compile_graph(scene, [GroundRelation(relation="sorted", objects=names)],
-                              relations)
-        settings = SamplerSettings(candidates=1, physics_weight=0.0, seed=1000 * count + i,
-                                   variants=((0.0, False),), **sampler)
-        poses = ComposedSampler(graph, Schedule.cosine(1500), settings).sample()
-        held += bool(rel.classify(batch.sizes[i:i + 1], poses, batch.table)[0])
-    return held
-
-
 def test_a_long_sorted_row_from_its_chain_alone_stays_on_one_line(relations):
     # Twelve objects, four runs' worth past what one run sees: with late noise on the row
     # (chain_quiet = quiet = 0.2) most of these rows tilt off the line (1 of 6 holds).
-    assert _sorted_row_alone(relations, 12, 6) == 6
+    from benchmarks.sorting import composed_only
+
+    sorted_ = relations["sorted"]
+    assert composed_only(sorted_, sorted_.denoiser(), 12, 6) == 6
 
 
 def test_only_a_long_chained_relations_objects_settle_early(relations):

@@ -14,13 +14,13 @@ y thresholds with depth / 2), for objects ordered by centroid x:
 Every condition but the line's y span is about neighbours, so the denoiser models runs of three
 consecutive objects (``window = 3``: the library's ternary MLP) and grounding composes one
 factor per run: one model serves any count. The line's span is the one global condition; the
-composed sampler keeps it by letting a chain's objects settle without noise over more levels
-(``SamplerSettings.chain_quiet``: late noise tilts a long row, and no run can tell). Trained on
-the paper's regime (1000 rows of 3-5 objects) the chain alone sorts every row of 10 trials up
-to N = 9 (the paper's: 10, 10, 10, 10, 9, 9 for N = 3..8); the variable-arity transformer it
-replaced, with learned slot embeddings, stopped at 5, the count it was trained on, and a set
-transformer without them learned the order but not the gaps. ``python -m benchmarks.sorting``
-measures the candidates side by side (docs/results/sorting.txt).
+composed sampler keeps it by letting the objects of a row of 6 or more settle without noise over
+more levels (``SamplerSettings.chain_quiet``: late noise tilts a long row, no run can tell).
+Trained on the paper's regime (1000 rows of 3-5 objects) the chain alone sorts every row of 10
+trials up to N = 9 (the paper's: 10, 10, 10, 10, 9, 9 for N = 3..8); the variable-arity
+transformer it replaced, with learned slot embeddings, stopped at 5, the count it was trained
+on, and a set transformer without them learned the order but not the gaps.
+``python -m benchmarks.sorting`` measures the candidates side by side (docs/results/sorting.txt).
 """
 
 from __future__ import annotations
