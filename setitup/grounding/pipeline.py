@@ -208,9 +208,65 @@ def _polish_unclean(graph: CompiledGraph, poses: np.ndarray, settings: Grounding
         notes.append(f"batch {attempt}: polish not started (time budget)")
         return poses
     top = poses[reports.score(graph, poses, aimed=True).order()[:settings.polish_candidates]]
+    top = swap_misordered(graph, top, list(pinned))
     polished, _ = refine(graph, top, settings.polish, mask, settings.sampler.weights, stop)
     polished = tidy_angles(graph, _pin(polished, pinned), list(pinned))
     return np.concatenate([poses, contain_stacks(graph, polished, list(pinned))])
+
+
+#: Two objects count as alike (``swap_misordered`` may exchange them) when each extent of
+#: one is within this share of the other's.
+ALIKE = 0.25
+#: At most this many pairs are tried per call (one batched score each).
+MAX_SWAPS = 16
+
+
+def alike_pairs(graph: CompiledGraph, fixed: list[int]) -> list[tuple[int, int]]:
+    """Pairs of movable objects named together by some ground relation whose footprints are
+    alike (``ALIKE``): the pairs a sampled layout may have put in each other's place."""
+    sizes = np.sort(graph.sizes, axis=1)
+    pairs: set[tuple[int, int]] = set()
+    for f in graph.factors:
+        for row, real in zip(f.index, f.mask, strict=True):
+            objs = sorted({int(i) for i in row[real]} - set(fixed))
+            for a_i, a in enumerate(objs):
+                for b in objs[a_i + 1:]:
+                    if np.all(np.abs(sizes[a] - sizes[b]) <= ALIKE * np.maximum(sizes[a],
+                                                                               sizes[b])):
+                        pairs.add((a, b))
+    return sorted(pairs)
+
+
+def swap_misordered(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:
+    """Exchange the places of two alike objects (``alike_pairs``) where that lowers a failing
+    candidate's total violation, penetration and overhang.
+
+    The sampler commits early to which object goes where, and a knife and a spoon of nearly
+    one size sampled in each other's place (the spoon inside the knife) cannot pass through
+    each other under refinement: every candidate of a batch can fail that way together. Each
+    object keeps its own angle, so an exchange leaves small misfits of size (a few mm of
+    alignment, a gap); judged by the count of failures it would look worse than one large
+    failure, so the total decides, and the refinement that follows (the polish) fits them.
+    """
+    pairs = alike_pairs(graph, fixed)[:MAX_SWAPS]
+    if not pairs:
+        return poses
+    poses = poses.copy()
+
+    def badness(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        s = reports.score(graph, p)
+        return (s.failed + s.collisions + s.off_table, s.violation.sum(1)
+                + np.maximum(s.penetration, 0).sum(1) + s.overhang.sum(1))
+
+    bad, total = badness(poses)
+    for a, b in pairs:
+        trial = poses.copy()
+        trial[:, a, :2], trial[:, b, :2] = poses[:, b, :2], poses[:, a, :2]
+        _, total_t = badness(trial)
+        keep = (bad > 0) & (total_t < total - 1e-9)
+        poses[keep] = trial[keep]
+        total = np.where(keep, total_t, total)
+    return poses
 
 
 def _restart_diverged(graph: CompiledGraph, poses: np.ndarray, seed: int) -> np.ndarray:

@@ -192,6 +192,17 @@ def test_a_back_diners_items_and_every_glass_stay_near_their_edge(registry):
     assert "horizontally_aligned(glass_1, serving_plate_1)" not in result
 
 
+def test_a_back_diners_cutlery_is_level_with_the_plate_where_their_depths_agree(registry):
+    """Bottoms level keep a back seat's near edges (the tops) level only between items of
+    about the plate's depth: the fork, knife and spoon (0.44, 0.44, 0.40 against 0.36) are
+    aligned with it, the napkin (0.48) is not, as in the authors' layouts."""
+    result = {str(g) for g in api.plan("dining", "dinner for two", western(2)).relations}
+    for item in ("fork", "knife", "spoon"):
+        assert f"horizontally_aligned({item}_2, serving_plate_2)" in result
+    assert "horizontally_aligned(napkin_2, serving_plate_2)" not in result
+    assert "horizontally_aligned(napkin_1, serving_plate_1)" in result  # front: bottoms are near
+
+
 def test_coffee_work_item_sits_under_the_centrepiece(registry):
     result = {str(g) for g in api.plan(
         "coffee", "Could you please clear the coffee table for me? I need to work on my laptop.",

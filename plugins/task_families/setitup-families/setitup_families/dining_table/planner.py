@@ -259,10 +259,26 @@ def order_the_adjacent_pair(settings: list[Setting], scene: Scene) -> None:
         right.seat = Seat(b.edge, a.offset, b.table, b.handedness, b.label)
 
 
-def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> None:
+#: Bottoms level stand for near edges level (a back seat's near edge is the tops, which no
+#: relation names) only between objects whose depths differ by less than the alignment
+#: tolerance of the authors' rule (0.1 of half the table's depth): aligning a fork's bottom
+#: with a plate 0.08 shallower leaves their tops within it, a napkin 0.12 deeper not.
+LEVEL_SHARE = 0.1
+
+
+def level_with_dish(item: str, dish: str, seat: Seat, depths: dict[str, float]) -> bool:
+    """Is ``item`` lined up with the dish by bottoms? A front seat's near edge is the bottoms;
+    a back seat's is the tops, as good as the bottoms where the depths agree (``LEVEL_SHARE``)."""
+    tol = LEVEL_SHARE * seat.table.depth / 2
+    return seat.edge == "front" or (
+        seat.edge == "back" and abs(depths[item] - depths[dish]) < tol)
+
+
+def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder,
+                                depths: dict[str, float]) -> None:
     """Per diner: the main dish near their edge, in front of them; the non-dominant side gets
     the napkin with the fork on it, the dominant side knife, chopsticks, spoon, then the glass,
-    each next to the previous one."""
+    each next to the previous one. ``depths``: each object's extent along the table's depth."""
     per_side: dict[str, int] = {}
     for s in settings:
         per_side[s.seat.edge] = per_side.get(s.seat.edge, 0) + 1
@@ -293,7 +309,7 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
             if side == weak and napkin and fork:
                 # The fork lies on the napkin; the napkin takes the fork's place in the row.
                 plan.add("on_top_of", fork, napkin)
-                if seat.edge == "front":
+                if level_with_dish(fork, dish, seat, depths):
                     plan.add("horizontally_aligned", fork, dish)
                 chain.remove(fork)
             crowded = (per_side[seat.edge] >= 4 or s.compact) and seat.edge in ("front", "back")
@@ -326,10 +342,10 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder) -> N
                 # Bottoms level with the dish: the diner's near edge for a front seat (a back
                 # seat's near edge is the tops, which no relation names).
                 if catalog_role(s, item) not in ("glass", "child_cup"):
-                    if seat.edge == "front":
-                        plan.add("horizontally_aligned", item, dish)
-                    else:  # tops are not nameable; the near edge keeps them within reach
+                    if seat.edge != "front":  # the near edge keeps them within reach
                         plan.near_own_edge(item, seat)
+                    if level_with_dish(item, dish, seat, depths):
+                        plan.add("horizontally_aligned", item, dish)
                 else:  # a glass stands a little behind the row, still near the edge
                     plan.near_own_edge(item, seat)
                 prev = item
@@ -490,7 +506,7 @@ def dining_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Pla
                           for s, st in zip(seats, settings, strict=True)))
     unknown = {o.name for o in scene.objects if catalog.find(o.name) is None}
     locate_shared_dishes(shared, plan, len(seats) == 1)
-    locate_individual_cutleries(settings, plan)
+    locate_individual_cutleries(settings, plan, {o.name: float(o.size[1]) for o in scene.objects})
     locate_the_remaining_objects(others, plan, unknown)
     add_inter_group_relationships(settings, plan, ctx.understanding.adjacent)
     if ctx.understanding.adjacent:

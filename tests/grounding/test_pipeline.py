@@ -1,0 +1,56 @@
+"""The grounding pipeline's repairs between sampling and ranking."""
+
+import numpy as np
+
+from setitup.grounding import pipeline
+from setitup.grounding import report as reports
+from setitup.grounding.graph import compile_graph
+from setitup.grounding.pipeline import GroundingSettings, alike_pairs, swap_misordered
+from setitup.models import GroundRelation, Scene
+
+# A place setting's dominant side, camera frame: plate, then knife, then spoon to its right.
+OBJECTS = [("plate", [0.36, 0.36]), ("knife", [0.09, 0.44]), ("spoon", [0.09, 0.4])]
+PLAN = [["right_of", "knife", "plate"], ["right_of", "spoon", "knife"],
+        ["horizontally_aligned", "knife", "plate"], ["horizontally_aligned", "spoon", "plate"]]
+
+
+def setting(knife_x: float, spoon_x: float) -> Scene:
+    poses = {"plate": [1.5, 0.3, 0.0], "knife": [knife_x, 0.34, 0.0], "spoon": [spoon_x, 0.32, 0.0]}
+    return Scene.model_validate({"objects": [{"name": n, "size": s, "pose": poses[n]}
+                                             for n, s in OBJECTS]})
+
+
+def graph_of(scene: Scene, relations):
+    return compile_graph(scene, [GroundRelation.model_validate(r) for r in PLAN], relations)
+
+
+def test_only_alike_objects_named_together_may_change_places(relations):
+    graph = graph_of(setting(1.75, 1.87), relations)
+    assert alike_pairs(graph, []) == [(1, 2)]  # knife and spoon; the plate is not alike
+    assert alike_pairs(graph, [2]) == []  # a fixed object keeps its place
+
+
+def test_a_knife_and_spoon_sampled_in_each_others_place_are_exchanged(relations):
+    swapped = setting(1.87, 1.75)  # the spoon between plate and knife
+    graph = graph_of(swapped, relations)
+    before = reports.score(graph, swapped.poses()[None])
+    assert before.failed[0] > 0
+    after = swap_misordered(graph, swapped.poses()[None], [])
+    assert np.allclose(after[0, 1, :2], swapped.poses()[2, :2])  # knife where the spoon was
+    assert reports.score(graph, after).violation.sum() < before.violation.sum()
+    # a right layout and a pinned object are left alone
+    right = setting(1.75, 1.87).poses()[None]
+    assert np.array_equal(swap_misordered(graph, right, []), right)
+    pinned = swap_misordered(graph, swapped.poses()[None], [1])
+    assert np.array_equal(pinned, swapped.poses()[None])
+
+
+def test_a_batch_that_all_misorders_two_alike_objects_is_polished_clean(relations):
+    """Refinement alone cannot pass the knife through the spoon: the polish of a batch with
+    no clean candidate exchanges them first."""
+    swapped = setting(1.87, 1.75)
+    graph = graph_of(swapped, relations)
+    batch = np.repeat(swapped.poses()[None], 2, axis=0)
+    mask = np.zeros(graph.num_objects, bool)
+    out = pipeline._polish_unclean(graph, batch, GroundingSettings(), {}, mask, None, [], 0)
+    assert pipeline._any_clean(graph, out)
