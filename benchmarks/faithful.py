@@ -7,7 +7,17 @@ the authors' hand-placed layout of the case are read with the authors' rules as 
 relations that hold in ours. Printed: the share of the authors' relations ours keep, per case
 and per relation type, and the relations ours hold that the authors' layout does not.
 
-No relation is judged incidental here: every relation the reading finds in a reference counts.
+Every relation the reading finds in a reference counts in the first figure. The second leaves
+out those judged incidental by one rule over relation types and roles (``incidental``): a
+pairwise alignment or mirror image about the table's centreline (``horizontally_aligned``,
+``vertically_aligned``, ``vertical_/horizontal_symmetry_on_table``) between two objects of
+different roles in the family's catalog that are not neighbours in the authors' layout (their
+boxes farther apart, along x or along y, than the authors' own "immediately beside" gap, 0.3
+of the table's scale). Such a pair shares no group and nothing places one by the other, so
+their lining up says where each went, not that they belong together: the parent's knife and
+the child's plate level across two settings, a lamp and a book at mirrored ends of a desk.
+Three-object line symmetries, rows, halves, edges, stacks and every relation between
+neighbours or objects of one role always count.
 Identical objects are interchangeable, though: the authors' ``beverage_1`` and ours need not be
 the same one of six identical cans, so besides the share by name the share is given with ours
 relabelled within each group of identical objects (same name but for its number, same
@@ -70,6 +80,30 @@ def best_relabelling(reference: set, ours: set, groups: list[list[str]]) -> set:
     return current
 
 
+#: Pairwise tidiness relations: the ones a rule may judge incidental (see the module's text).
+PAIRWISE_TIDY = {"horizontally_aligned", "vertically_aligned", "vertical_symmetry_on_table",
+                 "horizontal_symmetry_on_table"}
+#: The authors' "immediately beside" gap (their ``left_of``), in table scale units.
+NEIGHBOUR_GAP = 0.3
+
+
+def incidental(reference: set, scene, roles: dict[str, str]) -> set:
+    """The reference's relations judged incidental: pairwise tidiness between two objects of
+    different roles that are not neighbours in ``scene`` (the authors' layout)."""
+    from setitup.evaluation.authors import _frame, boxes
+
+    frame, box = _frame(scene), dict(zip(scene.names, boxes(scene), strict=True))
+
+    def neighbours(a: str, b: str) -> bool:
+        u, v = box[a], box[b]
+        gap_x = abs(u.cx - v.cx) - (u.w + v.w) / 2
+        gap_y = abs(u.cy - v.cy) - (u.h + v.h) / 2
+        return gap_x < NEIGHBOUR_GAP * frame.sx and gap_y < NEIGHBOUR_GAP * frame.sy
+
+    return {(relation, objs) for relation, objs in reference if relation in PAIRWISE_TIDY
+            and roles[objs[0]] != roles[objs[1]] and not neighbours(*objs)}
+
+
 def measure(seeds: list[int], families: list[str] | None = None) -> dict:
     from setitup.arrangement import arrange
     from setitup.evaluation.authors import extract
@@ -77,8 +111,12 @@ def measure(seeds: list[int], families: list[str] | None = None) -> dict:
 
     reg = get_registry()
     rows, by_type, extra = [], collections.defaultdict(lambda: [0, 0]), collections.Counter()
+    judged = collections.defaultdict(lambda: [0, 0])  # per type: incidental kept, incidental
     for name, case in _cases(reg, families):
         reference = extract(case.scene)
+        catalog = reg.families[name].catalog()
+        chance = incidental(reference, case.scene,
+                            {o.name: catalog.role_of(o) for o in case.scene.objects})
         objects = case.scene.model_copy(update={"objects": [
             o.model_copy(update={"pose": None}) for o in case.scene.objects]})
         for seed in seeds:
@@ -93,30 +131,45 @@ def measure(seeds: list[int], families: list[str] | None = None) -> dict:
             for relation, _ in kept:
                 by_type[relation][0] += 1
             extra.update(relation for relation, _ in ours - reference)
+            for relation, _ in chance:
+                judged[relation][1] += 1
+            for relation, _ in chance & kept:
+                judged[relation][0] += 1
             rows.append((name, case.index, seed, len(kept), len(reference),
-                         time.perf_counter() - t0, by_name))
+                         time.perf_counter() - t0, by_name, len(kept - chance),
+                         len(reference - chance)))
             print(f"  {name} case {case.index} seed {seed}: {len(kept)}/{len(reference)} "
                   f"({by_name} by name)", file=sys.stderr, flush=True)
-    return {"rows": rows, "by_type": dict(by_type), "extra": dict(extra)}
+    return {"rows": rows, "by_type": dict(by_type), "extra": dict(extra),
+            "incidental": dict(judged)}
 
 
 def report(result: dict, seeds: list[int]) -> str:
     rows = result["rows"]
     kept, total = sum(r[3] for r in rows), sum(r[4] for r in rows)
     by_name = sum(r[6] for r in rows)
+    meant_kept, meant = sum(r[7] for r in rows), sum(r[8] for r in rows)
     lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}   "
              f"(commit {commit()})",
              f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}% "
              f"with identical objects interchangeable; {by_name}/{total} = "
              f"{100 * by_name / max(total, 1):.1f}% by name",
-             "", "per case (kept/authors')", f"{'family':<16}{'case':>5}{'seed':>5}"
-             f"{'kept':>7}{'of':>6}{'share':>8}{'by name':>9}{'s':>7}"]
-    for name, index, seed, k, n, seconds, k_name in rows:
+             f"without those judged incidental (pairwise alignment or table symmetry between "
+             f"objects of different roles that are not neighbours): {meant_kept}/{meant} = "
+             f"{100 * meant_kept / max(meant, 1):.1f}%",
+             "", "per case (kept/authors'; 'meant': without the incidental ones)",
+             f"{'family':<16}{'case':>5}{'seed':>5}"
+             f"{'kept':>7}{'of':>6}{'share':>8}{'by name':>9}{'meant':>8}{'s':>7}"]
+    for name, index, seed, k, n, seconds, k_name, mk, m in rows:
         lines.append(f"{name:<16}{index:>5}{seed:>5}{k:>7}{n:>6}{100 * k / max(n, 1):>7.1f}%"
-                     f"{100 * k_name / max(n, 1):>8.1f}%{seconds:>7.1f}")
+                     f"{100 * k_name / max(n, 1):>8.1f}%{100 * mk / max(m, 1):>7.1f}%"
+                     f"{seconds:>7.1f}")
     lines += ["", "per relation type (kept/authors', identical objects interchangeable)"]
     for relation, (k, n) in sorted(result["by_type"].items(), key=lambda kv: kv[1][0] / kv[1][1]):
         lines.append(f"  {relation:<32}{k:>5}/{n:<5}{100 * k / n:>6.1f}%")
+    lines += ["", "judged incidental (kept/judged), per relation type"]
+    for relation, (k, n) in sorted(result["incidental"].items()):
+        lines.append(f"  {relation:<32}{k:>5}/{n:<5}")
     lines += ["", "held in ours, not in the authors' layout"]
     for relation, count in sorted(result["extra"].items(), key=lambda kv: -kv[1]):
         lines.append(f"  {relation:<32}{count:>5}")

@@ -245,11 +245,18 @@ ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 
 
+#: Relations through a user's row that its order cannot contradict: every such row runs left
+#: to right (``_row``), so bases level with the family's neighbours (the perfumes' with the
+#: mirror's, in a back row) hold whatever order the user asks for.
+ORDER_FREE = {"horizontally_aligned"}
+
+
 def among(defaults: list[GroundRelation], groups: list[set[str]]) -> list[GroundRelation]:
     """The defaults without those relating an object of one ``groups`` entry to other
     objects (a row the user orders, or keeps together, replaces the family's rows through
-    it); the regions the family gives each object stay."""
-    return [g for g in defaults if len(g.objects) < 2
+    it: which one stands next to what is the user's order now); the regions the family
+    gives each object stay, and so do the alignments (``ORDER_FREE``)."""
+    return [g for g in defaults if len(g.objects) < 2 or g.relation in ORDER_FREE
             or not any(set(g.objects) & grp for grp in groups)]
 
 

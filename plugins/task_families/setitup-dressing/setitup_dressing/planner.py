@@ -139,14 +139,22 @@ def arrange_fragrance_items(items: list[str], sizes: dict, strong: str,
     return ordered
 
 
-def arrange_hair_items(items: list[str], strong: str, plan: PlanBuilder) -> None:
+def arrange_hair_items(items: list[str], sizes: dict, strong: str, seat: Seat,
+                       plan: PlanBuilder) -> None:
     """At the front edge on the dominant side (every example with hair tools), level with
-    each other."""
-    for item in items:
+    each other, at the dominant end of the front row: the slimmest by the dominant side's
+    edge and each next one beside it towards the middle (the examples' hairbrush, the dev
+    case's comb, with the hair dryer inside it)."""
+    weak = "left" if strong == "right" else "right"
+    ordered = sorted(items, key=lambda n: (sizes[n][0], natural_key(n)))
+    for item in ordered:
         plan.add("front_half", item)
         plan.add(f"{strong}_half", item)
         plan.add("near_front_edge", item)
-    for a, b in itertools.pairwise(items):
+    if ordered:
+        plan.add(f"near_{strong}_edge", ordered[0])
+    for a, b in itertools.pairwise(ordered):
+        plan.beside(b, a, weak, seat)
         plan.add("horizontally_aligned", a, b)
 
 
@@ -192,7 +200,7 @@ def dressing_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> P
     join_the_back_row(mirrors, loose, weak, plan,
                       tray=trays[0] if trays and clusters["skincare"] else None)
     join_the_back_row(mirrors, fragrances, strong, plan)
-    arrange_hair_items(clusters["hair"], strong, plan)
+    arrange_hair_items(clusters["hair"], sizes, strong, seat, plan)
     arrange_jewelry_items(clusters["jewellery"], weak, plan)
     arrange_accessory_items(clusters["accessory"], clusters["jewellery"], strong, weak, seat,
                             plan)
