@@ -253,17 +253,18 @@ def swap_misordered(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -
         return poses
     poses = poses.copy()
 
-    def badness(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        s = reports.score(graph, p)
-        return (s.failed + s.collisions + s.off_table, s.violation.sum(1)
-                + np.maximum(s.penetration, 0).sum(1) + s.overhang.sum(1))
+    def badness(s: reports.Scores) -> np.ndarray:
+        return (s.violation.sum(1) + np.maximum(s.penetration, 0).sum(1)
+                + s.overhang.sum(1))
 
-    bad, total = badness(poses)
+    current = reports.score(graph, poses)
+    total = badness(current)
+    failing = (current.failed + current.collisions + current.off_table) > 0  # clean: kept
     for a, b in pairs:
         trial = poses.copy()
         trial[:, a, :2], trial[:, b, :2] = poses[:, b, :2], poses[:, a, :2]
-        _, total_t = badness(trial)
-        keep = (bad > 0) & (total_t < total - 1e-9)
+        total_t = badness(reports.score(graph, trial))
+        keep = failing & (total_t < total - 1e-9)
         poses[keep] = trial[keep]
         total = np.where(keep, total_t, total)
     return poses
