@@ -339,8 +339,8 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder,
                 # on a crowded side (four or more) the neighbours' settings do that.
                 if per_side[seat.edge] < 4:
                     plan.column(item, seat, per_side[seat.edge] == 1)
-                # Bottoms level with the dish: the diner's near edge for a front seat (a back
-                # seat's near edge is the tops, which no relation names).
+                # Bottoms level with the dish: the diner's near edge for a front seat; for a
+                # back seat (near edge: the tops) where the depths agree (``level_with_dish``).
                 if catalog_role(s, item) not in ("glass", "child_cup"):
                     if seat.edge != "front":  # the near edge keeps them within reach
                         plan.near_own_edge(item, seat)
