@@ -7,11 +7,15 @@ camera-frame relation for their seat.
 
 from __future__ import annotations
 
+from itertools import pairwise
 from typing import Literal
 
 from setitup.family import Plan
 from setitup.functionality import Seat
 from setitup.models import GroundRelation
+
+#: Room ``PlanBuilder.row_on`` leaves between the things of a row on a tray (table units).
+ROW_GAP = 0.05
 
 
 class PlanBuilder:
@@ -62,6 +66,22 @@ class PlanBuilder:
             self.add("left_half", obj)
         else:
             self.add("right_half", obj)
+
+    def row_on(self, items: list[str], base: str, widths: dict[str, float],
+               gap: float = ROW_GAP) -> None:
+        """``items`` on ``base`` and, where they fit in one row with ``gap`` between
+        neighbours and to its rims, side by side and level, left to right in the order given
+        (every example with two things on a tray: the keys then the remote, the moisturiser
+        then the serum). Three that do not fit (glasses, keys and a remote on a coffee
+        table's tray) are only on it."""
+        for item in items:
+            self.add("on_top_of", item, base)
+        room = widths[base] - gap * (len(items) + 1)
+        if len(items) < 2 or sum(widths[i] for i in items) > room:
+            return
+        for a, b in pairwise(items):
+            self.add("left_of", a, b)
+            self.add("horizontally_aligned", a, b)
 
     def note(self, text: str) -> None:
         self.notes.append(text)

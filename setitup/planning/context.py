@@ -112,6 +112,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
 
     u = ctx.understanding
     explicit, moved = [], set()
+    family = {g.key() for g in builder.relations}
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
     for wish, placement in zip(u._wishes, u.placements, strict=True):
@@ -124,7 +125,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         rels = relations_for(wish, seat, seats, dominant, places)
         placement.relations = rels
         explicit += rels
-        moved |= set(placed_objects(wish))
+        # A wish the family's plan already holds word for word ("so I can put my keys on
+        # the tray" where the family puts them there) moves nothing: the family's other
+        # relations of those objects (the keys beside the remote) stay.
+        if not rels or not {g.key() for g in rels} <= family:
+            moved |= set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
         if not rels:

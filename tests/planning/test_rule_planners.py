@@ -203,6 +203,18 @@ def test_a_back_diners_cutlery_is_level_with_the_plate_where_their_depths_agree(
     assert "horizontally_aligned(napkin_1, serving_plate_1)" in result  # front: bottoms are near
 
 
+def test_a_wish_the_family_already_holds_keeps_the_familys_other_relations(registry):
+    """'so I can place my keys there' asks what the tidy plan does anyway (keys on the tray,
+    the tray within reach): the keys stay beside the remote and the tray under the vase."""
+    result = api.plan("coffee", "Could you please tidy up the coffee table to create more "
+                      "space, and make sure the tray is within easy reach so I can place my "
+                      "keys there?", ["tray", "keys", "remote_controller", "vase"])
+    said = {str(g) for g in result.relations}
+    assert "on_top_of(keys, tray)" in {str(g) for g in result.explicit}
+    assert {"on_top_of(keys, tray)", "left_of(keys, remote_controller)",
+            "vertically_aligned(tray, vase)"} <= said
+
+
 def test_coffee_work_item_sits_under_the_centrepiece(registry):
     result = {str(g) for g in api.plan(
         "coffee", "Could you please clear the coffee table for me? I need to work on my laptop.",

@@ -84,14 +84,16 @@ def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak
         plan.add("back_half", tray)
         plan.add(f"{weak}_half", tray)
     room = 0.7 * sizes[tray][0] * sizes[tray][1] if tray else 0.0
-    loose = []
+    loose, on_tray = [], []
     for item in items:
         area = sizes[item][0] * sizes[item][1]
         if tray and area <= room:
-            plan.add("on_top_of", item, tray)
+            on_tray.append(item)
             room -= area
         else:
             loose.append(item)
+    if tray:
+        plan.row_on(on_tray, tray, {n: float(s[0]) for n, s in sizes.items()})
     for item in loose:
         plan.add("back_half", item)
         plan.add(f"{weak}_half", item)

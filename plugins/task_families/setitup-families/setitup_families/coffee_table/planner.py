@@ -128,10 +128,9 @@ def _stack(mags: list[str], plan: PlanBuilder) -> None:
         plan.add("on_top_of", upper, lower)
 
 
-def _tray_and_items(trays, small, plan: PlanBuilder) -> None:
+def _tray_and_items(trays, small, scene: Scene, plan: PlanBuilder) -> None:
     if trays:
-        for item in small:
-            plan.add("on_top_of", item, trays[0])
+        plan.row_on(small, trays[0], {o.name: float(o.size[0]) for o in scene.objects})
 
 
 def _place_storage(storage, scene, catalog, plan, tray_at: tuple[str, str], loose: str,
@@ -142,7 +141,7 @@ def _place_storage(storage, scene, catalog, plan, tray_at: tuple[str, str], loos
     for t in trays[:1]:
         for region in tray_at:
             plan.add(region, t)
-    _tray_and_items(trays, small, plan)
+    _tray_and_items(trays, small, scene, plan)
     if not trays:
         for s in small:
             plan.add(loose, s)
