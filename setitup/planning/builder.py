@@ -72,8 +72,7 @@ class PlanBuilder:
         """``items`` on ``base`` and, where they fit in one row with ``gap`` between
         neighbours and to its rims, side by side and level, left to right in the order given
         (every example with two things on a tray: the keys then the remote, the moisturiser
-        then the serum). Three that do not fit (glasses, keys and a remote on a coffee
-        table's tray) are only on it."""
+        then the serum). Things too wide together for one row are only on it."""
         for item in items:
             self.add("on_top_of", item, base)
         room = widths[base] - gap * (len(items) + 1)

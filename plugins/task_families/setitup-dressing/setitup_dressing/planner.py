@@ -145,8 +145,8 @@ def arrange_hair_items(items: list[str], sizes: dict, strong: str, seat: Seat,
                        plan: PlanBuilder) -> None:
     """At the front edge on the dominant side (every example with hair tools), level with
     each other, at the dominant end of the front row: the slimmest by the dominant side's
-    edge and each next one beside it towards the middle (the examples' hairbrush, the dev
-    case's comb, with the hair dryer inside it)."""
+    edge and each next one beside it towards the middle (the examples' hairbrush by the
+    edge, the hair dryer inside it)."""
     weak = "left" if strong == "right" else "right"
     ordered = sorted(items, key=lambda n: (sizes[n][0], natural_key(n)))
     for item in ordered:
