@@ -253,17 +253,12 @@ def swap_misordered(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -
         return poses
     poses = poses.copy()
 
-    def badness(s: reports.Scores) -> np.ndarray:
-        return (s.violation.sum(1) + np.maximum(s.penetration, 0).sum(1)
-                + s.overhang.sum(1))
-
     current = reports.score(graph, poses)
-    total = badness(current)
-    failing = (current.failed + current.collisions + current.off_table) > 0  # clean: kept
+    total, failing = current.total, current.failures > 0  # a clean candidate is kept
     for a, b in pairs:
         trial = poses.copy()
         trial[:, a, :2], trial[:, b, :2] = poses[:, b, :2], poses[:, a, :2]
-        total_t = badness(reports.score(graph, trial))
+        total_t = reports.score(graph, trial).total
         keep = failing & (total_t < total - 1e-9)
         poses[keep] = trial[keep]
         total = np.where(keep, total_t, total)
@@ -289,7 +284,7 @@ def _restart_diverged(graph: CompiledGraph, poses: np.ndarray, seed: int) -> np.
 def _any_clean(graph: CompiledGraph, poses: np.ndarray) -> bool:
     """Does some candidate satisfy every relation with no collision and nothing off the table?"""
     s = reports.score(graph, poses)
-    return bool(((s.failed + s.collisions + s.off_table) == 0).any())
+    return bool((s.failures == 0).any())
 
 
 def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:
@@ -300,12 +295,12 @@ def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np
     target = graph.square_angles(poses[..., 2])
     near = (poses[..., 2] != target) & graph.squarable(fixed)[None]
     current = reports.score(graph, poses)
-    bad = current.failed + current.collisions + current.off_table
+    bad = current.failures
     for i in np.flatnonzero(near.any(0)):
         trial = poses.copy()
         trial[near[:, i], i, 2] = target[near[:, i], i]
         s = reports.score(graph, trial)
-        bad_trial = s.failed + s.collisions + s.off_table
+        bad_trial = s.failures
         keep = bad_trial <= bad
         poses[keep] = trial[keep]
         bad = np.where(keep, bad_trial, bad)
@@ -333,7 +328,7 @@ def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) ->
 
     poses = poses.copy()
     current = reports.score(graph, poses)
-    bad = current.failed + current.collisions + current.off_table
+    bad = current.failures
     quarter = np.pi / 2
     for upper, lower in sorted(stacks, key=lambda s: depth(s[1])):
         if upper in fixed:
@@ -357,7 +352,7 @@ def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) ->
         gy = poses[:, lower, 1] + s * inside[:, 0] + c * inside[:, 1]
         trial[movable, upper, 0], trial[movable, upper, 1] = gx[movable], gy[movable]
         t = reports.score(graph, trial)
-        bad_trial = t.failed + t.collisions + t.off_table
+        bad_trial = t.failures
         keep = movable & (bad_trial <= bad)
         poses[keep] = trial[keep]
         bad = np.where(keep, bad_trial, bad)

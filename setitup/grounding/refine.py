@@ -154,13 +154,13 @@ def square_up(graph: CompiledGraph, poses: np.ndarray, square: np.ndarray) -> np
     torn = (np.abs(off) > quarter / 4) & (square & oblong)[None]
     if torn.any():
         s = reports.score(graph, x)
-        bad, total = s.failed + s.collisions + s.off_table, s.violation.sum(1)
+        bad, total = s.failures, s.violation.sum(1)
         for i in np.flatnonzero(torn.any(0)):
             trial = x.copy()
             rows = torn[:, i]
             trial[rows, i, 2] += np.sign(off[rows, i]) * quarter
             t = reports.score(graph, trial)
-            bad_t, total_t = t.failed + t.collisions + t.off_table, t.violation.sum(1)
+            bad_t, total_t = t.failures, t.violation.sum(1)
             keep = rows & ((bad_t < bad) | ((bad_t == bad) & (total_t < total)))
             x[keep] = trial[keep]
             bad, total = np.where(keep, bad_t, bad), np.where(keep, total_t, total)
@@ -191,11 +191,11 @@ def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | N
         return best, best_obj
     squared = square_up(graph, best, square)
     before, after = reports.score(graph, best), reports.score(graph, squared)
-    bad_before = before.failed + before.collisions + before.off_table
+    bad_before = before.failures
     # Only candidates that squaring turned visibly, or that it cost something, are fitted
     # again: most are within hundredths of a radian of square after the descent's pull.
     turned = np.abs(squared[..., 2] - best[..., 2]).max(1) > SQUARE_REFIT
-    redo = turned | (after.failed + after.collisions + after.off_table > bad_before)
+    redo = turned | (after.failures > bad_before)
     squared_obj = best_obj.copy()
     if redo.any():
         fine = np.linspace(settings.square_step, settings.final_step,
@@ -203,7 +203,7 @@ def refine(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings | N
         squared[redo], squared_obj[redo] = _descend(graph, squared[redo], fine, settings,
                                                     movable, square, weights, deadline)
         after = reports.score(graph, squared)
-    keep = after.failed + after.collisions + after.off_table <= bad_before
+    keep = after.failures <= bad_before
     return (np.where(keep[:, None, None], squared, best),
             np.where(keep, squared_obj, best_obj))
 

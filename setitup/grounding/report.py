@@ -111,14 +111,23 @@ class Scores:
     def off_table(self) -> np.ndarray:
         return (self.overhang > OFF_TABLE_TOL).sum(1)
 
+    @property
+    def failures(self) -> np.ndarray:
+        """``(C,)`` failed relations, collisions and overhangs: 0 is a clean candidate."""
+        return self.failed + self.collisions + self.off_table
+
+    @property
+    def total(self) -> np.ndarray:
+        """``(C,)`` how far off a candidate is: summed violation, penetration and overhang."""
+        return (self.violation.sum(1) + np.maximum(self.penetration, 0).sum(1)
+                + self.overhang.sum(1))
+
     def order(self) -> np.ndarray:
         """Candidates best first: fully satisfied and feasible, then fewest failures, then the
         fewest objects left unsquared, then the fewest relations met with less than their
         aimed margin, then the smallest total
         violation, penetration and overhang (then the smallest shortfall of the margins)."""
-        failures = self.failed + self.collisions + self.off_table
-        total = (self.violation.sum(1) + np.maximum(self.penetration, 0).sum(1)
-                 + self.overhang.sum(1))
+        failures, total = self.failures, self.total
         short = np.zeros(len(total)) if self.aimed is None else self.aimed.sum(1)
         unsquare = np.zeros(len(total)) if self.unsquare is None else self.unsquare
         return np.lexsort((short, total, self.thin, unsquare, failures, failures > 0))
