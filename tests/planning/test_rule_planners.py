@@ -215,6 +215,24 @@ def test_a_wish_the_family_already_holds_keeps_the_familys_other_relations(regis
             "vertically_aligned(tray, vase)"} <= said
 
 
+def test_a_row_the_user_orders_keeps_the_familys_alignments_through_it(registry):
+    """Perfumes 'in order of size' are the user's row now, still level with the mirror
+    (they stood behind it when every family relation through the row was dropped)."""
+    result = api.plan("dressing", "Set up my dressing table and keep my perfumes in order of "
+                      "size.", ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    said = {str(g) for g in result.relations}
+    assert "sorted(perfume_small, perfume_medium, perfume_large)" in said
+    for p in ("perfume_small", "perfume_medium", "perfume_large"):
+        assert f"horizontally_aligned(mirror, {p})" in said
+
+
+def test_hair_tools_stand_at_the_dominant_end_of_the_front_row(registry):
+    """Left-handed: the slimmest hair tool by the left edge, the hair dryer beside it."""
+    result = {str(g) for g in api.plan("dressing", "I'm left-handed; set up the vanity.",
+                                       ["mirror", "palette", "comb", "hair_dryer"]).relations}
+    assert {"near_left_edge(comb)", "right_of(hair_dryer, comb)"} <= result
+
+
 def test_coffee_work_item_sits_under_the_centrepiece(registry):
     result = {str(g) for g in api.plan(
         "coffee", "Could you please clear the coffee table for me? I need to work on my laptop.",
