@@ -169,6 +169,18 @@ class Relation(ABC):
         ``arity.min`` and ``max_generated_objects`` unless ``num_objects`` fixes them.
         """
 
+    def preference(self, sizes: np.ndarray, poses: np.ndarray, table: Table,
+                   mask: np.ndarray | None = None) -> np.ndarray | None:
+        """``(B,)`` how far each scene is from how people make the relation *inside* its
+        tolerance (0: as they do), or None (the default: no preference).
+
+        A relation's thresholds say what still counts; people are tidier than that.
+        ``left_of`` accepts a gap up to 0.2, but in the authors' layouts a thing planned
+        beside another stands a few centimetres from it. Refinement follows a preference
+        with a small weight, below every violation, so it only moves what nothing else
+        holds in place."""
+        return None
+
     def margin(self, sizes: np.ndarray, poses: np.ndarray, table: Table,
                mask: np.ndarray | None = None, cap: float = MARGIN_CAP) -> np.ndarray | None:
         """``(B,)`` how far each scene is inside the relation: the largest tightening of every

@@ -21,6 +21,7 @@ from setitup.grounding import physics
 from setitup.grounding import report as reports
 from setitup.grounding.graph import CompiledGraph
 from setitup.hinges import tightened
+from setitup.relation import Relation
 
 FD_STEP = 1e-4
 
@@ -52,6 +53,10 @@ class RefineSettings:
     aim: bool = True
     #: Weight of the aimed shortfall in choosing the best iterate (below real violations).
     aim_weight: float = 0.1
+    #: Weight of the relations' preferences (``Relation.preference``: how people make a
+    #: relation inside its tolerance) in the descent and in choosing the best iterate. Small,
+    #: so a preference only moves what no violation holds in place. 0: off.
+    prefer_weight: float = 0.1
 
 
 def _perturbations(k: int) -> np.ndarray:
@@ -75,6 +80,7 @@ class _Differenced:
     mask: np.ndarray | None  # (C m P, k), variable-arity relations only
     slack: float | np.ndarray  # scalar, or (C m P,) with the last perturbation untightened
     scatter: np.ndarray  # (C m k 3,) where each gradient entry lands in the flat (C N 3)
+    prefers: bool  # the relation has a preference (``Relation.preference``)
 
     @classmethod
     def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool) -> _Differenced:
@@ -92,15 +98,18 @@ class _Differenced:
             slack = np.broadcast_to(slack, (candidates, m, p)).reshape(-1)
         rows = (np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]) * 3
         scatter = (rows[..., None] + np.arange(3)).reshape(-1)
-        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter)
+        prefers = type(f.relation).preference is not Relation.preference
+        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, prefers)
 
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
-                     aim: bool = False, prepared: dict | None = None
-                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                     aim: bool = False, prepared: dict | None = None, prefer: float = 0.0
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Total weighted violation ``(C,)``, the same with thresholds tightened by each
-    relation's aim (``aim``; else equal), and the latter's central-difference gradient
-    ``(C, N, 3)``. ``prepared`` keeps each factor's ``_Differenced`` between calls.
+    relation's aim (``aim``; else equal), the relations' preferences ``(C,)`` (where
+    ``prefer`` > 0), and the central-difference gradient ``(C, N, 3)`` of the aimed
+    violation plus ``prefer`` times the preferences. ``prepared`` keeps each factor's
+    ``_Differenced`` between calls.
 
     Every ground relation is perturbed, satisfied or not: one at the edge of its threshold is
     satisfied at the poses but not a step away, and its (small) gradient is what keeps it
@@ -109,7 +118,7 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
     the exact version stays.
     """
     c, n = poses.shape[:2]
-    total, aimed = np.zeros(c), np.zeros(c)
+    total, aimed, preferred = np.zeros(c), np.zeros(c), np.zeros(c)
     grad = np.zeros(c * n * 3)
     table = graph.scene.table
     prepared = {} if prepared is None else prepared
@@ -122,16 +131,22 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         m, k = f.index.shape
         p = len(d.delta)
         batch = poses[:, f.index][:, :, None] + d.delta[None, None]  # (C, m, P, k, 3)
+        flat = batch.reshape(-1, k, 3)
         with tightened(d.slack):
-            v = f.relation.violation(d.sizes, batch.reshape(-1, k, 3), table, d.mask)
+            v = f.relation.violation(d.sizes, flat, table, d.mask)
         v = np.asarray(v, float).reshape(c, m, p)
         aimed += w * v[..., -2].sum(1)
         total += w * v[..., -1].sum(1)
+        if prefer > 0 and d.prefers:
+            u = np.asarray(f.relation.preference(d.sizes, flat, table, d.mask), float)
+            u = u.reshape(c, m, p)
+            preferred += w * u[..., -1].sum(1)
+            v = v + prefer * u  # followed by the gradient, below every violation
         g = (v[..., 0:-2:2] - v[..., 1:-2:2]) * (w / (2 * FD_STEP))  # (C, m, k*3)
         g = g.reshape(c, m, k, 3) * f.mask[None, :, :, None]
         # One bincount scatter-adds into (C N 3) (np.add.at is several times slower).
         grad += np.bincount(d.scatter, g.reshape(-1), minlength=c * n * 3)
-    return total, aimed, grad.reshape(c, n, 3)
+    return total, aimed, preferred, grad.reshape(c, n, 3)
 
 
 def _physics_terms(graph: CompiledGraph, poses: np.ndarray, settings: RefineSettings
@@ -216,11 +231,12 @@ def _descend(graph: CompiledGraph, x: np.ndarray, steps: np.ndarray, settings: R
     best, best_obj = x.copy(), np.full(len(x), np.inf)
     prepared: dict = {}
     for it in range(len(steps) + 1):
-        v, va, gv = _violation_terms(graph, x, weights, settings.aim, prepared)
+        v, va, vp, gv = _violation_terms(graph, x, weights, settings.aim, prepared,
+                                         settings.prefer_weight)
         e, ge = _physics_terms(graph, x, settings)
         off = x[..., 2] - np.round(x[..., 2] / (np.pi / 2)) * (np.pi / 2)
         near = (np.abs(off) < settings.square_within) & ~frozen
-        obj = (v + e + settings.aim_weight * (va - v)
+        obj = (v + e + settings.aim_weight * (va - v) + settings.prefer_weight * vp
                + settings.square_weight * (np.abs(off) * near).sum(1))
         ge[..., 2] += settings.square_weight * np.sign(off) * near
         better = obj < best_obj

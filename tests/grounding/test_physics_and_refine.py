@@ -100,6 +100,41 @@ def test_refinement_moves_objects_to_satisfy_a_relation(relations):
     assert reports.score(graph, after).failed[0] == 0
 
 
+def _gap(poses) -> float:
+    """Between the fork's right side and the plate's left side (sizes of the two tests)."""
+    return float(poses[1, 0] - 0.15 - (poses[0, 0] + 0.025))
+
+
+@pytest.mark.parametrize("relation, order", [("left_of", ("fork", "plate")),
+                                             ("right_of", ("plate", "fork"))])
+def test_refinement_sets_a_thing_planned_beside_another_snug_to_it(relations, relation, order):
+    """A gap of 0.18 already satisfies left_of (up to 0.2); the relation's preference
+    (SNUG_GAP = 0.08) still draws the fork in. Without the preference it stays where it is."""
+    s = scene(("fork", [0.05, 0.2], [1.145, 0.5, 0.0]), ("plate", [0.3, 0.3], [1.5, 0.5, 0.0]))
+    graph = compile_graph(s, [GroundRelation.model_validate([relation, *order])], relations)
+    start = s.poses()[None]
+    assert reports.score(graph, start).failed[0] == 0 and _gap(start[0]) == pytest.approx(0.18)
+    snug, _ = refine(graph, start, RefineSettings(iterations=60))
+    loose, _ = refine(graph, start, RefineSettings(iterations=60, prefer_weight=0.0))
+    assert reports.score(graph, snug).failed[0] == 0
+    assert 0.0 < _gap(snug[0]) <= 0.08 + 1e-3
+    assert _gap(loose[0]) > 0.15
+
+
+def test_a_preference_gives_way_to_a_relation_that_needs_a_wider_gap(relations):
+    """left_of prefers the fork within 0.08 of the plate, but near_left_edge(fork) and the
+    plate held at x = 0.5 need a gap of at least 0.1: the relations win, and the fork goes as
+    near the plate as the edge lets it."""
+    s = scene(("fork", [0.05, 0.2], [0.1, 0.5, 0.0]), ("plate", [0.3, 0.3], [0.5, 0.5, 0.0]))
+    rel = [GroundRelation.model_validate(r) for r in (["left_of", "fork", "plate"],
+                                                      ["near_left_edge", "fork"])]
+    graph = compile_graph(s, rel, relations)
+    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=60),
+                      fixed=np.array([False, True]))
+    assert reports.score(graph, after).failed[0] == 0
+    assert 0.1 <= _gap(after[0]) <= 0.13
+
+
 def test_refinement_never_moves_fixed_objects(relations):
     s = scene(("fork", [0.05, 0.2], [0.5, 0.5, 0.0]), ("plate", [0.3, 0.3], [1.5, 0.5, 0.0]))
     graph = compile_graph(s, [GroundRelation.model_validate(["left_of", "fork", "plate"])],

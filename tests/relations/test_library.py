@@ -136,6 +136,21 @@ def test_left_of_iff_right_of_reversed(relations):
     assert left.any() and np.array_equal(left, right_rev)
 
 
+@pytest.mark.parametrize("name, axis", [("left_of", 0), ("in_front_of", 1)])
+def test_beside_relations_accept_a_wide_gap_but_prefer_a_snug_one(relations, name, axis):
+    """Gaps 0.05, 0.15 and 0.3 between A and B (A before B along ``axis``): the first two
+    hold, the third does not; the preference is 0 only for the snug one, and grows with the
+    gap beyond SNUG_GAP = 0.08."""
+    sizes = np.full((3, 2, 2), 0.2)
+    poses = np.zeros((3, 2, 3))
+    poses[:, :, :2] = 1.0
+    poses[:, 1, axis] = 1.0 + 0.2 + np.array([0.05, 0.15, 0.3])
+    relation, table = relations[name], Table()
+    assert relation.classify(sizes, poses, table).tolist() == [True, True, False]
+    assert relation.preference(sizes, poses, table) == pytest.approx([0.0, 0.07, 0.22])
+    assert relations["horizontally_aligned"].preference(sizes, poses, table) is None
+
+
 @pytest.mark.parametrize("name", ["horizontally_aligned", "vertically_aligned", "centered",
                                   "vertical_symmetry_on_table", "horizontal_symmetry_on_table"])
 def test_symmetric_binary_relations_ignore_argument_order(relations, samples, name):

@@ -33,8 +33,8 @@ from setitup.plugin import (
     uniform_between,
 )
 
-from .base import ALIGN_TOL, CLOSE_GAP, Y_OVERLAP
-from .binary import _anywhere, adjacent_proposal, adjacent_violation
+from .base import ALIGN_TOL, CLOSE_GAP, SNUG_GAP, Y_OVERLAP
+from .binary import _anywhere, adjacent_excess, adjacent_proposal, adjacent_violation
 from .unary import _place
 
 BETWEEN_TOL = 0.1  # between: largest distance of A's centroid from the segment B-C, across it
@@ -158,8 +158,9 @@ class InFront(Extra):
             f"their x extents overlap by at least X_OVERLAP = {Y_OVERLAP} of the smaller x extent. "
             f"{'in_front_of' if side == 'front' else 'behind'}(A, B) holds exactly when "
             f"{'behind' if side == 'front' else 'in_front_of'}(B, A) does; mirroring for a diner "
-            "at the back is the planner's job.",
-            {"CLOSE_GAP": CLOSE_GAP, "X_OVERLAP": Y_OVERLAP},
+            "at the back is the planner's job. Grounding prefers (does not require) a gap within "
+            f"SNUG_GAP = {SNUG_GAP}, as people leave one.",
+            {"CLOSE_GAP": CLOSE_GAP, "X_OVERLAP": Y_OVERLAP, "SNUG_GAP": SNUG_GAP},
             kind="functional", selective=True,
             argument_names=["obj_a", "obj_b"],
         )
@@ -167,6 +168,10 @@ class InFront(Extra):
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
         return adjacent_violation(sizes, poses, table, axis=1,
                                   first=0 if self.side == "front" else 1)
+
+    def preference(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        return adjacent_excess(sizes, poses, table, axis=1,
+                               first=0 if self.side == "front" else 1)
 
     def propose(self, rng, sizes, frame):
         return adjacent_proposal(rng, sizes, frame, axis=1,

@@ -12,6 +12,9 @@ ALIGN_TOL = 0.1  # bottoms / centroids count as aligned within this distance
 ANGLE_TOL = 0.1  # radians: aligned objects share their orientation within this
 CLOSE_GAP = 0.2  # left_of / right_of: largest gap between the facing sides; the authors'
 # layouts' widest is 0.18 (95% of their neighbours are within 0.15), so "immediately" means 0.2
+SNUG_GAP = 0.08  # left_of and its kin prefer (not require) a gap within this: of the pairs
+# the planners put beside each other, the authors' layouts leave a median gap of 0.055 (75% of
+# them within 0.09), where the gap alone, anywhere up to CLOSE_GAP, came out at 0.13
 Y_OVERLAP = 0.6  # left_of / right_of: least y-overlap, as a share of the smaller y extent
 CENTER_TOL = 0.15  # centered / centered_table: largest centroid distance
 NEAR_EDGE = 0.2  # near_*_edge: largest distance from the bounding box to the edge

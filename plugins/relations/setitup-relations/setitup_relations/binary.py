@@ -25,6 +25,7 @@ from .base import (
     ANGLE_TOL,
     CENTER_TOL,
     CLOSE_GAP,
+    SNUG_GAP,
     STACK_TOL,
     SYMMETRY_TOL,
     Y_OVERLAP,
@@ -120,6 +121,17 @@ def adjacent_violation(sizes, poses, table: Table, axis: int, first: int) -> np.
     return relu(-gap) + relu(gap - CLOSE_GAP * scale) + relu(Y_OVERLAP * smaller - overlap)
 
 
+def adjacent_excess(sizes, poses, table: Table, axis: int, first: int) -> np.ndarray:
+    """How much wider than SNUG_GAP (scaled along ``axis``) the gap between two adjacent
+    objects is: the preference of ``left_of`` and its kin."""
+    sizes, poses = as_batch(sizes, poses)
+    f = Frame.of(table)
+    b = boxes(sizes, poses)
+    lo, hi = ("xmin", "xmax") if axis == 0 else ("ymin", "ymax")
+    gap = b[lo][:, 1 - first] - b[hi][:, first]
+    return np.maximum(gap - SNUG_GAP * (f.sx if axis == 0 else f.sy), 0.0)
+
+
 def adjacent_proposal(rng, sizes, frame, axis: int, sign: float):
     """B anywhere, A immediately beside it along ``axis`` on the ``sign`` side (-1: towards
     the origin), overlapping it across."""
@@ -156,8 +168,9 @@ class Beside(GeneratedRelation):
             f"(bounding boxes) is between 0 and CLOSE_GAP = {CLOSE_GAP} (x length/3), and their "
             f"y extents overlap by at least Y_OVERLAP = {Y_OVERLAP} of the smaller y extent. "
             f"{side}_of(A, B) holds exactly when {'right' if side == 'left' else 'left'}_of(B, A) "
-            "does; mirroring for a diner at the back is the planner's job.",
-            {"CLOSE_GAP": CLOSE_GAP, "Y_OVERLAP": Y_OVERLAP},
+            "does; mirroring for a diner at the back is the planner's job. Grounding prefers "
+            f"(does not require) a gap within SNUG_GAP = {SNUG_GAP}, as people leave one.",
+            {"CLOSE_GAP": CLOSE_GAP, "Y_OVERLAP": Y_OVERLAP, "SNUG_GAP": SNUG_GAP},
             kind="functional", selective=True,
             argument_names=AB,
         )
@@ -165,6 +178,10 @@ class Beside(GeneratedRelation):
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
         return adjacent_violation(sizes, poses, table, axis=0,
                                   first=0 if self.side == "left" else 1)
+
+    def preference(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
+        return adjacent_excess(sizes, poses, table, axis=0,
+                               first=0 if self.side == "left" else 1)
 
     def propose(self, rng, sizes, frame):
         return adjacent_proposal(rng, sizes, frame, axis=0,
