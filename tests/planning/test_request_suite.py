@@ -11,11 +11,9 @@ from tests.planning.request_suite import HELD_OUT, SUITE, geometric, parameter_r
 pytestmark = pytest.mark.slow
 
 #: Geometric checks the planner is known to miss, with the measured reason (see the README).
-KNOWN_MISSES = {
-    "d-seat-9": "'right next to me' links the two settings (glasses behind the row), but the "
-                "gaps left_of allows (up to 0.2 each) keep the plates 0.66-1.09 apart over "
-                "seeds 0-5, not always within 1.0",
-}
+KNOWN_MISSES: dict[str, str] = {}
+# d-seat-9 ("my friend sits right next to me") was one until left_of came to prefer a snug gap
+# (SNUG_GAP): the plates stood 0.66-1.09 apart over seeds 0-5, now 0.70-0.77.
 #: Nine and ten diners (four a side and the ends) come out best-effort at every seed 0-2; the
 #: plates' spacing of 0.5 is then met at 3 of these 6 seeds before issue 28's changes, after
 #: them and after the glasses stand behind the row: which seeds is luck. What must hold is that
