@@ -262,6 +262,16 @@ def test_a_tidy_coffee_table_has_its_tray_under_the_centrepiece_at_the_very_cent
             "on_vertical_centreline(vase)", "on_horizontal_centreline(vase)"} <= result
 
 
+def test_a_game_moves_the_decorations_back_but_keeps_their_centrepiece_on_the_axis(registry):
+    result = {str(g) for g in api.plan(
+        "coffee", "Set up the coffee table for a game of chess with coffee for two.",
+        ["chess_board", "coffee_cup_1", "coffee_cup_2", "vase", "candle_1", "candle_2"]
+    ).relations}
+    assert {"back_half(vase)", "on_vertical_centreline(vase)",
+            "aligned_in_horizontal_line(candle_1, vase, candle_2)"} <= result
+    assert "on_vertical_centreline(candle_1)" not in result
+
+
 def test_the_study_drink_stands_in_the_middle_row_at_the_dominant_edge(registry):
     right = {str(g) for g in api.plan(
         "study", "Set up my desk for working on my laptop.", ["laptop", "mug"]).relations}

@@ -190,6 +190,10 @@ def _decoration_row(decorations: list[str], plan: PlanBuilder, region: str) -> N
     for d in row:
         plan.add(region, d)
     plan.add("central_column", _centrepiece(decorations))
+    # The flanked centrepiece on the table's axis wherever the row stands (at the back when a
+    # game takes the middle, too): every example with a vase between candles has it at 1.5.
+    if len(row) % 2 == 1:
+        plan.add("on_vertical_centreline", _centrepiece(decorations))
     if len(row) >= 3:
         plan.add("aligned_in_horizontal_line", *row)
     for a, b in itertools.pairwise(row):
