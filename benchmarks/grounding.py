@@ -1,5 +1,9 @@
 """Pose-grounding benchmark: ``python -m benchmarks.grounding [--graphs N] [--quick]``.
 
+``--refined-only`` runs the first two methods alone (the default path, without the
+baselines); ``--prefer-weight W`` sets ``RefineSettings.prefer_weight`` (0: the relations'
+preferences off), to compare grounding quality with and without them.
+
 1. Single-relation success of every registered relation's shipped denoiser: the share of 256
    samples (shapes from the relation's generator) its classifier accepts.
 2. Composed grounding on satisfiable graphs: posed scenes (the authors' reference layouts from
@@ -122,7 +126,8 @@ def measure(graph, poses: np.ndarray) -> dict[str, float]:
             "collision_free": 1 - hit.mean()}
 
 
-def run_graph(scene: Scene, library, settings: GroundingSettings, seed: int):
+def run_graph(scene: Scene, library, settings: GroundingSettings, seed: int,
+              refined_only: bool = False):
     relations = active_relations(scene, library.values())
     graph = compile_graph(scene, relations, library)
     settings.sampler.seed = seed
@@ -140,6 +145,8 @@ def run_graph(scene: Scene, library, settings: GroundingSettings, seed: int):
     budget = t2 - t0
     out["diffusion+refine"] = {**measure(graph, best), "seconds": budget,
                                "evals": sampler.stats.factor_evaluations}
+    if refined_only:
+        return len(relations), out
     rng = np.random.default_rng(seed)
     layouts = settings.sampler.candidates * sampler.stats.steps
     t3 = time.perf_counter()
@@ -169,6 +176,10 @@ def main() -> None:
     parser.add_argument("--graphs", type=int, default=8, help="random graphs per object count")
     parser.add_argument("--quick", action="store_true", help="2 graphs per size, up to 16 objects")
     parser.add_argument("--skip-single", action="store_true")
+    parser.add_argument("--refined-only", action="store_true",
+                        help="only diffusion and diffusion+refine (no baselines)")
+    parser.add_argument("--prefer-weight", type=float, default=None,
+                        help="RefineSettings.prefer_weight (0: relations' preferences off)")
     args = parser.parse_args()
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     reg = get_registry()
@@ -185,9 +196,12 @@ def main() -> None:
     suites += [(f"random/{n}", random_scene(n, seed=1000 * n + i))
                for n in sizes for i in range(per_size)]
     settings = GroundingSettings()
+    if args.prefer_weight is not None:
+        settings.refine.prefer_weight = args.prefer_weight
     rows = defaultdict(lambda: defaultdict(list))
     for i, (label, scene) in enumerate(suites):
-        n_rel, result = run_graph(scene, library, settings, seed=i)
+        n_rel, result = run_graph(scene, library, settings, seed=i,
+                                  refined_only=args.refined_only)
         group = "reference" if not label.startswith("random") else f"{len(scene.objects)} objects"
         for method, m in result.items():
             rows[group][method].append(m)
@@ -196,21 +210,24 @@ def main() -> None:
             f"{k} {v['relations']:.0%}/{v['graph']:.0f}" for k, v in result.items()), flush=True)
     print(f"\nComposed grounding (K={settings.sampler.candidates}, "
           f"{settings.sampler.levels} levels x {settings.sampler.ula_steps} steps = "
-          f"{settings.sampler.steps} sampler steps, refine {settings.refine.iterations} iters)")
+          f"{settings.sampler.steps} sampler steps, refine {settings.refine.iterations} iters, "
+          f"prefer_weight {settings.refine.prefer_weight})")
     head = (f"{'graphs':<12}{'n':>3}{'rels':>6} {'method':<21}{'rel sat':>8}{'graph ok':>9}"
             f"{'coll-free':>10}{'evals':>8}{'s/layout':>9}{'x opt':>7}")
     print(head)
     for group, methods in rows.items():
         n = len(methods["_relations"])
         mean_rel = np.mean([r["n"] for r in methods["_relations"]])
-        unit = float(np.mean([m["seconds"] for m in methods["optimiser"]]))
+        unit = (float(np.mean([m["seconds"] for m in methods["optimiser"]]))
+                if "optimiser" in methods else None)
         for method, ms in methods.items():
             if method == "_relations":
                 continue
             avg = {k: float(np.mean([m[k] for m in ms])) for k in ms[0]}
             print(f"{group:<12}{n:>3}{mean_rel:>6.0f} {method:<21}{avg['relations']:>8.1%}"
                   f"{avg['graph']:>9.0%}{avg['collision_free']:>10.1%}{avg['evals']:>8.0f}"
-                  f"{avg['seconds']:>9.2f}{avg['seconds'] / unit:>7.2f}")
+                  f"{avg['seconds']:>9.2f}"
+                  + (f"{avg['seconds'] / unit:>7.2f}" if unit else f"{'-':>7}"))
     print(f"\ncommit {commit()}")
 
 
