@@ -137,9 +137,10 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         v = np.asarray(v, float).reshape(c, m, p)
         aimed += w * v[..., -2].sum(1)
         total += w * v[..., -1].sum(1)
-        if prefer > 0 and d.prefers:
-            u = np.asarray(f.relation.preference(d.sizes, flat, table, d.mask), float)
-            u = u.reshape(c, m, p)
+        u = (f.relation.preference(d.sizes, flat, table, d.mask)
+             if prefer > 0 and d.prefers else None)
+        if u is not None:  # a relation may still answer None: no preference here
+            u = np.asarray(u, float).reshape(c, m, p)
             preferred += w * u[..., -1].sum(1)
             v = v + prefer * u  # followed by the gradient, below every violation
         g = (v[..., 0:-2:2] - v[..., 1:-2:2]) * (w / (2 * FD_STEP))  # (C, m, k*3)

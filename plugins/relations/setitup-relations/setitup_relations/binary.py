@@ -102,34 +102,35 @@ class Aligned(GeneratedRelation):
         return sizes, np.stack([pa, pb], 1)
 
 
+def _facing_gap(sizes, poses, table: Table, axis: int, first: int):
+    """The gap between the facing sides of object ``first`` and the one after it along
+    ``axis``, the boxes, and the table's scale along ``axis``."""
+    sizes, poses = as_batch(sizes, poses)
+    f = Frame.of(table)
+    b = boxes(sizes, poses)
+    lo, hi = ("xmin", "xmax") if axis == 0 else ("ymin", "ymax")
+    return b[lo][:, 1 - first] - b[hi][:, first], b, f.sx if axis == 0 else f.sy
+
+
 def adjacent_violation(sizes, poses, table: Table, axis: int, first: int) -> np.ndarray:
     """Object ``first`` (0 or 1) immediately before the other along ``axis`` (0: x, left to
     right; 1: y, front to back): the gap between their facing sides in [0, CLOSE_GAP] (scaled
     along the axis) and their extents across it overlapping by at least Y_OVERLAP of the
     smaller. ``left_of``/``right_of`` along x, ``in_front_of``/``behind`` along y."""
-    sizes, poses = as_batch(sizes, poses)
-    f = Frame.of(table)
-    b = boxes(sizes, poses)
-    lo, hi, cross_lo, cross_hi = (("xmin", "xmax", "ymin", "ymax") if axis == 0
-                                  else ("ymin", "ymax", "xmin", "xmax"))
-    gap = b[lo][:, 1 - first] - b[hi][:, first]
+    gap, b, scale = _facing_gap(sizes, poses, table, axis, first)
+    cross_lo, cross_hi = ("ymin", "ymax") if axis == 0 else ("xmin", "xmax")
     overlap = np.minimum(b[cross_hi][:, 0], b[cross_hi][:, 1]) - np.maximum(
         b[cross_lo][:, 0], b[cross_lo][:, 1])
     smaller = np.minimum(b[cross_hi][:, 0] - b[cross_lo][:, 0],
                          b[cross_hi][:, 1] - b[cross_lo][:, 1])
-    scale = f.sx if axis == 0 else f.sy
     return relu(-gap) + relu(gap - CLOSE_GAP * scale) + relu(Y_OVERLAP * smaller - overlap)
 
 
 def adjacent_excess(sizes, poses, table: Table, axis: int, first: int) -> np.ndarray:
     """How much wider than SNUG_GAP (scaled along ``axis``) the gap between two adjacent
     objects is: the preference of ``left_of`` and its kin."""
-    sizes, poses = as_batch(sizes, poses)
-    f = Frame.of(table)
-    b = boxes(sizes, poses)
-    lo, hi = ("xmin", "xmax") if axis == 0 else ("ymin", "ymax")
-    gap = b[lo][:, 1 - first] - b[hi][:, first]
-    return np.maximum(gap - SNUG_GAP * (f.sx if axis == 0 else f.sy), 0.0)
+    gap, _, scale = _facing_gap(sizes, poses, table, axis, first)
+    return np.maximum(gap - SNUG_GAP * scale, 0.0)
 
 
 def adjacent_proposal(rng, sizes, frame, axis: int, sign: float):
