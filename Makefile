@@ -1,6 +1,7 @@
 # Two commands on a fresh machine (see README):
 #   make run   - install everything into .venv and run the main job
-#   make test  - install everything into .venv and run the test suite (what CI runs)
+#   make test  - install everything into .venv and run the test suite (what CI runs), on two
+#                workers, one torch thread each (tests/conftest.py)
 #   make test-fast - the suite without the slow, sim and integration tiers (the edit loop)
 PYTHON ?= python3
 VENV ?= .venv
@@ -33,7 +34,7 @@ browser:
 
 test: install browser
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 # The edit loop: everything but the slow, simulation and end-to-end tests (under a minute).
 test-fast: install

@@ -44,7 +44,8 @@ def train(
     from setitup.diffusion.train import TrainSettings
     from setitup.diffusion.train import train as run
 
-    torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
+    if not os.environ.get("OMP_NUM_THREADS"):  # a caller that set it keeps its own
+        torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     resolve(device)  # a device this machine lacks fails here, before any work
     if e2e and device != "cpu":
         fail("the end-to-end baseline trains on the CPU only; leave out --device")

@@ -9,6 +9,13 @@ from pathlib import Path
 
 import pytest
 
+# Under ``pytest -n 2`` (``make test``) two workers share the machine's cores: each runs torch
+# on one thread, and so do the processes its tests start, because two torch processes with a
+# thread per core each spin against each other (the suite ran 31 minutes that way, 17 alone).
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    for _var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(_var, "1")
+
 from setitup.registry import load_registry, reset_registry
 
 # litellm fetches its model cost map over the network when imported without this; the

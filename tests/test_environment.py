@@ -104,3 +104,18 @@ def test_the_installed_litellm_is_admitted_by_the_pin():
         pytest.skip("the llm extra (litellm) is not installed")
     assert installed_litellm_requirement().specifier.contains(Version(version),
                                                               prereleases=True)
+
+
+def test_a_test_worker_runs_torch_on_one_thread_and_so_do_the_processes_it_starts():
+    # ``make test`` runs two xdist workers on two cores; torch on a thread per core in each
+    # made them spin against each other (31 minutes instead of 11).
+    import os
+    import subprocess
+
+    if not os.environ.get("PYTEST_XDIST_WORKER"):
+        pytest.skip("only a pytest-xdist worker shares the cores (make test runs two)")
+    torch = pytest.importorskip("torch")
+    assert torch.get_num_threads() == 1
+    child = subprocess.run([sys.executable, "-c", "import torch; print(torch.get_num_threads())"],
+                           capture_output=True, text=True, check=True)
+    assert child.stdout.strip() == "1"
