@@ -10,8 +10,10 @@ finder (whose module must be setuptools' own shape) and the distutils shim, noth
 from __future__ import annotations
 
 import importlib.metadata as metadata
+import os
 import re
 import site
+import subprocess
 import sys
 from pathlib import Path
 
@@ -109,9 +111,6 @@ def test_the_installed_litellm_is_admitted_by_the_pin():
 def test_a_test_worker_runs_torch_on_one_thread_and_so_do_the_processes_it_starts():
     # ``make test`` runs two xdist workers on two cores; torch on a thread per core in each
     # made them spin against each other (31 minutes instead of 11).
-    import os
-    import subprocess
-
     if not os.environ.get("PYTEST_XDIST_WORKER"):
         pytest.skip("only a pytest-xdist worker shares the cores (make test runs two)")
     torch = pytest.importorskip("torch")

@@ -71,22 +71,9 @@ def test_the_24_paper_relations_and_the_asked_ones_are_registered(registry, rela
         assert rel.info.description and rel.info.rule
 
 
-class _Drawn(dict):
-    """Each relation's 2000 examples, drawn when a test first asks for them: a test worker
-    draws only those of the tests it runs (all of them took 13 s, in every worker)."""
-
-    def __init__(self, relations):
-        super().__init__()
-        self.relations = relations
-
-    def __missing__(self, name: str):
-        self[name] = self.relations[name].generate(2000, seed=7)
-        return self[name]
-
-
 @pytest.fixture(scope="module")
 def samples(relations):
-    return _Drawn(relations)
+    return {name: rel.generate(2000, seed=7) for name, rel in relations.items()}
 
 
 @pytest.mark.parametrize("name", sorted(PAPER_NAMES))
