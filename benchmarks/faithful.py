@@ -4,7 +4,9 @@ For each dev case of every family with reference layouts, the case is arranged f
 objects and instruction alone (the offline planner, ``--seeds``). The relations that hold in
 the authors' hand-placed layout of the case are read with the authors' rules as we read them
 (``setitup.evaluation.authors.extract``, independent of the relation plugins), and so are the
-relations that hold in ours. Printed: the share of the authors' relations ours keep, per case
+relations that hold in ours (``--cases examples``: the same for the families' training
+examples, each arranged from its own instruction, a set the tidiness rules were not tuned
+on). Printed: the share of the authors' relations ours keep, per case
 and per relation type, and the relations ours hold that the authors' layout does not.
 
 Every relation the reading finds in a reference counts in the first figure. The second leaves
@@ -35,13 +37,20 @@ import time
 from benchmarks import commit
 
 
-def _cases(reg, families: list[str] | None):
+def _cases(reg, families: list[str] | None, which: str = "dev"):
+    """``(family, index, instruction, scene)`` of every posed dev case (``which`` "dev") or
+    of every training example ("examples": the families' few-shot layouts, numbered from 1)."""
     for name in sorted(reg.families):
         if families and name not in families:
             continue
-        for case in reg.families[name].dev_cases():
+        family = reg.families[name]
+        if which == "examples":
+            for i, ex in enumerate(family.examples(), 1):
+                yield name, ex.index or i, ex.instruction, ex.scene
+            continue
+        for case in family.dev_cases():
             if case.scene.is_posed:
-                yield name, case
+                yield name, case.index, case.instruction, case.scene
 
 
 def interchangeable(scene) -> list[list[str]]:
@@ -104,7 +113,7 @@ def incidental(reference: set, scene, roles: dict[str, str]) -> set:
             and roles[objs[0]] != roles[objs[1]] and not neighbours(*objs)}
 
 
-def measure(seeds: list[int], families: list[str] | None = None) -> dict:
+def measure(seeds: list[int], families: list[str] | None = None, which: str = "dev") -> dict:
     from setitup.arrangement import arrange
     from setitup.evaluation.authors import extract
     from setitup.registry import get_registry
@@ -112,19 +121,18 @@ def measure(seeds: list[int], families: list[str] | None = None) -> dict:
     reg = get_registry()
     rows, by_type, extra = [], collections.defaultdict(lambda: [0, 0]), collections.Counter()
     judged = collections.defaultdict(lambda: [0, 0])  # per type: incidental kept, incidental
-    for name, case in _cases(reg, families):
-        reference = extract(case.scene)
+    for name, index, instruction, scene in _cases(reg, families, which):
+        reference = extract(scene)
         catalog = reg.families[name].catalog()
-        chance = incidental(reference, case.scene,
-                            {o.name: catalog.role_of(o) for o in case.scene.objects})
-        objects = case.scene.model_copy(update={"objects": [
-            o.model_copy(update={"pose": None}) for o in case.scene.objects]})
+        chance = incidental(reference, scene, {o.name: catalog.role_of(o) for o in scene.objects})
+        objects = scene.model_copy(update={"objects": [
+            o.model_copy(update={"pose": None}) for o in scene.objects]})
         for seed in seeds:
             t0 = time.perf_counter()
-            ours = extract(arrange(name, case.instruction, scene=objects, seed=seed,
+            ours = extract(arrange(name, instruction, scene=objects, seed=seed,
                                    registry=reg).scene)
             by_name = len(reference & ours)
-            ours = best_relabelling(reference, ours, interchangeable(case.scene))
+            ours = best_relabelling(reference, ours, interchangeable(scene))
             kept = reference & ours
             for relation, _ in reference:
                 by_type[relation][1] += 1
@@ -135,21 +143,22 @@ def measure(seeds: list[int], families: list[str] | None = None) -> dict:
                 judged[relation][1] += 1
             for relation, _ in chance & kept:
                 judged[relation][0] += 1
-            rows.append((name, case.index, seed, len(kept), len(reference),
+            rows.append((name, index, seed, len(kept), len(reference),
                          time.perf_counter() - t0, by_name, len(kept - chance),
                          len(reference - chance)))
-            print(f"  {name} case {case.index} seed {seed}: {len(kept)}/{len(reference)} "
+            print(f"  {name} case {index} seed {seed}: {len(kept)}/{len(reference)} "
                   f"({by_name} by name)", file=sys.stderr, flush=True)
     return {"rows": rows, "by_type": dict(by_type), "extra": dict(extra),
             "incidental": dict(judged)}
 
 
-def report(result: dict, seeds: list[int]) -> str:
+def report(result: dict, seeds: list[int], which: str = "dev") -> str:
     rows = result["rows"]
     kept, total = sum(r[3] for r in rows), sum(r[4] for r in rows)
     by_name = sum(r[6] for r in rows)
     meant_kept, meant = sum(r[7] for r in rows), sum(r[8] for r in rows)
-    lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}   "
+    flag = "" if which == "dev" else f" --cases {which}"
+    lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}{flag}   "
              f"(commit {commit()})",
              f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}% "
              f"with identical objects interchangeable; {by_name}/{total} = "
@@ -180,10 +189,13 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", default="0", help="comma-separated (default 0)")
     parser.add_argument("--families", default="", help="comma-separated (default: all)")
+    parser.add_argument("--cases", choices=("dev", "examples"), default="dev",
+                        help="the dev cases (default), or the families' training examples "
+                             "arranged from their own instructions")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     families = [f for f in args.families.split(",") if f] or None
-    sys.stdout.write(report(measure(seeds, families), seeds))
+    sys.stdout.write(report(measure(seeds, families, args.cases), seeds, args.cases))
     return 0
 
 

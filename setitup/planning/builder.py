@@ -68,11 +68,13 @@ class PlanBuilder:
             self.add("right_half", obj)
 
     def row_on(self, items: list[str], base: str, widths: dict[str, float],
-               gap: float = ROW_GAP) -> None:
+               gap: float = ROW_GAP, centred: bool = False) -> None:
         """``items`` on ``base`` and, where they fit in one row with ``gap`` between
         neighbours and to its rims, side by side and level, left to right in the order given
         (every example with two things on a tray: the keys then the remote, the moisturiser
-        then the serum). Things too wide together for one row are only on it."""
+        then the serum). Things too wide together for one row are only on it. ``centred``:
+        the row's ends mirrored about the base's centre, for a family whose examples centre
+        what stands on a tray (the coffee table's examples do not)."""
         for item in items:
             self.add("on_top_of", item, base)
         room = widths[base] - gap * (len(items) + 1)
@@ -81,6 +83,8 @@ class PlanBuilder:
         for a, b in pairwise(items):
             self.add("left_of", a, b)
             self.add("horizontally_aligned", a, b)
+        if centred:
+            self.add("vertical_line_symmetry", base, items[0], items[-1])
 
     def note(self, text: str) -> None:
         self.notes.append(text)

@@ -23,3 +23,12 @@ def test_things_too_wide_for_one_row_are_only_on_the_tray():
     plan.row_on(["glasses", "keys", "remote"], "tray", WIDTHS)  # 0.72 + gaps > 0.6
     assert relations(plan) == {"on_top_of(glasses, tray)", "on_top_of(keys, tray)",
                                "on_top_of(remote, tray)"}
+
+
+def test_a_centred_row_has_its_ends_mirrored_about_the_tray():
+    plan = PlanBuilder("dressing_table", "")
+    plan.row_on(["moisturiser", "serum"], "tray", WIDTHS, centred=True)
+    assert relations(plan) == {
+        "on_top_of(moisturiser, tray)", "on_top_of(serum, tray)",
+        "left_of(moisturiser, serum)", "horizontally_aligned(moisturiser, serum)",
+        "vertical_line_symmetry(tray, moisturiser, serum)"}

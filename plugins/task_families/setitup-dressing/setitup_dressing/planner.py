@@ -32,8 +32,12 @@ CLUSTERS = ("skincare", "makeup", "jewellery", "accessory", "hair", "fragrance")
 
 
 def _names(scene: Scene, catalog: Catalog, role: str) -> list[str]:
-    return sorted((o.name for o in scene.objects if catalog.role_of(o) == role),
-                  key=natural_key)
+    """The objects of ``role`` in the order the scene lists them: where nothing else decides
+    (the skincare bottles, the makeup beside its main piece), things stand left to right (or
+    outward from the main piece) in the order a person gave them, as in every example and dev
+    layout with two or more skincare or makeup items (alphabetical order put the cleanser
+    left of a moisturiser listed before it)."""
+    return [o.name for o in scene.objects if catalog.role_of(o) == role]
 
 
 def infer_containers_count(scene: Scene, catalog: Catalog) -> list[str]:
@@ -93,7 +97,8 @@ def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak
         else:
             loose.append(item)
     if tray:
-        plan.row_on(on_tray, tray, {n: float(s[0]) for n, s in sizes.items()})
+        # Centred on the tray, as the examples' and dev layouts' skincare on a tray is.
+        plan.row_on(on_tray, tray, {n: float(s[0]) for n, s in sizes.items()}, centred=True)
     for item in loose:
         plan.add("back_half", item)
         plan.add(f"{weak}_half", item)

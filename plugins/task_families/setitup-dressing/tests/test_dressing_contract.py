@@ -25,6 +25,21 @@ def test_perfumes_are_sorted_by_width_whatever_order_they_are_listed_in(registry
                                                 "perfume_large"]]
 
 
+def test_skincare_stands_left_to_right_in_the_order_it_is_listed(registry):
+    family = registry.family("dressing")
+    scene = family.objects(["mirror", "serum", "moisturiser", "cleanser"])
+    plan = {str(g) for g in family.rule_plan("Set up my dressing table.", scene).relations}
+    assert {"left_of(serum, moisturiser)", "left_of(moisturiser, cleanser)"} <= plan
+
+
+def test_skincare_on_a_tray_stands_in_a_row_centred_on_it(registry):
+    family = registry.family("dressing")
+    scene = family.objects(["mirror", "tray", "serum", "moisturiser"])
+    plan = {str(g) for g in family.rule_plan("Keep the skincare on the tray.", scene).relations}
+    assert {"on_top_of(serum, tray)", "left_of(serum, moisturiser)",
+            "vertical_line_symmetry(tray, serum, moisturiser)"} <= plan
+
+
 def test_a_left_handed_user_gets_hair_tools_on_the_left(registry):
     family = registry.family("dressing")
     scene = family.objects(["hairbrush", "mirror", "palette"])
