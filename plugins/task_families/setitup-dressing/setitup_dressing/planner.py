@@ -3,7 +3,8 @@ Users Generate the Sketch?") instantiated in plain Python, no LLM.
 
 Following the five examples: the mirror at the back in the middle; makeup in front of it within
 reach, the main piece (a palette) centred and the small items beside it on the dominant side;
-skincare in a cluster at the back on the non-dominant side (on a tray when there is one);
+skincare in a cluster at the back on the non-dominant side, in the order listed (on a tray,
+centred on it, when there is one);
 perfumes at the back on the dominant side, ``sorted`` by width; hair tools at the front on the
 dominant side; jewellery at the front on the non-dominant side with the accessories beside it.
 """
