@@ -5,9 +5,10 @@ objects and instruction alone (the offline planner, ``--seeds``). The relations 
 the authors' hand-placed layout of the case are read with the authors' rules as we read them
 (``setitup.evaluation.authors.extract``, independent of the relation plugins), and so are the
 relations that hold in ours (``--cases examples``: the same for the families' training
-examples, each arranged from its own instruction, a set the tidiness rules were not tuned
-on). Printed: the share of the authors' relations ours keep, per case
-and per relation type, and the relations ours hold that the authors' layout does not.
+examples, each arranged from its own instruction: a second set beside the dev cases, which
+most tidiness rules were judged on). Printed: the share of the authors' relations ours
+keep, per case and per relation type, and the relations ours hold that the authors' layout
+does not.
 
 Every relation the reading finds in a reference counts in the first figure. The second leaves
 out those judged incidental by one rule over relation types and roles (``incidental``): a
