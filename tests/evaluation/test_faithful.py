@@ -1,6 +1,7 @@
-"""benchmarks.faithful's rule for the reference relations it judges incidental."""
+"""benchmarks.faithful: the cases it measures, and its rule for the reference relations it judges
+incidental."""
 
-from benchmarks.faithful import incidental
+from benchmarks.faithful import _cases, incidental
 from setitup.evaluation.authors import extract
 from setitup.models import Scene
 
@@ -33,3 +34,14 @@ def test_neighbours_and_three_object_symmetries_always_count():
     chance = incidental(reference, scene, ROLES)
     assert not any(set(o) == {"book", "mug"} for _, o in chance)
     assert not any(r.endswith("_line_symmetry") for r, _ in chance)
+
+
+def test_the_examples_set_is_every_training_example_with_its_own_instruction(registry):
+    cases = list(_cases(registry, ["dressing_table", "study_desk"], "examples"))
+    examples = [ex for name in ("dressing_table", "study_desk")
+                for ex in registry.families[name].examples()]
+    assert [(c[2], c[3]) for c in cases] == [(ex.instruction, ex.scene) for ex in examples]
+    assert [c[1] for c in cases] == [1, 2, 3, 4, 5] * 2
+    dev = list(_cases(registry, ["dressing_table"], "dev"))
+    assert [c[2] for c in dev] == [d.instruction for d in registry.families["dressing_table"]
+                                   .dev_cases() if d.scene.is_posed]
