@@ -294,17 +294,25 @@ def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np
     poses = poses.copy()
     target = graph.square_angles(poses[..., 2])
     near = (poses[..., 2] != target) & graph.squarable(fixed)[None]
-    current = reports.score(graph, poses)
-    bad = current.failures
+    bad = reports.score(graph, poses).failures
     for i in np.flatnonzero(near.any(0)):
-        trial = poses.copy()
-        trial[near[:, i], i, 2] = target[near[:, i], i]
-        s = reports.score(graph, trial)
-        bad_trial = s.failures
-        keep = bad_trial <= bad
-        poses[keep] = trial[keep]
-        bad = np.where(keep, bad_trial, bad)
+        rows = np.flatnonzero(near[:, i])
+        trial = poses[rows]
+        trial[:, i, 2] = target[rows, i]
+        _keep_no_worse(graph, poses, bad, rows, trial)
     return poses
+
+
+def _keep_no_worse(graph: CompiledGraph, poses: np.ndarray, bad: np.ndarray, rows: np.ndarray,
+                   trial: np.ndarray) -> None:
+    """Where ``trial`` (candidates ``rows`` of ``poses``, changed) has no more failures than
+    ``bad`` counts, it replaces them (``poses`` and ``bad`` updated in place). Only the
+    changed candidates are scored: a candidate's score is its own, and scoring the whole
+    batch for each object tried was most of the time of the steps that use this."""
+    bad_trial = reports.score(graph, trial).failures
+    keep = bad_trial <= bad[rows]
+    poses[rows[keep]] = trial[keep]
+    bad[rows[keep]] = bad_trial[keep]
 
 
 def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:
@@ -327,8 +335,7 @@ def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) ->
         return d
 
     poses = poses.copy()
-    current = reports.score(graph, poses)
-    bad = current.failures
+    bad = reports.score(graph, poses).failures
     quarter = np.pi / 2
     for upper, lower in sorted(stacks, key=lambda s: depth(s[1])):
         if upper in fixed:
@@ -347,15 +354,12 @@ def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) ->
         movable = square & (room >= 0).all(1) & (np.abs(inside - local) > 0).any(1)
         if not movable.any():
             continue
-        trial = poses.copy()
+        rows = np.flatnonzero(movable)
         gx = poses[:, lower, 0] + c * inside[:, 0] - s * inside[:, 1]
         gy = poses[:, lower, 1] + s * inside[:, 0] + c * inside[:, 1]
-        trial[movable, upper, 0], trial[movable, upper, 1] = gx[movable], gy[movable]
-        t = reports.score(graph, trial)
-        bad_trial = t.failures
-        keep = movable & (bad_trial <= bad)
-        poses[keep] = trial[keep]
-        bad = np.where(keep, bad_trial, bad)
+        trial = poses[rows]
+        trial[:, upper, 0], trial[:, upper, 1] = gx[rows], gy[rows]
+        _keep_no_worse(graph, poses, bad, rows, trial)
     return poses
 
 

@@ -127,3 +127,22 @@ def test_a_stack_of_equal_magazines_ends_exactly_aligned(relations):
     assert np.array_equal(out[0, 2, :2], out[0, 0, :2])
     assert authors.judge(s.with_poses(out[0]), rels) == [True, True]
     assert np.array_equal(contain_stacks(graph, start, [1])[0, 1], start[0, 1])  # fixed m2 stays
+
+
+def test_each_candidate_is_squared_only_where_that_costs_it_no_relation(relations):
+    """A stick turned 0.3 rad reaches within the front edge's 0.2; squared, the first
+    candidate's would stand 0.26 from it and keeps its angle, the second's (lower) is squared,
+    and a third already square is left as it is."""
+    from setitup.grounding.pipeline import tidy_angles
+
+    s = scene(("stick", [0.6, 0.1], [1.5, 0.31, 0.3]), ("box", [0.3, 0.3], [0.5, 1.5, 0.0]))
+    graph = compile_graph(s, [g("near_front_edge", "stick")], relations)
+    start = np.repeat(s.poses()[None], 3, 0)
+    start[1:, 0, 1] = 0.22
+    start[2, 0, 2] = 0.0
+    assert reports.score(graph, start).failed.tolist() == [0, 0, 0]
+    out = tidy_angles(graph, start, [])
+    assert out[0, 0, 2] == 0.3
+    assert out[1, 0, 2] == 0.0
+    assert np.array_equal(out[2], start[2])
+    assert reports.score(graph, out).failed.tolist() == [0, 0, 0]
