@@ -23,7 +23,7 @@ def train(
     e2e: bool = typer.Option(False, "--e2e", help="train the end-to-end diffusion baseline "
                                                   "(needs the e2e extra)"),
     samples: int = typer.Option(20000, help="synthetic examples drawn from the generator"),
-    steps: int | None = typer.Option(None, help="optimiser steps (default: 3500 for MLP "
+    steps: int | None = typer.Option(None, help="optimiser steps (default: 7000 for MLP "
                                                 "denoisers, 1500 for transformers)"),
     seed: int = typer.Option(0, help="seed for data, initialisation and batches"),
     object_counts: str | None = typer.Option(None, "--object-counts", help="variable-arity "

@@ -115,7 +115,11 @@ def config_for(arity_min: int, arity_max: int | None, fixed: bool) -> DenoiserCo
     """The default architecture for a relation of this arity (sized for CPU training)."""
     if fixed:
         # time_width 1 (the paper lifts the time embedding to 4x hidden) trains ~1.5x faster on
-        # the CPU with no measured loss in single-relation success.
-        return DenoiserConfig(kind="mlp", objects=arity_min, hidden=256, layers=4, time_width=1)
+        # the CPU with no measured loss in single-relation success. Hidden 128, not the
+        # paper's 256: grounding runs every factor's network 99 times a request, and at 256
+        # that was two thirds of a warm request. Trained twice as long (DEFAULT_STEPS), the
+        # 128-wide networks reach the 256-wide ones' losses, and the composed layouts are as
+        # good as those of another training of the 256-wide ones (docs/grounding.md).
+        return DenoiserConfig(kind="mlp", objects=arity_min, hidden=128, layers=4, time_width=1)
     return DenoiserConfig(kind="transformer", objects=max(32, arity_max or 32), hidden=128,
                           layers=2, heads=4)

@@ -24,10 +24,11 @@ from setitup.diffusion.weights import WeightsMetadata
 from setitup.models import Table
 from setitup.relation import GenerationStats, Relation, RelationBatch, runs
 
-#: Default optimiser steps and batch per architecture, sized so the 24 built-in relations train
-#: in about 20 minutes on 2 CPU cores (the MLP runs ~85 steps/s at batch 256, the transformer
-#: ~15 steps/s at batch 128).
-DEFAULT_STEPS = {"mlp": 3500, "transformer": 1500}
+#: Default optimiser steps and batch per architecture, sized so the 35 built-in relations train
+#: in about 25 minutes on 2 CPU cores. The 128-wide MLP takes 7000 steps at batch 256 to reach
+#: the final losses 3500 steps gave the 256-wide one (within 2 %, 32 relations); the
+#: transformer runs ~15 steps/s at batch 128.
+DEFAULT_STEPS = {"mlp": 7000, "transformer": 1500}
 DEFAULT_BATCH = {"mlp": 256, "transformer": 128}
 
 

@@ -56,8 +56,8 @@ class Sorted(GeneratedRelation):
     #: The denoiser learns runs of 3 neighbours (see the module docstring).
     window = 3
     #: Training recipe (TrainSettings fields the caller leaves unset): the gaps need more
-    #: steps than the MLP default.
-    training: ClassVar[dict] = {"steps": 6000}
+    #: steps than the MLP default (1.7x, as they did at the earlier default of 3500).
+    training: ClassVar[dict] = {"steps": 12000}
 
     def __init__(self, descending: bool = False):
         self.descending = descending
