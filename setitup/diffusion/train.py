@@ -17,7 +17,7 @@ import torch
 
 from setitup.diffusion import devices, quality
 from setitup.diffusion.encoding import decode_poses, encode_poses, encode_sizes
-from setitup.diffusion.networks import Denoiser, config_for
+from setitup.diffusion.networks import Denoiser, DenoiserConfig, config_for
 from setitup.diffusion.sampling import reverse_sample
 from setitup.diffusion.schedule import Schedule
 from setitup.diffusion.weights import WeightsMetadata
@@ -26,8 +26,8 @@ from setitup.relation import GenerationStats, Relation, RelationBatch, runs
 
 #: Default optimiser steps and batch per architecture, sized so the 35 built-in relations train
 #: in about 25 minutes on 2 CPU cores. The 128-wide MLP takes 7000 steps at batch 256 to reach
-#: the final losses 3500 steps gave the 256-wide one (within 2 %, 32 relations); the
-#: transformer runs ~15 steps/s at batch 128.
+#: the final losses 3500 steps gave the 256-wide one (-2.5 % to +3.7 % over 32 relations);
+#: the transformer runs ~15 steps/s at batch 128.
 DEFAULT_STEPS = {"mlp": 7000, "transformer": 1500}
 DEFAULT_BATCH = {"mlp": 256, "transformer": 128}
 
@@ -138,22 +138,31 @@ def success_rate(relation: Relation, model: Denoiser, schedule: Schedule, n: int
     return float(relation.classify(batch.sizes, poses, batch.table, batch.mask).mean())
 
 
-def train(relation: Relation, settings: TrainSettings, progress: Progress | None = None,
-          table: Table | None = None) -> tuple[Denoiser, WeightsMetadata]:
-    table = table or Table()
-    recipe = relation.training or {}  # the relation's own defaults, where the caller set none
-    settings = replace(settings, **{k: v for k, v in recipe.items()
-                                    if getattr(settings, k) is None})
-    torch.manual_seed(settings.seed)
-    gen = torch.Generator().manual_seed(settings.seed)
-    poses, shapes, mask, drawn = _encoded(relation, settings.samples, settings.seed, table,
-                                          settings.object_counts)
+def recipe(relation: Relation, settings: TrainSettings
+           ) -> tuple[DenoiserConfig, TrainSettings]:
+    """The architecture and the settings ``train`` uses for ``relation``: the defaults of its
+    arity with the relation's own overrides (``Relation.architecture``, ``Relation.training``)
+    wherever the caller left a setting unset, and the architecture's default steps and batch."""
+    own = relation.training or {}
+    settings = replace(settings, **{k: v for k, v in own.items() if getattr(settings, k) is None})
     arity = relation.denoiser_arity()
     config = config_for(arity.min, arity.max, arity.is_fixed)
     if relation.architecture:
         config = config.model_validate({**config.model_dump(), **relation.architecture})
     settings = replace(settings, steps=settings.steps or DEFAULT_STEPS[config.kind],
                        batch=settings.batch or DEFAULT_BATCH[config.kind])
+    return config, settings
+
+
+def train(relation: Relation, settings: TrainSettings, progress: Progress | None = None,
+          table: Table | None = None) -> tuple[Denoiser, WeightsMetadata]:
+    table = table or Table()
+    config, settings = recipe(relation, settings)
+    torch.manual_seed(settings.seed)
+    gen = torch.Generator().manual_seed(settings.seed)
+    poses, shapes, mask, drawn = _encoded(relation, settings.samples, settings.seed, table,
+                                          settings.object_counts)
+    arity = relation.denoiser_arity()
     device = devices.resolve(settings.device)
     model = Denoiser(config).to(device)
     schedule = Schedule.cosine(settings.schedule_steps)

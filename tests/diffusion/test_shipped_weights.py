@@ -4,8 +4,7 @@ from the command reproduces them, and a changed default cannot ship beside stale
 
 import json
 
-from setitup.diffusion.networks import config_for
-from setitup.diffusion.train import DEFAULT_STEPS, TrainSettings
+from setitup.diffusion.train import TrainSettings, recipe
 
 
 def _shipped(relations):
@@ -18,17 +17,12 @@ def _shipped(relations):
 def test_every_shipped_denoiser_has_the_architecture_and_recipe_the_trainer_uses_now(relations):
     shipped = list(_shipped(relations))
     assert len(shipped) >= 35, [r.name for r, _ in shipped]
-    defaults = TrainSettings()
     for relation, meta in shipped:
-        arity = relation.denoiser_arity()
-        config = config_for(arity.min, arity.max, arity.is_fixed)
-        if relation.architecture:
-            config = config.model_validate({**config.model_dump(), **relation.architecture})
+        config, settings = recipe(relation, TrainSettings())
         recorded = meta["architecture"]
         for field in ("kind", "objects", "hidden", "layers", "heads", "time_width"):
             assert recorded[field] == getattr(config, field), (relation.name, field)
-        steps = (relation.training or {}).get("steps") or DEFAULT_STEPS[config.kind]
         training = meta["training"]
-        assert training["steps"] == steps, relation.name
-        assert (training["samples"], training["seed"]) == (defaults.samples, defaults.seed), (
+        assert training["steps"] == settings.steps, relation.name
+        assert (training["samples"], training["seed"]) == (settings.samples, settings.seed), (
             relation.name)
