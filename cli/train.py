@@ -93,22 +93,19 @@ def train(
 def _train_in_parallel(chosen, samples, steps, seed, counts, out, workers, use_ray,
                        address, device="cpu") -> None:
     from setitup.diffusion.quality import summary
-    from setitup.executors import executor
+    from setitup.executors import running
 
-    runner = executor(workers, use_ray, address)
     started = time.perf_counter()
     tasks = [(rel.name, samples, steps, seed, counts, str(out) if out else None, device)
              for rel in chosen]
-    console.print(f"training {len(tasks)} relation(s) on {runner.workers} {runner.name} "
-                  "worker(s)")
-    try:
+    with running(workers, use_ray, address) as runner:
+        console.print(f"training {len(tasks)} relation(s) on {runner.workers} {runner.name} "
+                      "worker(s)")
         for done in runner.map(api.train_relation, tasks):
             typer.echo(f"{summary(done['relation'], done['metrics'], done['wall_seconds'])} "
                        f"-> {done['directory']}")
             for line in done["warnings"]:
                 console.print(f"[yellow]warning:[/yellow] {line}", highlight=False)
-    finally:
-        runner.close()
     console.print(f"trained {len(tasks)} relation(s) in {time.perf_counter() - started:.0f} s")
 
 

@@ -32,7 +32,7 @@ from typing import Any
 from pydantic import Field, ValidationError
 
 from setitup.errors import InvalidInputError, SetItUpError
-from setitup.executors import executor
+from setitup.executors import running
 from setitup.io import write_text_atomic
 from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
@@ -214,23 +214,21 @@ def run_batch(path: Path, out: Path, workers: int = 1, ray: bool = False,
             progress(record, count, total)
     tasks = [(ln.number, ln.id, ln.request.model_dump(mode="json", exclude_none=True),
               str(out), render, llm) for ln in todo if ln.request is not None]
-    runner, stopped = None, None
+    ran_on, ran_workers, stopped = "none", 0, None
     try:
         if tasks:
-            runner = executor(workers, ray, address)
-            for record in runner.map(run_request, tasks):
-                _append(out, record)
-                count += 1
-                if progress:
-                    progress(record, count, total)
-                if record.get("stopped"):
-                    stopped = record["error"]  # the rest is cancelled; a rerun resumes it
-                    break
+            with running(workers, ray, address) as runner:
+                ran_on, ran_workers = runner.name, runner.workers
+                for record in runner.map(run_request, tasks):
+                    _append(out, record)
+                    count += 1
+                    if progress:
+                        progress(record, count, total)
+                    if record.get("stopped"):
+                        stopped = record["error"]  # the rest is cancelled; a rerun resumes
+                        break
     finally:
-        if runner is not None:
-            runner.close()
         records = finished_records(out)
         write_summary(out, records.values())
     return BatchResult(records, count, len(lines) - len(todo), time.perf_counter() - started,
-                       runner.name if runner else "none", runner.workers if runner else 0,
-                       stopped)
+                       ran_on, ran_workers, stopped)

@@ -9,7 +9,10 @@ for (the ``[ray]`` extra).
 
 from __future__ import annotations
 
+import signal
+import threading
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from setitup.errors import InvalidInputError
@@ -53,6 +56,9 @@ class InProcess:
             torch.set_num_threads(saved)
 
     def close(self) -> None:
+        pass
+
+    def terminate(self) -> None:
         pass
 
 
@@ -148,6 +154,11 @@ class Ray:
         if self._started:
             self._ray.shutdown()
 
+    def terminate(self) -> None:
+        """Stop now: a cluster this started goes down with its workers; one joined is left
+        running (its pending tasks were cancelled when ``map`` was left)."""
+        self.close()
+
 
 def _prepared_call(fn: Callable[..., Any], *args: Any) -> Any:
     """``fn(*args)`` after ``prepare_worker`` (Ray has no pool initializer)."""
@@ -162,3 +173,30 @@ def executor(workers: int = 1, ray: bool = False, address: str | None = None):
     if workers < 1:
         raise InvalidInputError(f"--workers {workers}: give 1 or more")
     return InProcess() if workers == 1 else ProcessPool(workers)
+
+
+@contextmanager
+def running(workers: int = 1, ray: bool = False, address: str | None = None):
+    """An ``executor`` for the length of a ``with`` block: closed (running tasks finished)
+    when the block ends, stopped at once (queued tasks cancelled, workers killed) when it
+    ends by an exception. Inside the block SIGTERM raises ``SystemExit`` (exit status 143)
+    in the main thread: Python's default SIGTERM ends the process without unwinding, and
+    spawned pool workers then kept computing for minutes with no parent."""
+    runner = executor(workers, ray, address)
+    handles = threading.current_thread() is threading.main_thread()  # else it cannot
+    if handles:
+        previous = signal.signal(signal.SIGTERM, _exit_on_signal)
+    try:
+        yield runner
+    except BaseException:
+        runner.terminate()
+        raise
+    else:
+        runner.close()
+    finally:
+        if handles:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
+
+
+def _exit_on_signal(signum, frame) -> None:
+    raise SystemExit(128 + signum)

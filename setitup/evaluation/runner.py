@@ -87,20 +87,17 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
                 progress(f"{task[0]} {task[1]} case {task[2]} seed {task[3]}")
             results.append(evaluate_run(*task, registry=reg))
     else:
-        from setitup.executors import executor
+        from setitup.executors import running
 
-        runner = executor(workers, ray, address)
         order = {task[:4]: i for i, task in enumerate(tasks)}
-        try:
-            results = [None] * len(tasks)
+        results = [None] * len(tasks)
+        with running(workers, ray, address) as runner:
             for done, result in enumerate(runner.map(evaluate_run, tasks), 1):
                 run = result[0]
                 results[order[(run.planner, run.family, run.case, run.seed)]] = result
                 if progress:
                     progress(f"{done}/{len(tasks)} runs ({runner.name}, {runner.workers} "
                              "workers)")
-        finally:
-            runner.close()
     for task, (_, kept) in zip(tasks, results, strict=True):
         if keep is not None and kept is not None:
             keep[(task[0], task[1], task[2])] = kept
