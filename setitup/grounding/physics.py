@@ -93,12 +93,12 @@ def penetration_grad(size_a: np.ndarray, pose_a: np.ndarray, size_b: np.ndarray,
     turn = np.concatenate([turn_b, turn_a], -1)
     dta = turn - gq * np.stack([q[:, 1], -q[:, 0], zero, zero], -1)
     dtb = -turn - gq * np.stack([zero, zero, q[:, 3], -q[:, 2]], -1)
-    j = overlap.argmin(-1)[:, None]
-    pen = np.take_along_axis(overlap, j, -1)[:, 0]
-    sx = np.take_along_axis(gq * ux, j, -1)  # d|q| / d pb
-    sy = np.take_along_axis(gq * uy, j, -1)
-    grad_a = np.concatenate([sx, sy, np.take_along_axis(dta, j, -1)], -1)
-    grad_b = np.concatenate([-sx, -sy, np.take_along_axis(dtb, j, -1)], -1)
+    row, j = np.arange(len(overlap)), overlap.argmin(-1)
+    pen = overlap[row, j]
+    sx = (gq * ux)[row, j]  # d|q| / d pb
+    sy = (gq * uy)[row, j]
+    grad_a = np.stack([sx, sy, dta[row, j]], -1)
+    grad_b = np.stack([-sx, -sy, dtb[row, j]], -1)
     return pen, grad_a, grad_b
 
 

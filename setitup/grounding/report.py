@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from setitup import geometry
+from setitup.grounding import physics
 from setitup.grounding.graph import CompiledGraph
 from setitup.hinges import tightened
 from setitup.models import Collision, LayoutReport, RelationCheck
@@ -69,12 +70,20 @@ def margins(graph: CompiledGraph, poses: np.ndarray) -> list[float | None]:
 
 
 def penetrations(graph: CompiledGraph, poses: np.ndarray) -> np.ndarray:
-    """``(C, P)`` penetration depth of every pair that must not overlap (<= 0: apart)."""
+    """``(C, P)`` penetration depth of every pair that must not overlap (<= 0: apart).
+
+    Only the pairs the physics' broad phase (``physics.near_pairs``) keeps are measured; the
+    rest cannot overlap and read 0. Everything that reads these counts or sums the positive
+    depths, and most pairs of a layout are far apart: ranking scores candidates a few dozen
+    times a request."""
+    out = np.zeros((len(poses), len(graph.pairs)))
     if len(graph.pairs) == 0:
-        return np.zeros((len(poses), 0))
-    a, b = graph.pairs[:, 0], graph.pairs[:, 1]
-    depth, _ = geometry.separation(graph.sizes[a], poses[:, a], graph.sizes[b], poses[:, b])
-    return depth
+        return out
+    cand, pair = physics.near_pairs(graph.sizes, poses, graph.pairs, 0.0)
+    a, b = graph.pairs[pair, 0], graph.pairs[pair, 1]
+    out[cand, pair], _ = geometry.separation(graph.sizes[a], poses[cand, a], graph.sizes[b],
+                                             poses[cand, b])
+    return out
 
 
 def overhangs(graph: CompiledGraph, poses: np.ndarray) -> np.ndarray:

@@ -81,6 +81,22 @@ def test_the_broad_phase_drops_only_pairs_that_add_nothing():
     assert (everything > 0).sum() == (kept > 0).sum()
 
 
+def test_scores_find_every_overlap_the_exact_geometry_finds():
+    """The ranking's penetrations (measured on the broad phase's pairs only) count the same
+    collisions and sum the same depths as the separating-axis test on every pair."""
+    rng = np.random.default_rng(4)
+    n, c = 14, 8
+    objects = [(f"o{i}", list(rng.uniform(0.1, 0.7, 2)), [1.5, 1.0, 0.0]) for i in range(n)]
+    graph = compile_graph(scene(*objects), [], {})
+    poses = np.concatenate([rng.uniform(0, 3, (c, n, 1)), rng.uniform(0, 2, (c, n, 1)),
+                            rng.uniform(-3, 3, (c, n, 1))], -1)
+    a, b = graph.pairs[:, 0], graph.pairs[:, 1]
+    exact, _ = geometry.separation(graph.sizes[a], poses[:, a], graph.sizes[b], poses[:, b])
+    s = reports.score(graph, poses)
+    assert (s.collisions == (exact > reports.COLLISION_TOL).sum(1)).all()
+    assert np.allclose(np.maximum(s.penetration, 0), np.maximum(exact, 0), atol=1e-12)
+    assert 0 < s.collisions.sum() and (exact <= 0).any()
+
 def test_refinement_separates_two_overlapping_boxes_and_keeps_them_on_the_table(relations):
     s = scene(("a", [0.4, 0.3], [0.15, 1.0, 0.0]), ("b", [0.3, 0.3], [0.3, 1.05, 0.3]))
     graph = compile_graph(s, [], relations)
