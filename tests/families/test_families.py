@@ -214,3 +214,18 @@ def test_a_party_pair_of_large_bowls_stands_clear_of_every_edge(registry):
         assert any(r.relation == "on_horizontal_centreline" for r in a.relations)
         failed = [c for c in fam.functionality(a.scene, case.parameters) if not c.passed]
         assert not failed, (seed, failed)
+
+
+@pytest.mark.slow
+def test_chinese_dinner_for_two_keeps_every_dish_within_every_diners_reach(registry):
+    """Dining case 2 (four shared plates, chopsticks and spoon both right of each small
+    plate): the shared grid spread 0.6 deep, its far row out of one diner's reach, at 4 of 5
+    seeds, and a small plate drifted 0.45 aside within the centre column at another."""
+    from setitup.evaluation.runner import evaluate_run
+
+    fam = registry.family("dining_table")
+    for seed in range(5):
+        _run, (a, case) = evaluate_run("offline", fam.name, 2, seed, 16, None, True, True,
+                                       registry=registry)
+        failed = [c for c in fam.functionality(a.scene, case.parameters) if not c.passed]
+        assert not failed, (seed, failed)

@@ -95,7 +95,7 @@ def test_scores_find_every_overlap_the_exact_geometry_finds():
     s = reports.score(graph, poses)
     assert (s.collisions == (exact > reports.COLLISION_TOL).sum(1)).all()
     assert np.allclose(np.maximum(s.penetration, 0), np.maximum(exact, 0), atol=1e-12)
-    assert 0 < s.collisions.sum() and (exact <= 0).any()
+    assert s.collisions.sum() > 0 and (exact <= 0).any()
 
 def test_refinement_separates_two_overlapping_boxes_and_keeps_them_on_the_table(relations):
     s = scene(("a", [0.4, 0.3], [0.15, 1.0, 0.0]), ("b", [0.3, 0.3], [0.3, 1.05, 0.3]))

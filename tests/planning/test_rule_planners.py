@@ -251,7 +251,39 @@ def test_party_drinks_stand_in_two_rows_mirrored_about_both_centrelines(registry
             for a, b in itertools.pairwise(row)} <= result
     assert {f"horizontal_symmetry_on_table({a}, {b})"
             for a, b in zip(front, back, strict=True)} <= result
+    assert {f"in_front_of({a}, {b})" for a, b in zip(front, back, strict=True)} <= result
     assert {f"vertical_symmetry_on_table({row[0]}, {row[-1]})" for row in (front, back)} <= result
+
+
+CHINESE_FOR_TWO = [*(f"medium_plate_{i}" for i in range(1, 5)),
+                   *(f"{c}_{i}" for i in (1, 2)
+                     for c in ("small_plate", "rice_bowl", "chopsticks", "spoon"))]
+
+
+def test_shared_dishes_in_two_rows_stand_each_right_in_front_of_the_one_behind(registry):
+    """Mirrored rows alone may spread apart in the central band, out of reach across it."""
+    result = {str(g) for g in api.plan(
+        "dining", "Please prepare a Chinese-style dining table for two guests.",
+        CHINESE_FOR_TWO).relations}
+    assert {"regular_grid(medium_plate_1, medium_plate_2, medium_plate_3, medium_plate_4)",
+            "in_front_of(medium_plate_1, medium_plate_3)",
+            "in_front_of(medium_plate_2, medium_plate_4)"} <= result
+
+
+def test_a_diner_mid_edge_with_nothing_mirrored_either_side_has_the_dish_on_the_centreline(
+        registry):
+    chinese = {str(g) for g in api.plan(
+        "dining", "Please prepare a Chinese-style dining table for two guests.",
+        CHINESE_FOR_TWO).relations}
+    assert {"on_vertical_centreline(small_plate_1)",
+            "on_vertical_centreline(small_plate_2)"} <= chinese
+    # fork and knife mirrored about the plate already hold it there
+    western = {str(g) for g in api.plan(
+        "dining", "Set the dining table for two facing each other.",
+        ["serving_plate_1", "fork_1", "knife_1", "serving_plate_2", "fork_2", "knife_2"]
+    ).relations}
+    assert "vertical_line_symmetry(serving_plate_1, fork_1, knife_1)" in western
+    assert not any(g.startswith("on_vertical_centreline") for g in western)
 
 
 def test_a_tidy_coffee_table_has_its_tray_under_the_centrepiece_at_the_very_centre(registry):

@@ -349,13 +349,20 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder,
                 else:  # a glass stands a little behind the row, still near the edge
                     plan.near_own_edge(item, seat)
                 prev = item
-        if len(first) == 2 and seat.edge in ("front", "back") and per_side[seat.edge] < 4:
+        middle = abs(seat.offset - seat.table.length / 2) < 1e-6
+        mirrored = len(first) == 2 and seat.edge in ("front", "back") and per_side[seat.edge] < 4
+        if mirrored:
             # The setting mirrored about its dish, as people lay one: the first items either
             # side equally far (so a neighbour's knife never lies nearer than one's own fork).
             plan.add("vertical_line_symmetry", dish, *first)
-            if abs(seat.offset - seat.table.length / 2) < 1e-6:
+            if middle:
                 # the dish between two items mirrored about the table's centreline is on it
                 plan.add("vertical_symmetry_on_table", *first)
+        elif middle and seat.edge in ("front", "back"):
+            # Nothing mirrored either side (chopsticks and spoon both on the right): the dish
+            # on the centreline all the same, right in front of the diner, where every
+            # reference layout has it (the centre column alone let it drift 0.45 aside).
+            plan.add("on_vertical_centreline", dish)
         placed = plan.placed()
         for names in s.items.values():
             for o in names:
