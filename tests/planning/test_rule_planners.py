@@ -313,6 +313,23 @@ def test_the_study_drink_stands_in_the_middle_row_at_the_dominant_edge(registry)
     assert "near_left_edge(mug)" in left
 
 
+def test_a_lone_main_device_stands_on_the_centreline_in_front_of_the_user(registry):
+    """Every reference layout puts it there; the centre column alone let a notepad stand 0.6
+    to the side. Two of a kind share the middle instead, mirrored about it."""
+    notepad = {str(g) for g in api.plan(
+        "study", "I predominantly use my notepad for work.", ["notepad", "pen", "lamp"]
+    ).relations}
+    assert "on_vertical_centreline(notepad)" in notepad
+    desk = {str(g) for g in api.plan(
+        "study", "Set up my computer.", ["monitor", "keyboard", "mouse"]).relations}
+    assert {"on_vertical_centreline(monitor)", "on_vertical_centreline(keyboard)"} <= desk
+    two = {str(g) for g in api.plan(
+        "study", "I work on two notepads at the same time.", ["notepad_1", "notepad_2"]
+    ).relations}
+    assert "vertical_symmetry_on_table(notepad_1, notepad_2)" in two
+    assert not any(g.startswith("on_vertical_centreline") for g in two)
+
+
 def test_reading_with_a_teapot_leaves_the_centre_to_the_centrepiece(registry):
     """Both pinned to the table's centre they cannot both hold (the layout came out
     best-effort): the vase takes it, the pot stands in the middle beside it."""

@@ -112,11 +112,21 @@ def _weak(seat: Seat) -> str:
     return "left" if seat.handedness == "right" else "right"
 
 
+def in_front_of_the_user(device: str, seat: Seat, plan) -> None:
+    """A lone main device right in front of the user: on the table's centreline when they sit
+    in the middle of their edge, where every reference layout has it, the training examples'
+    included (the centre column alone let a lone notepad stand 0.6 to the side)."""
+    if seat.edge in ("front", "back") and abs(seat.offset - seat.table.length / 2) < 1e-6:
+        plan.add("on_vertical_centreline", device)
+
+
 def locate_input_devices_and_their_associates(inputs, associated, seat, plan) -> None:
     """Keyboard at the front, in the middle; its mouse beside it on the dominant side."""
     for kb in inputs:
         plan.add("front_half", kb)
         plan.add("central_column", kb)
+        if len(inputs) == 1:
+            in_front_of_the_user(kb, seat, plan)
         for p in associated.get(kb, []):
             plan.beside(p, kb, _dominant(seat), seat)
             plan.add("horizontally_aligned", p, kb)
@@ -128,6 +138,7 @@ def locate_output_devices_and_their_associates(outputs, associated, seat, plan) 
         plan.add("near_back_edge", m)
         if len(outputs) == 1:
             plan.add("central_column", m)
+            in_front_of_the_user(m, seat, plan)
     for a, b in itertools.pairwise(outputs):
         plan.add("left_of", a, b)
         plan.add("horizontally_aligned", a, b)
@@ -148,6 +159,7 @@ def locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, sea
             plan.add("near_front_edge", io)
         if len(ios) == 1:
             plan.add("central_column", io)
+            in_front_of_the_user(io, seat, plan)
     if len(ios) == 2:
         a, b = ios
         plan.add("left_half", a)
