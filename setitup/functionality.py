@@ -41,6 +41,12 @@ class Seat:
                 "right": np.array([t.length, self.offset])}[self.edge]
 
     @property
+    def mid_edge(self) -> bool:
+        """At the middle of the front or back edge: what is right in front of this person is
+        on the table's vertical centreline."""
+        return self.edge in ("front", "back") and abs(self.offset - self.table.length / 2) < 1e-6
+
+    @property
     def forward(self) -> np.ndarray:
         return {"front": np.array([0.0, 1.0]), "back": np.array([0.0, -1.0]),
                 "left": np.array([1.0, 0.0]), "right": np.array([-1.0, 0.0])}[self.edge]

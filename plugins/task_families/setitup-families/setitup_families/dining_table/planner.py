@@ -349,16 +349,14 @@ def locate_individual_cutleries(settings: list[Setting], plan: PlanBuilder,
                 else:  # a glass stands a little behind the row, still near the edge
                     plan.near_own_edge(item, seat)
                 prev = item
-        middle = abs(seat.offset - seat.table.length / 2) < 1e-6
-        mirrored = len(first) == 2 and seat.edge in ("front", "back") and per_side[seat.edge] < 4
-        if mirrored:
+        if len(first) == 2 and seat.edge in ("front", "back") and per_side[seat.edge] < 4:
             # The setting mirrored about its dish, as people lay one: the first items either
             # side equally far (so a neighbour's knife never lies nearer than one's own fork).
             plan.add("vertical_line_symmetry", dish, *first)
-            if middle:
+            if seat.mid_edge:
                 # the dish between two items mirrored about the table's centreline is on it
                 plan.add("vertical_symmetry_on_table", *first)
-        elif middle and seat.edge in ("front", "back"):
+        elif seat.mid_edge:
             # Nothing mirrored either side (chopsticks and spoon both on the right): the dish
             # on the centreline all the same, right in front of the diner, where every
             # reference layout has it (the centre column alone let it drift 0.45 aside).
@@ -408,8 +406,7 @@ def add_inter_group_relationships(settings: list[Setting], plan: PlanBuilder,
         dishes.append((s, dish))
     front = [(s, d) for s, d in dishes if s.seat.edge == "front" and d]
     back = [(s, d) for s, d in dishes if s.seat.edge == "back" and d]
-    centre = [(s, d) for s, d in dishes if d and s.seat.edge in ("front", "back")
-              and abs(s.seat.offset - s.seat.table.length / 2) < 1e-6]
+    centre = [(s, d) for s, d in dishes if d and s.seat.mid_edge]
     for (sf, df), (sb, db) in zip(front, back, strict=False):
         if abs(sf.seat.offset - sb.seat.offset) < 1e-6:
             plan.add("horizontal_symmetry_on_table", df, db)

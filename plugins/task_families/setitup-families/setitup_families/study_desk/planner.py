@@ -116,7 +116,7 @@ def in_front_of_the_user(device: str, seat: Seat, plan) -> None:
     """A lone main device right in front of the user: on the table's centreline when they sit
     in the middle of their edge, where every reference layout has it, the training examples'
     included (the centre column alone let a lone notepad stand 0.6 to the side)."""
-    if seat.edge in ("front", "back") and abs(seat.offset - seat.table.length / 2) < 1e-6:
+    if seat.mid_edge:
         plan.add("on_vertical_centreline", device)
 
 
