@@ -67,24 +67,31 @@ class PlanBuilder:
         else:
             self.add("right_half", obj)
 
-    def row_on(self, items: list[str], base: str, widths: dict[str, float],
-               gap: float = ROW_GAP, centred: bool = False) -> None:
-        """``items`` on ``base`` and, where they fit in one row with ``gap`` between
-        neighbours and to its rims, side by side and level, left to right in the order given
+    def row_on(self, items: list[str], base: str, sizes: dict[str, tuple[float, float]],
+               gap: float = ROW_GAP, centred: bool = False) -> list[list[str]]:
+        """``items`` on ``base``, side by side and level, left to right in the order given
         (every example with two things on a tray: the keys then the remote, the moisturiser
-        then the serum). Things too wide together for one row are only on it. ``centred``:
-        the row's ends mirrored about the base's centre, for a family whose examples centre
-        what stands on a tray (the coffee table's examples do not)."""
+        then the serum), with ``gap`` between neighbours and to the rims. Too wide for one
+        row, the widest go to a second row (the dev layout's glasses behind keys and remote);
+        too big for two, they are only on it. ``centred``: each row mirrored about the base's
+        centre (a lone thing in line with it), for families whose layouts centre what stands
+        on a tray. ``sizes``: (extent along x, along y) by name. Returns the rows, the
+        widest things' last ([] when the things are only on the base); which row stands in
+        front is the caller's to say."""
         for item in items:
             self.add("on_top_of", item, base)
-        room = widths[base] - gap * (len(items) + 1)
-        if len(items) < 2 or sum(widths[i] for i in items) > room:
-            return
-        for a, b in pairwise(items):
-            self.add("left_of", a, b)
-            self.add("horizontally_aligned", a, b)
-        if centred:
-            self.add("vertical_line_symmetry", base, items[0], items[-1])
+        if len(items) < 2:
+            return [items] if items else []
+        rows = _rows(items, sizes, sizes[base], gap)
+        for row in rows:
+            for a, b in pairwise(row):
+                self.add("left_of", a, b)
+                self.add("horizontally_aligned", a, b)
+            if centred and len(row) > 1:
+                self.add("vertical_line_symmetry", base, row[0], row[-1])
+            elif centred and len(rows) > 1:
+                self.add("vertically_aligned", row[0], base)
+        return rows
 
     def note(self, text: str) -> None:
         self.notes.append(text)
@@ -95,3 +102,26 @@ class PlanBuilder:
     def build(self, planner: str = "offline") -> Plan:
         return Plan(family=self.family, planner=planner, instruction=self.instruction,
                     relations=self.relations, fallback=self.fallback, notes=self.notes)
+
+
+def _rows(items: list[str], sizes: dict[str, tuple[float, float]], base: tuple[float, float],
+          gap: float) -> list[list[str]]:
+    """One row if it fits on ``base``, else the widest things moved to a second row until
+    the first fits; [] when two rows do not fit either."""
+    def fits(row: list[str]) -> bool:
+        return sum(sizes[i][0] for i in row) + gap * (len(row) + 1) <= base[0]
+
+    if fits(items):
+        return [items]
+    back: list[str] = []
+    for widest in sorted(items, key=lambda i: -sizes[i][0]):
+        back.append(widest)
+        front = [i for i in items if i not in back]
+        if not front:
+            return []
+        if fits(front):
+            back = [i for i in items if i in back]
+            depth = max(sizes[i][1] for i in front) + max(sizes[i][1] for i in back)
+            return [front, back] if fits(back) and depth + 3 * gap <= base[1] else []
+    return []
+

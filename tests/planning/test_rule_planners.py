@@ -294,6 +294,29 @@ def test_a_tidy_coffee_table_has_its_tray_under_the_centrepiece_at_the_very_cent
             "on_vertical_centreline(vase)", "on_horizontal_centreline(vase)"} <= result
 
 
+def test_the_things_on_a_tidy_tables_tray_stand_centred_at_the_front(registry):
+    """Three things too wide for one row on the tray: keys and remote in a row centred on it
+    at the table's front edge, the glasses (the widest) in line with the tray's centre."""
+    result = {str(g) for g in api.plan(
+        "coffee", "Could you please tidy up the coffee table.",
+        ["tray", "keys", "glasses", "remote_controller", "vase"]).relations}
+    assert {"on_vertical_centreline(tray)", "left_of(keys, remote_controller)",
+            "vertical_line_symmetry(tray, keys, remote_controller)",
+            "near_front_edge(keys)", "near_front_edge(remote_controller)",
+            "vertically_aligned(glasses, tray)"} <= result
+    assert "near_front_edge(glasses)" not in result
+
+
+def test_a_tray_out_of_the_activitys_way_keeps_its_things_off_the_front_edge(registry):
+    result = {str(g) for g in api.plan(
+        "coffee", "Set up the coffee table for the party with snacks.",
+        ["tray", "keys", "remote_controller", "snack_bowl_1", "snack_bowl_2"]).relations}
+    assert {"near_back_edge(tray)",
+            "vertical_line_symmetry(tray, keys, remote_controller)"} <= result
+    assert not any(g.startswith("near_front_edge(") for g in result
+                   if "keys" in g or "remote" in g)
+
+
 def test_a_game_moves_the_decorations_back_but_keeps_their_centrepiece_on_the_axis(registry):
     result = {str(g) for g in api.plan(
         "coffee", "Set up the coffee table for a game of chess with coffee for two.",

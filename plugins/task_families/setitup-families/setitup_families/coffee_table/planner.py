@@ -128,9 +128,17 @@ def _stack(mags: list[str], plan: PlanBuilder) -> None:
         plan.add("on_top_of", upper, lower)
 
 
-def _tray_and_items(trays, small, scene: Scene, plan: PlanBuilder) -> None:
-    if trays:
-        plan.row_on(small, trays[0], {o.name: float(o.size[0]) for o in scene.objects})
+def _tray_and_items(trays, small, scene: Scene, plan: PlanBuilder, at_front: bool) -> None:
+    """The small things in a row centred on the tray (or two rows). On a tray at the front,
+    the (first) row at the table's front edge too: every reference layout with the tray at
+    the front has the things on it towards the user, within 0.15 of the tray's front rim."""
+    if not trays:
+        return
+    rows = plan.row_on(small, trays[0], {o.name: (float(o.size[0]), float(o.size[1]))
+                                         for o in scene.objects}, centred=True)
+    if at_front and rows:
+        for item in rows[0]:
+            plan.add("near_front_edge", item)
 
 
 def _place_storage(storage, scene, catalog, plan, tray_at: tuple[str, str], loose: str,
@@ -141,7 +149,7 @@ def _place_storage(storage, scene, catalog, plan, tray_at: tuple[str, str], loos
     for t in trays[:1]:
         for region in tray_at:
             plan.add(region, t)
-    _tray_and_items(trays, small, scene, plan)
+    _tray_and_items(trays, small, scene, plan, at_front="near_front_edge" in tray_at)
     if not trays:
         for s in small:
             plan.add(loose, s)
@@ -153,8 +161,10 @@ def _place_storage(storage, scene, catalog, plan, tray_at: tuple[str, str], loos
 
 def locate_storage_objects_as_main_activities(storage, scene, catalog, plan) -> None:
     """Tray at the front in the middle with the small things on it; magazines stacked at the
-    back left."""
-    _place_storage(storage, scene, catalog, plan, ("near_front_edge", "central_column"),
+    back left. The tray on the table's axis: every reference layout with the tray at the front
+    has it at x = 1.5, and the central column alone let it stand 0.12 to the side."""
+    _place_storage(storage, scene, catalog, plan,
+                   ("near_front_edge", "central_column", "on_vertical_centreline"),
                    "near_front_edge", ("near_back_edge", "left_half"))
 
 
