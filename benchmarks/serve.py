@@ -3,10 +3,12 @@
 A real ``setitup serve`` on a free loopback port is called in a bounded loop with the default
 dining request (``{"family": "dining"}``: plan + ground + the layout document, no render),
 seeds 0..N-1, by 1 and by 4 concurrent clients, with ``--workers 1`` and ``--workers 2``:
-end-to-end latency p50/p95 as the client sees it, and throughput. The same requests then go
-through the CLI (``setitup arrange --family dining --no-render --seed S``), one process each,
-on the same machine in the same run, interleaved with a server's requests so that drift of
-a shared machine falls on both sides alike.
+end-to-end latency p50/p95 as the client sees it, and throughput. Each client keeps one
+connection, as a robot stack's or notebook's client does (``httpx.post`` builds a client, SSL
+context included, for every call: 39 ms of CPU a request on the server's own two cores).
+The same requests then go through the CLI (``setitup arrange --family dining --no-render
+--seed S``), one process each, on the same machine in the same run, interleaved with a
+server's requests so that drift of a shared machine falls on both sides alike.
 
 ``--baseline DIR`` (a checkout, e.g. ``git worktree add /tmp/base <rev>``) adds the like-for-
 like figure: a server of that tree and one of this tree (``--workers 1`` each, its own
@@ -23,6 +25,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -45,6 +48,8 @@ class Server:
     def __init__(self, workers: int, tmp: Path, tree: Path | None = None):
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
+        self._clients = threading.local()
+        self._opened: list[httpx.Client] = []
         env = dict(os.environ, SETITUP_CACHE_DIR=str(tmp / f"cache-{self.port}"))
         if tree is not None:
             env["PYTHONPATH"] = os.pathsep.join([str(tree), env.get("PYTHONPATH", "")])
@@ -63,12 +68,18 @@ class Server:
         raise SystemExit("the server did not become ready")
 
     def arrange(self, seed: int) -> float:
+        client = getattr(self._clients, "client", None)
+        if client is None:  # one keep-alive connection per client thread
+            client = self._clients.client = httpx.Client(timeout=300)
+            self._opened.append(client)
         started = time.perf_counter()
-        resp = httpx.post(self.url + "/arrange", json=BODY | {"seed": seed}, timeout=300)
+        resp = client.post(self.url + "/arrange", json=BODY | {"seed": seed})
         resp.raise_for_status()
         return time.perf_counter() - started
 
     def close(self) -> None:
+        for client in self._opened:
+            client.close()
         self.proc.send_signal(signal.SIGTERM)
         self.proc.wait(60)
 
@@ -111,7 +122,8 @@ def main(argv: list[str] | None = None) -> None:
                     help="a checkout to compare with, like for like (see above)")
     args = ap.parse_args(argv)
     lines = [f"# benchmarks.serve at {commit()} ({os.cpu_count()} cores); request "
-             f"{BODY} seeds 0..{args.requests - 1}, end to end over loopback HTTP"]
+             f"{BODY} seeds 0..{args.requests - 1}, end to end over loopback HTTP, one "
+             "connection per client"]
     cli_times: list[float] = []
     with tempfile.TemporaryDirectory() as tmp:
         tmp_path = Path(tmp)
