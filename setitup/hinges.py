@@ -24,7 +24,12 @@ def relu(x: np.ndarray) -> np.ndarray:
     slack = _SLACK.get()
     if np.ndim(slack):  # one slack per batch row
         slack = np.reshape(slack, (-1,) + (1,) * (np.ndim(x) - 1))
-    return np.maximum(x + slack, 0.0)
+    out = np.add(x, slack)
+    if isinstance(out, np.ndarray) and out.dtype.kind == "f":
+        # In place on the sum: refinement evaluates thousands of hinges a request, and this
+        # saves one temporary each.
+        return np.maximum(out, 0.0, out=out)
+    return np.maximum(out, 0.0)
 
 
 @contextmanager

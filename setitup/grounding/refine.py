@@ -81,6 +81,7 @@ class _Differenced:
     slack: float | np.ndarray  # scalar, or (C m P,) with the last perturbation untightened
     scatter: np.ndarray  # (C m k 3,) where each gradient entry lands in the flat (C N 3)
     prefers: bool  # the relation has a preference (``Relation.preference``)
+    batch: np.ndarray  # (C, m, P, k, 3) the perturbed poses, rewritten every iteration
 
     @classmethod
     def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool) -> _Differenced:
@@ -99,7 +100,8 @@ class _Differenced:
         rows = (np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]) * 3
         scatter = (rows[..., None] + np.arange(3)).reshape(-1)
         prefers = type(f.relation).preference is not Relation.preference
-        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, prefers)
+        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, prefers,
+                   np.empty((candidates, m, p, k, 3)))
 
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
@@ -130,8 +132,8 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         w = float(weights.get(f.name, 1.0))
         m, k = f.index.shape
         p = len(d.delta)
-        batch = poses[:, f.index][:, :, None] + d.delta[None, None]  # (C, m, P, k, 3)
-        flat = batch.reshape(-1, k, 3)
+        np.add(poses[:, f.index][:, :, None], d.delta[None, None], out=d.batch)
+        flat = d.batch.reshape(-1, k, 3)
         with tightened(d.slack):
             v = f.relation.violation(d.sizes, flat, table, d.mask)
         v = np.asarray(v, float).reshape(c, m, p)

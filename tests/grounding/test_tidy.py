@@ -26,6 +26,8 @@ def test_tightening_moves_every_hinge_threshold():
     with tightened(np.array([0.0, 0.3])):  # one slack per batch row
         assert np.allclose(relu(x), [[0.0, 0.0], [0.1, 0.3]])
     assert np.array_equal(relu(x), np.zeros_like(x))  # and back to the judged thresholds
+    assert x[0, 1] == -0.01  # the hinge works on a copy, never on its input
+    assert relu(0.5) == 0.5 and relu(np.array([2, -1])).tolist() == [2.0, 0.0]
 
 
 def test_the_margin_is_how_far_inside_the_relation_a_layout_is(relations):
