@@ -131,7 +131,7 @@ def _stack(mags: list[str], plan: PlanBuilder) -> None:
 def _tray_and_items(trays, small, scene: Scene, plan: PlanBuilder, at_front: bool) -> None:
     """The small things in a row centred on the tray (or two rows). On a tray at the front,
     the (first) row at the table's front edge too: every reference layout with the tray at
-    the front has the things on it towards the user, within 0.15 of the tray's front rim."""
+    the front has the things on it towards the user, within 0.2 of the tray's front rim."""
     if not trays:
         return
     rows = plan.row_on(small, trays[0], {o.name: (float(o.size[0]), float(o.size[1]))
