@@ -99,8 +99,7 @@ def arrange_skincare_items(items: list[str], trays: list[str], sizes: dict, weak
             loose.append(item)
     if tray:
         # Centred on the tray, as the examples' and dev layouts' skincare on a tray is.
-        plan.row_on(on_tray, tray, {n: (float(s[0]), float(s[1])) for n, s in sizes.items()},
-                    centred=True)
+        plan.row_on(on_tray, tray, sizes, centred=True)
     for item in loose:
         plan.add("back_half", item)
         plan.add(f"{weak}_half", item)

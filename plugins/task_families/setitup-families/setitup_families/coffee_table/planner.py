@@ -134,8 +134,7 @@ def _tray_and_items(trays, small, scene: Scene, plan: PlanBuilder, at_front: boo
     the front has the things on it towards the user, within 0.2 of the tray's front rim."""
     if not trays:
         return
-    rows = plan.row_on(small, trays[0], {o.name: (float(o.size[0]), float(o.size[1]))
-                                         for o in scene.objects}, centred=True)
+    rows = plan.row_on(small, trays[0], {o.name: o.size for o in scene.objects}, centred=True)
     if at_front and rows:
         for item in rows[0]:
             plan.add("near_front_edge", item)
