@@ -18,6 +18,16 @@ import numpy as np
 from setitup.models import Table
 
 
+def _columns(columns: list[np.ndarray]) -> np.ndarray:
+    """``np.stack(columns, -1)`` for arrays of one shape, written into one new array: at the
+    few hundred elements physics works on, ``np.stack``'s own Python cost was a tenth of the
+    energy's time."""
+    out = np.empty((*np.shape(columns[0]), len(columns)), np.result_type(*columns))
+    for i, col in enumerate(columns):
+        out[..., i] = col
+    return out
+
+
 def near_pairs(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray, margin: float
                ) -> tuple[np.ndarray, np.ndarray]:
     """Broad phase: ``(candidate, pair)`` indices of the pairs that may overlap within
@@ -78,27 +88,27 @@ def penetration_grad(size_a: np.ndarray, pose_a: np.ndarray, size_b: np.ndarray,
     c, s = ca * cb + sa * sb, sb * ca - cb * sa
     ac, as_, gc, gs = np.abs(c), np.abs(s), np.sign(c), np.sign(s)
     # Axes a1, a2, b1, b2 (unit vectors) and the offset's projections on them.
-    ux = np.stack([ca, -sa, cb, -sb], -1)
-    uy = np.stack([sa, ca, sb, cb], -1)
+    ux = _columns([ca, -sa, cb, -sb])
+    uy = _columns([sa, ca, sb, cb])
     q = ux * dx[:, None] + uy * dy[:, None]  # (M, 4)
     gq = np.sign(q)
-    ra = np.stack([la / 2, wa / 2, (ac * la + as_ * wa) / 2, (as_ * la + ac * wa) / 2], -1)
-    rb = np.stack([(ac * lb + as_ * wb) / 2, (as_ * lb + ac * wb) / 2, lb / 2, wb / 2], -1)
+    ra = _columns([la / 2, wa / 2, (ac * la + as_ * wa) / 2, (as_ * la + ac * wa) / 2])
+    rb = _columns([(ac * lb + as_ * wb) / 2, (as_ * lb + ac * wb) / 2, lb / 2, wb / 2])
     overlap = ra + rb - np.abs(q)
     # d|C|/dta = gc S, d|S|/dta = -gs C (and the negatives for tb).
-    turn_b = np.stack([gc * s * lb - gs * c * wb, -gs * c * lb + gc * s * wb], -1) / 2
-    turn_a = np.stack([gc * s * la - gs * c * wa, -gs * c * la + gc * s * wa], -1) / 2
+    turn_b = _columns([gc * s * lb - gs * c * wb, -gs * c * lb + gc * s * wb]) / 2
+    turn_a = _columns([gc * s * la - gs * c * wa, -gs * c * la + gc * s * wa]) / 2
     zero = np.zeros_like(c)
     # The axes of a turn with ta: q_a1' = q_a2, q_a2' = -q_a1; likewise for b with tb.
     turn = np.concatenate([turn_b, turn_a], -1)
-    dta = turn - gq * np.stack([q[:, 1], -q[:, 0], zero, zero], -1)
-    dtb = -turn - gq * np.stack([zero, zero, q[:, 3], -q[:, 2]], -1)
+    dta = turn - gq * _columns([q[:, 1], -q[:, 0], zero, zero])
+    dtb = -turn - gq * _columns([zero, zero, q[:, 3], -q[:, 2]])
     row, j = np.arange(len(overlap)), overlap.argmin(-1)
     pen = overlap[row, j]
     sx = (gq * ux)[row, j]  # d|q| / d pb
     sy = (gq * uy)[row, j]
-    grad_a = np.stack([sx, sy, dta[row, j]], -1)
-    grad_b = np.stack([-sx, -sy, dtb[row, j]], -1)
+    grad_a = _columns([sx, sy, dta[row, j]])
+    grad_b = _columns([-sx, -sy, dtb[row, j]])
     return pen, grad_a, grad_b
 
 
@@ -112,14 +122,14 @@ def overhang_grad(sizes: np.ndarray, poses: np.ndarray, table: Table, power: int
     dhx = 0.5 * (np.sign(c) * -s * lx + np.sign(s) * c * ly)
     dhy = 0.5 * (np.sign(s) * c * lx + np.sign(c) * -s * ly)
     x, y = poses[..., 0], poses[..., 1]
-    out = np.stack([hx - x, x + hx - table.length, hy - y, y + hy - table.depth], -1)
+    out = _columns([hx - x, x + hx - table.length, hy - y, y + hy - table.depth])
     out = np.maximum(out, 0.0)
     w = 2 * out if power == 2 else (out > 0).astype(out.dtype)  # d (out^power) / d out
     gx = -w[..., 0] + w[..., 1]
     gy = -w[..., 2] + w[..., 3]
     gt = (w[..., 0] + w[..., 1]) * dhx + (w[..., 2] + w[..., 3]) * dhy
     total = (out * out if power == 2 else out).sum((-1, -2))
-    return total, np.stack([gx, gy, gt], -1)
+    return total, _columns([gx, gy, gt])
 
 
 def energy_grad(sizes: np.ndarray, poses: np.ndarray, pairs: np.ndarray, table: Table,

@@ -221,3 +221,17 @@ def test_a_stack_may_overlap_all_the_way_down_but_siblings_may_not(relations):
     pairs = {frozenset((names[a], names[b])) for a, b in graph.pairs}
     assert frozenset(("m1", "m3")) not in pairs  # m3 rests on m1 through m2
     assert frozenset(("keys", "remote")) in pairs  # both on the tray, not on each other
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+@pytest.mark.parametrize("overhanging", [False, True])
+def test_the_energy_keeps_the_callers_precision(dtype, overhanging):
+    """The sampler hands float32 layouts and adds the gradient to its float32 state; a
+    float64 gradient (from the shortcut taken when nothing overhangs, say) would turn the
+    sampler's state into float64 and its denoisers would refuse it."""
+    sizes = np.array([[0.4, 0.4], [0.4, 0.4]], dtype)
+    x = -0.1 if overhanging else 1.0
+    poses = np.array([[[x, 1.0, 0.1], [1.1, 1.0, 0.0]]], dtype)
+    energy, grad = physics.energy_grad(sizes, poses, np.array([[0, 1]]), Table(), 0.005)
+    assert grad.dtype == dtype
+    assert energy[0] > 0 and np.abs(grad).max() > 0
