@@ -22,8 +22,12 @@ def relu(x: np.ndarray) -> np.ndarray:
     as a sum of these hinges gets both for free (``Relation.margins``).
     """
     slack = _SLACK.get()
-    if np.ndim(slack):  # one slack per batch row
-        slack = np.reshape(slack, (-1,) + (1,) * (np.ndim(x) - 1))
+    if isinstance(slack, np.ndarray):  # one slack per batch row
+        x = np.asarray(x)
+        if x.ndim > 1:
+            slack = slack.reshape((-1,) + (1,) * (x.ndim - 1))
+    elif not slack:  # untightened: nothing to add (refinement and scoring call this a lot)
+        return np.maximum(x, 0.0)
     out = np.add(x, slack)
     if isinstance(out, np.ndarray) and out.dtype.kind == "f":
         # In place on the sum: refinement evaluates thousands of hinges a request, and this

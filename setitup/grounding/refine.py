@@ -80,11 +80,13 @@ class _Differenced:
     mask: np.ndarray | None  # (C m P, k), variable-arity relations only
     slack: float | np.ndarray  # scalar, or (C m P,) with the last perturbation untightened
     scatter: np.ndarray  # (C m k 3,) where each gradient entry lands in the flat (C N 3)
+    scale: np.ndarray  # (m, k, 1) weight / (2 step) on the real arguments, 0 on padding
     prefers: bool  # the relation has a preference (``Relation.preference``)
     batch: np.ndarray  # (C, m, P, k, 3) the perturbed poses, rewritten every iteration
 
     @classmethod
-    def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool) -> _Differenced:
+    def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool, weight: float
+           ) -> _Differenced:
         m, k = f.index.shape
         delta = _perturbations(k)
         p = len(delta)
@@ -100,7 +102,8 @@ class _Differenced:
         rows = (np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]) * 3
         scatter = (rows[..., None] + np.arange(3)).reshape(-1)
         prefers = type(f.relation).preference is not Relation.preference
-        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, prefers,
+        scale = (weight / (2 * FD_STEP)) * f.mask[:, :, None]
+        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, scale, prefers,
                    np.empty((candidates, m, p, k, 3)))
 
 
@@ -125,11 +128,11 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
     table = graph.scene.table
     prepared = {} if prepared is None else prepared
     for fi, f in enumerate(graph.factors):
-        key = (fi, c, aim)
-        if key not in prepared:
-            prepared[key] = _Differenced.of(graph, f, c, aim)
-        d = prepared[key]
         w = float(weights.get(f.name, 1.0))
+        key = (fi, c, aim, w)
+        if key not in prepared:
+            prepared[key] = _Differenced.of(graph, f, c, aim, w)
+        d = prepared[key]
         m, k = f.index.shape
         p = len(d.delta)
         np.add(poses[:, f.index][:, :, None], d.delta[None, None], out=d.batch)
@@ -145,8 +148,7 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
             u = np.asarray(u, float).reshape(c, m, p)
             preferred += w * u[..., -1].sum(1)
             v = v + prefer * u  # followed by the gradient, below every violation
-        g = (v[..., 0:-2:2] - v[..., 1:-2:2]) * (w / (2 * FD_STEP))  # (C, m, k*3)
-        g = g.reshape(c, m, k, 3) * f.mask[None, :, :, None]
+        g = (v[..., 0:-2:2] - v[..., 1:-2:2]).reshape(c, m, k, 3) * d.scale
         # One bincount scatter-adds into (C N 3) (np.add.at is several times slower).
         grad += np.bincount(d.scatter, g.reshape(-1), minlength=c * n * 3)
     return total, aimed, preferred, grad.reshape(c, n, 3)
