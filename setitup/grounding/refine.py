@@ -81,6 +81,8 @@ class _Differenced:
     slack: float | np.ndarray  # scalar, or (C m P,) with the last perturbation untightened
     scatter: np.ndarray  # (C m k 3,) where each gradient entry lands in the flat (C N 3)
     scale: np.ndarray  # (m, k, 1) weight / (2 step) on the real arguments, 0 on padding
+    bumps: np.ndarray  # flat positions in ``batch`` of the perturbed coordinates
+    bump_values: np.ndarray  # and their perturbations (+- FD_STEP)
     prefers: bool  # the relation has a preference (``Relation.preference``)
     batch: np.ndarray  # (C, m, P, k, 3) the perturbed poses, rewritten every iteration
 
@@ -103,8 +105,15 @@ class _Differenced:
         scatter = (rows[..., None] + np.arange(3)).reshape(-1)
         prefers = type(f.relation).preference is not Relation.preference
         scale = (weight / (2 * FD_STEP)) * f.mask[:, :, None]
-        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, scale, prefers,
-                   np.empty((candidates, m, p, k, 3)))
+        # Copying the poses into every perturbed row and then adding the few perturbations
+        # is twice as fast as numpy broadcasting ``poses + delta`` over five axes.
+        rows, slots, coords = np.nonzero(delta)
+        offset = (rows * k + slots) * 3 + coords
+        blocks = np.arange(candidates * m)[:, None] * (p * k * 3)
+        bumps = (blocks + offset[None]).reshape(-1)
+        bump_values = np.tile(delta[rows, slots, coords], candidates * m)
+        return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, scale, bumps,
+                   bump_values, prefers, np.empty((candidates, m, p, k, 3)))
 
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
@@ -135,7 +144,8 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         d = prepared[key]
         m, k = f.index.shape
         p = len(d.delta)
-        np.add(poses[:, f.index][:, :, None], d.delta[None, None], out=d.batch)
+        d.batch.reshape(c * m, p, k * 3)[...] = poses[:, f.index].reshape(c * m, 1, k * 3)
+        d.batch.reshape(-1)[d.bumps] += d.bump_values
         flat = d.batch.reshape(-1, k, 3)
         with tightened(d.slack):
             v = f.relation.violation(d.sizes, flat, table, d.mask)
