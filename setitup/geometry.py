@@ -35,8 +35,14 @@ def corners(size: np.ndarray, pose: np.ndarray) -> np.ndarray:
 
 def _half(size: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     size, theta = np.asarray(size, float), np.asarray(theta, float)
-    c, s = np.abs(np.cos(theta)), np.abs(np.sin(theta))
-    return 0.5 * (c * size[..., 0] + s * size[..., 1]), 0.5 * (s * size[..., 0] + c * size[..., 1])
+    c, s = np.cos(theta), np.sin(theta)
+    if theta.ndim:  # in place: refinement calls this on thousands of boxes at every step
+        np.abs(c, out=c)
+        np.abs(s, out=s)
+    else:
+        c, s = np.abs(c), np.abs(s)
+    length, width = size[..., 0], size[..., 1]
+    return 0.5 * (c * length + s * width), 0.5 * (s * length + c * width)
 
 
 def half_extents(size: np.ndarray, theta: np.ndarray) -> np.ndarray:

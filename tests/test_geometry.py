@@ -65,6 +65,8 @@ def test_batched_and_single_results_agree():
         one = geometry.overlap_area(sizes[i, 0], poses[i, 0], sizes[i, 1], poses[i, 1])
         assert np.isclose(one, batched[i])
         assert geometry.overlaps(sizes[i, 0], poses[i, 0], sizes[i, 1], poses[i, 1]) == hits[i]
+        assert np.array_equal(geometry.extents(sizes[i], poses[i]),
+                              geometry.extents(sizes, poses)[i])
     matrix = geometry.pairwise_overlaps(sizes[0], poses[0])
     assert matrix[0, 1] == hits[0] and not matrix[0, 0]
 
