@@ -59,12 +59,14 @@ class RefineSettings:
     prefer_weight: float = 0.1
 
 
-def _perturbations(k: int) -> np.ndarray:
-    """``(2 k 3 + 2, k, 3)``: slot a, coordinate d, sign +/- (2 k 3 copies), then the
-    unperturbed poses twice (judged tightened, then untightened: one call does both)."""
-    delta = np.zeros((2 * k * 3 + 2, k, 3))
-    for j in range(k * 3):
-        delta[2 * j, j // 3, j % 3], delta[2 * j + 1, j // 3, j % 3] = FD_STEP, -FD_STEP
+def _perturbations(free: np.ndarray) -> np.ndarray:
+    """``(2 F + 2, k, 3)`` for the ``F`` coordinates ``free (k, 3)`` marks: slot a,
+    coordinate d (in that order), sign +/-, then the unperturbed poses twice (judged
+    tightened, then untightened: one call does both)."""
+    pairs = np.argwhere(free)
+    delta = np.zeros((2 * len(pairs) + 2, *free.shape))
+    for j, (a, d) in enumerate(pairs):
+        delta[2 * j, a, d], delta[2 * j + 1, a, d] = FD_STEP, -FD_STEP
     return delta
 
 
@@ -73,25 +75,32 @@ class _Differenced:
     """What one factor's central differences need that does not change while refining
     ``candidates`` layouts: the perturbations, the sizes and mask of every perturbed row and
     the slack of each (built once per descent; rebuilding them every iteration was a third
-    of the refinement's time)."""
+    of the refinement's time).
+
+    Only coordinates that may move are differenced: a fixed object's, and the angles that
+    squaring froze (all of them in its descent), would get a gradient that is then zeroed."""
 
     delta: np.ndarray  # (P, k, 3)
     sizes: np.ndarray  # (C m P, k, 2)
     mask: np.ndarray | None  # (C m P, k), variable-arity relations only
     slack: float | np.ndarray  # scalar, or (C m P,) with the last perturbation untightened
-    scatter: np.ndarray  # (C m k 3,) where each gradient entry lands in the flat (C N 3)
-    scale: np.ndarray  # (m, k, 1) weight / (2 step) on the real arguments, 0 on padding
+    scatter: np.ndarray  # (C m F,) where each gradient entry lands in the flat (C N 3)
+    scale: np.ndarray  # (m, F) weight / (2 step) on the real arguments, 0 on padding
     bumps: np.ndarray  # flat positions in ``batch`` of the perturbed coordinates
     bump_values: np.ndarray  # and their perturbations (+- FD_STEP)
     prefers: bool  # the relation has a preference (``Relation.preference``)
     batch: np.ndarray  # (C, m, P, k, 3) the perturbed poses, rewritten every iteration
 
     @classmethod
-    def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool, weight: float
-           ) -> _Differenced:
+    def of(cls, graph: CompiledGraph, f, candidates: int, aim: bool, weight: float,
+           moving: np.ndarray | None = None) -> _Differenced:
+        """``moving (N, 3)``: which coordinates of which objects may move (None: all)."""
         m, k = f.index.shape
-        delta = _perturbations(k)
+        free = (np.ones((k, 3), bool) if moving is None
+                else (moving[f.index] & f.mask[..., None]).any(0))
+        delta = _perturbations(free)
         p = len(delta)
+        slots_of, coords_of = np.nonzero(free)
         sizes = np.broadcast_to(graph.sizes[f.index][None, :, None], (candidates, m, p, k, 2))
         mask = None
         if not f.relation.info.arity.is_fixed:
@@ -102,28 +111,30 @@ class _Differenced:
             slack[-1] = 0.0
             slack = np.broadcast_to(slack, (candidates, m, p)).reshape(-1)
         rows = (np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]) * 3
-        scatter = (rows[..., None] + np.arange(3)).reshape(-1)
+        scatter = (rows[..., slots_of] + coords_of).reshape(-1)
         prefers = type(f.relation).preference is not Relation.preference
-        scale = (weight / (2 * FD_STEP)) * f.mask[:, :, None]
+        scale = (weight / (2 * FD_STEP)) * f.mask[:, slots_of]
         # Copying the poses into every perturbed row and then adding the few perturbations
         # is twice as fast as numpy broadcasting ``poses + delta`` over five axes.
-        rows, slots, coords = np.nonzero(delta)
-        offset = (rows * k + slots) * 3 + coords
+        at = np.nonzero(delta)  # (row, slot, coordinate) of each perturbation
+        offset = (at[0] * k + at[1]) * 3 + at[2]
         blocks = np.arange(candidates * m)[:, None] * (p * k * 3)
         bumps = (blocks + offset[None]).reshape(-1)
-        bump_values = np.tile(delta[rows, slots, coords], candidates * m)
+        bump_values = np.tile(delta[at], candidates * m)
         return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, scale, bumps,
                    bump_values, prefers, np.empty((candidates, m, p, k, 3)))
 
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
-                     aim: bool = False, prepared: dict | None = None, prefer: float = 0.0
+                     aim: bool = False, prepared: dict | None = None, prefer: float = 0.0,
+                     moving: np.ndarray | None = None
                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Total weighted violation ``(C,)``, the same with thresholds tightened by each
     relation's aim (``aim``; else equal), the relations' preferences ``(C,)`` (where
     ``prefer`` > 0), and the central-difference gradient ``(C, N, 3)`` of the aimed
-    violation plus ``prefer`` times the preferences. ``prepared`` keeps each factor's
-    ``_Differenced`` between calls.
+    violation plus ``prefer`` times the preferences, over the coordinates ``moving (N, 3)``
+    marks (None: all; the others read 0). ``prepared`` keeps each factor's ``_Differenced``
+    between calls with the same ``moving``.
 
     Every ground relation is perturbed, satisfied or not: one at the edge of its threshold is
     satisfied at the poses but not a step away, and its (small) gradient is what keeps it
@@ -140,7 +151,7 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         w = float(weights.get(f.name, 1.0))
         key = (fi, c, aim, w)
         if key not in prepared:
-            prepared[key] = _Differenced.of(graph, f, c, aim, w)
+            prepared[key] = _Differenced.of(graph, f, c, aim, w, moving)
         d = prepared[key]
         m, k = f.index.shape
         p = len(d.delta)
@@ -158,7 +169,7 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
             u = np.asarray(u, float).reshape(c, m, p)
             preferred += w * u[..., -1].sum(1)
             v = v + prefer * u  # followed by the gradient, below every violation
-        g = (v[..., 0:-2:2] - v[..., 1:-2:2]).reshape(c, m, k, 3) * d.scale
+        g = (v[..., 0:-2:2] - v[..., 1:-2:2]) * d.scale  # (C, m, F)
         # One bincount scatter-adds into (C N 3) (np.add.at is several times slower).
         grad += np.bincount(d.scatter, g.reshape(-1), minlength=c * n * 3)
     return total, aimed, preferred, grad.reshape(c, n, 3)
@@ -245,9 +256,10 @@ def _descend(graph: CompiledGraph, x: np.ndarray, steps: np.ndarray, settings: R
     Returns each candidate's best iterate and its objective."""
     best, best_obj = x.copy(), np.full(len(x), np.inf)
     prepared: dict = {}
+    moving = np.stack([movable, movable, movable & ~frozen], -1)
     for it in range(len(steps) + 1):
         v, va, vp, gv = _violation_terms(graph, x, weights, settings.aim, prepared,
-                                         settings.prefer_weight)
+                                         settings.prefer_weight, moving)
         e, ge = _physics_terms(graph, x, settings)
         off = x[..., 2] - np.round(x[..., 2] / (np.pi / 2)) * (np.pi / 2)
         near = (np.abs(off) < settings.square_within) & ~frozen

@@ -235,3 +235,27 @@ def test_the_energy_keeps_the_callers_precision(dtype, overhanging):
     energy, grad = physics.energy_grad(sizes, poses, np.array([[0, 1]]), Table(), 0.005)
     assert grad.dtype == dtype
     assert energy[0] > 0 and np.abs(grad).max() > 0
+
+
+def test_only_the_coordinates_that_may_move_are_differenced(relations):
+    """With some coordinates held (a fixed object, frozen angles), the refinement's gradient
+    on the others is the full one bit for bit, and the held ones read 0; the totals agree."""
+    from setitup.grounding.refine import _violation_terms
+
+    s = scene(("fork", [0.05, 0.2], [1.1, 0.5, 0.2]), ("plate", [0.3, 0.3], [1.5, 0.6, 0.1]),
+              ("knife", [0.04, 0.22], [1.9, 0.4, -0.3]))
+    rel = [GroundRelation.model_validate(r) for r in (
+        ["left_of", "fork", "plate"], ["right_of", "knife", "plate"],
+        ["horizontally_aligned", "fork", "knife"], ["near_front_edge", "plate"])]
+    graph = compile_graph(s, rel, relations)
+    rng = np.random.default_rng(0)
+    poses = s.poses()[None] + rng.normal(0, 0.05, (3, 3, 3))
+    full = _violation_terms(graph, poses, {}, True, None, 0.1)
+    moving = np.ones((3, 3), bool)
+    moving[1] = False  # the plate fixed
+    moving[:, 2] = False  # every angle frozen
+    held = _violation_terms(graph, poses, {}, True, None, 0.1, moving)
+    for a, b in zip(full[:3], held[:3], strict=True):
+        assert np.array_equal(a, b)
+    assert np.array_equal(held[3][:, moving], full[3][:, moving])
+    assert not held[3][:, ~moving].any() and full[3][:, ~moving].any()
