@@ -93,11 +93,12 @@ def _known_values() -> list[str]:
     return sorted(values, key=len, reverse=True)  # longest first: no half-masked secret
 
 
-def redact(text: str) -> str:
-    """``text`` with every credential we can recognise replaced by ``***``."""
+def redact(text: str, known: list[str] | None = None) -> str:
+    """``text`` with every credential we can recognise replaced by ``***`` (``known``: the
+    secret values, where the caller has gathered them already)."""
     if not text:
         return text
-    for value in _known_values():
+    for value in _known_values() if known is None else known:
         if value in text:
             text = text.replace(value, MASK)
     text = _URL_USERINFO.sub(lambda m: f"{m.group('scheme')}{MASK}@", text)
@@ -107,14 +108,17 @@ def redact(text: str) -> str:
     return _KEY_SHAPES.sub(MASK, text)
 
 
-def redact_data(data: Any) -> Any:
-    """``data`` (JSON-like) with every string in it redacted."""
+def redact_data(data: Any, known: list[str] | None = None) -> Any:
+    """``data`` (JSON-like) with every string in it redacted. The secret values are gathered
+    once for the whole of it: a layout document has thousands of strings, and reading the
+    environment for each was 2 % of a warm request."""
+    known = _known_values() if known is None else known
     if isinstance(data, str):
-        return redact(data)
+        return redact(data, known)
     if isinstance(data, dict):
-        return {k: redact_data(v) for k, v in data.items()}
+        return {k: redact_data(v, known) for k, v in data.items()}
     if isinstance(data, (list, tuple)):
-        return [redact_data(v) for v in data]
+        return [redact_data(v, known) for v in data]
     return data
 
 

@@ -58,6 +58,14 @@ def test_redact_data_walks_nested_documents():
                                            "list": ["a", 1]}}
 
 
+def test_an_environment_secret_is_masked_deep_in_a_document(monkeypatch):
+    monkeypatch.setenv("EXAMPLE_API_KEY", "plainvalue-without-shape-42")
+    doc = {"plan": {"notes": ["said plainvalue-without-shape-42 twice"],
+                    "rounds": [{"reply": "plainvalue-without-shape-42"}]}}
+    assert redact_data(doc) == {"plan": {"notes": ["said *** twice"],
+                                         "rounds": [{"reply": "***"}]}}
+
+
 def test_terminal_escapes_and_control_characters_are_removed():
     text = "clear\x1b[2Jscreen \x1b]0;title\x07bell\x07 ok\nnext\tcol \x1b[31mred\x1b[0m \x9b"
     assert printable(text) == "clearscreen bell ok\nnext\tcol red "
