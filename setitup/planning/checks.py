@@ -24,6 +24,7 @@ grounding report catches the rest (the LLM planner sends its unmet relations bac
 from __future__ import annotations
 
 import difflib
+import functools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from itertools import combinations
@@ -228,6 +229,16 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
 FIRST_PLACEMENTS = 2048
 
 
+@functools.lru_cache(maxsize=8)
+def _placement_order(n: int) -> np.ndarray:
+    """The order a pair's ``n`` placements are tried in: one fixed shuffle (seed 1) per count,
+    drawn once. A plan checks a dozen pairs of 200 x 200 placements, and shuffling them anew
+    for each was half of planning's time."""
+    order = np.random.default_rng(1).permutation(n)
+    order.flags.writeable = False
+    return order
+
+
 def _pair_satisfiable(rels: list[GroundRelation], names: tuple[str, str],
                       feasible: dict[str, tuple[np.ndarray, np.ndarray]], scene: Scene,
                       library: dict[str, Relation]) -> bool:
@@ -235,7 +246,7 @@ def _pair_satisfiable(rels: list[GroundRelation], names: tuple[str, str],
     ``rels`` (without overlapping, unless one of them stacks the pair)?"""
     a, b = names
     (sa, pa), (sb, pb) = feasible[a], feasible[b]
-    combos = np.random.default_rng(1).permutation(len(pa) * len(pb))
+    combos = _placement_order(len(pa) * len(pb))
     pos = {a: 0, b: 1}
     ordered = sorted(rels, key=lambda g: not library[g.relation].info.selective)
     apart = not any(library[g.relation].overlapping for g in rels)
