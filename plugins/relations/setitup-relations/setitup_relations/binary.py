@@ -75,14 +75,15 @@ class Aligned(GeneratedRelation):
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
         sizes, poses = as_batch(sizes, poses)
         f = Frame.of(table)
-        b = boxes(sizes, poses)
         if self.direction == "horizontal":
-            off = relu(np.abs(b["ymin"][:, 0] - b["ymin"][:, 1]) - ALIGN_TOL * f.sy)
-        else:
-            off = relu(np.abs(b["cx"][:, 0] - b["cx"][:, 1]) - ALIGN_TOL * f.sx)
+            bottom = boxes(sizes, poses)["ymin"]
+            off = relu(np.abs(bottom[:, 0] - bottom[:, 1]) - ALIGN_TOL * f.sy)
+        else:  # centroids: no extents (and no trigonometry) needed
+            off = relu(np.abs(poses[:, 0, 0] - poses[:, 1, 0]) - ALIGN_TOL * f.sx)
         # Up to a half turn: a box turned by pi has the same footprint (a plate at pi and its
         # fork at 0 are aligned; squaring may set the round plate to 0).
-        gap = 0.5 * angle_gap(2 * b["theta"][:, 0], 2 * b["theta"][:, 1])
+        theta = poses[..., 2]
+        gap = 0.5 * angle_gap(2 * theta[:, 0], 2 * theta[:, 1])
         return off + relu(gap - ANGLE_TOL)
 
     def propose(self, rng, sizes, frame):
