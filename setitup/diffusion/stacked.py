@@ -237,6 +237,13 @@ class _Bucket:
 _FOLDED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
+def prepare(model: Denoiser) -> None:
+    """Compute now what every stacked forward of ``model`` reuses (an MLP's folded weights),
+    so that a warm server's first request on a relation does not pay it."""
+    if model.config.kind == "mlp":
+        _folded_mlp(model)
+
+
 @torch.no_grad()
 def _folded_mlp(model: Denoiser) -> dict:
     """An MLP denoiser's weights as the stacked forward uses them, computed once per model.

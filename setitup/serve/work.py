@@ -50,25 +50,35 @@ def failure(exc: BaseException) -> dict[str, Any]:
 
 
 def warm() -> dict[str, Any]:
-    """Load every relation's denoiser and run one small arrangement, so the first request
-    pays nothing a later one does not. The worker's pid and what loading took."""
+    """Load every relation's denoiser, plan every family's default request and arrange the
+    first one small, so the first request pays nothing a later one does not. The worker's
+    pid and what loading took.
+
+    Every family's plan and every denoiser's folded weights, not one family's: a worker
+    warmed on another family paid 0.05-0.1 s for them on the first dining request it got."""
     started = time.perf_counter()
+    from setitup import api
     from setitup.arrangement import arrange
+    from setitup.diffusion import stacked
     from setitup.registry import get_registry
 
     reg = get_registry()
     for relation in reg.relations.values():
         # A relation without weights fails when a request uses it, not here.
         with contextlib.suppress(SetItUpError):
-            relation.denoiser()
+            stacked.prepare(relation.denoiser())
     families = sorted(reg.families.values(), key=lambda f: (f.display_order, f.name))
+    arranged = False
     for family in families:
         try:
-            family.default_request()
+            instruction, objects = family.default_request()
         except NotImplementedError:
             continue
-        arrange(family.name, registry=reg, candidates=2)
-        break
+        if not arranged:
+            arrange(family.name, registry=reg, candidates=2)
+            arranged = True
+        else:
+            api.plan(family.name, instruction, list(objects), "offline")
     return {"pid": os.getpid(), "seconds": round(time.perf_counter() - started, 3)}
 
 
