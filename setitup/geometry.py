@@ -8,6 +8,10 @@ metrics, physical factors and renderers all call these, so a fix here fixes them
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
+
 import numpy as np
 
 _UNIT_CORNERS = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])  # CCW
@@ -33,7 +37,8 @@ def corners(size: np.ndarray, pose: np.ndarray) -> np.ndarray:
     return np.stack([x, y], -1)
 
 
-def _half(size: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def half_sides(size: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``half_extents`` as two arrays, x and y (what ``bounds`` adds to the centroids)."""
     size, theta = np.asarray(size, float), np.asarray(theta, float)
     c, s = np.cos(theta), np.sin(theta)
     if theta.ndim:  # in place: refinement calls this on thousands of boxes at every step
@@ -47,7 +52,33 @@ def _half(size: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def half_extents(size: np.ndarray, theta: np.ndarray) -> np.ndarray:
     """``(..., 2)`` half extents of the axis-aligned box around a rotated box."""
-    return np.stack(_half(size, theta), -1)
+    return np.stack(half_sides(size, theta), -1)
+
+
+class _KnownHalves:
+    def __init__(self, size, pose, compute: Callable[[], tuple[np.ndarray, np.ndarray]]):
+        self.size, self.pose, self.compute = size, pose, compute
+        self.halves: tuple[np.ndarray, np.ndarray] | None = None
+
+
+_KNOWN_HALVES: ContextVar[_KnownHalves | None] = ContextVar("known_halves", default=None)
+
+
+@contextmanager
+def known_half_extents(size: np.ndarray, pose: np.ndarray,
+                       compute: Callable[[], tuple[np.ndarray, np.ndarray]]) -> Iterator[None]:
+    """Within it, ``bounds`` of exactly these two arrays (the same objects) takes its half
+    extents from ``compute()`` (called once, on first use) instead of computing them.
+
+    For the refinement's perturbed batches: most of their rows move a box without turning
+    it, so their half extents are the unperturbed ones, and ``compute`` can fill them in from
+    a few boxes; the cosines and sines of every row were most of what classifiers spent in
+    ``bounds``. ``compute`` must return what ``half_sides(size, pose[..., 2])`` would."""
+    token = _KNOWN_HALVES.set(_KnownHalves(size, pose, compute))
+    try:
+        yield
+    finally:
+        _KNOWN_HALVES.reset(token)
 
 
 def bounds(size: np.ndarray, pose: np.ndarray
@@ -55,7 +86,13 @@ def bounds(size: np.ndarray, pose: np.ndarray
     """``extents`` as four ``(...)`` arrays ``xmin, ymin, xmax, ymax``: what classifiers read,
     without the stacking and slicing again (they run at every refinement step)."""
     pose = np.asarray(pose, float)
-    hx, hy = _half(size, pose[..., 2])
+    known = _KNOWN_HALVES.get()
+    if known is not None and pose is known.pose and size is known.size:
+        if known.halves is None:
+            known.halves = known.compute()
+        hx, hy = known.halves
+    else:
+        hx, hy = half_sides(size, pose[..., 2])
     return pose[..., 0] - hx, pose[..., 1] - hy, pose[..., 0] + hx, pose[..., 1] + hy
 
 

@@ -71,6 +71,35 @@ def test_batched_and_single_results_agree():
     assert matrix[0, 1] == hits[0] and not matrix[0, 0]
 
 
+def test_known_half_extents_serve_exactly_those_arrays_once():
+    """Inside ``known_half_extents``, ``bounds`` of the very arrays it names reads the given
+    half extents (computed once, however often it is asked); any other array, or the same
+    ones outside it, are computed as ever."""
+    sizes = np.array([[[0.2, 0.4], [0.3, 0.1]]])
+    poses = np.array([[[1.0, 1.0, 0.3], [2.0, 1.0, -1.0]]])
+    given = (np.full((1, 2), 0.05), np.full((1, 2), 0.07))
+    calls = []
+
+    def compute():
+        calls.append(1)
+        return given
+
+    expected = geometry.bounds(sizes, poses)
+    with geometry.known_half_extents(sizes, poses, compute):
+        for _ in range(2):
+            xmin, ymin, xmax, ymax = geometry.bounds(sizes, poses)
+            assert np.array_equal(xmin, poses[..., 0] - 0.05)
+            assert np.array_equal(xmax, poses[..., 0] + 0.05)
+            assert np.array_equal(ymin, poses[..., 1] - 0.07)
+            assert np.array_equal(ymax, poses[..., 1] + 0.07)
+        other = geometry.bounds(sizes, poses.copy())
+    assert len(calls) == 1
+    for a, b in zip(other, expected, strict=True):
+        assert np.array_equal(a, b)
+    for a, b in zip(geometry.bounds(sizes, poses), expected, strict=True):
+        assert np.array_equal(a, b)
+
+
 def test_extents_of_rotated_box():
     ext = geometry.extents([1.0, 2.0], [0.0, 0.0, np.pi / 2])
     assert np.allclose(ext, [-1.0, -0.5, 1.0, 0.5])

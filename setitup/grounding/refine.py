@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from setitup import geometry
 from setitup.grounding import physics
 from setitup.grounding import report as reports
 from setitup.grounding.graph import CompiledGraph
@@ -88,6 +89,7 @@ class _Differenced:
     scale: np.ndarray  # (m, F) weight / (2 step) on the real arguments, 0 on padding
     bumps: np.ndarray  # flat positions in ``batch`` of the perturbed coordinates
     bump_values: np.ndarray  # and their perturbations (+- FD_STEP)
+    halves_at: np.ndarray  # (C m P, k): each perturbed box's place in ``_HalfSides``' table
     prefers: bool  # the relation has a preference (``Relation.preference``)
     batch: np.ndarray  # (C, m, P, k, 3) the perturbed poses, rewritten every iteration
 
@@ -121,8 +123,38 @@ class _Differenced:
         blocks = np.arange(candidates * m)[:, None] * (p * k * 3)
         bumps = (blocks + offset[None]).reshape(-1)
         bump_values = np.tile(delta[at], candidates * m)
+        # Where each perturbed box's half extents are in the (3, C, N) table of the
+        # unperturbed boxes, turned by +FD_STEP and by -FD_STEP (``_HalfSides``).
+        turned = np.zeros(delta.shape[:2], int)  # (P, k): 0 unturned, 1 turned +, 2 turned -
+        turned[delta[..., 2] > 0], turned[delta[..., 2] < 0] = 1, 2
+        boxes = candidates * graph.num_objects
+        objects = (np.arange(candidates)[:, None, None, None] * graph.num_objects
+                   + f.index[None, :, None, :])  # (C, m, 1, k)
+        halves_at = turned[None, None] * boxes + objects  # (C, m, P, k)
         return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, scale, bumps,
-                   bump_values, prefers, np.empty((candidates, m, p, k, 3)))
+                   bump_values, halves_at.reshape(-1, k), prefers,
+                   np.empty((candidates, m, p, k, 3)))
+
+
+class _HalfSides:
+    """``geometry.half_sides`` of every box of the perturbed batches, read from a table of
+    the ``(C, N)`` unperturbed boxes and the same turned by +-FD_STEP (computed on first
+    use): a row that moves a box keeps its half extents, so three small computations
+    replace one over every row of every factor, where the cosines and sines were most of
+    what classifiers spent in ``geometry.bounds``. The turned angles are computed as the
+    batch computes them (``theta + FD_STEP``, ``theta + -FD_STEP``): the same numbers."""
+
+    def __init__(self, graph: CompiledGraph, poses: np.ndarray):
+        self.sizes, self.theta = graph.sizes, poses[..., 2]
+        self.table: tuple[np.ndarray, np.ndarray] | None = None
+
+    def of(self, d: _Differenced) -> tuple[np.ndarray, np.ndarray]:
+        if self.table is None:
+            rows = [geometry.half_sides(self.sizes, self.theta + turn)
+                    for turn in (0.0, FD_STEP, -FD_STEP)]
+            self.table = (np.stack([hx for hx, _ in rows]).reshape(-1),
+                          np.stack([hy for _, hy in rows]).reshape(-1))
+        return self.table[0][d.halves_at], self.table[1][d.halves_at]
 
 
 def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str, float],
@@ -147,6 +179,7 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
     grad = np.zeros(c * n * 3)
     table = graph.scene.table
     prepared = {} if prepared is None else prepared
+    halves = _HalfSides(graph, poses)
     for fi, f in enumerate(graph.factors):
         w = float(weights.get(f.name, 1.0))
         key = (fi, c, aim, w)
@@ -158,13 +191,14 @@ def _violation_terms(graph: CompiledGraph, poses: np.ndarray, weights: dict[str,
         d.batch.reshape(c * m, p, k * 3)[...] = poses[:, f.index].reshape(c * m, 1, k * 3)
         d.batch.reshape(-1)[d.bumps] += d.bump_values
         flat = d.batch.reshape(-1, k, 3)
-        with tightened(d.slack):
-            v = f.relation.violation(d.sizes, flat, table, d.mask)
+        with geometry.known_half_extents(d.sizes, flat, lambda d=d: halves.of(d)):
+            with tightened(d.slack):
+                v = f.relation.violation(d.sizes, flat, table, d.mask)
+            u = (f.relation.preference(d.sizes, flat, table, d.mask)
+                 if prefer > 0 and d.prefers else None)
         v = np.asarray(v, float).reshape(c, m, p)
         aimed += w * v[..., -2].sum(1)
         total += w * v[..., -1].sum(1)
-        u = (f.relation.preference(d.sizes, flat, table, d.mask)
-             if prefer > 0 and d.prefers else None)
         if u is not None:  # a relation may still answer None: no preference here
             u = np.asarray(u, float).reshape(c, m, p)
             preferred += w * u[..., -1].sum(1)

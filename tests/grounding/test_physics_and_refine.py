@@ -259,3 +259,31 @@ def test_only_the_coordinates_that_may_move_are_differenced(relations):
         assert np.array_equal(a, b)
     assert np.array_equal(held[3][:, moving], full[3][:, moving])
     assert not held[3][:, ~moving].any() and full[3][:, ~moving].any()
+
+
+def test_perturbed_boxes_half_extents_come_from_the_table_bit_for_bit(relations):
+    """The refinement's table of half extents (unperturbed boxes, and the same turned by
+    +-FD_STEP) gives every perturbed box of every factor exactly what computing it over the
+    whole batch gives, including the boxes a perturbation turns."""
+    from setitup.grounding.refine import _Differenced, _HalfSides
+
+    s = scene(("fork", [0.05, 0.2], [1.1, 0.5, 0.2]), ("plate", [0.3, 0.3], [1.5, 0.6, 0.1]),
+              ("knife", [0.04, 0.22], [1.9, 0.4, -0.3]), ("cup", [0.08, 0.1], [1.7, 0.3, 0.7]))
+    rel = [GroundRelation.model_validate(r) for r in (
+        ["left_of", "fork", "plate"], ["right_of", "knife", "plate"],
+        ["in_front_of", "cup", "plate"], ["near_front_edge", "plate"])]
+    graph = compile_graph(s, rel, relations)
+    poses = s.poses()[None] + np.random.default_rng(1).normal(0, 0.3, (3, 4, 3))
+    halves = _HalfSides(graph, poses)
+    moving = np.ones((4, 3), bool)
+    moving[3, 2] = False  # one angle frozen: its boxes are never turned
+    for f in graph.factors:
+        d = _Differenced.of(graph, f, len(poses), True, 1.0, moving)
+        m, k = f.index.shape
+        d.batch.reshape(len(poses) * m, -1, k * 3)[...] = poses[:, f.index].reshape(
+            len(poses) * m, 1, k * 3)
+        d.batch.reshape(-1)[d.bumps] += d.bump_values
+        flat = d.batch.reshape(-1, k, 3)
+        for got, want in zip(halves.of(d), geometry.half_sides(d.sizes, flat[..., 2]),
+                             strict=True):
+            assert np.array_equal(got, want)
