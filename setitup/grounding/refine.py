@@ -112,8 +112,9 @@ class _Differenced:
             slack = np.full(p, reports.aim_of(f.relation))
             slack[-1] = 0.0
             slack = np.broadcast_to(slack, (candidates, m, p)).reshape(-1)
-        rows = (np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]) * 3
-        scatter = (rows[..., slots_of] + coords_of).reshape(-1)
+        # Each argument's object among the (C N) objects of the candidates: (C, m, k).
+        objects = np.arange(candidates)[:, None, None] * graph.num_objects + f.index[None]
+        scatter = (objects[..., slots_of] * 3 + coords_of).reshape(-1)
         prefers = type(f.relation).preference is not Relation.preference
         scale = (weight / (2 * FD_STEP)) * f.mask[:, slots_of]
         # Copying the poses into every perturbed row and then adding the few perturbations
@@ -127,10 +128,7 @@ class _Differenced:
         # unperturbed boxes, turned by +FD_STEP and by -FD_STEP (``_HalfSides``).
         turned = np.zeros(delta.shape[:2], int)  # (P, k): 0 unturned, 1 turned +, 2 turned -
         turned[delta[..., 2] > 0], turned[delta[..., 2] < 0] = 1, 2
-        boxes = candidates * graph.num_objects
-        objects = (np.arange(candidates)[:, None, None, None] * graph.num_objects
-                   + f.index[None, :, None, :])  # (C, m, 1, k)
-        halves_at = turned[None, None] * boxes + objects  # (C, m, P, k)
+        halves_at = turned * (candidates * graph.num_objects) + objects[:, :, None]
         return cls(delta, sizes.reshape(-1, k, 2), mask, slack, scatter, scale, bumps,
                    bump_values, halves_at.reshape(-1, k), prefers,
                    np.empty((candidates, m, p, k, 3)))
