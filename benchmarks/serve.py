@@ -10,6 +10,10 @@ The same requests then go through the CLI (``setitup arrange --family dining --n
 --seed S``), one process each, on the same machine in the same run, interleaved with a
 server's requests so that drift of a shared machine falls on both sides alike.
 
+Then, like for like, 4 clients on 2 workers against a server that draws requests waiting
+together as one task (``--together 2``, the default) and one that never does
+(``--together 1``), rounds alternating (``--together-rounds``).
+
 ``--baseline DIR`` (a checkout, e.g. ``git worktree add /tmp/base <rev>``) adds the like-for-
 like figure: a server of that tree and one of this tree (``--workers 1`` each, its own
 ``setitup`` first on ``PYTHONPATH``, this environment's packages and plugins) answer the same
@@ -45,7 +49,8 @@ def _quantile(values: list[float], q: float) -> float:
 
 
 class Server:
-    def __init__(self, workers: int, tmp: Path, tree: Path | None = None):
+    def __init__(self, workers: int, tmp: Path, tree: Path | None = None,
+                 options: tuple[str, ...] = ()):
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self._clients = threading.local()
@@ -55,7 +60,7 @@ class Server:
             env["PYTHONPATH"] = os.pathsep.join([str(tree), env.get("PYTHONPATH", "")])
         self.proc = subprocess.Popen([sys.executable, "-c", CLI, "serve", "--port",
                                       str(self.port), "--workers", str(workers), "--queue",
-                                      "64"], env=env, cwd=tree, stdout=subprocess.DEVNULL,
+                                      "64", *options], env=env, cwd=tree, stdout=subprocess.DEVNULL,
                                      stderr=subprocess.DEVNULL)
         deadline = time.monotonic() + 180
         while time.monotonic() < deadline:
@@ -113,11 +118,44 @@ def versus(baseline: Path, requests: int, tmp: Path) -> list[str]:
             f"p50 {t:.2f} s (p95 {_quantile(times['this'], 0.95):.2f} s); ratio {t / b:.2f}x"]
 
 
+def _round(server: Server, clients: int, requests: int) -> tuple[list[float], float]:
+    """Latencies of ``requests`` seeds over ``clients`` concurrent clients, and the wall time."""
+    started = time.perf_counter()
+    with ThreadPoolExecutor(clients) as ex:
+        times = list(ex.map(server.arrange, range(requests)))
+    return times, time.perf_counter() - started
+
+
+def together_versus_alone(requests: int, rounds: int, tmp: Path) -> list[str]:
+    """4 clients on 2 workers, a server that draws waiting requests together (the default,
+    ``--together 2``) against one that never does (``--together 1``), rounds alternating."""
+    servers = {"--together 1": Server(2, tmp, options=("--together", "1")),
+               "--together 2": Server(2, tmp, options=("--together", "2"))}
+    times: dict[str, list[float]] = {k: [] for k in servers}
+    walls: dict[str, float] = dict.fromkeys(servers, 0.0)
+    try:
+        for server in servers.values():
+            server.arrange(10_000)
+        for _ in range(rounds):
+            for name, server in servers.items():
+                t, wall = _round(server, 4, requests)
+                times[name] += t
+                walls[name] += wall
+    finally:
+        for server in servers.values():
+            server.close()
+    return [f"--workers 2, 4 clients, {name} ({rounds} rounds of {requests}, alternating): "
+            f"p50 {statistics.median(t):.2f} s, p95 {_quantile(t, 0.95):.2f} s, throughput "
+            f"{len(t) / walls[name]:.2f} req/s" for name, t in times.items()]
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--requests", type=int, default=12, help="requests per round")
     ap.add_argument("--cli-runs", type=int, default=4)
     ap.add_argument("--out", type=Path, default=None, help="also write the report here")
+    ap.add_argument("--together-rounds", type=int, default=2,
+                    help="rounds of the --together 1 / 2 comparison (0: skip it)")
     ap.add_argument("--baseline", type=Path, default=None,
                     help="a checkout to compare with, like for like (see above)")
     args = ap.parse_args(argv)
@@ -132,10 +170,7 @@ def main(argv: list[str] | None = None) -> None:
             try:
                 server.arrange(10_000)  # one request before timing, as any client's first
                 for clients in (1, 4):
-                    started = time.perf_counter()
-                    with ThreadPoolExecutor(clients) as ex:
-                        times = list(ex.map(server.arrange, range(args.requests)))
-                    wall = time.perf_counter() - started
+                    times, wall = _round(server, clients, args.requests)
                     lines.append(f"serve --workers {workers}, {clients} client(s): p50 "
                                  f"{statistics.median(times):.2f} s, p95 "
                                  f"{_quantile(times, 0.95):.2f} s, throughput "
@@ -151,6 +186,10 @@ def main(argv: list[str] | None = None) -> None:
                  f"{statistics.median(cli_times):.2f} s over {len(cli_times)} runs "
                  f"(min {min(cli_times):.2f}, max {max(cli_times):.2f})")
     print(lines[-1])
+    if args.together_rounds > 0:
+        with tempfile.TemporaryDirectory() as tmp:
+            lines += together_versus_alone(args.requests, args.together_rounds, Path(tmp))
+        print("\n".join(lines[-2:]))
     if args.baseline is not None:
         with tempfile.TemporaryDirectory() as tmp:
             lines += versus(args.baseline, args.requests, Path(tmp))

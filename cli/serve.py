@@ -66,6 +66,9 @@ def serve(
                                        "worker (default: cores / workers)"),
     queue: int = typer.Option(8, "--queue", min=0, help="requests that may wait beyond "
                               "those running; one more is answered 429 with Retry-After"),
+    together: int = typer.Option(2, "--together", min=1, max=16, help="arrange requests "
+                                 "alike but for their seed that a worker may draw at once "
+                                 "under load (each answer as it is alone; 1: never)"),
     token_file: Path | None = typer.Option(None, "--token-file", help="file holding the "
                                            "bearer token every API request must carry"),
     max_objects: int = typer.Option(64, "--max-objects", min=1),
@@ -88,7 +91,7 @@ def serve(
         fail(f"--host {host} serves beyond this machine: give --token-file with a bearer "
              "token (or bind 127.0.0.1)")
     settings = llm_settings(api_base, llm_option, max_cost)
-    config = ServeConfig(host=host, port=port, workers=workers, queue=queue,
+    config = ServeConfig(host=host, port=port, workers=workers, queue=queue, together=together,
                          threads=threads or max(1, (os.cpu_count() or 1) // workers),
                          token=token, cors=list(cors), max_objects=max_objects,
                          max_time=max_time, grace=grace,

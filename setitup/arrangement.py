@@ -8,6 +8,7 @@ renders.
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
@@ -224,6 +225,90 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``). ``llm``
     (``setitup.llm.settings.LLMSettings``): an LLM planner's base URL, options and ceilings.
     """
+    planned = _planned(family, instruction, objects, scene, fixed, planner, seed, candidates,
+                       registry, progress, model, cache, time_budget, device, llm)
+    return planned if isinstance(planned, Arrangement) else _grounded(planned)
+
+
+def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exception]:
+    """``arrange(**call)`` for every call, or the exception it raised. Calls whose plans
+    ground the same graph with the same settings (the same request at other seeds, say)
+    draw their first batch together (``grounding.pipeline.first_batches``): each result is
+    bit for bit what ``arrange`` gives alone, in less time than one after another. What a
+    server under load runs for the requests that wait together."""
+    from setitup.grounding.pipeline import first_batches
+
+    planned: list[_Planned | Arrangement | Exception] = []
+    for call in calls:
+        try:
+            planned.append(_planned(**call))
+        except Exception as exc:  # the caller answers each call with its own error
+            planned.append(exc)
+    groups: dict[str, list[int]] = {}
+    for i, p in enumerate(planned):
+        if isinstance(p, _Planned):
+            groups.setdefault(p.together_key(), []).append(i)
+    firsts: dict[int, Any] = {}
+    for members in (m for m in groups.values() if len(m) > 1):
+        group = [planned[i] for i in members]
+        head = group[0]
+        batches = first_batches(head.plan.compiled, [g.settings() for g in group], head.pinned)
+        firsts.update(zip(members, batches, strict=True))
+    out: list[Arrangement | Exception] = []
+    for i, p in enumerate(planned):
+        if isinstance(p, _Planned):
+            try:
+                p = _grounded(p, firsts.get(i))
+            except Exception as exc:
+                p = exc
+        out.append(p)
+    return out
+
+
+@dataclass
+class _Planned:
+    """A request planned and not yet grounded: ``arrange``'s first half."""
+
+    family: TaskFamily
+    instruction: str
+    base: Scene
+    pinned: list[str]
+    plan: Plan
+    registry: Any
+    relaxes: bool
+    seed: int
+    candidates: int
+    time_budget: float | None
+    device: str
+    say: Progress
+    timings: dict[str, float]
+
+    def settings(self):
+        """The first grounding's settings (``GroundingSettings``). A planner that relaxes
+        spends the second batch on the relaxed plan (or, when nothing may be relaxed, on
+        the same plan with a new seed): no more batches than without relaxing."""
+        from setitup.grounding import GroundingSettings
+
+        return GroundingSettings.create(seed=self.seed, candidates=self.candidates,
+                                        retries=0 if self.relaxes else None,
+                                        time_budget=self.time_budget, device=self.device)
+
+    def together_key(self) -> str:
+        """Equal for requests that ground the same graph with settings alike but the seed."""
+        return json.dumps([self.family.name, self.base.model_dump(mode="json"), self.pinned,
+                           [g.model_dump(mode="json") for g in self.plan.relations],
+                           self.relaxes, self.candidates, self.time_budget, self.device])
+
+
+def _planned(family: str, instruction: str | None = None, objects: Iterable[str] | None = None,
+             scene: Scene | None = None,
+             fixed: Mapping[str, PoseLike] | Iterable[str] | None = None,
+             planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
+             progress: Progress | None = None, model: str | None = None, cache: bool = True,
+             time_budget: float | None = None, device: str = "cpu", llm=None
+             ) -> _Planned | Arrangement:
+    """``arrange`` up to grounding: the planned request, or the arrangement already where
+    the planner places the objects itself."""
     from setitup.planning import ALIASES
     from setitup.planning import plan as run_plan
     from setitup.registry import get_registry
@@ -253,19 +338,24 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
         layout = Layout(scene=posed, relations=[], report=reports.report(graph, posed.poses()),
                         fixed=pinned)
         return Arrangement(fam.name, instruction, layout, result, seed, 1, timings)
-    say(f"grounding {len(result.relations)} relations over {len(base.objects)} objects "
-        f"({candidates} candidates)")
     relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
-    layout, result, seconds = _ground_relaxing(base, result, pinned, reg, relaxes, seed,
-                                               candidates, time_budget, device, say)
-    timings |= {"ground": seconds["total"], "ground_sample": seconds["sample"],
-                "ground_refine": seconds["refine"]}
-    return Arrangement(fam.name, instruction, layout, result, seed, candidates, timings)
+    return _Planned(fam, instruction, base, pinned, result, reg, relaxes, seed, candidates,
+                    time_budget, device, say, timings)
 
 
-def _ground_relaxing(base: Scene, plan: Plan, pinned: list[str], reg, relaxes: bool, seed: int,
-                     candidates: int, time_budget: float | None, device: str, say: Progress
-                     ) -> tuple[Layout, Plan, dict[str, float]]:
+def _grounded(p: _Planned, first=None) -> Arrangement:
+    """``arrange``'s second half: ground the planned request (``first``: its first batch,
+    drawn with other requests)."""
+    p.say(f"grounding {len(p.plan.relations)} relations over {len(p.base.objects)} objects "
+          f"({p.candidates} candidates)")
+    layout, result, seconds = _ground_relaxing(p, first)
+    timings = p.timings | {"ground": seconds["total"], "ground_sample": seconds["sample"],
+                           "ground_refine": seconds["refine"]}
+    return Arrangement(p.family.name, p.instruction, layout, result, p.seed, p.candidates,
+                       timings)
+
+
+def _ground_relaxing(p: _Planned, first=None) -> tuple[Layout, Plan, dict[str, float]]:
     """Ground the plan; while it is not met and the planner relaxes, drop the failed
     relations of the lowest priority (``planning.relax``) and ground again, within the first
     call's time limits. The layout, the plan as relaxed, and the seconds spent."""
@@ -274,19 +364,17 @@ def _ground_relaxing(base: Scene, plan: Plan, pinned: list[str], reg, relaxes: b
     from setitup.grounding.pipeline import MIN_CANDIDATES, affordable_candidates
     from setitup.planning.relax import relax_failed
 
-    # A planner that relaxes spends the second batch on the relaxed plan (or, when nothing may
-    # be relaxed, on the same plan with a new seed): no more batches than without relaxing.
-    settings = GroundingSettings.create(seed=seed, candidates=candidates,
-                                        retries=0 if relaxes else None,
-                                        time_budget=time_budget, device=device)
-    started = time.perf_counter()
+    base, plan, pinned, reg, say = p.base, p.plan, p.pinned, p.registry, p.say
+    seed, candidates, time_budget, device = p.seed, p.candidates, p.time_budget, p.device
+    settings = p.settings()
+    started = time.perf_counter() if first is None else first.started
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
-                          graph=plan.compiled)
+                          graph=plan.compiled, first=first)
     seconds = dict(grounded.seconds)
     batch = grounded.seconds["batch"]
     deadline = _relax_deadline(started, batch, time_budget, settings.extra_share)
     notes = list(grounded.layout.report.stopped_early)
-    for attempt in range(1, MAX_RELAX_ROUNDS + 1 if relaxes else 1):
+    for attempt in range(1, MAX_RELAX_ROUNDS + 1 if p.relaxes else 1):
         report = grounded.layout.report
         if report.ok:
             break

@@ -6,6 +6,8 @@ refused), so a file, a server and the Python API agree on what a request may say
 
 from __future__ import annotations
 
+from typing import Any
+
 from pydantic import BaseModel, ConfigDict, Field
 
 from setitup.models import Pose, Scene
@@ -41,14 +43,21 @@ class ArrangeRequest(BaseModel):
         ``LLMSettings``, this request's ``api_base`` laid over them; ``time_budget``: a
         caller's ceiling on the request's own."""
         from setitup.arrangement import arrange
+
+        return arrange(**self.arguments(llm, registry, time_budget))
+
+    def arguments(self, llm=None, registry=None, time_budget: float | None = None
+                  ) -> dict[str, Any]:
+        """The keyword arguments of ``arrange`` for this request (see ``run``), for one call
+        or for ``arrange_together``."""
         from setitup.llm.settings import LLMSettings
 
         settings = llm or LLMSettings()
         if self.api_base:
             settings = settings.model_copy(update={"api_base": self.api_base})
         budgets = [b for b in (self.time_budget, time_budget) if b is not None]
-        return arrange(family=self.family, instruction=self.instruction, objects=self.objects,
-                       scene=self.scene, fixed=self.fixed, planner=self.planner,
-                       seed=self.seed, candidates=self.candidates, registry=registry,
-                       model=self.model, time_budget=min(budgets) if budgets else None,
-                       llm=settings)
+        return {"family": self.family, "instruction": self.instruction,
+                "objects": self.objects, "scene": self.scene, "fixed": self.fixed,
+                "planner": self.planner, "seed": self.seed, "candidates": self.candidates,
+                "registry": registry, "model": self.model,
+                "time_budget": min(budgets) if budgets else None, "llm": settings}

@@ -95,3 +95,24 @@ def test_unsatisfiable_request_writes_the_best_layout_marked_best_effort(tmp_pat
     doc = json.loads((tmp_path / "layout.json").read_text())
     assert doc["report"]["status"] == "best-effort"
     assert ["near_front_edge", "serving_plate_1"] in doc["report"]["failed"]
+
+
+def test_arranging_together_answers_every_call_as_it_is_alone():
+    """Calls that plan one graph share their first batch; each answer must still be the
+    call's own (seed for seed, bit for bit), and a bad call fails alone."""
+    from setitup.arrangement import arrange, arrange_together
+    from setitup.errors import SetItUpError
+
+    small = {"family": "dining", "instruction": "dinner for one", "candidates": 4,
+             "objects": ["serving_plate_1", "fork_1", "knife_1", "glass_1"]}
+    calls = [small | {"seed": 1}, {"family": "nope"}, small | {"seed": 2},
+             small | {"seed": 1, "instruction": "dinner for one, I am left-handed"}]
+    answers = arrange_together(calls)
+    assert isinstance(answers[1], SetItUpError) and "nope" in str(answers[1])
+    for call, answer in zip(calls, answers, strict=True):
+        if call["family"] == "nope":
+            continue
+        alone = arrange(**call)
+        assert answer.poses == alone.poses and answer.relations == alone.relations
+        assert answer.report == alone.report
+    assert answers[0].poses != answers[2].poses

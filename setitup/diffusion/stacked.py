@@ -304,7 +304,10 @@ class StackedDenoisers:
 
     def __init__(self, members: list[Member], shapes: torch.Tensor, candidates: int,
                  times: torch.Tensor, device: torch.device | str = "cpu",
-                 call_cost: int = CALL_COST_ROWS):
+                 call_cost: int = CALL_COST_ROWS, bucketed_as: int | None = None):
+        """``bucketed_as``: split the buckets as for that many candidates (default
+        ``candidates``). Layouts of several requests drawn together keep the buckets of one
+        request, so every object's noise is summed in the order it is alone: the same bits."""
         device = torch.device(device)
         self.num_objects, self.candidates = len(shapes), candidates
         by_arch: dict[tuple, list[Member]] = {}
@@ -313,7 +316,7 @@ class StackedDenoisers:
                 by_arch.setdefault(_architecture(m.model), []).append(m)
         self.buckets: list[_Bucket] = []
         for group in by_arch.values():
-            rows = [candidates * len(m.index) for m in group]
+            rows = [(bucketed_as or candidates) * len(m.index) for m in group]
             for part in buckets(rows, call_cost):
                 self.buckets.append(_Bucket([group[i] for i in part], shapes, candidates,
                                             times, self.num_objects, device))

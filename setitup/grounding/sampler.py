@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -84,11 +85,16 @@ MIN_ANGLE_NORM = 0.2
 
 
 class ComposedSampler:
-    """Draws ``candidates`` layouts for one compiled graph."""
+    """Draws ``candidates`` layouts for one compiled graph, or that many for each of
+    ``seeds``: several requests of one graph drawn together (``setitup serve`` under load),
+    each seed's candidates exactly what that seed draws alone. Every step is per candidate
+    (the batched matrix products give each row the same bits whatever the rows beside it,
+    and the stacked denoisers keep one request's buckets), so only the calls are shared."""
 
     def __init__(self, graph: CompiledGraph, schedule: Schedule, settings: SamplerSettings,
-                 fixed: dict[int, np.ndarray] | None = None):
+                 fixed: dict[int, np.ndarray] | None = None, seeds: Sequence[int] = ()):
         self.graph, self.settings = graph, settings
+        self.seeds = list(seeds) or [settings.seed]
         self.device = dev = devices.resolve(settings.device)
         self.schedule = schedule.respaced(settings.levels)
         table = graph.scene.table
@@ -97,7 +103,8 @@ class ComposedSampler:
         self.shapes = encode_sizes(graph.sizes, table.length, table.depth)
         self.pairs = graph.pairs.reshape(-1, 2)
         self.fixed = fixed or {}
-        n, c = graph.num_objects, settings.candidates
+        n, k = graph.num_objects, settings.candidates
+        c = k * len(self.seeds)
         self.fixed_idx = torch.as_tensor(sorted(self.fixed), dtype=torch.long, device=dev)
         self.fixed_x0 = (encode_poses(np.stack([self.fixed[i] for i in sorted(self.fixed)]),
                                       table.length, table.depth)
@@ -119,14 +126,14 @@ class ComposedSampler:
                                   torch.as_tensor(mask), w))
             instances += len(index)
         times = torch.cat([self.schedule.time_input(i, 1) for i in range(len(self.schedule))])
-        self.denoisers = StackedDenoisers(members, self.shapes, settings.candidates, times,
-                                          self.device)
+        self.denoisers = StackedDenoisers(members, self.shapes, c, times, self.device,
+                                          bucketed_as=k)
         self.instances = instances
         self.free = torch.as_tensor(weight == 0, device=dev)
         self.chained = torch.as_tensor(chained, device=dev)[None, :, None]
         self.any_chained = bool(chained.any())
         self.weight = torch.as_tensor(weight, dtype=torch.float32, device=dev)[None, :, None]
-        cycle = [settings.variants[j % len(settings.variants)] for j in range(c)]
+        cycle = [settings.variants[j % k % len(settings.variants)] for j in range(c)]
         powers = np.array([p for p, _ in cycle], float)
         self.norm = torch.as_tensor(np.maximum(weight, 1.0)[None, :] ** powers[:, None],
                                     dtype=torch.float32, device=dev)[:, :, None]
@@ -178,14 +185,15 @@ class ComposedSampler:
         theta = torch.atan2(f[..., 3], f[..., 2])
         return torch.stack([x, y, theta], -1)
 
-    def _inpaint(self, x: torch.Tensor, i: int | None, gen: torch.Generator) -> torch.Tensor:
+    def _inpaint(self, x: torch.Tensor, i: int | None, gens: list[torch.Generator]
+                 ) -> torch.Tensor:
         if not self.fixed:
             return x
         if i is None:
             x[:, self.fixed_idx] = self.fixed_x0
             return x
         a = float(self.schedule.alphas_cumprod[i])
-        noise = self._noise((x.shape[0], *self.fixed_x0.shape), gen)
+        noise = self._noise(self.fixed_x0.shape, gens)
         x[:, self.fixed_idx] = math.sqrt(a) * self.fixed_x0 + math.sqrt(1 - a) * noise
         return x
 
@@ -198,25 +206,28 @@ class ComposedSampler:
             return s.temperature * noisy
         return s.temperature * torch.where(self.chained, chain, noisy)
 
-    def _noise(self, shape: tuple[int, ...], gen: torch.Generator) -> torch.Tensor:
-        # Drawn on the CPU generator whatever the device, so a seed gives the same noise
-        # (and, up to float rounding, the same layouts) on every device.
-        return torch.randn(shape, generator=gen).to(self.device)
+    def _noise(self, tail: tuple[int, ...], gens: list[torch.Generator]) -> torch.Tensor:
+        """``(C, *tail)``: each seed's candidates from its own generator. Drawn on the CPU
+        generator whatever the device, so a seed gives the same noise (and, up to float
+        rounding, the same layouts) on every device."""
+        k = self.settings.candidates
+        draws = [torch.randn((k, *tail), generator=g) for g in gens]
+        return (draws[0] if len(draws) == 1 else torch.cat(draws)).to(self.device)
 
     @torch.no_grad()
     def sample(self, deadline: float | None = None) -> np.ndarray:
-        """``(candidates, N, 3)`` poses.
+        """``(C, N, 3)`` poses, ``C = candidates x len(seeds)``, seed by seed.
 
         ``deadline`` (a ``time.perf_counter()`` value): when it passes, the chain stops at the
         level it reached and returns its denoised estimate there (``stats.levels_skipped``
         says how many levels were left), instead of running to the end.
         """
         s = self.settings
-        gen = torch.Generator().manual_seed(s.seed)
+        gens = [torch.Generator().manual_seed(seed) for seed in self.seeds]
         sch = self.schedule
-        x = self._noise((s.candidates, self.graph.num_objects, POSE_DIM), gen)
+        x = self._noise((self.graph.num_objects, POSE_DIM), gens)
         top = len(sch) - 1
-        x = self._inpaint(x, top, gen)
+        x = self._inpaint(x, top, gens)
         for i in reversed(range(len(sch))):
             eps = self._eps(x, i)
             if deadline is not None and i > 0 and time.perf_counter() > deadline:
@@ -224,19 +235,19 @@ class ComposedSampler:
                 self.stats.levels_skipped = i
                 break
             temp = self._temperature(i)
-            x = sch.reverse_step(x, eps, i, self._noise(x.shape, gen), temp)
+            x = sch.reverse_step(x, eps, i, self._noise(x.shape[1:], gens), temp)
             self.stats.steps += 1
             if i == 0:
                 break
-            x = self._inpaint(x, i - 1, gen)
+            x = self._inpaint(x, i - 1, gens)
             a = float(sch.alphas_cumprod[i - 1])
             eta = min(s.ula_step_scale * float(sch.betas[i - 1]), 0.5 * (1 - a))
             temp = self._temperature(i - 1)
             for _ in range(s.ula_steps - 1):
                 eps = self._eps(x, i - 1)
-                noise = self._noise(x.shape, gen)
+                noise = self._noise(x.shape[1:], gens)
                 x = x - eta * eps / math.sqrt(1 - a) + temp * math.sqrt(2 * eta) * noise
-                x = self._inpaint(x, i - 1, gen)
+                x = self._inpaint(x, i - 1, gens)
                 self.stats.steps += 1
-        x = self._inpaint(x, None, gen)
+        x = self._inpaint(x, None, gens)
         return decode_poses(x, self.table.length, self.table.depth)

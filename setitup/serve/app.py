@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import hmac
+import json
 import threading
 import uuid
 from collections import OrderedDict
@@ -45,6 +46,8 @@ class ServeConfig:
     workers: int = 1
     threads: int = 2  # torch threads per worker (cores / workers)
     queue: int = 8  # requests waiting beyond those running; one more gets 429
+    together: int = 2  # arrange requests alike but for the seed a worker may draw at once
+    window: float = 0.03  # seconds a lone such request may wait for one (``serve.pool``)
     max_body: int = 1_000_000  # bytes of a request body
     max_objects: int = 64
     max_candidates: int = 64
@@ -156,9 +159,20 @@ def _answer(result: dict[str, Any]) -> dict[str, Any]:
     return result
 
 
+def _together_key(request: ArrangeRequest, budget: float) -> str | None:
+    """Requests with one key may be drawn together (``arrangement.arrange_together``, which
+    groups by the planned graph itself): the same request but for its seed. A request that
+    names a model is not: an LLM's plans need not agree, and its calls would queue."""
+    if request.model is not None:
+        return None
+    return json.dumps([request.model_dump(mode="json", exclude={"seed"}), budget],
+                      sort_keys=True)
+
+
 def create_app(config: ServeConfig) -> FastAPI:
     """The FastAPI application of ``config`` (its pool starts with the app's lifespan)."""
-    pool = WorkerPool(config.workers, config.threads, config.queue)
+    pool = WorkerPool(config.workers, config.threads, config.queue, config.together,
+                      config.window)
     layouts: OrderedDict[str, dict[str, Any]] = OrderedDict(config.preload)
     renders: dict[tuple[str, str], bytes] = {}
     state: dict[str, Any] = {"registry": None}
@@ -197,12 +211,17 @@ def create_app(config: ServeConfig) -> FastAPI:
                 renders.pop((old, view), None)
         return layout_id
 
-    async def run(fn, *args, timeout: float | None = None) -> dict[str, Any]:
+    async def run(fn, *args, timeout: float | None = None, listed: bool = False,
+                  key: str | None = None) -> dict[str, Any]:
+        """``fn(*args)`` in a worker; ``listed``: ``fn([args[0], ...], *args[1:])``, with
+        the other waiting requests of ``key`` (None: alone)."""
         if not pool.ready:
             raise HTTPProblem(503, pool.warm_error or "the workers are still loading their "
                               "weights; see /health", {"Retry-After": "2"})
         try:
-            return _answer(await pool.run(fn, *args, timeout=timeout))
+            answer = (await pool.run_together(fn, *args, key=key, timeout=timeout) if listed
+                      else await pool.run(fn, *args, timeout=timeout))
+            return _answer(answer)
         except QueueFull as exc:
             raise HTTPProblem(429, str(exc), {"Retry-After": str(exc.retry_after)}) from None
         except TimeoutError:
@@ -230,6 +249,7 @@ def create_app(config: ServeConfig) -> FastAPI:
     async def health():
         """Ready (200) once every worker has loaded its weights; 503 before."""
         body = {"ready": pool.ready, "workers": config.workers, "threads": config.threads,
+                "together": config.together, "tasks": pool.tasks, "jobs": pool.jobs,
                 "queue": config.queue, "busy": pool.busy, "pids": pool.pids(),
                 "warm": pool.warmed, "error": pool.warm_error}
         return JSONResponse(body, status_code=200 if pool.ready else 503)
@@ -277,8 +297,9 @@ def create_app(config: ServeConfig) -> FastAPI:
         with ``id`` and ``links`` to its renders."""
         _check_limits(config, request)
         budget = min(request.time_budget or config.max_time, config.max_time)
-        result = await run(work.arrange_task, request.model_dump(mode="json"), config.llm,
-                           budget, timeout=budget + 120.0)
+        result = await run(work.arrange_together_task, request.model_dump(mode="json"),
+                           config.llm, budget, timeout=budget + 120.0,
+                           listed=True, key=_together_key(request, budget))
         document = result["document"]
         layout_id = keep(document)
         return {"id": layout_id, "links": _links(layout_id), **document}

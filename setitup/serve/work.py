@@ -82,21 +82,38 @@ def warm() -> dict[str, Any]:
     return {"pid": os.getpid(), "seconds": round(time.perf_counter() - started, 3)}
 
 
-def arrange_task(body: dict[str, Any], llm: dict[str, Any] | None,
-                 time_budget: float | None) -> dict[str, Any]:
-    """``POST /arrange``: the layout document, or the error."""
+def arrange_together_task(bodies: list[dict[str, Any]], llm: dict[str, Any] | None,
+                          time_budget: float | None) -> list[dict[str, Any]]:
+    """``POST /arrange`` for one body or several that waited together: each one's layout
+    document, or its error. Those that plan one graph are drawn together
+    (``arrangement.arrange_together``), each answer bit for bit what it is alone."""
+    from setitup.arrangement import arrange_together
     from setitup.llm.settings import LLMSettings
     from setitup.requests import ArrangeRequest
 
     started = time.perf_counter()
-    try:
-        request = ArrangeRequest.model_validate(body)
-        result = request.run(LLMSettings.model_validate(llm) if llm else None,
-                             time_budget=time_budget)
-        result.timings["total"] = time.perf_counter() - started
-        return {"document": result.document(), "worker": os.getpid()}
-    except Exception as exc:
-        return failure(exc)
+    settings = LLMSettings.model_validate(llm) if llm else None
+    calls: list[dict[str, Any] | Exception] = []
+    for body in bodies:
+        try:
+            calls.append(ArrangeRequest.model_validate(body).arguments(settings,
+                                                                       time_budget=time_budget))
+        except Exception as exc:
+            calls.append(exc)
+    valid = [c for c in calls if not isinstance(c, Exception)]
+    results = iter(arrange_together(valid))
+    answers = []
+    for call in calls:
+        result = call if isinstance(call, Exception) else next(results)
+        if isinstance(result, Exception):
+            answers.append(failure(result))
+            continue
+        try:
+            result.timings["total"] = time.perf_counter() - started
+            answers.append({"document": result.document(), "worker": os.getpid()})
+        except Exception as exc:
+            answers.append(failure(exc))
+    return answers
 
 
 def plan_task(body: dict[str, Any], llm: dict[str, Any] | None) -> dict[str, Any]:

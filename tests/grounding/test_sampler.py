@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from setitup.errors import InvalidInputError
-from setitup.grounding import GroundingSettings, ground
+from setitup.grounding import GroundingSettings, ground, pipeline
+from setitup.grounding.graph import compile_graph
 from setitup.models import GroundRelation, Scene
 
 OBJECTS = [("plate", [0.3, 0.3]), ("fork", [0.05, 0.2]), ("knife", [0.05, 0.22]),
@@ -207,3 +208,30 @@ def test_only_a_long_chained_relations_objects_settle_early(relations):
     middle = sampler._temperature(20)  # a level inside chain_quiet's share, outside quiet's
     assert middle.flatten().tolist() == [0.0] * 6 + [0.5] * 4  # the row of 3 keeps its noise
     assert sampler._temperature(40) == 0.5 and sampler._temperature(5) == 0.0
+
+
+def test_requests_drawn_together_get_exactly_what_each_draws_alone(relations, graph_relations):
+    """Every step is per candidate, so drawing two requests' first batches in one go (the
+    server under load) must give each, bit for bit, its own batch and layout. Three
+    candidates a request: the composition variants cycle within each request's own."""
+    scene = make_scene({"cup": [2.4, 1.5, 0.3]})  # a fixed object: inpainting noise too
+    alone = [settings(seed) for seed in (3, 11)]
+    for s in alone:
+        s.sampler.candidates = 3
+    graph = compile_graph(scene, graph_relations, relations)
+    batches = pipeline.first_batches(graph, alone, ["cup"])
+    for s, batch in zip(alone, batches, strict=True):
+        solo = ground(scene, graph_relations, relations, ["cup"], s, graph=graph)
+        together = ground(scene, graph_relations, relations, ["cup"], s, graph=graph,
+                          first=batch)
+        assert np.array_equal(together.candidates, solo.candidates)
+        assert together.layout == solo.layout
+    assert not np.array_equal(batches[0].poses, batches[1].poses)
+
+
+def test_only_requests_alike_but_for_the_seed_are_drawn_together(relations, graph_relations):
+    graph = compile_graph(make_scene(), graph_relations, relations)
+    other = settings(4)
+    other.sampler.temperature = 0.3
+    with pytest.raises(ValueError, match="differ beyond their seeds"):
+        pipeline.first_batches(graph, [settings(3), other])

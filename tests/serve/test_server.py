@@ -101,6 +101,38 @@ def test_listings_mirror_the_registry(server, registry):
     assert missing.status_code == 422 and "unknown task family 'nope'" in missing.json()["error"]
 
 
+def test_requests_that_wait_together_are_drawn_together_and_answered_as_alone(server):
+    """Two requests alike but for the seed, waiting behind a long one, go to the worker as
+    one task (the health counters say so) and get exactly the answers they get alone."""
+    body = {"family": "dining", "instruction": "dinner for one", "objects": DINING}
+    with server.client() as http:
+        alone = {seed: http.post("/arrange", json=body | {"seed": seed}).json()
+                 for seed in (1, 2)}
+        # A request naming a model is never drawn with others (the offline planner
+        # ignores the model, so its answer is seed 1's).
+        named = http.post("/arrange", json=body | {"seed": 1, "model": "any/model"})
+        assert named.status_code == 200, named.text
+        assert named.json()["objects"] == alone[1]["objects"]
+        before = http.get("/health").json()
+    with ThreadPoolExecutor(3) as ex:
+        long = ex.submit(httpx.post, server.url + "/arrange", timeout=300,
+                         json={"family": "dining", "candidates": 48})
+        deadline = time.monotonic() + 60
+        while httpx.get(server.url + "/health").json()["busy"] == 0:
+            assert time.monotonic() < deadline, "the long request never started"
+            time.sleep(0.02)
+        waiting = {seed: ex.submit(httpx.post, server.url + "/arrange", timeout=300,
+                                   json=body | {"seed": seed}) for seed in (1, 2)}
+        answers = {seed: f.result().json() for seed, f in waiting.items()}
+        assert long.result().status_code == 200
+    after = httpx.get(server.url + "/health").json()
+    assert (after["tasks"] - before["tasks"], after["jobs"] - before["jobs"]) == (2, 3)
+    for seed in (1, 2):
+        assert [o["pose"] for o in answers[seed]["objects"]] == \
+            [o["pose"] for o in alone[seed]["objects"]]
+        assert answers[seed]["relations"] == alone[seed]["relations"]
+
+
 @pytest.mark.parametrize(("body", "message"), [
     ({"family": "dining", "candidates": 0}, "request: candidates: Input should be greater"),
     ({"family": "nope", "instruction": "x", "objects": ["a"]}, "unknown task family 'nope'"),
