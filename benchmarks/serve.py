@@ -11,7 +11,7 @@ The same requests then go through the CLI (``setitup arrange --family dining --n
 server's requests so that drift of a shared machine falls on both sides alike.
 
 Then, like for like, 4 clients on 2 workers against a server that draws requests waiting
-together as one task (``--together 2``, the default) and one that never does
+together as one task (the default) and one that never does
 (``--together 1``), rounds alternating (``--together-rounds``).
 
 ``--baseline DIR`` (a checkout, e.g. ``git worktree add /tmp/base <rev>``) adds the like-for-
@@ -38,6 +38,7 @@ import httpx
 
 from benchmarks import commit
 from setitup.serve import free_port
+from setitup.serve.app import ServeConfig
 
 CLI = "from setitup_cli.app import main; main()"
 BODY = {"family": "dining"}
@@ -57,7 +58,13 @@ class Server:
         self._opened: list[httpx.Client] = []
         env = dict(os.environ, SETITUP_CACHE_DIR=str(tmp / f"cache-{self.port}"))
         if tree is not None:
-            env["PYTHONPATH"] = os.pathsep.join([str(tree), env.get("PYTHONPATH", "")])
+            # The tree's own CLI too (installed, ``setitup_cli`` is this checkout's ``cli/``,
+            # whose options the tree's ``setitup`` may not know).
+            link = tmp / f"cli-{self.port}" / "setitup_cli"
+            link.parent.mkdir()
+            link.symlink_to(tree.resolve() / "cli")
+            env["PYTHONPATH"] = os.pathsep.join([str(link.parent), str(tree),
+                                                 env.get("PYTHONPATH", "")])
         self.proc = subprocess.Popen([sys.executable, "-c", CLI, "serve", "--port",
                                       str(self.port), "--workers", str(workers), "--queue",
                                       "64", *options], env=env, cwd=tree, stdout=subprocess.DEVNULL,
@@ -127,10 +134,11 @@ def _round(server: Server, clients: int, requests: int) -> tuple[list[float], fl
 
 
 def together_versus_alone(requests: int, rounds: int, tmp: Path) -> list[str]:
-    """4 clients on 2 workers, a server that draws waiting requests together (the default,
-    ``--together 2``) against one that never does (``--together 1``), rounds alternating."""
+    """4 clients on 2 workers, a server that draws waiting requests together (the default)
+    against one that never does (``--together 1``), rounds alternating."""
+    default = f"--together {ServeConfig.together} (the default)"
     servers = {"--together 1": Server(2, tmp, options=("--together", "1")),
-               "--together 2": Server(2, tmp, options=("--together", "2"))}
+               default: Server(2, tmp)}
     times: dict[str, list[float]] = {k: [] for k in servers}
     walls: dict[str, float] = dict.fromkeys(servers, 0.0)
     try:
