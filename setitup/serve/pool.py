@@ -19,6 +19,7 @@ once.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import math
 import threading
 import time
@@ -71,6 +72,8 @@ class WorkerPool:
         self._waiting: deque[_Job] = deque()
         self._running = 0  # tasks handed to workers and not finished
         self._timer: asyncio.TimerHandle | None = None
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._closed = False
         self.tasks = 0  # tasks started, and the jobs they carried: what /health reports
         self.jobs = 0
         self.ready = False
@@ -117,6 +120,7 @@ class WorkerPool:
             if self._admitted >= self.workers + self.queue:
                 raise QueueFull(self._retry_after())
             self._admitted += 1
+        self._loop = asyncio.get_running_loop()
         self._waiting.append(job)
         self._dispatch()
         try:
@@ -134,7 +138,7 @@ class WorkerPool:
         if self._timer is not None:
             self._timer.cancel()
             self._timer = None
-        while self._waiting and self._running < self.workers:
+        while self._waiting and self._running < self.workers and not self._closed:
             head = self._waiting[0]
             if head.future.done():  # timed out while waiting
                 self._waiting.popleft()
@@ -159,7 +163,13 @@ class WorkerPool:
     def _start(self, jobs: list[_Job]) -> None:
         head = jobs[0]
         args = ([j.item for j in jobs], *head.args) if head.listed else head.args
-        future = self._pool.submit(head.fn, *args)
+        try:
+            future = self._pool.submit(head.fn, *args)
+        except Exception as exc:  # a broken pool (a worker died): these jobs fail with it
+            for job in jobs:
+                if not job.future.done():
+                    job.future.set_exception(exc)
+            return
         self._running += 1
         self.tasks, self.jobs = self.tasks + 1, self.jobs + len(jobs)
         loop = asyncio.get_running_loop()
@@ -184,4 +194,12 @@ class WorkerPool:
         deadline = time.monotonic() + grace
         while self._admitted and time.monotonic() < deadline:
             time.sleep(0.05)
+        self._closed = True
         self._pool.terminate()
+        if self._loop is not None:  # requests still waiting are cancelled, not left hanging
+            with contextlib.suppress(RuntimeError):  # the loop has closed: nothing waits
+                self._loop.call_soon_threadsafe(self._drop_waiting)
+
+    def _drop_waiting(self) -> None:
+        while self._waiting:
+            self._waiting.popleft().future.cancel()

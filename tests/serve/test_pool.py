@@ -10,6 +10,7 @@ import time
 import pytest
 
 from setitup.serve.pool import WorkerPool
+from tests.serve.conftest import alive
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -85,3 +86,20 @@ def test_a_request_that_times_out_while_waiting_never_runs():
         pool.close(0)
     assert after["with"] == ["next"] and (pool.tasks, pool.jobs) == (2, 2)
     assert pool.busy == 0
+
+
+def test_closing_stops_the_workers_and_cancels_the_requests_still_waiting():
+    async def scenario(pool: WorkerPool):
+        held = asyncio.ensure_future(pool.run(_hold, 30.0))
+        await _settle(0.5)
+        waiting = asyncio.ensure_future(pool.run_together(_answer_each, "w", key="a"))
+        await _settle()
+        workers = pool.pids()
+        await asyncio.to_thread(pool.close, 0)
+        _, pending = await asyncio.wait([held, waiting], timeout=20)
+        return workers, waiting, pending
+
+    pool = WorkerPool(workers=1, threads=1, queue=8)
+    workers, waiting, pending = asyncio.run(scenario(pool))
+    assert not pending and waiting.cancelled()
+    assert workers and alive(workers) == []
