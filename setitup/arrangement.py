@@ -13,12 +13,15 @@ import time
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
 from setitup.io import write_bytes_atomic
 from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Scene, SceneObject
+
+if TYPE_CHECKING:  # the grounding imports torch: loaded only when a request is grounded
+    from setitup.grounding.pipeline import Batch, GroundingSettings
 
 LAYOUT_FORMAT = "setitup-layout/1"
 #: Groundings after the first for a planner that relaxes (``Planner.relaxes``) when relations
@@ -248,11 +251,15 @@ def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exceptio
     for i, p in enumerate(planned):
         if isinstance(p, _Planned):
             groups.setdefault(p.together_key(), []).append(i)
-    firsts: dict[int, Any] = {}
+    firsts: dict[int, Batch] = {}
     for members in (m for m in groups.values() if len(m) > 1):
         group = [planned[i] for i in members]
         head = group[0]
-        batches = first_batches(head.plan.compiled, [g.settings() for g in group], head.pinned)
+        try:
+            batches = first_batches(head.plan.compiled, [g.settings() for g in group],
+                                    head.pinned)
+        except Exception:  # then each grounds alone, and fails alone if it must
+            continue
         firsts.update(zip(members, batches, strict=True))
     out: list[Arrangement | Exception] = []
     for i, p in enumerate(planned):
@@ -283,7 +290,7 @@ class _Planned:
     say: Progress
     timings: dict[str, float]
 
-    def settings(self):
+    def settings(self) -> GroundingSettings:
         """The first grounding's settings (``GroundingSettings``). A planner that relaxes
         spends the second batch on the relaxed plan (or, when nothing may be relaxed, on
         the same plan with a new seed): no more batches than without relaxing."""
@@ -343,7 +350,7 @@ def _planned(family: str, instruction: str | None = None, objects: Iterable[str]
                     time_budget, device, say, timings)
 
 
-def _grounded(p: _Planned, first=None) -> Arrangement:
+def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
     """``arrange``'s second half: ground the planned request (``first``: its first batch,
     drawn with other requests)."""
     p.say(f"grounding {len(p.plan.relations)} relations over {len(p.base.objects)} objects "
@@ -355,7 +362,8 @@ def _grounded(p: _Planned, first=None) -> Arrangement:
                        timings)
 
 
-def _ground_relaxing(p: _Planned, first=None) -> tuple[Layout, Plan, dict[str, float]]:
+def _ground_relaxing(p: _Planned, first: Batch | None = None
+                     ) -> tuple[Layout, Plan, dict[str, float]]:
     """Ground the plan; while it is not met and the planner relaxes, drop the failed
     relations of the lowest priority (``planning.relax``) and ground again, within the first
     call's time limits. The layout, the plan as relaxed, and the seconds spent."""

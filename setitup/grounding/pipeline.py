@@ -224,8 +224,8 @@ def _sample_batches(graph: CompiledGraph, settings: list[GroundingSettings], pin
     contained."""
     started = time.perf_counter()
     seeds = [s.sampler.seed + 7919 * attempt for s in settings]
-    first = settings[0]
-    sampler_settings = replace(first.sampler, candidates=k, seed=seeds[0])
+    lead = settings[0]
+    sampler_settings = replace(lead.sampler, candidates=k, seed=seeds[0])
     sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned, seeds)
     drawn = sampler.sample(stop).reshape(len(seeds), k, graph.num_objects, 3)
     poses = np.concatenate([_pin(_restart_diverged(graph, p, seed), pinned)
@@ -235,8 +235,8 @@ def _sample_batches(graph: CompiledGraph, settings: list[GroundingSettings], pin
         notes.append(f"batch {attempt}: sampling stopped {sampler.stats.levels_skipped} "
                      f"levels early (time budget)")
     sampled = time.perf_counter()
-    if first.refine.iterations > 0:
-        poses, _ = refine(graph, poses, first.refine, mask, first.sampler.weights, stop)
+    if lead.refine.iterations > 0:
+        poses, _ = refine(graph, poses, lead.refine, mask, lead.sampler.weights, stop)
         poses = _pin(poses, pinned)
     return [Batch(contain_stacks(graph, tidy_angles(graph, p, list(pinned)), list(pinned)),
                   started, sampled, sampler.stats, list(notes))
