@@ -102,17 +102,21 @@ def affordable_candidates(candidates: int, remaining: float, batch_seconds: floa
     return max(0, min(candidates, int(0.9 * candidates * remaining / batch_seconds)))
 
 
-def _fixed_poses(scene: Scene, fixed: Iterable[str]) -> dict[int, np.ndarray]:
+def _pins(scene: Scene, fixed: Iterable[str]) -> tuple[dict[int, np.ndarray], np.ndarray]:
+    """The fixed objects' poses by index, and the ``(N,)`` mask of the objects refinement
+    must not move."""
     index = scene.index()
-    out = {}
+    pinned = {}
     for name in fixed:
         if name not in index:
             raise InvalidInputError(f"fixed object {name!r} is not in the scene")
         obj = scene.objects[index[name]]
         if obj.pose is None:
             raise InvalidInputError(f"fixed object {name!r} has no pose to keep")
-        out[index[name]] = np.array(obj.pose.as_tuple())
-    return out
+        pinned[index[name]] = np.array(obj.pose.as_tuple())
+    mask = np.zeros(len(scene.objects), bool)
+    mask[list(pinned)] = True
+    return pinned, mask
 
 
 #: A batch smaller than this is not worth starting on the remaining time.
@@ -139,9 +143,7 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
     fixed = list(dict.fromkeys(fixed))
     if graph is None or graph.scene is not scene:
         graph = compile_graph(scene, relations, library)
-    pinned = _fixed_poses(scene, fixed)
-    mask = np.zeros(graph.num_objects, bool)  # objects refinement must not move
-    mask[list(pinned)] = True
+    pinned, mask = _pins(scene, fixed)
     t0 = time.perf_counter() if first is None else first.started
     hard = [d for d in (deadline, t0 + settings.time_budget if settings.time_budget else None)
             if d is not None]
@@ -207,10 +209,7 @@ def first_batches(graph: CompiledGraph, settings: list[GroundingSettings],
     alike = [replace(s, sampler=replace(s.sampler, seed=0)) for s in settings]
     if any(a != alike[0] for a in alike[1:]):
         raise ValueError("first_batches: the requests' settings differ beyond their seeds")
-    fixed = list(dict.fromkeys(fixed))
-    pinned = _fixed_poses(graph.scene, fixed)
-    mask = np.zeros(graph.num_objects, bool)
-    mask[list(pinned)] = True
+    pinned, mask = _pins(graph.scene, fixed)
     budgets = [time.perf_counter() + s.time_budget for s in settings if s.time_budget]
     stops = [d for d in (deadline, min(budgets, default=None)) if d is not None]
     return _sample_batches(graph, settings, pinned, mask, settings[0].sampler.candidates, 0,
