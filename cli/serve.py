@@ -3,7 +3,6 @@ layout in that viewer)."""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import typer
@@ -62,8 +61,9 @@ def serve(
     port: int = typer.Option(8765, "--port", min=0, max=65535),
     workers: int = typer.Option(1, "--workers", min=1, max=64, help="grounding worker "
                                 "processes (each loads the weights once)"),
-    threads: int | None = typer.Option(None, "--threads", min=1, help="torch threads per "
-                                       "worker (default: cores / workers)"),
+    threads: int = typer.Option(1, "--threads", min=1, help="torch threads per worker "
+                                "(1: the fastest here for one request, and what makes "
+                                "requests drawn together bit for bit as alone)"),
     queue: int = typer.Option(8, "--queue", min=0, help="requests that may wait beyond "
                               "those running; one more is answered 429 with Retry-After"),
     together: int = typer.Option(2, "--together", min=1, max=16, help="arrange requests "
@@ -74,6 +74,10 @@ def serve(
     max_objects: int = typer.Option(64, "--max-objects", min=1),
     max_time: float = typer.Option(60.0, "--max-time", min=0.1, help="seconds of grounding "
                                    "a request may take (its time budget is capped here)"),
+    overrun: float = typer.Option(120.0, "--overrun", min=0.1, help="seconds a request "
+                                  "may run past its time budget before its worker counts "
+                                  "as hung: the request is answered 504 and the worker "
+                                  "replaced"),
     grace: float = typer.Option(30.0, "--grace", min=0.0, help="seconds in-flight requests "
                                 "get to finish at shutdown"),
     cors: list[str] = typer.Option([], "--cors-origin", help="allow browser calls from "
@@ -92,9 +96,9 @@ def serve(
              "token (or bind 127.0.0.1)")
     settings = llm_settings(api_base, llm_option, max_cost)
     config = ServeConfig(host=host, port=port, workers=workers, queue=queue, together=together,
-                         threads=threads or max(1, (os.cpu_count() or 1) // workers),
+                         threads=threads,
                          token=token, cors=list(cors), max_objects=max_objects,
-                         max_time=max_time, grace=grace,
+                         max_time=max_time, overrun=overrun, grace=grace,
                          llm=settings.model_dump(mode="json"))
     shown = f"[{host}]" if ":" in host else host
     console.print(f"setitup serving on http://{shown}:{port} ({workers} worker(s) of "
@@ -124,8 +128,7 @@ def view(
     load_layout(layout_file)  # a clear error now, not in the page
     document = json.loads(layout_file.read_text(encoding="utf-8"))
     port = port or free_port()
-    config = ServeConfig(port=port, threads=max(1, os.cpu_count() or 1),
-                         preload={"saved": document})
+    config = ServeConfig(port=port, preload={"saved": document})
     url = f"http://127.0.0.1:{port}/?layout=saved"
     typer.echo(url)
     if browser:

@@ -88,15 +88,17 @@ class ProcessPool:
         return [p for p in dict(getattr(self._pool, "_processes", None) or {}).values()
                 if p is not None]
 
-    def terminate(self) -> None:
-        """Stop now: queued tasks cancelled, workers still running a task killed."""
+    def terminate(self, grace: float = 5.0) -> None:
+        """Stop now: queued tasks cancelled, workers still running a task asked to stop
+        (SIGTERM) and killed after ``grace`` seconds (0: killed at once, as a hung or
+        stopped process must be)."""
         procs = self.processes()
         self._pool.shutdown(wait=False, cancel_futures=True)
         for p in procs:
             if p.is_alive():
-                p.terminate()
+                p.terminate() if grace > 0 else p.kill()
         for p in procs:
-            p.join(5)
+            p.join(grace)
             if p.is_alive():
                 p.kill()
                 p.join(5)

@@ -15,6 +15,15 @@ gather and scatter indices) is computed once here.
 
 The result equals the sum of each denoiser's own ``forward`` up to float rounding
 (``tests/diffusion/test_stacked.py`` checks it against ``Denoiser.forward``).
+
+Several requests drawn together (``requests`` > 1: ``setitup serve`` under load) share the
+calls but not the matrices: each request's rows are a matrix of their own along the batch axis
+of every ``baddbmm``, of exactly the shape they have alone. A BLAS picks its kernel by a
+matrix's shape (on an AMD EPYC, 3 rows alone and the same 3 rows inside 6 differ in the last
+bits), so rows appended to one matrix would change the bits; matrices of one shape computed
+in one batched call do not, with one thread. With several threads a BLAS may split a lone
+matrix across them and not a batch of them: then a request drawn together agrees with itself
+alone to float rounding only (docs/serve.md).
 """
 
 from __future__ import annotations
@@ -73,16 +82,20 @@ def _linear(layers: list[torch.nn.Linear], device) -> tuple[torch.Tensor, torch.
 
 
 class _Bucket:
-    """Members of one architecture with their rows padded to a common count."""
+    """Members of one architecture with their rows padded to a common count, for
+    ``requests`` requests of ``candidates`` candidates each: batch entry ``(g, s)`` of every
+    product holds member g's rows of request s, as it would alone."""
 
     def __init__(self, members: list[Member], shapes: torch.Tensor, candidates: int,
-                 times: torch.Tensor, num_objects: int, device: torch.device):
-        self.members = members
+                 times: torch.Tensor, num_objects: int, device: torch.device,
+                 requests: int = 1):
+        self.members, self.requests = members, requests
         config = members[0].model.config
         self.kind = config.kind
         self.k = max(m.index.shape[1] for m in members)
         self.rows = max(candidates * len(m.index) for m in members)
         g, r, k = len(members), self.rows, self.k
+        self.batch = g * requests
         # Row j of a member is candidate j // n, ground relation j % n (candidate-major).
         gather = torch.zeros(g, r, k, dtype=torch.long)
         coef = torch.zeros(g, r, k, 1)
@@ -96,9 +109,11 @@ class _Bucket:
             gather[gi, :len(idx), :km] = cand[:, None] * num_objects + idx
             coef[gi, :len(idx), :km, 0] = m.weight * mask.float()
             slots[gi, :len(idx), :km] = mask
-        self.gather = gather.reshape(-1).to(device)
-        self.coef = coef.to(device)
-        self.slots = slots.to(device)
+        # (G, S, R, k): request s's candidates follow the s earlier requests' ones.
+        offsets = torch.arange(requests) * candidates * num_objects
+        self.gather = (gather[:, None] + offsets[None, :, None, None]).reshape(-1).to(device)
+        self.coef = coef[:, None].to(device)  # (G, 1, R, k, 1)
+        self.slots = self._per_request(slots).to(device)  # (G S, R, k)
         models = [m.model for m in members]
         with torch.no_grad():
             # Shape features per ground relation (n, k, h): the same for every candidate.
@@ -109,6 +124,17 @@ class _Bucket:
             self._init_mlp(models, time_feats, device)
         else:
             self._init_transformer(models, time_feats, device)
+
+    def _per_request(self, t: torch.Tensor, dim: int = 0) -> torch.Tensor:
+        """``t`` with its member axis ``dim`` (G) repeated for every request: (G S) entries,
+        member-major, as the batch axis of every product."""
+        return t if self.requests == 1 else t.repeat_interleave(self.requests, dim)
+
+    def _stacked(self, tensors: list[torch.Tensor], device: torch.device) -> torch.Tensor:
+        return self._per_request(_stack(tensors, device))
+
+    def _stacked_linear(self, layers: list[torch.nn.Linear], device) -> tuple[torch.Tensor, ...]:
+        return tuple(self._per_request(t) for t in _linear(layers, device))
 
     def _per_row(self, per_instance: list[torch.Tensor]) -> torch.Tensor:
         """Pad per-member ``(n, ...)`` tensors, repeated for every candidate, to ``(G, R, ...)``."""
@@ -123,43 +149,42 @@ class _Bucket:
 
     def _init_mlp(self, models, time_feats, device) -> None:
         folded = [_folded_mlp(mo) for mo in models]
-        g = len(models)
         with torch.no_grad():
             const = [f.reshape(len(f), -1).double() @ fo["w_shape"] + fo["bias"]
                      for f, fo in zip(self.feats, folded, strict=True)]
-            self.const = self._per_row(const).float().to(device)  # (G, R, h)
-            # (L, G, 1, h): every level's time share of the first layer.
+            self.const = self._per_request(self._per_row(const).float().to(device))  # (B,R,h)
+            # (L, B, 1, h): every level's time share of the first layer.
             w_time = torch.stack([fo["w_time"] for fo in folded])
-            self.time_term = torch.einsum("lgh,gho->lgo", time_feats.double(), w_time)
-            self.time_term = self.time_term[:, :, None].float().to(device)
-        self.w_in = _stack([fo["w_in"] for fo in folded], device)  # (G, k h/2, h)
-        self.w_out = _stack([fo["w_out"] for fo in folded], device)  # (G, h, k h/2)
-        self.b_out = _stack([fo["b_out"] for fo in folded], device).reshape(g, 1, -1)
-        self.enc1 = (_stack([fo["enc1"][0] for fo in folded], device),
-                     _stack([fo["enc1"][1] for fo in folded], device))
-        self.dec2 = (_stack([fo["dec2"][0] for fo in folded], device),
-                     _stack([fo["dec2"][1] for fo in folded], device))
-        self.hidden = [(_stack([fo["hidden"][i][0] for fo in folded], device),
-                        _stack([fo["hidden"][i][1] for fo in folded], device))
+            time_term = torch.einsum("lgh,gho->lgo", time_feats.double(), w_time)
+            self.time_term = self._per_request(time_term[:, :, None].float().to(device), 1)
+        self.w_in = self._stacked([fo["w_in"] for fo in folded], device)  # (B, k h/2, h)
+        self.w_out = self._stacked([fo["w_out"] for fo in folded], device)  # (B, h, k h/2)
+        self.b_out = self._stacked([fo["b_out"] for fo in folded], device)  # (B, 1, k h/2)
+        self.enc1 = (self._stacked([fo["enc1"][0] for fo in folded], device),
+                     self._stacked([fo["enc1"][1] for fo in folded], device))
+        self.dec2 = (self._stacked([fo["dec2"][0] for fo in folded], device),
+                     self._stacked([fo["dec2"][1] for fo in folded], device))
+        self.hidden = [(self._stacked([fo["hidden"][i][0] for fo in folded], device),
+                        self._stacked([fo["hidden"][i][1] for fo in folded], device))
                        for i in range(len(folded[0]["hidden"]))]
 
     def _mlp(self, poses: torch.Tensor, level: int) -> torch.Tensor:
-        g, r, k = self.coef.shape[:3]
+        b, r, k = self.batch, self.rows, self.k
         w1, b1 = self.enc1
-        e = F.silu(torch.baddbmm(b1, poses.reshape(g, r * k, POSE_DIM), w1), inplace=True)
-        x = torch.baddbmm(self.const + self.time_term[level], e.reshape(g, r, -1), self.w_in)
+        e = F.silu(torch.baddbmm(b1, poses.reshape(b, r * k, POSE_DIM), w1), inplace=True)
+        x = torch.baddbmm(self.const + self.time_term[level], e.reshape(b, r, -1), self.w_in)
         F.silu(x, inplace=True)
-        for w, b in self.hidden:
-            x = F.silu(torch.baddbmm(b, x, w), inplace=True)
-        d = F.silu(torch.baddbmm(self.b_out, x, self.w_out), inplace=True)  # (G, R, k h/2)
+        for w, bias in self.hidden:
+            x = F.silu(torch.baddbmm(bias, x, w), inplace=True)
+        d = F.silu(torch.baddbmm(self.b_out, x, self.w_out), inplace=True)  # (B, R, k h/2)
         w2, b2 = self.dec2
-        return torch.baddbmm(b2, d.reshape(g, r * k, -1), w2)  # (G, R k, 4)
+        return torch.baddbmm(b2, d.reshape(b, r * k, -1), w2)  # (B, R k, 4)
 
     # -- transformer (pre-norm encoder layers, ReLU feed-forward, final LayerNorm) ----------
 
     def _init_transformer(self, models, time_feats, device) -> None:
         h, k = models[0].config.hidden, self.k
-        g, r = len(models), self.rows
+        g = len(models)
         self.heads = models[0].config.heads
         with torch.no_grad():
             padded = [torch.nn.functional.pad(f, (0, 0, 0, k - f.shape[1])) for f in self.feats]
@@ -170,42 +195,47 @@ class _Bucket:
             for gi, mo in enumerate(models):
                 if mo.position is not None:
                     pos[gi, 0] = mo.position.weight[:k]
-            self.token_const = (const + pos).to(device)  # (G, R, k, h)
-            self.token_time = time_feats[:, :, None, None].to(device)  # (L, G, 1, 1, h)
-        self.enc = [_linear([mo.pose_encoder[0] for mo in models], device),
-                    _linear([mo.pose_encoder[2] for mo in models], device)]
-        self.dec = [_linear([mo.pose_decoder[0] for mo in models], device),
-                    _linear([mo.pose_decoder[2] for mo in models], device)]
-        self.w_token = _stack([mo.token.weight[:, h:].T for mo in models], device)
+            self.token_const = self._per_request((const + pos).to(device))  # (B, R, k, h)
+            # (L, B, 1, 1, h)
+            self.token_time = self._per_request(time_feats[:, :, None, None].to(device), 1)
+        self.enc = [self._stacked_linear([mo.pose_encoder[0] for mo in models], device),
+                    self._stacked_linear([mo.pose_encoder[2] for mo in models], device)]
+        self.dec = [self._stacked_linear([mo.pose_decoder[0] for mo in models], device),
+                    self._stacked_linear([mo.pose_decoder[2] for mo in models], device)]
+        self.w_token = self._stacked([mo.token.weight[:, h:].T for mo in models], device)
         self.layers = []
         for i in range(len(models[0].backbone.layers)):
             ls = [mo.backbone.layers[i] for mo in models]
             self.layers.append({
-                "norm1": _linear_norm([la.norm1 for la in ls], device),
-                "norm2": _linear_norm([la.norm2 for la in ls], device),
-                "qkv": (_stack([la.self_attn.in_proj_weight.T for la in ls], device),
-                        _stack([la.self_attn.in_proj_bias[None] for la in ls], device)),
-                "out": _linear([la.self_attn.out_proj for la in ls], device),
-                "ff1": _linear([la.linear1 for la in ls], device),
-                "ff2": _linear([la.linear2 for la in ls], device),
+                "norm1": self._stacked_norm([la.norm1 for la in ls], device),
+                "norm2": self._stacked_norm([la.norm2 for la in ls], device),
+                "qkv": (self._stacked([la.self_attn.in_proj_weight.T for la in ls], device),
+                        self._stacked([la.self_attn.in_proj_bias[None] for la in ls], device)),
+                "out": self._stacked_linear([la.self_attn.out_proj for la in ls], device),
+                "ff1": self._stacked_linear([la.linear1 for la in ls], device),
+                "ff2": self._stacked_linear([la.linear2 for la in ls], device),
             })
-        self.norm = _linear_norm([mo.norm for mo in models], device)
-        # Attention mask (G R, 1, 1, k): True where a key is a real object.
-        self.attend = self.slots.reshape(g * r, 1, 1, k)
+        self.norm = self._stacked_norm([mo.norm for mo in models], device)
+        # Attention mask (B R, 1, 1, k): True where a key is a real object.
+        self.attend = self.slots.reshape(self.batch * self.rows, 1, 1, k)
+
+    def _stacked_norm(self, norms, device) -> tuple[torch.Tensor, torch.Tensor, float]:
+        w, b, eps = _linear_norm(norms, device)
+        return self._per_request(w), self._per_request(b), eps
 
     def _transformer(self, poses: torch.Tensor, level: int) -> torch.Tensor:
-        g, r, k = self.coef.shape[:3]
-        p = self._encode(poses)  # (G, R k, h)
+        b, r, k = self.batch, self.rows, self.k
+        p = self._encode(poses)  # (B, R k, h)
         h = p.shape[-1]
-        x = torch.bmm(p, self.w_token).reshape(g, r, k, h) + self.token_const
-        x = (x + self.token_time[level]).reshape(g, r * k, h)
+        x = torch.bmm(p, self.w_token).reshape(b, r, k, h) + self.token_const
+        x = (x + self.token_time[level]).reshape(b, r * k, h)
         heads, hd = self.heads, h // self.heads
         for la in self.layers:
             y = _norm(x, la["norm1"])
-            qkv = torch.baddbmm(la["qkv"][1], y, la["qkv"][0])  # (G, R k, 3h)
-            qkv = qkv.reshape(g * r, k, 3, heads, hd).permute(2, 0, 3, 1, 4)
+            qkv = torch.baddbmm(la["qkv"][1], y, la["qkv"][0])  # (B, R k, 3h)
+            qkv = qkv.reshape(b * r, k, 3, heads, hd).permute(2, 0, 3, 1, 4)
             att = F.scaled_dot_product_attention(qkv[0], qkv[1], qkv[2], attn_mask=self.attend)
-            att = att.transpose(1, 2).reshape(g, r * k, h)
+            att = att.transpose(1, 2).reshape(b, r * k, h)
             x = x + torch.baddbmm(la["out"][1], att, la["out"][0])
             y = _norm(x, la["norm2"])
             y = F.relu(torch.baddbmm(la["ff1"][1], y, la["ff1"][0]), inplace=True)
@@ -216,21 +246,23 @@ class _Bucket:
 
     def _encode(self, poses: torch.Tensor) -> torch.Tensor:
         (w1, b1), (w2, b2) = self.enc
-        g = len(w1)
-        p = F.silu(torch.baddbmm(b1, poses.reshape(g, -1, POSE_DIM), w1), inplace=True)
+        p = F.silu(torch.baddbmm(b1, poses.reshape(self.batch, -1, POSE_DIM), w1),
+                   inplace=True)
         return torch.baddbmm(b2, p, w2)
 
     def _decode(self, hidden: torch.Tensor) -> torch.Tensor:
         (w1, b1), (w2, b2) = self.dec
         d = F.silu(torch.baddbmm(b1, hidden, w1), inplace=True)
-        return torch.baddbmm(b2, d, w2)  # (G, R k, 4)
+        return torch.baddbmm(b2, d, w2)  # (B, R k, 4)
 
     def add_to(self, eps: torch.Tensor, flat: torch.Tensor, level: int) -> None:
         """Add this bucket's weighted noise predictions for ``flat (C N, 4)`` poses into
-        ``eps (C N, 4)``."""
+        ``eps (C N, 4)``. Each object's terms are added in the order they are alone
+        (member, then row): the gather runs member-major, then request."""
         poses = flat[self.gather]
         out = self._mlp(poses, level) if self.kind == "mlp" else self._transformer(poses, level)
-        out = out.reshape(*self.coef.shape[:3], POSE_DIM) * self.coef
+        g = len(self.members)
+        out = out.reshape(g, self.requests, self.rows, self.k, POSE_DIM) * self.coef
         eps.index_add_(0, self.gather, out.reshape(-1, POSE_DIM))
 
 
@@ -298,28 +330,27 @@ def _architecture(model: Denoiser) -> tuple:
 
 
 class StackedDenoisers:
-    """The weighted sum of ``members``' noise predictions per object, for ``candidates``
-    layouts of ``num_objects`` objects with encoded ``shapes (N, 2)``, at the network times
-    ``times (L,)`` of the sampler's levels."""
+    """The weighted sum of ``members``' noise predictions per object, for ``requests``
+    requests of ``candidates`` layouts each, of ``num_objects`` objects with encoded
+    ``shapes (N, 2)``, at the network times ``times (L,)`` of the sampler's levels."""
 
     def __init__(self, members: list[Member], shapes: torch.Tensor, candidates: int,
                  times: torch.Tensor, device: torch.device | str = "cpu",
-                 call_cost: int = CALL_COST_ROWS, bucketed_as: int | None = None):
-        """``bucketed_as``: split the buckets as for that many candidates (default
-        ``candidates``). Layouts of several requests drawn together keep the buckets of one
-        request, so every object's noise is summed in the order it is alone: the same bits."""
+                 call_cost: int = CALL_COST_ROWS, requests: int = 1):
+        """``requests`` > 1: several requests drawn together, each with the buckets and the
+        matrices it has alone (the module docstring), so each gets the bits it gets alone."""
         device = torch.device(device)
-        self.num_objects, self.candidates = len(shapes), candidates
+        self.num_objects, self.candidates, self.requests = len(shapes), candidates, requests
         by_arch: dict[tuple, list[Member]] = {}
         for m in members:
             if len(m.index):
                 by_arch.setdefault(_architecture(m.model), []).append(m)
         self.buckets: list[_Bucket] = []
         for group in by_arch.values():
-            rows = [(bucketed_as or candidates) * len(m.index) for m in group]
+            rows = [candidates * len(m.index) for m in group]
             for part in buckets(rows, call_cost):
                 self.buckets.append(_Bucket([group[i] for i in part], shapes, candidates,
-                                            times, self.num_objects, device))
+                                            times, self.num_objects, device, requests))
 
     @property
     def forward_passes(self) -> int:
@@ -327,7 +358,8 @@ class StackedDenoisers:
 
     @torch.no_grad()
     def __call__(self, x: torch.Tensor, level: int) -> torch.Tensor:
-        """``x (C, N, 4)`` at level ``level`` (an index into ``times``) -> ``(C, N, 4)``."""
+        """``x (C, N, 4)``, ``C = requests x candidates``, at level ``level`` (an index into
+        ``times``) -> ``(C, N, 4)``."""
         flat = x.reshape(-1, POSE_DIM)
         eps = torch.zeros_like(flat)
         for b in self.buckets:

@@ -204,7 +204,7 @@ def first_batches(graph: CompiledGraph, settings: list[GroundingSettings],
     """The first batches of several requests of one graph whose ``settings`` differ only in
     their seeds, drawn together: each is bit for bit what ``ground`` draws for that request
     alone (every step is per candidate), for less time than one after another (sampling
-    and refinement share their calls: two default dining requests in about 0.65x the time).
+    and refinement share their calls: two default dining requests in about 0.8x the time).
     Hand each to ``ground(..., first=)``."""
     alike = [replace(s, sampler=replace(s.sampler, seed=0)) for s in settings]
     if any(a != alike[0] for a in alike[1:]):

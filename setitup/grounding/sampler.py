@@ -87,9 +87,10 @@ MIN_ANGLE_NORM = 0.2
 class ComposedSampler:
     """Draws ``candidates`` layouts for one compiled graph, or that many for each of
     ``seeds``: several requests of one graph drawn together (``setitup serve`` under load),
-    each seed's candidates exactly what that seed draws alone. Every step is per candidate
-    (the batched matrix products give each row the same bits whatever the rows beside it,
-    and the stacked denoisers keep one request's buckets), so only the calls are shared."""
+    each seed's candidates what that seed draws alone. Every step is per candidate and the
+    stacked denoisers give each seed's rows matrices of their own, of the shapes they have
+    alone, so only the calls are shared: bit for bit with one torch thread, to float rounding
+    with several (``setitup.diffusion.stacked``)."""
 
     def __init__(self, graph: CompiledGraph, schedule: Schedule, settings: SamplerSettings,
                  fixed: dict[int, np.ndarray] | None = None, seeds: Sequence[int] = ()):
@@ -126,8 +127,8 @@ class ComposedSampler:
                                   torch.as_tensor(mask), w))
             instances += len(index)
         times = torch.cat([self.schedule.time_input(i, 1) for i in range(len(self.schedule))])
-        self.denoisers = StackedDenoisers(members, self.shapes, c, times, self.device,
-                                          bucketed_as=k)
+        self.denoisers = StackedDenoisers(members, self.shapes, k, times, self.device,
+                                          requests=len(self.seeds))
         self.instances = instances
         self.free = torch.as_tensor(weight == 0, device=dev)
         self.chained = torch.as_tensor(chained, device=dev)[None, :, None]

@@ -30,7 +30,7 @@ from setitup.errors import SetItUpError
 from setitup.models import GroundRelation, Scene
 from setitup.requests import ArrangeRequest
 from setitup.serve import work
-from setitup.serve.pool import QueueFull, WorkerPool
+from setitup.serve.pool import QueueFull, WorkerLost, WorkerPool
 
 #: Paths anyone may fetch without the token: the viewer's page and files, the health probe.
 PUBLIC_PAGE, PUBLIC_PREFIXES = "/", ("/health", "/viewer/")
@@ -44,7 +44,7 @@ class ServeConfig:
     host: str = "127.0.0.1"
     port: int = 8765
     workers: int = 1
-    threads: int = 2  # torch threads per worker (cores / workers)
+    threads: int = 1  # torch threads per worker (docs/serve.md: why one)
     queue: int = 8  # requests waiting beyond those running; one more gets 429
     together: int = 2  # arrange requests alike but for the seed a worker may draw at once
     window: float = 0.03  # seconds a lone such request may wait for one (``serve.pool``)
@@ -52,6 +52,9 @@ class ServeConfig:
     max_objects: int = 64
     max_candidates: int = 64
     max_time: float = 60.0  # seconds of grounding a request may ask for (its time budget)
+    # Seconds a request may run past its time budget (planning, an LLM's calls, refinement,
+    # the document) before its worker counts as hung and is killed and replaced.
+    overrun: float = 120.0
     grace: float = 30.0  # seconds in-flight requests get at shutdown
     token: str | None = None  # bearer token (required off loopback)
     cors: list[str] = field(default_factory=list)
@@ -186,10 +189,12 @@ def create_app(config: ServeConfig) -> FastAPI:
     @asynccontextmanager
     async def lifespan(_app: FastAPI):
         threading.Thread(target=load, name="setitup-warm", daemon=True).start()
+        monitor = asyncio.create_task(pool.monitor())
         try:
             yield
         finally:
             await asyncio.to_thread(pool.close, config.grace)
+            monitor.cancel()
 
     app = FastAPI(title="setitup", lifespan=lifespan,
                   description="Functional object arrangement: plan, ground and check tabletop "
@@ -215,7 +220,7 @@ def create_app(config: ServeConfig) -> FastAPI:
                   key: str | None = None) -> dict[str, Any]:
         """``fn(*args)`` in a worker; ``listed``: ``fn([args[0], ...], *args[1:])``, with
         the other waiting requests of ``key`` (None: alone)."""
-        if not pool.ready:
+        if not pool.accepting:
             raise HTTPProblem(503, pool.warm_error or "the workers are still loading their "
                               "weights; see /health", {"Retry-After": "2"})
         try:
@@ -224,8 +229,11 @@ def create_app(config: ServeConfig) -> FastAPI:
             return _answer(answer)
         except QueueFull as exc:
             raise HTTPProblem(429, str(exc), {"Retry-After": str(exc.retry_after)}) from None
+        except WorkerLost as exc:
+            raise HTTPProblem(503, str(exc), {"Retry-After": str(exc.retry_after)}) from None
         except TimeoutError:
-            raise HTTPProblem(504, f"the request took longer than {timeout:.0f} s") from None
+            raise HTTPProblem(504, f"the request took longer than {timeout:.0f} s; its "
+                                   "worker was stopped") from None
 
     @app.exception_handler(HTTPProblem)
     async def _http_problem(_request: Request, exc: HTTPProblem):
@@ -240,6 +248,11 @@ def create_app(config: ServeConfig) -> FastAPI:
         text = describe_errors(errors, "request")
         return _problem(422, text.splitlines()[0] if text else "request: invalid")
 
+    @app.exception_handler(Exception)
+    async def _unexpected(_request: Request, exc: Exception):
+        """A bug: still the JSON error format (the traceback goes to the server's log)."""
+        return _problem(500, f"internal error: {type(exc).__name__}: {exc}".splitlines()[0])
+
     @app.exception_handler(SetItUpError)
     async def _setitup_error(_request: Request, exc: SetItUpError):
         failed = work.failure(exc)
@@ -247,12 +260,18 @@ def create_app(config: ServeConfig) -> FastAPI:
 
     @app.get("/health")
     async def health():
-        """Ready (200) once every worker has loaded its weights; 503 before."""
-        body = {"ready": pool.ready, "workers": config.workers, "threads": config.threads,
-                "together": config.together, "tasks": pool.tasks, "jobs": pool.jobs,
-                "queue": config.queue, "busy": pool.busy, "pids": pool.pids(),
-                "warm": pool.warmed, "error": pool.warm_error}
-        return JSONResponse(body, status_code=200 if pool.ready else 503)
+        """Ready (200) while at least one warm worker lives; 503 before the workers have
+        loaded their weights, and while every one is dead or being replaced. ``pids`` are
+        the live warm workers' (checked now), ``restarts`` the workers replaced."""
+        if pool.warmed_once:
+            pool.check()
+        ready = pool.ready
+        body = {"ready": ready, "workers": config.workers, "live": len(pool.pids()),
+                "warming": pool.warming(), "restarts": pool.restarts, "lost": pool.lost,
+                "threads": config.threads, "together": config.together, "tasks": pool.tasks,
+                "jobs": pool.jobs, "queue": config.queue, "busy": pool.busy,
+                "pids": pool.pids(), "warm": pool.warmed, "error": pool.warm_error}
+        return JSONResponse(body, status_code=200 if ready else 503)
 
     @app.get("/families")
     def families():
@@ -298,7 +317,7 @@ def create_app(config: ServeConfig) -> FastAPI:
         _check_limits(config, request)
         budget = min(request.time_budget or config.max_time, config.max_time)
         result = await run(work.arrange_together_task, request.model_dump(mode="json"),
-                           config.llm, budget, timeout=budget + 120.0,
+                           config.llm, budget, timeout=budget + config.overrun,
                            listed=True, key=_together_key(request, budget))
         document = result["document"]
         layout_id = keep(document)
@@ -309,7 +328,7 @@ def create_app(config: ServeConfig) -> FastAPI:
         """The ground relations a planner proposes (``setitup plan --json``)."""
         _check_limits(config, request)
         result = await run(work.plan_task, request.model_dump(mode="json"), config.llm,
-                           timeout=config.max_time + 120.0)
+                           timeout=config.max_time + config.overrun)
         return result["plan"]
 
     @app.post("/check")
@@ -323,7 +342,7 @@ def create_app(config: ServeConfig) -> FastAPI:
             layout["table"] = request.table
         rels = None if request.relations is None else [g.model_dump()
                                                         for g in request.relations]
-        return (await run(work.check_task, layout, rels, timeout=60.0))
+        return (await run(work.check_task, layout, rels, timeout=config.overrun))
 
     @app.get("/layouts/{layout_id}")
     def layout(layout_id: str):
@@ -341,7 +360,7 @@ def create_app(config: ServeConfig) -> FastAPI:
         key = (layout_id, view)
         if key not in renders:
             renders[key] = (await run(work.render_task, layouts[layout_id], view,
-                                      timeout=120.0))["png"]
+                                      timeout=config.overrun))["png"]
         return Response(renders[key], media_type="image/png")
 
     viewer = resources.files("setitup.serve") / "viewer"

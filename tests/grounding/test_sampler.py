@@ -210,7 +210,51 @@ def test_only_a_long_chained_relations_objects_settle_early(relations):
     assert sampler._temperature(40) == 0.5 and sampler._temperature(5) == 0.0
 
 
-def test_requests_drawn_together_get_exactly_what_each_draws_alone(relations, graph_relations):
+@pytest.fixture
+def one_thread():
+    """The promise of drawing together is bit for bit with one torch thread (every setitup
+    worker's setting); a plain ``pytest`` run would use one per core."""
+    import torch
+
+    saved = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(saved)
+
+
+@pytest.mark.parametrize("candidates", [3, 16])
+def test_each_requests_rows_drawn_with_others_are_bit_for_bit_its_own(relations, one_thread,
+                                                                       candidates):
+    """1-4 requests drawn together, at the server's 16 candidates a request and at a small
+    count: MLP and transformer denoisers, a fixed object. A BLAS picks kernels by a matrix's
+    row count, so this fails on some CPUs (an AMD EPYC) when the requests' rows share
+    matrices instead of each having its own."""
+    from setitup.diffusion.schedule import Schedule
+    from setitup.grounding.sampler import ComposedSampler, SamplerSettings
+
+    names = [f"o{i}" for i in range(8)]
+    scene = Scene.model_validate({"objects": [{"name": n, "size": [0.1 + 0.02 * i, 0.12]}
+                                              for i, n in enumerate(names)]})
+    rels = [["left_of", "o0", "o1"], ["right_of", "o2", "o1"], ["near_front_edge", "o1"],
+            ["sorted", "o3", "o4", "o5", "o6"], ["near_back_edge", "o7"]]
+    graph = compile_graph(scene, [GroundRelation.model_validate(r) for r in rels], relations)
+    fixed = {7: np.array([1.5, 1.7, 0.0])}
+
+    def draw(seeds):
+        s = SamplerSettings(candidates=candidates, levels=8, seed=seeds[0])
+        return ComposedSampler(graph, Schedule.cosine(1500), s, fixed, seeds).sample()
+
+    seeds = [3, 11, 5, 8]
+    alone = {seed: draw([seed]) for seed in seeds}
+    for n in (2, 3, 4):
+        together = draw(seeds[:n])
+        for j, seed in enumerate(seeds[:n]):
+            assert np.array_equal(together[j * candidates:(j + 1) * candidates], alone[seed])
+    assert not np.array_equal(alone[3], alone[11])
+
+
+def test_requests_drawn_together_get_exactly_what_each_draws_alone(relations, graph_relations,
+                                                                   one_thread):
     """Every step is per candidate, so drawing two requests' first batches in one go (the
     server under load) must give each, bit for bit, its own batch and layout. Three
     candidates a request: the composition variants cycle within each request's own."""
