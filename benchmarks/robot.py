@@ -9,6 +9,11 @@ tipped, objects disturbed by another's move, later moves made first because the 
 path was blocked (``reord``), moves carried along the rail (``slide``), and wall seconds. The
 goal (issue 16): every object within 2 cm and 10 degrees, nothing knocked over, no more buffer
 moves than the cycles need, under 60 s wall per episode.
+
+No episode ends the run: a start state that cannot be drawn (a table too full for that
+scramble seed) is drawn again with seed + 1000 k, k = 1..3 (noted under the table), else the
+episode is skipped with its reason; an episode that raises is a row of its own. The table and
+the summary always print.
 """
 
 from __future__ import annotations
@@ -29,7 +34,6 @@ def main() -> None:
     from setitup.robot import SCALE
     from setitup.robot.execute import execute
     from setitup.robot.ordering import OrderingError
-    from setitup.robot.scramble import scramble
     from setitup.robot.sim import reach_for
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -47,10 +51,19 @@ def main() -> None:
           f"{'max cm':>8}{'max deg':>8}{'tipped':>7}{'disturb':>8}{'reord':>6}{'slide':>6}"
           f"{'wall s':>8}  result")
     totals = {"episodes": 0, "success": 0, "over_buffers": 0, "slow": 0}
+    totals["skipped"] = totals["errors"] = 0
+    notes: list[str] = []
     for name in names:
         layout = arrange(name, seed=0)
         for seed in range(args.first_seed, args.first_seed + args.seeds):
-            present = scramble(layout.scene, seed, reachable=reach_for(layout.scene, SCALE))
+            present, drawn = _start_state(layout.scene, seed, reach_for(layout.scene, SCALE))
+            if present is None:
+                totals["skipped"] += 1
+                print(f"{name:<16}{seed:>5}  skipped: {drawn}", flush=True)
+                continue
+            if drawn != seed:
+                notes.append(f"{name} seed {seed}: its scramble could not be drawn; "
+                             f"scramble seed {drawn} used instead")
             out = args.out / f"{name}-{seed}" if args.out else None
             t0 = time.perf_counter()
             try:
@@ -59,6 +72,11 @@ def main() -> None:
             except OrderingError as exc:
                 totals["episodes"] += 1
                 print(f"{name:<16}{seed:>5}  no order: {exc}", flush=True)
+                continue
+            except Exception as exc:  # one episode's failure is a row, not the end of the run
+                totals["episodes"] += 1
+                totals["errors"] += 1
+                print(f"{name:<16}{seed:>5}  error: {type(exc).__name__}: {exc}", flush=True)
                 continue
             wall = time.perf_counter() - t0
             ok = sum(m.success for m in rep.moves)
@@ -79,9 +97,34 @@ def main() -> None:
                   f"{disturbed:>8}{rep.reorders:>6}{slides:>6}{wall:>8.1f}  "
                   f"{'success' if rep.success else 'FAILED'}",
                   flush=True)
+    for note in notes:
+        print(f"note: {note}")
     print(f"\n{totals['success']}/{totals['episodes']} episodes succeeded; "
           f"{totals['over_buffers']} used more buffer moves than needed; "
-          f"{totals['slow']} took over 60 s")
+          f"{totals['slow']} took over 60 s; {totals['errors']} raised; "
+          f"{totals['skipped']} skipped (no start state could be drawn)")
+
+
+#: Other scramble seeds tried for an episode whose own start state cannot be drawn: seed +
+#: 1000 k, so they never collide with another episode's own seed.
+REDRAWS = 3
+
+
+def _start_state(scene, seed: int, reachable):
+    """The episode's scrambled start: ``(scene, the scramble seed used)``, another seed where
+    its own cannot be drawn (a table too full for that draw), or ``(None, why)`` after
+    ``REDRAWS`` more tries."""
+    from setitup.errors import SetItUpError
+    from setitup.robot.scramble import scramble
+
+    why = ""
+    for k in range(REDRAWS + 1):
+        drawn = seed + 1000 * k
+        try:
+            return scramble(scene, drawn, reachable=reachable), drawn
+        except SetItUpError as exc:
+            why = str(exc)
+    return None, f"{why} (scramble seeds {seed} and {REDRAWS} more)"
 
 
 if __name__ == "__main__":

@@ -220,8 +220,8 @@ class WorkerPool:
 
     @property
     def ready(self) -> bool:
-        """At least one warm worker lives."""
-        return bool(self.live())
+        """Every worker warmed once (the start), and at least one warm worker lives."""
+        return self.warmed_once and bool(self.live())
 
     @property
     def accepting(self) -> bool:
