@@ -237,7 +237,8 @@ def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exceptio
     """``arrange(**call)`` for every call, or the exception it raised. Calls whose plans
     ground the same graph with the same settings (the same request at other seeds, say)
     draw their first batch together (``grounding.pipeline.first_batches``): each result is
-    bit for bit what ``arrange`` gives alone, in less time than one after another. What a
+    bit for bit what ``arrange`` gives alone with one torch thread (what a server's worker
+    runs), in less time than one after another. What a
     server under load runs for the requests that wait together."""
     from setitup.grounding.pipeline import first_batches
 

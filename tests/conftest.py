@@ -25,6 +25,19 @@ os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 SHARED_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 
 
+@pytest.fixture
+def one_thread():
+    """One torch thread for a test: drawing requests together is promised bit for bit as
+    alone with one thread (every setitup worker's setting), and a plain ``pytest`` run, not
+    under xdist, would use one per core."""
+    import torch
+
+    saved = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(saved)
+
+
 @pytest.fixture(scope="session")
 def registry():
     """The registry of the installed plugins, loaded strictly: a broken built-in fails tests."""

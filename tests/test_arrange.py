@@ -97,7 +97,7 @@ def test_unsatisfiable_request_writes_the_best_layout_marked_best_effort(tmp_pat
     assert ["near_front_edge", "serving_plate_1"] in doc["report"]["failed"]
 
 
-def test_arranging_together_answers_every_call_as_it_is_alone():
+def test_arranging_together_answers_every_call_as_it_is_alone(one_thread):
     """Calls that plan one graph share their first batch; each answer must still be the
     call's own (seed for seed, bit for bit), and a bad call fails alone."""
     from setitup.arrangement import arrange, arrange_together

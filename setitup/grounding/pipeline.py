@@ -203,7 +203,9 @@ def first_batches(graph: CompiledGraph, settings: list[GroundingSettings],
                   fixed: Iterable[str] = (), deadline: float | None = None) -> list[Batch]:
     """The first batches of several requests of one graph whose ``settings`` differ only in
     their seeds, drawn together: each is bit for bit what ``ground`` draws for that request
-    alone (every step is per candidate), for less time than one after another (sampling
+    alone with one torch thread (every step is per candidate, and each request's rows are
+    matrices of their own: ``setitup.diffusion.stacked``), to float rounding with more, for
+    less time than one after another (sampling
     and refinement share their calls: two default dining requests in about 0.8x the time).
     Hand each to ``ground(..., first=)``."""
     alike = [replace(s, sampler=replace(s.sampler, seed=0)) for s in settings]

@@ -86,7 +86,8 @@ def arrange_together_task(bodies: list[dict[str, Any]], llm: dict[str, Any] | No
                           time_budget: float | None) -> list[dict[str, Any]]:
     """``POST /arrange`` for one body or several that waited together: each one's layout
     document, or its error. Those that plan one graph are drawn together
-    (``arrangement.arrange_together``), each answer bit for bit what it is alone."""
+    (``arrangement.arrange_together``), each answer bit for bit what it is alone (with the
+    workers' one torch thread)."""
     from setitup.arrangement import arrange_together
     from setitup.llm.settings import LLMSettings
     from setitup.requests import ArrangeRequest

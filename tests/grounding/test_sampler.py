@@ -210,18 +210,6 @@ def test_only_a_long_chained_relations_objects_settle_early(relations):
     assert sampler._temperature(40) == 0.5 and sampler._temperature(5) == 0.0
 
 
-@pytest.fixture
-def one_thread():
-    """The promise of drawing together is bit for bit with one torch thread (every setitup
-    worker's setting); a plain ``pytest`` run would use one per core."""
-    import torch
-
-    saved = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(saved)
-
-
 @pytest.mark.parametrize("candidates", [3, 16])
 def test_each_requests_rows_drawn_with_others_are_bit_for_bit_its_own(relations, one_thread,
                                                                        candidates):
