@@ -344,8 +344,14 @@ class Plan(_Model):
 
     @property
     def compiled(self) -> Any:
-        """The compiled factor graph (``grounding.graph.CompiledGraph``), once validated."""
-        return self._compiled
+        """The compiled factor graph (``grounding.graph.CompiledGraph``), once validated;
+        None where this plan's scene or relations are no longer the graph's (a
+        ``model_copy`` with other relations keeps the private attribute, not its truth)."""
+        graph = self._compiled
+        if graph is None or self.scene is None or not graph.compiled_from(self.scene,
+                                                                          self.relations):
+            return None
+        return graph
 
     def attach(self, compiled: Any) -> Plan:
         self._compiled = compiled

@@ -92,3 +92,14 @@ def test_built_in_plugins_import_only_the_public_plugin_api():
                     and node.module != "setitup.plugin"):
                 offenders.append(f"{path.relative_to(plugins)}: {node.module}")
     assert offenders == []
+
+
+def test_no_function_of_the_server_is_over_80_lines():
+    """The server's routes were one 202-line closure; they stay small functions."""
+    long = []
+    for path in (CORE / "serve").glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                if node.end_lineno - node.lineno + 1 > 80:
+                    long.append(f"{path.name}:{node.name}")
+    assert long == []

@@ -121,3 +121,15 @@ def test_example_needs_poses():
     del data["objects"][0]["pose"]
     with pytest.raises(ValidationError, match="must all have poses"):
         Example(instruction="set the table", scene=data)
+
+
+def test_a_copied_plan_with_other_relations_carries_no_stale_graph():
+    """``model_copy(update=...)`` keeps private attributes: the relaxed plan that
+    ``arrangement`` builds carried the factor graph of the relations it dropped."""
+    from setitup import api
+
+    plan = api.plan("dining", "dinner for one", ["serving_plate_1", "fork_1", "knife_1"])
+    assert plan.compiled is not None and plan.compiled.relations == plan.relations
+    relaxed = plan.model_copy(update={"relations": plan.relations[:-1]})
+    assert relaxed.compiled is None
+    assert plan.model_copy().compiled is plan.compiled  # the same content: still its graph

@@ -52,6 +52,12 @@ class CompiledGraph:
     def num_objects(self) -> int:
         return len(self.sizes)
 
+    def compiled_from(self, scene: Scene, relations: list[GroundRelation]) -> bool:
+        """Whether this is the graph of ``scene`` and ``relations`` (by content: a copy of
+        a plan with other relations, or an equal scene rebuilt, is told apart correctly)."""
+        return ((self.scene is scene or self.scene == scene)
+                and self.relations == list(relations))
+
     def squarable(self, fixed: list[int] | np.ndarray = ()) -> np.ndarray:
         """``(N,)`` objects grounding squares up: all but the fixed ones and those a relation
         that sets orientations itself (``Relation.orients``) names."""

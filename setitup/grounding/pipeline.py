@@ -141,7 +141,7 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
     """
     settings = settings or GroundingSettings()
     fixed = list(dict.fromkeys(fixed))
-    if graph is None or graph.scene is not scene:
+    if graph is None or not graph.compiled_from(scene, relations):
         graph = compile_graph(scene, relations, library)
     pinned, mask = _pins(scene, fixed)
     t0 = time.perf_counter() if first is None else first.started

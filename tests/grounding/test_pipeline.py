@@ -54,3 +54,18 @@ def test_a_batch_that_all_misorders_two_alike_objects_is_polished_clean(relation
     mask = np.zeros(graph.num_objects, bool)
     out = pipeline._polish_unclean(graph, batch, GroundingSettings(), {}, mask, None, [], 0)
     assert pipeline._any_clean(graph, out)
+
+
+def test_a_graph_compiled_for_other_relations_is_not_reused(relations):
+    """``ground(graph=...)`` takes a caller's compiled graph only where it is this scene's
+    and these relations' (it was reused by the scene's identity alone)."""
+    scene = setting(1.75, 1.87)
+    stale = graph_of(scene, relations)  # four relations
+    asked = [GroundRelation.model_validate(r) for r in PLAN[:1]]
+    s = GroundingSettings.create(seed=0, candidates=2)
+    s.sampler.levels = 5
+    result = pipeline.ground(scene, asked, relations, settings=s, graph=stale)
+    assert [c.relation for c in result.layout.report.relations] == asked
+    assert stale.compiled_from(scene, stale.relations)
+    assert not stale.compiled_from(scene, asked)
+    assert stale.compiled_from(scene.model_copy(), stale.relations)  # equal content: reused
