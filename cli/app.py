@@ -39,8 +39,14 @@ def root(
     version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
                                  help="Print the version and exit."),
     debug: bool = typer.Option(False, "--debug", help="Show tracebacks for errors."),
+    verbose: int = typer.Option(0, "--verbose", "-v", count=True,
+                                help="Show setitup's log on stderr (-v: info, -vv: debug)."),
 ) -> None:
     DEBUG["on"] = debug
+    if verbose:
+        from setitup.log import show
+
+        show(verbose)
 
 
 app.command("plugins")(plugins)

@@ -9,6 +9,7 @@ renders.
 from __future__ import annotations
 
 import json
+import logging
 import time
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
@@ -22,6 +23,8 @@ from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Sce
 
 if TYPE_CHECKING:  # the grounding imports torch: loaded only when a request is grounded
     from setitup.grounding.pipeline import Batch, GroundingSettings
+
+log = logging.getLogger(__name__)
 
 LAYOUT_FORMAT = "setitup-layout/1"
 #: Groundings after the first for a planner that relaxes (``Planner.relaxes``) when relations
@@ -259,7 +262,9 @@ def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exceptio
         try:
             batches = first_batches(head.plan.compiled, [g.settings() for g in group],
                                     head.pinned)
-        except Exception:  # then each grounds alone, and fails alone if it must
+        except Exception:  # whatever it was: each grounds alone, and fails alone if it must
+            log.warning("drawing %d requests together failed; each is grounded alone",
+                        len(group), exc_info=True)
             continue
         firsts.update(zip(members, batches, strict=True))
     out: list[Arrangement | Exception] = []
@@ -326,7 +331,11 @@ def _planned(family: str, instruction: str | None = None, objects: Iterable[str]
     from setitup.grounding.graph import compile_graph
 
     timings: dict[str, float] = {"load_sampler": time.perf_counter() - t_load}
-    say = progress or (lambda _msg: None)
+    def say(message: str) -> None:  # the caller's progress line, and the log's (-v)
+        log.info(message)
+        if progress is not None:
+            progress(message)
+
     reg = registry or get_registry()
     fam = reg.family(family)
     if instruction is None and objects is None and scene is None:

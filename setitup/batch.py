@@ -20,6 +20,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import logging
 import os
 import resource
 import shutil
@@ -38,6 +39,8 @@ from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
 from setitup.requests import ArrangeRequest
+
+log = logging.getLogger(__name__)
 
 ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,99}$"
 RESULTS, SUMMARY = "results.jsonl", "summary.csv"
@@ -131,6 +134,7 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
         if isinstance(exc, LLMBudgetError):
             record["stopped"] = "max-cost"  # the batch stops: every later call would too
     except Exception as exc:  # a plugin's bug: recorded, the batch goes on
+        log.debug("a batch request failed with a bug", exc_info=True)
         record |= {"status": "failed", "error": redact(f"{type(exc).__name__}: {exc}")[:500]}
     finally:
         shutil.rmtree(staging, ignore_errors=True)

@@ -13,11 +13,14 @@ it shared where the family has a shared role.
 
 from __future__ import annotations
 
+import logging
 import math
 import re
 
 from setitup.family import Catalog, CatalogEntry
 from setitup.models import Scene
+
+log = logging.getLogger(__name__)
 
 #: Cosine similarity below which the encoder's nearest entry is not trusted.
 MIN_SIMILARITY = 0.45
@@ -88,9 +91,9 @@ def _by_name(name: str, catalog: Catalog, size=None) -> CatalogEntry | None:
 
 
 def _by_embedding(name: str, catalog: Catalog) -> tuple[CatalogEntry | None, float]:
-    try:
-        from setitup.baselines.text import default_encoder
+    from setitup.baselines.text import EncoderUnavailable, default_encoder
 
+    try:
         encoder = default_encoder()
         texts = [" ".join(_words(name))]
         entries = list(catalog.entries)
@@ -98,7 +101,8 @@ def _by_embedding(name: str, catalog: Catalog) -> tuple[CatalogEntry | None, flo
                   f"{' '.join(a.replace('_', ' ') for a in e.aliases)} {e.description}"
                   for e in entries]
         vecs = encoder.encode(texts)
-    except Exception:  # the extra is not installed, or the encoder does not load
+    except EncoderUnavailable as exc:  # the extra is not installed, or its model won't load
+        log.debug("unknown object %r matched without the sentence encoder: %s", name, exc)
         return None, 0.0
     sims = vecs[1:] @ vecs[0]
     best = int(sims.argmax())

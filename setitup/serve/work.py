@@ -10,6 +10,7 @@ plugin's may not.
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 import time
 from typing import Any
@@ -17,6 +18,8 @@ from typing import Any
 from pydantic import ValidationError
 
 from setitup.errors import SetItUpError
+
+log = logging.getLogger(__name__)
 
 #: HTTP status of each error class; the first match wins, ``SetItUpError`` is bad input.
 BAD_INPUT, UNUSABLE_MODEL, INTERNAL = 422, 502, 500
@@ -45,6 +48,7 @@ def failure(exc: BaseException) -> dict[str, Any]:
         text = str(exc)
     else:
         text = f"internal error: {type(exc).__name__}: {exc}"
+        log.error("a request failed with a bug (answered 500)", exc_info=exc)
     line = text.splitlines()[0] if text else type(exc).__name__
     return {"error": redact(line)[:1000], "status": status_of(exc)}
 
