@@ -14,6 +14,7 @@ from .induce import induce
 from .plan import plan
 from .plugins import plugins
 from .scaffold import add_family, add_relation
+from .schema import schema
 from .serve import serve, view
 from .train import train
 
@@ -62,6 +63,7 @@ app.command("add-relation")(add_relation)
 app.command("add-family")(add_family)
 app.command("serve")(serve)
 app.command("view")(view)
+app.command("schema")(schema)
 app.add_typer(relations.app, name="relations")
 app.add_typer(families.app, name="families")
 app.add_typer(providers.app, name="providers")

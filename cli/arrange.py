@@ -9,6 +9,7 @@ from pathlib import Path
 import typer
 from rich.console import Console
 
+from setitup.document import LayoutDocument, LayoutReportDocument
 from setitup.errors import InvalidInputError
 
 from .common import (
@@ -117,17 +118,18 @@ def arrange(
         written = result.save(folder, renders=not no_render,
                               progress=lambda m: status.update(m), started=t_start)
     doc = result.document()
+    typed = LayoutDocument.model_validate(doc)
     executed = _execute(result, present, folder, seed) if execute else None
     if json_out:
         if executed is not None:
             doc["execution"] = executed.model_dump(mode="json")
         emit_json(doc)
     else:
-        _summary(doc, written)
+        _summary(typed, written)
         if executed is not None:
             show(executed, folder, json_out=False)
-    _warn(doc["report"])
-    raise typer.Exit(_exit_code(doc, result.ok, folder, strict, executed))
+    _warn(typed.report)
+    raise typer.Exit(_exit_code(typed, result.ok, folder, strict, executed))
 
 
 def _scenes(instruction, objects, scene_file: Path | None, current_file: Path | None):
@@ -149,34 +151,34 @@ def _scenes(instruction, objects, scene_file: Path | None, current_file: Path | 
     return scene, present
 
 
-def _warn(report: dict) -> None:
+def _warn(report: LayoutReportDocument) -> None:
     """On stderr: what the planner did not use, what was relaxed or cut, what it left."""
-    print_warnings(report["warnings"])
-    for d in report["relaxed"]:
-        rel = d["relation"]
-        console.print(f"[yellow]relaxed:[/] {clean(rel[0])}({clean(', '.join(rel[1:]))}) "
-                      f"({d['level']}): {clean(d['why'])}", highlight=False)
-    for note in report["stopped_early"]:
+    print_warnings(report.warnings)
+    for d in report.relaxed:
+        rel = d.relation
+        console.print(f"[yellow]relaxed:[/] {clean(str(rel))} ({d.level}): {clean(d.why)}",
+                      highlight=False)
+    for note in report.stopped_early:
         console.print(f"[yellow]time budget:[/] {clean(note)}; the best layout so far was kept",
                       highlight=False)
-    if report["unresolved"]:
+    if report.unresolved:
         console.print("[bold yellow]warning:[/] the planner left "
-                      + clean("; ".join(p["message"] for p in report["unresolved"])),
+                      + clean("; ".join(p.message for p in report.unresolved)),
                       highlight=False)
 
 
-def _exit_code(doc: dict, ok: bool, folder: Path, strict: bool, executed) -> int:
+def _exit_code(doc: LayoutDocument, ok: bool, folder: Path, strict: bool, executed) -> int:
     """0 met, 1 best effort (said on stderr) or a failed execution, 3 a warning under
     ``--strict``."""
-    report = doc["report"]
+    report = doc.report
     if not ok:
-        failed = "; ".join(f"{r[0]}({', '.join(r[1:])})" for r in report["failed"])
-        coll = "; ".join(" & ".join(c["objects"]) for c in report["collisions"])
+        failed = "; ".join(str(r) for r in report.failed)
+        coll = "; ".join(" & ".join(c.objects) for c in report.collisions)
         console.print(f"[bold yellow]best effort:[/] not every relation could be met "
                       f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'}); "
                       f"the best layout found was written to {folder}", highlight=False)
         return 1
-    if strict and report["warnings"]:
+    if strict and report.warnings:
         return 3
     if executed is not None and not executed.success:
         console.print("[bold yellow]execution:[/] " + clean(executed.summary()), highlight=False)
@@ -200,33 +202,31 @@ def _execute(result, present, folder: Path, seed: int):
         return run(layout, present, result.relations, out=folder, seed=seed)
 
 
-def _summary(doc: dict, written: dict) -> None:
+def _summary(doc: LayoutDocument, written: dict) -> None:
     out = Console(highlight=False)
-    rep = doc["report"]
-    out.print(f"[bold]{doc['family']}[/]: {clean(doc['instruction'])}")
-    line = understood(rep["understanding"])
+    rep = doc.report
+    out.print(f"[bold]{doc.family}[/]: {clean(doc.instruction or '')}")
+    line = understood(rep.understanding)
     if line:
         out.print(f"  {clean(line)}")
-    for note in rep["planner_notes"]:
+    for note in rep.planner_notes:
         out.print(f"  [dim]{clean(note)}[/]")
-    if rep["usage"]:
-        u = rep["usage"]
-        out.print(f"LLM {clean(str(u['model']))}: {u['calls']} calls ({u['cached_calls']} "
-                  f"cached, ${u.get('cached_cost_usd', 0):.4f} when made), "
-                  f"{u['input_tokens']} + {u['output_tokens']} tokens, "
-                  f"${u['cost_usd']:.4f}; {rep['reflection_rounds']} self-reflection rounds")
-    out.print(f"{len(doc['objects'])} objects, {rep['total']} relations from the "
-              f"{rep['planner']} planner: {rep['satisfied']}/{rep['total']} hold, "
-              f"{len(rep['collisions'])} collisions, {len(rep['off_table'])} off the table")
-    for r in rep["relations"]:
-        mark = "[green]ok[/]" if r["holds"] else f"[red]fails ({r['violation']:.3f})[/]"
-        rel = r["relation"]
-        out.print(f"  {mark} {rel[0]}({', '.join(rel[1:])})")
-    for o in doc["objects"]:
-        x, y, t = o["pose"]
-        out.print(f"  {o['name']:<20} x={x:6.3f} y={y:6.3f} theta={t:6.3f}"
-                  + ("  (fixed)" if o["fixed"] else ""))
-    t = rep["timings"]
-    parts = ", ".join(f"{k} {v:.2f}s" for k, v in t.items())
+    if rep.usage:
+        u = rep.usage
+        out.print(f"LLM {clean(str(u.model))}: {u.calls} calls ({u.cached_calls} "
+                  f"cached, ${u.cached_cost_usd:.4f} when made), "
+                  f"{u.input_tokens} + {u.output_tokens} tokens, "
+                  f"${u.cost_usd:.4f}; {rep.reflection_rounds} self-reflection rounds")
+    out.print(f"{len(doc.objects)} objects, {rep.total} relations from the "
+              f"{rep.planner} planner: {rep.satisfied}/{rep.total} hold, "
+              f"{len(rep.collisions)} collisions, {len(rep.off_table)} off the table")
+    for r in rep.relations:
+        mark = "[green]ok[/]" if r.holds else f"[red]fails ({r.violation:.3f})[/]"
+        out.print(f"  {mark} {r.relation}")
+    for o in doc.objects:
+        x, y, t = o.pose
+        out.print(f"  {o.name:<20} x={x:6.3f} y={y:6.3f} theta={t:6.3f}"
+                  + ("  (fixed)" if o.fixed else ""))
+    parts = ", ".join(f"{k} {v:.2f}s" for k, v in rep.timings.items())
     out.print(f"time: {parts}")
     out.print("wrote " + ", ".join(str(p) for p in written.values()))

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from setitup.document import LayoutDocument
 from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
 from setitup.io import write_bytes_atomic
@@ -26,7 +27,6 @@ if TYPE_CHECKING:  # the grounding imports torch: loaded only when a request is 
 
 log = logging.getLogger(__name__)
 
-LAYOUT_FORMAT = "setitup-layout/1"
 #: Groundings after the first for a planner that relaxes (``Planner.relaxes``) when relations
 #: stay unmet: each drops the failed relations of the lowest priority level present (or, with
 #: nothing to drop, tries the same plan with a new seed, like ``ground``'s own retry).
@@ -70,54 +70,43 @@ class Arrangement:
         return self.report.ok
 
     def document(self) -> dict[str, Any]:
-        """The layout document (``layout.json``, ``--json``); see docs/layout-format.md.
-        Every text in it is redacted (``setitup.llm.redact``): a model's spec or a model's
-        answer quoted in a problem never carries a credential into the file."""
+        """The layout document as JSON data (``layout.json``, ``--json``; its model is
+        ``layout_document``, docs/layout-format.md). Every text in it is redacted
+        (``setitup.llm.redact``): a model's spec or a model's answer quoted in a problem
+        never carries a credential into the file."""
         from setitup.llm.redact import redact_data
 
-        return redact_data(self._document())
+        return redact_data(self.layout_document().model_dump())
 
-    def _document(self) -> dict[str, Any]:
-        rep = self.report
+    def layout_document(self) -> LayoutDocument:
+        """The layout document, built here and nowhere else (not yet redacted: ``document``
+        is what leaves the process)."""
+        rep, plan = self.report, self.plan
         fixed = set(self.layout.fixed)
-        return {
-            "format": LAYOUT_FORMAT,
-            "family": self.family,
-            "instruction": self.instruction,
-            "table": self.scene.table.model_dump(),
-            "objects": [{"name": o.name, "category": o.category, "size": list(o.size),
-                         "height": o.height, "render": o.render,
-                         "pose": list(o.pose.as_tuple()),
-                         "fixed": o.name in fixed} for o in self.scene.objects],
-            "relations": [g.model_dump() for g in self.relations],
-            "report": {
+        return LayoutDocument(
+            family=self.family, instruction=self.instruction, table=self.scene.table,
+            objects=[{"name": o.name, "category": o.category, "size": list(o.size),
+                      "height": o.height, "render": o.render, "pose": list(o.pose.as_tuple()),
+                      "fixed": o.name in fixed} for o in self.scene.objects],
+            relations=list(self.relations),
+            report={
                 "status": "ok" if rep.ok else "best-effort",
-                "relations": [{"relation": c.relation.model_dump(), "holds": c.holds,
+                "relations": [{"relation": c.relation, "holds": c.holds,
                                "violation": c.violation, "margin": c.margin}
                               for c in rep.relations],
-                "satisfied": rep.satisfied,
-                "total": len(rep.relations),
-                "failed": [c.relation.model_dump() for c in rep.relations if not c.holds],
+                "satisfied": rep.satisfied, "total": len(rep.relations),
+                "failed": [c.relation for c in rep.relations if not c.holds],
                 "collisions": [{"objects": list(c.objects), "depth": c.depth}
                                for c in rep.collisions],
-                "off_table": rep.off_table,
-                "stopped_early": list(rep.stopped_early),
-                "planner": self.plan.planner,
-                "model": self.plan.model,
-                "planner_notes": self.plan.notes,
-                "fallback": self.plan.fallback,
-                "unresolved": [p.model_dump() for p in self.plan.unresolved],
-                "understanding": self.plan.understanding,
-                "warnings": list(self.plan.warnings),
-                "explicit": [g.model_dump() for g in self.plan.explicit],
-                "relaxed": list(self.plan.relaxed),
-                "reflection_rounds": max(0, len(self.plan.rounds) - 1),
-                "usage": self.plan.usage.model_dump() if self.plan.usage else None,
-                "seed": self.seed,
-                "candidates": self.candidates,
+                "off_table": rep.off_table, "stopped_early": list(rep.stopped_early),
+                "planner": plan.planner, "model": plan.model, "planner_notes": plan.notes,
+                "fallback": plan.fallback, "unresolved": plan.unresolved,
+                "understanding": plan.understanding, "warnings": list(plan.warnings),
+                "explicit": plan.explicit, "relaxed": list(plan.relaxed),
+                "reflection_rounds": max(0, len(plan.rounds) - 1), "usage": plan.usage,
+                "seed": self.seed, "candidates": self.candidates,
                 "timings": {k: round(v, 4) for k, v in self.timings.items()},
-            },
-        }
+            })
 
     def render_topdown(self, draw_relations: bool = False) -> bytes:
         from setitup.render.topdown import render_topdown

@@ -25,6 +25,38 @@ os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 SHARED_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 
 
+@pytest.fixture(scope="session", autouse=True)
+def every_layout_json_matches_the_published_schema(tmp_path_factory):
+    """After the session: every ``layout.json`` a test wrote under this session's temporary
+    folder (arrange, batch, eval, serve, view: through the CLI, the API and subprocesses)
+    validates against ``setitup schema layout`` (the JSON Schema) and the model it is
+    published from. Files that do not claim the format (a test's deliberately broken one)
+    are not ours to check."""
+    yield
+    import jsonschema
+
+    from setitup.document import LAYOUT_FORMAT, LayoutDocument
+    from setitup_cli.schema import schema_of
+
+    validator = jsonschema.Draft202012Validator(schema_of("layout"))
+    bad = []
+    for path in tmp_path_factory.getbasetemp().rglob("layout.json"):
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            continue
+        if not isinstance(data, dict) or data.get("format") != LAYOUT_FORMAT:
+            continue
+        errors = [e.message for e in validator.iter_errors(data)][:1]
+        try:
+            LayoutDocument.model_validate(data)
+        except ValueError as exc:
+            errors.append(str(exc).splitlines()[0])
+        if errors:
+            bad.append(f"{path}: {errors[0]}")
+    assert bad == [], bad
+
+
 @pytest.fixture
 def one_thread():
     """One torch thread for a test: drawing requests together is promised bit for bit as

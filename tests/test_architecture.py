@@ -99,7 +99,7 @@ def test_no_function_of_the_server_is_over_80_lines():
     long = []
     for path in (CORE / "serve").glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
-                if node.end_lineno - node.lineno + 1 > 80:
-                    long.append(f"{path.name}:{node.name}")
+            is_function = isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef)
+            if is_function and node.end_lineno - node.lineno + 1 > 80:
+                long.append(f"{path.name}:{node.name}")
     assert long == []
