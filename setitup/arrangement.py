@@ -368,25 +368,24 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     call's time limits. The layout, the plan as relaxed, and the seconds spent."""
     from setitup.grounding import GroundingSettings
     from setitup.grounding import ground as run_ground
-    from setitup.grounding.pipeline import MIN_CANDIDATES, affordable_candidates
+    from setitup.grounding.pipeline import attempt_seed, batch_fits
     from setitup.planning.relax import relax_failed
 
     base, plan, pinned, reg, say = p.base, p.plan, p.pinned, p.registry, p.say
-    seed, candidates, time_budget, device = p.seed, p.candidates, p.time_budget, p.device
+    seed, candidates, device = p.seed, p.candidates, p.device
     settings = p.settings()
     started = time.perf_counter() if first is None else first.started
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
                           graph=plan.compiled, first=first)
     seconds = dict(grounded.seconds)
     batch = grounded.seconds["batch"]
-    deadline = _relax_deadline(started, batch, time_budget, settings.extra_share)
+    deadline = settings.later_rounds_deadline(started, batch)
     notes = list(grounded.layout.report.stopped_early)
     for attempt in range(1, MAX_RELAX_ROUNDS + 1 if p.relaxes else 1):
         report = grounded.layout.report
         if report.ok:
             break
-        if deadline is not None and affordable_candidates(
-                candidates, deadline - time.perf_counter(), batch) < MIN_CANDIDATES:
+        if not batch_fits(candidates, deadline, batch):
             notes.append("relaxed re-grounding not started (time budget)")
             break
         failed = [c.relation for c in report.relations if not c.holds]
@@ -398,7 +397,8 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
                 "again")
             plan = plan.model_copy(update={"relations": kept,
                                            "relaxed": [*plan.relaxed, *dropped]})
-        settings = GroundingSettings.create(seed=seed + 7919 * attempt, candidates=candidates,
+        settings = GroundingSettings.create(seed=attempt_seed(seed, attempt),
+                                            candidates=candidates,
                                             retries=0, device=device)
         again = run_ground(base, plan.relations, reg.relations, pinned, settings,
                            deadline=deadline, batch_seconds=batch, first_round=False)
@@ -412,14 +412,3 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         layout = layout.model_copy(update={
             "report": layout.report.model_copy(update={"stopped_early": notes})})
     return layout, plan, seconds
-
-
-def _relax_deadline(started: float, batch: float, time_budget: float | None,
-                    extra_share: float | None) -> float | None:
-    """When relaxed rounds must stop: they share the first call's anytime limit, the hard
-    budget and the extra share of one batch's time (a best-effort answer costs at most
-    1 + share of a clean one)."""
-    limits = [started + time_budget] if time_budget else []
-    if extra_share is not None:
-        limits.append(started + batch + extra_share * batch)
-    return min(limits) if limits else None

@@ -73,6 +73,16 @@ class GroundingSettings:
             s.time_budget = time_budget
         return s
 
+    def later_rounds_deadline(self, started: float, batch_seconds: float) -> float | None:
+        """When a caller's later rounds (a relaxed plan) must stop, for a call that started
+        at ``started`` and whose first batch took ``batch_seconds``: they share the hard
+        budget and the extra share of one batch's time (a best-effort answer costs at most
+        1 + ``extra_share`` of a clean one). None: no limit."""
+        limits = [started + self.time_budget] if self.time_budget else []
+        if self.extra_share is not None:
+            limits.append(started + batch_seconds * (1 + self.extra_share))
+        return min(limits) if limits else None
+
 
 @dataclass
 class Batch:
@@ -92,6 +102,26 @@ class GroundingResult:
     candidates: np.ndarray  # (K, N, 3) every candidate after refinement, best first
     stats: SampleStats
     seconds: dict[str, float]
+
+
+#: Batch ``attempt`` of a request draws with the seed ``seed + SEED_STRIDE * attempt`` (a
+#: prime: the retry seeds of requests with nearby seeds do not meet), in ``ground``'s retries
+#: and in a caller's later rounds alike (``attempt_seed``).
+SEED_STRIDE = 7919
+
+
+def attempt_seed(seed: int, attempt: int) -> int:
+    return seed + SEED_STRIDE * attempt
+
+
+def batch_fits(candidates: int, deadline: float | None, batch_seconds: float) -> bool:
+    """Whether a batch of at least ``MIN_CANDIDATES`` can still start before ``deadline``
+    (a ``time.perf_counter()`` value; None: no limit), when ``candidates`` took
+    ``batch_seconds``: what a caller's later round asks before it grounds again."""
+    if deadline is None:
+        return True
+    remaining = deadline - time.perf_counter()
+    return affordable_candidates(candidates, remaining, batch_seconds) >= MIN_CANDIDATES
 
 
 def affordable_candidates(candidates: int, remaining: float, batch_seconds: float) -> int:
@@ -224,7 +254,7 @@ def _sample_batches(graph: CompiledGraph, settings: list[GroundingSettings], pin
     several alike but for the seed): composed sampling, then refinement, squaring and stacks
     contained."""
     started = time.perf_counter()
-    seeds = [s.sampler.seed + 7919 * attempt for s in settings]
+    seeds = [attempt_seed(s.sampler.seed, attempt) for s in settings]
     lead = settings[0]
     sampler_settings = replace(lead.sampler, candidates=k, seed=seeds[0])
     sampler = ComposedSampler(graph, graph_schedule(graph), sampler_settings, pinned, seeds)

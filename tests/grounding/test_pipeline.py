@@ -69,3 +69,17 @@ def test_a_graph_compiled_for_other_relations_is_not_reused(relations):
     assert stale.compiled_from(scene, stale.relations)
     assert not stale.compiled_from(scene, asked)
     assert stale.compiled_from(scene.model_copy(), stale.relations)  # equal content: reused
+
+
+def test_a_callers_later_rounds_share_the_budget_and_the_extra_share():
+    import time
+
+    s = GroundingSettings.create(time_budget=10.0)
+    assert s.later_rounds_deadline(100.0, 2.0) == 110.0
+    s.extra_share = 0.5
+    assert s.later_rounds_deadline(100.0, 2.0) == 103.0
+    assert GroundingSettings.create().later_rounds_deadline(100.0, 2.0) is None
+    now = time.perf_counter()
+    assert pipeline.batch_fits(16, None, 5.0) and pipeline.batch_fits(16, now + 100, 1.0)
+    assert not pipeline.batch_fits(16, now + 0.01, 10.0)
+    assert pipeline.attempt_seed(3, 2) == 3 + 2 * pipeline.SEED_STRIDE
