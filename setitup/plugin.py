@@ -4,12 +4,22 @@ imports comes from here (plugin API ``PLUGIN_API``; the policy is in docs/plugin
     from setitup.plugin import GeneratedRelation, hookimpl, info, Arity
 
 Importing it is cheap (numpy and pydantic; no torch, no PyBullet), so a plugin module can import
-it at registration time. ``setitup.testing`` holds the contract checks a plugin's tests run.
+it at registration time. It also exports the errors a plugin raises or catches (every one a
+``SetItUpError``) and the contract checks of ``setitup.testing`` that a plugin's tests run
+(with the pytest fixtures of ``setitup.pytest_plugin``: ``setitup_registry`` and
+``make_setitup_plugin``).
 """
 
 from __future__ import annotations
 
 from setitup import geometry
+from setitup.errors import (
+    DuplicateNameError,
+    InvalidInputError,
+    PluginError,
+    SetItUpError,
+    UnknownNameError,
+)
 from setitup.family import (
     Catalog,
     CatalogEntry,
@@ -68,6 +78,15 @@ from setitup.planning.instruction import mentions, natural_key
 from setitup.planning.understanding import Person, dominant_left, make_persons
 from setitup.providers import ChatModel, Completion, LLMError, LLMProvider, estimate_tokens
 from setitup.relation import SATISFIED_EPS, Relation, RelationBatch
+from setitup.testing import (
+    check_family,
+    check_generator_is_deterministic,
+    check_generator_satisfies_classifier,
+    check_objects_on_table,
+    check_relation,
+    check_scales_with_table,
+    check_weights,
+)
 
 __all__ = [
     "MAX_GENERATED_OBJECTS",
@@ -81,11 +100,13 @@ __all__ = [
     "ChatModel",
     "Completion",
     "DevCase",
+    "DuplicateNameError",
     "Example",
     "Frame",
     "GeneratedRelation",
     "GroundRelation",
     "InstructionSplit",
+    "InvalidInputError",
     "LLMError",
     "LLMProvider",
     "PackagedFamily",
@@ -94,6 +115,7 @@ __all__ = [
     "PlanBuilder",
     "PlanRequest",
     "Planner",
+    "PluginError",
     "Pose",
     "Relation",
     "RelationBatch",
@@ -103,8 +125,10 @@ __all__ = [
     "Scene",
     "SceneObject",
     "Seat",
+    "SetItUpError",
     "Table",
     "TaskFamily",
+    "UnknownNameError",
     "angle_gap",
     "as_batch",
     "assign",
@@ -114,6 +138,13 @@ __all__ = [
     "boxes",
     "centre",
     "check",
+    "check_family",
+    "check_generator_is_deterministic",
+    "check_generator_satisfies_classifier",
+    "check_objects_on_table",
+    "check_relation",
+    "check_scales_with_table",
+    "check_weights",
     "dominant_left",
     "estimate_tokens",
     "finish",

@@ -6,13 +6,15 @@ plugin is loaded in isolation: one that fails to import, targets another plugin 
 an unknown hook or raises while registering is recorded with its distribution and error, and
 everything else still loads. ``SETITUP_STRICT_PLUGINS=1`` turns such failures into errors (for
 plugin authors); ``SETITUP_LOAD_PLUGINS=a,b`` limits third-party plugins to those distributions
-(empty: built-ins only).
+(empty: built-ins only). ``load_distributions`` loads the built-ins and named distributions only,
+for a plugin's own tests (the ``setitup_registry`` pytest fixture).
 """
 
 from __future__ import annotations
 
 import difflib
 import os
+import re
 import traceback
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -270,6 +272,73 @@ def load_registry(
                     ) from exc
     if TASK_FAMILIES in points:
         _check_required_relations(registry, strict)
+    return registry
+
+
+def _normal(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def _plugin_dependencies(names: set[str], installed: dict[str, str]) -> set[str]:
+    """``names`` and, transitively, the installed plugin distributions they declare as
+    dependencies (``Requires-Dist`` without an ``extra`` marker), all as ``installed`` spells
+    them (``installed`` maps normalised to real names)."""
+    found: set[str] = set()
+    todo = [installed[n] for n in map(_normal, names) if n in installed]
+    while todo:
+        dist = todo.pop()
+        if dist in found:
+            continue
+        found.add(dist)
+        try:
+            requires = metadata.distribution(dist).requires or []
+        except metadata.PackageNotFoundError:  # seen through an entry point, but no metadata
+            requires = []
+        for line in requires:
+            requirement, _, marker = line.partition(";")
+            if "extra" in marker:
+                continue
+            head = re.match(r"\s*([A-Za-z0-9][A-Za-z0-9._-]*)", requirement)
+            if head and _normal(head.group(1)) in installed:
+                todo.append(installed[_normal(head.group(1))])
+    return found
+
+
+def load_distributions(distributions: Iterable[str], strict: bool = True,
+                       dependencies: bool = True) -> Registry:
+    """A registry of the built-ins and only the named third-party plugin distributions (plus,
+    with ``dependencies``, the installed plugin distributions they depend on, such as the
+    provider of a family's ``requires_relations``): what a plugin's own tests load.
+
+    Names match as pip matches them (``setitup_foo`` is ``setitup-foo``). Other installed
+    plugins are not imported at all, so a broken unrelated one cannot fail the load; neither
+    ``$SETITUP_LOAD_PLUGINS`` nor ``$SETITUP_STRICT_PLUGINS`` applies. With ``strict``, a named
+    distribution that is not installed (or declares no setitup entry point), fails to load or
+    shares a name with another loaded plugin raises ``PluginError`` listing every such problem; a
+    built-in's or a dependency's own failure stays in its record (it surfaces as the named
+    plugin's failure where that plugin needs it).
+    """
+    wanted = {_normal(name): name for name in distributions}
+    installed = {_normal(ep.dist.name): ep.dist.name for point in EXTENSION_POINTS
+                 for ep in _entry_points(point) if ep.dist}
+    load = _plugin_dependencies(set(wanted), installed) if dependencies else {
+        installed[n] for n in wanted if n in installed}
+    registry = load_registry(strict=False, only=load)
+    if not strict:
+        return registry
+    problems = [f"distribution {name!r} is not installed or declares no setitup entry point "
+                "(install it, e.g. `pip install -e .`)"
+                for normal, name in sorted(wanted.items()) if normal not in installed]
+    for record in registry.plugins:
+        if _normal(record.distribution) not in wanted:
+            continue
+        where = (f"plugin {record.distribution!r} (entry point {record.entry_point!r} in "
+                 f"{record.group})")
+        if record.error:
+            problems.append(f"{where} failed: {record.error}")
+        problems.extend(f"{where}: {warning}" for warning in record.warnings)
+    if problems:
+        raise PluginError("; ".join(problems))
     return registry
 
 

@@ -52,9 +52,7 @@ class ArrangeRequest(BaseModel):
         or for ``arrange_together``."""
         from setitup.llm.settings import LLMSettings
 
-        settings = llm or LLMSettings()
-        if self.api_base:
-            settings = settings.model_copy(update={"api_base": self.api_base})
+        settings = (llm or LLMSettings()).for_request(self.api_base)
         budgets = [b for b in (self.time_budget, time_budget) if b is not None]
         return {"family": self.family, "instruction": self.instruction,
                 "objects": self.objects, "scene": self.scene, "fixed": self.fixed,

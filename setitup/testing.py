@@ -14,13 +14,14 @@ families
     the offline planner's plan for the default request uses only registered relations with
     the right arity and objects of the scene.
 
-Example (a relation plugin's ``tests/test_contract.py``)::
+``setitup.plugin`` exports them all, so a plugin's tests import that alone. Example (a relation
+plugin's ``tests/test_contract.py``; ``setitup_registry`` is a fixture of setitup's pytest
+plugin, ``setitup.pytest_plugin``: the built-ins and the distribution under test)::
 
-    from setitup.testing import check_relation
-    from my_relations import InFrontOf
+    from setitup.plugin import check_relation
 
-    def test_in_front_of_keeps_the_contract():
-        check_relation(InFrontOf())
+    def test_in_front_of_keeps_the_contract(setitup_registry):
+        check_relation(setitup_registry.relation("in_front_of"))
 """
 
 from __future__ import annotations

@@ -53,6 +53,22 @@ def _run(python: Path, *args: str, cwd: Path, env_extra: dict | None = None, tim
 
 SETITUP = ["-c", "from setitup_cli.app import main; main()"]
 
+
+def _install_broken_plugin(python: Path, root: Path) -> Path:
+    """A plugin distribution that raises on import, on ``python``'s path; returns the .pth
+    file that puts it there."""
+    root.mkdir()
+    (root / "setitup_broken.py").write_text("raise RuntimeError('boom at import')\n")
+    info = root / "setitup_broken-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: setitup-broken\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text("[setitup.relations]\nbroken = setitup_broken\n")
+    own_site = subprocess.run([str(python), "-c", "import site; print(site.getsitepackages()[0])"],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    pth = Path(own_site, "_setitup_broken.pth")
+    pth.write_text(f"{root}\n")
+    return pth
+
 GROUND = """
 import json
 from setitup.registry import load_registry
@@ -75,6 +91,7 @@ def test_the_whole_relation_authoring_flow_in_a_fresh_environment(tmp_path, fres
     made = scaffold.add_relation("row_of_three", "variable", tmp_path / "setitup-row")
     src = made.directory
     assert (src / "setitup_row_of_three" / "weights").is_dir()
+    assert _setitup_imports(src / "tests" / "test_contract.py") == {"setitup.plugin"}
     _run(fresh_env, "-m", "pip", "install", "-q", "--no-deps", "--no-build-isolation", "-e",
          str(src), cwd=tmp_path)
     listed = _run(fresh_env, *SETITUP, "plugins", "--json", cwd=tmp_path,
@@ -82,7 +99,15 @@ def test_the_whole_relation_authoring_flow_in_a_fresh_environment(tmp_path, fres
     records = json.loads(listed.stdout)["plugins"]
     mine = [r for r in records if r["distribution"] == "setitup-row-of-three"]
     assert mine and mine[0]["registered"] == ["row_of_three"] and mine[0]["error"] is None
+    # The plugin's own tests load only it and the built-ins: a broken plugin installed beside
+    # it does not fail them (it would fail strict `setitup plugins`, so it is removed after).
+    broken = _install_broken_plugin(fresh_env, tmp_path / "broken")
+    seen = _run(fresh_env, "-c", "from setitup.registry import load_registry; print([p.error "
+                "for p in load_registry().plugins if p.distribution == 'setitup-broken'])",
+                cwd=tmp_path)
+    assert "boom at import" in seen.stdout
     _run(fresh_env, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests", cwd=src)
+    broken.unlink()
     _run(fresh_env, *SETITUP, "train", "--relation", "row_of_three", "--samples", "1500",
          "--steps", "150", cwd=tmp_path)
     weights = src / "setitup_row_of_three" / "weights"
@@ -127,6 +152,33 @@ def test_each_arity_scaffold_keeps_the_relation_contract(tmp_path, arity):
     check_generator_is_deterministic(relation)
     check_objects_on_table(relation)
     check_scales_with_table(relation)
+
+
+def _setitup_imports(path: Path) -> set[str]:
+    """The setitup modules a file imports (``import x`` and ``from x import y``)."""
+    import ast
+
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        names = ([node.module] if isinstance(node, ast.ImportFrom) and node.level == 0 else
+                 [a.name for a in node.names] if isinstance(node, ast.Import) else [])
+        found.update(n for n in names if n and n.split(".")[0] == "setitup")
+    return found
+
+
+@pytest.mark.parametrize("kind", ["1", "2", "3", "variable", "family"])
+def test_the_generated_tests_use_only_the_public_plugin_api_and_the_fixtures(tmp_path, kind):
+    """A plugin's tests import ``setitup.plugin`` alone and load through ``setitup_registry``
+    (its own distribution and the built-ins), not ``setitup.registry``."""
+    made = (scaffold.add_family("bedside_table", tmp_path / "f") if kind == "family" else
+            scaffold.add_relation("probe", kind, tmp_path / "r"))
+    tests = list((made.directory / "tests").glob("*.py"))
+    assert tests
+    for path in tests:
+        assert _setitup_imports(path) == {"setitup.plugin"}, path.name
+        assert "setitup_registry" in path.read_text()
+    pyproject = (made.directory / "pyproject.toml").read_text()
+    assert f'setitup_distribution = "{made.distribution}"' in pyproject
 
 
 def test_the_scaffold_declares_weights_as_package_data_and_the_entry_point(tmp_path):

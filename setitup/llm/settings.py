@@ -45,6 +45,11 @@ class LLMSettings(BaseModel):
             raise ValueError(f"--llm-option cannot set {', '.join(sorted(reserved))}")
         return value
 
+    def for_request(self, api_base: str | None) -> LLMSettings:
+        """These settings with a request's own ``api_base`` laid over the caller's (a batch
+        line's or an HTTP body's), where it names one."""
+        return self.model_copy(update={"api_base": api_base}) if api_base else self
+
 
 def parse_option(text: str) -> tuple[str, Any]:
     """``KEY=VALUE`` from the command line; the value is read as JSON where it parses

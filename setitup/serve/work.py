@@ -134,9 +134,8 @@ def plan_task(body: dict[str, Any], llm: dict[str, Any] | None) -> dict[str, Any
             from setitup.models import Scene
 
             objects = Scene.model_validate(scene)
-        settings = LLMSettings.model_validate(llm) if llm else LLMSettings()
-        if body.get("api_base"):
-            settings = settings.model_copy(update={"api_base": body["api_base"]})
+        settings = (LLMSettings.model_validate(llm) if llm else LLMSettings()).for_request(
+            body.get("api_base"))
         result = api.plan(body["family"], body["instruction"], objects, body["planner"],
                           model=body.get("model"), seed=body.get("seed", 0), llm=settings)
         return {"plan": redact_data(result.model_dump(mode="json", exclude={"scene"}))}
