@@ -96,8 +96,9 @@ def arrange(
     --strict, the planner warned about something it did not use.
     """
     t_start = time.perf_counter()
-    from setitup.arrangement import arrange as run
+    from setitup.arrangement import arrange_call
     from setitup.registry import get_registry
+    from setitup.requests import ArrangeCall
 
     t_import = time.perf_counter()
     reg = get_registry()
@@ -107,11 +108,12 @@ def arrange(
                       f"{clean(str(record.error))}", highlight=False)
     settings = llm_settings(api_base, llm_option, max_cost)
     scene, present = _scenes(instruction, objects, scene_file, current_file)
+    call = ArrangeCall.of(family=family, instruction=instruction, objects=objects or None,
+                          scene=scene, fixed=_fixed(fixed) or None, planner=planner, seed=seed,
+                          candidates=candidates, model=model, cache=not no_cache,
+                          time_budget=time_budget, device=device)
     with console.status("arranging", spinner="dots") as status:
-        result = run(family, instruction, objects or None, scene, _fixed(fixed) or None,
-                     planner, seed, candidates, reg, progress=lambda m: status.update(m),
-                     model=model, cache=not no_cache, time_budget=time_budget,
-                     device=device, llm=settings)
+        result = arrange_call(call, reg, progress=lambda m: status.update(m), llm=settings)
         result.timings["import"] = t_import - t_start
         result.timings["plugins"] = t_plugins - t_import
         folder = out or Path("setitup-out") / datetime.now().strftime("%Y%m%d-%H%M%S")

@@ -21,6 +21,7 @@ from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
 from setitup.io import write_bytes_atomic
 from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Scene, SceneObject
+from setitup.requests import ArrangeCall
 
 if TYPE_CHECKING:  # the grounding imports torch: loaded only when a request is grounded
     from setitup.grounding.pipeline import Batch, GroundingSettings
@@ -220,13 +221,24 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``). ``llm``
     (``setitup.llm.settings.LLMSettings``): an LLM planner's base URL, options and ceilings.
     """
-    planned = _planned(family, instruction, objects, scene, fixed, planner, seed, candidates,
-                       registry, progress, model, cache, time_budget, device, llm)
+    call = ArrangeCall.of(family=family, instruction=instruction, objects=objects, scene=scene,
+                          fixed=fixed, planner=planner, seed=seed, candidates=candidates,
+                          model=model, cache=cache, time_budget=time_budget, device=device)
+    return arrange_call(call, registry=registry, progress=progress, llm=llm)
+
+
+def arrange_call(call: ArrangeCall, registry=None, progress: Progress | None = None,
+                 llm=None) -> Arrangement:
+    """``arrange`` of one call's options (``setitup.requests.ArrangeCall``: what the CLI,
+    a batch line and ``POST /arrange`` give)."""
+    planned = _planned(call, registry, progress, llm)
     return planned if isinstance(planned, Arrangement) else _grounded(planned)
 
 
-def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exception]:
-    """``arrange(**call)`` for every call, or the exception it raised. Calls whose plans
+def arrange_together(calls: list[ArrangeCall | dict[str, Any]], registry=None, llm=None
+                     ) -> list[Arrangement | Exception]:
+    """``arrange_call`` for every call (an ``ArrangeCall``, or ``arrange``'s options as a
+    dict), or the exception it raised. Calls whose plans
     ground the same graph with the same settings (the same request at other seeds, say)
     draw their first batch together (``grounding.pipeline.first_batches``): each result is
     bit for bit what ``arrange`` gives alone with one torch thread (what a server's worker
@@ -237,7 +249,8 @@ def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exceptio
     planned: list[_Planned | Arrangement | Exception] = []
     for call in calls:
         try:
-            planned.append(_planned(**call))
+            call = call if isinstance(call, ArrangeCall) else ArrangeCall.of(**call)
+            planned.append(_planned(call, registry, None, llm))
         except Exception as exc:  # the caller answers each call with its own error
             planned.append(exc)
     groups: dict[str, list[int]] = {}
@@ -271,6 +284,7 @@ def arrange_together(calls: list[dict[str, Any]]) -> list[Arrangement | Exceptio
 class _Planned:
     """A request planned and not yet grounded: ``arrange``'s first half."""
 
+    call: ArrangeCall
     family: TaskFamily
     instruction: str
     base: Scene
@@ -278,12 +292,16 @@ class _Planned:
     plan: Plan
     registry: Any
     relaxes: bool
-    seed: int
-    candidates: int
-    time_budget: float | None
-    device: str
     say: Progress
     timings: dict[str, float]
+
+    @property
+    def seed(self) -> int:
+        return self.call.seed
+
+    @property
+    def candidates(self) -> int:
+        return self.call.candidates
 
     def settings(self) -> GroundingSettings:
         """The first grounding's settings (``GroundingSettings``). A planner that relaxes
@@ -291,23 +309,20 @@ class _Planned:
         the same plan with a new seed): no more batches than without relaxing."""
         from setitup.grounding import GroundingSettings
 
-        return GroundingSettings.create(seed=self.seed, candidates=self.candidates,
+        c = self.call
+        return GroundingSettings.create(seed=c.seed, candidates=c.candidates,
                                         retries=0 if self.relaxes else None,
-                                        time_budget=self.time_budget, device=self.device)
+                                        time_budget=c.time_budget, device=c.device)
 
     def together_key(self) -> str:
         """Equal for requests that ground the same graph with settings alike but the seed."""
         return json.dumps([self.family.name, self.base.model_dump(mode="json"), self.pinned,
                            [g.model_dump(mode="json") for g in self.plan.relations],
-                           self.relaxes, self.candidates, self.time_budget, self.device])
+                           self.relaxes, self.call.candidates, self.call.time_budget,
+                           self.call.device])
 
 
-def _planned(family: str, instruction: str | None = None, objects: Iterable[str] | None = None,
-             scene: Scene | None = None,
-             fixed: Mapping[str, PoseLike] | Iterable[str] | None = None,
-             planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
-             progress: Progress | None = None, model: str | None = None, cache: bool = True,
-             time_budget: float | None = None, device: str = "cpu", llm=None
+def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None, llm=None
              ) -> _Planned | Arrangement:
     """``arrange`` up to grounding: the planned request, or the arrangement already where
     the planner places the objects itself."""
@@ -326,27 +341,27 @@ def _planned(family: str, instruction: str | None = None, objects: Iterable[str]
             progress(message)
 
     reg = registry or get_registry()
-    fam = reg.family(family)
+    fam = reg.family(call.family)
+    instruction, objects, scene, planner = call.instruction, call.objects, call.scene, call.planner
     if instruction is None and objects is None and scene is None:
         instruction, objects = fam.default_request()
     if not instruction or not instruction.strip():
         raise InvalidInputError("an instruction is needed when objects are given "
                                 "(e.g. --instruction 'dinner for two')")
-    base, pinned = _pin(_resolve_scene(fam, objects, scene), fixed)
+    base, pinned = _pin(_resolve_scene(fam, objects, scene), call.fixed)
     t0 = time.perf_counter()
     say(f"planning with the {planner} planner")
-    result = run_plan(fam, instruction, base, planner, reg, model=model, cache=cache,
-                      seed=seed, fixed=pinned, progress=say, llm=llm)
+    result = run_plan(fam, instruction, base, planner, reg, model=call.model, cache=call.cache,
+                      seed=call.seed, fixed=pinned, progress=say, llm=call.llm_settings(llm))
     timings["plan"] = time.perf_counter() - t0
     if result.places_directly:
         posed = result.posed_scene()
         graph = compile_graph(posed, [], reg.relations)
         layout = Layout(scene=posed, relations=[], report=reports.report(graph, posed.poses()),
                         fixed=pinned)
-        return Arrangement(fam.name, instruction, layout, result, seed, 1, timings)
+        return Arrangement(fam.name, instruction, layout, result, call.seed, 1, timings)
     relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
-    return _Planned(fam, instruction, base, pinned, result, reg, relaxes, seed, candidates,
-                    time_budget, device, say, timings)
+    return _Planned(call, fam, instruction, base, pinned, result, reg, relaxes, say, timings)
 
 
 def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
@@ -372,7 +387,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     from setitup.planning.relax import relax_failed
 
     base, plan, pinned, reg, say = p.base, p.plan, p.pinned, p.registry, p.say
-    seed, candidates, device = p.seed, p.candidates, p.device
+    seed, candidates, device = p.seed, p.candidates, p.call.device
     settings = p.settings()
     started = time.perf_counter() if first is None else first.started
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,

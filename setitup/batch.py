@@ -32,13 +32,14 @@ from typing import Any
 
 from pydantic import Field, ValidationError
 
+from setitup.arrangement import arrange_call
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import running
 from setitup.io import write_text_atomic
 from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
-from setitup.requests import ArrangeRequest
+from setitup.requests import ArrangeCall
 
 log = logging.getLogger(__name__)
 
@@ -50,7 +51,7 @@ SUMMARY_FIELDS = ("id", "line", "status", "family", "planner", "seed", "objects"
                   "plan_seconds", "ground_seconds", "worker", "max_rss_mb", "error")
 
 
-class BatchRequest(ArrangeRequest):
+class BatchRequest(ArrangeCall):
     """One line of a batch file: an arrange request and the name of its result folder."""
 
     id: str | None = Field(default=None, pattern=ID_PATTERN,
@@ -112,7 +113,7 @@ def run_request(line_number: int, rid: str, data: dict[str, Any], out: str,
     target = Path(out) / rid
     staging = Path(out) / f".{rid}.{os.getpid()}.partial"
     try:
-        result = BatchRequest.model_validate(data).run(llm)
+        result = arrange_call(BatchRequest.model_validate(data), llm=llm)
         shutil.rmtree(staging, ignore_errors=True)
         result.save(staging, renders=render, started=started)
         if target.exists():

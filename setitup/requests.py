@@ -1,20 +1,26 @@
-"""One arrange request as data: a batch line and a ``POST /arrange`` body are the same model.
+"""One arrange call's options as data: ``setitup.arrange``'s arguments, a batch line, a
+``POST /arrange`` body, the CLI's options and the calls drawn together are one model.
 
-The fields are ``setitup.arrange``'s arguments, validated at the boundary (unknown keys
-refused), so a file, a server and the Python API agree on what a request may say.
+``ArrangeCall`` says *how to run* one call (which family, which objects, which planner and
+model, which seed, how many candidates, how long, on which device). It is not the request's
+meaning (who sits where, what is wanted): that is what the planner reads from the instruction.
+Adding an option means adding a field here and using it where it acts; everything that takes
+a call takes this model. ``ArrangeRequest`` is its former name, kept as an alias.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from setitup.errors import InvalidInputError
 from setitup.models import Pose, Scene
 
 
-class ArrangeRequest(BaseModel):
-    """What to arrange and how: the arguments of ``setitup.arrange``."""
+class ArrangeCall(BaseModel):
+    """What to arrange and how: the options of one ``setitup.arrange`` call."""
 
     model_config = ConfigDict(extra="forbid")
 
@@ -37,25 +43,45 @@ class ArrangeRequest(BaseModel):
     candidates: int = Field(default=16, ge=1, le=256)
     time_budget: float | None = Field(default=None, gt=0, le=3600,
                                       description="seconds the grounding may take")
+    device: str = Field(default="cpu", max_length=20,
+                        description="where the denoisers run: cpu, cuda, cuda:N, mps")
+    cache: bool = Field(default=True, description="reuse cached LLM answers")
 
-    def run(self, llm=None, registry=None, time_budget: float | None = None):
-        """``arrange`` this request (its ``Arrangement``). ``llm``: the caller's
-        ``LLMSettings``, this request's ``api_base`` laid over them; ``time_budget``: a
-        caller's ceiling on the request's own."""
-        from setitup.arrangement import arrange
+    @classmethod
+    def of(cls, **options: Any) -> ArrangeCall:
+        """A call from Python values (any iterable of names, a mapping of poses as tuples),
+        validated; a bad one raises ``InvalidInputError`` naming the field."""
+        from setitup.io import describe_validation_error
 
-        return arrange(**self.arguments(llm, registry, time_budget))
+        if isinstance(options.get("objects"), Iterable) and not isinstance(
+                options["objects"], str | list):
+            options["objects"] = list(options["objects"])
+        fixed = options.get("fixed")
+        if isinstance(fixed, Mapping):
+            options["fixed"] = {k: v if isinstance(v, Pose) else list(v)
+                                for k, v in fixed.items()}
+        elif fixed is not None and not isinstance(fixed, str | list):
+            options["fixed"] = list(fixed)
+        try:
+            return cls.model_validate(options)
+        except ValidationError as exc:
+            raise InvalidInputError(describe_validation_error(exc, "arrange")) from None
 
-    def arguments(self, llm=None, registry=None, time_budget: float | None = None
-                  ) -> dict[str, Any]:
-        """The keyword arguments of ``arrange`` for this request (see ``run``), for one call
-        or for ``arrange_together``."""
+    def capped(self, time_budget: float | None) -> ArrangeCall:
+        """This call under a caller's ceiling on its time budget (a server's ``--max-time``,
+        a batch's): the smaller of the two."""
+        budgets = [b for b in (self.time_budget, time_budget) if b is not None]
+        return self.model_copy(update={"time_budget": min(budgets) if budgets else None})
+
+    def llm_settings(self, llm=None):
+        """The caller's ``LLMSettings`` (None: the defaults) with this call's own
+        ``api_base`` laid over them, where it names one."""
+        if not self.api_base:
+            return llm
         from setitup.llm.settings import LLMSettings
 
-        settings = (llm or LLMSettings()).for_request(self.api_base)
-        budgets = [b for b in (self.time_budget, time_budget) if b is not None]
-        return {"family": self.family, "instruction": self.instruction,
-                "objects": self.objects, "scene": self.scene, "fixed": self.fixed,
-                "planner": self.planner, "seed": self.seed, "candidates": self.candidates,
-                "registry": registry, "model": self.model,
-                "time_budget": min(budgets) if budgets else None, "llm": settings}
+        return (llm or LLMSettings()).for_request(self.api_base)
+
+
+#: The former name of ``ArrangeCall`` (a batch line and a ``POST /arrange`` body).
+ArrangeRequest = ArrangeCall

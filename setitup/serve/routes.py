@@ -14,7 +14,7 @@ from fastapi.responses import FileResponse, JSONResponse, RedirectResponse, Resp
 from pydantic import BaseModel, ConfigDict, Field
 
 from setitup.models import GroundRelation, Scene
-from setitup.requests import ArrangeRequest
+from setitup.requests import ArrangeCall
 from setitup.serve import work
 from setitup.serve.problems import HTTPProblem
 from setitup.serve.service import Service, together_key
@@ -102,7 +102,7 @@ def planners(svc: Service = Depends(service)):
 
 
 @api_router.post("/arrange")
-async def arrange(request: ArrangeRequest, svc: Service = Depends(service)):
+async def arrange(request: ArrangeCall, svc: Service = Depends(service)):
     """Arrange objects for an instruction: the layout document (docs/layout-format.md) with
     ``id`` and ``links`` to its renders."""
     config = svc.config

@@ -14,7 +14,7 @@ from setitup.serve.problems import HTTPProblem
 from setitup.serve.store import LayoutStore
 
 if TYPE_CHECKING:
-    from setitup.requests import ArrangeRequest
+    from setitup.requests import ArrangeCall
     from setitup.serve.app import ServeConfig
 
 
@@ -118,7 +118,7 @@ class Service:
                                    f"{candidates}")
 
 
-def together_key(request: ArrangeRequest, budget: float) -> str | None:
+def together_key(request: ArrangeCall, budget: float) -> str | None:
     """Requests with one key may be drawn together (``arrangement.arrange_together``, which
     groups by the planned graph itself): the same request but for its seed. A request that
     names a model is not: an LLM's plans need not agree, and its calls would queue."""

@@ -94,19 +94,18 @@ def arrange_together_task(bodies: list[dict[str, Any]], llm: dict[str, Any] | No
     workers' one torch thread)."""
     from setitup.arrangement import arrange_together
     from setitup.llm.settings import LLMSettings
-    from setitup.requests import ArrangeRequest
+    from setitup.requests import ArrangeCall
 
     started = time.perf_counter()
     settings = LLMSettings.model_validate(llm) if llm else None
-    calls: list[dict[str, Any] | Exception] = []
+    calls: list[ArrangeCall | Exception] = []
     for body in bodies:
         try:
-            calls.append(ArrangeRequest.model_validate(body).arguments(settings,
-                                                                       time_budget=time_budget))
-        except Exception as exc:
+            calls.append(ArrangeCall.model_validate(body).capped(time_budget))
+        except ValidationError as exc:  # the route validated it already: a changed model
             calls.append(exc)
     valid = [c for c in calls if not isinstance(c, Exception)]
-    results = iter(arrange_together(valid))
+    results = iter(arrange_together(valid, llm=settings))
     answers = []
     for call in calls:
         result = call if isinstance(call, Exception) else next(results)
