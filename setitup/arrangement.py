@@ -280,6 +280,12 @@ def arrange_together(calls: list[ArrangeCall | dict[str, Any]], registry=None, l
     return out
 
 
+#: The options of a call that planning consumes (their outcome is the plan itself), and the
+#: seed, which requests drawn together differ in.
+PLANNING_INPUTS = {"seed", "instruction", "objects", "scene", "fixed", "planner", "model",
+                   "api_base", "cache"}
+
+
 @dataclass
 class _Planned:
     """A request planned and not yet grounded: ``arrange``'s first half."""
@@ -315,11 +321,13 @@ class _Planned:
                                         time_budget=c.time_budget, device=c.device)
 
     def together_key(self) -> str:
-        """Equal for requests that ground the same graph with settings alike but the seed."""
+        """Equal for requests that ground the same graph with settings alike but the seed:
+        the plan's outcome (scene, fixed objects, relations) and every option of the call
+        that is not planning's input, so an option added to ``ArrangeCall`` joins the key."""
+        grounding = self.call.model_dump(mode="json", exclude=PLANNING_INPUTS)
         return json.dumps([self.family.name, self.base.model_dump(mode="json"), self.pinned,
                            [g.model_dump(mode="json") for g in self.plan.relations],
-                           self.relaxes, self.call.candidates, self.call.time_budget,
-                           self.call.device])
+                           self.relaxes, grounding], sort_keys=True)
 
 
 def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None, llm=None
