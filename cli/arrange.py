@@ -75,6 +75,10 @@ def arrange(
     seed: int = typer.Option(0, help="seed of the sampler"),
     candidates: int = typer.Option(16, min=1, max=256, help="layouts sampled, best kept"),
     time_budget: float | None = TIME_BUDGET_OPTION,
+    first_share: float | None = typer.Option(
+        None, "--first-share", min=0.01, max=1.0, help="draw a first batch of this share of "
+        "the candidates, a full one only where it has no clean candidate (faster, a little "
+        "less tidy)"),
     device: str = DEVICE_OPTION,
     out: Path | None = typer.Option(None, "--out", help="output folder (default "
                                     "./setitup-out/<timestamp>)"),
@@ -111,7 +115,7 @@ def arrange(
     call = ArrangeCall.of(family=family, instruction=instruction, objects=objects or None,
                           scene=scene, fixed=_fixed(fixed) or None, planner=planner, seed=seed,
                           candidates=candidates, model=model, cache=not no_cache,
-                          time_budget=time_budget, device=device)
+                          time_budget=time_budget, device=device, first_share=first_share)
     with console.status("arranging", spinner="dots") as status:
         result = arrange_call(call, reg, progress=lambda m: status.update(m), llm=settings)
         result.timings["import"] = t_import - t_start

@@ -316,9 +316,11 @@ class _Planned:
         from setitup.grounding import GroundingSettings
 
         c = self.call
-        return GroundingSettings.create(seed=c.seed, candidates=c.candidates,
-                                        retries=0 if self.relaxes else None,
-                                        time_budget=c.time_budget, device=c.device)
+        settings = GroundingSettings.create(seed=c.seed, candidates=c.candidates,
+                                            retries=0 if self.relaxes else None,
+                                            time_budget=c.time_budget, device=c.device)
+        settings.first_share = c.first_share
+        return settings
 
     def together_key(self) -> str:
         """Equal for requests that ground the same graph with settings alike but the seed:

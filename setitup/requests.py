@@ -46,6 +46,10 @@ class ArrangeCall(BaseModel):
     device: str = Field(default="cpu", max_length=20,
                         description="where the denoisers run: cpu, cuda, cuda:N, mps")
     cache: bool = Field(default=True, description="reuse cached LLM answers")
+    first_share: float | None = Field(
+        default=None, gt=0, le=1, description="draw a first batch of this share of the "
+        "candidates, and a full one only where it has no clean candidate (faster, a little "
+        "less tidy: GroundingSettings.first_share)")
 
     @classmethod
     def of(cls, **options: Any) -> ArrangeCall:

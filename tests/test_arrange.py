@@ -116,3 +116,30 @@ def test_arranging_together_answers_every_call_as_it_is_alone(one_thread):
         assert answer.poses == alone.poses and answer.relations == alone.relations
         assert answer.report == alone.report
     assert answers[0].poses != answers[2].poses
+
+
+def test_a_first_share_draws_a_smaller_first_batch_from_the_api_and_the_cli(tmp_path):
+    """``first_share``, an option added to ``ArrangeCall`` (and a CLI flag), reaches the
+    grounding: a first batch of 2 of 8 candidates that has a clean one is the answer, as
+    a call of 2 candidates gives it."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from setitup.arrangement import arrange_call
+    from setitup.requests import ArrangeCall
+    from setitup_cli.app import app
+
+    small = {"family": "dining", "instruction": "dinner for one", "candidates": 8,
+             "objects": ["serving_plate_1", "fork_1", "knife_1"], "seed": 3}
+    quick = arrange_call(ArrangeCall.of(**small, first_share=0.25))
+    two = arrange_call(ArrangeCall.of(**(small | {"candidates": 2})))
+    eight = arrange_call(ArrangeCall.of(**small))
+    assert quick.ok and two.ok and quick.poses == two.poses != eight.poses
+    cli = CliRunner().invoke(app, ["arrange", "-f", "dining", "-i", small["instruction"],
+                                   "-o", ",".join(small["objects"]), "--candidates", "8",
+                                   "--seed", "3", "--first-share", "0.25", "--json",
+                                   "--no-render", "--out", str(tmp_path / "o")])
+    assert cli.exit_code == 0, cli.output
+    doc = json.loads(cli.stdout)
+    assert {o["name"]: tuple(o["pose"]) for o in doc["objects"]} == quick.poses
