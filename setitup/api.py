@@ -8,7 +8,7 @@ from typing import Any
 from setitup.errors import InvalidInputError
 from setitup.extract import active_relations
 from setitup.io import load_scene
-from setitup.models import GroundRelation, Scene
+from setitup.models import GroundRelation, Scene, object_names
 from setitup.registry import Registry, get_registry
 
 
@@ -84,7 +84,7 @@ def family_objects(family: str, objects: list[str], reg: Registry | None = None)
     ``objects`` items may also be comma-separated lists."""
     reg = reg or get_registry()
     fam = reg.family(family)
-    names = [n.strip() for item in objects for n in item.split(",") if n.strip()]
+    names = object_names(objects)
     if not names:
         raise InvalidInputError("no objects given (e.g. --objects plate_1,fork_1,knife_1)")
     return fam.objects(names)

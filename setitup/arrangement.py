@@ -20,7 +20,16 @@ from setitup.document import LayoutDocument
 from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
 from setitup.io import write_bytes_atomic
-from setitup.models import GroundRelation, Layout, LayoutReport, Plan, Pose, Scene, SceneObject
+from setitup.models import (
+    GroundRelation,
+    Layout,
+    LayoutReport,
+    Plan,
+    Pose,
+    Scene,
+    SceneObject,
+    object_names,
+)
 from setitup.requests import ArrangeCall
 
 if TYPE_CHECKING:  # the grounding imports torch: loaded only when a request is grounded
@@ -173,7 +182,7 @@ def _resolve_scene(family: TaskFamily, objects: Iterable[str] | None, scene: Sce
                 update["height"] = entry.height
             filled.append(o.model_copy(update=update) if update else o)
         return scene.model_copy(update={"objects": filled})
-    names = [n.strip() for item in objects or [] for n in item.split(",") if n.strip()]
+    names = object_names(objects)
     if not names:
         raise InvalidInputError("no objects given (e.g. --objects serving_plate_1,fork_1)")
     return family.objects(names)
@@ -336,7 +345,6 @@ def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None,
              ) -> _Planned | Arrangement:
     """``arrange`` up to grounding: the planned request, or the arrangement already where
     the planner places the objects itself."""
-    from setitup.planning import ALIASES
     from setitup.planning import plan as run_plan
     from setitup.registry import get_registry
 
@@ -370,7 +378,7 @@ def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None,
         layout = Layout(scene=posed, relations=[], report=reports.report(graph, posed.poses()),
                         fixed=pinned)
         return Arrangement(fam.name, instruction, layout, result, call.seed, 1, timings)
-    relaxes = reg.planner(ALIASES.get(planner, planner)).relaxes
+    relaxes = reg.planner(planner).relaxes
     return _Planned(call, fam, instruction, base, pinned, result, reg, relaxes, say, timings)
 
 

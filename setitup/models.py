@@ -11,7 +11,7 @@ the bad field and value. Numerical work happens on numpy arrays taken from them 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -51,6 +51,13 @@ class Table(_Model):
     @property
     def center(self) -> tuple[float, float]:
         return (self.length / 2.0, self.depth / 2.0)
+
+
+
+def object_names(items: Iterable[str] | None) -> list[str]:
+    """Object names or specs (``fork_1``, ``plate:0.3x0.3``) from items that may each be a
+    comma-separated list, as ``--objects`` and request bodies give them."""
+    return [n.strip() for item in items or [] for n in item.split(",") if n.strip()]
 
 
 class Pose(_Model):

@@ -86,6 +86,10 @@ class PluginRecord:
         }
 
 
+#: Other names people use for planners, resolved wherever a planner is looked up.
+PLANNER_ALIASES = {"rules": "offline", "rule": "offline"}
+
+
 class Registry:
     """What the loaded plugins registered, by name, and the record of every plugin."""
 
@@ -122,8 +126,9 @@ class Registry:
             raise UnknownNameError("LLM provider", name, sorted(self.providers)) from None
 
     def planner(self, name: str) -> Any:
+        """The planner ``name``, or the one it is another name for (``PLANNER_ALIASES``)."""
         try:
-            return self.planners[name]
+            return self.planners[PLANNER_ALIASES.get(name, name)]
         except KeyError:
             raise UnknownNameError("planner", name, sorted(self.planners)) from None
 

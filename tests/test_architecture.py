@@ -103,3 +103,31 @@ def test_no_function_of_the_server_is_over_80_lines():
             if is_function and node.end_lineno - node.lineno + 1 > 80:
                 long.append(f"{path.name}:{node.name}")
     assert long == []
+
+
+#: The relation types the core's offline reader and checks name (placement grammar, plan
+#: checks, prompts) come from the relation library shipped in plugins/relations: a family
+#: plugin that wants the offline reader needs these distributions installed
+#: (docs/architecture.md says so).
+CORE_RELATION_FILES = ("planning", "evaluation", "api.py", "models.py")
+RELATION_LIBRARY = {"setitup-relations", "setitup-sorted"}
+
+
+def test_the_relation_names_the_core_uses_are_all_the_built_in_librarys(relations, registry):
+    """The core names no built-in family; it does name relation types (the offline reader
+    compiles wishes to them). Every one it names must be registered by the built-in relation
+    library's distribution, so that dependency is explicit and checked, not accidental."""
+    library = {name for name in relations
+               if registry.owner("relation", name).distribution in RELATION_LIBRARY}
+    named: dict[str, set[str]] = {}
+    for path in CORE.rglob("*.py"):
+        rel = path.relative_to(CORE).as_posix()
+        if not rel.startswith(CORE_RELATION_FILES):
+            continue
+        strings = {n.value for n in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
+                   if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+        for name in strings & set(relations):
+            named.setdefault(name, set()).add(rel)
+    assert named, "the core names no relation type: update this test and the docs"
+    outside = {n: sorted(p) for n, p in named.items() if n not in library}
+    assert outside == {}, outside

@@ -250,3 +250,12 @@ def test_plugin_discovery_does_not_import_torch_or_pybullet():
             "print('torch' in sys.modules, 'pybullet' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False", "False"]
+
+
+def test_a_planner_alias_resolves_in_the_registry_as_in_plan(registry):
+    """``Registry.planner("rules")`` raised while ``api.plan`` accepted it: one place now."""
+    assert registry.planner("rules") is registry.planner("offline")
+    from setitup import api
+
+    plan = api.plan("dining", "dinner for one", ["serving_plate_1", "fork_1"], "rules")
+    assert plan.planner == "offline"

@@ -14,9 +14,10 @@ from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
 from setitup.models import Plan, Scene
 from setitup.planner import PlanRequest
+from setitup.registry import PLANNER_ALIASES
 
-#: Other names people use for planners.
-ALIASES = {"rules": "offline", "rule": "offline"}
+#: Other names people use for planners (the registry resolves them: ``Registry.planner``).
+ALIASES = PLANNER_ALIASES
 
 
 def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "offline",
@@ -28,8 +29,8 @@ def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "off
     from setitup.registry import get_registry
 
     reg = registry or get_registry()
-    name = ALIASES.get(planner, planner)
-    method = reg.planner(name)
+    method = reg.planner(planner)
+    name = method.name
     if not instruction.strip():
         raise InvalidInputError("the instruction is empty")
     if method.needs_model and not model:

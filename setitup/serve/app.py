@@ -24,10 +24,10 @@ from fastapi.exceptions import RequestValidationError
 from setitup.errors import SetItUpError
 from setitup.serve import work
 from setitup.serve.problems import HTTPProblem, problem
-from setitup.serve.routes import CheckRequest, PlanRequest, api_router, viewer_router
+from setitup.serve.routes import CheckRequest, PlanCall, api_router, viewer_router
 from setitup.serve.service import Service
 
-__all__ = ["CheckRequest", "HTTPProblem", "PlanRequest", "ServeConfig", "create_app"]
+__all__ = ["CheckRequest", "HTTPProblem", "PlanCall", "ServeConfig", "create_app"]
 
 log = logging.getLogger(__name__)
 

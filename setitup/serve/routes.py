@@ -21,8 +21,9 @@ from setitup.serve.service import Service, together_key
 from setitup.serve.store import VIEWS
 
 
-class PlanRequest(BaseModel):
-    """``POST /plan``: what ``setitup plan`` takes."""
+class PlanCall(BaseModel):
+    """``POST /plan``: the options of one plan call, what ``setitup plan`` takes (not the
+    planner plugins' ``setitup.planner.PlanRequest``, which a planner is handed)."""
 
     model_config = ConfigDict(extra="forbid")
 
@@ -117,7 +118,7 @@ async def arrange(request: ArrangeCall, svc: Service = Depends(service)):
 
 
 @api_router.post("/plan")
-async def plan(request: PlanRequest, svc: Service = Depends(service)):
+async def plan(request: PlanCall, svc: Service = Depends(service)):
     """The ground relations a planner proposes (``setitup plan --json``)."""
     svc.check_limits(request)
     result = await svc.run(work.plan_task, request.model_dump(mode="json"), svc.config.llm,

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
+from setitup.models import object_names
 from setitup.serve.pool import QueueFull, WorkerLost, WorkerPool
 from setitup.serve.problems import HTTPProblem
 from setitup.serve.store import LayoutStore
@@ -107,8 +108,8 @@ class Service:
     def check_limits(self, request) -> None:
         """An arrange or plan request within this server's object and candidate limits."""
         config = self.config
-        count = len(request.scene.objects) if request.scene else len(
-            [n for item in request.objects or [] for n in item.split(",") if n.strip()])
+        count = (len(request.scene.objects) if request.scene
+                 else len(object_names(request.objects)))
         if count > config.max_objects:
             raise HTTPProblem(422, f"{count} objects: this server takes at most "
                                    f"{config.max_objects} (--max-objects)")
