@@ -192,22 +192,17 @@ def _pin(scene: Scene, fixed: Mapping[str, PoseLike] | Iterable[str] | None
          ) -> tuple[Scene, list[str]]:
     if not fixed:
         return scene, []
-    index = scene.index()
     objects: list[SceneObject] = list(scene.objects)
-    pinned = fixed.items() if isinstance(fixed, Mapping) else ((n, None) for n in fixed)
-    names = []
-    for name, pose in pinned:
-        if name not in index:
-            raise InvalidInputError(f"fixed object {name!r} is not among the objects "
-                                    f"({', '.join(scene.names)})")
+    pinned = dict(fixed.items()) if isinstance(fixed, Mapping) else dict.fromkeys(fixed)
+    for i in scene.fixed_indices(pinned, posed=False):
+        pose = pinned[objects[i].name]
         if pose is not None:
             pose = pose if isinstance(pose, Pose) else Pose.model_validate(list(pose))
-            objects[index[name]] = objects[index[name]].model_copy(update={"pose": pose})
-        elif objects[index[name]].pose is None:
-            raise InvalidInputError(f"fixed object {name!r} has no pose: give NAME=x,y,theta")
-        names.append(name)
-    return Scene.model_validate({"table": scene.table.model_dump(),
-                                 "objects": [o.model_dump() for o in objects]}), names
+            objects[i] = objects[i].model_copy(update={"pose": pose})
+    posed = Scene.model_validate({"table": scene.table.model_dump(),
+                                  "objects": [o.model_dump() for o in objects]})
+    posed.fixed_indices(pinned)  # each has a pose now: given here, or the scene's own
+    return posed, list(pinned)
 
 
 def arrange(family: str, instruction: str | None = None, objects: Iterable[str] | None = None,

@@ -141,6 +141,24 @@ class Scene(_Model):
     def index(self) -> dict[str, int]:
         return {o.name: i for i, o in enumerate(self.objects)}
 
+    def fixed_indices(self, fixed: Iterable[str], posed: bool = True) -> list[int]:
+        """The indices of the objects named ``fixed``, checked once for everyone who fixes
+        objects (arranging, grounding): each is among the objects and, where ``posed``,
+        has a pose to keep. Raises ``InvalidInputError`` naming the object."""
+        from setitup.errors import InvalidInputError
+
+        index = self.index()
+        out = []
+        for name in fixed:
+            if name not in index:
+                raise InvalidInputError(f"fixed object {name!r} is not among the objects "
+                                        f"({', '.join(self.names)})")
+            if posed and self.objects[index[name]].pose is None:
+                raise InvalidInputError(f"fixed object {name!r} has no pose to keep: give "
+                                        "NAME=x,y,theta")
+            out.append(index[name])
+        return out
+
     def sizes(self) -> np.ndarray:
         """``(N, 2)`` array of sizes."""
         return np.array([o.size for o in self.objects], dtype=float).reshape(-1, 2)

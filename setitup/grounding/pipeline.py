@@ -135,15 +135,8 @@ def affordable_candidates(candidates: int, remaining: float, batch_seconds: floa
 def _pins(scene: Scene, fixed: Iterable[str]) -> tuple[dict[int, np.ndarray], np.ndarray]:
     """The fixed objects' poses by index, and the ``(N,)`` mask of the objects refinement
     must not move."""
-    index = scene.index()
-    pinned = {}
-    for name in fixed:
-        if name not in index:
-            raise InvalidInputError(f"fixed object {name!r} is not in the scene")
-        obj = scene.objects[index[name]]
-        if obj.pose is None:
-            raise InvalidInputError(f"fixed object {name!r} has no pose to keep")
-        pinned[index[name]] = np.array(obj.pose.as_tuple())
+    pinned = {i: np.array(scene.objects[i].pose.as_tuple())
+              for i in scene.fixed_indices(fixed)}
     mask = np.zeros(len(scene.objects), bool)
     mask[list(pinned)] = True
     return pinned, mask
@@ -441,9 +434,14 @@ def contain_stacks(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) ->
 
 
 def _pin(poses: np.ndarray, pinned: dict[int, np.ndarray]) -> np.ndarray:
+    """``poses (C, N, 3)`` with the fixed objects at their poses (a copy: the caller's
+    array is left as it was)."""
+    if not pinned:
+        return poses
+    out = poses.copy()
     for i, p in pinned.items():
-        poses[:, i] = p
-    return poses
+        out[:, i] = p
+    return out
 
 
 def graph_schedule(graph: CompiledGraph) -> Schedule:

@@ -83,3 +83,24 @@ def test_a_callers_later_rounds_share_the_budget_and_the_extra_share():
     assert pipeline.batch_fits(16, None, 5.0) and pipeline.batch_fits(16, now + 100, 1.0)
     assert not pipeline.batch_fits(16, now + 0.01, 10.0)
     assert pipeline.attempt_seed(3, 2) == 3 + 2 * pipeline.SEED_STRIDE
+
+
+def test_fixed_objects_are_checked_in_one_place_with_one_message(relations):
+    import pytest
+
+    import setitup
+    from setitup.errors import InvalidInputError
+
+    scene = setting(1.75, 1.87)
+    with pytest.raises(InvalidInputError, match="'nope' is not among the objects") as grounded:
+        pipeline.ground(scene, [], relations, fixed=["nope"])
+    with pytest.raises(InvalidInputError, match="'nope' is not among the objects") as arranged:
+        setitup.arrange(family="dining", instruction="dinner for one", candidates=2,
+                        objects=["serving_plate_1", "fork_1"], fixed={"nope": (1, 1, 0)})
+    assert str(grounded.value).split(" (")[0] == str(arranged.value).split(" (")[0]
+
+
+def test_pinning_leaves_the_callers_poses_as_they_were():
+    poses = np.zeros((2, 3, 3))
+    pinned = pipeline._pin(poses, {1: np.array([1.0, 2.0, 0.5])})
+    assert np.all(poses == 0) and np.all(pinned[:, 1] == [1.0, 2.0, 0.5])
