@@ -20,7 +20,7 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, RootModel
 
 from setitup.errors import InvalidInputError
 from setitup.io import validate
-from setitup.models import NAME_PATTERN, Example, Plan, Scene, SceneObject, Table
+from setitup.models import NAME_PATTERN, Example, Plan, Scene, SceneObject, Table, natural_key
 
 Render = Literal["box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant", "laptop",
                  "screen"]
@@ -77,6 +77,13 @@ class Catalog(BaseModel):
     def role_of(self, obj: SceneObject) -> str:
         found = self.find(obj.name) or self.find(obj.category)
         return found.role if found else "other"
+
+    def names_of(self, scene: Scene, *roles: str, scene_order: bool = False) -> list[str]:
+        """The names of ``scene``'s objects of ``roles``: in natural order (``fork_2``
+        before ``fork_10``), or in the order the scene lists them (``scene_order``: where a
+        person's order decides, as a dressing table's bottles)."""
+        names = [o.name for o in scene.objects if self.role_of(o) in roles]
+        return names if scene_order else sorted(names, key=natural_key)
 
 
 class InstructionSplit(BaseModel):

@@ -54,6 +54,11 @@ class Table(_Model):
 
 
 
+def natural_key(name: str) -> tuple:
+    """Sort key putting ``fork_2`` before ``fork_10``."""
+    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
+
+
 def object_names(items: Iterable[str] | None) -> list[str]:
     """Object names or specs (``fork_1``, ``plate:0.3x0.3``) from items that may each be a
     comma-separated list, as ``--objects`` and request bodies give them."""

@@ -133,3 +133,17 @@ def test_a_copied_plan_with_other_relations_carries_no_stale_graph():
     relaxed = plan.model_copy(update={"relations": plan.relations[:-1]})
     assert relaxed.compiled is None
     assert plan.model_copy().compiled is plan.compiled  # the same content: still its graph
+
+
+def test_a_catalog_names_a_roles_objects_in_natural_or_scene_order():
+    from setitup.family import Catalog
+
+    catalog = Catalog.model_validate({"entries": [
+        {"category": "fork", "size": [0.05, 0.2], "height": 0.02, "role": "cutlery"},
+        {"category": "plate", "size": [0.3, 0.3], "height": 0.03, "role": "dish"}]})
+    scene = Scene.model_validate({"objects": [
+        {"name": n, "category": n.split("_")[0], "size": [0.05, 0.2]}
+        for n in ("fork_10", "plate_1", "fork_2")]})
+    assert catalog.names_of(scene, "cutlery") == ["fork_2", "fork_10"]
+    assert catalog.names_of(scene, "cutlery", scene_order=True) == ["fork_10", "fork_2"]
+    assert catalog.names_of(scene, "cutlery", "dish") == ["fork_2", "fork_10", "plate_1"]

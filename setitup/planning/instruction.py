@@ -11,6 +11,10 @@ from __future__ import annotations
 import re
 from contextvars import ContextVar
 
+from setitup.models import natural_key
+
+__all__ = ["KEYWORDS_SEEN", "mentions", "natural_key", "normalise"]
+
 #: The keywords ``mentions`` matched while a request is read (``planning.accounting`` uses
 #: them to tell which clauses a family's style or activity rules read); None: not recording.
 KEYWORDS_SEEN: ContextVar[list[str] | None] = ContextVar("keywords_seen", default=None)
@@ -45,11 +49,6 @@ def mentions(text: str, *words: str) -> bool:
     if seen is not None and found:
         seen += found
     return bool(found)
-
-
-def natural_key(name: str) -> tuple:
-    """Sort key putting ``fork_2`` before ``fork_10``."""
-    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
 
 
 def _one_edit(a: str, b: str) -> bool:

@@ -30,20 +30,16 @@ from setitup.plugin import (
 from .params import DressingParameters
 
 CLUSTERS = ("skincare", "makeup", "jewellery", "accessory", "hair", "fragrance")
-
-
-def _names(scene: Scene, catalog: Catalog, role: str) -> list[str]:
-    """The objects of ``role`` in the order the scene lists them: where nothing else decides
-    (the skincare bottles, the makeup beside its main piece), things stand left to right (or
-    outward from the main piece) in the order a person gave them, as in every example and dev
-    layout with two or more skincare or makeup items (alphabetical order put the cleanser
-    left of a moisturiser listed before it)."""
-    return [o.name for o in scene.objects if catalog.role_of(o) == role]
+# A role's objects are taken in the order the scene lists them (``scene_order``): where nothing
+# else decides (the skincare bottles, the makeup beside its main piece), things stand left to
+# right (or outward from the main piece) in the order a person gave them, as in every example
+# and dev layout with two or more skincare or makeup items (alphabetical order put the
+# cleanser left of a moisturiser listed before it).
 
 
 def infer_containers_count(scene: Scene, catalog: Catalog) -> list[str]:
     """The trays: each one can hold one cluster of small items."""
-    return _names(scene, catalog, "container")
+    return catalog.names_of(scene, "container", scene_order=True)
 
 
 def infer_the_handedness(ctx: RuleContext) -> Literal["right", "left"]:
@@ -51,7 +47,7 @@ def infer_the_handedness(ctx: RuleContext) -> Literal["right", "left"]:
 
 
 def classify_into_clusters(scene: Scene, catalog: Catalog) -> dict[str, list[str]]:
-    return {role: _names(scene, catalog, role) for role in CLUSTERS}
+    return {role: catalog.names_of(scene, role, scene_order=True) for role in CLUSTERS}
 
 
 def arrange_the_mirror(mirrors: list[str], plan: PlanBuilder) -> None:
@@ -200,7 +196,7 @@ def dressing_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> P
     plan.note(f"{params.handedness}-handed user at the front edge, facing the mirror")
     trays = infer_containers_count(scene, catalog)
     clusters = classify_into_clusters(scene, catalog)
-    mirrors = _names(scene, catalog, "mirror")
+    mirrors = catalog.names_of(scene, "mirror", scene_order=True)
     arrange_the_mirror(mirrors, plan)
     loose = arrange_skincare_items(clusters["skincare"], trays, sizes, weak, plan)
     arrange_makeup_items(clusters["makeup"], mirrors, sizes, strong, seat, plan)

@@ -35,11 +35,6 @@ from ..grids import two_rows
 from .params import Activity, CoffeeParameters, SeatSpec
 
 
-def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:
-    return sorted((o.name for o in scene.objects if catalog.role_of(o) in roles),
-                  key=natural_key)
-
-
 def _without_table_name(instruction: str) -> str:
     """'coffee table' names the furniture, not a drink."""
     return re.sub(r"coffee[\s_-]*tables?", "table", instruction, flags=re.IGNORECASE)
@@ -86,7 +81,7 @@ def infer_the_number_of_participants(ctx: RuleContext, activity: Activity, scene
         return max(1, min(8, said))
     if activity == "party":
         return 4
-    cups = len(_names(scene, catalog, "cup"))
+    cups = len(catalog.names_of(scene, "cup"))
     if activity == "game":
         return max(2, cups)
     return max(1, cups) if activity == "drinks" else 1
@@ -104,15 +99,15 @@ def infer_participants_locations(activity: Activity, n: int, table: Table) -> li
 
 def extract_storage_and_decoration_objects(scene: Scene, catalog: Catalog
                                            ) -> tuple[list[str], list[str]]:
-    return (_names(scene, catalog, "storage", "small_item", "magazine"),
-            _names(scene, catalog, "decoration"))
+    return (catalog.names_of(scene, "storage", "small_item", "magazine"),
+            catalog.names_of(scene, "decoration"))
 
 
 def categorize_objects_by_usage(scene: Scene, catalog: Catalog
                                 ) -> tuple[list[str], list[str], list[str]]:
-    return (_names(scene, catalog, "shared", "game"), _names(scene, catalog, "cup", "plate",
+    return (catalog.names_of(scene, "shared", "game"), catalog.names_of(scene, "cup", "plate",
                                                              "device"),
-            _names(scene, catalog, "other"))
+            catalog.names_of(scene, "other"))
 
 
 def _storage_parts(storage: list[str], scene: Scene, catalog: Catalog):

@@ -23,16 +23,10 @@ from setitup.plugin import (
     dominant_left,
     finish,
     mentions,
-    natural_key,
     read_request,
 )
 
 from .params import StudyParameters
-
-
-def _names(scene: Scene, catalog: Catalog, *roles: str) -> list[str]:
-    return sorted((o.name for o in scene.objects if catalog.role_of(o) in roles),
-                  key=natural_key)
 
 
 def infer_the_handedness(ctx: RuleContext, activity: str | None = None
@@ -48,9 +42,9 @@ def infer_the_activity(ctx: RuleContext, scene: Scene, catalog: Catalog) -> str:
     """What the user works on, from the request's positive words (a negated 'no laptop', or
     an object named only to be placed, triggers nothing)."""
     text = ctx.text
-    has_paper = bool(_names(scene, catalog, "io_device") and any(
+    has_paper = bool(catalog.names_of(scene, "io_device") and any(
         (catalog.find(n).category if catalog.find(n) else "") == "paper"
-        for n in _names(scene, catalog, "io_device")))
+        for n in catalog.names_of(scene, "io_device")))
     if mentions(text, "laptop", "laptops") and mentions(text, "work", "working", "use",
                                                         "using", "on my laptop"):
         return "laptop"
@@ -67,12 +61,12 @@ def infer_the_activity(ctx: RuleContext, scene: Scene, catalog: Catalog) -> str:
         return "notepad"
     if mentions(text, "study", "studying"):
         return "reading"
-    devices = _names(scene, catalog, "io_device", "input_device", "output_device")
+    devices = catalog.names_of(scene, "io_device", "input_device", "output_device")
     return "laptop" if devices else "reading"
 
 
 def extract_main_devices(scene: Scene, catalog: Catalog) -> list[str]:
-    return _names(scene, catalog, "io_device", "input_device", "output_device")
+    return catalog.names_of(scene, "io_device", "input_device", "output_device")
 
 
 def categorize_main_devices_based_on_functions(devices: list[str], scene: Scene,
@@ -90,7 +84,7 @@ def associating_objects(devices: list[str], scene: Scene, catalog: Catalog) -> d
     out: dict[str, list[str]] = {d: [] for d in devices}
     if not devices:
         return out
-    pointers, pens = _names(scene, catalog, "pointer"), _names(scene, catalog, "pen")
+    pointers, pens = catalog.names_of(scene, "pointer"), catalog.names_of(scene, "pen")
     cats = {d: (catalog.find(d).category if catalog.find(d) else d) for d in devices}
     for p in pointers:
         host = next((d for d in devices if cats[d] == "keyboard"),
@@ -183,7 +177,7 @@ def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan
     lamp at the back on the dominant side, the drink in the middle row at the dominant edge
     (both examples with a drink); anything else at the back on the non-dominant side (listed
     as fallback)."""
-    books = _names(scene, catalog, "reference")
+    books = catalog.names_of(scene, "reference")
     weak, strong = _weak(seat), _dominant(seat)
     for b in books:
         plan.add("back_half", b)
@@ -194,10 +188,10 @@ def locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan
         plan.add("aligned_in_horizontal_line", *books)
     for a, b in itertools.pairwise(books):
         plan.add("left_of", a, b)
-    for lamp in _names(scene, catalog, "light"):
+    for lamp in catalog.names_of(scene, "light"):
         plan.add("back_half", lamp)
         plan.add(f"{strong}_half", lamp)
-    for mug in _names(scene, catalog, "drink"):
+    for mug in catalog.names_of(scene, "drink"):
         plan.add(f"{strong}_half", mug)
         plan.add("central_row", mug)
         plan.add(f"near_{strong}_edge", mug)
@@ -225,7 +219,7 @@ def study_desk_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
     locate_input_devices_and_their_associates(inputs, associated, seat, plan)
     locate_output_devices_and_their_associates(outputs, associated, seat, plan)
     locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, seat, plan,
-                                           set(_names(scene, catalog, "pen")))
+                                           set(catalog.names_of(scene, "pen")))
     locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan)
     return finish(plan, ctx, seat, [seat], _dominant(seat))
 
