@@ -73,7 +73,7 @@ def main() -> None:
             relations.append(added)
         held = clean = 0
         for seed in range(args.seeds):
-            report = api.ground(scene, relations, seed=seed, reg=reg).layout.report
+            report = api.ground(scene, relations, seed=seed, registry=reg).layout.report
             last = report.relations[-1]
             held += extra is None or last.holds
             clean += report.ok

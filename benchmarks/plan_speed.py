@@ -22,7 +22,7 @@ from setitup import api
 
 def _timed(family: str, instruction: str, objects: list[str], reg) -> float:
     t0 = time.perf_counter()
-    api.plan(family, instruction, objects, reg=reg)
+    api.plan(family, instruction, objects, registry=reg)
     return time.perf_counter() - t0
 
 

@@ -157,7 +157,7 @@ def _pipeline_row(registry, relation, model, meta, trials: int) -> list[int]:
                     {"name": name, "size": [float(v) for v in batch.sizes[i, j]]}
                     for j, name in enumerate(names)]})
                 result = api.ground(scene, [GroundRelation(relation="sorted", objects=names)],
-                                    seed=i, reg=registry)
+                                    seed=i, registry=registry)
                 ok += int(all(c.holds for c in result.layout.report.relations))
             row.append(ok)
         return row
@@ -174,7 +174,7 @@ def composed(registry, out: Path | None) -> list[dict]:
             {"name": n, "size": list(s), "category": n.rsplit("_", 1)[0]}
             for n, s in objects.items()]})
         ground = [GroundRelation(relation=r, objects=o) for r, o in relations]
-        result = api.ground(scene, ground, seed=0, reg=registry)
+        result = api.ground(scene, ground, seed=0, registry=registry)
         report = result.layout.report
         held = sum(c.holds for c in report.relations)
         sorted_held = [c.holds for c in report.relations if c.relation.relation == "sorted"]

@@ -16,9 +16,9 @@ def registry() -> Registry:
     return get_registry()
 
 
-def relation_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
+def relation_catalog(registry: Registry | None = None) -> list[dict[str, Any]]:
     """Every registered relation type's metadata and the distribution that provides it."""
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     out = []
     for name, relation in reg.relations.items():
         owner = reg.owner("relation", name)
@@ -31,9 +31,10 @@ def relation_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
     return out
 
 
-def check_scene(scene: Scene | str | Path, reg: Registry | None = None) -> list[GroundRelation]:
+def check_scene(scene: Scene | str | Path, registry: Registry | None = None
+                ) -> list[GroundRelation]:
     """The active relations of a posed scene (or of a layout file)."""
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     if not isinstance(scene, Scene):
         scene = load_scene(scene)
     if not scene.is_posed:
@@ -43,9 +44,9 @@ def check_scene(scene: Scene | str | Path, reg: Registry | None = None) -> list[
     return active_relations(scene, reg.relations.values())
 
 
-def relation_docs(reg: Registry | None = None) -> str:
+def relation_docs(registry: Registry | None = None) -> str:
     """Markdown reference of every registered relation: arity, description, rule, thresholds."""
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     lines = [
         "# Relations",
         "",
@@ -79,10 +80,10 @@ def relation_docs(reg: Registry | None = None) -> str:
     return "\n".join(lines)
 
 
-def family_objects(family: str, objects: list[str], reg: Registry | None = None) -> Scene:
+def family_objects(family: str, objects: list[str], registry: Registry | None = None) -> Scene:
     """A scene of a family's catalog objects from names (``fork_1``) or ``name:LxD`` specs;
     ``objects`` items may also be comma-separated lists."""
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     fam = reg.family(family)
     names = object_names(objects)
     if not names:
@@ -91,14 +92,14 @@ def family_objects(family: str, objects: list[str], reg: Registry | None = None)
 
 
 def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "offline",
-         reg: Registry | None = None, model: str | None = None, cache: bool = True,
+         registry: Registry | None = None, model: str | None = None, cache: bool = True,
          seed: int = 0, progress=None, options: dict | None = None, llm=None):
     """The ``Plan`` ``planner`` makes for ``scene`` (or a list of object specs): its ground
     relations (or poses), notes, and for LLM planners the template, rounds and usage.
     ``llm`` (``setitup.llm.settings.LLMSettings``): base URL, call options and ceilings."""
     from setitup.planning import plan as run_plan
 
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     fam = reg.family(family)
     if not isinstance(scene, Scene):
         scene = family_objects(family, scene, reg)
@@ -106,9 +107,9 @@ def plan(family: str, instruction: str, scene: Scene | list[str], planner: str =
                     seed=seed, progress=progress, options=options, llm=llm)
 
 
-def planner_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
+def planner_catalog(registry: Registry | None = None) -> list[dict[str, Any]]:
     """Every registered planner and the distribution that provides it."""
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     out = []
     for name, p in reg.planners.items():
         owner = reg.owner("planner", name)
@@ -119,20 +120,20 @@ def planner_catalog(reg: Registry | None = None) -> list[dict[str, Any]]:
 
 
 def induce(family: str, model: str, force: bool = False, cache: bool = True,
-           reg: Registry | None = None, llm=None):
+           registry: Registry | None = None, llm=None):
     """Induce (or load the stored) rule template of ``family`` for ``model``."""
     from setitup.llm import connect
     from setitup.planning.induction import induce as run
 
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     client = connect(model, reg, cache=cache, settings=llm)
     return run(reg.family(family), reg.relations, client, force)
 
 
-def family_summary(family: str, reg: Registry | None = None) -> dict[str, Any]:
+def family_summary(family: str, registry: Registry | None = None) -> dict[str, Any]:
     """Everything ``families show`` prints: sketch, table, catalog, training examples with
     their extracted relations, and the dev cases."""
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     fam = reg.family(family)
     owner = reg.owner("task family", fam.name)
     examples = []
@@ -170,7 +171,7 @@ def ground_relations(relations: Any) -> list[GroundRelation]:
 def ground(scene: Scene, relations: list[GroundRelation] | list[list[str]],
            fixed: list[str] | None = None,
            seed: int = 0, candidates: int = 16, refine: bool = True,
-           reg: Registry | None = None, time_budget: float | None = None,
+           registry: Registry | None = None, time_budget: float | None = None,
            device: str = "cpu"):
     """Poses for every object of ``scene`` satisfying ``relations`` and physics (the composed
     diffusion sampler); objects named in ``fixed`` keep their given poses. ``time_budget``
@@ -179,7 +180,7 @@ def ground(scene: Scene, relations: list[GroundRelation] | list[list[str]],
     from setitup.grounding import GroundingSettings
     from setitup.grounding import ground as run
 
-    reg = reg or get_registry()
+    reg = registry or get_registry()
     relations = ground_relations(relations)
     settings = GroundingSettings.create(seed=seed, candidates=candidates,
                                         refine_iterations=None if refine else 0,

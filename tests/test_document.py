@@ -60,3 +60,18 @@ def test_schema_layout_prints_the_json_schema_and_an_unknown_name_is_one_line():
     assert schema["properties"]["format"]["const"] == "setitup-layout/1"
     bad = runner.invoke(app, ["schema", "nope"])
     assert bad.exit_code == 2 and "choose from layout" in bad.output
+
+
+def test_docs_layout_format_names_every_field_of_the_document():
+    """docs/layout-format.md is checked against the model: every field of the document, its
+    objects and its report appears there, so a field added to the model is documented."""
+    from pathlib import Path
+
+    from setitup.document import DocumentObject, LayoutReportDocument
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "layout-format.md").read_text()
+    missing = [f"{model.__name__}.{name}"
+               for model in (LayoutDocument, DocumentObject, LayoutReportDocument)
+               for name in model.model_fields if f'"{name}"' not in text
+               and f"`{name}`" not in text]
+    assert missing == []

@@ -80,7 +80,7 @@ scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects":
     {"name": "a", "size": [0.3, 0.3]}, {"name": "b", "size": [0.2, 0.4]},
     {"name": "c", "size": [0.25, 0.25]}]})
 rels = [GroundRelation(relation="row_of_three", objects=["a", "b", "c"])]
-arr = api.ground(scene, rels, seed=0, candidates=4, reg=reg)
+arr = api.ground(scene, rels, seed=0, candidates=4, registry=reg)
 print(json.dumps({"satisfied": [r.holds for r in arr.layout.report.relations],
                   "used": reg.relation("row_of_three").weights_status()["directory"]}))
 """

@@ -53,7 +53,7 @@ def test_a_third_party_planner_is_found_and_used(make_plugin):
     make_plugin("setitup-front", PLANNER_PLUGIN, {"setitup.planners": {"front": "setitup_front"}})
     reg = load_registry()
     assert reg.owner("planner", "all-front").distribution == "setitup-front"
-    plan = api.plan("dining", "anything", ["serving_plate_1", "fork_1"], "all-front", reg=reg)
+    plan = api.plan("dining", "anything", ["serving_plate_1", "fork_1"], "all-front", registry=reg)
     assert {str(g) for g in plan.relations} == {"near_front_edge(serving_plate_1)",
                                                 "near_front_edge(fork_1)"}
     assert plan.scene is not None and plan.compiled is not None
@@ -63,7 +63,7 @@ def test_a_planners_relations_are_validated_against_the_registry(make_plugin):
     make_plugin("setitup-front", PLANNER_PLUGIN, {"setitup.planners": {"front": "setitup_front"}})
     reg = load_registry()
     with pytest.raises(InvalidInputError, match="unknown relation 'hovering'"):
-        api.plan("dining", "anything", ["serving_plate_1", "fork_1"], "bad-relations", reg=reg)
+        api.plan("dining", "anything", ["serving_plate_1", "fork_1"], "bad-relations", registry=reg)
 
 
 def test_a_planner_module_in_the_wrong_group_is_reported(make_plugin):
