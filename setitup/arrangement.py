@@ -394,7 +394,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     """Ground the plan; while it is not met and the planner relaxes, drop the failed
     relations of the lowest priority (``planning.relax``) and ground again, within the first
     call's time limits. The layout, the plan as relaxed, and the seconds spent."""
-    from setitup.grounding import GroundingSettings
+    from setitup.grounding import GroundingSettings, GroundingStep
     from setitup.grounding import ground as run_ground
     from setitup.grounding.pipeline import attempt_seed, batch_fits
     from setitup.planning.relax import relax_failed
@@ -404,7 +404,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     settings = p.settings()
     started = time.perf_counter() if first is None else first.started
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
-                          graph=plan.compiled, first=first)
+                          graph=plan.compiled, step=GroundingStep(first=first))
     seconds = dict(grounded.seconds)
     batch = grounded.seconds["batch"]
     deadline = settings.later_rounds_deadline(started, batch)
@@ -429,7 +429,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
                                             candidates=candidates,
                                             retries=0, device=device)
         again = run_ground(base, plan.relations, reg.relations, pinned, settings,
-                           deadline=deadline, batch_seconds=batch, first_round=False)
+                           step=GroundingStep(deadline, batch, later=True))
         for key, value in again.seconds.items():
             seconds[key] = seconds.get(key, 0.0) + value
         notes += again.layout.report.stopped_early

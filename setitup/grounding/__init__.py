@@ -8,7 +8,7 @@ collision and on-table penalties, ``sampler`` runs the composed annealed-ULA dif
 
 from typing import Any
 
-__all__ = ["GroundingSettings", "ground"]
+__all__ = ["GroundingSettings", "GroundingStep", "ground"]
 
 
 def __getattr__(name: str) -> Any:

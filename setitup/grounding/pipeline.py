@@ -146,23 +146,36 @@ def _pins(scene: Scene, fixed: Iterable[str]) -> tuple[dict[int, np.ndarray], np
 MIN_CANDIDATES = 2
 
 
+@dataclass
+class GroundingStep:
+    """Where one ``ground`` call stands in its caller's work; the defaults are a call of its
+    own. ``deadline`` (a ``time.perf_counter()`` value) is the caller's hard stop, on top of
+    ``settings.time_budget``; ``batch_seconds`` is what a full batch took before (a caller's
+    earlier round), so that a batch started near the deadline is drawn smaller instead of
+    cut; ``later`` (a caller's later round) draws every batch at the retry size; ``first`` is
+    the first batch, already drawn (``first_batches``, with other requests)."""
+
+    deadline: float | None = None
+    batch_seconds: float | None = None
+    later: bool = False
+    first: Batch | None = None
+
+
 def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Relation],
            fixed: Iterable[str] = (), settings: GroundingSettings | None = None,
-           graph: CompiledGraph | None = None, deadline: float | None = None,
-           batch_seconds: float | None = None, first_round: bool = True,
-           first: Batch | None = None) -> GroundingResult:
+           graph: CompiledGraph | None = None, step: GroundingStep | None = None
+           ) -> GroundingResult:
     """Sample poses for every object of ``scene`` that satisfy ``relations`` and physics.
 
     ``library`` maps relation names to relation types (the registry's ``relations``);
     ``fixed`` names objects whose given poses are kept exactly; ``graph`` is the plan's
     already compiled factor graph of ``scene`` and ``relations`` (compiled here if absent).
-    ``deadline`` (a ``time.perf_counter()`` value) is a caller's hard stop, on top of
-    ``settings.time_budget``; ``batch_seconds`` is what a full batch took before (a caller's
-    earlier round), so that a batch started near the deadline is drawn smaller instead of cut;
-    ``first_round`` False (a caller's later round) draws every batch at the retry size.
-    ``first``: the first batch, already drawn (``first_batches``, with other requests).
+    ``step``: where the call stands in a caller's work (``GroundingStep``; default: alone).
     """
     settings = settings or GroundingSettings()
+    step = step or GroundingStep()
+    deadline, batch_seconds, first = step.deadline, step.batch_seconds, step.first
+    first_round = not step.later
     fixed = list(dict.fromkeys(fixed))
     if graph is None or not graph.compiled_from(scene, relations):
         graph = compile_graph(scene, relations, library)
@@ -230,7 +243,7 @@ def first_batches(graph: CompiledGraph, settings: list[GroundingSettings],
     matrices of their own: ``setitup.diffusion.stacked``), to float rounding with more, for
     less time than one after another (sampling
     and refinement share their calls: two default dining requests in about 0.8x the time).
-    Hand each to ``ground(..., first=)``."""
+    Hand each to ``ground(..., step=GroundingStep(first=batch))``."""
     alike = [replace(s, sampler=replace(s.sampler, seed=0)) for s in settings]
     if any(a != alike[0] for a in alike[1:]):
         raise ValueError("first_batches: the requests' settings differ beyond their seeds")

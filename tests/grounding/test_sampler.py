@@ -255,7 +255,7 @@ def test_requests_drawn_together_get_exactly_what_each_draws_alone(relations, gr
     for s, batch in zip(alone, batches, strict=True):
         solo = ground(scene, graph_relations, relations, ["cup"], s, graph=graph)
         together = ground(scene, graph_relations, relations, ["cup"], s, graph=graph,
-                          first=batch)
+                          step=pipeline.GroundingStep(first=batch))
         assert np.array_equal(together.candidates, solo.candidates)
         assert together.layout == solo.layout
     assert not np.array_equal(batches[0].poses, batches[1].poses)
