@@ -14,16 +14,18 @@ import re
 from abc import ABC, abstractmethod
 from functools import cached_property
 from importlib import resources
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, RootModel
 
 from setitup.errors import InvalidInputError
 from setitup.io import validate
 from setitup.models import NAME_PATTERN, Example, Plan, Scene, SceneObject, Table, natural_key
+from setitup.render.meshes import BUILT_IN, RenderPrimitive
 
-Render = Literal["box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant", "laptop",
-                 "screen"]
+#: A render primitive's name: setitup's own (``setitup.render.meshes.BUILT_IN``) or one the
+#: family brings (``TaskFamily.render_primitives``); checked when the catalog loads.
+Render = Annotated[str, Field(pattern=NAME_PATTERN, max_length=64)]
 
 
 class CatalogEntry(BaseModel):
@@ -136,6 +138,12 @@ class TaskFamily(ABC):
     display_order: int = 100
     short_name: str = ""
     colour: str = "#444444"
+
+    def render_primitives(self) -> dict[str, RenderPrimitive]:
+        """Render primitives this family brings, by name (a packaged family reads
+        ``primitives.json``): solids as data, drawn in the 3D view and simulated. None by
+        default."""
+        return {}
 
     @abstractmethod
     def sketch(self) -> str:
@@ -274,9 +282,30 @@ class PackagedFamily(TaskFamily):
     def catalog(self) -> Catalog:
         cached = self.__dict__.get("_catalog")
         if cached is None:
-            cached = validate(Catalog, self._json("catalog.json"),
-                              f"{self.data_package}/catalog.json")
+            source = f"{self.data_package}/catalog.json"
+            cached = validate(Catalog, self._json("catalog.json"), source)
+            known = set(BUILT_IN) | set(self.render_primitives())
+            for entry in cached.entries:
+                if entry.render not in known:
+                    raise InvalidInputError(
+                        f"{source}: {entry.category}: unknown render primitive "
+                        f"{entry.render!r} (known: {', '.join(sorted(known))})")
             self.__dict__["_catalog"] = cached
+        return cached
+
+    def render_primitives(self) -> dict[str, RenderPrimitive]:
+        """``primitives.json`` where the package ships one: ``{name: {"parts": [...]}}``."""
+        cached = self.__dict__.get("_primitives")
+        if cached is None:
+            cached = {}
+            if resources.files(self.data_package).joinpath("primitives.json").is_file():
+                data = self._json("primitives.json")
+                source = f"{self.data_package}/primitives.json"
+                if not isinstance(data, dict):
+                    raise InvalidInputError(f"{source}: an object of named primitives")
+                cached = {name: validate(RenderPrimitive, spec, f"{source}: {name}")
+                          for name, spec in data.items()}
+            self.__dict__["_primitives"] = cached
         return cached
 
     def examples(self) -> list[Example]:

@@ -78,6 +78,8 @@ from setitup.planning.instruction import mentions, natural_key
 from setitup.planning.understanding import Person, dominant_left, make_persons
 from setitup.providers import ChatModel, Completion, LLMError, LLMProvider, estimate_tokens
 from setitup.relation import SATISFIED_EPS, Relation, RelationBatch
+from setitup.render.meshes import BUILT_IN as BUILT_IN_PRIMITIVES
+from setitup.render.meshes import PrimitivePart, RenderPrimitive
 from setitup.testing import (
     check_family,
     check_generator_is_deterministic,
@@ -89,6 +91,7 @@ from setitup.testing import (
 )
 
 __all__ = [
+    "BUILT_IN_PRIMITIVES",
     "MAX_GENERATED_OBJECTS",
     "PLUGIN_API",
     "REFERENCE_DEPTH",
@@ -117,9 +120,11 @@ __all__ = [
     "Planner",
     "PluginError",
     "Pose",
+    "PrimitivePart",
     "Relation",
     "RelationBatch",
     "RelationInfo",
+    "RenderPrimitive",
     "RuleCheck",
     "RuleContext",
     "Scene",

@@ -119,6 +119,16 @@ class Registry:
         except KeyError:
             raise UnknownNameError("task family", name, sorted(self.families)) from None
 
+    @property
+    def render_primitives(self) -> dict[str, Any]:
+        """The render primitives the loaded families bring, by name (the first family to
+        name one keeps it; ``setitup.render.meshes.BUILT_IN`` are setitup's own)."""
+        out: dict[str, Any] = {}
+        for family in self.families.values():
+            for name, spec in family.render_primitives().items():
+                out.setdefault(name, spec)
+        return out
+
     def provider(self, name: str) -> Any:
         try:
             return self.providers[name]

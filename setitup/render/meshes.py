@@ -11,8 +11,10 @@ trimesh for exact mass properties, where the import is paid once per episode.
 from __future__ import annotations
 
 import math
+from typing import Literal
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, NonNegativeFloat, PositiveFloat
 
 Mesh = tuple[np.ndarray, np.ndarray]
 
@@ -103,9 +105,52 @@ def concatenate(parts: list[Mesh]) -> Mesh:
     return np.concatenate(vs), np.concatenate(fs)
 
 
-def primitive(kind: str, sx: float, sy: float, h: float) -> Mesh:
-    """The mesh of a render primitive (``plate``, ``bowl``, ``laptop``, ... ``box``) over a
-    footprint ``sx`` x ``sy`` (metres) and height ``h``, standing on ``z = 0``."""
+#: The render primitives setitup draws itself; a family brings more as data
+#: (``RenderPrimitive``, ``TaskFamily.render_primitives``).
+BUILT_IN = ("box", "cylinder", "bowl", "plate", "flat", "cutlery", "lamp", "plant", "laptop",
+            "screen")
+
+
+class PrimitivePart(BaseModel):
+    """One solid of a family's render primitive, at unit footprint (x, y from -0.5 to 0.5)
+    and unit height (z from 0 to 1): a ``box`` of ``size`` (x, y, z) centred at ``at`` (x, y)
+    standing on ``at`` z, or a ``cylinder`` of radius ``size[0]`` (a cone where ``size[1]``,
+    the top radius, differs) and height ``size[2]``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    shape: Literal["box", "cylinder"]
+    size: tuple[PositiveFloat, NonNegativeFloat, PositiveFloat]
+    at: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def mesh(self, h: float) -> Mesh:
+        x, y, z = self.at
+        if self.shape == "box":
+            v, f = box(self.size[0], self.size[1], self.size[2] * h, z0=z * h)
+        else:
+            v, f = frustum(self.size[0], self.size[1], self.size[2] * h, z0=z * h)
+        return v + np.array([x, y, 0.0]), f
+
+
+class RenderPrimitive(BaseModel):
+    """A render primitive as data: the solids a family's object is drawn (and simulated) as,
+    over its footprint and height."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    parts: list[PrimitivePart] = Field(min_length=1, max_length=32)
+
+
+def primitive(kind: str, sx: float, sy: float, h: float,
+              extra: dict[str, RenderPrimitive] | None = None) -> Mesh:
+    """The mesh of a render primitive (``plate``, ``bowl``, ``laptop``, ... ``box``, or one of
+    ``extra``: the families' own, ``Registry.render_primitives``) over a footprint ``sx`` x
+    ``sy`` (metres) and height ``h``, standing on ``z = 0``. An unknown kind is a box."""
+    if kind not in BUILT_IN:
+        found = (extra or {}).get(kind)
+        if found is not None:
+            v, f = concatenate([p.mesh(h) for p in found.parts])
+            return v * [sx, sy, 1.0], f
     if kind in ("plate", "cylinder"):
         parts = [frustum(0.5, 0.5, h)]
     elif kind == "bowl":

@@ -22,6 +22,13 @@ from setitup.render.topdown import colour
 TABLE_THICKNESS = 0.05
 
 
+def family_primitives() -> dict[str, meshes.RenderPrimitive]:
+    """The render primitives the loaded families bring (``Registry.render_primitives``)."""
+    from setitup.registry import get_registry
+
+    return get_registry().render_primitives
+
+
 def _render_kind(obj: SceneObject) -> str:
     if obj.category == "laptop":
         return "laptop"
@@ -58,7 +65,8 @@ class Renderer:
                 shape = p.createVisualShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, h / 2],
                                             rgbaColor=list(rgba), physicsClientId=self.client)
             else:
-                v, idx, n = meshes.flat_shaded(meshes.primitive(kind, sx, sy, h))
+                mesh = meshes.primitive(kind, sx, sy, h, family_primitives())
+                v, idx, n = meshes.flat_shaded(mesh)
                 shape = p.createVisualShape(p.GEOM_MESH, vertices=v.tolist(),
                                             indices=idx.tolist(), normals=n.tolist(),
                                             rgbaColor=list(rgba), physicsClientId=self.client)

@@ -48,7 +48,7 @@ import numpy as np
 
 from setitup.models import Scene, SceneObject
 from setitup.render import meshes
-from setitup.render.scene3d import TABLE_THICKNESS, _render_kind, stacked
+from setitup.render.scene3d import TABLE_THICKNESS, _render_kind, family_primitives, stacked
 from setitup.render.topdown import colour
 from setitup.robot import SCALE
 
@@ -188,7 +188,8 @@ class Simulation:
     def _body(self, obj: SceneObject, z: float) -> int:
         p, c, k = self.p, self.client, self.s.scale
         h = float(obj.height or 0.1) * k
-        v, f = meshes.primitive(_render_kind(obj), obj.size[0] * k, obj.size[1] * k, h)
+        v, f = meshes.primitive(_render_kind(obj), obj.size[0] * k, obj.size[1] * k, h,
+                                family_primitives())
         vv, idx, normals = meshes.flat_shaded((v, f))
         rgb = [x / 255 for x in colour(obj.category)]
         visual = p.createVisualShape(p.GEOM_MESH, vertices=vv.tolist(), indices=idx.tolist(),
