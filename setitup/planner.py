@@ -22,6 +22,11 @@ if TYPE_CHECKING:
     from setitup.registry import Registry
 
 
+#: Other names people use for planners, resolved wherever a planner is looked up
+#: (``Registry.planner``).
+PLANNER_ALIASES = {"rules": "offline", "rule": "offline"}
+
+
 @dataclass
 class PlanRequest:
     """Everything a planner may read. ``model`` is a model spec for LLM planners

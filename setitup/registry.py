@@ -26,7 +26,7 @@ import pluggy
 from setitup import hookspecs
 from setitup.errors import DuplicateNameError, PluginError, UnknownNameError
 from setitup.family import TaskFamily
-from setitup.planner import Planner
+from setitup.planner import PLANNER_ALIASES, Planner
 from setitup.providers import LLMProvider
 from setitup.relation import Relation
 
@@ -84,10 +84,6 @@ class PluginRecord:
             "error": self.error,
             "warnings": list(self.warnings),
         }
-
-
-#: Other names people use for planners, resolved wherever a planner is looked up.
-PLANNER_ALIASES = {"rules": "offline", "rule": "offline"}
 
 
 class Registry:

@@ -13,8 +13,7 @@ from collections.abc import Callable, Iterable
 from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
 from setitup.models import Plan, Scene
-from setitup.planner import PlanRequest
-from setitup.registry import PLANNER_ALIASES
+from setitup.planner import PLANNER_ALIASES, PlanRequest
 
 #: Other names people use for planners (the registry resolves them: ``Registry.planner``).
 ALIASES = PLANNER_ALIASES
