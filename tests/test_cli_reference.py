@@ -43,6 +43,7 @@ def test_every_command_and_sub_command_has_a_section(cli_reference):
     assert "\x1b[" not in text  # no ANSI codes
 
 
+@pytest.mark.slow  # inner pytest sessions / re-rendering the whole CLI: seconds
 def test_one_changed_option_help_shows_as_drift(cli_reference, monkeypatch):
     from setitup_cli.app import app, root
 
@@ -54,6 +55,7 @@ def test_one_changed_option_help_shows_as_drift(cli_reference, monkeypatch):
     assert "Show tracebacks for errors, and more." in after
 
 
+@pytest.mark.slow  # inner pytest sessions / re-rendering the whole CLI: seconds
 def test_check_exits_1_with_one_line_when_the_page_differs(cli_reference, tmp_path,
                                                           monkeypatch, capsys):
     page = tmp_path / "cli.md"

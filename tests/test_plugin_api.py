@@ -132,6 +132,7 @@ def inner(pytester, monkeypatch):
     return pytester
 
 
+@pytest.mark.slow  # inner pytest sessions / re-rendering the whole CLI: seconds
 def test_the_fixtures_load_the_distribution_under_test_and_ignore_a_broken_one(inner):
     inner.makeini("[pytest]\nsetitup_distribution = setitup-good\n")
     inner.makepyfile(test_inner=INNER_TESTS)
@@ -139,6 +140,7 @@ def test_the_fixtures_load_the_distribution_under_test_and_ignore_a_broken_one(i
     result.assert_outcomes(passed=3)
 
 
+@pytest.mark.slow  # inner pytest sessions / re-rendering the whole CLI: seconds
 def test_the_distribution_defaults_to_the_rootdirs_project_and_a_missing_one_fails_clearly(
         inner):
     inner.makepyprojecttoml('[project]\nname = "setitup_good"\nversion = "1.0"\n')
