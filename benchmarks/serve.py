@@ -63,7 +63,11 @@ class Server:
             link = tmp / f"cli-{self.port}" / "setitup_cli"
             link.parent.mkdir()
             link.symlink_to(tree.resolve() / "cli")
-            env["PYTHONPATH"] = os.pathsep.join([str(link.parent), str(tree),
+            # And the tree's own plugins: the installed entry points name their modules,
+            # which the tree's plugin folders provide first (its core may predate this one's).
+            plugins = sorted(str(p) for p in tree.resolve().glob("plugins/*/*")
+                             if (p / "pyproject.toml").is_file())
+            env["PYTHONPATH"] = os.pathsep.join([str(link.parent), str(tree), *plugins,
                                                  env.get("PYTHONPATH", "")])
         self.proc = subprocess.Popen([sys.executable, "-c", CLI, "serve", "--port",
                                       str(self.port), "--workers", str(workers), "--queue",

@@ -62,7 +62,7 @@ def serve(
     workers: int = typer.Option(1, "--workers", min=1, max=64, help="grounding worker "
                                 "processes (each loads the weights once)"),
     threads: int = typer.Option(1, "--threads", min=1, help="torch threads per worker "
-                                "(1: the fastest here for one request, and what makes "
+                                "(1: about as fast as 2 for one request, and what makes "
                                 "requests drawn together bit for bit as alone)"),
     queue: int = typer.Option(8, "--queue", min=0, help="requests that may wait beyond "
                               "those running; one more is answered 429 with Retry-After"),
