@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
 from setitup.errors import InvalidInputError
 from setitup.models import Pose, Scene
@@ -89,3 +89,14 @@ class ArrangeCall(BaseModel):
 
 #: The former name of ``ArrangeCall`` (a batch line and a ``POST /arrange`` body).
 ArrangeRequest = ArrangeCall
+
+#: The options of one plan call (``setitup plan``, ``POST /plan``): the planning options of
+#: ``ArrangeCall``, the same fields (one definition each), the instruction required.
+PLAN_OPTIONS = ("family", "objects", "scene", "planner", "model", "api_base", "seed")
+PlanCall = create_model(
+    "PlanCall", __config__=ConfigDict(extra="forbid"),
+    __doc__="``POST /plan``: what ``setitup plan`` takes (the planning options of "
+            "``ArrangeCall``; not the planner plugins' ``setitup.planner.PlanRequest``).",
+    instruction=(str, Field(max_length=4000)),
+    **{name: (ArrangeCall.model_fields[name].annotation, ArrangeCall.model_fields[name])
+       for name in PLAN_OPTIONS})

@@ -13,28 +13,12 @@ from fastapi import APIRouter, Depends, Request
 from fastapi.responses import FileResponse, JSONResponse, RedirectResponse, Response
 from pydantic import BaseModel, ConfigDict, Field
 
-from setitup.models import GroundRelation, Scene
-from setitup.requests import ArrangeCall
+from setitup.models import GroundRelation
+from setitup.requests import ArrangeCall, PlanCall
 from setitup.serve import work
 from setitup.serve.problems import HTTPProblem
 from setitup.serve.service import Service, together_key
 from setitup.serve.store import VIEWS
-
-
-class PlanCall(BaseModel):
-    """``POST /plan``: the options of one plan call, what ``setitup plan`` takes (not the
-    planner plugins' ``setitup.planner.PlanRequest``, which a planner is handed)."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    family: str = Field(max_length=100)
-    instruction: str = Field(max_length=4000)
-    objects: list[str] | None = Field(default=None, max_length=200)
-    scene: Scene | None = None
-    planner: str = Field(default="offline", max_length=100)
-    model: str | None = Field(default=None, max_length=500)
-    api_base: str | None = Field(default=None, max_length=2000)
-    seed: int = Field(default=0, ge=0, le=2**31 - 1)
 
 
 class CheckRequest(BaseModel):
