@@ -6,7 +6,8 @@ installed (entry point ``setitup`` in the ``pytest11`` group).
     installed plugin distributions it depends on, such as the provider of a family's
     ``requires_relations``), loaded strictly: a failure of the distribution under test fails
     the test with the loader's message, while a broken unrelated plugin installed beside it is
-    never imported. Session-scoped.
+    never imported. Loaded once per distribution; a directory's ``conftest.py`` may override
+    ``setitup_distribution`` for its tests (a repository of several plugins, as setitup's own).
 ``setitup_distribution``
     The name of the distribution under test: ``--setitup-distribution NAME`` on the command
     line, else ``setitup_distribution`` in the ini file (``[tool.pytest.ini_options]`` of
@@ -83,9 +84,16 @@ def _load(distributions: list[str]) -> Any:
         pytest.fail(f"setitup: {exc}", pytrace=False)
 
 
-@pytest.fixture(scope="session")
+_LOADED: dict[str, Any] = {}
+
+
+@pytest.fixture(scope="module")
 def setitup_registry(setitup_distribution: str) -> Any:
-    return _load([setitup_distribution])
+    """Loaded once per distribution for the session, looked up per module: a directory's
+    ``conftest.py`` may name another distribution (a repository of several plugins)."""
+    if setitup_distribution not in _LOADED:
+        _LOADED[setitup_distribution] = _load([setitup_distribution])
+    return _LOADED[setitup_distribution]
 
 
 class _Distribution(metadata.Distribution):

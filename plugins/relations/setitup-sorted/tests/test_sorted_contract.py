@@ -2,8 +2,7 @@
 
 import pytest
 
-from setitup.registry import load_registry
-from setitup.testing import (
+from setitup.plugin import (
     check_generator_is_deterministic,
     check_generator_satisfies_classifier,
     check_objects_on_table,
@@ -13,10 +12,10 @@ from setitup.testing import (
 
 
 @pytest.fixture(scope="module")
-def relation():
-    """The relation as setitup loads it, through the installed entry point."""
-    registry = load_registry(strict=True)
-    return registry.relation("sorted")
+def relation(setitup_registry):
+    """The relation as setitup loads it, through the installed entry point (the registry of
+    this distribution and the built-ins: the ``setitup_registry`` fixture)."""
+    return setitup_registry.relation("sorted")
 
 
 def test_generated_examples_satisfy_the_classifier(relation):

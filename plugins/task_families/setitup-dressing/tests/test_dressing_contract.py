@@ -3,13 +3,13 @@ examples show."""
 
 import pytest
 
-from setitup.registry import load_registry
-from setitup.testing import check_family
+from setitup.plugin import check_family
 
 
 @pytest.fixture(scope="module")
-def registry():
-    return load_registry(strict=True)
+def registry(setitup_registry):
+    """This distribution, what it depends on (setitup-sorted) and the built-ins."""
+    return setitup_registry
 
 
 def test_the_family_keeps_the_contract(registry):
