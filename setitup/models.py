@@ -423,7 +423,8 @@ class RelationCheck(_Model):
 
 
 class Collision(_Model):
-    """Two objects whose footprints overlap (penetration ``depth`` in metres)."""
+    """Two objects whose footprints overlap (penetration ``depth`` in table units, as every
+    length of a scene)."""
 
     objects: tuple[str, str]
     depth: float
