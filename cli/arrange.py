@@ -178,11 +178,18 @@ def _exit_code(doc: LayoutDocument, ok: bool, folder: Path, strict: bool, execut
     ``--strict``."""
     report = doc.report
     if not ok:
-        failed = "; ".join(str(r) for r in report.failed)
-        coll = "; ".join(" & ".join(c.objects) for c in report.collisions)
-        console.print(f"[bold yellow]best effort:[/] not every relation could be met "
-                      f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'}); "
-                      f"the best layout found was written to {folder}", highlight=False)
+        missed = [w for w in report.wishes if not w.held]
+        if missed:
+            console.print("[bold yellow]best effort:[/] " + clean("; ".join(
+                f"your wish {w.text!r} is not held ({w.measure})" for w in missed)),
+                highlight=False)
+        if report.failed or report.collisions or report.off_table or not missed:
+            failed = "; ".join(str(r) for r in report.failed)
+            coll = "; ".join(" & ".join(c.objects) for c in report.collisions)
+            console.print(f"[bold yellow]best effort:[/] not every relation could be met "
+                          f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'})",
+                          highlight=False)
+        console.print(f"the best layout found was written to {folder}", highlight=False)
         return 1
     if strict and report.warnings:
         return 3
@@ -229,6 +236,12 @@ def _summary(doc: LayoutDocument, written: dict) -> None:
     for r in rep.relations:
         mark = "[green]ok[/]" if r.holds else f"[red]fails ({r.violation:.3f})[/]"
         out.print(f"  {mark} {r.relation}")
+    if rep.wishes:
+        out.print(f"{sum(w.held for w in rep.wishes)}/{len(rep.wishes)} wishes held "
+                  "(each checked on the layout by its own meaning):")
+    for w in rep.wishes:
+        mark = "[green]held[/]" if w.held else "[red]not held[/]"
+        out.print(f"  {mark} {clean(w.text)!r} ({w.kind}): {clean(w.measure)}")
     for o in doc.objects:
         x, y, t = o.pose
         out.print(f"  {o.name:<20} x={x:6.3f} y={y:6.3f} theta={t:6.3f}"

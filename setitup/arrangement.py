@@ -106,6 +106,7 @@ class Arrangement:
                               for c in rep.relations],
                 "satisfied": rep.satisfied, "total": len(rep.relations),
                 "failed": [c.relation for c in rep.relations if not c.holds],
+                "wishes": [w.model_dump() for w in rep.wishes],
                 "collisions": [{"objects": list(c.objects), "depth": c.depth}
                                for c in rep.collisions],
                 "off_table": rep.off_table, "stopped_early": list(rep.stopped_early),
@@ -383,6 +384,12 @@ def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
     p.say(f"grounding {len(p.plan.relations)} relations over {len(p.base.objects)} objects "
           f"({p.candidates} candidates)")
     layout, result, seconds = _ground_relaxing(p, first)
+    if result.wishes:  # each wish checked on the layout by its own meaning
+        from setitup.wishes import check_wishes
+
+        checked = check_wishes(result.wishes, layout.scene)
+        layout = layout.model_copy(update={"report": layout.report.model_copy(
+            update={"wishes": checked})})
     timings = p.timings | {"ground": seconds["total"], "ground_sample": seconds["sample"],
                            "ground_refine": seconds["refine"]}
     return Arrangement(p.family.name, p.instruction, layout, result, p.seed, p.candidates,

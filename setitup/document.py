@@ -16,6 +16,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from setitup.models import GroundRelation, LLMUsage, PlanProblem, Table
+from setitup.wishes import WishResult
 
 LAYOUT_FORMAT = "setitup-layout/1"
 
@@ -66,6 +67,9 @@ class LayoutReportDocument(_Document):
     satisfied: int = Field(ge=0)
     total: int = Field(ge=0)
     failed: list[GroundRelation]
+    wishes: list[WishResult] = Field(
+        default_factory=list, description="each wish of the request checked on the layout "
+        "by its own meaning: held or not held, with the measure that decided")
     collisions: list[Collision]
     off_table: list[str]
     stopped_early: list[str] = Field(default_factory=list)
@@ -86,7 +90,8 @@ class LayoutReportDocument(_Document):
 
     @model_validator(mode="after")
     def _consistent(self) -> LayoutReportDocument:
-        """``ok`` means every relation holds and nothing collides or overhangs; the counts
+        """``ok`` means every relation and every wish holds and nothing collides or
+        overhangs; the counts
         and ``failed`` agree with ``relations``."""
         if self.total != len(self.relations):
             raise ValueError(f"total {self.total} but {len(self.relations)} relations")
@@ -95,11 +100,13 @@ class LayoutReportDocument(_Document):
             raise ValueError(f"satisfied {self.satisfied} but {len(holding)} relations hold")
         if self.failed != [c.relation for c in self.relations if not c.holds]:
             raise ValueError("failed is not the relations that do not hold")
-        ok = self.satisfied == self.total and not self.collisions and not self.off_table
+        ok = (self.satisfied == self.total and not self.collisions and not self.off_table
+              and all(w.held for w in self.wishes))
         if (self.status == "ok") != ok:
             raise ValueError(f"status {self.status!r} but {self.satisfied}/{self.total} hold, "
                              f"{len(self.collisions)} collisions, {len(self.off_table)} off "
-                             f"the table")
+                             f"the table, {sum(not w.held for w in self.wishes)} wishes not "
+                             "held")
         return self
 
 

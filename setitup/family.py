@@ -22,6 +22,7 @@ from setitup.errors import InvalidInputError
 from setitup.io import validate
 from setitup.models import NAME_PATTERN, Example, Plan, Scene, SceneObject, Table, natural_key
 from setitup.render.meshes import BUILT_IN, RenderPrimitive
+from setitup.vocabulary import Vocabulary
 
 #: A render primitive's name: setitup's own (``setitup.render.meshes.BUILT_IN``) or one the
 #: family brings (``TaskFamily.render_primitives``); checked when the catalog loads.
@@ -46,6 +47,12 @@ class Catalog(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     entries: list[CatalogEntry]
+    hands: dict[str, list[str]] = Field(
+        default_factory=dict, description="activity -> the roles laid on the side of the "
+        "hand that does it ('eat': knife): what a request's handedness is checked on")
+    vocabulary: Vocabulary | None = Field(
+        default=None, description="words the family adds to the rule readers' core "
+        "vocabulary (a packaged family's vocabulary.json)")
 
     @cached_property
     def _by_name(self) -> dict[str, CatalogEntry]:
@@ -284,6 +291,11 @@ class PackagedFamily(TaskFamily):
         if cached is None:
             source = f"{self.data_package}/catalog.json"
             cached = validate(Catalog, self._json("catalog.json"), source)
+            if resources.files(self.data_package).joinpath("vocabulary.json").is_file():
+                words = validate(Vocabulary, self._json("vocabulary.json"),
+                                 f"{self.data_package}/vocabulary.json")
+                cached = cached.model_copy(update={"vocabulary": cached.vocabulary.merged(
+                    words) if cached.vocabulary else words})
             known = set(BUILT_IN) | set(self.render_primitives())
             for entry in cached.entries:
                 if entry.render not in known:

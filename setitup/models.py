@@ -25,6 +25,8 @@ from pydantic import (
     model_validator,
 )
 
+from setitup.wishes import WishPredicate, WishResult
+
 NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_\-]*$"
 _TRAILING_INDEX = re.compile(r"_\d+$")
 
@@ -346,6 +348,9 @@ class Plan(_Model):
                                            description="relations the user asked for")
     relaxed: list[dict[str, Any]] = Field(default_factory=list,
                                           description="relations dropped, and why")
+    wishes: list[WishPredicate] = Field(
+        default_factory=list, description="what the request asked, each as a predicate the "
+        "layout is checked against after grounding (setitup.wishes)")
     #: The factor graph ``planning.plan`` compiled while validating (grounding reuses it).
     _compiled: Any = PrivateAttr(default=None)
 
@@ -442,6 +447,9 @@ class LayoutReport(_Model):
     stopped_early: list[str] = Field(
         default_factory=list, description="work the time budget cut short or left out (empty: "
         "the search ran as configured); the layout is then the best found in the time")
+    wishes: list[WishResult] = Field(
+        default_factory=list, description="each wish of the request checked on the layout by "
+        "its own meaning (setitup.wishes), held or not, with its measure")
 
     @property
     def satisfied(self) -> int:
@@ -453,11 +461,15 @@ class LayoutReport(_Model):
 
     @property
     def ok(self) -> bool:
-        """All relations hold and the layout is physically feasible."""
-        return self.feasible and self.satisfied == len(self.relations)
+        """All relations hold, every wish checked holds, and the layout is physically
+        feasible."""
+        return (self.feasible and self.satisfied == len(self.relations)
+                and all(w.held for w in self.wishes))
 
     def summary(self) -> str:
-        return (f"{self.satisfied}/{len(self.relations)} relations hold, "
+        wishes = (f", {sum(w.held for w in self.wishes)}/{len(self.wishes)} wishes held"
+                  if self.wishes else "")
+        return (f"{self.satisfied}/{len(self.relations)} relations hold{wishes}, "
                 f"{len(self.collisions)} colliding pairs, {len(self.off_table)} off the table")
 
 

@@ -143,3 +143,28 @@ def test_a_first_share_draws_a_smaller_first_batch_from_the_api_and_the_cli(tmp_
     assert cli.exit_code == 0, cli.output
     doc = json.loads(cli.stdout)
     assert {o["name"]: tuple(o["pose"]) for o in doc["objects"]} == quick.poses
+
+
+def test_a_wish_the_layout_does_not_hold_makes_it_best_effort_though_its_relations_hold(
+        tmp_path):
+    # 1.5 m apart does not fit on a 96 cm table: 'away_from' can hold, the wish cannot.
+    result = run(["-f", "dining", "-i", "dinner for two, keep our plates a metre and a half "
+                  "apart", "-o", "serving_plate_1,fork_1,knife_1,serving_plate_2,fork_2,knife_2",
+                  "--candidates", "4", "--no-render", "--out", str(tmp_path)])
+    assert result.exit_code == 1, result.output
+    assert "your wish" in result.stderr and "is not held" in result.stderr
+    doc = json.loads((tmp_path / "layout.json").read_text())
+    assert doc["report"]["status"] == "best-effort"
+    (distance,) = [w for w in doc["report"]["wishes"] if w["kind"] == "distance"]
+    assert distance["held"] is False and "cm" in distance["measure"]
+
+
+def test_every_wish_a_met_request_asked_is_listed_as_held(tmp_path):
+    result = run(["-f", "study", "-i", "lamp in the back left corner, mouse left of the "
+                  "keyboard", "-o", "keyboard,mouse,lamp,monitor", "--candidates", "8",
+                  "--no-render", "--out", str(tmp_path)])
+    doc = json.loads((tmp_path / "layout.json").read_text())
+    kinds = {w["kind"]: w["held"] for w in doc["report"]["wishes"]}
+    assert set(kinds) == {"corner", "left"}
+    assert result.exit_code == (0 if all(kinds.values()) else 1)
+    assert "wishes held" in result.stdout

@@ -17,31 +17,15 @@ from typing import Literal
 
 from pydantic import BaseModel, Field
 
-#: Words that carry no wish of their own: courtesy, time, the act of setting up, meals.
-_FILLER_WORDS = """
-cheers ta thanku ty tks appreciated appreciate um uh uhm er erm hmm yeah yep yes right well
-like actually basically maybe perhaps kinda sorta alright cool great awesome
-dressing vanity dresser counter workspace workstation station tidy tidying clean cleaning
-declutter space room clutter organise organize neat neatly mess messy help create more less
-ensure sure items item objects other minimal compact take takes mostly usually often could
-a an the and or but so then please pls plz thanks thank thx you ok okay hi hey hello just now
-today tonight tomorrow this that these those evening morning afternoon night noon weekend time
-it it's its is are was be been being am i i'm i'd i'll i've we we're we'd we'll us our my me
-mine your can could would will shall should might may must let let's lets need needs want wants
-wanted like likes love would've do does did done doing get got set setting setup sets up
-arrange arranging arranged prepare preparing ready make making lay laying put place some any
-for to of on in at with from by as here there everything all table desk coffee dining study
-tables desks meal meals dinner dinners lunch lunches breakfast brunch supper food eat eating
-quick simple normal usual regular proper nice lovely little bit very really quite also too
-again going gonna wanna gotta go there's have has having had one thing things stuff kind sort
-good great fine usual typical standard basic tidy neat
-"""
-FILLER = frozenset(_FILLER_WORDS.split())
+from setitup.vocabulary import active
+
 _PLACE_WORD = (r"\b(?:put|keep|leave|move|lay|stand|stack|pile|position|store|hide|push|"
                r"line|sort|group|spread|between|beside|next to|near|left of|right of|"
                r"in front of|behind|on top of|middle|centre|center|corner|edge|edges|end|"
                r"away|apart|together|within reach|handy|row|order)\b")
-Status = Literal["understood", "not needed", "not understood"]
+Status = Literal["understood", "partly understood", "not needed", "not understood"]
+#: 'right' as an intensifier ('right in front of me', 'right next to'), not a side.
+_INTENSIFIER = r"\bright(?= (?:in|on|at|by|next|beside|behind|there|here|now|away|up|under)\b)"
 
 
 class ClauseReading(BaseModel):
@@ -50,50 +34,130 @@ class ClauseReading(BaseModel):
     text: str
     status: Status
     readings: list[str] = Field(default_factory=list)
+    unused: list[str] = Field(default_factory=list, description="the clause's words no "
+                              "reading used and no filler list holds, run by run")
+
+
+def noun_phrase(text: str, start: int, end: int) -> tuple[int, int]:
+    """The span of the noun phrase around an object mention at ``start:end`` of ``text``:
+    the words before it that describe the object ('the *chili oil and soy* sauce', 'a
+    *small* plant', 'my *3 nail* varnishes': content words and numbers, up to the nearest
+    filler word, never a word of place or size, nor a verb's -ing or -ed form: 'needing
+    knives'), and an 'of' complement after it ('a cup
+    *of coffee*')."""
+    v = active()
+    stop = v.fillers | set(v.spatial)
+    words = list(re.finditer(r"[a-z0-9][a-z0-9'\-]*", text[:start]))
+    first = start
+    for i, m in enumerate(reversed(words[-4:])):
+        word = m.group(0)
+        if word == "and" and i > 0:
+            first = m.start()
+            continue
+        if word in stop or word.endswith(("ing", "ed")) or text[m.end():first].strip(" "):
+            break  # a filler, a place word, or punctuation ends the phrase
+        first = m.start()
+    if text[first:start].startswith("and "):
+        first += 4
+    tail = re.match(r"\s+of\s+([a-z][a-z'\-]*)(?:\s+([a-z][a-z'\-]*))?", text[end:])
+    last = end
+    if tail and tail.group(1) not in stop:
+        last = end + tail.end(1)
+        if tail.group(2) and tail.group(2) not in stop:
+            last = end + tail.end(2)
+    return first, last
+
+
+def unused_words(text: str, used: list[tuple[int, int]]) -> list[str]:
+    """The runs of ``text``'s words outside ``used`` that hold a content word (one the
+    vocabulary's fillers do not list), each with the filler words around it trimmed at its
+    end ('on the left', not 'on the left please')."""
+    fillers = active().fillers
+    loose = {m.start() for m in re.finditer(_INTENSIFIER, text)}
+    runs: list[list[tuple[str, bool]]] = [[]]
+    for m in re.finditer(r"[a-z0-9][a-z0-9'\-]*", text):
+        if any(a <= m.start() < b or a < m.end() <= b for a, b in used):
+            runs.append([])
+            continue
+        word = m.group(0)
+        runs[-1].append((word, word not in fillers and m.start() not in loose))
+    out = []
+    for run in runs:
+        while run and not run[-1][1]:
+            run.pop()
+        if any(content for _w, content in run):
+            out.append(" ".join(w for w, _c in run))
+    return out
 
 
 def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
             catalog_terms: dict[str, str], scene_categories: set[str],
-            unwanted: set[str] = frozenset()) -> tuple[list[ClauseReading], list[str]]:
+            unwanted: set[str] = frozenset(), negated=(), replaced=()
+            ) -> tuple[list[ClauseReading], list[str]]:
     """The reading of each clause and the warnings for what was not read.
 
     ``readers`` are ``(name, function)``: each function takes a clause's text and returns
-    what it read there (a short string) or None."""
+    what it read there (a short string) and the spans of the clause's words it used, or
+    None. A negator (``negated``: the spans of the request each negator governs) is used
+    when something read inside its scope."""
+    fillers = active().fillers
     out, warnings = [], []
     for c in clauses:
-        text = t[c.start:c.end].strip(" ,")
+        raw = t[c.start:c.end]
+        text = raw.strip(" ,")
+        shift = c.start + (len(raw) - len(raw.lstrip(" ,")))  # text's start in ``t``
         readings: list[str] = []
+        used: list[tuple[int, int]] = []
         for name, reader in readers:
             got = reader(text)
             if got:
-                readings.append(f"{name}: {got}")
+                readings.append(f"{name}: {got[0]}")
+                used += got[1]
         mine = [w for w in wishes if w.span[0] < c.end and c.start < w.span[1]]
         readings += [f"placement: {w.text!r} ({w.kind})" for w in mine]
+        taken_back = [w for w in replaced if w.span[0] < c.end and c.start < w.span[1]]
+        readings += [f"replaced by a later correction: {w.text!r}" for w in taken_back]
+        used += [(w.span[0] - shift, w.span[1] - shift) for w in (*mine, *taken_back)]
         words = set(re.findall(r"[a-z][a-z'\-]*", text))
         hits = [k for k in dict.fromkeys(keywords) if (" " not in k and k in words)
                 or (" " in k and re.search(r"\b" + re.escape(k) + r"\b", text))]
         if hits:
             readings.append("keywords: " + ", ".join(hits))
+            used += [m.span() for k in hits
+                     for m in re.finditer(r"\b" + re.escape(k) + r"\b", text)]
         named = [g for g in groups if c.start <= g.start < c.end]
+        used += [noun_phrase(text, g.start - shift, g.end - shift) for g in named]
         placed = {n for w in mine for n in (*w.objects, *w.targets)}
         laid = [n for g in named for n in g.objects if n not in placed and n not in unwanted]
         if laid:
             readings.append("objects laid out: " + ", ".join(dict.fromkeys(laid)))
         for term, category in catalog_terms.items():
-            if term not in FILLER and category not in scene_categories and re.search(
-                    r"\b" + re.escape(term) + r"(?:s|es)?\b", text) and not any(
+            found = re.search(r"\b" + re.escape(term) + r"(?:s|es)?\b", text)
+            if term not in fillers and category not in scene_categories and found and not any(
                     term in g.text for g in named):
                 warnings.append(f"{term!r} is mentioned in {text!r}, but no {term} is among "
                                 "the objects given")
                 readings.append(f"mentioned, not given: {term}")
-        if readings and not mine and re.search(_PLACE_WORD, text) and not any(
+                used.append(found.span())
+        for a, b in negated:  # a negator is used when what it governs was read
+            a, b = a - shift, b - shift
+            if -1 <= a < len(text) and any(a < x < b or a < y <= b for x, y in used):
+                head = re.match(r"\s*\S+(?:\s+not)?", text[max(a, 0):])
+                used.append((max(a, 0), max(a, 0) + head.end()))
+        if readings and not mine and not taken_back and re.search(_PLACE_WORD, text) and not any(
                 r.startswith(("seating", "not wanted", "handedness")) for r in readings):
             warnings.append(f"did not turn the placement in {text!r} into relations")
             out.append(ClauseReading(text=text, status="not understood", readings=readings))
             continue
-        if readings:
+        left = unused_words(text, used)
+        if readings and left:
+            quoted = ", ".join(repr(w) for w in left)
+            warnings.append(f"used only part of {text!r}: not {quoted}")
+            out.append(ClauseReading(text=text, status="partly understood", readings=readings,
+                                     unused=left))
+        elif readings:
             out.append(ClauseReading(text=text, status="understood", readings=readings))
-        elif words <= FILLER:
+        elif words <= fillers:
             out.append(ClauseReading(text=text, status="not needed"))
         else:
             warnings.append(f"did not understand {text!r}")

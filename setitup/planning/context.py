@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from setitup.family import Catalog
 from setitup.functionality import Seat
 from setitup.models import GroundRelation, Plan, Scene
+from setitup.planning import predicates
 from setitup.planning.accounting import account
 from setitup.planning.builder import PlanBuilder
 from setitup.planning.grammar import Wish
@@ -28,7 +29,13 @@ from setitup.planning.placements import (
     without,
 )
 from setitup.planning.relax import resolve_contradictions
-from setitup.planning.understanding import Understanding, clause_readers, understand
+from setitup.planning.understanding import (
+    Understanding,
+    clause_readers,
+    negated_spans,
+    understand,
+)
+from setitup.vocabulary import Vocabulary, using
 
 
 def _make_room(relations: list[GroundRelation], explicit: list[GroundRelation], scene: Scene,
@@ -61,6 +68,7 @@ class RuleContext:
     scene: Scene  # the objects wanted
     full_scene: Scene  # every object, unwanted ones included
     keywords: list[str]  # what the family's keyword rules matched (``mentions``)
+    vocabulary: Vocabulary | None = None  # the family's words (``Catalog.vocabulary``)
 
     @property
     def text(self) -> str:
@@ -72,7 +80,8 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
                  ) -> RuleContext:
     keywords: list[str] = []
     KEYWORDS_SEEN.set(keywords)
-    u = understand(instruction, scene, catalog, max_people)
+    with using(catalog.vocabulary):
+        u = understand(instruction, scene, catalog, max_people)
     extended, roles, said, unsure = resolve_unknown(scene, catalog, instruction)
     u.roles = roles
     u.notes += said
@@ -82,7 +91,7 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
         kept = scene
     else:
         kept = scene.model_copy(update={"objects": wanted})
-    return RuleContext(u, extended, kept, scene, keywords)
+    return RuleContext(u, extended, kept, scene, keywords, catalog.vocabulary)
 
 
 def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | None
@@ -165,12 +174,17 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                               f"{d['why']}")
         u.notes.append(f"dropped {text} ({d['level']}): {d['why']}")
     _account(u, ctx)
+    wishes = [p for w in u._wishes if (p := predicates.of_wish(w, seat, places)) is not None]
+    wishes += predicates.of_unwanted(u, seats)
+    wishes += predicates.of_people(u, seat, seats, ctx.scene, ctx.catalog,
+                                   list(anchors or []))
     warnings = list(u.warnings) + [f"{o}: placed by the family's fallback rule (no rule "
                                    "knows it)" for o in builder.fallback
                                    if not any(w.startswith(f"{o}:") for w in u.warnings)]
     plan = builder.build(planner)
     return plan.model_copy(update={"relations": kept, "explicit": explicit,
                                    "relaxed": dropped, "warnings": warnings,
+                                   "wishes": wishes,
                                    "understanding": {**u.model_dump(),
                                                      "seats": [_seat(s) for s in seats]},
                                    "notes": [*plan.notes, *u.notes]})
@@ -186,8 +200,10 @@ def _account(u: Understanding, ctx: RuleContext) -> None:
     for o in ctx.full_scene.objects:
         entry = ctx.catalog.find(o.name)
         present |= {o.category, entry.category if entry else o.category}
-    readings, warnings = account(u._text, u._clauses, u._groups, u._wishes, clause_readers(u),
-                                 ctx.keywords, terms, present, set(u.unwanted))
+    with using(ctx.vocabulary):
+        readings, warnings = account(u._text, u._clauses, u._groups, u._wishes,
+                                     clause_readers(u), ctx.keywords, terms, present,
+                                     set(u.unwanted), negated_spans(u._text), u._replaced)
     u.clauses = readings
     u.warnings += [w for w in warnings if w not in u.warnings]
 

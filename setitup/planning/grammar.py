@@ -24,10 +24,23 @@ import re
 from dataclasses import dataclass, field
 from itertools import pairwise
 
+from setitup.vocabulary import active
+
 #: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
 #: The first that matches wins, so longer phrases come first.
 SPATIAL: list[tuple[str, str, bool]] = [
     (r"between", "between", True),
+    (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
+     r"forward than", "front", True),
+    (r"(?:further|farther) (?:back|away|from me|from us)(?: from me)? than", "behind", True),
+    (r"(?:further|farther|more) (?:to the )?left than", "left", True),
+    (r"(?:further|farther|more) (?:to the )?right than", "right", True),
+    (r"(?:on|to|at) (?:my |the |our |his |her |their )?(?P<whose>[a-z]+)'s (?P<lr>left|right)"
+     r"(?:[ -]hand)?(?: side)?|(?:on|to|at) (?P<pron>his|her|their) (?P<lr2>left|right)"
+     r"(?:[ -]hand)?(?: side)?", "their_side", False),
+    (r"(?:in|at|on|to) the (?:(?P<fside>left|right|back|front|far|near|rear|top|bottom)(?:most)? |"
+     r"(?P<mid>middle|centre|center|central) )(?P<part>third|quarter|fifth)(?: of the "
+     r"(?:table|desk))?", "fraction", False),
     (r"(?:far |well |further )?away from|far from|apart from|at a distance from|"
      r"not (?:too )?(?:near|close to|next to)", "away", True),
     (r"off(?: of)?", "not_on", True),
@@ -67,9 +80,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"next to each other|next to one another|beside each other", "row", False),
     (r"together|grouped|in a group|close together|as a group", "together", False),
     (r"apart|spread out|separated|separate|not together", "apart", False),
-    (r"(?:on|to|at|in) (?:the|my|your|our) (?:far |near )?(?P<half>left|right|back|front|"
-     r"rear)(?: side| half| edge| part| hand side)?(?: of the (?:table|desk))?(?!\s+of\b)",
-     "half", False),
+    (r"(?:on|to|at|in) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
+     r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
+     r"(?: of the (?:table|desk))?(?!\s+of\b)", "half", False),
     (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right) )"
      r"?edge", "edge", False),
 ]
@@ -89,7 +102,8 @@ NEGATED: dict[str, str | None] = {
     "apart": "together", "not_on": "on", "away": "next", "aside": "reach",
     "front": None, "behind": None, "left": "right", "right": "left", "corner": None,
     "end": "clear_edges", "stack": None, "row": None, "sorted": None,
-    "sorted_descending": None, "between": None, "half": "half_other",
+    "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
+    "fraction": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -203,7 +217,47 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             merged[-1] = Group(last.start, g.end, names, t[last.start:g.end])
         else:
             merged.append(g)
-    return merged
+    return _pronouns(t, merged, everything)
+
+
+#: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
+#: the left end', 'the other one on its right'.
+_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the )?other ones?|the other)\b"
+            r"(?! (?:of|is|are)\b)|(?:^|(?<=[.;!?,]))\s*\bone\b(?= (?:goes|go|is|on|in|at|to|"
+            r"next|by|should|can|will|stays?|sits?)\b)")
+
+
+def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Group]:
+    """``mentions`` with each pronoun added as a mention of the objects it stands for: the
+    last group named before it ('the other one': the rest of that group's kind)."""
+    out = list(mentions)
+    for m in re.finditer(_PRONOUN, t):
+        if any(g.start <= m.start() < g.end for g in out):
+            continue
+        before = [g for g in out if g.end <= m.start() and g.objects != everything]
+        if not before:
+            continue
+        # the last thing spoken of, not the last one something was put against ('the
+        # remote on the tray ... leave *it* off the tray': the remote)
+        targets = [g for g in before if _target_of(t, g.start)]
+        subjects = [g for g in before if g not in targets]
+        if _target_of(t, m.start()) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
+                                                  r"with)\s+$", t[:m.start()]):
+            subjects = targets  # 'close to my plate, no more than 30cm from *it*'
+        last = max(subjects or before, key=lambda g: g.end)
+        names = list(last.objects)
+        if m.group(0).strip() == "one":  # 'two books. one goes ...': the first of them
+            if len(names) < 2:
+                continue
+            names = names[:1]
+        elif "other" in m.group(0):
+            named = {n for g in before[:-1] for n in g.objects} if len(before) > 1 else set()
+            kinds = {_kind_of(n) for n in last.objects}
+            rest = [n for n in everything if _kind_of(n) in kinds and n not in last.objects]
+            names = rest or [n for n in last.objects if n not in named][1:] or names
+        start = m.start() + len(m.group(0)) - len(m.group(0).lstrip())
+        out.append(Group(start, m.end(), names, m.group(0).strip()))
+    return sorted(out, key=lambda g: g.start)
 
 
 def _spatial_after(t: str, at: int) -> bool:
@@ -250,14 +304,63 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
             nxt = inside[i + 1] if i + 1 < len(inside) else None
             previous = next((h for h in reversed(groups) if h.end <= g.start
                              and h.objects != everything), None)
-            wish = _after(t, clause, g, nxt, negated, sizes, previous)
+            wish = _after(t, clause, g, nxt, negated, sizes, previous, out)
             if wish is None:
                 wish = _verb_first(t, clause, g, negated, sizes)
-            if wish is not None:
+            while wish is not None:
                 out.append(wish)
+                wish = _and_then(t, clause, g, wish, inside, negated, sizes, previous)
+        if not inside:
+            said = _elliptic(t, clause, groups, out, negated, sizes)
+            if said is not None:
+                out.append(said)
     out += _each(t, clauses, groups, out)
     _other_ends(out)
     return out
+
+
+def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
+              negated: list, sizes: dict[str, float]) -> Wish | None:
+    """A clause that is only a place ('... on the right - no wait, *on the left*', 'and
+    *closer to me*'): a wish on what the last wish placed."""
+    before = [w for w in earlier if w.span[1] <= clause.start and w.objects]
+    named = [g for g in groups if g.end <= clause.start]
+    if not before:  # an ellipsis goes on with a wish ('side by side' alone is about people)
+        return None
+    objects = before[-1].objects
+    lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead|and|or|but|"
+                    r"rather|maybe|please|just|put (?:it|them)|make it|have it)\b[\s,]*)*",
+                    t[clause.start:clause.end])
+    start = clause.start + lead.end()
+    here = Group(start, start, list(objects), "")
+    wish = _after(t, clause, here, None, negated, sizes, named[-1] if named else None,
+                  earlier)
+    if wish is None or t[wish.span[1]:clause.end].strip(" ,.;:!?") or wish.kind in (
+            "row", "together", "apart", "stack", "sorted", "sorted_descending"):
+        return None  # a place and nothing else, or it is not an ellipsis
+    wish.text = t[start:wish.span[1]].strip()
+    return wish
+
+
+def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
+              negated: list, sizes: dict[str, float], previous: Group | None) -> Wish | None:
+    """A second spatial phrase right after a wish's on the same group: 'the perfumes
+    together *on the left*', 'the printer in the corner *at the back*', 'the lamp at the
+    back *on the right*'. Each phrase is a wish of its own, so none is dropped."""
+    end = wish.span[1]
+    link = re.match(r"\s*(?:,\s*)?(?:and\s+|but\s+|right\s+|just\s+|both\s+|all\s+)*",
+                    t[end:clause.end])
+    if not t[end + link.end():clause.end].strip():
+        return None
+    nxt = next((h for h in inside if h.start >= end), None)
+    if nxt is not None and nxt.start == end + link.end():
+        return None  # the next words name other objects
+    tail = Group(g.start, end + link.end(), g.objects, g.text)
+    more = _after(t, clause, tail, nxt, negated, sizes, previous)
+    if more is None or more.span[1] <= end or (more.kind == wish.kind and not more.detail):
+        return None
+    more.text = (g.text + " " + t[end + link.end():more.span[1]].strip(" ,")).strip()
+    return more
 
 
 def _kind_of(name: str) -> str:
@@ -308,16 +411,29 @@ def _is_negated(pos: int, negated: list) -> bool:
 
 
 def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
-           sizes: dict[str, float], previous: Group | None = None) -> Wish | None:
+           sizes: dict[str, float], previous: Group | None = None,
+           earlier: list[Wish] = ()) -> Wish | None:
     """The wish a spatial phrase right after group ``g`` makes."""
     end = nxt.start if nxt is not None else clause.end
     rest = t[g.end:clause.end]
     fill = re.match(r"\s*(?:(?:not|n't|never|don't|do not|shouldn't|should not|mustn't|"
                     r"isn't|aren't|won't|go|goes)\s+)*" + _FILL, rest)
     at = g.end + fill.end()
-    there = re.match(r"\s*(?:(?:go|goes|be|stay)\s+)?(?:(?:in|on|over) )?there\b|"
-                     r"\s*(?:on|in|onto|into) (?:it|that|this)\b", t[g.end:clause.end])
-    if there and previous is not None:  # 'so I can put my keys there': the last place named
+    said = r"(?:\s*(?:in|on|over|up))?\s*there\b(?:\s+(?:too|as well))?"
+    inside, after = re.search(said, t[g.end:at]), re.match(said, t[at:clause.end])
+    stop = g.end + inside.end() if inside else at + after.end() if after else None
+    if stop is not None and not _spatial_after(t, stop):  # 'the vase can go there too'
+        return _there(t, g, stop, negated, sizes, previous, earlier)
+    its = re.match(r"\s*(?:(?:on|to|at) )?its (left|right)(?:[ -]hand)?(?: side)?\b",
+                   t[at:clause.end])
+    if its and previous is not None:  # 'the other one on its right': of the last thing named
+        stop = at + its.end()
+        wish = Wish(its.group(1), list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    targets=[n for n in previous.objects if n not in g.objects],
+                    negated=_is_negated(g.start, negated))
+        return _finish(wish, sizes) if wish.targets else None
+    there = re.match(r"\s*(?:on|in|onto|into) (?:it|that|this)\b", t[g.end:clause.end])
+    if there and previous is not None:  # 'put my keys on it': the last thing named
         stop = g.end + there.end()
         wish = Wish("on", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
                     targets=[n for n in previous.objects if n not in g.objects],
@@ -339,6 +455,35 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
         wish.text = t[wish.span[0]:wish.span[1]].strip()
         return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
     return None
+
+
+#: Objects things are put on or in: 'there' after one of them is on it ('the tray in the
+#: middle so I can put my keys there'), unless 'too' says the same place as it.
+_HOLDERS = r"tray|plate|bowl|basket|box|dish|board|mat|coaster|stand|holder|pad"
+#: Wishes that name a place on the table, not another object: what 'there' can point back to.
+REGION_KINDS = {"centre", "centreline", "corner", "end", "half", "edge", "reach", "aside"}
+
+
+def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
+           previous: Group | None, earlier: list[Wish]) -> Wish | None:
+    """'the vase can go there too': the last place named before, a region of the table
+    (the same wish on these objects) or an object (on it)."""
+    last_wish = next((w for w in reversed(earlier) if w.span[1] <= g.start), None)
+    too = re.search(r"\b(?:too|as well|also)\b", t[g.start:stop + 12]) is not None
+    holder = previous is not None and all(re.search(_HOLDERS, n) for n in previous.objects)
+    if last_wish is not None and last_wish.kind in REGION_KINDS and (
+            previous is None or last_wish.span[1] >= previous.end) and (too or not holder):
+        wish = Wish(last_wish.kind, list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    people=list(last_wish.people), detail=dict(last_wish.detail),
+                    negated=_is_negated(g.start, negated))
+        wish.detail["there"] = last_wish.text
+        return wish
+    if previous is None:
+        return None
+    wish = Wish("on", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                targets=[n for n in previous.objects if n not in g.objects],
+                negated=_is_negated(g.start, negated))
+    return _finish(wish, sizes) if wish.targets else None
 
 
 def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: int,
@@ -462,6 +607,11 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         opposite = NEGATED.get(wish.kind)
         wish.detail["asked"] = wish.kind
         wish.kind = opposite if opposite else "unsupported_negation"
+    if wish.kind == "their_side":  # 'on my guest's right': that person's right
+        whose = wish.detail.pop("whose", None) or wish.detail.pop("pron", "")
+        wish.detail["lr"] = wish.detail.pop("lr", None) or wish.detail.pop("lr2", "right")
+        wish.people = ["child" if re.fullmatch(r"kid|child|son|daughter|baby|toddler|boy|girl",
+                                               whose) else "other"]
     if wish.kind == "centre":  # the biggest at the centre, the rest around it
         wish.objects = sorted(wish.objects, key=lambda n: -sizes.get(n, 0.0))
     if wish.kind in ("sorted", "sorted_descending"):

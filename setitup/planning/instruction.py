@@ -32,6 +32,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(don|doesn|didn|won|can|isn|aren|wasn|shouldn|wouldn|couldn|mustn|"
                r"haven|hasn)t\b", r"\1't", t)
     t = re.sub(r"\bim\b", "i'm", t)
+    # 'then' typed for 'than' after a comparative ('no more then 4 inches')
+    t = re.sub(r"\b(more|less|further|farther|closer|nearer|rather|bigger|smaller|other) then\b",
+               r"\1 than", t)
     t = re.sub(r"\bive\b", "i've", t)
     t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
     return " " + re.sub(r"\s+", " ", t).strip() + " "

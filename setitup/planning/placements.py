@@ -118,6 +118,12 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         return []
     if kind == "reach":
         return [r for x in a for r in _at_seat(x, people[0][0] if people else seat)]
+    if kind == "their_side":  # beside the dish at that person's place, as they see it
+        if not people or people[0][1] is None:
+            return []
+        theirs, dish = people[0]
+        return [_beside(x, dish, wish.detail.get("lr", "right"), theirs) for x in a
+                if x != dish]
     return _regions(wish, a, seat, seats)
 
 
@@ -173,7 +179,23 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
             side = _OPPOSITE[side]
         if seat.edge == "back":
             side = _OPPOSITE[side]
+        if wish.detail.get("far") and kind == "half":  # 'the far right': by that edge
+            return [r for x in a for r in (_rel(f"{side}_half", x),
+                                           _rel(f"near_{side}_edge", x))]
         return [_rel(f"{side}_half", x) for x in a]
+    if kind == "distance":  # the nearest qualitative relation; the number is checked
+        return _distance(wish, a, list(wish.targets), seat)
+    if kind == "fraction":  # 'the back quarter', 'the left third': by that edge
+        side = {"far": "back", "near": "front", "rear": "back", "top": "back",
+                "bottom": "front"}.get(wish.detail.get("fside", ""), wish.detail.get("fside"))
+        if side is None:
+            return [_rel("central_column", x) for x in a]
+        if side in ("left", "right"):
+            side = _sides(side, seat)
+        elif seat.edge == "back":
+            side = _OPPOSITE[side]
+        half = side if side in ("left", "right", "front", "back") else "back"
+        return [r for x in a for r in (_rel(f"{half}_half", x), _rel(f"near_{side}_edge", x))]
     if kind == "edge":
         edge = wish.detail.get("edge")
         edge = {"near": seat.edge, "far": _OPPOSITE[seat.edge], None: seat.edge}.get(edge, edge)
@@ -198,6 +220,27 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         return out + [_rel("away_from", p[0], q[0]) for i, p in enumerate(sets)
                       for q in sets[i + 1:]]
     return []
+
+
+def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[GroundRelation]:
+    """A measured distance as the library's nearest relation: near an edge or in the other
+    half (from an edge), next to or away from another object, apart from one another."""
+    most, least = wish.detail.get("at_most"), wish.detail.get("at_least")
+    edge = wish.detail.get("edge")
+    if edge:
+        edge = {"near": seat.edge, "far": _OPPOSITE[seat.edge]}.get(edge, edge)
+        if edge in ("left", "right"):
+            edge = _sides(edge, seat)
+        if least is not None and most is None:
+            return [_rel(f"{_OPPOSITE[edge]}_half", x) for x in a]
+        return [_rel(f"near_{edge}_edge", x) for x in a]
+    if wish.detail.get("apart"):
+        return [_rel("away_from", x, y) for i, x in enumerate(a) for y in a[i + 1:]]
+    pairs = [(x, y) for x in a for y in b if x != y]
+    if least is not None and most is None:
+        return [_rel("away_from", x, y) for x, y in pairs]
+    return [r for x, y in pairs for r in (_beside(x, y, "right", seat),
+                                           _rel("horizontally_aligned", x, y))]
 
 
 def _ends(wish: Wish, seat: Seat, seats: list[Seat], n: int) -> list[str]:

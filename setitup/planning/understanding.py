@@ -19,40 +19,51 @@ from typing import Any, Literal
 from pydantic import BaseModel, Field, PrivateAttr
 
 from setitup.models import GroundRelation, Scene
-from setitup.planning import grammar
+from setitup.planning import corrections, grammar, measures
 from setitup.planning.accounting import ClauseReading
 from setitup.planning.instruction import natural_key, normalise
+from setitup.planning.structured import flatten
+from setitup.vocabulary import active
 
-NUMBER_WORDS = {
-    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-    "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "a couple of": 2, "a pair of": 2,
-    "both": 2, "single": 1,
-}
-_NUM = r"(\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
-ADULT_WORDS = r"(?:adults?|people|ppl|folks|pax|persons?|guests?|diners?|friends?|" \
-              r"colleagues?|coworkers?|" \
-              r"co-workers?|players?|participants?|grown-?ups?|men|women|visitors?|sisters?|" \
-              r"brothers?|cousins?|neighbou?rs?|relatives?|parents?|grandparents?|of us|of them)"
-CHILD_WORDS = r"(?:kids?|children|child|babies|baby|toddlers?|infants?|little ones?|sons?|" \
-              r"daughters?|boys?|girls?)"
-#: Kin and company words, singular: each names one person beside the speaker.
-ONE_PERSON = {"parent", "partner", "wife", "husband", "girlfriend", "boyfriend", "friend", "mother",
-              "father", "mom", "mum", "dad", "sister", "brother", "colleague", "boss", "guest",
-              "fiance", "fiancee", "spouse", "roommate", "flatmate", "neighbour", "neighbor",
-              "cousin", "aunt", "uncle", "grandma", "grandpa", "grandmother", "grandfather",
-              "buddy", "pal", "mate", "bestie", "bff", "hubby", "wifey", "missus", "housemate",
-              "grandson", "granddaughter", "nephew", "niece"}
-TWO_PEOPLE = {"parents", "grandparents", "couple"}
-CHILD_ONE = {"kid", "child", "baby", "toddler", "infant", "son", "daughter", "boy", "girl"}
+
+def _num() -> str:
+    """A number, in digits or words (the active vocabulary's ``numbers``)."""
+    return active().number_pattern
+
+
+def _adults() -> str:
+    """A count noun for grown-ups ('guests', 'of us')."""
+    return r"(?:" + active().alternation("adults") + r")"
+
+
+def _children() -> str:
+    """A count noun for children ('kids', 'little ones')."""
+    return r"(?:" + active().alternation("children") + r")"
+
+
+def _one_person() -> set[str]:
+    """Kin and company words, singular: each names one person beside the speaker."""
+    return active().words("one_person")
+
+
+def _two_people() -> set[str]:
+    return active().words("two_people")
+
+
+def _one_child() -> set[str]:
+    return active().words("one_child")
+
+
+def _negators() -> str:
+    return active().negator_pattern
+
+
 LEFT_WORDS = (r"(?:left-handed|left-hander|lefty|leftie|lefties|southpaws?|"
               r"(?:uses?|eats?|writes?|eating|writing|with) (?:with )?(?:my|his|her|their|the) "
               r"left(?: hand)?|dominant hand is (?:the )?left|left hand)")
-_NEGATORS = r"(?:no|not|without|never|nobody|none|nothing|don't|do not|doesn't|does not|" \
-            r"isn't|is not|aren't|are not|won't|will not|can't|cannot|no one|no-one|" \
-            r"neither|nor|skip|except)"
 _SCOPE_END = r"(?:[,.;:!?]|\bbut\b|\bjust\b|\bonly\b|\binstead\b|\brather\b|" \
              r"\band (?=(?:we|i|you|he|she|they|it|put|place|please|set|make|keep)\b))"
-Seating = Literal["across", "side_by_side", "ends", "head"]
+Seating = Literal["across", "side_by_side", "ends", "head", "split"]
 
 
 class Person(BaseModel):
@@ -81,6 +92,8 @@ class Understanding(BaseModel):
     neighbour_side: Literal["right", "left"] | None = Field(
         default=None, description="where the second person sits, seen by the speaker")
     adjacent: bool = False
+    split: list[int] | None = Field(default=None, description="'three on one side and two "
+                                    "on the other': how many sit on each long side")
     topics: list[str] = Field(default_factory=list, description="style / activity keywords")
     negated: list[str] = Field(default_factory=list, description="negated phrases")
     unwanted: list[str] = Field(default_factory=list, description="objects not wanted")
@@ -98,6 +111,7 @@ class Understanding(BaseModel):
     _hand: Any = PrivateAttr(default=None)
     _speaker: bool = PrivateAttr(default=False)
     _wishes: list = PrivateAttr(default_factory=list)
+    _replaced: list = PrivateAttr(default_factory=list)  # wishes a correction took back
     _clauses: list = PrivateAttr(default_factory=list)
     _groups: list = PrivateAttr(default_factory=list)
     _text: str = PrivateAttr(default="")
@@ -114,13 +128,13 @@ def number(token: str) -> int | None:
     token = token.strip()
     if token.isdigit():
         return int(token)
-    return NUMBER_WORDS.get(token)
+    return active().numbers.get(token)
 
 
 def negated_spans(t: str) -> list[tuple[int, int]]:
     """Character spans of ``t`` a negator governs: from the negator to the end of its phrase."""
     spans = []
-    for m in re.finditer(r"\b" + _NEGATORS + r"\b", t):
+    for m in re.finditer(r"\b" + _negators() + r"\b", t):
         end = re.compile(_SCOPE_END).search(t, m.end())
         spans.append((m.start(), end.start() if end else len(t)))
     return spans
@@ -163,30 +177,30 @@ def count_people(t: str) -> Count:
     of five', 'a couple with their baby', 'for two', 'we are ten'."""
     c = Count()
     kids = [(number(m.group(1)), m) for m in
-            re.finditer(r"\b" + _NUM + r"\s+(?:little |young |small )?" + CHILD_WORDS + r"\b", t)]
+            re.finditer(r"\b" + _num() + r"\s+(?:little |young |small )?" + _children() + r"\b", t)]
     adults = [(number(m.group(1)), m) for m in
-              re.finditer(r"\b" + _NUM + r"\s+(?:hungry |other |more |good |close |old )?"
-                          + ADULT_WORDS + r"\b", t)]
+              re.finditer(r"\b" + _num() + r"\s+(?:hungry |other |more |good |close |old )?"
+                          + _adults() + r"\b", t)]
     # "two of us are left-handed" counts left-handers, not people
     adults = [(n, m) for n, m in adults
               if not re.match(r"\s*(?:are|is|being)\s+(?:left|right)", t[m.end():])]
     if kids:
         c.children = sum(n for n, _ in kids if n)
-    m = re.search(r"\bfamily of " + _NUM + r"\b", t)
+    m = re.search(r"\bfamily of " + _num() + r"\b", t)
     if m:
         c.total = number(m.group(1))
-    m = re.search(r"\b(?:we are|we're|there are|there will be|we'll be|we will be)\s+" + _NUM
+    m = re.search(r"\b(?:we are|we're|there are|there will be|we'll be|we will be)\s+" + _num()
                   + r"\b(?!\s*(?:minutes|hours|years))", t)
     if m and c.total is None:
         c.total = number(m.group(1))
         c.speaker_included = True
     m = re.search(r"\b(?:for|seat|seats|serve|serving|host|hosting|feed|feeding|set for|"
-                  r"setting for)\s+(?:a |the |my |our )?" + _NUM + r"\b(?!\s*(?:minutes|hours|"
-                  r"courses|laptops|notepads|books|of (?:them|us) (?:is|are)|" + CHILD_WORDS
+                  r"setting for)\s+(?:a |the |my |our )?" + _num() + r"\b(?!\s*(?:minutes|hours|"
+                  r"courses|laptops|notepads|books|of (?:them|us) (?:is|are)|" + _children()
                   + r"))", t)
     if m and c.total is None:
         follow = t[m.end():m.end() + 40]
-        if not re.match(r"\s+(?:hungry |other |more )?" + ADULT_WORDS, follow):
+        if not re.match(r"\s+(?:hungry |other |more )?" + _adults(), follow):
             c.total = number(m.group(1))
     if adults:
         c.adults = sum(n for n, m in adults if n and "of us" not in m.group(0)
@@ -196,18 +210,18 @@ def count_people(t: str) -> Count:
             if us and not c.adults:
                 c.total = us[0]
     # "me and my four colleagues", "me and three friends", "my two kids and me"
-    m = re.search(r"\b(?:me|myself|i)\s+and\s+(?:my |our )?" + _NUM + r"\s+(?:\w+ )?"
-                  r"(\w+)", t) or re.search(r"\b(?:my |our )?" + _NUM + r"\s+(\w+)\s+and\s+"
+    m = re.search(r"\b(?:me|myself|i)\s+and\s+(?:my |our )?" + _num() + r"\s+(?:\w+ )?"
+                  r"(\w+)", t) or re.search(r"\b(?:my |our )?" + _num() + r"\s+(\w+)\s+and\s+"
                                               r"(?:me|myself|i)\b", t)
     if m:
         n = number(m.group(1))
         if n:
-            is_kid = re.fullmatch(CHILD_WORDS, m.group(2)) is not None
+            is_kid = re.fullmatch(_children(), m.group(2)) is not None
             if is_kid:
                 c.children = max(c.children or 0, n)
             c.total = max(c.total or 0, n + 1 + (c.adults or 0 if is_kid else 0))
             c.speaker_included = True
-    m = re.search(r"\bwith (?:my|our) " + _NUM + r"\s+(?:\w+ )?" + ADULT_WORDS + r"\b", t)
+    m = re.search(r"\bwith (?:my|our) " + _num() + r"\s+(?:\w+ )?" + _adults() + r"\b", t)
     if m and number(m.group(1)) and c.total in (None, number(m.group(1))):
         c.total = number(m.group(1)) + 1  # "with my three friends": them and the speaker
         c.speaker_included = True
@@ -223,7 +237,7 @@ def count_people(t: str) -> Count:
         c.total = 1
     if c.total is not None and c.children is None:
         single_kid = re.search(r"\b(?:a|our|their|my|the|his|her|with) (?:little |young |"
-                               r"small |baby )?(?:" + "|".join(CHILD_ONE) + r")\b", t)
+                               r"small |baby )?(?:" + "|".join(_one_child()) + r")\b", t)
         plural_kid = re.search(r"\b(?:our|their|my|the|with) (?:little |young )?(?:kids|"
                                r"children|babies|little ones|sons|daughters)\b", t)
         if plural_kid:
@@ -257,10 +271,10 @@ def _enumerated(t: str) -> int | None:
             continue
         for w in words:
             head = _singular(w)
-            if w in TWO_PEOPLE:
+            if w in _two_people():
                 n += 2 * (k or 1)
-            elif w in ONE_PERSON or head in ONE_PERSON or head in CHILD_ONE:
-                n += k or (2 if w != head and w not in ONE_PERSON else 1)
+            elif w in _one_person() or head in _one_person() or head in _one_child():
+                n += k or (2 if w != head and w not in _one_person() else 1)
             else:
                 continue
             break
@@ -286,13 +300,6 @@ class Handedness:
     by_activity: dict = field(default_factory=dict)
 
 
-#: Activity words a handedness phrase may be tied to, by the activity they name.
-HAND_ACTIVITIES = {
-    "eat": r"eat|eats|eating|dinner|lunch|meal|meals|food|cutlery|fork|knife|chopsticks|dine",
-    "write": r"write|writes|writing|draw|drawing|notes|pen|pencil|handwriting|sign",
-    "mouse": r"mouse|computer|type|typing|gaming|game|games|laptop|keyboard|click",
-    "groom": r"makeup|make-up|brush|hair|comb|lipstick|shave|shaving",
-}
 RIGHT_WORDS = (r"(?:right-handed|right-hander|righty|rightie|(?:uses?|eats?|writes?|eating|"
                r"writing|with|do) (?:with )?(?:my|his|her|their|the) right(?: hand)?|"
                r"dominant hand is (?:the )?right|right hand)")
@@ -309,7 +316,7 @@ def _activity_hands(parts: list[tuple[int, str]]) -> dict:
                 if _subject(clause[:m.start()], clause[m.end():]) not in ("speaker", None):
                     continue
                 near = clause[max(0, m.start() - 40):m.end() + 40]
-                for activity, pattern in HAND_ACTIVITIES.items():
+                for activity, pattern in active().activity_patterns.items():
                     if re.search(r"\b(?:" + pattern + r")\b", near):
                         out.setdefault(activity, hand)
     return out
@@ -333,6 +340,7 @@ def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
                 r"\s*(?:my|our|the|his|her)\s+(?:\w+\s+)?\w+\s+(?:isn't|is not|doesn't|"
                 r"does not|ain't)\b", parts[i + 1][1]):
             h.others += 1
+    _injuries(h, parts)
     for i, (start, clause) in enumerate(parts):
         for m in re.finditer(LEFT_WORDS, clause):
             at = start + m.start()
@@ -354,8 +362,8 @@ def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
                         if _subject(nxt, "") == "child":
                             h.child = True
                 continue
-            count = re.search(_NUM + r"\s+of\s+(?:us|them)\s+(?:are|is)\s*(?:a\s+)?$",
-                              before) or re.search(r"\b" + _NUM + r"\s+(?:left-handed|lefties)",
+            count = re.search(_num() + r"\s+of\s+(?:us|them)\s+(?:are|is)\s*(?:a\s+)?$",
+                              before) or re.search(r"\b" + _num() + r"\s+(?:left-handed|lefties)",
                                                    clause)
             if who == "all":
                 h.all = True
@@ -373,6 +381,36 @@ def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
     return h
 
 
+#: An arm or hand that cannot be used: 'my right arm is in a cast', 'he broke his right
+#: wrist', 'a bad right shoulder'. The person works with the other hand.
+INJURY_WORDS = (r"cast|casts|brace|splint|sling|broke|broken|break|fractured?|sprained?|"
+                r"injured|injury|hurt|hurts|bad|sore|painful|stroke|surgery|operation|"
+                r"bandaged|can't use|cannot use|can not use")
+INJURY = r"\b(?:" + INJURY_WORDS + r")\b"
+_LIMB = r"\b(?P<side>left|right) (?:arm|hand|wrist|shoulder|elbow|thumb|fingers?)\b"
+
+
+def _injuries(h: Handedness, parts: list[tuple[int, str]]) -> None:
+    """The hand left to a person whose other arm is hurt, as a handedness statement."""
+    for _start, clause in parts:
+        limb = re.search(_LIMB, clause)
+        if not limb or not re.search(INJURY, clause):
+            continue
+        who = _subject(clause[:limb.start()], clause[limb.end():])
+        working_left = limb.group("side") == "right"
+        if who in ("speaker", None) and re.search(FIRST_PERSON, clause):
+            h.speaker = working_left if working_left or h.speaker else False
+        elif working_left:
+            h.others += 1
+            h.child = h.child or who == "child"
+
+
+def said_hands(hand: Handedness | None) -> bool:
+    """Did the request say anything of anyone's hand?"""
+    return hand is not None and bool(hand.speaker is not None or hand.others or hand.all
+                                     or hand.count or hand.denied or hand.by_activity)
+
+
 def _subject(before: str, after: str) -> str | None:
     """Who a handedness phrase is about: 'speaker', 'child', 'other', 'all', or None."""
     tail = before[-60:]
@@ -388,13 +426,13 @@ def _subject(before: str, after: str) -> str | None:
     if last_other is not None:
         word = last_other.group(1) or last_other.group(2) or last_other.group(0).strip()
         word = word.strip()
-        if word in CHILD_ONE or re.fullmatch(CHILD_WORDS, word or ""):
+        if word in _one_child() or re.fullmatch(_children(), word or ""):
             return "child"
         if re.fullmatch(FIRST_PERSON.replace(r"\b", ""), word) or word in ("hand", "left"):
             return "speaker"
         if word in ("of", "us"):
             return None
-        if word in ONE_PERSON or word in ("he", "she", "he's", "she's", "him", "his", "her",
+        if word in _one_person() or word in ("he", "she", "he's", "she's", "him", "his", "her",
                                           "they", "they're", "guest", "diner", "person", "one",
                                           "other"):
             return "other"
@@ -410,32 +448,36 @@ def _subject(before: str, after: str) -> str | None:
 
 # -- seating --------------------------------------------------------------------------------
 
+#: Where people sit, by the seating each phrase asks for (``read_seating`` tries them in
+#: this order; the accounting consumes their words).
+SEATING_PHRASES: dict[str, str] = {
+    "side": r"\b(?:to|on|at) my (?:right|left)\b",
+    "adjacent": r"\bright (?:next to|beside)\b|\bnext to me\b|\bbeside me\b|"
+                r"\b(?:help|helping|feed|feeding|tend|tending|look after|looking after|"
+                r"keep an eye on|assist|assisting)\s+(?:him|her|them|the (?:baby|kid|"
+                r"child|toddler|little one)|my (?:baby|kid|child|son|daughter|"
+                r"toddler)|our (?:baby|kid|child|son|daughter|toddler))\b",
+    "ends": r"\b(?:at|on) (?:each|either|both|opposite|the two) ends?\b|\bone at each end\b|"
+            r"\bat the ends\b",
+    "head": r"\bhead of the table\b|\bat the head\b",
+    "split": r"\b\w+ (?:of us |of them |people )?(?:on|at|along) (?:one|each|this|the one|one "
+             r"long) side,? (?:and|with) \w+ (?:on|at|along) the other(?: side| one)?\b",
+    "side_by_side": r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|"
+                    r"\bsame side\b|\bshoulder to shoulder\b|\bon one side\b|"
+                    r"\bbeside one another\b",
+    "across": r"\bacross from\b|\bfacing each other\b|\bface to face\b|\bopposite\b|"
+              r"\bface each other\b|\bon (?:each|either|both) sides?\b|\bacross the table\b",
+}
+
+
 def read_seating(t: str) -> tuple[Seating | None, str | None, bool]:
     """(seating, the second person's side seen by the speaker, adjacent)."""
-    side = None
-    m = re.search(r"\b(?:to|on|at) my (right|left)\b", t)
-    if m:
-        side = m.group(1)
-    adjacent = re.search(r"\bright (?:next to|beside)\b|\bnext to me\b|\bbeside me\b|"
-                         r"\b(?:help|helping|feed|feeding|tend|tending|look after|looking after|"
-                         r"keep an eye on|assist|assisting)\s+(?:him|her|them|the (?:baby|kid|"
-                         r"child|toddler|little one)|my (?:baby|kid|child|son|daughter|"
-                         r"toddler)|our (?:baby|kid|child|son|daughter|toddler))\b", t) \
-        is not None
-    if re.search(r"\b(?:at|on) (?:each|either|both|opposite|the two) ends?\b|\bone at each end\b|"
-                 r"\bat the ends\b", t):
-        return "ends", side, adjacent
-    if re.search(r"\bhead of the table\b|\bat the head\b", t):
-        return "head", side, adjacent
-    if re.search(r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|\bsame side\b|"
-                 r"\bshoulder to shoulder\b|\bon one side\b|\bbeside one another\b", t) or side:
-        return "side_by_side", side, adjacent
-    if re.search(r"\bacross from\b|\bfacing each other\b|\bface to face\b|\bopposite\b|"
-                 r"\bface each other\b|\bon (?:each|either|both) sides?\b|\bacross the table\b",
-                 t):
-        return "across", side, adjacent
-    if adjacent:
-        return None, side, True
+    m = re.search(SEATING_PHRASES["side"], t)
+    side = m.group(0).split()[-1] if m else None
+    adjacent = re.search(SEATING_PHRASES["adjacent"], t) is not None
+    for seating in ("split", "ends", "head", "side_by_side", "across"):
+        if re.search(SEATING_PHRASES[seating], t) or (seating == "side_by_side" and side):
+            return seating, side, adjacent  # type: ignore[return-value]
     return None, side, adjacent
 
 
@@ -503,6 +545,8 @@ class ObjectIndex:
         alternatives = {re.escape(p) for p in self.terms}
         alternatives |= {a + "s" for a in list(alternatives)} | {a + "es" for a in alternatives}
         alternatives |= {re.escape(p[:-1]) + "ies" for p in self.terms if p.endswith("y")}
+        alternatives |= {re.escape(re.sub(r"fe?$", "", p)) + "ves" for p in self.terms
+                         if re.search(r"[^f]fe?$", p)}  # 'knives', 'shelves'
         self.pattern = re.compile(r"\b(" + "|".join(sorted(alternatives, key=len, reverse=True))
                                   + r")\b") if self.terms else None
 
@@ -516,7 +560,8 @@ class ObjectIndex:
             if re.match(r"\s+(?:table|desk)\b", text[m.end():]):
                 continue  # 'the coffee table' is the furniture
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
-                     or self.terms.get(phrase[:-2]))
+                     or self.terms.get(phrase[:-2]) or self.terms.get(phrase[:-3] + "fe")
+                     or self.terms.get(phrase[:-3] + "f"))
             one = _singular(phrase) if phrase not in self.terms else phrase
             if one != phrase and names:  # a plural names every thing of that head noun
                 names = set(names) | self.heads.get(one, set())
@@ -531,15 +576,25 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
                ) -> Understanding:
     """Read ``instruction`` about ``scene``; families add their topics, roles and the
     wishes' relations (``context.finish``, which also accounts for every clause)."""
-    t = normalise(instruction)
+    said = flatten(instruction)
+    t = normalise(said)
     spans = negated_spans(t)
     u = Understanding()
+    if said != instruction:
+        u.notes.append(f"read the structured request as: {said!r}")
     index = ObjectIndex(scene, catalog)
     everything = [o.name for o in scene.objects]
     groups = grammar.object_groups(t, index, everything)
     parts = grammar.split_clauses(t, groups)
     sizes = {o.name: float(o.size[0]) for o in scene.objects}
     wishes = grammar.read_wishes(t, parts, groups, spans, sizes, everything)
+    for clause in parts:  # quantities: 'no more than 30cm from it'
+        wishes += measures.read_measures(t, clause, groups, [
+            w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"])
+    wishes.sort(key=lambda w: w.span[0])
+    wishes, replaced = corrections.replace_wishes(t, wishes)
+    u._replaced = [old for old, _new in replaced]
+    u.notes += [f"{new.text!r} replaces {old.text!r} (a correction)" for old, new in replaced]
     for a, b in spans:
         phrase = t[a:b].strip()
         if phrase and phrase not in u.negated:
@@ -566,10 +621,25 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     u._wishes, u._clauses, u._groups, u._text = wishes, parts, groups, t
     u._loose = loose
     # people
-    count = count_people(t)
-    hand = read_handedness(t, spans)
-    seating, side, adjacent = read_seating(t)
+    count, by = corrections.latest(t, count_people, lambda c: c.total is not None)
+    if by:
+        u.notes.append(f"{by!r} stands for how many people (a correction)")
+    hand, by = corrections.latest(t, lambda x: read_handedness(x, negated_spans(x)), said_hands)
+    if by:
+        u.notes.append(f"{by!r} stands for who is left-handed (a correction)")
+    (seating, side, adjacent), by = corrections.latest(
+        t, read_seating, lambda got: got[0] is not None or got[1] is not None)
+    if by:
+        u.notes.append(f"{by!r} stands for how people sit (a correction)")
     u.seating, u.neighbour_side, u.adjacent = seating, side, adjacent
+    if seating == "split":
+        m = re.search(SEATING_PHRASES["split"], t)
+        halves = re.split(r"\b(?:and|with)\b", m.group(0)) if m else []
+        u.split = [n for n in (number(h.split()[0]) for h in halves[:2] if h.split()) if n]
+        if not u.split or len(u.split) != 2:
+            u.seating, u.split = None, None
+        elif count.total is None:
+            count.total = sum(u.split)
     if side and count.total is None:
         count.total = 2
     total = count.total
@@ -582,33 +652,88 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     return u
 
 
+#: Words a reading of people uses beyond the count nouns: the speaker, ages, twins.
+_PEOPLE_EXTRA = (r"family of|(?:\d+|[a-z]+)[ -]years?[ -]old|year-olds?|twins?|triplets?|alone|"
+                 r"solo|on my own|by myself|couple|pair|party of|people|person|seats?|"
+                 r"\bwe are|we're|there are|there will be|of us|of them|host|hosting|serve|"
+                 r"serving|feed|feeding|coming|joining|visiting|over")
+_HAND_EXTRA = (r"right-handed|right-hander|righty|rightie|right hand|left hand|hands?|handed|"
+               r"lefty|dominant|ambidextrous|either hand|both hands|uses?|using|writes?|"
+               r"writing|eats?|eating|other hand|arm|arms|wrist|shoulder|elbow|thumb|"
+               r"fingers?|" + INJURY_WORDS)
+
+_SEATING_EXTRA = r"\b(?:each other|one another|sit|sits|sitting|seated|seat|seats|face|faces)\b"
+
+Reading = tuple[str, list[tuple[int, int]]]
+
+
+def _spans(pattern: str, text: str) -> list[tuple[int, int]]:
+    return [m.span() for m in re.finditer(pattern, text)]
+
+
 def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
-    """What each rule reader takes from one clause, for the accounting."""
-    def people(c: str) -> str | None:
+    """What each rule reader takes from one clause, for the accounting: each reader gives
+    its reading and the character spans of the clause's words it used, or None."""
+    def people(c: str) -> Reading | None:
+        words = (r"\b(?:" + "|".join(sorted(_one_person() | _two_people() | _one_child()))
+                 + r")s?\b|\b" + _children() + r"\b|\b" + _adults() + r"\b")
+        used = r"\b" + _num() + r"\b|" + words + r"|\b(?:" + _PEOPLE_EXTRA + r")\b"
         n = count_people(" " + c + " ")
         if n.total is not None or n.children:
-            return f"{n.total} people" + (f", {n.children} child(ren)" if n.children else "")
-        found = re.search(r"\b(?:" + "|".join(sorted(ONE_PERSON | TWO_PEOPLE | CHILD_ONE))
-                          + r")s?\b|" + CHILD_WORDS + r"|\b" + ADULT_WORDS, c)
-        return f"person {found.group(0)!r}" if found else None
+            reading = f"{n.total} people" + (f", {n.children} child(ren)" if n.children
+                                             else "")
+            return reading, _spans(used, c)
+        found = re.search(words, c)
+        return (f"person {found.group(0)!r}", _spans(used, c)) if found else None
 
-    def handedness(c: str) -> str | None:
-        m = re.search(LEFT_WORDS + r"|right-handed|righty|right hand|handed|lefty|dominant|"
-                      r"ambidextrous|either hand|both hands", c)
-        return m.group(0) if m else None
-
-    def seating(c: str) -> str | None:
-        got = read_seating(" " + c + " ")
-        return ", ".join(str(v) for v in got[:2] if v) or ("adjacent" if got[2] else None)
-
-    def unwanted(c: str) -> str | None:
-        if not re.search(r"\b" + _NEGATORS + r"\b", c):
+    def handedness(c: str) -> Reading | None:
+        pattern = LEFT_WORDS + "|" + RIGHT_WORDS + r"|\b(?:" + _HAND_EXTRA + r")\b"
+        m = re.search(LEFT_WORDS + "|" + RIGHT_WORDS + r"|handed|lefty|dominant|"
+                      r"ambidextrous|either hand|both hands|other hand", c) or (
+            re.search(_LIMB, c) if re.search(INJURY, c) else None)
+        if not m:
             return None
-        names = [n for _s, _e, found in u._loose.find(c) for n in found if n in u.unwanted]
-        return ("not wanted: " + ", ".join(dict.fromkeys(names))) if names else "negated"
+        activities = r"\b(?:" + "|".join(active().activity_patterns.values()) + r")\b"
+        counted = r"\b" + _num() + r"\b(?=(?:\s+\S+){0,3}\s+(?:" + LEFT_WORDS + r"))"
+        return m.group(0), (_spans(pattern, c) + _spans(activities, c) + _spans(counted, c)
+                            + _spans(r"\b(?:my|his|her|their) " + _LIMB, c))
+
+    def seating(c: str) -> Reading | None:
+        got = read_seating(" " + c + " ")
+        reading = ", ".join(str(v) for v in got[:2] if v) or ("adjacent" if got[2] else None)
+        if not reading:
+            return None
+        return reading, [sp for p in (*SEATING_PHRASES.values(), _SEATING_EXTRA)
+                         for sp in _spans(p, c)]
+
+    def unwanted(c: str) -> Reading | None:
+        if not re.search(r"\b" + _negators() + r"\b", c):
+            return None
+        found = [(s, e, [n for n in names if n in u.unwanted]) for s, e, names in u._loose.find(c)]
+        names = [n for _s, _e, ns in found for n in ns]
+        if not names:
+            return None
+        return ("not wanted: " + ", ".join(dict.fromkeys(names)),
+                [(s, e) for s, e, ns in found if ns] + _spans(r"\b" + _negators() + r"\b", c))
+
+    def correction(c: str) -> Reading | None:
+        marks = _spans(r"\b" + active().correction_pattern + r"\b", c)
+        if re.fullmatch(r"\s*(?:hmm+,?\s*|um+,?\s*|oh,?\s*)?no(?:,?\s*no)*\s*", c):
+            marks.append((0, len(c)))
+        if not marks or not (u._replaced or any("(a correction)" in n for n in u.notes)):
+            return None
+        return "what follows replaces what came before", marks
+
+    def echo(c: str) -> Reading | None:  # "I'm the lefty, she isn't": the same words again
+        if u._hand is None or not said_hands(u._hand):
+            return None
+        m = re.fullmatch(r"\s*(?:and |but )?(?:he|she|they|[a-z]+)(?:'s| is| isn't| is not| does|"
+                         r" doesn't| does not| isn't either| too| either)(?: not| either| too)?\s*",
+                         c)
+        return ("the same of someone else", [(0, len(c))]) if m else None
 
     return [("people", people), ("handedness", handedness), ("seating", seating),
-            ("negation", unwanted)]
+            ("negation", unwanted), ("correction", correction), ("handedness", echo)]
 
 
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
@@ -649,6 +774,8 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
             if p.handedness != "left":
                 p.handedness = "left"
                 k -= 1
+        if k > 0 and not others and hand.speaker is None:
+            persons[0].handedness = "left"  # 'left-handed breakfast for one': no one else
         if hand.count:
             have = sum(p.handedness == "left" for p in persons)
             order = [p for p in reversed(persons) if not p.speaker] + [

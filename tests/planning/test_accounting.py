@@ -68,3 +68,33 @@ def test_a_typo_of_a_keyword_still_reads_and_counts():
         "desk for writting", api.family_objects("study", ["paper", "pen", "mug"]))[
         "activity"] == "notepad"
     assert _clauses(plan) == [("desk for writting", "understood")]
+
+
+def test_a_clause_with_words_no_reader_used_is_partly_understood_and_quotes_them():
+    plan = api.plan("coffee", "put the vase in the middle with flair and pizzazz", COFFEE)
+    (reading,) = plan.understanding["clauses"]
+    assert reading["status"] == "partly understood"
+    assert reading["unused"] == ["with flair and pizzazz"]
+    assert any("'with flair and pizzazz'" in w for w in plan.warnings), plan.warnings
+
+
+def test_a_second_place_after_the_first_is_read_not_dropped():
+    plan = api.plan("dressing", "keep all my perfumes together on the left",
+                    ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    (reading,) = plan.understanding["clauses"]
+    assert reading["status"] == "understood", reading
+    assert {w.kind for w in plan.wishes} == {"together", "half"}
+
+
+def test_the_words_describing_an_object_belong_to_its_mention():
+    plan = api.plan("dining", "put the chili oil and soy sauce within reach",
+                    ["ramen_bowl_1", "chopsticks_1", "spoon_1", "sauce_1", "sauce_2"])
+    (reading,) = plan.understanding["clauses"]
+    assert reading["status"] == "understood", reading
+
+
+def test_a_negator_that_governs_nothing_read_is_not_consumed():
+    plan = api.plan("coffee", "the vase not too showy", COFFEE)
+    (reading,) = plan.understanding["clauses"]
+    assert reading["status"] == "partly understood"
+    assert any("not" in u for u in reading["unused"]), reading

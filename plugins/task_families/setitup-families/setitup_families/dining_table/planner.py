@@ -129,6 +129,8 @@ def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], 
         places = [("left", table.depth / 2)]
     rest = n - len(places)
     front = min(rest, cap) if together else min(math.ceil(rest / 2), cap)
+    if u.seating == "split" and u.split and sum(u.split) == rest:  # 'three on one side ...'
+        front = min(max(u.split), cap)
     back = min(rest - front, cap)
     seats = [Seat(edge, offset, table) for edge, offset in places]
     seats += [Seat("front", table.length * (i + 0.5) / front, table) for i in range(front)]

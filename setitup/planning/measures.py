@@ -1,0 +1,138 @@
+"""Quantities in a request: "no more than 30cm from it", "at least 2 feet away", "about a
+hand's width from the laptop", "within 4 inches of the left edge", "leave the first 400mm
+from the front edge empty", "a metre and a half apart".
+
+A measure is a number and a unit, or a rough measure ("a hand's width", "an arm's
+length"), both from the vocabulary's ``measures`` (in metres; the table is in table units,
+``setitup.robot.SCALE`` metres each). The words before or after it make it a limit ("no
+more than", "at least") or a rough size ("about"); a bare "30cm from" is about that far,
+and "a metre apart" or "30cm away" at least that far. What it
+measures is the gap between a group of objects and what follows "from"/"of" (an object, or
+a table edge), or between the group's own objects ("apart").
+
+The wish it makes (kind ``distance``) compiles to the nearest qualitative relation the
+library has (close by, away from, near an edge, the other half): the library has no
+relation with a numeric argument. The number itself is checked on the layout by the wish's
+predicate (``setitup.wishes``), so a layout that misses it is best-effort, not ok.
+"""
+
+from __future__ import annotations
+
+import re
+
+from setitup.planning.grammar import Clause, Group, Wish
+from setitup.robot import SCALE
+from setitup.vocabulary import active
+
+_EDGE = r"(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|side)"
+_NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|half a|" \
+          r"one and a half|a couple of|a few"
+
+
+def _alt(words) -> str:
+    return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
+
+
+def _measure_pattern() -> str:
+    m = active().measures
+    unit = _alt(m.get("units", {}))
+    rough = _alt(m.get("rough", {}))
+    return (r"(?P<rough>" + rough + r")\b|(?P<num>" + _NUMBER + r")\s*-?\s*(?P<unit>" + unit
+            + r")\b(?!')")
+
+
+def metres(match: re.Match) -> float | None:
+    """The metres a measure match says."""
+    m = active().measures
+    if match.group("rough"):
+        return float(m["rough"][match.group("rough")])
+    num = match.group("num")
+    value = {"a": 1.0, "an": 1.0, "one": 1.0, "half a": 0.5, "one and a half": 1.5,
+             "a couple of": 2.0, "a few": 3.0}.get(num)
+    if value is None:
+        value = float(num) if re.fullmatch(r"[\d.]+", num) else float(
+            active().numbers.get(num, 0) or 0)
+    unit = float(m["units"][match.group("unit")])
+    rest = match.string[match.end():match.end() + 12]
+    if re.match(r"\s+and a half\b", rest):
+        value += 0.5
+    return value * unit if value else None
+
+
+_AFTER = {"at_least": r"\s*(?:(?:and a half|away|apart)\s+)?(?:at least|or more|minimum)\b",
+          "at_most": r"\s*(?:(?:away|apart)\s+)?(?:at most|or less|max(?:imum)?|tops)\b"}
+
+
+def _limit(before: str, after: str) -> tuple[str, int, int]:
+    """'at_most', 'at_least' or 'about', and how many characters of ``before`` and
+    ``after`` said it."""
+    m = active().measures
+    for kind in ("at_most", "at_least", "about"):  # 'no more than' before 'more than'
+        said = re.search(r"\b(?:" + _alt(m.get(kind, [])) + r")\s*$", before)
+        if said:
+            return kind, len(before) - said.start(), 0
+        late = re.match(_AFTER[kind], after) if kind in _AFTER else None
+        if late:
+            return kind, 0, late.end()
+    if re.search(r"\b(?:apart|away|far)\b", before[-20:] + after[:12]):
+        return "at_least", 0, 0  # 'a metre apart', 'keep it 30cm away'
+    return "about", 0, 0  # 'the mug 30cm from the laptop
+
+
+def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]
+                  ) -> list[Wish]:
+    """The distance wishes of one clause."""
+    text = t[clause.start:clause.end]
+    out = []
+    for m in re.finditer(_measure_pattern(), text):
+        value = metres(m)
+        if not value:
+            continue
+        start, end = clause.start + m.start(), clause.start + m.end()
+        before, after = t[clause.start:start], t[end:clause.end]
+        limit, lead, trail = _limit(before[-40:], after)
+        start, end = start - lead, end + trail
+        after = t[end:clause.end]
+        tail = re.match(r"\s*(?:away|apart|off)\b", after)
+        if tail and not re.match(r"\s*(?:away|apart|off)\s+(?:from|of)\b", after):
+            end += tail.end()
+            after = t[end:clause.end]
+        units = value / SCALE
+        detail = {"said": m.group(0), limit: round(units, 4), "metres": round(value, 4)}
+        inside = [g for g in groups if clause.start <= g.start < clause.end]
+        subject = [g for g in inside if g.end <= start]
+        refs = [g for g in inside if g.start >= end]
+        edge = re.search(r"^[\w\s']*?\b(?:from|of|off|to|by)\s+" + _EDGE, after)
+        zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
+        last = earlier[-1] if earlier else None
+        objects = (subject[0].objects if subject else last.objects if last else [])
+        stop = end
+        if zone or (edge and not subject and not last):  # 'leave the first 40cm ... empty'
+            which = (zone or edge).group("edge")
+            everything = sorted({n for g in groups for n in g.objects}) or objects
+            detail.update({"edge": which, "at_least": round(units, 4)})
+            detail.pop("at_most", None)
+            out.append(Wish("distance", everything, text.strip(), (clause.start, clause.end),
+                            detail={**detail, "whole_table": True}))
+            continue
+        if edge:
+            detail["edge"] = edge.group("edge")
+            stop = end + edge.end()
+            targets: list[str] = []
+        elif re.match(r"\s*(?:away\s+)?(?:from|of|off)\b", after) and refs:
+            targets = [n for n in refs[0].objects if n not in objects]
+            stop = refs[0].end
+        elif re.search(r"\bapart\b", t[max(clause.start, start - 30):end + 8]):
+            targets = []
+            detail["apart"] = True
+        elif last is not None and last.targets and set(last.objects) & set(objects or
+                                                                          last.objects):
+            targets = list(last.targets)  # 'far from it, at least 2 feet away'
+        else:
+            continue
+        if not objects:
+            continue
+        first = subject[0].start if subject else start
+        out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
+                        targets=targets, detail=detail))
+    return out

@@ -1,0 +1,135 @@
+"""What each reading asked, as predicates the layout is checked against (``setitup.wishes``).
+
+The relations a wish compiles to are one thing; what the person said is another, and this
+module writes down the second from the reading alone: the grammar's wish (its kind, objects,
+targets, the people it names), the objects not wanted, where people sit, and whose hand is
+which. The seats give the frame ("on the left" is the speaker's left); nothing here looks at
+the relations.
+"""
+
+from __future__ import annotations
+
+from setitup.family import Catalog
+from setitup.functionality import Seat
+from setitup.models import Scene
+from setitup.planning.grammar import Wish
+from setitup.planning.understanding import Understanding, dominant_left, said_hands
+from setitup.wishes import PersonPlace, WishPredicate
+
+_OPPOSITE = {"front": "back", "back": "front", "left": "right", "right": "left"}
+
+
+def place(seat: Seat) -> PersonPlace:
+    return PersonPlace(label=seat.label, point=tuple(float(v) for v in seat.point),
+                       forward=tuple(float(v) for v in seat.forward),
+                       handedness=seat.handedness)
+
+
+def _table_edge(wish: Wish, seat: Seat) -> str:
+    """The table edge 'by the (near / far / left) edge' names, seen from ``seat``."""
+    edge = wish.detail.get("edge")
+    if edge in (None, "near"):
+        return seat.edge
+    if edge == "far":
+        return _OPPOSITE[seat.edge]
+    if edge in ("left", "right"):
+        turn = {"front": {"left": "left", "right": "right"},
+                "back": {"left": "right", "right": "left"},
+                "left": {"left": "back", "right": "front"},
+                "right": {"left": "front", "right": "back"}}[seat.edge]
+        return turn[edge]
+    return {"front": seat.edge, "back": _OPPOSITE[seat.edge]}.get(edge, edge)
+
+
+def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | None]]]
+            ) -> WishPredicate | None:
+    """The predicate of one grammar wish, in the speaker's frame (``seat``)."""
+    kind, detail, negated = wish.kind, dict(wish.detail), False
+    if kind == "unsupported_negation":  # no relation says it; the predicate still can
+        kind, negated = detail.get("asked", kind), True
+    people = [s for who in wish.people for s, _obj in places.get(who, [])]
+    anchors = [obj for who in wish.people for _s, obj in places.get(who, [])
+               if obj is not None and obj not in wish.objects]
+    targets = list(wish.targets)
+    if kind in ("next", "front") and people and not targets:
+        kind = "reach" if kind == "next" else "front_of_person"
+    elif kind == "away" and people and not targets:
+        kind = "aside"
+    elif kind in ("on", "not_on", "left", "right", "behind") and not targets:
+        targets = anchors[:1]
+    frame = seat
+    if kind == "their_side":  # their left or right of the dish at their place
+        if not people or not anchors:
+            return None
+        kind, frame, targets = detail.get("lr", "right"), people[0], anchors[:1]
+        people = []
+    if kind == "edge":
+        detail["table_edge"] = _table_edge(wish, seat)
+    if kind == "aside" and not people:
+        people = [s for s, _o in places.get("all", [])] or [seat]
+    if kind == "sets":
+        detail = {"sets": wish.detail.get("sets", [])}
+    detail = {k: v for k, v in detail.items() if isinstance(v, str | int | float | list)}
+    return WishPredicate(text=wish.text, kind=kind, objects=list(wish.objects),
+                         targets=targets, people=[place(s) for s in people],
+                         frame=place(frame), negated=negated, detail=detail)
+
+
+def of_people(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene,
+              catalog: Catalog, anchors: list[str | None]) -> list[WishPredicate]:
+    """Predicates of what was said about people: where they sit, whose hand is which."""
+    out = []
+    if u.seating in ("across", "side_by_side", "ends", "split") and len(seats) >= 2:
+        out.append(WishPredicate(text=f"seating: {u.seating.replace('_', ' ')}",
+                                 kind="seating", people=[place(s) for s in seats],
+                                 detail={"seating": u.seating, "split": u.split or []}))
+    if u.neighbour_side and len(seats) >= 2:
+        other = next(s for s in seats if s is not seat)
+        out.append(WishPredicate(text=f"the other person on my {u.neighbour_side}",
+                                 kind="beside_person", frame=place(seat),
+                                 people=[place(other)], detail={"side": u.neighbour_side}))
+    out += _hands(u, seat, seats, scene, catalog, anchors)
+    return out
+
+
+def _hands(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene, catalog: Catalog,
+           anchors: list[str | None]) -> list[WishPredicate]:
+    """Where the request spoke of hands: each person's hand-side objects (the catalog's
+    ``hands``) on the side of the hand it gave them."""
+    if not said_hands(u._hand) or not catalog.hands:
+        return []
+    by_activity = u._hand.by_activity
+    out = []
+    for activity, roles in catalog.hands.items():
+        objs = catalog.names_of(scene, *roles)
+        if not objs:
+            continue
+        if len(seats) == 1:
+            hand = by_activity.get(activity) or ("left" if dominant_left(u, activity)
+                                                 else "right")
+            out.append(WishPredicate(
+                text=f"{hand}-handed ({activity})", kind="handedness", objects=objs,
+                frame=place(seat), detail={"hand": hand}))
+            continue
+        persons = u.persons if len(u.persons) == len(seats) else []
+        for i, s in enumerate(seats):
+            anchor = anchors[i] if i < len(anchors) else None
+            if anchor is None or not persons:
+                continue
+            hand = persons[i].handedness
+            if persons[i].speaker and activity in by_activity:
+                hand = by_activity[activity]
+            out.append(WishPredicate(
+                text=f"{s.label}: {hand}-handed ({activity})", kind="handedness",
+                objects=objs, targets=[anchor], frame=place(s),
+                detail={"hand": hand, "anchors": [a for a in anchors if a]}))
+    return out
+
+
+def of_unwanted(u: Understanding, seats: list[Seat]) -> list[WishPredicate]:
+    """An object not wanted is out of everyone's way."""
+    if not u.unwanted:
+        return []
+    said = "; ".join(u.negated) or "not wanted"
+    return [WishPredicate(text=f"{said} ({name})", kind="unwanted", objects=[name],
+                          people=[place(s) for s in seats]) for name in u.unwanted]

@@ -1,0 +1,560 @@
+"""Every wish checked on the final layout by its own meaning.
+
+A reader turns "the perfumes together on the left" into relations for the sampler; if it
+compiled the wish wrongly (kept one half of it, read a corner as one side), every relation
+may hold while the wish does not, and nothing would say so. So each wish also carries a
+``WishPredicate``: what the person asked, in geometric terms of its own (this object in that
+region *as the speaker sees it*, this order left to right, these objects near each other),
+independent of the relations it became. After grounding, ``check_wishes`` evaluates each one
+on the poses; a wish not held makes the layout best-effort.
+
+The thresholds are plain fractions of the table (``NEAR``: an eighth of its shorter side),
+the same for every family, stated here so a reader of the report knows what "near" meant.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from itertools import combinations, pairwise
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from setitup import geometry
+from setitup.robot import SCALE
+
+if TYPE_CHECKING:
+    from setitup.models import Scene
+
+__all__ = ["NEAR", "PersonPlace", "WishPredicate", "WishResult", "check_wishes", "predicates"]
+
+#: "Near" and "next to": a gap of at most this fraction of the table's shorter side.
+NEAR = 0.125
+#: Within a person's reach: at most this fraction of the table's longer side from the seat.
+REACH = 0.3
+
+
+class PersonPlace(BaseModel):
+    """Where a person sits: the point of their edge and the direction they face."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    label: str
+    point: tuple[float, float]
+    forward: tuple[float, float]
+    handedness: str = "right"
+
+    @property
+    def right(self) -> np.ndarray:
+        return np.array([self.forward[1], -self.forward[0]])
+
+    def local(self, xy: np.ndarray) -> np.ndarray:
+        """(lateral, forward) of ``xy`` from this person; lateral > 0 is their right."""
+        d = np.asarray(xy, float) - np.asarray(self.point)
+        return np.array([d @ self.right, d @ np.asarray(self.forward)])
+
+
+class WishPredicate(BaseModel):
+    """One wish as asked: ``kind`` on ``objects`` (relative to ``targets`` or ``people``),
+    seen by ``frame`` (the speaker, or the person whose left and right the words use)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    text: str = Field(description="the words of the request it comes from")
+    kind: str
+    objects: list[str] = Field(default_factory=list)
+    targets: list[str] = Field(default_factory=list)
+    people: list[PersonPlace] = Field(default_factory=list, description="the places of "
+                                      "the people it names ('in front of me', 'between us')")
+    frame: PersonPlace | None = Field(default=None, description="whose left, right, front "
+                                      "and back the words mean")
+    negated: bool = Field(default=False, description="held when the kind's own predicate "
+                          "does not hold (a negation the library has no relation for)")
+    detail: dict[str, Any] = Field(default_factory=dict)
+
+
+class WishResult(BaseModel):
+    """A wish and whether the layout holds it, with the measure that decided."""
+
+    text: str
+    kind: str
+    held: bool
+    measure: str
+
+
+Check = Callable[[WishPredicate, "_Layout"], tuple[bool, str]]
+
+
+class _Layout:
+    """The poses and sizes of a grounded scene, with the table's measures."""
+
+    def __init__(self, scene: Scene):
+        self.W, self.D = float(scene.table.length), float(scene.table.depth)
+        self.near = NEAR * min(self.W, self.D)
+        self.objects = {o.name: o for o in scene.objects if o.pose is not None}
+
+    def xy(self, name: str) -> np.ndarray:
+        return np.array(self.objects[name].pose.as_tuple()[:2])
+
+    def pose(self, name: str) -> np.ndarray:
+        return np.array(self.objects[name].pose.as_tuple())
+
+    def size(self, name: str) -> np.ndarray:
+        return np.array(self.objects[name].size[:2], float)
+
+    def gap(self, a: str, b: str) -> float:
+        """The distance between two footprints (0 when they touch or overlap)."""
+        depth, _ = geometry.separation(self.size(a), self.pose(a), self.size(b), self.pose(b))
+        return max(0.0, -float(depth))
+
+    def inside(self, a: str, b: str) -> bool:
+        """Is ``a``'s centre on ``b``'s footprint?"""
+        rel = self.xy(a) - self.xy(b)
+        theta = self.pose(b)[2]
+        c, s = np.cos(theta), np.sin(theta)
+        local = np.array([rel @ np.array([c, s]), rel @ np.array([-s, c])])
+        return bool(np.all(np.abs(local) <= self.size(b) / 2 + 1e-9))
+
+    def edge_gaps(self, name: str) -> np.ndarray:
+        """Footprint distances to the [left, right, front, back] edges."""
+        return geometry.edge_distances(self.size(name), self.pose(name), self.W, self.D)
+
+    def seen(self, name: str, frame: PersonPlace | None) -> np.ndarray:
+        """(lateral, depth) of an object's centre from the table's centre as ``frame`` sees
+        it: lateral > 0 is their right, depth > 0 away from them."""
+        centre = np.array([self.W / 2, self.D / 2])
+        if frame is None:
+            return self.xy(name) - centre
+        d = self.xy(name) - centre
+        return np.array([d @ frame.right, d @ np.asarray(frame.forward)])
+
+    def reach_of(self, frame: PersonPlace | None) -> tuple[float, float]:
+        """Half the table's extent across and along ``frame``'s view."""
+        if frame is not None and abs(frame.forward[0]) > 0.5:
+            return self.D / 2, self.W / 2
+        return self.W / 2, self.D / 2
+
+
+def _fmt(v: float) -> str:
+    return f"{v:.2f}"
+
+
+def _all(objs: list[str], test: Callable[[str], tuple[bool, str]]) -> tuple[bool, str]:
+    got = [(o, *test(o)) for o in objs]
+    return all(ok for _o, ok, _m in got), "; ".join(f"{o} {m}" for o, _ok, m in got)
+
+
+# -- regions, as the speaker sees the table ---------------------------------------------------
+
+_SIDE = {"left": (0, -1), "right": (0, 1), "front": (1, -1), "near": (1, -1),
+         "back": (1, 1), "far": (1, 1), "rear": (1, 1), "top": (1, 1), "bottom": (1, -1)}
+
+
+def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    side = w.detail.get("half") or "left"
+    axis, sign = _SIDE[side]
+    extent = s.reach_of(w.frame)[axis]
+    beyond = extent / 3 if w.detail.get("far") else 0.0  # 'the far right': the outer third
+
+    def one(o: str) -> tuple[bool, str]:
+        v = sign * s.seen(o, w.frame)[axis]
+        return v > beyond, f"{'lateral' if axis == 0 else 'depth'} {_fmt(v)} toward {side}"
+
+    return _all(w.objects, one)
+
+
+def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    fb, lr = w.detail.get("fb"), w.detail.get("lr")
+    across, along = s.reach_of(w.frame)
+
+    def one(o: str) -> tuple[bool, str]:
+        lat, dep = s.seen(o, w.frame)
+        ok_lr = (lat * _SIDE[lr][1] if lr else abs(lat)) >= across / 2
+        ok_fb = (dep * _SIDE[fb][1] if fb else abs(dep)) >= along / 4
+        return ok_lr and ok_fb, f"lateral {_fmt(lat)}, depth {_fmt(dep)}"
+
+    return _all(w.objects, one)
+
+
+def _fraction(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'the back quarter', 'the left third', 'the middle third' of the table."""
+    part = {"third": 3, "quarter": 4, "fifth": 5}[w.detail.get("part", "third")]
+    side = w.detail.get("fside")
+    if side is None:  # the middle part, across the speaker's view
+        def middle(o: str) -> tuple[bool, str]:
+            lat = s.seen(o, w.frame)[0]
+            return abs(lat) <= s.reach_of(w.frame)[0] / part, f"lateral {_fmt(lat)}"
+        return _all(w.objects, middle)
+    axis, sign = _SIDE[side]
+    extent = s.reach_of(w.frame)[axis]
+
+    def one(o: str) -> tuple[bool, str]:
+        v = sign * s.seen(o, w.frame)[axis]
+        return v >= extent * (1 - 2 / part), f"{_fmt(v)} toward {side} (the outer 1/{part} " \
+                                               f"starts at {_fmt(extent * (1 - 2 / part))})"
+
+    return _all(w.objects, one)
+
+
+def _centre(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    o = w.objects[0]
+    d = np.abs(s.xy(o) - [s.W / 2, s.D / 2])
+    return bool(d[0] <= s.W / 6 and d[1] <= s.D / 6), f"{o} off centre by {_fmt(d[0])}, " \
+                                                       f"{_fmt(d[1])}"
+
+
+def _centreline(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    def one(o: str) -> tuple[bool, str]:  # the long axis: a runner down the table
+        d = abs(s.xy(o)[1] - s.D / 2) if s.W >= s.D else abs(s.xy(o)[0] - s.W / 2)
+        return d <= s.D / 8 if s.W >= s.D else d <= s.W / 8, f"{_fmt(d)} off the long axis"
+
+    return _all(w.objects, one)
+
+
+def _end(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    side = w.detail.get("side")
+
+    def one(o: str) -> tuple[bool, str]:
+        dx = s.xy(o)[0] - s.W / 2
+        ok = abs(dx) >= s.W / 4
+        if side in ("left", "right") and ok:
+            lat = s.seen(o, w.frame)[0]
+            ok = lat * _SIDE[side][1] > 0
+        return ok, f"{_fmt(abs(dx))} from the middle of the length"
+
+    return _all(w.objects, one)
+
+
+def _edge(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    edge = w.detail.get("table_edge", "front")
+    index = {"left": 0, "right": 1, "front": 2, "back": 3}[edge]
+
+    def one(o: str) -> tuple[bool, str]:
+        gap = float(s.edge_gaps(o)[index])
+        return gap <= s.near, f"{_fmt(gap)} from the {edge} edge"
+
+    return _all(w.objects, one)
+
+
+def _clear_edges(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    def one(o: str) -> tuple[bool, str]:
+        gap = float(s.edge_gaps(o).min())
+        return gap >= s.near, f"{_fmt(gap)} from the nearest edge"
+
+    return _all(w.objects, one)
+
+
+def _clear_centre(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    def one(o: str) -> tuple[bool, str]:
+        d = np.abs(s.xy(o) - [s.W / 2, s.D / 2])
+        return bool(d[0] > s.W / 6 or d[1] > s.D / 6), f"off centre by {_fmt(d[0])}, " \
+                                                        f"{_fmt(d[1])}"
+
+    return _all(w.objects, one)
+
+
+# -- relative to other objects ----------------------------------------------------------------
+
+def _pairs(w: WishPredicate) -> list[tuple[str, str]]:
+    a, b = w.objects, w.targets
+    if len(a) == len(b):
+        return list(zip(a, b, strict=True))
+    return [(x, y) for x in a for y in b[:1] or []] if len(b) == 1 else \
+        [(x, y) for x in a for y in b]
+
+
+def _relative(test: Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]) -> Check:
+    def check(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+        pairs = [(x, y) for x, y in _pairs(w) if x != y]
+        if not pairs:
+            return False, "nothing to place it against"
+        got = [(x, y, *test(x, y, w, s)) for x, y in pairs]
+        return all(ok for *_xy, ok, _m in got), "; ".join(f"{x}-{y} {m}" for x, y, _ok, m
+                                                           in got)
+    return check
+
+
+def _on(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    return s.inside(x, y), "on" if s.inside(x, y) else "not on"
+
+
+def _not_on(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    return not s.inside(x, y), "on" if s.inside(x, y) else "not on"
+
+
+def _lateral(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
+    def test(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+        d = sign * (s.seen(x, w.frame)[0] - s.seen(y, w.frame)[0])
+        return d > 0, f"{_fmt(d)} to the {'right' if sign > 0 else 'left'}"
+    return test
+
+
+def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
+    def test(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+        d = sign * (s.seen(x, w.frame)[1] - s.seen(y, w.frame)[1])
+        return d > 0, f"{_fmt(d)} {'further back' if sign > 0 else 'nearer'}"
+    return test
+
+
+def _next(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    gap = s.gap(x, y)
+    return gap <= s.near, f"gap {_fmt(gap)}"
+
+
+def _away(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    gap = s.gap(x, y)
+    return gap >= 2 * s.near, f"gap {_fmt(gap)}"
+
+
+def _between(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    ends = [s.xy(t) for t in w.targets[:2]] + [np.asarray(p.point) for p in w.people]
+    if len(ends) < 2:
+        return False, "fewer than two things to stand between"
+    p, q = ends[0], ends[1]
+
+    def one(o: str) -> tuple[bool, str]:
+        d = q - p
+        t = float((s.xy(o) - p) @ d / max(d @ d, 1e-9))
+        off = float(np.linalg.norm(s.xy(o) - (p + t * d)))
+        return 0.0 < t < 1.0 and off <= max(0.5 * float(np.linalg.norm(d)), s.near), \
+            f"at {_fmt(t)} of the way, {_fmt(off)} off the line"
+
+    return _all([o for o in w.objects if o not in w.targets], one)
+
+
+# -- relative to people -----------------------------------------------------------------------
+
+def _to_person(w: WishPredicate, s: _Layout, limit: float) -> tuple[bool, str]:
+    places = w.people or ([w.frame] if w.frame else [])
+    if not places:
+        return False, "no person's place known"
+
+    def one(o: str) -> tuple[bool, str]:
+        d = min(float(np.linalg.norm(s.xy(o) - np.asarray(p.point))) for p in places)
+        return d <= limit, f"{_fmt(d)} from {places[0].label}"
+
+    return _all(w.objects, one)
+
+
+def _reach(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    return _to_person(w, s, REACH * max(s.W, s.D) + 0.25 * min(s.W, s.D))
+
+
+def _front_of_person(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    places = w.people or ([w.frame] if w.frame else [])
+    if not places:
+        return False, "no person's place known"
+    p = places[0]
+
+    def one(o: str) -> tuple[bool, str]:
+        lat, fwd = p.local(s.xy(o))
+        ok = abs(lat) <= 0.25 * s.W and 0 <= fwd <= 0.5 * max(s.W, s.D)
+        return ok, f"{_fmt(lat)} aside, {_fmt(fwd)} ahead of {p.label}"
+
+    return _all(w.objects, one)
+
+
+def _aside(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    places = w.people or ([w.frame] if w.frame else [])
+    if not places:
+        return False, "no person's place known"
+
+    def one(o: str) -> tuple[bool, str]:  # not in front of anyone: out of their way
+        worst = min(places, key=lambda p: abs(p.local(s.xy(o))[0]))
+        lat, fwd = worst.local(s.xy(o))
+        ok = abs(lat) > 0.2 * s.W or fwd > 0.45 * s.D
+        return ok, f"{_fmt(lat)} aside, {_fmt(fwd)} ahead of {worst.label}"
+
+    return _all(w.objects, one)
+
+
+# -- groups -----------------------------------------------------------------------------------
+
+def _stack(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    pairs = list(pairwise(w.objects))
+    ok = all(s.inside(up, low) for low, up in pairs)
+    return ok, "stacked" if ok else "not all on one another"
+
+
+def _order(descending: bool) -> Check:
+    def check(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+        objs = w.objects  # the reader lists them in size order, smallest first unless told
+        lats = [s.seen(o, w.frame)[0] for o in objs]
+        ok = all(b > a for a, b in pairwise(lats))
+        return ok, "left to right: " + ", ".join(o for _l, o in sorted(zip(lats, objs,
+                                                                            strict=True)))
+    return check
+
+
+def _row(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    deps = [s.seen(o, w.frame)[1] for o in w.objects]
+    lats = [s.seen(o, w.frame)[0] for o in w.objects]
+    spread = min(max(deps) - min(deps), max(lats) - min(lats))
+    return spread <= s.near, f"spread across the row {_fmt(spread)}"
+
+
+def _together(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    objs = list(w.objects)
+    joined, rest = {objs[0]}, set(objs[1:])
+    while rest:  # grow the group by any object near one already in it
+        near = {o for o in rest if any(s.gap(o, j) <= s.near for j in joined)}
+        if not near:
+            break
+        joined |= near
+        rest -= near
+    return not rest, "all near one another" if not rest else \
+        "apart from the rest: " + ", ".join(sorted(rest))
+
+
+def _apart(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    gaps = [s.gap(a, b) for a, b in combinations(w.objects, 2)]
+    least = min(gaps) if gaps else 0.0
+    return least >= s.near, f"smallest gap {_fmt(least)}"
+
+
+def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """A measured gap: to a table edge, to another object, or among the objects; at most,
+    at least, or about (half to one and a half times) the distance said."""
+    most, least = w.detail.get("at_most"), w.detail.get("at_least")
+    about = w.detail.get("about")
+    said = w.detail.get("said", "")
+
+    def judge(gap: float) -> bool:
+        if about is not None:
+            return 0.5 * about <= gap <= 1.5 * about
+        return (most is None or gap <= most) and (least is None or gap >= least)
+
+    def metres(gap: float) -> str:
+        return f"{_fmt(gap)} ({gap * SCALE * 100:.0f} cm; asked {said})"
+
+    edge = w.detail.get("edge")
+    if edge:
+        frame = w.frame
+        index = {"left": 0, "right": 1, "front": 2, "back": 3}
+        side = {"near": "front", "far": "back"}.get(edge, edge)
+        if frame is not None and frame.forward[1] < -0.5:  # seen from the back edge
+            side = {"left": "right", "right": "left", "front": "back", "back": "front"}[side]
+
+        def one(o: str) -> tuple[bool, str]:
+            gap = float(s.edge_gaps(o)[index[side]])
+            return judge(gap), f"{metres(gap)} from the {side} edge"
+
+        return _all(w.objects, one)
+    if w.detail.get("apart"):
+        gaps = [s.gap(a, b) for a, b in combinations(w.objects, 2)]
+        least_gap = min(gaps) if gaps else 0.0
+        return judge(least_gap), f"smallest gap {metres(least_gap)}"
+    pairs = [(x, y) for x in w.objects for y in w.targets if x != y]
+    if not pairs:
+        return False, "nothing to measure from"
+    got = [(x, y, s.gap(x, y)) for x, y in pairs]
+    return all(judge(g) for *_xy, g in got), "; ".join(f"{x}-{y} gap {metres(g)}"
+                                                        for x, y, g in got)
+
+
+def _sets(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    sets = w.detail.get("sets", [])
+    bad = [st for st in sets if not _together(w.model_copy(update={"objects": st}), s)[0]]
+    return not bad, f"{len(sets) - len(bad)} of {len(sets)} sets together"
+
+
+def _unwanted(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    return _aside(w, s)
+
+
+def _handedness(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """A person's hand-side objects on the side of their hand, relative to the object at
+    their place (``targets[0]``) or to their seat."""
+    p = w.frame
+    if p is None or not w.objects:
+        return False, "no person's place known"
+    sign = 1.0 if w.detail.get("hand", "right") == "right" else -1.0
+    ref = s.xy(w.targets[0]) if w.targets else np.asarray(p.point)
+    lat_ref = p.local(ref)[0]
+    objs = list(w.objects)
+    anchors = [a for a in w.detail.get("anchors", []) if a in s.objects]
+    if w.targets and anchors:  # this person's own: nearest to the object at their place
+        objs = [o for o in objs if min(anchors, key=lambda a: s.gap(o, a)) == w.targets[0]]
+        if not objs:
+            return True, "no hand-side object at this place"
+
+    def one(o: str) -> tuple[bool, str]:
+        d = sign * (p.local(s.xy(o))[0] - lat_ref)
+        return d > 0, f"{_fmt(d)} toward the {w.detail.get('hand', 'right')} hand"
+
+    return _all(objs, one)
+
+
+def _seating(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Where people sit, from their places: facing each other, on one side, at the ends."""
+    places = w.people
+    if len(places) < 2:
+        return False, "fewer than two places"
+    fw = [np.asarray(p.forward) for p in places]
+    how = w.detail.get("seating")
+    if how == "across":
+        ok = any(float(a @ b) < -0.5 for a, b in combinations(fw, 2))
+    elif how == "side_by_side":
+        ok = all(float(a @ b) > 0.5 for a, b in combinations(fw, 2))
+    elif how == "ends":
+        ok = all(abs(f[0]) > 0.5 for f in fw)
+    elif how == "split":  # so many on one long side, so many on the other
+        sides = sorted([sum(f[1] > 0.5 for f in fw), sum(f[1] < -0.5 for f in fw)])
+        ok = sides == sorted(w.detail.get("split", []))
+    else:
+        return True, f"{how}: not checked on places"
+    return ok, ", ".join(f"{p.label} faces ({p.forward[0]:+.0f},{p.forward[1]:+.0f})"
+                         for p in places)
+
+
+def _beside_person(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """The second person on the speaker's right or left ('my wife sits to my right')."""
+    if w.frame is None or not w.people:
+        return False, "no places known"
+    lat = w.frame.local(np.asarray(w.people[0].point))[0]
+    want = 1 if w.detail.get("side") == "right" else -1
+    return lat * want > 0, f"{w.people[0].label} at {_fmt(lat)} to the speaker's right"
+
+
+def predicates() -> dict[str, Check]:
+    """Each wish kind's predicate."""
+    return {
+        "half": _half, "corner": _corner, "fraction": _fraction, "centre": _centre,
+        "centreline": _centreline,
+        "end": _end, "edge": _edge, "clear_edges": _clear_edges,
+        "clear_centre": _clear_centre, "on": _relative(_on), "not_on": _relative(_not_on),
+        "left": _relative(_lateral(-1)), "right": _relative(_lateral(1)),
+        "front": _relative(_depth(-1)), "behind": _relative(_depth(1)),
+        "next": _relative(_next), "away": _relative(_away), "between": _between,
+        "reach": _reach, "front_of_person": _front_of_person, "aside": _aside,
+        "distance": _distance, "stack": _stack, "sorted": _order(False),
+        "sorted_descending": _order(True),
+        "row": _row, "together": _together, "apart": _apart, "sets": _sets,
+        "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
+        "beside_person": _beside_person,
+    }
+
+
+def check_wishes(wishes: list[WishPredicate], scene: Scene) -> list[WishResult]:
+    """Each wish evaluated on the grounded ``scene`` (objects it names that the scene
+    lacks are reported, not guessed)."""
+    layout = _Layout(scene)
+    table = predicates()
+    out = []
+    for w in wishes:
+        missing = [o for o in (*w.objects, *w.targets) if o not in layout.objects]
+        if missing:
+            out.append(WishResult(text=w.text, kind=w.kind, held=False,
+                                  measure="not in the layout: " + ", ".join(missing)))
+            continue
+        check = table.get(w.kind)
+        if check is None or (not w.objects and w.kind not in ("seating", "beside_person")):
+            out.append(WishResult(text=w.text, kind=w.kind, held=False,
+                                  measure=f"no predicate for {w.kind!r}"))
+            continue
+        held, measure = check(w, layout)
+        if w.negated:
+            held, measure = not held, "not asked: " + measure
+        out.append(WishResult(text=w.text, kind=w.kind, held=held, measure=measure))
+    return out

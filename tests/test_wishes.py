@@ -1,0 +1,155 @@
+"""Each kind of wish is checked on a layout by its own meaning: a pose that does what the
+words say holds it, one that does not is 'not held' with the measure that decided."""
+
+from __future__ import annotations
+
+import pytest
+
+from setitup import api
+from setitup.models import Pose
+from setitup.robot import SCALE
+from setitup.wishes import PersonPlace, WishPredicate, check_wishes
+
+FRONT = PersonPlace(label="you", point=(1.5, 0.0), forward=(0.0, 1.0))
+BACK = PersonPlace(label="guest", point=(1.5, 2.0), forward=(0.0, -1.0))
+
+
+def scene(family: str, poses: dict[str, tuple[float, float, float]]):
+    """The family's objects of those names, at those poses (table 3.0 x 2.0 or 3.0 x 1.5)."""
+    base = api.family_objects(family, list(poses))
+    return base.model_copy(update={"objects": [
+        o.model_copy(update={"pose": Pose.model_validate(list(poses[o.name]))})
+        for o in base.objects]})
+
+
+def held(wish: WishPredicate, layout) -> bool:
+    (result,) = check_wishes([wish], layout)
+    assert result.measure  # every verdict says what decided it
+    return result.held
+
+
+@pytest.mark.parametrize(("x", "far", "expected"), [
+    (2.4, False, True), (1.8, False, True), (0.6, False, False),
+    (2.4, True, True), (1.8, True, False)])
+def test_a_side_of_the_table_is_the_speakers_and_the_far_side_its_outer_third(x, far, expected):
+    wish = WishPredicate(text="the lamp on the (far) right", kind="half", objects=["lamp"],
+                         frame=FRONT, detail={"half": "right", **({"far": "far"} if far else {})})
+    assert held(wish, scene("study", {"lamp": (x, 1.0, 0.0)})) is expected
+
+
+def test_the_right_seen_from_the_back_edge_is_the_tables_left():
+    wish = WishPredicate(text="on my right", kind="half", objects=["lamp"], frame=BACK,
+                         detail={"half": "right"})
+    assert held(wish, scene("study", {"lamp": (0.5, 1.0, 0.0)}))
+    assert not held(wish, scene("study", {"lamp": (2.5, 1.0, 0.0)}))
+
+
+@pytest.mark.parametrize(("xy", "expected"), [
+    ((0.3, 0.3), True),  # the front-left corner
+    ((0.3, 1.0), False),  # the left end, but mid-depth: only half the wish
+    ((1.5, 0.3), False),  # the front, but mid-length: the other half
+    ((2.7, 0.3), False)])  # the front-right corner
+def test_a_corner_needs_both_its_coordinates(xy, expected):
+    wish = WishPredicate(text="in the front left corner", kind="corner", objects=["lamp"],
+                         frame=FRONT, detail={"fb": "front", "lr": "left"})
+    assert held(wish, scene("study", {"lamp": (*xy, 0.0)})) is expected
+
+
+def test_a_fraction_of_the_table_is_its_outer_part():
+    wish = WishPredicate(text="the plant in the back quarter", kind="fraction",
+                         objects=["plant"], frame=FRONT, detail={"fside": "back",
+                                                                  "part": "quarter"})
+    assert held(wish, scene("coffee", {"plant": (1.5, 1.7, 0.0)}))
+    assert not held(wish, scene("coffee", {"plant": (1.5, 1.2, 0.0)}))
+
+
+def test_on_means_on_the_other_objects_footprint():
+    wish = WishPredicate(text="keys on the tray", kind="on", objects=["keys"],
+                         targets=["tray"], frame=FRONT)
+    assert held(wish, scene("coffee", {"keys": (1.5, 1.0, 0.0), "tray": (1.5, 1.0, 0.0)}))
+    assert not held(wish, scene("coffee", {"keys": (0.4, 1.0, 0.0), "tray": (1.5, 1.0, 0.0)}))
+
+
+@pytest.mark.parametrize(("kind", "mouse_x", "expected"), [
+    ("left", 0.9, True), ("left", 2.1, False), ("right", 2.1, True)])
+def test_left_and_right_of_an_object_are_the_speakers(kind, mouse_x, expected):
+    wish = WishPredicate(text=f"the mouse {kind} of the keyboard", kind=kind,
+                         objects=["mouse"], targets=["keyboard"], frame=FRONT)
+    layout = scene("study", {"mouse": (mouse_x, 0.5, 0.0), "keyboard": (1.5, 0.5, 0.0)})
+    assert held(wish, layout) is expected
+
+
+def test_closer_to_me_than_is_nearer_the_speakers_edge():
+    wish = WishPredicate(text="the book closer to me than the tray", kind="front",
+                         objects=["book"], targets=["tray"], frame=FRONT)
+    assert held(wish, scene("coffee", {"book": (1.5, 0.4, 0.0), "tray": (1.0, 1.3, 0.0)}))
+    assert not held(wish, scene("coffee", {"book": (1.5, 1.6, 0.0), "tray": (1.0, 1.0, 0.0)}))
+
+
+def test_together_and_apart_measure_the_gaps_between_the_objects():
+    near = scene("dressing", {"toner": (0.5, 0.4, 0.0), "cleanser": (0.7, 0.4, 0.0),
+                              "serum": (0.9, 0.4, 0.0)})
+    far = scene("dressing", {"toner": (0.3, 0.4, 0.0), "cleanser": (1.5, 0.4, 0.0),
+                             "serum": (2.7, 0.4, 0.0)})
+    together = WishPredicate(text="together", kind="together",
+                             objects=["toner", "cleanser", "serum"], frame=FRONT)
+    apart = together.model_copy(update={"kind": "apart", "text": "apart"})
+    assert held(together, near) and not held(together, far)
+    assert held(apart, far) and not held(apart, near)
+
+
+def test_a_sorted_row_runs_left_to_right_in_the_order_asked():
+    wish = WishPredicate(text="smallest to largest", kind="sorted", frame=FRONT,
+                         objects=["perfume_small", "perfume_medium", "perfume_large"])
+    in_order = scene("dressing", {"perfume_small": (0.5, 1.0, 0.0),
+                                  "perfume_medium": (0.9, 1.0, 0.0),
+                                  "perfume_large": (1.4, 1.0, 0.0)})
+    reversed_ = scene("dressing", {"perfume_small": (1.4, 1.0, 0.0),
+                                   "perfume_medium": (0.9, 1.0, 0.0),
+                                   "perfume_large": (0.5, 1.0, 0.0)})
+    assert held(wish, in_order) and not held(wish, reversed_)
+
+
+def test_a_measured_distance_is_checked_in_metres():
+    limit = 0.30 / SCALE  # 'no more than 30cm from it', in table units
+    wish = WishPredicate(text="no more than 30cm from it", kind="distance",
+                         objects=["mug"], targets=["laptop"], frame=FRONT,
+                         detail={"at_most": limit, "said": "30cm"})
+    close = scene("study", {"mug": (2.3, 0.5, 0.0), "laptop": (1.5, 0.5, 0.0)})
+    far = scene("study", {"mug": (2.9, 1.8, 0.0), "laptop": (0.6, 0.5, 0.0)})
+    assert held(wish, close)
+    assert not held(wish, far)
+    (result,) = check_wishes([wish], far)
+    assert "cm" in result.measure and "30cm" in result.measure
+
+
+def test_seating_is_checked_on_the_places_people_were_given():
+    across = WishPredicate(text="facing each other", kind="seating", people=[FRONT, BACK],
+                           detail={"seating": "across"})
+    side = WishPredicate(text="side by side", kind="seating",
+                         people=[FRONT, FRONT.model_copy(update={"point": (2.2, 0.0)})],
+                         detail={"seating": "side_by_side"})
+    empty = scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0)})
+    assert held(across, empty) and held(side, empty)
+    assert not held(across.model_copy(update={"people": side.people}), empty)
+
+
+def test_a_hand_side_object_is_on_the_side_of_that_persons_hand():
+    wish = WishPredicate(text="left-handed (eat)", kind="handedness", objects=["knife_1"],
+                         targets=["serving_plate_1"], frame=FRONT, detail={"hand": "left"})
+    mirrored = scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0), "knife_1": (1.1, 0.4, 0.0)})
+    usual = scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0), "knife_1": (1.9, 0.4, 0.0)})
+    assert held(wish, mirrored) and not held(wish, usual)
+
+
+def test_a_negated_wish_holds_where_its_kind_does_not():
+    wish = WishPredicate(text="not in front of me", kind="front_of_person", negated=True,
+                         objects=["lamp"], people=[FRONT], frame=FRONT)
+    assert held(wish, scene("study", {"lamp": (0.3, 1.7, 0.0)}))
+    assert not held(wish, scene("study", {"lamp": (1.5, 0.5, 0.0)}))
+
+
+def test_a_wish_on_an_object_the_layout_lacks_is_not_held_and_says_so():
+    wish = WishPredicate(text="the vase in the middle", kind="centre", objects=["vase"])
+    (result,) = check_wishes([wish], scene("coffee", {"tray": (1.5, 1.0, 0.0)}))
+    assert not result.held and "vase" in result.measure
