@@ -52,6 +52,10 @@ class Vocabulary(BaseModel):
         default_factory=dict, description="units (metres each), rough measures ('a hand's "
         "width': metres), and the words that make a measure a limit (at_most, at_least) "
         "or a rough size (about)")
+    room: dict[str, list[str]] = Field(
+        default_factory=dict, description="things of the room around the table, by kind "
+        "(a wall or a screen on one side says where nobody sits; 'the window is on my left' "
+        "is about the room, not a person)")
     spatial: list[str] = Field(
         default_factory=list, description="words of place, side, order and size: never "
         "taken as part of an object's name ('the left candle' keeps its 'left' for a reader)")
@@ -76,6 +80,7 @@ class Vocabulary(BaseModel):
             spatial=list(dict.fromkeys([*self.spatial, *other.spatial])),
             corrections=list(dict.fromkeys([*self.corrections, *other.corrections])),
             measures=_merge_measures(self.measures, other.measures),
+            room=lists(self.room, other.room),
             hand_activities=lists(self.hand_activities, other.hand_activities))
 
     # -- what the readers use -------------------------------------------------------------
@@ -90,6 +95,10 @@ class Vocabulary(BaseModel):
     @cached_property
     def number_pattern(self) -> str:
         return r"(\d+|" + _alternation(tuple(self.numbers)) + r")"
+
+    @cached_property
+    def room_pattern(self) -> str:
+        return r"\b(?:" + _alternation(tuple(w for ws in self.room.values() for w in ws)) + r")\b"
 
     @cached_property
     def correction_pattern(self) -> str:

@@ -387,6 +387,16 @@ def _order(descending: bool) -> Check:
     return check
 
 
+def _in_sequence(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """The objects in the order said: left to right (or right to left), or front to back."""
+    axis = 1 if w.detail.get("axis") == "depth" else 0
+    order = w.objects[::-1] if w.detail.get("reverse") else w.objects
+    at = [s.seen(o, w.frame)[axis] for o in order]
+    ok = all(b > a for a, b in pairwise(at))
+    way = "front to back" if axis else "left to right"
+    return ok, f"{way}: " + ", ".join(o for _v, o in sorted(zip(at, order, strict=True)))
+
+
 def _row(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     deps = [s.seen(o, w.frame)[1] for o in w.objects]
     lats = [s.seen(o, w.frame)[0] for o in w.objects]
@@ -489,6 +499,15 @@ def _handedness(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 def _seating(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """Where people sit, from their places: facing each other, on one side, at the ends."""
     places = w.people
+    if w.detail.get("seating") == "blocked":  # nobody at a side (a wall, a screen faced)
+        frame = w.frame or places[0]
+        facing = {"front": (0.0, 1.0), "back": (0.0, -1.0), "left": (1.0, 0.0),
+                  "right": (-1.0, 0.0)}  # the way a person at each side of ``frame`` faces
+        rot = np.array([[frame.right[0], frame.forward[0]], [frame.right[1], frame.forward[1]]])
+        there = [p for p in places for side in w.detail.get("sides", [])
+                 if float(np.asarray(p.forward) @ (rot @ np.asarray(facing[side]))) > 0.5]
+        return not there, ("nobody there" if not there else
+                           "seated there: " + ", ".join(p.label for p in there))
     if len(places) < 2:
         return False, "fewer than two places"
     fw = [np.asarray(p.forward) for p in places]
@@ -530,7 +549,8 @@ def predicates() -> dict[str, Check]:
         "reach": _reach, "front_of_person": _front_of_person, "aside": _aside,
         "distance": _distance, "stack": _stack, "sorted": _order(False),
         "sorted_descending": _order(True),
-        "row": _row, "together": _together, "apart": _apart, "sets": _sets,
+        "row": _row, "sequence": _in_sequence, "together": _together, "apart": _apart,
+        "sets": _sets,
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person,
     }

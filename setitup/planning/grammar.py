@@ -41,6 +41,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:in|at|on|to) the (?:(?P<fside>left|right|back|front|far|near|rear|top|bottom)(?:most)? |"
      r"(?P<mid>middle|centre|center|central) )(?P<part>third|quarter|fifth)(?: of the "
      r"(?:table|desk))?", "fraction", False),
+    (r"(?:(?:well|far|further) )?(?:away|back) from (?:the (?P<half>back|front|left|right|rear)"
+     r"(?:[ -]hand)?(?: edge| side| end| half| of the (?:\w+ )?(?:table|desk))?|(?P<mine>my|our) "
+     r"(?:side|end|edge|place|seat)(?: of the (?:\w+ )?(?:table|desk))?)", "half_other", False),
     (r"(?:far |well |further )?away from|far from|apart from|at a distance from|"
      r"not (?:too )?(?:near|close to|next to)", "away", True),
     (r"off(?: of)?", "not_on", True),
@@ -53,18 +56,21 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"behind|in back of|at the back of|beyond", "behind", True),
     (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
      "next", True),
-    (r"(?:in|at|to) the (?:very )?(?:middle|centre|center|heart)(?: of the (?:table|desk))?|"
+    (r"(?:in|at|to) the (?:very )?(?:middle|centre|center|heart)"
+     r"(?: of the (?:\w+ )?(?:table|desk))?|"
      r"(?:in|at) the cent(?:er|re) spot|centred|centered|in the middle", "centre", False),
     (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
-     r"(?: line)?(?: of the (?:table|desk))?", "centreline", False),
-    (r"in (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?(?P<lr>left|right)?"
-     r" ?corner|cornered", "corner", False),
+     r"(?: line)?(?: of the (?:\w+ )?(?:table|desk))?", "centreline", False),
+    (r"(?:in|at|into|to) (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?"
+     r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered", "corner", False),
     (r"(?:at|on|to) (?:the|one|either|each|both|opposite) (?:(?P<side>left|right|far|near|"
-     r"other|short) )?ends?(?: of the (?:table|desk))?|(?:at|on|to) the (?P<other>other)"
+     r"other|short) )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the (?P<other>other)"
      r"(?: one| side)?\b", "end", False),
-    (r"within (?:easy |arm's |my |his |her |their |our )?reach|close to (?:me|hand)|handy|"
-     r"near me|at hand|nearby|close by|reachable|in reach", "reach", False),
-    (r"out of (?:the|my|our|your|his|her|their) way|aside|to (?:one|the) side|away|"
+    (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
+     r"(?:me|my (?:chair|seat|place|spot)))?|close to (?:me|hand)|handy|near me|at hand|"
+     r"nearby|close by|reachable|in reach|where (?:everyone|everybody|we all|all of us|we|"
+     r"i|they) can (?:all )?reach (?:it|them)", "reach", False),
+    (r"out of (?:the|my|our|your|his|her|their) way|aside|(?:off )?to (?:one|the) side|away|"
      r"out of sight|out of reach|put away|tucked away", "aside", False),
     (r"stacked|in a stack|in a pile|piled(?: up)?|on top of each other|on top of one another",
      "stack", False),
@@ -82,7 +88,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"apart|spread out|separated|separate|not together", "apart", False),
     (r"(?:on|to|at|in) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
-     r"(?: of the (?:table|desk))?(?!\s+of\b)", "half", False),
+     r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
     (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right) )"
      r"?edge", "edge", False),
 ]
@@ -103,15 +109,17 @@ NEGATED: dict[str, str | None] = {
     "front": None, "behind": None, "left": "right", "right": "left", "corner": None,
     "end": "clear_edges", "stack": None, "row": None, "sorted": None,
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
-    "fraction": None,
+    "fraction": None, "sequence": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
        r"few|couple of|pair of|a couple of|a pair of)"
 _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
             r"along with\s+)(?:" + _DET + r"\s+)*$"
-_FILL = r"(?:(?:is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|will|to|be|" \
+_FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
+        r"will|to|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
+        r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at)|directly|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"please)\s+)*"
@@ -198,8 +206,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
     mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)]
     for m in re.finditer(r"\b(?:everything(?: else)?|all of it|all the (?:things|stuff|"
-                         r"objects|items)|(?:the )?rest|things|stuff|anything|it all|all of "
-                         r"them)\b", t):
+                         r"objects|items)|(?:the )?rest|things|stuff|anything|"
+                         r"it all(?! the)|all of them)\b", t):
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
     mentions.sort(key=lambda g: g.start)
@@ -308,15 +316,76 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
             if wish is None:
                 wish = _verb_first(t, clause, g, negated, sizes)
             while wish is not None:
+                _except(t, clause, wish, inside)
                 out.append(wish)
                 wish = _and_then(t, clause, g, wish, inside, negated, sizes, previous)
+        out += _nothing_else(t, clause, out, everything)
         if not inside:
             said = _elliptic(t, clause, groups, out, negated, sizes)
             if said is not None:
                 out.append(said)
     out += _each(t, clauses, groups, out)
+    out += _sequences(t, groups, everything)
     _other_ends(out)
     return out
+
+
+_EXCEPT = r"\s*,?\s*(?:apart from|except(?: for)?|but not|other than|excluding|aside from|" \
+          r"besides|save for|not including)\s+(?:" + _DET + r"\s+)*"
+
+
+def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
+    """'keep all of it close to me *apart from the mirror*': the objects named after an
+    exception leave the wish (and its words are the wish's)."""
+    m = re.match(_EXCEPT, t[wish.span[1]:clause.end])
+    if not m:
+        return
+    at = wish.span[1] + m.end()
+    named = next((h for h in inside if h.start == at), None)
+    if named is None:
+        return
+    kept = [n for n in wish.objects if n not in named.objects]
+    if kept:
+        wish.objects = kept
+        wish.span = (wish.span[0], named.end)
+        wish.text = t[wish.span[0]:named.end].strip()
+
+
+def _nothing_else(t: str, clause: Clause, wishes: list[Wish], everything: list[str]
+                  ) -> list[Wish]:
+    """'the perfumes go on the organizer, *nothing else on it*': every other object off
+    what the last wish put things on."""
+    m = re.search(r"\b(?:nothing|no ?thing) else (?:on|in|onto|into) (?:it|that|there|them|"
+                  r"the \w+)\b", t[clause.start:clause.end])
+    last = next((w for w in reversed(wishes) if w.kind == "on" and w.targets
+                 and w.span[0] < clause.start + (m.start() if m else 0)), None)
+    if not m or last is None:
+        return []
+    rest = [n for n in everything if n not in last.objects and n not in last.targets]
+    span = (clause.start + m.start(), clause.start + m.end())
+    return [Wish("not_on", rest, t[span[0]:span[1]], span, targets=list(last.targets),
+                 detail={"whole_table": True})] if rest else []
+
+
+def _other_side(t: str, g: Group, at: int, clause: Clause, negated: list) -> Wish | None:
+    """'the mug has to go on my *other side*' (the side not named before: 'with my right
+    elbow'), 'keep the laptop away from *that side*' (the side named before)."""
+    m = re.match(r"(?:(?P<neg>away from|clear of|off|out of|not on|far from) |(?:on|to|at) )"
+                 r"(?:my |the |his |her |their |that |this )?(?P<which>other|that|this|same) "
+                 r"(?:side|end|half)\b", t[at:clause.end])
+    if not m:
+        return None
+    side = re.findall(r"\b(left|right)\b", t[:g.start if m.group("which") != "that"
+                                               else at])
+    if not side:
+        return None
+    half = side[-1]
+    if (m.group("which") == "other") != bool(m.group("neg")):
+        half = {"left": "right", "right": "left"}[half]
+    stop = at + m.end()
+    return Wish("half", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                detail={"half": half, "said_side": side[-1]},
+                negated=_is_negated(g.start, negated))
 
 
 def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
@@ -361,6 +430,53 @@ def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
         return None
     more.text = (g.text + " " + t[end + link.end():more.span[1]].strip(" ,")).strip()
     return more
+
+
+_THEN = r"(?:,?\s*(?:and\s+)?then\b|\s*->|,?\s*followed by\b|,?\s*after (?:that|it)\b|,?\s*next\b)"
+_LAST = r"\s+(?:last|at the end|finally|on the (?:right|end)|at the (?:right|back))\b"
+_DIRECTION = {
+    "reverse": r"\b(?:(?:from |going |starting )?right to left|from the right|starting (?:on|at|"
+               r"from) the right|back to front|from the back)\b",
+    "depth": r"\b(?:front to back|back to front|from the (?:front|back)|(?:nearest|closest) "
+             r"(?:to )?me first|going back)\b",
+}
+
+
+def _sequences(t: str, groups: list[Group], everything: list[str]) -> list[Wish]:
+    """'maths then physics then chemistry going left to right', 'the tv one on the left,
+    then the soundbar, then the aircon one', 'toner first, then the serum, and the cleanser
+    last': named things in the order said, left to right unless the words say otherwise."""
+    out = []
+    for sentence in re.finditer(r"[^.;!?]+", t):
+        inside = [g for g in groups if sentence.start() <= g.start < sentence.end()
+                  and g.objects != everything]
+        run: list[Group] = []
+        for g in inside:
+            if run:
+                between = t[run[-1].end:g.start]
+                linked = re.search(_THEN, between) and len(between.split()) <= 7
+                last = re.match(r"\s*,?\s*and\s+(?:the\s+)?$", between) and re.match(
+                    _LAST, t[g.end:sentence.end()])
+                if not (linked or last):
+                    out += _sequence(t, run, sentence)
+                    run = []
+            run.append(g)
+        out += _sequence(t, run, sentence)
+    return out
+
+
+def _sequence(t: str, run: list[Group], sentence: re.Match) -> list[Wish]:
+    order = [n for g in run for n in g.objects]
+    if len(run) < 2 or len(set(order)) != len(order):
+        return []
+    words = sentence.group(0)
+    detail = {"axis": "depth" if re.search(_DIRECTION["depth"], words) else "lateral",
+              "reverse": bool(re.search(_DIRECTION["reverse"], words))}
+    tail = re.match(r"(?:[\s,]+\w+){0,3}?[\s,]+(?:going |from )?(?:left to right|right to left|"
+                    r"front to back|back to front)\b|" + _LAST, t[run[-1].end:sentence.end()])
+    stop = run[-1].end + (tail.end() if tail else 0)
+    return [Wish("sequence", order, t[run[0].start:stop].strip(), (run[0].start, stop),
+                 detail=detail)]
 
 
 def _kind_of(name: str) -> str:
@@ -439,6 +555,9 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                     targets=[n for n in previous.objects if n not in g.objects],
                     negated=_is_negated(g.start, negated))
         return _finish(wish, sizes) if wish.targets else None
+    other = _other_side(t, g, at, clause, negated)
+    if other is not None:
+        return other
     for pattern, kind, binary in SPATIAL:
         m = re.match(r"(?:" + pattern + r")\b", t[at:clause.end])
         if not m:
@@ -562,8 +681,8 @@ def _whole_table(t: str, clause: Clause, negated: list, everything: list[str]) -
     """Wishes about the whole table: 'keep the middle clear', 'nothing near the edges'."""
     text = t[clause.start:clause.end]
     out = []
-    area = {"centre": r"(?:middle|centre|center)(?: of the (?:table|desk))?",
-            "edges": r"(?:edges?|sides?|borders?|rim)(?: of the (?:table|desk))?"}
+    area = {"centre": r"(?:middle|centre|center)(?: of the (?:\w+ )?(?:table|desk))?",
+            "edges": r"(?:edges?|sides?|borders?|rim)(?: of the (?:\w+ )?(?:table|desk))?"}
     for name, region in area.items():
         kind = "clear_centre" if name == "centre" else "clear_edges"
         patterns = [
@@ -607,6 +726,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         opposite = NEGATED.get(wish.kind)
         wish.detail["asked"] = wish.kind
         wish.kind = opposite if opposite else "unsupported_negation"
+    if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'
+        wish.detail["half"] = "front"
     if wish.kind == "their_side":  # 'on my guest's right': that person's right
         whose = wish.detail.pop("whose", None) or wish.detail.pop("pron", "")
         wish.detail["lr"] = wish.detail.pop("lr", None) or wish.detail.pop("lr2", "right")

@@ -32,6 +32,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(don|doesn|didn|won|can|isn|aren|wasn|shouldn|wouldn|couldn|mustn|"
                r"haven|hasn)t\b", r"\1't", t)
     t = re.sub(r"\bim\b", "i'm", t)
+    t = re.sub(r"\b(he|she|that|what|there|who)s\b(?! (?:of|it)\b)", r"\1's", t)
+    t = re.sub(r"\b(they|you|we)re\b", r"\1're", t)
+    t = re.sub(r"\bteh\b", "the", t)
     # 'then' typed for 'than' after a comparative ('no more then 4 inches')
     t = re.sub(r"\b(more|less|further|farther|closer|nearer|rather|bigger|smaller|other) then\b",
                r"\1 than", t)

@@ -183,6 +183,14 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
             return [r for x in a for r in (_rel(f"{side}_half", x),
                                            _rel(f"near_{side}_edge", x))]
         return [_rel(f"{side}_half", x) for x in a]
+    if kind == "sequence":  # in the order said, left to right (or front to back)
+        order = a[::-1] if wish.detail.get("reverse") else a
+        if wish.detail.get("axis") == "depth":
+            return [r for x, y in pairwise(order) for r in (
+                _toward(x, y, seat, nearer=True), _rel(
+                    "vertically_aligned" if seat.edge in ("front", "back")
+                    else "horizontally_aligned", x, y))]
+        return _row(order, "together", seat)
     if kind == "distance":  # the nearest qualitative relation; the number is checked
         return _distance(wish, a, list(wish.targets), seat)
     if kind == "fraction":  # 'the back quarter', 'the left third': by that edge
@@ -284,7 +292,7 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
 #: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
 #: are replaced, see ``among``).
 _KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges"}
-ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together"}
+ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 
 

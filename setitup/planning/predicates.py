@@ -58,6 +58,10 @@ def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | Non
     elif kind in ("on", "not_on", "left", "right", "behind") and not targets:
         targets = anchors[:1]
     frame = seat
+    if kind == "half_other":  # 'away from the back', 'not on the left': the other half
+        side = {"rear": "back"}.get(detail.get("half", ""), detail.get("half", "left"))
+        kind, detail["half"] = "half", {"left": "right", "right": "left", "front": "back",
+                                        "back": "front"}[side]
     if kind == "their_side":  # their left or right of the dish at their place
         if not people or not anchors:
             return None
@@ -83,6 +87,11 @@ def of_people(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene,
         out.append(WishPredicate(text=f"seating: {u.seating.replace('_', ' ')}",
                                  kind="seating", people=[place(s) for s in seats],
                                  detail={"seating": u.seating, "split": u.split or []}))
+    if u.blocked and seats:
+        out.append(WishPredicate(text="nobody at the " + ", ".join(u.blocked),
+                                 kind="seating", people=[place(s) for s in seats],
+                                 frame=place(seat), detail={"seating": "blocked",
+                                                            "sides": list(u.blocked)}))
     if u.neighbour_side and len(seats) >= 2:
         other = next(s for s in seats if s is not seat)
         out.append(WishPredicate(text=f"the other person on my {u.neighbour_side}",

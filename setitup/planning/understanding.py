@@ -19,7 +19,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, Field, PrivateAttr
 
 from setitup.models import GroundRelation, Scene
-from setitup.planning import corrections, grammar, measures
+from setitup.planning import corrections, grammar, measures, room
 from setitup.planning.accounting import ClauseReading
 from setitup.planning.instruction import natural_key, normalise
 from setitup.planning.structured import flatten
@@ -94,6 +94,11 @@ class Understanding(BaseModel):
     adjacent: bool = False
     split: list[int] | None = Field(default=None, description="'three on one side and two "
                                     "on the other': how many sit on each long side")
+    room: dict[str, str] = Field(default_factory=dict, description="what the room has "
+                                 "at each side of the table, as the speaker sees it "
+                                 "('back': 'wall')")
+    blocked: list[str] = Field(default_factory=list, description="sides nobody sits at "
+                               "(a wall, a screen people face, 'nobody can sit there')")
     topics: list[str] = Field(default_factory=list, description="style / activity keywords")
     negated: list[str] = Field(default_factory=list, description="negated phrases")
     unwanted: list[str] = Field(default_factory=list, description="objects not wanted")
@@ -112,6 +117,7 @@ class Understanding(BaseModel):
     _speaker: bool = PrivateAttr(default=False)
     _wishes: list = PrivateAttr(default_factory=list)
     _replaced: list = PrivateAttr(default_factory=list)  # wishes a correction took back
+    _room_spans: list = PrivateAttr(default_factory=list)  # where the room was described
     _clauses: list = PrivateAttr(default_factory=list)
     _groups: list = PrivateAttr(default_factory=list)
     _text: str = PrivateAttr(default="")
@@ -340,7 +346,6 @@ def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
                 r"\s*(?:my|our|the|his|her)\s+(?:\w+\s+)?\w+\s+(?:isn't|is not|doesn't|"
                 r"does not|ain't)\b", parts[i + 1][1]):
             h.others += 1
-    _injuries(h, parts)
     for i, (start, clause) in enumerate(parts):
         for m in re.finditer(LEFT_WORDS, clause):
             at = start + m.start()
@@ -378,6 +383,7 @@ def read_handedness(t: str, spans: list[tuple[int, int]]) -> Handedness:
                 h.others += 1
             else:
                 h.others += 1
+    _injuries(h, parts)  # an arm in a cast overrides the usual hand ('normally a leftie')
     return h
 
 
@@ -399,7 +405,7 @@ def _injuries(h: Handedness, parts: list[tuple[int, str]]) -> None:
         who = _subject(clause[:limb.start()], clause[limb.end():])
         working_left = limb.group("side") == "right"
         if who in ("speaker", None) and re.search(FIRST_PERSON, clause):
-            h.speaker = working_left if working_left or h.speaker else False
+            h.speaker = working_left
         elif working_left:
             h.others += 1
             h.child = h.child or who == "child"
@@ -415,7 +421,8 @@ def _subject(before: str, after: str) -> str | None:
     """Who a handedness phrase is about: 'speaker', 'child', 'other', 'all', or None."""
     tail = before[-60:]
     if re.search(r"\b(?:both|all|everyone|everybody|we're both|we are both|all of us|"
-                 r"we're all)\b", tail):
+                 r"we're all|every (?:single )?one of us|each (?:one )?of us|each and every one)"
+                 r"\b", tail):
         return "all"
     if re.search(r"\b(?:nobody|no one|no-one|none of us|neither of us)\b", tail):
         return "nobody"
@@ -472,8 +479,12 @@ SEATING_PHRASES: dict[str, str] = {
 
 def read_seating(t: str) -> tuple[Seating | None, str | None, bool]:
     """(seating, the second person's side seen by the speaker, adjacent)."""
-    m = re.search(SEATING_PHRASES["side"], t)
-    side = m.group(0).split()[-1] if m else None
+    side = None
+    for m in re.finditer(SEATING_PHRASES["side"], t):
+        said = re.search(r"[^.,;!?]*$", t[:m.start()]).group(0)
+        if not re.search(active().room_pattern, said):  # 'the window is on my left': the room
+            side = m.group(0).split()[-1]
+            break
     adjacent = re.search(SEATING_PHRASES["adjacent"], t) is not None
     for seating in ("split", "ends", "head", "side_by_side", "across"):
         if re.search(SEATING_PHRASES[seating], t) or (seating == "side_by_side" and side):
@@ -493,6 +504,8 @@ def _singular(word: str) -> str:
     return word
 
 
+#: Filler kinds whose words never tell one object from another ('the', 'please', 'my').
+_PLAIN_FILLERS = {"courtesy", "hesitation", "function", "pronouns", "setting_up", "time"}
 _VESSELS = {"plate", "bowl", "cup", "pot", "dish", "basket", "box", "jar", "bottle", "mug",
             "glass", "board", "tin", "pan"}
 _SIZE_WORDS = {"mini", "small", "medium", "large", "big", "jumbo", "little", "tall", "short",
@@ -541,6 +554,12 @@ class ObjectIndex:
                     heads.setdefault(w, set()).add(o.name)
         for word, names in heads.items():
             self.terms.setdefault(word, names)
+        self.modifiers: set[str] = set()
+        if not loose:
+            for word, names in self._modifiers(scene, catalog).items():
+                if word not in self.terms:
+                    self.terms[word] = names
+                    self.modifiers.add(word)
         self.heads = heads
         alternatives = {re.escape(p) for p in self.terms}
         alternatives |= {a + "s" for a in list(alternatives)} | {a + "es" for a in alternatives}
@@ -549,6 +568,35 @@ class ObjectIndex:
                          if re.search(r"[^f]fe?$", p)}  # 'knives', 'shelves'
         self.pattern = re.compile(r"\b(" + "|".join(sorted(alternatives, key=len, reverse=True))
                                   + r")\b") if self.terms else None
+
+    @staticmethod
+    def _modifiers(scene: Scene, catalog) -> dict[str, set[str]]:
+        """The word that tells one object from others of its kind ('the *maths* one' for
+        maths_binder, 'the *tv* one' for tv_remote, 'the *mildest*' for mild_sauce), where
+        only that object has it, with its -er and -est forms."""
+        v = active()
+        plain = {w for kind, words in v.filler.items() if kind in _PLAIN_FILLERS for w in words}
+        stop = plain | set(v.spatial) | _VESSELS | {"of", "and", "with"}
+        seen: dict[str, set[str]] = {}
+        for o in scene.objects:
+            entry = catalog.find(o.name) if catalog is not None else None
+            for w in {o.name, o.category, *(entry.aliases if entry else ())}:
+                parts = [p for p in w.replace("_", " ").split() if not p.isdigit()]
+                for word in parts[:-1]:
+                    if len(word) >= 2 and word not in stop:
+                        seen.setdefault(word, set()).add(o.name)
+        out: dict[str, set[str]] = {}
+        for word, names in seen.items():
+            if len(names) != 1:
+                continue
+            forms = {word, word + "er", word + "est"}
+            if re.search(r"[^aeiou][aeiou][^aeiouwy]$", word):
+                forms |= {word + word[-1] + "er", word + word[-1] + "est"}  # hot: hottest
+            if word.endswith("y"):
+                forms |= {word[:-1] + "ier", word[:-1] + "iest"}
+            for form in forms:
+                out.setdefault(form, set(names))
+        return out
 
     def find(self, text: str) -> list[tuple[int, int, list[str]]]:
         """``(start, end, objects)`` of each object mention in ``text``."""
@@ -559,12 +607,18 @@ class ObjectIndex:
             phrase = m.group(1)
             if re.match(r"\s+(?:table|desk)\b", text[m.end():]):
                 continue  # 'the coffee table' is the furniture
+            follow = re.match(r"\s+([a-z]+)", text[m.end():])
+            if phrase in self.modifiers and follow and (
+                    follow.group(1) in self.terms or _singular(follow.group(1)) in self.terms):
+                continue  # 'a medium bowl': the word describes the next noun
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
                      or self.terms.get(phrase[:-2]) or self.terms.get(phrase[:-3] + "fe")
                      or self.terms.get(phrase[:-3] + "f"))
             one = _singular(phrase) if phrase not in self.terms else phrase
             if one != phrase and names:  # a plural names every thing of that head noun
                 names = set(names) | self.heads.get(one, set())
+                if len(names) == 1 and " " in one:  # '3 hot sauces': the sauces, not one
+                    names |= self.heads.get(one.split()[-1], set())
             if names:
                 out.append((m.start(), m.end(), sorted(names, key=natural_key)))
         return out
@@ -631,6 +685,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         t, read_seating, lambda got: got[0] is not None or got[1] is not None)
     if by:
         u.notes.append(f"{by!r} stands for how people sit (a correction)")
+    u.room, u.blocked, u._room_spans = room.read_room(t)
     u.seating, u.neighbour_side, u.adjacent = seating, side, adjacent
     if seating == "split":
         m = re.search(SEATING_PHRASES["split"], t)
@@ -662,6 +717,12 @@ _HAND_EXTRA = (r"right-handed|right-hander|righty|rightie|right hand|left hand|h
                r"writing|eats?|eating|other hand|arm|arms|wrist|shoulder|elbow|thumb|"
                r"fingers?|" + INJURY_WORDS)
 
+#: Words a description of the room uses around its things and sides.
+_ROOM_WORDS = (r"against|along|alongside|behind|beside|by|next to|near|pushed|shoved|up|runs?|"
+               r"hangs?|hung|stands?|sits?|sit|nobody|no one|can|can't|cannot|watch|watching|"
+               r"see|facing|face|faces|side|end|edge|far|back|front|left|right|right-hand|"
+               r"left-hand|rear|near|that|this|there|opposite|across|glares?|shines?|comes?|"
+               r"in|through|brush|walk|walks|past|opens?|heads up|seated|on|at")
 _SEATING_EXTRA = r"\b(?:each other|one another|sit|sits|sitting|seated|seat|seats|face|faces)\b"
 
 Reading = tuple[str, list[tuple[int, int]]]
@@ -716,6 +777,15 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return ("not wanted: " + ", ".join(dict.fromkeys(names)),
                 [(s, e) for s, e, ns in found if ns] + _spans(r"\b" + _negators() + r"\b", c))
 
+    def room_said(c: str) -> Reading | None:  # 'the table is against the wall at the back'
+        here = [u._text[a:b].strip(" ,") for a, b in u._room_spans]
+        if not c.strip() or not any(c in h or h in c for h in here):
+            return None
+        features = ", ".join(f"{kind} at the {side}" for side, kind in u.room.items())
+        nobody = f"; nobody sits at the {', '.join(u.blocked)}" if u.blocked else ""
+        words = active().room_pattern + r"|\b(?:" + _ROOM_WORDS + r")\b"
+        return f"{features or 'the room'}{nobody}", _spans(words, c)
+
     def correction(c: str) -> Reading | None:
         marks = _spans(r"\b" + active().correction_pattern + r"\b", c)
         if re.fullmatch(r"\s*(?:hmm+,?\s*|um+,?\s*|oh,?\s*)?no(?:,?\s*no)*\s*", c):
@@ -733,7 +803,8 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return ("the same of someone else", [(0, len(c))]) if m else None
 
     return [("people", people), ("handedness", handedness), ("seating", seating),
-            ("negation", unwanted), ("correction", correction), ("handedness", echo)]
+            ("negation", unwanted), ("correction", correction), ("handedness", echo),
+            ("room", room_said)]
 
 
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:

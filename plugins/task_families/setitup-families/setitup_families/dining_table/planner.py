@@ -121,7 +121,7 @@ def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], 
     cap = _long_side_capacity(n)
     children = sum(p.kind == "child" for p in persons)
     together = u.seating == "side_by_side" or u.neighbour_side is not None or (
-        children > 0 and u.seating != "across")
+        children > 0 and u.seating != "across") or "back" in u.blocked
     places: list[tuple[str, float]] = []
     if u.seating == "ends":
         places = [("left", table.depth / 2), ("right", table.depth / 2)][:n]
