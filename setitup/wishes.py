@@ -264,12 +264,18 @@ def _pairs(w: WishPredicate) -> list[tuple[str, str]]:
         [(x, y) for x in a for y in b]
 
 
-def _relative(test: Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]) -> Check:
+def _relative(test: Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]],
+              any_target: bool = False) -> Check:
+    """A test of each object against its target; with ``any_target`` an object beside a
+    group ('next to the hair tools') needs to be beside one of them, not all."""
     def check(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         pairs = [(x, y) for x, y in _pairs(w) if x != y]
         if not pairs:
             return False, "nothing to place it against"
         got = [(x, y, *test(x, y, w, s)) for x, y in pairs]
+        if any_target:
+            by_object = {x: any(ok for a, _y, ok, _m in got if a == x) for x, *_ in got}
+            return all(by_object.values()), "; ".join(f"{x}-{y} {m}" for x, y, _ok, m in got)
         return all(ok for *_xy, ok, _m in got), "; ".join(f"{x}-{y} {m}" for x, y, _ok, m
                                                            in got)
     return check
@@ -518,6 +524,12 @@ def _seating(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         ok = all(float(a @ b) > 0.5 for a, b in combinations(fw, 2))
     elif how == "ends":
         ok = all(abs(f[0]) > 0.5 for f in fw)
+    elif how == "by_kind":  # the children on one side, the grown-ups across from them
+        kinds = w.detail.get("kinds", [])
+        ways = {k: {(round(p.forward[0]), round(p.forward[1])) for p, pk in
+                    zip(places, kinds, strict=False) if pk == k} for k in ("adult", "child")}
+        ok = len(ways["adult"]) == 1 and len(ways["child"]) == 1 and all(
+            a[1] == -c[1] != 0 for a in ways["adult"] for c in ways["child"])
     elif how == "split":  # so many on one long side, so many on the other
         sides = sorted([sum(f[1] > 0.5 for f in fw), sum(f[1] < -0.5 for f in fw)])
         ok = sides == sorted(w.detail.get("split", []))
@@ -545,7 +557,7 @@ def predicates() -> dict[str, Check]:
         "clear_centre": _clear_centre, "on": _relative(_on), "not_on": _relative(_not_on),
         "left": _relative(_lateral(-1)), "right": _relative(_lateral(1)),
         "front": _relative(_depth(-1)), "behind": _relative(_depth(1)),
-        "next": _relative(_next), "away": _relative(_away), "between": _between,
+        "next": _relative(_next, any_target=True), "away": _relative(_away), "between": _between,
         "reach": _reach, "front_of_person": _front_of_person, "aside": _aside,
         "distance": _distance, "stack": _stack, "sorted": _order(False),
         "sorted_descending": _order(True),

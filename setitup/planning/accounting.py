@@ -60,6 +60,10 @@ def noun_phrase(text: str, start: int, end: int) -> tuple[int, int]:
     if text[first:start].startswith("and "):
         first += 4
     tail = re.match(r"\s+of\s+([a-z][a-z'\-]*)(?:\s+([a-z][a-z'\-]*))?", text[end:])
+    generic = re.match(r"\s+(?:tools|things|bits|stuff|items|ones|products|gear|kit|"
+                       r"supplies|accessories|bits and bobs|essentials|set)\b", text[end:])
+    if generic:  # 'the other hair *tools*': the group's own noun
+        end += generic.end()
     last = end
     if tail and tail.group(1) not in stop:
         last = end + tail.end(1)

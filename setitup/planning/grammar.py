@@ -29,7 +29,7 @@ from setitup.vocabulary import active
 #: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
 #: The first that matches wins, so longer phrases come first.
 SPATIAL: list[tuple[str, str, bool]] = [
-    (r"between", "between", True),
+    (r"(?:in )?between", "between", True),
     (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
      r"forward than", "front", True),
     (r"(?:further|farther) (?:back|away|from me|from us)(?: from me)? than", "behind", True),
@@ -111,7 +111,7 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None,
 }
-_DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|" \
+_DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
        r"few|couple of|pair of|a couple of|a pair of)"
 _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
@@ -119,7 +119,7 @@ _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s
 _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
         r"will|to|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
-        r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|" \
+        r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at)|directly|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"please)\s+)*"
@@ -211,6 +211,7 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
     mentions.sort(key=lambda g: g.start)
+    mentions = _appositions(t, mentions)
     merged: list[Group] = []
     for g in mentions:
         sep = t[merged[-1].end:g.start] if merged else ""
@@ -228,9 +229,42 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     return _pronouns(t, merged, everything)
 
 
+_COLLECTIVE = (r"\b(?:the|my|these|those|all the|all my|some|a few) (?:\w+ )?(?:bits|things|"
+               r"items|stuff|bits and bobs|odds and ends|essentials|basics|ones|pieces|"
+               r"products|tools)\b")
+
+
+def _appositions(t: str, mentions: list[Group]) -> list[Group]:
+    """'the little bits on the tray - lipstick, serum and the ring dish -': a collective
+    phrase that a list after a dash or colon spells out names the things in that list."""
+    out = list(mentions)
+    for m in re.finditer(_COLLECTIVE, t):
+        sentence_end = re.compile(r"[.;!?]").search(t, m.end())
+        stop = sentence_end.start() if sentence_end else len(t)
+        spelled = re.compile(r"\s(?:-+|\u2013|:)\s*").search(t, m.end(), stop)
+        if not spelled:
+            continue
+        listed = [g for g in out if spelled.end() <= g.start < stop]
+        run = []
+        for g in sorted(listed, key=lambda g: g.start):  # the list: names joined by , and
+            if run and not re.fullmatch(r"\s*(?:,\s*(?:and\s+)?|and\s+|&\s+)(?:\w+\s+)?",
+                                        t[run[-1].end:g.start]):
+                break
+            if not run and t[spelled.end():g.start].strip(" ") not in ("", "the", "my", "a"):
+                break
+            run.append(g)
+        if not run:
+            continue
+        names = list(dict.fromkeys(n for g in run for n in g.objects))
+        out = [g for g in out if not (m.start() <= g.start < m.end())]
+        out.append(Group(m.start(), m.end(), names, m.group(0)))
+    return sorted(out, key=lambda g: g.start)
+
+
 #: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
 #: the left end', 'the other one on its right'.
-_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the )?other ones?|the other)\b"
+_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the )?other ones?|the other(?=\s*(?:[,.;:!?"
+            r"]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|behind)\b))\b"
             r"(?! (?:of|is|are)\b)|(?:^|(?<=[.;!?,]))\s*\bone\b(?= (?:goes|go|is|on|in|at|to|"
             r"next|by|should|can|will|stays?|sits?)\b)")
 
@@ -558,6 +592,13 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     other = _other_side(t, g, at, clause, negated)
     if other is not None:
         return other
+    if re.match(r"with\s", t[at:clause.end]) and re.search(
+            r"\b(?:goes|go|belongs?|stays?|sits?|lives?|kept|keep)\b", t[g.end:at]):
+        kept = Wish("next", list(g.objects), "", (g.start, at + 4),
+                    negated=_is_negated(g.start, negated))  # 'goes with the hair tools'
+        if _target(t, clause, kept, nxt, at + 4, end, previous):
+            kept.text = t[kept.span[0]:kept.span[1]].strip()
+            return _finish(kept, sizes)
     for pattern, kind, binary in SPATIAL:
         m = re.match(r"(?:" + pattern + r")\b", t[at:clause.end])
         if not m:

@@ -35,6 +35,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(he|she|that|what|there|who)s\b(?! (?:of|it)\b)", r"\1's", t)
     t = re.sub(r"\b(they|you|we)re\b", r"\1're", t)
     t = re.sub(r"\bteh\b", "the", t)
+    # an age as one word: 'my six year old', 'a 4-year-old', 'the twelve years old'
+    t = re.sub(r"\b(\w+)[ -]years?[ -]olds?\b", lambda m: m.group(1) + "-year-old", t)
+    t = re.sub(r"\b(\d+)\s?(?:yo|yrs? old|y/o)\b", r"\1-year-old", t)
     # 'then' typed for 'than' after a comparative ('no more then 4 inches')
     t = re.sub(r"\b(more|less|further|farther|closer|nearer|rather|bigger|smaller|other) then\b",
                r"\1 than", t)

@@ -83,10 +83,12 @@ def of_people(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene,
               catalog: Catalog, anchors: list[str | None]) -> list[WishPredicate]:
     """Predicates of what was said about people: where they sit, whose hand is which."""
     out = []
-    if u.seating in ("across", "side_by_side", "ends", "split") and len(seats) >= 2:
+    if u.seating in ("across", "side_by_side", "ends", "split", "by_kind") and len(seats) >= 2:
+        kinds = [p.kind for p in u.persons] if len(u.persons) == len(seats) else []
         out.append(WishPredicate(text=f"seating: {u.seating.replace('_', ' ')}",
                                  kind="seating", people=[place(s) for s in seats],
-                                 detail={"seating": u.seating, "split": u.split or []}))
+                                 detail={"seating": u.seating, "split": u.split or [],
+                                         "kinds": kinds}))
     if u.blocked and seats:
         out.append(WishPredicate(text="nobody at the " + ", ".join(u.blocked),
                                  kind="seating", people=[place(s) for s in seats],

@@ -61,9 +61,10 @@ def _negators() -> str:
 LEFT_WORDS = (r"(?:left-handed|left-hander|lefty|leftie|lefties|southpaws?|"
               r"(?:uses?|eats?|writes?|eating|writing|with) (?:with )?(?:my|his|her|their|the) "
               r"left(?: hand)?|dominant hand is (?:the )?left|left hand)")
-_SCOPE_END = r"(?:[,.;:!?]|\bbut\b|\bjust\b|\bonly\b|\binstead\b|\brather\b|" \
+_SCOPE_END = r"(?:[,.;:!?]|\s-+\s|\bbut\b|\bjust\b|\bonly\b|\binstead\b|\brather\b|\bso\b|" \
+             r"\bbecause\b|\bthen\b|" \
              r"\band (?=(?:we|i|you|he|she|they|it|put|place|please|set|make|keep)\b))"
-Seating = Literal["across", "side_by_side", "ends", "head", "split"]
+Seating = Literal["across", "side_by_side", "ends", "head", "split", "by_kind"]
 
 
 class Person(BaseModel):
@@ -243,7 +244,8 @@ def count_people(t: str) -> Count:
         c.total = 1
     if c.total is not None and c.children is None:
         single_kid = re.search(r"\b(?:a|our|their|my|the|his|her|with) (?:little |young |"
-                               r"small |baby )?(?:" + "|".join(_one_child()) + r")\b", t)
+                               r"small |baby )?(?:" + "|".join(_one_child()) + r")\b", t) or (
+            any((_age(w) or 99) <= CHILD_AGE for w in re.findall(r"\w+-year-old", t)))
         plural_kid = re.search(r"\b(?:our|their|my|the|with) (?:little |young )?(?:kids|"
                                r"children|babies|little ones|sons|daughters)\b", t)
         if plural_kid:
@@ -255,7 +257,8 @@ def count_people(t: str) -> Count:
     return c
 
 
-_ITEM = r"(?:me|myself|us|(?:my|our|the|a|an|his|her|their)\s+(?:(?!and\b)\w+\s+)?(?!and\b)\w+)"
+_ITEM = (r"(?:me|myself|us|(?:my|our|the|a|an|his|her|their)\s+(?:(?!and\b)[\w\-]+\s+)?"
+         r"(?!and\b)[\w\-]+)")
 
 
 def _enumerated(t: str) -> int | None:
@@ -277,6 +280,9 @@ def _enumerated(t: str) -> int | None:
             continue
         for w in words:
             head = _singular(w)
+            if _age(w) is not None:  # 'my six-year-old': one person, of that age
+                n += 1
+                break
             if w in _two_people():
                 n += 2 * (k or 1)
             elif w in _one_person() or head in _one_person() or head in _one_child():
@@ -285,6 +291,16 @@ def _enumerated(t: str) -> int | None:
                 continue
             break
     return n if n >= 2 else None
+
+
+#: The oldest age a request's 'N-year-old' is a child at (a child's place and dishes).
+CHILD_AGE = 12
+
+
+def _age(word: str) -> int | None:
+    """The age in 'six-year-old' (normalise writes ages so), or None."""
+    m = re.fullmatch(r"(\w+)-year-olds?", word)
+    return number(m.group(1)) if m else None
 
 
 def speaker_present(t: str) -> bool:
@@ -467,6 +483,8 @@ SEATING_PHRASES: dict[str, str] = {
     "ends": r"\b(?:at|on) (?:each|either|both|opposite|the two) ends?\b|\bone at each end\b|"
             r"\bat the ends\b",
     "head": r"\bhead of the table\b|\bat the head\b",
+    "by_kind": r"\b(?:the )?(?:kids|children|twins|little ones|toddlers|babies|boys|girls)"
+               r"(?: together)? (?:on|at|along) (?:one|the same|their own|a) side\b",
     "split": r"\b\w+ (?:of us |of them |people )?(?:on|at|along) (?:one|each|this|the one|one "
              r"long) side,? (?:and|with) \w+ (?:on|at|along) the other(?: side| one)?\b",
     "side_by_side": r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|"
@@ -486,7 +504,7 @@ def read_seating(t: str) -> tuple[Seating | None, str | None, bool]:
             side = m.group(0).split()[-1]
             break
     adjacent = re.search(SEATING_PHRASES["adjacent"], t) is not None
-    for seating in ("split", "ends", "head", "side_by_side", "across"):
+    for seating in ("by_kind", "split", "ends", "head", "side_by_side", "across"):
         if re.search(SEATING_PHRASES[seating], t) or (seating == "side_by_side" and side):
             return seating, side, adjacent  # type: ignore[return-value]
     return None, side, adjacent
@@ -708,7 +726,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
 
 
 #: Words a reading of people uses beyond the count nouns: the speaker, ages, twins.
-_PEOPLE_EXTRA = (r"family of|(?:\d+|[a-z]+)[ -]years?[ -]old|year-olds?|twins?|triplets?|alone|"
+_PEOPLE_EXTRA = (r"family of|[a-z0-9]+-year-olds?|twins?|triplets?|alone|"
                  r"solo|on my own|by myself|couple|pair|party of|people|person|seats?|"
                  r"\bwe are|we're|there are|there will be|of us|of them|host|hosting|serve|"
                  r"serving|feed|feeding|coming|joining|visiting|over")
@@ -737,7 +755,8 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
     its reading and the character spans of the clause's words it used, or None."""
     def people(c: str) -> Reading | None:
         words = (r"\b(?:" + "|".join(sorted(_one_person() | _two_people() | _one_child()))
-                 + r")s?\b|\b" + _children() + r"\b|\b" + _adults() + r"\b")
+                 + r")s?\b|\b" + _children() + r"\b|\b" + _adults()
+                 + r"\b|\b[a-z0-9]+-year-olds?\b")
         used = r"\b" + _num() + r"\b|" + words + r"|\b(?:" + _PEOPLE_EXTRA + r")\b"
         n = count_people(" " + c + " ")
         if n.total is not None or n.children:

@@ -121,7 +121,7 @@ def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], 
     cap = _long_side_capacity(n)
     children = sum(p.kind == "child" for p in persons)
     together = u.seating == "side_by_side" or u.neighbour_side is not None or (
-        children > 0 and u.seating != "across") or "back" in u.blocked
+        children > 0 and u.seating not in ("across", "by_kind")) or "back" in u.blocked
     places: list[tuple[str, float]] = []
     if u.seating == "ends":
         places = [("left", table.depth / 2), ("right", table.depth / 2)][:n]
@@ -131,6 +131,8 @@ def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], 
     front = min(rest, cap) if together else min(math.ceil(rest / 2), cap)
     if u.seating == "split" and u.split and sum(u.split) == rest:  # 'three on one side ...'
         front = min(max(u.split), cap)
+    if u.seating == "by_kind" and 0 < children < rest:  # 'the kids on one side, us across'
+        front = min(rest - children, cap)
     back = min(rest - front, cap)
     seats = [Seat(edge, offset, table) for edge, offset in places]
     seats += [Seat("front", table.length * (i + 0.5) / front, table) for i in range(front)]

@@ -114,15 +114,22 @@ def in_front_of_the_user(device: str, seat: Seat, plan) -> None:
         plan.add("on_vertical_centreline", device)
 
 
-def locate_input_devices_and_their_associates(inputs, associated, seat, plan) -> None:
-    """Keyboard at the front, in the middle; its mouse beside it on the dominant side."""
+def _hand_for(seat: Seat, hands: dict[str, str] | None, activity: str) -> str:
+    """The hand the user does ``activity`` with ('I use the mouse with my left hand but
+    write with my right'), else their dominant hand."""
+    return (hands or {}).get(activity) or _dominant(seat)
+
+
+def locate_input_devices_and_their_associates(inputs, associated, seat, plan,
+                                              hands: dict[str, str] | None = None) -> None:
+    """Keyboard at the front, in the middle; its mouse beside it on the mouse hand's side."""
     for kb in inputs:
         plan.add("front_half", kb)
         plan.add("central_column", kb)
         if len(inputs) == 1:
             in_front_of_the_user(kb, seat, plan)
         for p in associated.get(kb, []):
-            plan.beside(p, kb, _dominant(seat), seat)
+            plan.beside(p, kb, _hand_for(seat, hands, "mouse"), seat)
             plan.add("horizontally_aligned", p, kb)
 
 
@@ -139,7 +146,8 @@ def locate_output_devices_and_their_associates(outputs, associated, seat, plan) 
 
 
 def locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, seat, plan,
-                                           pens: set[str]) -> None:
+                                           pens: set[str], hands: dict[str, str] | None = None
+                                           ) -> None:
     """One IO device: in the middle (in front of the user when nothing else is, between the
     keyboard and the monitor otherwise). Two: side by side, mirrored about the middle."""
     for io in ios:
@@ -165,9 +173,9 @@ def locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, sea
     for io in ios:
         for p in associated.get(io, []):
             if p in pens:
-                plan.beside(p, io, _dominant(seat), seat)
+                plan.beside(p, io, _hand_for(seat, hands, "write"), seat)
             else:
-                plan.add(f"{_dominant(seat)}_half", p)
+                plan.add(f"{_hand_for(seat, hands, 'mouse')}_half", p)
                 plan.add("central_row", p)
 
 
@@ -216,10 +224,12 @@ def study_desk_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:
     devices = extract_main_devices(scene, catalog)
     inputs, outputs, ios = categorize_main_devices_based_on_functions(devices, scene, catalog)
     associated = associating_objects(devices, scene, catalog)
-    locate_input_devices_and_their_associates(inputs, associated, seat, plan)
+    hands = {task: "left" if dominant_left(ctx.understanding, task) else "right"
+             for task in ("mouse", "write")}
+    locate_input_devices_and_their_associates(inputs, associated, seat, plan, hands)
     locate_output_devices_and_their_associates(outputs, associated, seat, plan)
     locate_IO_devices_and_their_associates(ios, associated, inputs, outputs, seat, plan,
-                                           set(catalog.names_of(scene, "pen")))
+                                           set(catalog.names_of(scene, "pen")), hands)
     locate_the_remaining_objects_based_on_commonsense(scene, catalog, seat, plan)
     return finish(plan, ctx, seat, [seat], _dominant(seat))
 
