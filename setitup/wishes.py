@@ -197,6 +197,30 @@ def _fraction(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return _all(w.objects, one)
 
 
+def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'don't put anything there' (the left end, the back half, a corner): no footprint in
+    that region."""
+    region = w.detail.get("region")
+    side = w.detail.get("half") or w.detail.get("side") or w.detail.get("lr") or \
+        w.detail.get("fside")
+    side = {"far": "back", "near": "front", "rear": "back"}.get(side or "", side)
+    if side not in _SIDE:
+        return False, f"no side to keep clear in {region!r}"
+    axis, sign = _SIDE[side]
+    extent = s.reach_of(w.frame)[axis]
+    start = {"half": 0.0, "end": extent / 2, "corner": extent / 2}.get(region, extent / 2)
+
+    def one(o: str) -> tuple[bool, str]:
+        pts = geometry.corners(s.size(o), s.pose(o)) - [s.W / 2, s.D / 2]
+        if w.frame is not None:
+            pts = pts @ np.stack([w.frame.right, np.asarray(w.frame.forward)], 1)
+        reach = float(np.max(sign * pts[:, axis]))
+        return reach <= start, f"reaches {_fmt(reach)} toward {side} (kept clear from " \
+                               f"{_fmt(start)})"
+
+    return _all(w.objects, one)
+
+
 def _centre(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     o = w.objects[0]
     d = np.abs(s.xy(o) - [s.W / 2, s.D / 2])
@@ -552,6 +576,7 @@ def predicates() -> dict[str, Check]:
     """Each wish kind's predicate."""
     return {
         "half": _half, "corner": _corner, "fraction": _fraction, "centre": _centre,
+        "clear_region": _clear_region,
         "centreline": _centreline,
         "end": _end, "edge": _edge, "clear_edges": _clear_edges,
         "clear_centre": _clear_centre, "on": _relative(_on), "not_on": _relative(_not_on),

@@ -33,6 +33,7 @@ from setitup.planning.understanding import (
     Understanding,
     clause_readers,
     negated_spans,
+    people_named,
     understand,
 )
 from setitup.vocabulary import Vocabulary, using
@@ -80,7 +81,8 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
                  ) -> RuleContext:
     keywords: list[str] = []
     KEYWORDS_SEEN.set(keywords)
-    with using(catalog.vocabulary):
+    vocabulary = _with_names(catalog.vocabulary, instruction, scene, catalog)
+    with using(vocabulary):
         u = understand(instruction, scene, catalog, max_people)
     extended, roles, said, unsure = resolve_unknown(scene, catalog, instruction)
     u.roles = roles
@@ -91,7 +93,18 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
         kept = scene
     else:
         kept = scene.model_copy(update={"objects": wanted})
-    return RuleContext(u, extended, kept, scene, keywords, catalog.vocabulary)
+    return RuleContext(u, extended, kept, scene, keywords, vocabulary)
+
+
+def _with_names(vocabulary: Vocabulary | None, instruction: str, scene: Scene,
+                catalog: Catalog) -> Vocabulary | None:
+    """The family's vocabulary with the people the request names ('Tom, Ana, Priya and me',
+    "Sam's a leftie") as words for one person each, for this request only."""
+    names = people_named(instruction, scene, catalog)
+    if not names:
+        return vocabulary
+    said = Vocabulary(people={"one_person": names})
+    return vocabulary.merged(said) if vocabulary is not None else said
 
 
 def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | None

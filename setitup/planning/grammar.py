@@ -109,7 +109,7 @@ NEGATED: dict[str, str | None] = {
     "front": None, "behind": None, "left": "right", "right": "left", "corner": None,
     "end": "clear_edges", "stack": None, "row": None, "sorted": None,
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
-    "fraction": None, "sequence": None,
+    "fraction": None, "sequence": None, "clear_region": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -354,12 +354,12 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                 out.append(wish)
                 wish = _and_then(t, clause, g, wish, inside, negated, sizes, previous)
         out += _nothing_else(t, clause, out, everything)
-        if not inside:
-            said = _elliptic(t, clause, groups, out, negated, sizes)
-            if said is not None:
-                out.append(said)
+        out += _nothing_on(t, clause, groups, out, everything)
+        if not inside or all(_target_of(t, g.start) for g in inside):
+            out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
     out += _each(t, clauses, groups, out)
     out += _sequences(t, groups, everything)
+    _complete(out)
     _other_ends(out)
     return out
 
@@ -383,6 +383,47 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
         wish.objects = kept
         wish.span = (wish.span[0], named.end)
         wish.text = t[wish.span[0]:named.end].strip()
+
+
+def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],
+               everything: list[str]) -> list[Wish]:
+    """'don't put anything on the tray' (everything off it), 'so don't put anything *there*'
+    (nothing in the place named before: a region kept clear)."""
+    text = t[clause.start:clause.end]
+    m = re.search(r"\b(?:don't|do not|never|please don't|dont) (?:put|place|leave|stack|set)"
+                  r" (?:anything|any(?:thing)? (?:stuff|things|objects))\s+|\bnothing (?:goes )?",
+                  text)
+    if not m:
+        return []
+    at = clause.start + m.end()
+    on = re.match(r"(?:on|in|onto|into|on top of)\s+(?:the\s+|my\s+)?", t[at:clause.end])
+    target = next((g for g in groups if on and g.start == at + on.end()), None)
+    if target is not None:
+        rest = [n for n in everything if n not in target.objects]
+        return [Wish("not_on", rest, t[clause.start + m.start():target.end].strip(),
+                     (clause.start + m.start(), target.end), targets=list(target.objects),
+                     detail={"whole_table": True})] if rest else []
+    there = re.match(r"(?:in |on |at |over )?there\b", t[at:clause.end])
+    named = _last_region(t[:clause.start])
+    if there and named is not None:
+        stop = at + there.end()
+        kind, detail, start = named  # the wish's words run from the place it points back to
+        return [Wish("clear_region", list(everything), t[clause.start + m.start():stop].strip(),
+                     (start, stop), detail={"region": kind, **detail, "whole_table": True})]
+    return []
+
+
+def _last_region(before: str) -> tuple[str, dict, int] | None:
+    """The last region of the table named in ``before`` ('my cat sleeps on *the left end*'),
+    as (kind, detail, where it starts), whether or not a wish placed something there."""
+    best = None
+    for pattern, kind, binary in SPATIAL:
+        if binary or kind not in ("half", "end", "corner", "fraction"):
+            continue
+        for m in re.finditer(r"(?:" + pattern + r")\b", before):
+            if best is None or m.start() > best[0]:
+                best = (m.start(), kind, {k: v for k, v in m.groupdict().items() if v})
+    return (best[1], best[2], best[0]) if best else None
 
 
 def _nothing_else(t: str, clause: Clause, wishes: list[Wish], everything: list[str]
@@ -423,26 +464,48 @@ def _other_side(t: str, g: Group, at: int, clause: Clause, negated: list) -> Wis
 
 
 def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
-              negated: list, sizes: dict[str, float]) -> Wish | None:
-    """A clause that is only a place ('... on the right - no wait, *on the left*', 'and
-    *closer to me*'): a wish on what the last wish placed."""
+              negated: list, sizes: dict[str, float], inside: list[Group] = (),
+              clauses: list[Clause] = ()) -> list[Wish]:
+    """A clause that is only a place ('... on the right - no wait, *on the left*', 'the
+    lamp next to the monitor, *to the left of it*', 'the tissue box, *please put at the
+    corner*'): a wish on what the last wish placed, or on the thing a clause of its own
+    named just before."""
     before = [w for w in earlier if w.span[1] <= clause.start and w.objects]
     named = [g for g in groups if g.end <= clause.start]
-    if not before:  # an ellipsis goes on with a wish ('side by side' alone is about people)
-        return None
-    objects = before[-1].objects
+    prior = [c for c in clauses if c.end <= clause.start]
+    topic = None
+    if prior and named and named[-1].start >= prior[-1].start and not re.sub(
+            r"\b(?:the|my|a|an|our|your|this|that|and|as for|about)\b", "", t[
+                prior[-1].start:prior[-1].end].replace(named[-1].text, "")).strip(" ,.;:!?-"):
+        topic = named[-1]  # 'The tissue box, please put ...'
+    if topic is not None and (not before or before[-1].span[1] <= topic.start):
+        objects = topic.objects
+    elif before:
+        objects = before[-1].objects
+    else:  # an ellipsis goes on with a wish ('side by side' alone is about people)
+        return []
     lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead|and|or|but|"
-                    r"rather|maybe|please|just|put (?:it|them)|make it|have it)\b[\s,]*)*",
-                    t[clause.start:clause.end])
+                    r"rather|maybe|please|just|put (?:it|them)|put|place|make it|have it)"
+                    r"\b[\s,]*)*", t[clause.start:clause.end])
     start = clause.start + lead.end()
+    bare = re.fullmatch(r"\s*(?:on |to |at )?(?:the )?(?P<half>left|right|front|back)(?:[ -]hand)?"
+                        r" side\s*", t[start:clause.end])
+    if bare:  # '..., right side'
+        return [Wish("half", list(objects), t[start:clause.end].strip(), (start, clause.end),
+                     detail={"half": bare.group("half")})]
     here = Group(start, start, list(objects), "")
-    wish = _after(t, clause, here, None, negated, sizes, named[-1] if named else None,
+    nxt = inside[0] if inside else None
+    wish = _after(t, clause, here, nxt, negated, sizes, named[-1] if named else None,
                   earlier)
-    if wish is None or t[wish.span[1]:clause.end].strip(" ,.;:!?") or wish.kind in (
-            "row", "together", "apart", "stack", "sorted", "sorted_descending"):
-        return None  # a place and nothing else, or it is not an ellipsis
-    wish.text = t[start:wish.span[1]].strip()
-    return wish
+    said: list[Wish] = []
+    while wish is not None and wish.kind not in ("row", "together", "apart", "stack",
+                                                 "sorted", "sorted_descending"):
+        wish.text = t[wish.span[0]:wish.span[1]].strip() or wish.text
+        said.append(wish)
+        wish = _and_then(t, clause, here, wish, inside, negated, sizes, None)
+    if not said or t[said[-1].span[1]:clause.end].strip(" ,.;:!?"):
+        return []  # a place and nothing else, or it is not an ellipsis
+    return said
 
 
 def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
@@ -466,7 +529,7 @@ def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
     return more
 
 
-_THEN = r"(?:,?\s*(?:and\s+)?then\b|\s*->|,?\s*followed by\b|,?\s*after (?:that|it)\b|,?\s*next\b)"
+_THEN = r"(?:,?\s*(?:and\s+)?then\b|\s*->|,?\s*followed by\b|,?\s*after (?:that|it)\b)"
 _LAST = r"\s+(?:last|at the end|finally|on the (?:right|end)|at the (?:right|back))\b"
 _DIRECTION = {
     "reverse": r"\b(?:(?:from |going |starting )?right to left|from the right|starting (?:on|at|"
@@ -511,6 +574,26 @@ def _sequence(t: str, run: list[Group], sentence: re.Match) -> list[Wish]:
     stop = run[-1].end + (tail.end() if tail else 0)
     return [Wish("sequence", order, t[run[0].start:stop].strip(), (run[0].start, stop),
                  detail=detail)]
+
+
+def _complete(wishes: list[Wish]) -> None:
+    """Wishes on the same objects said in parts complete each other: 'in the corner ... at
+    the front ... right side' is the front-right corner; 'right next to the monitor, to the
+    left of it' is next to it on its left."""
+    for w in wishes:
+        same = [o for o in wishes if o is not w and o.objects == w.objects and not o.negated]
+        if w.kind == "corner":
+            for o in same:
+                side = o.detail.get("half") if o.kind == "half" else None
+                if side in ("left", "right"):
+                    w.detail.setdefault("lr", side)
+                elif side in ("front", "back", "rear"):
+                    w.detail.setdefault("fb", {"rear": "back"}.get(side, side))
+        if w.kind == "next" and w.targets:
+            side = next((o.kind for o in same if o.kind in ("left", "right")
+                         and o.targets == w.targets), None)
+            if side:
+                w.detail["side"] = side
 
 
 def _kind_of(name: str) -> str:
@@ -728,7 +811,8 @@ def _whole_table(t: str, clause: Clause, negated: list, everything: list[str]) -
         kind = "clear_centre" if name == "centre" else "clear_edges"
         patterns = [
             r"(?:keep|leave|have|want|need|let)\s+(?:the\s+)?" + region
-            + r"\s+(?:clear|free|empty|open|uncluttered|bare|clean|tidy)",
+            + r"\s+(?:(?:completely|totally|entirely|fully|nice and|all|quite)\s+)?(?:clear|free|"
+            r"empty|open|uncluttered|bare|clean|tidy)",
             r"(?:the\s+)?" + region + r"\s+(?:should|must|has to|needs to)?\s*(?:be|stay|stays|"
             r"remain)\s+(?:clear|free|empty|open|uncluttered|bare)",
             r"(?:clear|free up|empty)\s+(?:the\s+)?" + region,

@@ -103,7 +103,7 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if not b and anchors and kind not in ("next", "front"):
             b = anchors[:1]
         if b:
-            return _to_objects(kind, a, b, seat, dominant)
+            return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"))
         if people and kind in ("next", "front"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":
@@ -127,8 +127,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
     return _regions(wish, a, seat, seats)
 
 
-def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
-                ) -> list[GroundRelation]:
+def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str,
+                side: str | None = None) -> list[GroundRelation]:
     out: list[GroundRelation] = []
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
     for x, y in pairs:
@@ -143,7 +143,7 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
         elif kind in ("left", "right"):
             out.append(_beside(x, y, kind, seat))
         elif kind == "next":
-            out += [_beside(x, y, dominant, seat), _rel("horizontally_aligned", x, y)]
+            out += [_beside(x, y, side or dominant, seat), _rel("horizontally_aligned", x, y)]
         elif kind in ("front", "behind"):
             out.append(_toward(x, y, seat, nearer=kind == "front"))
             if seat.edge in ("front", "back"):
@@ -191,6 +191,15 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                     "vertically_aligned" if seat.edge in ("front", "back")
                     else "horizontally_aligned", x, y))]
         return _row(order, "together", seat)
+    if kind == "clear_region":  # 'don't put anything there': everything in the other half
+        side = wish.detail.get("half") or wish.detail.get("side") or wish.detail.get(
+            "lr") or wish.detail.get("fside")
+        side = {"far": "back", "near": "front", "rear": "back"}.get(side or "", side)
+        if side not in _OPPOSITE:
+            return []
+        other = _OPPOSITE[_sides(side, seat) if side in ("left", "right") else (
+            _OPPOSITE[side] if seat.edge == "back" else side)]
+        return [_rel(f"{other}_half", x) for x in a]
     if kind == "distance":  # the nearest qualitative relation; the number is checked
         return _distance(wish, a, list(wish.targets), seat)
     if kind == "fraction":  # 'the back quarter', 'the left third': by that edge

@@ -193,7 +193,9 @@ def count_people(t: str) -> Count:
               if not re.match(r"\s*(?:are|is|being)\s+(?:left|right)", t[m.end():])]
     if kids:
         c.children = sum(n for n, _ in kids if n)
-    m = re.search(r"\bfamily of " + _num() + r"\b", t)
+    m = re.search(r"\b(?:family|party|group|table) of " + _num() + r"\b", t) or re.search(
+        r"\b" + _num() + r" (?:for|at|to|joining us for|coming for|coming to) (?:dinner|lunch|"
+        r"breakfast|brunch|supper|tea|the table|a meal|a meeting|tonight)\b", t)
     if m:
         c.total = number(m.group(1))
     m = re.search(r"\b(?:we are|we're|there are|there will be|we'll be|we will be)\s+" + _num()
@@ -301,6 +303,33 @@ def _age(word: str) -> int | None:
     """The age in 'six-year-old' (normalise writes ages so), or None."""
     m = re.fullmatch(r"(\w+)-year-olds?", word)
     return number(m.group(1)) if m else None
+
+
+def people_named(instruction: str, scene: Scene, catalog=None) -> list[str]:
+    """Names of people in a request, lower-cased: capitalised words that are not a known
+    word (of the vocabulary, an object, the catalog), not 'I', and either inside a sentence
+    or starting one as its subject ("Ana's the only lefty", "Sam is left-handed")."""
+    v = active()
+    known = set(v.fillers) | set(v.spatial) | {w for ws in v.people.values() for w in ws}
+    known |= {w for ws in v.room.values() for w in ws} | set(v.negators)
+    for o in scene.objects:
+        known |= set(o.name.replace("_", " ").split())
+        known |= set(o.category.replace("_", " ").split())
+    if catalog is not None:
+        for e in catalog.entries:
+            known |= {w for term in (e.category, *e.aliases)
+                      for w in term.replace("_", " ").split()}
+    out = []
+    for m in re.finditer(r"(?<![\w'])([A-Z][a-z]{1,14})(?:'s)?\b", instruction):
+        word = m.group(1).lower()
+        before = instruction[:m.start()].rstrip()
+        starts = not before or before[-1] in ".!?;\n"
+        if word in known or word in out or (starts and not re.match(
+                r"(?:'s|\s+(?:is|was|sits|will|and|has|eats|writes|uses|needs|wants)\b)",
+                instruction[m.end(1):])):
+            continue
+        out.append(word)
+    return out
 
 
 def speaker_present(t: str) -> bool:
@@ -475,7 +504,8 @@ def _subject(before: str, after: str) -> str | None:
 #: this order; the accounting consumes their words).
 SEATING_PHRASES: dict[str, str] = {
     "side": r"\b(?:to|on|at) my (?:right|left)\b",
-    "adjacent": r"\bright (?:next to|beside)\b|\bnext to me\b|\bbeside me\b|"
+    "adjacent": r"\bright (?:next to|beside) (?:me|us|him|her|them|my|our|the (?:baby|kid|child|"
+                r"toddler|little one))\b|\bnext to me\b|\bbeside me\b|"
                 r"\b(?:help|helping|feed|feeding|tend|tending|look after|looking after|"
                 r"keep an eye on|assist|assisting)\s+(?:him|her|them|the (?:baby|kid|"
                 r"child|toddler|little one)|my (?:baby|kid|child|son|daughter|"
@@ -594,7 +624,8 @@ class ObjectIndex:
         only that object has it, with its -er and -est forms."""
         v = active()
         plain = {w for kind, words in v.filler.items() if kind in _PLAIN_FILLERS for w in words}
-        stop = plain | set(v.spatial) | _VESSELS | {"of", "and", "with"}
+        stop = plain | set(v.spatial) | _VESSELS | {"of", "and", "with", "table", "desk",
+                                                    "tables", "desks", "dining", "study"}
         seen: dict[str, set[str]] = {}
         for o in scene.objects:
             entry = catalog.find(o.name) if catalog is not None else None
@@ -816,9 +847,10 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
     def echo(c: str) -> Reading | None:  # "I'm the lefty, she isn't": the same words again
         if u._hand is None or not said_hands(u._hand):
             return None
-        m = re.fullmatch(r"\s*(?:and |but )?(?:he|she|they|[a-z]+)(?:'s| is| isn't| is not| does|"
-                         r" doesn't| does not| isn't either| too| either)(?: not| either| too)?\s*",
-                         c)
+        m = re.fullmatch(r"\s*(?:and |but )?(?:(?:he|she|they|[a-z]+)(?:'s| is| isn't| is not| "
+                         r"does| doesn't| does not| isn't either| too| either)(?: not| either| "
+                         r"too)?|i'm not|i am not|i'm not either|me neither|not me|me too|"
+                         r"i don't|i do|so am i|neither am i)\s*", c)
         return ("the same of someone else", [(0, len(c))]) if m else None
 
     return [("people", people), ("handedness", handedness), ("seating", seating),
