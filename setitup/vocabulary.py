@@ -56,6 +56,9 @@ class Vocabulary(BaseModel):
         default_factory=dict, description="things of the room around the table, by kind "
         "(a wall or a screen on one side says where nobody sits; 'the window is on my left' "
         "is about the room, not a person)")
+    meanings: list[dict[str, str]] = Field(
+        default_factory=list, description="labelled example clauses, {text, means}: what "
+        "a clause no rule reads means when it is like one of them (planning.meanings)")
     spatial: list[str] = Field(
         default_factory=list, description="words of place, side, order and size: never "
         "taken as part of an object's name ('the left candle' keeps its 'left' for a reader)")
@@ -81,6 +84,7 @@ class Vocabulary(BaseModel):
             corrections=list(dict.fromkeys([*self.corrections, *other.corrections])),
             measures=_merge_measures(self.measures, other.measures),
             room=lists(self.room, other.room),
+            meanings=[*self.meanings, *[m for m in other.meanings if m not in self.meanings]],
             hand_activities=lists(self.hand_activities, other.hand_activities))
 
     # -- what the readers use -------------------------------------------------------------

@@ -155,7 +155,9 @@ def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
             out.append(ClauseReading(text=text, status="not understood", readings=readings))
             continue
         left = unused_words(text, used)
-        if readings and left:
+        if readings and all(r.startswith("by example: no wish") for r in readings):
+            out.append(ClauseReading(text=text, status="not needed", readings=readings))
+        elif readings and left:
             quoted = ", ".join(repr(w) for w in left)
             warnings.append(f"used only part of {text!r}: not {quoted}")
             out.append(ClauseReading(text=text, status="partly understood", readings=readings,

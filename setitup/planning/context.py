@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from setitup.family import Catalog
 from setitup.functionality import Seat
 from setitup.models import GroundRelation, Plan, Scene
-from setitup.planning import predicates
+from setitup.planning import meanings, predicates
 from setitup.planning.accounting import account
 from setitup.planning.builder import PlanBuilder
 from setitup.planning.grammar import Wish
@@ -84,6 +84,16 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
     vocabulary = _with_names(catalog.vocabulary, instruction, scene, catalog)
     with using(vocabulary):
         u = understand(instruction, scene, catalog, max_people)
+        taken = _by_example(u, vocabulary)
+        if any(r.means for r in taken):  # read again with the meanings in their place
+            text = u._text
+            for r in taken:
+                if r.means:
+                    text = text.replace(r.clause, r.means, 1)
+            u = understand(text, scene, catalog, max_people)
+        u._by_example = {r.means or r.clause: r for r in taken}
+        u.notes += [f"read {r.clause!r} by example as {r.means or 'no wish of its own'!r} "
+                    f"(like {r.like!r}, similarity {r.similarity:.2f})" for r in taken]
     extended, roles, said, unsure = resolve_unknown(scene, catalog, instruction)
     u.roles = roles
     u.notes += said
@@ -94,6 +104,15 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
     else:
         kept = scene.model_copy(update={"objects": wanted})
     return RuleContext(u, extended, kept, scene, keywords, vocabulary)
+
+
+def _by_example(u: Understanding, vocabulary: Vocabulary | None) -> list:
+    """The clauses no rule reads, read by example where one is close (planning.meanings)."""
+    readings, _warnings = account(u._text, u._clauses, u._groups, u._wishes,
+                                  clause_readers(u), [], {}, set(), set(u.unwanted),
+                                  negated_spans(u._text), u._replaced)
+    unread = [c.text for c in readings if c.status == "not understood" and not c.readings]
+    return meanings.read(unread, meanings.meanings_of(vocabulary)) if unread else []
 
 
 def _with_names(vocabulary: Vocabulary | None, instruction: str, scene: Scene,

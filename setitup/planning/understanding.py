@@ -119,6 +119,7 @@ class Understanding(BaseModel):
     _wishes: list = PrivateAttr(default_factory=list)
     _replaced: list = PrivateAttr(default_factory=list)  # wishes a correction took back
     _room_spans: list = PrivateAttr(default_factory=list)  # where the room was described
+    _by_example: dict = PrivateAttr(default_factory=dict)  # clauses read by example
     _clauses: list = PrivateAttr(default_factory=list)
     _groups: list = PrivateAttr(default_factory=list)
     _text: str = PrivateAttr(default="")
@@ -853,9 +854,16 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
                          r"i don't|i do|so am i|neither am i)\s*", c)
         return ("the same of someone else", [(0, len(c))]) if m else None
 
+    def by_example(c: str) -> Reading | None:  # planning.meanings: like a labelled clause
+        r = u._by_example.get(c.strip())
+        if r is None:
+            return None
+        said = f"as {r.means!r}" if r.means else "no wish of its own"
+        return f"{said} (like {r.like!r}, {r.similarity:.2f})", [(0, len(c))]
+
     return [("people", people), ("handedness", handedness), ("seating", seating),
             ("negation", unwanted), ("correction", correction), ("handedness", echo),
-            ("room", room_said)]
+            ("room", room_said), ("by example", by_example)]
 
 
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:

@@ -19,14 +19,26 @@ speaker sits at the front edge, y = 0, at the middle of it. Layout units are tab
 0.32 m each (setitup.robot.SCALE: the paper's 3 x 2 table is 96 x 64 cm); the QT checks turn
 the metres a request says into table units with U (a metre in table units).
 """
-import argparse, glob, itertools, json, math, os, re, shutil, subprocess, sys, tempfile, time, traceback
+import argparse
+import glob
+import itertools
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(REPO, "..", "shared", "requests"))
-from requests import R, WARN_ABOUT, KINDS  # noqa: E402  (requests.py beside this file, not the HTTP library)
-from geom import corners, overlap, area  # noqa: E402
+from geom import area, corners, overlap  # noqa: E402
+from requests import KINDS, WARN_ABOUT, R  # noqa: E402  (requests.py beside this file, not the HTTP library)
 
 
 def _seg_dist(p, a, b):
