@@ -54,6 +54,10 @@ def test_the_page_arranges_a_request_and_draws_every_object(page, server):
     doc = httpx.get(f"{server.url}/layouts/{layout_id}").json()
     assert page.inner_text("#status").startswith(doc["report"]["status"])
     assert "left-handed" in page.inner_text("#understanding")
+    for wish in doc["report"]["wishes"]:  # each wish checked on the layout is shown
+        assert ("held" if wish["held"] else "not held") + f": “{wish['text']}”" in \
+            page.inner_text("#understanding")
+    assert doc["report"]["wishes"]
     assert page.locator("#relations li").count() == doc["report"]["total"]
     assert page.errors == []
 

@@ -319,6 +319,9 @@ function describe() {
     parts.push(`“${p.text}” → ${p.relations.map((r) => `${r[0]}(${r.slice(1).join(", ")})`)
       .join(", ") || "nothing"}`);
   }
+  for (const w of rep.wishes || []) {  // each wish checked on the layout by its own meaning
+    parts.push(`${w.held ? "held" : "not held"}: “${w.text}” (${w.kind}): ${w.measure}`);
+  }
   for (const n of rep.planner_notes || []) parts.push(n);
   const box = $("understanding");
   box.replaceChildren(...parts.map((t) => Object.assign(document.createElement("p"),
