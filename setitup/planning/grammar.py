@@ -38,6 +38,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:on|to|at) (?:my |the |our |his |her |their )?(?P<whose>[a-z]+)'s (?P<lr>left|right)"
      r"(?:[ -]hand)?(?: side)?|(?:on|to|at) (?P<pron>his|her|their) (?P<lr2>left|right)"
      r"(?:[ -]hand)?(?: side)?", "their_side", False),
+    (r"from the (?P<first>smallest|biggest|largest|tallest|shortest|widest|narrowest)"
+     r"(?: one)? (?:at|on|in) the (?P<start>front|back|left|right) to the \w+(?: one)? (?:at|on|"
+     r"in) the (?:front|back|left|right)", "sequence", False),
     (r"(?:in|at|on|to) the (?:(?P<fside>left|right|back|front|far|near|rear|top|bottom)(?:most)? |"
      r"(?P<mid>middle|centre|center|central) )(?P<part>third|quarter|fifth)(?: of the "
      r"(?:table|desk))?", "fraction", False),
@@ -851,6 +854,12 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         opposite = NEGATED.get(wish.kind)
         wish.detail["asked"] = wish.kind
         wish.kind = opposite if opposite else "unsupported_negation"
+    if wish.kind == "sequence" and "first" in wish.detail:  # 'from the smallest at the front'
+        small = wish.detail.pop("first") in ("smallest", "shortest", "narrowest")
+        start = wish.detail.pop("start")
+        wish.objects = sorted(wish.objects, key=lambda n: sizes.get(n, 0.0), reverse=not small)
+        wish.detail.update({"axis": "depth" if start in ("front", "back") else "lateral",
+                            "reverse": start in ("back", "right")})
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'
         wish.detail["half"] = "front"
     if wish.kind == "their_side":  # 'on my guest's right': that person's right

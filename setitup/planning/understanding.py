@@ -674,6 +674,31 @@ class ObjectIndex:
         return out
 
 
+#: Words of place a typo is corrected to ('on the rigth', 'in teh midle').
+_PLACE_WORDS = ("left", "right", "middle", "front", "back", "centre", "center", "corner",
+                "behind", "between", "beside", "next", "edge", "end")
+
+
+def _spatial_typos(t: str, index: ObjectIndex) -> str:
+    """``t`` with a word one typo away from a word of place corrected, where the word is
+    no word the vocabulary or the objects know ('rigth', 'lfet', 'midle', 'conrer')."""
+    from setitup.planning.instruction import _one_edit
+
+    v = active()
+    known = set(v.fillers) | set(v.spatial) | set(index.terms) | {
+        w for ws in v.people.values() for w in ws} | set(v.negators)
+
+    def fix(m: re.Match) -> str:
+        word = m.group(0)
+        if word in known or len(word) < 4 or re.fullmatch(LEFT_WORDS + "|" + RIGHT_WORDS
+                                                          + r"|lefty|righty|rightie|lefties",
+                                                          word):
+            return word
+        return next((p for p in _PLACE_WORDS if _one_edit(p, word)), word)
+
+    return re.sub(r"[a-z]+", fix, t)
+
+
 # -- the whole request ------------------------------------------------------------------------
 
 def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 12
@@ -682,11 +707,12 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     wishes' relations (``context.finish``, which also accounts for every clause)."""
     said = flatten(instruction)
     t = normalise(said)
+    index = ObjectIndex(scene, catalog)
+    t = _spatial_typos(t, index)
     spans = negated_spans(t)
     u = Understanding()
     if said != instruction:
         u.notes.append(f"read the structured request as: {said!r}")
-    index = ObjectIndex(scene, catalog)
     everything = [o.name for o in scene.objects]
     groups = grammar.object_groups(t, index, everything)
     parts = grammar.split_clauses(t, groups)
@@ -808,7 +834,9 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         activities = r"\b(?:" + "|".join(active().activity_patterns.values()) + r")\b"
         counted = r"\b" + _num() + r"\b(?=(?:\s+\S+){0,3}\s+(?:" + LEFT_WORDS + r"))"
         return m.group(0), (_spans(pattern, c) + _spans(activities, c) + _spans(counted, c)
-                            + _spans(r"\b(?:my|his|her|their) " + _LIMB, c))
+                            + _spans(r"\b(?:my|his|her|their) " + _LIMB, c)
+                            + _spans(r"\b(?:not|but not|unlike|except) (?:me|him|her|them|us"
+                                     r"|you)\b", c))
 
     def seating(c: str) -> Reading | None:
         got = read_seating(" " + c + " ")

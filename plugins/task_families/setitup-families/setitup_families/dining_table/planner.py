@@ -83,6 +83,8 @@ def infer_the_number_of_children(ctx: RuleContext, scene: Scene, catalog: Catalo
                       roles.count("child_cup"), roles.count("child_spoon"))
     count = ctx.understanding._count
     said = count.children if count is not None else None
+    if said and not child_items and roles.count("main_dish") >= diners:
+        return 0  # 'my son' with a grown-up's setting for everyone: laid as a grown-up's
     n = said if said is not None else child_items
     if said is not None and said >= diners and not count.adults and not ctx.understanding._speaker:
         return diners  # "lunch for five kids": children only
