@@ -327,6 +327,17 @@ def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool
     return test
 
 
+def _clock(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'at 10 o'clock from the plate': the direction from the plate, 12 away from the
+    person, 3 to their right, within an hour (30 degrees) of the hour said."""
+    lat = s.seen(x, w.frame)[0] - s.seen(y, w.frame)[0]
+    ahead = s.seen(x, w.frame)[1] - s.seen(y, w.frame)[1]
+    angle = float(np.degrees(np.arctan2(lat, ahead))) % 360
+    want = 30.0 * (w.detail.get("hour", 12) % 12)
+    off = abs((angle - want + 180) % 360 - 180)
+    return off <= 30.0, f"at {angle / 30 or 12:.1f} o'clock ({off:.0f} deg off)"
+
+
 def _next(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     gap = s.gap(x, y)
     return gap <= s.near, f"gap {_fmt(gap)}"
@@ -582,7 +593,8 @@ def predicates() -> dict[str, Check]:
         "clear_centre": _clear_centre, "on": _relative(_on), "not_on": _relative(_not_on),
         "left": _relative(_lateral(-1)), "right": _relative(_lateral(1)),
         "front": _relative(_depth(-1)), "behind": _relative(_depth(1)),
-        "next": _relative(_next, any_target=True), "away": _relative(_away), "between": _between,
+        "clock": _relative(_clock), "next": _relative(_next, any_target=True),
+        "away": _relative(_away), "between": _between,
         "reach": _reach, "front_of_person": _front_of_person, "aside": _aside,
         "distance": _distance, "stack": _stack, "sorted": _order(False),
         "sorted_descending": _order(True),

@@ -153,3 +153,20 @@ def test_a_wish_on_an_object_the_layout_lacks_is_not_held_and_says_so():
     wish = WishPredicate(text="the vase in the middle", kind="centre", objects=["vase"])
     (result,) = check_wishes([wish], scene("coffee", {"tray": (1.5, 1.0, 0.0)}))
     assert not result.held and "vase" in result.measure
+
+
+def test_a_clock_position_is_checked_within_an_hour():
+    wish = WishPredicate(text="glass at 10 o'clock from the plate", kind="clock",
+                         objects=["glass_1"], targets=["serving_plate_1"], frame=FRONT,
+                         detail={"hour": 10})
+    ten = scene("dining", {"serving_plate_1": (1.5, 0.5, 0.0), "glass_1": (1.1, 0.75, 0.0)})
+    two = scene("dining", {"serving_plate_1": (1.5, 0.5, 0.0), "glass_1": (1.9, 0.75, 0.0)})
+    assert held(wish, ten) and not held(wish, two)
+
+
+def test_nobody_at_a_blocked_side_is_checked_on_the_places():
+    wish = WishPredicate(text="nobody at the back", kind="seating", people=[FRONT, BACK],
+                         frame=FRONT, detail={"seating": "blocked", "sides": ["back"]})
+    assert not held(wish, scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0)}))
+    assert held(wish.model_copy(update={"people": [FRONT]}),
+                scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0)}))

@@ -29,6 +29,9 @@ from setitup.vocabulary import active
 #: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
 #: The first that matches wins, so longer phrases come first.
 SPATIAL: list[tuple[str, str, bool]] = [
+    (r"(?:at |to )?(?:about |around )?(?P<hour>1[0-2]|[1-9]|one|two|three|four|five|six|seven|"
+     r"eight|nine|ten|eleven|twelve) ?o'? ?clock(?: position)?(?: (?:from|of|to|on|around))?",
+     "clock", True),
     (r"(?:in )?between", "between", True),
     (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
      r"forward than", "front", True),
@@ -89,6 +92,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"next to each other|next to one another|beside each other", "row", False),
     (r"together|grouped|in a group|close together|as a group", "together", False),
     (r"apart|spread out|separated|separate|not together", "apart", False),
+    (r"(?:on|at|along|by) (?:the |my |our )?(?:side|edge|end|part)(?: of the (?:\w+ )?(?:table|"
+     r"desk))? (?:closest|nearest|close|near|next) to (?:me|us)|(?:on|at) (?:my|our) (?:side|end|"
+     r"edge)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
     (r"(?:on|to|at|in) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
@@ -112,7 +118,8 @@ NEGATED: dict[str, str | None] = {
     "front": None, "behind": None, "left": "right", "right": "left", "corner": None,
     "end": "clear_edges", "stack": None, "row": None, "sorted": None,
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
-    "fraction": None, "sequence": None, "clear_region": None,
+    "fraction": None, "sequence": None, "clear_region": None, "clock": None,
+    "my_side": "half_other",
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -850,23 +857,30 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if cue:
         wish.kind = "sorted_descending"
         wish.span = (wish.span[0], max(wish.span[1], rest_start + cue.end()))
-    if wish.negated:
-        opposite = NEGATED.get(wish.kind)
-        wish.detail["asked"] = wish.kind
-        wish.kind = opposite if opposite else "unsupported_negation"
     if wish.kind == "sequence" and "first" in wish.detail:  # 'from the smallest at the front'
         small = wish.detail.pop("first") in ("smallest", "shortest", "narrowest")
         start = wish.detail.pop("start")
         wish.objects = sorted(wish.objects, key=lambda n: sizes.get(n, 0.0), reverse=not small)
         wish.detail.update({"axis": "depth" if start in ("front", "back") else "lateral",
                             "reverse": start in ("back", "right")})
+    if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
+        wish.kind, wish.detail["half"] = "half", "front"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'
         wish.detail["half"] = "front"
+    if wish.kind == "clock":  # 'my glass at 10 o'clock from the plate'
+        hour = wish.detail.get("hour", "12")
+        words = ["twelve", "one", "two", "three", "four", "five", "six", "seven", "eight",
+                 "nine", "ten", "eleven"]
+        wish.detail["hour"] = int(hour) % 12 if hour.isdigit() else words.index(hour)
     if wish.kind == "their_side":  # 'on my guest's right': that person's right
         whose = wish.detail.pop("whose", None) or wish.detail.pop("pron", "")
         wish.detail["lr"] = wish.detail.pop("lr", None) or wish.detail.pop("lr2", "right")
         wish.people = ["child" if re.fullmatch(r"kid|child|son|daughter|baby|toddler|boy|girl",
                                                whose) else "other"]
+    if wish.negated:
+        opposite = NEGATED.get(wish.kind)
+        wish.detail["asked"] = wish.kind
+        wish.kind = opposite if opposite else "unsupported_negation"
     if wish.kind == "centre":  # the biggest at the centre, the rest around it
         wish.objects = sorted(wish.objects, key=lambda n: -sizes.get(n, 0.0))
     if wish.kind in ("sorted", "sorted_descending"):

@@ -112,6 +112,7 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             everything = sorted({n for g in groups for n in g.objects}) or objects
             detail.update({"edge": which, "at_least": round(units, 4)})
             detail.pop("at_most", None)
+            detail.pop("about", None)
             out.append(Wish("distance", everything, text.strip(), (clause.start, clause.end),
                             detail={**detail, "whole_table": True}))
             continue

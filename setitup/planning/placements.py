@@ -17,6 +17,8 @@ from __future__ import annotations
 import re
 from itertools import pairwise
 
+import numpy as np
+
 from setitup.functionality import Seat
 from setitup.models import GroundRelation
 from setitup.planning.grammar import Wish
@@ -87,7 +89,7 @@ def _sides(lr: str, seat: Seat) -> str:
 
 
 #: Kinds relative to another object (or a person's place, through the dish there).
-_TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind")
+_TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind", "clock")
 
 
 def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
@@ -103,7 +105,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if not b and anchors and kind not in ("next", "front"):
             b = anchors[:1]
         if b:
-            return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"))
+            return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"),
+                               wish.detail.get("hour"))
         if people and kind in ("next", "front"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":
@@ -128,7 +131,7 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
 
 
 def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str,
-                side: str | None = None) -> list[GroundRelation]:
+                side: str | None = None, hour: int | None = None) -> list[GroundRelation]:
     out: list[GroundRelation] = []
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
     for x, y in pairs:
@@ -148,6 +151,13 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
             out.append(_toward(x, y, seat, nearer=kind == "front"))
             if seat.edge in ("front", "back"):
                 out.append(_rel("vertically_aligned", x, y))
+        elif kind == "clock":  # the hour's stronger component: beside it, or before or behind
+            angle = np.radians(30.0 * (hour or 0))
+            lateral, ahead = np.sin(angle), np.cos(angle)
+            if abs(lateral) >= abs(ahead):
+                out.append(_beside(x, y, "right" if lateral > 0 else "left", seat))
+            else:
+                out.append(_toward(x, y, seat, nearer=ahead < 0))
     return out
 
 

@@ -192,3 +192,31 @@ def test_a_corner_keeps_both_its_sides():
 def test_a_wish_with_two_parts_keeps_both():
     p = plan("NW5")  # 'vase in the middle of the table and away from the candles'
     assert {w.kind for w in p.wishes if w.objects == ["vase"]} >= {"centre", "away"}
+
+
+def test_a_band_kept_empty_from_an_edge_is_a_lower_limit_for_every_object():
+    p = plan("QT5")  # 'Leave the first 400mm of the desk from the front edge completely empty'
+    (d,) = wishes(p, "distance")
+    assert d.detail["edge"] == "front" and "about" not in d.detail
+    assert d.detail["at_least"] == pytest.approx(0.4 / SCALE, rel=1e-3)
+    assert len(d.objects) == len(REQUESTS["QT5"][2])
+
+
+def test_a_clock_position_is_an_hour_around_the_thing_named():
+    p = plan("SQ2")  # "I like my glass at 10 o'clock from the plate."
+    (clock,) = wishes(p, "clock")
+    assert clock.objects == ["glass_1"] and clock.targets == ["serving_plate_1"]
+    assert clock.detail["hour"] == 10
+
+
+def test_the_side_of_the_table_close_to_me_is_the_speakers_half():
+    p = plan("NW2")  # 'Keep the perfume on the side of the table close to me'
+    (half,) = wishes(p, "half")
+    assert half.detail["half"] == "front" and half.objects == ["perfume_medium"]
+
+
+def test_a_wall_at_the_back_means_nobody_sits_there():
+    p = plan("RM1")  # "the table's pushed right up against the wall on the far side"
+    (seating,) = wishes(p, "seating")
+    assert seating.detail["sides"] == ["back"]
+    assert all(s["edge"] != "back" for s in p.understanding["seats"])
