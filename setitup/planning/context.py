@@ -156,7 +156,12 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     family = {g.key() for g in builder.relations}
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
+    seated = next((side for side, kind in u.room.items() if kind == "seat"), None)
     for wish, placement in zip(u._wishes, u.placements, strict=True):
+        if wish.detail.get("mine") and seated and seated != "front":
+            # 'on my side' where the request put the speaker on a sofa along another side
+            wish.kind = "end" if seated in ("left", "right") else "half"
+            wish.detail.update({"side": seated, "half": seated})
         if wish.kind == "sets":  # the family's own per-person sets stay as it made them
             wish.detail["untied"] = [st for st in wish.detail["sets"] if not any(
                 len(set(g.objects) & set(st)) >= 2 for g in builder.relations)]

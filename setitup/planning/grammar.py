@@ -864,7 +864,7 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.detail.update({"axis": "depth" if start in ("front", "back") else "lateral",
                             "reverse": start in ("back", "right")})
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
-        wish.kind, wish.detail["half"] = "half", "front"
+        wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'
         wish.detail["half"] = "front"
     if wish.kind == "clock":  # 'my glass at 10 o'clock from the plate'
