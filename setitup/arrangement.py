@@ -12,7 +12,7 @@ import json
 import logging
 import time
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -325,7 +325,12 @@ class _Planned:
                                             retries=0 if self.relaxes else None,
                                             time_budget=c.time_budget, device=c.device)
         settings.first_share = c.first_share
-        return settings
+        return with_distances(settings, self.distances)
+
+    @property
+    def distances(self) -> tuple:
+        """The measured distances the request asked for, as refinement energies."""
+        return distance_terms(self.plan.wishes, self.base)
 
     def together_key(self) -> str:
         """Equal for requests that ground the same graph with settings alike but the seed:
@@ -334,7 +339,49 @@ class _Planned:
         grounding = self.call.model_dump(mode="json", exclude=PLANNING_INPUTS)
         return json.dumps([self.family.name, self.base.model_dump(mode="json"), self.pinned,
                            [g.model_dump(mode="json") for g in self.plan.relations],
-                           self.relaxes, grounding], sort_keys=True)
+                           self.relaxes, grounding, [repr(d) for d in self.distances]],
+                          sort_keys=True)
+
+
+def distance_terms(wishes, scene: Scene) -> tuple:
+    """The plan's measured-distance wishes (``kind == "distance"``) as refinement energies
+    (``grounding.refine.DistanceTerm``): an edge in the speaker's frame turned into the
+    table's, "about" as half to one and a half times the distance."""
+    from setitup.grounding.refine import DistanceTerm
+
+    index = {n: i for i, n in enumerate(scene.names)}
+    edges = {"left": 0, "right": 1, "front": 2, "back": 3}
+    out = []
+    for w in wishes:
+        if w.kind != "distance" or w.negated:
+            continue
+        about = w.detail.get("about")
+        most = w.detail.get("at_most", None if about is None else 1.5 * about)
+        least = w.detail.get("at_least", None if about is None else 0.5 * about)
+        objs = [o for o in w.objects if o in index]
+        edge = w.detail.get("edge")
+        if edge:
+            side = {"near": "front", "far": "back"}.get(edge, edge)
+            if w.frame is not None and w.frame.forward[1] < -0.5:  # seen from the back edge
+                side = {"left": "right", "right": "left", "front": "back",
+                        "back": "front"}[side]
+            out += [DistanceTerm(index[o], edge=edges[side], at_most=most, at_least=least)
+                    for o in objs]
+        elif w.detail.get("apart"):
+            out += [DistanceTerm(index[a], index[b], at_most=most, at_least=least)
+                    for i, a in enumerate(objs) for b in objs[i + 1:]]
+        else:
+            out += [DistanceTerm(index[a], index[t], at_most=most, at_least=least)
+                    for a in objs for t in w.targets if t in index and t != a]
+    return tuple(out)
+
+
+def with_distances(settings, distances: tuple):
+    """``settings`` with the distances in its refinement and polish (none: unchanged)."""
+    if distances:
+        settings.refine = replace(settings.refine, distances=distances)
+        settings.polish = replace(settings.polish, distances=distances)
+    return settings
 
 
 def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None, llm=None
@@ -432,9 +479,9 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
                 "again")
             plan = plan.model_copy(update={"relations": kept,
                                            "relaxed": [*plan.relaxed, *dropped]})
-        settings = GroundingSettings.create(seed=attempt_seed(seed, attempt),
-                                            candidates=candidates,
-                                            retries=0, device=device)
+        settings = with_distances(GroundingSettings.create(
+            seed=attempt_seed(seed, attempt), candidates=candidates, retries=0,
+            device=device), p.distances)
         again = run_ground(base, plan.relations, reg.relations, pinned, settings,
                            step=GroundingStep(deadline, batch, later=True))
         for key, value in again.seconds.items():

@@ -101,6 +101,12 @@ class Vocabulary(BaseModel):
         return r"(\d+|" + _alternation(tuple(self.numbers)) + r")"
 
     @cached_property
+    def filler_phrases(self) -> str:
+        """A regex of the fillers of several words ('' when there are none)."""
+        words = tuple(w for ws in self.filler.values() for w in ws if " " in w)
+        return r"\b(?:" + _alternation(words) + r")\b" if words else ""
+
+    @cached_property
     def room_pattern(self) -> str:
         return r"\b(?:" + _alternation(tuple(w for ws in self.room.values() for w in ws)) + r")\b"
 

@@ -78,6 +78,9 @@ def unused_words(text: str, used: list[tuple[int, int]]) -> list[str]:
     end ('on the left', not 'on the left please')."""
     fillers = active().fillers
     loose = {m.start() for m in re.finditer(_INTENSIFIER, text)}
+    phrases = active().filler_phrases
+    if phrases:  # 'at the same time', 'along with': fillers of several words
+        used = [*used, *(m.span() for m in re.finditer(phrases, text))]
     runs: list[list[tuple[str, bool]]] = [[]]
     for m in re.finditer(r"[a-z0-9][a-z0-9'\-]*", text):
         if any(a <= m.start() < b or a < m.end() <= b for a, b in used):

@@ -215,7 +215,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
     mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)]
-    for m in re.finditer(r"\b(?:everything(?: else)?|all of it|all the (?:things|stuff|"
+    for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
+                         r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
                          r"it all(?! the)|all of them)\b", t):
         if not any(g.start <= m.start() < g.end for g in mentions):
@@ -276,7 +277,8 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 _PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the )?other ones?|the other(?=\s*(?:[,.;:!?"
             r"]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|behind)\b))\b"
             r"(?! (?:of|is|are)\b)|(?:^|(?<=[.;!?,]))\s*\bone\b(?= (?:goes|go|is|on|in|at|to|"
-            r"next|by|should|can|will|stays?|sits?)\b)")
+            r"next|by|should|can|will|stays?|sits?)\b)(?! (?:at|on|in|to) (?:each|either|both|"
+            r"the other|every)\b)")
 
 
 def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Group]:

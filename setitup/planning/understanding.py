@@ -508,7 +508,7 @@ SEATING_PHRASES: dict[str, str] = {
     "adjacent": r"\bright (?:next to|beside) (?:me|us|him|her|them|my|our|the (?:baby|kid|child|"
                 r"toddler|little one))\b|\bnext to me\b|\bbeside me\b|"
                 r"\b(?:help|helping|feed|feeding|tend|tending|look after|looking after|"
-                r"keep an eye on|assist|assisting)\s+(?:him|her|them|the (?:baby|kid|"
+                r"keep an eye on|assist|assisting)\s+(?:to\s+)?(?:him|her|them|the (?:baby|kid|"
                 r"child|toddler|little one)|my (?:baby|kid|child|son|daughter|"
                 r"toddler)|our (?:baby|kid|child|son|daughter|toddler))\b",
     "ends": r"\b(?:at|on) (?:each|either|both|opposite|the two) ends?\b|\bone at each end\b|"
@@ -689,14 +689,16 @@ def _spatial_typos(t: str, index: ObjectIndex) -> str:
         w for ws in v.people.values() for w in ws} | set(v.negators)
 
     def fix(m: re.Match) -> str:
-        word = m.group(0)
+        word = m.group(1)
         if word in known or len(word) < 4 or re.fullmatch(LEFT_WORDS + "|" + RIGHT_WORDS
                                                           + r"|lefty|righty|rightie|lefties",
                                                           word):
-            return word
-        return next((p for p in _PLACE_WORDS if _one_edit(p, word)), word)
+            return m.group(0)
+        fixed = next((p for p in _PLACE_WORDS if _one_edit(p, word)), word)
+        return m.group(0)[:len(m.group(0)) - len(word)] + fixed
 
-    return re.sub(r"[a-z]+", fix, t)
+    # only after a determiner, where a word of place stands ('on the rigth'; not 'tend to')
+    return re.sub(r"\b(?:the|my|your|our|this|that) ([a-z]+)", fix, t)
 
 
 # -- the whole request ------------------------------------------------------------------------

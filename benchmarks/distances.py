@@ -1,0 +1,74 @@
+"""Measured distances as a refinement energy, on and off: ``python -m benchmarks.distances
+[--seeds 0,1,2]``.
+
+The requests of ``benchmarks/requests/kinds`` that say a quantity (QT*), arranged in process
+with the distance energy (``grounding.refine.DistanceTerm``) and without it, alternating per
+request and seed. Prints, per request, how many seeds hold the distance wish (its predicate,
+``setitup.wishes``) and the layout's status, both ways, and the totals.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import time
+from pathlib import Path
+
+from benchmarks import commit
+from setitup import arrangement
+
+HERE = Path(__file__).resolve().parent
+
+
+def _requests() -> list[tuple[str, str, str, list[str]]]:
+    path = HERE / "requests" / "kinds" / "requests.py"
+    spec = importlib.util.spec_from_file_location("kinds_requests", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return [(r[0], r[1], r[2], r[3]) for r in module.R if r[0].startswith("QT")]
+
+
+def run_one(family: str, text: str, objects: list[str], seed: int, energy: bool):
+    saved = arrangement.distance_terms
+    if not energy:
+        arrangement.distance_terms = lambda wishes, scene: ()
+    try:
+        t0 = time.perf_counter()
+        a = arrangement.arrange(family, text, objects, seed=seed)
+        seconds = time.perf_counter() - t0
+    finally:
+        arrangement.distance_terms = saved
+    held = [w.held for w in a.report.wishes if w.kind == "distance"]
+    return all(held) if held else None, a.ok, seconds
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seeds", default="0,1,2")
+    args = ap.parse_args(argv)
+    seeds = [int(s) for s in args.seeds.split(",")]
+    print(f"commit {commit()}; seeds {seeds}; in process, alternating energy on / off")
+    totals = {True: [0, 0, 0.0], False: [0, 0, 0.0]}
+    for rid, family, text, objects in _requests():
+        row = {True: [0, 0], False: [0, 0]}
+        for seed in seeds:
+            for energy in (True, False):
+                held, ok, seconds = run_one(family, text, objects, seed, energy)
+                row[energy][0] += bool(held)
+                row[energy][1] += bool(ok)
+                totals[energy][0] += bool(held)
+                totals[energy][1] += bool(ok)
+                totals[energy][2] += seconds
+        print(f"  {rid}: distance held {row[True][0]}/{len(seeds)} with the energy, "
+              f"{row[False][0]}/{len(seeds)} without; status ok {row[True][1]} / "
+              f"{row[False][1]}  -- {text[:70]}")
+    n = len(_requests()) * len(seeds)
+    for energy in (True, False):
+        held, ok, seconds = totals[energy]
+        print(f"{'with' if energy else 'without'} the energy: distance wishes held {held}/{n}, "
+              f"layouts ok {ok}/{n}, {seconds / n:.2f} s a layout")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
