@@ -508,7 +508,7 @@ SEATING_PHRASES: dict[str, str] = {
     "adjacent": r"\bright (?:next to|beside) (?:me|us|him|her|them|my|our|the (?:baby|kid|child|"
                 r"toddler|little one))\b|\bnext to me\b|\bbeside me\b|"
                 r"\b(?:help|helping|feed|feeding|tend|tending|look after|looking after|"
-                r"keep an eye on|assist|assisting)\s+(?:to\s+)?(?:him|her|them|the (?:baby|kid|"
+                r"keep an eye on|assist|assisting)\s+(?:him|her|them|the (?:baby|kid|"
                 r"child|toddler|little one)|my (?:baby|kid|child|son|daughter|"
                 r"toddler)|our (?:baby|kid|child|son|daughter|toddler))\b",
     "ends": r"\b(?:at|on) (?:each|either|both|opposite|the two) ends?\b|\bone at each end\b|"
@@ -789,7 +789,9 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
 _PEOPLE_EXTRA = (r"family of|[a-z0-9]+-year-olds?|twins?|triplets?|alone|"
                  r"solo|on my own|by myself|couple|pair|party of|people|person|seats?|"
                  r"\bwe are|we're|there are|there will be|of us|of them|host|hosting|serve|"
-                 r"serving|feed|feeding|coming|joining|visiting|over")
+                 r"serving|feed|feeding|coming|joining|visiting|over|help|helps|helping|tend|"
+                 r"tends|tending|look after|looking after|keep an eye on|assist|care for|"
+                 r"caring for|sits with|minding")
 _HAND_EXTRA = (r"right-handed|right-hander|righty|rightie|right hand|left hand|hands?|handed|"
                r"lefty|dominant|ambidextrous|either hand|both hands|uses?|using|writes?|"
                r"writing|eats?|eating|other hand|arm|arms|wrist|shoulder|elbow|thumb|"
