@@ -4,7 +4,8 @@
 The requests of ``benchmarks/requests/kinds`` that say a quantity (QT*), arranged in process
 with the distance energy (``grounding.refine.DistanceTerm``) and without it, alternating per
 request and seed. Prints, per request, how many seeds hold the distance wish (its predicate,
-``setitup.wishes``) and the layout's status, both ways, and the totals.
+``setitup.wishes``) and the layout's status, both ways, and the totals (after one warm-up
+pass, so loading the denoisers and the sentence encoder is in neither).
 """
 
 from __future__ import annotations
@@ -48,6 +49,8 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     seeds = [int(s) for s in args.seeds.split(",")]
     print(f"commit {commit()}; seeds {seeds}; in process, alternating energy on / off")
+    for rid, family, text, objects in _requests():  # warm: models, and the encoder
+        run_one(family, text, objects, seeds[0], True)
     totals = {True: [0, 0, 0.0], False: [0, 0, 0.0]}
     for rid, family, text, objects in _requests():
         row = {True: [0, 0], False: [0, 0]}
