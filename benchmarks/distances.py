@@ -49,7 +49,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     seeds = [int(s) for s in args.seeds.split(",")]
     print(f"commit {commit()}; seeds {seeds}; in process, alternating energy on / off")
-    for rid, family, text, objects in _requests():  # warm: models, and the encoder
+    for _rid, family, text, objects in _requests():  # warm: models, and the encoder
         run_one(family, text, objects, seeds[0], True)
     totals = {True: [0, 0, 0.0], False: [0, 0, 0.0]}
     for rid, family, text, objects in _requests():
