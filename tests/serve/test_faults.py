@@ -94,7 +94,9 @@ def test_a_worker_killed_while_busy_answers_json_503_and_the_next_requests_succe
 
 
 def test_a_hung_worker_is_stopped_at_its_time_and_replaced(tmp_path):
-    with running(tmp_path, "--workers", "1", "--max-time", "1", "--overrun", "3") as server:
+    # The next request waits for the replacement to warm (3.4-5.3 s on a 2-core machine);
+    # the overrun leaves it that, so only the hung request times out.
+    with running(tmp_path, "--workers", "1", "--max-time", "1", "--overrun", "8") as server:
         below = server.descendants()
         (victim,) = _health(server)["pids"]
         thread, answer = _in_flight(server, SLOW)
