@@ -11,22 +11,14 @@ pass, so loading the denoisers and the sentence encoder is in neither).
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import time
-from pathlib import Path
 
-from benchmarks import commit
+from benchmarks import commit, devsets
 from setitup import arrangement
-
-HERE = Path(__file__).resolve().parent
 
 
 def _requests() -> list[tuple[str, str, str, list[str]]]:
-    path = HERE / "requests" / "kinds" / "requests.py"
-    spec = importlib.util.spec_from_file_location("kinds_requests", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return [(r[0], r[1], r[2], r[3]) for r in module.R if r[0].startswith("QT")]
+    return [r for r in devsets.load(devsets.KINDS) if r[0].startswith("QT")]
 
 
 def run_one(family: str, text: str, objects: list[str], seed: int, energy: bool):

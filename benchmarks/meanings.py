@@ -13,30 +13,15 @@ wrong there.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 from pathlib import Path
 
-from benchmarks import commit
+from benchmarks import commit, devsets
 from setitup import api
 from setitup.planning import meanings
 
 HERE = Path(__file__).resolve().parent
 THRESHOLDS = (0.60, 0.65, 0.70, 0.72, 0.74, 0.78, 0.82, 0.90)
-
-
-def _sets(root: Path) -> list[tuple[str, str, str, list[str]]]:
-    paths = [root / "foreign_requests.py", root / "set2" / "requests.py",
-             root / "set3" / "requests.py", HERE / "requests" / "kinds" / "requests.py"]
-    out = []
-    for path in paths:
-        if not path.is_file():
-            continue
-        spec = importlib.util.spec_from_file_location(f"set_{path.parent.name}", path)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        out += [(f"{path.parent.name}/{r[0]}", r[1], r[2], r[3]) for r in module.R]
-    return out
 
 
 def unread(requests) -> list[tuple[str, str]]:
@@ -61,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--requests", default="../shared/requests")
     args = ap.parse_args(argv)
     labels = json.loads((HERE / "meanings_labels.json").read_text())["labels"]
-    clauses = unread(_sets(Path(args.requests)))
+    clauses = unread(devsets.requests(devsets.set_paths(Path(args.requests))))
     examples = meanings.core_meanings()
     print(f"commit {commit()}; {len(examples)} examples; {len(clauses)} clauses no rule "
           f"reads; chosen threshold {meanings.THRESHOLD}")

@@ -3,34 +3,15 @@ in development and CI): no clause whose reading dropped words is marked understo
 
 from __future__ import annotations
 
-import importlib.util
 import re
-from pathlib import Path
 
 import pytest
 
+from benchmarks import devsets
 from setitup import api
 from setitup.vocabulary import core
 
-SHARED = Path(__file__).resolve().parents[3] / "shared" / "requests"
-SETS = [SHARED / "foreign_requests.py", SHARED / "set2" / "requests.py",
-        SHARED / "set3" / "requests.py",
-        Path(__file__).resolve().parents[2] / "benchmarks" / "requests" / "kinds" / "requests.py"]
-
-
-def _requests() -> list[tuple[str, str, str, list[str]]]:
-    out = []
-    for path in SETS:
-        if not path.is_file():
-            continue
-        spec = importlib.util.spec_from_file_location(f"devset_{path.parent.name}", path)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        out += [(f"{path.parent.name}/{r[0]}", r[1], r[2], r[3]) for r in module.R]
-    return out
-
-
-REQUESTS = _requests()
+REQUESTS = devsets.requests()
 
 
 @pytest.mark.slow

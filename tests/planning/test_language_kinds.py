@@ -4,26 +4,15 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
+from benchmarks import devsets
 from setitup import api
 from setitup.planning.structured import flatten
 from setitup.robot import SCALE
 
-KINDS = Path(__file__).resolve().parents[2] / "benchmarks" / "requests" / "kinds"
-
-
-def _requests() -> dict[str, tuple[str, str, list[str]]]:
-    spec = importlib.util.spec_from_file_location("kinds_requests", KINDS / "requests.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return {rid: (family, text, objects) for rid, family, text, objects, *_ in module.R}
-
-
-REQUESTS = _requests()
+REQUESTS = {rid: (family, text, objects)
+            for rid, family, text, objects in devsets.load(devsets.KINDS)}
 
 
 def plan(rid: str):
