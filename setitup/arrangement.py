@@ -348,9 +348,9 @@ def distance_terms(wishes, scene: Scene) -> tuple:
     (``grounding.refine.DistanceTerm``): an edge in the speaker's frame turned into the
     table's, "about" as half to one and a half times the distance."""
     from setitup.grounding.refine import DistanceTerm
+    from setitup.wishes import EDGES, table_edge
 
     index = {n: i for i, n in enumerate(scene.names)}
-    edges = {"left": 0, "right": 1, "front": 2, "back": 3}
     out = []
     for w in wishes:
         if w.kind != "distance" or w.negated:
@@ -361,11 +361,8 @@ def distance_terms(wishes, scene: Scene) -> tuple:
         objs = [o for o in w.objects if o in index]
         edge = w.detail.get("edge")
         if edge:
-            side = {"near": "front", "far": "back"}.get(edge, edge)
-            if w.frame is not None and w.frame.forward[1] < -0.5:  # seen from the back edge
-                side = {"left": "right", "right": "left", "front": "back",
-                        "back": "front"}[side]
-            out += [DistanceTerm(index[o], edge=edges[side], at_most=most, at_least=least)
+            side = EDGES.index(table_edge(edge, w.frame))
+            out += [DistanceTerm(index[o], edge=side, at_most=most, at_least=least)
                     for o in objs]
         elif w.detail.get("apart"):
             out += [DistanceTerm(index[a], index[b], at_most=most, at_least=least)

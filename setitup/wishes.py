@@ -27,7 +27,8 @@ from setitup.robot import SCALE
 if TYPE_CHECKING:
     from setitup.models import Scene
 
-__all__ = ["NEAR", "PersonPlace", "WishPredicate", "WishResult", "check_wishes", "predicates"]
+__all__ = ["EDGES", "NEAR", "PersonPlace", "WishPredicate", "WishResult", "check_wishes",
+           "predicates", "table_edge"]
 
 #: "Near" and "next to": a gap of at most this fraction of the table's shorter side.
 NEAR = 0.125
@@ -464,6 +465,18 @@ def _apart(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return least >= s.near, f"smallest gap {_fmt(least)}"
 
 
+#: The table's edges in the order ``geometry.edge_distances`` gives them.
+EDGES = ("left", "right", "front", "back")
+
+
+def table_edge(said: str, frame: PersonPlace | None) -> str:
+    """The table edge a person at ``frame`` means by 'the left / near / far edge'."""
+    side = {"near": "front", "far": "back"}.get(said, said)
+    if frame is not None and frame.forward[1] < -0.5:  # seen from the back edge
+        side = {"left": "right", "right": "left", "front": "back", "back": "front"}[side]
+    return side
+
+
 def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """A measured gap: to a table edge, to another object, or among the objects; at most,
     at least, or about (half to one and a half times) the distance said."""
@@ -481,14 +494,10 @@ def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
     edge = w.detail.get("edge")
     if edge:
-        frame = w.frame
-        index = {"left": 0, "right": 1, "front": 2, "back": 3}
-        side = {"near": "front", "far": "back"}.get(edge, edge)
-        if frame is not None and frame.forward[1] < -0.5:  # seen from the back edge
-            side = {"left": "right", "right": "left", "front": "back", "back": "front"}[side]
+        side = table_edge(edge, w.frame)
 
         def one(o: str) -> tuple[bool, str]:
-            gap = float(s.edge_gaps(o)[index[side]])
+            gap = float(s.edge_gaps(o)[EDGES.index(side)])
             return judge(gap), f"{metres(gap)} from the {side} edge"
 
         return _all(w.objects, one)
