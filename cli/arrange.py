@@ -21,6 +21,8 @@ from .common import (
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
+    RELATION_OPTION,
+    REQUEST_OPTION,
     STRICT_OPTION,
     TIME_BUDGET_OPTION,
     clean,
@@ -30,6 +32,8 @@ from .common import (
     fail,
     llm_settings,
     print_warnings,
+    read_request_option,
+    request_sources,
     understood,
 )
 from .execute import show
@@ -90,6 +94,8 @@ def arrange(
     execute: bool = typer.Option(False, "--execute", help="then carry the layout out with the "
                                  "simulated Panda (from --from, else from a scramble of the "
                                  "layout with --seed); writes execution.json and frames"),
+    request_file: Path | None = REQUEST_OPTION,
+    relation: list[str] = RELATION_OPTION,
     strict: bool = STRICT_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
@@ -101,8 +107,8 @@ def arrange(
     """
     t_start = time.perf_counter()
     from setitup.arrangement import arrange_call
+    from setitup.calls import ArrangeCall
     from setitup.registry import get_registry
-    from setitup.requests import ArrangeCall
 
     t_import = time.perf_counter()
     reg = get_registry()
@@ -111,11 +117,14 @@ def arrange(
         console.print(f"[yellow]warning:[/] plugin {clean(record.distribution)} not loaded: "
                       f"{clean(str(record.error))}", highlight=False)
     settings = llm_settings(api_base, llm_option, max_cost)
-    scene, present = _scenes(instruction, objects, scene_file, current_file)
+    request = read_request_option(request_file, relation)
+    scene, present = _scenes(instruction, objects, scene_file, current_file,
+                             asked=request is not None)
     call = ArrangeCall.of(family=family, instruction=instruction, objects=objects or None,
                           scene=scene, fixed=_fixed(fixed) or None, planner=planner, seed=seed,
                           candidates=candidates, model=model, cache=not no_cache,
-                          time_budget=time_budget, device=device, first_share=first_share)
+                          time_budget=time_budget, device=device, first_share=first_share,
+                          request=request)
     with console.status("arranging", spinner="dots") as status:
         result = arrange_call(call, reg, progress=lambda m: status.update(m), llm=settings)
         result.timings["import"] = t_import - t_start
@@ -138,7 +147,8 @@ def arrange(
     raise typer.Exit(_exit_code(typed, result.ok, folder, strict, executed))
 
 
-def _scenes(instruction, objects, scene_file: Path | None, current_file: Path | None):
+def _scenes(instruction, objects, scene_file: Path | None, current_file: Path | None,
+            asked: bool = False):
     """The scene to arrange (``--scene``, or the objects of ``--from`` without their poses)
     and the present poses (``--from``), checked against the other options."""
     from setitup.io import load_scene
@@ -148,12 +158,13 @@ def _scenes(instruction, objects, scene_file: Path | None, current_file: Path | 
     if scene is not None and objects:
         fail("give either --objects or --scene, not both")
     if present is not None and scene is None and not objects:
-        if instruction is None:
+        if instruction is None and not asked:
             fail("an instruction is needed with --from (e.g. -i 'dinner for two')")
         objs = [o.model_copy(update={"pose": None}) for o in present.objects]
         scene = present.model_copy(update={"objects": objs})
-    if instruction is None and (objects or scene is not None):
-        fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two')")
+    if instruction is None and not asked and (objects or scene is not None):
+        fail("an instruction is needed with --objects or --scene (e.g. -i 'dinner for two', "
+             "or --request FILE)")
     return scene, present
 
 
@@ -219,9 +230,10 @@ def _summary(doc: LayoutDocument, written: dict) -> None:
     out = Console(highlight=False)
     rep = doc.report
     out.print(f"[bold]{doc.family}[/]: {clean(doc.instruction or '')}")
-    line = understood(rep.understanding)
-    if line:
-        out.print(f"  {clean(line)}")
+    for line in (understood(rep.understanding), request_sources(
+            doc.request.model_dump() if doc.request else None)):
+        if line:
+            out.print(f"  {clean(line)}")
     for note in rep.planner_notes:
         out.print(f"  [dim]{clean(note)}[/]")
     if rep.usage:

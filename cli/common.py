@@ -5,13 +5,14 @@ from __future__ import annotations
 import functools
 import json
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, TypeVar
 
 import typer
 from rich.console import Console
 from rich.markup import escape
 
-from setitup.errors import SetItUpError
+from setitup.errors import InvalidInputError, SetItUpError
 from setitup.llm.redact import printable, redact, redact_data
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -132,7 +133,7 @@ def understood(u: dict | None) -> str:
     parts = []
     persons = u.get("persons") or []
     if persons:
-        who = [f"{p['label']}{' (child)' if p['kind'] == 'child' else ''}"
+        who = [f"{p['name']}{' (child)' if p['kind'] == 'child' else ''}"
                f"{' left-handed' if p['handedness'] == 'left' else ''}" for p in persons]
         parts.append(f"{len(persons)} {'person' if len(persons) == 1 else 'people'}: "
                      + ", ".join(who))
@@ -148,6 +149,48 @@ def understood(u: dict | None) -> str:
     for name, role in (u.get("roles") or {}).items():
         parts.append(f"{name} as {role}")
     return "understood: " + "; ".join(parts) if parts else ""
+
+
+def request_sources(request: dict | None) -> str:
+    """One line of which parts of the request came from where (the prose, the request
+    file, a --relation option), when more than the prose spoke."""
+    if not request:
+        return ""
+    counts: dict[str, list[str]] = {}
+    for field in ("people", "wishes", "relations"):
+        for item in request.get(field) or []:
+            counts.setdefault(item.get("source") or "prose", []).append(field)
+    if set(counts) <= {"prose"}:
+        return ""
+    names = {"prose": "the prose", "request": "the request", "option": "--relation"}
+    parts = []
+    for source, fields in counts.items():
+        one = {"people": "person", "wishes": "wish", "relations": "relation"}
+        said = ", ".join(f"{fields.count(f)} {f if fields.count(f) != 1 else one[f]}"
+                         for f in dict.fromkeys(fields))
+        parts.append(f"{said} from {names.get(source, source)}")
+    return "request: " + "; ".join(parts)
+
+
+def read_request_option(path: Path | None, relations: list[str]):
+    """``--request FILE`` and ``--relation`` as the request model a call gives."""
+    from setitup.io import load_request
+    from setitup.request import combine
+
+    request = load_request(path) if path is not None else None
+    try:
+        return combine(request, relations)
+    except InvalidInputError as exc:
+        raise InvalidInputError(str(exc).replace("request: relations", "--relation")) from None
+
+
+REQUEST_OPTION = typer.Option(None, "--request", help="what is asked, said exactly: a JSON or "
+                              "YAML request model (setitup schema request; the request of "
+                              "plan --json). Beside --instruction its facts win; alone it is "
+                              "the whole request")
+RELATION_OPTION = typer.Option([], "--relation", help="NAME(a, b[, value]): a relation asked "
+                               "for by name, validated against the registry and added to the "
+                               "plan (repeatable), e.g. 'away_from(cup, laptop, 0.4)'")
 
 
 def print_warnings(warnings: list[str]) -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
 from rich.console import Console
 
@@ -15,13 +17,18 @@ from .common import (
     MODEL_OPTION,
     NO_CACHE_OPTION,
     PLANNER_HELP,
+    RELATION_OPTION,
+    REQUEST_OPTION,
     STRICT_OPTION,
     clean,
     console,
     emit_json,
     errors_as_messages,
+    fail,
     llm_settings,
     print_warnings,
+    read_request_option,
+    request_sources,
     understood,
     warn_plugin_errors,
 )
@@ -30,7 +37,8 @@ from .common import (
 @errors_as_messages
 def plan(
     family: str = typer.Option(..., "--family", "-f", help="task family or alias, e.g. dining"),
-    instruction: str = typer.Option(..., "--instruction", "-i", help="what the user asked"),
+    instruction: str | None = typer.Option(None, "--instruction", "-i",
+                                           help="what the user asked (or give --request)"),
     objects: list[str] = typer.Option(..., "--objects", "-o", help="object names from the "
                                       "family catalog (fork_1, plate_2) or name:LxD for others; "
                                       "comma-separated or repeated"),
@@ -40,6 +48,8 @@ def plan(
     api_base: str | None = API_BASE_OPTION,
     llm_option: list[str] = LLM_OPTION,
     max_cost: float | None = MAX_COST_OPTION,
+    request_file: Path | None = REQUEST_OPTION,
+    relation: list[str] = RELATION_OPTION,
     strict: bool = STRICT_OPTION,
     json_out: bool = JSON_OPTION,
 ) -> None:
@@ -51,10 +61,13 @@ def plan(
     """
     warn_plugin_errors()
     settings = llm_settings(api_base, llm_option, max_cost)
+    request = read_request_option(request_file, relation)
+    if instruction is None and request is None:
+        fail("give --instruction, or a --request file with what is asked")
     with console.status("planning", spinner="dots") as status:
         result = api.plan(family, instruction, objects, planner, model=model,
                           cache=not no_cache, progress=lambda m: status.update(m),
-                          llm=settings)
+                          llm=settings, request=request)
     if json_out:
         emit_json(result.model_dump(exclude={"scene"}))
         if strict and result.warnings:
@@ -64,6 +77,9 @@ def plan(
     out.print(f"[bold]{result.family}[/] planner '{result.planner}': "
               f"{len(result.relations)} relations")
     line = understood(result.understanding)
+    if line:
+        out.print(f"  {clean(line)}")
+    line = request_sources(result.request.model_dump() if result.request else None)
     if line:
         out.print(f"  {clean(line)}")
     for note in result.notes:

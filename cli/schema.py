@@ -14,8 +14,12 @@ def schemas() -> dict[str, tuple[str, Any]]:
     """Name -> (what it is, the pydantic model and the schema mode)."""
     from setitup.document import LayoutDocument
     from setitup.models import Scene
+    from setitup.request import Request, wish_kinds_schema
 
     return {
+        "request": ("the request model: arrange/plan --request, request on POST /plan and "
+                    "/arrange, a plan's request (docs/request.md)",
+                    lambda: wish_kinds_schema(Request.model_json_schema())),
         "layout": ("the layout document: layout.json, arrange --json, POST /arrange "
                    "(docs/layout-format.md)", lambda: LayoutDocument.model_json_schema(
                        mode="serialization")),
@@ -36,10 +40,10 @@ def schema_of(name: str) -> dict[str, Any]:
 
 @errors_as_messages
 def schema(
-    name: str = typer.Argument(..., help="layout or scene"),
+    name: str = typer.Argument(..., help="request, layout or scene"),
 ) -> None:
-    """Print the JSON Schema of a document: the layout document (layout) or a scene file
-    (scene)."""
+    """Print the JSON Schema of a document: the request model (request), the layout
+    document (layout) or a scene file (scene)."""
     try:
         typer.echo(json.dumps(schema_of(name), indent=2))
     except KeyError:

@@ -91,20 +91,25 @@ def family_objects(family: str, objects: list[str], registry: Registry | None = 
     return fam.objects(names)
 
 
-def plan(family: str, instruction: str, scene: Scene | list[str], planner: str = "offline",
-         registry: Registry | None = None, model: str | None = None, cache: bool = True,
-         seed: int = 0, progress=None, options: dict | None = None, llm=None):
+def plan(family: str, instruction: str | None, scene: Scene | list[str],
+         planner: str = "offline", registry: Registry | None = None, model: str | None = None,
+         cache: bool = True, seed: int = 0, progress=None, options: dict | None = None,
+         llm=None, request=None, relations=()):
     """The ``Plan`` ``planner`` makes for ``scene`` (or a list of object specs): its ground
     relations (or poses), notes, and for LLM planners the template, rounds and usage.
-    ``llm`` (``setitup.llm.settings.LLMSettings``): base URL, call options and ceilings."""
+    ``llm`` (``setitup.llm.settings.LLMSettings``): base URL, call options and ceilings.
+    ``request`` (``setitup.request.Request`` or its JSON) says what is asked exactly, beside
+    or instead of the instruction; ``relations`` ('left_of(a, b)') are added to the plan."""
     from setitup.planning import plan as run_plan
+    from setitup.request import combine
 
     reg = registry or get_registry()
     fam = reg.family(family)
     if not isinstance(scene, Scene):
         scene = family_objects(family, scene, reg)
-    return run_plan(fam, instruction, scene, planner, reg, model=model, cache=cache,
-                    seed=seed, progress=progress, options=options, llm=llm)
+    return run_plan(fam, instruction or "", scene, planner, reg, model=model, cache=cache,
+                    seed=seed, progress=progress, options=options, llm=llm,
+                    request=combine(request, relations))
 
 
 def planner_catalog(registry: Registry | None = None) -> list[dict[str, Any]]:

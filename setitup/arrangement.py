@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from setitup.calls import ArrangeCall
 from setitup.document import LayoutDocument
 from setitup.errors import InvalidInputError
 from setitup.family import TaskFamily
@@ -30,7 +31,6 @@ from setitup.models import (
     SceneObject,
     object_names,
 )
-from setitup.requests import ArrangeCall
 
 if TYPE_CHECKING:  # the grounding imports torch: loaded only when a request is grounded
     from setitup.grounding.pipeline import Batch, GroundingSettings
@@ -94,7 +94,8 @@ class Arrangement:
         rep, plan = self.report, self.plan
         fixed = set(self.layout.fixed)
         return LayoutDocument(
-            family=self.family, instruction=self.instruction, table=self.scene.table,
+            family=self.family, instruction=self.instruction, request=plan.request,
+            table=self.scene.table,
             objects=[{"name": o.name, "category": o.category, "size": list(o.size),
                       "height": o.height, "render": o.render, "pose": list(o.pose.as_tuple()),
                       "fixed": o.name in fixed} for o in self.scene.objects],
@@ -211,7 +212,7 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
             planner: str = "offline", seed: int = 0, candidates: int = 16, registry=None,
             progress: Progress | None = None, model: str | None = None,
             cache: bool = True, time_budget: float | None = None,
-            device: str = "cpu", llm=None) -> Arrangement:
+            device: str = "cpu", llm=None, request=None, relations=()) -> Arrangement:
     """Arrange ``objects`` (catalog names or ``name:LxD``) or ``scene`` for ``instruction``.
 
     With neither instruction nor objects the family's shipped default request is arranged.
@@ -225,16 +226,20 @@ def arrange(family: str, instruction: str | None = None, objects: Iterable[str] 
     clock, so the seed alone decides the layout.
     ``device`` is where the denoisers run (``cpu``, ``cuda``, ``mps``). ``llm``
     (``setitup.llm.settings.LLMSettings``): an LLM planner's base URL, options and ceilings.
+    ``request`` (``setitup.request.Request`` or its JSON) says what is asked exactly, beside
+    the instruction (its facts win) or instead of it; ``relations`` ('away_from(cup, laptop,
+    0.4)') are relations asked for by name.
     """
     call = ArrangeCall.of(family=family, instruction=instruction, objects=objects, scene=scene,
                           fixed=fixed, planner=planner, seed=seed, candidates=candidates,
-                          model=model, cache=cache, time_budget=time_budget, device=device)
+                          model=model, cache=cache, time_budget=time_budget, device=device,
+                          request=request, relations=list(relations))
     return arrange_call(call, registry=registry, progress=progress, llm=llm)
 
 
 def arrange_call(call: ArrangeCall, registry=None, progress: Progress | None = None,
                  llm=None) -> Arrangement:
-    """``arrange`` of one call's options (``setitup.requests.ArrangeCall``: what the CLI,
+    """``arrange`` of one call's options (``setitup.calls.ArrangeCall``: what the CLI,
     a batch line and ``POST /arrange`` give)."""
     planned = _planned(call, registry, progress, llm)
     return planned if isinstance(planned, Arrangement) else _grounded(planned)
@@ -353,6 +358,12 @@ def distance_terms(wishes, scene: Scene) -> tuple:
     index = {n: i for i, n in enumerate(scene.names)}
     out = []
     for w in wishes:
+        if w.kind == "relation" and len(w.objects) == 2 and {"at_least", "at_most"} & set(
+                w.detail) and all(o in index for o in w.objects):  # 'away_from(a, b, 0.4)'
+            out.append(DistanceTerm(index[w.objects[0]], index[w.objects[1]],
+                                    at_most=w.detail.get("at_most"),
+                                    at_least=w.detail.get("at_least")))
+            continue
         if w.kind != "distance" or w.negated:
             continue
         about = w.detail.get("about")
@@ -401,16 +412,20 @@ def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None,
     reg = registry or get_registry()
     fam = reg.family(call.family)
     instruction, objects, scene, planner = call.instruction, call.objects, call.scene, call.planner
+    request = call.asked()
     if instruction is None and objects is None and scene is None:
         instruction, objects = fam.default_request()
-    if not instruction or not instruction.strip():
-        raise InvalidInputError("an instruction is needed when objects are given "
-                                "(e.g. --instruction 'dinner for two')")
+    if (not instruction or not instruction.strip()) and (request is None or not (
+            request.model_fields_set - {"version", "relations"})):
+        raise InvalidInputError("an instruction (or a request with what is asked) is needed "
+                                "when objects are given (e.g. --instruction 'dinner for two')")
+    instruction = instruction or ""
     base, pinned = _pin(_resolve_scene(fam, objects, scene), call.fixed)
     t0 = time.perf_counter()
     say(f"planning with the {planner} planner")
     result = run_plan(fam, instruction, base, planner, reg, model=call.model, cache=call.cache,
-                      seed=call.seed, fixed=pinned, progress=say, llm=call.llm_settings(llm))
+                      seed=call.seed, fixed=pinned, progress=say, llm=call.llm_settings(llm),
+                      request=request)
     timings["plan"] = time.perf_counter() - t0
     if result.places_directly:
         posed = result.posed_scene()

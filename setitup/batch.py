@@ -33,13 +33,13 @@ from typing import Any
 from pydantic import Field, ValidationError
 
 from setitup.arrangement import arrange_call
+from setitup.calls import ArrangeCall
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import running
 from setitup.io import write_text_atomic
 from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
-from setitup.requests import ArrangeCall
 
 log = logging.getLogger(__name__)
 

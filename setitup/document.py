@@ -16,6 +16,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from setitup.models import GroundRelation, LLMUsage, PlanProblem, Table
+from setitup.request import Request
 from setitup.wishes import WishResult
 
 LAYOUT_FORMAT = "setitup-layout/1"
@@ -117,6 +118,9 @@ class LayoutDocument(_Document):
     format: Literal["setitup-layout/1"] = LAYOUT_FORMAT
     family: str
     instruction: str | None = None
+    request: Request | None = Field(default=None, description="what was asked, as the "
+                                    "request model (setitup schema request): the reading of "
+                                    "the instruction with the caller's request laid over it")
     table: Table
     objects: list[DocumentObject]
     relations: list[GroundRelation]

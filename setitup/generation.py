@@ -17,7 +17,7 @@ import numpy as np
 
 from setitup import geometry
 from setitup.hinges import tightened
-from setitup.models import Arity, RelationInfo, Table
+from setitup.models import Arity, RelationInfo, RelationParameter, Table
 from setitup.relation import GenerationStats, Relation, RelationBatch
 
 #: The table the SetItUp authors' thresholds are stated for.
@@ -203,9 +203,11 @@ def info(
     argument_names: list[str] | None = None,
     kind: str = "region",
     selective: bool = False,
+    parameter: RelationParameter | None = None,
 ) -> RelationInfo:
     """A relation type's metadata; ``kind`` (aesthetic, region, functional) and ``selective``
-    tell the planners how it gives way and how the plan checker orders its search."""
+    tell the planners how it gives way and how the plan checker orders its search;
+    ``parameter``, the measured value it may take (``away_from(cup, laptop, 0.4)``)."""
     return RelationInfo(
         name=name,
         arity=arity,
@@ -216,6 +218,7 @@ def info(
         argument_names=argument_names or [],
         kind=kind,
         selective=selective,
+        parameter=parameter,
     )
 
 

@@ -59,6 +59,38 @@ def read_json(path: str | Path) -> Any:
         raise InvalidInputError(f"{path}: JSON nested too deeply to be a scene") from None
 
 
+def load_request(path: str | Path):
+    """A request model (``setitup.request.Request``) from a JSON or YAML file (read as data,
+    never run); a file holding ``setitup plan --json``'s output gives its ``request``."""
+    import yaml
+
+    from setitup.request import Request
+
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InvalidInputError(f"cannot read {path}: {exc.strerror or exc}") from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        if path.suffix.lower() not in (".yaml", ".yml") and text.lstrip()[:1] in "{[":
+            raise InvalidInputError(f"{path}: not valid JSON: {exc.msg} at line {exc.lineno} "
+                                    f"column {exc.colno}") from None
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as err:
+            mark = getattr(err, "problem_mark", None)
+            where = f" at line {mark.line + 1} column {mark.column + 1}" if mark else ""
+            raise InvalidInputError(f"{path}: neither JSON nor YAML{where}") from None
+    if isinstance(data, dict) and isinstance(data.get("request"), dict) and "wishes" not in data:
+        data = data["request"]  # the output of plan --json
+    if not isinstance(data, dict):
+        raise InvalidInputError(f"{path}: a request is an object with people, wishes, ...; "
+                                f"got {type(data).__name__}")
+    return validate(Request, data, f"{path}")
+
+
 def load_scene(path: str | Path) -> Scene:
     """A layout document (``{"table": ..., "objects": [...]}``) from a JSON file."""
     data = read_json(path)

@@ -25,6 +25,7 @@ from pydantic import (
     model_validator,
 )
 
+from setitup.request import Request
 from setitup.wishes import WishPredicate, WishResult
 
 NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_\-]*$"
@@ -221,6 +222,21 @@ class Arity(_Model):
         return f"variable ({self.min}..{high})"
 
 
+class RelationParameter(_Model):
+    """A measured value a relation takes beside its objects (``away_from(cup, laptop, 0.4)``):
+    a bound on the gap between the footprints, in metres. The relation's own rule stays as it
+    is; the value is a refinement energy (``grounding.refine.DistanceTerm``) and is checked on
+    the layout."""
+
+    name: str = Field(default="distance", pattern=r"^[a-z][a-z0-9_]*$")
+    bound: Literal["at_most", "at_least"] = Field(description="the gap is at most / at least "
+                                                  "the value")
+    minimum: float = Field(default=0.0, ge=0)
+    maximum: float = Field(default=3.0, gt=0)
+    description: str = Field(default="", description="what the value means, for --help and "
+                             "error messages")
+
+
 class RelationInfo(_Model):
     """A relation type's metadata: what the registry lists and the LLM prompt shows."""
 
@@ -246,6 +262,8 @@ class RelationInfo(_Model):
     selective: bool = Field(
         default=False, description="it rules out most placements of its objects (left_of, "
         "on_top_of): the plan checker's search applies it first")
+    parameter: RelationParameter | None = Field(
+        default=None, description="a measured value it may take: NAME(a, b, value)")
 
 
 class GroundRelation(_Model):
@@ -351,6 +369,9 @@ class Plan(_Model):
     wishes: list[WishPredicate] = Field(
         default_factory=list, description="what the request asked, each as a predicate the "
         "layout is checked against after grounding (setitup.wishes)")
+    request: Request | None = Field(
+        default=None, description="what the request asks, as the request model "
+        "(setitup.request): what a rule planner read, with the caller's request laid over it")
     #: The factor graph ``planning.plan`` compiled while validating (grounding reuses it).
     _compiled: Any = PrivateAttr(default=None)
 

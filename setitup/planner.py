@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from setitup.llm.settings import LLMSettings
 from setitup.models import Plan, Scene
+from setitup.request import Request
 
 if TYPE_CHECKING:
     from setitup.family import TaskFamily
@@ -46,6 +47,9 @@ class PlanRequest:
     progress: Callable[[str], None] = field(default=lambda _msg: None)
     options: dict[str, Any] = field(default_factory=dict)
     llm: LLMSettings | None = None
+    #: The caller's request model (``setitup.request``), beside or instead of the prose; a
+    #: planner that reads it sets ``reads_requests``.
+    request: Request | None = None
 
     @property
     def relations(self) -> dict[str, Any]:
@@ -58,6 +62,9 @@ class Planner(ABC):
     ``needs_model``: the planner calls a language model and needs ``--model``.
     ``places_objects``: its plans carry poses (``Plan.poses``) instead of relations to ground.
     ``label``: how reports name it (default ``setitup, <name> planner``).
+    ``reads_requests``: it plans a structured request (``PlanRequest.request``: people,
+    wishes); for the others ``planning.plan`` adds the request's relations to their plan and
+    refuses the rest.
     ``relaxes``: when grounding leaves relations unmet, ``arrange`` drops the failed ones of
     the lowest priority (``planning.relax``) and grounds again (the rule planner's
     self-reflection; LLM planners reflect with the model instead).
@@ -69,6 +76,7 @@ class Planner(ABC):
     places_objects: bool = False
     label: str | None = None
     relaxes: bool = False
+    reads_requests: bool = False
 
     @abstractmethod
     def plan(self, request: PlanRequest) -> Plan:

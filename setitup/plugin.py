@@ -67,11 +67,13 @@ from setitup.models import (
     Plan,
     Pose,
     RelationInfo,
+    RelationParameter,
     Scene,
     SceneObject,
     Table,
 )
 from setitup.planner import Planner, PlanRequest
+from setitup.planning.asked import seat_as_asked
 from setitup.planning.builder import PlanBuilder
 from setitup.planning.context import RuleContext, finish, read_request
 from setitup.planning.instruction import mentions, natural_key
@@ -124,6 +126,7 @@ __all__ = [
     "Relation",
     "RelationBatch",
     "RelationInfo",
+    "RelationParameter",
     "RenderPrimitive",
     "RuleCheck",
     "RuleContext",
@@ -168,6 +171,7 @@ __all__ = [
     "sample_sizes",
     "sample_thetas",
     "scaled_distance",
+    "seat_as_asked",
     "size_catalog",
     "uniform_between",
 ]

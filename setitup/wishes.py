@@ -91,6 +91,7 @@ class _Layout:
     """The poses and sizes of a grounded scene, with the table's measures."""
 
     def __init__(self, scene: Scene):
+        self.table = scene.table
         self.W, self.D = float(scene.table.length), float(scene.table.depth)
         self.near = NEAR * min(self.W, self.D)
         self.objects = {o.name: o for o in scene.objects if o.pose is not None}
@@ -592,6 +593,53 @@ def _beside_person(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return lat * want > 0, f"{w.people[0].label} at {_fmt(lat)} to the speaker's right"
 
 
+def _edge_of(p: PersonPlace, s: _Layout) -> str:
+    """The table edge a place is on (the way its person faces tells)."""
+    return {(0, 1): "front", (0, -1): "back", (1, 0): "left", (-1, 0): "right"}[
+        (round(p.forward[0]), round(p.forward[1]))]
+
+
+def _seat(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """A person at the table edge the request gave them."""
+    edge = _edge_of(w.people[0], s)
+    return edge == w.detail.get("edge"), f"{w.people[0].label} sits at the {edge}"
+
+
+def _seat_beside(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Two people side by side on one edge, nobody between them."""
+    a, b = w.people[:2]
+    if _edge_of(a, s) != _edge_of(b, s):
+        return False, f"{a.label} at the {_edge_of(a, s)}, {b.label} at the {_edge_of(b, s)}"
+    axis = 0 if _edge_of(a, s) in ("front", "back") else 1
+    low, high = sorted((a.point[axis], b.point[axis]))
+    between = [PersonPlace(**p) for p in w.detail.get("all", [])]
+    between = [p.label for p in between if _edge_of(p, s) == _edge_of(a, s)
+               and low + 1e-6 < p.point[axis] < high - 1e-6]
+    return not between, ("next to each other" if not between
+                         else "between them: " + ", ".join(between))
+
+
+def _relation(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """A relation asked by name: its own rule on the layout, and its value's bound on the
+    gap between the footprints."""
+    from setitup.registry import get_registry
+    from setitup.relation import SATISFIED_EPS
+
+    relation = get_registry().relations.get(w.detail.get("relation", ""))
+    if relation is None:
+        return False, f"no relation {w.detail.get('relation')!r} installed"
+    sizes = np.array([s.size(o) for o in w.objects])[None]
+    poses = np.array([s.pose(o) for o in w.objects])[None]
+    violation = float(np.asarray(relation.violation(sizes, poses, s.table))[0])
+    held, said = violation <= SATISFIED_EPS, [f"violation {violation:.3f}"]
+    if len(w.objects) == 2 and ("at_least" in w.detail or "at_most" in w.detail):
+        gap = s.gap(*w.objects)
+        said.append(f"gap {gap * SCALE:.2f} m")
+        held = held and gap >= w.detail.get("at_least", 0.0) - 1e-6 and gap <= w.detail.get(
+            "at_most", np.inf) + 1e-6
+    return held, ", ".join(said)
+
+
 def predicates() -> dict[str, Check]:
     """Each wish kind's predicate."""
     return {
@@ -610,7 +658,8 @@ def predicates() -> dict[str, Check]:
         "row": _row, "sequence": _in_sequence, "together": _together, "apart": _apart,
         "sets": _sets,
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
-        "beside_person": _beside_person,
+        "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
+        "relation": _relation,
     }
 
 
@@ -627,7 +676,8 @@ def check_wishes(wishes: list[WishPredicate], scene: Scene) -> list[WishResult]:
                                   measure="not in the layout: " + ", ".join(missing)))
             continue
         check = table.get(w.kind)
-        if check is None or (not w.objects and w.kind not in ("seating", "beside_person")):
+        if check is None or (not w.objects and w.kind not in (
+                "seating", "beside_person", "seat", "seat_beside")):
             out.append(WishResult(text=w.text, kind=w.kind, held=False,
                                   measure=f"no predicate for {w.kind!r}"))
             continue

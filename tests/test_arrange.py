@@ -127,7 +127,7 @@ def test_a_first_share_draws_a_smaller_first_batch_from_the_api_and_the_cli(tmp_
     from typer.testing import CliRunner
 
     from setitup.arrangement import arrange_call
-    from setitup.requests import ArrangeCall
+    from setitup.calls import ArrangeCall
     from setitup_cli.app import app
 
     small = {"family": "dining", "instruction": "dinner for one", "candidates": 8,

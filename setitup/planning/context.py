@@ -16,6 +16,7 @@ from setitup.functionality import Seat
 from setitup.models import GroundRelation, Plan, Scene
 from setitup.planning import meanings, predicates
 from setitup.planning.accounting import account
+from setitup.planning.asked import ASKED, lay_over, written
 from setitup.planning.builder import PlanBuilder
 from setitup.planning.grammar import Wish
 from setitup.planning.instruction import KEYWORDS_SEEN
@@ -79,9 +80,12 @@ class RuleContext:
 
 def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: int = 12
                  ) -> RuleContext:
+    """Read the prose; lay the caller's request model over the reading where one was given
+    (``planning.asked``: it may stand alone, with no prose); give unknown objects a role."""
     keywords: list[str] = []
     KEYWORDS_SEEN.set(keywords)
-    vocabulary = _with_names(catalog.vocabulary, instruction, scene, catalog)
+    names = people_named(instruction, scene, catalog)
+    vocabulary = _with_names(catalog.vocabulary, names)
     with using(vocabulary):
         u = understand(instruction, scene, catalog, max_people)
         taken = _by_example(u, vocabulary)
@@ -92,9 +96,16 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
                     text = text.replace(r.clause, r.means, 1)
             u = understand(text, scene, catalog, max_people)
         u._by_example = {r.means or r.clause: r for r in taken}
+        u._names = names
         u.notes += [f"read {r.clause!r} by example as {r.means or 'no wish of its own'!r} "
                     f"(like {r.like!r}, similarity {r.similarity:.2f})" for r in taken]
+    given = ASKED.get()
+    if given is not None:
+        lay_over(u, given, scene)
     extended, roles, said, unsure = resolve_unknown(scene, catalog, instruction)
+    if given is not None and given.roles:
+        extended, roles, said, unsure = _given_roles(given.roles, extended, roles, said,
+                                                     unsure, catalog)
     u.roles = roles
     u.notes += said
     u.warnings += unsure
@@ -106,20 +117,38 @@ def read_request(instruction: str, scene: Scene, catalog: Catalog, max_people: i
     return RuleContext(u, extended, kept, scene, keywords, vocabulary)
 
 
+def _given_roles(given: dict[str, str], extended: Catalog, roles: dict[str, str],
+                 said: list[str], unsure: list[str], catalog: Catalog):
+    """The roles the caller gave objects the catalog lacks, in place of the guessed ones."""
+    from setitup.errors import InvalidInputError
+
+    by_role = {e.role: e for e in catalog.entries}
+    entries = list(extended.entries)
+    for name, role in given.items():
+        if role not in by_role:
+            raise InvalidInputError(f"request: roles.{name}: no role {role!r} in this family "
+                                    f"(roles: {', '.join(sorted(by_role))})")
+        entries = [e for e in entries if e.category != name]
+        entries.append(by_role[role].model_copy(update={"category": name, "aliases": []}))
+        roles[name] = role
+        unsure = [w for w in unsure if not w.startswith(f"{name}:")]
+        said = [w for w in said if not w.startswith(f"{name} ")]
+        said.append(f"{name}: placed as {role} (the request says so)")
+    return Catalog(entries=entries), roles, said, unsure
+
+
 def _by_example(u: Understanding, vocabulary: Vocabulary | None) -> list:
     """The clauses no rule reads, read by example where one is close (planning.meanings)."""
-    readings, _warnings = account(u._text, u._clauses, u._groups, u._wishes,
+    readings, _warnings = account(u._text, u._clauses, u._groups, u._read_wishes,
                                   clause_readers(u), [], {}, set(), set(u.unwanted),
                                   negated_spans(u._text), u._replaced)
     unread = [c.text for c in readings if c.status == "not understood" and not c.readings]
     return meanings.read(unread, meanings.meanings_of(vocabulary)) if unread else []
 
 
-def _with_names(vocabulary: Vocabulary | None, instruction: str, scene: Scene,
-                catalog: Catalog) -> Vocabulary | None:
+def _with_names(vocabulary: Vocabulary | None, names: list[str]) -> Vocabulary | None:
     """The family's vocabulary with the people the request names ('Tom, Ana, Priya and me',
     "Sam's a leftie") as words for one person each, for this request only."""
-    names = people_named(instruction, scene, catalog)
     if not names:
         return vocabulary
     said = Vocabulary(people={"one_person": names})
@@ -134,7 +163,8 @@ def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | Non
     speaker = u.speaker_index or 0
     kinds = [p.kind for p in u.persons] if len(u.persons) == len(seats) else ["adult"] * len(at)
     others = [p for i, p in enumerate(at) if i != speaker]
-    return {"speaker": at[speaker:speaker + 1], "all": at,
+    named = {p.name: at[i:i + 1] for i, p in enumerate(u.persons) if i < len(at)}
+    return {**named, "speaker": at[speaker:speaker + 1], "all": at,
             "other": [p for p, k in zip(others, [k for i, k in enumerate(kinds)
                                                   if i != speaker], strict=True)
                       if k == "adult"] or others,
@@ -219,9 +249,10 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                                    "knows it)" for o in builder.fallback
                                    if not any(w.startswith(f"{o}:") for w in u.warnings)]
     plan = builder.build(planner)
+    request = written(u, seats, ctx.keywords)
     return plan.model_copy(update={"relations": kept, "explicit": explicit,
                                    "relaxed": dropped, "warnings": warnings,
-                                   "wishes": wishes,
+                                   "wishes": wishes, "request": request,
                                    "understanding": {**u.model_dump(),
                                                      "seats": [_seat(s) for s in seats]},
                                    "notes": [*plan.notes, *u.notes]})
@@ -238,7 +269,7 @@ def _account(u: Understanding, ctx: RuleContext) -> None:
         entry = ctx.catalog.find(o.name)
         present |= {o.category, entry.category if entry else o.category}
     with using(ctx.vocabulary):
-        readings, warnings = account(u._text, u._clauses, u._groups, u._wishes,
+        readings, warnings = account(u._text, u._clauses, u._groups, u._read_wishes,
                                      clause_readers(u), ctx.keywords, terms, present,
                                      set(u.unwanted), negated_spans(u._text), u._replaced)
     u.clauses = readings

@@ -231,6 +231,8 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         return [_rel(f"near_{edge}_edge", x) for x in a]
     if kind == "stack":
         return [_rel("on_top_of", upper, lower) for lower, upper in pairwise(a)]
+    if kind == "relation":  # asked by name: itself (the request model's ``relations``)
+        return [_rel(wish.detail["relation"], *a)]
     if kind in ("sorted", "sorted_descending", "row", "together") and len(a) >= 2:
         return _row(a, kind, seat)
     if kind == "apart":

@@ -45,6 +45,8 @@ def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | Non
             ) -> WishPredicate | None:
     """The predicate of one grammar wish, in the speaker's frame (``seat``)."""
     kind, detail, negated = wish.kind, dict(wish.detail), False
+    if kind == "relation":
+        return of_relation(wish, seat)
     if kind == "unsupported_negation":  # no relation says it; the predicate still can
         kind, negated = detail.get("asked", kind), True
     people = [s for who in wish.people for s, _obj in places.get(who, [])]
@@ -79,6 +81,22 @@ def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | Non
                          frame=place(frame), negated=negated, detail=detail)
 
 
+def of_relation(wish: Wish, seat: Seat | None) -> WishPredicate:
+    """A relation asked by name holds by its own rule; its value, where it takes one, bounds
+    the gap between the footprints (table units in ``at_least`` / ``at_most``)."""
+    from setitup.registry import get_registry
+    from setitup.robot import SCALE
+
+    detail = {"relation": wish.detail["relation"]}
+    value = wish.detail.get("value")
+    relation = get_registry().relations.get(detail["relation"])
+    parameter = relation.info.parameter if relation is not None else None
+    if value is not None and parameter is not None:
+        detail.update({"value": value, parameter.bound: round(value / SCALE, 4)})
+    return WishPredicate(text=wish.text, kind="relation", objects=list(wish.objects),
+                         frame=None if seat is None else place(seat), detail=detail)
+
+
 def of_people(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene,
               catalog: Catalog, anchors: list[str | None]) -> list[WishPredicate]:
     """Predicates of what was said about people: where they sit, whose hand is which."""
@@ -100,6 +118,27 @@ def of_people(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene,
                                  kind="beside_person", frame=place(seat),
                                  people=[place(other)], detail={"side": u.neighbour_side}))
     out += _hands(u, seat, seats, scene, catalog, anchors)
+    out += _given_places(u, seats)
+    return out
+
+
+def _given_places(u: Understanding, seats: list[Seat]) -> list[WishPredicate]:
+    """The seat and the neighbour the caller gave a person (``Person.seat``, ``beside``)."""
+    if len(u.persons) != len(seats):
+        return []
+    names = [p.name for p in u.persons]
+    out = []
+    for i, p in enumerate(u.persons):
+        if p.source != "request":
+            continue
+        if p.seat is not None:
+            out.append(WishPredicate(text=f"{p.name} at the {p.seat}", kind="seat",
+                                     people=[place(seats[i])], detail={"edge": p.seat}))
+        if p.beside in names:
+            j = names.index(p.beside)
+            out.append(WishPredicate(text=f"{p.name} beside {p.beside}", kind="seat_beside",
+                                     people=[place(seats[i]), place(seats[j])],
+                                     detail={"all": [place(s).model_dump() for s in seats]}))
     return out
 
 

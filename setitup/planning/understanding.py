@@ -23,6 +23,7 @@ from setitup.planning import corrections, grammar, measures, room
 from setitup.planning.accounting import ClauseReading
 from setitup.planning.instruction import natural_key, normalise
 from setitup.planning.structured import flatten
+from setitup.request import Person
 from setitup.vocabulary import active
 
 
@@ -65,15 +66,6 @@ _SCOPE_END = r"(?:[,.;:!?]|\s-+\s|\bbut\b|\bjust\b|\bonly\b|\binstead\b|\brather
              r"\bbecause\b|\bthen\b|" \
              r"\band (?=(?:we|i|you|he|she|they|it|put|place|please|set|make|keep)\b))"
 Seating = Literal["across", "side_by_side", "ends", "head", "split", "by_kind"]
-
-
-class Person(BaseModel):
-    """One person a request speaks of."""
-
-    label: str
-    kind: Literal["adult", "child"] = "adult"
-    handedness: Literal["right", "left"] = "right"
-    speaker: bool = False
 
 
 class Placement(BaseModel):
@@ -124,6 +116,10 @@ class Understanding(BaseModel):
     _groups: list = PrivateAttr(default_factory=list)
     _text: str = PrivateAttr(default="")
     _loose: Any = PrivateAttr(default=None)
+    _read_wishes: list = PrivateAttr(default_factory=list)  # the prose's, for accounting
+    _given: Any = PrivateAttr(default=None)  # the caller's request (planning.asked)
+    _given_persons: Any = PrivateAttr(default=None)  # its people, the speaker first
+    _names: list = PrivateAttr(default_factory=list)  # the people the request names
 
     @property
     def children(self) -> int:
@@ -751,6 +747,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     u.positive = _blank(t, [*spans, *(w.span for w in wishes), *hands])
     u.placements = [Placement(text=w.text, objects=list(w.objects)) for w in wishes]
     u._wishes, u._clauses, u._groups, u._text = wishes, parts, groups, t
+    u._read_wishes = list(wishes)
     u._loose = loose
     # people
     count, by = corrections.latest(t, count_people, lambda c: c.total is not None)
@@ -900,7 +897,10 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
 
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
     """The people of a request: the speaker first (when they speak of themselves), children
-    last; left-handedness given to the person it was said of."""
+    last; left-handedness given to the person it was said of. People the caller gave
+    (``planning.asked``) stand as given, up to ``total``."""
+    if u._given_persons is not None:
+        return _as_given(u, total)
     hand: Handedness = u._hand or Handedness()
     speaker = u._speaker or total == 1  # a table for one is the asker's
     total = max(1, total)
@@ -908,7 +908,7 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
     persons = []
     for i in range(total):
         kind = "child" if i >= total - children else "adult"
-        persons.append(Person(label="you" if (i == 0 and speaker) else
+        persons.append(Person(name="you" if (i == 0 and speaker) else
                               (f"child {i - (total - children) + 1}" if kind == "child"
                                else f"guest {i + 1}"),
                               kind=kind, speaker=i == 0 and speaker))
@@ -954,6 +954,16 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
         for p in persons:
             p.handedness = "right"
     u.persons = persons
+    return persons
+
+
+def _as_given(u: Understanding, total: int) -> list[Person]:
+    persons = [p.model_copy() for p in u._given_persons[:max(1, total)]]
+    if len(u._given_persons) > len(persons):
+        u.warnings.append(f"{len(u._given_persons)} people given; this family seats at most "
+                          f"{len(persons)}, so {len(persons)} were planned")
+    u.persons = persons
+    u.speaker_index = 0 if persons[0].speaker else None
     return persons
 
 

@@ -13,8 +13,8 @@ from fastapi import APIRouter, Depends, Request
 from fastapi.responses import FileResponse, JSONResponse, RedirectResponse, Response
 from pydantic import BaseModel, ConfigDict, Field
 
+from setitup.calls import ArrangeCall, PlanCall
 from setitup.models import GroundRelation
-from setitup.requests import ArrangeCall, PlanCall
 from setitup.serve import work
 from setitup.serve.problems import HTTPProblem
 from setitup.serve.service import Service, together_key

@@ -15,7 +15,7 @@ from setitup.serve.problems import HTTPProblem
 from setitup.serve.store import LayoutStore
 
 if TYPE_CHECKING:
-    from setitup.requests import ArrangeCall
+    from setitup.calls import ArrangeCall
     from setitup.serve.app import ServeConfig
 
 

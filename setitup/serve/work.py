@@ -93,8 +93,8 @@ def arrange_together_task(bodies: list[dict[str, Any]], llm: dict[str, Any] | No
     (``arrangement.arrange_together``), each answer bit for bit what it is alone (with the
     workers' one torch thread)."""
     from setitup.arrangement import arrange_together
+    from setitup.calls import ArrangeCall
     from setitup.llm.settings import LLMSettings
-    from setitup.requests import ArrangeCall
 
     started = time.perf_counter()
     settings = LLMSettings.model_validate(llm) if llm else None
@@ -135,8 +135,9 @@ def plan_task(body: dict[str, Any], llm: dict[str, Any] | None) -> dict[str, Any
             objects = Scene.model_validate(scene)
         settings = (LLMSettings.model_validate(llm) if llm else LLMSettings()).for_request(
             body.get("api_base"))
-        result = api.plan(body["family"], body["instruction"], objects, body["planner"],
-                          model=body.get("model"), seed=body.get("seed", 0), llm=settings)
+        result = api.plan(body["family"], body.get("instruction"), objects, body["planner"],
+                          model=body.get("model"), seed=body.get("seed", 0), llm=settings,
+                          request=body.get("request"), relations=body.get("relations") or ())
         return {"plan": redact_data(result.model_dump(mode="json", exclude={"scene"}))}
     except Exception as exc:
         return failure(exc)

@@ -22,6 +22,7 @@ class OfflinePlanner(Planner):
     name = "offline"
     description = "the family's hand-written rule program (no LLM, no network)"
     relaxes = True
+    reads_requests = True
 
     def plan(self, request: PlanRequest) -> Plan:
         result = request.family.rule_plan(request.instruction, request.scene)

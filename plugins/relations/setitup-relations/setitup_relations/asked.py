@@ -22,6 +22,7 @@ from setitup.plugin import (
     Arity,
     Frame,
     GeneratedRelation,
+    RelationParameter,
     Table,
     as_batch,
     boxes,
@@ -120,6 +121,8 @@ class AwayFrom(Extra):
         {"AWAY": AWAY},
         symmetric=True,
         argument_names=["obj_a", "obj_b"],
+        parameter=RelationParameter(bound="at_least", maximum=3.0, description=(
+            "the least gap between the two footprints, in metres")),
     )
 
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:

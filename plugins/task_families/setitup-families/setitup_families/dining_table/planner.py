@@ -29,6 +29,7 @@ from setitup.plugin import (
     mentions,
     natural_key,
     read_request,
+    seat_as_asked,
 )
 
 from ..grids import two_rows
@@ -487,7 +488,8 @@ def _people(ctx: RuleContext, scene: Scene, catalog: Catalog) -> list[Seat]:
     n = infer_the_number_of_diners(ctx, scene, catalog)
     children = infer_the_number_of_children(ctx, scene, catalog, n)
     persons = make_persons(ctx.understanding, n, children)
-    return infer_the_diners_seating_positions(ctx, persons, scene.table)
+    seats = infer_the_diners_seating_positions(ctx, persons, scene.table)
+    return seat_as_asked(ctx.understanding, seats)
 
 
 def dining_table_layout(instruction: str, scene: Scene, catalog: Catalog) -> Plan:

@@ -5,7 +5,7 @@
 model, which seed, how many candidates, how long, on which device). It is not the request's
 meaning (who sits where, what is wanted): that is what the planner reads from the instruction.
 Adding an option means adding a field here and using it where it acts; everything that takes
-a call takes this model. ``ArrangeRequest`` is its former name, kept as an alias.
+a call takes this model.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
 from setitup.errors import InvalidInputError
 from setitup.models import Pose, Scene
+from setitup.request import ExplicitRelation, Request, combine
 
 
 class ArrangeCall(BaseModel):
@@ -46,6 +47,12 @@ class ArrangeCall(BaseModel):
     device: str = Field(default="cpu", max_length=20,
                         description="where the denoisers run: cpu, cuda, cuda:N, mps")
     cache: bool = Field(default=True, description="reuse cached LLM answers")
+    request: Request | None = Field(default=None, description="what is asked, said exactly "
+                                    "(setitup.request; setitup schema request): beside the "
+                                    "instruction its facts win, or instead of it")
+    relations: list[ExplicitRelation] = Field(
+        default_factory=list, max_length=100, description="relations asked for by name: "
+        "'NAME(a, b[, value])' (validated against the registry, added to the plan)")
     first_share: float | None = Field(
         default=None, gt=0, le=1, description="draw a first batch of this share of the "
         "candidates, and a full one only where it has no clean candidate (faster, a little "
@@ -71,6 +78,11 @@ class ArrangeCall(BaseModel):
         except ValidationError as exc:
             raise InvalidInputError(describe_validation_error(exc, "arrange")) from None
 
+    def asked(self) -> Request | None:
+        """The request model this call gives the planner: ``request`` with ``relations``
+        added (each part marked with where it came from), or None when it says nothing."""
+        return combine(self.request, self.relations)
+
     def capped(self, time_budget: float | None) -> ArrangeCall:
         """This call under a caller's ceiling on its time budget (a server's ``--max-time``,
         a batch's): the smaller of the two."""
@@ -87,16 +99,15 @@ class ArrangeCall(BaseModel):
         return (llm or LLMSettings()).for_request(self.api_base)
 
 
-#: The former name of ``ArrangeCall`` (a batch line and a ``POST /arrange`` body).
-ArrangeRequest = ArrangeCall
-
 #: The options of one plan call (``setitup plan``, ``POST /plan``): the planning options of
-#: ``ArrangeCall``, the same fields (one definition each), the instruction required.
-PLAN_OPTIONS = ("family", "objects", "scene", "planner", "model", "api_base", "seed")
+#: ``ArrangeCall``, the same fields (one definition each).
+PLAN_OPTIONS = ("family", "objects", "scene", "planner", "model", "api_base", "seed",
+                "request", "relations")
 PlanCall = create_model(
     "PlanCall", __config__=ConfigDict(extra="forbid"),
     __doc__="``POST /plan``: what ``setitup plan`` takes (the planning options of "
             "``ArrangeCall``; not the planner plugins' ``setitup.planner.PlanRequest``).",
-    instruction=(str, Field(max_length=4000)),
+    instruction=(str | None, Field(default=None, max_length=4000, description="what the user "
+                                   "asked (may be left out when a request is given)")),
     **{name: (ArrangeCall.model_fields[name].annotation, ArrangeCall.model_fields[name])
        for name in PLAN_OPTIONS})
