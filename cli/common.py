@@ -175,7 +175,7 @@ def request_sources(request: dict | None) -> str:
 def read_request_option(path: Path | None, relations: list[str]):
     """``--request FILE`` and ``--relation`` as the request model a call gives."""
     from setitup.io import load_request
-    from setitup.request import combine
+    from setitup.calls import combine
 
     request = load_request(path) if path is not None else None
     try:

@@ -101,7 +101,7 @@ def plan(family: str, instruction: str | None, scene: Scene | list[str],
     ``request`` (``setitup.request.Request`` or its JSON) says what is asked exactly, beside
     or instead of the instruction; ``relations`` ('left_of(a, b)') are added to the plan."""
     from setitup.planning import plan as run_plan
-    from setitup.request import combine
+    from setitup.calls import combine
 
     reg = registry or get_registry()
     fam = reg.family(family)

@@ -17,7 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
 from setitup.errors import InvalidInputError
 from setitup.models import Pose, Scene
-from setitup.request import ExplicitRelation, Request, combine
+from setitup.request import ExplicitRelation, Request, sourced
 
 
 class ArrangeCall(BaseModel):
@@ -111,3 +111,26 @@ PlanCall = create_model(
                                    "asked (may be left out when a request is given)")),
     **{name: (ArrangeCall.model_fields[name].annotation, ArrangeCall.model_fields[name])
        for name in PLAN_OPTIONS})
+
+
+def combine(request: Request | dict | None, relations=()) -> Request | None:
+    """The request model a call gives: ``request`` (a model or its JSON as a dict) marked as
+    the caller's, with the ``relations`` of an option ('left_of(a, b)' strings or
+    ``ExplicitRelation``) added; None when neither says anything. A bad one raises
+    ``InvalidInputError`` naming the field."""
+    from setitup.io import describe_validation_error
+
+    try:
+        if isinstance(request, dict):
+            request = Request.model_validate(request)
+        extra = [r if isinstance(r, ExplicitRelation) else ExplicitRelation.model_validate(r)
+                 for r in relations or ()]
+    except ValidationError as exc:
+        raise InvalidInputError(describe_validation_error(exc, "request")) from None
+    if request is None and not extra:
+        return None
+    out = sourced(request or Request(), "request")
+    if extra:
+        extra = [r.model_copy(update={"source": r.source or "option"}) for r in extra]
+        out = out.model_copy(update={"relations": [*out.relations, *extra]})
+    return out

@@ -35,7 +35,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from setitup.errors import InvalidInputError
 
 __all__ = ["PERSON_WORDS", "REQUEST_VERSION", "WISH_KINDS", "ExplicitRelation", "Person",
-           "Request", "Wish", "WishKind", "check", "combine", "merged", "parse_relation"]
+           "Request", "Wish", "WishKind", "check", "merged", "parse_relation"]
 
 REQUEST_VERSION = 1
 Side = Literal["front", "back", "left", "right"]
@@ -435,31 +435,6 @@ def merged(read: Request, given: Request) -> Request:
     update["relations"] = [*read.relations, *given.relations]
     update["roles"] = {**read.roles, **given.roles}
     return read.model_copy(update=update)
-
-
-def combine(request: Request | dict | None, relations=()) -> Request | None:
-    """The request model a call gives: ``request`` (a model or its JSON as a dict) marked as
-    the caller's, with the ``relations`` of an option ('left_of(a, b)' strings or
-    ``ExplicitRelation``) added; None when neither says anything. A bad one raises
-    ``InvalidInputError`` naming the field."""
-    from pydantic import ValidationError
-
-    from setitup.io import describe_validation_error
-
-    try:
-        if isinstance(request, dict):
-            request = Request.model_validate(request)
-        extra = [r if isinstance(r, ExplicitRelation) else ExplicitRelation.model_validate(r)
-                 for r in relations or ()]
-    except ValidationError as exc:
-        raise InvalidInputError(describe_validation_error(exc, "request")) from None
-    if request is None and not extra:
-        return None
-    out = sourced(request or Request(), "request")
-    if extra:
-        extra = [r.model_copy(update={"source": r.source or "option"}) for r in extra]
-        out = out.model_copy(update={"relations": [*out.relations, *extra]})
-    return out
 
 
 def sourced(request: Request, source: Source) -> Request:

@@ -59,7 +59,7 @@ def test_schema_layout_prints_the_json_schema_and_an_unknown_name_is_one_line():
     assert ok.exit_code == 0 and schema["title"] == "LayoutDocument"
     assert schema["properties"]["format"]["const"] == "setitup-layout/1"
     bad = runner.invoke(app, ["schema", "nope"])
-    assert bad.exit_code == 2 and "choose from layout" in bad.output
+    assert bad.exit_code == 2 and "choose from request, layout" in bad.output
 
 
 def test_docs_layout_format_names_every_field_of_the_document():

@@ -187,7 +187,8 @@ def seat_as_asked(u: Understanding, seats: list[Seat]) -> list[Seat]:
     persons = u.persons
     if len(persons) != len(seats):
         return seats
-    out = list(seats)
+    out = [replace(s, label=p.name) if p.source == "request" and not p.speaker else s
+           for s, p in zip(seats, persons, strict=True)]  # the names the caller gave
 
     def swap(i: int, j: int) -> None:  # the places change hands; each keeps their own hand
         out[i], out[j] = (replace(out[j], handedness=out[i].handedness, label=out[i].label),

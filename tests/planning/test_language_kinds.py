@@ -41,7 +41,7 @@ def test_a_later_count_of_people_replaces_the_earlier_one():
 
 def test_a_corrected_handedness_gives_the_hand_to_the_person_said_last():
     p = plan("SC2")  # "My friend's left-handed -- oh sorry ... I'm the lefty, she isn't"
-    hands = {x["label"]: x["handedness"] for x in p.understanding["persons"]}
+    hands = {x["name"]: x["handedness"] for x in p.understanding["persons"]}
     assert hands == {"you": "left", "guest 2": "right"}
 
 
