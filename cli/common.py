@@ -174,8 +174,8 @@ def request_sources(request: dict | None) -> str:
 
 def read_request_option(path: Path | None, relations: list[str]):
     """``--request FILE`` and ``--relation`` as the request model a call gives."""
-    from setitup.io import load_request
     from setitup.calls import combine
+    from setitup.io import load_request
 
     request = load_request(path) if path is not None else None
     try:

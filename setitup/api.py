@@ -100,8 +100,8 @@ def plan(family: str, instruction: str | None, scene: Scene | list[str],
     ``llm`` (``setitup.llm.settings.LLMSettings``): base URL, call options and ceilings.
     ``request`` (``setitup.request.Request`` or its JSON) says what is asked exactly, beside
     or instead of the instruction; ``relations`` ('left_of(a, b)') are added to the plan."""
-    from setitup.planning import plan as run_plan
     from setitup.calls import combine
+    from setitup.planning import plan as run_plan
 
     reg = registry or get_registry()
     fam = reg.family(family)
