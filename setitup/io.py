@@ -61,7 +61,8 @@ def read_json(path: str | Path) -> Any:
 
 def load_request(path: str | Path):
     """A request model (``setitup.request.Request``) from a JSON or YAML file (read as data,
-    never run); a file holding ``setitup plan --json``'s output gives its ``request``."""
+    never run); a file holding ``setitup plan --json``'s output or a layout document gives
+    its ``request``."""
     import yaml
 
     from setitup.request import Request
@@ -83,12 +84,14 @@ def load_request(path: str | Path):
             mark = getattr(err, "problem_mark", None)
             where = f" at line {mark.line + 1} column {mark.column + 1}" if mark else ""
             raise InvalidInputError(f"{path}: neither JSON nor YAML{where}") from None
-    if isinstance(data, dict) and isinstance(data.get("request"), dict) and "wishes" not in data:
-        data = data["request"]  # the output of plan --json
+    if isinstance(data, dict) and isinstance(data.get("request"), dict) and "family" in data:
+        data = data["request"]  # the output of plan --json, or a layout document
     if not isinstance(data, dict):
         raise InvalidInputError(f"{path}: a request is an object with people, wishes, ...; "
                                 f"got {type(data).__name__}")
-    return validate(Request, data, f"{path}")
+    from setitup.request import sourced
+
+    return sourced(validate(Request, data, f"{path}"), "request")
 
 
 def load_scene(path: str | Path) -> Scene:

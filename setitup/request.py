@@ -27,6 +27,7 @@ naming the field. This module loads neither torch nor a plugin.
 
 from __future__ import annotations
 
+import difflib
 import re
 from typing import Any, Literal
 
@@ -397,7 +398,7 @@ def check_relation(rel: ExplicitRelation, relations: dict[str, Any], where: str)
     """The registry's word on one explicit relation: its name, arity and value."""
     relation = relations.get(rel.relation)
     if relation is None:
-        close = [n for n in relations if n.startswith(rel.relation[:4])][:5]
+        close = difflib.get_close_matches(rel.relation, list(relations), n=3, cutoff=0.6)
         raise InvalidInputError(f"{where}: no relation {rel.relation!r}"
                                 + (f" (did you mean {', '.join(close)}?)" if close else
                                    " (setitup relations list shows them)"))
@@ -437,11 +438,13 @@ def merged(read: Request, given: Request) -> Request:
     return read.model_copy(update=update)
 
 
-def sourced(request: Request, source: Source) -> Request:
+def sourced(request: Request, source: Source, keep: bool = False) -> Request:
     """``request`` with every person, wish and relation marked as coming from ``source``
-    (a saved plan's marks give way: the file is where they come from now)."""
+    (a saved plan's marks give way: the file is where they come from now; ``keep``: the
+    marks already made stay)."""
     def mark(items):
-        return [x.model_copy(update={"source": source}) for x in items]
+        return [x if keep and x.source else x.model_copy(update={"source": source})
+                for x in items]
 
     return request.model_copy(update={
         "people": None if request.people is None else mark(request.people),

@@ -91,7 +91,9 @@ def written(u: Understanding, seats: list[Seat], occasion: list[str]) -> Request
         seat = seats[i].edge if i < len(seats) and len(seats) == len(u.persons) else p.seat
         persons.append(p.model_copy(update={"hands": p.hands or hands, "seat": seat,
                                             "source": p.source or "prose"}))
-    if not persons and said_hands(u._hand):  # a family for one user: the user's hand
+    if not persons and u._given_persons:  # a family for one user, given
+        persons = list(u._given_persons)
+    elif not persons and said_hands(u._hand):  # a family for one user: the user's hand
         persons = [Person(name="you", speaker=True, source="prose",
                           handedness="left" if dominant_left(u) else "right",
                           hands=dict(u._hand.by_activity))]
@@ -219,9 +221,32 @@ def seat_as_asked(u: Understanding, seats: list[Seat]) -> list[Seat]:
                    and persons[k].seat in (None, out[i].edge) and persons[k].beside is None]
         if options:
             swap(i, options[0])
-        else:
+            continue
+        place = _beside_place(out, i, j)
+        if place is None:
             u.warnings.append(f"{p.name} could not be seated beside {p.beside}")
+        else:
+            out[i] = replace(out[i], edge=out[j].edge, offset=place)
     return out
+
+
+#: How far apart two people sit side by side, and the least room from a corner (table units).
+BESIDE = (0.75, 0.9, 0.6)
+ROOM = 0.3
+
+
+def _beside_place(seats: list[Seat], i: int, j: int) -> float | None:
+    """An offset on seat ``j``'s edge next to it, free of the other seats there, for
+    person ``i`` to move to (None: the edge has no room)."""
+    target, table = seats[j], seats[j].table
+    length = table.length if target.edge in ("front", "back") else table.depth
+    others = [s.offset for k, s in enumerate(seats) if k not in (i, j) and s.edge == target.edge]
+    for gap in BESIDE:
+        for offset in (target.offset + gap, target.offset - gap):
+            if ROOM <= offset <= length - ROOM and all(abs(offset - o) >= min(BESIDE)
+                                                       for o in others):
+                return offset
+    return None
 
 
 def neighbours(seats: list[Seat], i: int, j: int) -> bool:

@@ -84,6 +84,29 @@ def test_plan_and_check_answer_like_the_cli(server):
     assert left["holds"] is False and left["violation"] > 0
 
 
+def test_a_structured_request_arranges_over_http_as_the_python_api_does(server):
+    """The three-people request of tests/test_cli_request.py: the same plan, request and
+    wishes over HTTP as through ``setitup.arrange`` (the poses may differ in the last bits:
+    the server's workers run one torch thread), every part met."""
+    import setitup
+    from tests.test_cli_request import OBJECTS, THREE
+
+    objects = OBJECTS.split(",")
+    with server.client() as http:
+        resp = http.post("/arrange", json={"family": "dining", "objects": objects,
+                                           "request": THREE})
+        plan = http.post("/plan", json={"family": "dining", "objects": objects,
+                                        "request": THREE})
+    assert resp.status_code == 200 and plan.status_code == 200, resp.text + plan.text
+    doc, api = resp.json(), setitup.arrange(family="dining", objects=objects,
+                                            request=THREE).document()
+    assert doc["report"]["status"] == "ok" == api["report"]["status"]
+    assert doc["relations"] == api["relations"] == plan.json()["relations"]
+    assert doc["request"] == api["request"] == plan.json()["request"]
+    assert [(w["text"], w["held"]) for w in doc["report"]["wishes"]] == [
+        (w["text"], True) for w in api["report"]["wishes"]]
+
+
 def test_listings_mirror_the_registry(server, registry):
     with server.client() as http:
         families = http.get("/families").json()
@@ -141,6 +164,16 @@ def test_requests_that_wait_together_are_drawn_together_and_answered_as_alone(se
       "fixed": {"fork_1": [1.0, "x"]}}, "request: fixed"),
     ({"family": "dining", "instruction": "dinner", "objects": ["fork_1"],
       "fixed": {"spoon_9": [1.0, 1.0]}}, "fixed object 'spoon_9' is not among the objects"),
+    ({"family": "dining", "objects": ["fork_1", "knife_1"],
+      "relations": ["left_of(fork_1, spoon_9)"]}, "no object 'spoon_9' in the scene"),
+    ({"family": "dining", "objects": ["fork_1", "knife_1"],
+      "relations": ["leftof(fork_1, knife_1)"]}, "no relation 'leftof'"),
+    ({"family": "dining", "objects": ["fork_1", "knife_1"], "request": {
+        "wishes": [{"kind": "hover", "objects": ["fork_1"]}]}}, "no wish kind 'hover'"),
+    ({"family": "dining", "objects": ["fork_1", "knife_1"], "request": {
+        "people": [{"name": "a"}], "wishes": [{"kind": "reach", "objects": ["fork_1"],
+                                                "people": ["b"]}]}},
+     "request: wishes[0].people[0]: no person 'b'"),
 ])
 def test_bad_input_is_422_with_the_one_line_message(server, body, message):
     with server.client() as http:

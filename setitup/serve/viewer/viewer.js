@@ -10,8 +10,11 @@ const state = {
   id: null,         // its id on the server
   pinned: new Set(),
   family: null,
+  corrected: false, // the request was corrected in the Understood panel
+  request: null,    // the corrected request model Arrange sends (while corrected)
 };
-window.setitup = state;  // for scripts and tests: the document shown, its id, the pins
+// For scripts and tests: the document shown, its id, the pins, the correction.
+window.setitup = state;
 
 // -- talking to the server ----------------------------------------------------------------
 
@@ -76,6 +79,13 @@ async function arrange() {
     planner: $("planner").value,
     seed: Number($("seed").value) || 0,
   };
+  // Corrected in the panel: the edited request model is the whole request, not the prose.
+  const corrected = state.corrected && state.request;
+  const asked = corrected ? JSON.stringify(state.request) : null;
+  if (corrected) {
+    delete body.instruction;
+    body.request = requestBody(state.request);
+  }
   if (state.doc && state.pinned.size) {
     body.fixed = {};
     for (const o of state.doc.objects) if (state.pinned.has(o.name)) body.fixed[o.name] = o.pose;
@@ -84,6 +94,15 @@ async function arrange() {
   $("arrange").disabled = true;
   try {
     const doc = await call("/arrange", body);
+    // Still corrected: the correction as sent stands (what the planner made of it shows as
+    // held or not); a wish edited in the panel takes the words the server described it in.
+    if (corrected && state.corrected && JSON.stringify(state.request) === asked) {
+      const planned = doc.request?.wishes || [];
+      const wishes = state.request.wishes || [];
+      if (planned.length === wishes.length) {
+        wishes.forEach((w, i) => { if (!w.text) w.text = planned[i].text; });
+      }
+    }
     show(doc, doc.id);
   } catch (err) {
     say(`error: ${err.message}`, "error");
@@ -301,31 +320,263 @@ async function recheck() {
   }
 }
 
-// -- what the planner understood ------------------------------------------------------------
+// -- what the planner understood, and correcting it ------------------------------------------
+//
+// The Understood panel is built from the request model the planner planned (doc.request). Any
+// edit there makes the state *corrected*: state.request holds the edited request model and
+// Arrange sends it instead of the prose (POST /arrange with `request`, no `instruction`).
+// Editing the prose drops the correction.
+
+const SEATS = ["front", "back", "left", "right"];
+const SEATINGS = ["across", "side_by_side", "ends", "head"];
+// The region parameters a wish may have changed in the panel: kind -> parameter -> values.
+const REGIONS = {
+  half: { half: ["left", "right", "front", "back"] },
+  corner: { fb: ["back", "front"], lr: ["left", "right"] },
+  end: { side: ["left", "right"] },
+  edge: { edge: ["front", "back", "left", "right", "near", "far"] },
+};
+
+const clone = (x) => (x == null ? x : JSON.parse(JSON.stringify(x)));
+
+function shownRequest() {
+  return state.corrected ? state.request : state.doc?.request;
+}
+
+// The request being edited: the one shown, copied on the first edit (the state is corrected
+// from then on).
+function draft() {
+  if (!state.corrected) {
+    state.request = clone(state.doc.request);
+    state.corrected = true;
+  }
+  return state.request;
+}
+
+// The people being edited: the request's, or the ones the family counted where the request
+// left them to it.
+function draftPeople() {
+  const req = draft();
+  if (!req.people) {
+    req.people = (state.doc.report?.understanding?.persons || []).map((p) => ({
+      name: p.name, kind: p.kind || "adult", handedness: p.handedness || "right",
+      hands: { ...(p.hands || {}) }, speaker: !!p.speaker, seat: p.seat ?? null,
+      beside: p.beside ?? null,
+    }));
+  }
+  return req.people;
+}
+
+function edited() {
+  describe();
+}
+
+function dropCorrection() {
+  if (!state.corrected) return;
+  state.corrected = false;
+  state.request = null;
+  if (state.doc) describe();
+}
+
+// The request model as sent: without the marks of where each part came from (the server
+// sets them).
+function requestBody(req) {
+  const out = clone(req);
+  for (const key of ["people", "wishes", "relations"]) {
+    for (const item of out[key] || []) delete item.source;
+  }
+  return out;
+}
+
+function wishText(w) {
+  if (w.text) return w.text;
+  const said = Object.entries(w.parameters || {}).filter(([k]) => k !== "said")
+    .map(([k, v]) => `${k}=${v}`).join(" ");
+  const whom = [...(w.targets || []), ...(w.people || [])].join(", ");
+  return (w.negated ? "not " : "") + `${(w.objects || []).join(", ")}: ${w.kind}` +
+    (whom ? ` ${whom}` : "") + (said ? ` (${said})` : "");
+}
+
+function node(tag, props = {}, ...children) {
+  const n = Object.assign(document.createElement(tag), props);
+  for (const c of children) if (c != null) n.append(c);
+  return n;
+}
+
+function select(values, value, data, onChange) {
+  const s = document.createElement("select");
+  for (const v of values) {
+    const [val, text] = Array.isArray(v) ? v : [v, v];
+    s.append(new Option(text, val));
+  }
+  if (value != null && !values.some((v) => (Array.isArray(v) ? v[0] : v) === value)) {
+    s.append(new Option(value, value));  // a value the panel does not offer: kept as it is
+  }
+  s.value = value ?? "";
+  Object.assign(s.dataset, data);
+  s.addEventListener("change", () => onChange(s.value));
+  return s;
+}
+
+function button(text, data, onClick, id) {
+  const b = node("button", { type: "button", textContent: text });
+  if (id) b.id = id;
+  Object.assign(b.dataset, data);
+  b.addEventListener("click", onClick);
+  return b;
+}
+
+function freshName(people) {
+  const names = new Set(people.map((p) => p.name));
+  let i = people.length + 1;
+  while (names.has(`guest ${i}`)) i++;
+  return `guest ${i}`;
+}
+
+function removePerson(i) {
+  const req = draft();
+  const people = draftPeople();
+  const [gone] = people.splice(i, 1);
+  for (const p of people) if (p.beside === gone.name) p.beside = null;
+  // A wish about the person removed has nobody left to be about.
+  req.wishes = (req.wishes || []).filter((w) => !(w.people || []).includes(gone.name));
+  edited();
+}
+
+function peopleRows(req) {
+  const people = req.people
+    || (state.doc.report?.understanding?.persons || []);
+  const rows = people.map((p, i) => {
+    const set = (field) => (value) => {
+      draftPeople()[i][field] = value === "" ? null : value;
+      edited();
+    };
+    return node("li", { className: "person" },
+      node("span", { className: "person-name",
+                     textContent: p.name + (p.speaker ? " (speaker)" : "") }), " ",
+      select(["adult", "child"], p.kind || "adult",
+             { person: String(i), field: "kind" }, set("kind")), " ",
+      select(["left", "right"], p.handedness || "right",
+             { person: String(i), field: "handedness" }, set("handedness")), " hand, seat ",
+      select([["", "—"], ...SEATS], p.seat ?? "", { person: String(i), field: "seat" },
+             set("seat")), " ",
+      button("remove", { person: String(i), action: "remove" }, () => removePerson(i)));
+  });
+  rows.forEach((li, i) => { li.dataset.person = String(i); });
+  return node("ul", { id: "people" }, ...rows);
+}
+
+function seatingRow(req) {
+  const values = [["", "—"], ...SEATINGS];
+  for (const extra of ["split", "by_kind"]) {
+    if (state.doc.request?.seating === extra || req.seating === extra) values.push(extra);
+  }
+  const s = select(values, req.seating ?? "", { field: "seating" }, (value) => {
+    const r = draft();
+    r.seating = value || null;
+    if (r.seating !== "split") r.split = null;
+    else if (!r.split) r.split = clone(state.doc.request?.split) || null;
+    edited();
+  });
+  s.id = "seating-select";
+  return node("p", {}, node("label", { htmlFor: "seating-select", className: "inline",
+                                       textContent: "seating " }), s);
+}
+
+function wishRows(req, checked) {
+  const names = (state.doc.objects || []).map((o) => o.name);
+  const rows = (req.wishes || []).map((w, i) => {
+    const text = wishText(w);
+    const got = checked.get(w.text);
+    const line = got ? `${got.held ? "held" : "not held"}: “${got.text}” (${got.kind}): ` +
+      `${got.measure}` : `“${text}” (${w.kind})` + (w.text ? ": not checked on this layout"
+                                                     : ": edited, not arranged yet");
+    const li = node("li", { className: "wish" + (got ? (got.held ? " held" : " not-held") : "") },
+      node("span", { className: "wish-text", textContent: line }));
+    li.dataset.wish = String(i);
+    const change = (fn) => (value) => {
+      const ww = draft().wishes[i];
+      fn(ww, value);
+      ww.text = "";  // the words no longer say it: the server describes it anew
+      if (ww.parameters) delete ww.parameters.said;
+      edited();
+    };
+    for (const [param, values] of Object.entries(REGIONS[w.kind] || {})) {
+      if (!(param in (w.parameters || {}))) continue;
+      li.append(" ", param, " ", select(values, w.parameters[param],
+        { wish: String(i), field: param }, change((ww, v) => { ww.parameters[param] = v; })));
+    }
+    if ((w.targets || []).length) {
+      li.append(" target ", select(names, w.targets[0], { wish: String(i), field: "target" },
+        change((ww, v) => { ww.targets[0] = v; })));
+    }
+    li.append(" ", button("remove", { wish: String(i), action: "remove" }, () => {
+      draft().wishes.splice(i, 1);
+      edited();
+    }));
+    return li;
+  });
+  return node("ul", { id: "wishes" }, ...rows);
+}
 
 function describe() {
   const rep = state.doc.report || {};
   const u = rep.understanding || {};
-  const parts = [];
-  if (u.persons?.length) {
-    parts.push(`${u.persons.length} ${u.persons.length === 1 ? "person" : "people"}: ` +
-      u.persons.map((p) => p.label + (p.kind === "child" ? " (child)" : "") +
-        (p.handedness === "left" ? " left-handed" : "")).join(", "));
-  }
-  if (u.seating) parts.push(`seating ${u.seating}`);
-  if (u.topics?.length) parts.push(u.topics.join("; "));
-  if (u.unwanted?.length) parts.push(`not wanted: ${u.unwanted.join(", ")}`);
-  for (const p of u.placements || []) {
-    parts.push(`“${p.text}” → ${p.relations.map((r) => `${r[0]}(${r.slice(1).join(", ")})`)
-      .join(", ") || "nothing"}`);
-  }
-  for (const w of rep.wishes || []) {  // each wish checked on the layout by its own meaning
-    parts.push(`${w.held ? "held" : "not held"}: “${w.text}” (${w.kind}): ${w.measure}`);
-  }
-  for (const n of rep.planner_notes || []) parts.push(n);
+  const req = shownRequest();
   const box = $("understanding");
-  box.replaceChildren(...parts.map((t) => Object.assign(document.createElement("p"),
-    { textContent: t })));
+  const parts = [];
+  const para = (t, cls) => node("p", { textContent: t, className: cls || "" });
+  if (state.corrected) {
+    parts.push(node("p", { id: "corrected-note", className: "corrected" },
+      "corrected: Arrange sends this reading, not the prose ",
+      button("use the prose", {}, dropCorrection, "use-prose")));
+  }
+  if (u.persons?.length) {  // what the layout shown was planned for
+    parts.push(para(`${u.persons.length} ${u.persons.length === 1 ? "person" : "people"}: ` +
+      u.persons.map((p) => p.name + (p.kind === "child" ? " (child)" : "") +
+        (p.handedness === "left" ? " left-handed" : "")).join(", ")));
+  }
+  if (u.seating) parts.push(para(`seating ${u.seating}`));
+  const checked = new Map((rep.wishes || []).map((w) => [w.text, w]));
+  if (req) {
+    parts.push(node("h4", { textContent: "People" }), peopleRows(req),
+      button("add a person", {}, () => {
+        const people = draftPeople();
+        people.push({ name: freshName(people), kind: "adult", handedness: "right", hands: {},
+                      speaker: false, seat: null, beside: null });
+        edited();
+      }, "add-person"),
+      seatingRow(req), node("h4", { textContent: "Wishes" }), wishRows(req, checked));
+  }
+  // The wishes checked on the layout that are not the request's own (a person's hand or
+  // seat): read only.
+  const own = new Set([...(state.doc.request?.wishes || []), ...(req?.wishes || [])]
+    .map((w) => w.text));
+  const others = (rep.wishes || []).filter((w) => !own.has(w.text));
+  if (others.length) {
+    parts.push(node("ul", { id: "checked-wishes" }, ...others.map((w) => node("li", {
+      className: w.held ? "held" : "not-held",
+      textContent: `${w.held ? "held" : "not held"}: “${w.text}” (${w.kind}): ${w.measure}`,
+    }))));
+  }
+  for (const r of req?.relations || []) {
+    const rel = typeof r === "string" ? r : `${r.relation}(${[...r.objects,
+      ...(r.value == null ? [] : [r.value])].join(", ")})`;
+    parts.push(para(`relation asked: ${rel}`));
+  }
+  if (u.topics?.length) parts.push(para(u.topics.join("; ")));
+  if (u.unwanted?.length) parts.push(para(`not wanted: ${u.unwanted.join(", ")}`));
+  for (const p of u.placements || []) {
+    parts.push(para(`“${p.text}” → ${p.relations.map((r) => `${r[0]}(${r.slice(1).join(", ")})`)
+      .join(", ") || "nothing"}`));
+  }
+  for (const c of u.clauses || []) {
+    parts.push(para(`${c.status}: “${c.text}”` +
+      (c.readings?.length ? ` → ${c.readings.join("; ")}` : ""),
+      c.status === "not understood" ? "clause not-understood" : "clause"));
+  }
+  for (const n of [...(u.notes || []), ...(rep.planner_notes || [])]) parts.push(para(n));
+  box.replaceChildren(...parts);
   const warnings = [...(rep.warnings || []),
     ...(rep.relaxed || []).map((d) => `relaxed ${d.relation[0]}(${d.relation.slice(1)
       .join(", ")}): ${d.why}`)];
@@ -337,7 +588,11 @@ function describe() {
 
 async function start() {
   $("arrange").addEventListener("click", arrange);
-  $("family").addEventListener("change", (e) => chooseFamily(e.target.value));
+  $("family").addEventListener("change", (e) => {
+    dropCorrection();
+    chooseFamily(e.target.value);
+  });
+  $("instruction").addEventListener("input", dropCorrection);  // the prose speaks again
   $("token").addEventListener("change", (e) => {
     sessionStorage.setItem("setitup-token", e.target.value);
     location.reload();
