@@ -67,8 +67,9 @@ def test_the_reading_names_people_and_gives_each_their_seat_and_hand(registry):
 
 def test_a_one_user_familys_hand_per_activity_is_the_users(registry):
     read, again = _round_trip(registry, *OWN[3][:2], _objects(registry, "study", None))
-    (user,) = read.request.people
-    assert user.speaker and user.hands == {"write": "left", "mouse": "right"}
+    for plan in (read, again):
+        (user,) = plan.request.people
+        assert user.speaker and user.hands == {"write": "left", "mouse": "right"}
 
 
 def test_given_people_stand_for_the_count_and_hands_read_and_sit_where_given(registry):
