@@ -128,3 +128,21 @@ def test_train_on_workers_writes_every_relations_weights(tmp_path):
     assert {p.name for p in out.glob("*.safetensors")} == {"front_half.safetensors",
                                                            "back_half.safetensors"}
     assert "process-pool" in result.stderr
+
+
+def test_a_batch_line_may_carry_a_request_and_relations_instead_of_prose(tmp_path):
+    line = {"id": "desk", "family": "study", "objects": ["laptop", "mouse", "mug", "lamp"],
+            "seed": 0, "candidates": 4,
+            "request": {"people": [{"name": "me", "speaker": True, "handedness": "left"}],
+                        "wishes": [{"kind": "corner", "objects": ["lamp"],
+                                    "parameters": {"fb": "back", "lr": "right"}}]},
+            "relations": ["away_from(mug, laptop, 0.3)"]}
+    path = write(tmp_path / "b.jsonl", [line, {**line, "id": "bad",
+                                               "relations": ["away(mug, laptop)"]}])
+    result = batches.run_batch(path, tmp_path / "o", workers=1, render=False)
+    by_id = {r["id"]: r for r in records(tmp_path / "o")}
+    assert by_id["desk"]["status"] == "ok" and result.counts["ok"] == 1
+    doc = json.loads((tmp_path / "o" / "desk" / "layout.json").read_text())
+    assert doc["request"]["people"][0]["handedness"] == "left"
+    assert {w["kind"] for w in doc["report"]["wishes"]} >= {"corner", "relation", "handedness"}
+    assert "no relation 'away'" in by_id["bad"]["error"]
