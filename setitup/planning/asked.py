@@ -89,6 +89,8 @@ def written(u: Understanding, seats: list[Seat], occasion: list[str]) -> Request
             p = p.model_copy(update={"name": names[i]})
         hands = dict(u._hand.by_activity) if (p.speaker and u._hand is not None) else {}
         seat = seats[i].edge if i < len(seats) and len(seats) == len(u.persons) else p.seat
+        if p.source == "request" and p.seat is not None:
+            seat = p.seat  # as asked, held or not (its predicate says which)
         persons.append(p.model_copy(update={"hands": p.hands or hands, "seat": seat,
                                             "source": p.source or "prose"}))
     if not persons and u._given_persons:  # a family for one user, given
@@ -203,13 +205,9 @@ def seat_as_asked(u: Understanding, seats: list[Seat]) -> list[Seat]:
             persons[j].seat != p.seat)]
         if free:
             swap(i, free[0])
-        elif not any(s.edge == p.seat for s in out):
-            table = out[i].table
-            middle = table.depth / 2 if p.seat in ("left", "right") else table.length / 2
-            out[i] = Seat(p.seat, middle, table, out[i].handedness, out[i].label)
-        else:
-            u.warnings.append(f"{p.name} could not be seated at the {p.seat}: its seats are "
-                              "taken by people asked there too")
+        elif not _join_edge(out, i, p.seat):
+            u.warnings.append(f"{p.name} could not be seated at the {p.seat}: that edge has "
+                              "no room for one more")
     names = [p.name for p in persons]
     for i, p in enumerate(persons):
         if p.beside is None or p.beside not in names:
@@ -233,6 +231,24 @@ def seat_as_asked(u: Understanding, seats: list[Seat]) -> list[Seat]:
 #: How far apart two people sit side by side, and the least room from a corner (table units).
 BESIDE = (0.75, 0.9, 0.6)
 ROOM = 0.3
+
+
+#: The least room a person takes along an edge (table units).
+ELBOW_ROOM = 0.6
+
+
+def _join_edge(seats: list[Seat], i: int, edge: str) -> bool:
+    """Move person ``i`` to ``edge``, spacing everyone there evenly along it (in the order
+    they sit, the newcomer last); False where the edge has no room for one more."""
+    table = seats[i].table
+    length = table.length if edge in ("front", "back") else table.depth
+    there = sorted((k for k, s in enumerate(seats) if s.edge == edge and k != i),
+                   key=lambda k: seats[k].offset) + [i]
+    if length / len(there) < ELBOW_ROOM:
+        return False
+    for n, k in enumerate(there):
+        seats[k] = replace(seats[k], edge=edge, offset=length * (n + 0.5) / len(there))
+    return True
 
 
 def _beside_place(seats: list[Seat], i: int, j: int) -> float | None:
