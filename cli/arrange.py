@@ -119,12 +119,12 @@ def arrange(
     settings = llm_settings(api_base, llm_option, max_cost)
     request = read_request_option(request_file, relation)
     scene, present = _scenes(instruction, objects, scene_file, current_file,
-                             asked=request is not None)
+                             asked=request is not None or bool(relation))
     call = ArrangeCall.of(family=family, instruction=instruction, objects=objects or None,
                           scene=scene, fixed=_fixed(fixed) or None, planner=planner, seed=seed,
                           candidates=candidates, model=model, cache=not no_cache,
                           time_budget=time_budget, device=device, first_share=first_share,
-                          request=request)
+                          request=request, relations=relation)
     with console.status("arranging", spinner="dots") as status:
         result = arrange_call(call, reg, progress=lambda m: status.update(m), llm=settings)
         result.timings["import"] = t_import - t_start

@@ -173,15 +173,17 @@ def request_sources(request: dict | None) -> str:
 
 
 def read_request_option(path: Path | None, relations: list[str]):
-    """``--request FILE`` and ``--relation`` as the request model a call gives."""
+    """``--request FILE`` (the request model, or None) and ``--relation``, checked: a bad
+    one is one line naming it."""
     from setitup.calls import combine
     from setitup.io import load_request
 
     request = load_request(path) if path is not None else None
     try:
-        return combine(request, relations)
+        combine(request, relations)
     except InvalidInputError as exc:
         raise InvalidInputError(str(exc).replace("request: relations", "--relation")) from None
+    return request
 
 
 REQUEST_OPTION = typer.Option(None, "--request", help="what is asked, said exactly: a JSON or "

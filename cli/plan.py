@@ -62,12 +62,12 @@ def plan(
     warn_plugin_errors()
     settings = llm_settings(api_base, llm_option, max_cost)
     request = read_request_option(request_file, relation)
-    if instruction is None and request is None:
+    if instruction is None and request is None and not relation:
         fail("give --instruction, or a --request file with what is asked")
     with console.status("planning", spinner="dots") as status:
         result = api.plan(family, instruction, objects, planner, model=model,
                           cache=not no_cache, progress=lambda m: status.update(m),
-                          llm=settings, request=request)
+                          llm=settings, request=request, relations=relation)
     if json_out:
         emit_json(result.model_dump(exclude={"scene"}))
         if strict and result.warnings:

@@ -415,8 +415,7 @@ def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None,
     request = call.asked()
     if instruction is None and objects is None and scene is None:
         instruction, objects = fam.default_request()
-    if (not instruction or not instruction.strip()) and (request is None or not (
-            request.model_fields_set - {"version", "relations"})):
+    if (not instruction or not instruction.strip()) and request is None:
         raise InvalidInputError("an instruction (or a request with what is asked) is needed "
                                 "when objects are given (e.g. --instruction 'dinner for two')")
     instruction = instruction or ""

@@ -122,15 +122,14 @@ def combine(request: Request | dict | None, relations=()) -> Request | None:
 
     try:
         if isinstance(request, dict):
-            request = sourced(Request.model_validate(request), "request")
+            request = Request.model_validate(request)
         extra = [r if isinstance(r, ExplicitRelation) else ExplicitRelation.model_validate(r)
                  for r in relations or ()]
     except ValidationError as exc:
         raise InvalidInputError(describe_validation_error(exc, "request")) from None
     if request is None and not extra:
         return None
-    # JSON from a caller is theirs whatever it says; a model already built keeps its marks
-    out = sourced(request or Request(), "request", keep=isinstance(request, Request))
+    out = sourced(request or Request(), "request")  # the caller's, whatever it says
     if extra:
         extra = [r.model_copy(update={"source": r.source or "option"}) for r in extra]
         out = out.model_copy(update={"relations": [*out.relations, *extra]})

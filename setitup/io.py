@@ -89,9 +89,7 @@ def load_request(path: str | Path):
     if not isinstance(data, dict):
         raise InvalidInputError(f"{path}: a request is an object with people, wishes, ...; "
                                 f"got {type(data).__name__}")
-    from setitup.request import sourced
-
-    return sourced(validate(Request, data, f"{path}"), "request")
+    return validate(Request, data, f"{path}")
 
 
 def load_scene(path: str | Path) -> Scene:

@@ -438,13 +438,11 @@ def merged(read: Request, given: Request) -> Request:
     return read.model_copy(update=update)
 
 
-def sourced(request: Request, source: Source, keep: bool = False) -> Request:
+def sourced(request: Request, source: Source) -> Request:
     """``request`` with every person, wish and relation marked as coming from ``source``
-    (a saved plan's marks give way: the file is where they come from now; ``keep``: the
-    marks already made stay)."""
+    (a saved plan's marks give way: the caller is where they come from now)."""
     def mark(items):
-        return [x if keep and x.source else x.model_copy(update={"source": source})
-                for x in items]
+        return [x.model_copy(update={"source": source}) for x in items]
 
     return request.model_copy(update={
         "people": None if request.people is None else mark(request.people),

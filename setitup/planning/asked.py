@@ -242,8 +242,8 @@ def _join_edge(seats: list[Seat], i: int, edge: str) -> bool:
     they sit, the newcomer last); False where the edge has no room for one more."""
     table = seats[i].table
     length = table.length if edge in ("front", "back") else table.depth
-    there = sorted((k for k, s in enumerate(seats) if s.edge == edge and k != i),
-                   key=lambda k: seats[k].offset) + [i]
+    there = [*sorted((k for k, s in enumerate(seats) if s.edge == edge and k != i),
+                     key=lambda k: seats[k].offset), i]
     if length / len(there) < ELBOW_ROOM:
         return False
     for n, k in enumerate(there):
