@@ -208,6 +208,11 @@ def wish_kinds_schema(schema: dict[str, Any]) -> dict[str, Any]:
             return {"minimum": spec[0], "maximum": spec[1]}
         return list(spec)
 
+    relations = schema.get("properties", {}).get("relations")
+    if relations is not None:  # also as text, 'NAME(a, b[, value])', or [name, a, b]
+        relations["items"] = {"anyOf": [
+            relations["items"], {"type": "string", "pattern": r"^\s*[A-Za-z_]\w*\s*\(.*\)\s*$"},
+            {"type": "array", "items": {"type": "string"}, "minItems": 2}]}
     wish = schema.get("$defs", {}).get("Wish")
     if wish is not None:
         wish["properties"]["kind"]["enum"] = list(WISH_KINDS)
