@@ -40,7 +40,7 @@ def ray_address(value: str | None) -> tuple[bool, str | None]:
 def batch(
     requests: Path = typer.Argument(..., help="JSON lines: one arrange request per line "
                                     "(id, family, instruction, objects or scene, fixed, planner, "
-                                    "model, api_base, seed, candidates)"),
+                                    "model, api_base, seed, candidates, request, relations)"),
     out: Path = typer.Option(..., "--out", "-o", help="results folder (rerun to resume)"),
     workers: int = WORKERS_OPTION,
     ray: str | None = RAY_OPTION,

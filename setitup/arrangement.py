@@ -445,7 +445,7 @@ def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
     if result.wishes:  # each wish checked on the layout by its own meaning
         from setitup.wishes import check_wishes
 
-        checked = check_wishes(result.wishes, layout.scene)
+        checked = check_wishes(result.wishes, layout.scene, p.registry.relations)
         layout = layout.model_copy(update={"report": layout.report.model_copy(
             update={"wishes": checked})})
     timings = p.timings | {"ground": seconds["total"], "ground_sample": seconds["sample"],

@@ -34,6 +34,7 @@ from pydantic import Field, ValidationError
 
 from setitup.arrangement import arrange_call
 from setitup.calls import ArrangeCall
+from setitup.io import describe_validation_error
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import running
 from setitup.io import write_text_atomic
@@ -85,10 +86,9 @@ def read_requests(path: Path) -> list[Line]:
                 raise ValueError("a request is a JSON object")
             request = BatchRequest.model_validate(data)
         except (ValueError, ValidationError) as exc:
-            first = str(exc).splitlines()
-            why = "; ".join(first[:3]) if isinstance(exc, ValidationError) else str(exc)
-            lines.append(Line(number, f"line-{number}", None,
-                              redact(f"line {number}: {why}")))
+            why = (describe_validation_error(exc, f"line {number}").replace("\n", "; ")
+                   if isinstance(exc, ValidationError) else f"line {number}: {exc}")
+            lines.append(Line(number, f"line-{number}", None, redact(why)))
             continue
         rid = request.id or f"line-{number}"
         if rid in seen:

@@ -32,7 +32,8 @@ def describe_errors(errors: list[dict[str, Any]], source: str = "input") -> str:
         if len(shown) > 60:
             shown = shown[:57] + "..."
         where = f"{path}: " if path else ""
-        lines.append(f"{source}: {where}{item['msg']} (got {shown})")
+        message = item["msg"].removeprefix("Value error, ")
+        lines.append(f"{source}: {where}{message} (got {shown})")
     return "\n".join(lines)
 
 

@@ -216,6 +216,7 @@ def wish_kinds_schema(schema: dict[str, Any]) -> dict[str, Any]:
     wish = schema.get("$defs", {}).get("Wish")
     if wish is not None:
         wish["properties"]["kind"]["enum"] = list(WISH_KINDS)
+        wish["properties"]["parameters"]["x-common"] = {p: shown(v) for p, v in _COMMON.items()}
         wish["properties"]["kind"]["x-kinds"] = {
             name: {"description": k.description, "targets": k.targets, "people": k.people,
                    "parameters": {p: shown(v) for p, v in k.parameters.items()}}

@@ -32,6 +32,9 @@ __all__ = ["EDGES", "NEAR", "PersonPlace", "WishPredicate", "WishResult", "check
 
 #: "Near" and "next to": a gap of at most this fraction of the table's shorter side.
 NEAR = 0.125
+#: A relation's violation at or below this holds (``setitup.relation.SATISFIED_EPS``, not
+#: imported: the relation interface depends on the models, which depend on this module).
+SATISFIED = 1e-9
 #: Within a person's reach: at most this fraction of the table's longer side from the seat.
 REACH = 0.3
 
@@ -90,7 +93,8 @@ Check = Callable[[WishPredicate, "_Layout"], tuple[bool, str]]
 class _Layout:
     """The poses and sizes of a grounded scene, with the table's measures."""
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Scene, library: dict | None = None):
+        self.library = library  # name -> Relation, for the relations asked by name
         self.table = scene.table
         self.W, self.D = float(scene.table.length), float(scene.table.depth)
         self.near = NEAR * min(self.W, self.D)
@@ -622,16 +626,13 @@ def _seat_beside(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 def _relation(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """A relation asked by name: its own rule on the layout, and its value's bound on the
     gap between the footprints."""
-    from setitup.registry import get_registry
-    from setitup.relation import SATISFIED_EPS
-
-    relation = get_registry().relations.get(w.detail.get("relation", ""))
+    relation = (s.library or {}).get(w.detail.get("relation", ""))
     if relation is None:
         return False, f"no relation {w.detail.get('relation')!r} installed"
     sizes = np.array([s.size(o) for o in w.objects])[None]
     poses = np.array([s.pose(o) for o in w.objects])[None]
     violation = float(np.asarray(relation.violation(sizes, poses, s.table))[0])
-    held, said = violation <= SATISFIED_EPS, [f"violation {violation:.3f}"]
+    held, said = violation <= SATISFIED, [f"violation {violation:.3f}"]
     if len(w.objects) == 2 and ("at_least" in w.detail or "at_most" in w.detail):
         gap = s.gap(*w.objects)
         said.append(f"gap {gap * SCALE:.2f} m")
@@ -663,10 +664,12 @@ def predicates() -> dict[str, Check]:
     }
 
 
-def check_wishes(wishes: list[WishPredicate], scene: Scene) -> list[WishResult]:
+def check_wishes(wishes: list[WishPredicate], scene: Scene, library: dict | None = None
+                 ) -> list[WishResult]:
     """Each wish evaluated on the grounded ``scene`` (objects it names that the scene
-    lacks are reported, not guessed)."""
-    layout = _Layout(scene)
+    lacks are reported, not guessed); ``library`` (name -> Relation) judges the relations
+    asked by name."""
+    layout = _Layout(scene, library)
     table = predicates()
     out = []
     for w in wishes:

@@ -129,8 +129,6 @@ def test_the_schema_command_prints_a_valid_json_schema_the_examples_satisfy():
         Request.model_validate(ex.data)
 
 
-@pytest.mark.xfail(reason="the schema describes a relation only as an object; the model also "
-                   "takes 'NAME(a, b[, value])' and ['NAME', 'a', 'b']")
 def test_the_schema_takes_the_short_forms_of_a_relation():
     jsonschema = pytest.importorskip("jsonschema")
     request = {"relations": ["away_from(seasoning_1, glass_1, 0.6)",

@@ -170,3 +170,10 @@ def test_nobody_at_a_blocked_side_is_checked_on_the_places():
     assert not held(wish, scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0)}))
     assert held(wish.model_copy(update={"people": [FRONT]}),
                 scene("dining", {"serving_plate_1": (1.5, 0.4, 0.0)}))
+
+
+def test_the_wishes_tolerance_is_the_relations_own():
+    from setitup.relation import SATISFIED_EPS
+    from setitup.wishes import SATISFIED
+
+    assert SATISFIED == SATISFIED_EPS
