@@ -34,10 +34,9 @@ from pydantic import Field, ValidationError
 
 from setitup.arrangement import arrange_call
 from setitup.calls import ArrangeCall
-from setitup.io import describe_validation_error
 from setitup.errors import InvalidInputError, SetItUpError
 from setitup.executors import running
-from setitup.io import write_text_atomic
+from setitup.io import describe_validation_error, write_text_atomic
 from setitup.llm.client import LLMBudgetError
 from setitup.llm.redact import redact
 from setitup.llm.settings import LLMSettings
