@@ -30,9 +30,11 @@ def prepare_worker(threads: int = 1) -> None:
     import torch
 
     torch.set_num_threads(max(1, threads))
+    from setitup.llm import session
     from setitup.registry import get_registry
 
     get_registry()
+    session.begin()  # the worker's requests share its models and rule templates
     _WORKER_READY["done"] = True
 
 
@@ -47,11 +49,14 @@ class InProcess:
     def map(self, fn: Callable[..., Any], tasks: list[tuple]) -> Iterator[Any]:
         import torch
 
+        from setitup.llm.session import command_session
+
         saved = torch.get_num_threads()
         torch.set_num_threads(1)  # as the workers do, so results match theirs
         try:
-            for args in tasks:
-                yield fn(*args)
+            with command_session():  # the command's requests share models and templates
+                for args in tasks:
+                    yield fn(*args)
         finally:
             torch.set_num_threads(saved)
 

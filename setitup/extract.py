@@ -56,13 +56,15 @@ def _holding_sets(relation: Relation, sizes: np.ndarray, poses: np.ndarray, scen
     return maximal
 
 
-def active_relations(scene: Scene, relations: Iterable[Relation] | None = None
-                     ) -> list[GroundRelation]:
+def active_relations(scene: Scene, relations: Iterable[Relation] | None = None,
+                     also: Iterable[str] = ()) -> list[GroundRelation]:
     """Every ground relation that holds in ``scene``, sorted by relation order then objects.
 
     ``relations`` defaults to every relation the loaded plugins register, in registry order;
-    those that are not ``extracted`` (they hold by accident in most layouts) are skipped.
+    those that are not ``extracted`` (they hold by accident in most layouts) are skipped,
+    but for the names in ``also``.
     """
+    also = set(also)
     if relations is None:
         from setitup.registry import get_registry
 
@@ -71,7 +73,7 @@ def active_relations(scene: Scene, relations: Iterable[Relation] | None = None
     names = scene.names
     found = []
     for order, relation in enumerate(relations):
-        if not relation.extracted:
+        if not relation.extracted and relation.name not in also:
             continue
         for idx in _holding_sets(relation, sizes, poses, scene):
             found.append((order, idx, GroundRelation(relation=relation.name,

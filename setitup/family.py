@@ -156,6 +156,12 @@ class TaskFamily(ABC):
     def sketch(self) -> str:
         """The program sketch (Python-like text) the LLM prompt embeds."""
 
+    def prompt_notes(self) -> str:
+        """What a model should be told about this family's relations beside the sketch (the
+        dining table: the diners at the back edge see left and right mirrored); it reaches
+        this family's binding prompts only. Empty by default."""
+        return ""
+
     @abstractmethod
     def catalog(self) -> Catalog: ...
 
@@ -272,6 +278,12 @@ class PackagedFamily(TaskFamily):
 
     def sketch(self) -> str:
         return self._read("sketch.txt")
+
+    def prompt_notes(self) -> str:
+        """``prompt_notes.txt`` where the package ships one."""
+        if not resources.files(self.data_package).joinpath("prompt_notes.txt").is_file():
+            return ""
+        return self._read("prompt_notes.txt")
 
     def published(self) -> dict[str, dict[str, tuple[float, float]]]:
         """``published.json`` where the package ships one (``{"source": ..., "methods":

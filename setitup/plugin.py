@@ -59,6 +59,7 @@ from setitup.generation import (
 )
 from setitup.hinges import relu
 from setitup.hookspecs import PLUGIN_API, hookimpl
+from setitup.io import write_text_atomic
 from setitup.llm.redact import redact
 from setitup.models import (
     Arity,
@@ -174,4 +175,5 @@ __all__ = [
     "seat_as_asked",
     "size_catalog",
     "uniform_between",
+    "write_text_atomic",
 ]

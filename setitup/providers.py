@@ -63,6 +63,9 @@ class ChatModel(ABC):
     id: str
     #: False for models whose answers must not be cached (a script replays answers in order).
     cacheable: bool = True
+    #: True when the model answers in a JSON schema it is given (structured output): the
+    #: planners then send the schema and describe its fields, and ask for no text format.
+    structured: bool = False
 
     @abstractmethod
     def complete(self, messages: list[dict[str, str]], schema: dict[str, Any] | None = None,

@@ -3,6 +3,7 @@ logs. Models are ``script:`` files (hand-written, see tests/planning/scripts/REA
 
 from __future__ import annotations
 
+import csv
 import json
 from pathlib import Path
 
@@ -241,3 +242,46 @@ def test_max_cost_stops_an_evaluation_with_one_line(fake_key, tmp_path):
                                  "-p", "setitup", *MOCKED, "--candidates", "2",
                                  "--max-cost", "0.000001", "--out", str(tmp_path)])
     assert "--max-cost $1e-06 would be passed" in _one_line_error(result)
+
+
+def test_eval_with_a_scripted_model_induces_each_family_once_for_the_command(tmp_path):
+    """A script's answers are not cached, so each request used to induce the rule template
+    again; the command's session (``llm.session``) induces it once and runs the script on:
+    the template, then one binding per run."""
+    from setitup.llm.store import Store
+
+    template, binding = json.loads((SCRIPTS / "study_case2.json").read_text())
+    answers = tmp_path / "answers.json"
+    answers.write_text(json.dumps([template, binding, binding, binding]))
+    result = runner.invoke(app, ["eval", "-f", "study", "--case", "2", "--seeds", "3",
+                                 "-p", "setitup", "-m", f"script:{answers}",
+                                 "--candidates", "2", "--out", str(tmp_path / "out")])
+    assert result.exit_code == 0, result.stderr
+    logged = [row for row in Store().logs(100) if "answers.json" in row["model"]]
+    assert [row["purpose"] for row in logged].count("induction") == 1
+    assert [row["purpose"] for row in logged].count("binding") == 3
+    rows = (tmp_path / "out" / "runs.csv").read_text().splitlines()
+    assert len(rows) == 4
+    assert all(int(r["input_tokens"]) > 0 for r in csv.DictReader(rows))  # estimated
+
+
+def test_the_logged_prompts_carry_one_output_contract_and_no_other_familys_notes(tmp_path):
+    """What a model was actually sent, read back from ``setitup logs``: the study desk's
+    binding prompt names no diner and asks for one output format only."""
+    template, binding = json.loads((SCRIPTS / "study_case2.json").read_text())
+    answers = tmp_path / "answers.json"  # enough for every self-reflection round
+    answers.write_text(json.dumps([template, *[binding] * 4]))
+    result = runner.invoke(app, ["plan", "-f", "study", "-i", "I am left-handed",
+                                 "-o", "laptop,mouse,mug,lamp", "-p", "setitup",
+                                 "-m", f"script:{answers}", "--json"])
+    assert result.exit_code in (0, 1), result.stderr
+    listed = json.loads(runner.invoke(app, ["logs", "list", "--json", "-n", "5"]).stdout)
+    binding = next(r for r in listed if r["purpose"] == "binding")
+    shown = runner.invoke(app, ["logs", "show", str(binding["id"]), "--json"])
+    sent = json.loads(shown.stdout)
+    messages = json.loads(sent["messages"])
+    text = "\n".join(m["content"] for m in messages)
+    assert "diner" not in text.lower() and "back-edge" not in text
+    last = messages[-1]["content"]
+    assert last.count("End your answer with the final list") == 1
+    assert sent.get("schema") is None  # a script follows no schema: the text format alone

@@ -81,11 +81,14 @@ def evaluate(families: Iterable, planners: Iterable[str] = ("offline",), seeds: 
              for planner in planners for fam in families for case in fam.dev_cases()
              if wanted is None or case.index in wanted for seed in range(seeds)]
     if workers == 1 and not ray:
+        from setitup.llm.session import command_session
+
         results = []
-        for task in tasks:
-            if progress:
-                progress(f"{task[0]} {task[1]} case {task[2]} seed {task[3]}")
-            results.append(evaluate_run(*task, registry=reg))
+        with command_session():  # one rule template per family and model for the command
+            for task in tasks:
+                if progress:
+                    progress(f"{task[0]} {task[1]} case {task[2]} seed {task[3]}")
+                results.append(evaluate_run(*task, registry=reg))
     else:
         from setitup.executors import running
 

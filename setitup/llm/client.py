@@ -74,7 +74,7 @@ class LLMClient:
         estimate = self._check_budgets(messages, params["max_tokens"])
         t0 = time.perf_counter()
         try:
-            answer = self.model.complete(messages, schema, **params)
+            answer = estimated(self.model.complete(messages, schema, **params), messages)
         except LLMError as exc:
             self._settle(estimate, 0.0)
             self._record(purpose, key, messages, params, schema, t0, error=str(exc))
@@ -134,6 +134,22 @@ class LLMClient:
         u.cost_usd += answer.cost_usd
 
 
+def estimated(answer: Completion, messages: list[dict[str, str]]) -> Completion:
+    """``answer`` with its tokens estimated where the provider counted none (a script, a
+    relay): the usage then says what the calls would cost a model that counts."""
+    if answer.input_tokens or answer.output_tokens:
+        return answer
+    return answer.model_copy(update={
+        "input_tokens": estimate_tokens(messages),
+        "output_tokens": estimate_tokens([{"content": answer.text}])})
+
+
+def current_session():
+    from setitup.llm.session import current
+
+    return current()
+
+
 def connect(spec: str, registry=None, cache: bool = True, store: Store | None = None,
             settings: LLMSettings | None = None) -> LLMClient:
     """A client for model spec ``spec`` (see ``setitup.providers``)."""
@@ -150,6 +166,11 @@ def connect(spec: str, registry=None, cache: bool = True, store: Store | None = 
                        f"loaded (providers: {', '.join(reg.providers) or 'none'}); "
                        "see `setitup providers list`")
     provider = reg.provider(provider_name)
-    chat_model = (provider.model(model, api_base=settings.api_base) if settings.api_base
-                  else provider.model(model))
+    session, key = current_session(), (spec, settings.api_base)
+    chat_model = session.models.get(key) if session is not None else None
+    if chat_model is None:  # a command's session connects each model once (llm.session)
+        chat_model = (provider.model(model, api_base=settings.api_base) if settings.api_base
+                      else provider.model(model))
+        if session is not None:
+            session.models[key] = chat_model
     return LLMClient(chat_model, cache=cache, store=store, settings=settings)

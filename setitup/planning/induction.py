@@ -7,7 +7,8 @@ sketch and examples) and the model id, so a new relation plugin or a different m
 new template, while a person's edits to the text file are used as they are until they delete
 it or run ``setitup induce --force``. Models whose answers are not cacheable (the ``script``
 provider replays its answers in order) induce a new template on every run, and so does
-``--no-cache``.
+``--no-cache``, but once per command: ``eval``, ``batch`` and ``serve`` keep what they induced
+for the requests that follow (``llm.session``).
 
 Several workers (``eval --workers N``) that need the same template induce it once: the first
 takes a lock on the key, the others wait for it and read what it wrote. Both files are written
@@ -85,8 +86,21 @@ def _stored(text_path: Path, meta_path: Path) -> Template | None:
 
 
 def induce(family, library, client: LLMClient, force: bool = False) -> Template:
-    """The stored template for these inputs, or a new one from the model."""
+    """The stored template for these inputs, or a new one from the model; in a command's
+    session (``llm.session``) the one it already induced, whatever the cache says."""
+    from setitup.llm.session import current
+
     key = template_key(family, library, client.model.id)
+    session = current()
+    if session is not None and key in session.templates:
+        return session.templates[key]
+    template = _induce(family, library, client, force, key)
+    if session is not None:
+        session.templates[key] = template
+    return template
+
+
+def _induce(family, library, client: LLMClient, force: bool, key: str) -> Template:
     folder = templates_dir() / family.name
     text_path, meta_path = folder / f"{key}.txt", folder / f"{key}.json"
     # A script replays every answer in order, the template first, so it always induces anew;

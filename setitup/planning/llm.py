@@ -110,10 +110,12 @@ def propose(request: PlanRequest, client: LLMClient, messages: list[dict[str, st
     """Ask for a relation list, check it, and reflect up to ``reflections`` times."""
     state = Reflection()
     messages = list(messages)
+    structured = structured_output(client)
     for index in range(reflections + 1):
         label = purpose if index == 0 else f"reflection {index}"
         request.progress(f"{client.model.id}: {label}")
-        answer = client.chat(messages, schema=prompts.RELATIONS_SCHEMA, purpose=label)
+        answer = client.chat(messages, schema=prompts.RELATIONS_SCHEMA if structured else None,
+                             purpose=label)
         result = read_answer(answer, request)
         if result.ok and ground_check:
             result.problems += unmet_relations(request, result.relations)
@@ -126,8 +128,14 @@ def propose(request: PlanRequest, client: LLMClient, messages: list[dict[str, st
             break
         messages += [{"role": "assistant", "content": answer.text},
                      {"role": "user", "content": prompts.reflection_prompt(
-                         result.problems, index + 1, reflections)}]
+                         result.problems, index + 1, reflections, structured)}]
     return state
+
+
+def structured_output(client: LLMClient) -> bool:
+    """Does the model answer in a given JSON schema? Then the schema is the one output
+    contract of a call; otherwise the prompt's text format is."""
+    return bool(getattr(client.model, "structured", False))
 
 
 def read_answer(answer: Completion, request: PlanRequest) -> CheckResult:
@@ -168,7 +176,7 @@ def setitup_plan(request: PlanRequest, planner: str = "setitup",
                 {"role": "assistant", "content": template.text},
                 {"role": "user", "content": prompts.binding_prompt(
                     request.family, request.relations, request.instruction, request.scene,
-                    request.fixed)}]
+                    request.fixed, structured_output(client))}]
     ground_check = bool(request.options.get("ground_check", True))
     state = propose(request, client, messages, "binding", reflections, ground_check)
     assert state.best is not None
@@ -190,8 +198,9 @@ def llm_diffusion_plan(request: PlanRequest, planner: str = "llm-diffusion") -> 
     messages = [*summary_msgs, {"role": "assistant", "content": summary.text},
                 {"role": "user", "content": prompts.llm_diffusion_prompt(
                     request.family, request.relations, request.instruction, request.scene,
-                    request.fixed)}]
-    answer = client.chat(messages, schema=prompts.RELATIONS_SCHEMA, purpose="relations")
+                    request.fixed, structured_output(client))}]
+    answer = client.chat(messages, purpose="relations", schema=prompts.RELATIONS_SCHEMA
+                         if structured_output(client) else None)
     result = read_answer(answer, request)
     rounds = [PlanRound(index=0, relations=result.relations, problems=result.problems)]
     notes = [f"{len(result.relations)} relations, no self-reflection"]
@@ -212,12 +221,14 @@ def direct_llm_plan(request: PlanRequest, planner: str = "direct-llm") -> Plan:
     summary = client.chat(summary_msgs, purpose="summary")
     messages = [*summary_msgs, {"role": "assistant", "content": summary.text},
                 {"role": "user", "content": prompts.direct_prompt(
-                    request.scene, request.instruction, request.fixed)}]
+                    request.scene, request.instruction, request.fixed,
+                    structured_output(client))}]
     names = set(request.scene.names)
     poses: dict[str, tuple[float, float, float]] = {}
     text = ""
     for attempt in range(2):
-        answer = client.chat(messages, schema=prompts.POSES_SCHEMA,
+        answer = client.chat(messages, schema=prompts.POSES_SCHEMA
+                             if structured_output(client) else None,
                              purpose="poses" if attempt == 0 else "missing poses")
         text = answer.text
         poses.update({k: v for k, v in parse_poses(answer.text).items() if k in names})

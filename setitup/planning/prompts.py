@@ -33,12 +33,24 @@ def relation_line(rel: Relation) -> str:
         kind = _ARITY_WORD.get(info.arity.min, f"{info.arity.min}-ary")
     else:
         args = ["Obj_1", "...", "Obj_N"]
-        kind = "Variable (N)"
-    return f"- {info.name}({', '.join(args)}): {kind}. {info.description}"
+        kind = (f"Variable: {info.arity.min} to {info.arity.max} objects" if info.arity.max
+                else f"Variable: {info.arity.min} or more objects")
+    line = f"- {info.name}({', '.join(args)}): {kind}. {info.description}"
+    if info.parameter is not None:
+        line += (f" It may take a value after its objects: {info.parameter.description} "
+                 f"({info.parameter.minimum:g} to {info.parameter.maximum:g}).")
+    return line
 
 
 def relation_library(library: dict[str, Relation]) -> str:
     return "\n\n".join(relation_line(r) for r in library.values())
+
+
+#: The one statement of the frame every relation is in, as the examples use it.
+FRAME = ("Every relation is stated in the table's own frame, as the examples are: seen from "
+         "the front edge (y = 0) looking toward the back edge, so left_of means toward the "
+         "left end (smaller x), in_front_of means nearer the front edge, and near_left_edge "
+         "is the edge at x = 0, whichever side a person sits at.")
 
 
 def task_prompt(family, library: dict[str, Relation]) -> str:
@@ -52,6 +64,7 @@ def task_prompt(family, library: dict[str, Relation]) -> str:
         "relationships.\n\n"
         "We provide the following library of abstract relationships:\n\n"
         f"{relation_library(library)}\n\n"
+        f"{FRAME}\n\n"
         f"The functional object arrangement for a {label} should be grounded strictly using "
         "these abstract object relationships.\n\n"
         f"Your task is to create a rule template for FORM (Functional Object Arrangement) "
@@ -106,8 +119,64 @@ def prompt_relations(scene: Scene, relations: list[GroundRelation]) -> list[Grou
     return out
 
 
+#: Relations the detector leaves out (most hold by accident in any layout) that say something
+#: where they hold in an example: shown to the model with the rest.
+PROMPT_ALSO = ("in_front_of", "behind", "on_vertical_centreline")
+
+
 def example_relations(example: Example, library: dict[str, Relation]) -> list[GroundRelation]:
-    return prompt_relations(example.scene, active_relations(example.scene, library.values()))
+    """The relations that hold in a training example, cleaned for a model to learn from:
+    each stack as its chain, no row sorted both ways, ``behind`` left out where its
+    converse ``in_front_of`` is listed."""
+    found = active_relations(example.scene, library.values(), also=PROMPT_ALSO)
+    return _one_way_rows(_stack_chains(prompt_relations(example.scene, found)))
+
+
+def _stack_chains(relations: list[GroundRelation]) -> list[GroundRelation]:
+    """``on_top_of`` as each stack's chain: objects stacked on one another both ways (a pile
+    of alike magazines) become one pile in name order, the first at the bottom; a relation
+    another chain of them implies (A on C beside A on B on C) is left out."""
+    from setitup.planning.instruction import natural_key
+
+    on = {(g.objects[0], g.objects[1]) for g in relations if g.relation == "on_top_of"}
+    piles: list[set[str]] = []
+    for a, b in on:
+        if (b, a) in on:
+            pile = next((p for p in piles if a in p or b in p), None)
+            if pile is None:
+                piles.append({a, b})
+            else:
+                pile |= {a, b}
+    edges = {(a, b) for a, b in on if not any(a in p and b in p for p in piles)}
+    for pile in piles:
+        order = sorted(pile, key=natural_key)
+        edges |= {(upper, lower) for lower, upper in zip(order, order[1:], strict=False)}
+        edges = {(a, order[-1] if b in pile else b) if a not in pile else (a, b)
+                 for a, b in edges}  # what stood on the pile stands on its top
+    kept = {(a, c) for a, c in edges
+            if not any((a, b) in edges and (b, c) in edges for b in {x for _, x in edges})}
+    out, seen = [], set()
+    for g in relations:
+        if g.relation != "on_top_of":
+            out.append(g)
+    for a, b in sorted(kept, key=lambda e: (natural_key(e[1]), natural_key(e[0]))):
+        if (a, b) not in seen:
+            seen.add((a, b))
+            out.append(GroundRelation(relation="on_top_of", objects=[a, b]))
+    return out
+
+
+def _one_way_rows(relations: list[GroundRelation]) -> list[GroundRelation]:
+    """A row said to be sorted both ways (alike sizes) is said neither way."""
+    ways: dict[frozenset, set[str]] = {}
+    for g in relations:
+        if g.relation in ("sorted", "sorted_descending"):
+            ways.setdefault(frozenset(g.objects), set()).add(g.relation)
+    both = {k for k, v in ways.items() if len(v) == 2}
+    ahead = {tuple(g.objects) for g in relations if g.relation == "in_front_of"}
+    return [g for g in relations if not (g.relation in ("sorted", "sorted_descending")
+                                         and frozenset(g.objects) in both)
+            and not (g.relation == "behind" and tuple(g.objects[::-1]) in ahead)]
 
 
 def _relations_json(relations: Iterable[GroundRelation]) -> str:
@@ -156,18 +225,41 @@ def induction_messages(family, library: dict[str, Relation]) -> list[dict[str, s
 
 # -- binding, chain of thought and self-reflection --------------------------------------------
 
-BACK_EDGE_NOTE = (
-    "Take note that the \"left_of/right_of\" relation for the diner seating at the back edge is "
-    "reversed. For instance, instead of 'right_of(knife, plate)' for placing the knife on the "
-    "right of the back-edge diner, it should be 'left_of(knife, plate)'.")
+def answer_format(structured: bool, reflecting: bool = False) -> str:
+    """The one output contract of a relation-list call: the JSON schema's fields, each said
+    for what it holds, where the schema is sent (``structured``); otherwise a text format
+    ending with the list. Never both, so a model has nothing to guess."""
+    if structured:
+        first = ("the arrangement the instruction asks for, described again" if reflecting
+                 else "step 1: the arrangement described in natural language")
+        return (
+            "Answer with one JSON object with exactly these fields: "
+            f"`intended_arrangement` ({first}); `relations` (the complete list of relations, "
+            "each a list of the relation name and its objects, e.g. "
+            "[\"near_front_edge\", \"serving_plate_1\"]); `arrangement_from_relations` (what "
+            "those relations describe, in natural language); `coherent` (true when the two "
+            "descriptions agree). Use the object names exactly as given in the object list.")
+    return (
+        "Write your reasoning first, then end your answer with the final list of all proposed "
+        "relations, in this format:\n"
+        "   [[\"near_front_edge\", \"serving_plate_1\"],\n"
+        "   [\"near_back_edge\", \"serving_plate_2\"],\n"
+        "   ...]\n"
+        "Use the object names exactly as given in the object list. End your answer with the "
+        "final list.")
 
-FORMAT_NOTE = (
-    "Extract all proposed relationships into a list, following this format:\n"
-    "   [[\"near_front_edge\", \"serving_plate_1\"],\n"
-    "   [\"near_back_edge\", \"serving_plate_2\"],\n"
-    "   ...]\n"
-    "Use the object names exactly as given in the object list. End your answer with the final "
-    "list.")
+
+#: What to do with an object nobody needs (a sixth place set for five diners).
+LEFTOVER = ("Every object gets a place, including one nobody needs (a spare setting, an "
+            "extra cup): put it near an edge, out of the way, on its own and not stacked on "
+            "something it does not belong on.")
+
+
+def family_notes(family) -> str:
+    """What the family's plugin tells a model about its own relations (the dining table's
+    diners at the back edge), as a paragraph of the prompt; empty when it ships none."""
+    notes = family.prompt_notes().strip()
+    return f"{notes}\n\n" if notes else ""
 
 
 def objects_text(scene: Scene, fixed: Iterable[str] = ()) -> str:
@@ -181,7 +273,7 @@ def objects_text(scene: Scene, fixed: Iterable[str] = ()) -> str:
 
 
 def binding_prompt(family, library: dict[str, Relation], instruction: str, scene: Scene,
-                   fixed: Iterable[str] = ()) -> str:
+                   fixed: Iterable[str] = (), structured: bool = False) -> str:
     label = family_label(family)
     n = len(library)
     return (
@@ -195,30 +287,34 @@ def binding_prompt(family, library: dict[str, Relation], instruction: str, scene
         "arrangement.\n"
         "4. Verify coherence between the descriptions in steps 1 and 3. If inconsistency found, "
         "repeat step 1-4.\n\n"
-        f"{BACK_EDGE_NOTE}\n\n"
+        f"{family_notes(family)}"
         "During step 2, the relations should be sequenced as follows:\n\n"
         "2.1. Begin by listing all objects.\n\n"
         "2.2. For each listed object:\n"
         "   2.2.1. Determine its position about the table.\n"
-        "   2.2.2. Ascertain its relation to other objects.\n\n"
+        "   2.2.2. Ascertain its relation to other objects.\n"
+        f"   {LEFTOVER}\n\n"
         "Here is the new user instruction and the object list:\n"
         f"User instruction: {instruction}\n"
         f"Object list: {objects_text(scene, fixed)}\n\n"
         f"Your task is to arrange these objects using the {n} types of abstract relationships "
-        "to create an FORM (Orderly Functional Arrangement). " + FORMAT_NOTE)
+        "to create an FORM (Orderly Functional Arrangement). " + answer_format(structured))
 
 
-def reflection_prompt(problems, round_index: int, rounds: int) -> str:
+def reflection_prompt(problems, round_index: int, rounds: int, structured: bool = False
+                      ) -> str:
     listed = "\n".join(f"- [{p.kind}] {p.message}" for p in problems)
+    how = ("" if structured else "Describe again, in a sentence or two, the arrangement the "
+           "instruction asks for, and compare it with what your relations describe. ")
     return (
         f"Self-reflection {round_index} of {rounds}: a checker found these problems with the "
         f"relation list you proposed:\n{listed}\n\n"
-        "Describe again, in a sentence or two, the arrangement the instruction asks for, "
-        "compare it with what your relations describe, and fix the inconsistencies and gaps: "
+        f"{how}Fix the inconsistencies and gaps: "
         "use only relations from the library with the right number of objects, only objects "
-        "from the object list, give every object a place, and drop or change relations that "
-        "cannot hold together. Then give the complete corrected list (not only the changes). "
-        + FORMAT_NOTE)
+        f"from the object list, give every object a place ({LEFTOVER}), and drop or change "
+        "relations that cannot hold together. Give "
+        "the complete corrected list (not only the changes). "
+        + answer_format(structured, reflecting=True))
 
 
 #: The JSON schema of a relation-list answer, for models with structured output. The free-text
@@ -253,17 +349,17 @@ def summary_messages(family, library: dict[str, Relation], with_shapes: bool = F
 
 
 def llm_diffusion_prompt(family, library: dict[str, Relation], instruction: str, scene: Scene,
-                         fixed: Iterable[str] = ()) -> str:
+                         fixed: Iterable[str] = (), structured: bool = False) -> str:
     n = len(library)
     return (
         f"Next, we use the common patterns summarized for {family_label(family)} to propose the "
         "active object relationships for a new user instruction and object list.\n\n"
-        f"{BACK_EDGE_NOTE}\n\n"
+        f"{family_notes(family)}"
         "Here is the new user instruction and the object list:\n"
         f"User instruction: {instruction}\n"
         f"Object list: {objects_text(scene, fixed)}\n\n"
         f"Your task is to arrange these objects using the {n} types of abstract relationships "
-        "to create an FORM ( Functional Object Arrangement). " + FORMAT_NOTE)
+        "to create an FORM ( Functional Object Arrangement). " + answer_format(structured))
 
 
 # -- the Direct-LLM baseline -------------------------------------------------------------------
@@ -280,7 +376,8 @@ def table_description(scene: Scene) -> str:
         "in radian.")
 
 
-def direct_prompt(scene: Scene, instruction: str, fixed: Iterable[str] = ()) -> str:
+def direct_prompt(scene: Scene, instruction: str, fixed: Iterable[str] = (),
+                  structured: bool = False) -> str:
     shapes = "\n".join(f"  {o.name}: ({o.size[0]:.2f}, {o.size[1]:.2f})" for o in scene.objects)
     return (
         f"Task Description: {table_description(scene)} Your task is to propose an functional "
@@ -288,13 +385,17 @@ def direct_prompt(scene: Scene, instruction: str, fixed: Iterable[str] = ()) -> 
         f"We have the following list of objects: {', '.join(scene.names)}.\n"
         f"The objects have the following shapes in (l, w):\n{shapes}\n"
         + (f"{objects_text(scene, fixed).split(chr(10), 1)[1]}\n" if set(fixed) else "")
-        + f"\nUser Instruction: {instruction}\n"
-        "To propose the tidy arrangements, strictly follow the following structure:\n"
-        "  - Object relationships that should be present: [List the tidy object relationships "
-        "here]\n"
-        "  - The centroids and rotation of each object in a Python dictionary:\n"
-        "    object_name_1: [x_1, y_1, theta_1]\n"
-        "    object_name_2: [x_2, y_2, theta_2]")
+        + f"\nUser Instruction: {instruction}\n" + (
+            "Answer with one JSON object with exactly these fields: `relations` (the tidy "
+            "object relationships that should be present, each a list of the relation name "
+            "and its objects) and `poses` (every object's name mapped to [x, y, theta])."
+            if structured else
+            "To propose the tidy arrangements, strictly follow the following structure:\n"
+            "  - Object relationships that should be present: [List the tidy object "
+            "relationships here]\n"
+            "  - The centroids and rotation of each object in a Python dictionary:\n"
+            "    object_name_1: [x_1, y_1, theta_1]\n"
+            "    object_name_2: [x_2, y_2, theta_2]"))
 
 
 POSES_SCHEMA = {

@@ -47,7 +47,7 @@ def test_examples_carry_their_active_relations_filtered_and_the_sketch(registry)
     ex = fam.examples()[0]
     from setitup.extract import active_relations
 
-    every = active_relations(ex.scene, registry.relations.values())
+    every = active_relations(ex.scene, registry.relations.values(), also=prompts.PROMPT_ALSO)
     kept = prompts.example_relations(ex, registry.relations)
     assert 0 < len(kept) < len(every)
     assert {str(g) for g in kept} <= {str(g) for g in every}
