@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable
+from itertools import pairwise
 
 import numpy as np
 
@@ -150,7 +151,7 @@ def _stack_chains(relations: list[GroundRelation]) -> list[GroundRelation]:
     edges = {(a, b) for a, b in on if not any(a in p and b in p for p in piles)}
     for pile in piles:
         order = sorted(pile, key=natural_key)
-        edges |= {(upper, lower) for lower, upper in zip(order, order[1:], strict=False)}
+        edges |= {(upper, lower) for lower, upper in pairwise(order)}
         edges = {(a, order[-1] if b in pile else b) if a not in pile else (a, b)
                  for a, b in edges}  # what stood on the pile stands on its top
     kept = {(a, c) for a, c in edges
