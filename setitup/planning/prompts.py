@@ -37,6 +37,8 @@ def relation_line(rel: Relation) -> str:
         kind = (f"Variable: {info.arity.min} to {info.arity.max} objects" if info.arity.max
                 else f"Variable: {info.arity.min} or more objects")
     line = f"- {info.name}({', '.join(args)}): {kind}. {info.description}"
+    if info.rule:  # what the checker checks, so the text cannot disagree with it
+        line += f" Rule: {info.rule}"
     if info.parameter is not None:
         line += (f" It may take a value after its objects: {info.parameter.description} "
                  f"({info.parameter.minimum:g} to {info.parameter.maximum:g}).")

@@ -95,3 +95,10 @@ def test_the_library_text_says_each_relations_own_arity(registry):
     line = next(x for x in text.split("\n\n") if x.startswith("- aligned_in_horizontal_line"))
     assert "3 to 32 objects" in line
     assert "Variable (N)" not in text
+
+
+def test_each_relation_line_carries_the_rule_its_checker_applies(registry):
+    text = prompts.relation_library(registry.relations)
+    for name, relation in registry.relations.items():
+        line = next(x for x in text.split("\n\n") if x.startswith(f"- {name}("))
+        assert relation.info.rule in line

@@ -160,7 +160,7 @@ class InFront(Extra):
             f"{facing} (bounding boxes) is between 0 and CLOSE_GAP = {CLOSE_GAP} (y depth/2), and "
             f"their x extents overlap by at least X_OVERLAP = {Y_OVERLAP} of the smaller x extent. "
             f"{'in_front_of' if side == 'front' else 'behind'}(A, B) holds exactly when "
-            f"{'behind' if side == 'front' else 'in_front_of'}(B, A) does; mirroring for a diner "
+            f"{'behind' if side == 'front' else 'in_front_of'}(B, A) does; mirroring for a person "
             "at the back is the planner's job. Grounding prefers (does not require) a gap within "
             f"SNUG_GAP = {SNUG_GAP}, as people leave one.",
             {"CLOSE_GAP": CLOSE_GAP, "X_OVERLAP": Y_OVERLAP, "SNUG_GAP": SNUG_GAP},

@@ -170,7 +170,7 @@ class Beside(GeneratedRelation):
             f"(bounding boxes) is between 0 and CLOSE_GAP = {CLOSE_GAP} (x length/3), and their "
             f"y extents overlap by at least Y_OVERLAP = {Y_OVERLAP} of the smaller y extent. "
             f"{side}_of(A, B) holds exactly when {'right' if side == 'left' else 'left'}_of(B, A) "
-            "does; mirroring for a diner at the back is the planner's job. Grounding prefers "
+            "does; mirroring for a person at the back is the planner's job. Grounding prefers "
             f"(does not require) a gap within SNUG_GAP = {SNUG_GAP}, as people leave one.",
             {"CLOSE_GAP": CLOSE_GAP, "Y_OVERLAP": Y_OVERLAP, "SNUG_GAP": SNUG_GAP},
             kind="functional", selective=True,
