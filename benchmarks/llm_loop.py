@@ -91,30 +91,51 @@ def recorded(model: str = "relay:q") -> list[dict]:
     return list(requests.values())
 
 
+def _object_specs() -> dict[str, list[str]]:
+    """Each development request's objects as the checkers give them (with the sizes of
+    objects a catalog lacks: ``phone:0.08x0.16``), by instruction."""
+    from benchmarks import devsets
+
+    out = {}
+    for _rid, _family, text, objects in devsets.requests():
+        fixed = []
+        for o in objects:  # as the foreign checker's fix_names writes 'name:LxD_N'
+            m = re.fullmatch(r"(\w+):([\d.]+x[\d.]+)_(\d+)", o)
+            fixed.append(f"{m[1]}_{m[3]}:{m[2]}" if m else o)
+        out[text] = fixed
+    return out
+
+
 def record(path: Path) -> None:
-    """The run's requests as a replay fixture, each with the relations and rounds its
-    answers give when replayed without the quick grounding (what the replay test checks)."""
+    """The run's requests as a replay fixture: each family's rule template once, and per
+    request its answers after the template, with the relations and rounds they give when
+    replayed without the quick grounding (what ``tests/planning/test_recorded.py`` checks)."""
     import tempfile
 
     from setitup import api
 
-    out = []
+    specs = _object_specs()
+    templates, out = {}, []
     for item in recorded():
+        item["objects"] = specs.get(item["instruction"], item["objects"])
+        template, *answers = item.pop("answers")
+        templates.setdefault(item["family"], template)
         with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as handle:
-            json.dump(item["answers"], handle)
+            json.dump([templates[item["family"]], *answers], handle)
         try:
             plan = api.plan(item["family"], item["instruction"], item["objects"], "setitup",
                             model=f"script:{handle.name}", options={"ground_check": False})
         except Exception as exc:
-            item.update({"error": str(exc)})
+            item["error"] = str(exc)
         else:
             item.update({"relations": sorted(map(str, plan.relations)),
                          "rounds": len(plan.rounds),
                          "unresolved": [p.kind for p in plan.unresolved]})
         finally:
             Path(handle.name).unlink()
-        out.append(item)
-    path.write_text(json.dumps(out, indent=1) + "\n")
+        out.append({**item, "answers": answers})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"templates": templates, "requests": out}, indent=1) + "\n")
     print(f"recorded {len(out)} requests in {path}")
 
 

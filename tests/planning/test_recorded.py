@@ -15,20 +15,27 @@ import pytest
 from setitup import api
 
 FIXTURE = Path(__file__).parent / "scripts" / "recorded" / "dev_answers.json"
-RECORDED = json.loads(FIXTURE.read_text()) if FIXTURE.exists() else []
+DATA = json.loads(FIXTURE.read_text())
+TEMPLATES, RECORDED = DATA["templates"], DATA["requests"]
 
 
 def test_the_recording_covers_every_family_the_sets_ask_for():
-    assert {r["family"] for r in RECORDED} >= {"dining_table", "study_desk", "coffee_table"}
-    assert all(r["answers"][0] for r in RECORDED), "each replay starts with its template"
+    assert set(TEMPLATES) == {"dining_table", "study_desk", "coffee_table", "dressing_table"}
+    assert {r["family"] for r in RECORDED} == set(TEMPLATES)
+    assert len(RECORDED) >= 60 and all(r["answers"] for r in RECORDED)
 
 
-@pytest.mark.parametrize("item", RECORDED, ids=lambda r: r["instruction"][:40])
+#: Every fourth request replays in the fast tier (a few seconds); the rest with the full suite.
+CASES = [pytest.param(r, id=r["instruction"][:40], marks=() if i % 4 == 0 else pytest.mark.slow)
+         for i, r in enumerate(RECORDED)]
+
+
+@pytest.mark.parametrize("item", CASES)
 def test_real_answers_replay_to_the_plan_they_gave(item, tmp_path):
     script = tmp_path / "answers.json"
-    script.write_text(json.dumps(item["answers"]))
+    script.write_text(json.dumps([TEMPLATES[item["family"]], *item["answers"]]))
     if "error" in item:
-        with pytest.raises(Exception, match="ran out of answers|no usable"):
+        with pytest.raises(Exception, match=r"ran out of answers|no usable"):
             api.plan(item["family"], item["instruction"], item["objects"], "setitup",
                      model=f"script:{script}", options={"ground_check": False})
         return
