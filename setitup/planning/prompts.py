@@ -39,10 +39,7 @@ def relation_line(rel: Relation) -> str:
     line = f"- {info.name}({', '.join(args)}): {kind}. {info.description}"
     if info.rule:  # what the checker checks, so the text cannot disagree with it
         line += f" Rule: {info.rule}"
-    if info.parameter is not None:
-        line += (f" It may take a value after its objects: {info.parameter.description} "
-                 f"({info.parameter.minimum:g} to {info.parameter.maximum:g}).")
-    return line
+    return line  # a relation's measured value (``parameter``) is a caller's, not a model's
 
 
 def relation_library(library: dict[str, Relation]) -> str:
@@ -213,7 +210,7 @@ def sketch_prompt(family) -> str:
     return (f"Here is the program sketch for organizing the {family_label(family)} layout.\n\n"
             f"```python\n{family.sketch().rstrip()}\n```\n\n"
             f"The generated rule template for {family_label(family)} should be based on the "
-            "program sketch below. It must 1) include detailed documentation for each function, "
+            "program sketch above. It must 1) include detailed documentation for each function, "
             "outlining its input, output, intended purpose, and examples, and 2) use the "
             "abstract relationships to partially instantiate the functions by identifying "
             "common arrangement patterns from the provided examples.")
@@ -301,7 +298,7 @@ def binding_prompt(family, library: dict[str, Relation], instruction: str, scene
         f"User instruction: {instruction}\n"
         f"Object list: {objects_text(scene, fixed)}\n\n"
         f"Your task is to arrange these objects using the {n} types of abstract relationships "
-        "to create an FORM (Orderly Functional Arrangement). " + answer_format(structured))
+        "to create a FORM (Functional Object Arrangement). " + answer_format(structured))
 
 
 def reflection_prompt(problems, round_index: int, rounds: int, structured: bool = False
@@ -362,7 +359,7 @@ def llm_diffusion_prompt(family, library: dict[str, Relation], instruction: str,
         f"User instruction: {instruction}\n"
         f"Object list: {objects_text(scene, fixed)}\n\n"
         f"Your task is to arrange these objects using the {n} types of abstract relationships "
-        "to create an FORM ( Functional Object Arrangement). " + answer_format(structured))
+        "to create a FORM (Functional Object Arrangement). " + answer_format(structured))
 
 
 # -- the Direct-LLM baseline -------------------------------------------------------------------

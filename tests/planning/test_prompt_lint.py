@@ -102,3 +102,10 @@ def test_each_relation_line_carries_the_rule_its_checker_applies(registry):
     for name, relation in registry.relations.items():
         line = next(x for x in text.split("\n\n") if x.startswith(f"- {name}("))
         assert relation.info.rule in line
+
+
+@pytest.mark.parametrize("name", FAMILIES)
+def test_the_sketch_a_model_is_shown_is_valid_python(registry, name):
+    import ast
+
+    ast.parse(registry.family(name).sketch())

@@ -63,9 +63,9 @@ class Aligned(GeneratedRelation):
             BINARY,
             description,
             f"The objects' {what} differ by at most ALIGN_TOL = {ALIGN_TOL} and their "
-            f"orientations, up to a half turn, by at most ANGLE_TOL = {ANGLE_TOL} rad. (The "
-            "paper's table says "
-            "'centroid y' for vertically_aligned; vertical alignment means equal x.)",
+            f"orientations, up to a half turn, by at most ANGLE_TOL = {ANGLE_TOL} rad."
+            + (" (The paper's table says 'centroid y' here; vertical alignment means equal x.)"
+               if direction == "vertical" else ""),
             {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL},
             symmetric=True,
             kind="aesthetic",

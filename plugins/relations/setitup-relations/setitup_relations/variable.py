@@ -115,8 +115,9 @@ class Line(GeneratedRelation):
             f"orientations span at most ANGLE_TOL = {ANGLE_TOL} rad; sorted by centroid "
             f"{order}, the pitches between neighbouring centroids differ by at most "
             f"SPACING_TOL = {SPACING_TOL} (equal spacing). Arguments are listed in reading "
-            f"order (increasing {order}). (The paper's table says 'centroid y' for the vertical "
-            "line; a vertical line means equal x.)",
+            f"order (increasing {order})." + (" (The paper's table says 'centroid y' here; a "
+                                                "vertical line means equal x.)"
+                                                if direction == "vertical" else ""),
             {"ALIGN_TOL": ALIGN_TOL, "ANGLE_TOL": ANGLE_TOL, "SPACING_TOL": SPACING_TOL},
             symmetric=True,
             kind="aesthetic",
