@@ -134,36 +134,56 @@ def example_relations(example: Example, library: dict[str, Relation]) -> list[Gr
 
 def _stack_chains(relations: list[GroundRelation]) -> list[GroundRelation]:
     """``on_top_of`` as each stack's chain: objects stacked on one another both ways (a pile
-    of alike magazines) become one pile in name order, the first at the bottom; a relation
-    another chain of them implies (A on C beside A on B on C) is left out."""
+    of alike magazines) become one pile in name order, the first at the bottom, and what
+    stood on any of them stands on its top; a relation a longer chain implies (A on C beside
+    A on B on C) is left out. Deterministic: sets are walked in sorted order."""
     from setitup.planning.instruction import natural_key
 
-    on = {(g.objects[0], g.objects[1]) for g in relations if g.relation == "on_top_of"}
+    on = sorted({(g.objects[0], g.objects[1]) for g in relations if g.relation == "on_top_of"})
+    pile_of: dict[str, int] = {}
     piles: list[set[str]] = []
+    for a, b in on:  # the mutual pairs, joined into piles
+        if (b, a) not in set(on):
+            continue
+        ids = sorted({pile_of[x] for x in (a, b) if x in pile_of})
+        if not ids:
+            piles.append({a, b})
+            pile_of[a] = pile_of[b] = len(piles) - 1
+            continue
+        keep = ids[0]
+        for other in ids[1:]:
+            piles[keep] |= piles[other]
+            piles[other] = set()
+        piles[keep] |= {a, b}
+        for x in piles[keep]:
+            pile_of[x] = keep
+    edges: set[tuple[str, str]] = set()
     for a, b in on:
-        if (b, a) in on:
-            pile = next((p for p in piles if a in p or b in p), None)
-            if pile is None:
-                piles.append({a, b})
-            else:
-                pile |= {a, b}
-    edges = {(a, b) for a, b in on if not any(a in p and b in p for p in piles)}
+        if a in pile_of and b in pile_of and pile_of[a] == pile_of[b]:
+            continue  # within a pile: its chain says it
+        if b in pile_of and a not in pile_of:  # on the pile: on its top
+            b = max(piles[pile_of[b]], key=natural_key)
+        edges.add((a, b))
     for pile in piles:
         order = sorted(pile, key=natural_key)
         edges |= {(upper, lower) for lower, upper in pairwise(order)}
-        edges = {(a, order[-1] if b in pile else b) if a not in pile else (a, b)
-                 for a, b in edges}  # what stood on the pile stands on its top
-    kept = {(a, c) for a, c in edges
-            if not any((a, b) in edges and (b, c) in edges for b in {x for _, x in edges})}
-    out, seen = [], set()
-    for g in relations:
-        if g.relation != "on_top_of":
-            out.append(g)
-    for a, b in sorted(kept, key=lambda e: (natural_key(e[1]), natural_key(e[0]))):
-        if (a, b) not in seen:
-            seen.add((a, b))
-            out.append(GroundRelation(relation="on_top_of", objects=[a, b]))
-    return out
+
+    def reaches(a: str, c: str, skip: tuple[str, str]) -> bool:
+        seen, todo = set(), [a]
+        while todo:
+            x = todo.pop()
+            for e in edges:
+                if e[0] == x and e != skip and e[1] not in seen:
+                    if e[1] == c:
+                        return True
+                    seen.add(e[1])
+                    todo.append(e[1])
+        return False
+
+    kept = sorted((e for e in edges if not reaches(e[0], e[1], e)),
+                  key=lambda e: (natural_key(e[1]), natural_key(e[0])))
+    return [g for g in relations if g.relation != "on_top_of"] + [
+        GroundRelation(relation="on_top_of", objects=[a, b]) for a, b in kept]
 
 
 def _one_way_rows(relations: list[GroundRelation]) -> list[GroundRelation]:

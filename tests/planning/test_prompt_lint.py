@@ -109,3 +109,18 @@ def test_the_sketch_a_model_is_shown_is_valid_python(registry, name):
     import ast
 
     ast.parse(registry.family(name).sketch())
+
+
+def test_the_induction_prompt_is_the_same_under_any_hash_seed():
+    """The template's key hashes the prompt: a prompt built by walking a set would induce a
+    new template in every process (and failed this lint on another machine)."""
+    import subprocess
+    import sys
+
+    code = ("from setitup import api; from setitup.planning import prompts; r = api.registry(); "
+            "import hashlib; print(hashlib.sha256(prompts.induction_messages(r.family('coffee'), "
+            "r.relations)[0]['content'].encode()).hexdigest())")
+    keys = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           env={**__import__("os").environ, "PYTHONHASHSEED": seed},
+                           check=True).stdout for seed in ("1", "2")}
+    assert len(keys) == 1

@@ -1,0 +1,265 @@
+"""The defaults requests: 40 requests, ten per family, each on the family's default objects (its
+`default.json`, or one diner's setting of it) with ONE plain wish that moves an object away from
+where the family's defaults tie it (on top of another, beside another, central, in a row or a
+sorted line, at an edge or in a corner, aligned or symmetric). Written by a helper kept away from
+the planner, before the planner was changed (requests.py). Each entry is (id, family, the request
+exactly as written, objects); the one check for each id is in check.py. TIES says which default
+tie each request's wish fights (read from `setitup arrange --family F` on the default request:
+the relations of its layout.json), and WARN_ABOUT lists words a warning would contain if the tool
+said it could not use the wish. Ids are prefixed by family (FAMILIES below).
+Tables (from `setitup families show`): dining, study, coffee 3.0 x 2.0; dressing 3.0 x 1.5.
+Frame: origin front-left, x to the right, y away from the viewer; the speaker sits at the front
+edge, y = 0, at the middle of it, unless the request says otherwise. Layout units are table units.
+"""
+
+FAMILIES = {
+    "DF": "dining (default: two diners across; fork on the napkin left of the plate, knife, spoon "
+          "and glass in a row to its right; plates on the centre column, mirror images)",
+    "SD": "study (default: monitor at the back middle, laptop in the middle, keyboard at the front "
+          "middle, all aligned; mouse right of the keyboard; lamp back right; mug at the right edge)",
+    "CT": "coffee (default: tray at the front middle with keys and remote on it; vase in the centre "
+          "with a candle either side in a line; magazines stacked at the back left)",
+    "DT": "dressing (default: mirror at the back middle; skincare in a row back left; perfumes "
+          "sorted back right; palette front middle with lipstick and brush to its right; jewellery "
+          "box at the front left edge with the watch right of it; hairbrush at the front right edge)",
+}
+
+# The kinds of default tie (TIES values).
+TIE_KINDS = {
+    "on-top-of": "an object kept on top of another (fork on napkin, keys/remote on the tray, stacked magazines)",
+    "beside": "an object kept beside another (knife right of the plate, mouse right of the keyboard)",
+    "central": "an object kept central (plates, monitor, laptop, vase, mirror, palette, tray)",
+    "row": "objects kept in a row or a sorted line (cutlery row, candle-vase-candle, skincare, perfumes)",
+    "edge": "an object kept at an edge or in a corner (glass at the front, lamp back right, mug at the right edge)",
+    "alignment": "alignments and symmetries (plates straight across, laptop under the monitor)",
+}
+
+DINING = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1",
+          "serving_plate_2", "napkin_2", "fork_2", "knife_2", "spoon_2", "glass_2"]
+DINING_ONE = DINING[:6]  # one diner's setting of the default objects
+STUDY = ["monitor", "laptop", "keyboard", "mouse", "lamp", "mug"]
+COFFEE = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2",
+          "magazine_1", "magazine_2", "magazine_3", "magazine_4"]
+DRESSING = ["mirror", "perfume_small", "perfume_medium", "perfume_large", "moisturiser", "cleanser",
+            "serum", "palette", "lipstick", "makeup_brush", "hairbrush", "jewellery_box", "watch"]
+
+
+R = [
+    # ================================================================ DF: dining
+    ("DF1", "dining",
+     "Set the table for two, and lay my fork straight on the table, not on the napkin.",
+     DINING),
+    ("DF2", "dining",
+     "Dinner for two tonight. I'd like my glass on the left of my plate.",
+     DINING),
+    ("DF3", "dining",
+     "Just me for lunch. Put the knife on the left side of the plate.",
+     DINING_ONE),
+    ("DF4", "dining",
+     "Set the table for two, and put my spoon behind my plate for dessert.",
+     DINING),
+    ("DF5", "dining",
+     "Just me tonight, set my place at the left end of the table.",
+     DINING_ONE),
+    ("DF6", "dining",
+     "Dinner for two, and put both glasses in the middle of the table, between us.",
+     DINING),
+    ("DF7", "dining",
+     "Table for two, but my guest's plate should be on the right side of the table, not straight "
+     "across from mine.",
+     DINING),
+    ("DF8", "dining",
+     "Could you set the table for two and put the glasses at the right end of the table?",
+     DINING),
+    ("DF9", "dining",
+     "Dinner for two please. My napkin on the right of my plate.",
+     DINING),
+    ("DF10", "dining",
+     "Dinner for one, and put the glass in the back right corner.",
+     DINING_ONE),
+
+    # ================================================================ SD: study
+    ("SD1", "study",
+     "Set up my desk with the laptop, monitor and keyboard, and move the mouse to the left of the "
+     "keyboard.",
+     STUDY),
+    ("SD2", "study",
+     "the lamp on the left please",
+     STUDY),
+    ("SD3", "study",
+     "Set up my study desk. I'd like the lamp in the back left corner.",
+     STUDY),
+    ("SD4", "study",
+     "Can you keep my mug on the left side of the desk?",
+     STUDY),
+    ("SD5", "study",
+     "put my mug at the front of the desk, close to me",
+     STUDY),
+    ("SD6", "study",
+     "Set up my desk with the laptop and keyboard, and put the monitor on the right side of the desk.",
+     STUDY),
+    ("SD7", "study",
+     "Set up my desk with the laptop, monitor and keyboard. The laptop goes on the left side.",
+     STUDY),
+    ("SD8", "study",
+     "Put the keyboard at the back of the desk.",
+     STUDY),
+    ("SD9", "study",
+     "I'd like the laptop next to the monitor, on its right.",
+     STUDY),
+    ("SD10", "study",
+     "Set up the desk for me and put the mouse behind the keyboard.",
+     STUDY),
+
+    # ================================================================ CT: coffee
+    ("CT1", "coffee",
+     "Tidy up the coffee table, but keep the keys in front of me, not on the tray.",
+     COFFEE),
+    ("CT2", "coffee",
+     "put the remote on the left end of the table",
+     COFFEE),
+    ("CT3", "coffee",
+     "Could you tidy the coffee table? I'd like the vase in the back right corner.",
+     COFFEE),
+    ("CT4", "coffee",
+     "Tidy up the coffee table, and both candles go on the right end.",
+     COFFEE),
+    ("CT5", "coffee",
+     "lay the magazines out side by side along the back of the table, not in a pile",
+     COFFEE),
+    ("CT6", "coffee",
+     "Could you put the magazines on the right side of the table?",
+     COFFEE),
+    ("CT7", "coffee",
+     "Move the tray to the left end of the coffee table.",
+     COFFEE),
+    ("CT8", "coffee",
+     "Tidy up please, and put the tray at the back of the table.",
+     COFFEE),
+    ("CT9", "coffee",
+     "I want both candles to the left of the vase.",
+     COFFEE),
+    ("CT10", "coffee",
+     "Tidy up the coffee table and leave the remote next to the vase.",
+     COFFEE),
+
+    # ================================================================ DT: dressing
+    ("DT1", "dressing",
+     "Set up my dressing table, and put the perfume bottles at the front.",
+     DRESSING),
+    ("DT2", "dressing",
+     "perfumes on the left side please",
+     DRESSING),
+    ("DT3", "dressing",
+     "Please put the mirror at the left end of the dressing table.",
+     DRESSING),
+    ("DT4", "dressing",
+     "Set up my dressing table; the jewellery box goes in the back right corner.",
+     DRESSING),
+    ("DT5", "dressing",
+     "Can you put my watch on top of the jewellery box?",
+     DRESSING),
+    ("DT6", "dressing",
+     "Set up my dressing table with the lipstick on the left of the palette.",
+     DRESSING),
+    ("DT7", "dressing",
+     "I'd like my hairbrush on the left, close to me.",
+     DRESSING),
+    ("DT8", "dressing",
+     "Put the moisturiser in the front right corner.",
+     DRESSING),
+    ("DT9", "dressing",
+     "Set up my dressing table, with the palette on the right side.",
+     DRESSING),
+    ("DT10", "dressing",
+     "Set up my dressing table and put the serum next to the perfumes.",
+     DRESSING),
+]
+
+# id -> (kind of default tie, the default it fights: relations of the default layout)
+TIES = {
+    "DF1": ("on-top-of", "on_top_of(fork_1, napkin_1)"),
+    "DF2": ("beside", "right_of(glass_1, spoon_1), near_front_edge(glass_1): the glass at the right end of the cutlery row"),
+    "DF3": ("beside", "right_of(knife_1, serving_plate_1)"),
+    "DF4": ("row", "right_of(spoon_1, knife_1), horizontally_aligned(spoon_1, serving_plate_1): the cutlery row"),
+    "DF5": ("central", "central_column(serving_plate_1) and the whole setting on the centre column"),
+    "DF6": ("edge", "near_front_edge(glass_1), near_back_edge(glass_2): each glass at its diner's edge"),
+    "DF7": ("alignment", "vertically_aligned(serving_plate_1, serving_plate_2), horizontal_symmetry_on_table: plates straight across"),
+    "DF8": ("row", "glass right of the spoon in each setting's row (glass_2 at the far left, seen from the front)"),
+    "DF9": ("beside", "left_of(napkin_1, serving_plate_1)"),
+    "DF10": ("edge", "near_front_edge(glass_1), right_of(glass_1, spoon_1): the glass beside the setting"),
+    "SD1": ("beside", "right_of(mouse, keyboard), horizontally_aligned(mouse, keyboard)"),
+    "SD2": ("edge", "back_half(lamp), right_half(lamp)"),
+    "SD3": ("edge", "back_half(lamp), right_half(lamp)"),
+    "SD4": ("edge", "near_right_edge(mug), right_half(mug)"),
+    "SD5": ("edge", "near_right_edge(mug), central_row(mug)"),
+    "SD6": ("central", "central_column(monitor), on_vertical_centreline(monitor)"),
+    "SD7": ("alignment", "vertically_aligned(monitor, laptop), vertically_aligned(keyboard, laptop), central_column(laptop)"),
+    "SD8": ("edge", "front_half(keyboard)"),
+    "SD9": ("alignment", "vertically_aligned(monitor, laptop): the laptop under the monitor"),
+    "SD10": ("beside", "right_of(mouse, keyboard), horizontally_aligned(mouse, keyboard)"),
+    "CT1": ("on-top-of", "on_top_of(keys, tray)"),
+    "CT2": ("on-top-of", "on_top_of(remote_controller, tray), tray central at the front"),
+    "CT3": ("central", "centered_table(vase), on_horizontal_centreline(vase)"),
+    "CT4": ("row", "aligned_in_horizontal_line(candle_1, vase, candle_2): a candle either side of the vase"),
+    "CT5": ("on-top-of", "on_top_of(magazine_2, magazine_1) ... : the magazines stacked"),
+    "CT6": ("edge", "left_half(magazine_*), near_back_edge(magazine_*)"),
+    "CT7": ("central", "central_column(tray), on_vertical_centreline(tray)"),
+    "CT8": ("edge", "near_front_edge(tray)"),
+    "CT9": ("alignment", "left_of(vase, candle_2), vertical_line_symmetry: candles either side of the vase"),
+    "CT10": ("on-top-of", "on_top_of(remote_controller, tray), near_front_edge(remote_controller)"),
+    "DT1": ("row", "sorted(perfume_small, perfume_medium, perfume_large), near_back_edge(perfume_*)"),
+    "DT2": ("row", "sorted perfumes, right_half(perfume_*)"),
+    "DT3": ("central", "on_vertical_centreline(mirror), near_back_edge(mirror)"),
+    "DT4": ("edge", "near_left_edge(jewellery_box), front_half(jewellery_box)"),
+    "DT5": ("beside", "right_of(watch, jewellery_box)"),
+    "DT6": ("beside", "right_of(lipstick, palette)"),
+    "DT7": ("edge", "near_front_edge(hairbrush), near_right_edge(hairbrush)"),
+    "DT8": ("row", "left_of(moisturiser, cleanser), back_half/left_half(moisturiser): the skincare row"),
+    "DT9": ("alignment", "vertically_aligned(mirror, palette), central_column(palette)"),
+    "DT10": ("row", "left_of(cleanser, serum), left_half(serum): the skincare row, away from the perfumes"),
+}
+
+# A warning that contains one of these words is taken to be about the part the check judges.
+WARN_ABOUT = {
+    "DF1": ("fork", "napkin", "not on"),
+    "DF2": ("glass", "left", "my plate"),
+    "DF3": ("knife", "left"),
+    "DF4": ("spoon", "behind", "dessert"),
+    "DF5": ("place", "left end", "left", "end"),
+    "DF6": ("glass", "middle", "between"),
+    "DF7": ("guest", "plate", "right", "straight across", "across"),
+    "DF8": ("glass", "right end", "right", "end"),
+    "DF9": ("napkin", "right"),
+    "DF10": ("glass", "corner", "back right", "back", "right"),
+    "SD1": ("mouse", "left"),
+    "SD2": ("lamp", "left"),
+    "SD3": ("lamp", "corner", "back left", "back", "left"),
+    "SD4": ("mug", "left", "side"),
+    "SD5": ("mug", "front", "close", "close to me"),
+    "SD6": ("monitor", "right", "side"),
+    "SD7": ("laptop", "left", "side"),
+    "SD8": ("keyboard", "back"),
+    "SD9": ("laptop", "next to", "monitor", "right"),
+    "SD10": ("mouse", "behind"),
+    "CT1": ("keys", "key", "in front of me", "front", "tray", "not on"),
+    "CT2": ("remote", "left end", "left", "end"),
+    "CT3": ("vase", "corner", "back right", "back", "right"),
+    "CT4": ("candle", "right end", "right", "end"),
+    "CT5": ("magazine", "side by side", "along the back", "back", "pile"),
+    "CT6": ("magazine", "right", "side"),
+    "CT7": ("tray", "left end", "left", "end"),
+    "CT8": ("tray", "back"),
+    "CT9": ("candle", "left", "vase"),
+    "CT10": ("remote", "next to", "vase"),
+    "DT1": ("perfume", "front"),
+    "DT2": ("perfume", "left", "side"),
+    "DT3": ("mirror", "left end", "left", "end"),
+    "DT4": ("jewel", "corner", "back right", "back", "right"),
+    "DT5": ("watch", "jewel", "on top"),
+    "DT6": ("lipstick", "left", "palette"),
+    "DT7": ("hairbrush", "hair", "left", "close", "close to me"),
+    "DT8": ("moisturiser", "moisturizer", "corner", "front right", "front", "right"),
+    "DT9": ("palette", "right", "side"),
+    "DT10": ("serum", "next to", "perfume"),
+}
