@@ -484,7 +484,8 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         failed = [c.relation for c in report.relations if not c.holds]
         colliding = {o for c in report.collisions for o in c.objects}
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
-                                     plan.explicit)
+                                     plan.explicit, areas={o.name: o.size[0] * o.size[1]
+                                                           for o in base.objects})
         if dropped:
             say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
                 "again")

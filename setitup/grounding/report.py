@@ -24,6 +24,10 @@ DEFAULT_AIM = 0.01
 
 #: An object within this of its right angle (radians) counts as square.
 SQUARE_TOL = 0.01
+#: An object further than this from every quarter turn (2 degrees) is askew: a person sees
+#: it turned. Where no relation asks for an angle, a candidate with one loses to any
+#: candidate with none (``Scores.order``): nothing is turned to make room.
+ASKEW = float(np.radians(2.0))
 
 
 def aim_of(relation) -> float:
@@ -100,6 +104,7 @@ class Scores:
     overhang: np.ndarray  # (C, N)
     aimed: np.ndarray | None = None  # (C, R) violations with thresholds tightened by the aim
     unsquare: np.ndarray | None = None  # (C,) squarable objects off their right angle
+    askew: np.ndarray | None = None  # (C,) squarable objects turned visibly (``ASKEW``)
 
     @property
     def thin(self) -> np.ndarray:
@@ -132,14 +137,18 @@ class Scores:
                 + self.overhang.sum(1))
 
     def order(self) -> np.ndarray:
-        """Candidates best first: fully satisfied and feasible, then fewest failures, then the
-        fewest objects left unsquared, then the fewest relations met with less than their
-        aimed margin, then the smallest total
-        violation, penetration and overhang (then the smallest shortfall of the margins)."""
+        """Candidates best first: none turned askew (a candidate that turns an object off
+        the table's axes to make room loses to any that does not; what cannot then hold is
+        the planner's to relax), then fully satisfied and feasible, then fewest failures,
+        then the fewest objects left unsquared, then the fewest relations met with less than
+        their aimed margin, then the smallest total violation, penetration and overhang
+        (then the smallest shortfall of the margins)."""
         failures, total = self.failures, self.total
         short = np.zeros(len(total)) if self.aimed is None else self.aimed.sum(1)
         unsquare = np.zeros(len(total)) if self.unsquare is None else self.unsquare
-        return np.lexsort((short, total, self.thin, unsquare, failures, failures > 0))
+        askew = np.zeros(len(total)) if self.askew is None else self.askew
+        return np.lexsort((short, total, self.thin, unsquare, failures, failures > 0,
+                           askew > 0))
 
 
 def score(graph: CompiledGraph, poses: np.ndarray, aimed: bool = False) -> Scores:
@@ -150,7 +159,14 @@ def score(graph: CompiledGraph, poses: np.ndarray, aimed: bool = False) -> Score
                       overhangs(graph, poses))
     off = np.abs(poses[..., 2] - graph.square_angles(poses[..., 2])) > SQUARE_TOL
     return Scores(violations(graph, poses), penetrations(graph, poses), overhangs(graph, poses),
-                  violations(graph, poses, aimed=True), (off & graph.squarable()).sum(1))
+                  violations(graph, poses, aimed=True), (off & graph.squarable()).sum(1),
+                  (askew(poses[..., 2]) & graph.squarable()).sum(1))
+
+
+def askew(theta: np.ndarray) -> np.ndarray:
+    """``theta (...)`` further than ``ASKEW`` from every quarter turn."""
+    quarter = np.pi / 2
+    return np.abs(theta - np.round(theta / quarter) * quarter) > ASKEW
 
 
 def report(graph: CompiledGraph, poses: np.ndarray) -> LayoutReport:

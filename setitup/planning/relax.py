@@ -52,11 +52,16 @@ def resolve_contradictions(relations: list[GroundRelation], scene: Scene, librar
 
 def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                  colliding: set[str], library, explicit: Iterable[GroundRelation] = (),
-                 max_level: int = 1) -> tuple[list[GroundRelation], list[dict]]:
+                 max_level: int = 1, areas: dict[str, float] | None = None
+                 ) -> tuple[list[GroundRelation], list[dict]]:
     """After a grounding that left ``failed`` relations unmet (or objects colliding): drop the
     failed relations of the lowest priority level present, up to ``max_level`` (by default
     aesthetic and region relations only: a fork is never moved off its side to make a layout
-    pass), or the aesthetic relations of colliding objects when nothing droppable failed."""
+    pass), or, when nothing droppable failed, the aesthetic relations of colliding objects,
+    and failing those the region relations of the smallest colliding object (``areas``: its
+    footprint), which is then free to move out of the way: objects collide where the
+    regions asked of them leave no room for both squarely (the grounding turns nothing to
+    make room: ``grounding.report.ASKEW``)."""
     asked = {str(g) for g in explicit}
     pool = [g for g in failed if level(g, library, asked) <= max_level]
     why = "unmet after grounding"
@@ -65,6 +70,12 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                 if level(g, library, asked) == 0 and set(g.objects) & colliding]
         pool = [g for g in pool if str(g) not in {str(f) for f in failed}] or pool
         why = f"its objects collided after grounding ({', '.join(sorted(colliding))})"
+        if not pool and areas is not None and max_level >= 1:
+            smallest = min(colliding, key=lambda o: (areas.get(o, 0.0), o))
+            pool = [g for g in relations if level(g, library, asked) == 1
+                    and g.objects == [smallest]]
+            why = (f"{smallest} collided with {', '.join(sorted(colliding - {smallest}))} "
+                   "where its regions left no room for both squarely")
     if not pool:
         return relations, []
     lowest = min(level(g, library, asked) for g in pool)

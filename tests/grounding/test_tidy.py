@@ -148,3 +148,32 @@ def test_each_candidate_is_squared_only_where_that_costs_it_no_relation(relation
     assert out[1, 0, 2] == 0.0
     assert np.array_equal(out[2], start[2])
     assert reports.score(graph, out).failed.tolist() == [0, 0, 0]
+
+
+def test_a_candidate_turned_askew_loses_to_any_square_one(relations):
+    """Nothing is turned off the table's axes to make room: a clean candidate with a box
+    turned 8 degrees ranks below a square candidate with a collision (what then cannot hold
+    is the planner's to relax), and 1 degree is not askew."""
+    s = scene(("board", [1.2, 1.2], [1.5, 1.0, 0.0]), ("bowl", [0.48, 0.48], [2.4, 1.0, 0.0]))
+    graph = compile_graph(s, [], relations)
+    clean_askew = np.array([[1.5, 1.0, np.radians(-8)], [2.4, 1.0, 0.0]])
+    square_colliding = np.array([[1.5, 1.0, 0.0], [2.0, 1.0, 0.0]])
+    nearly = np.array([[1.5, 1.0, np.radians(1)], [2.4, 1.0, 0.0]])
+    scores = reports.score(graph, np.stack([clean_askew, square_colliding, nearly]), aimed=True)
+    assert scores.askew.tolist() == [1, 0, 0] and scores.failures.tolist() == [0, 1, 0]
+    assert scores.order().tolist() == [2, 1, 0]
+
+
+def test_objects_colliding_where_their_regions_leave_no_room_free_the_smaller(relations):
+    from setitup.planning.relax import relax_failed
+
+    plan = [g("centered_table", "board"), g("central_row", "bowl"), g("central_column", "bowl"),
+            g("central_row", "board")]
+    kept, dropped = relax_failed(plan, failed=[], colliding={"board", "bowl"},
+                                 library=relations, areas={"board": 1.44, "bowl": 0.23})
+    assert [d["relation"] for d in dropped] == [["central_row", "bowl"],
+                                                ["central_column", "bowl"]]
+    assert kept == [g("centered_table", "board"), g("central_row", "board")]
+    explicit = [g("central_row", "bowl"), g("central_column", "bowl")]  # the user's: kept
+    assert relax_failed(plan, [], {"board", "bowl"}, relations, explicit,
+                        areas={"board": 1.44, "bowl": 0.23})[1] == []
