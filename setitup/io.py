@@ -44,12 +44,17 @@ def validate(model: type[M], data: Any, source: str = "input") -> M:
         raise InvalidInputError(describe_validation_error(exc, source)) from None
 
 
-def read_json(path: str | Path) -> Any:
-    path = Path(path)
+def read_text(path: Path) -> str:
+    """A user's file as UTF-8 text; one that cannot be read is one line naming it."""
     try:
-        text = path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8")
     except OSError as exc:
         raise InvalidInputError(f"cannot read {path}: {exc.strerror or exc}") from None
+
+
+def read_json(path: str | Path) -> Any:
+    path = Path(path)
+    text = read_text(path)
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:
@@ -69,10 +74,7 @@ def load_request(path: str | Path):
     from setitup.request import Request
 
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InvalidInputError(f"cannot read {path}: {exc.strerror or exc}") from None
+    text = read_text(path)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:

@@ -119,3 +119,14 @@ def test_a_structured_request_arranges_with_every_part_met_by_cli_and_api_alike(
         assert all(w["held"] for w in doc["report"]["wishes"])
     assert cli["relations"] == api["relations"] and cli["request"] == api["request"]
     assert [o["pose"] for o in cli["objects"]] == [o["pose"] for o in api["objects"]]
+
+
+def test_a_request_file_that_is_missing_or_neither_json_nor_yaml_is_one_line(tmp_path):
+    missing = runner.invoke(app, ["plan", "-f", "dining", "-o", OBJECTS, "--request",
+                                  str(tmp_path / "nope.json")])
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("people: [unclosed\n")
+    broken = runner.invoke(app, ["plan", "-f", "dining", "-o", OBJECTS, "--request", str(bad)])
+    for result, message in ((missing, "cannot read"), (broken, "neither JSON nor YAML")):
+        assert result.exit_code == 2 and message in result.stderr
+        assert len([x for x in result.stderr.splitlines() if x.strip()]) == 1
