@@ -5,7 +5,7 @@ The offline reader fills it from the words (``setitup plan --json`` shows it und
 ``request``); a robot stack, a task generator or a person whose request was misread sends
 one instead of, or beside, the prose (``--request FILE``, ``request`` on ``setitup.arrange``
 and on ``POST /plan`` and ``/arrange``). Beside prose, every field the caller sets overrides
-what was read (``merged``), and each part records where it came from (``source``).
+what was read (``planning.asked.lay_over``), and each part records where it came from (``source``).
 
 - ``people``: who sits at the table: a name, adult or child, the hand they use (per activity
   where it differs), the speaker, the table edge they sit at, the person they sit beside.
@@ -36,7 +36,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from setitup.errors import InvalidInputError
 
 __all__ = ["PERSON_WORDS", "REQUEST_VERSION", "WISH_KINDS", "ExplicitRelation", "Person",
-           "Request", "Wish", "WishKind", "check", "merged", "parse_relation"]
+           "Request", "Wish", "WishKind", "check", "parse_relation"]
 
 REQUEST_VERSION = 1
 Side = Literal["front", "back", "left", "right"]
@@ -427,21 +427,6 @@ def _count(arity) -> str:
     if arity.is_fixed:
         return str(arity.min)
     return f"{arity.min} to {arity.max}" if arity.max else f"{arity.min} or more"
-
-
-def merged(read: Request, given: Request) -> Request:
-    """``read`` (from the prose) with every field ``given`` sets laid over it; the wishes of
-    both, less the prose's wishes on objects a given wish places; each part marked with
-    where it came from."""
-    update: dict[str, Any] = {}
-    for name in given.model_fields_set - {"version", "wishes", "relations", "roles"}:
-        update[name] = getattr(given, name)
-    placed = {o for w in given.wishes for o in w.objects}
-    wishes = [w for w in read.wishes if not set(w.objects) & placed]
-    update["wishes"] = [*wishes, *given.wishes]
-    update["relations"] = [*read.relations, *given.relations]
-    update["roles"] = {**read.roles, **given.roles}
-    return read.model_copy(update=update)
 
 
 def sourced(request: Request, source: Source) -> Request:

@@ -14,7 +14,6 @@ from setitup.request import (
     Request,
     Wish,
     check,
-    merged,
     parse_relation,
 )
 
@@ -108,25 +107,6 @@ def test_check_names_a_relation_the_registry_does_not_take(registry, text, messa
         check(request, NAMES, registry.relations)
     assert str(caught.value).startswith(f"--relation {ExplicitRelation.model_validate(text)}")
     assert message in str(caught.value) and "\n" not in str(caught.value)
-
-
-def test_a_given_request_overrides_the_read_one_field_by_field():
-    read = Request.model_validate({
-        "people": [{"name": "you", "speaker": True}, {"name": "guest 2"}],
-        "seating": "across", "wishes": [
-            {"kind": "half", "objects": ["glass_1"], "parameters": {"half": "left"},
-             "source": "prose"},
-            {"kind": "centre", "objects": ["seasoning_1"], "source": "prose"}]})
-    given = combine({"people": [{"name": "Sam", "handedness": "left"}], "wishes": [
-        {"kind": "half", "objects": ["glass_1"], "parameters": {"half": "right"}}]},
-        ["left_of(fork_1, serving_plate_1)"])
-    out = merged(read, given)
-    assert [p.name for p in out.people] == ["Sam"] and out.people[0].source == "request"
-    assert out.seating == "across"  # the caller did not say: the prose's stands
-    assert [(w.objects, w.parameters.get("half"), w.source) for w in out.wishes] == [
-        (["seasoning_1"], None, "prose"), (["glass_1"], "right", "request")]
-    assert [(str(r), r.source) for r in out.relations] == [
-        ("left_of(fork_1, serving_plate_1)", "option")]
 
 
 def test_a_request_that_says_nothing_is_empty_and_a_bad_one_names_the_field():
