@@ -349,12 +349,17 @@ def override(defaults: list[GroundRelation], moved: set[str],
     """The family's relations without those that place a ``moved`` object: every relation
     naming it, except those where it is only the reference others are placed against, and
     not where the others are what a wish places it by (the cake put between the cups no
-    longer has a cup beside it: ``tied`` are the objects of each wish's relations)."""
+    longer has a cup beside it: ``tied`` are the objects of each wish's relations), and not
+    where the other object stands on something that stays (it stays there with it)."""
+    # What stands on something that stays keeps standing there: it does not follow a moved
+    # object it was only placed beside (the keys stay on the tray when the remote goes).
+    held = {g.objects[0] for g in defaults if g.relation == "on_top_of"
+            and len(g.objects) == 2 and not set(g.objects) & moved}
     out = []
     for g in defaults:
         names = set(g.objects)
         reference_only = (g.relation in _REFERENCED and len(g.objects) == 2
-                          and g.objects[0] not in moved
+                          and g.objects[0] not in moved and g.objects[0] not in held
                           and not any(names <= t for t in tied))
         if not names & moved or reference_only:
             out.append(g)

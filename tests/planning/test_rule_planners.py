@@ -362,3 +362,18 @@ def test_reading_with_a_teapot_leaves_the_centre_to_the_centrepiece(registry):
     assert {"on_vertical_centreline(vase)", "on_horizontal_centreline(vase)"} <= result
     assert not {"centered_table(tea_pot)", "on_vertical_centreline(tea_pot)"} & result
     assert {"central_row(tea_pot)", "central_column(tea_pot)"} <= result
+
+
+def test_a_moved_object_leaves_what_stood_beside_it_where_it_stands():
+    """The defaults keep the keys on the tray, left of the remote; the user moves the remote
+    to the left end. The keys stay on the tray (nothing places them by the remote now), so
+    the plan asks nothing that cannot hold together with the wish."""
+    from setitup import api
+
+    objects = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2"]
+    plan = api.plan("coffee", "put the remote on the left end of the table", objects)
+    rels = set(map(str, plan.relations))
+    assert "on_top_of(keys, tray)" in rels and "near_left_edge(remote_controller)" in rels
+    assert not any("keys" in r and "remote_controller" in r for r in rels)
+    default = set(map(str, api.plan("coffee", "tidy up the coffee table", objects).relations))
+    assert any("keys" in r and "remote_controller" in r for r in default)  # the tie it drops
