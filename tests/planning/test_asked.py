@@ -43,7 +43,9 @@ def _round_trip(registry, family: str, text: str, objects: list[str]):
     return read, again
 
 
-@pytest.mark.parametrize("family, text, objects", OWN)
+@pytest.mark.parametrize("family, text, objects", [
+    pytest.param(*case, marks=() if i in (0, 3) else pytest.mark.slow)
+    for i, case in enumerate(OWN)])
 def test_a_reading_written_as_a_request_and_given_back_alone_plans_the_same(
         registry, family, text, objects):
     read, again = _round_trip(registry, family, text, _objects(registry, family, objects))

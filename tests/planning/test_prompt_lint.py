@@ -20,7 +20,18 @@ TEXT_FORMAT = ("End your answer with the final list", "following this format")
 PROBLEM = [PlanProblem(kind="unknown_relation", message="left_off is not a relation")]
 
 
+_BUILT: dict = {}
+
+
 def _prompts(registry, name: str, structured: bool) -> dict[str, str]:
+    """Each call's prompt for family ``name`` (built once per module: the examples'
+    relations are extracted for the induction prompt)."""
+    if (name, structured) not in _BUILT:
+        _BUILT[name, structured] = _build(registry, name, structured)
+    return _BUILT[name, structured]
+
+
+def _build(registry, name: str, structured: bool) -> dict[str, str]:
     family = registry.family(name)
     lib = registry.relations
     case = family.dev_cases()[0]

@@ -25,8 +25,8 @@ def test_the_recording_covers_every_family_the_sets_ask_for():
     assert len(RECORDED) >= 60 and all(r["answers"] for r in RECORDED)
 
 
-#: Every fourth request replays in the fast tier (a few seconds); the rest with the full suite.
-CASES = [pytest.param(r, id=r["instruction"][:40], marks=() if i % 4 == 0 else pytest.mark.slow)
+#: Every eighth request replays in the fast tier (a few seconds); the rest with the full suite.
+CASES = [pytest.param(r, id=r["instruction"][:40], marks=() if i % 8 == 0 else pytest.mark.slow)
          for i, r in enumerate(RECORDED)]
 
 
