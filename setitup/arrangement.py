@@ -40,7 +40,7 @@ log = logging.getLogger(__name__)
 #: Groundings after the first for a planner that relaxes (``Planner.relaxes``) when relations
 #: stay unmet: each drops the failed relations of the lowest priority level present (or, with
 #: nothing to drop, tries the same plan with a new seed, like ``ground``'s own retry).
-MAX_RELAX_ROUNDS = 1
+MAX_RELAX_ROUNDS = 2
 
 Progress = Callable[[str], None]
 PoseLike = Pose | tuple[float, float, float] | list[float]
@@ -103,7 +103,9 @@ class Arrangement:
             report={
                 "status": "ok" if rep.ok else "best-effort",
                 "relations": [{"relation": c.relation, "holds": c.holds,
-                               "violation": c.violation, "margin": c.margin}
+                               "violation": c.violation, "margin": c.margin,
+                               "source": plan.sources.get(str(c.relation), "default"),
+                               "rank": plan.ranks.get(str(c.relation), 3)}
                               for c in rep.relations],
                 "satisfied": rep.satisfied, "total": len(rep.relations),
                 "failed": [c.relation for c in rep.relations if not c.holds],
@@ -454,6 +456,26 @@ def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
                        timings)
 
 
+#: Footprints nearer than this (table units) touch, for what gives way (``relax_failed``).
+TOUCHING = 0.05
+
+
+def touching(scene: Scene) -> dict[str, set[str]]:
+    """The objects each object's footprint touches or overlaps in a posed scene."""
+    import numpy as np
+
+    from setitup.geometry import separation
+
+    sizes, poses, names = scene.sizes(), scene.poses(), scene.names
+    i, j = np.triu_indices(len(names), 1)
+    depth, _axis = separation(sizes[i], poses[i], sizes[j], poses[j])
+    out: dict[str, set[str]] = {n: set() for n in names}
+    for a, b in zip(i[depth > -TOUCHING], j[depth > -TOUCHING], strict=True):
+        out[names[a]].add(names[b])
+        out[names[b]].add(names[a])
+    return out
+
+
 def _ground_relaxing(p: _Planned, first: Batch | None = None
                      ) -> tuple[Layout, Plan, dict[str, float]]:
     """Ground the plan; while it is not met and the planner relaxes, drop the failed
@@ -485,7 +507,9 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         colliding = {o for c in report.collisions for o in c.objects}
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
                                      plan.explicit, areas={o.name: o.size[0] * o.size[1]
-                                                           for o in base.objects})
+                                                           for o in base.objects},
+                                     sources=plan.sources,
+                                     near=touching(grounded.layout.scene))
         if dropped:
             say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
                 "again")

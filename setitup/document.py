@@ -45,6 +45,11 @@ class CheckedRelation(_Document):
     holds: bool
     violation: float
     margin: float | None = None
+    source: Literal["tidiness", "default", "wish", "explicit"] = Field(
+        default="default", description="who wanted it: a tidiness preference, the family's "
+        "default, a wish from the request, a relation asked for by name")
+    rank: int = Field(default=3, ge=0, le=8, description="what gives way first when "
+                      "relations cannot hold together: lowest first (planning.relax.rank)")
 
 
 class Collision(_Document):
@@ -57,6 +62,8 @@ class Relaxed(_Document):
 
     relation: GroundRelation
     level: str
+    source: Literal["tidiness", "default", "wish", "explicit"] = "default"
+    rank: int = Field(default=3, ge=0, le=8)
     why: str
 
 

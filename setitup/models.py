@@ -366,6 +366,14 @@ class Plan(_Model):
                                            description="relations the user asked for")
     relaxed: list[dict[str, Any]] = Field(default_factory=list,
                                           description="relations dropped, and why")
+    sources: dict[str, Literal["tidiness", "default", "wish", "explicit"]] = Field(
+        default_factory=dict, description="who wanted each relation, by its text "
+        "('left_of(fork_1, plate_1)'): a tidiness preference, a family default, a wish read "
+        "from the request, or a relation asked for by name; one missing is a default, or a "
+        "wish where it is among ``explicit`` (planning.relax.rank)")
+    ranks: dict[str, int] = Field(
+        default_factory=dict, description="each relation's rank, by its text: lowest gives "
+        "way first when relations cannot hold together (planning.relax.rank)")
     wishes: list[WishPredicate] = Field(
         default_factory=list, description="what the request asked, each as a predicate the "
         "layout is checked against after grounding (setitup.wishes)")

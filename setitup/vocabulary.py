@@ -65,6 +65,10 @@ class Vocabulary(BaseModel):
     hand_activities: dict[str, list[str]] = Field(
         default_factory=dict, description="activity -> words naming it, for a hand given "
         "per activity ('I write with my left hand')")
+    forms: list[str] = Field(
+        default_factory=list, description="plural nouns of the form a thing comes in "
+        "('bottles', 'jars', 'tubes'): after an object's word they make it plural ('the "
+        "perfume bottles' are all the perfumes) and belong to the mention")
 
     def merged(self, other: Vocabulary | None) -> Vocabulary:
         """This vocabulary with ``other``'s words added (lists merged, order kept)."""
@@ -85,7 +89,8 @@ class Vocabulary(BaseModel):
             measures=_merge_measures(self.measures, other.measures),
             room=lists(self.room, other.room),
             meanings=[*self.meanings, *[m for m in other.meanings if m not in self.meanings]],
-            hand_activities=lists(self.hand_activities, other.hand_activities))
+            hand_activities=lists(self.hand_activities, other.hand_activities),
+            forms=list(dict.fromkeys([*self.forms, *other.forms])))
 
     # -- what the readers use -------------------------------------------------------------
 

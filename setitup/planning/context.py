@@ -9,6 +9,7 @@ unknown objects), and hands its ``PlanBuilder`` to ``finish`` with the user's se
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from setitup.family import Catalog
@@ -187,7 +188,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
     seated = next((side for side, kind in u.room.items() if kind == "seat"), None)
+    owners = _owners(builder.relations, [a for a in anchors or [] if a])
+    mine = (anchors or [None])[min(u.speaker_index or 0, len(anchors or [None]) - 1)]
     for wish, placement in zip(u._wishes, u.placements, strict=True):
+        if mine is not None and len(seats) > 1:
+            _speakers_own(wish, u._text, owners, mine)
         if wish.detail.get("mine") and seated and seated != "front":
             # 'on my side' where the request put the speaker on a sofa along another side
             wish.kind = "end" if seated in ("left", "right") else "half"
@@ -256,6 +261,41 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                                    "understanding": {**u.model_dump(),
                                                      "seats": [_seat(s) for s in seats]},
                                    "notes": [*plan.notes, *u.notes]})
+
+
+def _owners(relations: list[GroundRelation], anchors: list[str]) -> dict[str, str]:
+    """Each object's place: the anchor (the dish at a seat) the family's relations tie it to
+    most closely (a breadth-first walk from every anchor at once, never through another)."""
+    graph: dict[str, set[str]] = {}
+    for g in relations:
+        for a in g.objects:
+            graph.setdefault(a, set()).update(o for o in g.objects if o != a)
+    owner = {a: a for a in anchors}
+    frontier = list(anchors)
+    while frontier:
+        step = []
+        for node in frontier:
+            for nxt in sorted(graph.get(node, ())):
+                if nxt not in owner:
+                    owner[nxt] = owner[node]
+                    step.append(nxt)
+        frontier = step
+    return owner
+
+
+def _speakers_own(wish: Wish, text: str, owners: dict[str, str], mine: str) -> None:
+    """'put *my* spoon behind *my* plate' at a table for two: of the spoons and plates the
+    words name, the speaker's (the ones the family ties to the speaker's dish)."""
+    start, end = wish.span
+
+    def theirs(names: list[str]) -> list[str]:
+        own = [n for n in names if owners.get(n) == mine]
+        return own if own and len(own) < len(names) else names
+
+    if re.search(r"\bmy\s+$", text[max(0, start - 8):start]) or re.match(r"my\b", wish.text):
+        wish.objects = theirs(list(wish.objects))
+    if wish.targets and re.search(r"\bmy\b", text[start:end][1:]):
+        wish.targets = theirs(list(wish.targets))
 
 
 def _account(u: Understanding, ctx: RuleContext) -> None:

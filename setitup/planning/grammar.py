@@ -127,7 +127,7 @@ _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|th
 _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
             r"along with\s+)(?:" + _DET + r"\s+)*$"
 _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
-        r"will|to|be|" \
+        r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at)|directly|" \

@@ -361,9 +361,32 @@ def override(defaults: list[GroundRelation], moved: set[str],
         reference_only = (g.relation in _REFERENCED and len(g.objects) == 2
                           and g.objects[0] not in moved and g.objects[0] not in held
                           and not any(names <= t for t in tied))
-        if not names & moved or reference_only:
+        if not names & moved:
             out.append(g)
-    return out
+        elif reference_only:
+            out.append(_retarget(g, defaults, moved))
+    return list({g.key(): g for g in out}.values())
+
+
+def _retarget(g: GroundRelation, defaults: list[GroundRelation], moved: set[str]
+              ) -> GroundRelation:
+    """A default placing Y beside a moved X, where X itself stood on that same side of a Z
+    that stays (the spoon right of the knife, the knife right of the plate), places Y beside
+    Z instead: a row keeps its order without the thing taken out of it (the spoon stays right
+    of the plate when the knife goes to the left). Otherwise Y follows X."""
+    if g.relation not in ("left_of", "right_of"):
+        return g
+    placed, reference = g.objects
+    seen = {reference}
+    while reference in moved:
+        before = next((d.objects[1] for d in defaults if d.relation == g.relation
+                       and len(d.objects) == 2 and d.objects[0] == reference
+                       and d.objects[1] != placed and d.objects[1] not in seen), None)
+        if before is None:
+            return g
+        reference = before
+        seen.add(reference)
+    return GroundRelation(relation=g.relation, objects=[placed, reference])
 
 
 def without(defaults: list[GroundRelation], gone: set[str]) -> list[GroundRelation]:

@@ -67,7 +67,24 @@ def plan(family: TaskFamily, instruction: str, scene: Scene, planner: str = "off
         return result
     if request is not None and request.relations and not method.reads_requests:
         result = with_relations(result, request, scene, reg.relations)
+    result = ranked(result, request, reg.relations)
     return result.attach(compile_graph(scene, result.relations, reg.relations))
+
+
+def ranked(result: Plan, request: Request | None, library) -> Plan:
+    """The plan with every relation's source and rank recorded (``planning.relax.rank``):
+    what gives way first when they cannot all hold, and what the report names."""
+    from setitup.planning.relax import rank, source
+
+    named = {str(GroundRelation(relation=r.relation, objects=r.objects))
+             for r in (request.relations if request is not None else [])}
+    asked = {str(g) for g in result.explicit}
+    sources = {str(g): result.sources.get(str(g)) or (
+        "explicit" if str(g) in named else source(g, asked)) for g in result.relations}
+    return result.model_copy(update={
+        "sources": sources,
+        "ranks": {k: rank(g, library, asked, sources)
+                  for k, g in zip(sources, result.relations, strict=True)}})
 
 
 def with_relations(result: Plan, request: Request, scene: Scene, library) -> Plan:

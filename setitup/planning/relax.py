@@ -1,10 +1,14 @@
 """Which relations give way first when a plan cannot be met, and the plan's self-check.
 
-Priorities follow what a person notices: an alignment or a symmetry missed makes a table less
-tidy; a region missed puts a thing in an odd place; a functional relation missed (a fork on the
-wrong side, a cup off its tray, a plate away from its diner's edge) makes it wrong. Each
-relation type says which it is (``RelationInfo.kind``), so a plugin's relation gives way like a
-built-in one. Relations the user asked for explicitly give way last of all.
+Every relation has a source and a rank. The source says who wanted it: a tidiness
+preference (from people's layouts), a family default (its rule program), or the user (a
+wish read from the request, or a relation asked for by name). Within a source the kind says
+what a person notices: an alignment or a symmetry missed makes a table less tidy; a region
+missed puts a thing in an odd place; a functional relation missed (a fork on the wrong side,
+a cup off its tray) makes it wrong. Each relation type says which kind it is
+(``RelationInfo.kind``), so a plugin's relation gives way like a built-in one. The rank is
+source first, kind second: any family default gives way before the user's wish, and a
+default that keeps a wish from holding is dropped, never the wish.
 """
 
 from __future__ import annotations
@@ -14,6 +18,9 @@ from collections.abc import Iterable
 from setitup.models import GroundRelation, Scene
 
 LEVELS = ("aesthetic", "region", "functional", "explicit")
+#: Where a relation came from, lowest rank first.
+SOURCES = ("tidiness", "default", "wish", "explicit")
+_KINDS = LEVELS[:3]
 
 
 def level(g: GroundRelation, library, explicit: set[str] = frozenset()) -> int:
@@ -21,14 +28,36 @@ def level(g: GroundRelation, library, explicit: set[str] = frozenset()) -> int:
     lacks counts as a region), 3 asked for by the user."""
     if str(g) in explicit:
         return 3
+    return _kind(g, library)
+
+
+def _kind(g: GroundRelation, library) -> int:
     relation = library.get(g.relation)
-    return LEVELS.index(relation.info.kind) if relation is not None else 1
+    return _KINDS.index(relation.info.kind) if relation is not None else 1
+
+
+def source(g: GroundRelation, explicit: set[str] = frozenset(),
+           sources: dict[str, str] | None = None) -> str:
+    """Who wanted ``g``: the plan's record (``Plan.sources``), else the user where it is
+    among the ``explicit`` relations, else the family."""
+    said = (sources or {}).get(str(g))
+    if said in SOURCES:
+        return said
+    return "wish" if str(g) in explicit else "default"
+
+
+def rank(g: GroundRelation, library, explicit: set[str] = frozenset(),
+         sources: dict[str, str] | None = None) -> int:
+    """0 (a tidiness alignment) to 8 (the user's functional wish): three kinds within each
+    source; a wish and a relation asked for by name share the top ranks."""
+    return min(SOURCES.index(source(g, explicit, sources)), 2) * 3 + _kind(g, library)
 
 
 def resolve_contradictions(relations: list[GroundRelation], scene: Scene, library,
-                           explicit: Iterable[GroundRelation] = (), max_rounds: int = 20
+                           explicit: Iterable[GroundRelation] = (), max_rounds: int = 20,
+                           sources: dict[str, str] | None = None
                            ) -> tuple[list[GroundRelation], list[dict]]:
-    """Drop the lowest-priority relation of each contradiction the static checker finds,
+    """Drop the lowest-ranked relation of each contradiction the static checker finds,
     until none is left. Returns the kept relations and what was dropped, and why."""
     from setitup.planning.checks import contradictions
 
@@ -43,28 +72,59 @@ def resolve_contradictions(relations: list[GroundRelation], scene: Scene, librar
         involved = [g for g in keep if str(g) in set(problem.relations)]
         if not involved:
             break
-        victim = min(involved, key=lambda g: (level(g, library, asked), -involved.index(g)))
+        victim = min(involved, key=lambda g: (rank(g, library, asked, sources),
+                                              -involved.index(g)))
         keep.remove(victim)
-        dropped.append({"relation": victim.model_dump(),
-                        "level": LEVELS[level(victim, library, asked)], "why": problem.message})
+        dropped.append(_dropped(victim, library, asked, sources, problem.message))
     return keep, dropped
 
 
 def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                  colliding: set[str], library, explicit: Iterable[GroundRelation] = (),
-                 max_level: int = 1, areas: dict[str, float] | None = None
+                 max_level: int = 1, areas: dict[str, float] | None = None,
+                 sources: dict[str, str] | None = None,
+                 near: dict[str, set[str]] | None = None
                  ) -> tuple[list[GroundRelation], list[dict]]:
-    """After a grounding that left ``failed`` relations unmet (or objects colliding): drop the
-    failed relations of the lowest priority level present, up to ``max_level`` (by default
-    aesthetic and region relations only: a fork is never moved off its side to make a layout
-    pass), or, when nothing droppable failed, the aesthetic relations of colliding objects,
-    and failing those the region relations of the smallest colliding object (``areas``: its
-    footprint), which is then free to move out of the way: objects collide where the
-    regions asked of them leave no room for both squarely (the grounding turns nothing to
-    make room: ``grounding.report.ASKEW``)."""
+    """After a grounding that left ``failed`` relations unmet (or objects colliding), what
+    gives way, lowest rank first (``rank``):
+
+    1. where a wish failed, every failed default and preference on the wish's objects: they
+       kept it from holding (the perfume kept right of the mirror the user sent to the left
+       end), whatever their kind; failing those, the region and tidiness relations of the
+       objects the layout put against the wish's (``near``: the objects each touches), which
+       held them where the wish needed room (the monitor kept central where the keyboard
+       was asked to the back);
+    2. else the failed preferences, and the failed defaults up to ``max_level`` (by default
+       aesthetic and region relations only: a fork is never moved off its side to make a
+       layout pass);
+    3. else, with objects colliding, the aesthetic relations of colliding objects, and
+       failing those the region relations of the smallest colliding object (``areas``: its
+       footprint), which is then free to move out of the way: objects collide where the
+       regions asked of them leave no room for both squarely (the grounding turns nothing
+       to make room: ``grounding.report.ASKEW``).
+
+    The user's wishes never give way here."""
     asked = {str(g) for g in explicit}
-    pool = [g for g in failed if level(g, library, asked) <= max_level]
-    why = "unmet after grounding"
+
+    def given(g: GroundRelation) -> bool:
+        return str(g) not in asked
+
+    wished = {o for g in failed if not given(g) for o in g.objects}
+    pool = [g for g in failed if given(g) and set(g.objects) & wished]
+    why = f"it kept your wish on {', '.join(sorted(wished))} from holding"
+    if pool:  # all of them: each stands in the wish's way
+        return ([g for g in relations if g not in pool],
+                [_dropped(g, library, asked, sources, why) for g in pool])
+    against = {o for w in wished for o in (near or {}).get(w, ())} - wished
+    if against:
+        pool = [g for g in relations if given(g) and set(g.objects) <= against and (
+            level(g, library, asked) <= 1 or source(g, asked, sources) == "tidiness")]
+        why = (f"it held {', '.join(sorted({o for g in pool for o in g.objects}))} where "
+               f"your wish on {', '.join(sorted(wished))} needed room")
+    if not pool:
+        pool = [g for g in failed if given(g) and (
+            level(g, library, asked) <= max_level or source(g, asked, sources) == "tidiness")]
+        why = "unmet after grounding"
     if not pool and colliding:
         pool = [g for g in relations
                 if level(g, library, asked) == 0 and set(g.objects) & colliding]
@@ -78,8 +138,16 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                    "where its regions left no room for both squarely")
     if not pool:
         return relations, []
-    lowest = min(level(g, library, asked) for g in pool)
-    victims = {str(g) for g in pool if level(g, library, asked) == lowest}
+    lowest = min(rank(g, library, asked, sources) for g in pool)
+    victims = {str(g) for g in pool if rank(g, library, asked, sources) == lowest}
     kept = [g for g in relations if str(g) not in victims]
-    return kept, [{"relation": g.model_dump(), "level": LEVELS[lowest], "why": why}
+    return kept, [_dropped(g, library, asked, sources, why)
                   for g in relations if str(g) in victims]
+
+
+def _dropped(g: GroundRelation, library, asked: set[str], sources: dict[str, str] | None,
+             why: str) -> dict:
+    """What the report says of a relation that gave way (``document.Relaxed``)."""
+    return {"relation": g.model_dump(), "level": LEVELS[level(g, library, asked)],
+            "source": source(g, asked, sources), "rank": rank(g, library, asked, sources),
+            "why": why}

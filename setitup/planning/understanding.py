@@ -661,12 +661,16 @@ class ObjectIndex:
                      or self.terms.get(phrase[:-2]) or self.terms.get(phrase[:-3] + "fe")
                      or self.terms.get(phrase[:-3] + "f"))
             one = _singular(phrase) if phrase not in self.terms else phrase
+            end = m.end()
+            if follow and follow.group(1) in active().forms and names:
+                # 'the perfume bottles': the form noun makes the word before it plural
+                end, phrase = m.end() + follow.end(), phrase + "s"
             if one != phrase and names:  # a plural names every thing of that head noun
                 names = set(names) | self.heads.get(one, set())
                 if len(names) == 1 and " " in one:  # '3 hot sauces': the sauces, not one
                     names |= self.heads.get(one.split()[-1], set())
             if names:
-                out.append((m.start(), m.end(), sorted(names, key=natural_key)))
+                out.append((m.start(), end, sorted(names, key=natural_key)))
         return out
 
 
