@@ -15,7 +15,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from setitup.models import GroundRelation, LLMUsage, PlanProblem, Table
+from setitup.models import GroundRelation, LLMUsage, ObjectMesh, PlanProblem, Table
 from setitup.request import Request
 from setitup.wishes import WishResult
 
@@ -36,6 +36,9 @@ class DocumentObject(_Document):
     render: str | None = None
     pose: list[float] = Field(min_length=3, max_length=3, description="x, y, theta")
     fixed: bool = False
+    mesh: ObjectMesh | None = Field(default=None, description="the mesh the object is made "
+                                    "from, with the transform from its frame to the "
+                                    "object's (docs/layout-format.md, Frames)")
 
 
 class CheckedRelation(_Document):

@@ -93,8 +93,41 @@ class Pose(_Model):
         return (self.x, self.y, self.theta)
 
 
+class ObjectMesh(_Model):
+    """The mesh file an object is made from, and how it sits in the object's frame.
+
+    Why a transform and not just a file: the planner works on a footprint rectangle
+    (``SceneObject.size``, table units) whose axes need not be the mesh's own; exporters,
+    the 3D render and the robot simulation must put the mesh back exactly where that
+    rectangle was planned. ``transform`` is the 4x4 matrix (row-major, metres) taking a
+    point of the mesh file, after ``scale`` and ``up``, to the object's frame: origin at
+    the footprint's centre on the table top, x along the footprint's length, z up.
+    """
+
+    file: str = Field(min_length=1, description="the mesh file (OBJ, STL, PLY, GLB/glTF); "
+                      "relative paths are relative to the scene or layout file's folder")
+    scale: PositiveFloat = Field(default=1.0, description="metres per mesh unit (0.001 for "
+                                 "a mesh in millimetres)")
+    up: Literal["x", "y", "z", "-x", "-y", "-z"] = Field(
+        default="z", description="the mesh's up axis, used when no stable pose is asked for")
+    resting: Literal["stable", "up"] = Field(
+        default="stable", description="stable: the most probable stable pose trimesh finds; "
+        "up: the mesh stands on its ``up`` axis as given")
+    transform: list[list[float]] | None = Field(
+        default=None, description="mesh file frame to object frame (4x4, metres); filled "
+        "in when the mesh is loaded")
+
+    @field_validator("transform")
+    @classmethod
+    def _four_by_four(cls, value: list[list[float]] | None) -> list[list[float]] | None:
+        if value is not None and (len(value) != 4 or any(len(r) != 4 for r in value)):
+            raise ValueError("a mesh transform is a 4x4 matrix")
+        return value
+
+
 class SceneObject(_Model):
-    """One object: a unique ``name`` (``fork_1``), its ``category`` (``fork``) and its box size."""
+    """One object: a unique ``name`` (``fork_1``), its ``category`` (``fork``) and its box size
+    (from its ``mesh`` where it has one)."""
 
     name: str = Field(pattern=NAME_PATTERN, max_length=64)
     category: str = Field(default="", pattern=r"^$|" + NAME_PATTERN, max_length=64)
@@ -102,6 +135,7 @@ class SceneObject(_Model):
     height: PositiveFloat | None = None
     render: str | None = Field(default=None, description="render primitive hint, e.g. 'plate'")
     pose: Pose | None = None
+    mesh: ObjectMesh | None = None
 
     @model_validator(mode="after")
     def _default_category(self) -> SceneObject:
