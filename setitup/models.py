@@ -99,9 +99,11 @@ class ObjectMesh(_Model):
     Why a transform and not just a file: the planner works on a footprint rectangle
     (``SceneObject.size``, table units) whose axes need not be the mesh's own; exporters,
     the 3D render and the robot simulation must put the mesh back exactly where that
-    rectangle was planned. ``transform`` is the 4x4 matrix (row-major, metres) taking a
-    point of the mesh file, after ``scale`` and ``up``, to the object's frame: origin at
-    the footprint's centre on the table top, x along the footprint's length, z up.
+    rectangle was planned. ``transform`` is the rigid 4x4 matrix (row-major, metres) taking
+    a point of the mesh file, multiplied by ``scale``, to the object's frame: origin at the
+    footprint's centre on the table top, x along the footprint's length (``size[0]``), z up;
+    ``transform @ [scale * p, 1]``. The up axis and the resting pose are inside it: a
+    reader applies ``scale`` and then ``transform``, nothing else (``setitup.meshes``).
     """
 
     file: str = Field(min_length=1, description="the mesh file (OBJ, STL, PLY, GLB/glTF); "
