@@ -16,7 +16,7 @@ STAMP := $(VENV)/.setitup-installed
 $(STAMP): pyproject.toml constraints.txt $(addsuffix /pyproject.toml,$(PLUGINS))
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,plot,e2e,llm,serve,test,ray]' \
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[torch,render,plot,e2e,llm,serve,test,ray,sim]' \
 		$(addprefix -e ,$(PLUGINS))
 	touch $(STAMP)
 

@@ -10,6 +10,7 @@ from .batch import batch
 from .common import DEBUG
 from .evaluate import evaluate
 from .execute import execute, scramble
+from .export import export_command
 from .induce import induce
 from .plan import plan
 from .plugins import plugins
@@ -57,6 +58,7 @@ app.command("arrange")(arrange)
 app.command("batch")(batch)
 app.command("execute")(execute)
 app.command("scramble")(scramble)
+app.command("export")(export_command)
 app.command("eval")(evaluate)
 app.command("induce")(induce)
 app.command("add-relation")(add_relation)

@@ -97,6 +97,9 @@ def arrange(
     request_file: Path | None = REQUEST_OPTION,
     relation: list[str] = RELATION_OPTION,
     strict: bool = STRICT_OPTION,
+    export_format: str | None = typer.Option(
+        None, "--export", help="then export the layout into OUT/export/ as urdf, mjcf, glb "
+        "or usd (setitup export; mjcf and usd need: pip install 'setitup[sim]')"),
     json_out: bool = JSON_OPTION,
 ) -> None:
     """Arrange the objects for the instruction; write layout.json, topdown.png and render.png.
@@ -111,6 +114,10 @@ def arrange(
     from setitup.registry import get_registry
 
     t_import = time.perf_counter()
+    if export_format is not None:
+        from setitup.export import check_format
+
+        export_format = check_format(export_format.lower())  # before the work, not after
     reg = get_registry()
     t_plugins = time.perf_counter()
     for record in reg.errors:
@@ -134,6 +141,11 @@ def arrange(
                               progress=lambda m: status.update(m), started=t_start)
     doc = result.document()
     typed = LayoutDocument.model_validate(doc)
+    if export_format is not None:
+        from .export import export_layout
+
+        written["export"] = export_layout(folder / "layout.json", export_format,
+                                          folder / "export")
     executed = _execute(result, present, folder, seed) if execute else None
     if json_out:
         if executed is not None:
