@@ -98,7 +98,7 @@ class Arrangement:
             table=self.scene.table,
             objects=[{"name": o.name, "category": o.category, "size": list(o.size),
                       "height": o.height, "render": o.render, "pose": list(o.pose.as_tuple()),
-                      "fixed": o.name in fixed} for o in self.scene.objects],
+                      "fixed": o.name in fixed, "mesh": o.mesh} for o in self.scene.objects],
             relations=list(self.relations),
             report={
                 "status": "ok" if rep.ok else "best-effort",

@@ -20,6 +20,7 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, RootModel
 
 from setitup.errors import InvalidInputError
 from setitup.io import validate
+from setitup.meshes import mesh_spec, object_from_mesh
 from setitup.models import NAME_PATTERN, Example, Plan, Scene, SceneObject, Table, natural_key
 from setitup.render.meshes import BUILT_IN, RenderPrimitive
 from setitup.vocabulary import Vocabulary
@@ -196,7 +197,8 @@ class TaskFamily(ABC):
         return {}
 
     def objects(self, names: list[str]) -> Scene:
-        """A scene of catalog objects from names (``fork_1``) or ``name:LxD`` specs."""
+        """A scene of catalog objects from names (``fork_1``), ``name:LxD`` specs or mesh
+        files (``mug_1:mug.obj``, ``setitup.meshes``)."""
         objects = [self.scene_object(n) for n in names]
         seen: set[str] = set()
         for obj in objects:
@@ -211,11 +213,17 @@ class TaskFamily(ABC):
     def scene_object(self, spec: str) -> SceneObject:
         spec = spec.strip()
         name, _, size = spec.partition(":")
+        mesh = mesh_spec(name, size) if size else None
+        if mesh is not None:  # name:FILE[@SCALE][@AXIS], a mesh file (setitup.meshes)
+            found = self.catalog().find(name)
+            known = {"category": found.category, "render": found.render} if found else {}
+            return object_from_mesh(name, mesh[0], table=self.table, **mesh[1], **known)
         if size:
             m = re.fullmatch(r"\s*([0-9.]+)\s*[xX*]\s*([0-9.]+)\s*(?:[xX*]\s*([0-9.]+))?\s*", size)
             if not m:
                 raise InvalidInputError(f"object {spec!r}: a size is LENGTHxDEPTH[xHEIGHT], "
-                                        f"e.g. {name}:0.3x0.3")
+                                        f"e.g. {name}:0.3x0.3, or a mesh file (.obj, .stl, "
+                                        ".ply, .glb, .gltf)")
             found = self.catalog().find(name)
             height = float(m.group(3)) if m.group(3) else (found.height if found else 0.1)
             data = {"name": name, "size": (float(m.group(1)), float(m.group(2))),

@@ -96,11 +96,16 @@ def load_request(path: str | Path):
 
 
 def load_scene(path: str | Path) -> Scene:
-    """A layout document (``{"table": ..., "objects": [...]}``) from a JSON file."""
+    """A layout document (``{"table": ..., "objects": [...]}``) from a JSON file; an object
+    given by ``"mesh": FILE`` gets its size from the mesh, the file resolved against the scene
+    file's folder (``setitup.meshes.scene_data``)."""
+    from setitup.meshes import scene_data
+
     data = read_json(path)
     if not isinstance(data, dict):
         raise InvalidInputError(f"{path}: a scene is a JSON object with 'objects', got "
                                 f"{type(data).__name__}")
+    data = scene_data(data, Path(path).resolve().parent, str(path))
     return validate(Scene, data, str(path))
 
 

@@ -1,6 +1,7 @@
 """A 3D picture of a layout: PyBullet's TinyRenderer (CPU, headless) over mesh primitives.
 
-Each object becomes a mesh from its render primitive and height (plates are flat discs, bowls
+An object given by a mesh file is drawn as that mesh (``setitup.meshes``); any other
+becomes a mesh from its render primitive and height (plates are flat discs, bowls
 open rings on a base, glasses cylinders, cutlery thin bars, a laptop a base with an open lid, a
 monitor a screen on a stand, a lamp a base, pole and shade), stretched to its footprint and
 turned by theta. The camera looks at the table from the front, about 45 degrees down, like the
@@ -18,6 +19,7 @@ from setitup import geometry
 from setitup.models import Scene, SceneObject
 from setitup.render import meshes
 from setitup.render.topdown import colour
+from setitup.robot import SCALE
 
 TABLE_THICKNESS = 0.05
 
@@ -73,6 +75,21 @@ class Renderer:
             self.shapes[key] = shape
         return self.shapes[key]
 
+    def _mesh_shape(self, obj: SceneObject, rgba: tuple) -> int:
+        """An object given by a mesh file drawn as that mesh, not as a primitive: its
+        vertices in the object's frame (``setitup.meshes.placed_mesh``), metres to table
+        units."""
+        m = obj.mesh
+        key = ("mesh", m.file, m.scale, m.up, m.resting, str(m.transform), rgba)
+        if key not in self.shapes:
+            p = self.p
+            v, idx, n = meshes.flat_shaded(object_mesh(obj, 1.0 / SCALE))
+            self.shapes[key] = p.createVisualShape(p.GEOM_MESH, vertices=v.tolist(),
+                                                   indices=idx.tolist(), normals=n.tolist(),
+                                                   rgbaColor=list(rgba),
+                                                   physicsClientId=self.client)
+        return self.shapes[key]
+
     def _body(self, shape: int, position, yaw: float = 0.0) -> None:
         p = self.p
         self.bodies.append(p.createMultiBody(
@@ -93,8 +110,11 @@ class Renderer:
         for obj, base in stacked(scene):
             rgb = tuple(c / 255 for c in colour(obj.category))
             x, y, theta = obj.pose.as_tuple()
-            shape = self._shape(_render_kind(obj), obj.size[0], obj.size[1],
-                                float(obj.height or 0.1), (*rgb, 1.0))
+            if obj.mesh is not None:
+                shape = self._mesh_shape(obj, (*rgb, 1.0))
+            else:
+                shape = self._shape(_render_kind(obj), obj.size[0], obj.size[1],
+                                    float(obj.height or 0.1), (*rgb, 1.0))
             self._body(shape, [x, y, base], theta)
         target = [t.length / 2, t.depth / 2, 0.0]
         dist = 0.95 * max(t.length, t.depth)
@@ -108,6 +128,16 @@ class Renderer:
                                             lightDirection=[1, -1, 2],
                                             physicsClientId=self.client)
         return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[..., :3]
+
+
+def object_mesh(obj: SceneObject, per_metre: float) -> meshes.Mesh:
+    """The mesh of an object given by a mesh file, in its object frame, in units of
+    ``1 / per_metre`` metres (``1 / SCALE``: table units; the simulation's ``scale / SCALE``:
+    its metres, the mesh kept over its planned footprint)."""
+    from setitup.meshes import placed_mesh
+
+    v, f = placed_mesh(obj.mesh)
+    return v * per_metre, f
 
 
 def stacked(scene: Scene) -> list[tuple[SceneObject, float]]:

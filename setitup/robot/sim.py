@@ -4,7 +4,8 @@ The world: z up, metres; the table frame's origin (front-left corner) at the wor
 top at z = 0, 1 table unit = ``scale`` metres (0.32 unless the family says otherwise: the
 paper's 33 cm laptop is then about 1 unit wide). Objects look like the renderer's meshes
 (``setitup.render.meshes``) and collide as their footprints extruded to their heights (a
-cylinder for round things), with mass (density x volume, inertia from trimesh) and friction.
+cylinder for round things; an object given by a mesh file looks like its mesh and collides as
+its convex hull), with mass (density x volume, inertia from trimesh) and friction.
 The Panda (``pybullet_data``'s ``franka_panda/panda.urdf``, the URDF of the PyBullet Panda
 demo, which turns its world Y up; here Z is up) stands on a rail 10 cm off one long edge of
 the table (the back, or the front where tall things stand at the back: ``rail_side_for``),
@@ -48,7 +49,13 @@ import numpy as np
 
 from setitup.models import Scene, SceneObject
 from setitup.render import meshes
-from setitup.render.scene3d import TABLE_THICKNESS, _render_kind, family_primitives, stacked
+from setitup.render.scene3d import (
+    TABLE_THICKNESS,
+    _render_kind,
+    family_primitives,
+    object_mesh,
+    stacked,
+)
 from setitup.render.topdown import colour
 from setitup.robot import SCALE
 
@@ -188,8 +195,11 @@ class Simulation:
     def _body(self, obj: SceneObject, z: float) -> int:
         p, c, k = self.p, self.client, self.s.scale
         h = float(obj.height or 0.1) * k
-        v, f = meshes.primitive(_render_kind(obj), obj.size[0] * k, obj.size[1] * k, h,
-                                family_primitives())
+        if obj.mesh is not None:  # the mesh itself, over the footprint it was planned as
+            v, f = object_mesh(obj, k / SCALE)
+        else:
+            v, f = meshes.primitive(_render_kind(obj), obj.size[0] * k, obj.size[1] * k, h,
+                                    family_primitives())
         vv, idx, normals = meshes.flat_shaded((v, f))
         rgb = [x / 255 for x in colour(obj.category)]
         visual = p.createVisualShape(p.GEOM_MESH, vertices=vv.tolist(), indices=idx.tolist(),
@@ -198,15 +208,20 @@ class Simulation:
         # The body collides as its footprint extruded to its height (a cylinder for round
         # things): the render shapes' hulls (a mirror's panel over a narrow stand, a lamp's
         # shade) make top-heavy bodies that fall over before anyone touches them.
+        # An object given by a mesh file collides as its mesh's convex hull (Bullet hulls
+        # the vertices it is given), its mass and inertia that hull's.
         sx, sy = obj.size[0] * k, obj.size[1] * k
-        if _render_kind(obj) in ROUND:
+        if obj.mesh is not None:
+            solid = (v, f)
+        elif _render_kind(obj) in ROUND:
             solid = meshes.frustum(0.5, 0.5, h)
             solid = (solid[0] * [sx, sy, 1.0], solid[1])
         else:
             solid = meshes.box(sx, sy, h)
-        collision = p.createCollisionShape(p.GEOM_MESH, vertices=solid[0].tolist(),
+        mass, com, inertia, hull = _mass_properties(*solid, self.s.density)
+        points = hull if obj.mesh is not None else solid[0]
+        collision = p.createCollisionShape(p.GEOM_MESH, vertices=points.tolist(),
                                            physicsClientId=c)
-        mass, com, inertia = _mass_properties(*solid, self.s.density)
         x, y, theta = obj.pose.as_tuple()
         body = p.createMultiBody(baseMass=mass, baseCollisionShapeIndex=collision,
                                  baseVisualShapeIndex=visual,
@@ -648,7 +663,9 @@ def reach_of(table, scale: float, offset: float = RAIL_OFFSET,
 
 
 def _mass_properties(v: np.ndarray, f: np.ndarray, density: float):
-    """Mass, centre of mass and principal inertia of the convex hull (what Bullet collides)."""
+    """Mass, centre of mass and principal inertia of the convex hull (what Bullet collides),
+    and the hull's vertices (what it is given to collide: a scanned mesh's hundred thousand
+    vertices hulled once here, not by Bullet)."""
     import trimesh
 
     hull = trimesh.Trimesh(v, f, process=True).convex_hull
@@ -656,7 +673,7 @@ def _mass_properties(v: np.ndarray, f: np.ndarray, density: float):
     mass = max(density * volume, 0.02)
     hull.density = mass / volume
     inertia = np.maximum(np.diag(hull.moment_inertia), 1e-7)
-    return mass, hull.center_mass, inertia
+    return mass, hull.center_mass, inertia, np.asarray(hull.vertices)
 
 
 def angle_error(obj: SceneObject, a: float, b: float) -> float:
