@@ -228,31 +228,24 @@ def mesh_path(obj, base_dir: Path) -> Path:
 
 
 def load_mesh(obj, base_dir: Path):
-    """The object's mesh in its frame (metres): the file's vertices times ``scale``, through
-    ``transform``. A missing or unreadable file, or a mesh without its transform, raises
-    ``InvalidInputError`` naming the object."""
+    """The object's mesh in its frame (metres): ``setitup.meshes.placed_mesh``, the file's
+    vertices times ``scale`` through ``transform``. A missing file raises
+    ``InvalidInputError`` naming the object and the file."""
     import trimesh
 
-    mesh_info = obj.mesh
+    from setitup.meshes import placed_mesh
+
     path = mesh_path(obj, base_dir)
     if not path.is_file():
         raise InvalidInputError(f"object {obj.name!r}: mesh file {path} not found")
-    if mesh_info.transform is None:
-        raise InvalidInputError(f"object {obj.name!r}: its mesh {mesh_info.file} has no "
-                                "transform to the object's frame (a layout setitup arrange "
-                                "wrote has one)")
     try:
-        mesh = trimesh.load(str(path), force="mesh", process=True)
-    except Exception as exc:  # trimesh raises many kinds for a bad file
-        raise InvalidInputError(f"object {obj.name!r}: mesh file {path} is unreadable: "
-                                f"{exc}".splitlines()[0]) from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise InvalidInputError(f"object {obj.name!r}: mesh file {path} holds no triangles")
-    mesh = trimesh.Trimesh(np.asarray(mesh.vertices, float), np.asarray(mesh.faces),
-                           process=True)
-    mesh.apply_scale(float(mesh_info.scale))
-    mesh.apply_transform(np.asarray(mesh_info.transform, float))
-    return mesh
+        v, f = placed_mesh(obj.mesh.model_copy(update={"file": str(path.resolve())}))
+    except InvalidInputError as exc:  # named after the file's stem: name the object
+        text = str(exc)
+        if text.startswith("object "):
+            text = text.split(": ", 1)[-1]
+        raise InvalidInputError(f"object {obj.name!r}: {text}") from None
+    return trimesh.Trimesh(np.array(v), np.array(f), process=True)
 
 
 def _mass(body: Body, density: float | None = None) -> None:
