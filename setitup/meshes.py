@@ -162,6 +162,11 @@ def _stable_rotation(mesh, name: str, path: Path) -> np.ndarray:
 def analyse(mesh, name: str, path: Path, scale: float, up: str, resting: str
             ) -> tuple[np.ndarray, tuple[float, float], float]:
     """``(transform, (a, b), height)`` of a loaded mesh, in metres (module docstring)."""
+    vertices = np.asarray(mesh.vertices, float)
+    spread = np.linalg.svd(vertices - vertices.mean(0), compute_uv=False)
+    if len(vertices) < 4 or spread[-1] <= 1e-9 * spread[0]:  # before qhull fails on it
+        raise InvalidInputError(f"object {name!r}: mesh {path} has no extent in some "
+                                "direction (a flat or degenerate mesh)")
     rot = _UP[up]
     if resting == "stable":
         turned = mesh.copy()
