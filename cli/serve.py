@@ -82,6 +82,9 @@ def serve(
                                 "get to finish at shutdown"),
     cors: list[str] = typer.Option([], "--cors-origin", help="allow browser calls from "
                                    "this origin (repeatable; none by default)"),
+    meshes: Path | None = typer.Option(None, "--meshes", help="folder requests may name mesh "
+                                       "files in (name:FILE, a scene object's mesh), relative "
+                                       "to it; without it a request naming a mesh is refused"),
     api_base: str | None = API_BASE_OPTION,
     llm_option: list[str] = LLM_OPTION,
     max_cost: float | None = MAX_COST_OPTION,
@@ -91,6 +94,8 @@ def serve(
     from setitup.serve.app import LOOPBACK, ServeConfig
 
     token = _token(token_file)
+    if meshes is not None and not meshes.is_dir():
+        raise InvalidInputError(f"--meshes {meshes}: no such folder")
     if host not in LOOPBACK and token is None:
         fail(f"--host {host} serves beyond this machine: give --token-file with a bearer "
              "token (or bind 127.0.0.1)")
@@ -99,7 +104,8 @@ def serve(
                          threads=threads,
                          token=token, cors=list(cors), max_objects=max_objects,
                          max_time=max_time, overrun=overrun, grace=grace,
-                         llm=settings.model_dump(mode="json"))
+                         llm=settings.model_dump(mode="json"),
+                         meshes=None if meshes is None else meshes.resolve())
     shown = f"[{host}]" if ":" in host else host
     console.print(f"setitup serving on http://{shown}:{port} ({workers} worker(s) of "
                   f"{config.threads} thread(s), queue {queue}); the viewer is at /, the API "

@@ -16,6 +16,7 @@ import logging
 import threading
 from contextlib import asynccontextmanager
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -60,6 +61,9 @@ class ServeConfig:
     llm: dict[str, Any] | None = None  # LLMSettings of --api-base/--llm-option/--max-cost
     layouts: int = 256  # recent layouts kept for /layouts/{id}
     preload: dict[str, dict[str, Any]] = field(default_factory=dict)  # id -> layout document
+    # The folder requests may name mesh files in (relative to it; ``serve.meshfolder``);
+    # None: a request naming a mesh is refused.
+    meshes: Path | None = None
 
 
 class Guard:

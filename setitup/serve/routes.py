@@ -9,13 +9,14 @@ from __future__ import annotations
 from importlib import resources
 from typing import Any
 
-from fastapi import APIRouter, Depends, Request
+from fastapi import APIRouter, Depends, Query, Request
 from fastapi.responses import FileResponse, JSONResponse, RedirectResponse, Response
 from pydantic import BaseModel, ConfigDict, Field
 
 from setitup.calls import ArrangeCall, PlanCall
 from setitup.models import GroundRelation
 from setitup.serve import work
+from setitup.serve.meshfolder import MeshRoute, relative_document
 from setitup.serve.problems import HTTPProblem
 from setitup.serve.service import Service, together_key
 from setitup.serve.store import VIEWS
@@ -38,10 +39,12 @@ def service(request: Request) -> Service:
 
 def links(layout_id: str) -> dict[str, str]:
     return {"self": f"/layouts/{layout_id}", "topdown": f"/layouts/{layout_id}/topdown.png",
-            "render": f"/layouts/{layout_id}/render.png", "viewer": f"/?layout={layout_id}"}
+            "render": f"/layouts/{layout_id}/render.png", "viewer": f"/?layout={layout_id}",
+            "export": f"/layouts/{layout_id}/export?format=glb"}
 
 
-api_router = APIRouter()
+#: Every API route reads a body's mesh files under the meshes folder only (``meshfolder``).
+api_router = APIRouter(route_class=MeshRoute)
 
 
 @api_router.get("/health")
@@ -96,7 +99,7 @@ async def arrange(request: ArrangeCall, svc: Service = Depends(service)):
     result = await svc.run(work.arrange_together_task, request.model_dump(mode="json"),
                            config.llm, budget, timeout=budget + config.overrun,
                            listed=True, key=together_key(request, budget))
-    document = result["document"]
+    document = relative_document(result["document"], config.meshes)
     layout_id = svc.store.add(document)
     return {"id": layout_id, "links": links(layout_id), **document}
 
@@ -145,6 +148,22 @@ async def render(layout_id: str, view: str, svc: Service = Depends(service)):
                              timeout=svc.config.overrun))["png"]
         svc.store.keep_render(layout_id, view, png)
     return Response(png, media_type="image/png")
+
+
+@api_router.get("/layouts/{layout_id}/export")
+async def export(layout_id: str, fmt: str = Query(..., alias="format", description="urdf, "
+                                                  "mjcf, glb or usd"),
+                 svc: Service = Depends(service)):
+    """The layout for a simulator or viewer (docs/export.md): GLB and USD as their one file,
+    URDF and MJCF as a zip of the scene file and its meshes."""
+    document = svc.store.get(layout_id)
+    if document is None:
+        raise HTTPProblem(404, f"no layout {layout_id!r} here")
+    meshes = svc.config.meshes
+    out = await svc.run(work.export_task, document, fmt,
+                        None if meshes is None else str(meshes), timeout=svc.config.overrun)
+    return Response(out["data"], media_type=out["media_type"],
+                    headers={"Content-Disposition": f'attachment; filename="{out["name"]}"'})
 
 
 viewer_router = APIRouter(include_in_schema=False)

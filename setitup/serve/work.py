@@ -190,3 +190,27 @@ def render_task(document: dict[str, Any], view: str) -> dict[str, Any]:
         return {"png": render_3d(scene)}
     except Exception as exc:
         return failure(exc)
+
+
+#: What ``GET /layouts/{id}/export`` answers: the one self-contained file of GLB and USD, a
+#: zip of the folder (scene file, meshes) of URDF and MJCF.
+EXPORT_TYPES = {"glb": "model/gltf-binary", "usd": "model/vnd.usda", "urdf": "application/zip",
+                "mjcf": "application/zip"}
+
+
+def export_task(document: dict[str, Any], fmt: str, base_dir: str | None) -> dict[str, Any]:
+    """``GET /layouts/{id}/export?format=``: ``{"data": bytes, "name", "media_type"}``
+    (``setitup.export``), its mesh files found under ``base_dir`` (the meshes folder)."""
+    from setitup.document import LayoutDocument
+    from setitup.export import check_format, files, zipped
+
+    try:
+        check_format(fmt)
+        written = files(LayoutDocument.model_validate(document), fmt, base_dir or ".")
+        if len(written) == 1:
+            ((name, data),) = written.items()
+        else:
+            name, data = f"layout-{fmt}.zip", zipped(written)
+        return {"data": data, "name": name, "media_type": EXPORT_TYPES[fmt]}
+    except Exception as exc:
+        return failure(exc)
