@@ -64,10 +64,13 @@ def arrange(
                                            help="what the user asked (default: the family's "
                                                 "shipped example request)"),
     objects: list[str] = typer.Option([], "--objects", "-o",
-                                      help="catalog names (fork_1) or name:LxD, comma-separated "
-                                           "or repeated"),
+                                      help="catalog names (fork_1), name:LxD, or name:FILE for "
+                                           "a mesh (.obj .stl .ply .glb .gltf; FILE@0.001 for a "
+                                           "mesh in mm, FILE@y to stand it on its y axis; "
+                                           "docs/meshes.md), comma-separated or repeated"),
     scene_file: Path | None = typer.Option(None, "--scene", help="scene JSON (table, objects "
-                                           "with sizes, optional current poses)"),
+                                           "with sizes or \"mesh\": FILE, optional current "
+                                           "poses)"),
     fixed: list[str] = typer.Option([], "--fixed", help="NAME=x,y,theta: keep this object "
                                     "exactly here (repeatable); NAME alone keeps its --scene pose"),
     planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),

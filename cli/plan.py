@@ -40,7 +40,8 @@ def plan(
     instruction: str | None = typer.Option(None, "--instruction", "-i",
                                            help="what the user asked (or give --request)"),
     objects: list[str] = typer.Option(..., "--objects", "-o", help="object names from the "
-                                      "family catalog (fork_1, plate_2) or name:LxD for others; "
+                                      "family catalog (fork_1, plate_2), name:LxD or "
+                                      "name:FILE (a mesh file, docs/meshes.md) for others; "
                                       "comma-separated or repeated"),
     planner: str = typer.Option("offline", "--planner", "-p", help=PLANNER_HELP),
     model: str | None = MODEL_OPTION,
