@@ -309,9 +309,9 @@ def _scene_object(item: dict, i: int, base_dir: Path, source: str,
 
 @lru_cache(maxsize=64)
 def _placed(file: str, scale: float, up: str, resting: str,
-            transform: tuple[tuple[float, ...], ...] | None) -> tuple[np.ndarray, np.ndarray]:
+            transform: tuple[tuple[float, ...], ...] | None,
+            name: str) -> tuple[np.ndarray, np.ndarray]:
     path = Path(file)
-    name = path.stem
     mesh = load_mesh(path, name)
     if transform is None:
         matrix = analyse(mesh, name, path, scale, up, resting)[0]
@@ -325,11 +325,13 @@ def _placed(file: str, scale: float, up: str, resting: str,
     return v, f
 
 
-def placed_mesh(mesh: ObjectMesh) -> tuple[np.ndarray, np.ndarray]:
+def placed_mesh(mesh: ObjectMesh, name: str | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``(vertices (V, 3), faces (F, 3))`` of an object's mesh in its object frame, metres:
-    what the 3D render and the robot simulation draw and collide (read-only, cached)."""
+    what the 3D render and the robot simulation draw and collide (read-only, cached). A
+    file gone since is one line naming the object (``name``; the file's stem if not given)."""
     transform = tuple(tuple(row) for row in mesh.transform) if mesh.transform else None
-    return _placed(mesh.file, mesh.scale, mesh.up, mesh.resting, transform)
+    return _placed(mesh.file, mesh.scale, mesh.up, mesh.resting, transform,
+                   name or Path(mesh.file).stem)
 
 
 def mesh_spec(name: str, spec: str) -> tuple[str, dict[str, Any]] | None:

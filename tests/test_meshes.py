@@ -226,6 +226,14 @@ def test_a_layout_with_a_transform_is_read_back_as_it_was_written(three, tmp_pat
     assert load_scene(path).objects[0] == obj
 
 
+def test_a_mesh_file_gone_since_the_layout_is_one_line_naming_the_object(tmp_path):
+    trimesh.creation.box([0.2, 0.1, 0.05]).export(tmp_path / "tray.obj")
+    obj = object_from_mesh("tray_1", tmp_path / "tray.obj")
+    (tmp_path / "tray.obj").unlink()
+    with pytest.raises(InvalidInputError, match=r"^object 'tray_1': mesh .*tray.obj: no such"):
+        placed_mesh(obj.mesh, obj.name)
+
+
 def test_the_3d_render_draws_the_mesh_not_its_box(three):
     pytest.importorskip("pybullet")
     from setitup.render.scene3d import Renderer

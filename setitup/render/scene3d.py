@@ -136,7 +136,7 @@ def object_mesh(obj: SceneObject, per_metre: float) -> meshes.Mesh:
     its metres, the mesh kept over its planned footprint)."""
     from setitup.meshes import placed_mesh
 
-    v, f = placed_mesh(obj.mesh)
+    v, f = placed_mesh(obj.mesh, obj.name)
     return v * per_metre, f
 
 
