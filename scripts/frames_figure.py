@@ -9,8 +9,8 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.patches import Polygon
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "images" / "frames.svg"
 YAW = math.radians(20)  # the table's yaw in the world
