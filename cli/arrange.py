@@ -102,7 +102,7 @@ def arrange(
     strict: bool = STRICT_OPTION,
     export_format: str | None = typer.Option(
         None, "--export", help="then export the layout into OUT/export/ as urdf, mjcf, glb "
-        "or usd (setitup export; mjcf and usd need: pip install 'setitup[sim]')"),
+        "or usd (setitup export; mjcf and usd need: pip install 'setitup\\[sim]')"),
     json_out: bool = JSON_OPTION,
 ) -> None:
     """Arrange the objects for the instruction; write layout.json, topdown.png and render.png.

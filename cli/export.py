@@ -9,7 +9,7 @@ import typer
 from .common import errors_as_messages
 
 FORMAT_HELP = ("urdf (PyBullet), mjcf (MuJoCo), glb (glTF viewers) or usd (Isaac); mjcf and "
-               "usd need the sim extra: pip install 'setitup[sim]'")
+               "usd need the sim extra: pip install 'setitup\\[sim]'")
 TABLE_POSE_HELP = ("x,y,z,yaw: where the table top's front-left corner (the layout's origin) "
                    "is in the world, metres and radians (default 0,0,0,0)")
 
