@@ -1,0 +1,100 @@
+"""What gives way when relations cannot all hold: ranks by source, then kind; the user's
+wishes never give way (planning.relax)."""
+
+from setitup.models import GroundRelation, Scene
+from setitup.planning.relax import rank, relax_failed, resolve_contradictions, source
+
+
+def g(*args):
+    return GroundRelation(relation=args[0], objects=list(args[1:]))
+
+
+def test_a_wish_outranks_every_default_and_a_default_every_tidiness_preference(relations):
+    wish = {str(g("near_left_edge", "mirror"))}
+    sources = {str(g("horizontally_aligned", "a", "b")): "tidiness"}
+    ranks = {
+        "tidiness": rank(g("horizontally_aligned", "a", "b"), relations, wish, sources),
+        "default region": rank(g("central_column", "mirror"), relations, wish),
+        "default functional": rank(g("right_of", "perfume_small", "mirror"), relations, wish),
+        "wish region": rank(g("near_left_edge", "mirror"), relations, wish),
+    }
+    assert list(ranks) == sorted(ranks, key=ranks.get)
+    assert len(set(ranks.values())) == 4
+    assert source(g("near_left_edge", "mirror"), wish) == "wish"
+    assert source(g("central_column", "mirror"), wish) == "default"
+
+
+def test_the_failed_defaults_on_a_failed_wish_give_way_whatever_their_kind(relations):
+    plan = [g("right_of", "perfume_small", "mirror"), g("left_of", "serum", "mirror"),
+            g("near_back_edge", "perfume_small"), g("near_left_edge", "mirror")]
+    wish = [g("near_left_edge", "mirror")]
+    failed = [g("right_of", "perfume_small", "mirror"), g("left_of", "serum", "mirror"),
+              g("near_left_edge", "mirror")]
+    kept, dropped = relax_failed(plan, failed, set(), relations, wish)
+    assert [d["relation"] for d in dropped] == [["right_of", "perfume_small", "mirror"],
+                                                ["left_of", "serum", "mirror"]]
+    assert all(d["source"] == "default" and d["level"] == "functional" for d in dropped)
+    assert "your wish on mirror" in dropped[0]["why"]
+    assert kept == [g("near_back_edge", "perfume_small"), g("near_left_edge", "mirror")]
+    # without the wish the same functional defaults stay (a fork is never moved off its side)
+    assert relax_failed(plan, failed[:2], set(), relations)[1] == []
+
+
+def test_the_regions_of_what_a_failed_wish_touches_give_way(relations):
+    plan = [g("near_back_edge", "keyboard"), g("central_column", "monitor"),
+            g("on_vertical_centreline", "monitor"), g("right_half", "mug")]
+    wish = [g("near_back_edge", "keyboard")]
+    near = {"keyboard": {"monitor"}, "monitor": {"keyboard"}, "mug": set()}
+    kept, dropped = relax_failed(plan, [g("near_back_edge", "keyboard")], set(), relations,
+                                 wish, near=near)
+    assert [d["relation"] for d in dropped] == [["central_column", "monitor"],
+                                                ["on_vertical_centreline", "monitor"]]
+    assert "where your wish on keyboard needed room" in dropped[0]["why"]
+    assert g("right_half", "mug") in kept and g("near_back_edge", "keyboard") in kept
+    # with nothing touching it, nothing of others gives way
+    assert relax_failed(plan, [g("near_back_edge", "keyboard")], set(), relations, wish,
+                        near={})[1] == []
+
+
+def test_a_tidiness_preference_that_failed_gives_way_before_a_default(relations):
+    plan = [g("right_of", "cup", "plate"), g("horizontally_aligned", "cup", "plate")]
+    sources = {str(g("right_of", "cup", "plate")): "tidiness"}
+    _kept, dropped = relax_failed(plan, [g("right_of", "cup", "plate")], set(), relations,
+                                  sources=sources)
+    assert [d["relation"] for d in dropped] == [["right_of", "cup", "plate"]]
+    assert dropped[0]["source"] == "tidiness"
+
+
+def test_a_contradiction_between_a_wish_and_a_default_drops_the_default(relations):
+    scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": "knife_1", "size": [0.05, 0.4]},
+        {"name": "serving_plate_1", "size": [0.5, 0.5]}]})
+    wish = g("left_of", "knife_1", "serving_plate_1")
+    default = g("right_of", "knife_1", "serving_plate_1")
+    kept, dropped = resolve_contradictions([default, wish], scene, relations, [wish])
+    assert kept == [wish]
+    assert dropped[0]["relation"] == ["right_of", "knife_1", "serving_plate_1"]
+    assert dropped[0]["source"] == "default" and dropped[0]["rank"] < rank(
+        wish, relations, {str(wish)})
+
+
+def test_a_row_keeps_its_order_when_one_of_it_is_moved_out():
+    from setitup.models import GroundRelation
+    from setitup.planning.placements import override
+
+    def r(*a):
+        return GroundRelation(relation=a[0], objects=list(a[1:]))
+
+    defaults = [r("right_of", "knife_1", "plate_1"), r("right_of", "spoon_1", "knife_1"),
+                r("right_of", "glass_1", "spoon_1"), r("left_of", "napkin_1", "plate_1")]
+    kept = override(defaults, moved={"knife_1"})
+    assert r("right_of", "spoon_1", "plate_1") in kept  # re-targeted past the knife
+    assert r("right_of", "glass_1", "spoon_1") in kept
+    assert not any("knife_1" in x.objects for x in kept)
+    # two moved in a row: past both
+    kept = override(defaults, moved={"knife_1", "spoon_1"})
+    assert r("right_of", "glass_1", "plate_1") in kept
+    # a reference with no default on that side: the placed one follows it
+    kept = override([r("right_of", "perfume_small", "mirror"), r("central_column", "mirror")],
+                    moved={"mirror"})
+    assert kept == [r("right_of", "perfume_small", "mirror")]
