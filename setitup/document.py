@@ -51,7 +51,7 @@ class CheckedRelation(_Document):
     source: Literal["tidiness", "default", "wish", "explicit"] = Field(
         default="default", description="who wanted it: a tidiness preference, the family's "
         "default, a wish from the request, a relation asked for by name")
-    rank: int = Field(default=3, ge=0, le=8, description="what gives way first when "
+    rank: int = Field(default=3, ge=0, le=6, description="what gives way first when "
                       "relations cannot hold together: lowest first (planning.relax.rank)")
 
 
@@ -66,7 +66,7 @@ class Relaxed(_Document):
     relation: GroundRelation
     level: str
     source: Literal["tidiness", "default", "wish", "explicit"] = "default"
-    rank: int = Field(default=3, ge=0, le=8)
+    rank: int = Field(default=3, ge=0, le=6)
     why: str
 
 

@@ -48,9 +48,11 @@ def source(g: GroundRelation, explicit: set[str] = frozenset(),
 
 def rank(g: GroundRelation, library, explicit: set[str] = frozenset(),
          sources: dict[str, str] | None = None) -> int:
-    """0 (a tidiness alignment) to 8 (the user's functional wish): three kinds within each
-    source; a wish and a relation asked for by name share the top ranks."""
-    return min(SOURCES.index(source(g, explicit, sources)), 2) * 3 + _kind(g, library)
+    """0 (a tidiness alignment) to 6 (the user's): three kinds within tidiness and within the
+    defaults; a wish and a relation asked for by name share rank 6 whatever their kind (of
+    two wishes that contradict, the one said later gives way, not the one of a lesser kind)."""
+    said = SOURCES.index(source(g, explicit, sources))
+    return 6 if said >= 2 else said * 3 + _kind(g, library)
 
 
 def resolve_contradictions(relations: list[GroundRelation], scene: Scene, library,
