@@ -504,7 +504,8 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
             notes.append("relaxed re-grounding not started (time budget)")
             break
         failed = [c.relation for c in report.relations if not c.holds]
-        colliding = {o for c in report.collisions for o in c.objects}
+        # an object pushed off the table is as stuck as one colliding
+        colliding = {o for c in report.collisions for o in c.objects} | set(report.off_table)
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
                                      plan.explicit, areas={o.name: o.size[0] * o.size[1]
                                                            for o in base.objects},

@@ -288,6 +288,8 @@ def _clear_centre(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 def _pairs(w: WishPredicate) -> list[tuple[str, str]]:
     a, b = w.objects, w.targets
+    if len(a) > 1 and set(a) == set(b):  # 'not in a pile': each against the others
+        return [(x, y) for x in a for y in b if x != y]
     if len(a) == len(b):
         return list(zip(a, b, strict=True))
     return [(x, y) for x in a for y in b[:1] or []] if len(b) == 1 else \

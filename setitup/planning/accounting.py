@@ -152,7 +152,7 @@ def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
                 head = re.match(r"\s*\S+(?:\s+not)?", text[max(a, 0):])
                 used.append((max(a, 0), max(a, 0) + head.end()))
         if readings and not mine and not taken_back and re.search(_PLACE_WORD, text) and not any(
-                r.startswith(("seating", "not wanted", "handedness")) for r in readings) and not (
+                r.startswith(("seat", "not wanted", "handedness")) for r in readings) and not (
                 any(r.startswith("room") for r in readings) and not laid):
             warnings.append(f"did not turn the placement in {text!r} into relations")
             out.append(ClauseReading(text=text, status="not understood", readings=readings))

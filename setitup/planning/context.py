@@ -191,8 +191,9 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     owners = _owners(builder.relations, [a for a in anchors or [] if a])
     mine = (anchors or [None])[min(u.speaker_index or 0, len(anchors or [None]) - 1)]
     for wish, placement in zip(u._wishes, u.placements, strict=True):
+        _handed_person(wish, u, places, owners)
         if mine is not None and len(seats) > 1:
-            _speakers_own(wish, u._text, owners, mine)
+            _owners_said(wish, u._text, owners, places)
         if wish.detail.get("mine") and seated and seated != "front":
             # 'on my side' where the request put the speaker on a sofa along another side
             wish.kind = "end" if seated in ("left", "right") else "half"
@@ -283,19 +284,56 @@ def _owners(relations: list[GroundRelation], anchors: list[str]) -> dict[str, st
     return owner
 
 
-def _speakers_own(wish: Wish, text: str, owners: dict[str, str], mine: str) -> None:
-    """'put *my* spoon behind *my* plate' at a table for two: of the spoons and plates the
-    words name, the speaker's (the ones the family ties to the speaker's dish)."""
+#: Whose a thing is, said before it: 'my', 'my guest's', 'his', 'the kid's'.
+_WHOSE = (r"\b(?:(?P<my>my)|(?:my|our|the) (?P<who>[a-z]+)'s|(?P<pron>his|her|their))\s+$")
+_CHILD_WORDS = r"kid|child|son|daughter|baby|toddler|boy|girl|grandson|granddaughter"
+
+
+def _owners_said(wish: Wish, text: str, owners: dict[str, str],
+                 places: dict[str, list[tuple[Seat, str | None]]]) -> None:
+    """'put *my* spoon behind *my* plate', '*my guest's* plate on the right' at a table for
+    two or more: of the things the words name, those of the person said (the ones the
+    family ties to that person's dish)."""
     start, end = wish.span
 
-    def theirs(names: list[str]) -> list[str]:
-        own = [n for n in names if owners.get(n) == mine]
+    def dish(m: re.Match | None) -> str | None:
+        if m is None:
+            return None
+        if m.group("pron") and wish.people:  # 'his': the person the wish is about
+            who = wish.people[0]
+        else:
+            who = "speaker" if m.group("my") else (
+                "child" if re.fullmatch(_CHILD_WORDS, m.group("who") or "") else "other")
+        return next((o for _s, o in places.get(who, []) if o), None)
+
+    def theirs(names: list[str], anchor: str | None) -> list[str]:
+        own = [n for n in names if anchor is not None and owners.get(n) == anchor]
         return own if own and len(own) < len(names) else names
 
-    if re.search(r"\bmy\s+$", text[max(0, start - 8):start]) or re.match(r"my\b", wish.text):
-        wish.objects = theirs(list(wish.objects))
+    said = re.search(_WHOSE, text[max(0, start - 24):start]) or re.match(
+        r"(?P<my>my)\b(?P<who>)(?P<pron>)", wish.text)
+    wish.objects = theirs(list(wish.objects), dish(said))
     if wish.targets and re.search(r"\bmy\b", text[start:end][1:]):
-        wish.targets = theirs(list(wish.targets))
+        wish.targets = theirs(list(wish.targets), next(
+            (o for _s, o in places.get("speaker", []) if o), None))
+
+
+def _handed_person(wish: Wish, u: Understanding, places: dict, owners: dict[str, str]
+                   ) -> None:
+    """'Dad's a leftie so his things go on the other side': the person of that hand (the
+    reading names them by the hand), and of the things the words name, theirs."""
+    said = next((w for w in wish.people if w in ("left_handed", "right_handed")), None)
+    if said is None:
+        return
+    hand = said.split("_")[0]
+    speaker = u.speaker_index or 0
+    named = [p.name for i, p in enumerate(u.persons) if p.handedness == hand and i != speaker]
+    named += [p.name for p in u.persons if p.handedness == hand]
+    wish.people = [named[0]] if named else ["other"]
+    dish = next((o for _s, o in places.get(wish.people[0], []) if o), None)
+    own = [n for n in wish.objects if owners.get(n) == dish]
+    if dish is not None and own:
+        wish.objects = own
 
 
 def _account(u: Understanding, ctx: RuleContext) -> None:

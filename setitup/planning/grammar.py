@@ -99,7 +99,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
     (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right) )"
-     r"?edge", "edge", False),
+     r"?edge|along (?:the |my |our )?(?P<along>back|front|far|near)(?: side| wall)?(?: of the "
+     r"(?:\w+ )?(?:table|desk))?", "edge", False),
 ]
 #: Verbs whose object is the group they place: "stack the books", "line up the cans".
 VERB_FIRST: list[tuple[str, str]] = [
@@ -116,7 +117,7 @@ NEGATED: dict[str, str | None] = {
     "centreline": "clear_centre", "edge": "clear_edges", "together": "apart",
     "apart": "together", "not_on": "on", "away": "next", "aside": "reach",
     "front": None, "behind": None, "left": "right", "right": "left", "corner": None,
-    "end": "clear_edges", "stack": None, "row": None, "sorted": None,
+    "end": "clear_edges", "stack": "not_on", "row": None, "sorted": None,
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other",
@@ -132,6 +133,7 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at)|directly|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
+        r"out(?!\s+of\b)|" \
         r"please)\s+)*"
 #: A new clause after "and" or a comma: a subject or an imperative verb.
 _STARTER = r"(?:i|i'm|i'll|i'd|i've|we|we're|we'd|we'll|you|he|she|they|it|it's|there|" \
@@ -454,16 +456,34 @@ def _nothing_else(t: str, clause: Clause, wishes: list[Wish], everything: list[s
                  detail={"whole_table": True})] if rest else []
 
 
+#: A hand named as a person's: 'a leftie', 'left-handed', 'a southpaw'.
+_HANDED = (r"\b(?:(?P<h>left|right)[- ]hand(?:ed|er)|(?P<h2>left|right)(?:ie|y|ies|ys)|"
+           r"southpaws?)\b")
+
+
 def _other_side(t: str, g: Group, at: int, clause: Clause, negated: list) -> Wish | None:
     """'the mug has to go on my *other side*' (the side not named before: 'with my right
-    elbow'), 'keep the laptop away from *that side*' (the side named before)."""
+    elbow'), 'keep the laptop away from *that side*' (the side named before); 'Dad's a
+    leftie so *his chopsticks go on the other side*': the side of a hand named as a
+    person's is the other side from the usual, their own hand's side of their dish."""
     m = re.match(r"(?:(?P<neg>away from|clear of|off|out of|not on|far from) |(?:on|to|at) )"
                  r"(?:my |the |his |her |their |that |this )?(?P<which>other|that|this|same) "
                  r"(?:side|end|half)\b", t[at:clause.end])
     if not m:
         return None
-    side = re.findall(r"\b(left|right)\b", t[:g.start if m.group("which") != "that"
-                                               else at])
+    before = t[:g.start if m.group("which") != "that" else at]
+    handed = list(re.finditer(_HANDED, before))
+    plain = [s for s in re.finditer(r"\b(left|right)\b", before)
+             if not any(h.start() <= s.start() < h.end() for h in handed)]
+    whose = re.search(r"\b(my|his|her|their)\s+$", t[max(0, g.start - 8):g.start])
+    if (handed and whose and m.group("which") == "other" and not m.group("neg")
+            and (not plain or plain[-1].start() < handed[-1].start())):
+        hand = handed[-1].group("h") or handed[-1].group("h2") or "left"
+        stop = at + m.end()
+        return Wish("their_side", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    detail={"lr": hand}, negated=_is_negated(g.start, negated),
+                    people=["speaker" if whose.group(1) == "my" else f"{hand}_handed"])
+    side = re.findall(r"\b(left|right)\b", before)
     if not side:
         return None
     half = side[-1]
@@ -703,6 +723,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
         detail = {k: v for k, v in m.groupdict().items() if v}
         if detail.pop("other", None):
             detail["side"] = "other"
+        if "along" in detail:  # 'along the back of the table': by that edge
+            detail["edge"] = detail.pop("along")
         wish = Wish(kind, list(g.objects), "", (g.start, phrase_end), negated=neg,
                     detail=detail)
         if binary and not _target(t, clause, wish, nxt, phrase_end, end, previous):
@@ -882,6 +904,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.negated:
         opposite = NEGATED.get(wish.kind)
         wish.detail["asked"] = wish.kind
+        if wish.kind == "stack" and not wish.targets:  # 'not in a pile': none on another
+            wish.targets = list(wish.objects)
         wish.kind = opposite if opposite else "unsupported_negation"
     if wish.kind == "centre":  # the biggest at the centre, the rest around it
         wish.objects = sorted(wish.objects, key=lambda n: -sizes.get(n, 0.0))

@@ -365,7 +365,24 @@ def override(defaults: list[GroundRelation], moved: set[str],
             out.append(g)
         elif reference_only:
             out.append(_retarget(g, defaults, moved))
+    # What still follows a moved object goes where it goes: its own regions, which kept it
+    # by the object's old place (the guest's napkin on the centre column when the guest's
+    # plate is sent to the right), give way; its edge stays (a setting stays at its diner's).
+    followers: set[str] = set()
+    while True:  # and what follows a follower (the spoon beside the knife beside the plate)
+        more = {g.objects[0] for g in out if g.relation in _REFERENCED and len(g.objects) == 2
+                and g.objects[1] in moved | followers} - followers - moved
+        if not more:
+            break
+        followers |= more
+    out = [g for g in out if not (set(g.objects) <= followers and g.relation in _FOLLOWS_AWAY)]
     return list({g.key(): g for g in out}.values())
+
+
+#: The regions a follower of a moved object loses (its edges it keeps).
+_FOLLOWS_AWAY = {"central_column", "central_row", "left_half", "right_half", "front_half",
+                 "back_half", "on_vertical_centreline", "on_horizontal_centreline",
+                 "centered_table", "vertical_symmetry_on_table", "horizontal_symmetry_on_table"}
 
 
 def _retarget(g: GroundRelation, defaults: list[GroundRelation], moved: set[str]

@@ -129,7 +129,8 @@ def _given_places(u: Understanding, seats: list[Seat]) -> list[WishPredicate]:
     names = [p.name for p in u.persons]
     out = []
     for i, p in enumerate(u.persons):
-        if p.source != "request":
+        said = p.speaker and p.seat is not None and p.seat == u._seat_said  # in the prose
+        if p.source != "request" and not said:
             continue
         if p.seat is not None:
             out.append(WishPredicate(text=f"{p.name} at the {p.seat}", kind="seat",

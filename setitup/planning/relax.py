@@ -92,10 +92,11 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
 
     1. where a wish failed, every failed default and preference on the wish's objects: they
        kept it from holding (the perfume kept right of the mirror the user sent to the left
-       end), whatever their kind; failing those, the region and tidiness relations of the
-       objects the layout put against the wish's (``near``: the objects each touches), which
-       held them where the wish needed room (the monitor kept central where the keyboard
-       was asked to the back);
+       end), whatever their kind; failing those, the defaults that tie other objects to
+       the wish's (the serum kept left of the mirror); failing those, the region and
+       tidiness relations of the objects the layout put against the wish's (``near``: the
+       objects each touches), which held them where the wish needed room (the monitor kept
+       central where the keyboard was asked to the back);
     2. else the failed preferences, and the failed defaults up to ``max_level`` (by default
        aesthetic and region relations only: a fork is never moved off its side to make a
        layout pass);
@@ -117,10 +118,15 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
     if pool:  # all of them: each stands in the wish's way
         return ([g for g in relations if g not in pool],
                 [_dropped(g, library, asked, sources, why) for g in pool])
+    ties = [g for g in relations if given(g) and len(g.objects) > 1
+            and set(g.objects) & wished and not set(g.objects) <= wished]
+    if ties:  # what ties other things to the wish's objects: the tie goes, not the wish
+        why = f"it tied {', '.join(sorted(wished))} where your wish did not hold"
+        return ([g for g in relations if g not in ties],
+                [_dropped(g, library, asked, sources, why) for g in ties])
     against = {o for w in wished for o in (near or {}).get(w, ())} - wished
-    if against:
-        pool = [g for g in relations if given(g) and set(g.objects) <= against and (
-            level(g, library, asked) <= 1 or source(g, asked, sources) == "tidiness")]
+    if against:  # lowest rank first: their tidiness, then regions, then the rest
+        pool = [g for g in relations if given(g) and set(g.objects) <= against]
         why = (f"it held {', '.join(sorted({o for g in pool for o in g.objects}))} where "
                f"your wish on {', '.join(sorted(wished))} needed room")
     if not pool:
@@ -136,8 +142,10 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
             smallest = min(colliding, key=lambda o: (areas.get(o, 0.0), o))
             pool = [g for g in relations if level(g, library, asked) == 1
                     and g.objects == [smallest]]
-            why = (f"{smallest} collided with {', '.join(sorted(colliding - {smallest}))} "
-                   "where its regions left no room for both squarely")
+            others = sorted(colliding - {smallest})
+            why = (f"{smallest} collided with {', '.join(others)} where its regions left no "
+                   "room for both squarely" if others else
+                   f"{smallest} was pushed off the table where its regions left it no room")
     if not pool:
         return relations, []
     lowest = min(rank(g, library, asked, sources) for g in pool)

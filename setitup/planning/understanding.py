@@ -108,6 +108,7 @@ class Understanding(BaseModel):
     _count: Any = PrivateAttr(default=None)
     _hand: Any = PrivateAttr(default=None)
     _speaker: bool = PrivateAttr(default=False)
+    _seat_said: str | None = PrivateAttr(default=None)  # the edge the speaker sits at
     _wishes: list = PrivateAttr(default_factory=list)
     _replaced: list = PrivateAttr(default_factory=list)  # wishes a correction took back
     _room_spans: list = PrivateAttr(default_factory=list)  # where the room was described
@@ -517,7 +518,8 @@ SEATING_PHRASES: dict[str, str] = {
     "side_by_side": r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|"
                     r"\bsame side\b|\bshoulder to shoulder\b|\bon one side\b|"
                     r"\bbeside one another\b",
-    "across": r"\bacross from\b|\bfacing each other\b|\bface to face\b|\bopposite\b|"
+    "across": r"\b(?:(?:straight|directly|right) )?across from\b|\bfacing each other\b|"
+              r"\bface to face\b|\bopposite\b|"
               r"\bface each other\b|\bon (?:each|either|both) sides?\b|\bacross the table\b",
 }
 
@@ -723,6 +725,9 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     for clause in parts:  # quantities: 'no more than 30cm from it'
         wishes += measures.read_measures(t, clause, groups, [
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"])
+    seated = [m.span() for m in re.finditer(SPEAKER_SEAT, t)]
+    wishes = [w for w in wishes if not any(a <= w.span[0] and w.span[1] <= b + 1
+                                           for a, b in seated)]  # where the speaker sits
     wishes.sort(key=lambda w: w.span[0])
     wishes, replaced = corrections.replace_wishes(t, wishes)
     u._replaced = [old for old, _new in replaced]
@@ -783,7 +788,25 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         total = max_people
     u.people_said = total
     u._count, u._hand, u._speaker = count, hand, speaker_present(t)
+    said = list(re.finditer(SPEAKER_SEAT, t))
+    if said:
+        u._seat_said = _SEAT_EDGE[said[-1].group("lr") or said[-1].group("fb")]
+        u._speaker = True
     return u
+
+
+#: Where the speaker says they sit: 'I'll sit at the left end', 'set my place at the far
+#: side of the table'. A left or right *side* is not an edge (it may be a part of the front),
+#: so only an end or edge is read for left and right.
+SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i want to|i'm|"
+                r"i am|i'd|let me)\s+(?:sit|sitting|be sitting|be seated|seated|take a seat|"
+                r"have a seat)|(?:set|put|lay|make|place|have)\s+(?:up\s+)?my\s+(?:place|"
+                r"setting|place setting|seat|spot|cover)|my\s+(?:place|seat|spot|setting)\s+"
+                r"(?:is|goes|should be|will be))\s+(?:at|on|by|along)\s+(?:the\s+)?"
+                r"(?:(?P<lr>left|right)(?:[- ]hand)?\s+(?:end|edge)|(?P<fb>far|back|front|near)"
+                r"\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk))?")
+_SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
+              "front": "front", "near": "front"}
 
 
 #: Words a reading of people uses beyond the count nouns: the speaker, ages, twins.
@@ -894,7 +917,12 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         said = f"as {r.means!r}" if r.means else "no wish of its own"
         return f"{said} (like {r.like!r}, {r.similarity:.2f})", [(0, len(c))]
 
+    def seat(c: str) -> Reading | None:  # 'I'll sit at the left end'
+        found = _spans(SPEAKER_SEAT, c)
+        return (f"you sit at the {u._seat_said}", found) if found and u._seat_said else None
+
     return [("people", people), ("handedness", handedness), ("seating", seating),
+            ("seat", seat),
             ("negation", unwanted), ("correction", correction), ("handedness", echo),
             ("room", room_said), ("by example", by_example)]
 
@@ -957,6 +985,8 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
     if hand.denied and not (hand.speaker or hand.others or hand.count or hand.all):
         for p in persons:
             p.handedness = "right"
+    if speaker and u._seat_said:  # 'I'll sit at the left end' (planning.asked.seat_as_asked)
+        persons[0].seat = u._seat_said
     u.persons = persons
     return persons
 

@@ -39,25 +39,16 @@ Words -> geometry (centres unless said; W the table's length, D its depth):
   left / right of my plate: on the diner's side, |dx| >= 0.15, centres within 0.8 (kinds SQ4)
   behind X: centre beyond X's back edge (larger y), within X's x-span
 """
-import argparse
-import glob
+import functools
 import itertools
-import json
 import math
 import os
-import re
-import shutil
-import subprocess
 import sys
-import tempfile
-import time
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(REPO, "..", "shared", "requests"))
-from geom import area, corners, overlap  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, ".."))
+import runner  # noqa: E402  (../runner.py: what the request sets share)
 from requests import FAMILIES, TIE_KINDS, TIES, WARN_ABOUT, R  # noqa: E402  (requests.py beside this file, not the HTTP library)
 
 SIDE = 0.1          # how far beyond the middle a "left/right side" object's centre must be
@@ -65,50 +56,8 @@ NEXT = 0.15         # "next to": the gap between the footprints
 SKEW = math.radians(2)
 
 
-def _seg_dist(p, a, b):
-    ax, ay = b[0] - a[0], b[1] - a[1]
-    L2 = ax * ax + ay * ay
-    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * ax + (p[1] - a[1]) * ay) / L2))
-    return math.hypot(p[0] - a[0] - t * ax, p[1] - a[1] - t * ay)
-
-
-class L:
-    def __init__(self, doc):
-        self.D = doc["table"]["depth"]; self.W = doc["table"]["length"]
-        self.o = {o["name"]: o for o in doc["objects"]}
-    def x(self, n): return self.o[n]["pose"][0]
-    def y(self, n): return self.o[n]["pose"][1]
-    def d(self, a, b): return math.hypot(self.x(a) - self.x(b), self.y(a) - self.y(b))
-    def front(self, n): return self.y(n) < self.D / 2
-    def on(self, a, b): return overlap(self.o[a], self.o[b]) >= 0.9 * area(corners(self.o[a]))
-    def off(self, a, b): return overlap(self.o[a], self.o[b]) <= 0.1 * area(corners(self.o[a]))
-    def share(self, a, b): return overlap(self.o[a], self.o[b]) / area(corners(self.o[a]))
-    def names(self, prefix): return sorted(n for n in self.o if n.startswith(prefix))
-    def nearest(self, n, cands): return min(cands, key=lambda c: self.d(n, c))
-    def diner_side(self, item, plate):
-        """'left'/'right' of item beside plate, as the diner at plate's edge sees it."""
-        dx = self.x(item) - self.x(plate)
-        return ("right" if dx > 0 else "left") if self.front(plate) else ("left" if dx > 0 else "right")
-    def central(self, n): return abs(self.x(n) - self.W / 2) <= self.W / 4 and abs(self.y(n) - self.D / 2) <= self.D / 6
-    def xy(self, *ns): return " ".join(f"{n}=({self.x(n):.2f},{self.y(n):.2f})" for n in ns)
-    def ext(self, n):
-        """(xmin, xmax, ymin, ymax) of n's footprint."""
-        c = corners(self.o[n])
-        return min(p[0] for p in c), max(p[0] for p in c), min(p[1] for p in c), max(p[1] for p in c)
-    def gap(self, a, b):
-        """Shortest distance between the footprints of a and b (0 when they touch or overlap)."""
-        if overlap(self.o[a], self.o[b]) > 1e-9:
-            return 0.0
-        ca, cb = corners(self.o[a]), corners(self.o[b])
-        return min(min(_seg_dist(p, q[i - 1], q[i]) for p in P for i in range(len(q)))
-                   for P, q in ((ca, cb), (cb, ca)))
-    def reach(self, n, seat=None):
-        """Distance of n's centre from a seat (default: the speaker's, the middle of the front edge)."""
-        sx, sy = seat if seat else (self.W / 2, 0.0)
-        return math.hypot(self.x(n) - sx, self.y(n) - sy)
-    def speaker_plate(self, plates):
-        """The plate nearest the speaker's seat."""
-        return min(plates, key=self.reach)
+class L(runner.Layout):
+    """runner.Layout, with the words of the wishes and the askew test."""
     # ---- the words of the wishes (module docstring)
     def left_side(self, n): return self.x(n) <= self.W / 2 - SIDE
     def right_side(self, n): return self.x(n) >= self.W / 2 + SIDE
@@ -154,13 +103,7 @@ def mine(s, prefix):
 # ------------------------------------------------------------------ the checks
 # Each: id -> (what it asks, function(s) -> (ok, measured)).
 CHECKS = {}
-
-
-def check(rid, what):
-    def deco(f):
-        CHECKS[rid] = (what, f)
-        return f
-    return deco
+check = functools.partial(runner.check, CHECKS)
 
 
 # ================================================================ DF: dining
@@ -398,207 +341,25 @@ def _(s):
 
 
 # ------------------------------------------------------------------ running
-def _norm(w):
-    return re.sub(r"\s+", " ", re.sub(r"^\s*warn(ing)?s?\s*:\s*", "", w, flags=re.I)).strip()
-
-
-def warnings_of(doc, stderr):
-    """Warnings the tool gave: report.warnings, plus any warning on stderr not already among them
-    (stderr wraps long lines: a 'warning:' line runs on until a blank or a new prefixed line)."""
-    w = []
-    rep = (doc or {}).get("report") or {}
-    for x in rep.get("warnings") or []:
-        w.append(_norm(x if isinstance(x, str) else json.dumps(x)))
-    chunks, cur = [], None
-    for line in stderr.splitlines():
-        if re.match(r"^\s*warn(ing)?s?\b", line, re.I):
-            cur = [line]; chunks.append(cur)
-        elif cur is not None and line.strip() and not re.match(r"^\s*(\w+:|\[|error|info)", line, re.I):
-            cur.append(line)
-        else:
-            cur = None
-    for c in chunks:
-        t = _norm(" ".join(c))
-        if t and not any(t == x or t in x or x in t for x in w):
-            w.append(t)
-    return w
-
-
-def about_check(w, keys):
-    """Is warning w about the part the check judges? Only the user's words it quotes and the object
-    it names first ('candle: ...') are matched against the request's WARN_ABOUT words."""
-    quoted = re.findall(r"(?:^|\s)'([^']+)'(?=\W|$)", w)
-    head = re.match(r"^([\w.-]+):\s", w)
-    text = " ".join(quoted + ([head[1]] if head else [])) if (quoted or head) else w
-    return any(k in text.lower() for k in keys)
-
-
-def read_doc(stdout, od):
-    if "{" in stdout:
-        try:
-            return json.loads(stdout[stdout.find("{"):])
-        except ValueError:
-            pass
-    for f in sorted(glob.glob(os.path.join(od, "**", "layout.json"), recursive=True)):
-        if os.path.dirname(os.path.relpath(f, od)).startswith("seed"):
-            continue  # another seed's output, under seed 0's folder
-        with open(f) as fh:
-            return json.load(fh)
-    return None
-
-
-def default_setitup():
-    for c in ("./.venv/bin/setitup", os.path.join(REPO, ".venv", "bin", "setitup"),
-              os.environ.get("SETITUP", ""), shutil.which("setitup") or ""):
-        if c and os.access(c, os.X_OK):
-            return c
-    return "./.venv/bin/setitup"
-
-
-def family_of(rid):
-    return rid.rstrip("0123456789")
-
-
-def judge(rc, doc, fn):
-    """(verdict, measured): True only when rc is 0, the wish holds and nothing is askew; None when
-    there is no layout or the check crashed."""
-    if doc is None:
-        return None, None
-    try:
-        s = L(doc)
-        ok, measured = fn(s)
-        ok = bool(ok)
-    except KeyError as e:  # an object the check needs is not in the layout: the tool lost it
-        return False, f"check could not find {e}"
-    except Exception:  # a bug in the check itself: say so loudly, never count it as a pass
-        traceback.print_exc()
-        return None, "CHECK BUG: " + traceback.format_exc().strip().splitlines()[-1]
-    why = [] if ok else ["wish not held"]
+def faults(rc, s):
+    """What fails a case besides the wish: a non-zero exit, objects askew."""
+    why = []
     if rc != 0:
         why.append(f"exit {rc}")
     sk = s.askew()
     if sk:
         why.append("askew: " + ", ".join(f"{n} {v:.1f} deg off" for n, v in sorted(sk.items())))
-    return not why, ("; ".join(why) + " | " if why else "") + measured
+    return why
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--setitup", default=default_setitup())
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--only", default="")
-    ap.add_argument("--rejudge", action="store_true",
-                    help="judge the outputs already under --out again, without running setitup")
-    ap.add_argument("--seeds", type=int, default=1,
-                    help="run each request at seeds 0..N-1 (each seed is one case)")
-    a = ap.parse_args()
-    if a.rejudge and not a.out:
-        sys.exit("--rejudge needs --out DIR")
-    if a.seeds < 1:
-        sys.exit("--seeds must be at least 1")
-    out = a.out or tempfile.mkdtemp(prefix="defaults-")
-    os.makedirs(out, exist_ok=True)
-    only = set(filter(None, a.only.split(",")))
-    unknown = only - {r[0] for r in R}
-    if unknown:
-        sys.exit(f"unknown ids: {', '.join(sorted(unknown))}")
-    missing = {r[0] for r in R} - set(CHECKS)
-    if missing:
-        sys.exit(f"requests without a check: {', '.join(sorted(missing))}")
-    passed = n = 0
-    results = []
-    old = {}
-    if os.path.exists(os.path.join(out, "results.jsonl")):
-        with open(os.path.join(out, "results.jsonl")) as fh:
-            old = {(r["id"], r.get("seed", 0)): r for r in map(json.loads, filter(str.strip, fh))}
-    for rid, fam, ins, objs in R:
-        if only and rid not in only:
-            continue
-        what, fn = CHECKS[rid]
-        for seed in range(a.seeds):
-            od = os.path.join(out, rid) if seed == 0 else os.path.join(out, rid, f"seed{seed}")
-            label = rid if a.seeds == 1 else f"{rid}@{seed}"
-            cmd = [a.setitup, "arrange", "--family", fam, "-i", ins, "-o", ",".join(objs),
-                   "--seed", str(seed), "--json", "--no-render", "--out", od]
-            if a.rejudge:
-                if not os.path.exists(os.path.join(od, "stdout.txt")):
-                    continue
-                with open(os.path.join(od, "stdout.txt")) as fh:
-                    so = fh.read()
-                with open(os.path.join(od, "stderr.txt")) as fh:
-                    se = fh.read()
-                rec = old.get((rid, seed), {})
-                rc, dt = rec.get("rc", "?"), rec.get("seconds", 0.0)
-            else:
-                if seed == 0:  # no stale layout.json from an earlier run (keeps the seed<k> folders)
-                    for f in ("layout.json", "stdout.txt", "stderr.txt"):
-                        if os.path.exists(os.path.join(od, f)):
-                            os.remove(os.path.join(od, f))
-                    for d in glob.glob(os.path.join(od, "*")):
-                        if os.path.isdir(d) and not os.path.basename(d).startswith("seed"):
-                            shutil.rmtree(d, ignore_errors=True)
-                else:
-                    shutil.rmtree(od, ignore_errors=True)
-                t = time.time()
-                try:
-                    p = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
-                    rc, so, se = p.returncode, p.stdout, p.stderr
-                except subprocess.TimeoutExpired as e:
-                    rc, so, se = "timeout", e.stdout or "", e.stderr or ""
-                    so = so.decode() if isinstance(so, bytes) else so
-                    se = se.decode() if isinstance(se, bytes) else se
-                dt = time.time() - t
-                os.makedirs(od, exist_ok=True)
-                with open(os.path.join(od, "stdout.txt"), "w") as fh:
-                    fh.write(so)
-                with open(os.path.join(od, "stderr.txt"), "w") as fh:
-                    fh.write(se)
-            try:
-                doc = read_doc(so, od)
-            except (ValueError, OSError):
-                doc = None
-            warns = warnings_of(doc, se)
-            verdict, measured = judge(rc, doc, fn)
-            if doc is None:
-                measured = f"no layout (exit {rc}): " + (se.strip().splitlines() or ["(no stderr)"])[-1][:160]
-            n += 1
-            passed += verdict is True
-            about = [w for w in warns if about_check(w, WARN_ABOUT.get(rid, ()))]
-            tag = "PASS" if verdict else ("ERROR" if verdict is None else ("FAIL (warned)" if about else "FAIL"))
-            status = ((doc or {}).get("report") or {}).get("status")
-            print(f"{label} {tag:13s} rc={rc} warnings={'yes' if warns else 'no'}({len(warns)}) "
-                  f"status={status} {dt:5.1f}s  [{fam}] {ins[:60]!r}")
-            print(f"    check: {what}\n    measured: {measured}")
-            for w in warns:
-                print(f"    warning{' (about this)' if w in about else ''}: {w[:200]}")
-            results.append({"id": rid, "seed": seed, "family": fam, "tie": TIES[rid][0],
-                            "instruction": ins, "verdict": tag, "rc": rc, "status": status,
-                            "warnings": warns, "warned_about_check": bool(about), "check": what,
-                            "measured": measured, "seconds": round(dt, 1)})
-            sys.stdout.flush()
-    old.update({(r["id"], r["seed"]): r for r in results})  # a run with --only keeps the others' records
-    order = [x[0] for x in R]
-    with open(os.path.join(out, "results.jsonl"), "w") as fh:
-        for r in sorted(old.values(), key=lambda r: (order.index(r["id"]) if r["id"] in CHECKS else 99,
-                                                     r.get("seed", 0))):
-            fh.write(json.dumps(r) + "\n")
-    print()
-
-    def line(label, rs, desc):
-        c = {t: sum(r["verdict"] == t for r in rs) for t in ("PASS", "FAIL", "FAIL (warned)", "ERROR")}
-        print(f"{label}: PASS {c['PASS']} / FAIL {c['FAIL']} / FAIL (warned) {c['FAIL (warned)']} / "
-              f"ERROR {c['ERROR']}  ({c['PASS']}/{len(rs)})  {desc}")
-
-    for k in FAMILIES:
-        rs = [r for r in results if family_of(r["id"]) == k]
-        if rs:
-            line(k, rs, FAMILIES[k].split(" (")[0])
-    for k in TIE_KINDS:
-        rs = [r for r in results if r["tie"] == k]
-        if rs:
-            line(f"tie {k}", rs, TIE_KINDS[k])
-    print(f"defaults: {passed}/{n} understood ({passed / max(n, 1):.0%})  [outputs in {out}]")
-    sys.exit(0 if n and passed / n >= 0.8 else 1)
+    groups = ([(k, FAMILIES[k].split(" (")[0], lambda r, k=k: runner.group_of(r["id"]) == k)
+               for k in FAMILIES]
+              + [(f"tie {k}", TIE_KINDS[k], lambda r, k=k: r["tie"] == k) for k in TIE_KINDS])
+    runner.main("defaults", R, CHECKS, WARN_ABOUT, groups, layout=L, faults=faults, seeds=True,
+                head=lambda rid, seed, fam: {"id": rid, "seed": seed, "family": fam,
+                                             "tie": TIES[rid][0]},
+                no_layout="no layout (exit {rc}): ")
 
 
 if __name__ == "__main__":

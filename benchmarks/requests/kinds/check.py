@@ -19,82 +19,19 @@ speaker sits at the front edge, y = 0, at the middle of it. Layout units are tab
 0.32 m each (setitup.robot.SCALE: the paper's 3 x 2 table is 96 x 64 cm); the QT checks turn
 the metres a request says into table units with U (a metre in table units).
 """
-import argparse
-import glob
-import itertools
-import json
+import functools
 import math
 import os
-import re
-import shutil
-import subprocess
 import sys
-import tempfile
-import time
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, ".."))
 sys.path.insert(0, os.path.join(REPO, "..", "shared", "requests"))
+import runner  # noqa: E402  (../runner.py: what the request sets share)
 from geom import area, corners, overlap  # noqa: E402
 from requests import KINDS, WARN_ABOUT, R  # noqa: E402  (requests.py beside this file, not the HTTP library)
-
-
-def _seg_dist(p, a, b):
-    ax, ay = b[0] - a[0], b[1] - a[1]
-    L2 = ax * ax + ay * ay
-    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * ax + (p[1] - a[1]) * ay) / L2))
-    return math.hypot(p[0] - a[0] - t * ax, p[1] - a[1] - t * ay)
-
-
-class L:
-    def __init__(self, doc):
-        self.D = doc["table"]["depth"]; self.W = doc["table"]["length"]
-        self.o = {o["name"]: o for o in doc["objects"]}
-    def x(self, n): return self.o[n]["pose"][0]
-    def y(self, n): return self.o[n]["pose"][1]
-    def d(self, a, b): return math.hypot(self.x(a) - self.x(b), self.y(a) - self.y(b))
-    def front(self, n): return self.y(n) < self.D / 2
-    def on(self, a, b): return overlap(self.o[a], self.o[b]) >= 0.9 * area(corners(self.o[a]))
-    def off(self, a, b): return overlap(self.o[a], self.o[b]) <= 0.1 * area(corners(self.o[a]))
-    def names(self, prefix): return sorted(n for n in self.o if n.startswith(prefix))
-    def nearest(self, n, cands): return min(cands, key=lambda c: self.d(n, c))
-    def diner_side(self, item, plate):
-        """'left'/'right' of item beside plate, as the diner at plate's edge sees it."""
-        dx = self.x(item) - self.x(plate)
-        return ("right" if dx > 0 else "left") if self.front(plate) else ("left" if dx > 0 else "right")
-    def apart(self, names, r=0.3):
-        return all(self.d(a, b) >= r for a, b in itertools.combinations(names, 2))
-    def central(self, n): return abs(self.x(n) - self.W / 2) <= self.W / 4 and abs(self.y(n) - self.D / 2) <= self.D / 6
-    def xy(self, *ns): return " ".join(f"{n}=({self.x(n):.2f},{self.y(n):.2f})" for n in ns)
-    def ext(self, n):
-        """(xmin, xmax, ymin, ymax) of n's footprint."""
-        c = corners(self.o[n])
-        return min(p[0] for p in c), max(p[0] for p in c), min(p[1] for p in c), max(p[1] for p in c)
-    def gap(self, a, b):
-        """Shortest distance between the footprints of a and b (0 when they touch or overlap)."""
-        if overlap(self.o[a], self.o[b]) > 1e-9:
-            return 0.0
-        ca, cb = corners(self.o[a]), corners(self.o[b])
-        return min(min(_seg_dist(p, q[i - 1], q[i]) for p in P for i in range(len(q)))
-                   for P, q in ((ca, cb), (cb, ca)))
-    def reach(self, n, seat=None):
-        """Distance of n's centre from a seat (default: the speaker's, the middle of the front edge)."""
-        sx, sy = seat if seat else (self.W / 2, 0.0)
-        return math.hypot(self.x(n) - sx, self.y(n) - sy)
-    def x_order(self, names):
-        return all(self.x(a) < self.x(b) for a, b in zip(names, names[1:]))
-    def speaker_plate(self, plates):
-        """The plate nearest the speaker's seat."""
-        return min(plates, key=self.reach)
-    def clock(self, item, plate):
-        """Clock position (0-360 degrees, 12 o'clock = 0, 3 o'clock = 90) of item around plate, as the
-        diner at plate's edge sees it: 12 o'clock points away from the diner, across the table."""
-        dx, dy = self.x(item) - self.x(plate), self.y(item) - self.y(plate)
-        if not self.front(plate):
-            dx, dy = -dx, -dy
-        return math.degrees(math.atan2(dx, dy)) % 360
 
 
 def mirrored_at(s, p, mains, item="fork", other="knife"):
@@ -142,13 +79,7 @@ def angdiff(a, b):
 # ------------------------------------------------------------------ the checks
 # Each: id -> (what it asks, function(s) -> (ok, measured)).
 CHECKS = {}
-
-
-def check(rid, what):
-    def deco(f):
-        CHECKS[rid] = (what, f)
-        return f
-    return deco
+check = functools.partial(runner.check, CHECKS)
 
 
 # ================================================================ QT: quantities
@@ -453,167 +384,11 @@ def _(s):
 
 
 # ------------------------------------------------------------------ running
-def _norm(w):
-    return re.sub(r"\s+", " ", re.sub(r"^\s*warn(ing)?s?\s*:\s*", "", w, flags=re.I)).strip()
-
-
-def warnings_of(doc, stderr):
-    """Warnings the tool gave: report.warnings, plus any warning on stderr not already among them
-    (stderr wraps long lines: a 'warning:' line runs on until a blank or a new prefixed line)."""
-    w = []
-    rep = (doc or {}).get("report") or {}
-    for x in rep.get("warnings") or []:
-        w.append(_norm(x if isinstance(x, str) else json.dumps(x)))
-    chunks, cur = [], None
-    for line in stderr.splitlines():
-        if re.match(r"^\s*warn(ing)?s?\b", line, re.I):
-            cur = [line]; chunks.append(cur)
-        elif cur is not None and line.strip() and not re.match(r"^\s*(\w+:|\[|error|info)", line, re.I):
-            cur.append(line)
-        else:
-            cur = None
-    for c in chunks:
-        t = _norm(" ".join(c))
-        if t and not any(t == x or t in x or x in t for x in w):
-            w.append(t)
-    return w
-
-
-def about_check(w, keys):
-    """Is warning w about the part the check judges? Only the user's words it quotes and the object
-    it names first ('candle: ...') are matched against the request's WARN_ABOUT words."""
-    quoted = re.findall(r"(?:^|\s)'([^']+)'(?=\W|$)", w)
-    head = re.match(r"^([\w.-]+):\s", w)
-    text = " ".join(quoted + ([head[1]] if head else [])) if (quoted or head) else w
-    return any(k in text.lower() for k in keys)
-
-
-def read_doc(stdout, od):
-    if "{" in stdout:
-        try:
-            return json.loads(stdout[stdout.find("{"):])
-        except ValueError:
-            pass
-    for f in sorted(glob.glob(os.path.join(od, "**", "layout.json"), recursive=True)):
-        with open(f) as fh:
-            return json.load(fh)
-    return None
-
-
-def default_setitup():
-    for c in ("./.venv/bin/setitup", os.path.join(REPO, ".venv", "bin", "setitup"),
-              os.environ.get("SETITUP", ""), shutil.which("setitup") or ""):
-        if c and os.access(c, os.X_OK):
-            return c
-    return "./.venv/bin/setitup"
-
-
-def kind_of(rid):
-    return rid.rstrip("0123456789")
-
-
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--setitup", default=default_setitup())
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--only", default="")
-    ap.add_argument("--rejudge", action="store_true",
-                    help="judge the outputs already under --out again, without running setitup")
-    a = ap.parse_args()
-    if a.rejudge and not a.out:
-        sys.exit("--rejudge needs --out DIR")
-    out = a.out or tempfile.mkdtemp(prefix="kinds-")
-    os.makedirs(out, exist_ok=True)
-    only = set(filter(None, a.only.split(",")))
-    unknown = only - {r[0] for r in R}
-    if unknown:
-        sys.exit(f"unknown ids: {', '.join(sorted(unknown))}")
-    missing = {r[0] for r in R} - set(CHECKS)
-    if missing:
-        sys.exit(f"requests without a check: {', '.join(sorted(missing))}")
-    passed = n = 0
-    results = []
-    old = {}
-    if os.path.exists(os.path.join(out, "results.jsonl")):
-        with open(os.path.join(out, "results.jsonl")) as fh:
-            old = {r["id"]: r for r in map(json.loads, filter(str.strip, fh))}
-    for rid, fam, ins, objs in R:
-        if only and rid not in only:
-            continue
-        what, fn = CHECKS[rid]
-        od = os.path.join(out, rid)
-        cmd = [a.setitup, "arrange", "--family", fam, "-i", ins, "-o", ",".join(objs),
-               "--seed", "0", "--json", "--no-render", "--out", od]
-        if a.rejudge:
-            if not os.path.isdir(od):
-                continue
-            with open(os.path.join(od, "stdout.txt")) as fh:
-                so = fh.read()
-            with open(os.path.join(od, "stderr.txt")) as fh:
-                se = fh.read()
-            rc, dt = old.get(rid, {}).get("rc", "?"), old.get(rid, {}).get("seconds", 0.0)
-        else:
-            shutil.rmtree(od, ignore_errors=True)  # no stale layout.json from an earlier run
-            t = time.time()
-            try:
-                p = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
-                rc, so, se = p.returncode, p.stdout, p.stderr
-            except subprocess.TimeoutExpired as e:
-                rc, so, se = "timeout", e.stdout or "", e.stderr or ""
-                so = so.decode() if isinstance(so, bytes) else so
-                se = se.decode() if isinstance(se, bytes) else se
-            dt = time.time() - t
-            os.makedirs(od, exist_ok=True)
-            with open(os.path.join(od, "stdout.txt"), "w") as fh:
-                fh.write(so)
-            with open(os.path.join(od, "stderr.txt"), "w") as fh:
-                fh.write(se)
-        doc = None
-        try:
-            doc = read_doc(so, od)
-        except (ValueError, OSError):
-            doc = None
-        warns = warnings_of(doc, se)
-        if doc is None:
-            verdict, measured = None, "no layout: " + (se.strip().splitlines() or ["(no stderr)"])[-1][:160]
-        else:
-            try:
-                verdict, measured = fn(L(doc))
-                verdict = bool(verdict)
-            except KeyError as e:  # an object the check needs is not in the layout: the tool lost it
-                verdict, measured = False, f"check could not find {e}"
-            except Exception:  # a bug in the check itself: say so loudly, never count it as a pass
-                verdict, measured = None, "CHECK BUG: " + traceback.format_exc().strip().splitlines()[-1]
-                traceback.print_exc()
-        n += 1
-        passed += verdict is True
-        about = [w for w in warns if about_check(w, WARN_ABOUT.get(rid, ()))]
-        tag = "PASS" if verdict else ("ERROR" if verdict is None else ("FAIL (warned)" if about else "FAIL"))
-        status = ((doc or {}).get("report") or {}).get("status")
-        print(f"{rid} {tag:13s} rc={rc} warnings={'yes' if warns else 'no'}({len(warns)}) "
-              f"status={status} {dt:5.1f}s  [{fam}] {ins[:60]!r}")
-        print(f"    check: {what}\n    measured: {measured}")
-        for w in warns:
-            print(f"    warning{' (about this)' if w in about else ''}: {w[:200]}")
-        results.append({"id": rid, "kind": kind_of(rid), "family": fam, "instruction": ins, "verdict": tag,
-                        "rc": rc, "status": status, "warnings": warns, "warned_about_check": bool(about),
-                        "check": what, "measured": measured, "seconds": round(dt, 1)})
-        sys.stdout.flush()
-    old.update({r["id"]: r for r in results})  # a run with --only keeps the others' records
-    order = [x[0] for x in R]
-    with open(os.path.join(out, "results.jsonl"), "w") as fh:
-        for r in sorted(old.values(), key=lambda r: order.index(r["id"]) if r["id"] in CHECKS else 99):
-            fh.write(json.dumps(r) + "\n")
-    print()
-    for k in KINDS:
-        rs = [r for r in results if r["kind"] == k]
-        if not rs:
-            continue
-        c = {t: sum(r["verdict"] == t for r in rs) for t in ("PASS", "FAIL", "FAIL (warned)", "ERROR")}
-        print(f"{k}: PASS {c['PASS']} / FAIL {c['FAIL']} / FAIL (warned) {c['FAIL (warned)']} / "
-              f"ERROR {c['ERROR']}  ({c['PASS']}/{len(rs)})  {KINDS[k]}")
-    print(f"kinds: {passed}/{n} understood ({passed / max(n, 1):.0%})  [outputs in {out}]")
-    sys.exit(0 if n and passed / n >= 0.8 else 1)
+    groups = [(k, KINDS[k], lambda r, k=k: r["kind"] == k) for k in KINDS]
+    runner.main("kinds", R, CHECKS, WARN_ABOUT, groups,
+                head=lambda rid, seed, fam: {"id": rid, "kind": runner.group_of(rid),
+                                             "family": fam})
 
 
 if __name__ == "__main__":
