@@ -114,9 +114,13 @@ def incidental(reference: set, scene, roles: dict[str, str]) -> set:
             and roles[objs[0]] != roles[objs[1]] and not neighbours(*objs)}
 
 
-def measure(seeds: list[int], families: list[str] | None = None, which: str = "dev") -> dict:
+def measure(seeds: list[int], families: list[str] | None = None, which: str = "dev",
+            tidiness: bool = True) -> dict:
+    """``tidiness``: with the offline planner's preferences from example layouts
+    (``setitup.planning.tidiness``); an example arranged is always held out of its own."""
     from setitup.arrangement import arrange
     from setitup.evaluation.authors import extract
+    from setitup.planning.tidiness import holding_out
     from setitup.registry import get_registry
 
     reg = get_registry()
@@ -130,8 +134,10 @@ def measure(seeds: list[int], families: list[str] | None = None, which: str = "d
             o.model_copy(update={"pose": None}) for o in scene.objects]})
         for seed in seeds:
             t0 = time.perf_counter()
-            ours = extract(arrange(name, instruction, scene=objects, seed=seed,
-                                   registry=reg).scene)
+            held = ({index} if which == "examples" else set()) if tidiness else None
+            with holding_out(held):
+                ours = extract(arrange(name, instruction, scene=objects, seed=seed,
+                                       registry=reg).scene)
             by_name = len(reference & ours)
             ours = best_relabelling(reference, ours, interchangeable(scene))
             kept = reference & ours
@@ -150,7 +156,7 @@ def measure(seeds: list[int], families: list[str] | None = None, which: str = "d
             print(f"  {name} case {index} seed {seed}: {len(kept)}/{len(reference)} "
                   f"({by_name} by name)", file=sys.stderr, flush=True)
     return {"rows": rows, "by_type": dict(by_type), "extra": dict(extra),
-            "incidental": dict(judged)}
+            "incidental": dict(judged), "tidiness": tidiness}
 
 
 def report(result: dict, seeds: list[int], which: str = "dev") -> str:
@@ -158,7 +164,8 @@ def report(result: dict, seeds: list[int], which: str = "dev") -> str:
     kept, total = sum(r[3] for r in rows), sum(r[4] for r in rows)
     by_name = sum(r[6] for r in rows)
     meant_kept, meant = sum(r[7] for r in rows), sum(r[8] for r in rows)
-    flag = "" if which == "dev" else f" --cases {which}"
+    flag = ("" if which == "dev" else f" --cases {which}") + (
+        "" if result.get("tidiness", True) else " --no-tidiness")
     lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}{flag}   "
              f"(commit {commit()})",
              f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}% "
@@ -193,10 +200,13 @@ def main() -> int:
     parser.add_argument("--cases", choices=("dev", "examples"), default="dev",
                         help="the dev cases (default), or the families' training examples "
                              "arranged from their own instructions")
+    parser.add_argument("--no-tidiness", action="store_true",
+                        help="without the preferences from example layouts (like for like)")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     families = [f for f in args.families.split(",") if f] or None
-    sys.stdout.write(report(measure(seeds, families, args.cases), seeds, args.cases))
+    sys.stdout.write(report(measure(seeds, families, args.cases, not args.no_tidiness),
+                            seeds, args.cases))
     return 0
 
 

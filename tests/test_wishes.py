@@ -177,3 +177,18 @@ def test_the_wishes_tolerance_is_the_relations_own():
     from setitup.wishes import SATISFIED
 
     assert SATISFIED == SATISFIED_EPS
+
+
+def test_not_on_each_other_is_checked_pair_by_pair():
+    from setitup.models import Scene
+    from setitup.wishes import WishPredicate, check_wishes
+
+    def scene(second_x):
+        return Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+            {"name": "magazine_1", "size": [0.5, 0.7], "pose": [0.5, 1.5, 0.0]},
+            {"name": "magazine_2", "size": [0.5, 0.7], "pose": [second_x, 1.5, 0.0]}]})
+
+    w = WishPredicate(text="not in a pile", kind="not_on", objects=["magazine_1", "magazine_2"],
+                      targets=["magazine_1", "magazine_2"])
+    assert check_wishes([w], scene(1.2))[0].held
+    assert not check_wishes([w], scene(0.5))[0].held

@@ -98,3 +98,40 @@ def test_a_row_keeps_its_order_when_one_of_it_is_moved_out():
     kept = override([r("right_of", "perfume_small", "mirror"), r("central_column", "mirror")],
                     moved={"mirror"})
     assert kept == [r("right_of", "perfume_small", "mirror")]
+
+
+def test_what_ties_others_to_a_failed_wishs_object_gives_way_before_any_region(relations):
+    plan = [g("left_of", "serum", "mirror"), g("right_of", "perfume_small", "mirror"),
+            g("near_left_edge", "mirror"), g("central_column", "palette")]
+    wish = [g("near_left_edge", "mirror")]
+    kept, dropped = relax_failed(plan, [g("near_left_edge", "mirror")], set(), relations, wish,
+                                 near={"mirror": {"palette"}})
+    assert [d["relation"] for d in dropped] == [["left_of", "serum", "mirror"],
+                                                ["right_of", "perfume_small", "mirror"]]
+    assert kept == [g("near_left_edge", "mirror"), g("central_column", "palette")]
+
+
+def test_anything_of_what_touches_a_failed_wish_gives_way_lowest_rank_first(relations):
+    plan = [g("near_front_edge", "moisturiser"), g("near_right_edge", "moisturiser"),
+            g("near_front_edge", "hairbrush"), g("front_half", "hairbrush")]
+    wish = plan[:2]
+    near = {"moisturiser": {"hairbrush"}}
+    _kept, dropped = relax_failed(plan, [plan[1]], set(), relations, wish, near=near)
+    assert [d["relation"] for d in dropped] == [["front_half", "hairbrush"]]  # region first
+    _kept, dropped = relax_failed(plan[:3], [plan[1]], set(), relations, wish, near=near)
+    assert [d["relation"] for d in dropped] == [["near_front_edge", "hairbrush"]]
+
+
+def test_a_follower_of_a_moved_object_loses_the_regions_of_its_old_place():
+    from setitup.planning.placements import override
+
+    defaults = [g("central_column", "serving_plate_2"), g("right_of", "napkin_2",
+                                                           "serving_plate_2"),
+                g("central_column", "napkin_2"), g("near_back_edge", "napkin_2"),
+                g("left_of", "spoon_2", "napkin_2"), g("central_column", "spoon_2"),
+                g("vertical_symmetry_on_table", "napkin_2", "spoon_2"),
+                g("central_column", "glass_1")]
+    kept = override(defaults, moved={"serving_plate_2"})
+    assert kept == [g("right_of", "napkin_2", "serving_plate_2"),
+                    g("near_back_edge", "napkin_2"), g("left_of", "spoon_2", "napkin_2"),
+                    g("central_column", "glass_1")]

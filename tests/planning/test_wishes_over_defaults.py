@@ -53,3 +53,44 @@ def test_a_relation_asked_by_name_is_recorded_as_explicit():
     p = api.plan("dining", "dinner for one", ["serving_plate_1", "fork_1", "knife_1"],
                  relations=["left_of(knife_1, serving_plate_1)"])
     assert p.sources["left_of(knife_1, serving_plate_1)"] == "explicit"
+
+
+def test_where_the_speaker_says_they_sit_is_their_seat():
+    p = plan("dining", "Just me tonight, set my place at the left end of the table.")
+    assert p.understanding["persons"][0]["seat"] == "left"
+    assert p.understanding["seats"][0]["edge"] == "left"
+    assert [c["status"] for c in p.understanding["clauses"]] == ["understood", "understood"]
+    assert any(w.kind == "seat" for w in p.wishes)
+    two = plan("dining", "Dinner for two, I'll sit at the far side.")
+    assert two.understanding["seats"][0]["edge"] == "back"
+    # a left or right *side* is not an edge: not read as a seat
+    side = plan("dining", "Just me; I'll sit on the left side of the table.")
+    assert side.understanding["persons"][0].get("seat") is None
+
+
+def test_the_other_side_for_a_person_of_the_other_hand_is_their_own_hand_side():
+    names = [f"{k}_{i}" for i in (1, 2, 3) for k in ("ramen_bowl", "chopsticks", "spoon")]
+    p = api.plan("dining", "noodle soup for three: my mum, my dad and me. Dad's a leftie so "
+                 "his chopsticks go on the other side", names)
+    assert texts(p.explicit) == {"right_of(chopsticks_3, ramen_bowl_3)"}  # the back edge's left
+    assert p.warnings == []
+    one = api.plan("dining", "Dinner for one. I'm left-handed so my glass goes on the other "
+                   "side.", ["serving_plate_1", "fork_1", "knife_1", "glass_1"])
+    assert texts(one.explicit) == {"left_of(glass_1, serving_plate_1)"}
+
+
+def test_a_thing_of_someone_named_is_theirs():
+    p = plan("dining", "Table for two, but my guest's plate should be on the right side of the "
+                       "table, not straight across from mine.")
+    assert texts(p.explicit) == {"right_half(serving_plate_2)"}
+    assert p.warnings == []
+
+
+def test_a_row_along_an_edge_not_in_a_pile():
+    p = plan("coffee", "lay the magazines out side by side along the back of the table, not "
+                       "in a pile")
+    rel = texts(p.explicit)
+    assert {f"near_back_edge(magazine_{i})" for i in range(1, 5)} <= rel
+    assert "not_on_top_of(magazine_1, magazine_2)" in rel
+    assert any(r.startswith("aligned_in_horizontal_line(") for r in rel)
+    assert p.warnings == []
