@@ -115,7 +115,7 @@ def incidental(reference: set, scene, roles: dict[str, str]) -> set:
 
 
 def measure(seeds: list[int], families: list[str] | None = None, which: str = "dev",
-            tidiness: bool = True) -> dict:
+            tidiness: bool = False) -> dict:
     """``tidiness``: with the offline planner's preferences from example layouts
     (``setitup.planning.tidiness``); an example arranged is always held out of its own."""
     from setitup.arrangement import arrange
@@ -165,7 +165,7 @@ def report(result: dict, seeds: list[int], which: str = "dev") -> str:
     by_name = sum(r[6] for r in rows)
     meant_kept, meant = sum(r[7] for r in rows), sum(r[8] for r in rows)
     flag = ("" if which == "dev" else f" --cases {which}") + (
-        "" if result.get("tidiness", True) else " --no-tidiness")
+        " --tidiness" if result.get("tidiness") else "")
     lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}{flag}   "
              f"(commit {commit()})",
              f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}% "
@@ -200,12 +200,13 @@ def main() -> int:
     parser.add_argument("--cases", choices=("dev", "examples"), default="dev",
                         help="the dev cases (default), or the families' training examples "
                              "arranged from their own instructions")
-    parser.add_argument("--no-tidiness", action="store_true",
-                        help="without the preferences from example layouts (like for like)")
+    parser.add_argument("--tidiness", action="store_true",
+                        help="with the offline planner's preferences from example layouts "
+                             "(planning.tidiness; off by default, as in the planner)")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     families = [f for f in args.families.split(",") if f] or None
-    sys.stdout.write(report(measure(seeds, families, args.cases, not args.no_tidiness),
+    sys.stdout.write(report(measure(seeds, families, args.cases, args.tidiness),
                             seeds, args.cases))
     return 0
 

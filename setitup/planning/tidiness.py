@@ -15,7 +15,8 @@ palette) is how such a table is kept tidy, whatever rule was written. For a requ
    they cannot all hold (``planning.relax``), and one that fails grounding is dropped first.
 
 An example can be held out (``exclude``), so a layout is never judged by preferences taken
-from itself (``benchmarks.faithful --tidiness``).
+from itself (``benchmarks.faithful --tidiness``). They are off unless asked for
+(``holding_out``): measured, they did not beat the family's rules (``HELD_OUT``).
 """
 
 from __future__ import annotations
@@ -37,15 +38,20 @@ TAKEN = ("left_of", "right_of", "horizontally_aligned", "vertically_aligned", "o
 NEIGHBOURS = 0.3
 #: Examples taken: the most similar ones, at least this similar.
 TOP, MIN_SIMILARITY = 2, 0.6
-#: The examples held out of the preferences (their indices), or None for none at all: what
-#: an evaluation sets so a layout is not judged by what it taught (``holding_out``).
+#: None: no preferences (the default); else the examples held out of them (their indices):
+#: what an evaluation sets so a layout is not judged by what it taught (``holding_out``).
+#: Off by default because, measured, they change little: ``benchmarks.faithful --tidiness``
+#: kept 92.4 % of the authors' relations on the dev cases against 92.7 % without (seeds 0
+#: and 1), and 95.1 % against 94.8 % on the examples, each held out of its own
+#: (docs/results/tidiness.txt).
 HELD_OUT: ContextVar[frozenset[int] | None] = ContextVar("setitup_tidiness_held_out",
-                                                          default=frozenset())
+                                                          default=None)
 
 
 @contextmanager
 def holding_out(indices: Iterable[int] | None) -> Iterator[None]:
-    """Within: preferences from every example but ``indices`` (None: no preferences)."""
+    """Within: the offline planner adds preferences from every example but ``indices``
+    (``()``: from all of them; None: none)."""
     token = HELD_OUT.set(None if indices is None else frozenset(indices))
     try:
         yield

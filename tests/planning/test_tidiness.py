@@ -1,0 +1,61 @@
+"""Tidiness preferences from the family's example layouts (planning.tidiness)."""
+
+from setitup import api
+from setitup.models import GroundRelation, Scene
+from setitup.planning.tidiness import holding_out, mapping, preferences, similarity
+from setitup.registry import get_registry
+
+
+def dining():
+    family = get_registry().family("dining")
+    return family, family.examples()
+
+
+def test_an_example_shares_its_neighbours_relations_with_a_request_like_it():
+    _family, examples = dining()
+    ex = examples[0].scene
+    request = ex.model_copy(update={"objects": [o.model_copy(update={"pose": None})
+                                                for o in ex.objects]})
+    assert similarity(request, ex) == 1.0
+    prefs = preferences([examples[0]], request)
+    assert prefs, "an example's own objects get its relations"
+    # each holds in the example itself, read the same way
+    from setitup.evaluation.authors import extract
+    held = extract(ex)
+    assert all((g.relation, tuple(g.objects)) in held or (
+        g.relation, tuple(sorted(g.objects))) in held for g in prefs)
+
+
+def test_a_held_out_example_gives_nothing_and_an_unlike_request_gets_nothing():
+    _family, examples = dining()
+    ex = examples[0]
+    assert preferences([ex], ex.scene, exclude=[ex.index or 1]) == []
+    unlike = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": "laptop", "size": [1.0, 0.6]}, {"name": "lamp", "size": [0.2, 0.3]}]})
+    assert preferences(examples, unlike) == []
+
+
+def test_objects_map_category_by_category_in_name_order():
+    ex = Scene.model_validate({"objects": [{"name": "fork_2", "size": [0.1, 0.4]},
+                                           {"name": "fork_1", "size": [0.1, 0.4]},
+                                           {"name": "cup_1", "size": [0.2, 0.2]}]})
+    ours = Scene.model_validate({"objects": [{"name": "fork_10", "size": [0.1, 0.4]},
+                                             {"name": "fork_3", "size": [0.1, 0.4]}]})
+    assert mapping(ex, ours) == {"fork_1": "fork_3", "fork_2": "fork_10"}
+
+
+def test_preferences_rank_lowest_and_never_touch_what_the_user_placed():
+    family, _ = dining()
+    _, names = family.default_request()
+    with holding_out(()):
+        plan = api.plan("dining", "Dinner for two.", names)
+        placed = api.plan("dining", "Dinner for two, put my knife on the left of my plate.",
+                          names)
+    tidy = [k for k, v in plan.sources.items() if v == "tidiness"]
+    assert tidy and all(plan.ranks[k] <= 2 for k in tidy)
+    tidy = [g for g in placed.relations if placed.sources.get(str(g)) == "tidiness"]
+    assert tidy and not any("knife_1" in g.objects for g in tidy)
+    off = api.plan("dining", "Dinner for two.", names)  # off unless asked for
+    assert "tidiness" not in off.sources.values()
+    assert GroundRelation(relation="right_of", objects=["knife_1", "serving_plate_1"]) in \
+        off.relations
