@@ -204,10 +204,12 @@ def info(
     kind: str = "region",
     selective: bool = False,
     parameter: RelationParameter | None = None,
+    contrary: list[str] | None = None,
 ) -> RelationInfo:
     """A relation type's metadata; ``kind`` (aesthetic, region, functional) and ``selective``
     tell the planners how it gives way and how the plan checker orders its search;
-    ``parameter``, the measured value it may take (``away_from(cup, laptop, 0.4)``)."""
+    ``parameter``, the measured value it may take (``away_from(cup, laptop, 0.4)``);
+    ``contrary``, the relation types meaning its opposite on the same objects."""
     return RelationInfo(
         name=name,
         arity=arity,
@@ -219,6 +221,7 @@ def info(
         kind=kind,
         selective=selective,
         parameter=parameter,
+        contrary=contrary or [],
     )
 
 

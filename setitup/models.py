@@ -300,6 +300,10 @@ class RelationInfo(_Model):
         "on_top_of): the plan checker's search applies it first")
     parameter: RelationParameter | None = Field(
         default=None, description="a measured value it may take: NAME(a, b, value)")
+    contrary: list[str] = Field(
+        default_factory=list, description="relation types that say the opposite of it on the "
+        "same objects (near an edge, against clear of the edges): the plan checker reports the "
+        "two together as a contradiction, whatever their thresholds let through")
 
 
 class GroundRelation(_Model):

@@ -650,7 +650,9 @@ def predicates() -> dict[str, Check]:
         "clear_region": _clear_region,
         "centreline": _centreline,
         "end": _end, "edge": _edge, "clear_edges": _clear_edges,
-        "clear_centre": _clear_centre, "on": _relative(_on), "not_on": _relative(_not_on),
+        "clear_centre": _clear_centre, "not_on": _relative(_not_on),
+        # a thing on a group ('on top of the magazines') lies on one of them, the top one
+        "on": _relative(_on, any_target=True),
         "left": _relative(_lateral(-1)), "right": _relative(_lateral(1)),
         "front": _relative(_depth(-1)), "behind": _relative(_depth(1)),
         "clock": _relative(_clock), "next": _relative(_next, any_target=True),

@@ -178,6 +178,7 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
     problems: list[PlanProblem] = []
     problems += _cycles(relations, {"left_of": (0, 1), "right_of": (1, 0)}, "left of")
     problems += _cycles(relations, {"on_top_of": (0, 1)}, "on top of")
+    problems += _contraries(relations, library)
     unary: dict[str, list[GroundRelation]] = {}
     pairs: dict[frozenset, list[GroundRelation]] = {}
     for g in relations:
@@ -221,6 +222,21 @@ def contradictions(relations: list[GroundRelation], scene: Scene,
                 message=f"{', '.join(shown)} cannot hold together: no placement of {a} and "
                         f"{b} on the table satisfies all of them"))
     return problems
+
+
+def _contraries(relations: list[GroundRelation], library: dict[str, Relation]
+                ) -> list[PlanProblem]:
+    """Relations on the same objects whose types say the opposite of each other
+    (``RelationInfo.contrary``): a contradiction in words, found before any geometry."""
+    out = []
+    for g in relations:
+        rel = library.get(g.relation)
+        for h in relations:
+            if rel is not None and h.relation in rel.info.contrary and h.objects == g.objects:
+                out.append(PlanProblem(
+                    kind="contradiction", relations=[str(h), str(g)],
+                    message=f"{h} and {g} say the opposite of each other"))
+    return out
 
 
 #: Placements of a pair tried before all of them: a consistent pair (nearly every pair of a

@@ -24,6 +24,7 @@ from setitup.planning.instruction import KEYWORDS_SEEN
 from setitup.planning.objects import resolve_unknown
 from setitup.planning.placements import (
     ARRANGES_GROUP,
+    along_depth,
     among,
     override,
     placed_objects,
@@ -223,9 +224,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied)
     relations = among(relations, [set(w.objects) for w in u._wishes
                                   if w.kind in ARRANGES_GROUP and len(w.objects) > 1])
+    relations = along_depth(relations, u._wishes, seat)
     relations = _make_room(relations, explicit, ctx.full_scene, u)
-    for name in u.unwanted:
-        relations += relations_for(Wish("aside", [name], "", (0, 0)), seat, seats, dominant)
+    if u.unwanted:  # together, so that many share the clearest places
+        relations += relations_for(Wish("aside", list(u.unwanted), "", (0, 0)), seat, seats,
+                                   dominant)
     if u.unwanted:
         u.notes.append(f"not wanted, moved out of the way: {', '.join(u.unwanted)}")
     seen, merged = set(), []

@@ -289,10 +289,45 @@ def _ends(wish: Wish, seat: Seat, seats: list[Seat], n: int) -> list[str]:
     return [edge if edge in ("left", "right") else "right"]
 
 
+#: Places out of the way, each as its regions and the point it stands for (fractions of the
+#: table's length and depth): edge middles first, then the corners.
+_ASIDE_PLACES = (
+    (("near_back_edge", "right_half"), (0.75, 0.92)),
+    (("near_right_edge", "central_row"), (0.95, 0.5)),
+    (("near_left_edge", "central_row"), (0.05, 0.5)),
+    (("near_front_edge", "right_half"), (0.75, 0.08)),
+    (("near_back_edge", "near_right_edge"), (0.93, 0.92)),
+    (("near_back_edge", "near_left_edge"), (0.07, 0.92)),
+    (("near_front_edge", "near_right_edge"), (0.93, 0.08)),
+    (("near_front_edge", "near_left_edge"), (0.07, 0.08)),
+)
+
+
+def _out_of_way(xy: np.ndarray, seats: list[Seat]) -> float:
+    """How far ``xy`` is out of everyone's way, 1 at the edge of the way (``wishes``'
+    'aside': beside a person by a fifth of the table's length, or ahead of them by nearly
+    half its depth)."""
+    t = seats[0].table
+    return min(max(abs(lat) / (0.2 * t.length), fwd / (0.45 * t.depth))
+               for lat, fwd in (s.local(xy) for s in seats))
+
+
 def _aside(objs: list[str], seats: list[Seat]) -> list[GroundRelation]:
-    edge = away_edge(seats)
-    side = "right_half" if edge in ("back", "front") else "central_row"
-    return [r for x in objs for r in (_rel(f"near_{edge}_edge", x), _rel(side, x))]
+    """Out of everyone's way: the first of ``_ASIDE_PLACES`` clear of every seat by a
+    margin (else the clearest), at an edge nobody sits at where it is clear. Many objects
+    share the two clearest places."""
+    if not seats:
+        return []
+    t = seats[0].table
+    free = away_edge(seats)
+    scored = [(min(_out_of_way(np.array([fx * t.length, fy * t.depth]), seats), 1.5),
+               f"near_{free}_edge" in regions, -i, regions)
+              for i, (regions, (fx, fy)) in enumerate(_ASIDE_PLACES)]
+    scored.sort(reverse=True)
+    places = [scored[0][3]]
+    if len(objs) > 2 and scored[1][0] >= 1.2:
+        places.append(scored[1][3])
+    return [_rel(r, x) for i, x in enumerate(objs) for r in places[i % len(places)]]
 
 
 def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
@@ -330,6 +365,31 @@ def among(defaults: list[GroundRelation], groups: list[set[str]]) -> list[Ground
     gives each object stay, and so do the alignments (``ORDER_FREE``)."""
     return [g for g in defaults if len(g.objects) < 2 or g.relation in ORDER_FREE
             or not any(set(g.objects) & grp for grp in groups)]
+
+
+#: The family's bands across the table's depth, by the edge each holds an object to (None:
+#: the middle).
+_DEPTH_BANDS = {"near_front_edge": "front", "front_half": "front", "near_back_edge": "back",
+                "back_half": "back", "central_row": None, "on_horizontal_centreline": None}
+
+
+def along_depth(defaults: list[GroundRelation], wishes: list[Wish], seat: Seat
+                ) -> list[GroundRelation]:
+    """The defaults without the depth bands a front-to-back order cannot keep ('from the
+    smallest at the front to the biggest at the back', of perfumes the family keeps by the
+    back edge): only the object at the order's end by that edge keeps its band."""
+    out = list(defaults)
+    near = "back" if seat.edge == "back" else "front"  # the speaker's edge
+    for wish in wishes:
+        if wish.kind != "sequence" or wish.detail.get("axis") != "depth" or len(
+                wish.objects) < 2:
+            continue
+        order = wish.objects[::-1] if wish.detail.get("reverse") else list(wish.objects)
+        ends = {near: order[0], _OPPOSITE[near]: order[-1]}
+        out = [g for g in out if g.relation not in _DEPTH_BANDS or len(g.objects) != 1
+               or g.objects[0] not in order
+               or ends.get(_DEPTH_BANDS[g.relation]) == g.objects[0]]
+    return out
 
 
 def placed_objects(wish: Wish) -> list[str]:

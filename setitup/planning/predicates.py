@@ -150,9 +150,10 @@ def _hands(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene, catalo
     if not said_hands(u._hand) or not catalog.hands:
         return []
     by_activity = u._hand.by_activity
+    placed = _placed_sideways(u)
     out = []
     for activity, roles in catalog.hands.items():
-        objs = catalog.names_of(scene, *roles)
+        objs = [o for o in catalog.names_of(scene, *roles) if o not in placed]
         if not objs:
             continue
         if len(seats) == 1:
@@ -175,6 +176,19 @@ def _hands(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene, catalo
                 objects=objs, targets=[anchor], frame=place(s),
                 detail={"hand": hand, "anchors": [a for a in anchors if a]}))
     return out
+
+
+#: Wish kinds that say which side of the table or of another object a thing goes: the
+#: user's own word on that object, which a hand's default side does not overrule.
+SIDEWAYS = {"half", "corner", "end", "left", "right", "clock", "next", "between", "centre",
+            "centreline", "on", "row", "sequence", "sorted", "sorted_descending"}
+
+
+def _placed_sideways(u: Understanding) -> set[str]:
+    """The objects a wish places to a side ('the hair dryer in my right hand' from a lefty):
+    the hand's side is a default for the rest, not for these."""
+    return {o for w in u._wishes if not w.negated and w.kind in SIDEWAYS
+            and w.detail.get("half", "left") in ("left", "right") for o in w.objects}
 
 
 def of_unwanted(u: Understanding, seats: list[Seat]) -> list[WishPredicate]:

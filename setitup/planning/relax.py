@@ -74,11 +74,37 @@ def resolve_contradictions(relations: list[GroundRelation], scene: Scene, librar
         involved = [g for g in keep if str(g) in set(problem.relations)]
         if not involved:
             break
-        victim = min(involved, key=lambda g: (rank(g, library, asked, sources),
-                                              -involved.index(g)))
+        victim = _victim(keep, involved, problem.relations, scene, library, asked, sources)
         keep.remove(victim)
         dropped.append(_dropped(victim, library, asked, sources, problem.message))
     return keep, dropped
+
+
+#: How many of a contradiction's relations are tried on their own before the lowest rank
+#: goes (each try re-runs the static check).
+MAX_PROBES = 8
+
+
+def _victim(keep: list[GroundRelation], involved: list[GroundRelation], problem: list[str],
+            scene: Scene, library, asked: set[str], sources: dict[str, str] | None
+            ) -> GroundRelation:
+    """What gives way in one contradiction: lowest rank first, but only a relation whose
+    going ends the contradiction (the checker names every relation on the objects it found
+    stuck: of a cup asked off the tray and kept on it by a default, the default goes, not
+    the tray's alignments that the contradiction merely includes); failing any, the lowest
+    ranked."""
+    from setitup.planning.checks import contradictions
+
+    order = sorted(involved, key=lambda g: (rank(g, library, asked, sources),
+                                            -involved.index(g)))
+    for g in order[:MAX_PROBES]:
+        if rank(g, library, asked, sources) >= 6:  # the user's: never given way to probe
+            break
+        rest = [r for r in keep if r is not g]
+        left = set(problem) - {str(g)}
+        if not any(set(p.relations) <= left for p in contradictions(rest, scene, library)):
+            return g
+    return order[0]
 
 
 def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],

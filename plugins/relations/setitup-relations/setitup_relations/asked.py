@@ -218,6 +218,8 @@ class ClearOfEdges(Extra):
         f"CLEARANCE = {CLEARANCE} (length/3 for left and right, depth/2 for front and back).",
         {"CLEARANCE": CLEARANCE},
         argument_names=["obj"],
+        # 'nothing near the edges' means no edge, whatever band near_*_edge allows
+        contrary=[f"near_{edge}_edge" for edge in ("front", "back", "left", "right")],
     )
 
     def violation(self, sizes, poses, table: Table, mask=None) -> np.ndarray:
