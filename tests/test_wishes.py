@@ -70,6 +70,17 @@ def test_on_means_on_the_other_objects_footprint():
     assert not held(wish, scene("coffee", {"keys": (0.4, 1.0, 0.0), "tray": (1.5, 1.0, 0.0)}))
 
 
+def test_a_thing_on_a_group_lies_on_one_of_them():
+    wish = WishPredicate(text="remote on top of the magazines", kind="on",
+                         objects=["remote_controller"], targets=["magazine_1", "magazine_2"],
+                         frame=FRONT)
+    on_one = scene("coffee", {"remote_controller": (1.0, 1.0, 0.0), "magazine_1": (1.0, 1.0, 0.0),
+                              "magazine_2": (2.2, 1.0, 0.0)})
+    on_none = scene("coffee", {"remote_controller": (1.6, 0.3, 0.0),
+                               "magazine_1": (1.0, 1.0, 0.0), "magazine_2": (2.2, 1.0, 0.0)})
+    assert held(wish, on_one) and not held(wish, on_none)
+
+
 @pytest.mark.parametrize(("kind", "mouse_x", "expected"), [
     ("left", 0.9, True), ("left", 2.1, False), ("right", 2.1, True)])
 def test_left_and_right_of_an_object_are_the_speakers(kind, mouse_x, expected):
@@ -192,3 +203,11 @@ def test_not_on_each_other_is_checked_pair_by_pair():
                       targets=["magazine_1", "magazine_2"])
     assert check_wishes([w], scene(1.2))[0].held
     assert not check_wishes([w], scene(0.5))[0].held
+
+
+def test_a_hand_side_leaves_out_what_a_wish_puts_to_a_side():
+    p = api.plan("dressing", "im a lefty but weirdly i hold the hair dryer in my right hand",
+                 ["mirror", "comb", "hair_dryer", "hairbrush"])
+    hands = [w for w in p.wishes if w.kind == "handedness"]
+    assert hands and all("hair_dryer" not in w.objects for w in hands)
+    assert "comb" in hands[0].objects

@@ -173,6 +173,31 @@ def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | Non
             "child": [p for p, k in zip(at, kinds, strict=True) if k == "child"] or others}
 
 
+#: Wishes that put a group in a line in the order it was named (no order was said).
+_LINES = ("row", "together")
+#: Wishes that say which of two things goes left of the other.
+_SIDEWAYS = ("left", "right", "next", "clock")
+
+
+def _order_said(wishes: list[Wish], placements: list) -> list[GroundRelation]:
+    """Where one wish lines things up ('side by side') and another says which goes where
+    ('with the monitor to the right of the laptop'), the order said wins over the order
+    they were named in: the line's left_of / right_of on that pair go. The plan's explicit
+    relations as they stand then, or [] where nothing changed."""
+    lateral = ("left_of", "right_of")
+    said = {frozenset(g.objects) for w, p in zip(wishes, placements, strict=True)
+            if w.kind in _SIDEWAYS for g in p.relations if g.relation in lateral}
+    changed = False
+    for w, p in zip(wishes, placements, strict=True):
+        if w.kind not in _LINES:
+            continue
+        kept = [g for g in p.relations
+                if g.relation not in lateral or frozenset(g.objects) not in said]
+        changed |= len(kept) != len(p.relations)
+        p.relations = kept
+    return [g for p in placements for g in p.relations] if changed else []
+
+
 def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat],
            dominant: str, planner: str = "offline", anchors: list[str | None] | None = None
            ) -> Plan:
@@ -219,6 +244,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             why = ("the library has no relation for its negation"
                    if wish.kind == "unsupported_negation" else "no relation expresses it here")
             u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")
+    explicit = _order_said(u._wishes, u.placements) or explicit
     tied = [{o for g in p.relations for o in g.objects} for w, p in
             zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied)

@@ -56,6 +56,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
      r"desk|middle|centre|center|corner|end))|upon|inside|in(?= the (?:tray|bowl|basket|"
      r"box|dish))", "on", True),
+    (r"under(?:neath)?|beneath|below", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
     (r"in front of", "front", True),
@@ -120,7 +121,7 @@ NEGATED: dict[str, str | None] = {
     "end": "clear_edges", "stack": "not_on", "row": None, "sorted": None,
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
-    "my_side": "half_other",
+    "my_side": "half_other", "under": "not_on",
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -131,7 +132,8 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
-        r"please|always|just|right(?= next| by| beside| behind| in| on| at)|directly|" \
+        r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
+        r"directly|down|moved|pushed|shifted|slid|tucked|popped|placed|dropped|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|" \
         r"please)\s+)*"
@@ -190,7 +192,8 @@ def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
     clause does not start after the 'and'."""
     cuts: list[tuple[int, int]] = []
     for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|so|then|because|"
-                         r"since|while|although|though|cause|cuz)\b", t):
+                         r"since|while|although|though|cause|cuz)\b|"
+                         r"(?=\b(?:rather than|instead of)\b)", t):
         cuts.append((m.start(), m.end()))
     for m in re.finditer(r",|\band\b|&", t):
         if _separates_list(t, m, groups):
@@ -512,12 +515,12 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
         topic = named[-1]  # 'The tissue box, please put ...'
     if topic is not None and (not before or before[-1].span[1] <= topic.start):
         objects = topic.objects
-    elif before:
-        objects = before[-1].objects
+    elif before:  # what the last wish was said of ('the napkin under my knife, not ...')
+        objects = before[-1].detail.get("under") or before[-1].objects
     else:  # an ellipsis goes on with a wish ('side by side' alone is about people)
         return []
-    lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead|and|or|but|"
-                    r"rather|maybe|please|just|put (?:it|them)|put|place|make it|have it)"
+    lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead(?! of)|and|or|but|"
+                    r"rather(?! than)|maybe|please|just|put (?:it|them)|put|place|make it|have it)"
                     r"\b[\s,]*)*", t[clause.start:clause.end])
     start = clause.start + lead.end()
     bare = re.fullmatch(r"\s*(?:on |to |at )?(?:the )?(?P<half>left|right|front|back)(?:[ -]hand)?"
@@ -682,7 +685,7 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     end = nxt.start if nxt is not None else clause.end
     rest = t[g.end:clause.end]
     fill = re.match(r"\s*(?:(?:not|n't|never|don't|do not|shouldn't|should not|mustn't|"
-                    r"isn't|aren't|won't|go|goes)\s+)*" + _FILL, rest)
+                    r"isn't|aren't|won't|rather than|instead of|go|goes)\s+)*" + _FILL, rest)
     at = g.end + fill.end()
     said = r"(?:\s*(?:in|on|over|up))?\s*there\b(?:\s+(?:too|as well))?"
     inside, after = re.search(said, t[g.end:at]), re.match(said, t[at:clause.end])
@@ -874,6 +877,24 @@ _DESCENDING = (r"\b(?:largest|biggest|widest|tallest|big|large)(?: one)?(?: ones
                r"\bfrom (?:the )?(?:largest|biggest|big|large|widest|tallest)")
 
 
+#: 'A under B' stacks B on A where B's footprint is at most this share of A's; else B is
+#: as big as A ('the keyboard under the monitor') and A stands in front of it, as one sees
+#: the two from above.
+UNDER_FITS = 0.8
+
+
+def under(wish: Wish, areas: dict[str, float]) -> Wish:
+    """A wish read from 'A under B' (an ``on`` of B on A) as it can hold on these objects."""
+    said = wish.detail.get("under")
+    if not said or wish.kind != "on" or wish.negated:
+        return wish
+    if all(areas.get(b, 0.0) <= UNDER_FITS * areas.get(a, 0.0)
+           for a in wish.targets for b in wish.objects):
+        return wish
+    wish.kind, wish.objects, wish.targets = "front", list(said), list(wish.objects)
+    return wish
+
+
 def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int = 0) -> Wish:
     """Negation applied; a sorted row's objects in the order its relation lists them ('by
     size, biggest first' is a descending row)."""
@@ -887,6 +908,9 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.objects = sorted(wish.objects, key=lambda n: sizes.get(n, 0.0), reverse=not small)
         wish.detail.update({"axis": "depth" if start in ("front", "back") else "lateral",
                             "reverse": start in ("back", "right")})
+    if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
+        wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
+        wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
         wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'

@@ -135,3 +135,28 @@ def test_a_follower_of_a_moved_object_loses_the_regions_of_its_old_place():
     assert kept == [g("right_of", "napkin_2", "serving_plate_2"),
                     g("near_back_edge", "napkin_2"), g("left_of", "spoon_2", "napkin_2"),
                     g("central_column", "glass_1")]
+
+
+def test_of_a_contradiction_the_relation_whose_going_ends_it_gives_way(relations):
+    # the checker names every relation on the stuck pair; the tray's alignment and place
+    # rank lower than the default keeping the glasses on it, but only that default's going
+    # lets the user's "nothing on the tray" hold
+    scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": "tray", "size": [0.8, 0.5]}, {"name": "glasses", "size": [0.2, 0.1]}]})
+    wish = g("not_on_top_of", "glasses", "tray")
+    plan = [g("near_front_edge", "tray"), g("central_column", "tray"),
+            g("on_top_of", "glasses", "tray"), g("vertically_aligned", "glasses", "tray"), wish]
+    kept, dropped = resolve_contradictions(plan, scene, relations, [wish])
+    assert [d["relation"] for d in dropped] == [["on_top_of", "glasses", "tray"]]
+    assert g("vertically_aligned", "glasses", "tray") in kept
+    assert g("central_column", "tray") in kept and wish in kept
+
+
+def test_relations_whose_types_say_the_opposite_contradict_whatever_their_bands(relations):
+    scene = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": "remote", "size": [0.15, 0.24]}]})
+    wish = g("clear_of_edges", "remote")
+    kept, dropped = resolve_contradictions([g("near_front_edge", "remote"), wish], scene,
+                                           relations, [wish])
+    assert kept == [wish]
+    assert "say the opposite" in dropped[0]["why"]

@@ -94,3 +94,67 @@ def test_a_row_along_an_edge_not_in_a_pile():
     assert "not_on_top_of(magazine_1, magazine_2)" in rel
     assert any(r.startswith("aligned_in_horizontal_line(") for r in rel)
     assert p.warnings == []
+
+
+def test_a_thing_said_to_go_under_another_carries_it_where_it_fits():
+    p = plan("dining", "Table for two please. I'd like my napkin under my knife rather than "
+                       "under the fork.")
+    rel = texts(p.relations)
+    assert "on_top_of(knife_1, napkin_1)" in rel
+    assert "not_on_top_of(fork_1, napkin_1)" in rel and "on_top_of(fork_1, napkin_1)" not in rel
+    assert [c["status"] for c in p.understanding["clauses"]][1:] == ["understood"] * 2
+    # as big as what it is under: in front of it, as one sees the two from above
+    desk = plan("study", "the keyboard under the monitor")
+    assert texts(desk.explicit) == {"in_front_of(keyboard, monitor)",
+                                    "vertically_aligned(keyboard, monitor)"}
+
+
+def test_rather_than_and_instead_of_rule_out_the_place_after_them():
+    for contrast in ("rather than", "instead of"):
+        p = plan("coffee", f"the vase at the right end {contrast} in the middle")
+        assert "clear_of_centre(vase)" in texts(p.explicit), contrast
+        assert {c["status"] for c in p.understanding["clauses"]} == {"understood"}
+
+
+def test_a_verb_of_moving_between_the_thing_and_its_place_is_read_through():
+    for text in ("put the vase down at the right end", "the vase pushed over to the right end",
+                 "tidy up with the vase pushed over to the right end"):
+        p = plan("coffee", text)
+        assert {"near_right_edge(vase)", "central_row(vase)"} <= texts(p.explicit), text
+        assert p.warnings == [], text
+
+
+def test_the_order_said_wins_over_the_order_things_were_named_in():
+    p = plan("study", "Please put the monitor and the laptop side by side, with the monitor "
+                      "to the right of the laptop.")
+    assert texts(p.explicit) == {"horizontally_aligned(monitor, laptop)",
+                                 "right_of(monitor, laptop)"}
+
+
+def test_a_front_to_back_order_takes_the_depth_bands_of_all_but_its_ends():
+    p = api.plan("dressing", "perfumes from the smallest at the front to the biggest at the back",
+                 ["mirror", "perfume_mini", "perfume_small", "perfume_large"])
+    rel = texts(p.relations)
+    assert "near_back_edge(perfume_mini)" not in rel
+    assert "near_back_edge(perfume_large)" in rel or "back_half(perfume_large)" in rel
+    assert {"in_front_of(perfume_mini, perfume_small)",
+            "in_front_of(perfume_small, perfume_large)"} <= rel
+
+
+def test_nothing_near_the_edges_drops_the_defaults_that_keep_things_by_one():
+    p = plan("coffee", "Nothing near the edges please, my cat knocks everything off.")
+    rel = texts(p.relations)
+    assert not any(r.startswith("near_") and r.endswith("_edge(tray)") for r in rel)
+    assert "clear_of_edges(tray)" in rel
+    gave_way = [d for d in p.relaxed if d["relation"][0].startswith("near_")]
+    assert gave_way and "say the opposite" in gave_way[0]["why"]
+
+
+def test_things_not_wanted_share_the_places_out_of_everyones_way():
+    names = [f"{k}_{i}" for i in (1, 2, 3) for k in ("serving_plate", "fork", "knife", "spoon")]
+    p = api.plan("dining", "were only having dessert so no forks or knives. 3 people", names)
+    aside = [g for g in p.relations if g.objects[0].startswith(("fork", "knife"))
+             and g.relation.startswith("near_")]
+    corners = {tuple(sorted(r.relation for r in aside if r.objects == g.objects))
+               for g in aside}
+    assert len(corners) == 2  # six things: two corners, not one pile
