@@ -82,6 +82,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
               "in front of a person", "targets": 1, "people": True},
     "behind": {"description": "the objects behind the target (further from the speaker)",
                "targets": 1, "people": True},
+    "nearest": {"description": "the object nearer the target (or the person) than anything "
+                "else on the table", "targets": 1, "people": True},
     "clock": {"description": "the objects at an hour of the clock around the target "
               "(12 is away from the speaker)", "targets": 1,
               "parameters": {"hour": (1, 12)}},
@@ -128,6 +130,9 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "row": {"description": "the objects side by side in a row"},
     "together": {"description": "the objects together"},
     "apart": {"description": "the objects apart from one another"},
+    "swap": {"description": "two kinds of object exchange places: each takes every place "
+             "the family gives the other (of several, those of the same number swap)",
+             "parameters": {"relations": list}},
     "clear_centre": {"description": "the objects out of the middle of the table"},
     "clear_edges": {"description": "the objects clear of the table's edges"},
     "sets": {"description": "each set of objects together, the sets apart",

@@ -128,6 +128,34 @@ class Vocabulary(BaseModel):
         return frozenset(words) - {n for n in self.negators if " " not in n}
 
     @cached_property
+    def _content(self) -> frozenset[str]:
+        """The words of every list that carries meaning (numbers, people, negators, room,
+        place): never a slip of a filler ('three' is not 'there', 'diner' not 'dinner')."""
+        words = [*self.numbers, *self.negators, *self.spatial, *self.forms]
+        words += [w for ws in (*self.people.values(), *self.room.values(),
+                               *self.hand_activities.values()) for w in ws]
+        return frozenset(x for w in words for x in w.split())
+
+    @cached_property
+    def _filler_slips(self) -> frozenset[str]:
+        """Every filler of six letters or more with one letter left out (what a slip of
+        the keyboard makes of it: 'siting')."""
+        return frozenset(w[:i] + w[i + 1:] for w in self.fillers if len(w) >= 6
+                         for i in range(len(w)))
+
+    def slip_of_filler(self, word: str) -> bool:
+        """Is ``word`` a filler with two neighbouring letters swapped ('tabel'), one letter
+        left out ('siting') or one added ('pleasee')? Only words of four letters or more, a
+        letter left out or added only of fillers of six or more ('spoon' is not 'soon'), and
+        never a letter changed for another ('fork' is not 'work')."""
+        if len(word) < 4 or word in self.fillers or word in self._content:
+            return False
+        swaps = {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}
+        extra = {word[:i] + word[i + 1:] for i in range(len(word))}
+        return bool((swaps | {w for w in extra if len(w) >= 6}) & self.fillers) or (
+            word in self._filler_slips)
+
+    @cached_property
     def negator_pattern(self) -> str:
         return r"(?:" + _alternation(tuple(self.negators)) + r")"
 

@@ -643,6 +643,57 @@ def _relation(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return held, ", ".join(said)
 
 
+def _nearest(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'The spoon closest to the plate', 'the remote the closest thing to me': nothing else
+    on the table is nearer the target (the footprints' gap; what stands on the target, or it
+    on, does not count) or the person (the distance from their place)."""
+    if not w.objects:
+        return False, "nothing to place"
+    x = w.objects[0]
+    rest = [o for o in s.objects if o not in (x, *w.targets)]
+    if w.targets:
+        y = w.targets[0]
+        rest = [o for o in rest if not s.inside(o, y) and not s.inside(y, o)]
+
+        def far(o: str) -> float:
+            return s.gap(o, y)
+        what = y
+    else:
+        places = w.people or ([w.frame] if w.frame else [])
+        if not places:
+            return False, "no person's place known"
+        p = places[0]
+
+        def far(o: str) -> float:
+            return float(np.hypot(*p.local(s.xy(o))))
+        what = p.label
+    if not rest:
+        return True, f"{x} the only thing by {what}"
+    other = min(rest, key=far)
+    ok = far(x) <= far(other) + 1e-6
+    return ok, f"{x} {_fmt(far(x))} from {what}; nearest other {other} {_fmt(far(other))}"
+
+
+def _swap(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Two things swapped: each stands where the family puts the other, by the rule of every
+    relation the family gave the other (``detail['relations']``, names exchanged)."""
+    library = s.library or {}
+    missed = []
+    for name, *objs in w.detail.get("relations", []):
+        relation = library.get(name)
+        if relation is None or any(o not in s.objects for o in objs):
+            missed.append(f"{name}({', '.join(objs)})")
+            continue
+        sizes = np.array([s.size(o) for o in objs])[None]
+        poses = np.array([s.pose(o) for o in objs])[None]
+        if float(np.asarray(relation.violation(sizes, poses, s.table))[0]) > SATISFIED:
+            missed.append(f"{name}({', '.join(objs)})")
+    if not w.detail.get("relations"):
+        return False, "nothing to swap"
+    return not missed, "in each other's places" if not missed else "not held: " + ", ".join(
+        missed)
+
+
 def predicates() -> dict[str, Check]:
     """Each wish kind's predicate."""
     return {
@@ -664,7 +715,7 @@ def predicates() -> dict[str, Check]:
         "sets": _sets,
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
-        "relation": _relation,
+        "relation": _relation, "swap": _swap, "nearest": _nearest,
     }
 
 

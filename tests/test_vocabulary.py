@@ -33,3 +33,13 @@ def test_a_packaged_family_ships_its_vocabulary_beside_its_catalog():
     assert catalog.vocabulary is not None
     assert "vanity" in catalog.vocabulary.fillers
     assert "vanity" not in core().fillers  # the family's word, not the core's
+
+
+def test_a_filler_mistyped_is_still_a_filler_but_no_content_word_is_one():
+    from setitup.vocabulary import active
+
+    v = active()
+    assert all(v.slip_of_filler(w) for w in ("tabel", "siting", "pleasee"))
+    # a letter changed, a short word, or a word of a list that carries meaning: not a slip
+    assert not any(v.slip_of_filler(w) for w in ("fork", "spoon", "left", "three", "diner",
+                                                  "knife", "lamp"))

@@ -7,6 +7,7 @@ import pytest
 
 from setitup import api
 from setitup.models import Pose
+from setitup.registry import get_registry
 from setitup.robot import SCALE
 from setitup.wishes import PersonPlace, WishPredicate, check_wishes
 
@@ -211,3 +212,29 @@ def test_a_hand_side_leaves_out_what_a_wish_puts_to_a_side():
     hands = [w for w in p.wishes if w.kind == "handedness"]
     assert hands and all("hair_dryer" not in w.objects for w in hands)
     assert "comb" in hands[0].objects
+
+
+def test_the_nearest_is_nearer_the_target_than_anything_else():
+    wish = WishPredicate(text="spoon closest to the plate", kind="nearest", objects=["spoon_1"],
+                         targets=["serving_plate_1"], frame=FRONT)
+    base = {"serving_plate_1": (1.5, 0.4, 0.0), "knife_1": (1.85, 0.4, 0.0)}
+    assert held(wish, scene("dining", {**base, "spoon_1": (1.78, 0.4, 0.0),
+                                       "knife_1": (1.95, 0.4, 0.0)}))
+    assert not held(wish, scene("dining", {**base, "spoon_1": (2.1, 0.4, 0.0)}))
+    me = WishPredicate(text="mug the closest thing to me", kind="nearest", objects=["mug"],
+                       people=[FRONT])
+    assert held(me, scene("study", {"mug": (1.5, 0.2, 0.0), "lamp": (1.5, 1.0, 0.0)}))
+    assert not held(me, scene("study", {"mug": (2.5, 1.2, 0.0), "lamp": (1.5, 0.3, 0.0)}))
+
+
+def test_a_swap_holds_where_each_stands_in_the_others_places():
+    wish = WishPredicate(text="swap the knife and spoon", kind="swap",
+                         objects=["knife_1", "spoon_1"],
+                         detail={"relations": [["right_of", "spoon_1", "serving_plate_1"],
+                                               ["right_of", "knife_1", "spoon_1"]]})
+    base = {"serving_plate_1": (1.5, 0.4, 0.0)}
+    swapped = scene("dining", {**base, "spoon_1": (1.78, 0.4, 0.0), "knife_1": (1.95, 0.4, 0.0)})
+    usual = scene("dining", {**base, "knife_1": (1.78, 0.4, 0.0), "spoon_1": (1.95, 0.4, 0.0)})
+    library = get_registry().relations
+    assert [r.held for s in (swapped, usual) for r in check_wishes([wish], s, library)] == [
+        True, False]

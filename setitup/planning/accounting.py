@@ -23,6 +23,10 @@ _PLACE_WORD = (r"\b(?:put|keep|leave|move|lay|stand|stack|pile|position|store|hi
                r"line|sort|group|spread|between|beside|next to|near|left of|right of|"
                r"in front of|behind|on top of|middle|centre|center|corner|edge|edges|end|"
                r"away|apart|together|within reach|handy|row|order)\b")
+#: A place word that sets up the table itself ('lay the table', 'lay a place for one'):
+#: no object is placed by it.
+_SETTING_UP = (r"\b(?:lay|set|put|make|get|leave|keep)\s+(?:up\s+)?(?:a|the|my|our|your|this)?"
+               r"\s*(?:\w+\s+)?(?:table|desk|place|places|setting|settings)\b")
 Status = Literal["understood", "partly understood", "not needed", "not understood"]
 #: 'right' as an intensifier ('right in front of me', 'right next to'), not a side.
 _INTENSIFIER = r"\bright(?= (?:in|on|at|by|next|beside|behind|there|here|now|away|up|under)\b)"
@@ -75,10 +79,12 @@ def noun_phrase(text: str, start: int, end: int) -> tuple[int, int]:
 def unused_words(text: str, used: list[tuple[int, int]]) -> list[str]:
     """The runs of ``text``'s words outside ``used`` that hold a content word (one the
     vocabulary's fillers do not list), each with the filler words around it trimmed at its
-    end ('on the left', not 'on the left please')."""
-    fillers = active().fillers
+    end ('on the left', not 'on the left please'). A filler mistyped ('the coffee tabel')
+    is still a filler (``Vocabulary.slip_of_filler``)."""
+    vocabulary = active()
+    fillers = vocabulary.fillers
     loose = {m.start() for m in re.finditer(_INTENSIFIER, text)}
-    phrases = active().filler_phrases
+    phrases = vocabulary.filler_phrases
     if phrases:  # 'at the same time', 'along with': fillers of several words
         used = [*used, *(m.span() for m in re.finditer(phrases, text))]
     runs: list[list[tuple[str, bool]]] = [[]]
@@ -87,7 +93,8 @@ def unused_words(text: str, used: list[tuple[int, int]]) -> list[str]:
             runs.append([])
             continue
         word = m.group(0)
-        runs[-1].append((word, word not in fillers and m.start() not in loose))
+        runs[-1].append((word, word not in fillers and m.start() not in loose
+                         and not vocabulary.slip_of_filler(word)))
     out = []
     for run in runs:
         while run and not run[-1][1]:
@@ -151,7 +158,8 @@ def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
             if -1 <= a < len(text) and any(a < x < b or a < y <= b for x, y in used):
                 head = re.match(r"\s*\S+(?:\s+not)?", text[max(a, 0):])
                 used.append((max(a, 0), max(a, 0) + head.end()))
-        if readings and not mine and not taken_back and re.search(_PLACE_WORD, text) and not any(
+        if readings and not mine and not taken_back and re.search(
+                _PLACE_WORD, re.sub(_SETTING_UP, " ", text)) and not any(
                 r.startswith(("seat", "not wanted", "handedness")) for r in readings) and not (
                 any(r.startswith("room") for r in readings) and not laid):
             warnings.append(f"did not turn the placement in {text!r} into relations")

@@ -29,6 +29,8 @@ from setitup.planning.placements import (
     override,
     placed_objects,
     relations_for,
+    swap_pairs,
+    swapped,
     without,
 )
 from setitup.planning.relax import resolve_contradictions
@@ -173,6 +175,20 @@ def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | Non
             "child": [p for p, k in zip(at, kinds, strict=True) if k == "child"] or others}
 
 
+def _swap(builder: PlanBuilder, wish: Wish) -> list[GroundRelation]:
+    """'Swap the knife and spoon': the family's relations of each pair exchange their names
+    (the plan's own, so no default keeps either where it was); the wish's relations are
+    those, recorded on the wish for its check."""
+    pairs = swap_pairs(wish.objects)
+    if not pairs:
+        return []
+    names = {o for pair in pairs for o in pair}
+    builder.relations = swapped(builder.relations, pairs)
+    rels = [g for g in builder.relations if set(g.objects) & names]
+    wish.detail["relations"] = [[g.relation, *g.objects] for g in rels]
+    return rels
+
+
 #: Wishes that put a group in a line in the order it was named (no order was said).
 _LINES = ("row", "together")
 #: Wishes that say which of two things goes left of the other.
@@ -230,7 +246,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         if wish.detail.get("whole_table"):  # what a wish puts in the middle stays there
             wish.objects = [o for o in wish.objects if o not in u.unwanted
                             and not (wish.kind == "clear_centre" and o in centred)]
-        rels = relations_for(wish, seat, seats, dominant, places)
+        if wish.kind == "swap":  # each takes the other's place in the family's relations
+            rels = _swap(builder, wish)
+            family = {g.key() for g in builder.relations}
+        else:
+            rels = relations_for(wish, seat, seats, dominant, places)
         placement.relations = rels
         explicit += rels
         # A wish the family's plan already holds word for word ("so I can put my keys on

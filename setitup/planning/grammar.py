@@ -59,6 +59,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"under(?:neath)?|beneath|below", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
+    (r"(?:the )?(?:closest|nearest)(?: (?:thing|one|object|item))?(?: of (?:all|them))? to",
+     "nearest", True),
     (r"in front of", "front", True),
     (r"behind|in back of|at the back of|beyond", "behind", True),
     (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
@@ -111,6 +113,7 @@ VERB_FIRST: list[tuple[str, str]] = [
     (r"group|gather|keep together|bunch", "together"),
     (r"spread(?: out)?|separate|split up", "apart"),
     (r"hide|clear away|put away|move away|push aside|push away|remove", "aside"),
+    (r"swap|switch|exchange|trade|interchange", "swap"),
 ]
 #: The opposite a negator makes of a kind (None: the library has no such relation).
 NEGATED: dict[str, str | None] = {
@@ -121,7 +124,8 @@ NEGATED: dict[str, str | None] = {
     "end": "clear_edges", "stack": "not_on", "row": None, "sorted": None,
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
-    "my_side": "half_other", "under": "not_on",
+    "my_side": "half_other", "under": "not_on", "swap": None,
+    "nearest": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -832,6 +836,12 @@ def _verb_first(t: str, clause: Clause, g: Group, negated: list, sizes: dict[str
                     kind = "row"
                 else:
                     continue
+        if kind == "swap":  # 'swap the knife and spoon (round)': two kinds of thing
+            if len(g.objects) < 2:
+                continue
+            tail = re.match(r"\s+(?:round|around|over|about|places|positions|sides|"
+                            r"(?:their|the) places|(?:their|the) positions)\b", t[stop:clause.end])
+            stop += tail.end() if tail else 0
         wish = Wish(kind, list(g.objects), t[start:stop].strip(), (start, stop),
                     negated=_is_negated(start, negated))
         return _finish(wish, sizes, _sentence(t, stop), stop)

@@ -89,7 +89,8 @@ def _sides(lr: str, seat: Seat) -> str:
 
 
 #: Kinds relative to another object (or a person's place, through the dish there).
-_TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind", "clock")
+_TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind", "clock",
+              "nearest")
 
 
 def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
@@ -102,12 +103,12 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
     people = [p for who in wish.people for p in (places or {}).get(who, [])]
     anchors = [obj for _s, obj in people if obj is not None and obj not in a]
     if kind in _TO_OBJECT:
-        if not b and anchors and kind not in ("next", "front"):
+        if not b and anchors and kind not in ("next", "front", "nearest"):
             b = anchors[:1]
         if b:
             return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"),
                                wish.detail.get("hour"))
-        if people and kind in ("next", "front"):
+        if people and kind in ("next", "front", "nearest"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":
             return _aside(a, [s for s, _o in people])
@@ -145,7 +146,7 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
             out.append(_rel("away_from", x, y))
         elif kind in ("left", "right"):
             out.append(_beside(x, y, kind, seat))
-        elif kind == "next":
+        elif kind in ("next", "nearest"):  # the nearest: right beside it
             out += [_beside(x, y, side or dominant, seat), _rel("horizontally_aligned", x, y)]
         elif kind in ("front", "behind"):
             out.append(_toward(x, y, seat, nearer=kind == "front"))
@@ -347,7 +348,7 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
 #: of each object stays (a default they contradict gives way in
 #: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
 #: are replaced, see ``among``).
-_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges"}
+_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap"}
 ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 
@@ -390,6 +391,28 @@ def along_depth(defaults: list[GroundRelation], wishes: list[Wish], seat: Seat
                or g.objects[0] not in order
                or ends.get(_DEPTH_BANDS[g.relation]) == g.objects[0]]
     return out
+
+
+def swap_pairs(objects: list[str]) -> list[tuple[str, str]]:
+    """The pairs 'swap the knife and spoon' exchanges: of two kinds of thing, the ones of
+    the same number (knife_1 with spoon_1: each diner's own); [] unless there are two kinds
+    of as many things each."""
+    kinds: dict[str, list[str]] = {}
+    for name in objects:
+        kinds.setdefault(re.sub(r"_\d+$", "", name), []).append(name)
+    if len(kinds) != 2:
+        return []
+    a, b = (sorted(v, key=lambda n: (len(n), n)) for v in kinds.values())
+    return list(zip(a, b, strict=True)) if len(a) == len(b) else []
+
+
+def swapped(relations: list[GroundRelation], pairs: list[tuple[str, str]]
+            ) -> list[GroundRelation]:
+    """``relations`` with each pair's names exchanged: each thing takes the other's place
+    in every relation the family gave it."""
+    other = {x: y for a, b in pairs for x, y in ((a, b), (b, a))}
+    return [g.model_copy(update={"objects": [other.get(o, o) for o in g.objects]})
+            for g in relations]
 
 
 def placed_objects(wish: Wish) -> list[str]:

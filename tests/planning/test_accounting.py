@@ -98,3 +98,11 @@ def test_a_negator_that_governs_nothing_read_is_not_consumed():
     (reading,) = plan.understanding["clauses"]
     assert reading["status"] == "partly understood"
     assert any("not" in u for u in reading["unused"]), reading
+
+
+def test_a_mistyped_filler_leaves_the_clause_understood():
+    from setitup import api
+
+    p = api.plan("coffee", "can you tidy the coffee tabel", ["tray", "vase"])
+    assert p.understanding["clauses"][0]["status"] != "partly understood"
+    assert p.warnings == []

@@ -158,3 +158,24 @@ def test_things_not_wanted_share_the_places_out_of_everyones_way():
     corners = {tuple(sorted(r.relation for r in aside if r.objects == g.objects))
                for g in aside}
     assert len(corners) == 2  # six things: two corners, not one pile
+
+
+def test_swapping_two_things_gives_each_the_others_places():
+    one = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+    p = api.plan("dining", "Could you lay a place for one, and swap the knife and spoon round "
+                           "so the spoon sits closest to the plate?", one)
+    rel = texts(p.relations)
+    assert {"right_of(spoon_1, serving_plate_1)", "right_of(knife_1, spoon_1)"} <= rel
+    assert "right_of(knife_1, serving_plate_1)" not in rel
+    assert {c["status"] for c in p.understanding["clauses"]} == {"understood"}
+    # of two diners, each swaps their own
+    two = plan("dining", "dinner for two, swap the forks and knives")
+    assert {"on_top_of(knife_1, napkin_1)", "on_top_of(knife_2, napkin_2)"} <= texts(
+        two.relations)
+
+
+def test_laying_the_table_or_a_place_places_nothing():
+    one = ["serving_plate_1", "fork_1", "knife_1"]
+    for text in ("lay the table for one", "could you lay a place for one"):
+        p = api.plan("dining", text, one)
+        assert p.warnings == [], text
