@@ -137,7 +137,7 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
-        r"directly|down|moved|pushed|shifted|slid|tucked|popped|placed|dropped|" \
+        r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|moved|pushed|shifted|slid|tucked|popped|placed|dropped|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|" \
         r"please)\s+)*"

@@ -150,7 +150,11 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
             out += [_beside(x, y, side or dominant, seat), _rel("horizontally_aligned", x, y)]
         elif kind in ("front", "behind"):
             out.append(_toward(x, y, seat, nearer=kind == "front"))
-            if seat.edge in ("front", "back"):
+            # several before one thing stand side by side there ('the skincare in front of
+            # the mirror'), the middle one on its column: each is right before it, so a
+            # column of them could not be
+            several = len(a) > 1 and len(b) == 1
+            if seat.edge in ("front", "back") and (not several or x == a[len(a) // 2]):
                 out.append(_rel("vertically_aligned", x, y))
         elif kind == "clock":  # the hour's stronger component: beside it, or before or behind
             angle = np.radians(30.0 * (hour or 0))
@@ -159,6 +163,8 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
                 out.append(_beside(x, y, "right" if lateral > 0 else "left", seat))
             else:
                 out.append(_toward(x, y, seat, nearer=ahead < 0))
+    if kind in ("front", "behind") and len(a) > 1 and len(b) == 1:
+        out += [_rel("horizontally_aligned", x, z) for x, z in pairwise(a)]
     return out
 
 
@@ -433,7 +439,8 @@ def override(defaults: list[GroundRelation], moved: set[str],
     naming it, except those where it is only the reference others are placed against, and
     not where the others are what a wish places it by (the cake put between the cups no
     longer has a cup beside it: ``tied`` are the objects of each wish's relations), and not
-    where the other object stands on something that stays (it stays there with it)."""
+    where the other object stands on something that stays (it stays there with it); a pile
+    a wish moves whole keeps its stacking."""
     # What stands on something that stays keeps standing there: it does not follow a moved
     # object it was only placed beside (the keys stay on the tray when the remote goes).
     held = {g.objects[0] for g in defaults if g.relation == "on_top_of"
@@ -444,7 +451,9 @@ def override(defaults: list[GroundRelation], moved: set[str],
         reference_only = (g.relation in _REFERENCED and len(g.objects) == 2
                           and g.objects[0] not in moved and g.objects[0] not in held
                           and not any(names <= t for t in tied))
-        if not names & moved:
+        # a pile moved as one stays a pile (the magazines asked to the front, all of them)
+        one_pile = g.relation == "on_top_of" and any(names <= t for t in tied)
+        if not names & moved or one_pile:
             out.append(g)
         elif reference_only:
             out.append(_retarget(g, defaults, moved))

@@ -524,11 +524,16 @@ SEATING_PHRASES: dict[str, str] = {
 }
 
 
-def read_seating(t: str) -> tuple[Seating | None, str | None, bool]:
-    """(seating, the second person's side seen by the speaker, adjacent)."""
+def read_seating(t: str, wishes: Iterable[str] = ()) -> tuple[Seating | None, str | None,
+                                                                bool]:
+    """(seating, the second person's side seen by the speaker, adjacent). 'On my right'
+    inside a wish's words (``wishes``: 'the magazines at the front on my right') places a
+    thing, not a person."""
     side = None
     for m in re.finditer(SEATING_PHRASES["side"], t):
         said = re.search(r"[^.,;!?]*$", t[:m.start()]).group(0)
+        if any(w.endswith(m.group(0).strip()) and w.split()[0] in said for w in wishes):
+            continue  # the place a wish gives a thing named before it in the clause
         if not re.search(active().room_pattern, said):  # 'the window is on my left': the room
             side = m.group(0).split()[-1]
             break
@@ -767,8 +772,10 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     hand, by = corrections.latest(t, lambda x: read_handedness(x, negated_spans(x)), said_hands)
     if by:
         u.notes.append(f"{by!r} stands for who is left-handed (a correction)")
+    wish_words = [w.text for w in wishes]
     (seating, side, adjacent), by = corrections.latest(
-        t, read_seating, lambda got: got[0] is not None or got[1] is not None)
+        t, lambda x: read_seating(x, wish_words),
+        lambda got: got[0] is not None or got[1] is not None)
     if by:
         u.notes.append(f"{by!r} stands for how people sit (a correction)")
     u.room, u.blocked, u._room_spans = room.read_room(t)
@@ -869,7 +876,7 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
                                      r"|you)\b", c))
 
     def seating(c: str) -> Reading | None:
-        got = read_seating(" " + c + " ")
+        got = read_seating(" " + c + " ", [w.text for w in u._wishes])
         reading = ", ".join(str(v) for v in got[:2] if v) or ("adjacent" if got[2] else None)
         if not reading:
             return None

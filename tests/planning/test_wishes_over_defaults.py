@@ -179,3 +179,15 @@ def test_laying_the_table_or_a_place_places_nothing():
     for text in ("lay the table for one", "could you lay a place for one"):
         p = api.plan("dining", text, one)
         assert p.warnings == [], text
+
+
+def test_a_pile_moved_whole_stays_a_pile_and_its_place_names_no_person():
+    p = plan("coffee", "Could you tidy up the coffee table and keep the magazines at the front "
+                       "on my right?")
+    rel = texts(p.relations)
+    assert {"on_top_of(magazine_2, magazine_1)", "right_half(magazine_1)",
+            "front_half(magazine_4)"} <= rel
+    assert p.understanding["neighbour_side"] is None and p.understanding["seating"] is None
+    # said of a person it is still where they sit
+    assert plan("coffee", "movie night for two, my wife on my right").understanding[
+        "neighbour_side"] == "right"
