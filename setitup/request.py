@@ -98,8 +98,10 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "corner": {"description": "the objects in a corner, as the speaker sees it",
                "parameters": {"fb": ("back", "front", "far", "near", "top", "bottom"),
                               "lr": _LR}},
-    "end": {"description": "the objects at a short end of the table",
-            "parameters": {"side": ("left", "right", "far", "near", "other")}},
+    "end": {"description": "the objects at a short end of the table (with ``from``: the end "
+            "opposite the target's)",
+            "parameters": {"side": ("left", "right", "far", "near", "other"),
+                           "from": ("opposite",)}},
     "aside": {"description": "the objects out of everyone's way", "people": True},
     "half": {"description": "the objects in one half of the table, as the speaker sees it",
              "parameters": {"half": _SIDES, "far": (bool, str)}},

@@ -243,11 +243,18 @@ def _centreline(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _end(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """At a short end (a quarter of the length from the middle): the one named, or with
+    ``from`` the one opposite where the target stands."""
     side = w.detail.get("side")
+    away = w.detail.get("from") and w.targets and w.targets[0] in s.objects
 
     def one(o: str) -> tuple[bool, str]:
         dx = s.xy(o)[0] - s.W / 2
         ok = abs(dx) >= s.W / 4
+        if away:
+            other = s.xy(w.targets[0])[0] - s.W / 2
+            return ok and dx * other < 0, (f"{_fmt(dx)} from the middle, {w.targets[0]} at "
+                                           f"{_fmt(other)}")
         if side in ("left", "right") and ok:
             lat = s.seen(o, w.frame)[0]
             ok = lat * _SIDE[side][1] > 0

@@ -238,3 +238,13 @@ def test_a_swap_holds_where_each_stands_in_the_others_places():
     library = get_registry().relations
     assert [r.held for s in (swapped, usual) for r in check_wishes([wish], s, library)] == [
         True, False]
+
+
+def test_the_end_opposite_a_thing_is_checked_against_where_it_stands():
+    wish = WishPredicate(text="mug at the opposite end from the mouse", kind="end",
+                         objects=["mug"], targets=["mouse"], frame=FRONT,
+                         detail={"from": "opposite", "side": "left"})
+    assert held(wish, scene("study", {"mug": (0.3, 1.0, 0.0), "mouse": (2.2, 0.5, 0.0)}))
+    # the mouse went left after all: the right end is the opposite one, whatever was planned
+    assert held(wish, scene("study", {"mug": (2.7, 1.0, 0.0), "mouse": (0.8, 0.5, 0.0)}))
+    assert not held(wish, scene("study", {"mug": (2.7, 1.0, 0.0), "mouse": (2.2, 0.5, 0.0)}))

@@ -29,6 +29,7 @@ from setitup.planning.placements import (
     override,
     placed_objects,
     relations_for,
+    side_of,
     swap_pairs,
     swapped,
     without,
@@ -246,6 +247,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         if wish.detail.get("whole_table"):  # what a wish puts in the middle stays there
             wish.objects = [o for o in wish.objects if o not in u.unwanted
                             and not (wish.kind == "clear_centre" and o in centred)]
+        if wish.kind == "end" and wish.detail.get("from") and wish.targets:
+            side = side_of(wish.targets[0], builder.relations)  # the end away from it
+            if side is not None:
+                wish.detail["side"] = {"left": "right", "right": "left"}[
+                    side if seat.edge != "back" else {"left": "right", "right": "left"}[side]]
         if wish.kind == "swap":  # each takes the other's place in the family's relations
             rels = _swap(builder, wish)
             family = {g.key() for g in builder.relations}

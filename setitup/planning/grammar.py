@@ -72,6 +72,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: line)?(?: of the (?:\w+ )?(?:table|desk))?", "centreline", False),
     (r"(?:in|at|into|to) (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?"
      r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered", "corner", False),
+    (r"(?:at|on|to) (?:the )?(?:opposite|other|far) end(?: of the (?:\w+ )?(?:table|desk))? "
+     r"(?:from|to)", "end_from", True),
     (r"(?:at|on|to) (?:the|one|either|each|both|opposite) (?:(?P<side>left|right|far|near|"
      r"other|short) )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the (?P<other>other)"
      r"(?: one| side)?\b", "end", False),
@@ -125,7 +127,7 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
-    "nearest": None,
+    "nearest": None, "end_from": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -137,7 +139,8 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
-        r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|moved|pushed|shifted|slid|tucked|popped|placed|dropped|" \
+        r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
+        r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|" \
         r"please)\s+)*"
@@ -476,8 +479,9 @@ def _other_side(t: str, g: Group, at: int, clause: Clause, negated: list) -> Wis
     m = re.match(r"(?:(?P<neg>away from|clear of|off|out of|not on|far from) |(?:on|to|at) )"
                  r"(?:my |the |his |her |their |that |this )?(?P<which>other|that|this|same) "
                  r"(?:side|end|half)\b", t[at:clause.end])
-    if not m:
-        return None
+    if not m or re.match(r"(?: of the (?:\w+ )?(?:table|desk))? (?:from|to)\b",
+                         t[at + m.end():clause.end]):
+        return None  # 'at the other end from the mouse': from a thing, not a side said
     before = t[:g.start if m.group("which") != "that" else at]
     handed = list(re.finditer(_HANDED, before))
     plain = [s for s in re.finditer(r"\b(left|right)\b", before)
@@ -921,6 +925,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
         wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
+    if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
+        wish.kind, wish.detail["from"] = "end", "opposite"
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
         wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'

@@ -399,6 +399,25 @@ def along_depth(defaults: list[GroundRelation], wishes: list[Wish], seat: Seat
     return out
 
 
+#: Relations that put a thing to one side of the table (camera frame), by that side.
+_SIDE_OF = {"left_half": "left", "near_left_edge": "left", "right_half": "right",
+            "near_right_edge": "right"}
+
+
+def side_of(name: str, relations: list[GroundRelation], depth: int = 4) -> str | None:
+    """The side of the table (camera frame: 'left' / 'right') the family's relations put
+    ``name`` on: its own side region, else the side of what it stands beside (the mouse
+    right of the keyboard on the centre column: right); None where they say no side."""
+    for g in relations:
+        if len(g.objects) == 1 and g.objects[0] == name and g.relation in _SIDE_OF:
+            return _SIDE_OF[g.relation]
+    for g in relations:
+        if g.relation in ("left_of", "right_of") and g.objects[0] == name:
+            side = side_of(g.objects[1], relations, depth - 1) if depth else None
+            return side or ("left" if g.relation == "left_of" else "right")
+    return None
+
+
 def swap_pairs(objects: list[str]) -> list[tuple[str, str]]:
     """The pairs 'swap the knife and spoon' exchanges: of two kinds of thing, the ones of
     the same number (knife_1 with spoon_1: each diner's own); [] unless there are two kinds

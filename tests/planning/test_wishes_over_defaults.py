@@ -191,3 +191,11 @@ def test_a_pile_moved_whole_stays_a_pile_and_its_place_names_no_person():
     # said of a person it is still where they sit
     assert plan("coffee", "movie night for two, my wife on my right").understanding[
         "neighbour_side"] == "right"
+
+
+def test_the_opposite_end_from_a_thing_is_the_end_away_from_its_side():
+    right = plan("study", "Put my coffee mug at the opposite end of the desk from the mouse.")
+    assert "near_left_edge(mug)" in texts(right.explicit)
+    lefty = plan("study", "I'm left-handed. Put the mug at the other end of the desk to the "
+                          "mouse")
+    assert "near_right_edge(mug)" in texts(lefty.explicit)
