@@ -359,8 +359,11 @@ def _next(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _away(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Away from it: a gap of twice ``NEAR``; said as 'not next to it' ('instead of down by
+    the keyboard'), only no longer next to it: a gap beyond ``NEAR``."""
     gap = s.gap(x, y)
-    return gap >= 2 * s.near, f"gap {_fmt(gap)}"
+    least = s.near if w.detail.get("asked") == "next" else 2 * s.near
+    return gap > least if least == s.near else gap >= least, f"gap {_fmt(gap)}"
 
 
 def _between(w: WishPredicate, s: _Layout) -> tuple[bool, str]:

@@ -248,3 +248,13 @@ def test_the_end_opposite_a_thing_is_checked_against_where_it_stands():
     # the mouse went left after all: the right end is the opposite one, whatever was planned
     assert held(wish, scene("study", {"mug": (2.7, 1.0, 0.0), "mouse": (0.8, 0.5, 0.0)}))
     assert not held(wish, scene("study", {"mug": (2.7, 1.0, 0.0), "mouse": (2.2, 0.5, 0.0)}))
+
+
+def test_not_next_to_it_is_a_gap_beyond_near_and_away_from_it_twice_that():
+    base = {"keyboard": (1.5, 0.3, 0.0)}
+    apart = scene("study", {**base, "mouse": (2.65, 0.3, 0.0)})  # a gap of 0.325
+    kw = {"kind": "away", "objects": ["mouse"], "targets": ["keyboard"], "frame": FRONT}
+    not_next = WishPredicate(text="instead of by the keyboard", detail={"asked": "next"}, **kw)
+    away = WishPredicate(text="away from the keyboard", **kw)
+    gap = check_wishes([away], apart)[0].measure
+    assert held(not_next, apart) and not held(away, apart), gap
