@@ -176,15 +176,19 @@ def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | Non
             "child": [p for p, k in zip(at, kinds, strict=True) if k == "child"] or others}
 
 
-def _swap(builder: PlanBuilder, wish: Wish) -> list[GroundRelation]:
+def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
+          ) -> list[GroundRelation]:
     """'Swap the knife and spoon': the family's relations of each pair exchange their names
     (the plan's own, so no default keeps either where it was); the wish's relations are
-    those, recorded on the wish for its check."""
+    those, recorded on the wish for its check. A pair with a hand-side object of a
+    left-handed speaker (``mirrored``: 'I'm a leftie, so switch my fork and knife round') is
+    already the other way round: the family laid it for the left hand."""
     pairs = swap_pairs(wish.objects)
     if not pairs:
         return []
     names = {o for pair in pairs for o in pair}
-    builder.relations = swapped(builder.relations, pairs)
+    if not any(set(pair) & mirrored for pair in pairs):
+        builder.relations = swapped(builder.relations, pairs)
     rels = [g for g in builder.relations if set(g.objects) & names]
     wish.detail["relations"] = [[g.relation, *g.objects] for g in rels]
     return rels
@@ -253,7 +257,10 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                 wish.detail["side"] = {"left": "right", "right": "left"}[
                     side if seat.edge != "back" else {"left": "right", "right": "left"}[side]]
         if wish.kind == "swap":  # each takes the other's place in the family's relations
-            rels = _swap(builder, wish)
+            left_hand = set(ctx.catalog.names_of(ctx.scene, *[
+                r for roles in ctx.catalog.hands.values() for r in roles])) if (
+                seat.handedness == "left") else set()
+            rels = _swap(builder, wish, left_hand)
             family = {g.key() for g in builder.relations}
         else:
             rels = relations_for(wish, seat, seats, dominant, places)

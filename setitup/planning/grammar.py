@@ -59,7 +59,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"under(?:neath)?|beneath|below", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
-    (r"(?:the )?(?:closest|nearest)(?: (?:thing|one|object|item))?(?: of (?:all|them))? to",
+    (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
+     r"item))?(?: of (?:all|them))?(?: to)?",
      "nearest", True),
     (r"in front of", "front", True),
     (r"behind|in back of|at the back of|beyond", "behind", True),
@@ -93,6 +94,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:the )?(?:smallest|small|narrowest|tiniest|shortest)|(?:largest|biggest|widest|"
      r"tallest) first|(?:largest|biggest) (?:down|on the left)|descending|big to small|"
      r"(?:by|in) (?:decreasing|descending) (?:size|width|order)", "sorted_descending", False),
+    (r"(?:to )?(?:trade|swap|switch|change|exchange) (?:places|positions|spots|sides|over|"
+     r"round|around)|(?:the )?other way (?:a)?round|(?:the )?opposite way (?:a)?round", "swap",
+     False),
     (r"in a (?:neat |straight |tidy )?(?:row|line)|lined up|in line|side by side|"
      r"next to each other|next to one another|beside each other", "row", False),
     (r"together|grouped|in a group|close together|as a group", "together", False),
@@ -115,7 +119,8 @@ VERB_FIRST: list[tuple[str, str]] = [
     (r"group|gather|keep together|bunch", "together"),
     (r"spread(?: out)?|separate|split up", "apart"),
     (r"hide|clear away|put away|move away|push aside|push away|remove", "aside"),
-    (r"swap|switch|exchange|trade|interchange", "swap"),
+    (r"swap|switch|exchange|trade|interchange|(?:put |have |set )?(?:the )?(?:other|opposite) "
+     r"way (?:a)?round (?:for|with)", "swap"),
 ]
 #: The opposite a negator makes of a kind (None: the library has no such relation).
 NEGATED: dict[str, str | None] = {

@@ -434,10 +434,15 @@ def swap_pairs(objects: list[str]) -> list[tuple[str, str]]:
 def swapped(relations: list[GroundRelation], pairs: list[tuple[str, str]]
             ) -> list[GroundRelation]:
     """``relations`` with each pair's names exchanged: each thing takes the other's place
-    in every relation the family gave it."""
+    in every relation the family gave it; what stands on one of them stays on it."""
     other = {x: y for a, b in pairs for x, y in ((a, b), (b, a))}
-    return [g.model_copy(update={"objects": [other.get(o, o) for o in g.objects]})
-            for g in relations]
+
+    def names(g: GroundRelation) -> list[str]:
+        if g.relation == "on_top_of":  # what stands on a thing goes with it (the keys on
+            return [other.get(g.objects[0], g.objects[0]), *g.objects[1:]]  # the tray)
+        return [other.get(o, o) for o in g.objects]
+
+    return [g.model_copy(update={"objects": names(g)}) for g in relations]
 
 
 def placed_objects(wish: Wish) -> list[str]:

@@ -686,9 +686,15 @@ _PLACE_WORDS = ("left", "right", "middle", "front", "back", "centre", "center", 
                 "behind", "between", "beside", "next", "edge", "end")
 
 
+#: Short words whose letters a quick typist swaps ('teh', 'adn'): set right anywhere.
+_SHORT_WORDS = ("the", "and", "next", "with", "from", "this", "that", "your")
+
+
 def _spatial_typos(t: str, index: ObjectIndex) -> str:
     """``t`` with a word one typo away from a word of place corrected, where the word is
-    no word the vocabulary or the objects know ('rigth', 'lfet', 'midle', 'conrer')."""
+    no word the vocabulary or the objects know ('rigth', 'lfet', 'midle', 'conrer'): after a
+    determiner any one slip, elsewhere two neighbouring letters swapped ('put it rigth next
+    to teh keyboard'). The text keeps its length, so every span still points at its words."""
     from setitup.planning.instruction import _one_edit
 
     v = active()
@@ -705,7 +711,16 @@ def _spatial_typos(t: str, index: ObjectIndex) -> str:
         return m.group(0)[:len(m.group(0)) - len(word)] + fixed
 
     # only after a determiner, where a word of place stands ('on the rigth'; not 'tend to')
-    return re.sub(r"\b(?:the|my|your|our|this|that) ([a-z]+)", fix, t)
+    t = re.sub(r"\b(?:the|my|your|our|this|that) ([a-z]+)", fix, t)
+
+    def swapped(m: re.Match) -> str:  # two neighbouring letters swapped, anywhere
+        word = m.group(0)
+        if word in known or len(word) < 3:
+            return word
+        turns = {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}
+        return next((w for w in (*_PLACE_WORDS, *_SHORT_WORDS) if w in turns), word)
+
+    return re.sub(r"\b[a-z]+\b", swapped, t)
 
 
 # -- the whole request ------------------------------------------------------------------------

@@ -199,3 +199,28 @@ def test_the_opposite_end_from_a_thing_is_the_end_away_from_its_side():
     lefty = plan("study", "I'm left-handed. Put the mug at the other end of the desk to the "
                           "mouse")
     assert "near_right_edge(mug)" in texts(lefty.explicit)
+
+
+def test_a_swap_said_after_the_things_keeps_what_stands_on_them_and_a_lefties_own_pair():
+    desk = plan("study", "Could the mug and the lamp trade places?")
+    lamp_place = {str(g).replace("lamp", "mug") for g in plan("study", "set up my desk").relations
+                  if g.objects == ["lamp"]}
+    assert lamp_place <= texts(desk.relations)
+    table = plan("coffee", "swap the tray and the vase over")
+    assert "on_top_of(keys, tray)" in texts(table.relations)  # the keys go with the tray
+    lefty = plan("dining", "Dinner for two. I'm a leftie, so switch my fork and knife round.")
+    assert "left_of(knife_1, serving_plate_1)" in texts(lefty.relations)  # laid for the left
+
+
+def test_letters_swapped_in_a_word_of_place_or_a_short_word_are_set_right():
+    p = plan("study", "cuold you put the lamp rigth next to teh keyboard, thx")
+    assert texts(p.explicit) == {"right_of(lamp, keyboard)", "horizontally_aligned(lamp, keyboard)"}
+    assert p.warnings == []
+
+
+def test_nearest_without_to_and_the_one_nearest_are_superlatives():
+    for text in ("put the lipstick nearest the mirror",
+                 "the lipstick should be the one nearest the mirror"):
+        p = api.plan("dressing", text, ["mirror", "lipstick", "palette"])
+        assert "horizontally_aligned(lipstick, mirror)" in texts(p.explicit), text
+        assert p.warnings == [], text
