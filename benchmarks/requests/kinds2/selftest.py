@@ -1,0 +1,326 @@
+"""Self-test of checks.py without the planner: python3 selftest.py
+
+For every request, the family's default layout (poses as in the heldout
+set's self-test, copied there from ``setitup arrange --family F`` on the
+default request; dining's one-diner default from "Please set the table for
+one." on the one-diner objects) must FAIL the check, and the same layout with
+the wished-for object(s) moved by hand must PASS it, with nothing off the
+table and no overlap that is not an intended stack.  Also checks that the set
+is well formed: 28 ids K1-K28, 7 requests per family, 4 per kind of language
+and one of each kind per family, object names from the defaults, every id in
+KINDS / TIES / WARN_ABOUT / CHECKS, the warning words quoted verbatim from the
+instruction, and each instruction carrying its kind's marker words.
+
+``S`` is the shared layout class (../runner.py), as the runner gives it to the
+checks.
+"""
+import copy
+import importlib.util
+import math
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))
+import runner  # noqa: E402
+
+
+def _load(name, filename):
+    # by path, so that this folder's requests.py never meets the PyPI
+    # "requests" package
+    spec = importlib.util.spec_from_file_location(
+        name, os.path.join(HERE, filename))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+_req = _load("kinds2_requests", "requests.py")
+CHECKS = _load("kinds2_checks", "checks.py").CHECKS
+R, TIES, WARN_ABOUT, KINDS = _req.R, _req.TIES, _req.WARN_ABOUT, _req.KINDS
+FAMILIES, TIE_KINDS, KIND_NAMES = _req.FAMILIES, _req.TIE_KINDS, _req.KIND_NAMES
+
+PI = math.pi
+
+S = runner.Layout  # the layout class the runner gives the checks
+
+
+# Default poses [x, y, theta] and sizes [length, depth].
+DEFAULTS = {
+    "dining_one": ((3.0, 2.0), {
+        "serving_plate_1": ([1.476, 0.364, 0.0], [0.36, 0.36]),
+        "napkin_1": ([1.144, 0.45, -PI], [0.15, 0.48]),
+        "fork_1": ([1.134, 0.454, -PI], [0.09, 0.44]),
+        "knife_1": ([1.779, 0.452, PI], [0.09, 0.44]),
+        "spoon_1": ([1.939, 0.413, -PI], [0.09, 0.4]),
+        "glass_1": ([2.15, 0.26, 0.0], [0.18, 0.18]),
+    }),
+    "dining_two": ((3.0, 2.0), {
+        "serving_plate_1": ([1.481, 0.364, 0.0], [0.36, 0.36]),
+        "napkin_1": ([1.147, 0.438, -PI], [0.15, 0.48]),
+        "fork_1": ([1.141, 0.446, -PI], [0.09, 0.44]),
+        "knife_1": ([1.778, 0.428, PI], [0.09, 0.44]),
+        "spoon_1": ([1.942, 0.393, 0.0], [0.09, 0.4]),
+        "glass_1": ([2.149, 0.25, 0.0], [0.18, 0.18]),
+        "serving_plate_2": ([1.468, 1.681, 0.0], [0.36, 0.36]),
+        "napkin_2": ([1.783, 1.673, 0.0], [0.15, 0.48]),
+        "fork_2": ([1.795, 1.675, 0.0], [0.09, 0.44]),
+        "knife_2": ([1.168, 1.642, 0.0], [0.09, 0.44]),
+        "spoon_2": ([1.011, 1.683, 0.0], [0.09, 0.4]),
+        "glass_2": ([0.811, 1.768, 0.0], [0.18, 0.18]),
+    }),
+    "study": ((3.0, 2.0), {
+        "monitor": ([1.498, 1.771, 0.0], [1.5, 0.4]),
+        "laptop": ([1.504, 0.905, 0.0], [1.02, 0.6]),
+        "keyboard": ([1.526, 0.364, 0.0], [1.5, 0.4]),
+        "mouse": ([2.43, 0.302, 0.0], [0.15, 0.2]),
+        "lamp": ([1.961, 1.4, 0.0], [0.2, 0.3]),
+        "mug": ([2.728, 0.753, 0.0], [0.25, 0.25]),
+    }),
+    "coffee": ((3.0, 2.0), {
+        "tray": ([1.509, 0.314, 0.0], [0.9, 0.6]),
+        "keys": ([1.416, 0.227, 0.0], [0.21, 0.14]),
+        "remote_controller": ([1.626, 0.296, 0.0], [0.15, 0.24]),
+        "vase": ([1.529, 1.03, 0.0], [0.3, 0.3]),
+        "candle_1": ([1.212, 1.066, 0.0], [0.24, 0.24]),
+        "candle_2": ([1.875, 1.082, 0.0], [0.24, 0.24]),
+        "magazine_1": ([0.65, 1.503, 0.0], [0.54, 0.74]),
+        "magazine_2": ([0.65, 1.503, 0.0], [0.54, 0.74]),
+        "magazine_3": ([0.65, 1.503, 0.0], [0.54, 0.74]),
+        "magazine_4": ([0.65, 1.503, 0.0], [0.54, 0.74]),
+    }),
+    "dressing": ((3.0, 1.5), {
+        "mirror": ([1.464, 1.33, 0.0], [1.0, 0.25]),
+        "perfume_small": ([2.059, 1.311, 0.0], [0.12, 0.12]),
+        "perfume_medium": ([2.216, 1.29, 0.0], [0.16, 0.16]),
+        "perfume_large": ([2.414, 1.288, 0.0], [0.22, 0.22]),
+        "moisturiser": ([0.355, 1.292, 0.0], [0.25, 0.25]),
+        "cleanser": ([0.627, 1.248, 0.0], [0.15, 0.15]),
+        "serum": ([0.829, 1.246, 0.0], [0.12, 0.12]),
+        "palette": ([1.406, 0.474, 0.0], [0.4, 0.25]),
+        "lipstick": ([1.652, 0.402, 0.0], [0.06, 0.06]),
+        "makeup_brush": ([1.744, 0.409, 0.0], [0.05, 0.5]),
+        "hairbrush": ([2.735, 0.376, 0.0], [0.2, 0.6]),
+        "jewellery_box": ([0.424, 0.315, 0.0], [0.5, 0.35]),
+        "watch": ([0.825, 0.229, 0.0], [0.15, 0.2]),
+    }),
+}
+
+
+def _shift(key, names, dx, dy=0.0):
+    objs = DEFAULTS[key][1]
+    return {n: (objs[n][0][0] + dx, objs[n][0][1] + dy) for n in names}
+
+
+DINER_1 = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1",
+           "glass_1"]
+DINER_2 = ["serving_plate_2", "napkin_2", "fork_2", "knife_2", "spoon_2",
+           "glass_2"]
+
+# The hand-made "wish met" layouts: the default with these objects moved
+# to (x, y) or (x, y, theta).
+MET = {
+    # 1: stacking said from below
+    "K1": {"napkin_1": (1.939, 0.43)},
+    "K2": {"lamp": (1.80, 1.00)},
+    "K3": {"vase": (1.75, 0.35), "keys": (1.20, 0.20),
+           "remote_controller": (1.40, 0.30)},
+    "K4": {"perfume_small": (0.35, 0.32)},
+    # 2: swapping
+    "K5": {"fork_1": (1.778, 0.428), "knife_1": (1.141, 0.446)},
+    "K6": {"mug": (1.961, 1.40), "lamp": (2.728, 0.753)},
+    "K7": {"vase": (1.509, 0.314), "tray": (1.52, 1.05),
+           "keys": (1.43, 0.97), "remote_controller": (1.64, 1.04),
+           "candle_1": (0.80, 0.60), "candle_2": (2.30, 1.05)},
+    "K8": {"serum": (0.627, 1.246), "cleanser": (0.829, 1.248)},
+    # 3: superlatives of nearness
+    "K9": {"glass_1": (1.476, 0.64)},
+    "K10": {"mug": (1.50, 0.13), "keyboard": (1.526, 0.46),
+            "laptop": (1.504, 0.96), "lamp": (2.30, 1.40)},
+    "K11": {"vase": (1.10, 1.50)},
+    "K12": {"lipstick": (1.46, 1.17)},
+    # 4: relative ends
+    "K13": {**_shift("dining_two", DINER_1, -1.0),
+            **_shift("dining_two", DINER_2, +1.0)},
+    "K14": {"lamp": (0.40, 1.40)},
+    "K15": {"vase": (2.60, 1.03)},
+    "K16": {"palette": (0.90, 0.60)},
+    # 5: contrast
+    "K17": {"napkin_1": (2.35, 0.45)},
+    "K18": {"mug": (0.30, 0.753)},
+    "K19": {m: (0.65, 0.40) for m in
+            ("magazine_1", "magazine_2", "magazine_3", "magazine_4")},
+    "K20": {"hairbrush": (2.735, 1.20)},
+    # 6: moving verbs with adverbs
+    "K21": {"spoon_1": (0.98, 0.45)},
+    "K22": {"laptop": (2.05, 0.905)},
+    "K23": {"remote_controller": (1.53, 0.74)},
+    "K24": {"watch": (2.50, 0.30)},
+    # 7: typos
+    "K25": {**_shift("dining_two", DINER_1, -0.9),
+            "serving_plate_2": (2.00, 0.364), "napkin_2": (1.67, 0.44),
+            "fork_2": (1.67, 0.44), "knife_2": (2.30, 0.44),
+            "spoon_2": (2.46, 0.41), "glass_2": (2.67, 0.26)},
+    "K26": {"lamp": (0.60, 0.36)},
+    "K27": {"tray": (2.40, 0.33), "keys": (2.31, 0.24),
+            "remote_controller": (2.52, 0.31)},
+    "K28": {"serum": (1.30, 1.00)},
+}
+
+# Words that mark each kind of language (at least one must be in the text).
+MARKERS = {
+    1: r"\b(under|beneath|underneath)\b",
+    2: r"\b(swap|switch|trade places|the other way round)\b",
+    3: r"\b(closest|nearest)\b",
+    4: r"\b(opposite ends?|other end|at the end)\b",
+    5: r"(rather than|instead of|, not\b)",
+    6: r"\b(shove|pop|slide|scoot)\b",
+    7: r"\b(teh|tabel|pleese|infront|rigth|cuold)\b",
+}
+
+
+def default_key(family, objects):
+    if family == "dining":
+        return "dining_two" if "serving_plate_2" in objects else "dining_one"
+    return family
+
+
+def layout(key, objects, moves=None):
+    (W, D), objs = DEFAULTS[key]
+    doc = {"table": {"length": W, "depth": D}, "objects": []}
+    for n in objects:
+        pose, size = copy.deepcopy(objs[n])
+        if moves and n in moves:
+            m = moves[n]
+            pose = [m[0], m[1], m[2] if len(m) > 2 else pose[2]]
+        doc["objects"].append({"name": n, "pose": pose, "size": size})
+    return doc
+
+
+# Footprints allowed to overlap in a "wish met" layout (things laid on others).
+STACKS = {("fork", "napkin"), ("knife", "napkin"), ("spoon", "napkin"),
+          ("keys", "tray"), ("remote_controller", "tray"), ("vase", "tray"),
+          ("lamp", "laptop"), ("perfume_small", "jewellery_box"),
+          ("watch", "jewellery_box"), ("magazine", "magazine")}
+
+
+def _kind(n):
+    head, _, tail = n.rpartition("_")
+    return head if tail.isdigit() else n
+
+
+def feasible(s, objects):
+    """Problems of a hand-made layout: off the table, or overlaps that are
+    not an intended stack (so each wish is shown to be physically doable)."""
+    bad = []
+    for n in objects:
+        x0, x1, y0, y1 = s.ext(n)
+        if x0 < -1e-6 or y0 < -1e-6 or x1 > s.W + 1e-6 or y1 > s.D + 1e-6:
+            bad.append(f"{n} off the table")
+    for i, a in enumerate(objects):
+        for b in objects[i + 1:]:
+            if ((_kind(a), _kind(b)) in STACKS
+                    or (_kind(b), _kind(a)) in STACKS):
+                continue
+            ax0, ax1, ay0, ay1 = s.ext(a)
+            bx0, bx1, by0, by1 = s.ext(b)
+            if (min(ax1, bx1) - max(ax0, bx0) > 1e-6
+                    and min(ay1, by1) - max(ay0, by0) > 1e-6):
+                bad.append(f"{a} overlaps {b}")
+    return bad
+
+
+def well_formed():
+    problems = []
+    ids = [r[0] for r in R]
+    if ids != [f"K{i}" for i in range(1, 29)]:
+        problems.append("ids are not K1..K28 in order")
+    for fam in FAMILIES:
+        n = sum(1 for r in R if r[1] == fam)
+        if n != 7:
+            problems.append(f"{fam}: {n} requests, not 7")
+    for k in KIND_NAMES:
+        n = sum(1 for v in KINDS.values() if v == k)
+        if n != 4:
+            problems.append(f"kind {k}: {n} requests, not 4")
+        fams = sorted(r[1] for r in R if KINDS.get(r[0]) == k)
+        if fams != sorted(FAMILIES):
+            problems.append(f"kind {k}: families {fams}, not one each")
+    texts = [r[2].lower() for r in R]
+    if len(set(texts)) != len(texts):
+        problems.append("duplicate instructions")
+    for rid, fam, text, objects in R:
+        known = DEFAULTS[default_key(fam, objects)][1]
+        bad = [o for o in objects if o not in known]
+        if bad or sorted(objects) != sorted(known):
+            problems.append(f"{rid}: objects are not the default set {bad}")
+        tables = {"KINDS": KINDS, "TIES": TIES, "WARN_ABOUT": WARN_ABOUT,
+                  "CHECKS": CHECKS, "MET": MET}
+        for table, d in tables.items():
+            if rid not in d:
+                problems.append(f"{rid}: missing from {table}")
+        if rid in TIES and TIES[rid][0] not in TIE_KINDS:
+            problems.append(f"{rid}: unknown tie kind {TIES[rid][0]}")
+        k = KINDS.get(rid)
+        if k not in KIND_NAMES:
+            problems.append(f"{rid}: unknown kind {k}")
+        elif not re.search(MARKERS[k], text.lower()):
+            problems.append(f"{rid}: no kind-{k} marker words in the text")
+        if not WARN_ABOUT.get(rid):
+            problems.append(f"{rid}: no warning words")
+        for words in WARN_ABOUT.get(rid, ()):
+            if words != words.lower():
+                problems.append(f"{rid}: warn words {words!r} not lower case")
+            if words not in text.lower():
+                problems.append(f"{rid}: warn words {words!r} not in text")
+    extra = (set(TIES) | set(WARN_ABOUT) | set(CHECKS) | set(KINDS)
+             | set(MET)) - set(ids)
+    if extra:
+        problems.append(f"ids without a request: {sorted(extra)}")
+    return problems
+
+
+def main():
+    problems = well_formed()
+    for p in problems:
+        print("SET  ", p)
+    failures = 0
+    for rid, fam, _text, objects in R:
+        what, fn = CHECKS[rid]
+        key = default_key(fam, objects)
+        met = S(layout(key, objects, MET[rid]))
+        ok_met, m_met = fn(met)
+        ok_def, m_def = fn(S(layout(key, objects)))
+        clash = feasible(met, objects)
+        good = ok_met and not ok_def and not clash
+        failures += not good
+        print(f"{'ok  ' if good else 'FAIL'} {rid:4s} kind {KINDS[rid]} "
+              f"met={ok_met!s:5s} default={ok_def!s:5s} {what}")
+        if not good:
+            print(f"       met: {m_met}\n       default: {m_def}")
+            if clash:
+                print(f"       met layout not feasible: {clash}")
+    # a layout missing an object fails rather than raises
+    for rid, key, objs in (("K26", "study", ["keyboard"]),
+                           ("K5", "dining_one", ["glass_1"]),
+                           ("K11", "coffee", ["vase", "tray"])):
+        what, fn = CHECKS[rid]
+        ok, m = fn(S(layout(key, objs)))
+        if ok or "missing" not in m:
+            failures += 1
+            print(f"FAIL missing-object handling ({rid}):", ok, m)
+    counts = {}
+    for kind, _ in TIES.values():
+        counts[kind] = counts.get(kind, 0) + 1
+    print("per tie kind:", counts)
+    per_kind = {k: sum(v == k for v in KINDS.values()) for k in KIND_NAMES}
+    print("per kind of language:", per_kind)
+    n = len(R)
+    print(f"{n - failures}/{n} checks pass their wish-met layout and fail "
+          f"the default; {len(problems)} set problems")
+    return 1 if failures or problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
