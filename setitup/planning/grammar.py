@@ -50,7 +50,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:well|far|further) )?(?:away|back) from (?:the (?P<half>back|front|left|right|rear)"
      r"(?:[ -]hand)?(?: edge| side| end| half| of the (?:\w+ )?(?:table|desk))?|(?P<mine>my|our) "
      r"(?:side|end|edge|place|seat)(?: of the (?:\w+ )?(?:table|desk))?)", "half_other", False),
-    (r"(?:far |well |further )?away from|far from|apart from|at a distance from|"
+    (r"as far (?:away )?from|(?:far |well |further )?away from|far from|apart from|"
+     r"at a distance from|"
      r"not (?:too )?(?:near|close to|next to)", "away", True),
     (r"off(?: of)?", "not_on", True),
     (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
@@ -62,7 +63,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
      r"item))?(?: of (?:all|them))?(?: to)?",
      "nearest", True),
-    (r"in front of", "front", True),
+    (r"in ?front of", "front", True),
     (r"behind|in back of|at the back of|beyond", "behind", True),
     (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
      "next", True),
@@ -145,7 +146,7 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
         r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
-        r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|" \
+        r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|" \
         r"please)\s+)*"

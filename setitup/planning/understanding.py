@@ -564,6 +564,12 @@ _SIZE_WORDS = {"mini", "small", "medium", "large", "big", "jumbo", "little", "ta
                "tiny", "huge", "round", "square", "long", "wide", "narrow", "xl", "xs"}
 
 
+#: A size said, and the size words an object's name may carry for it.
+_SIZE_SAID = {"big": {"big", "large"}, "large": {"large", "big"}, "little": {"small", "little",
+              "mini"}, "small": {"small", "little"}, "tiny": {"mini", "tiny", "small"},
+              "mini": {"mini", "tiny"}}
+
+
 def _role_words(role: str) -> list[str]:
     """A catalog role said as a collective noun ('skincare'; 'shared dish' for shared_dish);
     roles that name no kind of thing ('other', 'main_dish') say nothing."""
@@ -676,8 +682,16 @@ class ObjectIndex:
                 names = set(names) | self.heads.get(one, set())
                 if len(names) == 1 and " " in one:  # '3 hot sauces': the sauces, not one
                     names |= self.heads.get(one.split()[-1], set())
+            start = m.start()
+            size = re.search(r"\b([a-z]+)\s+$", text[:start]) if names else None
+            if size:  # 'the small perfume': of the things of that noun, the one of that size
+                said = _SIZE_SAID.get(size.group(1), {size.group(1)})
+                kin = set(names) | self.heads.get(one, set())
+                sized = [n for n in kin if said & set(re.split(r"[_\W]+", n))]
+                if size and size.group(1) in _SIZE_WORDS and len(sized) == 1:
+                    names, start = sized, size.start(1)
             if names:
-                out.append((m.start(), end, sorted(names, key=natural_key)))
+                out.append((start, end, sorted(names, key=natural_key)))
         return out
 
 

@@ -224,3 +224,18 @@ def test_nearest_without_to_and_the_one_nearest_are_superlatives():
         p = api.plan("dressing", text, ["mirror", "lipstick", "palette"])
         assert "horizontally_aligned(lipstick, mirror)" in texts(p.explicit), text
         assert p.warnings == [], text
+
+
+def test_a_size_said_before_a_thing_picks_the_one_of_that_size():
+    names = ["mirror", "perfume_small", "perfume_medium", "perfume_large", "jewellery_box"]
+    p = api.plan("dressing", "put the jewellery box under the small perfume", names)
+    assert texts(p.explicit) == {"on_top_of(perfume_small, jewellery_box)"}
+    big = api.plan("dressing", "the large perfume at the left end", names)
+    assert "near_left_edge(perfume_large)" in texts(big.explicit)
+
+
+def test_as_far_from_as_possible_and_sliding_along_to_a_place_are_read():
+    far = plan("coffee", "Could the vase sit as far from the magazines as possible?")
+    assert "away_from(vase, magazine_1)" in texts(far.explicit) and far.warnings == []
+    slide = plan("study", "slide the laptop along to the right end of the desk")
+    assert "near_right_edge(laptop)" in texts(slide.explicit) and slide.warnings == []
