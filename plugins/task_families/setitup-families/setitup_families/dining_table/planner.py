@@ -219,6 +219,9 @@ def _full_grid(n: int) -> bool:
 #: A setting whose row takes more than this share of its diner's part of the edge stands
 #: its glasses behind the row, so that neighbouring settings do not run into each other.
 ROW_SHARE = 0.8
+#: The gap grounding leaves between the things of a row (the library's snug gap for
+#: left_of and its kin, 0.08 table units): a row is its things' widths and these gaps.
+ROW_GAP = 0.08
 
 
 def mark_crowded_settings(settings: list[Setting], scene: Scene) -> None:
@@ -236,7 +239,7 @@ def mark_crowded_settings(settings: list[Setting], scene: Scene) -> None:
         row = [o for r in NON_DOMINANT + DOMINANT for o in s.items.get(r, [])]
         if s.items.get("napkin"):  # the fork lies on the napkin
             row = [o for o in row if o not in s.items.get("fork", [])]
-        width = sum(widths.get(o, 0.0) for o in [dish, *row] if o) + 0.02 * len(row)
+        width = sum(widths.get(o, 0.0) for o in [dish, *row] if o) + ROW_GAP * len(row)
         if width > ROW_SHARE * s.seat.table.length / per_side[s.seat.edge]:
             s.compact = True
 
