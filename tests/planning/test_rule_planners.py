@@ -377,3 +377,15 @@ def test_a_moved_object_leaves_what_stood_beside_it_where_it_stands():
     assert not any("keys" in r and "remote_controller" in r for r in rels)
     default = set(map(str, api.plan("coffee", "tidy up the coffee table", objects).relations))
     assert any("keys" in r and "remote_controller" in r for r in default)  # the tie it drops
+
+
+def test_a_setting_that_fills_its_share_of_the_edge_stands_its_glass_behind_the_row():
+    # three a side, a glass each: plate, fork, knife and glass with the gaps between them
+    # take more than 80 % of a diner's third of the edge
+    names = [f"{k}_{i}" for i in range(1, 7) for k in ("serving_plate", "fork", "knife", "glass")]
+    p = api.plan("dining", "table for six, all of us left-handed", names)
+    rel = {str(g) for g in p.relations}
+    assert "behind(glass_1, knife_1)" in rel or "in_front_of(glass_1, knife_1)" in rel
+    # two a side have the room for the glass beside the knife
+    two = api.plan("dining", "table for four", names[:16])
+    assert not any(str(g).startswith(("behind(glass", "in_front_of(glass")) for g in two.relations)
