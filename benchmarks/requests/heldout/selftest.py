@@ -43,65 +43,7 @@ S = runner.Layout  # the layout class the runner gives the checks
 
 
 # Default poses [x, y, theta] and sizes [length, depth].
-DEFAULTS = {
-    "dining_one": ((3.0, 2.0), {
-        "serving_plate_1": ([1.476, 0.364, 0.0], [0.36, 0.36]),
-        "napkin_1": ([1.144, 0.45, -PI], [0.15, 0.48]),
-        "fork_1": ([1.134, 0.454, -PI], [0.09, 0.44]),
-        "knife_1": ([1.779, 0.452, PI], [0.09, 0.44]),
-        "spoon_1": ([1.939, 0.413, -PI], [0.09, 0.4]),
-        "glass_1": ([2.15, 0.26, 0.0], [0.18, 0.18]),
-    }),
-    "dining_two": ((3.0, 2.0), {
-        "serving_plate_1": ([1.481, 0.364, 0.0], [0.36, 0.36]),
-        "napkin_1": ([1.147, 0.438, -PI], [0.15, 0.48]),
-        "fork_1": ([1.141, 0.446, -PI], [0.09, 0.44]),
-        "knife_1": ([1.778, 0.428, PI], [0.09, 0.44]),
-        "spoon_1": ([1.942, 0.393, 0.0], [0.09, 0.4]),
-        "glass_1": ([2.149, 0.25, 0.0], [0.18, 0.18]),
-        "serving_plate_2": ([1.468, 1.681, 0.0], [0.36, 0.36]),
-        "napkin_2": ([1.783, 1.673, 0.0], [0.15, 0.48]),
-        "fork_2": ([1.795, 1.675, 0.0], [0.09, 0.44]),
-        "knife_2": ([1.168, 1.642, 0.0], [0.09, 0.44]),
-        "spoon_2": ([1.011, 1.683, 0.0], [0.09, 0.4]),
-        "glass_2": ([0.811, 1.768, 0.0], [0.18, 0.18]),
-    }),
-    "study": ((3.0, 2.0), {
-        "monitor": ([1.498, 1.771, 0.0], [1.5, 0.4]),
-        "laptop": ([1.504, 0.905, 0.0], [1.02, 0.6]),
-        "keyboard": ([1.526, 0.364, 0.0], [1.5, 0.4]),
-        "mouse": ([2.43, 0.302, 0.0], [0.15, 0.2]),
-        "lamp": ([1.961, 1.4, 0.0], [0.2, 0.3]),
-        "mug": ([2.728, 0.753, 0.0], [0.25, 0.25]),
-    }),
-    "coffee": ((3.0, 2.0), {
-        "tray": ([1.509, 0.314, 0.0], [0.9, 0.6]),
-        "keys": ([1.416, 0.227, 0.0], [0.21, 0.14]),
-        "remote_controller": ([1.626, 0.296, 0.0], [0.15, 0.24]),
-        "vase": ([1.529, 1.03, 0.0], [0.3, 0.3]),
-        "candle_1": ([1.212, 1.066, 0.0], [0.24, 0.24]),
-        "candle_2": ([1.875, 1.082, 0.0], [0.24, 0.24]),
-        "magazine_1": ([0.65, 1.503, 0.0], [0.54, 0.74]),
-        "magazine_2": ([0.65, 1.503, 0.0], [0.54, 0.74]),
-        "magazine_3": ([0.65, 1.503, 0.0], [0.54, 0.74]),
-        "magazine_4": ([0.65, 1.503, 0.0], [0.54, 0.74]),
-    }),
-    "dressing": ((3.0, 1.5), {
-        "mirror": ([1.464, 1.33, 0.0], [1.0, 0.25]),
-        "perfume_small": ([2.059, 1.311, 0.0], [0.12, 0.12]),
-        "perfume_medium": ([2.216, 1.29, 0.0], [0.16, 0.16]),
-        "perfume_large": ([2.414, 1.288, 0.0], [0.22, 0.22]),
-        "moisturiser": ([0.355, 1.292, 0.0], [0.25, 0.25]),
-        "cleanser": ([0.627, 1.248, 0.0], [0.15, 0.15]),
-        "serum": ([0.829, 1.246, 0.0], [0.12, 0.12]),
-        "palette": ([1.406, 0.474, 0.0], [0.4, 0.25]),
-        "lipstick": ([1.652, 0.402, 0.0], [0.06, 0.06]),
-        "makeup_brush": ([1.744, 0.409, 0.0], [0.05, 0.5]),
-        "hairbrush": ([2.735, 0.376, 0.0], [0.2, 0.6]),
-        "jewellery_box": ([0.424, 0.315, 0.0], [0.5, 0.35]),
-        "watch": ([0.825, 0.229, 0.0], [0.15, 0.2]),
-    }),
-}
+from family_defaults import DEFAULTS, layout_problems  # noqa: E402
 
 # The hand-made "wish met" layouts: the default with these objects moved
 # to (x, y) or (x, y, theta).
@@ -183,30 +125,9 @@ STACKS = {("fork", "napkin"), ("knife", "napkin"), ("keys", "tray"),
           ("magazine", "magazine")}
 
 
-def _kind(n):
-    head, _, tail = n.rpartition("_")
-    return head if tail.isdigit() else n
-
-
 def feasible(s, objects):
-    """Problems of a hand-made layout: off the table, or overlaps that are
-    not an intended stack (so each wish is shown to be physically doable)."""
-    bad = []
-    for n in objects:
-        x0, x1, y0, y1 = s.ext(n)
-        if x0 < -1e-6 or y0 < -1e-6 or x1 > s.W + 1e-6 or y1 > s.D + 1e-6:
-            bad.append(f"{n} off the table")
-    for i, a in enumerate(objects):
-        for b in objects[i + 1:]:
-            if ((_kind(a), _kind(b)) in STACKS
-                    or (_kind(b), _kind(a)) in STACKS):
-                continue
-            ax0, ax1, ay0, ay1 = s.ext(a)
-            bx0, bx1, by0, by1 = s.ext(b)
-            if (min(ax1, bx1) - max(ax0, bx0) > 1e-6
-                    and min(ay1, by1) - max(ay0, by0) > 1e-6):
-                bad.append(f"{a} overlaps {b}")
-    return bad
+    """Off the table, or overlapping but for this set's ``STACKS``."""
+    return layout_problems(s, objects, STACKS)
 
 
 def well_formed():

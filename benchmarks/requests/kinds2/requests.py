@@ -39,16 +39,7 @@ The geometric meaning of every wish is written, and checked, in checks.py.
 """
 
 # Default objects, exactly as the families' default layouts name them.
-DINING_ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1",
-              "glass_1"]
-DINING_TWO = [*DINING_ONE, "serving_plate_2", "napkin_2", "fork_2",
-              "knife_2", "spoon_2", "glass_2"]
-STUDY = ["monitor", "laptop", "keyboard", "mouse", "lamp", "mug"]
-COFFEE = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2",
-          "magazine_1", "magazine_2", "magazine_3", "magazine_4"]
-DRESSING = ["mirror", "perfume_small", "perfume_medium", "perfume_large",
-            "moisturiser", "cleanser", "serum", "palette", "lipstick",
-            "makeup_brush", "hairbrush", "jewellery_box", "watch"]
+from family_defaults import COFFEE, DINING_ONE, DINING_TWO, DRESSING, STUDY  # noqa: E402,F401
 
 FAMILIES = {
     "dining": "3.0 x 2.0; one setting per diner, plate on the centre column at "
