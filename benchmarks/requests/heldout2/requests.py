@@ -28,41 +28,10 @@ The geometric meaning of every wish is written, and checked, in checks.py.
 """
 
 # Default objects, exactly as the families' default layouts name them.
-from family_defaults import COFFEE, DINING_ONE, DINING_TWO, DRESSING, STUDY  # noqa: E402,F401
+from family_defaults import (  # noqa: E402,F401
+    COFFEE, DINING_ONE, DINING_TWO, DRESSING, FAMILIES, STUDY, TIE_KINDS)
 
-FAMILIES = {
-    "dining": "3.0 x 2.0; one setting per diner, plate on the centre column at "
-              "the diner's edge, fork on the napkin left of the plate, knife, "
-              "spoon, glass in a row right of it; a second diner sits across "
-              "at the back, mirrored",
-    "study": "3.0 x 2.0; monitor at the back middle, laptop in the middle, "
-             "keyboard at the front middle (all on one column), mouse right "
-             "of the keyboard, lamp back right just in front of the monitor, "
-             "mug at the right edge",
-    "coffee": "3.0 x 2.0; tidy storage: tray at the front middle with the "
-              "keys left of the remote on it, vase in the centre between two "
-              "candles in a row, magazines stacked at the back left",
-    "dressing": "3.0 x 1.5; mirror at the back middle, skincare in a row left "
-                "of it (moisturiser, cleanser, serum), perfumes sorted small "
-                "to large right of it, palette front middle with lipstick and "
-                "brush right of it, jewellery box front left with the watch "
-                "beside it, hairbrush front right",
-}
 
-TIE_KINDS = {
-    "on_top": "an object kept on top of another (fork on napkin, keys and "
-              "remote on the tray, magazines in a stack)",
-    "beside": "an object kept on a given side of another object or of the "
-              "table (knife right of the plate, mouse right of the keyboard)",
-    "central": "an object kept on the centre column / in the middle of the "
-               "table",
-    "row": "objects kept in a row or a sorted line (knife-spoon-glass, "
-           "candle-vase-candle, perfumes by size, skincare row)",
-    "edge": "an object kept at an edge or in a corner (tray at the front "
-            "edge, mug at the right edge, jewellery box front left)",
-    "aligned": "objects kept aligned or symmetric (plates facing each other, "
-               "monitor behind the laptop, palette under the mirror)",
-}
 
 R = [
     # ---------------------------------------------------------------- dining
