@@ -26,10 +26,10 @@ from setitup.planning.placements import (
     ARRANGES_GROUP,
     along_depth,
     among,
+    end_away_from,
     override,
     placed_objects,
     relations_for,
-    side_of,
     swap_pairs,
     swapped,
     without,
@@ -176,6 +176,15 @@ def _places(u: Understanding, seats: list[Seat], anchors: list[str | None] | Non
             "child": [p for p, k in zip(at, kinds, strict=True) if k == "child"] or others}
 
 
+def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
+    """The hand-side objects (the catalog's ``hands``) of a left-handed speaker, which the
+    family already laid for the left hand; none for a right-handed one."""
+    if seat.handedness != "left":
+        return set()
+    return set(ctx.catalog.names_of(ctx.scene, *[r for roles in ctx.catalog.hands.values()
+                                                 for r in roles]))
+
+
 def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
           ) -> list[GroundRelation]:
     """'Swap the knife and spoon': the family's relations of each pair exchange their names
@@ -252,15 +261,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             wish.objects = [o for o in wish.objects if o not in u.unwanted
                             and not (wish.kind == "clear_centre" and o in centred)]
         if wish.kind == "end" and wish.detail.get("from") and wish.targets:
-            side = side_of(wish.targets[0], builder.relations)  # the end away from it
+            side = end_away_from(wish.targets[0], builder.relations, seat)
             if side is not None:
-                wish.detail["side"] = {"left": "right", "right": "left"}[
-                    side if seat.edge != "back" else {"left": "right", "right": "left"}[side]]
+                wish.detail["side"] = side
         if wish.kind == "swap":  # each takes the other's place in the family's relations
-            left_hand = set(ctx.catalog.names_of(ctx.scene, *[
-                r for roles in ctx.catalog.hands.values() for r in roles])) if (
-                seat.handedness == "left") else set()
-            rels = _swap(builder, wish, left_hand)
+            rels = _swap(builder, wish, _left_hand_side(ctx, seat))
             family = {g.key() for g in builder.relations}
         else:
             rels = relations_for(wish, seat, seats, dominant, places)
@@ -288,7 +293,6 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     if u.unwanted:  # together, so that many share the clearest places
         relations += relations_for(Wish("aside", list(u.unwanted), "", (0, 0)), seat, seats,
                                    dominant)
-    if u.unwanted:
         u.notes.append(f"not wanted, moved out of the way: {', '.join(u.unwanted)}")
     seen, merged = set(), []
     for g in relations + explicit:

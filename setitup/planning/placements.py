@@ -418,6 +418,13 @@ def side_of(name: str, relations: list[GroundRelation], depth: int = 4) -> str |
     return None
 
 
+def end_away_from(name: str, relations: list[GroundRelation], seat: Seat) -> str | None:
+    """The end ('left' / 'right', as the speaker at ``seat`` says it) away from the side
+    of the table the family's relations put ``name`` on; None where they say no side."""
+    side = side_of(name, relations)
+    return None if side is None else _OPPOSITE[_sides(side, seat)]
+
+
 def swap_pairs(objects: list[str]) -> list[tuple[str, str]]:
     """The pairs 'swap the knife and spoon' exchanges: of two kinds of thing, the ones of
     the same number (knife_1 with spoon_1: each diner's own); [] unless there are two kinds
