@@ -41,7 +41,7 @@ log = logging.getLogger(__name__)
 #: stay unmet: each drops the failed relations of the lowest priority level present (or, with
 #: nothing to drop, tries the same plan with a new seed, like ``ground``'s own retry).
 MAX_RELAX_ROUNDS = 2
-#: Rounds while what gave way so far gave way to a wish (``_for_a_wish``): what a wish
+#: Rounds while what gave way so far gave way to a wish (``relax.for_a_wish``): what a wish
 #: moved may hold others by its old place two steps on (the vase kept in line with the tray
 #: the user's magazines pushed aside). A plan of defaults alone that does not hold after
 #: ``MAX_RELAX_ROUNDS`` stays best-effort: dropping more of it would call a muddle met.
@@ -481,11 +481,6 @@ def touching(scene: Scene) -> dict[str, set[str]]:
     return out
 
 
-def _for_a_wish(relaxed: list[dict]) -> bool:
-    """Did anything give way so that a wish could hold (``planning.relax``'s reasons)?"""
-    return any("your wish" in r.get("why", "") for r in relaxed)
-
-
 def _ground_relaxing(p: _Planned, first: Batch | None = None
                      ) -> tuple[Layout, Plan, dict[str, float]]:
     """Ground the plan; while it is not met and the planner relaxes, drop the failed
@@ -494,7 +489,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     from setitup.grounding import GroundingSettings, GroundingStep
     from setitup.grounding import ground as run_ground
     from setitup.grounding.pipeline import attempt_seed, batch_fits
-    from setitup.planning.relax import relax_failed
+    from setitup.planning.relax import for_a_wish, relax_failed
 
     base, plan, pinned, reg, say = p.base, p.plan, p.pinned, p.registry, p.say
     seed, candidates, device = p.seed, p.candidates, p.call.device
@@ -508,7 +503,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     notes = list(grounded.layout.report.stopped_early)
     for attempt in range(1, MAX_RELAX_ROUNDS_FOR_A_WISH + 1 if p.relaxes else 1):
         report = grounded.layout.report
-        if report.ok or (attempt > MAX_RELAX_ROUNDS and not _for_a_wish(plan.relaxed)):
+        if report.ok or (attempt > MAX_RELAX_ROUNDS and not for_a_wish(plan.relaxed)):
             break
         if not batch_fits(candidates, deadline, batch):
             notes.append("relaxed re-grounding not started (time budget)")

@@ -181,6 +181,12 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                   for g in relations if str(g) in victims]
 
 
+def for_a_wish(relaxed: list[dict]) -> bool:
+    """Did anything give way so that a wish could hold? (``relax_failed``'s reasons for
+    those all name 'your wish'.)"""
+    return any("your wish" in r.get("why", "") for r in relaxed)
+
+
 def _dropped(g: GroundRelation, library, asked: set[str], sources: dict[str, str] | None,
              why: str) -> dict:
     """What the report says of a relation that gave way (``document.Relaxed``)."""

@@ -160,3 +160,16 @@ def test_relations_whose_types_say_the_opposite_contradict_whatever_their_bands(
                                            relations, [wish])
     assert kept == [wish]
     assert "say the opposite" in dropped[0]["why"]
+
+
+def test_what_gave_way_to_a_wish_is_told_from_what_gave_way_for_itself(relations):
+    from setitup.planning.relax import for_a_wish
+
+    plan = [g("right_of", "perfume_small", "mirror"), g("near_left_edge", "mirror"),
+            g("horizontally_aligned", "cup", "plate")]
+    wish = [g("near_left_edge", "mirror")]
+    _, for_wish = relax_failed(plan, [g("right_of", "perfume_small", "mirror"),
+                                      g("near_left_edge", "mirror")], set(), relations, wish)
+    _, for_itself = relax_failed(plan, [g("horizontally_aligned", "cup", "plate")], set(),
+                                 relations)
+    assert for_a_wish(for_wish) and for_itself and not for_a_wish(for_itself)
