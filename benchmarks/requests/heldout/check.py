@@ -30,7 +30,7 @@ _defaults = _load("defaults_check", os.path.join("..", "defaults", "check.py"))
 
 def main():
     groups = ([(k, _req.FAMILIES[k].split(" (")[0],
-                lambda r, k=k: runner.group_of(r["id"]) == k) for k in _req.FAMILIES]
+                lambda r, k=k: r["family"] == k) for k in _req.FAMILIES]
               + [(f"tie {k}", _req.TIE_KINDS[k], lambda r, k=k: r["tie"] == k)
                  for k in _req.TIE_KINDS])
     runner.main("heldout", _req.R, CHECKS, _req.WARN_ABOUT, groups, layout=_defaults.L,
