@@ -4,6 +4,7 @@ default requests name them, and the poses ``setitup arrange --family F`` gave on
 (dining's one-diner default from "Please set the table for one." on the one-diner
 objects), recorded once so that each set's self-test fails the default layout."""
 
+import copy
 import math
 
 PI = math.pi
@@ -141,3 +142,68 @@ def layout_problems(s, objects, stacks):
                     and min(ay1, by1) - max(ay0, by0) > 1e-6):
                 bad.append(f"{a} overlaps {b}")
     return bad
+
+
+def default_key(family, objects):
+    """Which recorded default a request's objects are (one diner or two at the dining table)."""
+    if family == "dining":
+        return "dining_two" if "serving_plate_2" in objects else "dining_one"
+    return family
+
+
+def layout(key, objects, moves=None):
+    """The recorded default ``key`` on ``objects``, with ``moves`` {name: (x, y[, theta])}."""
+    (W, D), objs = DEFAULTS[key]
+    doc = {"table": {"length": W, "depth": D}, "objects": []}
+    for n in objects:
+        pose, size = copy.deepcopy(objs[n])
+        if moves and n in moves:
+            m = moves[n]
+            pose = [m[0], m[1], m[2] if len(m) > 2 else pose[2]]
+        doc["objects"].append({"name": n, "pose": pose, "size": size})
+    return doc
+
+
+def checker(table):
+    """The ``check(rid, what)`` decorator of a set's checks.py: registers fn in ``table``
+    as the check of request rid; a missing object fails the check instead of raising."""
+    def check(rid, what):
+        """Register fn as the check of request rid; ``what`` says what it tests.
+
+        A missing object fails the check instead of raising."""
+        def deco(fn):
+            def wrapped(s):
+                try:
+                    return fn(s)
+                except KeyError as e:
+                    return False, f"missing object {e}"
+            wrapped.__name__ = fn.__name__
+            wrapped.__doc__ = fn.__doc__
+            table[rid] = (what, wrapped)
+            return wrapped
+        return deco
+
+    return check
+
+
+def check_each(requests, checks, met, layout_class, feasible, label=lambda rid: ""):
+    """Each request's check on its hand-made "wish met" layout (must pass, and be
+    feasible) and on the family's default (must fail); prints a line each, returns how
+    many did not."""
+    failures = 0
+    for rid, fam, _text, objects in requests:
+        what, fn = checks[rid]
+        key = default_key(fam, objects)
+        done = layout_class(layout(key, objects, met[rid]))
+        ok_met, m_met = fn(done)
+        ok_def, m_def = fn(layout_class(layout(key, objects)))
+        clash = feasible(done, objects)
+        good = ok_met and not ok_def and not clash
+        failures += not good
+        print(f"{'ok  ' if good else 'FAIL'} {rid:4s} {label(rid)}met={ok_met!s:5s} "
+              f"default={ok_def!s:5s} {what}")
+        if not good:
+            print(f"       met: {m_met}\n       default: {m_def}")
+            if clash:
+                print(f"       met layout not feasible: {clash}")
+    return failures

@@ -374,3 +374,15 @@ def main(name, requests, checks, warn_about, groups, *, layout=Layout, faults=No
             _summary(label, rs, desc)
     print(f"{name}: {passed}/{n} understood ({passed / max(n, 1):.0%})  [outputs in {out}]")
     sys.exit(0 if n and passed / n >= threshold else 1)
+
+
+def load(here, name, filename):
+    """A set's module by path (``filename`` in the folder ``here``): a set's requests.py
+    must never meet the PyPI "requests" package."""
+    import importlib.util
+    import os
+
+    spec = importlib.util.spec_from_file_location(name, os.path.join(here, filename))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod

@@ -6,7 +6,6 @@ fails the family's default and passes a layout that meets the wish). Run like th
 usage: python3 benchmarks/requests/heldout/check.py [--setitup PATH] [--out DIR] [--only HD1,HS2]
                                                     [--rejudge] [--seeds N]
 PASS only when the run exited 0, the wish holds, and nothing is askew (as defaults)."""
-import importlib.util
 import os
 import sys
 
@@ -16,11 +15,7 @@ import runner  # noqa: E402
 
 
 def _load(name, filename):
-    # by path: this folder's requests.py is not the PyPI "requests" package
-    spec = importlib.util.spec_from_file_location(name, os.path.join(HERE, filename))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return runner.load(HERE, name, filename)
 
 
 _req = _load("heldout_requests", "requests.py")

@@ -47,6 +47,8 @@ seat (W/2, 0); the guest's plate = the other one; "my knife" / "her knife" /
 "my glass" = the object of that kind nearest to that plate.
 """
 
+from family_defaults import checker  # noqa: E402
+
 CHECKS = {}
 
 # --- thresholds (see the docstring) -------------------------------------
@@ -56,21 +58,7 @@ NEXT_TO = 0.2         # next to: footprint gap <= NEXT_TO
 OFF = 0.10            # "not on": at most this share of A's area over B
 
 
-def check(rid, what):
-    """Register fn as the check of request rid; ``what`` says what it tests.
-
-    A missing object fails the check instead of raising."""
-    def deco(fn):
-        def wrapped(s):
-            try:
-                return fn(s)
-            except KeyError as e:
-                return False, f"missing object {e}"
-        wrapped.__name__ = fn.__name__
-        wrapped.__doc__ = fn.__doc__
-        CHECKS[rid] = (what, wrapped)
-        return wrapped
-    return deco
+check = checker(CHECKS)  # registers each check below in CHECKS
 
 
 # --- word-predicates -----------------------------------------------------

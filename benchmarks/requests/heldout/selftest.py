@@ -10,8 +10,6 @@ CHECKS, and the warning words quoted verbatim from the instruction.
 
 ``S`` is the shared layout class (../runner.py), as the runner gives it to the checks.
 """
-import copy
-import importlib.util
 import math
 import os
 import sys
@@ -22,13 +20,7 @@ import runner  # noqa: E402
 
 
 def _load(name, filename):
-    # by path, so that this folder's requests.py never meets the PyPI
-    # "requests" package
-    spec = importlib.util.spec_from_file_location(
-        name, os.path.join(HERE, filename))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return runner.load(HERE, name, filename)
 
 
 _req = _load("heldout_requests", "requests.py")
@@ -43,7 +35,8 @@ S = runner.Layout  # the layout class the runner gives the checks
 
 
 # Default poses [x, y, theta] and sizes [length, depth].
-from family_defaults import DEFAULTS, layout_problems  # noqa: E402
+from family_defaults import (  # noqa: E402
+    DEFAULTS, check_each, default_key, layout, layout_problems)
 
 # The hand-made "wish met" layouts: the default with these objects moved
 # to (x, y) or (x, y, theta).
@@ -101,24 +94,6 @@ MET = {
 }
 
 
-def default_key(family, objects):
-    if family == "dining":
-        return "dining_two" if "serving_plate_2" in objects else "dining_one"
-    return family
-
-
-def layout(key, objects, moves=None):
-    (W, D), objs = DEFAULTS[key]
-    doc = {"table": {"length": W, "depth": D}, "objects": []}
-    for n in objects:
-        pose, size = copy.deepcopy(objs[n])
-        if moves and n in moves:
-            m = moves[n]
-            pose = [m[0], m[1], m[2] if len(m) > 2 else pose[2]]
-        doc["objects"].append({"name": n, "pose": pose, "size": size})
-    return doc
-
-
 # Footprints allowed to overlap in a "wish met" layout (things laid on others).
 STACKS = {("fork", "napkin"), ("knife", "napkin"), ("keys", "tray"),
           ("remote_controller", "tray"), ("watch", "jewellery_box"),
@@ -167,22 +142,7 @@ def main():
     problems = well_formed()
     for p in problems:
         print("SET  ", p)
-    failures = 0
-    for rid, fam, _text, objects in R:
-        what, fn = CHECKS[rid]
-        key = default_key(fam, objects)
-        met = S(layout(key, objects, MET[rid]))
-        ok_met, m_met = fn(met)
-        ok_def, m_def = fn(S(layout(key, objects)))
-        clash = feasible(met, objects)
-        good = ok_met and not ok_def and not clash
-        failures += not good
-        print(f"{'ok  ' if good else 'FAIL'} {rid:4s} met={ok_met!s:5s} "
-              f"default={ok_def!s:5s} {what}")
-        if not good:
-            print(f"       met: {m_met}\n       default: {m_def}")
-            if clash:
-                print(f"       met layout not feasible: {clash}")
+    failures = check_each(R, CHECKS, MET, S, feasible)
     # a layout missing an object fails rather than raises
     what, fn = CHECKS["HS1"]
     ok, m = fn(S(layout("study", ["keyboard"])))

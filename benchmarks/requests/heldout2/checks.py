@@ -73,6 +73,8 @@ seat (W/2, 0); her plate (the friend's, the guest's) = the other one.
 """
 import math
 
+from family_defaults import checker  # noqa: E402
+
 CHECKS = {}
 
 # --- thresholds (see the docstring) -------------------------------------
@@ -87,21 +89,7 @@ FOLDED_ON = 0.5       # GD3: share of the napkin over the plate
 X_OVERLAP_OK = 0.05   # GS2: x-overlap with the monitor still "beside it"
 
 
-def check(rid, what):
-    """Register fn as the check of request rid; ``what`` says what it tests.
-
-    A missing object fails the check instead of raising."""
-    def deco(fn):
-        def wrapped(s):
-            try:
-                return fn(s)
-            except KeyError as e:
-                return False, f"missing object {e}"
-        wrapped.__name__ = fn.__name__
-        wrapped.__doc__ = fn.__doc__
-        CHECKS[rid] = (what, wrapped)
-        return wrapped
-    return deco
+check = checker(CHECKS)  # registers each check below in CHECKS
 
 
 # --- word-predicates -----------------------------------------------------

@@ -64,6 +64,8 @@ seat (W/2, 0); "my fork" / "my knife" = the object of that kind nearest
 """
 import math
 
+from family_defaults import checker  # noqa: E402
+
 CHECKS = {}
 
 # --- thresholds (see the docstring) -------------------------------------
@@ -76,21 +78,7 @@ GAP_TIE = 0.02        # "closest to Y": a gap this much above the best ties
 REACH_TIE = 0.05      # "closest thing to me": a reach this much above ties
 
 
-def check(rid, what):
-    """Register fn as the check of request rid; ``what`` says what it tests.
-
-    A missing object fails the check instead of raising."""
-    def deco(fn):
-        def wrapped(s):
-            try:
-                return fn(s)
-            except KeyError as e:
-                return False, f"missing object {e}"
-        wrapped.__name__ = fn.__name__
-        wrapped.__doc__ = fn.__doc__
-        CHECKS[rid] = (what, wrapped)
-        return wrapped
-    return deco
+check = checker(CHECKS)  # registers each check below in CHECKS
 
 
 # --- word-predicates -----------------------------------------------------
