@@ -2,7 +2,7 @@
 [--seeds 0,1,2]``.
 
 The requests of ``benchmarks/requests/kinds`` that say a quantity (QT*), arranged in process
-with the distance energy (``grounding.refine.DistanceTerm``) and without it, alternating per
+with the distance energy (``grounding.wish_terms``) and without it, alternating per
 request and seed. Prints, per request, how many seeds hold the distance wish (its predicate,
 ``setitup.wishes``) and the layout's status, both ways, and the totals (after one warm-up
 pass, so loading the denoisers and the sentence encoder is in neither).
@@ -22,15 +22,15 @@ def _requests() -> list[tuple[str, str, str, list[str]]]:
 
 
 def run_one(family: str, text: str, objects: list[str], seed: int, energy: bool):
-    saved = arrangement.distance_terms
+    saved = arrangement.wish_terms
     if not energy:
-        arrangement.distance_terms = lambda wishes, scene: ()
+        arrangement.wish_terms = lambda *_args: ()
     try:
         t0 = time.perf_counter()
         a = arrangement.arrange(family, text, objects, seed=seed)
         seconds = time.perf_counter() - t0
     finally:
-        arrangement.distance_terms = saved
+        arrangement.wish_terms = saved
     held = [w.held for w in a.report.wishes if w.kind == "distance"]
     return all(held) if held else None, a.ok, seconds
 

@@ -170,9 +170,11 @@ class Arrangement:
 
 
 def _better(a: LayoutReport, b: LayoutReport) -> bool:
-    """Is report ``a`` better than ``b``: fewer failed relations, collisions and overhangs?"""
+    """Is report ``a`` better than ``b``: fewer failed relations, wishes, collisions and
+    overhangs?"""
     def bad(r: LayoutReport) -> int:
-        return len(r.relations) - r.satisfied + len(r.collisions) + len(r.off_table)
+        return (len(r.relations) - r.satisfied + sum(not w.held for w in r.wishes)
+                + len(r.collisions) + len(r.off_table))
 
     return bad(a) < bad(b)
 
@@ -337,66 +339,41 @@ class _Planned:
                                             retries=0 if self.relaxes else None,
                                             time_budget=c.time_budget, device=c.device)
         settings.first_share = c.first_share
-        return with_distances(settings, self.distances)
+        return self.with_wishes(settings, self.plan)
 
-    @property
-    def distances(self) -> tuple:
-        """The measured distances the request asked for, as refinement energies."""
-        return distance_terms(self.plan.wishes, self.base)
+    def with_wishes(self, settings: GroundingSettings, plan: Plan) -> GroundingSettings:
+        """``settings`` with the plan's wishes as refinement energies (``wish_terms``) and
+        as the judge of its candidates (``setitup.wishes.judge``)."""
+        from setitup.wishes import judge
+
+        terms = wish_terms(plan.wishes, self.base, plan.relations, self.registry.relations)
+        if terms:
+            settings.refine = replace(settings.refine, wishes=terms)
+            settings.polish = replace(settings.polish, wishes=terms)
+        settings.judge = judge(plan.wishes, self.base, self.registry.relations)
+        return settings
 
     def together_key(self) -> str:
         """Equal for requests that ground the same graph with settings alike but the seed:
-        the plan's outcome (scene, fixed objects, relations) and every option of the call
-        that is not planning's input, so an option added to ``ArrangeCall`` joins the key."""
+        the plan's outcome (scene, fixed objects, relations, wishes) and every option of the
+        call that is not planning's input, so an option added to ``ArrangeCall`` joins the
+        key."""
         grounding = self.call.model_dump(mode="json", exclude=PLANNING_INPUTS)
         return json.dumps([self.family.name, self.base.model_dump(mode="json"), self.pinned,
                            [g.model_dump(mode="json") for g in self.plan.relations],
-                           self.relaxes, grounding, [repr(d) for d in self.distances]],
-                          sort_keys=True)
+                           [w.model_dump(mode="json") for w in self.plan.wishes],
+                           self.relaxes, grounding], sort_keys=True)
 
 
-def distance_terms(wishes, scene: Scene) -> tuple:
-    """The plan's measured-distance wishes (``kind == "distance"``) as refinement energies
-    (``grounding.refine.DistanceTerm``): an edge in the speaker's frame turned into the
-    table's, "about" as half to one and a half times the distance."""
-    from setitup.grounding.refine import DistanceTerm
-    from setitup.wishes import EDGES, table_edge
+def wish_terms(wishes, scene: Scene, relations: list[GroundRelation], library) -> tuple:
+    """The plan's wishes as refinement energies (``grounding.wish_terms``): what a wish
+    asks beyond the relations it became. A superlative of nearness leaves out what the
+    plan stacks on its target."""
+    from setitup.grounding.wish_terms import terms_of
 
-    index = {n: i for i, n in enumerate(scene.names)}
-    out = []
-    for w in wishes:
-        if w.kind == "relation" and len(w.objects) == 2 and {"at_least", "at_most"} & set(
-                w.detail) and all(o in index for o in w.objects):  # 'away_from(a, b, 0.4)'
-            out.append(DistanceTerm(index[w.objects[0]], index[w.objects[1]],
-                                    at_most=w.detail.get("at_most"),
-                                    at_least=w.detail.get("at_least")))
-            continue
-        if w.kind != "distance" or w.negated:
-            continue
-        about = w.detail.get("about")
-        most = w.detail.get("at_most", None if about is None else 1.5 * about)
-        least = w.detail.get("at_least", None if about is None else 0.5 * about)
-        objs = [o for o in w.objects if o in index]
-        edge = w.detail.get("edge")
-        if edge:
-            side = EDGES.index(table_edge(edge, w.frame))
-            out += [DistanceTerm(index[o], edge=side, at_most=most, at_least=least)
-                    for o in objs]
-        elif w.detail.get("apart"):
-            out += [DistanceTerm(index[a], index[b], at_most=most, at_least=least)
-                    for i, a in enumerate(objs) for b in objs[i + 1:]]
-        else:
-            out += [DistanceTerm(index[a], index[t], at_most=most, at_least=least)
-                    for a in objs for t in w.targets if t in index and t != a]
-    return tuple(out)
-
-
-def with_distances(settings, distances: tuple):
-    """``settings`` with the distances in its refinement and polish (none: unchanged)."""
-    if distances:
-        settings.refine = replace(settings.refine, distances=distances)
-        settings.polish = replace(settings.polish, distances=distances)
-    return settings
+    stacked = {(g.objects[r.stacks[0]], g.objects[r.stacks[1]]) for g in relations
+               if (r := library.get(g.relation)) is not None and r.stacks is not None}
+    return terms_of(wishes, scene, stacked)
 
 
 def _planned(call: ArrangeCall, registry=None, progress: Progress | None = None, llm=None
@@ -449,16 +426,22 @@ def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
     p.say(f"grounding {len(p.plan.relations)} relations over {len(p.base.objects)} objects "
           f"({p.candidates} candidates)")
     layout, result, seconds = _ground_relaxing(p, first)
-    if result.wishes:  # each wish checked on the layout by its own meaning
-        from setitup.wishes import check_wishes
-
-        checked = check_wishes(result.wishes, layout.scene, p.registry.relations)
-        layout = layout.model_copy(update={"report": layout.report.model_copy(
-            update={"wishes": checked})})
     timings = p.timings | {"ground": seconds["total"], "ground_sample": seconds["sample"],
                            "ground_refine": seconds["refine"]}
     return Arrangement(p.family.name, p.instruction, layout, result, p.seed, p.candidates,
                        timings)
+
+
+def _wishes_checked(layout: Layout, wishes, library) -> Layout:
+    """``layout`` with each wish checked on it by its own meaning (``report.wishes``): a
+    layout whose relations hold and whose wish does not is not met, and is grounded again."""
+    if not wishes:
+        return layout
+    from setitup.wishes import check_wishes
+
+    checked = check_wishes(wishes, layout.scene, library)
+    return layout.model_copy(update={"report": layout.report.model_copy(
+        update={"wishes": checked})})
 
 
 #: Footprints nearer than this (table units) touch, for what gives way (``relax_failed``).
@@ -497,6 +480,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     started = time.perf_counter() if first is None else first.started
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
                           graph=plan.compiled, step=GroundingStep(first=first))
+    grounded.layout = _wishes_checked(grounded.layout, plan.wishes, reg.relations)
     seconds = dict(grounded.seconds)
     batch = grounded.seconds["batch"]
     deadline = settings.later_rounds_deadline(started, batch)
@@ -511,21 +495,25 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         failed = [c.relation for c in report.relations if not c.holds]
         # an object pushed off the table is as stuck as one colliding
         colliding = {o for c in report.collisions for o in c.objects} | set(report.off_table)
+        named = [w for w, r in zip(plan.wishes, report.wishes, strict=True) if not r.held]
+        unmet = {o for w in named for o in w.objects} | (
+            colliding & {o for w in plan.wishes for o in w.objects})
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
                                      plan.explicit, areas={o.name: o.size[0] * o.size[1]
                                                            for o in base.objects},
                                      sources=plan.sources,
-                                     near=touching(grounded.layout.scene))
+                                     near=touching(grounded.layout.scene), unmet=unmet)
         if dropped:
             say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
                 "again")
             plan = plan.model_copy(update={"relations": kept,
                                            "relaxed": [*plan.relaxed, *dropped]})
-        settings = with_distances(GroundingSettings.create(
+        settings = p.with_wishes(GroundingSettings.create(
             seed=attempt_seed(seed, attempt), candidates=candidates, retries=0,
-            device=device), p.distances)
+            device=device), plan)
         again = run_ground(base, plan.relations, reg.relations, pinned, settings,
                            step=GroundingStep(deadline, batch, later=True))
+        again.layout = _wishes_checked(again.layout, plan.wishes, reg.relations)
         for key, value in again.seconds.items():
             seconds[key] = seconds.get(key, 0.0) + value
         notes += again.layout.report.stopped_early

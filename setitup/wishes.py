@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     from setitup.models import Scene
 
 __all__ = ["EDGES", "NEAR", "PersonPlace", "WishPredicate", "WishResult", "check_wishes",
-           "predicates", "table_edge"]
+           "judge", "predicates", "table_edge"]
 
 #: "Near" and "next to": a gap of at most this fraction of the table's shorter side.
 NEAR = 0.125
@@ -93,18 +93,27 @@ Check = Callable[[WishPredicate, "_Layout"], tuple[bool, str]]
 class _Layout:
     """The poses and sizes of a grounded scene, with the table's measures."""
 
-    def __init__(self, scene: Scene, library: dict | None = None):
+    def __init__(self, scene: Scene, library: dict | None = None,
+                 poses: np.ndarray | None = None):
+        """``poses (N, 3)``: the scene's objects at these poses instead of their own."""
         self.library = library  # name -> Relation, for the relations asked by name
         self.table = scene.table
         self.W, self.D = float(scene.table.length), float(scene.table.depth)
         self.near = NEAR * min(self.W, self.D)
-        self.objects = {o.name: o for o in scene.objects if o.pose is not None}
+        if poses is None:
+            self.objects = {o.name: o for o in scene.objects if o.pose is not None}
+            self._poses = {o.name: np.array(o.pose.as_tuple(), float)
+                           for o in self.objects.values()}
+        else:
+            self.objects = {o.name: o for o in scene.objects}
+            self._poses = {o.name: np.asarray(p, float)
+                           for o, p in zip(scene.objects, poses, strict=True)}
 
     def xy(self, name: str) -> np.ndarray:
-        return np.array(self.objects[name].pose.as_tuple()[:2])
+        return self._poses[name][:2].copy()
 
     def pose(self, name: str) -> np.ndarray:
-        return np.array(self.objects[name].pose.as_tuple())
+        return self._poses[name].copy()
 
     def size(self, name: str) -> np.ndarray:
         return np.array(self.objects[name].size[:2], float)
@@ -134,6 +143,19 @@ class _Layout:
             return self.xy(name) - centre
         d = self.xy(name) - centre
         return np.array([d @ frame.right, d @ np.asarray(frame.forward)])
+
+    def axes(self, frame: PersonPlace | None) -> tuple[np.ndarray, np.ndarray]:
+        """``frame``'s right and forward as table vectors (none: the table's own)."""
+        if frame is None:
+            return np.array([1.0, 0.0]), np.array([0.0, 1.0])
+        return frame.right, np.asarray(frame.forward, float)
+
+    def gap_toward(self, name: str, direction: np.ndarray) -> float:
+        """How far an object's footprint stops short of the table edge that ``direction``
+        (a unit vector along a table axis) points to."""
+        pts = geometry.corners(self.size(name), self.pose(name)) - [self.W / 2, self.D / 2]
+        half = abs(direction[0]) * self.W / 2 + abs(direction[1]) * self.D / 2
+        return float(half - np.max(pts @ direction))
 
     def reach_of(self, frame: PersonPlace | None) -> tuple[float, float]:
         """Half the table's extent across and along ``frame``'s view."""
@@ -171,14 +193,24 @@ def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """In the corner: the centre in the outer half of the width and the outer quarter of
+    the depth as the speaker sees them, or, for a thing too big for that, as far in as it
+    goes (within ``NEAR`` of that edge: a wide monitor pushed into the back left corner)."""
     fb, lr = w.detail.get("fb"), w.detail.get("lr")
     across, along = s.reach_of(w.frame)
+    right, forward = s.axes(w.frame)
+
+    def into(o: str, side: str | None, axis_value: float, least: float) -> bool:
+        if side is None:
+            return abs(axis_value) >= least
+        axis, sign = _SIDE[side]
+        v = sign * (right, forward)[axis]
+        return sign * axis_value >= least or s.gap_toward(o, v) <= s.near
 
     def one(o: str) -> tuple[bool, str]:
         lat, dep = s.seen(o, w.frame)
-        ok_lr = (lat * _SIDE[lr][1] if lr else abs(lat)) >= across / 2
-        ok_fb = (dep * _SIDE[fb][1] if fb else abs(dep)) >= along / 4
-        return ok_lr and ok_fb, f"lateral {_fmt(lat)}, depth {_fmt(dep)}"
+        ok = into(o, lr, lat, across / 2) and into(o, fb, dep, along / 4)
+        return ok, f"lateral {_fmt(lat)}, depth {_fmt(dep)}"
 
     return _all(w.objects, one)
 
@@ -734,7 +766,10 @@ def check_wishes(wishes: list[WishPredicate], scene: Scene, library: dict | None
     """Each wish evaluated on the grounded ``scene`` (objects it names that the scene
     lacks are reported, not guessed); ``library`` (name -> Relation) judges the relations
     asked by name."""
-    layout = _Layout(scene, library)
+    return _checked(wishes, _Layout(scene, library))
+
+
+def _checked(wishes: list[WishPredicate], layout: _Layout) -> list[WishResult]:
     table = predicates()
     out = []
     for w in wishes:
@@ -744,8 +779,7 @@ def check_wishes(wishes: list[WishPredicate], scene: Scene, library: dict | None
                                   measure="not in the layout: " + ", ".join(missing)))
             continue
         check = table.get(w.kind)
-        if check is None or (not w.objects and w.kind not in (
-                "seating", "beside_person", "seat", "seat_beside")):
+        if check is None or (not w.objects and w.kind not in _OF_PEOPLE):
             out.append(WishResult(text=w.text, kind=w.kind, held=False,
                                   measure=f"no predicate for {w.kind!r}"))
             continue
@@ -754,3 +788,28 @@ def check_wishes(wishes: list[WishPredicate], scene: Scene, library: dict | None
             held, measure = not held, "not asked: " + measure
         out.append(WishResult(text=w.text, kind=w.kind, held=held, measure=measure))
     return out
+
+
+#: Kinds said of people's places alone (no object): the poses of the objects cannot change them.
+_OF_PEOPLE = ("seating", "beside_person", "seat", "seat_beside")
+
+
+def judge(wishes: list[WishPredicate], scene: Scene, library: dict | None = None
+          ) -> Callable[[np.ndarray], np.ndarray] | None:
+    """The wishes as a judge of grounding's candidates: ``(C, N, 3)`` poses of ``scene``'s
+    objects -> ``(C,)`` how many wishes each does not hold. Grounding ranks its candidates
+    by it after the relations (``grounding.report.Scores.order``): among layouts that hold
+    every relation, one that holds the wish wins, and a wish no candidate holds draws the
+    next batch as a failed relation does. Only wishes the poses can change are judged (of
+    objects the scene has, with a predicate); None: no such wish."""
+    names = set(scene.names)
+    judged = [w for w in wishes if w.objects and w.kind in predicates()
+              and all(o in names for o in (*w.objects, *w.targets))]
+    if not judged:
+        return None
+
+    def unmet(poses: np.ndarray) -> np.ndarray:
+        return np.array([sum(not r.held for r in _checked(judged, _Layout(scene, library, p)))
+                         for p in poses], int)
+
+    return unmet

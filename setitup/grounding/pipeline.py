@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -57,6 +57,12 @@ class GroundingSettings:
     #: inside the planned regions, and the foreign set's "in the middle" and "each kid's
     #: pencil by their notebook" held at 3 of 6 seeds against 5 and 6 of 6.)
     first_share: float | None = None
+    #: The request's wishes as a judge of candidates (``setitup.wishes.judge``: poses
+    #: ``(C, N, 3)`` -> ``(C,)`` wishes not held). A candidate that holds every relation and
+    #: not a wish is not clean: it ranks after one that holds both, and where no candidate
+    #: holds both, the batch is polished and the next drawn as for a failed relation. None:
+    #: relations alone. Not compared: requests drawn together differ in it only by identity.
+    judge: Callable[[np.ndarray], np.ndarray] | None = field(default=None, compare=False)
 
     @classmethod
     def create(cls, seed: int = 0, candidates: int = 16, refine_iterations: int | None = None,
@@ -217,7 +223,7 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
         poses = _polish_unclean(graph, poses, settings, pinned, mask, stop, notes, attempt)
         batches.append(poses)
         refine_s += time.perf_counter() - t2
-        if _any_clean(graph, poses):
+        if _any_clean(graph, poses, settings.judge):
             break
         if stop is not None and time.perf_counter() > stop and attempt + 1 < len(draws):
             notes.append(f"retry batch {attempt + 1} not started (time budget)")
@@ -225,7 +231,9 @@ def ground(scene: Scene, relations: list[GroundRelation], library: dict[str, Rel
     poses = np.concatenate(batches)
     # A diverged candidate (non-finite numbers) ranks last instead of breaking the report.
     poses = np.where(np.isfinite(poses), poses, 0.0)
-    poses = poses[reports.score(graph, poses, aimed=True).order()]
+    scores = reports.score(graph, poses, aimed=True)
+    scores.unmet = None if settings.judge is None else settings.judge(poses)
+    poses = poses[scores.order()]
     best = poses[0]
     report = reports.report(graph, best).model_copy(update={"stopped_early": notes})
     layout = Layout(scene=scene.with_poses(best), relations=list(relations), report=report,
@@ -285,12 +293,14 @@ def _polish_unclean(graph: CompiledGraph, poses: np.ndarray, settings: Grounding
                     attempt: int) -> np.ndarray:
     """Where no candidate of a batch is clean, the best few are refined again longer and
     join the batch (near misses become hits more cheaply than a new batch)."""
-    if _any_clean(graph, poses) or settings.polish_candidates <= 0:
+    if _any_clean(graph, poses, settings.judge) or settings.polish_candidates <= 0:
         return poses
     if stop is not None and time.perf_counter() > stop:
         notes.append(f"batch {attempt}: polish not started (time budget)")
         return poses
-    top = poses[reports.score(graph, poses, aimed=True).order()[:settings.polish_candidates]]
+    scores = reports.score(graph, poses, aimed=True)
+    scores.unmet = None if settings.judge is None else settings.judge(poses)
+    top = poses[scores.order()[:settings.polish_candidates]]
     top = swap_misordered(graph, top, list(pinned))
     polished, _ = refine(graph, top, settings.polish, mask, settings.sampler.weights, stop)
     polished = tidy_angles(graph, _pin(polished, pinned), list(pinned))
@@ -364,10 +374,14 @@ def _restart_diverged(graph: CompiledGraph, poses: np.ndarray, seed: int) -> np.
     return poses
 
 
-def _any_clean(graph: CompiledGraph, poses: np.ndarray) -> bool:
-    """Does some candidate satisfy every relation with no collision and nothing off the table?"""
-    s = reports.score(graph, poses)
-    return bool((s.failures == 0).any())
+def _any_clean(graph: CompiledGraph, poses: np.ndarray,
+               judge: Callable[[np.ndarray], np.ndarray] | None = None) -> bool:
+    """Does some candidate satisfy every relation (and, with ``judge``, every wish) with no
+    collision and nothing off the table?"""
+    clean = reports.score(graph, poses).failures == 0
+    if judge is not None and clean.any():
+        clean[clean] = judge(poses[clean]) == 0
+    return bool(clean.any())
 
 
 def tidy_angles(graph: CompiledGraph, poses: np.ndarray, fixed: list[int]) -> np.ndarray:

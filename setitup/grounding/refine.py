@@ -18,9 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from setitup import geometry
-from setitup.grounding import physics
+from setitup.grounding import physics, wish_terms
 from setitup.grounding import report as reports
 from setitup.grounding.graph import CompiledGraph
+from setitup.grounding.wish_terms import WishTerm
 from setitup.hinges import tightened
 from setitup.relation import Relation
 
@@ -29,23 +30,6 @@ FD_STEP = 1e-4
 #: Squaring that turns some object of a candidate by more than this (radians) refits its
 #: positions; smaller turns are kept as they are when they cost nothing.
 SQUARE_REFIT = 0.05
-
-
-@dataclass(frozen=True)
-class DistanceTerm:
-    """A measured distance the request asked for ("no more than 30cm from the plate", "at
-    least 2 feet apart", "within 4 inches of the left edge"), as a refinement energy: the
-    footprint gap between objects ``a`` and ``b``, or from ``a`` to table edge ``edge``
-    (0 left, 1 right, 2 front, 3 back), kept at most ``at_most`` and at least ``at_least``
-    (table units). The library has no relation with a numeric argument, so a distance is
-    an energy of refinement only; the wish's own predicate (``setitup.wishes``) says after
-    grounding whether it holds."""
-
-    a: int
-    b: int | None = None
-    edge: int | None = None
-    at_most: float | None = None
-    at_least: float | None = None
 
 
 @dataclass
@@ -75,10 +59,11 @@ class RefineSettings:
     #: relation inside its tolerance) in the descent and in choosing the best iterate. Small,
     #: so a preference only moves what no violation holds in place. 0: off.
     prefer_weight: float = 0.1
-    #: Measured distances the request asked for (``DistanceTerm``), weighed like a
-    #: relation's violation. Empty: no such term (the layout is as without this field).
-    distances: tuple[DistanceTerm, ...] = ()
-    distance_weight: float = 1.0
+    #: The request's wishes as energies (``wish_terms``: measured distances, corners, "the
+    #: closest thing to me"), weighed like a relation's violation. Empty: no such term (the
+    #: layout is as without this field).
+    wishes: tuple[WishTerm, ...] = ()
+    wish_weight: float = 1.0
 
 
 def _perturbations(free: np.ndarray) -> np.ndarray:
@@ -235,47 +220,6 @@ def _physics_terms(graph: CompiledGraph, poses: np.ndarray, settings: RefineSett
     return settings.physics_weight * e, settings.physics_weight * g
 
 
-def _gap(graph: CompiledGraph, x: np.ndarray, term: DistanceTerm) -> np.ndarray:
-    """``(C,)`` the term's footprint gap in each candidate."""
-    sizes = graph.sizes
-    if term.edge is not None:
-        table = graph.scene.table
-        return geometry.edge_distances(sizes[term.a], x[:, term.a], table.length,
-                                       table.depth)[:, term.edge]
-    depth, _ = geometry.separation(sizes[term.a], x[:, term.a], sizes[term.b], x[:, term.b])
-    return np.maximum(0.0, -depth)
-
-
-def _distance_terms(graph: CompiledGraph, x: np.ndarray, settings: RefineSettings
-                    ) -> tuple[np.ndarray, np.ndarray]:
-    """The distance energy (how far each gap is outside its bounds) and its gradient by
-    central differences in the positions of the objects each term names."""
-    energy = np.zeros(len(x))
-    grad = np.zeros_like(x)
-    if not settings.distances:
-        return energy, grad
-
-    def outside(gap: np.ndarray, term: DistanceTerm) -> np.ndarray:
-        over = np.maximum(0.0, gap - term.at_most) if term.at_most is not None else 0.0
-        under = np.maximum(0.0, term.at_least - gap) if term.at_least is not None else 0.0
-        return over + under
-
-    w = settings.distance_weight
-    c = len(x)
-    for term in settings.distances:
-        moves = [(obj, axis) for obj in (term.a, term.b) if obj is not None for axis in (0, 1)]
-        # one gap call per term: the poses as they are, then each position bumped up and down
-        batch = np.repeat(x[None], 1 + 2 * len(moves), axis=0)
-        for k, (obj, axis) in enumerate(moves):
-            batch[1 + 2 * k, :, obj, axis] += FD_STEP
-            batch[2 + 2 * k, :, obj, axis] -= FD_STEP
-        out = outside(_gap(graph, batch.reshape(-1, *x.shape[1:]), term), term).reshape(-1, c)
-        energy += w * out[0]
-        for k, (obj, axis) in enumerate(moves):
-            grad[:, obj, axis] += w * (out[1 + 2 * k] - out[2 + 2 * k]) / (2 * FD_STEP)
-    return energy, grad
-
-
 def square_up(graph: CompiledGraph, poses: np.ndarray, square: np.ndarray) -> np.ndarray:
     """Set every ``square (N,)`` object to a right angle: the nearest (0 for round or square
     footprints), or, where an object is turned more than a sixteenth of a turn off it, whichever
@@ -355,9 +299,10 @@ def _descend(graph: CompiledGraph, x: np.ndarray, steps: np.ndarray, settings: R
         v, va, vp, gv = _violation_terms(graph, x, weights, settings.aim, prepared,
                                          settings.prefer_weight, moving)
         e, ge = _physics_terms(graph, x, settings)
-        if settings.distances:  # measured distances asked for: an energy, not a relation
-            ed, gd = _distance_terms(graph, x, settings)
-            e, ge = e + ed, ge + gd
+        if settings.wishes:  # the wishes' own measures: energies, not relations
+            ew, gw = wish_terms.energy_grad(settings.wishes, x, graph.sizes, graph.scene.table,
+                                            settings.wish_weight, FD_STEP)
+            e, ge = e + ew, ge + gw
         off = x[..., 2] - np.round(x[..., 2] / (np.pi / 2)) * (np.pi / 2)
         near = (np.abs(off) < settings.square_within) & ~frozen
         obj = (v + e + settings.aim_weight * (va - v) + settings.prefer_weight * vp

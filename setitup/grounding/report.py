@@ -105,6 +105,7 @@ class Scores:
     aimed: np.ndarray | None = None  # (C, R) violations with thresholds tightened by the aim
     unsquare: np.ndarray | None = None  # (C,) squarable objects off their right angle
     askew: np.ndarray | None = None  # (C,) squarable objects turned visibly (``ASKEW``)
+    unmet: np.ndarray | None = None  # (C,) the request's wishes not held (``wishes.judge``)
 
     @property
     def thin(self) -> np.ndarray:
@@ -142,12 +143,15 @@ class Scores:
         the planner's to relax), then fully satisfied and feasible, then fewest failures,
         then the fewest objects left unsquared, then the fewest relations met with less than
         their aimed margin, then the smallest total violation, penetration and overhang
-        (then the smallest shortfall of the margins)."""
-        failures, total = self.failures, self.total
+        (then the smallest shortfall of the margins). A wish not held (``unmet``) counts
+        as a failure, and among candidates of equal count the one holding more wishes wins:
+        a wish gives way to nothing a failed default would not."""
+        unmet = np.zeros(len(self.total), int) if self.unmet is None else self.unmet
+        failures, total = self.failures + unmet, self.total
         short = np.zeros(len(total)) if self.aimed is None else self.aimed.sum(1)
         unsquare = np.zeros(len(total)) if self.unsquare is None else self.unsquare
         askew = np.zeros(len(total)) if self.askew is None else self.askew
-        return np.lexsort((short, total, self.thin, unsquare, failures, failures > 0,
+        return np.lexsort((short, total, self.thin, unsquare, unmet, failures, failures > 0,
                            askew > 0))
 
 

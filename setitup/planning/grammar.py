@@ -915,6 +915,29 @@ def under(wish: Wish, areas: dict[str, float]) -> Wish:
     return wish
 
 
+#: Places that say where a thing put out of the way goes ('tuck it away in the back corner').
+_PUT_AWAY_IN = ("corner", "end", "half", "edge", "fraction")
+
+
+def away_into(wishes: list[Wish], clauses: list[Clause]) -> list[Wish]:
+    """'Tuck the hairbrush away in the back left corner': out of the way *in* a place said in
+    the same clause is that place, not an 'aside' of its own (the family's out-of-the-way
+    place may be the other end). The aside's words join the place's wish (they are read)."""
+    def clause_of(w: Wish) -> int:
+        return next((i for i, c in enumerate(clauses) if c.start <= w.span[0] < c.end), -1)
+
+    out = []
+    for w in wishes:
+        place = next((p for p in wishes if p.kind in _PUT_AWAY_IN and not p.negated
+                      and set(w.objects) <= set(p.objects) and clause_of(p) == clause_of(w)),
+                     None) if w.kind == "aside" and not w.people and not w.negated else None
+        if place is None:
+            out.append(w)
+            continue
+        place.span = (min(place.span[0], w.span[0]), max(place.span[1], w.span[1]))
+    return out
+
+
 def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int = 0) -> Wish:
     """Negation applied; a sorted row's objects in the order its relation lists them ('by
     size, biggest first' is a descending row)."""

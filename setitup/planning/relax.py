@@ -111,10 +111,12 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                  colliding: set[str], library, explicit: Iterable[GroundRelation] = (),
                  max_level: int = 1, areas: dict[str, float] | None = None,
                  sources: dict[str, str] | None = None,
-                 near: dict[str, set[str]] | None = None
+                 near: dict[str, set[str]] | None = None, unmet: set[str] = frozenset()
                  ) -> tuple[list[GroundRelation], list[dict]]:
-    """After a grounding that left ``failed`` relations unmet (or objects colliding), what
-    gives way, lowest rank first (``rank``):
+    """After a grounding that left ``failed`` relations unmet (or objects colliding, or
+    wishes not held: ``unmet`` names the objects of a wish checked and not held, and those
+    a wish names that collide or overhang; they count where no wish's relation failed),
+    what gives way, lowest rank first (``rank``):
 
     1. where a wish failed, every failed default and preference on the wish's objects: they
        kept it from holding (the perfume kept right of the mirror the user sent to the left
@@ -138,7 +140,9 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
     def given(g: GroundRelation) -> bool:
         return str(g) not in asked
 
-    wished = {o for g in failed if not given(g) for o in g.objects}
+    # a wish's own failed relations say which of its objects are stuck; failing any, the
+    # objects of the wishes checked and not held (every relation holding, the wish not)
+    wished = {o for g in failed if not given(g) for o in g.objects} or set(unmet)
     pool = [g for g in failed if given(g) and set(g.objects) & wished]
     why = f"it kept your wish on {', '.join(sorted(wished))} from holding"
     if pool:  # all of them: each stands in the wish's way

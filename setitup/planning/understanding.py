@@ -758,6 +758,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     wishes = grammar.read_wishes(t, parts, groups, spans, sizes, everything)
     areas = {o.name: float(o.size[0] * o.size[1]) for o in scene.objects}
     wishes = [grammar.under(w, areas) for w in wishes]  # 'A under B': B on A where it fits
+    wishes = grammar.away_into(wishes, parts)  # 'tuck it away in the corner': the corner
     for clause in parts:  # quantities: 'no more than 30cm from it'
         wishes += measures.read_measures(t, clause, groups, [
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"])

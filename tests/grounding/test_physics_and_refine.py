@@ -297,25 +297,25 @@ def _footprint_gap(graph, poses, a: int, b: int) -> float:
 @pytest.mark.parametrize(("at_most", "at_least"), [(0.3, None), (None, 1.5)])
 def test_a_measured_distance_is_an_energy_refinement_brings_within_its_bounds(
         relations, at_most, at_least):
-    from setitup.grounding.refine import DistanceTerm
+    from setitup.grounding.wish_terms import DistanceTerm
 
     s = scene(("mug", [0.2, 0.2], [0.8, 1.0, 0.0]), ("laptop", [0.6, 0.4], [1.6, 1.0, 0.0]))
     graph = compile_graph(s, [], relations)
     start = _footprint_gap(graph, s.poses(), 0, 1)
     assert not ((at_most or 9) >= start >= (at_least or 0))  # outside the bounds at first
     term = DistanceTerm(0, 1, at_most=at_most, at_least=at_least)
-    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=80, distances=(term,)))
+    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=80, wishes=(term,)))
     gap = _footprint_gap(graph, after[0], 0, 1)
     assert (at_most or 9) + 0.01 >= gap >= (at_least or 0) - 0.01, gap
 
 
 def test_a_distance_from_a_table_edge_pulls_the_object_to_it(relations):
-    from setitup.grounding.refine import DistanceTerm
+    from setitup.grounding.wish_terms import DistanceTerm
 
     s = scene(("dryer", [0.3, 0.15], [1.5, 0.75, 0.0]))
     graph = compile_graph(s, [], relations)
     term = DistanceTerm(0, edge=0, at_most=0.3)  # within 0.3 of the left edge
-    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=80, distances=(term,)))
+    after, _ = refine(graph, s.poses()[None], RefineSettings(iterations=80, wishes=(term,)))
     assert float(after[0, 0, 0]) - 0.15 <= 0.31
 
 
@@ -324,5 +324,5 @@ def test_without_distances_refinement_is_what_it_was(relations):
     rel = [GroundRelation.model_validate(["left_of", "fork", "plate"])]
     graph = compile_graph(s, rel, relations)
     plain, _ = refine(graph, s.poses()[None], RefineSettings(iterations=40))
-    empty, _ = refine(graph, s.poses()[None], RefineSettings(iterations=40, distances=()))
+    empty, _ = refine(graph, s.poses()[None], RefineSettings(iterations=40, wishes=()))
     assert np.array_equal(plain, empty)

@@ -1,0 +1,275 @@
+"""A request's wishes as refinement energies: what grounding pulls toward beside the relations.
+
+A wish becomes relations for the sampler, and the relations are often weaker than the wish: a
+corner read as near two edges holds a wide monitor whose centre is still short of the corner,
+"the closest thing to me" has no relation at all. So each wish kind that can say how far a
+layout is from its own predicate (``setitup.wishes``) gives a term here, and refinement
+descends on it like a relation's violation (by central differences, in the positions of the
+objects it names). A term's violation is 0 exactly where its part of the wish's predicate
+holds, with ``AIM`` to spare, so a refined layout is not left on the threshold.
+
+Three shapes cover the kinds so far:
+- ``DistanceTerm``: a footprint gap (to another object or to a table edge) within bounds:
+  measured distances, "next to", "away from", "at the edge", "clear of the edges";
+- ``CentreTerm``: an object's centre at least so far toward a direction from the table's
+  centre: halves, corners, thirds, ends, as the speaker sees the table;
+- ``NearerTerm``: an object nearer a target (or a person's place) than every other.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
+
+import numpy as np
+
+from setitup import geometry
+
+if TYPE_CHECKING:
+    from setitup.models import Scene, Table
+
+#: How far inside its predicate's threshold a term aims (table units, about 6 mm on the
+#: paper's table): a layout refined to the threshold exactly would hold by rounding only.
+AIM = 0.02
+
+
+class WishTerm(Protocol):
+    """An energy of refinement: ``violation`` is 0 where the term holds."""
+
+    def moves(self) -> tuple[int, ...]:
+        """The objects (scene indices) whose positions the term's gradient moves."""
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        """``(C,)`` for poses ``x (C, N, 3)`` and footprints ``sizes (N, 2)``."""
+
+
+@dataclass(frozen=True)
+class DistanceTerm:
+    """A footprint gap between objects ``a`` and ``b``, or from ``a`` to table edge ``edge``
+    (0 left, 1 right, 2 front, 3 back), kept at most ``at_most`` and at least ``at_least``
+    (table units): a measured distance ("no more than 30cm from the plate", "within 4 inches
+    of the left edge"), "next to", "away from", "clear of the edges"."""
+
+    a: int
+    b: int | None = None
+    edge: int | None = None
+    at_most: float | None = None
+    at_least: float | None = None
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a,) if self.b is None else (self.a, self.b)
+
+    def gap(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        if self.edge is not None:
+            return geometry.edge_distances(sizes[self.a], x[:, self.a], table.length,
+                                           table.depth)[:, self.edge]
+        depth, _ = geometry.separation(sizes[self.a], x[:, self.a], sizes[self.b],
+                                       x[:, self.b])
+        return np.maximum(0.0, -depth)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        gap = self.gap(x, sizes, table)
+        over = np.maximum(0.0, gap - self.at_most) if self.at_most is not None else 0.0
+        under = np.maximum(0.0, self.at_least - gap) if self.at_least is not None else 0.0
+        return over + under
+
+
+@dataclass(frozen=True)
+class CentreTerm:
+    """Object ``a``'s centre at least ``least`` from the table's centre toward ``direction``
+    (a unit vector of the table: the speaker's right or forward, or their opposites)."""
+
+    a: int
+    direction: tuple[float, float]
+    least: float
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a,)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        d = x[:, self.a, :2] - np.array([table.length / 2, table.depth / 2])
+        return np.maximum(0.0, self.least - d @ np.asarray(self.direction))
+
+
+@dataclass(frozen=True)
+class NearerTerm:
+    """Object ``a`` nearer ``target`` (the footprints' gap) or ``point`` (a person's place:
+    the centre's distance) than each of ``others``, by ``AIM``. Only the nearest rival
+    counts, so the gradient moves ``a`` in and that rival out, not every object at once."""
+
+    a: int
+    others: tuple[int, ...]
+    target: int | None = None
+    point: tuple[float, float] | None = None
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a, *self.others)
+
+    def _far(self, x: np.ndarray, sizes: np.ndarray, i: int) -> np.ndarray:
+        if self.target is not None:
+            depth, _ = geometry.separation(sizes[i], x[:, i], sizes[self.target],
+                                           x[:, self.target])
+            return np.maximum(0.0, -depth)
+        return np.hypot(*(x[:, i, :2] - np.asarray(self.point)).T)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        if not self.others:
+            return np.zeros(len(x))
+        rival = np.min([self._far(x, sizes, o) for o in self.others], axis=0)
+        return np.maximum(0.0, self._far(x, sizes, self.a) - rival + AIM)
+
+
+def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
+                weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
+    central differences (``step``) in the positions of each term's objects: one violation
+    call per term, the poses as they are and each position bumped up and down."""
+    energy = np.zeros(len(x))
+    grad = np.zeros_like(x)
+    c = len(x)
+    for term in terms:
+        moves = [(obj, axis) for obj in term.moves() for axis in (0, 1)]
+        batch = np.repeat(x[None], 1 + 2 * len(moves), axis=0)
+        for k, (obj, axis) in enumerate(moves):
+            batch[1 + 2 * k, :, obj, axis] += step
+            batch[2 + 2 * k, :, obj, axis] -= step
+        out = term.violation(batch.reshape(-1, *x.shape[1:]), sizes, table).reshape(-1, c)
+        energy += weight * out[0]
+        for k, (obj, axis) in enumerate(moves):
+            grad[:, obj, axis] += weight * (out[1 + 2 * k] - out[2 + 2 * k]) / (2 * step)
+    return energy, grad
+
+
+# -- the wishes' terms -------------------------------------------------------------------------
+
+def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
+             ) -> tuple[WishTerm, ...]:
+    """The terms of the plan's ``wishes`` (``setitup.wishes.WishPredicate``) on ``scene``'s
+    objects; ``stacked``: (upper, lower) pairs the plan stacks, which a superlative of
+    nearness leaves out (what stands on the target is not "nearer" than the thing asked).
+    A negated wish, or one whose objects the scene lacks, gives none."""
+    from setitup.wishes import NEAR
+
+    index = {n: i for i, n in enumerate(scene.names)}
+    table = scene.table
+    near = NEAR * min(table.length, table.depth)
+    out: list[WishTerm] = []
+    for w in wishes:
+        if w.negated or not all(o in index for o in (*w.objects, *w.targets)):
+            continue
+        objs = [index[o] for o in w.objects]
+        kind, detail = w.kind, w.detail
+        if kind == "relation" and len(objs) == 2 and {"at_least", "at_most"} & set(detail):
+            out.append(DistanceTerm(objs[0], objs[1], at_most=detail.get("at_most"),
+                                    at_least=detail.get("at_least")))  # 'away_from(a, b, 0.4)'
+        elif kind == "distance":
+            out += _distance(w, objs, index)
+        elif kind == "clear_edges":
+            out += [DistanceTerm(o, edge=e, at_least=near + AIM) for o in objs for e in range(4)]
+        elif kind == "edge":
+            e = ("left", "right", "front", "back").index(detail.get("table_edge", "front"))
+            out += [DistanceTerm(o, edge=e, at_most=max(0.0, near - AIM)) for o in objs]
+        elif kind in ("next", "away") and len(w.targets) == len(w.objects):
+            for o, t in zip(w.objects, w.targets, strict=True):
+                if kind == "next":
+                    out.append(DistanceTerm(index[o], index[t], at_most=max(0.0, near - AIM)))
+                else:
+                    least = near if detail.get("asked") == "next" else 2 * near
+                    out.append(DistanceTerm(index[o], index[t], at_least=least + AIM))
+        elif kind in ("half", "corner", "fraction", "end"):
+            out += _regions(w, objs, scene)
+        elif kind == "nearest" and objs:
+            out += _nearest(w, objs[0], index, stacked)
+    return tuple(out)
+
+
+def _distance(w, objs: list[int], index: dict[str, int]) -> list[WishTerm]:
+    """A measured distance ('about' as half to one and a half times it), to an edge in the
+    speaker's frame turned into the table's, between the objects, or to the targets."""
+    from setitup.wishes import EDGES, table_edge
+
+    about = w.detail.get("about")
+    most = w.detail.get("at_most", None if about is None else 1.5 * about)
+    least = w.detail.get("at_least", None if about is None else 0.5 * about)
+    edge = w.detail.get("edge")
+    if edge:
+        side = EDGES.index(table_edge(edge, w.frame))
+        return [DistanceTerm(o, edge=side, at_most=most, at_least=least) for o in objs]
+    if w.detail.get("apart"):
+        return [DistanceTerm(a, b, at_most=most, at_least=least)
+                for i, a in enumerate(objs) for b in objs[i + 1:]]
+    return [DistanceTerm(a, index[t], at_most=most, at_least=least)
+            for a in objs for t in w.targets if index[t] != a]
+
+
+def _directions(frame) -> tuple[np.ndarray, np.ndarray]:
+    """The speaker's right and forward as table vectors (no frame: the table's own)."""
+    if frame is None:
+        return np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    return frame.right, np.asarray(frame.forward, float)
+
+
+def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
+    """Halves, corners, outer fractions and named ends: each a centre beyond the line the
+    wish's predicate draws (``wishes._half``, ``_corner``, ``_fraction``, ``_end``)."""
+    from setitup.wishes import _SIDE, NEAR  # one table of side words for check and term
+
+    W, D = float(scene.table.length), float(scene.table.depth)
+    near = NEAR * min(W, D)
+    sizes = [np.asarray(o.size[:2], float) for o in scene.objects]
+    right, forward = _directions(w.frame)
+    across, along = (D / 2, W / 2) if w.frame is not None and abs(w.frame.forward[0]) > 0.5 \
+        else (W / 2, D / 2)
+    axes = (right, forward)
+    reach = (across, along)
+
+    def toward(side: str | None, least: float) -> list[tuple[np.ndarray, float]]:
+        if side not in _SIDE:
+            return []
+        axis, sign = _SIDE[side]
+        return [(sign * axes[axis], least)]
+
+    d, lines = w.detail, []
+    if w.kind == "half":
+        side = d.get("half") or "left"
+        lines = toward(side, reach[_SIDE[side][0]] / 3 if d.get("far") else 0.0)
+    elif w.kind == "corner":  # or as far in as it goes: within NEAR of that edge
+        lines = toward(d.get("lr"), across / 2) + toward(d.get("fb"), along / 4)
+        return [CentreTerm(o, (float(v[0]), float(v[1])),
+                           min(least, _reach(v, W, D) - _half_extent(v, sizes[o]) - near)
+                           + AIM) for o in objs for v, least in lines]
+    elif w.kind == "fraction" and d.get("fside") in _SIDE:
+        side = d["fside"]
+        part = {"third": 3, "quarter": 4, "fifth": 5}[d.get("part", "third")]
+        lines = toward(side, reach[_SIDE[side][0]] * (1 - 2 / part))
+    elif w.kind == "end" and d.get("side") in ("left", "right") and not d.get("from"):
+        # a quarter of the length from the middle, on the side said (``wishes._end``)
+        ((v, _least),) = toward(d["side"], 0.0)
+        lines = [(v, W / 4 if abs(v[0]) > 0.5 else 0.0)]
+    return [CentreTerm(o, (float(v[0]), float(v[1])), least + AIM)
+            for o in objs for v, least in lines]
+
+
+def _reach(v: np.ndarray, W: float, D: float) -> float:
+    """Half the table's extent along the axis of ``v``."""
+    return abs(v[0]) * W / 2 + abs(v[1]) * D / 2
+
+
+def _half_extent(v: np.ndarray, size: np.ndarray) -> float:
+    """Half an unturned footprint's extent along the axis of ``v``."""
+    return abs(v[0]) * size[0] / 2 + abs(v[1]) * size[1] / 2
+
+
+def _nearest(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:
+    """Nothing else nearer the target (or the speaker) than the object asked."""
+    names = {i: n for n, i in index.items()}
+    if w.targets:
+        y = w.targets[0]
+        others = tuple(i for i, n in names.items() if n not in (names[a], *w.targets)
+                       and (n, y) not in stacked and (y, n) not in stacked)
+        return [NearerTerm(a, others, target=index[y])]
+    places = w.people or ([w.frame] if w.frame else [])
+    if not places:
+        return []
+    others = tuple(i for i in names if i != a)
+    return [NearerTerm(a, others, point=tuple(places[0].point))]
