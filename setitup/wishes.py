@@ -157,6 +157,12 @@ class _Layout:
         half = abs(direction[0]) * self.W / 2 + abs(direction[1]) * self.D / 2
         return float(half - np.max(pts @ direction))
 
+    def overlap_along(self, a: str, b: str, direction: np.ndarray) -> float:
+        """How far two footprints' extents along ``direction`` overlap (< 0: the gap)."""
+        pa = geometry.corners(self.size(a), self.pose(a)) @ direction
+        pb = geometry.corners(self.size(b), self.pose(b)) @ direction
+        return float(min(pa.max(), pb.max()) - max(pa.min(), pb.min()))
+
     def reach_of(self, frame: PersonPlace | None) -> tuple[float, float]:
         """Half the table's extent across and along ``frame``'s view."""
         if frame is not None and abs(frame.forward[0]) > 0.5:
@@ -368,9 +374,18 @@ def _lateral(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bo
 
 
 def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
+    """In front of (``sign`` -1) or behind: nearer the speaker (further away). Said as what
+    to avoid ('I don't want the lamp in front of the monitor, it throws a shadow'), it is
+    the thing standing in the way: nearer *and* across from it, the two overlapping side to
+    side as the speaker sees them; beside it and nearer is not in front of it."""
     def test(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         d = sign * (s.seen(x, w.frame)[1] - s.seen(y, w.frame)[1])
-        return d > 0, f"{_fmt(d)} {'further back' if sign > 0 else 'nearer'}"
+        said = f"{_fmt(d)} {'further back' if sign > 0 else 'nearer'}"
+        if not w.negated:
+            return d > 0, said
+        right = s.axes(w.frame)[0]
+        overlap = s.overlap_along(x, y, right)
+        return d > 0 and overlap > 0, f"{said}, overlapping side to side by {_fmt(overlap)}"
     return test
 
 

@@ -168,3 +168,20 @@ def test_every_wish_a_met_request_asked_is_listed_as_held(tmp_path):
     assert set(kinds) == {"corner", "left"}
     assert result.exit_code == (0 if all(kinds.values()) else 1)
     assert "wishes held" in result.stdout
+
+
+@pytest.mark.parametrize(("family", "text", "kind"), [
+    ("coffee", "When you tidy, make the remote the closest thing to me on the table.",
+     "nearest"),
+    ("study", "Would you push the monitor into the back left corner?", "corner")])
+def test_a_wish_no_relation_says_whole_is_met_by_the_layout_itself(family, text, kind):
+    # 'the closest thing to me' has no relation; a corner's relations (near two edges) hold
+    # a wide monitor short of the corner: the wish's own check judges the candidates and
+    # its term pulls refinement, so the layout meets the wish and says so
+    from setitup.registry import get_registry
+
+    _, names = get_registry().family(family).default_request()
+    a = setitup.arrange(family, text, names, seed=0)
+    wishes = [w for w in a.report.wishes if w.kind == kind]
+    assert wishes and all(w.held for w in wishes), [w.measure for w in a.report.wishes]
+    assert a.ok, a.report.summary()

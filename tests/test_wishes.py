@@ -258,3 +258,15 @@ def test_not_next_to_it_is_a_gap_beyond_near_and_away_from_it_twice_that():
     away = WishPredicate(text="away from the keyboard", **kw)
     gap = check_wishes([away], apart)[0].measure
     assert held(not_next, apart) and not held(away, apart), gap
+
+
+def test_not_in_front_of_a_thing_is_not_standing_in_its_way_beside_and_nearer_is_fine():
+    wish = WishPredicate(text="I don't want the lamp in front of the monitor", kind="front",
+                         objects=["lamp"], targets=["monitor"], frame=FRONT, negated=True)
+    in_the_way = scene("study", {"lamp": (1.6, 0.8, 0.0), "monitor": (1.5, 1.7, 0.0)})
+    beside = scene("study", {"lamp": (2.6, 0.8, 0.0), "monitor": (1.5, 1.7, 0.0)})
+    assert not held(wish, in_the_way)
+    assert held(wish, beside)
+    # said as a wish, in front is nearer, in line or not (several stand side by side)
+    asked = wish.model_copy(update={"negated": False})
+    assert held(asked, beside) and held(asked, in_the_way)

@@ -185,6 +185,14 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
                                                  for r in roles]))
 
 
+def _judged(wish) -> bool:
+    """Is a negation no relation says judged on the layout by its own check? (A kind with
+    a predicate, said of objects: ``wishes.judge`` ranks grounding's candidates by it.)"""
+    from setitup.wishes import predicates
+
+    return bool(wish.objects) and wish.detail.get("asked") in predicates()
+
+
 def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
           ) -> list[GroundRelation]:
     """'Swap the knife and spoon': the family's relations of each pair exchange their names
@@ -278,7 +286,12 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             moved |= set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
-        if not rels:
+        if not rels and wish.kind == "unsupported_negation" and _judged(wish):
+            # no relation says 'not in front of': the wish's own check judges grounding's
+            # candidates (``wishes.judge``) and what holds its object gives way to it
+            u.notes.append(f"{placement.text!r} is kept as a check the layout is judged by "
+                           "(the library has no relation for its negation)")
+        elif not rels:
             why = ("the library has no relation for its negation"
                    if wish.kind == "unsupported_negation" else "no relation expresses it here")
             u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")

@@ -33,7 +33,7 @@ def normalise(text: str) -> str:
                r"haven|hasn)t\b", r"\1't", t)
     t = re.sub(r"\bim\b", "i'm", t)
     t = re.sub(r"\b(he|she|that|what|there|who)s\b(?! (?:of|it)\b)", r"\1's", t)
-    t = re.sub(r"\b(they|you|we)re\b", r"\1're", t)
+    t = re.sub(r"\b(they|you)re\b", r"\1're", t)  # not 'were': a word of its own
     t = re.sub(r"\bteh\b", "the", t)
     # an age as one word: 'my six year old', 'a 4-year-old', 'the twelve years old'
     t = re.sub(r"\b(\w+)[ -]years?[ -]olds?\b", lambda m: m.group(1) + "-year-old", t)

@@ -104,3 +104,31 @@ def test_pinning_leaves_the_callers_poses_as_they_were():
     poses = np.zeros((2, 3, 3))
     pinned = pipeline._pin(poses, {1: np.array([1.0, 2.0, 0.5])})
     assert np.all(poses == 0) and np.all(pinned[:, 1] == [1.0, 2.0, 0.5])
+
+
+def test_among_candidates_holding_every_relation_the_one_holding_the_wish_ranks_first(
+        relations):
+    from setitup.grounding.pipeline import ground
+
+    scene = setting(1.75, 1.87)
+    plan = [GroundRelation.model_validate(r) for r in PLAN]
+    graph = graph_of(scene, relations)
+
+    def rightmost_clean_plate(poses):  # a wish no relation says, held by one candidate only
+        unmet = np.ones(len(poses), int)
+        clean = np.flatnonzero(reports.score(graph, poses).failures == 0)
+        if len(clean):
+            unmet[clean[np.argmax(poses[clean, 0, 0])]] = 0
+        return unmet
+
+    plain = ground(scene, plan, relations, settings=GroundingSettings.create(seed=3))
+    judged = GroundingSettings.create(seed=3)
+    judged.judge = rightmost_clean_plate
+    chosen = ground(scene, plan, relations, settings=judged)
+    assert plain.layout.report.ok and chosen.layout.report.ok
+    assert rightmost_clean_plate(chosen.candidates)[0] == 0  # the wish's one, ranked first
+    assert not np.array_equal(plain.candidates[0], chosen.candidates[0])
+    # a judge no candidate satisfies draws what a failed relation would, and still returns
+    never = GroundingSettings.create(seed=3)
+    never.judge = lambda poses: np.ones(len(poses), int)
+    assert ground(scene, plan, relations, settings=never).seconds["batches"] > 1

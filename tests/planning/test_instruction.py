@@ -50,3 +50,9 @@ def test_who_is_left_handed(text, speaker, others, count, everyone):
 ])
 def test_seating(text, expected):
     assert read_seating(normalise(text))[0] == expected
+
+
+def test_a_contraction_typed_without_its_apostrophe_is_read_and_were_stays_a_word():
+    assert normalise("theyre here and youre left handed, dont ask").split() == [
+        "they're", "here", "and", "you're", "left-handed,", "don't", "ask"]
+    assert " they were " in normalise("my eyes aren't what they were")

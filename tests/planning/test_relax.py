@@ -173,3 +173,32 @@ def test_what_gave_way_to_a_wish_is_told_from_what_gave_way_for_itself(relations
     _, for_itself = relax_failed(plan, [g("horizontally_aligned", "cup", "plate")], set(),
                                  relations)
     assert for_a_wish(for_wish) and for_itself and not for_a_wish(for_itself)
+
+
+def test_a_wish_whose_relations_hold_and_whose_check_does_not_frees_what_holds_others_by_it(
+        relations):
+    # 'the laptop the closest thing to me': every relation held, the laptop squeezed off
+    # the front edge by the keyboard the defaults keep in the front half
+    plan = [g("near_front_edge", "laptop"), g("front_half", "keyboard"),
+            g("central_column", "keyboard"), g("near_back_edge", "monitor")]
+    wish = plan[:1]
+    near = {"laptop": {"keyboard"}, "keyboard": {"laptop"}}
+    kept, dropped = relax_failed(plan, [], {"laptop"}, relations, wish, near=near,
+                                 unmet={"laptop"})
+    assert {tuple(d["relation"]) for d in dropped} <= {("front_half", "keyboard"),
+                                                       ("central_column", "keyboard")}
+    assert dropped and all("your wish on laptop" in d["why"] for d in dropped)
+    assert g("near_front_edge", "laptop") in kept and g("near_back_edge", "monitor") in kept
+    # without the wish's objects named, nothing a wish stands on gives way for it
+    _kept, none = relax_failed(plan, [], set(), relations, wish, near=near)
+    assert none == []
+
+
+def test_a_failed_wish_relation_says_which_objects_are_stuck_before_the_unmet_wishes_do(
+        relations):
+    plan = [g("clear_of_centre", "candle_1"), g("left_of", "candle_1", "vase"),
+            g("central_row", "vase")]
+    wish = plan[:1]
+    _kept, dropped = relax_failed(plan, [plan[0]], set(), relations, wish,
+                                  unmet={"candle_1", "vase"})
+    assert [d["relation"] for d in dropped] == [["left_of", "candle_1", "vase"]]

@@ -239,3 +239,22 @@ def test_as_far_from_as_possible_and_sliding_along_to_a_place_are_read():
     assert "away_from(vase, magazine_1)" in texts(far.explicit) and far.warnings == []
     slide = plan("study", "slide the laptop along to the right end of the desk")
     assert "near_right_edge(laptop)" in texts(slide.explicit) and slide.warnings == []
+
+
+def test_put_away_in_a_place_said_is_that_place_not_an_aside_of_its_own():
+    for text in ("Tuck the hairbrush away in the back left corner, I hardly use it.",
+                 "put the hairbrush away at the left end"):
+        p = plan("dressing", text)
+        kinds = [w.kind for w in p.wishes if "hairbrush" in w.objects]
+        assert "aside" not in kinds and kinds, (text, kinds)
+        assert not any("away" in w for w in p.warnings), p.warnings
+    aside = plan("dressing", "put the hairbrush away, I hardly use it")
+    assert [w.kind for w in aside.wishes if "hairbrush" in w.objects] == ["aside"]
+
+
+def test_a_negation_no_relation_says_is_judged_on_the_layout_not_warned():
+    p = plan("study", "I don't want the lamp standing in front of the monitor.")
+    (wish,) = [w for w in p.wishes if w.objects == ["lamp"]]
+    assert wish.kind == "front" and wish.negated and wish.targets == ["monitor"]
+    assert p.warnings == []
+    assert any("judged" in n for n in p.understanding["notes"]), p.understanding["notes"]

@@ -1,0 +1,114 @@
+"""A wish's refinement term is 0 where the wish's own predicate holds, and refinement on it
+brings a layout to the wish: the term and the check say one thing."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from setitup import api
+from setitup.grounding.graph import compile_graph
+from setitup.grounding.refine import RefineSettings, refine
+from setitup.grounding.wish_terms import AIM, NearerTerm, terms_of
+from setitup.models import Pose
+from setitup.registry import get_registry
+from setitup.wishes import PersonPlace, WishPredicate, check_wishes
+
+FRONT = PersonPlace(label="you", point=(1.5, 0.0), forward=(0.0, 1.0))
+LEFT_END = PersonPlace(label="guest", point=(0.0, 1.0), forward=(1.0, 0.0))
+
+
+def posed(base, poses: np.ndarray):
+    return base.model_copy(update={"objects": [
+        o.model_copy(update={"pose": Pose.model_validate(list(p))})
+        for o, p in zip(base.objects, poses, strict=True)]})
+
+
+def energy(terms, scene, poses: np.ndarray) -> float:
+    sizes = scene.sizes()
+    return float(sum(t.violation(poses[None], sizes, scene.table)[0] for t in terms))
+
+
+WISHES = [
+    WishPredicate(text="the monitor in the back left corner", kind="corner",
+                  objects=["monitor"], frame=FRONT, detail={"fb": "back", "lr": "left"}),
+    WishPredicate(text="the lamp in the front right corner", kind="corner", objects=["lamp"],
+                  frame=LEFT_END, detail={"fb": "front", "lr": "right"}),
+    WishPredicate(text="the mug on the far right", kind="half", objects=["mug"], frame=FRONT,
+                  detail={"half": "right", "far": "far"}),
+    WishPredicate(text="the lamp in the back third", kind="fraction", objects=["lamp"],
+                  frame=FRONT, detail={"fside": "back", "part": "third"}),
+    WishPredicate(text="the mug at the left end", kind="end", objects=["mug"], frame=FRONT,
+                  detail={"side": "left"}),
+    WishPredicate(text="the mug away from the edges", kind="clear_edges", objects=["mug"]),
+    WishPredicate(text="the mug at the front edge", kind="edge", objects=["mug"],
+                  detail={"table_edge": "front"}),
+    WishPredicate(text="the mug next to the lamp", kind="next", objects=["mug"],
+                  targets=["lamp"]),
+    WishPredicate(text="the mug away from the lamp", kind="away", objects=["mug"],
+                  targets=["lamp"]),
+    WishPredicate(text="the mug the closest thing to me", kind="nearest", objects=["mug"],
+                  frame=FRONT),
+    WishPredicate(text="the mug the one nearest the lamp", kind="nearest", objects=["mug"],
+                  targets=["lamp"]),
+]
+
+
+@pytest.mark.parametrize("wish", WISHES, ids=lambda w: w.text)
+def test_a_wish_terms_energy_is_zero_only_where_its_predicate_holds(wish):
+    base = api.family_objects("study", ["monitor", "lamp", "mug", "mouse"])
+    terms = terms_of([wish], base)
+    assert terms, wish.kind
+    rng = np.random.default_rng(0)
+    t = base.table
+    agree = zero = 0
+    for _ in range(400):
+        poses = np.stack([rng.uniform(0.2, t.length - 0.2, 4), rng.uniform(0.2, t.depth - 0.2, 4),
+                          np.zeros(4)], -1)
+        e = energy(terms, base, poses)
+        (result,) = check_wishes([wish], posed(base, poses))
+        if e == 0.0:
+            zero += 1
+            assert result.held, (wish.text, poses.round(3).tolist(), result.measure)
+        agree += (e == 0.0) == result.held
+    assert zero > 0  # the term can be met at all
+    # held by the predicate and not by the term only within the term's AIM of the threshold
+    assert agree >= 0.9 * 400
+
+
+def test_refinement_on_a_nearer_term_makes_the_object_the_nearest_to_the_speaker():
+    lib = get_registry().relations
+    base = api.family_objects("study", ["mug", "lamp", "mouse"])
+    start = np.array([[1.5, 1.6, 0.0], [1.4, 0.3, 0.0], [1.8, 0.4, 0.0]])
+    scene = posed(base, start)
+    wish = WishPredicate(text="the mug closest to me", kind="nearest", objects=["mug"],
+                         frame=FRONT)
+    (before,) = check_wishes([wish], scene)
+    assert not before.held
+    terms = terms_of([wish], base)
+    assert isinstance(terms[0], NearerTerm)
+    graph = compile_graph(scene, [], lib)
+    after, _ = refine(graph, start[None], RefineSettings(iterations=120, wishes=terms))
+    (result,) = check_wishes([wish], posed(base, after[0]))
+    assert result.held, result.measure
+
+
+def test_a_corner_for_a_thing_too_big_for_the_outer_quarter_aims_within_near_of_the_edges():
+    base = api.family_objects("study", ["monitor"])
+    wish = WISHES[0]
+    (term_lr, term_fb) = terms_of([wish], base)
+    half_width = base.objects[0].size[0] / 2
+    # the centre cannot reach a quarter of the length from the left edge without overhanging
+    assert half_width + AIM > base.table.length / 4
+    assert term_lr.least < base.table.length / 2 - half_width + AIM
+    pushed = np.array([[half_width + 0.05, base.table.depth - 0.25, 0.0]])
+    assert energy((term_lr, term_fb), base, pushed) == 0.0
+    (result,) = check_wishes([wish], posed(base, pushed))
+    assert result.held, result.measure
+
+
+def test_a_negated_wish_or_one_of_objects_not_in_the_scene_gives_no_term():
+    base = api.family_objects("study", ["mug", "lamp"])
+    negated = WISHES[7].model_copy(update={"negated": True})
+    missing = WISHES[0]  # the monitor is not in this scene
+    assert terms_of([negated, missing], base) == ()
