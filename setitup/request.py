@@ -84,6 +84,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "targets": 1, "people": True},
     "nearest": {"description": "the object nearer the target (or the person) than anything "
                 "else on the table", "targets": 1, "people": True},
+    "flank": {"description": "two objects one on each side of the target, level with it "
+              "(the first on the speaker's left)", "targets": 1},
     "clock": {"description": "the objects at an hour of the clock around the target "
               "(12 is away from the speaker)", "targets": 1,
               "parameters": {"hour": (1, 12)}},

@@ -191,9 +191,12 @@ def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     extent = s.reach_of(w.frame)[axis]
     beyond = extent / 3 if w.detail.get("far") else 0.0  # 'the far right': the outer third
 
+    toward = sign * s.axes(w.frame)[axis]
+
     def one(o: str) -> tuple[bool, str]:
         v = sign * s.seen(o, w.frame)[axis]
-        return v > beyond, f"{'lateral' if axis == 0 else 'depth'} {_fmt(v)} toward {side}"
+        ok = v > beyond or (beyond > 0 and s.gap_toward(o, toward) <= s.near)
+        return ok, f"{'lateral' if axis == 0 else 'depth'} {_fmt(v)} toward {side}"
 
     return _all(w.objects, one)
 
@@ -232,11 +235,13 @@ def _fraction(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         return _all(w.objects, middle)
     axis, sign = _SIDE[side]
     extent = s.reach_of(w.frame)[axis]
+    toward = sign * s.axes(w.frame)[axis]
 
-    def one(o: str) -> tuple[bool, str]:
+    def one(o: str) -> tuple[bool, str]:  # or, too big for it, pushed to that edge
         v = sign * s.seen(o, w.frame)[axis]
-        return v >= extent * (1 - 2 / part), f"{_fmt(v)} toward {side} (the outer 1/{part} " \
-                                               f"starts at {_fmt(extent * (1 - 2 / part))})"
+        ok = v >= extent * (1 - 2 / part) or (part > 2 and s.gap_toward(o, toward) <= s.near)
+        return ok, f"{_fmt(v)} toward {side} (the outer 1/{part} starts at " \
+                   f"{_fmt(extent * (1 - 2 / part))})"
 
     return _all(w.objects, one)
 
@@ -286,9 +291,9 @@ def _end(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     side = w.detail.get("side")
     away = w.detail.get("from") and w.targets and w.targets[0] in s.objects
 
-    def one(o: str) -> tuple[bool, str]:
+    def one(o: str) -> tuple[bool, str]:  # or, too big for that, pushed to its end's edge
         dx = s.xy(o)[0] - s.W / 2
-        ok = abs(dx) >= s.W / 4
+        ok = abs(dx) >= s.W / 4 or s.gap_toward(o, np.array([np.sign(dx) or 1.0, 0.0])) <= s.near
         if away:
             other = s.xy(w.targets[0])[0] - s.W / 2
             return ok and dx * other < 0, (f"{_fmt(dx)} from the middle, {w.targets[0]} at "
@@ -731,6 +736,27 @@ def _nearest(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return ok, f"{x} {_fmt(far(x))} from {what}; nearest other {other} {_fmt(far(other))}"
 
 
+def _flank(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'The candles either side of the vase': one thing on each side of the target as the
+    speaker sees it (centres on either side of its centre), each level with it (the centres'
+    depths within half the target's depth, or ``NEAR``) and close to it (a gap of at most
+    twice ``NEAR``)."""
+    if len(w.objects) < 2 or not w.targets:
+        return False, "not two things and a target"
+    y = w.targets[0]
+    right, forward = s.axes(w.frame)
+    lat = {o: float((s.xy(o) - s.xy(y)) @ right) for o in w.objects[:2]}
+    level = max(float(np.max(np.abs(geometry.corners(s.size(y), s.pose(y)) - s.xy(y)) @ np.abs(
+        forward))), s.near)
+    off = {o: abs(float((s.xy(o) - s.xy(y)) @ forward)) for o in lat}
+    gaps = {o: s.gap(o, y) for o in lat}
+    sides = min(lat.values()) < 0 < max(lat.values())
+    ok = sides and all(off[o] <= level for o in lat) and all(g <= 2 * s.near
+                                                              for g in gaps.values())
+    return ok, "; ".join(f"{o} {_fmt(lat[o])} aside, {_fmt(off[o])} off level, gap "
+                         f"{_fmt(gaps[o])}" for o in lat)
+
+
 def _swap(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """Two things swapped: each stands where the family puts the other, by the rule of every
     relation the family gave the other (``detail['relations']``, names exchanged)."""
@@ -772,7 +798,7 @@ def predicates() -> dict[str, Check]:
         "sets": _sets,
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
-        "relation": _relation, "swap": _swap, "nearest": _nearest,
+        "relation": _relation, "swap": _swap, "nearest": _nearest, "flank": _flank,
     }
 
 

@@ -233,11 +233,8 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
     if w.kind == "half":
         side = d.get("half") or "left"
         lines = toward(side, reach[_SIDE[side][0]] / 3 if d.get("far") else 0.0)
-    elif w.kind == "corner":  # or as far in as it goes: within NEAR of that edge
+    elif w.kind == "corner":
         lines = toward(d.get("lr"), across / 2) + toward(d.get("fb"), along / 4)
-        return [CentreTerm(o, (float(v[0]), float(v[1])),
-                           min(least, _reach(v, W, D) - _half_extent(v, sizes[o]) - near)
-                           + AIM) for o in objs for v, least in lines]
     elif w.kind == "fraction" and d.get("fside") in _SIDE:
         side = d["fside"]
         part = {"third": 3, "quarter": 4, "fifth": 5}[d.get("part", "third")]
@@ -246,8 +243,11 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
         # a quarter of the length from the middle, on the side said (``wishes._end``)
         ((v, _least),) = toward(d["side"], 0.0)
         lines = [(v, W / 4 if abs(v[0]) > 0.5 else 0.0)]
-    return [CentreTerm(o, (float(v[0]), float(v[1])), least + AIM)
-            for o in objs for v, least in lines]
+    # a line beyond the centre, or for a thing too big for it as far in as it goes: within
+    # NEAR of that edge (the predicates' own 'pushed to the edge')
+    return [CentreTerm(o, (float(v[0]), float(v[1])),
+                       (min(least, _reach(v, W, D) - _half_extent(v, sizes[o]) - near)
+                        if least > 0 else least) + AIM) for o in objs for v, least in lines]
 
 
 def _reach(v: np.ndarray, W: float, D: float) -> float:

@@ -364,7 +364,8 @@ def _owners(relations: list[GroundRelation], anchors: list[str]) -> dict[str, st
 
 
 #: Whose a thing is, said before it: 'my', 'my guest's', 'his', 'the kid's'.
-_WHOSE = (r"\b(?:(?P<my>my)|(?:my|our|the) (?P<who>[a-z]+)'s|(?P<pron>his|her|their))\s+$")
+_OWNER = r"\b(?:(?P<my>my)|(?:my|our|the) (?P<who>[a-z]+)'s|(?P<pron>his|her|their))"
+_WHOSE = _OWNER + r"\s+$"
 _CHILD_WORDS = r"kid|child|son|daughter|baby|toddler|boy|girl|grandson|granddaughter"
 
 
@@ -392,9 +393,13 @@ def _owners_said(wish: Wish, text: str, owners: dict[str, str],
     said = re.search(_WHOSE, text[max(0, start - 24):start]) or re.match(
         r"(?P<my>my)\b(?P<who>)(?P<pron>)", wish.text)
     wish.objects = theirs(list(wish.objects), dish(said))
-    if wish.targets and re.search(r"\bmy\b", text[start:end][1:]):
-        wish.targets = theirs(list(wish.targets), next(
-            (o for _s, o in places.get("speaker", []) if o), None))
+    inner = [m for m in re.finditer(_OWNER + r"\s+", text[start:end]) if m.start() > 0]
+    if wish.targets and inner:  # 'her napkin on her plate': the last said before the target
+        m = inner[-1]
+        anchor = dish(m)
+        if m.group("pron") and not wish.people:  # the same person's as the thing's own
+            anchor = next((owners[n] for n in wish.objects if n in owners), anchor)
+        wish.targets = theirs(list(wish.targets), anchor)
 
 
 def _handed_person(wish: Wish, u: Understanding, places: dict, owners: dict[str, str]

@@ -32,6 +32,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:at |to )?(?:about |around )?(?P<hour>1[0-2]|[1-9]|one|two|three|four|five|six|seven|"
      r"eight|nine|ten|eleven|twelve) ?o'? ?clock(?: position)?(?: (?:from|of|to|on|around))?",
      "clock", True),
+    (r"(?:on |at |to )?(?:either|each|both) sides? of|(?:on |at )?(?:either|each) end of|"
+     r"flanking", "flank", True),
+    (r"(?:on |at |to )?one side of", "flank_one", True),
     (r"(?:in )?between", "between", True),
     (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
      r"forward than", "front", True),
@@ -57,7 +60,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
      r"desk|middle|centre|center|corner|end))|upon|inside|in(?= the (?:tray|bowl|basket|"
      r"box|dish))", "on", True),
-    (r"under(?:neath)?|beneath|below", "under", True),
+    (r"under(?:neath)?|beneath", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
     (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
@@ -65,6 +68,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
      "nearest", True),
     (r"in ?front of", "front", True),
     (r"behind|in back of|at the back of|beyond", "behind", True),
+    (r"(?:(?:up|down|over|out|round) )?(?:near|nearer|towards?|closer to|over (?:on|at|to)|"
+     r"up (?:at|by)|down (?:at|by)|by) the (?:(?P<far>(?:very |far )?far|very) )?"
+     r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| part| bit| area)?"
+     r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+(?:of|edge|end|corner)\b)", "half", False),
     (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
      "next", True),
     (r"(?:in|at|to) the (?:very )?(?:middle|centre|center|heart)"
@@ -105,7 +112,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:on|at|along|by) (?:the |my |our )?(?:side|edge|end|part)(?: of the (?:\w+ )?(?:table|"
      r"desk))? (?:closest|nearest|close|near|next) to (?:me|us)|(?:on|at) (?:my|our) (?:side|end|"
      r"edge)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
-    (r"(?:on|to|at|in) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
+    (r"(?:on|to|at|in|by) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
     (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right) )"
@@ -133,13 +140,22 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
-    "nearest": None, "end_from": None,
+    "nearest": None, "end_from": None, "flank": None, "flank_one": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
        r"few|couple of|pair of|a couple of|a pair of)"
 _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
             r"along with\s+)(?:" + _DET + r"\s+)*$"
+#: How a thing lies, said between it and its place ('the napkin folded on her plate', 'the
+#: brush laid flat behind the box', 'the laptop folded shut and tucked away at the end'): a
+#: participle in -ed (not one that says a place or an order itself: 'stacked', 'centred'),
+#: the common irregular ones, their particles, and 'and' before another participle.
+_MANNER = (r"(?!(?:stacked|piled|centred|centered|cornered|mirrored|sorted|ordered|arranged|"
+           r"grouped|lined|spaced|swapped|switched|reversed|flanked|aligned|paired|"
+           r"opposed|separated|spread|clustered|bunched|crowded|mixed)\b)[a-z]{2,}ed|"
+           r"laid|lain|shut|closed|open|flat|upright|rolled|folded|propped|face (?:up|down)|"
+           r"tidily|carefully|loosely|and(?=\s+[a-z]{2,}ed\b)")
 _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
@@ -148,7 +164,7 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
-        r"out(?!\s+of\b)|" \
+        r"out(?!\s+of\b)|" + _MANNER + "|" \
         r"please)\s+)*"
 #: A new clause after "and" or a comma: a subject or an imperative verb.
 _STARTER = r"(?:i|i'm|i'll|i'd|i've|we|we're|we'd|we'll|you|he|she|they|it|it's|there|" \
@@ -197,6 +213,24 @@ class Wish:
     people: list[str] = field(default_factory=list)
     detail: dict = field(default_factory=dict)
     negated: bool = False
+
+
+_SURFACE = r"(?:the |my |our |this |your )?(?:[a-z]+ )?(?:table|desk)\b"
+
+
+def plan_view(t: str) -> str:
+    """Words of a table seen from above, as a plan is drawn, in the words of place the
+    grammar reads: the top of the table is its far side, the bottom its near side ('the lamp
+    at the bottom of the desk' is at the front); above a thing is beyond it and below it
+    nearer ('the spoon above the plate, dessert style'; 'the watch just below the palette').
+    What stands on a thing is said 'on', 'on top of', 'under' or 'beneath', never 'above'."""
+    t = re.sub(r"\b(?:(?:up|down|over|right) )?(?:at|to|towards?|across|along|over|near|by|"
+               r"on|in) the (top|bottom)(?: end| edge| part| half| side)? of (" + _SURFACE + ")",
+               lambda m: ("at the back of " if m.group(1) == "top" else "at the front of ")
+               + m.group(2), t)
+    t = re.sub(r"\b(?:at|across|along|over|to|by) the (top|bottom) of(?= (?:the|my|your|her|his|"
+               r"their|our) )", lambda m: "behind" if m.group(1) == "top" else "in front of", t)
+    return re.sub(r"\babove\b", "behind", re.sub(r"\bbelow\b", "in front of", t))
 
 
 def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
@@ -391,7 +425,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out += _sequences(t, groups, everything)
     _complete(out)
     _other_ends(out)
-    return out
+    return _one_and_the_other(out)
 
 
 _EXCEPT = r"\s*,?\s*(?:apart from|except(?: for)?|but not|other than|excluding|aside from|" \
@@ -670,6 +704,25 @@ def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
                 sets = [list(s) for s in zip(*kinds.values(), strict=True)]
                 out.append(Wish("sets", list(g.objects), g.text, (g.start, g.end),
                                 detail={"sets": sets}))
+    return out
+
+
+def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
+    """'the lipstick on one side of the palette and the brush on the other': one thing on
+    each side of the target, a ``flank`` of the two; 'a candle on each side of the tray'
+    names one thing of a kind and means two of it (``flank`` on the group as read)."""
+    out: list[Wish] = []
+    for w in wishes:
+        if w.kind == "flank_one":
+            w.kind = "flank"
+        other = out[-1] if out else None
+        if (w.kind == "end" and w.detail.get("side") == "other" and other is not None
+                and other.kind == "flank" and len(other.objects) == 1 and other.targets):
+            other.objects = [*other.objects, *(o for o in w.objects if o not in other.objects)]
+            other.text = f"{other.text} and {w.text}"
+            other.span = (other.span[0], max(other.span[1], w.span[1]))
+            continue
+        out.append(w)
     return out
 
 
@@ -956,6 +1009,9 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
     if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
         wish.kind, wish.detail["from"] = "end", "opposite"
+    if wish.kind == "half" and re.search(r"\b(?:at|near|by) the (?:very )?(?:back|front|rear)"
+                                         r"\b(?! half)", wish.text):
+        wish.detail.setdefault("far", "at")  # 'at the back of the desk': along the back
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
         wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'

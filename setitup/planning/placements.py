@@ -90,7 +90,7 @@ def _sides(lr: str, seat: Seat) -> str:
 
 #: Kinds relative to another object (or a person's place, through the dish there).
 _TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind", "clock",
-              "nearest")
+              "nearest", "flank")
 
 
 def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
@@ -134,6 +134,11 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
 def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str,
                 side: str | None = None, hour: int | None = None) -> list[GroundRelation]:
     out: list[GroundRelation] = []
+    if kind == "flank":  # one on each side, level with it: the first said on the left
+        if len(a) < 2 or not b:
+            return []
+        return [r for x, side in ((a[0], "left"), (a[1], "right"))
+                for r in (_beside(x, b[0], side, seat), _rel("horizontally_aligned", x, b[0]))]
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
     for x, y in pairs:
         if x == y:

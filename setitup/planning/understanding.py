@@ -196,6 +196,11 @@ def count_people(t: str) -> Count:
         r"breakfast|brunch|supper|tea|the table|a meal|a meeting|tonight)\b", t)
     if m:
         c.total = number(m.group(1))
+    # 'two places please', 'lay three settings': a place laid is a person's
+    m = re.search(r"(?<!\bin )(?<!\bat )\b" + _num() + r" (?:place settings|places|settings|"
+                  r"covers)\b", t)
+    if m and c.total is None:
+        c.total = number(m.group(1))
     m = re.search(r"\b(?:we are|we're|there are|there will be|we'll be|we will be)\s+" + _num()
                   + r"\b(?!\s*(?:minutes|hours|years))", t)
     if m and c.total is None:
@@ -734,7 +739,41 @@ def _spatial_typos(t: str, index: ObjectIndex) -> str:
         turns = {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}
         return next((w for w in (*_PLACE_WORDS, *_SHORT_WORDS) if w in turns), word)
 
-    return re.sub(r"\b[a-z]+\b", swapped, t)
+    t = re.sub(r"\b[a-z]+\b", swapped, t)
+    return _changed_letters(t, index, known)
+
+
+def _one_letter(a: str, b: str) -> bool:
+    """Same length, the first letter alike, one other letter changed ('knite', 'nezt')."""
+    return len(a) == len(b) and a[0] == b[0] and sum(x != y for x, y in zip(a, b,
+                                                                             strict=True)) == 1
+
+
+def _changed_letters(t: str, index: ObjectIndex, known: set[str]) -> str:
+    """A word no vocabulary or object knows with one letter changed from a thing's name
+    after a determiner ('the knite', 'the magazimes'; five letters or more), or from a word
+    of place before 'to' or 'of' ('nezt to the palette'; four or more). The first letter
+    is taken as typed right, as typists seldom miss it; the length is kept."""
+    names = sorted({w for term in index.terms for w in (term, term + "s")
+                    if " " not in term and len(term) >= 5})
+
+    def thing(m: re.Match) -> str:
+        word = m.group(2)
+        if word in known or word in index.terms or len(word) < 5:
+            return m.group(0)
+        fixed = next((n for n in names if _one_letter(n, word)), word)
+        return m.group(1) + fixed
+
+    t = re.sub(r"\b((?:the|my|your|our|this|that|a|an) )([a-z]+)\b", thing, t)
+
+    def place(m: re.Match) -> str:
+        word = m.group(1)
+        if word in known or word in index.terms or len(word) < 4:
+            return m.group(0)
+        fixed = next((p for p in _PLACE_WORDS if _one_letter(p, word)), word)
+        return fixed + m.group(2)
+
+    return re.sub(r"\b([a-z]+)( (?:to|of)\b)", place, t)
 
 
 # -- the whole request ------------------------------------------------------------------------
@@ -744,7 +783,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     """Read ``instruction`` about ``scene``; families add their topics, roles and the
     wishes' relations (``context.finish``, which also accounts for every clause)."""
     said = flatten(instruction)
-    t = normalise(said)
+    t = grammar.plan_view(normalise(said))
     index = ObjectIndex(scene, catalog)
     t = _spatial_typos(t, index)
     spans = negated_spans(t)
@@ -850,7 +889,8 @@ _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
 
 #: Words a reading of people uses beyond the count nouns: the speaker, ages, twins.
 _PEOPLE_EXTRA = (r"family of|[a-z0-9]+-year-olds?|twins?|triplets?|alone|"
-                 r"solo|on my own|by myself|couple|pair|party of|people|person|seats?|"
+                 r"solo|on my own|by myself|couple|pair|party of|people|person|seats?|places|"
+                 r"settings|place settings|covers|"
                  r"\bwe are|we're|there are|there will be|of us|of them|host|hosting|serve|"
                  r"serving|feed|feeding|coming|joining|visiting|over|help|helps|helping|tend|"
                  r"tends|tending|look after|looking after|keep an eye on|assist|care for|"

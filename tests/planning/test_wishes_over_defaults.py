@@ -24,8 +24,8 @@ def test_moving_a_thing_to_a_place_is_read_like_putting_it_there():
 
 def test_a_form_noun_after_an_object_word_names_all_of_that_kind():
     p = plan("dressing", "put the perfume bottles at the front")
-    assert texts(p.explicit) == {"front_half(perfume_small)", "front_half(perfume_medium)",
-                                 "front_half(perfume_large)"}
+    assert texts(p.explicit) == {f"{r}(perfume_{size})" for size in ("small", "medium", "large")
+                                 for r in ("front_half", "near_front_edge")}  # along the front
     assert p.understanding["clauses"][0]["status"] == "understood"
 
 
