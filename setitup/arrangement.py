@@ -432,6 +432,21 @@ def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
                        timings)
 
 
+def _moved_from(plan: Plan, scene: Scene) -> Plan:
+    """The plan with each move ('push my glass back a bit': a ``shift`` wish) measured from
+    where the first grounding put its objects: no relation says the move, so that grounding
+    is the family's place for them, and the rounds after it move them from there (its
+    judge and term, and what held them there giving way)."""
+    if not any(w.kind == "shift" and not w.detail.get("from") for w in plan.wishes):
+        return plan
+    at = {o.name: [float(o.pose.x), float(o.pose.y)] for o in scene.objects
+          if o.pose is not None}
+    wishes = [w.model_copy(update={"detail": {**w.detail, "from": {
+        o: at[o] for o in w.objects if o in at}}}) if w.kind == "shift" and not w.detail.get(
+            "from") else w for w in plan.wishes]
+    return plan.model_copy(update={"wishes": wishes})
+
+
 def _wishes_checked(layout: Layout, wishes, library) -> Layout:
     """``layout`` with each wish checked on it by its own meaning (``report.wishes``): a
     layout whose relations hold and whose wish does not is not met, and is grounded again."""
@@ -480,6 +495,7 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     started = time.perf_counter() if first is None else first.started
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
                           graph=plan.compiled, step=GroundingStep(first=first))
+    plan = _moved_from(plan, grounded.layout.scene)
     grounded.layout = _wishes_checked(grounded.layout, plan.wishes, reg.relations)
     seconds = dict(grounded.seconds)
     batch = grounded.seconds["batch"]

@@ -84,6 +84,10 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "targets": 1, "people": True},
     "nearest": {"description": "the object nearer the target (or the person) than anything "
                 "else on the table", "targets": 1, "people": True},
+    "shift": {"description": "the objects moved from where the family would put them: "
+              "forward (toward the speaker's edge), closer (to the speaker), away, left, "
+              "right, or toward the centre, by a clear margin", "parameters": {"dir": (
+                  "forward", "closer", "away", "left", "right", "centre")}},
     "flank": {"description": "two objects one on each side of the target, level with it "
               "(the first on the speaker's left)", "targets": 1},
     "clock": {"description": "the objects at an hour of the clock around the target "

@@ -37,6 +37,9 @@ NEAR = 0.125
 SATISFIED = 1e-9
 #: Within a person's reach: at most this fraction of the table's longer side from the seat.
 REACH = 0.3
+#: Moved 'a bit' from where the family puts it: at least this fraction of the table's shorter
+#: side (5 cm on the paper's desk) that way.
+MOVED = 0.075
 
 
 class PersonPlace(BaseModel):
@@ -757,6 +760,32 @@ def _flank(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                          f"{_fmt(gaps[o])}" for o in lat)
 
 
+def _shift(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'Push my glass back a bit', 'bring the mug closer to me', 'nudge it toward the
+    middle': each object at least ``MOVED`` that way from where the family put it
+    (``detail['from']``, measured by grounding the request without the move): along the
+    speaker's forward (``away``; ``forward`` toward them) or right, or nearer the speaker's
+    place (``closer``) or the table's centre (``centre``)."""
+    start, way = w.detail.get("from") or {}, w.detail.get("dir", "forward")
+    right, forward = s.axes(w.frame)
+    least = MOVED * min(s.W, s.D)
+
+    def one(o: str) -> tuple[bool, str]:
+        if o not in start:
+            return False, "where the family puts it was not measured"
+        a, x = np.asarray(start[o], float), s.xy(o)
+        if way in ("closer", "centre"):
+            p = np.array([s.W / 2, s.D / 2]) if way == "centre" else (
+                np.asarray(w.frame.point) if w.frame else np.array([s.W / 2, 0.0]))
+            moved = float(np.linalg.norm(a - p) - np.linalg.norm(x - p))
+        else:
+            v = {"forward": -forward, "away": forward, "left": -right, "right": right}[way]
+            moved = float((x - a) @ v)
+        return moved >= least, f"{_fmt(moved)} {way} of where the family puts it"
+
+    return _all(w.objects, one)
+
+
 def _swap(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """Two things swapped: each stands where the family puts the other, by the rule of every
     relation the family gave the other (``detail['relations']``, names exchanged)."""
@@ -799,6 +828,7 @@ def predicates() -> dict[str, Check]:
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
         "relation": _relation, "swap": _swap, "nearest": _nearest, "flank": _flank,
+        "shift": _shift,
     }
 
 
@@ -845,7 +875,8 @@ def judge(wishes: list[WishPredicate], scene: Scene, library: dict | None = None
     objects the scene has, with a predicate); None: no such wish."""
     names = set(scene.names)
     judged = [w for w in wishes if w.objects and w.kind in predicates()
-              and all(o in names for o in (*w.objects, *w.targets))]
+              and all(o in names for o in (*w.objects, *w.targets))
+              and (w.kind != "shift" or w.detail.get("from"))]  # a move: from where measured
     if not judged:
         return None
 

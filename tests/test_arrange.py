@@ -185,3 +185,18 @@ def test_a_wish_no_relation_says_whole_is_met_by_the_layout_itself(family, text,
     wishes = [w for w in a.report.wishes if w.kind == kind]
     assert wishes and all(w.held for w in wishes), [w.measure for w in a.report.wishes]
     assert a.ok, a.report.summary()
+
+
+def test_a_move_is_measured_from_where_the_family_puts_the_thing():
+    from setitup.registry import get_registry
+
+    _, names = get_registry().family("study").default_request()
+    default = setitup.arrange("study", "set up my desk", names, seed=0)
+    moved = setitup.arrange("study", "Can you bring the mug closer to me?", names, seed=0)
+    (wish,) = [w for w in moved.plan.wishes if w.kind == "shift"]
+    assert set(wish.detail["from"]) == {"mug"}
+    assert moved.ok, moved.report.summary()
+    seat = np.array([1.5, 0.0])
+    before = np.linalg.norm(np.array(default.poses["mug"][:2]) - seat)
+    after = np.linalg.norm(np.array(moved.poses["mug"][:2]) - seat)
+    assert after < before - 0.1, (before, after)

@@ -270,3 +270,24 @@ def test_not_in_front_of_a_thing_is_not_standing_in_its_way_beside_and_nearer_is
     # said as a wish, in front is nearer, in line or not (several stand side by side)
     asked = wish.model_copy(update={"negated": False})
     assert held(asked, beside) and held(asked, in_the_way)
+
+
+def test_one_thing_on_each_side_of_another_is_level_with_it_and_close():
+    wish = WishPredicate(text="the candles either side of the vase", kind="flank",
+                         objects=["candle_1", "candle_2"], targets=["vase"], frame=FRONT)
+    vase = (1.5, 1.0, 0.0)
+    assert held(wish, scene("coffee", {"vase": vase, "candle_1": (1.1, 1.0, 0.0),
+                                       "candle_2": (1.9, 1.05, 0.0)}))
+    assert not held(wish, scene("coffee", {"vase": vase, "candle_1": (1.9, 1.0, 0.0),
+                                           "candle_2": (2.3, 1.0, 0.0)}))  # both on the right
+    assert not held(wish, scene("coffee", {"vase": vase, "candle_1": (1.1, 1.0, 0.0),
+                                           "candle_2": (1.9, 1.7, 0.0)}))  # one not level
+
+
+def test_a_move_is_held_when_the_thing_stands_that_far_that_way_from_its_old_place():
+    wish = WishPredicate(text="push the lamp back a bit", kind="shift", objects=["lamp"],
+                         frame=FRONT, detail={"dir": "away", "from": {"lamp": [1.5, 0.8]}})
+    assert held(wish, scene("study", {"lamp": (1.5, 1.2, 0.0)}))
+    assert not held(wish, scene("study", {"lamp": (1.5, 0.85, 0.0)}))  # hardly moved
+    unmeasured = wish.model_copy(update={"detail": {"dir": "away"}})
+    assert not held(unmeasured, scene("study", {"lamp": (1.5, 1.2, 0.0)}))

@@ -8,12 +8,13 @@ descends on it like a relation's violation (by central differences, in the posit
 objects it names). A term's violation is 0 exactly where its part of the wish's predicate
 holds, with ``AIM`` to spare, so a refined layout is not left on the threshold.
 
-Three shapes cover the kinds so far:
+Four shapes cover the kinds so far:
 - ``DistanceTerm``: a footprint gap (to another object or to a table edge) within bounds:
   measured distances, "next to", "away from", "at the edge", "clear of the edges";
 - ``CentreTerm``: an object's centre at least so far toward a direction from the table's
   centre: halves, corners, thirds, ends, as the speaker sees the table;
-- ``NearerTerm``: an object nearer a target (or a person's place) than every other.
+- ``NearerTerm``: an object nearer a target (or a person's place) than every other;
+- ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit").
 """
 
 from __future__ import annotations
@@ -119,6 +120,30 @@ class NearerTerm:
         return np.maximum(0.0, self._far(x, sizes, self.a) - rival + AIM)
 
 
+@dataclass(frozen=True)
+class ShiftTerm:
+    """Object ``a`` moved at least ``least`` from ``start`` toward ``direction`` (a unit
+    vector), or, with ``point``, that much nearer ``point`` than ``start`` was."""
+
+    a: int
+    start: tuple[float, float]
+    least: float
+    direction: tuple[float, float] | None = None
+    point: tuple[float, float] | None = None
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a,)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        start = np.asarray(self.start)
+        if self.point is not None:
+            p = np.asarray(self.point)
+            moved = np.linalg.norm(start - p) - np.hypot(*(x[:, self.a, :2] - p).T)
+        else:
+            moved = (x[:, self.a, :2] - start) @ np.asarray(self.direction)
+        return np.maximum(0.0, self.least - moved)
+
+
 def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
                 weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
@@ -180,6 +205,8 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _regions(w, objs, scene)
         elif kind == "nearest" and objs:
             out += _nearest(w, objs[0], index, stacked)
+        elif kind == "shift" and detail.get("from"):
+            out += _shift(w, index, scene)
     return tuple(out)
 
 
@@ -248,6 +275,29 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
     return [CentreTerm(o, (float(v[0]), float(v[1])),
                        (min(least, _reach(v, W, D) - _half_extent(v, sizes[o]) - near)
                         if least > 0 else least) + AIM) for o in objs for v, least in lines]
+
+
+def _shift(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
+    """Each object moved that way from where the family put it (``wishes._shift``)."""
+    from setitup.wishes import MOVED
+
+    W, D = float(scene.table.length), float(scene.table.depth)
+    right, forward = _directions(w.frame)
+    least = MOVED * min(W, D) + AIM
+    way = w.detail.get("dir", "forward")
+    out: list[WishTerm] = []
+    for o, start in w.detail["from"].items():
+        if o not in index:
+            continue
+        if way in ("closer", "centre"):
+            p = (W / 2, D / 2) if way == "centre" else (
+                tuple(w.frame.point) if w.frame else (W / 2, 0.0))
+            out.append(ShiftTerm(index[o], tuple(start), least, point=tuple(map(float, p))))
+        else:
+            v = {"forward": -forward, "away": forward, "left": -right, "right": right}[way]
+            out.append(ShiftTerm(index[o], tuple(start), least,
+                                 direction=(float(v[0]), float(v[1]))))
+    return out
 
 
 def _reach(v: np.ndarray, W: float, D: float) -> float:

@@ -185,12 +185,19 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
                                                  for r in roles]))
 
 
+#: Kinds no relation says, kept as a check on the layout (moved from the family's place).
+_JUDGED = {"shift"}
+
+
 def _judged(wish) -> bool:
-    """Is a negation no relation says judged on the layout by its own check? (A kind with
-    a predicate, said of objects: ``wishes.judge`` ranks grounding's candidates by it.)"""
+    """Is a wish no relation says judged on the layout by its own check? A negation the
+    library has no relation for, or a kind of ``_JUDGED``, of objects, with a predicate:
+    ``wishes.judge`` ranks grounding's candidates by it."""
     from setitup.wishes import predicates
 
-    return bool(wish.objects) and wish.detail.get("asked") in predicates()
+    negation = wish.kind == "unsupported_negation"
+    kind = wish.detail.get("asked") if negation else wish.kind
+    return bool(wish.objects) and (negation or kind in _JUDGED) and kind in predicates()
 
 
 def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
@@ -286,11 +293,14 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             moved |= set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
-        if not rels and wish.kind == "unsupported_negation" and _judged(wish):
-            # no relation says 'not in front of': the wish's own check judges grounding's
-            # candidates (``wishes.judge``) and what holds its object gives way to it
+        if not rels and _judged(wish):
+            # no relation says 'not in front of' or 'a bit further back': the wish's own
+            # check judges grounding's candidates (``wishes.judge``), its term pulls them
+            # (``grounding.wish_terms``), and what holds its object gives way to it
+            why = ("the library has no relation for its negation"
+                   if wish.kind == "unsupported_negation" else "no relation says it")
             u.notes.append(f"{placement.text!r} is kept as a check the layout is judged by "
-                           "(the library has no relation for its negation)")
+                           f"({why})")
         elif not rels:
             why = ("the library has no relation for its negation"
                    if wish.kind == "unsupported_negation" else "no relation expresses it here")

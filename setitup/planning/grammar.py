@@ -39,6 +39,16 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
      r"forward than", "front", True),
     (r"(?:further|farther) (?:back|away|from me|from us)(?: from me)? than", "behind", True),
+    # moved from where it would stand: 'push my glass back a bit', 'bring the mug closer to
+    # me', 'nudge the magazines in toward the middle', 'the lamp further left'
+    (r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right )?(?:in |over |out |up |down )?"
+     r"(?:(?P<shift>forwards?|closer(?: to (?:me|us))?|nearer(?: to (?:me|us))?|towards? (?:me|"
+     r"us)|back(?:wards)?(?!\s+(?:on|in|to|onto|into|where|at|by|next|beside|with|of|from|"
+     r"than)\b)|(?:further|farther) (?:back|away|forward))|(?:further|farther|more) (?:to the )?"
+     r"(?P<shift_lr>left|right)|(?:in )?(?:towards?|closer to|nearer(?: to)?) the (?P<shift_mid>"
+     r"middle|centre|center)(?: of the (?:\w+ )?(?:table|desk))?)(?!\s+(?:than|of|from|to)\b)"
+     r"(?: (?:a (?:bit|little|touch|tad)(?: more)?|slightly|a few inches|an inch or two))?",
+     "shift", False),
     (r"(?:further|farther|more) (?:to the )?left than", "left", True),
     (r"(?:further|farther|more) (?:to the )?right than", "right", True),
     (r"(?:on|to|at) (?:my |the |our |his |her |their )?(?P<whose>[a-z]+)'s (?P<lr>left|right)"
@@ -140,7 +150,7 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
-    "nearest": None, "end_from": None, "flank": None, "flank_one": None,
+    "nearest": None, "end_from": None, "flank": None, "flank_one": None, "shift": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -164,7 +174,8 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
-        r"out(?!\s+of\b)|" + _MANNER + "|" \
+        r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
+        + _MANNER + "|" \
         r"please)\s+)*"
 #: A new clause after "and" or a comma: a subject or an imperative verb.
 _STARTER = r"(?:i|i'm|i'll|i'd|i've|we|we're|we'd|we'll|you|he|she|they|it|it's|there|" \
@@ -1012,6 +1023,12 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.kind == "half" and re.search(r"\b(?:at|near|by) the (?:very )?(?:back|front|rear)"
                                          r"\b(?! half)", wish.text):
         wish.detail.setdefault("far", "at")  # 'at the back of the desk': along the back
+    if wish.kind == "shift":  # which way from where it would stand
+        said = wish.detail.pop("shift", "")
+        lr, mid = wish.detail.pop("shift_lr", None), wish.detail.pop("shift_mid", None)
+        wish.detail["dir"] = lr or ("centre" if mid else "closer" if re.search(
+            r"closer|nearer|toward", said) else "away" if re.search(r"back|away", said)
+            else "forward")
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
         wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'

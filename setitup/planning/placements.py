@@ -359,7 +359,7 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
 #: of each object stays (a default they contradict gives way in
 #: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
 #: are replaced, see ``among``).
-_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap"}
+_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap", "shift"}
 ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 

@@ -120,11 +120,13 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
 
     1. where a wish failed, every failed default and preference on the wish's objects: they
        kept it from holding (the perfume kept right of the mirror the user sent to the left
-       end), whatever their kind; failing those, the defaults that tie other objects to
-       the wish's (the serum kept left of the mirror); failing those, the region and
-       tidiness relations of the objects the layout put against the wish's (``near``: the
-       objects each touches), which held them where the wish needed room (the monitor kept
-       central where the keyboard was asked to the back);
+       end), whatever their kind; where only the wish's own check failed (``unmet``), the
+       lowest-ranked defaults on those objects alone, which held them where it did not
+       hold (the tray kept central that was asked clear of the edges); failing those, the
+       defaults that tie other objects to the wish's (the serum kept left of the mirror);
+       failing those, the region and tidiness relations of the objects the layout put
+       against the wish's (``near``: the objects each touches), which held them where the
+       wish needed room (the monitor kept central where the keyboard was asked to the back);
     2. else the failed preferences, and the failed defaults up to ``max_level`` (by default
        aesthetic and region relations only: a fork is never moved off its side to make a
        layout pass);
@@ -142,12 +144,21 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
 
     # a wish's own failed relations say which of its objects are stuck; failing any, the
     # objects of the wishes checked and not held (every relation holding, the wish not)
-    wished = {o for g in failed if not given(g) for o in g.objects} or set(unmet)
+    wished = {o for g in failed if not given(g) for o in g.objects}
+    checked = not wished  # only the wish's own check failed: every relation held
+    wished = wished or set(unmet)
     pool = [g for g in failed if given(g) and set(g.objects) & wished]
     why = f"it kept your wish on {', '.join(sorted(wished))} from holding"
     if pool:  # all of them: each stands in the wish's way
         return ([g for g in relations if g not in pool],
                 [_dropped(g, library, asked, sources, why) for g in pool])
+    own = [g for g in relations if given(g) and set(g.objects) <= wished] if checked else []
+    if own:  # what holds the wish's objects where they stand, lowest rank first
+        lowest = min(rank(g, library, asked, sources) for g in own)
+        victims = [g for g in own if rank(g, library, asked, sources) == lowest]
+        why = f"it held {', '.join(sorted(wished))} where your wish on them did not hold"
+        return ([g for g in relations if g not in victims],
+                [_dropped(g, library, asked, sources, why) for g in victims])
     ties = [g for g in relations if given(g) and len(g.objects) > 1
             and set(g.objects) & wished and not set(g.objects) <= wished]
     if ties:  # what ties other things to the wish's objects: the tie goes, not the wish

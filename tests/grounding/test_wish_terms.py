@@ -51,6 +51,10 @@ WISHES = [
                   frame=FRONT),
     WishPredicate(text="the mug the one nearest the lamp", kind="nearest", objects=["mug"],
                   targets=["lamp"]),
+    WishPredicate(text="bring the mug closer to me", kind="shift", objects=["mug"],
+                  frame=FRONT, detail={"dir": "closer", "from": {"mug": [2.5, 1.5]}}),
+    WishPredicate(text="push the lamp back a bit", kind="shift", objects=["lamp"],
+                  frame=LEFT_END, detail={"dir": "away", "from": {"lamp": [1.5, 1.0]}}),
 ]
 
 

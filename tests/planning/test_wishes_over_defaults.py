@@ -258,3 +258,62 @@ def test_a_negation_no_relation_says_is_judged_on_the_layout_not_warned():
     assert wish.kind == "front" and wish.negated and wish.targets == ["monitor"]
     assert p.warnings == []
     assert any("judged" in n for n in p.understanding["notes"]), p.understanding["notes"]
+
+
+def test_above_and_below_a_thing_and_the_top_of_the_table_are_words_of_a_plan():
+    one = ["serving_plate_1", "fork_1", "knife_1", "spoon_1", "glass_1", "napkin_1"]
+    above = api.plan("dining", "lay the spoon above the plate, dessert style", one)
+    assert [(w.kind, w.objects, w.targets) for w in above.wishes] == [
+        ("behind", ["spoon_1"], ["serving_plate_1"])]
+    below = plan("dressing", "my watch just below the palette please")
+    assert [(w.kind, w.targets) for w in below.wishes] == [("front", ["palette"])]
+    bottom = plan("study", "could the lamp go at the bottom of the desk?")
+    assert [(w.kind, w.detail.get("half")) for w in bottom.wishes] == [("half", "front")]
+    on_top = plan("coffee", "put the keys on top of the magazines")
+    assert [w.kind for w in on_top.wishes] == ["on"]  # what stands on a thing is 'on' it
+
+
+def test_one_thing_on_each_side_of_another_is_a_flank_of_the_two():
+    for text in ("the candles either side of the vase please",
+                 "put a candle on each side of the vase"):
+        p = plan("coffee", text)
+        (w,) = [w for w in p.wishes if w.kind == "flank"]
+        assert w.objects == ["candle_1", "candle_2"] and w.targets == ["vase"], text
+        assert {"left_of(candle_1, vase)", "right_of(candle_2, vase)"} <= texts(p.explicit)
+    other = plan("dressing", "the lipstick on one side of the palette and the makeup brush "
+                             "on the other")
+    assert [(w.kind, w.objects) for w in other.wishes] == [
+        ("flank", ["lipstick", "makeup_brush"])] and other.warnings == []
+
+
+def test_how_a_thing_lies_between_it_and_its_place_is_read_through():
+    for family, text, kind in (
+            ("dining", "leave the napkin rolled up beside the glass", "next"),
+            ("dressing", "the hairbrush laid flat behind the jewellery box", "behind"),
+            ("study", "laptop folded shut and tucked away at the left end", "end")):
+        p = plan(family, text)
+        assert [w.kind for w in p.wishes] == [kind] and p.warnings == [], (text, p.warnings)
+    stacked = plan("coffee", "the magazines stacked on the left")
+    assert [w.kind for w in stacked.wishes] == ["stack", "half"]  # a participle of place stays
+
+
+def test_a_letter_changed_in_a_things_name_or_a_word_of_place_is_set_right():
+    p = plan("dressing", "put the cleamser nezt to the palette")
+    assert [(w.kind, w.objects, w.targets) for w in p.wishes] == [
+        ("next", ["cleanser"], ["palette"])] and p.warnings == []
+    magazines = plan("coffee", "keep the magazimes to the right of the vase")
+    assert [w.objects for w in magazines.wishes] == [
+        ["magazine_1", "magazine_2", "magazine_3", "magazine_4"]]
+
+
+def test_a_move_from_the_familys_place_is_a_shift_judged_on_the_layout():
+    for text, way in (("push my glass back a bit", "away"),
+                      ("bring the lamp closer to me", "closer"),
+                      ("nudge the lamp toward the middle", "centre"),
+                      ("the lamp a bit further left", "left")):
+        p = plan("dining" if "glass" in text else "study", text)
+        (w,) = p.wishes
+        assert (w.kind, w.detail["dir"]) == ("shift", way), text
+        assert p.warnings == [] and any("judged" in n for n in p.understanding["notes"]), text
+    back_on = plan("coffee", "put the keys back on the tray")
+    assert [(w.kind, w.targets) for w in back_on.wishes] == [("on", ["tray"])]
