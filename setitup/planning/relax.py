@@ -127,16 +127,20 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
        failing those, the region and tidiness relations of the objects the layout put
        against the wish's (``near``: the objects each touches), which held them where the
        wish needed room (the monitor kept central where the keyboard was asked to the back);
-    2. else the failed preferences, and the failed defaults up to ``max_level`` (by default
+    2. else the failed defaults of objects the layout put against a wish's objects (``near``),
+       whatever their kind: they stand in the wish's way (the candle kept right of the vase
+       where the magazines were asked);
+    3. else the failed preferences, and the failed defaults up to ``max_level`` (by default
        aesthetic and region relations only: a fork is never moved off its side to make a
        layout pass);
-    3. else, with objects colliding, the aesthetic relations of colliding objects, and
+    4. else, with objects colliding, the aesthetic relations of colliding objects, and
        failing those the region relations of the smallest colliding object (``areas``: its
        footprint), which is then free to move out of the way: objects collide where the
        regions asked of them leave no room for both squarely (the grounding turns nothing
        to make room: ``grounding.report.ASKEW``).
 
     The user's wishes never give way here."""
+    explicit = list(explicit)
     asked = {str(g) for g in explicit}
 
     def given(g: GroundRelation) -> bool:
@@ -170,6 +174,13 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
         pool = [g for g in relations if given(g) and set(g.objects) <= against]
         why = (f"it held {', '.join(sorted({o for g in pool for o in g.objects}))} where "
                f"your wish on {', '.join(sorted(wished))} needed room")
+    if not pool:  # a failed default of things the layout put against a wish's: in its way
+        wanted = {o for g in explicit for o in g.objects}
+        blocking = {o for g in failed if given(g) for o in g.objects
+                    if (near or {}).get(o, set()) & wanted} - wanted
+        pool = [g for g in failed if given(g) and set(g.objects) & blocking]
+        why = (f"it held {', '.join(sorted(blocking))} in the way of your wish on "
+               f"{', '.join(sorted({w for o in blocking for w in (near or {})[o] & wanted}))}")
     if not pool:
         pool = [g for g in failed if given(g) and (
             level(g, library, asked) <= max_level or source(g, asked, sources) == "tidiness")]

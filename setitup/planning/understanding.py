@@ -880,7 +880,8 @@ SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i
                 r"i am|i'd|let me)\s+(?:sit|sitting|be sitting|be seated|seated|take a seat|"
                 r"have a seat)|(?:set|put|lay|make|place|have)\s+(?:up\s+)?my\s+(?:place|"
                 r"setting|place setting|seat|spot|cover)|my\s+(?:place|seat|spot|setting)\s+"
-                r"(?:is|goes|should be|will be))\s+(?:at|on|by|along)\s+(?:the\s+)?"
+                r"(?:is|goes|should be|will be))\s+(?:(?:down|over|up|right)\s+)?(?:at|on|by|along|"
+                r"near|towards?)\s+(?:the\s+)?"
                 r"(?:(?P<lr>left|right)(?:[- ]hand)?\s+(?:end|edge)|(?P<fb>far|back|front|near)"
                 r"\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk))?")
 _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",

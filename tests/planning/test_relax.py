@@ -202,3 +202,18 @@ def test_a_failed_wish_relation_says_which_objects_are_stuck_before_the_unmet_wi
     _kept, dropped = relax_failed(plan, [plan[0]], set(), relations, wish,
                                   unmet={"candle_1", "vase"})
     assert [d["relation"] for d in dropped] == [["left_of", "candle_1", "vase"]]
+
+
+def test_a_failed_default_of_what_stands_against_a_wishs_objects_gives_way_whatever_its_kind(
+        relations):
+    # the magazines asked right of the vase take the place of the candle the row keeps there
+    plan = [g("right_of", "magazine_1", "vase"), g("left_of", "vase", "candle_2"),
+            g("central_row", "candle_1")]
+    wish = plan[:1]
+    near = {"candle_2": {"magazine_1"}, "magazine_1": {"candle_2"}}
+    _kept, dropped = relax_failed(plan, [plan[1]], set(), relations, wish, near=near)
+    assert [d["relation"] for d in dropped] == [["left_of", "vase", "candle_2"]]
+    assert "your wish on magazine_1" in dropped[0]["why"]
+    # not against the wish's objects: a functional default stays
+    _kept, none = relax_failed(plan, [plan[1]], set(), relations, wish, near={})
+    assert none == []
