@@ -261,8 +261,8 @@ class Arity(_Model):
 class RelationParameter(_Model):
     """A measured value a relation takes beside its objects (``away_from(cup, laptop, 0.4)``):
     a bound on the gap between the footprints, in metres. The relation's own rule stays as it
-    is; the value is a refinement energy (``grounding.refine.DistanceTerm``) and is checked on
-    the layout."""
+    is; the value is a refinement energy (``grounding.wish_terms.DistanceTerm``) and is
+    checked on the layout."""
 
     name: str = Field(default="distance", pattern=r"^[a-z][a-z0-9_]*$")
     bound: Literal["at_most", "at_least"] = Field(description="the gap is at most / at least "

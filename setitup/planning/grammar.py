@@ -84,7 +84,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+(?:of|edge|end|corner)\b)", "half", False),
     (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
      "next", True),
-    (r"(?:in|at|to) the (?:very )?(?:middle|centre|center|heart)"
+    (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
+     r"(?:middle|centre|center|heart)"
      r"(?: of the (?:\w+ )?(?:table|desk))?|"
      r"(?:in|at) the cent(?:er|re) spot|centred|centered|in the middle", "centre", False),
     (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
