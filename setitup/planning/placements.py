@@ -139,6 +139,11 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
             return []
         return [r for x, side in ((a[0], "left"), (a[1], "right"))
                 for r in (_beside(x, b[0], side, seat), _rel("horizontally_aligned", x, b[0]))]
+    if kind in ("left", "right") and len(a) > 1 and len(b) == 1:
+        # several beside one thing stand in a row going outward from it ('the perfumes on
+        # the left of the mirror'): each right beside it could not be
+        chain = [b[0], *a]
+        return [_beside(outer, inner, kind, seat) for inner, outer in pairwise(chain)]
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
     for x, y in pairs:
         if x == y:

@@ -317,3 +317,11 @@ def test_a_move_from_the_familys_place_is_a_shift_judged_on_the_layout():
         assert p.warnings == [] and any("judged" in n for n in p.understanding["notes"]), text
     back_on = plan("coffee", "put the keys back on the tray")
     assert [(w.kind, w.targets) for w in back_on.wishes] == [("on", ["tray"])]
+
+
+def test_several_beside_one_thing_stand_in_a_row_going_outward_and_instead_is_no_warning():
+    p = plan("dressing", "Could my perfumes go on the left of the mirror instead?")
+    beside = [g for g in p.explicit if g.relation == "left_of"]
+    assert beside[0].objects[1] == "mirror"
+    assert sum(g.objects[1] == "mirror" for g in beside) == 1  # one right beside it
+    assert len(beside) == 3 and p.warnings == []
