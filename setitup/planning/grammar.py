@@ -172,6 +172,7 @@ _FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|coul
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
+        r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
@@ -893,7 +894,11 @@ def _verb_first(t: str, clause: Clause, g: Group, negated: list, sizes: dict[str
     """'stack the books', 'line up the cans', 'sort the books from largest to smallest'."""
     before = t[clause.start:g.start]
     for pattern, kind in VERB_FIRST:
-        m = re.search(r"\b(?:" + pattern + r")\s+(?:up\s+)?(?:" + _DET + r"\s+)*$", before)
+        # 'swap the places of the hairbrush and the box': what is swapped is theirs
+        places = r"(?:(?:the|their) (?:places|positions|spots|sides) of\s+)?" if kind == "swap" \
+            else ""
+        m = re.search(r"\b(?:" + pattern + r")\s+(?:up\s+)?" + places + r"(?:" + _DET + r"\s+)*$",
+                      before)
         if not m:
             continue
         start = clause.start + m.start()

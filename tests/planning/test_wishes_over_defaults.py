@@ -325,3 +325,12 @@ def test_several_beside_one_thing_stand_in_a_row_going_outward_and_instead_is_no
     assert beside[0].objects[1] == "mirror"
     assert sum(g.objects[1] == "mirror" for g in beside) == 1  # one right beside it
     assert len(beside) == 3 and p.warnings == []
+
+
+def test_swapping_the_places_of_two_things_and_smack_in_the_middle_are_read():
+    swap = plan("dressing", "Can you swap the places of the hairbrush and the jewellery box?")
+    assert [(w.kind, w.objects) for w in swap.wishes] == [
+        ("swap", ["hairbrush", "jewellery_box"])] and swap.warnings == []
+    middle = plan("coffee", "tidy up, tray smack in the middle of the table")
+    assert [(w.kind, w.objects) for w in middle.wishes] == [("centre", ["tray"])]
+    assert middle.warnings == []
