@@ -127,6 +127,8 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
        failing those, the region and tidiness relations of the objects the layout put
        against the wish's (``near``: the objects each touches), which held them where the
        wish needed room (the monitor kept central where the keyboard was asked to the back);
+       failing those, the defaults on the wish's objects alone that held (the monitor kept
+       at the back edge where the lamp was asked behind it);
     2. else the failed defaults of objects the layout put against a wish's objects (``near``),
        whatever their kind: they stand in the wish's way (the candle kept right of the vase
        where the magazines were asked);
@@ -174,6 +176,9 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
         pool = [g for g in relations if given(g) and set(g.objects) <= against]
         why = (f"it held {', '.join(sorted({o for g in pool for o in g.objects}))} where "
                f"your wish on {', '.join(sorted(wished))} needed room")
+    if not pool and wished and not checked:  # the wish's own objects' places, held
+        pool = [g for g in relations if given(g) and set(g.objects) <= wished]
+        why = f"it held {', '.join(sorted(wished))} where your wish on them did not hold"
     if not pool:  # a failed default of things the layout put against a wish's: in its way
         wanted = {o for g in explicit for o in g.objects}
         blocking = {o for g in failed if given(g) for o in g.objects

@@ -217,3 +217,13 @@ def test_a_failed_default_of_what_stands_against_a_wishs_objects_gives_way_whate
     # not against the wish's objects: a functional default stays
     _kept, none = relax_failed(plan, [plan[1]], set(), relations, wish, near={})
     assert none == []
+
+
+def test_the_held_places_of_a_failed_wishs_own_objects_give_way_last(relations):
+    # the lamp asked behind the monitor that the defaults keep at the back edge
+    plan = [g("behind", "lamp", "monitor"), g("near_back_edge", "monitor"),
+            g("central_column", "monitor")]
+    wish = plan[:1]
+    _kept, dropped = relax_failed(plan, [plan[0]], set(), relations, wish, near={})
+    assert {tuple(d["relation"]) for d in dropped} == {("central_column", "monitor")}
+    assert all("your wish" in d["why"] for d in dropped)  # lowest rank first: the column
