@@ -207,3 +207,31 @@ def check_each(requests, checks, met, layout_class, feasible, label=lambda rid: 
             if clash:
                 print(f"       met layout not feasible: {clash}")
     return failures
+
+
+def selftest(requests, checks, met, layout_class, feasible, problems, missing, ties,
+             label=lambda rid: "", kinds=None, kind_names=()):
+    """A set's whole self-test (every set's ``selftest.py`` main): the set's own problems,
+    ``check_each``, each check in ``missing`` ((id, default key, objects) of a layout that
+    lacks an object) failing rather than raising, the counts per tie kind (and per kind of
+    language, with ``kinds``: id -> kind), and the summary line. Returns the exit code."""
+    for p in problems:
+        print("SET  ", p)
+    failures = check_each(requests, checks, met, layout_class, feasible, label=label)
+    for rid, key, objs in missing:  # a layout missing an object fails rather than raises
+        _what, fn = checks[rid]
+        ok, m = fn(layout_class(layout(key, objs)))
+        if ok or "missing" not in m:
+            failures += 1
+            print(f"FAIL missing-object handling ({rid}):", ok, m)
+    counts = {}
+    for kind, _ in ties.values():
+        counts[kind] = counts.get(kind, 0) + 1
+    print("per tie kind:", counts)
+    if kinds is not None:
+        print("per kind of language:", {k: sum(v == k for v in kinds.values())
+                                        for k in kind_names})
+    n = len(requests)
+    print(f"{n - failures}/{n} checks pass their wish-met layout and fail "
+          f"the default; {len(problems)} set problems")
+    return 1 if failures or problems else 0

@@ -36,7 +36,7 @@ S = runner.Layout  # the layout class the runner gives the checks
 
 # Default poses [x, y, theta] and sizes [length, depth].
 from family_defaults import (  # noqa: E402
-    DEFAULTS, check_each, default_key, layout, layout_problems)
+    DEFAULTS, default_key, layout_problems, selftest)
 
 # The hand-made "wish met" layouts: the default with these objects moved
 # to (x, y) or (x, y, theta).
@@ -139,25 +139,7 @@ def well_formed():
 
 
 def main():
-    problems = well_formed()
-    for p in problems:
-        print("SET  ", p)
-    failures = check_each(R, CHECKS, MET, S, feasible)
-    # a layout missing an object fails rather than raises
-    what, fn = CHECKS["HS1"]
-    ok, m = fn(S(layout("study", ["keyboard"])))
-    if ok or "missing" not in m:
-        failures += 1
-        print("FAIL missing-object handling:", ok, m)
-    counts = {}
-    for kind, _ in TIES.values():
-        counts[kind] = counts.get(kind, 0) + 1
-    print("per tie kind:", counts)
-    n = len(R)
-    print(f"{n - failures}/{n} checks pass their wish-met layout and fail "
-          f"the default; {len(problems)} set problems")
-    return 1 if failures or problems else 0
-
+    return selftest(R, CHECKS, MET, S, feasible, well_formed(), [("HS1", "study", ["keyboard"])], TIES)
 
 if __name__ == "__main__":
     sys.exit(main())

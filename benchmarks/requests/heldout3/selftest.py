@@ -60,7 +60,7 @@ S = runner.Layout  # the layout class the runner gives the checks
 
 # Default poses [x, y, theta] and sizes [length, depth].
 from family_defaults import (  # noqa: E402
-    DEFAULTS, check_each, default_key, layout, layout_problems)
+    DEFAULTS, default_key, layout_problems, selftest)
 
 
 def _shift(key, names, dx=0.0, dy=0.0):
@@ -195,28 +195,8 @@ def well_formed():
 
 def main():
     print(f"shared helpers from {REQ}")
-    problems = well_formed()
-    for p in problems:
-        print("SET  ", p)
-    failures = check_each(R, CHECKS, MET, S, feasible)
-    # a layout missing an object fails rather than raises
-    for rid, objs in (("XS6", ["keyboard", "laptop"]),
-                      ("XD6", ["serving_plate_1", "glass_1"])):
-        key = "study" if rid.startswith("XS") else "dining_one"
-        what, fn = CHECKS[rid]
-        ok, m = fn(S(layout(key, objs)))
-        if ok or "missing" not in m:
-            failures += 1
-            print(f"FAIL missing-object handling ({rid}):", ok, m)
-    counts = {}
-    for kind, _ in TIES.values():
-        counts[kind] = counts.get(kind, 0) + 1
-    print("per tie kind:", counts)
-    n = len(R)
-    print(f"{n - failures}/{n} checks pass their wish-met layout and fail "
-          f"the default; {len(problems)} set problems")
-    return 1 if failures or problems else 0
-
+    return selftest(R, CHECKS, MET, S, feasible, well_formed(), [("XS6", "study", ["keyboard", "laptop"]),
+                     ("XD6", "dining_one", ["serving_plate_1", "glass_1"])], TIES)
 
 if __name__ == "__main__":
     sys.exit(main())

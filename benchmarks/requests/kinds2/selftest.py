@@ -40,7 +40,7 @@ S = runner.Layout  # the layout class the runner gives the checks
 
 # Default poses [x, y, theta] and sizes [length, depth].
 from family_defaults import (  # noqa: E402
-    DEFAULTS, check_each, default_key, layout, layout_problems)
+    DEFAULTS, default_key, layout_problems, selftest)
 
 
 def _shift(key, names, dx, dy=0.0):
@@ -178,30 +178,10 @@ def well_formed():
 
 
 def main():
-    problems = well_formed()
-    for p in problems:
-        print("SET  ", p)
-    failures = check_each(R, CHECKS, MET, S, feasible, label=lambda rid: f"kind {KINDS[rid]} ")
-    # a layout missing an object fails rather than raises
-    for rid, key, objs in (("K26", "study", ["keyboard"]),
-                           ("K5", "dining_one", ["glass_1"]),
-                           ("K11", "coffee", ["vase", "tray"])):
-        what, fn = CHECKS[rid]
-        ok, m = fn(S(layout(key, objs)))
-        if ok or "missing" not in m:
-            failures += 1
-            print(f"FAIL missing-object handling ({rid}):", ok, m)
-    counts = {}
-    for kind, _ in TIES.values():
-        counts[kind] = counts.get(kind, 0) + 1
-    print("per tie kind:", counts)
-    per_kind = {k: sum(v == k for v in KINDS.values()) for k in KIND_NAMES}
-    print("per kind of language:", per_kind)
-    n = len(R)
-    print(f"{n - failures}/{n} checks pass their wish-met layout and fail "
-          f"the default; {len(problems)} set problems")
-    return 1 if failures or problems else 0
-
+    return selftest(R, CHECKS, MET, S, feasible, well_formed(), [("K26", "study", ["keyboard"]), ("K5", "dining_one", ["glass_1"]),
+                     ("K11", "coffee", ["vase", "tray"])], TIES,
+                    label=lambda rid: f"kind {KINDS[rid]} ", kinds=KINDS,
+                    kind_names=KIND_NAMES)
 
 if __name__ == "__main__":
     sys.exit(main())

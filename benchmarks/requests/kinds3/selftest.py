@@ -55,7 +55,7 @@ S = runner.Layout  # the layout class the runner gives the checks
 
 # Default poses [x, y, theta] and sizes [length, depth].
 from family_defaults import (  # noqa: E402
-    DEFAULTS, check_each, default_key, layout, layout_problems)
+    DEFAULTS, default_key, layout_problems, selftest)
 
 MAGS = ("magazine_1", "magazine_2", "magazine_3", "magazine_4")
 
@@ -221,32 +221,12 @@ def well_formed():
 
 def main():
     print(f"shared helpers from {SHARED}")
-    problems = well_formed()
-    for p in problems:
-        print("SET  ", p)
-    failures = check_each(R, CHECKS, MET, S, feasible,
-                          label=lambda rid: f"kind {KINDS[rid]} ")
-    # a layout missing an object fails rather than raises
-    for rid, key, objs in (("Q26", "study", ["keyboard"]),
-                           ("Q29", "dining_two", ["glass_1", "glass_2"]),
-                           ("Q19", "coffee", ["vase", "tray"]),
-                           ("Q24", "dressing", ["palette", "lipstick"])):
-        what, fn = CHECKS[rid]
-        ok, m = fn(S(layout(key, objs)))
-        if ok or "missing" not in m:
-            failures += 1
-            print(f"FAIL missing-object handling ({rid}):", ok, m)
-    counts = {}
-    for kind, _ in TIES.values():
-        counts[kind] = counts.get(kind, 0) + 1
-    print("per tie kind:", counts)
-    per_kind = {k: sum(v == k for v in KINDS.values()) for k in KIND_NAMES}
-    print("per kind of language:", per_kind)
-    n = len(R)
-    print(f"{n - failures}/{n} checks pass their wish-met layout and fail "
-          f"the default; {len(problems)} set problems")
-    return 1 if failures or problems else 0
-
+    return selftest(R, CHECKS, MET, S, feasible, well_formed(), [("Q26", "study", ["keyboard"]),
+                     ("Q29", "dining_two", ["glass_1", "glass_2"]),
+                     ("Q19", "coffee", ["vase", "tray"]),
+                     ("Q24", "dressing", ["palette", "lipstick"])], TIES,
+                    label=lambda rid: f"kind {KINDS[rid]} ", kinds=KINDS,
+                    kind_names=KIND_NAMES)
 
 if __name__ == "__main__":
     sys.exit(main())
