@@ -115,9 +115,10 @@ def incidental(reference: set, scene, roles: dict[str, str]) -> set:
 
 
 def measure(seeds: list[int], families: list[str] | None = None, which: str = "dev",
-            tidiness: bool = False) -> dict:
-    """``tidiness``: with the offline planner's preferences from example layouts
-    (``setitup.planning.tidiness``); an example arranged is always held out of its own."""
+            tidiness: str = "") -> dict:
+    """``tidiness``: "under" (the family's rules) or "instead" (of their aesthetic relations),
+    with the offline planner's preferences from people's layouts (``setitup.planning.
+    tidiness``: the examples and the dev cases); the case arranged is held out of them."""
     from setitup.arrangement import arrange
     from setitup.evaluation.authors import extract
     from setitup.planning.tidiness import holding_out
@@ -134,8 +135,9 @@ def measure(seeds: list[int], families: list[str] | None = None, which: str = "d
             o.model_copy(update={"pose": None}) for o in scene.objects]})
         for seed in seeds:
             t0 = time.perf_counter()
-            held = ({index} if which == "examples" else set()) if tidiness else None
-            with holding_out(held):
+            held = ({f"{'example' if which == 'examples' else 'dev'} {index}"}
+                    if tidiness else None)
+            with holding_out(held, instead=tidiness == "instead"):
                 ours = extract(arrange(name, instruction, scene=objects, seed=seed,
                                        registry=reg).scene)
             by_name = len(reference & ours)
@@ -165,7 +167,7 @@ def report(result: dict, seeds: list[int], which: str = "dev") -> str:
     by_name = sum(r[6] for r in rows)
     meant_kept, meant = sum(r[7] for r in rows), sum(r[8] for r in rows)
     flag = ("" if which == "dev" else f" --cases {which}") + (
-        " --tidiness" if result.get("tidiness") else "")
+        f" --tidiness {result['tidiness']}" if result.get("tidiness") else "")
     lines = [f"python -m benchmarks.faithful --seeds {','.join(map(str, seeds))}{flag}   "
              f"(commit {commit()})",
              f"authors' relations kept: {kept}/{total} = {100 * kept / max(total, 1):.1f}% "
@@ -200,9 +202,11 @@ def main() -> int:
     parser.add_argument("--cases", choices=("dev", "examples"), default="dev",
                         help="the dev cases (default), or the families' training examples "
                              "arranged from their own instructions")
-    parser.add_argument("--tidiness", action="store_true",
-                        help="with the offline planner's preferences from example layouts "
-                             "(planning.tidiness; off by default, as in the planner)")
+    parser.add_argument("--tidiness", choices=("under", "instead"), default="",
+                        help="with the offline planner's preferences from people's layouts "
+                             "(planning.tidiness; off by default, as in the planner), under "
+                             "the family's rules or instead of their aesthetic relations; the "
+                             "case arranged is held out of them")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     families = [f for f in args.families.split(",") if f] or None

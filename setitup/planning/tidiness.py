@@ -1,22 +1,27 @@
-"""Tidiness preferences learnt from people's layouts: the family's own example layouts.
+"""Tidiness preferences learnt from people's layouts: the family's examples and dev cases.
 
 Why: hand rules tuned on the dev cases kept 92 % of the authors' relations there and 86 % on
 cases they were not tuned to. The examples are layouts people made; what holds between
 neighbouring objects in them (the napkin left of the plate, the lipstick level with the
-palette) is how such a table is kept tidy, whatever rule was written. For a request:
+palette) is how such a table is kept tidy, whatever rule was written. The family ships two
+kinds of such layouts, its few-shot examples and its dev cases' reference layouts
+(``people_layouts``). For a request:
 
-1. the examples most like it (the share of its objects' categories they hold, ``similarity``);
+1. the layouts most like it (the share of its objects' categories they hold, ``similarity``);
 2. the relations that hold in each between neighbours, read by the authors' rules
    (``evaluation.authors.extract``: our own reading of their classifier, independent of the
    relation plugins);
 3. mapped onto the request's objects category by category, in name order;
-4. kept where every chosen example agrees, and asked for as preferences: the plan records
+4. kept where every chosen layout agrees, and asked for as preferences: the plan records
    them with source ``tidiness``, the lowest rank, so any family default or wish wins where
    they cannot all hold (``planning.relax``), and one that fails grounding is dropped first.
 
-An example can be held out (``exclude``), so a layout is never judged by preferences taken
-from itself (``benchmarks.faithful --tidiness``). They are off unless asked for
-(``holding_out``): measured, they did not beat the family's rules (``HELD_OUT``).
+A layout can be held out (``exclude``), so a case is never judged by preferences taken from
+its own reference (``benchmarks.faithful --tidiness``). ``instead`` asks them in place of the
+family's own aesthetic relations, with the line and table symmetries too: whether what is
+learnt from the layouts can stand for the hand rules on cases it did not see. They are off
+unless asked for (``holding_out``): measured, they did not beat the family's rules
+(``HELD_OUT``).
 """
 
 from __future__ import annotations
@@ -26,37 +31,46 @@ from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
-from setitup.models import Example, GroundRelation, Plan, Scene, natural_key
+from setitup.models import GroundRelation, Plan, Scene, natural_key
 
 #: The relations taken: those between two neighbours that say how a group is kept. Regions
 #: and edges are the family's functional rules' to decide; symmetries about the table and
 #: lines are where a whole layout went, not how two things belong together.
 TAKEN = ("left_of", "right_of", "horizontally_aligned", "vertically_aligned", "on_top_of",
          "centered")
+#: Taken besides, where the preferences stand instead of the family's own aesthetic rules
+#: (``instead``): the line symmetries and, between any two objects, the table's symmetries,
+#: which those rules would otherwise have asked.
+INSTEAD_TAKEN = ("vertical_line_symmetry", "horizontal_line_symmetry",
+                 "vertical_symmetry_on_table", "horizontal_symmetry_on_table")
 #: Two objects are neighbours when their boxes are this close (table units): the authors'
 #: own "immediately beside" gap (``evaluation.authors.Rules.close_gap``).
 NEIGHBOURS = 0.3
 #: Examples taken: the most similar ones, at least this similar.
 TOP, MIN_SIMILARITY = 2, 0.6
-#: None: no preferences (the default); else the examples held out of them (their indices):
+#: None: no preferences (the default); else the layouts held out of them (their keys):
 #: what an evaluation sets so a layout is not judged by what it taught (``holding_out``).
-#: Off by default because, measured, they change little: ``benchmarks.faithful --tidiness``
-#: kept 92.4 % of the authors' relations on the dev cases against 92.7 % without (seeds 0
-#: and 1), and 95.1 % against 94.8 % on the examples, each held out of its own
-#: (docs/results/tidiness.txt).
-HELD_OUT: ContextVar[frozenset[int] | None] = ContextVar("setitup_tidiness_held_out",
+#: Off by default because, measured, they do not beat the family's rules, neither under
+#: them nor instead of their aesthetic relations, on the cases held out of them
+#: (``benchmarks.faithful --tidiness under|instead``; docs/results/tidiness.txt).
+HELD_OUT: ContextVar[frozenset[str] | None] = ContextVar("setitup_tidiness_held_out",
                                                           default=None)
+#: True: the preferences stand instead of the family's own aesthetic relations (the test of
+#: whether they are learnt: docs/results/tidiness.txt), not under them.
+INSTEAD: ContextVar[bool] = ContextVar("setitup_tidiness_instead", default=False)
 
 
 @contextmanager
-def holding_out(indices: Iterable[int] | None) -> Iterator[None]:
-    """Within: the offline planner adds preferences from every example but ``indices``
-    (``()``: from all of them; None: none)."""
-    token = HELD_OUT.set(None if indices is None else frozenset(indices))
+def holding_out(keys: Iterable[str] | None, instead: bool = False) -> Iterator[None]:
+    """Within: the offline planner adds preferences from every layout but ``keys``
+    (``people_layouts``' "example 3", "dev 2"; ``()``: from all of them; None: none), under
+    the family's rules, or ``instead`` of their aesthetic relations."""
+    tokens = HELD_OUT.set(None if keys is None else frozenset(keys)), INSTEAD.set(instead)
     try:
         yield
     finally:
-        HELD_OUT.reset(token)
+        HELD_OUT.reset(tokens[0])
+        INSTEAD.reset(tokens[1])
 
 
 def similarity(scene: Scene, example: Scene) -> float:
@@ -87,23 +101,34 @@ def _neighbours(scene: Scene, a: str, b: str) -> bool:
     return float(depth) > -NEIGHBOURS
 
 
-def preferences(examples: Iterable[Example], scene: Scene, exclude: Iterable[int] = ()
-                ) -> list[GroundRelation]:
-    """The relations the examples most like ``scene`` agree on, on ``scene``'s objects."""
+def people_layouts(family) -> list[tuple[str, Scene]]:
+    """Every layout people made that the family ships: its examples ("example N") and its
+    posed dev cases ("dev N"), by the key ``holding_out`` names them with."""
+    out = [(f"example {ex.index or i}", ex.scene) for i, ex in enumerate(family.examples(), 1)]
+    return out + [(f"dev {case.index}", case.scene) for case in family.dev_cases()
+                  if case.scene.is_posed]
+
+
+def preferences(layouts: Iterable[tuple[str, Scene]], scene: Scene, exclude: Iterable[str] = (),
+                instead: bool = False) -> list[GroundRelation]:
+    """The relations the layouts most like ``scene`` agree on, on ``scene``'s objects
+    (``layouts``: ``(key, posed scene)``; ``exclude``: keys held out; ``instead``: with
+    ``INSTEAD_TAKEN`` too)."""
     from setitup.evaluation.authors import extract
 
     held_out = set(exclude)
-    pool = [ex for i, ex in enumerate(examples, 1) if (ex.index or i) not in held_out]
-    ranked = sorted(pool, key=lambda ex: -similarity(scene, ex.scene))
-    chosen = [ex for ex in ranked[:TOP] if similarity(scene, ex.scene) >= MIN_SIMILARITY]
+    pool = [layout for key, layout in layouts if key not in held_out]
+    ranked = sorted(pool, key=lambda layout: -similarity(scene, layout))
+    chosen = [layout for layout in ranked[:TOP] if similarity(scene, layout) >= MIN_SIMILARITY]
     votes: Counter[tuple[str, tuple[str, ...]]] = Counter()
-    for ex in chosen:
-        names = mapping(ex.scene, scene)
+    for layout in chosen:
+        names = mapping(layout, scene)
         found = set()
-        for relation, objects in extract(ex.scene):
-            if relation not in TAKEN or not all(o in names for o in objects):
+        for relation, objects in extract(layout):
+            taken = relation in TAKEN or (instead and relation in INSTEAD_TAKEN)
+            if not taken or not all(o in names for o in objects):
                 continue
-            if not _neighbours(ex.scene, *objects):
+            if relation in TAKEN and not _neighbours(layout, *objects):
                 continue
             found.add((relation, tuple(names[o] for o in objects)))
         votes.update(found)
@@ -111,17 +136,24 @@ def preferences(examples: Iterable[Example], scene: Scene, exclude: Iterable[int
             for (r, objs), n in sorted(votes.items()) if chosen and n == len(chosen)]
 
 
-def with_preferences(plan: Plan, examples: list[Example], scene: Scene, library,
-                     exclude: Iterable[int] = ()) -> Plan:
-    """``plan`` with the examples' preferences added under everything it asks: none on an
+def with_preferences(plan: Plan, layouts: list[tuple[str, Scene]], scene: Scene, library,
+                     exclude: Iterable[str] = (), instead: bool = False) -> Plan:
+    """``plan`` with the layouts' preferences added under everything it asks: none on an
     object the user placed or does not want, none the library lacks or the plan already
-    has; contradictions resolved, lowest rank first."""
-    from setitup.planning.relax import resolve_contradictions
+    has; contradictions resolved, lowest rank first. ``instead``: the family's own
+    aesthetic relations are taken out first."""
+    from setitup.planning.relax import level, resolve_contradictions
+
+    if instead:
+        asked = {str(g) for g in plan.explicit}
+        plan = plan.model_copy(update={"relations": [
+            g for g in plan.relations if str(g) in asked or g.relation not in library
+            or level(g, library, asked) > 0]})
 
     placed = {o for g in plan.explicit for o in g.objects}
     unwanted = set((plan.understanding or {}).get("unwanted") or [])
     have = {g.key() for g in plan.relations}
-    prefs = [g for g in preferences(examples, scene, exclude)
+    prefs = [g for g in preferences(layouts, scene, exclude, instead)
              if g.relation in library and g.key() not in have
              and not set(g.objects) & (placed | unwanted)]
     if not prefs:

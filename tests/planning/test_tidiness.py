@@ -2,7 +2,13 @@
 
 from setitup import api
 from setitup.models import GroundRelation, Scene
-from setitup.planning.tidiness import holding_out, mapping, preferences, similarity
+from setitup.planning.tidiness import (
+    holding_out,
+    mapping,
+    people_layouts,
+    preferences,
+    similarity,
+)
 from setitup.registry import get_registry
 
 
@@ -17,7 +23,7 @@ def test_an_example_shares_its_neighbours_relations_with_a_request_like_it():
     request = ex.model_copy(update={"objects": [o.model_copy(update={"pose": None})
                                                 for o in ex.objects]})
     assert similarity(request, ex) == 1.0
-    prefs = preferences([examples[0]], request)
+    prefs = preferences([("example 1", ex)], request)
     assert prefs, "an example's own objects get its relations"
     # each holds in the example itself, read the same way
     from setitup.evaluation.authors import extract
@@ -29,10 +35,38 @@ def test_an_example_shares_its_neighbours_relations_with_a_request_like_it():
 def test_a_held_out_example_gives_nothing_and_an_unlike_request_gets_nothing():
     _family, examples = dining()
     ex = examples[0]
-    assert preferences([ex], ex.scene, exclude=[ex.index or 1]) == []
+    assert preferences([("example 1", ex.scene)], ex.scene, exclude=["example 1"]) == []
     unlike = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
         {"name": "laptop", "size": [1.0, 0.6]}, {"name": "lamp", "size": [0.2, 0.3]}]})
-    assert preferences(examples, unlike) == []
+    assert preferences(people_layouts(_family), unlike) == []
+
+
+def test_peoples_layouts_are_the_examples_and_the_posed_dev_cases_by_key():
+    family, examples = dining()
+    keys = [key for key, _ in people_layouts(family)]
+    assert keys[:len(examples)] == [f"example {ex.index or i}" for i, ex in
+                                    enumerate(examples, 1)]
+    assert [k for k in keys if k.startswith("dev ")] == [
+        f"dev {c.index}" for c in family.dev_cases() if c.scene.is_posed]
+
+
+def test_instead_the_familys_aesthetic_relations_give_way_to_the_layouts():
+    family, _ = dining()
+    _, names = family.default_request()
+    from setitup.planning.relax import level
+    library = get_registry().relations
+    with holding_out(()):
+        under = api.plan("dining", "Dinner for two.", names)
+    with holding_out((), instead=True):
+        instead = api.plan("dining", "Dinner for two.", names)
+    aesthetic = [g for g in under.relations if under.sources.get(str(g)) == "default"
+                 and level(g, library) == 0]
+    assert aesthetic, "the family's rules ask aesthetic relations of their own"
+    assert not [g for g in instead.relations if instead.sources.get(str(g)) == "default"
+                and level(g, library) == 0]
+    assert "tidiness" in instead.sources.values()
+    kinds = {g.relation for g in instead.relations if instead.sources.get(str(g)) == "tidiness"}
+    assert kinds & {"vertical_line_symmetry", "vertical_symmetry_on_table"}
 
 
 def test_objects_map_category_by_category_in_name_order():

@@ -25,14 +25,15 @@ class OfflinePlanner(Planner):
     reads_requests = True
 
     def plan(self, request: PlanRequest) -> Plan:
-        from setitup.planning.tidiness import HELD_OUT, with_preferences
+        from setitup.planning.tidiness import HELD_OUT, INSTEAD, people_layouts, with_preferences
 
         result = request.family.rule_plan(request.instruction, request.scene)
         held_out = HELD_OUT.get()
         if held_out is not None and request.options.get("tidiness", True):
             # what people's layouts of the family keep together, under the rules and wishes
-            result = with_preferences(result, request.family.examples(), request.scene,
-                                      request.registry.relations, exclude=held_out)
+            result = with_preferences(result, people_layouts(request.family), request.scene,
+                                      request.registry.relations, exclude=held_out,
+                                      instead=INSTEAD.get())
         return result.model_copy(update={"scene": request.scene, "planner": self.name})
 
 
