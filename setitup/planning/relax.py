@@ -129,7 +129,10 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
        wish needed room (the monitor kept central where the keyboard was asked to the back);
        failing those, the defaults on the wish's objects alone that held (the monitor kept
        at the back edge where the lamp was asked behind it);
-    2. else the failed defaults of objects the layout put against a wish's objects (``near``),
+    2. else the failed defaults on a wish's own objects alone, where the wish held: they
+       could not hold with it (the monitor kept at the back edge, the lamp asked and put behind it);
+       failing those, the failed defaults of objects the layout put against a wish's
+       objects (``near``),
        whatever their kind: they stand in the wish's way (the candle kept right of the vase
        where the magazines were asked);
     3. else the failed preferences, and the failed defaults up to ``max_level`` (by default
@@ -179,8 +182,12 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
     if not pool and wished and not checked:  # the wish's own objects' places, held
         pool = [g for g in relations if given(g) and set(g.objects) <= wished]
         why = f"it held {', '.join(sorted(wished))} where your wish on them did not hold"
+    wanted = {o for g in explicit for o in g.objects}
+    if not pool:  # a failed default on a wish's own objects, the wish held: it gives way
+        pool = [g for g in failed if given(g) and set(g.objects) <= wanted]
+        why = (f"it could not hold with your wish on "
+               f"{', '.join(sorted({o for g in pool for o in g.objects} & wanted))}")
     if not pool:  # a failed default of things the layout put against a wish's: in its way
-        wanted = {o for g in explicit for o in g.objects}
         blocking = {o for g in failed if given(g) for o in g.objects
                     if (near or {}).get(o, set()) & wanted} - wanted
         pool = [g for g in failed if given(g) and set(g.objects) & blocking]

@@ -227,3 +227,13 @@ def test_the_held_places_of_a_failed_wishs_own_objects_give_way_last(relations):
     _kept, dropped = relax_failed(plan, [plan[0]], set(), relations, wish, near={})
     assert {tuple(d["relation"]) for d in dropped} == {("central_column", "monitor")}
     assert all("your wish" in d["why"] for d in dropped)  # lowest rank first: the column
+
+
+def test_a_failed_default_on_a_held_wishs_own_objects_gives_way_whatever_its_kind(relations):
+    # the lamp asked and put behind the monitor, which the defaults keep at the back edge
+    plan = [g("behind", "lamp", "monitor"), g("near_back_edge", "monitor"),
+            g("central_column", "monitor"), g("right_of", "mouse", "keyboard")]
+    wish = plan[:1]
+    _kept, dropped = relax_failed(plan, [plan[1], plan[3]], set(), relations, wish, near={})
+    assert [d["relation"] for d in dropped] == [["near_back_edge", "monitor"]]
+    assert "your wish on monitor" in dropped[0]["why"]
