@@ -110,6 +110,8 @@ def _shared_dir():
 if _shared_dir() not in sys.path:
     sys.path.insert(0, _shared_dir())
 
+import itertools
+
 from family_defaults import checker  # noqa: E402
 
 CHECKS = {}
@@ -174,7 +176,8 @@ SIDES = {"left": ("x", -1), "right": ("x", +1),
 def extreme(s, n, side):
     """(ok, why): n is the furthest of everything on the table toward side."""
     axis, sign = SIDES[side]
-    edge = (lambda m: _rng(s, m, axis)[1 if sign > 0 else 0])
+    def edge(m):
+        return _rng(s, m, axis)[1 if sign > 0 else 0]
     cn, en = _c(s, n, axis), edge(n)
     bad = [m for m in s.o if m != n
            and not (sign * (cn - _c(s, m, axis)) > 0
@@ -263,7 +266,7 @@ def piles(s, names):
 def ordered(s, names, axis):
     """Centres increase along axis in this order, each by >= ORDER_GAP."""
     cs = [_c(s, n, axis) for n in names]
-    return all(b - a >= ORDER_GAP for a, b in zip(cs, cs[1:]))
+    return all(b - a >= ORDER_GAP for a, b in itertools.pairwise(cs))
 
 
 def by_size(s, names):
@@ -475,7 +478,7 @@ def _w19(s):
               "0.05 beyond the last), each consecutive pair in line")
 def _w20(s):
     ns = by_size(s, ["perfume_small", "perfume_medium", "perfume_large"])
-    lined = all(in_line(s, a, b) for a, b in zip(ns, ns[1:]))
+    lined = all(in_line(s, a, b) for a, b in itertools.pairwise(ns))
     return ordered(s, ns, "y") and lined, f"in line {lined}; " + s.xy(*ns)
 
 

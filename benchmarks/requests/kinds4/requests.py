@@ -69,9 +69,7 @@ if _shared_dir() not in sys.path:
     sys.path.insert(0, _shared_dir())
 
 # Default objects, exactly as the families' default layouts name them.
-from family_defaults import (  # noqa: E402,F401
-    COFFEE, DINING_ONE, DINING_TWO, DRESSING, FAMILIES, STUDY, TIE_KINDS)
-
+from family_defaults import COFFEE, DINING_ONE, DINING_TWO, DRESSING, FAMILIES, STUDY, TIE_KINDS  # noqa: E402,F401
 
 KIND_NAMES = {
     1: "a superlative of place among everything on the table (furthest back "

@@ -55,8 +55,7 @@ PI = math.pi
 S = runner.Layout  # the layout class the runner gives the checks
 
 # Default poses [x, y, theta] and sizes [length, depth].
-from family_defaults import (  # noqa: E402
-    DEFAULTS, default_key, layout_problems, selftest)
+from family_defaults import DEFAULTS, default_key, layout_problems, selftest  # noqa: E402
 
 MAGS = ("magazine_1", "magazine_2", "magazine_3", "magazine_4")
 ORDER = ["dining", "study", "coffee", "dressing"]
