@@ -84,6 +84,11 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "targets": 1, "people": True},
     "nearest": {"description": "the object nearer the target (or the person) than anything "
                 "else on the table", "targets": 1, "people": True},
+    "across": {"description": "two objects directly across the table from each other: "
+               "overlapping side to side, one in the speaker's half, the other in the far half"},
+    "extreme": {"description": "the object further toward the side than anything else on "
+                "the table (its centre beyond every other's), as the speaker sees it",
+                "parameters": {"side": _SIDES[:4]}},
     "shift": {"description": "the objects moved from where the family would put them: "
               "forward (toward the speaker's edge), closer (to the speaker), away, left, "
               "right, or toward the centre, by a clear margin", "parameters": {"dir": (

@@ -739,6 +739,41 @@ def _nearest(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return ok, f"{x} {_fmt(far(x))} from {what}; nearest other {other} {_fmt(far(other))}"
 
 
+def _extreme(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'The glass the furthest back of anything', 'the remote the rightmost thing', 'nothing
+    further left than the mug': its centre beyond every other thing's toward that side, as
+    the speaker sees the table (what stands on it, or it on, does not count)."""
+    if not w.objects:
+        return False, "nothing to place"
+    x, side = w.objects[0], w.detail.get("side") or "right"
+    axis, sign = _SIDE[side]
+    rest = [o for o in s.objects if o != x and not s.inside(o, x) and not s.inside(x, o)]
+
+    def toward(o: str) -> float:
+        return float(sign * s.seen(o, w.frame)[axis])
+
+    if not rest:
+        return True, f"{x} the only thing on the table"
+    rival = max(rest, key=toward)
+    ok = toward(x) > toward(rival) + 1e-6
+    return ok, (f"{x} {_fmt(toward(x))} toward {side}; furthest other {rival} "
+                f"{_fmt(toward(rival))}")
+
+
+def _across(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'Our glasses directly across the table from one another': their footprints overlap
+    side to side as the speaker sees the table, one in the near half, the other in the far."""
+    if len(w.objects) < 2:
+        return False, "needs two things"
+    a, b = w.objects[:2]
+    right, _forward = s.axes(w.frame)
+    overlap = s.overlap_along(a, b, right)
+    depths = sorted(float(s.seen(o, w.frame)[1]) for o in (a, b))
+    ok = overlap > 0 and depths[0] < 0 < depths[1]
+    return ok, f"{a}-{b} overlap side to side {_fmt(overlap)}, depths {_fmt(depths[0])}, " \
+               f"{_fmt(depths[1])}"
+
+
 def _flank(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'The candles either side of the vase': one thing on each side of the target as the
     speaker sees it (centres on either side of its centre), each level with it (the centres'
@@ -827,7 +862,8 @@ def predicates() -> dict[str, Check]:
         "sets": _sets,
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
-        "relation": _relation, "swap": _swap, "nearest": _nearest, "flank": _flank,
+        "relation": _relation, "swap": _swap, "nearest": _nearest, "extreme": _extreme,
+        "across": _across, "flank": _flank,
         "shift": _shift,
     }
 

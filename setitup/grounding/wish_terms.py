@@ -8,12 +8,13 @@ descends on it like a relation's violation (by central differences, in the posit
 objects it names). A term's violation is 0 exactly where its part of the wish's predicate
 holds, with ``AIM`` to spare, so a refined layout is not left on the threshold.
 
-Four shapes cover the kinds so far:
+Five shapes cover the kinds so far:
 - ``DistanceTerm``: a footprint gap (to another object or to a table edge) within bounds:
   measured distances, "next to", "away from", "at the edge", "clear of the edges";
 - ``CentreTerm``: an object's centre at least so far toward a direction from the table's
   centre: halves, corners, thirds, ends, as the speaker sees the table;
 - ``NearerTerm``: an object nearer a target (or a person's place) than every other;
+- ``BeyondTerm``: an object further toward a side than every other;
 - ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit").
 """
 
@@ -121,6 +122,27 @@ class NearerTerm:
 
 
 @dataclass(frozen=True)
+class BeyondTerm:
+    """Object ``a``'s centre further toward ``direction`` (a unit vector of the table) than
+    each of ``others``', by ``AIM``: 'the furthest back of anything'. Only the furthest
+    rival counts, so the gradient moves ``a`` out and that rival in."""
+
+    a: int
+    others: tuple[int, ...]
+    direction: tuple[float, float]
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a, *self.others)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        if not self.others:
+            return np.zeros(len(x))
+        along = x[:, :, :2] @ np.asarray(self.direction)
+        rival = along[:, list(self.others)].max(axis=1)
+        return np.maximum(0.0, rival - along[:, self.a] + AIM)
+
+
+@dataclass(frozen=True)
 class ShiftTerm:
     """Object ``a`` moved at least ``least`` from ``start`` toward ``direction`` (a unit
     vector), or, with ``point``, that much nearer ``point`` than ``start`` was."""
@@ -205,6 +227,8 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _regions(w, objs, scene)
         elif kind == "nearest" and objs:
             out += _nearest(w, objs[0], index, stacked)
+        elif kind == "extreme" and objs:
+            out += _beyond(w, objs[0], index, stacked)
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
     return tuple(out)
@@ -308,6 +332,18 @@ def _reach(v: np.ndarray, W: float, D: float) -> float:
 def _half_extent(v: np.ndarray, size: np.ndarray) -> float:
     """Half an unturned footprint's extent along the axis of ``v``."""
     return abs(v[0]) * size[0] / 2 + abs(v[1]) * size[1] / 2
+
+
+def _beyond(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:
+    """Nothing else further toward the side than the object asked (``wishes._extreme``)."""
+    from setitup.wishes import _SIDE
+
+    names = {i: n for n, i in index.items()}
+    axis, sign = _SIDE[w.detail.get("side") or "right"]
+    v = sign * _directions(w.frame)[axis]
+    others = tuple(i for i, n in names.items() if i != a and (n, names[a]) not in stacked
+                   and (names[a], n) not in stacked)
+    return [BeyondTerm(a, others, (float(v[0]), float(v[1])))]
 
 
 def _nearest(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:

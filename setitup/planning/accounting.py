@@ -104,6 +104,25 @@ def unused_words(text: str, used: list[tuple[int, int]]) -> list[str]:
     return out
 
 
+#: Count words before a mention: how many things it names.
+_COUNTS = {"both": 2, "two": 2, "pair of": 2, "couple of": 2, "three": 3, "four": 4,
+           "five": 5, "six": 6, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6}
+_COUNTED = re.compile(r"\b(?P<count>" + "|".join(sorted(_COUNTS, key=len, reverse=True))
+                      + r")(?: of)?(?: (?:the|my|our|your|his|her|their|these|those))?\s+$")
+
+
+def _counted_short(t: str, named) -> list[tuple]:
+    """Mentions a count word before them says are more things than they found: 'both
+    screens' where one screen is given keeps half of what was said, so it is said."""
+    out = []
+    for g in named:
+        m = _COUNTED.search(t[max(0, g.start - 24):g.start])
+        count = _COUNTS[m.group("count")] if m else 0
+        if count > len(g.objects):
+            out.append((g, f"{m.group('count')} {g.text}".replace("  ", " "), count))
+    return out
+
+
 def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
             catalog_terms: dict[str, str], scene_categories: set[str],
             unwanted: set[str] = frozenset(), negated=(), replaced=()
@@ -141,6 +160,10 @@ def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
                      for m in re.finditer(r"\b" + re.escape(k) + r"\b", text)]
         named = [g for g in groups if c.start <= g.start < c.end]
         used += [noun_phrase(text, g.start - shift, g.end - shift) for g in named]
+        for g, said, count in _counted_short(t, named):  # 'both screens': one screen given
+            warnings.append(f"{said!r} names {count} things, but only "
+                            f"{', '.join(g.objects)} among the objects given answer to it")
+            readings.append(f"counted, not given: {said}")
         placed = {n for w in mine for n in (*w.objects, *w.targets)}
         laid = [n for g in named for n in g.objects if n not in placed and n not in unwanted]
         if laid:

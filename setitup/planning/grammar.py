@@ -26,6 +26,41 @@ from itertools import pairwise
 
 from setitup.vocabulary import active
 
+#: A superlative of place among everything on the table: 'the furthest back of anything',
+#: 'the rightmost thing on it', 'the outermost thing on the right', 'closer to the front
+#: edge than anything else' (``extreme``; the side is ``extreme_side``'s).
+_EVERYTHING_ELSE = (r"(?:\s+(?:of|than|out of) (?:anything|everything|all(?: of them| the rest)?|"
+                    r"the lot|the rest)(?: else)?)?(?:\s+(?:on|at) (?:it|(?:the |this |my )"
+                    r"(?:\w+ )?(?:table|desk)))?")
+_EXTREME = (r"(?:(?:the )?(?:very )?(?:furthest|farthest|most) (?P<xside>back|forward|front|"
+            r"left|right)(?: (?:thing|one|object|item))?|(?:the )?(?:very )?(?P<mside>left|right|"
+            r"front|back|fore|outer|outside)most(?: (?:thing|one|object|item))?(?: (?:on|to|at) "
+            r"the (?P<oside>left|right)(?:[ -]hand)?(?: side)?)?|(?:closer|nearer) (?:to )?the "
+            r"(?P<cedge>front|back|left|right|near|far)(?:[ -]hand)?(?: edge| side| end)? than "
+            r"(?:anything|everything|all|the rest)(?: else)?|(?:further|farther|more) (?:to the )?"
+            r"(?P<gside>left|right|back|forward) than (?:anything|everything|all|the rest)"
+            r"(?: else)?)" + _EVERYTHING_ELSE)
+
+
+#: A line said to go away from the speaker: 'in a queue going away from me', 'in a straight
+#: line going back from where I sit' (a ``sequence`` front to back).
+_GOING_BACK = (r"(?:in )?(?:a |one )?(?:straight |neat |single |tidy )?(?:line|row|column|"
+               r"queue|file)(?: going| running| that goes| leading)? (?:back|away|backwards)"
+               r"(?: from (?:me|us|where (?:i|we) (?:sit|am)|the front))?")
+#: After a line, which end the small ones take: 'tiniest at the front, biggest at the back'.
+_SIZE_END = (r"[\s,;:-]*(?:with )?(?:the )?(?P<small>smallest|tiniest|littlest|shortest|little "
+             r"one|small one)|[\s,;:-]*(?:with )?(?:the )?(?P<big>biggest|largest|tallest|big one"
+             r"|large one)")
+
+
+def extreme_side(detail: dict) -> str | None:
+    """The side of the speaker's table an ``extreme`` wish names (left, right, front, back),
+    from the words its pattern caught; None where it names none ('the outermost' alone)."""
+    said = next((detail.get(k) for k in ("xside", "oside", "mside", "cedge", "gside")
+                 if detail.get(k) and detail.get(k) not in ("outer", "outside")), None)
+    return {"forward": "front", "fore": "front", "near": "front", "far": "back"}.get(said, said)
+
+
 #: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
 #: The first that matches wins, so longer phrases come first.
 SPATIAL: list[tuple[str, str, bool]] = [
@@ -73,6 +108,15 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"under(?:neath)?|beneath", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
+    (_EXTREME, "extreme", False),
+    (r"(?:(?:directly|right|straight|exactly|just) )?(?:across|opposite)(?: the (?:\w+ )?(?:table|"
+     r"desk))? (?:from|to) (?:one another|each other)|(?:(?:directly|right|exactly) )?opposite "
+     r"(?:one another|each other)|facing (?:one another|each other)(?: across the (?:\w+ )?"
+     r"(?:table|desk))?", "across", False),
+    (r"one (?:behind|in front of|after|before) (?:the other|another)(?: going (?:back|away)"
+     r"(?: from (?:me|us|where (?:i|we) sit))?)?|" + _GOING_BACK, "column", False),
+    (r"(?:(?:lined|lining) up|in (?:a )?(?:straight )?line|level|aligned|squared up|in step)"
+     r" with", "inline", True),
     (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
      r"item))?(?: of (?:all|them))?(?: to)?",
      "nearest", True),
@@ -151,7 +195,8 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
-    "nearest": None, "end_from": None, "flank": None, "flank_one": None, "shift": None,
+    "nearest": None, "extreme": None, "across": None, "inline": None, "end_from": None,
+    "flank": None, "flank_one": None, "shift": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
@@ -167,13 +212,15 @@ _MANNER = (r"(?!(?:stacked|piled|centred|centered|cornered|mirrored|sorted|order
            r"opposed|separated|spread|clustered|bunched|crowded|mixed)\b)[a-z]{2,}ed|"
            r"laid|lain|shut|closed|open|flat|upright|rolled|folded|propped|face (?:up|down)|"
            r"tidily|carefully|loosely|and(?=\s+[a-z]{2,}ed\b)")
-_FILL = r"(?:(?:one|ones|is|are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
+_FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
+        r"are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
-        r"directly|down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
+        r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
+        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
@@ -431,6 +478,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                 out.append(wish)
                 wish = _and_then(t, clause, g, wish, inside, negated, sizes, previous)
         out += _nothing_else(t, clause, out, everything)
+        out += _nothing_beyond(t, clause, inside)
         out += _nothing_on(t, clause, groups, out, everything)
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
@@ -460,6 +508,24 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
         wish.objects = kept
         wish.span = (wish.span[0], named.end)
         wish.text = t[wish.span[0]:named.end].strip()
+
+
+def _nothing_beyond(t: str, clause: Clause, inside: list[Group]) -> list[Wish]:
+    """'nothing on the desk should sit further left than the mug': the thing named after
+    'than' is the furthest that way of everything (``extreme``)."""
+    m = re.search(r"\b(?:nothing|no ?thing|no other thing|not a thing)(?: else)?\b[^.;!?]*?\b"
+                  r"(?:further|farther|more)(?: to the| to)? (?P<gside>left|right|back|"
+                  r"forward|front)(?:wards)? than\s+(?:" + _DET + r"\s+)*",
+                  t[clause.start:clause.end])
+    if not m:
+        return []
+    at = clause.start + m.end()
+    named = next((g for g in inside if g.start == at), None)
+    if named is None or len(named.objects) != 1:
+        return []
+    span = (clause.start + m.start(), named.end)
+    return [Wish("extreme", list(named.objects), t[span[0]:span[1]].strip(), span,
+                 detail={"side": extreme_side(m.groupdict())})]
 
 
 def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],
@@ -690,6 +756,12 @@ def _complete(wishes: list[Wish]) -> None:
                          and o.targets == w.targets), None)
             if side:
                 w.detail["side"] = side
+        if w.kind == "inline" and w.targets:  # 'behind the mouse, lined up with it'
+            ahead = any(o.kind in ("front", "behind") and o.targets == w.targets for o in same)
+            w.kind = "relation"
+            w.detail = {"relation": "vertically_aligned" if ahead else "horizontally_aligned",
+                        "asked": "inline"}
+            w.objects, w.targets = [*w.objects[:1], w.targets[0]], []
 
 
 def _kind_of(name: str) -> str:
@@ -808,6 +880,26 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             detail["side"] = "other"
         if "along" in detail:  # 'along the back of the table': by that edge
             detail["edge"] = detail.pop("along")
+        if kind == "extreme":
+            side = extreme_side(detail)
+            if side is None:
+                continue
+            detail = {"side": side}
+        if kind == "column":  # 'the two candles one behind the other': a line going back
+            kind, detail = "sequence", {"axis": "depth", "reverse": False}
+            ends = re.match(r"(?:" + _SIZE_END + r")(?: (?:one|ones|thing))? (?:at|in) the "
+                            r"(?P<end>front|back|near|far)(?:(?:,| and|,? with) (?:the )?"
+                            r"(?:biggest|largest|tallest|smallest|tiniest|littlest|shortest)"
+                            r"(?: one| ones)? (?:at|in) the (?:front|back|near|far))?",
+                            _sentence(t, phrase_end))
+            if ends and all(n in sizes for n in g.objects):  # 'tiniest at the front'
+                small_first = bool(ends.group("small")) == (ends.group("end") in ("front",
+                                                                                  "near"))
+                g = Group(g.start, g.end, sorted(g.objects, key=lambda n: sizes[n],
+                                                 reverse=not small_first), g.text)
+                phrase_end += ends.end()
+        if kind in ("across", "sequence") and len(g.objects) < 2:
+            continue
         wish = Wish(kind, list(g.objects), "", (g.start, phrase_end), negated=neg,
                     detail=detail)
         if binary and not _target(t, clause, wish, nxt, phrase_end, end, previous):

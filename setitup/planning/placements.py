@@ -199,6 +199,15 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                                                      _rel("central_row", x))]
     if kind == "aside":
         return _aside(a, seats)
+    if kind == "across" and len(a) >= 2:  # 'directly across the table from one another'
+        line = "vertically_aligned" if seat.edge in ("front", "back") else "horizontally_aligned"
+        return [_rel(f"{seat.edge}_half", a[0]), _rel(f"{_OPPOSITE[seat.edge]}_half", a[1]),
+                _rel(line, a[0], a[1])]
+    if kind == "extreme":  # 'the furthest back of anything': by that edge (the rest judged)
+        side = wish.detail.get("side") or "right"
+        side = _sides(side, seat) if side in ("left", "right") else (
+            _OPPOSITE[side] if seat.edge == "back" else side)
+        return [r for x in a for r in (_rel(f"{side}_half", x), _rel(f"near_{side}_edge", x))]
     if kind in ("half", "half_other"):  # "on the left", "at the back": the speaker's side
         side = {"rear": "back"}.get(wish.detail.get("half") or "left",
                                     wish.detail.get("half") or "left")

@@ -1,0 +1,83 @@
+"""Kinds of language kinds4 found unread (written before these mechanisms): a superlative of
+place among everything, two things across the table, a line going back, 'lined up with',
+and a count that names more things than were given. Each is asserted on the wish it makes
+and, where it is judged, on a layout that holds it and one that does not."""
+
+from __future__ import annotations
+
+from setitup import api
+from setitup.models import Scene
+from setitup.wishes import check_wishes
+
+STUDY = ["monitor", "laptop", "keyboard", "mouse", "lamp", "mug"]
+COFFEE = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2"]
+DINING_TWO = ["serving_plate_1", "fork_1", "knife_1", "glass_1",
+              "serving_plate_2", "fork_2", "knife_2", "glass_2"]
+
+
+def wishes(p, kind: str) -> list:
+    return [w for w in p.wishes if w.kind == kind]
+
+
+def posed(names: list[str], poses: dict[str, tuple[float, float]]) -> Scene:
+    return Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": n, "size": [0.2, 0.2], "pose": [*poses[n], 0.0]} for n in names]})
+
+
+def test_the_furthest_or_most_of_anything_is_an_extreme_toward_that_side():
+    for text, obj, side in (
+            ("make the mug the leftmost thing on the desk", "mug", "left"),
+            ("I'd like the lamp to be the furthest back of anything", "lamp", "back"),
+            ("the mouse closer to the front edge than anything else please", "mouse", "front"),
+            ("nothing should be further right than the mug", "mug", "right")):
+        (w,) = wishes(api.plan("study", text, STUDY), "extreme")
+        assert (w.objects, w.detail["side"]) == ([obj], side), text
+
+
+def test_an_extreme_holds_only_where_nothing_else_is_further_that_way():
+    p = api.plan("study", "make the mug the leftmost thing on the desk", STUDY)
+    (w,) = wishes(p, "extreme")
+    far_left = {n: (1.0 + 0.3 * i, 1.0) for i, n in enumerate(STUDY)}
+    far_left["mug"] = (0.3, 1.5)
+    beaten = {**far_left, "lamp": (0.2, 0.5)}
+    (held,) = check_wishes([w], posed(STUDY, far_left))
+    (lost,) = check_wishes([w], posed(STUDY, beaten))
+    assert held.held and not lost.held and "lamp" in lost.measure
+
+
+def test_two_things_across_the_table_from_each_other_overlap_side_to_side():
+    p = api.plan("dining", "Dinner for two, our glasses directly across the table from "
+                 "each other please", DINING_TWO)
+    (w,) = wishes(p, "across")
+    assert w.objects == ["glass_1", "glass_2"]
+    spread = {n: (0.3 + 0.3 * i, 1.0) for i, n in enumerate(DINING_TWO)}
+    facing = {**spread, "glass_1": (1.5, 0.4), "glass_2": (1.55, 1.6)}
+    askew = {**spread, "glass_1": (1.5, 0.4), "glass_2": (2.5, 1.6)}
+    assert check_wishes([w], posed(DINING_TWO, facing))[0].held
+    assert not check_wishes([w], posed(DINING_TWO, askew))[0].held
+
+
+def test_one_behind_the_other_and_a_queue_going_away_are_a_line_front_to_back():
+    p = api.plan("coffee_table", "put the two candles one behind the other", COFFEE)
+    (w,) = wishes(p, "sequence")
+    assert w.objects == ["candle_1", "candle_2"] and w.detail["axis"] == "depth"
+    p = api.plan("dressing_table", "the perfumes in a queue going away from me, biggest at "
+                 "the front", ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    (w,) = wishes(p, "sequence")
+    assert w.objects == ["perfume_large", "perfume_medium", "perfume_small"]
+    assert not p.warnings
+
+
+def test_lined_up_with_a_thing_behind_it_is_a_column_with_it():
+    p = api.plan("study", "the mug straight behind the mouse, lined up with it", STUDY)
+    assert [w.objects for w in wishes(p, "behind")] == [["mug"]]
+    (line,) = wishes(p, "relation")
+    assert line.objects == ["mug", "mouse"] and line.detail["relation"] == "vertically_aligned"
+    assert not p.warnings
+
+
+def test_a_count_that_names_more_things_than_were_given_is_said():
+    p = api.plan("study", "both screens on the left please", STUDY)
+    assert any("'both screens' names 2 things" in w for w in p.warnings)
+    p = api.plan("coffee_table", "the two candles at the back please", COFFEE)
+    assert not p.warnings
