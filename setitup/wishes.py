@@ -413,6 +413,16 @@ def _next(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return gap <= s.near, f"gap {_fmt(gap)}"
 
 
+def _beside(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """At its side: level with it (their extents overlap front to back, as the speaker sees
+    the table), apart side to side, and close (``NEAR``). 'On the plate, not beside it'
+    and 'behind the keyboard rather than beside it' deny this, not the nearness."""
+    right, forward = s.axes(w.frame)
+    level, across = s.overlap_along(x, y, forward), s.overlap_along(x, y, right)
+    ok = level > 0 and across <= 0 and s.gap(x, y) <= s.near
+    return ok, f"level by {_fmt(level)}, side to side {_fmt(across)}, gap {_fmt(s.gap(x, y))}"
+
+
 def _away(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """Away from it: a gap of twice ``NEAR``; said as 'not next to it' ('instead of down by
     the keyboard'), only no longer next to it: a gap beyond ``NEAR``."""
@@ -854,7 +864,7 @@ def predicates() -> dict[str, Check]:
         "left": _relative(_lateral(-1)), "right": _relative(_lateral(1)),
         "front": _relative(_depth(-1)), "behind": _relative(_depth(1)),
         "clock": _relative(_clock), "next": _relative(_next, any_target=True),
-        "away": _relative(_away), "between": _between,
+        "away": _relative(_away), "beside": _relative(_beside), "between": _between,
         "reach": _reach, "front_of_person": _front_of_person, "aside": _aside,
         "distance": _distance, "stack": _stack, "sorted": _order(False),
         "sorted_descending": _order(True),

@@ -485,8 +485,26 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out += _each(t, clauses, groups, out)
     out += _sequences(t, groups, everything)
     _complete(out)
+    _contrasts(out)
     _other_ends(out)
     return _one_and_the_other(out)
+
+
+#: Places a thing is put that are not at its target's side: 'not beside it' after one of
+#: them is the contrast ('the napkin on the plate, not beside it'), not a distance.
+_NOT_SIDE_BY_SIDE = ("on", "front", "behind", "under", "stack")
+
+
+def _contrasts(wishes: list[Wish]) -> None:
+    """'On the plate, not beside it', 'behind the keyboard rather than beside it': a
+    negated 'next to' on the thing a place of another kind was just said against denies
+    that it stands at its side (judged, ``wishes._beside``), not that it is near."""
+    for w in wishes:
+        if w.kind != "away" or w.detail.get("asked") != "next" or not w.targets:
+            continue
+        if any(o is not w and not o.negated and o.kind in _NOT_SIDE_BY_SIDE
+               and o.objects == w.objects and o.targets == w.targets for o in wishes):
+            w.kind, w.detail["asked"] = "unsupported_negation", "beside"
 
 
 _EXCEPT = r"\s*,?\s*(?:apart from|except(?: for)?|but not|other than|excluding|aside from|" \

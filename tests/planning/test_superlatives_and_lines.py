@@ -81,3 +81,17 @@ def test_a_count_that_names_more_things_than_were_given_is_said():
     assert any("'both screens' names 2 things" in w for w in p.warnings)
     p = api.plan("coffee_table", "the two candles at the back please", COFFEE)
     assert not p.warnings
+
+
+def test_not_beside_after_a_place_of_another_kind_denies_its_side_not_its_nearness():
+    p = api.plan("study", "the mouse behind the keyboard rather than beside it", STUDY)
+    (w,) = [w for w in p.wishes if w.detail.get("asked") == "beside"]
+    assert w.negated and w.objects == ["mouse"] and w.targets == ["keyboard"]
+    assert not any(g.relation == "away_from" for g in p.relations)
+    spread = {n: (0.3 + 0.4 * i, 1.0) for i, n in enumerate(STUDY)}
+    behind = {**spread, "keyboard": (1.5, 0.4), "mouse": (1.5, 0.7)}
+    beside = {**spread, "keyboard": (1.5, 0.4), "mouse": (1.75, 0.4)}
+    assert check_wishes([w], posed(STUDY, behind))[0].held
+    assert not check_wishes([w], posed(STUDY, beside))[0].held
+    p = api.plan("study", "the mouse not beside the keyboard", STUDY)  # alone: a distance
+    assert any(g.relation == "away_from" for g in p.relations)
