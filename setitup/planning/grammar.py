@@ -70,7 +70,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:on |at |to )?(?:either|each|both) sides? of|(?:on |at )?(?:either|each) end of|"
      r"flanking", "flank", True),
     (r"(?:on |at |to )?one side of", "flank_one", True),
-    (r"(?:in )?between", "between", True),
+    (r"(?:(?:in|into) (?:the |that )?(?:space|gap|spot|room) )?(?:in )?between", "between",
+     True),
     (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
      r"forward than", "front", True),
     (r"(?:further|farther) (?:back|away|from me|from us)(?: from me)? than", "behind", True),
@@ -125,7 +126,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:up|down|over|out|round) )?(?:near|nearer|towards?|closer to|over (?:on|at|to)|"
      r"up (?:at|by)|down (?:at|by)|by) the (?:(?P<far>(?:very |far )?far|very) )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| part| bit| area)?"
-     r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+(?:of|edge|end|corner)\b)", "half", False),
+     r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
+     False),
     (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
      "next", True),
     (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
@@ -170,8 +172,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:on|to|at|in|by) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
-    (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right) )"
-     r"?edge|along (?:the |my |our )?(?P<along>back|front|far|near)(?: side| wall)?(?: of the "
+    (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
+     r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)(?: side| wall)?(?: of the "
      r"(?:\w+ )?(?:table|desk))?", "edge", False),
 ]
 #: Verbs whose object is the group they place: "stack the books", "line up the cans".

@@ -95,3 +95,17 @@ def test_not_beside_after_a_place_of_another_kind_denies_its_side_not_its_nearne
     assert not check_wishes([w], posed(STUDY, beside))[0].held
     p = api.plan("study", "the mouse not beside the keyboard", STUDY)  # alone: a distance
     assert any(g.relation == "away_from" for g in p.relations)
+
+
+def test_mustnt_and_shouldnt_negate_and_a_right_hand_edge_is_that_side():
+    p = api.plan("study", "the mug mustn't go by the right-hand edge", STUDY)
+    (w,) = wishes(p, "half")
+    assert w.detail["half"] == "left" and not p.warnings
+    (w,) = wishes(api.plan("study", "the lamp shouldn't be on the left", STUDY), "half")
+    assert w.detail["half"] == "right"
+
+
+def test_in_the_gap_between_two_things_is_between_them():
+    p = api.plan("study", "stand the lamp in the space between the laptop and the mug", STUDY)
+    (w,) = wishes(p, "between")
+    assert w.objects == ["lamp"] and w.targets == ["laptop", "mug"] and not p.warnings
