@@ -173,8 +173,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
     (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
-     r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)(?: side| wall)?(?: of the "
-     r"(?:\w+ )?(?:table|desk))?", "edge", False),
+     r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
+     r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
 ]
 #: Verbs whose object is the group they place: "stack the books", "line up the cans".
 VERB_FIRST: list[tuple[str, str]] = [
