@@ -84,6 +84,10 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "targets": 1, "people": True},
     "nearest": {"description": "the object nearer the target (or the person) than anything "
                 "else on the table", "targets": 1, "people": True},
+    "beyond": {"description": "the object further some way than each target: a side of the "
+               "table, 'out' (the way its other place points), or farther from / closer to "
+               "the speaker", "targets": 1, "parameters": {"dir": (*_SIDES[:4], "out",
+                                                                   "closer", "farther")}},
     "across": {"description": "two objects directly across the table from each other: "
                "overlapping side to side, one in the speaker's half, the other in the far half"},
     "extreme": {"description": "the object further toward the side than anything else on "

@@ -770,6 +770,36 @@ def _extreme(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                 f"{_fmt(toward(rival))}")
 
 
+def _beyond(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'Further back than the lamp', 'nearer to me than the plate', 'further out than my
+    fork' (out: the way its other place points): its centre further that way than each
+    target's, as the speaker sees the table, or, for 'closer'/'farther', its centre nearer
+    or farther from the speaker's place."""
+    if not w.objects or not w.targets:
+        return False, "nothing to compare with"
+    way = w.detail.get("dir") or "out"
+    if way in ("closer", "farther"):
+        place = w.people[0] if w.people else w.frame
+        if place is None:
+            return False, "no person's place known"
+        sign = 1.0 if way == "farther" else -1.0
+
+        def along(o: str) -> float:
+            return float(sign * np.hypot(*place.local(s.xy(o))))
+    elif way in _SIDE:
+        axis, sign = _SIDE[way]
+
+        def along(o: str) -> float:
+            return float(sign * s.seen(o, w.frame)[axis])
+    else:
+        return False, f"no direction for {way!r}"
+    x = w.objects[0]
+    rest = [y for y in w.targets if y != x]
+    ok = bool(rest) and all(along(x) > along(y) + 1e-6 for y in rest)
+    return ok, f"{x} {_fmt(along(x))} {way}; " + ", ".join(f"{y} {_fmt(along(y))}"
+                                                          for y in rest)
+
+
 def _across(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'Our glasses directly across the table from one another': their footprints overlap
     side to side as the speaker sees the table, one in the near half, the other in the far."""
@@ -873,6 +903,7 @@ def predicates() -> dict[str, Check]:
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
         "relation": _relation, "swap": _swap, "nearest": _nearest, "extreme": _extreme,
+        "beyond": _beyond,
         "across": _across, "flank": _flank,
         "shift": _shift,
     }

@@ -103,6 +103,7 @@ class NearerTerm:
     others: tuple[int, ...]
     target: int | None = None
     point: tuple[float, float] | None = None
+    farther: bool = False  # farther than each instead ('further from me than the glass')
 
     def moves(self) -> tuple[int, ...]:
         return (self.a, *self.others)
@@ -117,6 +118,9 @@ class NearerTerm:
     def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
         if not self.others:
             return np.zeros(len(x))
+        if self.farther:
+            rival = np.max([self._far(x, sizes, o) for o in self.others], axis=0)
+            return np.maximum(0.0, rival - self._far(x, sizes, self.a) + AIM)
         rival = np.min([self._far(x, sizes, o) for o in self.others], axis=0)
         return np.maximum(0.0, self._far(x, sizes, self.a) - rival + AIM)
 
@@ -229,6 +233,8 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _nearest(w, objs[0], index, stacked)
         elif kind == "extreme" and objs:
             out += _beyond(w, objs[0], index, stacked)
+        elif kind == "beyond" and objs and w.targets:
+            out += _compared(w, objs[0], index)
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
     return tuple(out)
@@ -343,6 +349,24 @@ def _beyond(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:
     v = sign * _directions(w.frame)[axis]
     others = tuple(i for i, n in names.items() if i != a and (n, names[a]) not in stacked
                    and (names[a], n) not in stacked)
+    return [BeyondTerm(a, others, (float(v[0]), float(v[1])))]
+
+
+def _compared(w, a: int, index: dict[str, int]) -> list[WishTerm]:
+    """Further some way than each target (``wishes._beyond``)."""
+    from setitup.wishes import _SIDE
+
+    others = tuple(index[t] for t in w.targets if index[t] != a)
+    way = w.detail.get("dir")
+    if way in ("closer", "farther"):
+        place = (w.people or [w.frame])[0]
+        if place is None or not others:
+            return []
+        return [NearerTerm(a, others, point=tuple(place.point), farther=way == "farther")]
+    if way not in _SIDE or not others:
+        return []
+    axis, sign = _SIDE[way]
+    v = sign * _directions(w.frame)[axis]
     return [BeyondTerm(a, others, (float(v[0]), float(v[1])))]
 
 

@@ -185,8 +185,9 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
                                                  for r in roles]))
 
 
-#: Kinds no relation says, kept as a check on the layout (moved from the family's place).
-_JUDGED = {"shift"}
+#: Kinds no relation says, kept as a check on the layout (moved from the family's place;
+#: further some way than another thing).
+_JUDGED = {"shift", "beyond"}
 
 
 def _judged(wish) -> bool:
@@ -265,6 +266,9 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         _handed_person(wish, u, places, owners)
         if mine is not None and len(seats) > 1:
             _owners_said(wish, u._text, owners, places)
+        if wish.continues is not None:  # whose the wish it goes on with said they are
+            gone = set(wish.inherited) - set(wish.continues.objects)
+            wish.objects = [o for o in wish.objects if o not in gone] or wish.objects
         if wish.detail.get("mine") and seated and seated != "front":
             # 'on my side' where the request put the speaker on a sofa along another side
             wish.kind = "end" if seated in ("left", "right") else "half"

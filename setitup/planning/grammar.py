@@ -53,6 +53,33 @@ _SIZE_END = (r"[\s,;:-]*(?:with )?(?:the )?(?P<small>smallest|tiniest|littlest|s
              r"|large one)")
 
 
+#: A comparison of place with another thing: 'further back than the lamp', 'nearer to me
+#: than the plate', 'further out than my fork', 'nearer the front edge than the palette is'
+#: (``beyond``: the direction is ``compared_direction``'s).
+_COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|just) )?(?:"
+             r"(?:further|farther|more) (?P<cdir>back|forward|left|right|out|outwards?|to the "
+             r"(?:left|right))(?: from (?:me|us))?|(?:further|farther) (?P<cfrom>away|from me|"
+             r"from us)(?: from (?:me|us))?|(?:nearer|closer)(?: to)? (?P<cto>me|us|my side)|"
+             r"(?:nearer|closer) (?:to )?the (?P<cedge>front|back|left|right|near|far)"
+             r"(?:[ -]hand)?(?: edge| side| end)?|(?P<cbare>nearer|closer))(?: of the (?:\w+ )?"
+             r"(?:table|desk))? than")
+
+
+def compared_direction(detail: dict) -> str | None:
+    """The direction of a ``beyond`` wish: a side of the speaker's table, "out" (the way
+    the thing's other place points), "farther" or "closer" (to the speaker)."""
+    if detail.get("cfrom"):
+        return "farther"
+    if detail.get("cto") == "my side":
+        return "front"
+    if detail.get("cto") or detail.get("cbare"):
+        return "closer"
+    said = (detail.get("cdir") or detail.get("cedge") or "").replace("to the ", "")
+    said = {"forward": "front", "near": "front", "far": "back", "outward": "out",
+            "outwards": "out"}.get(said, said)
+    return said or None
+
+
 def extreme_side(detail: dict) -> str | None:
     """The side of the speaker's table an ``extreme`` wish names (left, right, front, back),
     from the words its pattern caught; None where it names none ('the outermost' alone)."""
@@ -72,9 +99,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:on |at |to )?one side of", "flank_one", True),
     (r"(?:(?:in|into) (?:the |that )?(?:space|gap|spot|room) )?(?:in )?between", "between",
      True),
-    (r"(?:closer|nearer)(?: to (?:me|us|my side|the front))? than|(?:further|farther) "
-     r"forward than", "front", True),
-    (r"(?:further|farther) (?:back|away|from me|from us)(?: from me)? than", "behind", True),
+    (_EXTREME, "extreme", False),
+    (_COMPARED, "beyond", True),
     # moved from where it would stand: 'push my glass back a bit', 'bring the mug closer to
     # me', 'nudge the magazines in toward the middle', 'the lamp further left'
     (r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right )?(?:in |over |out |up |down )?"
@@ -109,7 +135,6 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"under(?:neath)?|beneath", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
-    (_EXTREME, "extreme", False),
     (r"(?:(?:directly|right|straight|exactly|just) )?(?:across|opposite)(?: the (?:\w+ )?(?:table|"
      r"desk))? (?:from|to) (?:one another|each other)|(?:(?:directly|right|exactly) )?opposite "
      r"(?:one another|each other)|facing (?:one another|each other)(?: across the (?:\w+ )?"
@@ -197,7 +222,8 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
-    "nearest": None, "extreme": None, "across": None, "inline": None, "end_from": None,
+    "nearest": None, "extreme": None, "beyond": None, "across": None, "inline": None,
+    "end_from": None,
     "flank": None, "flank_one": None, "shift": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
@@ -275,6 +301,10 @@ class Wish:
     people: list[str] = field(default_factory=list)
     detail: dict = field(default_factory=dict)
     negated: bool = False
+    #: the wish an ellipsis goes on with ('my knife on the left, *further out than my
+    #: fork*'): its objects, once whose they are is read, are this one's too
+    continues: Wish | None = None
+    inherited: list[str] = field(default_factory=list)  # the objects it took from that one
 
 
 _SURFACE = r"(?:the |my |our |this |your )?(?:[a-z]+ )?(?:table|desk)\b"
@@ -655,7 +685,7 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     before = [w for w in earlier if w.span[1] <= clause.start and w.objects]
     named = [g for g in groups if g.end <= clause.start]
     prior = [c for c in clauses if c.end <= clause.start]
-    topic = None
+    topic, source = None, None
     if prior and named and named[-1].start >= prior[-1].start and not re.sub(
             r"\b(?:the|my|a|an|our|your|this|that|and|as for|about)\b", "", t[
                 prior[-1].start:prior[-1].end].replace(named[-1].text, "")).strip(" ,.;:!?-"):
@@ -664,6 +694,7 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
         objects = topic.objects
     elif before:  # what the last wish was said of ('the napkin under my knife, not ...')
         objects = before[-1].detail.get("under") or before[-1].objects
+        source = None if before[-1].detail.get("under") else before[-1]
     else:  # an ellipsis goes on with a wish ('side by side' alone is about people)
         return []
     lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead(?! of)|and|or|but|"
@@ -685,8 +716,11 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
         wish.text = t[wish.span[0]:wish.span[1]].strip() or wish.text
         said.append(wish)
         wish = _and_then(t, clause, here, wish, inside, negated, sizes, None)
-    if not said or t[said[-1].span[1]:clause.end].strip(" ,.;:!?"):
-        return []  # a place and nothing else, or it is not an ellipsis
+    left = t[said[-1].span[1]:clause.end] if said else "?"
+    if not said or re.sub(r"^\s*(?:is|are|does|do|was|were)\b", "", left).strip(" ,.;:!?"):
+        return []  # a place and nothing else ('... than the vase is'), or not an ellipsis
+    for w in said:
+        w.continues, w.inherited = source, list(objects)
     return said
 
 
@@ -776,6 +810,14 @@ def _complete(wishes: list[Wish]) -> None:
                          and o.targets == w.targets), None)
             if side:
                 w.detail["side"] = side
+        if w.kind == "beyond" and w.detail.get("dir") == "out":  # 'further out than my fork'
+            way = next((o.kind for o in same if o.kind in ("left", "right", "front",
+                                                            "behind")), None)
+            w.detail["dir"] = {"behind": "back"}.get(way, way) if way else "out"
+        if w.kind == "beyond" and w.detail.get("dir") in ("front", "back", "closer", "farther"):
+            for o in same:  # 'by the vase, nearer to me than the vase': beside, not level
+                if o.kind == "next" and o.targets == w.targets:
+                    o.detail["level"] = "no"
         if w.kind == "inline" and w.targets:  # 'behind the mouse, lined up with it'
             ahead = any(o.kind in ("front", "behind") and o.targets == w.targets for o in same)
             w.kind = "relation"
@@ -905,6 +947,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             if side is None:
                 continue
             detail = {"side": side}
+        if kind == "beyond":
+            detail = {"dir": compared_direction(detail)}
         if kind == "column":  # 'the two candles one behind the other': a line going back
             kind, detail = "sequence", {"axis": "depth", "reverse": False}
             ends = re.match(r"(?:" + _SIZE_END + r")(?: (?:one|ones|thing))? (?:at|in) the "

@@ -107,7 +107,7 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
             b = anchors[:1]
         if b:
             return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"),
-                               wish.detail.get("hour"))
+                               wish.detail.get("hour"), wish.detail.get("level") != "no")
         if people and kind in ("next", "front", "nearest"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":
@@ -132,7 +132,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
 
 
 def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str,
-                side: str | None = None, hour: int | None = None) -> list[GroundRelation]:
+                side: str | None = None, hour: int | None = None, level: bool = True
+                ) -> list[GroundRelation]:
     out: list[GroundRelation] = []
     if kind == "flank":  # one on each side, level with it: the first said on the left
         if len(a) < 2 or not b:
@@ -156,8 +157,10 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
             out.append(_rel("away_from", x, y))
         elif kind in ("left", "right"):
             out.append(_beside(x, y, kind, seat))
-        elif kind in ("next", "nearest"):  # the nearest: right beside it
-            out += [_beside(x, y, side or dominant, seat), _rel("horizontally_aligned", x, y)]
+        elif kind in ("next", "nearest"):  # the nearest: right beside it (level, unless a
+            # comparison in depth says otherwise: 'by the vase, nearer to me than it')
+            out += [_beside(x, y, side or dominant, seat)] + (
+                [_rel("horizontally_aligned", x, y)] if level else [])
         elif kind in ("front", "behind"):
             out.append(_toward(x, y, seat, nearer=kind == "front"))
             # several before one thing stand side by side there ('the skincare in front of
@@ -373,7 +376,8 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
 #: of each object stays (a default they contradict gives way in
 #: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
 #: are replaced, see ``among``).
-_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap", "shift"}
+_KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap", "shift",
+                   "beyond"}
 ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 

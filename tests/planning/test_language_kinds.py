@@ -117,8 +117,9 @@ def test_a_fraction_of_the_table_is_read_with_its_side():
 
 def test_nearer_to_me_than_another_object_is_a_comparison_with_it():
     p = plan("SQ6")  # 'the lamp should be nearer to me than the monitor'
-    (front,) = wishes(p, "front")
-    assert front.objects == ["lamp"] and front.targets == ["monitor"]
+    (nearer,) = wishes(p, "beyond")
+    assert nearer.objects == ["lamp"] and nearer.targets == ["monitor"]
+    assert nearer.detail["dir"] == "closer"
 
 
 def test_my_guests_right_is_seen_from_the_guests_seat():

@@ -109,3 +109,25 @@ def test_in_the_gap_between_two_things_is_between_them():
     p = api.plan("study", "stand the lamp in the space between the laptop and the mug", STUDY)
     (w,) = wishes(p, "between")
     assert w.objects == ["lamp"] and w.targets == ["laptop", "mug"] and not p.warnings
+
+
+def test_a_comparison_with_another_thing_is_judged_the_way_it_says():
+    p = api.plan("study", "the lamp left of the laptop, and a bit further back than it", STUDY)
+    (w,) = wishes(p, "beyond")
+    assert (w.objects, w.targets, w.detail["dir"]) == (["lamp"], ["laptop"], "back")
+    spread = {n: (0.3 + 0.4 * i, 1.0) for i, n in enumerate(STUDY)}
+    back = {**spread, "laptop": (1.5, 0.8), "lamp": (1.0, 1.2)}
+    front = {**spread, "laptop": (1.5, 0.8), "lamp": (1.0, 0.5)}
+    assert check_wishes([w], posed(STUDY, back))[0].held
+    assert not check_wishes([w], posed(STUDY, front))[0].held
+    p = api.plan("study", "the mug nearer to me than the lamp", STUDY)
+    (w,) = wishes(p, "beyond")
+    assert w.detail["dir"] == "closer" and not any(g.relation == "in_front_of"
+                                                   for g in p.explicit)
+
+
+def test_further_out_goes_the_way_the_things_other_place_points_and_keeps_its_owner():
+    p = api.plan("dining", "Dinner for two, with my knife on the left of my plate, further "
+                 "out than my fork.", DINING_TWO)
+    (w,) = wishes(p, "beyond")
+    assert (w.objects, w.targets, w.detail["dir"]) == (["knife_1"], ["fork_1"], "left")
