@@ -385,12 +385,15 @@ def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool
     """In front of (``sign`` -1) or behind: nearer the speaker (further away). Said as what
     to avoid ('I don't want the lamp in front of the monitor, it throws a shadow'), it is
     the thing standing in the way: nearer *and* across from it, the two overlapping side to
-    side as the speaker sees them; beside it and nearer is not in front of it."""
+    side as the speaker sees them; beside it and nearer is not in front of it, and on it
+    ('the vase on the tray rather than behind it') is neither."""
     def test(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         d = sign * (s.seen(x, w.frame)[1] - s.seen(y, w.frame)[1])
         said = f"{_fmt(d)} {'further back' if sign > 0 else 'nearer'}"
         if not w.negated:
             return d > 0, said
+        if s.inside(x, y) or s.inside(y, x):  # on it is neither before nor behind it
+            return False, f"{said}, one on the other"
         right = s.axes(w.frame)[0]
         overlap = s.overlap_along(x, y, right)
         return d > 0 and overlap > 0, f"{said}, overlapping side to side by {_fmt(overlap)}"
@@ -432,17 +435,23 @@ def _away(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _between(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Between two things (or people): its centre part of the way along the line joining
+    theirs and near it, and on neither of them ('the remote in the gap between the tray and
+    the vase' is off the tray)."""
     ends = [s.xy(t) for t in w.targets[:2]] + [np.asarray(p.point) for p in w.people]
     if len(ends) < 2:
         return False, "fewer than two things to stand between"
     p, q = ends[0], ends[1]
 
-    def one(o: str) -> tuple[bool, str]:
+    def one(o: str) -> tuple[bool, str]:  # in the gap: on neither of them
         d = q - p
         t = float((s.xy(o) - p) @ d / max(d @ d, 1e-9))
         off = float(np.linalg.norm(s.xy(o) - (p + t * d)))
-        return 0.0 < t < 1.0 and off <= max(0.5 * float(np.linalg.norm(d)), s.near), \
-            f"at {_fmt(t)} of the way, {_fmt(off)} off the line"
+        on = [e for e in w.targets[:2] if s.inside(o, e)]
+        return not on and 0.0 < t < 1.0 and off <= max(0.5 * float(np.linalg.norm(d)),
+                                                        s.near), \
+            f"at {_fmt(t)} of the way, {_fmt(off)} off the line" + (
+                f", on {on[0]}" if on else "")
 
     return _all([o for o in w.objects if o not in w.targets], one)
 

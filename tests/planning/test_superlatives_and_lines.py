@@ -131,3 +131,25 @@ def test_further_out_goes_the_way_the_things_other_place_points_and_keeps_its_ow
                  "out than my fork.", DINING_TWO)
     (w,) = wishes(p, "beyond")
     assert (w.objects, w.targets, w.detail["dir"]) == (["knife_1"], ["fork_1"], "left")
+
+
+def test_a_thing_in_the_gap_between_two_others_is_on_neither_of_them():
+    p = api.plan("coffee_table", "leave the remote in the gap between the tray and the vase",
+                 COFFEE)
+    (w,) = wishes(p, "between")
+    spread = {n: (0.3 + 0.4 * i, 1.6) for i, n in enumerate(COFFEE)}
+    gap = {**spread, "tray": (1.5, 0.4), "vase": (1.5, 1.2), "remote_controller": (1.5, 0.8)}
+    on_tray = {**gap, "remote_controller": (1.5, 0.45)}
+    assert check_wishes([w], posed(COFFEE, gap))[0].held
+    (lost,) = check_wishes([w], posed(COFFEE, on_tray))
+    assert not lost.held and "on tray" in lost.measure
+
+
+def test_a_thing_on_another_is_not_behind_it_when_behind_it_is_what_to_avoid():
+    p = api.plan("coffee_table", "sit the vase on the tray rather than behind it", COFFEE)
+    (w,) = [w for w in p.wishes if w.negated and w.kind == "behind"]
+    spread = {n: (0.3 + 0.4 * i, 1.6) for i, n in enumerate(COFFEE)}
+    on = {**spread, "tray": (1.5, 0.4), "vase": (1.5, 0.45)}
+    behind = {**spread, "tray": (1.5, 0.4), "vase": (1.5, 0.9)}
+    assert check_wishes([w], posed(COFFEE, on))[0].held
+    assert not check_wishes([w], posed(COFFEE, behind))[0].held
