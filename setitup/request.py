@@ -88,6 +88,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "table, 'out' (the way its other place points), or farther from / closer to "
                "the speaker", "targets": 1, "parameters": {"dir": (*_SIDES[:4], "out",
                                                                    "closer", "farther")}},
+    "piles": {"description": "the objects in as many piles as said (each a stack), side by "
+              "side, as even as the objects allow", "parameters": {"count": (2, 6)}},
     "across": {"description": "two objects directly across the table from each other: "
                "overlapping side to side, one in the speaker's half, the other in the far half"},
     "extreme": {"description": "the object further toward the side than anything else on "

@@ -809,6 +809,20 @@ def _beyond(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                                                           for y in rest)
 
 
+def _piles(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'Two piles of two': the objects stand in as many piles as said (a pile: those on one
+    another, each on the one below), the piles as even as the objects allow."""
+    piles: list[set[str]] = []
+    for o in w.objects:
+        joined = [p for p in piles if any(s.inside(o, q) or s.inside(q, o) for q in p)]
+        merged = {o}.union(*joined)
+        piles = [p for p in piles if p not in joined] + [merged]
+    count = int(w.detail.get("count", 2))
+    sizes = sorted(len(p) for p in piles)
+    even = len(piles) == count and sizes[-1] - sizes[0] <= 1
+    return even, "piles " + " | ".join(", ".join(sorted(p)) for p in piles)
+
+
 def _across(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'Our glasses directly across the table from one another': their footprints overlap
     side to side as the speaker sees the table, one in the near half, the other in the far."""
@@ -912,7 +926,7 @@ def predicates() -> dict[str, Check]:
         "unwanted": _unwanted, "handedness": _handedness, "seating": _seating,
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
         "relation": _relation, "swap": _swap, "nearest": _nearest, "extreme": _extreme,
-        "beyond": _beyond,
+        "beyond": _beyond, "piles": _piles,
         "across": _across, "flank": _flank,
         "shift": _shift,
     }

@@ -80,6 +80,16 @@ def compared_direction(detail: dict) -> str | None:
     return said or None
 
 
+#: Several piles of a group: 'split into two piles of two', 'in three little stacks'
+#: (``piles``, the count ``PILE_COUNTS``'), and, before the group, 'make two piles of'.
+PILE_COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
+_PILE = (r"(?P<n>two|three|four|2|3|4) (?:little |small |neat |separate |even |equal |tidy )?"
+         r"(?:piles|stacks|heaps)")
+_PILES = (r"(?:(?:split|divided|sorted|put|stacked|piled|arranged|laid)(?: up)? )?(?:into|in) "
+          + _PILE + r"(?: of (?:two|three|2|3)(?: each)?| each)?")
+_PILES_FIRST = (r"(?:make|do|form|build|create|want|have)(?: me)? " + _PILE + r" (?:out )?of")
+
+
 def extreme_side(detail: dict) -> str | None:
     """The side of the speaker's table an ``extreme`` wish names (left, right, front, back),
     from the words its pattern caught; None where it names none ('the outermost' alone)."""
@@ -174,6 +184,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"i|they) can (?:all )?reach (?:it|them)", "reach", False),
     (r"out of (?:the|my|our|your|his|her|their) way|aside|(?:off )?to (?:one|the) side|away|"
      r"out of sight|out of reach|put away|tucked away", "aside", False),
+    (_PILES, "piles", False),
     (r"stacked|in a stack|in a pile|piled(?: up)?|on top of each other|on top of one another",
      "stack", False),
     (r"(?:in|by|ordered by|sorted by|arranged by|according to|in order of) (?:their )?"
@@ -222,7 +233,7 @@ NEGATED: dict[str, str | None] = {
     "sorted_descending": None, "between": None, "half": "half_other", "their_side": None,
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
-    "nearest": None, "extreme": None, "beyond": None, "across": None, "inline": None,
+    "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
     "flank": None, "flank_one": None, "shift": None,
 }
@@ -503,6 +514,14 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
             previous = next((h for h in reversed(groups) if h.end <= g.start
                              and h.objects != everything), None)
             wish = _after(t, clause, g, nxt, negated, sizes, previous, out)
+            if wish is not None and wish.kind in ("stack", "on", "piles"):  # 'stack the
+                # plates on top of each other', 'split the magazines into two piles'
+                verbs = r"stack|pile" + (r"|split|divide|sort|separate|arrange|put"
+                                         if wish.kind == "piles" else "")
+                verb = re.search(r"\b(?:" + verbs + r")(?: up)?\s+(?:" + _DET + r"\s+)*$",
+                                 t[clause.start:g.start])
+                if verb:
+                    wish.span = (clause.start + verb.start(), wish.span[1])
             if wish is None:
                 wish = _verb_first(t, clause, g, negated, sizes)
             while wish is not None:
@@ -949,6 +968,10 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             detail = {"side": side}
         if kind == "beyond":
             detail = {"dir": compared_direction(detail)}
+        if kind == "piles":
+            detail = {"count": PILE_COUNTS[detail["n"]]}
+            if len(g.objects) < 2 * detail["count"] - 1:
+                continue
         if kind == "column":  # 'the two candles one behind the other': a line going back
             kind, detail = "sequence", {"axis": "depth", "reverse": False}
             ends = re.match(r"(?:" + _SIZE_END + r")(?: (?:one|ones|thing))? (?:at|in) the "
@@ -1011,9 +1034,11 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
         wish.targets = [n for n in previous.objects if n not in wish.objects]
         wish.span = (wish.span[0], phrase_end + it.end())
         return bool(wish.targets)
-    # determiners, and at most one short word a typo made of one ('teh', 'da')
+    # determiners, at most one short word a typo made of one ('teh', 'da'), and how the
+    # thing lies ('on top of the closed laptop')
     if nxt is not None and re.fullmatch(r"\s*(?:" + _DET + r"\s+)*(?:[a-z]{1,3}\s+)?"
-                                        r"(?:" + _DET + r"\s+)*", gap):
+                                        r"(?:" + _DET + r"\s+)*(?:(?:" + _MANNER + r")\s+)?",
+                                        gap):
         targets = [n for n in nxt.objects if n not in wish.objects]
         if wish.kind == "between" and len(targets) < 2:
             m = re.match(r"\s*(?:and|&)\s+", t[nxt.end:clause.end])
@@ -1047,8 +1072,17 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
 
 def _verb_first(t: str, clause: Clause, g: Group, negated: list, sizes: dict[str, float]
                 ) -> Wish | None:
-    """'stack the books', 'line up the cans', 'sort the books from largest to smallest'."""
+    """'stack the books', 'line up the cans', 'sort the books from largest to smallest',
+    'make two piles of the magazines'."""
     before = t[clause.start:g.start]
+    piles = re.search(r"\b" + _PILES_FIRST + r"\s+(?:" + _DET + r"\s+)*$", before)
+    if piles and len(g.objects) >= 2 * PILE_COUNTS[piles.group("n")] - 1:
+        start = clause.start + piles.start()
+        tail = re.match(r"[\s,]*(?:(?:two|three|2|3) (?:each|apiece|a pile|per pile)|each)\b",
+                        _sentence(t, g.end))
+        stop = g.end + (tail.end() if tail else 0)
+        return Wish("piles", list(g.objects), t[start:stop].strip(), (start, stop),
+                    detail={"count": PILE_COUNTS[piles.group("n")]})
     for pattern, kind in VERB_FIRST:
         # 'swap the places of the hairbrush and the box': what is swapped is theirs
         places = r"(?:(?:the|their) (?:places|positions|spots|sides) of\s+)?" if kind == "swap" \

@@ -260,6 +260,11 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         return [_rel(f"near_{edge}_edge", x) for x in a]
     if kind == "stack":
         return [_rel("on_top_of", upper, lower) for lower, upper in pairwise(a)]
+    if kind == "piles":  # 'two piles of two': each a stack, side by side (``pile_split``)
+        piles = pile_split(a, int(wish.detail.get("count", 2)))
+        return [r for pile in piles for lower, upper in pairwise(pile)
+                for r in [_rel("on_top_of", upper, lower)]] + _row([p[0] for p in piles],
+                                                                  "together", seat)
     if kind == "relation":  # asked by name: itself (the request model's ``relations``)
         return [_rel(wish.detail["relation"], *a)]
     if kind in ("sorted", "sorted_descending", "row", "together") and len(a) >= 2:
@@ -278,6 +283,17 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         return out + [_rel("away_from", p[0], q[0]) for i, p in enumerate(sets)
                       for q in sets[i + 1:]]
     return []
+
+
+def pile_split(objects: list[str], count: int) -> list[list[str]]:
+    """``objects`` in ``count`` piles as even as they go, in the order given."""
+    size, extra = divmod(len(objects), max(1, count))
+    out, at = [], 0
+    for i in range(max(1, count)):
+        n = size + (1 if i < extra else 0)
+        out.append(objects[at:at + n])
+        at += n
+    return [p for p in out if p]
 
 
 def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[GroundRelation]:
@@ -378,7 +394,7 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
 #: are replaced, see ``among``).
 _KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap", "shift",
                    "beyond"}
-ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence"}
+ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence", "piles"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 
 

@@ -153,3 +153,29 @@ def test_a_thing_on_another_is_not_behind_it_when_behind_it_is_what_to_avoid():
     behind = {**spread, "tray": (1.5, 0.4), "vase": (1.5, 0.9)}
     assert check_wishes([w], posed(COFFEE, on))[0].held
     assert not check_wishes([w], posed(COFFEE, behind))[0].held
+
+
+MAGAZINES = [f"magazine_{i}" for i in range(1, 5)]
+
+
+def test_piles_of_a_group_split_it_evenly_and_are_judged_by_whats_on_what():
+    for text in ("split the magazines into two piles of two",
+                 "make two little piles of the magazines, two apiece"):
+        p = api.plan("coffee_table", text, ["tray", *MAGAZINES])
+        (w,) = wishes(p, "piles")
+        assert w.objects == MAGAZINES and w.detail["count"] == 2 and not p.warnings, text
+    names = ["tray", *MAGAZINES]
+    two = {"tray": (2.5, 0.4), "magazine_1": (0.5, 1.5), "magazine_2": (0.5, 1.5),
+           "magazine_3": (1.0, 1.5), "magazine_4": (1.0, 1.5)}
+    one = {**two, "magazine_3": (0.5, 1.5), "magazine_4": (0.5, 1.5)}
+    assert check_wishes([w], posed(names, two))[0].held
+    assert not check_wishes([w], posed(names, one))[0].held
+
+
+def test_the_verb_of_a_stack_is_read_and_a_thing_lying_shut_is_still_the_target():
+    p = api.plan("dining", "Dinner for two, but stack the two plates on top of each other",
+                 DINING_TWO)
+    assert wishes(p, "stack") and not p.warnings
+    p = api.plan("study", "stack the mouse on top of the closed laptop", STUDY)
+    (w,) = wishes(p, "on")
+    assert w.targets == ["laptop"]
