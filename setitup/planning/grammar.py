@@ -530,6 +530,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                 wish = _and_then(t, clause, g, wish, inside, negated, sizes, previous)
         out += _nothing_else(t, clause, out, everything)
         out += _nothing_beyond(t, clause, inside)
+        out += _fronted_holder(t, clause, inside, negated)
         out += _nothing_on(t, clause, groups, out, everything)
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
@@ -577,6 +578,27 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
         wish.objects = kept
         wish.span = (wish.span[0], named.end)
         wish.text = t[wish.span[0]:named.end].strip()
+
+
+def _fronted_holder(t: str, clause: Clause, inside: list[Group], negated: list) -> list[Wish]:
+    """'On the tray put the keys in front of the remote', 'in the basket, the napkins': a
+    holder said first is where the thing said next goes (on it), whatever else its own
+    words ask of it."""
+    if len(inside) < 2:
+        return []
+    holder, thing = inside[0], inside[1]
+    head = re.fullmatch(r"\s*(?:(?:and|then|so|also|please|now)\s+)*(?P<at>on|onto|upon|in|"
+                        r"into|inside)(?: top of)?\s+(?:" + _DET + r"\s+)*",
+                        t[clause.start:holder.start])
+    verb = re.fullmatch(r"\s*,?\s*(?:(?:please|can you|could you|would you|just)\s+)*(?:put|"
+                        r"place|set|stand|lay|leave|keep|have|pop|stick|go)?\s*(?:" + _DET
+                        + r"\s+)*", t[holder.end:thing.start])
+    targets = [n for n in holder.objects if n not in thing.objects]
+    if not head or not verb or not targets:
+        return []
+    span = (clause.start + head.start("at"), holder.end)
+    return [Wish("on", list(thing.objects), t[span[0]:span[1]].strip(), span,
+                 targets=targets, negated=_is_negated(span[0], negated))]
 
 
 def _nothing_beyond(t: str, clause: Clause, inside: list[Group]) -> list[Wish]:
@@ -830,8 +852,9 @@ def _complete(wishes: list[Wish]) -> None:
             if side:
                 w.detail["side"] = side
         if w.kind == "beyond" and w.detail.get("dir") == "out":  # 'further out than my fork'
-            way = next((o.kind for o in same if o.kind in ("left", "right", "front",
-                                                            "behind")), None)
+            way = next((o.kind if o.kind != "extreme" else o.detail.get("side")
+                        for o in same if o.kind in ("left", "right", "front", "behind",
+                                                    "extreme")), None)
             w.detail["dir"] = {"behind": "back"}.get(way, way) if way else "out"
         if w.kind == "beyond" and w.detail.get("dir") in ("front", "back", "closer", "farther"):
             for o in same:  # 'by the vase, nearer to me than the vase': beside, not level

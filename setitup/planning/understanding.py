@@ -916,6 +916,13 @@ def _spans(pattern: str, text: str) -> list[tuple[int, int]]:
     return [m.span() for m in re.finditer(pattern, text)]
 
 
+#: A clause that says what happens if a wish is not met ('I keep reaching over the cutlery
+#: otherwise', 'or else the cat gets it', 'or I'll spill it'): a reason, which asks for
+#: nothing of its own, so it is never read by example as a wish.
+CONSEQUENCE = (r"^(?:otherwise|or else|else)\b|\b(?:otherwise|or else)$|^or (?:i|we|she|he|they|"
+               r"it|you|the \w+)(?:'ll|'d| will| would| might| could| may| can| keep| always)\b")
+
+
 def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
     """What each rule reader takes from one clause, for the accounting: each reader gives
     its reading and the character spans of the clause's words it used, or None."""
@@ -997,6 +1004,10 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         said = f"as {r.means!r}" if r.means else "no wish of its own"
         return f"{said} (like {r.like!r}, {r.similarity:.2f})", [(0, len(c))]
 
+    def reason(c: str) -> Reading | None:  # '... I keep knocking it over otherwise'
+        return ("a consequence: asks for nothing", [(0, len(c))]) if re.search(
+            CONSEQUENCE, c.strip()) else None
+
     def seat(c: str) -> Reading | None:  # 'I'll sit at the left end'
         found = _spans(SPEAKER_SEAT, c)
         return (f"you sit at the {u._seat_said}", found) if found and u._seat_said else None
@@ -1004,7 +1015,7 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
     return [("people", people), ("handedness", handedness), ("seating", seating),
             ("seat", seat),
             ("negation", unwanted), ("correction", correction), ("handedness", echo),
-            ("room", room_said), ("by example", by_example)]
+            ("room", room_said), ("reason", reason), ("by example", by_example)]
 
 
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:

@@ -179,3 +179,22 @@ def test_the_verb_of_a_stack_is_read_and_a_thing_lying_shut_is_still_the_target(
     p = api.plan("study", "stack the mouse on top of the closed laptop", STUDY)
     (w,) = wishes(p, "on")
     assert w.targets == ["laptop"]
+
+
+def test_a_holder_said_first_is_where_the_thing_said_next_goes():
+    p = api.plan("coffee_table", "tidy up, and on the tray put the keys in front of the "
+                 "remote", COFFEE)
+    assert [(w.objects, w.targets) for w in wishes(p, "on")] == [(["keys"], ["tray"])]
+    assert [w.targets for w in wishes(p, "front")] == [["remote_controller"]]
+
+
+def test_a_consequence_clause_asks_for_nothing_and_is_not_read_by_example():
+    text = ("Just me tonight. The glass right of my plate please. I keep reaching over "
+            "the cutlery otherwise.")
+    p = api.plan("dining", text, ["serving_plate_1", "fork_1", "knife_1", "glass_1"])
+    assert not p.warnings
+    assert all(x["handedness"] == "right" for x in p.understanding["persons"])
+    clause = next(c for c in p.understanding["clauses"] if "otherwise" in c["text"])
+    assert clause["status"] == "understood" and clause["readings"][0].startswith("reason")
+    p = api.plan("study", "the mug on the left, or I'll knock it over", STUDY)
+    assert not p.warnings
