@@ -44,9 +44,11 @@ _EXTREME = (r"(?:(?:the )?(?:very )?(?:furthest|farthest|most) (?P<xside>back|fo
 
 #: A line said to go away from the speaker: 'in a queue going away from me', 'in a straight
 #: line going back from where I sit' (a ``sequence`` front to back).
-_GOING_BACK = (r"(?:in )?(?:a |one )?(?:straight |neat |single |tidy )?(?:line|row|column|"
+_GOING_BACK = (r"(?:(?:in )?(?:a |one )?(?:straight |neat |single |tidy )?(?:line|row|column|"
                r"queue|file)(?: going| running| that goes| leading)? (?:back|away|backwards)"
-               r"(?: from (?:me|us|where (?:i|we) (?:sit|am)|the front))?")
+               r"(?: from (?:me|us|where (?:i|we) (?:sit|am)|the front))?|(?:up )?(?:in a "
+               r"(?:line|row|queue) )?(?:(?:going|running) )?(?:from )?(?:the )?(?P<fb>front|back) "
+               r"to (?:the )?(?:back|front)(?: of the (?:\w+ )?(?:table|desk))?)")
 #: After a line, which end the small ones take: 'tiniest at the front, biggest at the back'.
 _SIZE_END = (r"[\s,;:-]*(?:with )?(?:the )?(?P<small>smallest|tiniest|littlest|shortest|little "
              r"one|small one)|[\s,;:-]*(?:with )?(?:the )?(?P<big>biggest|largest|tallest|big one"
@@ -453,7 +455,13 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         if _target_of(t, m.start()) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
                                                   r"with)\s+$", t[:m.start()]):
             subjects = targets  # 'close to my plate, no more than 30cm from *it*'
-        last = max(subjects or before, key=lambda g: g.end)
+        pool = subjects or before
+        if re.fullmatch(r"\s*(?:them|they|those|these)", m.group(0)):  # 'with the vase
+            # behind *them*': a group, said last among those a phrase like this one points
+            # at, else among all
+            pool = [g for g in pool if len(g.objects) > 1] or [
+                g for g in before if len(g.objects) > 1] or pool
+        last = max(pool, key=lambda g: g.end)
         names = list(last.objects)
         if m.group(0).strip() == "one":  # 'two books. one goes ...': the first of them
             if len(names) < 2:
@@ -514,10 +522,9 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
             previous = next((h for h in reversed(groups) if h.end <= g.start
                              and h.objects != everything), None)
             wish = _after(t, clause, g, nxt, negated, sizes, previous, out)
-            if wish is not None and wish.kind in ("stack", "on", "piles"):  # 'stack the
-                # plates on top of each other', 'split the magazines into two piles'
-                verbs = r"stack|pile" + (r"|split|divide|sort|separate|arrange|put"
-                                         if wish.kind == "piles" else "")
+            verbs = _VERBS_OF.get(wish.kind) if wish is not None else None
+            if verbs:  # 'stack the plates on top of each other', 'split the magazines into
+                # two piles', 'line the perfumes up from front to back'
                 verb = re.search(r"\b(?:" + verbs + r")(?: up)?\s+(?:" + _DET + r"\s+)*$",
                                  t[clause.start:g.start])
                 if verb:
@@ -578,6 +585,12 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
         wish.objects = kept
         wish.span = (wish.span[0], named.end)
         wish.text = t[wish.span[0]:named.end].strip()
+
+
+#: Verbs said before a group that a wish on it read after the group carries out.
+_VERBS_OF = {"stack": r"stack|pile", "on": r"stack|pile",
+             "piles": r"stack|pile|split|divide|sort|separate|arrange|put",
+             "sequence": r"line|arrange|set|stand|put|order|queue"}
 
 
 def _fronted_holder(t: str, clause: Clause, inside: list[Group], negated: list) -> list[Wish]:
@@ -996,9 +1009,10 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             if len(g.objects) < 2 * detail["count"] - 1:
                 continue
         if kind == "column":  # 'the two candles one behind the other': a line going back
-            kind, detail = "sequence", {"axis": "depth", "reverse": False}
+            kind, detail = "sequence", {"axis": "depth", "reverse": detail.get("fb") == "back"}
             ends = re.match(r"(?:" + _SIZE_END + r")(?: (?:one|ones|thing))? (?:at|in) the "
-                            r"(?P<end>front|back|near|far)(?:(?:,| and|,? with) (?:the )?"
+                            r"(?P<end>front|back|near|far)(?: nearest (?:me|us)| closest to "
+                            r"(?:me|us))?(?:(?:,| and|,? with) (?:the )?"
                             r"(?:biggest|largest|tallest|smallest|tiniest|littlest|shortest)"
                             r"(?: one| ones)? (?:at|in) the (?:front|back|near|far))?",
                             _sentence(t, phrase_end))

@@ -824,7 +824,10 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             continue
         if any(a <= w.span[0] < b or w.span[0] <= a < w.span[1] for w in wishes):
             continue
-        for _s, _e, names in loose.find(segment):
+        found = loose.find(segment)
+        if any(grammar._target_of(t, a + s) for s, _e, _n in found):
+            continue  # 'instead of one on each side of the vase': where, not whether
+        for _s, _e, names in found:
             unwanted += [n for n in names if n not in unwanted and n not in placed]
     u.unwanted = sorted(unwanted, key=natural_key)
     wishes = [w for w in wishes if not set(w.objects) <= set(u.unwanted) or w.kind == "aside"]

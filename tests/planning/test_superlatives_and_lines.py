@@ -198,3 +198,22 @@ def test_a_consequence_clause_asks_for_nothing_and_is_not_read_by_example():
     assert clause["status"] == "understood" and clause["readings"][0].startswith("reason")
     p = api.plan("study", "the mug on the left, or I'll knock it over", STUDY)
     assert not p.warnings
+
+
+def test_instead_of_a_place_keeps_the_thing_and_them_is_the_group_said():
+    p = api.plan("coffee_table", "Instead of one on each side of the vase, I'd like both "
+                 "candles in front of it, with the vase behind them.", COFFEE)
+    assert "vase" not in (p.understanding.get("unwanted") or [])
+    (behind,) = wishes(p, "behind")
+    assert behind.objects == ["vase"] and behind.targets == ["candle_1", "candle_2"]
+    p = api.plan("coffee_table", "no vase please", COFFEE)
+    assert p.understanding["unwanted"] == ["vase"]
+
+
+def test_lining_a_group_up_from_front_to_back_reads_the_verb_and_the_ends():
+    p = api.plan("dressing_table", "Line the perfumes up from front to back, smallest at "
+                 "the front nearest me and the biggest at the back.",
+                 ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    (w,) = wishes(p, "sequence")
+    assert w.objects == ["perfume_small", "perfume_medium", "perfume_large"]
+    assert not p.warnings
