@@ -274,7 +274,14 @@ def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _centre(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """At the centre: within the middle sixth each way; said with a side ('in the middle at
+    the back', ``only``), the middle across (or front to back) as the speaker sees it."""
     o = w.objects[0]
+    only = w.detail.get("only")
+    if only:
+        axis = 0 if only == "across" else 1
+        d = abs(float(s.seen(o, w.frame)[axis]))
+        return d <= s.reach_of(w.frame)[axis] / 3, f"{o} {_fmt(d)} off the middle {only}"
     d = np.abs(s.xy(o) - [s.W / 2, s.D / 2])
     return bool(d[0] <= s.W / 6 and d[1] <= s.D / 6), f"{o} off centre by {_fmt(d[0])}, " \
                                                        f"{_fmt(d[1])}"

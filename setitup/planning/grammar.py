@@ -542,6 +542,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
     out += _each(t, clauses, groups, out)
+    out += _piles_said(t, groups, out)
     out += _sequences(t, groups, everything)
     _complete(out)
     _contrasts(out)
@@ -585,6 +586,24 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
         wish.objects = kept
         wish.span = (wish.span[0], named.end)
         wish.text = t[wish.span[0]:named.end].strip()
+
+
+def _piles_said(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
+    """'The pile of magazines behind the vase': a group said as a pile stays one (a
+    ``stack``), and a place asked of it is asked of the pile, its bottom one, which the
+    rest stand on."""
+    out = []
+    for g in groups:
+        said = re.search(r"\b(?:the |a |my |our |that |this )?(?:pile|stack|heap)s? of\s+(?:the\s+"
+                         r"|my\s+)?$", t[max(0, g.start - 24):g.start])
+        if not said or len(g.objects) < 2:
+            continue
+        for w in wishes:  # every place asked of that group (its ellipses too)
+            if w.objects == g.objects and w.kind not in ("stack", "piles", "not_on"):
+                w.objects = g.objects[:1]
+        start = g.start - (len(t[max(0, g.start - 24):g.start]) - said.start())
+        out.append(Wish("stack", list(g.objects), t[start:g.end].strip(), (start, g.end)))
+    return out
 
 
 #: Verbs said before a group that a wish on it read after the group carries out.
@@ -859,6 +878,10 @@ def _complete(wishes: list[Wish]) -> None:
                     w.detail.setdefault("lr", side)
                 elif side in ("front", "back", "rear"):
                     w.detail.setdefault("fb", {"rear": "back"}.get(side, side))
+        if w.kind == "centre":  # 'in the middle at the back': the middle of that side
+            side = next((o.detail.get("half") for o in same if o.kind == "half"), None)
+            if side in ("front", "back", "rear", "left", "right"):
+                w.detail["only"] = "depth" if side in ("left", "right") else "across"
         if w.kind == "next" and w.targets:
             side = next((o.kind for o in same if o.kind in ("left", "right")
                          and o.targets == w.targets), None)
@@ -1278,6 +1301,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
                                                whose) else "other"]
     if wish.negated:
         opposite = NEGATED.get(wish.kind)
+        if wish.kind == "half" and wish.detail.get("far"):  # 'not at the front edge': out of
+            opposite = None  # that outer band (judged), not the whole other half
         wish.detail["asked"] = wish.kind
         if wish.kind == "stack" and not wish.targets:  # 'not in a pile': none on another
             wish.targets = list(wish.objects)

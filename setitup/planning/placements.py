@@ -184,6 +184,12 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
 def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[GroundRelation]:
     """Wishes on the objects alone: a region of the table, a row, a stack, clearances."""
     kind = wish.kind
+    if kind == "centre" and wish.detail.get("only"):  # 'in the middle at the back'
+        lines = ("central_column",) if wish.detail["only"] == "across" else ("central_row",)
+        if seat.edge in ("left", "right"):
+            lines = {"central_column": ("central_row",), "central_row": ("central_column",)}[
+                lines[0]]
+        return [_rel(line, x) for x in a for line in lines]
     if kind == "centre":  # one object at the centre; a group in the middle region round it
         return [_rel("centered_table", a[0])] + [r for x in a[1:] for r in (
             _rel("central_column", x), _rel("central_row", x))] if a else []

@@ -217,3 +217,21 @@ def test_lining_a_group_up_from_front_to_back_reads_the_verb_and_the_ends():
     (w,) = wishes(p, "sequence")
     assert w.objects == ["perfume_small", "perfume_medium", "perfume_large"]
     assert not p.warnings
+
+
+def test_a_pile_of_things_stays_one_and_its_places_are_the_piles():
+    p = api.plan("coffee_table", "could the pile of magazines go behind the vase, in the "
+                 "middle at the back?", ["vase", *MAGAZINES])
+    (stack,) = wishes(p, "stack")
+    assert stack.objects == MAGAZINES
+    (behind,) = wishes(p, "behind")
+    assert behind.objects == ["magazine_1"]
+    (centre,) = wishes(p, "centre")
+    assert centre.detail["only"] == "across"  # the middle of the back, not the centre
+    assert not any("cannot hold" in w for w in p.warnings)
+
+
+def test_not_at_an_edge_is_out_of_that_band_not_the_other_half():
+    p = api.plan("coffee_table", "the tray smack in the middle, not at the front edge", COFFEE)
+    assert not p.warnings
+    assert not any(g.relation == "back_half" for g in p.relations)
