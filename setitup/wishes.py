@@ -251,7 +251,7 @@ def _fraction(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'don't put anything there' (the left end, the back half, a corner): no footprint in
-    that region."""
+    that region (an end: its outer third; a corner: the outer half of its side)."""
     region = w.detail.get("region")
     side = w.detail.get("half") or w.detail.get("side") or w.detail.get("lr") or \
         w.detail.get("fside")
@@ -260,7 +260,7 @@ def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         return False, f"no side to keep clear in {region!r}"
     axis, sign = _SIDE[side]
     extent = s.reach_of(w.frame)[axis]
-    start = {"half": 0.0, "end": extent / 2, "corner": extent / 2}.get(region, extent / 2)
+    start = {"half": 0.0, "end": extent / 3, "corner": extent / 2}.get(region, extent / 2)
 
     def one(o: str) -> tuple[bool, str]:
         pts = geometry.corners(s.size(o), s.pose(o)) - [s.W / 2, s.D / 2]

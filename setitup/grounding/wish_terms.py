@@ -231,6 +231,8 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _regions(w, objs, scene)
         elif kind == "nearest" and objs:
             out += _nearest(w, objs[0], index, stacked)
+        elif kind == "clear_region" and detail.get("region") in ("end", "corner"):
+            out += _kept_clear(w, objs, scene)
         elif kind == "extreme" and objs:
             out += _beyond(w, objs[0], index, stacked)
         elif kind == "beyond" and objs and w.targets:
@@ -350,6 +352,22 @@ def _beyond(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:
     others = tuple(i for i, n in names.items() if i != a and (n, names[a]) not in stacked
                    and (names[a], n) not in stacked)
     return [BeyondTerm(a, others, (float(v[0]), float(v[1])))]
+
+
+def _kept_clear(w, objs: list[int], scene: Scene) -> list[WishTerm]:
+    """An end or a corner kept clear: every footprint a third (an end) or a quarter (a
+    corner) of the table's extent from that edge (``wishes._clear_region``)."""
+    from setitup.wishes import EDGES, table_edge
+
+    side = w.detail.get("half") or w.detail.get("side") or w.detail.get("lr") or \
+        w.detail.get("fside")
+    side = {"far": "back", "near": "front", "rear": "back"}.get(side or "", side)
+    if side not in EDGES:
+        return []
+    edge = table_edge(side, w.frame)
+    extent = scene.table.length if edge in ("left", "right") else scene.table.depth
+    part = 3 if w.detail.get("region") == "end" else 4
+    return [DistanceTerm(o, edge=EDGES.index(edge), at_least=extent / part + AIM) for o in objs]
 
 
 def _compared(w, a: int, index: dict[str, int]) -> list[WishTerm]:

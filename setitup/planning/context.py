@@ -192,13 +192,17 @@ _JUDGED = {"shift", "beyond"}
 
 def _judged(wish) -> bool:
     """Is a wish no relation says judged on the layout by its own check? A negation the
-    library has no relation for, or a kind of ``_JUDGED``, of objects, with a predicate:
+    library has no relation for, a wish said again from the other side, or a kind of
+    ``_JUDGED``, of objects, with a predicate:
     ``wishes.judge`` ranks grounding's candidates by it."""
     from setitup.wishes import predicates
 
     negation = wish.kind == "unsupported_negation"
     kind = wish.detail.get("asked") if negation else wish.kind
-    return bool(wish.objects) and (negation or kind in _JUDGED) and kind in predicates()
+    again = bool(wish.detail.get("converse_of"))  # a wish said again from the other side
+    again = again or (kind == "clear_region" and wish.detail.get("region") in ("end", "corner"))
+    return bool(wish.objects) and (negation or again or kind in _JUDGED) and kind in \
+        predicates()
 
 
 def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()

@@ -178,8 +178,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:at|on|to) (?:the )?(?:opposite|other|far) end(?: of the (?:\w+ )?(?:table|desk))? "
      r"(?:from|to)", "end_from", True),
     (r"(?:at|on|to) (?:the|one|either|each|both|opposite) (?:(?P<side>left|right|far|near|"
-     r"other|short) )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the (?P<other>other)"
-     r"(?: one| side)?\b", "end", False),
+     r"other|short)(?:[ -]hand)? )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
+     r"(?P<other>other)(?: one| side)?\b", "end", False),
     (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
      r"(?:me|my (?:chair|seat|place|spot)))?|close to (?:me|hand)|handy|near me|at hand|"
      r"nearby|close by|reachable|in reach|where (?:everyone|everybody|we all|all of us|we|"
@@ -209,7 +209,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"edge)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
     (r"(?:on|to|at|in|by) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
-     r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
+     r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
+     "half", False),
     (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
      r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
      r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
@@ -546,8 +547,25 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out += _sequences(t, groups, everything)
     _complete(out)
     _contrasts(out)
+    _converses(out)
     _other_ends(out)
     return _one_and_the_other(out)
+
+
+_CONVERSE = {"front": "behind", "behind": "front", "left": "right", "right": "left"}
+
+
+def _converses(wishes: list[Wish]) -> None:
+    """'Both candles in front of it, with the vase behind them': the second says the first
+    again from the other side; it is judged, and asks no relations of its own
+    (``detail['converse_of']``), which would line the vase up with one candle of the two
+    the first lines up with it."""
+    for i, w in enumerate(wishes):
+        for v in wishes[:i]:
+            if (not w.negated and not v.negated and _CONVERSE.get(v.kind) == w.kind
+                    and set(w.objects) == set(v.targets) and set(w.targets) == set(v.objects)):
+                w.detail["converse_of"] = v.text
+                break
 
 
 #: Places a thing is put that are not at its target's side: 'not beside it' after one of

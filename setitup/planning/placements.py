@@ -100,6 +100,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
     the person words of the wish ('speaker', 'other', 'child', 'all') to their seats and the
     object at each place (their dish), where the family has one."""
     kind, a, b = wish.kind, list(wish.objects), list(wish.targets)
+    if wish.detail.get("converse_of"):  # said again from the other side: its check only
+        return []
     people = [p for who in wish.people for p in (places or {}).get(who, [])]
     anchors = [obj for _s, obj in people if obj is not None and obj not in a]
     if kind in _TO_OBJECT:
@@ -164,10 +166,11 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
         elif kind in ("front", "behind"):
             out.append(_toward(x, y, seat, nearer=kind == "front"))
             # several before one thing stand side by side there ('the skincare in front of
-            # the mirror'), the middle one on its column: each is right before it, so a
-            # column of them could not be
-            several = len(a) > 1 and len(b) == 1
-            if seat.edge in ("front", "back") and (not several or x == a[len(a) // 2]):
+            # the mirror'), the middle one of an odd number on its column: each is right
+            # before it, so a column of them could not be
+            several = len(a) > 1 and len(b) == 1  # (an even number has no middle one)
+            if seat.edge in ("front", "back") and (not several or (
+                    len(a) % 2 == 1 and x == a[len(a) // 2])):
                 out.append(_rel("vertically_aligned", x, y))
         elif kind == "clock":  # the hour's stronger component: beside it, or before or behind
             angle = np.radians(30.0 * (hour or 0))
@@ -236,6 +239,8 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                     "vertically_aligned" if seat.edge in ("front", "back")
                     else "horizontally_aligned", x, y))]
         return _row(order, "together", seat)
+    if kind == "clear_region" and wish.detail.get("region") in ("end", "corner"):
+        return []  # an end or a corner kept clear: judged and pulled (``wish_terms``) only
     if kind == "clear_region":  # 'don't put anything there': everything in the other half
         side = wish.detail.get("half") or wish.detail.get("side") or wish.detail.get(
             "lr") or wish.detail.get("fside")

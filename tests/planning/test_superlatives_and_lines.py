@@ -235,3 +235,11 @@ def test_not_at_an_edge_is_out_of_that_band_not_the_other_half():
     p = api.plan("coffee_table", "the tray smack in the middle, not at the front edge", COFFEE)
     assert not p.warnings
     assert not any(g.relation == "back_half" for g in p.relations)
+
+
+def test_a_wish_said_again_from_the_other_side_is_judged_and_asks_nothing_more():
+    p = api.plan("coffee_table", "both candles in front of the vase, with the vase behind "
+                 "them", COFFEE)
+    (again,) = wishes(p, "behind")
+    assert again.detail.get("converse_of") and not p.warnings
+    assert not any(g.relation == "behind" for g in p.relations)
