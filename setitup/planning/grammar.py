@@ -540,6 +540,8 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _nothing_beyond(t, clause, inside)
         out += _fronted_holder(t, clause, inside, negated)
         out += _nothing_on(t, clause, groups, out, everything)
+        if not any(w.kind == "clear_region" and w.span[1] > clause.start for w in out):
+            out += _kept_clear(t, clause, everything)
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
     out += _each(t, clauses, groups, out)
@@ -692,9 +694,29 @@ def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],
     if there and named is not None:
         stop = at + there.end()
         kind, detail, start = named  # the wish's words run from the place it points back to
+        same = next((w for w in wishes if w.kind == "clear_region" and w.detail == {
+            "region": kind, **detail, "whole_table": True}), None)
+        if same is not None:  # 'keep that end clear. Nothing there at all.': said again
+            same.span = (same.span[0], stop)
+            return []
         return [Wish("clear_region", list(everything), t[clause.start + m.start():stop].strip(),
                      (start, stop), detail={"region": kind, **detail, "whole_table": True})]
     return []
+
+
+def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
+    """'my cat sleeps on the right-hand end, so *keep that end clear*': the region named
+    before, kept clear of everything (``clear_region``)."""
+    m = re.search(r"\b(?:keep|leave|have|want)\s+(?:that|this|the|its)\s+(?:end|side|corner|half|"
+                  r"part|bit|area|spot)\s+(?:(?:completely|totally|entirely|fully|nice and|all|"
+                  r"quite|well)\s+)?(?:clear|free|empty|bare)\b", t[clause.start:clause.end])
+    named = _last_region(t[:clause.start + (m.start() if m else 0)])
+    if not m or named is None:
+        return []
+    kind, detail, start = named
+    stop = clause.start + m.end()
+    return [Wish("clear_region", list(everything), t[start:stop].strip(), (start, stop),
+                 detail={"region": kind, **detail, "whole_table": True})]
 
 
 def _last_region(before: str) -> tuple[str, dict, int] | None:
@@ -707,6 +729,9 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
         for m in re.finditer(r"(?:" + pattern + r")\b", before):
             if best is None or m.start() > best[0]:
                 best = (m.start(), kind, {k: v for k, v in m.groupdict().items() if v})
+    for m in re.finditer(r"\bthe (?P<side>left|right)(?:[ -]hand)? end\b", before):  # its
+        if best is None or m.start() > best[0]:  # subject: 'the left end is for my laptop'
+            best = (m.start(), "end", {"side": m.group("side")})
     return (best[1], best[2], best[0]) if best else None
 
 

@@ -243,3 +243,25 @@ def test_a_wish_said_again_from_the_other_side_is_judged_and_asks_nothing_more()
     (again,) = wishes(p, "behind")
     assert again.detail.get("converse_of") and not p.warnings
     assert not any(g.relation == "behind" for g in p.relations)
+
+
+def test_an_end_kept_clear_is_its_outer_third_judged_not_the_other_half():
+    p = api.plan("study", "The right-hand end of the desk is for my sketchbook, so keep that "
+                 "end completely clear. Nothing there at all.", STUDY)
+    (w,) = wishes(p, "clear_region")
+    assert w.detail["region"] == "end"
+    assert not any("keep that end" in x or "nothing there" in x for x in p.warnings)
+    assert not any(g.relation == "left_half" and p.sources.get(str(g)) == "wish"
+                   for g in p.relations)
+    spread = {n: (0.3 + 0.3 * i, 1.0) for i, n in enumerate(STUDY)}
+    assert check_wishes([w], posed(STUDY, spread))[0].held  # all left of x = 1.9
+    assert not check_wishes([w], posed(STUDY, {**spread, "mug": (2.5, 1.0)}))[0].held
+
+
+def test_two_in_front_of_one_thing_are_not_both_lined_up_with_it():
+    p = api.plan("coffee_table", "both candles in front of the vase", COFFEE)
+    assert not any(g.relation == "vertically_aligned" and "vase" in g.objects
+                   for g in p.explicit)
+    p = api.plan("dressing_table", "the three perfumes in front of the mirror",
+                 ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    assert sum(g.relation == "vertically_aligned" for g in p.explicit) == 1
