@@ -61,9 +61,9 @@ class WishKind(BaseModel):
 
 _SIDES = ("left", "right", "front", "back", "rear")
 _LR = ("left", "right")
-#: Parameters any wish may carry: the words it was read from, and whether it is about the
-#: whole table.
-_COMMON = {"said": str, "whole_table": bool, "mine": (bool, str)}
+#: Parameters any wish may carry: the words it was read from, whether it is about the
+#: whole table, and the wish it says again from the other side (then judged only).
+_COMMON = {"said": str, "whole_table": bool, "mine": (bool, str), "converse_of": str}
 _DISTANCE = {"at_most": (0.0, 20.0), "at_least": (0.0, 20.0), "about": (0.0, 20.0),
              "metres": (0.0, 10.0), "edge": ("front", "back", "near", "far", "left", "right"),
              "apart": bool}
@@ -77,7 +77,7 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "right": {"description": "the objects right of the target, as the speaker sees it",
               "targets": 1, "people": True},
     "next": {"description": "the objects next to the target (or at a person's place)",
-             "targets": 1, "people": True, "parameters": {"side": _LR}},
+             "targets": 1, "people": True, "parameters": {"side": _LR, "level": ("no",)}},
     "front": {"description": "the objects in front of the target (nearer the speaker), or "
               "in front of a person", "targets": 1, "people": True},
     "behind": {"description": "the objects behind the target (further from the speaker)",
@@ -110,7 +110,9 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
               "when none)", "people": True},
     "their_side": {"description": "the objects on a person's own left or right of the dish "
                    "at their place", "people": True, "parameters": {"lr": _LR}},
-    "centre": {"description": "the first object at the table's centre, the rest round it"},
+    "centre": {"description": "the first object at the table's centre, the rest round it; "
+               "with ``only``, the middle across (or front to back) alone",
+               "parameters": {"only": ("across", "depth")}},
     "centreline": {"description": "the objects on the table's centre line"},
     "corner": {"description": "the objects in a corner, as the speaker sees it",
                "parameters": {"fb": ("back", "front", "far", "near", "top", "bottom"),
@@ -137,9 +139,11 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "sequence": {"description": "the objects in the order given, left to right (or front to "
                  "back)", "parameters": {"reverse": bool, "axis": ("width", "depth", "lateral"),
                                          "first": str, "start": str}},
-    "clear_region": {"description": "nothing in one half of the table: the objects in the "
-                     "other", "parameters": {"half": _SIDES, "side": _SIDES, "lr": _LR,
-                                             "fside": (*_SIDES, "far", "near")}},
+    "clear_region": {"description": "nothing in one half of the table (the objects in the "
+                     "other), or in an end's outer third or a corner (judged)",
+                     "parameters": {"half": _SIDES, "side": _SIDES, "lr": _LR,
+                                    "fside": (*_SIDES, "far", "near"),
+                                    "region": ("half", "end", "corner", "fraction")}},
     "distance": {"description": "a measured distance: at most / at least / about a length "
                  "(table units of 0.32 m; ``metres`` says it in metres) from the target, "
                  "from an edge, or apart", "targets": 0, "parameters": _DISTANCE},
