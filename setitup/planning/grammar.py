@@ -266,6 +266,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
+        r"for (?:my|our|his|her|their|your|each|every) (?:place|setting|seat|spot|person)|" \
         + _MANNER + "|" \
         r"please)\s+)*"
 #: A new clause after "and" or a comma: a subject or an imperative verb.
@@ -542,6 +543,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _nothing_on(t, clause, groups, out, everything)
         if not any(w.kind == "clear_region" and w.span[1] > clause.start for w in out):
             out += _kept_clear(t, clause, everything)
+        out += _nothing_on_the_other_side(t, clause, out)
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
     out += _each(t, clauses, groups, out)
@@ -702,6 +704,21 @@ def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],
         return [Wish("clear_region", list(everything), t[clause.start + m.start():stop].strip(),
                      (start, stop), detail={"region": kind, **detail, "whole_table": True})]
     return []
+
+
+def _nothing_on_the_other_side(t: str, clause: Clause, wishes: list[Wish]) -> list[Wish]:
+    """'everything on the left of the plate? *Nothing on the right*': the last wish said
+    again from its other side (judged with it: ``converse_of``)."""
+    m = re.search(r"\b(?:nothing|no ?thing|not a thing)(?: at all)? (?:goes |at all )?(?:on|to) "
+                  r"(?:the|its) (?P<lr>left|right)(?:[ -]hand)?(?: side| of it)?\b",
+                  t[clause.start:clause.end])
+    last = next((w for w in reversed(wishes) if w.span[1] <= clause.start + (
+        m.start() if m else 0) and w.targets and not w.negated), None)
+    if not m or last is None or last.kind != _CONVERSE.get(m.group("lr")):
+        return []
+    span = (clause.start + m.start(), clause.start + m.end())
+    return [Wish(last.kind, list(last.objects), t[span[0]:span[1]], span,
+                 targets=list(last.targets), detail={"converse_of": last.text})]
 
 
 def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
@@ -1143,6 +1160,9 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
                                         r"(?:" + _DET + r"\s+)*(?:(?:" + _MANNER + r")\s+)?",
                                         gap):
         targets = [n for n in nxt.objects if n not in wish.objects]
+        if not targets and set(nxt.objects) < set(wish.objects):  # 'everything left of the
+            wish.objects = [n for n in wish.objects if n not in nxt.objects]  # plate': but it
+            targets = list(nxt.objects)
         if wish.kind == "between" and len(targets) < 2:
             m = re.match(r"\s*(?:and|&)\s+", t[nxt.end:clause.end])
             other = person_at(t[nxt.end + m.end():clause.end]) if m else None
