@@ -240,7 +240,8 @@ NEGATED: dict[str, str | None] = {
     "end_from": None,
     "flank": None, "flank_one": None, "shift": None,
 }
-_DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|these|those|that|this|other|" \
+_DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
+       r"(?:piece|bit|item) of|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
        r"few|couple of|pair of|a couple of|a pair of)"
 _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
@@ -908,6 +909,25 @@ def _sequences(t: str, groups: list[Group], everything: list[str]) -> list[Wish]
                     run = []
             run.append(g)
         out += _sequence(t, run, sentence)
+        out += _listed_in_order(t, inside, sentence)
+    return out
+
+
+def _listed_in_order(t: str, inside: list[Group], sentence: re.Match) -> list[Wish]:
+    """'going left to right: remote, vase, keys': a list after the way it runs, in the
+    order listed (one group of several names)."""
+    out = []
+    for g in inside:
+        said = re.search(r"(?:(?:going|running|ordered|in order|order)\s+)?(?:from\s+)?(?P<way>"
+                         r"left to right|right to left|front to back|back to front)\s*(?::|-+|"
+                         r"\u2013)\s*(?:the\s+)?$", t[sentence.start():g.start])
+        if not said or len(g.objects) < 2:
+            continue
+        way = said.group("way")
+        start = sentence.start() + said.start()
+        out.append(Wish("sequence", list(g.objects), t[start:g.end].strip(), (start, g.end),
+                        detail={"axis": "depth" if "front" in way else "lateral",
+                                "reverse": way in ("right to left", "back to front")}))
     return out
 
 

@@ -278,3 +278,12 @@ def test_everything_for_my_place_beside_a_thing_of_it_is_the_rest_in_a_level_row
     assert again.detail.get("converse_of") and not p.warnings
     levels = {tuple(g.objects) for g in p.explicit if g.relation == "horizontally_aligned"}
     assert ("fork_1", "napkin_1") in levels  # the row stays level
+
+
+def test_a_list_after_the_way_it_runs_is_in_that_order_and_cutlery_names_the_cutlery():
+    p = api.plan("coffee_table", "tidy up - going left to right: remote, vase, keys", COFFEE)
+    (w,) = wishes(p, "sequence")
+    assert w.objects == ["remote_controller", "vase", "keys"] and not p.warnings
+    p = api.plan("dining", "every piece of cutlery goes to the left of the plate", DINING_ONE)
+    (w,) = wishes(p, "left")
+    assert w.objects == ["fork_1", "knife_1", "spoon_1"] and not p.warnings
