@@ -268,6 +268,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
         r"for (?:my|our|his|her|their|your|each|every) (?:place|setting|seat|spot|person)|" \
+        r"having|off(?= to the (?:left|right)\b| to (?:its|their) (?:left|right)\b)|" \
         + _MANNER + "|" \
         r"please)\s+)*"
 #: A new clause after "and" or a comma: a subject or an imperative verb.
@@ -1050,6 +1051,13 @@ def _is_negated(pos: int, negated: list) -> bool:
     return any(a <= pos < b for a, b in negated)
 
 
+def _contrasted(t: str, pos: int, negated: list) -> bool:
+    """Is the negator over ``pos`` 'rather than' or 'instead of' (a place set against the
+    one said with it, not ruled out for its opposite)?"""
+    return any(a <= pos < b and re.match(r"(?:rather than|instead of)\b", t[a:b])
+               for a, b in negated)
+
+
 def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
            sizes: dict[str, float], previous: Group | None = None,
            earlier: list[Wish] = ()) -> Wish | None:
@@ -1096,6 +1104,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
         phrase_end = at + m.end()
         neg = _is_negated(at, negated) or (_is_negated(g.start, negated) and kind != "away")
         detail = {k: v for k, v in m.groupdict().items() if v}
+        if neg and kind in ("left", "right") and _contrasted(t, at, negated):
+            detail["contrast"] = "yes"  # 'rather than off to the right of it': judged, not left
         if detail.pop("other", None):
             detail["side"] = "other"
         if "along" in detail:  # 'along the back of the table': by that edge
@@ -1386,6 +1396,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         opposite = NEGATED.get(wish.kind)
         if wish.kind == "half" and wish.detail.get("far"):  # 'not at the front edge': out of
             opposite = None  # that outer band (judged), not the whole other half
+        if wish.detail.pop("contrast", None):
+            opposite = None
         wish.detail["asked"] = wish.kind
         if wish.kind == "stack" and not wish.targets:  # 'not in a pile': none on another
             wish.targets = list(wish.objects)

@@ -287,3 +287,12 @@ def test_a_list_after_the_way_it_runs_is_in_that_order_and_cutlery_names_the_cut
     p = api.plan("dining", "every piece of cutlery goes to the left of the plate", DINING_ONE)
     (w,) = wishes(p, "left")
     assert w.objects == ["fork_1", "knife_1", "spoon_1"] and not p.warnings
+
+
+def test_rather_than_a_side_is_judged_not_read_as_the_other_side():
+    p = api.plan("dressing_table", "Rather than having the lipstick and the makeup brush off "
+                 "to the right of the palette, lay them both just in front of it, please.",
+                 ["mirror", "palette", "lipstick", "makeup_brush"])
+    (was,) = wishes(p, "right")
+    assert was.negated and not wishes(p, "left") and not p.warnings
+    assert not any(g.relation == "left_of" for g in p.explicit)
