@@ -1,7 +1,9 @@
-"""Kinds of language kinds4 found unread (written before these mechanisms): a superlative of
-place among everything, two things across the table, a line going back, 'lined up with',
-and a count that names more things than were given. Each is asserted on the wish it makes
-and, where it is judged, on a layout that holds it and one that does not."""
+"""Kinds of language kinds4 and kinds5 (``benchmarks/requests/``, written by helpers before
+these mechanisms) and heldout3's first run found unread: superlatives and comparisons of
+place, two things across the table, lines going back, piles, contrasts ('not beside it',
+'rather than'), a wish said again from the other side, counts, reasons and regions kept
+clear. Each is asserted on the wish it makes and, where it is judged, on a layout that holds
+it and one that does not."""
 
 from __future__ import annotations
 
