@@ -120,7 +120,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"us)|back(?:wards)?(?!\s+(?:on|in|to|onto|into|where|at|by|next|beside|with|of|from|"
      r"than)\b)|(?:further|farther) (?:back|away|forward))|(?:further|farther|more) (?:to the )?"
      r"(?P<shift_lr>left|right)|(?:in )?(?:towards?|closer to|nearer(?: to)?) the (?P<shift_mid>"
-     r"middle|centre|center)(?: of the (?:\w+ )?(?:table|desk))?)(?!\s+(?:than|of|from|to)\b)"
+     r"middle|centre|center)(?: of the (?:\w+ )?(?:table|desk))?)(?: than (?:usual|normal|before|"
+     r"now|it (?:is|was)(?: now)?|they (?:are|were)(?: now)?))?(?!\s+(?:than|of|from|to)\b)"
      r"(?: (?:a (?:bit|little|touch|tad)(?: more)?|slightly|a few inches|an inch or two))?",
      "shift", False),
     (r"(?:further|farther|more) (?:to the )?left than", "left", True),

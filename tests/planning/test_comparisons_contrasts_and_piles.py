@@ -298,3 +298,10 @@ def test_rather_than_a_side_is_judged_not_read_as_the_other_side():
     (was,) = wishes(p, "right")
     assert was.negated and not wishes(p, "left") and not p.warnings
     assert not any(g.relation == "left_of" for g in p.explicit)
+
+
+def test_further_than_usual_is_a_move_and_further_than_a_thing_a_comparison():
+    (w,) = wishes(api.plan("study", "the mouse a bit further right than usual", STUDY), "shift")
+    assert w.detail["dir"] == "right"
+    (w,) = wishes(api.plan("study", "the lamp further left than the mug", STUDY), "beyond")
+    assert w.targets == ["mug"] and w.detail["dir"] == "left"
