@@ -826,6 +826,9 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
             r"\b(?:the|my|a|an|our|your|this|that|and|as for|about)\b", "", t[
                 prior[-1].start:prior[-1].end].replace(named[-1].text, "")).strip(" ,.;:!?-"):
         topic = named[-1]  # 'The tissue box, please put ...'
+    if topic is None and prior and named and not before and named[-1].start >= prior[-1].start:
+        topic = named[-1]  # 'lay my fork straight on the table, *not on the napkin*': the
+        # thing of a clause that placed nothing goes on
     if topic is not None and (not before or before[-1].span[1] <= topic.start):
         objects = topic.objects
     elif before:  # what the last wish was said of ('the napkin under my knife, not ...')
