@@ -811,6 +811,10 @@ def _other_side(t: str, g: Group, at: int, clause: Clause, negated: list) -> Wis
                 negated=_is_negated(g.start, negated))
 
 
+#: Verbs that put a thing somewhere: the clause they start is about that thing.
+_PUT_VERB = r"\b(?:put|lay|set|place|stand|leave|keep|pop|stick|move|slide|push)\b"
+
+
 def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
               negated: list, sizes: dict[str, float], inside: list[Group] = (),
               clauses: list[Clause] = ()) -> list[Wish]:
@@ -826,9 +830,10 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
             r"\b(?:the|my|a|an|our|your|this|that|and|as for|about)\b", "", t[
                 prior[-1].start:prior[-1].end].replace(named[-1].text, "")).strip(" ,.;:!?-"):
         topic = named[-1]  # 'The tissue box, please put ...'
-    if topic is None and prior and named and not before and named[-1].start >= prior[-1].start:
+    if topic is None and prior and named and not before and named[-1].start >= prior[-1].start \
+            and re.search(_PUT_VERB, t[prior[-1].start:named[-1].start]):
         topic = named[-1]  # 'lay my fork straight on the table, *not on the napkin*': the
-        # thing of a clause that placed nothing goes on
+        # thing a clause put somewhere and placed nothing goes on ('dinner for two' puts none)
     if topic is not None and (not before or before[-1].span[1] <= topic.start):
         objects = topic.objects
     elif before:  # what the last wish was said of ('the napkin under my knife, not ...')
