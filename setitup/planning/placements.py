@@ -145,9 +145,8 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
     if kind in ("left", "right") and len(a) > 1 and len(b) == 1:
         # several beside one thing stand in a row going outward from it ('the perfumes on
         # the left of the mirror'): each right beside it could not be
-        chain = [b[0], *a]  # (level with one another, not climbing the table as it goes)
-        return [_beside(outer, inner, kind, seat) for inner, outer in pairwise(chain)] + [
-            _rel("horizontally_aligned", outer, inner) for inner, outer in pairwise(a)]
+        chain = [b[0], *a]
+        return [_beside(outer, inner, kind, seat) for inner, outer in pairwise(chain)]
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
     for x, y in pairs:
         if x == y:

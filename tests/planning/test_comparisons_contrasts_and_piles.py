@@ -272,14 +272,13 @@ def test_two_in_front_of_one_thing_are_not_both_lined_up_with_it():
 DINING_ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
 
 
-def test_everything_for_my_place_beside_a_thing_of_it_is_the_rest_in_a_level_row():
+def test_everything_for_my_place_beside_a_thing_of_it_is_the_rest_in_a_row():
     p = api.plan("dining", "could you put everything for my place on the left of the plate? "
                  "Nothing on the right, please.", DINING_ONE)
     first, again = wishes(p, "left")
     assert first.targets == ["serving_plate_1"] and "serving_plate_1" not in first.objects
     assert again.detail.get("converse_of") and not p.warnings
-    levels = {tuple(g.objects) for g in p.explicit if g.relation == "horizontally_aligned"}
-    assert ("fork_1", "napkin_1") in levels  # the row stays level
+    assert ["left_of", "fork_1", "napkin_1"] in [[g.relation, *g.objects] for g in p.explicit]
 
 
 def test_a_list_after_the_way_it_runs_is_in_that_order_and_cutlery_names_the_cutlery():
