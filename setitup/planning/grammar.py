@@ -699,13 +699,13 @@ def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],
     if there and named is not None:
         stop = at + there.end()
         kind, detail, start = named  # the wish's words run from the place it points back to
-        same = next((w for w in wishes if w.kind == "clear_region" and w.detail == {
-            "region": kind, **detail, "whole_table": True}), None)
+        same = next((w for w in wishes if w.kind == "clear_region"
+                     and w.detail == _cleared(kind, detail)), None)
         if same is not None:  # 'keep that end clear. Nothing there at all.': said again
             same.span = (same.span[0], stop)
             return []
         return [Wish("clear_region", list(everything), t[clause.start + m.start():stop].strip(),
-                     (start, stop), detail={"region": kind, **detail, "whole_table": True})]
+                     (start, stop), detail=_cleared(kind, detail))]
     return []
 
 
@@ -736,7 +736,12 @@ def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
     kind, detail, start = named
     stop = clause.start + m.end()
     return [Wish("clear_region", list(everything), t[start:stop].strip(), (start, stop),
-                 detail={"region": kind, **detail, "whole_table": True})]
+                 detail=_cleared(kind, detail))]
+
+
+def _cleared(kind: str, detail: dict) -> dict:
+    """A ``clear_region`` wish's detail for the region ``_last_region`` found."""
+    return {"region": kind, **detail, "whole_table": True}
 
 
 def _last_region(before: str) -> tuple[str, dict, int] | None:
