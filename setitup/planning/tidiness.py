@@ -11,15 +11,19 @@ kinds of such layouts, its few-shot examples and its dev cases' reference layout
 2. the relations that hold in each between neighbours, read by the authors' rules
    (``evaluation.authors.extract``: our own reading of their classifier, independent of the
    relation plugins);
-3. mapped onto the request's objects category by category, in name order;
-4. kept where every chosen layout agrees, and asked for as preferences: the plan records
+3. mapped onto the request's objects: a name both have to itself, the rest category by
+   category in name order;
+4. kept where every chosen layout that holds all its objects agrees (a layout without
+   chopsticks has no say on them), and asked for as preferences: the plan records
    them with source ``tidiness``, the lowest rank, so any family default or wish wins where
    they cannot all hold (``planning.relax``), and one that fails grounding is dropped first.
 
 A layout can be held out (``exclude``), so a case is never judged by preferences taken from
 its own reference (``benchmarks.faithful --tidiness``). ``instead`` asks them in place of the
-family's own aesthetic relations, with the line and table symmetries too: whether what is
-learnt from the layouts can stand for the hand rules on cases it did not see. They are off
+family's own aesthetic relations on the objects the chosen layouts hold (``spoken_for``), with
+the line and table symmetries too: whether what is learnt from the layouts can stand for the
+hand rules on cases it did not see. Where no layout holds a thing (the party's drinks), the
+rules keep it. They are off
 unless asked for (``holding_out``): measured, they did not beat the family's rules
 (``HELD_OUT``).
 """
@@ -81,13 +85,17 @@ def similarity(scene: Scene, example: Scene) -> float:
 
 
 def mapping(example: Scene, scene: Scene) -> dict[str, str]:
-    """Example object -> request object, category by category in name order."""
+    """Example object -> request object: a name both have maps to itself (the large perfume
+    is the large perfume), the rest category by category in name order."""
     out: dict[str, str] = {}
     for category in {o.category for o in example.objects}:
         ours = sorted((o.name for o in scene.objects if o.category == category), key=natural_key)
         theirs = sorted((o.name for o in example.objects if o.category == category),
                         key=natural_key)
-        out.update(zip(theirs, ours, strict=False))
+        same = [n for n in theirs if n in ours]
+        out.update({n: n for n in same})
+        out.update(zip([n for n in theirs if n not in same], [n for n in ours if n not in same],
+                       strict=False))
     return out
 
 
@@ -109,20 +117,37 @@ def people_layouts(family) -> list[tuple[str, Scene]]:
                   if case.scene.is_posed]
 
 
+def _chosen(layouts: Iterable[tuple[str, Scene]], scene: Scene,
+            exclude: Iterable[str] = ()) -> list[Scene]:
+    """The layouts most like ``scene`` (``TOP``, at least ``MIN_SIMILARITY``), but those held
+    out."""
+    held_out = set(exclude)
+    pool = [layout for key, layout in layouts if key not in held_out]
+    ranked = sorted(pool, key=lambda layout: -similarity(scene, layout))
+    return [layout for layout in ranked[:TOP] if similarity(scene, layout) >= MIN_SIMILARITY]
+
+
+def spoken_for(layouts: Iterable[tuple[str, Scene]], scene: Scene,
+               exclude: Iterable[str] = ()) -> set[str]:
+    """``scene``'s objects some chosen layout holds a counterpart of: the ones what is learnt
+    can speak for (``instead`` leaves the family's aesthetic rules on the others)."""
+    return {ours for layout in _chosen(layouts, scene, exclude)
+            for ours in mapping(layout, scene).values()}
+
+
 def preferences(layouts: Iterable[tuple[str, Scene]], scene: Scene, exclude: Iterable[str] = (),
                 instead: bool = False) -> list[GroundRelation]:
     """The relations the layouts most like ``scene`` agree on, on ``scene``'s objects
     (``layouts``: ``(key, posed scene)``; ``exclude``: keys held out; ``instead``: with
-    ``INSTEAD_TAKEN`` too)."""
+    ``INSTEAD_TAKEN`` too). A relation is kept where every chosen layout that holds all its
+    objects shows it: a layout without chopsticks has no say on where they go."""
     from setitup.evaluation.authors import extract
 
-    held_out = set(exclude)
-    pool = [layout for key, layout in layouts if key not in held_out]
-    ranked = sorted(pool, key=lambda layout: -similarity(scene, layout))
-    chosen = [layout for layout in ranked[:TOP] if similarity(scene, layout) >= MIN_SIMILARITY]
     votes: Counter[tuple[str, tuple[str, ...]]] = Counter()
-    for layout in chosen:
+    covers: list[set[str]] = []
+    for layout in _chosen(layouts, scene, exclude):
         names = mapping(layout, scene)
+        covers.append(set(names.values()))
         found = set()
         for relation, objects in extract(layout):
             taken = relation in TAKEN or (instead and relation in INSTEAD_TAKEN)
@@ -132,8 +157,8 @@ def preferences(layouts: Iterable[tuple[str, Scene]], scene: Scene, exclude: Ite
                 continue
             found.add((relation, tuple(names[o] for o in objects)))
         votes.update(found)
-    return [GroundRelation(relation=r, objects=list(objs))
-            for (r, objs), n in sorted(votes.items()) if chosen and n == len(chosen)]
+    return [GroundRelation(relation=r, objects=list(objs)) for (r, objs), n in sorted(votes.items())
+            if n == sum(1 for cover in covers if set(objs) <= cover)]
 
 
 def with_preferences(plan: Plan, layouts: list[tuple[str, Scene]], scene: Scene, library,
@@ -141,14 +166,16 @@ def with_preferences(plan: Plan, layouts: list[tuple[str, Scene]], scene: Scene,
     """``plan`` with the layouts' preferences added under everything it asks: none on an
     object the user placed or does not want, none the library lacks or the plan already
     has; contradictions resolved, lowest rank first. ``instead``: the family's own
-    aesthetic relations are taken out first."""
+    aesthetic relations on the objects the layouts speak for (``spoken_for``) are taken out
+    first; where no layout of people holds a thing, nothing learnt stands for the rules."""
     from setitup.planning.relax import level, resolve_contradictions
 
     if instead:
         asked = {str(g) for g in plan.explicit}
+        spoken = spoken_for(layouts, scene, exclude)
         plan = plan.model_copy(update={"relations": [
             g for g in plan.relations if str(g) in asked or g.relation not in library
-            or level(g, library, asked) > 0]})
+            or level(g, library, asked) > 0 or not set(g.objects) <= spoken]})
 
     placed = {o for g in plan.explicit for o in g.objects}
     unwanted = set((plan.understanding or {}).get("unwanted") or [])

@@ -93,3 +93,48 @@ def test_preferences_rank_lowest_and_never_touch_what_the_user_placed():
     assert "tidiness" not in off.sources.values()
     assert GroundRelation(relation="right_of", objects=["knife_1", "serving_plate_1"]) in \
         off.relations
+
+
+def test_a_name_both_layouts_have_maps_to_itself_before_name_order():
+    ex = Scene.model_validate({"objects": [{"name": "fork_2", "size": [0.1, 0.4]},
+                                           {"name": "fork_3", "size": [0.1, 0.4]}]})
+    ours = Scene.model_validate({"objects": [{"name": "fork_3", "size": [0.1, 0.4]},
+                                             {"name": "fork_7", "size": [0.1, 0.4]}]})
+    assert mapping(ex, ours) == {"fork_3": "fork_3", "fork_2": "fork_7"}
+
+
+def _posed(objects):
+    return Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": n, "size": s, "pose": p} for n, s, p in objects]})
+
+
+def test_a_layout_without_an_object_has_no_say_on_where_it_goes():
+    # both layouts hold the plate and the glass; only the first holds the chopsticks
+    first = _posed([("serving_plate", [0.5, 0.5], [1.5, 0.5, 0.0]),
+                    ("glass", [0.2, 0.2], [1.5, 1.0, 0.0]),
+                    ("chopsticks", [0.05, 0.4], [1.9, 0.5, 0.0])])
+    second = _posed([("serving_plate", [0.5, 0.5], [1.0, 0.5, 0.0]),
+                     ("glass", [0.2, 0.2], [1.0, 1.0, 0.0]),
+                     ("napkin", [0.3, 0.3], [0.5, 0.5, 0.0])])
+    request = Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": "serving_plate", "size": [0.5, 0.5]}, {"name": "glass", "size": [0.2, 0.2]},
+        {"name": "chopsticks", "size": [0.05, 0.4]}]})
+    prefs = {(g.relation, tuple(g.objects)) for g in preferences(
+        [("example 1", first), ("example 2", second)], request)}
+    assert ("vertically_aligned", ("glass", "serving_plate")) in prefs  # both agree
+    assert ("left_of", ("serving_plate", "chopsticks")) in prefs  # the only one that can say
+
+
+def test_instead_the_rules_keep_the_objects_no_layout_holds():
+    from setitup.planning.relax import level
+    from setitup.planning.tidiness import spoken_for
+    family = get_registry().family("coffee")
+    library = get_registry().relations
+    names = ["tray", "remote_controller", "keys", "vase", "beverage_1", "beverage_2"]
+    with holding_out((), instead=True):
+        plan = api.plan("coffee", "Set the coffee table for a party.", names)
+    spoken = spoken_for(people_layouts(family), plan.scene)
+    assert "tray" in spoken and not spoken & {"beverage_1", "beverage_2"}
+    aesthetic = [g for g in plan.relations if plan.sources.get(str(g)) == "default"
+                 and level(g, library) == 0]
+    assert aesthetic and all(set(g.objects) - spoken for g in aesthetic)
