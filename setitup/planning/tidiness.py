@@ -164,8 +164,10 @@ def preferences(layouts: Iterable[tuple[str, Scene]], scene: Scene, exclude: Ite
 def with_preferences(plan: Plan, layouts: list[tuple[str, Scene]], scene: Scene, library,
                      exclude: Iterable[str] = (), instead: bool = False) -> Plan:
     """``plan`` with the layouts' preferences added under everything it asks: none on an
-    object the user placed or does not want, none the library lacks or the plan already
-    has; contradictions resolved, lowest rank first. ``instead``: the family's own
+    object the user does not want, none the library lacks or the plan already has;
+    contradictions resolved, lowest rank first, so a wish wins over any preference it
+    contradicts. A thing the user placed still belongs with its kind (the perfumes asked in
+    order of size stand level with each other). ``instead``: the family's own
     aesthetic relations on the objects the layouts speak for (``spoken_for``) are taken out
     first; where no layout of people holds a thing, nothing learnt stands for the rules."""
     from setitup.planning.relax import level, resolve_contradictions
@@ -177,12 +179,11 @@ def with_preferences(plan: Plan, layouts: list[tuple[str, Scene]], scene: Scene,
             g for g in plan.relations if str(g) in asked or g.relation not in library
             or level(g, library, asked) > 0 or not set(g.objects) <= spoken]})
 
-    placed = {o for g in plan.explicit for o in g.objects}
     unwanted = set((plan.understanding or {}).get("unwanted") or [])
     have = {g.key() for g in plan.relations}
     prefs = [g for g in preferences(layouts, scene, exclude, instead)
              if g.relation in library and g.key() not in have
-             and not set(g.objects) & (placed | unwanted)]
+             and not set(g.objects) & unwanted]
     if not prefs:
         return plan
     sources = {**plan.sources, **{str(g): "tidiness" for g in prefs}}

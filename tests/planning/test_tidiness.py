@@ -78,7 +78,7 @@ def test_objects_map_category_by_category_in_name_order():
     assert mapping(ex, ours) == {"fork_1": "fork_3", "fork_2": "fork_10"}
 
 
-def test_preferences_rank_lowest_and_never_touch_what_the_user_placed():
+def test_preferences_rank_lowest_and_give_way_to_what_the_user_placed():
     family, _ = dining()
     _, names = family.default_request()
     with holding_out(()):
@@ -87,8 +87,14 @@ def test_preferences_rank_lowest_and_never_touch_what_the_user_placed():
                           names)
     tidy = [k for k, v in plan.sources.items() if v == "tidiness"]
     assert tidy and all(plan.ranks[k] <= 2 for k in tidy)
+    wish = GroundRelation(relation="left_of", objects=["knife_1", "serving_plate_1"])
+    assert wish in placed.relations and placed.sources[str(wish)] == "wish"
     tidy = [g for g in placed.relations if placed.sources.get(str(g)) == "tidiness"]
-    assert tidy and not any("knife_1" in g.objects for g in tidy)
+    assert tidy and not [g for g in tidy if set(g.objects) == {"knife_1", "serving_plate_1"}
+                         and g.relation in ("right_of", "left_of")]
+    # the layouts of people keep the knife right of the plate: that gave way to the wish
+    gave_way = [r for r in placed.relaxed if r["source"] == "tidiness"]
+    assert ["right_of", "knife_1", "serving_plate_1"] in [r["relation"] for r in gave_way]
     off = api.plan("dining", "Dinner for two.", names)  # off unless asked for
     assert "tidiness" not in off.sources.values()
     assert GroundRelation(relation="right_of", objects=["knife_1", "serving_plate_1"]) in \
