@@ -101,6 +101,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                   "forward", "closer", "away", "left", "right", "centre")}},
     "flank": {"description": "two objects one on each side of the target, level with it "
               "(the first on the speaker's left)", "targets": 1},
+    "one_side": {"description": "the objects all on one side of the target, either side (as "
+                 "the speaker sees it; laid out on the speaker's hand's side)", "targets": 1},
     "clock": {"description": "the objects at an hour of the clock around the target "
               "(12 is away from the speaker)", "targets": 1,
               "parameters": {"hour": (1, 12)}},

@@ -865,6 +865,19 @@ def _flank(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                          f"{_fmt(gaps[o])}" for o in lat)
 
 
+def _one_side(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'The knife, fork and spoon all on one side of the plate, either side's fine': every
+    object's centre on the same side of the target's centre as the speaker sees it, left or
+    right."""
+    if not w.objects or not w.targets:
+        return False, "nothing to place it against"
+    y = w.targets[0]
+    lat = {o: s.seen(o, w.frame)[0] - s.seen(y, w.frame)[0] for o in w.objects if o != y}
+    ok = bool(lat) and (all(d > 0 for d in lat.values()) or all(d < 0 for d in lat.values()))
+    return ok, "; ".join(f"{o} {_fmt(abs(d))} to the {'right' if d > 0 else 'left'}"
+                         for o, d in lat.items())
+
+
 def _shift(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'Push my glass back a bit', 'bring the mug closer to me', 'nudge it toward the
     middle': each object at least ``MOVED`` that way from where the family put it
@@ -934,7 +947,7 @@ def predicates() -> dict[str, Check]:
         "beside_person": _beside_person, "seat": _seat, "seat_beside": _seat_beside,
         "relation": _relation, "swap": _swap, "nearest": _nearest, "extreme": _extreme,
         "beyond": _beyond, "piles": _piles,
-        "across": _across, "flank": _flank,
+        "across": _across, "flank": _flank, "one_side": _one_side,
         "shift": _shift,
     }
 

@@ -199,7 +199,7 @@ def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
                                      unused=left))
         elif readings:
             out.append(ClauseReading(text=text, status="understood", readings=readings))
-        elif words <= fillers:
+        elif words <= fillers or not left:  # fillers, of one word or several ('either way')
             out.append(ClauseReading(text=text, status="not needed"))
         else:
             warnings.append(f"did not understand {text!r}")

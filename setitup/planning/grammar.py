@@ -108,7 +108,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
      "clock", True),
     (r"(?:on |at |to )?(?:either|each|both) sides? of|(?:on |at )?(?:either|each) end of|"
      r"flanking", "flank", True),
-    (r"(?:on |at |to )?one side of", "flank_one", True),
+    # 'all on one side of the plate, either side's fine', 'on the same side of the laptop':
+    # the group together on one side, either ('one side of X and Y on the other': a flank)
+    (r"(?:all )?(?:on |at |to |over on )?(?:the same|one|just one|only one) side of",
+     "flank_one", True),
     (r"(?:(?:in|into) (?:the |that )?(?:space|gap|spot|room) )?(?:in )?between", "between",
      True),
     (_EXTREME, "extreme", False),
@@ -239,7 +242,7 @@ NEGATED: dict[str, str | None] = {
     "my_side": "half_other", "under": "not_on", "swap": None,
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
-    "flank": None, "flank_one": None, "shift": None,
+    "flank": None, "flank_one": None, "one_side": None, "shift": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -1030,19 +1033,23 @@ def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
 def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
     """'the lipstick on one side of the palette and the brush on the other': one thing on
     each side of the target, a ``flank`` of the two; 'a candle on each side of the tray'
-    names one thing of a kind and means two of it (``flank`` on the group as read)."""
+    names one thing of a kind and means two of it (``flank`` on the group as read). One side
+    with no other after it ('the knife, fork and spoon all on one side of the plate', 'on
+    the same side of the laptop') is ``one_side``: the group together on either side."""
     out: list[Wish] = []
     for w in wishes:
-        if w.kind == "flank_one":
-            w.kind = "flank"
         other = out[-1] if out else None
         if (w.kind == "end" and w.detail.get("side") == "other" and other is not None
-                and other.kind == "flank" and len(other.objects) == 1 and other.targets):
+                and other.kind == "flank_one" and len(other.objects) == 1 and other.targets):
+            other.kind = "flank"
             other.objects = [*other.objects, *(o for o in w.objects if o not in other.objects)]
             other.text = f"{other.text} and {w.text}"
             other.span = (other.span[0], max(other.span[1], w.span[1]))
             continue
         out.append(w)
+    for w in out:
+        if w.kind == "flank_one":
+            w.kind = "one_side"
     return out
 
 

@@ -90,7 +90,7 @@ def _sides(lr: str, seat: Seat) -> str:
 
 #: Kinds relative to another object (or a person's place, through the dish there).
 _TO_OBJECT = ("on", "not_on", "away", "left", "right", "next", "front", "behind", "clock",
-              "nearest", "flank")
+              "nearest", "flank", "one_side")
 
 
 def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
@@ -137,6 +137,10 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
                 side: str | None = None, hour: int | None = None, level: bool = True
                 ) -> list[GroundRelation]:
     out: list[GroundRelation] = []
+    if kind == "one_side":  # either side will do: the speaker's hand's, unless one is said
+        kind = side if side in ("left", "right") else dominant
+        if len(a) == 1:
+            return [_beside(a[0], b[0], kind, seat)]
     if kind == "flank":  # one on each side, level with it: the first said on the left
         if len(a) < 2 or not b:
             return []

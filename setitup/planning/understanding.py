@@ -521,7 +521,8 @@ SEATING_PHRASES: dict[str, str] = {
     "split": r"\b\w+ (?:of us |of them |people )?(?:on|at|along) (?:one|each|this|the one|one "
              r"long) side,? (?:and|with) \w+ (?:on|at|along) the other(?: side| one)?\b",
     "side_by_side": r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|"
-                    r"\bsame side\b|\bshoulder to shoulder\b|\bon one side\b|"
+                    r"\bsame side\b(?! (?:of|as)\b)|\bshoulder to shoulder\b|"
+                    r"\bon one side\b(?! of\b)|"
                     r"\bbeside one another\b",
     "across": r"\b(?:(?:straight|directly|right) )?across from\b|\bfacing each other\b|"
               r"\bface to face\b|\bopposite\b|"

@@ -1,0 +1,67 @@
+"""Kinds of language kinds6 (``benchmarks/requests/kinds6``, written by a helper before these
+mechanisms) found unread: a group kept to one side of a thing, either side; ... Each is
+asserted on the wish it makes and, where it is judged, on a layout that holds it and one that
+does not."""
+
+from __future__ import annotations
+
+from setitup import api
+from setitup.models import Scene
+from setitup.wishes import check_wishes
+
+STUDY = ["monitor", "laptop", "keyboard", "mouse", "lamp", "mug"]
+COFFEE = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2"]
+DINING_ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+DRESSING = ["mirror", "palette", "lipstick", "makeup_brush", "hairbrush"]
+
+
+def wishes(p, kind: str) -> list:
+    return [w for w in p.wishes if w.kind == kind]
+
+
+def posed(names: list[str], poses: dict[str, tuple[float, float]]) -> Scene:
+    return Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": n, "size": [0.2, 0.2], "pose": [*poses[n], 0.0]} for n in names]})
+
+
+def test_all_on_one_side_of_a_thing_is_one_group_on_either_side_not_a_seating():
+    for family, names, text, objects, target in (
+            ("dining", DINING_ONE, "I'd like the knife, fork and spoon all on one side of the "
+             "plate - either side's fine.", ["knife_1", "fork_1", "spoon_1"], "serving_plate_1"),
+            ("study", STUDY, "Put the lamp and the mug on the same side of the laptop; I don't "
+             "mind which side.", ["lamp", "mug"], "laptop"),
+            ("coffee", COFFEE, "could both candles go on the same side of the vase? either "
+             "side, not fussy", ["candle_1", "candle_2"], "vase")):
+        p = api.plan(family, text, names)
+        (w,) = wishes(p, "one_side")
+        assert (w.objects, w.targets) == (objects, [target]), text
+        assert not wishes(p, "seating") and not wishes(p, "flank"), text
+        assert not p.warnings, text  # 'either side's fine' is said, and needs no reading
+        sides = {g.relation for g in p.explicit}
+        assert sides in ({"right_of"}, {"left_of"}), text  # laid out on one side
+
+
+def test_one_side_of_a_thing_and_the_other_on_the_other_is_still_a_flank():
+    p = api.plan("dressing", "the lipstick on one side of the palette and the makeup brush "
+                 "on the other", DRESSING)
+    (w,) = wishes(p, "flank")
+    assert w.objects == ["lipstick", "makeup_brush"] and not wishes(p, "one_side")
+
+
+def test_people_on_the_same_side_are_still_seated_side_by_side():
+    p = api.plan("dining", "dinner for two, we'd like to sit on the same side",
+                 ["serving_plate_1", "serving_plate_2"])
+    (w,) = wishes(p, "seating")
+    assert w.detail["seating"] == "side_by_side"
+
+
+def test_one_side_holds_on_either_side_and_not_split_across_it():
+    p = api.plan("coffee", "could both candles go on the same side of the vase?", COFFEE)
+    (w,) = wishes(p, "one_side")
+    spread = {n: (0.3 + 0.3 * i, 0.4) for i, n in enumerate(COFFEE)}
+    left = {**spread, "vase": (1.5, 1.0), "candle_1": (1.1, 1.0), "candle_2": (0.8, 1.0)}
+    right = {**spread, "vase": (1.5, 1.0), "candle_1": (1.9, 1.0), "candle_2": (2.2, 1.0)}
+    split = {**spread, "vase": (1.5, 1.0), "candle_1": (1.1, 1.0), "candle_2": (1.9, 1.0)}
+    assert check_wishes([w], posed(COFFEE, left))[0].held
+    assert check_wishes([w], posed(COFFEE, right))[0].held
+    assert not check_wishes([w], posed(COFFEE, split))[0].held
