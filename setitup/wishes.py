@@ -192,7 +192,9 @@ def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     side = w.detail.get("half") or "left"
     axis, sign = _SIDE[side]
     extent = s.reach_of(w.frame)[axis]
-    beyond = extent / 3 if w.detail.get("far") else 0.0  # 'the far right': the outer third
+    # 'the far right': the outer third; 'well back', 'way over on the left': the outer sixth
+    beyond = (2 * extent / 3 if w.detail.get("degree") else extent / 3) if w.detail.get(
+        "far") else 0.0
 
     toward = sign * s.axes(w.frame)[axis]
 
@@ -878,15 +880,21 @@ def _one_side(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                          for o, d in lat.items())
 
 
+def least_move(detail: dict, width: float, depth: float) -> float:
+    """How far a ``shift`` must move a thing: ``MOVED`` of the table's smaller side, three
+    times that where a degree word sharpens it ('much closer', 'a good bit further right')."""
+    return MOVED * min(width, depth) * (3.0 if detail.get("degree") else 1.0)
+
+
 def _shift(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'Push my glass back a bit', 'bring the mug closer to me', 'nudge it toward the
-    middle': each object at least ``MOVED`` that way from where the family put it
+    middle': each object at least ``least_move`` that way from where the family put it
     (``detail['from']``, measured by grounding the request without the move): along the
     speaker's forward (``away``; ``forward`` toward them) or right, or nearer the speaker's
     place (``closer``) or the table's centre (``centre``)."""
     start, way = w.detail.get("from") or {}, w.detail.get("dir", "forward")
     right, forward = s.axes(w.frame)
-    least = MOVED * min(s.W, s.D)
+    least = least_move(w.detail, s.W, s.D)
 
     def one(o: str) -> tuple[bool, str]:
         if o not in start:

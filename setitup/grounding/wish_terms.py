@@ -311,11 +311,11 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
 
 def _shift(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
     """Each object moved that way from where the family put it (``wishes._shift``)."""
-    from setitup.wishes import MOVED
+    from setitup.wishes import least_move
 
     W, D = float(scene.table.length), float(scene.table.depth)
     right, forward = _directions(w.frame)
-    least = MOVED * min(W, D) + AIM
+    least = least_move(w.detail, W, D) + AIM
     way = w.detail.get("dir", "forward")
     out: list[WishTerm] = []
     for o, start in w.detail["from"].items():

@@ -116,9 +116,17 @@ SPATIAL: list[tuple[str, str, bool]] = [
      True),
     (_EXTREME, "extreme", False),
     (_COMPARED, "beyond", True),
+    # a degree word sharpens a side into its outer band: 'well back', 'way over on the
+    # left', 'far left', 'all the way to the right' (``detail['degree']``)
+    (r"(?P<degree>well|way|far|(?:all )?the way|a long way|right over|right up|right out)(?: over|"
+     r" up| out| down| off| back)?(?: (?:on|to|towards?|at|in|into|onto))?(?: the)? (?P<half>"
+     r"left|right|back|front)(?:[ -]hand)?(?: side| half| edge| end| part| bit)?(?: of the "
+     r"(?:\w+ )?(?:table|desk)| on the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
     # moved from where it would stand: 'push my glass back a bit', 'bring the mug closer to
     # me', 'nudge the magazines in toward the middle', 'the lamp further left'
-    (r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right )?(?:in |over |out |up |down )?"
+    (r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right |(?P<degree>much|a lot|lots|loads|"
+     r"way|far|a good bit|a good deal|a fair bit|a great deal|heaps|significantly|"
+     r"considerably|a whole lot) )?(?:in |over |out |up |down )?"
      r"(?:(?P<shift>forwards?|closer(?: to (?:me|us))?|nearer(?: to (?:me|us))?|towards? (?:me|"
      r"us)|back(?:wards)?(?!\s+(?:on|in|to|onto|into|where|at|by|next|beside|with|of|from|"
      r"than)\b)|(?:further|farther) (?:back|away|forward))|(?:further|farther|more) (?:to the )?"
@@ -1390,6 +1398,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
     if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
         wish.kind, wish.detail["from"] = "end", "opposite"
+    if wish.kind == "half" and wish.detail.get("degree"):  # 'well back': by that edge
+        wish.detail["far"] = "very"
     if wish.kind == "half" and re.search(r"\b(?:at|near|by) the (?:very )?(?:back|front|rear)"
                                          r"\b(?! half)", wish.text):
         wish.detail.setdefault("far", "at")  # 'at the back of the desk': along the back
@@ -1399,6 +1409,10 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.detail["dir"] = lr or ("centre" if mid else "closer" if re.search(
             r"closer|nearer|toward", said) else "away" if re.search(r"back|away", said)
             else "forward")
+        if wish.detail.get("degree") and wish.detail["dir"] == "closer" and re.search(
+                r"\b(?:me|us)\b", said):  # 'much closer to me': right by me, within reach
+            wish.kind = "reach"
+            wish.detail = {}
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
         wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'
