@@ -383,11 +383,32 @@ def _not_on(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return not s.inside(x, y), "on" if s.inside(x, y) else "not on"
 
 
+def _clear_of(x: str, y: str, axis: int, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'out past the right-hand end of the monitor' (``detail['clear']``): the footprints no
+    longer overlap along that axis as the speaker sees them."""
+    if not w.detail.get("clear"):
+        return True, ""
+    overlap = s.overlap_along(x, y, s.axes(w.frame)[axis])
+    return overlap <= 1e-3, f", footprints overlapping by {_fmt(overlap)}"
+
+
 def _lateral(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
     def test(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         d = sign * (s.seen(x, w.frame)[0] - s.seen(y, w.frame)[0])
-        return d > 0, f"{_fmt(d)} to the {'right' if sign > 0 else 'left'}"
+        clear, said = _clear_of(x, y, 0, w, s)
+        return d > 0 and clear, f"{_fmt(d)} to the {'right' if sign > 0 else 'left'}{said}"
     return test
+
+
+def _inline(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'level with it' (said to avoid: 'out in front of the palette, not level with it'):
+    the centres' depths as the speaker sees them within half the target's depth, or
+    ``NEAR``."""
+    forward = s.axes(w.frame)[1]
+    level = max(float(np.max(np.abs(geometry.corners(s.size(y), s.pose(y)) - s.xy(y)) @ np.abs(
+        forward))), s.near)
+    off = abs(float((s.xy(x) - s.xy(y)) @ forward))
+    return off <= level, f"{_fmt(off)} off level"
 
 
 def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
@@ -400,7 +421,8 @@ def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool
         d = sign * (s.seen(x, w.frame)[1] - s.seen(y, w.frame)[1])
         said = f"{_fmt(d)} {'further back' if sign > 0 else 'nearer'}"
         if not w.negated:
-            return d > 0, said
+            clear, more = _clear_of(x, y, 1, w, s)
+            return d > 0 and clear, said + more
         if s.inside(x, y) or s.inside(y, x):  # on it is neither before nor behind it
             return False, f"{said}, one on the other"
         right = s.axes(w.frame)[0]
@@ -956,6 +978,7 @@ def predicates() -> dict[str, Check]:
         "relation": _relation, "swap": _swap, "nearest": _nearest, "extreme": _extreme,
         "beyond": _beyond, "piles": _piles,
         "across": _across, "flank": _flank, "one_side": _one_side,
+        "inline": _relative(_inline),
         "shift": _shift,
     }
 

@@ -67,6 +67,18 @@ _COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|j
              r"(?:table|desk))? than")
 
 
+#: Past an edge of another thing, its whole footprint beyond it: 'out past the right-hand
+#: end of the monitor', 'beyond the far edge of the plate', 'further left than the left end
+#: of the tray', 'properly clear of its front edge' (``detail['clear']``).
+_PAST_EDGE = (r"(?:(?:out|back|over|away|well|right|properly|completely|fully) )?(?:past|beyond|"
+              r"outside|clear of|(?:further|farther|futher|more) (?P<pdir>left|right|back|"
+              r"forward|out) than) (?:the |(?P<its>its ))(?P<pedge>far|near|front|back|left|"
+              r"right|rear|top|bottom|outer)(?:[ -]hand)? (?:edge|end|side|rim)(?: of)?")
+_PAST_SIDES = {"far": "behind", "back": "behind", "rear": "behind", "top": "behind",
+               "near": "front", "front": "front", "bottom": "front", "forward": "front",
+               "left": "left", "right": "right"}
+
+
 def compared_direction(detail: dict) -> str | None:
     """The direction of a ``beyond`` wish: a side of the speaker's table, "out" (the way
     the thing's other place points), "farther" or "closer" (to the speaker)."""
@@ -115,6 +127,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:in|into) (?:the |that )?(?:space|gap|spot|room) )?(?:in )?between", "between",
      True),
     (_EXTREME, "extreme", False),
+    (_PAST_EDGE, "past", True),
     (_COMPARED, "beyond", True),
     # a degree word sharpens a side into its outer band: 'well back', 'way over on the
     # left', 'far left', 'all the way to the right' (``detail['degree']``)
@@ -250,7 +263,7 @@ NEGATED: dict[str, str | None] = {
     "my_side": "half_other", "under": "not_on", "swap": None,
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
-    "flank": None, "flank_one": None, "one_side": None, "shift": None,
+    "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -526,11 +539,24 @@ def person_at(text: str) -> tuple[str, int] | None:
     return who, m.end()
 
 
+#: A clause that tells of a mishap that keeps happening ('I keep catching it with my sleeve',
+#: 'i always lose it on there', 'we tend to knock it over'): why a wish was made, asking for
+#: no place of its own, so no wish is read in it (understanding's reason reader excuses it).
+MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|you)"
+          r"(?:'ve)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
+          r" (?:(?:keep|kept|keeps|tend to|tends to|end up|ends up) |(?:always|often|usually|"
+          r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
+          r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
+          r"smudg|smear|nudg|clip|clink|scratch)\w*\b")
+
+
 def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: list,
                 sizes: dict[str, float], everything: list[str]) -> list[Wish]:
     """Every wish the clauses hold (see the module's docstring)."""
     out: list[Wish] = []
     for clause in clauses:
+        if re.search(MISHAP, t[clause.start:clause.end].strip(" ,")):
+            continue  # 'i always lose it on there': a reason, not a place
         inside = [g for g in groups if clause.start <= g.start < clause.end]
         out += _whole_table(t, clause, negated, everything)
         for i, g in enumerate(inside):
@@ -1146,6 +1172,18 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             detail = {"side": side}
         if kind == "beyond":
             detail = {"dir": compared_direction(detail)}
+        if kind == "past":  # the side of the thing the edge is on, wholly beyond it
+            side = _PAST_SIDES.get(detail.get("pdir") or detail.get("pedge", ""))
+            if side is None:
+                continue
+            kind, its, detail = side, detail.get("its"), {"clear": "yes"}
+            if its:  # 'clear of its front edge': of the last thing named
+                if previous is None:
+                    continue
+                wish = Wish(kind, list(g.objects), t[g.start:phrase_end].strip(),
+                            (g.start, phrase_end), negated=neg, detail=detail,
+                            targets=[n for n in previous.objects if n not in g.objects])
+                return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
         if kind == "piles":
             detail = {"count": PILE_COUNTS[detail["n"]]}
             if len(g.objects) < 2 * detail["count"] - 1:

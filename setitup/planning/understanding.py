@@ -1009,6 +1009,8 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return f"{said} (like {r.like!r}, {r.similarity:.2f})", [(0, len(c))]
 
     def reason(c: str) -> Reading | None:  # '... I keep knocking it over otherwise'
+        if re.search(grammar.MISHAP, c.strip(" ,")):
+            return "a mishap that keeps happening: asks for nothing", [(0, len(c))]
         return ("a consequence: asks for nothing", [(0, len(c))]) if re.search(
             CONSEQUENCE, c.strip()) else None
 

@@ -65,3 +65,70 @@ def test_one_side_holds_on_either_side_and_not_split_across_it():
     assert check_wishes([w], posed(COFFEE, left))[0].held
     assert check_wishes([w], posed(COFFEE, right))[0].held
     assert not check_wishes([w], posed(COFFEE, split))[0].held
+
+
+def test_a_degree_word_sharpens_a_side_into_its_outer_band():
+    for text, half in (("Would you mind putting the vase well back on the coffee table?", "back"),
+                       ("could the vase go way over on the left", "left"),
+                       ("move the vase all the way to the right", "right")):
+        p = api.plan("coffee", text, COFFEE)
+        (w,) = wishes(p, "half")
+        assert (w.detail["half"], w.detail["far"]) == (half, "very") and not p.warnings, text
+        assert {g.relation for g in p.explicit} >= {f"near_{half}_edge"}, text
+    (w,) = wishes(api.plan("coffee", "the vase well back", COFFEE), "half")
+    spread = {n: (0.3 + 0.3 * i, 0.4) for i, n in enumerate(COFFEE)}
+    third = {**spread, "vase": (1.5, 1.45)}  # in the back third, not its outer half
+    band = {**spread, "vase": (1.5, 1.8)}
+    assert not check_wishes([w], posed(COFFEE, third))[0].held
+    assert check_wishes([w], posed(COFFEE, band))[0].held
+
+
+def test_much_further_is_a_bigger_move_and_much_closer_to_me_is_within_reach():
+    (w,) = wishes(api.plan("coffee", "the vase a good bit further right", COFFEE), "shift")
+    assert (w.detail["dir"], w.detail["degree"]) == ("right", "a good bit")
+    from setitup.wishes import MOVED, least_move
+    assert least_move(w.detail, 3.0, 2.0) == 3 * MOVED * 2.0
+    p = api.plan("dressing", "Could the hairbrush be much closer to me?", DRESSING)
+    assert wishes(p, "reach") and not wishes(p, "shift")
+    assert wishes(api.plan("dressing", "Could the hairbrush be closer to me?", DRESSING),
+                  "shift")
+
+
+def test_past_an_edge_of_a_thing_puts_its_whole_footprint_beyond_it():
+    for family, names, text, kind, obj, target in (
+            ("dining", DINING_ONE, "Could the glass stand back beyond the far edge of the "
+             "plate?", "behind", "glass_1", "serving_plate_1"),
+            ("study", STUDY, "Move the lamp out past the right-hand end of the monitor",
+             "right", "lamp", "monitor"),
+            ("coffee", COFFEE, "remote futher left than the left end of the tray pls",
+             "left", "remote_controller", "tray")):
+        p = api.plan(family, text, names)
+        (w,) = wishes(p, kind)
+        assert (w.objects, w.targets, w.detail) == ([obj], [target], {"clear": "yes"}), text
+    (w,) = wishes(api.plan("study", "Move the lamp out past the right-hand end of the "
+                                    "monitor", STUDY), "right")
+    spread = {n: (0.3 + 0.3 * i, 0.4) for i, n in enumerate(STUDY)}
+    clear = {**spread, "monitor": (1.5, 1.6), "lamp": (1.75, 1.6)}
+    overlapping = {**spread, "monitor": (1.5, 1.6), "lamp": (1.6, 1.3)}  # right, not past it
+    assert check_wishes([w], posed(STUDY, clear))[0].held
+    assert not check_wishes([w], posed(STUDY, overlapping))[0].held
+
+
+def test_not_level_with_it_is_judged_on_the_depths():
+    p = api.plan("dressing", "Lipstick out in front of the palette, please - properly clear "
+                 "of its front edge, not level with it.", DRESSING)
+    assert not p.warnings
+    (w,) = [w for w in p.wishes if w.kind == "inline"]
+    spread = {n: (0.3 + 0.3 * i, 1.5) for i, n in enumerate(DRESSING)}
+    level = {**spread, "palette": (1.5, 1.0), "lipstick": (1.8, 1.05)}
+    ahead = {**spread, "palette": (1.5, 1.0), "lipstick": (1.5, 0.6)}
+    assert not check_wishes([w], posed(DRESSING, level))[0].held
+    assert check_wishes([w], posed(DRESSING, ahead))[0].held
+
+
+def test_a_mishap_that_keeps_happening_is_a_reason_and_places_nothing():
+    p = api.plan("coffee", "remote further left than the left end of the tray pls, i always "
+                 "lose it on there", COFFEE)
+    assert not wishes(p, "on") and wishes(p, "left") and not p.warnings
+    p = api.plan("coffee", "I keep my keys on the tray", COFFEE)  # a habit that places
+    assert wishes(p, "on")
