@@ -26,7 +26,7 @@ from setitup.vocabulary import active
 
 _EDGE = r"(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|side)"
 _NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|half a|" \
-          r"one and a half|a couple of|a few"
+          r"one and a half|a couple of|a couple|a few"
 
 
 def _alt(words) -> str:
@@ -48,7 +48,7 @@ def metres(match: re.Match) -> float | None:
         return float(m["rough"][match.group("rough")])
     num = match.group("num")
     value = {"a": 1.0, "an": 1.0, "one": 1.0, "half a": 0.5, "one and a half": 1.5,
-             "a couple of": 2.0, "a few": 3.0}.get(num)
+             "a couple of": 2.0, "a couple": 2.0, "a few": 3.0}.get(num)
     if value is None:
         value = float(num) if re.fullmatch(r"[\d.]+", num) else float(
             active().numbers.get(num, 0) or 0)
@@ -116,6 +116,25 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             out.append(Wish("distance", everything, text.strip(), (clause.start, clause.end),
                             detail={**detail, "whole_table": True}))
             continue
+        gap = re.match(r"\s*(?:(?:of )?(?:space|room|gap|clearance|distance) )?between\s+"
+                       r"(?P<each>(?:each|every one|all) of\s+)?", after)
+        if gap and refs:  # 'leave a hand's width between the fork and the plate': a gap
+            if limit == "about" and re.search(r"\b(?:leave|keep|give|have|want|need)\b",
+                                              before):
+                detail["at_least"] = detail.pop("about")  # a gap left is at least that
+            pair = [n for g in refs[:2] for n in g.objects]
+            if gap.group("each") or (len(refs[0].objects) > 2):  # 'between each of the'
+                objects, targets = list(refs[0].objects), []
+                detail["apart"] = True
+            elif len(pair) >= 2:
+                objects, targets = pair[:1], pair[1:2]
+            else:
+                continue
+            first, stop = start, (refs[1] if len(refs) > 1 and len(refs[0].objects) < 2
+                                  else refs[0]).end
+            out.append(Wish("distance", objects, t[first:stop].strip(), (first, stop),
+                            targets=targets, detail=detail))
+            continue
         if edge:
             detail["edge"] = edge.group("edge")
             stop = end + edge.end()
@@ -136,4 +155,57 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         first = subject[0].start if subject else start
         out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                         targets=targets, detail=detail))
+    return out
+
+
+#: Room left between two things: 'leave room between the keyboard and the laptop', 'keep a
+#: gap between A and B'; its size said there or in the clause right after it ('- at least as
+#: deep as the keyboard itself', 'at least 10cm').
+_ROOM = (r"\b(?:leave|keep|give|make|have|want|need)\s+(?:some |a |a bit of |a little |enough |"
+         r"a clear |a decent |plenty of )?(?:room|space|gap|clearance|clear space)\s+between\s+")
+#: A size said by another thing's: 'at least as deep as the keyboard itself'.
+_AS_BIG = (r"(?P<lim>(?:at least|no less than|about|roughly|at most|no more than) )?as "
+           r"(?P<dim>deep|wide|long|big|broad|far)(?: again)? as\s+")
+
+
+def read_room_between(t: str, clauses: list[Clause], groups: list[Group],
+                      dims: dict[str, tuple[float, float]]) -> list[Wish]:
+    """Gaps left between two things, sized by a measure, by another thing's size, or, said
+    with no size, at least ``NEAR`` (what 'room' takes to be of use)."""
+    from setitup.wishes import NEAR
+
+    out = []
+    for i, clause in enumerate(clauses):
+        room = re.search(_ROOM, t[clause.start:clause.end])
+        if not room:
+            continue
+        at = clause.start + room.end()
+        refs = [g for g in groups if at <= g.start < clause.end]
+        pair = [n for g in refs[:2] for n in g.objects][:2]
+        if len(pair) < 2:
+            continue
+        stop = (refs[1] if len(refs[0].objects) < 2 and len(refs) > 1 else refs[0]).end
+        detail: dict = {"said": "room", "at_least": NEAR}
+        span_end = stop
+        for later in (t[stop:clause.end], *(
+                [t[clauses[i + 1].start:clauses[i + 1].end]] if i + 1 < len(clauses) else [])):
+            base = stop if later == t[stop:clause.end] else clauses[i + 1].start
+            big = re.search(_AS_BIG, later)
+            if big:
+                named = [g for g in groups if base + big.end() <= g.start < base + big.end() + 12]
+                if named:
+                    w, d = dims.get(named[0].objects[0], (0.0, 0.0))
+                    size = {"deep": d, "wide": w, "long": max(w, d), "big": max(w, d),
+                            "broad": w, "far": max(w, d)}[big.group("dim")]
+                    limit = {"at most": "at_most", "no more than": "at_most", "about": "about",
+                             "roughly": "about"}.get((big.group("lim") or "").strip(),
+                                                     "at_least")
+                    detail = {"said": big.group(0).strip() + " " + named[0].text,
+                              limit: round(size, 4)}
+                    tail = re.match(r"\s*(?:itself|themselves|is)\b", t[named[0].end:])
+                    span_end = named[0].end + (tail.end() if tail else 0)
+                    break
+        out.append(Wish("distance", pair[:1], t[clause.start + room.start():span_end].strip(),
+                        (clause.start + room.start(), span_end), targets=pair[1:],
+                        detail=detail))
     return out

@@ -177,6 +177,11 @@ class Count:
     speaker_included: bool | None = None
 
 
+#: A unit after 'a couple' makes it a measure ('a couple inches between them'), not two people.
+_UNIT_AFTER = (r"(?:more |extra )?(?:inch(?:es)?|cm|centimet(?:re|er)s|mm|feet|foot|metres|"
+               r"meters|fingers|hands|hand's)\b")
+
+
 def count_people(t: str) -> Count:
     """Mixed and compound counts: '3 adults and 2 kids', 'me and my four colleagues', 'a family
     of five', 'a couple with their baby', 'for two', 'we are ten'."""
@@ -242,7 +247,8 @@ def count_people(t: str) -> Count:
     listed = _enumerated(t)
     if c.total is None or (listed and c.adults is None and listed > c.total):
         c.total = listed or c.total  # 'me, my wife and our two kids': the list counts all
-    if c.total is None and re.search(r"\b(?:a couple(?! of)|the two of us|the pair of us)\b", t):
+    if c.total is None and re.search(r"\b(?:a couple(?! of)(?! " + _UNIT_AFTER + r")|the two "
+                                     r"of us|the pair of us)\b", t):
         c.total = 2
     if c.total is None and re.search(r"\b(?:just me|for me|for myself|by myself|alone|solo|"
                                      r"for one|just for myself|table for one)\b", t):
@@ -799,9 +805,13 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     areas = {o.name: float(o.size[0] * o.size[1]) for o in scene.objects}
     wishes = [grammar.under(w, areas) for w in wishes]  # 'A under B': B on A where it fits
     wishes = grammar.away_into(wishes, parts)  # 'tuck it away in the corner': the corner
+    gaps = measures.read_room_between(t, parts, groups, {
+        o.name: (float(o.size[0]), float(o.size[1])) for o in scene.objects})
     for clause in parts:  # quantities: 'no more than 30cm from it'
-        wishes += measures.read_measures(t, clause, groups, [
+        wishes += [w for w in measures.read_measures(t, clause, groups, [
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"])
+            if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
+    wishes += gaps
     seated = [m.span() for m in re.finditer(SPEAKER_SEAT, t)]
     wishes = [w for w in wishes if not any(a <= w.span[0] and w.span[1] <= b + 1
                                            for a, b in seated)]  # where the speaker sits

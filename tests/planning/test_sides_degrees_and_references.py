@@ -132,3 +132,30 @@ def test_a_mishap_that_keeps_happening_is_a_reason_and_places_nothing():
     assert not wishes(p, "on") and wishes(p, "left") and not p.warnings
     p = api.plan("coffee", "I keep my keys on the tray", COFFEE)  # a habit that places
     assert wishes(p, "on")
+
+
+def test_a_gap_left_between_two_things_is_at_least_the_size_said():
+    p = api.plan("dining", "Please leave at least a hand's width between the fork and the "
+                 "plate.", DINING_ONE)
+    (w,) = wishes(p, "distance")
+    assert (w.objects, w.targets) == (["fork_1"], ["serving_plate_1"]) and "at_least" in w.detail
+    p = api.plan("dressing", "Can you leave a couple inches between each of the perfumes?",
+                 ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    (w,) = wishes(p, "distance")
+    # 'a couple inches' is a measure, not two people (a family of one would warn of them)
+    assert w.detail.get("apart") and len(w.objects) == 3 and not p.warnings
+
+
+def test_room_between_two_things_sized_by_a_third_is_that_things_depth():
+    p = api.plan("study", "Leave room between the keyboard and the laptop - at least as deep "
+                 "as the keyboard itself - so I can write notes in there.", STUDY)
+    (w,) = wishes(p, "distance")
+    depth = next(o.size[1] for o in p.scene.objects if o.name == "keyboard")
+    assert (w.objects, w.targets, w.detail["at_least"]) == (["keyboard"], ["laptop"],
+                                                          round(depth, 4))
+    assert not p.warnings
+    spread = {n: (0.3 + 0.3 * i, 0.4) for i, n in enumerate(STUDY)}
+    near = {**spread, "keyboard": (1.5, 0.4), "laptop": (1.5, 0.4 + 0.2 + 0.3 * depth)}
+    far = {**spread, "keyboard": (1.5, 0.4), "laptop": (1.5, 0.4 + 0.2 + 1.5 * depth)}
+    assert not check_wishes([w], posed(STUDY, near))[0].held
+    assert check_wishes([w], posed(STUDY, far))[0].held
