@@ -139,7 +139,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                                 "mid": ("middle", "centre", "center", "central"),
                                 "part": ("third", "quarter", "fifth")}},
     "sequence": {"description": "the objects in the order given, left to right (or front to "
-                 "back)", "parameters": {"reverse": bool, "axis": ("width", "depth", "lateral"),
+                 "back; or, axis 'out', going out from the target, nearest first)",
+                 "parameters": {"reverse": bool, "axis": ("width", "depth", "lateral", "out"),
                                          "first": str, "start": str}},
     "clear_region": {"description": "nothing in one half of the table (the objects in the "
                      "other), or in an end's outer third or a corner (judged)",

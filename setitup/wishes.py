@@ -552,7 +552,15 @@ def _order(descending: bool) -> Check:
 
 
 def _in_sequence(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
-    """The objects in the order said: left to right (or right to left), or front to back."""
+    """The objects in the order said: left to right (or right to left), or front to back;
+    going out from the target (axis 'out'): each centre further from it than the one
+    before."""
+    if w.detail.get("axis") == "out":
+        if not w.targets:
+            return False, "nothing to go out from"
+        far = [float(np.linalg.norm(s.xy(o) - s.xy(w.targets[0]))) for o in w.objects]
+        return all(b > a for a, b in pairwise(far)), f"from {w.targets[0]}: " + ", ".join(
+            f"{o} {_fmt(d)}" for o, d in zip(w.objects, far, strict=True))
     axis = 1 if w.detail.get("axis") == "depth" else 0
     order = w.objects[::-1] if w.detail.get("reverse") else w.objects
     at = [s.seen(o, w.frame)[axis] for o in order]

@@ -932,7 +932,14 @@ def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
 
 
 _THEN = r"(?:,?\s*(?:and\s+)?then\b|\s*->|,?\s*followed by\b|,?\s*after (?:that|it)\b)"
-_LAST = r"\s+(?:last|at the end|finally|on the (?:right|end)|at the (?:right|back))\b"
+_LAST = (r"\s+(?:(?:can|could|should|will|would) (?:be|go) |is |goes )?(?:last|at the end|"
+         r"finally|on the (?:right|end|outside)|at the (?:right|back)|"
+         r"(?:the )?(?:furthest|farthest)(?: (?:out|away|back))?|outermost)\b")
+#: Words that make an order said one of distance ('spoon closest, then fork, knife on the
+#: outside'; 'mug closest to me, then the mouse'): from the thing named after 'from'/'to',
+#: else from the speaker (front to back).
+_OUTWARD = (r"\b(?:closest|nearest|furthest|farthest|outermost|innermost|on the outside|"
+            r"going out|out from|outwards?|further out|further away|going away)\b")
 _DIRECTION = {
     "reverse": r"\b(?:(?:from |going |starting )?right to left|from the right|starting (?:on|at|"
                r"from) the right|back to front|from the back)\b",
@@ -954,13 +961,13 @@ def _sequences(t: str, groups: list[Group], everything: list[str]) -> list[Wish]
             if run:
                 between = t[run[-1].end:g.start]
                 linked = re.search(_THEN, between) and len(between.split()) <= 7
-                last = re.match(r"\s*,?\s*and\s+(?:the\s+)?$", between) and re.match(
+                last = re.match(r"\s*,?\s*(?:and\s+)?(?:the\s+)?$", between) and re.match(
                     _LAST, t[g.end:sentence.end()])
                 if not (linked or last):
-                    out += _sequence(t, run, sentence)
+                    out += _sequence(t, run, sentence, inside)
                     run = []
             run.append(g)
-        out += _sequence(t, run, sentence)
+        out += _sequence(t, run, sentence, inside)
         out += _listed_in_order(t, inside, sentence)
     return out
 
@@ -983,18 +990,37 @@ def _listed_in_order(t: str, inside: list[Group], sentence: re.Match) -> list[Wi
     return out
 
 
-def _sequence(t: str, run: list[Group], sentence: re.Match) -> list[Wish]:
+def _sequence(t: str, run: list[Group], sentence: re.Match, inside: list[Group] = ()
+              ) -> list[Wish]:
     order = [n for g in run for n in g.objects]
     if len(run) < 2 or len(set(order)) != len(order):
         return []
     words = sentence.group(0)
     detail = {"axis": "depth" if re.search(_DIRECTION["depth"], words) else "lateral",
               "reverse": bool(re.search(_DIRECTION["reverse"], words))}
+    targets: list[str] = []
+    begin = run[0].start
+    if re.search(_OUTWARD, words) and not re.search(r"left to right|right to left", words):
+        # an order of distance: from a thing named after 'from'/'to' that is not in it,
+        # else from the speaker, nearest first
+        named = [n for g in inside if g not in run and re.search(
+            r"\b(?:from|to)\s+(?:(?:the|my|our)\s+)?$", t[max(0, g.start - 16):g.start])
+            for n in g.objects if n not in order]
+        first_far = re.match(r"\s*(?:is |goes |can be )?(?:the )?(?:furthest|farthest|"
+                             r"outermost)", t[run[0].end:])
+        order = order[::-1] if first_far else order
+        if named:
+            detail, targets = {"axis": "out"}, named[:1]
+            lead = next(g for g in inside if named[0] in g.objects)
+            if lead.start < run[0].start:  # 'in order going out from the plate: spoon ...'
+                begin = sentence.start() + len(words) - len(words.lstrip())
+        else:
+            detail = {"axis": "depth", "reverse": False}
     tail = re.match(r"(?:[\s,]+\w+){0,3}?[\s,]+(?:going |from )?(?:left to right|right to left|"
                     r"front to back|back to front)\b|" + _LAST, t[run[-1].end:sentence.end()])
     stop = run[-1].end + (tail.end() if tail else 0)
-    return [Wish("sequence", order, t[run[0].start:stop].strip(), (run[0].start, stop),
-                 detail=detail)]
+    return [Wish("sequence", order, t[begin:stop].strip(), (begin, stop),
+                 detail=detail, targets=targets)]
 
 
 def _complete(wishes: list[Wish]) -> None:
@@ -1425,6 +1451,14 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if cue:
         wish.kind = "sorted_descending"
         wish.span = (wish.span[0], max(wish.span[1], rest_start + cue.end()))
+    away = re.match(r"\s*,?\s*(?:going |running |getting bigger |getting larger )?(?:away from "
+                    r"(?:me|us)|back from (?:me|us)|(?:from )?(?:the )?front to (?:the )?back)\b",
+                    rest) if wish.kind in ("sorted", "sorted_descending") else None
+    if away:  # 'order them by size going away from me': front to back, the smallest nearest
+        wish.kind, wish.detail = "sequence", {"axis": "depth", "reverse": False,
+                                              "first": "smallest" if wish.kind == "sorted"
+                                              else "largest", "start": "front"}
+        wish.span = (wish.span[0], max(wish.span[1], rest_start + away.end()))
     if wish.kind == "sequence" and "first" in wish.detail:  # 'from the smallest at the front'
         small = wish.detail.pop("first") in ("smallest", "shortest", "narrowest")
         start = wish.detail.pop("start")

@@ -115,6 +115,9 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if people and kind == "away":
             return _aside(a, [s for s, _o in people])
         return []
+    if kind == "sequence" and wish.detail.get("axis") == "out" and b:
+        # 'spoon closest, then fork, knife on the outside': a row going out from the plate
+        return _to_objects(dominant, a, b[:1], seat, dominant)
     if kind == "between":
         ends = (b + anchors)[:2]
         if len(ends) == 2:
@@ -235,6 +238,8 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
             return [r for x in a for r in (_rel(f"{side}_half", x),
                                            _rel(f"near_{side}_edge", x))]
         return [_rel(f"{side}_half", x) for x in a]
+    if kind == "sequence" and wish.detail.get("axis") == "out":  # going out from a thing
+        return []  # (its relations are ``_to_objects``', see ``relations_for``)
     if kind == "sequence":  # in the order said, left to right (or front to back)
         order = a[::-1] if wish.detail.get("reverse") else a
         if wish.detail.get("axis") == "depth":

@@ -159,3 +159,33 @@ def test_room_between_two_things_sized_by_a_third_is_that_things_depth():
     far = {**spread, "keyboard": (1.5, 0.4), "laptop": (1.5, 0.4 + 0.2 + 1.5 * depth)}
     assert not check_wishes([w], posed(STUDY, near))[0].held
     assert check_wishes([w], posed(STUDY, far))[0].held
+
+
+def test_an_order_of_distance_goes_out_from_the_thing_named_or_away_from_me():
+    p = api.plan("dining", "dinner for one. cutlery in order going out from the plate: spoon "
+                 "closest, then fork, knife on the outside", DINING_ONE)
+    (w,) = wishes(p, "sequence")
+    assert (w.objects, w.targets, w.detail) == (["spoon_1", "fork_1", "knife_1"],
+                                               ["serving_plate_1"], {"axis": "out"})
+    assert not p.warnings
+    p = api.plan("study", "Mug closest to me, then the mouse, and the lamp can be the "
+                 "furthest away", STUDY)
+    (w,) = wishes(p, "sequence")
+    assert w.objects == ["mug", "mouse", "lamp"] and w.detail["axis"] == "depth"
+    assert not p.warnings
+    p = api.plan("coffee", "Could you order the tray, vase and candles by size going away "
+                 "from me?", COFFEE)
+    (w,) = wishes(p, "sequence")
+    assert w.detail["axis"] == "depth" and w.objects[-1] == "tray" and not wishes(p, "sorted")
+
+
+def test_going_out_holds_only_where_each_is_further_from_the_thing_than_the_one_before():
+    p = api.plan("dining", "cutlery in order going out from the plate: spoon closest, then "
+                 "fork, knife on the outside", DINING_ONE)
+    (w,) = wishes(p, "sequence")
+    spread = {n: (0.3 + 0.3 * i, 1.6) for i, n in enumerate(DINING_ONE)}
+    out = {**spread, "serving_plate_1": (1.5, 0.4), "spoon_1": (1.8, 0.4),
+           "fork_1": (2.0, 0.4), "knife_1": (2.2, 0.4)}
+    swapped = {**out, "fork_1": (2.2, 0.4), "knife_1": (2.0, 0.4)}
+    assert check_wishes([w], posed(DINING_ONE, out))[0].held
+    assert not check_wishes([w], posed(DINING_ONE, swapped))[0].held
