@@ -10,7 +10,7 @@ unknown objects), and hands its ``PlanBuilder`` to ``finish`` with the user's se
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from setitup.family import Catalog
 from setitup.functionality import Seat
@@ -248,6 +248,25 @@ def _order_said(wishes: list[Wish], placements: list) -> list[GroundRelation]:
     return [g for p in placements for g in p.relations] if changed else []
 
 
+def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
+                    ) -> tuple[Seat, list[Seat]]:
+    """'I'll be sat at the right-hand end of the desk', 'I always sit at the left end of the
+    sofa': where a family seats its one user at the middle of the front edge (a desk, a sofa,
+    a dressing table), the user sits at the front edge by that end (its outer sixth), and
+    what is placed by them ('in front of me', 'down that end') goes there. The family's own
+    places stay where it puts them. 'That end' is that end of the table."""
+    side = u._seat_said
+    if side not in ("left", "right") or len(seats) != 1 or not seat.mid_edge:
+        return seat, seats
+    length = seat.table.length
+    moved = replace(seat, offset=length / 6 if side == "left" else 5 * length / 6)
+    for wish in u._wishes:
+        if wish.kind == "end" and wish.detail.pop("that", None):
+            # that end, where the user sits: as near them as the rest of the wishes say
+            wish.detail.update({"side": side, "depth": "free"})
+    return moved, [moved]
+
+
 def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat],
            dominant: str, planner: str = "offline", anchors: list[str | None] | None = None
            ) -> Plan:
@@ -261,6 +280,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     u = ctx.understanding
     explicit, moved = [], set()
     family = {g.key() for g in builder.relations}
+    seat, seats = _seat_at_an_end(u, seat, seats)
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
     seated = next((side for side, kind in u.room.items() if kind == "seat"), None)

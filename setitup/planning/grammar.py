@@ -202,6 +202,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered", "corner", False),
     (r"(?:at|on|to) (?:the )?(?:opposite|other|far) end(?: of the (?:\w+ )?(?:table|desk))? "
      r"(?:from|to)", "end_from", True),
+    (r"(?:(?:(?:at|on|to|down|up|over at|along at) )?(?P<that>that|this) end(?: of the (?:\w+ )?"
+     r"(?:table|desk))?)", "end", False),
     (r"(?:at|on|to) (?:the|one|either|each|both|opposite) (?:(?P<side>left|right|far|near|"
      r"other|short)(?:[ -]hand)? )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
      r"(?P<other>other)(?: one| side)?\b", "end", False),
@@ -290,6 +292,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
         r"down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
+        r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
+        r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
         r"for (?:my|our|his|her|their|your|each|every) (?:place|setting|seat|spot|person)|" \
@@ -397,10 +401,22 @@ def _separates_list(t: str, m: re.Match, groups: list[Group]) -> bool:
     return any(g.start < m.start() and m.end() <= g.end for g in groups)
 
 
+#: A noun after a name that makes it the name of a group of such things ('the magazine
+#: stack', 'my skincare bits', 'the perfume bottles'): part of the mention.
+_GROUP_NOUN = (r"\s+(?:bits and bobs|bits|things|stuff|items|products|stack|pile|heap|"
+               r"collection|lot|gear|kit|tools|supplies|essentials|bottles|pieces)\b")
+
+
+def _with_collective_noun(t: str, g: Group) -> Group:
+    m = re.match(_GROUP_NOUN, t[g.end:])
+    return Group(g.start, g.end + m.end(), g.objects, t[g.start:g.end + m.end()]) if m else g
+
+
 def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
-    mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)]
+    mentions = [_with_collective_noun(t, Group(s, e, list(names), t[s:e]))
+                for s, e, names in index.find(t)]
     for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
@@ -467,11 +483,43 @@ _PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the )?other ones?|the other(
             r"the other|every)\b)")
 
 
+#: 'that' or 'this' as the thing a verb of placing moves ('could you lay that above the
+#: plate'): a pronoun there, not a conjunction ('so that', 'make sure that').
+_DEMONSTRATIVE = (r"\b(?:put|lay|place|move|stand|set|pop|stick|leave|shift|push|slide|bring|"
+                  r"keep|have|get|pull|nudge|scoot|tuck)\s+(?P<d>that|this)\b(?!\s+(?:is|was|one|"
+                  r"ones|way|the|a|an|my|your|our|it|i|we|you|he|she|they)\b)(?!\s+\w+s?\s+"
+                  r"(?:on|in|to|at|behind|beside|next|by|near)\b)")
+
+
+class _Said:
+    """A pronoun's match: where it is and what it says (``re.Match``'s view of it)."""
+
+    def __init__(self, start: int, end: int, text: str):
+        self._span, self._text = (start, end), text
+
+    def start(self) -> int:
+        return self._span[0]
+
+    def end(self) -> int:
+        return self._span[1]
+
+    def group(self, _index: int = 0) -> str:
+        return self._text
+
+
+def _pronoun_matches(t: str) -> list:
+    """The pronouns of ``t``: it, them, the other one, ..., and a demonstrative a verb of
+    placing moves."""
+    said = [*re.finditer(_PRONOUN, t), *(_Said(m.start("d"), m.end("d"), m.group("d"))
+                                         for m in re.finditer(_DEMONSTRATIVE, t))]
+    return sorted(said, key=lambda m: m.start())
+
+
 def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Group]:
     """``mentions`` with each pronoun added as a mention of the objects it stands for: the
     last group named before it ('the other one': the rest of that group's kind)."""
     out = list(mentions)
-    for m in re.finditer(_PRONOUN, t):
+    for m in _pronoun_matches(t):
         if any(g.start <= m.start() < g.end for g in out):
             continue
         before = [g for g in out if g.end <= m.start() and g.objects != everything]
@@ -479,7 +527,9 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             continue
         # the last thing spoken of, not the last one something was put against ('the
         # remote on the tray ... leave *it* off the tray': the remote)
-        targets = [g for g in before if _target_of(t, g.start)]
+        targets = [g for g in before if _target_of(t, g.start) or re.search(
+            r"\b(?:in|with|among|amongst|inside|into|from)\s+(?:" + _DET + r"\s+)*$",
+            t[:g.start])]  # 'a dessert spoon in with the cutlery': the spoon is spoken of
         subjects = [g for g in before if g not in targets]
         if _target_of(t, m.start()) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
                                                   r"with)\s+$", t[:m.start()]):
@@ -593,7 +643,28 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _contrasts(out)
     _converses(out)
     _other_ends(out)
-    return _one_and_the_other(out)
+    return _that_end(_one_and_the_other(out))
+
+
+def _that_end(wishes: list[Wish]) -> list[Wish]:
+    """'that end': the end named before it ('the right-hand end is for my sketchbook, so
+    keep that end clear'), where one was; said again of the same things, it is the same
+    wish. With none named before, the end where the user sits (``context``)."""
+    out: list[Wish] = []
+    side = None
+    for w in sorted(wishes, key=lambda w: w.span[0]):
+        if w.kind in ("end", "clear_region") and w.detail.get("that") and side:
+            w.detail.pop("that")
+            w.detail["side"] = side
+            same = next((o for o in out if o.kind == w.kind and o.objects == w.objects
+                         and o.detail == w.detail), None)
+            if same is not None:  # said again: the one wish, over both sayings
+                same.span = (same.span[0], max(same.span[1], w.span[1]))
+                continue
+        elif w.kind in ("end", "clear_region") and w.detail.get("side") in ("left", "right"):
+            side = w.detail["side"]
+        out.append(w)
+    return out
 
 
 _CONVERSE = {"front": "behind", "behind": "front", "left": "right", "right": "left"}

@@ -214,8 +214,9 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                                        _rel(f"near_{side}_edge", x))]
     if kind == "end":
         ends = _ends(wish, seat, seats, len(a))
-        return [r for i, x in enumerate(a) for r in (_rel(f"near_{ends[i % len(ends)]}_edge", x),
-                                                     _rel("central_row", x))]
+        row = [] if wish.detail.get("depth") == "free" else ["central_row"]
+        return [r for i, x in enumerate(a) for r in (
+            _rel(f"near_{ends[i % len(ends)]}_edge", x), *(_rel(line, x) for line in row))]
     if kind == "aside":
         return _aside(a, seats)
     if kind == "across" and len(a) >= 2:  # 'directly across the table from one another'

@@ -891,13 +891,15 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
 #: side of the table'. A left or right *side* is not an edge (it may be a part of the front),
 #: so only an end or edge is read for left and right.
 SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i want to|i'm|"
-                r"i am|i'd|let me)\s+(?:sit|sitting|be sitting|be seated|seated|take a seat|"
-                r"have a seat)|(?:set|put|lay|make|place|have)\s+(?:up\s+)?my\s+(?:place|"
+                r"i am|i'd|let me)\s+(?:(?:always|usually|normally|often|tend to|mostly|"
+                r"generally)\s+)?(?:sit|sitting|be sitting|be seated|seated|be sat|sat|take a "
+                r"seat|have a seat)|(?:set|put|lay|make|place|have)\s+(?:up\s+)?my\s+(?:place|"
                 r"setting|place setting|seat|spot|cover)|my\s+(?:place|seat|spot|setting)\s+"
                 r"(?:is|goes|should be|will be))\s+(?:(?:down|over|up|right)\s+)?(?:at|on|by|along|"
                 r"near|towards?)\s+(?:the\s+)?"
                 r"(?:(?P<lr>left|right)(?:[- ]hand)?\s+(?:end|edge)|(?P<fb>far|back|front|near)"
-                r"\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk))?")
+                r"\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk|sofa|couch|"
+                r"settee|bench|stool))?")
 _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
               "front": "front", "near": "front"}
 

@@ -189,3 +189,38 @@ def test_going_out_holds_only_where_each_is_further_from_the_thing_than_the_one_
     swapped = {**out, "fork_1": (2.2, 0.4), "knife_1": (2.0, 0.4)}
     assert check_wishes([w], posed(DINING_ONE, out))[0].held
     assert not check_wishes([w], posed(DINING_ONE, swapped))[0].held
+
+
+def test_that_or_this_moved_by_a_verb_is_the_thing_spoken_of_before():
+    p = api.plan("dining", "Only me eating. There's a dessert spoon in with the cutlery. Could "
+                 "you lay that above the plate?", DINING_ONE)
+    (w,) = wishes(p, "behind")
+    assert (w.objects, w.targets) == (["spoon_1"], ["serving_plate_1"]) and not p.warnings
+    p = api.plan("dining", "make sure that the glass is behind the plate", DINING_ONE)
+    (w,) = wishes(p, "behind")  # 'so that', 'make sure that' are no pronoun
+    assert w.objects == ["glass_1"]
+
+
+def test_a_noun_after_a_name_makes_it_the_name_of_the_group():
+    p = api.plan("coffee", "Tidy up, and pop the magazine stack in the front right-hand "
+                 "corner, cheers.", [*COFFEE, "magazine_1", "magazine_2", "magazine_3"])
+    (w,) = wishes(p, "corner")
+    assert w.objects == ["magazine_1", "magazine_2", "magazine_3"] and not p.warnings
+    p = api.plan("dressing", "Could all my skincare bits move over to the right of the "
+                 "mirror, please?", ["mirror", "moisturiser", "cleanser", "serum", "palette"])
+    (w,) = wishes(p, "right")
+    assert sorted(w.objects) == ["cleanser", "moisturiser", "serum"] and not p.warnings
+
+
+def test_a_user_who_sits_at_an_end_has_what_is_placed_by_them_there():
+    p = api.plan("coffee", "I always sit at the left end of the sofa - could the keys and the "
+                 "remote be in front of me there?", COFFEE)
+    placed = {(g.relation, g.objects[0]) for g in p.explicit}
+    assert {("near_front_edge", "keys"), ("left_half", "keys")} <= placed
+    p = api.plan("study", "I'll be sat at the right-hand end of the desk today, so the "
+                 "keyboard and mouse want to be down that end, in front of me.", STUDY)
+    (end,) = wishes(p, "end")
+    assert end.detail["side"] == "right" and not p.warnings
+    assert ("near_right_edge", "keyboard") in {(g.relation, g.objects[0]) for g in p.explicit}
+    p = api.plan("study", "put the mug in front of me", STUDY)  # no end said: the middle
+    assert ("central_column", "mug") in {(g.relation, g.objects[0]) for g in p.explicit}
