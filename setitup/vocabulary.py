@@ -65,6 +65,9 @@ class Vocabulary(BaseModel):
     hand_activities: dict[str, list[str]] = Field(
         default_factory=dict, description="activity -> words naming it, for a hand given "
         "per activity ('I write with my left hand')")
+    real_words: list[str] = Field(
+        default_factory=list, description="real words a letter away from a word of place "
+        "('light', 'night', 'pack', 'lift'): never corrected to it as a typo")
     forms: list[str] = Field(
         default_factory=list, description="plural nouns of the form a thing comes in "
         "('bottles', 'jars', 'tubes'): after an object's word they make it plural ('the "
@@ -90,7 +93,8 @@ class Vocabulary(BaseModel):
             room=lists(self.room, other.room),
             meanings=[*self.meanings, *[m for m in other.meanings if m not in self.meanings]],
             hand_activities=lists(self.hand_activities, other.hand_activities),
-            forms=list(dict.fromkeys([*self.forms, *other.forms])))
+            forms=list(dict.fromkeys([*self.forms, *other.forms])),
+            real_words=list(dict.fromkeys([*self.real_words, *other.real_words])))
 
     # -- what the readers use -------------------------------------------------------------
 

@@ -201,6 +201,9 @@ def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     def one(o: str) -> tuple[bool, str]:
         v = sign * s.seen(o, w.frame)[axis]
         ok = v > beyond or (beyond > 0 and s.gap_toward(o, toward) <= s.near)
+        if w.detail.get("centred"):  # 'front and centre': in the middle third across, too
+            across = s.seen(o, w.frame)[1 - axis]
+            ok = ok and abs(across) <= s.reach_of(w.frame)[1 - axis] / 3
         return ok, f"{'lateral' if axis == 0 else 'depth'} {_fmt(v)} toward {side}"
 
     return _all(w.objects, one)

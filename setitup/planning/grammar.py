@@ -129,6 +129,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (_EXTREME, "extreme", False),
     (_PAST_EDGE, "past", True),
     (_COMPARED, "beyond", True),
+    # 'front and centre', 'centre front': by that edge, in the middle of it
+    (r"(?:(?:right |dead |bang )?(?:at |in )?(?:the )?)?(?:(?P<half>front|back)(?: and |-and-|[ -])"
+     r"cent(?:re|er)|cent(?:re|er)[ -](?P<fb>front|back))(?: of the (?:\w+ )?(?:table|desk))?",
+     "half", False),
     # a degree word sharpens a side into its outer band: 'well back', 'way over on the
     # left', 'far left', 'all the way to the right' (``detail['degree']``)
     (r"(?P<degree>well|way|far|(?:all )?the way|a long way|right over|right up|right out)(?: over|"
@@ -238,7 +242,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
      "half", False),
-    (r"(?:by|at|on|along|near) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
+    (r"(?:by|at|on|along|near|(?:right |hard |flat |pushed |shoved )?(?:up )?against|flush "
+     r"(?:with|against)) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
      r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
      r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
 ]
@@ -401,22 +406,10 @@ def _separates_list(t: str, m: re.Match, groups: list[Group]) -> bool:
     return any(g.start < m.start() and m.end() <= g.end for g in groups)
 
 
-#: A noun after a name that makes it the name of a group of such things ('the magazine
-#: stack', 'my skincare bits', 'the perfume bottles'): part of the mention.
-_GROUP_NOUN = (r"\s+(?:bits and bobs|bits|things|stuff|items|products|stack|pile|heap|"
-               r"collection|lot|gear|kit|tools|supplies|essentials|bottles|pieces)\b")
-
-
-def _with_collective_noun(t: str, g: Group) -> Group:
-    m = re.match(_GROUP_NOUN, t[g.end:])
-    return Group(g.start, g.end + m.end(), g.objects, t[g.start:g.end + m.end()]) if m else g
-
-
 def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
-    mentions = [_with_collective_noun(t, Group(s, e, list(names), t[s:e]))
-                for s, e, names in index.find(t)]
+    mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)]
     for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
@@ -1094,12 +1087,20 @@ def _sequence(t: str, run: list[Group], sentence: re.Match, inside: list[Group] 
                  detail=detail, targets=targets)]
 
 
+#: Kinds that place a thing by another thing.
+_TO_A_THING = ("on", "left", "right", "front", "behind", "next", "between", "flank", "clock")
+
+
 def _complete(wishes: list[Wish]) -> None:
     """Wishes on the same objects said in parts complete each other: 'in the corner ... at
     the front ... right side' is the front-right corner; 'right next to the monitor, to the
-    left of it' is next to it on its left."""
+    left of it' is next to it on its left; 'much closer to me, right behind the palette' is
+    a move toward me to a place another wish gives."""
     for w in wishes:
         same = [o for o in wishes if o is not w and o.objects == w.objects and not o.negated]
+        if w.kind == "reach" and w.detail.pop("much", None) and any(
+                o.kind in _TO_A_THING for o in same):
+            w.kind, w.detail = "shift", {"dir": "closer", "degree": "much"}
         if w.kind == "corner":
             for o in same:
                 side = o.detail.get("half") if o.kind == "half" else None
@@ -1543,6 +1544,10 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.kind, wish.detail["from"] = "end", "opposite"
     if wish.kind == "half" and wish.detail.get("degree"):  # 'well back': by that edge
         wish.detail["far"] = "very"
+    if wish.kind == "half" and re.search(r"(?:front|back)(?: and |-and-|[ -])cent(?:re|er)|"
+                                         r"cent(?:re|er)[ -](?:front|back)", wish.text):
+        wish.detail["half"] = wish.detail.pop("fb", None) or wish.detail.get("half")
+        wish.detail.update({"far": "at", "centred": "yes"})  # 'front and centre'
     if wish.kind == "half" and re.search(r"\b(?:at|near|by) the (?:very )?(?:back|front|rear)"
                                          r"\b(?! half)", wish.text):
         wish.detail.setdefault("far", "at")  # 'at the back of the desk': along the back
@@ -1555,7 +1560,7 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         if wish.detail.get("degree") and wish.detail["dir"] == "closer" and re.search(
                 r"\b(?:me|us)\b", said):  # 'much closer to me': right by me, within reach
             wish.kind = "reach"
-            wish.detail = {}
+            wish.detail = {"much": "closer"}
     if wish.kind == "my_side":  # 'on the side of the table close to me': the speaker's half
         wish.kind, wish.detail["half"], wish.detail["mine"] = "half", "front", "yes"
     if wish.kind == "half_other" and wish.detail.pop("mine", None):  # 'back from my side'

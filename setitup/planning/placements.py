@@ -15,6 +15,7 @@ favour of the wishes (``relax.resolve_contradictions``).
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from itertools import pairwise
 
 import numpy as np
@@ -236,8 +237,10 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         if seat.edge == "back":
             side = _OPPOSITE[side]
         if wish.detail.get("far") and kind == "half":  # 'the far right': by that edge
+            middle = [_column(x, replace(seat, offset=seat.table.length / 2)) for x in a
+                      ] if wish.detail.get("centred") else []  # 'front and centre'
             return [r for x in a for r in (_rel(f"{side}_half", x),
-                                           _rel(f"near_{side}_edge", x))]
+                                           _rel(f"near_{side}_edge", x))] + middle
         return [_rel(f"{side}_half", x) for x in a]
     if kind == "sequence" and wish.detail.get("axis") == "out":  # going out from a thing
         return []  # (its relations are ``_to_objects``', see ``relations_for``)

@@ -702,7 +702,7 @@ class ObjectIndex:
                 sized = [n for n in kin if said & set(re.split(r"[_\W]+", n))]
                 if size and size.group(1) in _SIZE_WORDS and len(sized) == 1:
                     names, start = sized, size.start(1)
-            if names:
+            if names and not (out and start < out[-1][1]):  # 'bottles' of 'perfume bottles'
                 out.append((start, end, sorted(names, key=natural_key)))
         return out
 
@@ -725,7 +725,7 @@ def _spatial_typos(t: str, index: ObjectIndex) -> str:
 
     v = active()
     known = set(v.fillers) | set(v.spatial) | set(index.terms) | {
-        w for ws in v.people.values() for w in ws} | set(v.negators)
+        w for ws in v.people.values() for w in ws} | set(v.negators) | set(v.real_words)
 
     def fix(m: re.Match) -> str:
         word = m.group(1)

@@ -224,3 +224,45 @@ def test_a_user_who_sits_at_an_end_has_what_is_placed_by_them_there():
     assert ("near_right_edge", "keyboard") in {(g.relation, g.objects[0]) for g in p.explicit}
     p = api.plan("study", "put the mug in front of me", STUDY)  # no end said: the middle
     assert ("central_column", "mug") in {(g.relation, g.objects[0]) for g in p.explicit}
+
+
+DRESSING_ALL = ["mirror", "perfume_small", "perfume_medium", "perfume_large", "moisturiser",
+                "cleanser", "serum", "palette", "lipstick", "jewellery_box"]
+
+
+def test_front_and_centre_is_by_the_front_edge_in_the_middle():
+    p = api.plan("dressing", "I'd like the jewellery box front and centre, where the light "
+                 "from the window catches it.", DRESSING_ALL)
+    (w,) = wishes(p, "half")
+    assert (w.detail["half"], w.detail.get("centred")) == ("front", "yes")
+    assert {"near_front_edge", "central_column"} <= {g.relation for g in p.explicit}
+    assert not any("right" in x for x in p.warnings)  # 'the light' is no typo of 'right'
+    spread = {n: (0.3 + 0.3 * i, 1.6) for i, n in enumerate(DRESSING_ALL)}
+    assert check_wishes([w], posed(DRESSING_ALL, {**spread, "jewellery_box": (1.5, 0.2)})
+                        )[0].held
+    assert not check_wishes([w], posed(DRESSING_ALL, {**spread, "jewellery_box": (0.4, 0.2)})
+                            )[0].held
+
+
+def test_right_up_against_an_edge_is_by_it_and_said_not_to_be_is_clear_of_it():
+    p = api.plan("study", "push the monitor right up against the back edge", STUDY)
+    assert wishes(p, "edge") and not p.warnings
+    p = api.plan("study", "don't shove the monitor right up against the back edge", STUDY)
+    (w,) = wishes(p, "clear_edges")
+    assert w.detail["edge"] == "back"
+
+
+def test_much_closer_with_a_place_by_a_thing_is_a_move_to_that_place():
+    p = api.plan("dressing", "bring the mirror much closer to me, right behind the palette.",
+                 DRESSING_ALL)
+    assert wishes(p, "shift") and wishes(p, "behind") and not wishes(p, "reach")
+
+
+def test_the_bottles_of_a_dressing_table_are_its_perfumes_and_skincare_once():
+    p = api.plan("dressing", "keep all the bottles on one side of the mirror", DRESSING_ALL)
+    (w,) = wishes(p, "one_side")
+    assert set(w.objects) == {"perfume_small", "perfume_medium", "perfume_large",
+                              "moisturiser", "cleanser", "serum"}
+    p = api.plan("dressing", "the perfume bottles on the left", DRESSING_ALL)
+    (w,) = wishes(p, "half")  # one mention, not the perfumes and then every bottle
+    assert set(w.objects) == {"perfume_small", "perfume_medium", "perfume_large"}
