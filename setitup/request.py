@@ -338,7 +338,8 @@ class Request(BaseModel):
     version: Literal[1] = REQUEST_VERSION
     people: list[Person] | None = Field(default=None, max_length=24, description="everyone "
                                         "at the table (left out: the family counts them)")
-    seating: Literal["across", "side_by_side", "ends", "head", "split", "by_kind"] | None = \
+    seating: Literal["across", "side_by_side", "ends", "head", "split", "by_kind",
+                     "staggered"] | None = \
         Field(default=None, description="how people sit: facing each other, side by side, one "
               "at each end, one at the head, split over the long sides, children apart")
     split: list[int] | None = Field(default=None, min_length=2, max_length=2,

@@ -699,6 +699,10 @@ def _seating(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         ok = any(float(a @ b) < -0.5 for a, b in combinations(fw, 2))
     elif how == "side_by_side":
         ok = all(float(a @ b) > 0.5 for a, b in combinations(fw, 2))
+    elif how == "staggered":  # across, each place a quarter of the length along from the other
+        ok = any(float(np.asarray(a.forward) @ np.asarray(b.forward)) < -0.5 and abs(float(
+            (np.asarray(a.point) - np.asarray(b.point)) @ np.asarray(a.right))) >= s.W / 4
+            for a, b in combinations(places, 2))
     elif how == "ends":
         ok = all(abs(f[0]) > 0.5 for f in fw)
     elif how == "by_kind":  # the children on one side, the grown-ups across from them

@@ -231,7 +231,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:to )?(?:trade|swap|switch|change|exchange) (?:places|positions|spots|sides|over|"
      r"round|around)|(?:the )?other way (?:a)?round|(?:the )?opposite way (?:a)?round", "swap",
      False),
-    (r"in a (?:neat |straight |tidy )?(?:row|line)|lined up|in line|side by side|"
+    (r"in a (?:neat |straight |tidy )?(?:row|line)|lined up|line up|lines up|in line|side by side|"
      r"next to each other|next to one another|beside each other", "row", False),
     (r"together|grouped|in a group|close together|as a group", "together", False),
     (r"apart|spread out|separated|separate|not together", "apart", False),
@@ -831,7 +831,15 @@ def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
     m = re.search(r"\b(?:keep|leave|have|want)\s+(?:that|this|the|its)\s+(?:end|side|corner|half|"
                   r"part|bit|area|spot)\s+(?:(?:completely|totally|entirely|fully|nice and|all|"
                   r"quite|well)\s+)?(?:clear|free|empty|bare)\b", t[clause.start:clause.end])
+    taken = re.search(r"\b(?:is|are|'s)\s+(?:(?:all|completely|totally|already|mostly)\s+)?"
+                      r"(?:covered|taken up|taken|occupied|full|cluttered|piled up|in use|"
+                      r"spoken for)\b(?:\s+(?:in|with|by)\s+(?:my|our|his|her|their|the|a|an|"
+                      r"some)\s+[a-z']+\b)?", t[clause.start:clause.end])
+    if m is None and taken is not None:  # 'the right-hand end of the table is covered in
+        m = taken  # my jigsaw': that region is kept clear of everything
     named = _last_region(t[:clause.start + (m.start() if m else 0)])
+    if taken is not None and m is taken and named is not None and named[2] < clause.start:
+        return []  # what is covered is named in this clause, not before it
     if not m or named is None:
         return []
     kind, detail, start = named

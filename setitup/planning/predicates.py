@@ -101,7 +101,8 @@ def of_people(u: Understanding, seat: Seat, seats: list[Seat], scene: Scene,
               catalog: Catalog, anchors: list[str | None]) -> list[WishPredicate]:
     """Predicates of what was said about people: where they sit, whose hand is which."""
     out = []
-    if u.seating in ("across", "side_by_side", "ends", "split", "by_kind") and len(seats) >= 2:
+    if u.seating in ("across", "side_by_side", "ends", "split", "by_kind", "staggered") and len(
+            seats) >= 2:
         kinds = [p.kind for p in u.persons] if len(u.persons) == len(seats) else []
         out.append(WishPredicate(text=f"seating: {u.seating.replace('_', ' ')}",
                                  kind="seating", people=[place(s) for s in seats],

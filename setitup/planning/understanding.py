@@ -65,7 +65,7 @@ LEFT_WORDS = (r"(?:left-handed|left-hander|lefty|leftie|lefties|southpaws?|"
 _SCOPE_END = r"(?:[,.;:!?]|\s-+\s|\bbut\b|\bjust\b|\bonly\b|\binstead\b|\brather\b|\bso\b|" \
              r"\bbecause\b|\bthen\b|" \
              r"\band (?=(?:we|i|you|he|she|they|it|put|place|please|set|make|keep)\b))"
-Seating = Literal["across", "side_by_side", "ends", "head", "split", "by_kind"]
+Seating = Literal["across", "side_by_side", "ends", "head", "split", "by_kind", "staggered"]
 
 
 class Placement(BaseModel):
@@ -109,6 +109,10 @@ class Understanding(BaseModel):
     _hand: Any = PrivateAttr(default=None)
     _speaker: bool = PrivateAttr(default=False)
     _seat_said: str | None = PrivateAttr(default=None)  # the edge the speaker sits at
+    #: where along the long sides the places go: every place toward that end ('both places
+    #: down at the left end'), or the other place moved along that way ('the other place on
+    #: the far side but moved along to the right'): ``("all" | "other", "left" | "right")``
+    _along: tuple[str, str] | None = PrivateAttr(default=None)
     _wishes: list = PrivateAttr(default_factory=list)
     _replaced: list = PrivateAttr(default_factory=list)  # wishes a correction took back
     _room_spans: list = PrivateAttr(default_factory=list)  # where the room was described
@@ -526,11 +530,17 @@ SEATING_PHRASES: dict[str, str] = {
                r"(?: together)? (?:on|at|along) (?:one|the same|their own|a) side\b",
     "split": r"\b\w+ (?:of us |of them |people )?(?:on|at|along) (?:one|each|this|the one|one "
              r"long) side,? (?:and|with) \w+ (?:on|at|along) the other(?: side| one)?\b",
+    # across, but not straight opposite: 'staggered', 'diagonally across', 'don't set us
+    # straight opposite each other'
+    "staggered": r"\bstagger(?:ed)?\b|\bdiagonal(?:ly)?(?: (?:across|opposite)(?: from)?)?\b|"
+                 r"\boff-?set from each other\b|\b(?:don't|do not|not|never|rather than|"
+                 r"instead of)\s+(?:\w+\s+){0,3}?(?:straight |directly |right |exactly |"
+                 r"dead )?(?:opposite|across from|facing) (?:each other|one another)\b",
     "side_by_side": r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|"
                     r"\bsame side\b(?! (?:of|as)\b)|\bshoulder to shoulder\b|"
                     r"\bon one side\b(?! of\b)|"
                     r"\bbeside one another\b",
-    "across": r"\b(?:(?:straight|directly|right) )?across from\b|\bfacing each other\b|"
+    "across": r"\b(?:(?:straight|directly|right) )?acc?ross from\b|\bfacing each other\b|"
               r"\bface to face\b|\bopposite\b|"
               r"\bface each other\b|\bon (?:each|either|both) sides?\b|\bacross the table\b",
 }
@@ -550,7 +560,7 @@ def read_seating(t: str, wishes: Iterable[str] = ()) -> tuple[Seating | None, st
             side = m.group(0).split()[-1]
             break
     adjacent = re.search(SEATING_PHRASES["adjacent"], t) is not None
-    for seating in ("by_kind", "split", "ends", "head", "side_by_side", "across"):
+    for seating in ("by_kind", "split", "ends", "head", "staggered", "side_by_side", "across"):
         if re.search(SEATING_PHRASES[seating], t) or (seating == "side_by_side" and side):
             return seating, side, adjacent  # type: ignore[return-value]
     return None, side, adjacent
@@ -884,7 +894,31 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     if said:
         u._seat_said = _SEAT_EDGE[said[-1].group("lr") or said[-1].group("fb")]
         u._speaker = True
+    along = re.search(PLACES_ALONG, t)
+    if along:
+        u._along = ("other" if along.group("other") else "all",
+                    along.group("lr") or along.group("lr2"))
+        if u._along[0] == "other" and u.seating in (None, "across"):
+            u.seating = "staggered"  # moved along, the other place is not straight opposite
     return u
+
+
+#: The parts of a ``PLACES_ALONG`` saying, each in a clause of its own ('put the other place
+#: on the far side', 'but moved along to the right').
+_ALONG_PARTS = (r"\b(?:the other|the second|his|her|their|your) (?:place|setting|seat)\b(?: (?:on|"
+                r"at) the (?:far|other|opposite) side\b)?",
+                r"\b(?:(?:moved|shifted|slid|pushed)\s+)?(?:further |farther )?along(?:\s+to"
+                r"(?:wards?)?)?\s+the\s+(?:left|right)\b")
+
+
+#: Where along the long sides the places go: 'set both places down at the left end', 'the
+#: other place on the far side but moved along to the right' (``Understanding._along``).
+PLACES_ALONG = (r"\b(?:(?:set|lay|put|move|have|seat)\s+)?(?:both|the two|our|the|all the|all "
+                r"our)\s+(?:places|settings|place settings|seats)\s+(?:(?:down|up|over)\s+)?"
+                r"(?:at|to|towards?|by|near)\s+the\s+(?P<lr>left|right)(?:[ -]hand)?\s+end\b|"
+                r"\b(?P<other>the other|the second|his|her|their|your)\s+(?:place|setting|seat)"
+                r"\b[^.;!?]*?\b(?:moved|shifted|slid|pushed|further|farther|over)\s+(?:along\s+)?"
+                r"(?:to(?:wards?)?\s+)?(?:the\s+)?(?P<lr2>left|right)\b")
 
 
 #: Where the speaker says they sit: 'I'll sit at the left end', 'set my place at the far
@@ -1026,12 +1060,19 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return ("a consequence: asks for nothing", [(0, len(c))]) if re.search(
             CONSEQUENCE, c.strip()) else None
 
+    def along(c: str) -> Reading | None:  # 'set both places down at the left end'
+        found = _spans(PLACES_ALONG, c) + [sp for part in _ALONG_PARTS for sp in _spans(part, c)]
+        if not found or u._along is None:
+            return None
+        words = _spans(r"\b(?:put|set|lay|but|so|and)\b", c)
+        return f"places along: {u._along[0]} toward the {u._along[1]}", found + words
+
     def seat(c: str) -> Reading | None:  # 'I'll sit at the left end'
         found = _spans(SPEAKER_SEAT, c)
         return (f"you sit at the {u._seat_said}", found) if found and u._seat_said else None
 
     return [("people", people), ("handedness", handedness), ("seating", seating),
-            ("seat", seat),
+            ("seat", seat), ("seating", along),
             ("negation", unwanted), ("correction", correction), ("handedness", echo),
             ("room", room_said), ("reason", reason), ("by example", by_example)]
 

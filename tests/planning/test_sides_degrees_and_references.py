@@ -266,3 +266,36 @@ def test_the_bottles_of_a_dressing_table_are_its_perfumes_and_skincare_once():
     p = api.plan("dressing", "the perfume bottles on the left", DRESSING_ALL)
     (w,) = wishes(p, "half")  # one mention, not the perfumes and then every bottle
     assert set(w.objects) == {"perfume_small", "perfume_medium", "perfume_large"}
+
+
+DINING_TWO = ["serving_plate_1", "fork_1", "knife_1", "glass_1",
+              "serving_plate_2", "fork_2", "knife_2", "glass_2"]
+
+
+def _seats(p) -> list[dict]:
+    return p.understanding["seats"]
+
+
+def test_not_straight_opposite_staggers_the_two_places_across_the_table():
+    p = api.plan("dining", "Don't set us straight opposite each other, we end up kicking each "
+                 "other under the table. Put the other place on the far side but moved along "
+                 "to the right, so the two plates don't line up at all.", DINING_TWO)
+    assert not p.warnings
+    front, back = sorted(_seats(p), key=lambda s: s["point"][1])
+    assert (front["edge"], back["edge"]) == ("front", "back")
+    assert back["point"][0] - front["point"][0] >= 3.0 / 4  # moved along to the right
+    straight = api.plan("dining", "dinner for two", DINING_TWO)
+    a, b = _seats(straight)
+    assert abs(a["point"][0] - b["point"][0]) < 1e-6  # straight opposite, unless asked
+
+
+def test_both_places_at_one_end_sit_across_in_that_half_with_the_other_end_clear():
+    p = api.plan("dining", "Dinner for two tonight, but the right-hand end of the table is "
+                 "covered in my jigsaw, so could you set both places down at the left end? Still "
+                 "accross from each other is fine.", DINING_TWO)
+    assert not p.warnings
+    seats = _seats(p)
+    assert {s["edge"] for s in seats} == {"front", "back"}
+    assert all(s["point"][0] < 1.5 for s in seats)
+    (clear,) = wishes(p, "clear_region")
+    assert (clear.detail["region"], clear.detail["side"]) == ("end", "right")

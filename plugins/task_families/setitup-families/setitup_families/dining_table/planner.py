@@ -142,6 +142,18 @@ def infer_the_diners_seating_positions(ctx: RuleContext, persons: list[Person], 
     seats += [Seat("back", table.length * (i + 0.5) / back, table) for i in range(back)]
     seats += [Seat(("right", "left")[i % 2], table.depth / 2, table)
               for i in range(rest - front - back)]
+    along = u._along
+    if u.seating == "staggered" and front == back == 1 and not places:
+        # across, not straight opposite: the other place a good way along (on the right
+        # unless said)
+        right = along is None or along[1] == "right"
+        seats = [Seat("front", table.length * (0.3 if right else 0.7), table),
+                 Seat("back", table.length * (0.7 if right else 0.3), table)]
+    elif along is not None and along[0] == "all" and not places:
+        # 'both places down at the left end': every long-side place in that half
+        end = 0.0 if along[1] == "left" else table.length / 2
+        seats = [Seat(s.edge, end + (s.offset / 2 if s.edge in ("front", "back") else 0.0)
+                      if s.edge in ("front", "back") else s.offset, table) for s in seats]
     if front >= 2 and not places:
         if u.neighbour_side == "left":  # the other person sits at the speaker's left
             seats[0], seats[1] = seats[1], seats[0]
