@@ -129,6 +129,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (_EXTREME, "extreme", False),
     (_PAST_EDGE, "past", True),
     (_COMPARED, "beyond", True),
+    # 'at least halfway across the table': its far half
+    (r"(?:at least |more than |over |a good )?half ?way (?P<half>back|across|up)(?: the (?:\w+ )?"
+     r"(?:table|desk))?", "half", False),
     # 'front and centre', 'centre front': by that edge, in the middle of it
     (r"(?:(?:right |dead |bang )?(?:at |in )?(?:the )?)?(?:(?P<half>front|back)(?: and |-and-|[ -])"
      r"cent(?:re|er)|cent(?:re|er)[ -](?P<fb>front|back))(?: of the (?:\w+ )?(?:table|desk))?",
@@ -585,12 +588,14 @@ def person_at(text: str) -> tuple[str, int] | None:
 #: A clause that tells of a mishap that keeps happening ('I keep catching it with my sleeve',
 #: 'i always lose it on there', 'we tend to knock it over'): why a wish was made, asking for
 #: no place of its own, so no wish is read in it (understanding's reason reader excuses it).
-MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|you)"
+MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|you|(?:my|our|"
+          r"the) (?:\w+-year-old|toddler|baby|kid|kids|child|children|son|daughter|cat|cats|dog|"
+          r"dogs|puppy|kitten|husband|wife|partner|flatmate|roommate|little one))"
           r"(?:'ve)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
           r" (?:(?:keep|kept|keeps|tend to|tends to|end up|ends up) |(?:always|often|usually|"
           r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
           r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
-          r"smudg|smear|nudg|clip|clink|scratch)\w*\b")
+          r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe)\w*\b")
 
 
 def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: list,
@@ -1550,6 +1555,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
     if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
         wish.kind, wish.detail["from"] = "end", "opposite"
+    if wish.kind == "half" and wish.detail.get("half") in ("across", "up"):  # 'halfway across'
+        wish.detail["half"] = "back"
     if wish.kind == "half" and wish.detail.get("degree"):  # 'well back': by that edge
         wish.detail["far"] = "very"
     if wish.kind == "half" and re.search(r"(?:front|back)(?: and |-and-|[ -])cent(?:re|er)|"

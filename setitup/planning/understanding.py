@@ -542,7 +542,8 @@ SEATING_PHRASES: dict[str, str] = {
                     r"\bbeside one another\b",
     "across": r"\b(?:(?:straight|directly|right) )?acc?ross from\b|\bfacing each other\b|"
               r"\bface to face\b|\bopposite\b|"
-              r"\bface each other\b|\bon (?:each|either|both) sides?\b|\bacross the table\b",
+              r"\bface each other\b|\bon (?:each|either|both) sides?\b|"
+              r"(?<!way )\bacross the table\b",
 }
 
 
@@ -590,6 +591,12 @@ _SIZE_WORDS = {"mini", "small", "medium", "large", "big", "jumbo", "little", "ta
 _SIZE_SAID = {"big": {"big", "large"}, "large": {"large", "big"}, "little": {"small", "little",
               "mini"}, "small": {"small", "little"}, "tiny": {"mini", "tiny", "small"},
               "mini": {"mini", "tiny"}}
+
+
+#: Size superlatives before a name: True for the biggest of them, False for the smallest.
+_SUPERLATIVE = {"biggest": True, "largest": True, "tallest": True, "widest": True,
+                "smallest": False, "tiniest": False, "littlest": False, "shortest": False,
+                "narrowest": False}
 
 
 def _role_words(role: str) -> list[str]:
@@ -712,6 +719,12 @@ class ObjectIndex:
                 sized = [n for n in kin if said & set(re.split(r"[_\W]+", n))]
                 if size and size.group(1) in _SIZE_WORDS and len(sized) == 1:
                     names, start = sized, size.start(1)
+                elif size and size.group(1) in _SUPERLATIVE and len(kin) > 1:
+                    # 'the biggest bottle': of the things that word names, the biggest
+                    areas = {o.name: float(o.size[0] * o.size[1]) for o in self.scene.objects}
+                    pick = max if _SUPERLATIVE[size.group(1)] else min
+                    names, start = [pick(sorted(kin), key=lambda n: areas.get(n, 0.0))
+                                    ], size.start(1)
             if names and not (out and start < out[-1][1]):  # 'bottles' of 'perfume bottles'
                 out.append((start, end, sorted(names, key=natural_key)))
         return out

@@ -299,3 +299,17 @@ def test_both_places_at_one_end_sit_across_in_that_half_with_the_other_end_clear
     assert all(s["point"][0] < 1.5 for s in seats)
     (clear,) = wishes(p, "clear_region")
     assert (clear.detail["region"], clear.detail["side"]) == ("end", "right")
+
+
+def test_halfway_across_is_the_far_half_and_a_childs_habit_is_a_reason():
+    p = api.plan("dining", "My two-year-old grabs anything within reach of the edge. Please "
+                 "stand the glass well back, at least halfway across the table, if that's "
+                 "possible.", DINING_ONE)
+    assert not p.warnings and not wishes(p, "reach") and not wishes(p, "seating")
+    assert {w.detail["half"] for w in wishes(p, "half")} == {"back"}
+
+
+def test_the_biggest_of_a_name_is_the_one_of_them_with_the_largest_footprint():
+    p = api.plan("dressing", "the biggest perfume on the left of the mirror", DRESSING_ALL)
+    (w,) = wishes(p, "left")
+    assert w.objects == ["perfume_large"]
