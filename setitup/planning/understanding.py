@@ -702,6 +702,9 @@ class ObjectIndex:
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
                      or self.terms.get(phrase[:-2]) or self.terms.get(phrase[:-3] + "fe")
                      or self.terms.get(phrase[:-3] + "f"))
+            if names and phrase in self.terms and _singular(phrase) in self.terms:
+                # 'screens': what is named so only in the plural, and every 'screen'
+                names = set(names) | self.terms[_singular(phrase)]
             one = _singular(phrase) if phrase not in self.terms else phrase
             end = m.end()
             if follow and follow.group(1) in active().forms and names:

@@ -79,7 +79,8 @@ def test_lined_up_with_a_thing_behind_it_is_a_column_with_it():
 
 
 def test_a_count_that_names_more_things_than_were_given_is_said():
-    p = api.plan("study", "both screens on the left please", STUDY)
+    one_screen = [n for n in STUDY if n != "laptop"]  # (a laptop is a screen too)
+    p = api.plan("study", "both screens on the left please", one_screen)
     assert any("'both screens' names 2 things" in w for w in p.warnings)
     p = api.plan("coffee_table", "the two candles at the back please", COFFEE)
     assert not p.warnings

@@ -313,3 +313,12 @@ def test_the_biggest_of_a_name_is_the_one_of_them_with_the_largest_footprint():
     p = api.plan("dressing", "the biggest perfume on the left of the mirror", DRESSING_ALL)
     (w,) = wishes(p, "left")
     assert w.objects == ["perfume_large"]
+
+
+def test_both_screens_are_the_monitor_and_the_laptop_and_the_screen_is_the_monitor():
+    p = api.plan("study", "can both screens go on the left half of the desk?", STUDY)
+    (w,) = wishes(p, "half")
+    assert sorted(w.objects) == ["laptop", "monitor"] and not p.warnings
+    p = api.plan("study", "put the screen at the back", STUDY)
+    (w,) = wishes(p, "half")
+    assert w.objects == ["monitor"]
