@@ -12,6 +12,7 @@ means nobody sits there (at a screen, people sit facing it); a family's planner 
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 
 from setitup.vocabulary import active
 
@@ -26,9 +27,13 @@ _NOBODY = (r"\b(?:nobody|no one|no-one|none of us|we can't|we cannot|can't|canno
            r"(?:side|end|edge)\b")
 
 
-def read_room(t: str) -> tuple[dict[str, str], list[str], list[tuple[int, int]]]:
-    """``({side: room kind}, the sides nobody sits at, the spans of the words read)``."""
+def read_room(t: str, things: Iterable[str] = ()) -> tuple[dict[str, str], list[str],
+                                                          list[tuple[int, int]]]:
+    """``({side: room kind}, the sides nobody sits at, the spans of the words read)``. A
+    room word that names one of the ``things`` on the table ('the screen' where a monitor
+    is given) is that thing, not the room."""
     v = active()
+    named = set(things)
     kinds = {w: kind for kind, words in v.room.items() for w in words}
     features: dict[str, str] = {}
     blocked: list[str] = []
@@ -46,7 +51,7 @@ def read_room(t: str) -> tuple[dict[str, str], list[str], list[tuple[int, int]]]
             continue
         found = re.search(v.room_pattern, text)
         where = [m for m in re.finditer(_SIDE_WORDS, text)] if found else []
-        if not found or not where:
+        if not found or not where or found.group(0) in named:
             continue
         nearest = min(where, key=lambda m: abs(m.start() - found.start()))
         side = _SIDE[nearest.group("side")]

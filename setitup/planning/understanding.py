@@ -887,7 +887,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         lambda got: got[0] is not None or got[1] is not None)
     if by:
         u.notes.append(f"{by!r} stands for how people sit (a correction)")
-    u.room, u.blocked, u._room_spans = room.read_room(t)
+    u.room, u.blocked, u._room_spans = room.read_room(t, index.terms)
     u.seating, u.neighbour_side, u.adjacent = seating, side, adjacent
     if seating == "split":
         m = re.search(SEATING_PHRASES["split"], t)

@@ -322,3 +322,11 @@ def test_both_screens_are_the_monitor_and_the_laptop_and_the_screen_is_the_monit
     p = api.plan("study", "put the screen at the back", STUDY)
     (w,) = wishes(p, "half")
     assert w.objects == ["monitor"]
+
+
+def test_a_room_word_that_names_a_thing_given_is_that_thing():
+    p = api.plan("study", "the screen on the left", STUDY)  # the monitor, not a room screen
+    assert not wishes(p, "seating") and wishes(p, "half")
+    p = api.plan("dining", "there's a screen on the left side of the table", DINING_TWO)
+    (w,) = wishes(p, "seating")
+    assert w.detail["seating"] == "blocked"
