@@ -561,7 +561,7 @@ def read_seating(t: str, wishes: Iterable[str] = ()) -> tuple[Seating | None, st
             side = m.group(0).split()[-1]
             break
     adjacent = re.search(SEATING_PHRASES["adjacent"], t) is not None
-    for seating in ("by_kind", "split", "ends", "head", "staggered", "side_by_side", "across"):
+    for seating in ("by_kind", "split", "ends", "head", "side_by_side", "staggered", "across"):
         if re.search(SEATING_PHRASES[seating], t) or (seating == "side_by_side" and side):
             return seating, side, adjacent  # type: ignore[return-value]
     return None, side, adjacent

@@ -330,3 +330,10 @@ def test_a_room_word_that_names_a_thing_given_is_that_thing():
     p = api.plan("dining", "there's a screen on the left side of the table", DINING_TWO)
     (w,) = wishes(p, "seating")
     assert w.detail["seating"] == "blocked"
+
+
+def test_side_by_side_rather_than_facing_each_other_is_side_by_side_not_staggered():
+    p = api.plan("dining", "Dinner for two - we'd like to sit side by side along my edge of the "
+                 "table rather than facing each other across it.", DINING_TWO)
+    (w,) = wishes(p, "seating")
+    assert w.detail["seating"] == "side_by_side"
