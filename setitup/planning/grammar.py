@@ -138,8 +138,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
      "half", False),
     # a degree word sharpens a side into its outer band: 'well back', 'way over on the
     # left', 'far left', 'all the way to the right' (``detail['degree']``)
-    (r"(?P<degree>well|way|far|(?:all )?the way|a long way|right over|right up|right out)(?: over|"
-     r" up| out| down| off| back)?(?: (?:on|to|towards?|at|in|into|onto))?(?: the)? (?P<half>"
+    (r"(?P<degree>well|way|as far|far|(?:all )?the way|a long way|right over|right up|"
+     r"right out)(?: over| up| out| down| off| back)?(?: (?:on|to|towards?|at|in|into|onto))?"
+     r"(?: the)? (?P<half>"
      r"left|right|back|front)(?:[ -]hand)?(?: side| half| edge| end| part| bit)?(?: of the "
      r"(?:\w+ )?(?:table|desk)| on the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
     # moved from where it would stand: 'push my glass back a bit', 'bring the mug closer to
@@ -1256,6 +1257,16 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     other = _other_side(t, g, at, clause, negated)
     if other is not None:
         return other
+    either = re.match(r"\s*(?:on |at |to )?(?:either|each|both) sides?\b(?!\s+of\b)(?!(?:'s|"
+                      r"\s+is|\s+will|\s+would)?\s+(?:fine|ok|okay|good|do)\b)",
+                      t[at:clause.end])
+    if either and previous is not None and g.end > g.start and not set(
+            previous.objects) & set(g.objects):  # (said of things named here, not an ellipsis)
+        # 'the vase in the middle, candles on either side': of the thing named before
+        stop = at + either.end()
+        wish = Wish("flank", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    targets=list(previous.objects)[:1], negated=_is_negated(g.start, negated))
+        return _finish(wish, sizes)
     if re.match(r"with\s", t[at:clause.end]) and re.search(
             r"\b(?:goes|go|belongs?|stays?|sits?|lives?|kept|keep)\b", t[g.end:at]):
         kept = Wish("next", list(g.objects), "", (g.start, at + 4),

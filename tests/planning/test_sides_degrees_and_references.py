@@ -337,3 +337,12 @@ def test_side_by_side_rather_than_facing_each_other_is_side_by_side_not_staggere
                  "table rather than facing each other across it.", DINING_TWO)
     (w,) = wishes(p, "seating")
     assert w.detail["seating"] == "side_by_side"
+
+
+def test_on_either_side_with_no_thing_named_is_either_side_of_the_thing_before():
+    p = api.plan("coffee", "put the vase right in the middle, candles on either side", COFFEE)
+    (w,) = wishes(p, "flank")
+    assert (w.objects, w.targets) == (["candle_1", "candle_2"], ["vase"]) and not p.warnings
+    p = api.plan("study", "put the lamp as far back as possible", STUDY)
+    (w,) = wishes(p, "half")
+    assert (w.detail["half"], w.detail["far"]) == ("back", "very")
