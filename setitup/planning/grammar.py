@@ -198,7 +198,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| part| bit| area)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
      False),
-    (r"next to|beside|besides|by|alongside|near|close to|close by|nearby|right by",
+    (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by",
      "next", True),
     (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
      r"(?:middle|centre|center|heart)"
@@ -241,7 +241,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"apart|spread out|separated|separate|not together", "apart", False),
     (r"(?:on|at|along|by) (?:the |my |our )?(?:side|edge|end|part)(?: of the (?:\w+ )?(?:table|"
      r"desk))? (?:closest|nearest|close|near|next) to (?:me|us)|(?:on|at) (?:my|our) (?:side|end|"
-     r"edge)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
+     r"edge|half)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
     (r"(?:on|to|at|in|by) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
@@ -304,6 +304,9 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
+        r"(?:i|we|you)(?= (?:want|need|would like|'d like|like|prefer)\b(?! (?:them|it|those|" \
+        r"these|that|both)\b))|'d|better(?= (?:just |" \
+        r"right )?(?:behind|in front|next|beside|by|on|at|in|to|near)\b)|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
         r"for (?:my|our|his|her|their|your|each|every) (?:place|setting|seat|spot|person)|" \
         r"having|off(?= to the (?:left|right)\b| to (?:its|their) (?:left|right)\b)|" \
@@ -834,9 +837,19 @@ def _nothing_on_the_other_side(t: str, clause: Clause, wishes: list[Wish]) -> li
 def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
     """'my cat sleeps on the right-hand end, so *keep that end clear*': the region named
     before, kept clear of everything (``clear_region``)."""
-    m = re.search(r"\b(?:keep|leave|have|want)\s+(?:that|this|the|its)\s+(?:end|side|corner|half|"
-                  r"part|bit|area|spot)\s+(?:(?:completely|totally|entirely|fully|nice and|all|"
-                  r"quite|well)\s+)?(?:clear|free|empty|bare)\b", t[clause.start:clause.end])
+    m = re.search(r"\b(?:keep|leave|have|want)\s+(?:that|this|the|its)\s+(?:(?:left|right|back|"
+                  r"front|far|near)(?:[ -]hand)?\s+)?(?:end|side|corner|half|part|bit|area|spot|"
+                  r"third|quarter)(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk))?\s+(?:(?:completely|"
+                  r"totally|entirely|fully|nice and|all|quite|well)\s+)?(?:clear|free|empty|"
+                  r"bare)\b", t[clause.start:clause.end])
+    if m and re.search(r"\b(?:left|right|back|front|far|near)(?:[ -]hand)?\s+(?:third|quarter)\b",
+                       m.group(0)):  # 'keep the right-hand third of the desk empty'
+        said = re.search(r"(?P<fside>left|right|back|front|far|near)(?:[ -]hand)?\s+"
+                         r"(?P<part>third|quarter)", m.group(0))
+        start, stop = clause.start + m.start(), clause.start + m.end()
+        return [Wish("clear_region", list(everything), t[start:stop].strip(), (start, stop),
+                     detail=_cleared("fraction", {"fside": said.group("fside"),
+                                                  "part": said.group("part")}))]
     taken = re.search(r"\b(?:is|are|'s)\s+(?:(?:all|completely|totally|already|mostly)\s+)?"
                       r"(?:covered|taken up|taken|occupied|full|cluttered|piled up|in use|"
                       r"spoken for)\b(?:\s+(?:in|with|by)\s+(?:my|our|his|her|their|the|a|an|"
@@ -1475,6 +1488,8 @@ def _whole_table(t: str, clause: Clause, negated: list, everything: list[str]) -
             r"(?:the\s+)?" + region + r"\s+(?:should|must|has to|needs to)?\s*(?:be|stay|stays|"
             r"remain)\s+(?:clear|free|empty|open|uncluttered|bare)",
             r"(?:clear|free up|empty)\s+(?:the\s+)?" + region,
+            r"(?:clear|free up|leave|keep|make)\s+(?:a|some|an?\s+\w+)\s+(?:patch|space|spot|area|"
+            r"square|gap|bit)\s+(?:clear\s+|free\s+|empty\s+)?(?:in|at)\s+the\s+" + region,
             r"(?:nothing|no clutter|no objects?|no things|no stuff|not anything|don't put "
             r"anything|do not put anything|put nothing)\s+(?:in|at|on|near|by|close to|"
             r"too close to|along)\s+(?:the\s+)?" + region,

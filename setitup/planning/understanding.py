@@ -707,6 +707,12 @@ class ObjectIndex:
                 names = set(names) | self.terms[_singular(phrase)]
             one = _singular(phrase) if phrase not in self.terms else phrase
             end = m.end()
+            every = re.search(r"\b(?:every|each|all (?:the |my |of the )?)\s*$", text[:m.start()])
+            if every and names and phrase in self.terms and _singular(phrase) == phrase:
+                phrase = phrase + "s"  # 'every perfume (bottle)': all of them, as the plural
+                if follow and follow.group(1) in (*active().forms, *(
+                        f[:-1] for f in active().forms if f.endswith("s"))):
+                    end = m.end() + follow.end()  # the form noun, singular, after 'every'
             if follow and follow.group(1) in active().forms and names:
                 # 'the perfume bottles': the form noun makes the word before it plural
                 end, phrase = m.end() + follow.end(), phrase + "s"

@@ -346,3 +346,27 @@ def test_on_either_side_with_no_thing_named_is_either_side_of_the_thing_before()
     p = api.plan("study", "put the lamp as far back as possible", STUDY)
     (w,) = wishes(p, "half")
     assert (w.detail["half"], w.detail["far"]) == ("back", "very")
+
+
+def test_heldout5_kinds_a_third_kept_empty_a_patch_cleared_every_thing_and_my_half():
+    """heldout5 was measured twice held out (13/32 at c93c766 and at 5ca5f9d), then read."""
+    p = api.plan("study", "Please keep the right-hand third of the desk completely empty", STUDY)
+    (w,) = wishes(p, "clear_region")
+    assert (w.detail["region"], w.detail["fside"], w.detail["part"]) == ("fraction", "right",
+                                                                        "third")
+    p = api.plan("coffee", "Clear a patch in the middle of the table", COFFEE)
+    assert wishes(p, "clear_centre")
+    p = api.plan("dressing", "Please keep every perfume bottle a good hand's width away from "
+                 "the mirror.", ["mirror", "perfume_small", "perfume_medium", "perfume_large"])
+    (w,) = wishes(p, "distance")
+    assert len(w.objects) == 3 and "at_least" in w.detail and not p.warnings
+    p = api.plan("dining", "Would you mind putting both glasses on my half of the table?",
+                 DINING_TWO)
+    (w,) = wishes(p, "half")
+    assert w.detail["half"] == "front" and sorted(w.objects) == ["glass_1", "glass_2"]
+    p = api.plan("dressing", "Please, the watch I want near to the lipstick", [
+        *DRESSING_ALL, "watch"])
+    (w,) = wishes(p, "next")
+    assert (w.objects, w.targets) == (["watch"], ["lipstick"])
+    p = api.plan("study", "Reckon the mug'd be better just behind the mouse, mate", STUDY)
+    assert wishes(p, "behind") and not p.warnings
