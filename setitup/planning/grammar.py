@@ -420,7 +420,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
-                         r"it all(?! the)|all of them)\b", t):
+                         r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
+                         r"settings)\b", t):
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
     mentions.sort(key=lambda g: g.start)
@@ -535,6 +536,9 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
                                                   r"with)\s+$", t[:m.start()]):
             subjects = targets  # 'close to my plate, no more than 30cm from *it*'
         pool = subjects or before
+        if re.fullmatch(r"\s*it", m.group(0)):  # 'both candles in front of *it*': one thing
+            pool = [g for g in pool if len(g.objects) == 1] or [
+                g for g in before if len(g.objects) == 1] or pool
         if re.fullmatch(r"\s*(?:them|they|those|these)", m.group(0)):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
@@ -854,6 +858,11 @@ def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
                       r"(?:covered|taken up|taken|occupied|full|cluttered|piled up|in use|"
                       r"spoken for)\b(?:\s+(?:in|with|by)\s+(?:my|our|his|her|their|the|a|an|"
                       r"some)\s+[a-z']+\b)?", t[clause.start:clause.end])
+    stays = re.search(r"\b(?:has to|should|must|needs to|is to|will|can)?\s*(?:stay|be|remain|be "
+                      r"kept|kept)\s+(?:completely\s+|totally\s+|entirely\s+|fully\s+)?(?:clear|"
+                      r"empty|free|bare)\b", t[clause.start:clause.end])
+    if m is None and taken is None and stays is not None:  # 'the left half has to stay empty'
+        m = taken = stays
     if m is None and taken is not None:  # 'the right-hand end of the table is covered in
         m = taken  # my jigsaw': that region is kept clear of everything
     named = _last_region(t[:clause.start + (m.start() if m else 0)])
@@ -885,6 +894,9 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
     for m in re.finditer(r"\bthe (?P<side>left|right)(?:[ -]hand)? end\b", before):  # its
         if best is None or m.start() > best[0]:  # subject: 'the left end is for my laptop'
             best = (m.start(), "end", {"side": m.group("side")})
+    for m in re.finditer(r"\bthe (?P<side>left|right|back|front)(?:[ -]hand)? half\b", before):
+        if best is None or m.start() > best[0]:  # 'the left half has to stay empty'
+            best = (m.start(), "half", {"half": m.group("side")})
     return (best[1], best[2], best[0]) if best else None
 
 
@@ -1382,6 +1394,9 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
     """The reference a binary phrase names: the next group, or a person ('me', 'us')."""
     gap = t[phrase_end:nxt.start] if nxt is not None else None
     it = re.match(r"\s*(?:it|that|this one|that one)\b", t[phrase_end:clause.end])
+    if it and nxt is not None and nxt.start == phrase_end + it.end() - len(nxt.text) and (
+            not set(nxt.objects) & set(wish.objects)):
+        it = None  # the pronoun's own reading ('both candles in front of *it*': the vase)
     if it and previous is not None:  # 'the snacks next to it': the last thing named
         wish.targets = [n for n in previous.objects if n not in wish.objects]
         wish.span = (wish.span[0], phrase_end + it.end())

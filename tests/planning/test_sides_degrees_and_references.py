@@ -370,3 +370,16 @@ def test_heldout5_kinds_a_third_kept_empty_a_patch_cleared_every_thing_and_my_ha
     assert (w.objects, w.targets) == (["watch"], ["lipstick"])
     p = api.plan("study", "Reckon the mug'd be better just behind the mouse, mate", STUDY)
     assert wishes(p, "behind") and not p.warnings
+
+
+def test_it_after_a_group_is_the_one_thing_named_and_a_half_said_to_stay_empty_is_kept_clear():
+    p = api.plan("coffee", "The vase is much taller than the candles, so I'd like both candles "
+                 "standing in front of it", COFFEE)
+    (w,) = wishes(p, "front")
+    assert (w.objects, w.targets) == (["candle_1", "candle_2"], ["vase"])
+    p = api.plan("dining", "Could you shift both place settings over to the right-hand half? The "
+                 "left half has to stay completely empty.", DINING_TWO)
+    (half,) = wishes(p, "half")
+    assert half.detail["half"] == "right" and set(half.objects) == set(DINING_TWO)
+    (clear,) = wishes(p, "clear_region")
+    assert clear.detail.get("half") == "left"
