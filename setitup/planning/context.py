@@ -257,6 +257,8 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
     places stay where it puts them. 'That end' is that end of the table."""
     side = u._seat_said
     if side not in ("left", "right") or len(seats) != 1 or not seat.mid_edge:
+        for wish in u._wishes:  # 'that end' with no end named before nor sat at: an end
+            wish.detail.pop("that", None)
         return seat, seats
     length = seat.table.length
     moved = replace(seat, offset=length / 6 if side == "left" else 5 * length / 6)
