@@ -492,38 +492,22 @@ _DEMONSTRATIVE = (r"\b(?:put|lay|place|move|stand|set|pop|stick|leave|shift|push
                   r"(?:on|in|to|at|behind|beside|next|by|near)\b)")
 
 
-class _Said:
-    """A pronoun's match: where it is and what it says (``re.Match``'s view of it)."""
-
-    def __init__(self, start: int, end: int, text: str):
-        self._span, self._text = (start, end), text
-
-    def start(self) -> int:
-        return self._span[0]
-
-    def end(self) -> int:
-        return self._span[1]
-
-    def group(self, _index: int = 0) -> str:
-        return self._text
-
-
-def _pronoun_matches(t: str) -> list:
-    """The pronouns of ``t``: it, them, the other one, ..., and a demonstrative a verb of
-    placing moves."""
-    said = [*re.finditer(_PRONOUN, t), *(_Said(m.start("d"), m.end("d"), m.group("d"))
-                                         for m in re.finditer(_DEMONSTRATIVE, t))]
-    return sorted(said, key=lambda m: m.start())
+def _pronoun_matches(t: str) -> list[tuple[int, int, str]]:
+    """``(start, end, text)`` of the pronouns of ``t``: it, them, the other one, ..., and a
+    demonstrative a verb of placing moves."""
+    said = [(m.start(), m.end(), m.group(0)) for m in re.finditer(_PRONOUN, t)]
+    said += [(m.start("d"), m.end("d"), m.group("d")) for m in re.finditer(_DEMONSTRATIVE, t)]
+    return sorted(said)
 
 
 def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Group]:
     """``mentions`` with each pronoun added as a mention of the objects it stands for: the
     last group named before it ('the other one': the rest of that group's kind)."""
     out = list(mentions)
-    for m in _pronoun_matches(t):
-        if any(g.start <= m.start() < g.end for g in out):
+    for at, stop, said in _pronoun_matches(t):
+        if any(g.start <= at < g.end for g in out):
             continue
-        before = [g for g in out if g.end <= m.start() and g.objects != everything]
+        before = [g for g in out if g.end <= at and g.objects != everything]
         if not before:
             continue
         # the last thing spoken of, not the last one something was put against ('the
@@ -532,31 +516,31 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             r"\b(?:in|with|among|amongst|inside|into|from)\s+(?:" + _DET + r"\s+)*$",
             t[:g.start])]  # 'a dessert spoon in with the cutlery': the spoon is spoken of
         subjects = [g for g in before if g not in targets]
-        if _target_of(t, m.start()) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
-                                                  r"with)\s+$", t[:m.start()]):
+        if _target_of(t, at) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
+                                    r"with)\s+$", t[:at]):
             subjects = targets  # 'close to my plate, no more than 30cm from *it*'
         pool = subjects or before
-        if re.fullmatch(r"\s*it", m.group(0)):  # 'both candles in front of *it*': one thing
+        if re.fullmatch(r"\s*it", said):  # 'both candles in front of *it*': one thing
             pool = [g for g in pool if len(g.objects) == 1] or [
                 g for g in before if len(g.objects) == 1] or pool
-        if re.fullmatch(r"\s*(?:them|they|those|these)", m.group(0)):  # 'with the vase
+        if re.fullmatch(r"\s*(?:them|they|those|these)", said):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
             pool = [g for g in pool if len(g.objects) > 1] or [
                 g for g in before if len(g.objects) > 1] or pool
         last = max(pool, key=lambda g: g.end)
         names = list(last.objects)
-        if m.group(0).strip() == "one":  # 'two books. one goes ...': the first of them
+        if said.strip() == "one":  # 'two books. one goes ...': the first of them
             if len(names) < 2:
                 continue
             names = names[:1]
-        elif "other" in m.group(0):
+        elif "other" in said:
             named = {n for g in before[:-1] for n in g.objects} if len(before) > 1 else set()
             kinds = {_kind_of(n) for n in last.objects}
             rest = [n for n in everything if _kind_of(n) in kinds and n not in last.objects]
             names = rest or [n for n in last.objects if n not in named][1:] or names
-        start = m.start() + len(m.group(0)) - len(m.group(0).lstrip())
-        out.append(Group(start, m.end(), names, m.group(0).strip()))
+        start = at + len(said) - len(said.lstrip())
+        out.append(Group(start, stop, names, said.strip()))
     return sorted(out, key=lambda g: g.start)
 
 
