@@ -187,10 +187,10 @@ def read_room_between(t: str, clauses: list[Clause], groups: list[Group],
         stop = (refs[1] if len(refs[0].objects) < 2 and len(refs) > 1 else refs[0]).end
         detail: dict = {"said": "room", "at_least": NEAR}
         span_end = stop
-        for later in (t[stop:clause.end], *(
-                [t[clauses[i + 1].start:clauses[i + 1].end]] if i + 1 < len(clauses) else [])):
-            base = stop if later == t[stop:clause.end] else clauses[i + 1].start
-            big = re.search(_AS_BIG, later)
+        spans = [(stop, clause.end)] + ([(clauses[i + 1].start, clauses[i + 1].end)]
+                                         if i + 1 < len(clauses) else [])
+        for base, last in spans:  # its size: in this clause, after the two, or the next one
+            big = re.search(_AS_BIG, t[base:last])
             if big:
                 named = [g for g in groups if base + big.end() <= g.start < base + big.end() + 12]
                 if named:
