@@ -95,6 +95,9 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "extreme": {"description": "the object further toward the side than anything else on "
                 "the table (its centre beyond every other's), as the speaker sees it",
                 "parameters": {"side": _SIDES[:4]}},
+    "turned": {"description": "the objects turned so their long side runs along the table's "
+               "width or its depth (quarter: a quarter turn from how they lie unturned)",
+               "parameters": {"axis": ("width", "depth", "quarter")}},
     "shift": {"description": "the objects moved from where the family would put them: "
               "forward (toward the speaker's edge), closer (to the speaker), away, left, "
               "right, or toward the centre, by a clear margin", "parameters": {"dir": (

@@ -332,10 +332,48 @@ def _edge(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return _all(w.objects, one)
 
 
+def long_axis(axis: str, size) -> int:
+    """The table axis (0 its width, 1 its depth) a ``turned`` wish asks the long side of a
+    thing of ``size`` (its footprint unturned) along: 'quarter' is the one it does not lie
+    along unturned."""
+    if axis == "quarter":
+        return 1 if float(size[0]) >= float(size[1]) else 0
+    return 1 if axis == "depth" else 0
+
+
+def lies_along(size, theta: float) -> int:
+    """The table axis the long side of a thing of ``size`` turned ``theta`` lies along."""
+    along_x = abs(np.cos(theta)) >= abs(np.sin(theta))
+    return (0 if along_x else 1) if float(size[0]) >= float(size[1]) else (1 if along_x else 0)
+
+
+#: How far a turned thing's long side may be off the axis asked (radians, 10 degrees).
+TURN_TOLERANCE = np.radians(10)
+
+
+def _turned(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """The long side along the axis asked, within ``TURN_TOLERANCE``."""
+    def one(o: str) -> tuple[bool, str]:
+        size, theta = s.size(o), float(s.pose(o)[2])
+        want = long_axis(w.detail.get("axis", "quarter"), size)
+        target = 0.0 if (want == 0) == (float(size[0]) >= float(size[1])) else np.pi / 2
+        off = abs((theta - target + np.pi / 2) % np.pi - np.pi / 2)
+        names = ("width", "depth")
+        return off <= TURN_TOLERANCE, (f"long side along the {names[lies_along(size, theta)]} "
+                                       f"(asked the {names[want]}; {np.degrees(theta):.0f} deg)")
+
+    return _all(w.objects, one)
+
+
 def _clear_edges(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Every edge at least ``at_least`` away ('a foot in from every edge'), else the near
+    distance."""
+    least = float(w.detail.get("at_least", s.near))
+    said = f" (asked {w.detail['said']})" if w.detail.get("said") else ""
+
     def one(o: str) -> tuple[bool, str]:
         gap = float(s.edge_gaps(o).min())
-        return gap >= s.near, f"{_fmt(gap)} from the nearest edge"
+        return gap >= least, f"{_fmt(gap)} from the nearest edge{said}"
 
     return _all(w.objects, one)
 
@@ -975,7 +1013,7 @@ def predicates() -> dict[str, Check]:
         "half": _half, "corner": _corner, "fraction": _fraction, "centre": _centre,
         "clear_region": _clear_region,
         "centreline": _centreline,
-        "end": _end, "edge": _edge, "clear_edges": _clear_edges,
+        "end": _end, "edge": _edge, "clear_edges": _clear_edges, "turned": _turned,
         "clear_centre": _clear_centre, "not_on": _relative(_not_on),
         # a thing on a group ('on top of the magazines') lies on one of them, the top one
         "on": _relative(_on, any_target=True),

@@ -15,7 +15,9 @@ Five shapes cover the kinds so far:
   centre: halves, corners, thirds, ends, as the speaker sees the table;
 - ``NearerTerm``: an object nearer a target (or a person's place) than every other;
 - ``BeyondTerm``: an object further toward a side than every other;
-- ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit").
+- ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit");
+- ``TurnTerm``: an object turned to a right angle asked ("lay the knife crossways"), the one
+  term whose gradient turns an object (``turns``) rather than moving it.
 """
 
 from __future__ import annotations
@@ -170,16 +172,36 @@ class ShiftTerm:
         return np.maximum(0.0, self.least - moved)
 
 
+@dataclass(frozen=True)
+class TurnTerm:
+    """Object ``a`` at angle ``angle`` or half a turn from it (radians): how far its angle is
+    off, as the sine of the difference, so the pull is toward the nearer of the two."""
+
+    a: int
+    angle: float
+
+    def moves(self) -> tuple[int, ...]:
+        return ()
+
+    def turns(self) -> tuple[int, ...]:
+        return (self.a,)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        return np.abs(np.sin(x[:, self.a, 2] - self.angle))
+
+
 def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
                 weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
     central differences (``step``) in the positions of each term's objects: one violation
-    call per term, the poses as they are and each position bumped up and down."""
+    call per term, the poses as they are and each position (or, for a term that ``turns``
+    an object, its angle) bumped up and down."""
     energy = np.zeros(len(x))
     grad = np.zeros_like(x)
     c = len(x)
     for term in terms:
-        moves = [(obj, axis) for obj in term.moves() for axis in (0, 1)]
+        moves = [(obj, axis) for obj in term.moves() for axis in (0, 1)] + [
+            (obj, 2) for obj in getattr(term, "turns", tuple)()]
         batch = np.repeat(x[None], 1 + 2 * len(moves), axis=0)
         for k, (obj, axis) in enumerate(moves):
             batch[1 + 2 * k, :, obj, axis] += step
@@ -215,8 +237,11 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
                                     at_least=detail.get("at_least")))  # 'away_from(a, b, 0.4)'
         elif kind == "distance":
             out += _distance(w, objs, index)
+        elif kind == "turned":
+            out += [_turn(o, w.detail.get("axis", "quarter"), scene) for o in objs]
         elif kind == "clear_edges":
-            out += [DistanceTerm(o, edge=e, at_least=near + AIM) for o in objs for e in range(4)]
+            least = float(detail.get("at_least", near))
+            out += [DistanceTerm(o, edge=e, at_least=least + AIM) for o in objs for e in range(4)]
         elif kind == "edge":
             e = ("left", "right", "front", "back").index(detail.get("table_edge", "front"))
             out += [DistanceTerm(o, edge=e, at_most=max(0.0, near - AIM)) for o in objs]
@@ -240,6 +265,15 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
     return tuple(out)
+
+
+def _turn(o: int, axis: str, scene: Scene) -> TurnTerm:
+    """The angle that lays object ``o``'s long side along the axis asked."""
+    from setitup.wishes import long_axis
+
+    size = scene.objects[o].size
+    along_x = float(size[0]) >= float(size[1])
+    return TurnTerm(o, 0.0 if (long_axis(axis, size) == 0) == along_x else float(np.pi / 2))
 
 
 def _distance(w, objs: list[int], index: dict[str, int]) -> list[WishTerm]:

@@ -187,7 +187,7 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
 
 #: Kinds no relation says, kept as a check on the layout (moved from the family's place;
 #: further some way than another thing).
-_JUDGED = {"shift", "beyond"}
+_JUDGED = {"shift", "beyond", "turned"}
 
 
 def _judged(wish) -> bool:
@@ -269,6 +269,26 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
     return moved, [moved]
 
 
+def _seated_elsewhere(u: Understanding, seats: list[Seat]) -> None:
+    """'My flatmate sits at the left end of the desk ... the laptop in front of her': where a
+    family seats no one at that side, what is put by someone else who sits at an end goes in
+    the front corner at that end, and by someone on the far side, at the middle of the far
+    edge (``Understanding._other_seat``). Where the family seats them, it is their seat."""
+    side = u._other_seat
+    if side not in ("left", "right", "back") or any(s.edge == side for s in seats):
+        return  # (seated by the family there: it lays their things at their seat)
+    for wish in u._wishes:
+        if "other" not in wish.people or wish.targets or wish.kind not in (
+                "front", "next", "reach", "front_of_person"):
+            continue
+        wish.people = []
+        if side == "back":
+            wish.kind, wish.detail = "half", {**wish.detail, "half": "back", "far": "at",
+                                              "centred": "yes"}
+        else:
+            wish.kind, wish.detail = "corner", {**wish.detail, "fb": "near", "lr": side}
+
+
 def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat],
            dominant: str, planner: str = "offline", anchors: list[str | None] | None = None
            ) -> Plan:
@@ -283,6 +303,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     explicit, moved = [], set()
     family = {g.key() for g in builder.relations}
     seat, seats = _seat_at_an_end(u, seat, seats)
+    _seated_elsewhere(u, seats)
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
     seated = next((side for side, kind in u.room.items() if kind == "seat"), None)

@@ -167,6 +167,12 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:in|at|on|to) the (?:(?P<fside>left|right|back|front|far|near|rear|top|bottom)(?:most)? |"
      r"(?P<mid>middle|centre|center|central) )(?P<part>third|quarter|fifth)(?: of the "
      r"(?:table|desk))?", "fraction", False),
+    (r"(?:(?:well|far|further|safely|right|a (?:good )?(?:bit|way)) )?(?:(?:away|back|in) from|"
+     r"clear of|out of reach of|not (?:too )?(?:near|close to)|nowhere near) (?:(?:every|each|"
+     r"any|all(?: (?:four|4|of the|the))?) (?:edges?|sides?|borders?)|the (?:edges|sides|"
+     r"borders)|the edge"
+     r"(?! of (?:the|my|his|her|its|their) (?!table|desk)))(?: of the (?:\w+ )?(?:table|desk))?",
+     "clear_edges", False),
     (r"(?:(?:well|far|further) )?(?:away|back) from (?:the (?P<half>back|front|left|right|rear)"
      r"(?:[ -]hand)?(?: edge| side| end| half| of the (?:\w+ )?(?:table|desk))?|(?P<mine>my|our) "
      r"(?:side|end|edge|place|seat)(?: of the (?:\w+ )?(?:table|desk))?)", "half_other", False),
@@ -275,6 +281,7 @@ NEGATED: dict[str, str | None] = {
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
+    "turned": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -323,7 +330,9 @@ PERSON = (r"\b(?P<p>me|myself|us|ourselves|(?:my|our) (?:place|seat|setting|spot
           r"person|guest)|the (?:diners|guests|people|kids|children|adults)|"
           r"(?:my|our|the) (?:wife|husband|partner|girlfriend|boyfriend|friend|son|daughter|"
           r"kid|child|baby|toddler|mum|mom|dad|mother|father|guest|sister|brother)"
-          r"(?:'s (?:place|seat|setting|spot|chair))?|him|her|them)\b")
+          r"(?:'s (?:place|seat|setting|spot|chair))?|(?:his|her|their) (?:place|seat|setting|"
+          r"spot|chair)|where (?:he|she|they) (?:sits?|is sitting|are sitting|'s sitting|works?|"
+          r"is|are)|him|her|them)\b")
 
 
 @dataclass
@@ -580,14 +589,20 @@ def person_at(text: str) -> tuple[str, int] | None:
 #: A clause that tells of a mishap that keeps happening ('I keep catching it with my sleeve',
 #: 'i always lose it on there', 'we tend to knock it over'): why a wish was made, asking for
 #: no place of its own, so no wish is read in it (understanding's reason reader excuses it).
-MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|you|(?:my|our|"
-          r"the) (?:\w+-year-old|toddler|baby|kid|kids|child|children|son|daughter|cat|cats|dog|"
-          r"dogs|puppy|kitten|husband|wife|partner|flatmate|roommate|little one))"
+MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|you|(?:(?:we've "
+          r"got|we have|we've|i have|i've got|there's) )?(?:my|our|the|a|an) (?:\w+-year-old|"
+          r"toddler|baby|kid|kids|child|children|son|daughter|cat|cats|dog|dogs|puppy|kitten|"
+          r"labrador|spaniel|terrier|pup|pet|parrot|rabbit|husband|wife|partner|flatmate|"
+          r"roommate|little one)(?: whose \w+| who| that)?)"
           r"(?:'ve)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
           r" (?:(?:keep|kept|keeps|tend to|tends to|end up|ends up) |(?:always|often|usually|"
           r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
           r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
-          r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe)\w*\b")
+          r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe|clear|sweep|swish|wag|patrol|"
+          r"prowl|jump|climb|does laps|do laps)\w*\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my |that |this |it )?[\w ]{0,30}?\b"
+          r"(?:looks?|seems?) (?:a bit |really |so |pretty |rather |kind of |a little )?(?:daft|"
+          r"silly|odd|weird|wrong|messy|untidy|awkward|strange|funny|off|rubbish)\b")
 
 
 def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: list,
@@ -598,7 +613,8 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         if re.search(MISHAP, t[clause.start:clause.end].strip(" ,")):
             continue  # 'i always lose it on there': a reason, not a place
         inside = [g for g in groups if clause.start <= g.start < clause.end]
-        out += _whole_table(t, clause, negated, everything)
+        whole = _whole_table(t, clause, negated, everything)
+        before = len(out)
         for i, g in enumerate(inside):
             nxt = inside[i + 1] if i + 1 < len(inside) else None
             previous = next((h for h in reversed(groups) if h.end <= g.start
@@ -617,6 +633,10 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                 _except(t, clause, wish, inside)
                 out.append(wish)
                 wish = _and_then(t, clause, g, wish, inside, negated, sizes, previous)
+        own = [w for w in out[before:] if w.kind in ("clear_edges", "clear_centre")]
+        out += [w for w in whole if not any(o.kind == w.kind and o.span[0] < w.span[1]
+                                            and w.span[0] < o.span[1] for o in own)]
+        out += _turned(t, clause, groups, out)
         out += _nothing_else(t, clause, out, everything)
         out += _nothing_beyond(t, clause, inside)
         out += _fronted_holder(t, clause, inside, negated)
@@ -882,6 +902,80 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
         if best is None or m.start() > best[0]:  # 'the left half has to stay empty'
             best = (m.start(), "half", {"half": m.group("side")})
     return (best[1], best[2], best[0]) if best else None
+
+
+#: How a thing is turned: its long side along the table's width ('crossways', 'sideways',
+#: 'parallel to my edge', 'runs left to right'), along its depth ('front to back', 'runs
+#: away from the sofa', 'pointing at me'), or a quarter turn from how it lies ('rotate it
+#: by ninety degrees', 'turned a quarter turn', 'lengthways'): ``turned`` wishes.
+_ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)|"
+           r"(?:from )?left to right|(?:from )?right to left|side to side|"
+           r"parallel (?:to|with) (?:my|our|the (?:front|near|back|far)) edge(?: of the (?:\w+ )?"
+           r"(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
+_DEPTH = (r"(?:from )?(?:the )?front to (?:the )?back|(?:from )?(?:the )?back to (?:the )?front|"
+          r"away from (?:me|us|the (?:sofa|couch|settee|chair))|towards? (?:me|us)|"
+          r"end ?on|(?:pointing|poking|sticking)(?: out)? (?:at|towards?) (?:me|us)|"
+          r"parallel (?:to|with) the (?:left|right|side) (?:edge|end)s?")
+_QUARTER = (r"(?:by )?(?:90|ninety)(?: ?(?:degrees?|deg|°))?|a quarter(?:[ -]turn)?|"
+            r"(?:a )?quarter[ -]turn|length ?ways|length ?wise|(?:the )?other way(?: round)?|"
+            r"round|around")
+_TURN_VERB = r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|twisted|swivel)"
+_LIE = (r"(?:lie|lies|lying|laid|lay|sit|sits|go|goes|be|placed|set|run|runs|running|face|faces|"
+        r"facing|point|points|pointing|turned|rotated)")
+_LONG = r"(?:its|the|their) long(?:er)? (?:side|edge|axis|end|way)s?"
+
+
+def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) -> list[Wish]:
+    """'Could the knife lie crossways', 'rotate the laptop by ninety degrees', 'turn the tray
+    lengthways, so its long side runs away from the sofa', 'could it be turned a quarter turn
+    so it runs left to right': a ``turned`` wish (detail ``axis``: width, depth, or quarter:
+    a quarter turn from how the thing lies). Said of the thing named before the words, else
+    the one turned or named last."""
+    text = t[clause.start:clause.end]
+    out: list[Wish] = []
+    found = []
+    for axis, words in (("width", _ACROSS), ("depth", _DEPTH), ("quarter", _QUARTER)):
+        lead = (_TURN_VERB + r"\b(?:\s+(?:it|them|this|that|\w+(?:\s+\w+)?))??\s+(?:" + words + r")"
+                if axis == "quarter" else
+                r"(?:" + _LONG + r"\s+(?:(?:must|should|can|could|will|would|to)\s+)?(?:go|goes|"
+                r"run|runs|running|point|points|lie|lies|be)\s+|" + _LIE + r"\s+|" + _TURN_VERB
+                + r"\s+(?:\w+\s+)??(?:so (?:that )?(?:it|they) (?:runs?|goes?|lies?|points?)\s+)?)"
+                r"(?:(?:right|straight|neatly|nicely)\s+)?(?:" + words + r")")
+        for m in re.finditer(r"\b(?:" + lead + r")\b", text):
+            found.append((clause.start + m.start(), clause.start + m.end(), axis))
+        alone = re.match(r"\s*(?:" + words + r")\b", text) if axis != "quarter" else None
+        if alone and earlier and earlier[-1].kind == "turned":  # ', parallel to my edge'
+            found.append((clause.start + alone.start(), clause.start + alone.end(), axis))
+    if not found:
+        return out
+    found.sort()
+    taken: list[tuple[int, int, str]] = []
+    for a, b, axis in found:  # the widest saying at each place
+        if taken and a < taken[-1][1]:
+            if axis != "quarter" and taken[-1][2] == "quarter":
+                taken[-1] = (taken[-1][0], max(b, taken[-1][1]), axis)
+            continue
+        taken.append((a, b, axis))
+    for a, b, axis in taken:
+        named = [g for g in groups if g.objects and g.start < b and g.end > clause.start
+                 and g.start >= clause.start]
+        inside = [g for g in named if a <= g.start < b]
+        before = [g for g in groups if g.end <= a and g.objects]
+        subject = (inside[0] if inside else named[0] if named and named[0].start < a
+                   else before[-1] if before else None)
+        if subject is None or len(subject.objects) > 3:
+            continue
+        start = min(a, subject.start) if subject.start >= clause.start else a
+        wish = Wish("turned", list(subject.objects), t[start:b].strip(), (start, b),
+                    detail={"axis": axis}, negated=bool(re.search(
+                        r"\b(?:instead of|rather than|not|never|no longer|isn't|doesn't)\s+$",
+                        t[max(clause.start, a - 16):a])))
+        if wish.negated:  # 'instead of pointing towards me': the other way
+            wish.negated, wish.detail["axis"] = False, {"width": "depth", "depth": "width"}.get(
+                axis, axis)
+            wish.detail["converse_of"] = "turned"
+        out.append(wish)
+    return out
 
 
 def _nothing_else(t: str, clause: Clause, wishes: list[Wish], everything: list[str]
@@ -1477,7 +1571,8 @@ def _whole_table(t: str, clause: Clause, negated: list, everything: list[str]) -
     text = t[clause.start:clause.end]
     out = []
     area = {"centre": r"(?:middle|centre|center)(?: of the (?:\w+ )?(?:table|desk))?",
-            "edges": r"(?:edges?|sides?|borders?|rim)(?: of the (?:\w+ )?(?:table|desk))?"}
+            "edges": r"(?:edges?|sides?|borders?|rim)(?: of the (?:\w+ )?(?:table|desk))?"
+                     r"(?! of (?:the|my|his|her|its|their|our|your) )"}
     for name, region in area.items():
         kind = "clear_centre" if name == "centre" else "clear_edges"
         patterns = [

@@ -25,6 +25,14 @@ from setitup.robot import SCALE
 from setitup.vocabulary import active
 
 _EDGE = r"(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|side)"
+#: Every edge at once: 'from every edge', 'in from all four edges of the desk', 'any side'.
+EVERY_EDGE = (r"(?:every|each|any|all(?: (?:four|4|of the|the))?|the) (?:edges?|sides?|borders?)"
+              r"(?: of the (?:\w+ )?(?:table|desk))?")
+#: No other thing within a measure of one: 'nothing closer than about 10 cm', 'nothing within
+#: 5 centimetres of it', 'no one thing nearer than a hand to the plate'.
+_NOTHING_WITHIN = (r"\b(?:nothing|no(?:thing)? (?:else|other things?|objects?|clutter))\s+"
+                   r"(?:(?:any|at all|else)\s+)?(?:(?:closer|nearer)\s+than|within)"
+                   r"(?:\s+(?:about|around|roughly|some|approximately))?\s*$")
 _NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|half a|" \
           r"one and a half|a couple of|a couple|a few"
 
@@ -79,9 +87,10 @@ def _limit(before: str, after: str) -> tuple[str, int, int]:
     return "about", 0, 0  # 'the mug 30cm from the laptop
 
 
-def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]
-                  ) -> list[Wish]:
-    """The distance wishes of one clause."""
+def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
+                  everything: list[str] = ()) -> list[Wish]:
+    """The distance wishes of one clause (``everything``: the scene's objects, what 'nothing
+    within 5 cm of it' keeps away)."""
     text = t[clause.start:clause.end]
     out = []
     for m in re.finditer(_measure_pattern(), text):
@@ -103,10 +112,37 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         subject = [g for g in inside if g.end <= start]
         refs = [g for g in inside if g.start >= end]
         edge = re.search(r"^[\w\s']*?\b(?:from|of|off|to|by)\s+" + _EDGE, after)
+        every = re.match(r"(?:\s+(?:in|away|back|clear))?\s+(?:from|of|off)\s+" + EVERY_EDGE,
+                         after)
+        room = re.search(_NOTHING_WITHIN, before)
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
         last = earlier[-1] if earlier else None
         objects = (subject[0].objects if subject else last.objects if last else [])
         stop = end
+        if every and objects:  # 'at least a foot in from every edge': clear of all four
+            first = subject[0].start if subject else start
+            stop = end + every.end()
+            stop += _limit_after(t[stop:clause.end])
+            out.append(Wish("clear_edges", list(objects), t[first:stop].strip(), (first, stop),
+                            detail={"said": m.group(0), "at_least": round(units, 4),
+                                    "metres": round(value, 4)}))
+            continue
+        if room:  # 'nothing within 5 centimetres of it': room round one thing
+            wish = _room_round(t, clause, groups, earlier, everything,
+                               clause.start + room.start(), end, {
+                                   "said": m.group(0), "at_least": round(units, 4),
+                                   "metres": round(value, 4)})
+            if wish is not None:
+                out.append(wish)
+                continue
+        if last is not None and last.kind == "clear_edges" and not refs and not subject and \
+                re.match(r"\s+in\b", after):  # '... from all four edges. 10 cm in, minimum'
+            stop = end + re.match(r"\s+in\b", after).end()
+            stop += _limit_after(t[stop:clause.end + 12])
+            out.append(Wish("clear_edges", list(last.objects), t[start:stop].strip(),
+                            (start, stop), detail={"said": m.group(0), "at_least": round(
+                                units, 4), "metres": round(value, 4)}))
+            continue
         if zone or (edge and not subject and not last):  # 'leave the first 40cm ... empty'
             which = (zone or edge).group("edge")
             everything = sorted({n for g in groups for n in g.objects}) or objects
@@ -156,6 +192,39 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                         targets=targets, detail=detail))
     return out
+
+
+def _limit_after(rest: str) -> int:
+    """How much of ``rest`` a limit said after a measure takes (', minimum', 'at least')."""
+    said = re.match(r"\s*,?\s*(?:at (?:the very )?(?:least|most)|or (?:more|less)|minimum|min|"
+                    r"max(?:imum)?|tops)\b", rest)
+    return said.end() if said else 0
+
+
+def _room_round(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
+                everything: list[str], first: int, end: int, detail: dict) -> Wish | None:
+    """'(room round the plate -) nothing closer than about 10 cm on any side', 'nothing
+    within 5 centimetres of it': every other thing at least that far from one. The one is
+    named after the measure ('of it', 'to the plate'), else the last thing named before it
+    in the sentence, else the last wish's."""
+    after = t[end:clause.end]
+    of = re.match(r"\s*(?:of|to|from|round|around)\s+", after)
+    named = next((g for g in groups if of and g.start == end + of.end()), None)
+    sentence = max(t.rfind(c, 0, first) for c in ".!?") + 1
+    before = [g for g in groups if sentence <= g.start and g.end <= first]
+    objects = (named.objects if named else before[-1].objects if before
+               else earlier[-1].objects if earlier else [])
+    if not objects:
+        return None
+    stop = named.end if named else end
+    tail = re.match(r"\s*,?\s*(?:(?:on|from) (?:any|every|each|all|either) sides?|all (?:the way )?"
+                    r"(?:round|around)(?: (?:it|them))?|(?:round|around) (?:it|them))\b",
+                    t[stop:clause.end])
+    stop += tail.end() if tail else 0
+    start = min(first, before[-1].start if before and not named else first)
+    others = [n for n in everything if n not in objects]
+    return Wish("distance", list(objects), t[start:stop].strip(), (start, stop),
+                targets=others, detail={**detail, "round": True})
 
 
 #: Room left between two things: 'leave room between the keyboard and the laptop', 'keep a

@@ -109,6 +109,7 @@ class Understanding(BaseModel):
     _hand: Any = PrivateAttr(default=None)
     _speaker: bool = PrivateAttr(default=False)
     _seat_said: str | None = PrivateAttr(default=None)  # the edge the speaker sits at
+    _other_seat: str | None = PrivateAttr(default=None)  # the edge someone else sits at
     #: where along the long sides the places go: every place toward that end ('both places
     #: down at the left end'), or the other place moved along that way ('the other place on
     #: the far side but moved along to the right'): ``("all" | "other", "left" | "right")``
@@ -841,7 +842,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         o.name: (float(o.size[0]), float(o.size[1])) for o in scene.objects})
     for clause in parts:  # quantities: 'no more than 30cm from it'
         wishes += [w for w in measures.read_measures(t, clause, groups, [
-            w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"])
+            w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"], everything)
             if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
     wishes += gaps
     seated = [m.span() for m in re.finditer(SPEAKER_SEAT, t)]
@@ -912,6 +913,11 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         total = max_people
     u.people_said = total
     u._count, u._hand, u._speaker = count, hand, speaker_present(t)
+    other = [m for m in re.finditer(OTHER_SEAT, t)
+             if not any(a <= m.start() < b for a, b in (x.span() for x in
+                                                        re.finditer(SPEAKER_SEAT, t)))]
+    if other:
+        u._other_seat = _SEAT_EDGE[other[-1].group("lr") or other[-1].group("fb")]
     said = list(re.finditer(SPEAKER_SEAT, t))
     if said:
         u._seat_said = _SEAT_EDGE[said[-1].group("lr") or said[-1].group("fb")]
@@ -957,7 +963,17 @@ SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i
                 r"\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk|sofa|couch|"
                 r"settee|bench|stool))?")
 _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
-              "front": "front", "near": "front"}
+              "front": "front", "near": "front", "other": "back", "opposite": "back"}
+#: Where someone else sits: 'he always sits at the right-hand end of the table', 'she is
+#: sitting at the left end of it', 'my son sits on the floor on the far side', 'my husband
+#: uses the right end of the dressing table' (``Understanding._other_seat``).
+OTHER_SEAT = (r"\b(?P<who>he|she|they|(?:my|our|the) (?!place|seat|setting)[a-z]+)\s+(?:(?:always|"
+              r"usually|normally|often|mostly|generally|tends? to|will|'ll|would|likes to)\s+)?"
+              r"(?:sits?|is sitting|'s sitting|are sitting|is sat|'s sat|sitting|be sitting|be sat|"
+              r"uses?|works?|is|'s)\s+(?:on the floor\s+|in the mornings\s+|there\s+)?(?:(?:down|"
+              r"over|up|right)\s+)?(?:(?:at|on|by|along|near|from)\s+)?(?:the\s+)?(?:(?P<lr>left|"
+              r"right)(?:[- ]hand)?\s+(?:end|edge|side)|(?P<fb>far|back|other|opposite)\s+(?:side|"
+              r"end|edge))(?:\s+of\s+(?:the\s+(?:\w+\s+)?(?:table|desk|sofa|couch)|it))?")
 
 
 #: Words a reading of people uses beyond the count nouns: the speaker, ages, twins.
@@ -1091,7 +1107,13 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
 
     def seat(c: str) -> Reading | None:  # 'I'll sit at the left end'
         found = _spans(SPEAKER_SEAT, c)
-        return (f"you sit at the {u._seat_said}", found) if found and u._seat_said else None
+        if found and u._seat_said:
+            return f"you sit at the {u._seat_said}", found
+        found = _spans(OTHER_SEAT, c) + (_spans(
+            r"\b(?:in front of|at|by) (?:his|her|their) (?:chair|seat|stool)\b", c)
+            if u._other_seat else [])
+        return (f"someone else sits at the {u._other_seat}", found) if found and \
+            u._other_seat else None
 
     return [("people", people), ("handedness", handedness), ("seating", seating),
             ("seat", seat), ("seating", along),
@@ -1159,6 +1181,10 @@ def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
             p.handedness = "right"
     if speaker and u._seat_said:  # 'I'll sit at the left end' (planning.asked.seat_as_asked)
         persons[0].seat = u._seat_said
+    if u._other_seat:  # 'he always sits at the right-hand end': the first other unseated
+        other = next((p for p in persons if not p.speaker and p.seat is None), None)
+        if other is not None and (speaker or len(persons) > 1):
+            other.seat = u._other_seat
     u.persons = persons
     return persons
 
