@@ -119,9 +119,10 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "with ``only``, the middle across (or front to back) alone",
                "parameters": {"only": ("across", "depth")}},
     "centreline": {"description": "the objects on the table's centre line"},
-    "corner": {"description": "the objects in a corner, as the speaker sees it",
+    "corner": {"description": "the objects in a corner, as the speaker sees it ('apiece': "
+               "one of a group given a corner each)",
                "parameters": {"fb": ("back", "front", "far", "near", "top", "bottom"),
-                              "lr": _LR}},
+                              "lr": _LR, "apiece": ("yes",)}},
     "end": {"description": "the objects at a short end of the table (with ``from``: the end "
             "opposite the target's)",
             "parameters": {"side": ("left", "right", "far", "near", "other"),
@@ -146,10 +147,13 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                  "parameters": {"reverse": bool, "axis": ("width", "depth", "lateral", "out"),
                                          "first": str, "start": str}},
     "clear_region": {"description": "nothing in one half of the table (the objects in the "
-                     "other), or in an end's outer third or a corner (judged)",
+                     "other), or in an end's outer third or a corner, or in a patch of a size "
+                     "said (width by depth, table units, at the centre or by an edge; judged)",
                      "parameters": {"half": _SIDES, "side": _SIDES, "lr": _LR,
                                     "fside": (*_SIDES, "far", "near"),
-                                    "region": ("half", "end", "corner", "fraction")}},
+                                    "region": ("half", "end", "corner", "fraction", "patch"),
+                                    "at": ("centre", *_SIDES), "width": (0.0, 10.0),
+                                    "depth": (0.0, 10.0)}},
     "distance": {"description": "a measured distance: at most / at least / about a length "
                  "(table units of 0.32 m; ``metres`` says it in metres) from the target, "
                  "from an edge, or apart", "targets": 0, "parameters": _DISTANCE},

@@ -254,10 +254,61 @@ def _fraction(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return _all(w.objects, one)
 
 
+def patch_box(detail: dict, length: float, depth: float, dx: float = 0.0, dy: float = 0.0
+              ) -> tuple[float, float, float, float]:
+    """The box a ``patch`` kept clear covers (table units): ``width`` by ``depth`` at its
+    ``at`` (centre: the table's centre; front, back: the middle of that edge; left, right:
+    the middle of that end), moved by ``dx``, ``dy``."""
+    w, d = float(detail.get("width", 0.0)), float(detail.get("depth", 0.0))
+    at = detail.get("at", "centre")
+    cx = {"left": w / 2, "right": length - w / 2}.get(at, length / 2) + dx
+    cy = {"front": d / 2, "back": depth - d / 2}.get(at, depth / 2) + dy
+    return (cx - w / 2, cy - d / 2, cx + w / 2, cy + d / 2)
+
+
+def patch_boxes(detail: dict, length: float, depth: float, steps: int = 9
+                ) -> list[tuple[float, float, float, float]]:
+    """The boxes a patch kept clear may take (``patch_box``): where it was said, moved up to
+    a sixth of the table each way along its edge (or each way from the centre), in
+    ``steps`` steps, those within the table."""
+    at = detail.get("at", "centre")
+    free_x = length / 6 if at in ("centre", "front", "back") else 0.0
+    free_y = depth / 6 if at in ("centre", "left", "right") else 0.0
+    boxes = [patch_box(detail, length, depth, float(dx), float(dy))
+             for dx in np.linspace(-free_x, free_x, steps)
+             for dy in np.linspace(-free_y, free_y, steps)]
+    inside = [b for b in boxes if b[0] >= -1e-9 and b[2] <= length + 1e-9 and b[1] >= -1e-9
+              and b[3] <= depth + 1e-9]
+    return list(dict.fromkeys(inside or boxes[len(boxes) // 2:len(boxes) // 2 + 1]))
+
+
+def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'An empty bit in the middle, at least 50cm across and 30cm deep', 'a strip along the
+    front edge about 60 cm long and 20 cm deep': one of the boxes that size where it was
+    said (``patch_boxes``) that no footprint enters."""
+    at, said = w.detail.get("at", "centre"), w.detail.get("said", "")
+    boxes = [geometry.corners(s.size(o), s.pose(o)) for o in w.objects if o in s.objects]
+
+    def empty(box) -> bool:
+        x0, y0, x1, y1 = box
+        return not any(pts[:, 0].max() > x0 and pts[:, 0].min() < x1 and pts[:, 1].max() > y0
+                       and pts[:, 1].min() < y1 for pts in boxes)
+
+    for box in patch_boxes(w.detail, s.W, s.D):
+        if empty(box):
+            return True, (f"{_fmt(box[2] - box[0])} x {_fmt(box[3] - box[1])} clear at the "
+                          f"{at} ({said})")
+    return False, f"no clear {_fmt(float(w.detail.get('width', 0)))} x " \
+                  f"{_fmt(float(w.detail.get('depth', 0)))} at the {at} ({said})"
+
+
 def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'don't put anything there' (the left end, the back half, a corner): no footprint in
-    that region (an end: its outer third; a corner: the outer half of its side)."""
+    that region (an end: its outer third; a corner: the outer half of its side); a patch of
+    a size said (``_patch``)."""
     region = w.detail.get("region")
+    if region == "patch":
+        return _patch(w, s)
     side = w.detail.get("half") or w.detail.get("side") or w.detail.get("lr") or \
         w.detail.get("fside")
     side = {"far": "back", "near": "front", "rear": "back"}.get(side or "", side)

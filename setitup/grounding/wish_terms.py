@@ -190,6 +190,32 @@ class TurnTerm:
         return np.abs(np.sin(x[:, self.a, 2] - self.angle))
 
 
+@dataclass(frozen=True)
+class PatchTerm:
+    """A patch of the table kept clear ("an empty bit in the middle, 50cm across"): every
+    footprint of ``objects`` outside one of ``boxes`` ``(x0, y0, x1, y1)`` (the patch where
+    it was said and moved some way along its edge or from the centre), by ``AIM``. Its
+    violation is, for the box that needs least, the sum of how far each footprint reaches
+    in along its shorter way out: the layout may leave any of them clear."""
+
+    objects: tuple[int, ...]
+    boxes: tuple[tuple[float, float, float, float], ...]
+
+    def moves(self) -> tuple[int, ...]:
+        return self.objects
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        idx = list(self.objects)
+        hx, hy = geometry.half_sides(sizes[idx], x[:, idx, 2])
+        cx, cy = x[:, idx, 0], x[:, idx, 1]
+        best = np.full(len(x), np.inf)
+        for x0, y0, x1, y1 in self.boxes:
+            into_x = np.minimum(cx + hx - x0, x1 - (cx - hx)) + AIM
+            into_y = np.minimum(cy + hy - y0, y1 - (cy - hy)) + AIM
+            best = np.minimum(best, np.maximum(0.0, np.minimum(into_x, into_y)).sum(1))
+        return best
+
+
 def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
                 weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
@@ -256,6 +282,11 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _regions(w, objs, scene)
         elif kind == "nearest" and objs:
             out += _nearest(w, objs[0], index, stacked)
+        elif kind == "clear_region" and detail.get("region") == "patch":
+            from setitup.wishes import patch_boxes
+
+            out.append(PatchTerm(tuple(objs), tuple(patch_boxes(
+                detail, scene.table.length, scene.table.depth, steps=5))))
         elif kind == "clear_region" and detail.get("region") in ("end", "corner"):
             out += _kept_clear(w, objs, scene)
         elif kind == "extreme" and objs:

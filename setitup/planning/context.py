@@ -200,7 +200,8 @@ def _judged(wish) -> bool:
     negation = wish.kind == "unsupported_negation"
     kind = wish.detail.get("asked") if negation else wish.kind
     again = bool(wish.detail.get("converse_of"))  # a wish said again from the other side
-    again = again or (kind == "clear_region" and wish.detail.get("region") in ("end", "corner"))
+    again = again or (kind == "clear_region" and wish.detail.get("region") in ("end", "corner",
+                                                                                "patch"))
     return bool(wish.objects) and (negation or again or kind in _JUDGED) and kind in \
         predicates()
 

@@ -212,6 +212,11 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:in|at) the cent(?:er|re) spot|centred|centered|in the middle", "centre", False),
     (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
      r"(?: line)?(?: of the (?:\w+ )?(?:table|desk))?", "centreline", False),
+    # 'one in each corner', 'in the two back corners (, one each)': a corner apiece
+    (r"(?:one )?(?:in|at|into|to) (?:each|every|all(?: four| 4| the| of the)?|the (?:two|four|2|"
+     r"4)|both(?: the)?|(?:the )?(?:two|four|2|4)|separate|different) (?:(?P<cfb>back|front|far|"
+     r"near|top|bottom)[ -])?corners?(?: of the (?:\w+ )?(?:table|desk))?(?:,? one (?:in )?"
+     r"each(?: corner)?)?", "corners", False),
     (r"(?:in|at|into|to) (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?"
      r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered", "corner", False),
     (r"(?:at|on|to) (?:the )?(?:opposite|other|far) end(?: of the (?:\w+ )?(?:table|desk))? "
@@ -281,7 +286,7 @@ NEGATED: dict[str, str | None] = {
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
-    "turned": None,
+    "turned": None, "corners": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -600,6 +605,8 @@ MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|
           r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
           r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe|clear|sweep|swish|wag|patrol|"
           r"prowl|jump|climb|does laps|do laps)\w*\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:i|we) (?:(?:always|often|usually|like to) )?"
+          r"(?:put|rest|prop|have) (?:my|our) (?:feet|legs|elbows|arms)\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my |that |this |it )?[\w ]{0,30}?\b"
           r"(?:looks?|seems?) (?:a bit |really |so |pretty |rather |kind of |a little )?(?:daft|"
           r"silly|odd|weird|wrong|messy|untidy|awkward|strange|funny|off|rubbish)\b")
@@ -646,6 +653,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _nothing_on_the_other_side(t, clause, out)
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
+    out = [w for wish in out for w in _corner_apiece(wish)]
     out += _each(t, clauses, groups, out)
     out += _piles_said(t, groups, out)
     out += _sequences(t, groups, everything)
@@ -976,6 +984,21 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
             wish.detail["converse_of"] = "turned"
         out.append(wish)
     return out
+
+
+def _corner_apiece(wish: Wish) -> list[Wish]:
+    """'One in each corner', 'the lamp and mug in the two back corners': each object a corner
+    of its own, in turn (back left, back right, front left, front right; those of the side
+    named), as ``corner`` wishes; the one wish where there is one object."""
+    if wish.kind != "corners":
+        return [wish]
+    fb = {"far": "back", "top": "back", "near": "front", "bottom": "front"}.get(
+        wish.detail.get("cfb", ""), wish.detail.get("cfb"))
+    corners = [(f, lr) for f in ([fb] if fb else ["back", "front"]) for lr in ("left", "right")]
+    return [Wish("corner", [o], wish.text, wish.span, negated=wish.negated,
+                 detail={"fb": corners[i % len(corners)][0], "lr": corners[i % len(corners)][1],
+                         "apiece": "yes"})
+            for i, o in enumerate(wish.objects)]
 
 
 def _nothing_else(t: str, clause: Clause, wishes: list[Wish], everything: list[str]

@@ -278,3 +278,105 @@ def read_room_between(t: str, clauses: list[Clause], groups: list[Group],
                         (clause.start + room.start(), span_end), targets=pair[1:],
                         detail=detail))
     return out
+
+
+#: A patch of the table asked to be kept clear: 'an empty bit', 'a strip ... clear', 'a clear
+#: space'; its size said in the same sentence ('at least 50cm across and 30cm deep', 'about
+#: 60 cm long and 20 cm deep', 'about 40 cm square').
+_PATCH = (r"\b(?:(?P<verb>keep|leave|clear|give me|make|need|want|have)\s+(?:\w+\s+){0,2}?)?(?:an? "
+          r"|some |the )?(?P<clear>(?:empty|clear|free|bare|open)\s+)?(?:bit|patch|space|area|"
+          r"spot|strip|square|rectangle|zone|stretch|section)\b(?:\s+of\s+(?:the\s+)?(?:\w+\s+)?"
+          r"(?:table|desk))?")
+_PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very )?(?P<c>centre|center|middle)|along (?:the )?"
+             r"(?P<e>front|back|near|far) edge|at the (?P<e2>front|back)\b|in front of (?P<me>me|"
+             r"us)|(?:at|on) the (?P<lr>left|right)(?:[ -]hand)? end)")
+_DIMENSION = r"\s*(?P<dim>across|wide|long|deep|square|by|x)\b"
+
+
+def read_patch(t: str, everything: list[str]) -> list[Wish]:
+    """Patches kept clear with their size (``clear_region``, region ``patch``, judged and
+    pulled: ``wishes._patch``): 'i need an empty bit in the centre of the desk, at least
+    50cm across and 30cm deep, nothing in it', 'keep a strip along the front edge clear -
+    about 60 cm long and 20 cm deep'. The first size is across the table (or both, said
+    'square' or alone), the second front to back; 'deep' says front to back."""
+    out: list[Wish] = []
+    for sentence in re.finditer(r"[^.!?]+", t):
+        text, base = sentence.group(0), sentence.start()
+        area = re.search(_PATCH, text)
+        if area is None:
+            continue
+        rest = text[area.end():]
+        kept = area.group("clear") or re.search(r"\b(?:clear|free|empty|bare)\b|nothing (?:in|on)"
+                                                 r" it", rest)
+        sizes = []
+        for m in re.finditer(_measure_pattern(), rest):
+            value = metres(m)
+            dim = re.match(_DIMENSION, rest[m.end():])
+            if value:
+                sizes.append((value / SCALE, dim.group("dim") if dim else None,
+                              m.end() + (dim.end() if dim else 0)))
+        if not kept or not sizes:
+            continue
+        width = depth = None
+        for i, (units, dim, _end) in enumerate(sizes[:2]):
+            if dim == "square" or (len(sizes) == 1 and dim in (None, "by", "x")):
+                width = depth = units
+            elif dim == "deep" or (dim is None and i == 1) or (i == 1 and sizes[0][1] in (
+                    "by", "x")):
+                depth = units
+            else:
+                width = units
+        width = width if width is not None else depth
+        depth = depth if depth is not None else width
+        where = re.search(_PATCH_AT, text)
+        at = "centre"
+        if where is not None:
+            at = ("front" if where.group("me") else where.group("lr") or {
+                "near": "front", "far": "back"}.get(where.group("e") or "", where.group("e")
+                                                    or where.group("e2")) or "centre")
+        stop = area.end() + max(end for *_s, end in sizes[:2])
+        tail = re.search(r"(?:\s*[,;:-]+\s*|\s+)(?:with )?nothing (?:at all )?(?:in|on) it\b|\s+"
+                         r"(?:clear|free|empty)\b", text[stop:])
+        if tail:
+            stop += tail.end()
+        after = re.match(r"(?:\s+" + _PATCH_AT + r"(?: of the (?:\w+ )?(?:table|desk))?)?(?:\s+for "
+                         r"(?:(?:my|our|the|a|an|some) \w+|\w+ing))?", text[stop:])
+        stop += after.end()
+        start = area.start()
+        out.append(Wish("clear_region", list(everything), text[start:stop].strip(),
+                        (base + start, base + stop),
+                        detail={"region": "patch", "at": at, "width": round(width, 4),
+                                "depth": round(depth, 4), "said": " by ".join(
+                                    text[area.end():][m.start():m.end()] for m in list(
+                                        re.finditer(_measure_pattern(), rest))[:2]),
+                                "whole_table": True}))
+    return out
+
+
+#: Two things as close as can be without touching: 'nearly touching, but not quite'.
+_ALL_BUT_TOUCHING = (r"\b(?:(?:so (?:that )?they(?:'re| are)|they(?:'re| are)|be|are|is|so)\s+)?"
+                     r"(?:nearly|almost|all but|just about|practically|virtually|very nearly)\s+"
+                     r"touching(?:\s+each other| one another)?(?:\s*[,-]?\s*(?:but|though|just)\s+"
+                     r"not(?: quite)?(?: touching)?)?")
+#: The gap 'nearly touching' leaves at most (table units, about 2 cm).
+ALL_BUT_TOUCHING = 0.06
+
+
+def read_touching(t: str, groups: list[Group], earlier: list[Wish]) -> list[Wish]:
+    """'Could the two candles be close together - nearly touching, but not quite': the things
+    of the last wish before it (or named just before it) at most ``ALL_BUT_TOUCHING`` apart
+    (a ``distance`` wish, judged)."""
+    out = []
+    for m in re.finditer(_ALL_BUT_TOUCHING, t):
+        sentence = max(t.rfind(c, 0, m.start()) for c in ".!?") + 1
+        wish = next((w for w in reversed(earlier) if sentence <= w.span[0] < m.start()
+                     and len(w.objects) >= 2), None)
+        named = [g for g in groups if sentence <= g.start and g.end <= m.start()
+                 and len(g.objects) >= 2]
+        objects = wish.objects if wish else named[-1].objects if named else []
+        if not objects:
+            continue
+        out.append(Wish("distance", list(objects), m.group(0).strip(), m.span(),
+                        detail={"said": "nearly touching", "at_most": ALL_BUT_TOUCHING,
+                                "apart": True}))
+    return out

@@ -252,7 +252,7 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                     "vertically_aligned" if seat.edge in ("front", "back")
                     else "horizontally_aligned", x, y))]
         return _row(order, "together", seat)
-    if kind == "clear_region" and wish.detail.get("region") in ("end", "corner"):
+    if kind == "clear_region" and wish.detail.get("region") in ("end", "corner", "patch"):
         return []  # an end or a corner kept clear: judged and pulled (``wish_terms``) only
     if kind == "clear_region":  # 'don't put anything there': everything in the other half
         side = wish.detail.get("half") or wish.detail.get("side") or wish.detail.get(
@@ -332,6 +332,8 @@ def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[Ground
         if least is not None and most is None:
             return [_rel(f"{_OPPOSITE[edge]}_half", x) for x in a]
         return [_rel(f"near_{edge}_edge", x) for x in a]
+    if wish.detail.get("apart") and most is not None and least is None and len(a) >= 2:
+        return _row(a, "together", seat)  # 'no more than 10 cm apart', 'nearly touching'
     if wish.detail.get("apart"):
         return [_rel("away_from", x, y) for i, x in enumerate(a) for y in a[i + 1:]]
     pairs = [(x, y) for x in a for y in b if x != y]

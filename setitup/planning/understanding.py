@@ -845,6 +845,10 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"], everything)
             if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
     wishes += gaps
+    patches = measures.read_patch(t, everything)
+    wishes += measures.read_touching(t, groups, wishes)
+    wishes = [w for w in wishes if not any(p.span[0] <= w.span[0] < p.span[1]
+                                            for p in patches)] + patches
     seated = [m.span() for m in re.finditer(SPEAKER_SEAT, t)]
     wishes = [w for w in wishes if not any(a <= w.span[0] and w.span[1] <= b + 1
                                            for a, b in seated)]  # where the speaker sits
