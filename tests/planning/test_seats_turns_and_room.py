@@ -1,0 +1,186 @@
+"""Kinds of language kinds7 (``benchmarks/requests/kinds7``, written by a helper before these
+mechanisms) found unread: someone else seated at an end or side, a thing kept a measured way
+in from every edge, room round a thing, a thing turned, a corner apiece, a patch of a size
+kept clear, things nearly touching, and the habits and complaints that only give a reason.
+Each is asserted on the wish it makes and, where it is judged, on a layout that holds it and
+one that does not."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+import setitup
+from setitup import api
+from setitup.models import Scene
+from setitup.robot import SCALE
+from setitup.wishes import check_wishes
+
+STUDY = ["monitor", "laptop", "keyboard", "mouse", "lamp", "mug"]
+COFFEE = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2"]
+DINING_TWO = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1",
+              "serving_plate_2", "napkin_2", "fork_2", "knife_2", "spoon_2", "glass_2"]
+DRESSING = ["mirror", "palette", "lipstick", "makeup_brush", "hairbrush", "watch",
+            "jewellery_box"]
+
+
+def wishes(p, kind: str) -> list:
+    return [w for w in p.wishes if w.kind == kind]
+
+
+def posed(names: list[str], poses: dict[str, tuple[float, ...]],
+          sizes: dict[str, tuple[float, float]] | None = None) -> Scene:
+    """A 3 x 2 table with ``names`` at ``poses`` ((x, y) or (x, y, theta)), 0.2 square but
+    for ``sizes``."""
+    sizes = sizes or {}
+    return Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": n, "size": list(sizes.get(n, (0.2, 0.2))),
+         "pose": [*poses[n], 0.0][:3] if len(poses[n]) == 2 else list(poses[n])}
+        for n in names]})
+
+
+def spread(names: list[str]) -> dict[str, tuple[float, float]]:
+    return {n: (0.3 + 0.35 * i, 1.0) for i, n in enumerate(names)}
+
+
+def test_someone_else_at_an_end_has_their_things_put_in_front_of_them_there():
+    for family, names, text, objects, side in (
+            ("study", STUDY, "My flatmate uses the desk in the mornings, she is sitting at the "
+             "left end of it. Please put the laptop in front of her there.", ["laptop"], "left"),
+            ("dressing", DRESSING, "My husband uses the right end of the dressing table, the "
+             "watch and the jewellery box are his - could you put them right in front of where "
+             "he sits?", ["watch", "jewellery_box"], "right")):
+        p = api.plan(family, text, names)
+        (w,) = wishes(p, "corner")
+        assert (w.objects, w.detail["fb"], w.detail["lr"]) == (objects, "near", side), text
+        assert not p.warnings, text
+    p = api.plan("coffee", "my son sits on the floor on the far side of the table, the remote "
+                 "goes in front of him", COFFEE)
+    (w,) = wishes(p, "half")
+    assert (w.objects, w.detail["half"], w.detail.get("centred")) == (
+        ["remote_controller"], "back", "yes")
+
+
+def test_someone_else_at_an_end_of_a_dining_table_is_seated_there():
+    p = api.plan("dining", "Dinner for me and my dad. He always sits at the right-hand end of "
+                 "the table, so his place wants laying down there, in front of his chair.",
+                 DINING_TWO)
+    assert not p.warnings
+    assert sorted(s["edge"] for s in p.understanding["seats"]) == ["front", "right"]
+    plates = {g.objects[0] for g in p.relations if g.relation == "near_right_edge"}
+    assert "serving_plate_2" in plates  # his place laid at his end
+
+
+def test_a_measure_in_from_every_edge_keeps_the_whole_footprint_that_far_in():
+    p = api.plan("coffee", "Could the tray sit at least 15cm from every edge, please?", COFFEE)
+    (w,) = wishes(p, "clear_edges")
+    assert w.objects == ["tray"] and w.detail["at_least"] == pytest.approx(0.15 / SCALE, 1e-3)
+    assert not p.warnings
+    size = {"tray": (1.0, 0.6)}
+    inside = {**spread(COFFEE), "tray": (1.5, 1.0)}  # 0.7 from the front and back
+    near = {**spread(COFFEE), "tray": (1.5, 0.6)}  # 0.3 from the front: under 15 cm
+    assert check_wishes([w], posed(COFFEE, inside, size))[0].held
+    assert not check_wishes([w], posed(COFFEE, near, size))[0].held
+    p = api.plan("study", "Reckon you could keep the mug well away from all four edges of the "
+                 "desk? The cat does laps of it. 10 cm in, minimum.", STUDY)
+    assert [w.objects for w in wishes(p, "clear_edges")] == [["mug"], ["mug"]]
+    assert not p.warnings  # the cat's laps are a reason; 'minimum' says the limit
+
+
+def test_away_from_the_edges_said_of_one_thing_is_that_things_not_the_whole_tables():
+    p = api.plan("study", "keep the mug away from the edges", STUDY)
+    (w,) = wishes(p, "clear_edges")
+    assert w.objects == ["mug"] and not wishes(p, "aside")
+    p = api.plan("coffee", "keep the edges clear", COFFEE)
+    (w,) = wishes(p, "clear_edges")
+    assert w.objects == COFFEE
+
+
+def test_nothing_within_a_measure_of_a_thing_keeps_everything_else_that_far_from_it():
+    p = api.plan("dressing", "Please give the palette some breathing room: I would like "
+                 "nothing within 5 centimetres of it.", DRESSING)
+    (w,) = wishes(p, "distance")
+    assert w.objects == ["palette"] and set(w.targets) == set(DRESSING) - {"palette"}
+    assert w.detail["at_least"] == pytest.approx(0.05 / SCALE, 1e-3)
+    roomy = {**spread(DRESSING), "palette": (1.5, 1.7)}
+    crowded = {**roomy, "watch": (1.5, 1.45)}  # 0.05 from the palette: under 5 cm
+    assert check_wishes([w], posed(DRESSING, roomy))[0].held
+    assert not check_wishes([w], posed(DRESSING, crowded))[0].held
+
+
+def test_a_thing_turned_has_its_long_side_along_the_axis_asked():
+    for family, names, text, thing, axis in (
+            ("dining", DINING_TWO[:6], "Just one place. Could the knife lie crossways, "
+             "parallel to my edge of the table, instead of pointing towards me?", "knife_1",
+             "width"),
+            ("study", STUDY, "can you rotate the laptop by ninety degree?", "laptop", "quarter"),
+            ("coffee", COFFEE, "Turn the tray lengthways, so its long side runs away from the "
+             "sofa.", "tray", "depth")):
+        p = api.plan(family, text, names)
+        turned = wishes(p, "turned")
+        assert turned and {tuple(w.objects) for w in turned} == {(thing,)}, text
+        assert axis in {w.detail["axis"] for w in turned} and not p.warnings, text
+    (w,) = wishes(api.plan("study", "rotate the laptop by ninety degrees", STUDY), "turned")
+    size = {"laptop": (1.0, 0.6)}
+    lying = {**spread(STUDY), "laptop": (1.5, 1.0, 0.0)}
+    turned_ = {**spread(STUDY), "laptop": (1.5, 1.0, math.pi / 2)}
+    assert not check_wishes([w], posed(STUDY, lying, size))[0].held
+    assert check_wishes([w], posed(STUDY, turned_, size))[0].held
+
+
+def test_grounding_turns_the_thing_asked_and_nothing_else():
+    a = setitup.arrange("study", "Please, can you rotate the laptop by ninety degrees?", STUDY,
+                        seed=0)
+    assert a.document()["report"]["status"] == "ok"
+    theta = {o.name: o.pose.as_tuple()[2] for o in a.scene.objects}
+    assert abs(math.cos(theta["laptop"])) < 0.02  # a quarter turn: long side front to back
+    assert all(abs(math.sin(2 * theta[n])) < 0.02 for n in STUDY)  # all square
+
+
+def test_one_in_each_corner_gives_each_thing_a_corner_of_its_own():
+    p = api.plan("study", "lamp and mug in the two back corners of the desk, one each corner "
+                 "- whichever way round", STUDY)
+    corners = {(w.objects[0], w.detail["fb"], w.detail["lr"]) for w in wishes(p, "corner")}
+    assert corners == {("lamp", "back", "left"), ("mug", "back", "right")}
+    assert not p.warnings
+
+
+def test_a_patch_of_a_size_kept_clear_is_judged_on_the_layout():
+    p = api.plan("coffee", "could you keep a strip along the front edge clear - about 60 cm "
+                 "long and 20 cm deep?", COFFEE)
+    (w,) = wishes(p, "clear_region")
+    assert (w.detail["region"], w.detail["at"]) == ("patch", "front")
+    assert (w.detail["width"], w.detail["depth"]) == pytest.approx((0.6 / SCALE, 0.2 / SCALE),
+                                                                   1e-3)
+    assert not p.warnings
+    back = {n: (0.3 + 0.45 * i, 1.6) for i, n in enumerate(COFFEE)}
+    front = {**back, "vase": (1.5, 0.3)}  # in the middle of the front strip
+    assert check_wishes([w], posed(COFFEE, back))[0].held
+    assert not check_wishes([w], posed(COFFEE, front))[0].held
+    (w,) = wishes(api.plan("study", "i need an empty bit in the centre of the desk for "
+                           "sketching, at least 50cm across and 30cm deep, nothing in it",
+                           STUDY), "clear_region")
+    assert w.detail["at"] == "centre" and w.detail["width"] > w.detail["depth"]
+
+
+def test_nearly_touching_keeps_two_things_together_at_most_a_sliver_apart():
+    p = api.plan("coffee", "Could the two candles be close together - nearly touching, but "
+                 "not quite?", COFFEE)
+    (w,) = wishes(p, "distance")
+    assert w.objects == ["candle_1", "candle_2"] and w.detail["at_most"] <= 0.1
+    assert not p.warnings
+    assert "away_from" not in {g.relation for g in p.relations}
+    close = {**spread(COFFEE), "candle_1": (1.0, 1.5), "candle_2": (1.23, 1.5)}
+    far = {**close, "candle_2": (1.6, 1.5)}
+    assert check_wishes([w], posed(COFFEE, close))[0].held
+    assert not check_wishes([w], posed(COFFEE, far))[0].held
+
+
+def test_a_pets_habit_and_a_complaint_about_how_a_thing_looks_are_reasons():
+    p = api.plan("coffee", "We've a Labrador whose tail clears anything near the edge of the "
+                 "coffee table. Could the tray sit at least 15cm from every edge?", COFFEE)
+    assert [w.kind for w in p.wishes] == ["clear_edges"]
+    p = api.plan("dressing", "The hairbrush looks daft poking out towards me. Could it be "
+                 "turned a quarter turn so it runs left to right?", DRESSING)
+    assert {w.kind for w in p.wishes} == {"turned"} and not p.warnings
