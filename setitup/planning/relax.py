@@ -107,6 +107,14 @@ def _victim(keep: list[GroundRelation], involved: list[GroundRelation], problem:
     return order[0]
 
 
+def _stands_on(g: GroundRelation, wished: set[str], library) -> bool:
+    """Does ``g`` stack one object on one of ``wished`` (``Relation.stacks``: upper, lower)?"""
+    relation = library.get(g.relation)
+    stacks = getattr(relation, "stacks", None)
+    return stacks is not None and g.objects[stacks[1]] in wished and \
+        g.objects[stacks[0]] not in wished
+
+
 def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                  colliding: set[str], library, explicit: Iterable[GroundRelation] = (),
                  max_level: int = 1, areas: dict[str, float] | None = None,
@@ -170,7 +178,14 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                 [_dropped(g, library, asked, sources, why) for g in victims])
     ties = [g for g in relations if given(g) and len(g.objects) > 1
             and set(g.objects) & wished and not set(g.objects) <= wished]
-    if ties:  # what ties other things to the wish's objects: the tie goes, not the wish
+    # what stands on a wish's object goes where it goes and is never in its way: its tie is
+    # given up last (the keys stay on the tray the user moved)
+    carried = [g for g in ties if _stands_on(g, wished, library)]
+    ties = [g for g in ties if g not in carried]
+    if ties:  # what ties other things to the wish's objects: the tie goes, not the wish;
+        # lowest rank first, so the keys stay on the tray an alignment kept from moving
+        lowest = min(rank(g, library, asked, sources) for g in ties)
+        ties = [g for g in ties if rank(g, library, asked, sources) == lowest]
         why = f"it tied {', '.join(sorted(wished))} where your wish did not hold"
         return ([g for g in relations if g not in ties],
                 [_dropped(g, library, asked, sources, why) for g in ties])
@@ -179,6 +194,9 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
         pool = [g for g in relations if given(g) and set(g.objects) <= against]
         why = (f"it held {', '.join(sorted({o for g in pool for o in g.objects}))} where "
                f"your wish on {', '.join(sorted(wished))} needed room")
+    if not pool and carried:  # what stands on a wish's object, last of what ties it
+        pool = carried
+        why = f"it tied {', '.join(sorted(wished))} where your wish did not hold"
     if not pool and wished and not checked:  # the wish's own objects' places, held
         pool = [g for g in relations if given(g) and set(g.objects) <= wished]
         why = f"it held {', '.join(sorted(wished))} where your wish on them did not hold"

@@ -237,3 +237,18 @@ def test_a_failed_default_on_a_held_wishs_own_objects_gives_way_whatever_its_kin
     _kept, dropped = relax_failed(plan, [plan[1], plan[3]], set(), relations, wish, near={})
     assert [d["relation"] for d in dropped] == [["near_back_edge", "monitor"]]
     assert "your wish on monitor" in dropped[0]["why"]
+
+
+def test_what_stands_on_a_failed_wishs_object_keeps_its_tie_while_anything_else_can_go(
+        relations):
+    plan = [g("on_top_of", "keys", "tray"), g("vertically_aligned", "tray", "vase"),
+            g("central_row", "vase"), g("clear_of_edges", "tray")]
+    wish = [g("clear_of_edges", "tray")]
+    kept, dropped = relax_failed(plan, [], set(), relations, wish, unmet={"tray"},
+                                 near={"tray": {"vase"}})
+    assert [d["relation"] for d in dropped] == [["vertically_aligned", "tray", "vase"]]
+    kept, dropped = relax_failed(kept, [], set(), relations, wish, unmet={"tray"},
+                                 near={"tray": {"vase"}})
+    assert [d["relation"] for d in dropped] == [["central_row", "vase"]]  # the thing in the way
+    kept, dropped = relax_failed(kept, [], set(), relations, wish, unmet={"tray"})
+    assert [d["relation"] for d in dropped] == [["on_top_of", "keys", "tray"]]  # the last tie
