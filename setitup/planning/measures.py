@@ -380,3 +380,32 @@ def read_touching(t: str, groups: list[Group], earlier: list[Wish]) -> list[Wish
                         detail={"said": "nearly touching", "at_most": ALL_BUT_TOUCHING,
                                 "apart": True}))
     return out
+
+
+#: Room asked round one thing with no size said: 'more elbow room round the plate', 'some
+#: space around the palette' (the vocabulary's ``measures.unsaid.room``, metres).
+_ROOM_ROUND = (r"\b(?:more|some|a bit of|a bit more|a little|plenty of|enough|lots of|loads of|"
+               r"extra)\s+(?:elbow |breathing |free |clear |empty )?(?:room|space|clearance)\s+"
+               r"(?:all\s+)?(?:round|around|about)\s+")
+
+
+def read_room_round(t: str, groups: list[Group], everything: list[str],
+                    earlier: list[Wish]) -> list[Wish]:
+    """'More elbow room round the plate': every other thing at least the room the vocabulary
+    gives when no size is said (a ``distance`` wish, judged), unless a measure said it."""
+    room = float(active().measures.get("unsaid", {}).get("room", 0.09))
+    out = []
+    for m in re.finditer(_ROOM_ROUND, t):
+        g = next((g for g in groups if m.end() <= g.start <= m.end() + 12 and re.fullmatch(
+            r"(?:the |my |our |his |her |their |your )?", t[m.end():g.start])), None)
+        if g is None or len(g.objects) > 2:
+            continue
+        if any(w.kind == "distance" and w.detail.get("round") and set(w.objects) & set(
+                g.objects) for w in earlier):
+            continue  # its size said ('room round it - nothing closer than 10 cm')
+        others = [n for n in everything if n not in g.objects]
+        out.append(Wish("distance", list(g.objects), t[m.start():g.end].strip(),
+                        (m.start(), g.end), targets=others,
+                        detail={"said": m.group(0).strip(), "at_least": round(room / SCALE, 4),
+                                "metres": room, "round": True}))
+    return out

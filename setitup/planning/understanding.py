@@ -847,6 +847,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     wishes += gaps
     patches = measures.read_patch(t, everything)
     wishes += measures.read_touching(t, groups, wishes)
+    wishes += measures.read_room_round(t, groups, everything, wishes)
     wishes = [w for w in wishes if not any(p.span[0] <= w.span[0] < p.span[1]
                                             for p in patches)] + patches
     seated = [m.span() for m in re.finditer(SPEAKER_SEAT, t)]

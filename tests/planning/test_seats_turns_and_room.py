@@ -184,3 +184,15 @@ def test_a_pets_habit_and_a_complaint_about_how_a_thing_looks_are_reasons():
     p = api.plan("dressing", "The hairbrush looks daft poking out towards me. Could it be "
                  "turned a quarter turn so it runs left to right?", DRESSING)
     assert {w.kind for w in p.wishes} == {"turned"} and not p.warnings
+
+
+def test_room_round_a_thing_with_no_size_said_is_the_vocabularys_and_a_measure_wins():
+    p = api.plan("dining", "could the plate have a bit more elbow room round it? I always "
+                 "knock the glass", DINING_TWO[:6])
+    (w,) = wishes(p, "distance")
+    assert w.objects == ["serving_plate_1"] and w.detail["metres"] == 0.09
+    assert not p.warnings
+    p = api.plan("dining", "I'm a messy eater and like my plate to have room round it - "
+                 "nothing closer than about 10 cm on any side, please.", DINING_TWO[:6])
+    (w,) = wishes(p, "distance")
+    assert w.detail["metres"] == 0.1 and not p.warnings  # and being messy is a reason
