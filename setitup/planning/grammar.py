@@ -213,10 +213,11 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
      r"(?: line)?(?: of the (?:\w+ )?(?:table|desk))?", "centreline", False),
     # 'one in each corner', 'in the two back corners (, one each)': a corner apiece
-    (r"(?:one )?(?:in|at|into|to) (?:each|every|all(?: four| 4| the| of the)?|the (?:two|four|2|"
-     r"4)|both(?: the)?|(?:the )?(?:two|four|2|4)|separate|different) (?:(?P<cfb>back|front|far|"
-     r"near|top|bottom)[ -])?corners?(?: of the (?:\w+ )?(?:table|desk))?(?:,? one (?:in )?"
-     r"each(?: corner)?)?", "corners", False),
+    (r"(?:one )?(?:in|at|into|to) (?:each(?: of the)?|every(?: one of the)?|all(?: four| 4| the| "
+     r"of the)?|the (?:two|four|2|4)|both(?: the| of the)?|(?:the )?(?:two|four|2|4)|separate|"
+     r"different) (?:(?P<cfb>back|front|far|near|top|bottom)[ -])?corners?(?: of the (?:\w+ )?"
+     r"(?:table|desk))?(?:,? one (?:in )?each(?: corner)?)?(?:[,\s]+(?:please[,\s]+)?(?:left and "
+     r"right|right and left|front and back))?", "corners", False),
     (r"(?:in|at|into|to) (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?"
      r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered", "corner", False),
     (r"(?:at|on|to) (?:the )?(?:opposite|other|far) end(?: of the (?:\w+ )?(?:table|desk))? "
@@ -316,6 +317,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
+        r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|" \
         r"(?:i|we|you)(?= (?:want|need|would like|'d like|like|prefer)\b(?! (?:them|it|those|" \
         r"these|that|both)\b))|'d|better(?= (?:just |" \
         r"right )?(?:behind|in front|next|beside|by|on|at|in|to|near)\b)|" \
@@ -612,7 +614,12 @@ MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|
           r"(?:put|rest|prop|have) (?:my|our) (?:feet|legs|elbows|arms)\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my |that |this |it )?[\w ]{0,30}?\b"
           r"(?:looks?|seems?) (?:a bit |really |so |pretty |rather |kind of |a little )?(?:daft|"
-          r"silly|odd|weird|wrong|messy|untidy|awkward|strange|funny|off|rubbish)\b")
+          r"silly|odd|weird|wrong|messy|untidy|awkward|strange|funny|off|rubbish)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:my|his|her|their|our) (?:hearing|eyesight|"
+          r"eyes|sight|back|knees?|wrists?|arms?|hands?|shoulders?) (?:isn't|is not|'s not|aren't|"
+          r"are not|is bad|is poor|are bad|hurts?|is sore|are sore|is weak|is playing up)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:it|that|this|they) (?:fits?|works?|looks?|"
+          r"sits?) (?:much |a lot |so much )?better\b")
 
 
 def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: list,
@@ -920,12 +927,14 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
 #: away from the sofa', 'pointing at me'), or a quarter turn from how it lies ('rotate it
 #: by ninety degrees', 'turned a quarter turn', 'lengthways'): ``turned`` wishes.
 _ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)|"
-           r"(?:from )?left to right|(?:from )?right to left|side to side|"
+           r"(?:from )?left to right|(?:from )?right to left|side to side|along the edge(?: of "
+           r"the (?:\w+ )?(?:table|desk))?|"
            r"parallel (?:to|with) (?:my|our|the (?:front|near|back|far)) edge(?: of the (?:\w+ )?"
            r"(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
 _DEPTH = (r"(?:from )?(?:the )?front to (?:the )?back|(?:from )?(?:the )?back to (?:the )?front|"
           r"away from (?:me|us|the (?:sofa|couch|settee|chair))|towards? (?:me|us)|"
-          r"end ?on|(?:pointing|poking|sticking)(?: out)? (?:at|towards?) (?:me|us)|"
+          r"end ?on|(?:pointing|poking|sticking)(?: out)? (?:at|towards?) (?:me|us|the (?:mirror|"
+          r"monitor|screen|wall|back))|"
           r"parallel (?:to|with) the (?:left|right|side) (?:edge|end)s?")
 _QUARTER = (r"(?:by )?(?:90|ninety)(?: ?(?:degrees?|deg|°))?|a quarter(?:[ -]turn)?|"
             r"(?:a )?quarter[ -]turn|length ?ways|length ?wise|(?:the )?other way(?: round)?|"
@@ -949,14 +958,17 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
         lead = (_TURN_VERB + r"\b(?:\s+(?:it|them|this|that|\w+(?:\s+\w+)?))??\s+(?:" + words + r")"
                 if axis == "quarter" else
                 r"(?:" + _LONG + r"\s+(?:(?:must|should|can|could|will|would|to)\s+)?(?:go|goes|"
-                r"run|runs|running|point|points|lie|lies|be)\s+|" + _LIE + r"\s+|" + _TURN_VERB
-                + r"\s+(?:\w+\s+)??(?:so (?:that )?(?:it|they) (?:runs?|goes?|lies?|points?)\s+)?)"
+                r"going|run|runs|running|point|points|pointing|lie|lies|lying|be)\s+|" + _LIE
+                + r"\s+(?:\S+\s+){0,3}?|" + _TURN_VERB
+                + r"\s+(?:\S+\s+){0,3}?(?:so (?:that )?(?:it|they) (?:runs?|goes?|lies?|"
+                r"points?)\s+)?)"
                 r"(?:(?:right|straight|neatly|nicely)\s+)?(?:" + words + r")")
         for m in re.finditer(r"\b(?:" + lead + r")\b", text):
             found.append((clause.start + m.start(), clause.start + m.end(), axis))
-        alone = re.match(r"\s*(?:" + words + r")\b", text) if axis != "quarter" else None
-        if alone and earlier and earlier[-1].kind == "turned":  # ', parallel to my edge'
-            found.append((clause.start + alone.start(), clause.start + alone.end(), axis))
+        alone = re.match(r"\s*(?:(?:instead of|rather than|not)\s+)?(?P<w>" + words + r")\b",
+                         text) if axis != "quarter" else None
+        if alone and [w for w in [*earlier, *out] if w.kind == "turned"]:  # ', parallel to
+            found.append((clause.start + alone.start("w"), clause.start + alone.end("w"), axis))
     if not found:
         return out
     found.sort()
@@ -970,10 +982,15 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
     for a, b, axis in taken:
         named = [g for g in groups if g.objects and g.start < b and g.end > clause.start
                  and g.start >= clause.start]
-        inside = [g for g in named if a <= g.start < b]
+        inside = [g for g in named if a <= g.start < b and not re.search(
+            r"\b(?:at|towards?)\s+(?:the\s+|my\s+)?$", t[a:g.start])]  # not what it points at
         before = [g for g in groups if g.end <= a and g.objects]
+        sentence = max(t.rfind(c, 0, a) for c in ".!?") + 1
+        turned = next((w for w in reversed([*earlier, *out]) if w.kind == "turned"
+                       and w.span[0] >= sentence), None)
         subject = (inside[0] if inside else named[0] if named and named[0].start < a
-                   else before[-1] if before else None)
+                   else Group(turned.span[0], turned.span[0], list(turned.objects), "")
+                   if turned is not None else before[-1] if before else None)
         if subject is None or len(subject.objects) > 3:
             continue
         start = min(a, subject.start) if subject.start >= clause.start else a

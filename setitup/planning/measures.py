@@ -306,8 +306,8 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
         if area is None:
             continue
         rest = text[area.end():]
-        kept = area.group("clear") or re.search(r"\b(?:clear|free|empty|bare)\b|nothing (?:in|on)"
-                                                 r" it", rest)
+        kept = area.group("clear") or area.group("verb") == "clear" or re.search(
+            r"\b(?:clear|free|empty|bare)\b|nothing (?:at all )?(?:in|on) it", rest)
         sizes = []
         for m in re.finditer(_measure_pattern(), rest):
             value = metres(m)

@@ -922,7 +922,10 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
              if not any(a <= m.start() < b for a, b in (x.span() for x in
                                                         re.finditer(SPEAKER_SEAT, t)))]
     if other:
-        u._other_seat = _SEAT_EDGE[other[-1].group("lr") or other[-1].group("fb")]
+        m = other[-1]
+        u._other_seat = _SEAT_EDGE[m.group("lr") or m.group("fb") or m.group("lr2")]
+    elif re.search(SEATED_AT_CORNER, t):  # 'round the corner from each other': at an end
+        u._other_seat = "right"
     said = list(re.finditer(SPEAKER_SEAT, t))
     if said:
         u._seat_said = _SEAT_EDGE[said[-1].group("lr") or said[-1].group("fb")]
@@ -969,6 +972,14 @@ SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i
                 r"settee|bench|stool))?")
 _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
               "front": "front", "near": "front", "other": "back", "opposite": "back"}
+#: Two people seated round a corner of the table from each other: one at an end.
+SEATED_AT_CORNER = (r"\b(?:(?:we'd|we would|we) (?:like to |want to |'d like to )?sit )?(?:round|"
+                    r"around|at) (?:the|a) corner from (?:each other|one another)\b|"
+                    r"\bcatty-?corner(?:ed)?\b|\bon adjacent sides\b")
+#: The speaker's seat said in passing where someone else's is said: 'me on the long side as
+#: usual, him at the right-hand end'.
+_SPEAKER_AS_USUAL = (r"\bme (?:on|at|along) (?:the|my) (?:long|near|front|usual) (?:side|edge|"
+                     r"place|spot)(?: as (?:usual|always|normal))?")
 #: Where someone else sits: 'he always sits at the right-hand end of the table', 'she is
 #: sitting at the left end of it', 'my son sits on the floor on the far side', 'my husband
 #: uses the right end of the dressing table' (``Understanding._other_seat``).
@@ -978,7 +989,9 @@ OTHER_SEAT = (r"\b(?P<who>he|she|they|(?:my|our|the) (?!place|seat|setting)[a-z]
               r"uses?|works?|is|'s)\s+(?:on the floor\s+|in the mornings\s+|there\s+)?(?:(?:down|"
               r"over|up|right)\s+)?(?:(?:at|on|by|along|near|from)\s+)?(?:the\s+)?(?:(?P<lr>left|"
               r"right)(?:[- ]hand)?\s+(?:end|edge|side)|(?P<fb>far|back|other|opposite)\s+(?:side|"
-              r"end|edge))(?:\s+of\s+(?:the\s+(?:\w+\s+)?(?:table|desk|sofa|couch)|it))?")
+              r"end|edge))(?:\s+of\s+(?:the\s+(?:\w+\s+)?(?:table|desk|sofa|couch)|it))?"
+              r"|\b(?:him|her)\s+(?:at|on)\s+the\s+(?P<lr2>left|right)(?:[- ]hand)?\s+end"
+              r"(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk))?")
 
 
 #: Words a reading of people uses beyond the count nouns: the speaker, ages, twins.
@@ -1115,8 +1128,8 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         if found and u._seat_said:
             return f"you sit at the {u._seat_said}", found
         found = _spans(OTHER_SEAT, c) + (_spans(
-            r"\b(?:in front of|at|by) (?:his|her|their) (?:chair|seat|stool)\b", c)
-            if u._other_seat else [])
+            r"\b(?:in front of|at|by) (?:his|her|their) (?:chair|seat|stool)\b|"
+            + SEATED_AT_CORNER + "|" + _SPEAKER_AS_USUAL, c) if u._other_seat else [])
         return (f"someone else sits at the {u._other_seat}", found) if found and \
             u._other_seat else None
 

@@ -196,3 +196,31 @@ def test_room_round_a_thing_with_no_size_said_is_the_vocabularys_and_a_measure_w
                  "nothing closer than about 10 cm on any side, please.", DINING_TWO[:6])
     (w,) = wishes(p, "distance")
     assert w.detail["metres"] == 0.1 and not p.warnings  # and being messy is a reason
+
+
+def test_round_the_corner_from_each_other_seats_the_other_at_the_end_said():
+    p = api.plan("dining", "It's just me and my dad tonight and his hearing isn't what it was, "
+                 "so we'd like to sit round the corner from each other: me on the long side as "
+                 "usual, him at the right-hand end of the table.", DINING_TWO)
+    assert not p.warnings  # his hearing is a reason; my seat is said as usual
+    assert sorted(s["edge"] for s in p.understanding["seats"]) == ["front", "right"]
+
+
+def test_a_thing_turned_away_from_pointing_at_another_is_turned_not_the_other_unwanted():
+    p = api.plan("dressing", "lay the makeup brush sideways in front of the palette, running "
+                 "along the edge of the table rather than pointing at the mirror", DRESSING)
+    assert {(tuple(w.objects), w.detail["axis"]) for w in wishes(p, "turned")} == {
+        (("makeup_brush",), "width")}
+    assert wishes(p, "front") and not wishes(p, "unwanted") and not p.warnings
+
+
+def test_each_of_the_back_corners_and_clearing_a_patch_are_read_as_said():
+    p = api.plan("coffee", "One candle in each of the back corners, please, left and right.",
+                 COFFEE)
+    assert {(w.objects[0], w.detail["lr"]) for w in wishes(p, "corner")} == {
+        ("candle_1", "left"), ("candle_2", "right")}
+    p = api.plan("coffee", "Clear a patch in the middle of the table, about 40 cm square, with "
+                 "nothing at all in it.", COFFEE)
+    (w,) = wishes(p, "clear_region")
+    assert w.detail["width"] == w.detail["depth"] and not wishes(p, "clear_centre")
+    assert not p.warnings
