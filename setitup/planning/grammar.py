@@ -179,6 +179,11 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"as far (?:away )?from|(?:far |well |further )?away from|far from|apart from|"
      r"at a distance from|"
      r"not (?:too )?(?:near|close to|next to)", "away", True),
+    # 'the fork can just lie on the table on its own': on nothing else
+    (r"(?:(?:(?:can|could|should|will|may) )?(?:just )?(?:lie|lay|sit|go|be|stand|rest)s? )?"
+     r"(?:directly |straight |flat |right )?on the (?:table|desk)(?: top| surface)?(?:,? (?:on "
+     r"its own|by itself|itself|on their own|by themselves))?(?! (?:next|beside|by|near|to|in|"
+     r"at|on)\b)", "bare", False),
     (r"off(?: of)?", "not_on", True),
     (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
      r"desk|middle|centre|center|corner|end))|upon|inside|in(?= the (?:tray|bowl|basket|"
@@ -287,7 +292,7 @@ NEGATED: dict[str, str | None] = {
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
-    "turned": None, "corners": None,
+    "turned": None, "corners": None, "bare": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -318,6 +323,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
         r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|" \
+        r"on the (?:table|desk)(?= (?:in|at|by|near|next|to|beside|towards?|over)\b| on " \
+        r"(?!(?:its|their) own\b))|" \
         r"(?:i|we|you)(?= (?:want|need|would like|'d like|like|prefer)\b(?! (?:them|it|those|" \
         r"these|that|both)\b))|'d|better(?= (?:just |" \
         r"right )?(?:behind|in front|next|beside|by|on|at|in|to|near)\b)|" \
@@ -441,7 +448,7 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
     mentions.sort(key=lambda g: g.start)
-    mentions = _appositions(t, mentions)
+    mentions = _size_ones(t, _appositions(t, mentions), index)
     merged: list[Group] = []
     for g in mentions:
         sep = t[merged[-1].end:g.start] if merged else ""
@@ -457,6 +464,57 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         else:
             merged.append(g)
     return _pronouns(t, merged, everything)
+
+
+#: 'The small one', 'the little ones', 'the bigger one': things of the kind spoken of last,
+#: picked by their size.
+_SIZE_ONE = (r"\bthe (?P<adj>small|smaller|smallest|little|littler|littlest|tiny|tinier|"
+             r"tiniest|mini|medium|middle|mid-sized|medium-sized|big|bigger|biggest|large|"
+             r"larger|largest|huge|tall|taller|tallest|short|shorter|shortest|long|longer|"
+             r"longest|wide|wider|widest) (?P<n>ones?)\b")
+_SMALL_WORDS = ("small", "little", "littl", "tin", "mini", "short")
+_MID_WORDS = ("medium", "middle", "mid")
+
+
+def _size_ones(t: str, groups: list[Group], index) -> list[Group]:
+    """``groups`` with each 'the small one', 'the medium one', 'the little ones' added as a
+    mention of things of the kind named last before it: one by a name that says its size
+    (perfume_small), else the smallest or the largest of the kind; 'ones' the kind's things
+    on that side of the size of the one named before (the little ones beside the big one)."""
+    out = list(groups)
+    scene = getattr(index, "scene", None)
+    if scene is None:
+        return out
+    category = {o.name: re.sub(r"_(?:\d+|small|medium|large|big|little|tall|short|long|"
+                               r"wide|narrow|mini)$", "", o.category) for o in scene.objects}
+    area = {o.name: float(o.size[0] * o.size[1]) for o in scene.objects}
+    for m in re.finditer(_SIZE_ONE, t):
+        if any(g.start <= m.start() < g.end for g in out):
+            continue
+        before = [g for g in out if g.end <= m.start() and g.objects and len(g.objects) <= 3]
+        if not before:
+            continue
+        last = before[-1]
+        kind = category.get(last.objects[0])
+        same = sorted((n for n, c in category.items() if c == kind), key=lambda n: area[n])
+        if len(same) < 2:
+            continue
+        adj = m.group("adj")
+        small = adj.startswith(_SMALL_WORDS)
+        mid = adj.startswith(_MID_WORDS)
+        word = "medium" if mid else "small" if small else "large"
+        if m.group("n") == "ones":
+            ref = area[last.objects[0]]
+            names = [n for n in same if (area[n] < ref if small else area[n] > ref)
+                     and n not in last.objects]
+        else:
+            named = [n for n in same if word in n or (word == "large" and "big" in n)]
+            names = named[:1] or ([same[len(same) // 2]] if mid else same[:1] if small
+                                  else same[-1:])
+        if names:
+            out.append(Group(m.start(), m.end(), names, m.group(0)))
+    out.sort(key=lambda g: g.start)
+    return out
 
 
 _COLLECTIVE = (r"\b(?:the|my|these|those|all the|all my|some|a few) (?:\w+ )?(?:bits|things|"
@@ -571,7 +629,8 @@ def _target_of(t: str, start: int) -> bool:
     """Does a binary spatial phrase end right before ``start`` (is what starts there the
     reference of a placement)?"""
     before = t[:start]
-    return any(re.search(r"(?:" + p + r")\s+(?:" + _DET + r"\s+)*$", before)
+    return any(re.search(r"(?:" + p + r")\s+(?:" + _DET + r"\s+)*(?:" + _PART_OF + r"\s+(?:"
+                         + _DET + r"\s+)*)?$", before)
                for p, _k, binary in SPATIAL if binary)
 
 
@@ -615,6 +674,13 @@ MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|
           r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my |that |this |it )?[\w ]{0,30}?\b"
           r"(?:looks?|seems?) (?:a bit |really |so |pretty |rather |kind of |a little )?(?:daft|"
           r"silly|odd|weird|wrong|messy|untidy|awkward|strange|funny|off|rubbish)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:at the moment|right now|currently|at "
+          r"present|as it is|at the minute)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:i|we) (?:do|work on|play|spend)\b[\w ]{0,30}?"
+          r"\b(?:all day|every day|for hours|a lot|all the time)\b"
+          r"|\b(?:matters?|counts?) (?:\w+ )?more\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my )?[\w ]{0,30}?\b(?:hides?|blocks?|"
+          r"obscures?) (?:the|my|our|its|their)\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:my|his|her|their|our) (?:hearing|eyesight|"
           r"eyes|sight|back|knees?|wrists?|arms?|hands?|shoulders?) (?:isn't|is not|'s not|aren't|"
           r"are not|is bad|is poor|are bad|hurts?|is sore|are sore|is weak|is playing up)\b"
@@ -664,10 +730,12 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
     out = [w for wish in out for w in _corner_apiece(wish)]
+    out = [_on_nothing(w, everything) for w in out]
     out += _each(t, clauses, groups, out)
     out += _piles_said(t, groups, out)
     out += _sequences(t, groups, everything)
     _complete(out)
+    _centre_across(out)
     _contrasts(out)
     _converses(out)
     _other_ends(out)
@@ -1006,6 +1074,20 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
     return out
 
 
+#: What things stand on: a thing said to lie on the table itself stands on none of these.
+_HOLDS_THINGS = r"tray|plate|bowl|basket|box|dish|board|mat|coaster|stand|holder|pad|napkin"
+
+
+def _on_nothing(wish: Wish, everything: list[str]) -> Wish:
+    """'The fork can just lie on the table on its own': not on any thing given that things
+    stand on (``_HOLDS_THINGS``), a ``not_on`` wish on those."""
+    if wish.kind != "bare":
+        return wish
+    holders = [n for n in everything if re.search(_HOLDS_THINGS, n) and n not in wish.objects]
+    return Wish("not_on", list(wish.objects), wish.text, wish.span, targets=holders,
+                negated=wish.negated, detail={"bare": "yes"})
+
+
 def _corner_apiece(wish: Wish) -> list[Wish]:
     """'One in each corner', 'the lamp and mug in the two back corners': each object a corner
     of its own, in turn (back left, back right, front left, front right; those of the side
@@ -1019,6 +1101,23 @@ def _corner_apiece(wish: Wish) -> list[Wish]:
                  detail={"fb": corners[i % len(corners)][0], "lr": corners[i % len(corners)][1],
                          "apiece": "yes"})
             for i, o in enumerate(wish.objects)]
+
+
+#: Wishes that place a thing front to back (by the speaker, at an edge, in a half).
+_IN_DEPTH = ("front_of_person", "reach", "edge", "my_side")
+
+
+def _centre_across(wishes: list[Wish]) -> None:
+    """'The mouse right in front of me in the middle': 'in the middle' said of a thing
+    another wish puts front or back is the middle across, not the table's centre."""
+    for w in wishes:
+        if w.kind != "centre" or w.detail.get("only") or w.negated:
+            continue
+        if any(o.kind in _IN_DEPTH or (o.kind == "front" and o.people)
+               or (o.kind == "half" and o.detail.get("half") in ("front", "back", "rear"))
+               for o in wishes if o is not w and set(o.objects) == set(w.objects)
+               and not o.negated):
+            w.detail["only"] = "across"
 
 
 def _nothing_else(t: str, clause: Clause, wishes: list[Wish], everything: list[str]
@@ -1097,7 +1196,10 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
                 prior[-1].start:prior[-1].end].replace(named[-1].text, "")).strip(" ,.;:!?-"):
         topic = named[-1]  # 'The tissue box, please put ...'
     if topic is None and prior and named and not before and named[-1].start >= prior[-1].start \
-            and re.search(_PUT_VERB, t[prior[-1].start:named[-1].start]):
+            and (re.search(_PUT_VERB, t[prior[-1].start:named[-1].start]) or any(
+                re.match(r"\s+(?:go|goes|sit|sits|stand|stands|live|lives)\b", t[g.end:])
+                and set(g.objects) == set(named[-1].objects)
+                for g in named if g.start >= prior[-1].start)):
         topic = named[-1]  # 'lay my fork straight on the table, *not on the napkin*': the
         # thing a clause put somewhere and placed nothing goes on ('dinner for two' puts none)
     if topic is not None and (not before or before[-1].span[1] <= topic.start):
@@ -1510,6 +1612,12 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
     return _finish(wish, sizes) if wish.targets else None
 
 
+#: A part of a thing a place is said against, which stands for the thing: 'just above the
+#: tip of the knife', 'by the handle of the mug'.
+_PART_OF = (r"(?:(?:very |pointy |sharp )?(?:tip|end|handle|blade|head|point|top|rim|base|lid|"
+            r"spout|corner)s?) of")
+
+
 def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: int,
             end: int, previous: Group | None = None) -> bool:
     """The reference a binary phrase names: the next group, or a person ('me', 'us')."""
@@ -1525,7 +1633,8 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
     # determiners, at most one short word a typo made of one ('teh', 'da'), and how the
     # thing lies ('on top of the closed laptop')
     if nxt is not None and re.fullmatch(r"\s*(?:" + _DET + r"\s+)*(?:[a-z]{1,3}\s+)?"
-                                        r"(?:" + _DET + r"\s+)*(?:(?:" + _MANNER + r")\s+)?",
+                                        r"(?:" + _DET + r"\s+)*(?:(?:" + _MANNER + r")\s+)?"
+                                        r"(?:" + _PART_OF + r"\s+(?:" + _DET + r"\s+)*)?",
                                         gap):
         targets = [n for n in nxt.objects if n not in wish.objects]
         if not targets and set(nxt.objects) < set(wish.objects):  # 'everything left of the

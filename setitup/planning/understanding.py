@@ -1025,6 +1025,13 @@ def _spans(pattern: str, text: str) -> list[tuple[int, int]]:
 #: A clause that says what happens if a wish is not met ('I keep reaching over the cutlery
 #: otherwise', 'or else the cat gets it', 'or I'll spill it'): a reason, which asks for
 #: nothing of its own, so it is never read by example as a wish.
+#: The custom a place is said by: 'where it would in a proper restaurant', 'the way they do
+#: it at weddings', 'like in a hotel' (the place itself is said beside it).
+CUSTOM = (r"\b(?:(?:just )?(?:where|how) (?:it|they|one|you) (?:would|should|'d|does|do|goes|go)"
+          r"(?: go| be| sit| lie)?|(?:the way|like|as) (?:they|you|people) (?:do|have|lay|set) "
+          r"(?:it|them)?|(?:just )?like|as)\s+(?:in|at) (?:a |the )?(?:proper |real |fancy |posh |"
+          r"nice |good |french |five[- ]star )?(?:restaurants?|hotels?|weddings?|cafes?|bistros?|"
+          r"banquets?)\b")
 CONSEQUENCE = (r"^(?:otherwise|or else|else)\b|\b(?:otherwise|or else)$|^or (?:i|we|she|he|they|"
                r"it|you|the \w+)(?:'ll|'d| will| would| might| could| may| can| keep| always)\b")
 
@@ -1113,6 +1120,9 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
     def reason(c: str) -> Reading | None:  # '... I keep knocking it over otherwise'
         if re.search(grammar.MISHAP, c.strip(" ,")):
             return "a mishap that keeps happening: asks for nothing", [(0, len(c))]
+        custom = _spans(CUSTOM, c)
+        if custom:  # 'where it would in a proper restaurant': how it is done, said as a why
+            return "a custom: the place said with it", custom
         return ("a consequence: asks for nothing", [(0, len(c))]) if re.search(
             CONSEQUENCE, c.strip()) else None
 

@@ -310,6 +310,6 @@ def test_further_than_usual_is_a_move_and_further_than_a_thing_a_comparison():
 def test_a_place_said_after_a_clause_that_placed_nothing_goes_on_with_its_thing():
     p = api.plan("dining", "Set the table for two, and lay my fork straight on the table, not "
                  "on the napkin.", [*DINING_TWO, "napkin_1", "napkin_2"])
-    (w,) = wishes(p, "not_on")
-    assert "fork_1" in w.objects and set(w.targets) == {"napkin_1", "napkin_2"}
+    (w,) = [w for w in wishes(p, "not_on") if not w.detail.get("bare")]  # ('straight on the
+    assert "fork_1" in w.objects and set(w.targets) == {"napkin_1", "napkin_2"}  # table' too)
     assert not p.understanding.get("unwanted")

@@ -224,3 +224,36 @@ def test_each_of_the_back_corners_and_clearing_a_patch_are_read_as_said():
     (w,) = wishes(p, "clear_region")
     assert w.detail["width"] == w.detail["depth"] and not wishes(p, "clear_centre")
     assert not p.warnings
+
+
+def test_the_small_one_and_the_medium_one_are_the_kinds_things_by_their_size():
+    p = api.plan("dressing", "the big perfume hides the labels on the little ones. can it go "
+                 "at the back, behind the small one and the medium one?",
+                 ["mirror", "perfume_small", "perfume_medium", "perfume_large", "palette"])
+    (w,) = wishes(p, "behind")
+    assert (w.objects, w.targets) == (["perfume_large"], ["perfume_small", "perfume_medium"])
+    assert not p.warnings  # hiding the labels is why
+
+
+def test_a_part_of_a_thing_stands_for_it_and_a_custom_is_a_reason():
+    p = api.plan("dining", "Could the glass go where it would in a proper restaurant, just "
+                 "above the tip of the knife?", DINING_TWO[:6])
+    (w,) = wishes(p, "behind")
+    assert (w.objects, w.targets) == (["glass_1"], ["knife_1"]) and not p.warnings
+
+
+def test_on_the_table_itself_is_on_nothing_and_before_a_place_is_no_place():
+    p = api.plan("dining", "The fork can just lie on the table on its own.", DINING_TWO[:6])
+    (w,) = wishes(p, "not_on")
+    assert w.objects == ["fork_1"] and "napkin_1" in w.targets and not p.warnings
+    assert "on_top_of" not in {g.relation for g in p.relations if "fork_1" in g.objects}
+    p = api.plan("coffee", "put the vase on the table in the middle", COFFEE)
+    assert [w.kind for w in p.wishes] == ["centre"] and not p.warnings
+
+
+def test_in_the_middle_said_with_a_place_in_front_is_the_middle_across():
+    p = api.plan("study", "i do CAD all day, the mouse matters way more than the keys. put the "
+                 "mouse right in front of me in the middle and slide the keyboard off to the "
+                 "left of it", STUDY)
+    (w,) = wishes(p, "centre")
+    assert w.detail["only"] == "across" and not p.warnings
