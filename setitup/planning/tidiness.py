@@ -7,7 +7,9 @@ palette) is how such a table is kept tidy, whatever rule was written. The family
 kinds of such layouts, its few-shot examples and its dev cases' reference layouts
 (``people_layouts``). For a request:
 
-1. the layouts most like it (the share of its objects' categories they hold, ``similarity``);
+1. the layouts most like it (the share of its objects' categories they hold, ``similarity``),
+   those laid out as the plan lays this request first (``agreement``: the share of the plan's
+   relations that hold in them; two places side by side are not learnt from two across);
 2. the relations that hold in each between neighbours, read by the authors' rules
    (``evaluation.authors.extract``: our own reading of their classifier, independent of the
    relation plugins);
@@ -117,14 +119,33 @@ def people_layouts(family) -> list[tuple[str, Scene]]:
                   if case.scene.is_posed]
 
 
+def agreement(layout: Scene, scene: Scene, anchors: frozenset) -> float:
+    """The share of the plan's relations (``anchors``: their keys) on objects the layout
+    holds that hold in it, its objects mapped onto the request's: how far it was laid out
+    as the plan lays this one (two places side by side, or across). 1 with none to judge."""
+    from setitup.evaluation.authors import _key, extract
+
+    names = mapping(layout, scene)
+    mapped = set(names.values())
+    judged = {k for k in anchors if set(k[1]) <= mapped}
+    if not judged:
+        return 1.0
+    shown = {_key(r, tuple(names[o] for o in objs)) for r, objs in extract(layout)
+             if all(o in names for o in objs)}
+    return len(judged & shown) / len(judged)
+
+
 def _chosen(layouts: Iterable[tuple[str, Scene]], scene: Scene,
-            exclude: Iterable[str] = ()) -> list[Scene]:
+            exclude: Iterable[str] = (), anchors: frozenset = frozenset()) -> list[Scene]:
     """The layouts most like ``scene`` (``TOP``, at least ``MIN_SIMILARITY``), but those held
-    out."""
+    out; with ``anchors`` (the plan's relations), those laid out most as the plan lays it
+    first among the similar (``agreement``)."""
     held_out = set(exclude)
-    pool = [layout for key, layout in layouts if key not in held_out]
-    ranked = sorted(pool, key=lambda layout: -similarity(scene, layout))
-    return [layout for layout in ranked[:TOP] if similarity(scene, layout) >= MIN_SIMILARITY]
+    pool = [layout for key, layout in layouts if key not in held_out
+            and similarity(scene, layout) >= MIN_SIMILARITY]
+    ranked = sorted(pool, key=lambda layout: (-round(agreement(layout, scene, anchors), 1)
+                                               if anchors else 0.0, -similarity(scene, layout)))
+    return ranked[:TOP]
 
 
 def spoken_for(layouts: Iterable[tuple[str, Scene]], scene: Scene,
@@ -136,16 +157,18 @@ def spoken_for(layouts: Iterable[tuple[str, Scene]], scene: Scene,
 
 
 def preferences(layouts: Iterable[tuple[str, Scene]], scene: Scene, exclude: Iterable[str] = (),
-                instead: bool = False) -> list[GroundRelation]:
+                instead: bool = False, anchors: Iterable[GroundRelation] = ()
+                ) -> list[GroundRelation]:
     """The relations the layouts most like ``scene`` agree on, on ``scene``'s objects
     (``layouts``: ``(key, posed scene)``; ``exclude``: keys held out; ``instead``: with
     ``INSTEAD_TAKEN`` too). A relation is kept where every chosen layout that holds all its
     objects shows it: a layout without chopsticks has no say on where they go."""
-    from setitup.evaluation.authors import extract
+    from setitup.evaluation.authors import _key, extract
 
+    keys = frozenset(_key(g.relation, tuple(g.objects)) for g in anchors)
     votes: Counter[tuple[str, tuple[str, ...]]] = Counter()
     covers: list[set[str]] = []
-    for layout in _chosen(layouts, scene, exclude):
+    for layout in _chosen(layouts, scene, exclude, keys):
         names = mapping(layout, scene)
         covers.append(set(names.values()))
         found = set()
@@ -181,7 +204,7 @@ def with_preferences(plan: Plan, layouts: list[tuple[str, Scene]], scene: Scene,
 
     unwanted = set((plan.understanding or {}).get("unwanted") or [])
     have = {g.key() for g in plan.relations}
-    prefs = [g for g in preferences(layouts, scene, exclude, instead)
+    prefs = [g for g in preferences(layouts, scene, exclude, instead, plan.relations)
              if g.relation in library and g.key() not in have
              and not set(g.objects) & unwanted]
     if not prefs:

@@ -144,3 +144,23 @@ def test_instead_the_rules_keep_the_objects_no_layout_holds():
     aesthetic = [g for g in plan.relations if plan.sources.get(str(g)) == "default"
                  and level(g, library) == 0]
     assert aesthetic and all(set(g.objects) - spoken for g in aesthetic)
+
+
+def test_the_layouts_laid_out_as_the_plan_lays_the_request_are_chosen_first():
+    from setitup.evaluation.authors import _key
+    from setitup.planning.tidiness import _chosen, agreement
+
+    family = get_registry().family("dining")
+    layouts = dict(people_layouts(family))
+    across, side_by_side = layouts["dev 1"], layouts["dev 3"]  # the same things, laid two ways
+    request = across.model_copy(update={"objects": [
+        o.model_copy(update={"pose": None}) for o in across.objects]})
+    assert similarity(request, across) == similarity(request, side_by_side) == 1.0
+    plan = api.plan("dining", "a table for two, we'd like to sit side by side", request)
+    keys = frozenset(_key(g.relation, tuple(g.objects)) for g in plan.relations)
+    assert agreement(side_by_side, request, keys) > agreement(across, request, keys)
+    pool = list(layouts.items())
+    assert _chosen(pool, request)[0] is across  # by likeness alone: the first of the two
+    chosen = _chosen(pool, request, anchors=keys)
+    assert side_by_side in chosen and across not in chosen  # and the examples laid alike
+    assert all(agreement(c, request, keys) > agreement(across, request, keys) for c in chosen)
