@@ -660,7 +660,10 @@ MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|
           r"toddler|baby|kid|kids|child|children|son|daughter|cat|cats|dog|dogs|puppy|kitten|"
           r"labrador|spaniel|terrier|pup|pet|parrot|rabbit|husband|wife|partner|flatmate|"
           r"roommate|little one)(?: whose \w+| who| that)?)"
-          r"(?:'ve)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
+          r"(?:'ve|'s|'re)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
+          r"(?: (?!(?:put|keep|want|wants|like|need|needs|place|move|set|have|could|would|can|"
+          r"please|leave|lay|give|bring|so|but|or|if|the|it|them)\b)[a-z']+(?: (?:round|around|"
+          r"about|on|at) (?:it|the \w+))?(?: and)?){0,3}?"
           r" (?:(?:keep|kept|keeps|tend to|tends to|end up|ends up) |(?:always|often|usually|"
           r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
           r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
@@ -1000,17 +1003,19 @@ _ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|de
            r"parallel (?:to|with) (?:my|our|the (?:front|near|back|far)) edge(?: of the (?:\w+ )?"
            r"(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
 _DEPTH = (r"(?:from )?(?:the )?front to (?:the )?back|(?:from )?(?:the )?back to (?:the )?front|"
-          r"away from (?:me|us|the (?:sofa|couch|settee|chair))|towards? (?:me|us)|"
+          r"(?:(?:length ?ways|length ?wise) )?(?:away|out) from (?:me|us|the (?:sofa|couch|"
+          r"settee|chair))|towards? (?:me|us)|"
           r"end ?on|(?:pointing|poking|sticking)(?: out)? (?:at|towards?) (?:me|us|the (?:mirror|"
           r"monitor|screen|wall|back))|"
           r"parallel (?:to|with) the (?:left|right|side) (?:edge|end)s?")
 _QUARTER = (r"(?:by )?(?:90|ninety)(?: ?(?:degrees?|deg|°))?|a quarter(?:[ -]turn)?|"
             r"(?:a )?quarter[ -]turn|length ?ways|length ?wise|(?:the )?other way(?: round)?|"
             r"round|around")
-_TURN_VERB = r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|twisted|swivel)"
+_TURN_VERB = (r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|twisted|swivel|"
+              r"swing|swung|flip|flipped|give|given|giving)")
 _LIE = (r"(?:lie|lies|lying|laid|lay|sit|sits|go|goes|be|placed|set|run|runs|running|face|faces|"
         r"facing|point|points|pointing|turned|rotated)")
-_LONG = r"(?:its|the|their) long(?:er)? (?:side|edge|axis|end|way)s?"
+_LONG = r"(?:(?:its|the|their) )?long(?:er)? (?:side|edge|axis|end|way)s?"
 
 
 def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) -> list[Wish]:

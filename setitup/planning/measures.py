@@ -115,6 +115,9 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         every = re.match(r"(?:\s+(?:in|away|back|clear))?\s+(?:from|of|off)\s+" + EVERY_EDGE,
                          after)
         room = re.search(_NOTHING_WITHIN, before)
+        # '3 fingers of space all round'
+        around = re.match(r"\s+of\s+(?:free\s+|clear\s+|empty\s+)?(?:space|room|clearance|gap)"
+                          r"\s+(?:all\s+)?(?:round|around)\b", after)
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
         last = earlier[-1] if earlier else None
         objects = (subject[0].objects if subject else last.objects if last else [])
@@ -127,9 +130,10 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                             detail={"said": m.group(0), "at_least": round(units, 4),
                                     "metres": round(value, 4)}))
             continue
-        if room:  # 'nothing within 5 centimetres of it': room round one thing
+        if room or around:  # 'nothing within 5 centimetres of it': room round one thing
             wish = _room_round(t, clause, groups, earlier, everything,
-                               clause.start + room.start(), end, {
+                               clause.start + room.start() if room else start,
+                               end + (around.end() if around else 0), {
                                    "said": m.group(0), "at_least": round(units, 4),
                                    "metres": round(value, 4)})
             if wish is not None:

@@ -723,18 +723,32 @@ class ObjectIndex:
                     names |= self.heads.get(one.split()[-1], set())
             start = m.start()
             size = re.search(r"\b([a-z]+)\s+$", text[:start]) if names else None
-            if size:  # 'the small perfume': of the things of that noun, the one of that size
-                said = _SIZE_SAID.get(size.group(1), {size.group(1)})
+            most = re.search(r"\b(most|least)\s+(small|little|tiny|big|large|tall|short|wide|"
+                             r"narrow)\s+$", text[:start]) if names else None
+            size_word, size_start = (size.group(1), size.start(1)) if size else (None, start)
+            if most:  # 'the most small bottle': the smallest ('least big': the smallest too)
+                small = most.group(2) in ("small", "little", "tiny", "short", "narrow")
+                size_word = "smallest" if small == (most.group(1) == "most") else "biggest"
+                size_start = most.start(1)
+            if size_word:  # 'the small perfume': of the things of that noun, the one that size
+                said = _SIZE_SAID.get(size_word, {size_word})
                 kin = set(names) | self.heads.get(one, set())
+                among = re.match(r"\s+(?:from|of|among|out of)\s+(?:(?:my|the|our|your|all|"
+                                 r"all the|all my)\s+)?([a-z]+)\b", text[end:])
+                group = self.terms.get(among.group(1), set()) if among else set()
+                if group & kin:  # 'the smallest bottle from my skincare': of the skincare
+                    kin = group & kin
+                    names = sorted(set(names) & group) or sorted(kin)
+                    end += among.end()
                 sized = [n for n in kin if said & set(re.split(r"[_\W]+", n))]
-                if size and size.group(1) in _SIZE_WORDS and len(sized) == 1:
-                    names, start = sized, size.start(1)
-                elif size and size.group(1) in _SUPERLATIVE and len(kin) > 1:
+                if size_word in _SIZE_WORDS and len(sized) == 1:
+                    names, start = sized, size_start
+                elif size_word in _SUPERLATIVE and len(kin) > 1:
                     # 'the biggest bottle': of the things that word names, the biggest
                     areas = {o.name: float(o.size[0] * o.size[1]) for o in self.scene.objects}
-                    pick = max if _SUPERLATIVE[size.group(1)] else min
+                    pick = max if _SUPERLATIVE[size_word] else min
                     names, start = [pick(sorted(kin), key=lambda n: areas.get(n, 0.0))
-                                    ], size.start(1)
+                                    ], size_start
             if names and not (out and start < out[-1][1]):  # 'bottles' of 'perfume bottles'
                 out.append((start, end, sorted(names, key=natural_key)))
         return out

@@ -257,3 +257,29 @@ def test_in_the_middle_said_with_a_place_in_front_is_the_middle_across():
                  "left of it", STUDY)
     (w,) = wishes(p, "centre")
     assert w.detail["only"] == "across" and not p.warnings
+
+
+def test_kinds_said_in_other_words_are_read_alike():
+    skincare = ["mirror", "moisturiser", "cleanser", "serum", "perfume_small", "perfume_large"]
+    p = api.plan("dressing", "The most small bottle from my skincare, please bring it to the "
+                 "front of the table, near to me.", skincare)
+    assert {tuple(w.objects) for w in p.wishes} == {("serum",)}  # not the small perfume
+    p = api.plan("coffee", "Would it be possible to keep the tray a good half a foot in from "
+                 "all four sides of the table? The toddler's cruising round it and grabs "
+                 "anything near the edge.", COFFEE)
+    assert [w.kind for w in p.wishes] == ["clear_edges"] and not p.warnings
+    p = api.plan("dressing", "Could the hairbrush be given a quarter turn?", DRESSING)
+    assert [w.detail["axis"] for w in wishes(p, "turned")] == ["quarter"]
+    p = api.plan("coffee", "reckon the tray would fit better running lengthways out from the "
+                 "couch - long side going front to back. can you swing it round?", COFFEE)
+    assert {w.detail["axis"] for w in wishes(p, "turned")} == {"depth", "quarter"}
+    assert not p.warnings
+    p = api.plan("dressing", "give the palette 3 fingers of space all round, nothing closer",
+                 DRESSING)
+    (w,) = wishes(p, "distance")
+    assert w.objects == ["palette"] and w.detail["metres"] == pytest.approx(0.06)
+    assert not p.warnings
+    p = api.plan("dressing", "please keep the mirror one hand's width away from each edge of "
+                 "the table, all around", DRESSING)
+    (w,) = wishes(p, "clear_edges")
+    assert w.detail["metres"] == 0.09 and not p.warnings
