@@ -209,7 +209,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| part| bit| area)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
      False),
-    (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by",
+    (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
+     r"(?:right |hard |flat |pushed |snug )?up against|right against",
      "next", True),
     (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
      r"(?:middle|centre|center|heart)"
@@ -322,7 +323,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
-        r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|" \
+        r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|stood|perched|" \
         r"on the (?:table|desk)(?= (?:in|at|by|near|next|to|beside|towards?|over)\b| on " \
         r"(?!(?:its|their) own\b))|" \
         r"(?:i|we|you)(?= (?:want|need|would like|'d like|like|prefer)\b(?! (?:them|it|those|" \
@@ -682,6 +683,12 @@ MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|
           r"|^(?:(?:and|but|because|as|since|so) )?(?:i|we) (?:do|work on|play|spend)\b[\w ]{0,30}?"
           r"\b(?:all day|every day|for hours|a lot|all the time)\b"
           r"|\b(?:matters?|counts?) (?:\w+ )?more\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:she|he|they)(?:'s| is|'re| are) the ones? "
+          r"(?:who|that)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:it |that |this |which )?(?:saves?|spares?) "
+          r"(?:me|us|him|her|them) (?:\w+ing|the)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:it |that |this |which )?(?:frees?|opens?) "
+          r"up\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my )?[\w ]{0,30}?\b(?:hides?|blocks?|"
           r"obscures?) (?:the|my|our|its|their)\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:my|his|her|their|our) (?:hearing|eyesight|"
@@ -1000,8 +1007,8 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
 _ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)|"
            r"(?:from )?left to right|(?:from )?right to left|side to side|along the edge(?: of "
            r"the (?:\w+ )?(?:table|desk))?|"
-           r"parallel (?:to|with) (?:my|our|the (?:front|near|back|far)) edge(?: of the (?:\w+ )?"
-           r"(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
+           r"parallel (?:to|with) (?:(?:my|our) |the (?:front |near |back |far )?)edge(?: of the "
+           r"(?:\w+ )?(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
 _DEPTH = (r"(?:from )?(?:the )?front to (?:the )?back|(?:from )?(?:the )?back to (?:the )?front|"
           r"(?:(?:length ?ways|length ?wise) )?(?:away|out) from (?:me|us|the (?:sofa|couch|"
           r"settee|chair))|towards? (?:me|us)|"
@@ -1067,8 +1074,12 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
         if subject is None or len(subject.objects) > 3:
             continue
         start = min(a, subject.start) if subject.start >= clause.start else a
+        wrong = re.match(r"\s+(?:is|looks|seems|feels)\s+(?:\w+\s+)?(?:weird|wrong|odd|silly|"
+                         r"daft|annoying|awkward|strange|bad|off|annoying)\b", t[b:clause.end])
+        if wrong:  # 'pointing at me is weird'
+            b += wrong.end()
         wish = Wish("turned", list(subject.objects), t[start:b].strip(), (start, b),
-                    detail={"axis": axis}, negated=bool(re.search(
+                    detail={"axis": axis}, negated=bool(wrong) or bool(re.search(
                         r"\b(?:instead of|rather than|not|never|no longer|isn't|doesn't)\s+$",
                         t[max(clause.start, a - 16):a])))
         if wish.negated:  # 'instead of pointing towards me': the other way

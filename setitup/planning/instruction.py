@@ -35,6 +35,12 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(he|she|that|what|there|who)s\b(?! (?:of|it)\b)", r"\1's", t)
     t = re.sub(r"\b(they|you)re\b", r"\1're", t)  # not 'were': a word of its own
     t = re.sub(r"\bteh\b", "the", t)
+    # text-speak for short words: 'lamp in the corner n the mug rite in front of it',
+    # 'parallel w the edge', 'evry edge'
+    t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
+    t = re.sub(r"\brite\b", "right", t)
+    t = re.sub(r"\bw (?=(?:the|a|an|my|your|our|its|their|it)\b)", "with ", t)
+    t = re.sub(r"\bevry\b", "every", t)
     # an age as one word: 'my six year old', 'a 4-year-old', 'the twelve years old'
     t = re.sub(r"\b(\w+)[ -]years?[ -]olds?\b", lambda m: m.group(1) + "-year-old", t)
     t = re.sub(r"\b(\d+)\s?(?:yo|yrs? old|y/o)\b", r"\1-year-old", t)

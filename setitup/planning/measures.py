@@ -374,9 +374,14 @@ def read_touching(t: str, groups: list[Group], earlier: list[Wish]) -> list[Wish
     for m in re.finditer(_ALL_BUT_TOUCHING, t):
         sentence = max(t.rfind(c, 0, m.start()) for c in ".!?") + 1
         wish = next((w for w in reversed(earlier) if sentence <= w.span[0] < m.start()
-                     and len(w.objects) >= 2), None)
+                     and len(w.objects) + len(w.targets) >= 2), None)
         named = [g for g in groups if sentence <= g.start and g.end <= m.start()
                  and len(g.objects) >= 2]
+        if wish is not None and wish.targets:  # 'the mug right up against the laptop,
+            out.append(Wish("distance", list(wish.objects), m.group(0).strip(), m.span(),
+                            targets=list(wish.targets), detail={  # almost touching'
+                                "said": "nearly touching", "at_most": ALL_BUT_TOUCHING}))
+            continue
         objects = wish.objects if wish else named[-1].objects if named else []
         if not objects:
             continue

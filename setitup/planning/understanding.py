@@ -997,10 +997,14 @@ _SPEAKER_AS_USUAL = (r"\bme (?:on|at|along) (?:the|my) (?:long|near|front|usual)
 #: Where someone else sits: 'he always sits at the right-hand end of the table', 'she is
 #: sitting at the left end of it', 'my son sits on the floor on the far side', 'my husband
 #: uses the right end of the dressing table' (``Understanding._other_seat``).
-OTHER_SEAT = (r"\b(?P<who>he|she|they|(?:my|our|the) (?!place|seat|setting)[a-z]+)\s+(?:(?:always|"
-              r"usually|normally|often|mostly|generally|tends? to|will|'ll|would|likes to)\s+)?"
+OTHER_SEAT = (r"\b(?P<who>he|she|they|(?:my|our|the) (?!place|seat|setting)[a-z]+(?:-in-law)?|"
+              r"nan|nana|nanna|gran|granny|grandma|grandpa|grandad|granddad|mum|mom|dad|mam|"
+              r"papa)(?:'s|'ll)?\s+(?:(?:always|usually|normally|often|mostly|generally|tends? to|"
+              r"will|would|likes to|is going to|going to|gonna|is gonna|will be|is)\s+)?"
               r"(?:sits?|is sitting|'s sitting|are sitting|is sat|'s sat|sitting|be sitting|be sat|"
-              r"uses?|works?|is|'s)\s+(?:on the floor\s+|in the mornings\s+|there\s+)?(?:(?:down|"
+              r"sit|uses?|works?|is|'s)\s+(?:(?:on the floor|in the mornings|there|(?:in|on) "
+              r"(?:the|a|an|her|his|their) (?:\w+ )?(?:armchair|chair|stool|floor|pouffe|beanbag|"
+              r"sofa|couch|bench))\s+)?(?:(?:down|"
               r"over|up|right)\s+)?(?:(?:at|on|by|along|near|from)\s+)?(?:the\s+)?(?:(?P<lr>left|"
               r"right)(?:[- ]hand)?\s+(?:end|edge|side)|(?P<fb>far|back|other|opposite)\s+(?:side|"
               r"end|edge))(?:\s+of\s+(?:the\s+(?:\w+\s+)?(?:table|desk|sofa|couch)|it))?"

@@ -283,3 +283,25 @@ def test_kinds_said_in_other_words_are_read_alike():
                  "the table, all around", DRESSING)
     (w,) = wishes(p, "clear_edges")
     assert w.detail["metres"] == 0.09 and not p.warnings
+
+
+def test_more_words_for_someone_elses_seat_and_for_touching_and_turning():
+    p = api.plan("study", "my son's gonna sit at the right hand end of the desk doing homework "
+                 "on the laptop, so can the laptop go in front of him?", STUDY)
+    (w,) = wishes(p, "corner")
+    assert (w.objects, w.detail["lr"]) == (["laptop"], "right") and not p.warnings
+    p = api.plan("coffee", "Nan always sits in the armchair at the left end of the coffee table "
+                 "and she's the one who drives the telly, so the remote in front of her please",
+                 COFFEE)
+    (w,) = wishes(p, "corner")
+    assert (w.objects, w.detail["lr"]) == (["remote_controller"], "left") and not p.warnings
+    p = api.plan("study", "Could the mug sit right up against the laptop, almost touching? "
+                 "saves me stretching across", STUDY)
+    (w,) = wishes(p, "distance")
+    assert (w.objects, w.targets) == (["mug"], ["laptop"]) and not p.warnings
+    p = api.plan("dining", "table for 1 pls. can u lay the knife sideways so it runs left to "
+                 "right, parallel w the edge? pointing at me is weird", DINING_TWO[:6])
+    assert {w.detail["axis"] for w in wishes(p, "turned")} == {"width"} and not p.warnings
+    p = api.plan("study", "lamp in the back left corner n the mug rite in front of it thx",
+                 STUDY)
+    assert {w.kind for w in p.wishes} == {"corner", "front"} and not p.warnings
