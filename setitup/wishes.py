@@ -210,9 +210,10 @@ def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
-    """In the corner: the centre in the outer half of the width and the outer quarter of
-    the depth as the speaker sees them, or, for a thing too big for that, as far in as it
-    goes (within ``NEAR`` of that edge: a wide monitor pushed into the back left corner)."""
+    """In the corner: the centre in the outer quarter of the width and of the depth as the
+    speaker sees them (half the way from the middle to each edge), or, for a thing too big
+    for that, as far in as it goes (within ``NEAR`` of that edge: a wide monitor pushed into
+    the back left corner)."""
     fb, lr = w.detail.get("fb"), w.detail.get("lr")
     across, along = s.reach_of(w.frame)
     right, forward = s.axes(w.frame)
@@ -226,7 +227,7 @@ def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
     def one(o: str) -> tuple[bool, str]:
         lat, dep = s.seen(o, w.frame)
-        ok = into(o, lr, lat, across / 2) and into(o, fb, dep, along / 4)
+        ok = into(o, lr, lat, across / 2) and into(o, fb, dep, along / 2)
         return ok, f"lateral {_fmt(lat)}, depth {_fmt(dep)}"
 
     return _all(w.objects, one)

@@ -358,7 +358,7 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
         side = d.get("half") or "left"
         lines = toward(side, reach[_SIDE[side][0]] / 3 if d.get("far") else 0.0)
     elif w.kind == "corner":
-        lines = toward(d.get("lr"), across / 2) + toward(d.get("fb"), along / 4)
+        lines = toward(d.get("lr"), across / 2) + toward(d.get("fb"), along / 2)
     elif w.kind == "fraction" and d.get("fside") in _SIDE:
         side = d["fside"]
         part = {"third": 3, "quarter": 4, "fifth": 5}[d.get("part", "third")]

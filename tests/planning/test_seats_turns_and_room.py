@@ -305,3 +305,11 @@ def test_more_words_for_someone_elses_seat_and_for_touching_and_turning():
     p = api.plan("study", "lamp in the back left corner n the mug rite in front of it thx",
                  STUDY)
     assert {w.kind for w in p.wishes} == {"corner", "front"} and not p.warnings
+
+
+def test_a_corner_is_the_outer_quarter_each_way_or_pushed_to_both_edges():
+    p = api.plan("study", "put the mug in the back left corner", STUDY)
+    (w,) = wishes(p, "corner")
+    rest = {n: (1.2 + 0.3 * i, 0.3) for i, n in enumerate(STUDY)}
+    assert check_wishes([w], posed(STUDY, {**rest, "mug": (0.4, 1.65)}))[0].held
+    assert not check_wishes([w], posed(STUDY, {**rest, "mug": (0.4, 1.3)}))[0].held  # mid-way
