@@ -1120,7 +1120,7 @@ def _corner_apiece(wish: Wish) -> list[Wish]:
 
 
 #: Wishes that place a thing front to back (by the speaker, at an edge, in a half).
-_IN_DEPTH = ("front_of_person", "reach", "edge", "my_side")
+_IN_DEPTH = ("front_of_person", "edge", "my_side")
 
 
 def _centre_across(wishes: list[Wish]) -> None:

@@ -313,3 +313,9 @@ def test_a_corner_is_the_outer_quarter_each_way_or_pushed_to_both_edges():
     rest = {n: (1.2 + 0.3 * i, 0.3) for i, n in enumerate(STUDY)}
     assert check_wishes([w], posed(STUDY, {**rest, "mug": (0.4, 1.65)}))[0].held
     assert not check_wishes([w], posed(STUDY, {**rest, "mug": (0.4, 1.3)}))[0].held  # mid-way
+
+
+def test_the_centre_where_everyone_can_reach_it_stays_the_centre():
+    p = api.plan("coffee", "the vase goes in the centre where everyone can reach it", COFFEE)
+    (w,) = wishes(p, "centre")
+    assert not w.detail.get("only")  # within everyone's reach is why, not a place in front

@@ -121,7 +121,7 @@ def test_a_dragged_pinned_object_stays_exactly_there_when_arranging_again(page, 
     assert page.errors == []
 
 
-GRANDPA = "Dinner for three; grandpa sits at the right end of the table."
+GRANDPA = "Dinner for three; grandpa likes the end chair by the radiator."  # the end not read
 THREE = ("serving_plate_1,serving_plate_2,serving_plate_3,fork_1,fork_2,fork_3,knife_1,knife_2,"
          "knife_3,glass_1,glass_2,glass_3")
 
