@@ -689,8 +689,8 @@ MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|
           r"(?:me|us|him|her|them) (?:\w+ing|the)\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:it |that |this |which )?(?:frees?|opens?) "
           r"up\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my )?[\w ]{0,30}?\b(?:hides?|blocks?|"
-          r"obscures?) (?:the|my|our|its|their)\b"
+          r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my )?[a-z][\w ]{0,29}? (?:hides|blocks|"
+          r"obscures|covers up) (?:the|my|our|its|their)\b"
           r"|^(?:(?:and|but|because|as|since|so) )?(?:my|his|her|their|our) (?:hearing|eyesight|"
           r"eyes|sight|back|knees?|wrists?|arms?|hands?|shoulders?) (?:isn't|is not|'s not|aren't|"
           r"are not|is bad|is poor|are bad|hurts?|is sore|are sore|is weak|is playing up)\b"
@@ -1020,8 +1020,9 @@ _QUARTER = (r"(?:by )?(?:90|ninety)(?: ?(?:degrees?|deg|°))?|a quarter(?:[ -]tu
             r"round|around")
 _TURN_VERB = (r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|twisted|swivel|"
               r"swing|swung|flip|flipped|give|given|giving)")
-_LIE = (r"(?:lie|lies|lying|laid|lay|sit|sits|go|goes|be|placed|set|run|runs|running|face|faces|"
-        r"facing|point|points|pointing|turned|rotated)")
+#: (Verbs of how a thing lies: people sit and face, things lie, run and point; 'go' and 'be'
+#: say where, not which way: 'the plates go along my edge'.)
+_LIE = r"(?:lie|lies|lying|laid|lay|run|runs|running|point|points|pointing|turned|rotated)"
 _LONG = r"(?:(?:its|the|their) )?long(?:er)? (?:side|edge|axis|end|way)s?"
 
 

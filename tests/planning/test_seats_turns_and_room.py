@@ -319,3 +319,11 @@ def test_the_centre_where_everyone_can_reach_it_stays_the_centre():
     p = api.plan("coffee", "the vase goes in the centre where everyone can reach it", COFFEE)
     (w,) = wishes(p, "centre")
     assert not w.detail.get("only")  # within everyone's reach is why, not a place in front
+
+
+def test_a_request_to_hide_a_thing_and_people_sitting_along_an_edge_are_no_reasons_or_turns():
+    p = api.plan("coffee", "Hide the keys behind the vase, I don't want them on show.", COFFEE)
+    assert [w.kind for w in p.wishes] == ["behind"]  # a request, not what hides what
+    p = api.plan("dining", "Dinner for two - we'd like to sit side by side along my edge of "
+                 "the table rather than facing each other across it.", DINING_TWO)
+    assert not wishes(p, "turned")  # people sit and face; things lie, run and point
