@@ -66,7 +66,7 @@ _LR = ("left", "right")
 _COMMON = {"said": str, "whole_table": bool, "mine": (bool, str), "converse_of": str}
 _DISTANCE = {"at_most": (0.0, 20.0), "at_least": (0.0, 20.0), "about": (0.0, 20.0),
              "metres": (0.0, 10.0), "edge": ("front", "back", "near", "far", "left", "right"),
-             "apart": bool}
+             "apart": bool, "person": bool}
 WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "on": {"description": "the objects on top of the target", "targets": 1, "people": True},
     "not_on": {"description": "the objects not on top of the target", "targets": 1},
@@ -129,7 +129,7 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                            "from": ("opposite",)}},
     "aside": {"description": "the objects out of everyone's way", "people": True},
     "half": {"description": "the objects in one half of the table, as the speaker sees it",
-             "parameters": {"half": _SIDES, "far": (bool, str)}},
+             "parameters": {"half": _SIDES, "far": (bool, str), "kept": bool}},
     "half_other": {"description": "the objects in the half opposite the one named",
                    "parameters": {"half": _SIDES}},
     "my_side": {"description": "the objects on the speaker's side of the table"},
@@ -141,7 +141,7 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                  "parameters": {"fside": ("left", "right", "back", "front", "far", "near",
                                           "rear", "top", "bottom"),
                                 "mid": ("middle", "centre", "center", "central"),
-                                "part": ("third", "quarter", "fifth")}},
+                                "part": ("third", "quarter", "fifth"), "kept": bool}},
     "sequence": {"description": "the objects in the order given, left to right (or front to "
                  "back; or, axis 'out', going out from the target, nearest first)",
                  "parameters": {"reverse": bool, "axis": ("width", "depth", "lateral", "out"),
@@ -156,7 +156,9 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                                     "depth": (0.0, 10.0)}},
     "distance": {"description": "a measured distance: at most / at least / about a length "
                  "(table units of 0.32 m; ``metres`` says it in metres) from the target, "
-                 "from an edge, or apart", "targets": 0, "parameters": _DISTANCE},
+                 "from an edge, apart, or from the person named (``person``: the centre's "
+                 "distance from their seat)", "targets": 0, "people": True,
+                 "parameters": _DISTANCE},
     "stack": {"description": "the objects stacked, the first at the bottom"},
     "sorted": {"description": "the objects in a row by size, smallest first"},
     "sorted_descending": {"description": "the objects in a row by size, largest first"},

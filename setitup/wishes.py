@@ -715,6 +715,16 @@ def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     def metres(gap: float) -> str:
         return f"{_fmt(gap)} ({gap * SCALE * 100:.0f} cm; asked {said})"
 
+    if w.detail.get("person"):  # 'within 50cm of me': the centre from the person's place
+        places = w.people or ([w.frame] if w.frame else [])
+        if not places:
+            return False, "no person's place known"
+
+        def from_person(o: str) -> tuple[bool, str]:
+            d = min(float(np.linalg.norm(s.xy(o) - np.asarray(p.point))) for p in places)
+            return judge(d), f"{metres(d)} from {places[0].label}"
+
+        return _all(w.objects, from_person)
     edge = w.detail.get("edge")
     if edge:
         side = table_edge(edge, w.frame)

@@ -59,11 +59,14 @@ class DistanceTerm:
     edge: int | None = None
     at_most: float | None = None
     at_least: float | None = None
+    point: tuple[float, float] | None = None  # a person's place: the centre's distance
 
     def moves(self) -> tuple[int, ...]:
         return (self.a,) if self.b is None else (self.a, self.b)
 
     def gap(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        if self.point is not None:
+            return np.hypot(*(x[:, self.a, :2] - np.asarray(self.point)).T)
         if self.edge is not None:
             return geometry.edge_distances(sizes[self.a], x[:, self.a], table.length,
                                            table.depth)[:, self.edge]
@@ -315,6 +318,13 @@ def _distance(w, objs: list[int], index: dict[str, int]) -> list[WishTerm]:
     about = w.detail.get("about")
     most = w.detail.get("at_most", None if about is None else 1.5 * about)
     least = w.detail.get("at_least", None if about is None else 0.5 * about)
+    if w.detail.get("person"):  # 'within 50cm of me'
+        places = w.people or ([w.frame] if w.frame else [])
+        if not places:
+            return []
+        point = tuple(float(v) for v in places[0].point)
+        return [DistanceTerm(o, point=point, at_most=None if most is None else most - AIM,
+                             at_least=None if least is None else least + AIM) for o in objs]
     edge = w.detail.get("edge")
     if edge:
         side = EDGES.index(table_edge(edge, w.frame))

@@ -270,6 +270,26 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
     return moved, [moved]
 
 
+#: The regions a wish may keep a thing in without moving it from where the family puts it.
+_KEPT_REGIONS = {"half", "fraction"}
+
+
+def _kept(wish, text: str) -> bool:
+    """'keep the mouse on the right side': the thing kept where it is, in that region; the
+    family's other relations of it stay (what contradicts the wish gives way to it). Said
+    so in the words, or by a request's ``kept`` (the reading written as a request keeps it)."""
+    if wish.kind not in _KEPT_REGIONS or wish.negated:
+        return False
+    if wish.detail.get("kept"):
+        return True
+    if wish.span[0] < 0 or not re.search(
+            r"\b(?:keep|leave)\s+(?:(?:the|my|our|your|that|this|those|these)\s+)?$",
+            text[:wish.span[0]]):
+        return False
+    wish.detail["kept"] = True  # for the request the reading is written as
+    return True
+
+
 def _seated_elsewhere(u: Understanding, seats: list[Seat]) -> None:
     """'My flatmate sits at the left end of the desk ... the laptop in front of her': where a
     family seats no one at that side, what is put by someone else who sits at an end goes in
@@ -341,7 +361,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         # A wish the family's plan already holds word for word ("so I can put my keys on
         # the tray" where the family puts them there) moves nothing: the family's other
         # relations of those objects (the keys beside the remote) stay.
-        if not rels or not {g.key() for g in rels} <= family:
+        if (not rels or not {g.key() for g in rels} <= family) and not _kept(wish, u._text):
             moved |= set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set

@@ -24,6 +24,7 @@ import re
 from dataclasses import dataclass, field
 from itertools import pairwise
 
+from setitup.robot import SCALE
 from setitup.vocabulary import active
 
 #: A superlative of place among everything on the table: 'the furthest back of anything',
@@ -68,12 +69,14 @@ _COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|j
 
 
 #: Past an edge of another thing, its whole footprint beyond it: 'out past the right-hand
-#: end of the monitor', 'beyond the far edge of the plate', 'further left than the left end
-#: of the tray', 'properly clear of its front edge' (``detail['clear']``).
-_PAST_EDGE = (r"(?:(?:out|back|over|away|well|right|properly|completely|fully) )?(?:past|beyond|"
-              r"outside|clear of|(?:further|farther|futher|more) (?P<pdir>left|right|back|"
-              r"forward|out) than) (?:the |(?P<its>its ))(?P<pedge>far|near|front|back|left|"
-              r"right|rear|top|bottom|outer)(?:[ -]hand)? (?:edge|end|side|rim)(?: of)?")
+#: end of the monitor', 'just off the right end of the tray', 'beyond the far edge of the
+#: plate', 'further left than the left end of the tray', 'properly clear of its front edge'
+#: (``detail['clear']``).
+_PAST_EDGE = (r"(?:(?:out|back|over|away|well|right|just|properly|completely|fully) )?(?:past|"
+              r"beyond|outside|clear of|off|(?:further|farther|futher|more) (?P<pdir>left|"
+              r"right|back|forward|out) than) (?:the |(?P<its>its ))(?P<pedge>far|near|front|"
+              r"back|left|right|rear|top|bottom|outer)(?:[ -]hand)? (?:edge|end|side|rim)"
+              r"(?: of)?")
 _PAST_SIDES = {"far": "behind", "back": "behind", "rear": "behind", "top": "behind",
                "near": "front", "front": "front", "bottom": "front", "forward": "front",
                "left": "left", "right": "right"}
@@ -176,6 +179,14 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:well|far|further) )?(?:away|back) from (?:the (?P<half>back|front|left|right|rear)"
      r"(?:[ -]hand)?(?: edge| side| end| half| of the (?:\w+ )?(?:table|desk))?|(?P<mine>my|our) "
      r"(?:side|end|edge|place|seat)(?: of the (?:\w+ )?(?:table|desk))?)", "half_other", False),
+    (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:too (?:close|near)"
+     r"(?: to| at| by)?|(?:practically|almost|nearly|basically|virtually|all but|pretty much) "
+     r"touching)", "too_close", True),
+    (r"(?:(?:way|much|a bit|a little|just|really|so|a tad|slightly) )?too far(?: away)? from "
+     r"(?:me|us|my (?:chair|seat|place|spot))|(?:(?:way|much|a bit|a little|just|really|so|a "
+     r"tad|slightly) )?too far away(?! from)", "reach", False),
+    (r"(?:(?:way|much|a bit|a little|just|really|so|a tad|slightly) )?too far(?: away)? from",
+     "next", True),
     (r"as far (?:away )?from|(?:far |well |further )?away from|far from|apart from|"
      r"at a distance from|"
      r"not (?:too )?(?:near|close to|next to)", "away", True),
@@ -293,7 +304,7 @@ NEGATED: dict[str, str | None] = {
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
-    "turned": None, "corners": None, "bare": None,
+    "turned": None, "corners": None, "bare": None, "too_close": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -310,8 +321,13 @@ _MANNER = (r"(?!(?:stacked|piled|centred|centered|cornered|mirrored|sorted|order
            r"opposed|separated|spread|clustered|bunched|crowded|mixed)\b)[a-z]{2,}ed|"
            r"laid|lain|shut|closed|open|flat|upright|rolled|folded|propped|face (?:up|down)|"
            r"tidily|carefully|loosely|and(?=\s+[a-z]{2,}ed\b)")
+#: A complaint of how near two things stand now, said as the wish's opposite ('the mug is
+#: too close to the laptop': away from it; 'way too far from my plate': near it).
+_TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:too (?:close|near|"
+        r"far|tight)|(?:(?:practically|almost|nearly|basically|virtually|all but|pretty much) )"
+        r"touching)\b")
 _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
-        r"are|goes|go|sits?|stands?|lies?|should|must|can|could|would|" \
+        r"are|goes|go|sits?|sat|stands?|stood|lies?|lay|should|must|can|could|would|" \
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
@@ -322,7 +338,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
-        r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|too|also|up|" \
+        r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|up|" \
+        r"too(?! (?:close|near|far|tight)\b)|(?:'s|'re)(?= " + _TOO + r")|" \
         r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|stood|perched|" \
         r"on the (?:table|desk)(?= (?:in|at|by|near|next|to|beside|towards?|over)\b| on " \
         r"(?!(?:its|their) own\b))|" \
@@ -412,14 +429,15 @@ def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
     and at commas and 'and' unless they separate the items of a list of objects, or a new
     clause does not start after the 'and'."""
     cuts: list[tuple[int, int]] = []
-    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|so|then|because|"
+    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|(?<!\bor )so|then|because|"
                          r"since|while|although|though|cause|cuz)\b|"
                          r"(?=\b(?:rather than|instead of)\b)", t):
         cuts.append((m.start(), m.end()))
     for m in re.finditer(r",|\band\b|&", t):
         if _separates_list(t, m, groups):
             continue
-        if m.group(0) != "," and not re.match(r"\s*" + _STARTER, t[m.end():]):
+        if m.group(0) != "," and not re.match(r"\s*" + _STARTER, t[m.end():]) and not \
+                re.match(MISHAP, t[m.start():]):  # '... and that old bulb gets hot'
             continue
         cuts.append((m.start(), m.end()))
     cuts.sort()
@@ -440,7 +458,8 @@ def _separates_list(t: str, m: re.Match, groups: list[Group]) -> bool:
 def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
-    mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)]
+    mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)
+                if not _as_a_role(t, s)]
     for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
@@ -465,6 +484,14 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         else:
             merged.append(g)
     return _pronouns(t, merged, everything)
+
+
+def _as_a_role(t: str, start: int) -> bool:
+    """Is the mention at ``start`` a role another thing plays ('I run the laptop *as a second
+    screen*', 'use the tray as a coaster'), not a thing of the scene spoken of?"""
+    return bool(re.search(r"\b(?:use[sd]?|using|run|runs|running|treat|have|keep|works?|"
+                          r"doubles?|serves?|acts?|it|them|[a-z]+ing)\s+(?:\w+\s+){0,3}?as\s+"
+                          r"(?:a|an|my|our|a kind of|a sort of)\s+(?:\w+\s+)?$", t[:start]))
 
 
 #: 'The small one', 'the little ones', 'the bigger one': things of the kind spoken of last,
@@ -653,49 +680,120 @@ def person_at(text: str) -> tuple[str, int] | None:
     return who, m.end()
 
 
-#: A clause that tells of a mishap that keeps happening ('I keep catching it with my sleeve',
-#: 'i always lose it on there', 'we tend to knock it over'): why a wish was made, asking for
-#: no place of its own, so no wish is read in it (understanding's reason reader excuses it).
-MISHAP = (r"^(?:(?:and|but|because|cause|cos|as|since|so) )?(?:i|we|she|he|they|you|(?:(?:we've "
-          r"got|we have|we've|i have|i've got|there's) )?(?:my|our|the|a|an) (?:\w+-year-old|"
-          r"toddler|baby|kid|kids|child|children|son|daughter|cat|cats|dog|dogs|puppy|kitten|"
-          r"labrador|spaniel|terrier|pup|pet|parrot|rabbit|husband|wife|partner|flatmate|"
-          r"roommate|little one)(?: whose \w+| who| that)?)"
-          r"(?:'ve|'s|'re)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
-          r"(?: (?!(?:put|keep|want|wants|like|need|needs|place|move|set|have|could|would|can|"
-          r"please|leave|lay|give|bring|so|but|or|if|the|it|them)\b)[a-z']+(?: (?:round|around|"
-          r"about|on|at) (?:it|the \w+))?(?: and)?){0,3}?"
-          r" (?:(?:keep|kept|keeps|tend to|tends to|end up|ends up) |(?:always|often|usually|"
-          r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
-          r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
-          r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe|clear|sweep|swish|wag|patrol|"
-          r"prowl|jump|climb|does laps|do laps)\w*\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:i'm|i am|we're|we are) (?:a |an )?(?:(?:bit "
-          r"of a|very|really|such a|quite a|bit) )?(?:messy|clumsy|slow|sloppy|careless|fussy|"
-          r"big|heavy|neat|tidy) (?:eaters?|person|people|ones?|workers?|sort|type)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:i|we) (?:(?:always|often|usually|like to) )?"
-          r"(?:put|rest|prop|have) (?:my|our) (?:feet|legs|elbows|arms)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my |that |this |it )?[\w ]{0,30}?\b"
-          r"(?:looks?|seems?) (?:a bit |really |so |pretty |rather |kind of |a little )?(?:daft|"
-          r"silly|odd|weird|wrong|messy|untidy|awkward|strange|funny|off|rubbish)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:at the moment|right now|currently|at "
-          r"present|as it is|at the minute)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:i|we) (?:do|work on|play|spend)\b[\w ]{0,30}?"
-          r"\b(?:all day|every day|for hours|a lot|all the time)\b"
-          r"|\b(?:matters?|counts?) (?:\w+ )?more\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:she|he|they)(?:'s| is|'re| are) the ones? "
-          r"(?:who|that)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:it |that |this |which )?(?:saves?|spares?) "
-          r"(?:me|us|him|her|them) (?:\w+ing|the)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:it |that |this |which )?(?:frees?|opens?) "
-          r"up\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:the |my )?[a-z][\w ]{0,29}? (?:hides|blocks|"
-          r"obscures|covers up) (?:the|my|our|its|their)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:my|his|her|their|our) (?:hearing|eyesight|"
-          r"eyes|sight|back|knees?|wrists?|arms?|hands?|shoulders?) (?:isn't|is not|'s not|aren't|"
-          r"are not|is bad|is poor|are bad|hurts?|is sore|are sore|is weak|is playing up)\b"
-          r"|^(?:(?:and|but|because|as|since|so) )?(?:it|that|this|they) (?:fits?|works?|looks?|"
-          r"sits?) (?:much |a lot |so much )?better\b")
+#: The conjunction a reason clause may open with ('and', 'because', 'cos').
+_SO = r"^(?:(?:and|but|because|cause|cos|as|since|so) )?"
+
+#: The kinds of clause that tell why a wish was made and ask for no place of their own, so no
+#: wish is read in them (understanding's reason reader excuses them), each by name.
+MISHAP_KINDS: dict[str, str] = {
+    # 'I keep catching it with my sleeve', 'the cat always knocks it', 'we tend to spill it'
+    "habit of someone": (
+        _SO + r"(?:i|we|she|he|they|you|(?:(?:we've got|we have|we've|i have|i've got|there's) )?"
+        r"(?:my|our|the|a|an) (?:\w+-year-old|toddler|baby|kid|kids|child|children|son|daughter|"
+        r"cat|cats|dog|dogs|puppy|kitten|labrador|spaniel|terrier|pup|pet|parrot|rabbit|husband|"
+        r"wife|partner|flatmate|roommate|little one|hand|hands|elbow|elbows|arm|arms|sleeve|"
+        r"sleeves|knee|knees|bump|belly|tummy)(?: whose \w+| who| that)?)"
+        r"(?:'ve|'s|'re)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
+        r"(?: (?!(?:put|keep|want|wants|like|need|needs|place|move|set|have|could|would|can|"
+        r"please|leave|lay|give|bring|so|but|or|if|the|it|them)\b)[a-z']+(?: (?:round|around|"
+        r"about|on|at) (?:it|the \w+))?(?: and)?){0,3}?"
+        r" (?:(?:keep|kept|keeps|tend to|tends to|end up|ends up) |(?:always|often|usually|"
+        r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
+        r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
+        r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe|clear|sweep|swish|wag|patrol|"
+        r"prowl|jump|climb|does laps|do laps)\w*\b"),
+    # 'the remote keeps getting buried', 'the candle keeps dripping': a thing's own habit
+    "habit of a thing": (
+        _SO + r"(?!(?:please|just|can|could|would|will|and|so|then|also|do|don't|always) )"
+        r"(?:the |my |our |that |this |it |they )?(?:[a-z][\w']*(?: |'s ))"
+        r"{0,4}(?:keeps|keep|kept) (?:on )?(?:(?:getting|gettin|being) [a-z]+|"
+        r"(?![a-z]*thing\b)[a-z]+ing)\b"),
+    # 'that old bulb gets properly hot', 'the wood goes sticky': how a thing is or gets
+    "what a thing gets like": (
+        _SO + r"(?:the |my |our |that |this |it |they )(?:[a-z][\w']* ){0,3}(?:gets?|goes|go|"
+        r"is|are|'s|'re|can get|turns?) (?:(?:properly|really|very|so|quite|pretty|too|a bit|"
+        r"super|way) )?(?:hot|warm|cold|wet|sticky|dusty|bright|dim|loud|greasy|dirty|grubby|"
+        r"smeary|scratched|stained|wobbly|slippery)\b"),
+    # 'I run the laptop as a second screen now', 'we use the tray as a coaster'
+    "what it serves as": (
+        _SO + r"(?:i|we|she|he|they) (?:run|runs|use|uses|treat|treats|have|has|keep|keeps) "
+        r"(?:the |my |our |that |this )?[a-z]+ as (?:a|an|my|our)\b"),
+    # 'I'm chronically late in the mornings', 'we're always in a rush'
+    "how we are of late": (
+        _SO + r"(?:i'm|i am|we're|we are) (?:(?:always|chronically|often|usually|so|very|really|"
+        r"quite|a bit|pretty|constantly|forever) )*(?:late|busy|rushed|in a (?:rush|hurry)|"
+        r"short[ -]sighted|long[ -]sighted|forgetful|tired|knackered)\b"),
+    # 'while I'm doing my face', 'when we're eating'
+    "what we are doing then": (
+        r"^(?:(?:while|when|whenever|as|and) )?(?:i'm|i am|we're|we are|she's|he's|they're) "
+        r"(?!(?:sitting|sat|seated|putting|placing|setting|laying|moving|hoping|wanting|"
+        r"asking|thinking|planning|going to)\b)[a-z]+ing\b"),
+    # 'I'd actually see the time', 'then we could reach it'
+    "what it lets us do": (
+        r"^(?:(?:and|then|so|because|that way) )?(?:i'd|we'd|i would|we would|i could|we could|"
+        r"i can|we can|i'll|we'll)(?: (?:actually|then|finally|easily|at least|still|also|"
+        r"properly))? (?:see|reach|read|watch|get to|grab|find|spot|be able to)\b"),
+    # 'there are dried flowers in the vase at the moment', 'there's a crack in it'
+    "what is there now": (
+        _SO + r"there(?:'s| is| are|'re) [\w' ]{0,40}?\b(?:at the moment|right now|currently|today|"
+        r"this week|these days|now)\b"),
+    # 'I get nervous with naked flames that close', 'we get annoyed'
+    "how it makes us feel": (
+        _SO + r"(?:i|we|she|he|they) (?:get|gets|feel|feels|am|'m|are|'re|is|'s) (?:(?:so|really|"
+        r"a bit|quite|very|a little|super|kind of) )?(?:nervous|anxious|worried|scared|paranoid|"
+        r"twitchy|annoyed|fed up|irritated|stressed|uneasy|jumpy)\b"),
+    # 'I'm a messy eater', 'we're clumsy people'
+    "what we are like": (
+        _SO + r"(?:i'm|i am|we're|we are) (?:a |an )?(?:(?:bit of a|very|really|such a|quite a|"
+        r"bit) )?(?:messy|clumsy|slow|sloppy|careless|fussy|big|heavy|neat|tidy) (?:eaters?|"
+        r"person|people|ones?|workers?|sort|type)\b"),
+    # 'I always put my feet up on it'
+    "where we rest": (
+        _SO + r"(?:i|we) (?:(?:always|often|usually|like to) )?(?:put|rest|prop|have) (?:my|our) "
+        r"(?:feet|legs|elbows|arms)\b"),
+    # 'it looks daft there'
+    "how it looks": (
+        _SO + r"(?:the |my |that |this |it )?[\w ]{0,30}?\b(?:looks?|seems?) (?:a bit |really |"
+        r"so |pretty |rather |kind of |a little )?(?:daft|silly|odd|weird|wrong|messy|untidy|"
+        r"awkward|strange|funny|off|rubbish)\b"),
+    # 'at the moment ...'
+    "how things are now": (
+        _SO + r"(?:at the moment|right now|currently|at present|as it is|at the minute)\b"),
+    # 'I work on it all day'
+    "how we work": (
+        _SO + r"(?:i|we) (?:do|work on|play|spend)\b[\w ]{0,30}?\b(?:all day|every day|for hours|"
+        r"a lot|all the time)\b"),
+    # 'the view matters more'
+    "what matters": r"\b(?:matters?|counts?) (?:\w+ )?more\b",
+    # 'she's the one who reads'
+    "who does it": (
+        _SO + r"(?:she|he|they)(?:'s| is|'re| are) the ones? (?:who|that)\b"),
+    # 'it saves me reaching', 'that frees up the middle'
+    "what it spares": (
+        _SO + r"(?:it |that |this |which )?(?:(?:saves?|spares?) (?:me|us|him|her|them) (?:\w+ing|"
+        r"the)\b|(?:frees?|opens?) up\b)"),
+    # 'the vase blocks the view'
+    "what it hides": (
+        _SO + r"(?:the |my )?[a-z][\w ]{0,29}? (?:hides|blocks|obscures|covers up) (?:the|my|our|"
+        r"its|their)\b"),
+    # 'my back is sore'
+    "how we are": (
+        _SO + r"(?:my|his|her|their|our) (?:hearing|eyesight|eyes|sight|back|knees?|wrists?|"
+        r"arms?|hands?|shoulders?) (?:isn't|is not|'s not|aren't|are not|is bad|is poor|are bad|"
+        r"hurts?|is sore|are sore|is weak|is playing up)\b"),
+    # 'it works better there'
+    "what works better": (
+        _SO + r"(?:it|that|this|they) (?:fits?|works?|looks?|sits?) (?:much |a lot |so much )?"
+        r"better\b"),
+}
+
+#: Any of them.
+MISHAP = "|".join(f"(?:{p})" for p in MISHAP_KINDS.values())
+
+
+def reason_kind(clause: str) -> str | None:
+    """The kind of reason (a ``MISHAP_KINDS`` name) a clause gives, if it gives one."""
+    return next((name for name, p in MISHAP_KINDS.items() if re.search(p, clause)), None)
 
 
 def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: list,
@@ -745,11 +843,49 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out += _piles_said(t, groups, out)
     out += _sequences(t, groups, everything)
     _complete(out)
+    out = _beside_on_a_side(t, out)
     _centre_across(out)
     _contrasts(out)
     _converses(out)
     _other_ends(out)
     return _that_end(_one_and_the_other(out))
+
+
+#: The side a thing placed beside another goes, said after it: 'beside the monitor on the
+#: monitor's left', 'next to the plate, on the right', 'alongside it on its left'.
+_SIDE_AFTER = (r"\s*,?\s*(?:(?:just|right|over) )?(?:on|to|at) (?:the |its |their |his |her )?"
+               r"(?:(?P<whose>[a-z]+)'s )?(?P<lr>left|right)(?:[ -]hand)?(?: side)?\b(?!\s+of\b)"
+               r"(?!(?:[ -]hand)?\s+(?:edge|end|half|corner|third)\b)")
+
+
+def _beside_on_a_side(t: str, wishes: list[Wish]) -> list[Wish]:
+    """A ``next`` wish followed by the side of its target ('the laptop beside the monitor on
+    the monitor's left'): beside it on that side (``detail['side']``), one wish over both
+    phrases. The words after it are not a wish of their own: 'on the left' there is not the
+    table's left half, nor does it move the monitor."""
+    out = list(wishes)
+    for w in wishes:
+        if w.kind != "next" or w.negated or len(w.targets) != 1 or w.detail.get("side"):
+            continue
+        sided = next((o for o in wishes if o.kind == "next" and o.detail.get("side") and
+                      o.objects == w.objects and o.targets == w.targets), None)
+        if sided is not None:  # 'to the tray's left, alongside it': on that side, said again
+            w.detail["side"] = sided.detail["side"]
+        m = re.match(_SIDE_AFTER, t[w.span[1]:])
+        if not m:
+            continue
+        whose = m.group("whose")
+        if whose and not _kind_of(w.targets[0]).startswith(whose.rstrip("s")) and whose not in (
+                w.targets[0], *w.targets[0].split("_")):
+            continue  # 'beside the plate on my guest's left': someone's side, not the plate's
+        stop = w.span[1] + m.end()
+        w.detail["side"] = m.group("lr")
+        gone = [o for o in out if o is not w and o.span[0] >= w.span[0]
+                and w.span[1] < o.span[1] <= stop]
+        out = [o for o in out if not any(o is g for g in gone)]
+        w.span = (w.span[0], stop)
+        w.text = t[w.span[0]:stop].strip()
+    return out
 
 
 def _that_end(wishes: list[Wish]) -> list[Wish]:
@@ -1522,6 +1658,15 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     other = _other_side(t, g, at, clause, negated)
     if other is not None:
         return other
+    owned = re.match(r"(?:(?:down|up|over|across|along|round|out) )?(?:on|to|at) (?:the |my |our "
+                     r")?[a-z]+'s (?P<lr>left|right)(?:[ -]hand)?(?: side)?\b", t[at:clause.end])
+    if owned and nxt is not None and at <= nxt.start < at + owned.end() and not set(
+            nxt.objects) & set(g.objects):  # 'the magazines to the tray's left': beside it
+        stop = at + owned.end()
+        wish = Wish("next", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    targets=list(nxt.objects[:1]), detail={"side": owned.group("lr")},
+                    negated=_is_negated(g.start, negated))
+        return _finish(wish, sizes)
     either = re.match(r"\s*(?:on |at |to )?(?:either|each|both) sides?\b(?!\s+of\b)(?!(?:'s|"
                       r"\s+is|\s+will|\s+would)?\s+(?:fine|ok|okay|good|do)\b)",
                       t[at:clause.end])
@@ -1571,6 +1716,11 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                             (g.start, phrase_end), negated=neg, detail=detail,
                             targets=[n for n in previous.objects if n not in g.objects])
                 return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
+        if kind == "too_close":  # 'the mug is too close to the laptop': more room than now,
+            # the room a person leaves when no size is said, not far away
+            room = float(active().measures["unsaid"]["room"])
+            kind, detail = "distance", {"said": "more room", "at_least": round(room / SCALE, 4),
+                                        "metres": room}
         if kind == "piles":
             detail = {"count": PILE_COUNTS[detail["n"]]}
             if len(g.objects) < 2 * detail["count"] - 1:

@@ -48,6 +48,11 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(more|less|further|farther|closer|nearer|rather|bigger|smaller|other) then\b",
                r"\1 than", t)
     t = re.sub(r"\bive\b", "i've", t)
+    # 'its' typed for 'it's' where no noun of its follows ('so its within 50cm', 'its family
+    # style'); 'its own', 'its left' stay possessive
+    t = re.sub(r"\bits (?=(?:within|on|in|at|next|near|beside|behind|too|not|so|really|just|"
+               r"always|never|a|an|the|gonna|going|ok|okay|fine|better|easier|no|all|got|been|"
+               r"family|nice|hard|hot|way)\b)", "it's ", t)
     t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
     return " " + re.sub(r"\s+", " ", t).strip() + " "
 

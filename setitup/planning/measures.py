@@ -45,8 +45,12 @@ def _measure_pattern() -> str:
     m = active().measures
     unit = _alt(m.get("units", {}))
     rough = _alt(m.get("rough", {}))
-    return (r"(?P<rough>" + rough + r")\b|(?P<num>" + _NUMBER + r")\s*-?\s*(?P<unit>" + unit
-            + r")\b(?!')")
+    # a body measure may be said as its width: 'a palm's width', 'two finger widths'
+    width = r"(?:'s? (?:width|breadth)s?| (?:width|breadth)s?)?"
+    # 'a good foot', 'a full metre': at least that much
+    good = r"(?P<good>(?:good|full|solid|clear|whole) )?"
+    return (r"(?P<rough>" + rough + r")\b|(?P<num>" + _NUMBER + r")\s*" + good + r"-?\s*(?P<unit>"
+            + unit + r")" + width + r"\b(?!')")
 
 
 def metres(match: re.Match) -> float | None:
@@ -68,13 +72,19 @@ def metres(match: re.Match) -> float | None:
 
 
 _AFTER = {"at_least": r"\s*(?:(?:and a half|away|apart)\s+)?(?:at least|or more|minimum)\b",
-          "at_most": r"\s*(?:(?:away|apart)\s+)?(?:at most|or less|max(?:imum)?|tops)\b"}
+          "at_most": r"\s*(?:(?:away|apart)\s+)?(?:at most|or less|max(?:imum)?|tops)\b",
+          "about": r"\s*(?:or so|or thereabouts|-?ish)\b"}
 
 
 def _limit(before: str, after: str) -> tuple[str, int, int]:
     """'at_most', 'at_least' or 'about', and how many characters of ``before`` and
     ``after`` said it."""
     m = active().measures
+    roughly = re.search(r"\b(?:" + _alt(m.get("about", [])) + r")\s*$", before)
+    if roughly:  # 'within about 50cm', 'at least roughly a foot': the limit before the hedge
+        kind, lead, _ = _limit(before[:roughly.start()], "")
+        if kind != "about" and lead:
+            return kind, len(before) - roughly.start() + lead, 0
     for kind in ("at_most", "at_least", "about"):  # 'no more than' before 'more than'
         said = re.search(r"\b(?:" + _alt(m.get(kind, [])) + r")\s*$", before)
         if said:
@@ -100,8 +110,13 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         start, end = clause.start + m.start(), clause.start + m.end()
         before, after = t[clause.start:start], t[end:clause.end]
         limit, lead, trail = _limit(before[-40:], after)
+        if m.group("good") and limit == "about":
+            limit = "at_least"  # 'a good foot away'
         start, end = start - lead, end + trail
         after = t[end:clause.end]
+        if limit == "about" and re.match(r"\s*of\s+(?:free |clear |empty |open )?(?:space|room|"
+                                         r"clearance|gap|air)\b", after):
+            limit = "at_least"  # 'give it a hand or so of clear space': room left, at least
         tail = re.match(r"\s*(?:away|apart|off)\b", after)
         if tail and not re.match(r"\s*(?:away|apart|off)\s+(?:from|of)\b", after):
             end += tail.end()
@@ -121,6 +136,11 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
         last = earlier[-1] if earlier else None
         objects = (subject[0].objects if subject else last.objects if last else [])
+        if not objects and re.match(r"\s*(?:(?:so|and|then|that) )?(?:it's|it is|they're|they "
+                                    r"are)\b", text):  # '... so it's within 50cm of me'
+            named = [g for g in groups if g.end <= clause.start and g.objects != everything]
+            objects = list(named[-1].objects) if named else []
+            start = clause.start + len(text) - len(text.lstrip())
         stop = end
         if every and objects:  # 'at least a foot in from every edge': clear of all four
             first = subject[0].start if subject else start
@@ -163,6 +183,14 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                                               before):
                 detail["at_least"] = detail.pop("about")  # a gap left is at least that
             pair = [n for g in refs[:2] for n in g.objects]
+            if len(pair) < 2 and re.match(r"(?:them|they|the two)\b", t[refs[0].start:]):
+                # 'minimum 10 cm space between them': the two things spoken of just before
+                named: list[str] = []
+                for g in reversed([g for g in groups if g.end <= refs[0].start]):
+                    if g.objects != everything and len(g.objects) == 1 \
+                            and g.objects[0] not in named:
+                        named.append(g.objects[0])
+                pair = named[:2] if len(named) >= 2 else pair
             if gap.group("each") or (len(refs[0].objects) > 2):  # 'between each of the'
                 objects, targets = list(refs[0].objects), []
                 detail["apart"] = True
@@ -174,6 +202,14 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                                   else refs[0]).end
             out.append(Wish("distance", objects, t[first:stop].strip(), (first, stop),
                             targets=targets, detail=detail))
+            continue
+        person = re.match(r"\s*(?:away\s+)?(?:from|of|to)\s+(?P<who>me|us|my (?:chair|seat|place|"
+                          r"spot))\b", after)
+        if person and objects:  # 'within about 50cm of me': the centre's distance from my seat
+            stop = end + person.end()
+            first = subject[0].start if subject else start
+            out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
+                            people=["speaker"], detail={**detail, "person": True}))
             continue
         if edge:
             detail["edge"] = edge.group("edge")
@@ -372,6 +408,8 @@ def read_touching(t: str, groups: list[Group], earlier: list[Wish]) -> list[Wish
     (a ``distance`` wish, judged)."""
     out = []
     for m in re.finditer(_ALL_BUT_TOUCHING, t):
+        if any(w.span[0] <= m.start() < w.span[1] for w in earlier):
+            continue  # 'the lamp's practically touching the monitor': a complaint, read
         sentence = max(t.rfind(c, 0, m.start()) for c in ".!?") + 1
         wish = next((w for w in reversed(earlier) if sentence <= w.span[0] < m.start()
                      and len(w.objects) + len(w.targets) >= 2), None)

@@ -126,7 +126,9 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if len(people) >= 2:
             return [r for x in a for r in _at_seat(x, _midpoint(people[0][0], people[1][0]))]
         return []
-    if kind == "reach":
+    if kind == "reach" or (kind == "distance" and wish.detail.get("person")
+                           and wish.detail.get("at_least") is None):
+        # 'within reach', 'within about 50cm of me': at that person's seat
         return [r for x in a for r in _at_seat(x, people[0][0] if people else seat)]
     if kind == "their_side":  # beside the dish at that person's place, as they see it
         if not people or people[0][1] is None:
@@ -526,6 +528,9 @@ def placed_objects(wish: Wish) -> list[str]:
         return [x for st in wish.detail.get("untied", []) for x in st[1:]]
     if wish.detail.get("whole_table") or wish.kind in _KEEPS_DEFAULTS:
         return []
+    if wish.kind == "distance" and wish.detail.get("at_least") is not None and not any(
+            wish.detail.get(k) for k in ("at_most", "edge", "person", "about")):
+        return []  # 'at least 10 cm between them', like 'away': the rest of its place stays
     return list(wish.objects)
 
 

@@ -1136,8 +1136,9 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return f"{said} (like {r.like!r}, {r.similarity:.2f})", [(0, len(c))]
 
     def reason(c: str) -> Reading | None:  # '... I keep knocking it over otherwise'
-        if re.search(grammar.MISHAP, c.strip(" ,")):
-            return "a mishap that keeps happening: asks for nothing", [(0, len(c))]
+        kind = grammar.reason_kind(c.strip(" ,"))
+        if kind is not None:  # 'I keep catching it with my sleeve', 'the bulb gets hot'
+            return f"{kind}: asks for nothing", [(0, len(c))]
         custom = _spans(CUSTOM, c)
         if custom:  # 'where it would in a proper restaurant': how it is done, said as a why
             return "a custom: the place said with it", custom

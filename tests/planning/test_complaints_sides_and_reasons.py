@@ -1,0 +1,141 @@
+"""Kinds of language heldout6's misses (``benchmarks/requests/heldout6``, held out at Stop 54,
+a development set since) and kinds9 (written by a helper before these mechanisms) found
+unread or misread: a complaint of how near two things stand said as the wish's opposite, the
+reasons a request gives (by kind), body measures said as widths and hedged ('or so', 'a good
+foot'), a distance from the speaker, the side of another thing said after 'beside' or as its
+possessive, a thing kept in a region where it already stands, and a role a thing plays.
+Each is asserted on the wish it makes and, where it is judged, on a layout."""
+
+from __future__ import annotations
+
+import re
+
+from setitup import api
+from setitup.models import Scene
+from setitup.planning import grammar
+from setitup.robot import SCALE
+from setitup.wishes import check_wishes
+
+STUDY = ["monitor", "laptop", "keyboard", "mouse", "lamp", "mug"]
+COFFEE = ["tray", "keys", "remote_controller", "vase", "candle_1", "candle_2"]
+DINING = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+
+
+def wishes(p, kind: str) -> list:
+    return [w for w in p.wishes if w.kind == kind]
+
+
+def relations(p) -> set[tuple[str, ...]]:
+    return {(g.relation, *g.objects) for g in p.relations}
+
+
+def posed(names: list[str], poses: dict[str, tuple[float, float]]) -> Scene:
+    return Scene.model_validate({"table": {"length": 3.0, "depth": 2.0}, "objects": [
+        {"name": n, "size": [0.2, 0.2], "pose": [*poses[n], 0.0]} for n in names]})
+
+
+def test_a_complaint_that_two_things_are_too_close_asks_for_more_room_not_for_them_together():
+    for text in ("the mug is too close to the laptop", "the mug's practically touching the "
+                 "laptop"):
+        p = api.plan("study", text, STUDY)
+        (w,) = wishes(p, "distance")
+        assert (w.objects, w.targets) == (["mug"], ["laptop"]), text
+        assert w.detail["at_least"] > 0 and "at_most" not in w.detail, text
+        assert not wishes(p, "next"), text
+        assert ("away_from", "mug", "laptop") in relations(p), text
+    p = api.plan("dining", "the glass is way too far from my plate", DINING)
+    (w,) = wishes(p, "next")
+    assert (w.objects, w.targets) == (["glass_1"], ["serving_plate_1"])
+    p = api.plan("study", "the lamp is way too far from me", STUDY)
+    assert [w.objects for w in wishes(p, "reach")] == [["lamp"]]
+
+
+def test_the_reasons_a_request_gives_are_read_by_kind_and_ask_for_nothing():
+    for text, kind in (("the remote keeps getting buried under the keys", "habit of a thing"),
+                       ("that old bulb gets properly hot", "what a thing gets like"),
+                       ("i'm chronically late in the mornings", "how we are of late"),
+                       ("i'd actually see the time", "what it lets us do"),
+                       ("there are dried flowers in the vase at the moment",
+                        "what is there now"),
+                       ("i get nervous with naked flames that close", "how it makes us feel"),
+                       ("i run the laptop as a second screen now", "what it serves as"),
+                       ("my hand hits always the arrow keys", "habit of someone")):
+        assert grammar.reason_kind(text) == kind, text
+    for text in ("please keep everything off that join", "keep it on the tray",
+                 "just keep them together", "i'm sitting at the left end"):
+        assert grammar.reason_kind(text) is None, text
+    p = api.plan("coffee", "remote keeps gettin buried on the tray under the keys n stuff. "
+                 "leave it lying on the table just off the right end of the tray insted", COFFEE)
+    assert not wishes(p, "on"), "a complaint of where it is now is no wish to put it there"
+    assert [(w.objects, w.targets) for w in wishes(p, "right")] == [
+        (["remote_controller"], ["tray"])]
+    assert ("on_top_of", "remote_controller", "tray") not in relations(p)
+    assert not p.warnings
+
+
+def test_a_reason_said_after_and_in_one_clause_is_its_own_clause():
+    p = api.plan("study", "The lamp's practically touching the monitor and that old bulb gets "
+                 "properly hot. Could you give it a hand or so of clear space from the screen?",
+                 STUDY)
+    assert not p.warnings
+    assert {(tuple(w.objects), tuple(w.targets)) for w in wishes(p, "distance")} == {
+        (("lamp",), ("monitor",))}
+
+
+def test_body_measures_said_as_widths_and_hedged_measures_read_as_people_mean_them():
+    p = api.plan("dining", "keep the glass within a palm's width of the plate", DINING)
+    (w,) = wishes(p, "distance")
+    assert w.detail["at_most"] == round(0.08 / SCALE, 4)
+    p = api.plan("coffee", "could each candle be kept a good foot away from the vase", COFFEE)
+    (w,) = wishes(p, "distance")
+    assert (w.objects, w.targets) == (["candle_1", "candle_2"], ["vase"])
+    assert w.detail["at_least"] == round(0.3048 / SCALE, 4)
+    p = api.plan("study", "the lamp needs a hand or so of clear space from the monitor", STUDY)
+    (w,) = wishes(p, "distance")
+    assert "at_least" in w.detail and "about" not in w.detail
+    p = api.plan("study", "the mouse is too close at the keyboard. please keep it on the right "
+                 "but with minimum 10 cm space between them", STUDY)
+    said = [w for w in wishes(p, "distance") if w.detail.get("said") == "10 cm"]
+    assert [(w.objects, w.targets) for w in said] == [(["mouse"], ["keyboard"])]
+
+
+def test_a_distance_from_the_speaker_is_judged_from_their_seat():
+    for text in ("keep the lamp within 50cm of me",
+                 "bring the lamp in so its within about 50cm of me"):
+        p = api.plan("study", text, STUDY)
+        (w,) = wishes(p, "distance")
+        assert w.detail.get("person") and w.detail["at_most"] == round(0.5 / SCALE, 4), text
+        assert w.objects == ["lamp"] and not p.warnings, text
+    (w,) = wishes(api.plan("study", "keep the lamp within 50cm of me", STUDY), "distance")
+    near = {n: (0.3 + 0.4 * i, 1.8) for i, n in enumerate(STUDY)} | {"lamp": (1.5, 0.5)}
+    far = near | {"lamp": (2.8, 1.9)}
+    assert check_wishes([w], posed(STUDY, near))[0].held
+    assert not check_wishes([w], posed(STUDY, far))[0].held
+
+
+def test_the_side_said_after_beside_is_the_side_of_the_thing_beside_not_of_the_table():
+    for text in ("put the laptop beside the monitor on the left",
+                 "I'd like the laptop sitting beside the monitor on the monitor's left"):
+        p = api.plan("study", text, STUDY)
+        (w,) = wishes(p, "next")
+        assert (w.objects, w.targets, w.detail.get("side")) == (["laptop"], ["monitor"],
+                                                                 "left"), text
+        assert not wishes(p, "half"), f"{text}: neither is sent to the table's left half"
+        assert ("left_of", "laptop", "monitor") in relations(p)
+    p = api.plan("coffee", "move the vase down to the tray's left, alongside it", COFFEE)
+    assert {(tuple(w.objects), tuple(w.targets), w.detail.get("side"))
+            for w in wishes(p, "next")} == {(("vase",), ("tray",), "left")}
+
+
+def test_a_thing_kept_in_a_region_keeps_the_rest_of_its_place():
+    p = api.plan("study", "please keep the mouse on the right side", STUDY)
+    assert {("right_half", "mouse"), ("right_of", "mouse", "keyboard")} <= relations(p)
+    moved = api.plan("study", "put the mouse on the right side", STUDY)
+    assert ("right_of", "mouse", "keyboard") not in relations(moved)
+
+
+def test_a_role_a_thing_plays_is_no_mention_of_another_thing():
+    p = api.plan("study", "I run the laptop as a second screen now, so I'd like it beside the "
+                 "monitor", STUDY)
+    assert [(w.objects, w.targets) for w in wishes(p, "next")] == [(["laptop"], ["monitor"])]
+    assert not re.search(r"monitor.*monitor", " ".join(w.text for w in p.wishes))
