@@ -151,7 +151,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                      "said (width by depth, table units, at the centre or by an edge; judged)",
                      "parameters": {"half": _SIDES, "side": _SIDES, "lr": _LR,
                                     "fside": (*_SIDES, "far", "near"),
-                                    "region": ("half", "end", "corner", "fraction", "patch"),
+                                    "region": ("half", "end", "corner", "fraction", "patch",
+                                               "line"), "axis": ("depth", "width"),
                                     "at": ("centre", *_SIDES), "width": (0.0, 10.0),
                                     "depth": (0.0, 10.0)}},
     "distance": {"description": "a measured distance: at most / at least / about a length "

@@ -303,6 +303,24 @@ def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                   f"{_fmt(float(w.detail.get('depth', 0)))} at the {at} ({said})"
 
 
+#: How far a footprint may overhang a line kept clear (table units, under a centimetre).
+LINE_OVERHANG = 0.02
+
+
+def _off_line(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'keep everything off that join' (a line down the table's middle, front to back, or
+    across it): no footprint reaches across the line by more than ``LINE_OVERHANG``."""
+    axis = 0 if w.detail.get("axis", "depth") == "depth" else 1
+    at = (s.W if axis == 0 else s.D) / 2
+
+    def one(o: str) -> tuple[bool, str]:
+        pts = geometry.corners(s.size(o), s.pose(o))[:, axis]
+        across = min(float(pts.max()) - at, at - float(pts.min()))
+        return across <= LINE_OVERHANG, f"{_fmt(max(across, 0.0))} across the line"
+
+    return _all(w.objects, one)
+
+
 def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'don't put anything there' (the left end, the back half, a corner): no footprint in
     that region (an end: its outer third; a corner: the outer half of its side); a patch of
@@ -310,6 +328,8 @@ def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     region = w.detail.get("region")
     if region == "patch":
         return _patch(w, s)
+    if region == "line":
+        return _off_line(w, s)
     side = w.detail.get("half") or w.detail.get("side") or w.detail.get("lr") or \
         w.detail.get("fside")
     side = {"far": "back", "near": "front", "rear": "back"}.get(side or "", side)
@@ -318,6 +338,8 @@ def _clear_region(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     axis, sign = _SIDE[side]
     extent = s.reach_of(w.frame)[axis]
     start = {"half": 0.0, "end": extent / 3, "corner": extent / 2}.get(region, extent / 2)
+    if region == "fraction":  # the outer third or quarter
+        start = extent * {"third": 1 / 3, "fifth": 3 / 5}.get(w.detail.get("part", ""), 1 / 2)
 
     def one(o: str) -> tuple[bool, str]:
         pts = geometry.corners(s.size(o), s.pose(o)) - [s.W / 2, s.D / 2]

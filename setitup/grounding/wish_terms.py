@@ -219,6 +219,28 @@ class PatchTerm:
         return best
 
 
+@dataclass(frozen=True)
+class LineTerm:
+    """Footprints of ``objects`` off a line across the table ("keep everything off that
+    join"): ``axis`` 0, the line x = ``at`` running front to back; 1, y = ``at`` running
+    across. Each footprint's violation is how far it reaches across the line on its shorter
+    side, by ``AIM``."""
+
+    objects: tuple[int, ...]
+    axis: int
+    at: float
+
+    def moves(self) -> tuple[int, ...]:
+        return self.objects
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        idx = list(self.objects)
+        half = geometry.half_sides(sizes[idx], x[:, idx, 2])[self.axis]
+        c = x[:, idx, self.axis]
+        across = np.minimum(c + half - self.at, self.at - (c - half)) + AIM
+        return np.maximum(0.0, across).sum(1)
+
+
 def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
                 weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
@@ -290,6 +312,10 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
 
             out.append(PatchTerm(tuple(objs), tuple(patch_boxes(
                 detail, scene.table.length, scene.table.depth, steps=5))))
+        elif kind == "clear_region" and detail.get("region") == "line":
+            axis = 0 if detail.get("axis", "depth") == "depth" else 1
+            out.append(LineTerm(tuple(objs), axis, (table.length if axis == 0 else
+                                                    table.depth) / 2))
         elif kind == "clear_region" and detail.get("region") in ("end", "corner"):
             out += _kept_clear(w, objs, scene)
         elif kind == "extreme" and objs:

@@ -187,7 +187,7 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
 
 #: Kinds no relation says, kept as a check on the layout (moved from the family's place;
 #: further some way than another thing).
-_JUDGED = {"shift", "beyond", "turned"}
+_JUDGED = {"shift", "beyond", "turned", "distance"}
 
 
 def _judged(wish) -> bool:
@@ -201,7 +201,7 @@ def _judged(wish) -> bool:
     kind = wish.detail.get("asked") if negation else wish.kind
     again = bool(wish.detail.get("converse_of"))  # a wish said again from the other side
     again = again or (kind == "clear_region" and wish.detail.get("region") in ("end", "corner",
-                                                                                "patch"))
+                                                                                "patch", "line"))
     return bool(wish.objects) and (negation or again or kind in _JUDGED) and kind in \
         predicates()
 
@@ -268,6 +268,10 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
             # that end, where the user sits: as near them as the rest of the wishes say
             wish.detail.update({"side": side, "depth": "free"})
     return moved, [moved]
+
+
+#: The regions a group may be sent to whole.
+_GROUP_REGIONS = {"end", "half", "corner", "fraction"}
 
 
 #: The regions a wish may keep a thing in without moving it from where the family puts it.
@@ -351,6 +355,12 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             side = end_away_from(wish.targets[0], builder.relations, seat)
             if side is not None:
                 wish.detail["side"] = side
+        if wish.kind in _GROUP_REGIONS and len(wish.objects) > 2 and not wish.negated and any(
+                len(g.objects) == 2 and set(g.objects) <= set(wish.objects)
+                for g in builder.relations):
+            # 'my whole place setting down the left end': sent there whole, the family's
+            # ties among them (the fork left of the plate) kept
+            wish.detail["whole"] = True
         if wish.kind == "swap":  # each takes the other's place in the family's relations
             rels = _swap(builder, wish, _left_hand_side(ctx, seat))
             family = {g.key() for g in builder.relations}
@@ -380,7 +390,8 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     explicit = _order_said(u._wishes, u.placements) or explicit
     tied = [{o for g in p.relations for o in g.objects} for w, p in
             zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
-    relations = override(without(builder.relations, set(u.unwanted)), moved, tied)
+    wholes = [set(w.objects) for w in u._wishes if w.detail.get("whole")]
+    relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes)
     relations = among(relations, [set(w.objects) for w in u._wishes
                                   if w.kind in ARRANGES_GROUP and len(w.objects) > 1])
     relations = along_depth(relations, u._wishes, seat)

@@ -181,7 +181,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:side|end|edge|place|seat)(?: of the (?:\w+ )?(?:table|desk))?)", "half_other", False),
     (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:too (?:close|near)"
      r"(?: to| at| by)?|(?:practically|almost|nearly|basically|virtually|all but|pretty much) "
-     r"touching)", "too_close", True),
+     r"touching(?= (?:the|my|our|your|his|her|their)\b))", "too_close", True),
     (r"(?:(?:way|much|a bit|a little|just|really|so|a tad|slightly) )?too far(?: away)? from "
      r"(?:me|us|my (?:chair|seat|place|spot))|(?:(?:way|much|a bit|a little|just|really|so|a "
      r"tad|slightly) )?too far away(?! from)", "reach", False),
@@ -241,7 +241,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:from|to)", "end_from", True),
     (r"(?:(?:(?:at|on|to|down|up|over at|along at) )?(?P<that>that|this) end(?: of the (?:\w+ )?"
      r"(?:table|desk))?)", "end", False),
-    (r"(?:at|on|to) (?:the|one|either|each|both|opposite) (?:(?P<side>left|right|far|near|"
+    (r"(?:(?:down|up|over|along|across|round)(?: at| to| by)?|at|on|to|into) (?:the|one|either|"
+     r"each|both|opposite) (?:(?P<side>left|right|far|near|"
      r"other|short)(?:[ -]hand)? )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
      r"(?P<other>other)(?: one| side)?\b", "end", False),
     (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
@@ -251,7 +252,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"out of (?:the|my|our|your|his|her|their) way|aside|(?:off )?to (?:one|the) side|away|"
      r"out of sight|out of reach|put away|tucked away", "aside", False),
     (_PILES, "piles", False),
-    (r"stacked|in a stack|in a pile|piled(?: up)?|on top of each other|on top of one another",
+    (r"stacked|(?:all )?(?:in|into|make|makes|form|forms) (?:a|one|a single|the one|the same|one "
+     r"big|one neat|a neat) (?:stack|pile|heap)|piled(?: up)?|on top of each other|on top of "
+     r"one another",
      "stack", False),
     (r"(?:in|by|ordered by|sorted by|arranged by|according to|in order of) (?:their )?"
      r"(?:size|width|height)(?: order)?|from (?:the )?(?:smallest|small|narrowest|tiniest|"
@@ -331,11 +334,14 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
-        r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over)|" \
+        r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
+        r"alongside)|were|was|lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
-        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length))|" \
+        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:left|right|far|near|other|short)" \
+        r"(?:[ -]hand)? ends?\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
+        r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|up|" \
@@ -436,6 +442,8 @@ def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
     for m in re.finditer(r",|\band\b|&", t):
         if _separates_list(t, m, groups):
             continue
+        if m.group(0) != "," and re.search(r"\bbetween\s+(?:\S+\s+){0,4}$", t[:m.start()]):
+            continue  # 'between the mirror and the back edge': one thing said of two
         if m.group(0) != "," and not re.match(r"\s*" + _STARTER, t[m.end():]) and not \
                 re.match(MISHAP, t[m.start():]):  # '... and that old bulb gets hot'
             continue
@@ -464,7 +472,10 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
                          r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
-                         r"settings)\b", t):
+                         r"settings|(?:the )?whole lot|the lot|(?:my|our|the) (?:whole |full |"
+                         r"entire |complete )?(?:place setting|setting|place|things|stuff|"
+                         r"lot)(?= (?:go|goes|to|at|on|in|down|up|over|moved?|shifted|should|can|"
+                         r"could|please)\b))\b", t):
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
     mentions.sort(key=lambda g: g.start)
@@ -579,8 +590,11 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 
 #: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
 #: the left end', 'the other one on its right'.
-_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the )?other ones?|the other(?=\s*(?:[,.;:!?"
-            r"]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|behind)\b))\b"
+_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap)(?!\s+of\b)|"
+            r"the two(?= (?:make|go|sit|stand|together|in|"
+            r"on|at|should|can|could|will|of them|need|stay)\b)|(?:the )?other ones?|the other"
+            r"(?=\s*(?:[,.;:!?]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|"
+            r"behind)\b))\b"
             r"(?! (?:of|is|are)\b)|(?:^|(?<=[.;!?,]))\s*\bone\b(?= (?:goes|go|is|on|in|at|to|"
             r"next|by|should|can|will|stays?|sits?)\b)(?! (?:at|on|in|to) (?:each|either|both|"
             r"the other|every)\b)")
@@ -625,14 +639,25 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         if re.fullmatch(r"\s*it", said):  # 'both candles in front of *it*': one thing
             pool = [g for g in pool if len(g.objects) == 1] or [
                 g for g in before if len(g.objects) == 1] or pool
-        if re.fullmatch(r"\s*(?:them|they|those|these)", said):  # 'with the vase
+        if re.fullmatch(r"\s*(?:them|they|those|these|(?:the|that|this) (?:pile|stack|heap))",
+                        said):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
             pool = [g for g in pool if len(g.objects) > 1] or [
                 g for g in before if len(g.objects) > 1] or pool
         last = max(pool, key=lambda g: g.end)
         names = list(last.objects)
-        if said.strip() == "one":  # 'two books. one goes ...': the first of them
+        if said.strip() == "the two":  # 'so the two make one stack': the last two named
+            named: list[str] = []
+            for g in sorted(before, key=lambda g: -g.end):
+                named += [n for n in g.objects if n not in named]
+            if len(named) < 2:
+                continue
+            names = named[:2][::-1]
+        elif len(names) == 1 and re.search(r"\b(?:both|all|each|the two) of\s+$", t[:at]):
+            # 'a napkin at each place ... stack both of them': all of that kind
+            names = [n for n in everything if _kind_of(n) == _kind_of(names[0])] or names
+        elif said.strip() == "one":  # 'two books. one goes ...': the first of them
             if len(names) < 2:
                 continue
             names = names[:1]
@@ -680,6 +705,10 @@ def person_at(text: str) -> tuple[str, int] | None:
     return who, m.end()
 
 
+#: What runs across a table and things wobble on: a crack, the join of an extension leaf.
+_LINE_WORDS = (r"(?:crack|join|joint|ridge|seam|gap|groove|split|line|leaf|dip|bump|edge of the "
+               r"leaf)")
+
 #: The conjunction a reason clause may open with ('and', 'because', 'cos').
 _SO = r"^(?:(?:and|but|because|cause|cos|as|since|so) )?"
 
@@ -718,6 +747,25 @@ MISHAP_KINDS: dict[str, str] = {
     "what it serves as": (
         _SO + r"(?:i|we|she|he|they) (?:run|runs|use|uses|treat|treats|have|has|keep|keeps) "
         r"(?:the |my |our |that |this )?[a-z]+ as (?:a|an|my|our)\b"),
+    # 'there's a ridge where it joins, running front to back down the middle'
+    "a flaw of the table": (
+        _SO + r"(?:there(?:'s| is) (?:a|an) (?:\w+ )?" + _LINE_WORDS + r"\b|(?:running|that runs|"
+        r"which runs|it runs|runs) (?:from )?(?:the )?(?:front to (?:the )?back|back to (?:the )?"
+        r"front|left to right|side to side)\b)"),
+    # 'we've pulled the extension leaf out'
+    "what we did to the table": (
+        _SO + r"(?:we've|we have|i've|i have|we|i) (?:just )?(?:pulled|put|taken|added|opened|"
+        r"folded)\b[\w ]{0,20}\b(?:leaf|leaves|extension|flap)\b"),
+    # 'my mirror tilts', 'the lamp wobbles'
+    "what a thing does": (
+        _SO + r"(?:(?:the |my |our |that |this )[a-z]+(?: [a-z]+)? (?:tilts|wobbles|rocks|leaks|"
+        r"drips|squeaks|sticks|swivels|creaks)|(?:the |my |our |those |these )?[a-z]+s (?:wobble|"
+        r"rock|tip|tip over|slide|fall over|topple)(?: (?:on|over) it)?)\b"),
+    # 'when I angle it back the top bangs into the wall'
+    "what goes wrong when": (
+        _SO + r"(?:when|whenever|every time|each time|if) (?:i|we|you|she|he|they)\b[\w' ]{0,60}?"
+        r"\b(?:bangs?|hits?|knocks?|falls?|tips?|catches|touch(?:es)?|scrapes?|wobbles?|spills?|"
+        r"slides?|drips?)\b"),
     # 'I'm chronically late in the mornings', 'we're always in a rush'
     "how we are of late": (
         _SO + r"(?:i'm|i am|we're|we are) (?:(?:always|chronically|often|usually|so|very|really|"
@@ -818,6 +866,10 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                                  t[clause.start:g.start])
                 if verb:
                     wish.span = (clause.start + verb.start(), wish.span[1])
+            if wish is not None and wish.kind == "together" and len(wish.objects) >= 2 and \
+                    re.search(r"\b(?:pile|stack|heap)(?: up)?\s+(?:" + _DET + r"\s+)*$",
+                              t[clause.start:g.start]):  # 'pile both plates up together'
+                wish.kind = "stack"
             if wish is None:
                 wish = _verb_first(t, clause, g, negated, sizes)
             while wish is not None:
@@ -832,6 +884,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _nothing_beyond(t, clause, inside)
         out += _fronted_holder(t, clause, inside, negated)
         out += _nothing_on(t, clause, groups, out, everything)
+        out += _off_the_line(t, clause, everything)
         if not any(w.kind == "clear_region" and w.span[1] > clause.start for w in out):
             out += _kept_clear(t, clause, everything)
         out += _nothing_on_the_other_side(t, clause, out)
@@ -1102,6 +1155,10 @@ def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
     if m is None and taken is not None:  # 'the right-hand end of the table is covered in
         m = taken  # my jigsaw': that region is kept clear of everything
     named = _last_region(t[:clause.start + (m.start() if m else 0)])
+    inner = _last_region(t[:clause.start + m.end()]) if m is not None else None
+    if inner is not None and inner[2] >= clause.start + m.start() and not inner[1].get(
+            "that") and {"half", "side", "fside", "lr", "fb"} & set(inner[1]):
+        named = inner  # 'keep the right half of the table clear': the region said in it
     if taken is not None and m is taken and named is not None and named[2] < clause.start:
         return []  # what is covered is named in this clause, not before it
     if not m or named is None:
@@ -1110,6 +1167,34 @@ def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
     stop = clause.start + m.end()
     return [Wish("clear_region", list(everything), t[start:stop].strip(), (start, stop),
                  detail=_cleared(kind, detail))]
+
+
+#: A line across the table said before ('there's a ridge where it joins, running front to
+#: back right down the middle'), and the wish to keep things off it ('keep everything off
+#: that join'): no footprint across it (``clear_region``, region ``line``).
+_LINE = (r"\b(?:a|an|the) (?:\w+ )?" + _LINE_WORDS + r"\b[^.;!?]{0,60}?\b(?:running|runs|going|"
+         r"goes|that runs|which runs)?\s*(?:(?:from )?(?:the )?(?P<depth>front to (?:the )?back|"
+         r"back to (?:the )?front)|(?:from )?(?P<width>left to right|right to left|side to side))"
+         r"[^.;!?]{0,40}?\b(?:down|along|through|across) the (?:very )?(?:middle|centre|center)")
+_OFF_LINE = (r"\b(?:keep|kept|put|have|leave|stay|stays)\b[^.;!?]{0,30}?\b(?:off|away from|clear "
+             r"of|off of)\s+(?:that|the|this|it's|its)\s+(?:\w+ )?" + _LINE_WORDS + r"\b|\b(?:keep|"
+             r"kept)\b[^.;!?]{0,30}?\boff it\b")
+
+
+def _off_the_line(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
+    """'there's a crack running front to back right down the middle ... could everything be
+    kept off that crack': everything off the line named before (``clear_region`` ``line``)."""
+    m = re.search(_OFF_LINE, t[clause.start:clause.end])
+    if not m:
+        return []
+    lines = list(re.finditer(_LINE, t[:clause.start + m.start()]))
+    if not lines:
+        return []
+    line = lines[-1]
+    start, stop = clause.start + m.start(), clause.start + m.end()
+    return [Wish("clear_region", list(everything), t[start:stop].strip(), (start, stop),
+                 detail={"region": "line", "axis": "depth" if line.group("depth") else "width",
+                         "whole_table": True})]
 
 
 def _cleared(kind: str, detail: dict) -> dict:
@@ -1133,6 +1218,10 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
     for m in re.finditer(r"\bthe (?P<side>left|right|back|front)(?:[ -]hand)? half\b", before):
         if best is None or m.start() > best[0]:  # 'the left half has to stay empty'
             best = (m.start(), "half", {"half": m.group("side")})
+    for m in re.finditer(r"\bthe (?P<side>left|right|back|front|far|near)(?:[ -]hand)? "
+                         r"(?P<part>third|quarter)\b", before):  # 'could the left third be
+        if best is None or m.start() > best[0]:  # kept completely empty'
+            best = (m.start(), "fraction", {"fside": m.group("side"), "part": m.group("part")})
     return (best[1], best[2], best[0]) if best else None
 
 
@@ -1659,7 +1748,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     if other is not None:
         return other
     owned = re.match(r"(?:(?:down|up|over|across|along|round|out) )?(?:on|to|at) (?:the |my |our "
-                     r")?[a-z]+'s (?P<lr>left|right)(?:[ -]hand)?(?: side)?\b", t[at:clause.end])
+                     r")?[a-z]+(?:'s|s') (?P<lr>left|right)(?:[ -]hand)?(?: side)?\b",
+                     t[at:clause.end])
     if owned and nxt is not None and at <= nxt.start < at + owned.end() and not set(
             nxt.objects) & set(g.objects):  # 'the magazines to the tray's left': beside it
         stop = at + owned.end()

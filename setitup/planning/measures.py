@@ -49,8 +49,8 @@ def _measure_pattern() -> str:
     width = r"(?:'s? (?:width|breadth)s?| (?:width|breadth)s?)?"
     # 'a good foot', 'a full metre': at least that much
     good = r"(?P<good>(?:good|full|solid|clear|whole) )?"
-    return (r"(?P<rough>" + rough + r")\b|(?P<num>" + _NUMBER + r")\s*" + good + r"-?\s*(?P<unit>"
-            + unit + r")" + width + r"\b(?!')")
+    return (r"\b(?P<rough>" + rough + r")\b|\b(?P<num>" + _NUMBER + r")\s*" + good
+            + r"-?\s*(?P<unit>" + unit + r")" + width + r"\b(?!')")
 
 
 def metres(match: re.Match) -> float | None:
@@ -114,8 +114,8 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             limit = "at_least"  # 'a good foot away'
         start, end = start - lead, end + trail
         after = t[end:clause.end]
-        if limit == "about" and re.match(r"\s*of\s+(?:free |clear |empty |open )?(?:space|room|"
-                                         r"clearance|gap|air)\b", after):
+        if limit == "about" and re.match(
+                r"\s*of\s+(?:free |clear |empty |open )?(?:space|room|clearance|gap|air)\b", after):
             limit = "at_least"  # 'give it a hand or so of clear space': room left, at least
         tail = re.match(r"\s*(?:away|apart|off)\b", after)
         if tail and not re.match(r"\s*(?:away|apart|off)\s+(?:from|of)\b", after):
@@ -178,9 +178,21 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             continue
         gap = re.match(r"\s*(?:(?:of )?(?:space|room|gap|clearance|distance) )?between\s+"
                        r"(?P<each>(?:each|every one|all) of\s+)?", after)
+        to_edge = re.match(r"\s*and\s+" + _EDGE, t[refs[0].end:clause.end]) if gap and refs \
+            else None
+        hedged = limit == "about" and (lead or trail)  # 'about' said, not only assumed
+        if to_edge:  # 'about 4 inches between the mirror and the back edge': from that edge
+            if limit == "about" and not hedged and re.search(
+                    r"\b(?:leave|keep|give|have|want|need)\b", before):
+                detail["at_least"] = detail.pop("about")
+            detail["edge"] = to_edge.group("edge")
+            stop = refs[0].end + to_edge.end()
+            out.append(Wish("distance", list(refs[0].objects), t[start:stop].strip(),
+                            (start, stop), detail=detail))
+            continue
         if gap and refs:  # 'leave a hand's width between the fork and the plate': a gap
-            if limit == "about" and re.search(r"\b(?:leave|keep|give|have|want|need)\b",
-                                              before):
+            if limit == "about" and not hedged and re.search(
+                    r"\b(?:leave|keep|give|have|want|need)\b", before):
                 detail["at_least"] = detail.pop("about")  # a gap left is at least that
             pair = [n for g in refs[:2] for n in g.objects]
             if len(pair) < 2 and re.match(r"(?:them|they|the two)\b", t[refs[0].start:]):
@@ -204,7 +216,8 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                             targets=targets, detail=detail))
             continue
         person = re.match(r"\s*(?:away\s+)?(?:from|of|to)\s+(?P<who>me|us|my (?:chair|seat|place|"
-                          r"spot))\b", after)
+                          r"spot)|where (?:i|we) (?:sit|am sitting|'m sitting|are sitting|"
+                          r"'re sitting|sit down))\b", after)
         if person and objects:  # 'within about 50cm of me': the centre's distance from my seat
             stop = end + person.end()
             first = subject[0].start if subject else start

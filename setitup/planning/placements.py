@@ -215,6 +215,10 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         side = _sides(lr, seat) if lr else "right"
         return [r for x in a for r in (_rel(f"near_{front_back}_edge", x),
                                        _rel(f"near_{side}_edge", x))]
+    if kind == "end" and wish.detail.get("whole"):  # a setting sent whole: in that half,
+        # its own ties keep its shape, the wish's check and term take it to the end
+        ends = _ends(wish, seat, seats, 1)
+        return [_rel(f"{ends[0]}_half", x) for x in a]
     if kind == "end":
         ends = _ends(wish, seat, seats, len(a))
         row = [] if wish.detail.get("depth") == "free" else ["central_row"]
@@ -254,7 +258,7 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                     "vertically_aligned" if seat.edge in ("front", "back")
                     else "horizontally_aligned", x, y))]
         return _row(order, "together", seat)
-    if kind == "clear_region" and wish.detail.get("region") in ("end", "corner", "patch"):
+    if kind == "clear_region" and wish.detail.get("region") in ("end", "corner", "patch", "line"):
         return []  # an end or a corner kept clear: judged and pulled (``wish_terms``) only
     if kind == "clear_region":  # 'don't put anything there': everything in the other half
         side = wish.detail.get("half") or wish.detail.get("side") or wish.detail.get(
@@ -322,6 +326,13 @@ def pile_split(objects: list[str], count: int) -> list[list[str]]:
     return [p for p in out if p]
 
 
+#: Room (table units, about 19 cm) below which no half of the table, and no 'away from', is
+#: asked: the wish's check and term keep it.
+_SMALL_ROOM = 0.6
+#: The farthest from an edge (table units, about 11 cm) 'near that edge' is asked for.
+_NEAR_EDGE = 0.35
+
+
 def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[GroundRelation]:
     """A measured distance as the library's nearest relation: near an edge or in the other
     half (from an edge), next to or away from another object, apart from one another."""
@@ -331,16 +342,21 @@ def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[Ground
         edge = {"near": seat.edge, "far": _OPPOSITE[seat.edge]}.get(edge, edge)
         if edge in ("left", "right"):
             edge = _sides(edge, seat)
-        if least is not None and most is None:
-            return [_rel(f"{_OPPOSITE[edge]}_half", x) for x in a]
+        if least is not None and most is None:  # (a hand's width in from the back edge is no
+            # move to the front half: the wish's check and term keep that room)
+            return [_rel(f"{_OPPOSITE[edge]}_half", x) for x in a] if least >= _SMALL_ROOM else []
+        bound = most if most is not None else 1.5 * float(wish.detail.get("about") or 0.0)
+        if bound > _NEAR_EDGE:  # 'about 4 inches from the back edge': that half, the rest
+            return [_rel(f"{edge}_half", x) for x in a]  # judged and pulled
         return [_rel(f"near_{edge}_edge", x) for x in a]
     if wish.detail.get("apart") and most is not None and least is None and len(a) >= 2:
         return _row(a, "together", seat)  # 'no more than 10 cm apart', 'nearly touching'
     if wish.detail.get("apart"):
         return [_rel("away_from", x, y) for i, x in enumerate(a) for y in a[i + 1:]]
     pairs = [(x, y) for x in a for y in b if x != y]
-    if least is not None and most is None:
-        return [_rel("away_from", x, y) for x, y in pairs]
+    if least is not None and most is None:  # (a little room, two fingers of it, keeps the
+        # thing by the other: the wish's check and term make the room, not 'away from')
+        return [_rel("away_from", x, y) for x, y in pairs] if least >= _SMALL_ROOM else []
     return [r for x, y in pairs for r in (_beside(x, y, "right", seat),
                                            _rel("horizontally_aligned", x, y))]
 
@@ -535,13 +551,14 @@ def placed_objects(wish: Wish) -> list[str]:
 
 
 def override(defaults: list[GroundRelation], moved: set[str],
-             tied: list[set[str]] = ()) -> list[GroundRelation]:
+             tied: list[set[str]] = (), wholes: list[set[str]] = ()) -> list[GroundRelation]:
     """The family's relations without those that place a ``moved`` object: every relation
     naming it, except those where it is only the reference others are placed against, and
     not where the others are what a wish places it by (the cake put between the cups no
     longer has a cup beside it: ``tied`` are the objects of each wish's relations), and not
     where the other object stands on something that stays (it stays there with it); a pile
-    a wish moves whole keeps its stacking."""
+    a wish moves whole keeps its stacking, and a group a wish sends somewhere whole
+    (``wholes``: a place setting down one end) keeps the family's ties among its things."""
     # What stands on something that stays keeps standing there: it does not follow a moved
     # object it was only placed beside (the keys stay on the tray when the remote goes).
     held = {g.objects[0] for g in defaults if g.relation == "on_top_of"
@@ -554,7 +571,8 @@ def override(defaults: list[GroundRelation], moved: set[str],
                           and not any(names <= t for t in tied))
         # a pile moved as one stays a pile (the magazines asked to the front, all of them)
         one_pile = g.relation == "on_top_of" and any(names <= t for t in tied)
-        if not names & moved or one_pile:
+        whole = len(names) >= 2 and any(names <= w for w in wholes)
+        if not names & moved or one_pile or whole:
             out.append(g)
         elif reference_only:
             out.append(_retarget(g, defaults, moved))

@@ -198,7 +198,10 @@ def count_people(t: str) -> Count:
                           + _adults() + r"\b", t)]
     # "two of us are left-handed" counts left-handers, not people
     adults = [(n, m) for n, m in adults
-              if not re.match(r"\s*(?:are|is|being)\s+(?:left|right)", t[m.end():])]
+              if not re.match(r"\s*(?:are|is|being)\s+(?:left|right)", t[m.end():])
+              and not (re.search(r"\bof them\b", m.group(0)) and re.search(  # 'stack both of
+                  r"\b(?:stack|pile|put|move|place|set|lay|keep|shove|pop|arrange|take|"  # them'
+                  r"turn|push|leave|stick)\s+$", t[:m.start()]))]
     if kids:
         c.children = sum(n for n, _ in kids if n)
     m = re.search(r"\b(?:family|party|group|table) of " + _num() + r"\b", t) or re.search(
@@ -851,6 +854,10 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     wishes = grammar.read_wishes(t, parts, groups, spans, sizes, everything)
     areas = {o.name: float(o.size[0] * o.size[1]) for o in scene.objects}
     wishes = [grammar.under(w, areas) for w in wishes]  # 'A under B': B on A where it fits
+    for w in wishes:  # 'keys and remote in one pile': the biggest at the bottom, as such a
+        if w.kind == "stack" and not w.targets and re.search(  # pile stands
+                r"\b(?:one|a single|the one|the same|a) (?:pile|stack|heap)\b", w.text):
+            w.objects = sorted(w.objects, key=lambda n: -areas.get(n, 0.0))
     wishes = grammar.away_into(wishes, parts)  # 'tuck it away in the corner': the corner
     gaps = measures.read_room_between(t, parts, groups, {
         o.name: (float(o.size[0]), float(o.size[1])) for o in scene.objects})
@@ -859,6 +866,12 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"], everything)
             if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
     wishes += gaps
+    measured = {frozenset((*w.objects, *w.targets)): w for w in wishes
+                if w.kind == "distance" and w.detail.get("said") != "more room"}
+    for w in wishes:  # 'too close ... give it a hand of space': the measure said is how much
+        said = measured.get(frozenset((*w.objects, *w.targets)))  # more room
+        if w.kind == "distance" and w.detail.get("said") == "more room" and said is not None:
+            w.detail = {k: v for k, v in said.detail.items()}
     patches = measures.read_patch(t, everything)
     wishes += measures.read_touching(t, groups, wishes)
     wishes += measures.read_room_round(t, groups, everything, wishes)
@@ -879,6 +892,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     # ("not on the tray" places it, "no glasses" takes them away).
     placed = {n for w in wishes if w.negated or w.kind in ("not_on", "away", "apart")
               for n in (*w.objects, *w.targets)}
+    later = [(w.span[0], n) for w in wishes if not w.negated for n in w.objects]
     unwanted: list[str] = []
     loose = ObjectIndex(scene, catalog, loose=True)
     for a, b in spans:
@@ -890,8 +904,10 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         found = loose.find(segment)
         if any(grammar._target_of(t, a + s) for s, _e, _n in found):
             continue  # 'instead of one on each side of the vase': where, not whether
-        for _s, _e, names in found:
-            unwanted += [n for n in names if n not in unwanted and n not in placed]
+        for _s, _e, names in found:  # (not what a later wish places: 'don't bother
+            # putting a napkin at each place, just stack both of them at the end')
+            unwanted += [n for n in names if n not in unwanted and n not in placed
+                         and not any(at >= b and n == o for at, o in later)]
     u.unwanted = sorted(unwanted, key=natural_key)
     wishes = [w for w in wishes if not set(w.objects) <= set(u.unwanted) or w.kind == "aside"]
     hands = [m.span() for m in re.finditer(LEFT_WORDS + "|" + RIGHT_WORDS, t)]

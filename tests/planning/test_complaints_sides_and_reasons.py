@@ -42,7 +42,9 @@ def test_a_complaint_that_two_things_are_too_close_asks_for_more_room_not_for_th
         assert (w.objects, w.targets) == (["mug"], ["laptop"]), text
         assert w.detail["at_least"] > 0 and "at_most" not in w.detail, text
         assert not wishes(p, "next"), text
-        assert ("away_from", "mug", "laptop") in relations(p), text
+        # a little more room, not far away: the mug keeps the family's place for it
+        assert ("near_right_edge", "mug") in relations(p), text
+        assert ("away_from", "mug", "laptop") not in relations(p), text
     p = api.plan("dining", "the glass is way too far from my plate", DINING)
     (w,) = wishes(p, "next")
     assert (w.objects, w.targets) == (["glass_1"], ["serving_plate_1"])
@@ -96,7 +98,10 @@ def test_body_measures_said_as_widths_and_hedged_measures_read_as_people_mean_th
     p = api.plan("study", "the mouse is too close at the keyboard. please keep it on the right "
                  "but with minimum 10 cm space between them", STUDY)
     said = [w for w in wishes(p, "distance") if w.detail.get("said") == "10 cm"]
-    assert [(w.objects, w.targets) for w in said] == [(["mouse"], ["keyboard"])]
+    assert {(tuple(w.objects), tuple(w.targets)) for w in said} == {(("mouse",), ("keyboard",))}
+    p = api.plan("study", "if the laptop sat to the left of the monitor rather than in front of "
+                 "it", STUDY)
+    assert not wishes(p, "distance"), "'than in front' says no inch"
 
 
 def test_a_distance_from_the_speaker_is_judged_from_their_seat():
@@ -139,3 +144,70 @@ def test_a_role_a_thing_plays_is_no_mention_of_another_thing():
                  "monitor", STUDY)
     assert [(w.objects, w.targets) for w in wishes(p, "next")] == [(["laptop"], ["monitor"])]
     assert not re.search(r"monitor.*monitor", " ".join(w.text for w in p.wishes))
+
+
+DRESSING = ["mirror", "perfume_small", "perfume_medium", "perfume_large", "moisturiser",
+            "cleanser", "serum", "palette", "lipstick", "makeup_brush", "hairbrush",
+            "jewellery_box", "watch"]
+DINING_TWO = [*DINING, "serving_plate_2", "napkin_2", "fork_2", "knife_2", "spoon_2", "glass_2"]
+
+
+def test_a_whole_group_goes_down_an_end_keeping_its_own_shape():
+    for text in ("Could my whole place setting go down the left end of the table, please?",
+                 "Kindly shift my full place setting to the left-hand end only."):
+        p = api.plan("dining", text, DINING)
+        (w,) = wishes(p, "end")
+        assert set(w.objects) == set(DINING) and w.detail["side"] == "left", text
+        rels = relations(p)
+        assert ("left_of", "napkin_1", "serving_plate_1") in rels, f"{text}: the setting's shape"
+        assert ("near_left_edge", "serving_plate_1") not in rels, "that half, not all by the edge"
+    p = api.plan("dressing", "could you shove all my skincare down the right end", DRESSING)
+    (w,) = wishes(p, "end")
+    assert set(w.objects) == {"moisturiser", "cleanser", "serum"} and w.detail["side"] == "right"
+
+
+def test_things_gathered_in_one_pile_stand_biggest_at_the_bottom():
+    p = api.plan("coffee", "keys n remote in one pile in the front left corner thx", COFFEE)
+    (w,) = wishes(p, "stack")
+    assert w.objects == ["remote_controller", "keys"] and not p.warnings
+    p = api.plan("dining", "Don't bother putting a napkin out at each place. Just stack both of "
+                 "them in one pile at the left end of the table.", DINING_TWO)
+    (w,) = wishes(p, "stack")
+    assert set(w.objects) == {"napkin_1", "napkin_2"}
+    assert not p.understanding["unwanted"], "napkins a later wish places are wanted"
+    p = api.plan("dressing", "Could you pop the palette on top of the jewellery box, so the two "
+                 "make one stack in the front left corner?", DRESSING)
+    assert {tuple(w.objects) for w in wishes(p, "corner")} == {("palette", "jewellery_box")}
+
+
+def test_room_from_an_edge_said_as_between_a_thing_and_the_edge():
+    p = api.plan("dressing", "Can you bring it forward so there's about 4 inches between the "
+                 "mirror and the back edge?", DRESSING)
+    (w,) = wishes(p, "distance")
+    assert (w.objects, w.detail["edge"]) == (["mirror"], "back") and "about" in w.detail
+    p = api.plan("dressing", "The little perfume is the one I use every morning, so I'd love it "
+                 "no more than a foot from where I sit.", DRESSING)
+    (w,) = wishes(p, "distance")
+    assert w.objects == ["perfume_small"] and w.detail.get("person")
+
+
+def test_a_line_across_the_table_said_before_is_kept_clear_of_every_footprint():
+    p = api.plan("dining", "We've pulled the extension leaf out and there's a ridge where it "
+                 "joins, running front to back right down the middle of the table. Please keep "
+                 "everything off that join - glasses wobble on it.", DINING_TWO)
+    (w,) = wishes(p, "clear_region")
+    assert (w.detail["region"], w.detail["axis"]) == ("line", "depth") and not p.warnings
+    on = {n: (0.3 + 0.2 * i, 0.5) for i, n in enumerate(DINING_TWO)}  # spans x = 1.5
+    off = {n: ((0.3 if i < 6 else 1.8) + 0.2 * (i % 6), 0.5) for i, n in enumerate(DINING_TWO)}
+    assert not check_wishes([w], posed(DINING_TWO, on))[0].held
+    assert check_wishes([w], posed(DINING_TWO, off))[0].held
+
+
+def test_a_region_said_in_keep_it_clear_is_the_region_kept_clear():
+    p = api.plan("dining", "Keep the right half of the table clear please", DINING)
+    (w,) = wishes(p, "clear_region")
+    assert (w.detail["region"], w.detail["half"]) == ("half", "right")
+    p = api.plan("coffee", "could the left third of the table be kept completely empty?", COFFEE)
+    (w,) = wishes(p, "clear_region")
+    assert (w.detail["region"], w.detail["fside"], w.detail["part"]) == ("fraction", "left",
+                                                                          "third")
