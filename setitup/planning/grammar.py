@@ -48,8 +48,9 @@ _EXTREME = (r"(?:(?:the )?(?:very )?(?:furthest|farthest|most) (?P<xside>back|fo
 _GOING_BACK = (r"(?:(?:in )?(?:a |one )?(?:straight |neat |single |tidy )?(?:line|row|column|"
                r"queue|file)(?: going| running| that goes| leading)? (?:back|away|backwards)"
                r"(?: from (?:me|us|where (?:i|we) (?:sit|am)|the front))?|(?:up )?(?:in a "
-               r"(?:line|row|queue) )?(?:(?:going|running) )?(?:from )?(?:the )?(?P<fb>front|back) "
-               r"to (?:the )?(?:back|front)(?: of the (?:\w+ )?(?:table|desk))?)")
+               r"(?:line|row|queue) )?(?:(?:going|running) )?(?:from )?(?:the )?"
+               r"(?P<fb>front|back) to (?:the )?(?:back|front)(?: of the (?:\w+ )?(?:table|desk))?"
+               r"(?: in a (?:straight )?(?:line|row|column|queue))?)")
 #: After a line, which end the small ones take: 'tiniest at the front, biggest at the back'.
 _SIZE_END = (r"[\s,;:-]*(?:with )?(?:the )?(?P<small>smallest|tiniest|littlest|shortest|little "
              r"one|small one)|[\s,;:-]*(?:with )?(?:the )?(?P<big>biggest|largest|tallest|big one"
@@ -278,7 +279,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
      "half", False),
-    (r"(?:by|at|on|along|near|(?:right |hard |flat |pushed |shoved )?(?:up )?against|flush "
+    (r"(?:by|at|on|along|near|down|up|(?:right |hard |flat |pushed |shoved )?(?:up )?against|flush "
      r"(?:with|against)) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
      r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
      r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
@@ -338,8 +339,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"alongside)|were|was|lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
-        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:left|right|far|near|other|short)" \
-        r"(?:[ -]hand)? ends?\b))|" \
+        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:left|right|far|near|other|short|" \
+        r"front|back)(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
@@ -590,7 +591,8 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 
 #: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
 #: the left end', 'the other one on its right'.
-_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap)(?!\s+of\b)|"
+_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|line)"
+            r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
             r"on|at|should|can|could|will|of them|need|stay)\b)|(?:the )?other ones?|the other"
             r"(?=\s*(?:[,.;:!?]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|"
@@ -639,7 +641,8 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         if re.fullmatch(r"\s*it", said):  # 'both candles in front of *it*': one thing
             pool = [g for g in pool if len(g.objects) == 1] or [
                 g for g in before if len(g.objects) == 1] or pool
-        if re.fullmatch(r"\s*(?:them|they|those|these|(?:the|that|this) (?:pile|stack|heap))",
+        if re.fullmatch(r"\s*(?:them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|"
+                        r"line))",
                         said):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
@@ -750,12 +753,17 @@ MISHAP_KINDS: dict[str, str] = {
     # 'there's a ridge where it joins, running front to back down the middle'
     "a flaw of the table": (
         _SO + r"(?:there(?:'s| is) (?:a|an) (?:\w+ )?" + _LINE_WORDS + r"\b|(?:running|that runs|"
-        r"which runs|it runs|runs) (?:from )?(?:the )?(?:front to (?:the )?back|back to (?:the )?"
-        r"front|left to right|side to side)\b)"),
+        r"which runs) (?:from )?(?:the )?(?:front to (?:the )?back|back to (?:the )?front|left to "
+        r"right|side to side)[\w ]{0,20}?\b(?:down|along|through|across) the (?:very )?(?:middle|"
+        r"centre|center)\b)"),
     # 'we've pulled the extension leaf out'
     "what we did to the table": (
         _SO + r"(?:we've|we have|i've|i have|we|i) (?:just )?(?:pulled|put|taken|added|opened|"
         r"folded)\b[\w ]{0,20}\b(?:leaf|leaves|extension|flap)\b"),
+    # 'the two candles and the vase make a row straight across my view of the television'
+    "what is in the way": (
+        _SO + r"[\w' ]{0,50}\b(?:make|makes|form|forms|is|are) a (?:row|line|wall) (?:straight |"
+        r"right )?(?:across|in front of|blocking)\b"),
     # 'my mirror tilts', 'the lamp wobbles'
     "what a thing does": (
         _SO + r"(?:(?:the |my |our |that |this )[a-z]+(?: [a-z]+)? (?:tilts|wobbles|rocks|leaks|"
@@ -885,6 +893,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _fronted_holder(t, clause, inside, negated)
         out += _nothing_on(t, clause, groups, out, everything)
         out += _off_the_line(t, clause, everything)
+        out += _nothing_in_region(t, clause, groups, everything)
         if not any(w.kind == "clear_region" and w.span[1] > clause.start for w in out):
             out += _kept_clear(t, clause, everything)
         out += _nothing_on_the_other_side(t, clause, out)
@@ -896,12 +905,44 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out += _piles_said(t, groups, out)
     out += _sequences(t, groups, everything)
     _complete(out)
+    _excepted(t, out, groups, everything)
     out = _beside_on_a_side(t, out)
+    out = _one_line(t, out)
     _centre_across(out)
     _contrasts(out)
     _converses(out)
     _other_ends(out)
     return _that_end(_one_and_the_other(out))
+
+
+def _one_line(t: str, wishes: list[Wish]) -> list[Wish]:
+    """A line said to run front to back ('lined up along the right-hand edge: mouse nearest
+    me, then the mug, then the lamp', 'turn that row so it runs front to back') is the line:
+    a row of the same things (left to right) said with it is that line, not another one, and
+    of two orders of the same line the later, which says who goes where, stands; so does
+    the later of two turns of the same things in one sentence ('turn the palette sideways,
+    so its long side goes from front to back': front to back)."""
+    lines = [w for w in wishes if w.kind == "sequence" and w.detail.get("axis") == "depth"
+             and not w.negated]
+    out = []
+    for w in wishes:
+        if w.kind in ("row", "turned") and any(set(w.objects) <= set(s.objects) and len(
+                w.objects) >= 2 for s in lines):
+            continue  # the row is the line said another way
+        if w in lines and any(s is not w and set(s.objects) == set(w.objects)
+                              and s.span[0] > w.span[0] for s in lines):
+            continue  # said again later with its order
+        later = next((s for s in wishes if s.kind == "turned" and s is not w
+                      and not s.detail.get("converse_of") and not w.detail.get("converse_of")
+                      and set(s.objects) == set(w.objects) and s.span[1] > w.span[1]
+                      and s.detail.get("axis") != w.detail.get("axis")
+                      and not re.search(r"[.!?]", t[w.span[1]:s.span[1]])), None)
+        if w.kind == "turned" and later is not None:  # turned, and then said which way: one
+            later.span = (min(later.span[0], w.span[0]), later.span[1])  # wish over both
+            later.text = t[later.span[0]:later.span[1]].strip()
+            continue
+        out.append(w)
+    return out
 
 
 #: The side a thing placed beside another goes, said after it: 'beside the monitor on the
@@ -1197,6 +1238,61 @@ def _off_the_line(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
                          "whole_table": True})]
 
 
+#: 'nothing on the back half of the desk except the monitor': that region kept clear of all
+#: but what is excepted.
+_NOTHING_IN = (r"\b(?:nothing|no(?:thing)? (?:else|other things?|objects?|stuff|clutter))\s+(?:at "
+               r"all\s+)?(?:on|in|at|along|across|down)\s+(?P<r>the (?:very )?(?:left|right|back|"
+               r"front|far|near)(?:[ -]hand)? (?:half|third|quarter|end|side)(?: of the (?:\w+ )?"
+               r"(?:table|desk))?)")
+#: The words that except things from a wish on everything.
+EXCEPT = r"\b(?:except(?: for)?|apart from|other than|besides|but not|save for|but)\s+"
+
+
+def _nothing_in_region(t: str, clause: Clause, groups: list[Group], everything: list[str]
+                       ) -> list[Wish]:
+    """'nothing on the back half of the desk except the monitor pls': the region kept clear
+    of everything but the things excepted (``clear_region``)."""
+    m = re.search(_NOTHING_IN, t[clause.start:clause.end])
+    if not m:
+        return []
+    named = _last_region(m.group("r") + " ")
+    if named is None:
+        return []
+    kind, detail, _at = named
+    stop = clause.start + m.end()
+    kept: list[str] = []
+    but = re.match(r"\s*,?\s*" + EXCEPT, t[stop:clause.end])
+    if but:
+        after = [g for g in groups if stop + but.end() <= g.start < clause.end]
+        if after:
+            kept = [n for g in after[:2] for n in g.objects]
+            stop = after[min(1, len(after) - 1)].end
+    start = clause.start + m.start()
+    return [Wish("clear_region", [n for n in everything if n not in kept],
+                 t[start:stop].strip(), (start, stop), detail=_cleared(kind, detail))]
+
+
+def _excepted(t: str, wishes: list[Wish], groups: list[Group], everything: list[str]) -> None:
+    """'keep the front half of the desk free for my notebook? Apart from the keyboard and
+    mouse, everything else should go back': what a wish on the whole table excepts, in its
+    sentence or the next, is not kept out by it."""
+    for w in wishes:
+        if w.kind != "clear_region" or set(w.objects) != set(everything):
+            continue
+        begin = max(t.rfind(c, 0, w.span[0]) for c in ".!?") + 1
+        ends = [m.end() for m in re.finditer(r"[.!?]", t[w.span[1]:])]
+        end = w.span[1] + (ends[1] if len(ends) > 1 else ends[0] if ends else len(t))
+        out: set[str] = set()
+        for m in re.finditer(EXCEPT, t[begin:end]):
+            at = begin + m.end()
+            first = next((g for g in groups if g.start >= at and g.objects != everything), None)
+            if first is None or t[at:first.start].strip(" ,") not in ("", "the", "my", "our"):
+                continue
+            out |= set(first.objects)
+        if out and len(out) < len(w.objects):
+            w.objects = [n for n in w.objects if n not in out]
+
+
 def _cleared(kind: str, detail: dict) -> dict:
     """A ``clear_region`` wish's detail for the region ``_last_region`` found."""
     return {"region": kind, **detail, "whole_table": True}
@@ -1234,7 +1330,8 @@ _ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|de
            r"the (?:\w+ )?(?:table|desk))?|"
            r"parallel (?:to|with) (?:(?:my|our) |the (?:front |near |back |far )?)edge(?: of the "
            r"(?:\w+ )?(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
-_DEPTH = (r"(?:from )?(?:the )?front to (?:the )?back|(?:from )?(?:the )?back to (?:the )?front|"
+_DEPTH = (r"(?:from )?(?:the )?front(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?back|"
+          r"(?:from )?(?:the )?back(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?front|"
           r"(?:(?:length ?ways|length ?wise) )?(?:away|out) from (?:me|us|the (?:sofa|couch|"
           r"settee|chair))|towards? (?:me|us)|"
           r"end ?on|(?:pointing|poking|sticking)(?: out)? (?:at|towards?) (?:me|us|the (?:mirror|"
@@ -1248,7 +1345,8 @@ _TURN_VERB = (r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|t
 #: (Verbs of how a thing lies: people sit and face, things lie, run and point; 'go' and 'be'
 #: say where, not which way: 'the plates go along my edge'.)
 _LIE = r"(?:lie|lies|lying|laid|lay|run|runs|running|point|points|pointing|turned|rotated)"
-_LONG = r"(?:(?:its|the|their) )?long(?:er)? (?:side|edge|axis|end|way)s?"
+_LONG = (r"(?:(?:its|the|their) )?long(?:er)? (?:side|edge|axis|end|way)s?(?: of (?:the |my |our |"
+         r"its |their )?[a-z]+)?")
 
 
 def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) -> list[Wish]:
@@ -1261,19 +1359,23 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
     out: list[Wish] = []
     found = []
     for axis, words in (("width", _ACROSS), ("depth", _DEPTH), ("quarter", _QUARTER)):
-        lead = (_TURN_VERB + r"\b(?:\s+(?:it|them|this|that|\w+(?:\s+\w+)?))??\s+(?:" + words + r")"
+        lead = (_TURN_VERB + r"\b(?:\s+(?:it|them|this|that|\w+(?:\s+\w+){0,3}))??\s+(?:" + words
+                + r")"
                 if axis == "quarter" else
                 r"(?:" + _LONG + r"\s+(?:(?:must|should|can|could|will|would|to)\s+)?(?:go|goes|"
                 r"going|run|runs|running|point|points|pointing|lie|lies|lying|be)\s+|" + _LIE
                 + r"\s+(?:\S+\s+){0,3}?|" + _TURN_VERB
-                + r"\s+(?:\S+\s+){0,3}?(?:so (?:that )?(?:it|they) (?:runs?|goes?|lies?|"
+                + r"\s+(?:\S+\s+){0,5}?(?:so (?:that )?(?:it|they) (?:runs?|goes?|lies?|"
                 r"points?)\s+)?)"
                 r"(?:(?:right|straight|neatly|nicely)\s+)?(?:" + words + r")")
         for m in re.finditer(r"\b(?:" + lead + r")\b", text):
             found.append((clause.start + m.start(), clause.start + m.end(), axis))
-        alone = re.match(r"\s*(?:(?:instead of|rather than|not)\s+)?(?P<w>" + words + r")\b",
+        alone = re.match(r"\s*(?:(?:instead of|rather than|not)\s+)?(?:(?:it|they|that|this)\s+"
+                         r"(?:runs?|goes?|lies?|points?)\s+)?(?P<w>" + words + r")\b",
                          text) if axis != "quarter" else None
-        if alone and [w for w in [*earlier, *out] if w.kind == "turned"]:  # ', parallel to
+        asked = re.search(r"\b" + _TURN_VERB + r"\b", t[max(0, clause.start - 60):
+                                                                  clause.start])
+        if alone and ([w for w in [*earlier, *out] if w.kind == "turned"] or asked):  # ', parallel
             found.append((clause.start + alone.start("w"), clause.start + alone.end("w"), axis))
     if not found:
         return out
@@ -1297,9 +1399,22 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
         subject = (inside[0] if inside else named[0] if named and named[0].start < a
                    else Group(turned.span[0], turned.span[0], list(turned.objects), "")
                    if turned is not None else before[-1] if before else None)
-        if subject is None or len(subject.objects) > 3:
-            continue
+        if subject is None or len(subject.objects) > (6 if re.search(
+                r"\b(?:pile|stack|heap)\b", t[sentence:b]) else 3):
+            continue  # (a pile turned round: each thing of it)
         start = min(a, subject.start) if subject.start >= clause.start else a
+        said = re.search(r"\b" + _TURN_VERB + r"\s+(?:that|the|this|those|them|it)\b[^.;!?]*$",
+                         t[max(sentence, clause.start - 60):clause.start])
+        if said and not inside:  # 'please turn that
+            start = max(sentence, clause.start - 60) + said.start()  # row, so it runs ...'
+        if len(subject.objects) >= 2 and axis in ("depth", "width") and re.search(
+                r"\b(?:line|row|column|queue|file)\b", t[sentence:b]):
+            # 'could they make a line running from the front to the back', 'turn that row so
+            # it runs from the front of the table to the back': the things in a line that
+            # way, not each turned
+            out.append(Wish("sequence", list(subject.objects), t[start:b].strip(), (start, b),
+                            detail={"axis": axis, "reverse": False}))
+            continue
         wrong = re.match(r"\s+(?:is|looks|seems|feels)\s+(?:\w+\s+)?(?:weird|wrong|odd|silly|"
                          r"daft|annoying|awkward|strange|bad|off|annoying)\b", t[b:clause.end])
         if wrong:  # 'pointing at me is weird'

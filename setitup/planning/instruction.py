@@ -41,6 +41,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\brite\b", "right", t)
     t = re.sub(r"\bw (?=(?:the|a|an|my|your|our|its|their|it)\b)", "with ", t)
     t = re.sub(r"\bevry\b", "every", t)
+    t = re.sub(r"\b(?<!')em\b", "them", t)  # 'keep em in the one pile', 'picking em up'
     # an age as one word: 'my six year old', 'a 4-year-old', 'the twelve years old'
     t = re.sub(r"\b(\w+)[ -]years?[ -]olds?\b", lambda m: m.group(1) + "-year-old", t)
     t = re.sub(r"\b(\d+)\s?(?:yo|yrs? old|y/o)\b", r"\1-year-old", t)

@@ -432,12 +432,13 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
             + [_rel("left_of", x, y) for x, y in pairwise(order)])
 
 
-#: Wishes that only rule places out, or order a group among itself: the family's placement
+#: Wishes that only rule places out, turn a thing where it stands, or order a group among
+#: itself: the family's placement
 #: of each object stays (a default they contradict gives way in
 #: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
 #: are replaced, see ``among``).
 _KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap", "shift",
-                   "beyond"}
+                   "beyond", "turned"}
 ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence", "piles"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 

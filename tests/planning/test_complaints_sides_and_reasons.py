@@ -211,3 +211,36 @@ def test_a_region_said_in_keep_it_clear_is_the_region_kept_clear():
     (w,) = wishes(p, "clear_region")
     assert (w.detail["region"], w.detail["fside"], w.detail["part"]) == ("fraction", "left",
                                                                           "third")
+
+
+COFFEE_ALL = [*COFFEE, "magazine_1", "magazine_2", "magazine_3", "magazine_4"]
+
+
+def test_a_line_made_to_run_front_to_back_is_a_line_that_way_not_each_thing_turned():
+    p = api.plan("coffee", "The vase and the two candles, could they make a line running from "
+                 "the front to the back of the table instead of across it?", COFFEE)
+    (w,) = wishes(p, "sequence")
+    assert set(w.objects) == {"vase", "candle_1", "candle_2"} and w.detail["axis"] == "depth"
+    assert not wishes(p, "turned")
+    p = api.plan("coffee", "The two candles and the vase make a row straight across my view of "
+                 "the television. Please turn that row so it runs from the front of the table to "
+                 "the back, each one behind the one before.", COFFEE)
+    (w,) = wishes(p, "sequence")
+    assert w.detail["axis"] == "depth" and not p.warnings
+    p = api.plan("study", "I'd like the mouse, the mug and the lamp lined up along the "
+                 "right-hand edge of the desk: mouse nearest me, then the mug, then the lamp.",
+                 STUDY)
+    assert not wishes(p, "row"), "the line along the edge is that line, not a row across"
+
+
+def test_turning_said_then_which_way_is_the_way_said_and_keeps_the_thing_where_it_stands():
+    p = api.plan("dressing", "Can you turn the palette sideways, so its long side goes from "
+                 "front to back?", DRESSING)
+    assert [w.detail["axis"] for w in wishes(p, "turned")] == ["depth"] and not p.warnings
+    p = api.plan("study", "turn the laptop, so it runs left to right", STUDY)
+    assert [w.detail["axis"] for w in wishes(p, "turned")] == ["width"] and not p.warnings
+    p = api.plan("coffee", "turn the magazine pile round sideways so the spines face me",
+                 COFFEE_ALL)
+    (w,) = wishes(p, "turned")
+    assert len(w.objects) == 4 and not p.warnings
+    assert ("on_top_of", "magazine_2", "magazine_1") in relations(p), "the pile stays a pile"
