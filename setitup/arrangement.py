@@ -514,6 +514,9 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         named = [w for w, r in zip(plan.wishes, report.wishes, strict=True) if not r.held]
         unmet = {o for w in named for o in w.objects} | (
             colliding & {o for w in plan.wishes for o in w.objects})
+        # what a wish keeps a thing away from may be what holds it too close: the laptop
+        # kept central where the mug is asked 40 cm from it
+        unmet |= {o for w in named if w.kind in ("distance", "away") for o in w.targets}
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
                                      plan.explicit, areas={o.name: o.size[0] * o.size[1]
                                                            for o in base.objects},

@@ -147,6 +147,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: the)? (?P<half>"
      r"left|right|back|front)(?:[ -]hand)?(?: side| half| edge| end| part| bit)?(?: of the "
      r"(?:\w+ )?(?:table|desk)| on the (?:\w+ )?(?:table|desk))?(?!\s+of\b)", "half", False),
+    # 'everything else should go back past the middle': the back half
+    (r"(?:(?:back|further back|well back|right back) )?(?:past|beyond|behind) the (?:middle|centre|"
+     r"center|halfway (?:line|mark|point))(?: line)?(?: of the (?:\w+ )?(?:table|desk))?",
+     "past_middle", False),
     # moved from where it would stand: 'push my glass back a bit', 'bring the mug closer to
     # me', 'nudge the magazines in toward the middle', 'the lamp further left'
     (r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right |(?P<degree>much|a lot|lots|loads|"
@@ -308,7 +312,7 @@ NEGATED: dict[str, str | None] = {
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
-    "turned": None, "corners": None, "bare": None, "too_close": None,
+    "turned": None, "corners": None, "bare": None, "too_close": None, "past_middle": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -482,8 +486,12 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     mentions.sort(key=lambda g: g.start)
     mentions = _size_ones(t, _appositions(t, mentions), index)
     merged: list[Group] = []
-    for g in mentions:
+    for i, g in enumerate(mentions):
         sep = t[merged[-1].end:g.start] if merged else ""
+        nxt = mentions[i + 1] if i + 1 < len(mentions) else None
+        if sep == " " and nxt is not None and re.fullmatch(
+                r"\s*(?:,\s*)?(?:and|&)\s+(?:" + _DET + r"\s+)*", t[g.end:nxt.start]):
+            sep = ", "  # 'all the knives forks n spoons': a list typed without its commas
         own = _spatial_after(t, g.end)
         if merged and re.fullmatch(_LIST_SEP, sep) and not (
                 own and ("," in sep or _target_of(t, merged[-1].start))):
@@ -774,6 +782,10 @@ MISHAP_KINDS: dict[str, str] = {
         _SO + r"(?:when|whenever|every time|each time|if) (?:i|we|you|she|he|they)\b[\w' ]{0,60}?"
         r"\b(?:bangs?|hits?|knocks?|falls?|tips?|catches|touch(?:es)?|scrapes?|wobbles?|spills?|"
         r"slides?|drips?)\b"),
+    # 'ppl grab their own', 'everyone helps themselves'
+    "how we serve ourselves": (
+        _SO + r"(?:people|ppl|everyone|everybody|we|they|guests|folks) (?:just |all )?(?:grab|"
+        r"grabs|help|helps|serve|serves|take|takes) (?:their own|our own|themselves|ourselves)\b"),
     # 'I'm chronically late in the mornings', 'we're always in a rush'
     "how we are of late": (
         _SO + r"(?:i'm|i am|we're|we are) (?:(?:always|chronically|often|usually|so|very|really|"
@@ -926,7 +938,8 @@ def _one_line(t: str, wishes: list[Wish]) -> list[Wish]:
              and not w.negated]
     out = []
     for w in wishes:
-        if w.kind in ("row", "turned") and any(set(w.objects) <= set(s.objects) and len(
+        if (w.kind in ("row", "turned") or w.detail.get("asked") == "row") and any(
+                set(w.objects) <= set(s.objects) and len(
                 w.objects) >= 2 for s in lines):
             continue  # the row is the line said another way
         if w in lines and any(s is not w and set(s.objects) == set(w.objects)
@@ -1277,7 +1290,7 @@ def _excepted(t: str, wishes: list[Wish], groups: list[Group], everything: list[
     mouse, everything else should go back': what a wish on the whole table excepts, in its
     sentence or the next, is not kept out by it."""
     for w in wishes:
-        if w.kind != "clear_region" or set(w.objects) != set(everything):
+        if set(w.objects) != set(everything) or w.kind in ("stack", "row", "sorted"):
             continue
         begin = max(t.rfind(c, 0, w.span[0]) for c in ".!?") + 1
         ends = [m.end() for m in re.finditer(r"[.!?]", t[w.span[1]:])]
@@ -1291,6 +1304,7 @@ def _excepted(t: str, wishes: list[Wish], groups: list[Group], everything: list[
             out |= set(first.objects)
         if out and len(out) < len(w.objects):
             w.objects = [n for n in w.objects if n not in out]
+            w.detail["excepted"] = sorted(out)
 
 
 def _cleared(kind: str, detail: dict) -> dict:
@@ -1544,6 +1558,8 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     lamp next to the monitor, *to the left of it*', 'the tissue box, *please put at the
     corner*'): a wish on what the last wish placed, or on the thing a clause of its own
     named just before."""
+    if re.match(r"\s*" + EXCEPT, t[clause.start:clause.end]):
+        return []  # 'apart from the keyboard and mouse, everything else ...': an exception
     before = [w for w in earlier if w.span[1] <= clause.start and w.objects]
     named = [g for g in groups if g.end <= clause.start]
     prior = [c for c in clauses if c.end <= clause.start]
@@ -1926,6 +1942,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             room = float(active().measures["unsaid"]["room"])
             kind, detail = "distance", {"said": "more room", "at_least": round(room / SCALE, 4),
                                         "metres": room}
+        if kind == "past_middle":
+            kind, detail = "half", {"half": "back"}
         if kind == "piles":
             detail = {"count": PILE_COUNTS[detail["n"]]}
             if len(g.objects) < 2 * detail["count"] - 1:

@@ -1161,6 +1161,12 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return ("a consequence: asks for nothing", [(0, len(c))]) if re.search(
             CONSEQUENCE, c.strip()) else None
 
+    def exception(c: str) -> Reading | None:  # 'apart from the keyboard and mouse, ...'
+        m = re.match(r"\s*" + grammar.EXCEPT, c)
+        excepted = [w for w in u._wishes if w.detail.get("excepted")]
+        return (f"except {', '.join(excepted[0].detail['excepted'])}", [(0, len(c))]) \
+            if m and excepted else None
+
     def along(c: str) -> Reading | None:  # 'set both places down at the left end'
         found = _spans(PLACES_ALONG, c) + [sp for part in _ALONG_PARTS for sp in _spans(part, c)]
         if not found or u._along is None:
@@ -1181,7 +1187,8 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
     return [("people", people), ("handedness", handedness), ("seating", seating),
             ("seat", seat), ("seating", along),
             ("negation", unwanted), ("correction", correction), ("handedness", echo),
-            ("room", room_said), ("reason", reason), ("by example", by_example)]
+            ("room", room_said), ("reason", reason), ("exception", exception),
+            ("by example", by_example)]
 
 
 def make_persons(u: Understanding, total: int, children: int) -> list[Person]:
