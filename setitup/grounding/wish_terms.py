@@ -344,13 +344,16 @@ def _distance(w, objs: list[int], index: dict[str, int]) -> list[WishTerm]:
     about = w.detail.get("about")
     most = w.detail.get("at_most", None if about is None else 1.5 * about)
     least = w.detail.get("at_least", None if about is None else 0.5 * about)
+    # aimed a little inside the bound, so a layout refined onto it holds it (10 cm asked,
+    # not 9.9)
+    most = None if most is None else max(0.0, most - AIM)
+    least = None if least is None else least + AIM
     if w.detail.get("person"):  # 'within 50cm of me'
         places = w.people or ([w.frame] if w.frame else [])
         if not places:
             return []
         point = tuple(float(v) for v in places[0].point)
-        return [DistanceTerm(o, point=point, at_most=None if most is None else most - AIM,
-                             at_least=None if least is None else least + AIM) for o in objs]
+        return [DistanceTerm(o, point=point, at_most=most, at_least=least) for o in objs]
     edge = w.detail.get("edge")
     if edge:
         side = EDGES.index(table_edge(edge, w.frame))

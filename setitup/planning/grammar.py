@@ -184,6 +184,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:well|far|further) )?(?:away|back) from (?:the (?P<half>back|front|left|right|rear)"
      r"(?:[ -]hand)?(?: edge| side| end| half| of the (?:\w+ )?(?:table|desk))?|(?P<mine>my|our) "
      r"(?:side|end|edge|place|seat)(?: of the (?:\w+ )?(?:table|desk))?)", "half_other", False),
+    (r"(?:(?:way|much|a bit|a little|just|really|so|a tad|slightly) )?too (?:close|tight|"
+     r"near|crammed|squashed|squeezed|bunched)(?: up)? together", "too_tight", False),
     (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:too (?:close|near)"
      r"(?: to| at| by)?|(?:practically|almost|nearly|basically|virtually|all but|pretty much) "
      r"touching(?= (?:the|my|our|your|his|her|their)\b))", "too_close", True),
@@ -313,6 +315,7 @@ NEGATED: dict[str, str | None] = {
     "end_from": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
     "turned": None, "corners": None, "bare": None, "too_close": None, "past_middle": None,
+    "too_tight": None,
 }
 _DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
        r"(?:piece|bit|item) of|these|those|that|this|other|" \
@@ -473,6 +476,11 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
     mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)
                 if not _as_a_role(t, s)]
+    for i, g in enumerate(mentions):  # 'the tray along with all the things kept on it': the
+        carried = re.match(_CARRIED, t[g.end:])  # tray, what stands on it going with it
+        if carried:
+            mentions[i] = Group(g.start, g.end + carried.end(), g.objects, t[g.start:g.end +
+                                                                            carried.end()])
     for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
@@ -503,7 +511,32 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             merged[-1] = Group(last.start, g.end, names, t[last.start:g.end])
         else:
             merged.append(g)
-    return _pronouns(t, merged, everything)
+    return _pronouns(t, _same_head(merged), everything)
+
+
+def _same_head(groups: list[Group]) -> list[Group]:
+    """'the perfume bottles are standing too tight ... space between each of *the bottles*':
+    a bare kind word said again stands for the things named with it before, not for every
+    thing of that kind."""
+    out: list[Group] = []
+    for g in groups:
+        head = re.search(r"([a-z]+)\s*$", g.text)
+        said = next((h for h in reversed(out) if head and h.text.strip() != g.text.strip()
+                     and re.search(r"\b[a-z]+\s+" + re.escape(head.group(1)) + r"\s*$", h.text)
+                     and set(h.objects) < set(g.objects)), None) if head else None
+        if said is not None and re.fullmatch(r"\s*(?:(?:each|all|both|every one) of )?(?:the |"
+                                             r"those |these |all the )?[a-z]+\s*", g.text):
+            g = Group(g.start, g.end, list(said.objects), g.text)
+        out.append(g)
+    return out
+
+
+#: What stands on a thing said to go with it: 'along with all the things kept on it', 'and
+#: everything on it', 'with its stuff on'.
+_CARRIED = (r"\s*,?\s*(?:along with|together with|with|and)\s+(?:all\s+)?(?:the things|the stuff|"
+            r"everything|whatever(?:'s| is)|what(?:'s| is)|all that(?:'s| is)|its (?:things|stuff))"
+            r"\s+(?:(?:kept|sitting|standing|that's|that is|that are|which is|which are)\s+)?"
+            r"(?:on|on top of|in)\s+(?:it|them)\b(?:\s+on)?")
 
 
 def _as_a_role(t: str, start: int) -> bool:
@@ -1937,6 +1970,10 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                             (g.start, phrase_end), negated=neg, detail=detail,
                             targets=[n for n in previous.objects if n not in g.objects])
                 return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
+        if kind == "too_tight" and len(g.objects) >= 2:  # 'the perfume bottles are standing
+            room = float(active().measures["unsaid"]["room"])  # too tight together'
+            kind, detail = "distance", {"said": "more room", "at_least": round(room / SCALE, 4),
+                                        "metres": room, "apart": True}
         if kind == "too_close":  # 'the mug is too close to the laptop': more room than now,
             # the room a person leaves when no size is said, not far away
             room = float(active().measures["unsaid"]["room"])
@@ -1944,6 +1981,12 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                                         "metres": room}
         if kind == "past_middle":
             kind, detail = "half", {"half": "back"}
+        if kind in ("left", "right") and not neg and re.search(
+                r"\b(?:just|immediately|directly|right)\s+(?:(?:to|on|at)\s+)?(?:the\s+)?$",
+                t[g.end:at] + t[at:at + m.start()]) and nxt is not None:
+            # 'put it just left of the napkin': beside it on that side, level with it
+            detail = {"side": kind}
+            kind = "next"
         if kind == "piles":
             detail = {"count": PILE_COUNTS[detail["n"]]}
             if len(g.objects) < 2 * detail["count"] - 1:

@@ -244,3 +244,48 @@ def test_turning_said_then_which_way_is_the_way_said_and_keeps_the_thing_where_i
     (w,) = wishes(p, "turned")
     assert len(w.objects) == 4 and not p.warnings
     assert ("on_top_of", "magazine_2", "magazine_1") in relations(p), "the pile stays a pile"
+
+
+def test_nothing_on_a_region_but_some_things_and_what_a_wish_on_everything_excepts():
+    p = api.plan("study", "nothing on the back half of the desk except the monitor pls", STUDY)
+    (w,) = wishes(p, "clear_region")
+    assert w.detail["half"] == "back" and "monitor" not in w.objects and len(w.objects) == 5
+    assert not p.understanding["unwanted"], "'nothing on ... except' takes nothing away"
+    p = api.plan("study", "Would you be so kind as to keep the front half of the desk free for "
+                 "my notebook? Apart from the keyboard and mouse, everything else should go "
+                 "back past the middle.", STUDY)
+    (clear,) = wishes(p, "clear_region")
+    assert set(clear.objects) == {"monitor", "laptop", "lamp", "mug"}
+    (back,) = wishes(p, "half")
+    assert back.detail["half"] == "back" and set(back.objects) == set(clear.objects)
+    assert not wishes(p, "away") and not p.warnings, "'apart from' there is no 'away from'"
+
+
+def test_a_list_typed_without_commas_and_real_words_that_are_no_typos():
+    p = api.plan("dining", "so all the knives forks n spoons go in the centre of the table plz, "
+                 "not at the places", DINING_TWO)
+    (w,) = wishes(p, "centre")
+    assert set(w.objects) == {"knife_1", "knife_2", "fork_1", "fork_2", "spoon_1", "spoon_2"}
+    assert not p.understanding["unwanted"], "'the places' are no plates"
+
+
+def test_just_beside_and_what_stands_on_a_thing_going_with_it():
+    p = api.plan("dining", "take the fork off the napkin n put it just left of the napkin",
+                 DINING)
+    assert [(w.objects, w.targets, w.detail.get("side")) for w in wishes(p, "next")] == [
+        (["fork_1"], ["napkin_1"], "left")]
+    p = api.plan("coffee", "Kindly shift the tray along with all the things kept on it to the "
+                 "back right corner of the coffee table.", COFFEE)
+    (w,) = wishes(p, "corner")
+    assert w.objects == ["tray"] and not p.warnings
+    assert ("on_top_of", "keys", "tray") in relations(p)
+
+
+def test_things_too_tight_together_and_the_kind_word_said_again_stands_for_them():
+    p = api.plan("dressing", "The perfume bottles are standing too tight together, when I lift "
+                 "one the other ones also fall. Please do keep at least two fingers of space "
+                 "between each of the bottles.", DRESSING)
+    perfumes = {"perfume_small", "perfume_medium", "perfume_large"}
+    assert {frozenset(w.objects) for w in wishes(p, "distance")} == {frozenset(perfumes)}, \
+        "'the bottles' are the perfume bottles, not the skincare too"
+    assert all(w.detail.get("apart") for w in wishes(p, "distance")) and not p.warnings
