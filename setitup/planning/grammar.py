@@ -1981,12 +1981,6 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                                         "metres": room}
         if kind == "past_middle":
             kind, detail = "half", {"half": "back"}
-        if kind in ("left", "right") and not neg and re.search(
-                r"\b(?:just|immediately|directly|right)\s+(?:(?:to|on|at)\s+)?(?:the\s+)?$",
-                t[g.end:at] + t[at:at + m.start()]) and nxt is not None:
-            # 'put it just left of the napkin': beside it on that side, level with it
-            detail = {"side": kind}
-            kind = "next"
         if kind == "piles":
             detail = {"count": PILE_COUNTS[detail["n"]]}
             if len(g.objects) < 2 * detail["count"] - 1:

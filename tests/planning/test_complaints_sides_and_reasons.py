@@ -269,11 +269,10 @@ def test_a_list_typed_without_commas_and_real_words_that_are_no_typos():
     assert not p.understanding["unwanted"], "'the places' are no plates"
 
 
-def test_just_beside_and_what_stands_on_a_thing_going_with_it():
+def test_off_one_thing_and_left_of_it_and_what_stands_on_a_thing_going_with_it():
     p = api.plan("dining", "take the fork off the napkin n put it just left of the napkin",
                  DINING)
-    assert [(w.objects, w.targets, w.detail.get("side")) for w in wishes(p, "next")] == [
-        (["fork_1"], ["napkin_1"], "left")]
+    assert [(w.objects, w.targets) for w in wishes(p, "left")] == [(["fork_1"], ["napkin_1"])]
     p = api.plan("coffee", "Kindly shift the tray along with all the things kept on it to the "
                  "back right corner of the coffee table.", COFFEE)
     (w,) = wishes(p, "corner")
