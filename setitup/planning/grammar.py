@@ -450,7 +450,9 @@ def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
     for m in re.finditer(r",|\band\b|&", t):
         if _separates_list(t, m, groups):
             continue
-        if m.group(0) != "," and re.search(r"\bbetween\s+(?:\S+\s+){0,4}$", t[:m.start()]):
+        if m.group(0) != "," and re.search(r"\bbetween\s+(?:\S+\s+){0,4}$", t[:m.start()]) \
+                and re.match(r"\s*(?:the |my |our )?(?:front|back|left|right|near|far)"
+                             r"(?:[ -]hand)? (?:edge|end|side)\b", t[m.end():]):
             continue  # 'between the mirror and the back edge': one thing said of two
         if m.group(0) != "," and not re.match(r"\s*" + _STARTER, t[m.end():]) and not \
                 re.match(MISHAP, t[m.start():]):  # '... and that old bulb gets hot'

@@ -326,8 +326,8 @@ def pile_split(objects: list[str], count: int) -> list[list[str]]:
     return [p for p in out if p]
 
 
-#: Room (table units, about 19 cm) below which no half of the table, and no 'away from', is
-#: asked: the wish's check and term keep it.
+#: Room from an edge (table units, about 19 cm) below which no half of the table is asked:
+#: the wish's check and term keep it.
 _SMALL_ROOM = 0.6
 #: The farthest from an edge (table units, about 11 cm) 'near that edge' is asked for.
 _NEAR_EDGE = 0.35
@@ -354,9 +354,8 @@ def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[Ground
     if wish.detail.get("apart"):
         return [_rel("away_from", x, y) for i, x in enumerate(a) for y in a[i + 1:]]
     pairs = [(x, y) for x in a for y in b if x != y]
-    if least is not None and most is None:  # (a little room, two fingers of it, keeps the
-        # thing by the other: the wish's check and term make the room, not 'away from')
-        return [_rel("away_from", x, y) for x, y in pairs] if least >= _SMALL_ROOM else []
+    if least is not None and most is None:
+        return [_rel("away_from", x, y) for x, y in pairs]
     return [r for x, y in pairs for r in (_beside(x, y, "right", seat),
                                            _rel("horizontally_aligned", x, y))]
 

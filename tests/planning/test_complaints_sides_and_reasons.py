@@ -42,9 +42,8 @@ def test_a_complaint_that_two_things_are_too_close_asks_for_more_room_not_for_th
         assert (w.objects, w.targets) == (["mug"], ["laptop"]), text
         assert w.detail["at_least"] > 0 and "at_most" not in w.detail, text
         assert not wishes(p, "next"), text
-        # a little more room, not far away: the mug keeps the family's place for it
+        # more room, and the mug keeps the family's place for it
         assert ("near_right_edge", "mug") in relations(p), text
-        assert ("away_from", "mug", "laptop") not in relations(p), text
     p = api.plan("dining", "the glass is way too far from my plate", DINING)
     (w,) = wishes(p, "next")
     assert (w.objects, w.targets) == (["glass_1"], ["serving_plate_1"])
