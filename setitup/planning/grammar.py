@@ -1881,6 +1881,13 @@ def _contrasted(t: str, pos: int, negated: list) -> bool:
                for a, b in negated)
 
 
+def _more_room() -> dict:
+    """A ``distance`` wish's detail for more room than now, no size said: at least the room
+    a person leaves (the vocabulary's ``measures.unsaid.room``)."""
+    room = float(active().measures["unsaid"]["room"])
+    return {"said": "more room", "at_least": round(room / SCALE, 4), "metres": room}
+
+
 def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
            sizes: dict[str, float], previous: Group | None = None,
            earlier: list[Wish] = ()) -> Wish | None:
@@ -1973,14 +1980,10 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                             targets=[n for n in previous.objects if n not in g.objects])
                 return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
         if kind == "too_tight" and len(g.objects) >= 2:  # 'the perfume bottles are standing
-            room = float(active().measures["unsaid"]["room"])  # too tight together'
-            kind, detail = "distance", {"said": "more room", "at_least": round(room / SCALE, 4),
-                                        "metres": room, "apart": True}
+            kind, detail = "distance", {**_more_room(), "apart": True}  # too tight together'
         if kind == "too_close":  # 'the mug is too close to the laptop': more room than now,
             # the room a person leaves when no size is said, not far away
-            room = float(active().measures["unsaid"]["room"])
-            kind, detail = "distance", {"said": "more room", "at_least": round(room / SCALE, 4),
-                                        "metres": room}
+            kind, detail = "distance", _more_room()
         if kind == "past_middle":
             kind, detail = "half", {"half": "back"}
         if kind == "piles":
