@@ -342,7 +342,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
-        r"please|always|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
+        r"please|always|still|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
         r"alongside)|were|was|lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
@@ -477,7 +477,7 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
     mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)
-                if not _as_a_role(t, s)]
+                if not _as_a_role(t, s) and not _as_a_verb(t, s)]
     for i, g in enumerate(mentions):  # 'the tray along with all the things kept on it': the
         carried = re.match(_CARRIED, t[g.end:])  # tray, what stands on it going with it
         if carried:
@@ -547,6 +547,12 @@ def _as_a_role(t: str, start: int) -> bool:
     return bool(re.search(r"\b(?:use[sd]?|using|run|runs|running|treat|have|keep|works?|"
                           r"doubles?|serves?|acts?|it|them|[a-z]+ing)\s+(?:\w+\s+){0,3}?as\s+"
                           r"(?:a|an|my|our|a kind of|a sort of)\s+(?:\w+\s+)?$", t[:start]))
+
+
+def _as_a_verb(t: str, start: int) -> bool:
+    """Is the mention at ``start`` a verb its subject pronoun comes right before ('after I
+    *brush* my hair', 'we *plate* up at six'), not a thing of the scene?"""
+    return bool(re.search(r"(?:^|[^\w'])(?:i|we|they|he|she)\s+$", t[:start]))
 
 
 #: 'The small one', 'the little ones', 'the bigger one': things of the kind spoken of last,
@@ -674,8 +680,10 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         # the last thing spoken of, not the last one something was put against ('the
         # remote on the tray ... leave *it* off the tray': the remote)
         targets = [g for g in before if _target_of(t, g.start) or re.search(
-            r"\b(?:in|with|among|amongst|inside|into|from)\s+(?:" + _DET + r"\s+)*$",
-            t[:g.start])]  # 'a dessert spoon in with the cutlery': the spoon is spoken of
+            r"\b(?:in|with|among|amongst|inside|into|from|towards?|at|against|past|across|"
+            r"through|over)\s+(?:" + _DET + r"\s+)*$", t[:g.start])]
+        # ('a dessert spoon in with the cutlery': the spoon is spoken of; 'the brush sticks
+        # out toward the mirror ... turn *it*': the brush)
         subjects = [g for g in before if g not in targets]
         if _target_of(t, at) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
                                     r"with)\s+$", t[:at]):
@@ -700,9 +708,16 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             if len(named) < 2:
                 continue
             names = named[:2][::-1]
-        elif len(names) == 1 and re.search(r"\b(?:both|all|each|the two) of\s+$", t[:at]):
+        elif len(names) == 1 and re.search(r"\b(?:both|all|each|the two|the pair) of\s+$",
+                                           t[:at]):
             # 'a napkin at each place ... stack both of them': all of that kind
             names = [n for n in everything if _kind_of(n) == _kind_of(names[0])] or names
+            if len(names) == 1 and re.search(r"\b(?:both|the two|the pair) of\s+$", t[:at]):
+                # 'the remote left of the keys. both of them on the tray': the last two named
+                named = []
+                for g in sorted(before, key=lambda g: -g.end):
+                    named += [n for n in g.objects if n not in named]
+                names = named[:2][::-1] if len(named) >= 2 else names
         elif said.strip() == "one":  # 'two books. one goes ...': the first of them
             if len(names) < 2:
                 continue
@@ -913,6 +928,10 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
             nxt = inside[i + 1] if i + 1 < len(inside) else None
             previous = next((h for h in reversed(groups) if h.end <= g.start
                              and h.objects != everything), None)
+            if _target_of(t, g.start) and re.match(r"\s*,?\s*(?:on|to|at) (?:its|their) (?:left"
+                                                   r"|right)\b", t[g.end:]):
+                continue  # 'next to the keyboard on its left': the keyboard's side, said of
+                # what goes next to it (``_beside_on_a_side``), not a place for the keyboard
             wish = _after(t, clause, g, nxt, negated, sizes, previous, out)
             verbs = _VERBS_OF.get(wish.kind) if wish is not None else None
             if verbs:  # 'stack the plates on top of each other', 'split the magazines into
@@ -1637,6 +1656,8 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
         said.append(wish)
         wish = _and_then(t, clause, here, wish, inside, negated, sizes, None)
     left = t[said[-1].span[1]:clause.end] if said else "?"
+    if said and said[-1].kind == "next" and re.fullmatch(_SIDE_AFTER + r"[\s,.;:!?]*", left):
+        left = ""  # 'next to the keyboard on its left side': the side, read with it
     if not said or re.sub(r"^\s*(?:is|are|does|do|was|were)\b", "", left).strip(" ,.;:!?"):
         return []  # a place and nothing else ('... than the vase is'), or not an ellipsis
     for w in said:

@@ -24,7 +24,15 @@ from setitup.planning.grammar import Clause, Group, Wish
 from setitup.robot import SCALE
 from setitup.vocabulary import active
 
-_EDGE = r"(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|side)"
+#: A table edge: 'the left edge', 'the far side', 'the front of the desk', 'my edge' (where
+#: I sit: the near one), 'that edge' (the one said last before it, ``edge_said``).
+_EDGE = (r"(?:(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]hand)? "
+         r"(?:edge|side)|(?:the )?(?P<of>left|right|front|back|far)(?:[ -]hand)? (?:end |edge "
+         r"|side )?of (?:the|this|my|our) (?:\w+ )?(?:table|desk)|(?P<mine>my|our) (?:own )?"
+         r"(?:edge|side|end)(?: of (?:the|this) (?:\w+ )?(?:table|desk))?|(?P<that>that|this|"
+         r"the same) (?:edge|side|end))")
+#: An edge said before one 'that edge' points back to: 'the far right end ... that edge'.
+_EDGE_BEFORE = (r"\b(?P<e>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|side|end)\b")
 #: Every edge at once: 'from every edge', 'in from all four edges of the desk', 'any side'.
 EVERY_EDGE = (r"(?:every|each|any|all(?: (?:four|4|of the|the))?|the) (?:edges?|sides?|borders?)"
               r"(?: of the (?:\w+ )?(?:table|desk))?")
@@ -37,11 +45,23 @@ _NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|
           r"one and a half|a couple of|a couple|a few"
 
 
+def edge_said(match: re.Match, before: str = "") -> str | None:
+    """The edge an ``_EDGE`` match names ('near' for the speaker's own), or for 'that edge'
+    the last one named in ``before`` (None when none was)."""
+    if match.group("edge") or match.group("of"):
+        return match.group("edge") or match.group("of")
+    if match.group("mine"):
+        return "near"
+    said = list(re.finditer(_EDGE_BEFORE, before))
+    return said[-1].group("e") if said else None
+
+
 def _alt(words) -> str:
     return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
 
 
-def _measure_pattern() -> str:
+def measure_pattern() -> str:
+    """A measure: a number and a unit ('30cm', 'two feet') or a rough one ('a hand')."""
     m = active().measures
     unit = _alt(m.get("units", {}))
     rough = _alt(m.get("rough", {}))
@@ -56,8 +76,11 @@ def _measure_pattern() -> str:
 def metres(match: re.Match) -> float | None:
     """The metres a measure match says."""
     m = active().measures
-    if match.group("rough"):
-        return float(m["rough"][match.group("rough")])
+    half = re.match(r"\s+and a half\b", match.string[match.end():match.end() + 12])
+    if match.group("rough"):  # 'a foot', 'a hand' (and 'a foot and a half': one and a half)
+        rough = float(m["rough"][match.group("rough")])
+        return rough * 1.5 if half and re.match(r"(?:a|an|one) ", match.group("rough")) \
+            else rough
     num = match.group("num")
     value = {"a": 1.0, "an": 1.0, "one": 1.0, "half a": 0.5, "one and a half": 1.5,
              "a couple of": 2.0, "a couple": 2.0, "a few": 3.0}.get(num)
@@ -65,8 +88,7 @@ def metres(match: re.Match) -> float | None:
         value = float(num) if re.fullmatch(r"[\d.]+", num) else float(
             active().numbers.get(num, 0) or 0)
     unit = float(m["units"][match.group("unit")])
-    rest = match.string[match.end():match.end() + 12]
-    if re.match(r"\s+and a half\b", rest):
+    if half:
         value += 0.5
     return value * unit if value else None
 
@@ -103,7 +125,7 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
     within 5 cm of it' keeps away)."""
     text = t[clause.start:clause.end]
     out = []
-    for m in re.finditer(_measure_pattern(), text):
+    for m in re.finditer(measure_pattern(), text):
         value = metres(m)
         if not value:
             continue
@@ -141,6 +163,12 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             named = [g for g in groups if g.end <= clause.start and g.objects != everything]
             objects = list(named[-1].objects) if named else []
             start = clause.start + len(text) - len(text.lstrip())
+        elif not objects and not zone:  # 'could it be pushed back - a good 15 cm in from the
+            # front edge': what the sentence spoke of before
+            sentence = max((m.end() for m in re.finditer(r"[.!?]", t[:clause.start])), default=0)
+            named = [g for g in groups if sentence <= g.start and g.end <= clause.start
+                     and g.objects != everything]
+            objects = list(named[-1].objects) if named else []
         stop = end
         if every and objects:  # 'at least a foot in from every edge': clear of all four
             first = subject[0].start if subject else start
@@ -167,8 +195,8 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                             (start, stop), detail={"said": m.group(0), "at_least": round(
                                 units, 4), "metres": round(value, 4)}))
             continue
-        if zone or (edge and not subject and not last):  # 'leave the first 40cm ... empty'
-            which = (zone or edge).group("edge")
+        if zone or (edge and not objects):  # 'leave the first 40cm ... empty'
+            which = edge_said(zone or edge, t[:start])
             everything = sorted({n for g in groups for n in g.objects}) or objects
             detail.update({"edge": which, "at_least": round(units, 4)})
             detail.pop("at_most", None)
@@ -185,7 +213,7 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             if limit == "about" and not hedged and re.search(
                     r"\b(?:leave|keep|give|have|want|need)\b", before):
                 detail["at_least"] = detail.pop("about")
-            detail["edge"] = to_edge.group("edge")
+            detail["edge"] = edge_said(to_edge, t[:refs[0].end])
             stop = refs[0].end + to_edge.end()
             out.append(Wish("distance", list(refs[0].objects), t[start:stop].strip(),
                             (start, stop), detail=detail))
@@ -224,11 +252,12 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                             people=["speaker"], detail={**detail, "person": True}))
             continue
-        if edge:
-            detail["edge"] = edge.group("edge")
-            stop = end + edge.end()
+        if edge and edge_said(edge, t[:end]):
+            detail["edge"] = edge_said(edge, t[:end])
+            stop = _limit_late(t, end + edge.end(), detail)
             targets: list[str] = []
-        elif re.match(r"\s*(?:away\s+)?(?:from|of|off)\b", after) and refs:
+        elif re.match(r"\s*(?:(?:away|clear|wide)\s+)?(?:from|of|off)\b", after) and refs:
+            # ('30 cm clear of the mouse')
             targets = [n for n in refs[0].objects if n not in objects]
             stop = refs[0].end
         elif re.search(r"\bapart\b", t[max(clause.start, start - 30):end + 8]):
@@ -245,6 +274,19 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                         targets=targets, detail=detail))
     return out
+
+
+def _limit_late(t: str, stop: int, detail: dict) -> int:
+    """Where a wish ends when its limit comes after what it is from ('a good 15 cm in from
+    the front edge, at least'): the limit moved into ``detail``."""
+    late = re.match(r"\s*,?\s*(?:(?P<least>at least|at the least|minimum|or more)|(?P<most>at "
+                    r"most|at the most|maximum|max|tops|or less))\b", t[stop:])
+    if not late:
+        return stop
+    value = next(detail.pop(k) for k in ("about", "at_least", "at_most") if k in detail)
+    detail.pop("about", None)
+    detail["at_least" if late.group("least") else "at_most"] = value
+    return stop + late.end()
 
 
 def _limit_after(rest: str) -> int:
@@ -362,7 +404,7 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
         kept = area.group("clear") or area.group("verb") == "clear" or re.search(
             r"\b(?:clear|free|empty|bare)\b|nothing (?:at all )?(?:in|on) it", rest)
         sizes = []
-        for m in re.finditer(_measure_pattern(), rest):
+        for m in re.finditer(measure_pattern(), rest):
             value = metres(m)
             dim = re.match(_DIMENSION, rest[m.end():])
             if value:
@@ -401,7 +443,7 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
                         detail={"region": "patch", "at": at, "width": round(width, 4),
                                 "depth": round(depth, 4), "said": " by ".join(
                                     text[area.end():][m.start():m.end()] for m in list(
-                                        re.finditer(_measure_pattern(), rest))[:2]),
+                                        re.finditer(measure_pattern(), rest))[:2]),
                                 "whole_table": True}))
     return out
 

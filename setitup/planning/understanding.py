@@ -144,7 +144,11 @@ def number(token: str) -> int | None:
 def negated_spans(t: str) -> list[tuple[int, int]]:
     """Character spans of ``t`` a negator governs: from the negator to the end of its phrase."""
     spans = []
+    limit = re.compile(r"\s+(?:more|less|further|farther|closer|nearer|over|under)\s+than\s+"
+                       r"(?:about |around |roughly )?(?:" + measures.measure_pattern() + r")")
     for m in re.finditer(r"\b" + _negators() + r"\b", t):
+        if limit.match(t, m.end()):  # 'no more than a foot from the front': a limit said
+            continue
         end = re.compile(_SCOPE_END).search(t, m.end())
         spans.append((m.start(), end.start() if end else len(t)))
     return spans
@@ -174,6 +178,12 @@ def clauses(t: str) -> list[tuple[int, str]]:
 FIRST_PERSON = r"\b(?:i|i'm|im|i'd|i'll|i've|me|my|myself|mine|we|we're|we'll|us|our)\b"
 
 
+#: After 'both of them': a place, so the two are things ('both of them still on the tray').
+_THINGS_PLACED = (r"\s+(?:(?:still|both|all|can|should|must|go|goes|stay|stays|sit|sits|stand|"
+                  r"standing|staying|kept|need to|have to) )*(?:on|onto|in|into|inside|next to|"
+                  r"beside|behind|together|off|under|within)\b")
+
+
 @dataclass
 class Count:
     adults: int | None = None
@@ -196,12 +206,14 @@ def count_people(t: str) -> Count:
     adults = [(number(m.group(1)), m) for m in
               re.finditer(r"\b" + _num() + r"\s+(?:hungry |other |more |good |close |old )?"
                           + _adults() + r"\b", t)]
-    # "two of us are left-handed" counts left-handers, not people
+    # "two of us are left-handed" counts left-handers, not people; 'stack both of them',
+    # 'both of them still on the tray' count things placed
     adults = [(n, m) for n, m in adults
               if not re.match(r"\s*(?:are|is|being)\s+(?:left|right)", t[m.end():])
-              and not (re.search(r"\bof them\b", m.group(0)) and re.search(  # 'stack both of
-                  r"\b(?:stack|pile|put|move|place|set|lay|keep|shove|pop|arrange|take|"  # them'
-                  r"turn|push|leave|stick)\s+$", t[:m.start()]))]
+              and not (re.search(r"\bof them\b", m.group(0)) and (re.search(
+                  r"\b(?:stack|pile|put|move|place|set|lay|keep|shove|pop|arrange|take|"
+                  r"turn|push|leave|stick)\s+$", t[:m.start()])
+                  or re.match(_THINGS_PLACED, t[m.end():])))]
     if kids:
         c.children = sum(n for n, _ in kids if n)
     m = re.search(r"\b(?:family|party|group|table) of " + _num() + r"\b", t) or re.search(
@@ -1084,6 +1096,8 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
                                              else "")
             return reading, _spans(used, c)
         found = re.search(words, c)
+        if found and "of them" in found.group(0) and re.match(_THINGS_PLACED, c[found.end():]):
+            return None  # 'both of them still on the tray': things, not people
         return (f"person {found.group(0)!r}", _spans(used, c)) if found else None
 
     def handedness(c: str) -> Reading | None:

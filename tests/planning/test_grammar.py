@@ -83,6 +83,24 @@ def test_it_and_there_point_at_the_last_object_named():
     assert targets["next"] == ["vase"] and targets["on"] == ["tray"]
 
 
+def test_it_is_the_thing_spoken_of_not_the_one_it_points_toward():
+    dressing = ["mirror", "hairbrush", "makeup_brush", "watch", "palette"]
+    _c, _g, wishes = _read("dressing", "the watch keeps sliding toward the palette. put it in "
+                           "the corner", dressing)
+    assert [w.objects for w in wishes if w.kind == "corner"] == [["watch"]]
+    _c, _g, wishes = _read("dressing", "my hairbrush points at the mirror all day. turn it so "
+                           "it lies along the front edge", dressing)
+    assert {tuple(w.objects) for w in wishes} == {("hairbrush",)}
+
+
+def test_a_word_right_after_i_or_we_is_a_verb_not_a_thing():
+    dressing = ["mirror", "hairbrush", "makeup_brush", "watch"]
+    _c, groups, wishes = _read("dressing", "the watch goes on after we brush our teeth, so put "
+                               "it beside the mirror", dressing)
+    assert [g.objects for g in groups][:2] == [["watch"], ["watch"]]
+    assert [w.objects for w in wishes if w.kind == "next"] == [["watch"]]
+
+
 def test_person_words_name_people():
     assert grammar.person_at(" me") == ("speaker", 3)
     assert grammar.person_at(" us")[0] == "all"

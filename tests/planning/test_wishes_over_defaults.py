@@ -334,3 +334,18 @@ def test_swapping_the_places_of_two_things_and_smack_in_the_middle_are_read():
     middle = plan("coffee", "tidy up, tray smack in the middle of the table")
     assert [(w.kind, w.objects) for w in middle.wishes] == [("centre", ["tray"])]
     assert middle.warnings == []
+
+
+def test_next_to_a_thing_on_its_left_side_puts_the_moved_thing_on_that_side_of_it():
+    p = plan("study", "Bring the mouse to the front, next to the laptop on its left side.")
+    assert "left_of(mouse, laptop)" in texts(p.explicit)
+    assert not any(g.relation.endswith("_of") and g.objects[0] == "laptop" for g in p.explicit)
+
+
+def test_both_of_them_with_a_place_after_it_are_the_two_things_named_before():
+    p = plan("coffee", "The keys go to the right of the remote. Both of them still on the "
+                       "tray, please.")
+    assert {"on_top_of(keys, tray)", "on_top_of(remote_controller, tray)"} <= texts(p.explicit)
+    assert p.understanding["persons"] == [] or len(p.understanding["persons"]) <= 1
+    readings = [r for c in p.understanding["clauses"] for r in c.get("readings", [])]
+    assert not any(r.startswith("people") for r in readings)
