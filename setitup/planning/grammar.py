@@ -215,8 +215,11 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:table|desk))?", "across", False),
     (r"one (?:behind|in front of|after|before) (?:the other|another)(?: going (?:back|away)"
      r"(?: from (?:me|us|where (?:i|we) sit))?)?|" + _GOING_BACK, "column", False),
+    # 'level with it', 'centred on it' (on its middle, not on top of it nor the table's
+    # centre): in line with it, across or ahead as the rest of the wish says
     (r"(?:(?:lined|lining) up|in (?:a )?(?:straight )?line|level|aligned|squared up|in step)"
-     r" with", "inline", True),
+     r" with|(?:centred|centered)(?: up)? (?:on|with)(?! (?:the |this |my )?(?:\w+ )?(?:table|"
+     r"desk)\b)", "inline", True),
     (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
      r"item))?(?: of (?:all|them))?(?: to)?",
      "nearest", True),
@@ -973,6 +976,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _complete(out)
     _excepted(t, out, groups, everything)
     out = _beside_on_a_side(t, out)
+    out = _one_apiece(t, groups, out)
     out = _one_line(t, out)
     _centre_across(out)
     _contrasts(out)
@@ -1853,6 +1857,55 @@ def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
     return out
 
 
+#: One side of a thing spoken of, as 'one ... one ...' gives a side to each of two things.
+_APIECE_SIDES = {
+    "left": r"(?:on|to|at) (?:its|their|the) left(?:[ -]hand)?(?: side)?(?: of (?:it|them|"
+            r"(?:the|my) [a-z]+))?|(?:to the )?left of (?:it|them|(?:the|my) [a-z]+)",
+    "right": r"(?:on|to|at) (?:its|their|the) right(?:[ -]hand)?(?: side)?(?: of (?:it|them|"
+             r"(?:the|my) [a-z]+))?|(?:to the )?right of (?:it|them|(?:the|my) [a-z]+)",
+    "front": r"(?:just |right )?in front(?: of (?:it|them|(?:the|my) [a-z]+))?",
+    "behind": r"(?:just |right )?(?:behind(?: (?:it|them|(?:the|my) [a-z]+))?|at the back of "
+              r"(?:it|them|(?:the|my) [a-z]+))",
+}
+_APIECE_SIDE = "|".join(f"(?:{p})" for p in _APIECE_SIDES.values())
+_APIECE = (r"\bone (?:(?:goes|go|sits|stands|is|should go|can go) )?(?P<a>" + _APIECE_SIDE
+           + r")\s*(?:[,;]\s*)?(?:and\s+)?(?:(?:the )?other(?: one)?|one) (?:(?:goes|go|sits|"
+           r"stands|is|should go|can go|on the) )?(?P<b>" + _APIECE_SIDE + r")")
+
+
+def _one_apiece(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
+    """'the candles by the tray: one on its left, one on its right', 'one in front of it and
+    the other behind': each of the two things named before at its own side of the thing
+    spoken of, a wish apiece (``detail['apiece']``: the two), in place of what the words
+    were read as one by one."""
+    out = list(wishes)
+    for m in re.finditer(_APIECE, t):
+        pair = [g for g in groups if g.end <= m.start() and len(g.objects) == 2]
+        if not pair:
+            continue
+        two = pair[-1]
+        inside = [g for g in groups if m.start() <= g.start < m.end() and g.objects[0] not in
+                  two.objects]
+        named = [g for g in groups if g.end <= m.start() and len(g.objects) == 1
+                 and g.objects[0] not in two.objects]
+        ref = inside[0] if inside else named[-1] if named else None
+        if ref is None:
+            continue
+        sides = [next(k for k, p in _APIECE_SIDES.items() if re.fullmatch(p, m.group(x)))
+                 for x in ("a", "b")]
+        out = [w for w in out if not (m.start() <= w.span[0] < m.end())]
+        by = [w for w in out if w.kind == "next" and w.objects == two.objects
+              and w.targets == ref.objects and w.span[1] <= m.start()]
+        out = [w for w in out if not any(w is b for b in by)]  # 'the candles by the tray:
+        # one on its left, ...': by it, at those sides (one wish apiece over both phrases)
+        spans = ((min([m.start(), *(b.span[0] for b in by)]), m.end("a")), (m.end("a"),
+                                                                             m.end()))
+        for name, side, span in zip(two.objects, sides, spans, strict=True):
+            out.append(Wish(side, [name], t[span[0]:span[1]].strip(" ,;"), span,
+                            targets=list(ref.objects), detail={"apiece": list(two.objects)}))
+    return sorted(out, key=lambda w: w.span)
+
+
 def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
     """'the lipstick on one side of the palette and the brush on the other': one thing on
     each side of the target, a ``flank`` of the two; 'a candle on each side of the tray'
@@ -2068,7 +2121,7 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
 #: A part of a thing a place is said against, which stands for the thing: 'just above the
 #: tip of the knife', 'by the handle of the mug'.
 _PART_OF = (r"(?:(?:very |pointy |sharp )?(?:tip|end|handle|blade|head|point|top|rim|base|lid|"
-            r"spout|corner)s?) of")
+            r"spout|corner|middle|centre|center)s?) of")
 
 
 def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: int,

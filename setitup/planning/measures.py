@@ -87,6 +87,8 @@ def metres(match: re.Match) -> float | None:
     if value is None:
         value = float(num) if re.fullmatch(r"[\d.]+", num) else float(
             active().numbers.get(num, 0) or 0)
+    if match.group("unit") == "in" and not re.fullmatch(r"[\d.]+", num):
+        return None  # 'one in front of it': not an inch
     unit = float(m["units"][match.group("unit")])
     if half:
         value += 0.5
@@ -157,7 +159,11 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                           r"\s+(?:all\s+)?(?:round|around)\b", after)
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
         last = earlier[-1] if earlier else None
-        objects = (subject[0].objects if subject else last.objects if last else [])
+        objects = (subject[0].objects if subject else last.detail.get("apiece", last.objects)
+                   if last else [])  # ('one on its left, one on its right, no more than a
+        # hand from it': each of the two, at the sides said)
+        if not subject and last is not None and last.detail.get("apiece"):
+            detail["sides_said"] = True
         if not objects and re.match(r"\s*(?:(?:so|and|then|that) )?(?:it's|it is|they're|they "
                                     r"are)\b", text):  # '... so it's within 50cm of me'
             named = [g for g in groups if g.end <= clause.start and g.objects != everything]

@@ -354,6 +354,8 @@ def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[Ground
     if wish.detail.get("apart"):
         return [_rel("away_from", x, y) for i, x in enumerate(a) for y in a[i + 1:]]
     pairs = [(x, y) for x in a for y in b if x != y]
+    if wish.detail.get("sides_said"):  # 'one on its left, one on its right, no more than a
+        return []  # hand from it': the sides are the wishes apiece; the measure is judged
     if least is not None and most is None:
         return [_rel("away_from", x, y) for x, y in pairs]
     return [r for x, y in pairs for r in (_beside(x, y, "right", seat),

@@ -349,3 +349,23 @@ def test_both_of_them_with_a_place_after_it_are_the_two_things_named_before():
     assert p.understanding["persons"] == [] or len(p.understanding["persons"]) <= 1
     readings = [r for c in p.understanding["clauses"] for r in c.get("readings", [])]
     assert not any(r.startswith("people") for r in readings)
+
+
+def test_one_on_its_left_one_on_its_right_gives_each_of_the_two_its_own_side():
+    p = plan("coffee", "Put the candles by the vase: one on its left, the other on its right, "
+                       "no more than 10 cm from it.")
+    rel = texts(p.explicit)
+    assert {"left_of(candle_1, vase)", "right_of(candle_2, vase)"} <= rel
+    assert not {"right_of(candle_1, vase)", "left_of(candle_2, vase)"} & rel
+    (d,) = [w for w in p.wishes if w.kind == "distance"]
+    assert d.objects == ["candle_1", "candle_2"] and d.targets == ["vase"]
+    ahead = plan("coffee", "the candles go next to the tray, one in front of it and one "
+                           "behind it")
+    assert {"in_front_of(candle_1, tray)", "behind(candle_2, tray)"} <= texts(ahead.explicit)
+
+
+def test_centred_on_a_thing_is_in_line_with_it_not_on_it_nor_the_tables_centre():
+    p = plan("study", "Could the lamp go behind the laptop, centred on it?")
+    rel = texts(p.explicit)
+    assert {"behind(lamp, laptop)", "vertically_aligned(lamp, laptop)"} <= rel
+    assert "on_top_of(lamp, laptop)" not in rel and "centered_table(lamp)" not in rel
