@@ -343,7 +343,8 @@ _TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:
 _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
         r"are|goes|go|sits?|sat|stands?|stood|lies?|lay|should|must|can|could|would|" \
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
-        r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|both|each|" \
+        r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|" \
+        r"both(?! sides?\b)|each(?! sides?\b)|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|still|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
         r"alongside)|were|was|lived|lives|belonged|" \
@@ -643,7 +644,8 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 
 #: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
 #: the left end', 'the other one on its right'.
-_PRONOUN = (r"\b(?:it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|line)"
+_PRONOUN = (r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|(?:all|the) (?:three|four|five|3|4|5) "
+            r"of them|it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|line)"
             r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
             r"on|at|should|can|could|will|of them|need|stay)\b)|(?:the )?other ones?|the other"
@@ -692,6 +694,10 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
                                     r"with)\s+$", t[:at]):
             subjects = targets  # 'close to my plate, no more than 30cm from *it*'
         pool = subjects or before
+        main = [g for g in pool if not _subordinate(t, g.start)]
+        if main and len(main) < len(pool) and not _subordinate(t, at):
+            pool = main  # 'the watch goes on last, once the perfume is done. put *it* ...':
+            # the watch, not what a clause of time or reason spoke of
         if re.fullmatch(r"\s*it", said):  # 'both candles in front of *it*': one thing
             pool = [g for g in pool if len(g.objects) == 1] or [
                 g for g in before if len(g.objects) == 1] or pool
@@ -702,6 +708,12 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             # at, else among all
             pool = [g for g in pool if len(g.objects) > 1] or [
                 g for g in before if len(g.objects) > 1] or pool
+        counted = re.search(r"\b(three|four|five|3|4|5)\b", said)
+        if counted:  # 'the serum, cleanser and moisturiser ... *all three* at the front'
+            n = {"three": 3, "four": 4, "five": 5}.get(counted.group(1)) or int(counted.group(1))
+            pool = [g for g in before if len(g.objects) == n]
+            if not pool:
+                continue
         last = max(pool, key=lambda g: g.end)
         names = list(last.objects)
         if said.strip() == "the two":  # 'so the two make one stack': the last two named
@@ -731,8 +743,24 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             rest = [n for n in everything if _kind_of(n) in kinds and n not in last.objects]
             names = rest or [n for n in last.objects if n not in named][1:] or names
         start = at + len(said) - len(said.lstrip())
-        out.append(Group(start, stop, names, said.strip()))
+        whole = re.search(r"\b(?:both|all|each|the two|the pair) of\s+$", t[:at])
+        if whole and len(names) > 1:  # 'the pair of them': the whole phrase names them
+            start = whole.start()
+        out.append(Group(start, stop, names, t[start:stop].strip()))
     return sorted(out, key=lambda g: g.start)
+
+
+#: A clause of time, reason or condition, said beside the main one ('once the perfume is
+#: done', 'when the kids are home', 'because the lamp is hot').
+_SUBORDINATOR = (r"(?:once|when|whenever|after|before|while|because|since|as soon as|until|"
+                 r"till|if|unless|though|although|whereas)")
+
+
+def _subordinate(t: str, at: int) -> bool:
+    """Is ``at`` inside a subordinate clause (it starts after the last comma or sentence end
+    before ``at`` with a subordinator)?"""
+    start = max((m.end() for m in re.finditer(r"[,.;:!?]", t[:at])), default=0)
+    return bool(re.match(r"\s*" + _SUBORDINATOR + r"\b", t[start:at]))
 
 
 def _spatial_after(t: str, at: int) -> bool:
@@ -746,8 +774,8 @@ def _target_of(t: str, start: int) -> bool:
     """Does a binary spatial phrase end right before ``start`` (is what starts there the
     reference of a placement)?"""
     before = t[:start]
-    return any(re.search(r"(?:" + p + r")\s+(?:" + _DET + r"\s+)*(?:" + _PART_OF + r"\s+(?:"
-                         + _DET + r"\s+)*)?$", before)
+    return any(re.search(r"(?<![\w'])(?:" + p + r")\s+(?:" + _DET + r"\s+)*(?:" + _PART_OF
+                         + r"\s+(?:" + _DET + r"\s+)*)?$", before)  # (not 'reckon the')
                for p, _k, binary in SPATIAL if binary)
 
 

@@ -49,6 +49,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(more|less|further|farther|closer|nearer|rather|bigger|smaller|other) then\b",
                r"\1 than", t)
     t = re.sub(r"\bive\b", "i've", t)
+    # the article a learner leaves out before the furniture ('the left side of desk', 'put
+    # it on table'): one way of saying it for the grammar
+    t = re.sub(r"\b(of|on|at|to|from|off|onto|across) (table|desk)\b", r"\1 the \2", t)
     # 'its' typed for 'it's' where no noun of its follows ('so its within 50cm', 'its family
     # style'); 'its own', 'its left' stay possessive
     t = re.sub(r"\bits (?=(?:within|on|in|at|next|near|beside|behind|too|not|so|really|just|"

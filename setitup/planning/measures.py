@@ -28,7 +28,9 @@ from setitup.vocabulary import active
 #: I sit: the near one), 'that edge' (the one said last before it, ``edge_said``).
 _EDGE = (r"(?:(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]hand)? "
          r"(?:edge|side)|(?:the )?(?P<of>left|right|front|back|far)(?:[ -]hand)? (?:end |edge "
-         r"|side )?of (?:the|this|my|our) (?:\w+ )?(?:table|desk)|(?P<mine>my|our) (?:own )?"
+         r"|side )?of (?:the|this|my|our) (?:\w+ )?(?:table|desk)|(?:the |my |our )?(?:table|desk)"
+         r"'s (?P<poss>left|right|front|back|far)(?:[ -]hand)?(?: edge| side| end)?|(?P<mine>my|"
+         r"our) (?:own )?"
          r"(?:edge|side|end)(?: of (?:the|this) (?:\w+ )?(?:table|desk))?|(?P<that>that|this|"
          r"the same) (?:edge|side|end))")
 #: An edge said before one 'that edge' points back to: 'the far right end ... that edge'.
@@ -48,8 +50,8 @@ _NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|
 def edge_said(match: re.Match, before: str = "") -> str | None:
     """The edge an ``_EDGE`` match names ('near' for the speaker's own), or for 'that edge'
     the last one named in ``before`` (None when none was)."""
-    if match.group("edge") or match.group("of"):
-        return match.group("edge") or match.group("of")
+    if match.group("edge") or match.group("of") or match.group("poss"):
+        return match.group("edge") or match.group("of") or match.group("poss")
     if match.group("mine"):
         return "near"
     said = list(re.finditer(_EDGE_BEFORE, before))

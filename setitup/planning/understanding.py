@@ -178,10 +178,21 @@ def clauses(t: str) -> list[tuple[int, str]]:
 FIRST_PERSON = r"\b(?:i|i'm|im|i'd|i'll|i've|me|my|myself|mine|we|we're|we'll|us|our)\b"
 
 
+#: What may stand between a negator and a thing it takes away ('no glasses', "don't need
+#: the candles", 'without any napkins', "I don't think we'll need the vase"), not a verb of
+#: something else done ("I'd rather not stretch out for my coffee", "don't move the lamp").
+_UNWANTING = (r"\s*(?:\S+\s+)?(?:(?:(?:need|needs|needed|needing|want|wants|wanted|wanting|use|"
+              r"using|put|putting|place|placing|set|setting|lay|laying|bring|bringing|have|"
+              r"having|include|including|add|adding|bother|bothering|with|for|any|the|a|an|than|"
+              r"my|our|your|some|of|those|these|that|this|think|we|we'll|i|i'll|you|they|"
+              r"really|even|going|to|gonna|wanna|will|be|out|both|all|two|three|four|more|"
+              r"extra|spare|other|else|again|too|so|many|much|another|one|ones|got|get|leave|"
+              r"tonight|today|here|there|on|the table|at all|is|are|do|does|there's|or|and|nor|"
+              r"plus)\b|[,&])\s*)*")
 #: After 'both of them': a place, so the two are things ('both of them still on the tray').
 _THINGS_PLACED = (r"\s+(?:(?:still|both|all|can|should|must|go|goes|stay|stays|sit|sits|stand|"
-                  r"standing|staying|kept|need to|have to) )*(?:on|onto|in|into|inside|next to|"
-                  r"beside|behind|together|off|under|within)\b")
+                  r"put|placed|set|moved|standing|staying|kept|need to|have to) )*(?:on|onto|in|"
+                  r"into|inside|next to|beside|behind|together|off|under|within)\b")
 
 
 @dataclass
@@ -732,6 +743,11 @@ class ObjectIndex:
             if follow and follow.group(1) in active().forms and names:
                 # 'the perfume bottles': the form noun makes the word before it plural
                 end, phrase = m.end() + follow.end(), phrase + "s"
+            elif follow and names and end == m.end() and follow.group(1) in {
+                    f[:-2] if f.endswith("xes") else f[:-1] for f in active().forms
+                    if f.endswith("s") and f not in ("things", "ones", "bits", "items", "cans")}:
+                end = m.end() + follow.end()  # 'the big perfume bottle': one, the form noun
+                # part of its name
             if one != phrase and names:  # a plural names every thing of that head noun
                 names = set(names) | self.heads.get(one, set())
                 if len(names) == 1 and " " in one:  # '3 hot sauces': the sauces, not one
@@ -916,6 +932,9 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         found = loose.find(segment)
         if any(grammar._target_of(t, a + s) for s, _e, _n in found):
             continue  # 'instead of one on each side of the vase': where, not whether
+        found = [f for f in found if re.fullmatch(_UNWANTING, re.sub(  # ('no forks or
+            r"\x00+", " ", "".join("\x00" if any(s <= i < e for s, e, _n in found) else ch
+                                   for i, ch in enumerate(segment[:f[0]]))))]  # knives')
         for _s, _e, names in found:  # (not what a later wish places: 'don't bother
             # putting a napkin at each place, just stack both of them at the end')
             unwanted += [n for n in names if n not in unwanted and n not in placed

@@ -101,6 +101,36 @@ def test_a_word_right_after_i_or_we_is_a_verb_not_a_thing():
     assert [w.objects for w in wishes if w.kind == "next"] == [["watch"]]
 
 
+def test_it_is_not_what_a_clause_of_time_spoke_of():
+    dressing = ["mirror", "hairbrush", "perfume_small", "watch", "palette"]
+    _c, _g, wishes = _read("dressing", "The watch goes on last, when the perfume has dried. "
+                           "Put it in front of the mirror.", dressing)
+    assert [w.objects for w in wishes if w.kind == "front"] == [["watch"]]
+
+
+def test_all_three_names_the_three_things_named_together_before():
+    dressing = ["mirror", "moisturiser", "cleanser", "serum", "palette"]
+    _c, _g, wishes = _read("dressing", "I use the serum, the cleanser and the moisturiser every "
+                           "morning. All three at the left end, please.", dressing)
+    (end,) = [w for w in wishes if w.kind == "end"]
+    assert sorted(end.objects) == ["cleanser", "moisturiser", "serum"]
+
+
+def test_a_word_ending_in_on_before_a_thing_is_not_the_word_on():
+    _c, groups, wishes = _read("dining", "Reckon the spoon and the glass could sit one each "
+                               "side of my plate?", ["serving_plate_1", "spoon_1", "glass_1"])
+    assert groups[0].objects == ["spoon_1", "glass_1"]
+    assert [(w.kind, w.objects) for w in wishes] == [("flank", ["spoon_1", "glass_1"])]
+
+
+def test_a_singular_form_noun_is_part_of_the_things_name():
+    dressing = ["mirror", "perfume_small", "perfume_large", "serum", "hairbrush"]
+    _c, groups, wishes = _read("dressing", "the big perfume bottle should sit behind the "
+                               "hairbrush", dressing)
+    assert groups[0].objects == ["perfume_large"]
+    assert [(w.kind, w.objects) for w in wishes] == [("behind", ["perfume_large"])]
+
+
 def test_person_words_name_people():
     assert grammar.person_at(" me") == ("speaker", 3)
     assert grammar.person_at(" us")[0] == "all"

@@ -25,6 +25,7 @@ def distance(p) -> object:
     ("the mug has to be at least 40 cm in from our end of the desk", "near"),
     ("the mug has to be at least 40 cm from the back of the desk", "back"),
     ("the mug has to be at least 40 cm from the left-hand side", "left"),
+    ("the mug has to be at least 40 cm back from the desk's front", "front"),
 ])
 def test_an_edge_said_as_mine_or_as_the_front_of_the_table_is_that_edge(said, edge):
     w = distance(plan("study", said))
@@ -62,3 +63,10 @@ def test_a_limit_said_after_the_edge_and_a_comma_bounds_the_measure():
     assert w.objects == ["vase"] and w.detail["edge"] == "left" and "at_least" in w.detail
     statuses = [c["status"] for c in p.understanding["clauses"]]
     assert "not understood" not in statuses  # ', at least' read with its measure
+
+
+def test_a_verb_negated_does_not_take_away_the_thing_after_it():
+    p = plan("study", "I'd rather not stretch out for my coffee, so the mug goes at the front.")
+    assert p.understanding["unwanted"] == []
+    assert plan("study", "we don't need the mug or the lamp tonight").understanding[
+        "unwanted"] == ["lamp", "mug"]

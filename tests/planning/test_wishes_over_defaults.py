@@ -369,3 +369,11 @@ def test_centred_on_a_thing_is_in_line_with_it_not_on_it_nor_the_tables_centre()
     rel = texts(p.explicit)
     assert {"behind(lamp, laptop)", "vertically_aligned(lamp, laptop)"} <= rel
     assert "on_top_of(lamp, laptop)" not in rel and "centered_table(lamp)" not in rel
+
+
+def test_the_pair_of_them_with_a_place_is_understood_whole_and_desk_needs_no_article():
+    p = plan("study", "The mouse and the mug are in my way. The pair of them on the left side "
+                      "of desk please.")
+    assert {"left_half(mouse)", "left_half(mug)"} <= texts(p.explicit)
+    last = p.understanding["clauses"][-1]
+    assert last["status"] == "understood" and not last.get("unused")
