@@ -1022,15 +1022,16 @@ PLACES_ALONG = (r"\b(?:(?:set|lay|put|move|have|seat)\s+)?(?:both|the two|our|th
 #: side of the table'. A left or right *side* is not an edge (it may be a part of the front),
 #: so only an end or edge is read for left and right.
 SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i want to|i'm|"
-                r"i am|i'd|let me)\s+(?:(?:always|usually|normally|often|tend to|mostly|"
-                r"generally)\s+)?(?:sit|sitting|be sitting|be seated|seated|be sat|sat|take a "
-                r"seat|have a seat)|(?:set|put|lay|make|place|have)\s+(?:up\s+)?my\s+(?:place|"
-                r"setting|place setting|seat|spot|cover)|my\s+(?:place|seat|spot|setting)\s+"
+                r"i am|i'd|let me|gonna|going to)\s+(?:(?:always|usually|normally|often|tend to|"
+                r"mostly|generally|be)\s+)?(?:sit|sitting|be sitting|be seated|seated|be sat|sat|"
+                r"take a seat|have a seat|work|working)|(?:set|setting|put|lay|laying|make|place|"
+                r"have|do|doing|move|moving|shift|bring)\s+(?:up\s+)?my\s+(?:place|setting|"
+                r"place setting|seat|spot|cover)(?:\s+up)?|my\s+(?:place|seat|spot|setting)\s+"
                 r"(?:is|goes|should be|will be))\s+(?:(?:down|over|up|right)\s+)?(?:at|on|by|along|"
-                r"near|towards?)\s+(?:the\s+)?"
-                r"(?:(?P<lr>left|right)(?:[- ]hand)?\s+(?:end|edge)|(?P<fb>far|back|front|near)"
-                r"\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk|sofa|couch|"
-                r"settee|bench|stool))?")
+                r"near|towards?|from|to|over to)\s+(?:the\s+)?"
+                r"(?:(?P<lr>left|right)(?:[- ]hand)?\s+(?:end|edge)|(?P<fb>far|back|front|near|"
+                r"opposite|other)\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk|"
+                r"sofa|couch|settee|bench|stool))?")
 _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
               "front": "front", "near": "front", "other": "back", "opposite": "back"}
 #: Two people seated round a corner of the table from each other: one at an end.

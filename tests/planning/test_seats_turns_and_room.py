@@ -327,3 +327,15 @@ def test_a_request_to_hide_a_thing_and_people_sitting_along_an_edge_are_no_reaso
     p = api.plan("dining", "Dinner for two - we'd like to sit side by side along my edge of "
                  "the table rather than facing each other across it.", DINING_TWO)
     assert not wishes(p, "turned")  # people sit and face; things lie, run and point
+
+
+@pytest.mark.parametrize("said", [
+    "Would you mind setting my place on the far side of the table tonight?",
+    "do my place over on the opposite side of the table, I want to see the garden",
+    "move my setting to the back side of the table please",
+])
+def test_my_place_set_at_another_side_seats_me_there(said):
+    one = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+    p = api.plan("dining", said, one)
+    assert [x["seat"] for x in p.understanding["persons"]] == ["back"]
+    assert "near_back_edge(serving_plate_1)" in {str(g) for g in p.relations}
