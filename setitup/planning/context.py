@@ -375,7 +375,10 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             moved |= set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
-        if not rels and _judged(wish):
+        if not rels and wish.detail.get("where_said"):
+            u.notes.append(f"{placement.text!r} is the way to the place said after it (that "
+                           f"place is judged)")
+        elif not rels and _judged(wish):
             # no relation says 'not in front of' or 'a bit further back': the wish's own
             # check judges grounding's candidates (``wishes.judge``), its term pulls them
             # (``grounding.wish_terms``), and what holds its object gives way to it

@@ -1885,6 +1885,32 @@ def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
     return out
 
 
+#: Kinds that say where on the table a thing ends up, so a move said before them only says
+#: the way (not a place by another thing: 'much closer to me, right behind the palette' is
+#: both a move and a place).
+_WHERE = {"distance", "half", "edge", "end", "corner", "centre", "fraction"}
+
+
+def moved_to_where(t: str, wishes: list[Wish]) -> None:
+    """'Pull the screen forward so it's no more than a foot from the front', 'shove the
+    laptop right back till it touches the monitor': the move is how it gets to the place
+    said after it in the sentence, not a move from where the family would put it besides
+    (``detail['where_said']``: the place is judged, the move is not)."""
+    for w in wishes:
+        if w.kind != "shift":
+            continue
+        stop = _sentence_end(t, w.span[1])
+        if any(o is not w and o.kind in _WHERE and not o.negated and w.span[1] <= o.span[0]
+               < stop and set(w.objects) <= set(o.objects) and not o.targets and (
+                   o.kind != "distance" or o.detail.get("edge")) for o in wishes):
+            w.detail["where_said"] = True
+
+
+def _sentence_end(t: str, at: int) -> int:
+    m = re.compile(r"[.!?]").search(t, at)
+    return m.start() if m else len(t)
+
+
 #: One side of a thing spoken of, as 'one ... one ...' gives a side to each of two things.
 _APIECE_SIDES = {
     "left": r"(?:on|to|at) (?:its|their|the) left(?:[ -]hand)?(?: side)?(?: of (?:it|them|"

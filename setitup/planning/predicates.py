@@ -47,6 +47,8 @@ def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | Non
     kind, detail, negated = wish.kind, dict(wish.detail), False
     if kind == "relation":
         return of_relation(wish, seat)
+    if kind == "shift" and detail.get("where_said"):
+        return None  # 'pull it forward so it's within a foot of the front': the place judges
     if kind == "unsupported_negation":  # no relation says it; the predicate still can
         kind, negated = detail.get("asked", kind), True
     people = [s for who in wish.people for s, _obj in places.get(who, [])]

@@ -70,3 +70,12 @@ def test_a_verb_negated_does_not_take_away_the_thing_after_it():
     assert p.understanding["unwanted"] == []
     assert plan("study", "we don't need the mug or the lamp tonight").understanding[
         "unwanted"] == ["lamp", "mug"]
+
+
+def test_a_move_followed_by_where_it_ends_is_judged_by_where_it_ends():
+    p = plan("study", "Pull the lamp forward so it's no more than 20 cm from the front of the "
+                      "desk.")
+    assert [w.kind for w in p.wishes] == ["distance"]  # the move itself is not judged
+    assert any("the way to the place said after it" in n for n in p.notes)
+    alone = plan("study", "Pull the lamp forward a bit.")
+    assert [w.kind for w in alone.wishes] == ["shift"]
