@@ -252,7 +252,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:(?:at|on|to|down|up|over at|along at) )?(?P<that>that|this) end(?: of the (?:\w+ )?"
      r"(?:table|desk))?)", "end", False),
     (r"(?:(?:down|up|over|along|across|round)(?: at| to| by)?|at|on|to|into) (?:the|one|either|"
-     r"each|both|opposite) (?:(?P<side>left|right|far|near|"
+     r"each|both|opposite) (?:(?:very |far )?(?P<side>left|right|far|near|"
      r"other|short)(?:[ -]hand)? )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
      r"(?P<other>other)(?: one| side)?\b", "end", False),
     (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
@@ -342,7 +342,7 @@ _TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:
         r"touching)\b")
 _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
         r"are|goes|go|sits?|sat|stands?|stood|lies?|lay|should|must|can|could|would|" \
-        r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest)\b)|be|" \
+        r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest|move|scoot|shift|slide)\b)|be|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|" \
         r"both(?! sides?\b)|each(?! sides?\b)|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
@@ -350,12 +350,13 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"alongside)|were|was|lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
-        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:left|right|far|near|other|short|" \
-        r"front|back)(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
+        r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:(?:very |far )?(?:left|right|far|" \
+        r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
-        r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b)|" \
+        r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b| (?:down|up|along|over|across) " \
+        r"the\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|up|" \
         r"too(?! (?:close|near|far|tight)\b)|(?:'s|'re)(?= " + _TOO + r")|" \
         r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|stood|perched|" \
@@ -977,6 +978,14 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                 wish.kind = "stack"
             if wish is None:
                 wish = _verb_first(t, clause, g, negated, sizes)
+            stacked = re.search(r"(?<!the )(?<!a )(?<!that )(?<!this )\b(?:stack|pile|heap)"
+                                r"(?: up)?\s+(?!of\b)(?:" + _DET + r"\s+)*$",
+                                t[clause.start:g.start])  # the verb, not 'the pile of
+            if stacked and wish is not None and wish.kind not in (
+                    "stack", "together", "piles", "row", "apart") and len(g.objects) >= 2:
+                # 'stack both plates in front of me': one pile, and there
+                start = clause.start + stacked.start()
+                out.append(Wish("stack", list(g.objects), t[start:g.end], (start, g.end)))
             while wish is not None:
                 _except(t, clause, wish, inside)
                 out.append(wish)

@@ -377,3 +377,17 @@ def test_the_pair_of_them_with_a_place_is_understood_whole_and_desk_needs_no_art
     assert {"left_half(mouse)", "left_half(mug)"} <= texts(p.explicit)
     last = p.understanding["clauses"][-1]
     assert last["status"] == "understood" and not last.get("unused")
+
+
+def test_a_stack_verb_with_a_place_makes_one_pile_there():
+    p = plan("dining", "We're serving from my end tonight. Stack both plates in front of me.")
+    rel = texts(p.explicit)
+    assert "on_top_of(serving_plate_2, serving_plate_1)" in rel
+    assert {"near_front_edge(serving_plate_1)", "near_front_edge(serving_plate_2)"} <= rel
+
+
+def test_moved_down_the_far_right_end_is_that_end():
+    p = plan("dressing", "the perfumes need to scoot down the far right end, please")
+    (end,) = [w for w in p.wishes if w.kind == "end"]
+    assert sorted(end.objects) == ["perfume_large", "perfume_medium", "perfume_small"]
+    assert "near_right_edge(perfume_small)" in texts(p.explicit)
