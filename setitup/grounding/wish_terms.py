@@ -175,10 +175,16 @@ class ShiftTerm:
         return np.maximum(0.0, self.least - moved)
 
 
+#: How hard ``TurnTerm`` tips a thing lying a quarter turn from the angle asked (below 1, so
+#: the term stays >= 0).
+TIP = 0.25
+
+
 @dataclass(frozen=True)
 class TurnTerm:
     """Object ``a`` at angle ``angle`` or half a turn from it (radians): how far its angle is
-    off, as the sine of the difference, so the pull is toward the nearer of the two."""
+    off, as the sine of the difference, so the pull is toward the nearer of the two (``TIP``
+    tips a thing a quarter turn off, where that pull is flat)."""
 
     a: int
     angle: float
@@ -190,7 +196,11 @@ class TurnTerm:
         return (self.a,)
 
     def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
-        return np.abs(np.sin(x[:, self.a, 2] - self.angle))
+        # |sin| alone is flat at a quarter turn off, where a thing the family laid square
+        # starts (a central difference there is zero): the sin(2 off) part tips it there
+        # and is 0 wherever |sin| is (0 at the angle and half a turn from it, > 0 between)
+        off = x[:, self.a, 2] - self.angle
+        return np.abs(np.sin(off)) + TIP / 2 * np.sin(2 * off)
 
 
 @dataclass(frozen=True)

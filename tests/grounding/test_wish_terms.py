@@ -116,3 +116,19 @@ def test_a_negated_wish_or_one_of_objects_not_in_the_scene_gives_no_term():
     negated = WISHES[7].model_copy(update={"negated": True})
     missing = WISHES[0]  # the monitor is not in this scene
     assert terms_of([negated, missing], base) == ()
+
+
+def test_a_turn_term_pulls_a_thing_lying_a_quarter_turn_off_and_is_zero_at_the_angle():
+    from setitup.grounding.wish_terms import TurnTerm, energy_grad
+
+    scene = api.registry().family("dressing").objects(["hairbrush"])
+    term = TurnTerm(0, float(np.pi / 2))
+    sizes, table = scene.sizes(), scene.table
+    square = np.array([[[1.0, 0.5, 0.0]]])  # laid square, a quarter turn from the angle asked
+    _e, grad = energy_grad((term,), square, sizes, table, 1.0, 1e-3)
+    assert abs(grad[0, 0, 2]) > 0.1  # pulled, not stuck where |sin| is flat
+    for angle in (np.pi / 2, -np.pi / 2, 3 * np.pi / 2):
+        at = np.array([[[1.0, 0.5, angle]]])
+        assert term.violation(at, sizes, table)[0] == pytest.approx(0.0, abs=1e-9)
+    between = np.linspace(-3, 3, 61)[:, None, None] * np.array([0, 0, 1.0])
+    assert (term.violation(between, sizes, table) >= -1e-12).all()
