@@ -903,6 +903,8 @@ def _nearest(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         return False, "nothing to place"
     x = w.objects[0]
     rest = [o for o in s.objects if o not in (x, *w.targets)]
+    if w.detail.get("than"):  # 'closer to the plate than the knife': than that one
+        rest = [o for o in rest if o in w.detail["than"]]
     if w.targets:
         y = w.targets[0]
         rest = [o for o in rest if not s.inside(o, y) and not s.inside(y, o)]

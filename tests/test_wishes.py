@@ -227,6 +227,18 @@ def test_the_nearest_is_nearer_the_target_than_anything_else():
     assert not held(me, scene("study", {"mug": (2.5, 1.2, 0.0), "lamp": (1.5, 0.3, 0.0)}))
 
 
+def test_nearer_than_one_thing_is_judged_against_that_thing_only():
+    wish = WishPredicate(text="spoon closer to the plate than the knife", kind="nearest",
+                         objects=["spoon_1"], targets=["serving_plate_1"], frame=FRONT,
+                         detail={"than": ["knife_1"]})
+    base = {"serving_plate_1": (1.5, 0.4, 0.0), "fork_1": (1.25, 0.4, 0.0)}
+    # nearer than the knife, though the fork is nearer still: held
+    assert held(wish, scene("dining", {**base, "spoon_1": (1.78, 0.4, 0.0),
+                                       "knife_1": (1.95, 0.4, 0.0)}))
+    assert not held(wish, scene("dining", {**base, "spoon_1": (2.1, 0.4, 0.0),
+                                           "knife_1": (1.8, 0.4, 0.0)}))
+
+
 def test_a_swap_holds_where_each_stands_in_the_others_places():
     wish = WishPredicate(text="swap the knife and spoon", kind="swap",
                          objects=["knife_1", "spoon_1"],

@@ -507,8 +507,10 @@ def _nearest(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:
     names = {i: n for n, i in index.items()}
     if w.targets:
         y = w.targets[0]
+        than = w.detail.get("than")  # 'closer to the plate than the knife': that one
         others = tuple(i for i, n in names.items() if n not in (names[a], *w.targets)
-                       and (n, y) not in stacked and (y, n) not in stacked)
+                       and (n, y) not in stacked and (y, n) not in stacked
+                       and (not than or n in than))
         return [NearerTerm(a, others, target=index[y])]
     places = w.people or ([w.frame] if w.frame else [])
     if not places:

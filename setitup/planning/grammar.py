@@ -223,6 +223,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
      r"item))?(?: of (?:all|them))?(?: to)?",
      "nearest", True),
+    # 'the spoon closer to the plate than the knife (is)': nearer it than that one
+    # (``detail['than']``, ``_nearer_than``)
+    (r"(?:(?:a bit|a little|slightly|much|even) )?(?:closer|nearer)(?: to)?(?=\s+(?:the |my |"
+     r"your |our |his |her )?[\w' ]{2,30}?\s+than\b)", "nearest", True),
     (r"in ?front of", "front", True),
     (r"behind|in back of|at the back of|beyond", "behind", True),
     (r"(?:(?:up|down|over|out|round) )?(?:near|nearer|towards?|closer to|over (?:on|at|to)|"
@@ -1013,6 +1017,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _complete(out)
     _excepted(t, out, groups, everything)
     out = _beside_on_a_side(t, out)
+    out = _nearer_than(t, groups, out)
     out = _one_apiece(t, groups, out)
     out = _one_line(t, out)
     _centre_across(out)
@@ -1891,6 +1896,29 @@ def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
                 sets = [list(s) for s in zip(*kinds.values(), strict=True)]
                 out.append(Wish("sets", list(g.objects), g.text, (g.start, g.end),
                                 detail={"sets": sets}))
+    return out
+
+
+def _nearer_than(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
+    """'The spoon closer to the plate than the knife is': nearer the plate than the knife,
+    not than everything (``detail['than']``); the words after 'than' are not a wish."""
+    out = list(wishes)
+    for w in wishes:
+        if w.kind != "nearest" or not w.targets:
+            continue
+        m = re.match(r"\s+than\s+(?:" + _DET + r"\s+)*", t[w.span[1]:])
+        if not m:
+            continue
+        at = w.span[1] + m.end()
+        other = next((g for g in groups if g.start == at), None)
+        if other is None:
+            continue
+        stop = other.end + (re.match(r"(?:\s+(?:is|are|does|do|sits|lies))?", t[other.end:])
+                            or re.match("", "")).end()
+        w.detail["than"] = [n for n in other.objects if n not in w.objects]
+        out = [o for o in out if o is w or not (w.span[1] <= o.span[0] < stop)]
+        w.span = (w.span[0], stop)
+        w.text = t[w.span[0]:stop].strip()
     return out
 
 

@@ -313,3 +313,12 @@ def test_a_place_said_after_a_clause_that_placed_nothing_goes_on_with_its_thing(
     (w,) = [w for w in wishes(p, "not_on") if not w.detail.get("bare")]  # ('straight on the
     assert "fork_1" in w.objects and set(w.targets) == {"napkin_1", "napkin_2"}  # table' too)
     assert not p.understanding.get("unwanted")
+
+
+def test_closer_to_a_thing_than_another_is_judged_against_that_one_only():
+    one = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+    p = api.plan("dining", "could the spoon be closer to the plate than the knife is?", one)
+    (w,) = wishes(p, "nearest")
+    assert (w.objects, w.targets, w.detail["than"]) == (["spoon_1"], ["serving_plate_1"],
+                                                         ["knife_1"])
+    assert not p.warnings
