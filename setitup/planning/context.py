@@ -249,6 +249,33 @@ def _order_said(wishes: list[Wish], placements: list) -> list[GroundRelation]:
     return [g for p in placements for g in p.relations] if changed else []
 
 
+#: Each relation of the table's frame and the one it becomes when the table is seen from
+#: the far side (a half turn): sides and edges swap, order along the length reverses.
+_HALF_TURN = {"front_half": "back_half", "back_half": "front_half", "left_half": "right_half",
+              "right_half": "left_half", "near_front_edge": "near_back_edge",
+              "near_back_edge": "near_front_edge", "near_left_edge": "near_right_edge",
+              "near_right_edge": "near_left_edge", "left_of": "right_of", "right_of": "left_of",
+              "in_front_of": "behind", "behind": "in_front_of", "sorted": "sorted_descending",
+              "sorted_descending": "sorted"}
+
+
+def _seat_across(u: Understanding, builder: PlanBuilder, seat: Seat, seats: list[Seat]
+                 ) -> tuple[Seat, list[Seat]]:
+    """'I'll work from the back side of the desk today': where a family seats its one user
+    at the front edge and the request seats them at the far one, the family's layout is
+    seen from there: each of its relations turned half a turn (``_HALF_TURN``), the user
+    at the middle of the far edge, so what they work at is in front of them there."""
+    if u._seat_said != "back" or len(seats) != 1 or seat.edge != "front":
+        return seat, seats
+    builder.relations = [g.model_copy(update={"relation": _HALF_TURN.get(g.relation,
+                                                                          g.relation)})
+                         for g in builder.relations]
+    builder.notes.append("the user sits at the far edge: the family's layout is turned to "
+                         "face them")
+    turned = replace(seat, edge="back", offset=seat.table.length - seat.offset)
+    return turned, [turned]
+
+
 def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
                     ) -> tuple[Seat, list[Seat]]:
     """'I'll be sat at the right-hand end of the desk', 'I always sit at the left end of the
@@ -326,6 +353,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
 
     u = ctx.understanding
     explicit, moved = [], set()
+    seat, seats = _seat_across(u, builder, seat, seats)
     family = {g.key() for g in builder.relations}
     seat, seats = _seat_at_an_end(u, seat, seats)
     _seated_elsewhere(u, seats)

@@ -1031,7 +1031,8 @@ SPEAKER_SEAT = (r"\b(?:(?:i|i'll|i will|i'm going to|i am going to|i'd like to|i
                 r"(?:is|goes|should be|will be))\s+(?:(?:down|over|up|right)\s+)?(?:at|on|by|along|"
                 r"near|towards?|from|to|over to)\s+(?:the\s+)?"
                 r"(?:(?P<lr>left|right)(?:[- ]hand)?\s+(?:end|edge)|(?P<fb>far|back|front|near|"
-                r"opposite|other)\s+(?:side|end|edge))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk|"
+                r"opposite|other)(?:\s+(?:side|end|edge)|(?=\s+of\s+the\s+(?:\w+\s+)?(?:table|"
+                r"desk)\b)))(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk|"
                 r"sofa|couch|settee|bench|stool))?")
 _SEAT_EDGE = {"left": "left", "right": "right", "far": "back", "back": "back",
               "front": "front", "near": "front", "other": "back", "opposite": "back"}

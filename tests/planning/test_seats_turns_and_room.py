@@ -339,3 +339,14 @@ def test_my_place_set_at_another_side_seats_me_there(said):
     p = api.plan("dining", said, one)
     assert [x["seat"] for x in p.understanding["persons"]] == ["back"]
     assert "near_back_edge(serving_plate_1)" in {str(g) for g in p.relations}
+
+
+def test_a_user_at_the_far_side_of_the_desk_gets_the_layout_turned_to_face_them():
+    p = api.plan("study", "I'll work from the back side of the desk today. Put the mug in "
+                          "front of me.", STUDY)
+    rel = {str(g) for g in p.relations}
+    assert {"back_half(keyboard)", "near_front_edge(monitor)",
+            "left_of(mouse, keyboard)"} <= rel  # a right-hander's mouse on their right
+    assert "near_back_edge(mug)" in {str(g) for g in p.explicit}
+    front = api.plan("study", "Put the mug in front of me.", STUDY)
+    assert "front_half(keyboard)" in {str(g) for g in front.relations}
