@@ -511,6 +511,10 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         if sep == " " and nxt is not None and re.fullmatch(
                 r"\s*(?:,\s*)?(?:and|&)\s+(?:" + _DET + r"\s+)*", t[g.end:nxt.start]):
             sep = ", "  # 'all the knives forks n spoons': a list typed without its commas
+        if merged and sep == " " and g.objects == merged[-1].objects:
+            last = merged[-1]  # 'the monitor screen': one thing, said in two words
+            merged[-1] = Group(last.start, g.end, last.objects, t[last.start:g.end])
+            continue
         own = _spatial_after(t, g.end)
         if merged and re.fullmatch(_LIST_SEP, sep) and not (
                 own and ("," in sep or _target_of(t, merged[-1].start))):
@@ -775,12 +779,21 @@ def _spatial_after(t: str, at: int) -> bool:
     return any(re.match(r"(?:" + p + r")\b", rest) for p, _k, _b in SPATIAL)
 
 
+#: One word a thing's name may have before it that the scene does not know ('next to the
+#: wooden box', 'the jewelery box'), not a word that joins or says a place.
+_ADJECTIVE = (r"(?!(?:and|or|but|then|is|are|was|to|of|on|in|at|by|it|them|me|us|left|right|"
+              r"front|back|middle|centre|center|side|end|edge|corner|table|desk|where|what|"
+              r"which|who|that|this|there|here|with|from|into|onto|than|not|all|one|other|"
+              r"same|way)\b)[a-z]{3,}")
+
+
 def _target_of(t: str, start: int) -> bool:
     """Does a binary spatial phrase end right before ``start`` (is what starts there the
     reference of a placement)?"""
     before = t[:start]
     return any(re.search(r"(?<![\w'])(?:" + p + r")\s+(?:" + _DET + r"\s+)*(?:" + _PART_OF
-                         + r"\s+(?:" + _DET + r"\s+)*)?$", before)  # (not 'reckon the')
+                         + r"\s+(?:" + _DET + r"\s+)*)?(?:" + _DET + r"\s+" + _ADJECTIVE
+                         + r"\s+)?$", before)  # (not 'reckon the'; 'the wooden tray')
                for p, _k, binary in SPATIAL if binary)
 
 
@@ -2227,9 +2240,11 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
         wish.targets = [n for n in previous.objects if n not in wish.objects]
         wish.span = (wish.span[0], phrase_end + it.end())
         return bool(wish.targets)
-    # determiners, at most one short word a typo made of one ('teh', 'da'), and how the
-    # thing lies ('on top of the closed laptop')
-    if nxt is not None and re.fullmatch(r"\s*(?:" + _DET + r"\s+)*(?:[a-z]{1,3}\s+)?"
+    # determiners, at most one short word a typo made of one ('teh', 'da') or one word the
+    # scene does not know ('the jewelery box'), and how the thing lies ('on top of the
+    # closed laptop')
+    if nxt is not None and re.fullmatch(r"\s*(?:" + _DET + r"\s+)*(?:[a-z]{1,3}\s+|(?<=\s)"
+                                        + _ADJECTIVE + r"\s+)?"
                                         r"(?:" + _DET + r"\s+)*(?:(?:" + _MANNER + r")\s+)?"
                                         r"(?:" + _PART_OF + r"\s+(?:" + _DET + r"\s+)*)?",
                                         gap):

@@ -131,6 +131,22 @@ def test_a_singular_form_noun_is_part_of_the_things_name():
     assert [(w.kind, w.objects) for w in wishes] == [("behind", ["perfume_large"])]
 
 
+def test_two_words_for_one_thing_are_one_mention():
+    study = ["monitor", "laptop", "lamp", "mug"]
+    _c, groups, wishes = _read("study", "the lamp glares onto the monitor screen. move it to "
+                               "the left end", study)
+    assert [g.text for g in groups][:2] == ["lamp", "monitor screen"]
+    assert [w.objects for w in wishes if w.kind == "end"] == [["lamp"]]
+
+
+def test_a_word_the_scene_does_not_know_before_a_target_leaves_it_the_target():
+    dressing = ["mirror", "watch", "jewellery_box", "palette"]
+    _c, _g, wishes = _read("dressing", "watch next to the sparkly jewellery box please",
+                           dressing)
+    assert [(w.kind, w.objects, w.targets) for w in wishes] == [
+        ("next", ["watch"], ["jewellery_box"])]
+
+
 def test_person_words_name_people():
     assert grammar.person_at(" me") == ("speaker", 3)
     assert grammar.person_at(" us")[0] == "all"
