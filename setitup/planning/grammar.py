@@ -1935,6 +1935,22 @@ def _nearer_than(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
     return out
 
 
+def kept_piles(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
+    """'Keep the pile within 2 feet of me', 'move that stack to the left': the pile moved as
+    it is, one pile of all of them (a ``stack`` wish), not only where the family had it."""
+    out = []
+    for g in groups:
+        if len(g.objects) < 2 or not re.fullmatch(r"(?:the|that|this|my|our) (?:pile|stack|"
+                                                  r"heap)", g.text):
+            continue
+        moved = any(w.span[0] == g.start and set(w.objects) == set(g.objects) and not
+                    w.negated and w.kind not in ("stack", "apart", "piles") for w in wishes)
+        if moved and not any(w.kind == "stack" and set(w.objects) == set(g.objects)
+                             for w in [*wishes, *out]):
+            out.append(Wish("stack", list(g.objects), g.text, (g.start, g.end)))
+    return out
+
+
 #: Kinds that say where on the table a thing ends up, so a move said before them only says
 #: the way (not a place by another thing: 'much closer to me, right behind the palette' is
 #: both a move and a place).

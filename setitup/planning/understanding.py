@@ -901,6 +901,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         if w.kind == "distance" and w.detail.get("said") == "more room" and said is not None:
             w.detail = {k: v for k, v in said.detail.items()}
     grammar.moved_to_where(t, wishes)  # 'pull it forward so it's within a foot of the front'
+    wishes += grammar.kept_piles(groups, wishes)  # 'keep the pile within 2 feet of me'
     patches = measures.read_patch(t, everything)
     wishes += measures.read_touching(t, groups, wishes)
     wishes += measures.read_room_round(t, groups, everything, wishes)

@@ -322,3 +322,13 @@ def test_closer_to_a_thing_than_another_is_judged_against_that_one_only():
     assert (w.objects, w.targets, w.detail["than"]) == (["spoon_1"], ["serving_plate_1"],
                                                          ["knife_1"])
     assert not p.warnings
+
+
+def test_the_pile_moved_somewhere_stays_one_pile_of_them_all():
+    coffee = ["tray", "keys", "remote_controller", "vase", *MAGAZINES]
+    p = api.plan("coffee_table", "i read the magazines every night. keep the pile within 2 feet "
+                 "of me", coffee)
+    (stack,) = wishes(p, "stack")
+    assert sorted(stack.objects) == MAGAZINES
+    rel = {str(g) for g in p.relations}
+    assert all(f"on_top_of({b}, {a})" in rel for a, b in zip(MAGAZINES, MAGAZINES[1:]))
