@@ -206,6 +206,12 @@ def _judged(wish) -> bool:
         predicates()
 
 
+#: A row in an order, and what it is read the other way round (names reversed).
+_ROWS = {"sorted": "sorted_descending", "sorted_descending": "sorted",
+         "aligned_in_horizontal_line": "aligned_in_horizontal_line",
+         "aligned_in_vertical_line": "aligned_in_vertical_line"}
+
+
 def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
           ) -> list[GroundRelation]:
     """'Swap the knife and spoon': the family's relations of each pair exchange their names
@@ -214,11 +220,21 @@ def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
     left-handed speaker (``mirrored``: 'I'm a leftie, so switch my fork and knife round') is
     already the other way round: the family laid it for the left hand."""
     pairs = swap_pairs(wish.objects)
+    row = next((g for g in builder.relations if g.relation in _ROWS and len(g.objects) >= 3
+                and set(g.objects) == set(wish.objects)), None) if not pairs else None
+    if row is not None:  # 'could the perfumes go the other way round': the family's row of
+        # them reversed, the first taking the last's place (by the mirror) and so on
+        order = list(row.objects)
+        pairs = [(order[i], order[-1 - i]) for i in range(len(order) // 2)]
     if not pairs:
         return []
     names = {o for pair in pairs for o in pair}
     if not any(set(pair) & mirrored for pair in pairs):
         builder.relations = swapped(builder.relations, pairs)
+    if row is not None:
+        builder.relations = [g.model_copy(update={"relation": _ROWS[g.relation]})
+                             if g.relation in _ROWS and set(g.objects) == set(row.objects)
+                             else g for g in builder.relations]
     rels = [g for g in builder.relations if set(g.objects) & names]
     wish.detail["relations"] = [[g.relation, *g.objects] for g in rels]
     return rels

@@ -391,3 +391,13 @@ def test_moved_down_the_far_right_end_is_that_end():
     (end,) = [w for w in p.wishes if w.kind == "end"]
     assert sorted(end.objects) == ["perfume_large", "perfume_medium", "perfume_small"]
     assert "near_right_edge(perfume_small)" in texts(p.explicit)
+
+
+def test_a_row_the_other_way_round_reverses_the_familys_order():
+    p = plan("dressing", "Could the perfumes go the other way round, please?")
+    rel = texts(p.relations)
+    assert "sorted_descending(perfume_large, perfume_medium, perfume_small)" in rel
+    assert "right_of(perfume_large, mirror)" in rel and "right_of(perfume_small, mirror)" \
+        not in rel
+    before = texts(plan("dressing", "Set up my dressing table, please.").relations)
+    assert "sorted(perfume_small, perfume_medium, perfume_large)" in before
