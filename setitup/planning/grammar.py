@@ -1783,7 +1783,13 @@ def _sequences(t: str, groups: list[Group], everything: list[str]) -> list[Wish]
             run.append(g)
         out += _sequence(t, run, sentence, inside)
         out += _listed_in_order(t, inside, sentence)
-    return out
+    return [w for w in out if not re.search(_IN_TIME, t[max(0, w.span[0] - 40):w.span[0]])]
+
+
+#: An order said of time, not of place: 'my routine is skincare first, then make-up',
+#: 'I use the toner first, then the serum'.
+_IN_TIME = (r"\b(?:routine|(?:i|we) (?:always )?(?:use|apply|put on|start with|do|reach for)"
+            r"(?: the| my)?)\s+(?:is\s+)?$")
 
 
 def _listed_in_order(t: str, inside: list[Group], sentence: re.Match) -> list[Wish]:

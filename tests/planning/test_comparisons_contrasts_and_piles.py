@@ -332,3 +332,13 @@ def test_the_pile_moved_somewhere_stays_one_pile_of_them_all():
     assert sorted(stack.objects) == MAGAZINES
     rel = {str(g) for g in p.relations}
     assert all(f"on_top_of({b}, {a})" in rel for a, b in zip(MAGAZINES, MAGAZINES[1:]))
+
+
+def test_an_order_of_time_is_not_an_order_of_place():
+    dressing = ["mirror", "moisturiser", "cleanser", "serum", "palette", "lipstick"]
+    p = api.plan("dressing", "My routine is skincare first, then make-up, so put the palette "
+                 "in front of the serum.", dressing)
+    assert not wishes(p, "sequence")
+    placed = api.plan("dressing", "the serum first, then the cleanser, then the moisturiser, "
+                      "left to right", dressing)
+    assert wishes(placed, "sequence")
