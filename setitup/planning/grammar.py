@@ -948,6 +948,11 @@ MISHAP_KINDS: dict[str, str] = {
         _SO + r"(?:my|his|her|their|our) (?:hearing|eyesight|eyes|sight|back|knees?|wrists?|"
         r"arms?|hands?|shoulders?) (?:isn't|is not|'s not|aren't|are not|is bad|is poor|are bad|"
         r"hurts?|is sore|are sore|is weak|is playing up)\b"),
+    # 'every evening I pick up one magazine and the remote together'
+    "what is used together": (
+        _SO + r"(?:(?:every|each) (?:evening|morning|night|day|time) )?(?:i|we) (?:always |usually "
+        r"|often |normally |tend to )?(?:pick up|grab|carry|use|pick|take up)\b[^,.;:!?]*?\b"
+        r"(?:together|at the same time|at once|in one go)\b"),
     # 'it works better there'
     "what works better": (
         _SO + r"(?:it|that|this|they) (?:fits?|works?|looks?|sits?) (?:much |a lot |so much )?"

@@ -287,3 +287,12 @@ def test_things_too_tight_together_and_the_kind_word_said_again_stands_for_them(
     assert {frozenset(w.objects) for w in wishes(p, "distance")} == {frozenset(perfumes)}, \
         "'the bottles' are the perfume bottles, not the skincare too"
     assert all(w.detail.get("apart") for w in wishes(p, "distance")) and not p.warnings
+
+
+def test_things_picked_up_together_is_a_habit_not_a_row():
+    coffee = ["tray", "keys", "remote_controller", "vase", "magazine_1", "magazine_2"]
+    p = api.plan("coffee", "Put the remote on top of the magazines. Every evening I pick up a "
+                 "magazine and the remote together.", coffee)
+    assert not [w for w in p.wishes if w.kind in ("together", "row")]
+    readings = [r for c in p.understanding["clauses"] for r in c.get("readings", [])]
+    assert any("what is used together" in r for r in readings)
