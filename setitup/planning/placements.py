@@ -158,6 +158,10 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
         chain = [b[0], *a]
         return [_beside(outer, inner, kind, seat) for inner, outer in pairwise(chain)]
     pairs = [(x, y) for x in a for y in b] if kind in ("away", "not_on") else _pairs(a, b)
+    if kind in ("front", "behind") and len(a) == 1 and len(b) == 2:
+        # 'behind the small one and the medium one': behind each of the two, between them
+        # across (not in line with either)
+        return [_toward(a[0], y, seat, nearer=kind == "front") for y in b]
     for x, y in pairs:
         if x == y:
             continue

@@ -342,3 +342,13 @@ def test_an_order_of_time_is_not_an_order_of_place():
     placed = api.plan("dressing", "the serum first, then the cleanser, then the moisturiser, "
                       "left to right", dressing)
     assert wishes(placed, "sequence")
+
+
+def test_one_thing_behind_two_is_behind_each_of_them():
+    dressing = ["mirror", "perfume_small", "perfume_medium", "perfume_large"]
+    p = api.plan("dressing", "can the big perfume go behind the small one and the medium one?",
+                 dressing)
+    rel = {str(g) for g in p.explicit}
+    assert {"behind(perfume_large, perfume_small)", "behind(perfume_large, perfume_medium)"} \
+        <= rel
+    assert not any(g.startswith("vertically_aligned(perfume_large") for g in rel)
