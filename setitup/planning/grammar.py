@@ -235,7 +235,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
      False),
     (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
-     r"(?:right |hard |flat |pushed |snug )?up against|right against",
+     r"(?:right |hard |flat |pushed |snug )?up against|right against|(?:just )?touching(?= "
+     r"(?:the|my|our|your|his|her|their|it)\b)",
      "next", True),
     (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
      r"(?:middle|centre|center|heart)"

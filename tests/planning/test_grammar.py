@@ -147,6 +147,12 @@ def test_a_word_the_scene_does_not_know_before_a_target_leaves_it_the_target():
         ("next", ["watch"], ["jewellery_box"])]
 
 
+def test_a_thing_touching_another_is_right_next_to_it():
+    study = ["monitor", "laptop", "lamp", "mug"]
+    _c, _g, wishes = _read("study", "the mug touching the lamp, please", study)
+    assert [(w.kind, w.objects, w.targets) for w in wishes] == [("next", ["mug"], ["lamp"])]
+
+
 def test_person_words_name_people():
     assert grammar.person_at(" me") == ("speaker", 3)
     assert grammar.person_at(" us")[0] == "all"
