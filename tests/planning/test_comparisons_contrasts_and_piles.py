@@ -7,6 +7,8 @@ it and one that does not."""
 
 from __future__ import annotations
 
+import itertools
+
 from setitup import api
 from setitup.models import Scene
 from setitup.wishes import check_wishes
@@ -331,7 +333,7 @@ def test_the_pile_moved_somewhere_stays_one_pile_of_them_all():
     (stack,) = wishes(p, "stack")
     assert sorted(stack.objects) == MAGAZINES
     rel = {str(g) for g in p.relations}
-    assert all(f"on_top_of({b}, {a})" in rel for a, b in zip(MAGAZINES, MAGAZINES[1:]))
+    assert all(f"on_top_of({b}, {a})" in rel for a, b in itertools.pairwise(MAGAZINES))
 
 
 def test_an_order_of_time_is_not_an_order_of_place():
