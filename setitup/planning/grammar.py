@@ -1977,16 +1977,11 @@ def moved_to_where(t: str, wishes: list[Wish]) -> None:
     for w in wishes:
         if w.kind != "shift":
             continue
-        stop = _sentence_end(t, w.span[1])
+        stop = w.span[1] + len(_sentence(t, w.span[1]))
         if any(o is not w and o.kind in _WHERE and not o.negated and w.span[1] <= o.span[0]
                < stop and set(w.objects) <= set(o.objects) and not o.targets and (
                    o.kind != "distance" or o.detail.get("edge")) for o in wishes):
             w.detail["where_said"] = True
-
-
-def _sentence_end(t: str, at: int) -> int:
-    m = re.compile(r"[.!?]").search(t, at)
-    return m.start() if m else len(t)
 
 
 #: One side of a thing spoken of, as 'one ... one ...' gives a side to each of two things.

@@ -173,7 +173,7 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             start = clause.start + len(text) - len(text.lstrip())
         elif not objects and not zone:  # 'could it be pushed back - a good 15 cm in from the
             # front edge': what the sentence spoke of before
-            sentence = max((m.end() for m in re.finditer(r"[.!?]", t[:clause.start])), default=0)
+            sentence = _sentence_start(t, clause.start)
             named = [g for g in groups if sentence <= g.start and g.end <= clause.start
                      and g.objects != everything]
             objects = list(named[-1].objects) if named else []
@@ -282,6 +282,11 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                         targets=targets, detail=detail))
     return out
+
+
+def _sentence_start(t: str, at: int) -> int:
+    """Where the sentence holding ``at`` starts (after the last '.', '!' or '?' before it)."""
+    return max(t.rfind(c, 0, at) for c in ".!?") + 1
 
 
 def _limit_late(t: str, stop: int, detail: dict) -> int:
@@ -473,7 +478,7 @@ def read_touching(t: str, groups: list[Group], earlier: list[Wish]) -> list[Wish
     for m in re.finditer(_ALL_BUT_TOUCHING, t):
         if any(w.span[0] <= m.start() < w.span[1] for w in earlier):
             continue  # 'the lamp's practically touching the monitor': a complaint, read
-        sentence = max(t.rfind(c, 0, m.start()) for c in ".!?") + 1
+        sentence = _sentence_start(t, m.start())
         wish = next((w for w in reversed(earlier) if sentence <= w.span[0] < m.start()
                      and len(w.objects) + len(w.targets) >= 2), None)
         named = [g for g in groups if sentence <= g.start and g.end <= m.start()
