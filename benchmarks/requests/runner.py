@@ -386,3 +386,59 @@ def load(here, name, filename):
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
+
+
+
+class KindsSet:
+    """A kinds set (kinds8 ...): its requests.py and checks.py in ``here``, the defaults'
+    layout class from ``shared``/defaults/check.py. ``CHECKS`` mark the layout they judge
+    with the request's id, so ``faults`` lets the objects that request turns be off the
+    square (``requests.TURNED``); ``main`` is its command line (PASS only when the run
+    exited 0, the wish holds and nothing else is askew; summaries per family, per kind and
+    per tie)."""
+
+    def __init__(self, name, here, shared):
+        import os
+
+        self.name = name
+        self.req = load(here, f"{name}_requests", "requests.py")
+        checks = load(here, f"{name}_checks", "checks.py").CHECKS
+        self.DEFAULTS_L = load(here, "defaults_check",
+                               os.path.join(shared, "defaults", "check.py")).L
+        self.CHECKS = {rid: (what, self._tagged(rid, fn)) for rid, (what, fn) in checks.items()}
+
+    @staticmethod
+    def _tagged(rid, fn):
+        def wrapped(s):
+            s.rid = rid
+            return fn(s)
+        wrapped.__name__ = getattr(fn, "__name__", rid)
+        return wrapped
+
+    def faults(self, rc, s):
+        """What fails a case besides the wish: a non-zero exit; objects askew (theta more
+        than 2 degrees off a multiple of 90) but those the request turns."""
+        why = []
+        if rc != 0:
+            why.append(f"exit {rc}")
+        turned = self.req.TURNED.get(getattr(s, "rid", None), ())
+        sk = {n: v for n, v in s.askew().items() if n not in turned}
+        if sk:
+            why.append("askew: " + ", ".join(f"{n} {v:.1f} deg off"
+                                             for n, v in sorted(sk.items())))
+        return why
+
+    def main(self):
+        req = self.req
+        # the ids carry no family prefix: group by the record's family field
+        groups = ([(k, req.FAMILIES[k].split(" (")[0], lambda r, k=k: r["family"] == k)
+                   for k in req.FAMILIES]
+                  + [(f"kind {k}", req.KIND_NAMES[k], lambda r, k=k: r["kind"] == k)
+                     for k in req.KIND_NAMES]
+                  + [(f"tie {k}", req.TIE_KINDS[k], lambda r, k=k: r["tie"] == k)
+                     for k in req.TIE_KINDS])
+        main(self.name, req.R, self.CHECKS, req.WARN_ABOUT, groups, layout=self.DEFAULTS_L,
+             faults=self.faults, seeds=True,
+             head=lambda rid, seed, fam: {"id": rid, "seed": seed, "family": fam,
+                                          "kind": req.KINDS[rid], "tie": req.TIES[rid][0]},
+             no_layout="no layout (exit {rc}): ")

@@ -39,60 +39,8 @@ sys.dont_write_bytecode = True  # leave the shared folder as it is
 sys.path.insert(0, SHARED)
 import runner  # noqa: E402
 
-
-def _load(name, filename):
-    return runner.load(HERE, name, filename)
-
-
-_req = _load("kinds9_requests", "requests.py")
-_checks = _load("kinds9_checks", "checks.py").CHECKS
-_defaults = _load("defaults_check", os.path.join(SHARED, "defaults", "check.py"))
-DEFAULTS_L = _defaults.L
-
-
-def _tagged(rid, fn):
-    """fn, marking the layout it judges with the request's id: the runner calls
-    faults(rc, s) after the check on the same layout, and faults lets the
-    objects that request turns be off the square."""
-    def wrapped(s):
-        s.rid = rid
-        return fn(s)
-    wrapped.__name__ = getattr(fn, "__name__", rid)
-    return wrapped
-
-
-CHECKS = {rid: (what, _tagged(rid, fn)) for rid, (what, fn) in _checks.items()}
-
-
-def faults(rc, s):
-    """What fails a case besides the wish: a non-zero exit; objects askew (theta
-    more than 2 degrees off a multiple of 90) but those the request turns."""
-    why = []
-    if rc != 0:
-        why.append(f"exit {rc}")
-    turned = _req.TURNED.get(getattr(s, "rid", None), ())
-    sk = {n: v for n, v in s.askew().items() if n not in turned}
-    if sk:
-        why.append("askew: " + ", ".join(f"{n} {v:.1f} deg off"
-                                         for n, v in sorted(sk.items())))
-    return why
-
-
-def main():
-    # the ids (G1..G32) carry no family prefix: group by the record's family field
-    groups = ([(k, _req.FAMILIES[k].split(" (")[0],
-                lambda r, k=k: r["family"] == k) for k in _req.FAMILIES]
-              + [(f"kind {k}", _req.KIND_NAMES[k], lambda r, k=k: r["kind"] == k)
-                 for k in _req.KIND_NAMES]
-              + [(f"tie {k}", _req.TIE_KINDS[k], lambda r, k=k: r["tie"] == k)
-                 for k in _req.TIE_KINDS])
-    runner.main("kinds9", _req.R, CHECKS, _req.WARN_ABOUT, groups, layout=DEFAULTS_L,
-                faults=faults, seeds=True,
-                head=lambda rid, seed, fam: {"id": rid, "seed": seed, "family": fam,
-                                             "kind": _req.KINDS[rid],
-                                             "tie": _req.TIES[rid][0]},
-                no_layout="no layout (exit {rc}): ")
-
+SET = runner.KindsSet("kinds9", HERE, SHARED)
+CHECKS, faults, DEFAULTS_L = SET.CHECKS, SET.faults, SET.DEFAULTS_L
 
 if __name__ == "__main__":
-    main()
+    SET.main()
