@@ -262,6 +262,10 @@ def patch_box(detail: dict, length: float, depth: float, dx: float = 0.0, dy: fl
     the middle of that end), moved by ``dx``, ``dy``."""
     w, d = float(detail.get("width", 0.0)), float(detail.get("depth", 0.0))
     at = detail.get("at", "centre")
+    if detail.get("whole") == "length":  # a strip along the front or back: the whole edge
+        w = length
+    elif detail.get("whole") == "depth":  # along an end: front to back
+        d = depth
     cx = {"left": w / 2, "right": length - w / 2}.get(at, length / 2) + dx
     cy = {"front": d / 2, "back": depth - d / 2}.get(at, depth / 2) + dy
     return (cx - w / 2, cy - d / 2, cx + w / 2, cy + d / 2)

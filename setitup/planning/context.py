@@ -27,9 +27,11 @@ from setitup.planning.placements import (
     along_depth,
     among,
     end_away_from,
+    ends_beside,
     override,
     placed_objects,
     relations_for,
+    side_of,
     swap_pairs,
     swapped,
     without,
@@ -45,6 +47,24 @@ from setitup.planning.understanding import (
 from setitup.vocabulary import Vocabulary, using
 
 
+def _order_free_groups(u: Understanding) -> None:
+    """A group kept together or in a row with no order said ('all three close together in
+    a line') takes the order other wishes give its things ('the small one on one side of
+    it, the medium on the other'): its own left-to-right chain, the order it was named in,
+    gives way."""
+    ordered = {o for w, p in zip(u._wishes, u.placements, strict=True)
+               if w.kind not in ("together", "row") for g in p.relations
+               if g.relation in ("left_of", "right_of", "between") for o in g.objects}
+    for w, p in zip(u._wishes, u.placements, strict=True):
+        if w.kind in ("together", "row") and len(set(w.objects) & ordered) >= 2:
+            p.relations = [g for g in p.relations if g.relation not in ("left_of", "right_of")]
+
+
+#: The share of a thing's top that what stands on it may cover (their footprints' areas
+#: together): more than this does not pack without overhanging it.
+_ROOM_ON = 0.8
+
+
 def _make_room(relations: list[GroundRelation], explicit: list[GroundRelation], scene: Scene,
                u: Understanding) -> list[GroundRelation]:
     """An object the user puts on B takes B's place for what the family had put there when
@@ -52,14 +72,19 @@ def _make_room(relations: list[GroundRelation], explicit: list[GroundRelation], 
     side the napkin lies)."""
     sizes = {o.name: o.size[0] * o.size[1] for o in scene.objects}
     out = list(relations)
-    for wish in explicit:
-        if wish.relation != "on_top_of":
-            continue
-        a, b = wish.objects
+    onto = [g for g in explicit if g.relation == "on_top_of"]
+    for b in dict.fromkeys(g.objects[1] for g in onto):
+        wished = {g.objects[0] for g in onto if g.objects[1] == b}
+        # what the user puts on B, a pile of them counted once (its bottom's footprint)
+        piled = {g.objects[0] for g in onto + out if g.relation == "on_top_of"
+                 and set(g.objects) <= wished}
+        used = sum(sizes.get(a, 0) for a in wished - piled)
+        a = min(wished - piled or wished)
         for g in [g for g in out if g.relation == "on_top_of" and g.objects[1] == b
-                  and g.objects[0] != a]:
+                  and g.objects[0] not in wished]:
             x = g.objects[0]
-            if sizes.get(a, 0) + sizes.get(x, 0) <= sizes.get(b, 0):
+            if used + sizes.get(x, 0) <= _ROOM_ON * sizes.get(b, 0):
+                used += sizes.get(x, 0)
                 continue
             side = next((r.relation for r in out if r.relation in ("left_of", "right_of")
                          and r.objects[0] == b), "left_of")
@@ -314,6 +339,7 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
 
 
 #: The regions a group may be sent to whole.
+_MIRROR = {"left": "right", "right": "left"}
 _GROUP_REGIONS = {"end", "half", "corner", "fraction"}
 
 
@@ -395,6 +421,21 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         if wish.detail.get("whole_table"):  # what a wish puts in the middle stays there
             wish.objects = [o for o in wish.objects if o not in u.unwanted
                             and not (wish.kind == "clear_centre" and o in centred)]
+        if wish.kind == "beyond" and wish.detail.get("dir") == "out" and wish.targets:
+            beside = [g for g in explicit if g.relation in ("left_of", "right_of")
+                      and g.objects[1] == wish.targets[0] and g.objects[0] not in wish.objects]
+            side = side_of(wish.targets[0], builder.relations)  # 'further out than the
+            # glass': the way the family's row runs out from the plate
+            if side is None and beside:  # 'the brush right by the palette, the lipstick on
+                # the outside of it': out past what a wish put beside it, that way
+                side = {"left_of": "left", "right_of": "right"}[beside[0].relation]
+                wish.targets = [*wish.targets, *(g.objects[0] for g in beside)]
+            if side is not None:
+                wish.detail["dir"] = side if seat.edge != "back" else _MIRROR[side]
+            if side is not None and not beside and any(
+                    g.relation in ("left_of", "right_of") and wish.targets[0] in g.objects
+                    for g in builder.relations):  # out along the family's row: its new end,
+                wish.kind = wish.detail["dir"]  # right beside the one it passes
         if wish.kind == "end" and wish.detail.get("from") and wish.targets:
             side = end_away_from(wish.targets[0], builder.relations, seat)
             if side is not None:
@@ -434,6 +475,12 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             why = ("the library has no relation for its negation"
                    if wish.kind == "unsupported_negation" else "no relation expresses it here")
             u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")
+    _order_free_groups(u)  # 'all three close together' where another wish orders them
+    explicit = [g for g in explicit if any(g in p.relations for p in u.placements)]
+    halves = ends_beside(explicit)  # an end's edge for a thing with another beside it there
+    for placement in u.placements:
+        placement.relations = [halves.get(g.key(), g) for g in placement.relations]
+    explicit = [halves.get(g.key(), g) for g in explicit]
     explicit = _order_said(u._wishes, u.placements) or explicit
     tied = [{o for g in p.relations for o in g.objects} for w, p in
             zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
@@ -466,7 +513,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                               f"{d['why']}")
         u.notes.append(f"dropped {text} ({d['level']}): {d['why']}")
     _account(u, ctx)
-    wishes = [p for w in u._wishes if (p := predicates.of_wish(w, seat, places)) is not None]
+    wishes = [p for w in u._wishes for p in predicates.of_wish_apiece(w, seat, places)]
     wishes += predicates.of_unwanted(u, seats)
     wishes += predicates.of_people(u, seat, seats, ctx.scene, ctx.catalog,
                                    list(anchors or []))

@@ -133,6 +133,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (_EXTREME, "extreme", False),
     (_PAST_EDGE, "past", True),
     (_COMPARED, "beyond", True),
+    # 'the lipstick can go on the outside of it': further out than it
+    (r"(?:(?:on|to|at) the )?(?P<cdir>out)(?:side|er side)(?: of)?(?= (?:the|my|it|them|" + \
+     r"that|this|her|his|their)\b)", "beyond", True),
     # 'at least halfway across the table': its far half
     (r"(?:at least |more than |over |a good )?half ?way (?P<half>back|across|up)(?: the (?:\w+ )?"
      r"(?:table|desk))?", "half", False),
@@ -204,8 +207,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"at|on)\b)", "bare", False),
     (r"off(?: of)?", "not_on", True),
     (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
-     r"desk|middle|centre|center|corner|end))|upon|inside|in(?= the (?:tray|bowl|basket|"
-     r"box|dish))", "on", True),
+     r"desk|middle|centre|center|corner|end|outside|outer|inside|inner))|upon|inside|"
+     r"in(?= the (?:tray|bowl|basket|box|dish))", "on", True),
     (r"under(?:neath)?|beneath", "under", True),
     (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
     (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
@@ -235,7 +238,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
      False),
     (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
-     r"(?:right |hard |flat |pushed |snug )?up against|right against|(?:just )?touching(?= "
+     r"(?:(?:nestled|nestling|cosied|cozied|tucked|snuggled|butted|butting) )?(?:up )?(?:next to|"
+     r"beside|against|to)(?<!\bup to)(?<!\btucked to)(?<!\btucked against)|"
+     r"(?:right |hard |flat |pushed |snug |snugly |tight |tightly |flush )?(?:up )?against|"
+     r"(?:just )?touching(?= "
      r"(?:the|my|our|your|his|her|their|it)\b)",
      "next", True),
     (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
@@ -282,8 +288,14 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:to )?(?:trade|swap|switch|change|exchange) (?:places|positions|spots|sides|over|"
      r"round|around)|(?:the )?other way (?:a)?round|(?:the )?opposite way (?:a)?round", "swap",
      False),
-    (r"in a (?:neat |straight |tidy )?(?:row|line)|lined up|line up|lines up|in line|side by side|"
-     r"next to each other|next to one another|beside each other", "row", False),
+    (r"(?:in|on|along|into) (?:a|one|the same|a single|one single|their|its) (?:(?:neat|straight|"
+     r"tidy|"
+     r"single|nice|long|level) )*(?:row|line)(?: (?:running|going) (?:across|left to right|side "
+     r"to side))?|lined up|line up|lines up|in line|side by side|"
+     r"next to each other|next to one another|beside each other|(?:all )?level with (?:each other|"
+     r"one another)|(?:all )?(?:at the same |on the same |on one )?level(?! with\b)"
+     r"(?= *(?:[,.;:!?]|$))",
+     "row", False),
     (r"together|grouped|in a group|close together|as a group", "together", False),
     (r"apart|spread out|separated|separate|not together", "apart", False),
     (r"(?:on|at|along|by) (?:the |my |our )?(?:side|edge|end|part)(?: of the (?:\w+ )?(?:table|"
@@ -291,11 +303,12 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"edge|half)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
     (r"(?:on|to|at|in|by) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
-     r"(?: of the (?:\w+ )?(?:table|desk))?(?!\s+of\b)(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
+     r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?(?: side| half| edge| part)?\s+of\b)"
+     r"(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
      "half", False),
-    (r"(?:by|at|on|along|near|down|up|(?:right |hard |flat |pushed |shoved )?(?:up )?against|flush "
-     r"(?:with|against)) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|right)"
-     r"(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
+    (r"(?:by|at|on|along|near|down|up|to|towards?|(?:right |hard |flat |pushed |shoved )?(?:up )?"
+     r"against|flush (?:with|against)) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|"
+     r"right)(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
      r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
 ]
 #: Verbs whose object is the group they place: "stack the books", "line up the cans".
@@ -325,8 +338,8 @@ NEGATED: dict[str, str | None] = {
     "turned": None, "corners": None, "bare": None, "too_close": None, "past_middle": None,
     "too_tight": None,
 }
-_DET = r"(?:the|my|our|your|his|her|their|a|an|some|all|both|each|every|(?:every|each|any) " \
-       r"(?:piece|bit|item) of|these|those|that|this|other|" \
+_DET = r"(?:the|my|our|your|his|her|their|its own|own|a|an|some|all|both|each|every|" \
+       r"(?:every|each|any) (?:piece|bit|item) of|these|those|that|this|other|" \
        r"two|three|four|five|six|2|3|4|5|6|of|little|small|big|large|two of|all of|a few|" \
        r"few|couple of|pair of|a couple of|a pair of)"
 _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s+|as well as\s+|" \
@@ -352,9 +365,12 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"both(?! sides?\b)|each(?! sides?\b)|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|still|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
-        r"alongside)|were|was|lived|lives|belonged|" \
+        r"alongside| back (?:to|against|on|at|by|into)\b| up (?:to|against)\b| to the)|were|was|" \
+        r"lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
+        r"(?:fully|all the way|completely|properly|snugly|neatly)(?= (?:in|into|to|against|" \
+        r"up|over|back|onto|on)\b)|" \
         r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:(?:very |far )?(?:left|right|far|" \
         r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
@@ -370,7 +386,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"(?:i|we|you)(?= (?:want|need|would like|'d like|like|prefer)\b(?! (?:them|it|those|" \
         r"these|that|both)\b))|'d|better(?= (?:just |" \
         r"right )?(?:behind|in front|next|beside|by|on|at|in|to|near)\b)|" \
-        r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with)\b)|" \
+        r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with|to|against|" \
+        r"towards?)\b)|" \
         r"for (?:my|our|his|her|their|your|each|every) (?:place|setting|seat|spot|person)|" \
         r"having|off(?= to the (?:left|right)\b| to (?:its|their) (?:left|right)\b)|" \
         + _MANNER + "|" \
@@ -493,7 +510,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         if carried:
             mentions[i] = Group(g.start, g.end + carried.end(), g.objects, t[g.start:g.end +
                                                                             carried.end()])
-    for m in re.finditer(r"\b(?:everything(?: else)?|(?:the )?other (?:items|things|objects|"
+    for m in re.finditer(r"\b(?:everything(?: else)?|(?:every|each) (?:single )?(?:piece|item|"
+                         r"thing|object)(?! of\b)|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
                          r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
@@ -502,7 +520,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
                          r"lot)(?= (?:go|goes|to|at|on|in|down|up|over|moved?|shifted|should|can|"
                          r"could|please)\b))\b", t):
         if not any(g.start <= m.start() < g.end for g in mentions):
-            mentions.append(Group(m.start(), m.end(), list(everything), m.group(0)))
+            mentions.append(Group(m.start(), m.end(), _the_lot(t, m, mentions, everything),
+                                  m.group(0)))
     mentions.sort(key=lambda g: g.start)
     mentions = _size_ones(t, _appositions(t, mentions), index)
     merged: list[Group] = []
@@ -528,6 +547,19 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         else:
             merged.append(g)
     return _pronouns(t, _same_head(merged), everything)
+
+
+def _the_lot(t: str, m: re.Match, mentions: list[Group], everything: list[str]) -> list[str]:
+    """What 'the whole lot' names: the several things just named, in this sentence or the
+    one before ('shove the vase and both candles back ... push the whole lot back'), else
+    everything."""
+    if not re.fullmatch(r"(?:the )?(?:whole )?lot", m.group(0)):
+        return list(everything)
+    ends = [e.end() for e in re.finditer(r"[.!?]", t[:m.start()])]
+    since = ends[-2] if len(ends) >= 2 else 0
+    named = [g for g in mentions if since <= g.start and g.end <= m.start()
+             and 1 < len(g.objects) < len(everything)]
+    return list(named[-1].objects) if named else list(everything)
 
 
 def _same_head(groups: list[Group]) -> list[Group]:
@@ -571,10 +603,14 @@ def _as_a_verb(t: str, start: int) -> bool:
 
 #: 'The small one', 'the little ones', 'the bigger one': things of the kind spoken of last,
 #: picked by their size.
-_SIZE_ONE = (r"\bthe (?P<adj>small|smaller|smallest|little|littler|littlest|tiny|tinier|"
-             r"tiniest|mini|medium|middle|mid-sized|medium-sized|big|bigger|biggest|large|"
-             r"larger|largest|huge|tall|taller|tallest|short|shorter|shortest|long|longer|"
-             r"longest|wide|wider|widest) (?P<n>ones?)\b")
+_SIZE_ONE = (r"(?:\bthe |(?<=[,;:] )|(?<= and )|(?<=^ ))(?P<adj>small|smaller|smallest|little|"
+             r"littler|littlest|tiny|tinier|tiniest|mini|medium|middle|mid-sized|medium-sized|"
+             r"big|bigger|biggest|large|larger|largest|huge|tall|taller|tallest|short|shorter|"
+             r"shortest|long|longer|longest|wide|wider|widest)"
+             # 'the small one', 'small one on one side' (the article left out), 'and medium
+             # on the other side' (the size word alone, a place after it)
+             r"(?: (?P<n>ones?)\b|(?= (?:on|in|at|to|next|beside|behind|by|goes|go|should|"
+             r"can|stays?|sits?)\b))")
 _SMALL_WORDS = ("small", "little", "littl", "tin", "mini", "short")
 _MID_WORDS = ("medium", "middle", "mid")
 
@@ -602,6 +638,8 @@ def _size_ones(t: str, groups: list[Group], index) -> list[Group]:
         same = sorted((n for n, c in category.items() if c == kind), key=lambda n: area[n])
         if len(same) < 2:
             continue
+        if not m.group("n") and m.group(0).startswith("the "):
+            continue  # 'the smallest at the front': a superlative, read where it is said
         adj = m.group("adj")
         small = adj.startswith(_SMALL_WORDS)
         mid = adj.startswith(_MID_WORDS)
@@ -654,7 +692,8 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 
 #: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
 #: the left end', 'the other one on its right'.
-_PRONOUN = (r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|(?:all|the) (?:three|four|five|3|4|5) "
+_PRONOUN = (r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|their (?:middles|centres|centers|"
+            r"midpoints|mid-points)|(?:all|the) (?:three|four|five|3|4|5) "
             r"of them|it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|line)"
             r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
@@ -689,14 +728,17 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
     for at, stop, said in _pronoun_matches(t):
         if any(g.start <= at < g.end for g in out):
             continue
-        before = [g for g in out if g.end <= at and g.objects != everything]
+        before = [g for g in out if g.end <= at and (g.objects != everything or said.startswith(
+            "their "))]  # ('every piece on one line, *their middles* level': all of them)
         if not before:
             continue
         # the last thing spoken of, not the last one something was put against ('the
         # remote on the tray ... leave *it* off the tray': the remote)
         targets = [g for g in before if _target_of(t, g.start) or re.search(
             r"\b(?:in|with|among|amongst|inside|into|from|towards?|at|against|past|across|"
-            r"through|over)\s+(?:" + _DET + r"\s+)*$", t[:g.start])]
+            r"through|over|(?:corner|edge|side|end|bottom|top|half|front|back|middle|centre|"
+            r"center|part|base|rim|tip|screen|shade)s? of)\s+(?:" + _DET + r"\s+)*$",
+            t[:g.start])]  # ('... cutting off the bottom corner *of the monitor*. shift it')
         # ('a dessert spoon in with the cutlery': the spoon is spoken of; 'the brush sticks
         # out toward the mirror ... turn *it*': the brush)
         subjects = [g for g in before if g not in targets]
@@ -712,7 +754,7 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             pool = [g for g in pool if len(g.objects) == 1] or [
                 g for g in before if len(g.objects) == 1] or pool
         if re.fullmatch(r"\s*(?:them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|"
-                        r"line))",
+                        r"line)|their \S+)",
                         said):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
@@ -724,7 +766,7 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             pool = [g for g in before if len(g.objects) == n]
             if not pool:
                 continue
-        last = max(pool, key=lambda g: g.end)
+        last = _subject_first(t, at, pool, max(pool, key=lambda g: g.end))
         names = list(last.objects)
         if said.strip() == "the two":  # 'so the two make one stack': the last two named
             named: list[str] = []
@@ -758,6 +800,28 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             start = whole.start()
         out.append(Group(start, stop, names, t[start:stop].strip()))
     return sorted(out, key=lambda g: g.start)
+
+
+def _subject_first(t: str, at: int, pool: list[Group], last: Group) -> Group:
+    """A pronoun opening a new sentence stands for the last sentence's subject rather than
+    what that subject did something to ('the laptop just drives the big screen through a
+    dock. can *it* live behind the monitor': the laptop), where the subject opens it."""
+    if _target_of(t, at):
+        return last
+    here = max((m.end() for m in re.finditer(r"[.!?]", t[:at])), default=0)
+    if any(g.start >= here for g in pool) or last.start >= here:
+        return last
+    prev = max((m.end() for m in re.finditer(r"[.!?]", t[:here - 1])), default=0)
+    said = sorted((g for g in pool if g.start >= prev), key=lambda g: g.start)
+    if len(said) < 2 or said[0] is last:
+        return last
+    first = said[0]
+    opens = re.fullmatch(r"\s*(?:(?:these days|nowadays|honestly|basically|so|well|now|"
+                         r"lately|recently|usually),?\s+)?(?:the|my|our|this|that)\s+",
+                         t[prev:first.start])
+    verb = re.match(r"\s+(?:is|are|was|were|has|have|stays?|sits?|stands?|just|always|"
+                    r"keeps?|gets?|[a-z]+s)\b", t[first.end:])
+    return first if opens and verb and not _target_of(t, first.start) else last
 
 
 #: A clause of time, reason or condition, said beside the main one ('once the perfume is
@@ -900,7 +964,12 @@ MISHAP_KINDS: dict[str, str] = {
     "what it lets us do": (
         r"^(?:(?:and|then|so|because|that way) )?(?:i'd|we'd|i would|we would|i could|we could|"
         r"i can|we can|i'll|we'll)(?: (?:actually|then|finally|easily|at least|still|also|"
-        r"properly))? (?:see|reach|read|watch|get to|grab|find|spot|be able to)\b"),
+        r"properly))? (?:see|reach|read|watch|get to|grab|find|spot|be able to)\b|"
+        # 'so i can just lift the lot away': what the place is for, not a place
+        r"^(?:so (?:that )?)?(?:i|we) (?:can|could)(?: (?:just|easily|quickly|simply|then|"
+        r"still|also))? (?!(?:put|place|keep|set|lay|leave|stack|pile|move|stand|have|store|fit|"
+        r"squeeze|slide|push|pop|stick|hang|tuck|go|sit|be|stay|live|lie|rest|come|get|make|"
+        r"arrange|line|sort|group|spread|turn|rotate|swap|shift|bring|pull)\b)[a-z]+\b"),
     # 'there are dried flowers in the vase at the moment', 'there's a crack in it'
     "what is there now": (
         _SO + r"there(?:'s| is| are|'re) [\w' ]{0,40}?\b(?:at the moment|right now|currently|today|"
@@ -924,6 +993,12 @@ MISHAP_KINDS: dict[str, str] = {
         _SO + r"(?:the |my |that |this |it )?[\w ]{0,30}?\b(?:looks?|seems?) (?:a bit |really |"
         r"so |pretty |rather |kind of |a little )?(?:daft|silly|odd|weird|wrong|messy|untidy|"
         r"awkward|strange|funny|off|rubbish)\b"),
+    # 'the lamp is standing in front of the screen', 'the pile is floating away from the
+    # corner': where a thing stands now, said before the wish that moves it
+    "where it stands now": (
+        _SO + r"(?:the|my|our|that|this) (?:[a-z]+ ){0,3}?(?:is|are|'s|'re) (?:currently |now |"
+        r"still |always |just |kind of |sort of )?(?:standing|sitting|lying|resting|perched|"
+        r"parked|floating|hanging|stuck|wedged|crammed|squashed|hiding|blocking|covering)\b"),
     # 'at the moment ...'
     "how things are now": (
         _SO + r"(?:at the moment|right now|currently|at present|as it is|at the minute)\b"),
@@ -1257,6 +1332,18 @@ def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],
     """'don't put anything on the tray' (everything off it), 'so don't put anything *there*'
     (nothing in the place named before: a region kept clear)."""
     text = t[clause.start:clause.end]
+    for g in (g for g in groups if clause.start <= g.start < clause.end):
+        bare = re.match(r"\s*(?:(?:needs|has|have|need|ought|got|is going|'s going) to (?:be|stay)"
+                        r"|must be|should be|is to be|to be|stays?|kept|left|is|'s|has been)?\s*"
+                        r"(?:completely |totally |entirely |fully |quite |properly |kept |left |"
+                        r"cleared and )?(?:clear|empty|free|bare|cleared)(?! of\b| for\b)\b",
+                        t[g.end:clause.end])
+        if bare and all(re.search(_HOLDERS, n) for n in g.objects):
+            # 'the tray needs to be completely clear': nothing on it
+            rest = [n for n in everything if n not in g.objects]
+            stop = g.end + bare.end()
+            return [Wish("not_on", rest, t[g.start:stop].strip(), (g.start, stop),
+                         targets=list(g.objects), detail={"whole_table": True})] if rest else []
     m = re.search(r"\b(?:don't|do not|never|please don't|dont) (?:put|place|leave|stack|set)"
                   r" (?:anything|any(?:thing)? (?:stuff|things|objects))\s+|\bnothing (?:goes )?",
                   text)
@@ -1667,7 +1754,8 @@ def _other_side(t: str, g: Group, at: int, clause: Clause, negated: list) -> Wis
 
 
 #: Verbs that put a thing somewhere: the clause they start is about that thing.
-_PUT_VERB = r"\b(?:put|lay|set|place|stand|leave|keep|pop|stick|move|slide|push)\b"
+_PUT_VERB = (r"\b(?:put|lay|set|place|stand|leave|keep|pop|stick|move|slide|push)(?:s|ed|ing|"
+             r"ping|ting|d)?\b")
 
 
 def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
@@ -1684,7 +1772,7 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     prior = [c for c in clauses if c.end <= clause.start]
     topic, source = None, None
     if prior and named and named[-1].start >= prior[-1].start and not re.sub(
-            r"\b(?:the|my|a|an|our|your|this|that|and|as for|about)\b", "", t[
+            r"\b(?:the|my|a|an|our|your|this|that|and|as for|about|please)\b", "", t[
                 prior[-1].start:prior[-1].end].replace(named[-1].text, "")).strip(" ,.;:!?-"):
         topic = named[-1]  # 'The tissue box, please put ...'
     if topic is None and prior and named and not before and named[-1].start >= prior[-1].start \
@@ -1694,6 +1782,10 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
                 for g in named if g.start >= prior[-1].start)):
         topic = named[-1]  # 'lay my fork straight on the table, *not on the napkin*': the
         # thing a clause put somewhere and placed nothing goes on ('dinner for two' puts none)
+    if topic is None and prior and named and not before and named[-1].start >= prior[-1].start \
+            and t[prior[-1].end:clause.start].strip() == ":":
+        topic = named[-1]  # 'I want it to take pride of place: *in the centre*': a colon
+        # says where the thing its clause named goes
     if topic is not None and (not before or before[-1].span[1] <= topic.start):
         objects = topic.objects
     elif before:  # what the last wish was said of ('the napkin under my knife, not ...')
@@ -1702,7 +1794,8 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     else:  # an ellipsis goes on with a wish ('side by side' alone is about people)
         return []
     lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead(?! of)|and|or|but|"
-                    r"rather(?! than)|maybe|please|just|put (?:it|them)|put|place|make it|have it)"
+                    r"rather(?! than)|maybe|please|just|put (?:it|them)|put|place|make it|have it|"
+                    r"each(?: one| of them)?|every one|one each)"
                     r"\b[\s,]*)*", t[clause.start:clause.end])
     start = clause.start + lead.end()
     bare = re.fullmatch(r"\s*(?:on |to |at )?(?:the )?(?P<half>left|right|front|back)(?:[ -]hand)?"
@@ -1753,12 +1846,12 @@ def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
 
 _THEN = r"(?:,?\s*(?:and\s+)?then\b|\s*->|,?\s*followed by\b|,?\s*after (?:that|it)\b)"
 _LAST = (r"\s+(?:(?:can|could|should|will|would) (?:be|go) |is |goes )?(?:last|at the end|"
-         r"finally|on the (?:right|end|outside)|at the (?:right|back)|"
+         r"finally|on the (?:right|end|outside)(?! of\b)|at the (?:right|back)|"
          r"(?:the )?(?:furthest|farthest)(?: (?:out|away|back))?|outermost)\b")
 #: Words that make an order said one of distance ('spoon closest, then fork, knife on the
 #: outside'; 'mug closest to me, then the mouse'): from the thing named after 'from'/'to',
 #: else from the speaker (front to back).
-_OUTWARD = (r"\b(?:closest|nearest|furthest|farthest|outermost|innermost|on the outside|"
+_OUTWARD = (r"\b(?:closest|nearest|furthest|farthest|outermost|innermost|on the outside(?! of\b)|"
             r"going out|out from|outwards?|further out|further away|going away)\b")
 _DIRECTION = {
     "reverse": r"\b(?:(?:from |going |starting )?right to left|from the right|starting (?:on|at|"
@@ -2053,6 +2146,13 @@ def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
     for w in out:
         if w.kind == "flank_one":
             w.kind = "one_side"
+    flanked = {w.targets[0]: w for w in out if w.kind == "flank" and len(w.targets) == 1}
+    for w in out:  # 'the big bottle in the middle, the small one on one side of it and the
+        # medium on the other': the middle of the three, not of the table
+        flank = flanked.get(w.objects[0]) if len(w.objects) == 1 else None
+        if w.kind == "centre" and flank is not None and not w.detail and \
+                0 <= flank.span[0] - w.span[1] < 40:
+            w.kind, w.targets = "between", list(flank.objects)
     return out
 
 
@@ -2110,6 +2210,16 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
         wish = Wish(its.group(1), list(g.objects), t[g.start:stop].strip(), (g.start, stop),
                     targets=[n for n in previous.objects if n not in g.objects],
                     negated=_is_negated(g.start, negated))
+        return _finish(wish, sizes) if wish.targets else None
+    top = re.match(r"\s*(?:(?:sitting|standing|perched|resting|balanced|placed|set) )?(?:up )?"
+                   r"on (?:the )?top\b(?! of\b)", t[at:clause.end])
+    if top and previous is not None and re.search(r"\bwith\s+(?:" + _DET + r"\s+)*(?:[a-z]+\s+)?$",
+                                                  t[previous.end:g.start]):
+        # 'a stack of magazines with the vase sitting up on top': on the last of them
+        stop = at + top.end()
+        under = [n for n in previous.objects if n not in g.objects]
+        wish = Wish("on", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    targets=under[-1:], negated=_is_negated(g.start, negated))
         return _finish(wish, sizes) if wish.targets else None
     there = re.match(r"\s*(?:on|in|onto|into) (?:it|that|this)\b", t[g.end:clause.end])
     if there and previous is not None:  # 'put my keys on it': the last thing named
@@ -2236,6 +2346,15 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
                     people=list(last_wish.people), detail=dict(last_wish.detail),
                     negated=_is_negated(g.start, negated))
         wish.detail["there"] = last_wish.text
+        return wish
+    named = _last_region(t[:g.start])
+    if named is not None and (last_wish is None or named[2] >= last_wish.span[1]) and (
+            previous is None or named[2] >= previous.end):
+        kind, detail, _at = named  # 'the daylight falls on the left end, so the palette
+        # over there': the region said last, though no wish placed anything in it
+        wish = Wish(kind, list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                    detail={**detail, "there": t[_at:g.start].strip()},
+                    negated=_is_negated(g.start, negated))
         return wish
     if previous is None:
         return None

@@ -39,9 +39,12 @@ def normalise(text: str) -> str:
     # 'parallel w the edge', 'evry edge'
     t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
     t = re.sub(r"\brite\b", "right", t)
+    t = re.sub(r"\b(sh|c|w)ud\b", lambda m: {"sh": "should", "c": "could", "w": "would"}[
+        m.group(1)], t)  # 'shud', 'cud', 'wud'
+    t = re.sub(r"\bpls\b|\bplz\b", "please", t)
     t = re.sub(r"\bw (?=(?:the|a|an|my|your|our|its|their|it)\b)", "with ", t)
     t = re.sub(r"\bevry\b", "every", t)
-    t = re.sub(r"\b(?<!')em\b", "them", t)  # 'keep em in the one pile', 'picking em up'
+    t = re.sub(r"(?:\b(?<!')|(?<= )')em\b", "them", t)  # 'keep em in one pile', "keep 'em"
     # an age as one word: 'my six year old', 'a 4-year-old', 'the twelve years old'
     t = re.sub(r"\b(\w+)[ -]years?[ -]olds?\b", lambda m: m.group(1) + "-year-old", t)
     t = re.sub(r"\b(\d+)\s?(?:yo|yrs? old|y/o)\b", r"\1-year-old", t)
@@ -52,6 +55,17 @@ def normalise(text: str) -> str:
     # the article a learner leaves out before the furniture ('the left side of desk', 'put
     # it on table'): one way of saying it for the grammar
     t = re.sub(r"\b(of|on|at|to|from|off|onto|across) (table|desk)\b", r"\1 the \2", t)
+    # and before a place on it ('the big bottle in middle', 'medium on other side', 'at
+    # left end'), not in a fixed phrase ('in front of', 'from left to right', 'end to end')
+    t = re.sub(r"(?<![\w'])(?:(?P<from>left|right|front|back|side|end|top|bottom) )?(?P<p>in|at|"
+               r"on|to|into|onto|by|near|towards?) (?=(?:middle|centre|center|other side|other end|"
+               r"left|right|back|front|rear|far (?:left|right|end|side|edge|corner|back)|near "
+               r"(?:side|end|edge)|end|corner|edge|side)\b)"
+               r"(?!(?:front|back) of\b|(?:left|right|front|back|side|end) to\b|(?:left|right)"
+               r"(?:[ -]hand)? (?:hand|handed)\b|back (?:in|on|at|to|up|down|out|away)\b|"
+               r"(?:left|right|back|front|side|end|edge|corner)(?:'s|s)\b)",
+               lambda m: m.group(0) if m.group("from") and m.group("p") in ("to", "by") else
+               m.group(0) + "the ", t)
     # 'its' typed for 'it's' where no noun of its follows ('so its within 50cm', 'its family
     # style'); 'its own', 'its left' stay possessive
     t = re.sub(r"\bits (?=(?:within|on|in|at|next|near|beside|behind|too|not|so|really|just|"

@@ -395,9 +395,10 @@ _PATCH = (r"\b(?:(?P<verb>keep|leave|clear|give me|make|need|want|have)\s+(?:\w+
           r"|some |the )?(?P<clear>(?:empty|clear|free|bare|open)\s+)?(?:bit|patch|space|area|"
           r"spot|strip|square|rectangle|zone|stretch|section)\b(?:\s+of\s+(?:the\s+)?(?:\w+\s+)?"
           r"(?:table|desk))?")
-_PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very )?(?P<c>centre|center|middle)|along (?:the )?"
-             r"(?P<e>front|back|near|far) edge|at the (?P<e2>front|back)\b|in front of (?P<me>me|"
-             r"us)|(?:at|on) the (?P<lr>left|right)(?:[ -]hand)? end)")
+_PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very )?(?P<c>centre|center|middle)|along (?:the |my )?"
+             r"(?P<e>front|back|near|far)(?: edge| side)?(?! of (?!the (?:\w+ )?(?:table|desk)))|"
+             r"at the (?P<e2>front|back)\b|in front of (?P<me>me|us)|(?:at|on) the (?P<lr>left|"
+             r"right)(?:[ -]hand)? end)")
 _DIMENSION = r"\s*(?P<dim>across|wide|long|deep|square|by|x)\b"
 
 
@@ -434,14 +435,20 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
                 depth = units
             else:
                 width = units
-        width = width if width is not None else depth
-        depth = depth if depth is not None else width
         where = re.search(_PATCH_AT, text)
         at = "centre"
         if where is not None:
             at = ("front" if where.group("me") else where.group("lr") or {
                 "near": "front", "far": "back"}.get(where.group("e") or "", where.group("e")
                                                     or where.group("e2")) or "centre")
+        whole = None
+        if re.search(r"\b(?:strip|band|stretch)\b", area.group(0)) and (width is None) != (
+                depth is None) and where is not None and at != "centre":
+            # 'a strip about 20 cm deep along the front': one size said, the strip runs the
+            # whole edge
+            whole = "length" if at in ("front", "back") else "depth"
+        width = width if width is not None else depth
+        depth = depth if depth is not None else width
         stop = area.end() + max(end for *_s, end in sizes[:2])
         tail = re.search(r"(?:\s*[,;:-]+\s*|\s+)(?:with )?nothing (?:at all )?(?:in|on) it\b|\s+"
                          r"(?:clear|free|empty)\b", text[stop:])
@@ -454,7 +461,8 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
         out.append(Wish("clear_region", list(everything), text[start:stop].strip(),
                         (base + start, base + stop),
                         detail={"region": "patch", "at": at, "width": round(width, 4),
-                                "depth": round(depth, 4), "said": " by ".join(
+                                "depth": round(depth, 4), **({"whole": whole} if whole else {}),
+                                "said": " by ".join(
                                     text[area.end():][m.start():m.end()] for m in list(
                                         re.finditer(measure_pattern(), rest))[:2]),
                                 "whole_table": True}))

@@ -109,8 +109,13 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if not b and anchors and kind not in ("next", "front", "nearest"):
             b = anchors[:1]
         if b:
+            # one apiece against each person's own dish ('each glass behind its own plate'):
+            # each pair as that dish's person sees it
+            seat_of = {obj: s for lst in (places or {}).values() for s, obj in lst
+                       if obj is not None} if len(a) == len(b) > 1 else {}
             return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"),
-                               wish.detail.get("hour"), wish.detail.get("level") != "no")
+                               wish.detail.get("hour"), wish.detail.get("level") != "no",
+                               seat_of)
         if people and kind in ("next", "front", "nearest"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":
@@ -140,8 +145,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
 
 
 def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str,
-                side: str | None = None, hour: int | None = None, level: bool = True
-                ) -> list[GroundRelation]:
+                side: str | None = None, hour: int | None = None, level: bool = True,
+                seat_of: dict[str, Seat] | None = None) -> list[GroundRelation]:
     out: list[GroundRelation] = []
     if kind == "one_side":  # either side will do: the speaker's hand's, unless one is said
         kind = side if side in ("left", "right") else dominant
@@ -162,9 +167,11 @@ def _to_objects(kind: str, a: list[str], b: list[str], seat: Seat, dominant: str
         # 'behind the small one and the medium one': behind each of the two, between them
         # across (not in line with either)
         return [_toward(a[0], y, seat, nearer=kind == "front") for y in b]
+    speaker = seat
     for x, y in pairs:
         if x == y:
             continue
+        seat = (seat_of or {}).get(y, speaker)
         if kind == "on":
             out.append(_rel("on_top_of", x, y))
         elif kind == "not_on":
@@ -514,6 +521,27 @@ def end_away_from(name: str, relations: list[GroundRelation], seat: Seat) -> str
     return None if side is None else _OPPOSITE[_sides(side, seat)]
 
 
+def ends_beside(relations: list[GroundRelation]) -> dict[tuple, GroundRelation]:
+    """An end's edge for a thing the same wishes put beside another on that end's side
+    ('the palette at the left end, snug against the jewellery box on its right'): the thing
+    between cannot leave it the edge, so it goes to that half instead. Keyed by the edge
+    relation's key, the half that replaces it."""
+    outward = {("right_of", 0): "left", ("left_of", 1): "left", ("left_of", 0): "right",
+               ("right_of", 1): "right"}
+    sides: dict[str, set[str]] = {}
+    for g in relations:
+        if g.relation in ("left_of", "right_of") and len(g.objects) == 2:
+            for i in (0, 1):  # the side of objects[i] the other one stands on
+                sides.setdefault(g.objects[i], set()).add(outward[(g.relation, i)])
+    out = {}
+    for g in relations:
+        side = g.relation.removeprefix("near_").removesuffix("_edge")
+        if g.relation.startswith("near_") and side in ("left", "right") and side in sides.get(
+                g.objects[0], ()):
+            out[g.key()] = _rel(f"{side}_half", g.objects[0])
+    return out
+
+
 def swap_pairs(objects: list[str]) -> list[tuple[str, str]]:
     """The pairs 'swap the knife and spoon' exchanges: of two kinds of thing, the ones of
     the same number (knife_1 with spoon_1: each diner's own); [] unless there are two kinds
@@ -582,6 +610,13 @@ def override(defaults: list[GroundRelation], moved: set[str],
             out.append(g)
         elif reference_only:
             out.append(_retarget(g, defaults, moved))
+        elif g.relation in ("left_of", "right_of") and len(g.objects) == 2 and \
+                g.objects[0] not in moved | held and g.objects[1] in moved:
+            # the glass right of the spoon, the spoon sent past the glass: the glass keeps
+            # its place in the row, beside what the spoon stood beside
+            again = _retarget(g, defaults, moved)
+            if again.objects[1] not in moved:
+                out.append(again)
     # What still follows a moved object goes where it goes: its own regions, which kept it
     # by the object's old place (the guest's napkin on the centre column when the guest's
     # plate is sent to the right), give way; its edge stays (a setting stays at its diner's).

@@ -83,6 +83,25 @@ def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | Non
                          frame=place(frame), negated=negated, detail=detail)
 
 
+def of_wish_apiece(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | None]]]
+                   ) -> list[WishPredicate]:
+    """``of_wish``, but one thing apiece against each person's own dish ('each glass behind
+    its own plate') is judged pair by pair, each as that dish's person sees it (as
+    ``placements`` lays it)."""
+    seat_of = {obj: s for lst in places.values() for s, obj in lst if obj is not None}
+    if wish.kind in ("front", "behind", "left", "right", "next") and len(wish.objects) == len(
+            wish.targets) > 1 and all(t in seat_of for t in wish.targets):
+        out = []
+        for x, y in zip(wish.objects, wish.targets, strict=True):
+            one = Wish(wish.kind, [x], wish.text, wish.span, targets=[y],
+                       detail=dict(wish.detail), negated=wish.negated)
+            p = of_wish(one, seat_of[y], places)
+            out += [p] if p is not None else []
+        return out
+    p = of_wish(wish, seat, places)
+    return [p] if p is not None else []
+
+
 def of_relation(wish: Wish, seat: Seat | None) -> WishPredicate:
     """A relation asked by name holds by its own rule; its value, where it takes one, bounds
     the gap between the footprints (table units in ``at_least`` / ``at_most``)."""

@@ -690,8 +690,10 @@ class ObjectIndex:
         only that object has it, with its -er and -est forms."""
         v = active()
         plain = {w for kind, words in v.filler.items() if kind in _PLAIN_FILLERS for w in words}
-        stop = plain | set(v.spatial) | _VESSELS | {"of", "and", "with", "table", "desk",
-                                                    "tables", "desks", "dining", "study"}
+        # a word for the furniture itself never tells one object from another ('the left
+        # end of my vanity' is the dressing table, not the vanity mirror)
+        stop = plain | set(v.spatial) | _VESSELS | set(v.filler.get("furniture", ())) | {
+            "of", "and", "with", "table", "desk", "tables", "desks", "dining", "study"}
         seen: dict[str, set[str]] = {}
         for o in scene.objects:
             entry = catalog.find(o.name) if catalog is not None else None

@@ -34,7 +34,10 @@ def test_my_thing_at_a_table_for_two_is_the_speakers_own():
     assert texts(p.explicit) == {"behind(spoon_1, serving_plate_1)",
                                  "vertically_aligned(spoon_1, serving_plate_1)"}
     both = plan("dining", "Set the table for two, and put the spoons behind the plates.")
-    assert "behind(spoon_2, serving_plate_2)" in texts(both.explicit)
+    # each spoon behind its own plate as that plate's diner sees it: the guest across the
+    # table has hers toward the middle (in front of her plate, as the camera sees it)
+    assert {"behind(spoon_1, serving_plate_1)", "in_front_of(spoon_2, serving_plate_2)"} <= \
+        texts(both.explicit)
 
 
 def test_the_knife_asked_to_the_left_leaves_the_spoon_right_of_the_plate():
