@@ -307,6 +307,10 @@ def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                   f"{_fmt(float(w.detail.get('depth', 0)))} at the {at} ({said})"
 
 
+#: How far apart the centres of things said to be level may stand front to back (table
+#: units, about 1.5 cm at the default scale).
+LEVEL = 0.05
+
 #: How far a footprint may overhang a line kept clear (table units, under a centimetre).
 LINE_OVERHANG = 0.02
 
@@ -691,6 +695,10 @@ def _in_sequence(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 def _row(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     deps = [s.seen(o, w.frame)[1] for o in w.objects]
     lats = [s.seen(o, w.frame)[0] for o in w.objects]
+    if w.detail.get("lvl"):  # 'level with each other', 'their middles all level': the
+        # centres at one depth, in whatever order across
+        spread = max(deps) - min(deps)
+        return spread <= LEVEL, f"centres' depths spread {_fmt(spread)}"
     spread = min(max(deps) - min(deps), max(lats) - min(lats))
     return spread <= s.near, f"spread across the row {_fmt(spread)}"
 

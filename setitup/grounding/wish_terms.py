@@ -16,6 +16,7 @@ Five shapes cover the kinds so far:
 - ``NearerTerm``: an object nearer a target (or a person's place) than every other;
 - ``BeyondTerm``: an object further toward a side than every other;
 - ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit");
+- ``LevelTerm``: centres at one depth ("their middles all level");
 - ``TurnTerm``: an object turned to a right angle asked ("lay the knife crossways"), the one
   term whose gradient turns an object (``turns``) rather than moving it.
 """
@@ -251,6 +252,27 @@ class LineTerm:
         return np.maximum(0.0, across).sum(1)
 
 
+@dataclass(frozen=True)
+class LevelTerm:
+    """The centres of ``objects`` at one depth as the speaker sees it ("their middles all
+    level"): along ``axis`` (1: y, a speaker at the front or back; 0: x, at an end), each
+    centre within ``LEVEL`` of the others' middle, by ``AIM``."""
+
+    objects: tuple[int, ...]
+    axis: int
+
+    def moves(self) -> tuple[int, ...]:
+        return self.objects
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        from setitup.wishes import LEVEL
+
+        c = x[:, list(self.objects), self.axis]
+        mid = 0.5 * (c.max(1) + c.min(1))
+        off = np.abs(c - mid[:, None]) - max(0.0, LEVEL / 2 - AIM)
+        return np.maximum(0.0, off).sum(1)
+
+
 def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
                 weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
@@ -334,6 +356,9 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _compared(w, objs[0], index)
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
+        elif kind == "row" and detail.get("lvl") and len(objs) >= 2:
+            _right, forward = _directions(w.frame)
+            out.append(LevelTerm(tuple(objs), 1 if abs(forward[1]) >= abs(forward[0]) else 0))
     return tuple(out)
 
 

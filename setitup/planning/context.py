@@ -60,6 +60,24 @@ def _order_free_groups(u: Understanding) -> None:
             p.relations = [g for g in p.relations if g.relation not in ("left_of", "right_of")]
 
 
+def _level_rows(u: Understanding, scene: Scene) -> None:
+    """Centres said level ('every piece on one line, their middles all level') are not the
+    bases the library's alignments line up: for things of unlike depth those relations would
+    pull the centres apart, so only pairs of like depth keep theirs (the wish's own check and
+    term put the centres level), and a row of the same things keeps no base line of its own."""
+    depth = {o.name: float(o.size[1]) for o in scene.objects}
+    level = [set(w.objects) for w in u._wishes if w.kind == "row" and w.detail.get("lvl")]
+    if not level:
+        return
+    for w, p in zip(u._wishes, u.placements, strict=True):
+        if w.kind != "row" or not any(set(w.objects) <= s for s in level):
+            continue
+        p.relations = [g for g in p.relations if not (
+            g.relation in ("horizontally_aligned", "aligned_in_horizontal_line") and
+            max(depth.get(o, 0.0) for o in g.objects) - min(depth.get(o, 0.0)
+                                                            for o in g.objects) > 0.1)]
+
+
 #: The share of a thing's top that what stands on it may cover (their footprints' areas
 #: together): more than this does not pack without overhanging it.
 _ROOM_ON = 0.8
@@ -421,6 +439,18 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         if wish.detail.get("whole_table"):  # what a wish puts in the middle stays there
             wish.objects = [o for o in wish.objects if o not in u.unwanted
                             and not (wish.kind == "clear_centre" and o in centred)]
+        if wish.kind in ("row", "together") and len(wish.objects) > 2 and not wish.detail.get(
+                "lvl"):
+            riding = {g.objects[0] for g in builder.relations if g.relation == "on_top_of"
+                      and set(g.objects) <= set(wish.objects)}
+            if len(wish.objects) - len(riding) >= 2:  # 'every piece on one line': a fork on
+                # its napkin rides on it, one place in the row
+                wish.objects = [o for o in wish.objects if o not in riding]
+        if wish.kind == "flipside" and wish.targets:  # the side the family does not use
+            now = next((g.relation for g in builder.relations if g.relation in (
+                "left_of", "right_of") and g.objects == [wish.objects[0], wish.targets[0]]), None)
+            side = {"left_of": "right", "right_of": "left"}.get(now or "", "right")
+            wish.kind = side if seat.edge != "back" else _MIRROR[side]
         if wish.kind == "beyond" and wish.detail.get("dir") == "out" and wish.targets:
             beside = [g for g in explicit if g.relation in ("left_of", "right_of")
                       and g.objects[1] == wish.targets[0] and g.objects[0] not in wish.objects]
@@ -476,6 +506,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                    if wish.kind == "unsupported_negation" else "no relation expresses it here")
             u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")
     _order_free_groups(u)  # 'all three close together' where another wish orders them
+    _level_rows(u, ctx.full_scene)  # 'their middles all level': centres, not bases
     explicit = [g for g in explicit if any(g in p.relations for p in u.placements)]
     halves = ends_beside(explicit)  # an end's edge for a thing with another beside it there
     for placement in u.placements:
@@ -486,8 +517,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
     wholes = [set(w.objects) for w in u._wishes if w.detail.get("whole")]
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes)
+    level = [set(w.objects) for w in u._wishes if w.kind == "row" and w.detail.get("lvl")]
     relations = among(relations, [set(w.objects) for w in u._wishes
-                                  if w.kind in ARRANGES_GROUP and len(w.objects) > 1])
+                                  if w.kind in ARRANGES_GROUP and len(w.objects) > 1
+                                  and not any(set(w.objects) <= s for s in level)])
+    # (things said level keep the family's order across: the wish says only their depth)
     relations = along_depth(relations, u._wishes, seat)
     relations = _make_room(relations, explicit, ctx.full_scene, u)
     if u.unwanted:  # together, so that many share the clearest places

@@ -98,6 +98,10 @@ def compared_direction(detail: dict) -> str | None:
     return said or None
 
 
+#: Said before a side of a thing it is right beside: 'hard up against the left of the tray'.
+_AGAINST = (r"(?:(?:(?:hard|snug|snugly|tight|tightly|right|flush|pushed|butted) )?(?:up )?"
+            r"against |(?:right|close) by |nestled (?:up )?(?:at|on|to) |snug (?:at|on|to) )?")
+
 #: Several piles of a group: 'split into two piles of two', 'in three little stacks'
 #: (``piles``, the count ``PILE_COUNTS``'), and, before the group, 'make two piles of'.
 PILE_COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
@@ -210,8 +214,12 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"desk|middle|centre|center|corner|end|outside|outer|inside|inner))|upon|inside|"
      r"in(?= the (?:tray|bowl|basket|box|dish))", "on", True),
     (r"under(?:neath)?|beneath", "under", True),
-    (r"(?:(?:to|on|at) )?(?:the )?left(?: side| hand side| hand)? of", "left", True),
-    (r"(?:(?:to|on|at) )?(?:the )?right(?: side| hand side| hand)? of", "right", True),
+    # 'the napkin on the other side of the plate': beside it, on the side the family does
+    # not put it (``flipside``, its side found from the family's ties)
+    (r"(?:on|to|at|onto) (?:the )?(?:other|opposite) side of", "flipside", True),
+    # 'on the left-hand side of the mug', 'hard up against the left of the tray'
+    (_AGAINST + r"(?:(?:to|on|at) )?(?:the )?left(?:[ -]hand)?(?: side)? of", "left", True),
+    (_AGAINST + r"(?:(?:to|on|at) )?(?:the )?right(?:[ -]hand)?(?: side)? of", "right", True),
     (r"(?:(?:directly|right|straight|exactly|just) )?(?:across|opposite)(?: the (?:\w+ )?(?:table|"
      r"desk))? (?:from|to) (?:one another|each other)|(?:(?:directly|right|exactly) )?opposite "
      r"(?:one another|each other)|facing (?:one another|each other)(?: across the (?:\w+ )?"
@@ -221,7 +229,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # 'level with it', 'centred on it' (on its middle, not on top of it nor the table's
     # centre): in line with it, across or ahead as the rest of the wish says
     (r"(?:(?:lined|lining) up|in (?:a )?(?:straight )?line|level|aligned|squared up|in step)"
-     r" with|(?:centred|centered)(?: up)? (?:on|with)(?! (?:the |this |my )?(?:\w+ )?(?:table|"
+     r" with|(?:at|on) (?:the same|one) (?:level|depth|line|height|distance from (?:me|us|the "
+     r"(?:front|front edge|edge)|my edge)) as|(?:centred|centered)(?: up)? (?:on|with)"
+     r"(?! (?:the |this |my )?(?:\w+ )?(?:table|"
      r"desk)\b)", "inline", True),
     (r"(?:the )?(?:(?:one|thing|object|item) )?(?:closest|nearest)(?: (?:thing|one|object|"
      r"item))?(?: of (?:all|them))?(?: to)?",
@@ -238,8 +248,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
      False),
     (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
-     r"(?:(?:nestled|nestling|cosied|cozied|tucked|snuggled|butted|butting) )?(?:up )?(?:next to|"
-     r"beside|against|to)(?<!\bup to)(?<!\btucked to)(?<!\btucked against)|"
+     r"(?:nestled|nestling|cosied|cozied|tucked|snuggled|butted|butting) (?:up )?(?:next to|"
+     r"beside|against|to)|"
      r"(?:right |hard |flat |pushed |snug |snugly |tight |tightly |flush )?(?:up )?against|"
      r"(?:just )?touching(?= "
      r"(?:the|my|our|your|his|her|their|it)\b)",
@@ -265,7 +275,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:(?:down|up|over|along|across|round)(?: at| to| by)?|at|on|to|into) (?:the|one|either|"
      r"each|both|opposite) (?:(?:very |far )?(?P<side>left|right|far|near|"
      r"other|short)(?:[ -]hand)? )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
-     r"(?P<other>other)(?: one| side)?\b", "end", False),
+     r"(?P<other>other)(?: one| side)?\b(?! of\b)", "end", False),
     (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
      r"(?:me|my (?:chair|seat|place|spot)))?|close to (?:me|hand)|handy|near me|at hand|"
      r"nearby|close by|reachable|in reach|where (?:everyone|everybody|we all|all of us|we|"
@@ -292,9 +302,9 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"tidy|"
      r"single|nice|long|level) )*(?:row|line)(?: (?:running|going) (?:across|left to right|side "
      r"to side))?|lined up|line up|lines up|in line|side by side|"
-     r"next to each other|next to one another|beside each other|(?:all )?level with (?:each other|"
-     r"one another)|(?:all )?(?:at the same |on the same |on one )?level(?! with\b)"
-     r"(?= *(?:[,.;:!?]|$))",
+     r"next to each other|next to one another|beside each other|(?P<lvl>(?:all )?level with "
+     r"(?:each other|one another)|(?:all )?(?:at the same |on the same |on one )?level(?! with\b)"
+     r"(?= *(?:[,.;:!?]|$))|(?:at|on) (?:the same|one) (?:level|depth|line)(?= *(?:[,.;:!?]|$)))",
      "row", False),
     (r"together|grouped|in a group|close together|as a group", "together", False),
     (r"apart|spread out|separated|separate|not together", "apart", False),
@@ -333,7 +343,7 @@ NEGATED: dict[str, str | None] = {
     "fraction": None, "sequence": None, "clear_region": None, "clock": None,
     "my_side": "half_other", "under": "not_on", "swap": None,
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
-    "end_from": None,
+    "end_from": None, "flipside": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
     "turned": None, "corners": None, "bare": None, "too_close": None, "past_middle": None,
     "too_tight": None,
@@ -348,7 +358,8 @@ _LIST_SEP = r"^\s*(?:,\s*(?:and\s+|&\s+|or\s+|plus\s+)?|and\s+|&\s+|or\s+|plus\s
 #: brush laid flat behind the box', 'the laptop folded shut and tucked away at the end'): a
 #: participle in -ed (not one that says a place or an order itself: 'stacked', 'centred'),
 #: the common irregular ones, their particles, and 'and' before another participle.
-_MANNER = (r"(?!(?:stacked|piled|centred|centered|cornered|mirrored|sorted|ordered|arranged|"
+_MANNER = (r"(?!(?:nestled|cosied|cozied|snuggled|butted|stacked|piled|centred|centered|"
+           r"cornered|mirrored|sorted|ordered|arranged|"
            r"grouped|lined|spaced|swapped|switched|reversed|flanked|aligned|paired|"
            r"opposed|separated|spread|clustered|bunched|crowded|mixed)\b)[a-z]{2,}ed|"
            r"laid|lain|shut|closed|open|flat|upright|rolled|folded|propped|face (?:up|down)|"
@@ -374,6 +385,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:(?:very |far )?(?:left|right|far|" \
         r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
+        r"going(?= (?:on|in|at|to the|into|onto|next|beside|behind|by|under|over|in front)\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b| (?:down|up|along|over|across) " \
@@ -558,8 +570,14 @@ def _the_lot(t: str, m: re.Match, mentions: list[Group], everything: list[str]) 
     ends = [e.end() for e in re.finditer(r"[.!?]", t[:m.start()])]
     since = ends[-2] if len(ends) >= 2 else 0
     named = [g for g in mentions if since <= g.start and g.end <= m.start()
-             and 1 < len(g.objects) < len(everything)]
-    return list(named[-1].objects) if named else list(everything)
+             and len(g.objects) < len(everything)]
+    run: list[Group] = named[-1:]
+    for g in reversed(named[:-1]):  # the last list of things named ('the vase and both
+        if not re.fullmatch(_LIST_SEP, t[g.end:run[0].start]):  # candles')
+            break
+        run.insert(0, g)
+    names = list(dict.fromkeys(n for g in run for n in g.objects))
+    return names if len(names) > 1 else list(everything)
 
 
 def _same_head(groups: list[Group]) -> list[Group]:
@@ -692,8 +710,8 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 
 #: Words that stand for objects named before: 'put *it* in the middle', 'I want *them* at
 #: the left end', 'the other one on its right'.
-_PRONOUN = (r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|their (?:middles|centres|centers|"
-            r"midpoints|mid-points)|(?:all|the) (?:three|four|five|3|4|5) "
+_PRONOUN = (r"\btheir (?:middles|centres|centers|midpoints|mid-points)\b|"
+            r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|(?:all|the) (?:three|four|five|3|4|5) "
             r"of them|it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|line)"
             r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
@@ -998,7 +1016,10 @@ MISHAP_KINDS: dict[str, str] = {
     "where it stands now": (
         _SO + r"(?:the|my|our|that|this) (?:[a-z]+ ){0,3}?(?:is|are|'s|'re) (?:currently |now |"
         r"still |always |just |kind of |sort of )?(?:standing|sitting|lying|resting|perched|"
-        r"parked|floating|hanging|stuck|wedged|crammed|squashed|hiding|blocking|covering)\b"),
+        r"parked|floating|hanging|stuck|wedged|crammed|squashed|hiding|blocking|covering)\b|"
+        # 'sat in the middle like that it hides the telly'
+        + _SO + r"(?:sat|stood|sitting|standing|lying|perched|stuck|parked) [\w' ]{0,40}?\blike "
+        r"(?:that|this)\b"),
     # 'at the moment ...'
     "how things are now": (
         _SO + r"(?:at the moment|right now|currently|at present|as it is|at the minute)\b"),
@@ -1103,6 +1124,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _nothing_on_the_other_side(t, clause, out)
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
+    out = _now_in_complaints(t, clauses, out)
     out = [w for wish in out for w in _corner_apiece(wish)]
     out = [_on_nothing(w, everything) for w in out]
     out += _each(t, clauses, groups, out)
@@ -1119,6 +1141,20 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _converses(out)
     _other_ends(out)
     return _that_end(_one_and_the_other(out))
+
+
+def _now_in_complaints(t: str, clauses: list[Clause], wishes: list[Wish]) -> list[Wish]:
+    """A complaint of how far or near a thing stands says where it stands now too ('the
+    hairbrush is too far from me *at the end*'): that region is not asked for."""
+    out = []
+    for w in wishes:
+        clause = next((c for c in clauses if c.start <= w.span[0] < c.end), None)
+        if clause is not None and w.kind in REGION_KINDS and w.kind != "reach" and any(
+                o is not w and o.objects == w.objects and clause.start <= o.span[0] <= w.span[0]
+                and re.search(_TOO, o.text) for o in wishes):
+            continue
+        out.append(w)
+    return out
 
 
 def _one_line(t: str, wishes: list[Wish]) -> list[Wish]:
@@ -1528,7 +1564,8 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
         for m in re.finditer(r"(?:" + pattern + r")\b", before):
             if best is None or m.start() > best[0]:
                 best = (m.start(), kind, {k: v for k, v in m.groupdict().items() if v})
-    for m in re.finditer(r"\bthe (?P<side>left|right)(?:[ -]hand)? end\b", before):  # its
+    for m in re.finditer(r"\bthe (?:(?:table|desk)'s |(?:\w+ )?(?:table|desk)'s )?(?P<side>left|"
+                         r"right)(?:[ -]hand)? end\b", before):  # its
         if best is None or m.start() > best[0]:  # subject: 'the left end is for my laptop'
             best = (m.start(), "end", {"side": m.group("side")})
     for m in re.finditer(r"\bthe (?P<side>left|right|back|front)(?:[ -]hand)? half\b", before):
@@ -1538,6 +1575,12 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
                          r"(?P<part>third|quarter)\b", before):  # 'could the left third be
         if best is None or m.start() > best[0]:  # kept completely empty'
             best = (m.start(), "fraction", {"fside": m.group("side"), "part": m.group("part")})
+    for m in re.finditer(r"\b(?:off|by|near|beside|next to|at|in|round|around) the (?:(?:table|"
+                         r"desk)'s )?(?P<fb>back|front|far|near)[ -]?(?P<lr>left|right)?"
+                         r"(?:[ -]hand)?"
+                         r" corner\b", before):  # 'my bookshelf stands just off the back left
+        if best is None or m.start() > best[0]:  # corner of the desk'
+            best = (m.start(), "corner", {k: v for k, v in m.groupdict().items() if v})
     return (best[1], best[2], best[0]) if best else None
 
 
@@ -2198,7 +2241,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     fill = re.match(r"\s*(?:(?:not|n't|never|don't|do not|shouldn't|should not|mustn't|"
                     r"isn't|aren't|won't|rather than|instead of|go|goes)\s+)*" + _FILL, rest)
     at = g.end + fill.end()
-    said = r"(?:\s*(?:in|on|over|up))?\s*there\b(?:\s+(?:too|as well))?"
+    said = (r"(?:(?:\s*(?:in|on|over|up))?\s*there\b|\s*(?:in|at|on|into|to) (?:that|this|the "
+            r"same) (?:spot|place|area|corner|end|bit|space|gap|part)\b)(?:\s+(?:too|as well))?")
     inside, after = re.search(said, t[g.end:at]), re.match(said, t[at:clause.end])
     stop = g.end + inside.end() if inside else at + after.end() if after else None
     if stop is not None and not _spatial_after(t, stop):  # 'the vase can go there too'
@@ -2349,7 +2393,7 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
         return wish
     named = _last_region(t[:g.start])
     if named is not None and (last_wish is None or named[2] >= last_wish.span[1]) and (
-            previous is None or named[2] >= previous.end):
+            previous is None or named[2] >= previous.end or not holder):
         kind, detail, _at = named  # 'the daylight falls on the left end, so the palette
         # over there': the region said last, though no wish placed anything in it
         wish = Wish(kind, list(g.objects), t[g.start:stop].strip(), (g.start, stop),
@@ -2358,6 +2402,16 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
         return wish
     if previous is None:
         return None
+    for pattern, kind, binary in SPATIAL:  # 'a spot just in front of where the magazines
+        # are stacked ... the candles can go in that spot': that place by the same thing
+        if binary and kind in ("front", "behind", "left", "right", "next") and not holder and \
+                re.search(r"(?<![\w'])(?:" + pattern + r")\s+(?:where\s+)?(?:" + _DET + r"\s+)*$",
+                          t[:previous.start]):
+            by = [n for n in previous.objects if n not in g.objects]
+            if any(w.kind == "stack" and set(w.objects) == set(by) for w in earlier):
+                by = by[:1]  # a pile: by its bottom
+            return _finish(Wish(kind, list(g.objects), t[g.start:stop].strip(), (g.start, stop),
+                                targets=by, negated=_is_negated(g.start, negated)), sizes)
     wish = Wish("on", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
                 targets=[n for n in previous.objects if n not in g.objects],
                 negated=_is_negated(g.start, negated))

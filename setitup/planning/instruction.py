@@ -61,11 +61,12 @@ def normalise(text: str) -> str:
                r"on|to|into|onto|by|near|towards?) (?=(?:middle|centre|center|other side|other end|"
                r"left|right|back|front|rear|far (?:left|right|end|side|edge|corner|back)|near "
                r"(?:side|end|edge)|end|corner|edge|side)\b)"
-               r"(?!(?:front|back) of\b|(?:left|right|front|back|side|end) to\b|(?:left|right)"
+               r"(?!(?:left|right|front|back|side|end) to\b|(?:left|right)"
                r"(?:[ -]hand)? (?:hand|handed)\b|back (?:in|on|at|to|up|down|out|away)\b|"
                r"(?:left|right|back|front|side|end|edge|corner)(?:'s|s)\b)",
-               lambda m: m.group(0) if m.group("from") and m.group("p") in ("to", "by") else
-               m.group(0) + "the ", t)
+               lambda m: m.group(0) if (m.group("from") and m.group("p") in ("to", "by")) or (
+                   m.group("p") == "in" and re.match(r"(?:front|back) of\b", t[m.end():]))
+               else m.group(0) + "the ", t)
     # 'its' typed for 'it's' where no noun of its follows ('so its within 50cm', 'its family
     # style'); 'its own', 'its left' stay possessive
     t = re.sub(r"\bits (?=(?:within|on|in|at|next|near|beside|behind|too|not|so|really|just|"

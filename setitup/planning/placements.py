@@ -308,6 +308,9 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
                                                                   "together", seat)
     if kind == "relation":  # asked by name: itself (the request model's ``relations``)
         return [_rel(wish.detail["relation"], *a)]
+    if kind == "row" and wish.detail.get("lvl"):  # 'level with each other': the same depth,
+        # in no order said
+        return [_rel("horizontally_aligned", x, y) for x, y in pairwise(a)]
     if kind in ("sorted", "sorted_descending", "row", "together") and len(a) >= 2:
         return _row(a, kind, seat)
     if kind == "apart":

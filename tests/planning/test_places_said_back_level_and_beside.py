@@ -1,0 +1,167 @@
+"""Places said once and pointed back to, things said level, things beside others said in
+many ways (heldout8's and kinds11's kinds of language; each test writes its own request)."""
+
+from setitup import api
+from setitup.planning.instruction import normalise
+from setitup.registry import get_registry
+
+
+def plan(family: str, text: str, names: list[str] | None = None):
+    if names is None:
+        _, names = get_registry().family(family).default_request()
+    return api.plan(family, text, names)
+
+
+def texts(relations) -> set[str]:
+    return {str(g) for g in relations}
+
+
+def test_a_colon_says_where_the_thing_its_clause_named_goes():
+    p = plan("dressing", "The watch was my grandad's and I want it to stand out: right in the "
+                         "middle, in front of the mirror.")
+    assert {"centered_table(watch)", "in_front_of(watch, mirror)"} <= texts(p.explicit)
+
+
+def test_there_points_back_to_a_region_said_though_nothing_was_placed_in_it():
+    p = plan("study", "The afternoon sun hits the right end of my desk, so could the mug go "
+                      "over there?")
+    assert "near_right_edge(mug)" in texts(p.explicit)
+    corner = plan("study", "My printer stands just off the front left corner of the desk. Put "
+                           "the lamp there.")
+    assert {"near_front_edge(lamp)", "near_left_edge(lamp)"} <= texts(corner.explicit)
+
+
+def test_that_spot_points_back_to_a_place_by_a_thing():
+    p = plan("coffee", "There's a gap just behind where the vase stands. The remote can go in "
+                       "that spot.")
+    assert "behind(remote_controller, vase)" in texts(p.explicit)
+
+
+def test_the_furniture_word_is_not_an_object():
+    p = plan("dressing", "The left end of my vanity gets the light, so I'd like the lipstick "
+                         "over there.")
+    assert "on_top_of(lipstick, mirror)" not in texts(p.explicit)
+    assert "near_left_edge(lipstick)" in texts(p.explicit)
+
+
+def test_an_end_gives_way_to_its_half_for_a_thing_with_another_beside_it_there():
+    p = plan("dressing", "Put the hairbrush at the left end, snug against the jewellery box on "
+                         "its right-hand side.")
+    rel = texts(p.explicit)
+    assert "right_of(hairbrush, jewellery_box)" in rel
+    assert "left_half(hairbrush)" in rel and "near_left_edge(hairbrush)" not in rel
+
+
+def test_adjacency_said_many_ways_is_beside():
+    for said in ("snug against", "nestled beside", "butted up to", "hard up against"):
+        p = plan("study", f"Have the mug {said} the lamp, please.")
+        assert any(g.relation in ("left_of", "right_of") and g.objects == ["mug", "lamp"]
+                   for g in p.explicit), said
+    side = plan("study", "Please put the mouse on the left-hand side of the mug.")
+    assert "left_of(mouse, mug)" in texts(side.explicit)
+
+
+def test_the_side_of_an_object_is_beside_it_not_the_tables_half():
+    p = plan("study", "Kindly move the mug to the right side of the laptop.")
+    assert "right_of(mug, laptop)" in texts(p.explicit)
+    assert "right_half(laptop)" not in texts(p.explicit)
+
+
+def test_a_new_sentences_it_is_the_last_sentences_subject():
+    p = plan("study", "These days the mug just holds the pens for the laptop. Can it live "
+                      "behind the monitor?")
+    assert "behind(mug, monitor)" in texts(p.explicit)
+
+
+def test_where_a_thing_stands_now_is_no_wish():
+    p = plan("study", "The lamp is standing right in front of the monitor. Kindly shift it to "
+                      "the left of the monitor.")
+    assert "in_front_of(lamp, monitor)" not in texts(p.explicit)
+    assert "left_of(lamp, monitor)" in texts(p.explicit)
+
+
+def test_things_said_level_keep_their_order_and_their_centres_are_judged():
+    p = plan("dining", "Could everything sit on one straight line across, their middles all "
+                       "level?", ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1",
+                                  "glass_1"])
+    rel = texts(p.relations)
+    assert "left_of(napkin_1, serving_plate_1)" in rel  # the family's order stays
+    assert "on_top_of(fork_1, napkin_1)" in rel
+    level = [w for w in p.wishes if w.kind == "row" and w.detail.get("lvl")]
+    assert level and set(level[0].objects) >= {"glass_1", "serving_plate_1"}
+    two = plan("dining", "Put the two glasses level with each other.", [
+        "serving_plate_1", "glass_1", "serving_plate_2", "glass_2"])
+    assert "horizontally_aligned(glass_1, glass_2)" in texts(two.explicit)
+    assert not {"left_of(glass_1, glass_2)", "left_of(glass_2, glass_1)"} & texts(two.explicit)
+
+
+def test_each_thing_against_its_own_dish_is_placed_as_that_diner_sees_it():
+    p = plan("dining", "Please the glasses, each one put straight behind its own plate.", [
+        "serving_plate_1", "glass_1", "serving_plate_2", "glass_2"])
+    assert {"behind(glass_1, serving_plate_1)", "in_front_of(glass_2, serving_plate_2)"} <= \
+        texts(p.explicit)
+    judged = [w for w in p.wishes if w.kind == "behind"]
+    assert len(judged) == 2 and judged[0].frame != judged[1].frame
+
+
+def test_a_holder_said_clear_has_nothing_on_it():
+    p = plan("coffee", "Guests are bringing cake on the tray, so it needs to be completely "
+                       "clear.")
+    rel = texts(p.relations)
+    assert "not_on_top_of(keys, tray)" in rel and "on_top_of(keys, tray)" not in rel
+
+
+def test_the_outside_of_a_thing_is_further_out_than_what_was_put_beside_it():
+    p = plan("dressing", "the brush shud be right by the palette, lipstick can go on the "
+                         "outside of it")
+    (w,) = [w for w in p.wishes if w.kind == "beyond"]
+    assert set(w.targets) == {"palette", "makeup_brush"}
+    assert "on_top_of(lipstick, palette)" not in texts(p.explicit)
+
+
+def test_further_out_than_the_last_of_a_row_is_the_rows_new_end():
+    p = plan("dining", "Could the knife go at the end of the row, further out than the glass?",
+             ["serving_plate_1", "knife_1", "spoon_1", "glass_1"])
+    rel = texts(p.relations)
+    assert "right_of(knife_1, glass_1)" in rel
+    assert "right_of(glass_1, knife_1)" not in rel
+
+
+def test_the_whole_lot_is_the_things_just_named():
+    p = plan("coffee", "Push the vase and both candles back to the far edge. Keep the whole lot "
+                       "together.")
+    (w,) = [w for w in p.wishes if w.kind == "together"]
+    assert set(w.objects) == {"vase", "candle_1", "candle_2"}
+
+
+def test_articles_left_out_before_a_place_are_read_as_if_said():
+    assert normalise("medium on other side, at left end of table") == \
+        " medium on the other side, at the left end of the table "
+    for fixed in ("in front of the plate", "side by side", "from left to right", "end to end"):
+        assert normalise(fixed) == f" {fixed} "
+
+
+def test_the_one_in_the_middle_of_two_flanking_it_stands_between_them():
+    p = plan("dressing", "the big perfume in middle, small one on one side of it and medium on "
+                         "other side")
+    rel = texts(p.relations)
+    assert "between(perfume_large, perfume_small, perfume_medium)" in rel
+    assert "centered_table(perfume_large)" not in rel
+
+
+def test_a_strip_along_an_edge_runs_the_whole_edge():
+    p = plan("dressing", "please leave a strip about 20 cm deep along the front with nothing "
+                         "in it")
+    (w,) = [w for w in p.wishes if w.kind == "clear_region"]
+    assert w.detail["at"] == "front" and w.detail["whole"] == "length"
+
+
+def test_a_thing_sitting_on_top_of_a_pile_is_on_its_top():
+    p = plan("coffee", "I'd love a pile of magazines with the candle sitting on top.")
+    assert "on_top_of(candle_1, magazine_4)" in texts(p.explicit)
+
+
+def test_the_other_side_of_a_thing_is_the_side_the_family_does_not_use():
+    p = plan("dining", "In my family the napkin is going on other side of plate.",
+             ["serving_plate_1", "napkin_1", "fork_1", "knife_1"])
+    assert "right_of(napkin_1, serving_plate_1)" in texts(p.explicit)
