@@ -386,6 +386,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
         r"going(?= (?:on|in|at|to the|into|onto|next|beside|behind|by|under|over|in front)\b)|" \
+        r"(?:forwards?|over|across|along)(?= (?:to|into|onto) the\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
         r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b| (?:down|up|along|over|across) " \
@@ -523,7 +524,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             mentions[i] = Group(g.start, g.end + carried.end(), g.objects, t[g.start:g.end +
                                                                             carried.end()])
     for m in re.finditer(r"\b(?:everything(?: else)?|(?:every|each) (?:single )?(?:piece|item|"
-                         r"thing|object)(?! of\b)|(?:the )?other (?:items|things|objects|"
+                         r"thing|object)(?! of\b)|the whole (?:thing|group|set|bunch|row|line|"
+                         r"stack|pile)|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|(?:the )?rest|things|stuff|anything|"
                          r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
@@ -565,7 +567,8 @@ def _the_lot(t: str, m: re.Match, mentions: list[Group], everything: list[str]) 
     """What 'the whole lot' names: the several things just named, in this sentence or the
     one before ('shove the vase and both candles back ... push the whole lot back'), else
     everything."""
-    if not re.fullmatch(r"(?:the )?(?:whole )?lot", m.group(0)):
+    if not re.fullmatch(r"(?:the )?(?:whole )?(?:lot|thing|group|set|bunch|row|line|stack|pile)",
+                        m.group(0)):
         return list(everything)
     ends = [e.end() for e in re.finditer(r"[.!?]", t[:m.start()])]
     since = ends[-2] if len(ends) >= 2 else 0
@@ -768,8 +771,9 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         if main and len(main) < len(pool) and not _subordinate(t, at):
             pool = main  # 'the watch goes on last, once the perfume is done. put *it* ...':
             # the watch, not what a clause of time or reason spoke of
-        if re.fullmatch(r"\s*it", said):  # 'both candles in front of *it*': one thing
-            pool = [g for g in pool if len(g.objects) == 1] or [
+        if re.fullmatch(r"\s*it", said):  # 'both candles in front of *it*': one thing, or
+            # one group said as one ('the perfume line ... bring it forward')
+            pool = [g for g in pool if len(g.objects) == 1 or g.text.endswith(GROUP_NOUNS)] or [
                 g for g in before if len(g.objects) == 1] or pool
         if re.fullmatch(r"\s*(?:them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|"
                         r"line)|their \S+)",
@@ -818,6 +822,12 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             start = whole.start()
         out.append(Group(start, stop, names, t[start:stop].strip()))
     return sorted(out, key=lambda g: g.start)
+
+
+#: Words for several things of a kind together, said after the kind ('the magazine stack',
+#: 'the perfume line'): the kind's things, picked up again as one by 'it'.
+GROUP_NOUNS = ("stack", "pile", "heap", "line", "row", "lineup", "set", "combo", "collection",
+               "cluster", "bunch", "lot", "group")
 
 
 def _subject_first(t: str, at: int, pool: list[Group], last: Group) -> Group:
@@ -1020,6 +1030,12 @@ MISHAP_KINDS: dict[str, str] = {
         # 'sat in the middle like that it hides the telly'
         + _SO + r"(?:sat|stood|sitting|standing|lying|perched|stuck|parked) [\w' ]{0,40}?\blike "
         r"(?:that|this)\b"),
+    # 'the perfume line beside the mirror is a faff to reach': how hard it is to get at
+    "what is hard to reach": (
+        _SO + r"(?:the|my|our|that|this) [\w' ]{0,40}?\b(?:is|are|'s|'re) (?:a (?:real |bit of a |"
+        r"total |right )?(?:faff|pain|nuisance|hassle|bother|stretch|struggle|chore)|(?:so |too |"
+        r"really |a bit |quite )?(?:hard|awkward|difficult|tricky|annoying|impossible)) to "
+        r"(?:reach|get to|grab|get at|see|use)\b"),
     # 'at the moment ...'
     "how things are now": (
         _SO + r"(?:at the moment|right now|currently|at present|as it is|at the minute)\b"),
@@ -2392,7 +2408,10 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
         wish.detail["there"] = last_wish.text
         return wish
     named = _last_region(t[:g.start])
-    if named is not None and (last_wish is None or named[2] >= last_wish.span[1]) and (
+    refused = re.search(r"\b(?:don't|do not|never|not|no|nothing|anything)\b(?:\s+\w+){0,3}\s*$",
+                        t[max(0, g.start - 30):g.end])  # "don't put anything there": kept clear
+    if named is not None and refused is None and (
+            last_wish is None or named[2] >= last_wish.span[1]) and (
             previous is None or named[2] >= previous.end or not holder):
         kind, detail, _at = named  # 'the daylight falls on the left end, so the palette
         # over there': the region said last, though no wish placed anything in it

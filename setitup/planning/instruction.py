@@ -55,6 +55,9 @@ def normalise(text: str) -> str:
     # the article a learner leaves out before the furniture ('the left side of desk', 'put
     # it on table'): one way of saying it for the grammar
     t = re.sub(r"\b(of|on|at|to|from|off|onto|across) (table|desk)\b", r"\1 the \2", t)
+    # 'the table's right end', 'the desk's front edge': one way of saying a part of it
+    t = re.sub(r"\bthe (table|desk)'s (left|right|front|back|far|near)((?:[ -]hand)?) (end|edge|"
+               r"side|corner|half)\b", r"the \2\3 \4 of the \1", t)
     # and before a place on it ('the big bottle in middle', 'medium on other side', 'at
     # left end'), not in a fixed phrase ('in front of', 'from left to right', 'end to end')
     t = re.sub(r"(?<![\w'])(?:(?P<from>left|right|front|back|side|end|top|bottom) )?(?P<p>in|at|"

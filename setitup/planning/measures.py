@@ -393,30 +393,46 @@ def read_room_between(t: str, clauses: list[Clause], groups: list[Group],
 #: 60 cm long and 20 cm deep', 'about 40 cm square').
 _PATCH = (r"\b(?:(?P<verb>keep|leave|clear|give me|make|need|want|have)\s+(?:\w+\s+){0,2}?)?(?:an? "
           r"|some |the )?(?P<clear>(?:empty|clear|free|bare|open)\s+)?(?:bit|patch|space|area|"
-          r"spot|strip|square|rectangle|zone|stretch|section)\b(?:\s+of\s+(?:the\s+)?(?:\w+\s+)?"
+          r"spot|strip|square|rectangle|zone|stretch|section|band|lane|runner)\b(?:\s+of\s+"
+          r"(?:the\s+)?(?:\w+\s+)?"
           r"(?:table|desk))?")
 _PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very )?(?P<c>centre|center|middle)|along (?:the |my )?"
              r"(?P<e>front|back|near|far)(?: edge| side)?(?! of (?!the (?:\w+ )?(?:table|desk)))|"
-             r"at the (?P<e2>front|back)\b|in front of (?P<me>me|us)|(?:at|on) the (?P<lr>left|"
-             r"right)(?:[ -]hand)? end)")
+             r"at the (?P<e2>front|back)\b|in front of (?P<me>me|us)|(?:(?:at|on) the|along "
+             r"(?:the |my )?)(?P<lr>left|right)(?:[ -]hand)? (?:end|edge|side))")
 _DIMENSION = r"\s*(?P<dim>across|wide|long|deep|square|by|x)\b"
 
 
-def read_patch(t: str, everything: list[str]) -> list[Wish]:
+#: What keeps things off a patch said just before: '(,) and keep everything off it', '. Please
+#: keep both our settings completely off it'.
+_OFF_IT = (r"\s*[,.;!?]?\s*(?:and\s+)?(?:please\s+)?(?:keep|leave|get)\s+(?:[\w']+\s+){0,4}?"
+           r"(?:completely\s+|well\s+|totally\s+)?off(?: of)?\s+it\b")
+
+
+def read_patch(t: str, everything: list[str], groups: list | None = None) -> list[Wish]:
     """Patches kept clear with their size (``clear_region``, region ``patch``, judged and
     pulled: ``wishes._patch``): 'i need an empty bit in the centre of the desk, at least
     50cm across and 30cm deep, nothing in it', 'keep a strip along the front edge clear -
     about 60 cm long and 20 cm deep'. The first size is across the table (or both, said
-    'square' or alone), the second front to back; 'deep' says front to back."""
+    'square' or alone), the second front to back; 'deep' says front to back. A strip or band
+    said with one size runs the whole table ('a strip about 20 cm deep along the front', 'a
+    band 40 cm wide running front to back down the middle', 'a runner 50 cm wide along the
+    centre, end to end'); 'keep the creams out of a strip ...' keeps those things out."""
     out: list[Wish] = []
     for sentence in re.finditer(r"[^.!?]+", t):
         text, base = sentence.group(0), sentence.start()
         area = re.search(_PATCH, text)
         if area is None:
             continue
+        # 'there's a runner 50 cm wide along the centre ... Please keep our settings off it.'
+        later = re.match(_OFF_IT, t[sentence.end():])
+        if later:
+            text = text + t[sentence.end():sentence.end() + later.end()]
         rest = text[area.end():]
         kept = area.group("clear") or area.group("verb") == "clear" or re.search(
-            r"\b(?:clear|free|empty|bare)\b|nothing (?:at all )?(?:in|on) it", rest)
+            r"\b(?:clear|free|empty|bare)\b|nothing (?:at all )?(?:in|on) it|\boff (?:of )?it\b",
+            rest) or re.search(r"\bout of (?:an? |the |this |that )?(?:\w+\s+){0,2}$",
+                               text[:area.start()])
         sizes = []
         for m in re.finditer(measure_pattern(), rest):
             value = metres(m)
@@ -442,11 +458,20 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
                 "near": "front", "far": "back"}.get(where.group("e") or "", where.group("e")
                                                     or where.group("e2")) or "centre")
         whole = None
-        if re.search(r"\b(?:strip|band|stretch)\b", area.group(0)) and (width is None) != (
-                depth is None) and where is not None and at != "centre":
+        one = (width is None) != (depth is None)
+        if re.search(r"\b(?:strip|band|stretch|lane|runner)\b", area.group(0)) and one and \
+                where is not None and at != "centre":
             # 'a strip about 20 cm deep along the front': one size said, the strip runs the
             # whole edge
             whole = "length" if at in ("front", "back") else "depth"
+        elif re.search(r"\b(?:strip|band|lane|runner)\b", area.group(0)) and one:
+            runs = re.search(r"\b(?P<d>front to back|back to front)\b|\b(?P<l>end to end|left to "
+                             r"right|side to side|along the (?:centre|center|middle)|down the "
+                             r"(?:middle|centre|center))\b", text)
+            if runs is not None:  # a band across the middle: the size said is its width
+                at, whole = "centre", "depth" if runs.group("d") else "length"
+                size = width if width is not None else depth
+                width, depth = (size, None) if whole == "depth" else (None, size)
         width = width if width is not None else depth
         depth = depth if depth is not None else width
         stop = area.end() + max(end for *_s, end in sizes[:2])
@@ -454,11 +479,28 @@ def read_patch(t: str, everything: list[str]) -> list[Wish]:
                          r"(?:clear|free|empty)\b", text[stop:])
         if tail:
             stop += tail.end()
+        runs = (r"(?:,?\s+(?:running |going |that runs )?(?:front to back|back to front|end to "
+                r"end|left to right|side to side))?")
         after = re.match(r"(?:\s+" + _PATCH_AT + r"(?: of the (?:\w+ )?(?:table|desk))?)?(?:\s+for "
-                         r"(?:(?:my|our|the|a|an|some) \w+|\w+ing))?", text[stop:])
+                         r"(?:(?:my|our|the|a|an|some) \w+|\w+ing))?" + runs + r"(?:,?\s+(?:down|"
+                         r"along) the (?:middle|centre|center)(?: of the (?:\w+ )?(?:table|"
+                         r"desk))?)?" + runs, text[stop:])
         stop += after.end()
+        off = re.match(r"[\w ,']*?" + _OFF_IT, text[stop:]) if re.search(_OFF_IT, text[stop:]) \
+            else None
+        if off:  # ', and keep everything off it'
+            stop += off.end()
         start = area.start()
-        out.append(Wish("clear_region", list(everything), text[start:stop].strip(),
+        kept_out = re.search(r"\b(?:keep|keeping|leave|move|put|get)\s+(?P<what>.+?)\s+out of\s+"
+                             r"(?:an? |the |this |that )?(?:\w+\s+){0,2}$", text[:area.start()])
+        objects = list(everything)
+        if kept_out is not None and groups:  # 'keep the moisturiser, cleanser and serum out of
+            # a strip ...': those things only
+            a, b = base + kept_out.start("what"), base + kept_out.end("what")
+            named = [n for g in groups if a <= g.start < b for n in g.objects]
+            objects = list(dict.fromkeys(named)) or objects
+            start = kept_out.start()
+        out.append(Wish("clear_region", objects, text[start:stop].strip(),
                         (base + start, base + stop),
                         detail={"region": "patch", "at": at, "width": round(width, 4),
                                 "depth": round(depth, 4), **({"whole": whole} if whole else {}),

@@ -742,8 +742,10 @@ class ObjectIndex:
                 if follow and follow.group(1) in (*active().forms, *(
                         f[:-1] for f in active().forms if f.endswith("s"))):
                     end = m.end() + follow.end()  # the form noun, singular, after 'every'
-            if follow and follow.group(1) in active().forms and names:
-                # 'the perfume bottles': the form noun makes the word before it plural
+            if follow and (follow.group(1) in active().forms or follow.group(1) in
+                           grammar.GROUP_NOUNS) and names:
+                # 'the perfume bottles', 'the magazine stack', 'the perfume line': the form
+                # noun or group word makes the word before it plural
                 end, phrase = m.end() + follow.end(), phrase + "s"
             elif follow and names and end == m.end() and follow.group(1) in {
                     f[:-2] if f.endswith("xes") else f[:-1] for f in active().forms
@@ -904,7 +906,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             w.detail = {k: v for k, v in said.detail.items()}
     grammar.moved_to_where(t, wishes)  # 'pull it forward so it's within a foot of the front'
     wishes += grammar.kept_piles(groups, wishes)  # 'keep the pile within 2 feet of me'
-    patches = measures.read_patch(t, everything)
+    patches = measures.read_patch(t, everything, groups)
     wishes += measures.read_touching(t, groups, wishes)
     wishes += measures.read_room_round(t, groups, everything, wishes)
     wishes = [w for w in wishes if not any(p.span[0] <= w.span[0] < p.span[1]

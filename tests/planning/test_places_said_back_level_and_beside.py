@@ -165,3 +165,26 @@ def test_the_other_side_of_a_thing_is_the_side_the_family_does_not_use():
     p = plan("dining", "In my family the napkin is going on other side of plate.",
              ["serving_plate_1", "napkin_1", "fork_1", "knife_1"])
     assert "right_of(napkin_1, serving_plate_1)" in texts(p.explicit)
+
+
+def test_there_after_a_refusal_keeps_the_region_clear_and_places_nothing_in_it():
+    p = plan("study", "My cat sleeps on the left end of the desk, so don't put anything there.")
+    assert not [w for w in p.wishes if w.kind == "end"]
+    assert [w for w in p.wishes if w.kind == "clear_region"]
+
+
+def test_a_band_down_the_middle_or_things_kept_out_of_a_strip():
+    band = plan("coffee", "Please keep a band about 40 cm wide running front to back down the "
+                          "middle, and keep everything off it.")
+    (w,) = [w for w in band.wishes if w.kind == "clear_region"]
+    assert (w.detail["at"], w.detail["whole"]) == ("centre", "depth")
+    some = plan("dressing", "Keep the serum and cleanser out of a strip about 30 cm wide along "
+                            "the left edge.")
+    (w,) = [w for w in some.wishes if w.kind == "clear_region"]
+    assert set(w.objects) == {"serum", "cleanser"} and w.detail["at"] == "left"
+
+
+def test_a_group_word_after_a_kind_names_all_of_it_and_it_picks_it_up():
+    p = plan("dressing", "The perfume line is a faff to reach. Could you bring it forward to the "
+                         "front of the table?")
+    assert {f"front_half(perfume_{s})" for s in ("small", "medium", "large")} <= texts(p.explicit)

@@ -221,7 +221,10 @@ def test_a_user_who_sits_at_an_end_has_what_is_placed_by_them_there():
                  "keyboard and mouse want to be down that end, in front of me.", STUDY)
     (end,) = wishes(p, "end")
     assert end.detail["side"] == "right" and not p.warnings
-    assert ("near_right_edge", "keyboard") in {(g.relation, g.objects[0]) for g in p.explicit}
+    # the keyboard and the mouse beside it go as one: to that half, the wish's own check and
+    # term taking them to the end
+    assert {("right_half", "keyboard"), ("right_half", "mouse")} <= {
+        (g.relation, g.objects[0]) for g in p.explicit}
     p = api.plan("study", "put the mug in front of me", STUDY)  # no end said: the middle
     assert ("central_column", "mug") in {(g.relation, g.objects[0]) for g in p.explicit}
 
