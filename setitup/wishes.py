@@ -307,6 +307,10 @@ def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
                   f"{_fmt(float(w.detail.get('depth', 0)))} at the {at} ({said})"
 
 
+#: The footprint gap a thing said to be snug against another leaves at most (table units,
+#: about 2.5 cm at the default scale).
+SNUG = 0.08
+
 #: How far apart the centres of things said to be level may stand front to back (table
 #: units, about 1.5 cm at the default scale).
 LEVEL = 0.05
@@ -566,8 +570,10 @@ def _clock(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def _next(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Beside it: a footprint gap within ``NEAR``, or within ``SNUG`` where it was said to
+    be snug against it ('hard up against', 'butted up to', 'cosied up next to')."""
     gap = s.gap(x, y)
-    return gap <= s.near, f"gap {_fmt(gap)}"
+    return gap <= (SNUG if w.detail.get("snug") else s.near), f"gap {_fmt(gap)}"
 
 
 def _beside(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:

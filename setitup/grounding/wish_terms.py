@@ -331,7 +331,10 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
         elif kind in ("next", "away") and len(w.targets) == len(w.objects):
             for o, t in zip(w.objects, w.targets, strict=True):
                 if kind == "next":
-                    out.append(DistanceTerm(index[o], index[t], at_most=max(0.0, near - AIM)))
+                    from setitup.wishes import SNUG
+
+                    bound = SNUG if detail.get("snug") else near
+                    out.append(DistanceTerm(index[o], index[t], at_most=max(0.0, bound - AIM)))
                 else:
                     least = near if detail.get("asked") == "next" else 2 * near
                     out.append(DistanceTerm(index[o], index[t], at_least=least + AIM))

@@ -78,6 +78,12 @@ def _level_rows(u: Understanding, scene: Scene) -> None:
                                                             for o in g.objects) > 0.1)]
 
 
+#: The table edges a thing asked into the middle leaves: what follows it leaves them too.
+_LEAVES = {"centered_table": ("front", "back", "left", "right"),
+           "central_row": ("front", "back"), "on_horizontal_centreline": ("front", "back"),
+           "central_column": ("left", "right"), "on_vertical_centreline": ("left", "right")}
+
+
 #: The share of a thing's top that what stands on it may cover (their footprints' areas
 #: together): more than this does not pack without overhanging it.
 _ROOM_ON = 0.8
@@ -516,7 +522,9 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     tied = [{o for g in p.relations for o in g.objects} for w, p in
             zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
     wholes = [set(w.objects) for w in u._wishes if w.detail.get("whole")]
-    relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes)
+    left = {e for g in explicit if set(g.objects) & moved for e in _LEAVES.get(g.relation, ())}
+    relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
+                         left)
     level = [set(w.objects) for w in u._wishes if w.kind == "row" and w.detail.get("lvl")]
     relations = among(relations, [set(w.objects) for w in u._wishes
                                   if w.kind in ARRANGES_GROUP and len(w.objects) > 1

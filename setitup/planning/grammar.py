@@ -2652,6 +2652,10 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
         wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
+    if wish.kind in ("next", "left", "right") and re.search(
+            r"\b(?:snug|snugly|hard up|butted|butting|cosied|cozied|nestled|snuggled|right up|"
+            r"flush|tight|tightly|touching)\b", wish.text):  # 'hard up against it': snug
+        wish.detail["snug"] = "yes"
     if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
         wish.kind, wish.detail["from"] = "end", "opposite"
     if wish.kind == "half" and wish.detail.get("half") in ("across", "up"):  # 'halfway across'

@@ -588,14 +588,16 @@ def placed_objects(wish: Wish) -> list[str]:
 
 
 def override(defaults: list[GroundRelation], moved: set[str],
-             tied: list[set[str]] = (), wholes: list[set[str]] = ()) -> list[GroundRelation]:
+             tied: list[set[str]] = (), wholes: list[set[str]] = (),
+             left_edges: set[str] = frozenset()) -> list[GroundRelation]:
     """The family's relations without those that place a ``moved`` object: every relation
     naming it, except those where it is only the reference others are placed against, and
     not where the others are what a wish places it by (the cake put between the cups no
     longer has a cup beside it: ``tied`` are the objects of each wish's relations), and not
     where the other object stands on something that stays (it stays there with it); a pile
     a wish moves whole keeps its stacking, and a group a wish sends somewhere whole
-    (``wholes``: a place setting down one end) keeps the family's ties among its things."""
+    (``wholes``: a place setting down one end) keeps the family's ties among its things;
+    what follows a moved thing leaves the edges ``left_edges`` it was asked away from."""
     # What stands on something that stays keeps standing there: it does not follow a moved
     # object it was only placed beside (the keys stay on the tray when the remote goes).
     held = {g.objects[0] for g in defaults if g.relation == "on_top_of"
@@ -630,7 +632,9 @@ def override(defaults: list[GroundRelation], moved: set[str],
         if not more:
             break
         followers |= more
-    out = [g for g in out if not (set(g.objects) <= followers and g.relation in _FOLLOWS_AWAY)]
+    away = _FOLLOWS_AWAY | {f"near_{e}_edge" for e in left_edges}  # (and the edges a moved
+    # thing was asked away from: the serving plate sent to the middle takes its glass along)
+    out = [g for g in out if not (set(g.objects) <= followers and g.relation in away)]
     return list({g.key(): g for g in out}.values())
 
 

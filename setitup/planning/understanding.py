@@ -829,6 +829,17 @@ def _spatial_typos(t: str, index: ObjectIndex) -> str:
         return next((w for w in (*_PLACE_WORDS, *_SHORT_WORDS) if w in turns), word)
 
     t = re.sub(r"\b[a-z]+\b", swapped, t)
+    names = [w for w in index.terms if " " not in w and len(w) >= 5]
+
+    def dropped(m: re.Match) -> str:  # a letter left out of an object's name ('monitr')
+        word = m.group(0)
+        if word in known or len(word) < 4:
+            return word
+        close = [w for w in names if len(w) == len(word) + 1 and any(
+            w[:i] + w[i + 1:] == word for i in range(1, len(w)))]
+        return close[0] if len(close) == 1 else word
+
+    t = re.sub(r"\b[a-z]+\b", dropped, t)
     return _changed_letters(t, index, known)
 
 

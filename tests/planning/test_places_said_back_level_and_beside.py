@@ -188,3 +188,29 @@ def test_a_group_word_after_a_kind_names_all_of_it_and_it_picks_it_up():
     p = plan("dressing", "The perfume line is a faff to reach. Could you bring it forward to the "
                          "front of the table?")
     assert {f"front_half(perfume_{s})" for s in ("small", "medium", "large")} <= texts(p.explicit)
+
+
+def test_snug_against_is_judged_closer_than_next_to():
+    from setitup.wishes import NEAR, SNUG
+
+    p = plan("study", "Have the mug hard up against the lamp.")
+    (w,) = [w for w in p.wishes if w.kind == "next"]
+    assert w.detail.get("snug") and SNUG < NEAR
+    (plain,) = [w for w in plan("study", "Have the mug next to the lamp.").wishes
+                if w.kind == "next"]
+    assert not plain.detail.get("snug")
+
+
+def test_what_follows_a_plate_sent_to_the_middle_leaves_its_edge_with_it():
+    p = plan("dining", "Put the serving plate bang in the centre of the table.",
+             ["serving_plate_1", "knife_1", "spoon_1", "glass_1"])
+    rel = texts(p.relations)
+    assert "centered_table(serving_plate_1)" in rel
+    assert "near_front_edge(glass_1)" not in rel and "right_of(knife_1, serving_plate_1)" in rel
+
+
+def test_an_objects_name_with_a_letter_left_out_is_still_its_name():
+    p = plan("study", "pls move monitr to right end of desk")
+    assert "near_right_edge(monitor)" in texts(p.explicit)
+    house = plan("study", "my house is cold, put the mug at the left end")  # not the mouse
+    assert not any("mouse" in g.objects for g in house.explicit)
