@@ -228,6 +228,10 @@ def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     def one(o: str) -> tuple[bool, str]:
         lat, dep = s.seen(o, w.frame)
         ok = into(o, lr, lat, across / 2) and into(o, fb, dep, along / 2)
+        if w.detail.get("flush"):  # 'pushed fully into the corner, touching both edges'
+            gaps = [s.gap_toward(o, _SIDE[side][1] * (right, forward)[_SIDE[side][0]])
+                    for side in (lr, fb) if side is not None]
+            ok = ok and all(g <= FLUSH for g in gaps)
         return ok, f"lateral {_fmt(lat)}, depth {_fmt(dep)}"
 
     return _all(w.objects, one)
@@ -306,6 +310,9 @@ def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return False, f"no clear {_fmt(float(w.detail.get('width', 0)))} x " \
                   f"{_fmt(float(w.detail.get('depth', 0)))} at the {at} ({said})"
 
+
+#: How far from each edge a thing pushed fully into a corner may stand (table units).
+FLUSH = 0.05
 
 #: The footprint gap a thing said to be snug against another leaves at most (table units,
 #: about 2.5 cm at the default scale).

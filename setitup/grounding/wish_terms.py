@@ -340,6 +340,12 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
                     out.append(DistanceTerm(index[o], index[t], at_least=least + AIM))
         elif kind in ("half", "corner", "fraction", "end"):
             out += _regions(w, objs, scene)
+            if kind == "corner" and detail.get("flush"):  # 'touching both edges'
+                from setitup.wishes import EDGES, FLUSH, table_edge
+
+                out += [DistanceTerm(o, edge=EDGES.index(table_edge(side, w.frame)),
+                                     at_most=max(0.0, FLUSH - AIM)) for o in objs
+                        for side in (detail.get("lr"), detail.get("fb")) if side]
         elif kind == "nearest" and objs:
             out += _nearest(w, objs[0], index, stacked)
         elif kind == "clear_region" and detail.get("region") == "patch":

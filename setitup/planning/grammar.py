@@ -1145,6 +1145,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out = [_on_nothing(w, everything) for w in out]
     out += _each(t, clauses, groups, out)
     out += _piles_said(t, groups, out)
+    out += _pile_named(groups, out)
     out += _sequences(t, groups, everything)
     _complete(out)
     _excepted(t, out, groups, everything)
@@ -1314,6 +1315,18 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
         wish.objects = kept
         wish.span = (wish.span[0], named.end)
         wish.text = t[wish.span[0]:named.end].strip()
+
+
+def _pile_named(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
+    """'The magazine pile is floating away from the corner ... push it into the corner': a
+    group named as a pile is one pile, whatever the family would split off it."""
+    out: list[Wish] = []
+    for g in groups:
+        if len(g.objects) >= 2 and re.search(r"\b(?:stack|pile|heap)$", g.text) and not any(
+                w.kind in ("stack", "piles", "apart", "row") and set(g.objects) & set(w.objects)
+                for w in (*wishes, *out)):
+            out.append(Wish("stack", list(g.objects), g.text, (g.start, g.end)))
+    return out
 
 
 def _piles_said(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
@@ -2652,6 +2665,12 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
         wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
+    if wish.kind == "corner" and (re.search(r"\b(?:fully|all the way|right|properly|snugly|"
+                                            r"tight|flush) (?:in|into|in to|up)\b", wish.text)
+                                  or re.search(r"\btouching (?:the )?(?:both |two )?(?:edges|"
+                                               r"sides)\b|\bflush (?:with|against) (?:both|the "
+                                               r"two) (?:edges|sides)\b", rest)):
+        wish.detail["flush"] = "yes"  # 'push it fully into the back left corner'
     if wish.kind in ("next", "left", "right") and re.search(
             r"\b(?:snug|snugly|hard up|butted|butting|cosied|cozied|nestled|snuggled|right up|"
             r"flush|tight|tightly|touching)\b", wish.text):  # 'hard up against it': snug

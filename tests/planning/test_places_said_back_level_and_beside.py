@@ -214,3 +214,15 @@ def test_an_objects_name_with_a_letter_left_out_is_still_its_name():
     assert "near_right_edge(monitor)" in texts(p.explicit)
     house = plan("study", "my house is cold, put the mug at the left end")  # not the mouse
     assert not any("mouse" in g.objects for g in house.explicit)
+
+
+def test_a_group_named_as_a_pile_stays_one_pile_pushed_fully_into_a_corner():
+    p = plan("coffee", "The magazine pile keeps drifting. Push it fully into the front right "
+                       "corner.")
+    rel = texts(p.relations)
+    assert {"on_top_of(magazine_2, magazine_1)", "on_top_of(magazine_4, magazine_3)"} <= rel
+    (corner,) = [w for w in p.wishes if w.kind == "corner"]
+    assert corner.detail.get("flush") and set(corner.objects) >= {"magazine_1", "magazine_4"}
+    loose = plan("coffee", "Put the vase in the front right corner.")
+    (w,) = [w for w in loose.wishes if w.kind == "corner"]
+    assert not w.detail.get("flush")
