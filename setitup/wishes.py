@@ -418,9 +418,11 @@ def _edge(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     edge = w.detail.get("table_edge", "front")
     index = {"left": 0, "right": 1, "front": 2, "back": 3}[edge]
 
+    most = FLUSH if w.detail.get("flush") else s.near  # 'right back against the far edge'
+
     def one(o: str) -> tuple[bool, str]:
         gap = float(s.edge_gaps(o)[index])
-        return gap <= s.near, f"{_fmt(gap)} from the {edge} edge"
+        return gap <= most, f"{_fmt(gap)} from the {edge} edge"
 
     return _all(w.objects, one)
 

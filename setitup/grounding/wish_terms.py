@@ -327,7 +327,10 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += [DistanceTerm(o, edge=e, at_least=least + AIM) for o in objs for e in range(4)]
         elif kind == "edge":
             e = ("left", "right", "front", "back").index(detail.get("table_edge", "front"))
-            out += [DistanceTerm(o, edge=e, at_most=max(0.0, near - AIM)) for o in objs]
+            from setitup.wishes import FLUSH
+
+            most = FLUSH if detail.get("flush") else near  # 'right back against the edge'
+            out += [DistanceTerm(o, edge=e, at_most=max(0.0, most - AIM)) for o in objs]
         elif kind in ("next", "away") and len(w.targets) == len(w.objects):
             for o, t in zip(w.objects, w.targets, strict=True):
                 if kind == "next":

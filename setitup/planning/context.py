@@ -364,7 +364,7 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
 
 #: The regions a group may be sent to whole.
 _MIRROR = {"left": "right", "right": "left"}
-_GROUP_REGIONS = {"end", "half", "corner", "fraction"}
+_GROUP_REGIONS = {"end", "half", "corner", "fraction", "edge"}
 
 
 #: The regions a wish may keep a thing in without moving it from where the family puts it.
@@ -525,11 +525,13 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     left = {e for g in explicit if set(g.objects) & moved for e in _LEAVES.get(g.relation, ())}
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
                          left)
-    level = [set(w.objects) for w in u._wishes if w.kind == "row" and w.detail.get("lvl")]
+    level = [set(w.objects) for w in u._wishes if w.kind == "row" and (
+        w.detail.get("lvl") or w.detail.get("own"))]
     relations = among(relations, [set(w.objects) for w in u._wishes
                                   if w.kind in ARRANGES_GROUP and len(w.objects) > 1
                                   and not any(set(w.objects) <= s for s in level)])
-    # (things said level keep the family's order across: the wish says only their depth)
+    # (things said level, or kept in their own line, keep the family's order across: the
+    # wish says only their depth, or that the line stays)
     relations = along_depth(relations, u._wishes, seat)
     relations = _make_room(relations, explicit, ctx.full_scene, u)
     if u.unwanted:  # together, so that many share the clearest places

@@ -298,7 +298,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:to )?(?:trade|swap|switch|change|exchange) (?:places|positions|spots|sides|over|"
      r"round|around)|(?:the )?other way (?:a)?round|(?:the )?opposite way (?:a)?round", "swap",
      False),
-    (r"(?:in|on|along|into) (?:a|one|the same|a single|one single|their|its) (?:(?:neat|straight|"
+    (r"(?:in|on|along|into) (?:a|one|the same|a single|one single|(?P<own>their|its)) "
+     r"(?:(?:neat|straight|"
      r"tidy|"
      r"single|nice|long|level) )*(?:row|line)(?: (?:running|going) (?:across|left to right|side "
      r"to side))?|lined up|line up|lines up|in line|side by side|"
@@ -393,6 +394,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"the\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|up|" \
         r"too(?! (?:close|near|far|tight)\b)|(?:'s|'re)(?= " + _TOO + r")|" \
+        r"(?:'s|'re)(?= (?:just |right |almost |nearly )?(?:touching|next to|beside|behind|" \
+        r"in front of|up against|against|on top of)\b)|" \
         r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|stood|perched|" \
         r"on the (?:table|desk)(?= (?:in|at|by|near|next|to|beside|towards?|over)\b| on " \
         r"(?!(?:its|their) own\b))|" \
@@ -715,7 +718,9 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 #: the left end', 'the other one on its right'.
 _PRONOUN = (r"\btheir (?:middles|centres|centers|midpoints|mid-points)\b|"
             r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|(?:all|the) (?:three|four|five|3|4|5) "
-            r"of them|it(?!')|them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|line)"
+            r"of them|it(?!')|it(?='s (?:(?:just|right|almost|nearly) )?(?:touching|next to|"
+            r"beside|behind|in front of|up against|against|on top of)\b)|them|they|those|"
+            r"these|(?:the|that|this) (?:pile|stack|heap|row|line)"
             r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
             r"on|at|should|can|could|will|of them|need|stay)\b)|(?:the )?other ones?|the other"
@@ -2132,6 +2137,8 @@ def kept_piles(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
 #: the way (not a place by another thing: 'much closer to me, right behind the palette' is
 #: both a move and a place).
 _WHERE = {"distance", "half", "edge", "end", "corner", "centre", "fraction"}
+#: Places by another thing a move can end at ('till it's touching the monitor').
+_BY = {"next", "front", "behind", "left", "right"}
 
 
 def moved_to_where(t: str, wishes: list[Wish]) -> None:
@@ -2143,8 +2150,23 @@ def moved_to_where(t: str, wishes: list[Wish]) -> None:
         if w.kind != "shift":
             continue
         stop = w.span[1] + len(_sentence(t, w.span[1]))
-        if any(o is not w and o.kind in _WHERE and not o.negated and w.span[1] <= o.span[0]
-               < stop and set(w.objects) <= set(o.objects) and not o.targets and (
+        side = {"away": "front", "forward": "behind", "closer": "behind", "left": "right",
+                "right": "left"}.get(w.detail.get("dir", ""))
+        for o in wishes:  # 'shove the laptop back till it's touching the monitor': it stops
+            # against the monitor on the side it came from (in front of it)
+            if o.kind == "next" and side and w.span[1] <= o.span[0] < stop and \
+                    set(o.objects) == set(w.objects) and len(o.targets) == 1:
+                if side in ("left", "right"):
+                    o.detail["side"] = side
+                else:
+                    o.kind = side
+        if any(o is not w and o.kind in _WHERE and not o.negated and set(w.objects) == set(
+                o.objects) and o.span[1] <= w.span[0] and not o.targets for o in wishes):
+            w.detail["where_said"] = True  # 'shove them back to the far edge ... push the
+            continue  # whole lot back as far as it'll go': the move said again
+        if any(o is not w and (o.kind in _WHERE or o.kind in _BY) and not o.negated and
+               w.span[1] <= o.span[0] < stop and set(w.objects) <= set(o.objects) and (
+                   not o.targets or o.kind in _BY) and (
                    o.kind != "distance" or o.detail.get("edge")) for o in wishes):
             w.detail["where_said"] = True
 
@@ -2665,6 +2687,9 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
         wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
+    if wish.kind == "edge" and re.search(r"\b(?:right|all the way|fully|flush|hard|snug) (?:back|"
+                                         r"up|against|to)\b|\bflush\b", wish.text):
+        wish.detail["flush"] = "yes"  # 'shove the vase right back to the far edge'
     if wish.kind == "corner" and (re.search(r"\b(?:fully|all the way|right|properly|snugly|"
                                             r"tight|flush) (?:in|into|in to|up)\b", wish.text)
                                   or re.search(r"\btouching (?:the )?(?:both |two )?(?:edges|"

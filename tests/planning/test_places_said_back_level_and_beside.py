@@ -226,3 +226,19 @@ def test_a_group_named_as_a_pile_stays_one_pile_pushed_fully_into_a_corner():
     loose = plan("coffee", "Put the vase in the front right corner.")
     (w,) = [w for w in loose.wishes if w.kind == "corner"]
     assert not w.detail.get("flush")
+
+
+def test_a_move_till_it_touches_a_thing_stops_against_it_on_the_side_it_came_from():
+    p = plan("study", "Could you push the mug right back till it's touching the lamp?")
+    assert "in_front_of(mug, lamp)" in texts(p.explicit)
+    (shift,) = [w for w in p.wishes if w.kind == "shift"] or [None]
+    assert shift is None or shift.detail.get("where_said")
+
+
+def test_a_group_kept_in_its_line_right_back_at_an_edge_keeps_the_familys_order():
+    p = plan("coffee", "Shove the vase and both candles right back to the far edge. Keep them "
+                       "in their line.")
+    rel = texts(p.relations)
+    assert {"left_of(candle_1, vase)", "left_of(vase, candle_2)"} <= rel
+    edge = [w for w in p.wishes if w.kind == "edge"]
+    assert edge and edge[0].detail.get("flush")

@@ -258,7 +258,8 @@ def test_right_up_against_an_edge_is_by_it_and_said_not_to_be_is_clear_of_it():
 def test_much_closer_with_a_place_by_a_thing_is_a_move_to_that_place():
     p = api.plan("dressing", "bring the mirror much closer to me, right behind the palette.",
                  DRESSING_ALL)
-    assert wishes(p, "shift") and wishes(p, "behind") and not wishes(p, "reach")
+    # the move is the way there: the place by the palette is judged, not the move besides
+    assert wishes(p, "behind") and not wishes(p, "reach") and not wishes(p, "shift")
 
 
 def test_the_bottles_of_a_dressing_table_are_its_perfumes_and_skincare_once():
