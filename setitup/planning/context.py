@@ -477,7 +477,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             if side is not None:
                 wish.detail["side"] = side
         if wish.kind in _GROUP_REGIONS and len(wish.objects) >= 2 and not wish.negated and any(
-                len(g.objects) == 2 and set(g.objects) <= set(wish.objects)
+                len(g.objects) >= 2 and set(g.objects) <= set(wish.objects)
                 for g in builder.relations):
             # 'my whole place setting down the left end': sent there whole, the family's
             # ties among them (the fork left of the plate) kept

@@ -1146,6 +1146,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         if not inside or all(_target_of(t, g.start) for g in inside):
             out += _elliptic(t, clause, groups, out, negated, sizes, inside, clauses)
     out = _now_in_complaints(t, clauses, out)
+    out = _now_before_a_move(t, clauses, out)
     out = [w for wish in out for w in _corner_apiece(wish)]
     out = [_on_nothing(w, everything) for w in out]
     out += _each(t, clauses, groups, out)
@@ -1163,6 +1164,27 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _converses(out)
     _other_ends(out)
     return _that_end(_one_and_the_other(out))
+
+
+def _now_before_a_move(t: str, clauses: list[Clause], wishes: list[Wish]) -> list[Wish]:
+    """'That knife and spoon row on the right of my plate - can you move it over to the left':
+    a place said with no verb, then the same things moved by a pronoun, is where they are."""
+    def clause_of(w: Wish) -> str:
+        c = next((c for c in clauses if c.start <= w.span[0] < c.end), None)
+        return t[c.start:c.end] if c is not None else ""
+
+    asking = r"\b(?:should|could|can|would|will|want|wanted|need|needs|like|please|pls|let|have|" \
+             r"make|keep|leave|go|goes|sit|sits|stand|stands|be)\b"
+    out = []
+    for i, w in enumerate(wishes):
+        later = next((o for o in wishes[i + 1:] if set(o.objects) == set(w.objects)
+                      and re.match(r"\s*(?:it|them|they|those)\b", o.text)), None)
+        said = clause_of(w)
+        if later is not None and not re.search(_PUT_VERB + "|" + asking, said) and re.search(
+                r"\b(?:move|shift|bring|slide|push|put|take|pop|stick|swap)\b", clause_of(later)):
+            continue
+        out.append(w)
+    return out
 
 
 def _now_in_complaints(t: str, clauses: list[Clause], wishes: list[Wish]) -> list[Wish]:

@@ -242,3 +242,21 @@ def test_a_group_kept_in_its_line_right_back_at_an_edge_keeps_the_familys_order(
     assert {"left_of(candle_1, vase)", "left_of(vase, candle_2)"} <= rel
     edge = [w for w in p.wishes if w.kind == "edge"]
     assert edge and edge[0].detail.get("flush")
+
+
+def test_a_place_said_without_a_verb_before_a_move_of_it_is_where_it_stands_now():
+    p = plan("dining", "im a leftie. that knife and spoon row on the right of my plate - can u "
+                       "move it over to the left side of the plate", [
+                           "serving_plate_1", "knife_1", "spoon_1"])
+    rel = texts(p.explicit)
+    assert "left_of(knife_1, serving_plate_1)" in rel
+    assert "right_of(knife_1, serving_plate_1)" not in rel and not p.warnings[:0]
+    asked = plan("dining", "the knife should be on the right of my plate, can you move it "
+                           "closer", ["serving_plate_1", "knife_1", "spoon_1"])
+    assert "right_of(knife_1, serving_plate_1)" in texts(asked.explicit)  # a wish, kept
+
+
+def test_a_sorted_row_sent_to_the_front_keeps_its_order():
+    p = plan("dressing", "The perfume line is a faff to reach. Could you bring it forward to the "
+                         "front of the table?")
+    assert any(g.relation in ("sorted", "sorted_descending") for g in p.relations)

@@ -393,7 +393,10 @@ def test_moved_down_the_far_right_end_is_that_end():
     p = plan("dressing", "the perfumes need to scoot down the far right end, please")
     (end,) = [w for w in p.wishes if w.kind == "end"]
     assert sorted(end.objects) == ["perfume_large", "perfume_medium", "perfume_small"]
-    assert "near_right_edge(perfume_small)" in texts(p.explicit)
+    # the sorted row goes whole: to that half, keeping its order, the end wish's own check
+    # and term taking it to the end (three in a row cannot all stand at the right edge)
+    assert "right_half(perfume_small)" in texts(p.explicit)
+    assert "sorted(perfume_small, perfume_medium, perfume_large)" in texts(p.relations)
 
 
 def test_a_row_the_other_way_round_reverses_the_familys_order():
