@@ -148,13 +148,16 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                                          "first": str, "start": str}},
     "clear_region": {"description": "nothing in one half of the table (the objects in the "
                      "other), or in an end's outer third or a corner, or in a patch of a size "
-                     "said (width by depth, table units, at the centre or by an edge; judged)",
+                     "said (width by depth, table units, at the centre, by an edge or in a "
+                     "corner; ``whole``: a strip or band running the table's whole length or "
+                     "depth; judged)",
                      "parameters": {"half": _SIDES, "side": _SIDES, "lr": _LR,
                                     "fside": (*_SIDES, "far", "near"),
                                     "region": ("half", "end", "corner", "fraction", "patch",
                                                "line"), "axis": ("depth", "width"),
-                                    "at": ("centre", *_SIDES), "width": (0.0, 10.0),
-                                    "depth": (0.0, 10.0)}},
+                                    "at": ("centre", *_SIDES, "front_left", "front_right",
+                                           "back_left", "back_right"), "width": (0.0, 10.0),
+                                    "depth": (0.0, 10.0), "whole": ("length", "depth")}},
     "distance": {"description": "a measured distance: at most / at least / about a length "
                  "(table units of 0.32 m; ``metres`` says it in metres) from the target, "
                  "from an edge, apart, or from the person named (``person``: the centre's "

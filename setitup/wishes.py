@@ -266,6 +266,11 @@ def patch_box(detail: dict, length: float, depth: float, dx: float = 0.0, dy: fl
     the middle of that end), moved by ``dx``, ``dy``."""
     w, d = float(detail.get("width", 0.0)), float(detail.get("depth", 0.0))
     at = detail.get("at", "centre")
+    if "_" in at:  # a corner: 'the front right corner, roughly a foot square'
+        fb, lr = at.split("_")
+        cx = (w / 2 if lr == "left" else length - w / 2) + dx
+        cy = (d / 2 if fb == "front" else depth - d / 2) + dy
+        return (cx - w / 2, cy - d / 2, cx + w / 2, cy + d / 2)
     if detail.get("whole") == "length":  # a strip along the front or back: the whole edge
         w = length
     elif detail.get("whole") == "depth":  # along an end: front to back
@@ -280,7 +285,7 @@ def patch_boxes(detail: dict, length: float, depth: float, steps: int = 9
     """The boxes a patch kept clear may take (``patch_box``): where it was said, moved up to
     a sixth of the table each way along its edge (or each way from the centre), in
     ``steps`` steps, those within the table."""
-    at = detail.get("at", "centre")
+    at = detail.get("at", "centre")  # (a corner's box stays in its corner)
     free_x = length / 6 if at in ("centre", "front", "back") else 0.0
     free_y = depth / 6 if at in ("centre", "left", "right") else 0.0
     boxes = [patch_box(detail, length, depth, float(dx), float(dy))

@@ -403,10 +403,18 @@ _PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very )?(?P<c>centre|center|middle)|alo
 _DIMENSION = r"\s*(?P<dim>across|wide|long|deep|square|by|x)\b"
 
 
+#: A corner of the table said with a size, kept clear: 'there's a crack in the front right
+#: corner of the desk, roughly a foot square. leave it clear'.
+_CORNER_PATCH = (r"\b(?:in|at|on|by) the (?P<fb>front|back)[ -]?(?P<lr>left|right)(?:[ -]hand)? "
+                 r"corner(?: of the (?:\w+ )?(?:table|desk))?(?=[^.!?]*\b(?:square|across|wide|"
+                 r"deep|by)\b)")
+_CORNER_PATCH_RE = re.compile(_CORNER_PATCH)
+
 #: What keeps things off a patch said just before: '(,) and keep everything off it', '. Please
 #: keep both our settings completely off it'.
-_OFF_IT = (r"\s*[,.;!?]?\s*(?:and\s+)?(?:please\s+)?(?:keep|leave|get)\s+(?:[\w']+\s+){0,4}?"
-           r"(?:completely\s+|well\s+|totally\s+)?off(?: of)?\s+it\b")
+_OFF_IT = (r"\s*[,.;!?]?\s*(?:and\s+)?(?:please\s+)?(?:(?:keep|leave|get)\s+(?:[\w']+\s+){0,4}?"
+           r"(?:completely\s+|well\s+|totally\s+)?off(?: of)?\s+it\b|(?:keep|leave)\s+(?:it|that|"
+           r"that (?:corner|bit|spot|area))\s+(?:completely\s+)?(?:clear|free|empty|bare)\b)")
 
 
 def read_patch(t: str, everything: list[str], groups: list | None = None) -> list[Wish]:
@@ -421,7 +429,7 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
     out: list[Wish] = []
     for sentence in re.finditer(r"[^.!?]+", t):
         text, base = sentence.group(0), sentence.start()
-        area = re.search(_PATCH, text)
+        area = _CORNER_PATCH_RE.search(text) or re.search(_PATCH, text)
         if area is None:
             continue
         # 'there's a runner 50 cm wide along the centre ... Please keep our settings off it.'
@@ -429,7 +437,8 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
         if later:
             text = text + t[sentence.end():sentence.end() + later.end()]
         rest = text[area.end():]
-        kept = area.group("clear") or area.group("verb") == "clear" or re.search(
+        said = area.groupdict()
+        kept = said.get("clear") or said.get("verb") == "clear" or re.search(
             r"\b(?:clear|free|empty|bare)\b|nothing (?:at all )?(?:in|on) it|\boff (?:of )?it\b",
             rest) or re.search(r"\bout of (?:an? |the |this |that )?(?:\w+\s+){0,2}$",
                                text[:area.start()])
@@ -453,7 +462,9 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
                 width = units
         where = re.search(_PATCH_AT, text)
         at = "centre"
-        if where is not None:
+        if area.re is _CORNER_PATCH_RE:  # 'a crack in the front right corner, a foot square'
+            where, at = None, f"{area.group('fb')}_{area.group('lr')}"
+        elif where is not None:
             at = ("front" if where.group("me") else where.group("lr") or {
                 "near": "front", "far": "back"}.get(where.group("e") or "", where.group("e")
                                                     or where.group("e2")) or "centre")

@@ -260,3 +260,14 @@ def test_a_sorted_row_sent_to_the_front_keeps_its_order():
     p = plan("dressing", "The perfume line is a faff to reach. Could you bring it forward to the "
                          "front of the table?")
     assert any(g.relation in ("sorted", "sorted_descending") for g in p.relations)
+
+
+def test_a_corner_said_with_a_size_and_left_clear_is_a_patch_in_that_corner():
+    from setitup.wishes import patch_box
+
+    p = plan("study", "theres a crack in the front right corner of the desk, roughly a foot "
+                      "square. leave it clear")
+    (w,) = [w for w in p.wishes if w.kind == "clear_region"]
+    assert w.detail["at"] == "front_right"
+    x0, y0, x1, _y1 = patch_box(w.detail, 3.0, 2.0)
+    assert x1 == 3.0 and y0 == 0.0 and abs((x1 - x0) - w.detail["width"]) < 1e-9
