@@ -55,6 +55,10 @@ WISHES = [
                   frame=FRONT, detail={"dir": "closer", "from": {"mug": [2.5, 1.5]}}),
     WishPredicate(text="push the lamp back a bit", kind="shift", objects=["lamp"],
                   frame=LEFT_END, detail={"dir": "away", "from": {"lamp": [1.5, 1.0]}}),
+    WishPredicate(text="the mug and the lamp level with each other", kind="row",
+                  objects=["mug", "lamp"], frame=FRONT, detail={"lvl": "level with"}),
+    WishPredicate(text="the mug snug against the lamp", kind="next", objects=["mug"],
+                  targets=["lamp"], detail={"snug": "yes"}),
 ]
 
 
@@ -132,3 +136,34 @@ def test_a_turn_term_pulls_a_thing_lying_a_quarter_turn_off_and_is_zero_at_the_a
         assert term.violation(at, sizes, table)[0] == pytest.approx(0.0, abs=1e-9)
     between = np.linspace(-3, 3, 61)[:, None, None] * np.array([0, 0, 1.0])
     assert (term.violation(between, sizes, table) >= -1e-12).all()
+
+
+def test_flush_in_a_corner_or_at_an_edge_is_held_and_met_only_right_against_it():
+    base = api.family_objects("study", ["monitor", "lamp", "mug", "mouse"])
+    mug = base.objects[2].size
+    corner = WishPredicate(text="the mug fully into the front left corner", kind="corner",
+                           objects=["mug"], frame=FRONT,
+                           detail={"fb": "front", "lr": "left", "flush": "yes"})
+    edge = WishPredicate(text="the mug right back to the far edge", kind="edge",
+                         objects=["mug"], frame=FRONT,
+                         detail={"table_edge": "back", "flush": "yes"})
+    far = np.array([[2.5, 1.5, 0.0], [2.0, 0.6, 0.0], [0.0, 0.0, 0.0], [2.6, 0.4, 0.0]])
+    snug = far.copy()
+    snug[2] = [mug[0] / 2 + 0.01, mug[1] / 2 + 0.01, 0.0]  # 1 cm in from both edges
+    loose = far.copy()
+    loose[2] = [mug[0] / 2 + 0.1, mug[1] / 2 + 0.1, 0.0]  # in the corner, not against it
+    for wish, at, off in ((corner, snug, loose),):
+        terms = terms_of([wish], base)
+        assert energy(terms, base, at) == 0.0 and check_wishes([wish], posed(base, at))[0].held
+        assert energy(terms, base, off) > 0.0
+        assert not check_wishes([wish], posed(base, off))[0].held
+        plain = wish.model_copy(update={"detail": {k: v for k, v in wish.detail.items()
+                                                   if k != "flush"}})
+        assert check_wishes([plain], posed(base, off))[0].held
+    back = far.copy()
+    back[2] = [1.0, base.table.depth - mug[1] / 2 - 0.01, 0.0]
+    near = far.copy()
+    near[2] = [1.0, base.table.depth - mug[1] / 2 - 0.1, 0.0]
+    terms = terms_of([edge], base)
+    assert energy(terms, base, back) == 0.0 and check_wishes([edge], posed(base, back))[0].held
+    assert energy(terms, base, near) > 0.0 and not check_wishes([edge], posed(base, near))[0].held
