@@ -1346,10 +1346,12 @@ def _except(t: str, clause: Clause, wish: Wish, inside: list[Group]) -> None:
 
 def _pile_named(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
     """'The magazine pile is floating away from the corner ... push it into the corner': a
-    group named as a pile is one pile, whatever the family would split off it."""
+    group named as a pile ('the magazine pile', not 'the pile' alone, which may be what is
+    left of one) is one pile, whatever the family would split off it."""
     out: list[Wish] = []
     for g in groups:
-        if len(g.objects) >= 2 and re.search(r"\b(?:stack|pile|heap)$", g.text) and not any(
+        if len(g.objects) >= 2 and re.search(r"\b(?!(?:the|that|this|a|one)\b)[a-z]+ (?:stack|pile|"
+                                             r"heap)$", g.text) and not any(
                 w.kind in ("stack", "piles", "apart", "row") and set(g.objects) & set(w.objects)
                 for w in (*wishes, *out)):
             out.append(Wish("stack", list(g.objects), g.text, (g.start, g.end)))

@@ -271,3 +271,9 @@ def test_a_corner_said_with_a_size_and_left_clear_is_a_patch_in_that_corner():
     assert w.detail["at"] == "front_right"
     x0, y0, x1, _y1 = patch_box(w.detail, 3.0, 2.0)
     assert x1 == 3.0 and y0 == 0.0 and abs((x1 - x0) - w.detail["width"]) < 1e-9
+
+
+def test_the_pile_alone_is_not_a_group_named_as_one_pile():
+    p = plan("coffee", "I am reading one magazine only these days. Keep that one separate, and "
+                       "the other three can remain in the pile.")
+    assert not [w for w in p.wishes if w.kind == "stack" and len(w.objects) == 4]
