@@ -24,6 +24,7 @@ import re
 from dataclasses import dataclass, field
 from itertools import pairwise
 
+from setitup.models import natural_key
 from setitup.robot import SCALE
 from setitup.vocabulary import active
 
@@ -2724,6 +2725,10 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
             r"\b(?:snug|snugly|hard up|butted|butting|cosied|cozied|nestled|snuggled|right up|"
             r"flush|tight|tightly|touching)\b", wish.text):  # 'hard up against it': snug
         wish.detail["snug"] = "yes"
+    if wish.kind == "on" and len(wish.objects) == 1 and len(wish.targets) > 1 and len(
+            {_kind_of(n) for n in wish.targets}) == 1 and re.search(
+                r"\b(?:stack|pile|heap)s?\b", wish.text):  # 'on top of the magazine pile':
+        wish.targets = sorted(wish.targets, key=natural_key)[-1:]  # on its top one
     if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
         wish.kind, wish.detail["from"] = "end", "opposite"
     if wish.kind == "half" and wish.detail.get("half") in ("across", "up"):  # 'halfway across'

@@ -277,3 +277,10 @@ def test_the_pile_alone_is_not_a_group_named_as_one_pile():
     p = plan("coffee", "I am reading one magazine only these days. Keep that one separate, and "
                        "the other three can remain in the pile.")
     assert not [w for w in p.wishes if w.kind == "stack" and len(w.objects) == 4]
+
+
+def test_on_top_of_a_pile_is_on_its_top_one():
+    p = plan("coffee", "Put the TV remote on top of the magazine pile, please.")
+    rel = texts(p.explicit)
+    assert "on_top_of(remote_controller, magazine_4)" in rel
+    assert "on_top_of(remote_controller, magazine_1)" not in rel
