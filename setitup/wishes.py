@@ -319,6 +319,14 @@ def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 #: How far from each edge a thing pushed fully into a corner may stand (table units).
 FLUSH = 0.05
 
+#: How far short of a thing's end what is put at that end may keep its outer side (table
+#: units, about 3 cm at the default scale).
+END = 0.1
+
+#: How far off the middle of its way a centre said to be halfway may stand (table units,
+#: about 3 cm at the default scale).
+MIDWAY = 0.1
+
 #: The footprint gap a thing said to be snug against another leaves at most (table units,
 #: about 2.5 cm at the default scale).
 SNUG = 0.08
@@ -428,6 +436,46 @@ def _edge(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     def one(o: str) -> tuple[bool, str]:
         gap = float(s.edge_gaps(o)[index])
         return gap <= most, f"{_fmt(gap)} from the {edge} edge"
+
+    return _all(w.objects, one)
+
+
+def _end_of(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """At an end of a thing ('keys at one end of the tray, the remote at the other'): along
+    the thing's longer side, its outer side within ``END`` of that end, on the side said (the
+    speaker's left or right; either end otherwise), and on it or beside it."""
+    holder = w.targets[0] if w.targets else None
+    if holder not in s.objects:
+        return False, "nothing to be at the end of"
+    half = geometry.half_extents(s.size(holder), s.pose(holder)[2])
+    axis = 0 if half[0] >= half[1] else 1
+    right = w.frame.right if w.frame is not None else np.array([1.0, 0.0])
+    side = {"left": -1, "right": 1}.get(w.detail.get("side", ""), 0) * np.sign(right[axis])
+
+    def one(o: str) -> tuple[bool, str]:
+        d = float(s.xy(o)[axis] - s.xy(holder)[axis])
+        mine = geometry.half_extents(s.size(o), s.pose(o)[2])[axis]
+        short = half[axis] - mine - abs(d)  # how far its outer side stops short of the end
+        ok = short <= END and (side == 0 or d * side > 0) and s.gap(o, holder) <= s.near
+        return ok, f"{_fmt(max(0.0, short))} short of {holder}'s end"
+
+    return _all(w.objects, one)
+
+
+def _midway(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """Halfway along a way ('halfway between front and back', 'halfway along the left
+    edge'): the centre within ``MIDWAY`` of its middle, as the speaker sees the table; by the
+    edge said along it (``table_edge``), near that edge too."""
+    axis = 1 if w.detail.get("axis") == "depth" else 0
+    edge = w.detail.get("table_edge")
+
+    def one(o: str) -> tuple[bool, str]:
+        off = abs(float(s.seen(o, w.frame)[axis]))
+        ok, said = off <= MIDWAY, f"{_fmt(off)} off halfway"
+        if edge:
+            gap = float(s.edge_gaps(o)[EDGES.index(edge)])
+            ok, said = ok and gap <= s.near, f"{said}, {_fmt(gap)} from the {edge} edge"
+        return ok, said
 
     return _all(w.objects, one)
 
@@ -1132,6 +1180,7 @@ def predicates() -> dict[str, Check]:
         "clear_region": _clear_region,
         "centreline": _centreline,
         "end": _end, "edge": _edge, "clear_edges": _clear_edges, "turned": _turned,
+        "midway": _midway, "end_of": _end_of,
         "clear_centre": _clear_centre, "not_on": _relative(_not_on),
         # a thing on a group ('on top of the magazines') lies on one of them, the top one
         "on": _relative(_on, any_target=True),

@@ -17,6 +17,10 @@ Five shapes cover the kinds so far:
 - ``BeyondTerm``: an object further toward a side than every other;
 - ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit");
 - ``LevelTerm``: centres at one depth ("their middles all level");
+- ``InTheWayTerm``: a thing kept from standing in front of or behind another;
+- ``EndOfTerm``: a thing at one end of another ("keys at one end of the tray");
+- ``MidwayTerm``: a centre halfway along one of the table's axes ("halfway between front and
+  back");
 - ``TurnTerm``: an object turned to a right angle asked ("lay the knife crossways"), the one
   term whose gradient turns an object (``turns``) rather than moving it.
 """
@@ -273,6 +277,76 @@ class LevelTerm:
         return np.maximum(0.0, off).sum(1)
 
 
+@dataclass(frozen=True)
+class MidwayTerm:
+    """Object ``a``'s centre halfway along table axis ``axis`` (0: x, 1: y), within
+    ``MIDWAY`` of the middle by ``AIM`` ("about halfway between front and back")."""
+
+    a: int
+    axis: int
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a,)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        from setitup.wishes import MIDWAY
+
+        mid = (table.length, table.depth)[self.axis] / 2
+        return np.maximum(0.0, np.abs(x[:, self.a, self.axis] - mid) - (MIDWAY - AIM))
+
+
+@dataclass(frozen=True)
+class InTheWayTerm:
+    """Object ``a`` not standing in front of (``sign`` -1) or behind (+1) object ``b`` as
+    the speaker sees it (``right``, ``forward``: their table vectors): where it is on that
+    side, its footprint's overlap with ``b``'s side to side, by ``AIM`` ("nothing straight
+    in front of the mirror"); the gradient moves it aside."""
+
+    a: int
+    b: int
+    right: tuple[float, float]
+    forward: tuple[float, float]
+    sign: int
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a,)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        right, forward = np.asarray(self.right), np.asarray(self.forward)
+        d = x[:, self.a, :2] - x[:, self.b, :2]
+        ha = geometry.half_extents(sizes[self.a], x[:, self.a, 2]) @ np.abs(right)
+        hb = geometry.half_extents(sizes[self.b], x[:, self.b, 2]) @ np.abs(right)
+        overlap = ha + hb - np.abs(d @ right) + AIM
+        return np.where(self.sign * (d @ forward) > 0, np.maximum(0.0, overlap), 0.0)
+
+
+@dataclass(frozen=True)
+class EndOfTerm:
+    """Object ``a`` at an end of ``holder`` along table axis ``axis``: its outer side within
+    ``END_AIM`` of the holder's end, toward ``sign`` (+1: the axis's way, -1: against it;
+    0: whichever end it is nearer) ("the keys at one end of the tray")."""
+
+    a: int
+    holder: int
+    axis: int
+    sign: int = 0
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a, self.holder)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        mine = geometry.half_sides(sizes[self.a], x[:, self.a, 2])[self.axis]
+        its = geometry.half_sides(sizes[self.holder], x[:, self.holder, 2])[self.axis]
+        d = x[:, self.a, self.axis] - x[:, self.holder, self.axis]
+        sign = self.sign or np.where(d >= 0, 1.0, -1.0)
+        return np.maximum(0.0, its - mine - END_AIM - sign * d)
+
+
+#: How far from its holder's end a thing put at that end may keep its outer side, aimed at
+#: (table units, under 2 cm).
+END_AIM = 0.05
+
+
 def energy_grad(terms: tuple[WishTerm, ...], x: np.ndarray, sizes: np.ndarray, table: Table,
                 weight: float, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``(C,)`` the weighted sum of the terms' violations and ``(C, N, 3)`` its gradient by
@@ -311,7 +385,17 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
     near = NEAR * min(table.length, table.depth)
     out: list[WishTerm] = []
     for w in wishes:
-        if w.negated or not all(o in index for o in (*w.objects, *w.targets)):
+        if not all(o in index for o in (*w.objects, *w.targets)):
+            continue
+        if w.negated and w.kind in ("front", "behind") and w.targets:
+            right, forward = _directions(w.frame)  # 'nothing straight in front of it'
+            out += [InTheWayTerm(index[o], index[t], (float(right[0]), float(right[1])),
+                                 (float(forward[0]), float(forward[1])),
+                                 -1 if w.kind == "front" else 1)
+                    for o in w.objects for t in w.targets if o != t and (o, t) not in stacked
+                    and (t, o) not in stacked]
+            continue
+        if w.negated:
             continue
         objs = [index[o] for o in w.objects]
         kind, detail = w.kind, w.detail
@@ -368,6 +452,24 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _compared(w, objs[0], index)
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
+        elif kind == "end_of" and w.targets:
+            holder = index[w.targets[0]]
+            size = scene.objects[holder].size
+            axis = 0 if float(size[0]) >= float(size[1]) else 1
+            right, _forward = _directions(w.frame)
+            side = {"left": -1, "right": 1}.get(detail.get("side", ""), 0)
+            sign = int(np.sign(right[axis])) * side
+            out += [EndOfTerm(o, holder, axis, sign) for o in objs]
+        elif kind == "midway":
+            _right, forward = _directions(w.frame)
+            depth = abs(forward[1]) >= abs(forward[0])
+            axis = (1 if depth else 0) if detail.get("axis") == "depth" else (0 if depth else 1)
+            out += [MidwayTerm(o, axis) for o in objs]
+            if detail.get("table_edge"):
+                from setitup.wishes import EDGES
+
+                e = EDGES.index(detail["table_edge"])
+                out += [DistanceTerm(o, edge=e, at_most=max(0.0, near - AIM)) for o in objs]
         elif kind == "row" and detail.get("lvl") and len(objs) >= 2:
             _right, forward = _directions(w.frame)
             out.append(LevelTerm(tuple(objs), 1 if abs(forward[1]) >= abs(forward[0]) else 0))

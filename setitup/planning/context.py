@@ -362,6 +362,50 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
     return moved, [moved]
 
 
+#: A wish's detail that says how far back a thing stands: a half, an edge, a corner, a third
+#: front or back, or halfway between front and back.
+_DEPTHS = {"half": ("half", ("front", "back", "rear")), "edge": ("edge", ("front", "back", "near",
+                                                                       "far")),
+           "corner": ("fb", ("front", "back", "far", "near", "top", "bottom")),
+           "fraction": ("fside", ("front", "back", "far", "near", "rear", "top", "bottom")),
+           "midway": ("axis", ("depth",))}
+
+
+#: The family's relations that keep a thing on the line through another front to back (a
+#: speaker at the front or back), or on the table's middle line with it.
+_ON_ITS_LINE = {"vertically_aligned", "in_front_of", "behind"}
+_MIDDLE_LINE = {"central_column", "on_vertical_centreline"}
+
+
+def _in_the_way(wish, relations, seat: Seat) -> set[str]:
+    """'not anything straight in front of the mirror': of everything the wish names, the
+    things the family stands in front of (behind) it, on its line or on the middle line with
+    it, give way; the rest keep their places. Empty for any other wish."""
+    asked = wish.detail.get("asked")
+    if wish.kind != "unsupported_negation" or asked not in ("front", "behind") or len(
+            wish.objects) < 3 or seat.edge not in ("front", "back"):
+        return set()
+    targets = set(wish.targets)
+    central = any(g.relation in _MIDDLE_LINE and g.objects[0] in targets for g in relations)
+    return {o for g in relations for o in g.objects if o in wish.objects and (
+        (g.relation in _ON_ITS_LINE and targets & set(g.objects))
+        or (central and g.relation in _MIDDLE_LINE))}
+
+
+def _end_depth_said(u: Understanding) -> None:
+    """'at the right-hand end ..., still at the back': an end's middle front to back is only
+    what the end says when nothing else does; another wish on the thing that says how far
+    back it stands frees the end's depth (``detail['depth']``)."""
+    for wish in u._wishes:
+        if wish.kind != "end" or wish.negated:
+            continue
+        for other in u._wishes:
+            key, said = _DEPTHS.get(other.kind, ("", ()))
+            if other is not wish and not other.negated and set(wish.objects) <= set(
+                    other.objects) and other.detail.get(key) in said:
+                wish.detail["depth"] = "free"
+
+
 #: The regions a group may be sent to whole.
 _MIRROR = {"left": "right", "right": "left"}
 _GROUP_REGIONS = {"end", "half", "corner", "fraction", "edge"}
@@ -422,6 +466,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     seat, seats = _seat_across(u, builder, seat, seats)
     family = {g.key() for g in builder.relations}
     seat, seats = _seat_at_an_end(u, seat, seats)
+    _end_depth_said(u)
     _seated_elsewhere(u, seats)
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
@@ -493,7 +538,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         # the tray" where the family puts them there) moves nothing: the family's other
         # relations of those objects (the keys beside the remote) stay.
         if (not rels or not {g.key() for g in rels} <= family) and not _kept(wish, u._text):
-            moved |= set(placed_objects(wish))
+            moved |= _in_the_way(wish, builder.relations, seat) or set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
         if not rels and wish.detail.get("where_said"):

@@ -141,6 +141,15 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # 'the lipstick can go on the outside of it': further out than it
     (r"(?:(?:on|to|at) the )?(?P<cdir>out)(?:side|er side)(?: of)?(?= (?:the|my|it|them|" + \
      r"that|this|her|his|their)\b)", "beyond", True),
+    # 'about halfway between front and back', 'halfway along the left edge', '(slide it along
+    # the left edge) to about halfway': its centre in the middle of that way (``midway``)
+    (r"(?:(?:to|at) )?(?:(?:about|roughly|around|more or less|just about|exactly|right) )?"
+     r"(?:half ?way|mid ?way|mid-way)(?: (?:between|from) (?:the )?(?P<ma>front|back|left|right|"
+     r"near|far)(?:[ -]hand)?(?: edges?| ends?| sides?)? (?:and|to) (?:the )?(?:front|back|left|"
+     r"right|near|far)(?:[ -]hand)?(?: edges?| ends?| sides?)?(?: of the (?:\w+ )?(?:table|desk))?|"
+     r" (?:along|down|up) (?:the )?(?P<medge>left|right|front|back|near|far)(?:[ -]hand)? "
+     r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|(?= *(?:[,.;:!?]|$)))", "midway",
+     False),
     # 'at least halfway across the table': its far half
     (r"(?:at least |more than |over |a good )?half ?way (?P<half>back|across|up)(?: the (?:\w+ )?"
      r"(?:table|desk))?", "half", False),
@@ -166,7 +175,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"considerably|a whole lot) )?(?:in |over |out |up |down )?"
      r"(?:(?P<shift>forwards?|closer(?: to (?:me|us))?|nearer(?: to (?:me|us))?|towards? (?:me|"
      r"us)|back(?:wards)?(?!\s+(?:on|in|to|onto|into|where|at|by|next|beside|with|of|from|"
-     r"than)\b)|(?:further|farther) (?:back|away|forward))|(?:further|farther|more) (?:to the )?"
+     r"than|along)\b)|(?:further|farther) (?:back|away|forward))|(?:further|farther|more) "
+     r"(?:to the )?"
      r"(?P<shift_lr>left|right)|(?:in )?(?:towards?|closer to|nearer(?: to)?) the (?P<shift_mid>"
      r"middle|centre|center)(?: of the (?:\w+ )?(?:table|desk))?)(?: than (?:usual|normal|before|"
      r"now|it (?:is|was)(?: now)?|they (?:are|were)(?: now)?))?(?!\s+(?:than|of|from|to)\b)"
@@ -251,9 +261,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
      r"(?:nestled|nestling|cosied|cozied|tucked|snuggled|butted|butting) (?:up )?(?:next to|"
      r"beside|against|to)|"
-     r"(?:right |hard |flat |pushed |snug |snugly |tight |tightly |flush )?(?:up )?against|"
+     r"(?:(?:right |hard |flat |pushed |snug |snugly |tight |tightly |flush )?(?:up )?against|"
      r"(?:just )?touching(?= "
-     r"(?:the|my|our|your|his|her|their|it)\b)",
+     r"(?:the|my|our|your|his|her|their|it)\b))(?! (?:the |my |our |that |this )?(?:(?:front|"
+     r"back|near|far|left|right)(?:[ -]hand)? )?edge\b)",
      "next", True),
     (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
      r"(?:middle|centre|center|heart)"
@@ -318,8 +329,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?(?: side| half| edge| part)?\s+of\b)"
      r"(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
      "half", False),
-    (r"(?:by|at|on|along|near|down|up|to|towards?|(?:right |hard |flat |pushed |shoved )?(?:up )?"
-     r"against|flush (?:with|against)) (?:the |my |our )?(?:(?P<edge>front|back|near|far|left|"
+    (r"(?:by|at|on|along|near|down|up|to|towards?|(?:(?:just |so )?(?:it )?(?:is )?)?(?:touching|"
+     r"touches|touch)|(?:pressed|pushed|tight) (?:up )?(?:to|against)|(?:right |hard |flat |pushed "
+     r"|shoved )?(?:up )?against|flush (?:with|against|to)) (?:the |my |our |(?P<that>that|this) )?"
+     r"(?:(?P<edge>front|back|near|far|left|"
      r"right)(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
      r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
 ]
@@ -374,7 +387,8 @@ _TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:
 _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
         r"are|goes|go|sits?|sat|stands?|stood|lies?|lay|should|must|can|could|would|" \
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest|move|scoot|shift|slide)\b)|be|" \
-        r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|" \
+        r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|may|might|" \
+        r"remain|remains|" \
         r"both(?! sides?\b)|each(?! sides?\b)|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|still|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
@@ -391,12 +405,13 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"(?:forwards?|over|across|along)(?= (?:to|into|onto) the\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
-        r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b| (?:down|up|along|over|across) " \
-        r"the\b)|" \
+        r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b| (?:back )?(?:down|up|along|over|" \
+        r"across) the\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|up|" \
         r"too(?! (?:close|near|far|tight)\b)|(?:'s|'re)(?= " + _TOO + r")|" \
         r"(?:'s|'re)(?= (?:just |right |almost |nearly )?(?:touching|next to|beside|behind|" \
-        r"in front of|up against|against|on top of)\b)|" \
+        r"in front of|up against|against|on top of|on the (?:left|right)(?:[ -]hand)? side of|" \
+        r"(?:to the )?(?:left|right) of)\b)|" \
         r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|stood|perched|" \
         r"on the (?:table|desk)(?= (?:in|at|by|near|next|to|beside|towards?|over)\b| on " \
         r"(?!(?:its|their) own\b))|" \
@@ -404,7 +419,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"these|that|both)\b))|'d|better(?= (?:just |" \
         r"right )?(?:behind|in front|next|beside|by|on|at|in|to|near)\b)|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with|to|against|" \
-        r"towards?)\b)|" \
+        r"towards?|along)\b)|" \
         r"for (?:my|our|his|her|their|your|each|every) (?:place|setting|seat|spot|person)|" \
         r"having|off(?= to the (?:left|right)\b| to (?:its|their) (?:left|right)\b)|" \
         + _MANNER + "|" \
@@ -1613,6 +1628,23 @@ def _cleared(kind: str, detail: dict) -> dict:
     return {"region": kind, **detail, "whole_table": True}
 
 
+def midway_axis(said: dict, before: str) -> dict | None:
+    """The way a 'halfway' runs: between the two edges named ('between front and back':
+    front to back), along the edge named ('halfway along the left edge': front to back, by
+    that edge), or along the edge said before it in the clause ('along the left edge to about
+    halfway'); None where nothing says which way."""
+    across = {"front": "depth", "back": "depth", "near": "depth", "far": "depth",
+              "left": "length", "right": "length"}
+    along = {"left": "depth", "right": "depth", "front": "length", "back": "length",
+             "near": "length", "far": "length"}
+    if said.get("ma"):
+        return {"axis": across[said["ma"]]}
+    if said.get("medge"):
+        return {"axis": along[said["medge"]], "edge": said["medge"]}
+    edges = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|side)\b", before)
+    return {"axis": along[edges[-1]]} if edges else None
+
+
 def _last_region(before: str) -> tuple[str, dict, int] | None:
     """The last region of the table named in ``before`` ('my cat sleeps on *the left end*'),
     as (kind, detail, where it starts), whether or not a wish placed something there."""
@@ -2161,7 +2193,7 @@ def kept_piles(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
 #: Kinds that say where on the table a thing ends up, so a move said before them only says
 #: the way (not a place by another thing: 'much closer to me, right behind the palette' is
 #: both a move and a place).
-_WHERE = {"distance", "half", "edge", "end", "corner", "centre", "fraction"}
+_WHERE = {"distance", "half", "edge", "end", "corner", "centre", "fraction", "midway"}
 #: Places by another thing a move can end at ('till it's touching the monitor').
 _BY = {"next", "front", "behind", "left", "right"}
 
@@ -2277,9 +2309,12 @@ def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
 
 def _other_ends(wishes: list[Wish]) -> None:
     """'one at one end and the other at the other end': the two ends, in order."""
-    ends = [w for w in wishes if w.kind == "end"]
+    ends = [w for w in wishes if w.kind in ("end", "end_of")]
     for first, second in pairwise(ends):
-        if second.detail.get("side") == "other":
+        if second.detail.get("side") == "other" and first.kind == "end_of" and (
+                second.kind == "end"):  # '..., the remote at the other end': of the tray too
+            second.kind, second.targets = "end_of", list(first.targets)
+        if second.detail.get("side") == "other" and second.kind == first.kind:
             first.detail.setdefault("side", "left")
             second.detail["side"] = "right" if first.detail["side"] != "right" else "left"
 
@@ -2391,6 +2426,16 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             detail["side"] = "other"
         if "along" in detail:  # 'along the back of the table': by that edge
             detail["edge"] = detail.pop("along")
+        if kind == "midway":
+            way = midway_axis(detail, t[clause.start:at])
+            if way is None:
+                continue
+            detail = way
+        if kind == "edge" and detail.pop("that", None) and "edge" not in detail:
+            said = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|end)\b",
+                              t[:at])  # 'along the left edge ..., still right against that edge'
+            if said:
+                detail["edge"] = said[-1]
         if kind == "extreme":
             side = extreme_side(detail)
             if side is None:
@@ -2437,6 +2482,13 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                 phrase_end += ends.end()
         if kind in ("across", "sequence") and len(g.objects) < 2:
             continue
+        of = re.match(r" of (?:the |my |our |its |that |this )?", t[phrase_end:clause.end]) \
+            if kind == "end" and nxt is not None else None
+        if of and nxt.start == phrase_end + of.end() and not set(nxt.objects) & set(g.objects):
+            # 'keys at one end of the tray': that end of the thing, not of the table
+            wish = Wish("end_of", list(g.objects), t[g.start:nxt.end].strip(), (g.start, nxt.end),
+                        negated=neg, detail=detail, targets=list(nxt.objects)[:1])
+            return _finish(wish, sizes, _sentence(t, nxt.end), nxt.end)
         wish = Wish(kind, list(g.objects), "", (g.start, phrase_end), negated=neg,
                     detail=detail)
         if binary and not _target(t, clause, wish, nxt, phrase_end, end, previous):
@@ -2450,7 +2502,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
 #: middle so I can put my keys there'), unless 'too' says the same place as it.
 _HOLDERS = r"tray|plate|bowl|basket|box|dish|board|mat|coaster|stand|holder|pad"
 #: Wishes that name a place on the table, not another object: what 'there' can point back to.
-REGION_KINDS = {"centre", "centreline", "corner", "end", "half", "edge", "reach", "aside"}
+REGION_KINDS = {"centre", "centreline", "corner", "end", "half", "edge", "reach", "aside",
+                "midway"}
 
 
 def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
@@ -2513,6 +2566,10 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
         it = None  # the pronoun's own reading ('both candles in front of *it*': the vase)
     if it and previous is not None:  # 'the snacks next to it': the last thing named
         wish.targets = [n for n in previous.objects if n not in wish.objects]
+        if not wish.targets and set(previous.objects) < set(wish.objects):
+            # 'the mirror ... not anything in front of it': all but it
+            wish.objects = [n for n in wish.objects if n not in previous.objects]
+            wish.targets = list(previous.objects)
         wish.span = (wish.span[0], phrase_end + it.end())
         return bool(wish.targets)
     # determiners, at most one short word a typo made of one ('teh', 'da') or one word the
@@ -2709,11 +2766,17 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.objects = sorted(wish.objects, key=lambda n: sizes.get(n, 0.0), reverse=not small)
         wish.detail.update({"axis": "depth" if start in ("front", "back") else "lateral",
                             "reverse": start in ("back", "right")})
+    if wish.kind == "on" and len(wish.targets) > 1 and re.search(
+            r"\b(?:on|onto|on top of)\b.*\b(?:along with|as well as|together with)\b", wish.text):
+        # 'the knife and spoon on the napkin along with the fork': the fork goes there too
+        wish.objects += [n for n in wish.targets[1:] if n not in wish.objects]
+        wish.targets = wish.targets[:1]
     if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
         wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
     if wish.kind == "edge" and re.search(r"\b(?:right|all the way|fully|flush|hard|snug) (?:back|"
-                                         r"up|against|to)\b|\bflush\b", wish.text):
+                                         r"up|against|to)\b|\b(?:flush|touch|touches|touching|"
+                                         r"pressed|against)\b", wish.text):
         wish.detail["flush"] = "yes"  # 'shove the vase right back to the far edge'
     if wish.kind == "corner" and (re.search(r"\b(?:fully|all the way|right|properly|snugly|"
                                             r"tight|flush) (?:in|into|in to|up)\b", wish.text)

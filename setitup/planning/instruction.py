@@ -58,6 +58,33 @@ def normalise(text: str) -> str:
     # 'the table's right end', 'the desk's front edge': one way of saying a part of it
     t = re.sub(r"\bthe (table|desk)'s (left|right|front|back|far|near)((?:[ -]hand)?) (end|edge|"
                r"side|corner|half)\b", r"the \2\3 \4 of the \1", t)
+    # a side of a thing said as its own ('on the mirror's right', 'to the lamp's left-hand
+    # side'): that side of it
+    t = re.sub(r"\b(on|to|at|by) (the|my|your|our|his|her) ([a-z]+(?: [a-z]+)?)'s (left|right)"
+               r"((?:[ -]hand)?)(?: side)?\b(?! (?:end|edge|corner|half)\b)",
+               lambda m: m.group(0) if m.group(3) in ("table", "desk") or _person(m.group(3))
+               else f"{m.group(1)} the {m.group(4)}{m.group(5)} side of {m.group(2)} "
+               f"{m.group(3)}", t)
+    # nothing past a thing toward a side ('nothing should be further out to the right than
+    # the mouse'): that thing the furthest that way
+    t = re.sub(r"\bnothing (?:else )?(?:(?:should|must|can|may|will|shall|is|'s|to|ought to) )?"
+               r"(?:be |go |stick out |sit |stand |poke out |end up )?(?:any )?(?:further|farther)"
+               r"(?: out)? (?:to the |towards? the )?(left|right|back|front|forward)(?: side)?"
+               r"(?: out)? than (the |my |your |our )([a-z]+(?: [a-z]+)?)\b",
+               lambda m: f"{m.group(2)}{m.group(3)} further to the "
+               f"{'forward' if m.group(1) == 'front' else m.group(1)} than anything else", t)
+    # nothing in a place by a thing ('nothing at all on the table straight in front of it',
+    # 'nothing should go behind the lamp'): not anything there, a negation the grammar reads
+    t = re.sub(r"\bnothing (?:at all |else |whatsoever )?(?:(?:on|of) the (?:table|desk) )?"
+               r"(?=(?:(?:should|must|can|may|will) (?:be |go |sit |stand )?|is |goes |sits |"
+               r"stands )?(?:(?:straight|directly|right|just) )?(?:in front of|behind|in back of|"
+               r"on top of|under|next to|beside|to the (?:left|right) of)\b)", "not anything ", t)
+    # a side of the thing against an edge unnamed ('its right end flush with the edge', 'with
+    # its back pressed to the edge'): the thing against that edge
+    t = re.sub(r"\b(?:with )?its (left|right|front|back)(?:[ -]hand)?(?: end| side| edge)? "
+               r"(?:is |sits |right |up |just )*(flush (?:with|against|to)|touching|touches|"
+               r"against|pressed (?:up )?(?:to|against)) the (?:table's |desk's )?edge\b",
+               r"it \2 the \1 edge", t)
     # and before a place on it ('the big bottle in middle', 'medium on other side', 'at
     # left end'), not in a fixed phrase ('in front of', 'from left to right', 'end to end')
     t = re.sub(r"(?<![\w'])(?:(?P<from>left|right|front|back|side|end|top|bottom) )?(?P<p>in|at|"
@@ -77,6 +104,16 @@ def normalise(text: str) -> str:
                r"family|nice|hard|hot|way)\b)", "it's ", t)
     t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
     return " " + re.sub(r"\s+", " ", t).strip() + " "
+
+
+def _person(words: str) -> bool:
+    """Is the last of ``words`` a word for a person ('my guest's right' is theirs, not a
+    side of a thing)?"""
+    from setitup.vocabulary import active
+
+    said = words.split()[-1]
+    people = active().people
+    return any(said in ws or said.rstrip("s") in ws for ws in people.values())
 
 
 def mentions(text: str, *words: str) -> bool:

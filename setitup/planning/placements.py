@@ -141,6 +141,15 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         theirs, dish = people[0]
         return [_beside(x, dish, wish.detail.get("lr", "right"), theirs) for x in a
                 if x != dish]
+    if kind == "end_of":  # 'keys at one end of the tray': on it (a holder) or beside it, the
+        # end itself judged and pulled (``wish_terms.EndOfTerm``)
+        if not b:
+            return []
+        if re.search(_HOLDS, b[0]):
+            return [_rel("on_top_of", x, b[0]) for x in a]
+        side = wish.detail.get("side")
+        return [_beside(x, b[0], side if side in ("left", "right") else "right", seat)
+                for x in a]
     return _regions(wish, a, seat, seats)
 
 
@@ -282,6 +291,18 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         return [_rel(f"{other}_half", x) for x in a]
     if kind == "distance":  # the nearest qualitative relation; the number is checked
         return _distance(wish, a, list(wish.targets), seat)
+    if kind == "midway":  # 'halfway between front and back': the middle of that way (the
+        # measure judged and pulled), by the edge named along it
+        depth = wish.detail.get("axis") == "depth"
+        row = "central_row" if depth == (seat.edge in ("front", "back")) else "central_column"
+        out = [_rel(row, x) for x in a]
+        edge = wish.detail.get("edge")
+        if edge:
+            edge = {"near": seat.edge, "far": _OPPOSITE[seat.edge]}.get(edge, edge)
+            edge = _sides(edge, seat) if edge in ("left", "right") else (
+                _OPPOSITE[edge] if seat.edge == "back" else edge)
+            out += [_rel(f"near_{edge}_edge", x) for x in a]
+        return out
     if kind == "fraction":  # 'the back quarter', 'the left third': by that edge
         side = {"far": "back", "near": "front", "rear": "back", "top": "back",
                 "bottom": "front"}.get(wish.detail.get("fside", ""), wish.detail.get("fside"))
@@ -338,6 +359,10 @@ def pile_split(objects: list[str], count: int) -> list[list[str]]:
         out.append(objects[at:at + n])
         at += n
     return [p for p in out if p]
+
+
+#: Things others stand on: what is put at an end of one stands on it.
+_HOLDS = r"tray|plate|bowl|basket|board|mat|coaster|napkin|placemat|pad"
 
 
 #: Room from an edge (table units, about 19 cm) below which no half of the table is asked:
@@ -584,6 +609,8 @@ def placed_objects(wish: Wish) -> list[str]:
     if wish.kind == "distance" and wish.detail.get("at_least") is not None and not any(
             wish.detail.get(k) for k in ("at_most", "edge", "person", "about")):
         return []  # 'at least 10 cm between them', like 'away': the rest of its place stays
+    if wish.kind == "relation" and wish.detail.get("asked") == "inline":
+        return list(wish.objects[:1])  # 'on the same line as them': the line is theirs
     return list(wish.objects)
 
 
