@@ -137,7 +137,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                    "axis": ("depth", "length"),
                    "edge": ("front", "back", "near", "far", "left", "right")}},
     "half": {"description": "the objects in one half of the table, as the speaker sees it",
-             "parameters": {"half": _SIDES, "far": (bool, str), "kept": bool}},
+             "parameters": {"half": _SIDES, "far": (bool, str), "kept": bool,
+                            "kept_beside": bool}},
     "half_other": {"description": "the objects in the half opposite the one named",
                    "parameters": {"half": _SIDES}},
     "my_side": {"description": "the objects on the speaker's side of the table"},
@@ -166,6 +167,12 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                                     "at": ("centre", *_SIDES, "front_left", "front_right",
                                            "back_left", "back_right"), "width": (0.0, 10.0),
                                     "depth": (0.0, 10.0), "whole": ("length", "depth")}},
+    "offset": {"description": "the objects' centre (of several, the largest's) a measured "
+               "distance to one side of the table's centre, or of the target's centre when "
+               "one is given, as the speaker sees it (table units of 0.32 m)", "targets": 0,
+               "parameters": {"side": ("left", "right", "front", "back"),
+                              **{k: _DISTANCE[k] for k in ("at_most", "at_least", "about",
+                                                           "metres")}}},
     "distance": {"description": "a measured distance: at most / at least / about a length "
                  "(table units of 0.32 m; ``metres`` says it in metres) from the target, "
                  "from an edge, apart, or from the person named (``person``: the centre's "

@@ -323,6 +323,10 @@ FLUSH = 0.05
 #: units, about 3 cm at the default scale).
 END = 0.1
 
+#: The least slack either way an offset said 'about' is judged with (table units, about
+#: 3 cm at the default scale).
+OFFSET = 0.1
+
 #: How far off the middle of its way a centre said to be halfway may stand (table units,
 #: about 3 cm at the default scale).
 MIDWAY = 0.1
@@ -460,6 +464,38 @@ def _end_of(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         return ok, f"{_fmt(max(0.0, short))} short of {holder}'s end"
 
     return _all(w.objects, one)
+
+
+def offset_anchor(objects: list[str], area) -> str:
+    """The thing an offset is measured on: the one named, or of a group sent together (a
+    whole place setting) the largest (``area``: name -> footprint area)."""
+    return max(objects, key=lambda o: (area(o), o == objects[0]))
+
+
+def offset_band(detail: dict) -> tuple[float, float]:
+    """The offsets (table units) a measure said as about / at least / at most allows: about
+    within a quarter of it (at least ``OFFSET``) either way."""
+    said = float(detail.get("about") or detail.get("at_least") or detail.get("at_most") or 0)
+    slack = max(OFFSET, said / 4)
+    low = said - slack if "at_most" not in detail else 0.0
+    high = said + slack if "at_least" not in detail else float("inf")
+    return max(0.0, low), high
+
+
+def _offset(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'about 25 centimeters left of center': the centre (of a group, the largest thing's)
+    that far to that side of the table's centre (or of the target's), as the speaker sees
+    it, within ``offset_band``."""
+    o = offset_anchor(list(w.objects), lambda n: float(np.prod(s.size(n))))
+    axis, sign = {"left": (0, -1), "right": (0, 1), "front": (1, -1), "back": (1, 1)}[
+        w.detail.get("side", "left")]
+    ref = w.targets[0] if w.targets else None
+    if ref is not None and ref not in s.objects:
+        return False, f"no {ref} to measure from"
+    d = sign * float(s.seen(o, w.frame)[axis] - (s.seen(ref, w.frame)[axis] if ref else 0.0))
+    low, high = offset_band(w.detail)
+    return low <= d <= high, f"{o} {_fmt(d)} {w.detail.get('side')} of " \
+                             f"{ref or 'the centre'} (asked {_fmt(low)}..{_fmt(high)})"
 
 
 def _midway(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
@@ -1180,7 +1216,7 @@ def predicates() -> dict[str, Check]:
         "clear_region": _clear_region,
         "centreline": _centreline,
         "end": _end, "edge": _edge, "clear_edges": _clear_edges, "turned": _turned,
-        "midway": _midway, "end_of": _end_of,
+        "midway": _midway, "end_of": _end_of, "offset": _offset,
         "clear_centre": _clear_centre, "not_on": _relative(_not_on),
         # a thing on a group ('on top of the magazines') lies on one of them, the top one
         "on": _relative(_on, any_target=True),

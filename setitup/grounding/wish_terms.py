@@ -18,6 +18,7 @@ Five shapes cover the kinds so far:
 - ``ShiftTerm``: an object moved from where the family put it ("push my glass back a bit");
 - ``LevelTerm``: centres at one depth ("their middles all level");
 - ``InTheWayTerm``: a thing kept from standing in front of or behind another;
+- ``OffsetTerm``: a centre a measured way to one side of the table's or a thing's centre;
 - ``EndOfTerm``: a thing at one end of another ("keys at one end of the tray");
 - ``MidwayTerm``: a centre halfway along one of the table's axes ("halfway between front and
   back");
@@ -321,6 +322,28 @@ class InTheWayTerm:
 
 
 @dataclass(frozen=True)
+class OffsetTerm:
+    """Object ``a``'s centre between ``low`` and ``high`` along ``direction`` (a unit vector
+    of the table) from the table's centre, or from object ``b``'s centre ("about 25 cm left
+    of center"), by ``AIM``."""
+
+    a: int
+    direction: tuple[float, float]
+    low: float
+    high: float
+    b: int | None = None
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a,)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        origin = x[:, self.b, :2] if self.b is not None else np.array(
+            [table.length / 2, table.depth / 2])
+        d = (x[:, self.a, :2] - origin) @ np.asarray(self.direction)
+        return np.maximum(0.0, self.low + AIM - d) + np.maximum(0.0, d - (self.high - AIM))
+
+
+@dataclass(frozen=True)
 class EndOfTerm:
     """Object ``a`` at an end of ``holder`` along table axis ``axis``: its outer side within
     ``END_AIM`` of the holder's end, toward ``sign`` (+1: the axis's way, -1: against it;
@@ -460,6 +483,17 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             side = {"left": -1, "right": 1}.get(detail.get("side", ""), 0)
             sign = int(np.sign(right[axis])) * side
             out += [EndOfTerm(o, holder, axis, sign) for o in objs]
+        elif kind == "offset":
+            from setitup.wishes import offset_anchor, offset_band
+
+            sizes = {n: float(np.prod(scene.objects[index[n]].size)) for n in w.objects}
+            anchor = index[offset_anchor(list(w.objects), sizes.__getitem__)]
+            right, forward = _directions(w.frame)
+            v = {"left": -right, "right": right, "front": -forward, "back": forward}[
+                detail.get("side", "left")]
+            low, high = offset_band(detail)
+            out.append(OffsetTerm(anchor, (float(v[0]), float(v[1])), low, high,
+                                  index[w.targets[0]] if w.targets else None))
         elif kind == "midway":
             _right, forward = _directions(w.frame)
             depth = abs(forward[1]) >= abs(forward[0])

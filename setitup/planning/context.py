@@ -236,7 +236,7 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
 
 #: Kinds no relation says, kept as a check on the layout (moved from the family's place;
 #: further some way than another thing).
-_JUDGED = {"shift", "beyond", "turned", "distance"}
+_JUDGED = {"shift", "beyond", "turned", "distance", "offset"}
 
 
 def _judged(wish) -> bool:
@@ -392,6 +392,51 @@ def _in_the_way(wish, relations, seat: Seat) -> set[str]:
         or (central and g.relation in _MIDDLE_LINE))}
 
 
+def _ends_kept_beside(u: Understanding, seat: Seat) -> dict[tuple, GroundRelation]:
+    """'both glasses at the same end of the table, but each still by its own plate': a thing
+    sent to an end that a wish keeps beside something else (each beside its own, or 'still'
+    beside it) cannot have the end's edge nor its middle front to back; the wish is that end's
+    half, and the thing stands on that side of what it stays beside. The end's placements are
+    rewritten here; the lateral relations to replace are returned (by key)."""
+    out: dict[tuple, GroundRelation] = {}
+    ends = [(w, p) for w, p in zip(u._wishes, u.placements, strict=True)
+            if w.kind == "end" and not w.negated]
+    for w, p in zip(u._wishes, u.placements, strict=True):
+        kept = w.kind == "next" and not w.negated and (
+            len(w.objects) == len(w.targets) > 1 or re.search(r"\bstill\b", u._text[
+                max(0, w.span[0] - 12):w.span[1]]))
+        for end, placed in ends if kept else ():
+            edges = {g.objects[0]: g.relation.removeprefix("near_").removesuffix("_edge")
+                     for g in placed.relations
+                     if g.relation in ("near_left_edge", "near_right_edge")}
+            if not set(w.objects) <= set(edges) or len(set(edges.values())) != 1:
+                continue
+            side = next(iter(edges.values()))
+            placed.relations = [GroundRelation(relation=f"{side}_half", objects=[o])
+                                for o in end.objects]
+            end.kind = "half"
+            end.detail = {"half": side if seat.edge != "back" else _MIRROR[side],
+                          "kept_beside": True}
+            out.update({g.key(): GroundRelation(relation=f"{side}_of", objects=list(g.objects))
+                        for g in p.relations if g.relation in ("left_of", "right_of")})
+    return out
+
+
+#: The family's relations that say how far back a thing stands.
+_DEPTHS_KEPT = ("near_front_edge", "near_back_edge", "front_half", "back_half")
+
+
+def _depth_kept(defaults: list[GroundRelation], kept: list[GroundRelation],
+                u: Understanding) -> list[GroundRelation]:
+    """'move my whole place setting over, about 25 cm left of center': an offset to a side
+    says nothing of depth, so the things it moves keep the family's depth (the setting at
+    its diner's edge)."""
+    sideways = {o for w in u._wishes if w.kind == "offset" and not w.negated
+                and w.detail.get("side") in ("left", "right") for o in w.objects}
+    return [g for g in defaults if g.relation in _DEPTHS_KEPT and g.objects[0] in sideways
+            and g not in kept]
+
+
 def _end_depth_said(u: Understanding) -> None:
     """'at the right-hand end ..., still at the back': an end's middle front to back is only
     what the end says when nothing else does; another wish on the thing that says how far
@@ -408,7 +453,7 @@ def _end_depth_said(u: Understanding) -> None:
 
 #: The regions a group may be sent to whole.
 _MIRROR = {"left": "right", "right": "left"}
-_GROUP_REGIONS = {"end", "half", "corner", "fraction", "edge"}
+_GROUP_REGIONS = {"end", "half", "corner", "fraction", "edge", "offset", "midway"}
 
 
 #: The regions a wish may keep a thing in without moving it from where the family puts it.
@@ -558,8 +603,12 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")
     _order_free_groups(u)  # 'all three close together' where another wish orders them
     _level_rows(u, ctx.full_scene)  # 'their middles all level': centres, not bases
+    kept_beside = _ends_kept_beside(u, seat)  # rewrites the ends' placements
     explicit = [g for g in explicit if any(g in p.relations for p in u.placements)]
+    explicit += [g for w, p in zip(u._wishes, u.placements, strict=True) if w.detail.get(
+        "kept_beside") for g in p.relations if g not in explicit]
     halves = ends_beside(explicit)  # an end's edge for a thing with another beside it there
+    halves.update(kept_beside)
     for placement in u.placements:
         placement.relations = [halves.get(g.key(), g) for g in placement.relations]
     explicit = [halves.get(g.key(), g) for g in explicit]
@@ -570,6 +619,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     left = {e for g in explicit if set(g.objects) & moved for e in _LEAVES.get(g.relation, ())}
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
                          left)
+    relations += _depth_kept(builder.relations, relations, u)
     level = [set(w.objects) for w in u._wishes if w.kind == "row" and (
         w.detail.get("lvl") or w.detail.get("own"))]
     relations = among(relations, [set(w.objects) for w in u._wishes

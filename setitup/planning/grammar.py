@@ -286,7 +286,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:table|desk))?)", "end", False),
     (r"(?:(?:down|up|over|along|across|round)(?: at| to| by)?|at|on|to|into) (?:the|one|either|"
      r"each|both|opposite) (?:(?:very |far )?(?P<side>left|right|far|near|"
-     r"other|short)(?:[ -]hand)? )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
+     r"other|short)(?:[ -]hand)? |same )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
      r"(?P<other>other)(?: one| side)?\b(?! of\b)", "end", False),
     (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
      r"(?:me|my (?:chair|seat|place|spot)))?|close to (?:me|hand)|handy|near me|at hand|"
@@ -1904,6 +1904,9 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     before = [w for w in earlier if w.span[1] <= clause.start and w.objects]
     named = [g for g in groups if g.end <= clause.start]
     prior = [c for c in clauses if c.end <= clause.start]
+    while len(prior) > 1 and not any(g.start >= prior[-1].start for g in named) and len(
+            t[prior[-1].start:prior[-1].end].split()) <= 3:
+        prior.pop()  # '..., either end, but each still by its own plate': an aside between
     topic, source = None, None
     if prior and named and named[-1].start >= prior[-1].start and not re.sub(
             r"\b(?:the|my|a|an|our|your|this|that|and|as for|about|please)\b", "", t[
@@ -1929,7 +1932,7 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
         return []
     lead = re.match(r"\s*(?:(?:" + active().correction_pattern + r"|instead(?! of)|and|or|but|"
                     r"rather(?! than)|maybe|please|just|put (?:it|them)|put|place|make it|have it|"
-                    r"each(?: one| of them)?|every one|one each)"
+                    r"each(?: one| of them)?|every one|one each|still|also|always)"
                     r"\b[\s,]*)*", t[clause.start:clause.end])
     start = clause.start + lead.end()
     bare = re.fullmatch(r"\s*(?:on |to |at )?(?:the )?(?P<half>left|right|front|back)(?:[ -]hand)?"
@@ -1950,6 +1953,8 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     left = t[said[-1].span[1]:clause.end] if said else "?"
     if said and said[-1].kind == "next" and re.fullmatch(_SIDE_AFTER + r"[\s,.;:!?]*", left):
         left = ""  # 'next to the keyboard on its left side': the side, read with it
+    left = re.sub(r"\b(?:please|thanks|thank you|ta|cheers|if you can|if possible)\s*[,.;:!?]*\s*$",
+                  "", left)  # '..., each still by its own plate please'
     if not said or re.sub(r"^\s*(?:is|are|does|do|was|were)\b", "", left).strip(" ,.;:!?"):
         return []  # a place and nothing else ('... than the vase is'), or not an ellipsis
     for w in said:
@@ -2357,7 +2362,9 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     inside, after = re.search(said, t[g.end:at]), re.match(said, t[at:clause.end])
     stop = g.end + inside.end() if inside else at + after.end() if after else None
     if stop is not None and not _spatial_after(t, stop):  # 'the vase can go there too'
-        return _there(t, g, stop, negated, sizes, previous, earlier)
+        back = _there(t, g, stop, negated, sizes, previous, earlier)
+        if back is not None or not re.search(r"\bthe same\b", t[g.end:stop]):
+            return back  # ('both glasses at the same end', nothing said before: one end)
     its = re.match(r"\s*(?:(?:on|to|at) )?its (left|right)(?:[ -]hand)?(?: side)?\b",
                    t[at:clause.end])
     if its and previous is not None:  # 'the other one on its right': of the last thing named

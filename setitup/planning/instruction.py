@@ -58,6 +58,10 @@ def normalise(text: str) -> str:
     # 'the table's right end', 'the desk's front edge': one way of saying a part of it
     t = re.sub(r"\bthe (table|desk)'s (left|right|front|back|far|near)((?:[ -]hand)?) (end|edge|"
                r"side|corner|half)\b", r"the \2\3 \4 of the \1", t)
+    # two sides of the table a way runs between, one phrase ('halfway between the front and
+    # the back': not two clauses)
+    t = re.sub(r"\bbetween the (front|back|left|right|near|far)((?:[ -]hand)?(?: edge| end| side)?)"
+               r" and the (?=(?:front|back|left|right|near|far)\b)", r"between the \1\2 and ", t)
     # a side of a thing said as its own ('on the mirror's right', 'to the lamp's left-hand
     # side'): that side of it
     t = re.sub(r"\b(on|to|at|by) (the|my|your|our|his|her) ([a-z]+(?: [a-z]+)?)'s (left|right)"

@@ -175,9 +175,13 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             # front edge': what the sentence spoke of before
             sentence = _sentence_start(t, clause.start)
             named = [g for g in groups if sentence <= g.start and g.end <= clause.start
-                     and g.objects != everything]
+                     and (g.objects != everything or not _ALL_WORD.fullmatch(g.text))]
             objects = list(named[-1].objects) if named else []
         stop = end
+        offset = _offset(t, end, clause, refs, objects, detail)
+        if offset is not None:  # 'about 25 centimeters left of center', '4 inches left of
+            out.append(offset)  # the screen's centre'
+            continue
         if every and objects:  # 'at least a foot in from every edge': clear of all four
             first = subject[0].start if subject else start
             stop = end + every.end()
@@ -282,6 +286,48 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                         targets=targets, detail=detail))
     return out
+
+
+#: A side of a centre a measure says an offset to: 'left of center', 'to the right of the
+#: middle of the desk', 'left of the screen's centre', 'behind the centre line'.
+_OFFSET = (r"\s*(?:over )?(?:to the )?(?P<side>left|right|behind|in front|forward|back)(?:[ -]hand "
+           r"side)?\s+(?:of|from)\s+(?:the |my |our )?(?:(?P<mid>cent(?:re|er)|middle|mid ?point|"
+           r"cent(?:re|er) ?line|middle line)(?: of the (?:\w+ )?(?:table|desk))?\b)?")
+#: What follows a thing that makes a measure from its centre, not from its side.
+_ITS_CENTRE = r"(?:'s|s') (?:cent(?:re|er)|middle|mid ?point|cent(?:re|er) ?line)\b"
+
+
+#: A group word for everything on the table (not a group that happens to be all of it, like
+#: 'my whole place setting' with nothing else laid).
+_ALL_WORD = re.compile(r"(?:everything|anything|all|it all|the lot|nothing|the rest)(?: else)?")
+
+
+def _offset(t: str, end: int, clause: Clause, refs: list[Group], objects: list[str],
+            detail: dict) -> Wish | None:
+    """'about 25 centimeters left of center': the objects' centre that far to that side of
+    the table's centre, as the speaker sees it; '4 inches left of the screen's centre': of
+    that thing's centre. (Said of a thing's side, '10 cm left of the plate', it is a gap,
+    not an offset: None here.)"""
+    m = re.match(_OFFSET, t[end:clause.end])
+    if m is None or not objects:
+        return None
+    stop = end + m.end()
+    targets: list[str] = []
+    if not m.group("mid"):
+        ref = next((g for g in refs if g.start == stop), None)
+        its = re.match(_ITS_CENTRE, t[ref.end:clause.end]) if ref is not None else None
+        if its is None:
+            return None
+        targets, stop = [n for n in ref.objects if n not in objects][:1], ref.end + its.end()
+        if not targets:
+            return None
+    side = {"in front": "front", "forward": "front", "behind": "back"}.get(m.group("side"),
+                                                                            m.group("side"))
+    first = _sentence_start(t, clause.start) if not objects else clause.start
+    said = {k: v for k, v in detail.items() if k in ("at_most", "at_least", "about", "said",
+                                                     "metres")}
+    return Wish("offset", list(objects), t[clause.start:stop].strip(), (first, stop),
+                targets=targets, detail={**said, "side": side})
 
 
 def _sentence_start(t: str, at: int) -> int:

@@ -146,10 +146,10 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         if not b:
             return []
         if re.search(_HOLDS, b[0]):
-            return [_rel("on_top_of", x, b[0]) for x in a]
+            return [_rel("on_top_of", x, b[0]) for x in a if x != b[0]]
         side = wish.detail.get("side")
         return [_beside(x, b[0], side if side in ("left", "right") else "right", seat)
-                for x in a]
+                for x in a if x != b[0]]
     return _regions(wish, a, seat, seats)
 
 

@@ -59,6 +59,15 @@ WISHES = [
                   objects=["mug", "lamp"], frame=FRONT, detail={"lvl": "level with"}),
     WishPredicate(text="the mug snug against the lamp", kind="next", objects=["mug"],
                   targets=["lamp"], detail={"snug": "yes"}),
+    WishPredicate(text="the mug about halfway between front and back", kind="midway",
+                  objects=["mug"], frame=FRONT, detail={"axis": "depth"}),
+    WishPredicate(text="the mug about 25 cm left of centre", kind="offset", objects=["mug"],
+                  frame=FRONT, detail={"about": 0.78, "side": "left"}),
+    WishPredicate(text="the mug 5 inches right of the lamp's centre", kind="offset",
+                  objects=["mug"], targets=["lamp"], frame=FRONT,
+                  detail={"about": 0.4, "side": "right"}),
+    WishPredicate(text="nothing straight in front of the monitor", kind="front",
+                  objects=["mug"], targets=["monitor"], frame=FRONT, negated=True),
 ]
 
 
@@ -167,3 +176,23 @@ def test_flush_in_a_corner_or_at_an_edge_is_held_and_met_only_right_against_it()
     terms = terms_of([edge], base)
     assert energy(terms, base, back) == 0.0 and check_wishes([edge], posed(base, back))[0].held
     assert energy(terms, base, near) > 0.0 and not check_wishes([edge], posed(base, near))[0].held
+
+
+def test_a_thing_at_one_end_of_a_tray_is_held_and_met_only_by_that_end():
+    base = api.family_objects("coffee", ["tray", "keys", "remote_controller"])
+    left = WishPredicate(text="the keys at one end of the tray", kind="end_of",
+                         objects=["keys"], targets=["tray"], frame=FRONT,
+                         detail={"side": "left"})
+    terms = terms_of([left], base)
+    tray = base.objects[0].size
+    keys = base.objects[1].size
+    at_end = np.array([[1.5, 0.5, 0.0], [1.5 - tray[0] / 2 + keys[0] / 2 + 0.02, 0.5, 0.0],
+                       [2.5, 1.5, 0.0]])
+    middle = at_end.copy()
+    middle[1, 0] = 1.5
+    other_end = at_end.copy()
+    other_end[1, 0] = 1.5 + tray[0] / 2 - keys[0] / 2 - 0.02
+    for poses, expected in ((at_end, True), (middle, False), (other_end, False)):
+        (result,) = check_wishes([left], posed(base, poses))
+        assert result.held is expected, result.measure
+        assert (energy(terms, base, poses) == 0.0) is expected

@@ -1,0 +1,142 @@
+"""Edges touched, ways halved, ends of things, offsets from a centre, space kept clear in
+front of a thing and a thing's own side (heldout9's and kinds12's kinds of language; each
+test writes its own request)."""
+
+from setitup import api
+from setitup.planning.instruction import normalise
+from setitup.registry import get_registry
+
+ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+
+
+def plan(family: str, text: str, names: list[str] | None = None):
+    if names is None:
+        _, names = get_registry().family(family).default_request()
+    return api.plan(family, text, names)
+
+
+def texts(relations) -> set[str]:
+    return {str(g) for g in relations}
+
+
+def wishes(p, kind: str):
+    return [w for w in p.wishes if w.kind == kind]
+
+
+def test_touching_an_edge_said_as_a_state_is_flush_with_it():
+    p = plan("study", "My charger is short, so set the lamp down so it touches the left edge "
+                      "of the desk.")
+    (edge,) = wishes(p, "edge")
+    assert edge.objects == ["lamp"] and edge.detail.get("flush") == "yes"
+    assert "near_left_edge(lamp)" in texts(p.explicit)
+    against = plan("dressing", "Slide the watch along the right edge, right up against that "
+                               "edge.")
+    assert all(w.detail.get("table_edge") == "right" for w in wishes(against, "edge"))
+
+
+def test_a_side_of_the_thing_flush_with_an_unnamed_edge_is_that_edge():
+    assert normalise("its left side flush with the edge") == " it flush with the left edge "
+    p = plan("study", "The monitor goes to the right end now, its right end flush with the "
+                      "edge, still at the back.")
+    rel = texts(p.explicit)
+    assert {"near_right_edge(monitor)", "near_back_edge(monitor)"} <= rel
+    # the end's middle front to back gives way to the depth said: nothing is dropped
+    assert "central_row(monitor)" not in rel
+    assert not any("cannot hold" in w for w in p.warnings)
+
+
+def test_halfway_between_front_and_back_is_the_middle_of_the_depth():
+    p = plan("coffee", "Put the vase against the left edge, about halfway between the front "
+                       "and the back.")
+    (mid,) = wishes(p, "midway")
+    assert mid.detail["axis"] == "depth"
+    assert "central_row(vase)" in texts(p.explicit)
+    along = plan("dressing", "Move the watch along the left edge to about halfway.")
+    assert [w.detail["axis"] for w in wishes(along, "midway")] == ["depth"]
+
+
+def test_one_at_each_end_of_a_thing_is_at_its_ends_on_it():
+    p = plan("coffee", "Could the remote sit at one end of the tray, and the keys at the "
+                       "other end?")
+    ends = wishes(p, "end_of")
+    assert sorted((w.objects[0], w.detail["side"]) for w in ends) == [
+        ("keys", "right"), ("remote_controller", "left")]
+    assert all(w.targets == ["tray"] for w in ends)
+    assert {"on_top_of(keys, tray)", "on_top_of(remote_controller, tray)"} <= texts(p.explicit)
+    assert not any(g.relation.startswith("near_") and g.objects[0] in ("keys",
+                                                                       "remote_controller")
+                   for g in p.explicit)  # the tray's ends, not the table's
+
+
+def test_a_things_own_side_is_beside_it_but_a_persons_is_theirs():
+    assert normalise("on the lamp's left") == " on the left side of the lamp "
+    assert normalise("on my guest's right") == " on my guest's right "
+    p = plan("dressing", "Move the skincare bottles so they're on the mirror's right.")
+    assert "right_of(cleanser, mirror)" in texts(p.explicit)
+
+
+def test_nothing_further_to_a_side_than_a_thing_makes_it_the_furthest_that_way():
+    p = plan("study", "Nothing should stick out further to the left than the lamp, please.")
+    (extreme,) = wishes(p, "extreme")
+    assert extreme.objects == ["lamp"] and extreme.detail["side"] == "left"
+
+
+def test_nothing_in_front_of_a_thing_is_judged_and_only_what_stands_on_its_line_gives_way():
+    p = plan("dressing", "I need to see myself properly, so nothing at all straight in front "
+                         "of the mirror.")
+    (kept,) = [w for w in p.wishes if w.kind == "front" and w.negated]
+    assert kept.targets == ["mirror"] and "mirror" not in kept.objects
+    rel = texts(p.relations)
+    assert "central_column(palette)" not in rel  # the palette stood in front of it
+    assert "horizontally_aligned(mirror, perfume_small)" in rel  # the perfumes stay in line
+    assert any("kept as a check" in n for n in p.understanding["notes"])
+
+
+def test_on_a_holder_along_with_another_thing_puts_both_on_it():
+    p = plan("dining", "Keep the spoon on the napkin along with the fork.")
+    assert {"on_top_of(spoon_1, napkin_1)", "on_top_of(fork_1, napkin_1)"} <= texts(p.explicit)
+
+
+def test_a_thing_put_between_two_on_their_line_leaves_their_order():
+    p = plan("study", "Put the mug between the keyboard and the mouse, in line with them.")
+    rel = texts(p.relations)
+    assert "between(mug, keyboard, mouse)" in rel
+    assert "right_of(mouse, keyboard)" in rel  # the family's order of the two stays
+
+
+def test_an_end_kept_beside_its_own_is_that_ends_half():
+    p = plan("dining", "Both glasses at the same end of the table, but each still right by "
+                       "its own plate.")
+    rel = texts(p.explicit)
+    assert not {"near_left_edge(glass_1)", "near_right_edge(glass_1)"} & rel
+    sides = {g.relation for g in p.explicit if g.objects[0] in ("glass_1", "glass_2")
+             and g.relation in ("left_of", "right_of")}
+    halves = {g.relation for g in p.explicit if g.objects[0] in ("glass_1", "glass_2")
+              and g.relation.endswith("_half")}
+    assert len(sides) == 1 and len(halves) == 1  # both the same way, at the same half
+    assert sides.pop().removesuffix("_of") == halves.pop().removesuffix("_half")
+
+
+def test_an_offset_from_a_centre_is_measured_and_a_gap_from_a_side_is_not_an_offset():
+    p = plan("dining", "Shift the plate about 20 cm right of centre.")
+    (off,) = wishes(p, "offset")
+    assert off.detail["side"] == "right" and not off.targets
+    assert abs(off.detail["about"] - 0.2 / 0.32) < 1e-3
+    thing = plan("study", "The lamp 4 inches left of the monitor's centre, please.")
+    (off,) = wishes(thing, "offset")
+    assert off.targets == ["monitor"] and off.detail["side"] == "left"
+    assert not wishes(plan("study", "The mug 10 cm left of the keyboard."), "offset")
+
+
+def test_a_whole_setting_moved_to_a_side_of_centre_keeps_its_edge_and_its_shape():
+    p = plan("dining", "Could you move my whole place setting over, about 20 cm left of "
+                       "center?", ONE)
+    rel = texts(p.relations)
+    assert "near_front_edge(serving_plate_1)" in rel  # its diner's edge
+    assert "left_of(napkin_1, serving_plate_1)" in rel  # its ties
+
+
+def test_may_remain_keeps_a_thing_on_the_side_said():
+    p = plan("dressing", "Keep the makeup brush on the left of the palette. The lipstick may "
+                         "remain on the right side of it.")
+    assert "right_of(lipstick, palette)" in texts(p.explicit)
