@@ -131,10 +131,12 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "end_of": {"description": "the objects at an end of the target (on it where it holds "
                "things), the left or right one as the speaker sees it", "targets": 1,
                "parameters": {"side": ("left", "right", "far", "near", "other")}},
-    "midway": {"description": "the objects' centres halfway along one way of the table, as "
-               "the speaker sees it (depth: between front and back; length: between the "
-               "ends), by the edge named along it", "parameters": {
-                   "axis": ("depth", "length"),
+    "midway": {"description": "the objects' centres halfway (or ``at`` that fraction of the "
+               "way ``from`` an edge) along one way of the table, as the speaker sees it "
+               "(depth: between front and back; length: between the ends), by the edge named "
+               "along it", "parameters": {
+                   "axis": ("depth", "length"), "at": (0.0, 1.0),
+                   "from": ("front", "back", "left", "right"),
                    "edge": ("front", "back", "near", "far", "left", "right")}},
     "half": {"description": "the objects in one half of the table, as the speaker sees it",
              "parameters": {"half": _SIDES, "far": (bool, str), "kept": bool,

@@ -500,14 +500,19 @@ def _offset(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 def _midway(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """Halfway along a way ('halfway between front and back', 'halfway along the left
-    edge'): the centre within ``MIDWAY`` of its middle, as the speaker sees the table; by the
-    edge said along it (``table_edge``), near that edge too."""
+    edge'), or that fraction of it from an edge ('a third of the way back from the front'):
+    the centre within ``MIDWAY`` of that point, as the speaker sees the table; by the edge
+    said along it (``table_edge``), near that edge too."""
     axis = 1 if w.detail.get("axis") == "depth" else 0
     edge = w.detail.get("table_edge")
+    half = s.reach_of(w.frame)[axis]
+    at = float(w.detail.get("at", 0.5))  # 'a third of the way from the front'
+    aim = (-half + 2 * half * at) * (-1 if w.detail.get("from") in ("back", "right") else 1)
+    way = "halfway" if at == 0.5 else f"{at:.2f} of the way from the {w.detail.get('from')}"
 
     def one(o: str) -> tuple[bool, str]:
-        off = abs(float(s.seen(o, w.frame)[axis]))
-        ok, said = off <= MIDWAY, f"{_fmt(off)} off halfway"
+        off = abs(float(s.seen(o, w.frame)[axis]) - aim)
+        ok, said = off <= MIDWAY, f"{_fmt(off)} off {way}"
         if edge:
             gap = float(s.edge_gaps(o)[EDGES.index(edge)])
             ok, said = ok and gap <= s.near, f"{said}, {_fmt(gap)} from the {edge} edge"
@@ -618,10 +623,20 @@ def _clear_of(x: str, y: str, axis: int, w: WishPredicate, s: _Layout) -> tuple[
 
 
 def _lateral(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
+    """Left (``sign`` -1) or right of it as the speaker sees it; said as what to avoid
+    ('keep the table to the left of my plate clear'), the thing standing in that stretch:
+    to that side *and* level with it, overlapping front to back (on it is neither)."""
     def test(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         d = sign * (s.seen(x, w.frame)[0] - s.seen(y, w.frame)[0])
+        side = 'right' if sign > 0 else 'left'
+        if w.negated:
+            if s.inside(x, y) or s.inside(y, x):
+                return False, f"{_fmt(d)} to the {side}, one on the other"
+            overlap = s.overlap_along(x, y, s.axes(w.frame)[1])
+            return d > 0 and overlap > 0, f"{_fmt(d)} to the {side}, overlapping front to " \
+                                          f"back by {_fmt(overlap)}"
         clear, said = _clear_of(x, y, 0, w, s)
-        return d > 0 and clear, f"{_fmt(d)} to the {'right' if sign > 0 else 'left'}{said}"
+        return d > 0 and clear, f"{_fmt(d)} to the {side}{said}"
     return test
 
 

@@ -20,8 +20,8 @@ Five shapes cover the kinds so far:
 - ``InTheWayTerm``: a thing kept from standing in front of or behind another;
 - ``OffsetTerm``: a centre a measured way to one side of the table's or a thing's centre;
 - ``EndOfTerm``: a thing at one end of another ("keys at one end of the tray");
-- ``MidwayTerm``: a centre halfway along one of the table's axes ("halfway between front and
-  back");
+- ``MidwayTerm``: a centre halfway, or a fraction of the way, along one of the table's axes
+  ("halfway between front and back", "a third of the way back from the front");
 - ``TurnTerm``: an object turned to a right angle asked ("lay the knife crossways"), the one
   term whose gradient turns an object (``turns``) rather than moving it.
 """
@@ -285,6 +285,8 @@ class MidwayTerm:
 
     a: int
     axis: int
+    at: float = 0.5  # the fraction of the way, from the axis's low end (``from_high``: high)
+    from_high: bool = False
 
     def moves(self) -> tuple[int, ...]:
         return (self.a,)
@@ -292,16 +294,18 @@ class MidwayTerm:
     def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
         from setitup.wishes import MIDWAY
 
-        mid = (table.length, table.depth)[self.axis] / 2
-        return np.maximum(0.0, np.abs(x[:, self.a, self.axis] - mid) - (MIDWAY - AIM))
+        extent = (table.length, table.depth)[self.axis]
+        aim = (1 - self.at if self.from_high else self.at) * extent
+        return np.maximum(0.0, np.abs(x[:, self.a, self.axis] - aim) - (MIDWAY - AIM))
 
 
 @dataclass(frozen=True)
 class InTheWayTerm:
     """Object ``a`` not standing in front of (``sign`` -1) or behind (+1) object ``b`` as
-    the speaker sees it (``right``, ``forward``: their table vectors): where it is on that
-    side, its footprint's overlap with ``b``'s side to side, by ``AIM`` ("nothing straight
-    in front of the mirror"); the gradient moves it aside."""
+    the speaker sees it (``right``, ``forward``: their table vectors; for left and right of
+    it, the two swapped): where it is on that side, its footprint's overlap with ``b``'s
+    across that way, by ``AIM`` ("nothing straight in front of the mirror"); the gradient
+    moves it aside."""
 
     a: int
     b: int
@@ -410,11 +414,13 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
     for w in wishes:
         if not all(o in index for o in (*w.objects, *w.targets)):
             continue
-        if w.negated and w.kind in ("front", "behind") and w.targets:
+        if w.negated and w.kind in ("front", "behind", "left", "right") and w.targets:
             right, forward = _directions(w.frame)  # 'nothing straight in front of it'
+            if w.kind in ("left", "right"):  # 'the table to the left of my plate clear'
+                right, forward = forward, right
             out += [InTheWayTerm(index[o], index[t], (float(right[0]), float(right[1])),
                                  (float(forward[0]), float(forward[1])),
-                                 -1 if w.kind == "front" else 1)
+                                 -1 if w.kind in ("front", "left") else 1)
                     for o in w.objects for t in w.targets if o != t and (o, t) not in stacked
                     and (t, o) not in stacked]
             continue
@@ -495,10 +501,12 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out.append(OffsetTerm(anchor, (float(v[0]), float(v[1])), low, high,
                                   index[w.targets[0]] if w.targets else None))
         elif kind == "midway":
-            _right, forward = _directions(w.frame)
+            right, forward = _directions(w.frame)
             depth = abs(forward[1]) >= abs(forward[0])
             axis = (1 if depth else 0) if detail.get("axis") == "depth" else (0 if depth else 1)
-            out += [MidwayTerm(o, axis) for o in objs]
+            way = forward if detail.get("axis") == "depth" else right  # speaker's way, table
+            high = (way[axis] < 0) != (detail.get("from") in ("back", "right"))
+            out += [MidwayTerm(o, axis, float(detail.get("at", 0.5)), bool(high)) for o in objs]
             if detail.get("table_edge"):
                 from setitup.wishes import EDGES
 

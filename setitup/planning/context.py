@@ -382,10 +382,19 @@ def _in_the_way(wish, relations, seat: Seat) -> set[str]:
     things the family stands in front of (behind) it, on its line or on the middle line with
     it, give way; the rest keep their places. Empty for any other wish."""
     asked = wish.detail.get("asked")
-    if wish.kind != "unsupported_negation" or asked not in ("front", "behind") or len(
+    if wish.kind != "unsupported_negation" or asked not in ("front", "behind", "left",
+                                                             "right") or len(
             wish.objects) < 3 or seat.edge not in ("front", "back"):
         return set()
     targets = set(wish.targets)
+    if asked in ("left", "right"):  # 'the table to the left of my plate clear': what the
+        # family stands beside it on that side (as the speaker sees it), and what stands there
+        side = asked if seat.edge == "front" else _MIRROR[asked]
+        beside = {o for g in relations if g.relation in ("left_of", "right_of") and len(
+            g.objects) == 2 for o, t in (g.objects, g.objects[::-1]) if t in targets and
+            o in wish.objects and (g.relation == f"{side}_of") == (o == g.objects[0])}
+        return beside | {g.objects[0] for g in relations if g.relation == "on_top_of"
+                         and g.objects[1] in beside and g.objects[0] in wish.objects}
     central = any(g.relation in _MIDDLE_LINE and g.objects[0] in targets for g in relations)
     return {o for g in relations for o in g.objects if o in wish.objects and (
         (g.relation in _ON_ITS_LINE and targets & set(g.objects))

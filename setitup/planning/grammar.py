@@ -77,8 +77,8 @@ _COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|j
 _PAST_EDGE = (r"(?:(?:out|back|over|away|well|right|just|properly|completely|fully) )?(?:past|"
               r"beyond|outside|clear of|off|(?:further|farther|futher|more) (?P<pdir>left|"
               r"right|back|forward|out) than) (?:the |(?P<its>its ))(?P<pedge>far|near|front|"
-              r"back|left|right|rear|top|bottom|outer)(?:[ -]hand)? (?:edge|end|side|rim)"
-              r"(?: of)?")
+              r"back|left|right|rear|top|bottom|outer)(?:[ -]hand)?(?: (?:edge|end|side|rim)"
+              r"(?: of)?|(?<=top|tom) of)")
 _PAST_SIDES = {"far": "behind", "back": "behind", "rear": "behind", "top": "behind",
                "near": "front", "front": "front", "bottom": "front", "forward": "front",
                "left": "left", "right": "right"}
@@ -150,6 +150,22 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r" (?:along|down|up) (?:the )?(?P<medge>left|right|front|back|near|far)(?:[ -]hand)? "
      r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|(?= *(?:[,.;:!?]|$)))", "midway",
      False),
+    # 'a third of the way from my edge to the far edge', 'about a quarter of the way back
+    # from the front', '3 quarters of the way along from the left': that far along the way
+    (r"(?:(?:to|at) )?(?:(?:about|roughly|around|approximately|more or less|just about|"
+     r"exactly) )?(?P<frac>a third|one third|1/3|a quarter|one quarter|1/4|three quarters|3 "
+     r"quarters|3/4|two thirds|2/3|a fifth|one fifth) (?:of the way|the way)(?: (?P<fdir>back|"
+     r"along|across|up|down|in|over|forward))?(?: (?:from|out from) (?:the |my |our )?(?P<fstart>"
+     r"front|back|left|right|near|far|my|me|us|rear)(?:[ -]hand)?(?: edge| end| side)?(?: of the "
+     r"(?:\w+ )?(?:table|desk))?)?(?: (?:to|towards?) (?:the |my |our )?(?:very )?(?:front|back|"
+     r"left|right|near|far|other|rear)(?:[ -]hand)?(?: edge| end| side)?(?: of the (?:\w+ )?"
+     r"(?:table|desk))?)?", "midway", False),
+    # 'lay the magazines out two by two in a square', 'in a neat grid': a full grid of them
+    (r"(?:(?:laid |set |spread )?out )?(?:in )?(?:a )?(?:two|2) ?(?:by|x) ?(?:two|2)(?: (?:grid|"
+     r"square|block|pattern|formation))?(?: in a (?:square|grid)(?: (?:formation|pattern|"
+     r"shape))?)?|"
+     r"(?:out )?(?:in|into) (?:a|one) (?:neat |tidy |little |small |nice )?(?:grid|square)"
+     r"(?: (?:formation|pattern|shape))?", "grid", False),
     # 'at least halfway across the table': its far half
     (r"(?:at least |more than |over |a good )?half ?way (?P<half>back|across|up)(?: the (?:\w+ )?"
      r"(?:table|desk))?", "half", False),
@@ -286,8 +302,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:table|desk))?)", "end", False),
     (r"(?:(?:down|up|over|along|across|round)(?: at| to| by)?|at|on|to|into) (?:the|one|either|"
      r"each|both|opposite) (?:(?:very |far )?(?P<side>left|right|far|near|"
-     r"other|short)(?:[ -]hand)? |same )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) the "
-     r"(?P<other>other)(?: one| side)?\b(?! of\b)", "end", False),
+     r"other|short)(?:[ -]hand)? |same )?ends?(?: of the (?:\w+ )?(?:table|desk))?|(?:at|on|to) "
+     r"the (?P<other>other)(?: one| side)?\b(?! of\b)", "end", False),
     (r"within (?:easy |arm'?s'? |arms |my |his |her |their |our )?(?:reach|length)(?: of "
      r"(?:me|my (?:chair|seat|place|spot)))?|close to (?:me|hand)|handy|near me|at hand|"
      r"nearby|close by|reachable|in reach|where (?:everyone|everybody|we all|all of us|we|"
@@ -1628,6 +1644,12 @@ def _cleared(kind: str, detail: dict) -> dict:
     return {"region": kind, **detail, "whole_table": True}
 
 
+#: Fractions of a way said in words.
+FRACTIONS = {"a third": 1 / 3, "one third": 1 / 3, "1/3": 1 / 3, "a quarter": 0.25,
+             "one quarter": 0.25, "1/4": 0.25, "three quarters": 0.75, "3 quarters": 0.75,
+             "3/4": 0.75, "two thirds": 2 / 3, "2/3": 2 / 3, "a fifth": 0.2, "one fifth": 0.2}
+
+
 def midway_axis(said: dict, before: str) -> dict | None:
     """The way a 'halfway' runs: between the two edges named ('between front and back':
     front to back), along the edge named ('halfway along the left edge': front to back, by
@@ -1637,6 +1659,17 @@ def midway_axis(said: dict, before: str) -> dict | None:
               "left": "length", "right": "length"}
     along = {"left": "depth", "right": "depth", "front": "length", "back": "length",
              "near": "length", "far": "length"}
+    if said.get("frac"):  # 'a third of the way back from the front': from that end
+        at = FRACTIONS[said["frac"]]
+        start = {"my": "front", "me": "front", "us": "front", "near": "front", "far": "back",
+                 "rear": "back"}.get(said.get("fstart", ""), said.get("fstart"))
+        if start is None:  # 'a quarter of the way back': from the speaker's edge; 'along':
+            start = "left" if said.get("fdir") in ("along", "across", "over") else "front"
+            named = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|side)\b",
+                               before)
+            if named and said.get("fdir") != "back":  # along the edge said before it
+                start = "front" if along[named[-1]] == "depth" else "left"
+        return {"axis": across[start], "at": at, "from": start}
     if said.get("ma"):
         return {"axis": across[said["ma"]]}
     if said.get("medge"):
@@ -2489,6 +2522,10 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                 phrase_end += ends.end()
         if kind in ("across", "sequence") and len(g.objects) < 2:
             continue
+        if kind == "grid":  # (a full grid needs two rows of two at least)
+            if len(g.objects) < 4:
+                continue
+            kind, detail = "relation", {"relation": "regular_grid", "asked": "grid"}
         of = re.match(r" of (?:the |my |our |its |that |this )?", t[phrase_end:clause.end]) \
             if kind == "end" and nxt is not None else None
         if of and nxt.start == phrase_end + of.end() and not set(nxt.objects) & set(g.objects):
@@ -2781,6 +2818,10 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
     if wish.kind == "under" and wish.targets:  # 'the napkin under my knife': the knife on it
         wish.detail["under"] = list(wish.objects)  # what was said to go under (see ``under``)
         wish.kind, wish.objects, wish.targets = "on", list(wish.targets), list(wish.objects)
+    edge = re.search(r"\b(?:to|at|on|by) the (?:very )?(front|back|left|right|near|far)"
+                     r"(?:[ -]hand)? edge\b", wish.text) if wish.kind == "half" else None
+    if edge and not wish.negated:  # 'the moisturiser to the front edge': by that edge
+        wish.kind, wish.detail = "edge", {"edge": edge.group(1)}
     if wish.kind == "edge" and re.search(r"\b(?:right|all the way|fully|flush|hard|snug) (?:back|"
                                          r"up|against|to)\b|\b(?:flush|touch|touches|touching|"
                                          r"pressed|against)\b", wish.text):
@@ -2842,6 +2883,10 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
             opposite = None  # that outer band (judged), not the whole other half
         if wish.detail.pop("contrast", None):
             opposite = None
+        if wish.kind in ("left", "right") and re.match(r"(?:anything|everything|any ?thing)\b",
+                                                      wish.text):
+            opposite = None  # 'not anything to the left of my plate': that stretch kept clear
+            # (judged), not everything moved to its right
         wish.detail["asked"] = wish.kind
         if wish.kind == "stack" and not wish.targets:  # 'not in a pile': none on another
             wish.targets = list(wish.objects)

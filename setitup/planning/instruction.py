@@ -77,6 +77,17 @@ def normalise(text: str) -> str:
                r"(?: out)? than (the |my |your |our )([a-z]+(?: [a-z]+)?)\b",
                lambda m: f"{m.group(2)}{m.group(3)} further to the "
                f"{'forward' if m.group(1) == 'front' else m.group(1)} than anything else", t)
+    # the table kept clear on one side of a thing ('keep the table to the left of my plate
+    # completely clear', 'the desk in front of the lamp kept empty'): not anything there
+    t = re.sub(r"\b(?:(?:keep|leave) )?(?:the |that )(?:table|desk|space|area|"
+               r"spot|stretch|bit|part|surface|room)(?: of the (?:table|desk))? (?P<rel>to the "
+               r"(?:left|right)(?:[ -]hand side)? of|(?:left|right) of|in front of|behind|in back "
+               r"of) (?P<x>(?:the|my|our|your|his|her) [a-z]+(?: (?!(?:completely|totally|"
+               r"entirely|fully|all|kept|left|be|should|nice|clear|empty|free|bare)\b)[a-z]+)?) "
+               r"(?:should )?(?:be )?"
+               r"(?:kept |left )?(?:completely |totally |entirely |fully |all |nice and )?(?:clear|"
+               r"empty|free|bare)\b(?: of (?:things|stuff|anything|everything|clutter|objects)\b)?",
+               r"not anything \g<rel> \g<x>", t)
     # nothing in a place by a thing ('nothing at all on the table straight in front of it',
     # 'nothing should go behind the lamp'): not anything there, a negation the grammar reads
     t = re.sub(r"\bnothing (?:at all |else |whatsoever )?(?:(?:on|of) the (?:table|desk) )?"

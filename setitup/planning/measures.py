@@ -136,6 +136,12 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         start, end = clause.start + m.start(), clause.start + m.end()
         before, after = t[clause.start:start], t[end:clause.end]
         limit, lead, trail = _limit(before[-40:], after)
+        said_before = out[-1].detail if out and re.fullmatch(
+            r"\s*,?\s*(?:and|&|or|but also|plus)?\s*", t[out[-1].span[1]:start]) else {}
+        if limit == "about" and not lead and not trail and not re.search(
+                r"\b(?:" + _alt(active().measures.get("about", [])) + r")\s*$", before):
+            # 'at least a foot from the keyboard and a foot from the mouse': the same limit
+            limit = next((k for k in ("at_least", "at_most") if k in said_before), limit)
         if m.group("good") and limit == "about":
             limit = "at_least"  # 'a good foot away'
         start, end = start - lead, end + trail
@@ -157,8 +163,9 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                          after)
         room = re.search(_NOTHING_WITHIN, before)
         # '3 fingers of space all round'
-        around = re.match(r"\s+of\s+(?:free\s+|clear\s+|empty\s+)?(?:space|room|clearance|gap)"
-                          r"\s+(?:all\s+)?(?:round|around)\b", after)
+        around = re.match(r"\s+of\s+(?:free\s+|clear\s+|empty\s+|bare\s+|open\s+)?(?:space|room|"
+                          r"clearance|gap|table|desk|surface|air)\s+(?:all\s+)?(?:the\s+way\s+)?"
+                          r"(?:round|around)\b", after)
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
         last = earlier[-1] if earlier else None
         objects = (subject[0].objects if subject else last.detail.get("apiece", last.objects)
@@ -268,7 +275,10 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             detail["edge"] = edge_said(edge, t[:end])
             stop = _limit_late(t, end + edge.end(), detail)
             targets: list[str] = []
-        elif re.match(r"\s*(?:(?:away|clear|wide)\s+)?(?:from|of|off)\b", after) and refs:
+        elif (re.match(r"\s*(?:(?:away|clear|wide)\s+)?(?:from|of|off)\b", after) and refs) or (
+                refs and re.search(r"\b(?:closer|nearer)\s+than\s*$", before) and re.match(
+                    r"\s*to\b(?!\s+the\s+(?:left|right|front|back)\b)", after)):
+            # ('no closer than a hand's width to the lipstick')
             # ('30 cm clear of the mouse')
             targets = [n for n in refs[0].objects if n not in objects]
             stop = refs[0].end
@@ -362,8 +372,14 @@ def _room_round(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]
     named after the measure ('of it', 'to the plate'), else the last thing named before it
     in the sentence, else the last wish's."""
     after = t[end:clause.end]
-    of = re.match(r"\s*(?:of|to|from|round|around)\s+", after)
-    named = next((g for g in groups if of and g.start == end + of.end()), None)
+    of = re.match(r"\s*(?:of|to|from|round|around)\s+(?:(?:the|my|our|your|that|this)\s+)?",
+                  after)
+    if of is None and re.search(r"\b(?:round|around)\s*$", t[first:end]):
+        # '15 cm of bare table all round the glass'
+        of = re.match(r"\s*(?:(?:the|my|our|your|that|this)\s+)?", after)
+    bare = re.match(r"\s*(?:(?:of|to|from|round|around)\s+)?", after)  # a determiner kept
+    named = next((g for g in groups if of and g.start in (end + of.end(), end + bare.end())),
+                 None)
     sentence = max(t.rfind(c, 0, first) for c in ".!?") + 1
     before = [g for g in groups if sentence <= g.start and g.end <= first]
     objects = (named.objects if named else before[-1].objects if before

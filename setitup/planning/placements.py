@@ -295,6 +295,12 @@ def _regions(wish: Wish, a: list[str], seat: Seat, seats: list[Seat]) -> list[Gr
         # measure judged and pulled), by the edge named along it
         depth = wish.detail.get("axis") == "depth"
         row = "central_row" if depth == (seat.edge in ("front", "back")) else "central_column"
+        at, start = float(wish.detail.get("at", 0.5)), wish.detail.get("from", "front")
+        if at != 0.5:  # 'a third of the way back from the front': that end's half
+            side = start if at < 0.5 else _OPPOSITE[start]
+            side = _sides(side, seat) if side in ("left", "right") else (
+                _OPPOSITE[side] if seat.edge == "back" else side)
+            row = f"{side}_half"
         out = [_rel(row, x) for x in a]
         edge = wish.detail.get("edge")
         if edge:

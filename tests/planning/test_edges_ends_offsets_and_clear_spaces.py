@@ -140,3 +140,48 @@ def test_may_remain_keeps_a_thing_on_the_side_said():
     p = plan("dressing", "Keep the makeup brush on the left of the palette. The lipstick may "
                          "remain on the right side of it.")
     assert "right_of(lipstick, palette)" in texts(p.explicit)
+
+
+def test_a_fraction_of_the_way_from_an_edge_is_that_far_along_from_it():
+    p = plan("coffee", "Could the vase sit about a third of the way along from the right end?")
+    (way,) = wishes(p, "midway")
+    assert way.detail["axis"] == "length" and way.detail["from"] == "right"
+    assert abs(way.detail["at"] - 1 / 3) < 1e-9
+    assert "right_half(vase)" in texts(p.explicit)
+    back = plan("dining", "Put my plate roughly a quarter of the way from my edge to the far "
+                          "edge.", ONE)
+    (way,) = wishes(back, "midway")
+    assert (way.detail["axis"], way.detail["from"], way.detail["at"]) == ("depth", "front", 0.25)
+
+
+def test_to_the_edge_of_a_side_is_that_edge_not_its_half():
+    p = plan("dressing", "The moisturiser to the front edge please.")
+    assert "near_front_edge(moisturiser)" in texts(p.explicit)
+
+
+def test_the_table_kept_clear_on_one_side_of_a_thing_is_that_stretch_judged():
+    assert normalise("keep the table to the left of my plate completely clear") == (
+        " not anything to the left of my plate ")
+    p = plan("dining", "My little one sits on my left, so keep the table to the left of my "
+                       "plate completely clear.", ONE)
+    (kept,) = [w for w in p.wishes if w.kind == "left" and w.negated]
+    assert kept.targets == ["serving_plate_1"]
+    assert not any(g.relation == "right_of" and g.objects[1] == "serving_plate_1"
+                   and g.objects[0] in ("napkin_1", "fork_1") for g in p.explicit)
+    rel = texts(p.relations)
+    assert "left_of(napkin_1, serving_plate_1)" not in rel  # what stood there gives way
+    assert "right_of(knife_1, serving_plate_1)" in rel  # what stands on the other side stays
+
+
+def test_room_all_round_a_thing_and_no_closer_than_are_at_least_that_far():
+    p = plan("dressing", "Please leave at least 10 cm of bare table all round the watch.")
+    (room,) = [w for w in p.wishes if w.kind == "distance"]
+    assert room.objects == ["watch"] and room.detail.get("round")
+    closer = plan("dressing", "Keep the palette no closer than a hand's width to the lipstick "
+                              "or the makeup brush.")
+    (d,) = [w for w in closer.wishes if w.kind == "distance"]
+    assert d.targets == ["lipstick", "makeup_brush"] and "at_least" in d.detail
+    both = plan("study", "The mug stays at least a foot from the keyboard and a foot from the "
+                         "mouse.")
+    assert [("at_least" in w.detail) for w in both.wishes if w.kind == "distance"] == [
+        True, True]
