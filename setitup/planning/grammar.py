@@ -432,7 +432,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"on the (?:table|desk)(?= (?:in|at|by|near|next|to|beside|towards?|over)\b| on " \
         r"(?!(?:its|their) own\b))|" \
         r"(?:i|we|you)(?= (?:want|need|would like|'d like|like|prefer)\b(?! (?:them|it|those|" \
-        r"these|that|both)\b))|'d|better(?= (?:just |" \
+        r"these|that)\b))|'d|better(?= (?:just |" \
         r"right )?(?:behind|in front|next|beside|by|on|at|in|to|near)\b)|" \
         r"out(?!\s+of\b)|back(?=\s+(?:on|in|onto|into|where|at|by|next|beside|with|to|against|" \
         r"towards?|along)\b)|" \
@@ -1136,6 +1136,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                                                    r"|right)\b", t[g.end:]):
                 continue  # 'next to the keyboard on its left': the keyboard's side, said of
                 # what goes next to it (``_beside_on_a_side``), not a place for the keyboard
+            g = _rest_of_target(t, g, out, before)
             wish = _after(t, clause, g, nxt, negated, sizes, previous, out)
             verbs = _VERBS_OF.get(wish.kind) if wish is not None else None
             if verbs:  # 'stack the plates on top of each other', 'split the magazines into
@@ -1956,6 +1957,12 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
             and t[prior[-1].end:clause.start].strip() == ":":
         topic = named[-1]  # 'I want it to take pride of place: *in the centre*': a colon
         # says where the thing its clause named goes
+    if topic is None and prior and named and named[-1].start >= prior[-1].start and (
+            not before or before[-1].span[1] <= named[-1].start) and re.search(
+                r"\b(?:stay|stays|remain|remains|stay put|be left|kept|keep|sits?|lives?)\b",
+                t[named[-1].end:prior[-1].end]):
+        topic = named[-1]  # 'move the knife left; the spoon can stay where it is, *on the
+        # right*': the thing the clause before kept, not the one the wish before it moved
     if topic is not None and (not before or before[-1].span[1] <= topic.start):
         objects = topic.objects
     elif before:  # what the last wish was said of ('the napkin under my knife, not ...')
@@ -1978,8 +1985,9 @@ def _elliptic(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
     wish = _after(t, clause, here, nxt, negated, sizes, named[-1] if named else None,
                   earlier)
     said: list[Wish] = []
-    while wish is not None and wish.kind not in ("row", "together", "apart", "stack",
-                                                 "sorted", "sorted_descending"):
+    grouped = source is not None and len(objects) >= 2  # '..., next to each other': them
+    while wish is not None and (grouped or wish.kind not in (
+            "row", "together", "apart", "stack", "sorted", "sorted_descending")):
         wish.text = t[wish.span[0]:wish.span[1]].strip() or wish.text
         said.append(wish)
         wish = _and_then(t, clause, here, wish, inside, negated, sizes, None)
@@ -2343,6 +2351,27 @@ def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
                 0 <= flank.span[0] - w.span[1] < 40:
             w.kind, w.targets = "between", list(flank.objects)
     return out
+
+
+def _rest_of_target(t: str, g: Group, out: list[Wish], before: int) -> Group:
+    """'the lamp on one end of the laptop and my mug on the other end': a list read as one
+    group whose first part a wish of this clause took as its target; what follows the 'and'
+    is the next wish's subject, the group itself the rest of it (and a later place read with
+    the first subject past that 'and' is the rest's, not its: dropped from ``out``)."""
+    last = next((w for w in reversed(out[before:]) if w.targets and w.span[0] < g.start
+                 < w.span[1]), None)
+    if last is None or not set(last.targets) < set(g.objects):
+        return g
+    rest = [o for o in g.objects if o not in last.targets and o not in last.objects]
+    joint = list(re.finditer(r"\s(?:and|&|with)\s+(?:" + _DET + r"\s+)*", t[g.start:g.end]))
+    if not rest or not joint:
+        return g
+    start, split = g.start + joint[-1].end(), g.start + joint[-1].start()
+    last.span = (last.span[0], min(last.span[1], split))
+    last.text = t[last.span[0]:last.span[1]].strip()
+    out[before:] = [w for w in out[before:] if w is last or w.objects != last.objects
+                    or w.span[1] <= split]
+    return Group(start, g.end, rest, t[start:g.end])
 
 
 def _other_ends(wishes: list[Wish]) -> None:
@@ -2810,6 +2839,11 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.objects = sorted(wish.objects, key=lambda n: sizes.get(n, 0.0), reverse=not small)
         wish.detail.update({"axis": "depth" if start in ("front", "back") else "lateral",
                             "reverse": start in ("back", "right")})
+    at_end = re.search(r"\b(?:on|at) (?:one|the|either|each) (?:(?P<s>left|right)(?:[ -]hand)? )?"
+                       r"end of\b", wish.text) if wish.kind == "on" else None
+    if at_end:  # 'the lamp on one end of the laptop': at that end of it
+        wish.kind, wish.targets = "end_of", wish.targets[:1]
+        wish.detail = {"side": at_end.group("s")} if at_end.group("s") else {}
     if wish.kind == "on" and len(wish.targets) > 1 and re.search(
             r"\b(?:on|onto|on top of)\b.*\b(?:along with|as well as|together with)\b", wish.text):
         # 'the knife and spoon on the napkin along with the fork': the fork goes there too

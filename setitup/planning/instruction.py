@@ -100,6 +100,11 @@ def normalise(text: str) -> str:
                r"(?:is |sits |right |up |just )*(flush (?:with|against|to)|touching|touches|"
                r"against|pressed (?:up )?(?:to|against)) the (?:table's |desk's )?edge\b",
                r"it \2 the \1 edge", t)
+    # and with the edge named ('such that its front side is touching the front edge')
+    t = re.sub(r"\bits (?:left|right|front|back)(?:[ -]hand)?(?: end| side| edge)? (?:is |sits "
+               r"|right |up |just )*(flush (?:with|against|to)|touching|touches|against|pressed "
+               r"(?:up )?(?:to|against)) (the (?:very )?(?:left|right|front|back|near|far)"
+               r"(?:[ -]hand)? edge)\b", r"it \1 \2", t)
     # and before a place on it ('the big bottle in middle', 'medium on other side', 'at
     # left end'), not in a fixed phrase ('in front of', 'from left to right', 'end to end')
     t = re.sub(r"(?<![\w'])(?:(?P<from>left|right|front|back|side|end|top|bottom) )?(?P<p>in|at|"

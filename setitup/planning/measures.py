@@ -167,7 +167,7 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                           r"clearance|gap|table|desk|surface|air)\s+(?:all\s+)?(?:the\s+way\s+)?"
                           r"(?:round|around)\b", after)
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
-        last = earlier[-1] if earlier else None
+        last = next((w for w in reversed(earlier) if not w.detail.get("whole_table")), None)
         objects = (subject[0].objects if subject else last.detail.get("apiece", last.objects)
                    if last else [])  # ('one on its left, one on its right, no more than a
         # hand from it': each of the two, at the sides said)
@@ -323,14 +323,20 @@ def _offset(t: str, end: int, clause: Clause, refs: list[Group], objects: list[s
         return None
     stop = end + m.end()
     targets: list[str] = []
-    if not m.group("mid"):
-        ref = next((g for g in refs if g.start == stop), None)
-        its = re.match(_ITS_CENTRE, t[ref.end:clause.end]) if ref is not None else None
-        if its is None:
-            return None
+    # the thing measured from: 'of the big mirror's middle', 'the middle of my plate'
+    ref = next((g for g in refs if g.start >= stop and re.fullmatch(
+        r"\s*(?:of\s+)?(?:(?:the|my|our|your|his|her)\s+)?(?:[a-z]+\s+)?", t[stop:g.start])),
+        None)
+    its = re.match(_ITS_CENTRE, t[ref.end:clause.end]) if ref is not None and not m.group(
+        "mid") else None
+    if m.group("mid") and ref is not None and re.match(r"\s*of\b", t[stop:ref.start]):
+        its = re.match(r"", t[ref.end:])  # 'the middle of my plate'
+    if its is not None:
         targets, stop = [n for n in ref.objects if n not in objects][:1], ref.end + its.end()
         if not targets:
             return None
+    elif not m.group("mid"):
+        return None
     side = {"in front": "front", "forward": "front", "behind": "back"}.get(m.group("side"),
                                                                             m.group("side"))
     first = _sentence_start(t, clause.start) if not objects else clause.start

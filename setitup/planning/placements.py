@@ -145,7 +145,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         # end itself judged and pulled (``wish_terms.EndOfTerm``)
         if not b:
             return []
-        if re.search(_HOLDS, b[0]):
+        if re.search(_HOLDS, b[0]) or re.search(r"\b(?:on|onto) (?:one|the|either|each|its|"
+                                                r"that)\b", wish.text):  # 'on one end of it'
             return [_rel("on_top_of", x, b[0]) for x in a if x != b[0]]
         side = wish.detail.get("side")
         return [_beside(x, b[0], side if side in ("left", "right") else "right", seat)

@@ -588,6 +588,10 @@ def read_seating(t: str, wishes: Iterable[str] = ()) -> tuple[Seating | None, st
             side = m.group(0).split()[-1]
             break
     adjacent = re.search(SEATING_PHRASES["adjacent"], t) is not None
+    for w in wishes:  # 'watch and lipstick on it, next to each other': things, not people
+        if re.search(SEATING_PHRASES["side_by_side"], w) and not re.search(
+                r"\b(?:plates?|bowls?|settings?|places?|seats?|chairs?|us|we|our)\b", w):
+            t = t.replace(w, " ")
     for seating in ("by_kind", "split", "ends", "head", "side_by_side", "staggered", "across"):
         if re.search(SEATING_PHRASES[seating], t) or (seating == "side_by_side" and side):
             return seating, side, adjacent  # type: ignore[return-value]
@@ -909,6 +913,11 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"], everything)
             if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
     wishes += gaps
+    # '30 cm back from the middle of my plate': a measure from that middle, not the table's
+    # middle kept clear
+    offsets = [w for w in wishes if w.kind == "offset"]
+    wishes = [w for w in wishes if not (w.kind == "clear_centre" and w.detail.get(
+        "whole_table") and any(o.span[0] <= w.span[0] < o.span[1] for o in offsets))]
     measured = {frozenset((*w.objects, *w.targets)): w for w in wishes
                 if w.kind == "distance" and w.detail.get("said") != "more room"}
     for w in wishes:  # 'too close ... give it a hand of space': the measure said is how much

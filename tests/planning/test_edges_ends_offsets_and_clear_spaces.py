@@ -185,3 +185,39 @@ def test_room_all_round_a_thing_and_no_closer_than_are_at_least_that_far():
                          "mouse.")
     assert [("at_least" in w.detail) for w in both.wishes if w.kind == "distance"] == [
         True, True]
+
+
+def test_a_list_read_as_one_target_gives_its_last_part_to_the_next_place():
+    p = plan("study", "Could the lamp stand on one end of the laptop and my mug on the other "
+                      "end?")
+    ends = sorted((w.objects, w.targets, w.detail.get("side")) for w in wishes(p, "end_of"))
+    assert ends == [(["lamp"], ["laptop"], "left"), (["mug"], ["laptop"], "right")]
+    assert {"on_top_of(lamp, laptop)", "on_top_of(mug, laptop)"} <= texts(p.explicit)
+    assert not any(g.objects[0] == "laptop" for g in p.explicit)  # the laptop is not moved
+
+
+def test_things_named_first_then_placed_by_both_and_each_other():
+    p = plan("dressing", "The jewellery box is flat on top. Watch and lipstick I want both "
+                         "sitting on it, next to each other.")
+    rel = texts(p.explicit)
+    assert {"on_top_of(watch, jewellery_box)", "on_top_of(lipstick, jewellery_box)"} <= rel
+    assert any(w.kind == "row" and set(w.objects) == {"watch", "lipstick"} for w in p.wishes)
+    assert p.understanding["seating"] is None  # not people sitting side by side
+
+
+def test_a_measure_from_the_middle_of_a_thing_is_an_offset_from_it():
+    p = plan("dining", "My glass behind the plate, about 20 cm back from the middle of my "
+                       "plate.", ONE)
+    (off,) = wishes(p, "offset")
+    assert off.objects == ["glass_1"] and off.targets == ["serving_plate_1"]
+    assert not wishes(p, "clear_centre")
+    big = plan("dressing", "The lipstick roughly 6 inches left of the big mirror's middle.")
+    (off,) = wishes(big, "offset")
+    assert off.targets == ["mirror"]
+
+
+def test_a_place_after_a_thing_kept_where_it_is_is_that_things():
+    p = plan("dining", "Move the glass to the left of my plate; the spoon can stay where it "
+                       "is, on the right.", ONE)
+    rel = texts(p.explicit)
+    assert "right_half(spoon_1)" in rel and "right_half(glass_1)" not in rel
