@@ -72,10 +72,12 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "not_on": {"description": "the objects not on top of the target", "targets": 1},
     "away": {"description": "the objects away from the target (or from the people named)",
              "targets": 1, "people": True},
-    "left": {"description": "the objects left of the target, as the speaker sees it",
-             "targets": 1, "people": True},
-    "right": {"description": "the objects right of the target, as the speaker sees it",
-              "targets": 1, "people": True},
+    "left": {"description": "the objects left of the target, as the speaker sees it "
+             "(``first``: the first thing on that side of it)",
+             "targets": 1, "people": True, "parameters": {"first": str}},
+    "right": {"description": "the objects right of the target, as the speaker sees it "
+              "(``first``: the first thing on that side of it)",
+              "targets": 1, "people": True, "parameters": {"first": str}},
     "next": {"description": "the objects next to the target (or at a person's place)",
              "targets": 1, "people": True, "parameters": {"side": _LR, "level": ("no",)}},
     "front": {"description": "the objects in front of the target (nearer the speaker), or "

@@ -446,6 +446,24 @@ def _depth_kept(defaults: list[GroundRelation], kept: list[GroundRelation],
             and g not in kept]
 
 
+def _first_beside(relations: list[GroundRelation], u: Understanding, seat: Seat
+                  ) -> list[GroundRelation]:
+    """'the glass should be the first thing to the right of my plate': what the family
+    stands on that side of the plate stands on that side of the glass instead, so nothing
+    comes between them."""
+    out = list(relations)
+    for w in u._wishes:
+        if w.kind not in ("left", "right") or not w.detail.get("first") or w.negated or len(
+                w.targets) != 1 or len(w.objects) != 1:
+            continue
+        side = w.kind if seat.edge != "back" else _MIRROR[w.kind]
+        x, y = w.objects[0], w.targets[0]
+        out = [GroundRelation(relation=g.relation, objects=[g.objects[0], x])
+               if g.relation == f"{side}_of" and g.objects[1] == y and g.objects[0] != x
+               else g for g in out]
+    return out
+
+
 def _end_depth_said(u: Understanding) -> None:
     """'at the right-hand end ..., still at the back': an end's middle front to back is only
     what the end says when nothing else does; another wish on the thing that says how far
@@ -629,6 +647,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
                          left)
     relations += _depth_kept(builder.relations, relations, u)
+    relations = _first_beside(relations, u, seat)
     level = [set(w.objects) for w in u._wishes if w.kind == "row" and (
         w.detail.get("lvl") or w.detail.get("own"))]
     relations = among(relations, [set(w.objects) for w in u._wishes

@@ -61,13 +61,14 @@ _SIZE_END = (r"[\s,;:-]*(?:with )?(?:the )?(?P<small>smallest|tiniest|littlest|s
 #: A comparison of place with another thing: 'further back than the lamp', 'nearer to me
 #: than the plate', 'further out than my fork', 'nearer the front edge than the palette is'
 #: (``beyond``: the direction is ``compared_direction``'s).
-_COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|just) )?(?:"
+_COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|just) )?(?:(?:"
              r"(?:further|farther|more) (?P<cdir>back|forward|left|right|out|outwards?|to the "
              r"(?:left|right))(?: from (?:me|us))?|(?:further|farther) (?P<cfrom>away|from me|"
              r"from us)(?: from (?:me|us))?|(?:nearer|closer)(?: to)? (?P<cto>me|us|my side)|"
              r"(?:nearer|closer) (?:to )?the (?P<cedge>front|back|left|right|near|far)"
              r"(?:[ -]hand)?(?: edge| side| end)?|(?P<cbare>nearer|closer))(?: of the (?:\w+ )?"
-             r"(?:table|desk))? than")
+             r"(?:table|desk))? than|(?:further|farther) (?P<cpast>out|outwards?) (?:past|"
+             r"beyond))")
 
 
 #: Past an edge of another thing, its whole footprint beyond it: 'out past the right-hand
@@ -93,7 +94,8 @@ def compared_direction(detail: dict) -> str | None:
         return "front"
     if detail.get("cto") or detail.get("cbare"):
         return "closer"
-    said = (detail.get("cdir") or detail.get("cedge") or "").replace("to the ", "")
+    said = (detail.get("cdir") or detail.get("cedge") or detail.get("cpast") or "").replace(
+        "to the ", "")
     said = {"forward": "front", "near": "front", "far": "back", "outward": "out",
             "outwards": "out"}.get(said, said)
     return said or None
@@ -198,6 +200,12 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"now|it (?:is|was)(?: now)?|they (?:are|were)(?: now)?))?(?!\s+(?:than|of|from|to)\b)"
      r"(?: (?:a (?:bit|little|touch|tad)(?: more)?|slightly|a few inches|an inch or two))?",
      "shift", False),
+    # 'the first thing to the right of my plate': beside it there, before what the family
+    # stands on that side of it (``detail['first']``, ``context._first_beside``)
+    (r"(?:the )?(?:very )?(?P<first>first|nearest|closest) (?:thing|one|item|object|piece) "
+     r"(?:to|on) the left(?:[ -]hand)?(?: side)? of", "left", True),
+    (r"(?:the )?(?:very )?(?P<first>first|nearest|closest) (?:thing|one|item|object|piece) "
+     r"(?:to|on) the right(?:[ -]hand)?(?: side)? of", "right", True),
     (r"(?:further|farther|more) (?:to the )?left than", "left", True),
     (r"(?:further|farther|more) (?:to the )?right than", "right", True),
     (r"(?:on|to|at) (?:my |the |our |his |her |their )?(?P<whose>[a-z]+)'s (?P<lr>left|right)"
@@ -584,7 +592,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             last = merged[-1]  # 'the monitor screen': one thing, said in two words
             merged[-1] = Group(last.start, g.end, last.objects, t[last.start:g.end])
             continue
-        own = _spatial_after(t, g.end)
+        own = _spatial_after(t, g.end) or ("," in sep and merged and _target_of(
+            t, merged[-1].start) and _subject_run(t, mentions, i))
         if merged and re.fullmatch(_LIST_SEP, sep) and not (
                 own and ("," in sep or _target_of(t, merged[-1].start))):
             # (not 'keys on the tray, plant in the middle' nor 'the vase on the tray and the
@@ -596,6 +605,18 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         else:
             merged.append(g)
     return _pronouns(t, _same_head(merged), everything)
+
+
+def _subject_run(t: str, mentions: list[Group], i: int) -> bool:
+    """Is the list that starts at ``mentions[i]`` a clause's subject ('... right of my plate,
+    *knife and spoon can go* further out'): its last member followed by a verb?"""
+    j = i
+    while j + 1 < len(mentions) and re.fullmatch(_LIST_SEP, t[mentions[j].end:
+                                                              mentions[j + 1].start]):
+        j += 1
+    return re.match(r"\s+(?:can|could|should|shall|will|would|must|may|might|go|goes|sit|sits|"
+                    r"stay|stays|need|needs|are|is|belong|belongs|live|lives)\b",
+                    t[mentions[j].end:]) is not None
 
 
 def _the_lot(t: str, m: re.Match, mentions: list[Group], everything: list[str]) -> list[str]:
