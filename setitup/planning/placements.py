@@ -368,6 +368,11 @@ def pile_split(objects: list[str], count: int) -> list[list[str]]:
     return [p for p in out if p]
 
 
+#: A distance kept between things (table units, half the paper table's length) past which
+#: the family's places of them give way: 'at least three feet apart' cannot keep candles on
+#: the table's middle row.
+_FAR_APART = 1.5
+
 #: Things others stand on: what is put at an end of one stands on it.
 _HOLDS = r"tray|plate|bowl|basket|board|mat|coaster|napkin|placemat|pad"
 
@@ -614,8 +619,10 @@ def placed_objects(wish: Wish) -> list[str]:
     if wish.detail.get("whole_table") or wish.kind in _KEEPS_DEFAULTS:
         return []
     if wish.kind == "distance" and wish.detail.get("at_least") is not None and not any(
-            wish.detail.get(k) for k in ("at_most", "edge", "person", "about")):
+            wish.detail.get(k) for k in ("at_most", "edge", "person", "about")) and float(
+                wish.detail["at_least"]) < _FAR_APART:
         return []  # 'at least 10 cm between them', like 'away': the rest of its place stays
+        # (kept this far apart, half the table's length, they leave the family's places)
     if wish.kind == "relation" and wish.detail.get("asked") == "inline":
         return list(wish.objects[:1])  # 'on the same line as them': the line is theirs
     return list(wish.objects)

@@ -254,7 +254,8 @@ def count_people(t: str) -> Count:
         c.adults = sum(n for n, m in adults if n and "of us" not in m.group(0)
                        and "of them" not in m.group(0)) or None
         if c.total is None:
-            us = [n for n, m in adults if "of us" in m.group(0) or "of them" in m.group(0)]
+            us = [n for n, m in adults if ("of us" in m.group(0) or "of them" in m.group(0))
+                  and n != 1]  # 'one of us at each end': one of them, not how many
             if us and not c.adults:
                 c.total = us[0]
     # "me and my four colleagues", "me and three friends", "my two kids and me"

@@ -221,3 +221,26 @@ def test_a_place_after_a_thing_kept_where_it_is_is_that_things():
                        "is, on the right.", ONE)
     rel = texts(p.explicit)
     assert "right_half(spoon_1)" in rel and "right_half(glass_1)" not in rel
+
+
+def test_the_first_thing_on_a_side_of_a_thing_stands_before_what_the_family_put_there():
+    p = plan("dining", "The glass should be the first thing to the right of my plate, knife "
+                       "and spoon can go further out past it.", ONE)
+    rel = texts(p.relations)
+    assert "right_of(glass_1, serving_plate_1)" in rel
+    assert "right_of(knife_1, glass_1)" in rel and "right_of(knife_1, serving_plate_1)" not in rel
+    assert [w.objects for w in wishes(p, "beyond")] == [["knife_1", "spoon_1"]]
+
+
+def test_one_of_us_is_one_of_the_diners_not_how_many():
+    _, names = get_registry().family("dining").default_request()
+    p = plan("dining", "One of us at each end of the table tonight, facing each other.", names)
+    assert p.notes[0].startswith("2 diner(s)")
+
+
+def test_things_kept_far_apart_leave_the_familys_places():
+    p = plan("coffee", "Keep the candles at least two feet apart, with the vase between them.")
+    rel = texts(p.relations)
+    assert "central_row(candle_1)" not in rel  # the family's middle row cannot hold them
+    near = plan("coffee", "Keep the candles at least 5 cm apart.")
+    assert "central_row(candle_1)" in texts(near.relations)
