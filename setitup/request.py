@@ -81,7 +81,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "next": {"description": "the objects next to the target (or at a person's place)",
              "targets": 1, "people": True, "parameters": {"side": _LR, "level": ("no",)}},
     "front": {"description": "the objects in front of the target (nearer the speaker), or "
-              "in front of a person", "targets": 1, "people": True},
+              "in front of a person (``lined``: on their line, however far ahead)",
+              "targets": 1, "people": True, "parameters": {"lined": ("yes",)}},
     "behind": {"description": "the objects behind the target (further from the speaker)",
                "targets": 1, "people": True},
     "nearest": {"description": "the object nearer the target (or the person) than anything "

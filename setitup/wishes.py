@@ -753,9 +753,12 @@ def _front_of_person(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         return False, "no person's place known"
     p = places[0]
 
+    lined = w.detail.get("lined")  # 'lined up with my chair': on their line, however far
+
     def one(o: str) -> tuple[bool, str]:
         lat, fwd = p.local(s.xy(o))
-        ok = abs(lat) <= 0.25 * s.W and 0 <= fwd <= 0.5 * max(s.W, s.D)
+        ok = abs(lat) <= (s.near if lined else 0.25 * s.W) and 0 <= fwd <= (
+            max(s.W, s.D) if lined else 0.5 * max(s.W, s.D))
         return ok, f"{_fmt(lat)} aside, {_fmt(fwd)} ahead of {p.label}"
 
     return _all(w.objects, one)

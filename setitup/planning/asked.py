@@ -99,7 +99,9 @@ def written(u: Understanding, seats: list[Seat], occasion: list[str]) -> Request
         persons = [Person(name="you", speaker=True, source="prose",
                           handedness="left" if dominant_left(u) else "right",
                           hands=dict(u._hand.by_activity))]
-    wishes = [w for w in u._wishes if w.kind != "relation"]
+    # (a reading the request model has no kind for stays the reader's own: its relations
+    # are in the plan, its words are accounted for, but it is not one of the request's)
+    wishes = [w for w in u._wishes if w.kind != "relation" and w.kind in WISH_KINDS]
     return Request(
         people=persons or None, seating=u.seating, split=u.split,
         neighbour_side=u.neighbour_side, adjacent=u.adjacent or None,

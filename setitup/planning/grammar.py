@@ -2182,6 +2182,8 @@ def _complete(wishes: list[Wish]) -> None:
             for o in same:  # 'by the vase, nearer to me than the vase': beside, not level
                 if o.kind == "next" and o.targets == w.targets:
                     o.detail["level"] = "no"
+        if w.kind == "inline" and not w.targets and w.people:  # 'lined up with my chair':
+            w.kind, w.detail = "front", {"lined": "yes"}  # on that person's line ahead
         if w.kind == "inline" and w.targets:  # 'behind the mouse, lined up with it'
             ahead = any(o.kind in ("front", "behind") and o.targets == w.targets for o in same)
             w.kind = "relation"
@@ -2877,6 +2879,9 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
                      r"(?:[ -]hand)? edge\b", wish.text) if wish.kind == "half" else None
     if edge and not wish.negated:  # 'the moisturiser to the front edge': by that edge
         wish.kind, wish.detail = "edge", {"edge": edge.group(1)}
+    if wish.kind == "edge" and re.search(r"\b(?:at|to|onto) the (?:very )?(?:front|back|left|"
+                                         r"right|near|far)(?:[ -]hand)? edge\b", wish.text):
+        wish.detail["flush"] = "yes"  # 'the vase at the back edge', 'to the front edge'
     if wish.kind == "edge" and re.search(r"\b(?:right|all the way|fully|flush|hard|snug) (?:back|"
                                          r"up|against|to)\b|\b(?:flush|touch|touches|touching|"
                                          r"pressed|against)\b", wish.text):

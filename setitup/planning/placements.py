@@ -116,6 +116,8 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
             return _to_objects(kind, a, b, seat, dominant, wish.detail.get("side"),
                                wish.detail.get("hour"), wish.detail.get("level") != "no",
                                seat_of)
+        if people and kind == "front" and wish.detail.get("lined"):  # 'lined up with my
+            return [_column(x, people[0][0]) for x in a]  # chair': on their line only
         if people and kind in ("next", "front", "nearest"):
             return [r for x in a for r in _at_seat(x, people[0][0])]
         if people and kind == "away":

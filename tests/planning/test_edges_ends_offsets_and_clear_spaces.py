@@ -244,3 +244,18 @@ def test_things_kept_far_apart_leave_the_familys_places():
     assert "central_row(candle_1)" not in rel  # the family's middle row cannot hold them
     near = plan("coffee", "Keep the candles at least 5 cm apart.")
     assert "central_row(candle_1)" in texts(near.relations)
+
+
+def test_lined_up_with_my_chair_is_on_my_line_not_at_my_edge():
+    p = plan("dining", "Could the plate go roughly a third of the way from my edge to the far "
+                       "edge, but still lined up with my chair?", ONE)
+    (lined,) = [w for w in p.wishes if w.detail.get("lined")]
+    assert lined.kind == "front_of_person"
+    assert "near_front_edge(serving_plate_1)" not in texts(p.explicit)
+
+
+def test_at_or_to_an_edge_is_against_it_and_by_it_is_near_it():
+    at = plan("coffee", "Could the vase sit at the back edge?")
+    assert [w.detail.get("flush") for w in wishes(at, "edge")] == ["yes"]
+    by = plan("coffee", "Could the vase sit by the back edge?")
+    assert [w.detail.get("flush") for w in wishes(by, "edge")] == [None]
