@@ -474,12 +474,14 @@ def offset_anchor(objects: list[str], area) -> str:
 
 def offset_band(detail: dict) -> tuple[float, float]:
     """The offsets (table units) a measure said as about / at least / at most allows: about
-    within a quarter of it (at least ``OFFSET``) either way."""
-    said = float(detail.get("about") or detail.get("at_least") or detail.get("at_most") or 0)
+    within a quarter of it (at least ``OFFSET``) either way, at least or at most that."""
+    if "at_least" in detail:
+        return float(detail["at_least"]), float("inf")
+    if "at_most" in detail:
+        return 0.0, float(detail["at_most"])
+    said = float(detail.get("about") or 0)
     slack = max(OFFSET, said / 4)
-    low = said - slack if "at_most" not in detail else 0.0
-    high = said + slack if "at_least" not in detail else float("inf")
-    return max(0.0, low), high
+    return max(0.0, said - slack), said + slack
 
 
 def _offset(w: WishPredicate, s: _Layout) -> tuple[bool, str]:

@@ -435,6 +435,18 @@ def _ends_kept_beside(u: Understanding, seat: Seat) -> dict[tuple, GroundRelatio
 _DEPTHS_KEPT = ("near_front_edge", "near_back_edge", "front_half", "back_half")
 
 
+def _offset_unaligns(u: Understanding) -> None:
+    """'keep it in front of the monitor, none of it left of the monitor's middle': an offset
+    to a side of a thing's centre leaves the two unaligned front to back, so a wish's
+    alignment of them (what 'in front of' adds) gives way; the offset is judged and pulled."""
+    apart = {frozenset((o, t)) for w in u._wishes if w.kind == "offset" and not w.negated
+             and w.detail.get("side") in ("left", "right") for o in w.objects
+             for t in w.targets}
+    for p in u.placements if apart else ():
+        p.relations = [g for g in p.relations if not (
+            g.relation == "vertically_aligned" and frozenset(g.objects) in apart)]
+
+
 def _depth_kept(defaults: list[GroundRelation], kept: list[GroundRelation],
                 u: Understanding) -> list[GroundRelation]:
     """'move my whole place setting over, about 25 cm left of center': an offset to a side
@@ -631,6 +643,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     _order_free_groups(u)  # 'all three close together' where another wish orders them
     _level_rows(u, ctx.full_scene)  # 'their middles all level': centres, not bases
     kept_beside = _ends_kept_beside(u, seat)  # rewrites the ends' placements
+    _offset_unaligns(u)
     explicit = [g for g in explicit if any(g in p.relations for p in u.placements)]
     explicit += [g for w, p in zip(u._wishes, u.placements, strict=True) if w.detail.get(
         "kept_beside") for g in p.relations if g not in explicit]

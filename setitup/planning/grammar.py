@@ -1190,6 +1190,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _turned(t, clause, groups, out)
         out += _nothing_else(t, clause, out, everything)
         out += _nothing_beyond(t, clause, inside)
+        out += _wholly_past_middle(t, clause, groups, sizes)
         out += _fronted_holder(t, clause, inside, negated)
         out += _nothing_on(t, clause, groups, out, everything)
         out += _off_the_line(t, clause, everything)
@@ -1473,6 +1474,41 @@ def _nothing_beyond(t: str, clause: Clause, inside: list[Group]) -> list[Wish]:
     span = (clause.start + m.start(), named.end)
     return [Wish("extreme", list(named.objects), t[span[0]:span[1]].strip(), span,
                  detail={"side": extreme_side(m.groupdict())})]
+
+
+def _wholly_past_middle(t: str, clause: Clause, groups: list[Group], sizes: dict[str, float]
+                        ) -> list[Wish]:
+    """'none of it is left of the monitor's middle', 'no part of the mug past the middle of
+    the tray': the thing's whole footprint on the other side of that thing's centre line (an
+    ``offset`` of its centre from that centre by at least half its width)."""
+    m = re.search(r"\b(?:none|no part|not any|nothing|not one bit) of (?P<it>it|them|(?:the "
+                  r"|my )?[a-z]+(?: [a-z]+)?) (?:is |should be |may be |can be |goes |sits |"
+                  r"sticks out |ends up |must be |to be )?(?:(?:any )?further )?(?:to the )?"
+                  r"(?P<side>left|right)(?:[ -]hand side)? of (?:the |my )?",
+                  t[clause.start:clause.end])
+    if not m:
+        return []
+    at = clause.start + m.end()
+    ref = next((g for g in groups if at <= g.start <= at + 20 and re.fullmatch(
+        r"(?:[a-z]+ )?", t[at:g.start])), None)
+    mid = re.match(r"(?:'s|s') (?:middle|centre|center|cent(?:re|er) ?line|mid ?point)\b",
+                   t[ref.end:clause.end]) if ref is not None else None
+    if mid is None:
+        return []
+    start = clause.start + m.start("it")
+    own = next((g for g in groups if g.start == start), None)
+    if own is None or m.group("it") in ("it", "them"):
+        own = next((g for g in reversed(groups) if g.end <= clause.start + m.start()
+                    and not set(g.objects) & set(ref.objects)), own)
+    if own is None:
+        return []
+    side = {"left": "right", "right": "left"}[m.group("side")]
+    half = max(sizes.get(n, 0.0) for n in own.objects) / 2
+    stop = ref.end + mid.end()
+    span = (clause.start + m.start(), stop)
+    return [Wish("offset", list(own.objects), t[span[0]:stop].strip(), span,
+                 targets=list(ref.objects)[:1], detail={"side": side,
+                                                        "at_least": round(half, 4)})]
 
 
 def _nothing_on(t: str, clause: Clause, groups: list[Group], wishes: list[Wish],

@@ -66,6 +66,9 @@ WISHES = [
     WishPredicate(text="the mug 5 inches right of the lamp's centre", kind="offset",
                   objects=["mug"], targets=["lamp"], frame=FRONT,
                   detail={"about": 0.4, "side": "right"}),
+    WishPredicate(text="no part of the mug left of the lamp's middle", kind="offset",
+                  objects=["mug"], targets=["lamp"], frame=FRONT,
+                  detail={"at_least": 0.12, "side": "right"}),
     WishPredicate(text="nothing straight in front of the monitor", kind="front",
                   objects=["mug"], targets=["monitor"], frame=FRONT, negated=True),
 ]

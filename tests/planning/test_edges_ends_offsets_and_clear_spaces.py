@@ -259,3 +259,14 @@ def test_at_or_to_an_edge_is_against_it_and_by_it_is_near_it():
     assert [w.detail.get("flush") for w in wishes(at, "edge")] == ["yes"]
     by = plan("coffee", "Could the vase sit by the back edge?")
     assert [w.detail.get("flush") for w in wishes(by, "edge")] == [None]
+
+
+def test_no_part_of_a_thing_left_of_anothers_middle_is_an_offset_that_unaligns_them():
+    p = plan("study", "Keep the laptop in front of the monitor, but none of it left of the "
+                      "monitor's middle.")
+    (off,) = wishes(p, "offset")
+    assert off.objects == ["laptop"] and off.targets == ["monitor"]
+    assert off.detail["side"] == "right" and off.detail["at_least"] > 0
+    rel = texts(p.explicit)
+    assert "in_front_of(laptop, monitor)" in rel
+    assert "vertically_aligned(laptop, monitor)" not in rel
