@@ -991,7 +991,12 @@ MISHAP_KINDS: dict[str, str] = {
         r"constantly|sometimes|never|still) )?(?:los[et]|loos[e]|lost|knock|catch|caught|"
         r"bump|spill|spilt|drop|forget|forgot|miss|misplac|break|broke|tip|hit|kick|elbow|snag|"
         r"smudg|smear|nudg|clip|clink|scratch|grab|chew|paw|swipe|clear|sweep|swish|wag|patrol|"
-        r"prowl|jump|climb|does laps|do laps)\w*\b"),
+        r"prowl|jump|climb|does laps|do laps)\w*\b"
+        # the same said on without its subject ('my little guy sits on my right and *swipes at
+        # anything in reach*')
+        r"|^\s*(?:and |who |that )?(?:always |often |usually |constantly )?(?:swipes?|grabs?|"
+        r"knocks?|pulls?|bats?|paws?|reaches? for|goes? for) (?:at )?(?:anything|everything|"
+        r"whatever|things|stuff)\b"),
     # 'the remote keeps getting buried', 'the candle keeps dripping': a thing's own habit
     "habit of a thing": (
         _SO + r"(?!(?:please|just|can|could|would|will|and|so|then|also|do|don't|always) )"
@@ -1214,6 +1219,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out = _nearer_than(t, groups, out)
     out = _one_apiece(t, groups, out)
     out = _one_line(t, out)
+    out = _sides_in_a_row(t, out)
     _centre_across(out)
     _contrasts(out)
     _converses(out)
@@ -2409,6 +2415,22 @@ def _one_and_the_other(wishes: list[Wish]) -> list[Wish]:
         if w.kind == "centre" and flank is not None and not w.detail and \
                 0 <= flank.span[0] - w.span[1] < 40:
             w.kind, w.targets = "between", list(flank.objects)
+    return out
+
+
+def _sides_in_a_row(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'the fork and spoon on the plate, side by side, fork on the left and spoon on the
+    right': after a row of things, a side said of one of them is its side in that row (left
+    of the others), not a half of the table."""
+    out = list(wishes)
+    for row in [w for w in wishes if w.kind in ("row", "together") and len(w.objects) >= 2
+                and not w.negated]:
+        sides = [w for w in out if w.kind == "half" and w.detail.get("half") in ("left", "right")
+                 and not w.targets and len(w.objects) == 1 and w.objects[0] in row.objects
+                 and w.span[0] >= row.span[1] and _sentence(t, row.span[0]).find(w.text) >= 0]
+        for w in sides:
+            others = [o for o in row.objects if o != w.objects[0]]
+            w.kind, w.targets, w.detail = w.detail["half"], others, {}
     return out
 
 
