@@ -994,9 +994,9 @@ MISHAP_KINDS: dict[str, str] = {
         r"prowl|jump|climb|does laps|do laps)\w*\b"
         # the same said on without its subject ('my little guy sits on my right and *swipes at
         # anything in reach*')
-        r"|^\s*(?:and |who |that )?(?:always |often |usually |constantly )?(?:swipes?|grabs?|"
-        r"knocks?|pulls?|bats?|paws?|reaches? for|goes? for) (?:at )?(?:anything|everything|"
-        r"whatever|things|stuff)\b"),
+        r"|(?:^\s*|(?<=\band ))(?:who |that )?(?:always |often |usually |constantly )?(?:"
+        r"swipes?|grabs?|knocks?|pulls?|bats?|paws?|reaches? for|goes? for) (?:at )?(?:anything|"
+        r"everything|whatever|things|stuff)\b"),
     # 'the remote keeps getting buried', 'the candle keeps dripping': a thing's own habit
     "habit of a thing": (
         _SO + r"(?!(?:please|just|can|could|would|will|and|so|then|also|do|don't|always) )"
@@ -1795,7 +1795,7 @@ _TURN_VERB = (r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|t
               r"swing|swung|flip|flipped|give|given|giving)")
 #: (Verbs of how a thing lies: people sit and face, things lie, run and point; 'go' and 'be'
 #: say where, not which way: 'the plates go along my edge'.)
-_LIE = r"(?:lie|lies|lying|laid|lay|run|runs|running|point|points|pointing|turned|rotated)"
+_LIE = r"(?:lie|lies|lying|laid|lay|laying|run|runs|running|point|points|pointing|turned|rotated)"
 _LONG = (r"(?:(?:its|the|their) )?long(?:er)? (?:side|edge|axis|end|way)s?(?: of (?:the |my |our |"
          r"its |their )?[a-z]+)?")
 

@@ -270,3 +270,17 @@ def test_no_part_of_a_thing_left_of_anothers_middle_is_an_offset_that_unaligns_t
     rel = texts(p.explicit)
     assert "in_front_of(laptop, monitor)" in rel
     assert "vertically_aligned(laptop, monitor)" not in rel
+
+
+def test_sides_said_after_a_row_are_sides_within_it():
+    p = plan("dining", "Keep the fork and spoon on the plate, side by side, fork on the left and "
+                       "spoon on the right.", ONE)
+    rel = texts(p.explicit)
+    assert "left_of(fork_1, spoon_1)" in rel
+    assert "left_half(fork_1)" not in rel and "right_half(spoon_1)" not in rel
+
+
+def test_a_mishap_said_on_without_its_subject_asks_for_nothing():
+    p = plan("dining", "My little guy sits beside me and swipes at anything in reach. Put my "
+                       "glass behind the plate.", ONE)
+    assert not wishes(p, "reach")
