@@ -25,9 +25,10 @@ def _health(server) -> dict:
     return httpx.get(server.url + "/health", timeout=10.0).json()
 
 
-def _next_five(server, within: float = 15.0) -> list[int]:
+def _next_five(server, within: float = 45.0) -> list[int]:
     """Five requests one after another from the moment of the fault: their statuses, all
-    within ``within`` seconds."""
+    within ``within`` seconds (a bound that only a hung or missing worker misses: 15 s was
+    missed by 0.1 s on two cores with three benchmark chains sharing them)."""
     started = time.monotonic()
     codes = [httpx.post(server.url + "/arrange", json=SMALL | {"seed": s},
                         timeout=within).status_code for s in range(5)]
