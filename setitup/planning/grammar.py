@@ -526,7 +526,10 @@ def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
     and at commas and 'and' unless they separate the items of a list of objects, or a new
     clause does not start after the 'and'."""
     cuts: list[tuple[int, int]] = []
-    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|(?<!\bor )so|then|because|"
+    # ('so' as a degree, 'not so close together', cuts nothing)
+    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|(?<!\bor )so(?! (?:"
+                         r"close|near|far|tight|tightly|much|many|bunched|crowded|cramped|packed|"
+                         r"squashed)\b)|then|because|"
                          r"since|while|although|though|cause|cuz)\b|"
                          r"(?=\b(?:rather than|instead of)\b)", t):
         cuts.append((m.start(), m.end()))

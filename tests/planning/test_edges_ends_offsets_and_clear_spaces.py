@@ -284,3 +284,8 @@ def test_a_mishap_said_on_without_its_subject_asks_for_nothing():
     p = plan("dining", "My little guy sits beside me and swipes at anything in reach. Put my "
                        "glass behind the plate.", ONE)
     assert not wishes(p, "reach")
+
+
+def test_so_as_a_degree_does_not_cut_a_clause():
+    p = plan("coffee", "Keys and remote stay on the tray, but please not so close together.")
+    assert not [w for w in p.wishes if w.kind in ("together", "row") and not w.negated]
