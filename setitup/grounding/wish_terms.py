@@ -8,7 +8,7 @@ descends on it like a relation's violation (by central differences, in the posit
 objects it names). A term's violation is 0 exactly where its part of the wish's predicate
 holds, with ``AIM`` to spare, so a refined layout is not left on the threshold.
 
-Five shapes cover the kinds so far:
+The shapes so far:
 - ``DistanceTerm``: a footprint gap (to another object or to a table edge) within bounds:
   measured distances, "next to", "away from", "at the edge", "clear of the edges";
 - ``CentreTerm``: an object's centre at least so far toward a direction from the table's
