@@ -21,6 +21,15 @@ from setitup.planning.asked import ASKED, lay_over, written
 from setitup.planning.builder import PlanBuilder
 from setitup.planning.grammar import Wish
 from setitup.planning.instruction import KEYWORDS_SEEN
+from setitup.planning.interplay import (
+    MIRROR,
+    depth_kept,
+    end_depth_said,
+    ends_kept_beside,
+    first_beside,
+    in_the_way,
+    offset_unaligns,
+)
 from setitup.planning.objects import resolve_unknown
 from setitup.planning.placements import (
     ARRANGES_GROUP,
@@ -362,136 +371,7 @@ def _seat_at_an_end(u: Understanding, seat: Seat, seats: list[Seat]
     return moved, [moved]
 
 
-#: A wish's detail that says how far back a thing stands: a half, an edge, a corner, a third
-#: front or back, or halfway between front and back.
-_DEPTHS = {"half": ("half", ("front", "back", "rear")), "edge": ("edge", ("front", "back", "near",
-                                                                       "far")),
-           "corner": ("fb", ("front", "back", "far", "near", "top", "bottom")),
-           "fraction": ("fside", ("front", "back", "far", "near", "rear", "top", "bottom")),
-           "midway": ("axis", ("depth",))}
-
-
-#: The family's relations that keep a thing on the line through another front to back (a
-#: speaker at the front or back), or on the table's middle line with it.
-_ON_ITS_LINE = {"vertically_aligned", "in_front_of", "behind"}
-_MIDDLE_LINE = {"central_column", "on_vertical_centreline"}
-
-
-def _in_the_way(wish, relations, seat: Seat) -> set[str]:
-    """'not anything straight in front of the mirror': of everything the wish names, the
-    things the family stands in front of (behind) it, on its line or on the middle line with
-    it, give way; the rest keep their places. Empty for any other wish."""
-    asked = wish.detail.get("asked")
-    if wish.kind != "unsupported_negation" or asked not in ("front", "behind", "left",
-                                                             "right") or len(
-            wish.objects) < 3 or seat.edge not in ("front", "back"):
-        return set()
-    targets = set(wish.targets)
-    if asked in ("left", "right"):  # 'the table to the left of my plate clear': what the
-        # family stands beside it on that side (as the speaker sees it), and what stands there
-        side = asked if seat.edge == "front" else _MIRROR[asked]
-        beside = {o for g in relations if g.relation in ("left_of", "right_of") and len(
-            g.objects) == 2 for o, t in (g.objects, g.objects[::-1]) if t in targets and
-            o in wish.objects and (g.relation == f"{side}_of") == (o == g.objects[0])}
-        return beside | {g.objects[0] for g in relations if g.relation == "on_top_of"
-                         and g.objects[1] in beside and g.objects[0] in wish.objects}
-    central = any(g.relation in _MIDDLE_LINE and g.objects[0] in targets for g in relations)
-    return {o for g in relations for o in g.objects if o in wish.objects and (
-        (g.relation in _ON_ITS_LINE and targets & set(g.objects))
-        or (central and g.relation in _MIDDLE_LINE))}
-
-
-def _ends_kept_beside(u: Understanding, seat: Seat) -> dict[tuple, GroundRelation]:
-    """'both glasses at the same end of the table, but each still by its own plate': a thing
-    sent to an end that a wish keeps beside something else (each beside its own, or 'still'
-    beside it) cannot have the end's edge nor its middle front to back; the wish is that end's
-    half, and the thing stands on that side of what it stays beside. The end's placements are
-    rewritten here; the lateral relations to replace are returned (by key)."""
-    out: dict[tuple, GroundRelation] = {}
-    ends = [(w, p) for w, p in zip(u._wishes, u.placements, strict=True)
-            if w.kind == "end" and not w.negated]
-    for w, p in zip(u._wishes, u.placements, strict=True):
-        kept = w.kind == "next" and not w.negated and (
-            len(w.objects) == len(w.targets) > 1 or re.search(r"\bstill\b", u._text[
-                max(0, w.span[0] - 12):w.span[1]]))
-        for end, placed in ends if kept else ():
-            edges = {g.objects[0]: g.relation.removeprefix("near_").removesuffix("_edge")
-                     for g in placed.relations
-                     if g.relation in ("near_left_edge", "near_right_edge")}
-            if not set(w.objects) <= set(edges) or len(set(edges.values())) != 1:
-                continue
-            side = next(iter(edges.values()))
-            placed.relations = [GroundRelation(relation=f"{side}_half", objects=[o])
-                                for o in end.objects]
-            end.kind = "half"
-            end.detail = {"half": side if seat.edge != "back" else _MIRROR[side],
-                          "kept_beside": True}
-            out.update({g.key(): GroundRelation(relation=f"{side}_of", objects=list(g.objects))
-                        for g in p.relations if g.relation in ("left_of", "right_of")})
-    return out
-
-
-#: The family's relations that say how far back a thing stands.
-_DEPTHS_KEPT = ("near_front_edge", "near_back_edge", "front_half", "back_half")
-
-
-def _offset_unaligns(u: Understanding) -> None:
-    """'keep it in front of the monitor, none of it left of the monitor's middle': an offset
-    to a side of a thing's centre leaves the two unaligned front to back, so a wish's
-    alignment of them (what 'in front of' adds) gives way; the offset is judged and pulled."""
-    apart = {frozenset((o, t)) for w in u._wishes if w.kind == "offset" and not w.negated
-             and w.detail.get("side") in ("left", "right") for o in w.objects
-             for t in w.targets}
-    for p in u.placements if apart else ():
-        p.relations = [g for g in p.relations if not (
-            g.relation == "vertically_aligned" and frozenset(g.objects) in apart)]
-
-
-def _depth_kept(defaults: list[GroundRelation], kept: list[GroundRelation],
-                u: Understanding) -> list[GroundRelation]:
-    """'move my whole place setting over, about 25 cm left of center': an offset to a side
-    says nothing of depth, so the things it moves keep the family's depth (the setting at
-    its diner's edge)."""
-    sideways = {o for w in u._wishes if w.kind == "offset" and not w.negated
-                and w.detail.get("side") in ("left", "right") for o in w.objects}
-    return [g for g in defaults if g.relation in _DEPTHS_KEPT and g.objects[0] in sideways
-            and g not in kept]
-
-
-def _first_beside(relations: list[GroundRelation], u: Understanding, seat: Seat
-                  ) -> list[GroundRelation]:
-    """'the glass should be the first thing to the right of my plate': what the family
-    stands on that side of the plate stands on that side of the glass instead, so nothing
-    comes between them."""
-    out = list(relations)
-    for w in u._wishes:
-        if w.kind not in ("left", "right") or not w.detail.get("first") or w.negated or len(
-                w.targets) != 1 or len(w.objects) != 1:
-            continue
-        side = w.kind if seat.edge != "back" else _MIRROR[w.kind]
-        x, y = w.objects[0], w.targets[0]
-        out = [GroundRelation(relation=g.relation, objects=[g.objects[0], x])
-               if g.relation == f"{side}_of" and g.objects[1] == y and g.objects[0] != x
-               else g for g in out]
-    return out
-
-
-def _end_depth_said(u: Understanding) -> None:
-    """'at the right-hand end ..., still at the back': an end's middle front to back is only
-    what the end says when nothing else does; another wish on the thing that says how far
-    back it stands frees the end's depth (``detail['depth']``)."""
-    for wish in u._wishes:
-        if wish.kind != "end" or wish.negated:
-            continue
-        for other in u._wishes:
-            key, said = _DEPTHS.get(other.kind, ("", ()))
-            if other is not wish and not other.negated and set(wish.objects) <= set(
-                    other.objects) and other.detail.get(key) in said:
-                wish.detail["depth"] = "free"
-
-
 #: The regions a group may be sent to whole.
-_MIRROR = {"left": "right", "right": "left"}
 _GROUP_REGIONS = {"end", "half", "corner", "fraction", "edge", "offset", "midway"}
 
 
@@ -550,7 +430,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     seat, seats = _seat_across(u, builder, seat, seats)
     family = {g.key() for g in builder.relations}
     seat, seats = _seat_at_an_end(u, seat, seats)
-    _end_depth_said(u)
+    end_depth_said(u)
     _seated_elsewhere(u, seats)
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
@@ -585,7 +465,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             now = next((g.relation for g in builder.relations if g.relation in (
                 "left_of", "right_of") and g.objects == [wish.objects[0], wish.targets[0]]), None)
             side = {"left_of": "right", "right_of": "left"}.get(now or "", "right")
-            wish.kind = side if seat.edge != "back" else _MIRROR[side]
+            wish.kind = side if seat.edge != "back" else MIRROR[side]
         if wish.kind == "beyond" and wish.detail.get("dir") == "out" and wish.targets:
             beside = [g for g in explicit if g.relation in ("left_of", "right_of")
                       and g.objects[1] == wish.targets[0] and g.objects[0] not in wish.objects]
@@ -596,7 +476,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                 side = {"left_of": "left", "right_of": "right"}[beside[0].relation]
                 wish.targets = [*wish.targets, *(g.objects[0] for g in beside)]
             if side is not None:
-                wish.detail["dir"] = side if seat.edge != "back" else _MIRROR[side]
+                wish.detail["dir"] = side if seat.edge != "back" else MIRROR[side]
             if side is not None and not beside and any(
                     g.relation in ("left_of", "right_of") and wish.targets[0] in g.objects
                     for g in builder.relations):  # out along the family's row: its new end,
@@ -622,7 +502,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         # the tray" where the family puts them there) moves nothing: the family's other
         # relations of those objects (the keys beside the remote) stay.
         if (not rels or not {g.key() for g in rels} <= family) and not _kept(wish, u._text):
-            moved |= _in_the_way(wish, builder.relations, seat) or set(placed_objects(wish))
+            moved |= in_the_way(wish, builder.relations, seat) or set(placed_objects(wish))
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
         if not rels and wish.detail.get("where_said"):
@@ -642,8 +522,8 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             u.warnings.append(f"did not turn {placement.text!r} into relations ({why})")
     _order_free_groups(u)  # 'all three close together' where another wish orders them
     _level_rows(u, ctx.full_scene)  # 'their middles all level': centres, not bases
-    kept_beside = _ends_kept_beside(u, seat)  # rewrites the ends' placements
-    _offset_unaligns(u)
+    kept_beside = ends_kept_beside(u, seat)  # rewrites the ends' placements
+    offset_unaligns(u)
     explicit = [g for g in explicit if any(g in p.relations for p in u.placements)]
     explicit += [g for w, p in zip(u._wishes, u.placements, strict=True) if w.detail.get(
         "kept_beside") for g in p.relations if g not in explicit]
@@ -659,8 +539,8 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     left = {e for g in explicit if set(g.objects) & moved for e in _LEAVES.get(g.relation, ())}
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
                          left)
-    relations += _depth_kept(builder.relations, relations, u)
-    relations = _first_beside(relations, u, seat)
+    relations += depth_kept(builder.relations, relations, u)
+    relations = first_beside(relations, u, seat)
     level = [set(w.objects) for w in u._wishes if w.kind == "row" and (
         w.detail.get("lvl") or w.detail.get("own"))]
     relations = among(relations, [set(w.objects) for w in u._wishes
