@@ -2,21 +2,13 @@
 front of a thing and a thing's own side (heldout9's and kinds12's kinds of language; each
 test writes its own request)."""
 
-from setitup import api
 from setitup.planning.instruction import normalise
 from setitup.registry import get_registry
+from tests.planning.helpers import plan, texts
 
 ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
 
 
-def plan(family: str, text: str, names: list[str] | None = None):
-    if names is None:
-        _, names = get_registry().family(family).default_request()
-    return api.plan(family, text, names)
-
-
-def texts(relations) -> set[str]:
-    return {str(g) for g in relations}
 
 
 def wishes(p, kind: str):

@@ -1,19 +1,8 @@
 """Places said once and pointed back to, things said level, things beside others said in
 many ways (heldout8's and kinds11's kinds of language; each test writes its own request)."""
 
-from setitup import api
 from setitup.planning.instruction import normalise
-from setitup.registry import get_registry
-
-
-def plan(family: str, text: str, names: list[str] | None = None):
-    if names is None:
-        _, names = get_registry().family(family).default_request()
-    return api.plan(family, text, names)
-
-
-def texts(relations) -> set[str]:
-    return {str(g) for g in relations}
+from tests.planning.helpers import plan, texts
 
 
 def test_a_colon_says_where_the_thing_its_clause_named_goes():
