@@ -193,6 +193,22 @@ def test_on_top_of_implies_containment(relations, samples):
     assert (area[:, 1] >= area[:, 0]).all()
 
 
+def _on_top(relations, top, bottom, pose_top, pose_bottom=(1.5, 1.0, 0.0)):
+    sizes = np.array([[top, bottom]], dtype=float)
+    poses = np.array([[pose_top, pose_bottom]], dtype=float)
+    return bool(relations["on_top_of"].classify(sizes, poses, Table())[0])
+
+
+def test_on_top_of_a_thing_longer_than_its_holder_rests_across_its_middle(relations):
+    knife, plate, napkin = (0.09, 0.44), (0.36, 0.36), (0.15, 0.48)
+    assert _on_top(relations, knife, plate, (1.6, 1.0, 0.0))  # across the middle, off to one side
+    assert not _on_top(relations, knife, plate, (1.6, 1.1, 0.0))  # overhanging one rim more
+    assert not _on_top(relations, knife, plate, (1.8, 1.0, 0.0))  # off the plate sideways
+    # a knife that fits its napkin lengthwise is not on it lying crosswise
+    assert _on_top(relations, knife, napkin, (1.5, 1.0, 0.0))
+    assert not _on_top(relations, knife, napkin, (1.5, 1.0, np.pi / 2))
+
+
 def test_thresholds_scale_with_the_table(relations):
     rel = relations["near_front_edge"]
     sizes, poses = np.array([[[0.2, 0.2]]]), np.array([[[1.0, 0.35, 0.0]]])  # 0.25 from the edge

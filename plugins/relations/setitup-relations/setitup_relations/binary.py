@@ -203,7 +203,10 @@ class OnTopOf(GeneratedRelation):
             BINARY,
             description,
             "A's rotated box lies inside B's rotated box (every corner of A inside B, up to an "
-            f"overhang of STACK_TOL = {STACK_TOL}) and B's area is at least A's.",
+            f"overhang of STACK_TOL = {STACK_TOL}) and B's area is at least A's. Along an axis "
+            "of B where A is longer than B, when A fits B neither way round (a knife on a "
+            "plate), A rests across B's middle: its centre within STACK_TOL of B's along that "
+            "axis.",
             {"STACK_TOL": STACK_TOL},
             kind="functional", selective=True,
             argument_names=AB,
@@ -214,11 +217,22 @@ class OnTopOf(GeneratedRelation):
         pts = geometry.corners(sizes[:, 0], poses[:, 0])  # (B, 4, 2)
         rel = pts - poses[:, 1, None, :2]
         c, s = np.cos(poses[:, 1, 2]), np.sin(poses[:, 1, 2])
-        local_x = np.abs(rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None])
-        local_y = np.abs(-rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None])
+        local_x = rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None]
+        local_y = -rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None]
         half = 0.5 * sizes[:, 1]
-        outside = np.maximum(relu(local_x - half[:, None, 0] - STACK_TOL),
-                             relu(local_y - half[:, None, 1] - STACK_TOL))
+        # A thing that fits its holder neither way round (a knife on a plate) cannot lie
+        # inside it: along the holder's axis where it is longer it rests across the middle,
+        # overhanging both rims alike, its centre held to within STACK_TOL of the holder's.
+        # A thing that fits one way round (a knife on a napkin) must lie inside.
+        a, b = sizes[:, 0], sizes[:, 1]
+        fits = (np.all(a <= b + 2 * STACK_TOL, axis=1)
+                | np.all(a[:, ::-1] <= b + 2 * STACK_TOL, axis=1))
+        across = np.where(fits, 0.0, 1.0)
+        slack_x = across * relu(0.5 * (local_x.max(1) - local_x.min(1)) - half[:, 0])
+        slack_y = across * relu(0.5 * (local_y.max(1) - local_y.min(1)) - half[:, 1])
+        outside = np.maximum(
+            relu(np.abs(local_x) - (half[:, 0] + slack_x)[:, None] - STACK_TOL),
+            relu(np.abs(local_y) - (half[:, 1] + slack_y)[:, None] - STACK_TOL))
         area = sizes[..., 0] * sizes[..., 1]
         # The area test is about sizes, not poses: no threshold to tighten.
         return outside.max(1) + np.maximum(area[:, 0] - area[:, 1], 0.0)
