@@ -134,6 +134,10 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "end_of": {"description": "the objects at an end of the target (on it where it holds "
                "things), the left or right one as the speaker sees it", "targets": 1,
                "parameters": {"side": ("left", "right", "far", "near", "other")}},
+    "even": {"description": "the objects' outer side one way (left, right, front or back, as "
+             "the speaker sees it) at one line with the target's side that way: their edges "
+             "even, level or flush", "targets": 1,
+             "parameters": {"side": ("left", "right", "front", "back")}},
     "midway": {"description": "the objects' centres halfway (or ``at`` that fraction of the "
                "way ``from`` an edge) along one way of the table, as the speaker sees it "
                "(depth: between front and back; length: between the ends), by the edge named "

@@ -339,6 +339,10 @@ SNUG = 0.08
 #: units, about 1.5 cm at the default scale).
 LEVEL = 0.05
 
+#: How far a thing's side said even with another's may stand off that line (table units,
+#: about 1.3 cm at the default scale).
+EVEN = 0.04
+
 #: How far a footprint may overhang a line kept clear (table units, under a centimetre).
 LINE_OVERHANG = 0.02
 
@@ -444,6 +448,47 @@ def _edge(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return _all(w.objects, one)
 
 
+def even_direction(side: str, right, forward) -> tuple[int, int]:
+    """The table axis (0: x, 1: y) and way (+1, -1) a side said as the speaker sees it
+    points: right along their right, back along their forward, left and front against."""
+    v = np.asarray(right if side in ("left", "right") else forward, float)
+    axis = int(abs(v[1]) > abs(v[0]))
+    return axis, int(np.sign(v[axis])) * (1 if side in ("right", "back") else -1)
+
+
+def _even(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """A side at one line with the target's same side ('its far side level with the far
+    edge of the plate'): the two footprints' outer extents that way within ``EVEN``."""
+    target = w.targets[0] if w.targets else None
+    if target not in s.objects:
+        return False, "nothing to be even with"
+    axis, sign = even_direction(w.detail.get("side", "front"), *s.axes(w.frame))
+    v = np.zeros(2)
+    v[axis] = sign
+
+    def reach(o: str) -> float:
+        return float(np.max(geometry.corners(s.size(o), s.pose(o)) @ v))
+
+    def one(o: str) -> tuple[bool, str]:
+        off = abs(reach(o) - reach(target))
+        return off <= EVEN, f"{_fmt(off)} off {target}'s {w.detail.get('side')} side"
+
+    return _all(w.objects, one)
+
+
+def end_axis(side: str, extent, right, forward) -> tuple[int, int]:
+    """The table axis an end of a thing lies along and which way (+1, -1; 0: either end):
+    the speaker's left or right end across it, the near or far one front to back, else an
+    end of its longer side (``extent``: its size along x and y)."""
+    if side in ("left", "right"):
+        axis = int(abs(right[1]) > abs(right[0]))
+        return axis, int(np.sign(right[axis])) * (1 if side == "right" else -1)
+    if side in ("near", "far"):
+        axis = int(abs(forward[1]) >= abs(forward[0]))
+        return axis, int(np.sign(forward[axis])) * (1 if side == "far" else -1)
+    return (0 if extent[0] >= extent[1] else 1), 0
+
+
 def _end_of(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """At an end of a thing ('keys at one end of the tray, the remote at the other'): along
     the thing's longer side, its outer side within ``END`` of that end, on the side said (the
@@ -452,9 +497,9 @@ def _end_of(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     if holder not in s.objects:
         return False, "nothing to be at the end of"
     half = geometry.half_extents(s.size(holder), s.pose(holder)[2])
-    axis = 0 if half[0] >= half[1] else 1
     right = w.frame.right if w.frame is not None else np.array([1.0, 0.0])
-    side = {"left": -1, "right": 1}.get(w.detail.get("side", ""), 0) * np.sign(right[axis])
+    forward = np.asarray(w.frame.forward, float) if w.frame is not None else np.array([0., 1.])
+    axis, side = end_axis(w.detail.get("side", ""), half, right, forward)
 
     def one(o: str) -> tuple[bool, str]:
         d = float(s.xy(o)[axis] - s.xy(holder)[axis])
@@ -671,6 +716,19 @@ def _depth(sign: int) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool
         overlap = s.overlap_along(x, y, right)
         return d > 0 and overlap > 0, f"{said}, overlapping side to side by {_fmt(overlap)}"
     return test
+
+
+def _snug(test: Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]
+          ) -> Callable[[str, str, WishPredicate, _Layout], tuple[bool, str]]:
+    """A side said snug ('snug against its front', 'hard up against its left'): that side,
+    and a footprint gap within ``SNUG``."""
+    def test_snug(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+        ok, said = test(x, y, w, s)
+        if not w.detail.get("snug") or w.negated:
+            return ok, said
+        gap = s.gap(x, y)
+        return ok and gap <= SNUG, f"{said}, gap {_fmt(gap)}"
+    return test_snug
 
 
 def _clock(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
@@ -1236,12 +1294,12 @@ def predicates() -> dict[str, Check]:
         "clear_region": _clear_region,
         "centreline": _centreline,
         "end": _end, "edge": _edge, "clear_edges": _clear_edges, "turned": _turned,
-        "midway": _midway, "end_of": _end_of, "offset": _offset,
+        "midway": _midway, "end_of": _end_of, "offset": _offset, "even": _even,
         "clear_centre": _clear_centre, "not_on": _relative(_not_on),
         # a thing on a group ('on top of the magazines') lies on one of them, the top one
         "on": _relative(_on, any_target=True),
-        "left": _relative(_lateral(-1)), "right": _relative(_lateral(1)),
-        "front": _relative(_depth(-1)), "behind": _relative(_depth(1)),
+        "left": _relative(_snug(_lateral(-1))), "right": _relative(_snug(_lateral(1))),
+        "front": _relative(_snug(_depth(-1))), "behind": _relative(_snug(_depth(1))),
         "clock": _relative(_clock), "next": _relative(_next, any_target=True),
         "away": _relative(_away), "beside": _relative(_beside), "between": _between,
         "reach": _reach, "front_of_person": _front_of_person, "aside": _aside,

@@ -369,6 +369,30 @@ class EndOfTerm:
         return np.maximum(0.0, its - mine - END_AIM - sign * d)
 
 
+@dataclass(frozen=True)
+class EvenTerm:
+    """Object ``a``'s outer side toward ``sign`` along table axis ``axis`` at one line with
+    ``b``'s, within ``EVEN`` by ``AIM`` ("its far side level with the far edge of the
+    plate")."""
+
+    a: int
+    b: int
+    axis: int
+    sign: int
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a, self.b)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        from setitup.wishes import EVEN
+
+        def reach(i: int) -> np.ndarray:
+            half = geometry.half_sides(sizes[i], x[:, i, 2])[self.axis]
+            return self.sign * x[:, i, self.axis] + half
+
+        return np.maximum(0.0, np.abs(reach(self.a) - reach(self.b)) - (EVEN - AIM))
+
+
 #: How far from its holder's end a thing put at that end may keep its outer side, aimed at
 #: (table units, under 2 cm).
 END_AIM = 0.05
@@ -454,6 +478,13 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
                 else:
                     least = near if detail.get("asked") == "next" else 2 * near
                     out.append(DistanceTerm(index[o], index[t], at_least=least + AIM))
+        elif kind in ("left", "right", "front", "behind") and detail.get("snug") and w.targets:
+            from setitup.wishes import SNUG  # 'snug against its front': that side, touching
+
+            targets = w.targets if len(w.targets) == len(w.objects) else w.targets[:1] * len(
+                w.objects)
+            out += [DistanceTerm(index[o], index[t], at_most=max(0.0, SNUG - AIM))
+                    for o, t in zip(w.objects, targets, strict=True) if t in index]
         elif kind in ("half", "corner", "fraction", "end"):
             out += _regions(w, objs, scene)
             if kind == "corner" and detail.get("flush"):  # 'touching both edges'
@@ -482,13 +513,19 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
         elif kind == "end_of" and w.targets:
+            from setitup.wishes import end_axis
+
             holder = index[w.targets[0]]
             size = scene.objects[holder].size
-            axis = 0 if float(size[0]) >= float(size[1]) else 1
-            right, _forward = _directions(w.frame)
-            side = {"left": -1, "right": 1}.get(detail.get("side", ""), 0)
-            sign = int(np.sign(right[axis])) * side
+            axis, sign = end_axis(detail.get("side", ""), (float(size[0]), float(size[1])),
+                                  *_directions(w.frame))
             out += [EndOfTerm(o, holder, axis, sign) for o in objs]
+        elif kind == "even" and w.targets:
+            from setitup.wishes import even_direction
+
+            axis, sign = even_direction(detail.get("side", "front"), *_directions(w.frame))
+            out += [EvenTerm(o, index[w.targets[0]], axis, sign) for o in objs
+                    if o != index[w.targets[0]]]
         elif kind == "offset":
             from setitup.wishes import offset_anchor, offset_band
 

@@ -245,7 +245,7 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
 
 #: Kinds no relation says, kept as a check on the layout (moved from the family's place;
 #: further some way than another thing).
-_JUDGED = {"shift", "beyond", "turned", "distance", "offset"}
+_JUDGED = {"shift", "beyond", "turned", "distance", "offset", "even"}
 
 
 def _judged(wish) -> bool:

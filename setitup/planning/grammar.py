@@ -123,6 +123,8 @@ def extreme_side(detail: dict) -> str | None:
     return {"forward": "front", "fore": "front", "near": "front", "far": "back"}.get(said, said)
 
 
+#: Things other things are put on: a part of one said is on it ('the left part of the plate').
+_HOLDER_WORDS = r"tray|plate|bowl|basket|box|dish|board|mat|coaster|stand|holder|pad|napkin"
 #: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
 #: The first that matches wins, so longer phrases come first.
 SPATIAL: list[tuple[str, str, bool]] = [
@@ -149,7 +151,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:half ?way|mid ?way|mid-way)(?: (?:between|from) (?:the )?(?P<ma>front|back|left|right|"
      r"near|far)(?:[ -]hand)?(?: edges?| ends?| sides?)? (?:and|to) (?:the )?(?:front|back|left|"
      r"right|near|far)(?:[ -]hand)?(?: edges?| ends?| sides?)?(?: of the (?:\w+ )?(?:table|desk))?|"
-     r" (?:along|down|up) (?:the )?(?P<medge>left|right|front|back|near|far)(?:[ -]hand)? "
+     r" (?:(?:back|up|down|over|in|across) )?(?:along|down|up|by) (?:the )?(?P<medge>left|"
+     r"right|front|back|near|far)(?:[ -]hand)? "
      r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|(?= *(?:[,.;:!?]|$)))", "midway",
      False),
     # 'a third of the way from my edge to the far edge', 'about a quarter of the way back
@@ -244,6 +247,16 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:directly |straight |flat |right )?on the (?:table|desk)(?: top| surface)?(?:,? (?:on "
      r"its own|by itself|itself|on their own|by themselves))?(?! (?:next|beside|by|near|to|in|"
      r"at|on)\b)", "bare", False),
+    # 'on the right-hand part of the tray', 'the left half of the board': on the holder, at
+    # that end of it (``end_of``); a side of a tray too, but 'the right side of the plate' is
+    # beside it
+    (r"(?:over |right |just )?(?:on|in|onto|into) the (?:very )?(?P<side>left|"
+     r"right|front|back|near|far)(?:[ -]hand)? (?:part|half|bit|area|portion|section|end|side|"
+     r"edge)(?: bit)? of(?= (?:the |my |our |that |this )?(?:tray|board|mat|pad)\b)|"
+     r"(?:(?:over |right |just )?(?:on|in|at|onto|into|to|towards?) )?the (?:very )?(?P<pside>"
+     r"left|right|front|back|near|far)(?:[ -]hand)? (?:part|half|bit|area|portion|section)"
+     r"(?: bit)? of(?= (?:(?:the |my |our |that |this )?(?:" + _HOLDER_WORDS + r")|it|them)\b)",
+     "end_of", True),
     (r"off(?: of)?", "not_on", True),
     (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
      r"desk|middle|centre|center|corner|end|outside|outer|inside|inner))|upon|inside|"
@@ -275,14 +288,17 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # (``detail['than']``, ``_nearer_than``)
     (r"(?:(?:a bit|a little|slightly|much|even) )?(?:closer|nearer)(?: to)?(?=\s+(?:the |my |"
      r"your |our |his |her )?[\w' ]{2,30}?\s+than\b)", "nearest", True),
-    (r"in ?front of", "front", True),
-    (r"behind|in back of|at the back of|beyond", "behind", True),
+    (r"in ?front of|" + _AGAINST + r"the front(?: side| face| edge)? of", "front", True),
+    (r"behind|in back of|at the back of|beyond|" + _AGAINST + r"the back(?: side| face| edge)? of",
+     "behind", True),
     (r"(?:(?:up|down|over|out|round) )?(?:near|nearer|towards?|closer to|over (?:on|at|to)|"
      r"up (?:at|by)|down (?:at|by)|by) the (?:(?P<far>(?:very |far )?far|very) )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| part| bit| area)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?\s+(?:of|edge|end|corner)\b)", "half",
      False),
     (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
+     r"(?:(?:right|hard|snug|snugly|tight) )?up (?:close )?to(?= (?:the|my|our|it|them|her|"
+     r"his)\b)|"
      r"(?:nestled|nestling|cosied|cozied|tucked|snuggled|butted|butting) (?:up )?(?:next to|"
      r"beside|against|to)|"
      r"(?:(?:right |hard |flat |pushed |snug |snugly |tight |tightly |flush )?(?:up )?against|"
@@ -348,14 +364,16 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:on|at|along|by) (?:the |my |our )?(?:side|edge|end|part)(?: of the (?:\w+ )?(?:table|"
      r"desk))? (?:closest|nearest|close|near|next) to (?:me|us)|(?:on|at) (?:my|our) (?:side|end|"
      r"edge|half)(?: of the (?:\w+ )?(?:table|desk))?", "my_side", False),
-    (r"(?:on|to|at|in|by) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |near )?"
+    (r"(?:on|to|at|in|by|onto|into) (?:the|my|your|our) (?:(?P<far>(?:very |far )?far|very) |"
+     r"near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?(?: side| half| edge| part)?\s+of\b)"
      r"(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
      "half", False),
-    (r"(?:by|at|on|along|near|down|up|to|towards?|(?:(?:just |so )?(?:it )?(?:is )?)?(?:touching|"
-     r"touches|touch)|(?:pressed|pushed|tight) (?:up )?(?:to|against)|(?:right |hard |flat |pushed "
-     r"|shoved )?(?:up )?against|flush (?:with|against|to)) (?:the |my |our |(?P<that>that|this) )?"
+    (r"(?:by|at|on|along|near|down|up|to|up to|towards?|(?:(?:just |so )?(?:it )?(?:is )?)?"
+     r"(?:touching|touches|touch)|(?:pressed|pushed|tight) (?:up )?(?:to|against)|(?:right |"
+     r"hard |flat |pushed |shoved )?(?:up )?against|flush (?:with|against|to)) (?:the |my |our "
+     r"|(?P<that>that|this) )?"
      r"(?:(?P<edge>front|back|near|far|left|"
      r"right)(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
      r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
@@ -424,14 +442,18 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"up|over|back|onto|on)\b)|" \
         r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:(?:very |far )?(?:left|right|far|" \
         r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
-        r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|along(?= to\b)|" \
+        r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|brought|pulled|drawn|" \
+        r"along(?= to\b)|" \
         r"going(?= (?:on|in|at|to the|into|onto|next|beside|behind|by|under|over|in front)\b)|" \
         r"(?:forwards?|over|across|along)(?= (?:to|into|onto) the\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
-        r"(?:move|moves|shift|shifts|slide|slides|go|come|comes|scoot|scoots)(?= (?:over|across|" \
-        r"up|down|back|along|out)? ?(?:to|on|into|onto|in)\b| (?:back )?(?:down|up|along|over|" \
-        r"across) the\b)|" \
-        r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|up|" \
+        r"(?:move|moves|shift|shifts|slide|slides|go|goes|come|comes|scoot|scoots|edge|edges|" \
+        r"inch|inches|creep|creeps|nudge|nudged)(?= (?:(?:right|all the way|straight|further|" \
+        r"forwards?|a bit|a little) )?(?:over|across|" \
+        r"up|down|back|along|out|forwards?)? ?(?:to|on|into|onto|in|up to|up against)\b| " \
+        r"(?:back )?(?:down|up|along|over|across) the\b)|" \
+        r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|" \
+        r"up(?! (?:close )?to (?:the|my|our|it|them|her|his)\b)|" \
         r"too(?! (?:close|near|far|tight)\b)|(?:'s|'re)(?= " + _TOO + r")|" \
         r"(?:'s|'re)(?= (?:just |right |almost |nearly )?(?:touching|next to|beside|behind|" \
         r"in front of|up against|against|on top of|on the (?:left|right)(?:[ -]hand)? side of|" \
@@ -563,7 +585,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
     mentions = [Group(s, e, list(names), t[s:e]) for s, e, names in index.find(t)
-                if not _as_a_role(t, s) and not _as_a_verb(t, s)]
+                if not _as_a_role(t, s) and not _as_a_verb(t, s)
+                and not _as_a_modifier(t, e, index)]
     for i, g in enumerate(mentions):  # 'the tray along with all the things kept on it': the
         carried = re.match(_CARRIED, t[g.end:])  # tray, what stands on it going with it
         if carried:
@@ -573,7 +596,7 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
                          r"thing|object)(?! of\b)|the whole (?:thing|group|set|bunch|row|line|"
                          r"stack|pile)|(?:the )?other (?:items|things|objects|"
                          r"stuff)|all of it|all the (?:things|stuff|"
-                         r"objects|items)|(?:the )?rest|things|stuff|anything|"
+                         r"objects|items)|the rest|things|stuff|anything|"
                          r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
                          r"settings|(?:the )?whole lot|the lot|(?:my|our|the) (?:whole |full |"
                          r"entire |complete )?(?:place setting|setting|place|things|stuff|"
@@ -679,6 +702,19 @@ def _as_a_verb(t: str, start: int) -> bool:
     """Is the mention at ``start`` a verb its subject pronoun comes right before ('after I
     *brush* my hair', 'we *plate* up at six'), not a thing of the scene?"""
     return bool(re.search(r"(?:^|[^\w'])(?:i|we|they|he|she)\s+$", t[:start]))
+
+
+#: Things named for what they serve ('a mouse *pad*', 'mug warmer *pads*', 'the watch
+#: *charger*'): the word before names what they are for, not a thing of the scene.
+_FOR_THINGS = (r"pads?|mats?|warmers?|holders?|chargers?|cables?|covers?|cases?|docks?|risers?|"
+               r"leads?|cords?|straps?|cosy|cosies|coasters?|rests?")
+
+
+def _as_a_modifier(t: str, end: int, index) -> bool:
+    """Is the mention ending at ``end`` the first word of a thing named for what it serves
+    ('a decent mouse pad'), the word after it a kind of thing the scene does not hold?"""
+    after = re.match(r"\s+(?:" + _FOR_THINGS + r")\b", t[end:])
+    return after is not None and not index.find(after.group(0))
 
 
 #: 'The small one', 'the little ones', 'the bigger one': things of the kind spoken of last,
@@ -982,8 +1018,8 @@ MISHAP_KINDS: dict[str, str] = {
     # 'I keep catching it with my sleeve', 'the cat always knocks it', 'we tend to spill it'
     "habit of someone": (
         _SO + r"(?:i|we|she|he|they|you|(?:(?:we've got|we have|we've|i have|i've got|there's) )?"
-        r"(?:my|our|the|a|an) (?:\w+-year-old|toddler|baby|kid|kids|child|children|son|daughter|"
-        r"cat|cats|dog|dogs|puppy|kitten|labrador|spaniel|terrier|pup|pet|parrot|rabbit|husband|"
+        r"(?:(?:my|our|the|a|an) )?(?:\w+-year-old|toddler|baby|kid|kids|child|children|son|"
+        r"daughter|cat|cats|dog|dogs|puppy|kitten|labrador|spaniel|terrier|pup|pet|parrot|rabbit|husband|"
         r"wife|partner|flatmate|roommate|little one|hand|hands|elbow|elbows|arm|arms|sleeve|"
         r"sleeves|knee|knees|bump|belly|tummy)(?: whose \w+| who| that)?)"
         r"(?:'ve|'s|'re)?(?: (?:always|often|usually|constantly|sometimes|just|never|still))*"
@@ -1000,6 +1036,19 @@ MISHAP_KINDS: dict[str, str] = {
         r"|(?:^\s*|(?<=\band ))(?:who |that )?(?:always |often |usually |constantly )?(?:"
         r"swipes?|grabs?|knocks?|pulls?|bats?|paws?|reaches? for|goes? for) (?:at )?(?:anything|"
         r"everything|whatever|things|stuff)\b"),
+    # 'it bugs me that the glass sits closer to me than the plate does': how it is now, the
+    # thing complained of (the wish is said after it)
+    "how it is now, complained of": (
+        _SO + r"(?:(?:it|that|this) (?:really |always |kind of |just )?(?:bugs|annoys|irritates|"
+        r"bothers|niggles|drives) (?:me|us)(?: (?:mad|nuts|crazy|up the wall))?|(?:i|we) "
+        r"(?:really |just )?(?:hate|can't stand|cannot stand|don't like|do not like|dislike) "
+        r"(?:it )?)(?: (?:a bit|a little|slightly))? (?:that|how|when)\b"),
+    # 'the brush pokes out past the palette towards me', 'right now they stick out past it':
+    # how a thing lies now, said as the trouble
+    "how a thing sticks out now": (
+        _SO + r"(?:(?:right now|at the moment|currently|now) ,? )?(?:the |my |our |that |this |"
+        r"it |they |these |those )?(?:[a-z][\w']* ){0,3}(?:pokes?|sticks?|juts?|hangs?|overhangs?|"
+        r"stick|poke) (?:out|over)\b"),
     # 'the remote keeps getting buried', 'the candle keeps dripping': a thing's own habit
     "habit of a thing": (
         _SO + r"(?!(?:please|just|can|could|would|will|and|so|then|also|do|don't|always) )"
@@ -1227,7 +1276,80 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _contrasts(out)
     _converses(out)
     _other_ends(out)
+    out += _lying_along(out)
+    _snug_on_its_side(t, out)
+    _part_of_the_holder(t, out)
     return _that_end(_one_and_the_other(out))
+
+
+def _part_of_the_holder(t: str, wishes: list[Wish]) -> None:
+    """'the mouse on top of the laptop, on the right-hand half': a half said after a thing
+    is put on another is a part of that other (``end_of`` on it), not of the table."""
+    for w in wishes:
+        said = re.fullmatch(r"(?:(?:over |right |just )?(?:on|in|onto|into) )?the (?:very )?"
+                            r"(?P<side>left|right|front|back|near|far)(?:[ -]hand)? (?:half|part|"
+                            r"bit|area|portion|section|end|side)(?: bit)?(?: of (?:it|them))?",
+                            w.text) if w.kind == "half" and not w.negated else None
+        if said is None:
+            continue
+        sentence = max(t.rfind(c, 0, w.span[0]) for c in ".!?") + 1
+        on = next((v for v in reversed(wishes) if v.kind == "on" and v.targets and not
+                   v.negated and sentence <= v.span[0] < w.span[0]), None)
+        if on is None or (w.objects and set(w.objects) != set(on.objects)):
+            continue
+        side = said.group("side")
+        w.kind, w.objects, w.targets = "end_of", list(on.objects), list(on.targets)[:1]
+        w.detail = {"side": {"front": "near", "back": "far"}.get(side, side)}
+    for on in [v for v in wishes if v.kind == "on" and v.targets and not v.negated]:
+        stop = min((i for i in (t.find(c, on.span[1]) for c in ".!?") if i >= 0),
+                   default=len(t))
+        for m in re.finditer(r"\b(?:on|in|onto|into) the (?:very )?(?P<side>left|right|front|"
+                             r"back|near|far)(?:[ -]hand)? (?:half|part|bit|area|portion|"
+                             r"section|end)(?: bit)?(?: of (?:it|them|the \w+))?",
+                             t[on.span[1]:stop]):
+            a, b = on.span[1] + m.start(), on.span[1] + m.end()
+            if any(v.span[0] <= a < v.span[1] for v in wishes):
+                continue  # ('on top of it, on the right-hand half of it': said alone)
+            side = m.group("side")
+            wishes.append(Wish("end_of", list(on.objects), t[a:b], (a, b),
+                               targets=list(on.targets)[:1],
+                               detail={"side": {"front": "near", "back": "far"}.get(side,
+                                                                                    side)}))
+
+
+def _snug_on_its_side(t: str, wishes: list[Wish]) -> None:
+    """'the remote behind the vase, right up against it', 'the palette brought right up to the
+    mirror, snug against its front': snug said with a side of the same two things in the
+    sentence is that side, snug (not a second place beside it)."""
+    for w in wishes:
+        if w.kind != "next" or not w.detail.get("snug") or w.detail.get("side") or w.negated:
+            continue
+        sentence = max(t.rfind(c, 0, w.span[0]) for c in ".!?") + 1
+        stop = min((i for i in (t.find(c, w.span[1]) for c in ".!?") if i >= 0), default=len(t))
+        side = next((v for v in wishes if v.kind in ("front", "behind", "left", "right")
+                     and sentence <= v.span[0] < stop and v.objects == w.objects
+                     and v.targets == w.targets and not v.negated), None)
+        if side is not None:
+            w.kind = side.kind
+            side.detail["snug"] = "yes"
+
+
+def _lying_along(wishes: list[Wish]) -> list[Wish]:
+    """'lying flat against that edge', 'laid along the right-hand edge': a thing by an edge,
+    said as lying along it, is turned so its long side runs with that edge (``turned``),
+    unless a turn is said of it already."""
+    out = []
+    for w in wishes:
+        edge = w.detail.get("edge") if w.kind == "edge" and not w.negated else None
+        if edge not in ("front", "back", "near", "far", "left", "right") or not re.search(
+                r"\b(?:lying|lie|lies|laid|lay|laying|sitting|sits|resting|rests)\s+(?:(?:flat|"
+                r"flush|neatly|lengthways|lengthwise)\s+)?(?:along|against)\b", w.text):
+            continue
+        if any(v.kind == "turned" and set(v.objects) & set(w.objects) for v in wishes):
+            continue
+        axis = "depth" if edge in ("left", "right") else "width"
+        out.append(Wish("turned", list(w.objects), w.text, w.span, detail={"axis": axis}))
+    return out
 
 
 def _now_before_a_move(t: str, clauses: list[Clause], wishes: list[Wish]) -> list[Wish]:
@@ -1583,7 +1705,8 @@ def _nothing_on_the_other_side(t: str, clause: Clause, wishes: list[Wish]) -> li
 def _kept_clear(t: str, clause: Clause, everything: list[str]) -> list[Wish]:
     """'my cat sleeps on the right-hand end, so *keep that end clear*': the region named
     before, kept clear of everything (``clear_region``)."""
-    m = re.search(r"\b(?:keep|leave|have|want)\s+(?:that|this|the|its)\s+(?:(?:left|right|back|"
+    m = re.search(r"\b(?:keep|leave|have|want)\s+(?:that|this|the|its)\s+(?:(?:whole|entire|"
+                  r"full|complete)\s+)?(?:(?:left|right|back|"
                   r"front|far|near)(?:[ -]hand)?\s+)?(?:end|side|corner|half|part|bit|area|spot|"
                   r"third|quarter)(?:\s+of\s+the\s+(?:\w+\s+)?(?:table|desk))?\s+(?:(?:completely|"
                   r"totally|entirely|fully|nice and|all|quite|well)\s+)?(?:clear|free|empty|"
@@ -1783,14 +1906,19 @@ _ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|de
            r"(?:from )?left to right|(?:from )?right to left|side to side|along the edge(?: of "
            r"the (?:\w+ )?(?:table|desk))?|"
            r"parallel (?:to|with) (?:(?:my|our) |the (?:front |near |back |far )?)edge(?: of the "
-           r"(?:\w+ )?(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge")
+           r"(?:\w+ )?(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge|"
+           r"(?:(?:its|the|that|this|their) )?(?:long|wide|broad)(?:er|est)? (?:side|edge|face)s? "
+           r"(?:(?:is|are) )?(?:faces?|facing|towards?|to) (?:me|us|the front)")
 _DEPTH = (r"(?:from )?(?:the )?front(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?back|"
           r"(?:from )?(?:the )?back(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?front|"
           r"(?:(?:length ?ways|length ?wise) )?(?:away|out) from (?:me|us|the (?:sofa|couch|"
           r"settee|chair))|towards? (?:me|us)|"
           r"end ?on|(?:pointing|poking|sticking)(?: out)? (?:at|towards?) (?:me|us|the (?:mirror|"
           r"monitor|screen|wall|back))|"
-          r"parallel (?:to|with) the (?:left|right|side) (?:edge|end)s?")
+          r"parallel (?:to|with) the (?:left|right|side) (?:edge|end)s?|"
+          r"(?:(?:its|the|that|this|their) )?(?:narrow|short|small|thin)(?:er|est)? (?:end|side|"
+          r"edge|face)s? (?:(?:is|are) )?(?:faces?|facing|points?|pointing|towards?|to) (?:me|"
+          r"us|the front)")
 _QUARTER = (r"(?:by )?(?:90|ninety)(?: ?(?:degrees?|deg|°))?|a quarter(?:[ -]turn)?|"
             r"(?:a )?quarter[ -]turn|length ?ways|length ?wise|(?:the )?other way(?: round)?|"
             r"round|around")
@@ -2309,7 +2437,7 @@ def kept_piles(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
 #: both a move and a place).
 _WHERE = {"distance", "half", "edge", "end", "corner", "centre", "fraction", "midway"}
 #: Places by another thing a move can end at ('till it's touching the monitor').
-_BY = {"next", "front", "behind", "left", "right"}
+_BY = {"next", "front", "behind", "left", "right", "even"}
 
 
 def moved_to_where(t: str, wishes: list[Wish]) -> None:
@@ -2676,6 +2804,7 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
                     people=list(last_wish.people), detail=dict(last_wish.detail),
                     negated=_is_negated(g.start, negated))
         wish.detail["there"] = last_wish.text
+        _flush(wish, t[stop:stop + 60], stop)
         return wish
     named = _last_region(t[:g.start])
     refused = re.search(r"\b(?:don't|do not|never|not|no|nothing|anything)\b(?:\s+\w+){0,3}\s*$",
@@ -2688,6 +2817,7 @@ def _there(t: str, g: Group, stop: int, negated: list, sizes: dict[str, float],
         wish = Wish(kind, list(g.objects), t[g.start:stop].strip(), (g.start, stop),
                     detail={**detail, "there": t[_at:g.start].strip()},
                     negated=_is_negated(g.start, negated))
+        _flush(wish, t[stop:stop + 60], stop)
         return wish
     if previous is None:
         return None
@@ -2902,6 +3032,34 @@ def away_into(wishes: list[Wish], clauses: list[Clause]) -> list[Wish]:
     return out
 
 
+#: A corner's two edges said as touched: 'pushed up against both edges', 'flush with the two
+#: sides', 'touching both edges'.
+_BOTH_EDGES = (r"(?:touching|touches|(?:(?:pushed|pressed|shoved|jammed|butted|snug|hard|"
+               r"tight|right|flat) )?(?:up )?against|flush (?:with|against|to)) (?:the )?(?:both|"
+               r"two|the two|both the) (?:edges|sides)\b")
+
+
+def _flush(wish: Wish, rest: str = "", rest_start: int = 0) -> None:
+    """An edge or a corner said as touched, not only neared: ``detail['flush']``; words after
+    the wish that say it ('..., pushed up against both edges') join its span."""
+    if wish.kind == "edge" and re.search(r"\b(?:at|to|onto) the (?:very )?(?:front|back|left|"
+                                         r"right|near|far)(?:[ -]hand)? edge\b", wish.text):
+        wish.detail["flush"] = "yes"  # 'the vase at the back edge', 'to the front edge'
+    if wish.kind == "edge" and re.search(r"\b(?:right|all the way|fully|flush|hard|snug) (?:back|"
+                                         r"up|against|to)\b|\b(?:flush|touch|touches|touching|"
+                                         r"pressed|against)\b", wish.text):
+        wish.detail["flush"] = "yes"  # 'shove the vase right back to the far edge'
+    if wish.kind == "corner" and (re.search(r"\b(?:fully|all the way|right|properly|snugly|"
+                                            r"tight|flush) (?:in|into|in to|up)\b", wish.text)
+                                  or re.search(r"\b" + _BOTH_EDGES, wish.text)):
+        wish.detail["flush"] = "yes"  # 'push it fully into the back left corner'
+    after = re.match(r"[\s,]*(?:and |with it |so it's |so it is |so it's )?" + _BOTH_EDGES,
+                     rest) if wish.kind == "corner" else None
+    if after:
+        wish.detail["flush"] = "yes"
+        wish.span = (wish.span[0], max(wish.span[1], rest_start + after.end()))
+
+
 def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int = 0) -> Wish:
     """Negation applied; a sorted row's objects in the order its relation lists them ('by
     size, biggest first' is a descending row)."""
@@ -2940,20 +3098,8 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
                      r"(?:[ -]hand)? edge\b", wish.text) if wish.kind == "half" else None
     if edge and not wish.negated:  # 'the moisturiser to the front edge': by that edge
         wish.kind, wish.detail = "edge", {"edge": edge.group(1)}
-    if wish.kind == "edge" and re.search(r"\b(?:at|to|onto) the (?:very )?(?:front|back|left|"
-                                         r"right|near|far)(?:[ -]hand)? edge\b", wish.text):
-        wish.detail["flush"] = "yes"  # 'the vase at the back edge', 'to the front edge'
-    if wish.kind == "edge" and re.search(r"\b(?:right|all the way|fully|flush|hard|snug) (?:back|"
-                                         r"up|against|to)\b|\b(?:flush|touch|touches|touching|"
-                                         r"pressed|against)\b", wish.text):
-        wish.detail["flush"] = "yes"  # 'shove the vase right back to the far edge'
-    if wish.kind == "corner" and (re.search(r"\b(?:fully|all the way|right|properly|snugly|"
-                                            r"tight|flush) (?:in|into|in to|up)\b", wish.text)
-                                  or re.search(r"\btouching (?:the )?(?:both |two )?(?:edges|"
-                                               r"sides)\b|\bflush (?:with|against) (?:both|the "
-                                               r"two) (?:edges|sides)\b", rest)):
-        wish.detail["flush"] = "yes"  # 'push it fully into the back left corner'
-    if wish.kind in ("next", "left", "right") and re.search(
+    _flush(wish, rest, rest_start)
+    if wish.kind in ("next", "left", "right", "front", "behind") and re.search(
             r"\b(?:snug|snugly|hard up|butted|butting|cosied|cozied|nestled|snuggled|right up|"
             r"flush|tight|tightly|touching)\b", wish.text):  # 'hard up against it': snug
         wish.detail["snug"] = "yes"
@@ -2961,6 +3107,9 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
             {_kind_of(n) for n in wish.targets}) == 1 and re.search(
                 r"\b(?:stack|pile|heap)s?\b", wish.text):  # 'on top of the magazine pile':
         wish.targets = sorted(wish.targets, key=natural_key)[-1:]  # on its top one
+    if wish.kind == "end_of" and ("pside" in wish.detail or "side" in wish.detail):
+        side = wish.detail.pop("pside", None) or wish.detail.pop("side")
+        wish.detail["side"] = {"front": "near", "back": "far"}.get(side, side)
     if wish.kind == "end_from":  # 'at the opposite end of the desk from the mouse'
         wish.kind, wish.detail["from"] = "end", "opposite"
     if wish.kind == "half" and wish.detail.get("half") in ("across", "up"):  # 'halfway across'

@@ -69,6 +69,15 @@ def normalise(text: str) -> str:
                lambda m: m.group(0) if m.group(3) in ("table", "desk") or _person(m.group(3))
                else f"{m.group(1)} the {m.group(4)}{m.group(5)} side of {m.group(2)} "
                f"{m.group(3)}", t)
+    # a face of a thing said as its own ('snug against its front', 'hard up against the
+    # mirror's front'): against that face of it
+    t = re.sub(r"\bagainst (its|their) (front|back)((?: side| face| edge)?)\b",
+               lambda m: f"against the {m.group(2)}{m.group(3)} of "
+               f"{'it' if m.group(1) == 'its' else 'them'}", t)
+    t = re.sub(r"\bagainst (the|my|your|our|his|her) ([a-z]+(?: [a-z]+)?)'s (front|back)"
+               r"((?: side| face| edge)?)\b(?! (?:end|corner|half)\b)",
+               lambda m: m.group(0) if m.group(2) in ("table", "desk") else
+               f"against the {m.group(3)}{m.group(4)} of {m.group(1)} {m.group(2)}", t)
     # nothing past a thing toward a side ('nothing should be further out to the right than
     # the mouse'): that thing the furthest that way
     t = re.sub(r"\bnothing (?:else )?(?:(?:should|must|can|may|will|shall|is|'s|to|ought to) )?"
@@ -115,13 +124,16 @@ def normalise(text: str) -> str:
                r"(?:[ -]hand)? (?:hand|handed)\b|back (?:in|on|at|to|up|down|out|away)\b|"
                r"(?:left|right|back|front|side|end|edge|corner)(?:'s|s)\b)",
                lambda m: m.group(0) if (m.group("from") and m.group("p") in ("to", "by")) or (
-                   m.group("p") == "in" and re.match(r"(?:front|back) of\b", t[m.end():]))
-               else m.group(0) + "the ", t)
+                   m.group("p") == "in" and re.match(r"(?:front|back) of\b", t[m.end():])) or (
+                   m.group("p") == "near" and re.search(r"\b(?:its|their|his|her|my|our|your|"
+                                                       r"[a-z]+'s) $", t[:m.start()]))
+               else m.group(0) + "the ", t)  # ('its near end': a side of it)
     # 'its' typed for 'it's' where no noun of its follows ('so its within 50cm', 'its family
     # style'); 'its own', 'its left' stay possessive
     t = re.sub(r"\bits (?=(?:within|on|in|at|next|near|beside|behind|too|not|so|really|just|"
                r"always|never|a|an|the|gonna|going|ok|okay|fine|better|easier|no|all|got|been|"
-               r"family|nice|hard|hot|way)\b)", "it's ", t)
+               r"family|nice|hard|hot|way)\b)(?!near (?:side|end|edge|corner|face)s?\b)",
+               "it's ", t)
     t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
     return " " + re.sub(r"\s+", " ", t).strip() + " "
 

@@ -216,11 +216,11 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             continue
         if zone or (edge and not objects):  # 'leave the first 40cm ... empty'
             which = edge_said(zone or edge, t[:start])
-            everything = sorted({n for g in groups for n in g.objects}) or objects
+            kept = list(everything) or sorted({n for g in groups for n in g.objects}) or objects
             detail.update({"edge": which, "at_least": round(units, 4)})
             detail.pop("at_most", None)
             detail.pop("about", None)
-            out.append(Wish("distance", everything, text.strip(), (clause.start, clause.end),
+            out.append(Wish("distance", kept, text.strip(), (clause.start, clause.end),
                             detail={**detail, "whole_table": True}))
             continue
         gap = re.match(r"\s*(?:(?:of )?(?:space|room|gap|clearance|distance) )?between\s+"
@@ -456,15 +456,27 @@ def read_room_between(t: str, clauses: list[Clause], groups: list[Group],
     return out
 
 
+#: A part of the table itself, sized, that things are kept off: 'a round glass window in
+#: the middle, about 30 cm across', 'a cable grommet, a hole about 8 cm across'.
+_FEATURES = (r"hole|holes|window|grommet|cut-?out|inlay|inset|opening|stain|burn|scorch mark|"
+             r"ring mark|dent|socket|hatch|panel")
+#: A later sentence keeping things off such a part: 'make sure nothing sits over that
+#: window', 'please don't put anything over the centre of the desk'.
+_NOTHING_OVER = (r"\s*[,.;!?]?\s*[^.!?]{0,60}?\b(?:nothing|not anything|(?:don't|do not|never)"
+                 r"\s+(?:put|place|set|stand|leave|have)\s+anything)\s+(?:[\w']+\s+){0,2}?(?:over|"
+                 r"on top of|on|across|covering|covers|in)\s+(?:it|that|this|the)\b[^.!?]*")
 #: A patch of the table asked to be kept clear: 'an empty bit', 'a strip ... clear', 'a clear
 #: space'; its size said in the same sentence ('at least 50cm across and 30cm deep', 'about
 #: 60 cm long and 20 cm deep', 'about 40 cm square').
 _PATCH = (r"\b(?:(?P<verb>keep|leave|clear|give me|make|need|want|have)\s+(?:\w+\s+){0,2}?)?(?:an? "
-          r"|some |the )?(?P<clear>(?:empty|clear|free|bare|open)\s+)?(?:bit|patch|space|area|"
-          r"spot|strip|square|rectangle|zone|stretch|section|band|lane|runner)\b(?:\s+of\s+"
+          r"|some |the )?(?P<clear>(?:empty|clear|free|bare|open)\s+)?(?:(?:round|square|little|"
+          r"small|glass|cable|wooden|brass)\s+){0,2}(?:bit|patch|space|area|"
+          r"spot|strip|square|rectangle|zone|stretch|section|band|lane|runner|" + _FEATURES
+          + r")\b(?:\s+of\s+"
           r"(?:the\s+)?(?:\w+\s+)?"
           r"(?:table|desk))?")
-_PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very )?(?P<c>centre|center|middle)|along (?:the |my )?"
+_PATCH_AT = (r"\b(?:(?:in|at|into) the (?:very |dead |exact )?(?P<c>centre|center|middle)|"
+             r"along (?:the |my )?"
              r"(?P<e>front|back|near|far)(?: edge| side)?(?! of (?!the (?:\w+ )?(?:table|desk)))|"
              r"at the (?P<e2>front|back)\b|in front of (?P<me>me|us)|(?:(?:at|on) the|along "
              r"(?:the |my )?)(?P<lr>left|right)(?:[ -]hand)? (?:end|edge|side))")
@@ -501,15 +513,16 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
         if area is None:
             continue
         # 'there's a runner 50 cm wide along the centre ... Please keep our settings off it.'
-        later = re.match(_OFF_IT, t[sentence.end():])
+        later = re.match(_OFF_IT, t[sentence.end():]) or (re.match(
+            _NOTHING_OVER, t[sentence.end():]) if re.search(_FEATURES, area.group(0)) else None)
         if later:
             text = text + t[sentence.end():sentence.end() + later.end()]
         rest = text[area.end():]
         said = area.groupdict()
         kept = said.get("clear") or said.get("verb") == "clear" or re.search(
             r"\b(?:clear|free|empty|bare)\b|nothing (?:at all )?(?:in|on) it|\boff (?:of )?it\b",
-            rest) or re.search(r"\bout of (?:an? |the |this |that )?(?:\w+\s+){0,2}$",
-                               text[:area.start()])
+            rest) or (later is not None and later.re.pattern == _NOTHING_OVER) or \
+            re.search(r"\bout of (?:an? |the |this |that )?(?:\w+\s+){0,2}$", text[:area.start()])
         sizes = []
         for m in re.finditer(measure_pattern(), rest):
             value = metres(m)
@@ -579,14 +592,19 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
             named = [n for g in groups if a <= g.start < b for n in g.objects]
             objects = list(dict.fromkeys(named)) or objects
             start = kept_out.start()
+        detail = {"region": "patch", "at": at, "width": round(width, 4),
+                  "depth": round(depth, 4), **({"whole": whole} if whole else {}),
+                  "said": " by ".join(text[area.end():][m.start():m.end()] for m in list(
+                      re.finditer(measure_pattern(), rest))[:2]),
+                  "whole_table": True}
         out.append(Wish("clear_region", objects, text[start:stop].strip(),
-                        (base + start, base + stop),
-                        detail={"region": "patch", "at": at, "width": round(width, 4),
-                                "depth": round(depth, 4), **({"whole": whole} if whole else {}),
-                                "said": " by ".join(
-                                    text[area.end():][m.start():m.end()] for m in list(
-                                        re.finditer(measure_pattern(), rest))[:2]),
-                                "whole_table": True}))
+                        (base + start, base + stop), detail=detail))
+        if later is not None and later.re.pattern == _NOTHING_OVER:  # the next sentence's
+            # 'nothing sits over that window' says the same wish again
+            a = sentence.end() + len(later.group(0)) - len(later.group(0).lstrip(" ,.;!?"))
+            b = sentence.end() + later.end()
+            out.append(Wish("clear_region", objects, t[a:b].strip(), (a, b), detail=dict(
+                detail)))
     return out
 
 

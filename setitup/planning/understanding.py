@@ -19,7 +19,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, Field, PrivateAttr
 
 from setitup.models import GroundRelation, Scene
-from setitup.planning import corrections, grammar, measures, room
+from setitup.planning import corrections, evens, grammar, measures, room
 from setitup.planning.accounting import ClauseReading
 from setitup.planning.instruction import natural_key, normalise
 from setitup.planning.structured import flatten
@@ -638,6 +638,12 @@ def _role_words(role: str) -> list[str]:
     return [] if role in ("other",) or phrase.startswith(("main", "child")) else [phrase]
 
 
+def _furniture() -> set[str]:
+    """Words for the furniture itself: a loose match of 'the desk' is the table the user sits
+    at, not the desk lamp ('on the chair arms, not the desk')."""
+    return {"table", "desk", "tables", "desks", *active().filler.get("furniture", ())}
+
+
 class ObjectIndex:
     """Finds the scene objects a phrase names: by name, category or a category alias,
     singular or plural ('the plates', 'my glasses', 'the remote'); a multi-word category is
@@ -661,7 +667,7 @@ class ObjectIndex:
                 if len(parts) > 1:
                     # the head noun: the last word ('tea pot'), or the first where the rest
                     # are size words ('perfume small')
-                    named = parts if loose else (
+                    named = [p for p in parts if p not in _furniture()] if loose else (
                         parts[:1] if set(parts[1:]) <= _SIZE_WORDS else parts[-1:])
                     if not loose and parts[-1] in _VESSELS:  # 'the cake': the cake plate
                         named = [*named, parts[0]]
@@ -925,6 +931,7 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
         said = measured.get(frozenset((*w.objects, *w.targets)))  # more room
         if w.kind == "distance" and w.detail.get("said") == "more room" and said is not None:
             w.detail = {k: v for k, v in said.detail.items()}
+    wishes += evens.read_evens(t, groups, wishes)  # 'its far side level with the plate's'
     grammar.moved_to_where(t, wishes)  # 'pull it forward so it's within a foot of the front'
     wishes += grammar.kept_piles(groups, wishes)  # 'keep the pile within 2 feet of me'
     patches = measures.read_patch(t, everything, groups)

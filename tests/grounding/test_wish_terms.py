@@ -71,6 +71,10 @@ WISHES = [
                   detail={"at_least": 0.12, "side": "right"}),
     WishPredicate(text="nothing straight in front of the monitor", kind="front",
                   objects=["mug"], targets=["monitor"], frame=FRONT, negated=True),
+    WishPredicate(text="the mug's front edge even with the lamp's", kind="even",
+                  objects=["mug"], targets=["lamp"], frame=FRONT, detail={"side": "front"}),
+    WishPredicate(text="the mug's right side level with the lamp's", kind="even",
+                  objects=["mug"], targets=["lamp"], frame=LEFT_END, detail={"side": "right"}),
 ]
 
 
@@ -199,3 +203,36 @@ def test_a_thing_at_one_end_of_a_tray_is_held_and_met_only_by_that_end():
         (result,) = check_wishes([left], posed(base, poses))
         assert result.held is expected, result.measure
         assert (energy(terms, base, poses) == 0.0) is expected
+
+
+def test_a_side_said_snug_pulls_the_gap_shut_and_is_judged_by_it():
+    base = api.family_objects("study", ["lamp", "mug"])
+    wish = WishPredicate(text="the mug snug against the front of the lamp", kind="front",
+                         objects=["mug"], targets=["lamp"], frame=FRONT, detail={"snug": "yes"})
+    terms = terms_of([wish], base)
+    assert terms
+    lamp_depth = float(base.objects[0].size[1])
+    mug_depth = float(base.objects[1].size[1])
+    touching = np.array([[1.5, 1.0, 0.0], [1.5, 1.0 - (lamp_depth + mug_depth) / 2 - 0.02, 0.0]])
+    apart = touching.copy()
+    apart[1, 1] -= 0.4
+    assert energy(terms, base, touching) == 0.0 and energy(terms, base, apart) > 0.0
+    assert check_wishes([wish], posed(base, touching))[0].held
+    assert not check_wishes([wish], posed(base, apart))[0].held  # in front, but not snug
+
+
+def test_an_end_of_a_holder_said_as_its_near_part_is_along_the_depth():
+    from setitup.grounding.wish_terms import EndOfTerm
+
+    base = api.family_objects("coffee", ["tray", "keys"])
+    wish = WishPredicate(text="the keys on the near part of the tray", kind="end_of",
+                         objects=["keys"], targets=["tray"], frame=FRONT,
+                         detail={"side": "near"})
+    (term,) = terms_of([wish], base)
+    assert isinstance(term, EndOfTerm) and (term.axis, term.sign) == (1, -1)
+    tray = base.objects[0].size
+    near = np.array([[1.5, 1.0, 0.0], [1.5, 1.0 - tray[1] / 2 + 0.1, 0.0]])
+    far = np.array([[1.5, 1.0, 0.0], [1.5, 1.0 + tray[1] / 2 - 0.1, 0.0]])
+    assert check_wishes([wish], posed(base, near))[0].held
+    assert not check_wishes([wish], posed(base, far))[0].held
+    assert energy((term,), base, near) == 0.0 < energy((term,), base, far)

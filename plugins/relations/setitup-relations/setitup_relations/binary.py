@@ -204,9 +204,9 @@ class OnTopOf(GeneratedRelation):
             description,
             "A's rotated box lies inside B's rotated box (every corner of A inside B, up to an "
             f"overhang of STACK_TOL = {STACK_TOL}) and B's area is at least A's. Along an axis "
-            "of B where A is longer than B, when A fits B neither way round (a knife on a "
-            "plate), A rests across B's middle: its centre within STACK_TOL of B's along that "
-            "axis.",
+            "of B where A is longer than B, when A fits B neither way round (a long thing on a "
+            "short holder), A rests across B's middle: its centre within STACK_TOL of B's "
+            "along that axis.",
             {"STACK_TOL": STACK_TOL},
             kind="functional", selective=True,
             argument_names=AB,
