@@ -175,7 +175,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                                                "line"), "axis": ("depth", "width"),
                                     "at": ("centre", *_SIDES, "front_left", "front_right",
                                            "back_left", "back_right"), "width": (0.0, 10.0),
-                                    "depth": (0.0, 10.0), "whole": ("length", "depth")}},
+                                    "depth": (0.0, 10.0), "whole": ("length", "depth"),
+                                    "fixed": bool}},
     "offset": {"description": "the objects' centre (of several, the largest's) a measured "
                "distance to one side of the table's centre, or of the target's centre when "
                "one is given, as the speaker sees it (table units of 0.32 m)", "targets": 0,

@@ -285,9 +285,11 @@ def patch_boxes(detail: dict, length: float, depth: float, steps: int = 9
     """The boxes a patch kept clear may take (``patch_box``): where it was said, moved up to
     a sixth of the table each way along its edge (or each way from the centre), in
     ``steps`` steps, those within the table."""
-    at = detail.get("at", "centre")  # (a corner's box stays in its corner)
-    free_x = length / 6 if at in ("centre", "front", "back") else 0.0
-    free_y = depth / 6 if at in ("centre", "left", "right") else 0.0
+    at = detail.get("at", "centre")  # (a corner's box stays in its corner, and a part of
+    # the table itself, a hole or a window, where it is)
+    fixed = bool(detail.get("fixed"))
+    free_x = length / 6 if at in ("centre", "front", "back") and not fixed else 0.0
+    free_y = depth / 6 if at in ("centre", "left", "right") and not fixed else 0.0
     boxes = [patch_box(detail, length, depth, float(dx), float(dy))
              for dx in np.linspace(-free_x, free_x, steps)
              for dy in np.linspace(-free_y, free_y, steps)]

@@ -27,8 +27,10 @@ from setitup.planning.interplay import (
     end_depth_said,
     ends_kept_beside,
     first_beside,
+    gap_moves_the_follower,
     in_the_way,
     offset_unaligns,
+    wide_gaps,
 )
 from setitup.planning.objects import resolve_unknown
 from setitup.planning.placements import (
@@ -431,6 +433,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     family = {g.key() for g in builder.relations}
     seat, seats = _seat_at_an_end(u, seat, seats)
     end_depth_said(u)
+    gap_moves_the_follower(u, builder.relations)
     _seated_elsewhere(u, seats)
     places = _places(u, seats, anchors)
     centred = {o for w in u._wishes if w.kind in ("centre", "centreline") for o in w.objects}
@@ -539,6 +542,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     left = {e for g in explicit if set(g.objects) & moved for e in _LEAVES.get(g.relation, ())}
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
                          left)
+    relations = wide_gaps(relations, u)
     relations += depth_kept(builder.relations, relations, u)
     relations = first_beside(relations, u, seat)
     level = [set(w.objects) for w in u._wishes if w.kind == "row" and (

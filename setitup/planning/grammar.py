@@ -153,7 +153,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"right|near|far)(?:[ -]hand)?(?: edges?| ends?| sides?)?(?: of the (?:\w+ )?(?:table|desk))?|"
      r" (?:(?:back|up|down|over|in|across) )?(?:along|down|up|by) (?:the )?(?P<medge>left|"
      r"right|front|back|near|far)(?:[ -]hand)? "
-     r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|(?= *(?:[,.;:!?]|$)))", "midway",
+     r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|(?P<mback> (?:back|across|up|in)"
+     r"(?: the (?:\w+ )?(?:table|desk))?)(?= *(?:[,.;:!?]|$))|(?= *(?:[,.;:!?]|$)))", "midway",
      False),
     # 'a third of the way from my edge to the far edge', 'about a quarter of the way back
     # from the front', '3 quarters of the way along from the left': that far along the way
@@ -258,7 +259,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?: bit)? of(?= (?:(?:the |my |our |that |this )?(?:" + _HOLDER_WORDS + r")|it|them)\b)",
      "end_of", True),
     (r"off(?: of)?", "not_on", True),
-    (r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
+    (r"across(?= (?:the|my|his|her|their|our|your) (?!(?:\w+ )?(?:table|desk|room)\b))|"
+     r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
      r"desk|middle|centre|center|corner|end|outside|outer|inside|inner))|upon|inside|"
      r"in(?= the (?:tray|bowl|basket|box|dish))", "on", True),
     (r"under(?:neath)?|beneath", "under", True),
@@ -266,8 +268,10 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # not put it (``flipside``, its side found from the family's ties)
     (r"(?:on|to|at|onto) (?:the )?(?:other|opposite) side of", "flipside", True),
     # 'on the left-hand side of the mug', 'hard up against the left of the tray'
-    (_AGAINST + r"(?:(?:to|on|at) )?(?:the )?left(?:[ -]hand)?(?: side)? of", "left", True),
-    (_AGAINST + r"(?:(?:to|on|at) )?(?:the )?right(?:[ -]hand)?(?: side)? of", "right", True),
+    (_AGAINST + r"(?:(?:to|on|at) )?(?:the )?left(?:[ -]hand)?(?: side| end| edge| face)? of",
+     "left", True),
+    (_AGAINST + r"(?:(?:to|on|at) )?(?:the )?right(?:[ -]hand)?(?: side| end| edge| face)? of",
+     "right", True),
     (r"(?:(?:directly|right|straight|exactly|just) )?(?:across|opposite)(?: the (?:\w+ )?(?:table|"
      r"desk))? (?:from|to) (?:one another|each other)|(?:(?:directly|right|exactly) )?opposite "
      r"(?:one another|each other)|facing (?:one another|each other)(?: across the (?:\w+ )?"
@@ -288,7 +292,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # (``detail['than']``, ``_nearer_than``)
     (r"(?:(?:a bit|a little|slightly|much|even) )?(?:closer|nearer)(?: to)?(?=\s+(?:the |my |"
      r"your |our |his |her )?[\w' ]{2,30}?\s+than\b)", "nearest", True),
-    (r"in ?front of|" + _AGAINST + r"the front(?: side| face| edge)? of", "front", True),
+    (r"in ?front of|" + _AGAINST + r"the front(?: side| face| edge)? of|(?:on )?(?:this|my|our|"
+     r"the near|the nearer) side of", "front", True),
     (r"behind|in back of|at the back of|beyond|" + _AGAINST + r"the back(?: side| face| edge)? of",
      "behind", True),
     (r"(?:(?:up|down|over|out|round) )?(?:near|nearer|towards?|closer to|over (?:on|at|to)|"
@@ -420,7 +425,7 @@ _MANNER = (r"(?!(?:nestled|cosied|cozied|snuggled|butted|stacked|piled|centred|c
            r"grouped|lined|spaced|swapped|switched|reversed|flanked|aligned|paired|"
            r"opposed|separated|spread|clustered|bunched|crowded|mixed)\b)[a-z]{2,}ed|"
            r"laid|lain|shut|closed|open|flat|upright|rolled|folded|propped|face (?:up|down)|"
-           r"tidily|carefully|loosely|and(?=\s+[a-z]{2,}ed\b)")
+           r"tidily|carefully|loosely|and(?=\s+(?:[a-z]{2,}ed|laid|lain|set|put|kept)\b)")
 #: A complaint of how near two things stand now, said as the wish's opposite ('the mug is
 #: too close to the laptop': away from it; 'way too far from my plate': near it).
 _TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:too (?:close|near|"
@@ -443,6 +448,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:(?:very |far )?(?:left|right|far|" \
         r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
         r"moved|pushed|shifted|slid|tucked|popped|placed|dropped|brought|pulled|drawn|" \
+        r"get|gets|getting(?= [a-z]+ed\b)|" \
         r"along(?= to\b)|" \
         r"going(?= (?:on|in|at|to the|into|onto|next|beside|behind|by|under|over|in front)\b)|" \
         r"(?:forwards?|over|across|along)(?= (?:to|into|onto) the\b)|" \
@@ -453,9 +459,11 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"up|down|back|along|out|forwards?)? ?(?:to|on|into|onto|in|up to|up against)\b| " \
         r"(?:back )?(?:down|up|along|over|across) the\b)|" \
         r"somewhere|be placed|be put|go|lying|standing|sitting|them|it|there|here|also|" \
+        r"alone|by itself|on its own|by themselves|on their own(?= (?:on|at|in|to|by|next)\b)|" \
         r"up(?! (?:close )?to (?:the|my|our|it|them|her|his)\b)|" \
         r"too(?! (?:close|near|far|tight)\b)|(?:'s|'re)(?= " + _TOO + r")|" \
-        r"(?:'s|'re)(?= (?:just |right |almost |nearly )?(?:touching|next to|beside|behind|" \
+        r"(?:'s|'re)(?= (?:just |right |almost |nearly |hard |flush |snug |tight |pressed |" \
+        r"pushed )?(?:up )?(?:touching|next to|beside|behind|" \
         r"in front of|up against|against|on top of|on the (?:left|right)(?:[ -]hand)? side of|" \
         r"(?:to the )?(?:left|right) of)\b)|" \
         r"sideways|crossways|crosswise|lengthways|lengthwise|upright|flat|stood|perched|" \
@@ -581,6 +589,57 @@ def _separates_list(t: str, m: re.Match, groups: list[Group]) -> bool:
     return any(g.start < m.start() and m.end() <= g.end for g in groups)
 
 
+_ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4,
+             "4th": 4, "fifth": 5, "5th": 5}
+
+
+def _ordinal(t: str, g: Group) -> Group:
+    """'the second serving plate': of the things a name names, the one with that number."""
+    m = re.search(r"\b(?:the|my|your|our|that)\s+(?P<n>" + "|".join(_ORDINALS) + r")\s+$",
+                  t[:g.start])
+    if m is None or len(g.objects) < 2:
+        return g
+    n = _ORDINALS[m.group("n")]
+    ranked = sorted(g.objects, key=natural_key)
+    if n > len(ranked):
+        return g
+    return Group(m.start("n"), g.end, [ranked[n - 1]], t[m.start("n"):g.end])
+
+
+def _one_of_a_pile(t: str, g: Group) -> Group:
+    """'one of the magazines in that pile', 'the magazine on the top of the pile': of several
+    things of a kind, one, the top one (the last, as the family stacks them)."""
+    if len(g.objects) < 2 or len({_kind_of(n) for n in g.objects}) != 1:
+        return g
+    top = sorted(g.objects, key=natural_key)[-1]
+    one = re.search(r"\bone of (?:the|my|those|these|our|your)\s+$", t[:g.start])
+    if one:
+        return Group(one.start(), g.end, [top], t[one.start():g.end])
+    on_top = re.match(r"\s+(?:on|at|from) (?:the )?(?:very )?top of (?:the|that|this|my|our) "
+                      r"(?:pile|stack|heap)\b", t[g.end:])
+    if on_top and not g.text.endswith("s"):
+        return Group(g.start, g.end + on_top.end(), [top], t[g.start:g.end + on_top.end()])
+    return g
+
+
+def _rest_of_a_pile(t: str, groups: list[Group]) -> list[Group]:
+    """'the rest of the pile', 'the rest of them': the things of the pile spoken of, but the
+    one taken from it (named before as one of them)."""
+    out = list(groups)
+    for m in re.finditer(r"\bthe rest(?: of (?:the|that|this|my|our) (?:pile|stack|heap)| of "
+                         r"them)?\b", t):
+        one = next((g for g in reversed(out) if g.end <= m.start() and len(g.objects) == 1
+                    and re.search(r"\bone of\b|\btop of\b", g.text)), None)
+        if one is None:
+            continue
+        pile = [n for g in out for n in g.objects if _kind_of(n) == _kind_of(one.objects[0])]
+        rest = sorted(set(pile) - set(one.objects), key=natural_key)
+        if rest:
+            out = [g for g in out if not (m.start() <= g.start < m.end())]
+            out.append(Group(m.start(), m.end(), rest, m.group(0)))
+    return sorted(out, key=lambda g: g.start)
+
+
 def object_groups(t: str, index, everything: list[str]) -> list[Group]:
     """Object mentions of ``t`` merged into lists ('my phone and keys'), and the collective
     words ('everything', 'all of it', 'things', 'the rest') as every object."""
@@ -606,6 +665,8 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             mentions.append(Group(m.start(), m.end(), _the_lot(t, m, mentions, everything),
                                   m.group(0)))
     mentions.sort(key=lambda g: g.start)
+    mentions = [_one_of_a_pile(t, _ordinal(t, g)) for g in mentions]
+    mentions = _rest_of_a_pile(t, mentions)
     mentions = _size_ones(t, _appositions(t, mentions), index)
     merged: list[Group] = []
     for i, g in enumerate(mentions):
@@ -770,7 +831,39 @@ def _size_ones(t: str, groups: list[Group], index) -> list[Group]:
                                   else same[-1:])
         if names:
             out.append(Group(m.start(), m.end(), names, m.group(0)))
+    out += _shared_heads(t, out, category, area)
     out.sort(key=lambda g: g.start)
+    return out
+
+
+#: Size words a list may say before one head noun ('the small and the medium perfume').
+_SIZES = (r"small|smaller|smallest|little|tiny|mini|medium|mid-sized|medium-sized|big|"
+          r"bigger|biggest|large|larger|largest|tall|taller|tallest")
+
+
+def _shared_heads(t: str, groups: list[Group], category: dict[str, str],
+                  area: dict[str, float]) -> list[Group]:
+    """'the small and the medium perfume', 'the big or small candle': a size word said before
+    another sized thing's name, joined to it, names the thing of that kind with that size
+    (a mention of its own, which the list merge then joins)."""
+    out = []
+    for g in groups:
+        if len(g.objects) != 1 or not re.match(r"(?:" + _SIZES + r")\b", g.text) or re.search(
+                r"\bones?$", g.text):
+            continue  # (a name said with its size: 'the small one' is read on its own)
+        m = re.search(r"(?:\bthe |\b)(?P<adj>" + _SIZES + r")\s*(?:,|and|&|or)\s+(?:the\s+)?$",
+                      t[:g.start])
+        if m is None or any(h.start <= m.start("adj") < h.end for h in groups):
+            continue
+        kind = category.get(g.objects[0])
+        same = sorted((n for n, c in category.items() if c == kind), key=lambda n: area[n])
+        adj = m.group("adj")
+        word = "medium" if adj.startswith(_MID_WORDS) else "small" if adj.startswith(
+            _SMALL_WORDS) else "large"
+        named = [n for n in same if (word in n or (word == "large" and "big" in n))
+                 and n not in g.objects]
+        if named:
+            out.append(Group(m.start("adj"), m.end("adj"), named[:1], m.group("adj")))
     return out
 
 
@@ -810,8 +903,9 @@ def _appositions(t: str, mentions: list[Group]) -> list[Group]:
 #: the left end', 'the other one on its right'.
 _PRONOUN = (r"\btheir (?:middles|centres|centers|midpoints|mid-points)\b|"
             r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|(?:all|the) (?:three|four|five|3|4|5) "
-            r"of them|it(?!')|it(?='s (?:(?:just|right|almost|nearly) )?(?:touching|next to|"
-            r"beside|behind|in front of|up against|against|on top of)\b)|them|they|those|"
+            r"of them|it(?!')|it(?='s (?:(?:just|right|almost|nearly|hard|flush|snug|tight|"
+            r"pressed|pushed) )?(?:up )?(?:touching|next to|beside|behind|in front of|up against|"
+            r"against|on top of)\b)|them|they|those|"
             r"these|(?:the|that|this) (?:pile|stack|heap|row|line)"
             r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
@@ -839,6 +933,16 @@ def _pronoun_matches(t: str) -> list[tuple[int, int, str]]:
     return sorted(said)
 
 
+def _frame(t: str, g: Group) -> bool:
+    """Does the sentence open with the holder ``g`` as the place of what it says ('On the
+    tray, please put the remote in front')?"""
+    start = max((m.end() for m in re.finditer(r"[.!?]", t[:g.start])), default=0)
+    return bool(re.fullmatch(r"\s*(?:and |so |now |then )?(?:on|onto|in|inside|on top of) (?:" +
+                             _DET + r"\s+)*", t[start:g.start])) and bool(
+        re.match(r"\s*,?\s*(?:please |can you |could you |would you |just )?(?:put|place|set|"
+                 r"have|keep|lay|stand|i'd like|i want)\b", t[g.end:]))
+
+
 def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Group]:
     """``mentions`` with each pronoun added as a mention of the objects it stands for: the
     last group named before it ('the other one': the rest of that group's kind)."""
@@ -862,8 +966,18 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         subjects = [g for g in before if g not in targets]
         if _target_of(t, at) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
                                     r"with)\s+$", t[:at]):
-            subjects = targets  # 'close to my plate, no more than 30cm from *it*'
+            framed = [g for g in targets if _frame(t, g)]
+            # 'on the tray please put the remote in front, and the keys behind *it*': the
+            # holder a sentence opens with frames it; the thing put there is spoken of
+            subjects = [g for g in targets if g not in framed] or ([
+                g for g in before if g not in framed and g.start > framed[-1].end]
+                if framed else []) or targets  # 'close to my plate, ... 30cm from *it*'
         pool = subjects or before
+        if _target_of(t, at):  # 'and the remote in front of *them*': not the thing the
+            # pronoun's own phrase places (that would be 'itself')
+            clause = max((m.end() for m in re.finditer(r"[,.;:!?]|\band\b", t[:at])), default=0)
+            own = [g for g in pool if g.start >= clause]
+            pool = [g for g in pool if g not in own[-1:]] or pool
         main = [g for g in pool if not _subordinate(t, g.start)]
         if main and len(main) < len(pool) and not _subordinate(t, at):
             pool = main  # 'the watch goes on last, once the perfume is done. put *it* ...':
@@ -1248,7 +1362,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
         out += _nothing_else(t, clause, out, everything)
         out += _nothing_beyond(t, clause, inside)
         out += _wholly_past_middle(t, clause, groups, sizes)
-        out += _fronted_holder(t, clause, inside, negated)
+        out += _fronted_holder(t, clause, inside, negated, groups)
         out += _nothing_on(t, clause, groups, out, everything)
         out += _off_the_line(t, clause, everything)
         out += _nothing_in_region(t, clause, groups, everything)
@@ -1277,6 +1391,7 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _converses(out)
     _other_ends(out)
     out += _lying_along(out)
+    _touching_it(t, out)
     _snug_on_its_side(t, out)
     _part_of_the_holder(t, out)
     return _that_end(_one_and_the_other(out))
@@ -1290,14 +1405,20 @@ def _part_of_the_holder(t: str, wishes: list[Wish]) -> None:
                             r"(?P<side>left|right|front|back|near|far)(?:[ -]hand)? (?:half|part|"
                             r"bit|area|portion|section|end|side)(?: bit)?(?: of (?:it|them))?",
                             w.text) if w.kind == "half" and not w.negated else None
-        if said is None:
-            continue
         sentence = max(t.rfind(c, 0, w.span[0]) for c in ".!?") + 1
-        on = next((v for v in reversed(wishes) if v.kind == "on" and v.targets and not
-                   v.negated and sentence <= v.span[0] < w.span[0]), None)
+        framed = next((v for v in wishes if v.kind == "on" and v.targets and not v.negated
+                       and re.fullmatch(r"(?:on|onto|in|inside|on top of) (?:the|my|our) "
+                                        r"[a-z]+", v.text) and sentence <= v.span[0] <
+                       w.span[0] and set(v.objects) == set(w.objects)), None) \
+            if w.kind == "half" and not w.negated and w.detail.get("half") in (
+                "left", "right", "front", "back") else None
+        if said is None and framed is None:
+            continue  # ('on the tray please put the remote in front': on the tray's front)
+        on = framed or next((v for v in reversed(wishes) if v.kind == "on" and v.targets and
+                             not v.negated and sentence <= v.span[0] < w.span[0]), None)
         if on is None or (w.objects and set(w.objects) != set(on.objects)):
             continue
-        side = said.group("side")
+        side = said.group("side") if said else w.detail["half"]
         w.kind, w.objects, w.targets = "end_of", list(on.objects), list(on.targets)[:1]
         w.detail = {"side": {"front": "near", "back": "far"}.get(side, side)}
     for on in [v for v in wishes if v.kind == "on" and v.targets and not v.negated]:
@@ -1315,6 +1436,23 @@ def _part_of_the_holder(t: str, wishes: list[Wish]) -> None:
                                targets=list(on.targets)[:1],
                                detail={"side": {"front": "near", "back": "far"}.get(side,
                                                                                     side)}))
+
+
+def _touching_it(t: str, wishes: list[Wish]) -> None:
+    """'snug against the left end of the mirror, touching it': touching said of the thing a
+    wish just placed against is that wish, snug (its words joined to it)."""
+    for w in wishes:
+        if w.kind not in ("next", "left", "right", "front", "behind") or not w.targets or \
+                w.negated:
+            continue
+        m = re.match(r"\s*,?\s*(?:and |so )?(?:(?:it's|it is|they're|they are) )?(?:just |"
+                     r"actually |properly )?touching (?:it|them|each other|one another)\b",
+                     t[w.span[1]:])
+        if m and not any(v.span[0] < w.span[1] + m.end() and v.span[0] >= w.span[1]
+                         for v in wishes if v is not w):
+            w.detail["snug"] = "yes"
+            w.span = (w.span[0], w.span[1] + m.end())
+            w.text = t[w.span[0]:w.span[1]].strip()
 
 
 def _snug_on_its_side(t: str, wishes: list[Wish]) -> None:
@@ -1568,10 +1706,19 @@ _VERBS_OF = {"stack": r"stack|pile", "on": r"stack|pile",
              "sequence": r"line|arrange|set|stand|put|order|queue"}
 
 
-def _fronted_holder(t: str, clause: Clause, inside: list[Group], negated: list) -> list[Wish]:
+def _fronted_holder(t: str, clause: Clause, inside: list[Group], negated: list,
+                    groups: list[Group] = ()) -> list[Wish]:
     """'On the tray put the keys in front of the remote', 'in the basket, the napkins': a
     holder said first is where the thing said next goes (on it), whatever else its own
-    words ask of it."""
+    words ask of it (said with a comma, the holder opens the sentence on its own)."""
+    sentence = max((m.end() for m in re.finditer(r"[.!?]", t[:clause.start])), default=0)
+    alone = [g for g in groups if sentence <= g.start and g.end <= clause.start]
+    if len(alone) == 1 and inside and re.fullmatch(
+            r"\s*(?:(?:and|then|so|also|now)\s+)*(?:on|onto|upon|in|into|inside)(?: top of)?\s+"
+            r"(?:" + _DET + r"\s+)*", t[sentence:alone[0].start]) and re.fullmatch(
+                r"\s*,\s*", t[alone[0].end:clause.start]):
+        clause = Clause(sentence, t[sentence:clause.end])  # 'On the tray, please put ...'
+        inside = [alone[0], *inside]
     if len(inside) < 2:
         return []
     holder, thing = inside[0], inside[1]
@@ -1862,6 +2009,9 @@ def midway_axis(said: dict, before: str) -> dict | None:
         return {"axis": across[start], "at": at, "from": start}
     if said.get("ma"):
         return {"axis": across[said["ma"]]}
+    if said.get("mback"):  # 'roughly halfway back': the middle front to back
+        edges = re.findall(r"\b(left|right)(?:[ -]hand)? (?:edge|side)\b", before)
+        return {"axis": "depth", **({"edge": edges[-1]} if edges else {})}
     if said.get("medge"):
         return {"axis": along[said["medge"]], "edge": said["medge"]}
     edges = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|side)\b", before)
@@ -1902,14 +2052,20 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
 #: 'parallel to my edge', 'runs left to right'), along its depth ('front to back', 'runs
 #: away from the sofa', 'pointing at me'), or a quarter turn from how it lies ('rotate it
 #: by ninety degrees', 'turned a quarter turn', 'lengthways'): ``turned`` wishes.
-_ACROSS = (r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)|"
+_ACROSS = (r"(?:longer|wider) (?:from )?(?:side[ -]to[ -]side|left to right)(?: than (?:it is )?"
+           r"(?:from )?(?:front[ -]to[ -]back|deep))?|wider than (?:it is )?deep|"
+           r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)"
+           r"(?! (?:the|my|his|her|their|our|your) (?!(?:\w+ )?(?:table|desk)\b))|"
            r"(?:from )?left to right|(?:from )?right to left|side to side|along the edge(?: of "
            r"the (?:\w+ )?(?:table|desk))?|"
            r"parallel (?:to|with) (?:(?:my|our) |the (?:front |near |back |far )?)edge(?: of the "
            r"(?:\w+ )?(?:table|desk))?|along (?:the (?:front|back|near|far) |my )edge|"
            r"(?:(?:its|the|that|this|their) )?(?:long|wide|broad)(?:er|est)? (?:side|edge|face)s? "
            r"(?:(?:is|are) )?(?:faces?|facing|towards?|to) (?:me|us|the front)")
-_DEPTH = (r"(?:from )?(?:the )?front(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?back|"
+_DEPTH = (r"(?:longer|deeper) (?:from )?(?:the )?front[ -]to[ -](?:the )?back(?: than (?:it is )?"
+          r"(?:from )?(?:side[ -]to[ -]side|left to right|wide|across))?|deeper than (?:it is )?"
+          r"wide|"
+          r"(?:from )?(?:the )?front(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?back|"
           r"(?:from )?(?:the )?back(?: of the (?:\w+ )?(?:table|desk))? to (?:the )?front|"
           r"(?:(?:length ?ways|length ?wise) )?(?:away|out) from (?:me|us|the (?:sofa|couch|"
           r"settee|chair))|towards? (?:me|us)|"
@@ -1923,7 +2079,8 @@ _QUARTER = (r"(?:by )?(?:90|ninety)(?: ?(?:degrees?|deg|°))?|a quarter(?:[ -]tu
             r"(?:a )?quarter[ -]turn|length ?ways|length ?wise|(?:the )?other way(?: round)?|"
             r"round|around")
 _TURN_VERB = (r"(?:turn|turned|turning|rotate|rotated|rotating|spin|spun|twist|twisted|swivel|"
-              r"swing|swung|flip|flipped|give|given|giving)")
+              r"swivelling|swiveling|swing|swings|swinging|swung|flip|flipped|give|given|"
+              r"giving)")
 #: (Verbs of how a thing lies: people sit and face, things lie, run and point; 'go' and 'be'
 #: say where, not which way: 'the plates go along my edge'.)
 _LIE = r"(?:lie|lies|lying|laid|lay|laying|run|runs|running|point|points|pointing|turned|rotated)"
@@ -1952,8 +2109,9 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
                 r"(?:(?:right|straight|neatly|nicely)\s+)?(?:" + words + r")")
         for m in re.finditer(r"\b(?:" + lead + r")\b", text):
             found.append((clause.start + m.start(), clause.start + m.end(), axis))
-        alone = re.match(r"\s*(?:(?:instead of|rather than|not)\s+)?(?:(?:it|they|that|this)\s+"
-                         r"(?:runs?|goes?|lies?|points?)\s+)?(?P<w>" + words + r")\b",
+        alone = re.match(r"\s*(?:(?:instead of|rather than|not)\s+)?(?:(?:so\s+)?(?:(?:it|they|"
+                         r"that|this)\s+(?:runs?|goes?|lies?|points?)|it's|it is|they're|they "
+                         r"are)\s+)?(?P<w>" + words + r")\b",
                          text) if axis != "quarter" else None
         asked = re.search(r"\b" + _TURN_VERB + r"\b", t[max(0, clause.start - 60):
                                                                   clause.start])
@@ -2009,6 +2167,11 @@ def _turned(t: str, clause: Clause, groups: list[Group], earlier: list[Wish]) ->
             wish.negated, wish.detail["axis"] = False, {"width": "depth", "depth": "width"}.get(
                 axis, axis)
             wish.detail["converse_of"] = "turned"
+        vague = next((w for w in reversed([*earlier, *out]) if w.kind == "turned" and
+                      w.detail.get("axis") == "quarter" and w.objects == wish.objects and
+                      w.span[0] >= sentence), None) if axis in ("width", "depth") else None
+        if vague is not None:  # 'swing the palette round so it's longer front to back': the
+            vague.detail["axis"] = axis  # way said is the turn
         out.append(wish)
     return out
 

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from setitup.planning.understanding import Understanding
 
 __all__ = ["MIRROR", "depth_kept", "end_depth_said", "ends_kept_beside", "first_beside",
-           "in_the_way", "offset_unaligns"]
+           "gap_moves_the_follower", "in_the_way", "offset_unaligns", "wide_gaps"]
 
 #: The side across from a side, as the speaker sees it.
 MIRROR = {"left": "right", "right": "left"}
@@ -138,6 +138,35 @@ def first_beside(relations: list[GroundRelation], u: Understanding, seat: Seat
                if g.relation == f"{side}_of" and g.objects[1] == y and g.objects[0] != x
                else g for g in out]
     return out
+
+
+def gap_moves_the_follower(u: Understanding, defaults: list[GroundRelation]) -> None:
+    """'a gap of about 20 cm between the plate and the napkin': of the two, the one the family
+    places against the other (the napkin left of the plate) is the one that moves; the other
+    keeps its place."""
+    placed = {(g.objects[0], g.objects[1]) for g in defaults if len(g.objects) == 2
+              and g.relation in ("left_of", "right_of", "in_front_of", "behind", "on_top_of")}
+    for w in u._wishes:
+        if w.kind == "distance" and len(w.objects) == 1 and len(w.targets) == 1 and (
+                w.targets[0], w.objects[0]) in placed and (w.objects[0], w.targets[0]) not in \
+                placed and not w.detail.get("apart"):
+            w.objects, w.targets = list(w.targets), list(w.objects)
+
+
+def wide_gaps(relations: list[GroundRelation], u: Understanding) -> list[GroundRelation]:
+    """'leave a gap of about 20 cm between the plate and the napkin': the family's 'beside'
+    between the two (a gap within a few centimetres) gives way; the side it kept stays
+    where the things start from, the measure is judged and pulled."""
+    from setitup.planning.placements import BESIDE_GAP
+
+    apart = set()
+    for w in u._wishes:
+        low = w.detail.get("at_least") or 0.5 * float(w.detail.get("about") or 0.0)
+        if w.kind == "distance" and not w.negated and w.targets and not w.detail.get(
+                "edge") and float(low) > BESIDE_GAP:
+            apart |= {frozenset((o, t)) for o in w.objects for t in w.targets}
+    return [g for g in relations if not (g.relation in ("left_of", "right_of") and len(
+        g.objects) == 2 and frozenset(g.objects) in apart)]
 
 
 def end_depth_said(u: Understanding) -> None:

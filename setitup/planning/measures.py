@@ -259,6 +259,12 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                 continue
             first, stop = start, (refs[1] if len(refs) > 1 and len(refs[0].objects) < 2
                                   else refs[0]).end
+            asked = re.search(r"\b(?:(?:can|could|would|will) (?:u|you|we) (?:please )?|please )?"
+                              r"(?:leave|keep|give|put|make|have|want|need)\s+(?:a|an|some|the)?"
+                              r"\s*(?:(?:little|small|bit of a|decent|clear|proper) )?(?:gap|"
+                              r"space|room|distance)\s+(?:of\s+)?(?:like\s+)?$", t[:start])
+            if asked:  # 'can u leave a gap of like 15cm between ...': the asking too
+                first = asked.start()
             out.append(Wish("distance", objects, t[first:stop].strip(), (first, stop),
                             targets=targets, detail=detail))
             continue
@@ -543,8 +549,15 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
                 width = units
         where = re.search(_PATCH_AT, text)
         at = "centre"
+        that = re.search(r"\b(?:in|at|into|of) (?:that|this|the same) corner\b", text)
+        named = list(re.finditer(r"\b(?P<fb>front|back|far|near)[ -]?(?P<lr>left|right)(?:[ -]"
+                                 r"hand)? corner\b", t[:base + area.start()])) if that else []
         if area.re is _CORNER_PATCH_RE:  # 'a crack in the front right corner, a foot square'
             where, at = None, f"{area.group('fb')}_{area.group('lr')}"
+        elif named:  # 'I rest it in the front right corner ... a patch ... in that corner'
+            fb = {"far": "back", "near": "front"}.get(named[-1].group("fb"),
+                                                      named[-1].group("fb"))
+            where, at = None, f"{fb}_{named[-1].group('lr')}"
         elif where is not None:
             at = ("front" if where.group("me") else where.group("lr") or {
                 "near": "front", "far": "back"}.get(where.group("e") or "", where.group("e")
@@ -568,7 +581,9 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
         depth = depth if depth is not None else width
         stop = area.end() + max(end for *_s, end in sizes[:2])
         tail = re.search(r"(?:\s*[,;:-]+\s*|\s+)(?:with )?nothing (?:at all )?(?:in|on) it\b|\s+"
-                         r"(?:clear|free|empty)\b", text[stop:])
+                         r"(?:clear|free|empty)\b(?:\s*[,;:-]+\s*(?:and )?nothing (?:at all )?"
+                         r"(?:should|must|can|is to|to)? ?(?:be )?(?:kept|put|placed|left|go|goes|"
+                         r"sit|sits|stand|stands)?\s*(?:there|in it|on it)\b)?", text[stop:])
         if tail:
             stop += tail.end()
         runs = (r"(?:,?\s+(?:running |going |that runs )?(?:front to back|back to front|end to "
@@ -594,6 +609,7 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
             start = kept_out.start()
         detail = {"region": "patch", "at": at, "width": round(width, 4),
                   "depth": round(depth, 4), **({"whole": whole} if whole else {}),
+                  **({"fixed": True} if re.search(_FEATURES, area.group(0)) else {}),
                   "said": " by ".join(text[area.end():][m.start():m.end()] for m in list(
                       re.finditer(measure_pattern(), rest))[:2]),
                   "whole_table": True}

@@ -384,6 +384,9 @@ _HOLDS = r"tray|plate|bowl|basket|board|mat|coaster|napkin|placemat|pad"
 _SMALL_ROOM = 0.6
 #: The farthest from an edge (table units, about 11 cm) 'near that edge' is asked for.
 _NEAR_EDGE = 0.35
+#: The widest gap (table units, about 6 cm) 'beside' is asked for: a gap said wider than
+#: this ('leave a gap of about 15 cm between them') is judged and pulled, not asked beside.
+BESIDE_GAP = 0.2
 
 
 def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[GroundRelation]:
@@ -411,6 +414,9 @@ def _distance(wish: Wish, a: list[str], b: list[str], seat: Seat) -> list[Ground
         return []  # hand from it': the sides are the wishes apiece; the measure is judged
     if least is not None and most is None:
         return [_rel("away_from", x, y) for x, y in pairs]
+    if most is None and 0.5 * float(wish.detail.get("about") or 0.0) > BESIDE_GAP:
+        # 'a gap of about 15 cm between the spoon and the glass': wider than beside, in line
+        return [_rel("horizontally_aligned", x, y) for x, y in pairs]
     return [r for x, y in pairs for r in (_beside(x, y, "right", seat),
                                            _rel("horizontally_aligned", x, y))]
 

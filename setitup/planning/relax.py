@@ -205,6 +205,12 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
         pool = [g for g in failed if given(g) and set(g.objects) <= wanted]
         why = (f"it could not hold with your wish on "
                f"{', '.join(sorted({o for g in pool for o in g.objects} & wanted))}")
+    if not pool:  # a failed default tying a wish's own object to another thing (a candle
+        # kept beside the vase, the wish keeping it from the magazines, held): the tie goes
+        pool = [g for g in failed if given(g) and len(g.objects) > 1 and set(g.objects) &
+                {o for e in explicit for o in e.objects[:1]}]
+        why = (f"it tied {', '.join(sorted({o for g in pool for o in g.objects} & wanted))} "
+               f"where your wish on them held")
     if not pool:  # a failed default of things the layout put against a wish's: in its way
         blocking = {o for g in failed if given(g) for o in g.objects
                     if (near or {}).get(o, set()) & wanted} - wanted

@@ -655,6 +655,7 @@ class ObjectIndex:
         self.scene = scene
         self.terms: dict[str, set[str]] = {}
         heads: dict[str, set[str]] = {}
+        contents: set[str] = set()  # what a vessel holds, naming it ('the wine', 'the cake')
         for o in scene.objects:
             words = {o.name, o.category}
             entry = catalog.find(o.name) if catalog is not None else None
@@ -671,12 +672,14 @@ class ObjectIndex:
                         parts[:1] if set(parts[1:]) <= _SIZE_WORDS else parts[-1:])
                     if not loose and parts[-1] in _VESSELS:  # 'the cake': the cake plate
                         named = [*named, parts[0]]
+                        contents.add(parts[0])
                     for part in named:
                         heads.setdefault(part, set()).add(o.name)
             if entry is not None and catalog is not None and not loose:
                 # the role as a collective word ('the skincare', 'the makeup')
                 for w in _role_words(entry.role):
                     heads.setdefault(w, set()).add(o.name)
+                    contents.add(w)
         for word, names in heads.items():
             self.terms.setdefault(word, names)
         self.modifiers: set[str] = set()
@@ -686,6 +689,7 @@ class ObjectIndex:
                     self.terms[word] = names
                     self.modifiers.add(word)
         self.heads = heads
+        self.contents = contents
         alternatives = {re.escape(p) for p in self.terms}
         alternatives |= {a + "s" for a in list(alternatives)} | {a + "es" for a in alternatives}
         alternatives |= {re.escape(p[:-1]) + "ies" for p in self.terms if p.endswith("y")}
@@ -739,6 +743,19 @@ class ObjectIndex:
             if phrase in self.modifiers and follow and (
                     follow.group(1) in self.terms or _singular(follow.group(1)) in self.terms):
                 continue  # 'a medium bowl': the word describes the next noun
+            if (phrase in self.modifiers or phrase in self.contents) and follow and (
+                    follow.group(1) in {*active().forms, *(f[:-1] for f in active().forms
+                                                           if f.endswith("s"))} - {
+                        "ones", "one", "things", "thing", "pieces", "piece", "items", "item",
+                        "lot", "stuff", "bits", "gear", "kit", "tools", "supplies", "products",
+                        "essentials", "collection", "can", *grammar.GROUP_NOUNS}
+                    or (re.fullmatch(r"[a-z]{3,}(?:er|or)s?", follow.group(1))
+                        and follow.group(1) not in self.terms and follow.group(1) not in (
+                            "over", "under", "after", "either", "other", "rather", "together",
+                            "further", "farther", "closer", "nearer", "later", "corner",
+                            "border"))):
+                continue  # 'the wine bottle', 'my hair straightener': another thing, named by
+                # what it holds or what it is for, not the wine glass or the hairbrush
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
                      or self.terms.get(phrase[:-2]) or self.terms.get(phrase[:-3] + "fe")
                      or self.terms.get(phrase[:-3] + "f"))

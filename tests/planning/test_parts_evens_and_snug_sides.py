@@ -140,6 +140,7 @@ def test_a_sized_part_of_the_table_itself_kept_uncovered_is_a_patch():
     (patch, again) = wishes(p, "clear_region")
     assert patch.detail["region"] == "patch" and patch.detail["at"] == "back"
     assert patch.detail["width"] == patch.detail["depth"] > 0
+    assert patch.detail.get("fixed") is True  # a part of the table stays where it is
     assert again.detail == patch.detail
     assert not any("nothing goes on top of it" in w for w in p.warnings)
 
@@ -149,3 +150,106 @@ def test_a_thing_named_for_what_it_serves_is_not_that_thing():
                       "keyboard")
     assert all(w.objects == ["lamp"] for w in p.wishes)
     assert [w.targets for w in p.wishes] == [["keyboard"]]
+
+
+def test_a_gap_wider_than_beside_between_two_things_is_a_measure_not_a_neighbour():
+    p = plan("dining", "please leave a gap of about 20 cm between the knife and the spoon", ONE)
+    (d,) = wishes(p, "distance")
+    # (the spoon, which the family stands beside the knife, is the one that moves)
+    assert (d.objects, d.targets) == (["spoon_1"], ["knife_1"])
+    rel = texts(p.relations)
+    assert "right_of(spoon_1, knife_1)" not in rel and "left_of(spoon_1, knife_1)" not in rel
+    assert not p.warnings  # 'please leave a gap of' is the asking
+
+
+def test_what_a_thing_holds_or_serves_names_another_thing():
+    p = plan("dining", "the water jug sits by the plate", ONE)
+    assert not any("glass_1" in w.objects for w in p.wishes)
+    hair = plan("dressing", "my hair dryer lives in the back left corner, so keep the "
+                            "watch at the front")
+    assert not any("hairbrush" in w.objects for w in hair.wishes)
+
+
+def test_an_ordinal_picks_one_of_the_things_a_name_names():
+    two = [*ONE, "serving_plate_2", "napkin_2", "fork_2", "knife_2", "spoon_2", "glass_2"]
+    p = plan("dining", "could the second glass go at the right end", two)
+    assert [w.objects for w in p.wishes] == [["glass_2"]]
+
+
+def test_a_thing_on_its_own_on_the_table_still_takes_its_place():
+    p = plan("dining", "the spoon can lie alone on the table to the right of the plate", ONE)
+    assert [(w.kind, w.targets) for w in p.wishes] == [("right", ["serving_plate_1"])]
+
+
+def test_this_side_of_a_thing_is_in_front_of_it():
+    p = plan("study", "the mug just this side of the lamp please")
+    assert [(w.kind, w.targets) for w in p.wishes] == [("front", ["lamp"])]
+
+
+def test_a_holder_a_sentence_opens_with_frames_its_parts_and_its_pronouns():
+    p = plan("coffee", "On the tray, please put the keys at the back and the remote in front "
+                       "of them.")
+    kinds = {(w.kind, tuple(w.objects), tuple(w.targets)) for w in p.wishes}
+    assert ("end_of", ("keys",), ("tray",)) in kinds
+    assert ("front", ("remote_controller",), ("keys",)) in kinds
+
+
+def test_a_sized_patch_in_that_corner_is_in_the_corner_named_before():
+    p = plan("study", "my cat naps in the back right corner. keep a patch of about 25 cm "
+                      "by 25 cm in that corner empty, nothing should go there.")
+    (patch,) = wishes(p, "clear_region")
+    assert patch.detail["at"] == "back_right"
+    assert not any("nothing should go there" in w for w in p.warnings)
+
+
+def test_halfway_back_alone_is_the_middle_of_the_depth():
+    p = plan("coffee", "shove the vase over so it's hard against the left edge, about "
+                       "halfway back")
+    assert [w.detail["axis"] for w in wishes(p, "midway")] == ["depth"]
+    assert not wishes(p, "half")
+    assert [w.detail.get("flush") for w in wishes(p, "edge")] == ["yes"]
+    past = plan("coffee", "the vase at least halfway back")
+    assert wishes(past, "half") and not wishes(past, "midway")
+
+
+def test_a_turn_said_as_which_way_it_is_longer():
+    p = plan("study", "could you swivel the keyboard round so it's longer front to back "
+                      "than left to right")
+    assert {w.detail["axis"] for w in wishes(p, "turned")} == {"depth"}
+
+
+def test_touching_said_after_a_side_is_that_side_snug():
+    p = plan("study", "the mouse against the right end of the keyboard, touching it")
+    (right,) = wishes(p, "right")
+    assert right.targets == ["keyboard"] and right.detail.get("snug") == "yes"
+    assert not p.warnings
+
+
+def test_two_sizes_said_before_one_name_are_two_things():
+    p = plan("dressing", "the large and the small perfume to the right of the mirror")
+    (right,) = wishes(p, "right")
+    assert sorted(right.objects) == ["perfume_large", "perfume_small"]
+
+
+def test_a_gap_between_two_things_moves_the_one_the_family_places_by_the_other():
+    p = plan("dining", "leave a gap of about 20 cm between the plate and the napkin", ONE)
+    (d,) = wishes(p, "distance")
+    assert (d.objects, d.targets) == (["napkin_1"], ["serving_plate_1"])
+    rel = texts(p.relations)
+    assert "central_column(serving_plate_1)" in rel  # the plate keeps its place
+    assert "left_of(napkin_1, serving_plate_1)" not in rel
+
+
+def test_one_of_a_pile_and_the_rest_of_it():
+    p = plan("coffee", "one of the magazines is mine, put it beside the vase, and keep the "
+                       "rest of the pile where it is")
+    (nxt,) = [w for w in p.wishes if w.targets == ["vase"]]
+    assert nxt.objects == ["magazine_4"]
+    top = plan("coffee", "take the magazine on top of the stack and lay it on the tray")
+    assert [w.objects for w in wishes(top, "on")] == [["magazine_4"]]
+
+
+def test_laid_across_a_thing_is_on_it():
+    p = plan("dining", "the knife laid across the plate please", ONE)
+    assert [(w.kind, w.targets) for w in p.wishes] == [("on", ["serving_plate_1"])]
+    assert not wishes(p, "turned")

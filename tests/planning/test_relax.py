@@ -252,3 +252,13 @@ def test_what_stands_on_a_failed_wishs_object_keeps_its_tie_while_anything_else_
     assert [d["relation"] for d in dropped] == [["central_row", "vase"]]  # the thing in the way
     kept, dropped = relax_failed(kept, [], set(), relations, wish, unmet={"tray"})
     assert [d["relation"] for d in dropped] == [["on_top_of", "keys", "tray"]]  # the last tie
+
+
+def test_a_failed_default_tying_a_held_wishs_object_to_another_thing_gives_way(relations):
+    # the candles kept well clear of the magazines (held), the row keeping them by the vase
+    plan = [g("away_from", "candle_1", "magazine_1"), g("left_of", "candle_1", "vase"),
+            g("left_of", "vase", "candle_2"), g("central_column", "vase")]
+    wish = plan[:1]
+    _kept, dropped = relax_failed(plan, [plan[1], plan[3]], set(), relations, wish, near={})
+    assert [d["relation"] for d in dropped] == [["left_of", "candle_1", "vase"]]
+    assert "your wish" in dropped[0]["why"]  # given way for the wish, and said so
