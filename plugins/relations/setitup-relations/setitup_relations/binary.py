@@ -204,9 +204,9 @@ class OnTopOf(GeneratedRelation):
             description,
             "A's rotated box lies inside B's rotated box (every corner of A inside B, up to an "
             f"overhang of STACK_TOL = {STACK_TOL}) and B's area is at least A's. Along an axis "
-            "of B where A is longer than B, when A fits B neither way round (a long thing on a "
-            "short holder), A rests across B's middle: its centre within STACK_TOL of B's "
-            "along that axis.",
+            "of B where A is longer than B, when A does not fit B as both lie unturned (a long "
+            "thing on a short holder), A rests across B's middle: its centre within STACK_TOL "
+            "of B's along that axis.",
             {"STACK_TOL": STACK_TOL},
             kind="functional", selective=True,
             argument_names=AB,
@@ -220,13 +220,13 @@ class OnTopOf(GeneratedRelation):
         local_x = rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None]
         local_y = -rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None]
         half = 0.5 * sizes[:, 1]
-        # A thing that fits its holder neither way round (a knife on a plate) cannot lie
-        # inside it: along the holder's axis where it is longer it rests across the middle,
+        # A thing that does not fit its holder as both lie unturned (a knife on a plate, a
+        # magazine deeper than the tray) cannot lie inside it without a turn grounding does
+        # not make: along the holder's axis where it is longer it rests across the middle,
         # overhanging both rims alike, its centre held to within STACK_TOL of the holder's.
-        # A thing that fits one way round (a knife on a napkin) must lie inside.
+        # A thing that fits unturned (a knife on a napkin) must lie inside.
         a, b = sizes[:, 0], sizes[:, 1]
-        fits = (np.all(a <= b + 2 * STACK_TOL, axis=1)
-                | np.all(a[:, ::-1] <= b + 2 * STACK_TOL, axis=1))
+        fits = np.all(a <= b + 2 * STACK_TOL, axis=1)
         across = np.where(fits, 0.0, 1.0)
         slack_x = across * relu(0.5 * (local_x.max(1) - local_x.min(1)) - half[:, 0])
         slack_y = across * relu(0.5 * (local_y.max(1) - local_y.min(1)) - half[:, 1])
