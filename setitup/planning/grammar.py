@@ -2054,8 +2054,7 @@ def _last_region(before: str) -> tuple[str, dict, int] | None:
 #: by ninety degrees', 'turned a quarter turn', 'lengthways'): ``turned`` wishes.
 _ACROSS = (r"(?:longer|wider) (?:from )?(?:side[ -]to[ -]side|left to right)(?: than (?:it is )?"
            r"(?:from )?(?:front[ -]to[ -]back|deep))?|wider than (?:it is )?deep|"
-           r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)"
-           r"(?! (?:the|my|his|her|their|our|your) (?!(?:\w+ )?(?:table|desk)\b))|"
+           r"cross ?ways|cross ?wise|sideways|side ?on|across(?: the (?:table|desk))?(?! from)|"
            r"(?:from )?left to right|(?:from )?right to left|side to side|along the edge(?: of "
            r"the (?:\w+ )?(?:table|desk))?|"
            r"parallel (?:to|with) (?:(?:my|our) |the (?:front |near |back |far )?)edge(?: of the "

@@ -249,7 +249,7 @@ def test_one_of_a_pile_and_the_rest_of_it():
     assert [w.objects for w in wishes(top, "on")] == [["magazine_4"]]
 
 
-def test_laid_across_a_thing_is_on_it():
+def test_laid_across_a_thing_is_on_it_and_crosswise():
     p = plan("dining", "the knife laid across the plate please", ONE)
-    assert [(w.kind, w.targets) for w in p.wishes] == [("on", ["serving_plate_1"])]
-    assert not wishes(p, "turned")
+    assert [(w.kind, w.targets) for w in wishes(p, "on")] == [("on", ["serving_plate_1"])]
+    assert [w.detail["axis"] for w in wishes(p, "turned")] == ["width"]
