@@ -144,13 +144,20 @@ def gap_moves_the_follower(u: Understanding, defaults: list[GroundRelation]) -> 
     """'a gap of about 20 cm between the plate and the napkin': of the two, the one the family
     places against the other (the napkin left of the plate) is the one that moves; the other
     keeps its place."""
+    from setitup.planning.placements import BESIDE_GAP
+
     placed = {(g.objects[0], g.objects[1]) for g in defaults if len(g.objects) == 2
               and g.relation in ("left_of", "right_of", "in_front_of", "behind", "on_top_of")}
     for w in u._wishes:
         if w.kind == "distance" and len(w.objects) == 1 and len(w.targets) == 1 and (
                 w.targets[0], w.objects[0]) in placed and (w.objects[0], w.targets[0]) not in \
-                placed and not w.detail.get("apart"):
+                placed and not w.detail.get("apart") and _least_gap(w) > BESIDE_GAP:
             w.objects, w.targets = list(w.targets), list(w.objects)
+
+
+def _least_gap(w) -> float:
+    """The least gap a distance wish asks (its 'at least', or half its 'about')."""
+    return float(w.detail.get("at_least") or 0.5 * float(w.detail.get("about") or 0.0))
 
 
 def wide_gaps(relations: list[GroundRelation], u: Understanding) -> list[GroundRelation]:
@@ -161,9 +168,8 @@ def wide_gaps(relations: list[GroundRelation], u: Understanding) -> list[GroundR
 
     apart = set()
     for w in u._wishes:
-        low = w.detail.get("at_least") or 0.5 * float(w.detail.get("about") or 0.0)
         if w.kind == "distance" and not w.negated and w.targets and not w.detail.get(
-                "edge") and float(low) > BESIDE_GAP:
+                "edge") and _least_gap(w) > BESIDE_GAP:
             apart |= {frozenset((o, t)) for o in w.objects for t in w.targets}
     return [g for g in relations if not (g.relation in ("left_of", "right_of") and len(
         g.objects) == 2 and frozenset(g.objects) in apart)]
