@@ -1,5 +1,6 @@
 """What the planning tests that write their own requests share: a plan on the family's default
-objects (or the names given), and a plan's relations as text."""
+objects (or the names given), a plan's relations as text, its wishes of a kind, and one diner's
+things."""
 
 from __future__ import annotations
 
@@ -17,3 +18,12 @@ def plan(family: str, text: str, names: list[str] | None = None):
 def texts(relations) -> set[str]:
     """Relations as their text ('left_of(fork_1, serving_plate_1)')."""
     return {str(g) for g in relations}
+
+
+#: One diner's default things (the dining family's one-setting request).
+ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
+
+
+def wishes(p, kind: str) -> list:
+    """The plan's wishes of one kind."""
+    return [w for w in p.wishes if w.kind == kind]

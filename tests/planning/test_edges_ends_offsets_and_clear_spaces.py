@@ -4,15 +4,7 @@ test writes its own request)."""
 
 from setitup.planning.instruction import normalise
 from setitup.registry import get_registry
-from tests.planning.helpers import plan, texts
-
-ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
-
-
-
-
-def wishes(p, kind: str):
-    return [w for w in p.wishes if w.kind == kind]
+from tests.planning.helpers import ONE, plan, texts, wishes
 
 
 def test_touching_an_edge_said_as_a_state_is_flush_with_it():

@@ -4,13 +4,7 @@ is now and words for the furniture (heldout10's and kinds13's kinds of language;
 writes its own request)."""
 
 from setitup.planning.instruction import normalise
-from tests.planning.helpers import plan, texts
-
-ONE = ["serving_plate_1", "napkin_1", "fork_1", "knife_1", "spoon_1", "glass_1"]
-
-
-def wishes(p, kind: str):
-    return [w for w in p.wishes if w.kind == kind]
+from tests.planning.helpers import ONE, plan, texts, wishes
 
 
 def test_a_side_said_level_with_another_things_side_is_an_even_wish_on_that_side():
