@@ -638,6 +638,15 @@ def _role_words(role: str) -> list[str]:
     return [] if role in ("other",) or phrase.startswith(("main", "child")) else [phrase]
 
 
+#: Form words that say how many or what kind, not a container ('the magazine pile').
+_NOT_CONTAINERS = {"ones", "one", "things", "thing", "pieces", "piece", "items", "item", "lot",
+                   "stuff", "bits", "gear", "kit", "tools", "supplies", "products", "essentials",
+                   "collection", "can", *grammar.GROUP_NOUNS}
+#: Words ending like a tool noun that are not one ('the hair over there').
+_NOT_TOOLS = {"over", "under", "after", "either", "other", "rather", "together", "further",
+              "farther", "closer", "nearer", "later", "corner", "border"}
+
+
 def _furniture() -> set[str]:
     """Words for the furniture itself: a loose match of 'the desk' is the table the user sits
     at, not the desk lamp ('on the chair arms, not the desk')."""
@@ -698,6 +707,18 @@ class ObjectIndex:
         self.pattern = re.compile(r"\b(" + "|".join(sorted(alternatives, key=len, reverse=True))
                                   + r")\b") if self.terms else None
 
+    def _names_another(self, phrase: str, after: str) -> bool:
+        """Does a word that tells a thing by what it holds or is for ('wine' for the wine
+        glass, 'hair' for the hair things), said before a container or a tool noun the scene
+        lacks ('the wine bottle', 'my hair straightener'), name another thing?"""
+        if phrase not in self.modifiers and phrase not in self.contents:
+            return False
+        forms = active().forms
+        containers = {*forms, *(f[:-1] for f in forms if f.endswith("s"))} - _NOT_CONTAINERS
+        tool = re.fullmatch(r"[a-z]{3,}(?:er|or)s?", after) is not None and after not in \
+            self.terms and after not in _NOT_TOOLS
+        return after in containers or tool
+
     @staticmethod
     def _modifiers(scene: Scene, catalog) -> dict[str, set[str]]:
         """The word that tells one object from others of its kind ('the *maths* one' for
@@ -743,19 +764,8 @@ class ObjectIndex:
             if phrase in self.modifiers and follow and (
                     follow.group(1) in self.terms or _singular(follow.group(1)) in self.terms):
                 continue  # 'a medium bowl': the word describes the next noun
-            if (phrase in self.modifiers or phrase in self.contents) and follow and (
-                    follow.group(1) in {*active().forms, *(f[:-1] for f in active().forms
-                                                           if f.endswith("s"))} - {
-                        "ones", "one", "things", "thing", "pieces", "piece", "items", "item",
-                        "lot", "stuff", "bits", "gear", "kit", "tools", "supplies", "products",
-                        "essentials", "collection", "can", *grammar.GROUP_NOUNS}
-                    or (re.fullmatch(r"[a-z]{3,}(?:er|or)s?", follow.group(1))
-                        and follow.group(1) not in self.terms and follow.group(1) not in (
-                            "over", "under", "after", "either", "other", "rather", "together",
-                            "further", "farther", "closer", "nearer", "later", "corner",
-                            "border"))):
-                continue  # 'the wine bottle', 'my hair straightener': another thing, named by
-                # what it holds or what it is for, not the wine glass or the hairbrush
+            if follow and self._names_another(phrase, follow.group(1)):
+                continue  # 'the wine bottle', 'my hair straightener'
             names = (self.terms.get(phrase) or self.terms.get(_singular(phrase))
                      or self.terms.get(phrase[:-2]) or self.terms.get(phrase[:-3] + "fe")
                      or self.terms.get(phrase[:-3] + "f"))
