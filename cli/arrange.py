@@ -212,9 +212,10 @@ def _exit_code(doc: LayoutDocument, ok: bool, folder: Path, strict: bool, execut
         if report.failed or report.collisions or report.off_table or not missed:
             failed = "; ".join(str(r) for r in report.failed)
             coll = "; ".join(" & ".join(c.objects) for c in report.collisions)
+            off = ", ".join(report.off_table)
             console.print(f"[bold yellow]best effort:[/] not every relation could be met "
-                          f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'})",
-                          highlight=False)
+                          f"(failed: {clean(failed) or '-'}; collisions: {clean(coll) or '-'}"
+                          f"; off the table: {clean(off) or '-'})", highlight=False)
         console.print(f"the best layout found was written to {folder}", highlight=False)
         return 1
     if strict and report.warnings:

@@ -437,12 +437,13 @@ def _moved_from(plan: Plan, scene: Scene) -> Plan:
     where the first grounding put its objects: no relation says the move, so that grounding
     is the family's place for them, and the rounds after it move them from there (its
     judge and term, and what held them there giving way)."""
-    if not any(w.kind == "shift" and not w.detail.get("from") for w in plan.wishes):
+    measured = ("shift", "stay")  # ('the rest stays where it is': kept there)
+    if not any(w.kind in measured and not w.detail.get("from") for w in plan.wishes):
         return plan
     at = {o.name: [float(o.pose.x), float(o.pose.y)] for o in scene.objects
           if o.pose is not None}
     wishes = [w.model_copy(update={"detail": {**w.detail, "from": {
-        o: at[o] for o in w.objects if o in at}}}) if w.kind == "shift" and not w.detail.get(
+        o: at[o] for o in w.objects if o in at}}}) if w.kind in measured and not w.detail.get(
             "from") else w for w in plan.wishes]
     return plan.model_copy(update={"wishes": wishes})
 

@@ -223,6 +223,17 @@ def edge_distances(size: np.ndarray, pose: np.ndarray, length: float, depth: flo
     )
 
 
+def point_distance(size: np.ndarray, pose: np.ndarray, point) -> np.ndarray:
+    """``(...)`` distances from a point of the table to each box's footprint (0 inside it):
+    how far a thing stands clear of a spot ('a foot clear of the very centre')."""
+    size, pose = np.asarray(size, float), np.asarray(pose, float)
+    rel = np.asarray(point, float) - pose[..., :2]
+    own = _axes(pose[..., 2])  # (..., 2, 2)
+    local = np.abs(np.einsum("...d,...ad->...a", rel, own))
+    out = np.maximum(0.0, local - 0.5 * size[..., :2])
+    return np.hypot(out[..., 0], out[..., 1])
+
+
 def inside_table(
     size: np.ndarray, pose: np.ndarray, length: float, depth: float, tol: float = 1e-9
 ) -> np.ndarray:

@@ -66,7 +66,8 @@ _LR = ("left", "right")
 _COMMON = {"said": str, "whole_table": bool, "mine": (bool, str), "converse_of": str}
 _DISTANCE = {"at_most": (0.0, 20.0), "at_least": (0.0, 20.0), "about": (0.0, 20.0),
              "metres": (0.0, 10.0), "edge": ("front", "back", "near", "far", "left", "right"),
-             "apart": bool, "person": bool}
+             "apart": bool, "person": bool, "point": ("centre", "corner"),
+             "fb": ("front", "back", "far", "near"), "lr": ("left", "right")}
 WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "on": {"description": "the objects on top of the target", "targets": 1, "people": True},
     "not_on": {"description": "the objects not on top of the target", "targets": 1},
@@ -103,8 +104,14 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                "parameters": {"axis": ("width", "depth", "quarter")}},
     "shift": {"description": "the objects moved from where the family would put them: "
               "forward (toward the speaker's edge), closer (to the speaker), away, left, "
-              "right, or toward the centre, by a clear margin", "parameters": {"dir": (
-                  "forward", "closer", "away", "left", "right", "centre")}},
+              "right, or toward the centre, by a clear margin, or by the measure said "
+              "(table units of 0.32 m; ``about``: half to one and a half times it)",
+              "parameters": {"dir": ("forward", "closer", "away", "left", "right", "centre"),
+                             **{k: _DISTANCE[k] for k in ("at_most", "at_least", "about",
+                                                          "metres")}}},
+    "stay": {"description": "the objects kept where the family puts them ('the rest stays "
+             "where it is'): judged against, and pulled to, where the first grounding put "
+             "them"},
     "flank": {"description": "two objects one on each side of the target, level with it "
               "(the first on the speaker's left)", "targets": 1},
     "one_side": {"description": "the objects all on one side of the target, either side (as "
@@ -112,8 +119,9 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "clock": {"description": "the objects at an hour of the clock around the target "
               "(12 is away from the speaker)", "targets": 1,
               "parameters": {"hour": (1, 12)}},
-    "between": {"description": "the objects between two targets (or two people)",
-                "targets": 2, "people": True},
+    "between": {"description": "the objects between two targets (or two people); "
+                "``halfway``: their gaps to the two the same", "targets": 2, "people": True,
+                "parameters": {"halfway": ("yes",)}},
     "reach": {"description": "the objects within reach of the people named (the speaker "
               "when none)", "people": True},
     "their_side": {"description": "the objects on a person's own left or right of the dish "
@@ -147,13 +155,14 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                    "edge": ("front", "back", "near", "far", "left", "right")}},
     "half": {"description": "the objects in one half of the table, as the speaker sees it",
              "parameters": {"half": _SIDES, "far": (bool, str), "kept": bool,
-                            "kept_beside": bool}},
+                            "kept_beside": bool, "wholly": ("yes",)}},
     "half_other": {"description": "the objects in the half opposite the one named",
                    "parameters": {"half": _SIDES}},
     "my_side": {"description": "the objects on the speaker's side of the table"},
     "edge": {"description": "the objects by one edge of the table (near: the speaker's)",
              "parameters": {"edge": ("front", "back", "near", "far", "left", "right"),
-                            "table_edge": ("front", "back", "left", "right")}},
+                            "table_edge": ("front", "back", "left", "right"),
+                            "flush": ("yes",)}},
     "fraction": {"description": "the objects in a third, quarter or fifth of the table by "
                  "one edge (or the middle one)",
                  "parameters": {"fside": ("left", "right", "back", "front", "far", "near",

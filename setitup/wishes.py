@@ -200,6 +200,9 @@ def _half(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
     def one(o: str) -> tuple[bool, str]:
         v = sign * s.seen(o, w.frame)[axis]
+        if w.detail.get("wholly"):  # 'none of it past the middle': its whole footprint
+            over = extent - s.gap_toward(o, -toward)  # how far it reaches over the line
+            return over <= WHOLLY, f"{_fmt(over)} over the middle toward the other side"
         ok = v > beyond or (beyond > 0 and s.gap_toward(o, toward) <= s.near)
         if w.detail.get("centred"):  # 'front and centre': in the middle third across, too
             across = s.seen(o, w.frame)[1 - axis]
@@ -223,7 +226,10 @@ def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
             return abs(axis_value) >= least
         axis, sign = _SIDE[side]
         v = sign * (right, forward)[axis]
-        return sign * axis_value >= least or s.gap_toward(o, v) <= s.near
+        reach = (across, along)[axis]
+        too_big = reach - s.gap_toward(o, v) - sign * axis_value > reach - least - TOO_BIG
+        # (its half extent that way: a centre that far out would put it over the edge)
+        return sign * axis_value >= least or (too_big and s.gap_toward(o, v) <= s.near)
 
     def one(o: str) -> tuple[bool, str]:
         lat, dep = s.seen(o, w.frame)
@@ -288,8 +294,11 @@ def patch_boxes(detail: dict, length: float, depth: float, steps: int = 9
     at = detail.get("at", "centre")  # (a corner's box stays in its corner, and a part of
     # the table itself, a hole or a window, where it is)
     fixed = bool(detail.get("fixed"))
-    free_x = length / 6 if at in ("centre", "front", "back") and not fixed else 0.0
-    free_y = depth / 6 if at in ("centre", "left", "right") and not fixed else 0.0
+    whole = detail.get("whole")  # (a strip down the middle, front to back, stays in the middle)
+    free_x = length / 6 if at in ("centre", "front", "back") and not fixed and \
+        whole != "depth" else 0.0
+    free_y = depth / 6 if at in ("centre", "left", "right") and not fixed and \
+        whole != "length" else 0.0
     boxes = [patch_box(detail, length, depth, float(dx), float(dy))
              for dx in np.linspace(-free_x, free_x, steps)
              for dy in np.linspace(-free_y, free_y, steps)]
@@ -320,6 +329,13 @@ def _patch(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 #: How far from each edge a thing pushed fully into a corner may stand (table units).
 FLUSH = 0.05
+#: How close to overhanging the edge a thing's centre on a corner's line would put it for
+#: it to count as too big for the corner (table units; grounding aims this far past lines).
+TOO_BIG = 0.02
+#: How much two gaps said to be the same may differ ('halfway between', table units).
+EVEN_GAPS = 0.04
+#: How far a footprint said to be wholly on one side of the middle may reach over it.
+WHOLLY = 0.02
 
 #: How far short of a thing's end what is put at that end may keep its outer side (table
 #: units, about 3 cm at the default scale).
@@ -772,21 +788,28 @@ def _away(x: str, y: str, w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 def _between(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """Between two things (or people): its centre part of the way along the line joining
     theirs and near it, and on neither of them ('the remote in the gap between the tray and
-    the vase' is off the tray)."""
+    the vase' is off the tray); said halfway, its gaps to the two the same (``EVEN_GAPS``)."""
     ends = [s.xy(t) for t in w.targets[:2]] + [np.asarray(p.point) for p in w.people]
     if len(ends) < 2:
         return False, "fewer than two things to stand between"
     p, q = ends[0], ends[1]
+
+    halfway = w.detail.get("halfway") and len(w.targets) >= 2 and all(
+        x in s.objects for x in w.targets[:2])
 
     def one(o: str) -> tuple[bool, str]:  # in the gap: on neither of them
         d = q - p
         t = float((s.xy(o) - p) @ d / max(d @ d, 1e-9))
         off = float(np.linalg.norm(s.xy(o) - (p + t * d)))
         on = [e for e in w.targets[:2] if s.inside(o, e)]
-        return not on and 0.0 < t < 1.0 and off <= max(0.5 * float(np.linalg.norm(d)),
-                                                        s.near), \
-            f"at {_fmt(t)} of the way, {_fmt(off)} off the line" + (
-                f", on {on[0]}" if on else "")
+        ok = not on and 0.0 < t < 1.0 and off <= max(0.5 * float(np.linalg.norm(d)), s.near)
+        said = f"at {_fmt(t)} of the way, {_fmt(off)} off the line" + (
+            f", on {on[0]}" if on else "")
+        if halfway:  # 'exactly halfway between', 'the same gap in front as behind'
+            gaps = [s.gap(o, x) for x in w.targets[:2]]
+            ok = ok and abs(gaps[0] - gaps[1]) <= EVEN_GAPS
+            said += f", gaps {_fmt(gaps[0])} and {_fmt(gaps[1])}"
+        return ok, said
 
     return _all([o for o in w.objects if o not in w.targets], one)
 
@@ -919,8 +942,9 @@ def table_edge(said: str, frame: PersonPlace | None) -> str:
 
 
 def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
-    """A measured gap: to a table edge, to another object, or among the objects; at most,
-    at least, or about (half to one and a half times) the distance said."""
+    """A measured gap: to a table edge, to another object, among the objects, from a person's
+    place (the centre) or from the table's centre (the footprint); at most, at least, or
+    about (half to one and a half times) the distance said."""
     most, least = w.detail.get("at_most"), w.detail.get("at_least")
     about = w.detail.get("about")
     said = w.detail.get("said", "")
@@ -943,6 +967,14 @@ def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
             return judge(d), f"{metres(d)} from {places[0].label}"
 
         return _all(w.objects, from_person)
+    if w.detail.get("point"):  # 'a foot clear of the very centre', '30 cm from that corner':
+        point = table_point(w.detail, w.frame, s.W, s.D)  # the footprint from that point
+
+        def from_point(o: str) -> tuple[bool, str]:
+            d = float(geometry.point_distance(s.size(o), s.pose(o), point))
+            return judge(d), f"{metres(d)} from the table's {w.detail['point']}"
+
+        return _all(w.objects, from_point)
     edge = w.detail.get("edge")
     if edge:
         side = table_edge(edge, w.frame)
@@ -962,6 +994,17 @@ def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     got = [(x, y, s.gap(x, y)) for x, y in pairs]
     return all(judge(g) for *_xy, g in got), "; ".join(f"{x}-{y} gap {metres(g)}"
                                                         for x, y, g in got)
+
+
+def table_point(detail: dict, frame: PersonPlace | None, length: float, depth: float
+                ) -> tuple[float, float]:
+    """The point of the table a distance is measured from (``detail['point']``): its centre,
+    or a corner (``fb``, ``lr``) as the speaker sees it."""
+    if detail.get("point") != "corner":
+        return length / 2, depth / 2
+    fb = {"far": "back", "near": "front"}.get(detail.get("fb", "back"), detail.get("fb", "back"))
+    sides = {table_edge(fb, frame), table_edge(detail.get("lr", "right"), frame)}
+    return (0.0 if "left" in sides else length), (0.0 if "front" in sides else depth)
 
 
 def _sets(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
@@ -1238,9 +1281,24 @@ def _one_side(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 
 
 def least_move(detail: dict, width: float, depth: float) -> float:
-    """How far a ``shift`` must move a thing: ``MOVED`` of the table's smaller side, three
-    times that where a degree word sharpens it ('much closer', 'a good bit further right')."""
+    """How far a ``shift`` must move a thing: the measure said ('about 30 cm to the right':
+    half of it; 'at least a foot'), else ``MOVED`` of the table's smaller side, three times
+    that where a degree word sharpens it ('much closer', 'a good bit further right')."""
+    if detail.get("about") is not None:
+        return 0.5 * float(detail["about"])
+    if detail.get("at_least") is not None:
+        return float(detail["at_least"])
+    if detail.get("at_most") is not None:
+        return 0.0
     return MOVED * min(width, depth) * (3.0 if detail.get("degree") else 1.0)
+
+
+def most_move(detail: dict) -> float | None:
+    """How far a measured ``shift`` may move a thing at most ('about 30 cm': one and a half
+    times it; 'no more than 10 cm'), None when no measure bounds it."""
+    if detail.get("about") is not None:
+        return 1.5 * float(detail["about"])
+    return None if detail.get("at_most") is None else float(detail["at_most"])
 
 
 def _shift(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
@@ -1251,7 +1309,7 @@ def _shift(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     place (``closer``) or the table's centre (``centre``)."""
     start, way = w.detail.get("from") or {}, w.detail.get("dir", "forward")
     right, forward = s.axes(w.frame)
-    least = least_move(w.detail, s.W, s.D)
+    least, most = least_move(w.detail, s.W, s.D), most_move(w.detail)
 
     def one(o: str) -> tuple[bool, str]:
         if o not in start:
@@ -1264,7 +1322,27 @@ def _shift(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         else:
             v = {"forward": -forward, "away": forward, "left": -right, "right": right}[way]
             moved = float((x - a) @ v)
-        return moved >= least, f"{_fmt(moved)} {way} of where the family puts it"
+        return moved >= least and (most is None or moved <= most), \
+            f"{_fmt(moved)} {way} of where the family puts it"
+
+    return _all(w.objects, one)
+
+
+#: How far a thing said to stay where it is may stand from there (table units, ~3 cm).
+STAY = 0.1
+
+
+def _stay(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'The rest stays stacked in its corner', 'leave everything else exactly where it is':
+    each object within ``STAY`` of where the family puts it (``detail['from']``, measured
+    by grounding the request before the wishes that move things round it are pulled)."""
+    start = w.detail.get("from") or {}
+
+    def one(o: str) -> tuple[bool, str]:
+        if o not in start:
+            return False, "where the family puts it was not measured"
+        d = float(np.linalg.norm(s.xy(o) - np.asarray(start[o], float)))
+        return d <= STAY, f"{_fmt(d)} from where the family puts it"
 
     return _all(w.objects, one)
 
@@ -1315,7 +1393,7 @@ def predicates() -> dict[str, Check]:
         "beyond": _beyond, "piles": _piles,
         "across": _across, "flank": _flank, "one_side": _one_side,
         "inline": _relative(_inline),
-        "shift": _shift,
+        "shift": _shift, "stay": _stay,
     }
 
 

@@ -303,3 +303,95 @@ def test_a_move_is_held_when_the_thing_stands_that_far_that_way_from_its_old_pla
     assert not held(wish, scene("study", {"lamp": (1.5, 0.85, 0.0)}))  # hardly moved
     unmeasured = wish.model_copy(update={"detail": {"dir": "away"}})
     assert not held(unmeasured, scene("study", {"lamp": (1.5, 1.2, 0.0)}))
+
+
+def test_a_half_said_wholly_holds_only_with_the_whole_footprint_past_the_middle():
+    wish = WishPredicate(text="none of the monitor past the middle", kind="half",
+                         objects=["monitor"], frame=FRONT,
+                         detail={"half": "left", "wholly": "yes"})
+    width = api.family_objects("study", ["monitor"]).objects[0].size[0]
+    assert held(wish, scene("study", {"monitor": (1.5 - width / 2, 1.5, 0.0)}))
+    assert not held(wish, scene("study", {"monitor": (1.5 - width / 2 + 0.1, 1.5, 0.0)}))
+    # its centre on the left is not enough
+    plain = wish.model_copy(update={"detail": {"half": "left"}})
+    assert held(plain, scene("study", {"monitor": (1.4, 1.5, 0.0)}))
+    assert not held(wish, scene("study", {"monitor": (1.4, 1.5, 0.0)}))
+
+
+def test_a_distance_from_the_tables_centre_is_the_footprints_not_the_centres():
+    wish = WishPredicate(text="the mug a foot clear of the centre", kind="distance",
+                         objects=["mug"], detail={"at_least": 0.6, "point": "centre"})
+    half = api.family_objects("study", ["mug"]).objects[0].size[0] / 2
+    assert held(wish, scene("study", {"mug": (1.5 + 0.6 + half + 0.01, 1.0, 0.0)}))
+    # the centre 0.6 away, but the footprint reaching nearer
+    assert not held(wish, scene("study", {"mug": (2.1, 1.0, 0.0)}))
+
+
+def test_halfway_between_needs_the_two_gaps_the_same():
+    wish = WishPredicate(text="the laptop halfway between the keyboard and the monitor",
+                         kind="between", objects=["laptop"], targets=["keyboard", "monitor"],
+                         detail={"halfway": "yes"})
+    sizes = {o.name: o.size for o in api.family_objects(
+        "study", ["keyboard", "laptop", "monitor"]).objects}
+    front, back = 0.3, 1.8  # the keyboard's back side and the monitor's front side
+    kb, mon = front - sizes["keyboard"][1] / 2, back + sizes["monitor"][1] / 2
+    middle = (front + back) / 2
+    assert held(wish, scene("study", {"keyboard": (1.5, kb, 0.0), "laptop": (1.5, middle, 0.0),
+                                      "monitor": (1.5, mon, 0.0)}))
+    packed = front + sizes["laptop"][1] / 2 + 0.02  # tight against the keyboard
+    assert not held(wish, scene("study", {"keyboard": (1.5, kb, 0.0),
+                                          "laptop": (1.5, packed, 0.0),
+                                          "monitor": (1.5, mon, 0.0)}))
+    between = wish.model_copy(update={"detail": {}})
+    assert held(between, scene("study", {"keyboard": (1.5, kb, 0.0),
+                                         "laptop": (1.5, packed, 0.0),
+                                         "monitor": (1.5, mon, 0.0)}))
+
+
+def test_a_measured_move_holds_between_half_and_one_and_a_half_times_the_measure():
+    wish = WishPredicate(text="slide the mug about 30 cm to the right", kind="shift",
+                         objects=["mug"], frame=FRONT,
+                         detail={"dir": "right", "about": 0.6, "from": {"mug": [1.0, 1.0]}})
+    assert held(wish, scene("study", {"mug": (1.6, 1.0, 0.0)}))
+    assert not held(wish, scene("study", {"mug": (1.2, 1.0, 0.0)}))  # too little
+    assert not held(wish, scene("study", {"mug": (2.1, 1.0, 0.0)}))  # too far
+
+
+def test_a_corner_is_only_an_edge_for_a_thing_too_big_for_its_outer_quarter():
+    wish = WishPredicate(text="the hairbrush in the front left corner", kind="corner",
+                         objects=["hairbrush"], frame=FRONT, detail={"fb": "front", "lr": "left"})
+    # 0.6 deep on a 1.5-deep table: it fits a quarter in from the front, so it must be there
+    assert held(wish, scene("dressing", {"hairbrush": (0.3, 0.33, 0.0)}))
+    assert not held(wish, scene("dressing", {"hairbrush": (0.3, 0.43, 0.0)}))
+
+
+def test_a_thing_said_to_stay_holds_only_near_where_the_family_put_it():
+    wish = WishPredicate(text="the keys stay where they are", kind="stay", objects=["keys"],
+                         detail={"from": {"keys": [1.0, 0.5]}})
+    assert held(wish, scene("coffee", {"keys": (1.05, 0.5, 0.0)}))
+    assert not held(wish, scene("coffee", {"keys": (1.4, 0.5, 0.0)}))
+    unmeasured = wish.model_copy(update={"detail": {}})
+    assert not held(unmeasured, scene("coffee", {"keys": (1.0, 0.5, 0.0)}))
+
+
+def test_a_distance_from_a_corner_is_the_footprints_from_that_corner_as_the_speaker_sees_it():
+    wish = WishPredicate(text="the mug 30 cm from the back right corner", kind="distance",
+                         objects=["mug"], frame=FRONT,
+                         detail={"at_least": 0.9, "point": "corner", "fb": "back", "lr": "right"})
+    assert held(wish, scene("study", {"mug": (1.5, 1.0, 0.0)}))
+    assert not held(wish, scene("study", {"mug": (2.6, 1.7, 0.0)}))
+    # seen from the back edge, its back right is the table's front left
+    behind = wish.model_copy(update={"frame": BACK})
+    assert held(behind, scene("study", {"mug": (2.6, 1.7, 0.0)}))
+    assert not held(behind, scene("study", {"mug": (0.3, 0.3, 0.0)}))
+
+
+def test_a_strip_said_down_the_middle_front_to_back_stays_in_the_middle():
+    wish = WishPredicate(text="a strip 20cm wide straight up the middle with nothing in it",
+                         kind="clear_region", objects=["laptop"],
+                         detail={"region": "patch", "at": "centre", "width": 0.6,
+                                 "depth": 0.6, "whole": "depth"})
+    # the laptop over the middle: a strip a third of a metre to the side would be clear,
+    # but the one asked runs down the middle
+    assert not held(wish, scene("study", {"laptop": (1.85, 1.0, 0.0)}))
+    assert held(wish, scene("study", {"laptop": (2.5, 1.0, 0.0)}))

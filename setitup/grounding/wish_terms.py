@@ -20,6 +20,7 @@ The shapes so far:
 - ``InTheWayTerm``: a thing kept from standing in front of or behind another;
 - ``OffsetTerm``: a centre a measured way to one side of the table's or a thing's centre;
 - ``EndOfTerm``: a thing at one end of another ("keys at one end of the tray");
+- ``HalfwayTerm``: a thing's gaps to two others the same ("exactly halfway between");
 - ``MidwayTerm``: a centre halfway, or a fraction of the way, along one of the table's axes
   ("halfway between front and back", "a third of the way back from the front");
 - ``TurnTerm``: an object turned to a right angle asked ("lay the knife crossways"), the one
@@ -66,11 +67,14 @@ class DistanceTerm:
     at_most: float | None = None
     at_least: float | None = None
     point: tuple[float, float] | None = None  # a person's place: the centre's distance
+    footprint: bool = False  # from ``point`` to the footprint (the table's centre kept clear)
 
     def moves(self) -> tuple[int, ...]:
         return (self.a,) if self.b is None else (self.a, self.b)
 
     def gap(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        if self.point is not None and self.footprint:
+            return geometry.point_distance(sizes[self.a], x[:, self.a], self.point)
         if self.point is not None:
             return np.hypot(*(x[:, self.a, :2] - np.asarray(self.point)).T)
         if self.edge is not None:
@@ -167,6 +171,7 @@ class ShiftTerm:
     least: float
     direction: tuple[float, float] | None = None
     point: tuple[float, float] | None = None
+    most: float | None = None  # a measured move's upper bound ('about 30 cm to the right')
 
     def moves(self) -> tuple[int, ...]:
         return (self.a,)
@@ -178,7 +183,8 @@ class ShiftTerm:
             moved = np.linalg.norm(start - p) - np.hypot(*(x[:, self.a, :2] - p).T)
         else:
             moved = (x[:, self.a, :2] - start) @ np.asarray(self.direction)
-        return np.maximum(0.0, self.least - moved)
+        over = 0.0 if self.most is None else np.maximum(0.0, moved - self.most)
+        return np.maximum(0.0, self.least - moved) + over
 
 
 #: How hard ``TurnTerm`` tips a thing lying a quarter turn from the angle asked (below 1, so
@@ -393,6 +399,37 @@ class EvenTerm:
         return np.maximum(0.0, np.abs(reach(self.a) - reach(self.b)) - (EVEN - AIM))
 
 
+@dataclass(frozen=True)
+class HalfwayTerm:
+    """Object ``a`` between ``b`` and ``c`` (its centre part of the way along the line joining
+    theirs, near it, on neither) with its footprint gaps to the two the same, within
+    ``EVEN_GAPS`` by ``AIM`` ("exactly halfway between the keyboard and the monitor")."""
+
+    a: int
+    b: int
+    c: int
+
+    def moves(self) -> tuple[int, ...]:
+        return (self.a, self.b, self.c)
+
+    def violation(self, x: np.ndarray, sizes: np.ndarray, table: Table) -> np.ndarray:
+        from setitup.wishes import EVEN_GAPS
+
+        def depth(i: int) -> np.ndarray:  # > 0: the footprints overlap
+            return geometry.separation(sizes[self.a], x[:, self.a], sizes[i], x[:, i])[0]
+
+        p, q, o = x[:, self.b, :2], x[:, self.c, :2], x[:, self.a, :2]
+        d = q - p
+        length = np.maximum(np.linalg.norm(d, axis=-1), 1e-9)
+        along = np.einsum("nd,nd->n", o - p, d) / length  # how far along the line, from b
+        off = np.abs(d[:, 0] * (o - p)[:, 1] - d[:, 1] * (o - p)[:, 0]) / length
+        between = np.maximum(0.0, AIM - along) + np.maximum(0.0, along - length + AIM) + \
+            np.maximum(0.0, off - 0.5 * length + AIM)
+        gaps = np.abs(np.maximum(0.0, -depth(self.b)) - np.maximum(0.0, -depth(self.c)))
+        return between + np.maximum(0.0, depth(self.b)) + np.maximum(0.0, depth(self.c)) + \
+            np.maximum(0.0, gaps - (EVEN_GAPS - AIM))
+
+
 #: How far from its holder's end a thing put at that end may keep its outer side, aimed at
 #: (table units, under 2 cm).
 END_AIM = 0.05
@@ -456,7 +493,10 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out.append(DistanceTerm(objs[0], objs[1], at_most=detail.get("at_most"),
                                     at_least=detail.get("at_least")))  # 'away_from(a, b, 0.4)'
         elif kind == "distance":
-            out += _distance(w, objs, index)
+            out += _distance(w, objs, index, scene)
+        elif kind == "between" and detail.get("halfway") and len(w.targets) >= 2:
+            b, c = index[w.targets[0]], index[w.targets[1]]  # 'the same gap in front as behind'
+            out += [HalfwayTerm(o, b, c) for o in objs if o not in (b, c)]
         elif kind == "turned":
             out += [_turn(o, w.detail.get("axis", "quarter"), scene) for o in objs]
         elif kind == "clear_edges":
@@ -510,6 +550,12 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += _beyond(w, objs[0], index, stacked)
         elif kind == "beyond" and objs and w.targets:
             out += _compared(w, objs[0], index)
+        elif kind == "stay" and detail.get("from"):  # kept where the family puts it
+            from setitup.wishes import STAY
+
+            out += [DistanceTerm(index[o], point=tuple(map(float, start)),
+                                 at_most=max(0.0, STAY - AIM))
+                    for o, start in detail["from"].items() if o in index]
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
         elif kind == "end_of" and w.targets:
@@ -564,7 +610,7 @@ def _turn(o: int, axis: str, scene: Scene) -> TurnTerm:
     return TurnTerm(o, 0.0 if (long_axis(axis, size) == 0) == along_x else float(np.pi / 2))
 
 
-def _distance(w, objs: list[int], index: dict[str, int]) -> list[WishTerm]:
+def _distance(w, objs: list[int], index: dict[str, int], scene: Scene) -> list[WishTerm]:
     """A measured distance ('about' as half to one and a half times it), to an edge in the
     speaker's frame turned into the table's, between the objects, or to the targets."""
     from setitup.wishes import EDGES, table_edge
@@ -582,6 +628,13 @@ def _distance(w, objs: list[int], index: dict[str, int]) -> list[WishTerm]:
             return []
         point = tuple(float(v) for v in places[0].point)
         return [DistanceTerm(o, point=point, at_most=most, at_least=least) for o in objs]
+    if w.detail.get("point"):  # 'a foot clear of the very centre', '30 cm from that corner'
+        from setitup.wishes import table_point
+
+        point = table_point(w.detail, w.frame, float(scene.table.length),
+                            float(scene.table.depth))
+        return [DistanceTerm(o, point=point, footprint=True, at_most=most, at_least=least)
+                for o in objs]
     edge = w.detail.get("edge")
     if edge:
         side = EDGES.index(table_edge(edge, w.frame))
@@ -621,6 +674,10 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
         return [(sign * axes[axis], least)]
 
     d, lines = w.detail, []
+    if w.kind == "half" and d.get("wholly"):  # its whole footprint beyond the middle line
+        side = d.get("half") or "left"
+        return [CentreTerm(o, (float(v[0]), float(v[1])), _half_extent(v, sizes[o]) + AIM)
+                for o in objs for v, _least in toward(side, 0.0)]
     if w.kind == "half":
         side = d.get("half") or "left"
         lines = toward(side, reach[_SIDE[side][0]] / 3 if d.get("far") else 0.0)
@@ -636,18 +693,31 @@ def _regions(w, objs: list[int], scene: Scene) -> list[WishTerm]:
         lines = [(v, W / 4 if abs(v[0]) > 0.5 else 0.0)]
     # a line beyond the centre, or for a thing too big for it as far in as it goes: within
     # NEAR of that edge (the predicates' own 'pushed to the edge')
-    return [CentreTerm(o, (float(v[0]), float(v[1])),
-                       (min(least, _reach(v, W, D) - _half_extent(v, sizes[o]) - near)
-                        if least > 0 else least) + AIM) for o in objs for v, least in lines]
+    return [CentreTerm(o, (float(v[0]), float(v[1])), _beyond_line(
+        least, _reach(v, W, D) - _half_extent(v, sizes[o]), near)) for o in objs
+        for v, least in lines]
+
+
+def _beyond_line(least: float, fit: float, near: float) -> float:
+    """How far past the middle a region's term aims a centre: the line ``least`` by ``AIM``
+    where the thing fits past it (``fit``: its centre's room to the edge), or, for a thing
+    too big for that, as far in as it goes, within ``near`` of the edge."""
+    if least <= 0:
+        return least + AIM
+    if least + AIM <= fit:
+        return least + AIM
+    return fit - near + AIM
 
 
 def _shift(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
     """Each object moved that way from where the family put it (``wishes._shift``)."""
-    from setitup.wishes import least_move
+    from setitup.wishes import least_move, most_move
 
     W, D = float(scene.table.length), float(scene.table.depth)
     right, forward = _directions(w.frame)
     least = least_move(w.detail, W, D) + AIM
+    most = most_move(w.detail)
+    most = None if most is None else max(least, most - AIM)
     way = w.detail.get("dir", "forward")
     out: list[WishTerm] = []
     for o, start in w.detail["from"].items():
@@ -656,11 +726,12 @@ def _shift(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
         if way in ("closer", "centre"):
             p = (W / 2, D / 2) if way == "centre" else (
                 tuple(w.frame.point) if w.frame else (W / 2, 0.0))
-            out.append(ShiftTerm(index[o], tuple(start), least, point=tuple(map(float, p))))
+            out.append(ShiftTerm(index[o], tuple(start), least, point=tuple(map(float, p)),
+                                 most=most))
         else:
             v = {"forward": -forward, "away": forward, "left": -right, "right": right}[way]
             out.append(ShiftTerm(index[o], tuple(start), least,
-                                 direction=(float(v[0]), float(v[1]))))
+                                 direction=(float(v[0]), float(v[1])), most=most))
     return out
 
 

@@ -183,7 +183,8 @@ def account(t: str, clauses, groups, wishes, readers, keywords: list[str],
                 used.append((max(a, 0), max(a, 0) + head.end()))
         if readings and not mine and not taken_back and re.search(
                 _PLACE_WORD, re.sub(_SETTING_UP, " ", text)) and not any(
-                r.startswith(("seat", "not wanted", "handedness", "reason", "exception"))
+                r.startswith(("seat", "not wanted", "handedness", "reason", "exception",
+                              "stays"))
                 for r in readings
             ) and not (
                 any(r.startswith("room") for r in readings) and not laid):

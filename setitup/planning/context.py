@@ -247,7 +247,7 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
 
 #: Kinds no relation says, kept as a check on the layout (moved from the family's place;
 #: further some way than another thing).
-_JUDGED = {"shift", "beyond", "turned", "distance", "offset", "even"}
+_JUDGED = {"shift", "beyond", "turned", "distance", "offset", "even", "stay"}
 
 
 def _judged(wish) -> bool:
@@ -442,7 +442,11 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     mine = (anchors or [None])[min(u.speaker_index or 0, len(anchors or [None]) - 1)]
     for wish, placement in zip(u._wishes, u.placements, strict=True):
         _handed_person(wish, u, places, owners)
-        if mine is not None and len(seats) > 1:
+        if mine is not None and len(seats) > 1 and wish.detail.pop("theirs", None):
+            dish = next((o for who in wish.people for _s, o in places.get(who, []) if o), None)
+            wish.objects = [n for n in wish.objects if dish is not None and  # 'hers stays
+                            owners.get(n) == dish] or wish.objects  # where it is': her things
+        elif mine is not None and len(seats) > 1:
             _owners_said(wish, u._text, owners, places)
         if wish.continues is not None:  # whose the wish it goes on with said they are
             gone = set(wish.inherited) - set(wish.continues.objects)
@@ -645,11 +649,14 @@ def _owners_said(wish: Wish, text: str, owners: dict[str, str],
         r"(?P<my>my)\b(?P<who>)(?P<pron>)", wish.text)
     wish.objects = theirs(list(wish.objects), dish(said))
     inner = [m for m in re.finditer(_OWNER + r"\s+", text[start:end]) if m.start() > 0]
+    if wish.detail.pop("each_theirs", None):  # 'between my plate and hers': both stay
+        inner = []
     if wish.targets and inner:  # 'her napkin on her plate': the last said before the target
         m = inner[-1]
         anchor = dish(m)
-        if m.group("pron") and not wish.people:  # the same person's as the thing's own
-            anchor = next((owners[n] for n in wish.objects if n in owners), anchor)
+        own = {owners[n] for n in wish.objects if n in owners}
+        if m.group("pron") and not wish.people and len(own) == 1:  # the same person's as
+            anchor = own.pop()  # the thing's own (when the thing is one person's)
         wish.targets = theirs(list(wish.targets), anchor)
 
 

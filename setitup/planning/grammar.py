@@ -127,6 +127,11 @@ def extreme_side(detail: dict) -> str | None:
 _HOLDER_WORDS = r"tray|plate|bowl|basket|box|dish|board|mat|coaster|stand|holder|pad|napkin"
 #: Spatial phrases right after a group of objects: (pattern, kind, takes a target).
 #: The first that matches wins, so longer phrases come first.
+#: A bare 'left' or 'right' said as the way a thing moves ('shift left until', 'slide the mug
+#: right a bit'), and how far in words: the end of the phrase, or a measure or limit after it.
+_BARE_WAY = (r"(?:wards?)?(?: (?:a bit|a little|slightly|a touch|a tad)(?: more)?)?(?=\s*(?:"
+             r"[,.;:!?]|$|(?:a bit|a little|slightly|a touch|a tad|until|till|so|and|by|about|"
+             r"some|a few|\d)\b))")
 SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:at |to )?(?:about |around )?(?P<hour>1[0-2]|[1-9]|one|two|three|four|five|six|seven|"
      r"eight|nine|ten|eleven|twelve) ?o'? ?clock(?: position)?(?: (?:from|of|to|on|around))?",
@@ -137,10 +142,16 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # the group together on one side, either ('one side of X and Y on the other': a flank)
     (r"(?:all )?(?:on |at |to |over on )?(?:the same|one|just one|only one) side of",
      "flank_one", True),
-    (r"(?:(?:in|into) (?:the |that )?(?:space|gap|spot|room) )?(?:in )?between", "between",
-     True),
+    (r"(?:(?:in|into) (?:the |that )?(?:space|gap|spot|room) )?(?:(?P<halfway>(?:exactly |"
+     r"precisely |right |just |about )?(?:halfway|half way|half-way|midway|mid-way|equidistant|"
+     r"equally|evenly|centred|centered|smack|dead centre|dead center|centre|center)) )?(?:in )?"
+     r"between|(?P<halfway_from>(?:exactly |precisely |right |just |about )?(?:halfway|half way|"
+     r"half-way|midway|mid-way)) from", "between", True),
     (_EXTREME, "extreme", False),
     (_PAST_EDGE, "past", True),
+    # 'out past the glass on the right': beyond a thing, on the side said after it
+    (r"(?:(?:out|over|way|just|right|well|a little|a bit) )?(?:past|beyond)(?= (?:the|my|your|"
+     r"his|her|our|their) )", "past_thing", True),
     (_COMPARED, "beyond", True),
     # 'the lipstick can go on the outside of it': further out than it
     (r"(?:(?:on|to|at) the )?(?P<cdir>out)(?:side|er side)(?: of)?(?= (?:the|my|it|them|" + \
@@ -192,7 +203,12 @@ SPATIAL: list[tuple[str, str, bool]] = [
      "past_middle", False),
     # moved from where it would stand: 'push my glass back a bit', 'bring the mug closer to
     # me', 'nudge the magazines in toward the middle', 'the lamp further left'
-    (r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right |(?P<degree>much|a lot|lots|loads|"
+    (r"(?:(?:shift|shifts|move|moves|slide|slides|nudge|nudges|scoot|scoots|budge|shuffle|"
+     r"inch|edge|push|pushed|shifted|moved|slid|nudged|scooted) (?:it |them )?(?:over )?(?:(?:a )?"
+     r"(?:bit|little|touch|tad) )?(?:to the )?(?P<shift_bare>left|right)" + _BARE_WAY + r")|"
+     r"(?:over )?(?:(?:a )?(?:bit|little|touch|tad) )?(?:to the )?(?P<moved_lr>left|right)"
+     + _BARE_WAY + r"|"
+     r"(?:(?:a )?(?:bit|little|touch|tad) |slightly |right |(?P<degree>much|a lot|lots|loads|"
      r"way|far|a good bit|a good deal|a fair bit|a great deal|heaps|significantly|"
      r"considerably|a whole lot) )?(?:in |over |out |up |down )?"
      r"(?:(?P<shift>forwards?|closer(?: to (?:me|us))?|nearer(?: to (?:me|us))?|towards? (?:me|"
@@ -303,17 +319,21 @@ SPATIAL: list[tuple[str, str, bool]] = [
      False),
     (r"next to|beside|besides|by|alongside|near to|near|close to|close by|nearby|right by|"
      r"(?:(?:right|hard|snug|snugly|tight) )?up (?:close )?to(?= (?:the|my|our|it|them|her|"
-     r"his)\b)|"
+     r"his)\b)(?! (?:the |my |our |your |his |her |their )(?:(?:front|back|near|far|left|"
+     r"right)(?:[ -]hand)? )?edge\b)|"
      r"(?:nestled|nestling|cosied|cozied|tucked|snuggled|butted|butting) (?:up )?(?:next to|"
      r"beside|against|to)|"
      r"(?:(?:right |hard |flat |pushed |snug |snugly |tight |tightly |flush )?(?:up )?against|"
      r"(?:just )?touching(?= "
-     r"(?:the|my|our|your|his|her|their|it)\b))(?! (?:the |my |our |that |this )?(?:(?:front|"
+     r"(?:the|my|our|your|his|her|their|it)\b))(?! (?:the |my |our |your |his |her |their |that |"
+     r"this )?(?:(?:front|"
      r"back|near|far|left|right)(?:[ -]hand)? )?edge\b)",
      "next", True),
-    (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:very )?"
-     r"(?:middle|centre|center|heart)"
-     r"(?: of the (?:\w+ )?(?:table|desk))?|"
+    (r"(?:in|at|to|into) (?:(?:about|roughly|around|more or less|just about) )?the (?:(?:\w+ )?"
+     r"(?:table|desk)'s )?(?:very )?(?:middle|centre|center|heart)"
+     r"(?: of the (?:\w+ )?(?:table|desk))?(?: (?:(?P<mid_lr>(?:from )?left to right|(?:from )?"
+     r"side to side|widthways|widthwise)|(?P<mid_fb>(?:from )?front to back|depthways|"
+     r"depthwise)))?|"
      r"(?:in|at) the cent(?:er|re) spot|centred|centered|in the middle", "centre", False),
     (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
      r"(?: line)?(?: of the (?:\w+ )?(?:table|desk))?", "centreline", False),
@@ -377,11 +397,17 @@ SPATIAL: list[tuple[str, str, bool]] = [
      "half", False),
     (r"(?:by|at|on|along|near|down|up|to|up to|towards?|(?:(?:just |so )?(?:it )?(?:is )?)?"
      r"(?:touching|touches|touch)|(?:pressed|pushed|tight) (?:up )?(?:to|against)|(?:right |"
-     r"hard |flat |pushed |shoved )?(?:up )?against|flush (?:with|against|to)) (?:the |my |our "
-     r"|(?P<that>that|this) )?"
+     r"hard |flat |pushed |shoved )?(?:up )?against|flush (?:with|against|to)|(?:right |"
+     r"all the way )?(?:up |down |back |over )?to) (?:the (?:\w+ )?(?:table|desk)'s |the |my |our "
+     r"|(?P<whose>your|his|her|their) |(?P<that>that|this) )?"
      r"(?:(?P<edge>front|back|near|far|left|"
      r"right)(?:[ -]hand)? )?edge|along (?:the |my |our )?(?P<along>back|front|far|near)"
-     r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
+     r"(?: side| wall)?(?: of the (?:\w+ )?(?:table|desk))?|"
+     # 'with their fronts right on the front edge': that side of each on that edge, touching
+     r"with (?:its|their) (?P<part>front|back|left|right|near|far)(?:s| edges?| sides?| ends?)"
+     r" (?:(?:right|just|flush|hard|exactly|all) )?(?:on|at|against|touching|to|along|up "
+     r"against|flush with) (?:the (?:\w+ )?(?:table|desk)'s |the )(?:very )?(?P<edge2>front|back|"
+     r"left|right|near|far)(?:[ -]hand)? edge(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
 ]
 #: Verbs whose object is the group they place: "stack the books", "line up the cans".
 VERB_FIRST: list[tuple[str, str]] = [
@@ -407,6 +433,8 @@ NEGATED: dict[str, str | None] = {
     "nearest": None, "extreme": None, "beyond": None, "piles": None, "across": None, "inline": None,
     "end_from": None, "flipside": None,
     "flank": None, "flank_one": None, "one_side": None, "shift": None, "past": None,
+    "stay": None,
+    "past_thing": None,
     "turned": None, "corners": None, "bare": None, "too_close": None, "past_middle": None,
     "too_tight": None,
 }
@@ -434,16 +462,21 @@ _TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:
 _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
         r"are|goes|go|sits?|sat|stands?|stood|lies?|lay|should|must|can|could|would|" \
         r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest|move|scoot|shift|slide)\b)|be|" \
+        r"i(?= (?:want|need|'d like|would like|'d love|like|prefer) (?!(?:it|them|those|these|" \
+        r"that|this|him|her|both|all)\b))|" \
         r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|may|might|" \
+        r"resting|rests|perched|sitting(?= (?:on|in|at|up)\b)|" \
         r"remain|remains|" \
         r"both(?! sides?\b)|each(?! sides?\b)|" \
         r"has|have|needs|need|got|gotta|wants|want|ought|belongs?|lives?|over|" \
         r"please|always|still|just|right(?= next| by| beside| behind| in| on| at| down| over| " \
-        r"alongside| back (?:to|against|on|at|by|into)\b| up (?:to|against)\b| to the)|were|was|" \
+        r"alongside| back (?:to|against|on|at|by|into)\b| up (?:to|against|next|beside|by|" \
+        r"alongside|behind|close)\b| to the)|were|was|" \
         r"lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
-        r"(?:fully|all the way|completely|properly|snugly|neatly)(?= (?:in|into|to|against|" \
+        r"(?:fully|all the way|completely|properly|snugly|neatly|entirely|wholly|totally)(?= " \
+        r"(?:in|into|to|against|" \
         r"up|over|back|onto|on)\b)|" \
         r"down(?!\s+the\s+(?:middle|cent|mid|axis|length|(?:(?:very |far )?(?:left|right|far|" \
         r"near|other|short|front|back))(?:[ -]hand)? (?:ends?|edge|side)\b))|" \
@@ -452,6 +485,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"along(?= to\b)|" \
         r"going(?= (?:on|in|at|to the|into|onto|next|beside|behind|by|under|over|in front)\b)|" \
         r"(?:forwards?|over|across|along)(?= (?:to|into|onto) the\b)|" \
+        r"out(?= (?:in|on|at) the (?:middle|centre|center|(?:\w+ )?(?:table|desk)'s)\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|goes|come|comes|scoot|scoots|edge|edges|" \
         r"inch|inches|creep|creeps|nudge|nudged)(?= (?:(?:right|all the way|straight|further|" \
@@ -606,15 +640,29 @@ def _ordinal(t: str, g: Group) -> Group:
     return Group(m.start("n"), g.end, [ranked[n - 1]], t[m.start("n"):g.end])
 
 
+_COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
+
+
 def _one_of_a_pile(t: str, g: Group) -> Group:
     """'one of the magazines in that pile', 'the magazine on the top of the pile': of several
-    things of a kind, one, the top one (the last, as the family stacks them)."""
+    things of a kind, one, the top one (the last, as the family stacks them); 'two of the
+    magazines': the top two."""
     if len(g.objects) < 2 or len({_kind_of(n) for n in g.objects}) != 1:
         return g
     top = sorted(g.objects, key=natural_key)[-1]
     one = re.search(r"\bone of (?:the|my|those|these|our|your)\s+$", t[:g.start])
     if one:
         return Group(one.start(), g.end, [top], t[one.start():g.end])
+    some = re.search(r"\b(?P<n>two|three|four|2|3|4|half) (?:of )?(?:the|my|those|these|our|"
+                     r"your)\s+$", t[:g.start])
+    said = some.group("n") if some else ""
+    if said in ("two", "three", "four", "2", "3", "4") and not re.search(r"\bof\s+\w+\s+$",
+                                                                  t[:g.start]):
+        said = ""  # 'the two magazines' names them all
+    n = len(g.objects) // 2 if said == "half" else _COUNTS.get(said, 0)
+    if 1 < n < len(g.objects):  # 'two of the magazines': that many, the top ones
+        return Group(some.start(), g.end, sorted(g.objects, key=natural_key)[-n:],
+                     t[some.start():g.end])
     on_top = re.match(r"\s+(?:on|at|from) (?:the )?(?:very )?top of (?:the|that|this|my|our) "
                       r"(?:pile|stack|heap)\b", t[g.end:])
     if on_top and not g.text.endswith("s"):
@@ -628,8 +676,8 @@ def _rest_of_a_pile(t: str, groups: list[Group]) -> list[Group]:
     out = list(groups)
     for m in re.finditer(r"\bthe rest(?: of (?:the|that|this|my|our) (?:pile|stack|heap)| of "
                          r"them)?\b", t):
-        one = next((g for g in reversed(out) if g.end <= m.start() and len(g.objects) == 1
-                    and re.search(r"\bone of\b|\btop of\b", g.text)), None)
+        one = next((g for g in reversed(out) if g.end <= m.start() and re.search(
+            r"\bone of\b|\btop of\b|^(?:two|three|four|2|3|4) of\b|^half\b", g.text)), None)
         if one is None:
             continue
         pile = [n for g in out for n in g.objects if _kind_of(n) == _kind_of(one.objects[0])]
@@ -659,8 +707,10 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
                          r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
                          r"settings|(?:the )?whole lot|the lot|(?:my|our|the) (?:whole |full |"
                          r"entire |complete )?(?:place setting|setting|place|things|stuff|"
-                         r"lot)(?= (?:go|goes|to|at|on|in|down|up|over|moved?|shifted|should|can|"
-                         r"could|please)\b))\b", t):
+                         r"lot)(?= (?:(?:go|goes|to|at|on|in|down|up|over|moved?|shifted|should|"
+                         r"can|could|please|about|around|roughly|some|just|a good|needs?|has|"
+                         r"have|wants?|must|will|stays?|remains?)\b|\d)))\b",
+                         t):
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), _the_lot(t, m, mentions, everything),
                                   m.group(0)))
@@ -681,6 +731,13 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             continue
         own = _spatial_after(t, g.end) or ("," in sep and merged and _target_of(
             t, merged[-1].start) and _subject_run(t, mentions, i))
+        if merged and re.fullmatch(r"\s*to\s+(?:" + _DET + r"\s+)*", sep) and re.search(
+                r"\b(?:halfway|half way|half-way|midway|mid-way) from\s+(?:" + _DET + r"\s+)*$",
+                t[:merged[-1].start]):  # 'half way from the tray to the pile': the two ends
+            last = merged[-1]
+            merged[-1] = Group(last.start, g.end, last.objects + [
+                n for n in g.objects if n not in last.objects], t[last.start:g.end])
+            continue
         if merged and re.fullmatch(_LIST_SEP, sep) and not (
                 own and ("," in sep or _target_of(t, merged[-1].start))):
             # (not 'keys on the tray, plant in the middle' nor 'the vase on the tray and the
@@ -710,6 +767,12 @@ def _the_lot(t: str, m: re.Match, mentions: list[Group], everything: list[str]) 
     """What 'the whole lot' names: the several things just named, in this sentence or the
     one before ('shove the vase and both candles back ... push the whole lot back'), else
     everything."""
+    if m.group(0) == "all of it":  # 'place the laptop so ... all of it on the left': the one
+        sentence = max((e.end() for e in re.finditer(r"[.!?;]", t[:m.start()])), default=0)
+        named = [g for g in mentions if sentence <= g.start and g.end <= m.start()
+                 and len(g.objects) < len(everything)]  # thing said before it in the sentence
+        return list(named[-1].objects) if named and len(named[-1].objects) == 1 else list(
+            everything)
     if not re.fullmatch(r"(?:the )?(?:whole )?(?:lot|thing|group|set|bunch|row|line|stack|pile)",
                         m.group(0)):
         return list(everything)
@@ -735,7 +798,9 @@ def _same_head(groups: list[Group]) -> list[Group]:
         head = re.search(r"([a-z]+)\s*$", g.text)
         said = next((h for h in reversed(out) if head and h.text.strip() != g.text.strip()
                      and re.search(r"\b[a-z]+\s+" + re.escape(head.group(1)) + r"\s*$", h.text)
-                     and set(h.objects) < set(g.objects)), None) if head else None
+                     and not re.match(r"(?:one|either|any) of\b", h.text)  # ('one of the
+                     and set(h.objects) < set(g.objects)), None) if head else None  # candles':
+        # one taken of them, not what the kind word said again stands for)
         if said is not None and re.fullmatch(r"\s*(?:(?:each|all|both|every one) of )?(?:the |"
                                              r"those |these |all the )?[a-z]+\s*", g.text):
             g = Group(g.start, g.end, list(said.objects), g.text)
@@ -905,13 +970,13 @@ _PRONOUN = (r"\btheir (?:middles|centres|centers|midpoints|mid-points)\b|"
             r"\b(?:all (?:three|four|five|3|4|5)(?! of\b)|(?:all|the) (?:three|four|five|3|4|5) "
             r"of them|it(?!')|it(?='s (?:(?:just|right|almost|nearly|hard|flush|snug|tight|"
             r"pressed|pushed) )?(?:up )?(?:touching|next to|beside|behind|in front of|up against|"
-            r"against|on top of)\b)|them|they|those|"
-            r"these|(?:the|that|this) (?:pile|stack|heap|row|line)"
+            r"against|on top of)\b)|them|they|(?:those|these)(?: two| three| 2| 3)?|"
+            r"(?:the|that|this) (?:pile|stack|heap|row|line)"
             r"(?!\s+of\b)|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
             r"on|at|should|can|could|will|of them|need|stay)\b)|(?:the )?other ones?|the other"
             r"(?=\s*(?:[,.;:!?]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|"
-            r"behind)\b))\b"
+            r"behind)\b)|(?:the )?other (?:two|three|2|3)(?: of them)?)\b"
             r"(?! (?:of|is|are)\b)|(?:^|(?<=[.;!?,]))\s*\bone\b(?= (?:goes|go|is|on|in|at|to|"
             r"next|by|should|can|will|stays?|sits?)\b)(?! (?:at|on|in|to) (?:each|either|both|"
             r"the other|every)\b)")
@@ -964,6 +1029,11 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         # ('a dessert spoon in with the cutlery': the spoon is spoken of; 'the brush sticks
         # out toward the mirror ... turn *it*': the brush)
         subjects = [g for g in before if g not in targets]
+        refused = [g for g in subjects if re.search(r"\b(?:not|nor|never)\s+(?:on\s+)?(?:" + _DET
+                                                    + r"\s+)*$", t[:g.start])]
+        if len(refused) < len(subjects):  # 'not on anything, not the laptop, not the
+            subjects = [g for g in subjects if g not in refused]  # keyboard. put *it* ...':
+            # the thing spoken of, not the things it was kept off
         if _target_of(t, at) or re.search(r"\b(?:from|of|off|than|to|by|near|beside|"
                                     r"with)\s+$", t[:at]):
             framed = [g for g in targets if _frame(t, g)]
@@ -986,13 +1056,15 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             # one group said as one ('the perfume line ... bring it forward')
             pool = [g for g in pool if len(g.objects) == 1 or g.text.endswith(GROUP_NOUNS)] or [
                 g for g in before if len(g.objects) == 1] or pool
-        if re.fullmatch(r"\s*(?:them|they|those|these|(?:the|that|this) (?:pile|stack|heap|row|"
-                        r"line)|their \S+)",
+        if re.fullmatch(r"\s*(?:them|they|(?:those|these)(?: two| three| 2| 3)?|(?:the|that|"
+                        r"this) (?:pile|stack|heap|row|line)|their \S+)",
                         said):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
             pool = [g for g in pool if len(g.objects) > 1] or [
-                g for g in before if len(g.objects) > 1] or pool
+                g for g in before if len(g.objects) > 1] or [
+                g for g in pool if re.search(r"[a-z]s$", g.text)] or pool  # ('the keys off
+            # the tray ... chuck *them* in the corner': the thing said in the plural)
         counted = re.search(r"\b(three|four|five|3|4|5)\b", said)
         if counted:  # 'the serum, cleanser and moisturiser ... *all three* at the front'
             n = {"three": 3, "four": 4, "five": 5}.get(counted.group(1)) or int(counted.group(1))
@@ -1023,6 +1095,10 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
                 continue
             names = names[:1]
         elif "other" in said:
+            if re.search(r"\b(?:two|three|2|3)\b", said):  # 'the other two': the rest of a
+                counted = [g for g in pool if 1 < len(g.objects) < len(  # kind said in part
+                    [n for n in everything if _kind_of(n) == _kind_of(g.objects[0])])]
+                last = counted[-1] if counted else last
             named = {n for g in before[:-1] for n in g.objects} if len(before) > 1 else set()
             kinds = {_kind_of(n) for n in last.objects}
             rest = [n for n in everything if _kind_of(n) in kinds and n not in last.objects]
@@ -1392,6 +1468,17 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     _other_ends(out)
     out += _lying_along(out)
     _touching_it(t, out)
+    out += _stays_said(t, groups, out, everything)
+    out = [w for w in out if not (w.kind == "flank" and len(w.objects) == 1 and re.search(
+        r"\beither side\b(?! of)", w.text))]  # ('the laptop can go either side': no side
+    # asked, and one thing flanks nothing)
+    out = _past_a_thing(t, out)
+    out += _their_sides_on_an_edge(t, groups, out, everything)
+    out = _sides_level_on_an_edge(t, out)
+    _moved_until_an_edge(t, out)
+    out = _against_its_edge(t, out)
+    _same_gap_each_side(t, out)
+    _wholly(t, out)
     _snug_on_its_side(t, out)
     _part_of_the_holder(t, out)
     return _that_end(_one_and_the_other(out))
@@ -1440,19 +1527,292 @@ def _part_of_the_holder(t: str, wishes: list[Wish]) -> None:
 
 def _touching_it(t: str, wishes: list[Wish]) -> None:
     """'snug against the left end of the mirror, touching it': touching said of the thing a
-    wish just placed against is that wish, snug (its words joined to it)."""
+    wish just placed against is that wish, snug (its words joined to it); said of an edge
+    ('right up to her edge of the table, touching it'), the edge flush."""
     for w in wishes:
-        if w.kind not in ("next", "left", "right", "front", "behind") or not w.targets or \
-                w.negated:
+        edge = w.kind == "edge"  # 'right down to the edge so it's touching it': flush
+        if w.negated or (not edge and (w.kind not in ("next", "left", "right", "front",
+                                                      "behind") or not w.targets)):
             continue
-        m = re.match(r"\s*,?\s*(?:and |so )?(?:(?:it's|it is|they're|they are) )?(?:just |"
-                     r"actually |properly )?touching (?:it|them|each other|one another)\b",
-                     t[w.span[1]:])
-        if m and not any(v.span[0] < w.span[1] + m.end() and v.span[0] >= w.span[1]
+        at = w.span[1] + re.match(r"(?: of the (?:\w+ )?(?:table|desk))?" if edge else "",
+                                  t[w.span[1]:]).end()
+        m = re.match(r"\s*,?\s*(?:and |so (?:that )?)?(?:(?:it's|its|it is|they're|they are) )?"
+                     r"(?:just |actually |properly )?touching (?:it|them|each other|one another)"
+                     r"\b", t[at:])
+        if m and not any(v.span[0] < at + m.end() and v.span[0] >= w.span[1]
                          for v in wishes if v is not w):
-            w.detail["snug"] = "yes"
-            w.span = (w.span[0], w.span[1] + m.end())
+            w.detail["flush" if edge else "snug"] = "yes"
+            w.span = (w.span[0], at + m.end())
             w.text = t[w.span[0]:w.span[1]].strip()
+
+
+#: A move said to go on until the thing touches an edge: 'until it meets his edge of the
+#: table', 'till its touching my side's edge of the desk', 'till it hits the back edge'.
+_UNTIL_AN_EDGE = (r"[\s,]*(?:until|till|til|'til|so that|so) (?:it'?s touching |it'?s (?:right )?"
+                  r"(?:up )?against |(?:it|they) (?:meets?|reach(?:es)?|touch(?:es)?|hits?|is "
+                  r"touching|'s touching|s touching|are touching|'re touching|comes? (?:right )?"
+                  r"up against|is (?:right )?(?:up )?against|'s (?:right )?(?:up )?against) )(?:"
+                  r"(?:the|my|our)|(?P<whose>his|her|their|your))?\s*(?:(?:side's|own|end's) )?"
+                  r"(?:(?P<e>front|back|near|far|left|right)(?:[ -]hand)? )?edge(?: of the "
+                  r"(?:\w+ )?(?:table|desk))?\b")
+#: The edge a move's way comes to (``shift``'s ``dir``), as an ``edge`` wish names it.
+_WAY_EDGE = {"forward": "near", "closer": "near", "away": "far", "left": "left",
+             "right": "right"}
+
+
+def _moved_until_an_edge(t: str, wishes: list[Wish]) -> None:
+    """'slide it forward until it meets his edge of the table': a move that goes on until
+    the thing touches an edge ends at that edge, touching it (an ``edge`` wish, flush; the
+    edge the way comes to when none is named; a person's own edge from their seat)."""
+    for w in wishes:
+        if w.kind != "shift" or w.negated or w.detail.get("dir") not in _WAY_EDGE:
+            continue
+        m = re.match(_UNTIL_AN_EDGE, t[w.span[1]:])
+        if m is None:
+            continue
+        edge = m.group("e") or _WAY_EDGE[w.detail["dir"]]
+        if m.group("whose") and not m.group("e"):
+            w.people = ["other"]
+            edge = None  # their own edge: the near one as they sit
+        w.kind, w.detail = "edge", {"flush": "yes", **({"edge": edge} if edge else {})}
+        w.span = (w.span[0], w.span[1] + m.end())
+        w.text = t[w.span[0]:w.span[1]].strip()
+
+
+#: A side of the things just named said on a table edge: 'their front edges sit right on the
+#: front edge of the desk', 'their front ends all on the front edge of table'.
+_THEIR_SIDES_ON = (r"\b(?:their|its) (?P<part>front|back|left|right|near|far)(?:[ -]hand)? "
+                   r"(?:edges?|sides?|ends?|faces?)\s+(?:(?:all|both|each)\s+)?(?:(?:sit|sits|are|"
+                   r"is|rest|rests|go|goes|lie|lies|should (?:be|sit|go)|must be|need to be|"
+                   r"sitting|resting)\s+)?(?:(?:right|just|exactly|flush|hard|all)\s+)?(?:on|at|"
+                   r"against|touching|along|to|flush with) (?:the (?:\w+ )?(?:table|desk)'s |the )?"
+                   r"(?:very )?(?P<edge>front|back|left|right|near|far)(?:[ -]hand)? edge(?: of "
+                   r"(?:the )?(?:\w+ )?(?:table|desk))?\b")
+
+
+def _their_sides_on_an_edge(t: str, groups: list[Group], wishes: list[Wish],
+                            everything: list[str]) -> list[Wish]:
+    """'Could keyboard and mouse come forward so that their front edges sit right on the
+    front edge of the desk': the things named last before it, each on that edge, touching
+    it (an ``edge`` wish, flush), where no wish says so already."""
+    out = []
+    for m in re.finditer(_THEIR_SIDES_ON, t):
+        named = [g for g in groups if g.end <= m.start() and g.objects != everything]
+        if not named or any(w.kind == "edge" and w.span[0] <= m.start() < w.span[1]
+                            for w in wishes):
+            continue
+        out.append(Wish("edge", list(named[-1].objects), m.group(0), m.span(),
+                        detail={"edge": m.group("edge"), "flush": "yes"}))
+    return out
+
+
+#: Things said level with one another, alone after the place that makes them so.
+_LEVEL_ALONE = (r"[\s,;]*(?:(?:please|pls)[\s,;]*)?(?:and\s+)?(?:all\s+)?(?:level with (?:each "
+                r"other|one another)|in (?:one|a) (?:even |straight |neat |single )?(?:line|row)|"
+                r"lined up|even with (?:each other|one another)|flush with (?:each other|one "
+                r"another))")
+
+
+def _sides_level_on_an_edge(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'with their fronts right on the front edge, level with each other': the sides said
+    on one edge are level by it; 'level' there is of the sides, not of the centres (a row at
+    one depth that things of different depths could not keep with their fronts on the
+    edge), so it joins the edge wish."""
+    out = list(wishes)
+    for w in wishes:
+        if w.kind != "edge" or not re.search(r"\b(?:its|their) (?:front|back|left|right|"
+                                             r"near|far)", w.text):
+            continue
+        level = next((v for v in out if v.kind == "row" and set(v.objects) == set(w.objects)
+                      and 0 <= v.span[0] - w.span[1] <= 12 and re.search(
+                          r"\b(?:level|even|line|lined|flush)\b", v.text)), None)
+        if level is not None:
+            out.remove(level)
+            w.span = (w.span[0], level.span[1])
+            w.text = t[w.span[0]:w.span[1]].strip()
+            continue
+        said = re.match(_LEVEL_ALONE, t[w.span[1]:])
+        if said:
+            w.span = (w.span[0], w.span[1] + said.end())
+            w.text = t[w.span[0]:w.span[1]].strip()
+    return out
+
+
+#: Where a thing is, said as where it stays: 'where it is (now)', 'as they are', 'in its corner'.
+_WHERE_IT_IS = (r"(?:(?:just|exactly|right)\s+)?(?:(?:where|as|how) (?:it|they|she|he) (?:is|are|"
+                r"was|were|sits?|stands?|lies?)(?:\s+now)?|put|(?:(?:stacked|piled) )?(?:in|at) "
+                r"(?:its|their) (?:usual |own |same |old )?(?:corner|spot|place|end|home))")
+#: A thing said to stay after it is named: 'the rest stays stacked in its corner', 'hers stays
+#: where it is', 'my glass no change', 'my sister's place stays exactly as it is'.
+_STAYS_AFTER = (r"\s*,?\s*(?:can |should |will |must |has to |is to |needs to )?(?:(?:stays?|"
+                r"remains?|staying|(?:is|are|be) (?:left|kept)) (?:" + _WHERE_IT_IS + r")|(?:"
+                r"stays?|remains?)(?=\s*(?:[,.;!?]|$))|no change|unchanged|untouched|as (?:it|"
+                r"they) (?:is|are))\b")
+#: A thing left where it is by a verb said before it: 'leave everything else exactly where it
+#: is', 'keep the keys where they are'.
+_LEFT_BEFORE = r"\b(?:leave|keep|let)\s+(?:" + _DET + r"\s+)*$"
+
+
+def _stays_said(t: str, groups: list[Group], wishes: list[Wish], everything: list[str]
+                ) -> list[Wish]:
+    """'The rest stays stacked in its corner', 'leave everything else exactly where it is':
+    things said to stay are kept where the family puts them (a ``stay`` wish, judged and
+    pulled); 'everything else' is all that no other wish moves."""
+    moved = {o for w in wishes if not w.negated for o in w.objects}
+    out = []
+    for g in groups:
+        after = re.match(_STAYS_AFTER, t[g.end:])
+        before = re.search(_LEFT_BEFORE, t[:g.start]) if after is None else None
+        where = re.match(r"\s+" + _WHERE_IT_IS + r"\b", t[g.end:]) if before else None
+        if after is None and where is None:
+            continue
+        objects, rest = list(g.objects), set(g.objects) == set(everything)
+        if rest:  # 'everything else': all no other wish moves (``understanding`` takes off
+            objects = [n for n in everything if n not in moved]  # what a measure moves)
+        if not objects:
+            continue
+        start = before.start() if before else g.start
+        stop = g.end + (after or where).end()
+        out.append(Wish("stay", objects, t[start:stop].strip(), (start, stop),
+                        detail={"rest": "yes"} if rest else {}))
+    for m in re.finditer(r"\b(?:hers|his|theirs|(?:my|our|the) (?P<who>[a-z]+)'s (?:place|"
+                         r"setting|things|stuff|side|place setting))(?=" + _STAYS_AFTER + r")",
+                         t):  # 'hers stays where it is', 'my sister's place stays as it is'
+        stop = m.end() + re.match(_STAYS_AFTER, t[m.end():]).end()
+        child = re.fullmatch(r"kid|child|son|daughter|baby|toddler|boy|girl", m.group("who") or "")
+        out.append(Wish("stay", [n for n in everything if n not in moved], t[m.start():stop],
+                        (m.start(), stop), people=["child" if child else "other"],
+                        detail={"theirs": "yes", "rest": "yes"}))
+    return out
+
+
+def _past_a_thing(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'chuck the napkin out past the glass on the right': beyond a thing is beside it on the
+    side said after it (``left``/``right`` of it; the half the side words made alone goes);
+    with no side said, beyond it as the speaker looks (``behind``)."""
+    out = list(wishes)
+    for w in wishes:
+        if w.kind != "past_thing":
+            continue
+        side = re.match(r"\s*,?\s*(?:on|to|towards?|over on) (?:the|my|your|his|her|its) "
+                        r"(?P<s>left|right)(?:[ -]hand)?(?: side)?\b", t[w.span[1]:])
+        w.kind = side.group("s") if side else "behind"
+        if side:
+            said = (w.span[1], w.span[1] + side.end())
+            out = [v for v in out if v is w or not (v.kind == "half" and (
+                said[0] <= v.span[1] <= said[1] + 1))]
+            w.span = (w.span[0], said[1])
+            w.text = t[w.span[0]:w.span[1]].strip()
+    return out
+
+
+#: An edge said as touched after an end was named: ', up against the edge', 'so it's touching
+#: the edge', 'flush with that edge'.
+_AGAINST_THE_EDGE = (r"[\s,;-]*(?:and |so (?:that )?(?:it's |it is |its )?)?(?:(?:right|hard|"
+                     r"flush|pushed|shoved|snug|tight|butted) )?(?:up )?(?:against|touching|flush "
+                     r"(?:with|to|against)|right to) (?:the|that|its) (?:very )?edge\b")
+
+
+def _against_its_edge(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'go right at that end, up against the edge': an end of the table said, then its edge
+    touched, is that edge, flush (an ``edge`` wish); the words join it, and an edge wish
+    they made alone on the same things (no edge named: the near one) is that one."""
+    out = list(wishes)
+    for w in wishes:
+        side = w.detail.get("side")
+        if w.kind != "end" or w.negated or side not in ("left", "right"):
+            continue
+        m = re.match(_AGAINST_THE_EDGE, t[w.span[1]:])
+        if m is None:
+            continue
+        stop = w.span[1] + m.end()
+        inside = [v for v in out if v is not w and (w.span[1] <= v.span[0] < stop or (
+            v.kind == "edge" and w.span[1] < v.span[1] <= stop))]
+        if any(v.kind != "edge" or v.detail.get("edge") or v.objects != w.objects
+               for v in inside):
+            continue
+        out = [v for v in out if v not in inside]
+        w.kind, w.detail = "edge", {"edge": side, "flush": "yes"}
+        w.span = (w.span[0], max([stop, *(v.span[1] for v in inside)]))
+        w.text = t[w.span[0]:w.span[1]].strip()
+    return out
+
+
+#: Gaps said equal after a place between two things: 'with the same gap in front of it as
+#: behind it', 'as much room on its left as on its right', 'an equal space to each'.
+_SAME_GAP = (r"[\s,;.?!-]*(?:(?:yeah|yes|ok|okay|please|pls|mate|thanks)[\s,;.?!-]+)?(?:with |and "
+             r"|so (?:that )?(?:there's |there is )?|leaving )?(?:the same|an "
+             r"equal|equal|as much|the same amount of|just as much|same)\s+(?:gap|space|room|"
+             r"distance|"
+             r"clearance)s?\s+(?:(?:in front of|behind|on|to|before|after|at|either side of|on "
+             r"either side of)\s+(?:its \w+|it\b|each|both|either(?: side)?|the \w+)\s*)?(?:as\s+"
+             r"(?:behind|in front of|on|to|before|after|at)\s+(?:its \w+|it\b|the \w+)|to each|"
+             r"to both(?: of them)?|from both(?: of them)?|"
+             r"on (?:each|both|either) side|either side)?")
+
+
+def _same_gap_each_side(t: str, wishes: list[Wish]) -> None:
+    """'halfway between the keyboard and the monitor, with the same gap in front of it as
+    behind it': a place between two things said with equal gaps to them is halfway between
+    them (``detail['halfway']``, judged by ``wishes._between``); the words join the wish."""
+    for w in wishes:
+        if w.kind != "between" or w.negated or len(w.targets) < 2:
+            continue
+        m = re.match(_SAME_GAP, t[w.span[1]:])
+        if m is None or not re.search(r"\b(?:gap|space|room|distance|clearance)", m.group(0)):
+            continue
+        w.detail["halfway"] = "yes"
+        w.span = (w.span[0], w.span[1] + m.end())
+        w.text = t[w.span[0]:w.span[1]].strip()
+
+
+#: Verbs of moving a thing a way: 'slide the mug right a bit', 'move the monitor left'.
+_MOVE_VERB = (r"\b(?:shift|shifts|shifted|move|moves|moved|slide|slides|slid|nudge|nudges|nudged|"
+              r"scoot|scoots|scooted|budge|shuffle|shuffled|inch|push|pushed|shove|shoved|bump|"
+              r"bumped)\b")
+#: Nothing of a thing over the middle line: 'none of it is past the middle of the desk', 'no
+#: part of it over the centre line'.
+_NONE_PAST = (r"\b(?:none|no part|no bit|not any|nothing|not one bit|no piece) of (?:it|them|the "
+              r"[a-z]+(?: [a-z]+)?) (?:is |are |goes |sticks out |pokes out |reaches |hangs |"
+              r"crosses |should be |must be |will be |ends up )?(?:(?:past|beyond|over|across|"
+              r"(?:on|to) the other side of) the (?:middle|centre|center|midline|mid-line|"
+              r"halfway (?:line|mark|point))(?: line| point)?(?: of the (?:\w+ )?(?:table|desk))?"
+              r"|(?:forward|in front|ahead|behind|back|left|right) of (?:halfway|the (?:middle|"
+              r"centre|center)(?: line)?))")
+#: A thing's whole footprint said on one side of the middle line: 'so that whole of it is
+#: standing on left side of centre line', 'all of it to the right of the centre'.
+_WHOLE_ON_A_SIDE = (r"\b(?:the )?(?:whole|all) of (?:it|them) (?:is |are )?(?:[a-z]+ )?(?:on|to|"
+                    r"at) (?:the )?(?P<side>left|right|front|back)(?:[ -]hand)?(?: side| half)? of "
+                    r"(?:the )?(?:centre|center|middle|mid)(?: ?line| point)?\b")
+#: A half said of all of a thing: 'entirely in the left half', 'completely on the right side'.
+_WHOLLY = (r"\b(?:entirely|wholly|completely|fully|totally|all of (?:it|them)|every bit of "
+           r"(?:it|them)|the whole (?:of it|of them|thing))\b")
+
+
+def _wholly(t: str, wishes: list[Wish]) -> None:
+    """'shift left until none of it is past the middle', 'entirely in the left half': a half
+    (or a move to one side) said of the whole footprint is that half, wholly
+    (``detail['wholly']``, judged by ``wishes._half``); the words join the wish."""
+    for w in wishes:
+        if w.kind == "half" and w.detail.get("half") in ("left", "right", "front", "back") and \
+                not w.negated and re.search(_WHOLLY, w.text):
+            w.detail["wholly"] = "yes"
+    for m in [*re.finditer(_NONE_PAST, t), *re.finditer(_WHOLE_ON_A_SIDE, t)]:
+        sentence = max(t.rfind(c, 0, m.start()) for c in ".!?") + 1
+        stop = min((i for i in (t.find(c, m.end()) for c in ".!?") if i >= 0), default=len(t))
+        side = m.groupdict().get("side")
+        said = [w for w in wishes if sentence <= w.span[0] < stop and not w.negated and (
+            (w.kind == "shift" and w.detail.get("dir") in ("left", "right")) or (
+                w.kind == "half" and w.detail.get("half") in ("left", "right", "front", "back")))
+            and (side is None or side in (w.detail.get("dir"), w.detail.get("half")))]
+        if not said:
+            continue
+        w = min(said, key=lambda v: abs(v.span[0] - m.start()))  # the nearest said
+        if w.kind == "shift":
+            w.kind, w.detail = "half", {"half": w.detail["dir"]}
+        w.detail["wholly"] = "yes"
+        w.span = (min(w.span[0], m.start()), max(w.span[1], m.end()))
+        w.text = t[w.span[0]:w.span[1]].strip()
 
 
 def _snug_on_its_side(t: str, wishes: list[Wish]) -> None:
@@ -1473,16 +1833,18 @@ def _snug_on_its_side(t: str, wishes: list[Wish]) -> None:
 
 
 def _lying_along(wishes: list[Wish]) -> list[Wish]:
-    """'lying flat against that edge', 'laid along the right-hand edge': a thing by an edge,
-    said as lying along it, is turned so its long side runs with that edge (``turned``),
-    unless a turn is said of it already."""
+    """'lying flat against that edge', 'laid along the right-hand edge', 'lengthwise along the
+    left edge': a thing by an edge, said as lying along it, lies against it (flush), turned
+    so its long side runs with that edge (``turned``), unless a turn is said of it already."""
     out = []
     for w in wishes:
         edge = w.detail.get("edge") if w.kind == "edge" and not w.negated else None
         if edge not in ("front", "back", "near", "far", "left", "right") or not re.search(
-                r"\b(?:lying|lie|lies|laid|lay|laying|sitting|sits|resting|rests)\s+(?:(?:flat|"
-                r"flush|neatly|lengthways|lengthwise)\s+)?(?:along|against)\b", w.text):
+                r"\b(?:(?:lying|lie|lies|laid|lay|laying|sitting|sits|resting|rests)\s+(?:(?:flat|"
+                r"flush|neatly|lengthways|lengthwise)\s+)?(?:along|against)|(?:lengthways|"
+                r"lengthwise|longways|longwise)\s+along)\b", w.text):
             continue
+        w.detail["flush"] = "yes"  # its long side lies along the edge: against it
         if any(v.kind == "turned" and set(v.objects) & set(w.objects) for v in wishes):
             continue
         axis = "depth" if edge in ("left", "right") else "width"
@@ -1674,11 +2036,13 @@ def _pile_named(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
     left of one) is one pile, whatever the family would split off it."""
     out: list[Wish] = []
     for g in groups:
-        if len(g.objects) >= 2 and re.search(r"\b(?!(?:the|that|this|a|one)\b)[a-z]+ (?:stack|pile|"
-                                             r"heap)$", g.text) and not any(
-                w.kind in ("stack", "piles", "apart", "row") and set(g.objects) & set(w.objects)
+        piled = [n for n in g.objects if _kind_of(n) == _kind_of(g.objects[-1])] if \
+            g.objects else []  # ('the tray and the magazine pile': the magazines)
+        if len(piled) >= 2 and re.search(r"\b(?!(?:the|that|this|a|one)\b)[a-z]+ (?:stack|pile|"
+                                         r"heap)$", g.text) and not any(
+                w.kind in ("stack", "piles", "apart", "row") and set(piled) & set(w.objects)
                 for w in (*wishes, *out)):
-            out.append(Wish("stack", list(g.objects), g.text, (g.start, g.end)))
+            out.append(Wish("stack", piled, g.text, (g.start, g.end)))
     return out
 
 
@@ -2863,6 +3227,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
         phrase_end = at + m.end()
         neg = _is_negated(at, negated) or (_is_negated(g.start, negated) and kind != "away")
         detail = {k: v for k, v in m.groupdict().items() if v}
+        if "moved_lr" in detail and not re.search(_MOVE_VERB, t[clause.start:g.start]):
+            continue  # a bare 'left' is a move only after a verb of moving ('slide the mug left')
         if neg and kind in ("left", "right") and _contrasted(t, at, negated):
             detail["contrast"] = "yes"  # 'rather than off to the right of it': judged, not left
         if detail.pop("other", None):
@@ -2875,8 +3241,9 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                 continue
             detail = way
         if kind == "edge" and detail.pop("that", None) and "edge" not in detail:
-            said = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|end)\b",
-                              t[:at])  # 'along the left edge ..., still right against that edge'
+            said = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|end|"
+                              r"side)\b", t[:at])  # 'along the left edge ..., still right
+            # against that edge', 'the couch is up against the far side ... back to that edge'
             if said:
                 detail["edge"] = said[-1]
         if kind == "extreme":
@@ -3033,8 +3400,16 @@ def _target(t: str, clause: Clause, wish: Wish, nxt: Group | None, phrase_end: i
         if not targets and set(nxt.objects) < set(wish.objects):  # 'everything left of the
             wish.objects = [n for n in wish.objects if n not in nxt.objects]  # plate': but it
             targets = list(nxt.objects)
+        if wish.kind == "between" and len(targets) == 2 and re.match(
+                r"\s*(?:and|&)\s+(?:his|hers|theirs|yours)\b", t[nxt.end:clause.end]):
+            # 'between my plate and hers': the two of that kind, one each
+            m = re.match(r"\s*(?:and|&)\s+(?:his|hers|theirs|yours)\b", t[nxt.end:clause.end])
+            wish.targets = targets
+            wish.span = (wish.span[0], nxt.end + m.end())
+            wish.detail["each_theirs"] = "yes"
+            return True
         if wish.kind == "between" and len(targets) < 2:
-            m = re.match(r"\s*(?:and|&)\s+", t[nxt.end:clause.end])
+            m = re.match(r"\s*(?:and|&|to)\s+", t[nxt.end:clause.end])
             other = person_at(t[nxt.end + m.end():clause.end]) if m else None
             if other is None:
                 return False
@@ -3287,7 +3662,9 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         wish.detail.setdefault("far", "at")  # 'at the back of the desk': along the back
     if wish.kind == "shift":  # which way from where it would stand
         said = wish.detail.pop("shift", "")
-        lr, mid = wish.detail.pop("shift_lr", None), wish.detail.pop("shift_mid", None)
+        lr = wish.detail.pop("shift_lr", None) or wish.detail.pop("shift_bare", None) or \
+            wish.detail.pop("moved_lr", None)
+        mid = wish.detail.pop("shift_mid", None)
         wish.detail["dir"] = lr or ("centre" if mid else "closer" if re.search(
             r"closer|nearer|toward", said) else "away" if re.search(r"back|away", said)
             else "forward")
@@ -3304,6 +3681,18 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
         words = ["twelve", "one", "two", "three", "four", "five", "six", "seven", "eight",
                  "nine", "ten", "eleven"]
         wish.detail["hour"] = int(hour) % 12 if hour.isdigit() else words.index(hour)
+    if wish.kind == "between" and (wish.detail.get("halfway") or wish.detail.pop(
+            "halfway_from", None)):  # 'exactly halfway between', 'half way from X to Y'
+        wish.detail["halfway"] = "yes"
+    if wish.kind == "centre" and (wish.detail.get("mid_lr") or wish.detail.get("mid_fb")):
+        wish.detail["only"] = "across" if wish.detail.pop("mid_lr", None) else "depth"
+        wish.detail.pop("mid_fb", None)  # 'in the middle left to right': the middle across
+    if wish.kind == "edge" and wish.detail.get("edge2"):  # 'with their fronts right on the
+        wish.detail["edge"] = wish.detail.pop("edge2")  # front edge': on it, touching
+        wish.detail.pop("part", None)
+        wish.detail["flush"] = "yes"
+    if wish.kind == "edge" and wish.detail.pop("whose", None):  # 'her edge of the table':
+        wish.people = ["other"]  # the edge at that person's seat
     if wish.kind == "their_side":  # 'on my guest's right': that person's right
         whose = wish.detail.pop("whose", None) or wish.detail.pop("pron", "")
         wish.detail["lr"] = wish.detail.pop("lr", None) or wish.detail.pop("lr2", "right")

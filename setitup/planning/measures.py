@@ -38,6 +38,44 @@ _EDGE_BEFORE = (r"\b(?P<e>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|s
 #: Every edge at once: 'from every edge', 'in from all four edges of the desk', 'any side'.
 EVERY_EDGE = (r"(?:every|each|any|all(?: (?:four|4|of the|the))?|the) (?:edges?|sides?|borders?)"
               r"(?: of the (?:\w+ )?(?:table|desk))?")
+#: A way a measure moves a thing: 'about 30cm to the right', '10 cm further left', 'a foot
+#: back', '5 cm closer to me' (not 'to the right of' a thing: that is a place by it).
+_MOVED_WAY = (r"\s*(?:further |farther |more |over )?(?:(?:to|toward|towards) (?:the |my |your )?)?"
+              r"(?P<lr>left|right)(?:wards?)?\b(?!(?:[ -]hand)?(?: side| half| edge| end| corner)?"
+              r" of\b)|\s*(?P<fb>forwards?|backwards?|back|closer(?: to (?:me|us))?|nearer(?: to "
+              r"(?:me|us))?|away(?! from)|towards? (?:me|us))\b(?! of\b)")
+#: A way said before the measure: 'back by about 20 cm', 'left a good 10 cm'.
+_WAY_AHEAD = (r"\b(?:(?P<lr>left|right)(?:wards?)?|(?P<fb>forwards?|backwards?|back|closer|"
+              r"nearer|away))\s+(?:by\s+)?(?:(?:about|around|roughly|some|just|a good|"
+              r"approximately)\s+)?$")
+#: The way each word of ``_MOVED_WAY`` names, as a ``shift`` says it.
+_WAYS = {"forward": "forward", "forwards": "forward", "back": "away", "backward": "away",
+         "backwards": "away", "away": "away", "closer": "closer", "nearer": "closer",
+         "toward": "closer", "towards": "closer"}
+#: Verbs of moving a thing a way, said before its measure.
+_MOVE_VERB = (r"\b(?:shift|shifted|move|moved|slide|slid|nudge|nudged|scoot|scooted|push|pushed|"
+              r"pull|pulled|bring|brought|shove|shoved|budge|inch|edge|bump|drag|dragged|take|"
+              r"set|put)\b")
+#: The table's centre as a point things are kept from: 'the centre of the table', 'that very
+#: center', 'the middle point of the desk'.
+_CENTRE_POINT = (r"(?:the |that |this )?(?:very |exact |dead )?(?:centre|center|middle)(?: point| "
+                 r"spot)?(?: of the (?:\w+ )?(?:table|desk))?\b")
+#: A corner of the table as a point things are kept from: 'the back right corner', 'that
+#: corner' (the one said last before it).
+_CORNER_POINT = (r"(?:the |that |this )(?:(?P<fb>front|back|far|near)[ -]?(?P<lr>left|right)"
+                 r"(?:[ -]hand)? )?corner(?: of the (?:\w+ )?(?:table|desk))?\b")
+
+
+def _corner_said(m: re.Match, before: str) -> tuple[str, str] | None:
+    """The (front/back, left/right) of a ``_CORNER_POINT`` match, or for 'that corner' of
+    the last corner named in ``before``."""
+    if m.group("fb"):
+        return m.group("fb"), m.group("lr")
+    said = re.findall(r"\b(front|back|far|near)[ -]?(left|right)(?:[ -]hand)? corner\b",
+                      before)
+    return said[-1] if said else None
+
+
 #: No other thing within a measure of one: 'nothing closer than about 10 cm', 'nothing within
 #: 5 centimetres of it', 'no one thing nearer than a hand to the plate'.
 _NOTHING_WITHIN = (r"\b(?:nothing|no(?:thing)? (?:else|other things?|objects?|clutter))\s+"
@@ -159,8 +197,8 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
         subject = [g for g in inside if g.end <= start]
         refs = [g for g in inside if g.start >= end]
         edge = re.search(r"^[\w\s']*?\b(?:from|of|off|to|by)\s+" + _EDGE, after)
-        every = re.match(r"(?:\s+(?:in|away|back|clear))?\s+(?:from|of|off)\s+" + EVERY_EDGE,
-                         after)
+        every = re.match(r"(?:\s+(?:in|inside|inwards?|away|back|clear))?\s+(?:from|of|off)\s+"
+                         + EVERY_EDGE, after)
         room = re.search(_NOTHING_WITHIN, before)
         # '3 fingers of space all round'
         around = re.match(r"\s+of\s+(?:free\s+|clear\s+|empty\s+|bare\s+|open\s+)?(?:space|room|"
@@ -185,10 +223,26 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                      and (g.objects != everything or not _ALL_WORD.fullmatch(g.text))]
             objects = list(named[-1].objects) if named else []
         stop = end
+        way = re.match(_MOVED_WAY, after)
+        ahead = re.search(_WAY_AHEAD, t[clause.start:start]) if not way else None
+        if (way or ahead) and objects and re.search(_MOVE_VERB, t[_sentence_start(
+                t, clause.start):start]):
+            # 'slide my whole setting about 30cm to the right', 'shift the vase back by about
+            # 20 cm': moved that far that way
+            first = subject[0].start if subject else start
+            stop = end + way.end() if way else end
+            way = way or ahead
+            said = way.group("lr") or way.group("fb")
+            out.append(Wish("shift", list(objects), t[first:stop].strip(), (first, stop),
+                            detail={**detail, "dir": said if said in ("left", "right") else
+                                    _WAYS.get(said.split()[0], "forward")}))
+            continue
         offset = _offset(t, end, clause, refs, objects, detail)
         if offset is not None:  # 'about 25 centimeters left of center', '4 inches left of
             out.append(offset)  # the screen's centre'
             continue
+        if room and every and not subject:  # 'nothing within 10 cm of any edge': everything
+            objects, start = list(everything), clause.start + room.start()  # clear of them
         if every and objects:  # 'at least a foot in from every edge': clear of all four
             first = subject[0].start if subject else start
             stop = end + every.end()
@@ -268,14 +322,33 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             out.append(Wish("distance", objects, t[first:stop].strip(), (first, stop),
                             targets=targets, detail=detail))
             continue
-        person = re.match(r"\s*(?:away\s+)?(?:from|of|to)\s+(?P<who>me|us|my (?:chair|seat|place|"
-                          r"spot)|where (?:i|we) (?:sit|am sitting|'m sitting|are sitting|"
-                          r"'re sitting|sit down))\b", after)
+        person = re.match(r"\s*(?:(?:away|clear|well clear|back)\s+)?(?:from|of|to)\s+(?P<who>me|"
+                          r"us|my (?:chair|seat|place|spot|stool)|where (?:i|we)(?: sit| am "
+                          r"sitting|'m sitting| are sitting|'re sitting| sit down| am| usually "
+                          r"sit|'m sat| am sat))\b", after)
         if person and objects:  # 'within about 50cm of me': the centre's distance from my seat
             stop = end + person.end()
             first = subject[0].start if subject else start
             out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
                             people=["speaker"], detail={**detail, "person": True}))
+            continue
+        centre = re.match(r"\s*(?:(?:away|clear|back)\s+)?(?:from|of|off)\s+" + _CENTRE_POINT,
+                          after)
+        if centre and objects and "at_most" not in detail:  # 'a foot or more clear of the
+            stop = end + centre.end()  # very centre': each footprint that far from the point
+            first = subject[0].start if subject else start
+            out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
+                            detail={**detail, "point": "centre"}))
+            continue
+        corner = re.match(r"\s*(?:(?:away|clear|back)\s+)?(?:from|of|off)\s+" + _CORNER_POINT,
+                          after)
+        said = _corner_said(corner, t[:end]) if corner else None
+        if said and objects and "at_most" not in detail:  # 'at least 30 cm from that
+            stop = end + corner.end()  # corner': each footprint that far from its point
+            first = subject[0].start if subject else start
+            out.append(Wish("distance", list(objects), t[first:stop].strip(), (first, stop),
+                            detail={**detail, "point": "corner", "fb": said[0],
+                                    "lr": said[1]}))
             continue
         if edge and edge_said(edge, t[:end]):
             detail["edge"] = edge_said(edge, t[:end])
@@ -570,9 +643,10 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
             # whole edge
             whole = "length" if at in ("front", "back") else "depth"
         elif re.search(r"\b(?:strip|band|lane|runner)\b", area.group(0)) and one:
-            runs = re.search(r"\b(?P<d>front to back|back to front)\b|\b(?P<l>end to end|left to "
-                             r"right|side to side|along the (?:centre|center|middle)|down the "
-                             r"(?:middle|centre|center))\b", text)
+            runs = re.search(r"\b(?P<d>front to back|back to front|(?:straight )?up the (?:middle|"
+                             r"centre|center))\b|\b(?P<l>end to end|left to right|side to side|"
+                             r"along the (?:centre|center|middle)|down the (?:middle|centre|"
+                             r"center))\b", text)
             if runs is not None:  # a band across the middle: the size said is its width
                 at, whole = "centre", "depth" if runs.group("d") else "length"
                 size = width if width is not None else depth
@@ -601,6 +675,13 @@ def read_patch(t: str, everything: list[str], groups: list | None = None) -> lis
         kept_out = re.search(r"\b(?:keep|keeping|leave|move|put|get)\s+(?P<what>.+?)\s+out of\s+"
                              r"(?:an? |the |this |that )?(?:\w+\s+){0,2}$", text[:area.start()])
         objects = list(everything)
+        ends = re.search(r"\bfrom (?:the |my )?(?P<a>[a-z]+(?: [a-z]+)?) to (?:the |my )?"
+                         r"(?P<b>[a-z]+(?: [a-z]+)?)\b", text[area.start():stop])
+        if ends is not None and groups:  # 'a strip up the middle from keyboard to monitor':
+            a = base + area.start() + ends.start("a")  # the two it runs between are its ends,
+            named = [n for g in groups if a <= g.start < base + area.start() + ends.end("b")
+                     for n in g.objects]  # not in it
+            objects = [n for n in objects if n not in named] if len(named) >= 2 else objects
         if kept_out is not None and groups:  # 'keep the moisturiser, cleanser and serum out of
             # a strip ...': those things only
             a, b = base + kept_out.start("what"), base + kept_out.end("what")

@@ -153,6 +153,10 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         side = wish.detail.get("side")
         return [_beside(x, b[0], side if side in ("left", "right") else "right", seat)
                 for x in a if x != b[0]]
+    if kind == "stay":  # 'the rest stays where it is': the family's place, judged and pulled
+        return []  # from where the first grounding put it
+    if kind == "edge" and people:  # 'her edge of the table': seen from her seat
+        return _regions(wish, a, people[0][0], seats)
     return _regions(wish, a, seat, seats)
 
 
@@ -498,7 +502,7 @@ def _row(objs: list[str], kind: str, seat: Seat) -> list[GroundRelation]:
 #: ``relax.resolve_contradictions``; for a row, the defaults relating its objects to others
 #: are replaced, see ``among``).
 _KEEPS_DEFAULTS = {"not_on", "away", "apart", "clear_centre", "clear_edges", "swap", "shift",
-                   "beyond", "turned"}
+                   "beyond", "turned", "stay"}
 ARRANGES_GROUP = {"sorted", "sorted_descending", "row", "together", "sequence", "piles"}
 _KEEPS_DEFAULTS |= ARRANGES_GROUP
 

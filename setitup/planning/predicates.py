@@ -72,7 +72,8 @@ def of_wish(wish: Wish, seat: Seat, places: dict[str, list[tuple[Seat, str | Non
         kind, frame, targets = detail.get("lr", "right"), people[0], anchors[:1]
         people = []
     if kind == "edge" or (kind == "midway" and detail.get("edge")):
-        detail["table_edge"] = _table_edge(wish, seat)
+        detail["table_edge"] = _table_edge(wish, people[0] if kind == "edge" and people
+                                           else seat)  # 'her edge': from her seat
     if kind == "aside" and not people:
         people = [s for s, _o in places.get("all", [])] or [seat]
     if kind == "sets":

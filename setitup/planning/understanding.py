@@ -947,6 +947,14 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"], everything)
             if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
     wishes += gaps
+    moved = [w for w in wishes if w.kind == "shift" and w.detail.get("metres")]
+    wishes = [w for w in wishes if not (w.kind == "shift" and not w.detail.get("metres") and any(
+        m.objects == w.objects and m.detail.get("dir") == w.detail.get("dir") for m in moved))]
+    # ('move the lamp left by 10 cm': one move, by the measure said)
+    for w in wishes:  # 'shift the vase back by about 20 cm ... leave everything else where
+        if w.kind == "stay" and w.detail.pop("rest", None):  # it is': all but what moves
+            gone = {o for v in wishes if v.kind != "stay" and not v.negated for o in v.objects}
+            w.objects = [o for o in w.objects if o not in gone] or w.objects
     # '30 cm back from the middle of my plate': a measure from that middle, not the table's
     # middle kept clear
     offsets = [w for w in wishes if w.kind == "offset"]
@@ -1150,6 +1158,18 @@ def _spans(pattern: str, text: str) -> list[tuple[int, int]]:
     return [m.span() for m in re.finditer(pattern, text)]
 
 
+#: A thing said to stay as the family sets it: 'hers stays where it is', 'my glass no change',
+#: 'the rest left as they are'. It asks for nothing: the family's place is kept where no
+#: wish moves the thing.
+STAYS = (r"\b(?:(?:stays?|remains?|staying|is left|are left|left|kept|keep|keeps|leave|leaving|"
+         r"can stay|should stay|stay put|stays put)\s+(?:just\s+|exactly\s+)?(?:where|as|how)\s+"
+         r"(?:it|they|she|he)\s*(?:is|are|was|were|'s|'re|sits?|stands?|lies?)?(?:\s+now)?|stays?"
+         r" put|no change|unchanged|untouched|as (?:it|they) (?:is|are))\b|\b(?:hers|his|mine|"
+         r"theirs|yours)\b(?=[^.;!?]*\b(?:stay|stays|remain|remains|left|kept|no change|unchanged|"
+         r"untouched)\b)|\b(?:exactly |just )?where (?:it|they) (?:is|are|sits?|stands?)(?: "
+         r"now)?\b|\b(?:in|at) (?:its|their) (?:usual |own |same |old )?(?:corner|spot|place|end|"
+         r"home)\b|\b(?:the )?same (?:spot|place|position|corner) as (?:now|before|usual|always|"
+         r"it is)\b")
 #: A clause that says what happens if a wish is not met ('I keep reaching over the cutlery
 #: otherwise', 'or else the cat gets it', 'or I'll spill it'): a reason, which asks for
 #: nothing of its own, so it is never read by example as a wish.
@@ -1280,10 +1300,15 @@ def clause_readers(u: Understanding) -> list[tuple[str, Any]]:
         return (f"someone else sits at the {u._other_seat}", found) if found and \
             u._other_seat else None
 
+    def stays(c: str) -> Reading | None:  # 'hers stays where it is', 'my glass no change'
+        found = _spans(STAYS, c)
+        return ("stays where the family puts it: asks for nothing", found) if found else None
+
     return [("people", people), ("handedness", handedness), ("seating", seating),
             ("seat", seat), ("seating", along),
             ("negation", unwanted), ("correction", correction), ("handedness", echo),
             ("room", room_said), ("reason", reason), ("exception", exception),
+            ("stays", stays),
             ("by example", by_example)]
 
 

@@ -75,6 +75,18 @@ WISHES = [
                   objects=["mug"], targets=["lamp"], frame=FRONT, detail={"side": "front"}),
     WishPredicate(text="the mug's right side level with the lamp's", kind="even",
                   objects=["mug"], targets=["lamp"], frame=LEFT_END, detail={"side": "right"}),
+    WishPredicate(text="none of the monitor past the middle", kind="half", objects=["monitor"],
+                  frame=FRONT, detail={"half": "left", "wholly": "yes"}),
+    WishPredicate(text="the mug a foot or more clear of the very centre", kind="distance",
+                  objects=["mug"], detail={"at_least": 0.6, "point": "centre"}),
+    WishPredicate(text="the mug exactly halfway between the lamp and the monitor",
+                  kind="between", objects=["mug"], targets=["lamp", "monitor"],
+                  detail={"halfway": "yes"}),
+    WishPredicate(text="the mug stays where it is", kind="stay", objects=["mug"],
+                  detail={"from": {"mug": [1.5, 1.0]}}),
+    WishPredicate(text="slide the mug about 30 cm to the right", kind="shift", objects=["mug"],
+                  frame=FRONT, detail={"dir": "right", "about": 0.6,
+                                       "from": {"mug": [1.0, 1.0]}}),
 ]
 
 

@@ -66,7 +66,9 @@ def _activity(instruction: str) -> Activity:
     if mentions(instruction, "tea", "coffee", "cake", "drinks", "drink", "romantic", "date",
                 "romance", "dessert"):
         return "drinks"
-    if mentions(instruction, "read", "reading", "magazine", "book"):
+    # reading is said by its verb: a magazine named only to be moved ('the magazines in the
+    # middle, still in one stack', 'the fan flips the magazine pages') is no one reading
+    if mentions(instruction, "read", "reading"):
         return "read"
     return "tidy"
 
