@@ -432,12 +432,12 @@ def _grounded(p: _Planned, first: Batch | None = None) -> Arrangement:
                        timings)
 
 
-def _moved_from(plan: Plan, scene: Scene) -> Plan:
+def _moved_from(plan: Plan, scene: Scene, measured: tuple[str, ...] = ("shift",)) -> Plan:
     """The plan with each move ('push my glass back a bit': a ``shift`` wish) measured from
     where the first grounding put its objects: no relation says the move, so that grounding
     is the family's place for them, and the rounds after it move them from there (its
-    judge and term, and what held them there giving way)."""
-    measured = ("shift", "stay")  # ('the rest stays where it is': kept there)
+    judge and term, and what held them there giving way). With ``measured`` ('stay'), the
+    wishes of those kinds, from ``scene``."""
     if not any(w.kind in measured and not w.detail.get("from") for w in plan.wishes):
         return plan
     at = {o.name: [float(o.pose.x), float(o.pose.y)] for o in scene.objects
@@ -494,6 +494,12 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     seed, candidates, device = p.seed, p.candidates, p.call.device
     settings = p.settings()
     started = time.perf_counter() if first is None else first.started
+    if any(w.kind == "stay" for w in plan.wishes):  # 'the rest stays where it is': where
+        # the family puts it without the wishes' own relations (which may move it along)
+        family = [r for r in plan.relations if r not in plan.explicit]
+        alone = run_ground(base, family, reg.relations, pinned, GroundingSettings.create(
+            seed=seed, candidates=candidates, retries=0, device=device))
+        plan = _moved_from(plan, alone.layout.scene, ("stay",))
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
                           graph=plan.compiled, step=GroundingStep(first=first))
     plan = _moved_from(plan, grounded.layout.scene)

@@ -200,3 +200,17 @@ def test_a_move_is_measured_from_where_the_family_puts_the_thing():
     before = np.linalg.norm(np.array(default.poses["mug"][:2]) - seat)
     after = np.linalg.norm(np.array(moved.poses["mug"][:2]) - seat)
     assert after < before - 0.1, (before, after)
+
+
+def test_a_thing_said_to_stay_is_judged_from_where_the_family_puts_it_without_the_wishes():
+    from setitup.registry import get_registry
+
+    _, names = get_registry().family("coffee").default_request()
+    text = "move the vase over to the right end; the keys stay where they are"
+    a = setitup.arrange("coffee", text, names, seed=0)
+    (stay,) = [w for w in a.plan.wishes if w.kind == "stay"]
+    assert set(stay.detail["from"]) == {"keys"}
+    (judged,) = [w for w in a.report.wishes if w.kind == "stay"]
+    assert judged.measure and "from where the family puts it" in judged.measure
+    # where it stays from is the family's place: the request's own move does not set it
+    assert a.ok == all(w.held for w in a.report.wishes)
