@@ -1667,6 +1667,8 @@ def _stays_said(t: str, groups: list[Group], wishes: list[Wish], everything: lis
         if after is None and where is None:
             continue
         objects, rest = list(g.objects), set(g.objects) == set(everything)
+        if rest and after is not None and re.match(r"\s*,?\s*(?:can|may|could)\b", after.group(0)):
+            continue  # 'the other things can stay': leave to stay, no place asked of them
         if rest:  # 'everything else': all no other wish moves (``understanding`` takes off
             objects = [n for n in everything if n not in moved]  # what a measure moves)
         if not objects:

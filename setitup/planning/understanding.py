@@ -951,10 +951,6 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     wishes = [w for w in wishes if not (w.kind == "shift" and not w.detail.get("metres") and any(
         m.objects == w.objects and m.detail.get("dir") == w.detail.get("dir") for m in moved))]
     # ('move the lamp left by 10 cm': one move, by the measure said)
-    for w in wishes:  # 'shift the vase back by about 20 cm ... leave everything else where
-        if w.kind == "stay" and w.detail.pop("rest", None):  # it is': all but what moves
-            gone = {o for v in wishes if v.kind != "stay" and not v.negated for o in v.objects}
-            w.objects = [o for o in w.objects if o not in gone] or w.objects
     # '30 cm back from the middle of my plate': a measure from that middle, not the table's
     # middle kept clear
     offsets = [w for w in wishes if w.kind == "offset"]
@@ -974,6 +970,11 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
     wishes += measures.read_room_round(t, groups, everything, wishes)
     wishes = [w for w in wishes if not any(p.span[0] <= w.span[0] < p.span[1]
                                             for p in patches)] + patches
+    for w in wishes:  # 'shift the vase back by about 20 cm ... leave everything else where
+        if w.kind == "stay" and w.detail.pop("rest", None):  # it is', 'keep the creams out
+            gone = {o for v in wishes if v.kind != "stay" and not v.negated  # of a strip ...
+                    for o in v.objects}  # the other things can stay': all but what moves
+            w.objects = [o for o in w.objects if o not in gone] or w.objects
     seated = [m.span() for m in re.finditer(SPEAKER_SEAT, t)]
     wishes = [w for w in wishes if not any(a <= w.span[0] and w.span[1] <= b + 1
                                            for a, b in seated)]  # where the speaker sits

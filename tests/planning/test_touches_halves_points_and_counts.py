@@ -297,8 +297,16 @@ def test_things_said_to_stay_are_a_stay_wish_and_everything_else_is_what_no_wish
                                  "glass_2"}
     mine = plan("dining", "Her glass please keep on her left side. My glass no change.", TWO)
     assert [w.objects for w in wishes(mine, "stay")] == [["glass_1"]]
-    # a thing moved is not said to stay
+    # a thing moved is not said to stay; leave given to the rest to stay asks no place of it
     assert not wishes(plan("coffee", "move the vase left"), "stay")
+    leave = plan("dressing", "Keep the moisturiser, cleanser and serum out of a strip about 30 "
+                             "cm wide along the left edge. The other things can stay.")
+    assert not wishes(leave, "stay") and not leave.warnings
+    creams = plan("dressing", "Keep the moisturiser, cleanser and serum out of a strip about "
+                              "30 cm wide along the left edge, and leave everything else "
+                              "exactly where it is.")
+    (stay,) = wishes(creams, "stay")
+    assert not {"moisturiser", "cleanser", "serum"} & set(stay.objects)
 
 
 def test_a_clearance_from_that_corner_is_a_distance_from_the_corner_said_before():
