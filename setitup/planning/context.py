@@ -546,6 +546,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     left = {e for g in explicit if set(g.objects) & moved for e in _LEAVES.get(g.relation, ())}
     relations = override(without(builder.relations, set(u.unwanted)), moved, tied, wholes,
                          left)
+    _stays_by_a_moved_thing(u, builder.relations, moved)
     relations = wide_gaps(relations, u)
     relations += depth_kept(builder.relations, relations, u)
     relations = first_beside(relations, u, seat)
@@ -596,6 +597,28 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
                                    "understanding": {**u.model_dump(),
                                                      "seats": [_seat(s) for s in seats]},
                                    "notes": [*plan.notes, *u.notes]})
+
+
+#: Relations that place their first object beside, on or by their second (the reference).
+_BESIDE_REFERENCE = {"left_of", "right_of", "on_top_of", "centered"}
+
+
+def _stays_by_a_moved_thing(u: Understanding, defaults: list[GroundRelation],
+                            moved: set[str]) -> None:
+    """'Could the vase go to the right end? The candles can stay put': a thing said to stay
+    that the family places by a thing a wish moves cannot stay where the family put it by
+    that thing; it is judged where the family's other relations put it, and the warning
+    says so (not a silent 'held')."""
+    for w in u._wishes:
+        if w.kind != "stay" or w.negated:
+            continue
+        by = sorted({g.objects[1] for g in defaults if g.relation in _BESIDE_REFERENCE
+                     and len(g.objects) == 2 and g.objects[0] in w.objects
+                     and g.objects[1] in moved and g.objects[1] not in w.objects})
+        if by:
+            u.warnings.append(f"{w.text!r}: the family places {', '.join(w.objects)} by "
+                              f"{', '.join(by)}, which a wish moves; judged where the family's "
+                              "other relations put them")
 
 
 def _owners(relations: list[GroundRelation], anchors: list[str]) -> dict[str, str]:

@@ -315,3 +315,11 @@ def test_a_clearance_from_that_corner_is_a_distance_from_the_corner_said_before(
     (d,) = wishes(p, "distance")
     assert (d.detail["point"], d.detail["fb"], d.detail["lr"]) == ("corner", "back", "right")
     assert len(d.objects) == 3
+
+
+def test_a_thing_said_to_stay_that_the_family_places_by_a_moved_thing_is_said_so():
+    p = plan("coffee", "Could the vase go down to the right-hand end? The candles can stay put.")
+    assert [w.objects for w in wishes(p, "stay")] == [["candle_1", "candle_2"]]
+    assert any("family places candle_1, candle_2 by vase" in w for w in p.warnings)
+    alone = plan("coffee", "move the tray to the left end; the candles stay where they are")
+    assert not any("family places" in w for w in alone.warnings)
