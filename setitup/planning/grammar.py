@@ -1769,9 +1769,10 @@ def _same_gap_each_side(t: str, wishes: list[Wish]) -> None:
 
 
 #: Verbs of moving a thing a way: 'slide the mug right a bit', 'move the monitor left'.
-_MOVE_VERB = (r"\b(?:shift|shifts|shifted|move|moves|moved|slide|slides|slid|nudge|nudges|nudged|"
-              r"scoot|scoots|scooted|budge|shuffle|shuffled|inch|push|pushed|shove|shoved|bump|"
-              r"bumped)\b")
+MOVE_VERBS = ("shift", "shifts", "shifted", "move", "moves", "moved", "slide", "slides", "slid",
+              "nudge", "nudges", "nudged", "scoot", "scoots", "scooted", "budge", "shuffle",
+              "shuffled", "inch", "push", "pushed", "shove", "shoved", "bump", "bumped")
+_MOVE_VERB = r"\b(?:" + "|".join(MOVE_VERBS) + r")\b"
 #: Nothing of a thing over the middle line: 'none of it is past the middle of the desk', 'no
 #: part of it over the centre line'.
 _NONE_PAST = (r"\b(?:none|no part|no bit|not any|nothing|not one bit|no piece) of (?:it|them|the "

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import re
 
-from setitup.planning.grammar import Clause, Group, Wish
+from setitup.planning.grammar import MOVE_VERBS, Clause, Group, Wish
 from setitup.robot import SCALE
 from setitup.vocabulary import active
 
@@ -52,10 +52,11 @@ _WAY_AHEAD = (r"\b(?:(?P<lr>left|right)(?:wards?)?|(?P<fb>forwards?|backwards?|b
 _WAYS = {"forward": "forward", "forwards": "forward", "back": "away", "backward": "away",
          "backwards": "away", "away": "away", "closer": "closer", "nearer": "closer",
          "toward": "closer", "towards": "closer"}
-#: Verbs of moving a thing a way, said before its measure.
-_MOVE_VERB = (r"\b(?:shift|shifted|move|moved|slide|slid|nudge|nudged|scoot|scooted|push|pushed|"
-              r"pull|pulled|bring|brought|shove|shoved|budge|inch|edge|bump|drag|dragged|take|"
-              r"set|put)\b")
+#: Verbs that move a thing by a measure said after them: the verbs of moving a thing a way
+#: (``grammar.MOVE_VERBS``) and those of bringing or setting it ('pull it 10 cm back', 'set it
+#: a foot to the left'), which a bare way after them does not make a move.
+_MOVE_VERB = r"\b(?:" + "|".join((*MOVE_VERBS, "pull", "pulled", "bring", "brought", "edge",
+                                  "drag", "dragged", "take", "set", "put")) + r")\b"
 #: The table's centre as a point things are kept from: 'the centre of the table', 'that very
 #: center', 'the middle point of the desk'.
 _CENTRE_POINT = (r"(?:the |that |this )?(?:very |exact |dead )?(?:centre|center|middle)(?: point| "
