@@ -443,9 +443,26 @@ def _moved_from(plan: Plan, scene: Scene, measured: tuple[str, ...] = ("shift",)
     at = {o.name: [float(o.pose.x), float(o.pose.y)] for o in scene.objects
           if o.pose is not None}
     wishes = [w.model_copy(update={"detail": {**w.detail, "from": {
-        o: at[o] for o in w.objects if o in at}}}) if w.kind in measured and not w.detail.get(
-            "from") else w for w in plan.wishes]
+        o: at[o] for o in (*w.objects, *w.targets) if o in at}}}) if w.kind in measured and
+        not w.detail.get("from") else w for w in plan.wishes]
     return plan.model_copy(update={"wishes": wishes})
+
+
+def _taken_away(plan: Plan, family: list[GroundRelation]) -> list[GroundRelation]:
+    """The family's relations a measured wish took from its objects (``detail['family']``:
+    the lamp's and the mug's, which a swap exchanges), so that grounding the family's
+    relations alone puts them where the family would."""
+    from setitup.wishes import MEASURED_FROM_THE_FAMILY
+
+    out: list[GroundRelation] = []
+    for w in plan.wishes:
+        if w.kind not in MEASURED_FROM_THE_FAMILY:
+            continue
+        for name, *objs in w.detail.get("family", []):
+            g = GroundRelation(relation=name, objects=list(objs))
+            if g not in family and g not in out:
+                out.append(g)
+    return out
 
 
 def _wishes_checked(layout: Layout, wishes, library) -> Layout:
@@ -489,17 +506,20 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
     from setitup.grounding import ground as run_ground
     from setitup.grounding.pipeline import attempt_seed, batch_fits
     from setitup.planning.relax import for_a_wish, relax_failed
+    from setitup.wishes import MEASURED_FROM_THE_FAMILY
 
     base, plan, pinned, reg, say = p.base, p.plan, p.pinned, p.registry, p.say
     seed, candidates, device = p.seed, p.candidates, p.call.device
     settings = p.settings()
     started = time.perf_counter() if first is None else first.started
-    if any(w.kind == "stay" for w in plan.wishes):  # 'the rest stays where it is': where
-        # the family puts it without the wishes' own relations (which may move it along)
+    if any(w.kind in MEASURED_FROM_THE_FAMILY for w in plan.wishes):  # 'the rest stays where
+        # it is', 'the lamp goes where the mug is now': where the family puts them without
+        # the wishes' own relations (which may move them along)
         family = [r for r in plan.relations if r not in plan.explicit]
+        family += _taken_away(plan, family)
         alone = run_ground(base, family, reg.relations, pinned, GroundingSettings.create(
             seed=seed, candidates=candidates, retries=0, device=device))
-        plan = _moved_from(plan, alone.layout.scene, ("stay",))
+        plan = _moved_from(plan, alone.layout.scene, MEASURED_FROM_THE_FAMILY)
     grounded = run_ground(base, plan.relations, reg.relations, pinned, settings,
                           graph=plan.compiled, step=GroundingStep(first=first))
     plan = _moved_from(plan, grounded.layout.scene)
@@ -524,11 +544,16 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         # what a wish keeps a thing away from may be what holds it too close: the laptop
         # kept central where the mug is asked 40 cm from it
         unmet |= {o for w in named if w.kind in ("distance", "away") for o in w.targets}
+        # a wish no relation says, held, whose objects a failed default holds elsewhere
+        # ('nothing within 15 cm of the left end', the jewellery box kept at that edge)
+        held = {o for w, r in zip(plan.wishes, report.wishes, strict=True) if r.held
+                for o in w.objects}
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
                                      plan.explicit, areas={o.name: o.size[0] * o.size[1]
                                                            for o in base.objects},
                                      sources=plan.sources,
-                                     near=touching(grounded.layout.scene), unmet=unmet)
+                                     near=touching(grounded.layout.scene), unmet=unmet,
+                                     held=held)
         if dropped:
             say(f"relaxing {len(dropped)} {dropped[0]['level']} relation(s) and grounding "
                 "again")

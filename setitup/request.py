@@ -90,8 +90,11 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                 "else on the table", "targets": 1, "people": True},
     "beyond": {"description": "the object further some way than each target: a side of the "
                "table, 'out' (the way its other place points), or farther from / closer to "
-               "the speaker", "targets": 1, "parameters": {"dir": (*_SIDES[:4], "out",
-                                                                   "closer", "farther")}},
+               "the speaker; by the measure said where one is ('about 15 cm further back "
+               "than the keyboard': half to one and a half times it)", "targets": 1,
+               "parameters": {"dir": (*_SIDES[:4], "out", "closer", "farther"),
+                              **{k: _DISTANCE[k] for k in ("at_most", "at_least", "about",
+                                                           "metres")}}},
     "piles": {"description": "the objects in as many piles as said (each a stack), side by "
               "side, as even as the objects allow", "parameters": {"count": (2, 6)}},
     "across": {"description": "two objects directly across the table from each other: "
@@ -110,8 +113,12 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
                              **{k: _DISTANCE[k] for k in ("at_most", "at_least", "about",
                                                           "metres")}}},
     "stay": {"description": "the objects kept where the family puts them ('the rest stays "
-             "where it is'): judged against, and pulled to, where the first grounding put "
-             "them"},
+             "where it is'): judged against, and pulled to, where grounding the family's own "
+             "relations alone puts them", "parameters": {"family": list}},
+    "instead": {"description": "the objects stand where the family puts the target ('the lamp "
+                "goes where the mug is now'; the target goes elsewhere): judged against, and "
+                "pulled to, where grounding the family's own relations alone puts it",
+                "targets": 1, "parameters": {"family": list}},
     "flank": {"description": "two objects one on each side of the target, level with it "
               "(the first on the speaker's left)", "targets": 1},
     "one_side": {"description": "the objects all on one side of the target, either side (as "
@@ -195,8 +202,9 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "distance": {"description": "a measured distance: at most / at least / about a length "
                  "(table units of 0.32 m; ``metres`` says it in metres) from the target, "
                  "from an edge, apart, or from the person named (``person``: the centre's "
-                 "distance from their seat)", "targets": 0, "people": True,
-                 "parameters": _DISTANCE},
+                 "distance from their seat; ``apart``: every two of them; ``sides_said``: "
+                 "the side each is on said by another wish, the gap judged only)", "targets": 0,
+                 "people": True, "parameters": {**_DISTANCE, "sides_said": bool}},
     "stack": {"description": "the objects stacked, the first at the bottom"},
     "sorted": {"description": "the objects in a row by size, smallest first"},
     "sorted_descending": {"description": "the objects in a row by size, largest first"},
@@ -204,8 +212,10 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "together": {"description": "the objects together"},
     "apart": {"description": "the objects apart from one another"},
     "swap": {"description": "two kinds of object exchange places: each takes every place "
-             "the family gives the other (of several, those of the same number swap)",
-             "parameters": {"relations": list}},
+             "the family gives the other (of several, those of the same number swap); two "
+             "things, each also within 0.15 of where grounding the family's own relations "
+             "alone puts the other",
+             "parameters": {"relations": list, "family": list}},
     "clear_centre": {"description": "the objects out of the middle of the table"},
     "clear_edges": {"description": "the objects clear of the table's edges"},
     "sets": {"description": "each set of objects together, the sets apart",

@@ -240,6 +240,17 @@ def _corner(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
             ok = ok and all(g <= FLUSH for g in gaps)
         return ok, f"lateral {_fmt(lat)}, depth {_fmt(dep)}"
 
+    if w.detail.get("whole") and len(w.objects) >= 2 and not w.detail.get("flush"):
+        # a group sent to the corner whole ('the two piles still in the back left'): its
+        # middle in the corner's outer quarter, each of it in that quarter of the table
+        seen = np.array([s.seen(o, w.frame) for o in w.objects])
+        lat, dep = seen.mean(axis=0)
+        signs = [(0, _SIDE[side][1]) if side in ("left", "right") else (1, _SIDE[side][1])
+                 for side in (lr, fb) if side is not None]
+        reach = (across, along)
+        ok = all(sign * (lat, dep)[axis] >= reach[axis] / 2 for axis, sign in signs) and all(
+            sign * v[axis] > 0 for v in seen for axis, sign in signs)
+        return ok, f"the group's middle lateral {_fmt(lat)}, depth {_fmt(dep)}"
     return _all(w.objects, one)
 
 
@@ -984,10 +995,12 @@ def _distance(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
             return judge(gap), f"{metres(gap)} from the {side} edge"
 
         return _all(w.objects, one)
-    if w.detail.get("apart"):
+    if w.detail.get("apart"):  # every two of them ('each touching the other two')
         gaps = [s.gap(a, b) for a, b in combinations(w.objects, 2)]
-        least_gap = min(gaps) if gaps else 0.0
-        return judge(least_gap), f"smallest gap {metres(least_gap)}"
+        if not gaps:
+            return False, "nothing to measure between"
+        return all(judge(g) for g in gaps), (f"gaps {metres(min(gaps))} to {metres(max(gaps))}"
+                                             if len(gaps) > 1 else f"gap {metres(gaps[0])}")
     pairs = [(x, y) for x in w.objects for y in w.targets if x != y]
     if not pairs:
         return False, "nothing to measure from"
@@ -1213,9 +1226,21 @@ def _beyond(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
         return False, f"no direction for {way!r}"
     x = w.objects[0]
     rest = [y for y in w.targets if y != x]
-    ok = bool(rest) and all(along(x) > along(y) + 1e-6 for y in rest)
+    least, most = beyond_by(w.detail)  # ('about 15 cm further back than the keyboard')
+    ok = bool(rest) and all(least + 1e-6 < along(x) - along(y) and (
+        most is None or along(x) - along(y) <= most) for y in rest)
     return ok, f"{x} {_fmt(along(x))} {way}; " + ", ".join(f"{y} {_fmt(along(y))}"
                                                           for y in rest)
+
+
+def beyond_by(detail: dict) -> tuple[float, float | None]:
+    """How much further a ``beyond`` wish's object is than each target (least, most or
+    None): the measure said, as a measured move takes it ('about 15 cm further back than
+    the keyboard': half to one and a half times it; 'at least 30 cm further back'), else
+    any amount further."""
+    if not any(detail.get(k) is not None for k in ("about", "at_least", "at_most")):
+        return 0.0, None
+    return least_move(detail, 0.0, 0.0), most_move(detail)
 
 
 def _piles(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
@@ -1347,9 +1372,43 @@ def _stay(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     return _all(w.objects, one)
 
 
+#: The wish kinds judged against where the family puts things ('the rest stays where it
+#: is', 'the lamp goes where the mug is now', 'swap the lamp and the mug'): measured by
+#: grounding the family's own relations alone first (``arrangement``), each wish carrying
+#: those its plan no longer holds (``detail['family']``).
+MEASURED_FROM_THE_FAMILY = ("stay", "instead", "swap")
+
+#: How near (table units) a thing stands to where the family puts another for it to stand
+#: in its place ('the lamp goes where the mug is now'): about half a small thing's size.
+INSTEAD = 0.15
+
+
+def _in_place_of(o: str, other: str, start: dict, s: _Layout) -> tuple[bool, str]:
+    if other not in start:
+        return False, f"where the family puts {other} was not measured"
+    d = float(np.linalg.norm(s.xy(o) - np.asarray(start[other], float)))
+    return d <= INSTEAD, f"{_fmt(d)} from where the family puts {other}"
+
+
+def _instead(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
+    """'The lamp goes where the mug is now', 'the tray in the vase's place': the object
+    within ``INSTEAD`` of where the family puts the target (``detail['from']``, measured by
+    grounding the family's own relations alone)."""
+    start = w.detail.get("from") or {}
+    if not w.targets:
+        return False, "nothing to stand in place of"
+    return _all(w.objects, lambda o: _in_place_of(o, w.targets[0], start, s))
+
+
 def _swap(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
-    """Two things swapped: each stands where the family puts the other, by the rule of every
-    relation the family gave the other (``detail['relations']``, names exchanged)."""
+    """Two things swapped: each stands where the family puts the other. Measured
+    (``detail['from']``, two things), each within ``INSTEAD`` of the other's place; else by
+    the rule of every relation the family gave the other (``detail['relations']``, names
+    exchanged)."""
+    start = w.detail.get("from") or {}
+    if len(w.objects) == 2 and all(o in start for o in w.objects):
+        a, b = w.objects
+        return _all([a, b], lambda o: _in_place_of(o, b if o == a else a, start, s))
     library = s.library or {}
     missed = []
     for name, *objs in w.detail.get("relations", []):
@@ -1393,7 +1452,7 @@ def predicates() -> dict[str, Check]:
         "beyond": _beyond, "piles": _piles,
         "across": _across, "flank": _flank, "one_side": _one_side,
         "inline": _relative(_inline),
-        "shift": _shift, "stay": _stay,
+        "shift": _shift, "stay": _stay, "instead": _instead,
     }
 
 

@@ -214,3 +214,21 @@ def test_a_thing_said_to_stay_is_judged_from_where_the_family_puts_it_without_th
     assert judged.measure and "from where the family puts it" in judged.measure
     # where it stays from is the family's place: the request's own move does not set it
     assert a.ok == all(w.held for w in a.report.wishes)
+
+
+def test_two_things_swapped_stand_where_the_familys_own_layout_puts_the_other():
+    from setitup.registry import get_registry
+    from setitup.wishes import INSTEAD
+
+    request, names = get_registry().family("study").default_request()
+    usual = setitup.arrange("study", request, names, seed=0)
+    at = {o.name: np.array([float(o.pose.x), float(o.pose.y)]) for o in usual.scene.objects}
+    a = setitup.arrange("study", "swap the lamp and the mug please", names, seed=0)
+    (swap,) = [w for w in a.plan.wishes if w.kind == "swap"]
+    # measured from the family's relations alone: the layout the family gives these objects
+    for o in ("lamp", "mug"):
+        assert np.linalg.norm(np.asarray(swap.detail["from"][o]) - at[o]) < 0.05
+    (judged,) = [w for w in a.report.wishes if w.kind == "swap"]
+    lamp = next(o for o in a.scene.objects if o.name == "lamp")
+    near = np.linalg.norm(np.array([float(lamp.pose.x), float(lamp.pose.y)]) - at["mug"])
+    assert a.ok and judged.held and near <= INSTEAD

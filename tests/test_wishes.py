@@ -395,3 +395,16 @@ def test_a_strip_said_down_the_middle_front_to_back_stays_in_the_middle():
     # but the one asked runs down the middle
     assert not held(wish, scene("study", {"laptop": (1.85, 1.0, 0.0)}))
     assert held(wish, scene("study", {"laptop": (2.5, 1.0, 0.0)}))
+
+
+def test_a_group_sent_to_a_corner_whole_has_its_middle_there_and_all_of_it_in_that_quarter():
+    wish = WishPredicate(text="the piles still in the back left", kind="corner",
+                         objects=["magazine_1", "magazine_2"], frame=FRONT,
+                         detail={"fb": "back", "lr": "left", "whole": True})
+    side_by_side = {"magazine_1": (0.35, 1.6, 0.0), "magazine_2": (0.85, 1.6, 0.0)}
+    assert held(wish, scene("coffee", side_by_side))
+    one_each = {"magazine_1": (0.35, 1.6, 0.0), "magazine_2": (1.7, 1.6, 0.0)}
+    assert not held(wish, scene("coffee", one_each))
+    # said of each thing, every one of them is in the corner's outer quarter
+    each = wish.model_copy(update={"detail": {"fb": "back", "lr": "left"}})
+    assert not held(each, scene("coffee", side_by_side))

@@ -149,6 +149,8 @@ class BeyondTerm:
     a: int
     others: tuple[int, ...]
     direction: tuple[float, float]
+    least: float = 0.0  # a measure said: at least this much further ('15 cm further back')
+    most: float | None = None  # and at most this much ('about 15 cm': half to 1.5 times)
 
     def moves(self) -> tuple[int, ...]:
         return (self.a, *self.others)
@@ -158,7 +160,11 @@ class BeyondTerm:
             return np.zeros(len(x))
         along = x[:, :, :2] @ np.asarray(self.direction)
         rival = along[:, list(self.others)].max(axis=1)
-        return np.maximum(0.0, rival - along[:, self.a] + AIM)
+        out = np.maximum(0.0, rival - along[:, self.a] + self.least + AIM)
+        if self.most is not None:  # no further than the measure allows past the nearest
+            near = along[:, list(self.others)].min(axis=1)
+            out = out + np.maximum(0.0, along[:, self.a] - near - self.most)
+        return out
 
 
 @dataclass(frozen=True)
@@ -556,6 +562,8 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
             out += [DistanceTerm(index[o], point=tuple(map(float, start)),
                                  at_most=max(0.0, STAY - AIM))
                     for o, start in detail["from"].items() if o in index]
+        elif kind in ("instead", "swap") and detail.get("from"):  # in the other's place
+            out += _in_place_of(w, index)
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
         elif kind == "end_of" and w.targets:
@@ -709,6 +717,21 @@ def _beyond_line(least: float, fit: float, near: float) -> float:
     return fit - near + AIM
 
 
+def _in_place_of(w, index: dict[str, int]) -> list[WishTerm]:
+    """Each object pulled to where the family puts the other (``wishes._instead``; a swap's
+    two, each to the other's place)."""
+    from setitup.wishes import INSTEAD
+
+    start = w.detail["from"]
+    if w.kind == "swap":
+        pairs = list(zip(w.objects, w.objects[::-1], strict=True)) if len(w.objects) == 2 else []
+    else:
+        pairs = [(o, w.targets[0]) for o in w.objects] if w.targets else []
+    return [DistanceTerm(index[o], point=tuple(map(float, start[other])),
+                         at_most=max(0.0, INSTEAD - AIM))
+            for o, other in pairs if o in index and other in start]
+
+
 def _shift(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
     """Each object moved that way from where the family put it (``wishes._shift``)."""
     from setitup.wishes import least_move, most_move
@@ -786,9 +809,13 @@ def _compared(w, a: int, index: dict[str, int]) -> list[WishTerm]:
         return [NearerTerm(a, others, point=tuple(place.point), farther=way == "farther")]
     if way not in _SIDE or not others:
         return []
+    from setitup.wishes import beyond_by
+
     axis, sign = _SIDE[way]
     v = sign * _directions(w.frame)[axis]
-    return [BeyondTerm(a, others, (float(v[0]), float(v[1])))]
+    least, most = beyond_by(w.detail)
+    return [BeyondTerm(a, others, (float(v[0]), float(v[1])), least,
+                       None if most is None else max(least + AIM, most - AIM))]
 
 
 def _nearest(w, a: int, index: dict[str, int], stacked) -> list[WishTerm]:

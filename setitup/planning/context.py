@@ -56,6 +56,7 @@ from setitup.planning.understanding import (
     understand,
 )
 from setitup.vocabulary import Vocabulary, using
+from setitup.wishes import MEASURED_FROM_THE_FAMILY
 
 
 def _order_free_groups(u: Understanding) -> None:
@@ -247,7 +248,7 @@ def _left_hand_side(ctx: RuleContext, seat: Seat) -> set[str]:
 
 #: Kinds no relation says, kept as a check on the layout (moved from the family's place;
 #: further some way than another thing).
-_JUDGED = {"shift", "beyond", "turned", "distance", "offset", "even", "stay"}
+_JUDGED = {"shift", "beyond", "turned", "distance", "offset", "even", "stay", "instead"}
 
 
 def _judged(wish) -> bool:
@@ -298,6 +299,44 @@ def _swap(builder: PlanBuilder, wish: Wish, mirrored: set[str] = frozenset()
     rels = [g for g in builder.relations if set(g.objects) & names]
     wish.detail["relations"] = [[g.relation, *g.objects] for g in rels]
     return rels
+
+
+#: The family's ties that keep things of a group in a line: a huddle of three or more, each
+#: touching the others, cannot stand in one.
+_LINE_TIES = {"left_of", "right_of", "in_front_of", "behind", "horizontally_aligned",
+              "vertically_aligned", "aligned_in_horizontal_line", "aligned_in_vertical_line"}
+
+
+def _huddled(relations: list[GroundRelation], wishes: list[Wish]) -> list[GroundRelation]:
+    """'The moisturiser, cleanser and serum huddled, each one touching the other two': the
+    ties that line those things up among themselves, or each level with one other thing (the
+    mirror), give way (three in a line cannot each touch the other two); the rest of their
+    places stay."""
+    from setitup.planning.measures import TOUCHING
+
+    groups = [set(w.objects) for w in wishes if w.kind == "distance" and w.detail.get("apart")
+              and not w.negated and len(w.objects) >= 3
+              and float(w.detail.get("at_most") or 1.0) <= TOUCHING]
+    level = {"horizontally_aligned", "vertically_aligned"}
+    return [g for g in relations if not (g.relation in _LINE_TIES and len(g.objects) >= 2 and any(
+        set(g.objects) <= s or (g.relation in level and set(g.objects) & s) for s in groups))]
+
+
+def _family_taken_away(u: Understanding, own: list[GroundRelation],
+                       kept: list[GroundRelation], explicit: list[GroundRelation]) -> None:
+    """On each wish measured from where the family puts things, the family's own relations
+    (``own``, as the family gave them before any wish) that the plan no longer holds as the
+    family's (``detail['family']``, as ``[relation, *objects]``; a swap's exchanged
+    relations are the wish's). With the plan's other relations of the family, they are what
+    grounding places things by alone, so that 'where the mug is now' is where the family's
+    layout for these objects has it, not where the relations the wishes left would put it."""
+    asked = {g.key() for g in explicit}
+    keys, gone = {g.key() for g in kept if g.key() not in asked}, set(u.unwanted)
+    taken = [[g.relation, *g.objects] for g in own
+             if g.key() not in keys and not set(g.objects) & gone]
+    for w in u._wishes:
+        if w.kind in MEASURED_FROM_THE_FAMILY and not w.negated:
+            w.detail["family"] = taken
 
 
 #: Wishes that put a group in a line in the order it was named (no order was said).
@@ -431,6 +470,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     explicit, moved = [], set()
     seat, seats = _seat_across(u, builder, seat, seats)
     family = {g.key() for g in builder.relations}
+    own = list(builder.relations)  # the family's, before any wish changes them
     seat, seats = _seat_at_an_end(u, seat, seats)
     end_depth_said(u)
     gap_moves_the_follower(u, builder.relations)
@@ -510,6 +550,8 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         # relations of those objects (the keys beside the remote) stay.
         if (not rels or not {g.key() for g in rels} <= family) and not _kept(wish, u._text):
             moved |= in_the_way(wish, builder.relations, seat) or set(placed_objects(wish))
+        if wish.kind == "instead":  # the other leaves the place it takes
+            moved |= set(wish.targets)
         if not rels and wish.kind == "sets":
             continue  # the family already lays out each set
         if not rels and wish.detail.get("where_said"):
@@ -540,6 +582,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
         placement.relations = [halves.get(g.key(), g) for g in placement.relations]
     explicit = [halves.get(g.key(), g) for g in explicit]
     explicit = _order_said(u._wishes, u.placements) or explicit
+    explicit = _huddled(explicit, u._wishes)
     tied = [{o for g in p.relations for o in g.objects} for w, p in
             zip(u._wishes, u.placements, strict=True) if placed_objects(w)]
     wholes = [set(w.objects) for w in u._wishes if w.detail.get("whole")]
@@ -558,6 +601,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
     # (things said level, or kept in their own line, keep the family's order across: the
     # wish says only their depth, or that the line stays)
     relations = along_depth(relations, u._wishes, seat)
+    relations = _huddled(relations, u._wishes)
     relations = _make_room(relations, explicit, ctx.full_scene, u)
     if u.unwanted:  # together, so that many share the clearest places
         relations += relations_for(Wish("aside", list(u.unwanted), "", (0, 0)), seat, seats,
@@ -581,6 +625,7 @@ def finish(builder: PlanBuilder, ctx: RuleContext, seat: Seat, seats: list[Seat]
             u.warnings.append(f"your wish {text} cannot hold with the rest and was dropped: "
                               f"{d['why']}")
         u.notes.append(f"dropped {text} ({d['level']}): {d['why']}")
+    _family_taken_away(u, own, kept, explicit)
     _account(u, ctx)
     wishes = [p for w in u._wishes for p in predicates.of_wish_apiece(w, seat, places)]
     wishes += predicates.of_unwanted(u, seats)
@@ -669,7 +714,8 @@ def _owners_said(wish: Wish, text: str, owners: dict[str, str],
         return own if own and len(own) < len(names) else names
 
     said = re.search(_WHOSE, text[max(0, start - 24):start]) or re.match(
-        r"(?P<my>my)\b(?P<who>)(?P<pron>)", wish.text)
+        r"(?:all (?:of )?|every (?:single )?(?:piece|item|bit|thing|part) of )?" + _OWNER,
+        wish.text)  # ('*my* fork', 'all *her* bits', 'every piece of *his* setting')
     wish.objects = theirs(list(wish.objects), dish(said))
     inner = [m for m in re.finditer(_OWNER + r"\s+", text[start:end]) if m.start() > 0]
     if wish.detail.pop("each_theirs", None):  # 'between my plate and hers': both stay

@@ -61,7 +61,7 @@ _SIZE_END = (r"[\s,;:-]*(?:with )?(?:the )?(?P<small>smallest|tiniest|littlest|s
 #: A comparison of place with another thing: 'further back than the lamp', 'nearer to me
 #: than the plate', 'further out than my fork', 'nearer the front edge than the palette is'
 #: (``beyond``: the direction is ``compared_direction``'s).
-_COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|just) )?(?:(?:"
+COMPARED = (r"(?:(?:a bit|a little|slightly|even|much|a lot|way|a touch|a tad|just) )?(?:(?:"
              r"(?:further|farther|more) (?P<cdir>back|forward|left|right|out|outwards?|to the "
              r"(?:left|right))(?: from (?:me|us))?|(?:further|farther) (?P<cfrom>away|from me|"
              r"from us)(?: from (?:me|us))?|(?:nearer|closer)(?: to)? (?P<cto>me|us|my side)|"
@@ -110,8 +110,8 @@ _AGAINST = (r"(?:(?:(?:hard|snug|snugly|tight|tightly|right|flush|pushed|butted)
 PILE_COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 _PILE = (r"(?P<n>two|three|four|2|3|4) (?:little |small |neat |separate |even |equal |tidy )?"
          r"(?:piles|stacks|heaps)")
-_PILES = (r"(?:(?:split|divided|sorted|put|stacked|piled|arranged|laid)(?: up)? )?(?:into|in) "
-          + _PILE + r"(?: of (?:two|three|2|3)(?: each)?| each)?")
+_PILES = (r"(?:(?:split|divided|sorted|put|stacked|piled|arranged|laid)(?: up)? )?(?:(?:into|in|"
+          r"as) )?" + _PILE + r"(?: of (?:two|three|2|3)(?: each)?| each)?")
 _PILES_FIRST = (r"(?:make|do|form|build|create|want|have)(?: me)? " + _PILE + r" (?:out )?of")
 
 
@@ -133,6 +133,11 @@ _BARE_WAY = (r"(?:wards?)?(?: (?:a bit|a little|slightly|a touch|a tad)(?: more)
              r"[,.;:!?]|$|(?:a bit|a little|slightly|a touch|a tad|until|till|so|and|by|about|"
              r"some|a few|\d)\b))")
 SPATIAL: list[tuple[str, str, bool]] = [
+    # 'the lamp goes where the mug is now', 'put the tray in the vase's place': it stands
+    # where the family puts the other (which goes elsewhere; ``instead``)
+    (r"(?:(?:to|into|in|at|over) )?(?:(?:exactly |just |right )?where|the (?:place|spot|position)"
+     r" (?:where|of)|(?:the )?(?:same )?(?:place|spot|position) of|in place of)(?= (?:the|my|our|"
+     r"his|her|their|that|this)\b)", "instead", True),
     (r"(?:at |to )?(?:about |around )?(?P<hour>1[0-2]|[1-9]|one|two|three|four|five|six|seven|"
      r"eight|nine|ten|eleven|twelve) ?o'? ?clock(?: position)?(?: (?:from|of|to|on|around))?",
      "clock", True),
@@ -152,7 +157,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
     # 'out past the glass on the right': beyond a thing, on the side said after it
     (r"(?:(?:out|over|way|just|right|well|a little|a bit) )?(?:past|beyond)(?= (?:the|my|your|"
      r"his|her|our|their) )", "past_thing", True),
-    (_COMPARED, "beyond", True),
+    (COMPARED, "beyond", True),
     # 'the lipstick can go on the outside of it': further out than it
     (r"(?:(?:on|to|at) the )?(?P<cdir>out)(?:side|er side)(?: of)?(?= (?:the|my|it|them|" + \
      r"that|this|her|his|their)\b)", "beyond", True),
@@ -164,19 +169,33 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"right|near|far)(?:[ -]hand)?(?: edges?| ends?| sides?)?(?: of the (?:\w+ )?(?:table|desk))?|"
      r" (?:(?:back|up|down|over|in|across) )?(?:along|down|up|by) (?:the )?(?P<medge>left|"
      r"right|front|back|near|far)(?:[ -]hand)? "
-     r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|(?P<mback> (?:back|across|up|in)"
+     r"(?:edge|end|side)(?: of the (?:\w+ )?(?:table|desk))?|"
+     r" (?:back|up|in|across|along|over) from (?:the |my |our )?(?P<mfside>front|back|near|far|"
+     r"left|right)(?:[ -]hand)?(?: edge| end| side)?(?: of the (?:\w+ )?(?:table|desk))?|"
+     r"(?P<mback> (?:back|across|up|in)"
      r"(?: the (?:\w+ )?(?:table|desk))?)(?= *(?:[,.;:!?]|$))|(?= *(?:[,.;:!?]|$)))", "midway",
      False),
+    # 'centred on the table's right half', 'in the middle of the back half': the middle of
+    # that half, a quarter of the way in from its edge
+    (r"(?:(?:right |just |nicely |neatly )?(?:centred|centered)(?: up)?|(?:right |smack |bang )?"
+     r"(?:in|at) the (?:very )?(?:middle|centre|center)) (?:of|on|in|within) (?:the (?:\w+ )?"
+     r"(?:table's |desk's )?|my |our )?(?P<chalf>left|right|front|back|near|far)(?:[ -]hand)? "
+     r"half(?: of the (?:\w+ )?(?:table|desk))?", "midway", False),
     # 'a third of the way from my edge to the far edge', 'about a quarter of the way back
     # from the front', '3 quarters of the way along from the left': that far along the way
     (r"(?:(?:to|at) )?(?:(?:about|roughly|around|approximately|more or less|just about|"
      r"exactly) )?(?P<frac>a third|one third|1/3|a quarter|one quarter|1/4|three quarters|3 "
-     r"quarters|3/4|two thirds|2/3|a fifth|one fifth) (?:of the way|the way)(?: (?P<fdir>back|"
-     r"along|across|up|down|in|over|forward))?(?: (?:from|out from) (?:the |my |our )?(?P<fstart>"
+     r"quarters|3/4|two thirds|two-thirds|2/3|a fifth|one fifth)(?= (?:of the|the way|along|in|"
+     r"back|across|up|down|over|forward|from|counting|measured)\b)(?: (?:of the way|the way|of "
+     r"the (?:table's )?(?:length|depth|width)|along the (?:length|depth|width)(?: of the "
+     r"(?:\w+ )?(?:table|desk))?))?(?: (?P<fdir>back|along|across|up|down|in|over|forward))?(?: "
+     r"(?:from|out from|in from|counting from|measured from|starting from) (?:the |my |our )?"
+     r"(?P<fstart>"
      r"front|back|left|right|near|far|my|me|us|rear)(?:[ -]hand)?(?: edge| end| side)?(?: of the "
-     r"(?:\w+ )?(?:table|desk))?)?(?: (?:to|towards?) (?:the |my |our )?(?:very )?(?:front|back|"
-     r"left|right|near|far|other|rear)(?:[ -]hand)?(?: edge| end| side)?(?: of the (?:\w+ )?"
-     r"(?:table|desk))?)?", "midway", False),
+     r"(?:\w+ )?(?:table|desk))?)?(?: (?:in )?from (?P<feach>each|either|both(?: the)?) (?:ends?|"
+     r"sides?)(?: of the (?:\w+ )?(?:table|desk))?)?(?: (?:to|towards?) (?:the |my |our )?(?:very "
+     r")?(?:front|back|left|right|near|far|other|rear)(?:[ -]hand)?(?: edge| end| side)?(?: of "
+     r"the (?:\w+ )?(?:table|desk))?)?", "midway", False),
     # 'lay the magazines out two by two in a square', 'in a neat grid': a full grid of them
     (r"(?:(?:laid |set |spread )?out )?(?:in )?(?:a )?(?:two|2) ?(?:by|x) ?(?:two|2)(?: (?:grid|"
      r"square|block|pattern|formation))?(?: in a (?:square|grid)(?: (?:formation|pattern|"
@@ -276,7 +295,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      "end_of", True),
     (r"off(?: of)?", "not_on", True),
     (r"across(?= (?:the|my|his|her|their|our|your) (?!(?:\w+ )?(?:table|desk|room)\b))|"
-     r"on top of|onto|on(?! the (?:left|right|side|far|near|back|front|other|edge|table|"
+     r"on top of|onto(?! the (?:table|desk)\b)|on(?! the (?:left|right|side|far|near|back|"
+     r"front|other|edge|table|"
      r"desk|middle|centre|center|corner|end|outside|outer|inside|inner))|upon|inside|"
      r"in(?= the (?:tray|bowl|basket|box|dish))", "on", True),
     (r"under(?:neath)?|beneath", "under", True),
@@ -338,13 +358,18 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (r"(?:down|along|on) the (?:middle|centre|center|centre ?line|center ?line|mid ?line|axis)"
      r"(?: line)?(?: of the (?:\w+ )?(?:table|desk))?", "centreline", False),
     # 'one in each corner', 'in the two back corners (, one each)': a corner apiece
-    (r"(?:one )?(?:in|at|into|to) (?:each(?: of the)?|every(?: one of the)?|all(?: four| 4| the| "
-     r"of the)?|the (?:two|four|2|4)|both(?: the| of the)?|(?:the )?(?:two|four|2|4)|separate|"
+    (r"(?:one )?(?:in|at|into|to) (?:each(?: of the(?: two| four| 2| 4)?)?|every(?: one of the"
+     r"(?: two| four| 2| 4)?)?|all(?: four| 4| the| of the(?: two| four| 2| 4)?)?|the (?:two|"
+     r"four|2|4)|both(?: the| of the)?|(?:the )?(?:two|four|2|4)|separate|"
      r"different) (?:(?P<cfb>back|front|far|near|top|bottom)[ -])?corners?(?: of the (?:\w+ )?"
      r"(?:table|desk))?(?:,? one (?:in )?each(?: corner)?)?(?:[,\s]+(?:please[,\s]+)?(?:left and "
      r"right|right and left|front and back))?", "corners", False),
     (r"(?:in|at|into|to) (?:the|a|one) (?:(?P<fb>back|front|far|near|top|bottom)[ -]?)?"
-     r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered", "corner", False),
+     r"(?P<lr>left|right)?(?:[ -]hand)? ?corner|cornered|"
+     # 'still in the back left': a corner said by its two ways alone
+     r"(?:in|at|into|to) the (?P<fb2>back|front|far|near)[ -](?P<lr2>left|right)(?:[ -]hand)?"
+     r"(?! (?:edge|end|side|half|part|of|corner)\b)(?=\s*(?:[,.;:!?]|$|(?:and|please|too|as)\b))",
+     "corner", False),
     (r"(?:at|on|to) (?:the )?(?:opposite|other|far) end(?: of the (?:\w+ )?(?:table|desk))? "
      r"(?:from|to)", "end_from", True),
     (r"(?:(?:(?:at|on|to|down|up|over at|along at) )?(?P<that>that|this) end(?: of the (?:\w+ )?"
@@ -362,7 +387,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
     (_PILES, "piles", False),
     (r"stacked|(?:all )?(?:in|into|make|makes|form|forms) (?:a|one|a single|the one|the same|one "
      r"big|one neat|a neat) (?:stack|pile|heap)|piled(?: up)?|on top of each other|on top of "
-     r"one another",
+     r"(?:one another|another|any other|one of the others|the others?|anything(?: else)?)(?! "
+     r"(?:one|thing|\w+s)\b)",
      "stack", False),
     (r"(?:in|by|ordered by|sorted by|arranged by|according to|in order of) (?:their )?"
      r"(?:size|width|height)(?: order)?|from (?:the )?(?:smallest|small|narrowest|tiniest|"
@@ -384,7 +410,8 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"(?:each other|one another)|(?:all )?(?:at the same |on the same |on one )?level(?! with\b)"
      r"(?= *(?:[,.;:!?]|$))|(?:at|on) (?:the same|one) (?:level|depth|line)(?= *(?:[,.;:!?]|$)))",
      "row", False),
-    (r"together|grouped|in a group|close together|as a group", "together", False),
+    (r"(?:huddled?|clustered|cluster)(?: up)?(?: together| close)?|in a (?:huddle|cluster)|"
+     r"together|grouped|in a group|close together|as a group", "together", False),
     (r"apart|spread out|separated|separate|not together", "apart", False),
     (r"(?:on|at|along|by) (?:the |my |our )?(?:side|edge|end|part)(?: of the (?:\w+ )?(?:table|"
      r"desk))? (?:closest|nearest|close|near|next) to (?:me|us)|(?:on|at) (?:my|our) (?:side|end|"
@@ -393,7 +420,7 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"near )?"
      r"(?P<half>left|right|back|front|rear)(?:[ -]hand)?(?: side| half| edge| part)?"
      r"(?: of the (?:\w+ )?(?:table|desk))?(?!(?:[ -]hand)?(?: side| half| edge| part)?\s+of\b)"
-     r"(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)",
+     r"(?![ -]hand\b)(?!(?:[ -]hand)? ends?\b)(?![ -](?:left|right)\b(?! of\b))",
      "half", False),
     (r"(?:by|at|on|along|near|down|up|to|up to|towards?|(?:(?:just |so )?(?:it )?(?:is )?)?"
      r"(?:touching|touches|touch)|(?:pressed|pushed|tight) (?:up )?(?:to|against)|(?:right |"
@@ -407,14 +434,19 @@ SPATIAL: list[tuple[str, str, bool]] = [
      r"with (?:its|their) (?P<part>front|back|left|right|near|far)(?:s| edges?| sides?| ends?)"
      r" (?:(?:right|just|flush|hard|exactly|all) )?(?:on|at|against|touching|to|along|up "
      r"against|flush with) (?:the (?:\w+ )?(?:table|desk)'s |the )(?:very )?(?P<edge2>front|back|"
-     r"left|right|near|far)(?:[ -]hand)? edge(?: of the (?:\w+ )?(?:table|desk))?", "edge", False),
+     r"left|right|near|far)(?:[ -]hand)? edge(?: of the (?:\w+ )?(?:table|desk))?|"
+     # 'against the right end', 'go against that end': flush with that end's edge
+     r"(?:(?:right |hard |flat |pushed |shoved |snug |tight )?(?:up )?against|flush (?:with|"
+     r"against|to)|touching) (?:the (?:\w+ )?(?:table|desk)'s |the |(?P<thatend>that|this) )?"
+     r"(?:(?P<eend>left|right)(?:[ -]hand)? )?end\b(?! of (?!the (?:\w+ )?(?:table|desk)\b))",
+     "edge", False),
 ]
 #: Verbs whose object is the group they place: "stack the books", "line up the cans".
 VERB_FIRST: list[tuple[str, str]] = [
     (r"stack(?: up)?|pile(?: up)?", "stack"),
     (r"line up|put in a row|arrange in a row|set out in a row", "row"),
     (r"sort|order|arrange|rank|line up", "sorted?"),  # a row by size when a size word follows
-    (r"group|gather|keep together|bunch", "together"),
+    (r"group|gather|keep together|bunch|huddle|cluster", "together"),
     (r"spread(?: out)?|separate|split up", "apart"),
     (r"hide|clear away|put away|move away|push aside|push away|remove", "aside"),
     (r"swap|switch|exchange|trade|interchange|(?:put |have |set )?(?:the )?(?:other|opposite) "
@@ -459,12 +491,15 @@ _MANNER = (r"(?!(?:nestled|cosied|cozied|snuggled|butted|stacked|piled|centred|c
 _TOO = (r"(?:(?:way|much|far|a bit|a little|just|really|so|a tad|slightly) )?(?:too (?:close|near|"
         r"far|tight)|(?:(?:practically|almost|nearly|basically|virtually|all but|pretty much) )"
         r"touching)\b")
-_FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))|ones|is|" \
+_FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another))(?! (?:third|" \
+        r"quarter|fifth|half)\b)|ones|is|" \
         r"are|goes|go|sits?|sat|stands?|stood|lies?|lay|should|must|can|could|would|" \
-        r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest|move|scoot|shift|slide)\b)|be|" \
+        r"will|to(?=\s+(?:be|go|sit|stand|stay|lie|live|rest|move|scoot|shift|slide|huddle|" \
+        r"cluster)\b)|be|" \
         r"i(?= (?:want|need|'d like|would like|'d love|like|prefer) (?!(?:it|them|those|these|" \
         r"that|this|him|her|both|all)\b))|" \
-        r"being|stay|stays|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|may|might|" \
+        r"being|stay|stays|staying|kept|keep|placed|put|set|sit|stand|neatly|nicely|all|may|" \
+        r"might|" \
         r"resting|rests|perched|sitting(?= (?:on|in|at|up)\b)|" \
         r"remain|remains|" \
         r"both(?! sides?\b)|each(?! sides?\b)|" \
@@ -475,6 +510,7 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"lived|lives|belonged|" \
         r"(?:smack|bang|slap|slap bang|dead|bang on)(?= in| on| at| centre| center| middle)|" \
         r"directly|straight(?= behind| in front| across| opposite| ahead| next| beside)|" \
+        r"(?:snug|snugly|tight|tightly)(?= (?:up )?(?:behind|beside|next|in front|against|by)\b)|" \
         r"(?:fully|all the way|completely|properly|snugly|neatly|entirely|wholly|totally)(?= " \
         r"(?:in|into|to|against|" \
         r"up|over|back|onto|on)\b)|" \
@@ -487,6 +523,10 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
         r"(?:forwards?|over|across|along)(?= (?:to|into|onto) the\b)|" \
         r"out(?= (?:in|on|at) the (?:middle|centre|center|(?:\w+ )?(?:table|desk)'s)\b)|" \
         r"(?:come|comes|came)(?= off\b)|" \
+        r"(?:about|roughly|approximately|more or less|pretty much|kind of|sort of)(?= (?:in|at|" \
+        r"on) the\b)|" \
+        r"(?:onto|on to|down onto) the (?:table|desk)(?= (?:right |just |directly )?(?:next|" \
+        r"beside|by|near|in front|behind|between|close|against|at the|in the|on the|to the)\b)|" \
         r"(?:move|moves|shift|shifts|slide|slides|go|goes|come|comes|scoot|scoots|edge|edges|" \
         r"inch|inches|creep|creeps|nudge|nudged)(?= (?:(?:right|all the way|straight|further|" \
         r"forwards?|a bit|a little) )?(?:over|across|" \
@@ -516,7 +556,8 @@ _FILL = r"(?:(?:one(?! (?:behind|in front of|after|before) (?:the other|another)
 _STARTER = r"(?:i|i'm|i'll|i'd|i've|we|we're|we'd|we'll|you|he|she|they|it|it's|there|" \
            r"please|put|place|keep|leave|set|make|have|move|give|lay|stack|line|sort|arrange|" \
            r"hide|push|let|let's|can|could|would|also|then|my|our|his|her|their|the|" \
-           r"everything|nothing|no|don't|do|each|every|everyone|everybody|both|one|" \
+           r"everything|nothing|no(?! longer (?:with|near|next|beside|by|among)\b)|don't|do|" \
+           r"each|every|everyone|everybody|both|one|" \
            r"clear|group|spread|order|gather)\b"
 PERSON = (r"\b(?P<p>me|myself|us|ourselves|(?:my|our) (?:place|seat|setting|spot|chair)|"
           r"the two of us|both of us|each of us|all of us|everyone|everybody|each (?:diner|"
@@ -591,7 +632,8 @@ def split_clauses(t: str, groups: list[Group]) -> list[Clause]:
     clause does not start after the 'and'."""
     cuts: list[tuple[int, int]] = []
     # ('so' as a degree, 'not so close together', cuts nothing)
-    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:but|so that|(?<!\bor )so(?! (?:"
+    for m in re.finditer(r"[.;!?:]|\s-+\s|\s+\u2014\s+|\b(?:(?<!\beverything )(?<!\banything )"
+                         r"(?<!\ball )(?<!\bof it )(?<!\bof them )but|so that|(?<!\bor )so(?! (?:"
                          r"close|near|far|tight|tightly|much|many|bunched|crowded|cramped|packed|"
                          r"squashed)\b)|then|because|"
                          r"since|while|although|though|cause|cuz)\b|"
@@ -647,7 +689,7 @@ def _one_of_a_pile(t: str, g: Group) -> Group:
     """'one of the magazines in that pile', 'the magazine on the top of the pile': of several
     things of a kind, one, the top one (the last, as the family stacks them); 'two of the
     magazines': the top two."""
-    if len(g.objects) < 2 or len({_kind_of(n) for n in g.objects}) != 1:
+    if len(g.objects) < 2 or len({kind_of(n) for n in g.objects}) != 1:
         return g
     top = sorted(g.objects, key=natural_key)[-1]
     one = re.search(r"\bone of (?:the|my|those|these|our|your)\s+$", t[:g.start])
@@ -680,7 +722,7 @@ def _rest_of_a_pile(t: str, groups: list[Group]) -> list[Group]:
             r"\bone of\b|\btop of\b|^(?:two|three|four|2|3|4) of\b|^half\b", g.text)), None)
         if one is None:
             continue
-        pile = [n for g in out for n in g.objects if _kind_of(n) == _kind_of(one.objects[0])]
+        pile = [n for g in out for n in g.objects if kind_of(n) == kind_of(one.objects[0])]
         rest = sorted(set(pile) - set(one.objects), key=natural_key)
         if rest:
             out = [g for g in out if not (m.start() <= g.start < m.end())]
@@ -705,11 +747,14 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
                          r"stuff)|all of it|all the (?:things|stuff|"
                          r"objects|items)|the rest|things|stuff|anything|"
                          r"it all(?! the)|all of them|(?:both|all|the|our|all the) (?:place )?"
-                         r"settings|(?:the )?whole lot|the lot|(?:my|our|the) (?:whole |full |"
-                         r"entire |complete )?(?:place setting|setting|place|things|stuff|"
-                         r"lot)(?= (?:(?:go|goes|to|at|on|in|down|up|over|moved?|shifted|should|"
-                         r"can|could|please|about|around|roughly|some|just|a good|needs?|has|"
-                         r"have|wants?|must|will|stays?|remains?)\b|\d)))\b",
+                         r"settings|(?:the )?whole lot|the lot|(?:(?:every|each) (?:single )?"
+                         r"(?:piece|item|bit|thing|part) of )?(?:my|our|the|his|her|their) "
+                         r"(?:whole |full |entire |complete )?(?:place setting|setting|place|"
+                         r"things|stuff|lot|bits|belongings)(?= (?:(?:go|goes|to|at|on|in|down|"
+                         r"up|over|moved?|shifted|should|can|could|please|about|around|"
+                         r"roughly|some|just|a good|needs?|has|have|wants?|must|will|stays?|"
+                         r"remains?|within|be|is|are|close|near|next|by|snug|kept|all|no|"
+                         r"not)\b|\d)))\b",
                          t):
         if not any(g.start <= m.start() < g.end for g in mentions):
             mentions.append(Group(m.start(), m.end(), _the_lot(t, m, mentions, everything),
@@ -731,6 +776,14 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
             continue
         own = _spatial_after(t, g.end) or ("," in sep and merged and _target_of(
             t, merged[-1].start) and _subject_run(t, mentions, i))
+        if merged and re.fullmatch(r"\s*,?\s*(?:but|except(?: for)?|apart from|other than|besides|"
+                                   r"save for|bar|excluding|not including)\s+(?:" + _DET +
+                                   r"\s+)*", sep) and re.match(_ALL_SAID, merged[-1].text) and \
+                set(g.objects) < set(merged[-1].objects):
+            last = merged[-1]  # 'everything but the lamp': the rest, one group
+            merged[-1] = Group(last.start, g.end, [n for n in last.objects if n not in g.objects],
+                               t[last.start:g.end])
+            continue
         if merged and re.fullmatch(r"\s*to\s+(?:" + _DET + r"\s+)*", sep) and re.search(
                 r"\b(?:halfway|half way|half-way|midway|mid-way) from\s+(?:" + _DET + r"\s+)*$",
                 t[:merged[-1].start]):  # 'half way from the tray to the pile': the two ends
@@ -749,6 +802,12 @@ def object_groups(t: str, index, everything: list[str]) -> list[Group]:
         else:
             merged.append(g)
     return _pronouns(t, _same_head(merged), everything)
+
+
+#: The words for all the things at once that an exception may follow ('everything but the
+#: lamp', 'all of it except the mirror').
+_ALL_SAID = r"(?:everything|anything|all\b|it all|every|each|the whole|the rest|the lot|things|" \
+            r"stuff|the other)"
 
 
 def _subject_run(t: str, mentions: list[Group], i: int) -> bool:
@@ -976,7 +1035,10 @@ _PRONOUN = (r"\btheir (?:middles|centres|centers|midpoints|mid-points)\b|"
             r"the two(?= (?:make|go|sit|stand|together|in|"
             r"on|at|should|can|could|will|of them|need|stay)\b)|(?:the )?other ones?|the other"
             r"(?=\s*(?:[,.;:!?]|$|on|at|in|to|goes|go|is|should|can|next|by|beside|near|"
-            r"behind)\b)|(?:the )?other (?:two|three|2|3)(?: of them)?)\b"
+            r"behind)\b)|(?:the )?other (?:two|three|2|3)(?: of them)?|(?:each|every) (?:single )?"
+            r"(?:one|of them)(?= "
+            r"(?:staying|stays?|sits?|sitting|goes|go|is|should|can|next|by|beside|near|on|at|"
+            r"in|within|no|not|kept|close)\b))\b"
             r"(?! (?:of|is|are)\b)|(?:^|(?<=[.;!?,]))\s*\bone\b(?= (?:goes|go|is|on|in|at|to|"
             r"next|by|should|can|will|stays?|sits?)\b)(?! (?:at|on|in|to) (?:each|either|both|"
             r"the other|every)\b)")
@@ -1016,7 +1078,8 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         if any(g.start <= at < g.end for g in out):
             continue
         before = [g for g in out if g.end <= at and (g.objects != everything or said.startswith(
-            "their "))]  # ('every piece on one line, *their middles* level': all of them)
+            ("their ", "each ", "every ")))]  # ('every piece on one line, *their middles*
+        # level': all of them; 'all her bits ..., *every one* within 10 cm of it': them)
         if not before:
             continue
         # the last thing spoken of, not the last one something was put against ('the
@@ -1048,6 +1111,12 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             clause = max((m.end() for m in re.finditer(r"[,.;:!?]|\band\b", t[:at])), default=0)
             own = [g for g in pool if g.start >= clause]
             pool = [g for g in pool if g not in own[-1:]] or pool
+        if not _target_of(t, at):  # 'put *it* next to the hairbrush': not the hairbrush
+            stop_at = re.search(r"[,.;:!?]|$", t[stop:]).start() + stop
+            placed_by = {tuple(g.objects) for g in mentions
+                         if stop <= g.start < stop_at and _target_of(t, g.start)}
+            pool = [g for g in pool if tuple(g.objects) not in placed_by] or [
+                g for g in before if tuple(g.objects) not in placed_by] or pool
         main = [g for g in pool if not _subordinate(t, g.start)]
         if main and len(main) < len(pool) and not _subordinate(t, at):
             pool = main  # 'the watch goes on last, once the perfume is done. put *it* ...':
@@ -1057,7 +1126,8 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
             pool = [g for g in pool if len(g.objects) == 1 or g.text.endswith(GROUP_NOUNS)] or [
                 g for g in before if len(g.objects) == 1] or pool
         if re.fullmatch(r"\s*(?:them|they|(?:those|these)(?: two| three| 2| 3)?|(?:the|that|"
-                        r"this) (?:pile|stack|heap|row|line)|their \S+)",
+                        r"this) (?:pile|stack|heap|row|line)|their \S+|(?:each|every) (?:single )?"
+                        r"(?:one|of them))",
                         said):  # 'with the vase
             # behind *them*': a group, said last among those a phrase like this one points
             # at, else among all
@@ -1065,12 +1135,21 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
                 g for g in before if len(g.objects) > 1] or [
                 g for g in pool if re.search(r"[a-z]s$", g.text)] or pool  # ('the keys off
             # the tray ... chuck *them* in the corner': the thing said in the plural)
+            if re.match(r"\s*(?:each|every) ", said):  # 'all her bits snug around it, *every
+                most = max(len(g.objects) for g in pool)  # one* within 10 cm': the things,
+                pool = [g for g in pool if len(g.objects) == most]  # not what they go round
         counted = re.search(r"\b(three|four|five|3|4|5)\b", said)
         if counted:  # 'the serum, cleanser and moisturiser ... *all three* at the front'
             n = {"three": 3, "four": 4, "five": 5}.get(counted.group(1)) or int(counted.group(1))
             pool = [g for g in before if len(g.objects) == n]
-            if not pool:
-                continue
+            if not pool:  # 'one candle at each end, the vase between them, *all three* in a
+                # line': the last three things named, one group
+                named: list[str] = []
+                for g in sorted(before, key=lambda g: -g.end):
+                    named += [x for x in g.objects if x not in named]
+                if len(named) < n or len({x for g in before for x in g.objects}) < n:
+                    continue
+                pool = [Group(before[-1].start, before[-1].end, named[:n][::-1], said)]
         last = _subject_first(t, at, pool, max(pool, key=lambda g: g.end))
         names = list(last.objects)
         if said.strip() == "the two":  # 'so the two make one stack': the last two named
@@ -1083,7 +1162,7 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         elif len(names) == 1 and re.search(r"\b(?:both|all|each|the two|the pair) of\s+$",
                                            t[:at]):
             # 'a napkin at each place ... stack both of them': all of that kind
-            names = [n for n in everything if _kind_of(n) == _kind_of(names[0])] or names
+            names = [n for n in everything if kind_of(n) == kind_of(names[0])] or names
             if len(names) == 1 and re.search(r"\b(?:both|the two|the pair) of\s+$", t[:at]):
                 # 'the remote left of the keys. both of them on the tray': the last two named
                 named = []
@@ -1097,11 +1176,11 @@ def _pronouns(t: str, mentions: list[Group], everything: list[str]) -> list[Grou
         elif "other" in said:
             if re.search(r"\b(?:two|three|2|3)\b", said):  # 'the other two': the rest of a
                 counted = [g for g in pool if 1 < len(g.objects) < len(  # kind said in part
-                    [n for n in everything if _kind_of(n) == _kind_of(g.objects[0])])]
+                    [n for n in everything if kind_of(n) == kind_of(g.objects[0])])]
                 last = counted[-1] if counted else last
             named = {n for g in before[:-1] for n in g.objects} if len(before) > 1 else set()
-            kinds = {_kind_of(n) for n in last.objects}
-            rest = [n for n in everything if _kind_of(n) in kinds and n not in last.objects]
+            kinds = {kind_of(n) for n in last.objects}
+            rest = [n for n in everything if kind_of(n) in kinds and n not in last.objects]
             names = rest or [n for n in last.objects if n not in named][1:] or names
         start = at + len(said) - len(said.lstrip())
         whole = re.search(r"\b(?:both|all|each|the two|the pair) of\s+$", t[:at])
@@ -1405,6 +1484,10 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
                 continue  # 'next to the keyboard on its left': the keyboard's side, said of
                 # what goes next to it (``_beside_on_a_side``), not a place for the keyboard
             g = _rest_of_target(t, g, out, before)
+            if any(w.span[0] < g.start and g.end < w.span[1] and w.span[1] <= clause.end
+                   and g.objects != w.objects for w in out[before:]):
+                continue  # 'the keys off the tray onto the table next to the vase': the
+                # words after the tray are already read, with the keys as their subject
             wish = _after(t, clause, g, nxt, negated, sizes, previous, out)
             verbs = _VERBS_OF.get(wish.kind) if wish is not None else None
             if verbs:  # 'stack the plates on top of each other', 'split the magazines into
@@ -1450,13 +1533,18 @@ def read_wishes(t: str, clauses: list[Clause], groups: list[Group], negated: lis
     out = _now_in_complaints(t, clauses, out)
     out = _now_before_a_move(t, clauses, out)
     out = [w for wish in out for w in _corner_apiece(wish)]
+    out = [w for wish in out for w in _fraction_apiece(wish)]
     out = [_on_nothing(w, everything) for w in out]
     out += _each(t, clauses, groups, out)
     out += _piles_said(t, groups, out)
     out += _pile_named(groups, out)
     out += _sequences(t, groups, everything)
+    out = _in_that_order(t, groups, out)
+    out = _same_thing_other_side(t, out)
+    out = _piles_side_by_side(t, out)
+    out += _middle_of_that_edge(t, out)
     _complete(out)
-    _excepted(t, out, groups, everything)
+    excepted(t, out, groups, everything)
     out = _beside_on_a_side(t, out)
     out = _nearer_than(t, groups, out)
     out = _one_apiece(t, groups, out)
@@ -1705,6 +1793,11 @@ def _past_a_thing(t: str, wishes: list[Wish]) -> list[Wish]:
                 said[0] <= v.span[1] <= said[1] + 1))]
             w.span = (w.span[0], said[1])
             w.text = t[w.span[0]:w.span[1]].strip()
+        sentence_end = w.span[1] + len(_sentence(t, w.span[1]))
+        out = [v for v in out if v is w or not (  # '..., just beyond it': said again
+            v.kind in ("behind", "beyond") and v.objects == w.objects and v.targets == w.targets
+            and w.span[1] <= v.span[0] < sentence_end and re.search(r"\b(?:beyond|past)\b",
+                                                                    v.text))]
     return out
 
 
@@ -1864,13 +1957,14 @@ def _now_before_a_move(t: str, clauses: list[Clause], wishes: list[Wish]) -> lis
 
     asking = r"\b(?:should|could|can|would|will|want|wanted|need|needs|like|please|pls|let|have|" \
              r"make|keep|leave|go|goes|sit|sits|stand|stands|be)\b"
+    moving = r"\b(?:move|shift|bring|slide|push|put|take|pop|stick|swap|get|lift|pick)\b"
     out = []
     for i, w in enumerate(wishes):
         later = next((o for o in wishes[i + 1:] if set(o.objects) == set(w.objects)
                       and re.match(r"\s*(?:it|them|they|those)\b", o.text)), None)
-        said = clause_of(w)
-        if later is not None and not re.search(_PUT_VERB + "|" + asking, said) and re.search(
-                r"\b(?:move|shift|bring|slide|push|put|take|pop|stick|swap)\b", clause_of(later)):
+        said = clause_of(w)  # ('take the keys off the tray and put them by the vase': a move)
+        if later is not None and not re.search(_PUT_VERB + "|" + asking + "|" + moving, said) \
+                and re.search(moving, clause_of(later)):
             continue
         out.append(w)
     return out
@@ -1945,7 +2039,7 @@ def _beside_on_a_side(t: str, wishes: list[Wish]) -> list[Wish]:
         if not m:
             continue
         whose = m.group("whose")
-        if whose and not _kind_of(w.targets[0]).startswith(whose.rstrip("s")) and whose not in (
+        if whose and not kind_of(w.targets[0]).startswith(whose.rstrip("s")) and whose not in (
                 w.targets[0], *w.targets[0].split("_")):
             continue  # 'beside the plate on my guest's left': someone's side, not the plate's
         stop = w.span[1] + m.end()
@@ -2039,7 +2133,7 @@ def _pile_named(groups: list[Group], wishes: list[Wish]) -> list[Wish]:
     left of one) is one pile, whatever the family would split off it."""
     out: list[Wish] = []
     for g in groups:
-        piled = [n for n in g.objects if _kind_of(n) == _kind_of(g.objects[-1])] if \
+        piled = [n for n in g.objects if kind_of(n) == kind_of(g.objects[-1])] if \
             g.objects else []  # ('the tray and the magazine pile': the magazines)
         if len(piled) >= 2 and re.search(r"\b(?!(?:the|that|this|a|one)\b)[a-z]+ (?:stack|pile|"
                                          r"heap)$", g.text) and not any(
@@ -2070,7 +2164,8 @@ def _piles_said(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
 #: Verbs said before a group that a wish on it read after the group carries out.
 _VERBS_OF = {"stack": r"stack|pile", "on": r"stack|pile",
              "piles": r"stack|pile|split|divide|sort|separate|arrange|put",
-             "sequence": r"line|arrange|set|stand|put|order|queue"}
+             "sequence": r"line|arrange|set|stand|put|order|queue",
+             "together": r"huddle|cluster|group|bunch|gather|keep|put|bring"}
 
 
 def _fronted_holder(t: str, clause: Clause, inside: list[Group], negated: list,
@@ -2321,7 +2416,7 @@ def _nothing_in_region(t: str, clause: Clause, groups: list[Group], everything: 
                  t[start:stop].strip(), (start, stop), detail=_cleared(kind, detail))]
 
 
-def _excepted(t: str, wishes: list[Wish], groups: list[Group], everything: list[str]) -> None:
+def excepted(t: str, wishes: list[Wish], groups: list[Group], everything: list[str]) -> None:
     """'keep the front half of the desk free for my notebook? Apart from the keyboard and
     mouse, everything else should go back': what a wish on the whole table excepts, in its
     sentence or the next, is not kept out by it."""
@@ -2351,7 +2446,8 @@ def _cleared(kind: str, detail: dict) -> dict:
 #: Fractions of a way said in words.
 FRACTIONS = {"a third": 1 / 3, "one third": 1 / 3, "1/3": 1 / 3, "a quarter": 0.25,
              "one quarter": 0.25, "1/4": 0.25, "three quarters": 0.75, "3 quarters": 0.75,
-             "3/4": 0.75, "two thirds": 2 / 3, "2/3": 2 / 3, "a fifth": 0.2, "one fifth": 0.2}
+             "3/4": 0.75, "two thirds": 2 / 3, "two-thirds": 2 / 3,
+             "2/3": 2 / 3, "a fifth": 0.2, "one fifth": 0.2}
 
 
 def midway_axis(said: dict, before: str) -> dict | None:
@@ -2363,6 +2459,14 @@ def midway_axis(said: dict, before: str) -> dict | None:
               "left": "length", "right": "length"}
     along = {"left": "depth", "right": "depth", "front": "length", "back": "length",
              "near": "length", "far": "length"}
+    if said.get("chalf"):  # 'centred on the right half': the middle of that half
+        half = {"near": "front", "far": "back"}.get(said["chalf"], said["chalf"])
+        return {"axis": across[half], "at": 0.75 if half in ("right", "back") else 0.25,
+                "from": "left" if half in ("left", "right") else "front"}
+    if said.get("frac") and said.get("feach"):  # 'one a quarter in from each end': the
+        # first from the left, the next from the right (``_fraction_apiece``)
+        return {"axis": "length", "at": FRACTIONS[said["frac"]], "from": "left",
+                "each_end": "yes"}
     if said.get("frac"):  # 'a third of the way back from the front': from that end
         at = FRACTIONS[said["frac"]]
         start = {"my": "front", "me": "front", "us": "front", "near": "front", "far": "back",
@@ -2376,6 +2480,8 @@ def midway_axis(said: dict, before: str) -> dict | None:
         return {"axis": across[start], "at": at, "from": start}
     if said.get("ma"):
         return {"axis": across[said["ma"]]}
+    if said.get("mfside"):  # 'halfway back from the front': the middle of that way
+        return {"axis": across[said["mfside"]]}
     if said.get("mback"):  # 'roughly halfway back': the middle front to back
         edges = re.findall(r"\b(left|right)(?:[ -]hand)? (?:edge|side)\b", before)
         return {"axis": "depth", **({"edge": edges[-1]} if edges else {})}
@@ -2571,6 +2677,16 @@ def _corner_apiece(wish: Wish) -> list[Wish]:
             for i, o in enumerate(wish.objects)]
 
 
+def _fraction_apiece(wish: Wish) -> list[Wish]:
+    """'One candle a quarter of the way in from each end': each object that far in from an
+    end of its own, in turn (the left, then the right), as ``midway`` wishes."""
+    if wish.kind != "midway" or not wish.detail.pop("each_end", None):
+        return [wish]
+    return [Wish("midway", [o], wish.text, wish.span, negated=wish.negated,
+                 detail={**wish.detail, "from": ("left", "right")[i % 2]})
+            for i, o in enumerate(wish.objects)]
+
+
 #: Wishes that place a thing front to back (by the speaker, at an edge, in a half).
 _IN_DEPTH = ("front_of_person", "edge", "my_side")
 
@@ -2741,7 +2857,9 @@ def _and_then(t: str, clause: Clause, g: Group, wish: Wish, inside: list[Group],
         return None  # the next words name other objects
     tail = Group(g.start, end + link.end(), g.objects, g.text)
     more = _after(t, clause, tail, nxt, negated, sizes, previous)
-    if more is None or more.span[1] <= end or (more.kind == wish.kind and not more.detail):
+    if more is None or more.span[1] <= end or (more.kind == wish.kind and not more.detail
+                                               and more.negated == wish.negated) or (
+            more.kind == "instead"):  # ('in the corner *where the box lives*': which corner)
         return None
     more.text = (g.text + " " + t[end + link.end():more.span[1]].strip(" ,")).strip()
     return more
@@ -2778,7 +2896,7 @@ def _sequences(t: str, groups: list[Group], everything: list[str]) -> list[Wish]
                 between = t[run[-1].end:g.start]
                 linked = re.search(_THEN, between) and len(between.split()) <= 7
                 last = re.match(r"\s*,?\s*(?:and\s+)?(?:the\s+)?$", between) and re.match(
-                    _LAST, t[g.end:sentence.end()])
+                    _LAST, t[g.end:sentence.end()]) and not _target_of(t, run[-1].start)
                 if not (linked or last):
                     out += _sequence(t, run, sentence, inside)
                     run = []
@@ -2786,6 +2904,99 @@ def _sequences(t: str, groups: list[Group], everything: list[str]) -> list[Wish]
         out += _sequence(t, run, sentence, inside)
         out += _listed_in_order(t, inside, sentence)
     return [w for w in out if not re.search(_IN_TIME, t[max(0, w.span[0] - 40):w.span[0]])]
+
+
+#: 'going out to the left in that order', 'going outwards in that order': the list said just
+#: before, in its order, that way (``lr``) or outward from what it is placed by.
+_THAT_ORDER = (r"\b(?:,\s*)?(?:going|running|heading|working) (?:out(?:wards?)?|outwards?)?(?: ?"
+               r"(?:to|towards?) the (?P<lr>left|right))?,? in (?:that|this|the same|the given) "
+               r"order\b")
+
+
+def _piles_side_by_side(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'Make two piles of two, standing side by side': the line is of the piles, which a
+    ``piles`` wish already stands side by side, not of every thing in them (its words are
+    the piles wish's)."""
+    out = []
+    for w in wishes:
+        piles = next((p for p in wishes if p.kind == "piles" and set(p.objects) == set(
+            w.objects)), None) if w.kind in ("row", "together") else None
+        if piles is None:
+            out.append(w)
+            continue
+        if piles.span[1] <= w.span[0] and not re.search(r"[.;!?]", t[piles.span[1]:w.span[0]]):
+            piles.span = (piles.span[0], w.span[1])
+            piles.text = t[piles.span[0]:piles.span[1]].strip()
+    return out
+
+
+def _middle_of_that_edge(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'Could the hairbrush go against that end, about in the middle of it?': after a thing
+    is put at an edge or an end, the middle *of it* is the middle along that edge (a
+    ``centre`` wish on the one way)."""
+    out = []
+    for w in wishes:
+        if w.kind != "edge" or (not w.detail.get("table_edge") and not w.detail.get("edge")):
+            continue
+        m = re.match(r"[\s,;-]*(?:and )?(?:(?:about|roughly|right|just|more or less|somewhere) )?"
+                     r"(?:in|at|to(?:wards?)?) the (?:very )?(?:middle|centre|center) of (?:it|"
+                     r"that (?:end|edge|side)|the (?:end|edge|side))\b", t[w.span[1]:])
+        if m is None or any(v.kind == "centre" and set(v.objects) == set(w.objects)
+                            for v in wishes):
+            continue
+        side = w.detail.get("table_edge") or w.detail.get("edge")
+        span = (w.span[1] + len(m.group(0)) - len(m.group(0).lstrip(" ,;-")), w.span[1] + m.end())
+        out.append(Wish("centre", list(w.objects), t[span[0]:span[1]].strip(), span,
+                        detail={"only": "depth" if side in ("left", "right") else "across"}))
+    return out
+
+
+def _same_thing_other_side(t: str, wishes: list[Wish]) -> list[Wish]:
+    """'Knife, spoon and glass on the left of the plate, ... and the napkin on the right': a
+    bare side said after things were put on a side of one thing, in the same sentence, is
+    that thing's other side (not the table's half)."""
+    for w in wishes:
+        if w.kind != "half" or w.detail.get("half") not in ("left", "right") or set(w.detail) - {
+                "half"} or not re.search(r"\bon the (?:left|right)(?:[ -]hand)?(?: side)?$",
+                                         w.text):
+            continue
+        sentence = max((e.end() for e in re.finditer(r"[.;!?]", t[:w.span[0]])), default=0)
+        by = next((v for v in reversed(wishes) if v.kind in ("left", "right") and sentence <=
+                   v.span[0] < w.span[0] and len(v.targets) == 1 and not v.negated
+                   and not set(v.targets) & set(w.objects)), None)
+        if by is not None:
+            w.kind, w.targets, w.detail = w.detail["half"], list(by.targets), {}
+    return wishes
+
+
+def _in_that_order(t: str, groups: list[Group], wishes: list[Wish]) -> list[Wish]:
+    """'Knife, spoon and glass on the left of the plate, going outwards in that order', 'then
+    knife, spoon and glass going out to the left in that order': the list just before, in
+    the order named, outward from the thing it is placed by (``sequence`` on ``out``), or
+    that way; a longer order read across the sentence's lists gives way to it."""
+    out = list(wishes)
+    for m in re.finditer(_THAT_ORDER, t):
+        if not re.search(r"\bout(?:wards?)?\b|\b(?:left|right)\b", m.group(0)):
+            continue
+        sentence = max((e.end() for e in re.finditer(r"[.;!?]", t[:m.start()])), default=0)
+        run = [g for g in groups if sentence <= g.start and g.end <= m.start()
+               and len(g.objects) >= 2]
+        if not run:
+            continue
+        g = run[-1]
+        if m.group("lr"):
+            detail, targets = {"axis": "lateral", "reverse": m.group("lr") == "left"}, []
+        else:
+            by = next((w for w in reversed(out) if set(g.objects) <= set(w.objects)
+                       and w.targets and w.kind != "sequence"), None)
+            if by is None:
+                continue
+            detail, targets = {"axis": "out"}, list(by.targets[:1])
+        out = [w for w in out if not (w.kind == "sequence" and set(g.objects) <= set(w.objects)
+                                      and w.span[0] <= g.start)]
+        out.append(Wish("sequence", list(g.objects), t[g.start:m.end()].strip(),
+                        (g.start, m.end()), detail=detail, targets=targets))
+    return out
 
 
 #: An order said of time, not of place: 'my routine is skincare first, then make-up',
@@ -2894,7 +3105,7 @@ def _complete(wishes: list[Wish]) -> None:
             w.objects, w.targets = [*w.objects[:1], w.targets[0]], []
 
 
-def _kind_of(name: str) -> str:
+def kind_of(name: str) -> str:
     return re.sub(r"_\d+$", "", name)
 
 
@@ -2913,7 +3124,7 @@ def _each(t: str, clauses: list[Clause], groups: list[Group], wishes: list[Wish]
                 continue
             kinds: dict[str, list[str]] = {}
             for n in g.objects:
-                kinds.setdefault(_kind_of(n), []).append(n)
+                kinds.setdefault(kind_of(n), []).append(n)
             counts = {len(v) for v in kinds.values()}
             if len(kinds) >= 2 and len(counts) == 1 and counts.pop() >= 2:
                 sets = [list(s) for s in zip(*kinds.values(), strict=True)]
@@ -3157,7 +3368,8 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
     """The wish a spatial phrase right after group ``g`` makes."""
     end = nxt.start if nxt is not None else clause.end
     rest = t[g.end:clause.end]
-    fill = re.match(r"\s*(?:(?:not|n't|never|don't|do not|shouldn't|should not|mustn't|"
+    fill = re.match(r"\s*(?:(?:not|n't|never|don't|do not|shouldn't|should not|mustn't|any ?more|"
+                    r"no longer|"
                     r"isn't|aren't|won't|rather than|instead of|go|goes)\s+)*" + _FILL, rest)
     at = g.end + fill.end()
     said = (r"(?:(?:\s*(?:in|on|over|up))?\s*there\b|\s*(?:in|at|on|into|to) (?:that|this|the "
@@ -3216,10 +3428,14 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
         wish = Wish("flank", list(g.objects), t[g.start:stop].strip(), (g.start, stop),
                     targets=list(previous.objects)[:1], negated=_is_negated(g.start, negated))
         return _finish(wish, sizes)
-    if re.match(r"with\s", t[at:clause.end]) and re.search(
-            r"\b(?:goes|go|belongs?|stays?|sits?|lives?|kept|keep)\b", t[g.end:at]):
+    if re.match(r"with\s", t[at:clause.end]) and (re.search(
+            r"\b(?:goes|go|belongs?|stays?|sits?|lives?|kept|keep|be|any ?more|no longer)\b",
+            t[g.end:at]) or re.search(_PUT_VERB + r"\s+(?:" + _DET + r"\s+)*(?:[a-z]+\s+)?$",
+                                      t[clause.start:g.start])):
         kept = Wish("next", list(g.objects), "", (g.start, at + 4),
-                    negated=_is_negated(g.start, negated))  # 'goes with the hair tools'
+                    negated=_is_negated(g.start, negated) or bool(re.search(
+                        r"\b(?:not|never|no longer)\b|n't\b", t[g.end:at])))
+        # ('goes with the hair tools'; '... and not any more with the face bottles')
         if _target(t, clause, kept, nxt, at + 4, end, previous):
             kept.text = t[kept.span[0]:kept.span[1]].strip()
             return _finish(kept, sizes)
@@ -3243,6 +3459,12 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
             if way is None:
                 continue
             detail = way
+        if kind == "corner" and detail.get("fb2"):
+            detail = {"fb": detail["fb2"], "lr": detail["lr2"]}
+        if kind == "edge" and detail.get("eend"):
+            detail["edge"] = detail.pop("eend")
+        if kind == "edge" and detail.pop("thatend", None):
+            detail["that"] = "that"
         if kind == "edge" and detail.pop("that", None) and "edge" not in detail:
             said = re.findall(r"\b(front|back|near|far|left|right)(?:[ -]hand)? (?:edge|end|"
                               r"side)\b", t[:at])  # 'along the left edge ..., still right
@@ -3310,11 +3532,21 @@ def _after(t: str, clause: Clause, g: Group, nxt: Group | None, negated: list,
                     detail=detail)
         if binary and not _target(t, clause, wish, nxt, phrase_end, end, previous):
             continue
+        if kind == "instead":  # '... where the mug *is now*': the verb of the place said
+            now = re.match(_STANDS_NOW, t[wish.span[1]:clause.end])
+            wish.span = (wish.span[0], wish.span[1] + (now.end() if now else 0))
         wish.text = t[wish.span[0]:wish.span[1]].strip()
         return _finish(wish, sizes, _sentence(t, phrase_end), phrase_end)
     return None
 
 
+#: The verb of where a thing stands now, after 'where the mug': 'is now', 'usually sits',
+#: 'was before', "'s at the moment".
+_STANDS_NOW = (r"\s*(?:'s|is|are|was|were|stands?|sits?|lies?|goes|go|lives?|used to (?:be|"
+               r"sit|stand|go)|(?:normally|usually|always|currently) (?:is|sits|"
+               r"stands|goes|lives))(?: (?:right )?now| currently| at the moment| at present|"
+               r" normally| usually| these days|"
+               r" today| before| at the minute)?\b")
 #: Objects things are put on or in: 'there' after one of them is on it ('the tray in the
 #: middle so I can put my keys there'), unless 'too' says the same place as it.
 _HOLDERS = r"tray|plate|bowl|basket|box|dish|board|mat|coaster|stand|holder|pad"
@@ -3644,7 +3876,7 @@ def _finish(wish: Wish, sizes: dict[str, float], rest: str = "", rest_start: int
             r"flush|tight|tightly|touching)\b", wish.text):  # 'hard up against it': snug
         wish.detail["snug"] = "yes"
     if wish.kind == "on" and len(wish.objects) == 1 and len(wish.targets) > 1 and len(
-            {_kind_of(n) for n in wish.targets}) == 1 and re.search(
+            {kind_of(n) for n in wish.targets}) == 1 and re.search(
                 r"\b(?:stack|pile|heap)s?\b", wish.text):  # 'on top of the magazine pile':
         wish.targets = sorted(wish.targets, key=natural_key)[-1:]  # on its top one
     if wish.kind == "end_of" and ("pside" in wish.detail or "side" in wish.detail):

@@ -44,6 +44,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bpls\b|\bplz\b", "please", t)
     t = re.sub(r"\bw (?=(?:the|a|an|my|your|our|its|their|it)\b)", "with ", t)
     t = re.sub(r"\bevry\b", "every", t)
+    t = re.sub(r"\bfrm\b", "from", t)
     t = re.sub(r"(?:\b(?<!')|(?<= )')em\b", "them", t)  # 'keep em in one pile', "keep 'em"
     # an age as one word: 'my six year old', 'a 4-year-old', 'the twelve years old'
     t = re.sub(r"\b(\w+)[ -]years?[ -]olds?\b", lambda m: m.group(1) + "-year-old", t)
@@ -56,8 +57,17 @@ def normalise(text: str) -> str:
     # it on table'): one way of saying it for the grammar
     t = re.sub(r"\b(of|on|at|to|from|off|onto|across) (table|desk)\b", r"\1 the \2", t)
     # 'the table's right end', 'the desk's front edge': one way of saying a part of it
-    t = re.sub(r"\bthe (table|desk)'s (left|right|front|back|far|near)((?:[ -]hand)?) (end|edge|"
-               r"side|corner|half)\b", r"the \2\3 \4 of the \1", t)
+    # ('the desk's front right corner': two ways of it, one corner)
+    t = re.sub(r"\bthe (table|desk)'s (left|right|front|back|far|near)((?:[ -]hand)?(?:[ -](?:left|"
+               r"right)(?:[ -]hand)?)?) (end|edge|side|corner|half)\b", r"the \2\3 \4 of the \1", t)
+    # the middle of an edge or an end ('in the middle of the back edge'): at that edge, in the
+    # middle along it
+    t = re.sub(r"\b(in|at|on|to|into) the (?:very )?(?:middle|centre|center) of the (front|back|"
+               r"near|far|left|right)((?:[ -]hand)?) (edge|end|side)(?: of the (?:table|desk))?",
+               lambda m: f"{'to' if m.group(1) in ('to', 'into') else 'at'} the {m.group(2)}"
+               f"{m.group(3)} {m.group(4)}, in the middle "
+               + ("left to right" if m.group(2) in ("front", "back", "near", "far")
+                  else "front to back"), t)
     # two sides of the table a way runs between, one phrase ('halfway between the front and
     # the back': not two clauses)
     t = re.sub(r"\bbetween the (front|back|left|right|near|far)((?:[ -]hand)?(?: edge| end| side)?)"
@@ -69,6 +79,47 @@ def normalise(text: str) -> str:
                lambda m: m.group(0) if m.group(3) in ("table", "desk") or _person(m.group(3))
                else f"{m.group(1)} the {m.group(4)}{m.group(5)} side of {m.group(2)} "
                f"{m.group(3)}", t)
+    # a gap between named sides of two things ('between the back of the keyboard and the front
+    # of the laptop', 'between the tray's back edge and the front of the vase'): between the
+    # two (their footprints' gap; the side each is on is said by the wishes that place them)
+    side = r"(?:back|front|rear|left|right|near|far|top|bottom)(?:[ -]hand)?(?: side| edge| end|" \
+           r" face)?"
+    thing = r"(?:(?:the|my|our|your|his|her|their) )?[a-z]+(?: [a-z]+)?"
+    t = re.sub(r"\bbetween (?:(?:the )?" + side + r" of (" + thing + r")|(" + thing + r")'s " +
+               side + r") and (?:(?:the )?" + side + r" of (" + thing + r")|(" + thing + r")'s " +
+               side + r")\b",
+               lambda m: m.group(0) if re.search(r"\b(?:table|desk)$", (m.group(1) or m.group(2)))
+               or re.search(r"\b(?:table|desk)$", (m.group(3) or m.group(4)))
+               else f"between {m.group(1) or m.group(2)} and {m.group(3) or m.group(4)}", t)
+    # a middle a thing is lined up with ('lined up with the plate's middle'): the thing
+    t = re.sub(r"\b((?:lined up|level|in line|aligned|centred|centered) (?:with|on)) (the|my) "
+               r"([a-z]+)'s (?:middle|centre|center)\b", r"\1 \2 \3", t)
+    t = re.sub(r"\b(?:(?:at|on) )?(?:the )?same level as\b", "level with", t)
+    # a place laid as the mirror image of the usual one: laid for the left hand (the families
+    # lay the usual one for the right)
+    t = re.sub(r"\b(?:as|like|in) (?:the|a) mirror(?:ed)?[ -]image of (?:the usual(?: one| way| "
+               r"setting| layout| place| set-?up)?|the normal(?: one| way| setting| layout)?|how "
+               r"(?:we|i|you|it's|it is|they|one) (?:normally|usually|always)(?: do| set| lay| "
+               r"have)?(?: it| them)?|the standard(?: one| way)?|what's usual|the regular(?: "
+               r"one)?)", "left-handed", t)
+    # a thing's rim or outer edge ('within 10 cm of the plate's rim', 'the rim of the plate'):
+    # a gap is measured from it, the thing's own outline
+    t = re.sub(r"\b(the|my|our|your|his|her|their) ([a-z]+)'s (?:outer )?(?:rim|edge|border|lip)\b",
+               lambda m: m.group(0) if m.group(2) in ("table", "desk", "side", "end", "corner",
+                                                      "half", "front", "back") or _person(
+                   m.group(2)) else f"{m.group(1)} {m.group(2)}", t)
+    t = re.sub(r"\bthe (?:outer )?(?:rim|lip) of (?=(?:the|my|our|your|his|her|their) )", "", t)
+    # a rough measure with its number said after it ('a ruler's length apart (30cm)'): the
+    # number
+    t = re.sub(r"\b(?:a|one|an) [a-z]+(?:'s)? ?(?:length|width|long|wide)?((?: apart| away| off)?)"
+               r"\s*\((\d+(?:\.\d+)?\s*(?:cm|mm|m|in|inches|inch|ft|feet|foot|centimetres|"
+               r"centimeters))\s*\)", r"\2\1", t)
+    # a thing's place said as its own ('the lamp in the mug's spot'): where that thing is (a
+    # person's place is their seat)
+    t = re.sub(r"\b(in|into|to|at) (the|my|our|your|his|her) ([a-z]+(?: [a-z]+)?)'s (?:usual |"
+               r"old |current )?(place|spot|position)\b",
+               lambda m: m.group(0) if m.group(3) in ("table", "desk") or _person(m.group(3))
+               else f"{m.group(1)} the {m.group(4)} of {m.group(2)} {m.group(3)}", t)
     # a face of a thing said as its own ('snug against its front', 'hard up against the
     # mirror's front'): against that face of it
     t = re.sub(r"\bagainst (its|their) (front|back)((?: side| face| edge)?)\b",
@@ -134,6 +185,9 @@ def normalise(text: str) -> str:
                r"always|never|a|an|the|gonna|going|ok|okay|fine|better|easier|no|all|got|been|"
                r"family|nice|hard|hot|way)\b)(?!near (?:side|end|edge|corner|face)s?\b)",
                "it's ", t)
+    # "'s" for 'has' before a verb of having to ('the cleanser's gotta live over there', 'the
+    # lamp's got to go'): not a thing's own
+    t = re.sub(r"(?<=[a-z])'s (?=(?:gotta|got to|got a|been|had)\b)", " has ", t)
     t = re.sub(r"[^a-z0-9\-' ,.;:!?]+", " ", t)
     return " " + re.sub(r"\s+", " ", t).strip() + " "
 

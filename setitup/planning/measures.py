@@ -20,7 +20,15 @@ from __future__ import annotations
 
 import re
 
-from setitup.planning.grammar import MOVE_VERBS, Clause, Group, Wish
+from setitup.planning.grammar import (
+    COMPARED,
+    MOVE_VERBS,
+    Clause,
+    Group,
+    Wish,
+    compared_direction,
+    kind_of,
+)
 from setitup.robot import SCALE
 from setitup.vocabulary import active
 
@@ -31,13 +39,15 @@ _EDGE = (r"(?:(?:the |my |our )?(?P<edge>left|right|front|back|near|far)(?:[ -]h
          r"|side )?of (?:the|this|my|our) (?:\w+ )?(?:table|desk)|(?:the |my |our )?(?:table|desk)"
          r"'s (?P<poss>left|right|front|back|far)(?:[ -]hand)?(?: edge| side| end)?|(?P<mine>my|"
          r"our) (?:own )?"
-         r"(?:edge|side|end)(?: of (?:the|this) (?:\w+ )?(?:table|desk))?|(?P<that>that|this|"
-         r"the same) (?:edge|side|end))")
+         r"(?:edge|side|end)(?: of (?:the|this) (?:\w+ )?(?:table|desk))?|(?:the )?(?P<mine2>edge|"
+         r"side) (?:nearest|closest(?: to)?|next to) (?:me|us)|(?:the |that |this )?"
+         r"(?P<end>left|right)(?:[ -]hand)? end\b(?! of (?!(?:the|this|my|our) (?:\w+ )?(?:table|"
+         r"desk)))|(?P<that>that|this|the same) (?:edge|side|end))")
 #: An edge said before one 'that edge' points back to: 'the far right end ... that edge'.
 _EDGE_BEFORE = (r"\b(?P<e>left|right|front|back|near|far)(?:[ -]hand)? (?:edge|side|end)\b")
 #: Every edge at once: 'from every edge', 'in from all four edges of the desk', 'any side'.
 EVERY_EDGE = (r"(?:every|each|any|all(?: (?:four|4|of the|the))?|the) (?:edges?|sides?|borders?)"
-              r"(?: of the (?:\w+ )?(?:table|desk))?")
+              r"(?: of the (?:\w+ )?(?:table|desk))?(?! (?:nearest|closest|next to|by|on) )")
 #: A way a measure moves a thing: 'about 30cm to the right', '10 cm further left', 'a foot
 #: back', '5 cm closer to me' (not 'to the right of' a thing: that is a place by it).
 _MOVED_WAY = (r"\s*(?:further |farther |more |over )?(?:(?:to|toward|towards) (?:the |my |your )?)?"
@@ -80,7 +90,9 @@ def _corner_said(m: re.Match, before: str) -> tuple[str, str] | None:
 #: No other thing within a measure of one: 'nothing closer than about 10 cm', 'nothing within
 #: 5 centimetres of it', 'no one thing nearer than a hand to the plate'.
 _NOTHING_WITHIN = (r"\b(?:nothing|no(?:thing)? (?:else|other things?|objects?|clutter))\s+"
-                   r"(?:(?:any|at all|else)\s+)?(?:(?:closer|nearer)\s+than|within)"
+                   r"(?:(?:any|at all|else)\s+)?(?:(?:can|could|should|will|would|may|must|is to|"
+                   r"are to)\s+)?(?:(?:sit|sits|go|goes|be|stand|stands|lie|lies|stay|stays|is|"
+                   r"are|placed|put|kept|left)\s+)?(?:(?:closer|nearer)\s+than|within)"
                    r"(?:\s+(?:about|around|roughly|some|approximately))?\s*$")
 _NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|half a|" \
           r"one and a half|a couple of|a couple|a few"
@@ -89,9 +101,10 @@ _NUMBER = r"\d+(?:\.\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|
 def edge_said(match: re.Match, before: str = "") -> str | None:
     """The edge an ``_EDGE`` match names ('near' for the speaker's own), or for 'that edge'
     the last one named in ``before`` (None when none was)."""
-    if match.group("edge") or match.group("of") or match.group("poss"):
-        return match.group("edge") or match.group("of") or match.group("poss")
-    if match.group("mine"):
+    if match.group("edge") or match.group("of") or match.group("poss") or match.group("end"):
+        return match.group("edge") or match.group("of") or match.group("poss") or \
+            match.group("end")
+    if match.group("mine") or match.group("mine2"):
         return "near"
     said = list(re.finditer(_EDGE_BEFORE, before))
     return said[-1].group("e") if said else None
@@ -162,6 +175,62 @@ def _limit(before: str, after: str) -> tuple[str, int, int]:
     return "about", 0, 0  # 'the mug 30cm from the laptop
 
 
+def _than(t: str, end: int, clause: Clause, groups: list[Group], subject: list[Group],
+          objects: list[str], detail: dict, everything: list[str]) -> Wish | None:
+    """'The mouse about 15 cm further back than the keyboard', 'one candle at least 30 cm
+    further back than the other', 'roughly 10 cm closer to me than the right-hand one': a
+    comparison by a measure, its object beyond the other that far (``beyond``, with the
+    measure's limit); None where no comparison follows the measure."""
+    said = re.match(r"\s+(?:" + COMPARED + r")\s+", t[end:clause.end])
+    if said is None or not objects:
+        return None
+    at = end + said.end()
+    other = re.match(r"(?:the )?other(?: one)?\b", t[at:clause.end])
+    one = re.match(r"(?:the )?(?:left|right|front|back|near|far)(?:[ -]hand(?:ed)?)? one\b",
+                   t[at:clause.end])
+    kin = [n for n in everything if objects and n not in objects
+           and kind_of(n) == kind_of(objects[0])]
+    ref = next((g for g in groups if g.start >= at and g.start - at <= 12), None)
+    if (other or one) and len(objects) == 2:  # 'one candle ... further back than the other',
+        # 'the left-hand candle ... closer than the right-hand one': one of the two
+        objects, targets, stop = objects[:1], objects[1:], at + (other or one).end()
+    elif one and len(objects) == 1 and len(kin) == 1:  # 'the left-hand candle ... than the
+        targets, stop = kin, at + one.end()  # right-hand one': the other of the two
+    elif ref is not None and re.fullmatch(r"(?:(?:the|my|our|that|this|her|his) )?",
+                                          t[at:ref.start]):
+        targets, stop = [n for n in ref.objects if n not in objects], ref.end
+        if not targets:
+            return None
+    else:
+        return None
+    way = compared_direction(said.groupdict())
+    way = {"closer": "front", "farther": "back"}.get(way, way)  # ('closer to me': nearer my
+    # edge, by the measure)
+    if way is None:
+        return None
+    first = subject[0].start if subject else clause.start
+    return Wish("beyond", list(objects), t[first:stop].strip(), (first, stop),
+                targets=targets, detail={**detail, "dir": way})
+
+
+#: Wishes that put a thing on a side of another: a gap measured between the two is then
+#: judged only, the side said by them.
+_SIDE_KINDS = ("left", "right", "front", "behind", "next", "beyond")
+
+
+def sides_said_elsewhere(wishes: list[Wish]) -> None:
+    """'The glass behind my plate, about 5 cm between the back of the plate and the front of
+    the glass': a gap between two things another wish already puts on a side of each other
+    asks no side of its own (``sides_said``: judged and pulled, not a beside relation)."""
+    for w in wishes:
+        if w.kind != "distance" or not w.targets or w.detail.get("edge") or w.negated:
+            continue
+        pairs = {frozenset((x, y)) for x in w.objects for y in w.targets if x != y}
+        if pairs and all(any(v.kind in _SIDE_KINDS and not v.negated and pair <= {
+                *v.objects, *v.targets} for v in wishes if v is not w) for pair in pairs):
+            w.detail["sides_said"] = True
+
+
 def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wish],
                   everything: list[str] = ()) -> list[Wish]:
     """The distance wishes of one clause (``everything``: the scene's objects, what 'nothing
@@ -206,6 +275,10 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
                           r"clearance|gap|table|desk|surface|air)\s+(?:all\s+)?(?:the\s+way\s+)?"
                           r"(?:round|around)\b", after)
         zone = re.search(_EDGE, before) if re.search(r"\b(?:empty|clear|free)\b", after) else None
+        strip = re.match(r"\s+(?:wide |deep )?(?:strip|band|margin|border|zone|stretch|area)\s+"
+                         r"(?:along|by|at|next to|beside|on|in from)\s+" + _EDGE, after)
+        if strip and re.search(r"\b(?:empty|clear|free|bare)\b", after):  # 'a 20 cm strip
+            zone = strip  # along the front edge totally clear': that edge's strip
         last = next((w for w in reversed(earlier) if not w.detail.get("whole_table")), None)
         objects = (subject[0].objects if subject else last.detail.get("apiece", last.objects)
                    if last else [])  # ('one on its left, one on its right, no more than a
@@ -223,6 +296,10 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             named = [g for g in groups if sentence <= g.start and g.end <= clause.start
                      and (g.objects != everything or not _ALL_WORD.fullmatch(g.text))]
             objects = list(named[-1].objects) if named else []
+        than = _than(t, end, clause, groups, subject, objects, detail, list(everything))
+        if than is not None:  # 'the mouse about 15 cm further back than the keyboard'
+            out.append(than)
+            continue
         stop = end
         way = re.match(_MOVED_WAY, after)
         ahead = re.search(_WAY_AHEAD, t[clause.start:start]) if not way else None
@@ -251,6 +328,16 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             out.append(Wish("clear_edges", list(objects), t[first:stop].strip(), (first, stop),
                             detail={"said": m.group(0), "at_least": round(units, 4),
                                     "metres": round(value, 4)}))
+            continue
+        if room and edge and not subject:  # 'nothing within 15 cm of that left end': the
+            # strip along it kept clear
+            detail.update({"edge": edge_said(edge, t[:start]), "at_least": round(units, 4)})
+            detail.pop("at_most", None)
+            detail.pop("about", None)
+            stop = end + edge.end()
+            first = clause.start + room.start()
+            out.append(Wish("distance", list(everything), t[first:stop].strip(), (first, stop),
+                            detail={**detail, "whole_table": True}))
             continue
         if room or around:  # 'nothing within 5 centimetres of it': room round one thing
             wish = _room_round(t, clause, groups, earlier, everything,
@@ -361,6 +448,9 @@ def read_measures(t: str, clause: Clause, groups: list[Group], earlier: list[Wis
             # ('no closer than a hand's width to the lipstick')
             # ('30 cm clear of the mouse')
             targets = [n for n in refs[0].objects if n not in objects]
+            if not targets and len(objects) > len(refs[0].objects):  # 'my whole setting
+                targets = list(refs[0].objects)  # within 4 inches of the plate': the rest
+                objects = [n for n in objects if n not in targets]  # of it, from the plate
             stop = refs[0].end
         elif re.search(r"\bapart\b", t[max(clause.start, start - 30):end + 8]):
             targets = []
@@ -715,11 +805,33 @@ _ALL_BUT_TOUCHING = (r"\b(?:(?:so (?:that )?they(?:'re| are)|they(?:'re| are)|be
 ALL_BUT_TOUCHING = 0.06
 
 
+#: Every two of a group touching: 'each one touching the other two', 'every one touching
+#: both the others', 'all of them touching each other'.
+_EACH_TOUCHING = (r"\b(?:with )?(?:each|every)(?: one| single one)?(?: of them)? (?:touching|"
+                  r"against|up against|in contact with) (?:both|all|each)?(?: of)?(?: the)? "
+                  r"others?(?: two| three)?\b|\b(?:with )?(?:each|every)(?: one)?(?: of them)? "
+                  r"touching the other (?:two|three|ones)\b|\ball (?:of them |three |four )?"
+                  r"touching (?:each other|one another)\b")
+#: The gap 'touching' leaves at most (table units, under a centimetre).
+TOUCHING = 0.02
+
+
 def read_touching(t: str, groups: list[Group], earlier: list[Wish]) -> list[Wish]:
     """'Could the two candles be close together - nearly touching, but not quite': the things
     of the last wish before it (or named just before it) at most ``ALL_BUT_TOUCHING`` apart
-    (a ``distance`` wish, judged)."""
+    (a ``distance`` wish, judged); 'huddled together, each one touching the other two': every
+    two of them at most ``TOUCHING`` apart."""
     out = []
+    for m in re.finditer(_EACH_TOUCHING, t):
+        sentence = _sentence_start(t, m.start())
+        wish = next((w for w in reversed(earlier) if sentence <= w.span[0] < m.start()
+                     and len(w.objects) >= 2), None)
+        named = [g for g in groups if sentence <= g.start and g.end <= m.start()
+                 and len(g.objects) >= 2]
+        objects = wish.objects if wish else named[-1].objects if named else []
+        if len(objects) >= 2:
+            out.append(Wish("distance", list(objects), m.group(0).strip(), m.span(),
+                            detail={"said": "touching", "at_most": TOUCHING, "apart": True}))
     for m in re.finditer(_ALL_BUT_TOUCHING, t):
         if any(w.span[0] <= m.start() < w.span[1] for w in earlier):
             continue  # 'the lamp's practically touching the monitor': a complaint, read

@@ -153,8 +153,9 @@ def relations_for(wish: Wish, seat: Seat, seats: list[Seat], dominant: str,
         side = wish.detail.get("side")
         return [_beside(x, b[0], side if side in ("left", "right") else "right", seat)
                 for x in a if x != b[0]]
-    if kind == "stay":  # 'the rest stays where it is': the family's place, judged and pulled
-        return []  # from where the family's own relations put it (``arrangement``)
+    if kind in ("stay", "instead"):  # 'the rest stays where it is', 'the lamp goes where the
+        # mug is now': the family's place (of the other), judged and pulled from where the
+        return []  # family's own relations put it (``arrangement``)
     if kind == "edge" and people:  # 'her edge of the table': seen from her seat
         return _regions(wish, a, people[0][0], seats)
     return _regions(wish, a, seat, seats)

@@ -119,8 +119,8 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
                  colliding: set[str], library, explicit: Iterable[GroundRelation] = (),
                  max_level: int = 1, areas: dict[str, float] | None = None,
                  sources: dict[str, str] | None = None,
-                 near: dict[str, set[str]] | None = None, unmet: set[str] = frozenset()
-                 ) -> tuple[list[GroundRelation], list[dict]]:
+                 near: dict[str, set[str]] | None = None, unmet: set[str] = frozenset(),
+                 held: set[str] = frozenset()) -> tuple[list[GroundRelation], list[dict]]:
     """After a grounding that left ``failed`` relations unmet (or objects colliding, or
     wishes not held: ``unmet`` names the objects of a wish checked and not held, and those
     a wish names that collide or overhang; they count where no wish's relation failed),
@@ -137,8 +137,10 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
        wish needed room (the monitor kept central where the keyboard was asked to the back);
        failing those, the defaults on the wish's objects alone that held (the monitor kept
        at the back edge where the lamp was asked behind it);
-    2. else the failed defaults on a wish's own objects alone, where the wish held: they
-       could not hold with it (the monitor kept at the back edge, the lamp asked and put behind it);
+    2. else the failed defaults on a wish's own objects alone, where the wish held (a wish
+       of relations, or one judged by its own check, ``held``): they could not hold with it
+       (the monitor kept at the back edge, the lamp asked and put behind it; the jewellery
+       box kept at the left edge that nothing is to be within 15 cm of);
        failing those, the failed defaults of objects the layout put against a wish's
        objects (``near``),
        whatever their kind: they stand in the wish's way (the candle kept right of the vase
@@ -200,7 +202,7 @@ def relax_failed(relations: list[GroundRelation], failed: list[GroundRelation],
     if not pool and wished and not checked:  # the wish's own objects' places, held
         pool = [g for g in relations if given(g) and set(g.objects) <= wished]
         why = f"it held {', '.join(sorted(wished))} where your wish on them did not hold"
-    wanted = {o for g in explicit for o in g.objects}
+    wanted = {o for g in explicit for o in g.objects} | set(held)
     if not pool:  # a failed default on a wish's own objects, the wish held: it gives way
         pool = [g for g in failed if given(g) and set(g.objects) <= wanted]
         why = (f"it could not hold with your wish on "

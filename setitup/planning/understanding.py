@@ -238,12 +238,13 @@ def count_people(t: str) -> Count:
     if m and c.total is None:
         c.total = number(m.group(1))
     m = re.search(r"\b(?:we are|we're|there are|there will be|we'll be|we will be)\s+" + _num()
-                  + r"\b(?!\s*(?:minutes|hours|years))", t)
+                  + r"\b(?!\s*(?:minutes|hours|days|weeks|months|years))", t)
     if m and c.total is None:
         c.total = number(m.group(1))
         c.speaker_included = True
     m = re.search(r"\b(?:for|seat|seats|serve|serving|host|hosting|feed|feeding|set for|"
-                  r"setting for)\s+(?:a |the |my |our )?" + _num() + r"\b(?!\s*(?:minutes|hours|"
+                  r"setting for)\s+(?:a |the |my |our )?" + _num() + r"\b(?!\s*(?:(?:more )?(?:"
+                  r"seconds|minutes|hours|days|nights|weeks|months|years|mins|hrs)\b|"
                   r"courses|laptops|notepads|books|of (?:them|us) (?:is|are)|" + _children()
                   + r"))", t)
     if m and c.total is None:
@@ -947,6 +948,8 @@ def understand(instruction: str, scene: Scene, catalog=None, max_people: int = 1
             w for w in wishes if w.span[1] <= clause.end and w.kind != "distance"], everything)
             if not any(r.span[0] <= w.span[0] < r.span[1] for r in gaps)]
     wishes += gaps
+    grammar.excepted(t, [w for w in wishes if w.kind == "distance"], groups, everything)
+    measures.sides_said_elsewhere(wishes)
     moved = [w for w in wishes if w.kind == "shift" and w.detail.get("metres")]
     wishes = [w for w in wishes if not (w.kind == "shift" and not w.detail.get("metres") and any(
         m.objects == w.objects and m.detail.get("dir") == w.detail.get("dir") for m in moved))]

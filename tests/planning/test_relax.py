@@ -262,3 +262,17 @@ def test_a_failed_default_tying_a_held_wishs_object_to_another_thing_gives_way(r
     _kept, dropped = relax_failed(plan, [plan[1], plan[3]], set(), relations, wish, near={})
     assert [d["relation"] for d in dropped] == [["left_of", "candle_1", "vase"]]
     assert "your wish" in dropped[0]["why"]  # given way for the wish, and said so
+
+
+def test_a_failed_default_on_the_objects_of_a_wish_judged_and_held_gives_way(relations):
+    # 'nothing within 15 cm of the left end': held by its own check (no relation says it), the
+    # family's 'jewellery box at the left edge' failing beside it
+    plan = [g("near_left_edge", "jewellery_box"), g("right_of", "watch", "jewellery_box")]
+    failed = [g("near_left_edge", "jewellery_box")]
+    kept, dropped = relax_failed(plan, failed, set(), relations, [],
+                                 held={"jewellery_box", "watch", "mirror"})
+    assert [d["relation"] for d in dropped] == [["near_left_edge", "jewellery_box"]]
+    assert "your wish" in dropped[0]["why"]
+    assert kept == [g("right_of", "watch", "jewellery_box")]
+    # no wish held on it: the default stays (an edge default is never dropped to pass)
+    assert relax_failed(plan, failed, set(), relations, [])[1] == []
