@@ -1379,8 +1379,8 @@ def _stay(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
 MEASURED_FROM_THE_FAMILY = ("stay", "instead", "swap")
 
 #: How near (table units) a thing stands to where the family puts another for it to stand
-#: in its place ('the lamp goes where the mug is now'): about half a small thing's size.
-INSTEAD = 0.15
+#: in its place ('the lamp goes where the mug is now'): about 2.5 cm, a quarter of a small thing.
+INSTEAD = 0.08
 
 
 def _in_place_of(o: str, other: str, start: dict, s: _Layout) -> tuple[bool, str]:
