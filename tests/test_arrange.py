@@ -218,7 +218,7 @@ def test_a_thing_said_to_stay_is_judged_from_where_the_family_puts_it_without_th
 
 def test_two_things_swapped_stand_where_the_familys_own_layout_puts_the_other():
     from setitup.registry import get_registry
-    from setitup.wishes import in_place_of
+    from setitup.wishes import INSTEAD
 
     request, names = get_registry().family("study").default_request()
     usual = setitup.arrange("study", request, names, seed=0)
@@ -229,7 +229,6 @@ def test_two_things_swapped_stand_where_the_familys_own_layout_puts_the_other():
     for o in ("lamp", "mug"):
         assert np.linalg.norm(np.asarray(swap.detail["from"][o]) - at[o]) < 0.05
     (judged,) = [w for w in a.report.wishes if w.kind == "swap"]
-    lamp, mug = (next(o for o in a.scene.objects if o.name == n) for n in ("lamp", "mug"))
+    lamp = next(o for o in a.scene.objects if o.name == "lamp")
     near = np.linalg.norm(np.array([float(lamp.pose.x), float(lamp.pose.y)]) - at["mug"])
-    assert a.ok and judged.held
-    assert near <= in_place_of(np.array(lamp.size[:2]), np.array(mug.size[:2]))
+    assert a.ok and judged.held and near <= INSTEAD
