@@ -213,8 +213,8 @@ WISH_KINDS: dict[str, WishKind] = {k: WishKind(**v) for k, v in {
     "apart": {"description": "the objects apart from one another"},
     "swap": {"description": "two kinds of object exchange places: each takes every place "
              "the family gives the other (of several, those of the same number swap); two "
-             "things, each also within 0.08 (and half the difference of their longer "
-             "sides) of where grounding the family's own relations alone puts the other",
+             "things, each also within 0.08 of where grounding the family's own relations "
+             "alone puts the other",
              "parameters": {"relations": list, "family": list}},
     "clear_centre": {"description": "the objects out of the middle of the table"},
     "clear_edges": {"description": "the objects clear of the table's edges"},

@@ -1383,24 +1383,16 @@ MEASURED_FROM_THE_FAMILY = ("stay", "instead", "swap")
 INSTEAD = 0.08
 
 
-def in_place_of(size: np.ndarray, other: np.ndarray) -> float:
-    """How near a thing of footprint ``size`` must stand to the centre of where another of
-    footprint ``other`` is to be in its place: ``INSTEAD``, and half the difference of their
-    longer sides (a bigger box in a small brush's corner cannot centre where it did)."""
-    return INSTEAD + 0.5 * abs(float(np.max(size)) - float(np.max(other)))
-
-
 def _in_place_of(o: str, other: str, start: dict, s: _Layout) -> tuple[bool, str]:
     if other not in start:
         return False, f"where the family puts {other} was not measured"
     d = float(np.linalg.norm(s.xy(o) - np.asarray(start[other], float)))
-    near = in_place_of(s.size(o), s.size(other)) if other in s.objects else INSTEAD
-    return d <= near, f"{_fmt(d)} from where the family puts {other} (at most {_fmt(near)})"
+    return d <= INSTEAD, f"{_fmt(d)} from where the family puts {other}"
 
 
 def _instead(w: WishPredicate, s: _Layout) -> tuple[bool, str]:
     """'The lamp goes where the mug is now', 'the tray in the vase's place': the object
-    within ``in_place_of`` of where the family puts the target (``detail['from']``, measured by
+    within ``INSTEAD`` of where the family puts the target (``detail['from']``, measured by
     grounding the family's own relations alone)."""
     start = w.detail.get("from") or {}
     if not w.targets:

@@ -3,7 +3,6 @@ words say holds it, one that does not is 'not held' with the measure that decide
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from setitup import api
@@ -409,21 +408,3 @@ def test_a_group_sent_to_a_corner_whole_has_its_middle_there_and_all_of_it_in_th
     # said of each thing, every one of them is in the corner's outer quarter
     each = wish.model_copy(update={"detail": {"fb": "back", "lr": "left"}})
     assert not held(each, scene("coffee", side_by_side))
-
-
-def test_a_thing_in_anothers_place_stands_within_that_much_more_of_it_the_bigger_it_is():
-    from setitup.wishes import INSTEAD, in_place_of
-
-    wish = WishPredicate(text="the box where the brush is now", kind="instead",
-                         objects=["jewellery_box"], targets=["hairbrush"], frame=FRONT,
-                         detail={"from": {"hairbrush": [2.7, 0.3], "jewellery_box": [0.4, 0.3]}})
-    assert abs(in_place_of(np.array([0.4, 0.3]), np.array([0.2, 0.1])) - (INSTEAD + 0.1)) < 1e-9
-    layout = scene("dressing", {"jewellery_box": (1.0, 0.3, 0.0), "hairbrush": (0.4, 0.3, 0.0)})
-    box, brush = (next(o for o in layout.objects if o.name == n)
-                  for n in ("jewellery_box", "hairbrush"))
-    reach = in_place_of(np.array(box.size[:2]), np.array(brush.size[:2]))
-    moved = scene("dressing", {"jewellery_box": (2.7 - reach + 0.01, 0.3, 0.0),
-                               "hairbrush": (0.4, 0.3, 0.0)})
-    assert held(wish, moved)
-    assert not held(wish, scene("dressing", {"jewellery_box": (2.7 - reach - 0.01, 0.3, 0.0),
-                                             "hairbrush": (0.4, 0.3, 0.0)}))

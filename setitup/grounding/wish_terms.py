@@ -563,7 +563,7 @@ def terms_of(wishes, scene: Scene, stacked: set[tuple[str, str]] = frozenset()
                                  at_most=max(0.0, STAY - AIM))
                     for o, start in detail["from"].items() if o in index]
         elif kind in ("instead", "swap") and detail.get("from"):  # in the other's place
-            out += _in_place_of(w, index, scene)
+            out += _in_place_of(w, index)
         elif kind == "shift" and detail.get("from"):
             out += _shift(w, index, scene)
         elif kind == "end_of" and w.targets:
@@ -717,16 +717,10 @@ def _beyond_line(least: float, fit: float, near: float) -> float:
     return fit - near + AIM
 
 
-def _in_place_of(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
+def _in_place_of(w, index: dict[str, int]) -> list[WishTerm]:
     """Each object pulled to where the family puts the other (``wishes._instead``; a swap's
     two, each to the other's place)."""
-    from setitup.wishes import INSTEAD, in_place_of
-
-    def near(o: str, other: str) -> float:
-        if other not in index:
-            return INSTEAD
-        return in_place_of(np.asarray(scene.objects[index[o]].size[:2], float),
-                           np.asarray(scene.objects[index[other]].size[:2], float))
+    from setitup.wishes import INSTEAD
 
     start = w.detail["from"]
     if w.kind == "swap":
@@ -734,7 +728,7 @@ def _in_place_of(w, index: dict[str, int], scene: Scene) -> list[WishTerm]:
     else:
         pairs = [(o, w.targets[0]) for o in w.objects] if w.targets else []
     return [DistanceTerm(index[o], point=tuple(map(float, start[other])),
-                         at_most=max(0.0, near(o, other) - AIM))
+                         at_most=max(0.0, INSTEAD - AIM))
             for o, other in pairs if o in index and other in start]
 
 
