@@ -408,3 +408,17 @@ def test_a_group_sent_to_a_corner_whole_has_its_middle_there_and_all_of_it_in_th
     # said of each thing, every one of them is in the corner's outer quarter
     each = wish.model_copy(update={"detail": {"fb": "back", "lr": "left"}})
     assert not held(each, scene("coffee", side_by_side))
+
+
+def test_a_measured_comparison_holds_only_within_its_band_beyond_the_other():
+    wish = WishPredicate(text="the mug about 15 cm further back than the lamp", kind="beyond",
+                         objects=["mug"], targets=["lamp"], frame=FRONT,
+                         detail={"dir": "back", "about": 0.4688, "metres": 0.15})
+    def at(dy: float):
+        return scene("study", {"lamp": (2.0, 0.6, 0.0), "mug": (2.4, 0.6 + dy, 0.0)})
+    assert held(wish, at(0.47)) and held(wish, at(0.3))
+    assert not held(wish, at(0.1))  # further back, but by far less than said
+    assert not held(wish, at(0.9))  # far more than 'about' allows
+    assert not held(wish, at(-0.47))  # the other way
+    bare = wish.model_copy(update={"detail": {"dir": "back"}})
+    assert held(bare, at(0.1))  # no measure: any amount further
