@@ -436,8 +436,9 @@ def _moved_from(plan: Plan, scene: Scene, measured: tuple[str, ...] = ("shift",)
     """The plan with each move ('push my glass back a bit': a ``shift`` wish) measured from
     where the first grounding put its objects: no relation says the move, so that grounding
     is the family's place for them, and the rounds after it move them from there (its
-    judge and term, and what held them there giving way). With ``measured`` ('stay'), the
-    wishes of those kinds, from ``scene``."""
+    judge and term, and what held them there giving way). With ``measured`` ('stay',
+    'instead', 'swap'), the wishes of those kinds, from ``scene``: where each of their
+    objects and targets stands there."""
     if not any(w.kind in measured and not w.detail.get("from") for w in plan.wishes):
         return plan
     at = {o.name: [float(o.pose.x), float(o.pose.y)] for o in scene.objects
@@ -544,8 +545,8 @@ def _ground_relaxing(p: _Planned, first: Batch | None = None
         # what a wish keeps a thing away from may be what holds it too close: the laptop
         # kept central where the mug is asked 40 cm from it
         unmet |= {o for w in named if w.kind in ("distance", "away") for o in w.targets}
-        # a wish no relation says, held, whose objects a failed default holds elsewhere
-        # ('nothing within 15 cm of the left end', the jewellery box kept at that edge)
+        # the objects of the wishes that held: a failed default on them could not hold with
+        # a wish ('nothing within 15 cm of the left end', the jewellery box kept at that edge)
         held = {o for w, r in zip(plan.wishes, report.wishes, strict=True) if r.held
                 for o in w.objects}
         kept, dropped = relax_failed(plan.relations, failed, colliding, reg.relations,
